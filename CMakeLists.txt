@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.25)
+project(nanoswarm VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(NANOSWARM_BUILD_TESTS "Build GoogleTest suites" ON)
+option(NANOSWARM_BUILD_BENCHMARKS "Build Google Benchmark programs (not tests)" ON)
+
+include(cmake/warnings.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(core)
+add_subdirectory(firmware)
+
+if(NANOSWARM_BUILD_TESTS)
+    enable_testing()
+    find_package(GTest REQUIRED)
+    add_subdirectory(tests)
+endif()

@@ -1,0 +1,8 @@
+# firmware/: the onboard flight stack assembled from core/. Same restrictions as core/.
+file(GLOB NS_FIRMWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/services/*.cpp)
+add_library(ns_firmware STATIC ${NS_FIRMWARE_SOURCES})
+target_link_libraries(ns_firmware PUBLIC ns_core)
+nanoswarm_core_flags(ns_firmware)
+
+add_subdirectory(sitl)

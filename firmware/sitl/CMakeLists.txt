@@ -1,0 +1,12 @@
+# firmware/sitl/: the simulated Crazyflie (host only, double precision allowed) and nanoswarm-sim.
+file(GLOB NS_SITL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER NS_SITL_SOURCES EXCLUDE REGEX ".*/main_.*\\.cpp$")
+add_library(ns_sitl STATIC ${NS_SITL_SOURCES})
+target_link_libraries(ns_sitl PUBLIC ns_firmware)
+nanoswarm_warnings(ns_sitl)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main_nanoswarm_sim.cpp)
+    add_executable(nanoswarm-sim main_nanoswarm_sim.cpp)
+    target_link_libraries(nanoswarm-sim PRIVATE ns_sitl)
+    nanoswarm_warnings(nanoswarm-sim)
+endif()
