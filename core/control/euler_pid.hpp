@@ -15,6 +15,9 @@ namespace ns {
 //  - attitude KP 6, KI 3 (yaw KI 1), integral limit 20°·s — unit-free;
 //  - velocity xy KP 25°/(m/s), KI 1°/m; velocity z KP 25, KI 15 (×1000 PWM) → ≈7 and 4 m/s²
 //    per m/s and per m; position KP 2 (z KI 0.5); velocity setpoint limit 1 m/s; angle limit 20°.
+// The converted roll/pitch rate gain (≈140 1/s) limit-cycles with the simulator's 60 ms motor lag,
+// 80 Hz gyro filter and a one-tick delay (the real firmware adds rate I and D terms that a pure P
+// loop lacks); 70 1/s keeps margin up to ≈100 ms motor lag, so that is the default.
 struct EulerPidConfig {
     // position → velocity setpoint
     Vec3 pos_kp{2.0f, 2.0f, 2.0f};        // 1/s
@@ -36,7 +39,7 @@ struct EulerPidConfig {
     float att_integral_limit_rad_s = 0.349f;   // per axis, on ∫e (rad·s)
     Vec3 rate_max_rad_s{3.49f, 3.49f, 3.49f};  // 200 °/s
     // body rate P → torque = J · rate_kp · (ω_d − ω)
-    Vec3 rate_kp{140.0f, 140.0f, 14.0f};  // 1/s
+    Vec3 rate_kp{70.0f, 70.0f, 14.0f};  // 1/s (see above: half the legacy roll/pitch value)
 };
 
 struct EulerPid {

@@ -100,6 +100,34 @@ TEST(TorqueObserver, GyroNoiseIsAttenuated) {
     EXPECT_LT(max_d, 0.1f * raw);
 }
 
+TEST(TorqueObserver, ActuatorModelRemovesMotorLagFromEstimate) {
+    // The plant applies the commanded torque through a 50 ms first-order lag. Without the model
+    // the lag looks like a disturbance during a torque step; with a matching model it does not.
+    auto peak = [](float model_tau) {
+        Body b;
+        TorqueObserver obs;
+        obs.config.actuator_time_constant_s = model_tau;
+        const float dt = 0.002f;
+        Vec3 tau_act = Vec3::Zero();
+        float peak_d = 0.0f;
+        obs.step(dt, kJ, b.w, Vec3::Zero());
+        for (int i = 0; i < 500; ++i) {
+            const Vec3 cmd = (i / 100) % 2 ? Vec3(2e-5f, -1e-5f, 1e-5f) : Vec3::Zero();
+            for (int s = 0; s < 20; ++s) {  // the motors lag the command by 50 ms
+                tau_act += (dt / 20.0f / 0.05f) * (cmd - tau_act);
+                b.advance(dt / 20.0f, tau_act, Vec3::Zero());
+            }
+            obs.step(dt, kJ, b.w, cmd);  // the command that acted over the interval
+            peak_d = std::max(peak_d, obs.d_hat.norm());
+        }
+        return peak_d;
+    };
+    const float without = peak(0.0f);
+    const float with = peak(0.05f);
+    EXPECT_GT(without, 3e-6f);
+    EXPECT_LT(with, 0.1f * without);
+}
+
 TEST(TorqueObserver, DisabledReturnsZero) {
     TorqueObserver obs;
     obs.config.enabled = false;
