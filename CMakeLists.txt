@@ -15,9 +15,13 @@ option(NANOSWARM_BUILD_BENCHMARKS "Build Google Benchmark programs (not tests)" 
 include(cmake/warnings.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(firmware)
+add_subdirectory(radio)
 
 if(NANOSWARM_BUILD_TESTS)
     enable_testing()

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
     build-essential cmake ninja-build pkg-config
-    libeigen3-dev
+    libeigen3-dev libusb-1.0-0-dev
     libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -16,6 +16,8 @@ nanoswarm_test_suite(test_core core ns_core)
 nanoswarm_test_suite(test_firmware firmware ns_firmware)
 nanoswarm_test_suite(test_sitl sitl ns_sitl)
 nanoswarm_test_suite(test_scenarios scenarios ns_sitl)
+nanoswarm_test_suite(test_crtp crtp ns_core)
+nanoswarm_test_suite(test_radio radio ns_radio)
 
 if(NANOSWARM_BUILD_BENCHMARKS)
     find_package(benchmark REQUIRED)
