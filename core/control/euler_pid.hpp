@@ -43,7 +43,8 @@ struct EulerPidConfig {
 };
 
 struct EulerPid {
-    EulerPidConfig config;
+    using Config = EulerPidConfig;
+    Config config;
     Vec3 pos_integral = Vec3::Zero();   // m·s
     Vec3 vel_integral = Vec3::Zero();   // m
     Vec3 att_integral = Vec3::Zero();   // rad·s

@@ -13,6 +13,8 @@ namespace ns {
 //    steps, eq. 18 feed-forward filter);
 //  - linear hold: the input ramps from the previous to the new sample (right for sampled
 //    measurements of a moving body — the mocap filter — and removes the dt/2 lag of ZOH).
+//    Step it when a sample arrives (with the time since the previous one), not on ticks without
+//    a sample: re-feeding an old sample would tell it the body stopped.
 struct ThirdOrderFilter {
     float lambda_rad_s = 5.0f;
     bool linear_hold = false;
