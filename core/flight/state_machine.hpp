@@ -2,11 +2,13 @@
 // The flight state machine (paper sections 3.4 and 4.4): it turns the ground station's raw setpoint
 // and the detectors' outputs into the setpoint the position controller tracks and the motor enable.
 //
-//   Idle ──Takeoff──▶ TakingOff ──ramp done──▶ Flying ◀──hold over── CollisionReaction
-//     ▲                  │                     │  ▲ └──COLLISION_DETECTED──▶ │
-//   Reset                └───────Land──────────┼──┼─────────Land─────────────┤
-//     │                                        ▼  │                           ▼
-//   Landed ◀──LANDING_DETECTED / timeout── Landing ◀───────────────────────────┘
+//   Idle, Landed       ──Takeoff──────────────▶ TakingOff (z ramps up from where it was commanded)
+//   TakingOff          ──ramp at height───────▶ Flying (follows the ground-station setpoint)
+//   Flying             ──COLLISION_DETECTED───▶ CollisionReaction (offset along c_d)
+//   CollisionReaction  ──collision_hold_s─────▶ Flying
+//   TakingOff, Flying, CollisionReaction ──Land──▶ Landing (z ramps down)
+//   Landing, Flying, CollisionReaction ──LANDING_DETECTED──▶ Landed (motors off)
+//   Landing            ──floor + timeout──────▶ Landed
 //   Emergency ◀── EmergencyStop from any state; only Reset leaves it (to Idle).
 //
 // Landing detection is trusted only when it can mean a landing: never while taking off (the

@@ -44,6 +44,42 @@ TEST(LandingDetector, FiresOnSyntheticLanding) {
     EXPECT_TRUE(det.detected);
 }
 
+TEST(LandingDetector, InputFilterOnRawForceIsFasterThanTheObserver) {
+    // Same touch-down as above; one detector behind the observer (the paper), one fed the raw
+    // f_e through its own 10 s⁻¹ low-pass.
+    LandingDetector paper;
+    LandingDetector fast;
+    fast.config.input_gain = 10.0f;
+    fast.reset(Vec3(0.0f, 0.0f, -0.01f));
+    ObserverModel obs;
+    obs.f_hat = Vec3(0.0f, 0.0f, -0.01f);
+    float t_paper = -1.0f, t_fast = -1.0f;
+    for (int k = 0; k < 300; ++k) {
+        const float t = static_cast<float>(k) * kDt;
+        const float support = t < 1.0f ? 0.0f : std::fmin(0.3f, (t - 1.0f) * 1.0f);
+        const Vec3 raw(0.0f, 0.0f, -0.01f + support);
+        if (paper.step(kDt, obs.step(raw)) && t_paper < 0.0f) {
+            t_paper = t;
+        }
+        if (fast.step(kDt, raw) && t_fast < 0.0f) {
+            t_fast = t;
+        }
+    }
+    ASSERT_GT(t_fast, 1.0f);
+    ASSERT_GT(t_paper, 1.0f);
+    EXPECT_LT(t_fast, t_paper - 0.1f);
+}
+
+TEST(LandingDetector, InputFilterStaysQuietOnRawHoverNoise) {
+    LandingDetector det;
+    det.config.input_gain = 10.0f;
+    std::mt19937 rng(9);
+    std::normal_distribution<float> noise(0.0f, 0.01f);
+    for (int k = 0; k < 60 * 100; ++k) {
+        ASSERT_FALSE(det.step(kDt, Vec3(noise(rng), noise(rng), -0.01f + noise(rng))));
+    }
+}
+
 TEST(LandingDetector, QuietOnHoverNoise) {
     LandingDetector det;
     ObserverModel obs;
