@@ -85,11 +85,6 @@ World::World(const WorldParams& params, std::uint64_t seed)
                                    p.marker.misalign_axis_deg * kDegToRad);
     q_bm_inv_ = q_bm_.conjugate();
 
-    // Explicit tangential damping c is stable while h·c·(1/m + r²/J) stays well below 1 with all
-    // four feet sliding; regularised Coulomb friction is capped at this slope.
-    const double r2 = 2.0 * arm_axis_m_ * arm_axis_m_ + kFootBelow_m * kFootBelow_m;
-    friction_damping_max_ = 0.25 / (p.sim.dt_s * (1.0 / mass_kg_ + r2 / inertia_.minCoeff()));
-
     SimRandom bias_rng(deriveSeed(seed, kStreamBias));
     for (int i = 0; i < 3; ++i) {
         gyro_bias_[i] = bias_rng.uniform(-p.imu.gyro_bias_rad_s, p.imu.gyro_bias_rad_s);
@@ -114,7 +109,7 @@ World::World(const WorldParams& params, std::uint64_t seed)
     vib_input_sigma_ = 1.0 / std::sqrt(var);
 
     mocap_period_s_ = 1.0 / p.mocap.rate_hz;
-    updateMotorAlphas(p.sim.dt_s);
+    updateStepConstants(p.sim.dt_s);
     placeOnSurface(0.0, 0.0, 0.0);
 }
 
@@ -189,11 +184,22 @@ void World::markContactReference() {
     first_contact_s_.reset();
 }
 
-void World::updateMotorAlphas(double h) {
-    motor_alpha_h_ = h;
+void World::updateStepConstants(double h) {
+    step_h_ = h;
     const auto& m = params_.motor;
     alpha_up_ = m.tau_up_s > 0.0 ? 1.0 - std::exp(-h / m.tau_up_s) : 1.0;
     alpha_down_ = m.tau_down_s > 0.0 ? 1.0 - std::exp(-h / m.tau_down_s) : 1.0;
+
+    // Contact damping is explicit. Four feet damping a roll or pitch rock act on J through
+    // 4 c a², and semi-implicit Euler needs 2 h (4 c a² / J) well below 4: cap c there, so a
+    // 1 ms step stays stable (less damped) instead of chattering.
+    const double a2 = arm_axis_m_ * arm_axis_m_;
+    contact_damping_ =
+        std::min(params_.ground.damping_N_s_m, 3.0 * inertia_.minCoeff() / (8.0 * h * a2));
+    // Same for the regularised Coulomb friction slope: h·c·(1/m + r²/J) well below 1 with all
+    // four feet sliding.
+    const double r2 = 2.0 * a2 + kFootBelow_m * kFootBelow_m;
+    friction_damping_max_ = 0.25 / (h * (1.0 / mass_kg_ + r2 / inertia_.minCoeff()));
 }
 
 void World::advance(double dt_s) {
@@ -202,12 +208,17 @@ void World::advance(double dt_s) {
     }
     const int n = std::max(1, static_cast<int>(std::ceil(dt_s / params_.sim.dt_s - 1e-9)));
     const double h = dt_s / n;
-    if (h != motor_alpha_h_) {
-        updateMotorAlphas(h);
+    if (h != step_h_) {
+        updateStepConstants(h);
+        clock_base_s_ = t_;
+        clock_steps_ = 0;
     }
     for (int i = 0; i < n; ++i) {
         substep(h);
-        t_ += h;
+        // Time as base + count·h rather than a running sum, so hours of 0.5 ms steps do not
+        // drift against the mocap schedule.
+        ++clock_steps_;
+        t_ = clock_base_s_ + static_cast<double>(clock_steps_) * h;
         // Frames are due at k / rate; capture on the first substep boundary at or after that.
         while (t_ >= static_cast<double>(mocap_index_) * mocap_period_s_ - 1e-9) {
             captureMocap();
@@ -303,7 +314,7 @@ void World::contactForces(const Eigen::Matrix3d& R, const Vec3d& omega_world, Ve
         }
         const Vec3d v_pt = v_ + omega_world.cross(r);
         const double vn = v_pt.dot(n);
-        const double fn = g.stiffness_N_m * depth - g.damping_N_s_m * vn;
+        const double fn = g.stiffness_N_m * depth - contact_damping_ * vn;
         if (fn <= 0.0) {
             continue;  // separating faster than the spring pushes: no pulling
         }

@@ -143,7 +143,7 @@ public:
 
 private:
     void substep(double h);
-    void updateMotorAlphas(double h);
+    void updateStepConstants(double h);
     Vec3d bumpForce(double t0, double h);
     void contactForces(const Eigen::Matrix3d& R, const Vec3d& omega_world, Vec3d& force,
                        Vec3d& torque_world);
@@ -162,13 +162,16 @@ private:
     Quatd q_bm_;
     Quatd q_bm_inv_;
     double hover_thrust_N_;
-    double friction_damping_max_;  // keeps explicit friction stable at the substep
-    double motor_alpha_h_ = -1.0;
+    double friction_damping_max_ = 0.0;  // keep explicit contact stable at the substep
+    double contact_damping_ = 0.0;
+    double step_h_ = -1.0;
     double alpha_up_ = 1.0;
     double alpha_down_ = 1.0;
 
     // State.
     double t_ = 0.0;
+    double clock_base_s_ = 0.0;
+    std::uint64_t clock_steps_ = 0;
     Vec3d p_ = Vec3d::Zero();
     Vec3d v_ = Vec3d::Zero();
     Quatd q_ = Quatd::Identity();

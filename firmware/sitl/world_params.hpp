@@ -78,9 +78,11 @@ struct WorldParams {
     } world;
 
     struct Ground {
-        double stiffness_N_m = 800.0;  // per contact point
-        double damping_N_s_m = 4.0;    // per contact point
-        double friction = 0.5;         // Coulomb coefficient, floor and box
+        // Per contact point. Stiff enough that a 6 m/s crash sinks only a few mm, soft enough
+        // for the 0.5 ms step (damping ratio about 0.8, stable up to sim.dt_s = 1 ms).
+        double stiffness_N_m = 3000.0;
+        double damping_N_s_m = 8.0;
+        double friction = 0.5;  // Coulomb coefficient, floor and box
     } ground;
 
     struct Sim {

@@ -47,8 +47,12 @@ Stillness watch(World& w, double seconds) {
     return s;
 }
 
-TEST(WorldContact, DroppedVehicleComesToRestAndReadsPlusG) {
-    const WorldParams p = quietParams();
+class WorldContactStep : public ::testing::TestWithParam<double> {};
+
+// Every allowed physics step (sim.dt_s up to 1 ms) must give a stable, quiet landing.
+TEST_P(WorldContactStep, DroppedVehicleComesToRestAndReadsPlusG) {
+    WorldParams p = quietParams();
+    p.sim.dt_s = GetParam();
     World w(p, 3);
     w.resetMotors(0.0);
     const double z0 = 0.5;
@@ -78,6 +82,8 @@ TEST(WorldContact, DroppedVehicleComesToRestAndReadsPlusG) {
     EXPECT_NEAR(*t.first_contact_s, std::sqrt(2.0 * lowest_drop / p.world.gravity_m_s2), 0.01);
 }
 
+INSTANTIATE_TEST_SUITE_P(Steps, WorldContactStep, ::testing::Values(0.00025, 0.0005, 0.001));
+
 TEST(WorldContact, RestingPlacementDoesNotCountAsTouchdown) {
     World w(quietParams(), 1);
     w.markContactReference();
@@ -105,8 +111,8 @@ TEST(WorldContact, UndampedContactBouncesDampedOneBarely) {
         }
         return peak - w.restingHeight_m();
     };
-    EXPECT_GT(reboundHeight(0.0), 0.1);   // nearly elastic: most of 0.285 m comes back
-    EXPECT_LT(reboundHeight(4.0), 0.01);  // the default is close to a dead landing
+    EXPECT_GT(reboundHeight(0.0), 0.1);  // nearly elastic: most of 0.285 m comes back
+    EXPECT_LT(reboundHeight(WorldParams{}.ground.damping_N_s_m), 0.01);  // default: nearly dead
 }
 
 TEST(WorldContact, FrictionStopsASlidingVehicle) {
@@ -190,6 +196,20 @@ TEST(WorldContact, UpsideDownVehicleRestsOnItsBack) {
     EXPECT_LT(t.position_m.z(), 0.02);
     // Support pushes along world +z, which is body −z now.
     EXPECT_NEAR(w.sampleImu().accel_m_s2.z(), -p.world.gravity_m_s2, 1e-3);
+}
+
+TEST(WorldContact, HardCrashDoesNotSinkIntoTheFloor) {
+    const WorldParams p = quietParams();
+    World w(p, 1);
+    w.resetMotors(0.0);
+    w.resetState(Vec3d(0, 0, 0.2), Quatd::Identity(), Vec3d(0, 0, -6.0));
+    double z_min = 1.0;
+    for (int i = 0; i < 500; ++i) {
+        w.advance(0.001);
+        z_min = std::min(z_min, w.truth().position_m.z());
+    }
+    EXPECT_GT(z_min, 0.015 - 0.006);  // the feet sink by millimetres, not the body
+    EXPECT_LT(w.truth().velocity_m_s.norm(), 0.05);
 }
 
 TEST(WorldContact, IdlingMotorsOnTheGroundDoNotJitter) {
