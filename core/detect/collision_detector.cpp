@@ -14,8 +14,8 @@ void CollisionDetector::reset(const Vec3& f0) {
 
 CollisionEvent CollisionDetector::step(float dt_s, const Vec3& f_e_raw_N) {
     CollisionEvent event;
-    if (!(dt_s > 0.0f)) {
-        return event;
+    if (!(dt_s > 0.0f) || !f_e_raw_N.allFinite()) {
+        return event;  // a corrupt sample would poison both filters for good
     }
     if (!primed_) {
         reset(f_e_raw_N);

@@ -16,6 +16,9 @@ bool LandingDetector::conditionMet(const Vec3& f) const {
 }
 
 bool LandingDetector::step(float dt_s, const Vec3& f_e_N) {
+    if (!f_e_N.allFinite()) {
+        return detected;  // keep the last verdict; a corrupt sample says nothing
+    }
     if (config.input_gain > 0.0f && dt_s > 0.0f) {
         force_N += (1.0f - std::exp(-config.input_gain * dt_s)) * (f_e_N - force_N);
     } else {

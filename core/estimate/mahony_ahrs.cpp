@@ -32,8 +32,8 @@ bool MahonyAhrs::mocapFresh() const {
 }
 
 void MahonyAhrs::update(float dt_s, const ImuSample& imu) {
-    if (!(dt_s > 0.0f)) {
-        return;
+    if (!(dt_s > 0.0f) || !imu.gyro_rad_s.allFinite() || !imu.accel_m_s2.allFinite()) {
+        return;  // keep the estimate rather than integrate garbage into it
     }
     const bool with_mocap = mocapFresh();
     const float kp = with_mocap ? config.accel_kp_with_mocap : config.accel_kp;
@@ -82,7 +82,11 @@ Quat MahonyAhrs::attitudeAt(float t_s) const {
 }
 
 void MahonyAhrs::correctWithMocap(float dt_s, const Quat& q_bv_in) {
-    const Quat q_bv = q_bv_in.normalized();
+    const float n = q_bv_in.norm();
+    if (!(n > 0.5f && n < 2.0f)) {
+        return;  // not an attitude (NaN, zero): ignore, do not count it as fresh
+    }
+    const Quat q_bv(q_bv_in.coeffs() / n);
     if (config.snap_to_first_mocap && !mocap_seen_) {
         q = q_bv;
         history_count_ = 0;  // older attitudes belong to the wrong estimate

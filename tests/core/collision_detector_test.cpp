@@ -234,6 +234,16 @@ TEST(CollisionDetector, PrintedAlphaMissesASlowWeakBump) {
     EXPECT_GT(ours, 1.8f * 0.015f);
 }
 
+TEST(CollisionDetector, IgnoresNonFiniteSamples) {
+    CollisionDetector det;
+    det.step(kDt, Vec3::Zero());
+    EXPECT_FALSE(det.step(kDt, Vec3(std::nanf(""), 0.0f, 0.0f)).detected);
+    EXPECT_TRUE(det.f_cL.allFinite());
+    EXPECT_TRUE(det.f_cH.allFinite());
+    // Still works afterwards.
+    EXPECT_TRUE(det.step(kDt, Vec3(0.3f, 0.0f, 0.0f)).detected);
+}
+
 TEST(CollisionDetector, ThresholdIsAParameter) {
     CollisionDetector det;
     det.config.threshold_N = 0.5f;

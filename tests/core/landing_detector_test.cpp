@@ -113,6 +113,13 @@ TEST(LandingDetector, NeedsTheForceToPointUp) {
     EXPECT_TRUE(det.step(kDt, Vec3(0.2f, 0.0f, 0.01f)));  // |f| counts, z only needs to be > 0
 }
 
+TEST(LandingDetector, IgnoresNonFiniteSamples) {
+    LandingDetector det;
+    det.config.input_gain = 10.0f;
+    EXPECT_FALSE(det.step(kDt, Vec3(0.0f, std::nanf(""), 0.0f)));
+    EXPECT_TRUE(det.force_N.allFinite());
+}
+
 TEST(LandingDetector, ThresholdIsAParameter) {
     LandingDetector det;
     det.config.threshold_N = 0.2f;

@@ -223,6 +223,20 @@ TEST(MahonyAhrs, MocapLatencyIsCompensated) {
     EXPECT_LT(compensated, 0.1f);
 }
 
+TEST(MahonyAhrs, IgnoresCorruptInputs) {
+    MahonyAhrs ahrs;
+    const Quat q0 = eulerToQuat(0.1f, 0.2f, 0.3f);
+    ahrs.reset(q0);
+    ImuSample bad;
+    bad.gyro_rad_s = Vec3(std::nanf(""), 0.0f, 0.0f);
+    ahrs.update(kDt, bad);
+    ahrs.correctWithMocap(0.01f, Quat(0.0f, 0.0f, 0.0f, 0.0f));
+    ahrs.correctWithMocap(0.01f, Quat(std::nanf(""), 0.0f, 0.0f, 0.0f));
+    EXPECT_TRUE(ahrs.q.coeffs().allFinite());
+    EXPECT_LT(angleDeg(ahrs.q, q0), 1e-4f);
+    EXPECT_FALSE(ahrs.mocapFresh());
+}
+
 TEST(MahonyAhrs, BiasEstimateIsClamped) {
     MahonyAhrs ahrs;
     ahrs.config.gyro_bias_max_rad_s = 0.05f;
