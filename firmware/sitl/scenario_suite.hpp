@@ -1,0 +1,25 @@
+#pragma once
+// `nanoswarm-sim suite`: every scenario for every controller over several seeds, as a markdown
+// table (means over seeds; the paper's published numbers beside them) and one JSON array.
+#include <string>
+#include <vector>
+
+#include "firmware/sitl/scenario.hpp"
+
+namespace ns::sitl {
+
+struct SuiteOptions {
+    int seeds = 3;                         // seeds 1..N
+    std::vector<std::string> assignments;  // applied to every run
+    std::vector<std::string> scenarios;    // empty: all
+};
+
+struct SuiteResult {
+    std::vector<ScenarioMetrics> runs;
+    std::string markdown;
+    std::string json;  // one line: an array of the per-run objects
+};
+
+SuiteResult runSuite(const SuiteOptions& options);
+
+}  // namespace ns::sitl

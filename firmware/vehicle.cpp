@@ -1,0 +1,660 @@
+#include "firmware/vehicle.hpp"
+
+#include <cmath>
+
+#include "core/control/allocation.hpp"
+#include "core/control/attitude_controller.hpp"
+#include "core/control/thrust_to_attitude.hpp"
+#include "core/math/quaternion.hpp"
+
+namespace ns::fw {
+namespace {
+
+float clampf(float v, float lo, float hi) {
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+// Jerk of a third-order filter axis (eq. 18, last row): the derivative of its acceleration.
+float filterJerk(const ThirdOrderFilter& f) {
+    const float l = f.lambda_rad_s;
+    return l * l * l * (f.last_input - f.p) - 3.0f * l * l * f.v - 3.0f * l * f.a;
+}
+
+}  // namespace
+
+Vehicle::Vehicle(Hal& hal, const FlightParams& params) : hal_(hal), params_(params) {
+    applyParams();
+    gyro_lpf_.reset();
+    acc_lpf_.reset(Vec3(0.0f, 0.0f, kGravity_m_s2));
+    reset();
+}
+
+// --- parameters -------------------------------------------------------------------------------
+
+void Vehicle::setParams(const FlightParams& params) {
+    params_ = params;
+    params_dirty_ = true;
+}
+
+ParamStatus Vehicle::setParam(const char* full_name, float value) {
+    const ParamStatus s = ns::fw::setParam(params_, full_name, value);
+    if (s == ParamStatus::Ok) {
+        params_dirty_ = true;
+    }
+    return s;
+}
+
+void Vehicle::selectController(ControllerKind kind, bool load_preset) {
+    if (load_preset) {
+        applyControllerPreset(params_, kind);
+    } else {
+        params_.controller = static_cast<std::uint8_t>(kind);
+    }
+    params_dirty_ = true;
+}
+
+void Vehicle::applyParams() {
+    params_dirty_ = false;
+    const VehicleConfig& v = params_.vehicle;
+    // Re-initialising a low-pass resets its state, so only do it when the cutoff changes.
+    if (gyro_lpf_.axis[0].config.cutoff_hz != v.gyro_lpf_hz ||
+        gyro_lpf_.axis[0].config.sample_rate_hz != v.tick_rate_hz) {
+        gyro_lpf_.init(v.tick_rate_hz, v.gyro_lpf_hz);
+        gyro_lpf_.reset(gyro_);
+    }
+    if (acc_lpf_.axis[0].config.cutoff_hz != v.accel_lpf_hz ||
+        acc_lpf_.axis[0].config.sample_rate_hz != v.tick_rate_hz) {
+        acc_lpf_.init(v.tick_rate_hz, v.accel_lpf_hz);
+        acc_lpf_.reset(acc_);
+        thrust_lpf_.init(v.tick_rate_hz, v.accel_lpf_hz);
+        thrust_lpf_.reset(thrust_model_);
+    }
+    meas_filter_.setLambda(v.measurement_lambda_rad_s);
+    meas_filter_.setLinearHold(v.measurement_linear_hold != 0);
+    sp_filter_.setLambda(v.setpoint_lambda_rad_s);
+
+    fsm_.config = params_.fsm;
+    pos_ctl_.gains = params_.position;
+    force_obs_.config = params_.force_observer;
+    land_det_.config = params_.landing;
+    coll_det_.config = params_.collision;
+    pid_.config = params_.euler_pid;
+    prefilter_.config = params_.prefilter;
+    torque_obs_.config = params_.torque_observer;
+    ahrs_.config = params_.ahrs;
+    level_cal_.config = params_.level_calibration;
+    q_bm_ = eulerToQuat(v.qbm_roll_rad, v.qbm_pitch_rad, v.qbm_yaw_rad);
+}
+
+// --- commands ---------------------------------------------------------------------------------
+
+bool Vehicle::takeoff() {
+    if (params_dirty_) {
+        applyParams();
+    }
+    const FlightState s = fsm_.state();
+    const float pose_age = static_cast<float>(ticks_ - pose_tick_) * kTick_s;
+    if ((s != FlightState::Idle && s != FlightState::Landed) || !ahrs_ready_ || !meas_ready_ ||
+        pose_age > params_.vehicle.pose_timeout_s || failsafe_) {
+        return false;
+    }
+    if (controller() == ControllerKind::Nanoswarm && params_.vehicle.ground_calibration) {
+        finishGroundCalibration();
+    }
+    return fsm_.command(FlightCommand::Takeoff);
+}
+
+bool Vehicle::land() {
+    return fsm_.command(FlightCommand::Land);
+}
+
+void Vehicle::emergencyStop() {
+    fsm_.command(FlightCommand::EmergencyStop);
+    failsafe_ = false;
+    stopMotors();
+    drainFsmEvents();
+}
+
+void Vehicle::reset() {
+    fsm_.reset();
+    pos_ctl_.reset();
+    pid_.reset();
+    force_obs_.reset();
+    land_det_.reset();
+    coll_det_.reset(Vec3::Zero());
+    torque_obs_.reset();
+    prefilter_.reset(q_bi_);
+    level_cal_.reset();
+    failsafe_ = false;
+    failsafe_s_ = 0.0f;
+    sp_ready_ = false;
+    have_gs_ = false;
+    thrust_cmd_ = 0.0f;
+    tau_applied_.setZero();
+    stopMotors();
+}
+
+void Vehicle::stopMotors() {
+    motors_ = {0.0f, 0.0f, 0.0f, 0.0f};
+    motors_on_ = false;
+    thrust_cmd_ = 0.0f;
+    tau_cmd_.setZero();
+    tau_applied_.setZero();
+    hal_.setMotorThrusts(motors_);
+    ++motor_writes_;
+}
+
+// --- inputs -----------------------------------------------------------------------------------
+
+void Vehicle::onExternalPose(const PoseMeasurement& pose) {
+    pose_p_ = pose.position_m;
+    pose_tick_ = ticks_;
+    have_pose_ = true;
+    if (pose.has_attitude) {
+        pose_q_mv_ = pose.attitude_mv;
+        pose_attitude_pending_ = true;
+    }
+}
+
+void Vehicle::onSetpoint(const Setpoint& setpoint) {
+    gs_ = setpoint;
+    gs_tick_ = ticks_;
+    have_gs_ = true;
+    fsm_.setSetpoint(setpoint);
+}
+
+void Vehicle::tick(const ImuSample& imu) {
+    if (params_dirty_) {
+        applyParams();
+    }
+    ++ticks_;
+    gyro_ = gyro_lpf_.step(imu.gyro_rad_s);
+    acc_ = acc_lpf_.step(imu.accel_m_s2);
+    updateThrustModel(kTick_s);
+    if (!motors_on_ && (fsm_.state() == FlightState::Idle || fsm_.state() == FlightState::Landed)) {
+        collectGroundCalibration();
+    }
+
+    const bool attitude_tick = ticks_ % kTicksPerAttitude == 0;
+    if (attitude_tick) {
+        const float dt = kTick_s * kTicksPerAttitude;
+        ImuSample filtered;
+        filtered.gyro_rad_s = gyro_;
+        filtered.accel_m_s2 = acc_;
+        ahrs_.update(dt, filtered);
+        if (pose_attitude_pending_) {
+            // The first correction snaps the AHRS onto the mocap attitude (no start-up transient).
+            const float since =
+                ahrs_ready_ ? static_cast<float>(ticks_ - last_correction_tick_) * kTick_s : 0.01f;
+            ahrs_.correctWithMocap(since, (pose_q_mv_ * q_bm_).normalized());
+            last_correction_tick_ = ticks_;
+            pose_attitude_pending_ = false;
+            ahrs_ready_ = true;
+        }
+        q_bi_ = ahrs_.q;
+        omega_ = ahrs_.omega_body;
+    }
+    if (ticks_ % kTicksPerPosition == 0) {
+        positionStep(kTick_s * kTicksPerPosition);
+    }
+    if (attitude_tick) {
+        attitudeStep(kTick_s * kTicksPerAttitude);
+    }
+    writeTelemetry();
+}
+
+// --- thrust model -----------------------------------------------------------------------------
+
+void Vehicle::updateThrustModel(float dt_s) {
+    const VehicleConfig& v = params_.vehicle;
+    float sum = 0.0f;
+    for (int i = 0; i < 4; ++i) {
+        const float target = motors_on_ ? motors_[i] : 0.0f;
+        const float tau = target > motor_model_[i] ? v.motor_tau_up_s : v.motor_tau_down_s;
+        const float a = tau > 0.0f ? 1.0f - std::exp(-dt_s / tau) : 1.0f;
+        motor_model_[i] += a * (target - motor_model_[i]);
+        sum += motor_model_[i];
+    }
+    const Vec4 omega = allocationMatrix(params_.allocation) *
+                       Vec4(motor_model_[0], motor_model_[1], motor_model_[2], motor_model_[3]);
+    tau_model_ = omega.head<3>();
+    const float filtered = thrust_lpf_.step(sum);
+    thrust_model_ = v.thrust_model_lpf ? filtered : sum;
+}
+
+// --- measured state ---------------------------------------------------------------------------
+
+Vec3 Vehicle::measuredPosition() const {
+    const VehicleConfig& v = params_.vehicle;
+    Vec3 p = meas_filter_.p();
+    if (controller() == ControllerKind::Nanoswarm && v.measurement_lag_compensation) {
+        // The filter output lags its input: u = p + 3v/Λ + 3a/Λ² + j/Λ³ (eq. 18 inverted).
+        // Adding back the first two terms, and the pose latency, removes the lag while the
+        // jerk term, the noisiest, stays filtered.
+        const float l = v.measurement_lambda_rad_s;
+        const Vec3 vel = meas_filter_.v(), acc = meas_filter_.a();
+        p += (3.0f / l + v.pose_latency_s) * vel + (3.0f / (l * l)) * acc;
+    }
+    return p;
+}
+
+Vec3 Vehicle::measuredVelocity() const {
+    const VehicleConfig& v = params_.vehicle;
+    Vec3 vel = meas_filter_.v();
+    if (controller() == ControllerKind::Nanoswarm && v.measurement_lag_compensation) {
+        const float l = v.measurement_lambda_rad_s;
+        vel += (3.0f / l + v.pose_latency_s) * meas_filter_.a();
+    }
+    return vel;
+}
+
+bool Vehicle::airborne() const {
+    const FlightState s = fsm_.state();
+    return s == FlightState::TakingOff || s == FlightState::Flying ||
+           s == FlightState::CollisionReaction || s == FlightState::Landing;
+}
+
+// --- position loop (100 Hz) -------------------------------------------------------------------
+
+void Vehicle::positionStep(float dt_s) {
+    ++position_updates_;
+    const VehicleConfig& v = params_.vehicle;
+    const ControllerKind kind = controller();
+    const bool paper_like = kind != ControllerKind::Nanoswarm;
+
+    if (have_pose_) {
+        if (!meas_ready_) {
+            meas_filter_.reset(pose_p_);
+            meas_ready_ = true;
+        } else {
+            meas_filter_.step(dt_s, pose_p_);  // held between poses: robust to loss and jitter
+        }
+    }
+    const float pose_age = static_cast<float>(ticks_ - pose_tick_) * kTick_s;
+    if (!failsafe_ && airborne() && (!have_pose_ || pose_age > v.pose_timeout_s)) {
+        enterFailsafe();
+    }
+
+    // Force observer (eq. 22–24). The paper feeds it the commanded thrust; the nanoswarm
+    // controller the motor-lag model, so manoeuvres do not look like disturbances.
+    const float thrust_for_obs = paper_like ? (motors_on_ ? thrust_cmd_ : 0.0f) : thrust_model_;
+    force_obs_.step(dt_s, v.mass_kg, q_bi_, acc_, thrust_for_obs);
+    const Vec3& f_raw = force_obs_.f_e_raw;
+    const float fast_gain = v.landing_fast_gain > 0.0f ? v.landing_fast_gain : 10.0f;
+    land_fast_ += (1.0f - std::exp(-fast_gain * dt_s)) * (f_raw - land_fast_);
+
+    if (failsafe_) {
+        runFailsafe(dt_s);
+        return;
+    }
+
+    const FlightState before = fsm_.state();
+    Vec3 land_in = force_obs_.f_e_hat;
+    if (!paper_like && v.landing_fast_gain > 0.0f && before == FlightState::Landing) {
+        land_in = land_fast_;
+    }
+    bool landed = land_det_.step(dt_s, land_in);
+    if (!paper_like && v.landing_only_when_landing && before != FlightState::Landing) {
+        landed = false;
+    }
+    const CollisionEvent coll = coll_det_.step(dt_s, f_raw);
+
+    FlightInputs in;
+    in.position_m = meas_filter_.p();
+    in.yaw_rad = quatToEuler(q_bi_).z();
+    in.landing_detected = landed;
+    in.collision = coll;
+    const Setpoint& out = fsm_.step(dt_s, in);
+    const FlightState now = fsm_.state();
+    drainFsmEvents();
+
+    if (now == FlightState::TakingOff && before != FlightState::TakingOff) {
+        // Take-off: start every loop from where the vehicle is.
+        sp_filter_.reset(in.position_m);
+        pos_ctl_.reset();
+        pid_.reset();
+        force_obs_.reset();  // f̂_e held the ground's support force
+        land_det_.reset();
+        coll_det_.reset(f_raw);
+        torque_obs_.reset();
+        prefilter_.reset(q_bi_);
+        yaw_d_ = in.yaw_rad;
+    }
+
+    motors_on_ = fsm_.motorsEnabled();
+    if (!motors_on_) {
+        sp_filter_.reset(in.position_m);
+        q_di_ = quatFromYaw(in.yaw_rad);
+        thrust_cmd_ = 0.0f;
+        return;
+    }
+
+    // Setpoint input: the state machine's output, with a ground-station setpoint extrapolated
+    // along its own velocity/acceleration since it arrived (a lost packet then costs nothing).
+    Vec3 p_in = out.position_m;
+    float yaw_in = out.yaw_rad;
+    if ((now == FlightState::Flying || now == FlightState::CollisionReaction) && have_gs_) {
+        const float age =
+            clampf(static_cast<float>(ticks_ - gs_tick_) * kTick_s, 0.0f, v.setpoint_extrapolate_s);
+        p_in += age * out.velocity_m_s + (0.5f * age * age) * out.accel_m_s2;
+        yaw_in += age * out.yaw_rate_rad_s;
+    }
+    sp_in_ = p_in;
+    yaw_d_ = yaw_in;
+    yaw_rate_d_ = out.yaw_rate_rad_s;
+    sp_filter_.step(dt_s, p_in);  // eq. 18, Λ = 5
+
+    const Vec3 p_d = sp_filter_.p();
+    const Vec3 v_d = sp_filter_.v();
+    Vec3 a_d = sp_filter_.a();
+    const Vec3 p_hat = measuredPosition();
+    const Vec3 v_hat = measuredVelocity();
+    const bool integrate = now == FlightState::Flying || now == FlightState::CollisionReaction;
+
+    if (kind == ControllerKind::EulerPid) {
+        const ThrustAttitude ta =
+            pid_.positionStep(dt_s, v.mass_kg, p_d, v_d, p_hat, v_hat, yaw_d_, integrate);
+        q_di_ = ta.q_di;
+        thrust_cmd_ = ta.thrust_N;
+        f_cmd_ = ta.q_di * Vec3(0.0f, 0.0f, ta.thrust_N);
+        return;
+    }
+    if (!paper_like && v.accel_ff_lead_s > 0.0f) {
+        for (int i = 0; i < 3; ++i) {
+            a_d[i] += v.accel_ff_lead_s * filterJerk(sp_filter_.axis[i]);
+        }
+    }
+    // eq. 19, 25 and the force limits; eq. 26–27.
+    f_cmd_ = pos_ctl_.step(dt_s, v.mass_kg, p_d, v_d, a_d, p_hat, v_hat, force_obs_.f_e_hat,
+                           integrate && !paper_like);
+    const ThrustAttitude ta = thrustToAttitude(f_cmd_, yaw_d_);
+    q_di_ = ta.q_di;
+    thrust_cmd_ = ta.thrust_N;
+}
+
+// --- pose-loss failsafe -----------------------------------------------------------------------
+
+void Vehicle::enterFailsafe() {
+    failsafe_ = true;
+    failsafe_s_ = 0.0f;
+    failsafe_vz_ = meas_filter_.v().z();
+    failsafe_yaw_ = quatToEuler(q_bi_).z();
+    failsafe_fe_ = force_obs_.f_e_hat;  // the mass error it had learnt, frozen
+    tel_.ev_pose_lost += 1.0f;
+    hal_.onEvent(VehicleEvent::PoseLost);
+}
+
+void Vehicle::runFailsafe(float dt_s) {
+    // Blind: no position. Level out (yaw held) and descend at a set speed, the vertical speed
+    // dead-reckoned from the accelerometer. Touch-down shows as the support force in the raw f_e.
+    const VehicleConfig& v = params_.vehicle;
+    failsafe_s_ += dt_s;
+    const Vec3 a_world = q_bi_ * acc_ - Vec3(0.0f, 0.0f, kGravity_m_s2);
+    failsafe_vz_ += a_world.z() * dt_s;
+
+    const bool down = failsafe_s_ > v.failsafe_min_s &&
+                      land_fast_.norm() > params_.landing.threshold_N && land_fast_.z() > 0.0f;
+    if (down || failsafe_s_ > v.failsafe_max_s) {
+        hal_.onEvent(VehicleEvent::FailsafeMotorsOff);
+        fsm_.command(FlightCommand::EmergencyStop);
+        drainFsmEvents();
+        stopMotors();
+        return;
+    }
+    const float az = v.failsafe_vz_gain * (-v.failsafe_descent_m_s - failsafe_vz_);
+    const float cos_tilt = std::fmax(std::cos(tiltAngle_rad(q_bi_)), 0.7f);
+    const float thrust = (v.mass_kg * (kGravity_m_s2 + az) - failsafe_fe_.z()) / cos_tilt;
+    thrust_cmd_ = clampf(thrust, 0.0f, params_.position.f_z_max_N);
+    q_di_ = quatFromYaw(failsafe_yaw_);
+    yaw_d_ = failsafe_yaw_;
+    yaw_rate_d_ = 0.0f;
+    pid_.euler_desired = Vec3(0.0f, 0.0f, failsafe_yaw_);
+    f_cmd_ = Vec3(0.0f, 0.0f, thrust_cmd_);
+    motors_on_ = true;
+}
+
+// --- attitude loop (500 Hz) -------------------------------------------------------------------
+
+void Vehicle::attitudeStep(float dt_s) {
+    ++attitude_updates_;
+    if (!motors_on_) {
+        prefilter_.reset(q_bi_);
+        torque_obs_.reset();
+        if (motors_[0] != 0.0f || motors_[1] != 0.0f || motors_[2] != 0.0f || motors_[3] != 0.0f) {
+            stopMotors();
+        } else {
+            hal_.setMotorThrusts(motors_);
+            ++motor_writes_;
+        }
+        return;
+    }
+    const VehicleConfig& v = params_.vehicle;
+    const ControllerKind kind = controller();
+    const Vec3& J = v.inertia_kgm2;
+
+    float thrust = thrust_cmd_;
+    if (kind == ControllerKind::EulerPid) {
+        tau_cmd_ = pid_.attitudeStep(dt_s, pid_.euler_desired, yaw_rate_d_, q_bi_, omega_, J);
+    } else {
+        prefilter_.step(dt_s, q_di_);                                        // eq. 7–9
+        const Vec3 d_hat = torque_obs_.step(dt_s, J, omega_, tau_applied_);  // eq. 11–12
+        tau_cmd_ = attitudeTorque_Nm(params_.attitude, J, prefilter_.q_df, prefilter_.omega_df,
+                                     q_bi_, omega_, d_hat);  // eq. 10
+        if (kind == ControllerKind::Nanoswarm && v.torque_lag_comp_s > 0.0f) {
+            // The motors deliver the torque ~55 ms late; with the paper's PD that leaves the
+            // attitude loop at ζ ≈ 0.1. Command τ + T_m·τ̇ instead (the inverse of the motor lag),
+            // with τ̇ of the law evaluated analytically: ė ≈ ω − ω_df, and ω̇ from the torque the
+            // motor model says is acting (+ d̂), so no gyro is differentiated.
+            const Vec3 alpha =
+                (tau_model_ + torque_obs_.d_hat).cwiseQuotient(J) - prefilter_.omega_dot_df;
+            const Vec3 rate_err = omega_ - prefilter_.omega_df;
+            const Vec3 tau_dot = -J.cwiseProduct(params_.attitude.kd.cwiseProduct(alpha) +
+                                                 params_.attitude.kp.cwiseProduct(rate_err));
+            tau_cmd_ += v.torque_lag_comp_s * tau_dot;
+        }
+        if (kind == ControllerKind::Nanoswarm) {
+            if (v.thrust_projection) {
+                // Thrust along the body axis only as far as it points where f wants: an upside-down
+                // vehicle must not push itself into the floor while it turns over.
+                const Vec3 zb = q_bi_ * Vec3::UnitZ();
+                const Vec3 zd = q_di_ * Vec3::UnitZ();
+                thrust *= clampf(zb.dot(zd), 0.0f, 1.0f);
+            }
+            thrust = std::fmax(thrust, v.min_thrust_N);
+        }
+    }
+
+    std::array<float, 4> u{};
+    if (kind == ControllerKind::Nanoswarm) {
+        const AllocationResult r = allocate(params_.allocation, tau_cmd_, thrust);
+        u = r.thrust_N;
+        tau_applied_ = r.tau_achieved_Nm;
+    } else {
+        // eq. 16 as printed, then each motor clipped to what it can do.
+        u = allocateUnconstrained(params_.allocation, tau_cmd_, thrust);
+        for (float& t : u) {
+            t = clampf(t, params_.allocation.motor_min_N, params_.allocation.motor_max_N);
+        }
+        const Vec4 omega = allocationMatrix(params_.allocation) * Vec4(u[0], u[1], u[2], u[3]);
+        tau_applied_ = omega.head<3>();
+    }
+    motors_ = u;
+    hal_.setMotorThrusts(motors_);
+    ++motor_writes_;
+}
+
+// --- ground calibration -----------------------------------------------------------------------
+
+void Vehicle::collectGroundCalibration() {
+    if (!have_pose_ || controller() != ControllerKind::Nanoswarm ||
+        !params_.vehicle.ground_calibration) {
+        return;
+    }
+    const float pose_age = static_cast<float>(ticks_ - pose_tick_) * kTick_s;
+    if (pose_age > params_.vehicle.pose_timeout_s) {
+        return;
+    }
+    ImuSample sample;
+    sample.gyro_rad_s = gyro_;
+    sample.accel_m_s2 = acc_;
+    level_cal_.addSample(sample, pose_q_mv_);
+}
+
+void Vehicle::finishGroundCalibration() {
+    if (!level_cal_.valid()) {
+        level_cal_.reset();
+        return;  // not enough still samples: keep the configured q_bm
+    }
+    const Vec3 rpy = quatToEuler(level_cal_.q_bm());
+    calib_roll_ = rpy.x();
+    calib_pitch_ = rpy.y();
+    params_.vehicle.qbm_roll_rad = rpy.x();
+    params_.vehicle.qbm_pitch_rad = rpy.y();
+    q_bm_ = eulerToQuat(rpy.x(), rpy.y(), params_.vehicle.qbm_yaw_rad);
+    // Restart the AHRS on the calibrated attitude so the change is not a step to chase.
+    ahrs_.reset((pose_q_mv_ * q_bm_).normalized(), ahrs_.gyro_bias);
+    q_bi_ = ahrs_.q;
+    prefilter_.reset(q_bi_);
+    level_cal_.reset();
+    hal_.onEvent(VehicleEvent::CalibrationDone);
+}
+
+// --- events and telemetry ---------------------------------------------------------------------
+
+void Vehicle::drainFsmEvents() {
+    FlightEvent e;
+    while (fsm_.popEvent(e)) {
+        switch (e.type) {
+            case FlightEventType::TakeoffStarted:
+                hal_.onEvent(VehicleEvent::TakeoffStarted);
+                break;
+            case FlightEventType::LandingStarted:
+                hal_.onEvent(VehicleEvent::LandingStarted);
+                break;
+            case FlightEventType::LandingDetected:
+                tel_.ev_land += 1.0f;
+                hal_.onEvent(VehicleEvent::LandingDetected);
+                break;
+            case FlightEventType::CollisionDetected:
+                tel_.ev_coll += 1.0f;
+                last_coll_dir_ = e.direction;
+                hal_.onEvent(VehicleEvent::CollisionDetected);
+                break;
+            case FlightEventType::EmergencyStop:
+                tel_.ev_estop += 1.0f;
+                hal_.onEvent(VehicleEvent::EmergencyStop);
+                break;
+            default:
+                break;
+        }
+    }
+}
+
+void Vehicle::writeTelemetry() {
+    TelemetryFrame& t = tel_;
+    t.time_s = time_s();
+    const Vec3 p = meas_filter_.p(), vel = meas_filter_.v();
+    t.est_x = p.x();
+    t.est_y = p.y();
+    t.est_z = p.z();
+    t.est_vx = vel.x();
+    t.est_vy = vel.y();
+    t.est_vz = vel.z();
+    const Vec3 rpy = quatToEuler(q_bi_);
+    t.att_roll = rpy.x();
+    t.att_pitch = rpy.y();
+    t.att_yaw = rpy.z();
+    t.est_roll_deg = radToDeg(rpy.x());
+    t.est_pitch_deg = radToDeg(rpy.y());
+    t.est_yaw_deg = radToDeg(rpy.z());
+    t.est_qw = q_bi_.w();
+    t.est_qx = q_bi_.x();
+    t.est_qy = q_bi_.y();
+    t.est_qz = q_bi_.z();
+    t.gyro_x = gyro_.x();
+    t.gyro_y = gyro_.y();
+    t.gyro_z = gyro_.z();
+    t.acc_x = acc_.x();
+    t.acc_y = acc_.y();
+    t.acc_z = acc_.z();
+    t.pose_x = pose_p_.x();
+    t.pose_y = pose_p_.y();
+    t.pose_z = pose_p_.z();
+    t.pose_age_s = static_cast<float>(ticks_ - pose_tick_) * kTick_s;
+    t.sp_x = sp_in_.x();
+    t.sp_y = sp_in_.y();
+    t.sp_z = sp_in_.z();
+    t.sp_yaw = yaw_d_;
+    t.sp_yaw_rate = yaw_rate_d_;
+    const Vec3 pd = sp_filter_.p(), vd = sp_filter_.v(), ad = sp_filter_.a();
+    t.des_x = pd.x();
+    t.des_y = pd.y();
+    t.des_z = pd.z();
+    t.des_vx = vd.x();
+    t.des_vy = vd.y();
+    t.des_vz = vd.z();
+    t.des_ax = ad.x();
+    t.des_ay = ad.y();
+    t.des_az = ad.z();
+    const Vec3 drpy = quatToEuler(q_di_);
+    t.attd_roll = drpy.x();
+    t.attd_pitch = drpy.y();
+    t.attd_yaw = drpy.z();
+    t.attd_qw = q_di_.w();
+    t.attd_qx = q_di_.x();
+    t.attd_qy = q_di_.y();
+    t.attd_qz = q_di_.z();
+    t.attf_qw = prefilter_.q_df.w();
+    t.attf_qx = prefilter_.q_df.x();
+    t.attf_qy = prefilter_.q_df.y();
+    t.attf_qz = prefilter_.q_df.z();
+    t.attf_wx = prefilter_.omega_df.x();
+    t.attf_wy = prefilter_.omega_df.y();
+    t.attf_wz = prefilter_.omega_df.z();
+    t.tau_x = tau_cmd_.x();
+    t.tau_y = tau_cmd_.y();
+    t.tau_z = tau_cmd_.z();
+    t.taua_x = tau_applied_.x();
+    t.taua_y = tau_applied_.y();
+    t.taua_z = tau_applied_.z();
+    t.dhat_x = torque_obs_.d_hat.x();
+    t.dhat_y = torque_obs_.d_hat.y();
+    t.dhat_z = torque_obs_.d_hat.z();
+    t.thrust_N = thrust_cmd_;
+    t.fi_x = pos_ctl_.f_i.x();
+    t.fi_y = pos_ctl_.f_i.y();
+    t.fi_z = pos_ctl_.f_i.z();
+    t.f_x = f_cmd_.x();
+    t.f_y = f_cmd_.y();
+    t.f_z = f_cmd_.z();
+    t.int_x = pos_ctl_.integral.x();
+    t.int_y = pos_ctl_.integral.y();
+    t.int_z = pos_ctl_.integral.z();
+    t.fe_x = force_obs_.f_e_hat.x();
+    t.fe_y = force_obs_.f_e_hat.y();
+    t.fe_z = force_obs_.f_e_hat.z();
+    t.fer_x = force_obs_.f_e_raw.x();
+    t.fer_y = force_obs_.f_e_raw.y();
+    t.fer_z = force_obs_.f_e_raw.z();
+    t.clp_x = coll_det_.f_cL.x();
+    t.clp_y = coll_det_.f_cL.y();
+    t.clp_z = coll_det_.f_cL.z();
+    t.chp_x = coll_det_.f_cH.x();
+    t.chp_y = coll_det_.f_cH.y();
+    t.chp_z = coll_det_.f_cH.z();
+    t.chp_norm = coll_det_.f_cH.norm();
+    t.m1 = motors_[0];
+    t.m2 = motors_[1];
+    t.m3 = motors_[2];
+    t.m4 = motors_[3];
+    t.state = static_cast<float>(fsm_.state());
+    t.controller = static_cast<float>(params_.controller);
+    t.failsafe = failsafe_ ? 1.0f : 0.0f;
+    t.coll_dir_x = last_coll_dir_.x();
+    t.coll_dir_y = last_coll_dir_.y();
+    t.coll_dir_z = last_coll_dir_.z();
+    t.calib_roll = calib_roll_;
+    t.calib_pitch = calib_pitch_;
+}
+
+}  // namespace ns::fw

@@ -1,0 +1,172 @@
+#pragma once
+// The onboard flight stack: one object per vehicle, driven by the 1 kHz IMU tick.
+//
+//   tick (1 kHz):  IMU low-pass (gyro 80 Hz, accel 30 Hz), thrust model
+//   every 2nd:     Mahony AHRS (+ mocap attitude), attitude controller, allocation → HAL
+//   every 10th:    (before the attitude step) measurement and setpoint filters, force observer,
+//                  landing/collision detectors, state machine, position controller
+//
+// No clock: time is the tick count. No heap. The controller (ctrl.type) picks one of three
+// pipelines that share the estimator, filters, detectors and state machine.
+#include <array>
+#include <cstdint>
+
+#include "core/calib/level_calibration.hpp"
+#include "core/control/euler_pid.hpp"
+#include "core/control/force_observer.hpp"
+#include "core/control/position_controller.hpp"
+#include "core/control/quaternion_prefilter.hpp"
+#include "core/control/third_order_filter.hpp"
+#include "core/control/torque_observer.hpp"
+#include "core/detect/collision_detector.hpp"
+#include "core/detect/landing_detector.hpp"
+#include "core/estimate/mahony_ahrs.hpp"
+#include "core/filter/lowpass2.hpp"
+#include "core/flight/messages.hpp"
+#include "core/flight/state_machine.hpp"
+#include "firmware/hal.hpp"
+#include "firmware/params.hpp"
+#include "firmware/telemetry.hpp"
+
+namespace ns::fw {
+
+class Vehicle {
+public:
+    static constexpr int kTicksPerAttitude = 2;   // 1 kHz / 500 Hz
+    static constexpr int kTicksPerPosition = 10;  // 1 kHz / 100 Hz
+    static constexpr float kTick_s = 0.001f;
+
+    explicit Vehicle(Hal& hal, const FlightParams& params = defaultFlightParams());
+
+    // --- inputs ------------------------------------------------------------------------------
+    void tick(const ImuSample& imu);
+    void onExternalPose(const PoseMeasurement& pose);
+    void onSetpoint(const Setpoint& setpoint);
+    bool takeoff();  // false if refused (no pose yet, or not on the ground)
+    bool land();
+    void emergencyStop();  // motors off at once, from any state
+    void reset();          // back to Idle (after an e-stop or a landing); keeps the parameters
+
+    // --- parameters --------------------------------------------------------------------------
+    const FlightParams& params() const { return params_; }
+    // Whole-table update (takes effect at the next tick). Changing ctrl.type in flight switches
+    // the pipeline but keeps the gains; selectController() also loads the preset.
+    void setParams(const FlightParams& params);
+    ParamStatus setParam(const char* full_name, float value);
+    void selectController(ControllerKind kind, bool load_preset = true);
+    ControllerKind controller() const { return static_cast<ControllerKind>(params_.controller); }
+
+    // --- outputs -----------------------------------------------------------------------------
+    const TelemetryFrame& telemetry() const { return tel_; }
+    FlightState state() const { return fsm_.state(); }
+    bool failsafeActive() const { return failsafe_; }
+    float time_s() const { return static_cast<float>(ticks_) * kTick_s; }
+    std::uint64_t ticks() const { return ticks_; }
+    std::uint64_t attitudeUpdates() const { return attitude_updates_; }
+    std::uint64_t positionUpdates() const { return position_updates_; }
+    std::uint64_t motorWrites() const { return motor_writes_; }
+    const Quat& attitudeEstimate() const { return q_bi_; }
+    Vec3 positionEstimate() const { return meas_filter_.p(); }
+    const Quat& markerCalibration() const { return q_bm_; }
+    const std::array<float, 4>& motorCommands() const { return motors_; }
+    // Last collision the state machine accepted (valid once telemetry().ev_coll > 0).
+    const Vec3& lastCollisionDirection() const { return last_coll_dir_; }
+
+private:
+    void applyParams();
+    void positionStep(float dt_s);
+    void attitudeStep(float dt_s);
+    void updateThrustModel(float dt_s);
+    void runFailsafe(float dt_s);
+    void enterFailsafe();
+    void stopMotors();
+    void collectGroundCalibration();
+    void finishGroundCalibration();
+    void drainFsmEvents();
+    void writeTelemetry();
+    Vec3 measuredPosition() const;
+    Vec3 measuredVelocity() const;
+    bool airborne() const;
+
+    Hal& hal_;
+    FlightParams params_;
+    bool params_dirty_ = true;
+
+    std::uint64_t ticks_ = 0;
+    std::uint64_t attitude_updates_ = 0;
+    std::uint64_t position_updates_ = 0;
+    std::uint64_t motor_writes_ = 0;
+
+    // Sensors.
+    LowPass2Vec3 gyro_lpf_;
+    LowPass2Vec3 acc_lpf_;
+    Vec3 gyro_ = Vec3::Zero();
+    Vec3 acc_ = Vec3::Zero();
+    MahonyAhrs ahrs_;
+    bool ahrs_ready_ = false;
+    Quat q_bi_ = Quat::Identity();
+    Vec3 omega_ = Vec3::Zero();  // bias-corrected body rate from the AHRS
+    std::uint64_t last_correction_tick_ = 0;
+
+    // External pose.
+    Quat q_bm_ = Quat::Identity();
+    bool have_pose_ = false;
+    bool pose_attitude_pending_ = false;
+    Vec3 pose_p_ = Vec3::Zero();
+    Quat pose_q_mv_ = Quat::Identity();
+    std::uint64_t pose_tick_ = 0;
+    bool meas_ready_ = false;
+    ThirdOrderFilter3 meas_filter_;
+
+    // Setpoint path.
+    Setpoint gs_{};
+    std::uint64_t gs_tick_ = 0;
+    bool have_gs_ = false;
+    ThirdOrderFilter3 sp_filter_;
+    bool sp_ready_ = false;
+    Vec3 sp_in_ = Vec3::Zero();
+    float yaw_d_ = 0.0f;
+    float yaw_rate_d_ = 0.0f;
+
+    // Position loop.
+    FlightStateMachine fsm_;
+    PositionController pos_ctl_;
+    ForceObserver force_obs_;
+    LandingDetector land_det_;
+    CollisionDetector coll_det_;
+    EulerPid pid_;
+    Vec3 land_fast_ = Vec3::Zero();
+    Quat q_di_ = Quat::Identity();
+    float thrust_cmd_ = 0.0f;
+    Vec3 f_cmd_ = Vec3::Zero();
+
+    // Attitude loop.
+    QuaternionPrefilter prefilter_;
+    TorqueObserver torque_obs_;
+    Vec3 tau_cmd_ = Vec3::Zero();
+    Vec3 tau_applied_ = Vec3::Zero();
+    std::array<float, 4> motors_{};
+    bool motors_on_ = false;
+
+    // Thrust model for the force observer (motor lag + accelerometer-matched low-pass).
+    std::array<float, 4> motor_model_{};
+    LowPass2 thrust_lpf_;
+    float thrust_model_ = 0.0f;
+    Vec3 tau_model_ = Vec3::Zero();  // torque of the modelled motor thrusts
+
+    // Ground calibration.
+    LevelCalibration level_cal_;
+    float calib_roll_ = 0.0f, calib_pitch_ = 0.0f;
+
+    // Pose-loss failsafe.
+    bool failsafe_ = false;
+    float failsafe_s_ = 0.0f;
+    float failsafe_vz_ = 0.0f;
+    float failsafe_yaw_ = 0.0f;
+    Vec3 failsafe_fe_ = Vec3::Zero();
+
+    Vec3 last_coll_dir_ = Vec3::Zero();
+    TelemetryFrame tel_{};
+};
+
+}  // namespace ns::fw
