@@ -1,0 +1,64 @@
+#pragma once
+// What the param/log/console clients and the station engine use to talk to one vehicle,
+// whatever carries the packets (radio link, UDP to the simulator).
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "core/crtp/packet.hpp"
+
+namespace radio {
+
+// Outbound order: lower value first; FIFO within one priority. The firmware keeps order within a
+// port only (crtp.md §1.3), so mixing priorities on one port may reorder those packets.
+enum class Priority : uint8_t { Emergency = 0, High = 1, Normal = 2, Low = 3 };
+inline constexpr std::size_t kPriorityCount = 4;
+
+enum class LinkState : uint8_t {
+    Disconnected,  // not opened yet / closed
+    Connecting,    // opened, no ack seen yet
+    Connected,
+    Lost,  // too many consecutive failures, or the dongle is gone; may come back
+};
+const char* toString(LinkState s);
+
+struct LinkStats {
+    // Totals since open.
+    uint64_t transfers = 0;  // dongle transfers (USB OUT) made by this link
+    uint64_t acked = 0;
+    uint64_t failed = 0;           // no ack after the dongle's ARC retransmissions
+    uint64_t radioRetries = 0;     // sum of ESB retransmissions (status bits 4..7)
+    uint64_t packetsSent = 0;      // CRTP packets acknowledged (polls excluded)
+    uint64_t polls = 0;            // null packets sent to fetch downlink data
+    uint64_t packetsReceived = 0;  // CRTP packets delivered to the client
+    uint64_t emptyAcks = 0;
+    uint64_t duplicatesDropped = 0;  // downlink duplicates removed by Safelink
+    uint64_t queueRejected = 0;      // send() refused: queue full
+    unsigned consecutiveFailures = 0;
+
+    // Over the last `window` transfers (LinkConfig::statsWindow).
+    double ackRate = 0.0;        // acked / transfers
+    double linkQuality_pct = 0;  // 100 = every packet acked at the first try, 0 = nothing acked
+    double packetLoss = 0.0;     // per air attempt: 1 - acks / attempts
+    double meanRetries = 0.0;    // retransmissions per acked transfer
+    double latency_s = 0.0;      // queued -> acked, running mean (EWMA)
+    std::chrono::nanoseconds lastAck{0};  // dongle clock
+};
+
+class CrtpConnection {
+public:
+    virtual ~CrtpConnection() = default;
+    // Thread-safe. False if the packet was not accepted (queue full, closed, malformed).
+    virtual bool send(const ns::crtp::Packet& packet, Priority priority = Priority::Normal) = 0;
+    // Downlink packets go to the handler if set (called on the transport's thread), otherwise
+    // they are queued for receive().
+    virtual void setReceiveHandler(std::function<void(const ns::crtp::Packet&)> handler) = 0;
+    virtual std::optional<ns::crtp::Packet> receive(std::chrono::milliseconds timeout) = 0;
+    virtual LinkState state() const = 0;
+    virtual LinkStats stats() const = 0;
+    virtual std::string uri() const = 0;
+};
+
+}  // namespace radio

@@ -1,0 +1,438 @@
+#include "radio/link.hpp"
+
+namespace radio {
+namespace {
+
+constexpr double kLatencyEwma = 0.1;
+
+AirPacket safelinkEnablePacket() {
+    AirPacket p;
+    p.bytes = {0xFF, 0x05, 0x01};
+    p.size = 3;
+    return p;
+}
+
+bool isSafelinkEcho(const AirPacket& a) {
+    return a.size == 3 && ns::crtp::isNullHeader(a.bytes[0]) && a.bytes[1] == 0x05 &&
+           a.bytes[2] == 0x01;
+}
+
+}  // namespace
+
+const char* toString(LinkState s) {
+    switch (s) {
+        case LinkState::Disconnected:
+            return "disconnected";
+        case LinkState::Connecting:
+            return "connecting";
+        case LinkState::Connected:
+            return "connected";
+        case LinkState::Lost:
+            return "lost";
+    }
+    return "?";
+}
+
+LinkConfig LinkConfig::fromUri(const Uri& uri) {
+    LinkConfig c;
+    c.radio = uri.radioSettings();
+    c.safelink = uri.safelink();
+    c.autoping = uri.autoping();
+    c.ackfilter = uri.ackfilter();
+    c.uri = formatUri(uri);
+    return c;
+}
+
+Link::Link(Dongle& dongle, LinkConfig config)
+    : dongle_(dongle), config_(std::move(config)), window_(config_.statsWindow) {
+    needHandshake_ = config_.safelink;
+}
+
+bool Link::connect() {
+    setState(LinkState::Connecting, "connecting");
+    const unsigned attempts = std::max(1u, config_.safelinkAttempts);
+    for (unsigned i = 0; i < attempts; ++i) {
+        const TransferReport r = transferOnce(true);
+        if (r.error == DongleError::Disconnected) {
+            return false;
+        }
+        if (state() == LinkState::Connected && !needHandshake_) {
+            return true;
+        }
+    }
+    return false;
+}
+
+bool Link::safelinkActive() const {
+    std::lock_guard lock(queueMutex_);
+    return safelinkOn_;
+}
+
+bool Link::send(const ns::crtp::Packet& packet, Priority priority) {
+    return sendLatest(packet, 0, priority);
+}
+
+bool Link::sendLatest(const ns::crtp::Packet& packet, uint32_t key, Priority priority) {
+    if (!packet.sizeValid() || static_cast<std::size_t>(priority) >= kPriorityCount) {
+        return false;
+    }
+    const auto now = dongle_.now();
+    {
+        std::lock_guard lock(queueMutex_);
+        if (key != 0) {
+            for (auto& q : queues_) {
+                for (auto& o : q) {
+                    if (o.key == key) {
+                        o.packet = packet;
+                        o.queuedAt = now;
+                        return true;
+                    }
+                }
+            }
+        }
+        auto& q = queues_[static_cast<std::size_t>(priority)];
+        if (q.size() < config_.queueCapacity) {
+            q.push_back(Outgoing{packet, key, priority, now, false});
+            return true;
+        }
+    }
+    std::lock_guard lock(stateMutex_);
+    ++stats_.queueRejected;
+    return false;
+}
+
+void Link::clearQueue() {
+    std::lock_guard lock(queueMutex_);
+    for (auto& q : queues_) {
+        q.clear();
+    }
+}
+
+std::size_t Link::queued() const {
+    std::lock_guard lock(queueMutex_);
+    std::size_t n = 0;
+    for (const auto& q : queues_) {
+        n += q.size();
+    }
+    return n;
+}
+
+bool Link::hasPending() const {
+    std::lock_guard lock(queueMutex_);
+    if (inFlight_ || needHandshake_) {
+        return true;
+    }
+    for (const auto& q : queues_) {
+        if (!q.empty()) {
+            return true;
+        }
+    }
+    return false;
+}
+
+std::optional<Link::Outgoing> Link::takeNextLocked() {
+    for (auto& q : queues_) {
+        if (!q.empty()) {
+            Outgoing o = q.front();
+            q.pop_front();
+            return o;
+        }
+    }
+    return std::nullopt;
+}
+
+AirPacket Link::stamp(const Outgoing& o) const {
+    AirPacket a;
+    if (o.poll) {
+        a = Dongle::nullProbe();
+    } else {
+        a = AirPacket::fromCrtp(o.packet);
+    }
+    if (safelinkOn_) {
+        a.bytes[0] = static_cast<uint8_t>((a.bytes[0] & 0xF3) | up_ << 3 | down_ << 2);
+    }
+    return a;
+}
+
+Link::TransferReport Link::transferOnce(bool poll_if_idle) {
+    TransferReport report;
+    if (needHandshake_) {
+        // Safelink enable: the vehicle echoes FF 05 01 and resets its sequence bits.
+        report.sent = true;
+        const SendResult r = dongle_.transfer(config_.radio, safelinkEnablePacket());
+        report.error = r.error;
+        if (!r.ok()) {
+            noteFailure(r.error);
+            return report;
+        }
+        recordTransfer(r, config_.radio.arc);
+        report.acked = r.acked;
+        if (!r.acked) {
+            noteFailure(DongleError::None);
+            return report;
+        }
+        {
+            std::lock_guard lock(queueMutex_);
+            needHandshake_ = false;
+            safelinkOn_ = isSafelinkEcho(r.ack);  // no echo: firmware without Safelink
+            up_ = 0;
+            down_ = 0;
+            // Both sides start over, so a packet that never got its ack may be stamped afresh.
+            if (inFlight_) {
+                if (!inFlight_->poll) {
+                    queues_[static_cast<std::size_t>(inFlight_->priority)].push_front(*inFlight_);
+                }
+                inFlight_.reset();
+            }
+        }
+        setState(LinkState::Connected,
+                 safelinkActive() ? "connected (safelink)" : "connected (no safelink)");
+        return report;
+    }
+
+    Outgoing o;
+    bool from_flight = false;
+    AirPacket air;
+    const auto now = dongle_.now();
+    {
+        std::lock_guard lock(queueMutex_);
+        if (inFlight_) {
+            o = *inFlight_;
+            from_flight = true;
+        } else if (auto next = takeNextLocked()) {
+            o = *next;
+        } else if (config_.autoping && poll_if_idle) {
+            o.poll = true;
+            o.queuedAt = now;
+        } else {
+            return report;
+        }
+        air = stamp(o);
+    }
+    report.sent = true;
+    report.poll = o.poll;
+    const SendResult r = dongle_.transfer(config_.radio, air);
+    report.error = r.error;
+    if (r.ok()) {
+        recordTransfer(r, config_.radio.arc);
+    }
+    if (r.ok() && (r.acked || !r.ackRequested)) {
+        report.acked = r.acked;
+        report.delivered = !o.poll;
+        {
+            std::lock_guard lock(queueMutex_);
+            if (from_flight) {
+                inFlight_.reset();
+            }
+            if (safelinkOn_ && r.acked) {
+                up_ ^= 1;
+            }
+        }
+        {
+            std::lock_guard lock(stateMutex_);
+            if (!o.poll) {
+                ++stats_.packetsSent;
+                const double lat =
+                    std::chrono::duration<double>(dongle_.now() - o.queuedAt).count();
+                stats_.latency_s = stats_.packetsSent == 1
+                                       ? lat
+                                       : stats_.latency_s + kLatencyEwma * (lat - stats_.latency_s);
+            } else {
+                ++stats_.polls;
+            }
+            stats_.consecutiveFailures = 0;
+            stats_.lastAck = dongle_.now();
+        }
+        if (state() != LinkState::Connected) {
+            setState(LinkState::Connected, "acked");
+        }
+        report.received = !r.ack.empty();
+        handleAck(r.ack);
+        return report;
+    }
+    // Not acked (or USB error): the packet must go out again. With Safelink exactly as it was
+    // (same sequence bit), so a copy the vehicle did get is recognised as a duplicate. Without
+    // it, back to the front of its queue so a more urgent packet may overtake it.
+    {
+        std::lock_guard lock(queueMutex_);
+        if (safelinkOn_) {
+            inFlight_ = o;
+        } else if (!o.poll) {
+            queues_[static_cast<std::size_t>(o.priority)].push_front(o);
+        }
+    }
+    noteFailure(r.error);
+    return report;
+}
+
+void Link::recordTransfer(const SendResult& r, unsigned arc) {
+    std::lock_guard lock(stateMutex_);
+    ++stats_.transfers;
+    if (!r.ackRequested) {
+        return;
+    }
+    if (r.acked) {
+        ++stats_.acked;
+        stats_.radioRetries += r.retries;
+    } else {
+        ++stats_.failed;
+    }
+    window_.add(r.acked, r.acked ? r.retries : arc, arc);
+}
+
+void Link::noteFailure(DongleError e) {
+    std::string reason;
+    {
+        std::lock_guard lock(stateMutex_);
+        ++stats_.consecutiveFailures;
+        const auto silence = dongle_.now() - stats_.lastAck;
+        if (e == DongleError::Disconnected) {
+            reason = "dongle disconnected";
+        } else if (stats_.consecutiveFailures >= config_.lostAfterFailures) {
+            reason = std::to_string(stats_.consecutiveFailures) + " consecutive transfers failed";
+            if (e != DongleError::None) {
+                reason += std::string(" (") + toString(e) + ")";
+            }
+        } else if (config_.lostAfterSilence.count() > 0 && stats_.lastAck.count() > 0 &&
+                   silence > config_.lostAfterSilence) {
+            reason = "no ack for " +
+                     std::to_string(std::chrono::duration<double>(silence).count()) + " s";
+        }
+    }
+    if (!reason.empty() && state() != LinkState::Lost) {
+        {
+            std::lock_guard lock(queueMutex_);
+            // The vehicle may reboot or time out its side; start Safelink over when it answers.
+            if (config_.safelink) {
+                needHandshake_ = true;
+            }
+        }
+        setState(LinkState::Lost, reason);
+    }
+}
+
+void Link::handleAck(const AirPacket& ack) {
+    if (ack.empty()) {
+        std::lock_guard lock(stateMutex_);
+        ++stats_.emptyAcks;
+        return;
+    }
+    {
+        std::lock_guard lock(queueMutex_);
+        if (safelinkOn_) {
+            if (((ack.bytes[0] & 0x04) != 0) != (down_ != 0)) {
+                std::lock_guard slock(stateMutex_);
+                ++stats_.duplicatesDropped;
+                return;
+            }
+            down_ ^= 1;
+        }
+    }
+    auto p = ack.toCrtp();
+    if (!p) {
+        return;
+    }
+    p->setLinkBits(
+        ns::crtp::kLinkBitsVehicle);  // Safelink bits are link business, not the client's
+    if (p->isNull()) {
+        {
+            std::lock_guard lock(stateMutex_);
+            ++stats_.emptyAcks;
+        }
+        if (config_.ackfilter) {
+            return;
+        }
+    }
+    deliver(*p);
+}
+
+void Link::deliver(const ns::crtp::Packet& p) {
+    {
+        std::lock_guard lock(stateMutex_);
+        ++stats_.packetsReceived;
+    }
+    std::function<void(const ns::crtp::Packet&)> handler;
+    {
+        std::lock_guard lock(rxMutex_);
+        handler = rxHandler_;
+        if (!handler) {
+            if (rx_.size() >= config_.receiveCapacity) {
+                rx_.pop_front();  // the client is not reading: keep the newest
+            }
+            rx_.push_back(p);
+        }
+    }
+    if (handler) {
+        handler(p);
+    } else {
+        rxCv_.notify_one();
+    }
+}
+
+void Link::setReceiveHandler(std::function<void(const ns::crtp::Packet&)> handler) {
+    std::lock_guard lock(rxMutex_);
+    rxHandler_ = std::move(handler);
+}
+
+std::optional<ns::crtp::Packet> Link::receive(std::chrono::milliseconds timeout) {
+    std::unique_lock lock(rxMutex_);
+    if (!rxCv_.wait_for(lock, timeout, [&] { return !rx_.empty(); })) {
+        return std::nullopt;
+    }
+    ns::crtp::Packet p = rx_.front();
+    rx_.pop_front();
+    return p;
+}
+
+std::optional<ns::crtp::Packet> Link::tryReceive() {
+    std::lock_guard lock(rxMutex_);
+    if (rx_.empty()) {
+        return std::nullopt;
+    }
+    ns::crtp::Packet p = rx_.front();
+    rx_.pop_front();
+    return p;
+}
+
+void Link::setStateHandler(std::function<void(LinkState, const std::string&)> handler) {
+    std::lock_guard lock(stateMutex_);
+    stateHandler_ = std::move(handler);
+}
+
+void Link::setState(LinkState s, const std::string& reason) {
+    std::function<void(LinkState, const std::string&)> handler;
+    {
+        std::lock_guard lock(stateMutex_);
+        if (state_ == s) {
+            return;
+        }
+        state_ = s;
+        reason_ = reason;
+        handler = stateHandler_;
+    }
+    if (handler) {
+        handler(s, reason);
+    }
+}
+
+LinkState Link::state() const {
+    std::lock_guard lock(stateMutex_);
+    return state_;
+}
+
+std::string Link::lastReason() const {
+    std::lock_guard lock(stateMutex_);
+    return reason_;
+}
+
+LinkStats Link::stats() const {
+    std::lock_guard lock(stateMutex_);
+    LinkStats s = stats_;
+    s.ackRate = window_.ackRate();
+    s.linkQuality_pct = window_.quality_pct();
+    s.packetLoss = window_.packetLoss();
+    s.meanRetries = window_.meanRetries();
+    return s;
+}
+
+}  // namespace radio
