@@ -56,6 +56,8 @@ void resetControllerSections(FlightParams& p) {
     v.min_thrust_N = c.min_thrust_N;
     v.landing_fast_gain = c.landing_fast_gain;
     v.landing_only_when_landing = c.landing_only_when_landing;
+    v.landing_probe_thrust = c.landing_probe_thrust;
+    p.landing = core.landing;
     v.qbm_roll_rad = v.qbm_pitch_rad = v.qbm_yaw_rad = 0.0f;
 }
 
@@ -70,6 +72,8 @@ void nanoswarmPreset(FlightParams& p) {
     v.thrust_projection = 1;
     v.min_thrust_N = 0.02f;
     v.landing_fast_gain = 15.0f;
+    v.landing_probe_thrust = 0.5f;
+    p.landing.hold_s = 0.05f;        // the touch-down spike alone is not a landing
     p.ahrs.mocap_latency_s = 0.02f;  // mocap 10 ms + radio 10 ms
     // The paper's α = 36 for both prefilter gains has a ~1 rad/s pole; ω_n = 30, ζ = 1 instead.
     p.prefilter.stiffness = 900.0f;
@@ -195,6 +199,9 @@ const ParamDescriptor kParams[] = {
     NS_F("land", "thresh", "N", 0.0f, 1.0f, p.landing.threshold_N),
     NS_F("land", "hold", "s", 0.0f, 5.0f, p.landing.hold_s),
     NS_F("land", "fastK", "1/s", 0.0f, 100.0f, p.vehicle.landing_fast_gain),
+    NS_F("land", "probeThr", "1", 0.0f, 1.0f, p.vehicle.landing_probe_thrust),
+    NS_F("land", "probeTrig", "N", 0.0f, 1.0f, p.vehicle.landing_probe_trigger_N),
+    NS_F("land", "probeTime", "s", 0.0f, 2.0f, p.vehicle.landing_probe_max_s),
     NS_U("land", "onlyLanding", 0.0f, 1.0f, p.vehicle.landing_only_when_landing),
     // Collision detector (eq. 28–31).
     NS_F("coll", "lpK", "1/s", 0.1f, 1000.0f, p.collision.lp_gain),

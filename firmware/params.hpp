@@ -90,6 +90,11 @@ struct VehicleConfig {
     // Landing detection input: while landing, a separate low-pass of the raw f_e with this gain
     // (1/s) instead of f̂_e. 0 = the paper (f̂_e).
     float landing_fast_gain = 0.0f;
+    // Landing probe (nanoswarm): on an upward f_e spike while landing, thrust drops to this
+    // fraction of the hover thrust for up to probe_max_s so the support force shows. 0 = off.
+    float landing_probe_thrust = 0.0f;
+    float landing_probe_trigger_N = 0.05f;
+    float landing_probe_max_s = 0.2f;
     // Landing detection only in the Landing state (the paper's detector runs in every state).
     std::uint8_t landing_only_when_landing = 0;
 };

@@ -370,6 +370,40 @@ void Vehicle::positionStep(float dt_s) {
     const ThrustAttitude ta = thrustToAttitude(f_cmd_, yaw_d_);
     q_di_ = ta.q_di;
     thrust_cmd_ = ta.thrust_N;
+    if (!paper_like) {
+        landingProbe(dt_s, now);
+    }
+}
+
+void Vehicle::landingProbe(float dt_s, FlightState now) {
+    // While landing, a touch-down shows first as an upward spike in the raw f_e, but the support
+    // force that proves a landing only builds up as the position loop slowly gives up thrust.
+    // So on a spike, probe: drop the thrust to a fraction of the hover thrust for a moment. On
+    // the ground the support force then jumps to the rest of the weight and the landing detector
+    // confirms within its hold time; in the air (a bump from below) nothing supports the
+    // vehicle, f_e stays small, and after probe_max_s it flies on, a few millimetres lower.
+    const VehicleConfig& v = params_.vehicle;
+    probe_cooldown_s_ = std::fmax(0.0f, probe_cooldown_s_ - dt_s);
+    if (now != FlightState::Landing || v.landing_probe_thrust <= 0.0f) {
+        probe_s_ = -1.0f;
+        return;
+    }
+    if (probe_s_ < 0.0f && probe_cooldown_s_ <= 0.0f &&
+        land_fast_.z() > v.landing_probe_trigger_N) {
+        probe_s_ = 0.0f;
+    }
+    if (probe_s_ < 0.0f) {
+        return;
+    }
+    probe_s_ += dt_s;
+    if (probe_s_ > v.landing_probe_max_s) {
+        probe_s_ = -1.0f;
+        probe_cooldown_s_ = 2.0f * v.landing_probe_max_s;
+        return;
+    }
+    const float probe = v.landing_probe_thrust * v.mass_kg * kGravity_m_s2;
+    thrust_cmd_ = std::fmin(thrust_cmd_, probe);
+    q_di_ = quatFromYaw(yaw_d_);
 }
 
 // --- pose-loss failsafe -----------------------------------------------------------------------

@@ -78,6 +78,7 @@ private:
     void attitudeStep(float dt_s);
     void updateThrustModel(float dt_s);
     void runFailsafe(float dt_s);
+    void landingProbe(float dt_s, FlightState now);
     void enterFailsafe();
     void stopMotors();
     void collectGroundCalibration();
@@ -136,6 +137,8 @@ private:
     CollisionDetector coll_det_;
     EulerPid pid_;
     Vec3 land_fast_ = Vec3::Zero();
+    float probe_s_ = -1.0f;  // < 0: no landing probe running
+    float probe_cooldown_s_ = 0.0f;
     Quat q_di_ = Quat::Identity();
     float thrust_cmd_ = 0.0f;
     Vec3 f_cmd_ = Vec3::Zero();

@@ -43,6 +43,7 @@ struct Run {
     StepOvershoot overshoot;
     double max_tilt_deg = 0.0;
     bool sampling = false;
+    bool track_errors = true;  // false: only the tilt is sampled (upset)
     Vec3d raw_ref = Vec3d::Zero();
     double false_coll_from_s = kInf;  // false-collision counting window
     double false_coll_to_s = -kInf;
@@ -67,8 +68,10 @@ struct Run {
         const fw::TelemetryFrame& tel = h.tel();
         const Vec3d p = s.position_v_m;
         const Vec3d des(tel.des_x, tel.des_y, tel.des_z);
-        err.add(p - des, p - raw_ref);
-        overshoot.add(p);
+        if (track_errors) {
+            err.add(p - des, p - raw_ref);
+            overshoot.add(p);
+        }
         max_tilt_deg = std::max(max_tilt_deg, tiltDeg(s.q_bg));
     }
     void run(double duration_s) {
@@ -329,6 +332,7 @@ void upset(Run& r, ScenarioMetrics& m, std::uint64_t seed) {
     std::optional<double> upright_s;
     bool fell = false;
     const double end = release_s + 6.0;
+    r.track_errors = false;
     beginWindow(r);
     while (r.t() < end) {
         if (r.state() == FlightState::Idle) {
