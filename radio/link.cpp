@@ -185,8 +185,7 @@ Link::TransferReport Link::transferOnce(bool poll_if_idle) {
                 inFlight_.reset();
             }
         }
-        setState(LinkState::Connected,
-                 safelinkActive() ? "connected (safelink)" : "connected (no safelink)");
+        noteAck(safelinkActive() ? "connected (safelink)" : "connected (no safelink)");
         return report;
     }
 
@@ -278,6 +277,15 @@ void Link::recordTransfer(const SendResult& r, unsigned arc) {
         ++stats_.failed;
     }
     window_.add(r.acked, r.acked ? r.retries : arc, arc);
+}
+
+void Link::noteAck(const char* reason) {
+    {
+        std::lock_guard lock(stateMutex_);
+        stats_.consecutiveFailures = 0;
+        stats_.lastAck = dongle_.now();
+    }
+    setState(LinkState::Connected, reason);
 }
 
 void Link::noteFailure(DongleError e) {

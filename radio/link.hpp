@@ -97,6 +97,7 @@ private:
     void handleAck(const AirPacket& ack);
     void deliver(const ns::crtp::Packet& p);
     void setState(LinkState s, const std::string& reason);
+    void noteAck(const char* reason);
     void noteFailure(DongleError e);
 
     Dongle& dongle_;
