@@ -1,0 +1,236 @@
+#include "radio/udp_connection.hpp"
+
+#include <netdb.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <cstring>
+
+namespace radio {
+namespace {
+
+// Socket connected to host:port (so only that peer's datagrams are received).
+int connectedSocket(const std::string& host, uint16_t port) {
+    addrinfo hints{};
+    hints.ai_family = AF_UNSPEC;
+    hints.ai_socktype = SOCK_DGRAM;
+    addrinfo* res = nullptr;
+    const std::string service = std::to_string(port);
+    const int rc = ::getaddrinfo(host.c_str(), service.c_str(), &hints, &res);
+    if (rc != 0) {
+        throw TransportError("udp://" + host + ":" + service +
+                             ": cannot resolve host: " + ::gai_strerror(rc));
+    }
+    int fd = -1;
+    std::string last_error = "no address";
+    for (addrinfo* a = res; a != nullptr; a = a->ai_next) {
+        fd = ::socket(a->ai_family, a->ai_socktype | SOCK_CLOEXEC, a->ai_protocol);
+        if (fd < 0) {
+            last_error = std::strerror(errno);
+            continue;
+        }
+        if (::connect(fd, a->ai_addr, a->ai_addrlen) == 0) {
+            break;
+        }
+        last_error = std::strerror(errno);
+        ::close(fd);
+        fd = -1;
+    }
+    ::freeaddrinfo(res);
+    if (fd < 0) {
+        throw TransportError("udp://" + host + ":" + service + ": " + last_error);
+    }
+    return fd;
+}
+
+}  // namespace
+
+UdpConnection::UdpConnection(UdpConfig config) : config_(std::move(config)) {
+    fd_ = connectedSocket(config_.host, config_.port);
+    running_ = true;
+    thread_ = std::thread([this] { receiveLoop(); });
+}
+
+std::unique_ptr<UdpConnection> UdpConnection::open(const Uri& uri) {
+    if (uri.scheme != UriScheme::Udp) {
+        throw TransportError("not a udp:// URI: " + formatUri(uri));
+    }
+    UdpConfig c;
+    c.host = uri.host;
+    c.port = uri.port;
+    return std::make_unique<UdpConnection>(c);
+}
+
+UdpConnection::~UdpConnection() {
+    close();
+}
+
+void UdpConnection::close() {
+    if (running_.exchange(false) && thread_.joinable()) {
+        thread_.join();
+    }
+    if (const int fd = fd_.exchange(-1); fd >= 0) {
+        ::close(fd);
+    }
+    setState(LinkState::Disconnected, "closed");
+}
+
+bool UdpConnection::send(const ns::crtp::Packet& packet, Priority) {
+    std::array<uint8_t, ns::crtp::kMaxWireBytes> wire{};
+    const std::size_t n = ns::crtp::packetToBytes(packet, wire);
+    const int fd = fd_.load();
+    if (n == 0 || fd < 0) {
+        return false;
+    }
+    const ssize_t sent = ::send(fd, wire.data(), n, MSG_NOSIGNAL);
+    std::lock_guard lock(mutex_);
+    ++stats_.transfers;
+    if (sent != static_cast<ssize_t>(n)) {
+        ++stats_.failed;
+        ++stats_.consecutiveFailures;
+        return false;
+    }
+    ++stats_.packetsSent;
+    return true;
+}
+
+void UdpConnection::receiveLoop() {
+    std::array<uint8_t, 64> buf{};
+    const int fd = fd_.load();
+    while (running_) {
+        pollfd p{fd, POLLIN, 0};
+        const int ready = ::poll(&p, 1, 50);
+        if (ready < 0 && errno != EINTR) {
+            setState(LinkState::Lost, std::string("poll: ") + std::strerror(errno));
+            return;
+        }
+        if (ready <= 0) {
+            std::unique_lock lock(mutex_);
+            const bool silent = config_.silenceTimeout.count() > 0 &&
+                                state_ == LinkState::Connected &&
+                                std::chrono::steady_clock::now() - lastRx_ > config_.silenceTimeout;
+            lock.unlock();
+            if (silent) {
+                setState(
+                    LinkState::Lost,
+                    "no datagram for " + std::to_string(config_.silenceTimeout.count()) + " ms");
+            }
+            continue;
+        }
+        const ssize_t n = ::recv(fd, buf.data(), buf.size(), 0);
+        if (n < 0) {
+            if (errno == ECONNREFUSED) {
+                // ICMP port unreachable from a previous send: nothing listens there.
+                setState(LinkState::Lost, "udp://" + config_.host + ":" +
+                                              std::to_string(config_.port) +
+                                              ": connection refused (is the simulator running?)");
+            }
+            continue;
+        }
+        const auto packet = ns::crtp::packetFromBytes(
+            std::span<const uint8_t>(buf.data(), static_cast<std::size_t>(n)));
+        if (!packet) {
+            continue;  // empty or oversize datagram: not CRTP
+        }
+        std::function<void(const ns::crtp::Packet&)> handler;
+        {
+            std::lock_guard lock(mutex_);
+            lastRx_ = std::chrono::steady_clock::now();
+            ++stats_.packetsReceived;
+            stats_.consecutiveFailures = 0;
+            handler = handler_;
+            if (!handler) {
+                if (rx_.size() >= config_.receiveCapacity) {
+                    rx_.pop_front();
+                }
+                rx_.push_back(*packet);
+            }
+        }
+        setState(LinkState::Connected, "datagram received");
+        if (handler) {
+            handler(*packet);
+        } else {
+            cv_.notify_one();
+        }
+    }
+}
+
+void UdpConnection::setReceiveHandler(std::function<void(const ns::crtp::Packet&)> handler) {
+    std::lock_guard lock(mutex_);
+    handler_ = std::move(handler);
+}
+
+std::optional<ns::crtp::Packet> UdpConnection::receive(std::chrono::milliseconds timeout) {
+    std::unique_lock lock(mutex_);
+    if (!cv_.wait_for(lock, timeout, [&] { return !rx_.empty(); })) {
+        return std::nullopt;
+    }
+    ns::crtp::Packet p = rx_.front();
+    rx_.pop_front();
+    return p;
+}
+
+void UdpConnection::setState(LinkState s, const std::string& reason) {
+    std::lock_guard lock(mutex_);
+    if (state_ != s) {
+        state_ = s;
+        reason_ = reason;
+    }
+}
+
+LinkState UdpConnection::state() const {
+    std::lock_guard lock(mutex_);
+    return state_;
+}
+
+std::string UdpConnection::lastReason() const {
+    std::lock_guard lock(mutex_);
+    return reason_;
+}
+
+LinkStats UdpConnection::stats() const {
+    std::lock_guard lock(mutex_);
+    return stats_;
+}
+
+std::string UdpConnection::uri() const {
+    Uri u;
+    u.scheme = UriScheme::Udp;
+    u.host = config_.host;
+    u.port = config_.port;
+    return formatUri(u);
+}
+
+std::vector<Uri> scanUdp(const std::string& host, uint16_t first_port, unsigned count,
+                         std::chrono::milliseconds timeout) {
+    std::vector<Uri> found;
+    for (unsigned i = 0; i < count && first_port + i <= 65535u; ++i) {
+        const auto port = static_cast<uint16_t>(first_port + i);
+        int fd = -1;
+        try {
+            fd = connectedSocket(host, port);
+        } catch (const TransportError&) {
+            continue;
+        }
+        const uint8_t probe = 0xFF;
+        if (::send(fd, &probe, 1, MSG_NOSIGNAL) == 1) {
+            pollfd p{fd, POLLIN, 0};
+            std::array<uint8_t, 64> buf{};
+            if (::poll(&p, 1, static_cast<int>(timeout.count())) > 0 &&
+                ::recv(fd, buf.data(), buf.size(), 0) > 0) {
+                Uri u;
+                u.scheme = UriScheme::Udp;
+                u.host = host;
+                u.port = port;
+                found.push_back(u);
+            }
+        }
+        ::close(fd);
+    }
+    return found;
+}
+
+}  // namespace radio

@@ -1,0 +1,78 @@
+#pragma once
+// CRTP over UDP, client side, as cflib's current udp:// driver frames it (crtp.md §8): exactly one
+// CRTP packet (header + 0..30 payload bytes) per datagram, no checksum, no handshake, no polling,
+// no Safelink; the server pushes downlink packets on its own. A receive thread delivers them.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "radio/crtp_connection.hpp"
+#include "radio/uri.hpp"
+
+namespace radio {
+
+class TransportError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct UdpConfig {
+    std::string host = "127.0.0.1";
+    uint16_t port = kDefaultUdpPort;
+    std::size_t receiveCapacity = 256;
+    // Lost when nothing arrived for this long after the last datagram; 0 = never.
+    std::chrono::milliseconds silenceTimeout{0};
+};
+
+class UdpConnection : public CrtpConnection {
+public:
+    // Resolves and connects the socket; throws TransportError if that fails.
+    explicit UdpConnection(UdpConfig config);
+    static std::unique_ptr<UdpConnection> open(const Uri& uri);
+    ~UdpConnection() override;
+    UdpConnection(const UdpConnection&) = delete;
+    UdpConnection& operator=(const UdpConnection&) = delete;
+
+    // Sends at once (priority has no meaning on a socket). False on a socket error.
+    bool send(const ns::crtp::Packet& packet, Priority priority = Priority::Normal) override;
+    void setReceiveHandler(std::function<void(const ns::crtp::Packet&)> handler) override;
+    std::optional<ns::crtp::Packet> receive(std::chrono::milliseconds timeout) override;
+    // Connecting until the first datagram arrives; Lost on ICMP "port unreachable" or silence.
+    LinkState state() const override;
+    std::string lastReason() const;
+    LinkStats stats() const override;
+    std::string uri() const override;
+    void close();
+
+private:
+    void receiveLoop();
+    void setState(LinkState s, const std::string& reason);
+
+    UdpConfig config_;
+    std::atomic<int> fd_{-1};
+    std::atomic<bool> running_{false};
+    std::thread thread_;
+
+    mutable std::mutex mutex_;
+    std::condition_variable cv_;
+    std::deque<ns::crtp::Packet> rx_;
+    std::function<void(const ns::crtp::Packet&)> handler_;
+    LinkState state_ = LinkState::Connecting;
+    std::string reason_;
+    LinkStats stats_;
+    std::chrono::steady_clock::time_point lastRx_{};
+};
+
+// cflib's UDP scan: a lone 0xFF to each port, any reply within `timeout` means a vehicle.
+std::vector<Uri> scanUdp(const std::string& host = "127.0.0.1", uint16_t first_port = 19850,
+                         unsigned count = 10,
+                         std::chrono::milliseconds timeout = std::chrono::milliseconds(100));
+
+}  // namespace radio
