@@ -411,6 +411,7 @@ void Vehicle::landingProbe(float dt_s, FlightState now) {
 void Vehicle::enterFailsafe() {
     failsafe_ = true;
     failsafe_s_ = 0.0f;
+    failsafe_stopped_s_ = 0.0f;
     failsafe_vz_ = meas_filter_.v().z();
     failsafe_yaw_ = quatToEuler(q_bi_).z();
     failsafe_fe_ = force_obs_.f_e_hat;  // the mass error it had learnt, frozen
@@ -437,7 +438,15 @@ void Vehicle::runFailsafe(float dt_s) {
     }
     const float az = v.failsafe_vz_gain * (-v.failsafe_descent_m_s - failsafe_vz_);
     const float cos_tilt = std::fmax(std::cos(tiltAngle_rad(q_bi_)), 0.7f);
-    const float thrust = (v.mass_kg * (kGravity_m_s2 + az) - failsafe_fe_.z()) / cos_tilt;
+    float thrust = (v.mass_kg * (kGravity_m_s2 + az) - failsafe_fe_.z()) / cos_tilt;
+    // Stopped although told to descend: probably on the ground, where the speed loop alone
+    // would hover on the floor with too little support force to see. Halve the thrust; in the
+    // air it then falls faster, is no longer "stopped" and the speed loop takes over again.
+    const bool stopped = failsafe_vz_ > -0.25f * v.failsafe_descent_m_s;
+    failsafe_stopped_s_ = stopped ? failsafe_stopped_s_ + dt_s : 0.0f;
+    if (failsafe_s_ > v.failsafe_min_s && failsafe_stopped_s_ > 0.1f) {
+        thrust = std::fmin(thrust, 0.5f * v.mass_kg * kGravity_m_s2);
+    }
     thrust_cmd_ = clampf(thrust, 0.0f, params_.position.f_z_max_N);
     q_di_ = quatFromYaw(failsafe_yaw_);
     yaw_d_ = failsafe_yaw_;

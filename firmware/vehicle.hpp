@@ -165,6 +165,7 @@ private:
     bool failsafe_ = false;
     float failsafe_s_ = 0.0f;
     float failsafe_vz_ = 0.0f;
+    float failsafe_stopped_s_ = 0.0f;
     float failsafe_yaw_ = 0.0f;
     Vec3 failsafe_fe_ = Vec3::Zero();
 

@@ -16,6 +16,11 @@ nanoswarm_test_suite(test_core core ns_core)
 nanoswarm_test_suite(test_firmware firmware ns_firmware)
 nanoswarm_test_suite(test_sitl sitl ns_sitl)
 nanoswarm_test_suite(test_scenarios scenarios ns_sitl)
+if(TARGET test_scenarios AND TARGET nanoswarm-sim)
+    # The CLI test runs the real program.
+    target_compile_definitions(test_scenarios PRIVATE NANOSWARM_SIM_PATH="$<TARGET_FILE:nanoswarm-sim>")
+    add_dependencies(test_scenarios nanoswarm-sim)
+endif()
 nanoswarm_test_suite(test_crtp crtp ns_core)
 nanoswarm_test_suite(test_radio radio ns_radio)
 

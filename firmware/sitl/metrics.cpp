@@ -135,7 +135,7 @@ std::string metricsJson(const ScenarioMetrics& m, const std::string& world_param
       << ",\"collision_direction_errors\":" << m.collision_direction_errors
       << ",\"recovered\":" << (m.recovered ? (*m.recovered ? "true" : "false") : "null")
       << ",\"upset_min_z_m\":" << num(m.upset_min_z_m)
-      << ",\"recovery_time_s\":" << opt(m.recovery_time_s)
+      << ",\"recovery_time_s\":" << opt(m.recovery_time_s) << ",\"final_z_m\":" << num(m.final_z_m)
       << ",\"pose_lost_events\":" << m.pose_lost_events
       << ",\"emergency_stops\":" << m.emergency_stops
       << ",\"realtime_factor\":" << num(m.realtime_factor) << ",\"overrides\":" << overrides_json

@@ -39,6 +39,7 @@ struct ScenarioMetrics {
     std::optional<bool> recovered;
     double upset_min_z_m = 0.0;
     std::optional<double> recovery_time_s;
+    double final_z_m = 0.0;  // true height (gravity frame) at the end: where it landed
     // Safety events.
     int pose_lost_events = 0;
     int emergency_stops = 0;

@@ -456,6 +456,7 @@ ScenarioResult runScenario(const ScenarioOptions& o) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
     m.duration_s = r.t();
+    m.final_z_m = r.h.world().truth().position_m.z();
     m.rmse_m = r.err.rmse();
     m.rmse_raw_m = r.err.rmseRaw();
     m.max_err_m = r.err.maxErr();
