@@ -1,0 +1,18 @@
+#pragma once
+// Everything in the CRTP wire-format layer, for code that speaks several ports.
+#include "core/crtp/console.hpp"
+#include "core/crtp/crc32.hpp"
+#include "core/crtp/fp16.hpp"
+#include "core/crtp/hl_commander.hpp"
+#include "core/crtp/link.hpp"
+#include "core/crtp/localization.hpp"
+#include "core/crtp/log.hpp"
+#include "core/crtp/packet.hpp"
+#include "core/crtp/param.hpp"
+#include "core/crtp/platform.hpp"
+#include "core/crtp/quat_compress.hpp"
+#include "core/crtp/setpoint.hpp"
+#include "core/crtp/setpoint_generic.hpp"
+#include "core/crtp/supervisor.hpp"
+#include "core/crtp/toc.hpp"
+#include "core/crtp/wire.hpp"
