@@ -45,10 +45,15 @@ LinkConfig LinkConfig::fromUri(const Uri& uri) {
 
 Link::Link(Dongle& dongle, LinkConfig config)
     : dongle_(dongle), config_(std::move(config)), window_(config_.statsWindow) {
-    needHandshake_ = config_.safelink;
+    needHandshake_ = config_.safelink && config_.radio.ackEnable;
 }
 
 bool Link::connect() {
+    if (!config_.radio.ackEnable) {
+        // Broadcast: nobody answers, so there is nothing to wait for.
+        setState(LinkState::Connected, "broadcasting (no ack)");
+        return true;
+    }
     setState(LinkState::Connecting, "connecting");
     const unsigned attempts = std::max(1u, config_.safelinkAttempts);
     for (unsigned i = 0; i < attempts; ++i) {
@@ -246,7 +251,7 @@ Link::TransferReport Link::transferOnce(bool poll_if_idle) {
             setState(LinkState::Connected, "acked");
         }
         report.received = !r.ack.empty();
-        handleAck(r.ack);
+        report.downlinkData = handleAck(r.ack);
         return report;
     }
     // Not acked (or USB error): the packet must go out again. With Safelink exactly as it was
@@ -311,7 +316,7 @@ void Link::noteFailure(DongleError e) {
         {
             std::lock_guard lock(queueMutex_);
             // The vehicle may reboot or time out its side; start Safelink over when it answers.
-            if (config_.safelink) {
+            if (config_.safelink && config_.radio.ackEnable) {
                 needHandshake_ = true;
             }
         }
@@ -319,11 +324,11 @@ void Link::noteFailure(DongleError e) {
     }
 }
 
-void Link::handleAck(const AirPacket& ack) {
+bool Link::handleAck(const AirPacket& ack) {
     if (ack.empty()) {
         std::lock_guard lock(stateMutex_);
         ++stats_.emptyAcks;
-        return;
+        return false;
     }
     {
         std::lock_guard lock(queueMutex_);
@@ -331,27 +336,28 @@ void Link::handleAck(const AirPacket& ack) {
             if (((ack.bytes[0] & 0x04) != 0) != (down_ != 0)) {
                 std::lock_guard slock(stateMutex_);
                 ++stats_.duplicatesDropped;
-                return;
+                return false;
             }
             down_ ^= 1;
         }
     }
     auto p = ack.toCrtp();
     if (!p) {
-        return;
+        return false;
     }
-    p->setLinkBits(
-        ns::crtp::kLinkBitsVehicle);  // Safelink bits are link business, not the client's
+    // Safelink bits are link business, not the client's.
+    p->setLinkBits(ns::crtp::kLinkBitsVehicle);
     if (p->isNull()) {
         {
             std::lock_guard lock(stateMutex_);
             ++stats_.emptyAcks;
         }
         if (config_.ackfilter) {
-            return;
+            return false;
         }
     }
     deliver(*p);
+    return true;
 }
 
 void Link::deliver(const ns::crtp::Packet& p) {

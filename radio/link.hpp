@@ -60,8 +60,9 @@ public:
         bool sent = false;  // a USB transfer was made
         bool poll = false;  // it was a null packet
         bool acked = false;
-        bool delivered = false;  // a queued CRTP packet got through
-        bool received = false;   // a downlink packet came back (before filtering)
+        bool delivered = false;     // a queued CRTP packet got through
+        bool received = false;      // an ack payload came back (before filtering)
+        bool downlinkData = false;  // a CRTP packet was delivered to the client
         DongleError error = DongleError::None;
     };
     // One transfer: the packet waiting for resend, else the highest-priority queued packet, else
@@ -94,7 +95,7 @@ private:
     std::optional<Outgoing> takeNextLocked();
     AirPacket stamp(const Outgoing& o) const;
     void recordTransfer(const SendResult& r, unsigned arc);
-    void handleAck(const AirPacket& ack);
+    bool handleAck(const AirPacket& ack);  // true if a packet was delivered
     void deliver(const ns::crtp::Packet& p);
     void setState(LinkState s, const std::string& reason);
     void noteAck(const char* reason);
