@@ -112,7 +112,7 @@ Decoded<int32_t> decodeProtocolVersionReply(const Packet& p) {
     }
     // The firmware docs describe a 1-byte version, the code sends 4 bytes: accept both.
     if (p.size == 2) {
-        return decodeOk(static_cast<int32_t>(static_cast<int8_t>(p.data[1])));
+        return decodeOk(static_cast<int32_t>(p.data[1]));
     }
     e = checkSize(p, 5);
     if (e != DecodeError::Ok) {

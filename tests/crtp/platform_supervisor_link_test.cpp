@@ -85,6 +85,11 @@ TEST(CrtpPlatform, VersionQueries) {
     EXPECT_EQ(wire(pv), (V{0xD1, 0x00, 0x0C, 0x00, 0x00, 0x00}));  // int32 12
     EXPECT_EQ(*decodeProtocolVersionReply(pv), 12);
     EXPECT_EQ(*decodeProtocolVersionReply(test::fromWire({0xD1, 0x00, 0x0B})), 11);  // doc form
+    // Found by fuzz_platform: the 1-byte form is unsigned like the 4-byte one is non-negative.
+    EXPECT_EQ(*decodeProtocolVersionReply(test::fromWire({0xD1, 0x00, 0xEE})), 0xEE);
+    EXPECT_EQ(
+        decodeProtocolVersionReply(test::fromWire({0xD1, 0x00, 0xFF, 0xFF, 0xFF, 0xFF})).error,
+        DecodeError::OutOfRange);
 
     const Packet fw = encodeFirmwareVersionReply("2025.02 +42");
     EXPECT_EQ(wire(fw), (V{0xD1, 0x01, '2', '0', '2', '5', '.', '0', '2', ' ', '+', '4', '2'}));
