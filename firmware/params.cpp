@@ -52,6 +52,7 @@ void resetControllerSections(FlightParams& p) {
     v.ground_calibration = 0;
     v.accel_ff_lead_s = c.accel_ff_lead_s;
     v.torque_lag_comp_s = c.torque_lag_comp_s;
+    v.thrust_ratio_time_s = c.thrust_ratio_time_s;
     v.thrust_projection = c.thrust_projection;
     v.min_thrust_N = c.min_thrust_N;
     v.landing_fast_gain = c.landing_fast_gain;
@@ -67,8 +68,9 @@ void nanoswarmPreset(FlightParams& p) {
     v.ground_calibration = 1;            // q_bm roll/pitch from the accelerometer on the ground
     v.measurement_lag_compensation = 1;  // the Λ = 30 filter and the mocap latency lag ~0.12 s
     v.pose_latency_s = 0.02f;
-    v.accel_ff_lead_s = 0.0f;
+    v.accel_ff_lead_s = 0.02f;
     v.torque_lag_comp_s = 0.05f;
+    v.thrust_ratio_time_s = 2.0f;
     v.thrust_projection = 1;
     v.min_thrust_N = 0.02f;
     v.landing_fast_gain = 15.0f;
@@ -85,7 +87,11 @@ void nanoswarmPreset(FlightParams& p) {
     p.attitude.kp = Vec3(225.0f, 225.0f, 64.0f);
     p.attitude.kd = Vec3(30.0f, 30.0f, 10.0f);
     p.torque_observer.actuator_time_constant_s = 0.055f;
-    p.position.ki = Vec3(2.0f, 2.0f, 2.0f);
+    // Stiffer than the paper's K_p = (3, 3, 3.5), K_d = (4.5, 4.5, 6): the faster attitude loop
+    // allows it, and the integral path removes what the force observer cannot see.
+    p.position.kp = Vec3(6.0f, 6.0f, 9.0f);
+    p.position.kd = Vec3(5.0f, 5.0f, 7.0f);
+    p.position.ki = Vec3(3.0f, 3.0f, 3.0f);
     p.position.integral_max_m_s2 = 1.5f;
 }
 
@@ -131,6 +137,7 @@ const ParamDescriptor kParams[] = {
     NS_P("sys", "posHz", Float, "Hz", 100.0f, 100.0f, true, p.vehicle.position_rate_hz),
     // Vehicle model.
     NS_F("veh", "mass", "kg", 0.01f, 0.1f, p.vehicle.mass_kg),
+    NS_F("veh", "massAdapt", "s", 0.0f, 60.0f, p.vehicle.thrust_ratio_time_s),
     NS_F("veh", "Jx", "kgm2", 1e-6f, 1e-4f, p.vehicle.inertia_kgm2[0]),
     NS_F("veh", "Jy", "kgm2", 1e-6f, 1e-4f, p.vehicle.inertia_kgm2[1]),
     NS_F("veh", "Jz", "kgm2", 1e-6f, 1e-4f, p.vehicle.inertia_kgm2[2]),

@@ -77,6 +77,9 @@ struct VehicleConfig {
     float motor_tau_up_s = 0.05f;
     float motor_tau_down_s = 0.06f;
     std::uint8_t thrust_model_lpf = 1;
+    // Mass adaptation: time constant (s) of the learnt ratio of measured to modelled specific
+    // force; the loops and f_e use nominal mass / ratio. 0 = the paper (fixed nominal mass).
+    float thrust_ratio_time_s = 0.0f;
     // Attitude loop: command τ + T·τ̇ to undo the motor lag (s). 0 = the paper.
     float torque_lag_comp_s = 0.0f;
 

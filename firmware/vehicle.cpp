@@ -84,6 +84,7 @@ void Vehicle::applyParams() {
     ahrs_.config = params_.ahrs;
     level_cal_.config = params_.level_calibration;
     q_bm_ = eulerToQuat(v.qbm_roll_rad, v.qbm_pitch_rad, v.qbm_yaw_rad);
+    mass_ = v.mass_kg / thrust_ratio_;
 }
 
 // --- commands ---------------------------------------------------------------------------------
@@ -278,7 +279,8 @@ void Vehicle::positionStep(float dt_s) {
     // Force observer (eq. 22–24). The paper feeds it the commanded thrust; the nanoswarm
     // controller the motor-lag model, so manoeuvres do not look like disturbances.
     const float thrust_for_obs = paper_like ? (motors_on_ ? thrust_cmd_ : 0.0f) : thrust_model_;
-    force_obs_.step(dt_s, v.mass_kg, q_bi_, acc_, thrust_for_obs);
+    updateMassEstimate(dt_s, thrust_for_obs);
+    force_obs_.step(dt_s, mass_, q_bi_, acc_, thrust_for_obs);
     const Vec3& f_raw = force_obs_.f_e_raw;
     const float fast_gain = v.landing_fast_gain > 0.0f ? v.landing_fast_gain : 10.0f;
     land_fast_ += (1.0f - std::exp(-fast_gain * dt_s)) * (f_raw - land_fast_);
@@ -353,7 +355,7 @@ void Vehicle::positionStep(float dt_s) {
 
     if (kind == ControllerKind::EulerPid) {
         const ThrustAttitude ta =
-            pid_.positionStep(dt_s, v.mass_kg, p_d, v_d, p_hat, v_hat, yaw_d_, integrate);
+            pid_.positionStep(dt_s, mass_, p_d, v_d, p_hat, v_hat, yaw_d_, integrate);
         q_di_ = ta.q_di;
         thrust_cmd_ = ta.thrust_N;
         f_cmd_ = ta.q_di * Vec3(0.0f, 0.0f, ta.thrust_N);
@@ -365,7 +367,7 @@ void Vehicle::positionStep(float dt_s) {
         }
     }
     // eq. 19, 25 and the force limits; eq. 26–27.
-    f_cmd_ = pos_ctl_.step(dt_s, v.mass_kg, p_d, v_d, a_d, p_hat, v_hat, force_obs_.f_e_hat,
+    f_cmd_ = pos_ctl_.step(dt_s, mass_, p_d, v_d, a_d, p_hat, v_hat, force_obs_.f_e_hat,
                            integrate && !paper_like);
     const ThrustAttitude ta = thrustToAttitude(f_cmd_, yaw_d_);
     q_di_ = ta.q_di;
@@ -401,9 +403,30 @@ void Vehicle::landingProbe(float dt_s, FlightState now) {
         probe_cooldown_s_ = 2.0f * v.landing_probe_max_s;
         return;
     }
-    const float probe = v.landing_probe_thrust * v.mass_kg * kGravity_m_s2;
+    const float probe = v.landing_probe_thrust * mass_ * kGravity_m_s2;
     thrust_cmd_ = std::fmin(thrust_cmd_, probe);
     q_di_ = quatFromYaw(yaw_d_);
+}
+
+void Vehicle::updateMassEstimate(float dt_s, float thrust_N) {
+    // A mass or thrust-map error leaves a residual along the body z axis of f_e (eq. 23). The
+    // force observer takes it out of the position loop, but when the vehicle tilts in a manoeuvre
+    // the residual swings into x–y, and the collision band-pass sees a push (and the
+    // feed-forward, scaled by the wrong mass, under- or overshoots). The nanoswarm controller
+    // learns the ratio of measured to modelled specific force along body z slowly in free flight
+    // and flies with m/ratio; f̂_e then only holds what really is external.
+    const VehicleConfig& v = params_.vehicle;
+    if (controller() != ControllerKind::Nanoswarm || v.thrust_ratio_time_s <= 0.0f) {
+        thrust_ratio_ = 1.0f;
+        mass_ = v.mass_kg;
+        return;
+    }
+    const float hover_N = v.mass_kg * kGravity_m_s2;
+    if (fsm_.state() == FlightState::Flying && !failsafe_ && thrust_N > 0.5f * hover_N) {
+        const float ratio = clampf(v.mass_kg * acc_.z() / thrust_N, 0.7f, 1.3f);
+        thrust_ratio_ += (1.0f - std::exp(-dt_s / v.thrust_ratio_time_s)) * (ratio - thrust_ratio_);
+    }
+    mass_ = v.mass_kg / thrust_ratio_;
 }
 
 // --- pose-loss failsafe -----------------------------------------------------------------------
@@ -438,14 +461,14 @@ void Vehicle::runFailsafe(float dt_s) {
     }
     const float az = v.failsafe_vz_gain * (-v.failsafe_descent_m_s - failsafe_vz_);
     const float cos_tilt = std::fmax(std::cos(tiltAngle_rad(q_bi_)), 0.7f);
-    float thrust = (v.mass_kg * (kGravity_m_s2 + az) - failsafe_fe_.z()) / cos_tilt;
+    float thrust = (mass_ * (kGravity_m_s2 + az) - failsafe_fe_.z()) / cos_tilt;
     // Stopped although told to descend: probably on the ground, where the speed loop alone
     // would hover on the floor with too little support force to see. Halve the thrust; in the
     // air it then falls faster, is no longer "stopped" and the speed loop takes over again.
     const bool stopped = failsafe_vz_ > -0.25f * v.failsafe_descent_m_s;
     failsafe_stopped_s_ = stopped ? failsafe_stopped_s_ + dt_s : 0.0f;
     if (failsafe_s_ > v.failsafe_min_s && failsafe_stopped_s_ > 0.1f) {
-        thrust = std::fmin(thrust, 0.5f * v.mass_kg * kGravity_m_s2);
+        thrust = std::fmin(thrust, 0.5f * mass_ * kGravity_m_s2);
     }
     thrust_cmd_ = clampf(thrust, 0.0f, params_.position.f_z_max_N);
     q_di_ = quatFromYaw(failsafe_yaw_);

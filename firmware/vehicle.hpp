@@ -68,6 +68,7 @@ public:
     const Quat& attitudeEstimate() const { return q_bi_; }
     Vec3 positionEstimate() const { return meas_filter_.p(); }
     const Quat& markerCalibration() const { return q_bm_; }
+    float massEstimate_kg() const { return mass_; }
     const std::array<float, 4>& motorCommands() const { return motors_; }
     // Last collision the state machine accepted (valid once telemetry().ev_coll > 0).
     const Vec3& lastCollisionDirection() const { return last_coll_dir_; }
@@ -78,6 +79,7 @@ private:
     void attitudeStep(float dt_s);
     void updateThrustModel(float dt_s);
     void runFailsafe(float dt_s);
+    void updateMassEstimate(float dt_s, float thrust_N);
     void landingProbe(float dt_s, FlightState now);
     void enterFailsafe();
     void stopMotors();
@@ -137,7 +139,9 @@ private:
     CollisionDetector coll_det_;
     EulerPid pid_;
     Vec3 land_fast_ = Vec3::Zero();
-    float probe_s_ = -1.0f;  // < 0: no landing probe running
+    float thrust_ratio_ = 1.0f;  // measured / modelled specific force along body z
+    float mass_ = 0.033f;        // the mass the loops fly with (nominal / thrust_ratio_)
+    float probe_s_ = -1.0f;      // < 0: no landing probe running
     float probe_cooldown_s_ = 0.0f;
     Quat q_di_ = Quat::Identity();
     float thrust_cmd_ = 0.0f;
