@@ -132,20 +132,29 @@ TEST(UdpConnection, DropsDatagramsThatAreNotCrtpPackets) {
     UdpConfig cfg;
     cfg.port = server.port();
     UdpConnection conn(cfg);
+    std::mutex m;
     std::vector<uint8_t> got;
-    conn.setReceiveHandler([&](const ns::crtp::Packet& p) { got.push_back(p.header); });
+    const auto count = [&] {
+        std::lock_guard lock(m);
+        return got.size();
+    };
+    conn.setReceiveHandler([&](const ns::crtp::Packet& p) {
+        std::lock_guard lock(m);
+        got.push_back(p.header);
+    });
     conn.send(packet(0, 0, {}));  // lets the server learn our address
-    for (int i = 0; i < 100 && got.empty(); ++i) {
+    for (int i = 0; i < 100 && count() == 0; ++i) {
         std::this_thread::sleep_for(5ms);
     }
-    ASSERT_EQ(got.size(), 1u);
+    ASSERT_EQ(count(), 1u);
     server.push(std::vector<uint8_t>(40, 0x11));  // oversize
     server.push({});                              // empty
     server.push({0x52, 9});
-    for (int i = 0; i < 100 && got.size() < 2; ++i) {
+    for (int i = 0; i < 100 && count() < 2; ++i) {
         std::this_thread::sleep_for(5ms);
     }
     std::this_thread::sleep_for(20ms);
+    std::lock_guard lock(m);
     EXPECT_EQ(got, (std::vector<uint8_t>{0x00, 0x52}));
 }
 
