@@ -350,3 +350,22 @@ TEST(EmulatedDongle, ConcurrentLinksShareOneDongleSafely) {
     EXPECT_EQ(a->count(), 500u);
     EXPECT_EQ(b->count(), 500u);
 }
+
+TEST(EmulatedDongle, RealTimeModeTakesAtLeastTheModelledTime) {
+    auto air = std::make_shared<EmulatedAir>();
+    air->addPeer(std::make_shared<RecordingPeer>(), tuned(80, kDefaultAddress));
+    EmulatedDongleConfig c;
+    c.realTime = true;
+    c.usb = UsbTiming{0ms, 1ms, 1ms};
+    EmulatedDongle dongle(air, c);
+    dongle.apply(on(80, kDefaultAddress));
+    const auto wall0 = std::chrono::steady_clock::now();
+    const Nanos v0 = dongle.now();
+    for (int i = 0; i < 20; ++i) {
+        ASSERT_TRUE(dongle.send(bytes({0xFF})).acked);
+    }
+    const auto wall = std::chrono::steady_clock::now() - wall0;
+    const Nanos modelled = 20 * (2ms + Nanos(130'000 + 40'500 + 130'000 + 36'500));
+    EXPECT_GE(wall, modelled);
+    EXPECT_GE(dongle.now() - v0, modelled);
+}

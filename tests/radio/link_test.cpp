@@ -351,3 +351,29 @@ TEST(Link, WithoutAutopingAnIdleLinkSendsNothing) {
     EXPECT_TRUE(quiet.transferOnce().delivered);
     EXPECT_FALSE(quiet.transferOnce().sent);
 }
+
+TEST(Link, FallsBackWithoutSafelinkWhenTheVehicleDoesNotEcho) {
+    // An old radio firmware: acks everything, never echoes FF 05 01.
+    struct PlainPeer : EmulatedRadioPeer {
+        std::optional<AirPacket> onAirPacket(const AirPacket& p, const AirInfo&) override {
+            heard.push_back(p);
+            return AirPacket{};
+        }
+        std::vector<AirPacket> heard;
+    };
+    auto air = std::make_shared<EmulatedAir>();
+    auto peer = std::make_shared<PlainPeer>();
+    PeerTuning t;
+    t.address = kAddr;
+    air->addPeer(peer, t);
+    EmulatedDongle dongle(air);
+    Link link(dongle, LinkConfig::fromUri(parseUri("radio://0/80/2M/E7E7E7E701")));
+    ASSERT_TRUE(link.connect());
+    EXPECT_FALSE(link.safelinkActive());
+    link.send(numbered(3));
+    link.transferOnce();
+    ASSERT_EQ(peer->heard.size(), 2u);
+    EXPECT_EQ(peer->heard[0].size, 3);  // the handshake
+    // Without Safelink the header goes out as encoded (cflib's 0x0C link bits).
+    EXPECT_EQ(peer->heard[1].bytes[0], numbered(3).header);
+}
