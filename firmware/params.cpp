@@ -53,6 +53,7 @@ void resetControllerSections(FlightParams& p) {
     v.accel_ff_lead_s = c.accel_ff_lead_s;
     v.torque_lag_comp_s = c.torque_lag_comp_s;
     v.thrust_ratio_time_s = c.thrust_ratio_time_s;
+    v.collision_thrust_rate_N_s = c.collision_thrust_rate_N_s;
     v.thrust_projection = c.thrust_projection;
     v.min_thrust_N = c.min_thrust_N;
     v.landing_fast_gain = c.landing_fast_gain;
@@ -71,6 +72,7 @@ void nanoswarmPreset(FlightParams& p) {
     v.accel_ff_lead_s = 0.02f;
     v.torque_lag_comp_s = 0.05f;
     v.thrust_ratio_time_s = 2.0f;
+    v.collision_thrust_rate_N_s = 2.0f;
     v.thrust_projection = 1;
     v.min_thrust_N = 0.02f;
     v.landing_fast_gain = 15.0f;
@@ -214,6 +216,7 @@ const ParamDescriptor kParams[] = {
     NS_F("coll", "lpK", "1/s", 0.1f, 1000.0f, p.collision.lp_gain),
     NS_F("coll", "hpT", "s", 0.001f, 10.0f, p.collision.hp_time_s),
     NS_F("coll", "thresh", "N", 0.0f, 1.0f, p.collision.threshold_N),
+    NS_F("coll", "thrRate", "N/s", 0.0f, 100.0f, p.vehicle.collision_thrust_rate_N_s),
     NS_F("coll", "refract", "s", 0.0f, 10.0f, p.collision.refractory_s),
     // Flight state machine.
     NS_F("fsm", "tkoffH", "m", 0.05f, 3.0f, p.fsm.takeoff_height_m),

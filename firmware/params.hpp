@@ -77,6 +77,9 @@ struct VehicleConfig {
     float motor_tau_up_s = 0.05f;
     float motor_tau_down_s = 0.06f;
     std::uint8_t thrust_model_lpf = 1;
+    // Collision detector input: the body-z part of f_e is weighted down by |Ṫ| / this (N/s), up
+    // to fully, because the thrust model's error scales with the thrust rate. 0 = the paper.
+    float collision_thrust_rate_N_s = 0.0f;
     // Mass adaptation: time constant (s) of the learnt ratio of measured to modelled specific
     // force; the loops and f_e use nominal mass / ratio. 0 = the paper (fixed nominal mass).
     float thrust_ratio_time_s = 0.0f;

@@ -299,7 +299,18 @@ void Vehicle::positionStep(float dt_s) {
     if (!paper_like && v.landing_only_when_landing && before != FlightState::Landing) {
         landed = false;
     }
-    const CollisionEvent coll = coll_det_.step(dt_s, f_raw);
+    // While the thrust changes fast, the thrust model's error (a motor a little faster or
+    // slower than modelled) lies along body z and scales with the thrust rate: the nanoswarm
+    // controller trusts that component of f_e less, in proportion, so a manoeuvre is not a bump.
+    Vec3 f_coll = f_raw;
+    const float thrust_rate = (thrust_model_ - thrust_model_prev_) / dt_s;
+    thrust_model_prev_ = thrust_model_;
+    if (!paper_like && v.collision_thrust_rate_N_s > 0.0f) {
+        const float w = clampf(std::fabs(thrust_rate) / v.collision_thrust_rate_N_s, 0.0f, 1.0f);
+        const Vec3 zb = q_bi_ * Vec3::UnitZ();
+        f_coll -= (w * zb.dot(f_raw)) * zb;
+    }
+    const CollisionEvent coll = coll_det_.step(dt_s, f_coll);
 
     FlightInputs in;
     in.position_m = meas_filter_.p();
@@ -317,7 +328,7 @@ void Vehicle::positionStep(float dt_s) {
         pid_.reset();
         force_obs_.reset();  // f̂_e held the ground's support force
         land_det_.reset();
-        coll_det_.reset(f_raw);
+        coll_det_.reset(f_coll);
         torque_obs_.reset();
         prefilter_.reset(q_bi_);
         yaw_d_ = in.yaw_rad;
@@ -422,7 +433,14 @@ void Vehicle::updateMassEstimate(float dt_s, float thrust_N) {
         return;
     }
     const float hover_N = v.mass_kg * kGravity_m_s2;
-    if (fsm_.state() == FlightState::Flying && !failsafe_ && thrust_N > 0.5f * hover_N) {
+    // The specific force along body z is thrust / true mass whatever the vehicle accelerates, so
+    // the ratio can be learnt from lift-off on; only contact (the floor's support, a bump) and
+    // drag disturb it, hence free flight only and a slow filter.
+    const FlightState s = fsm_.state();
+    const bool off_ground =
+        s == FlightState::Flying ||
+        (s == FlightState::TakingOff && meas_filter_.p().z() > fsm_.takeoffOrigin().z() + 0.1f);
+    if (off_ground && !failsafe_ && thrust_N > 0.5f * hover_N) {
         const float ratio = clampf(v.mass_kg * acc_.z() / thrust_N, 0.7f, 1.3f);
         thrust_ratio_ += (1.0f - std::exp(-dt_s / v.thrust_ratio_time_s)) * (ratio - thrust_ratio_);
     }

@@ -159,7 +159,8 @@ private:
     std::array<float, 4> motor_model_{};
     LowPass2 thrust_lpf_;
     float thrust_model_ = 0.0f;
-    Vec3 tau_model_ = Vec3::Zero();  // torque of the modelled motor thrusts
+    float thrust_model_prev_ = 0.0f;  // at the previous position step
+    Vec3 tau_model_ = Vec3::Zero();   // torque of the modelled motor thrusts
 
     // Ground calibration.
     LevelCalibration level_cal_;
