@@ -207,6 +207,7 @@ const ParamDescriptor kParams[] = {
     // Landing detector.
     NS_F("land", "thresh", "N", 0.0f, 1.0f, p.landing.threshold_N),
     NS_F("land", "hold", "s", 0.0f, 5.0f, p.landing.hold_s),
+    NS_F("land", "inputK", "1/s", 0.0f, 100.0f, p.landing.input_gain),
     NS_F("land", "fastK", "1/s", 0.0f, 100.0f, p.vehicle.landing_fast_gain),
     NS_F("land", "probeThr", "1", 0.0f, 1.0f, p.vehicle.landing_probe_thrust),
     NS_F("land", "probeTrig", "N", 0.0f, 1.0f, p.vehicle.landing_probe_trigger_N),
