@@ -139,7 +139,7 @@ std::string metricsJson(const ScenarioMetrics& m, const std::string& world_param
       << ",\"pose_lost_events\":" << m.pose_lost_events
       << ",\"emergency_stops\":" << m.emergency_stops
       << ",\"realtime_factor\":" << num(m.realtime_factor) << ",\"overrides\":" << overrides_json
-      << ",\"world\":" << world_params_json << "}";
+      << (world_params_json.empty() ? "" : ",\"world\":" + world_params_json) << "}";
     return o.str();
 }
 

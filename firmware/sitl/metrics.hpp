@@ -104,7 +104,7 @@ CollisionTally tallyCollisions(const std::vector<BumpWindow>& bumps,
                                const std::vector<CollisionEventRecord>& events, double in_time_s,
                                double count_from_s, double count_to_s);
 
-// One JSON object (single line). world_params_json is spliced in as "world".
+// One JSON object (single line). world_params_json is spliced in as "world" (left out if empty).
 std::string metricsJson(const ScenarioMetrics& m, const std::string& world_params_json,
                         const std::string& overrides_json);
 

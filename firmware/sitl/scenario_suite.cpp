@@ -47,7 +47,8 @@ SuiteResult runSuite(const SuiteOptions& o) {
           "xy offset m | overshoot % | max tilt ° | landing (delay s) | false land | "
           "collisions in 50 ms | delay max s | false coll | recovered | realtime × |\n"
        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    js << '[';
+    std::string world_json;
+    js << "{\"seeds\":" << o.seeds << ",\"runs\":[";
     bool first_json = true;
     for (const std::string& sc : scenarios) {
         for (fw::ControllerKind k : kinds) {
@@ -65,7 +66,10 @@ SuiteResult runSuite(const SuiteOptions& o) {
                 try {
                     const ScenarioResult r = runScenario(so);
                     m = r.metrics;
-                    json = r.json;
+                    json = metricsJson(m, "", "{}");
+                    if (world_json.empty()) {
+                        world_json = worldParamsJson(r.world);
+                    }
                 } catch (const std::runtime_error& e) {
                     // A controller that cannot even take off still gets a row.
                     m.scenario = sc;
@@ -117,7 +121,7 @@ SuiteResult runSuite(const SuiteOptions& o) {
                << fmt("%.0f", rt.mean()) << " |\n";
         }
     }
-    js << ']';
+    js << "],\"world\":" << (world_json.empty() ? "null" : world_json) << '}';
     res.markdown = md.str();
     res.json = js.str();
     return res;

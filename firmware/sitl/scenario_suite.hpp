@@ -1,6 +1,6 @@
 #pragma once
 // `nanoswarm-sim suite`: every scenario for every controller over several seeds, as a markdown
-// table (means over seeds; the paper's published numbers beside them) and one JSON array.
+// table (means over seeds; the paper's published numbers beside them) and one JSON object.
 #include <string>
 #include <vector>
 
@@ -17,7 +17,7 @@ struct SuiteOptions {
 struct SuiteResult {
     std::vector<ScenarioMetrics> runs;
     std::string markdown;
-    std::string json;  // one line: an array of the per-run objects
+    std::string json;  // one line: {"seeds", "runs": [per-run metrics], "world": {...}}
 };
 
 SuiteResult runSuite(const SuiteOptions& options);
