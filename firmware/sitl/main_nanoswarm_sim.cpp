@@ -48,9 +48,12 @@ std::string needValue(const std::vector<std::string>& args, std::size_t& i) {
 }
 
 int run(const std::vector<std::string>& args) {
-    if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-        std::fputs(kUsage, args.empty() ? stderr : stdout);
-        return args.empty() ? 2 : 0;
+    if (args.empty()) {
+        throw UsageError("missing command: scenario, suite or params (see --help)");
+    }
+    if (args[0] == "--help" || args[0] == "-h") {
+        std::fputs(kUsage, stdout);
+        return 0;
     }
     const std::string& cmd = args[0];
     if (cmd == "params") {

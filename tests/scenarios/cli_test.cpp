@@ -72,6 +72,7 @@ TEST(Cli, BadInputExitsWithStatus2AndOneLine) {
     expectUsageError("scenario hover --controller mellinger", "mellinger");
     expectUsageError("suite --seeds 0", "--seeds");
     expectUsageError("fly", "fly");
+    expectUsageError("", "missing command");
 }
 
 TEST(Cli, ScenarioPrintsOneJsonObjectLast) {
