@@ -100,7 +100,7 @@ struct VehicleConfig {
     // fraction of the hover thrust for up to probe_max_s so the support force shows. 0 = off.
     float landing_probe_thrust = 0.0f;
     float landing_probe_trigger_N = 0.05f;
-    float landing_probe_max_s = 0.2f;
+    float landing_probe_max_s = 0.12f;
     // Landing detection only in the Landing state (the paper's detector runs in every state).
     std::uint8_t landing_only_when_landing = 0;
 };

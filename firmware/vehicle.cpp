@@ -394,7 +394,7 @@ void Vehicle::landingProbe(float dt_s, FlightState now) {
     // So on a spike, probe: drop the thrust to a fraction of the hover thrust for a moment. On
     // the ground the support force then jumps to the rest of the weight and the landing detector
     // confirms within its hold time; in the air (a bump from below) nothing supports the
-    // vehicle, f_e stays small, and after probe_max_s it flies on, a few millimetres lower.
+    // vehicle, f_e stays small, and after probe_max_s it flies on, a few centimetres lower.
     const VehicleConfig& v = params_.vehicle;
     probe_cooldown_s_ = std::fmax(0.0f, probe_cooldown_s_ - dt_s);
     if (now != FlightState::Landing || v.landing_probe_thrust <= 0.0f) {

@@ -35,11 +35,12 @@ struct VerticalPlant {
     double z = 0.0, vz = 0.0;
     double thrust = 0.0;
     double support = 0.0;
+    double external = 0.0;  // an extra vertical force (a push from below), N
 
     void step(double dt, const std::array<float, 4>& cmd) {
         const double target = double(cmd[0]) + cmd[1] + cmd[2] + cmd[3];
         thrust += (1.0 - std::exp(-dt / 0.05)) * (target - thrust);
-        double a = thrust / mass - 9.81;
+        double a = (thrust + external) / mass - 9.81;
         support = 0.0;
         if (z <= 0.0 && a <= 0.0) {
             support = mass * 9.81 - thrust;
@@ -59,7 +60,7 @@ struct VerticalPlant {
     }
     ImuSample imu() const {
         ImuSample s;
-        s.accel_m_s2 = Vec3(0.0f, 0.0f, static_cast<float>((thrust + support) / mass));
+        s.accel_m_s2 = Vec3(0.0f, 0.0f, static_cast<float>((thrust + support + external) / mass));
         return s;
     }
     PoseMeasurement pose() const {
@@ -190,4 +191,30 @@ TEST(Vehicle, EveryControllerHovers) {
         EXPECT_EQ(r.vehicle.controller(), k);
         EXPECT_EQ(r.vehicle.telemetry().controller, static_cast<float>(k));
     }
+}
+
+TEST(Vehicle, APushFromBelowWhileLandingIsNotALanding) {
+    Rig r;
+    r.takeoffAndHover();
+    ASSERT_TRUE(r.vehicle.land());
+    r.run(0.5);  // descending, still ~0.4 m up
+    ASSERT_EQ(r.vehicle.state(), FlightState::Landing);
+    ASSERT_GT(r.plant.z, 0.3);
+    const double z_before = r.plant.z;
+    r.plant.external = 0.2;  // 60 ms push from below, like a hand
+    r.run(0.06);
+    r.plant.external = 0.0;
+    double z_min = r.plant.z;
+    for (int i = 0; i < 300; ++i) {
+        r.run(0.001);
+        z_min = std::min(z_min, r.plant.z);
+        ASSERT_EQ(r.vehicle.state(), FlightState::Landing) << "landed in mid-air";
+    }
+    // The landing probe may drop the thrust for a moment; the descent goes on, barely faster.
+    EXPECT_GT(z_min, z_before - 0.4 * 0.36 - 0.06);
+    EXPECT_EQ(r.vehicle.telemetry().ev_land, 0.0f);
+    r.run(3.0);
+    EXPECT_EQ(r.plant.z, 0.0);
+    EXPECT_EQ(r.vehicle.state(), FlightState::Landed) << "and the real touch-down is detected";
+    EXPECT_EQ(r.vehicle.telemetry().ev_land, 1.0f);
 }
