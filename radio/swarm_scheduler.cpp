@@ -1,0 +1,824 @@
+#include "radio/swarm_scheduler.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/crtp/supervisor.hpp"
+#include "radio/emulated_dongle.hpp"
+
+namespace radio {
+namespace {
+
+constexpr uint32_t kSetpointKey = 0x5E7901u;
+using Nanos = std::chrono::nanoseconds;
+constexpr Nanos kNever{std::numeric_limits<Nanos::rep>::max()};
+
+// Every pose of the frame into packets: packed poses two per packet, packed positions four.
+template <class Item, std::size_t N, class Encode>
+void packInto(std::vector<std::pair<Item, std::size_t>>& items, Encode encode,
+              std::vector<std::pair<AirPacket, std::vector<std::size_t>>>& out) {
+    for (std::size_t i = 0; i < items.size(); i += N) {
+        std::array<Item, N> chunk{};
+        std::vector<std::size_t> who;
+        const std::size_t n = std::min(N, items.size() - i);
+        for (std::size_t k = 0; k < n; ++k) {
+            chunk[k] = items[i + k].first;
+            who.push_back(items[i + k].second);
+        }
+        if (const auto p = encode(std::span<const Item>(chunk.data(), n))) {
+            out.emplace_back(AirPacket::fromCrtp(*p), std::move(who));
+        }
+    }
+}
+
+}  // namespace
+
+SwarmScheduler::SwarmScheduler(Dongle& dongle, SwarmSchedulerConfig config)
+    : dongle_(dongle), config_(config) {}
+
+SwarmScheduler::~SwarmScheduler() = default;
+
+SwarmScheduler::VehicleId SwarmScheduler::addVehicle(LinkConfig config,
+                                                     std::optional<uint8_t> mocap_id) {
+    if (!config.radio.ackEnable) {
+        throw std::invalid_argument("swarm scheduler: " + config.uri +
+                                    " is a broadcast link; vehicles need acked links");
+    }
+    config.autoping = true;  // the scheduler decides when to poll
+    config.lostAfterFailures = config_.lostAfterFailures;
+    config.lostAfterSilence = config_.lostAfterSilence;
+    std::lock_guard lock(mutex_);
+    if (broadcastSettings_) {
+        if (config.radio.channel != broadcastSettings_->channel ||
+            config.radio.dataRate != broadcastSettings_->dataRate) {
+            throw std::invalid_argument("swarm scheduler: " + config.uri + " is not on channel " +
+                                        std::to_string(broadcastSettings_->channel) + "/" +
+                                        std::string(toString(broadcastSettings_->dataRate)) +
+                                        " served by this dongle");
+        }
+        // One ARC/ARD/power for everybody keeps unicast<->broadcast switches to address + ack.
+        config.radio.arc = broadcastSettings_->arc;
+        config.radio.ard = broadcastSettings_->ard;
+        config.radio.power = broadcastSettings_->power;
+    } else {
+        RadioSettings b = config.radio;
+        b.address = kBroadcastAddress;
+        b.ackEnable = false;
+        broadcastSettings_ = b;
+    }
+    auto v = std::make_unique<Vehicle>();
+    v->mocapId = mocap_id.value_or(ns::crtp::packedIdFromAddress(config.radio.address));
+    v->link = std::make_unique<Link>(dongle_, std::move(config));
+    const VehicleId id = vehicles_.size();
+    v->link->setStateHandler([this, id](LinkState s, const std::string& reason) {
+        StateHandler h;
+        {
+            std::lock_guard l(mutex_);
+            h = onState_;
+        }
+        if (h) {
+            h(id, s, reason);
+        }
+    });
+    vehicles_.push_back(std::move(v));
+    return id;
+}
+
+SwarmScheduler::VehicleId SwarmScheduler::addVehicle(std::string_view uri,
+                                                     std::optional<uint8_t> mocap_id) {
+    return addVehicle(LinkConfig::fromUri(parseUri(uri)), mocap_id);
+}
+
+std::size_t SwarmScheduler::vehicleCount() const {
+    std::lock_guard lock(mutex_);
+    return vehicles_.size();
+}
+
+std::optional<RadioSettings> SwarmScheduler::radioSettings() const {
+    std::lock_guard lock(mutex_);
+    if (vehicles_.empty()) {
+        return std::nullopt;
+    }
+    return vehicles_.front()->link->config().radio;
+}
+
+std::optional<SwarmScheduler::VehicleId> SwarmScheduler::findByMocapId(uint8_t id) const {
+    std::lock_guard lock(mutex_);
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+        if (vehicles_[i]->mocapId == id) {
+            return i;
+        }
+    }
+    return std::nullopt;
+}
+
+uint8_t SwarmScheduler::mocapId(VehicleId v) const {
+    std::lock_guard lock(mutex_);
+    return vehicles_.at(v)->mocapId;
+}
+
+Link& SwarmScheduler::link(VehicleId v) {
+    std::lock_guard lock(mutex_);
+    return *vehicles_.at(v)->link;
+}
+
+void SwarmScheduler::wake() {
+    {
+        std::lock_guard lock(wakeMutex_);
+        woken_ = true;
+    }
+    wakeCv_.notify_all();
+}
+
+void SwarmScheduler::submitPoses(std::span<const MocapPose> frame) {
+    {
+        std::lock_guard lock(mutex_);
+        ++stats_.poseFrames;
+        stats_.posePacketsSuperseded += poses_.size();
+        poses_.clear();
+        if (dongleGone_ || vehicles_.empty()) {
+            return;
+        }
+        std::vector<std::pair<ns::crtp::PackedPose, std::size_t>> with_q;
+        std::vector<std::pair<ns::crtp::PackedPosition, std::size_t>> without_q;
+        constexpr std::size_t kNobody = std::numeric_limits<std::size_t>::max();
+        for (const MocapPose& m : frame) {
+            std::size_t who = kNobody;
+            for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+                if (vehicles_[i]->mocapId == m.id) {
+                    who = i;
+                    break;
+                }
+            }
+            if (who == kNobody && !config_.forwardAllPoses) {
+                continue;
+            }
+            if (m.hasOrientation && ns::crtp::quatUsable(m.q)) {
+                with_q.emplace_back(ns::crtp::PackedPose{m.id, m.x_m, m.y_m, m.z_m, m.q}, who);
+            } else {
+                without_q.emplace_back(ns::crtp::PackedPosition{m.id, m.x_m, m.y_m, m.z_m}, who);
+            }
+        }
+        // Start each frame at a different body, so that if frames come faster than they can be
+        // sent the same vehicles are not always the ones left out.
+        if (!with_q.empty()) {
+            std::rotate(
+                with_q.begin(),
+                with_q.begin() + static_cast<std::ptrdiff_t>(
+                                     (frameCounter_ * ns::crtp::kMaxPackedPoses) % with_q.size()),
+                with_q.end());
+        }
+        ++frameCounter_;
+        std::vector<std::pair<AirPacket, std::vector<std::size_t>>> packets;
+        packInto<ns::crtp::PackedPose, ns::crtp::kMaxPackedPoses>(
+            with_q, [](auto s) { return ns::crtp::encodePackedPoses(s); }, packets);
+        packInto<ns::crtp::PackedPosition, ns::crtp::kMaxPackedPositions>(
+            without_q, [](auto s) { return ns::crtp::encodePackedPositions(s); }, packets);
+        for (auto& [air, who] : packets) {
+            PosePacket p;
+            p.air = air;
+            for (std::size_t w : who) {
+                if (w != kNobody) {
+                    p.vehicles.push_back(w);
+                }
+            }
+            poses_.push_back(std::move(p));
+        }
+    }
+    wake();
+}
+
+bool SwarmScheduler::submitSetpoint(VehicleId v, const ns::crtp::Packet& setpoint) {
+    if (!setpoint.sizeValid()) {
+        return false;
+    }
+    {
+        std::lock_guard lock(mutex_);
+        Vehicle& veh = *vehicles_.at(v);
+        ++veh.stats.setpointsSubmitted;
+        if (veh.setpoint) {
+            ++veh.stats.setpointsSuperseded;
+        }
+        // Held here, not in the link's queue, so that a request slot for this vehicle really
+        // sends the request instead of the (higher-priority) setpoint.
+        veh.setpoint = setpoint;
+    }
+    wake();
+    return true;
+}
+
+bool SwarmScheduler::sendRequest(VehicleId v, const ns::crtp::Packet& packet, Priority priority) {
+    Link* l;
+    {
+        std::lock_guard lock(mutex_);
+        l = vehicles_.at(v)->link.get();
+    }
+    const bool ok = l->send(packet, priority);
+    wake();
+    return ok;
+}
+
+bool SwarmScheduler::queueBroadcastLocked(std::deque<BroadcastCopy>& q, const ns::crtp::Packet& p,
+                                          unsigned repeats) {
+    if (!p.sizeValid() || repeats == 0 || q.size() >= 256) {
+        return false;
+    }
+    q.push_back(BroadcastCopy{AirPacket::fromCrtp(p), repeats});
+    return true;
+}
+
+bool SwarmScheduler::broadcast(const ns::crtp::Packet& packet, unsigned repeats) {
+    bool ok;
+    {
+        std::lock_guard lock(mutex_);
+        ok = queueBroadcastLocked(commands_, packet,
+                                  repeats == 0 ? config_.commandRepeats : repeats);
+    }
+    wake();
+    return ok;
+}
+
+bool SwarmScheduler::takeoffAll(float height_m, float duration_s, uint8_t group_mask) {
+    ns::crtp::HlTakeoffLand2 m;
+    m.group_mask = group_mask;
+    m.height_m = height_m;
+    m.use_current_yaw = true;
+    m.duration_s = duration_s;
+    return broadcast(ns::crtp::encodeHlTakeoff2(m));
+}
+
+bool SwarmScheduler::landAll(float height_m, float duration_s, uint8_t group_mask) {
+    ns::crtp::HlTakeoffLand2 m;
+    m.group_mask = group_mask;
+    m.height_m = height_m;
+    m.use_current_yaw = true;
+    m.duration_s = duration_s;
+    return broadcast(ns::crtp::encodeHlLand2(m));
+}
+
+bool SwarmScheduler::stopAll(uint8_t group_mask) {
+    return broadcast(ns::crtp::encodeHlStop(ns::crtp::HlGroupMask{group_mask}));
+}
+
+bool SwarmScheduler::goToAll(const ns::crtp::HlGoTo& go_to) {
+    return broadcast(ns::crtp::encodeHlGoTo2(go_to));
+}
+
+void SwarmScheduler::emergencyStopAll() {
+    std::vector<Link*> links;
+    {
+        std::lock_guard lock(mutex_);
+        // Copies of the two kinds alternate (the queue is worked round-robin), so a burst of
+        // interference cannot take out every copy of one kind.
+        queueBroadcastLocked(emergency_, ns::crtp::encodeSupervisorEmergencyStop(),
+                             config_.emergencyRepeats);
+        if (config_.legacyEmergencyStop) {
+            queueBroadcastLocked(emergency_, ns::crtp::encodeLocEmergencyStop(),
+                                 config_.emergencyRepeats);
+        }
+        for (auto& v : vehicles_) {
+            v->urgent = true;
+            links.push_back(v->link.get());
+        }
+    }
+    for (Link* l : links) {
+        l->send(ns::crtp::encodeSupervisorEmergencyStop(), Priority::Emergency);
+    }
+    wake();
+}
+
+void SwarmScheduler::emergencyStop(VehicleId v) {
+    Link* l;
+    {
+        std::lock_guard lock(mutex_);
+        Vehicle& veh = *vehicles_.at(v);
+        veh.urgent = true;
+        veh.nextAttempt = Nanos{0};  // an e-stop skips the backoff
+        l = veh.link.get();
+    }
+    l->send(ns::crtp::encodeSupervisorEmergencyStop(), Priority::Emergency);
+    wake();
+}
+
+bool SwarmScheduler::eligibleLocked(const Vehicle& v, Nanos now) const {
+    return now >= v.nextAttempt;
+}
+
+std::optional<SwarmScheduler::VehicleId> SwarmScheduler::roundRobinLocked(
+    std::size_t& cursor, Nanos now, const std::function<bool(const Vehicle&)>& want) {
+    const std::size_t n = vehicles_.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = (cursor + k) % n;
+        const Vehicle& v = *vehicles_[i];
+        if (eligibleLocked(v, now) && want(v)) {
+            cursor = (i + 1) % n;
+            return i;
+        }
+    }
+    return std::nullopt;
+}
+
+SwarmScheduler::Action SwarmScheduler::decideLocked(Nanos now, Nanos& next_due) {
+    Action a;
+    next_due = kNever;
+    if (vehicles_.empty() || !broadcastSettings_) {
+        return a;
+    }
+    if (!emergency_.empty()) {
+        a.kind = Action::Kind::Emergency;
+        BroadcastCopy c = emergency_.front();
+        emergency_.pop_front();
+        a.first = c.air;
+        if (--c.remaining > 0) {
+            emergency_.push_back(c);
+        }
+        return a;
+    }
+    auto unicast = [&](VehicleId i, Slot s) {
+        a.kind = Action::Kind::Unicast;
+        a.vehicle = i;
+        a.slot = s;
+        return a;
+    };
+    std::size_t urgent_cursor = 0;
+    if (auto i = roundRobinLocked(urgent_cursor, now, [](const Vehicle& v) { return v.urgent; })) {
+        return unicast(*i, Slot::Urgent);
+    }
+    if (!poses_.empty()) {
+        a.kind = Action::Kind::Poses;
+        PosePacket p = std::move(poses_.front());
+        poses_.pop_front();
+        a.first = p.air;
+        a.poseVehicles = std::move(p.vehicles);
+        // Two equal-size packets share one USB transfer on dongles with double broadcast.
+        if (!poses_.empty() && poses_.front().air.size == a.first.size &&
+            a.first.size > kMaxAirPayload / 2) {
+            a.second = poses_.front().air;
+            a.poseVehicles.insert(a.poseVehicles.end(), poses_.front().vehicles.begin(),
+                                  poses_.front().vehicles.end());
+            poses_.pop_front();
+        }
+        return a;
+    }
+    if (!commands_.empty()) {
+        if (now >= nextCommandAt_) {
+            a.kind = Action::Kind::Command;
+            BroadcastCopy c = commands_.front();
+            commands_.pop_front();
+            a.first = c.air;
+            if (--c.remaining > 0) {
+                commands_.push_back(c);
+            }
+            nextCommandAt_ = now + config_.repeatSpacing;
+            return a;
+        }
+        next_due = std::min(next_due, nextCommandAt_);
+    }
+    auto has_request = [](const Vehicle& v) { return v.link->hasPending(); };
+    const bool share_due =
+        config_.requestShareEvery != 0 && setpointRun_ >= config_.requestShareEvery;
+    if (share_due) {
+        if (auto i = roundRobinLocked(requestCursor_, now,
+                                      [&](const Vehicle& v) { return has_request(v); })) {
+            setpointRun_ = 0;
+            return unicast(*i, Slot::Request);
+        }
+    }
+    if (auto i = roundRobinLocked(setpointCursor_, now,
+                                  [](const Vehicle& v) { return v.setpoint.has_value(); })) {
+        ++setpointRun_;
+        return unicast(*i, Slot::Setpoint);
+    }
+    setpointRun_ = 0;
+    if (auto i = roundRobinLocked(requestCursor_, now, has_request)) {
+        return unicast(*i, Slot::Request);
+    }
+    if (auto i = roundRobinLocked(drainCursor_, now, [](const Vehicle& v) { return v.drain; })) {
+        return unicast(*i, Slot::Drain);
+    }
+    // Periodic polls: the vehicle waiting longest first.
+    std::optional<VehicleId> oldest;
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+        const Vehicle& v = *vehicles_[i];
+        const Nanos due = std::max(v.lastTransfer + config_.pollInterval, v.nextAttempt);
+        if (due > now) {
+            next_due = std::min(next_due, due);
+            continue;
+        }
+        if (!oldest || v.lastTransfer < vehicles_[*oldest]->lastTransfer) {
+            oldest = i;
+        }
+    }
+    if (oldest) {
+        return unicast(*oldest, Slot::Poll);
+    }
+    // Vehicles in backoff with something to send.
+    for (const auto& v : vehicles_) {
+        if (!eligibleLocked(*v, now) && (v->setpoint || v->urgent || v->drain)) {
+            next_due = std::min(next_due, v->nextAttempt);
+        }
+    }
+    return a;
+}
+
+SwarmScheduler::StepResult SwarmScheduler::step() {
+    StepResult result;
+    const Nanos now = dongle_.now();
+    Action a;
+    {
+        std::lock_guard lock(mutex_);
+        ++stats_.steps;
+        if (dongleGone_) {
+            if (now < nextDongleProbe_) {
+                ++stats_.idleSteps;
+                result.nextDue = nextDongleProbe_;
+                return result;
+            }
+            nextDongleProbe_ = now + config_.dongleRetryInterval;
+        }
+    }
+    if (dongleLost()) {
+        if (!dongle_.present()) {
+            result.nextDue = now + config_.dongleRetryInterval;
+            return result;
+        }
+        // Back: the links are Lost and redo their handshake on their next transfer.
+        std::lock_guard lock(mutex_);
+        dongleGone_ = false;
+        for (auto& v : vehicles_) {
+            v->failures = 0;
+            v->nextAttempt = Nanos{0};
+            v->backoff = Nanos{0};
+        }
+    }
+    {
+        std::lock_guard lock(mutex_);
+        a = decideLocked(now, result.nextDue);
+        if (a.kind == Action::Kind::None) {
+            ++stats_.idleSteps;
+            return result;
+        }
+    }
+    result.worked = true;
+    if (a.kind == Action::Kind::Unicast) {
+        performUnicast(a, now);
+    } else {
+        performBroadcast(a);
+    }
+    return result;
+}
+
+void SwarmScheduler::performBroadcast(const Action& a) {
+    RadioSettings s;
+    {
+        std::lock_guard lock(mutex_);
+        s = *broadcastSettings_;
+    }
+    const DongleError e =
+        a.second ? dongle_.broadcastPair(s, a.first, *a.second) : dongle_.broadcast(s, a.first);
+    if (e == DongleError::Disconnected) {
+        dongleGone();
+        return;
+    }
+    const DongleInfo info = dongle_.info();
+    std::lock_guard lock(mutex_);
+    const unsigned packets = a.second ? 2 : 1;
+    stats_.broadcastUsbTransfers +=
+        a.second && !(info.doubleBroadcast && !info.inlineSettings) ? 2 : 1;
+    if (e != DongleError::None) {
+        ++stats_.dongleErrors;
+        return;
+    }
+    stats_.broadcastPackets += packets;
+    switch (a.kind) {
+        case Action::Kind::Emergency:
+            ++stats_.emergencyCopies;
+            break;
+        case Action::Kind::Command:
+            ++stats_.commandCopies;
+            break;
+        case Action::Kind::Poses:
+            stats_.posePacketsSent += packets;
+            for (VehicleId v : a.poseVehicles) {
+                if (v < vehicles_.size()) {
+                    ++vehicles_[v]->stats.posesBroadcast;
+                }
+            }
+            break;
+        default:
+            break;
+    }
+}
+
+void SwarmScheduler::performUnicast(const Action& a, Nanos now) {
+    Link* link;
+    {
+        std::lock_guard lock(mutex_);
+        Vehicle& v = *vehicles_[a.vehicle];
+        link = v.link.get();
+        if (a.slot == Slot::Setpoint && v.setpoint) {
+            // Replaces an older setpoint still queued after a failed transfer. If that transfer
+            // failed with Safelink the link resends the old one first (it must, unchanged).
+            link->sendLatest(*v.setpoint, kSetpointKey, Priority::High);
+            v.setpoint.reset();
+        }
+    }
+    const Link::TransferReport r = link->transferOnce(true);
+    if (r.error == DongleError::Disconnected) {
+        dongleGone();
+        return;
+    }
+    std::lock_guard lock(mutex_);
+    ++stats_.unicastTransfers;
+    Vehicle& v = *vehicles_[a.vehicle];
+    v.lastTransfer = now;
+    if (r.error != DongleError::None) {
+        ++stats_.dongleErrors;
+    }
+    if (r.poll) {
+        ++v.stats.polls;
+    } else if (a.slot == Slot::Request) {
+        ++v.stats.requestTransfers;
+    }
+    if (r.acked) {
+        v.failures = 0;
+        v.backoff = Nanos{0};
+        v.nextAttempt = Nanos{0};
+        if (r.delivered) {
+            if (a.slot == Slot::Setpoint) {
+                ++v.stats.setpointsSent;
+            } else if (a.slot == Slot::Urgent) {
+                v.urgent = false;
+            }
+        }
+        // An ack that carried data suggests more is queued on the vehicle.
+        v.drain = r.downlinkData;
+        return;
+    }
+    ++v.stats.failedTransfers;
+    if (++v.failures >= config_.failuresBeforeBackoff) {
+        v.backoff = v.backoff.count() == 0 ? config_.backoffMin
+                                           : std::min(config_.backoffMax, v.backoff * 2);
+        v.nextAttempt = now + v.backoff;
+        ++v.stats.backoffs;
+    }
+}
+
+void SwarmScheduler::dongleGone() {
+    std::vector<Link*> links;
+    {
+        std::lock_guard lock(mutex_);
+        if (!dongleGone_) {
+            ++stats_.dongleLosses;
+        }
+        dongleGone_ = true;
+        nextDongleProbe_ = dongle_.now() + config_.dongleRetryInterval;
+        stats_.posePacketsSuperseded += poses_.size();
+        poses_.clear();
+        for (auto& v : vehicles_) {
+            links.push_back(v->link.get());
+        }
+    }
+    // Each link learns it itself (its transfer fails at once with Disconnected), so its own
+    // state, reason and handler agree with ours.
+    for (Link* l : links) {
+        if (l->state() != LinkState::Lost) {
+            l->transferOnce(true);
+        }
+    }
+}
+
+void SwarmScheduler::runUntil(Nanos t) {
+    while (dongle_.now() < t) {
+        const StepResult r = step();
+        if (!r.worked) {
+            idleUntil(std::min(r.nextDue, t));
+        }
+    }
+}
+
+void SwarmScheduler::idleUntil(Nanos t) {
+    if (auto* emu = dynamic_cast<EmulatedDongle*>(&dongle_);
+        emu != nullptr && !emu->config().realTime) {
+        emu->advanceTo(t);
+        return;
+    }
+    const Nanos wait = t - dongle_.now();
+    if (wait <= Nanos{0}) {
+        return;
+    }
+    std::unique_lock lock(wakeMutex_);
+    wakeCv_.wait_for(lock, std::min<Nanos>(wait, std::chrono::milliseconds(50)),
+                     [this] { return woken_; });
+    woken_ = false;
+}
+
+LinkState SwarmScheduler::state(VehicleId v) const {
+    std::lock_guard lock(mutex_);
+    if (dongleGone_) {
+        return LinkState::Lost;
+    }
+    return vehicles_.at(v)->link->state();
+}
+
+bool SwarmScheduler::dongleLost() const {
+    std::lock_guard lock(mutex_);
+    return dongleGone_;
+}
+
+SwarmVehicleStats SwarmScheduler::vehicleStats(VehicleId v) const {
+    std::lock_guard lock(mutex_);
+    const Vehicle& veh = *vehicles_.at(v);
+    SwarmVehicleStats s = veh.stats;
+    s.link = veh.link->stats();
+    s.state = dongleGone_ ? LinkState::Lost : veh.link->state();
+    return s;
+}
+
+SwarmSchedulerStats SwarmScheduler::stats() const {
+    std::lock_guard lock(mutex_);
+    return stats_;
+}
+
+void SwarmScheduler::setStateHandler(StateHandler handler) {
+    std::lock_guard lock(mutex_);
+    onState_ = std::move(handler);
+}
+
+// --- SwarmRadio ---
+
+SwarmRadio::SwarmRadio(std::vector<std::shared_ptr<Dongle>> dongles, SwarmSchedulerConfig config)
+    : config_(config) {
+    for (auto& d : dongles) {
+        if (!d) {
+            throw std::invalid_argument("SwarmRadio: null dongle");
+        }
+        lanes_.push_back(Lane{std::move(d), nullptr, {}});
+    }
+}
+
+SwarmRadio::~SwarmRadio() {
+    stop();
+}
+
+SwarmScheduler& SwarmRadio::laneFor(const RadioSettings& s, std::size_t& index) {
+    for (std::size_t i = 0; i < lanes_.size(); ++i) {
+        if (lanes_[i].scheduler) {
+            const auto r = lanes_[i].scheduler->radioSettings();
+            if (r && r->channel == s.channel && r->dataRate == s.dataRate) {
+                index = i;
+                return *lanes_[i].scheduler;
+            }
+        }
+    }
+    for (std::size_t i = 0; i < lanes_.size(); ++i) {
+        if (!lanes_[i].scheduler || lanes_[i].scheduler->vehicleCount() == 0) {
+            if (!lanes_[i].scheduler) {
+                lanes_[i].scheduler = std::make_unique<SwarmScheduler>(*lanes_[i].dongle, config_);
+            }
+            index = i;
+            return *lanes_[i].scheduler;
+        }
+    }
+    throw std::runtime_error("SwarmRadio: channel " + std::to_string(s.channel) + "/" +
+                             std::string(toString(s.dataRate)) + " needs a dongle; all " +
+                             std::to_string(lanes_.size()) + " serve other channels");
+}
+
+SwarmRadio::VehicleRef SwarmRadio::addVehicle(LinkConfig config, std::optional<uint8_t> mocap_id) {
+    std::lock_guard lock(mutex_);
+    if (running_) {
+        throw std::logic_error("SwarmRadio: add vehicles before start()");
+    }
+    std::size_t lane = 0;
+    SwarmScheduler& s = laneFor(config.radio, lane);
+    return VehicleRef{lane, s.addVehicle(std::move(config), mocap_id)};
+}
+
+SwarmRadio::VehicleRef SwarmRadio::addVehicle(std::string_view uri,
+                                              std::optional<uint8_t> mocap_id) {
+    return addVehicle(LinkConfig::fromUri(parseUri(uri)), mocap_id);
+}
+
+std::size_t SwarmRadio::schedulerCount() const {
+    std::lock_guard lock(mutex_);
+    return lanes_.size();
+}
+
+SwarmScheduler& SwarmRadio::scheduler(std::size_t i) {
+    std::lock_guard lock(mutex_);
+    Lane& l = lanes_.at(i);
+    if (!l.scheduler) {
+        l.scheduler = std::make_unique<SwarmScheduler>(*l.dongle, config_);
+    }
+    return *l.scheduler;
+}
+
+Link& SwarmRadio::link(const VehicleRef& v) {
+    return scheduler(v.scheduler).link(v.id);
+}
+
+void SwarmRadio::submitPoses(std::span<const MocapPose> frame) {
+    std::lock_guard lock(mutex_);
+    for (auto& l : lanes_) {
+        if (l.scheduler) {
+            l.scheduler->submitPoses(frame);
+        }
+    }
+}
+
+bool SwarmRadio::submitSetpoint(const VehicleRef& v, const ns::crtp::Packet& setpoint) {
+    return scheduler(v.scheduler).submitSetpoint(v.id, setpoint);
+}
+
+void SwarmRadio::takeoffAll(float height_m, float duration_s, uint8_t group_mask) {
+    std::lock_guard lock(mutex_);
+    for (auto& l : lanes_) {
+        if (l.scheduler) {
+            l.scheduler->takeoffAll(height_m, duration_s, group_mask);
+        }
+    }
+}
+
+void SwarmRadio::landAll(float height_m, float duration_s, uint8_t group_mask) {
+    std::lock_guard lock(mutex_);
+    for (auto& l : lanes_) {
+        if (l.scheduler) {
+            l.scheduler->landAll(height_m, duration_s, group_mask);
+        }
+    }
+}
+
+void SwarmRadio::emergencyStopAll() {
+    std::lock_guard lock(mutex_);
+    for (auto& l : lanes_) {
+        if (l.scheduler) {
+            l.scheduler->emergencyStopAll();
+        }
+    }
+}
+
+LinkState SwarmRadio::state(const VehicleRef& v) const {
+    std::lock_guard lock(mutex_);
+    return lanes_.at(v.scheduler).scheduler->state(v.id);
+}
+
+void SwarmRadio::start() {
+    std::lock_guard lock(mutex_);
+    if (running_) {
+        return;
+    }
+    running_ = true;
+    for (auto& l : lanes_) {
+        if (!l.scheduler) {
+            continue;
+        }
+        SwarmScheduler* s = l.scheduler.get();
+        l.worker = std::thread([this, s] {
+            while (running_) {
+                const auto r = s->step();
+                if (!r.worked) {
+                    const auto now = s->now();
+                    s->idleUntil(std::min(r.nextDue, now + std::chrono::milliseconds(5)));
+                }
+            }
+        });
+    }
+}
+
+void SwarmRadio::stop() {
+    std::vector<std::thread> workers;
+    {
+        std::lock_guard lock(mutex_);
+        running_ = false;
+        for (auto& l : lanes_) {
+            if (l.worker.joinable()) {
+                workers.push_back(std::move(l.worker));
+            }
+        }
+    }
+    for (auto& w : workers) {
+        w.join();
+    }
+}
+
+bool SwarmRadio::running() const {
+    return running_;
+}
+
+void SwarmRadio::runUntil(std::chrono::nanoseconds t) {
+    std::vector<SwarmScheduler*> schedulers;
+    {
+        std::lock_guard lock(mutex_);
+        for (auto& l : lanes_) {
+            if (l.scheduler) {
+                schedulers.push_back(l.scheduler.get());
+            }
+        }
+    }
+    for (SwarmScheduler* s : schedulers) {
+        s->runUntil(t);
+    }
+}
+
+}  // namespace radio

@@ -1,0 +1,276 @@
+#pragma once
+// One Crazyradio serving every vehicle on its channel, the way Crazyswarm drives a swarm
+// (crtp.md §10), with standard CRTP messages only:
+//   * motion-capture poses go out once per mocap frame as packed-pose broadcasts (port 6 ch 1
+//     type 9, two vehicles per packet; vehicles without orientation as packed positions, four per
+//     packet), paired into one USB transfer where the dongle can;
+//   * setpoints (latest wins) and requests (param/log/...) go unicast over each vehicle's Link;
+//   * telemetry comes back in the ack payloads of that traffic, plus polls where a vehicle had
+//     nothing else to receive;
+//   * high-level / safety broadcasts (takeoff, land, stop, e-stop) are repeated for reliability.
+// Order of service: e-stop broadcasts, unicast e-stops, this frame's poses, broadcast commands
+// (spaced copies), setpoints (round-robin), requests (round-robin, with a guaranteed share),
+// drain polls after an ack brought data, then periodic polls (oldest first).
+//
+// Broadcasts use the vehicles' ARC/ARD/power so that switching between broadcast and unicast
+// changes only address and ack mode (a Crazyradio 2.0 in inline mode then needs no control
+// transfer at all). A vehicle whose transfers fail is tried less and less often (exponential
+// backoff up to backoffMax), so a dead vehicle cannot stall the others; when the dongle itself
+// reports Disconnected every vehicle is Lost at once and the dongle is re-probed periodically.
+//
+// No thread of its own: call step() / runUntil() from one thread (SwarmRadio does that, one
+// thread per dongle). Inputs (poses, setpoints, commands) and queries are thread-safe.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#include "core/crtp/hl_commander.hpp"
+#include "core/crtp/localization.hpp"
+#include "radio/dongle.hpp"
+#include "radio/link.hpp"
+
+namespace radio {
+
+struct MocapPose {
+    uint8_t id = 0;  // low byte of the vehicle's radio address (the firmware's packed id)
+    float x_m = 0.0f, y_m = 0.0f, z_m = 0.0f;
+    ns::crtp::WireQuat q;
+    bool hasOrientation = true;  // false: goes out as a packed position
+};
+
+struct SwarmSchedulerConfig {
+    unsigned commandRepeats = 5;    // takeoff/land/stop/go-to broadcasts
+    unsigned emergencyRepeats = 5;  // per e-stop packet kind (supervisor and legacy)
+    std::chrono::nanoseconds repeatSpacing{std::chrono::milliseconds(1)};
+    bool legacyEmergencyStop = true;  // also port 6 type 3 (crazyflie_cpp, firmware < proto 12)
+    // A vehicle without other traffic is polled this often, so its telemetry drains.
+    std::chrono::nanoseconds pollInterval{std::chrono::milliseconds(10)};
+    // Under setpoint load every n-th unicast goes to a waiting request (0 = strict priority).
+    unsigned requestShareEvery = 8;
+    unsigned failuresBeforeBackoff = 2;
+    std::chrono::nanoseconds backoffMin{std::chrono::milliseconds(10)};
+    std::chrono::nanoseconds backoffMax{std::chrono::milliseconds(100)};
+    // Link-lost rules applied to every vehicle's Link.
+    unsigned lostAfterFailures = 10;
+    std::chrono::nanoseconds lostAfterSilence{std::chrono::milliseconds(500)};
+    std::chrono::nanoseconds dongleRetryInterval{std::chrono::milliseconds(100)};
+    // Also broadcast poses of bodies that are not this scheduler's vehicles (peer positions).
+    bool forwardAllPoses = false;
+};
+
+struct SwarmVehicleStats {
+    LinkState state = LinkState::Disconnected;
+    LinkStats link;
+    uint64_t setpointsSubmitted = 0;
+    uint64_t setpointsSent = 0;        // transfers in the setpoint slot that got through
+    uint64_t setpointsSuperseded = 0;  // replaced by a newer one before going out
+    uint64_t requestTransfers = 0;
+    uint64_t polls = 0;
+    uint64_t failedTransfers = 0;
+    uint64_t backoffs = 0;
+    uint64_t posesBroadcast = 0;  // pose packets that carried this vehicle
+};
+
+struct SwarmSchedulerStats {
+    uint64_t steps = 0;
+    uint64_t idleSteps = 0;
+    uint64_t unicastTransfers = 0;
+    uint64_t broadcastUsbTransfers = 0;
+    uint64_t broadcastPackets = 0;  // air packets
+    uint64_t poseFrames = 0;
+    uint64_t posePacketsSent = 0;
+    uint64_t posePacketsSuperseded = 0;  // a new frame arrived before they went out
+    uint64_t commandCopies = 0;
+    uint64_t emergencyCopies = 0;
+    uint64_t dongleErrors = 0;
+    uint64_t dongleLosses = 0;
+};
+
+class SwarmScheduler {
+public:
+    using VehicleId = std::size_t;
+    using Nanos = std::chrono::nanoseconds;
+    using StateHandler = std::function<void(VehicleId, LinkState, const std::string& reason)>;
+
+    explicit SwarmScheduler(Dongle& dongle, SwarmSchedulerConfig config = {});
+    ~SwarmScheduler();
+    SwarmScheduler(const SwarmScheduler&) = delete;
+    SwarmScheduler& operator=(const SwarmScheduler&) = delete;
+
+    // Every vehicle must be on the first one's channel and data rate (what one broadcast
+    // reaches); throws std::invalid_argument otherwise, or for a broadcast/ack-less config.
+    // The mocap id defaults to the low address byte.
+    VehicleId addVehicle(LinkConfig config, std::optional<uint8_t> mocap_id = std::nullopt);
+    VehicleId addVehicle(std::string_view uri, std::optional<uint8_t> mocap_id = std::nullopt);
+    std::size_t vehicleCount() const;
+    std::optional<RadioSettings> radioSettings() const;  // of the first vehicle
+    std::optional<VehicleId> findByMocapId(uint8_t id) const;
+    uint8_t mocapId(VehicleId v) const;
+    // The vehicle's connection for param/log/console clients (stable for the scheduler's life).
+    Link& link(VehicleId v);
+    Dongle& dongle() { return dongle_; }
+
+    // One mocap frame; unsent packets of the previous frame are dropped.
+    void submitPoses(std::span<const MocapPose> frame);
+    // The newest setpoint for a vehicle (a generic/legacy commander packet).
+    bool submitSetpoint(VehicleId v, const ns::crtp::Packet& setpoint);
+    bool sendRequest(VehicleId v, const ns::crtp::Packet& packet,
+                     Priority priority = Priority::Normal);
+    // A broadcast to every vehicle on the channel, repeated (0 = commandRepeats).
+    bool broadcast(const ns::crtp::Packet& packet, unsigned repeats = 0);
+    // High-level commander for a group (mask 0 = everyone), TAKEOFF_2 / LAND_2 / STOP / GO_TO_2.
+    bool takeoffAll(float height_m, float duration_s, uint8_t group_mask = 0);
+    bool landAll(float height_m, float duration_s, uint8_t group_mask = 0);
+    bool stopAll(uint8_t group_mask = 0);
+    bool goToAll(const ns::crtp::HlGoTo& go_to);
+    // E-stop every vehicle: repeated broadcasts (supervisor + legacy) and a unicast e-stop to
+    // each, ahead of any other traffic.
+    void emergencyStopAll();
+    void emergencyStop(VehicleId v);
+
+    struct StepResult {
+        bool worked = false;                                    // a transfer was made
+        Nanos nextDue{std::numeric_limits<Nanos::rep>::max()};  // when idle: next timed work
+    };
+    // At most one scheduling decision (one USB transfer, or a pair of broadcasts).
+    StepResult step();
+    // Steps until the dongle clock reaches `t`. Idle time passes by advancing an emulated
+    // dongle's virtual clock, or by waiting on the wall clock (woken by new input).
+    void runUntil(Nanos t);
+    // Idle helper: advance/wait until `t` or new input.
+    void idleUntil(Nanos t);
+    Nanos now() const { return dongle_.now(); }
+
+    LinkState state(VehicleId v) const;  // Lost for every vehicle while the dongle is gone
+    bool dongleLost() const;
+    SwarmVehicleStats vehicleStats(VehicleId v) const;
+    SwarmSchedulerStats stats() const;
+    void setStateHandler(StateHandler handler);
+
+private:
+    enum class Slot : uint8_t { Urgent, Setpoint, Request, Drain, Poll };
+    struct Vehicle {
+        std::unique_ptr<Link> link;
+        uint8_t mocapId = 0;
+        std::optional<ns::crtp::Packet> setpoint;  // newest, not yet handed to the link
+        bool urgent = false;
+        bool drain = false;
+        unsigned failures = 0;
+        Nanos backoff{0};
+        Nanos nextAttempt{0};
+        Nanos lastTransfer{std::numeric_limits<Nanos::rep>::min() / 2};
+        SwarmVehicleStats stats;
+    };
+    struct BroadcastCopy {
+        AirPacket air;
+        unsigned remaining = 1;
+    };
+    struct PosePacket {
+        AirPacket air;
+        std::vector<VehicleId> vehicles;
+    };
+    struct Action {
+        enum class Kind : uint8_t { None, Emergency, Poses, Command, Unicast } kind = Kind::None;
+        VehicleId vehicle = 0;
+        Slot slot = Slot::Poll;
+        AirPacket first;
+        std::optional<AirPacket> second;
+        std::vector<VehicleId> poseVehicles;
+    };
+
+    Action decideLocked(Nanos now, Nanos& next_due);
+    bool eligibleLocked(const Vehicle& v, Nanos now) const;
+    std::optional<VehicleId> roundRobinLocked(std::size_t& cursor, Nanos now,
+                                              const std::function<bool(const Vehicle&)>& want);
+    void performUnicast(const Action& a, Nanos now);
+    void performBroadcast(const Action& a);
+    void dongleGone();
+    bool queueBroadcastLocked(std::deque<BroadcastCopy>& q, const ns::crtp::Packet& p,
+                              unsigned repeats);
+    void wake();
+
+    Dongle& dongle_;
+    const SwarmSchedulerConfig config_;
+
+    mutable std::mutex mutex_;
+    std::vector<std::unique_ptr<Vehicle>> vehicles_;
+    std::optional<RadioSettings> broadcastSettings_;
+    std::deque<BroadcastCopy> emergency_;
+    std::deque<BroadcastCopy> commands_;
+    Nanos nextCommandAt_{0};
+    std::deque<PosePacket> poses_;
+    uint64_t frameCounter_ = 0;
+    std::size_t setpointCursor_ = 0;
+    std::size_t requestCursor_ = 0;
+    std::size_t drainCursor_ = 0;
+    unsigned setpointRun_ = 0;
+    bool dongleGone_ = false;
+    Nanos nextDongleProbe_{0};
+    SwarmSchedulerStats stats_;
+    StateHandler onState_;
+
+    std::mutex wakeMutex_;
+    std::condition_variable wakeCv_;
+    bool woken_ = false;
+};
+
+// Several dongles splitting a swarm by channel: each dongle serves one channel, a vehicle goes to
+// the scheduler of its URI's channel (a free dongle takes a new channel). start() runs one worker
+// thread per dongle; without start(), runUntil() pumps them from the caller (virtual time).
+class SwarmRadio {
+public:
+    struct VehicleRef {
+        std::size_t scheduler = 0;
+        SwarmScheduler::VehicleId id = 0;
+    };
+
+    explicit SwarmRadio(std::vector<std::shared_ptr<Dongle>> dongles,
+                        SwarmSchedulerConfig config = {});
+    ~SwarmRadio();
+    SwarmRadio(const SwarmRadio&) = delete;
+    SwarmRadio& operator=(const SwarmRadio&) = delete;
+
+    // Throws std::runtime_error when the channel needs a dongle and none is free.
+    VehicleRef addVehicle(LinkConfig config, std::optional<uint8_t> mocap_id = std::nullopt);
+    VehicleRef addVehicle(std::string_view uri, std::optional<uint8_t> mocap_id = std::nullopt);
+    std::size_t schedulerCount() const;
+    SwarmScheduler& scheduler(std::size_t i);
+    Link& link(const VehicleRef& v);
+
+    void submitPoses(std::span<const MocapPose> frame);
+    bool submitSetpoint(const VehicleRef& v, const ns::crtp::Packet& setpoint);
+    void takeoffAll(float height_m, float duration_s, uint8_t group_mask = 0);
+    void landAll(float height_m, float duration_s, uint8_t group_mask = 0);
+    void emergencyStopAll();
+    LinkState state(const VehicleRef& v) const;
+
+    void start();
+    void stop();
+    bool running() const;
+    void runUntil(std::chrono::nanoseconds t);
+
+private:
+    struct Lane {
+        std::shared_ptr<Dongle> dongle;
+        std::unique_ptr<SwarmScheduler> scheduler;  // null until a channel is assigned
+        std::thread worker;
+    };
+    SwarmScheduler& laneFor(const RadioSettings& s, std::size_t& index);
+
+    SwarmSchedulerConfig config_;
+    mutable std::mutex mutex_;
+    std::vector<Lane> lanes_;
+    std::atomic<bool> running_{false};
+};
+
+}  // namespace radio
