@@ -23,6 +23,16 @@ add_subdirectory(core)
 add_subdirectory(firmware)
 add_subdirectory(radio)
 
+# The ground-station engine needs Qt 6 Core (and yaml-cpp); without Qt the rest still builds.
+find_package(Qt6 6.4 COMPONENTS Core)
+if(Qt6Core_FOUND)
+    add_subdirectory(app)
+else()
+    message(WARNING "nanoswarm: Qt 6.4+ Core not found, so app/ (the ground station, ns_station) "
+                    "and test_station are not built. Install qt6-base-dev and libyaml-cpp-dev "
+                    "(scripts/install-deps.sh).")
+endif()
+
 if(NANOSWARM_BUILD_TESTS)
     enable_testing()
     find_package(GTest REQUIRED)

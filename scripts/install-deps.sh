@@ -7,6 +7,8 @@ packages=(
     build-essential cmake ninja-build pkg-config
     libeigen3-dev libusb-1.0-0-dev
     libgtest-dev libgmock-dev libbenchmark-dev
+    # Ground station engine (app/station): Qt 6 Core and the swarm file parser.
+    qt6-base-dev libyaml-cpp-dev
 )
 
 missing=()

@@ -1,0 +1,150 @@
+#include "app/station/mocap_source.hpp"
+
+#include <chrono>
+
+namespace station {
+
+const RigidBodyPose* MocapFrame::find(int32_t id) const {
+    for (const RigidBodyPose& b : bodies) {
+        if (b.id == id) {
+            return &b;
+        }
+    }
+    return nullptr;
+}
+
+void MocapSource::setFrameHandler(FrameHandler handler) {
+    std::lock_guard lock(mutex_);
+    handler_ = std::move(handler);
+}
+
+MocapStats MocapSource::stats() const {
+    std::lock_guard lock(mutex_);
+    MocapStats s = stats_;
+    if (last_) {
+        s.lastFrameAge = SteadyClock::now() - *last_;
+    }
+    return s;
+}
+
+void MocapSource::deliver(const MocapFrame& frame) {
+    FrameHandler handler;
+    {
+        std::lock_guard lock(mutex_);
+        ++stats_.frames;
+        if (lastNumber_ && frame.frameNumber > *lastNumber_ + 1) {
+            stats_.dropped += frame.frameNumber - *lastNumber_ - 1;
+        }
+        lastNumber_ = frame.frameNumber;
+        if (last_) {
+            const double dt = std::chrono::duration<double>(frame.received - *last_).count();
+            if (dt > 0.0) {
+                // Running mean over ~20 frames: steady enough to display, quick to follow a
+                // change of the capture rate.
+                const double inst = 1.0 / dt;
+                stats_.rate_hz =
+                    stats_.rate_hz <= 0.0 ? inst : stats_.rate_hz + (inst - stats_.rate_hz) / 20.0;
+            }
+        }
+        last_ = frame.received;
+        handler = handler_;
+    }
+    if (handler) {
+        handler(frame);
+    }
+}
+
+void MocapSource::countMalformed(const std::string& why) {
+    std::lock_guard lock(mutex_);
+    ++stats_.malformed;
+    stats_.lastError = why;
+}
+
+void MocapSource::countIgnored() {
+    std::lock_guard lock(mutex_);
+    ++stats_.ignored;
+}
+
+void MocapSource::setError(const std::string& why) {
+    std::lock_guard lock(mutex_);
+    stats_.lastError = why;
+}
+
+// --- MocapTracker -------------------------------------------------------------------------------
+
+MocapTracker::MocapTracker(SteadyClock::duration lost_after) : lostAfter_(lost_after) {}
+
+void MocapTracker::update(const MocapFrame& frame) {
+    std::lock_guard lock(mutex_);
+    for (const RigidBodyPose& p : frame.bodies) {
+        Body& b = bodies_[p.id];
+        if (p.tracked) {
+            b.pose = p;
+            b.seen = frame.received;
+            b.lost = false;
+        } else if (!b.lost) {
+            b.lost = true;
+            ++b.lostEvents;
+        }
+    }
+}
+
+std::optional<MocapTracker::Body> MocapTracker::body(int32_t id,
+                                                     SteadyClock::time_point now) const {
+    std::lock_guard lock(mutex_);
+    auto it = bodies_.find(id);
+    if (it == bodies_.end()) {
+        return std::nullopt;
+    }
+    Body b = it->second;
+    if (!b.lost && now - b.seen > lostAfter_) {
+        b.lost = true;  // silently gone: Motive stops listing a body it cannot see
+    }
+    return b;
+}
+
+std::optional<SteadyClock::duration> MocapTracker::age(int32_t id,
+                                                       SteadyClock::time_point now) const {
+    std::lock_guard lock(mutex_);
+    auto it = bodies_.find(id);
+    if (it == bodies_.end() || it->second.seen == SteadyClock::time_point{}) {
+        return std::nullopt;
+    }
+    return now - it->second.seen;
+}
+
+bool MocapTracker::lost(int32_t id, SteadyClock::time_point now) const {
+    const auto b = body(id, now);
+    return !b || b->lost;
+}
+
+// --- PushMocapSource ----------------------------------------------------------------------------
+
+PushMocapSource::PushMocapSource(std::string name) : name_(std::move(name)) {}
+
+void PushMocapSource::start() {
+    std::lock_guard lock(runMutex_);
+    running_ = true;
+}
+
+void PushMocapSource::stop() {
+    std::lock_guard lock(runMutex_);
+    running_ = false;
+}
+
+bool PushMocapSource::running() const {
+    std::lock_guard lock(runMutex_);
+    return running_;
+}
+
+void PushMocapSource::publish(MocapFrame frame) {
+    if (!running()) {
+        return;
+    }
+    if (frame.received == SteadyClock::time_point{}) {
+        frame.received = SteadyClock::now();
+    }
+    deliver(frame);
+}
+
+}  // namespace station

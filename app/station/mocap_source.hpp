@@ -1,0 +1,125 @@
+#pragma once
+// Motion capture into the station: a MocapSource delivers rigid-body frames (id, position,
+// quaternion, timestamp) from wherever they come from — the simulator's stream in-process, or
+// OptiTrack Motive over NatNet (natnet_client.hpp). Frames arrive on the source's own thread;
+// the handler must be quick and thread-safe (the station copies what it needs and forwards the
+// poses to the radio from there, so a pose never waits for the station's 50 Hz tick).
+//
+// Poses are in the motion-capture frame I_V (z up, metres) and give the attitude of the MARKER
+// frame, q_mv. The marker calibration q_bm is not applied here (docs/station.md, "Where q_bm is
+// applied").
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/math/types.hpp"
+
+namespace station {
+
+using SteadyClock = std::chrono::steady_clock;
+
+struct RigidBodyPose {
+    int32_t id = 0;  // the mocap system's rigid-body (streaming) id
+    ns::Vec3 position_m = ns::Vec3::Zero();
+    ns::Quat q_mv = ns::Quat::Identity();  // marker frame M in I_V
+    bool tracked = true;                   // false: the system lost the body in this frame
+    float meanError_m = 0.0f;              // mean marker residual, when the source reports one
+};
+
+struct MocapFrame {
+    uint64_t frameNumber = 0;
+    double timestamp_s = 0.0;            // the source's own clock (Motive: seconds since start)
+    SteadyClock::time_point received{};  // station clock when the frame arrived
+    std::vector<RigidBodyPose> bodies;
+
+    const RigidBodyPose* find(int32_t id) const;
+};
+
+struct MocapStats {
+    uint64_t frames = 0;     // frames delivered
+    uint64_t malformed = 0;  // packets rejected by the decoder
+    uint64_t ignored = 0;    // well-formed messages that are not frames (server info, ...)
+    uint64_t dropped = 0;    // gaps in the frame numbers
+    double rate_hz = 0.0;    // measured frame rate (running mean)
+    std::optional<SteadyClock::duration> lastFrameAge;  // nullopt before the first frame
+    std::string lastError;  // why the last packet was rejected / the socket failed
+};
+
+class MocapSource {
+public:
+    using FrameHandler = std::function<void(const MocapFrame&)>;
+
+    virtual ~MocapSource() = default;
+    // Throws std::runtime_error with a readable reason when the source cannot start (socket).
+    virtual void start() = 0;
+    virtual void stop() = 0;
+    virtual bool running() const = 0;
+    virtual std::string name() const = 0;
+    // Set before start(); called on the source's thread for every frame.
+    void setFrameHandler(FrameHandler handler);
+    MocapStats stats() const;
+
+protected:
+    // For implementations: counts, rate and age bookkeeping, then the handler.
+    void deliver(const MocapFrame& frame);
+    void countMalformed(const std::string& why);
+    void countIgnored();
+    void setError(const std::string& why);
+
+private:
+    mutable std::mutex mutex_;
+    FrameHandler handler_;
+    MocapStats stats_;
+    std::optional<SteadyClock::time_point> last_;
+    std::optional<uint64_t> lastNumber_;
+};
+
+// Per-body tracking state across frames: age of the last tracked pose and whether the body
+// counts as lost (not tracked, or not seen for longer than `lostAfter`). Thread-safe.
+class MocapTracker {
+public:
+    explicit MocapTracker(SteadyClock::duration lost_after = std::chrono::milliseconds(100));
+
+    void update(const MocapFrame& frame);
+    struct Body {
+        RigidBodyPose pose;              // last tracked pose
+        SteadyClock::time_point seen{};  // when that pose arrived
+        uint64_t lostEvents = 0;         // tracked -> lost transitions
+        bool lost = true;
+    };
+    std::optional<Body> body(int32_t id, SteadyClock::time_point now = SteadyClock::now()) const;
+    // Age of the body's last tracked pose; nullopt if never tracked.
+    std::optional<SteadyClock::duration> age(
+        int32_t id, SteadyClock::time_point now = SteadyClock::now()) const;
+    bool lost(int32_t id, SteadyClock::time_point now = SteadyClock::now()) const;
+
+private:
+    SteadyClock::duration lostAfter_;
+    mutable std::mutex mutex_;
+    std::map<int32_t, Body> bodies_;
+};
+
+// A source fed by a producer in the same process (the simulator's mocap stream, a replay, a
+// test): publish() delivers the frame to the handler on the caller's thread.
+class PushMocapSource : public MocapSource {
+public:
+    explicit PushMocapSource(std::string name = "in-process");
+    void start() override;
+    void stop() override;
+    bool running() const override;
+    std::string name() const override { return name_; }
+    // Ignored unless running. Sets `received` to now if the producer left it empty.
+    void publish(MocapFrame frame);
+
+private:
+    std::string name_;
+    mutable std::mutex runMutex_;
+    bool running_ = false;
+};
+
+}  // namespace station

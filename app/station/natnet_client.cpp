@@ -1,0 +1,252 @@
+#include "app/station/natnet_client.hpp"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace station {
+namespace {
+
+std::runtime_error socketError(const std::string& step) {
+    return std::runtime_error("NatNet: " + step + ": " + std::strerror(errno));
+}
+
+in_addr parseAddress(const std::string& text, const char* what) {
+    in_addr a{};
+    if (::inet_pton(AF_INET, text.c_str(), &a) != 1) {
+        throw std::runtime_error(std::string("NatNet: ") + what + " '" + text +
+                                 "' is not an IPv4 address");
+    }
+    return a;
+}
+
+// +90° about x: the Y-up frame's y axis becomes z, its z axis becomes −y.
+const ns::Quat& yUpToZUp() {
+    static const ns::Quat q(Eigen::AngleAxisf(ns::kPi / 2.0f, ns::Vec3::UnitX()));
+    return q;
+}
+
+}  // namespace
+
+NatNetClient::NatNetClient(NatNetClientConfig config)
+    : config_(std::move(config)), version_(config_.version) {}
+
+NatNetClient::~NatNetClient() {
+    stop();
+}
+
+std::string NatNetClient::name() const {
+    if (config_.multicast) {
+        return "NatNet " + config_.multicastGroup + ":" + std::to_string(config_.dataPort);
+    }
+    return "NatNet unicast " + config_.serverAddress + ":" + std::to_string(config_.dataPort);
+}
+
+std::optional<NatNetVersion> NatNetClient::streamVersion() const {
+    std::lock_guard lock(versionMutex_);
+    return version_;
+}
+
+std::optional<NatNetServerInfo> NatNetClient::serverInfo() const {
+    std::lock_guard lock(versionMutex_);
+    return server_;
+}
+
+void NatNetClient::start() {
+    if (running_) {
+        return;
+    }
+    const in_addr local = parseAddress(config_.localAddress, "local address");
+    dataFd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    if (dataFd_ < 0) {
+        throw socketError("data socket");
+    }
+    const int one = 1;
+    // Several clients on one machine (Motive's own tools, a second station) share the port.
+    ::setsockopt(dataFd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    const int buffer = 1 << 20;
+    ::setsockopt(dataFd_, SOL_SOCKET, SO_RCVBUF, &buffer, sizeof buffer);
+    sockaddr_in bind_addr{};
+    bind_addr.sin_family = AF_INET;
+    bind_addr.sin_port = htons(config_.dataPort);
+    bind_addr.sin_addr.s_addr = config_.multicast ? htonl(INADDR_ANY) : local.s_addr;
+    if (::bind(dataFd_, reinterpret_cast<sockaddr*>(&bind_addr), sizeof bind_addr) != 0) {
+        const auto e = socketError("bind data port " + std::to_string(config_.dataPort));
+        ::close(dataFd_);
+        dataFd_ = -1;
+        throw e;
+    }
+    sockaddr_in bound{};
+    socklen_t len = sizeof bound;
+    ::getsockname(dataFd_, reinterpret_cast<sockaddr*>(&bound), &len);
+    boundDataPort_ = ntohs(bound.sin_port);
+    if (config_.multicast) {
+        ip_mreq mreq{};
+        mreq.imr_multiaddr = parseAddress(config_.multicastGroup, "multicast group");
+        mreq.imr_interface = local;
+        if (::setsockopt(dataFd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &mreq, sizeof mreq) != 0) {
+            const auto e = socketError("join multicast group " + config_.multicastGroup);
+            ::close(dataFd_);
+            dataFd_ = -1;
+            throw e;
+        }
+    }
+    if (config_.sendConnect) {
+        commandFd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+        if (commandFd_ >= 0) {
+            sockaddr_in c{};
+            c.sin_family = AF_INET;
+            c.sin_port = 0;
+            c.sin_addr = local;
+            if (::bind(commandFd_, reinterpret_cast<sockaddr*>(&c), sizeof c) != 0) {
+                ::close(commandFd_);
+                commandFd_ = -1;
+            }
+        }
+        if (commandFd_ < 0) {
+            setError(std::string("command socket: ") + std::strerror(errno));
+        }
+    }
+    running_ = true;
+    thread_ = std::thread([this] { loop(); });
+}
+
+void NatNetClient::stop() {
+    if (!running_.exchange(false)) {
+        return;
+    }
+    if (thread_.joinable()) {
+        thread_.join();
+    }
+    if (dataFd_ >= 0) {
+        ::close(dataFd_);
+        dataFd_ = -1;
+    }
+    if (commandFd_ >= 0) {
+        ::close(commandFd_);
+        commandFd_ = -1;
+    }
+}
+
+void NatNetClient::sendConnect() {
+    if (commandFd_ < 0) {
+        return;
+    }
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_port = htons(config_.commandPort);
+    if (::inet_pton(AF_INET, config_.serverAddress.c_str(), &to.sin_addr) != 1) {
+        setError("server address '" + config_.serverAddress + "' is not an IPv4 address");
+        return;
+    }
+    const auto msg = encodeNatNetConnect();
+    if (::sendto(commandFd_, msg.data(), msg.size(), 0, reinterpret_cast<sockaddr*>(&to),
+                 sizeof to) < 0) {
+        setError(std::string("send NAT_CONNECT: ") + std::strerror(errno));
+    }
+}
+
+void NatNetClient::loop() {
+    // NatNet frames are far below the 64 KiB a UDP datagram can hold.
+    std::array<uint8_t, 65536> buffer{};
+    auto next_connect = SteadyClock::now();
+    while (running_) {
+        if (config_.sendConnect && SteadyClock::now() >= next_connect) {
+            sendConnect();
+            next_connect = SteadyClock::now() + config_.keepAlive;
+        }
+        std::array<pollfd, 2> fds{};
+        nfds_t n = 0;
+        fds[n++] = pollfd{dataFd_, POLLIN, 0};
+        if (commandFd_ >= 0) {
+            fds[n++] = pollfd{commandFd_, POLLIN, 0};
+        }
+        const int rc = ::poll(fds.data(), n, 50);
+        if (rc < 0) {
+            if (errno == EINTR) {
+                continue;
+            }
+            setError(std::string("poll: ") + std::strerror(errno));
+            break;
+        }
+        for (nfds_t i = 0; i < n; ++i) {
+            if ((fds[i].revents & POLLIN) == 0) {
+                continue;
+            }
+            const ssize_t got = ::recv(fds[i].fd, buffer.data(), buffer.size(), 0);
+            if (got > 0) {
+                handleDatagram(
+                    std::span<const uint8_t>(buffer.data(), static_cast<std::size_t>(got)));
+            }
+        }
+    }
+}
+
+void NatNetClient::handleDatagram(std::span<const uint8_t> bytes,
+                                  SteadyClock::time_point received) {
+    std::optional<NatNetVersion> version = streamVersion();
+    NatNetDecoded d;
+    if (version) {
+        d = decodeNatNet(bytes, *version);
+    } else {
+        // Not known yet: the two frame layouts differ in the 4.1 section byte counts, so at
+        // most one of them parses exactly.
+        for (const NatNetVersion candidate : {NatNetVersion{4, 1}, NatNetVersion{3, 0}}) {
+            d = decodeNatNet(bytes, candidate);
+            if (d.kind != NatNetDecoded::Kind::Malformed) {
+                if (d.kind == NatNetDecoded::Kind::Frame) {
+                    std::lock_guard lock(versionMutex_);
+                    version_ = candidate;
+                }
+                break;
+            }
+        }
+    }
+    switch (d.kind) {
+        case NatNetDecoded::Kind::Malformed:
+            countMalformed(d.error);
+            return;
+        case NatNetDecoded::Kind::ServerInfo: {
+            std::lock_guard lock(versionMutex_);
+            server_ = d.server;
+            if (!config_.version && d.server.natNetVersion[0] != 0) {
+                version_ = NatNetVersion{d.server.natNetVersion[0], d.server.natNetVersion[1]};
+            }
+            break;
+        }
+        case NatNetDecoded::Kind::Other:
+            break;
+        case NatNetDecoded::Kind::Frame: {
+            MocapFrame f = std::move(d.frame);
+            f.received = received;
+            for (RigidBodyPose& b : f.bodies) {
+                b = toZUp(b, config_.upAxis, config_.scale);
+            }
+            deliver(f);
+            return;
+        }
+    }
+    countIgnored();
+}
+
+RigidBodyPose NatNetClient::toZUp(const RigidBodyPose& pose, UpAxis axis, double scale) {
+    RigidBodyPose out = pose;
+    out.position_m = pose.position_m * static_cast<float>(scale);
+    out.meanError_m = pose.meanError_m * static_cast<float>(scale);
+    if (axis == UpAxis::Y) {
+        const ns::Quat& r = yUpToZUp();
+        out.position_m = r * out.position_m;
+        // Both the world and the body axes are Motive's Y-up ones: change basis on both sides.
+        out.q_mv = (r * pose.q_mv * r.conjugate()).normalized();
+    }
+    return out;
+}
+
+}  // namespace station

@@ -1,0 +1,84 @@
+#pragma once
+// OptiTrack Motive as a MocapSource: NatNet frames over UDP, multicast (Motive's default,
+// 239.255.42.99:1511) or unicast, rigid bodies by streaming id. Plain POSIX sockets on a thread
+// of its own (Qt Network is not needed for two UDP sockets).
+//
+// The client sends NAT_CONNECT to the server's command port (1510) at start and every
+// `keepAlive` after (unicast servers stream to clients that keep asking; multicast servers
+// answer with NAT_SERVERINFO, which tells the stream version). Frames are accepted on the data
+// socket and, for servers that answer on the command socket, there too.
+//
+// Stream version: fixed by the configuration, or learnt from NAT_SERVERINFO; until then each
+// frame is tried as 4.1+ (section byte counts) and then as 3.x/4.0, and the first layout that
+// parses exactly is kept. Rejected packets are counted (stats().malformed), never fatal.
+#include <atomic>
+#include <chrono>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "app/station/mocap_source.hpp"
+#include "app/station/natnet_protocol.hpp"
+
+namespace station {
+
+enum class UpAxis : uint8_t { Z, Y };
+
+struct NatNetClientConfig {
+    bool multicast = true;
+    std::string multicastGroup = "239.255.42.99";
+    std::string serverAddress = "127.0.0.1";  // Motive's machine: commands, unicast data
+    std::string localAddress = "0.0.0.0";     // interface to bind / join the group on
+    uint16_t dataPort = 1511;
+    uint16_t commandPort = 1510;
+    std::optional<NatNetVersion> version;  // nullopt: from the server, else detected per frame
+    bool sendConnect = true;               // NAT_CONNECT at start and as keep-alive
+    std::chrono::milliseconds keepAlive{1000};
+    // Motive's "Up Axis" streaming setting. Y-up streams are turned into our z-up frame by a
+    // +90° rotation about x (positions and attitudes).
+    UpAxis upAxis = UpAxis::Z;
+    double scale = 1.0;  // position units to metres (1 for Motive's default, 0.001 for mm)
+};
+
+class NatNetClient final : public MocapSource {
+public:
+    explicit NatNetClient(NatNetClientConfig config = {});
+    ~NatNetClient() override;
+    NatNetClient(const NatNetClient&) = delete;
+    NatNetClient& operator=(const NatNetClient&) = delete;
+
+    void start() override;  // throws std::runtime_error naming the socket step that failed
+    void stop() override;
+    bool running() const override { return running_; }
+    std::string name() const override;
+
+    // The stream version in use (configured, learnt or detected), if known yet.
+    std::optional<NatNetVersion> streamVersion() const;
+    std::optional<NatNetServerInfo> serverInfo() const;
+    uint16_t boundDataPort() const { return boundDataPort_; }
+
+    // One datagram through the decoder and into the handler, as if it had arrived (also what
+    // the receive thread does). `received` defaults to now.
+    void handleDatagram(std::span<const uint8_t> bytes,
+                        SteadyClock::time_point received = SteadyClock::now());
+
+    // The frame as it leaves the client: scaled, turned to z-up.
+    static RigidBodyPose toZUp(const RigidBodyPose& pose, UpAxis axis, double scale);
+
+private:
+    void loop();
+    void sendConnect();
+
+    NatNetClientConfig config_;
+    int dataFd_ = -1;
+    int commandFd_ = -1;
+    uint16_t boundDataPort_ = 0;
+    std::atomic<bool> running_{false};
+    std::thread thread_;
+
+    mutable std::mutex versionMutex_;
+    std::optional<NatNetVersion> version_;
+    std::optional<NatNetServerInfo> server_;
+};
+
+}  // namespace station
