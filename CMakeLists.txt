@@ -11,6 +11,9 @@ endif()
 
 option(NANOSWARM_BUILD_TESTS "Build GoogleTest suites" ON)
 option(NANOSWARM_BUILD_BENCHMARKS "Build Google Benchmark programs (not tests)" ON)
+option(NANOSWARM_BUILD_CF2
+       "Cross-build the flight stack for the Crazyflie 2.x (Cortex-M4F) into build/cf2 and test it in QEMU (skipped if the ARM toolchain or QEMU is missing)"
+       ON)
 
 include(cmake/warnings.cmake)
 
@@ -37,4 +40,9 @@ if(NANOSWARM_BUILD_TESTS)
     enable_testing()
     find_package(GTest REQUIRED)
     add_subdirectory(tests)
+endif()
+
+# Crazyflie 2.x cross build and its QEMU tests (label cf2); docs/cf2.md.
+if(NANOSWARM_BUILD_CF2)
+    add_subdirectory(tests/cf2)
 endif()
