@@ -1,0 +1,232 @@
+// How many vehicles one emulated Crazyradio serves with the swarm scheduler at 100 Hz packed
+// poses + 50 Hz setpoints + 10 Hz telemetry each. Not a test: a program that searches the
+// largest N for which every vehicle's achieved rates are within 95 % of those targets, on the
+// emulated dongle's virtual clock (USB transfer costs + nRF24 air time, radio/air_time.hpp), for
+// each dongle model, prints a breakdown of where the time goes, and ends with one JSON line.
+//
+//   bench_swarm_link [--seconds S] [--max N]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "radio/air_time.hpp"
+#include "tests/radio/swarm_rig.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using fake::SwarmRig;
+
+constexpr double kPoseHz = 100.0;
+constexpr double kSetpointHz = 50.0;
+constexpr double kTelemetryHz = 10.0;
+constexpr double kCriterion = 0.95;
+
+struct Model {
+    const char* name;
+    radio::DongleModel model;
+    bool inlineMode;
+};
+
+struct Outcome {
+    int vehicles = 0;
+    bool pass = false;
+    double minPoseHz = 0, minSetpointHz = 0, minTelemetryHz = 0;
+    double usbShare = 0, airShare = 0;  // of the measured wall of virtual time
+    double controlPerS = 0, bulkPerS = 0;
+    double broadcastUsbPerS = 0, unicastPerS = 0, pollsPerS = 0;
+    std::string limit;  // which target failed first
+};
+
+Outcome measure(const Model& m, int n, std::chrono::milliseconds seconds) {
+    radio::EmulatedDongleConfig dc;
+    dc.model = m.model;
+    dc.inlineSettings = m.inlineMode;
+    SwarmRig rig(n, dc);
+    for (auto& v : rig.vehicles) {
+        v->telemetryPeriod = std::chrono::milliseconds(static_cast<int>(1000 / kTelemetryHz));
+    }
+    rig.run(500ms, rig.standardLoad());  // connect, settle
+    std::vector<std::size_t> sp0, pose0, tel0;
+    uint64_t polls0 = 0;
+    for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
+        sp0.push_back(rig.vehicles[i]->setpointCount());
+        pose0.push_back(rig.vehicles[i]->poseCount());
+        tel0.push_back(rig.scheduler->link(i).stats().packetsReceived);
+        polls0 += rig.scheduler->vehicleStats(i).polls;
+    }
+    const auto d0 = rig.dongle->stats();
+    const auto s0 = rig.scheduler->stats();
+    const auto t0 = rig.now();
+    rig.run(seconds, rig.standardLoad());
+    const double dt = std::chrono::duration<double>(rig.now() - t0).count();
+    const auto d1 = rig.dongle->stats();
+    const auto s1 = rig.scheduler->stats();
+
+    Outcome o;
+    o.vehicles = n;
+    o.minPoseHz = o.minSetpointHz = o.minTelemetryHz = 1e9;
+    for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
+        o.minPoseHz = std::min(o.minPoseHz, (rig.vehicles[i]->poseCount() - pose0[i]) / dt);
+        o.minSetpointHz =
+            std::min(o.minSetpointHz, (rig.vehicles[i]->setpointCount() - sp0[i]) / dt);
+        o.minTelemetryHz = std::min(
+            o.minTelemetryHz, (rig.scheduler->link(i).stats().packetsReceived - tel0[i]) / dt);
+    }
+    o.usbShare = std::chrono::duration<double>(d1.usbTime - d0.usbTime).count() / dt;
+    o.airShare = std::chrono::duration<double>(d1.airTime - d0.airTime).count() / dt;
+    o.controlPerS = (d1.controlTransfers - d0.controlTransfers) / dt;
+    o.bulkPerS = (d1.bulkTransfers - d0.bulkTransfers) / dt;
+    o.broadcastUsbPerS = (s1.broadcastUsbTransfers - s0.broadcastUsbTransfers) / dt;
+    o.unicastPerS = (s1.unicastTransfers - s0.unicastTransfers) / dt;
+    uint64_t polls = 0;
+    for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
+        polls += rig.scheduler->vehicleStats(i).polls;
+    }
+    o.pollsPerS = static_cast<double>(polls - polls0) / dt;
+    const bool pose_ok = o.minPoseHz >= kCriterion * kPoseHz;
+    const bool sp_ok = o.minSetpointHz >= kCriterion * kSetpointHz;
+    const bool tel_ok = o.minTelemetryHz >= kCriterion * kTelemetryHz;
+    o.pass = pose_ok && sp_ok && tel_ok;
+    o.limit = !pose_ok ? "poses" : !sp_ok ? "setpoints" : !tel_ok ? "telemetry" : "";
+    return o;
+}
+
+struct Result {
+    Model model;
+    radio::UsbTiming usb;
+    Outcome best;
+    Outcome firstFail;
+};
+
+Result search(const Model& m, int max_n, std::chrono::milliseconds seconds) {
+    Result r{m,
+             m.model == radio::DongleModel::Crazyradio2 ? radio::UsbTiming::crazyradio2()
+                                                        : radio::UsbTiming::crazyradioPA(),
+             {},
+             {}};
+    // Rates fall monotonically with N once the channel is full; stop after two failures in a row
+    // (one N can fail from phase effects of the 20 ms setpoint grid and the next pass).
+    int fails = 0;
+    for (int n = 1; n <= max_n && fails < 2; ++n) {
+        const Outcome o = measure(m, n, seconds);
+        if (o.pass) {
+            r.best = o;
+            fails = 0;
+        } else {
+            if (fails == 0) {
+                r.firstFail = o;
+            }
+            ++fails;
+        }
+    }
+    return r;
+}
+
+double us(std::chrono::nanoseconds t) {
+    return std::chrono::duration<double, std::micro>(t).count();
+}
+
+// Modelled cost per vehicle and second of the three streams (the schedule's floor).
+void printBudget(const Result& r) {
+    using namespace radio::airtime;
+    const auto rate = radio::DataRate::k2M;
+    const double usb_uni = us(r.usb.bulkOut + r.usb.bulkIn);
+    const double usb_bc = r.model.inlineMode ? usb_uni : us(r.usb.bulkOut);
+    const double pose_air = us(noAckTransmission(rate, 24));  // header + [9] + 2 × 11
+    const double sp_air =
+        us(ackedExchange(rate, 18, 1, 0, ardWait(radio::ardForAckBytes(32), rate)));
+    // PA: two pose packets share one USB transfer (double broadcast); inline mode cannot.
+    const double pose_per_vehicle =
+        r.model.inlineMode ? (usb_bc + pose_air) / 2 : (usb_bc + 2 * pose_air) / 4;
+    const double sp_per_vehicle =
+        usb_uni + sp_air + (r.model.inlineMode ? 0.0 : us(r.usb.controlTransfer));
+    std::printf(
+        "  budget per vehicle: poses %.0f us x %.0f/s = %.1f ms/s, setpoints %.0f us x %.0f/s = "
+        "%.1f ms/s%s\n",
+        pose_per_vehicle, kPoseHz, pose_per_vehicle * kPoseHz / 1000, sp_per_vehicle, kSetpointHz,
+        sp_per_vehicle * kSetpointHz / 1000,
+        r.model.inlineMode ? "" : " (incl. one SET_RADIO_ADDRESS per setpoint)");
+    if (!r.model.inlineMode) {
+        std::printf(
+            "  plus per 10 ms mocap frame: switch to broadcast and back (address + ack mode) = "
+            "%.1f ms/s\n",
+            3 * us(r.usb.controlTransfer) * kPoseHz / 1000);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int seconds = 3;
+    int max_n = 48;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--seconds") == 0 && i + 1 < argc) {
+            seconds = std::max(1, std::atoi(argv[++i]));
+        } else if (std::strcmp(argv[i], "--max") == 0 && i + 1 < argc) {
+            max_n = std::max(1, std::atoi(argv[++i]));
+        }
+    }
+    const std::vector<Model> models = {
+        {"Crazyradio PA", radio::DongleModel::CrazyradioPA, false},
+        {"Crazyradio 2.0 (PA-compatible mode)", radio::DongleModel::Crazyradio2, false},
+        {"Crazyradio 2.0 (inline mode)", radio::DongleModel::Crazyradio2, true},
+    };
+    std::vector<Result> results;
+    for (const Model& m : models) {
+        results.push_back(search(m, max_n, std::chrono::seconds(seconds)));
+        const Result& r = results.back();
+        std::printf("%s: %d vehicles per dongle\n", m.name, r.best.vehicles);
+        printBudget(r);
+        const Outcome& b = r.best;
+        std::printf(
+            "  at %d: min rates poses %.1f Hz, setpoints %.1f Hz, telemetry %.1f Hz; USB busy "
+            "%.0f %%, air busy %.0f %%; %.0f control + %.0f bulk transfers/s (%.0f broadcast, %.0f "
+            "unicast, %.0f polls)\n",
+            b.vehicles, b.minPoseHz, b.minSetpointHz, b.minTelemetryHz, 100 * b.usbShare,
+            100 * b.airShare, b.controlPerS, b.bulkPerS, b.broadcastUsbPerS, b.unicastPerS,
+            b.pollsPerS);
+        if (r.firstFail.vehicles > 0) {
+            std::printf("  at %d: %s fall short (poses %.1f, setpoints %.1f, telemetry %.1f Hz)\n",
+                        r.firstFail.vehicles, r.firstFail.limit.c_str(), r.firstFail.minPoseHz,
+                        r.firstFail.minSetpointHz, r.firstFail.minTelemetryHz);
+        }
+    }
+    const auto best = std::max_element(
+        results.begin(), results.end(),
+        [](const auto& a, const auto& b) { return a.best.vehicles < b.best.vehicles; });
+
+    std::string json = "{\"vehicles_per_dongle\": " + std::to_string(best->best.vehicles);
+    json += ", \"dongle_model\": \"" + std::string(best->model.name) + "\"";
+    json += ", \"data_rate\": \"2M\", \"channel\": 80";
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  ", \"targets_hz\": {\"packed_poses\": %.0f, \"setpoints\": %.0f, \"telemetry\": "
+                  "%.0f}, \"criterion\": %.2f, \"measured_seconds\": %d, \"goal\": 20, "
+                  "\"crazyswarm_reported\": 15",
+                  kPoseHz, kSetpointHz, kTelemetryHz, kCriterion, seconds);
+    json += buf;
+    json += ", \"models\": [";
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        const Result& r = results[i];
+        std::snprintf(
+            buf, sizeof buf,
+            "%s{\"model\": \"%s\", \"inline_mode\": %s, \"double_broadcast\": %s, "
+            "\"usb_control_us\": %.0f, \"usb_bulk_out_us\": %.0f, \"usb_bulk_in_us\": %.0f, "
+            "\"vehicles\": %d, \"usb_busy\": %.3f, \"air_busy\": %.3f, \"limit_at_next\": \"%s\"}",
+            i == 0 ? "" : ", ", r.model.name, r.model.inlineMode ? "true" : "false",
+            r.model.inlineMode ? "false" : "true", us(r.usb.controlTransfer), us(r.usb.bulkOut),
+            us(r.usb.bulkIn), r.best.vehicles, r.best.usbShare, r.best.airShare,
+            r.firstFail.limit.c_str());
+        json += buf;
+    }
+    json +=
+        "], \"air_model\": \"nRF24 ESB 2M: 73 overhead bits + payload, 130 us PLL settle per "
+        "radio turn, ARD per Crazyradio table\"}";
+    std::printf("%s\n", json.c_str());
+    return 0;
+}
