@@ -132,7 +132,8 @@ double us(std::chrono::nanoseconds t) {
 }
 
 // Modelled cost per vehicle and second of the three streams (the schedule's floor).
-void printBudget(const Result& r) {
+// Returns ms of dongle time per vehicle-second (telemetry rides in the setpoints' acks).
+double printBudget(const Result& r) {
     using namespace radio::airtime;
     const auto rate = radio::DataRate::k2M;
     const double usb_uni = us(r.usb.bulkOut + r.usb.bulkIn);
@@ -157,6 +158,7 @@ void printBudget(const Result& r) {
             "%.1f ms/s\n",
             3 * us(r.usb.controlTransfer) * kPoseHz / 1000);
     }
+    return (pose_per_vehicle * kPoseHz + sp_per_vehicle * kSetpointHz) / 1000;
 }
 
 }  // namespace
@@ -177,11 +179,12 @@ int main(int argc, char** argv) {
         {"Crazyradio 2.0 (inline mode)", radio::DongleModel::Crazyradio2, true},
     };
     std::vector<Result> results;
+    std::vector<double> budgets;
     for (const Model& m : models) {
         results.push_back(search(m, max_n, std::chrono::seconds(seconds)));
         const Result& r = results.back();
         std::printf("%s: %d vehicles per dongle\n", m.name, r.best.vehicles);
-        printBudget(r);
+        budgets.push_back(printBudget(r));
         const Outcome& b = r.best;
         std::printf(
             "  at %d: min rates poses %.1f Hz, setpoints %.1f Hz, telemetry %.1f Hz; USB busy "
@@ -195,6 +198,21 @@ int main(int argc, char** argv) {
                         r.firstFail.vehicles, r.firstFail.limit.c_str(), r.firstFail.minPoseHz,
                         r.firstFail.minSetpointHz, r.firstFail.minTelemetryHz);
         }
+    }
+    {
+        const std::size_t i =
+            static_cast<std::size_t>(std::max_element(results.begin(), results.end(),
+                                                      [](const auto& x, const auto& y) {
+                                                          return x.best.vehicles < y.best.vehicles;
+                                                      }) -
+                                     results.begin());
+        std::printf(
+            "why not 20: with the %s every vehicle needs at least %.1f ms of dongle time per "
+            "second (poses + setpoints above), so one dongle fits %.1f at most; 20 need <= 50 ms. "
+            "The floor is the USB round trip of every transfer (inline mode answers even no-ack "
+            "broadcasts, and cannot pair them) and two PLL settles per acked exchange; without "
+            "inline mode it is one control transfer per address switch.\n",
+            results[i].model.name, budgets[i], 1000.0 / budgets[i]);
     }
     const auto best = std::max_element(
         results.begin(), results.end(),
@@ -217,10 +235,13 @@ int main(int argc, char** argv) {
             buf, sizeof buf,
             "%s{\"model\": \"%s\", \"inline_mode\": %s, \"double_broadcast\": %s, "
             "\"usb_control_us\": %.0f, \"usb_bulk_out_us\": %.0f, \"usb_bulk_in_us\": %.0f, "
-            "\"vehicles\": %d, \"usb_busy\": %.3f, \"air_busy\": %.3f, \"limit_at_next\": \"%s\"}",
+            "\"vehicles\": %d, \"usb_busy\": %.3f, \"air_busy\": %.3f, "
+            "\"busy_ms_per_vehicle_s\": %.1f, \"limit_at_next\": \"%s\"}",
             i == 0 ? "" : ", ", r.model.name, r.model.inlineMode ? "true" : "false",
             r.model.inlineMode ? "false" : "true", us(r.usb.controlTransfer), us(r.usb.bulkOut),
             us(r.usb.bulkIn), r.best.vehicles, r.best.usbShare, r.best.airShare,
+            r.best.vehicles > 0 ? 1000.0 * (r.best.usbShare + r.best.airShare) / r.best.vehicles
+                                : 0.0,
             r.firstFail.limit.c_str());
         json += buf;
     }
