@@ -1,0 +1,584 @@
+#include "firmware/services/commander.hpp"
+
+#include <cmath>
+
+#include "core/math/quaternion.hpp"
+
+namespace ns::fw {
+namespace {
+
+constexpr float kTick_s = 0.001f;
+constexpr float kMaxTiltRef_rad = 0.6f;        // attitude reference: at most ~34° of tilt
+constexpr float kTakeoffTailMin_s = 0.5f;      // shortest segment after the onboard climb
+constexpr float kTakeoffTailSpeed_m_s = 1.0f;  // ... and at most about this fast
+constexpr std::uint32_t kTakeoffStartGrace_ms = 50;
+
+Vec3 rotateYaw(const Vec3& v, float yaw) {
+    const float c = std::cos(yaw), s = std::sin(yaw);
+    return Vec3(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());
+}
+
+float clampf(float v, float lo, float hi) {
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+}  // namespace
+
+Commander::Commander(Vehicle& vehicle, Supervisor& supervisor, Console& console,
+                     const ServiceParams& params)
+    : vehicle_(vehicle), supervisor_(supervisor), console_(console), params_(params) {}
+
+bool Commander::hlActive() const {
+    if (source_ != CommandSource::HighLevel) {
+        return false;
+    }
+    return hl_ != HlState::Idle && hl_ != HlState::Stopped;
+}
+
+bool Commander::grounded() const {
+    const FlightState s = vehicle_.state();
+    return s == FlightState::Idle || s == FlightState::Landed || s == FlightState::Emergency;
+}
+
+bool Commander::following() const {
+    const FlightState s = vehicle_.state();
+    return (s == FlightState::Flying || s == FlightState::CollisionReaction) &&
+           !vehicle_.failsafeActive();
+}
+
+bool Commander::startTakeoff() {
+    if (!supervisor_.canFly()) {
+        return false;
+    }
+    if (vehicle_.state() == FlightState::Emergency) {
+        vehicle_.reset();  // after a STOP (not a lock: canFly checked that)
+    }
+    return vehicle_.takeoff();
+}
+
+void Commander::softStop() {
+    if (!grounded()) {
+        vehicle_.emergencyStop();
+        console_.print("CMD: stop, motors off\n");
+    }
+}
+
+void Commander::feed(const TrajectoryPoint& p) {
+    Setpoint sp;
+    sp.position_m = p.p;
+    sp.velocity_m_s = p.v;
+    sp.accel_m_s2 = p.a;
+    sp.yaw_rad = p.yaw;
+    sp.yaw_rate_rad_s = p.yaw_rate;
+    vehicle_.onSetpoint(sp);
+    last_sp_ = sp;
+    ++fed_;
+}
+
+TrajectoryPoint Commander::estimatePoint() const {
+    TrajectoryPoint p;
+    p.p = vehicle_.positionEstimate();
+    p.yaw = vehicle_.telemetry().att_yaw;
+    return p;
+}
+
+TrajectoryPoint Commander::currentPoint(std::uint32_t now_ms) const {
+    if (hl_ == HlState::Moving || hl_ == HlState::Hovering || hl_ == HlState::Landing) {
+        return segment_.eval(segmentTime(now_ms));
+    }
+    if (ref_valid_ &&
+        (mode_ == LowMode::Velocity || mode_ == LowMode::Hover || mode_ == LowMode::Attitude)) {
+        return ref_;
+    }
+    if (!grounded()) {
+        // What the vehicle tracks now: the state machine's setpoint as it went into the loop.
+        const TelemetryFrame& t = vehicle_.telemetry();
+        TrajectoryPoint p;
+        p.p = Vec3(t.sp_x, t.sp_y, t.sp_z);
+        p.yaw = t.sp_yaw;
+        return p;
+    }
+    return estimatePoint();
+}
+
+void Commander::initReference(std::uint32_t now_ms) {
+    ref_ = currentPoint(now_ms);
+    ref_.a.setZero();
+    if (grounded()) {
+        ref_ = estimatePoint();
+    }
+    att_roll_ = 0.0f;
+    att_pitch_ = 0.0f;
+    ref_valid_ = true;
+}
+
+// --- low level ------------------------------------------------------------------------------
+
+bool Commander::enterLowLevel(std::uint32_t now_ms) {
+    now_ms_ = now_ms;
+    if (supervisor_.locked() || wdt_ == WatchdogState::Landing) {
+        return false;  // a watchdog landing runs to the ground
+    }
+    if (hl_ != HlState::Idle && hl_ != HlState::Stopped) {
+        hl_ = HlState::Idle;  // a low-level setpoint stops the planner
+    }
+    takeoff_pending_ = false;
+    source_ = CommandSource::Crtp;
+    relaxed_ = false;
+    last_ll_ms_ = now_ms;
+    wdt_ = WatchdogState::Ok;
+    return true;
+}
+
+void Commander::stop(std::uint32_t now_ms) {
+    if (!enterLowLevel(now_ms)) {
+        return;
+    }
+    mode_ = LowMode::Stop;
+    ref_valid_ = false;
+    softStop();
+}
+
+void Commander::position(const Setpoint& sp, std::uint32_t now_ms) {
+    if (!enterLowLevel(now_ms)) {
+        return;
+    }
+    mode_ = LowMode::Position;
+    ll_sp_ = sp;
+    ll_new_ = true;
+    ref_valid_ = false;
+}
+
+void Commander::velocityWorld(const Vec3& v_m_s, float yaw_rate_rad_s, std::uint32_t now_ms) {
+    const LowMode before = mode_;
+    if (!enterLowLevel(now_ms)) {
+        return;
+    }
+    if (before != LowMode::Velocity || !ref_valid_) {
+        initReference(now_ms);
+    }
+    mode_ = LowMode::Velocity;
+    cmd_v_ = v_m_s;
+    cmd_yaw_rate_ = yaw_rate_rad_s;
+}
+
+void Commander::hover(float vx_body_m_s, float vy_body_m_s, float yaw_rate_rad_s, float z_m,
+                      std::uint32_t now_ms) {
+    const LowMode before = mode_;
+    if (!enterLowLevel(now_ms)) {
+        return;
+    }
+    if (before != LowMode::Hover || !ref_valid_) {
+        initReference(now_ms);
+    }
+    mode_ = LowMode::Hover;
+    cmd_v_ = Vec3(vx_body_m_s, vy_body_m_s, 0.0f);
+    cmd_z_ = z_m;
+    cmd_yaw_rate_ = yaw_rate_rad_s;
+}
+
+void Commander::attitude(const AttitudeCommand& cmd, std::uint32_t now_ms) {
+    const LowMode before = mode_;
+    if (!enterLowLevel(now_ms)) {
+        return;
+    }
+    if (before != LowMode::Attitude || !ref_valid_) {
+        initReference(now_ms);
+    }
+    mode_ = LowMode::Attitude;
+    att_ = cmd;
+    cmd_yaw_rate_ = cmd.yaw_rate_rad_s;
+    if (att_.vertical == AttitudeCommand::Vertical::Thrust && att_.thrust_frac <= 0.0f &&
+        !grounded()) {
+        // Zero thrust means motors off on a Crazyflie.
+        mode_ = LowMode::Stop;
+        ref_valid_ = false;
+        softStop();
+    }
+}
+
+void Commander::notifySetpointStop(std::uint32_t now_ms) {
+    now_ms_ = now_ms;
+    if (source_ != CommandSource::Crtp) {
+        return;
+    }
+    // Relax the priority. A planner with a plan takes over now; otherwise the last low-level
+    // setpoint stays in force (and ages, as on the stock firmware) until a high-level command.
+    relaxed_ = true;
+    if (hl_ != HlState::Idle && hl_ != HlState::Stopped) {
+        source_ = CommandSource::HighLevel;
+        relaxed_ = false;
+    }
+}
+
+void Commander::integrateReference(float dt_s) {
+    const float g = kGravity_m_s2;
+    const float drag = params_.att_ref_drag_1_s;
+    ref_.yaw += cmd_yaw_rate_ * dt_s;
+    ref_.yaw_rate = cmd_yaw_rate_;
+    switch (mode_) {
+        case LowMode::Velocity:
+            ref_.v = cmd_v_;
+            ref_.a.setZero();
+            ref_.p += cmd_v_ * dt_s;
+            break;
+        case LowMode::Hover: {
+            const Vec3 v = rotateYaw(cmd_v_, ref_.yaw);
+            ref_.v = Vec3(v.x(), v.y(), 0.0f);
+            ref_.a.setZero();
+            ref_.p.x() += v.x() * dt_s;
+            ref_.p.y() += v.y() * dt_s;
+            ref_.p.z() = cmd_z_;
+            break;
+        }
+        case LowMode::Attitude: {
+            if (att_.rates) {
+                att_roll_ =
+                    clampf(att_roll_ + att_.roll_rad * dt_s, -kMaxTiltRef_rad, kMaxTiltRef_rad);
+                att_pitch_ =
+                    clampf(att_pitch_ + att_.pitch_rad * dt_s, -kMaxTiltRef_rad, kMaxTiltRef_rad);
+            } else {
+                att_roll_ = clampf(att_.roll_rad, -kMaxTiltRef_rad, kMaxTiltRef_rad);
+                att_pitch_ = clampf(att_.pitch_rad, -kMaxTiltRef_rad, kMaxTiltRef_rad);
+            }
+            // Tilting the thrust vector: pitch (nose down) pushes +x, roll (right down) −y.
+            const Vec3 a_body(g * std::tan(att_pitch_), -g * std::tan(att_roll_), 0.0f);
+            const Vec3 a_xy = rotateYaw(a_body, ref_.yaw);
+            Vec3 a(a_xy.x() - drag * ref_.v.x(), a_xy.y() - drag * ref_.v.y(), 0.0f);
+            switch (att_.vertical) {
+                case AttitudeCommand::Vertical::Thrust: {
+                    const FlightParams& fp = vehicle_.params();
+                    const float max_N = 4.0f * fp.allocation.motor_max_N;
+                    a.z() = att_.thrust_frac * max_N / fp.vehicle.mass_kg - g - drag * ref_.v.z();
+                    ref_.v.z() += a.z() * dt_s;
+                    ref_.p.z() += ref_.v.z() * dt_s;
+                    break;
+                }
+                case AttitudeCommand::Vertical::Height:
+                    ref_.p.z() = att_.z_m;
+                    ref_.v.z() = 0.0f;
+                    break;
+                case AttitudeCommand::Vertical::Speed:
+                    ref_.v.z() = att_.vz_m_s;
+                    ref_.p.z() += att_.vz_m_s * dt_s;
+                    break;
+            }
+            ref_.v.x() += a.x() * dt_s;
+            ref_.v.y() += a.y() * dt_s;
+            ref_.p.x() += ref_.v.x() * dt_s;
+            ref_.p.y() += ref_.v.y() * dt_s;
+            ref_.a = a;
+            break;
+        }
+        default:
+            break;
+    }
+    if (ref_.p.z() < ground_z_) {
+        ref_.p.z() = ground_z_;
+        ref_.v.z() = std::fmax(ref_.v.z(), 0.0f);
+        ref_.a.z() = std::fmax(ref_.a.z(), 0.0f);
+    }
+    if (grounded()) {
+        // Sitting on the ground: only the height matters (does the command ask to lift off?).
+        const Vec3 est = vehicle_.positionEstimate();
+        ref_.p.x() = est.x();
+        ref_.p.y() = est.y();
+        ref_.v.x() = ref_.v.y() = 0.0f;
+    }
+}
+
+void Commander::runLowLevel(std::uint32_t now_ms) {
+    switch (mode_) {
+        case LowMode::Position:
+            if (!ll_new_) {
+                return;
+            }
+            ll_new_ = false;
+            if (grounded()) {
+                if (ll_sp_.position_m.z() > ground_z_ + kTakeoffTrigger_m) {
+                    startTakeoff();
+                }
+                return;
+            }
+            if (following()) {
+                Setpoint sp = ll_sp_;
+                vehicle_.onSetpoint(sp);
+                last_sp_ = sp;
+                ++fed_;
+            }
+            return;
+        case LowMode::Velocity:
+        case LowMode::Hover:
+        case LowMode::Attitude: {
+            if (!ref_valid_) {
+                initReference(now_ms);
+            }
+            if (vehicle_.state() == FlightState::TakingOff) {
+                return;  // the onboard climb runs; the reference restarts where it ends
+            }
+            integrateReference(kTick_s);
+            if (grounded()) {
+                if (ref_.p.z() > ground_z_ + kTakeoffTrigger_m) {
+                    startTakeoff();
+                }
+                return;
+            }
+            if (following()) {
+                feed(ref_);
+            }
+            return;
+        }
+        case LowMode::Stop:
+        case LowMode::None:
+            return;
+    }
+}
+
+// --- high level -----------------------------------------------------------------------------
+
+void Commander::planSegment(const TrajectoryPoint& from, const Vec3& p1, float yaw1,
+                            float duration_s, bool linear, HlState state, std::uint32_t now_ms) {
+    segment_.plan(from, p1, yaw1, duration_s, linear);
+    seg_start_ms_ = now_ms;
+    hl_ = state;
+}
+
+std::uint8_t Commander::hlTakeoff(float height_m, float yaw_rad, bool use_current_yaw,
+                                  float duration_s, std::uint32_t now_ms) {
+    now_ms_ = now_ms;
+    if (hl_ == HlState::TakeoffWait) {
+        return kOk;  // a repeat of the broadcast that started it
+    }
+    if (!grounded()) {
+        return kErrNotIdle;
+    }
+    if (!supervisor_.canFly()) {
+        return kErrBusy;
+    }
+    const TrajectoryPoint here = estimatePoint();
+    takeoff_goal_ = Vec3(here.p.x(), here.p.y(), height_m);
+    takeoff_yaw_ = yaw_rad;
+    takeoff_current_yaw_ = use_current_yaw;
+    takeoff_duration_s_ = duration_s;
+    takeoff_ms_ = now_ms;
+    hl_ = HlState::TakeoffWait;
+    takeoff_pending_ = true;
+    if (hlAllowed()) {
+        source_ = CommandSource::HighLevel;
+        relaxed_ = false;
+        takeoff_pending_ = false;
+        if (!startTakeoff()) {
+            hl_ = HlState::Idle;
+            return kErrBusy;
+        }
+    }
+    return kOk;
+}
+
+std::uint8_t Commander::hlLand(float height_m, float yaw_rad, bool use_current_yaw,
+                               float duration_s, std::uint32_t now_ms) {
+    now_ms_ = now_ms;
+    if (grounded() || hl_ == HlState::Landing || hl_ == HlState::Touchdown) {
+        return kOk;
+    }
+    if (wdt_ == WatchdogState::Landing) {
+        return kOk;  // already landing
+    }
+    if (hlAllowed()) {
+        source_ = CommandSource::HighLevel;
+        relaxed_ = false;
+    }
+    if (vehicle_.state() == FlightState::TakingOff || vehicle_.state() == FlightState::Landing) {
+        vehicle_.land();
+        hl_ = HlState::Touchdown;
+        return kOk;
+    }
+    const TrajectoryPoint from = currentPoint(now_ms);
+    const float yaw = use_current_yaw ? from.yaw : yaw_rad;
+    planSegment(from, Vec3(from.p.x(), from.p.y(), height_m), yaw, duration_s, false,
+                HlState::Landing, now_ms);
+    return kOk;
+}
+
+std::uint8_t Commander::hlGoTo(bool relative, bool linear, const Vec3& p_m, float yaw_rad,
+                               float duration_s, std::uint32_t now_ms) {
+    now_ms_ = now_ms;
+    if (grounded() || hl_ == HlState::Touchdown || hl_ == HlState::TakeoffWait ||
+        wdt_ == WatchdogState::Landing) {
+        return kErrNotIdle;
+    }
+    if (hlAllowed()) {
+        source_ = CommandSource::HighLevel;
+        relaxed_ = false;
+    }
+    const TrajectoryPoint from = currentPoint(now_ms);
+    const Vec3 goal = relative ? Vec3(from.p + p_m) : p_m;
+    const float yaw = relative ? from.yaw + yaw_rad : yaw_rad;
+    planSegment(from, goal, yaw, duration_s, linear, HlState::Moving, now_ms);
+    return kOk;
+}
+
+std::uint8_t Commander::hlStop(std::uint32_t now_ms) {
+    now_ms_ = now_ms;
+    takeoff_pending_ = false;
+    hl_ = HlState::Stopped;
+    if (hlAllowed()) {
+        source_ = CommandSource::HighLevel;
+        softStop();
+    }
+    return kOk;
+}
+
+void Commander::runHighLevel(std::uint32_t now_ms) {
+    switch (hl_) {
+        case HlState::TakeoffWait: {
+            if (takeoff_pending_ && grounded()) {
+                takeoff_pending_ = false;
+                takeoff_ms_ = now_ms;
+                if (!startTakeoff()) {
+                    hl_ = HlState::Idle;
+                    console_.print("HL: take-off refused\n");
+                }
+                return;
+            }
+            const FlightState s = vehicle_.state();
+            if (s == FlightState::TakingOff) {
+                return;
+            }
+            if (!following()) {
+                // The state machine takes the command at its next position step (≤ 10 ms).
+                if (grounded() && now_ms - takeoff_ms_ > kTakeoffStartGrace_ms) {
+                    hl_ = HlState::Idle;
+                }
+                return;
+            }
+            // The onboard climb is done: glide from where it left the vehicle to the height
+            // asked for, in what is left of the requested duration.
+            TrajectoryPoint from = currentPoint(now_ms);
+            from.v.setZero();
+            const float elapsed = static_cast<float>(now_ms - takeoff_ms_) * 0.001f;
+            const float dz = std::fabs(takeoff_goal_.z() - from.p.z());
+            const float tail = std::fmax(takeoff_duration_s_ - elapsed,
+                                         kTakeoffTailMin_s + dz / kTakeoffTailSpeed_m_s);
+            const float yaw = takeoff_current_yaw_ ? from.yaw : takeoff_yaw_;
+            planSegment(from, takeoff_goal_, yaw, tail, false, HlState::Moving, now_ms);
+            feed(segment_.eval(0.0f));
+            return;
+        }
+        case HlState::Moving:
+        case HlState::Hovering: {
+            if (!following()) {
+                if (grounded()) {
+                    hl_ = HlState::Idle;
+                }
+                return;
+            }
+            const float t = segmentTime(now_ms);
+            feed(segment_.eval(t));
+            if (hl_ == HlState::Moving && segment_.finished(t)) {
+                hl_ = HlState::Hovering;
+            }
+            return;
+        }
+        case HlState::Landing: {
+            if (!following()) {
+                if (grounded()) {
+                    hl_ = HlState::Idle;
+                }
+                return;
+            }
+            const float t = segmentTime(now_ms);
+            feed(segment_.eval(t));
+            if (segment_.finished(t)) {
+                vehicle_.land();  // the onboard landing detects the touch-down
+                hl_ = HlState::Touchdown;
+            }
+            return;
+        }
+        case HlState::Touchdown:
+            if (grounded()) {
+                hl_ = HlState::Idle;
+            }
+            return;
+        case HlState::Idle:
+        case HlState::Stopped:
+            return;
+    }
+}
+
+// --- watchdog -------------------------------------------------------------------------------
+
+void Commander::runWatchdog(std::uint32_t now_ms) {
+    float age_s = 0.0f;
+    if (source_ == CommandSource::Crtp) {
+        age_s = static_cast<float>(now_ms - last_ll_ms_) * 0.001f;
+    } else if (source_ == CommandSource::HighLevel && link_wdt_ && params_.wdt_hl_link != 0) {
+        age_s = static_cast<float>(now_ms - link_ms_) * 0.001f;
+    }
+    wdt_age_s_ = age_s;
+    if (grounded() || vehicle_.failsafeActive()) {
+        wdt_ = WatchdogState::Ok;
+        return;
+    }
+    if (wdt_ == WatchdogState::Ok && age_s > params_.wdt_hold_s) {
+        wdt_ = WatchdogState::Hold;
+        TrajectoryPoint hold = estimatePoint();
+        if (source_ == CommandSource::HighLevel) {
+            // The planner keeps refreshing the hold point.
+            segment_.hold(hold);
+            seg_start_ms_ = now_ms;
+            hl_ = HlState::Hovering;
+        } else {
+            mode_ = LowMode::None;
+            ref_valid_ = false;
+            feed(hold);
+        }
+        console_.print(source_ == CommandSource::HighLevel ? "WDT: link lost, holding\n"
+                                                           : "WDT: no setpoint, holding\n");
+    }
+    if (wdt_ == WatchdogState::Hold && age_s > params_.wdt_land_s) {
+        wdt_ = WatchdogState::Landing;
+        hl_ = HlState::Idle;
+        mode_ = LowMode::None;
+        vehicle_.land();
+        console_.print("WDT: landing\n");
+    }
+}
+
+void Commander::tick(std::uint32_t now_ms) {
+    now_ms_ = now_ms;
+    const FlightState s = vehicle_.state();
+    if (grounded()) {
+        ground_z_ = vehicle_.positionEstimate().z();
+    }
+    if (prev_state_ == FlightState::TakingOff && s != FlightState::TakingOff) {
+        if (ref_valid_) {
+            initReference(now_ms);  // join the stream where the onboard climb ended
+        }
+    }
+    if (supervisor_.locked()) {
+        source_ = CommandSource::None;
+        hl_ = HlState::Idle;
+        mode_ = LowMode::None;
+        wdt_ = WatchdogState::Ok;
+        prev_state_ = s;
+        return;
+    }
+    runWatchdog(now_ms);
+    if (wdt_ == WatchdogState::Hold && source_ == CommandSource::HighLevel) {
+        runHighLevel(now_ms);  // feeding the hold point
+    } else if (wdt_ == WatchdogState::Ok) {
+        if (source_ == CommandSource::Crtp) {
+            runLowLevel(now_ms);
+        } else if (source_ == CommandSource::HighLevel) {
+            runHighLevel(now_ms);
+        }
+    }
+    if (grounded() && source_ == CommandSource::HighLevel &&
+        (hl_ == HlState::Idle || hl_ == HlState::Stopped)) {
+        source_ = CommandSource::None;
+    }
+    prev_state_ = s;
+}
+
+}  // namespace ns::fw

@@ -1,0 +1,46 @@
+#pragma once
+// Port 2, parameters (TOC v2, 16-bit ids), reference crtp.md §5: TOC info + CRC and items, read,
+// write (echo; unknown id → [id, ENOENT]; read-only → no reply), set-by-name, extended type and
+// default value (misc v2), and VALUE_UPDATED pushes whenever the firmware itself changes a
+// parameter (e.g. the ground calibration of q_bm or a controller preset).
+//
+// One deviation from the stock firmware, which stores whatever it is sent: a value outside the
+// table's limits is refused, and the write reply then carries the value actually kept, so a
+// client that updates its cache from the reply (cflib does) stays right.
+#include <array>
+#include <cstdint>
+
+#include "firmware/services/crtp_service.hpp"
+#include "firmware/services/param_table.hpp"
+
+namespace ns::fw {
+
+class ParamService final : public CrtpService {
+public:
+    static constexpr std::size_t kMaxParams = 320;
+
+    ParamService(Outbox& out, ParamTable& table);
+
+    crtp::Port port() const override { return crtp::Port::Param; }
+    void handle(const crtp::Packet& in) override;
+    void tick(std::uint32_t now_ms) override;
+
+    ParamTable& table() { return table_; }
+    std::uint32_t valueUpdatesSent() const { return updates_sent_; }
+    // Take the current values as known to the host (no pushes for them).
+    void resync();
+
+private:
+    void handleToc(const crtp::Packet& in);
+    void handleRead(const crtp::Packet& in);
+    void handleWrite(const crtp::Packet& in);
+    void handleMisc(const crtp::Packet& in);
+    void remember(std::uint16_t id);
+
+    ParamTable& table_;
+    std::array<std::uint32_t, kMaxParams> shadow_{};
+    std::array<bool, kMaxParams> pending_{};
+    std::uint32_t updates_sent_ = 0;
+};
+
+}  // namespace ns::fw

@@ -1,0 +1,50 @@
+#pragma once
+// Parameters that belong to the CRTP services rather than to the flight stack (FlightParams):
+// the high-level commander, the setpoint watchdog, the e-stop flag, localization noise, battery
+// thresholds. Bitcraze's names where the quantity is the same (hlCommander.*, stabilizer.stop,
+// locSrv.*, commander.enHighLevel, pm.*), so existing scripts keep working.
+#include <cstddef>
+#include <cstdint>
+
+namespace ns::fw {
+
+struct ServiceParams {
+    // hlCommander: group mask (commands with mask 0 or a shared bit apply) and the default
+    // take-off / landing speeds of the *_WITH_VELOCITY commands.
+    std::uint8_t hl_groupmask = 0;
+    float hl_vtoff_m_s = 0.5f;
+    float hl_vland_m_s = 0.5f;
+    // Setpoint watchdog (docs/protocol.md): hold position after hold_s without setpoints (or,
+    // under the high-level commander, without any uplink packet), land after land_s.
+    float wdt_hold_s = 0.5f;
+    float wdt_land_s = 2.0f;
+    std::uint8_t wdt_hl_link = 1;  // 1: the high-level commander is covered by the link watchdog
+    // stabilizer.stop ≠ 0: emergency stop (latching, as in the stock firmware).
+    std::uint8_t stab_stop = 0;
+    // Measurement noise of external position / attitude (kept for client compatibility; the
+    // onboard filters are tuned by posFilt.* and ahrs.*).
+    float ext_pos_std_m = 0.01f;
+    float ext_quat_std = 4.5e-3f;
+    std::uint8_t en_high_level = 1;  // deprecated no-op, as in the stock firmware
+    // Battery: pm.state becomes lowPower below low_v.
+    float pm_low_v = 3.2f;
+    float pm_critical_v = 3.0f;
+    // Attitude-type setpoints (RPYT, z-distance, alt-hold, manual, CPPM) drive a kinematic
+    // reference for the position-controlled vehicle; its horizontal velocity decays with this
+    // drag (1/s) so a levelled stick stops the vehicle.
+    float att_ref_drag_1_s = 1.0f;
+};
+
+struct ServiceParamDescriptor {
+    const char* group;
+    const char* name;
+    std::uint8_t type;  // CRTP param type byte (crtp::param_type), read-only flag included
+    float min;
+    float max;
+    std::size_t offset;  // into ServiceParams
+};
+
+std::size_t serviceParamCount();
+const ServiceParamDescriptor& serviceParamAt(std::size_t index);
+
+}  // namespace ns::fw
