@@ -454,8 +454,7 @@ bool LogClient::handlePacket(const ns::crtp::Packet& packet) {
         return false;
     }
     if (packet.channel() != kDataChannel) {
-        requests_.handle(packet);
-        return true;
+        return requests_.handle(packet);
     }
     LogPacket out;
     SampleHandler global;
@@ -470,7 +469,7 @@ bool LogClient::handlePacket(const ns::crtp::Packet& packet) {
         const auto it = blocks_.find(d->block_id);
         if (it == blocks_.end()) {
             ++stats_.unknownBlock;
-            return true;
+            return false;  // maybe another client's block
         }
         const Block& b = it->second;
         const auto values = d->values.view();

@@ -124,6 +124,7 @@ public:
     };
     Stats stats() const;
 
+    // True for replies to this client's requests and data of its blocks.
     bool handlePacket(const ns::crtp::Packet& packet) override;
     void tick() override;
     RequestQueue::Stats requestStats() const { return requests_.stats(); }

@@ -456,10 +456,12 @@ bool ParamClient::handlePacket(const ns::crtp::Packet& packet) {
                 if (auto v = ParamNumber::fromRaw(entry->type, u->value.view())) {
                     learn(*entry, *v);
                 }
+                return true;
             }
         }
     }
-    return true;  // late duplicates of answered requests end here too
+    // Not ours (e.g. a late duplicate of an answered request): let another client have it.
+    return false;
 }
 
 void ParamClient::tick() {

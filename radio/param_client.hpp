@@ -96,6 +96,7 @@ public:
     // Called for every value learnt: read replies, confirmed writes, the vehicle's pushes.
     void setUpdateHandler(UpdateHandler handler);
 
+    // True for replies to this client's requests and for value updates of known parameters.
     bool handlePacket(const ns::crtp::Packet& packet) override;
     void tick() override;
     RequestQueue::Stats requestStats() const { return requests_.stats(); }
