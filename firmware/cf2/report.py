@@ -492,17 +492,17 @@ def cmd_report(a):
 
 
 def format_report(r):
-    kb = lambda b: f"{b / 1024:7.1f}"
+    kb = lambda b: f"{b:7d}"
     out = [f"cf2 size report: {r['image']} (flash {r['flash_bytes']} B = {r['flash_bytes'] / 1024:.1f} KB"
            f" of goal 200 KB; RAM {r['ram_bytes']} B = {r['ram_bytes'] / 1024:.1f} KB of goal 48 KB,"
            f" of which main stack {r['stack_reserved_bytes']} B)",
            "",
-           "linked into the image (after --gc-sections), KB:",
+           "linked into the image (after --gc-sections), bytes:",
            f"  {'module':28} {'text':>7} {'rodata':>7} {'data':>7} {'bss':>7} {'flash':>7} {'ram':>7}"]
     for m in r["modules_linked"]:
         out.append(f"  {m['module']:28} {kb(m['text'])} {kb(m['rodata'])} {kb(m['data'])}"
                    f" {kb(m['bss'])} {kb(m['flash'])} {kb(m['ram'])}")
-    out += ["", "compiled flight stack library (before garbage collection), KB:",
+    out += ["", "compiled flight stack library (before garbage collection), bytes:",
             f"  {'module':28} {'text':>7} {'data':>7} {'bss':>7}"]
     for m in r["modules_compiled"]:
         out.append(f"  {m['module']:28} {kb(m['text'])} {kb(m['data'])} {kb(m['bss'])}")
@@ -526,6 +526,8 @@ def format_report(r):
 
 
 def short(name):
+    if name.startswith("(static initializers"):
+        return "static initializers"
     name = re.sub(r"\(.*", "", name)
     return name.split(" ")[-1]
 
