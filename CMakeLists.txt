@@ -42,6 +42,9 @@ if(NANOSWARM_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 
+# Example controller plugins (after tests/: the plugin tests get their paths from here).
+add_subdirectory(examples)
+
 # Crazyflie 2.x cross build and its QEMU tests (label cf2); docs/cf2.md.
 if(NANOSWARM_BUILD_CF2)
     add_subdirectory(tests/cf2)

@@ -1,6 +1,7 @@
 # core/: shared flight math and wire formats. Eigen only; no Qt, heap, exceptions, RTTI or double.
 file(GLOB_RECURSE NS_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(ns_core STATIC ${NS_CORE_SOURCES})
+set_target_properties(ns_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into plugins
 target_include_directories(ns_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ns_core PUBLIC Eigen3::Eigen)
 target_compile_definitions(ns_core PUBLIC EIGEN_NO_MALLOC)

@@ -44,6 +44,12 @@ ParamStatus Vehicle::setParam(const char* full_name, float value) {
     return s;
 }
 
+void Vehicle::setExternalController(ExternalController* controller) {
+    ext_ = controller;
+    ext_failed_ = false;
+    ext_loops_reset_ = true;
+}
+
 void Vehicle::selectController(ControllerKind kind, bool load_preset) {
     if (load_preset) {
         applyControllerPreset(params_, kind);
@@ -132,6 +138,8 @@ void Vehicle::reset() {
     have_gs_ = false;
     thrust_cmd_ = 0.0f;
     tau_applied_.setZero();
+    ext_failed_ = false;
+    ext_loops_reset_ = true;
     stopMotors();
 }
 
@@ -139,6 +147,7 @@ void Vehicle::stopMotors() {
     motors_ = {0.0f, 0.0f, 0.0f, 0.0f};
     motors_on_ = false;
     thrust_cmd_ = 0.0f;
+    ext_thrust_N_ = 0.0f;
     tau_cmd_.setZero();
     tau_applied_.setZero();
     hal_.setMotorThrusts(motors_);
@@ -198,7 +207,9 @@ void Vehicle::tick(const ImuSample& imu) {
     if (ticks_ % kTicksPerPosition == 0) {
         positionStep(kTick_s * kTicksPerPosition);
     }
-    if (attitude_tick) {
+    if (ext_ && !ext_failed_) {
+        externalStep(imu);
+    } else if (attitude_tick) {
         attitudeStep(kTick_s * kTicksPerAttitude);
     }
     writeTelemetry();
@@ -278,10 +289,12 @@ void Vehicle::positionStep(float dt_s) {
 
     // Force observer (eq. 22–24). The paper feeds it the commanded thrust; the nanoswarm
     // controller the motor-lag model, so manoeuvres do not look like disturbances.
-    const float thrust_for_obs = paper_like ? (motors_on_ ? thrust_cmd_ : 0.0f) : thrust_model_;
+    const float thrust_cmd = ext_ ? ext_thrust_N_ : thrust_cmd_;
+    const float thrust_for_obs = paper_like ? (motors_on_ ? thrust_cmd : 0.0f) : thrust_model_;
     updateMassEstimate(dt_s, thrust_for_obs);
     force_obs_.step(dt_s, mass_, q_bi_, acc_, thrust_for_obs);
     const Vec3& f_raw = force_obs_.f_e_raw;
+    ext_f_raw_ = f_raw;
     const float fast_gain = v.landing_fast_gain > 0.0f ? v.landing_fast_gain : 10.0f;
     land_fast_ += (1.0f - std::exp(-fast_gain * dt_s)) * (f_raw - land_fast_);
 
@@ -332,6 +345,7 @@ void Vehicle::positionStep(float dt_s) {
         torque_obs_.reset();
         prefilter_.reset(q_bi_);
         yaw_d_ = in.yaw_rad;
+        ext_loops_reset_ = true;
     }
 
     motors_on_ = fsm_.motorsEnabled();
@@ -339,6 +353,7 @@ void Vehicle::positionStep(float dt_s) {
         sp_filter_.reset(in.position_m);
         q_di_ = quatFromYaw(in.yaw_rad);
         thrust_cmd_ = 0.0f;
+        ext_sp_ = out;
         return;
     }
 
@@ -355,7 +370,13 @@ void Vehicle::positionStep(float dt_s) {
     sp_in_ = p_in;
     yaw_d_ = yaw_in;
     yaw_rate_d_ = out.yaw_rate_rad_s;
-    sp_filter_.step(dt_s, p_in);  // eq. 18, Λ = 5
+    sp_filter_.step(dt_s, p_in);  // eq. 18, Λ = 5 (also the reference of the tracking metrics)
+    ext_sp_ = out;
+    ext_sp_.position_m = p_in;
+    ext_sp_.yaw_rad = yaw_in;
+    if (ext_ && !ext_failed_) {
+        return;  // the external controller has the laws
+    }
 
     const Vec3 p_d = sp_filter_.p();
     const Vec3 v_d = sp_filter_.v();
@@ -567,6 +588,91 @@ void Vehicle::attitudeStep(float dt_s) {
     ++motor_writes_;
 }
 
+// --- external controller (1 kHz) -------------------------------------------------------------
+
+namespace {
+
+bool finite3(const Vec3& v) {
+    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+}  // namespace
+
+void Vehicle::externalStep(const ImuSample& imu) {
+    const VehicleConfig& v = params_.vehicle;
+    ExternalControllerInput in;
+    in.tick = ticks_;
+    in.time_s = time_s();
+    in.position_tick = ticks_ % kTicksPerPosition == 0;
+    in.state = fsm_.state();
+    in.motors_enabled = motors_on_;
+    in.loops_reset = ext_loops_reset_;
+    ext_loops_reset_ = false;
+    in.setpoint = ext_sp_;
+    in.failsafe = failsafe_;
+    if (failsafe_) {
+        in.failsafe_thrust_N = thrust_cmd_;
+        in.failsafe_attitude = q_di_;
+    }
+    in.position_m = meas_filter_.p();
+    in.velocity_m_s = meas_filter_.v();
+    in.accel_m_s2 = meas_filter_.a();
+    in.attitude = q_bi_;
+    in.body_rate_rad_s = omega_;
+    const float pose_age = static_cast<float>(ticks_ - pose_tick_) * kTick_s;
+    in.pose_valid = have_pose_ && pose_age <= v.pose_timeout_s;
+    in.imu_raw = imu;
+    in.mass_kg = mass_;
+    in.external_force_N = force_obs_.f_e_hat;
+    in.external_force_raw_N = ext_f_raw_;
+    in.motor_thrust_model_N = motor_model_;
+
+    ExternalControllerOutput out;
+    bool ok = ext_->step(in, out);
+    if (ok && out.mode == ExternalOutputMode::MotorThrusts) {
+        for (float t : out.motor_thrust_N) {
+            ok = ok && std::isfinite(t);
+        }
+    } else if (ok) {
+        ok = std::isfinite(out.thrust_N) && finite3(out.torque_Nm);
+    }
+    if (!ok) {
+        // Nothing it says can be trusted any more: motors off, as an e-stop.
+        ext_failed_ = true;
+        emergencyStop();
+        return;
+    }
+    if (!motors_on_) {
+        if (motors_[0] != 0.0f || motors_[1] != 0.0f || motors_[2] != 0.0f || motors_[3] != 0.0f) {
+            stopMotors();
+        } else {
+            hal_.setMotorThrusts(motors_);
+            ++motor_writes_;
+        }
+        return;
+    }
+    std::array<float, 4> u{};
+    if (out.mode == ExternalOutputMode::MotorThrusts) {
+        for (int i = 0; i < 4; ++i) {
+            u[i] = clampf(out.motor_thrust_N[i], params_.allocation.motor_min_N,
+                          params_.allocation.motor_max_N);
+        }
+        const Vec4 omega = allocationMatrix(params_.allocation) * Vec4(u[0], u[1], u[2], u[3]);
+        tau_cmd_ = omega.head<3>();
+        tau_applied_ = tau_cmd_;
+        ext_thrust_N_ = omega[3];
+    } else {
+        const AllocationResult r = allocate(params_.allocation, out.torque_Nm, out.thrust_N);
+        u = r.thrust_N;
+        tau_cmd_ = out.torque_Nm;
+        tau_applied_ = r.tau_achieved_Nm;
+        ext_thrust_N_ = r.thrust_achieved_N;
+    }
+    motors_ = u;
+    hal_.setMotorThrusts(motors_);
+    ++motor_writes_;
+}
+
 // --- ground calibration -----------------------------------------------------------------------
 
 void Vehicle::collectGroundCalibration() {
@@ -704,7 +810,7 @@ void Vehicle::writeTelemetry() {
     t.dhat_x = torque_obs_.d_hat.x();
     t.dhat_y = torque_obs_.d_hat.y();
     t.dhat_z = torque_obs_.d_hat.z();
-    t.thrust_N = thrust_cmd_;
+    t.thrust_N = ext_ ? ext_thrust_N_ : thrust_cmd_;
     t.fi_x = pos_ctl_.f_i.x();
     t.fi_y = pos_ctl_.f_i.y();
     t.fi_z = pos_ctl_.f_i.z();

@@ -7,7 +7,9 @@
 //                  landing/collision detectors, state machine, position controller
 //
 // No clock: time is the tick count. No heap. The controller (ctrl.type) picks one of three
-// pipelines that share the estimator, filters, detectors and state machine.
+// pipelines that share the estimator, filters, detectors and state machine. An external
+// controller (firmware/external_controller.hpp), when set, replaces the pipeline's position and
+// attitude laws and is called at every tick instead of the attitude step.
 #include <array>
 #include <cstdint>
 
@@ -24,6 +26,7 @@
 #include "core/filter/lowpass2.hpp"
 #include "core/flight/messages.hpp"
 #include "core/flight/state_machine.hpp"
+#include "firmware/external_controller.hpp"
 #include "firmware/hal.hpp"
 #include "firmware/params.hpp"
 #include "firmware/telemetry.hpp"
@@ -55,6 +58,12 @@ public:
     ParamStatus setParam(const char* full_name, float value);
     void selectController(ControllerKind kind, bool load_preset = true);
     ControllerKind controller() const { return static_cast<ControllerKind>(params_.controller); }
+    // nullptr: the built-in laws fly. Not owned; must outlive the Vehicle or be unset first.
+    void setExternalController(ExternalController* controller);
+    ExternalController* externalController() const { return ext_; }
+    // The external controller failed (or gave a non-finite output): motors stopped by an
+    // emergency stop. Cleared by reset().
+    bool externalControllerFailed() const { return ext_failed_; }
 
     // --- outputs -----------------------------------------------------------------------------
     const TelemetryFrame& telemetry() const { return tel_; }
@@ -77,6 +86,7 @@ private:
     void applyParams();
     void positionStep(float dt_s);
     void attitudeStep(float dt_s);
+    void externalStep(const ImuSample& imu);
     void updateThrustModel(float dt_s);
     void runFailsafe(float dt_s);
     void updateMassEstimate(float dt_s, float thrust_N);
@@ -173,6 +183,14 @@ private:
     float failsafe_stopped_s_ = 0.0f;
     float failsafe_yaw_ = 0.0f;
     Vec3 failsafe_fe_ = Vec3::Zero();
+
+    // External controller.
+    ExternalController* ext_ = nullptr;
+    bool ext_failed_ = false;
+    bool ext_loops_reset_ = true;
+    Setpoint ext_sp_{};
+    Vec3 ext_f_raw_ = Vec3::Zero();  // f_e at the last position step, before any reset
+    float ext_thrust_N_ = 0.0f;      // the collective it commands
 
     Vec3 last_coll_dir_ = Vec3::Zero();
     TelemetryFrame tel_{};

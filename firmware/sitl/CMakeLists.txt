@@ -4,6 +4,9 @@ list(FILTER NS_SITL_SOURCES EXCLUDE REGEX ".*/main_.*\\.cpp$")
 add_library(ns_sitl STATIC ${NS_SITL_SOURCES})
 target_link_libraries(ns_sitl PUBLIC ns_firmware)
 nanoswarm_warnings(ns_sitl)
+# Controller plugins: dlopen, and the ABI header (include/nanoswarm/controller_plugin.h).
+target_link_libraries(ns_sitl PUBLIC ${CMAKE_DL_LIBS})
+target_include_directories(ns_sitl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main_nanoswarm_sim.cpp)
     add_executable(nanoswarm-sim main_nanoswarm_sim.cpp)

@@ -1,11 +1,15 @@
 // nanoswarm-sim: the flight stack flying a simulated Crazyflie through the paper's tests.
 //
-//   nanoswarm-sim scenario NAME [--seed N] [--controller nanoswarm|paper|euler-pid]
-//                               [--set key=value]... [--csv FILE]
+//   nanoswarm-sim scenario NAME [--seed N] [--controller nanoswarm|paper|euler-pid|plugin:PATH.so]
+//                               [--controller-config "k=v ..."] [--set key=value]... [--csv FILE]
 //   nanoswarm-sim suite [--seeds N] [--set key=value]...
+//   nanoswarm-sim compare --controllers A,B,... [--seeds N] [--controller-config "k=v ..."]
+//                         [--set key=value]...
 //   nanoswarm-sim params
 //
-// Bad input: one line on stderr, exit status 2.
+// Bad input: one line on stderr, exit status 2. A plugin that cannot be loaded or created: one
+// line, exit status 1. A controller that failed in flight (NaN, ...): the JSON is still printed,
+// the failure goes to stderr in one line, exit status 3.
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -13,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "firmware/sitl/compare.hpp"
 #include "firmware/sitl/scenario.hpp"
 #include "firmware/sitl/scenario_suite.hpp"
 
@@ -23,9 +28,12 @@ struct UsageError : std::invalid_argument {
 };
 
 const char* kUsage =
-    "usage: nanoswarm-sim scenario NAME [--seed N] [--controller nanoswarm|paper|euler-pid] "
+    "usage: nanoswarm-sim scenario NAME [--seed N] "
+    "[--controller nanoswarm|paper|euler-pid|plugin:PATH.so] [--controller-config \"k=v ...\"] "
     "[--set key=value]... [--csv FILE]\n"
     "       nanoswarm-sim suite [--seeds N] [--set key=value]...\n"
+    "       nanoswarm-sim compare --controllers A,B,... [--seeds N] "
+    "[--controller-config \"k=v ...\"] [--set key=value]...\n"
     "       nanoswarm-sim params\n"
     "scenarios: hover step manual landing collision upset\n";
 
@@ -72,15 +80,19 @@ int run(const std::vector<std::string>& args) {
         if (!ns::sitl::isScenarioName(o.name)) {
             throw UsageError("unknown scenario '" + o.name + "'");
         }
+        bool has_config = false;
         for (std::size_t i = 2; i < args.size(); ++i) {
             const std::string& a = args[i];
             if (a == "--seed") {
                 o.seed = parseCount(a, needValue(args, i), 0);
             } else if (a == "--controller") {
-                const std::string c = needValue(args, i);
-                if (!ns::fw::parseControllerName(c.c_str(), o.controller)) {
-                    throw UsageError("unknown controller '" + c + "'");
-                }
+                const ns::sitl::ControllerChoice c =
+                    ns::sitl::parseControllerChoice(needValue(args, i));
+                o.controller = c.kind;
+                o.plugin_path = c.plugin_path;
+            } else if (a == "--controller-config") {
+                o.plugin_config = needValue(args, i);
+                has_config = true;
             } else if (a == "--set") {
                 o.assignments.push_back(needValue(args, i));
             } else if (a == "--csv") {
@@ -89,8 +101,15 @@ int run(const std::vector<std::string>& args) {
                 throw UsageError("unknown option '" + a + "'");
             }
         }
+        if (has_config && o.plugin_path.empty()) {
+            throw UsageError("--controller-config needs --controller plugin:PATH.so");
+        }
         const ns::sitl::ScenarioResult r = ns::sitl::runScenario(o);
         std::cout << r.json << std::endl;
+        if (!r.metrics.failure.empty()) {
+            std::fprintf(stderr, "nanoswarm-sim: %s\n", r.metrics.failure.c_str());
+            return 3;
+        }
         return 0;
     }
     if (cmd == "suite") {
@@ -107,6 +126,36 @@ int run(const std::vector<std::string>& args) {
         }
         const ns::sitl::SuiteResult r = ns::sitl::runSuite(o);
         std::cout << r.markdown << '\n' << r.json << std::endl;
+        return 0;
+    }
+    if (cmd == "compare") {
+        ns::sitl::CompareOptions o;
+        bool has_controllers = false;
+        for (std::size_t i = 1; i < args.size(); ++i) {
+            const std::string& a = args[i];
+            if (a == "--controllers") {
+                o.controllers = ns::sitl::parseControllerList(needValue(args, i));
+                has_controllers = true;
+            } else if (a == "--seeds") {
+                o.seeds = static_cast<int>(parseCount(a, needValue(args, i), 1));
+            } else if (a == "--controller-config") {
+                o.plugin_config = needValue(args, i);
+            } else if (a == "--set") {
+                o.assignments.push_back(needValue(args, i));
+            } else {
+                throw UsageError("unknown option '" + a + "'");
+            }
+        }
+        if (!has_controllers) {
+            throw UsageError("compare needs --controllers A,B,...");
+        }
+        const ns::sitl::CompareResult r = ns::sitl::runCompare(o);
+        std::cout << r.markdown << '\n' << r.json << std::endl;
+        if (r.failures > 0) {
+            std::fprintf(stderr, "nanoswarm-sim: %d run(s) failed (listed under the table)\n",
+                         r.failures);
+            return 3;
+        }
         return 0;
     }
     throw UsageError("unknown command '" + cmd + "'");

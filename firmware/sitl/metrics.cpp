@@ -138,7 +138,9 @@ std::string metricsJson(const ScenarioMetrics& m, const std::string& world_param
       << ",\"recovery_time_s\":" << opt(m.recovery_time_s) << ",\"final_z_m\":" << num(m.final_z_m)
       << ",\"pose_lost_events\":" << m.pose_lost_events
       << ",\"emergency_stops\":" << m.emergency_stops
-      << ",\"realtime_factor\":" << num(m.realtime_factor) << ",\"overrides\":" << overrides_json
+      << ",\"realtime_factor\":" << num(m.realtime_factor)
+      << ",\"failure\":" << (m.failure.empty() ? std::string("null") : quoted(m.failure))
+      << ",\"overrides\":" << overrides_json
       << (world_params_json.empty() ? "" : ",\"world\":" + world_params_json) << "}";
     return o.str();
 }

@@ -44,6 +44,8 @@ struct ScenarioMetrics {
     int pose_lost_events = 0;
     int emergency_stops = 0;
     double realtime_factor = 0.0;
+    // Non-empty: the controller failed (a plugin returned NaN, ...) and the run ended early.
+    std::string failure;
 };
 
 // Running sums for RMSE / max of 3-D errors.

@@ -17,6 +17,9 @@ using Vec3d = Eigen::Vector3d;
 constexpr double kPiD = 3.141592653589793;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Thrown out of the scenario script when the external controller has failed: the run ends.
+struct ControllerFailed {};
+
 // --- parameter assignments --------------------------------------------------------------------
 
 double parseNumber(const std::string& key, const std::string& text) {
@@ -58,6 +61,9 @@ struct Run {
 
     void tick() {
         h.step();
+        if (h.vehicle().externalControllerFailed()) {
+            throw ControllerFailed{};
+        }
         ++ticks;
         if (sampling && ticks % 10 == 0) {
             sample();
@@ -420,6 +426,10 @@ ScenarioResult runScenario(const ScenarioOptions& o) {
     if (!isScenarioName(o.name)) {
         throw std::invalid_argument("unknown scenario '" + o.name + "'");
     }
+    std::shared_ptr<const PluginLibrary> plugin;
+    if (!o.plugin_path.empty()) {
+        plugin = PluginLibrary::open(o.plugin_path);
+    }
     WorldParams world;
     fw::FlightParams flight = fw::defaultFlightParams();
     fw::applyControllerPreset(flight, o.controller);
@@ -431,26 +441,35 @@ ScenarioResult runScenario(const ScenarioOptions& o) {
 
     const auto wall0 = std::chrono::steady_clock::now();
     Run r(world, flight, o.seed);
+    if (plugin) {
+        r.h.attachPlugin(std::make_unique<PluginController>(plugin, o.plugin_config, flight));
+    }
     if (!o.csv_path.empty()) {
         r.h.openCsv(o.csv_path, o.csv_every_ticks);
     }
     ScenarioMetrics m;
     m.scenario = o.name;
     m.seed = o.seed;
-    m.controller = fw::controllerName(o.controller);
+    m.controller = plugin ? "plugin:" + o.plugin_path : fw::controllerName(o.controller);
 
-    if (o.name == "hover") {
-        hover(r, flight, m);
-    } else if (o.name == "step") {
-        step(r, flight, m);
-    } else if (o.name == "manual") {
-        manual(r, flight, o.seed, m);
-    } else if (o.name == "landing") {
-        landing(r, flight, o.seed, m);
-    } else if (o.name == "collision") {
-        collision(r, flight, o.seed, m);
-    } else {
-        upset(r, m, o.seed);
+    try {
+        if (o.name == "hover") {
+            hover(r, flight, m);
+        } else if (o.name == "step") {
+            step(r, flight, m);
+        } else if (o.name == "manual") {
+            manual(r, flight, o.seed, m);
+        } else if (o.name == "landing") {
+            landing(r, flight, o.seed, m);
+        } else if (o.name == "collision") {
+            collision(r, flight, o.seed, m);
+        } else {
+            upset(r, m, o.seed);
+        }
+    } catch (const ControllerFailed&) {
+        m.failure = r.h.plugin() && !r.h.plugin()->failure().empty()
+                        ? r.h.plugin()->failure()
+                        : "the external controller failed";
     }
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -24,6 +24,10 @@ struct ScenarioOptions {
     std::string name;
     std::uint64_t seed = 1;
     fw::ControllerKind controller = fw::ControllerKind::Nanoswarm;
+    // Non-empty: a controller plugin (include/nanoswarm/controller_plugin.h) flies instead of the
+    // built-in laws; `controller` then only picks the preset of the firmware parts around it.
+    std::string plugin_path;
+    std::string plugin_config;             // passed to the plugin's create()
     std::vector<std::string> assignments;  // "key=value": world keys, then firmware param names
     std::string csv_path;                  // empty: no CSV
     int csv_every_ticks = 5;               // 200 Hz rows
@@ -44,7 +48,9 @@ bool isScenarioName(const std::string& name);
 // key, an unparsable value or a value outside the limits.
 void applyAssignment(WorldParams& world, fw::FlightParams& flight, const std::string& assignment);
 
-// Runs one scenario. Throws std::invalid_argument on bad options.
+// Runs one scenario. Throws std::invalid_argument on bad options, PluginError if the plugin
+// cannot be loaded or created. A plugin that fails in flight (a failed step, NaN or inf) does not
+// throw: the motors stop, the scenario ends there and metrics.failure says why.
 ScenarioResult runScenario(const ScenarioOptions& options);
 
 // `nanoswarm-sim params`: every world and firmware parameter with its default.

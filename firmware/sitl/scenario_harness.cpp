@@ -32,6 +32,11 @@ void Harness::step() {
     }
 }
 
+void Harness::attachPlugin(std::unique_ptr<PluginController> plugin) {
+    vehicle_->setExternalController(plugin.get());
+    plugin_ = std::move(plugin);
+}
+
 void Harness::run(double duration_s) {
     const auto n = static_cast<long>(std::llround(duration_s / kTick_s));
     for (long i = 0; i < n; ++i) {
@@ -77,7 +82,13 @@ void Harness::openCsv(const std::string& path, int every_ticks) {
     }
     csv_ << ",truth.x,truth.y,truth.z,truth.vx,truth.vy,truth.vz,truth.roll,truth.pitch,"
             "truth.yaw,truth.tilt_deg,truth.m1,truth.m2,truth.m3,truth.m4,truth.contact,"
-            "truth.fcz\n";
+            "truth.fcz";
+    if (plugin_) {
+        for (const std::string& n : plugin_->telemetryNames()) {
+            csv_ << ",plugin." << n;
+        }
+    }
+    csv_ << '\n';
     csv_.precision(7);
 }
 
@@ -98,7 +109,14 @@ void Harness::writeCsvRow() {
     for (double m : s.motor_thrust_N) {
         csv_ << ',' << m;
     }
-    csv_ << ',' << (s.in_contact ? 1 : 0) << ',' << s.contact_force_N.z() << '\n';
+    csv_ << ',' << (s.in_contact ? 1 : 0) << ',' << s.contact_force_N.z();
+    if (plugin_) {
+        plugin_->telemetryValues(plugin_values_);
+        for (double v : plugin_values_) {
+            csv_ << ',' << v;
+        }
+    }
+    csv_ << '\n';
 }
 
 }  // namespace ns::sitl

@@ -15,6 +15,7 @@
 #include "firmware/hal.hpp"
 #include "firmware/params.hpp"
 #include "firmware/sitl/metrics.hpp"
+#include "firmware/sitl/plugin_controller.hpp"
 #include "firmware/sitl/world.hpp"
 #include "firmware/vehicle.hpp"
 
@@ -50,6 +51,10 @@ public:
 
     World& world() { return world_; }
     fw::Vehicle& vehicle() { return *vehicle_; }
+    // A controller plugin replaces the vehicle's control laws from the next tick on (attach it
+    // before the first tick so it sees the whole flight). Its telemetry joins the CSV columns.
+    void attachPlugin(std::unique_ptr<PluginController> plugin);
+    PluginController* plugin() { return plugin_.get(); }
     const fw::TelemetryFrame& tel() const { return vehicle_->telemetry(); }
 
     // Events, collected every tick from the telemetry counters.
@@ -67,6 +72,7 @@ private:
 
     World world_;
     SimHal hal_;
+    std::unique_ptr<PluginController> plugin_;  // outlives the vehicle that points at it
     std::unique_ptr<fw::Vehicle> vehicle_;
     std::optional<Setpoint> gs_;
     std::uint64_t tick_ = 0;
@@ -79,6 +85,7 @@ private:
 
     std::ofstream csv_;
     int csv_every_ = 0;
+    std::vector<double> plugin_values_;
 };
 
 }  // namespace ns::sitl

@@ -1,6 +1,7 @@
 #pragma once
-// `nanoswarm-sim suite`: every scenario for every controller over several seeds, as a markdown
-// table (means over seeds; the paper's published numbers beside them) and one JSON object.
+// `nanoswarm-sim suite`: every scenario for every built-in controller over several seeds, as a
+// markdown table (means over seeds; the paper's published numbers beside them) and one JSON
+// object. It is `compare` (firmware/sitl/compare.hpp) with paper, nanoswarm and euler-pid.
 #include <string>
 #include <vector>
 
