@@ -318,7 +318,20 @@ void TocFetcher::onInfo(uint64_t gen, const ns::crtp::Packet* reply) {
                            {}});
         return;
     }
-    if (auto cached = cache_.load(kind_, info->crc, info->count)) {
+    std::shared_ptr<const Toc> known;
+    {
+        std::lock_guard lock(mutex_);
+        // The table fetched last time on this link (a reconnect to unchanged firmware).
+        if (last_ && last_->crc() == info->crc && last_->size() == info->count) {
+            known = last_;
+        }
+    }
+    if (!known) {
+        if (auto cached = cache_.load(kind_, info->crc, info->count)) {
+            known = std::make_shared<const Toc>(std::move(*cached));
+        }
+    }
+    if (known) {
         Progress progress;
         {
             std::lock_guard lock(mutex_);
@@ -327,7 +340,7 @@ void TocFetcher::onInfo(uint64_t gen, const ns::crtp::Packet* reply) {
         if (progress) {
             progress(info->count, info->count);
         }
-        finish(gen, Result{true, true, {}, std::make_shared<const Toc>(std::move(*cached)), *info});
+        finish(gen, Result{true, true, {}, std::move(known), *info});
         return;
     }
     {
@@ -448,6 +461,9 @@ void TocFetcher::finish(uint64_t gen, Result result) {
             return;
         }
         busy_ = false;
+        if (result.ok) {
+            last_ = result.toc;
+        }
         done = std::move(done_);
         progress_ = nullptr;
     }

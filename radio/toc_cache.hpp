@@ -80,7 +80,8 @@ private:
     std::filesystem::path dir_;
 };
 
-// Downloads one TOC: GET_INFO_V2, then the cache for that CRC, else GET_ITEM_V2 for every id.
+// Downloads one TOC: GET_INFO_V2, then the table fetched last time if the CRC is unchanged, the
+// disk cache for that CRC, else GET_ITEM_V2 for every id.
 class TocFetcher {
 public:
     using Progress = std::function<void(std::size_t received, std::size_t total)>;
@@ -119,6 +120,7 @@ private:
     ns::crtp::TocInfo info_;
     std::vector<std::optional<TocEntry>> items_;
     std::size_t received_ = 0;
+    std::shared_ptr<const Toc> last_;
 };
 
 }  // namespace radio

@@ -306,3 +306,21 @@ TEST(ParamNumber, ConversionsRespectTypeRanges) {
     EXPECT_FALSE(ParamNumber::fromDouble(kFloat, 0.1)->toInt());
     EXPECT_FALSE(ParamNumber::fromRaw(kInt16, std::array<uint8_t, 3>{1, 2, 3}));
 }
+
+TEST(ParamClient, ReconnectWithoutDiskCacheReusesTheTocWhileTheCrcIsUnchanged) {
+    Rig rig;  // no cache directory
+    ASSERT_TRUE(rig.fetch().ok);
+    const int items = rig.services.paramTocItemRequests;
+    const auto again = rig.fetch();
+    ASSERT_TRUE(again.ok);
+    EXPECT_TRUE(again.fromCache);
+    EXPECT_EQ(rig.services.paramTocItemRequests, items);
+    EXPECT_EQ(rig.services.paramTocInfoRequests, 2);
+    rig.services.params[0].name = "roll_kq";  // same count, other table: other CRC
+    const auto changed = rig.fetch();
+    ASSERT_TRUE(changed.ok);
+    EXPECT_FALSE(changed.fromCache);
+    EXPECT_EQ(rig.services.paramTocItemRequests, 2 * items);
+    EXPECT_NE(rig.client->toc()->find("pid_rate.roll_kq"), nullptr);
+    EXPECT_EQ(rig.client->toc()->find("pid_rate.roll_kp"), nullptr);
+}
