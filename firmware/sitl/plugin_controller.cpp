@@ -1,5 +1,6 @@
 #include "firmware/sitl/plugin_controller.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -126,7 +127,14 @@ PluginController::PluginController(std::shared_ptr<const PluginLibrary> library,
         const std::size_t n = lib_->telemetry_count(instance_);
         for (std::size_t i = 0; i < n; ++i) {
             const char* name = lib_->telemetry_name(instance_, i);
-            names_.emplace_back(name ? name : "var" + std::to_string(i));
+            std::string n = name && *name ? name : "var" + std::to_string(i);
+            for (char& ch : n) {
+                // They become CSV column names.
+                if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '.') {
+                    ch = '_';
+                }
+            }
+            names_.push_back(std::move(n));
         }
     }
 }
