@@ -9,6 +9,8 @@ packages=(
     libgtest-dev libgmock-dev libbenchmark-dev
     # Ground station engine (app/station): Qt 6 Core and the swarm file parser.
     qt6-base-dev libyaml-cpp-dev
+    # Gamepad manual flight (app/station/gamepad): SDL2's GameController API.
+    libsdl2-dev
     # Crazyflie 2.x cross build (firmware/cf2) and its QEMU tests; python3 runs their scripts.
     gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
     python3
