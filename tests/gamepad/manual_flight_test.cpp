@@ -351,9 +351,25 @@ TEST_F(ManualFlight, TakeoffLandAndEngageRefusals) {
     ASSERT_EQ(rec.lands.size(), 1u);
     EXPECT_EQ(ctl->mode(), ManualMode::Off);  // landing hands the vehicle back
 
+    // The API path, as the keyboard uses it: land from manual (here from Holding) stops the
+    // manual setpoints before the land command.
+    tap(GamepadButton::RightShoulder);
+    ASSERT_EQ(ctl->mode(), ManualMode::Engaged);
+    EXPECT_FALSE(ctl->takeoff());  // not while manual
+    pad.detach();
+    tick();
+    ASSERT_EQ(ctl->mode(), ManualMode::Holding);
+    rec.setpoints.clear();
+    EXPECT_TRUE(ctl->land());
+    EXPECT_EQ(ctl->mode(), ManualMode::Off);
+    EXPECT_EQ(rec.lands.size(), 2u);
+    tick(5);
+    EXPECT_TRUE(rec.setpoints.empty());
+
     ctl->clearTarget();
     EXPECT_FALSE(ctl->engage());
-    tap(GamepadButton::Y);
+    EXPECT_FALSE(ctl->takeoff());
+    EXPECT_FALSE(ctl->land());
     EXPECT_EQ(rec.takeoffs.size(), 1u);  // no target, no takeoff
 }
 

@@ -171,6 +171,29 @@ void ManualFlightController::estop() {
          "e-stop: " + (who ? *who : std::string("all vehicles")) + " — motors off, reboot to fly");
 }
 
+bool ManualFlightController::takeoff() {
+    if (!target_ || mode_ != ManualMode::Off) {
+        return false;
+    }
+    if (cb_.takeoff) {
+        cb_.takeoff(*target_);
+    }
+    emit(ManualFlightEvent::Kind::Takeoff, "taking off " + *target_);
+    return true;
+}
+
+bool ManualFlightController::land() {
+    if (!target_) {
+        return false;
+    }
+    endManual("landing");  // the high-level commander lands it; manual setpoints would fight
+    if (cb_.land) {
+        cb_.land(*target_);
+    }
+    emit(ManualFlightEvent::Kind::Land, "landing " + *target_);
+    return true;
+}
+
 void ManualFlightController::tick(float dt_s, const GamepadState& s) {
     const bool fresh = s.sequence != last_sequence_;
     if (fresh) {
@@ -219,17 +242,10 @@ void ManualFlightController::tick(float dt_s, const GamepadState& s) {
         } else if (edge(GamepadAction::PrevTarget)) {
             prevTarget();
         }
-        if (edge(GamepadAction::Land) && target_) {
-            endManual("landing");
-            if (cb_.land) {
-                cb_.land(*target_);
-            }
-            emit(ManualFlightEvent::Kind::Land, "landing " + *target_);
-        } else if (edge(GamepadAction::Takeoff) && target_ && mode_ == ManualMode::Off) {
-            if (cb_.takeoff) {
-                cb_.takeoff(*target_);
-            }
-            emit(ManualFlightEvent::Kind::Takeoff, "taking off " + *target_);
+        if (edge(GamepadAction::Land)) {
+            land();
+        } else if (edge(GamepadAction::Takeoff)) {
+            takeoff();
         }
         if (edge(GamepadAction::EngageManual)) {
             if (mode_ == ManualMode::Off || mode_ == ManualMode::Holding) {

@@ -107,8 +107,11 @@ public:
     // Needs a target, a connected gamepad (as of the last tick) and a start pose.
     bool engage();
     void disengage();
-    // The e-stop path of the button, for callers that want the same behaviour.
+    // The buttons' paths, for the keyboard and the GUI: anything else that commands the target
+    // must come through here (or disengage() first), or manual setpoints would fight it.
     void estop();
+    bool takeoff();  // target set and manual off
+    bool land();     // ends manual mode first
 
     // One control step: buttons (e-stop first), connection, then the setpoint.
     void tick(float dt_s, const GamepadState& gamepad);
