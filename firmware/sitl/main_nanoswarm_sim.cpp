@@ -6,6 +6,7 @@
 //   nanoswarm-sim compare --controllers A,B,... [--seeds N] [--controller-config "k=v ..."]
 //                         [--set key=value]...
 //   nanoswarm-sim params
+//   nanoswarm-sim serve [--vehicles N] [--udp-base-port P] ...   (firmware/sitl/serve_engine.hpp)
 //
 // Bad input: one line on stderr, exit status 2. A plugin that cannot be loaded or created: one
 // line, exit status 1. A controller that failed in flight (NaN, ...): the JSON is still printed,
@@ -20,6 +21,7 @@
 #include "firmware/sitl/compare.hpp"
 #include "firmware/sitl/scenario.hpp"
 #include "firmware/sitl/scenario_suite.hpp"
+#include "firmware/sitl/serve_engine.hpp"
 
 namespace {
 
@@ -35,6 +37,7 @@ const char* kUsage =
     "       nanoswarm-sim compare --controllers A,B,... [--seeds N] "
     "[--controller-config \"k=v ...\"] [--set key=value]...\n"
     "       nanoswarm-sim params\n"
+    "       nanoswarm-sim serve [--vehicles N] [--udp-base-port P] [--bind ADDR] [--help]\n"
     "scenarios: hover step manual landing collision upset\n";
 
 std::uint64_t parseCount(const std::string& opt, const std::string& text, std::uint64_t min) {
@@ -70,6 +73,9 @@ int run(const std::vector<std::string>& args) {
         }
         std::fputs(ns::sitl::paramsListing().c_str(), stdout);
         return 0;
+    }
+    if (cmd == "serve") {
+        return ns::sitl::serveMain(std::vector<std::string>(args.begin() + 1, args.end()));
     }
     if (cmd == "scenario") {
         ns::sitl::ScenarioOptions o;
