@@ -1,15 +1,21 @@
-// QEMU image: fw::Vehicle's 1 kHz tick loop on the target, open loop on a synthetic vehicle at
-// rest (level IMU, a pose every 10 ms). It runs the ground calibration, a take-off and a landing
-// command sequence and checks what must hold whatever the dynamics: calibration completes,
-// take-off is accepted, motor commands stay finite and within the motor limits, and the
-// emergency stop zeroes them. Prints the instruction count per tick (mean and worst, all ticks
-// and position ticks) and the measured stack depth. Exit code 0 = pass.
+// QEMU image: fw::Vehicle and its CRTP stack (fw::CrtpRouter) on the target, open loop on a
+// synthetic vehicle at rest (level IMU). Everything arrives as CRTP packets, as over the radio:
+// external poses at 100 Hz (port 6), arming (port 9), high-level take-off and landing (port 8),
+// emergency stop (port 9). It checks what must hold whatever the dynamics: the ground
+// calibration completes, the take-off is accepted, motor commands stay finite and within the
+// motor limits, the services answer, and the emergency stop zeroes the motors. Prints the
+// instruction count per tick (router + vehicle; mean and worst, all ticks and position ticks)
+// and the measured stack depth. Exit code 0 = pass.
 #include <array>
 #include <cmath>
 #include <cstdint>
 
+#include "core/crtp/hl_commander.hpp"
+#include "core/crtp/localization.hpp"
+#include "core/crtp/supervisor.hpp"
 #include "firmware/cf2/board.hpp"
 #include "firmware/cf2/qemu_cycles.hpp"
+#include "firmware/crtp_router.hpp"
 #include "firmware/hal.hpp"
 #include "firmware/vehicle.hpp"
 
@@ -36,6 +42,7 @@ public:
 
 RecordingHal g_hal;
 ns::fw::Vehicle g_vehicle(g_hal);
+ns::fw::CrtpRouter g_router(g_vehicle);
 
 int g_failures = 0;
 void check(bool ok, const char* what) {
@@ -56,26 +63,55 @@ int main() {
     const float motor_max = g_vehicle.params().allocation.motor_max_N;
     ns::ImuSample imu;
     imu.accel_m_s2 = ns::Vec3(0.0f, 0.0f, ns::kGravity_m_s2);
-    ns::PoseMeasurement pose;
-    pose.position_m = ns::Vec3(0.1f, -0.2f, 0.0f);
+    ns::crtp::ExtPose pose;
+    pose.x_m = 0.1f;
+    pose.y_m = -0.2f;
+    const ns::crtp::Packet pose_packet = ns::crtp::encodeExtPose(pose);
+    ns::crtp::HlTakeoffLand2 takeoff;
+    takeoff.height_m = 0.5f;
+    takeoff.use_current_yaw = true;
+    takeoff.duration_s = 2.0f;
+    ns::crtp::HlTakeoffLand2 land = takeoff;
+    land.height_m = 0.0f;
+    std::uint32_t replies = 0;
 
-    std::uint32_t ticks_all = 0, ticks_pos = 0;
-    std::uint32_t worst_all = 0, worst_pos = 0, n_all = 0, n_pos = 0;
+    std::uint32_t ticks_all = 0, ticks_pos = 0, ticks_router = 0, ticks_handle = 0;
+    std::uint32_t worst_all = 0, worst_pos = 0, worst_router = 0, n_all = 0, n_pos = 0;
+    std::uint32_t n_handle = 0;
     bool took_off = false, finite = true, in_range = true;
     const int kTicks = 3000;
     for (int k = 1; k <= kTicks; ++k) {
+        std::uint32_t t0 = counter.begin();
         if (k % 10 == 5) {
-            g_vehicle.onExternalPose(pose);
+            g_router.handle(pose_packet);
+            ticks_handle += counter.ticksSince(t0);
+            ++n_handle;
+        }
+        if (k == 1400) {
+            g_router.handle(ns::crtp::encodeSupervisorArm(true));
         }
         if (k == 1500) {
-            took_off = g_vehicle.takeoff();
+            g_router.handle(ns::crtp::encodeHlTakeoff2(takeoff));
         }
         if (k == 2500) {
-            g_vehicle.land();
+            g_router.handle(ns::crtp::encodeHlLand2(land));
         }
-        const std::uint32_t t0 = counter.begin();
+        t0 = counter.begin();
+        g_router.tick();
+        const std::uint32_t dr = counter.ticksSince(t0);
+        ticks_router += dr;
+        worst_router = dr > worst_router ? dr : worst_router;
+        t0 = counter.begin();
         g_vehicle.tick(imu);
         const std::uint32_t dt = counter.ticksSince(t0);
+        ns::crtp::Packet reply;
+        while (g_router.popOutbound(reply)) {
+            ++replies;
+        }
+        if (k == 1600) {
+            took_off = g_vehicle.state() == ns::FlightState::TakingOff ||
+                       g_vehicle.state() == ns::FlightState::Flying;
+        }
         ticks_all += dt;
         ++n_all;
         worst_all = dt > worst_all ? dt : worst_all;
@@ -90,11 +126,14 @@ int main() {
         }
     }
     check(g_hal.calibrated, "ground calibration completes at rest");
-    check(took_off, "take-off accepted after calibration with a fresh pose");
+    check(took_off, "CRTP arm + high-level take-off: taking off 100 ms later");
+    check(replies >= 3, "the services answered the commands");
     check(finite, "motor commands finite");
     check(in_range, "motor commands within [0, motor_max]");
     check(g_hal.writes >= static_cast<std::uint32_t>(kTicks / 2), "motors written at 500 Hz");
-    g_vehicle.emergencyStop();
+    g_router.handle(ns::crtp::encodeSupervisorEmergencyStop());
+    g_router.tick();
+    g_vehicle.tick(imu);
     check(g_hal.last[0] == 0.0f && g_hal.last[1] == 0.0f && g_hal.last[2] == 0.0f &&
               g_hal.last[3] == 0.0f,
           "emergency stop zeroes the motors");
@@ -107,6 +146,12 @@ int main() {
     writeInt(counter.toInstructions(ticks_pos, n_pos));
     write(", \"vehicle_position_tick_instr_max\": ");
     writeInt(counter.toInstructions(worst_pos));
+    write(", \"router_tick_instr_mean\": ");
+    writeInt(counter.toInstructions(ticks_router, n_all));
+    write(", \"router_tick_instr_max\": ");
+    writeInt(counter.toInstructions(worst_router));
+    write(", \"router_pose_packet_instr\": ");
+    writeInt(counter.toInstructions(ticks_handle, n_handle));
     write(", \"stack_used_bytes\": ");
     writeInt(static_cast<long long>(ns::cf2::stackUsedBytes()));
     write(", \"vehicle_bytes\": ");

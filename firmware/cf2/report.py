@@ -55,6 +55,8 @@ ENTRY_POINTS = [
     ("vehicle pose input", "ns::fw::Vehicle::onExternalPose(", None),
     ("vehicle setpoint input", "ns::fw::Vehicle::onSetpoint(", None),
     ("vehicle param write", "ns::fw::Vehicle::setParam(", None),
+    ("CRTP uplink packet (router → services)", "ns::fw::CrtpRouter::handle(", None),
+    ("CRTP router tick (log blocks, watchdogs)", "ns::fw::CrtpRouter::tick(", None),
     ("attitude step (500 Hz)", "ns::cf2::AttitudeStep::step(", None),
     ("position step (100 Hz)", "ns::cf2::PositionStep::step(", None),
     ("bitcraze OOT controller update, stabilizer task", "ns::cf2::OotController::update(",
@@ -230,10 +232,13 @@ class CallGraph:
         self.frame = {}        # function id → own frame (bytes)
         self.name = {}         # function id → demangled name
         self.callees = defaultdict(set)
-        self.indirect = set()  # functions that make an indirect call
-        self.indirect_targets = set()  # address stored in .rodata / .data (vtables, tables)
+        self.indirect_sites = defaultdict(list)  # function id → [(file, line, col)] from .ci
+        self.indirect_disasm = set()   # functions with a blx/bx through a register
+        self.virtual_targets = defaultdict(set)  # method name → functions in some vtable
+        self.pointer_targets = set()   # other functions whose address is stored in data
         self.init_targets = set()      # address in .init_array: called by the startup code only
         self.vectors = []              # exception handlers from the vector table, in order
+        self._lines = {}
         self.source = {}       # function id → "su" | "disasm"
 
     @staticmethod
@@ -271,11 +276,15 @@ class CallGraph:
                 for m in edge_re.finditer(text):
                     s, t = self.key(m.group(1)), self.key(m.group(2))
                     if t == "__indirect_call":
-                        self.indirect.add(s)
+                        lm = re.search(r'label: "([^"]*):(\d+):(\d+)"', m.group(0) + text[m.end():m.end() + 400])
+                        if lm:
+                            self.indirect_sites[s].append((lm.group(1), int(lm.group(2)), int(lm.group(3))))
+                        else:
+                            self.indirect_sites[s].append(None)
                     else:
                         self.callees[s].add(t)
 
-    def add_elf(self, objdump, elf):
+    def add_elf(self, objdump, nm, elf):
         """Direct calls and, for functions without .su data, frames from the disassembly."""
         text = run([objdump, "-d", "--no-show-raw-insn", elf])
         fn_re = re.compile(r"^([0-9a-f]+) <(.+)>:$")
@@ -308,14 +317,15 @@ class CallGraph:
                     if tname != name and "+0x" not in tname:
                         self.callees[name].add(tname)
                 elif base in ("blx", "bx") and re.match(r"r\d+|ip|sl|fp", ops) and ops != "lr":
-                    self.indirect.add(name)
+                    self.indirect_disasm.add(name)
             if name not in self.frame:
                 self.frame[name] = frame
                 self.source[name] = "disasm"
-        self.add_indirect_targets(objdump, elf, addr_name)
+        self.add_indirect_targets(objdump, nm, elf, addr_name)
 
-    def add_indirect_targets(self, objdump, elf, addr_name):
-        """Functions whose (thumb) address sits in a data section: possible indirect targets."""
+    def add_indirect_targets(self, objdump, nm, elf, addr_name):
+        """Functions whose (thumb) address sits in data: vtable slots (by method name) and other
+        pointers (tables of function pointers, lambdas converted to pointers)."""
         def words_of(sections):
             try:
                 args = [objdump, "-s"]
@@ -329,18 +339,71 @@ class CallGraph:
                 m = re.match(r"^ ([0-9a-f]{4,8}) ((?:[0-9a-f]{1,8} ?){1,4})", line)
                 if not m:
                     continue
-                for w in m.group(2).split():
+                addr = int(m.group(1), 16)
+                for i, w in enumerate(m.group(2).split()):
                     if len(w) == 8:
-                        words.append(int.from_bytes(bytes.fromhex(w), "little"))
+                        words.append((addr + 4 * i, int.from_bytes(bytes.fromhex(w), "little")))
             return words
 
-        def names(words):
-            return [addr_name[w & ~1] for w in words if w & 1 and (w & ~1) in addr_name]
+        def fn_at(w):
+            return addr_name.get(w & ~1) if w & 1 else None
 
-        self.indirect_targets |= set(names(words_of([".rodata", ".data"])))
-        self.init_targets |= set(names(words_of([".init_array", ".preinit_array"])))
-        vec = words_of([".isr_vector"])
-        self.vectors = names(vec[1:])  # word 0 is the initial stack pointer
+        vtables = []
+        for line in run([nm, "-S", elf]).splitlines():
+            parts = line.split()
+            if len(parts) == 4 and parts[3].startswith("_ZTV"):
+                vtables.append((int(parts[0], 16), int(parts[1], 16)))
+        for addr, w in words_of([".rodata", ".data"]):
+            f = fn_at(w)
+            if f is None:
+                continue
+            if any(a <= addr < a + n for a, n in vtables):
+                self.virtual_targets[method_of(self.pretty(f))].add(f)
+            else:
+                self.pointer_targets.add(f)
+        self.init_targets |= {f for _, w in words_of([".init_array", ".preinit_array"])
+                              if (f := fn_at(w))}
+        vec = [w for _, w in words_of([".isr_vector"])]
+        self.vectors = [f for w in vec[1:] if (f := fn_at(w))]  # word 0 is the initial SP
+
+    def callee_name(self, site):
+        """The identifier called at a .ci call site (the column points at the '(')."""
+        if site is None:
+            return None
+        path, line, col = site
+        if path not in self._lines:
+            try:
+                with open(path) as f:
+                    self._lines[path] = f.read().splitlines()
+            except OSError:
+                self._lines[path] = []
+        lines = self._lines[path]
+        if not 0 < line <= len(lines):
+            return None
+        m = re.search(r"([A-Za-z_]\w*)\s*(<[^<>]*>)?\s*$", lines[line - 1][: col - 1])
+        return m.group(1) if m else None
+
+    def indirect_callees(self, entry):
+        """Possible targets of `entry`'s indirect calls: a virtual call goes to the functions
+        in vtable slots with the called method's name; any other indirect call to the
+        address-taken functions outside vtables."""
+        if entry == "ns_cf2_start":
+            return set(self.init_targets)
+        out = set()
+        sites = self.indirect_sites.get(entry)
+        if sites is None:
+            if entry in self.indirect_disasm:  # library code: no call-site information
+                out |= self.pointer_targets
+                for fs in self.virtual_targets.values():
+                    out |= fs
+            return out
+        for site in sites:
+            name = self.callee_name(site)
+            if name is not None and name in self.virtual_targets:
+                out |= self.virtual_targets[name]
+            else:
+                out |= self.pointer_targets
+        return out
 
     def worst(self, entry, stack=None, memo=None):
         """(depth, path, recursive, unknown) of the deepest chain from `entry`."""
@@ -360,9 +423,7 @@ class CallGraph:
             own = 0
         best = (0, [], False, set())
         recursive = False
-        callees = set(self.callees.get(entry, ()))
-        if entry in self.indirect:
-            callees |= self.init_targets if entry == "ns_cf2_start" else self.indirect_targets
+        callees = set(self.callees.get(entry, ())) | self.indirect_callees(entry)
         for c in sorted(callees):
             d = self.worst(c, stack, memo)
             recursive = recursive or d[2]
@@ -380,7 +441,15 @@ class CallGraph:
         return sorted(k for k, n in self.name.items() if pat.search(n))
 
     def pretty(self, k):
-        return self.name.get(k, k)
+        n = self.name.get(k, k)
+        # GCC labels static-initialiser nodes with a truncated "(static initializers for …)".
+        return k if n.endswith(")") and "(" not in n else n
+
+
+def method_of(name):
+    """Unqualified function name of a demangled signature ("void ns::A::f(int)" → "f")."""
+    head = name.split("(")[0]
+    return head.split("::")[-1].split(" ")[-1]
 
 
 def count_regs(ops):
@@ -433,7 +502,7 @@ def cmd_report(a):
 
     g = CallGraph()
     g.add_ci_dirs(a.objects_dir)
-    g.add_elf(a.objdump, a.elf)
+    g.add_elf(a.objdump, a.nm, a.elf)
 
     entries = []
     reset = g.worst("Reset_Handler")
@@ -478,7 +547,8 @@ def cmd_report(a):
         "modules_linked": modules,
         "modules_compiled": compiled_modules(a.size, a.library_objects, a.root),
         "stack": entries,
-        "indirect_targets": len(g.indirect_targets),
+        "indirect_targets": {"virtual": sum(len(v) for v in g.virtual_targets.values()),
+                             "pointer": len(g.pointer_targets)},
         "goals": {"flash_bytes": 200 * 1024, "ram_bytes": 48 * 1024},
     }
     with open(a.json, "w") as f:
