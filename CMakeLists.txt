@@ -26,6 +26,16 @@ add_subdirectory(core)
 add_subdirectory(firmware)
 add_subdirectory(radio)
 
+# Reusable Qt views (live plots, swarm table, top view); without Qt Widgets/Charts they are skipped.
+find_package(Qt6 6.4 COMPONENTS Widgets Charts)
+if(Qt6Widgets_FOUND AND Qt6Charts_FOUND)
+    add_subdirectory(widgets)
+else()
+    message(WARNING "nanoswarm: Qt 6.4+ Widgets and Charts not found, so widgets/ (ns_widgets), "
+                    "test_widgets and bench_live_plots are not built. Install qt6-base-dev and "
+                    "qt6-charts-dev (scripts/install-deps.sh).")
+endif()
+
 # The ground-station engine needs Qt 6 Core (and yaml-cpp); without Qt the rest still builds.
 find_package(Qt6 6.4 COMPONENTS Core)
 if(Qt6Core_FOUND)

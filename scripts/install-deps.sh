@@ -9,6 +9,10 @@ packages=(
     libgtest-dev libgmock-dev libbenchmark-dev
     # Ground station engine (app/station): Qt 6 Core and the swarm file parser.
     qt6-base-dev libyaml-cpp-dev
+    # Widgets (widgets/: live plots, swarm table, top view) and their offscreen/Xvfb tests.
+    # libqt6opengl6-dev: Debian's Qt6Charts CMake config needs Qt6OpenGL's, which is not pulled in.
+    qt6-base-dev qt6-charts-dev libqt6opengl6-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
+    libqt6sql6-sqlite xvfb xauth
     # Gamepad manual flight (app/station/gamepad): SDL2's GameController API.
     libsdl2-dev
     # Crazyflie 2.x cross build (firmware/cf2) and its QEMU tests; python3 runs their scripts.

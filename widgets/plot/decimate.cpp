@@ -1,0 +1,91 @@
+#include "widgets/plot/decimate.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ns::widgets {
+
+void ValueRange::include(double v) {
+    if (!valid) {
+        min = max = v;
+        valid = true;
+        return;
+    }
+    min = std::min(min, v);
+    max = std::max(max, v);
+}
+
+void ValueRange::include(const ValueRange& r) {
+    if (r.valid) {
+        include(r.min);
+        include(r.max);
+    }
+}
+
+ValueRange decimateMinMax(const SampleRing& ring, const DecimateRequest& req, QList<QPointF>& out) {
+    out.clear();
+    ValueRange range;
+    const std::size_t first = ring.lowerBound(req.t0_s);
+    std::size_t end = first;
+    while (end < ring.size() && ring.at(end).time_s <= req.t1_s) {
+        ++end;
+    }
+    const auto put = [&](std::size_t i) {
+        const TimedValue& s = ring.at(i);
+        const double y = s.value * req.y_scale;
+        out.append(QPointF(s.time_s - req.x_origin_s, y));
+        range.include(y);
+    };
+    if (req.left_context && first > 0 && first <= ring.size()) {
+        const TimedValue& s = ring.at(first - 1);
+        out.append(QPointF(s.time_s - req.x_origin_s, s.value * req.y_scale));
+    }
+    const std::size_t n = end - first;
+    const int columns = std::max(1, req.columns);
+    if (n <= 2 * static_cast<std::size_t>(columns)) {
+        out.reserve(out.size() + static_cast<qsizetype>(n));
+        for (std::size_t i = first; i < end; ++i) {
+            put(i);
+        }
+        return range;
+    }
+    out.reserve(out.size() + 2 * columns);
+    const double span = req.t1_s - req.t0_s;
+    const double per_s = span > 0.0 ? columns / span : 0.0;
+    int column = -1;
+    std::size_t lo = first;
+    std::size_t hi = first;
+    const auto flush = [&] {
+        if (lo == hi) {
+            put(lo);
+        } else {
+            put(std::min(lo, hi));
+            put(std::max(lo, hi));
+        }
+    };
+    for (std::size_t i = first; i < end; ++i) {
+        const TimedValue& s = ring.at(i);
+        const int c =
+            std::clamp(static_cast<int>(std::floor((s.time_s - req.t0_s) * per_s)), 0, columns - 1);
+        if (c != column) {
+            if (column >= 0) {
+                flush();
+            }
+            column = c;
+            lo = hi = i;
+            continue;
+        }
+        if (s.value < ring.at(lo).value) {
+            lo = i;
+        }
+        if (s.value > ring.at(hi).value) {
+            hi = i;
+        }
+    }
+    if (column >= 0) {
+        flush();
+    }
+    return range;
+}
+
+}  // namespace ns::widgets

@@ -1,0 +1,35 @@
+#pragma once
+// Min/max decimation for live plots: a window of samples is split into as many time columns as
+// the plot has pixel columns, and each column keeps only its smallest and its largest sample, in
+// the order they happened. Whatever the sample rate, a spike between two pixels still reaches the
+// screen, and a series never carries more than two points per pixel.
+#include <QList>
+#include <QPointF>
+
+#include "widgets/plot/sample_ring.hpp"
+
+namespace ns::widgets {
+
+struct DecimateRequest {
+    double t0_s = 0.0;         // window start
+    double t1_s = 1.0;         // window end (inclusive)
+    int columns = 1;           // pixel columns across the window
+    double x_origin_s = 0.0;   // emitted x = time_s − x_origin_s (a plot axis relative to "now")
+    double y_scale = 1.0;      // emitted y = value × y_scale (e.g. rad → deg)
+    bool left_context = true;  // prepend the last sample before t0
+};
+
+struct ValueRange {
+    double min = 0.0;
+    double max = 0.0;
+    bool valid = false;
+    void include(double v);
+    void include(const ValueRange& r);
+};
+
+// Replaces `out` with the decimated points. If the window holds at most two samples per column
+// the samples go out unchanged. The last sample before t0 is prepended so the line reaches the
+// left edge. Returns the range of the emitted y values inside the window.
+ValueRange decimateMinMax(const SampleRing& ring, const DecimateRequest& req, QList<QPointF>& out);
+
+}  // namespace ns::widgets

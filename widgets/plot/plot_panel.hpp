@@ -1,0 +1,174 @@
+#pragma once
+// A live plot: one Qt Charts chart whose traces are keyed by (vehicle, variable) and read from a
+// TelemetryModel. A timer (30 Hz by default) drains the model, decimates every trace to min/max
+// per pixel column over the time window and hands each series its points once per frame with
+// replace(). The time axis is relative to the newest sample ("−10 … 0 s"), so it does not have to
+// be laid out again every frame; y ranges snap to round numbers and shrink only after a while.
+// Raster drawing only: OpenGL series crash under the offscreen platform (see setUseOpenGL).
+#include <QColor>
+#include <QList>
+#include <QString>
+#include <QWidget>
+#include <functional>
+#include <vector>
+
+#include "widgets/plot/decimate.hpp"
+#include "widgets/plot/telemetry_model.hpp"
+
+QT_BEGIN_NAMESPACE
+class QChart;
+class QChartView;
+class QValueAxis;
+class QXYSeries;
+class QLineSeries;
+class QGraphicsLineItem;
+class QGraphicsSimpleTextItem;
+class QTimer;
+class QToolButton;
+class QComboBox;
+class QCheckBox;
+QT_END_NAMESPACE
+
+namespace ns::widgets {
+
+// Unit of a variable ("group.name" → "rad"); empty if unknown. The caller provides it, e.g. from
+// the firmware's log table or a log TOC.
+using UnitLookup = std::function<QString(const QString& variable)>;
+
+enum class PlotAxis : uint8_t { Left, Right };
+
+struct TraceSpec {
+    int vehicle = 0;
+    QString variable;  // firmware log name, "group.name"
+    QString label;     // legend text; empty = "cf<vehicle> <variable>"
+    QColor color;      // invalid = next colour of the panel's palette
+    Qt::PenStyle style = Qt::SolidLine;
+    PlotAxis axis = PlotAxis::Left;
+    double scale = 1.0;  // shown value = value × scale
+    QString unit;        // unit after scaling; empty = the lookup's unit
+};
+
+// A trajectory in the plane: x from one variable, y from another, paired by sample time.
+struct XYTraceSpec {
+    int vehicle = 0;
+    QString x_variable;
+    QString y_variable;
+    QString label;
+    QColor color;
+    Qt::PenStyle style = Qt::SolidLine;
+};
+
+struct PlotPanelSpec {
+    enum class Kind : uint8_t { Time, XY };
+    QString title;
+    Kind kind = Kind::Time;
+    QList<TraceSpec> traces;                       // Kind::Time
+    QList<XYTraceSpec> xy_traces;                  // Kind::XY
+    QString left_title = QStringLiteral("value");  // quantity names for the axis titles
+    QString right_title = QStringLiteral("value");
+    double window_s = 10.0;
+    bool show_events = true;  // landing / collision / e-stop markers of the panel's vehicles
+};
+
+class PlotPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit PlotPanel(TelemetryModel* model, UnitLookup units = {}, QWidget* parent = nullptr);
+    ~PlotPanel() override;
+
+    void setSpec(const PlotPanelSpec& spec);
+    const PlotPanelSpec& spec() const { return spec_; }
+    void addTrace(const TraceSpec& trace);
+    void addXYTrace(const XYTraceSpec& trace);
+    void clearTraces();
+
+    bool isPaused() const { return paused_; }
+    double timeWindow() const { return spec_.window_s; }
+    void setAutoRange(PlotAxis axis, bool on);
+    bool autoRange(PlotAxis axis) const;
+    void setFixedRange(PlotAxis axis, double min, double max);  // also turns auto off
+    QPair<double, double> range(PlotAxis axis) const;
+    void setFrameRate(double hz);
+    void setControlsVisible(bool visible);
+    // OpenGL series only where a GL context can be made and the platform is not offscreen;
+    // returns whether GL is now in use.
+    bool setUseOpenGL(bool on);
+    static bool openGLUsable();
+
+    QChart* chart() const { return chart_; }
+    QChartView* chartView() const { return view_; }
+    // The series of a time trace / of an x–y trace (by its x variable); nullptr if absent.
+    QXYSeries* series(int vehicle, const QString& variable) const;
+    int visibleMarkerCount() const;
+    int frameCount() const { return frames_; }
+    QString axisTitle(PlotAxis axis) const;
+
+public Q_SLOTS:
+    void setPaused(bool paused);
+    void clear();  // shows only samples that arrive from now on (other panels keep theirs)
+    void setTimeWindow(double window_s);
+    void renderFrame();
+
+Q_SIGNALS:
+    void pausedChanged(bool paused);
+    void frameRendered();
+
+private:
+    struct Trace {
+        TraceSpec spec;
+        XYTraceSpec xy;
+        bool is_xy = false;
+        QLineSeries* series = nullptr;
+    };
+    struct AxisState {
+        QValueAxis* axis = nullptr;
+        bool automatic = true;
+        double min = -1.0;
+        double max = 1.0;
+        int shrink_frames = 0;  // consecutive frames the data would fit a smaller range
+    };
+    struct Marker {
+        QGraphicsLineItem* line = nullptr;
+        QGraphicsSimpleTextItem* text = nullptr;
+    };
+
+    void buildControls();
+    void rebuildChart();
+    void attachSeries(Trace& t);
+    QColor nextColor();
+    void updateTimeTraces(double now_s);
+    void updateXYTraces(double now_s);
+    void applyAutoRange(AxisState& a, const ValueRange& r, bool instant);
+    void updateMarkers(double now_s);
+    int plotColumns() const;
+    bool hasRightAxis() const;
+    void refreshAxisTitles();
+
+    TelemetryModel* model_;
+    UnitLookup units_;
+    PlotPanelSpec spec_;
+    std::vector<Trace> traces_;
+    QChart* chart_ = nullptr;
+    QChartView* view_ = nullptr;
+    QValueAxis* x_axis_ = nullptr;
+    AxisState left_;
+    AxisState right_;
+    AxisState xy_x_;  // Kind::XY: the horizontal value axis
+    std::vector<Marker> markers_;
+    int markers_shown_ = 0;
+    QTimer* timer_ = nullptr;
+    QWidget* controls_ = nullptr;
+    QToolButton* pause_button_ = nullptr;
+    QComboBox* window_box_ = nullptr;
+    QCheckBox* auto_box_ = nullptr;
+    QList<QPointF> scratch_;
+    bool paused_ = false;
+    bool cleared_ = false;
+    double cleared_at_s_ = 0.0;
+    double last_now_s_ = 0.0;
+    int palette_index_ = 0;
+    int frames_ = 0;
+    bool use_gl_ = false;
+};
+
+}  // namespace ns::widgets

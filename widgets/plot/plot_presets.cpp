@@ -1,0 +1,145 @@
+#include "widgets/plot/plot_presets.hpp"
+
+#include <QStringList>
+#include <cmath>
+#include <numbers>
+
+namespace ns::widgets {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+// One hue per vehicle; the desired trace is a lighter shade of the actual one, so pairs read
+// together without dashed pens (dashes make Qt Charts stroke whole paths, much slower).
+QColor vehicleColor(int index, int shade) {
+    static const int kHues[] = {210, 0, 120, 30, 280, 180, 330, 60};
+    const int hue = kHues[index % static_cast<int>(std::size(kHues))];
+    const int value = shade == 0 ? 200 : 255;
+    const int saturation = shade == 0 ? 255 : 110;
+    return QColor::fromHsv(hue, saturation, value);
+}
+
+QColor componentColor(int vehicle_index, int component, bool secondary) {
+    QColor c = vehicleColor(vehicle_index, secondary ? 1 : 0);
+    // Components of one vehicle keep its hue family but step in hue.
+    return QColor::fromHsv((c.hsvHue() + 25 * component) % 360, c.hsvSaturation(), c.value());
+}
+
+TraceSpec trace(int vehicle, const QString& variable, const QString& label, QColor color,
+                PlotAxis axis = PlotAxis::Left, double scale = 1.0, const QString& unit = {}) {
+    TraceSpec t;
+    t.vehicle = vehicle;
+    t.variable = variable;
+    t.label = QStringLiteral("cf%1 %2").arg(vehicle).arg(label);
+    t.color = color;
+    t.axis = axis;
+    t.scale = scale;
+    t.unit = unit;
+    return t;
+}
+
+QString vehicleList(const QList<int>& vehicles) {
+    QStringList s;
+    for (int v : vehicles) {
+        s << QStringLiteral("cf%1").arg(v);
+    }
+    return s.join(", ");
+}
+
+}  // namespace
+
+const char* plotPresetName(PlotPreset preset) {
+    switch (preset) {
+        case PlotPreset::Attitude:
+            return "Attitude, torque, disturbance";
+        case PlotPreset::Position:
+            return "Position";
+        case PlotPreset::Force:
+            return "Force and force disturbance";
+        case PlotPreset::Track:
+            return "x-y track";
+    }
+    return "Plot";
+}
+
+PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
+    PlotPanelSpec spec;
+    spec.title = QStringLiteral("%1 — %2").arg(QString::fromUtf8(plotPresetName(preset)),
+                                               vehicleList(vehicles));
+    for (int vi = 0; vi < vehicles.size(); ++vi) {
+        const int v = vehicles[vi];
+        switch (preset) {
+            case PlotPreset::Attitude: {
+                // Euler angles of q_bi (att.*) and of q_di (attDes.*), shown in degrees as in
+                // the figures; τ (eq. 10) and d̂ (eq. 12) on the right axis.
+                spec.left_title = QStringLiteral("attitude");
+                spec.right_title = QStringLiteral("torque");
+                const QString deg = QStringLiteral("deg");
+                spec.traces
+                    << trace(v, "att.roll", "Φ", componentColor(vi, 0, false), PlotAxis::Left,
+                             kRadToDeg, deg)
+                    << trace(v, "attDes.roll", "Φd", componentColor(vi, 0, true), PlotAxis::Left,
+                             kRadToDeg, deg)
+                    << trace(v, "att.pitch", "Θ", componentColor(vi, 1, false), PlotAxis::Left,
+                             kRadToDeg, deg)
+                    << trace(v, "attDes.pitch", "Θd", componentColor(vi, 1, true), PlotAxis::Left,
+                             kRadToDeg, deg)
+                    << trace(v, "tau.x", "τΦ", componentColor(vi, 2, false), PlotAxis::Right)
+                    << trace(v, "tau.y", "τΘ", componentColor(vi, 3, false), PlotAxis::Right)
+                    << trace(v, "torqueObs.x", "d̂Φ", componentColor(vi, 2, true), PlotAxis::Right)
+                    << trace(v, "torqueObs.y", "d̂Θ", componentColor(vi, 3, true), PlotAxis::Right);
+                break;
+            }
+            case PlotPreset::Position: {
+                // p̂_b against the filtered desired position p_d (eq. 18).
+                spec.left_title = QStringLiteral("position");
+                const char* axes[] = {"x", "y", "z"};
+                for (int k = 0; k < 3; ++k) {
+                    const QString a = QString::fromLatin1(axes[k]);
+                    spec.traces << trace(v, "stateEstimate." + a, a, componentColor(vi, k, false))
+                                << trace(v, "ctrltarget." + a, a + "d",
+                                         componentColor(vi, k, true));
+                }
+                break;
+            }
+            case PlotPreset::Force: {
+                // f_i (eq. 19) and f̂_e (eq. 24); landing events as markers (fig. 24).
+                spec.left_title = QStringLiteral("force");
+                const char* fi[] = {"forceCtl.fiX", "forceCtl.fiY", "forceCtl.fiZ"};
+                const char* fe[] = {"forceObs.x", "forceObs.y", "forceObs.z"};
+                const char* axes[] = {"x", "y", "z"};
+                for (int k = 0; k < 3; ++k) {
+                    const QString a = QString::fromLatin1(axes[k]);
+                    spec.traces << trace(v, fi[k], "fi," + a, componentColor(vi, k, false))
+                                << trace(v, fe[k], "f̂e," + a, componentColor(vi, k, true));
+                }
+                break;
+            }
+            case PlotPreset::Track: {
+                spec.kind = PlotPanelSpec::Kind::XY;
+                spec.window_s = 30.0;
+                XYTraceSpec actual;
+                actual.vehicle = v;
+                actual.x_variable = QStringLiteral("stateEstimate.x");
+                actual.y_variable = QStringLiteral("stateEstimate.y");
+                actual.label = QStringLiteral("cf%1 p").arg(v);
+                actual.color = componentColor(vi, 0, false);
+                XYTraceSpec desired = actual;
+                desired.x_variable = QStringLiteral("ctrltarget.x");
+                desired.y_variable = QStringLiteral("ctrltarget.y");
+                desired.label = QStringLiteral("cf%1 pd").arg(v);
+                desired.color = componentColor(vi, 0, true);
+                spec.xy_traces << actual << desired;
+                break;
+            }
+        }
+    }
+    return spec;
+}
+
+PlotDock* createPlotDock(PlotPreset preset, const QList<int>& vehicles, TelemetryModel* model,
+                         UnitLookup units, QWidget* parent) {
+    return new PlotDock(model, std::move(units), plotPreset(preset, vehicles), parent);
+}
+
+}  // namespace ns::widgets

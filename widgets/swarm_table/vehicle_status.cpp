@@ -1,0 +1,173 @@
+#include "widgets/swarm_table/vehicle_status.hpp"
+
+#include <QCoreApplication>
+#include <QStringList>
+#include <cmath>
+
+#include "core/crtp/supervisor.hpp"
+
+namespace ns::widgets {
+namespace {
+
+namespace sb = ns::crtp::supervisor_bits;
+
+QString tr(const char* text) {
+    return QCoreApplication::translate("ns::widgets::SwarmTable", text);
+}
+
+bool known(float v) {
+    return !std::isnan(v);
+}
+
+}  // namespace
+
+const char* linkHealthName(LinkHealth link) {
+    switch (link) {
+        case LinkHealth::Disconnected:
+            return "disconnected";
+        case LinkHealth::Connecting:
+            return "connecting";
+        case LinkHealth::Connected:
+            return "connected";
+        case LinkHealth::Lost:
+            return "lost";
+    }
+    return "?";
+}
+
+QString vehicleName(const VehicleStatus& s) {
+    return s.name.isEmpty() ? QStringLiteral("cf%1").arg(s.id) : s.name;
+}
+
+bool isAirborne(const VehicleStatus& s) {
+    if (s.flight_state_known) {
+        switch (s.flight_state) {
+            case FlightState::TakingOff:
+            case FlightState::Flying:
+            case FlightState::CollisionReaction:
+            case FlightState::Landing:
+                return true;
+            default:
+                return false;
+        }
+    }
+    return s.supervisor_known && (s.supervisor & sb::kIsFlying) != 0;
+}
+
+QString supervisorText(uint16_t bits) {
+    QStringList words;
+    if (bits & sb::kIsLocked) {
+        words << tr("locked");
+    }
+    if (bits & sb::kIsCrashed) {
+        words << tr("crashed");
+    }
+    if (bits & sb::kIsTumbled) {
+        words << tr("tumbled");
+    }
+    if (bits & sb::kIsArmed) {
+        words << tr("armed");
+    }
+    if (bits & sb::kIsFlying) {
+        words << tr("flying");
+    } else if (bits & sb::kCanFly) {
+        words << tr("can fly");
+    } else if (bits & sb::kCanBeArmed) {
+        words << tr("can be armed");
+    }
+    if (words.isEmpty()) {
+        words << tr("not ready");
+    }
+    return words.join(", ");
+}
+
+QString stateText(const VehicleStatus& s) {
+    QString text = s.flight_state_known ? QString::fromLatin1(flightStateName(s.flight_state))
+                                        : QStringLiteral("?");
+    if (s.supervisor_known) {
+        text += QStringLiteral(" · ") + supervisorText(s.supervisor);
+    }
+    return text;
+}
+
+StatusAdvice adviseStatus(const VehicleStatus& s, const StatusThresholds& t) {
+    using S = StatusSeverity;
+    const bool air = isAirborne(s);
+    const uint16_t sup = s.supervisor_known ? s.supervisor : 0;
+    if (s.link == LinkHealth::Lost) {
+        // The onboard setpoint timeout lands a vehicle that stops hearing from us.
+        return {S::Critical,
+                air ? tr("link lost — landing") : tr("link lost — check power and radio")};
+    }
+    if (sup & sb::kIsLocked) {
+        return {S::Critical, tr("locked — reboot")};
+    }
+    if (s.flight_state_known && s.flight_state == FlightState::Emergency) {
+        return {S::Critical, tr("e-stopped — reset before flying")};
+    }
+    if (sup & sb::kIsCrashed) {
+        return {S::Critical, tr("crashed — recover or reboot")};
+    }
+    if (sup & sb::kIsTumbled) {
+        return {S::Critical, tr("tumbled — set it upright")};
+    }
+    if (known(s.battery_V) && s.battery_V <= t.battery_critical_V) {
+        return {S::Critical, air ? tr("battery empty — land now") : tr("battery empty — replace")};
+    }
+    if (known(s.mocap_age_ms) && s.mocap_age_ms >= t.mocap_age_lost_ms) {
+        return air ? StatusAdvice{S::Critical, tr("mocap lost — landing")}
+                   : StatusAdvice{S::Warning, tr("no mocap — check markers and cameras")};
+    }
+    if (known(s.battery_V) && s.battery_V <= t.battery_low_V) {
+        return {S::Warning, air ? tr("battery low — land") : tr("battery low — charge")};
+    }
+    if (s.link == LinkHealth::Connected) {
+        if (known(s.link_quality_pct) && s.link_quality_pct < t.link_quality_warn_pct) {
+            return {S::Warning, tr("weak link — check radio and channel")};
+        }
+        if (known(s.latency_ms) && s.latency_ms > t.latency_warn_ms) {
+            return {S::Warning, tr("high latency — fewer vehicles per radio")};
+        }
+    }
+    if (known(s.mocap_age_ms) && s.mocap_age_ms >= t.mocap_age_warn_ms) {
+        return {S::Warning, tr("mocap stale — check cameras")};
+    }
+    if (s.link == LinkHealth::Connecting) {
+        return {S::Info, tr("connecting…")};
+    }
+    if (s.link == LinkHealth::Disconnected) {
+        return {S::Info, tr("not connected — connect")};
+    }
+    if (air) {
+        if (s.flight_state_known && s.flight_state == FlightState::CollisionReaction) {
+            return {S::Warning, tr("collision — backing off")};
+        }
+        if (s.flight_state_known && s.flight_state == FlightState::TakingOff) {
+            return {S::Ok, tr("taking off")};
+        }
+        if (s.flight_state_known && s.flight_state == FlightState::Landing) {
+            return {S::Ok, tr("landing")};
+        }
+        return {S::Ok, tr("flying")};
+    }
+    if (!s.position_valid) {
+        return {S::Warning, tr("no position — check mocap rigid body")};
+    }
+    return {S::Ok, tr("ready — take off")};
+}
+
+QColor severityColor(StatusSeverity severity) {
+    switch (severity) {
+        case StatusSeverity::Ok:
+            return QColor(198, 239, 206);
+        case StatusSeverity::Info:
+            return QColor(221, 231, 245);
+        case StatusSeverity::Warning:
+            return QColor(255, 221, 128);
+        case StatusSeverity::Critical:
+            return QColor(255, 160, 160);
+    }
+    return QColor(Qt::white);
+}
+
+}  // namespace ns::widgets

@@ -1,0 +1,68 @@
+#pragma once
+// What the swarm table shows for one vehicle, and the rule that turns it into a colour and a few
+// words telling the operator what to do. The station engine fills VehicleStatus; nothing here
+// talks to a radio.
+#include <QColor>
+#include <QString>
+#include <cstdint>
+#include <limits>
+
+// FlightStateMachine has a member named emit, which Qt's keyword macro would rewrite; keep this
+// header usable from code that has Qt keywords on.
+#pragma push_macro("emit")
+#undef emit
+#include "core/flight/state_machine.hpp"
+#pragma pop_macro("emit")
+#include "core/math/types.hpp"
+
+namespace ns::widgets {
+
+enum class LinkHealth : uint8_t { Disconnected, Connecting, Connected, Lost };
+const char* linkHealthName(LinkHealth link);
+
+struct VehicleStatus {
+    static constexpr float kUnknown = std::numeric_limits<float>::quiet_NaN();
+
+    int id = 0;
+    QString name;  // empty = "cf<id>"
+    bool flight_state_known = false;
+    FlightState flight_state = FlightState::Idle;
+    bool supervisor_known = false;
+    uint16_t supervisor = 0;  // ns::crtp::supervisor_bits
+    LinkHealth link = LinkHealth::Disconnected;
+    float battery_V = kUnknown;
+    float link_quality_pct = kUnknown;  // acked / sent over the last second
+    float latency_ms = kUnknown;
+    float mocap_age_ms = kUnknown;  // since the last pose sent to this vehicle
+    bool armed = false;
+    bool position_valid = false;
+    Vec3 position_m = Vec3::Zero();
+};
+
+struct StatusThresholds {
+    float battery_low_V = 3.3f;  // a 1S LiPo under hover load; land soon
+    float battery_critical_V = 3.1f;
+    float link_quality_warn_pct = 70.0f;
+    float latency_warn_ms = 30.0f;
+    float mocap_age_warn_ms = 100.0f;  // a few dropped frames
+    float mocap_age_lost_ms = 500.0f;  // the pose failsafe will act
+};
+
+enum class StatusSeverity : uint8_t { Ok, Info, Warning, Critical };
+
+struct StatusAdvice {
+    StatusSeverity severity = StatusSeverity::Ok;
+    QString text;
+};
+
+// The most urgent problem wins: link, supervisor lock, e-stop, crash, battery, mocap, link
+// quality, connection state, then the normal state.
+StatusAdvice adviseStatus(const VehicleStatus& s, const StatusThresholds& t = {});
+bool isAirborne(const VehicleStatus& s);
+QString vehicleName(const VehicleStatus& s);
+// "Flying · armed, can fly"
+QString stateText(const VehicleStatus& s);
+QString supervisorText(uint16_t bits);
+QColor severityColor(StatusSeverity severity);
+
+}  // namespace ns::widgets

@@ -1,0 +1,97 @@
+#pragma once
+// Top view of the flight area (world x to the right, y up, equal scale): grid, every vehicle
+// with its setpoint, a short trail and its altitude. Click a vehicle to select it (Ctrl toggles);
+// drag a vehicle or its setpoint to ask for a go-to. The view only reports the request; the
+// station decides whether the plan is safe and moves the setpoint.
+#include <QHash>
+#include <QList>
+#include <QPointF>
+#include <QRectF>
+#include <QSet>
+#include <QWidget>
+#include <deque>
+
+#include "widgets/swarm_table/vehicle_status.hpp"
+
+namespace ns::widgets {
+
+struct TopViewVehicle {
+    int id = 0;
+    QString name;  // empty = "cf<id>"
+    bool position_valid = true;
+    QPointF position_m;
+    double altitude_m = 0.0;
+    bool has_setpoint = false;
+    QPointF setpoint_m;
+    double setpoint_altitude_m = 0.0;
+    StatusSeverity severity = StatusSeverity::Ok;
+};
+
+class TopView : public QWidget {
+    Q_OBJECT
+public:
+    explicit TopView(QWidget* parent = nullptr);
+
+    void setArea(const QRectF& bounds_m);  // x: left…right, y: top() = y_min … bottom() = y_max
+    QRectF area() const { return area_; }
+    void setGridSpacing(double spacing_m);
+    void setTrailPoints(int points);  // positions kept per vehicle
+
+    void setVehicles(const QList<TopViewVehicle>& vehicles);  // trails of known ids survive
+    void updateVehicle(const TopViewVehicle& vehicle);
+    void removeVehicle(int id);
+    QList<int> vehicleIds() const;
+    const TopViewVehicle* vehicle(int id) const;
+    QList<QPointF> trail(int id) const;
+
+    QList<int> selectedIds() const;
+    void setSelectedIds(const QList<int>& ids);
+
+    QPointF worldToWidget(const QPointF& world_m) const;
+    QPointF widgetToWorld(const QPointF& widget_px) const;
+    bool isDragging() const { return dragging_; }
+
+    QSize sizeHint() const override { return {480, 480}; }
+    QSize minimumSizeHint() const override { return {160, 160}; }
+
+Q_SIGNALS:
+    void vehicleClicked(int id);
+    void selectionChanged(const QList<int>& ids);
+    void goToRequested(int id, double x_m, double y_m);
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+
+private:
+    struct Entry {
+        TopViewVehicle v;
+        std::deque<QPointF> trail;
+    };
+    enum class Hit : uint8_t { None, Vehicle, Setpoint };
+
+    double scale() const;  // px per m
+    Hit hitTest(const QPointF& px, int& id) const;
+    QPointF clampToArea(const QPointF& world_m) const;
+    void appendTrail(Entry& e);
+    void emitSelection();
+
+    QRectF area_{-2.0, -2.0, 4.0, 4.0};
+    double grid_m_ = 0.5;
+    int trail_points_ = 150;
+    QList<int> order_;  // draw order (ids in insertion order)
+    QHash<int, Entry> vehicles_;
+    QSet<int> selected_;
+
+    // Pointer state: a press on a vehicle or setpoint becomes a drag once it moves far enough.
+    Hit press_hit_ = Hit::None;
+    int press_id_ = 0;
+    QPointF press_px_;
+    bool dragging_ = false;
+    QPointF drag_world_m_;
+};
+
+}  // namespace ns::widgets
