@@ -220,9 +220,10 @@ TEST(SwarmScheduler, BroadcastCommandsAreRepeatedAndSpaced) {
         }
     }
     // Setpoints and poses kept flowing meanwhile.
+    const auto since = rig.now() - 100ms;  // not under a vehicle lock: the dongle locks first
     for (auto& v : rig.vehicles) {
         std::lock_guard lock(v->mutex());
-        EXPECT_GE(countSince(v->setpointTimes, rig.now() - 100ms), 4u);
+        EXPECT_GE(countSince(v->setpointTimes, since), 4u);
     }
 }
 
