@@ -30,7 +30,7 @@ endif()
 nanoswarm_test_suite(test_crtp crtp ns_core)
 nanoswarm_test_suite(test_radio radio ns_radio ns_firmware)
 if(TARGET ns_station)
-    nanoswarm_test_suite(test_station station ns_station Qt6::Core)
+    nanoswarm_test_suite(test_station station ns_station ns_sitl Qt6::Core)
 endif()
 if(TARGET ns_ui)
     # The operator console (main window over the built-in simulated swarm), offscreen.

@@ -4,6 +4,13 @@
 
 namespace station {
 
+Clock steadyClock() {
+    return [] {
+        return std::chrono::duration_cast<Nanos>(
+            std::chrono::steady_clock::now().time_since_epoch());
+    };
+}
+
 const RigidBodyPose* MocapFrame::find(int32_t id) const {
     for (const RigidBodyPose& b : bodies) {
         if (b.id == id) {
@@ -18,11 +25,26 @@ void MocapSource::setFrameHandler(FrameHandler handler) {
     handler_ = std::move(handler);
 }
 
+void MocapSource::setClock(Clock clock) {
+    std::lock_guard lock(mutex_);
+    clock_ = std::move(clock);
+}
+
+Nanos MocapSource::now() const {
+    Clock c;
+    {
+        std::lock_guard lock(mutex_);
+        c = clock_;
+    }
+    return c();
+}
+
 MocapStats MocapSource::stats() const {
+    const Nanos t = now();
     std::lock_guard lock(mutex_);
     MocapStats s = stats_;
     if (last_) {
-        s.lastFrameAge = SteadyClock::now() - *last_;
+        s.lastFrameAge = t - *last_;
     }
     return s;
 }
@@ -72,7 +94,7 @@ void MocapSource::setError(const std::string& why) {
 
 // --- MocapTracker -------------------------------------------------------------------------------
 
-MocapTracker::MocapTracker(SteadyClock::duration lost_after) : lostAfter_(lost_after) {}
+MocapTracker::MocapTracker(Nanos lost_after) : lostAfter_(lost_after) {}
 
 void MocapTracker::update(const MocapFrame& frame) {
     std::lock_guard lock(mutex_);
@@ -81,6 +103,7 @@ void MocapTracker::update(const MocapFrame& frame) {
         if (p.tracked) {
             b.pose = p;
             b.seen = frame.received;
+            b.everTracked = true;
             b.lost = false;
         } else if (!b.lost) {
             b.lost = true;
@@ -89,8 +112,7 @@ void MocapTracker::update(const MocapFrame& frame) {
     }
 }
 
-std::optional<MocapTracker::Body> MocapTracker::body(int32_t id,
-                                                     SteadyClock::time_point now) const {
+std::optional<MocapTracker::Body> MocapTracker::body(int32_t id, Nanos now) const {
     std::lock_guard lock(mutex_);
     auto it = bodies_.find(id);
     if (it == bodies_.end()) {
@@ -103,17 +125,16 @@ std::optional<MocapTracker::Body> MocapTracker::body(int32_t id,
     return b;
 }
 
-std::optional<SteadyClock::duration> MocapTracker::age(int32_t id,
-                                                       SteadyClock::time_point now) const {
+std::optional<Nanos> MocapTracker::age(int32_t id, Nanos now) const {
     std::lock_guard lock(mutex_);
     auto it = bodies_.find(id);
-    if (it == bodies_.end() || it->second.seen == SteadyClock::time_point{}) {
+    if (it == bodies_.end() || !it->second.everTracked) {
         return std::nullopt;
     }
     return now - it->second.seen;
 }
 
-bool MocapTracker::lost(int32_t id, SteadyClock::time_point now) const {
+bool MocapTracker::lost(int32_t id, Nanos now) const {
     const auto b = body(id, now);
     return !b || b->lost;
 }
@@ -141,8 +162,8 @@ void PushMocapSource::publish(MocapFrame frame) {
     if (!running()) {
         return;
     }
-    if (frame.received == SteadyClock::time_point{}) {
-        frame.received = SteadyClock::now();
+    if (frame.received == Nanos{0}) {
+        frame.received = now();
     }
     deliver(frame);
 }

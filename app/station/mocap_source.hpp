@@ -21,7 +21,11 @@
 
 namespace station {
 
-using SteadyClock = std::chrono::steady_clock;
+// Station time: nanoseconds on the station's clock (steady_clock in real time, the emulated
+// dongle's virtual clock in lockstep tests). Every timestamp the engine compares is on it.
+using Nanos = std::chrono::nanoseconds;
+using Clock = std::function<Nanos()>;
+Clock steadyClock();
 
 struct RigidBodyPose {
     int32_t id = 0;  // the mocap system's rigid-body (streaming) id
@@ -33,8 +37,8 @@ struct RigidBodyPose {
 
 struct MocapFrame {
     uint64_t frameNumber = 0;
-    double timestamp_s = 0.0;            // the source's own clock (Motive: seconds since start)
-    SteadyClock::time_point received{};  // station clock when the frame arrived
+    double timestamp_s = 0.0;  // the source's own clock (Motive: seconds since start)
+    Nanos received{0};         // station clock when the frame arrived
     std::vector<RigidBodyPose> bodies;
 
     const RigidBodyPose* find(int32_t id) const;
@@ -46,8 +50,8 @@ struct MocapStats {
     uint64_t ignored = 0;    // well-formed messages that are not frames (server info, ...)
     uint64_t dropped = 0;    // gaps in the frame numbers
     double rate_hz = 0.0;    // measured frame rate (running mean)
-    std::optional<SteadyClock::duration> lastFrameAge;  // nullopt before the first frame
-    std::string lastError;  // why the last packet was rejected / the socket failed
+    std::optional<Nanos> lastFrameAge;  // nullopt before the first frame
+    std::string lastError;              // why the last packet was rejected / the socket failed
 };
 
 class MocapSource {
@@ -62,6 +66,9 @@ public:
     virtual std::string name() const = 0;
     // Set before start(); called on the source's thread for every frame.
     void setFrameHandler(FrameHandler handler);
+    // The clock frames are stamped with on arrival (default steadyClock()).
+    void setClock(Clock clock);
+    Nanos now() const;
     MocapStats stats() const;
 
 protected:
@@ -74,8 +81,9 @@ protected:
 private:
     mutable std::mutex mutex_;
     FrameHandler handler_;
+    Clock clock_ = steadyClock();
     MocapStats stats_;
-    std::optional<SteadyClock::time_point> last_;
+    std::optional<Nanos> last_;
     std::optional<uint64_t> lastNumber_;
 };
 
@@ -83,23 +91,23 @@ private:
 // counts as lost (not tracked, or not seen for longer than `lostAfter`). Thread-safe.
 class MocapTracker {
 public:
-    explicit MocapTracker(SteadyClock::duration lost_after = std::chrono::milliseconds(100));
+    explicit MocapTracker(Nanos lost_after = std::chrono::milliseconds(100));
 
     void update(const MocapFrame& frame);
     struct Body {
-        RigidBodyPose pose;              // last tracked pose
-        SteadyClock::time_point seen{};  // when that pose arrived
-        uint64_t lostEvents = 0;         // tracked -> lost transitions
+        RigidBodyPose pose;  // last tracked pose
+        Nanos seen{0};       // when that pose arrived
+        bool everTracked = false;
+        uint64_t lostEvents = 0;  // tracked -> lost transitions
         bool lost = true;
     };
-    std::optional<Body> body(int32_t id, SteadyClock::time_point now = SteadyClock::now()) const;
+    std::optional<Body> body(int32_t id, Nanos now) const;
     // Age of the body's last tracked pose; nullopt if never tracked.
-    std::optional<SteadyClock::duration> age(
-        int32_t id, SteadyClock::time_point now = SteadyClock::now()) const;
-    bool lost(int32_t id, SteadyClock::time_point now = SteadyClock::now()) const;
+    std::optional<Nanos> age(int32_t id, Nanos now) const;
+    bool lost(int32_t id, Nanos now) const;
 
 private:
-    SteadyClock::duration lostAfter_;
+    Nanos lostAfter_;
     mutable std::mutex mutex_;
     std::map<int32_t, Body> bodies_;
 };
@@ -113,7 +121,7 @@ public:
     void stop() override;
     bool running() const override;
     std::string name() const override { return name_; }
-    // Ignored unless running. Sets `received` to now if the producer left it empty.
+    // Ignored unless running. Sets `received` to now() if the producer left it 0.
     void publish(MocapFrame frame);
 
 private:

@@ -156,11 +156,11 @@ void NatNetClient::sendConnect() {
 void NatNetClient::loop() {
     // NatNet frames are far below the 64 KiB a UDP datagram can hold.
     std::array<uint8_t, 65536> buffer{};
-    auto next_connect = SteadyClock::now();
+    auto next_connect = std::chrono::steady_clock::now();
     while (running_) {
-        if (config_.sendConnect && SteadyClock::now() >= next_connect) {
+        if (config_.sendConnect && std::chrono::steady_clock::now() >= next_connect) {
             sendConnect();
-            next_connect = SteadyClock::now() + config_.keepAlive;
+            next_connect = std::chrono::steady_clock::now() + config_.keepAlive;
         }
         std::array<pollfd, 2> fds{};
         nfds_t n = 0;
@@ -189,8 +189,7 @@ void NatNetClient::loop() {
     }
 }
 
-void NatNetClient::handleDatagram(std::span<const uint8_t> bytes,
-                                  SteadyClock::time_point received) {
+void NatNetClient::handleDatagram(std::span<const uint8_t> bytes, Nanos received) {
     std::optional<NatNetVersion> version = streamVersion();
     NatNetDecoded d;
     if (version) {
@@ -225,7 +224,7 @@ void NatNetClient::handleDatagram(std::span<const uint8_t> bytes,
             break;
         case NatNetDecoded::Kind::Frame: {
             MocapFrame f = std::move(d.frame);
-            f.received = received;
+            f.received = received == Nanos{0} ? now() : received;
             for (RigidBodyPose& b : f.bodies) {
                 b = toZUp(b, config_.upAxis, config_.scale);
             }

@@ -58,9 +58,9 @@ public:
     uint16_t boundDataPort() const { return boundDataPort_; }
 
     // One datagram through the decoder and into the handler, as if it had arrived (also what
-    // the receive thread does). `received` defaults to now.
-    void handleDatagram(std::span<const uint8_t> bytes,
-                        SteadyClock::time_point received = SteadyClock::now());
+    // the receive thread does): stamped with `received`, or now() when 0. The simulator's
+    // in-process stream comes in this way, through the real decoder.
+    void handleDatagram(std::span<const uint8_t> bytes, Nanos received = Nanos{0});
 
     // The frame as it leaves the client: scaled, turned to z-up.
     static RigidBodyPose toZUp(const RigidBodyPose& pose, UpAxis axis, double scale);

@@ -1,0 +1,175 @@
+#include "app/station/station.hpp"
+
+#include <QMetaObject>
+#include <QTimer>
+
+namespace station {
+
+Station::Station(StationConfig config, QObject* parent)
+    : QObject(parent), engine_(std::make_unique<StationEngine>(std::move(config))) {
+    qRegisterMetaType<TelemetryBatchPtr>("station::TelemetryBatchPtr");
+    thread_.setObjectName("station");
+    engine_->setEventHandler([this](const StationEvent& e) {
+        Q_EMIT eventRaised(QString::fromStdString(e.vehicle), QString::fromStdString(e.text));
+    });
+    engine_->telemetry().subscribe([this](const TelemetryHub::Batch& b) {
+        Q_EMIT telemetryBatch(std::make_shared<const TelemetryHub::Batch>(b));
+    });
+}
+
+Station::~Station() {
+    stop();
+}
+
+void Station::start() {
+    if (running_.exchange(true)) {
+        return;
+    }
+    worker_ = new QObject;
+    worker_->moveToThread(&thread_);
+    auto* timer = new QTimer(worker_);  // moves with its parent
+    timer->setTimerType(Qt::PreciseTimer);
+    const int period_ms =
+        std::max(1, static_cast<int>(1000.0 / engine_->config().setpointRate_hz + 0.5));
+    timer->setInterval(period_ms);
+    QObject::connect(timer, &QTimer::timeout, worker_, [this] { onTick(); });
+    QObject::connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+    engine_->setWakeHandler([this] {
+        // Coalesce: one queued drain at a time, however much the radio posts.
+        if (!drainQueued_.exchange(true)) {
+            QMetaObject::invokeMethod(
+                worker_,
+                [this] {
+                    drainQueued_ = false;
+                    engine_->drainPosted();
+                },
+                Qt::QueuedConnection);
+        }
+    });
+    thread_.start();
+    QMetaObject::invokeMethod(
+        timer, [timer] { timer->start(); }, Qt::QueuedConnection);
+}
+
+void Station::stop() {
+    if (!running_.exchange(false)) {
+        return;
+    }
+    engine_->setWakeHandler({});
+    thread_.quit();
+    thread_.wait();
+    worker_ = nullptr;  // deleted by the finished -> deleteLater connection
+    // Whatever was posted but not run is run now on this thread: no callback is lost.
+    engine_->drainPosted();
+}
+
+void Station::queue(std::function<void()> work) {
+    if (!running_ || worker_ == nullptr) {
+        // Not running: the engine's thread is the caller's.
+        work();
+        return;
+    }
+    QMetaObject::invokeMethod(worker_, std::move(work), Qt::QueuedConnection);
+}
+
+void Station::onTick() {
+    engine_->tick();
+    ++ticks_;
+    const auto st = engine_->status();
+    lastStage_.resize(st.size(), ConnectStage::Idle);
+    for (std::size_t i = 0; i < st.size(); ++i) {
+        if (st[i].connect.stage != lastStage_[i]) {
+            lastStage_[i] = st[i].connect.stage;
+            Q_EMIT connectProgress(QString::fromStdString(st[i].name),
+                                   QString::fromStdString(st[i].connect.describe()));
+        }
+    }
+    Q_EMIT statusUpdated();
+}
+
+std::future<CommandResult> Station::connectVehicles(std::vector<std::string> names) {
+    return invoke([names](StationEngine& e) { return e.connect(names); });
+}
+
+std::future<CommandResult> Station::takeoff(std::vector<std::string> names, float height_m,
+                                            std::optional<double> duration_s) {
+    return invoke([=](StationEngine& e) { return e.takeoff(names, height_m, duration_s); });
+}
+
+std::future<CommandResult> Station::land(std::vector<std::string> names) {
+    return invoke([names](StationEngine& e) { return e.land(names); });
+}
+
+std::future<CommandResult> Station::goTo(std::vector<GoToTarget> targets,
+                                         std::optional<double> duration_s) {
+    return invoke([=](StationEngine& e) { return e.goTo(targets, duration_s); });
+}
+
+std::future<CommandResult> Station::formation(std::vector<std::string> names, FormationSpec spec,
+                                              std::optional<double> duration_s) {
+    return invoke([=](StationEngine& e) { return e.formation(names, spec, duration_s); });
+}
+
+std::future<CommandResult> Station::hover(std::vector<std::string> names) {
+    return invoke([names](StationEngine& e) { return e.hover(names); });
+}
+
+std::future<CommandResult> Station::emergencyStop(std::vector<std::string> names) {
+    return invoke([names](StationEngine& e) { return e.emergencyStop(names); });
+}
+
+std::future<CommandResult> Station::startManual(std::string name) {
+    return invoke([name](StationEngine& e) { return e.startManual(name); });
+}
+
+std::future<CommandResult> Station::stopManual() {
+    return invoke([](StationEngine& e) { return e.stopManual(); });
+}
+
+void Station::setSticks(const ns::Sticks& sticks) {
+    engine_->setSticks(sticks);
+}
+
+namespace {
+
+std::future<radio::ParamResult> paramCall(
+    Station& s, const std::function<CommandResult(StationEngine&, StationEngine::ParamDone)>& call,
+    const std::string& param) {
+    auto promise = std::make_shared<std::promise<radio::ParamResult>>();
+    std::future<radio::ParamResult> fut = promise->get_future();
+    s.invoke([call, promise, param](StationEngine& e) {
+        const CommandResult r =
+            call(e, [promise](const radio::ParamResult& p) { promise->set_value(p); });
+        if (!r.ok) {
+            radio::ParamResult p;
+            p.status = radio::ParamStatus::UnknownName;
+            p.name = param;
+            promise->set_value(p);
+        }
+        return 0;
+    });
+    return fut;
+}
+
+}  // namespace
+
+std::future<radio::ParamResult> Station::setParam(std::string vehicle, std::string param,
+                                                  double value) {
+    return paramCall(
+        *this,
+        [vehicle, param, value](StationEngine& e, StationEngine::ParamDone done) {
+            return e.setParam(vehicle, param, value, std::move(done));
+        },
+        param);
+}
+
+std::future<radio::ParamResult> Station::readParam(std::string vehicle, std::string param) {
+    return paramCall(
+        *this,
+        [vehicle, param](StationEngine& e, StationEngine::ParamDone done) {
+            return e.readParam(vehicle, param, std::move(done));
+        },
+        param);
+}
+
+}  // namespace station

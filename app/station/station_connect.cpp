@@ -1,0 +1,331 @@
+#include "app/station/station_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <stdexcept>
+
+#include "app/station/station_internal.hpp"
+#include "core/calib/marker_calibration.hpp"
+#include "core/crtp/hl_commander.hpp"
+#include "core/crtp/setpoint_generic.hpp"
+#include "core/math/quaternion.hpp"
+#include "radio/uri.hpp"
+
+namespace station {
+
+// --- connect
+// --------------------------------------------------------------------------------------
+
+CommandResult StationEngine::connect(const std::vector<std::string>& names) {
+    std::vector<Vehicle*> sel;
+    if (auto r = select(names, sel); !r.ok) {
+        return r;
+    }
+    for (Vehicle* v : sel) {
+        if (v->progress.stage == ConnectStage::Idle || v->progress.stage == ConnectStage::Failed) {
+            v->progress = ConnectProgress{};
+            v->progress.stage = ConnectStage::Link;
+            event(v, "connecting to " + v->spec.uri);
+            advanceConnect(*v);
+        }
+    }
+    return {};
+}
+
+void StationEngine::advanceConnect(Vehicle& v) {
+    if (v.progress.stage != ConnectStage::Link) {
+        return;
+    }
+    const radio::LinkState s = v.connection->state();
+    // A UDP link is "connecting" until the vehicle first answers: the TOC requests do that.
+    const bool up = s == radio::LinkState::Connected || (!v.isRadio && s != radio::LinkState::Lost);
+    if (up) {
+        v.progress.linkUp = true;
+        startParamToc(v);
+    }
+}
+
+void StationEngine::failConnect(Vehicle& v, const std::string& why) {
+    v.progress.stage = ConnectStage::Failed;
+    v.progress.error = why;
+    event(&v, "connect failed: " + why);
+}
+
+void StationEngine::startParamToc(Vehicle& v) {
+    v.progress.stage = ConnectStage::ParamToc;
+    Vehicle* raw = &v;
+    const bool started = v.params->fetchToc(
+        [this, raw](std::size_t got, std::size_t total) {
+            post([raw, got, total] {
+                raw->progress.paramReceived = got;
+                raw->progress.paramTotal = total;
+            });
+        },
+        [this, raw](const radio::TocFetcher::Result& r) {
+            post([this, raw, r] {
+                if (raw->progress.stage != ConnectStage::ParamToc) {
+                    return;
+                }
+                if (!r.ok) {
+                    failConnect(*raw, "parameter TOC: " + r.error);
+                    return;
+                }
+                raw->progress.paramFromCache = r.fromCache;
+                raw->progress.paramTotal = r.toc ? r.toc->size() : 0;
+                raw->progress.paramReceived = raw->progress.paramTotal;
+                event(raw, "parameter TOC: " + std::to_string(raw->progress.paramTotal) +
+                               " entries" + (r.fromCache ? " (from the cache)" : ""));
+                configure(*raw);
+            });
+        });
+    if (!started) {
+        failConnect(v, "a parameter TOC fetch is already running");
+    }
+}
+
+void StationEngine::configure(Vehicle& v) {
+    v.progress.stage = ConnectStage::Configure;
+    std::vector<std::pair<std::string, double>> writes;
+    const auto toc = v.params->toc();
+    const auto has = [&](const char* n) { return toc && toc->find(n) != nullptr; };
+    if (config_.applyMarkerCalibration && v.spec.hasMarkerCalibration) {
+        // The station applies q_bm to the poses: the vehicle must not apply it again.
+        for (const char* n : {"calib.qbmRoll", "calib.qbmPitch", "calib.qbmYaw"}) {
+            if (has(n)) {
+                writes.emplace_back(n, 0.0);
+            }
+        }
+    }
+    if (config_.writeMass && v.spec.hasMass && has("veh.mass")) {
+        writes.emplace_back("veh.mass", v.spec.mass_kg);
+    }
+    v.pendingWrites = static_cast<int>(writes.size());
+    if (writes.empty()) {
+        startLogToc(v);
+        return;
+    }
+    Vehicle* raw = &v;
+    for (const auto& [name, value] : writes) {
+        const std::string n = name;
+        const radio::ParamStatus s =
+            v.params->write(n, value, [this, raw, n](const radio::ParamResult& r) {
+                post([this, raw, n, r] {
+                    if (raw->progress.stage != ConnectStage::Configure) {
+                        return;
+                    }
+                    if (!r.ok()) {
+                        failConnect(*raw, "writing " + n + ": " + radio::toString(r.status));
+                        return;
+                    }
+                    if (--raw->pendingWrites == 0) {
+                        startLogToc(*raw);
+                    }
+                });
+            });
+        if (s != radio::ParamStatus::Ok) {
+            failConnect(v, "writing " + n + ": " + radio::toString(s));
+            return;
+        }
+    }
+}
+
+void StationEngine::startLogToc(Vehicle& v) {
+    v.progress.stage = ConnectStage::LogToc;
+    Vehicle* raw = &v;
+    const bool started = v.logs->fetchToc(
+        [this, raw](std::size_t got, std::size_t total) {
+            post([raw, got, total] {
+                raw->progress.logReceived = got;
+                raw->progress.logTotal = total;
+            });
+        },
+        [this, raw](const radio::TocFetcher::Result& r) {
+            post([this, raw, r] {
+                if (raw->progress.stage != ConnectStage::LogToc) {
+                    return;
+                }
+                if (!r.ok) {
+                    failConnect(*raw, "log TOC: " + r.error);
+                    return;
+                }
+                raw->progress.logFromCache = r.fromCache;
+                raw->progress.logTotal = r.toc ? r.toc->size() : 0;
+                raw->progress.logReceived = raw->progress.logTotal;
+                event(raw, "log TOC: " + std::to_string(raw->progress.logTotal) + " variables" +
+                               (r.fromCache ? " (from the cache)" : ""));
+                startLogBlocks(*raw);
+            });
+        });
+    if (!started) {
+        failConnect(v, "a log TOC fetch is already running");
+    }
+}
+
+void StationEngine::startLogBlocks(Vehicle& v) {
+    v.progress.stage = ConnectStage::LogBlocks;
+    v.progress.blocksStarted = 0;
+    v.progress.blocks = 0;
+    v.logConfigs.clear();
+    const auto toc = v.logs->toc();
+    struct Group {
+        std::vector<radio::LogVariable> vars;
+        uint16_t period_ms;
+    };
+    std::vector<Group> groups;
+    std::vector<std::string> missing;
+    for (const auto& [list, period] :
+         {std::make_pair(&config_.statusVariables, config_.statusPeriod_ms),
+          std::make_pair(&config_.telemetryVariables, config_.telemetryPeriod_ms)}) {
+        Group g{{}, period};
+        for (const std::string& n : *list) {
+            if (toc && toc->find(n) != nullptr) {
+                g.vars.push_back({n, std::nullopt});
+            } else {
+                missing.push_back(n);
+            }
+        }
+        if (!g.vars.empty()) {
+            groups.push_back(std::move(g));
+        }
+    }
+    if (!missing.empty()) {
+        event(&v, "not in the log TOC, not logged: " + joinNames(missing));
+    }
+    Vehicle* raw = &v;
+    // Reset first (as cflib does): blocks of an earlier session may still exist.
+    v.logs->reset([this, raw, groups](const radio::LogResult& r) {
+        post([this, raw, groups, r] {
+            if (raw->progress.stage != ConnectStage::LogBlocks) {
+                return;
+            }
+            if (!r.ok()) {
+                failConnect(*raw, "log reset: " + r.detail);
+                return;
+            }
+            if (groups.empty()) {
+                raw->progress.stage = ConnectStage::Ready;
+                event(raw, "connected (no telemetry)");
+                return;
+            }
+            raw->progress.blocks = groups.size();
+            for (const Group& g : groups) {
+                auto id = std::make_shared<radio::LogConfigId>(0);
+                const radio::LogStatus s = raw->logs->add(
+                    g.vars, g.period_ms, *id,
+                    [this, raw, id](const radio::LogResult& ar) {
+                        post([this, raw, id, ar] { startLogBlock(*raw, *id, ar); });
+                    },
+                    [this, raw](const radio::LogPacket& p) {
+                        const Nanos arrived = now();
+                        post([this, raw, p, arrived] { onLogPacket(*raw, p, arrived); });
+                    });
+                if (s != radio::LogStatus::Ok) {
+                    failConnect(*raw, std::string("log block: ") + radio::toString(s));
+                    return;
+                }
+                raw->logConfigs.push_back(*id);
+            }
+        });
+    });
+}
+
+void StationEngine::startLogBlock(Vehicle& v, radio::LogConfigId id,
+                                  const radio::LogResult& added) {
+    if (v.progress.stage != ConnectStage::LogBlocks) {
+        return;
+    }
+    if (!added.ok()) {
+        failConnect(v, "creating a log block: " + std::string(radio::toString(added.status)) + " " +
+                           added.detail);
+        return;
+    }
+    Vehicle* raw = &v;
+    const radio::LogStatus s = v.logs->start(id, [this, raw](const radio::LogResult& sr) {
+        post([this, raw, sr] {
+            if (raw->progress.stage != ConnectStage::LogBlocks) {
+                return;
+            }
+            if (!sr.ok()) {
+                failConnect(*raw, "starting a log block: " + sr.detail);
+                return;
+            }
+            if (++raw->progress.blocksStarted == raw->progress.blocks) {
+                raw->progress.stage = ConnectStage::Ready;
+                event(raw, "connected");
+            }
+        });
+    });
+    if (s != radio::LogStatus::Ok) {
+        failConnect(v, std::string("starting a log block: ") + radio::toString(s));
+    }
+}
+
+void StationEngine::onLinkState(Vehicle& v, radio::LinkState s, const std::string& reason) {
+    const radio::LinkState before = v.link;
+    v.link = s;
+    if (s == before) {
+        return;
+    }
+    if (s == radio::LinkState::Lost) {
+        event(&v, "link lost" + (reason.empty() ? std::string() : " (" + reason + ")"));
+        if (flying(v.mode) || v.mode == PilotMode::TakingOff || v.mode == PilotMode::Touchdown) {
+            v.mode = PilotMode::LinkLost;
+            v.modeSince_s = seconds();
+            v.lostAt_s = v.modeSince_s;
+            v.streaming = false;
+            // Setpoints still queued for it must not fly it when the link comes back: drop the
+            // link's queue and overwrite the scheduler's pending setpoint with a harmless one
+            // (notify-setpoint-stop changes nothing on a vehicle its watchdog has landed).
+            if (v.isRadio) {
+                radio_->link(v.ref).clearQueue();
+                radio_->submitSetpoint(v.ref, ns::crtp::encodeNotifySetpointStop(0));
+            }
+            event(&v, "in the air without a link: its watchdog holds, then lands");
+        }
+    } else if (s == radio::LinkState::Connected) {
+        if (v.wasConnected) {
+            event(&v, "link back");
+            // Packets queued in the vehicle's radio while the link was down arrive now: only
+            // what is sampled from here on tells what the vehicle does.
+            v.freshAfter_s = seconds();
+            v.backAt_s = v.freshAfter_s;
+            // The vehicle reset its logging after the silence: start the blocks again.
+            if (v.progress.stage == ConnectStage::Ready) {
+                startLogBlocks(v);
+            }
+        }
+        v.wasConnected = true;
+    }
+}
+
+void StationEngine::onLogPacket(Vehicle& v, const radio::LogPacket& p, Nanos arrived) {
+    // The clock map holds for as long as the vehicle's clock runs on: a link that drops and
+    // comes back keeps it; a vehicle that rebooted (its time went back) gets a new one.
+    if (v.clock.valid() && p.timestamp_ms + 1000 < v.lastVehicleTime_ms) {
+        v.clock.reset();
+        v.latest.clear();
+        event(&v, "vehicle clock restarted (reboot?)");
+    }
+    v.lastVehicleTime_ms = std::max(v.lastVehicleTime_ms, p.timestamp_ms);
+    if (!v.clock.valid()) {
+        v.lastVehicleTime_ms = p.timestamp_ms;
+    }
+    TelemetryHub::Batch batch;
+    batch.reserve(p.samples.size());
+    const double station_s = v.clock.toStation_s(p.timestamp_ms, arrived);
+    for (const radio::LogSample& s : p.samples) {
+        const double at =
+            station_s +
+            (static_cast<double>(s.timestamp_ms) - static_cast<double>(p.timestamp_ms)) * 1e-3;
+        auto& slot = v.latest[s.name];
+        if (at >= slot.station_s) {  // a late packet does not overwrite a newer value
+            slot = {s.value, at};
+        }
+        batch.push_back({v.index, s.name, s.timestamp_ms, at, s.value});
+    }
+    telemetry_.publish(batch);
+}
+
+}  // namespace station

@@ -1,0 +1,290 @@
+#pragma once
+// The headless ground-station engine: the swarm model (roster + live state of every vehicle),
+// connect-all with progress, take-off / land / go-to / formation / e-stop for one vehicle, a set
+// or all, the manual pilot wired to one vehicle, motion capture to the vehicles, per-vehicle
+// status and telemetry fan-out. No Qt here: `Station` (station.hpp) runs it on its own QThread
+// with a 50 Hz timer; a lockstep test calls tick() itself on virtual time.
+//
+// Threads. Everything except the members marked thread-safe runs on one thread, the engine's.
+// Radio work runs on the swarm radio's per-dongle workers (or the caller's pump in lockstep);
+// replies from the param/log clients and link-state changes are posted back into the engine's
+// inbox and handled at the next tick (or sooner, when a wake handler is set). Mocap frames are
+// forwarded to the radio straight from the mocap thread, so a pose never waits for a tick.
+//
+// Flight. Take-off is the vehicles' own (the high-level commander's TAKEOFF_2: the onboard
+// climb of the paper's state machine), broadcast when the whole channel takes off, unicast
+// otherwise. From then on the station streams full-state setpoints (position, velocity,
+// acceleration, yaw) at 50 Hz from its own minimum-jerk trajectories; every multi-vehicle plan
+// passes the separation check first. Landing streams the descent to a hand-over height and then
+// gives the touch-down to the vehicle's onboard landing (LAND_2: descent and landing
+// detection), so a vehicle never drops. If a link dies, the vehicle's setpoint watchdog holds
+// and then lands on its own (docs/station.md has the timings).
+#include <atomic>
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/station/formation.hpp"
+#include "app/station/mocap_source.hpp"
+#include "app/station/roster.hpp"
+#include "app/station/telemetry.hpp"
+#include "app/station/trajectory.hpp"
+#include "core/flight/state_machine.hpp"
+#include "core/pilot/manual_pilot.hpp"
+#include "radio/dongle.hpp"
+#include "radio/log_client.hpp"
+#include "radio/param_client.hpp"
+#include "radio/swarm_scheduler.hpp"
+
+namespace station {
+
+enum class ConnectStage : uint8_t {
+    Idle,       // connect not asked for yet
+    Link,       // waiting for the first ack
+    ParamToc,   // fetching (or loading from the cache) the parameter TOC
+    Configure,  // writing the roster's settings (mass, q_bm) to the vehicle
+    LogToc,
+    LogBlocks,  // creating and starting the status log blocks
+    Ready,
+    Failed,
+};
+const char* toString(ConnectStage s);
+
+struct ConnectProgress {
+    ConnectStage stage = ConnectStage::Idle;
+    bool linkUp = false;
+    std::size_t paramReceived = 0, paramTotal = 0;
+    bool paramFromCache = false;
+    std::size_t logReceived = 0, logTotal = 0;
+    bool logFromCache = false;
+    std::size_t blocksStarted = 0, blocks = 0;
+    std::string error;  // Failed: why
+    bool ready() const { return stage == ConnectStage::Ready; }
+    std::string describe() const;
+};
+
+enum class PilotMode : uint8_t {
+    Grounded,   // on the ground; nothing is streamed
+    TakingOff,  // the vehicle's onboard take-off runs
+    Hovering,   // streaming a hold point
+    Moving,     // streaming a trajectory (go-to, formation)
+    Landing,    // streaming the descent
+    Touchdown,  // the vehicle's onboard landing finishes it
+    Manual,     // streaming the manual pilot's setpoint
+    Stopped,    // e-stopped
+    LinkLost,   // link lost in the air: the vehicle's watchdog holds, then lands
+};
+const char* toString(PilotMode m);
+bool flying(PilotMode m);  // the station streams (or should stream) setpoints
+
+struct VehicleStatus {
+    std::size_t index = 0;
+    std::string name;
+    std::string uri;
+    bool enabled = true;
+    radio::LinkState link = radio::LinkState::Disconnected;
+    double linkQuality_pct = 0.0;
+    double latency_ms = 0.0;
+    double packetLoss = 0.0;
+    ConnectProgress connect;
+    PilotMode mode = PilotMode::Grounded;
+    std::optional<ns::FlightState> flightState;  // the vehicle's state machine (log fsm.state)
+    std::optional<float> battery_V;              // pm.vbat
+    std::optional<uint16_t> supervisorInfo;      // supervisor.info bits
+    std::optional<int> watchdogState;            // cmdrWdt.state: 0 ok, 1 hold, 2 landing
+    std::optional<double> mocapAge_s;
+    bool mocapLost = true;
+    bool hasPose = false;
+    ns::Vec3 position_m = ns::Vec3::Zero();  // mocap, body frame origin
+    ns::Quat q_bv = ns::Quat::Identity();    // q_mv with the roster's q_bm applied
+    std::optional<ns::Vec3> estimate_m;      // the vehicle's own (stateEstimate.x/y/z)
+    bool streaming = false;
+    TrajectoryPoint setpoint;  // what was last streamed
+    uint64_t setpointsSent = 0;
+};
+
+struct CommandResult {
+    bool ok = true;
+    std::string message;
+    static CommandResult fail(std::string why) { return {false, std::move(why)}; }
+};
+
+struct GoToTarget {
+    std::string vehicle;
+    ns::Vec3 position_m = ns::Vec3::Zero();
+    std::optional<float> yaw_rad;  // default: keep the current heading
+};
+
+struct StationEvent {
+    Nanos time{0};
+    std::string vehicle;  // empty: the whole station
+    std::string text;
+};
+
+struct StationConfig {
+    Roster roster;
+    // Dongles for radio:// vehicles (one per channel in use; real CrazyradioUsb or emulated).
+    std::vector<std::shared_ptr<radio::Dongle>> dongles;
+    radio::SwarmSchedulerConfig scheduler;
+    // Run the radio's worker threads (real time). False: whoever drives the engine pumps
+    // radio()->runUntil() itself (lockstep tests on the emulated dongle's virtual clock).
+    bool radioThreads = true;
+    // Station clock. Default: the first dongle's (steady_clock for hardware, the virtual clock
+    // of an emulated dongle), else steady_clock.
+    Clock clock;
+    double setpointRate_hz = 50.0;      // the paper's ground station streams at 50 Hz
+    std::filesystem::path tocCacheDir;  // empty: no TOC cache on disk
+    radio::RequestOptions requests;
+
+    // Status telemetry (each only if the vehicle's log TOC has it), and its period.
+    std::vector<std::string> statusVariables = {
+        "fsm.state",       "pm.vbat",         "stateEstimate.x", "stateEstimate.y",
+        "stateEstimate.z", "supervisor.info", "cmdrWdt.state",   "hlCommander.state"};
+    uint16_t statusPeriod_ms = 100;
+    // More log variables for the views (same rule), and their period.
+    std::vector<std::string> telemetryVariables;
+    uint16_t telemetryPeriod_ms = 20;
+
+    // Flight.
+    MotionLimits limits;
+    double takeoffSpeed_m_s = 0.5;
+    double landSpeed_m_s = 0.4;
+    double landHandover_m = 0.15;  // above the take-off point: the vehicle's landing takes over
+    double minSeparation_m = 0.3;
+    double minFlightHeight_m = 0.2;
+    ns::Vec3 boundsMin_m = ns::Vec3(-50.0f, -50.0f, 0.0f);
+    ns::Vec3 boundsMax_m = ns::Vec3(50.0f, 50.0f, 5.0f);
+    double takeoffTimeout_s = 4.0;  // beyond the take-off duration
+    // The vehicles' cmdrWdt.landTmo: an outage longer than this has ended in a watchdog landing.
+    double watchdogLand_s = 2.0;
+    double touchdownTimeout_s = 6.0;
+    double mocapLostAfter_s = 0.1;
+    ns::ManualPilot::Config manual;
+    // Where q_bm is applied (docs/station.md): the station composes the roster's q_bm into
+    // the poses it sends and, so that it is applied once only, zeroes the vehicle's own
+    // calib.qbm* params for those vehicles at connect. The vehicle's on-ground level
+    // calibration then only estimates what is left over.
+    bool applyMarkerCalibration = true;
+    bool writeMass = true;  // roster `mass` -> veh.mass at connect
+};
+
+class StationEngine {
+public:
+    // Throws RosterError for a bad roster, std::invalid_argument / std::runtime_error when a
+    // vehicle cannot be set up (no dongle for its channel, a UDP socket error).
+    explicit StationEngine(StationConfig config);
+    ~StationEngine();
+    StationEngine(const StationEngine&) = delete;
+    StationEngine& operator=(const StationEngine&) = delete;
+
+    // --- the engine's thread -------------------------------------------------------------------
+    // Once per setpoint period: handles posted work, advances connects and plans, streams
+    // setpoints, refreshes the status.
+    void tick();
+    // Runs work posted from other threads (tick() does this first).
+    void drainPosted();
+
+    // An empty list means every enabled vehicle. Commands check everything first and then act
+    // on all vehicles or none; a refusal names the vehicle(s) and the reason.
+    CommandResult connect(const std::vector<std::string>& names = {});
+    CommandResult takeoff(const std::vector<std::string>& names, float height_m,
+                          std::optional<double> duration_s = std::nullopt);
+    CommandResult land(const std::vector<std::string>& names = {});
+    CommandResult goTo(const std::vector<GoToTarget>& targets,
+                       std::optional<double> duration_s = std::nullopt);
+    CommandResult formation(const std::vector<std::string>& names, const FormationSpec& spec,
+                            std::optional<double> duration_s = std::nullopt);
+    CommandResult hover(const std::vector<std::string>& names = {});  // stop where you are
+    CommandResult emergencyStop(const std::vector<std::string>& names = {});
+    // The manual pilot (gamepad) on one flying vehicle; sticks via setSticks().
+    CommandResult startManual(const std::string& name);
+    CommandResult stopManual();
+    void setSticks(const ns::Sticks& sticks);
+
+    using ParamDone = std::function<void(const radio::ParamResult&)>;
+    // `done` runs on the engine's thread.
+    CommandResult setParam(const std::string& vehicle, const std::string& param, double value,
+                           ParamDone done = {});
+    CommandResult readParam(const std::string& vehicle, const std::string& param, ParamDone done);
+    // Refetch the TOCs (e.g. after a firmware update): with an unchanged CRC the cache answers.
+    CommandResult refreshTocs(const std::string& vehicle);
+
+    using EventHandler = std::function<void(const StationEvent&)>;
+    void setEventHandler(EventHandler handler);  // called on the engine's thread
+
+    // --- thread-safe ---------------------------------------------------------------------------
+    Nanos now() const;
+    std::vector<VehicleStatus> status() const;  // as of the last tick
+    std::optional<VehicleStatus> status(const std::string& name) const;
+    std::vector<std::string> vehicleNames() const;  // every roster entry, in order
+    std::vector<StationEvent> events() const;       // the last 200
+    TelemetryHub& telemetry() { return telemetry_; }
+    // The mocap input: every frame of a source attached with attachMocap() comes here.
+    void onMocapFrame(const MocapFrame& frame);
+    // Sets the source's frame handler and clock to the engine's (the source is not owned).
+    void attachMocap(MocapSource& source);
+    // Work for the engine's thread; `wake` (if set) is called so the owner can drain soon.
+    void post(std::function<void()> work);
+    void setWakeHandler(std::function<void()> wake);
+    // The swarm radio (lockstep drivers pump it; fault tests reach its dongles).
+    radio::SwarmRadio* radio() { return radio_.get(); }
+    const StationConfig& config() const { return config_; }
+
+private:
+    struct Vehicle;
+
+    Vehicle* find(const std::string& name);
+    CommandResult select(const std::vector<std::string>& names, std::vector<Vehicle*>& out);
+    void event(const Vehicle* v, const std::string& text);
+    void advanceConnect(Vehicle& v);
+    void startParamToc(Vehicle& v);
+    void configure(Vehicle& v);
+    void startLogToc(Vehicle& v);
+    void startLogBlocks(Vehicle& v);
+    void startLogBlock(Vehicle& v, radio::LogConfigId id, const radio::LogResult& added);
+    void failConnect(Vehicle& v, const std::string& why);
+    void onLinkState(Vehicle& v, radio::LinkState s, const std::string& reason);
+    void onLogPacket(Vehicle& v, const radio::LogPacket& p, Nanos arrived);
+    void advanceFlight(Vehicle& v, double t);
+    void stream(Vehicle& v, const TrajectoryPoint& sp);
+    void sendRequest(Vehicle& v, const ns::crtp::Packet& p);
+    void handOverLanding(Vehicle& v);
+    TrajectoryPoint currentSetpoint(const Vehicle& v, double t) const;
+    std::optional<ns::Vec3> mocapPosition(const Vehicle& v) const;
+    void publishStatus();
+    double seconds() const;
+
+    StationConfig config_;
+    Clock clock_;
+    std::unique_ptr<radio::SwarmRadio> radio_;
+    std::unique_ptr<class PoseSink> poses_;
+    std::vector<std::unique_ptr<Vehicle>> vehicles_;
+    TelemetryHub telemetry_;
+    MocapTracker tracker_;
+    EventHandler onEvent_;
+
+    // Manual pilot.
+    Vehicle* manualVehicle_ = nullptr;
+    ns::ManualPilot pilot_;
+    mutable std::mutex sticksMutex_;
+    ns::Sticks sticks_{};
+
+    double lastTick_s_ = -1.0;
+
+    mutable std::mutex inboxMutex_;
+    std::vector<std::function<void()>> inbox_;
+    std::function<void()> wake_;
+
+    mutable std::mutex statusMutex_;
+    std::vector<VehicleStatus> status_;
+    std::deque<StationEvent> events_;
+};
+
+}  // namespace station

@@ -1,0 +1,117 @@
+#pragma once
+// Inside the station engine: the per-vehicle state and the pose path. Not part of the API.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/station/station_engine.hpp"
+#include "core/crtp/localization.hpp"
+#include "radio/console_client.hpp"
+#include "radio/crtp_router.hpp"
+#include "radio/log_client.hpp"
+#include "radio/mocap_forwarder.hpp"
+#include "radio/udp_connection.hpp"
+
+namespace station {
+
+inline double toSeconds(Nanos t) {
+    return std::chrono::duration<double>(t).count();
+}
+
+std::string joinNames(const std::vector<std::string>& v);
+
+// --- pose path
+// ------------------------------------------------------------------------------------
+
+// Mocap frames to the vehicles: radio vehicles through the forwarder (packed-pose broadcasts by
+// the scheduler), UDP vehicles as unicast external poses. Thread-safe (runs on the mocap thread).
+class PoseSink {
+public:
+    struct UdpTarget {
+        int32_t body = 0;
+        ns::Quat q_bm = ns::Quat::Identity();
+        radio::CrtpConnection* connection = nullptr;
+    };
+
+    explicit PoseSink(radio::SwarmRadio* radio)
+        : forwarder_(radio
+                         ? radio::MocapForwarder::sinkFor(*radio)
+                         : radio::MocapForwarder::Sink([](std::span<const radio::MocapPose>) {})) {}
+
+    radio::MocapForwarder& forwarder() { return forwarder_; }
+    void addUdp(const UdpTarget& t) { udp_.push_back(t); }
+
+    void forward(const MocapFrame& frame);
+
+private:
+    radio::MocapForwarder forwarder_;
+    std::vector<UdpTarget> udp_;
+    std::vector<radio::MocapBody> bodies_;  // the mocap thread's scratch
+};
+
+// --- per-vehicle state ---------------------------------------------------------------------------
+
+struct StationEngine::Vehicle {
+    std::size_t index = 0;
+    VehicleSpec spec;
+    uint8_t packedId = 0;
+    bool isRadio = false;
+    radio::SwarmRadio::VehicleRef ref;
+    std::unique_ptr<radio::UdpConnection> udp;
+    radio::CrtpConnection* connection = nullptr;
+    std::unique_ptr<radio::CrtpRouter> router;
+    std::unique_ptr<radio::ParamClient> params;
+    std::unique_ptr<radio::LogClient> logs;
+    std::unique_ptr<radio::ConsoleClient> console;
+
+    ConnectProgress progress;
+    radio::LinkState link = radio::LinkState::Disconnected;
+    bool wasConnected = false;
+    int pendingWrites = 0;
+    std::vector<radio::LogConfigId> logConfigs;
+
+    PilotMode mode = PilotMode::Grounded;
+    Trajectory plan;         // what is streamed while flying
+    double modeSince_s = 0;  // when `mode` began
+    double modeDeadline_s = 0;
+    ns::Vec3 takeoffGoal = ns::Vec3::Zero();
+    float groundZ_m = 0.0f;  // where it took off from
+    float yaw_rad = 0.0f;
+    TrajectoryPoint lastSetpoint;
+    bool streaming = false;
+    uint64_t setpointsSent = 0;
+    int landAttempts = 0;
+
+    VehicleClockMap clock;
+    uint64_t lastVehicleTime_ms = 0;
+    struct Sample {
+        double value = 0.0;
+        double station_s = 0.0;  // when it was sampled, on the station clock
+    };
+    std::map<std::string, Sample> latest;  // status telemetry, newest value per variable
+    double freshAfter_s = 0.0;  // samples older than this say nothing about now (link came back)
+    double lostAt_s = 0.0;      // when the link was lost in the air
+    double backAt_s = 0.0;      // when it came back
+
+    // The newest value, if it was sampled after `freshAfter_s` and at most `max_age_s` ago.
+    std::optional<double> value(const std::string& name, double now_s,
+                                double max_age_s = 1.0) const {
+        auto it = latest.find(name);
+        if (it == latest.end() || it->second.station_s < freshAfter_s ||
+            now_s - it->second.station_s > max_age_s) {
+            return std::nullopt;
+        }
+        return it->second.value;
+    }
+    std::optional<ns::FlightState> flightState(double now_s) const {
+        const auto s = value("fsm.state", now_s);
+        if (!s || *s < 0.0 || *s > 6.0) {
+            return std::nullopt;
+        }
+        return static_cast<ns::FlightState>(static_cast<int>(*s + 0.5));
+    }
+};
+
+}  // namespace station

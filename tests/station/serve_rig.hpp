@@ -1,0 +1,234 @@
+#pragma once
+// The station engine against `nanoswarm-sim serve`'s engine in lockstep: N simulated vehicles
+// on an emulated air, one emulated Crazyradio on its virtual clock, the station's mocap input
+// fed in-process with the simulator's NatNet frames (svc's encoder, the station's decoder), and
+// everything advanced 1 ms at a time on one thread — deterministic and faster than real time.
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <unistd.h>
+
+#include "app/station/natnet_client.hpp"
+#include "app/station/station_engine.hpp"
+#include "firmware/sitl/serve_engine.hpp"
+#include "radio/emulated_dongle.hpp"
+
+namespace rig {
+
+using namespace std::chrono_literals;
+
+struct TempDir {
+    TempDir() {
+        path = std::filesystem::temp_directory_path() /
+               ("ns_station_" + std::to_string(::getpid()) + "_" + std::to_string(counter()++));
+        std::filesystem::create_directories(path);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path, ec);
+    }
+    static int& counter() {
+        static int c = 0;
+        return c;
+    }
+    std::filesystem::path path;
+};
+
+struct Options {
+    int vehicles = 4;
+    double spacing_m = 0.5;
+    uint64_t seed = 1;
+    radio::EmulatedDongleConfig dongle = [] {
+        radio::EmulatedDongleConfig c;
+        c.model = radio::DongleModel::Crazyradio2;
+        return c;
+    }();
+    std::function<void(ns::sitl::ServeConfig&)> serve;
+    std::function<void(station::StationConfig&)> station;
+    std::filesystem::path cacheDir;  // empty: a fresh temporary one
+    // Extra latency on the pose path (mocap -> station -> vehicle).
+    std::chrono::nanoseconds mocapDelay{0};
+};
+
+class ServeRig {
+public:
+    explicit ServeRig(Options o = {}) : options_(std::move(o)) {
+        ns::sitl::ServeConfig sc;
+        sc.vehicles = options_.vehicles;
+        sc.udp_base_port = 0;         // radio only
+        sc.natnet.enabled = false;    // frames come through the hook below, not sockets
+        sc.spacing_m = options_.spacing_m;
+        sc.seed = options_.seed;
+        sc.air = air;
+        if (options_.serve) {
+            options_.serve(sc);
+        }
+        serve = std::make_unique<ns::sitl::ServeEngine>(sc);
+        dongle = std::make_shared<radio::EmulatedDongle>(air, options_.dongle);
+
+        station::StationConfig c;
+        for (std::size_t i = 0; i < serve->vehicleCount(); ++i) {
+            station::VehicleSpec v;
+            v.name = "cf" + std::to_string(i + 1);
+            v.uri = serve->radioUri(i);
+            v.mocapId = static_cast<int32_t>(serve->radioAddress(i) & 0xFFu);
+            const auto p = ns::sitl::serveStartPosition(static_cast<int>(i), options_.vehicles,
+                                                        options_.spacing_m);
+            v.initialPosition_m = p.cast<float>();
+            c.roster.vehicles.push_back(v);
+        }
+        c.dongles = {dongle};
+        c.radioThreads = false;
+        c.tocCacheDir = options_.cacheDir.empty() ? cache.path : options_.cacheDir;
+        if (options_.station) {
+            options_.station(c);
+        }
+        station = std::make_unique<station::StationEngine>(c);
+        station::NatNetClientConfig nc;
+        nc.sendConnect = false;  // no sockets: datagrams are handed over below
+        mocap = std::make_unique<station::NatNetClient>(nc);
+        station->attachMocap(*mocap);
+        serve->onMocapFrame([this](const ns::sitl::natnet::Frame& f) {
+            auto bytes = ns::sitl::natnet::encodeFrame(f);
+            if (options_.mocapDelay <= std::chrono::nanoseconds{0}) {
+                mocap->handleDatagram(bytes);
+            } else {
+                delayed_.push_back({next_ + options_.mocapDelay, std::move(bytes)});
+            }
+        });
+    }
+
+    std::chrono::nanoseconds now() const { return dongle->now(); }
+    double seconds() const { return std::chrono::duration<double>(now()).count(); }
+
+    // One millisecond: simulation, radio, and every 20 ms the station's tick (returns true then).
+    bool step() {
+        serve->step(1);
+        next_ += 1ms;
+        while (!delayed_.empty() && delayed_.front().first <= next_) {
+            mocap->handleDatagram(delayed_.front().second);
+            delayed_.pop_front();
+        }
+        station->radio()->runUntil(next_);
+        if (next_ >= nextTick_) {
+            station->tick();
+            nextTick_ += std::chrono::nanoseconds(static_cast<int64_t>(
+                1e9 / station->config().setpointRate_hz));
+            if (afterTick) {
+                afterTick();
+            }
+            return true;
+        }
+        return false;
+    }
+    // Steps until `done` (checked after every station tick) or `budget` of simulated time.
+    bool runUntil(const std::function<bool()>& done, std::chrono::milliseconds budget) {
+        const auto end = next_ + budget;
+        while (next_ < end) {
+            if (step() && done()) {
+                return true;
+            }
+        }
+        return done();
+    }
+    void run(std::chrono::milliseconds d) {
+        runUntil([] { return false; }, d);
+    }
+
+    // Vehicle i hears nothing from the dongle (unicast and broadcast) and is not heard: its
+    // radio link is gone, the others' stay.
+    void cutLink(std::size_t i, bool cut) {
+        for (const auto& l : air->listeners(serve->channel(i), radio::DataRate::k2M,
+                                            serve->radioAddress(i))) {
+            if (l.broadcastPipe) {
+                continue;
+            }
+            radio::PeerTuning t = l.tuning;
+            t.uplinkLoss = cut ? 1.0 : 0.0;
+            t.downlinkLoss = cut ? 1.0 : 0.0;
+            air->retune(l.id, t);
+        }
+    }
+
+    // Connect everybody and take off to `height_m`; false (with `why`) if that did not happen.
+    bool connectAndTakeOff(float height_m, std::string* why = nullptr) {
+        if (!station->connect().ok ||
+            !runUntil([&] { return all([](auto& s) { return s.connect.ready(); }); }, 60s)) {
+            if (why) {
+                *why = "connect: " + describe();
+            }
+            return false;
+        }
+        // Mocap for everybody first.
+        runUntil([&] { return all([](auto& s) { return s.hasPose && !s.mocapLost; }); }, 2s);
+        const auto r = station->takeoff({}, height_m);
+        if (!r.ok) {
+            if (why) {
+                *why = r.message;
+            }
+            return false;
+        }
+        if (!runUntil([&] {
+                return all([](auto& s) { return s.mode == station::PilotMode::Hovering; });
+            }, 15s)) {
+            if (why) {
+                *why = "take-off: " + describe();
+            }
+            return false;
+        }
+        return true;
+    }
+
+    std::string describe() const {
+        std::string out;
+        for (const auto& e : station->events()) {
+            char buf[320];
+            std::snprintf(buf, sizeof buf, "\n  [%.3f] %s: %s",
+                          std::chrono::duration<double>(e.time).count(), e.vehicle.c_str(),
+                          e.text.c_str());
+            out += buf;
+        }
+        for (const auto& s : station->status()) {
+            char buf[320];
+            std::snprintf(buf, sizeof buf,
+                          "\n  %s: %s, %s, link %s, fsm %d, wdt %d, pos (%.2f %.2f %.2f)%s",
+                          s.name.c_str(), s.connect.describe().c_str(), station::toString(s.mode),
+                          radio::toString(s.link),
+                          s.flightState ? static_cast<int>(*s.flightState) : -1,
+                          s.watchdogState ? *s.watchdogState : -1, s.position_m.x(),
+                          s.position_m.y(), s.position_m.z(), s.mocapLost ? " mocap lost" : "");
+            out += buf;
+        }
+        return out;
+    }
+
+    std::vector<station::VehicleStatus> status() const { return station->status(); }
+    bool all(const std::function<bool(const station::VehicleStatus&)>& pred) const {
+        for (const auto& s : station->status()) {
+            if (s.enabled && !pred(s)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    Options options_;
+    TempDir cache;
+    std::shared_ptr<radio::EmulatedAir> air = std::make_shared<radio::EmulatedAir>();
+    std::unique_ptr<ns::sitl::ServeEngine> serve;
+    std::shared_ptr<radio::EmulatedDongle> dongle;
+    std::unique_ptr<station::StationEngine> station;
+    std::unique_ptr<station::NatNetClient> mocap;
+    std::function<void()> afterTick;
+
+private:
+    std::deque<std::pair<std::chrono::nanoseconds, std::vector<uint8_t>>> delayed_;
+    std::chrono::nanoseconds next_{0};
+    std::chrono::nanoseconds nextTick_{0};
+};
+
+}  // namespace rig
