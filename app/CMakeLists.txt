@@ -33,23 +33,3 @@ if(TARGET ns_widgets AND TARGET ns_sitl)
     target_link_libraries(nanoswarm PRIVATE ns_ui)
     nanoswarm_warnings(nanoswarm)
 endif()
-
-# The operator console (app/main.cpp + app/ui/): main window, the built-in simulated swarm.
-# Needs widgets/ (Qt Widgets + Charts) and the simulator; skipped without them.
-if(TARGET ns_widgets AND TARGET ns_sitl)
-    file(GLOB NS_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp
-         ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.hpp)
-    add_library(ns_ui STATIC ${NS_UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/nanoswarm.qrc)
-    target_link_libraries(ns_ui PUBLIC ns_widgets ns_station ns_sitl ns_radio Qt6::Widgets)
-    set_target_properties(ns_ui PROPERTIES AUTOMOC ON AUTORCC ON)
-    # Q_SIGNALS / Q_EMIT: core/ has members named emit.
-    target_compile_definitions(ns_ui PUBLIC QT_NO_KEYWORDS)
-    nanoswarm_warnings(ns_ui)
-    if(TARGET ns_gamepad)
-        target_link_libraries(ns_ui PUBLIC ns_gamepad)
-        target_compile_definitions(ns_ui PUBLIC NANOSWARM_HAVE_GAMEPAD=1)
-    endif()
-    add_executable(nanoswarm ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-    target_link_libraries(nanoswarm PRIVATE ns_ui)
-    nanoswarm_warnings(nanoswarm)
-endif()
