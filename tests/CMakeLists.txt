@@ -54,9 +54,11 @@ if(NANOSWARM_BUILD_BENCHMARKS)
         get_filename_component(_n ${_b} NAME_WE)
         if(_n STREQUAL "bench_live_plots")
             # A Qt program that prints CPU and frame rate, not a Google Benchmark; needs widgets/.
+            # ns_sitl: it replays simulated flights.
             if(TARGET ns_widgets)
                 add_executable(${_n} ${_b})
-                target_link_libraries(${_n} PRIVATE ns_widgets ns_firmware Threads::Threads)
+                target_link_libraries(${_n} PRIVATE ns_widgets ns_sitl Threads::Threads)
+                target_compile_definitions(${_n} PRIVATE QT_NO_KEYWORDS)  # core/ has emit()
                 nanoswarm_warnings(${_n})
             endif()
             continue()

@@ -141,6 +141,57 @@ TEST(Decimate, SparseWindowPassesThroughWithScaleAndContext) {
     EXPECT_EQ(out.size(), static_cast<qsizetype>(ring.size() - first));
 }
 
+// Vertical distance (in scaled units) from p to the kept polyline at p's x.
+double distanceToPolyline(const QList<QPointF>& kept, const QPointF& p, double sx, double sy) {
+    for (int k = 1; k < kept.size(); ++k) {
+        if (p.x() <= kept[k].x()) {
+            const QPointF a = kept[k - 1];
+            const QPointF b = kept[k];
+            const double u = b.x() > a.x() ? (p.x() - a.x()) / (b.x() - a.x()) : 0.0;
+            return std::abs((a.y() + u * (b.y() - a.y()) - p.y()) * sy);
+        }
+    }
+    (void)sx;
+    return 1e9;
+}
+
+TEST(SimplifyPolyline, DropsOnlyPointsWithinToleranceOfTheResult) {
+    std::mt19937 rng(3);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    for (double noise_px : {0.0, 0.3, 3.0}) {
+        QList<QPointF> pts;
+        const double sx = 1.2;    // px per s
+        const double sy = 100.0;  // px per unit
+        for (int i = 0; i < 1000; ++i) {
+            const double t = i;
+            pts << QPointF(t, std::sin(t / 130.0) + noise_px / sy * noise(rng));
+        }
+        QList<QPointF> out = pts;
+        simplifyPolyline(out, sx, sy, 0.5);
+        ASSERT_GE(out.size(), 2);
+        EXPECT_EQ(out.front(), pts.front());
+        EXPECT_EQ(out.back(), pts.back());
+        for (int i = 1; i < out.size(); ++i) {
+            ASSERT_LT(out[i - 1].x(), out[i].x());
+        }
+        for (const QPointF& p : pts) {
+            ASSERT_LE(distanceToPolyline(out, p, sx, sy), 0.5 + 1e-9) << "noise " << noise_px;
+        }
+        if (noise_px == 0.0) {
+            EXPECT_LT(out.size(), 80) << "a smooth curve needs few points";
+        }
+        if (noise_px == 3.0) {
+            EXPECT_GT(out.size(), 500) << "noise larger than the tolerance is kept";
+        }
+    }
+}
+
+TEST(SimplifyPolyline, KeepsMinMaxColumnsOfASpike) {
+    QList<QPointF> pts = {{0, 0}, {1, 0}, {2, 0}, {2.5, 50}, {2.6, -50}, {3, 0}, {4, 0}, {5, 0}};
+    simplifyPolyline(pts, 1.0, 1.0, 0.5);
+    EXPECT_EQ(pts, (QList<QPointF>{{0, 0}, {2, 0}, {2.5, 50}, {2.6, -50}, {3, 0}, {5, 0}}));
+}
+
 TEST(TelemetryModel, SamplesFromAnotherThreadLandInBoundedRings) {
     test::testApp();
     TelemetryModel::Config cfg;

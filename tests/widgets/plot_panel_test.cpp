@@ -40,9 +40,11 @@ protected:
 
     // A panel with one red trace, shown and laid out.
     std::unique_ptr<PlotPanel> redPanel(TelemetryModel& model, int vehicle = 1,
-                                        const QString& var = "stateEstimate.z") {
+                                        const QString& var = "stateEstimate.z",
+                                        double simplify_px = 0.0) {
         auto panel = std::make_unique<PlotPanel>(&model, firmwareUnits());
         panel->setFrameRate(0);  // frames driven by the test
+        panel->setSimplifyTolerance(simplify_px);
         PlotPanelSpec spec;
         spec.title = "test";
         spec.left_title = "height";
@@ -101,6 +103,62 @@ TEST_F(PlotPanelTest, PanelWithDataRendersTheTrace) {
     EXPECT_GT(test::greyStdDev(panel->grab().toImage()), 0.05);
     EXPECT_GT(panel->series(1, "stateEstimate.z")->count(), 100);
     EXPECT_EQ(panel->axisTitle(PlotAxis::Left), "height [m]");
+}
+
+// Red pixels of one image with no red pixel within one pixel of them in the other: what moved
+// further than the aliased rasteriser's own rounding.
+int redMovedFurtherThanOnePixel(const QImage& a, const QImage& b) {
+    const QImage x = a.convertToFormat(QImage::Format_RGB32);
+    const QImage y = b.convertToFormat(QImage::Format_RGB32);
+    const auto red = [](const QImage& img, int c, int r) {
+        if (c < 0 || r < 0 || c >= img.width() || r >= img.height()) {
+            return false;
+        }
+        const QRgb p = img.pixel(c, r);
+        return qRed(p) > 200 && qGreen(p) < 80 && qBlue(p) < 80;
+    };
+    const auto nearRed = [&](const QImage& img, int c, int r) {
+        for (int dr = -1; dr <= 1; ++dr) {
+            for (int dc = -1; dc <= 1; ++dc) {
+                if (red(img, c + dc, r + dr)) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    };
+    int n = 0;
+    for (int r = 0; r < std::min(x.height(), y.height()); ++r) {
+        for (int c = 0; c < std::min(x.width(), y.width()); ++c) {
+            n += (red(x, c, r) && !nearRed(y, c, r)) + (red(y, c, r) && !nearRed(x, c, r));
+        }
+    }
+    return n;
+}
+
+TEST_F(PlotPanelTest, SimplifiedTraceLooksTheSameWithFewerPoints) {
+    TelemetryModel model;
+    // A flight-like trace: slow steps and a little sensor noise.
+    for (int i = 0; i < 1000; ++i) {
+        const double t = i * 0.01;
+        const double step = std::tanh(4.0 * std::sin(0.8 * t));
+        model.push(1, "stateEstimate.z", t, step + 0.002 * std::sin(91.0 * t));
+    }
+    auto exact = redPanel(model, 1, "stateEstimate.z", 0.0);
+    auto simple = redPanel(model, 1, "stateEstimate.z", 0.5);
+    settle(*exact);
+    settle(*simple);
+    settle(*exact);
+    settle(*simple);
+    const int n_exact = exact->series(1, "stateEstimate.z")->count();
+    const int n_simple = simple->series(1, "stateEstimate.z")->count();
+    EXPECT_EQ(n_exact, 1000);
+    EXPECT_LT(n_simple, n_exact / 3);
+    const QImage a = plotImage(*exact);
+    const QImage b = plotImage(*simple);
+    const int trace = test::countColor(a, kRed);
+    ASSERT_GT(trace, 500);
+    EXPECT_LE(redMovedFurtherThanOnePixel(a, b), trace / 100);
 }
 
 TEST_F(PlotPanelTest, PauseFreezesTheSeriesAndResumeCatchesUp) {

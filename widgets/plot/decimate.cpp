@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ns::widgets {
 
@@ -86,6 +87,60 @@ ValueRange decimateMinMax(const SampleRing& ring, const DecimateRequest& req, QL
         flush();
     }
     return range;
+}
+
+void simplifyPolyline(QList<QPointF>& points, double x_scale, double y_scale, double tolerance) {
+    const qsizetype n = points.size();
+    if (n < 3 || !(tolerance > 0.0) || !(x_scale > 0.0) || !(y_scale > 0.0)) {
+        return;
+    }
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    // Sliding cone: every point skipped since the last kept one (the anchor) must stay within the
+    // tolerance band of the segment, which bounds the slope [lo, hi] that segment may have. Writes
+    // go to index `kept`, never ahead of the point being read.
+    const auto px = [&](qsizetype i) {
+        return QPointF(points[i].x() * x_scale, points[i].y() * y_scale);
+    };
+    qsizetype kept = 1;  // points[0] stays
+    QPointF anchor = px(0);
+    qsizetype last = -1;  // the farthest point the current segment can end at
+    double lo = -kInf;
+    double hi = kInf;
+    for (qsizetype i = 1; i < n; ++i) {
+        const QPointF q = px(i);
+        double dx = q.x() - anchor.x();
+        if (dx > 0.0) {
+            const double slope = (q.y() - anchor.y()) / dx;
+            if (slope >= lo && slope <= hi) {
+                lo = std::max(lo, (q.y() - tolerance - anchor.y()) / dx);
+                hi = std::min(hi, (q.y() + tolerance - anchor.y()) / dx);
+                last = i;
+                continue;
+            }
+        }
+        if (last >= 0) {
+            // q is out of reach: the segment ends at points[last] (= i − 1) and a new one starts.
+            points[kept++] = points[last];
+            anchor = px(last);
+            dx = q.x() - anchor.x();
+            if (dx > 0.0) {
+                lo = (q.y() - tolerance - anchor.y()) / dx;
+                hi = (q.y() + tolerance - anchor.y()) / dx;
+                last = i;
+                continue;
+            }
+        }
+        // Not to the right of the anchor: keep it as a vertex of its own.
+        points[kept++] = points[i];
+        anchor = q;
+        lo = -kInf;
+        hi = kInf;
+        last = -1;
+    }
+    if (last >= 0) {
+        points[kept++] = points[last];
+    }
+    points.resize(kept);
 }
 
 }  // namespace ns::widgets

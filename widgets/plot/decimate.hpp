@@ -32,4 +32,10 @@ struct ValueRange {
 // left edge. Returns the range of the emitted y values inside the window.
 ValueRange decimateMinMax(const SampleRing& ring, const DecimateRequest& req, QList<QPointF>& out);
 
+// Drops the points of a polyline (x strictly increasing) that lie within `tolerance` of the line
+// drawn without them, measured vertically after scaling x by x_scale and y by y_scale (pixels
+// per unit): on screen the line looks the same, but a smooth stretch needs a handful of points
+// instead of one per sample. The first and the last point always stay. In place; one pass.
+void simplifyPolyline(QList<QPointF>& points, double x_scale, double y_scale, double tolerance);
+
 }  // namespace ns::widgets

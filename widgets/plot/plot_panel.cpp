@@ -96,9 +96,10 @@ PlotPanel::PlotPanel(TelemetryModel* model, UnitLookup units, QWidget* parent)
     xy_x_.axis = x_axis_;
 
     view_ = new QChartView(chart_, this);
-    // Raster, no antialiasing, no partial-update bookkeeping: every frame repaints the plot.
+    // Raster, no antialiasing; each frame repaints the rectangle around what changed (the plot
+    // area), not the legend and axis labels around it.
     view_->setRenderHint(QPainter::Antialiasing, false);
-    view_->setViewportUpdateMode(QGraphicsView::FullViewportUpdate);
+    view_->setViewportUpdateMode(QGraphicsView::BoundingRectViewportUpdate);
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -492,6 +493,11 @@ void PlotPanel::updateTimeTraces(double now_s) {
     }
     req.columns = static_cast<int>(plotColumns() * (req.t1_s - req.t0_s) / spec_.window_s) + 1;
     req.x_origin_s = now_s;
+    const double dpr = view_->devicePixelRatioF();
+    const QRectF plot = chart_->plotArea();
+    const double x_px = plot.width() * dpr / spec_.window_s;
+    const double left_px = plot.height() * dpr / std::max(1e-12, left_.max - left_.min);
+    const double right_px = plot.height() * dpr / std::max(1e-12, right_.max - right_.min);
     ValueRange left_range;
     ValueRange right_range;
     for (Trace& t : traces_) {
@@ -504,8 +510,11 @@ void PlotPanel::updateTimeTraces(double now_s) {
         }
         req.y_scale = t.spec.scale;
         const ValueRange r = decimateMinMax(*ring, req, scratch_);
-        t.series->replace(scratch_);
         const bool right = t.spec.axis == PlotAxis::Right;
+        if (simplify_px_ > 0.0 && plot.width() > 1.0) {
+            simplifyPolyline(scratch_, x_px, right ? right_px : left_px, simplify_px_);
+        }
+        t.series->replace(scratch_);
         (right ? right_range : left_range).include(r);
     }
     const bool instant = frames_ == 0;

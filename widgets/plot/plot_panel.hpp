@@ -89,6 +89,11 @@ public:
     void setFixedRange(PlotAxis axis, double min, double max);  // also turns auto off
     QPair<double, double> range(PlotAxis axis) const;
     void setFrameRate(double hz);
+    // After min/max decimation, points within this many device pixels of the line through their
+    // neighbours are dropped (simplifyPolyline): the same picture with far fewer points for Qt
+    // Charts to stroke. 0 turns it off. Default 0.5 px.
+    void setSimplifyTolerance(double pixels) { simplify_px_ = pixels; }
+    double simplifyTolerance() const { return simplify_px_; }
     void setControlsVisible(bool visible);
     // OpenGL series only where a GL context can be made and the platform is not offscreen;
     // returns whether GL is now in use.
@@ -169,6 +174,7 @@ private:
     int palette_index_ = 0;
     int frames_ = 0;
     bool use_gl_ = false;
+    double simplify_px_ = 0.5;
 };
 
 }  // namespace ns::widgets
