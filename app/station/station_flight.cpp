@@ -48,6 +48,10 @@ CommandResult StationEngine::takeoff(const std::vector<std::string>& names, floa
             problems.push_back(v->spec.name + ": no link");
             continue;
         }
+        if (!v->progress.ready()) {
+            problems.push_back(v->spec.name + ": not connected (" + v->progress.describe() + ")");
+            continue;
+        }
         if (v->mode != PilotMode::Grounded) {
             problems.push_back(v->spec.name + ": " + toString(v->mode) + ", not on the ground");
             continue;

@@ -74,10 +74,12 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
 
     // A gain: write, confirmed by the vehicle's echo, then read back.
     std::optional<radio::ParamResult> wrote, read;
-    ASSERT_TRUE(st.setParam("cf2", "posCtl.kpZ", 8.5, [&](const radio::ParamResult& p) { wrote = p; }).ok);
+    ASSERT_TRUE(
+        st.setParam("cf2", "posCtl.kpZ", 8.5, [&](const radio::ParamResult& p) { wrote = p; }).ok);
     ASSERT_TRUE(r.runUntil([&] { return wrote.has_value(); }, 3s));
     ASSERT_TRUE(wrote->ok()) << radio::toString(wrote->status);
-    ASSERT_TRUE(st.readParam("cf2", "posCtl.kpZ", [&](const radio::ParamResult& p) { read = p; }).ok);
+    ASSERT_TRUE(
+        st.readParam("cf2", "posCtl.kpZ", [&](const radio::ParamResult& p) { read = p; }).ok);
     ASSERT_TRUE(r.runUntil([&] { return read.has_value(); }, 3s));
     ASSERT_TRUE(read->ok());
     ASSERT_TRUE(read->value.has_value());
@@ -109,7 +111,8 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
 
     // Take off all (one broadcast), then hover.
     ASSERT_TRUE(st.takeoff({}, 1.0f).ok);
-    ASSERT_TRUE(r.runUntil([&] { return r.all([](auto& s) { return s.mode == PilotMode::Hovering; }); }, 10s))
+    ASSERT_TRUE(r.runUntil(
+        [&] { return r.all([](auto& s) { return s.mode == PilotMode::Hovering; }); }, 10s))
         << describe(st.status());
     r.run(2s);
     for (const auto& s : st.status()) {
@@ -135,7 +138,8 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
             }
         }
     };
-    ASSERT_TRUE(r.runUntil([&] { return r.all([](auto& s) { return s.mode == PilotMode::Hovering; }); }, 15s))
+    ASSERT_TRUE(r.runUntil(
+        [&] { return r.all([](auto& s) { return s.mode == PilotMode::Hovering; }); }, 15s))
         << describe(st.status());
     r.run(2s);
     r.afterTick = {};
@@ -163,7 +167,8 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
 
     // Land all: streamed descent, then the vehicles' own touch-down.
     ASSERT_TRUE(st.land().ok);
-    ASSERT_TRUE(r.runUntil([&] { return r.all([](auto& s) { return s.mode == PilotMode::Grounded; }); }, 15s))
+    ASSERT_TRUE(r.runUntil(
+        [&] { return r.all([](auto& s) { return s.mode == PilotMode::Grounded; }); }, 15s))
         << describe(st.status());
     r.run(1s);
     for (std::size_t i = 0; i < 4; ++i) {
@@ -178,9 +183,11 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
         EXPECT_LT(xy, 0.05f) << name << " landed " << xy << " m from its target";
         EXPECT_LT(std::fabs(at.z()), 0.05f) << name;
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    std::printf("closed loop: connected after %.1f s, flight done at %.1f s simulated, %.1f s wall, "
-                "worst tracking %.3f m\n",
-                connected_s, r.seconds(), wall, worst_tracking);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    std::printf(
+        "closed loop: connected after %.1f s, flight done at %.1f s simulated, %.1f s wall, "
+        "worst tracking %.3f m\n",
+        connected_s, r.seconds(), wall, worst_tracking);
     EXPECT_LT(wall, 60.0);
 }

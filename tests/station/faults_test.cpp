@@ -87,10 +87,11 @@ TEST(Faults, LinkLossOfOneVehicleItHoldsThenLandsTheOthersFlyOn) {
     };
     r.run(8s);
     const Watch& x = w[0];
-    std::printf("one link lost: drift during hold %.3f m, landing after %.2f s, down after %.2f s, "
-                "max tilt %.1f deg; others' worst error %.3f m\n",
-                x.maxDriftHold_m, x.landingAt_s.value_or(-1), x.downAt_s.value_or(-1),
-                x.maxTilt_deg, others_worst);
+    std::printf(
+        "one link lost: drift during hold %.3f m, landing after %.2f s, down after %.2f s, "
+        "max tilt %.1f deg; others' worst error %.3f m\n",
+        x.maxDriftHold_m, x.landingAt_s.value_or(-1), x.downAt_s.value_or(-1), x.maxTilt_deg,
+        others_worst);
     EXPECT_TRUE(station_noticed) << r.describe();
     EXPECT_LT(x.maxDriftHold_m, 0.1);  // held where it was
     ASSERT_TRUE(x.landingAt_s.has_value());
@@ -113,7 +114,8 @@ TEST(Faults, LinkLossOfOneVehicleItHoldsThenLandsTheOthersFlyOn) {
     ASSERT_TRUE(r.runUntil([&] { return r.status()[lost].mode == PilotMode::Grounded; }, 5s))
         << r.describe();
     ASSERT_TRUE(r.station->land().ok);
-    ASSERT_TRUE(r.runUntil([&] { return r.all([](auto& s) { return s.mode == PilotMode::Grounded; }); }, 15s))
+    ASSERT_TRUE(r.runUntil(
+        [&] { return r.all([](auto& s) { return s.mode == PilotMode::Grounded; }); }, 15s))
         << r.describe();
 }
 
@@ -143,10 +145,11 @@ TEST(Faults, DongleGoneEveryVehicleHoldsThenLands) {
     r.run(8s);
     for (std::size_t i = 0; i < 4; ++i) {
         const Watch& x = w[i];
-        std::printf("dongle gone, cf%zu: drift during hold %.3f m, landing after %.2f s, down "
-                    "after %.2f s, max tilt %.1f deg\n",
-                    i + 1, x.maxDriftHold_m, x.landingAt_s.value_or(-1), x.downAt_s.value_or(-1),
-                    x.maxTilt_deg);
+        std::printf(
+            "dongle gone, cf%zu: drift during hold %.3f m, landing after %.2f s, down "
+            "after %.2f s, max tilt %.1f deg\n",
+            i + 1, x.maxDriftHold_m, x.landingAt_s.value_or(-1), x.downAt_s.value_or(-1),
+            x.maxTilt_deg);
         EXPECT_LT(x.maxDriftHold_m, 0.15) << i;
         ASSERT_TRUE(x.landingAt_s.has_value()) << i;
         EXPECT_NEAR(*x.landingAt_s, 2.0, 0.15) << i;
@@ -167,7 +170,8 @@ TEST(Faults, DongleGoneEveryVehicleHoldsThenLands) {
             max_z_after = std::max(max_z_after, r.serve->snapshot(i).position_m.z());
         }
     };
-    ASSERT_TRUE(r.runUntil([&] { return r.all([](auto& s) { return s.mode == PilotMode::Grounded; }); }, 10s))
+    ASSERT_TRUE(r.runUntil(
+        [&] { return r.all([](auto& s) { return s.mode == PilotMode::Grounded; }); }, 10s))
         << r.describe();
     r.run(2s);
     int relaunched = 0;
@@ -175,9 +179,10 @@ TEST(Faults, DongleGoneEveryVehicleHoldsThenLands) {
         relaunched += e.text.find("by itself") != std::string::npos ||
                       e.text.find("should have ended") != std::string::npos;
     }
-    std::printf("dongle back: highest point afterwards %.2f m, %d vehicle(s) relaunched by a stale "
-                "setpoint and landed again\n",
-                max_z_after, relaunched);
+    std::printf(
+        "dongle back: highest point afterwards %.2f m, %d vehicle(s) relaunched by a stale "
+        "setpoint and landed again\n",
+        max_z_after, relaunched);
     for (std::size_t i = 0; i < 4; ++i) {
         EXPECT_FALSE(r.serve->snapshot(i).motors_on) << i;
     }
@@ -201,10 +206,11 @@ TEST(Faults, DongleGoneWithoutOnboardPoseEveryVehicleDescendsLevel) {
     r.run(9s);
     for (std::size_t i = 0; i < 4; ++i) {
         const auto s = r.serve->snapshot(i);
-        std::printf("no radio, no pose, cf%zu: down after %.2f s, max tilt %.1f deg, ends at z "
-                    "%.3f, %.2f m from where it was\n",
-                    i + 1, w[i].downAt_s.value_or(-1), w[i].maxTilt_deg, s.position_m.z(),
-                    (s.position_m.cast<float>() - w[i].at).head<2>().norm());
+        std::printf(
+            "no radio, no pose, cf%zu: down after %.2f s, max tilt %.1f deg, ends at z "
+            "%.3f, %.2f m from where it was\n",
+            i + 1, w[i].downAt_s.value_or(-1), w[i].maxTilt_deg, s.position_m.z(),
+            (s.position_m.cast<float>() - w[i].at).head<2>().norm());
         EXPECT_TRUE(w[i].downAt_s.has_value()) << i;
         EXPECT_FALSE(s.motors_on) << i;
         EXPECT_LT(w[i].maxTilt_deg, 15.0) << i;
@@ -243,7 +249,8 @@ TEST(Faults, TenPercentLossAndThirtyMsLatencyFlightStaysStable) {
     f.spacing_m = 0.7f;
     ASSERT_TRUE(r.station->formation({}, f).ok);
     r.afterTick = [&] { track(move_worst); };
-    ASSERT_TRUE(r.runUntil([&] { return r.all([](auto& s) { return s.mode == PilotMode::Hovering; }); }, 15s));
+    ASSERT_TRUE(r.runUntil(
+        [&] { return r.all([](auto& s) { return s.mode == PilotMode::Hovering; }); }, 15s));
     r.run(2s);
     r.afterTick = {};
     const auto targets = station::formationTargets(f, 4);
@@ -257,7 +264,8 @@ TEST(Faults, TenPercentLossAndThirtyMsLatencyFlightStaysStable) {
         EXPECT_GT(s.packetLoss, 0.02) << "the loss is really there";
     }
     ASSERT_TRUE(r.station->land().ok);
-    ASSERT_TRUE(r.runUntil([&] { return r.all([](auto& s) { return s.mode == PilotMode::Grounded; }); }, 20s))
+    ASSERT_TRUE(r.runUntil(
+        [&] { return r.all([](auto& s) { return s.mode == PilotMode::Grounded; }); }, 20s))
         << r.describe();
     r.run(1s);
     for (std::size_t i = 0; i < 4; ++i) {
@@ -265,9 +273,10 @@ TEST(Faults, TenPercentLossAndThirtyMsLatencyFlightStaysStable) {
         EXPECT_FALSE(s.motors_on) << i;
         EXPECT_LT(std::fabs(s.position_m.z()), 0.05) << i;
     }
-    std::printf("10%% loss + 30 ms: hover error %.3f m, moving %.3f m, tilt %.1f deg, dongle "
-                "link quality cf1 %.0f %%\n",
-                hover_worst, move_worst, tilt_worst, r.status()[0].linkQuality_pct);
+    std::printf(
+        "10%% loss + 30 ms: hover error %.3f m, moving %.3f m, tilt %.1f deg, dongle "
+        "link quality cf1 %.0f %%\n",
+        hover_worst, move_worst, tilt_worst, r.status()[0].linkQuality_pct);
     EXPECT_LT(hover_worst, 0.08);
     EXPECT_LT(move_worst, 0.35);
     EXPECT_LT(tilt_worst, 20.0);

@@ -3,6 +3,7 @@
 // on an emulated air, one emulated Crazyradio on its virtual clock, the station's mocap input
 // fed in-process with the simulator's NatNet frames (svc's encoder, the station's decoder), and
 // everything advanced 1 ms at a time on one thread — deterministic and faster than real time.
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -10,7 +11,6 @@
 #include <functional>
 #include <memory>
 #include <string>
-#include <unistd.h>
 
 #include "app/station/natnet_client.hpp"
 #include "app/station/station_engine.hpp"
@@ -59,8 +59,8 @@ public:
     explicit ServeRig(Options o = {}) : options_(std::move(o)) {
         ns::sitl::ServeConfig sc;
         sc.vehicles = options_.vehicles;
-        sc.udp_base_port = 0;         // radio only
-        sc.natnet.enabled = false;    // frames come through the hook below, not sockets
+        sc.udp_base_port = 0;       // radio only
+        sc.natnet.enabled = false;  // frames come through the hook below, not sockets
         sc.spacing_m = options_.spacing_m;
         sc.seed = options_.seed;
         sc.air = air;
@@ -116,8 +116,8 @@ public:
         station->radio()->runUntil(next_);
         if (next_ >= nextTick_) {
             station->tick();
-            nextTick_ += std::chrono::nanoseconds(static_cast<int64_t>(
-                1e9 / station->config().setpointRate_hz));
+            nextTick_ += std::chrono::nanoseconds(
+                static_cast<int64_t>(1e9 / station->config().setpointRate_hz));
             if (afterTick) {
                 afterTick();
             }
@@ -142,8 +142,8 @@ public:
     // Vehicle i hears nothing from the dongle (unicast and broadcast) and is not heard: its
     // radio link is gone, the others' stay.
     void cutLink(std::size_t i, bool cut) {
-        for (const auto& l : air->listeners(serve->channel(i), radio::DataRate::k2M,
-                                            serve->radioAddress(i))) {
+        for (const auto& l :
+             air->listeners(serve->channel(i), radio::DataRate::k2M, serve->radioAddress(i))) {
             if (l.broadcastPipe) {
                 continue;
             }
@@ -172,9 +172,9 @@ public:
             }
             return false;
         }
-        if (!runUntil([&] {
-                return all([](auto& s) { return s.mode == station::PilotMode::Hovering; });
-            }, 15s)) {
+        if (!runUntil(
+                [&] { return all([](auto& s) { return s.mode == station::PilotMode::Hovering; }); },
+                15s)) {
             if (why) {
                 *why = "take-off: " + describe();
             }
@@ -194,13 +194,12 @@ public:
         }
         for (const auto& s : station->status()) {
             char buf[320];
-            std::snprintf(buf, sizeof buf,
-                          "\n  %s: %s, %s, link %s, fsm %d, wdt %d, pos (%.2f %.2f %.2f)%s",
-                          s.name.c_str(), s.connect.describe().c_str(), station::toString(s.mode),
-                          radio::toString(s.link),
-                          s.flightState ? static_cast<int>(*s.flightState) : -1,
-                          s.watchdogState ? *s.watchdogState : -1, s.position_m.x(),
-                          s.position_m.y(), s.position_m.z(), s.mocapLost ? " mocap lost" : "");
+            std::snprintf(
+                buf, sizeof buf, "\n  %s: %s, %s, link %s, fsm %d, wdt %d, pos (%.2f %.2f %.2f)%s",
+                s.name.c_str(), s.connect.describe().c_str(), station::toString(s.mode),
+                radio::toString(s.link), s.flightState ? static_cast<int>(*s.flightState) : -1,
+                s.watchdogState ? *s.watchdogState : -1, s.position_m.x(), s.position_m.y(),
+                s.position_m.z(), s.mocapLost ? " mocap lost" : "");
             out += buf;
         }
         return out;
