@@ -10,6 +10,7 @@ PlotDock::PlotDock(TelemetryModel* model, UnitLookup units, const PlotPanelSpec&
     // QMainWindow::saveState() needs a unique object name per dock.
     static std::atomic<int> serial{0};
     setObjectName(QStringLiteral("PlotDock%1").arg(++serial));
+    panel_->setTitleVisible(false);  // the dock's title bar already says it
     panel_->setSpec(spec);
     setWidget(panel_);
     setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable |

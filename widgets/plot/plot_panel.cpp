@@ -77,6 +77,7 @@ PlotPanel::PlotPanel(TelemetryModel* model, UnitLookup units, QWidget* parent)
     chart_ = new QChart();
     chart_->setAnimationOptions(QChart::NoAnimation);
     chart_->legend()->setAlignment(Qt::AlignBottom);
+    chart_->legend()->setShowToolTips(true);  // many traces elide their labels
     chart_->setMargins(QMargins(4, 4, 4, 4));
     x_axis_ = new QValueAxis(chart_);
     left_.axis = new QValueAxis(chart_);
@@ -210,7 +211,7 @@ void PlotPanel::rebuildChart() {
     chart_->removeAllSeries();
     traces_.clear();
     palette_index_ = 0;
-    chart_->setTitle(spec_.title);
+    chart_->setTitle(title_visible_ ? spec_.title : QString());
     if (spec_.kind == PlotPanelSpec::Kind::XY) {
         for (const XYTraceSpec& s : spec_.xy_traces) {
             Trace t;
@@ -383,6 +384,11 @@ void PlotPanel::setFrameRate(double hz) {
 
 void PlotPanel::setControlsVisible(bool visible) {
     controls_->setVisible(visible);
+}
+
+void PlotPanel::setTitleVisible(bool visible) {
+    title_visible_ = visible;
+    chart_->setTitle(visible ? spec_.title : QString());
 }
 
 bool PlotPanel::openGLUsable() {

@@ -95,6 +95,7 @@ public:
     void setSimplifyTolerance(double pixels) { simplify_px_ = pixels; }
     double simplifyTolerance() const { return simplify_px_; }
     void setControlsVisible(bool visible);
+    void setTitleVisible(bool visible);  // the chart's own title (a dock shows it in its bar)
     // OpenGL series only where a GL context can be made and the platform is not offscreen;
     // returns whether GL is now in use.
     bool setUseOpenGL(bool on);
@@ -174,6 +175,7 @@ private:
     int palette_index_ = 0;
     int frames_ = 0;
     bool use_gl_ = false;
+    bool title_visible_ = true;
     double simplify_px_ = 0.5;
 };
 
