@@ -7,8 +7,9 @@ file(GLOB NS_STATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stati
 add_library(ns_station STATIC ${NS_STATION_SOURCES})
 target_link_libraries(ns_station PUBLIC ns_radio ns_core Qt6::Core yaml-cpp Threads::Threads)
 set_target_properties(ns_station PROPERTIES AUTOMOC ON)
-# core/ has members named `emit`; Qt's keyword macros would break them (Q_SIGNALS / Q_EMIT here).
-target_compile_definitions(ns_station PRIVATE QT_NO_KEYWORDS)
+# core/ has members named `emit`; Qt's keyword macros would break them. Everything that uses the
+# station (and so Qt and core/ together) gets Q_SIGNALS / Q_EMIT instead.
+target_compile_definitions(ns_station PUBLIC QT_NO_KEYWORDS)
 nanoswarm_warnings(ns_station)
 
 # Gamepad manual flight (SDL2); skipped with a warning when SDL2 is missing.

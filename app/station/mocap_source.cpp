@@ -60,12 +60,12 @@ void MocapSource::deliver(const MocapFrame& frame) {
         lastNumber_ = frame.frameNumber;
         if (last_) {
             const double dt = std::chrono::duration<double>(frame.received - *last_).count();
-            if (dt > 0.0) {
-                // Running mean over ~20 frames: steady enough to display, quick to follow a
-                // change of the capture rate.
-                const double inst = 1.0 / dt;
-                stats_.rate_hz =
-                    stats_.rate_hz <= 0.0 ? inst : stats_.rate_hz + (inst - stats_.rate_hz) / 20.0;
+            if (dt >= 0.0) {
+                // Mean interval over ~20 frames (a mean of 1/dt would explode on frames that
+                // arrive in a burst); steady enough to display, quick to follow a rate change.
+                meanInterval_s_ =
+                    meanInterval_s_ <= 0.0 ? dt : meanInterval_s_ + (dt - meanInterval_s_) / 20.0;
+                stats_.rate_hz = meanInterval_s_ > 0.0 ? 1.0 / meanInterval_s_ : 0.0;
             }
         }
         last_ = frame.received;

@@ -84,6 +84,7 @@ private:
     Clock clock_ = steadyClock();
     MocapStats stats_;
     std::optional<Nanos> last_;
+    double meanInterval_s_ = 0.0;
     std::optional<uint64_t> lastNumber_;
 };
 

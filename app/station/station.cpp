@@ -26,8 +26,8 @@ void Station::start() {
         return;
     }
     worker_ = new QObject;
-    worker_->moveToThread(&thread_);
     auto* timer = new QTimer(worker_);  // moves with its parent
+    worker_->moveToThread(&thread_);
     timer->setTimerType(Qt::PreciseTimer);
     const int period_ms =
         std::max(1, static_cast<int>(1000.0 / engine_->config().setpointRate_hz + 0.5));

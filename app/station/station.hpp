@@ -7,9 +7,8 @@
 // Commands return a std::future that is ready once the engine ran the command (a refusal is
 // CommandResult{false, why}); parameter writes/reads are ready once the vehicle answered.
 // core/ has members named `emit` (the flight state machine), which Qt's `emit` keyword macro
-// would break: the engine's headers come before any Qt header here, and ns_station itself builds
-// with QT_NO_KEYWORDS (Q_SIGNALS / Q_EMIT). Include this header before other Qt headers, or
-// define QT_NO_KEYWORDS too.
+// would break: ns_station and everything linking it build with QT_NO_KEYWORDS (Q_SIGNALS /
+// Q_EMIT), and the engine's headers come before any Qt header here anyway.
 #include "app/station/station_engine.hpp"
 
 #include <QObject>
