@@ -171,6 +171,7 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
         [&] { return r.all([](auto& s) { return s.mode == PilotMode::Grounded; }); }, 15s))
         << describe(st.status());
     r.run(1s);
+    double worst_landing = 0.0;
     for (std::size_t i = 0; i < 4; ++i) {
         const auto truth = r.serve->snapshot(i);
         const std::string name = "cf" + std::to_string(i + 1);
@@ -180,14 +181,15 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
         const ns::Vec3 at = truth.position_m.cast<float>();
         const ns::Vec3 want(goal[name].x(), goal[name].y(), 0.0f);
         const float xy = (at - want).head<2>().norm();
+        worst_landing = std::max(worst_landing, static_cast<double>(xy));
         EXPECT_LT(xy, 0.05f) << name << " landed " << xy << " m from its target";
         EXPECT_LT(std::fabs(at.z()), 0.05f) << name;
     }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     std::printf(
-        "closed loop: connected after %.1f s, flight done at %.1f s simulated, %.1f s wall, "
-        "worst tracking %.3f m\n",
-        connected_s, r.seconds(), wall, worst_tracking);
+        "closed loop: connected after %.2f s, flight done at %.1f s simulated, %.2f s wall, "
+        "worst tracking %.3f m, worst landing %.3f m from its target\n",
+        connected_s, r.seconds(), wall, worst_tracking, worst_landing);
     EXPECT_LT(wall, 60.0);
 }
