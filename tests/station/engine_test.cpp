@@ -222,3 +222,33 @@ TEST(Engine, MarkerCalibrationIsAppliedOnceByTheStation) {
     EXPECT_GT(without, 1.5);
     EXPECT_LT(with, 0.8);  // what is left: the mocap frame's 0.5° tilt and noise
 }
+
+// Two channels, two dongles: each dongle serves the vehicles on its channel (its own schedule,
+// poses, and take-off broadcast), the station drives them as one swarm.
+TEST(Engine, TwoChannelsOnTwoDonglesFlyAsOneSwarm) {
+    rig::Options o;
+    o.vehicles = 4;
+    o.dongles = 2;
+    o.serve = [](ns::sitl::ServeConfig& c) { c.channels = {80, 90}; };
+    rig::ServeRig r(o);
+    ASSERT_EQ(r.station->radio()->schedulerCount(), 2u);
+    std::string why;
+    ASSERT_TRUE(r.connectAndTakeOff(0.9f, &why)) << why;
+    station::FormationSpec f;
+    f.shape = station::FormationShape::Grid;
+    f.center_m = ns::Vec3(0.25f, 0.25f, 1.1f);
+    f.spacing_m = 0.8f;
+    ASSERT_TRUE(r.station->formation({}, f).ok);
+    ASSERT_TRUE(r.runUntil(
+        [&] { return r.all([](auto& s) { return s.mode == PilotMode::Hovering; }); }, 10s));
+    r.run(1s);
+    for (const auto& s : r.status()) {
+        EXPECT_NEAR(s.position_m.z(), 1.1f, 0.05f) << s.name;
+        EXPECT_GT(s.setpointsSent, 100u) << s.name;
+    }
+    EXPECT_GT(r.dongle->stats().bulkTransfers, 100u);
+    EXPECT_GT(r.extraDongles[0]->stats().bulkTransfers, 100u);
+    ASSERT_TRUE(r.station->land().ok);
+    ASSERT_TRUE(r.runUntil(
+        [&] { return r.all([](auto& s) { return s.mode == PilotMode::Grounded; }); }, 15s));
+}

@@ -50,6 +50,7 @@ struct Options {
     std::function<void(ns::sitl::ServeConfig&)> serve;
     std::function<void(station::StationConfig&)> station;
     std::filesystem::path cacheDir;  // empty: a fresh temporary one
+    int dongles = 1;                 // one per radio channel in use
     // Extra latency on the pose path (mocap -> station -> vehicle).
     std::chrono::nanoseconds mocapDelay{0};
 };
@@ -82,6 +83,13 @@ public:
             c.roster.vehicles.push_back(v);
         }
         c.dongles = {dongle};
+        for (int k = 1; k < options_.dongles; ++k) {
+            radio::EmulatedDongleConfig dc = options_.dongle;
+            dc.serial = "EMULATED" + std::to_string(k);
+            dc.seed = options_.dongle.seed + static_cast<uint64_t>(k);
+            extraDongles.push_back(std::make_shared<radio::EmulatedDongle>(air, dc));
+            c.dongles.push_back(extraDongles.back());
+        }
         c.radioThreads = false;
         c.tocCacheDir = options_.cacheDir.empty() ? cache.path : options_.cacheDir;
         if (options_.station) {
@@ -220,6 +228,7 @@ public:
     std::shared_ptr<radio::EmulatedAir> air = std::make_shared<radio::EmulatedAir>();
     std::unique_ptr<ns::sitl::ServeEngine> serve;
     std::shared_ptr<radio::EmulatedDongle> dongle;
+    std::vector<std::shared_ptr<radio::EmulatedDongle>> extraDongles;
     std::unique_ptr<station::StationEngine> station;
     std::unique_ptr<station::NatNetClient> mocap;
     std::function<void()> afterTick;
