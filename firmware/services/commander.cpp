@@ -101,12 +101,9 @@ TrajectoryPoint Commander::currentPoint(std::uint32_t now_ms) const {
     return estimatePoint();
 }
 
-void Commander::initReference(std::uint32_t now_ms) {
-    ref_ = currentPoint(now_ms);
+void Commander::initReference(const TrajectoryPoint& from) {
+    ref_ = grounded() ? estimatePoint() : from;
     ref_.a.setZero();
-    if (grounded()) {
-        ref_ = estimatePoint();
-    }
     att_roll_ = 0.0f;
     att_pitch_ = 0.0f;
     ref_valid_ = true;
@@ -151,11 +148,12 @@ void Commander::position(const Setpoint& sp, std::uint32_t now_ms) {
 
 void Commander::velocityWorld(const Vec3& v_m_s, float yaw_rate_rad_s, std::uint32_t now_ms) {
     const LowMode before = mode_;
+    const TrajectoryPoint from = currentPoint(now_ms);  // before the planner is stopped
     if (!enterLowLevel(now_ms)) {
         return;
     }
     if (before != LowMode::Velocity || !ref_valid_) {
-        initReference(now_ms);
+        initReference(from);
     }
     mode_ = LowMode::Velocity;
     cmd_v_ = v_m_s;
@@ -165,11 +163,12 @@ void Commander::velocityWorld(const Vec3& v_m_s, float yaw_rate_rad_s, std::uint
 void Commander::hover(float vx_body_m_s, float vy_body_m_s, float yaw_rate_rad_s, float z_m,
                       std::uint32_t now_ms) {
     const LowMode before = mode_;
+    const TrajectoryPoint from = currentPoint(now_ms);
     if (!enterLowLevel(now_ms)) {
         return;
     }
     if (before != LowMode::Hover || !ref_valid_) {
-        initReference(now_ms);
+        initReference(from);
     }
     mode_ = LowMode::Hover;
     cmd_v_ = Vec3(vx_body_m_s, vy_body_m_s, 0.0f);
@@ -179,11 +178,12 @@ void Commander::hover(float vx_body_m_s, float vy_body_m_s, float yaw_rate_rad_s
 
 void Commander::attitude(const AttitudeCommand& cmd, std::uint32_t now_ms) {
     const LowMode before = mode_;
+    const TrajectoryPoint from = currentPoint(now_ms);
     if (!enterLowLevel(now_ms)) {
         return;
     }
     if (before != LowMode::Attitude || !ref_valid_) {
-        initReference(now_ms);
+        initReference(from);
     }
     mode_ = LowMode::Attitude;
     att_ = cmd;
@@ -311,7 +311,7 @@ void Commander::runLowLevel(std::uint32_t now_ms) {
         case LowMode::Hover:
         case LowMode::Attitude: {
             if (!ref_valid_) {
-                initReference(now_ms);
+                initReference(currentPoint(now_ms));
             }
             if (vehicle_.state() == FlightState::TakingOff) {
                 return;  // the onboard climb runs; the reference restarts where it ends
@@ -551,10 +551,10 @@ void Commander::tick(std::uint32_t now_ms) {
     if (grounded()) {
         ground_z_ = vehicle_.positionEstimate().z();
     }
-    if (prev_state_ == FlightState::TakingOff && s != FlightState::TakingOff) {
-        if (ref_valid_) {
-            initReference(now_ms);  // join the stream where the onboard climb ended
-        }
+    if (prev_state_ == FlightState::TakingOff && s != FlightState::TakingOff && ref_valid_) {
+        // Join the stream where the onboard climb ended, not where the reference asked for it.
+        ref_valid_ = false;
+        initReference(currentPoint(now_ms));
     }
     if (supervisor_.locked()) {
         source_ = CommandSource::None;

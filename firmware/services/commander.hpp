@@ -120,7 +120,7 @@ private:
     void feed(const TrajectoryPoint& p);
     TrajectoryPoint currentPoint(std::uint32_t now_ms) const;
     TrajectoryPoint estimatePoint() const;
-    void initReference(std::uint32_t now_ms);
+    void initReference(const TrajectoryPoint& from);
     void integrateReference(float dt_s);
     void runWatchdog(std::uint32_t now_ms);
     void runLowLevel(std::uint32_t now_ms);

@@ -1,5 +1,7 @@
 #include "firmware/services/service_log.hpp"
 
+#include <climits>
+#include <cstdint>
 #include <cstring>
 #include <type_traits>
 
@@ -102,7 +104,11 @@ std::int32_t serviceLogInt(const ServiceLogFrame& f, const ServiceLogDescriptor&
         case LogType::Float: {
             float v;
             std::memcpy(&v, p, sizeof v);
-            return static_cast<std::int32_t>(v);
+            // Saturating: a float outside int32 would be undefined behaviour to cast.
+            if (!(v > -2147483520.0f)) {
+                return v == v ? INT32_MIN : 0;
+            }
+            return v < 2147483520.0f ? static_cast<std::int32_t>(v) : INT32_MAX;
         }
         case LogType::Fp16:
             return 0;

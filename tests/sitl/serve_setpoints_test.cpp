@@ -146,6 +146,41 @@ TEST(ServeSetpoints, RpytPitchMovesForwardAndThrustHoldsHeight) {
     EXPECT_FALSE(rig.engine.snapshot(0).motors_on);
 }
 
+TEST(ServeSetpoints, RpytThrustTakesOffAndJoinsWhereTheClimbEnded) {
+    Rig rig(test::lockstepConfig(1, true));
+    rig.run(1.0);
+    rig.engine.post(0, crtp::encodeRpyt({0.0f, 0.0f, 0.0f, 0}));  // unlock
+    float hover = 0.0f;
+    rig.engine.withVehicle(0, [&](SimVehicle& v) {
+        const fw::FlightParams& p = v.vehicle().params();
+        hover = p.vehicle.mass_kg * kGravity_m_s2 / (4.0f * p.allocation.motor_max_N) * 65535.0f;
+    });
+    // A little above hover thrust: the reference rises, the onboard take-off starts.
+    // The vehicle lags the onboard climb; what must not happen is a sink back towards the
+    // height where the reference triggered the take-off once the stream takes over.
+    double max_z = 0.0, worst_sink = 0.0;
+    bool climbed = false;
+    rig.each_tick = [&](double) {
+        const VehicleSnapshot s = rig.engine.snapshot(0);
+        climbed = climbed || s.state == FlightState::Flying;
+        max_z = std::max(max_z, s.position_m.z());
+        if (climbed) {
+            worst_sink = std::max(worst_sink, max_z - s.position_m.z());
+        }
+    };
+    stream(rig, 3.0, [&] {
+        return crtp::encodeRpyt({0.0f, 0.0f, 0.0f, static_cast<std::uint16_t>(hover * 1.05f)});
+    });
+    ASSERT_TRUE(climbed);
+    // Then hover thrust: it stays up (no sink back to where the take-off was triggered).
+    stream(rig, 2.0, [&] {
+        return crtp::encodeRpyt({0.0f, 0.0f, 0.0f, static_cast<std::uint16_t>(hover)});
+    });
+    EXPECT_EQ(rig.engine.snapshot(0).state, FlightState::Flying);
+    EXPECT_LT(worst_sink, 0.05);
+    EXPECT_GT(rig.engine.snapshot(0).position_m.z(), 0.7);
+}
+
 TEST(ServeSetpoints, CurrentMeasurementFollowsTheMotorLoad) {
     Flying f;
     float flying_A = 0.0f, charge = 0.0f;
