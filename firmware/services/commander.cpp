@@ -56,6 +56,13 @@ bool Commander::startTakeoff() {
     return vehicle_.takeoff();
 }
 
+bool Commander::autoTakeoff() {
+    if (wdt_lockout_) {
+        return false;  // landed by the watchdog: only an explicit take-off flies again
+    }
+    return startTakeoff();
+}
+
 void Commander::softStop() {
     if (!grounded()) {
         vehicle_.emergencyStop();
@@ -199,6 +206,7 @@ void Commander::attitude(const AttitudeCommand& cmd, std::uint32_t now_ms) {
 
 void Commander::notifySetpointStop(std::uint32_t now_ms) {
     now_ms_ = now_ms;
+    wdt_lockout_ = false;
     if (source_ != CommandSource::Crtp) {
         return;
     }
@@ -296,7 +304,7 @@ void Commander::runLowLevel(std::uint32_t now_ms) {
             ll_new_ = false;
             if (grounded()) {
                 if (ll_sp_.position_m.z() > ground_z_ + kTakeoffTrigger_m) {
-                    startTakeoff();
+                    autoTakeoff();
                 }
                 return;
             }
@@ -319,7 +327,7 @@ void Commander::runLowLevel(std::uint32_t now_ms) {
             integrateReference(kTick_s);
             if (grounded()) {
                 if (ref_.p.z() > ground_z_ + kTakeoffTrigger_m) {
-                    startTakeoff();
+                    autoTakeoff();
                 }
                 return;
             }
@@ -355,6 +363,7 @@ std::uint8_t Commander::hlTakeoff(float height_m, float yaw_rad, bool use_curren
     if (!supervisor_.canFly()) {
         return kErrBusy;
     }
+    wdt_lockout_ = false;
     const TrajectoryPoint here = estimatePoint();
     takeoff_goal_ = Vec3(here.p.x(), here.p.y(), height_m);
     takeoff_yaw_ = yaw_rad;
@@ -541,6 +550,7 @@ void Commander::runWatchdog(std::uint32_t now_ms) {
         hl_ = HlState::Idle;
         mode_ = LowMode::None;
         vehicle_.land();
+        wdt_lockout_ = true;
         console_.print("WDT: landing\n");
     }
 }

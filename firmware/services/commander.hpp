@@ -116,6 +116,7 @@ private:
     bool grounded() const;
     bool following() const;  // the state machine follows external setpoints now
     bool startTakeoff();
+    bool autoTakeoff();  // a low-level setpoint asking to lift off
     void softStop();
     void feed(const TrajectoryPoint& p);
     TrajectoryPoint currentPoint(std::uint32_t now_ms) const;
@@ -168,6 +169,9 @@ private:
     float takeoff_duration_s_ = 0.0f;
     std::uint32_t takeoff_ms_ = 0;
     bool takeoff_pending_ = false;
+    // Set when the watchdog landed the vehicle: a stale low-level setpoint arriving after the link
+    // returns must not launch it again; an explicit take-off (HL) or notify-stop re-arms.
+    bool wdt_lockout_ = false;
 
     FlightState prev_state_ = FlightState::Idle;
     Setpoint last_sp_{};

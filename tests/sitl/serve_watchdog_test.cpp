@@ -106,6 +106,38 @@ TEST(ServeWatchdog, StreamReturningDuringTheHoldResumesFlight) {
     EXPECT_LT((s.position_m - moved).norm(), 0.05);
 }
 
+// After the watchdog has landed a vehicle, the stale setpoint a reconnecting link re-sends must
+// not launch it again; an explicit notify-setpoint-stop (the operator's new stream) re-arms.
+TEST(ServeWatchdog, WatchdogLandingIsNotUndoneByAStaleSetpoint) {
+    Rig rig(test::lockstepConfig(1, true));
+    rig.run(1.0);
+    const Vec3d start = rig.engine.snapshot(0).position_m;
+    const Vec3d target(start.x(), start.y(), 0.5);
+    for (int k = 0; k < 200; ++k) {
+        rig.engine.post(0, hover(target));
+        rig.run(0.02);
+    }
+    ASSERT_EQ(rig.engine.snapshot(0).state, FlightState::Flying);
+    ASSERT_GT(rig.until([&] { return rig.engine.snapshot(0).state == FlightState::Landed; }, 9.0),
+              0.0);
+    double max_z = -10.0;
+    for (int k = 0; k < 100; ++k) {  // the link is back and re-sends the old setpoint for 2 s
+        rig.engine.post(0, hover(target));
+        rig.run(0.02);
+        max_z = std::max(max_z, rig.engine.snapshot(0).position_m.z());
+    }
+    EXPECT_LT(max_z, start.z() + 0.05);
+    EXPECT_FALSE(rig.engine.snapshot(0).motors_on);
+    rig.engine.post(0, crtp::encodeNotifySetpointStop(0));
+    rig.run(0.1);
+    for (int k = 0; k < 200; ++k) {
+        rig.engine.post(0, hover(target));
+        rig.run(0.02);
+    }
+    EXPECT_EQ(rig.engine.snapshot(0).state, FlightState::Flying);
+    EXPECT_LT((rig.engine.snapshot(0).position_m - target).norm(), 0.05);
+}
+
 TEST(ServeWatchdog, HighLevelControlLandsWhenTheLinkGoesSilent) {
     test::Rig rig([] {
         ServeConfig c = test::lockstepConfig(1, true);
