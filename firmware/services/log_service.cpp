@@ -173,17 +173,12 @@ void LogService::handleControl(const crtp::Packet& in) {
             }
             break;
         }
-        case crtp::LogControl::StartBlock: {
-            const auto s = crtp::decodeLogStartBlock(in);
-            if (!s) {
-                reject();
-                return;
-            }
-            r.result = start(s.value.block_id, s.value.period_ms);
-            break;
-        }
+        case crtp::LogControl::StartBlock:
         case crtp::LogControl::StartBlockV2: {
-            const auto s = crtp::decodeLogStartBlockV2(in);
+            // The two differ only in the period's unit on the wire (10 ms vs 1 ms).
+            const auto s = r.command == crtp::LogControl::StartBlock
+                               ? crtp::decodeLogStartBlock(in)
+                               : crtp::decodeLogStartBlockV2(in);
             if (!s) {
                 reject();
                 return;
