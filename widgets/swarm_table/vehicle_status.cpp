@@ -11,8 +11,10 @@ namespace {
 
 namespace sb = ns::crtp::supervisor_bits;
 
+// lupdate files tr() calls in these free functions under the enclosing namespace, so the
+// runtime context is the same name.
 QString tr(const char* text) {
-    return QCoreApplication::translate("ns::widgets::SwarmTable", text);
+    return QCoreApplication::translate("ns::widgets", text);
 }
 
 bool known(float v) {
