@@ -1,0 +1,555 @@
+#include "app/station/recorder/log_writer.hpp"
+
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <bit>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+namespace ns::rec {
+
+const char* toString(ChannelKind k) {
+    switch (k) {
+        case ChannelKind::Telemetry:
+            return "telemetry";
+        case ChannelKind::Mocap:
+            return "mocap";
+        case ChannelKind::Setpoint:
+            return "setpoint";
+        case ChannelKind::Gamepad:
+            return "gamepad";
+    }
+    return "telemetry";
+}
+
+namespace {
+
+constexpr const char* kSchema = R"sql(
+CREATE TABLE meta     (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE vehicles (id INTEGER PRIMARY KEY, name TEXT NOT NULL, uri TEXT, mocap_id INTEGER);
+CREATE TABLE channels (id INTEGER PRIMARY KEY, vehicle_id INTEGER NOT NULL, name TEXT NOT NULL,
+                       unit TEXT NOT NULL DEFAULT '', kind TEXT NOT NULL,
+                       UNIQUE (vehicle_id, name));
+CREATE TABLE chunks   (id INTEGER PRIMARY KEY, channel_id INTEGER NOT NULL,
+                       t0_s REAL NOT NULL, t1_s REAL NOT NULL, n INTEGER NOT NULL,
+                       vmin REAL NOT NULL, vmax REAL NOT NULL, data BLOB NOT NULL);
+CREATE INDEX chunks_by_channel_time ON chunks (channel_id, t0_s);
+CREATE TABLE events   (id INTEGER PRIMARY KEY, t_s REAL NOT NULL, vehicle_id INTEGER,
+                       kind TEXT NOT NULL, text TEXT NOT NULL DEFAULT '');
+CREATE INDEX events_by_time ON events (t_s);
+CREATE TABLE params   (id INTEGER PRIMARY KEY, t_s REAL NOT NULL, vehicle_id INTEGER NOT NULL,
+                       name TEXT NOT NULL, value REAL NOT NULL);
+)sql";
+
+// Early commit: a burst this large is written before the interval is up, so a batch (and the
+// memory it holds) stays bounded at high rates.
+constexpr std::size_t kEarlyCommitSamples = 1u << 16;
+
+std::string formatDouble(double v) {
+    char buf[64];
+    auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+void putFloatLe(std::vector<unsigned char>& out, float f) {
+    const auto u = std::bit_cast<uint32_t>(f);
+    out.push_back(static_cast<unsigned char>(u));
+    out.push_back(static_cast<unsigned char>(u >> 8));
+    out.push_back(static_cast<unsigned char>(u >> 16));
+    out.push_back(static_cast<unsigned char>(u >> 24));
+}
+
+}  // namespace
+
+struct LogWriter::Db {
+    sqlite3* db = nullptr;
+    sqlite3_stmt* insVehicle = nullptr;
+    sqlite3_stmt* insChannel = nullptr;
+    sqlite3_stmt* insMeta = nullptr;
+    sqlite3_stmt* insChunk = nullptr;
+    sqlite3_stmt* insEvent = nullptr;
+    sqlite3_stmt* insParam = nullptr;
+
+    ~Db() {
+        for (auto* s : {insVehicle, insChannel, insMeta, insChunk, insEvent, insParam}) {
+            sqlite3_finalize(s);
+        }
+        sqlite3_close(db);
+    }
+    std::string message() const { return db ? sqlite3_errmsg(db) : "out of memory"; }
+    bool exec(const char* sql) { return sqlite3_exec(db, sql, nullptr, nullptr, nullptr) == 0; }
+    bool prepare(const char* sql, sqlite3_stmt** s) {
+        return sqlite3_prepare_v3(db, sql, -1, SQLITE_PREPARE_PERSISTENT, s, nullptr) == SQLITE_OK;
+    }
+    // Runs a bound statement to completion and resets it.
+    bool step(sqlite3_stmt* s) {
+        const int rc = sqlite3_step(s);
+        sqlite3_reset(s);
+        sqlite3_clear_bindings(s);
+        return rc == SQLITE_DONE;
+    }
+};
+
+struct LogWriter::OpenChunk {
+    double t0_s = 0.0, t1_s = 0.0;
+    double vmin = 0.0, vmax = 0.0;
+    double last_s = -INFINITY;  // across chunks: the ordering check
+    std::size_t n = 0;
+    std::vector<unsigned char> data;
+};
+
+bool LogWriter::Batch::empty() const {
+    return vehicles.empty() && channels.empty() && meta.empty() && samples.empty() &&
+           events.empty() && params.empty();
+}
+
+LogWriter::LogWriter(std::string path, WriterOptions options)
+    : path_(std::move(path)), options_(std::move(options)) {}
+
+std::unique_ptr<LogWriter> LogWriter::create(const std::string& path, WriterOptions options,
+                                             std::string* error) {
+    auto failWith = [&](const std::string& why) -> std::unique_ptr<LogWriter> {
+        if (error) {
+            *error = "cannot create flight log '" + path + "': " + why;
+        }
+        return nullptr;
+    };
+    if (path.empty()) {
+        return failWith("empty path");
+    }
+    if (!(options.commitInterval_s > 0.0) || options.maxChunkSamples == 0 ||
+        !(options.maxChunkSpan_s > 0.0)) {
+        return failWith("invalid writer options");
+    }
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        return failWith("is a directory");
+    }
+    // A new recording replaces an old file of that name, including a stale WAL of its own.
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+        std::filesystem::remove(path + suffix, ec);
+        if (ec) {
+            return failWith(ec.message());
+        }
+    }
+
+    std::unique_ptr<LogWriter> w(new LogWriter(path, std::move(options)));
+    w->db_ = std::make_unique<Db>();
+    Db& d = *w->db_;
+    if (sqlite3_open_v2(path.c_str(), &d.db,
+                        SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
+                        nullptr) != SQLITE_OK) {
+        return failWith(d.message());
+    }
+    sqlite3_extended_result_codes(d.db, 1);
+    // WAL + synchronous=NORMAL: a commit is in the WAL (in the OS) when it returns, so a killed
+    // process loses nothing committed; only a power cut may lose the last commits.
+    sqlite3_stmt* mode = nullptr;
+    if (sqlite3_prepare_v2(d.db, "PRAGMA journal_mode=WAL", -1, &mode, nullptr) != SQLITE_OK) {
+        return failWith(d.message());
+    }
+    std::string journal;
+    if (sqlite3_step(mode) == SQLITE_ROW) {
+        journal = reinterpret_cast<const char*>(sqlite3_column_text(mode, 0));
+    }
+    sqlite3_finalize(mode);
+    if (journal != "wal") {
+        return failWith(journal.empty() ? d.message() : "WAL mode refused (" + journal + ")");
+    }
+    if (!d.exec("PRAGMA synchronous=NORMAL") || !d.exec("BEGIN") || !d.exec(kSchema)) {
+        return failWith(d.message());
+    }
+    if (w->options_.maxPageCount) {
+        const std::string pragma =
+            "PRAGMA max_page_count=" + std::to_string(*w->options_.maxPageCount);
+        if (!d.exec(pragma.c_str())) {
+            return failWith(d.message());
+        }
+    }
+    if (!d.prepare("INSERT INTO vehicles (id, name, uri, mocap_id) VALUES (?,?,?,?)",
+                   &d.insVehicle) ||
+        !d.prepare("INSERT INTO channels (id, vehicle_id, name, unit, kind) VALUES (?,?,?,?,?)",
+                   &d.insChannel) ||
+        !d.prepare("INSERT OR REPLACE INTO meta (key, value) VALUES (?,?)", &d.insMeta) ||
+        !d.prepare("INSERT INTO chunks (channel_id, t0_s, t1_s, n, vmin, vmax, data) "
+                   "VALUES (?,?,?,?,?,?,?)",
+                   &d.insChunk) ||
+        !d.prepare("INSERT INTO events (t_s, vehicle_id, kind, text) VALUES (?,?,?,?)",
+                   &d.insEvent) ||
+        !d.prepare("INSERT INTO params (t_s, vehicle_id, name, value) VALUES (?,?,?,?)",
+                   &d.insParam)) {
+        return failWith(d.message());
+    }
+    const double start = w->options_.startUnix_s.value_or(
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
+    const std::pair<std::string, std::string> meta[] = {
+        {"format_version", "1"},
+        {"application", w->options_.application},
+        {"source", w->options_.source},
+        {"start_unix_s", formatDouble(start)},
+    };
+    for (const auto& [k, v] : meta) {
+        sqlite3_bind_text(d.insMeta, 1, k.c_str(), -1, SQLITE_TRANSIENT);
+        sqlite3_bind_text(d.insMeta, 2, v.c_str(), -1, SQLITE_TRANSIENT);
+        if (!d.step(d.insMeta)) {
+            return failWith(d.message());
+        }
+    }
+    if (!d.exec("COMMIT")) {
+        return failWith(d.message());
+    }
+    w->thread_ = std::thread([p = w.get()] { p->run(); });
+    return w;
+}
+
+LogWriter::~LogWriter() {
+    close();
+}
+
+int LogWriter::addVehicle(const VehicleInfo& info) {
+    std::lock_guard lock(mutex_);
+    const int id = vehicles_++;
+    if (!closed_) {
+        queue_.vehicles.push_back({id, info});
+    }
+    return id;
+}
+
+int LogWriter::channel(int vehicle, std::string_view name, std::string_view unit,
+                       ChannelKind kind) {
+    std::lock_guard lock(mutex_);
+    if (vehicle < 0 || vehicle >= vehicles_) {
+        return -1;
+    }
+    auto it = channelIds_.find(std::make_pair(vehicle, std::string(name)));
+    if (it != channelIds_.end()) {
+        return it->second;
+    }
+    const int id = static_cast<int>(channelVehicle_.size());
+    channelVehicle_.push_back(vehicle);
+    channelIds_.emplace(std::make_pair(vehicle, std::string(name)), id);
+    if (!closed_) {
+        queue_.channels.push_back({id, vehicle, std::string(name), std::string(unit), kind});
+    }
+    return id;
+}
+
+void LogWriter::noteTime(double t_s) {
+    if (!anyTime_ || t_s > latest_s_) {
+        latest_s_ = t_s;
+        anyTime_ = true;
+    }
+}
+
+void LogWriter::sample(int channel, double t_s, double value) {
+    std::lock_guard lock(mutex_);
+    if (closed_) {
+        ++stats_.samplesDropped;
+        return;
+    }
+    if (channel < 0 || static_cast<std::size_t>(channel) >= channelVehicle_.size() ||
+        !std::isfinite(t_s) || !std::isfinite(value)) {
+        ++stats_.samplesRejected;
+        return;
+    }
+    if (queue_.samples.size() >= options_.maxQueuedSamples) {
+        ++stats_.samplesDropped;
+        return;
+    }
+    queue_.samples.push_back({static_cast<uint32_t>(channel), t_s, value});
+    ++stats_.samplesQueued;
+    noteTime(t_s);
+    if (queue_.samples.size() == kEarlyCommitSamples) {
+        wake_.notify_one();
+    }
+}
+
+void LogWriter::event(double t_s, int vehicle, std::string_view kind, std::string_view text) {
+    std::lock_guard lock(mutex_);
+    if (closed_ || !std::isfinite(t_s)) {
+        return;
+    }
+    queue_.events.push_back({t_s, vehicle, std::string(kind), std::string(text)});
+    noteTime(t_s);
+}
+
+void LogWriter::param(double t_s, int vehicle, std::string_view name, double value) {
+    std::lock_guard lock(mutex_);
+    if (closed_ || !std::isfinite(t_s) || !std::isfinite(value)) {
+        return;
+    }
+    queue_.params.push_back({t_s, vehicle, std::string(name), value});
+    noteTime(t_s);
+}
+
+void LogWriter::setMeta(std::string_view key, std::string_view value) {
+    std::lock_guard lock(mutex_);
+    if (!closed_) {
+        queue_.meta.emplace_back(std::string(key), std::string(value));
+    }
+}
+
+void LogWriter::flush() {
+    std::unique_lock lock(mutex_);
+    if (closed_) {
+        return;
+    }
+    const uint64_t target = ++enqueuedSeq_;
+    flushRequested_ = true;
+    wake_.notify_one();
+    flushed_.wait(lock, [&] { return committedSeq_ >= target; });
+}
+
+void LogWriter::close(std::optional<double> end_t_s) {
+    {
+        std::lock_guard lock(mutex_);
+        if (closed_) {
+            return;
+        }
+        closed_ = true;
+        closing_ = true;
+        endTime_s_ = end_t_s ? end_t_s : (anyTime_ ? std::optional(latest_s_) : 0.0);
+        wake_.notify_one();
+    }
+    if (thread_.joinable()) {
+        thread_.join();
+    }
+    db_.reset();  // the last connection: SQLite checkpoints the WAL into the file
+}
+
+bool LogWriter::ok() const {
+    std::lock_guard lock(mutex_);
+    return error_.empty();
+}
+
+std::string LogWriter::error() const {
+    std::lock_guard lock(mutex_);
+    return error_;
+}
+
+WriterStats LogWriter::stats() const {
+    std::lock_guard lock(mutex_);
+    return stats_;
+}
+
+double LogWriter::latestTime_s() const {
+    std::lock_guard lock(mutex_);
+    return latest_s_;
+}
+
+void LogWriter::fail(const std::string& what) {
+    std::lock_guard lock(mutex_);
+    if (error_.empty()) {
+        error_ = "flight log '" + path_ + "': " + what;
+    }
+}
+
+void LogWriter::run() {
+    using Clock = std::chrono::steady_clock;
+    const auto interval = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(options_.commitInterval_s));
+    auto due = Clock::now() + interval;
+    std::unique_lock lock(mutex_);
+    for (;;) {
+        wake_.wait_until(lock, due, [&] {
+            return closing_ || flushRequested_ || queue_.samples.size() >= kEarlyCommitSamples;
+        });
+        Batch batch = std::move(queue_);
+        queue_ = Batch{};
+        queue_.samples.reserve(std::min<std::size_t>(batch.samples.size(), kEarlyCommitSamples));
+        const bool closing = closing_;
+        const uint64_t seq = enqueuedSeq_;
+        flushRequested_ = false;
+        if (closing) {
+            batch.meta.emplace_back("end_t_s", formatDouble(endTime_s_.value_or(0.0)));
+        }
+        lock.unlock();
+        if (!retry_.empty()) {
+            auto prepend = [](auto& into, auto& from) {
+                into.insert(into.begin(), std::make_move_iterator(from.begin()),
+                            std::make_move_iterator(from.end()));
+                from.clear();
+            };
+            prepend(batch.vehicles, retry_.vehicles);
+            prepend(batch.channels, retry_.channels);
+            prepend(batch.meta, retry_.meta);
+        }
+        if (!batch.empty()) {
+            writeBatch(batch, true);
+        }
+        lock.lock();
+        committedSeq_ = seq;
+        flushed_.notify_all();
+        if (closing) {
+            return;
+        }
+        const auto now = Clock::now();
+        if (now >= due) {
+            due = now + interval;
+        }
+    }
+}
+
+void LogWriter::writeBatch(Batch& batch, bool closeChunks) {
+    Db& d = *db_;
+    uint64_t chunks = 0, committed = 0, rejected = 0;
+    std::string failure;
+
+    auto emitChunk = [&](int channel, OpenChunk& c) -> bool {
+        if (c.n == 0) {
+            return true;
+        }
+        sqlite3_bind_int(d.insChunk, 1, channel);
+        sqlite3_bind_double(d.insChunk, 2, c.t0_s);
+        sqlite3_bind_double(d.insChunk, 3, c.t1_s);
+        sqlite3_bind_int64(d.insChunk, 4, static_cast<sqlite3_int64>(c.n));
+        sqlite3_bind_double(d.insChunk, 5, c.vmin);
+        sqlite3_bind_double(d.insChunk, 6, c.vmax);
+        sqlite3_bind_blob(d.insChunk, 7, c.data.data(), static_cast<int>(c.data.size()),
+                          SQLITE_STATIC);
+        const bool ok = d.step(d.insChunk);
+        committed += c.n;
+        ++chunks;
+        c.n = 0;
+        c.data.clear();
+        return ok;
+    };
+
+    auto body = [&]() -> bool {
+        if (!d.exec("BEGIN")) {
+            return false;
+        }
+        for (const auto& v : batch.vehicles) {
+            sqlite3_bind_int(d.insVehicle, 1, v.id);
+            sqlite3_bind_text(d.insVehicle, 2, v.info.name.c_str(), -1, SQLITE_STATIC);
+            if (!v.info.uri.empty()) {
+                sqlite3_bind_text(d.insVehicle, 3, v.info.uri.c_str(), -1, SQLITE_STATIC);
+            }
+            if (v.info.mocapId) {
+                sqlite3_bind_int(d.insVehicle, 4, *v.info.mocapId);
+            }
+            if (!d.step(d.insVehicle)) {
+                return false;
+            }
+        }
+        for (const auto& c : batch.channels) {
+            sqlite3_bind_int(d.insChannel, 1, c.id);
+            sqlite3_bind_int(d.insChannel, 2, c.vehicle);
+            sqlite3_bind_text(d.insChannel, 3, c.name.c_str(), -1, SQLITE_STATIC);
+            sqlite3_bind_text(d.insChannel, 4, c.unit.c_str(), -1, SQLITE_STATIC);
+            sqlite3_bind_text(d.insChannel, 5, toString(c.kind), -1, SQLITE_STATIC);
+            if (!d.step(d.insChannel)) {
+                return false;
+            }
+            if (chunks_.size() <= static_cast<std::size_t>(c.id)) {
+                chunks_.resize(static_cast<std::size_t>(c.id) + 1);
+            }
+        }
+        for (const auto& [k, v] : batch.meta) {
+            sqlite3_bind_text(d.insMeta, 1, k.c_str(), -1, SQLITE_STATIC);
+            sqlite3_bind_text(d.insMeta, 2, v.c_str(), -1, SQLITE_STATIC);
+            if (!d.step(d.insMeta)) {
+                return false;
+            }
+        }
+        // Stable by channel keeps every channel's samples in arrival order.
+        std::stable_sort(
+            batch.samples.begin(), batch.samples.end(),
+            [](const SampleRec& a, const SampleRec& b) { return a.channel < b.channel; });
+        for (const auto& s : batch.samples) {
+            auto& slot = chunks_[s.channel];
+            if (!slot) {
+                slot = std::make_unique<OpenChunk>();
+            }
+            OpenChunk& c = *slot;
+            if (s.t_s < c.last_s) {
+                ++rejected;
+                continue;
+            }
+            if (c.n > 0 &&
+                (c.n >= options_.maxChunkSamples || s.t_s - c.t0_s > options_.maxChunkSpan_s)) {
+                if (!emitChunk(static_cast<int>(s.channel), c)) {
+                    return false;
+                }
+            }
+            if (c.n == 0) {
+                c.t0_s = s.t_s;
+                c.vmin = c.vmax = s.value;
+                c.data.reserve(8 * options_.maxChunkSamples);
+            }
+            c.t1_s = s.t_s;
+            c.last_s = s.t_s;
+            c.vmin = std::min(c.vmin, s.value);
+            c.vmax = std::max(c.vmax, s.value);
+            putFloatLe(c.data, static_cast<float>(s.t_s - c.t0_s));
+            putFloatLe(c.data, static_cast<float>(s.value));
+            ++c.n;
+        }
+        if (closeChunks) {
+            for (std::size_t i = 0; i < chunks_.size(); ++i) {
+                if (chunks_[i] && !emitChunk(static_cast<int>(i), *chunks_[i])) {
+                    return false;
+                }
+            }
+        }
+        for (const auto& e : batch.events) {
+            sqlite3_bind_double(d.insEvent, 1, e.t_s);
+            if (e.vehicle >= 0) {
+                sqlite3_bind_int(d.insEvent, 2, e.vehicle);
+            }
+            sqlite3_bind_text(d.insEvent, 3, e.kind.c_str(), -1, SQLITE_STATIC);
+            sqlite3_bind_text(d.insEvent, 4, e.text.c_str(), -1, SQLITE_STATIC);
+            if (!d.step(d.insEvent)) {
+                return false;
+            }
+        }
+        for (const auto& p : batch.params) {
+            sqlite3_bind_double(d.insParam, 1, p.t_s);
+            sqlite3_bind_int(d.insParam, 2, p.vehicle);
+            sqlite3_bind_text(d.insParam, 3, p.name.c_str(), -1, SQLITE_STATIC);
+            sqlite3_bind_double(d.insParam, 4, p.value);
+            if (!d.step(d.insParam)) {
+                return false;
+            }
+        }
+        return d.exec("COMMIT");
+    };
+
+    const bool ok = body();
+    if (!ok) {
+        failure = d.message();
+        if (!sqlite3_get_autocommit(d.db)) {
+            d.exec("ROLLBACK");
+        }
+        // The rolled-back chunks are gone; nothing of them stays open.
+        for (auto& c : chunks_) {
+            if (c) {
+                c->n = 0;
+                c->data.clear();
+            }
+        }
+        fail(failure);
+        // Later samples refer to these rows: try them again with the next batch.
+        retry_.vehicles = std::move(batch.vehicles);
+        retry_.channels = std::move(batch.channels);
+        retry_.meta = std::move(batch.meta);
+    }
+    std::lock_guard lock(mutex_);
+    stats_.samplesRejected += rejected;
+    if (ok) {
+        ++stats_.commits;
+        stats_.samplesCommitted += committed;
+        stats_.chunksCommitted += chunks;
+        stats_.eventsCommitted += batch.events.size();
+        stats_.paramsCommitted += batch.params.size();
+    } else {
+        ++stats_.failedCommits;
+        stats_.samplesDropped += batch.samples.size() - rejected;
+    }
+}
+
+}  // namespace ns::rec
