@@ -36,4 +36,6 @@ if(TARGET ns_widgets AND TARGET ns_sitl)
     add_executable(nanoswarm ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
     target_link_libraries(nanoswarm PRIVATE ns_ui)
     nanoswarm_warnings(nanoswarm)
+    # Slovak and German, built into ns_ui as :/i18n/nanoswarm_<lang>.qm.
+    include(${PROJECT_SOURCE_DIR}/translations/translations.cmake)
 endif()
