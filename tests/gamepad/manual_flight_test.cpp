@@ -333,6 +333,22 @@ TEST_F(ManualFlight, SwitchingTargetIsExplicitAndDisengages) {
     EXPECT_FALSE(ctl->target().has_value());
 }
 
+TEST_F(ManualFlight, TargetButtonsRefusedWhileManualWhenConfigured) {
+    ManualFlightController::Config c;
+    c.switch_target_while_manual = false;
+    ctl->setConfig(c);
+    tap(GamepadButton::RightShoulder);
+    ASSERT_EQ(ctl->mode(), ManualMode::Engaged);
+    tap(GamepadButton::DpadRight);
+    EXPECT_EQ(ctl->target(), std::optional<std::string>("cf1"));
+    EXPECT_EQ(ctl->mode(), ManualMode::Engaged);  // still flying cf1
+    EXPECT_TRUE(rec.saw(Kind::SwitchRefused));
+    tap(GamepadButton::RightShoulder);  // stop first ...
+    ASSERT_EQ(ctl->mode(), ManualMode::Off);
+    tap(GamepadButton::DpadRight);  // ... then the switch goes through
+    EXPECT_EQ(ctl->target(), std::optional<std::string>("cf2"));
+}
+
 TEST_F(ManualFlight, TakeoffLandAndEngageRefusals) {
     tap(GamepadButton::Y);
     ASSERT_EQ(rec.takeoffs.size(), 1u);

@@ -13,3 +13,5 @@ add_library(ns_gamepad STATIC ${NS_GAMEPAD_SOURCES})
 target_link_libraries(ns_gamepad PUBLIC ns_core Qt6::Core yaml-cpp SDL2::SDL2)
 set_target_properties(ns_gamepad PROPERTIES AUTOMOC ON)
 nanoswarm_warnings(ns_gamepad)
+# Q_SIGNALS / Q_EMIT: the GUI links this next to core/, which has members named emit.
+target_compile_definitions(ns_gamepad PUBLIC QT_NO_KEYWORDS)

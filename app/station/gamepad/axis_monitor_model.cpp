@@ -34,10 +34,10 @@ void AxisMonitorModel::update(const AxisMonitorSnapshot& s) {
     snap_ = s;
     // Views repaint only what changed; a still gamepad costs nothing at the poll rate.
     if (values_changed || device_changed) {
-        emit dataChanged(index(0, 0), index(kRowCount - 1, ColumnCount - 1));
+        Q_EMIT dataChanged(index(0, 0), index(kRowCount - 1, ColumnCount - 1));
     }
     if (device_changed) {
-        emit deviceChanged(deviceText());
+        Q_EMIT deviceChanged(deviceText());
     }
 }
 

@@ -35,7 +35,7 @@ ManualFlightController::ManualFlightController() : ManualFlightController(Config
 ManualFlightController::ManualFlightController(Config config, Callbacks callbacks)
     : config_(config), cb_(std::move(callbacks)), pilot_(pilotConfig(config.pilot)) {}
 
-void ManualFlightController::emit(ManualFlightEvent::Kind kind, std::string message) {
+void ManualFlightController::report(ManualFlightEvent::Kind kind, std::string message) {
     if (cb_.event) {
         cb_.event(ManualFlightEvent{kind, target_.value_or(std::string()), std::move(message)});
     }
@@ -57,7 +57,7 @@ void ManualFlightController::endManual(const std::string& why) {
     }
     pilot_.disengage();
     setMode(ManualMode::Off);
-    emit(ManualFlightEvent::Kind::Disengaged, "manual mode off: " + why);
+    report(ManualFlightEvent::Kind::Disengaged, "manual mode off: " + why);
 }
 
 void ManualFlightController::switchTarget(std::optional<std::string> id) {
@@ -66,8 +66,13 @@ void ManualFlightController::switchTarget(std::optional<std::string> id) {
     }
     endManual("target switched");
     target_ = std::move(id);
-    emit(ManualFlightEvent::Kind::TargetChanged,
-         target_ ? "gamepad flies " + *target_ : std::string("gamepad: no vehicle selected"));
+    report(ManualFlightEvent::Kind::TargetChanged,
+           target_ ? "gamepad flies " + *target_ : std::string("gamepad: no vehicle selected"));
+}
+
+void ManualFlightController::setConfig(const Config& config) {
+    config_ = config;
+    pilot_.config = pilotConfig(config.pilot);
 }
 
 void ManualFlightController::setTargets(std::vector<std::string> ids) {
@@ -122,12 +127,13 @@ bool ManualFlightController::engage() {
         return true;
     }
     if (!target_) {
-        emit(ManualFlightEvent::Kind::EngageRefused, "manual mode refused: select a vehicle first");
+        report(ManualFlightEvent::Kind::EngageRefused,
+               "manual mode refused: select a vehicle first");
         return false;
     }
     if (!usable_) {
-        emit(ManualFlightEvent::Kind::EngageRefused,
-             "manual mode refused: no gamepad — plug one in (or check its mapping)");
+        report(ManualFlightEvent::Kind::EngageRefused,
+               "manual mode refused: no gamepad — plug one in (or check its mapping)");
         return false;
     }
     std::optional<StartPose> pose;
@@ -135,8 +141,8 @@ bool ManualFlightController::engage() {
         pose = cb_.start_pose(*target_);
     }
     if (!pose) {
-        emit(ManualFlightEvent::Kind::EngageRefused,
-             "manual mode refused: " + *target_ + " is not flying — take off first");
+        report(ManualFlightEvent::Kind::EngageRefused,
+               "manual mode refused: " + *target_ + " is not flying — take off first");
         return false;
     }
     const bool centred =
@@ -144,11 +150,11 @@ bool ManualFlightController::engage() {
     engaged_device_ = last_.instance_id;
     if (centred) {
         setMode(ManualMode::Engaged);
-        emit(ManualFlightEvent::Kind::Engaged, "manual: the sticks fly " + *target_);
+        report(ManualFlightEvent::Kind::Engaged, "manual: the sticks fly " + *target_);
     } else {
         setMode(ManualMode::WaitingForCentre);
-        emit(ManualFlightEvent::Kind::WaitingForCentre,
-             "manual: centre all sticks — " + *target_ + " holds until then");
+        report(ManualFlightEvent::Kind::WaitingForCentre,
+               "manual: centre all sticks — " + *target_ + " holds until then");
     }
     return true;
 }
@@ -167,8 +173,8 @@ void ManualFlightController::estop() {
         pilot_.disengage();
         setMode(ManualMode::Off);
     }
-    emit(ManualFlightEvent::Kind::EStop,
-         "e-stop: " + (who ? *who : std::string("all vehicles")) + " — motors off, reboot to fly");
+    report(ManualFlightEvent::Kind::EStop, "e-stop: " + (who ? *who : std::string("all vehicles")) +
+                                               " — motors off, reboot to fly");
 }
 
 bool ManualFlightController::takeoff() {
@@ -178,7 +184,7 @@ bool ManualFlightController::takeoff() {
     if (cb_.takeoff) {
         cb_.takeoff(*target_);
     }
-    emit(ManualFlightEvent::Kind::Takeoff, "taking off " + *target_);
+    report(ManualFlightEvent::Kind::Takeoff, "taking off " + *target_);
     return true;
 }
 
@@ -190,7 +196,7 @@ bool ManualFlightController::land() {
     if (cb_.land) {
         cb_.land(*target_);
     }
-    emit(ManualFlightEvent::Kind::Land, "landing " + *target_);
+    report(ManualFlightEvent::Kind::Land, "landing " + *target_);
     return true;
 }
 
@@ -224,22 +230,27 @@ void ManualFlightController::tick(float dt_s, const GamepadState& s) {
     }
 
     if (usable_ && !was_usable) {
-        emit(ManualFlightEvent::Kind::GamepadConnected, "gamepad: " + s.name);
+        report(ManualFlightEvent::Kind::GamepadConnected, "gamepad: " + s.name);
     }
     const bool flying_manual =
         mode_ == ManualMode::WaitingForCentre || mode_ == ManualMode::Engaged;
     if (flying_manual && (!usable_ || s.instance_id != engaged_device_)) {
         pilot_.disengage();  // freezes the point, zeroes the rates
         setMode(ManualMode::Holding);
-        emit(ManualFlightEvent::Kind::GamepadLost,
-             "gamepad lost — " + target_.value_or("?") +
-                 " holds its setpoint; reconnect and engage, or land it");
+        report(ManualFlightEvent::Kind::GamepadLost,
+               "gamepad lost — " + target_.value_or("?") +
+                   " holds its setpoint; reconnect and engage, or land it");
     }
 
     if (usable_) {
-        if (edge(GamepadAction::NextTarget)) {
+        const bool next = edge(GamepadAction::NextTarget);
+        const bool prev = !next && edge(GamepadAction::PrevTarget);
+        if ((next || prev) && manual() && !config_.switch_target_while_manual) {
+            report(ManualFlightEvent::Kind::SwitchRefused,
+                   "target not switched: stop manual mode on " + target_.value_or("?") + " first");
+        } else if (next) {
             nextTarget();
-        } else if (edge(GamepadAction::PrevTarget)) {
+        } else if (prev) {
             prevTarget();
         }
         if (edge(GamepadAction::Land)) {
@@ -266,8 +277,8 @@ void ManualFlightController::tick(float dt_s, const GamepadState& s) {
         pilot_.step(dt_s, mapping_.shapedSticks(s));
         if (was_waiting && pilot_.engaged()) {
             setMode(ManualMode::Engaged);
-            emit(ManualFlightEvent::Kind::Centred,
-                 "manual: sticks centred, the sticks fly " + *target_);
+            report(ManualFlightEvent::Kind::Centred,
+                   "manual: sticks centred, the sticks fly " + *target_);
         }
     }
     if (cb_.setpoint) {

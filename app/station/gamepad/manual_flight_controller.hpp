@@ -50,6 +50,7 @@ struct ManualFlightEvent {
         EStop,
         Takeoff,
         Land,
+        SwitchRefused,  // a target button while manual, with switch_target_while_manual off
     };
     Kind kind = Kind::TargetChanged;
     std::string target;   // empty: none / all
@@ -67,6 +68,9 @@ public:
         ns::ManualPilot::Config pilot;
         bool estop_all = false;       // true: the e-stop button stops every vehicle, target or not
         float stale_after_s = 0.25f;  // the same GamepadState::sequence for this long → lost
+        // False: the next/previous-target buttons are refused while manual mode is on (the GUI
+        // wants an explicit stop first); true: they end manual mode on the old target.
+        bool switch_target_while_manual = true;
     };
     struct StartPose {
         ns::Vec3 position_m = ns::Vec3::Zero();
@@ -91,6 +95,8 @@ public:
 
     void setCallbacks(Callbacks callbacks) { cb_ = std::move(callbacks); }
     const Config& config() const { return config_; }
+    // Speeds and limits apply from the next tick; the shaping stays the mapping's.
+    void setConfig(const Config& config);
     void setMapping(const ActionMapping& mapping) { mapping_ = mapping; }
     const ActionMapping& mapping() const { return mapping_; }
 
@@ -124,7 +130,7 @@ public:
 
 private:
     void setMode(ManualMode m);
-    void emit(ManualFlightEvent::Kind kind, std::string message);
+    void report(ManualFlightEvent::Kind kind, std::string message);
     void endManual(const std::string& why);
     void switchTarget(std::optional<std::string> id);
 

@@ -28,12 +28,12 @@ void MappingEditorModel::setMapping(const ActionMapping& m) {
     capture_.cancel();
     mapping_ = m;
     endResetModel();
-    emit mappingChanged();
+    Q_EMIT mappingChanged();
 }
 
 void MappingEditorModel::rowChanged(int row) {
-    emit dataChanged(index(row, 0), index(row, ColumnCount - 1));
-    emit mappingChanged();
+    Q_EMIT dataChanged(index(row, 0), index(row, ColumnCount - 1));
+    Q_EMIT mappingChanged();
 }
 
 void MappingEditorModel::startCapture(int row, const GamepadState& baseline) {
@@ -43,10 +43,10 @@ void MappingEditorModel::startCapture(int row, const GamepadState& baseline) {
     const int old = captureRow();
     capture_.start(actionAt(row), baseline);
     if (old >= 0 && old != row) {
-        emit dataChanged(index(old, InputColumn), index(old, InputColumn));
+        Q_EMIT dataChanged(index(old, InputColumn), index(old, InputColumn));
     }
-    emit dataChanged(index(row, InputColumn), index(row, InputColumn));
-    emit captureStarted(row);
+    Q_EMIT dataChanged(index(row, InputColumn), index(row, InputColumn));
+    Q_EMIT captureStarted(row);
 }
 
 void MappingEditorModel::cancelCapture() {
@@ -55,8 +55,8 @@ void MappingEditorModel::cancelCapture() {
         return;
     }
     capture_.cancel();
-    emit dataChanged(index(row, InputColumn), index(row, InputColumn));
-    emit captureFinished(row, false, tr("cancelled"));
+    Q_EMIT dataChanged(index(row, InputColumn), index(row, InputColumn));
+    Q_EMIT captureFinished(row, false, tr("cancelled"));
 }
 
 int MappingEditorModel::captureRow() const {
@@ -76,9 +76,9 @@ bool MappingEditorModel::feed(const GamepadState& s) {
     QString message;
     const bool ok = bind(row, *got, &message);
     if (!ok) {
-        emit dataChanged(index(row, InputColumn), index(row, InputColumn));
+        Q_EMIT dataChanged(index(row, InputColumn), index(row, InputColumn));
     }
-    emit captureFinished(row, ok, message);
+    Q_EMIT captureFinished(row, ok, message);
     return true;
 }
 

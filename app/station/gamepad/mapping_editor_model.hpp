@@ -53,7 +53,7 @@ public:
     Qt::ItemFlags flags(const QModelIndex& index) const override;
     bool setData(const QModelIndex& index, const QVariant& value, int role = Qt::EditRole) override;
 
-signals:
+Q_SIGNALS:
     void mappingChanged();
     void captureStarted(int row);
     void captureFinished(int row, bool bound, const QString& message);
