@@ -1,0 +1,149 @@
+#pragma once
+// Reads a flight log (.nslog, docs/log-format.md) for the offline viewer. Plain C++ over
+// libsqlite3, no Qt. The file is opened read-only: a live recording (WAL being written) and a
+// file left by a SIGKILL (WAL not checkpointed) both read, SQLite replays the WAL on open.
+//
+// overview() answers from the chunk rows alone (per-chunk min/max), so a plot of an hour of data
+// never decodes a blob; samples() decodes the blobs of the requested range. A chunk whose blob
+// does not hold 8·n bytes is skipped by both and counted once (damagedChunksSeen()).
+//
+// All methods are safe to call from several threads (one mutex around the connection), so the
+// viewer can query from a worker thread while the GUI reads the listings it copied at open.
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace ns::rec {
+
+// Thrown by LogReader's constructor; what() is a sentence for the user.
+class LogReadError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kLogFormatVersion = 1;
+
+struct LogVehicle {
+    int id = 0;
+    std::string name;
+    std::string uri;
+    std::optional<int> mocap_id;
+};
+
+struct LogChannel {
+    int id = 0;
+    int vehicle_id = 0;
+    std::string name;  // "stateEstimate.x"
+    std::string unit;
+    std::string kind;  // telemetry | mocap | setpoint | gamepad
+    // First and last sample time from the first and last chunk (NaN for a channel without data).
+    double t0_s = std::numeric_limits<double>::quiet_NaN();
+    double t1_s = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct LogEvent {
+    double t_s = 0.0;
+    std::optional<int> vehicle_id;  // empty: the whole station
+    std::string kind;
+    std::string text;
+};
+
+struct LogParamChange {
+    double t_s = 0.0;
+    int vehicle_id = 0;
+    std::string name;
+    double value = 0.0;
+};
+
+struct LogSample {
+    double t_s = 0.0;
+    double value = 0.0;
+};
+
+// One bucket of an overview: min/max over the chunks that overlap [t0_s, t1_s). A chunk that
+// straddles buckets counts in each, so the envelope never misses an extreme.
+struct OverviewBucket {
+    double t0_s = 0.0;
+    double t1_s = 0.0;
+    double vmin = std::numeric_limits<double>::quiet_NaN();
+    double vmax = std::numeric_limits<double>::quiet_NaN();
+    int64_t n = 0;  // samples in the overlapping chunks; 0 = no data in this bucket
+};
+
+struct Overview {
+    std::vector<OverviewBucket> buckets;
+    int64_t samples = 0;  // sum of n over the chunks that overlap [t0, t1]
+};
+
+struct LogTimeRange {
+    double t0_s = 0.0;
+    double t1_s = 0.0;
+    bool empty() const { return !(t1_s >= t0_s); }
+};
+
+class LogReader {
+public:
+    // Throws LogReadError with a clear message: missing file, not SQLite, not a nanoswarm log
+    // (no meta.format_version), or a version this build does not read.
+    explicit LogReader(const std::string& path);
+    ~LogReader();
+    LogReader(const LogReader&) = delete;
+    LogReader& operator=(const LogReader&) = delete;
+
+    const std::string& path() const { return path_; }
+    const std::map<std::string, std::string>& meta() const { return meta_; }
+    std::string metaValue(const std::string& key) const;
+    // end_t_s is written on a clean close; absent after a crash.
+    bool closedCleanly() const { return meta_.count("end_t_s") != 0; }
+
+    const std::vector<LogVehicle>& vehicles() const { return vehicles_; }
+    const std::vector<LogChannel>& channels() const { return channels_; }
+    const LogChannel* channel(int channel_id) const;
+    const LogChannel* findChannel(int vehicle_id, const std::string& name) const;
+    const std::vector<LogEvent>& events() const { return events_; }
+    std::vector<LogParamChange> params() const;
+    LogTimeRange timeRange() const { return range_; }
+
+    // `buckets` equal buckets over [t0_s, t1_s], from the chunk rows only.
+    Overview overview(int channel_id, double t0_s, double t1_s, int buckets) const;
+    // Every sample with t0_s ≤ t ≤ t1_s, in time order, decoded from the blobs.
+    std::vector<LogSample> samples(int channel_id, double t0_s, double t1_s) const;
+    // Sum of n over the chunks that overlap [t0_s, t1_s] (chunk rows only): the level-of-detail
+    // decision without reading blobs.
+    int64_t sampleCount(int channel_id, double t0_s, double t1_s) const;
+
+    // Damaged chunks met so far by overview()/samples() (each counted once).
+    int64_t damagedChunksSeen() const;
+    // Counts every damaged chunk in the file (a full scan of the chunk rows; seconds on a big
+    // file, so call it off the GUI thread). Also adds them to damagedChunksSeen().
+    int64_t scanDamagedChunks() const;
+    // "3 damaged chunks skipped", or empty when none were seen.
+    std::string damageReport() const;
+
+private:
+    struct Stmt;
+    void loadMeta();
+    void loadListings();
+
+    std::string path_;
+    sqlite3* db_ = nullptr;
+    mutable std::mutex mutex_;
+    mutable std::set<int64_t> damaged_;
+    std::map<std::string, std::string> meta_;
+    std::vector<LogVehicle> vehicles_;
+    std::vector<LogChannel> channels_;
+    std::map<int, size_t> channel_index_;
+    std::vector<LogEvent> events_;
+    LogTimeRange range_;
+};
+
+}  // namespace ns::rec
