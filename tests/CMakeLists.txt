@@ -45,6 +45,8 @@ if(TARGET ns_ui)
     if(Qt6Test_FOUND)
         nanoswarm_test_suite(test_app app ns_ui Qt6::Test ENV QT_QPA_PLATFORM=offscreen)
     endif()
+    # Every visible string translated into every language of translations/.
+    add_subdirectory(i18n)
 endif()
 
 if(NANOSWARM_BUILD_BENCHMARKS)
