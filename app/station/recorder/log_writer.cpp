@@ -238,6 +238,10 @@ int LogWriter::channel(int vehicle, std::string_view name, std::string_view unit
     return id;
 }
 
+std::size_t LogWriter::earlyCommit() const {
+    return std::max<std::size_t>(1, std::min(kEarlyCommitSamples, options_.maxQueuedSamples / 2));
+}
+
 void LogWriter::noteTime(double t_s) {
     if (!anyTime_ || t_s > latest_s_) {
         latest_s_ = t_s;
@@ -263,7 +267,7 @@ void LogWriter::sample(int channel, double t_s, double value) {
     queue_.samples.push_back({static_cast<uint32_t>(channel), t_s, value});
     ++stats_.samplesQueued;
     noteTime(t_s);
-    if (queue_.samples.size() == kEarlyCommitSamples) {
+    if (queue_.samples.size() == earlyCommit()) {
         wake_.notify_one();
     }
 }
@@ -356,7 +360,7 @@ void LogWriter::run() {
     std::unique_lock lock(mutex_);
     for (;;) {
         wake_.wait_until(lock, due, [&] {
-            return closing_ || flushRequested_ || queue_.samples.size() >= kEarlyCommitSamples;
+            return closing_ || flushRequested_ || queue_.samples.size() >= earlyCommit();
         });
         Batch batch = std::move(queue_);
         queue_ = Batch{};

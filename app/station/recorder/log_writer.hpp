@@ -135,6 +135,7 @@ private:
     void writeBatch(Batch& batch, bool closeChunks);
     void fail(const std::string& what);
     void noteTime(double t_s);
+    std::size_t earlyCommit() const;  // queued samples that wake the writer before its time
 
     std::string path_;
     WriterOptions options_;
