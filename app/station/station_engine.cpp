@@ -382,6 +382,9 @@ void StationEngine::attachMocap(MocapSource& source) {
 
 void StationEngine::onMocapFrame(const MocapFrame& frame) {
     tracker_.update(frame);
+    if (const auto tap = recordingTap(); tap && tap->mocap) {
+        tap->mocap(frame);
+    }
     poses_->forward(frame);
 }
 

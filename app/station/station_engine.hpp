@@ -219,6 +219,18 @@ public:
     using EventHandler = std::function<void(const StationEvent&)>;
     void setEventHandler(EventHandler handler);  // called on the engine's thread
 
+    // --- flight recorder taps (station_recording.cpp) -------------------------------------------
+    // What the recorder needs beyond status(), events() and telemetry(): every mocap frame as it
+    // goes to the vehicles (called on the mocap thread) and every parameter value a vehicle
+    // confirmed after setParam() (on the radio's thread). Thread-safe; nullptr removes the tap.
+    struct RecordingTap {
+        std::function<void(const MocapFrame&)> mocap;
+        std::function<void(const std::string& vehicle, const std::string& param, double value)>
+            param;
+    };
+    void setRecordingTap(std::shared_ptr<const RecordingTap> tap);
+    ns::Sticks sticks() const;  // thread-safe: the last setSticks()
+
     // --- thread-safe ---------------------------------------------------------------------------
     Nanos now() const;
     std::vector<VehicleStatus> status() const;  // as of the last tick
@@ -269,6 +281,9 @@ private:
     TelemetryHub telemetry_;
     MocapTracker tracker_;
     EventHandler onEvent_;
+    std::shared_ptr<const RecordingTap> recordingTap() const;
+    mutable std::mutex tapMutex_;
+    std::shared_ptr<const RecordingTap> tap_;
 
     // Manual pilot.
     Vehicle* manualVehicle_ = nullptr;

@@ -426,7 +426,10 @@ CommandResult StationEngine::setParam(const std::string& vehicle, const std::str
         return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
     }
     const radio::ParamStatus s =
-        v->params->write(param, value, [this, done](const radio::ParamResult& r) {
+        v->params->write(param, value, [this, done, vehicle](const radio::ParamResult& r) {
+            if (const auto tap = recordingTap(); tap && tap->param && r.ok() && r.value) {
+                tap->param(vehicle, r.name, r.value->toDouble());
+            }
             if (done) {
                 post([done, r] { done(r); });
             }

@@ -1,0 +1,21 @@
+// The station engine's taps for the flight recorder (declared in station_engine.hpp).
+#include "app/station/station_engine.hpp"
+
+namespace station {
+
+void StationEngine::setRecordingTap(std::shared_ptr<const RecordingTap> tap) {
+    std::lock_guard lock(tapMutex_);
+    tap_ = std::move(tap);
+}
+
+std::shared_ptr<const StationEngine::RecordingTap> StationEngine::recordingTap() const {
+    std::lock_guard lock(tapMutex_);
+    return tap_;
+}
+
+ns::Sticks StationEngine::sticks() const {
+    std::lock_guard lock(sticksMutex_);
+    return sticks_;
+}
+
+}  // namespace station
