@@ -2,6 +2,17 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de" sourcelanguage="en">
 <context>
+    <name>QObject</name>
+    <message>
+        <source>Parameters</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Tuning</source>
+        <translation>Abstimmung</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>Crazyflie swarm ground station</source>
@@ -140,6 +151,283 @@
     </message>
 </context>
 <context>
+    <name>ns::widgets::AxisMonitorView</name>
+    <message>
+        <source>no gamepad</source>
+        <translation>kein Gamepad</translation>
+    </message>
+    <message>
+        <source>Buttons (bold: bound to an action)</source>
+        <translation>Tasten (fett: einer Aktion zugeordnet)</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::ButtonLights</name>
+    <message>
+        <source>%1: not bound</source>
+        <translation>%1: nicht belegt</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::ChannelTree</name>
+    <message>
+        <source>Filter channels</source>
+        <translation>Kanäle filtern</translation>
+    </message>
+    <message>
+        <source>Channel</source>
+        <translation>Kanal</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>vehicle %1</source>
+        <translation>Drohne %1</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::LogPlotPanel</name>
+    <message>
+        <source>time [s]</source>
+        <translation>Zeit [s]</translation>
+    </message>
+    <message>
+        <source>Series</source>
+        <translation>Reihe</translation>
+    </message>
+    <message>
+        <source>At cursor</source>
+        <translation>Am Cursor</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Skalierung</translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation>Versatz</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::LogStatsView</name>
+    <message>
+        <source>Compute for the visible range</source>
+        <translation>Für den sichtbaren Bereich berechnen</translation>
+    </message>
+    <message>
+        <source>Series</source>
+        <translation>Reihe</translation>
+    </message>
+    <message>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <source>Mean</source>
+        <translation>Mittelwert</translation>
+    </message>
+    <message>
+        <source>Min</source>
+        <translation>Min</translation>
+    </message>
+    <message>
+        <source>Max</source>
+        <translation>Max</translation>
+    </message>
+    <message>
+        <source>Trace A</source>
+        <translation>Verlauf A</translation>
+    </message>
+    <message>
+        <source>Trace B</source>
+        <translation>Verlauf B</translation>
+    </message>
+    <message>
+        <source>RMSE (A − B)</source>
+        <translation>RMSE (A − B)</translation>
+    </message>
+    <message>
+        <source>%1 s … %2 s</source>
+        <translation>%1 s … %2 s</translation>
+    </message>
+    <message>
+        <source>%1 (%2 pairs)</source>
+        <translation>%1 (%2 Paare)</translation>
+    </message>
+    <message>
+        <source>— (the traces do not overlap)</source>
+        <translation>— (die Verläufe überlappen nicht)</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::LogViewerWidget</name>
+    <message>
+        <source>Not in this recording: %1</source>
+        <translation>Nicht in dieser Aufzeichnung: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::LogXYPanel</name>
+    <message>
+        <source>x [m]</source>
+        <translation>x [m]</translation>
+    </message>
+    <message>
+        <source>y [m]</source>
+        <translation>y [m]</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::ManualStatusStrip</name>
+    <message>
+        <source>Gamepad flies</source>
+        <translation>Gamepad fliegt</translation>
+    </message>
+    <message>
+        <source>Gamepad target vehicle</source>
+        <translation>Vom Gamepad gesteuerte Drohne</translation>
+    </message>
+    <message>
+        <source>manual off</source>
+        <translation>Handsteuerung aus</translation>
+    </message>
+    <message>
+        <source>no vehicle</source>
+        <translation>keine Drohne</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::MappingEditorView</name>
+    <message>
+        <source>Bind…</source>
+        <translation>Belegen…</translation>
+    </message>
+    <message>
+        <source>Then press a button or move an axis on the gamepad</source>
+        <translation>Dann eine Taste drücken oder eine Achse am Gamepad bewegen</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Belegung entfernen</translation>
+    </message>
+    <message>
+        <source>Defaults</source>
+        <translation>Standardwerte</translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation>Neu laden</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Speichern</translation>
+    </message>
+    <message>
+        <source>Select an action first, then Bind.</source>
+        <translation>Zuerst eine Aktion wählen, dann Belegen.</translation>
+    </message>
+    <message>
+        <source>Press a button or move an axis on the gamepad for “%1”… (Cancel stops; the e-stop button stays the e-stop)</source>
+        <translation>Für „%1“ eine Taste drücken oder eine Achse am Gamepad bewegen… (Abbrechen beendet; die E-STOP-Taste bleibt der E-STOP)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::ParamBrowser</name>
+    <message>
+        <source>Read all</source>
+        <translation>Alle lesen</translation>
+    </message>
+    <message>
+        <source>Filter (e.g. posCtl or kp)</source>
+        <translation>Filter (z. B. posCtl oder kp)</translation>
+    </message>
+    <message>
+        <source>Read every parameter from the vehicle</source>
+        <translation>Alle Parameter von der Drohne lesen</translation>
+    </message>
+    <message>
+        <source>No vehicle</source>
+        <translation>Keine Drohne</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::ParamTreeModel</name>
+    <message>
+        <source>read-only</source>
+        <translation>schreibgeschützt</translation>
+    </message>
+    <message>
+        <source>read/write</source>
+        <translation>lesen/schreiben</translation>
+    </message>
+    <message>
+        <source>%1 (%2%3), limits %4 … %5%6</source>
+        <translation>%1 (%2%3), Grenzen %4 … %5%6</translation>
+    </message>
+    <message>
+        <source>, read-only</source>
+        <translation>, schreibgeschützt</translation>
+    </message>
+    <message>
+        <source>%1 is read-only</source>
+        <translation>%1 ist schreibgeschützt</translation>
+    </message>
+    <message>
+        <source>%1: not a number</source>
+        <translation>%1: keine Zahl</translation>
+    </message>
+    <message>
+        <source>%1 takes whole numbers only</source>
+        <translation>%1 nimmt nur ganze Zahlen an</translation>
+    </message>
+    <message>
+        <source>%1: %2 is outside %3 … %4</source>
+        <translation>%1: %2 liegt außerhalb von %3 … %4</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>Standard</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Typ</translation>
+    </message>
+    <message>
+        <source>Access</source>
+        <translation>Zugriff</translation>
+    </message>
+</context>
+<context>
     <name>ns::widgets::PlotPanel</name>
     <message>
         <source>Pause</source>
@@ -172,6 +460,136 @@
     <message>
         <source>time relative to newest sample [s]</source>
         <translation>Zeit relativ zum neuesten Messwert [s]</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::StepPlot</name>
+    <message>
+        <source>Run a step test to see the response</source>
+        <translation>Sprungtest starten, um die Antwort zu sehen</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::StepTestPage</name>
+    <message>
+        <source>Run step test</source>
+        <translation>Sprungtest starten</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <source>z</source>
+        <translation>z</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>How long the stepped setpoint is held, and then the original one</source>
+        <translation>Wie lange der gesprungene Sollwert gehalten wird, danach der ursprüngliche</translation>
+    </message>
+    <message>
+        <source>Step the hovering vehicle&apos;s setpoint on the axis, hold, and step back</source>
+        <translation>Sollwert der schwebenden Drohne auf der Achse springen lassen, halten und zurückspringen</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Sprung</translation>
+    </message>
+    <message>
+        <source>Step back</source>
+        <translation>Rücksprung</translation>
+    </message>
+    <message>
+        <source>Rise time 10–90 %</source>
+        <translation>Anstiegszeit 10–90 %</translation>
+    </message>
+    <message>
+        <source>Overshoot</source>
+        <translation>Überschwingen</translation>
+    </message>
+    <message>
+        <source>Settling time</source>
+        <translation>Einschwingzeit</translation>
+    </message>
+    <message>
+        <source>RMSE</source>
+        <translation>RMSE</translation>
+    </message>
+    <message>
+        <source>Axis</source>
+        <translation>Achse</translation>
+    </message>
+    <message>
+        <source>Amplitude</source>
+        <translation>Amplitude</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Haltezeit</translation>
+    </message>
+    <message>
+        <source>Step test on %1 running…</source>
+        <translation>Sprungtest an %1 läuft…</translation>
+    </message>
+    <message>
+        <source>Select one flying vehicle.</source>
+        <translation>Eine fliegende Drohne auswählen.</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>not reached</source>
+        <translation>nicht erreicht</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>%1 s (±%2 cm)</source>
+        <translation>%1 s (±%2 cm)</translation>
+    </message>
+    <message>
+        <source>not settled (±%1 cm)</source>
+        <translation>nicht eingeschwungen (±%1 cm)</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <source>%1: %2 m step on %3 done.</source>
+        <translation>%1: Sprung um %2 m auf %3 erledigt.</translation>
+    </message>
+    <message>
+        <source>%1: step test: %2</source>
+        <translation>%1: Sprungtest: %2</translation>
     </message>
 </context>
 <context>
@@ -219,6 +637,665 @@
     <message>
         <source>Position</source>
         <translation>Position</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::TuningPanel</name>
+    <message>
+        <source>Attitude</source>
+        <translation>Lage</translation>
+    </message>
+    <message>
+        <source>K_p</source>
+        <translation>K_p</translation>
+    </message>
+    <message>
+        <source>Attitude stiffness (eq. 10)</source>
+        <translation>Lagesteifigkeit (Gl. 10)</translation>
+    </message>
+    <message>
+        <source>K_d</source>
+        <translation>K_d</translation>
+    </message>
+    <message>
+        <source>Attitude damping (eq. 10)</source>
+        <translation>Lagedämpfung (Gl. 10)</translation>
+    </message>
+    <message>
+        <source>K_DO,a</source>
+        <translation>K_DO,a</translation>
+    </message>
+    <message>
+        <source>Torque observer gain (eq. 11–12)</source>
+        <translation>Verstärkung des Momentenbeobachters (Gl. 11–12)</translation>
+    </message>
+    <message>
+        <source>Prefilter ω²</source>
+        <translation>Vorfilter ω²</translation>
+    </message>
+    <message>
+        <source>Quaternion prefilter stiffness, α of eq. 7–9</source>
+        <translation>Steifigkeit des Quaternion-Vorfilters, α aus Gl. 7–9</translation>
+    </message>
+    <message>
+        <source>Prefilter 2ζω</source>
+        <translation>Vorfilter 2ζω</translation>
+    </message>
+    <message>
+        <source>Quaternion prefilter damping, α of eq. 7–9</source>
+        <translation>Dämpfung des Quaternion-Vorfilters, α aus Gl. 7–9</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <source>Position stiffness (eq. 19)</source>
+        <translation>Positionssteifigkeit (Gl. 19)</translation>
+    </message>
+    <message>
+        <source>Position damping (eq. 19)</source>
+        <translation>Positionsdämpfung (Gl. 19)</translation>
+    </message>
+    <message>
+        <source>K_DO,p</source>
+        <translation>K_DO,p</translation>
+    </message>
+    <message>
+        <source>Force observer gain (eq. 22–24)</source>
+        <translation>Verstärkung des Kraftbeobachters (Gl. 22–24)</translation>
+    </message>
+    <message>
+        <source>Λ setpoint</source>
+        <translation>Λ Sollwert</translation>
+    </message>
+    <message>
+        <source>Third-order setpoint filter (eq. 18)</source>
+        <translation>Sollwertfilter 3. Ordnung (Gl. 18)</translation>
+    </message>
+    <message>
+        <source>Λ measurement</source>
+        <translation>Λ Messung</translation>
+    </message>
+    <message>
+        <source>Third-order measurement filter (eq. 18)</source>
+        <translation>Messfilter 3. Ordnung (Gl. 18)</translation>
+    </message>
+    <message>
+        <source>Detection</source>
+        <translation>Erkennung</translation>
+    </message>
+    <message>
+        <source>Landing threshold</source>
+        <translation>Landeschwelle</translation>
+    </message>
+    <message>
+        <source>Landing detector force threshold</source>
+        <translation>Kraftschwelle der Landeerkennung</translation>
+    </message>
+    <message>
+        <source>Collision threshold</source>
+        <translation>Kollisionsschwelle</translation>
+    </message>
+    <message>
+        <source>Collision detector force threshold (eq. 28–31)</source>
+        <translation>Kraftschwelle der Kollisionserkennung (Gl. 28–31)</translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation>Drohne</translation>
+    </message>
+    <message>
+        <source>Nominal mass</source>
+        <translation>Nennmasse</translation>
+    </message>
+    <message>
+        <source>Nominal mass m</source>
+        <translation>Nennmasse m</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Anwenden</translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation>Zurücksetzen</translation>
+    </message>
+    <message>
+        <source>This vehicle</source>
+        <translation>Diese Drohne</translation>
+    </message>
+    <message>
+        <source>Selection</source>
+        <translation>Auswahl</translation>
+    </message>
+    <message>
+        <source>All vehicles</source>
+        <translation>Alle Drohnen</translation>
+    </message>
+    <message>
+        <source>Save profile…</source>
+        <translation>Profil speichern…</translation>
+    </message>
+    <message>
+        <source>Load profile…</source>
+        <translation>Profil laden…</translation>
+    </message>
+    <message>
+        <source>Write the edited gains</source>
+        <translation>Die geänderten Verstärkungen schreiben</translation>
+    </message>
+    <message>
+        <source>Back to the values from before the edits</source>
+        <translation>Zurück zu den Werten vor den Änderungen</translation>
+    </message>
+    <message>
+        <source>Apply to</source>
+        <translation>Anwenden auf</translation>
+    </message>
+    <message>
+        <source>No vehicle selected</source>
+        <translation>Keine Drohne ausgewählt</translation>
+    </message>
+    <message>
+        <source>Gains of %1</source>
+        <translation>Verstärkungen von %1</translation>
+    </message>
+    <message>
+        <source>Nothing to apply: no gain differs from the vehicle&apos;s.</source>
+        <translation>Nichts anzuwenden: keine Verstärkung weicht von der Drohne ab.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Writing %n gain(s)…</source>
+        <translation>
+            <numerusform>%n Verstärkung wird geschrieben…</numerusform>
+            <numerusform>%n Verstärkungen werden geschrieben…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Writing back %n gain(s) from before the edits…</source>
+        <translation>
+            <numerusform>%n Verstärkung von vor den Änderungen wird zurückgeschrieben…</numerusform>
+            <numerusform>%n Verstärkungen von vor den Änderungen werden zurückgeschrieben…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Edits discarded.</source>
+        <translation>Änderungen verworfen.</translation>
+    </message>
+</context>
+<context>
+    <name>nsui</name>
+    <message>
+        <source>Draw a figure of the flight log LOGFILE without a window and exit.</source>
+        <translation>Eine Abbildung des Fluglogs LOGFILE ohne Fenster zeichnen und beenden.</translation>
+    </message>
+    <message>
+        <source>Figure preset: attitude, position, force, track.</source>
+        <translation>Abbildungsvorlage: attitude, position, force, track.</translation>
+    </message>
+    <message>
+        <source>PNG file the figure goes to.</source>
+        <translation>PNG-Datei, in die die Abbildung geschrieben wird.</translation>
+    </message>
+    <message>
+        <source>Figure size in pixels (default 1200x800).</source>
+        <translation>Größe der Abbildung in Pixeln (Standard: 1200x800).</translation>
+    </message>
+    <message>
+        <source>Vehicle ids for the figure, comma separated (default: the first).</source>
+        <translation>Drohnen-IDs für die Abbildung, durch Kommas getrennt (Standard: die erste).</translation>
+    </message>
+    <message>
+        <source>A flight log (.nslog) to open in the log viewer.</source>
+        <translation>Ein Fluglog (.nslog), das im Log-Betrachter geöffnet wird.</translation>
+    </message>
+    <message>
+        <source>Unknown preset &apos;%1&apos; (attitude, position, force, track).</source>
+        <translation>Unbekannte Vorlage „%1“ (attitude, position, force, track).</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; has no vehicles to plot.</source>
+        <translation>„%1“ enthält keine Drohnen zum Zeichnen.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; has none of the channels of the %2 preset (%3).</source>
+        <translation>„%1“ hat keinen der Kanäle der Vorlage %2 (%3).</translation>
+    </message>
+    <message>
+        <source>--render needs --out FIG.png</source>
+        <translation>--render braucht --out FIG.png</translation>
+    </message>
+    <message>
+        <source>--size wants WxH, e.g. 1200x800, got &apos;%1&apos;</source>
+        <translation>--size erwartet BxH, z. B. 1200x800, erhalten: „%1“</translation>
+    </message>
+    <message>
+        <source>--vehicles wants ids like 0,1, got &apos;%1&apos;</source>
+        <translation>--vehicles erwartet IDs wie 0,1, erhalten: „%1“</translation>
+    </message>
+    <message>
+        <source>cannot write %1</source>
+        <translation>%1 lässt sich nicht schreiben</translation>
+    </message>
+    <message>
+        <source>figure %1 written</source>
+        <translation>Abbildung %1 geschrieben</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::GamepadPanel</name>
+    <message>
+        <source>Gamepads unavailable (SDL: %1). The rest of the station works.</source>
+        <translation>Gamepads nicht verfügbar (SDL: %1). Der Rest der Station funktioniert.</translation>
+    </message>
+    <message>
+        <source>%1: %2 — using the default mapping</source>
+        <translation>%1: %2 — Standardbelegung wird verwendet</translation>
+    </message>
+    <message>
+        <source>Plugged-in gamepads; the chosen one flies</source>
+        <translation>Angeschlossene Gamepads; das gewählte fliegt</translation>
+    </message>
+    <message>
+        <source>Gamepad</source>
+        <translation>Gamepad</translation>
+    </message>
+    <message>
+        <source>Fly this vehicle</source>
+        <translation>Diese Drohne fliegen</translation>
+    </message>
+    <message>
+        <source>Make the chosen vehicle the gamepad&apos;s target (stop manual mode on the current one first)</source>
+        <translation>Die gewählte Drohne zum Ziel des Gamepads machen (zuerst die Handsteuerung der aktuellen beenden)</translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation>Drohne</translation>
+    </message>
+    <message>
+        <source>Start manual</source>
+        <translation>Handsteuerung starten</translation>
+    </message>
+    <message>
+        <source>Stop manual</source>
+        <translation>Handsteuerung beenden</translation>
+    </message>
+    <message>
+        <source>Take off</source>
+        <translation>Abheben</translation>
+    </message>
+    <message>
+        <source>Land</source>
+        <translation>Landen</translation>
+    </message>
+    <message>
+        <source>Sticks</source>
+        <translation>Sticks</translation>
+    </message>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <source>Max speed</source>
+        <translation>Max. Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Deadband (all sticks)</source>
+        <translation>Totzone (alle Sticks)</translation>
+    </message>
+    <message>
+        <source>Expo (all sticks)</source>
+        <translation>Expo (alle Sticks)</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>Achsen</translation>
+    </message>
+    <message>
+        <source>Mapping</source>
+        <translation>Belegung</translation>
+    </message>
+    <message>
+        <source>Stop manual mode before taking off.</source>
+        <translation>Vor dem Abheben die Handsteuerung beenden.</translation>
+    </message>
+    <message>
+        <source>Choose a vehicle first.</source>
+        <translation>Zuerst eine Drohne wählen.</translation>
+    </message>
+    <message>
+        <source>That gamepad cannot fly: it has no mapping.</source>
+        <translation>Dieses Gamepad kann nicht fliegen: es hat keine Belegung.</translation>
+    </message>
+    <message>
+        <source>Binding cancelled.</source>
+        <translation>Belegen abgebrochen.</translation>
+    </message>
+    <message>
+        <source>Loaded %1</source>
+        <translation>%1 geladen</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>E-stop: %1</source>
+        <translation>E-STOP: %1</translation>
+    </message>
+    <message>
+        <source>Take-off of %1 refused: %2</source>
+        <translation>Abheben von %1 abgelehnt: %2</translation>
+    </message>
+    <message>
+        <source>Landing of %1 refused: %2</source>
+        <translation>Landung von %1 abgelehnt: %2</translation>
+    </message>
+    <message>
+        <source>The gamepad flies no vehicle.</source>
+        <translation>Das Gamepad fliegt keine Drohne.</translation>
+    </message>
+    <message>
+        <source>The gamepad flies %1.</source>
+        <translation>Das Gamepad fliegt %1.</translation>
+    </message>
+    <message>
+        <source>Manual: the sticks fly %1.</source>
+        <translation>Hand: die Sticks fliegen %1.</translation>
+    </message>
+    <message>
+        <source>Manual: centre all sticks — %1 holds until then.</source>
+        <translation>Hand: alle Sticks zentrieren — %1 hält bis dahin.</translation>
+    </message>
+    <message>
+        <source>Sticks centred: the sticks fly %1.</source>
+        <translation>Sticks zentriert: die Sticks fliegen %1.</translation>
+    </message>
+    <message>
+        <source>Manual mode off for %1.</source>
+        <translation>Handsteuerung für %1 aus.</translation>
+    </message>
+    <message>
+        <source>Manual mode refused: choose a vehicle first.</source>
+        <translation>Handsteuerung abgelehnt: zuerst eine Drohne wählen.</translation>
+    </message>
+    <message>
+        <source>Manual mode refused: no gamepad — plug one in (or check its mapping).</source>
+        <translation>Handsteuerung abgelehnt: kein Gamepad — eines anschließen (oder seine Belegung prüfen).</translation>
+    </message>
+    <message>
+        <source>Manual mode refused: %1 is not flying — take off first.</source>
+        <translation>Handsteuerung abgelehnt: %1 fliegt nicht — zuerst abheben.</translation>
+    </message>
+    <message>
+        <source>Gamepad lost — %1 holds its setpoint; reconnect and start manual again, or land it.</source>
+        <translation>Gamepad verloren — %1 hält seinen Sollwert; neu verbinden und die Handsteuerung wieder starten oder landen.</translation>
+    </message>
+    <message>
+        <source>Gamepad ready.</source>
+        <translation>Gamepad bereit.</translation>
+    </message>
+    <message>
+        <source>E-STOP sent to every vehicle — motors off, reboot to fly.</source>
+        <translation>E-STOP an alle Drohnen gesendet — Motoren aus, zum Fliegen neu starten.</translation>
+    </message>
+    <message>
+        <source>Taking off %1.</source>
+        <translation>%1 hebt ab.</translation>
+    </message>
+    <message>
+        <source>Landing %1.</source>
+        <translation>%1 landet.</translation>
+    </message>
+    <message>
+        <source>Target not switched: stop manual mode on %1 first.</source>
+        <translation>Ziel nicht gewechselt: zuerst die Handsteuerung von %1 beenden.</translation>
+    </message>
+    <message>
+        <source>The station refused manual mode for %1: %2</source>
+        <translation>Die Station hat die Handsteuerung für %1 abgelehnt: %2</translation>
+    </message>
+    <message>
+        <source>Manual mode on %1 ended by the station (%2).</source>
+        <translation>Handsteuerung von %1 durch die Station beendet (%2).</translation>
+    </message>
+    <message>
+        <source>Binding cancelled: manual mode is on.</source>
+        <translation>Belegen abgebrochen: die Handsteuerung ist an.</translation>
+    </message>
+    <message>
+        <source>Stop manual mode on %1 before switching to %2.</source>
+        <translation>Vor dem Wechsel zu %2 die Handsteuerung von %1 beenden.</translation>
+    </message>
+    <message>
+        <source>Stop manual mode before changing a binding.</source>
+        <translation>Vor dem Ändern einer Belegung die Handsteuerung beenden.</translation>
+    </message>
+    <message>
+        <source>Plug in a gamepad first.</source>
+        <translation>Zuerst ein Gamepad anschließen.</translation>
+    </message>
+    <message>
+        <source>%1 has no mapping (GUID %2): add a line for it to %3.</source>
+        <translation>%1 hat keine Belegung (GUID %2): eine Zeile dafür in %3 ergänzen.</translation>
+    </message>
+    <message>
+        <source>no gamepad — plug one in</source>
+        <translation>kein Gamepad — eines anschließen</translation>
+    </message>
+    <message>
+        <source>gamepads unavailable</source>
+        <translation>Gamepads nicht verfügbar</translation>
+    </message>
+    <message>
+        <source>no gamepad</source>
+        <translation>kein Gamepad</translation>
+    </message>
+    <message>
+        <source>manual off</source>
+        <translation>Handsteuerung aus</translation>
+    </message>
+    <message>
+        <source>A stick is not centred: manual mode will hold the vehicle until every stick is centred.</source>
+        <translation>Ein Stick ist nicht zentriert: die Handsteuerung hält die Drohne, bis alle Sticks zentriert sind.</translation>
+    </message>
+    <message>
+        <source>centre the sticks</source>
+        <translation>Sticks zentrieren</translation>
+    </message>
+    <message>
+        <source>A stick was not centred when manual mode started: %1 holds its position until every stick is centred.</source>
+        <translation>Beim Start der Handsteuerung war ein Stick nicht zentriert: %1 hält seine Position, bis alle Sticks zentriert sind.</translation>
+    </message>
+    <message>
+        <source>MANUAL — sticks fly</source>
+        <translation>HAND — die Sticks fliegen</translation>
+    </message>
+    <message>
+        <source>MANUAL — waiting for the station</source>
+        <translation>HAND — warte auf die Station</translation>
+    </message>
+    <message>
+        <source>holding — gamepad lost</source>
+        <translation>hält — Gamepad verloren</translation>
+    </message>
+    <message>
+        <source>Gamepad lost: %1 holds its setpoint. Reconnect and start manual again, or land it.</source>
+        <translation>Gamepad verloren: %1 hält seinen Sollwert. Neu verbinden und die Handsteuerung wieder starten oder landen.</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::LanguageMenu</name>
+    <message>
+        <source>The console will be in %1 from its next start.</source>
+        <translation>Die Konsole ist ab dem nächsten Start auf %1.</translation>
+    </message>
+    <message>
+        <source>This start&apos;s language was set by %1, which takes precedence over this menu while it is given.</source>
+        <translation>Die Sprache dieses Starts wurde durch %1 festgelegt, das Vorrang vor diesem Menü hat, solange es angegeben ist.</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Sprache</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <source>Now %1; %2 from the next start</source>
+        <translation>Jetzt %1; ab dem nächsten Start %2</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::LogViewerWindow</name>
+    <message>
+        <source>Log viewer</source>
+        <translation>Log-Betrachter</translation>
+    </message>
+    <message>
+        <source>Open a flight log (.nslog) with File → Open log…, or drop one here.</source>
+        <translation>Ein Fluglog (.nslog) über Datei → Log öffnen… öffnen oder hierher ziehen.</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;Open log…</source>
+        <translation>Log ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Export visible range to &amp;CSV…</source>
+        <translation>Sichtbaren Bereich als &amp;CSV exportieren…</translation>
+    </message>
+    <message>
+        <source>Export panel to &amp;PNG…</source>
+        <translation>Panel als &amp;PNG exportieren…</translation>
+    </message>
+    <message>
+        <source>Check file for &amp;damage</source>
+        <translation>Datei auf &amp;Schäden prüfen</translation>
+    </message>
+    <message>
+        <source>No damaged chunks.</source>
+        <translation>Keine beschädigten Blöcke.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n damaged chunk(s) skipped.</source>
+        <translation>
+            <numerusform>%n beschädigter Block übersprungen.</numerusform>
+            <numerusform>%n beschädigte Blöcke übersprungen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Schließen</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Add plot panel</source>
+        <translation>Diagramm&amp;panel hinzufügen</translation>
+    </message>
+    <message>
+        <source>&amp;Remove current panel</source>
+        <translation>Aktuelles Panel &amp;entfernen</translation>
+    </message>
+    <message>
+        <source>Show &amp;whole recording</source>
+        <translation>&amp;Ganze Aufzeichnung zeigen</translation>
+    </message>
+    <message>
+        <source>&amp;Statistics of the visible range</source>
+        <translation>&amp;Statistik des sichtbaren Bereichs</translation>
+    </message>
+    <message>
+        <source>&amp;Presets</source>
+        <translation>&amp;Vorlagen</translation>
+    </message>
+    <message>
+        <source>All vehicles</source>
+        <translation>Alle Drohnen</translation>
+    </message>
+    <message>
+        <source>Cannot open the log</source>
+        <translation>Das Log lässt sich nicht öffnen</translation>
+    </message>
+    <message>
+        <source>Log viewer — %1</source>
+        <translation>Log-Betrachter — %1</translation>
+    </message>
+    <message>
+        <source>%1 vehicles, %2 channels, %3 s</source>
+        <translation>%1 Drohnen, %2 Kanäle, %3 s</translation>
+    </message>
+    <message>
+        <source>not closed cleanly (the recorder stopped early): showing what was saved</source>
+        <translation>nicht sauber geschlossen (der Rekorder stoppte vorzeitig): gezeigt wird, was gespeichert wurde</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n damaged chunk(s) skipped</source>
+        <translation>
+            <numerusform>%n beschädigter Block übersprungen</numerusform>
+            <numerusform>%n beschädigte Blöcke übersprungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Open flight log</source>
+        <translation>Fluglog öffnen</translation>
+    </message>
+    <message>
+        <source>Flight logs (*.nslog);;All files (*)</source>
+        <translation>Fluglogs (*.nslog);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>No plot panel to export.</source>
+        <translation>Kein Diagrammpanel zum Exportieren.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>%1 lässt sich nicht schreiben: %2</translation>
+    </message>
+    <message>
+        <source>Cannot write %1.</source>
+        <translation>%1 lässt sich nicht schreiben.</translation>
+    </message>
+    <message>
+        <source>Export visible range</source>
+        <translation>Sichtbaren Bereich exportieren</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV-Dateien (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Export panel</source>
+        <translation>Panel exportieren</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <source>Open &amp;log…</source>
+        <translation>&amp;Log öffnen…</translation>
     </message>
 </context>
 <context>
@@ -366,6 +1443,272 @@
     <message>
         <source>z (m)</source>
         <translation>z (m)</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::RosterEditor</name>
+    <message>
+        <source>Line %1, field %2.</source>
+        <translation>Zeile %1, Feld %2.</translation>
+    </message>
+    <message>
+        <source>Line %1.</source>
+        <translation>Zeile %1.</translation>
+    </message>
+    <message>
+        <source>Field %1.</source>
+        <translation>Feld %1.</translation>
+    </message>
+    <message>
+        <source>The running station keeps the roster it was started with. An edited roster takes effect on the next start: save it and run nanoswarm --roster FILE.</source>
+        <translation>Die laufende Station behält die Schwarmliste, mit der sie gestartet wurde. Eine geänderte Liste gilt ab dem nächsten Start: speichern und nanoswarm --roster DATEI starten.</translation>
+    </message>
+    <message>
+        <source>Add vehicle</source>
+        <translation>Drohne hinzufügen</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Duplizieren</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>Prüfen</translation>
+    </message>
+    <message>
+        <source>Open…</source>
+        <translation>Öffnen…</translation>
+    </message>
+    <message>
+        <source>Save as…</source>
+        <translation>Speichern unter…</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>The roster is valid.</source>
+        <translation>Die Schwarmliste ist gültig.</translation>
+    </message>
+    <message>
+        <source>%1: not changed — %2</source>
+        <translation>%1: nicht geändert — %2</translation>
+    </message>
+    <message>
+        <source>Not loaded: %1</source>
+        <translation>Nicht geladen: %1</translation>
+    </message>
+    <message>
+        <source>Not loaded: %1: %2</source>
+        <translation>Nicht geladen: %1: %2</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Open roster</source>
+        <translation>Schwarmliste öffnen</translation>
+    </message>
+    <message>
+        <source>Roster (*.yaml *.yml)</source>
+        <translation>Schwarmliste (*.yaml *.yml)</translation>
+    </message>
+    <message>
+        <source>Save roster as</source>
+        <translation>Schwarmliste speichern unter</translation>
+    </message>
+    <message>
+        <source>untitled roster</source>
+        <translation>unbenannte Schwarmliste</translation>
+    </message>
+    <message>
+        <source>Roster — %1%2</source>
+        <translation>Schwarmliste — %1%2</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::RosterTableModel</name>
+    <message>
+        <source>On</source>
+        <translation>An</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>URI</source>
+        <translation>URI</translation>
+    </message>
+    <message>
+        <source>Rigid body</source>
+        <translation>Starrkörper</translation>
+    </message>
+    <message>
+        <source>x₀ (m)</source>
+        <translation>x₀ (m)</translation>
+    </message>
+    <message>
+        <source>y₀ (m)</source>
+        <translation>y₀ (m)</translation>
+    </message>
+    <message>
+        <source>z₀ (m)</source>
+        <translation>z₀ (m)</translation>
+    </message>
+    <message>
+        <source>Marker calibration roll, pitch, yaw (°)</source>
+        <translation>Markerkalibrierung Rollen, Nicken, Gieren (°)</translation>
+    </message>
+    <message>
+        <source>Mass (g)</source>
+        <translation>Masse (g)</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Typ</translation>
+    </message>
+    <message>
+        <source>q_bm from the roster; the station applies it to the poses</source>
+        <translation>q_bm aus der Schwarmliste; die Station wendet es auf die Posen an</translation>
+    </message>
+    <message>
+        <source>None: the vehicle&apos;s own calibration is used. Type roll, pitch, yaw in degrees to set one.</source>
+        <translation>Keine: die eigene Kalibrierung der Drohne wird verwendet. Zum Setzen Rollen, Nicken, Gieren in Grad eingeben.</translation>
+    </message>
+    <message>
+        <source>Written to the vehicle&apos;s veh.mass at connect</source>
+        <translation>Wird beim Verbinden in veh.mass der Drohne geschrieben</translation>
+    </message>
+    <message>
+        <source>Empty: the vehicle keeps its own mass parameter</source>
+        <translation>Leer: die Drohne behält ihren eigenen Masseparameter</translation>
+    </message>
+    <message>
+        <source>radio://&lt;dongle&gt;/&lt;channel&gt;/&lt;rate&gt;/&lt;address&gt; or udp://host:port</source>
+        <translation>radio://&lt;Dongle&gt;/&lt;Kanal&gt;/&lt;Rate&gt;/&lt;Adresse&gt; oder udp://host:port</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>(vehicle&apos;s)</source>
+        <translation>(der Drohne)</translation>
+    </message>
+    <message>
+        <source>a vehicle needs a name</source>
+        <translation>eine Drohne braucht einen Namen</translation>
+    </message>
+    <message>
+        <source>a rigid-body id is a whole number from 0 to 2147483647</source>
+        <translation>eine Starrkörper-ID ist eine ganze Zahl von 0 bis 2147483647</translation>
+    </message>
+    <message>
+        <source>a position in metres, e.g. 0.5</source>
+        <translation>eine Position in Metern, z. B. 0.5</translation>
+    </message>
+    <message>
+        <source>three angles in degrees: roll, pitch, yaw</source>
+        <translation>drei Winkel in Grad: Rollen, Nicken, Gieren</translation>
+    </message>
+    <message>
+        <source>roll and pitch must be within ±28.6° (0.5 rad)</source>
+        <translation>Rollen und Nicken müssen innerhalb von ±28.6° (0.5 rad) liegen</translation>
+    </message>
+    <message>
+        <source>mass in grams, between 5 and 500</source>
+        <translation>Masse in Gramm, zwischen 5 und 500</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::Translator</name>
+    <message>
+        <source>Language of the console: en, sk or de (default: the one chosen in View → Language, else the system&apos;s).</source>
+        <translation>Sprache der Konsole: en, sk oder de (Standard: die unter Ansicht → Sprache gewählte, sonst die des Systems).</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::TuningController</name>
+    <message>
+        <source>Gains</source>
+        <translation>Verstärkungen</translation>
+    </message>
+    <message>
+        <source>Step test</source>
+        <translation>Sprungtest</translation>
+    </message>
+    <message>
+        <source>%1: no parameter table yet (connect it first)</source>
+        <translation>%1: noch keine Parametertabelle (zuerst verbinden)</translation>
+    </message>
+    <message>
+        <source>%1: %2 parameters, %3 values known</source>
+        <translation>%1: %2 Parameter, %3 Werte bekannt</translation>
+    </message>
+    <message>
+        <source>%1: reading parameters %2/%3</source>
+        <translation>%1: Parameter werden gelesen %2/%3</translation>
+    </message>
+    <message>
+        <source>%1: %2 parameter(s) could not be read</source>
+        <translation>%1: Parameter nicht lesbar: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 = %3 (confirmed)</source>
+        <translation>%1: %2 = %3 (bestätigt)</translation>
+    </message>
+    <message>
+        <source>%1: %2: write failed (%3)</source>
+        <translation>%1: %2: Schreiben fehlgeschlagen (%3)</translation>
+    </message>
+    <message>
+        <source>No vehicle to apply the gains to.</source>
+        <translation>Keine Drohne, auf die die Verstärkungen angewendet werden können.</translation>
+    </message>
+    <message>
+        <source>Applied: %1 write(s) confirmed.</source>
+        <translation>Angewendet: bestätigte Schreibvorgänge: %1.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 write(s) failed: %3</source>
+        <translation>Schreibvorgänge fehlgeschlagen: %1 von %2: %3</translation>
+    </message>
+    <message>
+        <source>%1: %2: %3</source>
+        <translation>%1: %2: %3</translation>
+    </message>
+    <message>
+        <source>Save gain profile</source>
+        <translation>Verstärkungsprofil speichern</translation>
+    </message>
+    <message>
+        <source>Gain profiles (*.yaml *.yml)</source>
+        <translation>Verstärkungsprofile (*.yaml *.yml)</translation>
+    </message>
+    <message>
+        <source>Saved %1 gain(s) to %2</source>
+        <translation>Verstärkungen (%1) in %2 gespeichert</translation>
+    </message>
+    <message>
+        <source>Load gain profile</source>
+        <translation>Verstärkungsprofil laden</translation>
+    </message>
+    <message>
+        <source>Loaded %1 of %2 value(s) into the editors; Apply writes them.</source>
+        <translation>In die Editoren geladen: %1 von %2 Werten; Anwenden schreibt sie.</translation>
+    </message>
+    <message>
+        <source>Some entries were left out:
+%1</source>
+        <translation>Einige Einträge wurden ausgelassen:
+%1</translation>
     </message>
 </context>
 <context>

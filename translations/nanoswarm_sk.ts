@@ -2,6 +2,17 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="sk" sourcelanguage="en">
 <context>
+    <name>QObject</name>
+    <message>
+        <source>Parameters</source>
+        <translation>Parametre</translation>
+    </message>
+    <message>
+        <source>Tuning</source>
+        <translation>Ladenie</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>Crazyflie swarm ground station</source>
@@ -140,6 +151,283 @@
     </message>
 </context>
 <context>
+    <name>ns::widgets::AxisMonitorView</name>
+    <message>
+        <source>no gamepad</source>
+        <translation>žiadny gamepad</translation>
+    </message>
+    <message>
+        <source>Buttons (bold: bound to an action)</source>
+        <translation>Tlačidlá (tučné: priradené akcii)</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::ButtonLights</name>
+    <message>
+        <source>%1: not bound</source>
+        <translation>%1: nepriradené</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::ChannelTree</name>
+    <message>
+        <source>Filter channels</source>
+        <translation>Filtrovať kanály</translation>
+    </message>
+    <message>
+        <source>Channel</source>
+        <translation>Kanál</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Jednotka</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Druh</translation>
+    </message>
+    <message>
+        <source>vehicle %1</source>
+        <translation>dron %1</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::LogPlotPanel</name>
+    <message>
+        <source>time [s]</source>
+        <translation>čas [s]</translation>
+    </message>
+    <message>
+        <source>Series</source>
+        <translation>Rad</translation>
+    </message>
+    <message>
+        <source>At cursor</source>
+        <translation>Pri kurzore</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Jednotka</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Mierka</translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation>Posun</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::LogStatsView</name>
+    <message>
+        <source>Compute for the visible range</source>
+        <translation>Vypočítať pre viditeľný rozsah</translation>
+    </message>
+    <message>
+        <source>Series</source>
+        <translation>Rad</translation>
+    </message>
+    <message>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <source>Mean</source>
+        <translation>Priemer</translation>
+    </message>
+    <message>
+        <source>Min</source>
+        <translation>Min</translation>
+    </message>
+    <message>
+        <source>Max</source>
+        <translation>Max</translation>
+    </message>
+    <message>
+        <source>Trace A</source>
+        <translation>Priebeh A</translation>
+    </message>
+    <message>
+        <source>Trace B</source>
+        <translation>Priebeh B</translation>
+    </message>
+    <message>
+        <source>RMSE (A − B)</source>
+        <translation>RMSE (A − B)</translation>
+    </message>
+    <message>
+        <source>%1 s … %2 s</source>
+        <translation>%1 s … %2 s</translation>
+    </message>
+    <message>
+        <source>%1 (%2 pairs)</source>
+        <translation>%1 (%2 párov)</translation>
+    </message>
+    <message>
+        <source>— (the traces do not overlap)</source>
+        <translation>— (priebehy sa neprekrývajú)</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::LogViewerWidget</name>
+    <message>
+        <source>Not in this recording: %1</source>
+        <translation>V tomto zázname nie je: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::LogXYPanel</name>
+    <message>
+        <source>x [m]</source>
+        <translation>x [m]</translation>
+    </message>
+    <message>
+        <source>y [m]</source>
+        <translation>y [m]</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::ManualStatusStrip</name>
+    <message>
+        <source>Gamepad flies</source>
+        <translation>Gamepad riadi</translation>
+    </message>
+    <message>
+        <source>Gamepad target vehicle</source>
+        <translation>Dron riadený gamepadom</translation>
+    </message>
+    <message>
+        <source>manual off</source>
+        <translation>ručné riadenie vypnuté</translation>
+    </message>
+    <message>
+        <source>no vehicle</source>
+        <translation>žiadny dron</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::MappingEditorView</name>
+    <message>
+        <source>Bind…</source>
+        <translation>Priradiť…</translation>
+    </message>
+    <message>
+        <source>Then press a button or move an axis on the gamepad</source>
+        <translation>Potom stlačte tlačidlo alebo pohnite osou na gamepade</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Zrušiť priradenie</translation>
+    </message>
+    <message>
+        <source>Defaults</source>
+        <translation>Predvolené</translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation>Znovu načítať</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Uložiť</translation>
+    </message>
+    <message>
+        <source>Select an action first, then Bind.</source>
+        <translation>Najprv vyberte akciu, potom Priradiť.</translation>
+    </message>
+    <message>
+        <source>Press a button or move an axis on the gamepad for “%1”… (Cancel stops; the e-stop button stays the e-stop)</source>
+        <translation>Stlačte tlačidlo alebo pohnite osou na gamepade pre „%1“… (Zrušiť zastaví; tlačidlo E-STOP zostáva E-STOP)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Zrušiť</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::ParamBrowser</name>
+    <message>
+        <source>Read all</source>
+        <translation>Načítať všetko</translation>
+    </message>
+    <message>
+        <source>Filter (e.g. posCtl or kp)</source>
+        <translation>Filter (napr. posCtl alebo kp)</translation>
+    </message>
+    <message>
+        <source>Read every parameter from the vehicle</source>
+        <translation>Načítať všetky parametre z dronu</translation>
+    </message>
+    <message>
+        <source>No vehicle</source>
+        <translation>Žiadny dron</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::ParamTreeModel</name>
+    <message>
+        <source>read-only</source>
+        <translation>len na čítanie</translation>
+    </message>
+    <message>
+        <source>read/write</source>
+        <translation>čítanie/zápis</translation>
+    </message>
+    <message>
+        <source>%1 (%2%3), limits %4 … %5%6</source>
+        <translation>%1 (%2%3), rozsah %4 … %5%6</translation>
+    </message>
+    <message>
+        <source>, read-only</source>
+        <translation>, len na čítanie</translation>
+    </message>
+    <message>
+        <source>%1 is read-only</source>
+        <translation>%1 je len na čítanie</translation>
+    </message>
+    <message>
+        <source>%1: not a number</source>
+        <translation>%1: nie je číslo</translation>
+    </message>
+    <message>
+        <source>%1 takes whole numbers only</source>
+        <translation>%1 prijíma len celé čísla</translation>
+    </message>
+    <message>
+        <source>%1: %2 is outside %3 … %4</source>
+        <translation>%1: %2 je mimo %3 … %4</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Hodnota</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>Predvolená</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Jednotka</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Typ</translation>
+    </message>
+    <message>
+        <source>Access</source>
+        <translation>Prístup</translation>
+    </message>
+</context>
+<context>
     <name>ns::widgets::PlotPanel</name>
     <message>
         <source>Pause</source>
@@ -172,6 +460,136 @@
     <message>
         <source>time relative to newest sample [s]</source>
         <translation>čas voči najnovšej vzorke [s]</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::StepPlot</name>
+    <message>
+        <source>Run a step test to see the response</source>
+        <translation>Spustite skokový test a uvidíte odozvu</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::StepTestPage</name>
+    <message>
+        <source>Run step test</source>
+        <translation>Spustiť skokový test</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Zrušiť</translation>
+    </message>
+    <message>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <source>z</source>
+        <translation>z</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>How long the stepped setpoint is held, and then the original one</source>
+        <translation>Ako dlho sa drží skoková žiadaná hodnota a potom pôvodná</translation>
+    </message>
+    <message>
+        <source>Step the hovering vehicle&apos;s setpoint on the axis, hold, and step back</source>
+        <translation>Skokovo zmeniť žiadanú hodnotu visiaceho dronu na osi, podržať a vrátiť späť</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Skok</translation>
+    </message>
+    <message>
+        <source>Step back</source>
+        <translation>Skok späť</translation>
+    </message>
+    <message>
+        <source>Rise time 10–90 %</source>
+        <translation>Doba nábehu 10–90 %</translation>
+    </message>
+    <message>
+        <source>Overshoot</source>
+        <translation>Prekmit</translation>
+    </message>
+    <message>
+        <source>Settling time</source>
+        <translation>Doba ustálenia</translation>
+    </message>
+    <message>
+        <source>RMSE</source>
+        <translation>RMSE</translation>
+    </message>
+    <message>
+        <source>Axis</source>
+        <translation>Os</translation>
+    </message>
+    <message>
+        <source>Amplitude</source>
+        <translation>Amplitúda</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Držanie</translation>
+    </message>
+    <message>
+        <source>Step test on %1 running…</source>
+        <translation>Skokový test na %1 prebieha…</translation>
+    </message>
+    <message>
+        <source>Select one flying vehicle.</source>
+        <translation>Vyberte jeden letiaci dron.</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>not reached</source>
+        <translation>nedosiahnuté</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>%1 s (±%2 cm)</source>
+        <translation>%1 s (±%2 cm)</translation>
+    </message>
+    <message>
+        <source>not settled (±%1 cm)</source>
+        <translation>neustálené (±%1 cm)</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <source>%1: %2 m step on %3 done.</source>
+        <translation>%1: skok %2 m na osi %3 hotový.</translation>
+    </message>
+    <message>
+        <source>%1: step test: %2</source>
+        <translation>%1: skokový test: %2</translation>
     </message>
 </context>
 <context>
@@ -219,6 +637,669 @@
     <message>
         <source>Position</source>
         <translation>Poloha</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::TuningPanel</name>
+    <message>
+        <source>Attitude</source>
+        <translation>Orientácia</translation>
+    </message>
+    <message>
+        <source>K_p</source>
+        <translation>K_p</translation>
+    </message>
+    <message>
+        <source>Attitude stiffness (eq. 10)</source>
+        <translation>Tuhosť orientácie (rov. 10)</translation>
+    </message>
+    <message>
+        <source>K_d</source>
+        <translation>K_d</translation>
+    </message>
+    <message>
+        <source>Attitude damping (eq. 10)</source>
+        <translation>Tlmenie orientácie (rov. 10)</translation>
+    </message>
+    <message>
+        <source>K_DO,a</source>
+        <translation>K_DO,a</translation>
+    </message>
+    <message>
+        <source>Torque observer gain (eq. 11–12)</source>
+        <translation>Zosilnenie pozorovateľa momentu (rov. 11–12)</translation>
+    </message>
+    <message>
+        <source>Prefilter ω²</source>
+        <translation>Predfilter ω²</translation>
+    </message>
+    <message>
+        <source>Quaternion prefilter stiffness, α of eq. 7–9</source>
+        <translation>Tuhosť predfiltra kvaterniónu, α z rov. 7–9</translation>
+    </message>
+    <message>
+        <source>Prefilter 2ζω</source>
+        <translation>Predfilter 2ζω</translation>
+    </message>
+    <message>
+        <source>Quaternion prefilter damping, α of eq. 7–9</source>
+        <translation>Tlmenie predfiltra kvaterniónu, α z rov. 7–9</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Poloha</translation>
+    </message>
+    <message>
+        <source>Position stiffness (eq. 19)</source>
+        <translation>Tuhosť polohy (rov. 19)</translation>
+    </message>
+    <message>
+        <source>Position damping (eq. 19)</source>
+        <translation>Tlmenie polohy (rov. 19)</translation>
+    </message>
+    <message>
+        <source>K_DO,p</source>
+        <translation>K_DO,p</translation>
+    </message>
+    <message>
+        <source>Force observer gain (eq. 22–24)</source>
+        <translation>Zosilnenie pozorovateľa sily (rov. 22–24)</translation>
+    </message>
+    <message>
+        <source>Λ setpoint</source>
+        <translation>Λ žiadanej hodnoty</translation>
+    </message>
+    <message>
+        <source>Third-order setpoint filter (eq. 18)</source>
+        <translation>Filter žiadanej hodnoty 3. rádu (rov. 18)</translation>
+    </message>
+    <message>
+        <source>Λ measurement</source>
+        <translation>Λ merania</translation>
+    </message>
+    <message>
+        <source>Third-order measurement filter (eq. 18)</source>
+        <translation>Filter merania 3. rádu (rov. 18)</translation>
+    </message>
+    <message>
+        <source>Detection</source>
+        <translation>Detekcia</translation>
+    </message>
+    <message>
+        <source>Landing threshold</source>
+        <translation>Prah pristátia</translation>
+    </message>
+    <message>
+        <source>Landing detector force threshold</source>
+        <translation>Silový prah detektora pristátia</translation>
+    </message>
+    <message>
+        <source>Collision threshold</source>
+        <translation>Prah kolízie</translation>
+    </message>
+    <message>
+        <source>Collision detector force threshold (eq. 28–31)</source>
+        <translation>Silový prah detektora kolízie (rov. 28–31)</translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation>Dron</translation>
+    </message>
+    <message>
+        <source>Nominal mass</source>
+        <translation>Nominálna hmotnosť</translation>
+    </message>
+    <message>
+        <source>Nominal mass m</source>
+        <translation>Nominálna hmotnosť m</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Použiť</translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation>Vrátiť</translation>
+    </message>
+    <message>
+        <source>This vehicle</source>
+        <translation>Tento dron</translation>
+    </message>
+    <message>
+        <source>Selection</source>
+        <translation>Výber</translation>
+    </message>
+    <message>
+        <source>All vehicles</source>
+        <translation>Všetky drony</translation>
+    </message>
+    <message>
+        <source>Save profile…</source>
+        <translation>Uložiť profil…</translation>
+    </message>
+    <message>
+        <source>Load profile…</source>
+        <translation>Načítať profil…</translation>
+    </message>
+    <message>
+        <source>Write the edited gains</source>
+        <translation>Zapísať upravené zosilnenia</translation>
+    </message>
+    <message>
+        <source>Back to the values from before the edits</source>
+        <translation>Späť na hodnoty spred úprav</translation>
+    </message>
+    <message>
+        <source>Apply to</source>
+        <translation>Použiť na</translation>
+    </message>
+    <message>
+        <source>No vehicle selected</source>
+        <translation>Nie je vybraný žiadny dron</translation>
+    </message>
+    <message>
+        <source>Gains of %1</source>
+        <translation>Zosilnenia %1</translation>
+    </message>
+    <message>
+        <source>Nothing to apply: no gain differs from the vehicle&apos;s.</source>
+        <translation>Nie je čo použiť: žiadne zosilnenie sa nelíši od dronu.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Writing %n gain(s)…</source>
+        <translation>
+            <numerusform>Zapisuje sa %n zosilnenie…</numerusform>
+            <numerusform>Zapisujú sa %n zosilnenia…</numerusform>
+            <numerusform>Zapisuje sa %n zosilnení…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Writing back %n gain(s) from before the edits…</source>
+        <translation>
+            <numerusform>Zapisuje sa späť %n zosilnenie spred úprav…</numerusform>
+            <numerusform>Zapisujú sa späť %n zosilnenia spred úprav…</numerusform>
+            <numerusform>Zapisuje sa späť %n zosilnení spred úprav…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Edits discarded.</source>
+        <translation>Úpravy zahodené.</translation>
+    </message>
+</context>
+<context>
+    <name>nsui</name>
+    <message>
+        <source>Draw a figure of the flight log LOGFILE without a window and exit.</source>
+        <translation>Nakresliť graf letového záznamu LOGFILE bez okna a skončiť.</translation>
+    </message>
+    <message>
+        <source>Figure preset: attitude, position, force, track.</source>
+        <translation>Predvoľba grafu: attitude, position, force, track.</translation>
+    </message>
+    <message>
+        <source>PNG file the figure goes to.</source>
+        <translation>Súbor PNG, do ktorého sa graf uloží.</translation>
+    </message>
+    <message>
+        <source>Figure size in pixels (default 1200x800).</source>
+        <translation>Veľkosť grafu v pixeloch (predvolene 1200x800).</translation>
+    </message>
+    <message>
+        <source>Vehicle ids for the figure, comma separated (default: the first).</source>
+        <translation>Id dronov pre graf oddelené čiarkou (predvolene prvý).</translation>
+    </message>
+    <message>
+        <source>A flight log (.nslog) to open in the log viewer.</source>
+        <translation>Letový záznam (.nslog), ktorý sa otvorí v prehliadači záznamov.</translation>
+    </message>
+    <message>
+        <source>Unknown preset &apos;%1&apos; (attitude, position, force, track).</source>
+        <translation>Neznáma predvoľba „%1“ (attitude, position, force, track).</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; has no vehicles to plot.</source>
+        <translation>„%1“ neobsahuje žiadne drony na vykreslenie.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; has none of the channels of the %2 preset (%3).</source>
+        <translation>„%1“ nemá žiadny z kanálov predvoľby %2 (%3).</translation>
+    </message>
+    <message>
+        <source>--render needs --out FIG.png</source>
+        <translation>--render potrebuje --out FIG.png</translation>
+    </message>
+    <message>
+        <source>--size wants WxH, e.g. 1200x800, got &apos;%1&apos;</source>
+        <translation>--size očakáva ŠxV, napr. 1200x800, dostalo „%1“</translation>
+    </message>
+    <message>
+        <source>--vehicles wants ids like 0,1, got &apos;%1&apos;</source>
+        <translation>--vehicles očakáva id ako 0,1, dostalo „%1“</translation>
+    </message>
+    <message>
+        <source>cannot write %1</source>
+        <translation>%1 sa nedá zapísať</translation>
+    </message>
+    <message>
+        <source>figure %1 written</source>
+        <translation>graf %1 zapísaný</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::GamepadPanel</name>
+    <message>
+        <source>Gamepads unavailable (SDL: %1). The rest of the station works.</source>
+        <translation>Gamepady nie sú dostupné (SDL: %1). Zvyšok stanice funguje.</translation>
+    </message>
+    <message>
+        <source>%1: %2 — using the default mapping</source>
+        <translation>%1: %2 — použije sa predvolené priradenie</translation>
+    </message>
+    <message>
+        <source>Plugged-in gamepads; the chosen one flies</source>
+        <translation>Pripojené gamepady; riadi vybraný</translation>
+    </message>
+    <message>
+        <source>Gamepad</source>
+        <translation>Gamepad</translation>
+    </message>
+    <message>
+        <source>Fly this vehicle</source>
+        <translation>Riadiť tento dron</translation>
+    </message>
+    <message>
+        <source>Make the chosen vehicle the gamepad&apos;s target (stop manual mode on the current one first)</source>
+        <translation>Nastaviť vybraný dron ako cieľ gamepadu (najprv vypnite ručné riadenie aktuálneho)</translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation>Dron</translation>
+    </message>
+    <message>
+        <source>Start manual</source>
+        <translation>Zapnúť ručné riadenie</translation>
+    </message>
+    <message>
+        <source>Stop manual</source>
+        <translation>Vypnúť ručné riadenie</translation>
+    </message>
+    <message>
+        <source>Take off</source>
+        <translation>Vzlietnuť</translation>
+    </message>
+    <message>
+        <source>Land</source>
+        <translation>Pristáť</translation>
+    </message>
+    <message>
+        <source>Sticks</source>
+        <translation>Páčky</translation>
+    </message>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <source>Max speed</source>
+        <translation>Max. rýchlosť</translation>
+    </message>
+    <message>
+        <source>Deadband (all sticks)</source>
+        <translation>Mŕtve pásmo (všetky páčky)</translation>
+    </message>
+    <message>
+        <source>Expo (all sticks)</source>
+        <translation>Expo (všetky páčky)</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>Osi</translation>
+    </message>
+    <message>
+        <source>Mapping</source>
+        <translation>Priradenie</translation>
+    </message>
+    <message>
+        <source>Stop manual mode before taking off.</source>
+        <translation>Pred vzletom vypnite ručné riadenie.</translation>
+    </message>
+    <message>
+        <source>Choose a vehicle first.</source>
+        <translation>Najprv vyberte dron.</translation>
+    </message>
+    <message>
+        <source>That gamepad cannot fly: it has no mapping.</source>
+        <translation>Tento gamepad nemôže riadiť: nemá priradenie.</translation>
+    </message>
+    <message>
+        <source>Binding cancelled.</source>
+        <translation>Priraďovanie zrušené.</translation>
+    </message>
+    <message>
+        <source>Loaded %1</source>
+        <translation>Načítané %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Uložené %1</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Neuložené: %1</translation>
+    </message>
+    <message>
+        <source>E-stop: %1</source>
+        <translation>E-STOP: %1</translation>
+    </message>
+    <message>
+        <source>Take-off of %1 refused: %2</source>
+        <translation>Vzlet %1 odmietnutý: %2</translation>
+    </message>
+    <message>
+        <source>Landing of %1 refused: %2</source>
+        <translation>Pristátie %1 odmietnuté: %2</translation>
+    </message>
+    <message>
+        <source>The gamepad flies no vehicle.</source>
+        <translation>Gamepad neriadi žiadny dron.</translation>
+    </message>
+    <message>
+        <source>The gamepad flies %1.</source>
+        <translation>Gamepad riadi %1.</translation>
+    </message>
+    <message>
+        <source>Manual: the sticks fly %1.</source>
+        <translation>Ručne: páčky riadia %1.</translation>
+    </message>
+    <message>
+        <source>Manual: centre all sticks — %1 holds until then.</source>
+        <translation>Ručne: vycentrujte všetky páčky — %1 dovtedy drží polohu.</translation>
+    </message>
+    <message>
+        <source>Sticks centred: the sticks fly %1.</source>
+        <translation>Páčky vycentrované: páčky riadia %1.</translation>
+    </message>
+    <message>
+        <source>Manual mode off for %1.</source>
+        <translation>Ručné riadenie %1 vypnuté.</translation>
+    </message>
+    <message>
+        <source>Manual mode refused: choose a vehicle first.</source>
+        <translation>Ručné riadenie odmietnuté: najprv vyberte dron.</translation>
+    </message>
+    <message>
+        <source>Manual mode refused: no gamepad — plug one in (or check its mapping).</source>
+        <translation>Ručné riadenie odmietnuté: žiadny gamepad — pripojte ho (alebo skontrolujte jeho priradenie).</translation>
+    </message>
+    <message>
+        <source>Manual mode refused: %1 is not flying — take off first.</source>
+        <translation>Ručné riadenie odmietnuté: %1 neletí — najprv vzlietnite.</translation>
+    </message>
+    <message>
+        <source>Gamepad lost — %1 holds its setpoint; reconnect and start manual again, or land it.</source>
+        <translation>Gamepad stratený — %1 drží žiadanú polohu; pripojte ho a znova zapnite ručné riadenie, alebo pristaňte.</translation>
+    </message>
+    <message>
+        <source>Gamepad ready.</source>
+        <translation>Gamepad pripravený.</translation>
+    </message>
+    <message>
+        <source>E-STOP sent to every vehicle — motors off, reboot to fly.</source>
+        <translation>E-STOP odoslaný všetkým dronom — motory vypnuté, na let reštartujte.</translation>
+    </message>
+    <message>
+        <source>Taking off %1.</source>
+        <translation>%1 vzlieta.</translation>
+    </message>
+    <message>
+        <source>Landing %1.</source>
+        <translation>%1 pristáva.</translation>
+    </message>
+    <message>
+        <source>Target not switched: stop manual mode on %1 first.</source>
+        <translation>Cieľ nezmenený: najprv vypnite ručné riadenie %1.</translation>
+    </message>
+    <message>
+        <source>The station refused manual mode for %1: %2</source>
+        <translation>Stanica odmietla ručné riadenie %1: %2</translation>
+    </message>
+    <message>
+        <source>Manual mode on %1 ended by the station (%2).</source>
+        <translation>Stanica ukončila ručné riadenie %1 (%2).</translation>
+    </message>
+    <message>
+        <source>Binding cancelled: manual mode is on.</source>
+        <translation>Priraďovanie zrušené: ručné riadenie je zapnuté.</translation>
+    </message>
+    <message>
+        <source>Stop manual mode on %1 before switching to %2.</source>
+        <translation>Pred prepnutím na %2 vypnite ručné riadenie %1.</translation>
+    </message>
+    <message>
+        <source>Stop manual mode before changing a binding.</source>
+        <translation>Pred zmenou priradenia vypnite ručné riadenie.</translation>
+    </message>
+    <message>
+        <source>Plug in a gamepad first.</source>
+        <translation>Najprv pripojte gamepad.</translation>
+    </message>
+    <message>
+        <source>%1 has no mapping (GUID %2): add a line for it to %3.</source>
+        <translation>%1 nemá priradenie (GUID %2): pridajte preň riadok do %3.</translation>
+    </message>
+    <message>
+        <source>no gamepad — plug one in</source>
+        <translation>žiadny gamepad — pripojte ho</translation>
+    </message>
+    <message>
+        <source>gamepads unavailable</source>
+        <translation>gamepady nedostupné</translation>
+    </message>
+    <message>
+        <source>no gamepad</source>
+        <translation>žiadny gamepad</translation>
+    </message>
+    <message>
+        <source>manual off</source>
+        <translation>ručné riadenie vypnuté</translation>
+    </message>
+    <message>
+        <source>A stick is not centred: manual mode will hold the vehicle until every stick is centred.</source>
+        <translation>Páčka nie je v strede: ručné riadenie bude držať dron, kým nebudú všetky páčky v strede.</translation>
+    </message>
+    <message>
+        <source>centre the sticks</source>
+        <translation>vycentrujte páčky</translation>
+    </message>
+    <message>
+        <source>A stick was not centred when manual mode started: %1 holds its position until every stick is centred.</source>
+        <translation>Pri zapnutí ručného riadenia nebola páčka v strede: %1 drží polohu, kým nebudú všetky páčky v strede.</translation>
+    </message>
+    <message>
+        <source>MANUAL — sticks fly</source>
+        <translation>RUČNE — riadia páčky</translation>
+    </message>
+    <message>
+        <source>MANUAL — waiting for the station</source>
+        <translation>RUČNE — čaká sa na stanicu</translation>
+    </message>
+    <message>
+        <source>holding — gamepad lost</source>
+        <translation>drží polohu — gamepad stratený</translation>
+    </message>
+    <message>
+        <source>Gamepad lost: %1 holds its setpoint. Reconnect and start manual again, or land it.</source>
+        <translation>Gamepad stratený: %1 drží žiadanú polohu. Pripojte ho a znova zapnite ručné riadenie, alebo pristaňte.</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::LanguageMenu</name>
+    <message>
+        <source>The console will be in %1 from its next start.</source>
+        <translation>Konzola bude od ďalšieho spustenia v jazyku %1.</translation>
+    </message>
+    <message>
+        <source>This start&apos;s language was set by %1, which takes precedence over this menu while it is given.</source>
+        <translation>Jazyk tohto spustenia určilo %1, ktoré má prednosť pred touto ponukou, kým je zadané.</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Jazyk</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Jazyk</translation>
+    </message>
+    <message>
+        <source>Now %1; %2 from the next start</source>
+        <translation>Teraz %1; od ďalšieho spustenia %2</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::LogViewerWindow</name>
+    <message>
+        <source>Log viewer</source>
+        <translation>Prehliadač záznamov</translation>
+    </message>
+    <message>
+        <source>Open a flight log (.nslog) with File → Open log…, or drop one here.</source>
+        <translation>Otvorte letový záznam (.nslog) cez Súbor → Otvoriť záznam…, alebo ho sem pretiahnite.</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Súbor</translation>
+    </message>
+    <message>
+        <source>&amp;Open log…</source>
+        <translation>&amp;Otvoriť záznam…</translation>
+    </message>
+    <message>
+        <source>Export visible range to &amp;CSV…</source>
+        <translation>Exportovať viditeľný rozsah do &amp;CSV…</translation>
+    </message>
+    <message>
+        <source>Export panel to &amp;PNG…</source>
+        <translation>Exportovať panel do &amp;PNG…</translation>
+    </message>
+    <message>
+        <source>Check file for &amp;damage</source>
+        <translation>Skontrolovať &amp;poškodenie súboru</translation>
+    </message>
+    <message>
+        <source>No damaged chunks.</source>
+        <translation>Žiadne poškodené bloky.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n damaged chunk(s) skipped.</source>
+        <translation>
+            <numerusform>%n poškodený blok preskočený.</numerusform>
+            <numerusform>%n poškodené bloky preskočené.</numerusform>
+            <numerusform>%n poškodených blokov preskočených.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Zavrieť</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Zobraziť</translation>
+    </message>
+    <message>
+        <source>&amp;Add plot panel</source>
+        <translation>&amp;Pridať panel grafu</translation>
+    </message>
+    <message>
+        <source>&amp;Remove current panel</source>
+        <translation>O&amp;dstrániť aktuálny panel</translation>
+    </message>
+    <message>
+        <source>Show &amp;whole recording</source>
+        <translation>Zobraziť &amp;celý záznam</translation>
+    </message>
+    <message>
+        <source>&amp;Statistics of the visible range</source>
+        <translation>&amp;Štatistika viditeľného rozsahu</translation>
+    </message>
+    <message>
+        <source>&amp;Presets</source>
+        <translation>Pre&amp;dvoľby</translation>
+    </message>
+    <message>
+        <source>All vehicles</source>
+        <translation>Všetky drony</translation>
+    </message>
+    <message>
+        <source>Cannot open the log</source>
+        <translation>Záznam sa nedá otvoriť</translation>
+    </message>
+    <message>
+        <source>Log viewer — %1</source>
+        <translation>Prehliadač záznamov — %1</translation>
+    </message>
+    <message>
+        <source>%1 vehicles, %2 channels, %3 s</source>
+        <translation>dronov: %1, kanálov: %2, %3 s</translation>
+    </message>
+    <message>
+        <source>not closed cleanly (the recorder stopped early): showing what was saved</source>
+        <translation>neuzavretý správne (záznamník skončil predčasne): zobrazuje sa, čo sa uložilo</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n damaged chunk(s) skipped</source>
+        <translation>
+            <numerusform>%n poškodený blok preskočený</numerusform>
+            <numerusform>%n poškodené bloky preskočené</numerusform>
+            <numerusform>%n poškodených blokov preskočených</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Open flight log</source>
+        <translation>Otvoriť letový záznam</translation>
+    </message>
+    <message>
+        <source>Flight logs (*.nslog);;All files (*)</source>
+        <translation>Letové záznamy (*.nslog);;Všetky súbory (*)</translation>
+    </message>
+    <message>
+        <source>No plot panel to export.</source>
+        <translation>Niet panelu grafu na export.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>Nedá sa zapísať %1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot write %1.</source>
+        <translation>Nedá sa zapísať %1.</translation>
+    </message>
+    <message>
+        <source>Export visible range</source>
+        <translation>Exportovať viditeľný rozsah</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Súbory CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export zlyhal</translation>
+    </message>
+    <message>
+        <source>Export panel</source>
+        <translation>Exportovať panel</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Obrázky PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Open &amp;log…</source>
+        <translation>Otvoriť &amp;záznam…</translation>
     </message>
 </context>
 <context>
@@ -366,6 +1447,272 @@
     <message>
         <source>z (m)</source>
         <translation>z (m)</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::RosterEditor</name>
+    <message>
+        <source>Line %1, field %2.</source>
+        <translation>Riadok %1, pole %2.</translation>
+    </message>
+    <message>
+        <source>Line %1.</source>
+        <translation>Riadok %1.</translation>
+    </message>
+    <message>
+        <source>Field %1.</source>
+        <translation>Pole %1.</translation>
+    </message>
+    <message>
+        <source>The running station keeps the roster it was started with. An edited roster takes effect on the next start: save it and run nanoswarm --roster FILE.</source>
+        <translation>Bežiaca stanica si ponechá zoznam roja, s ktorým bola spustená. Upravený zoznam platí od ďalšieho spustenia: uložte ho a spustite nanoswarm --roster SÚBOR.</translation>
+    </message>
+    <message>
+        <source>Add vehicle</source>
+        <translation>Pridať dron</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Duplikovať</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Odstrániť</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>Skontrolovať</translation>
+    </message>
+    <message>
+        <source>Open…</source>
+        <translation>Otvoriť…</translation>
+    </message>
+    <message>
+        <source>Save as…</source>
+        <translation>Uložiť ako…</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Zavrieť</translation>
+    </message>
+    <message>
+        <source>The roster is valid.</source>
+        <translation>Zoznam roja je platný.</translation>
+    </message>
+    <message>
+        <source>%1: not changed — %2</source>
+        <translation>%1: nezmenené — %2</translation>
+    </message>
+    <message>
+        <source>Not loaded: %1</source>
+        <translation>Nenačítané: %1</translation>
+    </message>
+    <message>
+        <source>Not loaded: %1: %2</source>
+        <translation>Nenačítané: %1: %2</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Neuložené: %1</translation>
+    </message>
+    <message>
+        <source>Open roster</source>
+        <translation>Otvoriť zoznam roja</translation>
+    </message>
+    <message>
+        <source>Roster (*.yaml *.yml)</source>
+        <translation>Zoznam roja (*.yaml *.yml)</translation>
+    </message>
+    <message>
+        <source>Save roster as</source>
+        <translation>Uložiť zoznam roja ako</translation>
+    </message>
+    <message>
+        <source>untitled roster</source>
+        <translation>nepomenovaný zoznam roja</translation>
+    </message>
+    <message>
+        <source>Roster — %1%2</source>
+        <translation>Zoznam roja — %1%2</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::RosterTableModel</name>
+    <message>
+        <source>On</source>
+        <translation>Zap.</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Názov</translation>
+    </message>
+    <message>
+        <source>URI</source>
+        <translation>URI</translation>
+    </message>
+    <message>
+        <source>Rigid body</source>
+        <translation>Tuhé teleso</translation>
+    </message>
+    <message>
+        <source>x₀ (m)</source>
+        <translation>x₀ (m)</translation>
+    </message>
+    <message>
+        <source>y₀ (m)</source>
+        <translation>y₀ (m)</translation>
+    </message>
+    <message>
+        <source>z₀ (m)</source>
+        <translation>z₀ (m)</translation>
+    </message>
+    <message>
+        <source>Marker calibration roll, pitch, yaw (°)</source>
+        <translation>Kalibrácia značiek: klonenie, klopenie, zatáčanie (°)</translation>
+    </message>
+    <message>
+        <source>Mass (g)</source>
+        <translation>Hmotnosť (g)</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Typ</translation>
+    </message>
+    <message>
+        <source>q_bm from the roster; the station applies it to the poses</source>
+        <translation>q_bm zo zoznamu roja; stanica ho aplikuje na polohy</translation>
+    </message>
+    <message>
+        <source>None: the vehicle&apos;s own calibration is used. Type roll, pitch, yaw in degrees to set one.</source>
+        <translation>Žiadna: použije sa vlastná kalibrácia dronu. Na nastavenie zadajte klonenie, klopenie, zatáčanie v stupňoch.</translation>
+    </message>
+    <message>
+        <source>Written to the vehicle&apos;s veh.mass at connect</source>
+        <translation>Pri pripojení sa zapíše do veh.mass dronu</translation>
+    </message>
+    <message>
+        <source>Empty: the vehicle keeps its own mass parameter</source>
+        <translation>Prázdne: dron si ponechá vlastný parameter hmotnosti</translation>
+    </message>
+    <message>
+        <source>radio://&lt;dongle&gt;/&lt;channel&gt;/&lt;rate&gt;/&lt;address&gt; or udp://host:port</source>
+        <translation>radio://&lt;dongle&gt;/&lt;kanál&gt;/&lt;rýchlosť&gt;/&lt;adresa&gt; alebo udp://host:port</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>žiadna</translation>
+    </message>
+    <message>
+        <source>(vehicle&apos;s)</source>
+        <translation>(z dronu)</translation>
+    </message>
+    <message>
+        <source>a vehicle needs a name</source>
+        <translation>dron potrebuje názov</translation>
+    </message>
+    <message>
+        <source>a rigid-body id is a whole number from 0 to 2147483647</source>
+        <translation>id tuhého telesa je celé číslo od 0 do 2147483647</translation>
+    </message>
+    <message>
+        <source>a position in metres, e.g. 0.5</source>
+        <translation>poloha v metroch, napr. 0.5</translation>
+    </message>
+    <message>
+        <source>three angles in degrees: roll, pitch, yaw</source>
+        <translation>tri uhly v stupňoch: klonenie, klopenie, zatáčanie</translation>
+    </message>
+    <message>
+        <source>roll and pitch must be within ±28.6° (0.5 rad)</source>
+        <translation>klonenie a klopenie musia byť v rozsahu ±28.6° (0.5 rad)</translation>
+    </message>
+    <message>
+        <source>mass in grams, between 5 and 500</source>
+        <translation>hmotnosť v gramoch, od 5 do 500</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::Translator</name>
+    <message>
+        <source>Language of the console: en, sk or de (default: the one chosen in View → Language, else the system&apos;s).</source>
+        <translation>Jazyk konzoly: en, sk alebo de (predvolene ten zvolený v Zobraziť → Jazyk, inak jazyk systému).</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::TuningController</name>
+    <message>
+        <source>Gains</source>
+        <translation>Zosilnenia</translation>
+    </message>
+    <message>
+        <source>Step test</source>
+        <translation>Skokový test</translation>
+    </message>
+    <message>
+        <source>%1: no parameter table yet (connect it first)</source>
+        <translation>%1: zatiaľ bez tabuľky parametrov (najprv ho pripojte)</translation>
+    </message>
+    <message>
+        <source>%1: %2 parameters, %3 values known</source>
+        <translation>%1: parametrov: %2, známych hodnôt: %3</translation>
+    </message>
+    <message>
+        <source>%1: reading parameters %2/%3</source>
+        <translation>%1: načítavajú sa parametre %2/%3</translation>
+    </message>
+    <message>
+        <source>%1: %2 parameter(s) could not be read</source>
+        <translation>%1: nepodarilo sa načítať parametre: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 = %3 (confirmed)</source>
+        <translation>%1: %2 = %3 (potvrdené)</translation>
+    </message>
+    <message>
+        <source>%1: %2: write failed (%3)</source>
+        <translation>%1: %2: zápis zlyhal (%3)</translation>
+    </message>
+    <message>
+        <source>No vehicle to apply the gains to.</source>
+        <translation>Niet dronu, na ktorý by sa zosilnenia použili.</translation>
+    </message>
+    <message>
+        <source>Applied: %1 write(s) confirmed.</source>
+        <translation>Použité: potvrdené zápisy: %1.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 write(s) failed: %3</source>
+        <translation>Zlyhalo zápisov: %1 z %2: %3</translation>
+    </message>
+    <message>
+        <source>%1: %2: %3</source>
+        <translation>%1: %2: %3</translation>
+    </message>
+    <message>
+        <source>Save gain profile</source>
+        <translation>Uložiť profil zosilnení</translation>
+    </message>
+    <message>
+        <source>Gain profiles (*.yaml *.yml)</source>
+        <translation>Profily zosilnení (*.yaml *.yml)</translation>
+    </message>
+    <message>
+        <source>Saved %1 gain(s) to %2</source>
+        <translation>Zosilnenia (%1) uložené do %2</translation>
+    </message>
+    <message>
+        <source>Load gain profile</source>
+        <translation>Načítať profil zosilnení</translation>
+    </message>
+    <message>
+        <source>Loaded %1 of %2 value(s) into the editors; Apply writes them.</source>
+        <translation>Do editorov načítané hodnoty: %1 z %2; Použiť ich zapíše.</translation>
+    </message>
+    <message>
+        <source>Some entries were left out:
+%1</source>
+        <translation>Niektoré položky boli vynechané:
+%1</translation>
     </message>
 </context>
 <context>

@@ -24,7 +24,12 @@ import xml.etree.ElementTree as ET
 PLACEHOLDER = re.compile(r"%L?(\d{1,2}|n)")
 ENTITY = re.compile(r"&(?:[a-zA-Z]+|#\d+);")
 ACCELERATOR = re.compile(r"(?<!&)&(?![&\s])")
-TAG = re.compile(r"</?([a-zA-Z][a-zA-Z0-9]*)[^>]*>")
+# Rich-text (HTML) tags only: "<channel>" in a URI pattern is a word the translation may translate.
+TAG = re.compile(
+    r"</?(a|b|big|br|center|code|div|em|font|h[1-6]|hr|i|img|li|nobr|ol|p|pre|s|small|span|"
+    r"strong|sub|sup|table|td|th|tr|tt|u|ul)\b[^>]*>",
+    re.IGNORECASE,
+)
 
 
 def placeholders(text):
@@ -244,6 +249,8 @@ def self_test(_args):
                         '</message>', 1),
         "accelerator": ('<message><source>&amp;Swarm</source><translation>Roj</translation>'
                         '</message>', 1),
+        "tags": ('<message><source>&lt;b&gt;Stop&lt;/b&gt; at &lt;rate&gt;</source><translation>'
+                 'Stop pri &lt;rýchlosť&gt;</translation></message>', 1),
         "edges": ('<message><source>Health: </source><translation>Stav:</translation></message>', 1),
         "numerus": ('<message numerus="yes"><source>%n vehicle(s)</source><translation>'
                     '<numerusform>%n vozidlo</numerusform><numerusform></numerusform>'
