@@ -22,6 +22,8 @@ const char* toString(ChannelKind k) {
             return "setpoint";
         case ChannelKind::Gamepad:
             return "gamepad";
+        case ChannelKind::Truth:
+            return "truth";
     }
     return "telemetry";
 }

@@ -22,7 +22,8 @@
 
 namespace ns::rec {
 
-enum class ChannelKind : uint8_t { Telemetry, Mocap, Setpoint, Gamepad };
+// Truth: the simulator's ground truth (nanoswarm-sim --record only).
+enum class ChannelKind : uint8_t { Telemetry, Mocap, Setpoint, Gamepad, Truth };
 const char* toString(ChannelKind k);
 
 struct VehicleInfo {
