@@ -1,5 +1,6 @@
 #include "widgets/plot/plot_presets.hpp"
 
+#include <QCoreApplication>
 #include <QStringList>
 #include <cmath>
 #include <numbers>
@@ -50,30 +51,31 @@ QString vehicleList(const QList<int>& vehicles) {
 
 const char* plotPresetName(PlotPreset preset) {
     switch (preset) {
+        // English; shown through QCoreApplication::translate("ns::widgets", name).
         case PlotPreset::Attitude:
-            return "Attitude, torque, disturbance";
+            return QT_TRANSLATE_NOOP("ns::widgets", "Attitude, torque, disturbance");
         case PlotPreset::Position:
-            return "Position";
+            return QT_TRANSLATE_NOOP("ns::widgets", "Position");
         case PlotPreset::Force:
-            return "Force and force disturbance";
+            return QT_TRANSLATE_NOOP("ns::widgets", "Force and force disturbance");
         case PlotPreset::Track:
-            return "x-y track";
+            return QT_TRANSLATE_NOOP("ns::widgets", "x-y track");
     }
-    return "Plot";
+    return QT_TRANSLATE_NOOP("ns::widgets", "Plot");
 }
 
 PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
     PlotPanelSpec spec;
-    spec.title = QStringLiteral("%1 — %2").arg(QString::fromUtf8(plotPresetName(preset)),
-                                               vehicleList(vehicles));
+    spec.title = QStringLiteral("%1 — %2").arg(
+        QCoreApplication::translate("ns::widgets", plotPresetName(preset)), vehicleList(vehicles));
     for (int vi = 0; vi < vehicles.size(); ++vi) {
         const int v = vehicles[vi];
         switch (preset) {
             case PlotPreset::Attitude: {
                 // Euler angles of q_bi (att.*) and of q_di (attDes.*), shown in degrees as in
                 // the figures; τ (eq. 10) and d̂ (eq. 12) on the right axis.
-                spec.left_title = QStringLiteral("attitude");
-                spec.right_title = QStringLiteral("torque");
+                spec.left_title = QCoreApplication::translate("ns::widgets", "attitude");
+                spec.right_title = QCoreApplication::translate("ns::widgets", "torque");
                 const QString deg = QStringLiteral("deg");
                 spec.traces
                     << trace(v, "att.roll", "Φ", componentColor(vi, 0, false), PlotAxis::Left,
@@ -92,7 +94,7 @@ PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
             }
             case PlotPreset::Position: {
                 // p̂_b against the filtered desired position p_d (eq. 18).
-                spec.left_title = QStringLiteral("position");
+                spec.left_title = QCoreApplication::translate("ns::widgets", "position");
                 const char* axes[] = {"x", "y", "z"};
                 for (int k = 0; k < 3; ++k) {
                     const QString a = QString::fromLatin1(axes[k]);
@@ -104,7 +106,7 @@ PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
             }
             case PlotPreset::Force: {
                 // f_i (eq. 19) and f̂_e (eq. 24); landing events as markers (fig. 24).
-                spec.left_title = QStringLiteral("force");
+                spec.left_title = QCoreApplication::translate("ns::widgets", "force");
                 const char* fi[] = {"forceCtl.fiX", "forceCtl.fiY", "forceCtl.fiZ"};
                 const char* fe[] = {"forceObs.x", "forceObs.y", "forceObs.z"};
                 const char* axes[] = {"x", "y", "z"};
