@@ -1,6 +1,7 @@
 #include "app/station/gamepad/action_mapping.hpp"
 
 #include <yaml-cpp/yaml.h>
+#include <QtGlobal>
 
 #include <cstdio>
 #include <cstdlib>
@@ -18,16 +19,17 @@ struct ActionText {
 };
 
 constexpr std::array<ActionText, kGamepadActionCount> kActions{{
-    {"x", "Forward / back (x)"},
-    {"y", "Left / right (y)"},
-    {"z", "Up / down (z)"},
-    {"yaw", "Yaw (counter-clockwise)"},
-    {"takeoff", "Take off"},
-    {"land", "Land"},
-    {"estop", "E-stop"},
-    {"engage_manual", "Manual mode on / off"},
-    {"next_target", "Next vehicle"},
-    {"prev_target", "Previous vehicle"},
+    // Labels in English; the GUI shows them through actionText() (mapping_editor_model.hpp).
+    {"x", QT_TRANSLATE_NOOP("station::GamepadAction", "Forward / back (x)")},
+    {"y", QT_TRANSLATE_NOOP("station::GamepadAction", "Left / right (y)")},
+    {"z", QT_TRANSLATE_NOOP("station::GamepadAction", "Up / down (z)")},
+    {"yaw", QT_TRANSLATE_NOOP("station::GamepadAction", "Yaw (counter-clockwise)")},
+    {"takeoff", QT_TRANSLATE_NOOP("station::GamepadAction", "Take off")},
+    {"land", QT_TRANSLATE_NOOP("station::GamepadAction", "Land")},
+    {"estop", QT_TRANSLATE_NOOP("station::GamepadAction", "E-stop")},
+    {"engage_manual", QT_TRANSLATE_NOOP("station::GamepadAction", "Manual mode on / off")},
+    {"next_target", QT_TRANSLATE_NOOP("station::GamepadAction", "Next vehicle")},
+    {"prev_target", QT_TRANSLATE_NOOP("station::GamepadAction", "Previous vehicle")},
 }};
 
 std::string lineOf(const YAML::Node& n) {

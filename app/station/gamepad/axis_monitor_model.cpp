@@ -1,5 +1,6 @@
 #include "app/station/gamepad/axis_monitor_model.hpp"
 
+#include "app/station/gamepad/mapping_editor_model.hpp"  // actionText
 #include "core/math/types.hpp"
 
 namespace station {
@@ -67,7 +68,7 @@ QVariant AxisMonitorModel::data(const QModelIndex& index, int role) const {
         }
         switch (index.column()) {
             case NameColumn:
-                return qs(actionLabel(r.action));
+                return actionText(r.action);
             case InputColumn:
                 return qs(r.source.name());
             case RawColumn:

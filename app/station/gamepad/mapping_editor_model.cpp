@@ -1,5 +1,7 @@
 #include "app/station/gamepad/mapping_editor_model.hpp"
 
+#include <QCoreApplication>
+
 namespace station {
 
 namespace {
@@ -14,12 +16,17 @@ QString inputText(const Binding& b) {
     }
     QString t = qs(b.source.name());
     if (b.invert) {
-        t += QStringLiteral(" (inverted)");
+        t += QCoreApplication::translate("station::MappingEditorModel", " (inverted)");
     }
     return t;
 }
 
 }  // namespace
+
+QString actionText(GamepadAction a) {
+    // The labels are string literals, so data() is terminated.
+    return QCoreApplication::translate("station::GamepadAction", actionLabel(a).data());
+}
 
 MappingEditorModel::MappingEditorModel(QObject* parent) : QAbstractTableModel(parent) {}
 
@@ -91,7 +98,7 @@ bool MappingEditorModel::bind(int row, const CapturedInput& input, QString* mess
     if (action != GamepadAction::EStop && estop.source == input.source) {
         if (message != nullptr) {
             *message = tr("%1 is the e-stop input; pick another for %2")
-                           .arg(qs(input.source.name()), qs(actionLabel(action)));
+                           .arg(qs(input.source.name()), actionText(action));
         }
         return false;
     }
@@ -100,7 +107,7 @@ bool MappingEditorModel::bind(int row, const CapturedInput& input, QString* mess
         Binding& other = mapping_.binding(actionAt(i));
         if (i != row && input.source.bound() && other.source == input.source) {
             other.source = InputSource{};  // one input, one action: the old use is dropped
-            freed << qs(actionLabel(actionAt(i)));
+            freed << actionText(actionAt(i));
             rowChanged(i);
         }
     }
@@ -109,7 +116,7 @@ bool MappingEditorModel::bind(int row, const CapturedInput& input, QString* mess
     b.invert = input.invert;
     rowChanged(row);
     if (message != nullptr) {
-        *message = tr("%1 → %2").arg(qs(actionLabel(action)), inputText(b));
+        *message = tr("%1 → %2").arg(actionText(action), inputText(b));
         if (!freed.isEmpty()) {
             *message += tr("; now unbound: %1").arg(freed.join(QStringLiteral(", ")));
         }
@@ -160,8 +167,7 @@ QString MappingEditorModel::conflictText() const {
     QStringList lines;
     for (const auto& [a, b] : mapping_.conflicts()) {
         lines << tr("%1 and %2 share %3")
-                     .arg(qs(actionLabel(a)), qs(actionLabel(b)),
-                          qs(mapping_.binding(a).source.name()));
+                     .arg(actionText(a), actionText(b), qs(mapping_.binding(a).source.name()));
     }
     return lines.join(QLatin1Char('\n'));
 }
@@ -184,7 +190,7 @@ QVariant MappingEditorModel::data(const QModelIndex& index, int role) const {
     switch (index.column()) {
         case ActionColumn:
             if (role == Qt::DisplayRole) {
-                return qs(actionLabel(a));
+                return actionText(a);
             }
             break;
         case InputColumn:

@@ -9,6 +9,11 @@
 #include "app/station/gamepad/binding_capture.hpp"
 
 namespace station {
+// actionLabel(a) in the operator's language (context station::GamepadAction).
+QString actionText(GamepadAction a);
+}  // namespace station
+
+namespace station {
 
 class MappingEditorModel : public QAbstractTableModel {
     Q_OBJECT
