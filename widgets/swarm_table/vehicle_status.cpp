@@ -17,6 +17,17 @@ QString tr(const char* text) {
     return QCoreApplication::translate("ns::widgets", text);
 }
 
+// core's flightStateName() texts (core has no Qt), listed for lupdate; stateText() translates.
+[[maybe_unused]] constexpr const char* kFlightStateTexts[] = {
+    QT_TRANSLATE_NOOP("ns::widgets", "Idle"),
+    QT_TRANSLATE_NOOP("ns::widgets", "TakingOff"),
+    QT_TRANSLATE_NOOP("ns::widgets", "Flying"),
+    QT_TRANSLATE_NOOP("ns::widgets", "CollisionReaction"),
+    QT_TRANSLATE_NOOP("ns::widgets", "Landing"),
+    QT_TRANSLATE_NOOP("ns::widgets", "Landed"),
+    QT_TRANSLATE_NOOP("ns::widgets", "Emergency"),
+};
+
 bool known(float v) {
     return !std::isnan(v);
 }
@@ -25,14 +36,15 @@ bool known(float v) {
 
 const char* linkHealthName(LinkHealth link) {
     switch (link) {
+        // The swarm table shows these through its tr().
         case LinkHealth::Disconnected:
-            return "disconnected";
+            return QT_TRANSLATE_NOOP("ns::widgets::SwarmTableModel", "disconnected");
         case LinkHealth::Connecting:
-            return "connecting";
+            return QT_TRANSLATE_NOOP("ns::widgets::SwarmTableModel", "connecting");
         case LinkHealth::Connected:
-            return "connected";
+            return QT_TRANSLATE_NOOP("ns::widgets::SwarmTableModel", "connected");
         case LinkHealth::Lost:
-            return "lost";
+            return QT_TRANSLATE_NOOP("ns::widgets::SwarmTableModel", "lost");
     }
     return "?";
 }
@@ -84,8 +96,7 @@ QString supervisorText(uint16_t bits) {
 }
 
 QString stateText(const VehicleStatus& s) {
-    QString text = s.flight_state_known ? QString::fromLatin1(flightStateName(s.flight_state))
-                                        : QStringLiteral("?");
+    QString text = s.flight_state_known ? tr(flightStateName(s.flight_state)) : QStringLiteral("?");
     if (s.supervisor_known) {
         text += QStringLiteral(" · ") + supervisorText(s.supervisor);
     }
