@@ -66,6 +66,9 @@ ServeEngine::ServeEngine(ServeConfig config) : config_(std::move(config)) {
         vc.index = i;
         vc.radio_address = config_.base_address + static_cast<std::uint64_t>(i);
         vc.world = config_.world;
+        if (config_.vehicle_world) {
+            config_.vehicle_world(i, vc.world);
+        }
         vc.flight = config_.flight;
         vc.seed = deriveSeed(config_.seed, 1000 + static_cast<std::uint64_t>(i));
         const Vec3d p = serveStartPosition(i, n, config_.spacing_m);

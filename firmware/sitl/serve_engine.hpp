@@ -45,6 +45,8 @@ struct ServeConfig {
     std::uint64_t seed = 1;
     double spacing_m = 0.5;
     WorldParams world = serveWorldParams();
+    // Per-vehicle changes to `world` (e.g. a different marker misalignment each), if set.
+    std::function<void(int index, WorldParams&)> vehicle_world;
     fw::FlightParams flight = fw::defaultFlightParams();
     BatteryParams battery{};
     bool onboard_pose = false;     // feed mocap straight into each estimator (no station needed)

@@ -82,7 +82,8 @@ World::World(const WorldParams& params, std::uint64_t seed)
     q_vg_ = horizontalAxisRotation(p.mocap.frame_tilt_deg * kDegToRad,
                                    p.mocap.frame_tilt_axis_deg * kDegToRad);
     q_bm_ = horizontalAxisRotation(p.marker.misalign_deg * kDegToRad,
-                                   p.marker.misalign_axis_deg * kDegToRad);
+                                   p.marker.misalign_axis_deg * kDegToRad) *
+            Quatd(Eigen::AngleAxisd(p.marker.misalign_yaw_deg * kDegToRad, Vec3d::UnitZ()));
     q_bm_inv_ = q_bm_.conjugate();
 
     SimRandom bias_rng(deriveSeed(seed, kStreamBias));

@@ -111,6 +111,8 @@ const std::vector<WorldParamSpec> kSpecs = {
      -45.0, 45.0},
     {"marker.misalign_axis_deg", "deg", "azimuth of the misalignment axis in body x-y",
      NS_D(marker.misalign_axis_deg), -360.0, 360.0},
+    {"marker.misalign_yaw_deg", "deg", "further marker rotation about z (calibration tests)",
+     NS_D(marker.misalign_yaw_deg), -180.0, 180.0},
     {"link.latency_s", "s", "radio latency (poses and setpoints)", NS_D(link.latency_s), 0.0, 1.0},
     {"link.loss", "1", "i.i.d. packet loss probability", NS_D(link.loss), 0.0, 0.99},
     {"world.gravity_m_s2", "m/s^2", "gravity magnitude", NS_D(world.gravity_m_s2), 0.0, 100.0},

@@ -60,6 +60,7 @@ struct WorldParams {
     struct Marker {
         double misalign_deg = 2.0;         // marker frame M rotated from B about a body axis
         double misalign_axis_deg = 120.0;  // azimuth of that axis in the body x-y plane
+        double misalign_yaw_deg = 0.0;     // then turned about the marker's z by this much
     } marker;
 
     struct Link {
