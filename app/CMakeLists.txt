@@ -8,7 +8,9 @@ add_subdirectory(station/recorder)
 
 file(GLOB NS_STATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/station/*.cpp)
 add_library(ns_station STATIC ${NS_STATION_SOURCES})
-target_link_libraries(ns_station PUBLIC ns_recorder ns_radio ns_core Qt6::Core yaml-cpp Threads::Threads)
+# ns_firmware: the tuning views take units, limits and defaults from the one parameter table.
+target_link_libraries(ns_station PUBLIC ns_recorder ns_radio ns_firmware ns_core Qt6::Core yaml-cpp
+                      Threads::Threads)
 set_target_properties(ns_station PROPERTIES AUTOMOC ON)
 # core/ has members named `emit`; Qt's keyword macros would break them. Everything that uses the
 # station (and so Qt and core/ together) gets Q_SIGNALS / Q_EMIT instead.

@@ -410,6 +410,7 @@ void StationEngine::tick() {
         advanceConnect(*v);
         advanceFlight(*v, t);
     }
+    advanceStepTest(t);
     lastTick_s_ = t;
     publishStatus();
 }

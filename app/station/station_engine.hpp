@@ -33,7 +33,9 @@
 
 #include "app/station/formation.hpp"
 #include "app/station/mocap_source.hpp"
+#include "app/station/param_catalog.hpp"
 #include "app/station/roster.hpp"
+#include "app/station/step_test.hpp"
 #include "app/station/telemetry.hpp"
 #include "app/station/trajectory.hpp"
 #include "core/flight/state_machine.hpp"
@@ -216,6 +218,33 @@ public:
     // Refetch the TOCs (e.g. after a firmware update): with an unchanged CRC the cache answers.
     CommandResult refreshTocs(const std::string& vehicle);
 
+    // --- tuning (station_params.cpp, station_step.cpp) -----------------------------------------
+    // The vehicle's parameters: its TOC merged with the firmware table (units, limits, defaults)
+    // and the last values it told us. nullopt: no such vehicle, or no TOC yet.
+    std::optional<ParamCatalog> paramCatalog(const std::string& vehicle);
+    // Reads every parameter; `progress` (received, total) and `done` (how many failed) run on
+    // the engine's thread.
+    CommandResult readAllParams(const std::string& vehicle,
+                                std::function<void(std::size_t, std::size_t)> progress,
+                                std::function<void(std::size_t failed)> done);
+    // setParam() checked against the catalogue first: a read-only, unknown, non-integer or
+    // out-of-limits value is refused here and never reaches the radio.
+    CommandResult writeParam(const std::string& vehicle, const std::string& param, double value,
+                             ParamDone done = {});
+    // Every value learnt from any vehicle (read replies, confirmed writes, its pushes), on the
+    // engine's thread.
+    using ParamUpdateHandler =
+        std::function<void(const std::string& vehicle, const std::string& param, double value)>;
+    void setParamUpdateHandler(ParamUpdateHandler handler);
+    // A setpoint step on one axis of a hovering vehicle and back, scored from the mocap
+    // (step_test.hpp); `done` runs on the engine's thread when it ends or is aborted. One at a
+    // time; refused unless the vehicle hovers and the stepped point is inside the bounds and
+    // keeps the separation.
+    using StepTestDone = std::function<void(const StepTestResult&)>;
+    CommandResult stepTest(const StepTestRequest& request, StepTestDone done);
+    CommandResult cancelStepTest();
+    bool stepTestRunning() const { return stepRun_ != nullptr; }
+
     using EventHandler = std::function<void(const StationEvent&)>;
     void setEventHandler(EventHandler handler);  // called on the engine's thread
 
@@ -272,6 +301,8 @@ private:
     std::optional<ns::Vec3> mocapPosition(const Vehicle& v) const;
     void publishStatus();
     double seconds() const;
+    void advanceStepTest(double t);  // every tick (station_step.cpp)
+    void finishStepTest(std::string error);
 
     StationConfig config_;
     Clock clock_;
@@ -281,6 +312,8 @@ private:
     TelemetryHub telemetry_;
     MocapTracker tracker_;
     EventHandler onEvent_;
+    ParamUpdateHandler onParamUpdate_;
+    std::shared_ptr<struct StepTestRun> stepRun_;
     std::shared_ptr<const RecordingTap> recordingTap() const;
     mutable std::mutex tapMutex_;
     std::shared_ptr<const RecordingTap> tap_;

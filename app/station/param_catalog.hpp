@@ -1,0 +1,70 @@
+#pragma once
+// One vehicle's parameters as the tuning views show them: the vehicle's TOC (group, name, type,
+// read-only, as the firmware that flies reports it) merged with the firmware's one parameter
+// table (firmware/params.hpp: unit, limits, default), and the last value the vehicle told us.
+// Parameters the table does not describe (service parameters, a newer firmware) keep the limits
+// of their wire type and have no default. A write is checked here before it goes to the radio.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace radio {
+class Toc;
+}
+
+namespace station {
+
+struct ParamEntry {
+    std::string group;
+    std::string name;
+    uint16_t id = 0;
+    uint8_t tocType = 0;   // the TOC's type byte (flags included)
+    std::string typeName;  // "float", "uint8", … (the wire type)
+    bool readOnly = false;
+    bool integer = false;  // integer wire type, or an integer type in the firmware table
+    bool inFirmwareTable = false;
+    std::string unit;  // "" when the table does not know it
+    double min = 0.0;
+    double max = 0.0;
+    std::optional<double> defaultValue;
+    std::optional<double> value;  // last known (read, confirmed write, or the vehicle's push)
+
+    std::string fullName() const { return group + "." + name; }
+};
+
+class ParamCatalog {
+public:
+    ParamCatalog() = default;
+    // The vehicle's TOC, described by the firmware table where it has the parameter.
+    static ParamCatalog fromToc(const radio::Toc& toc);
+    // The firmware table alone (every parameter Float/Uint8/… as the table types it), for a
+    // profile check without a vehicle and for the views before a TOC has arrived.
+    static ParamCatalog fromFirmwareTable();
+
+    const std::vector<ParamEntry>& entries() const { return entries_; }
+    std::size_t size() const { return entries_.size(); }
+    bool empty() const { return entries_.empty(); }
+    const ParamEntry* find(std::string_view fullName) const;
+    // False if the name is unknown.
+    bool setValue(std::string_view fullName, double value);
+    std::size_t valuesKnown() const;
+
+    // Why `value` may not be written to `fullName` (unknown, read-only, not an integer, outside
+    // the limits); nullopt if it may.
+    std::optional<std::string> checkWrite(std::string_view fullName, double value) const;
+
+private:
+    void index();
+    std::vector<ParamEntry> entries_;
+    std::map<std::string, std::size_t, std::less<>> byName_;
+};
+
+// "float", "uint8", …; "?" for an unknown type byte.
+const char* paramTypeName(uint8_t tocType);
+// Limits of the wire type (floats: ±FLT_MAX).
+void paramTypeRange(uint8_t tocType, double& min, double& max);
+
+}  // namespace station
