@@ -297,6 +297,7 @@ Overview LogReader::overview(int channel_id, double t0_s, double t1_s, int bucke
                 b.n += n;
             }
             out.samples += n;
+            ++out.chunks;
         }
     } catch (const LogReadError&) {
         // A corrupt page mid-way: keep what was read before it.

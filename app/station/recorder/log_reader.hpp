@@ -82,6 +82,8 @@ struct OverviewBucket {
 struct Overview {
     std::vector<OverviewBucket> buckets;
     int64_t samples = 0;  // sum of n over the chunks that overlap [t0, t1]
+    int64_t chunks = 0;   // readable chunks that overlap [t0, t1]: fewer than buckets means the
+                          // envelope is coarser than asked, and samples() is the better answer
 };
 
 struct LogTimeRange {

@@ -1,0 +1,488 @@
+#include "widgets/log_viewer/log_plot_panel.hpp"
+
+#include <QChart>
+#include <QGraphicsLineItem>
+#include <QGraphicsSimpleTextItem>
+#include <QHeaderView>
+#include <QLegend>
+#include <QLineSeries>
+#include <QTableWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "widgets/log_viewer/log_chart_view.hpp"
+
+namespace ns::widgets {
+namespace {
+
+constexpr double kReadoutMaxAge_s = 5.0;
+constexpr double kFetchMargin = 0.02;  // of the span, each side: lines reach the plot edges
+constexpr int kMaxMarkers = 200;
+
+enum Column { kColSeries, kColValue, kColUnit, kColScale, kColOffset, kColCount };
+
+QColor paletteColor(int i) {
+    static const QColor kColors[] = {
+        QColor(31, 119, 180),  QColor(214, 39, 40),  QColor(44, 160, 44), QColor(255, 127, 14),
+        QColor(148, 103, 189), QColor(23, 190, 207), QColor(140, 86, 75), QColor(227, 119, 194)};
+    return kColors[i % static_cast<int>(std::size(kColors))];
+}
+
+QColor eventColor(const QString& kind) {
+    if (kind == QLatin1String("takeoff")) {
+        return QColor(0, 150, 0);
+    }
+    if (kind == QLatin1String("landing")) {
+        return QColor(0, 90, 200);
+    }
+    if (kind == QLatin1String("collision")) {
+        return QColor(220, 0, 0);
+    }
+    if (kind == QLatin1String("estop")) {
+        return QColor(200, 0, 200);
+    }
+    if (kind == QLatin1String("link_lost")) {
+        return QColor(230, 120, 0);
+    }
+    return QColor(120, 120, 120);
+}
+
+QString formatValue(double v) {
+    return QString::number(v, 'g', 6);
+}
+
+}  // namespace
+
+LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* parent)
+    : QWidget(parent), time_(time), fetcher_(fetcher) {
+    chart_ = new QChart();
+    chart_->setAnimationOptions(QChart::NoAnimation);
+    chart_->legend()->setAlignment(Qt::AlignTop);
+    chart_->setMargins(QMargins(4, 4, 4, 4));
+    x_axis_ = new QValueAxis(chart_);
+    x_axis_->setTitleText(tr("time [s]"));
+    x_axis_->setLabelFormat(QStringLiteral("%.6g"));
+    left_axis_ = new QValueAxis(chart_);
+    right_axis_ = new QValueAxis(chart_);
+    chart_->addAxis(x_axis_, Qt::AlignBottom);
+    chart_->addAxis(left_axis_, Qt::AlignLeft);
+    chart_->addAxis(right_axis_, Qt::AlignRight);
+    right_axis_->setVisible(false);
+
+    view_ = new LogChartView(chart_, time_, this);
+    view_->setRenderHint(QPainter::Antialiasing, true);
+    cursor_line_ = new QGraphicsLineItem(chart_);
+    cursor_line_->setPen(QPen(QColor(60, 60, 60), 1.0, Qt::DashLine));
+    cursor_line_->setZValue(20);
+    cursor_line_->hide();
+
+    table_ = new QTableWidget(0, kColCount, this);
+    table_->setHorizontalHeaderLabels(
+        {tr("Series"), tr("At cursor"), tr("Unit"), tr("Scale"), tr("Offset")});
+    table_->verticalHeader()->setVisible(false);
+    table_->horizontalHeader()->setSectionResizeMode(kColSeries, QHeaderView::Stretch);
+    table_->setMaximumHeight(130);
+    table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
+                            QAbstractItemView::AnyKeyPressed);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    layout->addWidget(view_, 1);
+    layout->addWidget(table_);
+
+    fetch_timer_ = new QTimer(this);
+    fetch_timer_->setSingleShot(true);
+    fetch_timer_->setInterval(0);  // coalesces the view changes of one event-loop pass
+    connect(fetch_timer_, &QTimer::timeout, this, &LogPlotPanel::refetch);
+
+    connect(time_, &LogTimeModel::viewChanged, this, &LogPlotPanel::onView);
+    connect(time_, &LogTimeModel::cursorChanged, this, [this] {
+        updateCursor();
+        updateReadout();
+    });
+    connect(chart_, &QChart::plotAreaChanged, this, [this] {
+        updateCursor();
+        updateMarkers();
+    });
+    connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (filling_table_ || item->column() < kColScale) {
+            return;
+        }
+        const int row = item->row();
+        if (row < 0 || row >= static_cast<int>(series_.size())) {
+            return;
+        }
+        bool ok = false;
+        const double v = item->text().toDouble(&ok);
+        SeriesTransform t = series_[row]->spec.transform;
+        if (ok && std::isfinite(v)) {
+            (item->column() == kColScale ? t.scale : t.offset) = v;
+        }
+        setTransform(series_[row]->spec.channel, t);
+    });
+    x_axis_->setRange(time_->viewStart(), time_->viewEnd());
+}
+
+LogPlotPanel::~LogPlotPanel() {
+    fetcher_->cancel(this);
+}
+
+void LogPlotPanel::setTitle(const QString& title) {
+    chart_->setTitle(title);
+}
+QString LogPlotPanel::title() const {
+    return chart_->title();
+}
+
+void LogPlotPanel::setAxisTitles(const QString& left, const QString& right) {
+    left_axis_->setTitleText(left);
+    right_axis_->setTitleText(right);
+}
+
+QChartView* LogPlotPanel::chartView() const {
+    return view_;
+}
+
+LogPlotPanel::Series* LogPlotPanel::find(int channel) {
+    for (auto& s : series_) {
+        if (s->spec.channel == channel) {
+            return s.get();
+        }
+    }
+    return nullptr;
+}
+
+const LogPlotPanel::Series* LogPlotPanel::find(int channel) const {
+    return const_cast<LogPlotPanel*>(this)->find(channel);
+}
+
+bool LogPlotPanel::hasSeries(int channel) const {
+    return find(channel) != nullptr;
+}
+
+QLineSeries* LogPlotPanel::series(int channel) const {
+    const Series* s = find(channel);
+    return s ? s->line : nullptr;
+}
+
+void LogPlotPanel::addSeries(const LogSeriesSpec& spec) {
+    if (hasSeries(spec.channel)) {
+        return;
+    }
+    auto s = std::make_unique<Series>();
+    s->spec = spec;
+    if (!s->spec.color.isValid()) {
+        s->spec.color = paletteColor(palette_++);
+    }
+    s->line = new QLineSeries(chart_);
+    s->line->setName(spec.label);
+    QPen pen(s->spec.color);
+    pen.setWidthF(1.5);
+    s->line->setPen(pen);
+    chart_->addSeries(s->line);
+    s->line->attachAxis(x_axis_);
+    s->line->attachAxis(spec.right_axis ? right_axis_ : left_axis_);
+    series_.push_back(std::move(s));
+    right_axis_->setVisible(usesRightAxis());
+    rebuildTable();
+    scheduleFetch();
+    Q_EMIT seriesChanged();
+}
+
+void LogPlotPanel::removeSeries(int channel) {
+    const auto it = std::find_if(series_.begin(), series_.end(),
+                                 [&](const auto& s) { return s->spec.channel == channel; });
+    if (it == series_.end()) {
+        return;
+    }
+    chart_->removeSeries((*it)->line);
+    delete (*it)->line;
+    series_.erase(it);
+    right_axis_->setVisible(usesRightAxis());
+    rebuildTable();
+    rescaleY();
+    updateMarkers();
+    Q_EMIT seriesChanged();
+}
+
+void LogPlotPanel::clearSeries() {
+    while (!series_.empty()) {
+        removeSeries(series_.back()->spec.channel);
+    }
+}
+
+QList<LogSeriesSpec> LogPlotPanel::seriesSpecs() const {
+    QList<LogSeriesSpec> out;
+    for (const auto& s : series_) {
+        out.append(s->spec);
+    }
+    return out;
+}
+
+void LogPlotPanel::setTransform(int channel, const SeriesTransform& t) {
+    Series* s = find(channel);
+    if (s == nullptr) {
+        return;
+    }
+    s->spec.transform = t;
+    applyPoints(*s);
+    rescaleY();
+    rebuildTable();
+}
+
+void LogPlotPanel::setEvents(const QList<LogEventMark>& events) {
+    events_ = events;
+    updateMarkers();
+}
+
+void LogPlotPanel::setReadoutVisible(bool visible) {
+    table_->setVisible(visible);
+}
+
+bool LogPlotPanel::usesRightAxis() const {
+    return std::any_of(series_.begin(), series_.end(),
+                       [](const auto& s) { return s->spec.right_axis; });
+}
+
+int LogPlotPanel::plotColumns() const {
+    const int w = static_cast<int>(chart_->plotArea().width());
+    return std::clamp(w > 10 ? w : view_->width() - 80, 100, 4000);
+}
+
+void LogPlotPanel::onView(double t0_s, double t1_s) {
+    // The axis moves at once (the old points slide along); the new detail follows.
+    x_axis_->setRange(t0_s, t1_s);
+    updateCursor();
+    updateMarkers();
+    scheduleFetch();
+}
+
+void LogPlotPanel::scheduleFetch() {
+    if (fetcher_->synchronous()) {
+        refetch();
+    } else if (!fetch_timer_->isActive()) {
+        fetch_timer_->start();
+    }
+}
+
+void LogPlotPanel::refetch() {
+    FetchRequest r;
+    const double span = time_->viewSpan();
+    r.t0_s = time_->viewStart() - kFetchMargin * span;
+    r.t1_s = time_->viewEnd() + kFetchMargin * span;
+    r.columns = static_cast<int>(plotColumns() * (1.0 + 2 * kFetchMargin));
+    for (const auto& s : series_) {
+        r.channels.append(s->spec.channel);
+    }
+    if (r.channels.isEmpty()) {
+        requested_generation_ = shown_generation_;
+        return;
+    }
+    const uint64_t g = fetcher_->request(this, r, [this](const FetchResult& res) { apply(res); });
+    requested_generation_ = g;
+}
+
+void LogPlotPanel::apply(const FetchResult& r) {
+    for (const auto& t : r.traces) {
+        if (Series* s = find(t.channel)) {
+            s->raw = t.points;
+            s->exact = t.exact;
+            applyPoints(*s);
+        }
+    }
+    shown_generation_ = std::max(shown_generation_, r.generation);
+    last_fetch_s_ = r.elapsed_s;
+    rescaleY();
+    updateReadout();
+    Q_EMIT dataShown();
+}
+
+void LogPlotPanel::applyPoints(Series& s) {
+    const SeriesTransform& t = s.spec.transform;
+    if (t.scale == 1.0 && t.offset == 0.0) {
+        s.line->replace(s.raw);
+        return;
+    }
+    QList<QPointF> pts;
+    pts.reserve(s.raw.size());
+    for (const auto& p : s.raw) {
+        pts.append(QPointF(p.x(), t.apply(p.y())));
+    }
+    s.line->replace(pts);
+}
+
+void LogPlotPanel::rescaleY() {
+    const double t0 = time_->viewStart();
+    const double t1 = time_->viewEnd();
+    for (int axis = 0; axis < 2; ++axis) {
+        double lo = std::numeric_limits<double>::infinity();
+        double hi = -lo;
+        for (const auto& s : series_) {
+            if (s->spec.right_axis != (axis == 1)) {
+                continue;
+            }
+            for (const auto& p : s->line->points()) {
+                if (p.x() >= t0 && p.x() <= t1 && std::isfinite(p.y())) {
+                    lo = std::min(lo, p.y());
+                    hi = std::max(hi, p.y());
+                }
+            }
+        }
+        QValueAxis* a = axis == 0 ? left_axis_ : right_axis_;
+        if (!std::isfinite(lo)) {
+            a->setRange(-1.0, 1.0);
+            continue;
+        }
+        const double pad = hi > lo ? 0.05 * (hi - lo) : std::max(1e-3, 0.1 * std::abs(hi));
+        a->setRange(lo - pad, hi + pad);
+        a->applyNiceNumbers();
+    }
+}
+
+QPair<double, double> LogPlotPanel::yRange(bool right) const {
+    const QValueAxis* a = right ? right_axis_ : left_axis_;
+    return {a->min(), a->max()};
+}
+
+std::optional<double> LogPlotPanel::valueAt(int channel, double t_s) const {
+    const Series* s = find(channel);
+    if (s == nullptr) {
+        return std::nullopt;
+    }
+    const QList<QPointF> near =
+        fetcher_->source().samples(channel, t_s - kReadoutMaxAge_s, t_s + 1e-9);
+    const auto p = sampleAtOrBefore(near, t_s + 1e-9, kReadoutMaxAge_s);
+    if (!p) {
+        return std::nullopt;
+    }
+    return s->spec.transform.apply(p->y());
+}
+
+QList<QPointF> LogPlotPanel::visibleSamples(int channel) const {
+    const Series* s = find(channel);
+    if (s == nullptr) {
+        return {};
+    }
+    QList<QPointF> out = fetcher_->source().samples(channel, time_->viewStart(), time_->viewEnd());
+    for (auto& p : out) {
+        p.setY(s->spec.transform.apply(p.y()));
+    }
+    return out;
+}
+
+void LogPlotPanel::updateCursor() {
+    const double t = time_->cursor();
+    if (!time_->hasCursor() || t < time_->viewStart() || t > time_->viewEnd()) {
+        cursor_line_->hide();
+        return;
+    }
+    const QRectF area = chart_->plotArea();
+    const double x = view_->xOf(t);
+    cursor_line_->setLine(x, area.top(), x, area.bottom());
+    cursor_line_->show();
+}
+
+void LogPlotPanel::updateMarkers() {
+    std::set<int> vehicles;
+    for (const auto& s : series_) {
+        vehicles.insert(s->spec.vehicle);
+    }
+    const QRectF area = chart_->plotArea();
+    int shown = 0;
+    for (const auto& e : events_) {
+        if (shown >= kMaxMarkers) {
+            break;
+        }
+        if (e.t_s < time_->viewStart() || e.t_s > time_->viewEnd()) {
+            continue;
+        }
+        if (e.vehicle >= 0 && vehicles.count(e.vehicle) == 0) {
+            continue;
+        }
+        if (shown >= static_cast<int>(markers_.size())) {
+            Marker m;
+            m.line = new QGraphicsLineItem(chart_);
+            m.text = new QGraphicsSimpleTextItem(chart_);
+            m.line->setZValue(10);
+            m.text->setZValue(10);
+            markers_.push_back(m);
+        }
+        Marker& m = markers_[shown++];
+        const QColor c = eventColor(e.kind);
+        const double x = view_->xOf(e.t_s);
+        m.line->setPen(QPen(c, 1.0, Qt::DotLine));
+        m.line->setLine(x, area.top(), x, area.bottom());
+        m.text->setBrush(c);
+        QString label = e.kind;
+        if (e.vehicle >= 0) {
+            label += QStringLiteral(" cf%1").arg(e.vehicle);
+        }
+        m.text->setText(label);
+        m.text->setPos(x + 2, area.top() + 2 + 12 * (shown % 3));
+        m.line->show();
+        m.text->show();
+    }
+    for (size_t i = static_cast<size_t>(shown); i < markers_.size(); ++i) {
+        markers_[i].line->hide();
+        markers_[i].text->hide();
+    }
+    markers_shown_ = shown;
+}
+
+void LogPlotPanel::rebuildTable() {
+    filling_table_ = true;
+    table_->setRowCount(static_cast<int>(series_.size()));
+    for (int row = 0; row < static_cast<int>(series_.size()); ++row) {
+        const auto& s = *series_[row];
+        auto* name = new QTableWidgetItem(s.spec.label);
+        name->setForeground(s.spec.color);
+        name->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+        table_->setItem(row, kColSeries, name);
+        auto* value = new QTableWidgetItem(QStringLiteral("—"));
+        value->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+        table_->setItem(row, kColValue, value);
+        auto* unit = new QTableWidgetItem(s.spec.unit);
+        unit->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+        table_->setItem(row, kColUnit, unit);
+        table_->setItem(row, kColScale, new QTableWidgetItem(formatValue(s.spec.transform.scale)));
+        table_->setItem(row, kColOffset,
+                        new QTableWidgetItem(formatValue(s.spec.transform.offset)));
+    }
+    filling_table_ = false;
+    updateReadout();
+}
+
+void LogPlotPanel::updateReadout() {
+    if (!table_->isVisibleTo(this) && !time_->hasCursor()) {
+        return;
+    }
+    filling_table_ = true;
+    for (int row = 0; row < static_cast<int>(series_.size()); ++row) {
+        QString text = QStringLiteral("—");
+        if (time_->hasCursor()) {
+            if (const auto v = valueAt(series_[row]->spec.channel, time_->cursor())) {
+                text = formatValue(*v);
+            }
+        }
+        if (QTableWidgetItem* item = table_->item(row, kColValue)) {
+            item->setText(text);
+        }
+    }
+    filling_table_ = false;
+}
+
+void LogPlotPanel::resizeEvent(QResizeEvent* e) {
+    QWidget::resizeEvent(e);
+    scheduleFetch();  // a wider plot wants more columns
+}
+
+QImage LogPlotPanel::renderImage() const {
+    return view_->grab().toImage();
+}
+
+}  // namespace ns::widgets

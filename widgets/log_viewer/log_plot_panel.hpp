@@ -1,0 +1,136 @@
+#pragma once
+// One plot of a recording against the shared time axis (LogTimeModel): wheel zooms around the
+// mouse, a drag pans, Shift+drag (or a right-button drag) zooms to the band, a click puts the
+// time cursor; ←/→ pan, +/− zoom, Home shows all. Every panel on the same model follows.
+// Data comes through a LogFetcher (level of detail off the GUI thread). Below the chart a table
+// lists each series with its value at the cursor and its scale and offset (editable).
+#include <QColor>
+#include <QList>
+#include <QString>
+#include <QWidget>
+#include <memory>
+#include <optional>
+
+#include "widgets/log_viewer/log_data.hpp"
+#include "widgets/log_viewer/log_fetcher.hpp"
+#include "widgets/log_viewer/log_stats.hpp"
+#include "widgets/log_viewer/log_time_model.hpp"
+
+QT_BEGIN_NAMESPACE
+class QChart;
+class QChartView;
+class QValueAxis;
+class QLineSeries;
+class QGraphicsLineItem;
+class QGraphicsSimpleTextItem;
+class QTableWidget;
+class QLabel;
+class QTimer;
+QT_END_NAMESPACE
+
+namespace ns::widgets {
+
+class LogChartView;
+
+struct LogSeriesSpec {
+    int channel = 0;
+    int vehicle = 0;
+    QString label;  // legend text
+    QString unit;   // after the transform
+    QColor color;   // invalid: next palette colour
+    bool right_axis = false;
+    SeriesTransform transform;
+};
+
+class LogPlotPanel : public QWidget {
+    Q_OBJECT
+public:
+    LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* parent = nullptr);
+    ~LogPlotPanel() override;
+
+    void setTitle(const QString& title);
+    QString title() const;
+    void setAxisTitles(const QString& left, const QString& right);
+    void addSeries(const LogSeriesSpec& spec);
+    bool hasSeries(int channel) const;
+    void removeSeries(int channel);
+    void clearSeries();
+    QList<LogSeriesSpec> seriesSpecs() const;
+    void setTransform(int channel, const SeriesTransform& t);
+    void setEvents(const QList<LogEventMark>& events);
+    int visibleMarkerCount() const { return markers_shown_; }
+    void setReadoutVisible(bool visible);
+
+    // The shown value (transform applied) of a series at the cursor: the last stored sample at
+    // or before it, if not older than 5 s.
+    std::optional<double> valueAt(int channel, double t_s) const;
+    // Exact samples of a series over the visible window, transform applied.
+    QList<QPointF> visibleSamples(int channel) const;
+
+    QChart* chart() const { return chart_; }
+    QChartView* chartView() const;
+    QLineSeries* series(int channel) const;
+    QTableWidget* readoutTable() const { return table_; }
+    QPair<double, double> yRange(bool right = false) const;
+    bool dataCurrent() const { return shown_generation_ == requested_generation_; }
+    double lastFetch_s() const { return last_fetch_s_; }
+    // The chart as drawn now (export to PNG, headless figures).
+    QImage renderImage() const;
+
+public Q_SLOTS:
+    void refetch();  // now, for the current window
+
+Q_SIGNALS:
+    void dataShown();  // a fetch result is on screen
+    void seriesChanged();
+
+protected:
+    void resizeEvent(QResizeEvent* e) override;
+
+private:
+    struct Series {
+        LogSeriesSpec spec;
+        QLineSeries* line = nullptr;
+        QList<QPointF> raw;  // as fetched, untransformed
+        bool exact = false;
+    };
+    struct Marker {
+        QGraphicsLineItem* line = nullptr;
+        QGraphicsSimpleTextItem* text = nullptr;
+    };
+    Series* find(int channel);
+    const Series* find(int channel) const;
+    void onView(double t0_s, double t1_s);
+    void scheduleFetch();
+    void apply(const FetchResult& r);
+    void applyPoints(Series& s);
+    void rescaleY();
+    void updateCursor();
+    void updateMarkers();
+    void updateReadout();
+    void rebuildTable();
+    int plotColumns() const;
+    bool usesRightAxis() const;
+
+    LogTimeModel* time_;
+    LogFetcher* fetcher_;
+    QChart* chart_ = nullptr;
+    LogChartView* view_ = nullptr;
+    QValueAxis* x_axis_ = nullptr;
+    QValueAxis* left_axis_ = nullptr;
+    QValueAxis* right_axis_ = nullptr;
+    QTableWidget* table_ = nullptr;
+    QTimer* fetch_timer_ = nullptr;
+    QGraphicsLineItem* cursor_line_ = nullptr;
+    std::vector<std::unique_ptr<Series>> series_;
+    QList<LogEventMark> events_;
+    std::vector<Marker> markers_;
+    int markers_shown_ = 0;
+    int palette_ = 0;
+    uint64_t requested_generation_ = 0;
+    uint64_t shown_generation_ = 0;
+    double last_fetch_s_ = 0.0;
+    bool filling_table_ = false;
+};
+
+}  // namespace ns::widgets

@@ -1,0 +1,97 @@
+#include "widgets/log_viewer/log_presets.hpp"
+
+#include <QCoreApplication>
+
+namespace ns::widgets {
+namespace {
+
+QString standIn(const QString& variable) {
+    static const QStringList kEstimate = {QStringLiteral("stateEstimate.x"),
+                                          QStringLiteral("stateEstimate.y"),
+                                          QStringLiteral("stateEstimate.z")};
+    static const QStringList kTarget = {QStringLiteral("ctrltarget.x"),
+                                        QStringLiteral("ctrltarget.y"),
+                                        QStringLiteral("ctrltarget.z")};
+    const QString axis = variable.section(QLatin1Char('.'), 1);
+    if (kEstimate.contains(variable)) {
+        return QStringLiteral("mocap.") + axis;
+    }
+    if (kTarget.contains(variable)) {
+        return QStringLiteral("setpoint.") + axis;
+    }
+    return {};
+}
+
+std::optional<LogChannelDesc> resolve(const ChannelLookup& lookup, int vehicle,
+                                      const QString& variable) {
+    if (auto c = lookup(vehicle, variable)) {
+        return c;
+    }
+    const QString alt = standIn(variable);
+    return alt.isEmpty() ? std::nullopt : lookup(vehicle, alt);
+}
+
+}  // namespace
+
+LogPresetLayout logPreset(PlotPreset preset, const QList<int>& vehicles,
+                          const ChannelLookup& lookup) {
+    const PlotPanelSpec spec = plotPreset(preset, vehicles);
+    LogPresetLayout out;
+    out.title = spec.title;
+    out.left_title = spec.left_title;
+    out.right_title = spec.right_title;
+    out.xy = spec.kind == PlotPanelSpec::Kind::XY;
+    for (const auto& t : spec.traces) {
+        const auto c = resolve(lookup, t.vehicle, t.variable);
+        if (!c) {
+            out.missing << QStringLiteral("cf%1 %2").arg(t.vehicle).arg(t.variable);
+            continue;
+        }
+        LogSeriesSpec s;
+        s.channel = c->id;
+        s.vehicle = t.vehicle;
+        s.label =
+            t.label.isEmpty() ? QStringLiteral("cf%1 %2").arg(t.vehicle).arg(c->name) : t.label;
+        s.unit = t.unit.isEmpty() ? c->unit : t.unit;
+        s.color = t.color;
+        s.right_axis = t.axis == PlotAxis::Right;
+        s.transform.scale = t.scale;
+        out.series.append(s);
+    }
+    for (const auto& t : spec.xy_traces) {
+        const auto x = resolve(lookup, t.vehicle, t.x_variable);
+        const auto y = resolve(lookup, t.vehicle, t.y_variable);
+        if (!x || !y) {
+            out.missing
+                << QStringLiteral("cf%1 %2/%3").arg(t.vehicle).arg(t.x_variable, t.y_variable);
+            continue;
+        }
+        out.tracks.append(LogXYTrack{x->id, y->id, t.label, t.color});
+    }
+    return out;
+}
+
+std::optional<PlotPreset> plotPresetFromKey(const QString& key) {
+    for (PlotPreset p : kAllPlotPresets) {
+        if (plotPresetKey(p).compare(key.trimmed(), Qt::CaseInsensitive) == 0) {
+            return p;
+        }
+    }
+    return std::nullopt;
+}
+
+QString plotPresetKey(PlotPreset preset) {
+    switch (preset) {
+        case PlotPreset::Attitude:
+            return QStringLiteral("attitude");
+        case PlotPreset::Position:
+            return QStringLiteral("position");
+        case PlotPreset::Force:
+            return QStringLiteral("force");
+        case PlotPreset::Track:
+            return QStringLiteral("track");
+    }
+    return {};
+}
+
+}  // namespace ns::widgets
