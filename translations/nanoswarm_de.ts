@@ -149,6 +149,70 @@
         <source>ready — take off</source>
         <translation>bereit — abheben</translation>
     </message>
+    <message>
+        <source>Attitude, torque, disturbance</source>
+        <translation>Lage, Moment, Störung</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <source>Force and force disturbance</source>
+        <translation>Kraft und Kraftstörung</translation>
+    </message>
+    <message>
+        <source>x-y track</source>
+        <translation>x-y-Bahn</translation>
+    </message>
+    <message>
+        <source>Plot</source>
+        <translation>Diagramm</translation>
+    </message>
+    <message>
+        <source>attitude</source>
+        <translation>Lage</translation>
+    </message>
+    <message>
+        <source>torque</source>
+        <translation>Moment</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <source>force</source>
+        <translation>Kraft</translation>
+    </message>
+    <message>
+        <source>Idle</source>
+        <translation>Leerlauf</translation>
+    </message>
+    <message>
+        <source>TakingOff</source>
+        <translation>Hebt ab</translation>
+    </message>
+    <message>
+        <source>Flying</source>
+        <translation>Fliegt</translation>
+    </message>
+    <message>
+        <source>CollisionReaction</source>
+        <translation>Kollisionsreaktion</translation>
+    </message>
+    <message>
+        <source>Landing</source>
+        <translation>Landet</translation>
+    </message>
+    <message>
+        <source>Landed</source>
+        <translation>Gelandet</translation>
+    </message>
+    <message>
+        <source>Emergency</source>
+        <translation>Notfall</translation>
+    </message>
 </context>
 <context>
     <name>ns::widgets::AxisMonitorView</name>
@@ -170,6 +234,141 @@
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::CalibrationWizard</name>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>Marker calibration (q_bm). Place each vehicle level on the floor, at least 1 m from obstacles, with room for 0.5 m moves in x and y. The wizard records the vehicles standing still, takes them off, turns and moves them for about half a minute, lands them facing the other way and records them still again. Keep the area clear; Cancel lands them at any time.</source>
+        <translation>Markerkalibrierung (q_bm). Jede Drohne waagerecht auf den Boden stellen, mindestens 1 m von Hindernissen entfernt, mit Platz für 0.5 m Bewegung in x und y. Der Assistent zeichnet die Drohnen im Stillstand auf, lässt sie abheben, dreht und bewegt sie etwa eine halbe Minute lang, landet sie mit umgekehrter Ausrichtung und zeichnet sie erneut im Stillstand auf. Den Bereich frei halten; Abbrechen landet sie jederzeit.</translation>
+    </message>
+    <message>
+        <source>Align the motion-capture frame to gravity. Place the vehicles on the floor, still. The wizard records their accelerometers, takes them off, turns them half a turn, lands them and records again: the two headings separate the frame&apos;s tilt from each vehicle&apos;s own offsets.</source>
+        <translation>Das Motion-Capture-Koordinatensystem an der Schwerkraft ausrichten. Die Drohnen ruhig auf den Boden stellen. Der Assistent zeichnet ihre Beschleunigungssensoren auf, lässt sie abheben, dreht sie um eine halbe Umdrehung, landet sie und zeichnet erneut auf: die zwei Ausrichtungen trennen die Neigung des Systems von den eigenen Offsets jeder Drohne.</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Starten</translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation>Drohne</translation>
+    </message>
+    <message>
+        <source>q_bm</source>
+        <translation>q_bm</translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation>Änderung</translation>
+    </message>
+    <message>
+        <source>Residual</source>
+        <translation>Residuum</translation>
+    </message>
+    <message>
+        <source>Confidence (1σ)</source>
+        <translation>Konfidenz (1σ)</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>No vehicle selected: select the vehicles to calibrate in the swarm table.</source>
+        <translation>Keine Drohne ausgewählt: die zu kalibrierenden Drohnen in der Schwarmtabelle auswählen.</translation>
+    </message>
+    <message>
+        <source>Vehicles: %1</source>
+        <translation>Drohnen: %1</translation>
+    </message>
+    <message>
+        <source>Starting the IMU telemetry…</source>
+        <translation>IMU-Telemetrie wird gestartet…</translation>
+    </message>
+    <message>
+        <source>Recording the vehicles standing still — do not touch them.</source>
+        <translation>Die Drohnen werden im Stillstand aufgezeichnet — nicht berühren.</translation>
+    </message>
+    <message>
+        <source>Taking off.</source>
+        <translation>Abheben.</translation>
+    </message>
+    <message>
+        <source>Turning and moving the vehicles.</source>
+        <translation>Die Drohnen werden gedreht und bewegt.</translation>
+    </message>
+    <message>
+        <source>Landing.</source>
+        <translation>Landung.</translation>
+    </message>
+    <message>
+        <source>Waiting for the vehicles to settle.</source>
+        <translation>Warten, bis die Drohnen zur Ruhe kommen.</translation>
+    </message>
+    <message>
+        <source>Recording them still at the new heading — do not touch them.</source>
+        <translation>Aufzeichnung im Stillstand in der neuen Ausrichtung — nicht berühren.</translation>
+    </message>
+    <message>
+        <source>Live residual: %1</source>
+        <translation>Aktuelles Residuum: %1</translation>
+    </message>
+    <message>
+        <source>Live residual: —</source>
+        <translation>Aktuelles Residuum: —</translation>
+    </message>
+    <message>
+        <source>%1 IMU samples, %2 mocap frames</source>
+        <translation>%1 IMU-Messwerte, %2 Mocap-Frames</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>Not usable: %1</source>
+        <translation>Nicht verwendbar: %1</translation>
+    </message>
+    <message>
+        <source>The mocap frame was not estimated.</source>
+        <translation>Das Mocap-Koordinatensystem wurde nicht geschätzt.</translation>
+    </message>
+    <message>
+        <source>Mocap frame tilt against gravity: %1 ± %2 (observability %3 %, residual %4).</source>
+        <translation>Neigung des Mocap-Systems gegen die Schwerkraft: %1 ± %2 (Beobachtbarkeit %3 %, Residuum %4).</translation>
+    </message>
+    <message>
+        <source>The calibration stopped: %1</source>
+        <translation>Die Kalibrierung wurde gestoppt: %1</translation>
+    </message>
+    <message>
+        <source>Calibration applied.</source>
+        <translation>Kalibrierung übernommen.</translation>
+    </message>
+    <message>
+        <source>Calibration applied. %1</source>
+        <translation>Kalibrierung übernommen. %1</translation>
+    </message>
+    <message>
+        <source>Applying the calibration failed: %1</source>
+        <translation>Übernehmen der Kalibrierung fehlgeschlagen: %1</translation>
     </message>
 </context>
 <context>
@@ -638,6 +837,22 @@
         <source>Position</source>
         <translation>Position</translation>
     </message>
+    <message>
+        <source>disconnected</source>
+        <translation>getrennt</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>verbindet</translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation>verbunden</translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <translation>verloren</translation>
+    </message>
 </context>
 <context>
     <name>ns::widgets::TuningPanel</name>
@@ -881,6 +1096,36 @@
     <message>
         <source>figure %1 written</source>
         <translation>Abbildung %1 geschrieben</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::Calibration</name>
+    <message>
+        <source>Marker calibration (q_bm)…</source>
+        <translation>Markerkalibrierung (q_bm)…</translation>
+    </message>
+    <message>
+        <source>Marker calibration</source>
+        <translation>Markerkalibrierung</translation>
+    </message>
+    <message>
+        <source>Align mocap frame to gravity…</source>
+        <translation>Mocap-System an der Schwerkraft ausrichten…</translation>
+    </message>
+    <message>
+        <source>Mocap frame alignment</source>
+        <translation>Ausrichtung des Mocap-Systems</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::CalibrationController</name>
+    <message>
+        <source>cancelled by the operator</source>
+        <translation>vom Bediener abgebrochen</translation>
+    </message>
+    <message>
+        <source>The roster in memory is updated (no roster file to save to).</source>
+        <translation>Die Schwarmliste im Speicher ist aktualisiert (keine Datei zum Speichern).</translation>
     </message>
 </context>
 <context>
@@ -1446,6 +1691,104 @@
     </message>
 </context>
 <context>
+    <name>nsui::RecorderControls</name>
+    <message>
+        <source>Recorder</source>
+        <translation>Rekorder</translation>
+    </message>
+    <message>
+        <source>Start or stop recording everything to a flight log</source>
+        <translation>Aufzeichnung von allem in ein Fluglog starten oder stoppen</translation>
+    </message>
+    <message>
+        <source>Auto-record</source>
+        <translation>Automatisch aufzeichnen</translation>
+    </message>
+    <message>
+        <source>Record while any vehicle is flying</source>
+        <translation>Aufzeichnen, solange eine Drohne fliegt</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>CSV exportieren…</translation>
+    </message>
+    <message>
+        <source>Cannot start a recording: %1</source>
+        <translation>Aufzeichnung kann nicht gestartet werden: %1</translation>
+    </message>
+    <message>
+        <source>■ Stop recording</source>
+        <translation>■ Aufzeichnung stoppen</translation>
+    </message>
+    <message>
+        <source>● Record</source>
+        <translation>● Aufzeichnen</translation>
+    </message>
+    <message>
+        <source>REC (auto) %1  %2</source>
+        <translation>REC (auto) %1  %2</translation>
+    </message>
+    <message>
+        <source>REC %1  %2</source>
+        <translation>REC %1  %2</translation>
+    </message>
+    <message>
+        <source>not recording</source>
+        <translation>keine Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>last: %1</source>
+        <translation>zuletzt: %1</translation>
+    </message>
+    <message>
+        <source>(error: %1)</source>
+        <translation>(Fehler: %1)</translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation>CSV-Export</translation>
+    </message>
+    <message>
+        <source>An export is still running.</source>
+        <translation>Ein Export läuft noch.</translation>
+    </message>
+    <message>
+        <source>Export a flight log as CSV</source>
+        <translation>Ein Fluglog als CSV exportieren</translation>
+    </message>
+    <message>
+        <source>Flight logs (*.nslog)</source>
+        <translation>Fluglogs (*.nslog)</translation>
+    </message>
+    <message>
+        <source>One file per vehicle (time + one column per channel)</source>
+        <translation>Eine Datei pro Drohne (Zeit + eine Spalte pro Kanal)</translation>
+    </message>
+    <message>
+        <source>Long format (t_s, vehicle, channel, value)</source>
+        <translation>Langformat (t_s, vehicle, channel, value)</translation>
+    </message>
+    <message>
+        <source>Layout:</source>
+        <translation>Aufbau:</translation>
+    </message>
+    <message>
+        <source>Export CSV into</source>
+        <translation>CSV exportieren nach</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) written:</source>
+        <translation>
+            <numerusform>%n Datei geschrieben:</numerusform>
+            <numerusform>%n Dateien geschrieben:</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation>Export fehlgeschlagen: %1</translation>
+    </message>
+</context>
+<context>
     <name>nsui::RosterEditor</name>
     <message>
         <source>Line %1, field %2.</source>
@@ -1751,6 +2094,49 @@
     </message>
 </context>
 <context>
+    <name>station::GamepadAction</name>
+    <message>
+        <source>Forward / back (x)</source>
+        <translation>Vor / zurück (x)</translation>
+    </message>
+    <message>
+        <source>Left / right (y)</source>
+        <translation>Links / rechts (y)</translation>
+    </message>
+    <message>
+        <source>Up / down (z)</source>
+        <translation>Hoch / runter (z)</translation>
+    </message>
+    <message>
+        <source>Yaw (counter-clockwise)</source>
+        <translation>Gieren (gegen den Uhrzeigersinn)</translation>
+    </message>
+    <message>
+        <source>Take off</source>
+        <translation>Abheben</translation>
+    </message>
+    <message>
+        <source>Land</source>
+        <translation>Landen</translation>
+    </message>
+    <message>
+        <source>E-stop</source>
+        <translation>E-STOP</translation>
+    </message>
+    <message>
+        <source>Manual mode on / off</source>
+        <translation>Handsteuerung an / aus</translation>
+    </message>
+    <message>
+        <source>Next vehicle</source>
+        <translation>Nächste Drohne</translation>
+    </message>
+    <message>
+        <source>Previous vehicle</source>
+        <translation>Vorherige Drohne</translation>
+    </message>
+</context>
+<context>
     <name>station::MappingEditorModel</name>
     <message>
         <source>cancelled</source>
@@ -1803,6 +2189,10 @@
     <message>
         <source>Expo</source>
         <translation>Expo</translation>
+    </message>
+    <message>
+        <source> (inverted)</source>
+        <translation> (invertiert)</translation>
     </message>
 </context>
 </TS>

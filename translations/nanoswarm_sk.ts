@@ -149,6 +149,70 @@
         <source>ready — take off</source>
         <translation>pripravený — vzlietnite</translation>
     </message>
+    <message>
+        <source>Attitude, torque, disturbance</source>
+        <translation>Orientácia, moment, porucha</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Poloha</translation>
+    </message>
+    <message>
+        <source>Force and force disturbance</source>
+        <translation>Sila a silová porucha</translation>
+    </message>
+    <message>
+        <source>x-y track</source>
+        <translation>Dráha x-y</translation>
+    </message>
+    <message>
+        <source>Plot</source>
+        <translation>Graf</translation>
+    </message>
+    <message>
+        <source>attitude</source>
+        <translation>orientácia</translation>
+    </message>
+    <message>
+        <source>torque</source>
+        <translation>moment</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>poloha</translation>
+    </message>
+    <message>
+        <source>force</source>
+        <translation>sila</translation>
+    </message>
+    <message>
+        <source>Idle</source>
+        <translation>Nečinný</translation>
+    </message>
+    <message>
+        <source>TakingOff</source>
+        <translation>Vzlieta</translation>
+    </message>
+    <message>
+        <source>Flying</source>
+        <translation>Letí</translation>
+    </message>
+    <message>
+        <source>CollisionReaction</source>
+        <translation>Reakcia na kolíziu</translation>
+    </message>
+    <message>
+        <source>Landing</source>
+        <translation>Pristáva</translation>
+    </message>
+    <message>
+        <source>Landed</source>
+        <translation>Pristál</translation>
+    </message>
+    <message>
+        <source>Emergency</source>
+        <translation>Núdzový stav</translation>
+    </message>
 </context>
 <context>
     <name>ns::widgets::AxisMonitorView</name>
@@ -170,6 +234,141 @@
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::CalibrationWizard</name>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>Marker calibration (q_bm). Place each vehicle level on the floor, at least 1 m from obstacles, with room for 0.5 m moves in x and y. The wizard records the vehicles standing still, takes them off, turns and moves them for about half a minute, lands them facing the other way and records them still again. Keep the area clear; Cancel lands them at any time.</source>
+        <translation>Kalibrácia značiek (q_bm). Položte každý dron vodorovne na podlahu, aspoň 1 m od prekážok, s miestom na pohyb o 0.5 m v x a y. Sprievodca zaznamená drony v pokoji, nechá ich vzlietnuť, asi pol minúty ich otáča a posúva, nechá ich pristáť otočené opačne a znova ich zaznamená v pokoji. Priestor udržujte voľný; Zrušiť ich kedykoľvek nechá pristáť.</translation>
+    </message>
+    <message>
+        <source>Align the motion-capture frame to gravity. Place the vehicles on the floor, still. The wizard records their accelerometers, takes them off, turns them half a turn, lands them and records again: the two headings separate the frame&apos;s tilt from each vehicle&apos;s own offsets.</source>
+        <translation>Zarovnanie súradnicovej sústavy motion capture s gravitáciou. Položte drony nehybne na podlahu. Sprievodca zaznamená ich akcelerometre, nechá ich vzlietnuť, otočí ich o pol otáčky, nechá ich pristáť a zaznamená znova: dve orientácie oddelia náklon sústavy od vlastných odchýlok každého dronu.</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Spustiť</translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation>Dron</translation>
+    </message>
+    <message>
+        <source>q_bm</source>
+        <translation>q_bm</translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation>Zmena</translation>
+    </message>
+    <message>
+        <source>Residual</source>
+        <translation>Rezíduum</translation>
+    </message>
+    <message>
+        <source>Confidence (1σ)</source>
+        <translation>Spoľahlivosť (1σ)</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Stav</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>Prijať</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Zavrieť</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Zrušiť</translation>
+    </message>
+    <message>
+        <source>No vehicle selected: select the vehicles to calibrate in the swarm table.</source>
+        <translation>Nie je vybraný žiadny dron: vyberte drony na kalibráciu v tabuľke roja.</translation>
+    </message>
+    <message>
+        <source>Vehicles: %1</source>
+        <translation>Drony: %1</translation>
+    </message>
+    <message>
+        <source>Starting the IMU telemetry…</source>
+        <translation>Spúšťa sa telemetria IMU…</translation>
+    </message>
+    <message>
+        <source>Recording the vehicles standing still — do not touch them.</source>
+        <translation>Zaznamenávajú sa drony v pokoji — nedotýkajte sa ich.</translation>
+    </message>
+    <message>
+        <source>Taking off.</source>
+        <translation>Vzlet.</translation>
+    </message>
+    <message>
+        <source>Turning and moving the vehicles.</source>
+        <translation>Drony sa otáčajú a posúvajú.</translation>
+    </message>
+    <message>
+        <source>Landing.</source>
+        <translation>Pristátie.</translation>
+    </message>
+    <message>
+        <source>Waiting for the vehicles to settle.</source>
+        <translation>Čaká sa, kým sa drony upokoja.</translation>
+    </message>
+    <message>
+        <source>Recording them still at the new heading — do not touch them.</source>
+        <translation>Zaznamenávajú sa v pokoji v novej orientácii — nedotýkajte sa ich.</translation>
+    </message>
+    <message>
+        <source>Live residual: %1</source>
+        <translation>Aktuálne rezíduum: %1</translation>
+    </message>
+    <message>
+        <source>Live residual: —</source>
+        <translation>Aktuálne rezíduum: —</translation>
+    </message>
+    <message>
+        <source>%1 IMU samples, %2 mocap frames</source>
+        <translation>vzorky IMU: %1, snímky mocap: %2</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>Not usable: %1</source>
+        <translation>Nepoužiteľné: %1</translation>
+    </message>
+    <message>
+        <source>The mocap frame was not estimated.</source>
+        <translation>Sústava mocap nebola odhadnutá.</translation>
+    </message>
+    <message>
+        <source>Mocap frame tilt against gravity: %1 ± %2 (observability %3 %, residual %4).</source>
+        <translation>Náklon sústavy mocap voči gravitácii: %1 ± %2 (pozorovateľnosť %3 %, rezíduum %4).</translation>
+    </message>
+    <message>
+        <source>The calibration stopped: %1</source>
+        <translation>Kalibrácia sa zastavila: %1</translation>
+    </message>
+    <message>
+        <source>Calibration applied.</source>
+        <translation>Kalibrácia použitá.</translation>
+    </message>
+    <message>
+        <source>Calibration applied. %1</source>
+        <translation>Kalibrácia použitá. %1</translation>
+    </message>
+    <message>
+        <source>Applying the calibration failed: %1</source>
+        <translation>Použitie kalibrácie zlyhalo: %1</translation>
     </message>
 </context>
 <context>
@@ -638,6 +837,22 @@
         <source>Position</source>
         <translation>Poloha</translation>
     </message>
+    <message>
+        <source>disconnected</source>
+        <translation>odpojený</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>pripája sa</translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation>pripojený</translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <translation>stratený</translation>
+    </message>
 </context>
 <context>
     <name>ns::widgets::TuningPanel</name>
@@ -883,6 +1098,36 @@
     <message>
         <source>figure %1 written</source>
         <translation>graf %1 zapísaný</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::Calibration</name>
+    <message>
+        <source>Marker calibration (q_bm)…</source>
+        <translation>Kalibrácia značiek (q_bm)…</translation>
+    </message>
+    <message>
+        <source>Marker calibration</source>
+        <translation>Kalibrácia značiek</translation>
+    </message>
+    <message>
+        <source>Align mocap frame to gravity…</source>
+        <translation>Zarovnať sústavu mocap s gravitáciou…</translation>
+    </message>
+    <message>
+        <source>Mocap frame alignment</source>
+        <translation>Zarovnanie sústavy mocap</translation>
+    </message>
+</context>
+<context>
+    <name>nsui::CalibrationController</name>
+    <message>
+        <source>cancelled by the operator</source>
+        <translation>zrušené operátorom</translation>
+    </message>
+    <message>
+        <source>The roster in memory is updated (no roster file to save to).</source>
+        <translation>Zoznam roja v pamäti je aktualizovaný (niet súboru, do ktorého by sa uložil).</translation>
     </message>
 </context>
 <context>
@@ -1450,6 +1695,105 @@
     </message>
 </context>
 <context>
+    <name>nsui::RecorderControls</name>
+    <message>
+        <source>Recorder</source>
+        <translation>Záznamník</translation>
+    </message>
+    <message>
+        <source>Start or stop recording everything to a flight log</source>
+        <translation>Spustiť alebo zastaviť záznam všetkého do letového záznamu</translation>
+    </message>
+    <message>
+        <source>Auto-record</source>
+        <translation>Automatický záznam</translation>
+    </message>
+    <message>
+        <source>Record while any vehicle is flying</source>
+        <translation>Zaznamenávať, kým letí akýkoľvek dron</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Exportovať CSV…</translation>
+    </message>
+    <message>
+        <source>Cannot start a recording: %1</source>
+        <translation>Záznam sa nedá spustiť: %1</translation>
+    </message>
+    <message>
+        <source>■ Stop recording</source>
+        <translation>■ Zastaviť záznam</translation>
+    </message>
+    <message>
+        <source>● Record</source>
+        <translation>● Zaznamenávať</translation>
+    </message>
+    <message>
+        <source>REC (auto) %1  %2</source>
+        <translation>REC (auto) %1  %2</translation>
+    </message>
+    <message>
+        <source>REC %1  %2</source>
+        <translation>REC %1  %2</translation>
+    </message>
+    <message>
+        <source>not recording</source>
+        <translation>nezaznamenáva sa</translation>
+    </message>
+    <message>
+        <source>last: %1</source>
+        <translation>posledný: %1</translation>
+    </message>
+    <message>
+        <source>(error: %1)</source>
+        <translation>(chyba: %1)</translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation>Export CSV</translation>
+    </message>
+    <message>
+        <source>An export is still running.</source>
+        <translation>Export ešte prebieha.</translation>
+    </message>
+    <message>
+        <source>Export a flight log as CSV</source>
+        <translation>Exportovať letový záznam ako CSV</translation>
+    </message>
+    <message>
+        <source>Flight logs (*.nslog)</source>
+        <translation>Letové záznamy (*.nslog)</translation>
+    </message>
+    <message>
+        <source>One file per vehicle (time + one column per channel)</source>
+        <translation>Jeden súbor na dron (čas + jeden stĺpec na kanál)</translation>
+    </message>
+    <message>
+        <source>Long format (t_s, vehicle, channel, value)</source>
+        <translation>Dlhý formát (t_s, vehicle, channel, value)</translation>
+    </message>
+    <message>
+        <source>Layout:</source>
+        <translation>Rozloženie:</translation>
+    </message>
+    <message>
+        <source>Export CSV into</source>
+        <translation>Exportovať CSV do</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) written:</source>
+        <translation>
+            <numerusform>%n súbor zapísaný:</numerusform>
+            <numerusform>%n súbory zapísané:</numerusform>
+            <numerusform>%n súborov zapísaných:</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation>Export zlyhal: %1</translation>
+    </message>
+</context>
+<context>
     <name>nsui::RosterEditor</name>
     <message>
         <source>Line %1, field %2.</source>
@@ -1755,6 +2099,49 @@
     </message>
 </context>
 <context>
+    <name>station::GamepadAction</name>
+    <message>
+        <source>Forward / back (x)</source>
+        <translation>Dopredu / dozadu (x)</translation>
+    </message>
+    <message>
+        <source>Left / right (y)</source>
+        <translation>Doľava / doprava (y)</translation>
+    </message>
+    <message>
+        <source>Up / down (z)</source>
+        <translation>Hore / dole (z)</translation>
+    </message>
+    <message>
+        <source>Yaw (counter-clockwise)</source>
+        <translation>Zatáčanie (proti smeru hodinových ručičiek)</translation>
+    </message>
+    <message>
+        <source>Take off</source>
+        <translation>Vzlietnuť</translation>
+    </message>
+    <message>
+        <source>Land</source>
+        <translation>Pristáť</translation>
+    </message>
+    <message>
+        <source>E-stop</source>
+        <translation>E-STOP</translation>
+    </message>
+    <message>
+        <source>Manual mode on / off</source>
+        <translation>Ručné riadenie zap. / vyp.</translation>
+    </message>
+    <message>
+        <source>Next vehicle</source>
+        <translation>Ďalší dron</translation>
+    </message>
+    <message>
+        <source>Previous vehicle</source>
+        <translation>Predchádzajúci dron</translation>
+    </message>
+</context>
+<context>
     <name>station::MappingEditorModel</name>
     <message>
         <source>cancelled</source>
@@ -1807,6 +2194,10 @@
     <message>
         <source>Expo</source>
         <translation>Expo</translation>
+    </message>
+    <message>
+        <source> (inverted)</source>
+        <translation> (invertované)</translation>
     </message>
 </context>
 </TS>
