@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -393,6 +394,81 @@ Roster loadRoster(const std::filesystem::path& path) {
     std::ostringstream text;
     text << in.rdbuf();
     return parseRoster(text.str(), path.string());
+}
+
+}  // namespace station
+
+namespace station {
+namespace {
+
+// Shortest text that reads back as the same float.
+std::string floatText(float v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    std::string s(buf, r.ptr);
+    if (s.find_first_of(".eEn") == std::string::npos) {
+        s += ".0";  // stays a float to a reader that guesses types
+    }
+    return s;
+}
+
+void floats(YAML::Emitter& out, std::initializer_list<float> values) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (float v : values) {
+        out << floatText(v);
+    }
+    out << YAML::EndSeq;
+}
+
+}  // namespace
+
+std::string rosterToYaml(const Roster& roster) {
+    YAML::Emitter out;
+    out << YAML::BeginMap << YAML::Key << "robots" << YAML::Value << YAML::BeginMap;
+    for (const VehicleSpec& v : roster.vehicles) {
+        out << YAML::Key << v.name << YAML::Value << YAML::BeginMap;
+        out << YAML::Key << "enabled" << YAML::Value << v.enabled;
+        out << YAML::Key << "uri" << YAML::Value << v.uri;
+        out << YAML::Key << "mocap_id" << YAML::Value << v.mocapId;
+        out << YAML::Key << "initial_position" << YAML::Value;
+        floats(out, {v.initialPosition_m.x(), v.initialPosition_m.y(), v.initialPosition_m.z()});
+        if (v.hasMarkerCalibration) {
+            out << YAML::Key << "marker_calibration" << YAML::Value;
+            floats(out, {v.q_bm.w(), v.q_bm.x(), v.q_bm.y(), v.q_bm.z()});
+        }
+        if (v.hasMass) {
+            out << YAML::Key << "mass" << YAML::Value << floatText(v.mass_kg);
+        }
+        if (!v.type.empty()) {
+            out << YAML::Key << "type" << YAML::Value << v.type;
+        }
+        out << YAML::EndMap;
+    }
+    out << YAML::EndMap << YAML::EndMap;
+    return std::string(out.c_str()) + "\n";
+}
+
+void saveRoster(const Roster& roster, const std::filesystem::path& path) {
+    validateRoster(roster);
+    const std::string text = rosterToYaml(roster);
+    std::filesystem::path tmp = path;
+    tmp += ".tmp";
+    {
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        f << text;
+        f.flush();
+        if (!f) {
+            std::error_code ec;
+            std::filesystem::remove(tmp, ec);
+            throw RosterError(path.string() + ": cannot write the file", 0, "file");
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        std::filesystem::remove(tmp, ec);
+        throw RosterError(path.string() + ": cannot replace the file: " + ec.message(), 0, "file");
+    }
 }
 
 }  // namespace station

@@ -75,6 +75,15 @@ Roster loadRoster(const std::filesystem::path& path);
 // Throws RosterError (line 0).
 void validateRoster(const Roster& roster);
 
+// The roster as a Crazyswarm2-style crazyflies.yaml (`robots:` map, snake_case keys; every
+// field written out, q_bm as [w, x, y, z] and mass only when set) that parseRoster() reads back
+// equal. Comments and the v1 layout of a loaded file are not preserved.
+std::string rosterToYaml(const Roster& roster);
+// validateRoster() first (throws RosterError), then writes a temporary file beside `path` and
+// renames it over, so a failed save leaves the old file whole. Throws RosterError (line 0,
+// field "file") when the file cannot be written.
+void saveRoster(const Roster& roster, const std::filesystem::path& path);
+
 // Crazyswarm's URI for v1 entries.
 std::string crazyswarmUri(int id, int channel);
 

@@ -209,6 +209,10 @@ public:
     CommandResult startManual(const std::string& name);
     CommandResult stopManual();
     void setSticks(const ns::Sticks& sticks);
+    // Speeds, yaw rate and stick shaping of the manual pilot (not its bounds, which are the
+    // station's); at once and for the next startManual (station_gamepad.cpp).
+    void setManualPilotConfig(const ns::ManualPilot::Config& c);
+    ns::ManualPilot::Config manualPilotConfig() const;
 
     using ParamDone = std::function<void(const radio::ParamResult&)>;
     // `done` runs on the engine's thread.
