@@ -1,8 +1,10 @@
 #include "radio/swarm_scheduler.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
+#include "core/crtp/setpoint_generic.hpp"
 #include "core/crtp/supervisor.hpp"
 #include "radio/emulated_dongle.hpp"
 
@@ -29,6 +31,37 @@ void packInto(std::vector<std::pair<Item, std::size_t>>& items, Encode encode,
             out.emplace_back(AirPacket::fromCrtp(*p), std::move(who));
         }
     }
+}
+
+// Packed setpoints carry yaw 0 and no yaw rate: anything else must stay a unicast.
+constexpr float kPackYawTolerance_rad = 0.5f * 3.14159265f / 180.0f;
+constexpr float kPackYawRateTolerance_rad_s = 0.01f;
+
+std::optional<ns::crtp::PackedSetpoint> packable(const ns::crtp::Packet& p, uint8_t id) {
+    ns::crtp::PackedSetpoint s;
+    s.id = id;
+    if (const auto fs = ns::crtp::decodeFullState(p)) {
+        const auto& q = fs->attitude;
+        const float yaw =
+            std::atan2(2.0f * (q.w * q.z + q.x * q.y), 1.0f - 2.0f * (q.y * q.y + q.z * q.z));
+        if (std::fabs(yaw) > kPackYawTolerance_rad ||
+            std::fabs(fs->rate_rad_s[2]) > kPackYawRateTolerance_rad_s) {
+            return std::nullopt;
+        }
+        s.position_m = fs->position_m;
+        s.velocity_m_s = fs->velocity_m_s;
+    } else if (const auto ps = ns::crtp::decodePositionSetpoint(p)) {
+        if (std::fabs(ps->yaw_deg) > 0.5f) {
+            return std::nullopt;
+        }
+        s.position_m = {ps->x_m, ps->y_m, ps->z_m};
+    } else {
+        return std::nullopt;
+    }
+    if (!ns::crtp::packedSetpointFits(s)) {
+        return std::nullopt;
+    }
+    return s;
 }
 
 }  // namespace
@@ -199,9 +232,19 @@ bool SwarmScheduler::submitSetpoint(VehicleId v, const ns::crtp::Packet& setpoin
         if (veh.setpoint) {
             ++veh.stats.setpointsSuperseded;
         }
-        // Held here, not in the link's queue, so that a request slot for this vehicle really
-        // sends the request instead of the (higher-priority) setpoint.
-        veh.setpoint = setpoint;
+        if (veh.packed) {
+            ++veh.stats.setpointsSuperseded;
+        }
+        veh.packed.reset();
+        veh.setpoint.reset();
+        if (config_.packSetpoints) {
+            veh.packed = packable(setpoint, veh.mocapId);
+        }
+        if (!veh.packed) {
+            // Held here, not in the link's queue, so that a request slot for this vehicle really
+            // sends the request instead of the (higher-priority) setpoint.
+            veh.setpoint = setpoint;
+        }
     }
     wake();
     return true;
@@ -300,6 +343,36 @@ void SwarmScheduler::emergencyStop(VehicleId v) {
     wake();
 }
 
+std::optional<AirPacket> SwarmScheduler::packSetpointsLocked(std::vector<VehicleId>& who,
+                                                             bool full_only) {
+    const std::size_t n = vehicles_.size();
+    std::vector<std::size_t> picked;
+    for (std::size_t k = 0; k < n && picked.size() < ns::crtp::kMaxPackedSetpoints; ++k) {
+        const std::size_t i = (packedCursor_ + k) % n;
+        if (vehicles_[i]->packed) {
+            picked.push_back(i);
+        }
+    }
+    if (picked.empty() || (full_only && picked.size() < ns::crtp::kMaxPackedSetpoints)) {
+        return std::nullopt;
+    }
+    std::array<ns::crtp::PackedSetpoint, ns::crtp::kMaxPackedSetpoints> items{};
+    for (std::size_t k = 0; k < picked.size(); ++k) {
+        items[k] = *vehicles_[picked[k]]->packed;
+    }
+    const auto p = ns::crtp::encodePackedSetpoints(
+        std::span<const ns::crtp::PackedSetpoint>(items.data(), picked.size()));
+    packedCursor_ = (picked.back() + 1) % n;
+    for (std::size_t i : picked) {
+        vehicles_[i]->packed.reset();
+    }
+    if (!p) {
+        return std::nullopt;  // cannot happen for items that passed packable(); dropped
+    }
+    who.insert(who.end(), picked.begin(), picked.end());
+    return AirPacket::fromCrtp(*p);
+}
+
 bool SwarmScheduler::eligibleLocked(const Vehicle& v, Nanos now) const {
     return now >= v.nextAttempt;
 }
@@ -373,6 +446,23 @@ SwarmScheduler::Action SwarmScheduler::decideLocked(Nanos now, Nanos& next_due) 
             return a;
         }
         next_due = std::min(next_due, nextCommandAt_);
+    }
+    {
+        std::vector<VehicleId> who;
+        if (auto air = packSetpointsLocked(who)) {
+            a.kind = Action::Kind::PackedSetpoints;
+            a.first = *air;
+            // Where the dongle pairs equal-size broadcasts a second full packet rides along
+            // (packSetpointsLocked only takes a full second packet).
+            if (a.first.size ==
+                1 + ns::crtp::kMaxPackedSetpoints * ns::crtp::kPackedSetpointItemBytes) {
+                if (auto air2 = packSetpointsLocked(who, true)) {
+                    a.second = *air2;
+                }
+            }
+            a.poseVehicles = std::move(who);
+            return a;
+        }
     }
     auto has_request = [](const Vehicle& v) { return v.link->hasPending(); };
     const bool share_due =
@@ -497,6 +587,15 @@ void SwarmScheduler::performBroadcast(const Action& a) {
         case Action::Kind::Command:
             ++stats_.commandCopies;
             break;
+        case Action::Kind::PackedSetpoints:
+            stats_.packedSetpointPackets += packets;
+            for (VehicleId v : a.poseVehicles) {
+                if (v < vehicles_.size()) {
+                    ++vehicles_[v]->stats.setpointsSent;
+                    ++vehicles_[v]->stats.setpointsPacked;
+                }
+            }
+            break;
         case Action::Kind::Poses:
             stats_.posePacketsSent += packets;
             for (VehicleId v : a.poseVehicles) {
@@ -540,6 +639,9 @@ void SwarmScheduler::performUnicast(const Action& a, Nanos now) {
     } else if (a.slot == Slot::Request) {
         ++v.stats.requestTransfers;
     }
+    if (!r.poll && a.slot != Slot::Setpoint) {
+        v.lastRequest = now;
+    }
     if (r.acked) {
         v.failures = 0;
         v.backoff = Nanos{0};
@@ -551,8 +653,11 @@ void SwarmScheduler::performUnicast(const Action& a, Nanos now) {
                 v.urgent = false;
             }
         }
-        // An ack that carried data suggests more is queued on the vehicle.
-        v.drain = r.downlinkData;
+        // An ack that carried data suggests more is queued on the vehicle when it comes in a
+        // burst or answers a request; a lone periodic log packet does not.
+        v.drain = r.downlinkData &&
+                  (v.lastAckHadData || now - v.lastRequest <= config_.drainAfterRequest);
+        v.lastAckHadData = r.downlinkData;
         return;
     }
     ++v.stats.failedTransfers;

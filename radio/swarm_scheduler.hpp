@@ -1,6 +1,6 @@
 #pragma once
 // One Crazyradio serving every vehicle on its channel, the way Crazyswarm drives a swarm
-// (crtp.md §10), with standard CRTP messages only:
+// (crtp.md §10), with standard CRTP messages unless packSetpoints is set:
 //   * motion-capture poses go out once per mocap frame as packed-pose broadcasts (port 6 ch 1
 //     type 9, two vehicles per packet; vehicles without orientation as packed positions, four per
 //     packet), paired into one USB transfer where the dongle can;
@@ -9,8 +9,9 @@
 //     nothing else to receive;
 //   * high-level / safety broadcasts (takeoff, land, stop, e-stop) are repeated for reliability.
 // Order of service: e-stop broadcasts, unicast e-stops, this frame's poses, broadcast commands
-// (spaced copies), setpoints (round-robin), requests (round-robin, with a guaranteed share),
-// drain polls after an ack brought data, then periodic polls (oldest first).
+// (spaced copies), packed setpoint broadcasts (packSetpoints), setpoints (round-robin), requests
+// (round-robin, with a guaranteed share), drain polls after an ack brought data, then periodic
+// polls (oldest first).
 //
 // Broadcasts use the vehicles' ARC/ARD/power so that switching between broadcast and unicast
 // changes only address and ack mode (a Crazyradio 2.0 in inline mode then needs no control
@@ -36,6 +37,7 @@
 
 #include "core/crtp/hl_commander.hpp"
 #include "core/crtp/localization.hpp"
+#include "core/crtp/packed_setpoint.hpp"
 #include "radio/dongle.hpp"
 #include "radio/link.hpp"
 
@@ -66,6 +68,15 @@ struct SwarmSchedulerConfig {
     std::chrono::nanoseconds dongleRetryInterval{std::chrono::milliseconds(100)};
     // Also broadcast poses of bodies that are not this scheduler's vehicles (peer positions).
     bool forwardAllPoses = false;
+    // Nanoswarm packed setpoints (port 7 ch 2, core/crtp/packed_setpoint.hpp): a submitted
+    // position or full-state setpoint with yaw 0 (±0.5°), no yaw rate and |v| <= 2.54 m/s per axis
+    // goes out in a broadcast with up to two other vehicles' (its acceleration feed-forward is not
+    // carried); anything else stays unicast. Only for vehicles running the nanoswarm firmware.
+    bool packSetpoints = false;
+    // Poll again right after an ack that carried data only while it looks like a burst (the one
+    // before carried data too, or a request went out within this time): a lone periodic log
+    // packet then costs one poll, not two.
+    std::chrono::nanoseconds drainAfterRequest{std::chrono::milliseconds(50)};
 };
 
 struct SwarmVehicleStats {
@@ -73,6 +84,7 @@ struct SwarmVehicleStats {
     LinkStats link;
     uint64_t setpointsSubmitted = 0;
     uint64_t setpointsSent = 0;        // transfers in the setpoint slot that got through
+    uint64_t setpointsPacked = 0;      // ... of which went out in packed broadcasts
     uint64_t setpointsSuperseded = 0;  // replaced by a newer one before going out
     uint64_t requestTransfers = 0;
     uint64_t polls = 0;
@@ -90,6 +102,7 @@ struct SwarmSchedulerStats {
     uint64_t poseFrames = 0;
     uint64_t posePacketsSent = 0;
     uint64_t posePacketsSuperseded = 0;  // a new frame arrived before they went out
+    uint64_t packedSetpointPackets = 0;
     uint64_t commandCopies = 0;
     uint64_t emergencyCopies = 0;
     uint64_t dongleErrors = 0;
@@ -162,9 +175,12 @@ private:
     struct Vehicle {
         std::unique_ptr<Link> link;
         uint8_t mocapId = 0;
-        std::optional<ns::crtp::Packet> setpoint;  // newest, not yet handed to the link
+        std::optional<ns::crtp::Packet> setpoint;        // newest, not yet handed to the link
+        std::optional<ns::crtp::PackedSetpoint> packed;  // newest, for a packed broadcast
         bool urgent = false;
         bool drain = false;
+        bool lastAckHadData = false;
+        Nanos lastRequest{std::numeric_limits<Nanos::rep>::min() / 2};
         unsigned failures = 0;
         Nanos backoff{0};
         Nanos nextAttempt{0};
@@ -180,7 +196,14 @@ private:
         std::vector<VehicleId> vehicles;
     };
     struct Action {
-        enum class Kind : uint8_t { None, Emergency, Poses, Command, Unicast } kind = Kind::None;
+        enum class Kind : uint8_t {
+            None,
+            Emergency,
+            Poses,
+            Command,
+            PackedSetpoints,
+            Unicast
+        } kind = Kind::None;
         VehicleId vehicle = 0;
         Slot slot = Slot::Poll;
         AirPacket first;
@@ -195,6 +218,8 @@ private:
     void performUnicast(const Action& a, Nanos now);
     void performBroadcast(const Action& a);
     void dongleGone();
+    std::optional<AirPacket> packSetpointsLocked(std::vector<VehicleId>& who,
+                                                 bool full_only = false);
     bool queueBroadcastLocked(std::deque<BroadcastCopy>& q, const ns::crtp::Packet& p,
                               unsigned repeats);
     void wake();
@@ -211,6 +236,7 @@ private:
     std::deque<PosePacket> poses_;
     uint64_t frameCounter_ = 0;
     std::size_t setpointCursor_ = 0;
+    std::size_t packedCursor_ = 0;
     std::size_t requestCursor_ = 0;
     std::size_t drainCursor_ = 0;
     unsigned setpointRun_ = 0;

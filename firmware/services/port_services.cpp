@@ -5,6 +5,7 @@
 #include "core/crtp/hl_commander.hpp"
 #include "core/crtp/link.hpp"
 #include "core/crtp/localization.hpp"
+#include "core/crtp/packed_setpoint.hpp"
 #include "core/crtp/platform.hpp"
 #include "core/crtp/setpoint.hpp"
 #include "core/crtp/setpoint_generic.hpp"
@@ -208,6 +209,29 @@ void CommanderService::handleRpyt(const crtp::Packet& in) {
     commander_.attitude(c, now_ms_);
 }
 
+// Nanoswarm packed setpoints (broadcast): only our own item counts; a packet for others is still
+// a valid packet, not a rejection.
+void CommanderService::handlePacked(const crtp::Packet& in) {
+    const auto m = crtp::decodePackedSetpoints(in);
+    if (!m) {
+        reject();
+        return;
+    }
+    accepted();
+    for (std::uint8_t i = 0; i < m->count; ++i) {
+        const crtp::PackedSetpoint& it = m->items[i];
+        if (it.id != id_) {
+            continue;
+        }
+        Setpoint sp;
+        sp.position_m = Vec3(it.position_m[0], it.position_m[1], it.position_m[2]);
+        sp.velocity_m_s = Vec3(it.velocity_m_s[0], it.velocity_m_s[1], it.velocity_m_s[2]);
+        sp.yaw_rad = 0.0f;
+        commander_.position(sp, now_ms_);
+        return;
+    }
+}
+
 void CommanderService::handleGeneric(const crtp::Packet& in) {
     using crtp::GenericType;
     if (in.channel() == static_cast<std::uint8_t>(crtp::GenericChannel::Meta)) {
@@ -217,6 +241,10 @@ void CommanderService::handleGeneric(const crtp::Packet& in) {
         } else {
             reject();
         }
+        return;
+    }
+    if (in.channel() == crtp::kPackedSetpointChannel) {
+        handlePacked(in);
         return;
     }
     if (in.channel() != static_cast<std::uint8_t>(crtp::GenericChannel::Setpoint)) {

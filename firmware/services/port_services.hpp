@@ -56,7 +56,9 @@ private:
 // §3: legacy RPYT (port 3) and generic setpoints + meta commands (port 7).
 class CommanderService final : public CrtpService {
 public:
-    CommanderService(Outbox& out, Commander& commander) : CrtpService(out), commander_(commander) {}
+    // `own_id`: this vehicle's item id in packed setpoints (low radio address byte).
+    CommanderService(Outbox& out, Commander& commander, std::uint8_t own_id = 0)
+        : CrtpService(out), commander_(commander), id_(own_id) {}
     crtp::Port port() const override { return crtp::Port::SetpointGeneric; }
     void handle(const crtp::Packet& in) override;
     void setNow(std::uint32_t now_ms) { now_ms_ = now_ms; }
@@ -64,7 +66,9 @@ public:
 private:
     void handleRpyt(const crtp::Packet& in);
     void handleGeneric(const crtp::Packet& in);
+    void handlePacked(const crtp::Packet& in);
     Commander& commander_;
+    std::uint8_t id_;
     std::uint32_t now_ms_ = 0;
 };
 

@@ -7,9 +7,11 @@
 //   bench_swarm_link [--seconds S] [--max N]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,7 @@ struct Model {
     const char* name;
     radio::DongleModel model;
     bool inlineMode;
+    bool packSetpoints;  // nanoswarm packed setpoint broadcasts (SwarmSchedulerConfig)
 };
 
 struct Outcome {
@@ -39,16 +42,27 @@ struct Outcome {
     double usbShare = 0, airShare = 0;  // of the measured wall of virtual time
     double controlPerS = 0, bulkPerS = 0;
     double broadcastUsbPerS = 0, unicastPerS = 0, pollsPerS = 0;
-    std::string limit;  // which target failed first
+    std::string limit;      // which target failed first
+    bool contentOk = true;  // every vehicle's setpoints and poses carried its own values
 };
 
 Outcome measure(const Model& m, int n, std::chrono::milliseconds seconds) {
     radio::EmulatedDongleConfig dc;
     dc.model = m.model;
     dc.inlineSettings = m.inlineMode;
-    SwarmRig rig(n, dc);
-    for (auto& v : rig.vehicles) {
-        v->telemetryPeriod = std::chrono::milliseconds(static_cast<int>(1000 / kTelemetryHz));
+    radio::SwarmSchedulerConfig sc;
+    sc.packSetpoints = m.packSetpoints;
+    SwarmRig rig(n, dc, sc);
+    // Telemetry is counted where it arrives: log data packets handed to each vehicle's link.
+    auto telemetry = std::make_shared<std::vector<std::size_t>>(rig.vehicles.size(), 0);
+    for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
+        rig.vehicles[i]->telemetryPeriod =
+            std::chrono::milliseconds(static_cast<int>(1000 / kTelemetryHz));
+        rig.scheduler->link(i).setReceiveHandler([telemetry, i](const ns::crtp::Packet& p) {
+            if (p.is(ns::crtp::Port::Log, 2)) {
+                ++(*telemetry)[i];
+            }
+        });
     }
     rig.run(500ms, rig.standardLoad());  // connect, settle
     std::vector<std::size_t> sp0, pose0, tel0;
@@ -56,7 +70,7 @@ Outcome measure(const Model& m, int n, std::chrono::milliseconds seconds) {
     for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
         sp0.push_back(rig.vehicles[i]->setpointCount());
         pose0.push_back(rig.vehicles[i]->poseCount());
-        tel0.push_back(rig.scheduler->link(i).stats().packetsReceived);
+        tel0.push_back((*telemetry)[i]);
         polls0 += rig.scheduler->vehicleStats(i).polls;
     }
     const auto d0 = rig.dongle->stats();
@@ -74,8 +88,19 @@ Outcome measure(const Model& m, int n, std::chrono::milliseconds seconds) {
         o.minPoseHz = std::min(o.minPoseHz, (rig.vehicles[i]->poseCount() - pose0[i]) / dt);
         o.minSetpointHz =
             std::min(o.minSetpointHz, (rig.vehicles[i]->setpointCount() - sp0[i]) / dt);
-        o.minTelemetryHz = std::min(
-            o.minTelemetryHz, (rig.scheduler->link(i).stats().packetsReceived - tel0[i]) / dt);
+        o.minTelemetryHz = std::min(o.minTelemetryHz, ((*telemetry)[i] - tel0[i]) / dt);
+        // What arrived must be this vehicle's own setpoint and pose (rig: x = 0.1 m × index).
+        std::lock_guard lock(rig.vehicles[i]->mutex());
+        const float want_x = 0.1f * static_cast<float>(i);
+        if (!rig.vehicles[i]->poses.empty() &&
+            std::fabs(rig.vehicles[i]->poses.back().pose.x_m - want_x) > 0.002f) {
+            o.contentOk = false;
+        }
+        if (m.packSetpoints &&
+            (rig.vehicles[i]->packedSetpoints.empty() ||
+             std::fabs(rig.vehicles[i]->packedSetpoints.back().position_m[0] - want_x) > 0.002f)) {
+            o.contentOk = false;
+        }
     }
     o.usbShare = std::chrono::duration<double>(d1.usbTime - d0.usbTime).count() / dt;
     o.airShare = std::chrono::duration<double>(d1.airTime - d0.airTime).count() / dt;
@@ -91,8 +116,12 @@ Outcome measure(const Model& m, int n, std::chrono::milliseconds seconds) {
     const bool pose_ok = o.minPoseHz >= kCriterion * kPoseHz;
     const bool sp_ok = o.minSetpointHz >= kCriterion * kSetpointHz;
     const bool tel_ok = o.minTelemetryHz >= kCriterion * kTelemetryHz;
-    o.pass = pose_ok && sp_ok && tel_ok;
-    o.limit = !pose_ok ? "poses" : !sp_ok ? "setpoints" : !tel_ok ? "telemetry" : "";
+    o.pass = pose_ok && sp_ok && tel_ok && o.contentOk;
+    o.limit = !pose_ok       ? "poses"
+              : !sp_ok       ? "setpoints"
+              : !tel_ok      ? "telemetry"
+              : !o.contentOk ? "content"
+                             : "";
     return o;
 }
 
@@ -131,34 +160,47 @@ double us(std::chrono::nanoseconds t) {
     return std::chrono::duration<double, std::micro>(t).count();
 }
 
-// Modelled cost per vehicle and second of the three streams (the schedule's floor).
-// Returns ms of dongle time per vehicle-second (telemetry rides in the setpoints' acks).
+// Modelled cost per vehicle and second of the three streams (the schedule's floor), in ms of
+// dongle time per vehicle-second. Unicast setpoints bring the telemetry back in their acks; packed
+// (broadcast) setpoints cannot, so then each 10 Hz log packet costs one poll.
 double printBudget(const Result& r) {
     using namespace radio::airtime;
     const auto rate = radio::DataRate::k2M;
+    const Nanos ard = ardWait(radio::ardForAckBytes(32), rate);
     const double usb_uni = us(r.usb.bulkOut + r.usb.bulkIn);
     const double usb_bc = r.model.inlineMode ? usb_uni : us(r.usb.bulkOut);
     const double pose_air = us(noAckTransmission(rate, 24));  // header + [9] + 2 × 11
-    const double sp_air =
-        us(ackedExchange(rate, 18, 1, 0, ardWait(radio::ardForAckBytes(32), rate)));
-    // PA: two pose packets share one USB transfer (double broadcast); inline mode cannot.
+    // PA: two equal broadcasts share one USB transfer (double broadcast); inline mode cannot.
     const double pose_per_vehicle =
         r.model.inlineMode ? (usb_bc + pose_air) / 2 : (usb_bc + 2 * pose_air) / 4;
-    const double sp_per_vehicle =
-        usb_uni + sp_air + (r.model.inlineMode ? 0.0 : us(r.usb.controlTransfer));
+    double sp_per_vehicle = 0, tel_per_vehicle = 0;
+    if (r.model.packSetpoints) {
+        const double packed_air = us(noAckTransmission(rate, 31));  // header + 3 × 10
+        sp_per_vehicle =
+            r.model.inlineMode ? (usb_bc + packed_air) / 3 : (usb_bc + 2 * packed_air) / 6;
+        // A poll (null packet up) whose ack carries one log packet (header + id + 3 + 24 bytes).
+        tel_per_vehicle = usb_uni + us(ackedExchange(rate, 1, 29, 0, ard)) +
+                          (r.model.inlineMode ? 0.0 : us(r.usb.controlTransfer));
+    } else {
+        sp_per_vehicle = usb_uni + us(ackedExchange(rate, 18, 1, 0, ard)) +
+                         (r.model.inlineMode ? 0.0 : us(r.usb.controlTransfer));
+    }
     std::printf(
         "  budget per vehicle: poses %.0f us x %.0f/s = %.1f ms/s, setpoints %.0f us x %.0f/s = "
-        "%.1f ms/s%s\n",
+        "%.1f ms/s, telemetry polls %.0f us x %.0f/s = %.1f ms/s%s\n",
         pose_per_vehicle, kPoseHz, pose_per_vehicle * kPoseHz / 1000, sp_per_vehicle, kSetpointHz,
-        sp_per_vehicle * kSetpointHz / 1000,
-        r.model.inlineMode ? "" : " (incl. one SET_RADIO_ADDRESS per setpoint)");
+        sp_per_vehicle * kSetpointHz / 1000, tel_per_vehicle, kTelemetryHz,
+        tel_per_vehicle * kTelemetryHz / 1000,
+        r.model.inlineMode ? "" : " (incl. one SET_RADIO_ADDRESS per unicast)");
     if (!r.model.inlineMode) {
         std::printf(
             "  plus per 10 ms mocap frame: switch to broadcast and back (address + ack mode) = "
             "%.1f ms/s\n",
             3 * us(r.usb.controlTransfer) * kPoseHz / 1000);
     }
-    return (pose_per_vehicle * kPoseHz + sp_per_vehicle * kSetpointHz) / 1000;
+    return (pose_per_vehicle * kPoseHz + sp_per_vehicle * kSetpointHz +
+            tel_per_vehicle * kTelemetryHz) /
+           1000;
 }
 
 }  // namespace
@@ -174,9 +216,12 @@ int main(int argc, char** argv) {
         }
     }
     const std::vector<Model> models = {
-        {"Crazyradio PA", radio::DongleModel::CrazyradioPA, false},
-        {"Crazyradio 2.0 (PA-compatible mode)", radio::DongleModel::Crazyradio2, false},
-        {"Crazyradio 2.0 (inline mode)", radio::DongleModel::Crazyradio2, true},
+        {"Crazyradio PA", radio::DongleModel::CrazyradioPA, false, false},
+        {"Crazyradio 2.0 (PA-compatible mode)", radio::DongleModel::Crazyradio2, false, false},
+        {"Crazyradio 2.0 (inline mode)", radio::DongleModel::Crazyradio2, true, false},
+        {"Crazyradio PA, packed setpoints", radio::DongleModel::CrazyradioPA, false, true},
+        {"Crazyradio 2.0 (inline mode), packed setpoints", radio::DongleModel::Crazyradio2, true,
+         true},
     };
     std::vector<Result> results;
     std::vector<double> budgets;
@@ -199,20 +244,17 @@ int main(int argc, char** argv) {
                         r.firstFail.minSetpointHz, r.firstFail.minTelemetryHz);
         }
     }
-    {
-        const std::size_t i =
-            static_cast<std::size_t>(std::max_element(results.begin(), results.end(),
-                                                      [](const auto& x, const auto& y) {
-                                                          return x.best.vehicles < y.best.vehicles;
-                                                      }) -
-                                     results.begin());
+    for (std::size_t i = 0; i < results.size(); ++i) {
         std::printf(
-            "why not 20: with the %s every vehicle needs at least %.1f ms of dongle time per "
-            "second (poses + setpoints above), so one dongle fits %.1f at most; 20 need <= 50 ms. "
-            "The floor is the USB round trip of every transfer (inline mode answers even no-ack "
-            "broadcasts, and cannot pair them) and two PLL settles per acked exchange; without "
-            "inline mode it is one control transfer per address switch.\n",
+            "floor with the %s: %.1f ms of dongle time per vehicle-second -> at most %.1f "
+            "vehicles (20 need <= 50 ms)\n",
             results[i].model.name, budgets[i], 1000.0 / budgets[i]);
+    }
+    int standard_best = 0;
+    for (const Result& r : results) {
+        if (!r.model.packSetpoints) {
+            standard_best = std::max(standard_best, r.best.vehicles);
+        }
     }
     const auto best = std::max_element(
         results.begin(), results.end(),
@@ -220,6 +262,8 @@ int main(int argc, char** argv) {
 
     std::string json = "{\"vehicles_per_dongle\": " + std::to_string(best->best.vehicles);
     json += ", \"dongle_model\": \"" + std::string(best->model.name) + "\"";
+    json += ", \"packed_setpoints\": " + std::string(best->model.packSetpoints ? "true" : "false");
+    json += ", \"vehicles_per_dongle_standard_crtp\": " + std::to_string(standard_best);
     json += ", \"data_rate\": \"2M\", \"channel\": 80";
     char buf[512];
     std::snprintf(buf, sizeof buf,
@@ -234,12 +278,14 @@ int main(int argc, char** argv) {
         std::snprintf(
             buf, sizeof buf,
             "%s{\"model\": \"%s\", \"inline_mode\": %s, \"double_broadcast\": %s, "
+            "\"packed_setpoints\": %s, \"floor_ms_per_vehicle_s\": %.1f, "
             "\"usb_control_us\": %.0f, \"usb_bulk_out_us\": %.0f, \"usb_bulk_in_us\": %.0f, "
             "\"vehicles\": %d, \"usb_busy\": %.3f, \"air_busy\": %.3f, "
             "\"busy_ms_per_vehicle_s\": %.1f, \"limit_at_next\": \"%s\"}",
             i == 0 ? "" : ", ", r.model.name, r.model.inlineMode ? "true" : "false",
-            r.model.inlineMode ? "false" : "true", us(r.usb.controlTransfer), us(r.usb.bulkOut),
-            us(r.usb.bulkIn), r.best.vehicles, r.best.usbShare, r.best.airShare,
+            r.model.inlineMode ? "false" : "true", r.model.packSetpoints ? "true" : "false",
+            budgets[i], us(r.usb.controlTransfer), us(r.usb.bulkOut), us(r.usb.bulkIn),
+            r.best.vehicles, r.best.usbShare, r.best.airShare,
             r.best.vehicles > 0 ? 1000.0 * (r.best.usbShare + r.best.airShare) / r.best.vehicles
                                 : 0.0,
             r.firstFail.limit.c_str());
@@ -247,7 +293,8 @@ int main(int argc, char** argv) {
     }
     json +=
         "], \"air_model\": \"nRF24 ESB 2M: 73 overhead bits + payload, 130 us PLL settle per "
-        "radio turn, ARD per Crazyradio table\"}";
+        "radio turn, ARD per Crazyradio table\", \"measured_at\": \"poses and setpoints "
+        "decoded by each vehicle (own id, own values), telemetry = log packets at each link\"}";
     std::printf("%s\n", json.c_str());
     return 0;
 }

@@ -12,6 +12,7 @@
 #include "core/crtp/hl_commander.hpp"
 #include "core/crtp/localization.hpp"
 #include "core/crtp/log.hpp"
+#include "core/crtp/packed_setpoint.hpp"
 #include "core/crtp/setpoint_generic.hpp"
 #include "core/crtp/supervisor.hpp"
 #include "fake_vehicle.hpp"
@@ -55,7 +56,8 @@ public:
     std::mutex& mutex() const { return m_; }
     std::vector<Nanos> setpointTimes;
     std::vector<ns::crtp::Packet> setpoints;
-    std::vector<Pose> poses;  // own id only
+    std::vector<ns::crtp::PackedSetpoint> packedSetpoints;  // own items of packed broadcasts
+    std::vector<Pose> poses;                                // own id only
     std::vector<Nanos> estopTimes;
     int estopBroadcastSupervisor = 0;
     int estopBroadcastLegacy = 0;
@@ -118,6 +120,19 @@ private:
     void onUplink(const ns::crtp::Packet& p, const radio::AirInfo& info) {
         std::lock_guard lock(m_);
         using ns::crtp::Port;
+        if (p.port() == Port::SetpointGeneric && info.broadcastPipe) {
+            // Packed setpoints: only our own item counts, as on the vehicle.
+            if (const auto m = ns::crtp::decodePackedSetpoints(p)) {
+                for (std::size_t i = 0; i < m->count; ++i) {
+                    if (m->items[i].id == mocapId()) {
+                        setpointTimes.push_back(info.time);
+                        setpoints.push_back(p);
+                        packedSetpoints.push_back(m->items[i]);
+                    }
+                }
+            }
+            return;
+        }
         if (p.port() == Port::SetpointGeneric || p.port() == Port::Setpoint) {
             if (!info.broadcastPipe) {
                 setpointTimes.push_back(info.time);

@@ -1,0 +1,87 @@
+// SwarmScheduler with packSetpoints: setpoints that fit go out three per broadcast and reach
+// exactly their vehicle with their own values; ones that do not fit (yaw, speed, other types)
+// stay unicast; telemetry still comes back through polls.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/crtp/setpoint_generic.hpp"
+#include "radio/swarm_scheduler.hpp"
+#include "swarm_rig.hpp"
+
+using namespace radio;
+using namespace std::chrono_literals;
+using fake::SwarmRig;
+
+namespace {
+
+SwarmSchedulerConfig packed() {
+    SwarmSchedulerConfig c;
+    c.packSetpoints = true;
+    return c;
+}
+
+}  // namespace
+
+TEST(SwarmPackedSetpoints, ThreePerBroadcastEachVehicleGetsItsOwn) {
+    SwarmRig rig(7, SwarmRig::crazyradio2(), packed());
+    for (auto& v : rig.vehicles) {
+        v->telemetryPeriod = 100ms;
+    }
+    rig.run(300ms, rig.standardLoad());
+    const auto s0 = rig.scheduler->stats();
+    const auto t0 = rig.now();
+    std::vector<std::size_t> sp0;
+    for (auto& v : rig.vehicles) {
+        sp0.push_back(v->setpointCount());
+    }
+    rig.run(1000ms, rig.standardLoad());
+    const double seconds = std::chrono::duration<double>(rig.now() - t0).count();
+    const auto s1 = rig.scheduler->stats();
+    // 7 vehicles at 50 Hz: 3 + 3 + 1 per 20 ms = 150 packets/s.
+    const double packets = (s1.packedSetpointPackets - s0.packedSetpointPackets) / seconds;
+    EXPECT_NEAR(packets, 150.0, 8.0);
+    for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
+        auto& v = *rig.vehicles[i];
+        const double rate = (v.setpointCount() - sp0[i]) / seconds;
+        EXPECT_GE(rate, 0.97 * 50) << i;
+        EXPECT_LE(rate, 1.03 * 50) << i;
+        std::lock_guard lock(v.mutex());
+        ASSERT_FALSE(v.packedSetpoints.empty());
+        EXPECT_NEAR(v.packedSetpoints.back().position_m[0], 0.1f * static_cast<float>(i), 0.001f);
+        EXPECT_NEAR(v.packedSetpoints.back().position_m[2], 1.0f, 0.001f);
+        const auto st = rig.scheduler->vehicleStats(i);
+        EXPECT_EQ(st.setpointsPacked, st.setpointsSent);
+        EXPECT_EQ(rig.scheduler->state(i), LinkState::Connected);
+        // Telemetry (10 Hz) still drains through polls.
+        EXPECT_GE(rig.scheduler->link(i).stats().packetsReceived, 9u) << i;
+    }
+}
+
+TEST(SwarmPackedSetpoints, SetpointsThatDoNotFitStayUnicast) {
+    SwarmRig rig(2, SwarmRig::crazyradio2(), packed());
+    rig.run(200ms);
+    // Yawed position setpoint, a fast full state and a velocity setpoint: none can be packed.
+    rig.scheduler->submitSetpoint(0, ns::crtp::encodePositionSetpoint({0.0f, 0.0f, 1.0f, 30.0f}));
+    rig.run(5ms);
+    ns::crtp::FullState fast;
+    fast.velocity_m_s = {3.0f, 0.0f, 0.0f};
+    rig.scheduler->submitSetpoint(1, *ns::crtp::encodeFullState(fast));
+    rig.run(5ms);
+    rig.scheduler->submitSetpoint(0, ns::crtp::encodeVelocityWorld({0.1f, 0.0f, 0.0f, 0.0f}));
+    rig.run(5ms);
+    // A slow full state with yaw 0 is packed.
+    ns::crtp::FullState slow;
+    slow.position_m = {0.5f, 0.0f, 1.0f};
+    slow.velocity_m_s = {0.4f, 0.0f, 0.0f};
+    rig.scheduler->submitSetpoint(1, *ns::crtp::encodeFullState(slow));
+    rig.run(5ms);
+    EXPECT_EQ(rig.scheduler->vehicleStats(0).setpointsPacked, 0u);
+    EXPECT_EQ(rig.scheduler->vehicleStats(0).setpointsSent, 2u);
+    EXPECT_EQ(rig.scheduler->vehicleStats(1).setpointsPacked, 1u);
+    EXPECT_EQ(rig.scheduler->vehicleStats(1).setpointsSent, 2u);
+    std::lock_guard lock(rig.vehicles[1]->mutex());
+    ASSERT_EQ(rig.vehicles[1]->packedSetpoints.size(), 1u);
+    EXPECT_NEAR(rig.vehicles[1]->packedSetpoints[0].velocity_m_s[0], 0.4f, 0.011f);
+    EXPECT_EQ(rig.vehicles[1]->setpoints.size(), 2u);  // the unicast one and the packed one
+}
