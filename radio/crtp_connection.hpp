@@ -34,8 +34,9 @@ struct LinkStats {
     uint64_t polls = 0;            // null packets sent to fetch downlink data
     uint64_t packetsReceived = 0;  // CRTP packets delivered to the client
     uint64_t emptyAcks = 0;
-    uint64_t duplicatesDropped = 0;  // downlink duplicates removed by Safelink
-    uint64_t queueRejected = 0;      // send() refused: queue full
+    uint64_t duplicatesDropped = 0;      // downlink duplicates removed by Safelink
+    uint64_t queueRejected = 0;          // send() refused: queue full
+    uint64_t staleSetpointsDropped = 0;  // setpoints not sent after a reconnect (too old)
     unsigned consecutiveFailures = 0;
 
     // Over the last `window` transfers (LinkConfig::statsWindow).

@@ -159,6 +159,32 @@ AirPacket Link::stamp(const Outgoing& o) const {
     return a;
 }
 
+namespace {
+
+// Streams of setpoints: legacy RPYT, generic setpoints and packed setpoints. Meta commands (port 7
+// ch 1, notify-setpoint-stop) are one-shot requests and must survive.
+bool isSetpoint(const ns::crtp::Packet& p) {
+    return p.port() == ns::crtp::Port::Setpoint ||
+           (p.port() == ns::crtp::Port::SetpointGeneric && p.channel() != 1);
+}
+
+}  // namespace
+
+void Link::dropStaleSetpointsLocked(std::chrono::nanoseconds now) {
+    uint64_t dropped = 0;
+    for (auto& q : queues_) {
+        const auto n = q.size();
+        std::erase_if(q, [&](const Outgoing& o) {
+            return isSetpoint(o.packet) && now - o.queuedAt >= config_.setpointMaxAge;
+        });
+        dropped += n - q.size();
+    }
+    if (dropped > 0) {
+        std::lock_guard lock(stateMutex_);
+        stats_.staleSetpointsDropped += dropped;
+    }
+}
+
 Link::TransferReport Link::transferOnce(bool poll_if_idle) {
     TransferReport report;
     if (needHandshake_) {
@@ -189,6 +215,7 @@ Link::TransferReport Link::transferOnce(bool poll_if_idle) {
                 }
                 inFlight_.reset();
             }
+            dropStaleSetpointsLocked(dongle_.now());
         }
         noteAck(safelinkActive() ? "connected (safelink)" : "connected (no safelink)");
         return report;
@@ -198,8 +225,13 @@ Link::TransferReport Link::transferOnce(bool poll_if_idle) {
     bool from_flight = false;
     AirPacket air;
     const auto now = dongle_.now();
+    const bool lost = state() == LinkState::Lost;
     {
         std::lock_guard lock(queueMutex_);
+        if (lost) {
+            // Probing a lost vehicle (without Safelink there is no handshake to do it at).
+            dropStaleSetpointsLocked(now);
+        }
         if (inFlight_) {
             o = *inFlight_;
             from_flight = true;

@@ -31,6 +31,10 @@ struct LinkConfig {
     std::size_t queueCapacity = 64;  // per priority
     std::size_t receiveCapacity = 256;
     std::size_t statsWindow = 100;
+    // After a reconnect, setpoints (ports 3 and 7 except meta commands) queued or in flight for
+    // longer than this are dropped instead of sent: flying an old setpoint is worse than none.
+    // Requests (param, log, ...) always survive. 0 = drop every pending setpoint.
+    std::chrono::nanoseconds setpointMaxAge{std::chrono::milliseconds(100)};
     std::string uri;  // for reports
 
     // Channel/rate/address and flags of a radio:// URI.
@@ -92,6 +96,7 @@ private:
     };
 
     bool handshakeSafelink();
+    void dropStaleSetpointsLocked(std::chrono::nanoseconds now);
     std::optional<Outgoing> takeNextLocked();
     AirPacket stamp(const Outgoing& o) const;
     void recordTransfer(const SendResult& r, unsigned arc);
