@@ -14,7 +14,9 @@ std::uint32_t bitsOf(const crtp::ParamValue& v) {
 }
 
 constexpr std::size_t kPushReserve = 16;  // outbox slots left for replies and log data
-constexpr std::uint32_t kScanPeriod_ms = 10;
+// Parameters compared with their shadow per tick: the whole table of ~200 in ~13 ms, at a cost
+// per tick that does not grow with the table (docs/cf2.md).
+constexpr std::size_t kScanPerTick = 16;
 
 }  // namespace
 
@@ -27,12 +29,16 @@ void ParamService::resync() {
         shadow_[i] = bitsOf(table_.read(static_cast<std::uint16_t>(i)));
         pending_[i] = false;
     }
+    pending_count_ = 0;
 }
 
 void ParamService::remember(std::uint16_t id) {
     if (id < kMaxParams) {
         shadow_[id] = bitsOf(table_.read(id));
-        pending_[id] = false;
+        if (pending_[id]) {
+            pending_[id] = false;
+            --pending_count_;
+        }
     }
 }
 
@@ -196,17 +202,28 @@ void ParamService::handleMisc(const crtp::Packet& in) {
     reject();
 }
 
-void ParamService::tick(std::uint32_t now_ms) {
-    if (now_ms % kScanPeriod_ms == 0) {
-        for (std::size_t i = 0; i < table_.count() && i < kMaxParams; ++i) {
-            const std::uint32_t bits = bitsOf(table_.read(static_cast<std::uint16_t>(i)));
-            if (bits != shadow_[i]) {
-                shadow_[i] = bits;
+void ParamService::tick(std::uint32_t) {
+    const std::size_t n = table_.count() < kMaxParams ? table_.count() : kMaxParams;
+    if (n == 0) {
+        return;
+    }
+    // A slice of the table per tick; the firmware changes parameters by plain stores, so the
+    // shadow comparison is what notices them.
+    for (std::size_t k = 0; k < kScanPerTick && k < n; ++k) {
+        if (scan_next_ >= n) {
+            scan_next_ = 0;
+        }
+        const std::size_t i = scan_next_++;
+        const std::uint32_t bits = bitsOf(table_.read(static_cast<std::uint16_t>(i)));
+        if (bits != shadow_[i]) {
+            shadow_[i] = bits;
+            if (!pending_[i]) {
                 pending_[i] = true;
+                ++pending_count_;
             }
         }
     }
-    for (std::size_t i = 0; i < table_.count() && i < kMaxParams; ++i) {
+    for (std::size_t i = 0; i < n && pending_count_ > 0; ++i) {
         if (!pending_[i]) {
             continue;
         }
@@ -219,6 +236,7 @@ void ParamService::tick(std::uint32_t now_ms) {
             ++updates_sent_;
         }
         pending_[i] = false;
+        --pending_count_;
     }
 }
 

@@ -40,6 +40,8 @@ private:
     ParamTable& table_;
     std::array<std::uint32_t, kMaxParams> shadow_{};
     std::array<bool, kMaxParams> pending_{};
+    std::size_t pending_count_ = 0;  // the push loop runs only when something is pending
+    std::size_t scan_next_ = 0;      // next parameter the sliced scan compares
     std::uint32_t updates_sent_ = 0;
 };
 

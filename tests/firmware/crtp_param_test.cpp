@@ -331,3 +331,34 @@ TEST(CrtpParam, DefaultValueAndExtendedType) {
 
 }  // namespace
 }  // namespace ns::fw
+
+namespace ns::fw {
+namespace {
+
+// The push scan compares a slice of the table per tick: a change anywhere in the table, first or
+// last entry, is pushed within one pass (table size / 16 ticks), and each change exactly once.
+TEST(CrtpParam, ChangesAnywhereInTheTableArePushedWithinOneSlicedPass) {
+    test::RouterFixture f;
+    f.tick(20);
+    f.take(crtp::Port::Param);
+    ParamTable& table = f.router.paramTable();
+    const std::size_t pass_ticks = (table.count() + 15) / 16;
+    // Service params are plain fields the firmware stores into: `hlCommander.groupmask`.
+    const int mask_id = table.find("hlCommander", "groupmask");
+    ASSERT_GE(mask_id, 0);
+    for (std::uint8_t value : {std::uint8_t{3}, std::uint8_t{9}}) {
+        f.router.serviceParams().hl_groupmask = value;
+        f.tick(static_cast<int>(pass_ticks) + 1);
+        const auto pushes = f.take(crtp::Port::Param, 3);
+        ASSERT_EQ(pushes.size(), 1u) << "value " << int(value);
+        const auto u = crtp::decodeParamValueUpdated(pushes.front());
+        ASSERT_TRUE(u);
+        EXPECT_EQ(u->id, mask_id);
+        EXPECT_EQ(u->value.bytes[0], value);
+    }
+    f.tick(static_cast<int>(pass_ticks) * 3);
+    EXPECT_TRUE(f.take(crtp::Port::Param, 3).empty());
+}
+
+}  // namespace
+}  // namespace ns::fw
