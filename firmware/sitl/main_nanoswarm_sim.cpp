@@ -2,6 +2,7 @@
 //
 //   nanoswarm-sim scenario NAME [--seed N] [--controller nanoswarm|paper|euler-pid|plugin:PATH.so]
 //                               [--controller-config "k=v ..."] [--set key=value]... [--csv FILE]
+//                               [--record FILE.nslog]
 //   nanoswarm-sim suite [--seeds N] [--set key=value]...
 //   nanoswarm-sim compare --controllers A,B,... [--seeds N] [--controller-config "k=v ..."]
 //                         [--set key=value]...
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,6 +24,9 @@
 #include "firmware/sitl/scenario.hpp"
 #include "firmware/sitl/scenario_suite.hpp"
 #include "firmware/sitl/serve_engine.hpp"
+#ifdef NANOSWARM_HAVE_RECORDER
+#include "firmware/sitl/main_scenario_record.hpp"
+#endif
 
 namespace {
 
@@ -32,7 +37,7 @@ struct UsageError : std::invalid_argument {
 const char* kUsage =
     "usage: nanoswarm-sim scenario NAME [--seed N] "
     "[--controller nanoswarm|paper|euler-pid|plugin:PATH.so] [--controller-config \"k=v ...\"] "
-    "[--set key=value]... [--csv FILE]\n"
+    "[--set key=value]... [--csv FILE] [--record FILE.nslog]\n"
     "       nanoswarm-sim suite [--seeds N] [--set key=value]...\n"
     "       nanoswarm-sim compare --controllers A,B,... [--seeds N] "
     "[--controller-config \"k=v ...\"] [--set key=value]...\n"
@@ -87,6 +92,7 @@ int run(const std::vector<std::string>& args) {
             throw UsageError("unknown scenario '" + o.name + "'");
         }
         bool has_config = false;
+        std::string record_path;
         for (std::size_t i = 2; i < args.size(); ++i) {
             const std::string& a = args[i];
             if (a == "--seed") {
@@ -103,6 +109,8 @@ int run(const std::vector<std::string>& args) {
                 o.assignments.push_back(needValue(args, i));
             } else if (a == "--csv") {
                 o.csv_path = needValue(args, i);
+            } else if (a == "--record") {
+                record_path = needValue(args, i);
             } else {
                 throw UsageError("unknown option '" + a + "'");
             }
@@ -110,7 +118,24 @@ int run(const std::vector<std::string>& args) {
         if (has_config && o.plugin_path.empty()) {
             throw UsageError("--controller-config needs --controller plugin:PATH.so");
         }
+#ifdef NANOSWARM_HAVE_RECORDER
+        // The flight log (docs/log-format.md): the program links the recorder, ns_sitl does not.
+        std::unique_ptr<ns::sitl::ScenarioRecorder> recorder;
+        if (!record_path.empty()) {
+            recorder = std::make_unique<ns::sitl::ScenarioRecorder>(record_path, o);
+            o.observer = [&recorder](const ns::sitl::Harness& h) { recorder->onTick(h); };
+        }
+#else
+        if (!record_path.empty()) {
+            throw UsageError("--record: this nanoswarm-sim was built without the recorder");
+        }
+#endif
         const ns::sitl::ScenarioResult r = ns::sitl::runScenario(o);
+#ifdef NANOSWARM_HAVE_RECORDER
+        if (recorder) {
+            recorder->finish(r);
+        }
+#endif
         std::cout << r.json << std::endl;
         if (!r.metrics.failure.empty()) {
             std::fprintf(stderr, "nanoswarm-sim: %s\n", r.metrics.failure.c_str());

@@ -59,8 +59,13 @@ struct Run {
     FlightState state() { return h.vehicle().state(); }
     double t() const { return h.time_s(); }
 
+    std::function<void(const Harness&)> observer;
+
     void tick() {
         h.step();
+        if (observer) {
+            observer(h);
+        }
         if (h.vehicle().externalControllerFailed()) {
             throw ControllerFailed{};
         }
@@ -447,6 +452,7 @@ ScenarioResult runScenario(const ScenarioOptions& o) {
     if (!o.csv_path.empty()) {
         r.h.openCsv(o.csv_path, o.csv_every_ticks);
     }
+    r.observer = o.observer;
     ScenarioMetrics m;
     m.scenario = o.name;
     m.seed = o.seed;

@@ -11,6 +11,7 @@
 //   upset      released at 2 m with 150° roll and some spin; recovered = upright (tilt < 10°)
 //              and holding altitude before it falls below 0.5 m
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@
 #include "firmware/sitl/world_params.hpp"
 
 namespace ns::sitl {
+
+class Harness;
 
 struct ScenarioOptions {
     std::string name;
@@ -31,6 +34,9 @@ struct ScenarioOptions {
     std::vector<std::string> assignments;  // "key=value": world keys, then firmware param names
     std::string csv_path;                  // empty: no CSV
     int csv_every_ticks = 5;               // 200 Hz rows
+    // Called after every 1 kHz tick (e.g. nanoswarm-sim's --record wires a flight log here, so
+    // the sitl library itself stays free of the recorder).
+    std::function<void(const Harness&)> observer;
 };
 
 struct ScenarioResult {

@@ -17,6 +17,8 @@ void Harness::step() {
     const ImuSample imu = world_.sampleImu();
     while (auto pose = world_.pollMocap()) {
         vehicle_->onExternalPose(*pose);
+        last_pose_ = *pose;
+        ++poses_;
     }
     while (auto sp = world_.pollSetpoint()) {
         vehicle_->onSetpoint(*sp);

@@ -48,9 +48,16 @@ public:
 
     // Ground station: the setpoint it streams at 100 Hz (nullopt: streams nothing).
     void stream(const std::optional<Setpoint>& sp) { gs_ = sp; }
+    const std::optional<Setpoint>& streamed() const { return gs_; }
+    // The last mocap pose delivered to the vehicle and how many so far (a recorder logs each).
+    const PoseMeasurement& lastPose() const { return last_pose_; }
+    std::uint64_t posesDelivered() const { return poses_; }
+    std::uint64_t ticks() const { return tick_; }
 
     World& world() { return world_; }
+    const World& world() const { return world_; }
     fw::Vehicle& vehicle() { return *vehicle_; }
+    const fw::Vehicle& vehicle() const { return *vehicle_; }
     // A controller plugin replaces the vehicle's control laws from the next tick on (attach it
     // before the first tick so it sees the whole flight). Its telemetry joins the CSV columns.
     void attachPlugin(std::unique_ptr<PluginController> plugin);
@@ -76,6 +83,8 @@ private:
     std::unique_ptr<fw::Vehicle> vehicle_;
     std::optional<Setpoint> gs_;
     std::uint64_t tick_ = 0;
+    PoseMeasurement last_pose_;
+    std::uint64_t poses_ = 0;
 
     float seen_coll_ = 0.0f, seen_land_ = 0.0f, seen_lost_ = 0.0f, seen_estop_ = 0.0f;
     std::vector<CollisionEventRecord> collisions_;

@@ -28,6 +28,14 @@ const char* toString(ChannelKind k) {
     return "telemetry";
 }
 
+std::string telemetryChannelName(std::string_view variable) {
+    const std::string_view group = variable.substr(0, variable.find('.'));
+    if (group == "setpoint" || group == "mocap" || group == "gamepad" || group == "truth") {
+        return "fw." + std::string(variable);
+    }
+    return std::string(variable);
+}
+
 namespace {
 
 constexpr const char* kSchema = R"sql(

@@ -26,6 +26,12 @@ namespace ns::rec {
 enum class ChannelKind : uint8_t { Telemetry, Mocap, Setpoint, Gamepad, Truth };
 const char* toString(ChannelKind k);
 
+// The channel name of a firmware log variable: as received, except in the groups the recorder
+// fills itself (setpoint, mocap, gamepad, truth), which get the prefix "fw." — the firmware's
+// own `setpoint.x` (what the vehicle received) becomes `fw.setpoint.x`, so it cannot collide
+// with the `setpoint.x` the station commanded (docs/log-format.md).
+std::string telemetryChannelName(std::string_view variable);
+
 struct VehicleInfo {
     std::string name;
     std::string uri;

@@ -1,0 +1,51 @@
+#pragma once
+// CSV export of a flight log (docs/recorder.md has the formats). Plain C++, no Qt.
+//
+// Both layouts: a header row, comma separated, '.' decimal point, no thousands separators
+// (locale-independent std::to_chars), RFC 4180 quoting for text. Time is t_s (station seconds
+// since the recording started), 6 decimals; values are the stored float32, shortest form.
+//
+//   Wide (one file per vehicle, for PlotJuggler and pandas): `t_s` first, then one column per
+//   channel of that vehicle. Rows are the union of the channels' sample times (or a fixed rate);
+//   every cell holds the channel's latest sample at or before the row's time (sample-and-hold).
+//   Before a channel's first sample its cells are empty (pandas reads NaN, PlotJuggler skips
+//   them); nothing is invented backwards in time.
+//   Long (one file for all vehicles, tidy data for pandas): `t_s,vehicle,channel,value`, one row
+//   per sample, in time order.
+//   Events go to a separate file in both layouts: `t_s,vehicle,kind,text`.
+//
+// The log is read in time windows, so memory stays bounded on an hour-long file.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ns::rec {
+
+enum class CsvLayout : uint8_t { Wide, Long };
+
+struct CsvExportOptions {
+    CsvLayout layout = CsvLayout::Wide;
+    std::optional<double> t0_s, t1_s;  // the exported range; default: the whole log
+    // Wide only: rows at this fixed rate instead of at every sample time (0: every sample time).
+    double rate_hz = 0.0;
+    std::vector<std::string> kinds;  // channel kinds to export (telemetry, mocap, …); empty: all
+    bool events = true;              // also write the events file
+};
+
+struct CsvExportResult {
+    bool ok = false;
+    std::string error;               // one line when !ok
+    std::vector<std::string> files;  // written, in order (vehicles by id, then events)
+    uint64_t rows = 0;               // data rows over all files (header rows not counted)
+};
+
+// Writes into `outDir` (created if missing) files named `<stem>_<vehicle>.csv` (wide) or
+// `<stem>.csv` (long), plus `<stem>_events.csv`. Vehicle names are made file-name safe.
+CsvExportResult exportCsv(const std::string& logPath, const std::string& outDir,
+                          const std::string& stem, const CsvExportOptions& options = {});
+
+// The file-name-safe form of a vehicle name: [A-Za-z0-9_-] kept, everything else '_'.
+std::string safeFileName(const std::string& name);
+
+}  // namespace ns::rec
