@@ -29,9 +29,29 @@ foreach(_src ${_fuzzers})
     set(_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${_name})
     set(_artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
     file(MAKE_DIRECTORY ${_corpus} ${_artifacts})
+    # A CRTP packet is at most 32 bytes; NatNet frames and client scripts need room for more.
+    set(_max_len 64)
+    if(_name STREQUAL "fuzz_natnet" OR _name STREQUAL "fuzz_radio_clients")
+        set(_max_len 1024)
+    endif()
     add_test(NAME ${_name}
-             COMMAND ${_name} -max_total_time=${NANOSWARM_FUZZ_SECONDS} -max_len=64 -print_final_stats=1
+             COMMAND ${_name} -max_total_time=${NANOSWARM_FUZZ_SECONDS} -max_len=${_max_len} -print_final_stats=1
                      -artifact_prefix=${_artifacts}/${_name}- ${_corpus})
     math(EXPR _timeout "${NANOSWARM_FUZZ_SECONDS} + 120")
     set_tests_properties(${_name} PROPERTIES LABELS fuzz TIMEOUT ${_timeout})
 endforeach()
+
+# Decoders outside core/crtp: the station's NatNet decoder (plain C++, no Qt) and the ground
+# clients' reply handling behind radio::CrtpRouter, compiled here with the instrumentation.
+if(TARGET fuzz_natnet)
+    target_sources(fuzz_natnet PRIVATE ${PROJECT_SOURCE_DIR}/app/station/natnet_protocol.cpp
+                                       ${PROJECT_SOURCE_DIR}/app/station/mocap_source.cpp)
+endif()
+if(TARGET fuzz_radio_clients)
+    find_package(Threads REQUIRED)
+    set(_radio_client_srcs crtp_router.cpp param_client.cpp log_client.cpp console_client.cpp
+                           crtp_request.cpp toc_cache.cpp)
+    list(TRANSFORM _radio_client_srcs PREPEND ${PROJECT_SOURCE_DIR}/radio/)
+    target_sources(fuzz_radio_clients PRIVATE ${_radio_client_srcs})
+    target_link_libraries(fuzz_radio_clients PRIVATE Threads::Threads)
+endif()

@@ -1,6 +1,7 @@
-// Port 3 (legacy RPYT) and port 7 (generic setpoints, meta) decoders.
+// Port 3 (legacy RPYT) and port 7 (generic setpoints, meta, nanoswarm packed setpoints) decoders.
 #include <cmath>
 
+#include "core/crtp/packed_setpoint.hpp"
 #include "core/crtp/setpoint.hpp"
 #include "core/crtp/setpoint_generic.hpp"
 #include "fuzz_common.hpp"
@@ -46,6 +47,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
         require(decodeFullState(*again).ok());
     }
     (void)accepted(decodeManualSetpoint(p), p);
+    if (const auto d = decodePackedSetpoints(p); accepted(d, p)) {
+        require(d->count >= 1 && d->count <= kMaxPackedSetpoints);
+        for (std::size_t i = 0; i < d->count; ++i) {
+            require(packedSetpointFits(d->items[i]));
+        }
+        const auto again =
+            encodePackedSetpoints(std::span<const PackedSetpoint>(d->items.data(), d->count));
+        require(again.has_value() && samePayload(*again, p));
+    }
     if (const auto d = decodeNotifySetpointStop(p); accepted(d, p)) {
         require(samePayload(encodeNotifySetpointStop(*d), p));
     }
