@@ -1,15 +1,14 @@
 // nanoswarm: the operator console. With no roster it starts the built-in simulated swarm (4
-// vehicles on the emulated radio), so a new user can fly at once.
+// vehicles on the emulated radio), so a new user can fly at once; --roster FILE opens the real
+// swarm. A problem opening it is shown in the window, which keeps running.
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QMessageBox>
-#include <QTimer>
 #include <cstdio>
 #include <memory>
 
-#include "app/station/roster.hpp"
+#include "app/ui/console_session.hpp"
 #include "app/ui/main_window.hpp"
-#include "app/ui/sim_backend.hpp"
+#include "app/ui/screenshot_run.hpp"
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -18,13 +17,15 @@ int main(int argc, char** argv) {
     QApplication::setDesktopFileName(QStringLiteral("nanoswarm"));
 
     QCommandLineParser cli;
-    cli.setApplicationDescription(QStringLiteral("Crazyflie swarm ground station"));
+    cli.setApplicationDescription(
+        QApplication::translate("main", "Crazyflie swarm ground station"));
     cli.addHelpOption();
-    QCommandLineOption roster(QStringLiteral("roster"),
-                              QStringLiteral("Swarm file (Crazyswarm crazyflies.yaml)."),
-                              QStringLiteral("FILE"));
+    QCommandLineOption roster(
+        QStringLiteral("roster"),
+        QApplication::translate("main", "Swarm file (Crazyswarm crazyflies.yaml)."),
+        QStringLiteral("FILE"));
     QCommandLineOption sim(QStringLiteral("sim"),
-                           QStringLiteral("Run N simulated vehicles (default 4)."),
+                           QApplication::translate("main", "Run N simulated vehicles (default 4)."),
                            QStringLiteral("N"));
     QCommandLineOption shot(QStringLiteral("screenshot"),
                             QStringLiteral("Take off all, wait, save a PNG of the window, quit."),
@@ -37,76 +38,33 @@ int main(int argc, char** argv) {
     cli.addOptions({roster, sim, shot, after});
     cli.process(app);
 
-    nsui::SimBackendConfig config;
-    QString problem;
+    nsui::SessionOptions options;
     if (cli.isSet(sim)) {
         bool ok = false;
-        config.vehicles = cli.value(sim).toInt(&ok);
-        if (!ok || config.vehicles < 1 || config.vehicles > 32) {
+        options.simVehicles = cli.value(sim).toInt(&ok);
+        if (!ok || options.simVehicles < 1 || options.simVehicles > 32) {
             std::fprintf(stderr, "nanoswarm: --sim wants 1..32 vehicles, got '%s'\n",
                          qPrintable(cli.value(sim)));
             return 2;
         }
     } else if (cli.isSet(roster)) {
-        try {
-            const auto r = station::loadRoster(cli.value(roster).toStdString());
-            config.names.clear();
-            for (const auto* v : r.enabled()) {
-                config.names.push_back(v->name);
-            }
-            config.vehicles = std::max<int>(1, static_cast<int>(config.names.size()));
-            // The radio engine for real vehicles (app/station's Station) is not wired in yet:
-            // fly the roster's vehicles in the simulator meanwhile, and say so.
-            problem = QStringLiteral(
-                          "The real-swarm radio engine is not available in this build; "
-                          "simulating the roster's %1 vehicles.")
-                          .arg(config.vehicles);
-        } catch (const station::RosterError& e) {
-            problem = QStringLiteral(
-                          "Could not load the swarm file (line %1, field '%2'):\n%3\n\n"
-                          "Running the built-in simulated swarm instead.")
-                          .arg(e.line())
-                          .arg(QString::fromStdString(e.field()), QString::fromUtf8(e.what()));
-        } catch (const std::exception& e) {
-            problem = QStringLiteral(
-                          "Could not load the swarm file: %1\n\nRunning the built-in "
-                          "simulated swarm instead.")
-                          .arg(QString::fromUtf8(e.what()));
-        }
+        options.roster = cli.value(roster).toStdString();
     }
 
-    std::shared_ptr<nsui::SwarmBackend> backend;
+    std::unique_ptr<nsui::ConsoleSession> session;
     try {
-        backend = std::make_shared<nsui::SimBackend>(config);
+        session = std::make_unique<nsui::ConsoleSession>(options);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "nanoswarm: cannot start the simulated swarm: %s\n", e.what());
+        std::fprintf(stderr, "nanoswarm: cannot start the station: %s\n", e.what());
         return 1;
     }
-    nsui::MainWindow window(backend);
-    window.show();
-
-    if (!problem.isEmpty()) {
-        std::fprintf(stderr, "nanoswarm: %s\n", qPrintable(problem));
-        if (!cli.isSet(shot)) {
-            auto* box = new QMessageBox(QMessageBox::Warning, QStringLiteral("nanoswarm"), problem,
-                                        QMessageBox::Ok, &window);
-            box->setAttribute(Qt::WA_DeleteOnClose);
-            box->open();  // not modal to the app: the console keeps running
-        }
+    if (!session->problem().empty()) {
+        std::fprintf(stderr, "nanoswarm: %s\n", session->problem().c_str());
     }
-
+    nsui::MainWindow window(std::move(session));
+    window.show();
     if (cli.isSet(shot)) {
-        const QString file = cli.value(shot);
-        const int wait_ms = static_cast<int>(cli.value(after).toDouble() * 1000.0);
-        // Let the links come up and the poses arrive before taking off.
-        QTimer::singleShot(1500, &window, [&window] { window.takeoffTargets(); });
-        QTimer::singleShot(1500 + wait_ms, &window, [&window, file] {
-            window.refresh();
-            const bool ok = window.grab().save(file);
-            std::fprintf(stderr, "nanoswarm: screenshot %s %s\n", qPrintable(file),
-                         ok ? "saved" : "FAILED");
-            QApplication::exit(ok ? 0 : 1);
-        });
+        nsui::scheduleScreenshot(window, cli.value(shot), cli.value(after).toDouble());
     }
     return QApplication::exec();
 }

@@ -10,35 +10,61 @@
 #include <QShortcut>
 #include <QSplitter>
 #include <QStatusBar>
-#include <QToolBar>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
+#include <unordered_map>
 
+#include "app/ui/install_panels.hpp"
+#include "app/ui/plot_variables.hpp"
+#include "app/ui/status_view.hpp"
 #include "widgets/plot/plot_presets.hpp"
 
 namespace nsui {
 
 namespace {
-QString unitOf(const QString& variable) {
-    if (variable.startsWith(QLatin1String("stateEstimate.")) ||
-        variable.startsWith(QLatin1String("ctrltarget."))) {
-        return QStringLiteral("m");
-    }
-    return {};
+std::unique_ptr<ConsoleSession> orDefault(std::unique_ptr<ConsoleSession> s) {
+    return s ? std::move(s) : std::make_unique<ConsoleSession>();
 }
 }  // namespace
 
-MainWindow::MainWindow(std::shared_ptr<SwarmBackend> backend, QWidget* parent)
-    : QMainWindow(parent), backend_(std::move(backend)) {
-    setWindowTitle(
-        QStringLiteral("nanoswarm — %1").arg(QString::fromStdString(backend_->description())));
+MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
+    : QMainWindow(parent), session_(orDefault(std::move(session))) {
+    setWindowTitle(tr("nanoswarm — %1").arg(QString::fromStdString(session_->description())));
     setWindowIcon(QIcon(QStringLiteral(":/icons/nanoswarm.svg")));
+    names_ = station().engine().vehicleNames();
     telemetry_ = new ns::widgets::TelemetryModel(this);
+
+    // Telemetry straight from the station's thread into the plots' thread-safe queue: one lock
+    // per batch, no per-sample signal through the GUI's event loop.
+    telemetryToken_ = station().engine().telemetry().subscribe(
+        [model = telemetry_, names = std::unordered_map<std::string, QString>()](
+            const station::TelemetryHub::Batch& batch) mutable {
+            std::vector<ns::widgets::TelemetrySample> out;
+            out.reserve(batch.size());
+            for (const auto& s : batch) {
+                auto it = names.find(s.variable);
+                if (it == names.end()) {
+                    it = names.emplace(s.variable, QString::fromStdString(s.variable)).first;
+                }
+                out.push_back({vehicleId(s.vehicle), it->second, s.stationTime_s, s.value});
+            }
+            model->push(out);
+        });
 
     auto* central = new QWidget(this);
     auto* layout = new QVBoxLayout(central);
     layout->setContentsMargins(4, 4, 4, 4);
+    problem_ = new QLabel(central);
+    problem_->setObjectName(QStringLiteral("problem"));
+    problem_->setStyleSheet(QStringLiteral(
+        "QLabel { background: #d9302c; color: white; font-weight: bold; padding: 4px; }"));
+    problem_->setWordWrap(true);
+    problem_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    problem_->hide();
+    layout->addWidget(problem_);
     banner_ = new QLabel(central);
+    banner_->setObjectName(QStringLiteral("banner"));
     banner_->setStyleSheet(QStringLiteral(
         "QLabel { background: #f0ad4e; color: black; font-weight: bold; padding: 4px; }"));
     banner_->setWordWrap(true);
@@ -62,8 +88,14 @@ MainWindow::MainWindow(std::shared_ptr<SwarmBackend> backend, QWidget* parent)
     statusBar()->addWidget(targetLabel_);
     statusBar()->addPermanentWidget(linkLabel_);
 
+    buildMenus();
     buildActions();
     buildPlotsMenu();
+
+    if (!session_->problem().empty()) {
+        problem_->setText(QStringLiteral("✖ ") + QString::fromStdString(session_->problem()));
+        problem_->show();
+    }
 
     connect(table_, &ns::widgets::SwarmTable::vehicleSelectionChanged, this,
             [this](const QList<int>& ids) {
@@ -79,28 +111,55 @@ MainWindow::MainWindow(std::shared_ptr<SwarmBackend> backend, QWidget* parent)
     connect(top_, &ns::widgets::TopView::goToRequested, this, [this](int id, double x, double y) {
         const auto* v = top_->vehicle(id);
         const double z = v && v->has_setpoint ? v->setpoint_altitude_m : takeoffHeight_m_;
-        report(backend_->goTo(id, ns::Vec3(static_cast<float>(x), static_cast<float>(y),
-                                           static_cast<float>(z))),
-               tr("Go-to"));
+        station::GoToTarget t;
+        t.vehicle = nameOf(id);
+        t.position_m =
+            ns::Vec3(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+        track(station().goTo({t}), tr("Go-to"));
     });
+    connect(&station(), &station::Station::eventRaised, this,
+            [this](const QString& vehicle, const QString& text) {
+                statusBar()->showMessage(
+                    vehicle.isEmpty() ? text : vehicle + QStringLiteral(": ") + text, 6000);
+            });
 
     poll_.setInterval(50);  // 20 Hz
     connect(&poll_, &QTimer::timeout, this, &MainWindow::refresh);
     poll_.start();
+    results_.setInterval(20);
+    connect(&results_, &QTimer::timeout, this, &MainWindow::collectResults);
     refresh();
     setSelection({});
     resize(1200, 720);
+    installPanels(*this);
+}
+
+MainWindow::~MainWindow() {
+    // The telemetry subscriber pushes into telemetry_ from the station's thread: gone first.
+    station().engine().telemetry().unsubscribe(telemetryToken_);
+    poll_.stop();
+    results_.stop();
+    session_->stop();
+}
+
+void MainWindow::buildMenus() {
+    fileMenu_ = menuBar()->addMenu(tr("&File"));
+    swarmMenu_ = menuBar()->addMenu(tr("&Swarm"));
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    plotsMenu_ = menuBar()->addMenu(tr("&Plots"));
+    toolsMenu_ = menuBar()->addMenu(tr("&Tools"));
 }
 
 void MainWindow::buildActions() {
-    auto* bar = addToolBar(tr("Actions"));
-    bar->setObjectName(QStringLiteral("actions"));
-    bar->setMovable(false);
-    bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    toolBar_ = addToolBar(tr("Actions"));
+    toolBar_->setObjectName(QStringLiteral("actions"));
+    toolBar_->setMovable(false);
+    toolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
     auto add = [&](const QString& text, const QKeySequence& key, void (MainWindow::*slot)()) {
-        QAction* a = bar->addAction(text, this, slot);
+        QAction* a = toolBar_->addAction(text, this, slot);
         a->setShortcut(key);
         a->setToolTip(QStringLiteral("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText)));
+        swarmMenu_->addAction(a);
         return a;
     };
     add(tr("Connect"), QKeySequence(Qt::Key_C), &MainWindow::connectTargets);
@@ -109,15 +168,16 @@ void MainWindow::buildActions() {
     add(tr("Go to…"), QKeySequence(Qt::Key_G), &MainWindow::goToDialog);
     add(tr("Grid"), QKeySequence(Qt::Key_F), &MainWindow::formationGrid);
     add(tr("Circle"), QKeySequence(Qt::Key_O), &MainWindow::formationCircle);
-    bar->addSeparator();
+    toolBar_->addSeparator();
+    swarmMenu_->addSeparator();
     add(tr("◀ Prev"), QKeySequence(Qt::Key_P), &MainWindow::selectPrevious);
     add(tr("Next ▶"), QKeySequence(Qt::Key_N), &MainWindow::selectNext);
     add(tr("All"), QKeySequence(Qt::Key_A), &MainWindow::selectAll);
 
-    auto* spacer = new QWidget(bar);
+    auto* spacer = new QWidget(toolBar_);
     spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
-    bar->addWidget(spacer);
-    estop_ = new QPushButton(tr("E-STOP  (Space / Esc)"), bar);
+    toolBar_->addWidget(spacer);
+    estop_ = new QPushButton(tr("E-STOP  (Space / Esc)"), toolBar_);
     estop_->setObjectName(QStringLiteral("estop"));
     estop_->setFocusPolicy(Qt::NoFocus);  // Space must reach the shortcut, not a focused button
     estop_->setMinimumHeight(40);
@@ -126,7 +186,7 @@ void MainWindow::buildActions() {
         " padding: 6px 18px; border: 2px solid #7a1210; border-radius: 4px; }"
         "QPushButton:pressed { background: #8f1d1a; }"));
     connect(estop_, &QPushButton::clicked, this, &MainWindow::emergencyStopAll);
-    bar->addWidget(estop_);
+    toolBar_->addWidget(estop_);
 
     // Application-wide: works with a dialog or a plot dock focused, in every mode.
     for (const auto key : {Qt::Key_Space, Qt::Key_Escape}) {
@@ -136,73 +196,87 @@ void MainWindow::buildActions() {
         connect(sc, &QShortcut::activated, this, &MainWindow::emergencyStopAll);
     }
 
-    QMenu* swarm = menuBar()->addMenu(tr("&Swarm"));
-    for (QAction* a : bar->actions()) {
-        if (!a->text().isEmpty() && a->shortcut() != QKeySequence()) {
-            swarm->addAction(a);
-        }
-    }
-    swarm->addSeparator();
-    QAction* stop = swarm->addAction(tr("E-STOP all"), this, &MainWindow::emergencyStopAll);
-    stop->setShortcutVisibleInContextMenu(true);
-    swarm->addSeparator();
-    swarm->addAction(tr("Quit"), QKeySequence::Quit, qApp, &QApplication::quit);
+    swarmMenu_->addSeparator();
+    swarmMenu_->addAction(tr("E-STOP all (Space / Esc)"), this, &MainWindow::emergencyStopAll);
+    fileMenu_->addAction(tr("Quit"), QKeySequence::Quit, qApp, &QApplication::quit);
+    viewMenu_->addAction(toolBar_->toggleViewAction());
+    viewMenu_->addSeparator();
 }
 
 void MainWindow::buildPlotsMenu() {
-    QMenu* plots = menuBar()->addMenu(tr("&Plots"));
     for (const auto preset : ns::widgets::kAllPlotPresets) {
-        plots->addAction(
-            QString::fromUtf8(ns::widgets::plotPresetName(preset)), this, [this, preset] {
+        plotsMenu_->addAction(
+            QCoreApplication::translate("ns::widgets", ns::widgets::plotPresetName(preset)), this,
+            [this, preset] {
                 QList<int> ids;
                 for (int id : targetIds()) {
                     ids << id;
                 }
-                auto* dock = ns::widgets::createPlotDock(preset, ids, telemetry_, unitOf, this);
+                auto* dock =
+                    ns::widgets::createPlotDock(preset, ids, telemetry_, firmwareUnit, this);
                 dock->setAttribute(Qt::WA_DeleteOnClose);
                 addDockWidget(Qt::BottomDockWidgetArea, dock);
             });
     }
 }
 
+void MainWindow::addDock(QDockWidget* dock, Qt::DockWidgetArea area) {
+    if (dock->objectName().isEmpty()) {
+        dock->setObjectName(dock->windowTitle());
+    }
+    addDockWidget(area, dock);
+    viewMenu_->addAction(dock->toggleViewAction());
+}
+
+std::string MainWindow::nameOf(int id) const {
+    return id >= 1 && static_cast<std::size_t>(id) <= names_.size()
+               ? names_[static_cast<std::size_t>(id - 1)]
+               : std::string();
+}
+
+std::vector<std::string> MainWindow::selectedVehicleNames() const {
+    std::vector<std::string> out;
+    for (int id : selection_) {
+        if (auto n = nameOf(id); !n.empty()) {
+            out.push_back(std::move(n));
+        }
+    }
+    return out;
+}
+
 std::vector<int> MainWindow::targetIds() const {
     std::vector<int> ids(selection_.begin(), selection_.end());
     if (ids.empty()) {
-        for (const auto& v : last_.vehicles) {
-            ids.push_back(v.status.id);
+        for (std::size_t i = 0; i < names_.size(); ++i) {
+            ids.push_back(vehicleId(i));
         }
     }
     return ids;
 }
 
+std::vector<std::string> MainWindow::targetNames() const {
+    // Empty for "everyone": the engine then uses its broadcasts (one packet for the swarm).
+    return selectedVehicleNames();
+}
+
 void MainWindow::refresh() {
-    last_ = backend_->snapshot();
+    last_ = station().status();
     QList<ns::widgets::VehicleStatus> rows;
     QList<ns::widgets::TopViewVehicle> tops;
-    for (const auto& v : last_.vehicles) {
-        rows << v.status;
+    for (const auto& s : last_) {
+        const ns::widgets::VehicleStatus w = toWidgetStatus(s);
+        rows << w;
         ns::widgets::TopViewVehicle t;
-        t.id = v.status.id;
-        t.name = v.status.name;
-        t.position_valid = v.status.position_valid;
-        t.position_m = QPointF(v.status.position_m.x(), v.status.position_m.y());
-        t.altitude_m = v.status.position_m.z();
-        t.has_setpoint = v.has_setpoint;
-        t.setpoint_m = QPointF(v.setpoint_m.x(), v.setpoint_m.y());
-        t.setpoint_altitude_m = v.setpoint_m.z();
-        t.severity =
-            ns::widgets::adviseStatus(v.status, table_->swarmModel()->thresholds()).severity;
+        t.id = w.id;
+        t.name = w.name;
+        t.position_valid = w.position_valid;
+        t.position_m = QPointF(w.position_m.x(), w.position_m.y());
+        t.altitude_m = w.position_m.z();
+        t.has_setpoint = s.streaming;
+        t.setpoint_m = QPointF(s.setpoint.p.x(), s.setpoint.p.y());
+        t.setpoint_altitude_m = s.setpoint.p.z();
+        t.severity = ns::widgets::adviseStatus(w, table_->swarmModel()->thresholds()).severity;
         tops << t;
-        // The built-in views' telemetry: position and setpoint, at the poll rate.
-        const auto& p = v.status.position_m;
-        telemetry_->push(t.id, QStringLiteral("stateEstimate.x"), last_.time_s, p.x());
-        telemetry_->push(t.id, QStringLiteral("stateEstimate.y"), last_.time_s, p.y());
-        telemetry_->push(t.id, QStringLiteral("stateEstimate.z"), last_.time_s, p.z());
-        if (v.has_setpoint) {
-            telemetry_->push(t.id, QStringLiteral("ctrltarget.x"), last_.time_s, v.setpoint_m.x());
-            telemetry_->push(t.id, QStringLiteral("ctrltarget.y"), last_.time_s, v.setpoint_m.y());
-            telemetry_->push(t.id, QStringLiteral("ctrltarget.z"), last_.time_s, v.setpoint_m.z());
-        }
     }
     syncingSelection_ = true;
     // Row updates keep the table's selection; a first fill sets all rows.
@@ -215,21 +289,30 @@ void MainWindow::refresh() {
     }
     top_->setVehicles(tops);
     syncingSelection_ = false;
-    updateWarnings(last_);
+    updateWarnings();
 }
 
-void MainWindow::updateWarnings(const SwarmSnapshot& s) {
+void MainWindow::updateWarnings() {
     const auto& th = table_->swarmModel()->thresholds();
     QStringList warn;
-    if (!s.vehicles.empty() && s.mocap_rate_hz < 50.0) {
-        warn << tr("mocap %1 Hz (expected ≥ 50)").arg(s.mocap_rate_hz, 0, 'f', 0);
+    double mocapRate_hz = 0.0;
+    if (auto* m = session_->mocap()) {
+        const auto ms = m->stats();
+        const bool fresh = ms.lastFrameAge && *ms.lastFrameAge < std::chrono::milliseconds(500);
+        mocapRate_hz = fresh ? ms.rate_hz : 0.0;
+    }
+    if (!last_.empty() && mocapRate_hz < 50.0) {
+        warn << tr("mocap %1 Hz (expected ≥ 50)").arg(mocapRate_hz, 0, 'f', 0);
     }
     double worstAck = 100.0;
-    for (const auto& v : s.vehicles) {
-        const auto& st = v.status;
+    for (const auto& s : last_) {
+        const auto st = toWidgetStatus(s);
         const QString n = ns::widgets::vehicleName(st);
         if (st.link == ns::widgets::LinkHealth::Lost) {
             warn << tr("%1 link lost").arg(n);
+        }
+        if (st.link != ns::widgets::LinkHealth::Connected) {
+            continue;
         }
         if (std::isfinite(st.latency_ms) && st.latency_ms > th.latency_warn_ms) {
             warn << tr("%1 latency %2 ms").arg(n).arg(st.latency_ms, 0, 'f', 0);
@@ -250,13 +333,41 @@ void MainWindow::updateWarnings(const SwarmSnapshot& s) {
         banner_->setText(tr("⚠ Link health: ") + warn.join(QStringLiteral(" · ")));
         banner_->show();
     }
-    linkLabel_->setText(tr("mocap %1 Hz · worst link %2 %")
-                            .arg(s.mocap_rate_hz, 0, 'f', 0)
-                            .arg(worstAck, 0, 'f', 0));
+    linkLabel_->setText(
+        tr("mocap %1 Hz · worst link %2 %").arg(mocapRate_hz, 0, 'f', 0).arg(worstAck, 0, 'f', 0));
 }
 
-void MainWindow::report(const CommandResult& r, const QString& what) {
-    const QString text = what + QStringLiteral(": ") + QString::fromStdString(r.message);
+void MainWindow::track(std::future<station::CommandResult> result, const QString& what) {
+    pending_.push_back({std::move(result), what});
+    if (!results_.isActive()) {
+        results_.start();
+    }
+}
+
+void MainWindow::collectResults() {
+    for (auto it = pending_.begin(); it != pending_.end();) {
+        if (it->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+            ++it;
+            continue;
+        }
+        station::CommandResult r;
+        try {
+            r = it->result.get();
+        } catch (const std::exception& e) {
+            r = station::CommandResult::fail(e.what());
+        }
+        report(r, it->what);
+        it = pending_.erase(it);
+    }
+    if (pending_.empty()) {
+        results_.stop();
+    }
+}
+
+void MainWindow::report(const station::CommandResult& r, const QString& what) {
+    const QString text = r.message.empty()
+                             ? what + tr(": done")
+                             : what + QStringLiteral(": ") + QString::fromStdString(r.message);
     statusBar()->showMessage(text, r.ok ? 4000 : 10000);
     if (!r.ok) {
         banner_->setText(QStringLiteral("✖ ") + text);
@@ -265,66 +376,93 @@ void MainWindow::report(const CommandResult& r, const QString& what) {
 }
 
 void MainWindow::emergencyStopAll() {
-    // First thing, before any GUI work: the backend only queues the e-stop for the radio.
-    const auto r = backend_->emergencyStop({});
+    // First thing, before any GUI work: the station only queues the e-stop for the radio.
+    track(station().emergencyStop({}), tr("E-STOP all"));
     Q_EMIT estopRequested();
-    report(r, tr("E-STOP all"));
 }
 
 void MainWindow::connectTargets() {
-    report(backend_->connect(targetIds()), tr("Connect"));
+    track(station().connectVehicles(targetNames()), tr("Connect"));
 }
 void MainWindow::takeoffTargets() {
-    report(backend_->takeoff(targetIds(), takeoffHeight_m_), tr("Take off"));
+    track(station().takeoff(targetNames(), takeoffHeight_m_), tr("Take off"));
 }
 void MainWindow::landTargets() {
-    report(backend_->land(targetIds()), tr("Land"));
+    track(station().land(targetNames()), tr("Land"));
 }
+
+void MainWindow::formation(int shape, const QString& what) {
+    // Centred where the targets are now, at the take-off height.
+    ns::Vec3 centre = ns::Vec3::Zero();
+    int n = 0;
+    for (int id : targetIds()) {
+        for (const auto& s : last_) {
+            if (vehicleId(s.index) == id) {
+                centre += s.position_m;
+                ++n;
+            }
+        }
+    }
+    if (n > 0) {
+        centre /= static_cast<float>(n);
+    }
+    station::FormationSpec spec;
+    spec.shape = static_cast<station::FormationShape>(shape);
+    spec.center_m = ns::Vec3(centre.x(), centre.y(), takeoffHeight_m_);
+    spec.spacing_m = 0.6f;
+    track(station().formation(targetNames(), spec), what);
+}
+
 void MainWindow::formationGrid() {
-    report(backend_->formation(targetIds(), FormationKind::Grid, takeoffHeight_m_), tr("Grid"));
+    formation(static_cast<int>(station::FormationShape::Grid), tr("Grid"));
 }
 void MainWindow::formationCircle() {
-    report(backend_->formation(targetIds(), FormationKind::Circle, takeoffHeight_m_), tr("Circle"));
+    formation(static_cast<int>(station::FormationShape::Circle), tr("Circle"));
 }
 
 void MainWindow::goToDialog() {
     const auto ids = targetIds();
     if (ids.size() != 1) {
-        report(CommandResult::fail("select one vehicle (N / P) for a go-to"), tr("Go-to"));
+        report(station::CommandResult::fail(
+                   tr("select one vehicle (N / P) for a go-to").toStdString()),
+               tr("Go-to"));
         return;
     }
     const int id = ids.front();
     ns::Vec3 start = ns::Vec3(0.0f, 0.0f, takeoffHeight_m_);
-    for (const auto& v : last_.vehicles) {
-        if (v.status.id == id) {
-            start = v.has_setpoint ? v.setpoint_m : v.status.position_m;
+    for (const auto& s : last_) {
+        if (vehicleId(s.index) == id) {
+            start = s.streaming ? s.setpoint.p : s.position_m;
         }
     }
     QDialog dlg(this);
-    dlg.setWindowTitle(tr("Go to — cf%1").arg(id));
+    dlg.setWindowTitle(tr("Go to — %1").arg(QString::fromStdString(nameOf(id))));
     auto* form = new QFormLayout(&dlg);
     QDoubleSpinBox* box[3];
-    const char* names[3] = {"x (m)", "y (m)", "z (m)"};
+    const QString labels[3] = {tr("x (m)"), tr("y (m)"), tr("z (m)")};
     for (int k = 0; k < 3; ++k) {
         box[k] = new QDoubleSpinBox(&dlg);
         box[k]->setRange(k == 2 ? 0.2 : -5.0, 5.0);
         box[k]->setSingleStep(0.1);
         box[k]->setValue(start[k]);
-        form->addRow(QString::fromLatin1(names[k]), box[k]);
+        form->addRow(labels[k], box[k]);
     }
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dlg);
     form->addRow(buttons);
     connect(buttons, &QDialogButtonBox::accepted, &dlg, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
     if (dlg.exec() == QDialog::Accepted) {
-        report(backend_->goTo(id, ns::Vec3(static_cast<float>(box[0]->value()),
-                                           static_cast<float>(box[1]->value()),
-                                           static_cast<float>(box[2]->value()))),
-               tr("Go-to"));
+        station::GoToTarget t;
+        t.vehicle = nameOf(id);
+        t.position_m =
+            ns::Vec3(static_cast<float>(box[0]->value()), static_cast<float>(box[1]->value()),
+                     static_cast<float>(box[2]->value()));
+        track(station().goTo({t}), tr("Go-to"));
     }
 }
 
 void MainWindow::setSelection(const QList<int>& ids) {
+    const bool changed = ids != selection_;
     selection_ = ids;
     syncingSelection_ = true;
     table_->selectVehicles(ids);
@@ -332,27 +470,27 @@ void MainWindow::setSelection(const QList<int>& ids) {
     syncingSelection_ = false;
     QStringList names;
     for (int id : ids) {
-        names << QStringLiteral("cf%1").arg(id);
+        names << QString::fromStdString(nameOf(id));
     }
     targetLabel_->setText(ids.isEmpty() ? tr("Target: all vehicles")
                                         : tr("Target: %1").arg(names.join(QStringLiteral(", "))));
+    if (changed) {
+        Q_EMIT selectionChanged();
+    }
 }
 
 void MainWindow::stepSelection(int delta) {
-    QList<int> all;
-    for (const auto& v : last_.vehicles) {
-        all << v.status.id;
-    }
-    if (all.isEmpty()) {
+    const int n = static_cast<int>(names_.size());
+    if (n == 0) {
         return;
     }
-    int index = selection_.size() == 1 ? static_cast<int>(all.indexOf(selection_.front())) : -1;
-    if (index < 0) {
-        index = delta > 0 ? 0 : static_cast<int>(all.size()) - 1;
+    int index = selection_.size() == 1 ? selection_.front() - 1 : -1;
+    if (index < 0 || index >= n) {
+        index = delta > 0 ? 0 : n - 1;
     } else {
-        index = (index + delta + static_cast<int>(all.size())) % static_cast<int>(all.size());
+        index = (index + delta + n) % n;
     }
-    setSelection({all[index]});
+    setSelection({vehicleId(static_cast<std::size_t>(index))});
 }
 
 void MainWindow::selectNext() {

@@ -1,16 +1,27 @@
 #pragma once
-// The operator console: swarm table and top view fed from the backend's snapshot (polled at
-// 20 Hz on the GUI thread — the snapshot is a copy, so no radio work happens here), an action
+// The operator console on a station::Station: swarm table and top view from the station's
+// status (a copy polled at 20 Hz on the GUI thread — no radio work happens here), an action
 // toolbar for the selection or, with nothing selected, everyone, an always-visible E-STOP on
-// Space / Esc that works in every window of the application, plot docks, and link-health
-// warnings in a banner above the views.
+// Space / Esc that works in every window of the application, plot docks fed with the station's
+// telemetry, and link-health warnings in a banner above the views. Commands go to the station
+// thread; their results are picked up by a timer, so the window never waits for the station.
+//
+// Other panels join through addDock() and the menus, from installPanels() (install_panels.hpp).
+#include "app/ui/console_session.hpp"
+
+#include <QCoreApplication>
+#include <QDockWidget>
 #include <QLabel>
 #include <QMainWindow>
+#include <QMenu>
 #include <QPushButton>
 #include <QTimer>
+#include <QToolBar>
+#include <future>
 #include <memory>
+#include <string>
+#include <vector>
 
-#include "app/ui/swarm_backend.hpp"
 #include "widgets/plot/telemetry_model.hpp"
 #include "widgets/swarm_table/swarm_table.hpp"
 #include "widgets/top_view/top_view.hpp"
@@ -20,19 +31,38 @@ namespace nsui {
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    explicit MainWindow(std::shared_ptr<SwarmBackend> backend, QWidget* parent = nullptr);
+    // Null: the built-in simulated swarm with default options.
+    explicit MainWindow(std::unique_ptr<ConsoleSession> session = nullptr,
+                        QWidget* parent = nullptr);
+    ~MainWindow() override;
 
-    SwarmBackend& backend() { return *backend_; }
+    // --- for the panels (install_panels.cpp) ---
+    station::Station& station() { return session_->station(); }
+    ConsoleSession& session() { return *session_; }
+    // The vehicles the operator selected (table or top view), in roster order; empty: none.
+    std::vector<std::string> selectedVehicleNames() const;
+    // Docks `dock` and lists it in the View menu.
+    void addDock(QDockWidget* dock, Qt::DockWidgetArea area = Qt::RightDockWidgetArea);
+    QMenu* fileMenu() const { return fileMenu_; }
+    QMenu* viewMenu() const { return viewMenu_; }
+    QMenu* toolsMenu() const { return toolsMenu_; }
+    QToolBar* mainToolBar() const { return toolBar_; }
+    ns::widgets::TelemetryModel* telemetry() const { return telemetry_; }
+
+    // --- views and state, for tests ---
     ns::widgets::SwarmTable* swarmTable() const { return table_; }
     ns::widgets::TopView* topView() const { return top_; }
     QPushButton* estopButton() const { return estop_; }
     QString bannerText() const { return banner_->isVisible() ? banner_->text() : QString(); }
+    QString problemText() const { return problem_->isVisible() ? problem_->text() : QString(); }
     // Vehicles the actions apply to: the selection, or every vehicle when nothing is selected.
     std::vector<int> targetIds() const;
+    std::vector<std::string> targetNames() const;
+    const std::vector<station::VehicleStatus>& lastStatus() const { return last_; }
     float takeoffHeight_m() const { return takeoffHeight_m_; }
 
 public Q_SLOTS:
-    void refresh();  // poll the backend now
+    void refresh();  // poll the station's status now
     void emergencyStopAll();
     void connectTargets();
     void takeoffTargets();
@@ -45,29 +75,51 @@ public Q_SLOTS:
     void selectAll();
 
 Q_SIGNALS:
-    void estopRequested();  // emitted right after the e-stop went to the backend
+    void estopRequested();  // emitted right after the e-stop was queued to the station
+    void selectionChanged();
 
 private:
+    struct Pending {
+        std::future<station::CommandResult> result;
+        QString what;
+    };
+
+    void buildMenus();
     void buildActions();
     void buildPlotsMenu();
-    void report(const CommandResult& r, const QString& what);
+    void track(std::future<station::CommandResult> result, const QString& what);
+    void collectResults();
+    void report(const station::CommandResult& r, const QString& what);
     void setSelection(const QList<int>& ids);
     void stepSelection(int delta);
-    void updateWarnings(const SwarmSnapshot& s);
+    void updateWarnings();
+    void formation(int shape, const QString& what);
+    std::string nameOf(int id) const;
 
-    std::shared_ptr<SwarmBackend> backend_;
+    std::unique_ptr<ConsoleSession> session_;
+    std::vector<std::string> names_;  // roster order; widget id = index + 1
     ns::widgets::SwarmTable* table_ = nullptr;
     ns::widgets::TopView* top_ = nullptr;
     ns::widgets::TelemetryModel* telemetry_ = nullptr;
+    uint64_t telemetryToken_ = 0;
+    QLabel* problem_ = nullptr;
     QLabel* banner_ = nullptr;
     QLabel* targetLabel_ = nullptr;
     QLabel* linkLabel_ = nullptr;
     QPushButton* estop_ = nullptr;
+    QMenu* fileMenu_ = nullptr;
+    QMenu* swarmMenu_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
+    QMenu* plotsMenu_ = nullptr;
+    QMenu* toolsMenu_ = nullptr;
+    QToolBar* toolBar_ = nullptr;
     QTimer poll_;
+    QTimer results_;
+    std::vector<Pending> pending_;
     QList<int> selection_;
     bool syncingSelection_ = false;
     float takeoffHeight_m_ = 1.0f;
-    SwarmSnapshot last_;
+    std::vector<station::VehicleStatus> last_;
 };
 
 }  // namespace nsui

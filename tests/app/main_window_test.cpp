@@ -1,6 +1,8 @@
-// The operator console over the built-in simulated swarm (offscreen): take off all, see them
-// fly, screenshot; the e-stop shortcut reaches the radio fast and stops everyone; keyboard-only
-// selection and take-off.
+// The operator console on the station engine over the built-in simulated swarm (offscreen): the
+// station connects everyone by itself, take off all, see them fly, screenshot; the e-stop
+// shortcut reaches the radio fast and stops everyone; keyboard-only selection and take-off; a
+// colliding go-to is refused with the names; a bad roster or a missing dongle is said in the
+// window, which keeps running on the simulated swarm.
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -9,53 +11,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <functional>
 
 #include "app/ui/main_window.hpp"
-#include "app/ui/sim_backend.hpp"
+#include "console_fixture.hpp"
+#include "firmware/sitl/serve_engine.hpp"
 
 namespace {
 
+using console::Console;
+using console::waitFor;
 using Steady = std::chrono::steady_clock;
-
-QApplication& app() {
-    static int argc = 1;
-    static char name[] = "test_app";
-    static char* argv[] = {name, nullptr};
-    static QApplication* a = new QApplication(argc, argv);
-    return *a;
-}
-
-// Processes events until `done` holds or the time is up.
-bool waitFor(const std::function<bool()>& done, int timeout_ms) {
-    const auto end = Steady::now() + std::chrono::milliseconds(timeout_ms);
-    while (Steady::now() < end) {
-        if (done()) {
-            return true;
-        }
-        QTest::qWait(20);
-    }
-    return done();
-}
-
-bool linksUp(const nsui::SwarmSnapshot& s) {
-    for (const auto& v : s.vehicles) {
-        if (v.status.link != ns::widgets::LinkHealth::Connected ||
-            !std::isfinite(v.status.mocap_age_ms) || v.status.mocap_age_ms > 100.0f) {
-            return false;
-        }
-    }
-    return !s.vehicles.empty();
-}
-
-bool allFlying(const nsui::SwarmSnapshot& s, float min_z) {
-    for (const auto& v : s.vehicles) {
-        if (v.status.flight_state != ns::FlightState::Flying || v.status.position_m.z() < min_z) {
-            return false;
-        }
-    }
-    return !s.vehicles.empty();
-}
 
 double grayStdDev(const QImage& image) {
     const QImage g = image.convertToFormat(QImage::Format_Grayscale8);
@@ -72,33 +39,17 @@ double grayStdDev(const QImage& image) {
     return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
 }
 
-struct Console {
-    std::shared_ptr<nsui::SimBackend> backend;
-    std::unique_ptr<nsui::MainWindow> window;
-    explicit Console(int vehicles) {
-        app();
-        nsui::SimBackendConfig c;
-        c.vehicles = vehicles;
-        backend = std::make_shared<nsui::SimBackend>(c);
-        window = std::make_unique<nsui::MainWindow>(backend);
-        window->show();
-        QApplication::setActiveWindow(window.get());
-    }
-};
-
 TEST(MainWindow, FourSimulatedVehiclesTakeOffFlyAndTheScreenshotIsNotBlank) {
     Console c(4);
-    ASSERT_TRUE(waitFor([&] { return linksUp(c.backend->snapshot()); }, 8000))
-        << "links or mocap did not come up";
+    ASSERT_TRUE(c.waitReady()) << c.describe();
     EXPECT_EQ(c.window->swarmTable()->swarmModel()->rowCount(), 4);
     EXPECT_EQ(c.window->topView()->vehicleIds().size(), 4);
     // Sitting on the ground before take-off.
-    for (const auto& v : c.backend->snapshot().vehicles) {
-        EXPECT_LT(v.status.position_m.z(), 0.1f) << v.status.name.toStdString();
+    for (const auto& s : c.status()) {
+        EXPECT_LT(s.position_m.z(), 0.1f) << s.name;
     }
     c.window->takeoffTargets();
-    ASSERT_TRUE(waitFor([&] { return allFlying(c.backend->snapshot(), 0.8f); }, 20000))
-        << "not every vehicle reached Flying near 1 m";
+    ASSERT_TRUE(c.waitFlying(0.8f)) << c.describe();
     QTest::qWait(500);  // a little trail
     c.window->refresh();
     const QImage shot = c.window->grab().toImage();
@@ -113,28 +64,29 @@ TEST(MainWindow, FourSimulatedVehiclesTakeOffFlyAndTheScreenshotIsNotBlank) {
     const auto* v1 = c.window->topView()->vehicle(1);
     ASSERT_NE(v1, nullptr);
     EXPECT_GT(v1->altitude_m, 0.8);
+    EXPECT_TRUE(v1->has_setpoint);
 }
 
 TEST(MainWindow, SpaceEStopsEveryVehicleWithinTwentyMilliseconds) {
     Console c(4);
-    ASSERT_TRUE(waitFor([&] { return linksUp(c.backend->snapshot()); }, 8000));
+    ASSERT_TRUE(c.waitReady()) << c.describe();
     c.window->takeoffTargets();
-    ASSERT_TRUE(waitFor([&] { return allFlying(c.backend->snapshot(), 0.5f); }, 20000));
+    ASSERT_TRUE(c.waitFlying(0.5f)) << c.describe();
 
-    c.backend->armEstopProbe();
+    c.session().armEstopProbe();
     const auto pressed = Steady::now();
     QTest::keyClick(c.window.get(), Qt::Key_Space);
-    ASSERT_TRUE(waitFor([&] { return c.backend->estopSeen().has_value(); }, 1000))
+    ASSERT_TRUE(waitFor([&] { return c.session().estopSeen().has_value(); }, 1000))
         << "no e-stop packet reached the radio";
     const double latency_ms =
-        std::chrono::duration<double, std::milli>(*c.backend->estopSeen() - pressed).count();
+        std::chrono::duration<double, std::milli>(*c.session().estopSeen() - pressed).count();
     std::printf("e-stop latency key press -> packet on the emulated radio: %.2f ms\n", latency_ms);
     RecordProperty("estop_latency_us", static_cast<int>(latency_ms * 1000.0));
     EXPECT_LE(latency_ms, 20.0);
 
     ASSERT_TRUE(waitFor(
         [&] {
-            for (const auto& v : c.backend->engine().snapshots()) {
+            for (const auto& v : c.session().simulator()->snapshots()) {
                 if (v.state != ns::FlightState::Emergency || v.motors_on) {
                     return false;
                 }
@@ -143,18 +95,29 @@ TEST(MainWindow, SpaceEStopsEveryVehicleWithinTwentyMilliseconds) {
         },
         3000))
         << "not every vehicle is in Emergency with motors off";
+    EXPECT_TRUE(waitFor(
+        [&] {
+            c.window->refresh();
+            for (const auto& s : c.window->lastStatus()) {
+                if (s.mode != station::PilotMode::Stopped) {
+                    return false;
+                }
+            }
+            return true;
+        },
+        1000));
 }
 
 TEST(MainWindow, EscapeEStopsFromAChildWidgetToo) {
     Console c(2);
-    ASSERT_TRUE(waitFor([&] { return linksUp(c.backend->snapshot()); }, 8000));
+    ASSERT_TRUE(c.waitReady()) << c.describe();
     c.window->takeoffTargets();
-    ASSERT_TRUE(waitFor([&] { return allFlying(c.backend->snapshot(), 0.5f); }, 20000));
+    ASSERT_TRUE(c.waitFlying(0.5f)) << c.describe();
     c.window->swarmTable()->setFocus();
     QTest::keyClick(c.window->swarmTable(), Qt::Key_Escape);
     EXPECT_TRUE(waitFor(
         [&] {
-            for (const auto& v : c.backend->engine().snapshots()) {
+            for (const auto& v : c.session().simulator()->snapshots()) {
                 if (v.motors_on) {
                     return false;
                 }
@@ -166,45 +129,83 @@ TEST(MainWindow, EscapeEStopsFromAChildWidgetToo) {
 
 TEST(MainWindow, KeyboardSelectsOneVehicleAndTakesOnlyItOff) {
     Console c(3);
-    ASSERT_TRUE(waitFor([&] { return linksUp(c.backend->snapshot()); }, 8000));
+    ASSERT_TRUE(c.waitReady()) << c.describe();
+    int changes = 0;
+    QObject::connect(c.window.get(), &nsui::MainWindow::selectionChanged, [&] { ++changes; });
     QTest::keyClick(c.window.get(), Qt::Key_N);  // cf1
     QTest::keyClick(c.window.get(), Qt::Key_N);  // cf2
     QTest::keyClick(c.window.get(), Qt::Key_N);  // cf3
     QTest::keyClick(c.window.get(), Qt::Key_P);  // back to cf2
     ASSERT_EQ(c.window->targetIds(), std::vector<int>{2});
+    EXPECT_EQ(c.window->selectedVehicleNames(), std::vector<std::string>{"cf2"});
+    EXPECT_EQ(changes, 4);
     QTest::keyClick(c.window.get(), Qt::Key_T);
+    auto sim = [&](std::size_t i) { return c.session().simulator()->snapshot(i); };
     ASSERT_TRUE(waitFor(
-        [&] {
-            const auto s = c.backend->snapshot();
-            return s.vehicles[1].status.flight_state == ns::FlightState::Flying &&
-                   s.vehicles[1].status.position_m.z() > 0.8f;
-        },
-        20000));
-    const auto s = c.backend->snapshot();
-    EXPECT_LT(s.vehicles[0].status.position_m.z(), 0.1f);
-    EXPECT_LT(s.vehicles[2].status.position_m.z(), 0.1f);
+        [&] { return sim(1).state == ns::FlightState::Flying && sim(1).position_m.z() > 0.8; },
+        20000))
+        << c.describe();
+    EXPECT_LT(sim(0).position_m.z(), 0.1);
+    EXPECT_LT(sim(2).position_m.z(), 0.1);
     QTest::keyClick(c.window.get(), Qt::Key_L);  // land it again
-    EXPECT_TRUE(waitFor(
-        [&] { return c.backend->snapshot().vehicles[1].status.position_m.z() < 0.1f; }, 15000));
+    EXPECT_TRUE(waitFor([&] { return sim(1).position_m.z() < 0.1 && !sim(1).motors_on; }, 15000))
+        << c.describe();
     // A for all: the selection is empty again and actions apply to everyone.
     QTest::keyClick(c.window.get(), Qt::Key_A);
     EXPECT_EQ(c.window->targetIds().size(), 3u);
+    EXPECT_TRUE(c.window->selectedVehicleNames().empty());
 }
 
-TEST(MainWindow, AFormationThatWouldCollideIsRefusedWithTheNames) {
+TEST(MainWindow, AGoToThatWouldCollideIsRefusedWithTheNames) {
     Console c(2);
-    ASSERT_TRUE(waitFor([&] { return linksUp(c.backend->snapshot()); }, 8000));
+    ASSERT_TRUE(c.waitReady()) << c.describe();
     c.window->takeoffTargets();
-    ASSERT_TRUE(waitFor([&] { return allFlying(c.backend->snapshot(), 0.8f); }, 20000));
+    ASSERT_TRUE(c.waitFlying(0.8f)) << c.describe();
     // cf1 onto cf2's spot while cf2 holds there.
-    const auto s = c.backend->snapshot();
-    const auto r = c.backend->goTo(1, s.vehicles[1].status.position_m);
+    const auto s = c.status();
+    station::GoToTarget onto{"cf1", s[1].position_m, std::nullopt};
+    const auto r = c.window->station().goTo({onto}).get();
     EXPECT_FALSE(r.ok);
     EXPECT_NE(r.message.find("cf1"), std::string::npos) << r.message;
     EXPECT_NE(r.message.find("cf2"), std::string::npos) << r.message;
     // A move clear of the other is accepted.
-    const ns::Vec3 away = s.vehicles[0].status.position_m - ns::Vec3(0.5f, 0.0f, 0.0f);
-    EXPECT_TRUE(c.backend->goTo(1, away).ok);
+    station::GoToTarget away{"cf1", s[0].position_m - ns::Vec3(0.5f, 0.0f, 0.0f), std::nullopt};
+    const auto ok = c.window->station().goTo({away}).get();
+    EXPECT_TRUE(ok.ok) << ok.message;
+}
+
+TEST(MainWindow, ABadRosterIsNamedByLineAndFieldAndTheSimulatedSwarmRuns) {
+    console::TempDir dir;
+    const auto file = dir.path / "crazyflies.yaml";
+    std::ofstream(file) << "crazyflies:\n  - id: 1\n    channel: 80\n    initialPosition: [0, 0]\n";
+    nsui::SessionOptions o = Console::options(2);
+    o.roster = file;
+    Console c(o);
+    EXPECT_TRUE(c.session().simulated());
+    const std::string problem = c.window->problemText().toStdString();
+    EXPECT_NE(problem.find("line 4"), std::string::npos) << problem;
+    EXPECT_NE(problem.find("initialPosition"), std::string::npos) << problem;
+    ASSERT_TRUE(c.waitReady()) << c.describe();
+    EXPECT_EQ(c.status().size(), 2u);
+}
+
+TEST(MainWindow, ARosterWithoutItsDongleSaysHowToFixItAndSimulatesTheRoster) {
+    console::TempDir dir;
+    const auto file = dir.path / "crazyflies.yaml";
+    std::ofstream(file) << "robots:\n  alpha:\n    uri: radio://0/80/2M/E7E7E7E701\n"
+                           "  beta:\n    uri: radio://0/80/2M/E7E7E7E702\n";
+    nsui::SessionOptions o = Console::options(4);
+    o.roster = file;
+    Console c(o);
+    // This machine has no Crazyradio plugged in (the test would see a real one otherwise).
+    ASSERT_TRUE(c.session().simulated()) << c.session().problem();
+    const std::string problem = c.window->problemText().toStdString();
+    EXPECT_NE(problem.find("udev"), std::string::npos) << problem;
+    EXPECT_NE(problem.find("1915"), std::string::npos) << problem;
+    ASSERT_EQ(c.status().size(), 2u);
+    EXPECT_EQ(c.status()[0].name, "alpha");
+    EXPECT_EQ(c.status()[1].name, "beta");
+    ASSERT_TRUE(c.waitReady()) << c.describe();
 }
 
 }  // namespace

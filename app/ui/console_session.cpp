@@ -1,0 +1,266 @@
+#include "app/ui/console_session.hpp"
+
+#include <QStandardPaths>
+#include <QString>
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <set>
+
+#include "app/station/natnet_client.hpp"
+#include "app/station/roster.hpp"
+#include "app/ui/plot_variables.hpp"
+#include "firmware/sitl/serve_engine.hpp"
+#include "radio/crazyradio_usb.hpp"
+#include "radio/emulated_air.hpp"
+#include "radio/emulated_dongle.hpp"
+#include "radio/uri.hpp"
+
+namespace nsui {
+
+namespace {
+using Steady = std::chrono::steady_clock;
+
+constexpr uint8_t kSupervisorPort = 9;
+constexpr uint8_t kLocalizationPort = 6;
+
+// Supervisor ch 1 cmd 0x03, or the legacy localization generic type 3.
+bool isEmergencyStop(const radio::AirPacket& p) {
+    if (p.size < 2) {
+        return false;
+    }
+    const uint8_t port = p.bytes[0] >> 4;
+    const uint8_t channel = p.bytes[0] & 0x03;
+    return channel == 1 && p.bytes[1] == 0x03 &&
+           (port == kSupervisorPort || port == kLocalizationPort);
+}
+
+station::MocapFrame toMocapFrame(const ns::sitl::natnet::Frame& f) {
+    station::MocapFrame out;
+    out.frameNumber = static_cast<uint64_t>(f.number);
+    out.timestamp_s = f.timestamp_s;
+    out.bodies.reserve(f.bodies.size());
+    for (const auto& b : f.bodies) {
+        station::RigidBodyPose p;
+        p.id = b.id;
+        p.position_m = ns::Vec3(b.x, b.y, b.z);
+        p.q_mv = ns::Quat(b.qw, b.qx, b.qy, b.qz);
+        p.tracked = b.tracked;
+        p.meanError_m = b.mean_error_m;
+        out.bodies.push_back(p);
+    }
+    return out;
+}
+
+std::filesystem::path defaultCacheDir() {
+    const QString base = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
+    if (base.isEmpty()) {
+        return std::filesystem::temp_directory_path() / "nanoswarm-toc";
+    }
+    return std::filesystem::path(base.toStdString()) / "toc";
+}
+}  // namespace
+
+// A listener on the broadcast pipe of the simulated swarm's channel: it hears every broadcast
+// the dongle puts on the air (and never acks), so the time an e-stop left the host can be
+// measured without touching the radio code.
+class EstopSniffer final : public radio::EmulatedRadioPeer {
+public:
+    std::optional<radio::AirPacket> onAirPacket(const radio::AirPacket& packet,
+                                                const radio::AirInfo&) override {
+        if (armed_.load() && isEmergencyStop(packet)) {
+            std::lock_guard lock(mutex_);
+            if (!seen_) {
+                seen_ = Steady::now();
+            }
+        }
+        return std::nullopt;
+    }
+    void arm() {
+        std::lock_guard lock(mutex_);
+        seen_.reset();
+        armed_ = true;
+    }
+    std::optional<Steady::time_point> seen() const {
+        std::lock_guard lock(mutex_);
+        return seen_;
+    }
+
+private:
+    std::atomic<bool> armed_{false};
+    mutable std::mutex mutex_;
+    std::optional<Steady::time_point> seen_;
+};
+
+ConsoleSession::ConsoleSession(SessionOptions options) : options_(std::move(options)) {
+    if (options_.tocCacheDir.empty()) {
+        options_.tocCacheDir = defaultCacheDir();
+    }
+    if (options_.telemetryVariables.empty() && options_.plotTelemetry) {
+        options_.telemetryVariables = presetTelemetryVariables();
+    }
+    if (options_.roster.empty()) {
+        openSimulated(std::clamp(options_.simVehicles, 1, 32), {});
+        return;
+    }
+    std::optional<station::Roster> roster;
+    try {
+        roster = station::loadRoster(options_.roster);
+    } catch (const station::RosterError& e) {
+        problem_ = "Could not load the swarm file " + options_.roster.string() + " (line " +
+                   std::to_string(e.line()) + ", field '" + e.field() + "'): " + e.what() +
+                   "\nRunning the built-in simulated swarm instead.";
+    } catch (const std::exception& e) {
+        problem_ = "Could not load the swarm file " + options_.roster.string() + ": " + e.what() +
+                   "\nRunning the built-in simulated swarm instead.";
+    }
+    if (!roster) {
+        openSimulated(std::clamp(options_.simVehicles, 1, 32), {});
+        return;
+    }
+    try {
+        openReal(*roster);
+        return;
+    } catch (const std::exception& e) {
+        problem_ =
+            std::string("Cannot reach the swarm of ") + options_.roster.string() + ": " + e.what();
+    }
+    // The real swarm is out of reach (no dongle, no permission, a socket): fly its vehicles in
+    // the simulator meanwhile, under their roster names, so the operator can still rehearse.
+    station_.reset();
+    mocap_.reset();
+    std::vector<std::string> names;
+    for (const auto* v : roster->enabled()) {
+        names.push_back(v->name);
+    }
+    const int n = std::max<int>(1, static_cast<int>(names.size()));
+    problem_ += "\nSimulating the roster's " + std::to_string(n) + " vehicle(s) instead.";
+    openSimulated(std::min(n, 32), names);
+}
+
+ConsoleSession::~ConsoleSession() {
+    stop();
+}
+
+void ConsoleSession::stop() {
+    if (stopped_) {
+        return;
+    }
+    stopped_ = true;
+    if (sim_) {
+        sim_->stop();  // no more frames into the mocap input
+    }
+    if (mocap_) {
+        mocap_->stop();
+    }
+    if (station_) {
+        station_->stop();
+    }
+}
+
+station::StationConfig ConsoleSession::baseConfig() const {
+    station::StationConfig c;
+    c.tocCacheDir = options_.tocCacheDir;
+    c.telemetryVariables = options_.telemetryVariables;
+    c.telemetryPeriod_ms = options_.telemetryPeriod_ms;
+    // A variable the plots log fast (the position) also serves the status; logging it twice
+    // would only cost air time. The event counters ride with the status (they only grow).
+    std::erase_if(c.statusVariables, [&](const std::string& v) {
+        return std::find(c.telemetryVariables.begin(), c.telemetryVariables.end(), v) !=
+               c.telemetryVariables.end();
+    });
+    for (const auto& v : eventCounterVariables()) {
+        c.statusVariables.push_back(v);
+    }
+    return c;
+}
+
+void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>& names) {
+    ns::sitl::ServeConfig sc;
+    sc.vehicles = vehicles;
+    sc.udp_base_port = 0;       // in-process only: no sockets a second instance would fight for
+    sc.natnet.enabled = false;  // frames reach the station through the hook below
+    sc.spacing_m = options_.spacing_m;
+    sim_ = std::make_unique<ns::sitl::ServeEngine>(sc);
+
+    radio::EmulatedDongleConfig dc;
+    dc.model = radio::DongleModel::Crazyradio2;
+    dc.realTime = true;  // the console should see real radio pacing
+    emulated_ = std::make_shared<radio::EmulatedDongle>(sim_->air(), dc);
+
+    sniffer_ = std::make_shared<EstopSniffer>();
+    radio::PeerTuning tune;
+    tune.channel = sim_->channel(0);
+    tune.address = 0xE7E7E7E7FEull;  // no vehicle has it; only the broadcast pipe matters
+    tune.listenBroadcast = true;
+    sim_->air()->addPeer(sniffer_, tune);
+
+    station::StationConfig c = baseConfig();
+    for (std::size_t i = 0; i < sim_->vehicleCount(); ++i) {
+        station::VehicleSpec v;
+        v.name = i < names.size() ? names[i] : "cf" + std::to_string(i + 1);
+        v.uri = sim_->radioUri(i);
+        v.mocapId = static_cast<int32_t>(sim_->radioAddress(i) & 0xFFu);
+        v.initialPosition_m =
+            ns::sitl::serveStartPosition(static_cast<int>(i), vehicles, options_.spacing_m)
+                .cast<float>();
+        c.roster.vehicles.push_back(v);
+    }
+    c.dongles = {emulated_};
+    station_ = std::make_unique<station::Station>(c);
+
+    auto push = std::make_unique<station::PushMocapSource>("simulator");
+    station::PushMocapSource* source = push.get();
+    mocap_ = std::move(push);
+    station_->attachMocap(*mocap_);
+    mocap_->start();
+    sim_->onMocapFrame(
+        [source](const ns::sitl::natnet::Frame& f) { source->publish(toMocapFrame(f)); });
+    sim_->start();
+    station_->start();
+    description_ = "built-in simulated swarm, " + std::to_string(vehicles) + " vehicles";
+    if (options_.autoConnect) {
+        station_->connectVehicles();  // links come up by themselves; the result is in the table
+    }
+}
+
+void ConsoleSession::openReal(const station::Roster& roster) {
+    station::StationConfig c = baseConfig();
+    c.roster = roster;
+    // One Crazyradio per radio channel in use (the swarm radio gives each channel a dongle).
+    std::set<int> channels;
+    for (const auto* v : roster.enabled()) {
+        const radio::Uri uri = radio::parseUri(v->uri);
+        if (uri.isRadio()) {
+            channels.insert(uri.channel);
+        }
+    }
+    for (std::size_t k = 0; k < channels.size(); ++k) {
+        c.dongles.push_back(radio::CrazyradioUsb::open(static_cast<unsigned>(k)));
+    }
+    station_ = std::make_unique<station::Station>(c);
+    auto natnet = std::make_unique<station::NatNetClient>();
+    station_->attachMocap(*natnet);
+    mocap_ = std::move(natnet);
+    try {
+        mocap_->start();
+    } catch (const std::exception& e) {
+        // The radio side still works (connect, parameters); without poses nobody may take off.
+        problem_ = std::string("Motion capture (NatNet) is not running: ") + e.what();
+    }
+    station_->start();
+    description_ = options_.roster.filename().string() + ", " +
+                   std::to_string(roster.enabled().size()) + " vehicles";
+}
+
+void ConsoleSession::armEstopProbe() {
+    if (sniffer_) {
+        sniffer_->arm();
+    }
+}
+
+std::optional<std::chrono::steady_clock::time_point> ConsoleSession::estopSeen() const {
+    return sniffer_ ? sniffer_->seen() : std::nullopt;
+}
+
+}  // namespace nsui

@@ -1,0 +1,87 @@
+#pragma once
+// What the console runs on: a station::Station (the engine on its own thread) and, for the
+// built-in simulated swarm, the world it flies in — the in-process serve engine in real time,
+// an emulated Crazyradio on its air, and the simulator's motion-capture frames pushed into the
+// station's mocap input. With a roster file it is the real swarm: Crazyradio dongles over USB
+// (or udp:// vehicles) and OptiTrack over NatNet.
+//
+// Operator mistakes never throw out of here: a bad roster file, a missing dongle or a socket
+// that cannot be opened leaves a readable problem() and a session that still runs (on the
+// simulated swarm when the real one cannot be reached), so the window can say what happened.
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/station/mocap_source.hpp"
+#include "app/station/station.hpp"
+
+namespace ns::sitl {
+class ServeEngine;
+}
+namespace radio {
+class EmulatedDongle;
+}
+
+namespace nsui {
+
+class EstopSniffer;
+
+struct SessionOptions {
+    int simVehicles = 4;
+    std::filesystem::path roster;  // empty: the built-in simulated swarm
+    // Where parameter/log TOCs are cached; empty: the user's cache folder.
+    std::filesystem::path tocCacheDir;
+    bool autoConnect = true;  // simulated swarm: connect everyone at start
+    double spacing_m = 0.6;   // simulated swarm: distance between start positions
+    // Log variables for the plots (StationConfig::telemetryVariables) and their period. Empty:
+    // every variable of the plot presets (plot_variables.hpp), unless plotTelemetry is false.
+    std::vector<std::string> telemetryVariables;
+    bool plotTelemetry = true;
+    uint16_t telemetryPeriod_ms = 20;
+};
+
+class ConsoleSession {
+public:
+    explicit ConsoleSession(SessionOptions options = {});
+    ~ConsoleSession();
+    ConsoleSession(const ConsoleSession&) = delete;
+    ConsoleSession& operator=(const ConsoleSession&) = delete;
+
+    station::Station& station() { return *station_; }
+    bool simulated() const { return sim_ != nullptr; }
+    ns::sitl::ServeEngine* simulator() { return sim_.get(); }
+    radio::EmulatedDongle* emulatedDongle() { return emulated_.get(); }
+    station::MocapSource* mocap() { return mocap_.get(); }
+    // "built-in simulated swarm, 4 vehicles" / "crazyflies.yaml, 6 vehicles"
+    const std::string& description() const { return description_; }
+    // Empty, or what went wrong while opening and what is running instead (operator-facing).
+    const std::string& problem() const { return problem_; }
+    const SessionOptions& options() const { return options_; }
+
+    // Simulated swarm only: when the first e-stop broadcast since arm() went on the air
+    // (steady clock), to measure key press -> packet latency.
+    void armEstopProbe();
+    std::optional<std::chrono::steady_clock::time_point> estopSeen() const;
+
+    void stop();  // idempotent; the destructor does it
+
+private:
+    station::StationConfig baseConfig() const;
+    void openSimulated(int vehicles, const std::vector<std::string>& names);
+    void openReal(const station::Roster& roster);
+
+    SessionOptions options_;
+    std::unique_ptr<ns::sitl::ServeEngine> sim_;
+    std::shared_ptr<radio::EmulatedDongle> emulated_;
+    std::shared_ptr<EstopSniffer> sniffer_;
+    std::unique_ptr<station::MocapSource> mocap_;
+    std::unique_ptr<station::Station> station_;
+    std::string description_;
+    std::string problem_;
+    bool stopped_ = false;
+};
+
+}  // namespace nsui

@@ -1,0 +1,10 @@
+#include "app/ui/install_panels.hpp"
+
+#include "app/ui/main_window.hpp"
+
+namespace nsui {
+
+// One line per panel: installXxx(window), declared in that panel's own header.
+void installPanels([[maybe_unused]] MainWindow& window) {}
+
+}  // namespace nsui

@@ -1,0 +1,16 @@
+#pragma once
+// The station's per-vehicle status (app/station) turned into what the widgets show
+// (ns::widgets::VehicleStatus): the glue between engine and table lives here, not in widgets/.
+#include "app/station/station_engine.hpp"
+#include "widgets/swarm_table/vehicle_status.hpp"
+
+namespace nsui {
+
+// Widget id of the station's vehicle index: 1-based, the table's and top view's key.
+inline int vehicleId(std::size_t index) {
+    return static_cast<int>(index) + 1;
+}
+ns::widgets::LinkHealth linkHealth(radio::LinkState s);
+ns::widgets::VehicleStatus toWidgetStatus(const station::VehicleStatus& s);
+
+}  // namespace nsui
