@@ -1,10 +1,13 @@
 #include "app/ui/install_panels.hpp"
 
 #include "app/ui/main_window.hpp"
+#include "app/ui/recorder_controls.hpp"
 
 namespace nsui {
 
 // One line per panel: installXxx(window), declared in that panel's own header.
-void installPanels([[maybe_unused]] MainWindow& window) {}
+void installPanels([[maybe_unused]] MainWindow& window) {
+    installRecorder(window);
+}
 
 }  // namespace nsui
