@@ -380,7 +380,8 @@ void StationEngine::attachMocap(MocapSource& source) {
     source.setFrameHandler([this](const MocapFrame& f) { onMocapFrame(f); });
 }
 
-void StationEngine::onMocapFrame(const MocapFrame& frame) {
+void StationEngine::onMocapFrame(const MocapFrame& raw) {
+    const MocapFrame frame = calibrateFrame(raw);  // frame alignment, observers
     tracker_.update(frame);
     if (const auto tap = recordingTap(); tap && tap->mocap) {
         tap->mocap(frame);

@@ -249,6 +249,32 @@ public:
     CommandResult cancelStepTest();
     bool stepTestRunning() const { return stepRun_ != nullptr; }
 
+    // --- calibration (station_calibration.cpp, docs/calibration.md) ---------------------------
+    // An extra log block on connected vehicles (the calibration procedures' acc.* and gyro.*);
+    // samples go to the telemetry hub like all others. Stopped by stopExtraTelemetry(), gone
+    // after a link loss (the vehicle resets its logging). `done` runs on the engine's thread with
+    // the vehicle and an empty error once its block runs.
+    using TelemetryStarted = std::function<void(const std::string& vehicle, std::string error)>;
+    CommandResult startExtraTelemetry(const std::vector<std::string>& names,
+                                      const std::vector<std::string>& variables,
+                                      uint16_t period_ms, TelemetryStarted done = {});
+    void stopExtraTelemetry(const std::vector<std::string>& names = {});
+    // From now on the station applies `q_bm` to this vehicle's poses and status (q_bv = q_mv *
+    // q_bm) and, so that it is applied once, writes the vehicle's calib.qbmRoll/Pitch/Yaw = 0
+    // (and calib.onGround = 0: its ground level calibration would fold the accelerometer bias
+    // into the attitude). Radio vehicles only. `done` after the vehicle confirmed every write.
+    CommandResult setMarkerCalibration(const std::string& vehicle, const ns::Quat& q_bm,
+                                       std::function<void(CommandResult)> done = {});
+    // The roster as the station now flies it (calibrations made since included).
+    Roster currentRoster() const;
+    // Thread-safe. A rotation applied to every mocap frame, positions and attitudes, before
+    // anything else sees it (frame alignment: I_V turned onto gravity). Identity: none.
+    void setFrameCorrection(const ns::Quat& q);
+    ns::Quat frameCorrection() const;
+    // Thread-safe. Sees every (corrected) mocap frame on the mocap thread; empty: none.
+    using MocapObserver = std::function<void(const MocapFrame&)>;
+    void setMocapObserver(MocapObserver observer);
+
     using EventHandler = std::function<void(const StationEvent&)>;
     void setEventHandler(EventHandler handler);  // called on the engine's thread
 
@@ -305,6 +331,7 @@ private:
     std::optional<ns::Vec3> mocapPosition(const Vehicle& v) const;
     void publishStatus();
     double seconds() const;
+    MocapFrame calibrateFrame(const MocapFrame& raw);  // station_calibration.cpp
     void advanceStepTest(double t);  // every tick (station_step.cpp)
     void finishStepTest(std::string error);
 
@@ -316,6 +343,13 @@ private:
     TelemetryHub telemetry_;
     MocapTracker tracker_;
     EventHandler onEvent_;
+
+    // Calibration (station_calibration.cpp).
+    mutable std::mutex calibrationMutex_;
+    ns::Quat frameCorrection_ = ns::Quat::Identity();
+    bool hasFrameCorrection_ = false;
+    MocapObserver mocapObserver_;
+    std::map<std::string, radio::LogConfigId> extraLogs_;
     ParamUpdateHandler onParamUpdate_;
     std::shared_ptr<struct StepTestRun> stepRun_;
     std::shared_ptr<const RecordingTap> recordingTap() const;

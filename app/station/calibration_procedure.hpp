@@ -1,0 +1,219 @@
+#pragma once
+// The calibration wizard's engine side (docs/calibration.md): marker calibration q_bm per
+// vehicle and the mocap frame's alignment to gravity, as one state machine driven on the station
+// engine's thread.
+//
+//   StartingTelemetry  an extra 100 Hz log block acc.x/y/z, gyro.x/y/z on every vehicle
+//   StillBefore        landed and still: accelerometer, gyro (its bias) and mocap for still_s
+//   TakingOff          the station's take-off to height_m
+//   Motion             yaw turns and short moves along x and y (tilting the vehicles) that the
+//                      procedure commands with go-to; it ends 180° from the start heading
+//   Landing, Settling  the station's landing, then a pause
+//   StillAfter         still again, now at the other heading (frame alignment needs both)
+//   Result             estimates ready (report()); accept() applies them, cancel() drops them
+//
+// Marker calibration: the gyro's rotation from an anchor sample against the marker's, over
+// 2 s windows, as rotation vector pairs (core/calib/marker_calibration.hpp), with the
+// telemetry-to-mocap time offset found by a search for the smallest residual. Frame alignment: the
+// still phases' accelerometers rotated into I_V with the new q_bm (core/calib/frame_alignment.hpp).
+//
+// Threads: construct, start(), tick(), accept() and cancel() on the engine's thread (a GUI uses
+// Station::invoke). progress() and report() are thread-safe. Mocap frames are taken on the mocap
+// thread through the engine's mocap observer (one procedure at a time).
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/station/station_engine.hpp"
+
+namespace station {
+
+// The log variables the procedures need (acc.x/y/z, gyro.x/y/z: the vehicle's filtered IMU).
+const std::vector<std::string>& calibrationTelemetryVariables();
+
+struct CalibrationOptions {
+    std::vector<std::string> vehicles;  // empty: every enabled vehicle
+    bool marker = true;                 // estimate q_bm (needs the tilting moves)
+    bool frame = true;                  // estimate the mocap frame's tilt
+    double still_s = 3.0;
+    float height_m = 0.8f;
+    float excursion_m = 0.3f;  // length of the moves that tilt the vehicles
+    double window_s = 2.0;     // rotation pairs are taken against an anchor this long
+    double pairStep_s = 0.02;  // one pair per this much time within a window
+    double maxPairRotation_deg = 30.0;  // larger rotations are left out (see the .cpp)
+    double maxLag_s = 0.08;    // searched telemetry-to-mocap time offset, ±
+    double settle_s = 1.5;     // after the landing, before the second still phase
+    double stageTimeout_s = 25.0;
+    uint16_t telemetryPeriod_ms = 10;
+    // On accept: save the roster (q_bm) and the frame correction there, if set.
+    std::string rosterPath;
+    std::string frameCorrectionPath;
+};
+
+enum class CalibrationStage : uint8_t {
+    Idle,
+    StartingTelemetry,
+    StillBefore,
+    TakingOff,
+    Motion,
+    Landing,
+    Settling,
+    StillAfter,
+    Result,  // estimates ready: accept() or cancel()
+    Applying,
+    Done,
+    Cancelled,
+    Failed,
+};
+const char* toString(CalibrationStage s);
+
+struct CalibrationProgress {
+    CalibrationStage stage = CalibrationStage::Idle;
+    double stageFraction = 0.0;  // 0..1 within the stage (timed stages)
+    double overall = 0.0;        // 0..1
+    std::size_t imuSamples = 0;
+    std::size_t mocapFrames = 0;
+    std::optional<double> liveResidual_deg;  // marker fit so far (worst vehicle)
+    std::string detail;                      // English; for logs (the wizard shows its own text)
+    std::string error;                       // Failed: why
+};
+
+struct VehicleCalibrationResult {
+    std::string vehicle;
+    bool valid = false;
+    ns::Quat q_bm = ns::Quat::Identity();
+    ns::Quat previous_q_bm = ns::Quat::Identity();
+    bool hadPrevious = false;
+    double change_deg = 0.0;      // new against previous (identity if none)
+    double angle_deg = 0.0;       // size of q_bm
+    double residual_deg = 0.0;    // RMS misfit of the rotation pairs
+    double confidence_deg = 0.0;  // 1σ of the worst-determined axis
+    double sigmaRoll_deg = 0.0, sigmaPitch_deg = 0.0, sigmaYaw_deg = 0.0;
+    double lag_ms = 0.0;  // telemetry-to-mocap offset found
+    double gravityDisagreement_deg = 0.0;
+    int pairs = 0;
+    int stillSamples = 0;
+    ns::Vec3 accelBodyTerm_m_s2 = ns::Vec3::Zero();  // from the frame alignment
+    std::string problem;                             // why not valid
+};
+
+struct FrameAlignmentReport {
+    bool estimated = false;
+    bool valid = false;
+    ns::Quat q_correction = ns::Quat::Identity();  // the total one to apply (previous included)
+    ns::Quat previous = ns::Quat::Identity();
+    double tilt_deg = 0.0;        // of the frame as seen before this run's correction
+    double residual_deg = 0.0;    // RMS accelerometer fit residual over g
+    double confidence_deg = 0.0;  // 1σ, worst axis
+    double observability = 0.0;   // 0..1 (docs/calibration.md)
+    int vehicles = 0;
+    int samples = 0;
+    std::string problem;
+};
+
+struct CalibrationReport {
+    std::vector<VehicleCalibrationResult> vehicles;
+    FrameAlignmentReport frame;
+    bool anythingToApply() const;
+};
+
+class CalibrationProcedure {
+public:
+    CalibrationProcedure(StationEngine& engine, CalibrationOptions options);
+    ~CalibrationProcedure();
+    CalibrationProcedure(const CalibrationProcedure&) = delete;
+    CalibrationProcedure& operator=(const CalibrationProcedure&) = delete;
+
+    // Checks (vehicles connected, landed, tracked) and begins. Refusals name the vehicle.
+    CommandResult start();
+    // After every engine tick.
+    void tick();
+    // Result stage: applies the valid parts (q_bm to the station and vehicle, the frame
+    // correction, saves if paths were given). `done` on the engine's thread.
+    CommandResult accept(std::function<void(CommandResult)> done = {});
+    // Any stage: lands vehicles this procedure flew, drops the data.
+    void cancel();
+
+    CalibrationProgress progress() const;
+    std::optional<CalibrationReport> report() const;
+    bool finished() const;
+
+    // The estimates from the data so far (also used by tick() for the live residual).
+    CalibrationReport estimate() const;
+
+private:
+    struct ImuSample {
+        double t_s = 0.0;
+        ns::Vec3 acc = ns::Vec3::Zero();
+        ns::Vec3 gyro = ns::Vec3::Zero();
+    };
+    struct Partial {
+        double t_s = 0.0;
+        double v[6] = {0, 0, 0, 0, 0, 0};
+        unsigned mask = 0;
+    };
+    struct PoseAt {
+        double t_s = 0.0;
+        ns::Quat q_mv = ns::Quat::Identity();
+    };
+    struct Track {
+        std::string name;
+        std::size_t index = 0;  // station vehicle index
+        int32_t body = 0;
+        std::vector<ImuSample> imu;
+        std::map<uint64_t, Partial> partial;
+        std::vector<PoseAt> poses;
+        ns::Vec3 home = ns::Vec3::Zero();
+        float yaw0_rad = 0.0f;
+        bool telemetryStarted = false;
+    };
+    struct Interval {
+        double begin_s = 0.0, end_s = -1.0;
+    };
+
+    void enter(CalibrationStage s);
+    void fail(const std::string& why);
+    void drainMocap();
+    void onTelemetry(const TelemetryHub::Batch& batch);
+    bool allModes(PilotMode m) const;
+    bool commandLeg();
+    std::optional<ns::Quat> poseAt(const Track& t, double t_s) const;
+    VehicleCalibrationResult estimateMarker(const Track& t, ns::Quat* q_bm_used) const;
+    double seconds() const;
+
+    StationEngine& engine_;
+    CalibrationOptions options_;
+    std::vector<Track> tracks_;
+    TelemetryHub::Token token_ = 0;
+    bool subscribed_ = false;
+    bool flew_ = false;
+
+    CalibrationStage stage_ = CalibrationStage::Idle;
+    double stageStart_s_ = 0.0;
+    Interval stillBefore_, motion_, stillAfter_;
+    std::size_t leg_ = 0;
+    double legSent_s_ = -1.0;
+    double lastLive_s_ = 0.0;
+    std::optional<double> liveResidual_deg_;
+    std::optional<CalibrationReport> report_;
+    std::string error_;
+
+    // Mocap thread → engine thread.
+    struct MocapInbox {
+        std::mutex mutex;
+        std::vector<std::pair<double, MocapFrame>> frames;
+        std::size_t count = 0;
+    };
+    std::shared_ptr<MocapInbox> inbox_ = std::make_shared<MocapInbox>();
+
+    mutable std::mutex stateMutex_;  // progress_, report_ copies for other threads
+    CalibrationProgress progress_;
+};
+
+}  // namespace station
