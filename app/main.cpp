@@ -9,12 +9,15 @@
 #include "app/ui/console_session.hpp"
 #include "app/ui/main_window.hpp"
 #include "app/ui/screenshot_run.hpp"
+#include "app/ui/translator.hpp"
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("nanoswarm"));
     QApplication::setApplicationDisplayName(QStringLiteral("nanoswarm"));
     QApplication::setDesktopFileName(QStringLiteral("nanoswarm"));
+    // Before any translated text: --lang, NANOSWARM_LANG or View → Language (translator.hpp).
+    nsui::setUpLanguage(QApplication::arguments());
 
     QCommandLineParser cli;
     cli.setApplicationDescription(
@@ -35,7 +38,7 @@ int main(int argc, char** argv) {
                              QStringLiteral("Seconds to wait for --screenshot (default 8)."),
                              QStringLiteral("S"), QStringLiteral("8"));
     after.setFlags(QCommandLineOption::HiddenFromHelp);
-    cli.addOptions({roster, sim, shot, after});
+    cli.addOptions({roster, sim, shot, after, nsui::languageOption()});
     cli.process(app);
 
     nsui::SessionOptions options;

@@ -1,5 +1,6 @@
 #include "app/ui/install_panels.hpp"
 
+#include "app/ui/language_menu.hpp"
 #include "app/ui/main_window.hpp"
 #include "app/ui/recorder_controls.hpp"
 
@@ -8,6 +9,7 @@ namespace nsui {
 // One line per panel: installXxx(window), declared in that panel's own header.
 void installPanels([[maybe_unused]] MainWindow& window) {
     installRecorder(window);
+    installLanguageMenu(window);
 }
 
 }  // namespace nsui
