@@ -213,6 +213,66 @@
         <source>Emergency</source>
         <translation>Notfall</translation>
     </message>
+    <message>
+        <source>?</source>
+        <translation>?</translation>
+    </message>
+    <message>
+        <source>on the ground</source>
+        <translation>am Boden</translation>
+    </message>
+    <message>
+        <source>hovering</source>
+        <translation>schwebt</translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation>bewegt sich</translation>
+    </message>
+    <message>
+        <source>touching down</source>
+        <translation>setzt auf</translation>
+    </message>
+    <message>
+        <source>manual</source>
+        <translation>manuell</translation>
+    </message>
+    <message>
+        <source>e-stopped</source>
+        <translation>Not-Halt</translation>
+    </message>
+    <message>
+        <source>link lost</source>
+        <translation>Verbindung verloren</translation>
+    </message>
+    <message>
+        <source>station: %1</source>
+        <translation>Station: %1</translation>
+    </message>
+    <message>
+        <source>connect failed — %1; press C to retry</source>
+        <translation>Verbinden fehlgeschlagen — %1; C drücken für neuen Versuch</translation>
+    </message>
+    <message>
+        <source>no setpoints — landing on its own</source>
+        <translation>keine Sollwerte — landet selbstständig</translation>
+    </message>
+    <message>
+        <source>no setpoints — holding</source>
+        <translation>keine Sollwerte — hält die Position</translation>
+    </message>
+    <message>
+        <source>connecting: %1</source>
+        <translation>verbindet: %1</translation>
+    </message>
+    <message>
+        <source>manual — flown by the gamepad</source>
+        <translation>manuell — vom Gamepad geflogen</translation>
+    </message>
+    <message>
+        <source>flying on its own — land or e-stop</source>
+        <translation>fliegt selbstständig — landen oder E-STOP</translation>
+    </message>
 </context>
 <context>
     <name>ns::widgets::AxisMonitorView</name>
@@ -1129,6 +1189,13 @@
     </message>
 </context>
 <context>
+    <name>nsui::GamepadDock</name>
+    <message>
+        <source>Gamepad</source>
+        <translation>Gamepad</translation>
+    </message>
+</context>
+<context>
     <name>nsui::GamepadPanel</name>
     <message>
         <source>Gamepads unavailable (SDL: %1). The rest of the station works.</source>
@@ -1511,10 +1578,6 @@
         <translation>Kein Diagrammpanel zum Exportieren.</translation>
     </message>
     <message>
-        <source>Cannot write %1: %2</source>
-        <translation>%1 lässt sich nicht schreiben: %2</translation>
-    </message>
-    <message>
         <source>Cannot write %1.</source>
         <translation>%1 lässt sich nicht schreiben.</translation>
     </message>
@@ -1541,6 +1604,10 @@
     <message>
         <source>Open &amp;log…</source>
         <translation>&amp;Log öffnen…</translation>
+    </message>
+    <message>
+        <source>No log to export.</source>
+        <translation>Kein Log zum Exportieren.</translation>
     </message>
 </context>
 <context>
@@ -1873,6 +1940,18 @@
     <message>
         <source>Roster — %1%2</source>
         <translation>Schwarmliste — %1%2</translation>
+    </message>
+    <message>
+        <source>Open roster…</source>
+        <translation>Schwarmliste öffnen…</translation>
+    </message>
+    <message>
+        <source>Edit roster…</source>
+        <translation>Schwarmliste bearbeiten…</translation>
+    </message>
+    <message>
+        <source>Save roster as…</source>
+        <translation>Schwarmliste speichern unter…</translation>
     </message>
 </context>
 <context>

@@ -213,6 +213,66 @@
         <source>Emergency</source>
         <translation>Núdzový stav</translation>
     </message>
+    <message>
+        <source>?</source>
+        <translation>?</translation>
+    </message>
+    <message>
+        <source>on the ground</source>
+        <translation>na zemi</translation>
+    </message>
+    <message>
+        <source>hovering</source>
+        <translation>visí vo vzduchu</translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation>presúva sa</translation>
+    </message>
+    <message>
+        <source>touching down</source>
+        <translation>dosadá</translation>
+    </message>
+    <message>
+        <source>manual</source>
+        <translation>ručne</translation>
+    </message>
+    <message>
+        <source>e-stopped</source>
+        <translation>núdzovo zastavený</translation>
+    </message>
+    <message>
+        <source>link lost</source>
+        <translation>spojenie stratené</translation>
+    </message>
+    <message>
+        <source>station: %1</source>
+        <translation>stanica: %1</translation>
+    </message>
+    <message>
+        <source>connect failed — %1; press C to retry</source>
+        <translation>pripojenie zlyhalo — %1; stlačte C pre nový pokus</translation>
+    </message>
+    <message>
+        <source>no setpoints — landing on its own</source>
+        <translation>žiadne žiadané hodnoty — pristáva sám</translation>
+    </message>
+    <message>
+        <source>no setpoints — holding</source>
+        <translation>žiadne žiadané hodnoty — drží polohu</translation>
+    </message>
+    <message>
+        <source>connecting: %1</source>
+        <translation>pripája sa: %1</translation>
+    </message>
+    <message>
+        <source>manual — flown by the gamepad</source>
+        <translation>ručne — riadený gamepadom</translation>
+    </message>
+    <message>
+        <source>flying on its own — land or e-stop</source>
+        <translation>letí sám — pristaňte alebo použite E-STOP</translation>
+    </message>
 </context>
 <context>
     <name>ns::widgets::AxisMonitorView</name>
@@ -1131,6 +1191,13 @@
     </message>
 </context>
 <context>
+    <name>nsui::GamepadDock</name>
+    <message>
+        <source>Gamepad</source>
+        <translation>Gamepad</translation>
+    </message>
+</context>
+<context>
     <name>nsui::GamepadPanel</name>
     <message>
         <source>Gamepads unavailable (SDL: %1). The rest of the station works.</source>
@@ -1515,10 +1582,6 @@
         <translation>Niet panelu grafu na export.</translation>
     </message>
     <message>
-        <source>Cannot write %1: %2</source>
-        <translation>Nedá sa zapísať %1: %2</translation>
-    </message>
-    <message>
         <source>Cannot write %1.</source>
         <translation>Nedá sa zapísať %1.</translation>
     </message>
@@ -1545,6 +1608,10 @@
     <message>
         <source>Open &amp;log…</source>
         <translation>Otvoriť &amp;záznam…</translation>
+    </message>
+    <message>
+        <source>No log to export.</source>
+        <translation>Niet záznamu na export.</translation>
     </message>
 </context>
 <context>
@@ -1878,6 +1945,18 @@
     <message>
         <source>Roster — %1%2</source>
         <translation>Zoznam roja — %1%2</translation>
+    </message>
+    <message>
+        <source>Open roster…</source>
+        <translation>Otvoriť zoznam roja…</translation>
+    </message>
+    <message>
+        <source>Edit roster…</source>
+        <translation>Upraviť zoznam roja…</translation>
+    </message>
+    <message>
+        <source>Save roster as…</source>
+        <translation>Uložiť zoznam roja ako…</translation>
     </message>
 </context>
 <context>
