@@ -225,6 +225,7 @@ bool SwarmScheduler::submitSetpoint(VehicleId v, const ns::crtp::Packet& setpoin
     if (!setpoint.sizeValid()) {
         return false;
     }
+    const Nanos now = dongle_.now();  // not under mutex_: the dongle's lock is held on air
     {
         std::lock_guard lock(mutex_);
         Vehicle& veh = *vehicles_.at(v);
@@ -240,6 +241,7 @@ bool SwarmScheduler::submitSetpoint(VehicleId v, const ns::crtp::Packet& setpoin
         if (config_.packSetpoints) {
             veh.packed = packable(setpoint, veh.mocapId);
         }
+        veh.setpointAt = now;
         if (!veh.packed) {
             // Held here, not in the link's queue, so that a request slot for this vehicle really
             // sends the request instead of the (higher-priority) setpoint.
@@ -446,6 +448,13 @@ SwarmScheduler::Action SwarmScheduler::decideLocked(Nanos now, Nanos& next_due) 
             return a;
         }
         next_due = std::min(next_due, nextCommandAt_);
+    }
+    for (auto& v : vehicles_) {
+        if ((v->setpoint || v->packed) && now - v->setpointAt > config_.setpointMaxAge) {
+            v->setpoint.reset();
+            v->packed.reset();
+            ++v->stats.setpointsStale;
+        }
     }
     {
         std::vector<VehicleId> who;

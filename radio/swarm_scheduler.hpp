@@ -77,6 +77,9 @@ struct SwarmSchedulerConfig {
     // before carried data too, or a request went out within this time): a lone periodic log
     // packet then costs one poll, not two.
     std::chrono::nanoseconds drainAfterRequest{std::chrono::milliseconds(50)};
+    // A submitted setpoint not sent within this time (vehicle in backoff, dongle gone) is
+    // dropped, never sent late: the station streams a newer one if it still means it.
+    std::chrono::nanoseconds setpointMaxAge{std::chrono::milliseconds(100)};
 };
 
 struct SwarmVehicleStats {
@@ -86,6 +89,7 @@ struct SwarmVehicleStats {
     uint64_t setpointsSent = 0;        // transfers in the setpoint slot that got through
     uint64_t setpointsPacked = 0;      // ... of which went out in packed broadcasts
     uint64_t setpointsSuperseded = 0;  // replaced by a newer one before going out
+    uint64_t setpointsStale = 0;       // dropped unsent after setpointMaxAge
     uint64_t requestTransfers = 0;
     uint64_t polls = 0;
     uint64_t failedTransfers = 0;
@@ -177,6 +181,7 @@ private:
         uint8_t mocapId = 0;
         std::optional<ns::crtp::Packet> setpoint;        // newest, not yet handed to the link
         std::optional<ns::crtp::PackedSetpoint> packed;  // newest, for a packed broadcast
+        Nanos setpointAt{0};                             // when it was submitted
         bool urgent = false;
         bool drain = false;
         bool lastAckHadData = false;

@@ -85,3 +85,35 @@ TEST(SwarmPackedSetpoints, SetpointsThatDoNotFitStayUnicast) {
     EXPECT_NEAR(rig.vehicles[1]->packedSetpoints[0].velocity_m_s[0], 0.4f, 0.011f);
     EXPECT_EQ(rig.vehicles[1]->setpoints.size(), 2u);  // the unicast one and the packed one
 }
+
+// A setpoint that could not go out in time (dongle unplugged) is dropped, not sent late, packed
+// or unicast alike.
+TEST(SwarmScheduler, SetpointsHeldThroughAnOutageAreDroppedNotSentLate) {
+    for (const bool pack : {false, true}) {
+        SwarmSchedulerConfig c;
+        c.packSetpoints = pack;
+        SwarmRig rig(2, SwarmRig::crazyradio2(), c);
+        rig.run(200ms);
+        ASSERT_EQ(rig.scheduler->state(0), LinkState::Connected);
+        rig.dongle->setUnplugged(true);
+        rig.run(20ms);
+        rig.submitSetpoints();
+        rig.run(300ms);
+        rig.dongle->setUnplugged(false);
+        for (int ms = 0; ms < 1000 && rig.scheduler->state(0) != LinkState::Connected; ms += 10) {
+            rig.run(10ms);
+        }
+        ASSERT_EQ(rig.scheduler->state(0), LinkState::Connected) << pack;
+        rig.run(100ms);
+        for (std::size_t i = 0; i < 2; ++i) {
+            EXPECT_EQ(rig.vehicles[i]->setpointCount(), 0u) << pack << " " << i;
+            EXPECT_EQ(rig.scheduler->vehicleStats(i).setpointsStale, 1u) << pack << " " << i;
+        }
+        // A fresh one goes out again.
+        rig.submitSetpoints();
+        rig.run(20ms);
+        for (std::size_t i = 0; i < 2; ++i) {
+            EXPECT_EQ(rig.vehicles[i]->setpointCount(), 1u) << pack << " " << i;
+        }
+    }
+}
