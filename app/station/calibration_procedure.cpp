@@ -535,21 +535,19 @@ VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t,
             motion.push_back(&m);
         }
     }
-    ns::MarkerCalibrationResult best;
-    double best_lag = 0.0;
-    bool have = false;
-    const int steps = static_cast<int>(std::ceil(options_.maxLag_s / 0.002));
-    for (int k = -steps; k <= steps; ++k) {
-        const double lag = 0.002 * k;
-        ns::MarkerCalibration c = still;
-        c.config.max_rotation_rad = ns::degToRad(static_cast<float>(options_.maxPairRotation_deg));
-        // Windows anchored at one sample: the gyro integrated from the anchor (trapezoid),
-        // paired with the mocap's rotation from the anchor every pairStep_s. Long windows see
-        // whole tilt excursions (several degrees) against the mocap's 0.1° noise, which is
-        // what fixes q_bm's yaw.
+    // Windows anchored at one sample: the gyro integrated from the anchor (trapezoid), paired
+    // with the marker's rotation from the anchor every pairStep_s. Long windows see whole tilt
+    // excursions (several degrees) against the mocap's noise, which is what fixes q_bm's yaw.
+    struct Window {
+        ns::Quat anchor = ns::Quat::Identity();            // marker attitude at the anchor
+        std::vector<std::pair<ns::Quat, ns::Quat>> pairs;  // (Δq_B, q_mv at the pair's end)
+    };
+    auto windowsAt = [&](double lag) {
+        std::vector<Window> ws;
         std::size_t anchor = 0;
         while (anchor + 1 < motion.size()) {
             const auto q0 = poseAt(t, motion[anchor]->t_s + lag);
+            Window w;
             ns::Quat dq = ns::Quat::Identity();
             double next_pair = motion[anchor]->t_s + options_.pairStep_s;
             std::size_t i = anchor;
@@ -566,22 +564,66 @@ VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t,
                 if (q0 && b.t_s >= next_pair) {
                     next_pair += options_.pairStep_s;
                     if (const auto q1 = poseAt(t, b.t_s + lag)) {
-                        c.addRotation(ns::quatToRotationVector(dq), *q0, *q1);
+                        w.pairs.emplace_back(dq, *q1);
                     }
                 }
             }
+            if (q0 && !w.pairs.empty()) {
+                w.anchor = *q0;
+                ws.push_back(std::move(w));
+            }
             anchor = i > anchor ? i : anchor + 1;
         }
-        const ns::MarkerCalibrationResult r = c.estimate();
-        if (r.fit.pairs >= c.config.min_pairs &&
+        return ws;
+    };
+    auto fit = [&](const std::vector<Window>& ws) {
+        ns::MarkerCalibration c = still;
+        c.config.max_rotation_rad = ns::degToRad(static_cast<float>(options_.maxPairRotation_deg));
+        for (const Window& w : ws) {
+            for (const auto& [dq, q1] : w.pairs) {
+                c.addRotation(ns::quatToRotationVector(dq), w.anchor, q1);
+            }
+        }
+        return c.estimate();
+    };
+    // One mocap frame as the anchor would put its noise into every pair of the window. With a
+    // q_bm estimate, every frame of the window says where the anchor was (q_mv(t) turned back
+    // by the gyro's rotation seen through q_bm): their average replaces the single frame, and
+    // the fit is repeated (alternating least squares, two rounds suffice).
+    auto refineAnchors = [](std::vector<Window>& ws, const ns::Quat& q_bm) {
+        for (Window& w : ws) {
+            ns::Vec4 sum = w.anchor.coeffs();
+            for (const auto& [dq, q1] : w.pairs) {
+                ns::Quat a = (q1 * (q_bm * dq * q_bm.conjugate()).conjugate()).normalized();
+                if (a.coeffs().dot(w.anchor.coeffs()) < 0.0f) {
+                    a.coeffs() = -a.coeffs();
+                }
+                sum += a.coeffs();
+            }
+            ns::Quat mean;
+            mean.coeffs() = sum.normalized();
+            w.anchor = mean;
+        }
+    };
+    ns::MarkerCalibrationResult best;
+    double best_lag = 0.0;
+    bool have = false;
+    const int steps = static_cast<int>(std::ceil(options_.maxLag_s / 0.002));
+    for (int k = -steps; k <= steps && !motion.empty(); ++k) {
+        const double lag = 0.002 * k;
+        const ns::MarkerCalibrationResult r = fit(windowsAt(lag));
+        if (r.fit.pairs >= still.config.min_pairs &&
             (!have || r.fit.residual_rad < best.fit.residual_rad)) {
             best = r;
             best_lag = lag;
             have = true;
         }
-        if (k == -steps && !have && motion.empty()) {
-            best = r;
-            break;
+    }
+    if (have) {
+        std::vector<Window> ws = windowsAt(best_lag);
+        for (int round = 0; round < options_.anchorRounds; ++round) {
+            refineAnchors(ws, best.q_bm);
+            best = fit(ws);
         }
     }
     out.stillSamples = still.stillSamples();

@@ -43,12 +43,13 @@ struct CalibrationOptions {
     bool frame = true;                  // estimate the mocap frame's tilt
     double still_s = 3.0;
     float height_m = 0.8f;
-    float excursion_m = 0.3f;  // length of the moves that tilt the vehicles
-    double window_s = 2.0;     // rotation pairs are taken against an anchor this long
-    double pairStep_s = 0.02;  // one pair per this much time within a window
-    double maxPairRotation_deg = 30.0;  // larger rotations are left out (see the .cpp)
-    double maxLag_s = 0.08;    // searched telemetry-to-mocap time offset, ±
-    double settle_s = 1.5;     // after the landing, before the second still phase
+    float excursion_m = 0.3f;            // length of the moves that tilt the vehicles
+    double window_s = 2.0;               // rotation pairs are taken against an anchor this long
+    double pairStep_s = 0.02;            // one pair per this much time within a window
+    double maxPairRotation_deg = 150.0;  // larger rotations are left out
+    int anchorRounds = 2;                // anchor refinement rounds (see the .cpp)
+    double maxLag_s = 0.08;              // searched telemetry-to-mocap time offset, ±
+    double settle_s = 1.5;               // after the landing, before the second still phase
     double stageTimeout_s = 25.0;
     uint16_t telemetryPeriod_ms = 10;
     // On accept: save the roster (q_bm) and the frame correction there, if set.
