@@ -63,6 +63,16 @@ if(NANOSWARM_BUILD_BENCHMARKS)
     file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
     foreach(_b ${_benches})
         get_filename_component(_n ${_b} NAME_WE)
+        if(_n STREQUAL "bench_log_viewer")
+            # A Qt program (the log viewer window over a log the recorder writes), not a Google
+            # Benchmark; needs the console's ns_ui.
+            if(TARGET ns_ui)
+                add_executable(${_n} ${_b})
+                target_link_libraries(${_n} PRIVATE ns_ui)
+                nanoswarm_warnings(${_n})
+            endif()
+            continue()
+        endif()
         if(_n STREQUAL "bench_live_plots")
             # A Qt program that prints CPU and frame rate, not a Google Benchmark; needs widgets/.
             # ns_sitl: it replays simulated flights.

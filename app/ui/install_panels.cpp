@@ -1,6 +1,7 @@
 #include "app/ui/install_panels.hpp"
 
 #include "app/ui/language_menu.hpp"
+#include "app/ui/log_viewer_window.hpp"
 #include "app/ui/main_window.hpp"
 #include "app/ui/recorder_controls.hpp"
 
@@ -9,6 +10,7 @@ namespace nsui {
 // One line per panel: installXxx(window), declared in that panel's own header.
 void installPanels([[maybe_unused]] MainWindow& window) {
     installRecorder(window);
+    installLogViewerMenu(window);
     installLanguageMenu(window);
 }
 

@@ -266,11 +266,14 @@ void LogPlotPanel::scheduleFetch() {
     if (fetcher_->synchronous()) {
         refetch();
     } else if (!fetch_timer_->isActive()) {
+        fetch_pending_ = true;
         fetch_timer_->start();
     }
 }
 
 void LogPlotPanel::refetch() {
+    fetch_pending_ = false;
+    fetch_timer_->stop();
     FetchRequest r;
     const double span = time_->viewSpan();
     r.t0_s = time_->viewStart() - kFetchMargin * span;

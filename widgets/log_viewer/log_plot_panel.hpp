@@ -72,7 +72,9 @@ public:
     QLineSeries* series(int channel) const;
     QTableWidget* readoutTable() const { return table_; }
     QPair<double, double> yRange(bool right = false) const;
-    bool dataCurrent() const { return shown_generation_ == requested_generation_; }
+    bool dataCurrent() const {
+        return !fetch_pending_ && shown_generation_ == requested_generation_;
+    }
     double lastFetch_s() const { return last_fetch_s_; }
     // The chart as drawn now (export to PNG, headless figures).
     QImage renderImage() const;
@@ -131,6 +133,7 @@ private:
     uint64_t shown_generation_ = 0;
     double last_fetch_s_ = 0.0;
     bool filling_table_ = false;
+    bool fetch_pending_ = false;  // a fetch is scheduled but not asked yet
 };
 
 }  // namespace ns::widgets

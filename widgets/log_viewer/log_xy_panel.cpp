@@ -38,6 +38,7 @@ LogXYPanel::LogXYPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* parent)
         if (fetcher_->synchronous()) {
             refetch();
         } else {
+            fetch_pending_ = true;
             fetch_timer_->start();
         }
     });
@@ -84,6 +85,8 @@ QLineSeries* LogXYPanel::series(int index) const {
 }
 
 void LogXYPanel::refetch() {
+    fetch_pending_ = false;
+    fetch_timer_->stop();
     FetchRequest r;
     r.t0_s = time_->viewStart();
     r.t1_s = time_->viewEnd();

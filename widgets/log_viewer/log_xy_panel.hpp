@@ -40,7 +40,9 @@ public:
     QLineSeries* series(int index) const;
     QChart* chart() const { return chart_; }
     QChartView* chartView() const { return view_; }
-    bool dataCurrent() const { return shown_generation_ == requested_generation_; }
+    bool dataCurrent() const {
+        return !fetch_pending_ && shown_generation_ == requested_generation_;
+    }
     QImage renderImage() const;
 
 public Q_SLOTS:
@@ -62,6 +64,7 @@ private:
     QList<QLineSeries*> lines_;
     uint64_t requested_generation_ = 0;
     uint64_t shown_generation_ = 0;
+    bool fetch_pending_ = false;
 };
 
 }  // namespace ns::widgets

@@ -1,0 +1,266 @@
+#include "app/ui/viewer_cli.hpp"
+
+#include <QApplication>
+#include <QChart>
+#include <QChartView>
+#include <QCommandLineParser>
+#include <QFileInfo>
+#include <QFont>
+#include <QLegend>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+
+#include "app/station/recorder/log_reader.hpp"
+#include "app/ui/log_viewer_source.hpp"
+#include "app/ui/log_viewer_window.hpp"
+#include "widgets/log_viewer/log_plot_panel.hpp"
+#include "widgets/log_viewer/log_presets.hpp"
+#include "widgets/log_viewer/log_xy_panel.hpp"
+
+namespace nsui {
+namespace {
+
+QString tr(const char* text) {
+    return QCoreApplication::translate("nsui::ViewerCli", text);
+}
+
+// Larger type and a white background: a figure for a paper, not a screen.
+void paperStyle(QChart* chart) {
+    QFont title = chart->titleFont();
+    title.setPointSizeF(14);
+    title.setBold(true);
+    chart->setTitleFont(title);
+    chart->setBackgroundBrush(Qt::white);
+    chart->setBackgroundRoundness(0);
+    chart->setDropShadowEnabled(false);
+    QFont legend = chart->legend()->font();
+    legend.setPointSizeF(11);
+    chart->legend()->setFont(legend);
+    for (auto* axis : chart->axes()) {
+        QFont f = axis->labelsFont();
+        f.setPointSizeF(10);
+        axis->setLabelsFont(f);
+        QFont t = axis->titleFont();
+        t.setPointSizeF(11);
+        axis->setTitleFont(t);
+    }
+}
+
+std::optional<QSize> parseSize(const QString& s) {
+    const QStringList wh = s.split(QLatin1Char('x'));
+    bool ok_w = false;
+    bool ok_h = false;
+    if (wh.size() != 2) {
+        return std::nullopt;
+    }
+    const int w = wh[0].toInt(&ok_w);
+    const int h = wh[1].toInt(&ok_h);
+    if (!ok_w || !ok_h || w < 200 || h < 150 || w > 8000 || h > 8000) {
+        return std::nullopt;
+    }
+    return QSize(w, h);
+}
+
+const QCommandLineOption& renderOption() {
+    static const QCommandLineOption o(
+        QStringLiteral("render"),
+        tr("Draw a figure of the flight log LOGFILE without a window and exit."),
+        QStringLiteral("LOGFILE"));
+    return o;
+}
+const QCommandLineOption& presetOption() {
+    static const QCommandLineOption o(QStringLiteral("preset"),
+                                      tr("Figure preset: attitude, position, force, track."),
+                                      QStringLiteral("NAME"), QStringLiteral("position"));
+    return o;
+}
+const QCommandLineOption& outOption() {
+    static const QCommandLineOption o(QStringLiteral("out"), tr("PNG file the figure goes to."),
+                                      QStringLiteral("FIG.png"));
+    return o;
+}
+const QCommandLineOption& sizeOption() {
+    static const QCommandLineOption o(QStringLiteral("size"),
+                                      tr("Figure size in pixels (default 1200x800)."),
+                                      QStringLiteral("WxH"), QStringLiteral("1200x800"));
+    return o;
+}
+const QCommandLineOption& vehiclesOption() {
+    static const QCommandLineOption o(
+        QStringLiteral("vehicles"),
+        tr("Vehicle ids for the figure, comma separated (default: the first)."),
+        QStringLiteral("IDS"));
+    return o;
+}
+
+}  // namespace
+
+void prepareViewerCli(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--render") == 0 || std::strncmp(argv[i], "--render=", 9) == 0) {
+            setenv("QT_QPA_PLATFORM", "offscreen", 0);  // an explicit setting wins
+            return;
+        }
+    }
+}
+
+void addViewerOptions(QCommandLineParser& parser) {
+    parser.addOptions(
+        {renderOption(), presetOption(), outOption(), sizeOption(), vehiclesOption()});
+    parser.addPositionalArgument(QStringLiteral("LOGFILE"),
+                                 tr("A flight log (.nslog) to open in the log viewer."),
+                                 QStringLiteral("[LOGFILE]"));
+}
+
+QImage renderLogFigure(const FigureRequest& request, QString* error) {
+    auto fail = [&](const QString& why) {
+        if (error != nullptr) {
+            *error = why;
+        }
+        return QImage();
+    };
+    const auto preset = ns::widgets::plotPresetFromKey(request.preset);
+    if (!preset) {
+        return fail(
+            tr("Unknown preset '%1' (attitude, position, force, track).").arg(request.preset));
+    }
+    std::shared_ptr<const ns::rec::LogReader> reader;
+    try {
+        reader = std::make_shared<const ns::rec::LogReader>(
+            QFile::encodeName(request.log).toStdString());
+    } catch (const std::exception& e) {
+        return fail(QString::fromUtf8(e.what()));
+    }
+    const LogListings l = logListings(*reader);
+    QList<int> vehicles = request.vehicles;
+    if (vehicles.isEmpty() && !l.vehicles.isEmpty()) {
+        vehicles << l.vehicles.front().id;
+    }
+    if (vehicles.isEmpty()) {
+        return fail(tr("'%1' has no vehicles to plot.").arg(request.log));
+    }
+    const auto lookup = [&l](int v,
+                             const QString& name) -> std::optional<ns::widgets::LogChannelDesc> {
+        for (const auto& c : l.channels) {
+            if (c.vehicle == v && c.name == name) {
+                return c;
+            }
+        }
+        return std::nullopt;
+    };
+    const auto layout = ns::widgets::logPreset(*preset, vehicles, lookup);
+    if (layout.series.isEmpty() && layout.tracks.isEmpty()) {
+        return fail(
+            tr("'%1' has none of the channels of the %2 preset (%3).")
+                .arg(request.log, request.preset, layout.missing.join(QStringLiteral(", "))));
+    }
+    auto source = std::make_shared<LogReaderSource>(reader);
+    ns::widgets::LogTimeModel time;
+    time.setFullRange(l.t0_s, l.t1_s);
+    ns::widgets::LogFetcher fetcher(source);
+    fetcher.setSynchronous(true);  // the figure is drawn once, with its data
+    QImage image;
+    QWidget* panel = nullptr;
+    QChartView* view = nullptr;
+    std::unique_ptr<QWidget> owner;
+    if (layout.xy) {
+        auto* xy = new ns::widgets::LogXYPanel(&time, &fetcher);
+        owner.reset(xy);
+        xy->setTitle(layout.title);
+        xy->setTracks(layout.tracks);
+        paperStyle(xy->chart());
+        panel = xy;
+        view = xy->chartView();
+    } else {
+        auto* p = new ns::widgets::LogPlotPanel(&time, &fetcher);
+        owner.reset(p);
+        p->setReadoutVisible(false);
+        p->setTitle(layout.title);
+        p->setAxisTitles(layout.left_title, layout.right_title);
+        p->setEvents(l.events);
+        for (const auto& s : layout.series) {
+            p->addSeries(s);
+        }
+        paperStyle(p->chart());
+        panel = p;
+        view = p->chartView();
+    }
+    panel->setAttribute(Qt::WA_DontShowOnScreen);
+    panel->resize(request.size);
+    panel->show();
+    QCoreApplication::processEvents();
+    // The first fetch used the width before layout; ask again at the final size.
+    if (auto* p = qobject_cast<ns::widgets::LogPlotPanel*>(panel)) {
+        p->refetch();
+    } else if (auto* xy = qobject_cast<ns::widgets::LogXYPanel*>(panel)) {
+        xy->refetch();
+    }
+    QCoreApplication::processEvents();
+    image = view->grab().toImage();
+    if (image.size() != request.size) {
+        image = image.scaled(request.size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+    }
+    owner.reset();
+    return image;
+}
+
+std::optional<int> runViewerCli(const QCommandLineParser& parser) {
+    if (parser.isSet(renderOption())) {
+        FigureRequest r;
+        r.log = parser.value(renderOption());
+        r.preset = parser.value(presetOption());
+        const QString out = parser.value(outOption());
+        if (out.isEmpty()) {
+            std::fprintf(stderr, "nanoswarm: %s\n", qPrintable(tr("--render needs --out FIG.png")));
+            return 1;
+        }
+        const auto size = parseSize(parser.value(sizeOption()));
+        if (!size) {
+            std::fprintf(stderr, "nanoswarm: %s\n",
+                         qPrintable(tr("--size wants WxH, e.g. 1200x800, got '%1'")
+                                        .arg(parser.value(sizeOption()))));
+            return 1;
+        }
+        r.size = *size;
+        for (const QString& id :
+             parser.value(vehiclesOption()).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+            bool ok = false;
+            r.vehicles << id.trimmed().toInt(&ok);
+            if (!ok) {
+                std::fprintf(stderr, "nanoswarm: %s\n",
+                             qPrintable(tr("--vehicles wants ids like 0,1, got '%1'").arg(id)));
+                return 1;
+            }
+        }
+        QString why;
+        const QImage image = renderLogFigure(r, &why);
+        if (image.isNull()) {
+            std::fprintf(stderr, "nanoswarm: %s\n", qPrintable(why));
+            return 1;
+        }
+        if (!image.save(out, "PNG")) {
+            std::fprintf(stderr, "nanoswarm: %s\n", qPrintable(tr("cannot write %1").arg(out)));
+            return 1;
+        }
+        std::fprintf(stderr, "nanoswarm: %s\n", qPrintable(tr("figure %1 written").arg(out)));
+        return 0;
+    }
+    const QStringList args = parser.positionalArguments();
+    if (args.size() == 1) {
+        auto* window = new LogViewerWindow();
+        window->setAttribute(Qt::WA_DeleteOnClose);
+        QString why;
+        if (!window->openLog(args.front(), &why, true)) {
+            std::fprintf(stderr, "nanoswarm: %s\n", qPrintable(why));
+            delete window;
+            return 1;
+        }
+        window->show();
+        return QApplication::exec();
+    }
+    return std::nullopt;
+}
+
+}  // namespace nsui

@@ -1,0 +1,255 @@
+// The log viewer window and its command line over files written by the real recorder
+// (offscreen): open, first plot, CSV and PNG export of the visible range, clear refusal of bad
+// files, damaged chunks reported, drag-and-drop, File → Open log… in the console, --render.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <QCommandLineParser>
+#include <QFile>
+#include <QImage>
+#include <QLineSeries>
+#include <QMenu>
+#include <QMimeData>
+#include <QTextStream>
+#include <QUrl>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "app/station/recorder/log_reader.hpp"
+#include "app/station/recorder/log_writer.hpp"
+#include "app/ui/log_viewer_window.hpp"
+#include "app/ui/viewer_cli.hpp"
+#include "tests/app/console_fixture.hpp"
+
+namespace {
+
+using console::app;
+using console::TempDir;
+using console::waitFor;
+
+double greyStdDev(const QImage& image) {
+    const QImage img = image.convertToFormat(QImage::Format_RGB32);
+    double sum = 0, sum2 = 0;
+    const double n = double(img.width()) * img.height();
+    for (int y = 0; y < img.height(); ++y) {
+        for (int x = 0; x < img.width(); ++x) {
+            const double g = qGray(img.pixel(x, y)) / 255.0;
+            sum += g;
+            sum2 += g * g;
+        }
+    }
+    const double mean = sum / n;
+    return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
+// Two vehicles flying circles for 30 s, recorded with the station's LogWriter.
+std::string writeFlight(const std::filesystem::path& dir, bool close = true) {
+    const std::string path = (dir / "flight.nslog").string();
+    std::string error;
+    ns::rec::WriterOptions opt;
+    opt.source = "sim";
+    auto w = ns::rec::LogWriter::create(path, opt, &error);
+    EXPECT_TRUE(w) << error;
+    for (int v = 0; v < 2; ++v) {
+        const int id = w->addVehicle({"cf" + std::to_string(v), "", v});
+        const int x = w->channel(id, "stateEstimate.x", "m", ns::rec::ChannelKind::Telemetry);
+        const int y = w->channel(id, "stateEstimate.y", "m", ns::rec::ChannelKind::Telemetry);
+        const int z = w->channel(id, "stateEstimate.z", "m", ns::rec::ChannelKind::Telemetry);
+        const int dx = w->channel(id, "ctrltarget.x", "m", ns::rec::ChannelKind::Telemetry);
+        const int dy = w->channel(id, "ctrltarget.y", "m", ns::rec::ChannelKind::Telemetry);
+        const int dz = w->channel(id, "ctrltarget.z", "m", ns::rec::ChannelKind::Telemetry);
+        for (int i = 0; i < 3000; ++i) {
+            const double t = i * 0.01;
+            const double a = 0.4 * t + v;
+            w->sample(x, t, std::cos(a) + 0.01 * std::sin(40 * t));
+            w->sample(y, t, std::sin(a));
+            w->sample(z, t, std::min(1.0, t / 3.0));
+            w->sample(dx, t, std::cos(a));
+            w->sample(dy, t, std::sin(a));
+            w->sample(dz, t, 1.0);
+        }
+        w->event(1.0, id, "takeoff");
+        w->event(28.0, id, "landing");
+    }
+    w->event(15.0, -1, "note", "half way");
+    if (close) {
+        w->close();
+    } else {
+        w->flush();
+    }
+    EXPECT_TRUE(w->ok()) << w->error();
+    return path;
+}
+
+TEST(LogViewerWindow, OpensARecordingAndShowsTheFirstPlot) {
+    app();
+    TempDir dir;
+    const auto path = writeFlight(dir.path);
+    nsui::LogViewerWindow w;
+    w.show();
+    QString why;
+    ASSERT_TRUE(w.openLog(QString::fromStdString(path), &why, true)) << why.toStdString();
+    ASSERT_NE(w.viewer(), nullptr);
+    ASSERT_EQ(w.viewer()->panels().size(), 1);  // the Position preset of cf0
+    auto* panel = w.viewer()->panels().front();
+    EXPECT_EQ(panel->seriesSpecs().size(), 6);
+    ASSERT_TRUE(waitFor([&] { return w.viewer()->dataCurrent(); }, 5000));
+    EXPECT_GT(panel->series(panel->seriesSpecs().front().channel)->count(), 100);
+    EXPECT_TRUE(w.statusText().contains(QStringLiteral("2 vehicles")))
+        << w.statusText().toStdString();
+    EXPECT_FALSE(w.statusText().contains(QStringLiteral("not closed cleanly")));
+    EXPECT_GT(greyStdDev(panel->renderImage()), 0.05);
+}
+
+TEST(LogViewerWindow, ExportsTheVisibleRangeAsCsvAndThePanelAsPng) {
+    app();
+    TempDir dir;
+    const auto path = writeFlight(dir.path);
+    nsui::LogViewerWindow w;
+    w.resize(1200, 800);
+    w.show();
+    ASSERT_TRUE(w.openLog(QString::fromStdString(path), nullptr, true));
+    w.viewer()->timeModel()->setView(10.0, 12.0);
+    ASSERT_TRUE(waitFor([&] { return w.viewer()->dataCurrent(); }, 5000));
+    const QString csv = QString::fromStdString((dir.path / "visible.csv").string());
+    QString why;
+    ASSERT_TRUE(w.exportVisibleCsv(csv, &why)) << why.toStdString();
+    QFile f(csv);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly | QIODevice::Text));
+    QTextStream in(&f);
+    EXPECT_EQ(in.readLine(), QStringLiteral("t_s,vehicle,channel,value"));
+    int rows = 0;
+    bool in_range = true;
+    double x_at_11 = NAN;
+    while (!in.atEnd()) {
+        const QStringList cells = in.readLine().split(QLatin1Char(','));
+        ASSERT_EQ(cells.size(), 4);
+        const double t = cells[0].toDouble();
+        in_range = in_range && t >= 10.0 - 1e-6 && t <= 12.0 + 1e-6;
+        if (cells[1] == QLatin1String("cf0") && cells[2] == QLatin1String("stateEstimate.x") &&
+            std::abs(t - 11.0) < 1e-6) {
+            x_at_11 = cells[3].toDouble();
+        }
+        ++rows;
+    }
+    EXPECT_TRUE(in_range);
+    EXPECT_EQ(rows, 2 * 6 * 201);  // two vehicles, six channels, 100 Hz, both ends included
+    EXPECT_TRUE(QFile::exists(QString::fromStdString((dir.path / "visible_events.csv").string())));
+    EXPECT_NEAR(x_at_11, std::cos(0.4 * 11.0) + 0.01 * std::sin(440.0), 1e-6);
+    const QString png = QString::fromStdString((dir.path / "panel.png").string());
+    ASSERT_TRUE(w.exportPanelPng(png, &why)) << why.toStdString();
+    const QImage image(png);
+    ASSERT_FALSE(image.isNull());
+    EXPECT_GT(greyStdDev(image), 0.02);  // a white chart with axes and lines, not blank
+}
+
+TEST(LogViewerWindow, RefusesABadFileWithAClearMessageAndStaysUsable) {
+    app();
+    TempDir dir;
+    const auto bad = dir.path / "notes.nslog";
+    std::ofstream(bad) << "this is not a flight log\n";
+    nsui::LogViewerWindow w;
+    QString why;
+    EXPECT_FALSE(w.openLog(QString::fromStdString(bad.string()), &why, true));
+    EXPECT_TRUE(why.contains(QStringLiteral("not an SQLite file"))) << why.toStdString();
+    EXPECT_EQ(w.viewer(), nullptr);
+    // A good file opens in the same window afterwards.
+    EXPECT_TRUE(w.openLog(QString::fromStdString(writeFlight(dir.path)), &why, true));
+}
+
+TEST(LogViewerWindow, ReportsDamagedChunksAndShowsTheRest) {
+    app();
+    TempDir dir;
+    const auto path = writeFlight(dir.path);
+    {
+        sqlite3* db = nullptr;
+        ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+        // Tear the blob of one chunk of cf0's x: the reader must skip and count it.
+        ASSERT_EQ(sqlite3_exec(db,
+                               "UPDATE chunks SET data = substr(data, 1, 20) WHERE id = (SELECT "
+                               "min(c.id) FROM chunks c JOIN channels ch ON ch.id = c.channel_id "
+                               "WHERE ch.vehicle_id = 0 AND ch.name = 'stateEstimate.x' AND "
+                               "c.t0_s > 5)",
+                               nullptr, nullptr, nullptr),
+                  SQLITE_OK);
+        sqlite3_close(db);
+    }
+    nsui::LogViewerWindow w;
+    w.show();
+    ASSERT_TRUE(w.openLog(QString::fromStdString(path), nullptr, true));
+    w.viewer()->timeModel()->setView(4.0, 8.0);  // zoomed in: exact samples are decoded
+    ASSERT_TRUE(waitFor([&] { return w.viewer()->dataCurrent(); }, 5000));
+    ASSERT_TRUE(waitFor(
+        [&] { return w.statusText().contains(QStringLiteral("1 damaged chunk(s) skipped")); },
+        3000))
+        << w.statusText().toStdString();
+    auto* panel = w.viewer()->panels().front();
+    EXPECT_GT(panel->series(panel->seriesSpecs().front().channel)->count(), 200);
+}
+
+TEST(LogViewerWindow, OpensALogDroppedOnIt) {
+    app();
+    TempDir dir;
+    const auto path = writeFlight(dir.path);
+    nsui::LogViewerWindow w;
+    w.show();
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(QString::fromStdString(path))});
+    EXPECT_EQ(nsui::LogViewerWindow::logFileIn(&mime), QString::fromStdString(path));
+    // As a drag does: enter (accepted: a log), then drop.
+    QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&w, &enter);
+    EXPECT_TRUE(enter.isAccepted());
+    QDropEvent drop(QPointF(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&w, &drop);
+    EXPECT_EQ(w.logPath(), QString::fromStdString(path));
+    ASSERT_NE(w.viewer(), nullptr);
+    QMimeData text;
+    text.setUrls({QUrl::fromLocalFile(QStringLiteral("/tmp/x.csv"))});
+    EXPECT_TRUE(nsui::LogViewerWindow::logFileIn(&text).isEmpty());
+}
+
+TEST(LogViewerWindow, RenderWritesANonBlankFigureOfTheAskedSize) {
+    app();
+    TempDir dir;
+    const auto log = QString::fromStdString(writeFlight(dir.path));
+    for (const char* preset : {"position", "track"}) {
+        const QString out =
+            QString::fromStdString((dir.path / (std::string(preset) + ".png")).string());
+        QCommandLineParser parser;
+        nsui::addViewerOptions(parser);
+        ASSERT_TRUE(parser.parse({QStringLiteral("nanoswarm"), QStringLiteral("--render"), log,
+                                  QStringLiteral("--preset"), QString::fromLatin1(preset),
+                                  QStringLiteral("--out"), out, QStringLiteral("--size"),
+                                  QStringLiteral("900x600")}))
+            << parser.errorText().toStdString();
+        const auto rc = nsui::runViewerCli(parser);
+        ASSERT_TRUE(rc.has_value());
+        EXPECT_EQ(*rc, 0) << preset;
+        const QImage image(out);
+        ASSERT_FALSE(image.isNull()) << preset;
+        EXPECT_EQ(image.size(), QSize(900, 600));
+        EXPECT_GT(greyStdDev(image), 0.05) << preset;
+    }
+    // A bad file or a bad preset: exit code 1, no figure.
+    for (const QStringList& args :
+         {QStringList{QStringLiteral("--render"), QStringLiteral("/nonexistent.nslog")},
+          QStringList{QStringLiteral("--render"), log, QStringLiteral("--preset"),
+                      QStringLiteral("nonsense")}}) {
+        const QString out = QString::fromStdString((dir.path / "bad.png").string());
+        QCommandLineParser parser;
+        nsui::addViewerOptions(parser);
+        ASSERT_TRUE(parser.parse(QStringList{QStringLiteral("nanoswarm")} + args +
+                                 QStringList{QStringLiteral("--out"), out}));
+        EXPECT_EQ(nsui::runViewerCli(parser).value_or(-1), 1);
+        EXPECT_FALSE(QFile::exists(out));
+    }
+    // No viewer arguments: the console starts as usual.
+    QCommandLineParser parser;
+    nsui::addViewerOptions(parser);
+    ASSERT_TRUE(parser.parse({QStringLiteral("nanoswarm")}));
+    EXPECT_FALSE(nsui::runViewerCli(parser).has_value());
+}
+
+}  // namespace
