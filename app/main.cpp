@@ -10,8 +10,10 @@
 #include "app/ui/main_window.hpp"
 #include "app/ui/screenshot_run.hpp"
 #include "app/ui/translator.hpp"
+#include "app/ui/viewer_cli.hpp"
 
 int main(int argc, char** argv) {
+    nsui::prepareViewerCli(argc, argv);  // --render: offscreen, no display needed
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("nanoswarm"));
     QApplication::setApplicationDisplayName(QStringLiteral("nanoswarm"));
@@ -39,7 +41,12 @@ int main(int argc, char** argv) {
                              QStringLiteral("S"), QStringLiteral("8"));
     after.setFlags(QCommandLineOption::HiddenFromHelp);
     cli.addOptions({roster, sim, shot, after, nsui::languageOption()});
+    nsui::addViewerOptions(cli);
     cli.process(app);
+    // `nanoswarm LOGFILE` (only the log viewer) and `--render`: no live swarm.
+    if (const auto rc = nsui::runViewerCli(cli)) {
+        return *rc;
+    }
 
     nsui::SessionOptions options;
     if (cli.isSet(sim)) {
