@@ -1,14 +1,18 @@
 #include "app/ui/install_panels.hpp"
 
+#include "app/ui/gamepad_dock.hpp"
 #include "app/ui/language_menu.hpp"
 #include "app/ui/log_viewer_window.hpp"
 #include "app/ui/main_window.hpp"
 #include "app/ui/recorder_controls.hpp"
+#include "app/ui/roster_editor.hpp"
 
 namespace nsui {
 
 // One line per panel: installXxx(window), declared in that panel's own header.
 void installPanels([[maybe_unused]] MainWindow& window) {
+    installGamepadDock(window);
+    installRosterEditor(window);
     installRecorder(window);
     installLogViewerMenu(window);
     installLanguageMenu(window);

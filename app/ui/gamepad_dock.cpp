@@ -1,0 +1,35 @@
+#include "app/ui/gamepad_dock.hpp"
+
+#include "app/ui/main_window.hpp"
+
+#ifdef NANOSWARM_HAVE_GAMEPAD
+#include <QDockWidget>
+
+#include "app/ui/gamepad_panel.hpp"
+#endif
+
+namespace nsui {
+
+void installGamepadDock(MainWindow& window) {
+#ifdef NANOSWARM_HAVE_GAMEPAD
+    auto* dock =
+        new QDockWidget(QCoreApplication::translate("nsui::GamepadDock", "Gamepad"), &window);
+    dock->setObjectName(QStringLiteral("gamepadDock"));
+    auto* panel = new GamepadPanel(window.station(), GamepadPanelOptions{}, dock);
+    panel->setObjectName(QStringLiteral("gamepadPanel"));
+    dock->setWidget(panel);
+    window.addDock(dock, Qt::RightDockWidgetArea);
+    // The combo offers the vehicle selected in the swarm table; flying it is still the
+    // explicit "Fly this vehicle" button.
+    QObject::connect(&window, &MainWindow::selectionChanged, panel, [&window, panel] {
+        const std::vector<std::string> names = window.selectedVehicleNames();
+        if (names.size() == 1 && !panel->controller().manual()) {
+            panel->setTargetChoice(QString::fromStdString(names.front()));
+        }
+    });
+#else
+    (void)window;
+#endif
+}
+
+}  // namespace nsui

@@ -1,0 +1,51 @@
+// File menu entries for the roster editor (roster_editor.hpp).
+#include <QAction>
+#include <QMenu>
+
+#include "app/ui/main_window.hpp"
+#include "app/ui/roster_editor.hpp"
+#include "app/ui/roster_table_model.hpp"
+
+namespace nsui {
+
+void installRosterEditor(MainWindow& window) {
+    auto* editor = new RosterEditor(&window);
+    editor->setObjectName(QStringLiteral("rosterEditor"));
+    QMenu* file = window.fileMenu();
+    QAction* first = file->actions().isEmpty() ? nullptr : file->actions().constFirst();
+    auto* open =
+        new QAction(QCoreApplication::translate("nsui::RosterEditor", "Open roster…"), &window);
+    auto* edit =
+        new QAction(QCoreApplication::translate("nsui::RosterEditor", "Edit roster…"), &window);
+    auto* save =
+        new QAction(QCoreApplication::translate("nsui::RosterEditor", "Save roster as…"), &window);
+    open->setObjectName(QStringLiteral("openRosterAction"));
+    edit->setObjectName(QStringLiteral("editRosterAction"));
+    save->setObjectName(QStringLiteral("saveRosterAction"));
+    file->insertActions(first, {open, edit, save});
+    if (first != nullptr) {
+        file->insertSeparator(first);
+    }
+    const auto running = [&window, editor] {
+        if (editor->model()->rowCount() == 0 && editor->currentPath().isEmpty()) {
+            editor->setRoster(window.station().engine().config().roster);
+        }
+    };
+    QObject::connect(open, &QAction::triggered, editor, [editor] {
+        editor->show();
+        editor->raise();
+        editor->openDialog();
+    });
+    QObject::connect(edit, &QAction::triggered, editor, [editor, running] {
+        running();
+        editor->show();
+        editor->raise();
+    });
+    QObject::connect(save, &QAction::triggered, editor, [editor, running] {
+        running();
+        editor->show();
+        editor->saveAsDialog();
+    });
+}
+
+}  // namespace nsui

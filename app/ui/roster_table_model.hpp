@@ -1,0 +1,71 @@
+#pragma once
+// The roster as an editable table: one row per vehicle, one column per crazyflies.yaml field.
+// Cells are checked as they are typed (a URI must parse, a mass must be in range, ...); a
+// refused edit keeps the old value and says why through editRejected(). Whole-roster rules
+// (unique names, URIs, rigid bodies) are validateRoster()'s, run by validate().
+#include <QAbstractTableModel>
+#include <QString>
+
+#include <optional>
+
+#include "app/station/roster.hpp"
+
+namespace nsui {
+
+class RosterTableModel : public QAbstractTableModel {
+    Q_OBJECT
+public:
+    enum Column {
+        EnabledColumn,
+        NameColumn,
+        UriColumn,
+        MocapIdColumn,
+        XColumn,
+        YColumn,
+        ZColumn,
+        MarkerColumn,  // "roll, pitch, yaw" in degrees; empty: no marker calibration
+        MassColumn,    // grams; empty: the vehicle's own
+        TypeColumn,
+        ColumnCount
+    };
+
+    explicit RosterTableModel(QObject* parent = nullptr);
+
+    void setRoster(const station::Roster& roster);
+    const station::Roster& roster() const { return roster_; }
+
+    // A new row with a free name, URI (next address on the last row's channel) and rigid body.
+    int addVehicle();
+    void removeVehicle(int row);
+    int duplicateVehicle(int row);
+
+    // validateRoster(); on failure the message and the row/column the field names.
+    struct Problem {
+        QString message;
+        int row = -1;
+        int column = -1;
+    };
+    std::optional<Problem> validate() const;
+
+    int rowCount(const QModelIndex& parent = QModelIndex()) const override;
+    int columnCount(const QModelIndex& parent = QModelIndex()) const override;
+    QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+    QVariant headerData(int section, Qt::Orientation o, int role = Qt::DisplayRole) const override;
+    Qt::ItemFlags flags(const QModelIndex& index) const override;
+    bool setData(const QModelIndex& index, const QVariant& value, int role = Qt::EditRole) override;
+
+    bool modified() const { return modified_; }
+    void setModified(bool m) { modified_ = m; }
+
+Q_SIGNALS:
+    void editRejected(int row, int column, const QString& why);
+    void rosterEdited();
+
+private:
+    bool setField(station::VehicleSpec& v, int column, const QVariant& value, QString* why) const;
+
+    station::Roster roster_;
+    bool modified_ = false;
+};
+
+}  // namespace nsui
