@@ -6,6 +6,9 @@
 #include <chrono>
 #include <ctime>
 #include <system_error>
+#include <unordered_map>
+
+#include "firmware/telemetry.hpp"
 
 namespace station {
 
@@ -73,6 +76,7 @@ struct StationRecorder::Session {
     std::map<std::string, int> byName;   // vehicle name → writer vehicle
     std::vector<VehicleTrack> tracks;    // by station index
     std::vector<bool> hasEventCounters;  // firmware event.* seen: they give the events
+    std::vector<std::unordered_map<std::string, int>> telemetryChannels;  // by station index
     Nanos lastEvent{0};
 };
 
@@ -172,6 +176,7 @@ bool StationRecorder::startLocked(bool automatic) {
     }
     s->tracks.resize(names.size());
     s->hasEventCounters.assign(names.size(), false);
+    s->telemetryChannels.resize(names.size());
     s->writer->event(0.0, -1, "note", automatic ? "recording started (auto)" : "recording started");
     last_ = RecorderInfo{};
     last_.recording = true;
@@ -280,15 +285,26 @@ void StationRecorder::onTelemetry(const TelemetryHub::Batch& batch) {
     }
     Session& s = *session_;
     const double t0 = toSeconds(s.t0);
+    std::vector<ns::rec::LogWriter::Sample> out;
+    out.reserve(batch.size());
     for (const TelemetrySample& x : batch) {
         if (x.vehicle >= s.vehicleIds.size()) {
             continue;
         }
         const int vid = s.vehicleIds[x.vehicle];
         const double t_s = x.stationTime_s - t0;
-        const int ch = s.writer->channel(vid, ns::rec::telemetryChannelName(x.variable), "",
-                                         ChannelKind::Telemetry);
-        s.writer->sample(ch, t_s, x.value);
+        auto& known = s.telemetryChannels[x.vehicle];
+        auto it = known.find(x.variable);
+        if (it == known.end()) {
+            // Units from the firmware's log table (the same table the vehicle's TOC comes from).
+            const ns::fw::LogVarDescriptor* d = ns::fw::findLogVar(x.variable.c_str());
+            it = known
+                     .emplace(x.variable,
+                              s.writer->channel(vid, ns::rec::telemetryChannelName(x.variable),
+                                                d ? d->unit : "", ChannelKind::Telemetry))
+                     .first;
+        }
+        out.push_back({it->second, t_s, x.value});
         // The firmware's own event counters: an increase is a detection, at the vehicle's time.
         if (const char* kind = counterKind(x.variable)) {
             s.hasEventCounters[x.vehicle] = true;
@@ -301,6 +317,7 @@ void StationRecorder::onTelemetry(const TelemetryHub::Batch& batch) {
             seen[x.variable] = x.value;
         }
     }
+    s.writer->samples(out);
 }
 
 void StationRecorder::onMocap(const MocapFrame& frame) {

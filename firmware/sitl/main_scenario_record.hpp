@@ -80,8 +80,9 @@ public:
         const fw::Vehicle& v = h.vehicle();
         if (h.ticks() % static_cast<std::uint64_t>(every_) == 0) {
             const fw::TelemetryFrame& f = v.telemetry();
+            batch_.clear();
             for (std::size_t i = 0; i < tel_.size(); ++i) {
-                writer_->sample(tel_[i], t, *fw::logVarPointer(f, fw::logVar(i)));
+                batch_.push_back({tel_[i], t, *fw::logVarPointer(f, fw::logVar(i))});
             }
             const TruthState s = h.world().truth();
             const double tv[] = {s.position_v_m.x(),   s.position_v_m.y(),
@@ -90,8 +91,9 @@ public:
                                  s.q_bv.w(),           s.q_bv.x(),
                                  s.q_bv.y(),           s.q_bv.z()};
             for (std::size_t i = 0; i < truth_.size(); ++i) {
-                writer_->sample(truth_[i], t, tv[i]);
+                batch_.push_back({truth_[i], t, tv[i]});
             }
+            writer_->samples(batch_);
             logParams(t, v.params());
         }
         if (h.posesDelivered() != poses_) {
@@ -173,6 +175,7 @@ private:
     std::unique_ptr<rec::LogWriter> writer_;
     int vehicle_ = 0;
     std::vector<int> tel_, mocap_, sp_, truth_;
+    std::vector<rec::LogWriter::Sample> batch_;
     std::vector<float> params_;
     std::uint64_t poses_ = 0;
     std::optional<FlightState> state_;

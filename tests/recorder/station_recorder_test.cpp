@@ -68,6 +68,7 @@ TEST(StationRecorder, AutoRecordsAFlightWithTelemetryMocapSetpointsAndEvents) {
     rectest::LogDb db(files[0].string());
     EXPECT_EQ(db.scalar("SELECT value FROM meta WHERE key='source'"), "station");
     EXPECT_EQ(db.scalar("SELECT count(*) FROM meta WHERE key='end_t_s'"), "1");
+    EXPECT_EQ(db.scalar("SELECT unit FROM channels WHERE name='stateEstimate.z' LIMIT 1"), "m");
     EXPECT_EQ(db.scalar("SELECT group_concat(name) FROM (SELECT name FROM vehicles ORDER BY id)"),
               "cf1,cf2");
     auto count = [&](const std::string& vehicle, const std::string& channel) {

@@ -261,6 +261,17 @@ void LogWriter::noteTime(double t_s) {
 
 void LogWriter::sample(int channel, double t_s, double value) {
     std::lock_guard lock(mutex_);
+    sampleLocked(channel, t_s, value);
+}
+
+void LogWriter::samples(std::span<const Sample> batch) {
+    std::lock_guard lock(mutex_);
+    for (const Sample& s : batch) {
+        sampleLocked(s.channel, s.t_s, s.value);
+    }
+}
+
+void LogWriter::sampleLocked(int channel, double t_s, double value) {
     if (closed_) {
         ++stats_.samplesDropped;
         return;

@@ -15,6 +15,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -81,6 +82,13 @@ public:
     int channel(int vehicle, std::string_view name, std::string_view unit, ChannelKind kind);
     // Samples of one channel must come in non-decreasing time; an older one is rejected.
     void sample(int channel, double t_s, double value);
+    struct Sample {
+        int channel;
+        double t_s;
+        double value;
+    };
+    // Many samples under one lock (a telemetry frame, a tick of a scenario).
+    void samples(std::span<const Sample> batch);
     // vehicle < 0: the whole station. kind: takeoff | landing | collision | estop | link_lost |
     // link_up | mode | note (docs/log-format.md).
     void event(double t_s, int vehicle, std::string_view kind, std::string_view text = {});
@@ -142,6 +150,7 @@ private:
     void writeBatch(Batch& batch, bool closeChunks);
     void fail(const std::string& what);
     void noteTime(double t_s);
+    void sampleLocked(int channel, double t_s, double value);
     std::size_t earlyCommit() const;  // queued samples that wake the writer before its time
 
     std::string path_;
