@@ -38,9 +38,11 @@ std::string dateTimeName(int attempt) {
     std::strftime(buf, sizeof buf, "%Y-%m-%d_%H-%M-%S", &tm);
     std::string name = buf;
     if (attempt > 0) {
-        name += "_" + std::to_string(attempt + 1);
+        name += '_';
+        name += std::to_string(attempt + 1);
     }
-    return name + ".nslog";
+    name += ".nslog";
+    return name;
 }
 
 // The firmware's event counters (log group `event`) and the event kind each one means.
