@@ -121,6 +121,14 @@ ConsoleSession::ConsoleSession(SessionOptions options) : options_(std::move(opti
     try {
         openReal(*roster);
         return;
+    } catch (const radio::CrazyradioError& e) {
+        problem_ = std::string("Cannot open the Crazyradio for ") + options_.roster.string() +
+                   ": " + e.what();
+        if (problem_.find("udev") == std::string::npos) {
+            // libusb itself failed (no USB in a container, ...): the rule is the usual fix.
+            problem_ += "\nIf a Crazyradio is plugged in, check `lsusb` and the udev rule:\n" +
+                        radio::udevHint();
+        }
     } catch (const std::exception& e) {
         problem_ =
             std::string("Cannot reach the swarm of ") + options_.roster.string() + ": " + e.what();

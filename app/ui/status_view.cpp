@@ -18,6 +18,31 @@ ns::widgets::LinkHealth linkHealth(radio::LinkState s) {
     return ns::widgets::LinkHealth::Disconnected;
 }
 
+ns::widgets::StationMode stationMode(station::PilotMode m) {
+    using W = ns::widgets::StationMode;
+    switch (m) {
+        case station::PilotMode::Grounded:
+            return W::Grounded;
+        case station::PilotMode::TakingOff:
+            return W::TakingOff;
+        case station::PilotMode::Hovering:
+            return W::Hovering;
+        case station::PilotMode::Moving:
+            return W::Moving;
+        case station::PilotMode::Landing:
+            return W::Landing;
+        case station::PilotMode::Touchdown:
+            return W::Touchdown;
+        case station::PilotMode::Manual:
+            return W::Manual;
+        case station::PilotMode::Stopped:
+            return W::Stopped;
+        case station::PilotMode::LinkLost:
+            return W::LinkLost;
+    }
+    return W::Unknown;
+}
+
 ns::widgets::VehicleStatus toWidgetStatus(const station::VehicleStatus& s) {
     ns::widgets::VehicleStatus w;
     w.id = vehicleId(s.index);
@@ -48,6 +73,21 @@ ns::widgets::VehicleStatus toWidgetStatus(const station::VehicleStatus& s) {
     } else if (s.estimate_m) {
         w.position_valid = true;
         w.position_m = *s.estimate_m;
+    }
+    w.station_mode = stationMode(s.mode);
+    switch (s.connect.stage) {
+        case station::ConnectStage::Idle:
+        case station::ConnectStage::Ready:
+            break;
+        case station::ConnectStage::Failed:
+            w.connect_error = QString::fromStdString(s.connect.error);
+            break;
+        default:
+            w.connect_stage = QString::fromStdString(s.connect.describe());
+            break;
+    }
+    if (s.watchdogState) {
+        w.watchdog_state = *s.watchdogState;
     }
     return w;
 }

@@ -11,6 +11,7 @@ inline int vehicleId(std::size_t index) {
     return static_cast<int>(index) + 1;
 }
 ns::widgets::LinkHealth linkHealth(radio::LinkState s);
+ns::widgets::StationMode stationMode(station::PilotMode m);
 ns::widgets::VehicleStatus toWidgetStatus(const station::VehicleStatus& s);
 
 }  // namespace nsui

@@ -192,8 +192,11 @@ TEST(MainWindow, ABadRosterIsNamedByLineAndFieldAndTheSimulatedSwarmRuns) {
 TEST(MainWindow, ARosterWithoutItsDongleSaysHowToFixItAndSimulatesTheRoster) {
     console::TempDir dir;
     const auto file = dir.path / "crazyflies.yaml";
-    std::ofstream(file) << "robots:\n  alpha:\n    uri: radio://0/80/2M/E7E7E7E701\n"
-                           "  beta:\n    uri: radio://0/80/2M/E7E7E7E702\n";
+    std::ofstream(file) << "robots:\n"
+                           "  alpha:\n    uri: radio://0/80/2M/E7E7E7E701\n"
+                           "    initial_position: [0, 0, 0]\n"
+                           "  beta:\n    uri: radio://0/80/2M/E7E7E7E702\n"
+                           "    initial_position: [0.5, 0, 0]\n";
     nsui::SessionOptions o = Console::options(4);
     o.roster = file;
     Console c(o);

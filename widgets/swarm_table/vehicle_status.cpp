@@ -49,6 +49,32 @@ const char* linkHealthName(LinkHealth link) {
     return "?";
 }
 
+const char* stationModeName(StationMode mode) {
+    switch (mode) {
+        case StationMode::Unknown:
+            return QT_TRANSLATE_NOOP("ns::widgets", "?");
+        case StationMode::Grounded:
+            return QT_TRANSLATE_NOOP("ns::widgets", "on the ground");
+        case StationMode::TakingOff:
+            return QT_TRANSLATE_NOOP("ns::widgets", "taking off");
+        case StationMode::Hovering:
+            return QT_TRANSLATE_NOOP("ns::widgets", "hovering");
+        case StationMode::Moving:
+            return QT_TRANSLATE_NOOP("ns::widgets", "moving");
+        case StationMode::Landing:
+            return QT_TRANSLATE_NOOP("ns::widgets", "landing");
+        case StationMode::Touchdown:
+            return QT_TRANSLATE_NOOP("ns::widgets", "touching down");
+        case StationMode::Manual:
+            return QT_TRANSLATE_NOOP("ns::widgets", "manual");
+        case StationMode::Stopped:
+            return QT_TRANSLATE_NOOP("ns::widgets", "e-stopped");
+        case StationMode::LinkLost:
+            return QT_TRANSLATE_NOOP("ns::widgets", "link lost");
+    }
+    return "?";
+}
+
 QString vehicleName(const VehicleStatus& s) {
     return s.name.isEmpty() ? QStringLiteral("cf%1").arg(s.id) : s.name;
 }
@@ -100,6 +126,9 @@ QString stateText(const VehicleStatus& s) {
     if (s.supervisor_known) {
         text += QStringLiteral(" · ") + supervisorText(s.supervisor);
     }
+    if (s.station_mode != StationMode::Unknown) {
+        text += QStringLiteral(" · ") + tr("station: %1").arg(tr(stationModeName(s.station_mode)));
+    }
     return text;
 }
 
@@ -107,10 +136,14 @@ StatusAdvice adviseStatus(const VehicleStatus& s, const StatusThresholds& t) {
     using S = StatusSeverity;
     const bool air = isAirborne(s);
     const uint16_t sup = s.supervisor_known ? s.supervisor : 0;
-    if (s.link == LinkHealth::Lost) {
+    if (s.link == LinkHealth::Lost || s.station_mode == StationMode::LinkLost) {
         // The onboard setpoint timeout lands a vehicle that stops hearing from us.
-        return {S::Critical,
-                air ? tr("link lost — landing") : tr("link lost — check power and radio")};
+        return {S::Critical, air || s.station_mode == StationMode::LinkLost
+                                 ? tr("link lost — landing")
+                                 : tr("link lost — check power and radio")};
+    }
+    if (!s.connect_error.isEmpty()) {
+        return {S::Critical, tr("connect failed — %1; press C to retry").arg(s.connect_error)};
     }
     if (sup & sb::kIsLocked) {
         return {S::Critical, tr("locked — reboot")};
@@ -127,6 +160,9 @@ StatusAdvice adviseStatus(const VehicleStatus& s, const StatusThresholds& t) {
     if (known(s.battery_V) && s.battery_V <= t.battery_critical_V) {
         return {S::Critical, air ? tr("battery empty — land now") : tr("battery empty — replace")};
     }
+    if (air && s.watchdog_state == 2) {
+        return {S::Critical, tr("no setpoints — landing on its own")};
+    }
     if (known(s.mocap_age_ms) && s.mocap_age_ms >= t.mocap_age_lost_ms) {
         return air ? StatusAdvice{S::Critical, tr("mocap lost — landing")}
                    : StatusAdvice{S::Warning, tr("no mocap — check markers and cameras")};
@@ -142,11 +178,18 @@ StatusAdvice adviseStatus(const VehicleStatus& s, const StatusThresholds& t) {
             return {S::Warning, tr("high latency — fewer vehicles per radio")};
         }
     }
+    if (air && s.watchdog_state == 1) {
+        return {S::Warning, tr("no setpoints — holding")};
+    }
     if (known(s.mocap_age_ms) && s.mocap_age_ms >= t.mocap_age_warn_ms) {
         return {S::Warning, tr("mocap stale — check cameras")};
     }
     if (s.link == LinkHealth::Connecting) {
-        return {S::Info, tr("connecting…")};
+        return {S::Info, s.connect_stage.isEmpty() ? tr("connecting…")
+                                                   : tr("connecting: %1").arg(s.connect_stage)};
+    }
+    if (!s.connect_stage.isEmpty()) {
+        return {S::Info, tr("connecting: %1").arg(s.connect_stage)};
     }
     if (s.link == LinkHealth::Disconnected) {
         return {S::Info, tr("not connected — connect")};
@@ -160,6 +203,13 @@ StatusAdvice adviseStatus(const VehicleStatus& s, const StatusThresholds& t) {
         }
         if (s.flight_state_known && s.flight_state == FlightState::Landing) {
             return {S::Ok, tr("landing")};
+        }
+        if (s.station_mode == StationMode::Manual) {
+            return {S::Ok, tr("manual — flown by the gamepad")};
+        }
+        if (s.station_mode == StationMode::Grounded || s.station_mode == StationMode::Stopped) {
+            // Airborne without the station streaming to it: nobody is flying it from here.
+            return {S::Warning, tr("flying on its own — land or e-stop")};
         }
         return {S::Ok, tr("flying")};
     }

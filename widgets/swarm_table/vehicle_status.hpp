@@ -20,6 +20,21 @@ namespace ns::widgets {
 enum class LinkHealth : uint8_t { Disconnected, Connecting, Connected, Lost };
 const char* linkHealthName(LinkHealth link);
 
+// What the ground station does with the vehicle (the station engine's pilot mode).
+enum class StationMode : uint8_t {
+    Unknown,
+    Grounded,
+    TakingOff,
+    Hovering,
+    Moving,
+    Landing,
+    Touchdown,
+    Manual,
+    Stopped,
+    LinkLost,  // lost in the air: the vehicle's watchdog holds, then lands
+};
+const char* stationModeName(StationMode mode);
+
 struct VehicleStatus {
     static constexpr float kUnknown = std::numeric_limits<float>::quiet_NaN();
 
@@ -37,6 +52,10 @@ struct VehicleStatus {
     bool armed = false;
     bool position_valid = false;
     Vec3 position_m = Vec3::Zero();
+    StationMode station_mode = StationMode::Unknown;
+    QString connect_stage;    // while connecting: "parameter TOC 120/300"; empty otherwise
+    QString connect_error;    // the connect failed: why
+    int watchdog_state = -1;  // the vehicle's setpoint watchdog: 0 ok, 1 hold, 2 land; -1 unknown
 };
 
 struct StatusThresholds {
@@ -60,7 +79,7 @@ struct StatusAdvice {
 StatusAdvice adviseStatus(const VehicleStatus& s, const StatusThresholds& t = {});
 bool isAirborne(const VehicleStatus& s);
 QString vehicleName(const VehicleStatus& s);
-// "Flying · armed, can fly"
+// "Flying · armed, can fly · station: hovering"
 QString stateText(const VehicleStatus& s);
 QString supervisorText(uint16_t bits);
 QColor severityColor(StatusSeverity severity);
