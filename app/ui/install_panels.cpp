@@ -1,5 +1,6 @@
 #include "app/ui/install_panels.hpp"
 
+#include "app/ui/calibration_dock.hpp"
 #include "app/ui/gamepad_dock.hpp"
 #include "app/ui/language_menu.hpp"
 #include "app/ui/log_viewer_window.hpp"
@@ -15,6 +16,7 @@ void installPanels([[maybe_unused]] MainWindow& window) {
     installRosterEditor(window);
     installRecorder(window);
     installLogViewerMenu(window);
+    installCalibration(window);
     installLanguageMenu(window);
 }
 

@@ -1,0 +1,61 @@
+#pragma once
+// Plain data the calibration wizard shows (docs/calibration.md). The app fills it from the
+// station's procedure; the widgets never see the station.
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace ns::widgets {
+
+enum class CalibrationKind {
+    Marker,          // q_bm of the selected vehicles (and the frame tilt from the same run)
+    FrameAlignment,  // the mocap frame against gravity only
+};
+
+enum class CalibrationPhase {
+    Preparing,  // starting telemetry
+    StillBefore,
+    TakingOff,
+    Motion,
+    Landing,
+    Settling,
+    StillAfter,
+};
+
+struct CalibrationProgressData {
+    CalibrationPhase phase = CalibrationPhase::Preparing;
+    double phaseFraction = 0.0;  // 0..1
+    double overall = 0.0;        // 0..1
+    std::optional<double> liveResidual_deg;
+    int imuSamples = 0;
+    int mocapFrames = 0;
+};
+
+struct CalibrationVehicleResult {
+    QString vehicle;
+    bool valid = false;
+    double angle_deg = 0.0;   // size of the new q_bm
+    double change_deg = 0.0;  // against the one in use
+    double residual_deg = 0.0;
+    double confidence_deg = 0.0;  // 1σ, worst axis
+    QString problem;              // why not valid (English from the engine)
+};
+
+struct CalibrationFrameResult {
+    bool estimated = false;
+    bool valid = false;
+    double tilt_deg = 0.0;
+    double residual_deg = 0.0;
+    double confidence_deg = 0.0;
+    double observability = 0.0;  // 0..1
+    QString problem;
+};
+
+struct CalibrationResultData {
+    std::vector<CalibrationVehicleResult> vehicles;
+    CalibrationFrameResult frame;
+    bool anythingToApply() const;
+};
+
+}  // namespace ns::widgets
