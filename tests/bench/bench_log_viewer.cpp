@@ -6,7 +6,7 @@
 //                       three zoom levels.
 // The file is freshly written, so it is in the OS page cache (a warm open).
 //   bench_log_viewer [--minutes 60] [--vehicles 10] [--channels 24] [--rate 100]
-//                    [--mocap-rate 100] [--file PATH] [--keep]
+//                    [--mocap-rate 100] [--file PATH] [--keep] [--reuse]
 // Last line: JSON {"open_first_plot_s": X, "record_rate_samples_per_s": Y, ...}.
 #include <QApplication>
 #include <QChartView>
@@ -39,6 +39,7 @@ struct Options {
     double mocap_rate_hz = 100.0;
     std::string file;
     bool keep = false;
+    bool reuse = false;  // --reuse: measure an existing --file again without recording
 };
 
 // Firmware log names first, so the viewer's presets find their traces.
@@ -180,10 +181,12 @@ int main(int argc, char** argv) {
             o.file = next();
         } else if (a == "--keep") {
             o.keep = true;
+        } else if (a == "--reuse") {
+            o.reuse = o.keep = true;
         } else {
             std::fprintf(stderr,
                          "usage: bench_log_viewer [--minutes M] [--vehicles N] [--channels C] "
-                         "[--rate HZ] [--mocap-rate HZ] [--file PATH] [--keep]\n");
+                         "[--rate HZ] [--mocap-rate HZ] [--file PATH] [--keep] [--reuse]\n");
             return 2;
         }
     }
@@ -197,8 +200,13 @@ int main(int argc, char** argv) {
 
     std::fprintf(stderr, "bench_log_viewer: recording %.0f min, %d vehicles x (%d + 7) channels\n",
                  o.minutes, o.vehicles, o.channels);
-    const Recorded rec = record(o);
-    const double rate = rec.samples / rec.write_s;
+    Recorded rec;
+    if (o.reuse && std::filesystem::exists(o.file)) {
+        rec.file_mb = std::filesystem::file_size(o.file) / 1e6;
+    } else {
+        rec = record(o);
+    }
+    const double rate = rec.write_s > 0 ? rec.samples / rec.write_s : 0.0;
     std::fprintf(stderr, "bench_log_viewer: %llu samples in %.1f s (%.2f M/s), %.0f MB\n",
                  static_cast<unsigned long long>(rec.samples), rec.write_s, rate / 1e6,
                  rec.file_mb);

@@ -97,8 +97,10 @@ LogReader::LogReader(const std::string& path) : path_(path) {
         throw LogReadError("Cannot open '" + path + "': " + why + ".");
     }
     sqlite3_busy_timeout(db_, 2000);
-    // Reading pages by mmap instead of read() roughly halves an overview over a big file.
-    sqlite3_exec(db_, "PRAGMA mmap_size = 1073741824", nullptr, nullptr, nullptr);
+    // Pages by mmap instead of read() (SQLite caps the size at its compile-time maximum), and a
+    // page cache big enough that panning back and forth does not read the same pages again.
+    sqlite3_exec(db_, "PRAGMA mmap_size = 17179869184; PRAGMA cache_size = -131072", nullptr,
+                 nullptr, nullptr);
     try {
         loadMeta();
         loadListings();
