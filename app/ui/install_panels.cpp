@@ -7,6 +7,7 @@
 #include "app/ui/main_window.hpp"
 #include "app/ui/recorder_controls.hpp"
 #include "app/ui/roster_editor.hpp"
+#include "app/ui/tuning_dock.hpp"
 
 namespace nsui {
 
@@ -15,6 +16,7 @@ void installPanels([[maybe_unused]] MainWindow& window) {
     installGamepadDock(window);
     installRosterEditor(window);
     installRecorder(window);
+    installTuning(window);
     installLogViewerMenu(window);
     installCalibration(window);
     installLanguageMenu(window);
