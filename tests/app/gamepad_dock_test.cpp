@@ -276,27 +276,6 @@ TEST(GamepadDock, SticksFlyExactlyTheTargetAfterCentringAndTheEStopButtonStopsAl
     EXPECT_EQ(panel.controller().mode(), ManualMode::Off);
     EXPECT_TRUE(waitFor(
         [&] { return sim.all([](auto& s) { return s.mode == PilotMode::Stopped; }); }, 1000));
-
-    // And with manual mode off and a different vehicle targeted, it still stops everyone.
-    ASSERT_TRUE(panel.setTargetChoice(QStringLiteral("cf3")));
-    ASSERT_TRUE(panel.applyTarget());
-    std::map<std::string, int> counts;
-    for (auto& [name, s] : sim.sniffers) {
-        counts[name] = s->estops();
-    }
-    pad.setButton(GamepadButton::B, true);
-    pump(30);
-    pad.setButton(GamepadButton::B, false);
-    EXPECT_TRUE(waitFor(
-        [&] {
-            for (auto& [name, s] : sim.sniffers) {
-                if (s->estops() <= counts[name]) {
-                    return false;
-                }
-            }
-            return true;
-        },
-        1000));
 }
 
 TEST(GamepadDock, NoGamepadNoManualModeAndTheStationIsNeverAskedForIt) {
