@@ -34,7 +34,13 @@ if(TARGET ns_station)
 endif()
 if(TARGET ns_recorder)
     # ns_station, ns_sitl: the station recorder's test flies the lockstep rig of tests/station.
-    nanoswarm_test_suite(test_recorder recorder ns_recorder ns_station ns_sitl Qt6::Core)
+    nanoswarm_test_suite(test_recorder recorder ns_recorder ns_station ns_sitl Qt6::Core
+                         ENV QT_QPA_PLATFORM=offscreen)
+    if(TARGET test_recorder AND TARGET ns_ui)
+        # The console's recorder controls, offscreen.
+        target_link_libraries(test_recorder PRIVATE ns_ui)
+        target_compile_definitions(test_recorder PRIVATE NANOSWARM_HAVE_UI=1)
+    endif()
     if(TARGET test_recorder AND TARGET nanoswarm-sim)
         # `nanoswarm-sim scenario --record` is tested through the real program.
         target_compile_definitions(test_recorder PRIVATE NANOSWARM_SIM_PATH="$<TARGET_FILE:nanoswarm-sim>")
