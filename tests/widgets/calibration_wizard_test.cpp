@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <QPushButton>
-#include <QSignalSpy>
 #include <QTableWidget>
 
 #include "tests/widgets/qt_test_app.hpp"
@@ -38,15 +37,16 @@ TEST(CalibrationWizard, WalksFromInstructionsThroughProgressToTheResultAndAccept
     CalibrationWizard w(CalibrationKind::Marker);
     w.resize(500, 400);
     w.show();
-    QSignalSpy start(&w, &CalibrationWizard::startRequested);
-    QSignalSpy accept(&w, &CalibrationWizard::acceptRequested);
-    QSignalSpy close(&w, &CalibrationWizard::closeRequested);
+    int start = 0, accept = 0, close = 0;
+    QObject::connect(&w, &CalibrationWizard::startRequested, [&] { ++start; });
+    QObject::connect(&w, &CalibrationWizard::acceptRequested, [&] { ++accept; });
+    QObject::connect(&w, &CalibrationWizard::closeRequested, [&] { ++close; });
     EXPECT_EQ(w.page(), Page::Instructions);
     EXPECT_FALSE(w.startButton()->isEnabled());  // nothing selected
     w.setVehicles({QStringLiteral("cf1"), QStringLiteral("cf2")});
     ASSERT_TRUE(w.startButton()->isEnabled());
     w.startButton()->click();
-    EXPECT_EQ(start.count(), 1);
+    EXPECT_EQ(start, 1);
 
     CalibrationProgressData p;
     p.phase = CalibrationPhase::Motion;
@@ -68,13 +68,13 @@ TEST(CalibrationWizard, WalksFromInstructionsThroughProgressToTheResultAndAccept
     EXPECT_TRUE(w.resultTable()->item(0, 4)->text().contains(QStringLiteral("0.031")));
     ASSERT_TRUE(w.acceptButton()->isEnabled());
     w.acceptButton()->click();
-    EXPECT_EQ(accept.count(), 1);
+    EXPECT_EQ(accept, 1);
 
     w.showFinished(true, {});
     EXPECT_EQ(w.page(), Page::Finished);
     EXPECT_FALSE(w.cancelButton()->isEnabled());
     w.closeButton()->click();
-    EXPECT_EQ(close.count(), 1);
+    EXPECT_EQ(close, 1);
     w.restart();
     EXPECT_EQ(w.page(), Page::Instructions);
 }
@@ -85,10 +85,11 @@ TEST(CalibrationWizard, NothingValidMeansNoAcceptAndTheReasonIsShown) {
     w.showResult(result(false, false));
     EXPECT_FALSE(w.acceptButton()->isEnabled());
     EXPECT_TRUE(w.resultTable()->item(0, 5)->text().contains(QStringLiteral("too little motion")));
-    QSignalSpy cancel(&w, &CalibrationWizard::cancelRequested);
+    int cancel = 0;
+    QObject::connect(&w, &CalibrationWizard::cancelRequested, [&] { ++cancel; });
     ASSERT_TRUE(w.cancelButton()->isEnabled());
     w.cancelButton()->click();
-    EXPECT_EQ(cancel.count(), 1);
+    EXPECT_EQ(cancel, 1);
 }
 
 TEST(CalibrationWizard, AFailureEndsOnTheFinishedPageWithTheReason) {
