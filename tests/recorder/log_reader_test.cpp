@@ -22,10 +22,28 @@ using ns::rec::LogReadError;
 using ns::rec::test::FixtureLog;
 using ns::rec::test::wiggle;
 
+// Every file a test made, with the -wal/-shm SQLite leaves next to it even for a read-only
+// reader, is removed when the program ends (after the readers are gone).
+struct TempLogs {
+    std::vector<std::string> paths;
+    ~TempLogs() {
+        for (const auto& p : paths) {
+            for (const char* s : {"", "-wal", "-shm"}) {
+                std::error_code ec;
+                std::filesystem::remove(p + s, ec);
+            }
+        }
+    }
+};
+
 std::string tempPath(const std::string& name) {
-    return (std::filesystem::temp_directory_path() /
-            ("ns_log_reader_" + std::to_string(::getpid()) + "_" + name + ".nslog"))
-        .string();
+    static TempLogs logs;
+    const std::string path =
+        (std::filesystem::temp_directory_path() /
+         ("ns_log_reader_" + std::to_string(::getpid()) + "_" + name + ".nslog"))
+            .string();
+    logs.paths.push_back(path);
+    return path;
 }
 
 // Two vehicles, three channels, events and params; returns the samples of channel 1.
@@ -44,6 +62,12 @@ std::vector<ns::rec::test::FixtureSample> writeBasic(FixtureLog& log) {
     log.event(15.0, -1, "estop");
     log.param(3.0, 0, "posCtl.kp", 2.5);
     return sx;
+}
+
+void removeLog(const std::string& path) {
+    for (const char* s : {"", "-wal", "-shm"}) {
+        std::filesystem::remove(path + s);
+    }
 }
 
 std::string errorOf(const std::string& path) {
@@ -88,7 +112,7 @@ TEST(LogReader, ListsVehiclesChannelsEventsParamsAndRange) {
     EXPECT_NEAR(r.timeRange().t0_s, 0.0, 1e-9);
     EXPECT_NEAR(r.timeRange().t1_s, 0.01 + 4996 / 250.0, 1e-9);  // the last mocap sample
     EXPECT_TRUE(r.damageReport().empty());
-    std::filesystem::remove(path);
+    removeLog(path);
 }
 
 TEST(LogReader, SamplesRoundTripExactly) {
@@ -116,6 +140,7 @@ TEST(LogReader, SamplesRoundTripExactly) {
     });
     EXPECT_EQ(static_cast<long>(part.size()), expected);
     EXPECT_EQ(r.sampleCount(x, -1.0, 100.0), static_cast<int64_t>(written.size()));
+    removeLog(path);
 }
 
 TEST(LogReader, OverviewEnvelopeEqualsExactExtremes) {
@@ -156,6 +181,7 @@ TEST(LogReader, OverviewEnvelopeEqualsExactExtremes) {
             }
         }
     }
+    removeLog(path);
 }
 
 TEST(LogReader, RefusesFilesThatAreNotLogsWithAClearMessage) {
