@@ -118,6 +118,40 @@ TEST_F(SwarmTableTest, AdviceNamesTheProblemAndWhatToDo) {
     EXPECT_NE(severityColor(StatusSeverity::Warning), severityColor(StatusSeverity::Critical));
 }
 
+TEST_F(SwarmTableTest, TheStationsSideChangesTheAdvice) {
+    // Link lost in the air as the station sees it, before the link state has caught up.
+    VehicleStatus s = healthy(1, FlightState::Flying);
+    s.station_mode = StationMode::LinkLost;
+    auto a = adviseStatus(s);
+    EXPECT_EQ(a.severity, StatusSeverity::Critical);
+    EXPECT_EQ(a.text, QStringLiteral("link lost — landing"));
+    // The vehicle's watchdog: holding, then landing on its own.
+    s = healthy(1, FlightState::Flying);
+    s.station_mode = StationMode::Hovering;
+    s.watchdog_state = 1;
+    EXPECT_EQ(adviseStatus(s).severity, StatusSeverity::Warning);
+    EXPECT_TRUE(adviseStatus(s).text.contains(QStringLiteral("holding")));
+    s.watchdog_state = 2;
+    EXPECT_EQ(adviseStatus(s).severity, StatusSeverity::Critical);
+    // A failed connect names why and what to press.
+    s = healthy(2, FlightState::Idle);
+    s.connect_error = QStringLiteral("no ack");
+    a = adviseStatus(s);
+    EXPECT_EQ(a.severity, StatusSeverity::Critical);
+    EXPECT_TRUE(a.text.contains(QStringLiteral("no ack")) && a.text.contains(QStringLiteral("C")))
+        << a.text.toStdString();
+    // While connecting, the stage.
+    s = healthy(2, FlightState::Idle);
+    s.link = LinkHealth::Connecting;
+    s.connect_stage = QStringLiteral("param TOC 12/200");
+    EXPECT_TRUE(adviseStatus(s).text.contains(QStringLiteral("param TOC 12/200")));
+    // The state cell says what the station does with the vehicle.
+    s = healthy(3, FlightState::Flying);
+    s.station_mode = StationMode::Manual;
+    EXPECT_TRUE(stateText(s).contains(QStringLiteral("manual")));
+    EXPECT_TRUE(adviseStatus(s).text.contains(QStringLiteral("gamepad")));
+}
+
 TEST_F(SwarmTableTest, CellsShowStateAndMeasurementsWithUnits) {
     SwarmTableModel model;
     VehicleStatus s = healthy(3, FlightState::Flying);
