@@ -50,8 +50,9 @@ TEST(ConsoleLink, UnpluggedDongleKeepsTheWindowResponsiveAndTheTableSaysLinkLost
     std::printf("dongle unplugged in flight: %d timer beats in 2 s, largest gap %lld ms\n", beats,
                 static_cast<long long>(worst_ms));
     RecordProperty("max_gap_ms", static_cast<int>(worst_ms));
-    // A GUI thread that waited on the radio would stall for a link timeout (≥ 0.5 s per
-    // vehicle); the bound leaves room for a loaded CI machine running two tests at once.
+    // A GUI thread that waited on the radio would stall until each link is declared lost (100
+    // un-acked transfers with their retries, per vehicle) and then on every reconnect attempt;
+    // the bound leaves room for a loaded CI machine running two tests at once.
     EXPECT_LT(worst_ms, 250);
     EXPECT_GT(beats, 100);  // a 10 ms timer, mostly on time
 
