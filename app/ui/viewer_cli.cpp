@@ -22,8 +22,9 @@
 namespace nsui {
 namespace {
 
+// lupdate files tr() in these free functions under the enclosing namespace (docs/translations.md).
 QString tr(const char* text) {
-    return QCoreApplication::translate("nsui::ViewerCli", text);
+    return QCoreApplication::translate("nsui", text);
 }
 
 // Larger type and a white background: a figure for a paper, not a screen.
