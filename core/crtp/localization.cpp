@@ -14,18 +14,6 @@ constexpr uint8_t type(LocGenericType t) {
     return static_cast<uint8_t>(t);
 }
 
-bool toMm(float v_m, int16_t& out) {
-    if (!std::isfinite(v_m)) {
-        return false;
-    }
-    const float mm = std::round(v_m * 1000.0f);
-    if (mm < -32768.0f || mm > 32767.0f) {
-        return false;
-    }
-    out = static_cast<int16_t>(mm);
-    return true;
-}
-
 float fromMm(int16_t mm) {
     return static_cast<float>(mm) / 1000.0f;
 }

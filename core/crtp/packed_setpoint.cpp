@@ -7,18 +7,6 @@
 namespace ns::crtp {
 namespace {
 
-bool toMm(float v_m, int16_t& out) {
-    if (!std::isfinite(v_m)) {
-        return false;
-    }
-    const float mm = std::round(v_m * 1000.0f);
-    if (mm < -32768.0f || mm > 32767.0f) {
-        return false;
-    }
-    out = static_cast<int16_t>(mm);
-    return true;
-}
-
 // The int8 range is kept symmetric (−127..127) so that ±max both round-trip.
 bool toVelocityStep(float v_m_s, int8_t& out) {
     if (!std::isfinite(v_m_s)) {

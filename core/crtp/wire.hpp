@@ -3,6 +3,7 @@
 // layout never depends on struct padding or host byte order.
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -45,6 +46,20 @@ constexpr bool isPrintableName(std::string_view s) {
             return false;
         }
     }
+    return true;
+}
+
+// Metres as the int16 millimetres of the localization and packed-setpoint payloads; false for a
+// value that is not finite or does not fit (±32.767 m).
+inline bool toMm(float v_m, int16_t& out) {
+    if (!std::isfinite(v_m)) {
+        return false;
+    }
+    const float mm = std::round(v_m * 1000.0f);
+    if (mm < -32768.0f || mm > 32767.0f) {
+        return false;
+    }
+    out = static_cast<int16_t>(mm);
     return true;
 }
 
