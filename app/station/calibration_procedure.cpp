@@ -197,6 +197,15 @@ void CalibrationProcedure::fail(const std::string& why) {
         return;
     }
     error_ = why;
+    landAndDetach();
+    enter(CalibrationStage::Failed);
+    std::lock_guard lock(stateMutex_);
+    progress_.error = why;
+}
+
+// Ends the procedure's hold on the vehicles: whatever it took off lands, and mocap frames stop
+// coming to it.
+void CalibrationProcedure::landAndDetach() {
     if (flew_) {
         std::vector<std::string> names;
         for (const Track& t : tracks_) {
@@ -205,23 +214,13 @@ void CalibrationProcedure::fail(const std::string& why) {
         engine_.land(names);
     }
     engine_.setMocapObserver({});
-    enter(CalibrationStage::Failed);
-    std::lock_guard lock(stateMutex_);
-    progress_.error = why;
 }
 
 void CalibrationProcedure::cancel() {
     if (finished()) {
         return;
     }
-    if (flew_) {
-        std::vector<std::string> names;
-        for (const Track& t : tracks_) {
-            names.push_back(t.name);
-        }
-        engine_.land(names);
-    }
-    engine_.setMocapObserver({});
+    landAndDetach();
     enter(CalibrationStage::Cancelled);
 }
 

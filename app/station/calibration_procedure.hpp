@@ -179,6 +179,7 @@ private:
     };
 
     void enter(CalibrationStage s);
+    void landAndDetach();
     void fail(const std::string& why);
     void drainMocap();
     void onTelemetry(const TelemetryHub::Batch& batch);
