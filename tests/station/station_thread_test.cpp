@@ -8,6 +8,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <map>
+#include <mutex>
 #include <thread>
 
 #include "app/station/natnet_client.hpp"
@@ -92,9 +94,18 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
     QObject::connect(
         &st, &station::Station::telemetryBatch, &st,
         [&](station::TelemetryBatchPtr b) { batches += b && !b->empty(); }, Qt::DirectConnection);
+    // Connect stages are sampled once per tick, so a fast connect may skip some; every vehicle
+    // must still report some progress and end on "ready".
+    std::mutex stagesMutex;
+    std::map<QString, QString> lastStage;
     QObject::connect(
         &st, &station::Station::connectProgress, &st,
-        [&](const QString&, const QString&) { ++progress; }, Qt::DirectConnection);
+        [&](const QString& vehicle, const QString& stage) {
+            ++progress;
+            std::lock_guard lock(stagesMutex);
+            lastStage[vehicle] = stage;
+        },
+        Qt::DirectConnection);
     st.attachMocap(natnet);
     serve.start();
     st.start();
@@ -178,5 +189,12 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
     EXPECT_GT(ticks.load() / wall, 40.0);  // the 50 Hz timer kept up
     EXPECT_GT(events.load(), 4);
     EXPECT_GT(batches.load(), 50);
-    EXPECT_GE(progress.load(), 8);
+    EXPECT_GE(progress.load(), 2 * static_cast<int>(serve.vehicleCount()));
+    {
+        std::lock_guard lock(stagesMutex);
+        ASSERT_EQ(lastStage.size(), serve.vehicleCount());
+        for (const auto& [vehicle, stage] : lastStage) {
+            EXPECT_EQ(stage, QStringLiteral("ready")) << vehicle.toStdString();
+        }
+    }
 }
