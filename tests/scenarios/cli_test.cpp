@@ -8,37 +8,13 @@
 #include <sstream>
 #include <string>
 
-#ifndef NANOSWARM_SIM_PATH
-#error "NANOSWARM_SIM_PATH must name the nanoswarm-sim binary"
-#endif
+#include "sim_cli.hpp"
 
 namespace {
 
-struct Result {
-    int status = -1;
-    std::string out;
-    std::string err;
-};
-
-std::string slurp(const std::string& path) {
-    std::ifstream f(path);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-Result sim(const std::string& args) {
-    const std::string base = ::testing::TempDir() + "nanoswarm_cli_" +
-                             ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    const std::string cmd = std::string("'") + NANOSWARM_SIM_PATH + "' " + args + " >'" + base +
-                            ".out' 2>'" + base + ".err'";
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(base + ".out");
-    r.err = slurp(base + ".err");
-    return r;
-}
+using simcli::Result;
+using simcli::sim;
+using simcli::slurp;
 
 int lines(const std::string& s) {
     int n = 0;
