@@ -257,6 +257,23 @@ std::vector<LogParamChange> LogReader::params() const {
     return out;
 }
 
+template <class Row>
+void LogReader::forEachChunk(int channel_id, double t0_s, double t1_s, bool with_data,
+                             Row&& row) const {
+    try {
+        Stmt s(db_, chunkQuery(with_data));
+        sqlite3_bind_int(s.s, 1, channel_id);
+        sqlite3_bind_double(s.s, 2, t0_s);
+        sqlite3_bind_double(s.s, 3, t1_s);
+        sqlite3_bind_double(s.s, 4, kChunkLookBack_s);
+        while (s.step(db_)) {
+            row(s.s);
+        }
+    } catch (const LogReadError&) {
+        // A corrupt page mid-way: keep what was read before it.
+    }
+}
+
 Overview LogReader::overview(int channel_id, double t0_s, double t1_s, int buckets) const {
     Overview out;
     if (buckets <= 0 || !(t1_s > t0_s)) {
@@ -269,98 +286,72 @@ Overview LogReader::overview(int channel_id, double t0_s, double t1_s, int bucke
         out.buckets[i].t1_s = i == buckets - 1 ? t1_s : t0_s + (i + 1) * width;
     }
     std::lock_guard lock(mutex_);
-    try {
-        Stmt s(db_, chunkQuery(false));
-        sqlite3_bind_int(s.s, 1, channel_id);
-        sqlite3_bind_double(s.s, 2, t0_s);
-        sqlite3_bind_double(s.s, 3, t1_s);
-        sqlite3_bind_double(s.s, 4, kChunkLookBack_s);
-        while (s.step(db_)) {
-            const double c0 = sqlite3_column_double(s.s, 1);
-            const double c1 = sqlite3_column_double(s.s, 2);
-            const int64_t n = sqlite3_column_int64(s.s, 3);
-            if (c1 < t0_s || c0 > t1_s) {
-                continue;
-            }
-            if (n <= 0 || sqlite3_column_int64(s.s, 6) != 8 * n) {
-                damaged_.insert(sqlite3_column_int64(s.s, 0));
-                continue;
-            }
-            const double vmin = sqlite3_column_double(s.s, 4);
-            const double vmax = sqlite3_column_double(s.s, 5);
-            const int first =
-                std::clamp(static_cast<int>(std::floor((c0 - t0_s) / width)), 0, buckets - 1);
-            const int last =
-                std::clamp(static_cast<int>(std::floor((c1 - t0_s) / width)), 0, buckets - 1);
-            for (int i = first; i <= last; ++i) {
-                auto& b = out.buckets[i];
-                b.vmin = b.n == 0 ? vmin : std::min(b.vmin, vmin);
-                b.vmax = b.n == 0 ? vmax : std::max(b.vmax, vmax);
-                b.n += n;
-            }
-            out.samples += n;
-            ++out.chunks;
+    forEachChunk(channel_id, t0_s, t1_s, false, [&](sqlite3_stmt* row) {
+        const double c0 = sqlite3_column_double(row, 1);
+        const double c1 = sqlite3_column_double(row, 2);
+        const int64_t n = sqlite3_column_int64(row, 3);
+        if (c1 < t0_s || c0 > t1_s) {
+            return;
         }
-    } catch (const LogReadError&) {
-        // A corrupt page mid-way: keep what was read before it.
-    }
+        if (n <= 0 || sqlite3_column_int64(row, 6) != 8 * n) {
+            damaged_.insert(sqlite3_column_int64(row, 0));
+            return;
+        }
+        const double vmin = sqlite3_column_double(row, 4);
+        const double vmax = sqlite3_column_double(row, 5);
+        const int first =
+            std::clamp(static_cast<int>(std::floor((c0 - t0_s) / width)), 0, buckets - 1);
+        const int last =
+            std::clamp(static_cast<int>(std::floor((c1 - t0_s) / width)), 0, buckets - 1);
+        for (int i = first; i <= last; ++i) {
+            auto& b = out.buckets[i];
+            b.vmin = b.n == 0 ? vmin : std::min(b.vmin, vmin);
+            b.vmax = b.n == 0 ? vmax : std::max(b.vmax, vmax);
+            b.n += n;
+        }
+        out.samples += n;
+        ++out.chunks;
+    });
     return out;
 }
 
 int64_t LogReader::sampleCount(int channel_id, double t0_s, double t1_s) const {
     std::lock_guard lock(mutex_);
     int64_t total = 0;
-    try {
-        Stmt s(db_, chunkQuery(false));
-        sqlite3_bind_int(s.s, 1, channel_id);
-        sqlite3_bind_double(s.s, 2, t0_s);
-        sqlite3_bind_double(s.s, 3, t1_s);
-        sqlite3_bind_double(s.s, 4, kChunkLookBack_s);
-        while (s.step(db_)) {
-            const int64_t n = sqlite3_column_int64(s.s, 3);
-            if (sqlite3_column_double(s.s, 2) >= t0_s && n > 0 &&
-                sqlite3_column_int64(s.s, 6) == 8 * n) {
-                total += n;
-            }
+    forEachChunk(channel_id, t0_s, t1_s, false, [&](sqlite3_stmt* row) {
+        const int64_t n = sqlite3_column_int64(row, 3);
+        if (sqlite3_column_double(row, 2) >= t0_s && n > 0 &&
+            sqlite3_column_int64(row, 6) == 8 * n) {
+            total += n;
         }
-    } catch (const LogReadError&) {
-    }
+    });
     return total;
 }
 
 std::vector<LogSample> LogReader::samples(int channel_id, double t0_s, double t1_s) const {
     std::vector<LogSample> out;
     std::lock_guard lock(mutex_);
-    try {
-        Stmt s(db_, chunkQuery(true));
-        sqlite3_bind_int(s.s, 1, channel_id);
-        sqlite3_bind_double(s.s, 2, t0_s);
-        sqlite3_bind_double(s.s, 3, t1_s);
-        sqlite3_bind_double(s.s, 4, kChunkLookBack_s);
-        while (s.step(db_)) {
-            const double c0 = sqlite3_column_double(s.s, 1);
-            const double c1 = sqlite3_column_double(s.s, 2);
-            const int64_t n = sqlite3_column_int64(s.s, 3);
-            if (c1 < t0_s || c0 > t1_s) {
-                continue;
-            }
-            const auto* blob = static_cast<const unsigned char*>(sqlite3_column_blob(s.s, 7));
-            const int bytes = sqlite3_column_bytes(s.s, 7);
-            if (n <= 0 || blob == nullptr || bytes != 8 * n) {
-                damaged_.insert(sqlite3_column_int64(s.s, 0));
-                continue;
-            }
-            for (int64_t i = 0; i < n; ++i) {
-                // The last offset is exact in the row (t1_s); the others are float32.
-                const double t =
-                    i == n - 1 ? c1 : c0 + static_cast<double>(readFloatLE(blob + 8 * i));
-                if (t >= t0_s - kTimeSlack_s && t <= t1_s + kTimeSlack_s) {
-                    out.push_back({t, static_cast<double>(readFloatLE(blob + 8 * i + 4))});
-                }
+    forEachChunk(channel_id, t0_s, t1_s, true, [&](sqlite3_stmt* row) {
+        const double c0 = sqlite3_column_double(row, 1);
+        const double c1 = sqlite3_column_double(row, 2);
+        const int64_t n = sqlite3_column_int64(row, 3);
+        if (c1 < t0_s || c0 > t1_s) {
+            return;
+        }
+        const auto* blob = static_cast<const unsigned char*>(sqlite3_column_blob(row, 7));
+        const int bytes = sqlite3_column_bytes(row, 7);
+        if (n <= 0 || blob == nullptr || bytes != 8 * n) {
+            damaged_.insert(sqlite3_column_int64(row, 0));
+            return;
+        }
+        for (int64_t i = 0; i < n; ++i) {
+            // The last offset is exact in the row (t1_s); the others are float32.
+            const double t = i == n - 1 ? c1 : c0 + static_cast<double>(readFloatLE(blob + 8 * i));
+            if (t >= t0_s - kTimeSlack_s && t <= t1_s + kTimeSlack_s) {
+                out.push_back({t, static_cast<double>(readFloatLE(blob + 8 * i + 4))});
             }
         }
-    } catch (const LogReadError&) {
-    }
+    });
     const auto earlier = [](const LogSample& a, const LogSample& b) { return a.t_s < b.t_s; };
     if (!std::is_sorted(out.begin(), out.end(), earlier)) {
         std::stable_sort(out.begin(), out.end(), earlier);  // overlapping chunks

@@ -133,6 +133,10 @@ public:
 
 private:
     struct Stmt;
+    // The chunk rows of one channel that may hold samples in [t0_s, t1_s], each handed to `row`;
+    // a corrupt page mid-way ends the walk with what was read before it. Caller holds mutex_.
+    template <class Row>
+    void forEachChunk(int channel_id, double t0_s, double t1_s, bool with_data, Row&& row) const;
     void loadMeta();
     void loadListings();
 
