@@ -15,6 +15,7 @@
 #include <set>
 
 #include "widgets/log_viewer/log_chart_view.hpp"
+#include "widgets/log_viewer/nice_ticks.hpp"
 
 namespace ns::widgets {
 namespace {
@@ -22,6 +23,8 @@ namespace {
 constexpr double kReadoutMaxAge_s = 5.0;
 constexpr double kFetchMargin = 0.02;  // of the span, each side: lines reach the plot edges
 constexpr int kMaxMarkers = 200;
+constexpr int kXTicks = 8;  // nice_ticks targets: time labels are short, panels wide
+constexpr int kYTicks = 5;
 
 enum Column { kColSeries, kColValue, kColUnit, kColScale, kColOffset, kColCount };
 
@@ -125,7 +128,7 @@ LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* par
         }
         setTransform(series_[row]->spec.channel, t);
     });
-    x_axis_->setRange(time_->viewStart(), time_->viewEnd());
+    setNiceRange(x_axis_, time_->viewStart(), time_->viewEnd(), kXTicks);
 }
 
 LogPlotPanel::~LogPlotPanel() {
@@ -256,7 +259,7 @@ int LogPlotPanel::plotColumns() const {
 
 void LogPlotPanel::onView(double t0_s, double t1_s) {
     // The axis moves at once (the old points slide along); the new detail follows.
-    x_axis_->setRange(t0_s, t1_s);
+    setNiceRange(x_axis_, t0_s, t1_s, kXTicks);
     updateCursor();
     updateMarkers();
     scheduleFetch();
@@ -338,12 +341,11 @@ void LogPlotPanel::rescaleY() {
         }
         QValueAxis* a = axis == 0 ? left_axis_ : right_axis_;
         if (!std::isfinite(lo)) {
-            a->setRange(-1.0, 1.0);
+            setNiceRange(a, -1.0, 1.0, kYTicks);
             continue;
         }
         const double pad = hi > lo ? 0.05 * (hi - lo) : std::max(1e-3, 0.1 * std::abs(hi));
-        a->setRange(lo - pad, hi + pad);
-        a->applyNiceNumbers();
+        setNiceRange(a, lo - pad, hi + pad, kYTicks);
     }
 }
 
