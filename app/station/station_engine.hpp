@@ -169,6 +169,9 @@ struct StationConfig {
     double touchdownTimeout_s = 6.0;
     double mocapLostAfter_s = 0.1;
     ns::ManualPilot::Config manual;
+    // Sticks not refreshed by setSticks() for this long (a stalled GUI, an unplugged pad): the
+    // manual pilot holds its point and resumes only once fresh sticks are centred. 0: never.
+    double manualInputTimeout_s = 0.5;
     // Where q_bm is applied (docs/station.md): the station composes the roster's q_bm into
     // the poses it sends and, so that it is applied once only, zeroes the vehicle's own
     // calib.qbm* params for those vehicles at connect. The vehicle's on-ground level
@@ -256,8 +259,8 @@ public:
     // the vehicle and an empty error once its block runs.
     using TelemetryStarted = std::function<void(const std::string& vehicle, std::string error)>;
     CommandResult startExtraTelemetry(const std::vector<std::string>& names,
-                                      const std::vector<std::string>& variables,
-                                      uint16_t period_ms, TelemetryStarted done = {});
+                                      const std::vector<std::string>& variables, uint16_t period_ms,
+                                      TelemetryStarted done = {});
     void stopExtraTelemetry(const std::vector<std::string>& names = {});
     // From now on the station applies `q_bm` to this vehicle's poses and status (q_bv = q_mv *
     // q_bm) and, so that it is applied once, writes the vehicle's calib.qbmRoll/Pitch/Yaw = 0
@@ -332,7 +335,7 @@ private:
     void publishStatus();
     double seconds() const;
     MocapFrame calibrateFrame(const MocapFrame& raw);  // station_calibration.cpp
-    void advanceStepTest(double t);  // every tick (station_step.cpp)
+    void advanceStepTest(double t);                    // every tick (station_step.cpp)
     void finishStepTest(std::string error);
 
     StationConfig config_;
@@ -361,6 +364,10 @@ private:
     ns::ManualPilot pilot_;
     mutable std::mutex sticksMutex_;
     ns::Sticks sticks_{};
+    uint64_t sticksSeq_ = 0;  // counts setSticks() calls, so the engine can tell fresh from held
+    uint64_t sticksSeqSeen_ = 0;
+    double sticksFresh_s_ = 0.0;
+    bool sticksStale_ = false;
 
     double lastTick_s_ = -1.0;
 

@@ -384,7 +384,10 @@ CommandResult StationEngine::startManual(const std::string& name) {
     {
         std::lock_guard lock(sticksMutex_);
         s = sticks_;
+        sticksSeqSeen_ = sticksSeq_;
     }
+    sticksFresh_s_ = seconds();
+    sticksStale_ = false;
     ns::ManualPilot::Config c = config_.manual;
     c.bounds_min_m = config_.boundsMin_m.cwiseMax(
         ns::Vec3(-1e3f, -1e3f, static_cast<float>(config_.minFlightHeight_m)));
@@ -417,6 +420,7 @@ CommandResult StationEngine::stopManual() {
 void StationEngine::setSticks(const ns::Sticks& sticks) {
     std::lock_guard lock(sticksMutex_);
     sticks_ = sticks;
+    ++sticksSeq_;
 }
 
 CommandResult StationEngine::setParam(const std::string& vehicle, const std::string& param,
@@ -598,9 +602,29 @@ void StationEngine::advanceFlight(Vehicle& v, double t) {
         }
         case PilotMode::Manual: {
             ns::Sticks s;
+            bool fresh = false;
             {
                 std::lock_guard lock(sticksMutex_);
                 s = sticks_;
+                fresh = sticksSeq_ != sticksSeqSeen_;
+                sticksSeqSeen_ = sticksSeq_;
+            }
+            if (fresh) {
+                sticksFresh_s_ = t;
+                if (sticksStale_) {
+                    sticksStale_ = false;
+                    // Resume from the held point, and only through centred sticks: a stick
+                    // held over from before the stall must not fly off at once.
+                    const ns::Setpoint held = pilot_.setpoint();
+                    event(&v, pilot_.engage(held.position_m, held.yaw_rad, s)
+                                  ? "gamepad input back: manual pilot resumed"
+                                  : "gamepad input back: centre the sticks to resume");
+                }
+            } else if (config_.manualInputTimeout_s > 0.0 && !sticksStale_ &&
+                       t - sticksFresh_s_ > config_.manualInputTimeout_s) {
+                sticksStale_ = true;
+                pilot_.disengage();
+                event(&v, "gamepad input stale: holding position");
             }
             const double dt = lastTick_s_ < 0.0 ? 1.0 / config_.setpointRate_hz : t - lastTick_s_;
             const ns::Setpoint& sp = pilot_.step(static_cast<float>(std::clamp(dt, 0.0, 0.1)), s);

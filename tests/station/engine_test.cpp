@@ -104,6 +104,17 @@ TEST(Engine, ASubsetTakesOffByUnicastAndTheRestStaysDown) {
     EXPECT_EQ(r.serve->snapshot(1).state, ns::FlightState::Landed);
 }
 
+// A gamepad refreshes its sticks at its poll rate; the engine treats sticks that stop coming as
+// stale, so the test feeds them after every station tick, as the dock does.
+void holdSticks(rig::ServeRig& r, const ns::Sticks& k, std::chrono::milliseconds d) {
+    r.runUntil(
+        [&] {
+            r.station->setSticks(k);
+            return false;
+        },
+        d);
+}
+
 TEST(Engine, TheManualPilotMovesItsVehicleAndNoOther) {
     rig::Options o;
     o.vehicles = 2;
@@ -116,15 +127,12 @@ TEST(Engine, TheManualPilotMovesItsVehicleAndNoOther) {
     // Sticks not centred: the pilot waits (holds) until they are.
     r.station->setSticks({0.0f, -0.8f, 0.0f, 0.0f});
     ASSERT_TRUE(r.station->startManual("cf1").ok);
-    r.run(1s);
+    holdSticks(r, {0.0f, -0.8f, 0.0f, 0.0f}, 1s);
     EXPECT_LT((r.status()[0].position_m - start).norm(), 0.05f);
-    r.station->setSticks({});
-    r.run(100ms);
+    holdSticks(r, {}, 100ms);
     // Full stick backwards (−x) for 1 s, then let go.
-    r.station->setSticks({-1.0f, 0.0f, 0.0f, 0.0f});
-    r.run(1s);
-    r.station->setSticks({});
-    r.run(2s);
+    holdSticks(r, {-1.0f, 0.0f, 0.0f, 0.0f}, 1s);
+    holdSticks(r, {}, 2s);
     const auto s = r.status()[0];
     EXPECT_EQ(s.mode, PilotMode::Manual);
     const float moved = start.x() - s.position_m.x();
@@ -136,6 +144,34 @@ TEST(Engine, TheManualPilotMovesItsVehicleAndNoOther) {
     ASSERT_TRUE(r.station->stopManual().ok);
     r.run(1s);
     EXPECT_EQ(r.status()[0].mode, PilotMode::Hovering);
+}
+
+TEST(Engine, SticksThatStopComingHoldTheVehicleUntilFreshCentredSticks) {
+    rig::Options o;
+    o.vehicles = 1;
+    rig::ServeRig r(o);
+    std::string why;
+    ASSERT_TRUE(r.connectAndTakeOff(1.0f, &why)) << why;
+    r.run(1s);
+    ASSERT_TRUE(r.station->startManual("cf1").ok);
+    holdSticks(r, {}, 200ms);
+    // Full stick +x, then the input stalls with the stick still deflected (a frozen GUI).
+    holdSticks(r, {1.0f, 0.0f, 0.0f, 0.0f}, 500ms);
+    r.run(1500ms);  // no setSticks: stale after manualInputTimeout_s (0.5 s)
+    const float stalled_x = r.status()[0].position_m.x();
+    r.run(2s);
+    const auto held = r.status()[0];
+    EXPECT_EQ(held.mode, PilotMode::Manual);
+    // Without the timeout it would have flown on at 1.5 m/s for 3.5 s more.
+    EXPECT_NEAR(held.position_m.x(), stalled_x, 0.1f);
+    // Fresh input with the stick still deflected does not move it ...
+    holdSticks(r, {1.0f, 0.0f, 0.0f, 0.0f}, 1s);
+    EXPECT_NEAR(r.status()[0].position_m.x(), stalled_x, 0.1f);
+    // ... centred, then deflected again, it does.
+    holdSticks(r, {}, 200ms);
+    holdSticks(r, {1.0f, 0.0f, 0.0f, 0.0f}, 1s);
+    holdSticks(r, {}, 1s);
+    EXPECT_GT(r.status()[0].position_m.x() - stalled_x, 0.5f);
 }
 
 TEST(Engine, EmergencyStopCutsTheMotors) {
