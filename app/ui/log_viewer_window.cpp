@@ -112,11 +112,6 @@ void LogViewerWindow::buildMenus() {
         }
     });
     all->setShortcut(Qt::CTRL | Qt::Key_0);
-    view->addAction(tr("&Statistics of the visible range"), this, [this] {
-        if (viewer_) {
-            viewer_->computeStats();
-        }
-    });
     preset_menu_ = menuBar()->addMenu(tr("&Presets"));
     rebuildPresetMenu();
 }

@@ -7,6 +7,9 @@
 #include <QFileInfo>
 #include <QFont>
 #include <QLegend>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -95,6 +98,43 @@ const QCommandLineOption& vehiclesOption() {
         QStringLiteral("IDS"));
     return o;
 }
+const QCommandLineOption& vehicleOption() {
+    static const QCommandLineOption o(
+        QStringLiteral("vehicle"),
+        tr("Vehicle name for the figure, e.g. cf1 (repeat it or separate names by commas)."),
+        QStringLiteral("NAME"));
+    return o;
+}
+const QCommandLineOption& fromOption() {
+    static const QCommandLineOption o(
+        QStringLiteral("from"),
+        tr("Start of the figure's time window in seconds of the log's time axis (default: "
+           "the start of the recording)."),
+        QStringLiteral("S"));
+    return o;
+}
+const QCommandLineOption& toOption() {
+    static const QCommandLineOption o(
+        QStringLiteral("to"),
+        tr("End of the figure's time window in seconds (default: the end of the recording)."),
+        QStringLiteral("S"));
+    return o;
+}
+
+// A finite number of seconds, or empty with *error saying what was wrong.
+std::optional<double> parseSeconds(const QString& option, const QString& text, QString* error) {
+    bool ok = false;
+    const double v = text.trimmed().toDouble(&ok);
+    if (!ok || !std::isfinite(v)) {
+        *error = tr("--%1 wants a time in seconds, e.g. 12.5, got '%2'").arg(option, text);
+        return std::nullopt;
+    }
+    return v;
+}
+
+QString seconds(double t_s) {
+    return QString::number(t_s, 'g', 10);
+}
 
 }  // namespace
 
@@ -108,14 +148,14 @@ void prepareViewerCli(int argc, char** argv) {
 }
 
 void addViewerOptions(QCommandLineParser& parser) {
-    parser.addOptions(
-        {renderOption(), presetOption(), outOption(), sizeOption(), vehiclesOption()});
+    parser.addOptions({renderOption(), presetOption(), outOption(), sizeOption(), vehiclesOption(),
+                       vehicleOption(), fromOption(), toOption()});
     parser.addPositionalArgument(QStringLiteral("LOGFILE"),
                                  tr("A flight log (.nslog) to open in the log viewer."),
                                  QStringLiteral("[LOGFILE]"));
 }
 
-QImage renderLogFigure(const FigureRequest& request, QString* error) {
+QImage renderLogFigure(const FigureRequest& request, QString* error, FigureInfo* info) {
     auto fail = [&](const QString& why) {
         if (error != nullptr) {
             *error = why;
@@ -136,6 +176,38 @@ QImage renderLogFigure(const FigureRequest& request, QString* error) {
     }
     const LogListings l = logListings(*reader);
     QList<int> vehicles = request.vehicles;
+    for (const QString& name : request.vehicle_names) {
+        QStringList known;
+        std::optional<int> id;
+        for (const auto& v : l.vehicles) {
+            known << v.name;
+            if (v.name == name) {
+                id = v.id;
+            }
+        }
+        if (!id) {
+            return fail(tr("'%1' has no vehicle named '%2' (it has: %3).")
+                            .arg(request.log, name, known.join(QStringLiteral(", "))));
+        }
+        if (!vehicles.contains(*id)) {
+            vehicles << *id;
+        }
+    }
+    // The window in the log's own time axis; a little slack for a value printed from it.
+    const double from_s = request.from_s.value_or(l.t0_s);
+    const double to_s = request.to_s.value_or(l.t1_s);
+    const double slack_s = 1e-9 * std::max({1.0, std::abs(l.t0_s), std::abs(l.t1_s)});
+    if (!(from_s < to_s)) {
+        return fail(tr("The time window must end after it starts (--from %1 s, --to %2 s).")
+                        .arg(seconds(from_s), seconds(to_s)));
+    }
+    if (from_s < l.t0_s - slack_s || to_s > l.t1_s + slack_s) {
+        return fail(tr("The time window %1 s … %2 s is not inside the recording (%3 s … %4 s).")
+                        .arg(seconds(from_s), seconds(to_s), seconds(l.t0_s), seconds(l.t1_s)));
+    }
+    if (to_s - from_s < ns::widgets::LogTimeModel::kMinSpan_s) {
+        return fail(tr("The time window must be at least 1 ms long."));
+    }
     if (vehicles.isEmpty() && !l.vehicles.isEmpty()) {
         vehicles << l.vehicles.front().id;
     }
@@ -160,6 +232,7 @@ QImage renderLogFigure(const FigureRequest& request, QString* error) {
     auto source = std::make_shared<LogReaderSource>(reader);
     ns::widgets::LogTimeModel time;
     time.setFullRange(l.t0_s, l.t1_s);
+    time.setView(from_s, to_s);
     ns::widgets::LogFetcher fetcher(source);
     fetcher.setSynchronous(true);  // the figure is drawn once, with its data
     QImage image;
@@ -200,6 +273,18 @@ QImage renderLogFigure(const FigureRequest& request, QString* error) {
     }
     QCoreApplication::processEvents();
     image = view->grab().toImage();
+    if (info != nullptr) {
+        info->t0_s = time.viewStart();
+        info->t1_s = time.viewEnd();
+        // The axis the figure was drawn with, not only what was asked for.
+        if (const auto axes = view->chart()->axes(Qt::Horizontal); !layout.xy && !axes.isEmpty()) {
+            if (const auto* x = qobject_cast<const QValueAxis*>(axes.front())) {
+                info->t0_s = x->min();
+                info->t1_s = x->max();
+            }
+        }
+        info->vehicles = vehicles;
+    }
     if (image.size() != request.size) {
         image = image.scaled(request.size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
     }
@@ -207,36 +292,59 @@ QImage renderLogFigure(const FigureRequest& request, QString* error) {
     return image;
 }
 
+std::optional<FigureRequest> figureRequestFrom(const QCommandLineParser& parser, QString* out,
+                                               QString* error) {
+    FigureRequest r;
+    r.log = parser.value(renderOption());
+    r.preset = parser.value(presetOption());
+    *out = parser.value(outOption());
+    if (out->isEmpty()) {
+        *error = tr("--render needs --out FIG.png");
+        return std::nullopt;
+    }
+    const auto size = parseSize(parser.value(sizeOption()));
+    if (!size) {
+        *error = tr("--size wants WxH, e.g. 1200x800, got '%1'").arg(parser.value(sizeOption()));
+        return std::nullopt;
+    }
+    r.size = *size;
+    for (const QString& id :
+         parser.value(vehiclesOption()).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        bool ok = false;
+        r.vehicles << id.trimmed().toInt(&ok);
+        if (!ok) {
+            *error = tr("--vehicles wants ids like 0,1, got '%1'").arg(id);
+            return std::nullopt;
+        }
+    }
+    for (const QString& names : parser.values(vehicleOption())) {
+        for (const QString& name : names.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+            r.vehicle_names << name.trimmed();
+        }
+    }
+    for (const auto* o : {&fromOption(), &toOption()}) {
+        if (!parser.isSet(*o)) {
+            continue;
+        }
+        const auto t = parseSeconds(o->names().front(), parser.value(*o), error);
+        if (!t) {
+            return std::nullopt;
+        }
+        (o == &fromOption() ? r.from_s : r.to_s) = *t;
+    }
+    return r;
+}
+
 std::optional<int> runViewerCli(const QCommandLineParser& parser) {
     if (parser.isSet(renderOption())) {
-        FigureRequest r;
-        r.log = parser.value(renderOption());
-        r.preset = parser.value(presetOption());
-        const QString out = parser.value(outOption());
-        if (out.isEmpty()) {
-            std::fprintf(stderr, "nanoswarm: %s\n", qPrintable(tr("--render needs --out FIG.png")));
-            return 1;
-        }
-        const auto size = parseSize(parser.value(sizeOption()));
-        if (!size) {
-            std::fprintf(stderr, "nanoswarm: %s\n",
-                         qPrintable(tr("--size wants WxH, e.g. 1200x800, got '%1'")
-                                        .arg(parser.value(sizeOption()))));
-            return 1;
-        }
-        r.size = *size;
-        for (const QString& id :
-             parser.value(vehiclesOption()).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
-            bool ok = false;
-            r.vehicles << id.trimmed().toInt(&ok);
-            if (!ok) {
-                std::fprintf(stderr, "nanoswarm: %s\n",
-                             qPrintable(tr("--vehicles wants ids like 0,1, got '%1'").arg(id)));
-                return 1;
-            }
-        }
+        QString out;
         QString why;
-        const QImage image = renderLogFigure(r, &why);
+        const auto r = figureRequestFrom(parser, &out, &why);
+        if (!r) {
+            std::fprintf(stderr, "nanoswarm: %s\n", qPrintable(why));
+            return 1;
+        }
+        const QImage image = renderLogFigure(*r, &why);
         if (image.isNull()) {
             std::fprintf(stderr, "nanoswarm: %s\n", qPrintable(why));
             return 1;

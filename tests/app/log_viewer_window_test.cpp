@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "app/station/recorder/log_reader.hpp"
 #include "app/station/recorder/log_writer.hpp"
@@ -250,6 +251,83 @@ TEST(LogViewerWindow, RenderWritesANonBlankFigureOfTheAskedSize) {
     nsui::addViewerOptions(parser);
     ASSERT_TRUE(parser.parse({QStringLiteral("nanoswarm")}));
     EXPECT_FALSE(nsui::runViewerCli(parser).has_value());
+}
+
+TEST(LogViewerWindow, RenderDrawsTheAskedTimeWindowAndRefusesABadOne) {
+    app();
+    TempDir dir;
+    const auto log = QString::fromStdString(writeFlight(dir.path));
+    const QString out = QString::fromStdString((dir.path / "window.png").string());
+    const auto parse = [&](const QStringList& extra) {
+        auto parser = std::make_unique<QCommandLineParser>();
+        nsui::addViewerOptions(*parser);
+        EXPECT_TRUE(
+            parser->parse(QStringList{QStringLiteral("nanoswarm"), QStringLiteral("--render"), log,
+                                      QStringLiteral("--out"), out} +
+                          extra))
+            << parser->errorText().toStdString();
+        return parser;
+    };
+    const QStringList window = {QStringLiteral("--from"),    QStringLiteral("5"),
+                                QStringLiteral("--to"),      QStringLiteral("12.5"),
+                                QStringLiteral("--vehicle"), QStringLiteral("cf1")};
+    EXPECT_EQ(nsui::runViewerCli(*parse(window)).value_or(-1), 0);
+    const QImage image(out);
+    ASSERT_FALSE(image.isNull());
+    EXPECT_GT(greyStdDev(image), 0.05);
+    // The axis the figure was drawn with is the asked window, for the asked vehicle.
+    QString ignored;
+    QString why;
+    const auto request = nsui::figureRequestFrom(*parse(window), &ignored, &why);
+    ASSERT_TRUE(request) << why.toStdString();
+    nsui::FigureInfo info;
+    const QImage again = nsui::renderLogFigure(*request, &why, &info);
+    ASSERT_FALSE(again.isNull()) << why.toStdString();
+    EXPECT_NEAR(info.t0_s, 5.0, 1e-9);
+    EXPECT_NEAR(info.t1_s, 12.5, 1e-9);
+    int cf1 = -1;
+    const ns::rec::LogReader reader(log.toStdString());
+    for (const auto& v : reader.vehicles()) {
+        cf1 = v.name == "cf1" ? v.id : cf1;
+    }
+    EXPECT_EQ(info.vehicles, QList<int>{cf1});
+    nsui::FigureInfo whole;
+    ASSERT_FALSE(
+        nsui::renderLogFigure(*nsui::figureRequestFrom(*parse({}), &ignored, &why), &why, &whole)
+            .isNull());
+    EXPECT_NEAR(whole.t0_s, 0.0, 1e-9);
+    EXPECT_GT(whole.t1_s, 29.0);
+    // Reversed, empty, outside the recording, not a number, an unknown vehicle: exit 1, no PNG,
+    // a sentence that names the culprit.
+    struct Bad {
+        QStringList args;
+        QString says;
+    };
+    const QList<Bad> bad = {
+        {{QStringLiteral("--from"), QStringLiteral("12"), QStringLiteral("--to"),
+          QStringLiteral("5")},
+         QStringLiteral("end after it starts")},
+        {{QStringLiteral("--from"), QStringLiteral("5"), QStringLiteral("--to"),
+          QStringLiteral("5")},
+         QStringLiteral("end after it starts")},
+        {{QStringLiteral("--from"), QStringLiteral("-10")}, QStringLiteral("not inside")},
+        {{QStringLiteral("--to"), QStringLiteral("100")}, QStringLiteral("not inside")},
+        {{QStringLiteral("--from"), QStringLiteral("abc")}, QStringLiteral("'abc'")},
+        {{QStringLiteral("--to"), QStringLiteral("nan")}, QStringLiteral("'nan'")},
+        {{QStringLiteral("--vehicle"), QStringLiteral("cf9")}, QStringLiteral("cf9")},
+    };
+    for (const Bad& b : bad) {
+        SCOPED_TRACE(b.args.join(' ').toStdString());
+        QFile::remove(out);
+        EXPECT_EQ(nsui::runViewerCli(*parse(b.args)).value_or(-1), 1);
+        EXPECT_FALSE(QFile::exists(out));
+        QString message;
+        const auto r = nsui::figureRequestFrom(*parse(b.args), &ignored, &message);
+        if (r) {
+            EXPECT_TRUE(nsui::renderLogFigure(*r, &message).isNull());
+        }
+        EXPECT_TRUE(message.contains(b.says)) << message.toStdString();
+    }
 }
 
 }  // namespace

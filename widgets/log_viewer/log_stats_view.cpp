@@ -4,7 +4,6 @@
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -17,7 +16,7 @@ QString num(double v) {
 
 LogStatsView::LogStatsView(QWidget* parent) : QWidget(parent) {
     range_ = new QLabel(this);
-    compute_ = new QPushButton(tr("Compute for the visible range"), this);
+    range_->setWordWrap(true);
     table_ = new QTableWidget(0, 5, this);
     table_->setHorizontalHeaderLabels({tr("Series"), tr("n"), tr("Mean"), tr("Min"), tr("Max")});
     table_->verticalHeader()->setVisible(false);
@@ -33,73 +32,98 @@ LogStatsView::LogStatsView(QWidget* parent) : QWidget(parent) {
     form->addRow(tr("RMSE (A − B)"), rmse_label_);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
-    layout->addWidget(compute_);
     layout->addWidget(range_);
     layout->addWidget(table_, 1);
     layout->addLayout(form);
-    connect(compute_, &QPushButton::clicked, this, &LogStatsView::computeRequested);
-    connect(a_, &QComboBox::currentIndexChanged, this, [this] { updateRmse(); });
-    connect(b_, &QComboBox::currentIndexChanged, this, [this] { updateRmse(); });
+    const auto changed = [this] {
+        if (!filling_) {
+            Q_EMIT tracesChanged(traceA(), traceB());
+        }
+    };
+    connect(a_, &QComboBox::currentIndexChanged, this, changed);
+    connect(b_, &QComboBox::currentIndexChanged, this, changed);
+    range_->setText(tr("Statistics follow the visible range."));
 }
 
-void LogStatsView::setSeries(const QList<NamedSamples>& series, double t0_s, double t1_s) {
+void LogStatsView::setSeriesLabels(const QStringList& labels) {
+    if (labels == labels_) {
+        return;
+    }
     const QString old_a = a_->currentText();
     const QString old_b = b_->currentText();
-    series_ = series;
-    stats_.clear();
-    range_->setText(tr("%1 s … %2 s").arg(num(t0_s), num(t1_s)));
-    table_->setRowCount(static_cast<int>(series_.size()));
+    labels_ = labels;
     filling_ = true;
     a_->clear();
     b_->clear();
-    for (int i = 0; i < series_.size(); ++i) {
-        const SeriesStats s = computeStats(series_[i].samples);
-        stats_.append(s);
-        const QStringList cells = {
-            series_[i].label, QString::number(s.n), s.n ? num(s.mean) : QStringLiteral("—"),
-            s.n ? num(s.min) : QStringLiteral("—"), s.n ? num(s.max) : QStringLiteral("—")};
-        for (int c = 0; c < cells.size(); ++c) {
-            table_->setItem(i, c, new QTableWidgetItem(cells[c]));
-        }
-        a_->addItem(series_[i].label);
-        b_->addItem(series_[i].label);
-    }
+    a_->addItems(labels);
+    b_->addItems(labels);
     const int ia = a_->findText(old_a);
     const int ib = b_->findText(old_b);
     a_->setCurrentIndex(ia >= 0 ? ia : 0);
-    b_->setCurrentIndex(ib >= 0 ? ib : std::min(1, static_cast<int>(series_.size()) - 1));
+    b_->setCurrentIndex(ib >= 0 ? ib : std::min(1, static_cast<int>(labels.size()) - 1));
     filling_ = false;
-    updateRmse();
 }
 
 void LogStatsView::setTraces(int a, int b) {
+    const bool change = a != traceA() || b != traceB();
     filling_ = true;
     a_->setCurrentIndex(a);
     b_->setCurrentIndex(b);
     filling_ = false;
-    updateRmse();
+    if (change) {
+        Q_EMIT tracesChanged(traceA(), traceB());
+    }
+}
+
+int LogStatsView::traceA() const {
+    return a_->currentIndex();
+}
+
+int LogStatsView::traceB() const {
+    return b_->currentIndex();
+}
+
+void LogStatsView::markUpdating() {
+    if (updating_) {
+        return;
+    }
+    updating_ = true;
+    range_->setText(result_ ? tr("%1 s … %2 s (updating…)")
+                                  .arg(num(result_->request.t0_s), num(result_->request.t1_s))
+                            : tr("Updating…"));
+}
+
+void LogStatsView::showResult(const StatsResult& result) {
+    result_ = result;
+    updating_ = false;
+    const StatsRequest& q = result.request;
+    range_->setText(tr("%1 s … %2 s").arg(num(q.t0_s), num(q.t1_s)));
+    table_->setRowCount(static_cast<int>(q.series.size()));
+    for (int i = 0; i < q.series.size(); ++i) {
+        const SeriesStats s = stats(i);
+        const QStringList cells = {
+            q.series[i].label, QString::number(s.n), s.n ? num(s.mean) : QStringLiteral("—"),
+            s.n ? num(s.min) : QStringLiteral("—"), s.n ? num(s.max) : QStringLiteral("—")};
+        for (int c = 0; c < cells.size(); ++c) {
+            table_->setItem(i, c, new QTableWidgetItem(cells[c]));
+        }
+    }
+    rmse_label_->setText(
+        result.rmse ? tr("%1 (%2 pairs)").arg(num(result.rmse->rmse)).arg(result.rmse->pairs)
+                    : tr("— (the traces do not overlap)"));
 }
 
 SeriesStats LogStatsView::stats(int index) const {
-    return index >= 0 && index < stats_.size() ? stats_[index] : SeriesStats{};
+    return result_ && index >= 0 && index < result_->stats.size() ? result_->stats[index]
+                                                                  : SeriesStats{};
 }
 
 QString LogStatsView::rmseText() const {
     return rmse_label_->text();
 }
 
-void LogStatsView::updateRmse() {
-    if (filling_) {
-        return;
-    }
-    rmse_.reset();
-    const int a = a_->currentIndex();
-    const int b = b_->currentIndex();
-    if (a >= 0 && b >= 0 && a < series_.size() && b < series_.size()) {
-        rmse_ = rmseBetween(series_[a].samples, series_[b].samples);
-    }
-    rmse_label_->setText(rmse_ ? tr("%1 (%2 pairs)").arg(num(rmse_->rmse)).arg(rmse_->pairs)
-                               : tr("— (the traces do not overlap)"));
+QString LogStatsView::rangeText() const {
+    return range_->text();
 }
 
 }  // namespace ns::widgets

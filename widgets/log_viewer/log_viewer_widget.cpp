@@ -4,6 +4,8 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QSplitter>
+#include <QTableWidget>
+#include <QTimer>
 
 namespace ns::widgets {
 
@@ -33,7 +35,16 @@ LogViewerWidget::LogViewerWidget(std::shared_ptr<const LogDataSource> source, QW
             unplotChannel(channel);
         }
     });
-    connect(stats_, &LogStatsView::computeRequested, this, &LogViewerWidget::computeStats);
+    stats_worker_ = new LogStatsWorker(source_, this);
+    stats_timer_ = new QTimer(this);
+    stats_timer_->setSingleShot(true);
+    stats_timer_->setInterval(kStatsDebounce_ms);
+    connect(stats_timer_, &QTimer::timeout, this, &LogViewerWidget::submitStats);
+    connect(stats_worker_, &LogStatsWorker::computed, this, &LogViewerWidget::showStats);
+    connect(time_, &LogTimeModel::viewChanged, this, &LogViewerWidget::scheduleStats);
+    connect(this, &LogViewerWidget::currentPanelChanged, this, &LogViewerWidget::scheduleStats);
+    // A new choice of traces is no drag: ask at once.
+    connect(stats_, &LogStatsView::tracesChanged, this, &LogViewerWidget::submitStats);
 }
 
 LogViewerWidget::~LogViewerWidget() {
@@ -76,7 +87,19 @@ LogPlotPanel* LogViewerWidget::addPanel() {
     p->chartView()->installEventFilter(this);
     plots_->addWidget(p);
     panels_.append(p);
-    connect(p, &LogPlotPanel::seriesChanged, this, [this] { syncTree(); });
+    connect(p, &LogPlotPanel::seriesChanged, this, [this, p] {
+        syncTree();
+        if (p == current_) {
+            scheduleStats();
+        }
+    });
+    // Scale and offset are edited in the readout table; its other cells change with the cursor,
+    // so only a changed request counts.
+    connect(p->readoutTable(), &QTableWidget::itemChanged, this, [this, p] {
+        if (p == current_ && stats_asked_ && statsRequest().series != stats_asked_->series) {
+            scheduleStats();
+        }
+    });
     setCurrentPanel(p);
     return p;
 }
@@ -194,14 +217,75 @@ bool LogViewerWidget::dataCurrent() const {
     return xy_ == nullptr || xy_->dataCurrent();
 }
 
-void LogViewerWidget::computeStats() {
-    QList<NamedSamples> series;
+StatsRequest LogViewerWidget::statsRequest() const {
+    StatsRequest r;
+    r.t0_s = time_->viewStart();
+    r.t1_s = time_->viewEnd();
     if (current_ != nullptr) {
         for (const auto& s : current_->seriesSpecs()) {
-            series.append(NamedSamples{s.label, current_->visibleSamples(s.channel)});
+            r.series.append(StatsSeries{s.channel, s.label, s.transform});
         }
     }
-    stats_->setSeries(series, time_->viewStart(), time_->viewEnd());
+    r.trace_a = stats_->traceA();
+    r.trace_b = stats_->traceB();
+    return r;
+}
+
+void LogViewerWidget::scheduleStats() {
+    stats_->markUpdating();
+    stats_timer_->start();  // restarts: debounced
+}
+
+void LogViewerWidget::submitStats() {
+    stats_timer_->stop();
+    StatsRequest r = statsRequest();
+    QStringList labels;
+    for (const auto& s : r.series) {
+        labels << s.label;
+    }
+    stats_->setSeriesLabels(labels);  // the trace choice refers to these
+    r.trace_a = stats_->traceA();
+    r.trace_b = stats_->traceB();
+    if (stats_asked_ && r == *stats_asked_) {
+        if (stats_shown_ != stats_worker_->latest()) {
+            return;  // this very question is being answered
+        }
+        if (stats_->result()) {
+            showStats(*stats_->result());  // panned away and back: what is shown is current
+            return;
+        }
+    }
+    stats_->markUpdating();
+    stats_asked_ = r;
+    stats_worker_->submit(r);
+}
+
+void LogViewerWidget::showStats(const StatsResult& result) {
+    stats_shown_ = result.generation;
+    stats_->showResult(result);
+}
+
+bool LogViewerWidget::statsCurrent() const {
+    return !stats_timer_->isActive() && stats_worker_->idle() &&
+           stats_shown_ == stats_worker_->latest() && !stats_->updating();
+}
+
+void LogViewerWidget::computeStats() {
+    stats_timer_->stop();
+    stats_worker_->discard();  // an answer on its way would be older than this one
+    StatsRequest r = statsRequest();
+    QStringList labels;
+    for (const auto& s : r.series) {
+        labels << s.label;
+    }
+    stats_->setSeriesLabels(labels);
+    r.trace_a = stats_->traceA();
+    r.trace_b = stats_->traceB();
+    stats_asked_ = r;
+    if (auto result = computeRangeStats(*source_, r)) {
+        result->generation = stats_worker_->latest();
+        showStats(*result);
+    }
 }
 
 }  // namespace ns::widgets

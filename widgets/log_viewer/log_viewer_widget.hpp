@@ -1,8 +1,9 @@
 #pragma once
 // The offline log viewer's views in one widget: the channel tree, a column of time-synchronized
 // plot panels (plus an x–y track panel for the Track preset) and the statistics of the current
-// panel over the visible window. It takes plain listings and a LogDataSource; app/ui connects it
-// to a file.
+// panel over the visible window, kept up to date as the window, the panel's series or the chosen
+// traces change (debounced, computed by a LogStatsWorker thread). It takes plain listings and a
+// LogDataSource; app/ui connects it to a file.
 #include <QList>
 #include <QWidget>
 #include <memory>
@@ -14,11 +15,13 @@
 #include "widgets/log_viewer/log_plot_panel.hpp"
 #include "widgets/log_viewer/log_presets.hpp"
 #include "widgets/log_viewer/log_stats_view.hpp"
+#include "widgets/log_viewer/log_stats_worker.hpp"
 #include "widgets/log_viewer/log_time_model.hpp"
 #include "widgets/log_viewer/log_xy_panel.hpp"
 
 QT_BEGIN_NAMESPACE
 class QSplitter;
+class QTimer;
 QT_END_NAMESPACE
 
 namespace ns::widgets {
@@ -41,6 +44,7 @@ public:
     LogFetcher* fetcher() const { return fetcher_; }
     ChannelTree* channelTree() const { return tree_; }
     LogStatsView* statsView() const { return stats_; }
+    LogStatsWorker* statsWorker() const { return stats_worker_; }
     QList<LogPlotPanel*> panels() const { return panels_; }
     LogXYPanel* xyPanel() const { return xy_; }
     LogPlotPanel* currentPanel() const { return current_; }
@@ -57,8 +61,18 @@ public:
     QStringList applyPreset(PlotPreset preset, const QList<int>& vehicles);
     // Every panel's data is on screen (no fetch outstanding).
     bool dataCurrent() const;
+    // The statistics shown are those of the current window, series and traces.
+    bool statsCurrent() const;
+    // What the statistics are asked for now (the current panel, the visible window).
+    StatsRequest statsRequest() const;
+
+    // Quiet time after the last view change before the statistics are recomputed: a drag or a
+    // wheel spin asks once when it rests, not per frame.
+    static constexpr int kStatsDebounce_ms = 150;
 
 public Q_SLOTS:
+    // Recomputes the statistics now, on this thread (headless use, tests); the live update
+    // does the same off the GUI thread.
     void computeStats();
 
 Q_SIGNALS:
@@ -71,6 +85,9 @@ protected:
 private:
     LogSeriesSpec seriesFor(const LogChannelDesc& c) const;
     void syncTree();
+    void scheduleStats();
+    void submitStats();
+    void showStats(const StatsResult& result);
 
     std::shared_ptr<const LogDataSource> source_;
     LogTimeModel* time_ = nullptr;
@@ -78,6 +95,10 @@ private:
     ChannelTree* tree_ = nullptr;
     QSplitter* plots_ = nullptr;
     LogStatsView* stats_ = nullptr;
+    LogStatsWorker* stats_worker_ = nullptr;
+    QTimer* stats_timer_ = nullptr;
+    std::optional<StatsRequest> stats_asked_;  // the last request submitted
+    uint64_t stats_shown_ = 0;                 // generation on screen
     QList<LogPlotPanel*> panels_;
     LogXYPanel* xy_ = nullptr;
     LogPlotPanel* current_ = nullptr;
