@@ -484,10 +484,6 @@
 <context>
     <name>ns::widgets::LogStatsView</name>
     <message>
-        <source>Compute for the visible range</source>
-        <translation>Für den sichtbaren Bereich berechnen</translation>
-    </message>
-    <message>
         <source>Series</source>
         <translation>Reihe</translation>
     </message>
@@ -530,6 +526,18 @@
     <message>
         <source>— (the traces do not overlap)</source>
         <translation>— (die Verläufe überlappen nicht)</translation>
+    </message>
+    <message>
+        <source>Statistics follow the visible range.</source>
+        <translation>Die Statistik folgt dem sichtbaren Bereich.</translation>
+    </message>
+    <message>
+        <source>%1 s … %2 s (updating…)</source>
+        <translation>%1 s … %2 s (wird aktualisiert…)</translation>
+    </message>
+    <message>
+        <source>Updating…</source>
+        <translation>Wird aktualisiert…</translation>
     </message>
 </context>
 <context>
@@ -1157,6 +1165,38 @@
         <source>figure %1 written</source>
         <translation>Abbildung %1 geschrieben</translation>
     </message>
+    <message>
+        <source>Vehicle name for the figure, e.g. cf1 (repeat it or separate names by commas).</source>
+        <translation>Fahrzeugname für die Abbildung, z. B. cf1 (wiederholen oder Namen durch Kommas trennen).</translation>
+    </message>
+    <message>
+        <source>Start of the figure&apos;s time window in seconds of the log&apos;s time axis (default: the start of the recording).</source>
+        <translation>Beginn des Zeitfensters der Abbildung in Sekunden der Zeitachse des Logs (Standard: Beginn der Aufzeichnung).</translation>
+    </message>
+    <message>
+        <source>End of the figure&apos;s time window in seconds (default: the end of the recording).</source>
+        <translation>Ende des Zeitfensters der Abbildung in Sekunden (Standard: Ende der Aufzeichnung).</translation>
+    </message>
+    <message>
+        <source>--%1 wants a time in seconds, e.g. 12.5, got &apos;%2&apos;</source>
+        <translation>--%1 erwartet eine Zeit in Sekunden, z. B. 12.5, erhalten: &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; has no vehicle named &apos;%2&apos; (it has: %3).</source>
+        <translation>&apos;%1&apos; hat kein Fahrzeug namens &apos;%2&apos; (vorhanden: %3).</translation>
+    </message>
+    <message>
+        <source>The time window must end after it starts (--from %1 s, --to %2 s).</source>
+        <translation>Das Zeitfenster muss nach seinem Beginn enden (--from %1 s, --to %2 s).</translation>
+    </message>
+    <message>
+        <source>The time window %1 s … %2 s is not inside the recording (%3 s … %4 s).</source>
+        <translation>Das Zeitfenster %1 s … %2 s liegt nicht innerhalb der Aufzeichnung (%3 s … %4 s).</translation>
+    </message>
+    <message>
+        <source>The time window must be at least 1 ms long.</source>
+        <translation>Das Zeitfenster muss mindestens 1 ms lang sein.</translation>
+    </message>
 </context>
 <context>
     <name>nsui::Calibration</name>
@@ -1529,10 +1569,6 @@
     <message>
         <source>Show &amp;whole recording</source>
         <translation>&amp;Ganze Aufzeichnung zeigen</translation>
-    </message>
-    <message>
-        <source>&amp;Statistics of the visible range</source>
-        <translation>&amp;Statistik des sichtbaren Bereichs</translation>
     </message>
     <message>
         <source>&amp;Presets</source>

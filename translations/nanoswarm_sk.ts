@@ -484,10 +484,6 @@
 <context>
     <name>ns::widgets::LogStatsView</name>
     <message>
-        <source>Compute for the visible range</source>
-        <translation>Vypočítať pre viditeľný rozsah</translation>
-    </message>
-    <message>
         <source>Series</source>
         <translation>Rad</translation>
     </message>
@@ -530,6 +526,18 @@
     <message>
         <source>— (the traces do not overlap)</source>
         <translation>— (priebehy sa neprekrývajú)</translation>
+    </message>
+    <message>
+        <source>Statistics follow the visible range.</source>
+        <translation>Štatistiky sledujú viditeľný rozsah.</translation>
+    </message>
+    <message>
+        <source>%1 s … %2 s (updating…)</source>
+        <translation>%1 s … %2 s (aktualizuje sa…)</translation>
+    </message>
+    <message>
+        <source>Updating…</source>
+        <translation>Aktualizuje sa…</translation>
     </message>
 </context>
 <context>
@@ -1159,6 +1167,38 @@
         <source>figure %1 written</source>
         <translation>graf %1 zapísaný</translation>
     </message>
+    <message>
+        <source>Vehicle name for the figure, e.g. cf1 (repeat it or separate names by commas).</source>
+        <translation>Názov vozidla pre obrázok, napr. cf1 (zopakujte ho alebo oddeľte názvy čiarkami).</translation>
+    </message>
+    <message>
+        <source>Start of the figure&apos;s time window in seconds of the log&apos;s time axis (default: the start of the recording).</source>
+        <translation>Začiatok časového okna obrázka v sekundách časovej osi záznamu (predvolene: začiatok záznamu).</translation>
+    </message>
+    <message>
+        <source>End of the figure&apos;s time window in seconds (default: the end of the recording).</source>
+        <translation>Koniec časového okna obrázka v sekundách (predvolene: koniec záznamu).</translation>
+    </message>
+    <message>
+        <source>--%1 wants a time in seconds, e.g. 12.5, got &apos;%2&apos;</source>
+        <translation>--%1 očakáva čas v sekundách, napr. 12.5, dostal &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; has no vehicle named &apos;%2&apos; (it has: %3).</source>
+        <translation>&apos;%1&apos; nemá vozidlo s názvom &apos;%2&apos; (má: %3).</translation>
+    </message>
+    <message>
+        <source>The time window must end after it starts (--from %1 s, --to %2 s).</source>
+        <translation>Časové okno musí skončiť až po svojom začiatku (--from %1 s, --to %2 s).</translation>
+    </message>
+    <message>
+        <source>The time window %1 s … %2 s is not inside the recording (%3 s … %4 s).</source>
+        <translation>Časové okno %1 s … %2 s nie je vnútri záznamu (%3 s … %4 s).</translation>
+    </message>
+    <message>
+        <source>The time window must be at least 1 ms long.</source>
+        <translation>Časové okno musí byť dlhé aspoň 1 ms.</translation>
+    </message>
 </context>
 <context>
     <name>nsui::Calibration</name>
@@ -1532,10 +1572,6 @@
     <message>
         <source>Show &amp;whole recording</source>
         <translation>Zobraziť &amp;celý záznam</translation>
-    </message>
-    <message>
-        <source>&amp;Statistics of the visible range</source>
-        <translation>&amp;Štatistika viditeľného rozsahu</translation>
     </message>
     <message>
         <source>&amp;Presets</source>
