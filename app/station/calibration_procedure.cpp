@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
+#include "app/station/calibration_marker_fit.hpp"
 #include "app/station/calibration_store.hpp"
 #include "core/calib/frame_alignment.hpp"
 #include "core/calib/marker_calibration.hpp"
@@ -19,21 +22,53 @@ double angleDeg(const ns::Quat& q) {
     return static_cast<double>(ns::quatToRotationVector(q.normalized()).norm()) * kRadToDeg;
 }
 
-// The motion: offsets from the hover point (m) and yaw from the start heading (rad). Moves along
-// x and y at two headings tilt the body about both of its horizontal axes (they fix q_bm's yaw);
-// the yaw turns fix its roll and pitch. It ends half a turn from the start heading, which the
-// frame alignment needs.
+// The motion, leg by leg. Rocking along a horizontal direction tilts the body about the
+// perpendicular axis (≈ 14° at 2.5 m/s²): that is what fixes q_bm's yaw, which shows only in
+// how tilts look from the marker (the residual of a yaw error δ is δ e_z × θ, θ the tilt). Go-to's
+// 1 m/s² would tilt 6° and leave the yaw at the mocap noise's mercy. Yaw turns align body z with
+// marker z (q_bm's roll and pitch). The directions are in the world; at the second heading they
+// cross the body differently again. The motion ends half a turn from the start heading, which
+// the frame alignment needs.
 struct Leg {
-    float dx, dy, dyaw;
+    bool rock = false;
+    float dirX = 0.0f, dirY = 0.0f;  // rock: the world direction
+    float yaw = 0.0f;                // turn: the heading from the start heading
 };
 std::vector<Leg> legsFor(const CalibrationOptions& o) {
-    const float d = o.excursion_m;
     const float q = static_cast<float>(kPi / 2.0);
+    const float h = static_cast<float>(std::sqrt(0.5));
     if (!o.marker) {
-        return {{0, 0, q}, {0, 0, 2 * q}};
+        return {{false, 0, 0, q}, {false, 0, 0, 2 * q}};
     }
-    return {{0, 0, q},     {d, 0, q},     {0, 0, q},     {0, d, q},     {0, 0, q}, {0, 0, 2 * q},
-            {d, 0, 2 * q}, {0, 0, 2 * q}, {0, d, 2 * q}, {0, 0, 2 * q}, {0, 0, q}, {0, 0, 2 * q}};
+    return {{true, 1, 0, 0},  {true, 0, 1, 0},      {false, 0, 0, q},    {true, h, h, q},
+            {true, h, -h, q}, {false, 0, 0, 2 * q}, {true, 1, 0, 2 * q}, {true, 0, 1, 2 * q}};
+}
+
+// Rest-to-rest swings between ±amplitude along `dir` from `home`, each timed for the peak
+// acceleration (a quintic over d in T peaks at 5.774 d/T²), starting and ending at home.
+Trajectory rockingPath(const TrajectoryPoint& home, const ns::Vec3& dir,
+                       const CalibrationOptions& o) {
+    const double A = o.rockAmplitude_m;
+    auto duration = [&](double d) {
+        return std::max(0.3, std::sqrt(5.774 * d / std::max(0.1, o.rockAccel_m_s2)));
+    };
+    std::vector<double> stops;
+    for (int i = 0; i < 2 * std::max(1, o.rockCycles); ++i) {
+        stops.push_back(i % 2 == 0 ? A : -A);
+    }
+    stops.push_back(0.0);
+    Trajectory tr(0.0);
+    TrajectoryPoint from = home;
+    from.v.setZero();
+    from.a.setZero();
+    double at = 0.0;
+    for (const double s : stops) {
+        const ns::Vec3 to = home.p + static_cast<float>(s) * dir;
+        tr.append(Segment::plan(from, to, home.yaw_rad, duration(std::fabs(s - at))));
+        from.p = to;
+        at = s;
+    }
+    return tr;
 }
 
 const char* const kImuVars[6] = {"acc.x", "acc.y", "acc.z", "gyro.x", "gyro.y", "gyro.z"};
@@ -86,6 +121,7 @@ CalibrationProcedure::CalibrationProcedure(StationEngine& engine, CalibrationOpt
     : engine_(engine), options_(std::move(options)) {}
 
 CalibrationProcedure::~CalibrationProcedure() {
+    setLambda(false);
     engine_.setMocapObserver({});
     if (subscribed_) {
         engine_.telemetry().unsubscribe(token_);
@@ -178,6 +214,19 @@ CommandResult CalibrationProcedure::start() {
         fail(r.message);
         return r;
     }
+    if (options_.marker && options_.setpointLambda_rad_s > 0.0) {
+        // The old setpoint filter, to restore after the motion. A vehicle without the parameter
+        // (or that does not answer) keeps its own and rocks more gently.
+        std::weak_ptr<int> alive = alive_;
+        for (std::size_t k = 0; k < tracks_.size(); ++k) {
+            engine_.readParam(tracks_[k].name, "posFilt.lamSp",
+                              [this, alive, k](const radio::ParamResult& p) {
+                                  if (alive.lock() && p.ok() && p.value && k < tracks_.size()) {
+                                      tracks_[k].lambda0 = p.value->toDouble();
+                                  }
+                              });
+        }
+    }
     enter(CalibrationStage::StartingTelemetry);
     return {};
 }
@@ -206,6 +255,7 @@ void CalibrationProcedure::fail(const std::string& why) {
 // Ends the procedure's hold on the vehicles: whatever it took off lands, and mocap frames stop
 // coming to it.
 void CalibrationProcedure::landAndDetach() {
+    setLambda(false);
     if (flew_) {
         std::vector<std::string> names;
         for (const Track& t : tracks_) {
@@ -214,6 +264,46 @@ void CalibrationProcedure::landAndDetach() {
         engine_.land(names);
     }
     engine_.setMocapObserver({});
+}
+
+// The motion's setpoint filter (motion) or each vehicle's old one. Replies land in the tracks
+// (engine thread), unless the procedure is gone by then.
+void CalibrationProcedure::setLambda(bool motion) {
+    if (!(options_.setpointLambda_rad_s > 0.0)) {
+        return;
+    }
+    std::weak_ptr<int> alive = alive_;
+    for (std::size_t k = 0; k < tracks_.size(); ++k) {
+        Track& t = tracks_[k];
+        if (!t.lambda0 || (!motion && !t.lambdaSet)) {
+            continue;
+        }
+        if (!motion) {
+            t.lambdaSet = false;  // a restore is fire and forget
+            engine_.setParam(t.name, "posFilt.lamSp", *t.lambda0);
+            continue;
+        }
+        engine_.setParam(t.name, "posFilt.lamSp", options_.setpointLambda_rad_s,
+                         [this, alive, k](const radio::ParamResult& r) {
+                             if (alive.lock() && r.ok() && k < tracks_.size()) {
+                                 tracks_[k].lambdaSet = true;
+                             }
+                         });
+    }
+    if (motion) {
+        lambdaAsked_s_ = seconds();
+    }
+}
+
+// The motion waits for the filter change (2 s at most: without it the fit still works, on
+// smaller tilts and with a larger σ).
+bool CalibrationProcedure::lambdaReady(double now) const {
+    if (!(options_.setpointLambda_rad_s > 0.0) || lambdaAsked_s_ < 0.0 ||
+        now - lambdaAsked_s_ > 2.0) {
+        return true;
+    }
+    return std::all_of(tracks_.begin(), tracks_.end(),
+                       [](const Track& t) { return !t.lambda0 || t.lambdaSet; });
 }
 
 void CalibrationProcedure::cancel() {
@@ -340,13 +430,25 @@ bool CalibrationProcedure::commandLeg() {
         return false;
     }
     const Leg& l = legs[leg_];
-    std::vector<GoToTarget> targets;
-    for (const Track& t : tracks_) {
-        targets.push_back({t.name, t.home + ns::Vec3(l.dx, l.dy, 0.0f),
-                           static_cast<float>(std::remainder(
-                               static_cast<double>(t.yaw0_rad + l.dyaw), 2.0 * kPi))});
+    CommandResult r;
+    if (l.rock) {
+        std::vector<PlannedPath> paths;
+        for (const Track& t : tracks_) {
+            const auto s = engine_.status(t.name);
+            TrajectoryPoint home = s ? s->setpoint : TrajectoryPoint{};
+            home.p = t.home;
+            paths.push_back({t.name, rockingPath(home, ns::Vec3(l.dirX, l.dirY, 0.0f), options_)});
+        }
+        r = engine_.flyCalibrationMotion(paths);
+    } else {
+        std::vector<GoToTarget> targets;
+        for (const Track& t : tracks_) {
+            targets.push_back({t.name, t.home,
+                               static_cast<float>(std::remainder(
+                                   static_cast<double>(t.yaw0_rad + l.yaw), 2.0 * kPi))});
+        }
+        r = engine_.goTo(targets);
     }
-    const CommandResult r = engine_.goTo(targets);
     if (!r.ok) {
         fail("motion: " + r.message);
         return false;
@@ -418,7 +520,10 @@ void CalibrationProcedure::tick() {
                 enter(CalibrationStage::Motion);
                 motion_.begin_s = seconds();
                 leg_ = 0;
-                commandLeg();
+                legSent_s_ = seconds() - 1.0;  // the first leg as soon as the filter is set
+                if (options_.marker) {
+                    setLambda(true);
+                }
             }
             break;
         case CalibrationStage::Motion: {
@@ -428,21 +533,22 @@ void CalibrationProcedure::tick() {
                 fail("timed out: motion");
                 return;
             }
-            if (options_.marker && now - lastLive_s_ >= 1.0) {
+            if (options_.marker && now - lastLive_s_ >= 3.0) {
                 lastLive_s_ = now;
                 motion_.end_s = now;
                 std::optional<double> worst;
                 for (const Track& t : tracks_) {
-                    const VehicleCalibrationResult r = estimateMarker(t, nullptr);
+                    const VehicleCalibrationResult r = estimateMarker(t, nullptr, true);
                     if (r.pairs > 0) {
                         worst = std::max(worst.value_or(0.0), r.residual_deg);
                     }
                 }
                 liveResidual_deg_ = worst;
             }
-            if (now - legSent_s_ >= 0.5 && allModes(PilotMode::Hovering)) {
+            if (now - legSent_s_ >= 0.5 && allModes(PilotMode::Hovering) && lambdaReady(now)) {
                 if (leg_ >= n) {
                     motion_.end_s = now;
+                    setLambda(false);
                     const CommandResult r = engine_.land(names);
                     if (!r.ok) {
                         fail("landing: " + r.message);
@@ -508,8 +614,8 @@ void CalibrationProcedure::tick() {
     progress_.liveResidual_deg = liveResidual_deg_;
 }
 
-VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t,
-                                                              ns::Quat* q_bm_used) const {
+VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t, ns::Quat* q_bm_used,
+                                                              bool live) const {
     VehicleCalibrationResult out;
     out.vehicle = t.name;
     const Roster roster = engine_.currentRoster();
@@ -526,129 +632,75 @@ VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t,
             }
         }
     }
-    const ns::Vec3 bias = still.gyroBias_rad_s();
-    // Motion samples, in order.
-    std::vector<const ImuSample*> motion;
+    const ns::MarkerCalibrationResult still_r = still.estimate();
+    out.stillSamples = still.stillSamples();
+    // The motion's samples and frames, in order (frames a little beyond it: the lag).
+    std::vector<MarkerFitImu> imu;
     for (const ImuSample& m : t.imu) {
         if (inside(motion_, m.t_s)) {
-            motion.push_back(&m);
+            imu.push_back({m.t_s, m.gyro.cast<double>()});
         }
     }
-    // Windows anchored at one sample: the gyro integrated from the anchor (trapezoid), paired
-    // with the marker's rotation from the anchor every pairStep_s. Long windows see whole tilt
-    // excursions (several degrees) against the mocap's noise, which is what fixes q_bm's yaw.
-    struct Window {
-        ns::Quat anchor = ns::Quat::Identity();            // marker attitude at the anchor
-        std::vector<std::pair<ns::Quat, ns::Quat>> pairs;  // (Δq_B, q_mv at the pair's end)
-    };
-    auto windowsAt = [&](double lag) {
-        std::vector<Window> ws;
-        std::size_t anchor = 0;
-        while (anchor + 1 < motion.size()) {
-            const auto q0 = poseAt(t, motion[anchor]->t_s + lag);
-            Window w;
-            ns::Quat dq = ns::Quat::Identity();
-            double next_pair = motion[anchor]->t_s + options_.pairStep_s;
-            std::size_t i = anchor;
-            while (i + 1 < motion.size() &&
-                   motion[i + 1]->t_s - motion[anchor]->t_s <= options_.window_s) {
-                const ImuSample& a = *motion[i];
-                const ImuSample& b = *motion[i + 1];
-                const float dt = static_cast<float>(b.t_s - a.t_s);
-                if (dt > 0.05f) {
-                    break;  // a gap in the telemetry: start a new window
-                }
-                dq = ns::integrateBodyRate(dq, 0.5f * (a.gyro + b.gyro) - bias, dt);
-                ++i;
-                if (q0 && b.t_s >= next_pair) {
-                    next_pair += options_.pairStep_s;
-                    if (const auto q1 = poseAt(t, b.t_s + lag)) {
-                        w.pairs.emplace_back(dq, *q1);
-                    }
-                }
-            }
-            if (q0 && !w.pairs.empty()) {
-                w.anchor = *q0;
-                ws.push_back(std::move(w));
-            }
-            anchor = i > anchor ? i : anchor + 1;
-        }
-        return ws;
-    };
-    auto fit = [&](const std::vector<Window>& ws) {
-        ns::MarkerCalibration c = still;
-        c.config.max_rotation_rad = ns::degToRad(static_cast<float>(options_.maxPairRotation_deg));
-        for (const Window& w : ws) {
-            for (const auto& [dq, q1] : w.pairs) {
-                c.addRotation(ns::quatToRotationVector(dq), w.anchor, q1);
-            }
-        }
-        return c.estimate();
-    };
-    // One mocap frame as the anchor would put its noise into every pair of the window. With a
-    // q_bm estimate, every frame of the window says where the anchor was (q_mv(t) turned back
-    // by the gyro's rotation seen through q_bm): their average replaces the single frame, and
-    // the fit is repeated (alternating least squares, two rounds suffice).
-    auto refineAnchors = [](std::vector<Window>& ws, const ns::Quat& q_bm) {
-        for (Window& w : ws) {
-            ns::Vec4 sum = w.anchor.coeffs();
-            for (const auto& [dq, q1] : w.pairs) {
-                ns::Quat a = (q1 * (q_bm * dq * q_bm.conjugate()).conjugate()).normalized();
-                if (a.coeffs().dot(w.anchor.coeffs()) < 0.0f) {
-                    a.coeffs() = -a.coeffs();
-                }
-                sum += a.coeffs();
-            }
-            ns::Quat mean;
-            mean.coeffs() = sum.normalized();
-            w.anchor = mean;
-        }
-    };
-    ns::MarkerCalibrationResult best;
-    double best_lag = 0.0;
-    bool have = false;
-    const int steps = static_cast<int>(std::ceil(options_.maxLag_s / 0.002));
-    for (int k = -steps; k <= steps && !motion.empty(); ++k) {
-        const double lag = 0.002 * k;
-        const ns::MarkerCalibrationResult r = fit(windowsAt(lag));
-        if (r.fit.pairs >= still.config.min_pairs &&
-            (!have || r.fit.residual_rad < best.fit.residual_rad)) {
-            best = r;
-            best_lag = lag;
-            have = true;
+    std::vector<MarkerFitPose> poses;
+    const Interval around{motion_.begin_s - options_.maxLag_s - 0.1,
+                          motion_.end_s + options_.maxLag_s + 0.1};
+    for (const PoseAt& p : t.poses) {
+        if (inside(around, p.t_s)) {
+            poses.push_back({p.t_s, p.q_mv.cast<double>().normalized()});
         }
     }
-    if (have) {
-        std::vector<Window> ws = windowsAt(best_lag);
-        for (int round = 0; round < options_.anchorRounds; ++round) {
-            refineAnchors(ws, best.q_bm);
-            best = fit(ws);
-        }
+    MarkerFitOptions fo;
+    fo.window_s = options_.window_s;
+    fo.clusterWindows = options_.clusterWindows;
+    fo.maxLag_s = options_.maxLag_s;
+    if (live) {
+        // The live figure only: a coarser lag search, fewer rounds.
+        fo.lagStep_s = 0.02;
+        fo.iterations = 2;
     }
-    out.stillSamples = still.stillSamples();
-    if (!have) {
+    const MarkerFitResult fit = fitMarkerCalibration(imu, poses, Eigen::Quaterniond::Identity(),
+                                                     still.gyroBias_rad_s().cast<double>(), fo);
+    if (q_bm_used) {
+        *q_bm_used = out.hadPrevious ? out.previous_q_bm : ns::Quat::Identity();
+    }
+    if (!fit.ok) {
         out.problem = "too little motion in the data";
-        out.pairs = best.fit.pairs;
+        out.pairs = fit.frames;
         return out;
     }
-    out.valid = best.valid;
-    out.q_bm = best.q_bm;
-    out.pairs = best.fit.pairs;
-    out.residual_deg = static_cast<double>(best.fit.residual_rad) * kRadToDeg;
-    out.confidence_deg = static_cast<double>(best.fit.worstSigma_rad()) * kRadToDeg;
-    out.sigmaRoll_deg = static_cast<double>(best.fit.sigma_rad.x()) * kRadToDeg;
-    out.sigmaPitch_deg = static_cast<double>(best.fit.sigma_rad.y()) * kRadToDeg;
-    out.sigmaYaw_deg = static_cast<double>(best.fit.sigma_rad.z()) * kRadToDeg;
-    out.lag_ms = best_lag * 1e3;
-    out.gravityDisagreement_deg = static_cast<double>(best.gravityDisagreement_rad) * kRadToDeg;
+    const double max_sigma_rad = options_.maxSigma_deg / kRadToDeg;
+    out.q_bm = fit.q_bm.cast<float>().normalized();
+    out.pairs = fit.frames;
+    out.residual_deg = fit.residual_rad * kRadToDeg;
+    out.confidence_deg = fit.worstSigma_rad() * kRadToDeg;
+    const Eigen::Vector3d sd = fit.sigma_rad() * kRadToDeg;
+    out.sigmaRoll_deg = sd.x();
+    out.sigmaPitch_deg = sd.y();
+    out.sigmaYaw_deg = sd.z();
+    auto worst = [](const Eigen::Matrix3d& c) {
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> e(c);
+        return std::sqrt(std::max(0.0, e.eigenvalues()[2])) * kRadToDeg;
+    };
+    out.crbSigma_deg = worst(fit.crbCovariance);
+    out.robustSigma_deg = worst(fit.robustCovariance);
+    out.lag_ms = fit.lag_s * 1e3;
+    out.lagSigma_ms = fit.lagSigma_s * 1e3;
+    if (out.stillSamples > 0) {
+        const ns::Vec3 z_fit = out.q_bm * ns::Vec3::UnitZ();
+        const ns::Vec3 z_grav = still_r.gravity_q_bm * ns::Vec3::UnitZ();
+        out.gravityDisagreement_deg =
+            std::acos(std::clamp(static_cast<double>(z_fit.dot(z_grav)), -1.0, 1.0)) * kRadToDeg;
+    }
     out.angle_deg = angleDeg(out.q_bm);
     out.change_deg = angleDeg(out.previous_q_bm.conjugate() * out.q_bm);
+    const bool enough_still = out.stillSamples >= still.config.min_still_samples;
+    const bool fits = fit.residual_rad <= still.config.max_residual_rad;
+    const bool sure = fit.worstSigma_rad() <= max_sigma_rad;
+    out.valid = enough_still && fits && sure;
     if (!out.valid) {
-        out.problem = best.stillSamples < still.config.min_still_samples
-                          ? "too few still samples"
-                          : (best.fit.residual_rad > still.config.max_residual_rad
-                                 ? "the residual is too large (did the vehicle touch something?)"
-                                 : "the motion did not excite every axis well enough");
+        out.problem = !enough_still ? "too few still samples"
+                      : !fits       ? "the residual is too large (did the vehicle touch something?)"
+                                    : "the motion did not excite every axis well enough";
     }
     if (q_bm_used) {
         *q_bm_used =

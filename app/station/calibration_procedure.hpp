@@ -6,15 +6,15 @@
 //   StartingTelemetry  an extra 100 Hz log block acc.x/y/z, gyro.x/y/z on every vehicle
 //   StillBefore        landed and still: accelerometer, gyro (its bias) and mocap for still_s
 //   TakingOff          the station's take-off to height_m
-//   Motion             yaw turns and short moves along x and y (tilting the vehicles) that the
-//                      procedure commands with go-to; it ends 180° from the start heading
+//   Motion             rocking along x, y and the diagonals (tilting the vehicles ≈ 14°) and
+//                      two quarter turns; it ends 180° from the start heading
 //   Landing, Settling  the station's landing, then a pause
 //   StillAfter         still again, now at the other heading (frame alignment needs both)
 //   Result             estimates ready (report()); accept() applies them, cancel() drops them
 //
-// Marker calibration: the gyro's rotation from an anchor sample against the marker's, over
-// 2 s windows, as rotation vector pairs (core/calib/marker_calibration.hpp), with the
-// telemetry-to-mocap time offset found by a search for the smallest residual. Frame alignment: the
+// Marker calibration: every mocap frame of the motion against the integrated gyro, in 2 s
+// windows, one batch fit of q_bm, the telemetry-to-mocap lag and the gyro bias
+// (calibration_marker_fit.hpp), with a confidence from the data's own scatter. Frame alignment: the
 // still phases' accelerometers rotated into I_V with the new q_bm (core/calib/frame_alignment.hpp).
 //
 // Threads: construct, start(), tick(), accept() and cancel() on the engine's thread (a GUI uses
@@ -43,13 +43,21 @@ struct CalibrationOptions {
     bool frame = true;                  // estimate the mocap frame's tilt
     double still_s = 3.0;
     float height_m = 0.8f;
-    float excursion_m = 0.3f;            // length of the moves that tilt the vehicles
-    double window_s = 2.0;               // rotation pairs are taken against an anchor this long
-    double pairStep_s = 0.02;            // one pair per this much time within a window
-    double maxPairRotation_deg = 150.0;  // larger rotations are left out
-    int anchorRounds = 2;                // anchor refinement rounds (see the .cpp)
-    double maxLag_s = 0.08;              // searched telemetry-to-mocap time offset, ±
-    double settle_s = 1.5;               // after the landing, before the second still phase
+    // The tilting motion (docs/calibration.md): rocking back and forth along a horizontal
+    // direction, rest to rest, with this amplitude and peak acceleration (≈ 14° of tilt), this
+    // many cycles per direction.
+    float rockAmplitude_m = 0.1f;
+    double rockAccel_m_s2 = 2.5;
+    int rockCycles = 3;
+    // The vehicles' setpoint filter (posFilt.lamSp, eq. 18; the paper's Λ = 5 rad/s would
+    // smooth the rocking to 6° of tilt) during the motion; the old value comes back before the
+    // landing, and on cancel or failure. 0: leave it.
+    double setpointLambda_rad_s = 20.0;
+    double window_s = 3.0;      // the fit's windows (calibration_marker_fit.hpp)
+    int clusterWindows = 1;     // windows per cluster of its robust confidence
+    double maxLag_s = 0.08;     // searched telemetry-to-mocap time offset, ±
+    double maxSigma_deg = 0.2;  // a result is valid only if its worst 1σ is below this
+    double settle_s = 1.5;      // after the landing, before the second still phase
     double stageTimeout_s = 25.0;
     uint16_t telemetryPeriod_ms = 10;
     // On accept: save the roster (q_bm) and the frame correction there, if set.
@@ -93,12 +101,16 @@ struct VehicleCalibrationResult {
     bool hadPrevious = false;
     double change_deg = 0.0;      // new against previous (identity if none)
     double angle_deg = 0.0;       // size of q_bm
-    double residual_deg = 0.0;    // RMS misfit of the rotation pairs
-    double confidence_deg = 0.0;  // 1σ of the worst-determined axis
+    double residual_deg = 0.0;    // RMS attitude misfit per mocap frame
+    double confidence_deg = 0.0;  // 1σ of the worst-determined direction
     double sigmaRoll_deg = 0.0, sigmaPitch_deg = 0.0, sigmaYaw_deg = 0.0;
     double lag_ms = 0.0;  // telemetry-to-mocap offset found
+    double lagSigma_ms = 0.0;
+    // The two confidences the reported one is the larger of: Cramér–Rao from the residual,
+    // and the robust one from the scatter between clusters of windows (worst direction).
+    double crbSigma_deg = 0.0, robustSigma_deg = 0.0;
     double gravityDisagreement_deg = 0.0;
-    int pairs = 0;
+    int pairs = 0;  // mocap frames used
     int stillSamples = 0;
     ns::Vec3 accelBodyTerm_m_s2 = ns::Vec3::Zero();  // from the frame alignment
     std::string problem;                             // why not valid
@@ -173,6 +185,8 @@ private:
         ns::Vec3 home = ns::Vec3::Zero();
         float yaw0_rad = 0.0f;
         bool telemetryStarted = false;
+        std::optional<double> lambda0;  // posFilt.lamSp before the motion (once read)
+        bool lambdaSet = false;         // the motion's value confirmed
     };
     struct Interval {
         double begin_s = 0.0, end_s = -1.0;
@@ -180,13 +194,16 @@ private:
 
     void enter(CalibrationStage s);
     void landAndDetach();
+    void setLambda(bool motion);  // the motion's setpoint filter, or back to the old one
+    bool lambdaReady(double now) const;
     void fail(const std::string& why);
     void drainMocap();
     void onTelemetry(const TelemetryHub::Batch& batch);
     bool allModes(PilotMode m) const;
     bool commandLeg();
     std::optional<ns::Quat> poseAt(const Track& t, double t_s) const;
-    VehicleCalibrationResult estimateMarker(const Track& t, ns::Quat* q_bm_used) const;
+    VehicleCalibrationResult estimateMarker(const Track& t, ns::Quat* q_bm_used,
+                                            bool live = false) const;
     double seconds() const;
 
     StationEngine& engine_;
@@ -195,6 +212,9 @@ private:
     TelemetryHub::Token token_ = 0;
     bool subscribed_ = false;
     bool flew_ = false;
+    double lambdaAsked_s_ = -1.0;
+    // Parameter replies may come after the procedure is gone: they check this first.
+    std::shared_ptr<int> alive_ = std::make_shared<int>(0);
 
     CalibrationStage stage_ = CalibrationStage::Idle;
     double stageStart_s_ = 0.0;

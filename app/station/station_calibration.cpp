@@ -2,6 +2,7 @@
 // procedures, the marker calibration taken over by the station, the mocap frame correction.
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "app/station/station_engine.hpp"
 #include "app/station/station_internal.hpp"
@@ -149,6 +150,91 @@ CommandResult StationEngine::setMarkerCalibration(const std::string& vehicle, co
     }
     if (pending->left == 0 && done) {
         done(CommandResult::fail(vehicle + ": writing " + pending->failed + " failed"));
+    }
+    return {};
+}
+
+CommandResult StationEngine::flyCalibrationMotion(const std::vector<PlannedPath>& paths) {
+    // Sanity bounds for a procedure's own motion: well inside what the vehicles' attitude loop
+    // follows (about 20° of tilt), yet beyond go-to's comfortable 1 m/s².
+    constexpr double kMaxAccel_m_s2 = 3.5;
+    constexpr double kMaxSpeed_m_s = 1.5;
+    constexpr double kMaxJump_m = 0.02;
+    const double t = seconds();
+    std::vector<std::string> problems;
+    std::map<Vehicle*, Trajectory> plans;
+    for (const PlannedPath& path : paths) {
+        Vehicle* v = find(path.vehicle);
+        if (v == nullptr || !v->spec.enabled) {
+            problems.push_back(path.vehicle + ": no such enabled vehicle");
+            continue;
+        }
+        if (plans.count(v) || path.trajectory.empty()) {
+            problems.push_back(path.vehicle + ": two paths, or an empty one");
+            continue;
+        }
+        if (v->mode != PilotMode::Hovering && v->mode != PilotMode::Moving) {
+            problems.push_back(path.vehicle + ": " + toString(v->mode) + ", not hovering");
+            continue;
+        }
+        // The same segments, starting now.
+        Trajectory tr(t);
+        for (const Segment& s : path.trajectory.segments()) {
+            tr.append(s);
+        }
+        if ((tr.sample(t).p - currentSetpoint(*v, t).p).norm() > kMaxJump_m) {
+            problems.push_back(path.vehicle + ": the path does not start where it hovers");
+            continue;
+        }
+        bool inside = true;
+        for (double s = t; s <= tr.end() + 1e-9 && inside; s += 0.01) {
+            const TrajectoryPoint p = tr.sample(s);
+            inside = p.p.allFinite() && (p.p.array() >= config_.boundsMin_m.array()).all() &&
+                     (p.p.array() <= config_.boundsMax_m.array()).all() &&
+                     p.p.z() >= config_.minFlightHeight_m && p.a.norm() <= kMaxAccel_m_s2 &&
+                     p.v.norm() <= kMaxSpeed_m_s;
+        }
+        if (!inside) {
+            problems.push_back(path.vehicle + ": the path leaves the flight bounds or is too fast");
+            continue;
+        }
+        plans[v] = tr;
+    }
+    if (!problems.empty()) {
+        return CommandResult::fail("calibration motion refused: " + joinNames(problems));
+    }
+    std::vector<PlannedPath> all;
+    for (auto& v : vehicles_) {
+        if (!v->spec.enabled) {
+            continue;
+        }
+        if (auto it = plans.find(v.get()); it != plans.end()) {
+            all.push_back({v->spec.name, it->second});
+        } else if (flying(v->mode) && !v->plan.empty()) {
+            all.push_back({v->spec.name, v->plan});
+        } else if (flying(v->mode) || v->mode == PilotMode::TakingOff ||
+                   v->mode == PilotMode::Touchdown) {
+            Trajectory hold(t);
+            hold.append(Segment::hold(
+                v->mode == PilotMode::TakingOff ? v->takeoffGoal : v->lastSetpoint.p, 0.0f));
+            all.push_back({v->spec.name, hold});
+        } else if (const auto p = mocapPosition(*v)) {
+            Trajectory hold(t);
+            hold.append(Segment::hold(*p, 0.0f));
+            all.push_back({v->spec.name, hold});
+        }
+    }
+    if (const auto c = checkSeparation(all, config_.minSeparation_m)) {
+        return CommandResult::fail("calibration motion refused: " + c->message());
+    }
+    for (auto& [v, tr] : plans) {
+        v->plan = tr;
+        v->mode = PilotMode::Moving;
+        v->modeSince_s = t;
+        if (manualVehicle_ == v) {
+            manualVehicle_ = nullptr;
+            pilot_.disengage();
+        }
     }
     return {};
 }

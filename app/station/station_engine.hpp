@@ -268,6 +268,10 @@ public:
     // into the attitude). Radio vehicles only. `done` after the vehicle confirmed every write.
     CommandResult setMarkerCalibration(const std::string& vehicle, const ns::Quat& q_bm,
                                        std::function<void(CommandResult)> done = {});
+    // The calibration procedure's own motion: each named vehicle flies its path (segments
+    // timed by the procedure, up to 3.5 m/s², past go-to's limits, starting where it hovers)
+    // and then hovers. Refused unless each hovers, stays in the bounds and keeps the separation.
+    CommandResult flyCalibrationMotion(const std::vector<PlannedPath>& paths);
     // The roster as the station now flies it (calibrations made since included).
     Roster currentRoster() const;
     // Thread-safe. A rotation applied to every mocap frame, positions and attitudes, before

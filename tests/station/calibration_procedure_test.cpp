@@ -1,7 +1,8 @@
-// The calibration wizard's procedure against the simulator in lockstep: injected marker
-// misalignments (2°, different axes per vehicle, with a yaw part) and the mocap frame's 0.5° tilt
-// are recovered within 0.1°; the station applies them; hover afterwards meets the closed-loop
-// goal (RMSE ≤ 0.02 m) and is compared with hover without calibration.
+// The calibration wizard's procedure against the simulator in lockstep (the real firmware):
+// injected marker misalignments (2° about a horizontal axis and a yaw part, different per vehicle
+// and per case) and the mocap frame's 0.5° tilt are recovered within 0.1° in total, the stated
+// confidence is honest (the error within 3σ, σ itself small); the station applies them; hover
+// afterwards meets the closed-loop goal (RMSE ≤ 0.02 m) and is compared with hover without.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -23,18 +24,37 @@ double angleDeg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
     return Eigen::AngleAxisd(a.conjugate() * b).angle() * 180.0 / M_PI;
 }
 
-rig::Options calibrationRig() {
+// One simulated set-up: per vehicle the marker's tilt axis (azimuth, the tilt is 2°) and yaw.
+struct CalibrationCase {
+    uint64_t seed;
+    double axis_deg[2];
+    double yaw_deg[2];
+    double frameAxis_deg;
+};
+
+const CalibrationCase kCases[] = {
+    {3, {120.0, -35.0}, {1.0, -1.5}, 30.0},
+    {7, {45.0, 200.0}, {-2.0, 1.8}, 150.0},
+    {11, {-100.0, 10.0}, {0.8, -1.2}, 260.0},
+};
+
+rig::Options calibrationRig(const CalibrationCase& c = kCases[0]) {
     rig::Options o;
     o.vehicles = 2;
     o.spacing_m = 0.6;
-    o.seed = 3;
-    o.serve = [](ns::sitl::ServeConfig& sc) {
+    o.seed = c.seed;
+    // NS_CALIBRATION_SEED=N runs every case on another seed (the figures in docs/calibration.md
+    // over many seeds were taken so).
+    if (const char* e = std::getenv("NS_CALIBRATION_SEED")) {
+        o.seed = std::strtoull(e, nullptr, 10);
+    }
+    o.serve = [c](ns::sitl::ServeConfig& sc) {
         sc.world.mocap.frame_tilt_deg = 0.5;
-        sc.world.mocap.frame_tilt_axis_deg = 30.0;
-        sc.vehicle_world = [](int i, ns::sitl::WorldParams& w) {
+        sc.world.mocap.frame_tilt_axis_deg = c.frameAxis_deg;
+        sc.vehicle_world = [c](int i, ns::sitl::WorldParams& w) {
             w.marker.misalign_deg = 2.0;
-            w.marker.misalign_axis_deg = i == 0 ? 120.0 : -35.0;
-            w.marker.misalign_yaw_deg = i == 0 ? 1.0 : -1.5;
+            w.marker.misalign_axis_deg = c.axis_deg[i % 2];
+            w.marker.misalign_yaw_deg = c.yaw_deg[i % 2];
         };
     };
     return o;
@@ -71,6 +91,88 @@ double hoverRmse(rig::ServeRig& r, const Eigen::Quaterniond& frame, std::chrono:
     return std::sqrt(sum / std::max(n, 1));
 }
 
+// Runs the procedure to its result; nullopt (and a failure) if it does not get there.
+std::optional<station::CalibrationReport> runProcedure(rig::ServeRig& r,
+                                                       station::CalibrationProcedure& proc,
+                                                       std::set<station::CalibrationStage>* seen) {
+    if (!proc.start().ok) {
+        ADD_FAILURE() << "start refused";
+        return std::nullopt;
+    }
+    // The true tilt of the first vehicle during the motion: what the rocking achieves.
+    double tilt_ss = 0.0, tilt_max = 0.0;
+    int tilt_n = 0;
+    r.afterTick = [&] {
+        proc.tick();
+        if (proc.progress().stage == station::CalibrationStage::Motion) {
+            Eigen::Quaterniond q_bg;
+            r.serve->withVehicle(0,
+                                 [&](ns::sitl::SimVehicle& sv) { q_bg = sv.world().truth().q_bg; });
+            const double tilt =
+                std::acos(std::min(1.0, (q_bg * Eigen::Vector3d::UnitZ()).z())) * 180.0 / M_PI;
+            tilt_ss += tilt * tilt;
+            tilt_max = std::max(tilt_max, tilt);
+            ++tilt_n;
+        }
+        if (seen) {
+            seen->insert(proc.progress().stage);
+        }
+    };
+    const bool ended =
+        r.runUntil([&] { return proc.report().has_value() || proc.finished(); }, 120s);
+    r.afterTick = nullptr;
+    std::printf("motion: tilt %.1f deg rms, %.1f deg max (cf1)\n",
+                std::sqrt(tilt_ss / std::max(1, tilt_n)), tilt_max);
+    if (!ended || !proc.report()) {
+        ADD_FAILURE() << station::toString(proc.progress().stage) << ": " << proc.progress().error
+                      << r.describe();
+        return std::nullopt;
+    }
+    return proc.report();
+}
+
+// The bounds every case must meet, with the figures printed (docs/calibration.md quotes them).
+void expectAccurate(rig::ServeRig& r, const station::CalibrationReport& rep, const char* name) {
+    ASSERT_EQ(rep.vehicles.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+        const auto& v = rep.vehicles[i];
+        Eigen::Quaterniond truth;
+        r.serve->withVehicle(
+            i, [&](ns::sitl::SimVehicle& sv) { truth = sv.world().trueMarkerCalibration(); });
+        const double err = angleDeg(v.q_bm.cast<double>(), truth);
+        const Eigen::AngleAxisd e(truth.conjugate() * v.q_bm.cast<double>());
+        const Eigen::Vector3d ev = e.axis() * e.angle() * 180.0 / M_PI;
+        const double z_err =
+            std::acos(std::min(1.0, (truth * Eigen::Vector3d::UnitZ())
+                                        .dot(v.q_bm.cast<double>() * Eigen::Vector3d::UnitZ()))) *
+            180.0 / M_PI;
+        std::printf(
+            "%s %s: q_bm %.2f deg (true %.2f), error %.3f deg (body x %.3f y %.3f z %.3f; z axis "
+            "%.3f), 1-sigma %.3f deg (r %.3f p %.3f y %.3f; CRB %.3f, robust %.3f), error/sigma "
+            "%.2f, residual %.3f deg, lag %.1f +- %.2f ms, %d frames, gravity check %.2f deg\n",
+            name, v.vehicle.c_str(), v.angle_deg, angleDeg(truth, Eigen::Quaterniond::Identity()),
+            err, ev.x(), ev.y(), ev.z(), z_err, v.confidence_deg, v.sigmaRoll_deg, v.sigmaPitch_deg,
+            v.sigmaYaw_deg, v.crbSigma_deg, v.robustSigma_deg, err / v.confidence_deg,
+            v.residual_deg, v.lag_ms, v.lagSigma_ms, v.pairs, v.gravityDisagreement_deg);
+        EXPECT_TRUE(v.valid) << v.problem;
+        EXPECT_LE(err, 0.1) << name << " " << v.vehicle;
+        // Honest: the real error within 3σ, and σ itself small enough to mean something.
+        EXPECT_LE(err, 3.0 * v.confidence_deg) << name << " " << v.vehicle;
+        EXPECT_LE(v.confidence_deg, 0.06) << name << " " << v.vehicle;
+    }
+    Eigen::Quaterniond q_vg;
+    r.serve->withVehicle(0, [&](ns::sitl::SimVehicle& sv) { q_vg = sv.world().trueFrameTilt(); });
+    const double frame_err = angleDeg(rep.frame.q_correction.cast<double>(), q_vg);
+    std::printf(
+        "%s frame: tilt %.3f deg (true 0.5), error %.3f deg, 1-sigma %.4f deg, observability "
+        "%.2f, residual %.3f deg\n",
+        name, rep.frame.tilt_deg, frame_err, rep.frame.confidence_deg, rep.frame.observability,
+        rep.frame.residual_deg);
+    EXPECT_TRUE(rep.frame.valid) << rep.frame.problem;
+    EXPECT_LT(frame_err, 0.1) << name;
+    EXPECT_GT(rep.frame.observability, 0.8) << name;
+}
+
 }  // namespace
 
 TEST(Calibration, RecoversMarkerMisalignmentsAndFrameTiltWithinATenthOfADegree) {
@@ -82,63 +184,21 @@ TEST(Calibration, RecoversMarkerMisalignmentsAndFrameTiltWithinATenthOfADegree) 
     rig::TempDir dir;
     opt.frameCorrectionPath = (dir.path / "alignment.yaml").string();
     station::CalibrationProcedure proc(*r.station, opt);
-    ASSERT_TRUE(proc.start().ok);
     std::set<station::CalibrationStage> stages;
-    r.afterTick = [&] {
-        proc.tick();
-        stages.insert(proc.progress().stage);
-    };
-    ASSERT_TRUE(r.runUntil([&] { return proc.report().has_value() || proc.finished(); }, 120s))
-        << station::toString(proc.progress().stage) << r.describe();
-    ASSERT_TRUE(proc.report()) << proc.progress().error << r.describe();
-    const double sim_s = r.seconds();
+    const double sim0 = r.seconds();
+    const auto report = runProcedure(r, proc, &stages);
+    ASSERT_TRUE(report);
+    std::printf("case 0: procedure %.1f s simulated in %.2f s wall\n", r.seconds() - sim0,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+    EXPECT_LE(r.seconds() - sim0, 60.0);
     for (auto s : {station::CalibrationStage::StillBefore, station::CalibrationStage::Motion,
                    station::CalibrationStage::Landing, station::CalibrationStage::StillAfter}) {
         EXPECT_TRUE(stages.count(s)) << station::toString(s);
     }
-    const station::CalibrationReport rep = *proc.report();
-    ASSERT_EQ(rep.vehicles.size(), 2u);
-    for (std::size_t i = 0; i < 2; ++i) {
-        const auto& v = rep.vehicles[i];
-        Eigen::Quaterniond truth;
-        r.serve->withVehicle(
-            i, [&](ns::sitl::SimVehicle& sv) { truth = sv.world().trueMarkerCalibration(); });
-        const double err = angleDeg(v.q_bm.cast<double>(), truth);
-        const Eigen::AngleAxisd e(truth.conjugate() * v.q_bm.cast<double>());
-        const Eigen::Vector3d ev = e.axis() * e.angle() * 180.0 / M_PI;
-        std::printf("%s: error about body x %.3f y %.3f z %.3f deg\n", v.vehicle.c_str(), ev.x(),
-                    ev.y(), ev.z());
-        std::printf(
-            "%s: q_bm %.2f deg (true %.2f), error %.3f deg, residual %.2f deg, 1-sigma %.3f deg "
-            "(r %.3f p %.3f y %.3f), lag %.0f ms, %d pairs, gravity check %.2f deg\n",
-            v.vehicle.c_str(), v.angle_deg, angleDeg(truth, Eigen::Quaterniond::Identity()), err,
-            v.residual_deg, v.confidence_deg, v.sigmaRoll_deg, v.sigmaPitch_deg, v.sigmaYaw_deg,
-            v.lag_ms, v.pairs, v.gravityDisagreement_deg);
-        // Where body z points in the marker frame (q_bm's roll and pitch: what tilts the
-        // thrust) is recovered within 0.1°; the rotation about z (q_bm's yaw, seen only through
-        // the small tilting moves) within 0.5° — see docs/calibration.md.
-        const double z_err =
-            std::acos(std::min(1.0, (truth * Eigen::Vector3d::UnitZ())
-                                        .dot(v.q_bm.cast<double>() * Eigen::Vector3d::UnitZ()))) *
-            180.0 / M_PI;
-        std::printf("%s: body z axis error %.3f deg\n", v.vehicle.c_str(), z_err);
-        EXPECT_TRUE(v.valid) << v.problem;
-        EXPECT_LT(z_err, 0.1) << v.vehicle;
-        EXPECT_LT(err, 0.5) << v.vehicle;
-        EXPECT_LT(v.confidence_deg, 0.2);
-    }
+    const station::CalibrationReport rep = *report;
+    expectAccurate(r, rep, "case 0");
     Eigen::Quaterniond q_vg;
     r.serve->withVehicle(0, [&](ns::sitl::SimVehicle& sv) { q_vg = sv.world().trueFrameTilt(); });
-    const double frame_err = angleDeg(rep.frame.q_correction.cast<double>(), q_vg);
-    std::printf(
-        "frame: tilt %.3f deg (true 0.5), error %.3f deg, 1-sigma %.4f deg, observability %.2f, "
-        "residual %.3f deg; simulated %.1f s in %.2f s wall\n",
-        rep.frame.tilt_deg, frame_err, rep.frame.confidence_deg, rep.frame.observability,
-        rep.frame.residual_deg, sim_s,
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
-    EXPECT_TRUE(rep.frame.valid) << rep.frame.problem;
-    EXPECT_LT(frame_err, 0.1);
-    EXPECT_GT(rep.frame.observability, 0.8);
 
     // Accept: the station applies q_bm and the correction; the vehicle's own q_bm is zeroed.
     std::optional<station::CommandResult> applied;
@@ -160,8 +220,14 @@ TEST(Calibration, RecoversMarkerMisalignmentsAndFrameTiltWithinATenthOfADegree) 
     ASSERT_TRUE(r.runUntil([&] { return yaw.has_value(); }, 2s));
     ASSERT_TRUE(yaw->value.has_value());
     EXPECT_EQ(yaw->value->toDouble(), 0.0);
+    // The setpoint filter the motion sharpened is back at the paper's Λ = 5.
+    std::optional<radio::ParamResult> lambda;
+    ASSERT_TRUE(r.station->readParam("cf2", "posFilt.lamSp", [&](auto& p) { lambda = p; }).ok);
+    ASSERT_TRUE(r.runUntil([&] { return lambda.has_value(); }, 2s));
+    ASSERT_TRUE(lambda->value.has_value());
+    EXPECT_DOUBLE_EQ(lambda->value->toDouble(), 5.0);
 
-    // The station's body attitude is now the true one (gravity frame) within a tenth of a degree.
+    // The station's body attitude is now the true one (gravity frame), up to one frame's noise.
     r.run(500ms);
     for (std::size_t i = 0; i < 2; ++i) {
         Eigen::Quaterniond q_bg;
@@ -169,9 +235,26 @@ TEST(Calibration, RecoversMarkerMisalignmentsAndFrameTiltWithinATenthOfADegree) 
         const double att = angleDeg(r.status()[i].q_bv.cast<double>(), q_bg);
         std::printf("cf%zu: station's attitude %.3f deg from the truth (gravity frame)\n", i + 1,
                     att);
-        EXPECT_LT(att, 0.6);  // the q_bm yaw error and 0.1° mocap noise per frame
+        // One frame's 0.1° mocap noise per axis (0.17° as a vector) and the calibration's error.
+        EXPECT_LT(att, 0.45);
     }
 }
+
+// The other cases: other seeds (IMU biases, noise), tilt axes, yaw parts and frame tilt axes.
+class CalibrationCases : public ::testing::TestWithParam<int> {};
+
+TEST_P(CalibrationCases, RecoverWithinATenthOfADegreeWithAnHonestConfidence) {
+    const int k = GetParam();
+    rig::ServeRig r(calibrationRig(kCases[k]));
+    ASSERT_TRUE(connectAll(r)) << r.describe();
+    station::CalibrationProcedure proc(*r.station, {});
+    const auto report = runProcedure(r, proc, nullptr);
+    ASSERT_TRUE(report);
+    const std::string name = "case " + std::to_string(k);
+    expectAccurate(r, *report, name.c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Calibration, CalibrationCases, ::testing::Values(1, 2));
 
 TEST(Calibration, HoverAfterCalibrationMeetsTheGoalAndIsNoWorse) {
     // Without: the roster has no q_bm, the vehicles' own ground calibration (default) runs.
@@ -202,6 +285,30 @@ TEST(Calibration, HoverAfterCalibrationMeetsTheGoalAndIsNoWorse) {
     EXPECT_LE(with, 0.02);
     if (without > 0.02) {
         EXPECT_LT(with, without);
+    }
+}
+
+TEST(Calibration, CancelDuringTheMotionLandsAndRestoresTheSetpointFilter) {
+    rig::ServeRig r(calibrationRig());
+    ASSERT_TRUE(connectAll(r)) << r.describe();
+    station::CalibrationProcedure proc(*r.station, {});
+    ASSERT_TRUE(proc.start().ok);
+    r.afterTick = [&] { proc.tick(); };
+    ASSERT_TRUE(r.runUntil(
+        [&] { return proc.progress().stage == station::CalibrationStage::Motion; }, 30s));
+    r.run(5s);  // rocking, with the sharper filter
+    ASSERT_EQ(proc.progress().stage, station::CalibrationStage::Motion);
+    proc.cancel();
+    EXPECT_EQ(proc.progress().stage, station::CalibrationStage::Cancelled);
+    ASSERT_TRUE(r.runUntil(
+        [&] { return r.all([](auto& s) { return s.mode == station::PilotMode::Grounded; }); }, 15s))
+        << r.describe();
+    for (const char* n : {"cf1", "cf2"}) {
+        std::optional<radio::ParamResult> lambda;
+        ASSERT_TRUE(r.station->readParam(n, "posFilt.lamSp", [&](auto& p) { lambda = p; }).ok);
+        ASSERT_TRUE(r.runUntil([&] { return lambda.has_value(); }, 2s));
+        ASSERT_TRUE(lambda->value.has_value());
+        EXPECT_DOUBLE_EQ(lambda->value->toDouble(), 5.0) << n;
     }
 }
 
