@@ -10,6 +10,7 @@
 // Last line: JSON {"open_first_plot_s": X, "record_rate_samples_per_s": Y, ...}.
 #include <QApplication>
 #include <QChartView>
+#include <QEvent>
 #include <QLineSeries>
 #include <QThread>
 #include <algorithm>
@@ -152,6 +153,19 @@ bool waitCurrent(nsui::LogViewerWindow& w, double timeout_s) {
     return false;
 }
 
+// Counts the chart's paints, so a frame is drawn once: waitCurrent's event processing usually
+// paints the new detail already, and a second, forced repaint would count the drawing twice.
+class PaintCounter : public QObject {
+public:
+    int paints = 0;
+    bool eventFilter(QObject* watched, QEvent* e) override {
+        if (e->type() == QEvent::Paint) {
+            ++paints;
+        }
+        return QObject::eventFilter(watched, e);
+    }
+};
+
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) {
         return 0.0;
@@ -236,38 +250,78 @@ int main(int argc, char** argv) {
                  "(%d points in the first trace)\n",
                  open_s, first_plot_s, points);
 
-    // Panning: 2 % of the window per frame (a brisk drag), 60 frames at each zoom level.
-    std::vector<double> frames_ms;
+    // Panning: 2 % of the window per frame (a brisk drag), 60 frames at each zoom level. Each
+    // frame is split into the pan step itself (axis moved, GUI side), the wait for its detail
+    // (fetch thread + apply on the GUI thread, and the paint if the event loop did it) and the
+    // repaint forced when it did not.
+    struct Level {
+        const char* key;
+        double span_s;
+        std::vector<double> frame_ms, step_ms, wait_ms, fetch_ms, apply_ms, paint_ms;
+    };
     const double full = window.viewer()->timeModel()->fullEnd();
-    for (double span : {full * 0.5, 60.0, 5.0}) {
+    std::vector<Level> levels = {{"30min", full * 0.5, {}, {}, {}, {}, {}, {}},
+                                 {"60s", 60.0, {}, {}, {}, {}, {}, {}},
+                                 {"5s", 5.0, {}, {}, {}, {}, {}, {}}};
+    std::vector<double> frames_ms;
+    PaintCounter painted;
+    panel->chartView()->viewport()->installEventFilter(&painted);
+    int painted_at_data = 0;
+    QObject::connect(panel, &ns::widgets::LogPlotPanel::dataShown,
+                     [&] { painted_at_data = painted.paints; });
+    for (auto& lv : levels) {
         auto* tm = window.viewer()->timeModel();
-        tm->setView(full * 0.25, full * 0.25 + span);
+        tm->setView(full * 0.25, full * 0.25 + lv.span_s);
         waitCurrent(window, 30.0);
-        std::vector<double> level;
+        panel->chartView()->viewport()->repaint();
         for (int k = 0; k < 60; ++k) {
             const auto t = Clock::now();
             tm->pan(0.02);
+            const double step = since(t);
             waitCurrent(window, 30.0);
-            panel->chartView()->viewport()->repaint();
-            level.push_back(since(t) * 1e3);
+            const double waited = since(t);
+            if (painted.paints == painted_at_data) {
+                panel->chartView()->viewport()->repaint();  // not drawn with its detail yet
+            }
+            const double total = since(t);
+            lv.frame_ms.push_back(total * 1e3);
+            lv.step_ms.push_back(step * 1e3);
+            lv.wait_ms.push_back((waited - step) * 1e3);
+            lv.fetch_ms.push_back(panel->lastFetch_s() * 1e3);
+            lv.apply_ms.push_back(panel->lastApply_s() * 1e3);
+            lv.paint_ms.push_back((total - waited) * 1e3);
         }
         std::fprintf(stderr,
-                     "bench_log_viewer: pan over %.0f s windows: p50 %.1f ms, p95 %.1f ms\n", span,
-                     percentile(level, 0.5), percentile(level, 0.95));
-        frames_ms.insert(frames_ms.end(), level.begin(), level.end());
+                     "bench_log_viewer: pan over %.0f s windows: frame p50 %.1f / p95 %.1f / max "
+                     "%.1f ms; p50 of step %.1f, wait %.1f (fetch thread %.1f, apply %.1f), "
+                     "forced repaint %.1f ms\n",
+                     lv.span_s, percentile(lv.frame_ms, 0.5), percentile(lv.frame_ms, 0.95),
+                     percentile(lv.frame_ms, 1.0), percentile(lv.step_ms, 0.5),
+                     percentile(lv.wait_ms, 0.5), percentile(lv.fetch_ms, 0.5),
+                     percentile(lv.apply_ms, 0.5), percentile(lv.paint_ms, 0.5));
+        frames_ms.insert(frames_ms.end(), lv.frame_ms.begin(), lv.frame_ms.end());
     }
     if (!o.keep) {
         for (const char* s : {"", "-wal", "-shm"}) {
             std::filesystem::remove(o.file + s);
         }
     }
+    std::string pan_keys;
+    for (const auto& lv : levels) {
+        char buf[256];
+        std::snprintf(buf, sizeof buf,
+                      ", \"pan_%s_ms_p50\": %.1f, \"pan_%s_ms_p95\": %.1f, \"pan_%s_ms_max\": %.1f",
+                      lv.key, percentile(lv.frame_ms, 0.5), lv.key, percentile(lv.frame_ms, 0.95),
+                      lv.key, percentile(lv.frame_ms, 1.0));
+        pan_keys += buf;
+    }
     std::printf(
         "{\"open_first_plot_s\": %.3f, \"record_rate_samples_per_s\": %.0f, \"samples\": %llu, "
         "\"minutes\": %.1f, \"vehicles\": %d, \"channels_per_vehicle\": %d, \"file_mb\": %.0f, "
         "\"write_s\": %.1f, \"reader_open_s\": %.3f, \"pan_frame_ms_p50\": %.1f, "
-        "\"pan_frame_ms_p95\": %.1f, \"pan_frame_ms_max\": %.1f}\n",
+        "\"pan_frame_ms_p95\": %.1f, \"pan_frame_ms_max\": %.1f%s}\n",
         first_plot_s, rate, static_cast<unsigned long long>(rec.samples), o.minutes, o.vehicles,
         o.channels + 7, rec.file_mb, rec.write_s, open_s, percentile(frames_ms, 0.5),
-        percentile(frames_ms, 0.95), percentile(frames_ms, 1.0));
+        percentile(frames_ms, 0.95), percentile(frames_ms, 1.0), pan_keys.c_str());
     return 0;
 }

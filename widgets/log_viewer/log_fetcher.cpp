@@ -13,6 +13,8 @@ namespace {
 // (the picture is the same, Qt Charts strokes far fewer points).
 constexpr int kExactPerColumn = 4;
 
+}  // namespace
+
 QList<QPointF> envelopePoints(const LogEnvelope& e) {
     QList<QPointF> out;
     out.reserve(2 * e.buckets.size());
@@ -21,13 +23,20 @@ QList<QPointF> envelopePoints(const LogEnvelope& e) {
             continue;
         }
         const double mid = 0.5 * (b.t0_s + b.t1_s);
-        out.append(QPointF(mid, b.vmin));
+        // Both ends share one x, so either order draws the bucket's bar; starting at the end
+        // nearer the previous point keeps the joining stroke short (about half the pixels of
+        // always going min → max, and the drawing is pixel-bound on a busy trace).
+        const bool max_first =
+            !out.isEmpty() && std::abs(out.back().y() - b.vmax) < std::abs(out.back().y() - b.vmin);
+        out.append(QPointF(mid, max_first ? b.vmax : b.vmin));
         if (b.vmax != b.vmin) {
-            out.append(QPointF(mid, b.vmax));
+            out.append(QPointF(mid, max_first ? b.vmin : b.vmax));
         }
     }
     return out;
 }
+
+namespace {
 
 QList<QPointF> minMaxPerColumn(const QList<QPointF>& s, double t0, double t1, int columns) {
     QList<QPointF> out;

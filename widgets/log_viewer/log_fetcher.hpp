@@ -41,6 +41,9 @@ struct FetchResult {
     double elapsed_s = 0.0;
 };
 
+// Two points per bucket with data (one if its min equals its max), at the bucket's middle.
+QList<QPointF> envelopePoints(const LogEnvelope& e);
+
 // The rule itself, synchronous (also used by the headless renderer and the tests).
 FetchedTrace fetchTrace(const LogDataSource& source, int channel, const FetchRequest& request);
 FetchResult fetchAll(const LogDataSource& source, const FetchRequest& request);

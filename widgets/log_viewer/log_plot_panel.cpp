@@ -11,6 +11,7 @@
 #include <QVBoxLayout>
 #include <QValueAxis>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <set>
 
@@ -23,7 +24,9 @@ namespace {
 constexpr double kReadoutMaxAge_s = 5.0;
 constexpr double kFetchMargin = 0.02;  // of the span, each side: lines reach the plot edges
 constexpr int kMaxMarkers = 200;
-constexpr int kXTicks = 8;  // nice_ticks targets: time labels are short, panels wide
+constexpr int kHoldPaint_ms = 30;   // longest wait for the detail before the moved axis is drawn
+constexpr double kKeepYFill = 0.7;  // while moving: the data fills at least this much of the axis
+constexpr int kXTicks = 8;          // nice_ticks targets: time labels are short, panels wide
 constexpr int kYTicks = 5;
 
 enum Column { kColSeries, kColValue, kColUnit, kColScale, kColOffset, kColCount };
@@ -102,10 +105,21 @@ LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* par
     fetch_timer_->setSingleShot(true);
     fetch_timer_->setInterval(0);  // coalesces the view changes of one event-loop pass
     connect(fetch_timer_, &QTimer::timeout, this, &LogPlotPanel::refetch);
+    settle_timer_ = new QTimer(this);
+    settle_timer_->setSingleShot(true);
+    settle_timer_->setInterval(kSettle_ms);
+    connect(settle_timer_, &QTimer::timeout, this, &LogPlotPanel::leaveMotion);
+    hold_timer_ = new QTimer(this);
+    hold_timer_->setSingleShot(true);
+    hold_timer_->setInterval(kHoldPaint_ms);
+    connect(hold_timer_, &QTimer::timeout, this, &LogPlotPanel::releasePaint);
 
     connect(time_, &LogTimeModel::viewChanged, this, &LogPlotPanel::onView);
     connect(time_, &LogTimeModel::cursorChanged, this, [this] {
         updateCursor();
+        for (auto& s : series_) {
+            readCursorValue(*s);
+        }
         updateReadout();
     });
     connect(chart_, &QChart::plotAreaChanged, this, [this] {
@@ -184,12 +198,17 @@ void LogPlotPanel::addSeries(const LogSeriesSpec& spec) {
     }
     s->line = new QLineSeries(chart_);
     s->line->setName(spec.label);
-    QPen pen(s->spec.color);
-    pen.setWidthF(1.5);
-    s->line->setPen(pen);
+    s->pen = QPen(s->spec.color);
+    s->pen.setWidthF(1.5);
+    QPen shown = s->pen;
+    if (moving_) {
+        shown.setWidthF(1.0);
+    }
+    s->line->setPen(shown);
     chart_->addSeries(s->line);
     s->line->attachAxis(x_axis_);
     s->line->attachAxis(spec.right_axis ? right_axis_ : left_axis_);
+    readCursorValue(*s);
     series_.push_back(std::move(s));
     right_axis_->setVisible(usesRightAxis());
     rebuildTable();
@@ -258,8 +277,12 @@ int LogPlotPanel::plotColumns() const {
 }
 
 void LogPlotPanel::onView(double t0_s, double t1_s) {
-    // The axis moves at once (the old points slide along); the new detail follows.
+    // The axis moves at once; the chart is drawn when the new detail is in (a millisecond or
+    // two later, usually), or after kHoldPaint_ms with the old points slid along — one paint
+    // per step instead of two.
+    holdPaint();
     setNiceRange(x_axis_, t0_s, t1_s, kXTicks);
+    enterMotion();
     updateCursor();
     updateMarkers();
     scheduleFetch();
@@ -287,6 +310,7 @@ void LogPlotPanel::refetch() {
     }
     if (r.channels.isEmpty()) {
         requested_generation_ = shown_generation_;
+        releasePaint();
         return;
     }
     const uint64_t g = fetcher_->request(this, r, [this](const FetchResult& res) { apply(res); });
@@ -294,6 +318,7 @@ void LogPlotPanel::refetch() {
 }
 
 void LogPlotPanel::apply(const FetchResult& r) {
+    const auto start = std::chrono::steady_clock::now();
     for (const auto& t : r.traces) {
         if (Series* s = find(t.channel)) {
             s->raw = t.points;
@@ -303,8 +328,10 @@ void LogPlotPanel::apply(const FetchResult& r) {
     }
     shown_generation_ = std::max(shown_generation_, r.generation);
     last_fetch_s_ = r.elapsed_s;
-    rescaleY();
-    updateReadout();
+    rescaleY(moving_);
+    releasePaint();
+    // No readout here: the values at the cursor do not depend on the level of detail.
+    last_apply_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     Q_EMIT dataShown();
 }
 
@@ -323,6 +350,10 @@ void LogPlotPanel::applyPoints(Series& s) {
 }
 
 void LogPlotPanel::rescaleY() {
+    rescaleY(false);
+}
+
+void LogPlotPanel::rescaleY(bool keep_if_fits) {
     const double t0 = time_->viewStart();
     const double t1 = time_->viewEnd();
     for (int axis = 0; axis < 2; ++axis) {
@@ -342,6 +373,12 @@ void LogPlotPanel::rescaleY() {
         QValueAxis* a = axis == 0 ? left_axis_ : right_axis_;
         if (!std::isfinite(lo)) {
             setNiceRange(a, -1.0, 1.0, kYTicks);
+            continue;
+        }
+        // While the view moves, a range that still holds the data and is not much too wide stays:
+        // the axis does not twitch at every step, and the chart is not laid out again.
+        if (keep_if_fits && lo >= a->min() && hi <= a->max() &&
+            hi - lo >= kKeepYFill * (a->max() - a->min())) {
             continue;
         }
         const double pad = hi > lo ? 0.05 * (hi - lo) : std::max(1e-3, 0.1 * std::abs(hi));
@@ -462,18 +499,25 @@ void LogPlotPanel::rebuildTable() {
     updateReadout();
 }
 
-void LogPlotPanel::updateReadout() {
-    if (!table_->isVisibleTo(this) && !time_->hasCursor()) {
+void LogPlotPanel::readCursorValue(Series& s) {
+    s.at_cursor.reset();
+    if (!time_->hasCursor()) {
         return;
     }
+    const double t_s = time_->cursor();
+    const QList<QPointF> near =
+        fetcher_->source().samples(s.spec.channel, t_s - kReadoutMaxAge_s, t_s + 1e-9);
+    if (const auto p = sampleAtOrBefore(near, t_s + 1e-9, kReadoutMaxAge_s)) {
+        s.at_cursor = p->y();
+    }
+}
+
+void LogPlotPanel::updateReadout() {
     filling_table_ = true;
     for (int row = 0; row < static_cast<int>(series_.size()); ++row) {
-        QString text = QStringLiteral("—");
-        if (time_->hasCursor()) {
-            if (const auto v = valueAt(series_[row]->spec.channel, time_->cursor())) {
-                text = formatValue(*v);
-            }
-        }
+        const Series& s = *series_[row];
+        const QString text =
+            s.at_cursor ? formatValue(s.spec.transform.apply(*s.at_cursor)) : QStringLiteral("—");
         if (QTableWidgetItem* item = table_->item(row, kColValue)) {
             item->setText(text);
         }
@@ -481,12 +525,62 @@ void LogPlotPanel::updateReadout() {
     filling_table_ = false;
 }
 
+void LogPlotPanel::enterMotion() {
+    settle_timer_->start();
+    if (moving_) {
+        return;
+    }
+    moving_ = true;
+    view_->setRenderHint(QPainter::Antialiasing, false);
+    for (auto& s : series_) {
+        s->pen = s->line->pen();  // as set now (a figure style may have changed it)
+        QPen fast = s->pen;
+        fast.setWidthF(std::min(1.0, fast.widthF()));
+        s->line->setPen(fast);
+    }
+}
+
+void LogPlotPanel::leaveMotion() {
+    settle_timer_->stop();
+    if (!moving_) {
+        return;
+    }
+    moving_ = false;
+    for (auto& s : series_) {
+        s->line->setPen(s->pen);
+    }
+    rescaleY();
+    view_->setRenderHint(QPainter::Antialiasing, true);
+    view_->viewport()->update();
+}
+
 void LogPlotPanel::resizeEvent(QResizeEvent* e) {
     QWidget::resizeEvent(e);
     scheduleFetch();  // a wider plot wants more columns
 }
 
+void LogPlotPanel::holdPaint() {
+    if (paint_held_ || fetcher_->synchronous() || series_.empty()) {
+        return;
+    }
+    paint_held_ = true;
+    view_->viewport()->setUpdatesEnabled(false);
+    hold_timer_->start();
+}
+
+void LogPlotPanel::releasePaint() {
+    hold_timer_->stop();
+    if (!paint_held_) {
+        return;
+    }
+    paint_held_ = false;
+    view_->viewport()->setUpdatesEnabled(true);  // also schedules the paint
+}
+
 QImage LogPlotPanel::renderImage() const {
+    auto* self = const_cast<LogPlotPanel*>(this);
+    self->releasePaint();
+    self->leaveMotion();  // exports are drawn in full quality
     return view_->grab().toImage();
 }
 

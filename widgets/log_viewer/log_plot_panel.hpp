@@ -4,8 +4,12 @@
 // time cursor; ←/→ pan, +/− zoom, Home shows all. Every panel on the same model follows.
 // Data comes through a LogFetcher (level of detail off the GUI thread). Below the chart a table
 // lists each series with its value at the cursor and its scale and offset (editable).
+// While the view moves (drag, wheel, keys) the lines are drawn 1 px wide without antialiasing —
+// the raster engine's fast path, several times cheaper than a 1.5 px antialiased stroke — and
+// redrawn in full quality once the view has rested for kSettle_ms.
 #include <QColor>
 #include <QList>
+#include <QPen>
 #include <QString>
 #include <QWidget>
 #include <memory>
@@ -76,6 +80,11 @@ public:
         return !fetch_pending_ && shown_generation_ == requested_generation_;
     }
     double lastFetch_s() const { return last_fetch_s_; }
+    // The view moved less than kSettle_ms ago: lines are drawn in the fast style.
+    bool moving() const { return moving_; }
+    static constexpr int kSettle_ms = 250;
+    // GUI-thread time of the last fetch result's delivery (points handed to the chart, axes).
+    double lastApply_s() const { return last_apply_s_; }
     // The chart as drawn now (export to PNG, headless figures).
     QImage renderImage() const;
 
@@ -95,6 +104,8 @@ private:
         QLineSeries* line = nullptr;
         QList<QPointF> raw;  // as fetched, untransformed
         bool exact = false;
+        std::optional<double> at_cursor;  // stored value at the cursor (the readout), untransformed
+        QPen pen;                         // the full-quality pen, kept while moving
     };
     struct Marker {
         QGraphicsLineItem* line = nullptr;
@@ -107,9 +118,15 @@ private:
     void apply(const FetchResult& r);
     void applyPoints(Series& s);
     void rescaleY();
+    void rescaleY(bool keep_if_fits);
+    void holdPaint();  // until the detail of a new view is in, at most kHoldPaint_ms
+    void releasePaint();
     void updateCursor();
     void updateMarkers();
-    void updateReadout();
+    void updateReadout();             // formats the cached values at the cursor
+    void readCursorValue(Series& s);  // from the source, at the cursor
+    void enterMotion();
+    void leaveMotion();
     void rebuildTable();
     int plotColumns() const;
     bool usesRightAxis() const;
@@ -123,6 +140,8 @@ private:
     QValueAxis* right_axis_ = nullptr;
     QTableWidget* table_ = nullptr;
     QTimer* fetch_timer_ = nullptr;
+    QTimer* settle_timer_ = nullptr;
+    QTimer* hold_timer_ = nullptr;
     QGraphicsLineItem* cursor_line_ = nullptr;
     std::vector<std::unique_ptr<Series>> series_;
     QList<LogEventMark> events_;
@@ -132,8 +151,11 @@ private:
     uint64_t requested_generation_ = 0;
     uint64_t shown_generation_ = 0;
     double last_fetch_s_ = 0.0;
+    double last_apply_s_ = 0.0;
     bool filling_table_ = false;
     bool fetch_pending_ = false;  // a fetch is scheduled but not asked yet
+    bool moving_ = false;
+    bool paint_held_ = false;
 };
 
 }  // namespace ns::widgets

@@ -274,6 +274,57 @@ void LogReader::forEachChunk(int channel_id, double t0_s, double t1_s, bool with
     }
 }
 
+const LogReader::ChunkIndex& LogReader::chunkIndex(int channel_id) const {
+    ChunkIndex& ix = chunk_index_[channel_id];
+    const bool first = ix.rows.empty();
+    const double from = first ? -std::numeric_limits<double>::infinity() : ix.rows.back().t0_s;
+    try {
+        // The whole channel the first time, later only chunks from the last known start on
+        // (one index seek, usually no row): a live recording keeps appending.
+        Stmt s(db_,
+               "SELECT id, t0_s, t1_s, n, vmin, vmax, length(data) FROM chunks "
+               "WHERE channel_id = ?1 AND t0_s >= ?2 ORDER BY t0_s");
+        sqlite3_bind_int(s.s, 1, channel_id);
+        sqlite3_bind_double(s.s, 2, from);
+        while (s.step(db_)) {
+            ChunkRow r;
+            r.id = sqlite3_column_int64(s.s, 0);
+            r.t0_s = sqlite3_column_double(s.s, 1);
+            if (!first && r.t0_s == from &&
+                std::find(ix.ids_at_last_t0.begin(), ix.ids_at_last_t0.end(), r.id) !=
+                    ix.ids_at_last_t0.end()) {
+                continue;  // already held
+            }
+            r.t1_s = sqlite3_column_double(s.s, 2);
+            r.n = sqlite3_column_int64(s.s, 3);
+            r.vmin = sqlite3_column_double(s.s, 4);
+            r.vmax = sqlite3_column_double(s.s, 5);
+            r.intact = r.n > 0 && sqlite3_column_int64(s.s, 6) == 8 * r.n;
+            if (ix.rows.empty() || r.t0_s != ix.rows.back().t0_s) {
+                ix.ids_at_last_t0.clear();
+            }
+            ix.ids_at_last_t0.push_back(r.id);
+            ix.rows.push_back(r);
+        }
+    } catch (const LogReadError&) {
+        // A corrupt page mid-way: keep what was read before it.
+    }
+    return ix;
+}
+
+std::pair<size_t, size_t> LogReader::rowsInRange(const ChunkIndex& ix, double t0_s, double t1_s) {
+    // The same rows as kChunksInRange: starts from (the last start at or before t0_s, else
+    // t0_s) − kChunkLookBack_s up to t1_s.
+    const auto& rows = ix.rows;
+    const auto by_start = [](const ChunkRow& r, double t) { return r.t0_s < t; };
+    const auto start_after = [](double t, const ChunkRow& r) { return t < r.t0_s; };
+    const auto after_t0 = std::upper_bound(rows.begin(), rows.end(), t0_s, start_after);
+    const double anchor = after_t0 == rows.begin() ? t0_s : std::prev(after_t0)->t0_s;
+    const auto lo = std::lower_bound(rows.begin(), rows.end(), anchor - kChunkLookBack_s, by_start);
+    const auto hi = std::upper_bound(lo, rows.end(), t1_s, start_after);
+    return {static_cast<size_t>(lo - rows.begin()), static_cast<size_t>(hi - rows.begin())};
+}
+
 Overview LogReader::overview(int channel_id, double t0_s, double t1_s, int buckets) const {
     Overview out;
     if (buckets <= 0 || !(t1_s > t0_s)) {
@@ -286,45 +337,44 @@ Overview LogReader::overview(int channel_id, double t0_s, double t1_s, int bucke
         out.buckets[i].t1_s = i == buckets - 1 ? t1_s : t0_s + (i + 1) * width;
     }
     std::lock_guard lock(mutex_);
-    forEachChunk(channel_id, t0_s, t1_s, false, [&](sqlite3_stmt* row) {
-        const double c0 = sqlite3_column_double(row, 1);
-        const double c1 = sqlite3_column_double(row, 2);
-        const int64_t n = sqlite3_column_int64(row, 3);
-        if (c1 < t0_s || c0 > t1_s) {
-            return;
+    const ChunkIndex& ix = chunkIndex(channel_id);
+    const auto [from, to] = rowsInRange(ix, t0_s, t1_s);
+    for (size_t k = from; k < to; ++k) {
+        const ChunkRow& c = ix.rows[k];
+        if (c.t1_s < t0_s || c.t0_s > t1_s) {
+            continue;
         }
-        if (n <= 0 || sqlite3_column_int64(row, 6) != 8 * n) {
-            damaged_.insert(sqlite3_column_int64(row, 0));
-            return;
+        if (!c.intact) {
+            damaged_.insert(c.id);
+            continue;
         }
-        const double vmin = sqlite3_column_double(row, 4);
-        const double vmax = sqlite3_column_double(row, 5);
         const int first =
-            std::clamp(static_cast<int>(std::floor((c0 - t0_s) / width)), 0, buckets - 1);
+            std::clamp(static_cast<int>(std::floor((c.t0_s - t0_s) / width)), 0, buckets - 1);
         const int last =
-            std::clamp(static_cast<int>(std::floor((c1 - t0_s) / width)), 0, buckets - 1);
+            std::clamp(static_cast<int>(std::floor((c.t1_s - t0_s) / width)), 0, buckets - 1);
         for (int i = first; i <= last; ++i) {
             auto& b = out.buckets[i];
-            b.vmin = b.n == 0 ? vmin : std::min(b.vmin, vmin);
-            b.vmax = b.n == 0 ? vmax : std::max(b.vmax, vmax);
-            b.n += n;
+            b.vmin = b.n == 0 ? c.vmin : std::min(b.vmin, c.vmin);
+            b.vmax = b.n == 0 ? c.vmax : std::max(b.vmax, c.vmax);
+            b.n += c.n;
         }
-        out.samples += n;
+        out.samples += c.n;
         ++out.chunks;
-    });
+    }
     return out;
 }
 
 int64_t LogReader::sampleCount(int channel_id, double t0_s, double t1_s) const {
     std::lock_guard lock(mutex_);
+    const ChunkIndex& ix = chunkIndex(channel_id);
+    const auto [from, to] = rowsInRange(ix, t0_s, t1_s);
     int64_t total = 0;
-    forEachChunk(channel_id, t0_s, t1_s, false, [&](sqlite3_stmt* row) {
-        const int64_t n = sqlite3_column_int64(row, 3);
-        if (sqlite3_column_double(row, 2) >= t0_s && n > 0 &&
-            sqlite3_column_int64(row, 6) == 8 * n) {
-            total += n;
+    for (size_t k = from; k < to; ++k) {
+        const ChunkRow& c = ix.rows[k];
+        if (c.t1_s >= t0_s && c.intact) {
+            total += c.n;
         }
-    });
+    }
     return total;
 }
 

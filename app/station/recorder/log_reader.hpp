@@ -7,6 +7,11 @@
 // never decodes a blob; samples() decodes the blobs of the requested range. A chunk whose blob
 // does not hold 8·n bytes is skipped by both and counted once (damagedChunksSeen()).
 //
+// The chunk rows of a channel (not their blobs) are read into memory at its first overview() or
+// sampleCount() and only their tail is asked for again later (a live file grows): the file has
+// no index that covers them, so every query would otherwise visit one table page per chunk —
+// a pan over a 30 min window cost 6 × 3600 page visits per frame.
+//
 // All methods are safe to call from several threads (one mutex around the connection), so the
 // viewer can query from a worker thread while the GUI reads the listings it copied at open.
 #include <cstdint>
@@ -18,6 +23,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 struct sqlite3;
@@ -133,6 +139,23 @@ public:
 
 private:
     struct Stmt;
+    struct ChunkRow {
+        int64_t id = 0;
+        double t0_s = 0.0;
+        double t1_s = 0.0;
+        int64_t n = 0;
+        double vmin = 0.0;
+        double vmax = 0.0;
+        bool intact = false;  // n > 0 and the blob holds 8·n bytes
+    };
+    struct ChunkIndex {
+        std::vector<ChunkRow> rows;           // in t0_s order, as the file's index walks them
+        std::vector<int64_t> ids_at_last_t0;  // rows sharing the last t0_s (the tail re-reads it)
+    };
+    // The channel's chunk rows, read or extended by their tail. Caller holds mutex_.
+    const ChunkIndex& chunkIndex(int channel_id) const;
+    // The rows forEachChunk would hand out for [t0_s, t1_s], as a half-open index range.
+    static std::pair<size_t, size_t> rowsInRange(const ChunkIndex& ix, double t0_s, double t1_s);
     // The chunk rows of one channel that may hold samples in [t0_s, t1_s], each handed to `row`;
     // a corrupt page mid-way ends the walk with what was read before it. Caller holds mutex_.
     template <class Row>
@@ -144,6 +167,7 @@ private:
     sqlite3* db_ = nullptr;
     mutable std::mutex mutex_;
     mutable std::set<int64_t> damaged_;
+    mutable std::map<int, ChunkIndex> chunk_index_;
     std::map<std::string, std::string> meta_;
     std::vector<LogVehicle> vehicles_;
     std::vector<LogChannel> channels_;
