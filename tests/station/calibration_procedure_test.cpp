@@ -113,6 +113,13 @@ std::optional<station::CalibrationReport> runProcedure(rig::ServeRig& r,
             tilt_ss += tilt * tilt;
             tilt_max = std::max(tilt_max, tilt);
             ++tilt_n;
+            // The rocking is a manoeuvre, not a bump: no collision reaction, no landing.
+            for (const auto& st : r.status()) {
+                if (st.flightState) {
+                    EXPECT_NE(*st.flightState, ns::FlightState::CollisionReaction) << st.name;
+                    EXPECT_NE(*st.flightState, ns::FlightState::Landed) << st.name;
+                }
+            }
         }
         if (seen) {
             seen->insert(proc.progress().stage);
