@@ -12,10 +12,13 @@
 #include <QMimeData>
 #include <QTextStream>
 #include <QUrl>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <vector>
 
 #include "app/station/recorder/log_reader.hpp"
 #include "app/station/recorder/log_writer.hpp"
@@ -328,6 +331,88 @@ TEST(LogViewerWindow, RenderDrawsTheAskedTimeWindowAndRefusesABadOne) {
         }
         EXPECT_TRUE(message.contains(b.says)) << message.toStdString();
     }
+}
+
+// 30 min at 100 Hz (180 k samples a channel) through the real reader: the live statistics of
+// the whole window are exact, and the GUI thread keeps turning while they are computed.
+TEST(LogViewerWindow, LiveStatisticsOfHalfAnHourAreExact) {
+    app();
+    TempDir dir;
+    const std::string path = (dir.path / "long.nslog").string();
+    {
+        std::string error;
+        auto w = ns::rec::LogWriter::create(path, ns::rec::WriterOptions{}, &error);
+        ASSERT_TRUE(w) << error;
+        const int id = w->addVehicle({"cf0", "", 0});
+        const int x = w->channel(id, "stateEstimate.x", "m", ns::rec::ChannelKind::Telemetry);
+        const int dx = w->channel(id, "ctrltarget.x", "m", ns::rec::ChannelKind::Telemetry);
+        std::vector<ns::rec::LogWriter::Sample> batch;
+        for (int i = 0; i < 180000; ++i) {
+            const double t = i * 0.01;
+            batch.push_back({x, t, std::sin(0.01 * t) + 0.01 * std::sin(40.0 * t)});
+            batch.push_back({dx, t, std::sin(0.01 * t)});
+            if (batch.size() >= 2000) {
+                w->samples(batch);
+                batch.clear();
+            }
+        }
+        w->samples(batch);
+        w->close();
+    }
+    nsui::LogViewerWindow win;
+    win.show();
+    QString why;
+    ASSERT_TRUE(win.openLog(QString::fromStdString(path), &why, true)) << why.toStdString();
+    auto* viewer = win.viewer();
+    viewer->timeModel()->showAll();
+    auto* stats = viewer->statsView();
+    double gap_s = 0.0;  // the longest GUI-thread turn while the statistics are computed
+    const auto settle = [&] {
+        auto last = std::chrono::steady_clock::now();
+        return waitFor(
+            [&] {
+                const auto now = std::chrono::steady_clock::now();
+                gap_s = std::max(gap_s, std::chrono::duration<double>(now - last).count());
+                last = now;
+                return viewer->statsCurrent() && viewer->dataCurrent();
+            },
+            30000);
+    };
+    ASSERT_TRUE(settle());
+    const QStringList labels = stats->seriesLabels();
+    const int ix = static_cast<int>(labels.indexOf(QStringLiteral("cf0 x")));
+    const int idx = static_cast<int>(labels.indexOf(QStringLiteral("cf0 xd")));
+    ASSERT_GE(ix, 0) << labels.join(',').toStdString();
+    ASSERT_GE(idx, 0);
+    stats->setTraces(idx, ix);  // setpoint − x: not the default pair, so it is computed anew
+    gap_s = 0.0;
+    ASSERT_TRUE(settle());
+    const ns::rec::LogReader reader(path);
+    ASSERT_EQ(reader.vehicles().size(), 1u);
+    const ns::rec::LogChannel* xch =
+        reader.findChannel(reader.vehicles().front().id, "stateEstimate.x");
+    ASSERT_NE(xch, nullptr);
+    const auto raw = reader.samples(xch->id, 0.0, 1800.0);
+    double sum = 0.0;
+    double mx = -1e300;
+    double sq = 0.0;
+    for (const auto& p : raw) {
+        sum += p.value;
+        mx = std::max(mx, p.value);
+        const double d = 0.01 * std::sin(40.0 * p.t_s);  // x and its setpoint at the same instant
+        sq += d * d;
+    }
+    ASSERT_EQ(raw.size(), 180000u);
+    EXPECT_EQ(stats->stats(ix).n, 180000);
+    EXPECT_NEAR(stats->stats(ix).mean, sum / 180000.0, 1e-9);
+    EXPECT_DOUBLE_EQ(stats->stats(ix).max, mx);
+    ASSERT_TRUE(stats->rmse().has_value());
+    EXPECT_EQ(stats->rmse()->pairs, 180000);
+    EXPECT_NEAR(stats->rmse()->rmse, std::sqrt(sq / 180000.0), 1e-9);
+    std::printf(
+        "[ stats ] 2 x 180000 samples + RMSE off the GUI thread: %.1f ms; longest GUI "
+        "turn meanwhile %.1f ms\n",
+        1e3 * stats->result()->elapsed_s, 1e3 * gap_s);
 }
 
 }  // namespace
