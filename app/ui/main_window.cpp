@@ -130,8 +130,9 @@ MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
     connect(&results_, &QTimer::timeout, this, &MainWindow::collectResults);
     refresh();
     setSelection({});
-    resize(1200, 720);
+    resize(1280, 860);
     installPanels(*this);
+    arrangeDefaultLayout();
 }
 
 MainWindow::~MainWindow() {
@@ -212,11 +213,39 @@ void MainWindow::buildPlotsMenu() {
                 for (int id : targetIds()) {
                     ids << id;
                 }
-                auto* dock =
-                    ns::widgets::createPlotDock(preset, ids, telemetry_, firmwareUnit, this);
-                dock->setAttribute(Qt::WA_DeleteOnClose);
-                addDockWidget(Qt::BottomDockWidgetArea, dock);
+                openPlotDock(static_cast<int>(preset), ids);
             });
+    }
+}
+
+void MainWindow::openPlotDock(int preset, const QList<int>& vehicles) {
+    auto* dock = ns::widgets::createPlotDock(static_cast<ns::widgets::PlotPreset>(preset), vehicles,
+                                             telemetry_, firmwareUnit, this);
+    dock->setAttribute(Qt::WA_DeleteOnClose);
+    addDockWidget(Qt::BottomDockWidgetArea, dock);
+}
+
+void MainWindow::arrangeDefaultLayout() {
+    QList<QDockWidget*> side;
+    for (auto* d : findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly)) {
+        if (dockWidgetArea(d) == Qt::RightDockWidgetArea && !d->isFloating()) {
+            side << d;
+        }
+    }
+    for (int i = 1; i < side.size(); ++i) {
+        tabifyDockWidget(side.front(), side[i]);
+    }
+    if (!side.isEmpty()) {
+        side.front()->raise();
+    }
+    if (!names_.empty()) {
+        openPlotDock(static_cast<int>(ns::widgets::PlotPreset::Attitude), {vehicleId(0)});
+        // The side panels keep the full height; the plots share it with the table and map.
+        setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+        const auto plots = findChildren<ns::widgets::PlotDock*>();
+        if (!plots.isEmpty()) {
+            resizeDocks({plots.front()}, {height() * 2 / 5}, Qt::Vertical);
+        }
     }
 }
 

@@ -87,6 +87,10 @@ private:
     void buildMenus();
     void buildActions();
     void buildPlotsMenu();
+    void openPlotDock(int preset, const QList<int>& vehicles);
+    // After the panels are in: the side panels as tabs, the first vehicle's attitude traces
+    // live at the bottom (what an operator watches first).
+    void arrangeDefaultLayout();
     void track(std::future<station::CommandResult> result, const QString& what);
     void collectResults();
     void report(const station::CommandResult& r, const QString& what);

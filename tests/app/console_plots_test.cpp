@@ -83,11 +83,15 @@ TEST(ConsolePlots, EveryPresetTraceGetsSamplesWhileTheSwarmFlies) {
         }
     }
     ASSERT_NE(plots, nullptr);
+    // The console opens with the first vehicle's attitude traces; the menu adds one per preset.
+    const auto opened = c.window->findChildren<ns::widgets::PlotDock*>().size();
+    EXPECT_EQ(opened, 1);
     for (QAction* a : plots->actions()) {
         a->trigger();
     }
     const auto docks = c.window->findChildren<ns::widgets::PlotDock*>();
-    ASSERT_EQ(static_cast<std::size_t>(docks.size()), std::size(ns::widgets::kAllPlotPresets));
+    ASSERT_EQ(static_cast<std::size_t>(docks.size() - opened),
+              std::size(ns::widgets::kAllPlotPresets));
     ASSERT_TRUE(waitFor(
         [&] {
             for (auto* d : docks) {

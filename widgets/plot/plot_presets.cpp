@@ -20,10 +20,11 @@ QColor vehicleColor(int index, int shade) {
     return QColor::fromHsv(hue, saturation, value);
 }
 
-QColor componentColor(int vehicle_index, int component, bool secondary) {
+// Components of one vehicle keep its hue family but step in hue; with one vehicle on the plot
+// there is no family to keep, so they step far enough apart to tell roll from pitch at once.
+QColor componentColor(int vehicle_index, int component, bool secondary, int hue_step) {
     QColor c = vehicleColor(vehicle_index, secondary ? 1 : 0);
-    // Components of one vehicle keep its hue family but step in hue.
-    return QColor::fromHsv((c.hsvHue() + 25 * component) % 360, c.hsvSaturation(), c.value());
+    return QColor::fromHsv((c.hsvHue() + hue_step * component) % 360, c.hsvSaturation(), c.value());
 }
 
 TraceSpec trace(int vehicle, const QString& variable, const QString& label, QColor color,
@@ -68,6 +69,10 @@ PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
     PlotPanelSpec spec;
     spec.title = QStringLiteral("%1 — %2").arg(
         QCoreApplication::translate("ns::widgets", plotPresetName(preset)), vehicleList(vehicles));
+    const int hue_step = vehicles.size() == 1 ? 90 : 25;
+    auto colorOf = [hue_step](int vehicle_index, int component, bool secondary) {
+        return componentColor(vehicle_index, component, secondary, hue_step);
+    };
     for (int vi = 0; vi < vehicles.size(); ++vi) {
         const int v = vehicles[vi];
         switch (preset) {
@@ -77,19 +82,18 @@ PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
                 spec.left_title = QCoreApplication::translate("ns::widgets", "attitude");
                 spec.right_title = QCoreApplication::translate("ns::widgets", "torque");
                 const QString deg = QStringLiteral("deg");
-                spec.traces
-                    << trace(v, "att.roll", "Φ", componentColor(vi, 0, false), PlotAxis::Left,
-                             kRadToDeg, deg)
-                    << trace(v, "attDes.roll", "Φd", componentColor(vi, 0, true), PlotAxis::Left,
-                             kRadToDeg, deg)
-                    << trace(v, "att.pitch", "Θ", componentColor(vi, 1, false), PlotAxis::Left,
-                             kRadToDeg, deg)
-                    << trace(v, "attDes.pitch", "Θd", componentColor(vi, 1, true), PlotAxis::Left,
-                             kRadToDeg, deg)
-                    << trace(v, "tau.x", "τΦ", componentColor(vi, 2, false), PlotAxis::Right)
-                    << trace(v, "tau.y", "τΘ", componentColor(vi, 3, false), PlotAxis::Right)
-                    << trace(v, "torqueObs.x", "d̂Φ", componentColor(vi, 2, true), PlotAxis::Right)
-                    << trace(v, "torqueObs.y", "d̂Θ", componentColor(vi, 3, true), PlotAxis::Right);
+                spec.traces << trace(v, "att.roll", "Φ", colorOf(vi, 0, false), PlotAxis::Left,
+                                     kRadToDeg, deg)
+                            << trace(v, "attDes.roll", "Φd", colorOf(vi, 0, true), PlotAxis::Left,
+                                     kRadToDeg, deg)
+                            << trace(v, "att.pitch", "Θ", colorOf(vi, 1, false), PlotAxis::Left,
+                                     kRadToDeg, deg)
+                            << trace(v, "attDes.pitch", "Θd", colorOf(vi, 1, true), PlotAxis::Left,
+                                     kRadToDeg, deg)
+                            << trace(v, "tau.x", "τΦ", colorOf(vi, 2, false), PlotAxis::Right)
+                            << trace(v, "tau.y", "τΘ", colorOf(vi, 3, false), PlotAxis::Right)
+                            << trace(v, "torqueObs.x", "d̂Φ", colorOf(vi, 2, true), PlotAxis::Right)
+                            << trace(v, "torqueObs.y", "d̂Θ", colorOf(vi, 3, true), PlotAxis::Right);
                 break;
             }
             case PlotPreset::Position: {
@@ -98,9 +102,8 @@ PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
                 const char* axes[] = {"x", "y", "z"};
                 for (int k = 0; k < 3; ++k) {
                     const QString a = QString::fromLatin1(axes[k]);
-                    spec.traces << trace(v, "stateEstimate." + a, a, componentColor(vi, k, false))
-                                << trace(v, "ctrltarget." + a, a + "d",
-                                         componentColor(vi, k, true));
+                    spec.traces << trace(v, "stateEstimate." + a, a, colorOf(vi, k, false))
+                                << trace(v, "ctrltarget." + a, a + "d", colorOf(vi, k, true));
                 }
                 break;
             }
@@ -112,8 +115,8 @@ PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
                 const char* axes[] = {"x", "y", "z"};
                 for (int k = 0; k < 3; ++k) {
                     const QString a = QString::fromLatin1(axes[k]);
-                    spec.traces << trace(v, fi[k], "fi," + a, componentColor(vi, k, false))
-                                << trace(v, fe[k], "f̂e," + a, componentColor(vi, k, true));
+                    spec.traces << trace(v, fi[k], "fi," + a, colorOf(vi, k, false))
+                                << trace(v, fe[k], "f̂e," + a, colorOf(vi, k, true));
                 }
                 break;
             }
@@ -125,12 +128,12 @@ PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
                 actual.x_variable = QStringLiteral("stateEstimate.x");
                 actual.y_variable = QStringLiteral("stateEstimate.y");
                 actual.label = QStringLiteral("cf%1 p").arg(v);
-                actual.color = componentColor(vi, 0, false);
+                actual.color = colorOf(vi, 0, false);
                 XYTraceSpec desired = actual;
                 desired.x_variable = QStringLiteral("ctrltarget.x");
                 desired.y_variable = QStringLiteral("ctrltarget.y");
                 desired.label = QStringLiteral("cf%1 pd").arg(v);
-                desired.color = componentColor(vi, 0, true);
+                desired.color = colorOf(vi, 0, true);
                 spec.xy_traces << actual << desired;
                 break;
             }

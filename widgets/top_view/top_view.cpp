@@ -387,9 +387,26 @@ void TopView::paintEvent(QPaintEvent*) {
             p.setBrush(severityColor(v.severity));
             p.drawEllipse(c, kVehicleRadiusPx, kVehicleRadiusPx);
             const QString name = v.name.isEmpty() ? QStringLiteral("cf%1").arg(v.id) : v.name;
-            const QString label = QStringLiteral("%1  %2 m").arg(name).arg(v.altitude_m, 0, 'f', 2);
+            // Name above and altitude below, each centred: side-by-side labels of neighbours
+            // a formation spacing apart ran into each other.
+            const QString altitude = QStringLiteral("%1 m").arg(v.altitude_m, 0, 'f', 2);
             p.setPen(accent);
-            p.drawText(c + QPointF(kVehicleRadiusPx + 2, -kVehicleRadiusPx), label);
+            const QFontMetricsF nfm(p.font());
+            p.drawText(c + QPointF(-nfm.horizontalAdvance(name) / 2.0, -kVehicleRadiusPx - 3),
+                       name);
+            const QFont normal = p.font();
+            QFont small = normal;
+            if (normal.pointSizeF() > 0) {
+                small.setPointSizeF(normal.pointSizeF() * 0.8);
+            } else {
+                small.setPixelSize(std::max(8, normal.pixelSize() * 4 / 5));
+            }
+            p.setFont(small);
+            const QFontMetricsF afm(small);
+            p.drawText(c + QPointF(-afm.horizontalAdvance(altitude) / 2.0,
+                                   kVehicleRadiusPx + 2 + afm.ascent()),
+                       altitude);
+            p.setFont(normal);
         }
     }
 }
