@@ -303,10 +303,6 @@
         <translation>%1°</translation>
     </message>
     <message>
-        <source>Marker calibration (q_bm). Place each vehicle level on the floor, at least 1 m from obstacles, with room for 0.5 m moves in x and y. The wizard records the vehicles standing still, takes them off, turns and moves them for about half a minute, lands them facing the other way and records them still again. Keep the area clear; Cancel lands them at any time.</source>
-        <translation>Markerkalibrierung (q_bm). Jede Drohne waagerecht auf den Boden stellen, mindestens 1 m von Hindernissen entfernt, mit Platz für 0.5 m Bewegung in x und y. Der Assistent zeichnet die Drohnen im Stillstand auf, lässt sie abheben, dreht und bewegt sie etwa eine halbe Minute lang, landet sie mit umgekehrter Ausrichtung und zeichnet sie erneut im Stillstand auf. Den Bereich frei halten; Abbrechen landet sie jederzeit.</translation>
-    </message>
-    <message>
         <source>Align the motion-capture frame to gravity. Place the vehicles on the floor, still. The wizard records their accelerometers, takes them off, turns them half a turn, lands them and records again: the two headings separate the frame&apos;s tilt from each vehicle&apos;s own offsets.</source>
         <translation>Das Motion-Capture-Koordinatensystem an der Schwerkraft ausrichten. Die Drohnen ruhig auf den Boden stellen. Der Assistent zeichnet ihre Beschleunigungssensoren auf, lässt sie abheben, dreht sie um eine halbe Umdrehung, landet sie und zeichnet erneut auf: die zwei Ausrichtungen trennen die Neigung des Systems von den eigenen Offsets jeder Drohne.</translation>
     </message>
@@ -371,10 +367,6 @@
         <translation>Abheben.</translation>
     </message>
     <message>
-        <source>Turning and moving the vehicles.</source>
-        <translation>Die Drohnen werden gedreht und bewegt.</translation>
-    </message>
-    <message>
         <source>Landing.</source>
         <translation>Landung.</translation>
     </message>
@@ -429,6 +421,14 @@
     <message>
         <source>Applying the calibration failed: %1</source>
         <translation>Übernehmen der Kalibrierung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Marker calibration (q_bm). Place each vehicle level on the floor, at least 1 m from obstacles, with room for 0.5 m moves in x and y. The wizard records the vehicles standing still, takes them off, rocks them briskly back and forth (tilting them about 15°) and turns them for about half a minute, lands them facing the other way and records them still again. Keep the area clear; Cancel lands them at any time.</source>
+        <translation>Markerkalibrierung (q_bm). Jede Drohne waagerecht auf den Boden stellen, mindestens 1 m von Hindernissen entfernt, mit Platz für 0.5 m Bewegung in x und y. Der Assistent zeichnet die Drohnen im Stillstand auf, lässt sie abheben, schaukelt sie zügig hin und her (Neigung etwa 15°) und dreht sie etwa eine halbe Minute lang, landet sie mit umgekehrter Ausrichtung und zeichnet sie erneut im Stillstand auf. Den Bereich frei halten; Abbrechen landet sie jederzeit.</translation>
+    </message>
+    <message>
+        <source>Rocking and turning the vehicles.</source>
+        <translation>Die Drohnen werden geschaukelt und gedreht.</translation>
     </message>
 </context>
 <context>

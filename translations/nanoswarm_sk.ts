@@ -303,10 +303,6 @@
         <translation>%1°</translation>
     </message>
     <message>
-        <source>Marker calibration (q_bm). Place each vehicle level on the floor, at least 1 m from obstacles, with room for 0.5 m moves in x and y. The wizard records the vehicles standing still, takes them off, turns and moves them for about half a minute, lands them facing the other way and records them still again. Keep the area clear; Cancel lands them at any time.</source>
-        <translation>Kalibrácia značiek (q_bm). Položte každý dron vodorovne na podlahu, aspoň 1 m od prekážok, s miestom na pohyb o 0.5 m v x a y. Sprievodca zaznamená drony v pokoji, nechá ich vzlietnuť, asi pol minúty ich otáča a posúva, nechá ich pristáť otočené opačne a znova ich zaznamená v pokoji. Priestor udržujte voľný; Zrušiť ich kedykoľvek nechá pristáť.</translation>
-    </message>
-    <message>
         <source>Align the motion-capture frame to gravity. Place the vehicles on the floor, still. The wizard records their accelerometers, takes them off, turns them half a turn, lands them and records again: the two headings separate the frame&apos;s tilt from each vehicle&apos;s own offsets.</source>
         <translation>Zarovnanie súradnicovej sústavy motion capture s gravitáciou. Položte drony nehybne na podlahu. Sprievodca zaznamená ich akcelerometre, nechá ich vzlietnuť, otočí ich o pol otáčky, nechá ich pristáť a zaznamená znova: dve orientácie oddelia náklon sústavy od vlastných odchýlok každého dronu.</translation>
     </message>
@@ -371,10 +367,6 @@
         <translation>Vzlet.</translation>
     </message>
     <message>
-        <source>Turning and moving the vehicles.</source>
-        <translation>Drony sa otáčajú a posúvajú.</translation>
-    </message>
-    <message>
         <source>Landing.</source>
         <translation>Pristátie.</translation>
     </message>
@@ -429,6 +421,14 @@
     <message>
         <source>Applying the calibration failed: %1</source>
         <translation>Použitie kalibrácie zlyhalo: %1</translation>
+    </message>
+    <message>
+        <source>Marker calibration (q_bm). Place each vehicle level on the floor, at least 1 m from obstacles, with room for 0.5 m moves in x and y. The wizard records the vehicles standing still, takes them off, rocks them briskly back and forth (tilting them about 15°) and turns them for about half a minute, lands them facing the other way and records them still again. Keep the area clear; Cancel lands them at any time.</source>
+        <translation>Kalibrácia značiek (q_bm). Položte každý dron vodorovne na podlahu, aspoň 1 m od prekážok, s miestom na pohyb o 0.5 m v x a y. Sprievodca zaznamená drony v pokoji, nechá ich vzlietnuť, asi pol minúty ich svižne kolíše tam a späť (náklon asi 15°) a otáča, nechá ich pristáť otočené opačne a znova ich zaznamená v pokoji. Priestor udržujte voľný; Zrušiť ich kedykoľvek nechá pristáť.</translation>
+    </message>
+    <message>
+        <source>Rocking and turning the vehicles.</source>
+        <translation>Drony sa kolíšu a otáčajú.</translation>
     </message>
 </context>
 <context>

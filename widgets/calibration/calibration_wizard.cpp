@@ -41,9 +41,10 @@ CalibrationWizard::CalibrationWizard(CalibrationKind kind, QWidget* parent)
         kind == CalibrationKind::Marker
             ? tr("Marker calibration (q_bm). Place each vehicle level on the floor, at least "
                  "1 m from obstacles, with room for 0.5 m moves in x and y. The wizard records "
-                 "the vehicles standing still, takes them off, turns and moves them for about "
-                 "half a minute, lands them facing the other way and records them still again. "
-                 "Keep the area clear; Cancel lands them at any time.")
+                 "the vehicles standing still, takes them off, rocks them briskly back and forth "
+                 "(tilting them about 15°) and turns them for about half a minute, lands them "
+                 "facing the other way and records them still again. Keep the area clear; "
+                 "Cancel lands them at any time.")
             : tr("Align the motion-capture frame to gravity. Place the vehicles on the floor, "
                  "still. The wizard records their accelerometers, takes them off, turns them "
                  "half a turn, lands them and records again: the two headings separate the "
@@ -132,7 +133,7 @@ QString CalibrationWizard::phaseName(CalibrationPhase phase) {
         case CalibrationPhase::TakingOff:
             return tr("Taking off.");
         case CalibrationPhase::Motion:
-            return tr("Turning and moving the vehicles.");
+            return tr("Rocking and turning the vehicles.");
         case CalibrationPhase::Landing:
             return tr("Landing.");
         case CalibrationPhase::Settling:
