@@ -125,6 +125,9 @@ LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* par
     connect(chart_, &QChart::plotAreaChanged, this, [this] {
         updateCursor();
         updateMarkers();
+        if (plotColumns() != fetched_columns_) {
+            scheduleFetch();  // e.g. the value labels got wider: detail for the new width
+        }
     });
     connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
         if (filling_table_ || item->column() < kColScale) {
@@ -304,7 +307,8 @@ void LogPlotPanel::refetch() {
     const double span = time_->viewSpan();
     r.t0_s = time_->viewStart() - kFetchMargin * span;
     r.t1_s = time_->viewEnd() + kFetchMargin * span;
-    r.columns = static_cast<int>(plotColumns() * (1.0 + 2 * kFetchMargin));
+    fetched_columns_ = plotColumns();
+    r.columns = static_cast<int>(fetched_columns_ * (1.0 + 2 * kFetchMargin));
     for (const auto& s : series_) {
         r.channels.append(s->spec.channel);
     }

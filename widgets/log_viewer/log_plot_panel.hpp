@@ -156,6 +156,7 @@ private:
     bool fetch_pending_ = false;  // a fetch is scheduled but not asked yet
     bool moving_ = false;
     bool paint_held_ = false;
+    int fetched_columns_ = 0;  // plotColumns() of the last request
 };
 
 }  // namespace ns::widgets

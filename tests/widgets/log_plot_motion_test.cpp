@@ -1,0 +1,245 @@
+// What makes a log panel pan fluidly, checked for what it must not break: the envelope keeps
+// every bucket's extremes whatever order joins them; the fast style while moving gives the
+// full-quality pens back; a held paint is released even when the detail is late; the y range
+// kept while moving still holds the data, and a settled panel equals a freshly made one; the
+// cursor readout is not read again on every pan.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QChartView>
+#include <QLineSeries>
+#include <QTableWidget>
+#include <QThread>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <random>
+#include <thread>
+
+#include "tests/widgets/log_viewer_source_fixture.hpp"
+#include "tests/widgets/qt_test_app.hpp"
+#include "widgets/log_viewer/log_fetcher.hpp"
+#include "widgets/log_viewer/log_plot_panel.hpp"
+#include "widgets/log_viewer/log_time_model.hpp"
+
+namespace {
+
+using namespace ns::widgets;
+using ns::widgets::test::sineSamples;
+using ns::widgets::test::testApp;
+using ns::widgets::test::VectorSource;
+
+bool waitFor(const std::function<bool()>& done, int timeout_ms = 5000) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    while (std::chrono::steady_clock::now() < end) {
+        QCoreApplication::processEvents();
+        if (done()) {
+            return true;
+        }
+        QThread::msleep(2);
+    }
+    return done();
+}
+
+// Answers like VectorSource, `delay_ms` late (a slow disk).
+class SlowSource : public VectorSource {
+public:
+    using VectorSource::VectorSource;
+    std::atomic<int> delay_ms{0};
+    LogEnvelope overview(int channel, double t0, double t1, int buckets) const override {
+        std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms.load()));
+        return VectorSource::overview(channel, t0, t1, buckets);
+    }
+};
+
+struct Rig {
+    std::shared_ptr<SlowSource> source = std::make_shared<SlowSource>(50);
+    LogTimeModel time;
+    std::unique_ptr<LogFetcher> fetcher;
+    std::vector<std::unique_ptr<LogPlotPanel>> panels;
+
+    Rig() {
+        testApp();
+        source->set(1, sineSamples(0.0, 600.0, 100.0, 0.05, 1.0));
+        source->set(2, sineSamples(0.0, 600.0, 100.0, 0.013, 2.0, 0.5));
+        source->set(3, sineSamples(0.0, 600.0, 10.0, 0.1, 1.0));
+        fetcher = std::make_unique<LogFetcher>(source);
+        time.setFullRange(0.0, 600.0);
+    }
+    ~Rig() { panels.clear(); }  // before the fetcher
+    LogPlotPanel* panel() {
+        panels.push_back(std::make_unique<LogPlotPanel>(&time, fetcher.get()));
+        LogPlotPanel* p = panels.back().get();
+        p->resize(1000, 600);
+        p->show();
+        for (int ch : {1, 2}) {
+            LogSeriesSpec s;
+            s.channel = ch;
+            s.label = QStringLiteral("ch%1").arg(ch);
+            p->addSeries(s);
+        }
+        return p;
+    }
+    bool current(LogPlotPanel* p) {
+        return waitFor([&] { return p->dataCurrent() && fetcher->idle(); });
+    }
+    bool settled(LogPlotPanel* p) {
+        return waitFor([&] { return p->dataCurrent() && fetcher->idle() && !p->moving(); });
+    }
+};
+
+double travel(const QList<QPointF>& pts) {
+    double d = 0.0;
+    for (qsizetype i = 1; i < pts.size(); ++i) {
+        d += std::abs(pts[i].y() - pts[i - 1].y());
+    }
+    return d;
+}
+
+TEST(LogPlotMotion, EnvelopeKeepsEveryBucketsExtremesAndJoinsThemShorter) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> v(-5.0, 5.0);
+    for (int round = 0; round < 20; ++round) {
+        LogEnvelope e;
+        QList<QPointF> fixed_order;  // min then max in every bucket
+        for (int i = 0; i < 300; ++i) {
+            LogBucket b{i * 0.1, (i + 1) * 0.1};
+            if (rng() % 7 != 0) {  // some buckets empty
+                const double a = v(rng);
+                const double c = rng() % 5 == 0 ? a : v(rng);  // some flat
+                b.vmin = std::min(a, c);
+                b.vmax = std::max(a, c);
+                b.n = 10;
+                const double mid = 0.5 * (b.t0_s + b.t1_s);
+                fixed_order.append(QPointF(mid, b.vmin));
+                if (b.vmax != b.vmin) {
+                    fixed_order.append(QPointF(mid, b.vmax));
+                }
+            }
+            e.buckets.append(b);
+        }
+        const QList<QPointF> pts = envelopePoints(e);
+        ASSERT_EQ(pts.size(), fixed_order.size());
+        for (qsizetype i = 0; i < pts.size(); ++i) {
+            ASSERT_EQ(pts[i].x(), fixed_order[i].x()) << i;  // bucket order, at the middle
+        }
+        // Per bucket the same pair of values, in either order.
+        for (qsizetype i = 0; i < pts.size();) {
+            qsizetype j = i;
+            while (j < pts.size() && pts[j].x() == pts[i].x()) {
+                ++j;
+            }
+            QList<double> got, want;
+            for (qsizetype k = i; k < j; ++k) {
+                got.append(pts[k].y());
+                want.append(fixed_order[k].y());
+            }
+            std::sort(got.begin(), got.end());
+            EXPECT_EQ(got, want) << "bucket at " << pts[i].x();
+            i = j;
+        }
+        EXPECT_LE(travel(pts), travel(fixed_order) + 1e-9);
+        EXPECT_LT(travel(pts), 0.9 * travel(fixed_order));  // random data: clearly shorter
+    }
+}
+
+TEST(LogPlotMotion, MovingDrawsFastThenGivesTheFullQualityPensBack) {
+    Rig rig;
+    LogPlotPanel* p = rig.panel();
+    ASSERT_TRUE(rig.settled(p));
+    const QPen full = p->series(1)->pen();
+    ASSERT_GT(full.widthF(), 1.0);
+    EXPECT_TRUE(p->chartView()->renderHints() & QPainter::Antialiasing);
+
+    rig.time.pan(0.02);
+    EXPECT_TRUE(p->moving());
+    EXPECT_LE(p->series(1)->pen().widthF(), 1.0);
+    EXPECT_EQ(p->series(1)->pen().color(), full.color());
+    EXPECT_FALSE(p->chartView()->renderHints() & QPainter::Antialiasing);
+    // A series added mid-motion is drawn fast too, and gets its own full pen back.
+    LogSeriesSpec extra;
+    extra.channel = 3;
+    extra.color = QColor(10, 200, 30);
+    p->addSeries(extra);
+    EXPECT_LE(p->series(3)->pen().widthF(), 1.0);
+
+    ASSERT_TRUE(rig.settled(p));
+    EXPECT_EQ(p->series(1)->pen(), full);
+    EXPECT_EQ(p->series(3)->pen().color(), QColor(10, 200, 30));
+    EXPECT_EQ(p->series(3)->pen().widthF(), full.widthF());
+    EXPECT_TRUE(p->chartView()->renderHints() & QPainter::Antialiasing);
+}
+
+TEST(LogPlotMotion, AHeldPaintIsReleasedWhenTheDetailIsLate) {
+    Rig rig;
+    LogPlotPanel* p = rig.panel();
+    ASSERT_TRUE(rig.settled(p));
+    QWidget* vp = p->chartView()->viewport();
+    ASSERT_TRUE(vp->updatesEnabled());
+    rig.source->delay_ms = 400;
+    const auto start = std::chrono::steady_clock::now();
+    rig.time.pan(0.02);
+    EXPECT_FALSE(vp->updatesEnabled());  // waiting for the detail
+    ASSERT_TRUE(waitFor([&] { return vp->updatesEnabled(); }, 1000));
+    const double held_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_FALSE(p->dataCurrent());  // the moved axis is drawn before the late detail
+    EXPECT_LT(held_ms, 300.0);
+    rig.source->delay_ms = 0;
+    ASSERT_TRUE(rig.settled(p));
+    EXPECT_TRUE(vp->updatesEnabled());
+}
+
+TEST(LogPlotMotion, PanningKeepsTheDataInRangeAndSettlesLikeAFreshPanel) {
+    Rig rig;
+    LogPlotPanel* p = rig.panel();
+    rig.time.setView(100.0, 400.0);
+    ASSERT_TRUE(rig.settled(p));
+    for (int k = 0; k < 40; ++k) {
+        rig.time.pan(0.02);
+        ASSERT_TRUE(rig.current(p));
+        const auto [lo, hi] = p->yRange();
+        for (int ch : {1, 2}) {
+            for (const auto& pt : p->series(ch)->points()) {
+                if (pt.x() >= rig.time.viewStart() && pt.x() <= rig.time.viewEnd()) {
+                    ASSERT_GE(pt.y(), lo) << "step " << k;
+                    ASSERT_LE(pt.y(), hi) << "step " << k;
+                }
+            }
+        }
+    }
+    ASSERT_TRUE(rig.settled(p));
+    LogPlotPanel* fresh = rig.panel();
+    ASSERT_TRUE(rig.settled(fresh));
+    // Its first fetch went out before its layout was done: ask again at its real width.
+    fresh->refetch();
+    ASSERT_TRUE(rig.settled(fresh));
+    ASSERT_EQ(fresh->chart()->plotArea().width(), p->chart()->plotArea().width());
+    EXPECT_EQ(fresh->yRange(), p->yRange());
+    for (int ch : {1, 2}) {
+        EXPECT_EQ(fresh->series(ch)->points(), p->series(ch)->points()) << ch;
+    }
+}
+
+TEST(LogPlotMotion, TheReadoutIsNotReadAgainOnPans) {
+    Rig rig;
+    LogPlotPanel* p = rig.panel();
+    ASSERT_TRUE(rig.settled(p));  // 600 s: the chunk summaries, no samples read
+    rig.time.setCursor(250.0);
+    const QString shown = p->readoutTable()->item(0, 1)->text();
+    ASSERT_EQ(shown, QString::number(*p->valueAt(1, 250.0), 'g', 6));
+    const int reads = rig.source->sample_calls.load();
+    for (int k = 0; k < 5; ++k) {
+        rig.time.pan(-0.02);
+        ASSERT_TRUE(rig.current(p));
+    }
+    EXPECT_EQ(rig.source->sample_calls.load(), reads);
+    EXPECT_EQ(p->readoutTable()->item(0, 1)->text(), shown);
+    // Moving the cursor reads it again.
+    rig.time.setCursor(251.0);
+    EXPECT_GT(rig.source->sample_calls.load(), reads);
+    EXPECT_EQ(p->readoutTable()->item(0, 1)->text(),
+              QString::number(*p->valueAt(1, 251.0), 'g', 6));
+}
+
+}  // namespace
