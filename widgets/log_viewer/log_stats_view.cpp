@@ -20,6 +20,8 @@ LogStatsView::LogStatsView(QWidget* parent) : QWidget(parent) {
     table_ = new QTableWidget(0, 5, this);
     table_->setHorizontalHeaderLabels({tr("Series"), tr("n"), tr("Mean"), tr("Min"), tr("Max")});
     table_->verticalHeader()->setVisible(false);
+    // The numbers are short: they get what they need, the series name the rest.
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     a_ = new QComboBox(this);

@@ -24,7 +24,7 @@ LogViewerWidget::LogViewerWidget(std::shared_ptr<const LogDataSource> source, QW
     split->setStretchFactor(0, 0);
     split->setStretchFactor(1, 1);
     split->setStretchFactor(2, 0);
-    split->setSizes({260, 900, 260});
+    split->setSizes({260, 900, 380});
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(split);
