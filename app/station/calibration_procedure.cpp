@@ -71,6 +71,19 @@ Trajectory rockingPath(const TrajectoryPoint& home, const ns::Vec3& dir,
     return tr;
 }
 
+// Writes a parameter back, trying again if the vehicle does not confirm (a restore must not be
+// lost to one dropped packet). Outlives the procedure: it only needs the engine, which runs the
+// reply.
+void restoreParam(StationEngine& engine, const std::string& vehicle, const std::string& param,
+                  double value, int tries) {
+    engine.setParam(vehicle, param, value,
+                    [&engine, vehicle, param, value, tries](const radio::ParamResult& r) {
+                        if (!r.ok() && tries > 1) {
+                            restoreParam(engine, vehicle, param, value, tries - 1);
+                        }
+                    });
+}
+
 const char* const kImuVars[6] = {"acc.x", "acc.y", "acc.z", "gyro.x", "gyro.y", "gyro.z"};
 
 }  // namespace
@@ -279,8 +292,8 @@ void CalibrationProcedure::setLambda(bool motion) {
             continue;
         }
         if (!motion) {
-            t.lambdaSet = false;  // a restore is fire and forget
-            engine_.setParam(t.name, "posFilt.lamSp", *t.lambda0);
+            t.lambdaSet = false;
+            restoreParam(engine_, t.name, "posFilt.lamSp", *t.lambda0, 3);
             continue;
         }
         engine_.setParam(t.name, "posFilt.lamSp", options_.setpointLambda_rad_s,
