@@ -319,6 +319,51 @@ TEST(Calibration, CancelDuringTheMotionLandsAndRestoresTheSetpointFilter) {
     }
 }
 
+TEST(Calibration, CalibrationMotionIsCheckedLikeAGoTo) {
+    rig::Options o;
+    o.vehicles = 2;
+    o.spacing_m = 0.6;
+    rig::ServeRig r(o);
+    std::string why;
+    ASSERT_TRUE(r.connectAndTakeOff(0.8f, &why)) << why;
+    const auto s = r.status();
+    auto path = [&](std::size_t i, const ns::Vec3& offset, const ns::Vec3& to, double T) {
+        station::TrajectoryPoint from = s[i].setpoint;
+        from.p += offset;
+        station::Trajectory tr(0.0);
+        tr.append(station::Segment::plan(from, from.p + to, from.yaw_rad, T));
+        return station::PlannedPath{s[i].name, tr};
+    };
+    auto refused = [&](std::vector<station::PlannedPath> p, const char* why) {
+        const auto res = r.station->flyCalibrationMotion(p);
+        EXPECT_FALSE(res.ok) << why;
+        EXPECT_NE(res.message.find("calibration motion refused"), std::string::npos) << res.message;
+        EXPECT_NE(res.message.find(why), std::string::npos) << res.message;
+    };
+    const ns::Vec3 none = ns::Vec3::Zero();
+    // Not from where it hovers; far too brisk (0.5 m in 0.3 s: 32 m/s²); below the floor
+    // height; into the other vehicle; unknown; empty.
+    refused({path(0, ns::Vec3(0.1f, 0, 0), none, 1.0)}, "cf1: the path does not start where");
+    refused({path(0, none, ns::Vec3(0.5f, 0, 0), 0.3)}, "cf1: the path leaves the flight bounds");
+    refused({path(0, none, ns::Vec3(0, 0, -0.7f), 3.0)}, "cf1: the path leaves the flight bounds");
+    refused({path(0, none, ns::Vec3(0.6f, 0, 0), 3.0)}, "cf1 and cf2 would come within");
+    refused({{"cf9", station::Trajectory(0.0)}}, "cf9: no such enabled vehicle");
+    refused({{"cf1", station::Trajectory(0.0)}}, "cf1: two paths, or an empty one");
+    for (const auto& st : r.status()) {
+        EXPECT_EQ(st.mode, station::PilotMode::Hovering) << "a refusal changes nothing";
+    }
+    // Both, 0.1 m along y in 0.6 s (1.6 m/s² peak): flown, then hovering again.
+    ASSERT_TRUE(r.station
+                    ->flyCalibrationMotion({path(0, none, ns::Vec3(0, 0.1f, 0), 0.6),
+                                            path(1, none, ns::Vec3(0, 0.1f, 0), 0.6)})
+                    .ok);
+    r.run(100ms);  // status() is as of the last tick
+    EXPECT_EQ(r.status()[0].mode, station::PilotMode::Moving);
+    ASSERT_TRUE(r.runUntil(
+        [&] { return r.all([](auto& v) { return v.mode == station::PilotMode::Hovering; }); }, 3s));
+    EXPECT_NEAR(r.status()[0].setpoint.p.y(), s[0].setpoint.p.y() + 0.1f, 1e-3f);
+}
+
 TEST(Calibration, RefusesVehiclesThatAreNotReady) {
     rig::Options o;
     o.vehicles = 1;
