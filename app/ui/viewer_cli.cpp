@@ -180,7 +180,7 @@ QImage renderLogFigure(const FigureRequest& request, QString* error, FigureInfo*
         QStringList known;
         std::optional<int> id;
         for (const auto& v : l.vehicles) {
-            known << v.name;
+            known << QStringLiteral("%1 (id %2)").arg(v.name).arg(v.id);  // --vehicles takes ids
             if (v.name == name) {
                 id = v.id;
             }

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "widgets/log_viewer/log_stats.hpp"
+#include "widgets/log_viewer/nice_ticks.hpp"
 
 namespace ns::widgets {
 
@@ -123,8 +124,8 @@ void LogXYPanel::apply(const FetchResult& r) {
         const double span = std::max({x1 - x0, y1 - y0, 0.1}) * 1.1;
         const double cx = 0.5 * (x0 + x1);
         const double cy = 0.5 * (y0 + y1);
-        x_axis_->setRange(cx - span / 2, cx + span / 2);
-        y_axis_->setRange(cy - span / 2, cy + span / 2);
+        setNiceRange(x_axis_, cx - span / 2, cx + span / 2, 6);
+        setNiceRange(y_axis_, cy - span / 2, cy + span / 2, 6);
     }
     shown_generation_ = std::max(shown_generation_, r.generation);
     Q_EMIT dataShown();
