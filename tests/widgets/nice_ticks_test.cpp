@@ -13,6 +13,7 @@
 #include "tests/widgets/log_viewer_source_fixture.hpp"
 #include "tests/widgets/qt_test_app.hpp"
 #include "widgets/log_viewer/log_plot_panel.hpp"
+#include "widgets/log_viewer/log_xy_panel.hpp"
 #include "widgets/log_viewer/nice_ticks.hpp"
 
 namespace {
@@ -139,6 +140,35 @@ TEST(NiceTicks, LogPanelAxesUseThemAfterAZoom) {
     EXPECT_DOUBLE_EQ(x->min(), 7.4975);
     EXPECT_DOUBLE_EQ(x->tickInterval(), 2.0);  // 12.4 s over ~8 ticks: 8, 10, … 18
     EXPECT_EQ(x->labelFormat(), QStringLiteral("%.0f"));
+}
+
+TEST(NiceTicks, TrackPanelAxesUseThemToo) {
+    ns::widgets::test::testApp();
+    auto source = std::make_shared<ns::widgets::test::VectorSource>(50);
+    QList<QPointF> xs;
+    QList<QPointF> ys;
+    for (int i = 0; i < 2000; ++i) {
+        const double t = i * 0.01;
+        xs.append(QPointF(t, 0.37 + 0.61 * std::cos(t)));  // an off-centre circle, odd radius
+        ys.append(QPointF(t, -0.13 + 0.61 * std::sin(t)));
+    }
+    source->set(1, xs);
+    source->set(2, ys);
+    LogTimeModel time;
+    time.setFullRange(0.0, 19.99);
+    LogFetcher fetcher(source);
+    fetcher.setSynchronous(true);
+    LogXYPanel xy(&time, &fetcher);
+    xy.setTracks({LogXYTrack{1, 2, QStringLiteral("cf0"), {}}});
+    for (auto* a : xy.chart()->axes()) {
+        auto* axis = qobject_cast<QValueAxis*>(a);
+        ASSERT_NE(axis, nullptr);
+        EXPECT_EQ(axis->tickType(), QValueAxis::TicksDynamic);
+        EXPECT_TRUE(isOneTwoFive(axis->tickInterval())) << axis->tickInterval();
+        const double k = axis->tickAnchor() / axis->tickInterval();
+        EXPECT_NEAR(k, std::round(k), 1e-6);
+        EXPECT_GE(axis->tickAnchor(), axis->min());
+    }
 }
 
 }  // namespace
