@@ -17,6 +17,7 @@ using Quat = Eigen::Quaterniond;
 using MatX = Eigen::MatrixXd;
 using VecX = Eigen::VectorXd;
 
+constexpr double kPi = 3.14159265358979323846;
 constexpr int kGlobal = 4;  // q (3), lag (1)
 constexpr int kLocal = 6;   // per window: anchor (3), gyro bias (3)
 
@@ -295,6 +296,37 @@ public:
         return n.sse;
     }
 
+    // Drops frames whose residual exceeds `limit` (a mocap glitch, a swapped marker); returns
+    // how many went.
+    int rejectOutliers(const State& st, double limit) {
+        integrate();
+        const Mat3 Q = st.q.toRotationMatrix();
+        int dropped = 0;
+        for (Window& w : windows_) {
+            const Mat3 A = w.anchor.toRotationMatrix();
+            std::vector<std::size_t> kept;
+            for (std::size_t i : w.poses) {
+                Quat D;
+                Mat3 S;
+                Vec3 rate;
+                if (!bodyAt(w, poses_[i].t_s - st.lag, D, S, rate)) {
+                    kept.push_back(i);
+                    continue;
+                }
+                const Mat3 P = A * Q * D.toRotationMatrix() * Q.transpose();
+                const Vec3 r =
+                    logMap(Quat(Mat3(P.transpose() * poses_[i].q_mv.toRotationMatrix())));
+                if (r.norm() <= limit) {
+                    kept.push_back(i);
+                } else {
+                    ++dropped;
+                }
+            }
+            w.poses = std::move(kept);
+        }
+        return dropped;
+    }
+
     // Mean squared residual per frame.
     double cost(const State& st) {
         integrate();
@@ -377,6 +409,14 @@ MarkerFitResult fitMarkerCalibration(std::span<const MarkerFitImu> imu,
     p.setBias(bias0);
     p.initAnchors(best);
     for (int it = 0; it < options.iterations; ++it) {
+        p.step(best, options.fitLag, options.fitBias);
+    }
+    // Frames far off the fit (beyond 5× the RMS, at least 1°) are not mocap noise: without
+    // them, two more rounds.
+    const double rms = std::sqrt(p.cost(best));
+    out.rejected = p.rejectOutliers(best, std::max(5.0 * rms, 1.0 * kPi / 180.0));
+    if (out.rejected > 0) {
+        p.step(best, options.fitLag, options.fitBias);
         p.step(best, options.fitLag, options.fitBias);
     }
     p.integrate();

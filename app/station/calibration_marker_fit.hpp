@@ -59,6 +59,7 @@ struct MarkerFitResult {
     Eigen::Vector3d gyroBias_rad_s = Eigen::Vector3d::Zero();  // mean over the windows
     double residual_rad = 0.0;  // RMS attitude residual per frame (vector norm)
     int frames = 0;
+    int rejected = 0;  // frames dropped as outliers (beyond 5× the RMS residual, at least 1°)
     int windows = 0;
     int clusters = 0;
     // 1σ per body axis and of the worst direction (rad).

@@ -684,6 +684,7 @@ VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t, ns
     const double max_sigma_rad = options_.maxSigma_deg / kRadToDeg;
     out.q_bm = fit.q_bm.cast<float>().normalized();
     out.pairs = fit.frames;
+    out.rejected = fit.rejected;
     out.residual_deg = fit.residual_rad * kRadToDeg;
     out.confidence_deg = fit.worstSigma_rad() * kRadToDeg;
     const Eigen::Vector3d sd = fit.sigma_rad() * kRadToDeg;

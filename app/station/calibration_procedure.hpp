@@ -110,7 +110,8 @@ struct VehicleCalibrationResult {
     // and the robust one from the scatter between clusters of windows (worst direction).
     double crbSigma_deg = 0.0, robustSigma_deg = 0.0;
     double gravityDisagreement_deg = 0.0;
-    int pairs = 0;  // mocap frames used
+    int pairs = 0;     // mocap frames used
+    int rejected = 0;  // mocap frames dropped as glitches
     int stillSamples = 0;
     ns::Vec3 accelBodyTerm_m_s2 = ns::Vec3::Zero();  // from the frame alignment
     std::string problem;                             // why not valid

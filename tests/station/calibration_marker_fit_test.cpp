@@ -1,6 +1,6 @@
 // The marker calibration's batch fit on synthetic data with a known truth: q_bm, the lag and the
-// gyro bias are recovered, the stated σ covers the real error, a motion without tilts says so in
-// its yaw σ, and too little data is refused.
+// gyro bias are recovered, the stated σ covers the real error, mocap glitches are dropped, a
+// motion without tilts says so in its yaw σ, and too little data is refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,9 +30,9 @@ struct Synthetic {
 
 // 40 s of body rates (tilting about x and y if `tilt`, turning about z), integrated at 1 kHz;
 // gyro at 100 Hz with bias and white noise, mocap at 100 Hz `lag_s` late with 0.1° noise per
-// axis, 2 % of the frames lost.
+// axis, 2 % of the frames lost and a fraction `glitches` of them far off.
 Synthetic makeData(const Quaterniond& q_bm, const Vector3d& bias, double lag_s, bool tilt,
-                   unsigned seed) {
+                   unsigned seed, double glitches = 0.0) {
     std::mt19937 rng(seed);
     std::normal_distribution<double> n01(0.0, 1.0);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -53,7 +53,11 @@ Synthetic makeData(const Quaterniond& q_bm, const Vector3d& bias, double lag_s, 
             d.imu.push_back({t, rate(t) + bias + gyro_sigma * noise});
             if (u01(rng) > 0.02) {
                 const Vector3d m(n01(rng), n01(rng), n01(rng));
-                const Quaterniond q_mv = q_bv * q_bm.conjugate() * rotation(mocap_sigma * m);
+                // A glitch: the frame 10–30° off (a marker swapped for a moment).
+                const double s = u01(rng) < glitches ? (10.0 + 20.0 * u01(rng)) * M_PI / 180.0 /
+                                                           std::max(1e-9, m.norm())
+                                                     : mocap_sigma;
+                const Quaterniond q_mv = q_bv * q_bm.conjugate() * rotation(s * m);
                 d.poses.push_back({t + lag_s, q_mv.normalized()});
             }
         }
@@ -88,6 +92,19 @@ TEST(MarkerFit, RecoversTheMarkerRotationLagAndBiasWithinTheStatedSigma) {
         EXPECT_NEAR(r.residual_rad * 180.0 / M_PI, 0.17, 0.03) << seed;
         EXPECT_GT(r.windows, 10);
     }
+}
+
+TEST(MarkerFit, DropsMocapGlitches) {
+    const Synthetic d = makeData(kTruth, Vector3d::Zero(), 0.01, true, 6, 0.01);
+    const station::MarkerFitResult r =
+        station::fitMarkerCalibration(d.imu, d.poses, Quaterniond::Identity(), Vector3d::Zero());
+    ASSERT_TRUE(r.ok);
+    // About 1 % of 3900 frames.
+    EXPECT_GT(r.rejected, 20);
+    EXPECT_LT(r.rejected, 60);
+    const double err = angleDeg(r.q_bm, kTruth);
+    EXPECT_LT(err, 0.05);
+    EXPECT_LE(err, 3.0 * r.worstSigma_rad() * 180.0 / M_PI);
 }
 
 TEST(MarkerFit, TurnsAloneLeaveTheYawUndeterminedAndSaySo) {

@@ -156,11 +156,13 @@ void expectAccurate(rig::ServeRig& r, const station::CalibrationReport& rep, con
         std::printf(
             "%s %s: q_bm %.2f deg (true %.2f), error %.3f deg (body x %.3f y %.3f z %.3f; z axis "
             "%.3f), 1-sigma %.3f deg (r %.3f p %.3f y %.3f; CRB %.3f, robust %.3f), error/sigma "
-            "%.2f, residual %.3f deg, lag %.1f +- %.2f ms, %d frames, gravity check %.2f deg\n",
+            "%.2f, residual %.3f deg, lag %.1f +- %.2f ms, %d frames (%d dropped), gravity check "
+            "%.2f deg\n",
             name, v.vehicle.c_str(), v.angle_deg, angleDeg(truth, Eigen::Quaterniond::Identity()),
             err, ev.x(), ev.y(), ev.z(), z_err, v.confidence_deg, v.sigmaRoll_deg, v.sigmaPitch_deg,
             v.sigmaYaw_deg, v.crbSigma_deg, v.robustSigma_deg, err / v.confidence_deg,
-            v.residual_deg, v.lag_ms, v.lagSigma_ms, v.pairs, v.gravityDisagreement_deg);
+            v.residual_deg, v.lag_ms, v.lagSigma_ms, v.pairs, v.rejected,
+            v.gravityDisagreement_deg);
         EXPECT_TRUE(v.valid) << v.problem;
         EXPECT_LE(err, 0.1) << name << " " << v.vehicle;
         // Honest: the real error within 3σ, and σ itself small enough to mean something.
