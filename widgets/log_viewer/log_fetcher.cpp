@@ -91,9 +91,12 @@ FetchedTrace fetchTrace(const LogDataSource& source, int channel, const FetchReq
         t.points = std::move(s);
         return t;
     }
+    // Which answer (summaries, reduced or exact samples) is judged at exact_columns, so a moving
+    // view gets the same kind as the view at rest, only with fewer buckets.
+    const int exact_columns = std::max(columns, r.exact_columns);
     const LogEnvelope e = source.overview(channel, r.t0_s, r.t1_s, columns);
     t.samples = e.samples;
-    if (e.chunks >= columns) {
+    if (e.chunks >= exact_columns) {
         t.points = envelopePoints(e);
         return t;
     }
@@ -101,7 +104,7 @@ FetchedTrace fetchTrace(const LogDataSource& source, int channel, const FetchReq
     // (at most columns × 512 of them).
     QList<QPointF> s = source.samples(channel, r.t0_s, r.t1_s);
     t.samples = s.size();
-    if (s.size() > kExactPerColumn * columns) {
+    if (s.size() > kExactPerColumn * static_cast<qsizetype>(exact_columns)) {
         t.points = minMaxPerColumn(s, r.t0_s, r.t1_s, columns);
     } else {
         t.points = std::move(s);

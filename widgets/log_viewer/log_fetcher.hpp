@@ -21,7 +21,9 @@ namespace ns::widgets {
 struct FetchRequest {
     double t0_s = 0.0;
     double t1_s = 1.0;
-    int columns = 800;
+    int columns = 800;      // min/max buckets of an envelope
+    int exact_columns = 0;  // the width the kind of answer is judged at (0: columns): a moving
+                            // view asks for fewer buckets, never for fewer exact samples
     QList<int> channels;
     bool exact_only = false;  // x–y tracks need real samples: decoded, then thinned by stride
     int max_points = 6000;    // exact_only: at most this many points per channel

@@ -24,6 +24,7 @@ namespace {
 constexpr double kReadoutMaxAge_s = 5.0;
 constexpr double kFetchMargin = 0.02;  // of the span, each side: lines reach the plot edges
 constexpr int kMaxMarkers = 200;
+constexpr int kMovingBucket_px = 2;
 constexpr int kHoldPaint_ms = 30;   // longest wait for the detail before the moved axis is drawn
 constexpr double kKeepYFill = 0.7;  // while moving: the data fills at least this much of the axis
 constexpr int kXTicks = 8;          // nice_ticks targets: time labels are short, panels wide
@@ -308,7 +309,10 @@ void LogPlotPanel::refetch() {
     r.t0_s = time_->viewStart() - kFetchMargin * span;
     r.t1_s = time_->viewEnd() + kFetchMargin * span;
     fetched_columns_ = plotColumns();
-    r.columns = static_cast<int>(fetched_columns_ * (1.0 + 2 * kFetchMargin));
+    r.exact_columns = static_cast<int>(fetched_columns_ * (1.0 + 2 * kFetchMargin));
+    // While moving, an envelope bucket is two pixels wide: half the points for Qt Charts to
+    // lay out (it strokes every series' whole path at each change) and to draw.
+    r.columns = moving_ ? std::max(1, r.exact_columns / kMovingBucket_px) : r.exact_columns;
     for (const auto& s : series_) {
         r.channels.append(s->spec.channel);
     }
@@ -556,6 +560,7 @@ void LogPlotPanel::leaveMotion() {
     rescaleY();
     view_->setRenderHint(QPainter::Antialiasing, true);
     view_->viewport()->update();
+    scheduleFetch();  // the full detail
 }
 
 void LogPlotPanel::resizeEvent(QResizeEvent* e) {
