@@ -185,6 +185,8 @@ TEST(LogStatsLive, FollowAScaleEditAndTheChosenTraces) {
 
 TEST(LogStatsLive, ARestlessViewAsksOnceItRests) {
     Rig rig;
+    rig.viewer
+        ->hide();  // no painting between the steps: their spacing is the test's, not a paint's
     rig.viewer->timeModel()->setView(0.0, 60.0);
     ASSERT_TRUE(rig.settle());
     const uint64_t before = rig.viewer->statsWorker()->latest();
