@@ -10,6 +10,7 @@
 #include <QLineSeries>
 #include <QTableWidget>
 #include <QThread>
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -141,6 +142,54 @@ TEST(LogPlotMotion, EnvelopeKeepsEveryBucketsExtremesAndJoinsThemShorter) {
         EXPECT_LE(travel(pts), travel(fixed_order) + 1e-9);
         EXPECT_LT(travel(pts), 0.9 * travel(fixed_order));  // random data: clearly shorter
     }
+}
+
+TEST(LogPlotMotion, FewerBucketsWhileMovingButTheSameKindOfAnswer) {
+    testApp();
+    // 5 Hz in chunks of 2 samples: 300 s = 750 chunks, 1500 samples.
+    VectorSource slow(2);
+    slow.set(5, sineSamples(0.0, 300.0, 5.0, 0.05, 1.0));
+    FetchRequest moving;
+    moving.t0_s = 0.0;
+    moving.t1_s = 300.0;
+    moving.columns = 500;
+    moving.exact_columns = 1000;
+    // At rest (1000 columns) the window is shown exactly; judged at 500 buckets it would have
+    // been drawn from the chunk summaries.
+    const FetchedTrace t = fetchTrace(slow, 5, moving);
+    EXPECT_TRUE(t.exact);
+    EXPECT_EQ(t.points, slow.data(5));
+
+    // 100 Hz in chunks of 50: a 300 s window is 600 chunks, judged at 1000 columns too few
+    // for summaries, so the samples are reduced to min/max per (2 px) bucket: every point is a
+    // stored sample, at most two per bucket.
+    VectorSource fast(50);
+    fast.set(1, sineSamples(0.0, 600.0, 100.0, 0.05, 1.0));
+    moving.t0_s = 100.0;
+    moving.t1_s = 400.0;
+    const FetchedTrace r = fetchTrace(fast, 1, moving);
+    EXPECT_FALSE(r.exact);
+    EXPECT_LE(r.points.size(), 2 * moving.columns + 2);  // + a sample exactly at the end
+    EXPECT_GT(r.points.size(), moving.columns);
+    const auto& all = fast.data(1);
+    for (const auto& p : r.points) {
+        ASSERT_TRUE(
+            std::binary_search(all.begin(), all.end(), p,
+                               [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); }) &&
+            *std::lower_bound(all.begin(), all.end(), p,
+                              [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); }) ==
+                p)
+            << p.x();
+    }
+    // A whole hour of summaries: half the points of the view at rest.
+    moving.t0_s = 0.0;
+    moving.t1_s = 600.0;
+    FetchRequest rest = moving;
+    rest.columns = rest.exact_columns;
+    const auto wide_moving = fetchTrace(fast, 1, moving).points.size();
+    const auto wide_rest = fetchTrace(fast, 1, rest).points.size();
+    EXPECT_LE(wide_moving, 2 * moving.columns);
+    EXPECT_GT(wide_rest, 2 * moving.columns);
 }
 
 TEST(LogPlotMotion, MovingDrawsFastThenGivesTheFullQualityPensBack) {
