@@ -288,14 +288,16 @@ void CalibrationProcedure::setLambda(bool motion) {
     std::weak_ptr<int> alive = alive_;
     for (std::size_t k = 0; k < tracks_.size(); ++k) {
         Track& t = tracks_[k];
-        if (!t.lambda0 || (!motion && !t.lambdaSet)) {
+        // Restored once asked for, confirmed or not: the write may have landed unconfirmed.
+        if (!t.lambda0 || (!motion && !t.lambdaAsked)) {
             continue;
         }
         if (!motion) {
-            t.lambdaSet = false;
+            t.lambdaAsked = t.lambdaSet = false;
             restoreParam(engine_, t.name, "posFilt.lamSp", *t.lambda0, 3);
             continue;
         }
+        t.lambdaAsked = true;
         engine_.setParam(t.name, "posFilt.lamSp", options_.setpointLambda_rad_s,
                          [this, alive, k](const radio::ParamResult& r) {
                              if (alive.lock() && r.ok() && k < tracks_.size()) {

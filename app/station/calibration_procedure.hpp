@@ -187,7 +187,8 @@ private:
         float yaw0_rad = 0.0f;
         bool telemetryStarted = false;
         std::optional<double> lambda0;  // posFilt.lamSp before the motion (once read)
-        bool lambdaSet = false;         // the motion's value confirmed
+        bool lambdaAsked = false;       // the motion's value sent
+        bool lambdaSet = false;         // and confirmed
     };
     struct Interval {
         double begin_s = 0.0, end_s = -1.0;
