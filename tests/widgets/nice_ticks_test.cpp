@@ -98,9 +98,13 @@ TEST(NiceTicks, AxisGetsDynamicTicksOnTheRange) {
     EXPECT_DOUBLE_EQ(axis.max(), 56.78);
     EXPECT_EQ(axis.tickType(), QValueAxis::TicksDynamic);
     EXPECT_DOUBLE_EQ(axis.tickInterval(), 5.0);
-    EXPECT_NEAR(axis.tickAnchor(), 15.0, 1e-6);
+    // Anchored on a multiple of the step that stays put while the view pans.
+    const double anchor = axis.tickAnchor();
+    EXPECT_NEAR(anchor / 5.0, std::round(anchor / 5.0), 1e-6);
     EXPECT_EQ(axis.labelFormat(), QStringLiteral("%.0f"));
     // Zoomed in a thousandfold and out again: the step follows both ways.
+    setNiceRange(&axis, 17.34, 61.78, 8);
+    EXPECT_EQ(axis.tickAnchor(), anchor);
     setNiceRange(&axis, 20.0021, 20.0463, 8);
     EXPECT_DOUBLE_EQ(axis.tickInterval(), 0.005);
     EXPECT_EQ(axis.labelFormat(), QStringLiteral("%.3f"));
@@ -167,7 +171,6 @@ TEST(NiceTicks, TrackPanelAxesUseThemToo) {
         EXPECT_TRUE(isOneTwoFive(axis->tickInterval())) << axis->tickInterval();
         const double k = axis->tickAnchor() / axis->tickInterval();
         EXPECT_NEAR(k, std::round(k), 1e-6);
-        EXPECT_GE(axis->tickAnchor(), axis->min());
     }
 }
 

@@ -78,11 +78,13 @@ QStringList niceTickLabels(const NiceTicks& ticks) {
 
 namespace {
 void setTicks(QValueAxis* axis, const NiceTicks& t) {
-    // Each setter relayouts the labels, so only what changed is set (this runs on every pan).
-    // Qt draws anchor, anchor + step, … by repeated addition; a zero reached from below would
-    // land at −1e-17 and print "-0.0". A nudge of 1e-9 of a step upwards keeps it positive and
-    // changes no label (they round to 10^−decimals ≥ step/10).
-    const double anchor = t.anchor + 1e-9 * t.step;
+    // Each of these setters makes Qt lay the whole chart out again, while a new range alone
+    // only moves the ticks: so only what changed is set, and the anchor is zero (a multiple of
+    // every step) rather than the first tick, which would change at nearly every pan step.
+    // Qt finds the first tick from the anchor and adds the step from there; a zero reached from
+    // below would land at −1e-17 and print "-0.0". A nudge of 1e-9 of a step upwards keeps it
+    // positive and changes no label (they round to 10^−decimals ≥ step/10).
+    const double anchor = 1e-9 * t.step;
     if (axis->tickAnchor() != anchor) {
         axis->setTickAnchor(anchor);
     }
@@ -102,7 +104,9 @@ void setTicks(QValueAxis* axis, const NiceTicks& t) {
 void setNiceRange(QValueAxis* axis, double lo, double hi, int target_ticks) {
     const auto t = niceTicks(lo, hi, target_ticks);
     if (!t) {
-        axis->setTickType(QValueAxis::TicksFixed);
+        if (axis->tickType() != QValueAxis::TicksFixed) {
+            axis->setTickType(QValueAxis::TicksFixed);
+        }
         axis->setRange(lo, hi);
         return;
     }

@@ -27,7 +27,8 @@ std::optional<NiceTicks> niceTicks(double lo, double hi, int target_ticks = 6);
 QString niceTickFormat(const NiceTicks& ticks);
 QStringList niceTickLabels(const NiceTicks& ticks);
 
-// Sets the axis range with nice dynamic ticks (a degenerate range gets Qt's fixed ticks).
+// Sets the axis range with nice dynamic ticks (a degenerate range gets Qt's fixed ticks). A
+// pan at the same zoom changes only the range, which Qt handles without a full chart layout.
 void setNiceRange(QValueAxis* axis, double lo, double hi, int target_ticks = 6);
 
 }  // namespace ns::widgets
