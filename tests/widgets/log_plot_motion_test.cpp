@@ -1,8 +1,8 @@
 // What makes a log panel pan fluidly, checked for what it must not break: the envelope keeps
 // every bucket's extremes whatever order joins them; the fast style while moving gives the
 // full-quality pens back; a held paint is released even when the detail is late; the y range
-// kept while moving still holds the data, and a settled panel equals a freshly made one; the
-// cursor readout is not read again on every pan.
+// kept while moving still holds the data, and a settled panel shows a fresh fetch of its window
+// with the y range fitted to it; the cursor readout is not read again on every pan.
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -239,7 +239,7 @@ TEST(LogPlotMotion, AHeldPaintIsReleasedWhenTheDetailIsLate) {
     EXPECT_TRUE(vp->updatesEnabled());
 }
 
-TEST(LogPlotMotion, PanningKeepsTheDataInRangeAndSettlesLikeAFreshPanel) {
+TEST(LogPlotMotion, PanningKeepsTheDataInRangeAndSettlesToAFreshFetch) {
     Rig rig;
     LogPlotPanel* p = rig.panel();
     rig.time.setView(100.0, 400.0);
@@ -258,16 +258,28 @@ TEST(LogPlotMotion, PanningKeepsTheDataInRangeAndSettlesLikeAFreshPanel) {
         }
     }
     ASSERT_TRUE(rig.settled(p));
-    LogPlotPanel* fresh = rig.panel();
-    ASSERT_TRUE(rig.settled(fresh));
-    // Its first fetch went out before its layout was done: ask again at its real width.
-    fresh->refetch();
-    ASSERT_TRUE(rig.settled(fresh));
-    ASSERT_EQ(fresh->chart()->plotArea().width(), p->chart()->plotArea().width());
-    EXPECT_EQ(fresh->yRange(), p->yRange());
+    // At rest: the full detail, equal to a fresh fetch of the same window and width…
+    const FetchRequest& last = p->lastRequest();
+    EXPECT_EQ(last.columns, last.exact_columns);
+    EXPECT_NEAR(last.t0_s, rig.time.viewStart() - 0.02 * rig.time.viewSpan(), 1e-9);
+    EXPECT_NEAR(last.t1_s, rig.time.viewEnd() + 0.02 * rig.time.viewSpan(), 1e-9);
     for (int ch : {1, 2}) {
-        EXPECT_EQ(fresh->series(ch)->points(), p->series(ch)->points()) << ch;
+        EXPECT_EQ(p->series(ch)->points(), fetchTrace(*rig.source, ch, last).points) << ch;
     }
+    // …and the y range fitted to it again (5 % padding), not the one kept while moving.
+    double lo = 1e300;
+    double hi = -1e300;
+    for (int ch : {1, 2}) {
+        for (const auto& pt : p->series(ch)->points()) {
+            if (pt.x() >= rig.time.viewStart() && pt.x() <= rig.time.viewEnd()) {
+                lo = std::min(lo, pt.y());
+                hi = std::max(hi, pt.y());
+            }
+        }
+    }
+    const auto [ylo, yhi] = p->yRange();
+    EXPECT_NEAR(ylo, lo - 0.05 * (hi - lo), 1e-9);
+    EXPECT_NEAR(yhi, hi + 0.05 * (hi - lo), 1e-9);
 }
 
 TEST(LogPlotMotion, TheReadoutIsNotReadAgainOnPans) {

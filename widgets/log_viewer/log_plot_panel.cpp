@@ -126,8 +126,11 @@ LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* par
     connect(chart_, &QChart::plotAreaChanged, this, [this] {
         updateCursor();
         updateMarkers();
-        if (plotColumns() != fetched_columns_) {
-            scheduleFetch();  // e.g. the value labels got wider: detail for the new width
+        // The value labels of the first data usually shift the plot by a few pixels: not worth
+        // a second fetch and paint. A real change of width is.
+        const int columns = plotColumns();
+        if (std::abs(columns - fetched_columns_) > std::max(3, columns / 100)) {
+            scheduleFetch();
         }
     });
     connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
@@ -321,6 +324,7 @@ void LogPlotPanel::refetch() {
         releasePaint();
         return;
     }
+    last_request_ = r;
     const uint64_t g = fetcher_->request(this, r, [this](const FetchResult& res) { apply(res); });
     requested_generation_ = g;
 }

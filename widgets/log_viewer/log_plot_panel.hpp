@@ -80,6 +80,7 @@ public:
         return !fetch_pending_ && shown_generation_ == requested_generation_;
     }
     double lastFetch_s() const { return last_fetch_s_; }
+    const FetchRequest& lastRequest() const { return last_request_; }
     // The view moved less than kSettle_ms ago: lines are drawn in the fast style.
     bool moving() const { return moving_; }
     static constexpr int kSettle_ms = 250;
@@ -157,6 +158,7 @@ private:
     bool moving_ = false;
     bool paint_held_ = false;
     int fetched_columns_ = 0;  // plotColumns() of the last request
+    FetchRequest last_request_;
 };
 
 }  // namespace ns::widgets
