@@ -296,10 +296,11 @@ const LogReader::ChunkIndex& LogReader::chunkIndex(int channel_id) const {
                 continue;  // already held
             }
             r.t1_s = sqlite3_column_double(s.s, 2);
-            r.n = sqlite3_column_int64(s.s, 3);
+            const int64_t n = sqlite3_column_int64(s.s, 3);
+            r.n = static_cast<int32_t>(std::clamp<int64_t>(n, 0, INT32_MAX));
             r.vmin = sqlite3_column_double(s.s, 4);
             r.vmax = sqlite3_column_double(s.s, 5);
-            r.intact = r.n > 0 && sqlite3_column_int64(s.s, 6) == 8 * r.n;
+            r.intact = n > 0 && n <= INT32_MAX && sqlite3_column_int64(s.s, 6) == 8 * n;
             if (ix.rows.empty() || r.t0_s != ix.rows.back().t0_s) {
                 ix.ids_at_last_t0.clear();
             }

@@ -143,9 +143,9 @@ private:
         int64_t id = 0;
         double t0_s = 0.0;
         double t1_s = 0.0;
-        int64_t n = 0;
         double vmin = 0.0;
         double vmax = 0.0;
+        int32_t n = 0;        // ≤ 512 by the format; a larger one is damaged (intact = false)
         bool intact = false;  // n > 0 and the blob holds 8·n bytes
     };
     struct ChunkIndex {
