@@ -6,7 +6,7 @@
 //                       three zoom levels.
 // The file is freshly written, so it is in the OS page cache (a warm open).
 //   bench_log_viewer [--minutes 60] [--vehicles 10] [--channels 24] [--rate 100]
-//                    [--mocap-rate 100] [--file PATH] [--keep] [--reuse]
+//                    [--mocap-rate 100] [--file PATH] [--keep] [--reuse] [--plot-vehicles 1]
 // Last line: JSON {"open_first_plot_s": X, "record_rate_samples_per_s": Y, ...}.
 #include <QApplication>
 #include <QChartView>
@@ -40,7 +40,8 @@ struct Options {
     double mocap_rate_hz = 100.0;
     std::string file;
     bool keep = false;
-    bool reuse = false;  // --reuse: measure an existing --file again without recording
+    bool reuse = false;     // --reuse: measure an existing --file again without recording
+    int plot_vehicles = 1;  // vehicles in the panned Position panel (6 traces each)
 };
 
 // Firmware log names first, so the viewer's presets find their traces.
@@ -197,10 +198,13 @@ int main(int argc, char** argv) {
             o.keep = true;
         } else if (a == "--reuse") {
             o.reuse = o.keep = true;
+        } else if (a == "--plot-vehicles") {
+            o.plot_vehicles = std::max(1, std::stoi(next()));
         } else {
             std::fprintf(stderr,
                          "usage: bench_log_viewer [--minutes M] [--vehicles N] [--channels C] "
-                         "[--rate HZ] [--mocap-rate HZ] [--file PATH] [--keep] [--reuse]\n");
+                         "[--rate HZ] [--mocap-rate HZ] [--file PATH] [--keep] [--reuse] "
+                         "[--plot-vehicles N]\n");
             return 2;
         }
     }
@@ -249,6 +253,21 @@ int main(int argc, char** argv) {
                  "bench_log_viewer: reader open + listings %.3f s, first plot %.3f s "
                  "(%d points in the first trace)\n",
                  open_s, first_plot_s, points);
+    if (o.plot_vehicles > 1) {
+        // A busier panel for the pans: the Position preset of several vehicles.
+        QList<int> ids;
+        for (const auto& v : window.viewer()->vehicles()) {
+            if (ids.size() < o.plot_vehicles) {
+                ids.append(v.id);
+            }
+        }
+        window.viewer()->applyPreset(ns::widgets::PlotPreset::Position, ids);
+        waitCurrent(window, 60.0);
+        panel = window.viewer()->panels().front();
+        std::fprintf(stderr, "bench_log_viewer: panning %lld traces of %lld vehicles\n",
+                     static_cast<long long>(panel->seriesSpecs().size()),
+                     static_cast<long long>(ids.size()));
+    }
 
     // Panning: 2 % of the window per frame (a brisk drag), 60 frames at each zoom level. Each
     // frame is split into the pan step itself (axis moved, GUI side), the wait for its detail
