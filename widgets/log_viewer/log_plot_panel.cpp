@@ -16,6 +16,7 @@
 #include <set>
 
 #include "widgets/log_viewer/log_chart_view.hpp"
+#include "widgets/log_viewer/log_trace_item.hpp"
 #include "widgets/log_viewer/nice_ticks.hpp"
 
 namespace ns::widgets {
@@ -82,6 +83,11 @@ LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* par
 
     view_ = new LogChartView(chart_, time_, this);
     view_->setRenderHint(QPainter::Antialiasing, true);
+    traces_ = new LogTraceItem(chart_, x_axis_);
+    traces_->setZValue(5);  // over the grid, under the markers and the cursor
+    for (QValueAxis* a : {x_axis_, left_axis_, right_axis_}) {
+        connect(a, &QValueAxis::rangeChanged, this, [this] { traces_->changed(); });
+    }
     cursor_line_ = new QGraphicsLineItem(chart_);
     cursor_line_->setPen(QPen(QColor(60, 60, 60), 1.0, Qt::DashLine));
     cursor_line_->setZValue(20);
@@ -124,6 +130,7 @@ LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* par
         updateReadout();
     });
     connect(chart_, &QChart::plotAreaChanged, this, [this] {
+        traces_->changed();
         updateCursor();
         updateMarkers();
         // The value labels of the first data usually shift the plot by a few pixels: not worth
@@ -191,7 +198,7 @@ bool LogPlotPanel::hasSeries(int channel) const {
 
 QLineSeries* LogPlotPanel::series(int channel) const {
     const Series* s = find(channel);
-    return s ? s->line : nullptr;
+    return s ? s->data : nullptr;
 }
 
 void LogPlotPanel::addSeries(const LogSeriesSpec& spec) {
@@ -205,6 +212,8 @@ void LogPlotPanel::addSeries(const LogSeriesSpec& spec) {
     }
     s->line = new QLineSeries(chart_);
     s->line->setName(spec.label);
+    s->data = new QLineSeries(this);
+    s->data->setName(spec.label);
     s->pen = QPen(s->spec.color);
     s->pen.setWidthF(1.5);
     QPen shown = s->pen;
@@ -212,6 +221,7 @@ void LogPlotPanel::addSeries(const LogSeriesSpec& spec) {
         shown.setWidthF(1.0);
     }
     s->line->setPen(shown);
+    s->data->setPen(shown);
     chart_->addSeries(s->line);
     s->line->attachAxis(x_axis_);
     s->line->attachAxis(spec.right_axis ? right_axis_ : left_axis_);
@@ -231,7 +241,9 @@ void LogPlotPanel::removeSeries(int channel) {
     }
     chart_->removeSeries((*it)->line);
     delete (*it)->line;
+    delete (*it)->data;
     series_.erase(it);
+    syncTraces();
     right_axis_->setVisible(usesRightAxis());
     rebuildTable();
     rescaleY();
@@ -350,15 +362,16 @@ void LogPlotPanel::apply(const FetchResult& r) {
 void LogPlotPanel::applyPoints(Series& s) {
     const SeriesTransform& t = s.spec.transform;
     if (t.scale == 1.0 && t.offset == 0.0) {
-        s.line->replace(s.raw);
-        return;
+        s.shown = s.raw;
+    } else {
+        s.shown.clear();
+        s.shown.reserve(s.raw.size());
+        for (const auto& p : s.raw) {
+            s.shown.append(QPointF(p.x(), t.apply(p.y())));
+        }
     }
-    QList<QPointF> pts;
-    pts.reserve(s.raw.size());
-    for (const auto& p : s.raw) {
-        pts.append(QPointF(p.x(), t.apply(p.y())));
-    }
-    s.line->replace(pts);
+    s.data->replace(s.shown);  // not in the chart: the points for the API, nothing laid out
+    syncTraces();
 }
 
 void LogPlotPanel::rescaleY() {
@@ -375,7 +388,7 @@ void LogPlotPanel::rescaleY(bool keep_if_fits) {
             if (s->spec.right_axis != (axis == 1)) {
                 continue;
             }
-            for (const auto& p : s->line->points()) {
+            for (const auto& p : s->shown) {
                 if (p.x() >= t0 && p.x() <= t1 && std::isfinite(p.y())) {
                     lo = std::min(lo, p.y());
                     hi = std::max(hi, p.y());
@@ -396,6 +409,15 @@ void LogPlotPanel::rescaleY(bool keep_if_fits) {
         const double pad = hi > lo ? 0.05 * (hi - lo) : std::max(1e-3, 0.1 * std::abs(hi));
         setNiceRange(a, lo - pad, hi + pad, kYTicks);
     }
+}
+
+void LogPlotPanel::syncTraces() {
+    std::vector<LogTraceItem::Trace> t;
+    t.reserve(series_.size());
+    for (const auto& s : series_) {
+        t.push_back({s->shown, s->data->pen(), s->spec.right_axis ? right_axis_ : left_axis_});
+    }
+    traces_->setTraces(std::move(t));
 }
 
 QPair<double, double> LogPlotPanel::yRange(bool right) const {
@@ -545,11 +567,13 @@ void LogPlotPanel::enterMotion() {
     moving_ = true;
     view_->setRenderHint(QPainter::Antialiasing, false);
     for (auto& s : series_) {
-        s->pen = s->line->pen();  // as set now (a figure style may have changed it)
+        s->pen = s->data->pen();  // as set now (a figure style may have changed it)
         QPen fast = s->pen;
         fast.setWidthF(std::min(1.0, fast.widthF()));
         s->line->setPen(fast);
+        s->data->setPen(fast);
     }
+    syncTraces();
 }
 
 void LogPlotPanel::leaveMotion() {
@@ -560,7 +584,9 @@ void LogPlotPanel::leaveMotion() {
     moving_ = false;
     for (auto& s : series_) {
         s->line->setPen(s->pen);
+        s->data->setPen(s->pen);
     }
+    syncTraces();
     rescaleY();
     view_->setRenderHint(QPainter::Antialiasing, true);
     view_->viewport()->update();

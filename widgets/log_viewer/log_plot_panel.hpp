@@ -6,7 +6,8 @@
 // lists each series with its value at the cursor and its scale and offset (editable).
 // While the view moves (drag, wheel, keys) the lines are drawn 1 px wide without antialiasing —
 // the raster engine's fast path, several times cheaper than a 1.5 px antialiased stroke — and
-// redrawn in full quality once the view has rested for kSettle_ms.
+// redrawn in full quality once the view has rested for kSettle_ms. The traces are drawn by one
+// item of our own (log_trace_item.hpp), not by Qt Charts' series.
 #include <QColor>
 #include <QList>
 #include <QPen>
@@ -35,6 +36,7 @@ QT_END_NAMESPACE
 namespace ns::widgets {
 
 class LogChartView;
+class LogTraceItem;
 
 struct LogSeriesSpec {
     int channel = 0;
@@ -73,6 +75,8 @@ public:
 
     QChart* chart() const { return chart_; }
     QChartView* chartView() const;
+    // The shown points (transform applied) and pen of a series; the chart's legend entry is a
+    // separate, empty series — the traces are drawn by one LogTraceItem.
     QLineSeries* series(int channel) const;
     QTableWidget* readoutTable() const { return table_; }
     QPair<double, double> yRange(bool right = false) const;
@@ -102,8 +106,10 @@ protected:
 private:
     struct Series {
         LogSeriesSpec spec;
-        QLineSeries* line = nullptr;
-        QList<QPointF> raw;  // as fetched, untransformed
+        QLineSeries* line = nullptr;  // in the chart, for the legend; holds no points
+        QLineSeries* data = nullptr;  // not in the chart: the shown points and pen (series())
+        QList<QPointF> raw;           // as fetched, untransformed
+        QList<QPointF> shown;         // transform applied, as drawn
         bool exact = false;
         std::optional<double> at_cursor;  // stored value at the cursor (the readout), untransformed
         QPen pen;                         // the full-quality pen, kept while moving
@@ -120,7 +126,8 @@ private:
     void applyPoints(Series& s);
     void rescaleY();
     void rescaleY(bool keep_if_fits);
-    void holdPaint();  // until the detail of a new view is in, at most kHoldPaint_ms
+    void syncTraces();  // the trace item draws what the series hold
+    void holdPaint();   // until the detail of a new view is in, at most kHoldPaint_ms
     void releasePaint();
     void updateCursor();
     void updateMarkers();
@@ -143,6 +150,7 @@ private:
     QTimer* fetch_timer_ = nullptr;
     QTimer* settle_timer_ = nullptr;
     QTimer* hold_timer_ = nullptr;
+    LogTraceItem* traces_ = nullptr;
     QGraphicsLineItem* cursor_line_ = nullptr;
     std::vector<std::unique_ptr<Series>> series_;
     QList<LogEventMark> events_;

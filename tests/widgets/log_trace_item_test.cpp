@@ -1,0 +1,116 @@
+// The panel's own trace item draws a series where the axes say, clipped to the plot area, and
+// follows a pan: a constant trace is found on the pixel row its value maps to, never left or
+// right of the plot, and at the same row after the view moved.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QChart>
+#include <QChartView>
+#include <QImage>
+#include <QThread>
+#include <chrono>
+#include <functional>
+#include <memory>
+
+#include "tests/widgets/log_viewer_source_fixture.hpp"
+#include "tests/widgets/qt_test_app.hpp"
+#include "widgets/log_viewer/log_fetcher.hpp"
+#include "widgets/log_viewer/log_plot_panel.hpp"
+#include "widgets/log_viewer/log_time_model.hpp"
+
+namespace {
+
+using namespace ns::widgets;
+using ns::widgets::test::sineSamples;
+using ns::widgets::test::testApp;
+using ns::widgets::test::VectorSource;
+
+bool waitFor(const std::function<bool()>& done, int timeout_ms = 5000) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    while (std::chrono::steady_clock::now() < end) {
+        QCoreApplication::processEvents();
+        if (done()) {
+            return true;
+        }
+        QThread::msleep(2);
+    }
+    return done();
+}
+
+bool reddish(QRgb c) {
+    return qRed(c) > 150 && qGreen(c) < 110 && qBlue(c) < 110;
+}
+
+// Rows of column x (viewport pixels) where the red trace is.
+std::vector<int> redRows(const QImage& img, int x) {
+    std::vector<int> rows;
+    for (int y = 0; y < img.height(); ++y) {
+        if (reddish(img.pixel(x, y))) {
+            rows.push_back(y);
+        }
+    }
+    return rows;
+}
+
+TEST(LogTraceItem, DrawsWhereTheAxesSayClippedToThePlot) {
+    testApp();
+    auto source = std::make_shared<VectorSource>(50);
+    source->set(1, sineSamples(0.0, 100.0, 50.0, 0.1, 1.0));  // sets the y range, about ±1.1
+    QList<QPointF> level;
+    for (int i = 0; i <= 1000; ++i) {
+        level.append(QPointF(i * 0.1, 0.5));
+    }
+    source->set(2, level);
+    LogTimeModel time;
+    time.setFullRange(0.0, 100.0);
+    LogFetcher fetcher(source);
+    LogPlotPanel panel(&time, &fetcher);
+    panel.setReadoutVisible(false);
+    panel.resize(900, 500);
+    panel.show();
+    LogSeriesSpec wave;
+    wave.channel = 1;
+    wave.color = QColor(20, 20, 200);
+    panel.addSeries(wave);
+    LogSeriesSpec red;
+    red.channel = 2;
+    red.color = QColor(255, 0, 0);
+    panel.addSeries(red);
+    time.setView(40.0, 60.0);
+    const auto settled = [&] {
+        return waitFor([&] { return panel.dataCurrent() && fetcher.idle() && !panel.moving(); });
+    };
+    ASSERT_TRUE(settled());
+
+    const auto check = [&](const char* when) {
+        QCoreApplication::processEvents();
+        const QImage img = panel.chartView()->viewport()->grab().toImage();
+        const QRectF area = panel.chart()->plotArea();
+        const QPointF top_left = panel.chartView()->mapFromScene(area.topLeft());
+        const QPointF bottom_right = panel.chartView()->mapFromScene(area.bottomRight());
+        const auto [y0, y1] = panel.yRange();
+        const double want = bottom_right.y() - (0.5 - y0) / (y1 - y0) * area.height();
+        for (double f : {0.1, 0.5, 0.9}) {
+            const int x = static_cast<int>(top_left.x() + f * area.width());
+            const auto rows = redRows(img, x);
+            ASSERT_FALSE(rows.empty()) << when << " x " << x;
+            for (int r : rows) {
+                EXPECT_NEAR(r, want, 2.0) << when << " x " << x;
+            }
+        }
+        // The trace runs from t = 0 to 100, far beyond the window: nothing outside the plot.
+        for (int x : {static_cast<int>(top_left.x()) - 4, static_cast<int>(bottom_right.x()) + 4}) {
+            if (x >= 0 && x < img.width()) {
+                EXPECT_TRUE(redRows(img, x).empty()) << when << " x " << x;
+            }
+        }
+    };
+    check("at rest");
+    time.pan(0.25);
+    ASSERT_TRUE(waitFor([&] { return panel.dataCurrent() && fetcher.idle(); }));
+    check("after a pan");  // usually still in the fast style
+    ASSERT_TRUE(settled());
+    check("settled again");
+}
+
+}  // namespace

@@ -1,0 +1,99 @@
+#include "widgets/log_viewer/log_trace_item.hpp"
+
+#include <QChart>
+#include <QPainter>
+#include <QPolygonF>
+#include <QValueAxis>
+#include <algorithm>
+
+namespace ns::widgets {
+namespace {
+
+// Far outside the plot a coordinate is clamped: the clip hides it, the rasterizer stays exact.
+constexpr double kMaxOffset_px = 1e6;
+constexpr qsizetype kRun = 8;  // points per drawn polyline
+
+}  // namespace
+
+LogTraceItem::LogTraceItem(QChart* chart, const QValueAxis* x_axis)
+    : QGraphicsItem(chart), chart_(chart), x_axis_(x_axis) {
+    setFlag(QGraphicsItem::ItemClipsToShape, false);
+    setAcceptedMouseButtons(Qt::NoButton);
+}
+
+void LogTraceItem::setTraces(std::vector<Trace> traces) {
+    traces_ = std::move(traces);
+    changed();
+}
+
+void LogTraceItem::changed() {
+    const QRectF a = chart_->plotArea();
+    if (a != area_) {
+        prepareGeometryChange();
+        area_ = a;
+    }
+    update();
+}
+
+QRectF LogTraceItem::boundingRect() const {
+    return area_;
+}
+
+void LogTraceItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
+    const QRectF area = chart_->plotArea();
+    const double x0 = x_axis_->min();
+    const double x1 = x_axis_->max();
+    if (area.isEmpty() || !(x1 > x0)) {
+        return;
+    }
+    painter->save();
+    painter->setClipRect(area);
+    painter->setBrush(Qt::NoBrush);
+    const double sx = area.width() / (x1 - x0);
+    const auto by_x = [](const QPointF& p, double x) { return p.x() < x; };
+    const auto x_below = [](double x, const QPointF& p) { return x < p.x(); };
+    QPolygonF poly;
+    for (const auto& t : traces_) {
+        if (t.points.isEmpty() || t.y_axis == nullptr) {
+            continue;
+        }
+        const double y0 = t.y_axis->min();
+        const double y1 = t.y_axis->max();
+        if (!(y1 > y0)) {
+            continue;
+        }
+        const double sy = area.height() / (y1 - y0);
+        // The points in view and one on each side, so the line runs to the plot's edges.
+        auto first = std::lower_bound(t.points.begin(), t.points.end(), x0, by_x);
+        if (first != t.points.begin()) {
+            --first;
+        }
+        auto last = std::upper_bound(first, t.points.end(), x1, x_below);
+        if (last != t.points.end()) {
+            ++last;
+        }
+        poly.clear();
+        poly.reserve(last - first);
+        for (auto it = first; it != last; ++it) {
+            const double x = std::clamp(area.left() + (it->x() - x0) * sx,
+                                        area.left() - kMaxOffset_px, area.right() + kMaxOffset_px);
+            const double y = std::clamp(area.bottom() - (it->y() - y0) * sy,
+                                        area.top() - kMaxOffset_px, area.bottom() + kMaxOffset_px);
+            poly.append(QPointF(x, y));
+        }
+        painter->setPen(t.pen);
+        if (poly.size() == 1) {
+            painter->drawPoint(poly.front());
+            continue;
+        }
+        // In short runs: a wide antialiased pen strokes a polyline into one outline, and the
+        // outline of a long zigzag (an envelope) takes the rasterizer seconds to fill.
+        for (qsizetype i = 0; i + 1 < poly.size(); i += kRun - 1) {
+            const qsizetype n = std::min<qsizetype>(kRun, poly.size() - i);
+            painter->drawPolyline(poly.constData() + i, static_cast<int>(n));
+        }
+    }
+    painter->restore();
+}
+
+}  // namespace ns::widgets
