@@ -210,31 +210,15 @@ CommandResult StationEngine::flyCalibrationMotion(const std::vector<PlannedPath>
         }
         if (auto it = plans.find(v.get()); it != plans.end()) {
             all.push_back({v->spec.name, it->second});
-        } else if (flying(v->mode) && !v->plan.empty()) {
-            all.push_back({v->spec.name, v->plan});
-        } else if (flying(v->mode) || v->mode == PilotMode::TakingOff ||
-                   v->mode == PilotMode::Touchdown) {
-            Trajectory hold(t);
-            hold.append(Segment::hold(
-                v->mode == PilotMode::TakingOff ? v->takeoffGoal : v->lastSetpoint.p, 0.0f));
-            all.push_back({v->spec.name, hold});
-        } else if (const auto p = mocapPosition(*v)) {
-            Trajectory hold(t);
-            hold.append(Segment::hold(*p, 0.0f));
-            all.push_back({v->spec.name, hold});
+        } else if (auto o = obstaclePath(*v, t)) {
+            all.push_back({v->spec.name, std::move(*o)});
         }
     }
     if (const auto c = checkSeparation(all, config_.minSeparation_m)) {
         return CommandResult::fail("calibration motion refused: " + c->message());
     }
     for (auto& [v, tr] : plans) {
-        v->plan = tr;
-        v->mode = PilotMode::Moving;
-        v->modeSince_s = t;
-        if (manualVehicle_ == v) {
-            manualVehicle_ = nullptr;
-            pilot_.disengage();
-        }
+        startPlan(*v, tr, t);
     }
     return {};
 }

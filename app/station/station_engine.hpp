@@ -336,6 +336,11 @@ private:
     void handOverLanding(Vehicle& v);
     TrajectoryPoint currentSetpoint(const Vehicle& v, double t) const;
     std::optional<ns::Vec3> mocapPosition(const Vehicle& v) const;
+    // Where a vehicle that is not being replanned is or goes, for the separation check of
+    // someone else's new path; nullopt if it is nowhere known (grounded without a pose).
+    std::optional<Trajectory> obstaclePath(const Vehicle& v, double t) const;
+    // `v` flies `plan` from now on (mode Moving); the manual pilot lets go of it.
+    void startPlan(Vehicle& v, const Trajectory& plan, double t);
     void publishStatus();
     double seconds() const;
     MocapFrame calibrateFrame(const MocapFrame& raw);  // station_calibration.cpp

@@ -186,19 +186,8 @@ CommandResult StationEngine::goTo(const std::vector<GoToTarget>& targets,
             continue;
         }
         // Everybody else is an obstacle where it is or goes.
-        if (flying(v->mode) && !v->plan.empty()) {
-            paths.push_back({v->spec.name, v->plan});
-        } else if (flying(v->mode) || v->mode == PilotMode::TakingOff ||
-                   v->mode == PilotMode::Touchdown) {
-            const ns::Vec3 at =
-                v->mode == PilotMode::TakingOff ? v->takeoffGoal : v->lastSetpoint.p;
-            Trajectory hold(t);
-            hold.append(Segment::hold(at, 0.0f));
-            paths.push_back({v->spec.name, hold});
-        } else if (const auto p = mocapPosition(*v)) {
-            Trajectory hold(t);
-            hold.append(Segment::hold(*p, 0.0f));
-            paths.push_back({v->spec.name, hold});
+        if (auto o = obstaclePath(*v, t)) {
+            paths.push_back({v->spec.name, std::move(*o)});
         }
     }
     if (const auto c = checkSeparation(paths, config_.minSeparation_m)) {
@@ -207,13 +196,7 @@ CommandResult StationEngine::goTo(const std::vector<GoToTarget>& targets,
         return CommandResult::fail("go-to refused: " + c->message() + buf);
     }
     for (auto& [v, tr] : plans) {
-        v->plan = tr;
-        v->mode = PilotMode::Moving;
-        v->modeSince_s = t;
-        if (manualVehicle_ == v) {
-            manualVehicle_ = nullptr;
-            pilot_.disengage();
-        }
+        startPlan(*v, tr, t);
     }
     char buf[64];
     std::snprintf(buf, sizeof buf, "go-to: %zu vehicle(s), %.1f s", plans.size(), T);
@@ -245,6 +228,34 @@ CommandResult StationEngine::formation(const std::vector<std::string>& names,
                            std::to_string(sel.size()));
     }
     return r;
+}
+
+std::optional<Trajectory> StationEngine::obstaclePath(const Vehicle& v, double t) const {
+    if (flying(v.mode) && !v.plan.empty()) {
+        return v.plan;
+    }
+    std::optional<ns::Vec3> at;
+    if (flying(v.mode) || v.mode == PilotMode::TakingOff || v.mode == PilotMode::Touchdown) {
+        at = v.mode == PilotMode::TakingOff ? v.takeoffGoal : v.lastSetpoint.p;
+    } else {
+        at = mocapPosition(v);
+    }
+    if (!at) {
+        return std::nullopt;
+    }
+    Trajectory hold(t);
+    hold.append(Segment::hold(*at, 0.0f));
+    return hold;
+}
+
+void StationEngine::startPlan(Vehicle& v, const Trajectory& plan, double t) {
+    v.plan = plan;
+    v.mode = PilotMode::Moving;
+    v.modeSince_s = t;
+    if (manualVehicle_ == &v) {
+        manualVehicle_ = nullptr;
+        pilot_.disengage();
+    }
 }
 
 CommandResult StationEngine::hover(const std::vector<std::string>& names) {

@@ -79,18 +79,8 @@ CommandResult StationEngine::stepTest(const StepTestRequest& request, StepTestDo
         if (o.get() == v || !o->spec.enabled) {
             continue;
         }
-        if (flying(o->mode) && !o->plan.empty()) {
-            paths.push_back({o->spec.name, o->plan});
-        } else if (flying(o->mode) || o->mode == PilotMode::TakingOff ||
-                   o->mode == PilotMode::Touchdown) {
-            Trajectory h(t);
-            h.append(Segment::hold(
-                o->mode == PilotMode::TakingOff ? o->takeoffGoal : o->lastSetpoint.p, 0.0f));
-            paths.push_back({o->spec.name, h});
-        } else if (const auto p = mocapPosition(*o)) {
-            Trajectory h(t);
-            h.append(Segment::hold(*p, 0.0f));
-            paths.push_back({o->spec.name, h});
+        if (auto path = obstaclePath(*o, t)) {
+            paths.push_back({o->spec.name, std::move(*path)});
         }
     }
     if (const auto c = checkSeparation(paths, config_.minSeparation_m)) {
@@ -101,9 +91,7 @@ CommandResult StationEngine::stepTest(const StepTestRequest& request, StepTestDo
     Trajectory plan(t);
     plan.append(Segment::plan(at, to, from.yaw_rad, hold));
     plan.append(Segment::hold(from.p, from.yaw_rad));
-    v->plan = plan;
-    v->mode = PilotMode::Moving;
-    v->modeSince_s = t;
+    startPlan(*v, plan, t);
 
     auto run = std::make_shared<StepTestRun>();
     run->request = request;
