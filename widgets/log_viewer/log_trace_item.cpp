@@ -86,10 +86,14 @@ void LogTraceItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWi
             painter->drawPoint(poly.front());
             continue;
         }
-        // In short runs: a wide antialiased pen strokes a polyline into one outline, and the
-        // outline of a long zigzag (an envelope) takes the rasterizer seconds to fill.
-        for (qsizetype i = 0; i + 1 < poly.size(); i += kRun - 1) {
-            const qsizetype n = std::min<qsizetype>(kRun, poly.size() - i);
+        // A wide or antialiased pen strokes a polyline into one outline, and the outline of a
+        // long zigzag (an envelope) takes the rasterizer seconds to fill: short runs then. A
+        // 1 px aliased pen draws line by line anyway (the fast style while moving).
+        const bool fast_pen =
+            t.pen.widthF() <= 1.0 && !painter->testRenderHint(QPainter::Antialiasing);
+        const qsizetype run = fast_pen ? poly.size() : kRun;
+        for (qsizetype i = 0; i + 1 < poly.size(); i += run - 1) {
+            const qsizetype n = std::min<qsizetype>(run, poly.size() - i);
             painter->drawPolyline(poly.constData() + i, static_cast<int>(n));
         }
     }
