@@ -29,18 +29,7 @@ using namespace ns::widgets;
 using ns::widgets::test::sineSamples;
 using ns::widgets::test::testApp;
 using ns::widgets::test::VectorSource;
-
-bool waitFor(const std::function<bool()>& done, int timeout_ms = 5000) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
-    while (std::chrono::steady_clock::now() < end) {
-        QCoreApplication::processEvents();
-        if (done()) {
-            return true;
-        }
-        QThread::msleep(2);
-    }
-    return done();
-}
+using ns::widgets::test::waitFor;
 
 // Answers like VectorSource, `delay_ms` late (a slow disk).
 class SlowSource : public VectorSource {

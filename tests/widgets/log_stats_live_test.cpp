@@ -25,18 +25,7 @@ using namespace ns::widgets;
 using ns::widgets::test::sineSamples;
 using ns::widgets::test::testApp;
 using ns::widgets::test::VectorSource;
-
-bool waitFor(const std::function<bool()>& done, int timeout_ms = 10000) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
-    while (std::chrono::steady_clock::now() < end) {
-        QCoreApplication::processEvents();
-        if (done()) {
-            return true;
-        }
-        QThread::msleep(2);
-    }
-    return done();
-}
+using ns::widgets::test::waitFor;
 
 // Counts the sample reads made on the GUI thread, and can be slowed down per read.
 class WatchedSource : public VectorSource {

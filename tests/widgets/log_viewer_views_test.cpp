@@ -26,6 +26,7 @@ using namespace ns::widgets;
 using ns::widgets::test::sineSamples;
 using ns::widgets::test::testApp;
 using ns::widgets::test::VectorSource;
+using ns::widgets::test::waitFor;
 
 void mouse(QWidget* w, QEvent::Type type, QPoint at, Qt::MouseButton button,
            Qt::MouseButtons buttons) {
@@ -36,18 +37,6 @@ void mouse(QWidget* w, QEvent::Type type, QPoint at, Qt::MouseButton button,
 void key(QWidget* w, int k) {
     QKeyEvent press(QEvent::KeyPress, k, Qt::NoModifier);
     QApplication::sendEvent(w, &press);
-}
-
-bool waitFor(const std::function<bool()>& done, int timeout_ms = 5000) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
-    while (std::chrono::steady_clock::now() < end) {
-        QCoreApplication::processEvents();
-        if (done()) {
-            return true;
-        }
-        QThread::msleep(2);
-    }
-    return done();
 }
 
 struct Rig {

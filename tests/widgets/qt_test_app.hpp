@@ -4,9 +4,12 @@
 // tearing Qt down from a static destructor after main() returns is not safe.
 #include <QApplication>
 #include <QImage>
+#include <QThread>
 #include <QWidget>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 
 namespace ns::widgets::test {
 
@@ -21,6 +24,19 @@ inline QApplication& testApp() {
         return new QApplication(argc, argv);
     }();
     return *app;
+}
+
+// Runs the event loop until `done` holds or `timeout_ms` passed; the last check decides.
+inline bool waitFor(const std::function<bool()>& done, int timeout_ms = 10000) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    while (std::chrono::steady_clock::now() < end) {
+        QCoreApplication::processEvents();
+        if (done()) {
+            return true;
+        }
+        QThread::msleep(2);
+    }
+    return done();
 }
 
 // Standard deviation of the grey level (0…1) over an image: a blank (uniform) grab gives ~0.

@@ -80,6 +80,9 @@ LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* par
     chart_->addAxis(left_axis_, Qt::AlignLeft);
     chart_->addAxis(right_axis_, Qt::AlignRight);
     right_axis_->setVisible(false);
+    // The grid follows the left axis only: two value axes' grids at their own ticks interleave.
+    right_axis_->setGridLineVisible(false);
+    right_axis_->setMinorGridLineVisible(false);
 
     view_ = new LogChartView(chart_, time_, this);
     view_->setRenderHint(QPainter::Antialiasing, true);
