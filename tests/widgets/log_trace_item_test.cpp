@@ -9,7 +9,9 @@
 #include <QImage>
 #include <QThread>
 #include <chrono>
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 
 #include "tests/widgets/log_viewer_source_fixture.hpp"
@@ -100,6 +102,53 @@ TEST(LogTraceItem, DrawsWhereTheAxesSayClippedToThePlot) {
     check("after a pan");  // usually still in the fast style
     ASSERT_TRUE(settled());
     check("settled again");
+}
+
+TEST(LogTraceItem, ANonFiniteSampleIsAGapNotAStroke) {
+    testApp();
+    auto source = std::make_shared<VectorSource>(50);
+    QList<QPointF> level;
+    for (int i = 0; i <= 1000; ++i) {
+        const double t = i * 0.1;
+        const bool fault = t > 49.45 && t < 50.55;  // a sensor fault: NaN, then ±inf
+        level.append(QPointF(t, fault ? (i % 2 ? std::numeric_limits<double>::quiet_NaN()
+                                               : std::numeric_limits<double>::infinity())
+                                      : 0.5));
+    }
+    source->set(2, level);
+    source->set(1, sineSamples(0.0, 100.0, 50.0, 0.1, 1.0));  // a y range around the level
+    LogTimeModel time;
+    time.setFullRange(0.0, 100.0);
+    LogFetcher fetcher(source);
+    LogPlotPanel panel(&time, &fetcher);
+    panel.setReadoutVisible(false);
+    panel.resize(900, 500);
+    panel.show();
+    LogSeriesSpec wave;
+    wave.channel = 1;
+    wave.color = QColor(20, 20, 200);
+    panel.addSeries(wave);
+    LogSeriesSpec red;
+    red.channel = 2;
+    red.color = QColor(255, 0, 0);
+    panel.addSeries(red);
+    time.setView(45.0, 55.0);  // every sample exact
+    ASSERT_TRUE(waitFor([&] { return panel.dataCurrent() && fetcher.idle() && !panel.moving(); }));
+    QCoreApplication::processEvents();
+    // Handed to the rasterizer, such points stalled a paint for over 20 s (a frozen viewer);
+    // a gap costs nothing. The bound is far above a normal paint, far below the stall.
+    const auto paint_start = std::chrono::steady_clock::now();
+    const QImage img = panel.chartView()->viewport()->grab().toImage();
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - paint_start).count(),
+              3.0);
+    const QRectF area = panel.chart()->plotArea();
+    const QPointF top_left = panel.chartView()->mapFromScene(area.topLeft());
+    const auto column = [&](double f) { return static_cast<int>(top_left.x() + f * area.width()); };
+    EXPECT_FALSE(redRows(img, column(0.2)).empty());  // the line either side of the fault
+    EXPECT_FALSE(redRows(img, column(0.8)).empty());
+    EXPECT_TRUE(redRows(img, column(0.5)).empty());  // and nothing drawn through it
+    const auto [y0, y1] = panel.yRange();
+    EXPECT_TRUE(std::isfinite(y0) && std::isfinite(y1));
 }
 
 }  // namespace

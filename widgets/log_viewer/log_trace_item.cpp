@@ -5,6 +5,7 @@
 #include <QPolygonF>
 #include <QValueAxis>
 #include <algorithm>
+#include <cmath>
 
 namespace ns::widgets {
 namespace {
@@ -72,30 +73,39 @@ void LogTraceItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWi
         if (last != t.points.end()) {
             ++last;
         }
+        painter->setPen(t.pen);
+        // A wide or antialiased pen strokes a polyline into one outline, and the outline of a
+        // long zigzag (an envelope) takes the rasterizer seconds to fill: short runs then. A
+        // 1 px aliased pen draws line by line anyway (the fast style while moving).
+        const bool fast_pen =
+            t.pen.widthF() <= 1.0 && !painter->testRenderHint(QPainter::Antialiasing);
+        const auto flush = [&] {
+            if (poly.size() == 1) {
+                painter->drawPoint(poly.front());
+            }
+            const qsizetype run = fast_pen ? poly.size() : kRun;
+            for (qsizetype i = 0; i + 1 < poly.size(); i += run - 1) {
+                const qsizetype n = std::min<qsizetype>(run, poly.size() - i);
+                painter->drawPolyline(poly.constData() + i, static_cast<int>(n));
+            }
+            poly.clear();
+        };
         poly.clear();
         poly.reserve(last - first);
         for (auto it = first; it != last; ++it) {
+            // A NaN or infinite sample (a sensor fault, a damaged value) is a gap in the line:
+            // the rasterizer is not handed coordinates it cannot place.
+            if (!std::isfinite(it->x()) || !std::isfinite(it->y())) {
+                flush();
+                continue;
+            }
             const double x = std::clamp(area.left() + (it->x() - x0) * sx,
                                         area.left() - kMaxOffset_px, area.right() + kMaxOffset_px);
             const double y = std::clamp(area.bottom() - (it->y() - y0) * sy,
                                         area.top() - kMaxOffset_px, area.bottom() + kMaxOffset_px);
             poly.append(QPointF(x, y));
         }
-        painter->setPen(t.pen);
-        if (poly.size() == 1) {
-            painter->drawPoint(poly.front());
-            continue;
-        }
-        // A wide or antialiased pen strokes a polyline into one outline, and the outline of a
-        // long zigzag (an envelope) takes the rasterizer seconds to fill: short runs then. A
-        // 1 px aliased pen draws line by line anyway (the fast style while moving).
-        const bool fast_pen =
-            t.pen.widthF() <= 1.0 && !painter->testRenderHint(QPainter::Antialiasing);
-        const qsizetype run = fast_pen ? poly.size() : kRun;
-        for (qsizetype i = 0; i + 1 < poly.size(); i += run - 1) {
-            const qsizetype n = std::min<qsizetype>(run, poly.size() - i);
-            painter->drawPolyline(poly.constData() + i, static_cast<int>(n));
-        }
+        flush();
     }
     painter->restore();
 }
