@@ -477,6 +477,12 @@ void Vehicle::enterFailsafe() {
     failsafe_vz_ = meas_filter_.v().z();
     failsafe_yaw_ = quatToEuler(q_bi_).z();
     failsafe_fe_ = force_obs_.f_e_hat;  // the mass error it had learnt, frozen
+    // The last height known above the take-off point bounds how long the descent can take. The
+    // dead-reckoned speed drifts with the accelerometer bias, so "stopped" may never show on
+    // the floor; past this time the descent is treated as down there (see runFailsafe).
+    const float height_m = std::fmax(0.0f, meas_filter_.p().z() - fsm_.takeoffOrigin().z());
+    failsafe_ground_s_ = params_.vehicle.failsafe_min_s +
+                         height_m / std::fmax(0.05f, params_.vehicle.failsafe_descent_m_s) + 0.5f;
     tel_.ev_pose_lost += 1.0f;
     hal_.onEvent(VehicleEvent::PoseLost);
 }
@@ -494,6 +500,7 @@ void Vehicle::runFailsafe(float dt_s) {
     if (down || failsafe_s_ > v.failsafe_max_s) {
         hal_.onEvent(VehicleEvent::FailsafeMotorsOff);
         fsm_.command(FlightCommand::EmergencyStop);
+        failsafe_ = false;  // done: once, not again at every step
         drainFsmEvents();
         stopMotors();
         return;
@@ -504,9 +511,13 @@ void Vehicle::runFailsafe(float dt_s) {
     // Stopped although told to descend: probably on the ground, where the speed loop alone
     // would hover on the floor with too little support force to see. Halve the thrust; in the
     // air it then falls faster, is no longer "stopped" and the speed loop takes over again.
+    // Also past the time the descent from the last known height takes: on the floor the
+    // speed loop would otherwise hold most of the weight (too little support force to see)
+    // and skid on any tilt.
     const bool stopped = failsafe_vz_ > -0.25f * v.failsafe_descent_m_s;
     failsafe_stopped_s_ = stopped ? failsafe_stopped_s_ + dt_s : 0.0f;
-    if (failsafe_s_ > v.failsafe_min_s && failsafe_stopped_s_ > 0.1f) {
+    if (failsafe_s_ > v.failsafe_min_s &&
+        (failsafe_stopped_s_ > 0.1f || failsafe_s_ > failsafe_ground_s_)) {
         thrust = std::fmin(thrust, 0.5f * mass_ * kGravity_m_s2);
     }
     thrust_cmd_ = clampf(thrust, 0.0f, params_.position.f_z_max_N);

@@ -183,6 +183,7 @@ private:
     float failsafe_stopped_s_ = 0.0f;
     float failsafe_yaw_ = 0.0f;
     Vec3 failsafe_fe_ = Vec3::Zero();
+    float failsafe_ground_s_ = 0.0f;  // when the descent should have reached the floor
 
     // External controller.
     ExternalController* ext_ = nullptr;

@@ -288,3 +288,44 @@ TEST(Engine, TwoChannelsOnTwoDonglesFlyAsOneSwarm) {
     ASSERT_TRUE(r.runUntil(
         [&] { return r.all([](auto& s) { return s.mode == PilotMode::Grounded; }); }, 15s));
 }
+
+TEST(Engine, ATakeOffIntoABadLinkEndsOnTheFloorOnceWithoutSkidding) {
+    rig::Options o;
+    o.vehicles = 1;
+    rig::ServeRig r(o);
+    ASSERT_TRUE(connectAll(r)) << r.describe();
+    // 90 % of the transfers lost each way while it takes off: the command gets through, the
+    // poses do not, so the vehicle's pose failsafe takes it down blind from a few cm up.
+    r.cutLink(0, true, 0.9);
+    ASSERT_TRUE(r.station->takeoff({}, 1.0f).ok);
+    r.run(600ms);
+    r.cutLink(0, false);
+    const auto start = r.serve->snapshot(0).position_m;
+    ASSERT_TRUE(r.runUntil([&] { return !r.serve->snapshot(0).motors_on; }, 6s)) << r.describe();
+    const double motors_off_s = r.seconds();
+    r.run(2s);
+    int motors_off_events = 0;
+    int pose_lost = 0;
+    double pose_lost_s = -1.0;
+    for (const auto& e : r.station->events()) {
+        if (e.text.find("failsafe touch-down") != std::string::npos) {
+            ++motors_off_events;
+        }
+        if (e.text.find("pose lost") != std::string::npos) {
+            ++pose_lost;
+            pose_lost_s = std::chrono::duration<double>(e.time).count();
+        }
+    }
+    const auto snap = r.serve->snapshot(0);
+    const double slid_m = (snap.position_m - start).head<2>().norm();
+    std::printf("[ failsafe ] pose lost at %.2f s, motors off at %.2f s, slid %.2f m\n",
+                pose_lost_s, motors_off_s, slid_m);
+    ASSERT_EQ(pose_lost, 1) << r.describe();
+    // Down from a few cm the floor is found within the failsafe's time to descend that far
+    // (it used to hover on the floor for its whole 6 s maxTime, skidding on any tilt).
+    EXPECT_LT(motors_off_s - pose_lost_s, 2.0);
+    EXPECT_LT(slid_m, 0.3);
+    EXPECT_EQ(motors_off_events, 1);  // once, not at every step after
+    EXPECT_FALSE(snap.motors_on);
+    EXPECT_EQ(r.status()[0].mode, PilotMode::Grounded);
+}

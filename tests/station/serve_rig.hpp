@@ -149,15 +149,16 @@ public:
 
     // Vehicle i hears nothing from the dongle (unicast and broadcast) and is not heard: its
     // radio link is gone, the others' stay.
-    void cutLink(std::size_t i, bool cut) {
+    // With `loss` < 1 the link is only bad: that share of transfers is lost each way.
+    void cutLink(std::size_t i, bool cut, double loss = 1.0) {
         for (const auto& l :
              air->listeners(serve->channel(i), radio::DataRate::k2M, serve->radioAddress(i))) {
             if (l.broadcastPipe) {
                 continue;
             }
             radio::PeerTuning t = l.tuning;
-            t.uplinkLoss = cut ? 1.0 : 0.0;
-            t.downlinkLoss = cut ? 1.0 : 0.0;
+            t.uplinkLoss = cut ? loss : 0.0;
+            t.downlinkLoss = cut ? loss : 0.0;
             air->retune(l.id, t);
         }
     }
