@@ -224,6 +224,8 @@ TEST(ServeWatchdog, WithoutPoseTheVehicleLevelsOutAndLands) {
     EXPECT_LT(tr.max_tilt_deg, 15.0);  // levelled out
     EXPECT_GT(tr.min_vz, -1.2);
     EXPECT_LT(s.position_m.z(), 0.05);
+    // Found on the floor soon after touching it, not only at failsafe.maxTime (6 s).
+    EXPECT_LT(off - touchdown, 1.0);
 }
 
 }  // namespace
