@@ -43,34 +43,49 @@ std::vector<int> redRows(const QImage& img, int x) {
     return rows;
 }
 
+// A panel over 0…100 s with a blue sine (channel 1, about ±1.1: the y range) and a red trace
+// (channel 2) of the given samples.
+struct TwoTracePanel {
+    explicit TwoTracePanel(QList<QPointF> red_samples)
+        : source(std::make_shared<VectorSource>(50)) {
+        source->set(1, sineSamples(0.0, 100.0, 50.0, 0.1, 1.0));
+        source->set(2, std::move(red_samples));
+        time.setFullRange(0.0, 100.0);
+        fetcher = std::make_unique<LogFetcher>(source);
+        panel = std::make_unique<LogPlotPanel>(&time, fetcher.get());
+        panel->setReadoutVisible(false);
+        panel->resize(900, 500);
+        panel->show();
+        LogSeriesSpec wave;
+        wave.channel = 1;
+        wave.color = QColor(20, 20, 200);
+        panel->addSeries(wave);
+        LogSeriesSpec red;
+        red.channel = 2;
+        red.color = QColor(255, 0, 0);
+        panel->addSeries(red);
+    }
+    bool settled() {
+        return waitFor([&] { return panel->dataCurrent() && fetcher->idle() && !panel->moving(); });
+    }
+    std::shared_ptr<VectorSource> source;
+    LogTimeModel time;
+    std::unique_ptr<LogFetcher> fetcher;
+    std::unique_ptr<LogPlotPanel> panel;
+};
+
 TEST(LogTraceItem, DrawsWhereTheAxesSayClippedToThePlot) {
     testApp();
-    auto source = std::make_shared<VectorSource>(50);
-    source->set(1, sineSamples(0.0, 100.0, 50.0, 0.1, 1.0));  // sets the y range, about ±1.1
     QList<QPointF> level;
     for (int i = 0; i <= 1000; ++i) {
         level.append(QPointF(i * 0.1, 0.5));
     }
-    source->set(2, level);
-    LogTimeModel time;
-    time.setFullRange(0.0, 100.0);
-    LogFetcher fetcher(source);
-    LogPlotPanel panel(&time, &fetcher);
-    panel.setReadoutVisible(false);
-    panel.resize(900, 500);
-    panel.show();
-    LogSeriesSpec wave;
-    wave.channel = 1;
-    wave.color = QColor(20, 20, 200);
-    panel.addSeries(wave);
-    LogSeriesSpec red;
-    red.channel = 2;
-    red.color = QColor(255, 0, 0);
-    panel.addSeries(red);
+    TwoTracePanel rig(level);
+    LogPlotPanel& panel = *rig.panel;
+    LogTimeModel& time = rig.time;
+    LogFetcher& fetcher = *rig.fetcher;
     time.setView(40.0, 60.0);
-    const auto settled = [&] {
-        return waitFor([&] { return panel.dataCurrent() && fetcher.idle() && !panel.moving(); });
-    };
+    const auto settled = [&] { return rig.settled(); };
     ASSERT_TRUE(settled());
 
     const auto check = [&](const char* when) {
@@ -106,7 +121,6 @@ TEST(LogTraceItem, DrawsWhereTheAxesSayClippedToThePlot) {
 
 TEST(LogTraceItem, ANonFiniteSampleIsAGapNotAStroke) {
     testApp();
-    auto source = std::make_shared<VectorSource>(50);
     QList<QPointF> level;
     for (int i = 0; i <= 1000; ++i) {
         const double t = i * 0.1;
@@ -115,25 +129,10 @@ TEST(LogTraceItem, ANonFiniteSampleIsAGapNotAStroke) {
                                                : std::numeric_limits<double>::infinity())
                                       : 0.5));
     }
-    source->set(2, level);
-    source->set(1, sineSamples(0.0, 100.0, 50.0, 0.1, 1.0));  // a y range around the level
-    LogTimeModel time;
-    time.setFullRange(0.0, 100.0);
-    LogFetcher fetcher(source);
-    LogPlotPanel panel(&time, &fetcher);
-    panel.setReadoutVisible(false);
-    panel.resize(900, 500);
-    panel.show();
-    LogSeriesSpec wave;
-    wave.channel = 1;
-    wave.color = QColor(20, 20, 200);
-    panel.addSeries(wave);
-    LogSeriesSpec red;
-    red.channel = 2;
-    red.color = QColor(255, 0, 0);
-    panel.addSeries(red);
-    time.setView(45.0, 55.0);  // every sample exact
-    ASSERT_TRUE(waitFor([&] { return panel.dataCurrent() && fetcher.idle() && !panel.moving(); }));
+    TwoTracePanel rig(level);
+    LogPlotPanel& panel = *rig.panel;
+    rig.time.setView(45.0, 55.0);  // every sample exact
+    ASSERT_TRUE(rig.settled());
     QCoreApplication::processEvents();
     // Handed to the rasterizer, such points stalled a paint for over 20 s (a frozen viewer);
     // a gap costs nothing. The bound is far above a normal paint, far below the stall.
