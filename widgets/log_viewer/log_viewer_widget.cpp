@@ -231,6 +231,18 @@ StatsRequest LogViewerWidget::statsRequest() const {
     return r;
 }
 
+StatsRequest LogViewerWidget::labelledStatsRequest() {
+    StatsRequest r = statsRequest();
+    QStringList labels;
+    for (const auto& series : r.series) {
+        labels << series.label;
+    }
+    stats_->setSeriesLabels(labels);  // the trace choice refers to these
+    r.trace_a = stats_->traceA();
+    r.trace_b = stats_->traceB();
+    return r;
+}
+
 void LogViewerWidget::scheduleStats() {
     stats_->markUpdating();
     stats_timer_->start();  // restarts: debounced
@@ -238,14 +250,7 @@ void LogViewerWidget::scheduleStats() {
 
 void LogViewerWidget::submitStats() {
     stats_timer_->stop();
-    StatsRequest r = statsRequest();
-    QStringList labels;
-    for (const auto& s : r.series) {
-        labels << s.label;
-    }
-    stats_->setSeriesLabels(labels);  // the trace choice refers to these
-    r.trace_a = stats_->traceA();
-    r.trace_b = stats_->traceB();
+    const StatsRequest r = labelledStatsRequest();
     if (stats_asked_ && r == *stats_asked_) {
         if (stats_shown_ != stats_worker_->latest()) {
             return;  // this very question is being answered
@@ -273,14 +278,7 @@ bool LogViewerWidget::statsCurrent() const {
 void LogViewerWidget::computeStats() {
     stats_timer_->stop();
     stats_worker_->discard();  // an answer on its way would be older than this one
-    StatsRequest r = statsRequest();
-    QStringList labels;
-    for (const auto& s : r.series) {
-        labels << s.label;
-    }
-    stats_->setSeriesLabels(labels);
-    r.trace_a = stats_->traceA();
-    r.trace_b = stats_->traceB();
+    const StatsRequest r = labelledStatsRequest();
     stats_asked_ = r;
     if (auto result = computeRangeStats(*source_, r)) {
         result->generation = stats_worker_->latest();

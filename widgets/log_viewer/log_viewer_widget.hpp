@@ -65,6 +65,9 @@ public:
     bool statsCurrent() const;
     // What the statistics are asked for now (the current panel, the visible window).
     StatsRequest statsRequest() const;
+    // The same, after the statistics view's trace choice was given the series' labels (the
+    // traces A and B it names may change with them).
+    StatsRequest labelledStatsRequest();
 
     // Quiet time after the last view change before the statistics are recomputed: a drag or a
     // wheel spin asks once when it rests, not per frame.
