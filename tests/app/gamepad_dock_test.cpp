@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "../gamepad/virtual_pad.hpp"
+#include "../station/serve_rig.hpp"
 #include "app/station/gamepad/setpoint_wire.hpp"
 #include "app/station/natnet_client.hpp"
 #include "app/station/station.hpp"
@@ -113,18 +114,14 @@ struct SimSwarm {
         dongle = std::make_shared<radio::EmulatedDongle>(air, dc);
         station::StationConfig c;
         for (std::size_t i = 0; i < serve->vehicleCount(); ++i) {
-            station::VehicleSpec v;
-            v.name = "cf" + std::to_string(i + 1);
-            v.uri = serve->radioUri(i);
-            v.mocapId = static_cast<int32_t>(serve->radioAddress(i) & 0xFFu);
-            c.roster.vehicles.push_back(v);
+            c.roster.vehicles.push_back(rig::vehicleSpecOf(*serve, i));
             auto s = std::make_shared<Sniffer>();
             radio::PeerTuning t;
             t.channel = serve->channel(i);
             t.address = serve->radioAddress(i);
             t.listenBroadcast = true;
             air->addPeer(s, t);
-            sniffers[v.name] = s;
+            sniffers[c.roster.vehicles.back().name] = s;
         }
         c.dongles = {dongle};
         c.tocCacheDir = std::filesystem::temp_directory_path() /

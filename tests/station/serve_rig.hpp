@@ -21,6 +21,16 @@ namespace rig {
 
 using namespace std::chrono_literals;
 
+// The roster entry of simulated vehicle i: cf<i+1> on its radio URI, its mocap id the address's
+// low byte (what the simulator's NatNet stream uses).
+inline station::VehicleSpec vehicleSpecOf(const ns::sitl::ServeEngine& serve, std::size_t i) {
+    station::VehicleSpec v;
+    v.name = "cf" + std::to_string(i + 1);
+    v.uri = serve.radioUri(i);
+    v.mocapId = static_cast<int32_t>(serve.radioAddress(i) & 0xFFu);
+    return v;
+}
+
 struct TempDir {
     TempDir() {
         path = std::filesystem::temp_directory_path() /
@@ -73,10 +83,7 @@ public:
 
         station::StationConfig c;
         for (std::size_t i = 0; i < serve->vehicleCount(); ++i) {
-            station::VehicleSpec v;
-            v.name = "cf" + std::to_string(i + 1);
-            v.uri = serve->radioUri(i);
-            v.mocapId = static_cast<int32_t>(serve->radioAddress(i) & 0xFFu);
+            station::VehicleSpec v = vehicleSpecOf(*serve, i);
             const auto p = ns::sitl::serveStartPosition(static_cast<int>(i), options_.vehicles,
                                                         options_.spacing_m);
             v.initialPosition_m = p.cast<float>();

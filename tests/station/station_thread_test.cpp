@@ -76,11 +76,7 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
     rig::TempDir cache;
     station::StationConfig c;
     for (std::size_t i = 0; i < serve.vehicleCount(); ++i) {
-        station::VehicleSpec v;
-        v.name = "cf" + std::to_string(i + 1);
-        v.uri = serve.radioUri(i);
-        v.mocapId = static_cast<int32_t>(serve.radioAddress(i) & 0xFFu);
-        c.roster.vehicles.push_back(v);
+        c.roster.vehicles.push_back(rig::vehicleSpecOf(serve, i));
     }
     c.dongles = {dongle};
     c.tocCacheDir = cache.path;
