@@ -64,6 +64,16 @@ if(TARGET ns_ui)
     add_subdirectory(i18n)
 endif()
 
+# The folder rules of docs/design.md: every #include and library link, checked on the source tree
+# (tests/design/check_dependencies.py); its self-test proves it catches each kind of breach.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+    set(_check_deps ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/design/check_dependencies.py)
+    add_test(NAME design.dependencies COMMAND ${_check_deps} --root ${PROJECT_SOURCE_DIR})
+    add_test(NAME design.dependencies_selftest COMMAND ${_check_deps} --self-test)
+    set_tests_properties(design.dependencies design.dependencies_selftest PROPERTIES LABELS design)
+endif()
+
 if(NANOSWARM_BUILD_BENCHMARKS)
     find_package(benchmark REQUIRED)
     file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
