@@ -26,15 +26,18 @@ if(NANOSWARM_BUILD_TESTS AND TARGET test_scenarios)
                                 DEFINITIONS NS_BROKEN_ABI)
     nanoswarm_controller_plugin(ns_plugin_test_nostep SOURCES test/broken_plugin.cpp
                                 DEFINITIONS NS_BROKEN_NO_STEP)
-    foreach(_p ns_plugin_test_nan ns_plugin_test_abi ns_plugin_test_nostep)
+    # Slow, hanging, exiting, aborting plugins and bad telemetry: tests/scenarios/plugin_leash_test.cpp.
+    nanoswarm_controller_plugin(ns_plugin_test_misbehave SOURCES test/misbehaving_plugin.cpp)
+    foreach(_p ns_plugin_test_nan ns_plugin_test_abi ns_plugin_test_nostep ns_plugin_test_misbehave)
         set_target_properties(${_p} PROPERTIES EXCLUDE_FROM_ALL ON)
     endforeach()
     add_dependencies(test_scenarios ns_plugin_nanoswarm ns_plugin_test_nan ns_plugin_test_abi
-                     ns_plugin_test_nostep)
+                     ns_plugin_test_nostep ns_plugin_test_misbehave)
     target_compile_definitions(
         test_scenarios
         PRIVATE NS_PLUGIN_NANOSWARM_PATH="$<TARGET_FILE:ns_plugin_nanoswarm>"
                 NS_PLUGIN_TEST_NAN_PATH="$<TARGET_FILE:ns_plugin_test_nan>"
                 NS_PLUGIN_TEST_ABI_PATH="$<TARGET_FILE:ns_plugin_test_abi>"
-                NS_PLUGIN_TEST_NOSTEP_PATH="$<TARGET_FILE:ns_plugin_test_nostep>")
+                NS_PLUGIN_TEST_NOSTEP_PATH="$<TARGET_FILE:ns_plugin_test_nostep>"
+                NS_PLUGIN_TEST_MISBEHAVE_PATH="$<TARGET_FILE:ns_plugin_test_misbehave>")
 endif()

@@ -137,6 +137,13 @@ int run(const std::vector<std::string>& args) {
         }
 #endif
         std::cout << r.json << std::endl;
+        if (r.metrics.plugin_slow_steps > 0) {
+            std::fprintf(stderr,
+                         "nanoswarm-sim: warning: %llu plugin step(s) over the %.3f ms budget, "
+                         "worst %.3f ms\n",
+                         static_cast<unsigned long long>(r.metrics.plugin_slow_steps),
+                         r.metrics.plugin_step_budget_s * 1e3, r.metrics.plugin_worst_step_s * 1e3);
+        }
         if (!r.metrics.failure.empty()) {
             std::fprintf(stderr, "nanoswarm-sim: %s\n", r.metrics.failure.c_str());
             return 3;

@@ -140,6 +140,12 @@ std::string metricsJson(const ScenarioMetrics& m, const std::string& world_param
       << ",\"emergency_stops\":" << m.emergency_stops
       << ",\"realtime_factor\":" << num(m.realtime_factor)
       << ",\"failure\":" << (m.failure.empty() ? std::string("null") : quoted(m.failure))
+      << (m.controller.rfind("plugin:", 0) == 0
+              ? ",\"plugin_steps\":" + std::to_string(m.plugin_steps) +
+                    ",\"plugin_slow_steps\":" + std::to_string(m.plugin_slow_steps) +
+                    ",\"plugin_worst_step_ms\":" + num(m.plugin_worst_step_s * 1e3) +
+                    ",\"plugin_step_budget_ms\":" + num(m.plugin_step_budget_s * 1e3)
+              : std::string())
       << ",\"overrides\":" << overrides_json
       << (world_params_json.empty() ? "" : ",\"world\":" + world_params_json) << "}";
     return o.str();

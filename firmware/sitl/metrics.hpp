@@ -46,6 +46,11 @@ struct ScenarioMetrics {
     double realtime_factor = 0.0;
     // Non-empty: the controller failed (a plugin returned NaN, ...) and the run ended early.
     std::string failure;
+    // A plugin's step times (firmware/sitl/plugin_controller.hpp); in the JSON only for plugins.
+    std::uint64_t plugin_steps = 0;
+    std::uint64_t plugin_slow_steps = 0;  // over the step budget
+    double plugin_worst_step_s = 0.0;
+    double plugin_step_budget_s = 0.0;
 };
 
 // Running sums for RMSE / max of 3-D errors.

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace ns::sitl {
 namespace {
@@ -109,6 +110,7 @@ PluginController::PluginController(std::shared_ptr<const PluginLibrary> library,
     const ns_vehicle_constants c = vehicleConstants(nominal);
     char error[512] = {0};
     try {
+        const PluginCall call(*lib_, "ns_plugin_create");
         instance_ = lib_->create(config.c_str(), &c, error, sizeof error);
     } catch (...) {
         throw PluginError(lib_->describe() + ": create threw an exception");
@@ -123,24 +125,68 @@ PluginController::PluginController(std::shared_ptr<const PluginLibrary> library,
         }
         throw PluginError(lib_->describe() + ": create failed: " + msg);
     }
-    if (lib_->telemetry_count) {
-        const std::size_t n = lib_->telemetry_count(instance_);
-        for (std::size_t i = 0; i < n; ++i) {
-            const char* name = lib_->telemetry_name(instance_, i);
-            std::string n = name && *name ? name : "var" + std::to_string(i);
-            for (char& ch : n) {
-                // They become CSV column names.
-                if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '.') {
-                    ch = '_';
-                }
-            }
-            names_.push_back(std::move(n));
+    readTelemetryNames();
+}
+
+// The names become CSV columns (plugin.NAME) and log channels: refuse what would make an
+// unreadable or ambiguous table, and a count that would allocate without bound.
+void PluginController::readTelemetryNames() {
+    if (!lib_->telemetry_count) {
+        return;
+    }
+    const auto refuse = [this](const std::string& why) {
+        {
+            const PluginCall call(*lib_, "ns_plugin_destroy");
+            lib_->destroy(instance_);
         }
+        instance_ = nullptr;
+        throw PluginError(lib_->describe() + ": telemetry: " + why);
+    };
+    std::size_t n = 0;
+    {
+        const PluginCall call(*lib_, "ns_plugin_telemetry_count");
+        n = lib_->telemetry_count(instance_);
+    }
+    if (n > kMaxTelemetryCount) {
+        refuse("ns_plugin_telemetry_count returned " + std::to_string(n) + ", more than the " +
+               std::to_string(kMaxTelemetryCount) + " values allowed");
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const char* name = nullptr;
+        {
+            const PluginCall call(*lib_, "ns_plugin_telemetry_name");
+            name = lib_->telemetry_name(instance_, i);
+        }
+        const std::string at = "name " + std::to_string(i);
+        if (!name || !*name) {
+            refuse(at + " is " + (name ? "empty" : "NULL"));
+        }
+        const std::size_t len = strnlen(name, kMaxTelemetryNameLength + 1);
+        if (len > kMaxTelemetryNameLength) {
+            refuse(at + " is longer than " + std::to_string(kMaxTelemetryNameLength) +
+                   " characters");
+        }
+        std::string s(name, len);
+        for (char ch : s) {
+            if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '.') {
+                char code[8];
+                std::snprintf(code, sizeof code, "0x%02x", static_cast<unsigned char>(ch));
+                refuse(at + " '" + (std::isprint(static_cast<unsigned char>(ch)) ? s : "?") +
+                       "' has the character " + code + " (allowed: A-Z a-z 0-9 _ .)");
+            }
+        }
+        for (std::size_t j = 0; j < names_.size(); ++j) {
+            if (names_[j] == s) {
+                refuse(at + " '" + s + "' repeats name " + std::to_string(j));
+            }
+        }
+        names_.push_back(std::move(s));
     }
 }
 
 PluginController::~PluginController() {
     if (instance_) {
+        const PluginCall call(*lib_, "ns_plugin_destroy");
         lib_->destroy(instance_);
     }
 }
@@ -165,16 +211,63 @@ bool PluginController::step(const fw::ExternalControllerInput& in,
     ns_plugin_output o{};
     o.mode = NS_OUTPUT_THRUST_TORQUE;
     int rc = 0;
+    double step_s = 0.0;
     try {
+        const PluginCall call(*lib_, "ns_plugin_step", in.tick);
         rc = lib_->step(instance_, &a, &o);
+        step_s = call.elapsed_s();
     } catch (...) {
         return fail(in, "threw an exception from ns_plugin_step");
     }
-    if (rc != 0) {
-        const char* why = lib_->last_error ? lib_->last_error(instance_) : nullptr;
-        return fail(in, std::string("step failed (returned ") + std::to_string(rc) + ")" +
-                            (why && *why ? ": " + std::string(why) : ""));
+    if (!timeStep(in, step_s)) {
+        return false;
     }
+    if (rc != 0) {
+        std::string why;
+        if (lib_->last_error) {
+            const PluginCall call(*lib_, "ns_plugin_last_error", in.tick);
+            const char* text = lib_->last_error(instance_);
+            why = text && *text ? ": " + std::string(text, strnlen(text, 400)) : "";
+        }
+        return fail(in, std::string("step failed (returned ") + std::to_string(rc) + ")" + why);
+    }
+    return checkOutput(in, o, out);
+}
+
+bool PluginController::timeStep(const fw::ExternalControllerInput& in, double step_s) {
+    const PluginLimits& limits = pluginLimits();
+    ++stats_.steps;
+    if (step_s > stats_.worst_step_s) {
+        stats_.worst_step_s = step_s;
+        stats_.worst_tick = in.tick;
+    }
+    if (step_s > limits.step_budget_s) {
+        ++stats_.slow_steps;
+    }
+    char why[160];
+    if (step_s > limits.step_limit_s) {
+        std::snprintf(why, sizeof why,
+                      "took %.3f s for one step, over the limit of %.3f s "
+                      "(NANOSWARM_PLUGIN_STEP_LIMIT_MS)",
+                      step_s, limits.step_limit_s);
+        return fail(in, why);
+    }
+    const auto allowed = static_cast<double>(stats_.steps) * limits.slow_share_limit;
+    if (stats_.steps >= limits.slow_share_min_steps &&
+        static_cast<double>(stats_.slow_steps) > allowed) {
+        std::snprintf(
+            why, sizeof why,
+            "was slower than the %.3f ms budget in %llu of %llu steps, more than "
+            "%.0f %% (NANOSWARM_PLUGIN_SLOW_SHARE)",
+            limits.step_budget_s * 1e3, static_cast<unsigned long long>(stats_.slow_steps),
+            static_cast<unsigned long long>(stats_.steps), limits.slow_share_limit * 100.0);
+        return fail(in, why);
+    }
+    return true;
+}
+
+bool PluginController::checkOutput(const fw::ExternalControllerInput& in, const ns_plugin_output& o,
+                                   fw::ExternalControllerOutput& out) {
     if (o.mode == NS_OUTPUT_MOTOR_THRUSTS) {
         out.mode = fw::ExternalOutputMode::MotorThrusts;
         for (int i = 0; i < 4; ++i) {
@@ -204,6 +297,7 @@ bool PluginController::step(const fw::ExternalControllerInput& in,
 void PluginController::telemetryValues(std::vector<double>& values) const {
     values.assign(names_.size(), 0.0);
     if (!names_.empty()) {
+        const PluginCall call(*lib_, "ns_plugin_telemetry_values");
         lib_->telemetry_values(instance_, values.data());
     }
 }

@@ -508,6 +508,12 @@ ScenarioResult runScenario(const ScenarioOptions& o) {
     m.pose_lost_events = r.h.poseLostEvents();
     m.emergency_stops = r.h.emergencyStops();
     m.realtime_factor = wall_s > 0.0 ? m.duration_s / wall_s : 0.0;
+    if (const PluginController* p = r.h.plugin()) {
+        m.plugin_steps = p->stepStats().steps;
+        m.plugin_slow_steps = p->stepStats().slow_steps;
+        m.plugin_worst_step_s = p->stepStats().worst_step_s;
+        m.plugin_step_budget_s = pluginLimits().step_budget_s;
+    }
 
     ScenarioResult res;
     res.metrics = m;
