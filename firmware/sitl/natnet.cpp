@@ -296,11 +296,23 @@ std::uint32_t parseIpv4(const std::string& text) {
 NatNetEmitter::NatNetEmitter(const NatNetConfig& config,
                              std::vector<natnet::BodyDescription> bodies)
     : config_(config), bodies_(std::move(bodies)) {
-    data_fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
+    const std::uint32_t iface = parseIpv4(config.interface_address);
+    data_fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
     if (data_fd_ < 0) {
         throw std::runtime_error(std::string("NatNet: socket: ") + std::strerror(errno));
     }
-    const std::uint32_t iface = parseIpv4(config.interface_address);
+    // Bound before the first send: otherwise that send binds it to 0.0.0.0 on a random port,
+    // and the simulator would take datagrams on every interface there.
+    sockaddr_in local{};
+    local.sin_family = AF_INET;
+    local.sin_addr.s_addr = iface;
+    local.sin_port = 0;
+    if (::bind(data_fd_, reinterpret_cast<sockaddr*>(&local), sizeof local) != 0) {
+        const std::string why = std::strerror(errno);
+        ::close(data_fd_);
+        throw std::runtime_error("NatNet: cannot bind the data socket to " +
+                                 config.interface_address + ": " + why);
+    }
     if (config.multicast) {
         in_addr a{};
         a.s_addr = iface;

@@ -99,7 +99,8 @@ struct NatNetConfig {
     // 0: an ephemeral port (tests). The command socket is optional: enabled by command = true.
     bool command = true;
     std::uint16_t command_port = 1510;
-    // Interface the multicast leaves on and the command socket binds to.
+    // Interface the multicast leaves on and both sockets bind to (the data socket on an
+    // ephemeral port: never 0.0.0.0, so serve listens on nothing beyond its bind address).
     std::string interface_address = "127.0.0.1";
     std::vector<std::string> unicast;  // extra destinations "host:port"
     std::string server_name = "nanoswarm-sim";
@@ -118,6 +119,9 @@ public:
     std::uint64_t framesSent() const { return sent_.load(); }
     std::uint64_t sendErrors() const { return errors_.load(); }
     std::size_t clientCount() const;
+    // The sockets (getsockname in tests; never read or write them). commandFd() < 0: none.
+    int dataFd() const { return data_fd_; }
+    int commandFd() const { return command_fd_; }
 
 private:
     struct Dest {

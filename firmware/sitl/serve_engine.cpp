@@ -1,5 +1,9 @@
 #include "firmware/sitl/serve_engine.hpp"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -42,6 +46,9 @@ Vec3d serveStartPosition(int i, int n, double spacing_m) {
 }
 
 ServeEngine::ServeEngine(ServeConfig config) : config_(std::move(config)) {
+    if (!(config_.udp_owner_timeout_s > 0.0 && config_.udp_owner_timeout_s <= 3600.0)) {
+        throw std::invalid_argument("serve: the UDP owner timeout must be in (0, 3600] s");
+    }
     if (config_.vehicles < 1 || config_.vehicles > 250) {
         throw std::invalid_argument("serve: --vehicles must be 1..250");
     }
@@ -94,9 +101,12 @@ ServeEngine::ServeEngine(ServeConfig config) : config_(std::move(config)) {
         if (config_.udp_base_port != 0 || config_.udp_ephemeral) {
             udp_ = std::make_unique<UdpServer>(
                 config_.bind_address, config_.udp_ephemeral ? 0 : config_.udp_base_port,
-                vehicles_.size(), [this](std::size_t i, const crtp::Packet& p) {
+                vehicles_.size(),
+                [this](std::size_t i, const crtp::Packet& p) {
                     vehicles_[i]->post(p, Transport::Udp, false);
-                });
+                },
+                std::chrono::milliseconds(
+                    static_cast<std::int64_t>(config_.udp_owner_timeout_s * 1000.0 + 0.5)));
         }
         if (config_.natnet.enabled) {
             std::vector<natnet::BodyDescription> bodies;
@@ -149,6 +159,45 @@ std::string ServeEngine::udpUri(std::size_t i) const {
 
 std::uint16_t ServeEngine::natnetCommandPort() const {
     return natnet_ ? natnet_->commandPort() : 0;
+}
+
+std::optional<UdpLinkStatus> ServeEngine::udpLink(std::size_t i) const {
+    if (!udp_) {
+        return std::nullopt;
+    }
+    return udp_->linkStatus(i);
+}
+
+namespace {
+
+ServeSocket describeSocket(std::string role, int fd) {
+    ServeSocket s;
+    s.role = std::move(role);
+    sockaddr_in sa{};
+    socklen_t len = sizeof sa;
+    if (fd >= 0 && ::getsockname(fd, reinterpret_cast<sockaddr*>(&sa), &len) == 0) {
+        char text[INET_ADDRSTRLEN] = {};
+        ::inet_ntop(AF_INET, &sa.sin_addr, text, sizeof text);
+        s.address = text;
+        s.port = ntohs(sa.sin_port);
+    }
+    return s;
+}
+
+}  // namespace
+
+std::vector<ServeSocket> ServeEngine::sockets() const {
+    std::vector<ServeSocket> out;
+    for (std::size_t i = 0; udp_ && i < vehicles_.size(); ++i) {
+        out.push_back(describeSocket("udp vehicle " + std::to_string(i), udp_->socketFd(i)));
+    }
+    if (natnet_) {
+        out.push_back(describeSocket("natnet data", natnet_->dataFd()));
+        if (natnet_->commandFd() >= 0) {
+            out.push_back(describeSocket("natnet command", natnet_->commandFd()));
+        }
+    }
+    return out;
 }
 
 double ServeEngine::time_s() const {
@@ -318,6 +367,7 @@ ServeStats ServeEngine::stats() const {
     if (udp_) {
         s.udp_in = udp_->datagramsIn();
         s.udp_out = udp_->datagramsOut();
+        s.udp_foreign = udp_->foreignDatagrams();
     }
     return s;
 }
@@ -352,13 +402,18 @@ void ServeEngine::onMocapFrame(std::function<void(const natnet::Frame&)> f) {
 
 const char* kServeUsage =
     "usage: nanoswarm-sim serve [--vehicles N] [--udp-base-port P] [--bind ADDR]\n"
-    "                           [--channel C[,C...]] [--seed S] [--onboard-pose]\n"
+    "                           [--channel C[,C...]] [--seed S] [--mocap-pose | --onboard-pose]\n"
     "                           [--natnet multicast|unicast|off] [--natnet-dest HOST:PORT]...\n"
-    "                           [--natnet-command-port P] [--set key=value]...\n"
+    "                           [--natnet-command-port P] [--natnet-interface ADDR]\n"
+    "                           [--udp-owner-timeout S] [--set key=value]...\n"
     "  N vehicles (default 1) in real time until SIGINT/SIGTERM; vehicle i at\n"
     "  udp://ADDR:(P+i) (default 127.0.0.1:19850; P = 0 disables UDP) and as radio peer\n"
     "  E7E7E7E7(01+i) on the in-process emulated air; NatNet frames to 239.255.42.99:1511\n"
-    "  via ADDR (command port 1510).\n";
+    "  via ADDR (command port 1510). Every socket is bound to ADDR.\n"
+    "  Pose: by default each vehicle flies on the simulator's own mocap (--onboard-pose, so a\n"
+    "  cflib script flies as is); --mocap-pose: only on poses a ground station relays.\n"
+    "  A UDP link belongs to its first client until that client is quiet for S seconds\n"
+    "  (default 3) or gone; datagrams from anybody else are dropped and counted.\n";
 
 namespace {
 
@@ -379,14 +434,49 @@ std::uint64_t parseNumber(const std::string& opt, const std::string& text, std::
     return v;
 }
 
+double parseSeconds(const std::string& opt, const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || !(v > 0.0 && v <= 3600.0)) {
+        throw std::invalid_argument("bad value '" + text + "' for " + opt +
+                                    " (seconds in (0, 3600])");
+    }
+    return v;
+}
+
+std::string natnetLine(const ServeConfig& c, const ServeEngine& engine) {
+    if (!c.natnet.enabled) {
+        return "natnet: off";
+    }
+    std::string line = "natnet: frames from " + c.natnet.interface_address + " to ";
+    std::string to;
+    if (c.natnet.multicast) {
+        to = "multicast " + c.natnet.group + ":" + std::to_string(c.natnet.data_port);
+    }
+    for (const std::string& d : c.natnet.unicast) {
+        to += (to.empty() ? "" : ", ") + d;
+    }
+    if (c.natnet.command) {
+        to += std::string(to.empty() ? "" : ", ") + "clients that connect";
+    }
+    line += to.empty() ? "nobody" : to;
+    if (c.natnet.command) {
+        line += "; command port " + c.natnet.interface_address + ":" +
+                std::to_string(engine.natnetCommandPort());
+    }
+    return line;
+}
+
 }  // namespace
 
-int serveMain(const std::vector<std::string>& args) {
+std::optional<ServeConfig> parseServeArgs(const std::vector<std::string>& args) {
     ServeConfig c;
     c.world = serveWorldParams();
+    c.onboard_pose = true;  // a cflib script has no station to relay poses
     std::vector<std::string> assignments;
     std::string natnet_mode = "multicast";
-    bool bind_given_for_natnet = false;
+    bool interface_given = false;
+    bool pose_given = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&]() -> std::string {
@@ -396,8 +486,7 @@ int serveMain(const std::vector<std::string>& args) {
             return args[++i];
         };
         if (a == "--help" || a == "-h") {
-            std::fputs(kServeUsage, stdout);
-            return 0;
+            return std::nullopt;
         } else if (a == "--vehicles") {
             c.vehicles = static_cast<int>(parseNumber(a, value(), 250));
             if (c.vehicles < 1) {
@@ -415,8 +504,15 @@ int serveMain(const std::vector<std::string>& args) {
             }
         } else if (a == "--seed") {
             c.seed = parseNumber(a, value(), UINT64_MAX);
-        } else if (a == "--onboard-pose") {
-            c.onboard_pose = true;
+        } else if (a == "--onboard-pose" || a == "--mocap-pose") {
+            const bool onboard = a == "--onboard-pose";
+            if (pose_given && c.onboard_pose != onboard) {
+                throw std::invalid_argument("--onboard-pose and --mocap-pose exclude each other");
+            }
+            pose_given = true;
+            c.onboard_pose = onboard;
+        } else if (a == "--udp-owner-timeout") {
+            c.udp_owner_timeout_s = parseSeconds(a, value());
         } else if (a == "--natnet") {
             natnet_mode = value();
             if (natnet_mode != "multicast" && natnet_mode != "unicast" && natnet_mode != "off") {
@@ -429,7 +525,7 @@ int serveMain(const std::vector<std::string>& args) {
             c.natnet.command = c.natnet.command_port != 0;
         } else if (a == "--natnet-interface") {
             c.natnet.interface_address = value();
-            bind_given_for_natnet = true;
+            interface_given = true;
         } else if (a == "--set") {
             assignments.push_back(value());
         } else {
@@ -440,39 +536,105 @@ int serveMain(const std::vector<std::string>& args) {
         applyAssignment(c.world, c.flight, s);
     }
     validateWorldParams(c.world);
-    if (!bind_given_for_natnet) {
+    if (!interface_given) {
+        // NatNet needs one interface to send multicast on: with --bind 0.0.0.0, loopback.
         c.natnet.interface_address = c.bind_address == "0.0.0.0" ? "127.0.0.1" : c.bind_address;
     }
     c.natnet.enabled = natnet_mode != "off";
     c.natnet.multicast = natnet_mode == "multicast";
+    return c;
+}
 
+std::vector<std::string> serveStartupLines(const ServeConfig& c, const ServeEngine& engine) {
+    std::vector<std::string> lines;
+    char buf[256];
+    for (std::size_t i = 0; i < engine.vehicleCount(); ++i) {
+        const Vec3d p = serveStartPosition(static_cast<int>(i), c.vehicles, c.spacing_m);
+        std::snprintf(buf, sizeof buf, "vehicle %zu: %s  %s  at (%.2f, %.2f)", i,
+                      engine.udpUri(i).c_str(), engine.radioUri(i).c_str(), p.x(), p.y());
+        lines.emplace_back(buf);
+    }
+    lines.emplace_back(
+        c.onboard_pose
+            ? "pose: onboard - each vehicle flies on the simulator's own mocap (a cflib script "
+              "can take off as is; --mocap-pose to fly on poses relayed by a station)"
+            : "pose: mocap - vehicles fly only on poses a ground station relays over the link "
+              "(external position); without them take-off is refused");
+    lines.push_back(natnetLine(c, engine));
+    if (engine.udpPort(0) != 0) {
+        std::snprintf(buf, sizeof buf,
+                      "udp: a link belongs to its first client until it is %.1f s quiet or gone; "
+                      "datagrams from others are dropped and counted",
+                      c.udp_owner_timeout_s);
+        lines.emplace_back(buf);
+    }
+    return lines;
+}
+
+std::vector<std::string> ServeStatusReporter::poll(const ServeEngine& engine) {
+    std::vector<std::string> lines;
+    seen_.resize(engine.vehicleCount());
+    for (std::size_t i = 0; i < engine.vehicleCount(); ++i) {
+        const std::optional<UdpLinkStatus> now = engine.udpLink(i);
+        if (!now) {
+            continue;
+        }
+        UdpLinkStatus& was = seen_[i];
+        const std::string name = "vehicle " + std::to_string(i) + ": udp ";
+        if (now->owner != was.owner || now->owner_changes != was.owner_changes) {
+            if (now->owner) {
+                lines.push_back(name + "link owned by " + now->owner->toString());
+            } else if (was.owner) {
+                lines.push_back(name + "link free (" + was.owner->toString() + " went away)");
+            }
+        }
+        if (now->foreign > was.foreign) {
+            lines.push_back(name + "dropped " + std::to_string(now->foreign - was.foreign) +
+                            " datagram(s) from others than the owner, the last from " +
+                            (now->last_foreign ? now->last_foreign->toString() : "?") + " (" +
+                            std::to_string(now->foreign) + " in all)");
+        }
+        was = *now;
+    }
+    return lines;
+}
+
+int serveMain(const std::vector<std::string>& args) {
+    const std::optional<ServeConfig> parsed = parseServeArgs(args);
+    if (!parsed) {
+        std::fputs(kServeUsage, stdout);
+        return 0;
+    }
+    const ServeConfig& c = *parsed;
     ServeEngine engine(c);
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
-    for (std::size_t i = 0; i < engine.vehicleCount(); ++i) {
-        const Vec3d p = serveStartPosition(static_cast<int>(i), c.vehicles, c.spacing_m);
-        std::printf("vehicle %zu: %s  %s  at (%.2f, %.2f)\n", i, engine.udpUri(i).c_str(),
-                    engine.radioUri(i).c_str(), p.x(), p.y());
-    }
-    if (c.natnet.enabled) {
-        std::printf("natnet: %s%s, command port %u\n",
-                    c.natnet.multicast
-                        ? (c.natnet.group + ":" + std::to_string(c.natnet.data_port)).c_str()
-                        : "unicast",
-                    c.natnet.unicast.empty() ? "" : " + destinations",
-                    static_cast<unsigned>(engine.natnetCommandPort()));
+    for (const std::string& line : serveStartupLines(c, engine)) {
+        std::printf("%s\n", line.c_str());
     }
     std::printf("serving in real time; Ctrl-C to stop\n");
     std::fflush(stdout);
     engine.start();
+    ServeStatusReporter status;
+    auto next_status = std::chrono::steady_clock::now();
     while (!g_stop) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (std::chrono::steady_clock::now() >= next_status) {
+            next_status += std::chrono::seconds(1);
+            for (const std::string& line : status.poll(engine)) {
+                std::printf("%s\n", line.c_str());
+            }
+            std::fflush(stdout);
+        }
     }
     engine.stop();
     const ServeStats s = engine.stats();
-    std::printf("stopped after %.3f s simulated (%llu ms behind real time), %llu NatNet frames\n",
-                static_cast<double>(s.ticks) / 1000.0, static_cast<unsigned long long>(s.overruns),
-                static_cast<unsigned long long>(s.natnet_frames));
+    std::printf(
+        "stopped after %.3f s simulated (%llu ms behind real time), %llu NatNet frames, %llu UDP "
+        "datagrams from non-owners dropped\n",
+        static_cast<double>(s.ticks) / 1000.0, static_cast<unsigned long long>(s.overruns),
+        static_cast<unsigned long long>(s.natnet_frames),
+        static_cast<unsigned long long>(s.udp_foreign));
     return 0;
 }
 

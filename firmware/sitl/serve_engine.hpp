@@ -5,7 +5,8 @@
 //       address base_address + i (E7E7E7E701, E7E7E7E702, ... as Crazyswarm numbers cf1, cf2),
 //       channel channels[i % channels.size()], 2 Mbit/s — a station attaches with
 //       radio::EmulatedDongle(engine.air()) and opens radio://0/80/2M/E7E7E7E701;
-//   (2) over UDP at bind_address:(udp_base_port + i) with cflib's framing.
+//   (2) over UDP at bind_address:(udp_base_port + i) with cflib's framing, one owner per link
+//       (udp_server.hpp: the first client until it goes quiet or away; others are dropped).
 // Motion capture is published as NatNet (natnet.hpp), rigid body id = vehicle index + 1 = the
 // low address byte = the packed-pose id. Vehicles start on the ground in a grid `spacing_m`
 // apart. In real time the simulation runs on its own thread, paced to the wall clock, lockstep
@@ -16,6 +17,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -35,6 +37,8 @@ struct ServeConfig {
     std::uint16_t udp_base_port = 19850;
     bool udp_ephemeral = false;
     std::string bind_address = "127.0.0.1";
+    // A UDP link's owner may be replaced by another sender after this long without a datagram.
+    double udp_owner_timeout_s = 3.0;
     // Emulated radio. Vehicle i listens on channels[i % size].
     bool radio = true;
     std::vector<std::uint8_t> channels{80};
@@ -49,10 +53,20 @@ struct ServeConfig {
     std::function<void(int index, WorldParams&)> vehicle_world;
     fw::FlightParams flight = fw::defaultFlightParams();
     BatteryParams battery{};
-    bool onboard_pose = false;     // feed mocap straight into each estimator (no station needed)
+    // Feed mocap straight into each estimator (no station needed). The `serve` command turns it
+    // on unless told --mocap-pose; in-process rigs that relay poses as a station leave it off.
+    bool onboard_pose = false;
     bool direct_is_radio = false;  // lockstep tests: injected packets behave like radio traffic
     // Motion capture out.
     NatNetConfig natnet{};
+};
+
+// A socket of the engine and where it is bound (getsockname), for checks that nothing listens
+// beyond the bind address.
+struct ServeSocket {
+    std::string role;  // "udp vehicle 0", "natnet data", "natnet command"
+    std::string address;
+    std::uint16_t port = 0;
 };
 
 struct VehicleSnapshot {
@@ -72,6 +86,7 @@ struct ServeStats {
     std::uint64_t overruns = 0;  // wall-clock time the simulation could not keep up with (ms)
     std::uint64_t natnet_frames = 0;
     std::uint64_t udp_in = 0, udp_out = 0;
+    std::uint64_t udp_foreign = 0;          // datagrams from others than a link's owner, dropped
     std::uint64_t radio_downlink_full = 0;  // times the nRF downlink queue was full
 };
 
@@ -100,6 +115,9 @@ public:
     std::string radioUri(std::size_t i) const;  // radio://0/<ch>/2M/<address>
     std::string udpUri(std::size_t i) const;    // udp://<bind>:<port>
     std::uint16_t natnetCommandPort() const;
+    // Vehicle i's UDP link: its owner and what was dropped (nullopt without UDP).
+    std::optional<UdpLinkStatus> udpLink(std::size_t i) const;
+    std::vector<ServeSocket> sockets() const;
     double time_s() const;
 
     VehicleSnapshot snapshot(std::size_t i) const;
@@ -139,6 +157,21 @@ private:
 
 // Grid position of vehicle i of n, spacing apart, rows along x.
 Vec3d serveStartPosition(int i, int n, double spacing_m);
+
+// `serve`'s options as a config; nullopt for --help. Throws std::invalid_argument.
+std::optional<ServeConfig> parseServeArgs(const std::vector<std::string>& args);
+// What `serve` prints before it runs: the vehicles' URIs, the pose mode, where NatNet goes.
+std::vector<std::string> serveStartupLines(const ServeConfig& config, const ServeEngine& engine);
+
+// serve's status lines while it runs: UDP link owners that changed and datagrams dropped since
+// the last poll (nothing when nothing happened).
+class ServeStatusReporter {
+public:
+    std::vector<std::string> poll(const ServeEngine& engine);
+
+private:
+    std::vector<UdpLinkStatus> seen_;
+};
 
 // The CLI: parses `serve` options, runs until SIGINT/SIGTERM. Returns the exit status; throws
 // std::invalid_argument for bad options (the caller prints it and exits 2).

@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 #include <fcntl.h>
+#include <linux/errqueue.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -14,9 +15,17 @@
 
 namespace ns::sitl {
 
+std::string UdpEndpoint::toString() const {
+    char text[INET_ADDRSTRLEN] = {};
+    in_addr a{};
+    a.s_addr = addr_be;
+    ::inet_ntop(AF_INET, &a, text, sizeof text);
+    return std::string(text) + ":" + std::to_string(ntohs(port_be));
+}
+
 UdpServer::UdpServer(const std::string& bind_address, std::uint16_t base_port, std::size_t count,
-                     Handler handler)
-    : handler_(std::move(handler)), clients_(count) {
+                     Handler handler, std::chrono::milliseconds owner_timeout)
+    : handler_(std::move(handler)), owner_timeout_(owner_timeout), links_(count) {
     in_addr addr{};
     if (inet_pton(AF_INET, bind_address.c_str(), &addr) != 1) {
         throw std::runtime_error("UDP: '" + bind_address + "' is not an IPv4 address");
@@ -28,11 +37,14 @@ UdpServer::UdpServer(const std::string& bind_address, std::uint16_t base_port, s
         fds_.clear();
     };
     for (std::size_t i = 0; i < count; ++i) {
-        const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+        const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
         if (fd < 0) {
             cleanup();
             throw std::runtime_error(std::string("UDP: socket: ") + std::strerror(errno));
         }
+        // ICMP errors for our replies land in the error queue: how a closed client is noticed.
+        const int one = 1;
+        ::setsockopt(fd, IPPROTO_IP, IP_RECVERR, &one, sizeof one);
         sockaddr_in sa{};
         sa.sin_family = AF_INET;
         sa.sin_addr = addr;
@@ -78,17 +90,25 @@ UdpServer::~UdpServer() {
 
 bool UdpServer::hasClient(std::size_t vehicle) const {
     std::lock_guard lock(mutex_);
-    return vehicle < clients_.size() && clients_[vehicle].valid;
+    return vehicle < links_.size() && links_[vehicle].owned;
+}
+
+UdpLinkStatus UdpServer::linkStatus(std::size_t vehicle) const {
+    std::lock_guard lock(mutex_);
+    const Link& link = links_.at(vehicle);
+    UdpLinkStatus s = link.status;
+    s.owner = link.owned ? std::optional<UdpEndpoint>(link.owner) : std::nullopt;
+    return s;
 }
 
 bool UdpServer::send(std::size_t vehicle, const crtp::Packet& packet) {
-    Client c;
+    UdpEndpoint to;
     {
         std::lock_guard lock(mutex_);
-        if (vehicle >= clients_.size() || !clients_[vehicle].valid) {
+        if (vehicle >= links_.size() || !links_[vehicle].owned) {
             return false;
         }
-        c = clients_[vehicle];
+        to = links_[vehicle].owner;
     }
     std::array<std::uint8_t, crtp::kMaxWireBytes> wire{};
     const std::size_t n = crtp::packetToBytes(packet, wire);
@@ -97,8 +117,8 @@ bool UdpServer::send(std::size_t vehicle, const crtp::Packet& packet) {
     }
     sockaddr_in sa{};
     sa.sin_family = AF_INET;
-    sa.sin_addr.s_addr = c.addr_be;
-    sa.sin_port = c.port_be;
+    sa.sin_addr.s_addr = to.addr_be;
+    sa.sin_port = to.port_be;
     const ssize_t sent = ::sendto(fds_[vehicle], wire.data(), n, MSG_DONTWAIT,
                                   reinterpret_cast<sockaddr*>(&sa), sizeof sa);
     if (sent == static_cast<ssize_t>(n)) {
@@ -108,49 +128,122 @@ bool UdpServer::send(std::size_t vehicle, const crtp::Packet& packet) {
     return false;
 }
 
+bool UdpServer::admit(std::size_t vehicle, const UdpEndpoint& from, bool takes_over) {
+    const auto now = SteadyClock::now();
+    std::lock_guard lock(mutex_);
+    Link& link = links_[vehicle];
+    const bool free = !link.owned || now - link.last_heard > owner_timeout_;
+    if (link.owned && link.owner == from) {
+        link.last_heard = now;
+        return true;
+    }
+    if (!free) {
+        ++link.status.foreign;
+        link.status.last_foreign = from;
+        ++foreign_;
+        return false;
+    }
+    if (takes_over) {
+        // A scan probe asks "is anybody there?" and must not take the link (cfclient scans
+        // from a throw-away socket before it connects from another one).
+        link.owned = true;
+        link.owner = from;
+        link.last_heard = now;
+        ++link.status.owner_changes;
+    }
+    return true;
+}
+
+void UdpServer::readErrors(std::size_t vehicle) {
+    for (;;) {
+        sockaddr_in dest{};
+        std::array<std::uint8_t, 256> control{};
+        std::array<std::uint8_t, 64> payload{};
+        iovec iov{payload.data(), payload.size()};
+        msghdr msg{};
+        msg.msg_name = &dest;
+        msg.msg_namelen = sizeof dest;
+        msg.msg_iov = &iov;
+        msg.msg_iovlen = 1;
+        msg.msg_control = control.data();
+        msg.msg_controllen = control.size();
+        if (::recvmsg(fds_[vehicle], &msg, MSG_ERRQUEUE | MSG_DONTWAIT) < 0) {
+            return;
+        }
+        bool unreachable = false;
+        for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+            if (c->cmsg_level != IPPROTO_IP || c->cmsg_type != IP_RECVERR) {
+                continue;
+            }
+            sock_extended_err e{};
+            std::memcpy(&e, CMSG_DATA(c), sizeof e);
+            unreachable = unreachable || (e.ee_origin == SO_EE_ORIGIN_ICMP && e.ee_type == 3);
+        }
+        // msg_name is where the failed datagram went: only the owner's own port counts.
+        const UdpEndpoint gone{dest.sin_addr.s_addr, dest.sin_port};
+        std::lock_guard lock(mutex_);
+        Link& link = links_[vehicle];
+        if (unreachable && link.owned && link.owner == gone) {
+            link.owned = false;
+            ++link.status.owner_gone;
+        }
+    }
+}
+
+void UdpServer::receive(std::size_t vehicle) {
+    std::array<std::uint8_t, 64> buf{};
+    for (;;) {
+        sockaddr_in sa{};
+        socklen_t len = sizeof sa;
+        const ssize_t n = ::recvfrom(fds_[vehicle], buf.data(), buf.size(), MSG_DONTWAIT,
+                                     reinterpret_cast<sockaddr*>(&sa), &len);
+        if (n < 0) {
+            if (errno == ECONNREFUSED) {
+                continue;  // a pending ICMP error reported once; its details are in readErrors
+            }
+            return;
+        }
+        ++in_;
+        const UdpEndpoint from{sa.sin_addr.s_addr, sa.sin_port};
+        if (n == 1 && buf[0] == 0xFF) {
+            // cflib's scan probe: any answer means "a vehicle is here" (not while it is owned
+            // by somebody else: then the prober gets nothing, like every other stranger).
+            ++probes_;
+            if (admit(vehicle, from, false)) {
+                const std::uint8_t null_packet = 0xF3;
+                ::sendto(fds_[vehicle], &null_packet, 1, MSG_DONTWAIT,
+                         reinterpret_cast<sockaddr*>(&sa), len);
+            }
+            continue;
+        }
+        const auto packet = crtp::packetFromBytes(
+            std::span<const std::uint8_t>(buf.data(), static_cast<std::size_t>(n)));
+        if (!packet) {
+            ++bad_;
+            continue;
+        }
+        if (admit(vehicle, from, true)) {
+            handler_(vehicle, *packet);
+        }
+    }
+}
+
 void UdpServer::loop() {
     std::vector<pollfd> polls(fds_.size() + 1);
     for (std::size_t i = 0; i < fds_.size(); ++i) {
         polls[i] = {fds_[i], POLLIN, 0};
     }
     polls.back() = {wake_[0], POLLIN, 0};
-    std::array<std::uint8_t, 64> buf{};
     while (running_) {
         if (::poll(polls.data(), polls.size(), 100) <= 0) {
             continue;
         }
         for (std::size_t i = 0; i < fds_.size(); ++i) {
-            if ((polls[i].revents & POLLIN) == 0) {
-                continue;
+            if ((polls[i].revents & POLLERR) != 0) {
+                readErrors(i);
             }
-            for (;;) {
-                sockaddr_in from{};
-                socklen_t len = sizeof from;
-                const ssize_t n = ::recvfrom(fds_[i], buf.data(), buf.size(), MSG_DONTWAIT,
-                                             reinterpret_cast<sockaddr*>(&from), &len);
-                if (n < 0) {
-                    break;
-                }
-                ++in_;
-                if (n == 1 && buf[0] == 0xFF) {
-                    // cflib's scan probe: any answer means "a vehicle is here".
-                    ++probes_;
-                    const std::uint8_t null_packet = 0xF3;
-                    ::sendto(fds_[i], &null_packet, 1, MSG_DONTWAIT,
-                             reinterpret_cast<sockaddr*>(&from), len);
-                    continue;
-                }
-                const auto packet = crtp::packetFromBytes(
-                    std::span<const std::uint8_t>(buf.data(), static_cast<std::size_t>(n)));
-                if (!packet) {
-                    ++bad_;
-                    continue;
-                }
-                {
-                    std::lock_guard lock(mutex_);
-                    clients_[i] = {true, from.sin_addr.s_addr, from.sin_port};
-                }
-                handler_(i, *packet);
+            if ((polls[i].revents & POLLIN) != 0) {
+                receive(i);
             }
         }
     }

@@ -13,70 +13,14 @@
 #include "radio/emulated_dongle.hpp"
 #include "radio/radio_connection.hpp"
 #include "serve_test_util.hpp"
+#include "udp_test_client.hpp"
 
 namespace ns::sitl {
 namespace {
 
 using namespace std::chrono_literals;
 
-class UdpClient {
-public:
-    UdpClient() {
-        fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
-        sockaddr_in sa{};
-        sa.sin_family = AF_INET;
-        sa.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-        ::bind(fd_, reinterpret_cast<sockaddr*>(&sa), sizeof sa);
-        socklen_t len = sizeof sa;
-        ::getsockname(fd_, reinterpret_cast<sockaddr*>(&sa), &len);
-        port_ = ntohs(sa.sin_port);
-    }
-    ~UdpClient() { ::close(fd_); }
-    std::uint16_t port() const { return port_; }
-    void sendTo(std::uint16_t port, std::span<const std::uint8_t> bytes) {
-        sockaddr_in sa{};
-        sa.sin_family = AF_INET;
-        sa.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-        sa.sin_port = htons(port);
-        ::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&sa), sizeof sa);
-    }
-    void sendCrtp(std::uint16_t port, const crtp::Packet& p) {
-        std::array<std::uint8_t, crtp::kMaxWireBytes> wire{};
-        sendTo(port, std::span<const std::uint8_t>(wire.data(), crtp::packetToBytes(p, wire)));
-    }
-    std::optional<std::vector<std::uint8_t>> receive(std::chrono::milliseconds timeout) {
-        pollfd p{fd_, POLLIN, 0};
-        if (::poll(&p, 1, static_cast<int>(timeout.count())) <= 0) {
-            return std::nullopt;
-        }
-        std::vector<std::uint8_t> buf(2048);
-        const ssize_t n = ::recv(fd_, buf.data(), buf.size(), 0);
-        if (n < 0) {
-            return std::nullopt;
-        }
-        buf.resize(static_cast<std::size_t>(n));
-        return buf;
-    }
-    // The next CRTP packet on `port`, skipping others (console text, log data).
-    std::optional<crtp::Packet> receiveOn(crtp::Port port, std::chrono::milliseconds timeout) {
-        const auto deadline = std::chrono::steady_clock::now() + timeout;
-        while (std::chrono::steady_clock::now() < deadline) {
-            const auto d = receive(50ms);
-            if (!d) {
-                continue;
-            }
-            const auto p = crtp::packetFromBytes(*d);
-            if (p && p->port() == port) {
-                return p;
-            }
-        }
-        return std::nullopt;
-    }
-
-private:
-    int fd_ = -1;
-    std::uint16_t port_ = 0;
-};
+using test::UdpClient;
 
 ServeConfig realtimeConfig(int vehicles, std::uint16_t natnet_dest) {
     ServeConfig c;
