@@ -64,6 +64,9 @@ void NatNetClient::start() {
         return;
     }
     const in_addr local = parseAddress(config_.localAddress, "local address");
+    serverAddr_be_ = parseAddress(config_.serverAddress, "server address").s_addr;
+    const in_addr group =
+        config_.multicast ? parseAddress(config_.multicastGroup, "multicast group") : in_addr{};
     dataFd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
     if (dataFd_ < 0) {
         throw socketError("data socket");
@@ -76,7 +79,8 @@ void NatNetClient::start() {
     sockaddr_in bind_addr{};
     bind_addr.sin_family = AF_INET;
     bind_addr.sin_port = htons(config_.dataPort);
-    bind_addr.sin_addr.s_addr = config_.multicast ? htonl(INADDR_ANY) : local.s_addr;
+    // Multicast: bound to the group, not 0.0.0.0, so the port takes the group's datagrams only.
+    bind_addr.sin_addr.s_addr = config_.multicast ? group.s_addr : local.s_addr;
     if (::bind(dataFd_, reinterpret_cast<sockaddr*>(&bind_addr), sizeof bind_addr) != 0) {
         const auto e = socketError("bind data port " + std::to_string(config_.dataPort));
         ::close(dataFd_);
@@ -89,7 +93,7 @@ void NatNetClient::start() {
     boundDataPort_ = ntohs(bound.sin_port);
     if (config_.multicast) {
         ip_mreq mreq{};
-        mreq.imr_multiaddr = parseAddress(config_.multicastGroup, "multicast group");
+        mreq.imr_multiaddr = group;
         mreq.imr_interface = local;
         if (::setsockopt(dataFd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &mreq, sizeof mreq) != 0) {
             const auto e = socketError("join multicast group " + config_.multicastGroup);
@@ -177,16 +181,48 @@ void NatNetClient::loop() {
             break;
         }
         for (nfds_t i = 0; i < n; ++i) {
-            if ((fds[i].revents & POLLIN) == 0) {
-                continue;
-            }
-            const ssize_t got = ::recv(fds[i].fd, buffer.data(), buffer.size(), 0);
-            if (got > 0) {
-                handleDatagram(
-                    std::span<const uint8_t>(buffer.data(), static_cast<std::size_t>(got)));
+            if ((fds[i].revents & POLLIN) != 0) {
+                receive(fds[i].fd, fds[i].fd == commandFd_, buffer);
             }
         }
     }
+}
+
+void NatNetClient::receive(int fd, bool command, std::span<uint8_t> buffer) {
+    sockaddr_in from{};
+    socklen_t len = sizeof from;
+    const ssize_t got =
+        ::recvfrom(fd, buffer.data(), buffer.size(), 0, reinterpret_cast<sockaddr*>(&from), &len);
+    if (got <= 0) {
+        return;
+    }
+    const std::span<const uint8_t> bytes(buffer.data(), static_cast<std::size_t>(got));
+    if (fromServer(from, command, bytes)) {
+        handleDatagram(bytes);
+        return;
+    }
+    ++foreign_;
+    if (from.sin_addr.s_addr != lastStranger_be_ || from.sin_port != lastStrangerPort_be_) {
+        lastStranger_be_ = from.sin_addr.s_addr;
+        lastStrangerPort_be_ = from.sin_port;
+        char text[INET_ADDRSTRLEN] = {};
+        ::inet_ntop(AF_INET, &from.sin_addr, text, sizeof text);
+        setError("dropped datagrams from " + std::string(text) + ":" +
+                 std::to_string(ntohs(from.sin_port)) + ": not the NatNet server " +
+                 config_.serverAddress);
+    }
+}
+
+bool NatNetClient::fromServer(const sockaddr_in& from, bool command,
+                              std::span<const uint8_t> bytes) {
+    if (from.sin_addr.s_addr != serverAddr_be_) {
+        return false;
+    }
+    // Motive sends frames from a port of its choosing; its answers come from the command port.
+    // Server info decides the stream version, so only the port the connect went to may send it.
+    const bool serverInfo = bytes.size() >= 2 && (bytes[0] | bytes[1] << 8) ==
+                                                     static_cast<int>(NatNetMessage::ServerInfo);
+    return !serverInfo || (command && ntohs(from.sin_port) == config_.commandPort);
 }
 
 void NatNetClient::handleDatagram(std::span<const uint8_t> bytes, Nanos received) {

@@ -8,14 +8,23 @@
 // answer with NAT_SERVERINFO, which tells the stream version). Frames are accepted on the data
 // socket and, for servers that answer on the command socket, there too.
 //
+// Only the configured server is heard (docs/security.md): frames are taken from datagrams whose
+// source address is `serverAddress`, server info only from serverAddress:commandPort (the port
+// the connect went to). Anything else is dropped and counted (foreignDatagrams()); the first
+// stranger, and each new one, is named in stats().lastError. In multicast mode the data socket
+// is bound to the group address, so unicast datagrams to the data port are not even delivered.
+//
 // Stream version: fixed by the configuration, or learnt from NAT_SERVERINFO; until then each
 // frame is tried as 4.1+ (section byte counts) and then as 3.x/4.0, and the first layout that
 // parses exactly is kept. Rejected packets are counted (stats().malformed), never fatal.
 #include <atomic>
 #include <chrono>
 #include <optional>
+#include <span>
 #include <string>
 #include <thread>
+
+#include <netinet/in.h>
 
 #include "app/station/mocap_source.hpp"
 #include "app/station/natnet_protocol.hpp"
@@ -27,7 +36,7 @@ enum class UpAxis : uint8_t { Z, Y };
 struct NatNetClientConfig {
     bool multicast = true;
     std::string multicastGroup = "239.255.42.99";
-    std::string serverAddress = "127.0.0.1";  // Motive's machine: commands, unicast data
+    std::string serverAddress = "127.0.0.1";  // Motive's machine: the only source heard
     std::string localAddress = "0.0.0.0";     // interface to bind / join the group on
     uint16_t dataPort = 1511;
     uint16_t commandPort = 1510;
@@ -56,6 +65,8 @@ public:
     std::optional<NatNetVersion> streamVersion() const;
     std::optional<NatNetServerInfo> serverInfo() const;
     uint16_t boundDataPort() const { return boundDataPort_; }
+    // Datagrams dropped because they did not come from the configured server.
+    uint64_t foreignDatagrams() const { return foreign_.load(); }
 
     // One datagram through the decoder and into the handler, as if it had arrived (also what
     // the receive thread does): stamped with `received`, or now() when 0. The simulator's
@@ -68,11 +79,18 @@ public:
 private:
     void loop();
     void sendConnect();
+    void receive(int fd, bool command, std::span<uint8_t> buffer);
+    // Whether a datagram from `from` on the data (or command) socket is the server's.
+    bool fromServer(const sockaddr_in& from, bool command, std::span<const uint8_t> bytes);
 
     NatNetClientConfig config_;
     int dataFd_ = -1;
     int commandFd_ = -1;
     uint16_t boundDataPort_ = 0;
+    uint32_t serverAddr_be_ = 0;
+    std::atomic<uint64_t> foreign_{0};
+    uint32_t lastStranger_be_ = 0;  // receive thread only: whom the last error line named
+    uint16_t lastStrangerPort_be_ = 0;
     std::atomic<bool> running_{false};
     std::thread thread_;
 

@@ -2,12 +2,15 @@
 // (NatNet SDK PacketClient), not with the station's own code.
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <random>
 #include <thread>
 
@@ -371,4 +374,126 @@ TEST(NatNetClient, ReceivesUnicastFramesOverUdp) {
     EXPECT_EQ(got[4].frameNumber, 104u);
     EXPECT_EQ(client.stats().malformed, 1u);
     EXPECT_GT(client.stats().rate_hz, 0.0);
+}
+
+namespace {
+
+// A UDP socket on a loopback address of its choosing (127.0.0.2 is loopback too on Linux).
+struct LoopbackSocket {
+    explicit LoopbackSocket(const char* address, uint16_t port = 0) {
+        fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+        sockaddr_in sa{};
+        sa.sin_family = AF_INET;
+        sa.sin_port = htons(port);
+        ::inet_pton(AF_INET, address, &sa.sin_addr);
+        ok = ::bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa) == 0;
+        socklen_t len = sizeof sa;
+        ::getsockname(fd, reinterpret_cast<sockaddr*>(&sa), &len);
+        this->port = ntohs(sa.sin_port);
+    }
+    ~LoopbackSocket() { ::close(fd); }
+    void sendTo(uint16_t to_port, const std::vector<uint8_t>& bytes) const {
+        sockaddr_in to{};
+        to.sin_family = AF_INET;
+        to.sin_port = htons(to_port);
+        ::inet_pton(AF_INET, "127.0.0.1", &to.sin_addr);
+        ::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
+    }
+    int fd = -1;
+    bool ok = false;
+    uint16_t port = 0;
+};
+
+template <class Pred>
+bool waitFor(Pred pred, std::chrono::milliseconds budget = std::chrono::milliseconds(1000)) {
+    const auto end = std::chrono::steady_clock::now() + budget;
+    while (std::chrono::steady_clock::now() < end) {
+        if (pred()) {
+            return true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return pred();
+}
+
+std::vector<uint8_t> serverInfoPacket(uint8_t major, uint8_t minor) {
+    Bytes p;
+    std::string name = "Motive";
+    name.resize(256, '\0');
+    p.raw(std::vector<uint8_t>(name.begin(), name.end()));
+    p.put<uint8_t>(3).put<uint8_t>(1).put<uint8_t>(0).put<uint8_t>(0);
+    p.put<uint8_t>(major).put<uint8_t>(minor).put<uint8_t>(0).put<uint8_t>(0);
+    Bytes msg;
+    msg.put<uint16_t>(1).put<uint16_t>(static_cast<uint16_t>(p.size())).raw(p.data());
+    return msg.data();
+}
+
+}  // namespace
+
+TEST(NatNetClient, TakesFramesOnlyFromTheConfiguredServer) {
+    LoopbackSocket server("127.0.0.1"), stranger("127.0.0.2");
+    ASSERT_TRUE(server.ok);
+    ASSERT_TRUE(stranger.ok) << "127.0.0.2 is not usable here";
+    NatNetClientConfig c;
+    c.multicast = false;
+    c.serverAddress = "127.0.0.1";
+    c.localAddress = "127.0.0.1";
+    c.dataPort = 0;
+    c.sendConnect = false;
+    c.version = NatNetVersion{4, 1};
+    NatNetClient client(c);
+    std::mutex m;
+    std::vector<uint64_t> numbers;
+    client.setFrameHandler([&](const MocapFrame& f) {
+        std::lock_guard lock(m);
+        numbers.push_back(f.frameNumber);
+    });
+    client.start();
+    // A stranger's frames (a body at the wrong place) first, then the server's.
+    for (int i = 0; i < 3; ++i) {
+        stranger.sendTo(client.boundDataPort(), framePacket(true, 900 + i, kBodies));
+    }
+    ASSERT_TRUE(waitFor([&] { return client.foreignDatagrams() == 3; }));
+    server.sendTo(client.boundDataPort(), framePacket(true, 1, kBodies));
+    ASSERT_TRUE(waitFor([&] { return client.stats().frames == 1; }));
+    client.stop();
+    std::lock_guard lock(m);
+    ASSERT_EQ(numbers.size(), 1u);
+    EXPECT_EQ(numbers[0], 1u);
+    EXPECT_EQ(client.foreignDatagrams(), 3u);
+    EXPECT_NE(client.stats().lastError.find("127.0.0.2"), std::string::npos)
+        << client.stats().lastError;
+}
+
+TEST(NatNetClient, TakesServerInfoOnlyFromTheServersCommandPort) {
+    LoopbackSocket server("127.0.0.1"), impostor("127.0.0.1");
+    NatNetClientConfig c;
+    c.multicast = false;
+    c.serverAddress = "127.0.0.1";
+    c.localAddress = "127.0.0.1";
+    c.dataPort = 0;
+    c.commandPort = server.port;
+    c.keepAlive = std::chrono::milliseconds(50);
+    NatNetClient client(c);
+    client.start();
+    // The client's connect tells where its command socket is.
+    sockaddr_in from{};
+    socklen_t len = sizeof from;
+    std::array<uint8_t, 512> buf{};
+    pollfd p{server.fd, POLLIN, 0};
+    ASSERT_EQ(::poll(&p, 1, 2000), 1);
+    ASSERT_GT(
+        ::recvfrom(server.fd, buf.data(), buf.size(), 0, reinterpret_cast<sockaddr*>(&from), &len),
+        0);
+    const uint16_t command = ntohs(from.sin_port);
+    // Same machine, another port: its "server info" (NatNet 3.0) must not set the stream version.
+    impostor.sendTo(command, serverInfoPacket(3, 0));
+    ASSERT_TRUE(waitFor([&] { return client.foreignDatagrams() >= 1; }));
+    EXPECT_FALSE(client.serverInfo().has_value());
+    EXPECT_FALSE(client.streamVersion().has_value());
+    server.sendTo(command, serverInfoPacket(4, 1));
+    ASSERT_TRUE(waitFor([&] { return client.serverInfo().has_value(); }));
+    ASSERT_TRUE(client.streamVersion().has_value());
+    EXPECT_EQ(*client.streamVersion(), (NatNetVersion{4, 1}));
+    client.stop();
 }
