@@ -51,7 +51,8 @@ CrtpRouter::CrtpRouter(Vehicle& vehicle, const RouterConfig& config)
       hl_(out_, commander_, service_params_, vehicle),
       loc_(out_, vehicle, supervisor_, log_frame_, id_),
       params_(out_, param_table_),
-      log_(out_, log_table_, vehicle.telemetry(), log_frame_) {
+      log_(out_, log_table_, vehicle.telemetry(), log_frame_),
+      stock_(vehicle, console_, service_params_, supervisor_, log_) {
     Line banner;
     banner.add("SYS: nanoswarm ")
         .add(firmwareVersion())
@@ -160,6 +161,7 @@ void CrtpRouter::fillLog() {
     f.wdt_state = static_cast<std::uint8_t>(commander_.watchdog());
     f.wdt_age_s = commander_.watchdogAge_s();
     f.hl_state = static_cast<std::uint8_t>(commander_.hlState());
+    stock_.fill(f);
 }
 
 void CrtpRouter::tick() {
@@ -167,6 +169,7 @@ void CrtpRouter::tick() {
     power_.tick(now_ms_, Vehicle::kTick_s);
     supervisor_.tick(now_ms_);
     commander_.tick(now_ms_);
+    stock_.tick(now_ms_, log_frame_);
     fillLog();
     params_.tick(now_ms_);
     log_.tick(now_ms_);

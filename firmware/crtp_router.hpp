@@ -20,6 +20,7 @@
 #include "firmware/services/power_monitor.hpp"
 #include "firmware/services/service_log.hpp"
 #include "firmware/services/service_params.hpp"
+#include "firmware/services/stock_compat.hpp"
 #include "firmware/services/supervisor.hpp"
 #include "firmware/vehicle.hpp"
 
@@ -74,6 +75,8 @@ public:
     ServiceParams& serviceParams() { return service_params_; }
     const ServiceLogFrame& serviceLog() const { return log_frame_; }
     const PowerMonitor& power() const { return power_; }
+    // The stock names for bitcraze's clients (docs/stock-surface.md).
+    const StockCompat& stockCompat() const { return stock_; }
     std::uint32_t rejected() const;
     std::uint32_t unroutable() const { return unroutable_; }
 
@@ -104,6 +107,7 @@ private:
     LocalizationService loc_;
     ParamService params_;
     LogService log_;
+    StockCompat stock_;
 };
 
 }  // namespace ns::fw

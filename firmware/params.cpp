@@ -282,6 +282,12 @@ const ParamDescriptor kParams[] = {
     NS_F("pidRate", "rollMax", "rad/s", 0.0f, 20.0f, p.euler_pid.rate_max_rad_s[0]),
     NS_F("pidRate", "pitchMax", "rad/s", 0.0f, 20.0f, p.euler_pid.rate_max_rad_s[1]),
     NS_F("pidRate", "yawMax", "rad/s", 0.0f, 20.0f, p.euler_pid.rate_max_rad_s[2]),
+    // stock names for bitcraze's clients (docs/stock-surface.md): cfclient's Tuning tab names
+    // the rate loop's P gains pid_rate.*_kp; here they are a second name of pidRate.*Kp (the
+    // Euler-PID rate loop, ctrl.type 2). Its I and D terms do not exist (service_params.cpp).
+    NS_F("pid_rate", "roll_kp", "1/s", 2.0f, 1000.0f, p.euler_pid.rate_kp[0]),
+    NS_F("pid_rate", "pitch_kp", "1/s", 2.0f, 1000.0f, p.euler_pid.rate_kp[1]),
+    NS_F("pid_rate", "yaw_kp", "1/s", 2.0f, 1000.0f, p.euler_pid.rate_kp[2]),
 };
 
 #undef NS_V3

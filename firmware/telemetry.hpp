@@ -36,7 +36,7 @@ struct TelemetryFrame {
     float fe_x, fe_y, fe_z, fer_x, fer_y, fer_z;
     // Collision band-pass (eq. 28–29).
     float clp_x, clp_y, clp_z, chp_x, chp_y, chp_z, chp_norm;
-    float m1, m2, m3, m4;  // motor thrust commands, N
+    float m1, m2, m3, m4;  // motor thrust commands, N (log motor.f1..f4; motor.m* is PWM)
     // State machine and events. Counters only grow, so a 100 Hz log can never miss an event.
     float state, controller, failsafe;
     float ev_land, ev_coll, ev_estop, ev_pose_lost, coll_dir_x, coll_dir_y, coll_dir_z;

@@ -143,7 +143,31 @@ void Vehicle::reset() {
     stopMotors();
 }
 
+bool Vehicle::resetEstimator() {
+    if (motors_on_ || airborne()) {
+        return false;
+    }
+    have_pose_ = false;
+    meas_ready_ = false;
+    pose_attitude_pending_ = false;
+    return true;
+}
+
+bool Vehicle::setMotorTest(const std::array<float, 4>& thrust_N) {
+    const FlightState s = fsm_.state();
+    if (motors_on_ || (ext_ && !ext_failed_) ||
+        (s != FlightState::Idle && s != FlightState::Landed)) {
+        return false;
+    }
+    for (std::size_t i = 0; i < 4; ++i) {
+        motor_test_N_[i] = clampf(thrust_N[i], 0.0f, params_.allocation.motor_max_N);
+    }
+    motor_test_ = true;
+    return true;
+}
+
 void Vehicle::stopMotors() {
+    motor_test_ = false;
     motors_ = {0.0f, 0.0f, 0.0f, 0.0f};
     motors_on_ = false;
     thrust_cmd_ = 0.0f;
@@ -181,7 +205,8 @@ void Vehicle::tick(const ImuSample& imu) {
     gyro_ = gyro_lpf_.step(imu.gyro_rad_s);
     acc_ = acc_lpf_.step(imu.accel_m_s2);
     updateThrustModel(kTick_s);
-    if (!motors_on_ && (fsm_.state() == FlightState::Idle || fsm_.state() == FlightState::Landed)) {
+    if (!motors_on_ && !motor_test_ &&
+        (fsm_.state() == FlightState::Idle || fsm_.state() == FlightState::Landed)) {
         collectGroundCalibration();
     }
 
@@ -533,9 +558,17 @@ void Vehicle::runFailsafe(float dt_s) {
 
 void Vehicle::attitudeStep(float dt_s) {
     ++attitude_updates_;
+    motor_test_ = motor_test_ && !motors_on_;  // a take-off ends a motor test for good
     if (!motors_on_) {
         prefilter_.reset(q_bi_);
         torque_obs_.reset();
+        const FlightState s = fsm_.state();
+        if (motor_test_ && (s == FlightState::Idle || s == FlightState::Landed)) {
+            motors_ = motor_test_N_;  // setMotorTest: the ground motor test
+            hal_.setMotorThrusts(motors_);
+            ++motor_writes_;
+            return;
+        }
         if (motors_[0] != 0.0f || motors_[1] != 0.0f || motors_[2] != 0.0f || motors_[3] != 0.0f) {
             stopMotors();
         } else {

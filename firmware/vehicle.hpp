@@ -49,6 +49,15 @@ public:
     bool land();
     void emergencyStop();  // motors off at once, from any state
     void reset();          // back to Idle (after an e-stop or a landing); keeps the parameters
+    // kalman.resetEstimation (firmware/services/stock_compat.hpp): forget the pose and the
+    // position filter, so the estimate restarts from the next accepted pose. False, and nothing
+    // changes, unless the vehicle is on the ground with its motors off.
+    bool resetEstimator();
+    // health.startPropTest: these thrusts reach the motors at the attitude rate while the
+    // vehicle is Idle or Landed with its motors off and no external controller flies. False if
+    // it is not; any take-off, e-stop, reset or clearMotorTest() ends the test.
+    bool setMotorTest(const std::array<float, 4>& thrust_N);
+    void clearMotorTest() { motor_test_ = false; }
 
     // --- parameters --------------------------------------------------------------------------
     const FlightParams& params() const { return params_; }
@@ -164,6 +173,8 @@ private:
     Vec3 tau_applied_ = Vec3::Zero();
     std::array<float, 4> motors_{};
     bool motors_on_ = false;
+    bool motor_test_ = false;  // setMotorTest: motor_test_N_ drives the motors on the ground
+    std::array<float, 4> motor_test_N_{};
 
     // Thrust model for the force observer (motor lag + accelerometer-matched low-pass).
     std::array<float, 4> motor_model_{};

@@ -41,6 +41,28 @@ struct ServiceLogFrame {
     std::uint8_t wdt_state = 0;
     float wdt_age_s = 0.0f;
     std::uint8_t hl_state = 0;
+
+    // --- stock names for bitcraze's clients (docs/stock-surface.md), StockCompat::fill ------
+    // Motor commands as the stock PWM ratio 0..65535 (thrust / allocation.motor_max_N); the
+    // newtons stay in the telemetry as motor.f1..f4.
+    std::uint16_t motor_m1 = 0, motor_m2 = 0, motor_m3 = 0, motor_m4 = 0;
+    // supervisor.info bits 3, 4, 5 as the stock's deprecated sys.* bytes.
+    std::uint8_t sys_canfly = 0, sys_is_flying = 0, sys_is_tumbled = 0;
+    // Covariance of the pose fusion (StockCompat): velocity (varP*, (m/s)²) and position
+    // (var*, m²) per axis.
+    float kalman_var_px = 0.0f, kalman_var_py = 0.0f, kalman_var_pz = 0.0f;
+    float kalman_var_x = 0.0f, kalman_var_y = 0.0f, kalman_var_z = 0.0f;
+    // health.startPropTest: bits 0..3 motor passed, bit 7 test finished; tests run.
+    std::uint8_t health_motor_pass = 0;
+    std::uint16_t health_motor_test_count = 0;
+    // cfclient's PID-tuning log configurations: the attitude reference (deg) and the body rates
+    // the attitude law tracks (deg/s), the commanded thrust (0..65535 as stabilizer.thrust) and
+    // torques (N m), the position loop's filtered target (m, m/s, world frame).
+    float ctl_roll_deg = 0.0f, ctl_pitch_deg = 0.0f, ctl_yaw_deg = 0.0f;
+    float ctl_roll_rate = 0.0f, ctl_pitch_rate = 0.0f, ctl_yaw_rate = 0.0f;
+    float ctl_cmd_thrust = 0.0f, ctl_cmd_roll = 0.0f, ctl_cmd_pitch = 0.0f, ctl_cmd_yaw = 0.0f;
+    float pos_target_x = 0.0f, pos_target_y = 0.0f, pos_target_z = 0.0f;
+    float pos_target_vx = 0.0f, pos_target_vy = 0.0f, pos_target_vz = 0.0f;
 };
 
 struct ServiceLogDescriptor {

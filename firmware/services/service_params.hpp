@@ -33,6 +33,20 @@ struct ServiceParams {
     // reference for the position-controlled vehicle; its horizontal velocity decays with this
     // drag (1/s) so a levelled stick stops the vehicle.
     float att_ref_drag_1_s = 1.0f;
+
+    // --- stock names for bitcraze's clients (docs/stock-surface.md) --------------------------
+    // Every deck.bc* flag reads this one read-only byte: no deck is attached.
+    std::uint8_t deck_none = 0;
+    // Triggers, as in the stock firmware: a nonzero write starts the action at the next tick
+    // and the flag clears itself (firmware/services/stock_compat.hpp).
+    std::uint8_t kalman_reset = 0;  // kalman.resetEstimation
+    std::uint8_t task_dump = 0;     // system.taskDump
+    std::uint8_t prop_test = 0;     // health.startPropTest
+    // Terms of the stock PID controller that this stack's loops do not have (the rate loop's I
+    // and D, the D terms, velocity feed-forward, the PWM hover base): cfclient's Tuning tab
+    // writes them, so they exist, read 0, and refuse any other value.
+    float absent_gain = 0.0f;
+    std::uint16_t absent_thrust_base = 0;
 };
 
 struct ServiceParamDescriptor {

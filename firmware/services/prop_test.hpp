@@ -1,0 +1,87 @@
+#pragma once
+// health.startPropTest: the stock firmware's propeller test (modules/health.c) on this stack.
+// The accelerometer's noise floor is measured for 100 ms with the motors off, then each motor in
+// turn runs 50 ms at full thrust (allocation.motor_max_N, the stock PWM ratio 0xFFFF) and rests
+// 950 ms; the horizontal accelerometer variance over the first 100 ms of each period tells
+// whether the motor moved the airframe. A motor passes when that variance exceeds both
+// kMinVariance and kFloorFactor times the noise floor: a dead motor, a missing propeller or a
+// broken wire leaves the airframe as still as the floor. Console lines follow the stock's
+// ("HEALTH: ..."), and passBits() is the stock health.motorPass (bits 0..3 passed, bit 7 done).
+//
+// Unlike the stock test this one runs only on the ground with the motors off and no emergency
+// stop latched, and a take-off, landing command or e-stop during the test ends it at once
+// (Vehicle::setMotorTest): the test never fights the flight loop for the motors.
+#include <array>
+#include <cstdint>
+
+#include "firmware/services/console.hpp"
+#include "firmware/services/supervisor.hpp"
+#include "firmware/vehicle.hpp"
+
+namespace ns::fw {
+
+class PropTest {
+public:
+    static constexpr std::uint32_t kFloor_ms = 100;
+    static constexpr std::uint32_t kOn_ms = 50;
+    static constexpr std::uint32_t kWindow_ms = 100;
+    static constexpr std::uint32_t kPeriod_ms = 1000;
+    static constexpr std::uint32_t kDuration_ms = kFloor_ms + 4 * kPeriod_ms;
+    // (m/s²)²: a quarter of what one motor's 50 ms pulse gives the simulated airframe resting on
+    // its legs (docs/stock-surface.md), far above the simulator's and a real IMU's still noise.
+    static constexpr float kMinVariance = 0.02f;
+    static constexpr float kFloorFactor = 10.0f;
+    static constexpr std::uint8_t kFinishedBit = 0x80;
+
+    struct Window {
+        float var_xy = 0.0f;  // (m/s²)², variance of x plus that of y
+        float var_z = 0.0f;
+        float sag_V = 0.0f;  // battery voltage drop during the window
+    };
+
+    PropTest(Vehicle& vehicle, Console& console, const Supervisor& supervisor);
+
+    // False, with a console line saying why, unless the vehicle is on the ground, its motors
+    // off, no e-stop latched and no test running.
+    bool start(std::uint32_t now_ms);
+    // Once per firmware tick while a test may run (1 kHz): samples, switches motors, prints.
+    void tick(std::uint32_t now_ms, float vbat_V);
+    bool running() const { return phase_ != Phase::Idle; }
+    std::uint8_t passBits() const { return pass_bits_; }
+    std::uint16_t testCount() const { return count_; }
+    const Window& floor() const { return floor_; }
+    const Window& motor(int i) const { return motors_[static_cast<std::size_t>(i)]; }
+
+private:
+    enum class Phase : std::uint8_t { Idle, Running, Verdicts };
+
+    // Shifted-data variance (the first sample as the shift: no cancellation around 9.81 m/s²).
+    struct Accumulator {
+        int n = 0;
+        std::array<float, 3> shift{}, sum{}, sum_sq{};
+        float vbat_start = 0.0f, vbat_min = 0.0f;
+        void add(const std::array<float, 3>& a, float vbat_V);
+        Window result() const;
+    };
+
+    const char* refusal() const;
+    void abort(const char* why);
+    void runStep(std::uint32_t t_ms, float vbat_V);
+    void driveMotor(int active);
+    void finishWindow(int index);
+    void printVerdict(int motor);
+
+    Vehicle& vehicle_;
+    Console& console_;
+    const Supervisor& supervisor_;
+    Phase phase_ = Phase::Idle;
+    std::uint32_t start_ms_ = 0;
+    Accumulator acc_{};
+    Window floor_{};
+    std::array<Window, 4> motors_{};
+    int verdict_ = 0;  // next verdict line to print
+    std::uint8_t pass_bits_ = 0;
+    std::uint16_t count_ = 0;
+};
+
+}  // namespace ns::fw
