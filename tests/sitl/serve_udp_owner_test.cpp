@@ -128,6 +128,9 @@ TEST(ServeUdpOwner, AFloodFromASecondSocketDivertsNoReply) {
             std::this_thread::sleep_for(1ms);
         }
     });
+    while (flooded < 5000) {  // the flood is on before the owner asks, and stays on
+        std::this_thread::sleep_for(1ms);
+    }
     int answered = 0;
     for (int k = 0; k < 20; ++k) {
         answered += askTocInfo(owner, port) ? 1 : 0;
@@ -139,7 +142,7 @@ TEST(ServeUdpOwner, AFloodFromASecondSocketDivertsNoReply) {
     std::printf("[ flood    ] %llu datagrams; the owner got %d of 20 answers, the flooder %zu\n",
                 static_cast<unsigned long long>(flooded.load()), answered, diverted);
     EXPECT_EQ(diverted, 0u);
-    EXPECT_GT(engine.stats().udp_foreign, 500u);
+    EXPECT_GT(engine.stats().udp_foreign, 2000u);
     // serve's status lines say what was dropped and from whom.
     ServeStatusReporter status;
     const auto lines = status.poll(engine);
