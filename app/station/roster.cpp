@@ -1,14 +1,20 @@
 #include "app/station/roster.hpp"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
-#include <sstream>
+#include <span>
 
 #include "core/math/quaternion.hpp"
 #include "radio/uri.hpp"
@@ -16,13 +22,109 @@
 namespace station {
 namespace {
 
+// Longer strings (a type, a URI, a name) are a broken file, not a setting.
+constexpr std::size_t kMaxTextLength = 256;
+// A 250-vehicle Crazyswarm2 file with per-robot firmware settings and comments is ~0.3 MB.
+constexpr std::size_t kMaxFileBytes = 4u << 20;
+
+// The keys of each level. The ones the station does not use are Crazyswarm's own: accepted so
+// a Crazyswarm file loads, and ignored (docs/station.md, "The roster").
+constexpr std::string_view kTopKeys[] = {"crazyflies", "robots", "fileversion", "robot_types",
+                                         "all"};
+constexpr std::string_view kV1Keys[] = {"id",
+                                        "channel",
+                                        "initialPosition",
+                                        "initial_position",
+                                        "name",
+                                        "uri",
+                                        "type",
+                                        "enabled",
+                                        "mocapId",
+                                        "mocap_id",
+                                        "mass",
+                                        "nominal_mass",
+                                        "nominalMass",
+                                        "markerCalibration",
+                                        "marker_calibration",
+                                        "firmwareParams"};
+constexpr std::string_view kV2Keys[] = {"uri",
+                                        "initial_position",
+                                        "initialPosition",
+                                        "enabled",
+                                        "type",
+                                        "mocap_id",
+                                        "mocapId",
+                                        "mass",
+                                        "nominal_mass",
+                                        "nominalMass",
+                                        "marker_calibration",
+                                        "markerCalibration",
+                                        "firmware_params",
+                                        "firmware_logging",
+                                        "reference_frame"};
+constexpr std::string_view kMarkerKeys[] = {"roll", "pitch", "yaw"};
+
+// Lower case without '_' and '-': initial_position and initialPosition are the same word.
+std::string folded(std::string_view s) {
+    std::string out;
+    for (char c : s) {
+        if (c != '_' && c != '-') {
+            out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        }
+    }
+    return out;
+}
+
+std::size_t editDistance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) {
+        row[j] = j;
+    }
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+// "unknown key 'chanel' (did you mean 'channel'?)", or the list of known keys when none is
+// close (a typo is at most a third of the word, or two letters).
+std::string unknownKeyText(const std::string& key, std::span<const std::string_view> known) {
+    std::string best;
+    std::size_t best_d = std::numeric_limits<std::size_t>::max();
+    const std::string k = folded(key.substr(0, 64));
+    for (std::string_view c : known) {
+        const std::size_t d = editDistance(k, folded(c));
+        if (d < best_d) {
+            best_d = d;
+            best = std::string(c);
+        }
+    }
+    std::string text = "unknown key '" + printableText(key) + "'";
+    if (best_d <= std::max<std::size_t>(2, k.size() / 3)) {
+        return text + " (did you mean '" + best + "'?)";
+    }
+    text += " (known: ";
+    for (std::size_t i = 0; i < known.size(); ++i) {
+        text += (i ? ", " : "") + std::string(known[i]);
+    }
+    return text + ")";
+}
+
 class Parser {
 public:
     explicit Parser(std::string source) : source_(std::move(source)) {}
 
+    static int lineOf(const YAML::Node& at) { return at.IsDefined() ? at.Mark().line + 1 : 0; }
+
     [[noreturn]] void fail(const YAML::Node& at, const std::string& field,
                            const std::string& why) const {
-        const int line = at.IsDefined() ? at.Mark().line + 1 : 0;
+        const int line = lineOf(at);
         std::string where = source_;
         if (line > 0) {
             where += ":" + std::to_string(line);
@@ -30,18 +132,45 @@ public:
         throw RosterError(where + ": " + field + ": " + why, line, field);
     }
 
-    // The first of the spellings that is present.
-    static YAML::Node get(const YAML::Node& map, std::initializer_list<const char*> keys,
-                          std::string* which = nullptr) {
-        for (const char* k : keys) {
-            if (YAML::Node n = map[k]) {
-                if (which != nullptr) {
-                    *which = k;
-                }
-                return n;
+    // Every key of `map` once, each one of `known` (an empty `known`: any key).
+    void checkKeys(const YAML::Node& map, std::span<const std::string_view> known,
+                   const std::string& prefix) const {
+        std::map<std::string, int> seen;  // key -> line
+        for (auto it = map.begin(); it != map.end(); ++it) {
+            const YAML::Node k = it->first;
+            if (!k.IsScalar()) {
+                fail(k, prefix, "a key must be a plain word, not a list or a map");
+            }
+            const std::string key = k.Scalar();
+            const std::string field = (prefix.empty() ? "" : prefix + ".") + printableText(key);
+            if (auto [first, fresh] = seen.emplace(key, lineOf(k)); !fresh) {
+                fail(k, field, "given twice (first on line " + std::to_string(first->second) + ")");
+            }
+            if (!known.empty() && std::find(known.begin(), known.end(), key) == known.end()) {
+                fail(k, field, unknownKeyText(key, known));
             }
         }
-        return YAML::Node(YAML::NodeType::Undefined);
+    }
+
+    // The spelling of `keys` that is present; two of them at once are refused (which one
+    // would win is not obvious from the file).
+    YAML::Node get(const YAML::Node& map, std::initializer_list<const char*> keys,
+                   const std::string& prefix, std::string* which = nullptr) const {
+        YAML::Node found(YAML::NodeType::Undefined);
+        std::string found_key;
+        for (const char* k : keys) {
+            if (YAML::Node n = map[k]) {
+                if (found.IsDefined()) {
+                    fail(n, prefix + "." + k, "also given as '" + found_key + "'; keep one");
+                }
+                found = n;
+                found_key = k;
+            }
+        }
+        if (which != nullptr) {
+            *which = found_key;
+        }
+        return found;
     }
 
     double number(const YAML::Node& n, const std::string& field) const {
@@ -51,11 +180,11 @@ public:
         try {
             const double v = n.as<double>();
             if (!std::isfinite(v)) {
-                fail(n, field, "expected a finite number, got '" + n.Scalar() + "'");
+                fail(n, field, "expected a finite number, got '" + printableText(n.Scalar()) + "'");
             }
             return v;
         } catch (const YAML::Exception&) {
-            fail(n, field, "expected a number, got '" + n.Scalar() + "'");
+            fail(n, field, "expected a number, got '" + printableText(n.Scalar()) + "'");
         }
     }
 
@@ -66,7 +195,7 @@ public:
         try {
             return n.as<long>();
         } catch (const YAML::Exception&) {
-            fail(n, field, "expected an integer, got '" + n.Scalar() + "'");
+            fail(n, field, "expected an integer, got '" + printableText(n.Scalar()) + "'");
         }
     }
 
@@ -77,7 +206,7 @@ public:
         try {
             return n.as<bool>();
         } catch (const YAML::Exception&) {
-            fail(n, field, "expected true or false, got '" + n.Scalar() + "'");
+            fail(n, field, "expected true or false, got '" + printableText(n.Scalar()) + "'");
         }
     }
 
@@ -85,7 +214,24 @@ public:
         if (!n.IsScalar()) {
             fail(n, field, "expected a string");
         }
-        return n.Scalar();
+        const std::string& s = n.Scalar();
+        if (s.size() > kMaxTextLength) {
+            fail(n, field,
+                 std::to_string(s.size()) + " characters (at most " +
+                     std::to_string(kMaxTextLength) + ")");
+        }
+        for (char c : s) {
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
+                fail(n, field, "contains a control character: '" + printableText(s) + "'");
+            }
+        }
+        return s;
+    }
+
+    void name(const YAML::Node& n, const std::string& field, const std::string& value) const {
+        if (const auto why = vehicleNameProblem(value)) {
+            fail(n, field, *why);
+        }
     }
 
     ns::Vec3 vec3(const YAML::Node& n, const std::string& field) const {
@@ -112,12 +258,7 @@ public:
             return q.normalized();
         }
         if (n.IsMap()) {
-            for (auto it = n.begin(); it != n.end(); ++it) {
-                const std::string k = it->first.Scalar();
-                if (k != "roll" && k != "pitch" && k != "yaw") {
-                    fail(it->first, field + "." + k, "unknown key (roll, pitch, yaw in rad)");
-                }
-            }
+            checkKeys(n, kMarkerKeys, field);
             const auto angle = [&](const char* k) {
                 const YAML::Node a = n[k];
                 return a ? static_cast<float>(number(a, field + "." + k)) : 0.0f;
@@ -136,7 +277,7 @@ public:
     void extras(const YAML::Node& m, const std::string& prefix, VehicleSpec& v,
                 bool& has_mocap) const {
         std::string key;
-        if (YAML::Node n = get(m, {"mocapId", "mocap_id"}, &key)) {
+        if (YAML::Node n = get(m, {"mocapId", "mocap_id"}, prefix, &key)) {
             const long id = integer(n, prefix + "." + key);
             if (id < 0 || id > 0x7FFFFFFF) {
                 fail(n, prefix + "." + key, "must be a non-negative 32-bit id");
@@ -144,11 +285,11 @@ public:
             v.mocapId = static_cast<int32_t>(id);
             has_mocap = true;
         }
-        if (YAML::Node n = get(m, {"markerCalibration", "marker_calibration"}, &key)) {
+        if (YAML::Node n = get(m, {"markerCalibration", "marker_calibration"}, prefix, &key)) {
             v.q_bm = markerCalibration(n, prefix + "." + key);
             v.hasMarkerCalibration = true;
         }
-        if (YAML::Node n = get(m, {"mass", "nominal_mass", "nominalMass"}, &key)) {
+        if (YAML::Node n = get(m, {"mass", "nominal_mass", "nominalMass"}, prefix, &key)) {
             const double kg = number(n, prefix + "." + key);
             if (kg < 0.005 || kg > 0.5) {
                 fail(n, prefix + "." + key, "mass in kg must be within 0.005 .. 0.5");
@@ -166,7 +307,7 @@ public:
             v.uri = text(n, prefix + ".uri");
             const radio::UriParseResult r = radio::tryParseUri(v.uri);
             if (!r.uri) {
-                fail(n, prefix + ".uri", r.error);
+                fail(n, prefix + ".uri", printableText(r.error));
             }
         }
     }
@@ -179,98 +320,281 @@ public:
         return -1;
     }
 
+    // A list or map of vehicles: not null, not empty, not over the cap.
+    void checkCount(const YAML::Node& list, const std::string& field) const {
+        if (list.IsNull() || list.size() == 0) {
+            fail(list, field,
+                 "lists no vehicles (a roster names at least one; without --roster the console "
+                 "starts the simulated swarm)");
+        }
+        if (list.size() > kMaxRosterVehicles) {
+            // At the first entry too many.
+            YAML::Node extra = list;
+            if (list.IsSequence()) {
+                extra = list[kMaxRosterVehicles];
+            } else {
+                auto it = list.begin();
+                std::advance(it, static_cast<std::ptrdiff_t>(kMaxRosterVehicles));
+                extra = it->first;
+            }
+            fail(extra, field,
+                 std::to_string(list.size()) + " vehicles; a roster holds at most " +
+                     std::to_string(kMaxRosterVehicles) + " (docs/station.md)");
+        }
+    }
+
+    VehicleSpec version1Entry(const YAML::Node& m, const std::string& prefix) const {
+        if (!m.IsMap()) {
+            fail(m, prefix, "expected a map with id, channel, initialPosition");
+        }
+        checkKeys(m, kV1Keys, prefix);
+        VehicleSpec v;
+        const YAML::Node id_node = m["id"];
+        if (!id_node) {
+            fail(m, prefix + ".id", "missing");
+        }
+        const long id = integer(id_node, prefix + ".id");
+        if (id < 0 || id > 255) {
+            fail(id_node, prefix + ".id", "must be 0..255 (the low address byte)");
+        }
+        long channel = 80;
+        if (YAML::Node c = m["channel"]) {
+            channel = integer(c, prefix + ".channel");
+            if (channel < 0 || channel > 125) {
+                fail(c, prefix + ".channel", "must be 0..125");
+            }
+        }
+        std::string key;
+        if (YAML::Node p = get(m, {"initialPosition", "initial_position"}, prefix, &key)) {
+            v.initialPosition_m = vec3(p, prefix + "." + key);
+        } else {
+            fail(m, prefix + ".initialPosition", "missing");
+        }
+        v.name = "cf" + std::to_string(id);
+        if (YAML::Node n = m["name"]) {
+            if (!n.IsScalar()) {
+                fail(n, prefix + ".name", "expected a string");
+            }
+            v.name = n.Scalar();
+            name(n, prefix + ".name", v.name);
+        }
+        v.uri = crazyswarmUri(static_cast<int>(id), static_cast<int>(channel));
+        bool has_mocap = false;
+        extras(m, prefix, v, has_mocap);
+        if (!has_mocap) {
+            v.mocapId = static_cast<int32_t>(id);
+        }
+        return v;
+    }
+
     void version1(const YAML::Node& list, Roster& out) const {
-        if (!list.IsSequence()) {
+        if (!list.IsNull() && !list.IsSequence()) {
             fail(list, "crazyflies", "expected a list of vehicles");
         }
+        checkCount(list, "crazyflies");
         for (std::size_t i = 0; i < list.size(); ++i) {
             const YAML::Node m = list[i];
-            const std::string prefix = "crazyflies[" + std::to_string(i) + "]";
-            if (!m.IsMap()) {
-                fail(m, prefix, "expected a map with id, channel, initialPosition");
-            }
-            VehicleSpec v;
-            const YAML::Node id_node = m["id"];
-            if (!id_node) {
-                fail(m, prefix + ".id", "missing");
-            }
-            const long id = integer(id_node, prefix + ".id");
-            if (id < 0 || id > 255) {
-                fail(id_node, prefix + ".id", "must be 0..255 (the low address byte)");
-            }
-            long channel = 80;
-            if (YAML::Node c = m["channel"]) {
-                channel = integer(c, prefix + ".channel");
-                if (channel < 0 || channel > 125) {
-                    fail(c, prefix + ".channel", "must be 0..125");
-                }
-            }
-            std::string key;
-            if (YAML::Node p = get(m, {"initialPosition", "initial_position"}, &key)) {
-                v.initialPosition_m = vec3(p, prefix + "." + key);
-            } else {
-                fail(m, prefix + ".initialPosition", "missing");
-            }
-            v.name = "cf" + std::to_string(id);
-            if (YAML::Node n = m["name"]) {
-                v.name = text(n, prefix + ".name");
-            }
-            v.uri = crazyswarmUri(static_cast<int>(id), static_cast<int>(channel));
-            bool has_mocap = false;
-            extras(m, prefix, v, has_mocap);
-            if (!has_mocap) {
-                v.mocapId = static_cast<int32_t>(id);
-            }
-            out.vehicles.push_back(std::move(v));
-            lines_.push_back(m.Mark().line + 1);
+            out.vehicles.push_back(version1Entry(m, "crazyflies[" + std::to_string(i) + "]"));
+            lines_.push_back(lineOf(m));
         }
+    }
+
+    VehicleSpec version2Entry(const YAML::Node& key, const YAML::Node& m) const {
+        VehicleSpec v;
+        v.name = key.IsScalar() ? key.Scalar() : std::string();
+        name(key, "robots", v.name);
+        const std::string prefix = "robots." + v.name;
+        if (!m.IsMap()) {
+            fail(m.IsDefined() ? m : key, prefix, "expected a map with uri, initial_position");
+        }
+        checkKeys(m, kV2Keys, prefix);
+        if (!m["uri"]) {
+            fail(key, prefix + ".uri", "missing");
+        }
+        std::string which;
+        if (YAML::Node p = get(m, {"initial_position", "initialPosition"}, prefix, &which)) {
+            v.initialPosition_m = vec3(p, prefix + "." + which);
+        } else {
+            fail(key, prefix + ".initial_position", "missing");
+        }
+        bool has_mocap = false;
+        extras(m, prefix, v, has_mocap);
+        if (!has_mocap) {
+            const int32_t low = lowAddressByte(v.uri);
+            if (low < 0) {
+                fail(m["uri"], prefix + ".mocap_id",
+                     "needed for a vehicle without a radio address");
+            }
+            v.mocapId = low;
+        }
+        return v;
     }
 
     void version2(const YAML::Node& robots, Roster& out) const {
-        if (!robots.IsMap()) {
+        if (!robots.IsNull() && !robots.IsMap()) {
             fail(robots, "robots", "expected a map of vehicle name to settings");
         }
+        checkCount(robots, "robots");
+        checkKeys(robots, {}, "robots");  // a name twice
         for (auto it = robots.begin(); it != robots.end(); ++it) {
-            const std::string name = it->first.Scalar();
-            const YAML::Node m = it->second;
-            const std::string prefix = "robots." + name;
-            if (!m.IsMap()) {
-                fail(m.IsDefined() ? m : it->first, prefix,
-                     "expected a map with uri, initial_position");
-            }
-            VehicleSpec v;
-            v.name = name;
-            if (!m["uri"]) {
-                fail(it->first, prefix + ".uri", "missing");
-            }
-            std::string key;
-            if (YAML::Node p = get(m, {"initial_position", "initialPosition"}, &key)) {
-                v.initialPosition_m = vec3(p, prefix + "." + key);
-            } else {
-                fail(it->first, prefix + ".initial_position", "missing");
-            }
-            bool has_mocap = false;
-            extras(m, prefix, v, has_mocap);
-            if (!has_mocap) {
-                const int32_t low = lowAddressByte(v.uri);
-                if (low < 0) {
-                    fail(m["uri"], prefix + ".mocap_id",
-                         "needed for a vehicle without a radio address");
-                }
-                v.mocapId = low;
-            }
-            out.vehicles.push_back(std::move(v));
-            lines_.push_back(it->first.Mark().line + 1);
+            out.vehicles.push_back(version2Entry(it->first, it->second));
+            lines_.push_back(lineOf(it->first));
         }
     }
 
-    mutable std::vector<int> lines_;
+    Roster document(const YAML::Node& root) const {
+        if (!root.IsMap()) {
+            throw RosterError(source_ + ": expected a map with 'crazyflies' or 'robots'", 0, "");
+        }
+        checkKeys(root, kTopKeys, "");
+        const YAML::Node v1 = root["crazyflies"];
+        const YAML::Node v2 = root["robots"];
+        if (v1 && v2) {
+            fail(v2, "robots",
+                 "a file is either Crazyswarm ('crazyflies', line " + std::to_string(lineOf(v1)) +
+                     ") or Crazyswarm2 ('robots'), not both");
+        }
+        Roster out;
+        if (v1) {
+            version1(v1, out);
+        } else if (v2) {
+            version2(v2, out);
+        } else {
+            throw RosterError(source_ +
+                                  ": neither 'crazyflies' (Crazyswarm) nor 'robots' "
+                                  "(Crazyswarm2) is there",
+                              1, "crazyflies");
+        }
+        return out;
+    }
+
+    // validateRoster()'s complaint at the line of the entry it is about.
+    [[noreturn]] void relocate(const RosterError& e) const {
+        const std::string msg = e.what();
+        const std::string stripped = msg.rfind("roster: ", 0) == 0 ? msg.substr(8) : msg;
+        const int i = e.vehicle();
+        if (i >= 0 && static_cast<std::size_t>(i) < lines_.size()) {
+            const int line = lines_[static_cast<std::size_t>(i)];
+            throw RosterError(source_ + ":" + std::to_string(line) + ": " + stripped, line,
+                              e.field(), i);
+        }
+        throw RosterError(source_ + ": " + stripped, 0, e.field(), i);
+    }
+
+    mutable std::vector<int> lines_;  // 1-based line of each entry
 
 private:
     std::string source_;
 };
 
+// Numeric IPv4 in any form inet_aton takes (127.1, 0x7f000001, 2130706433), IPv6, localhost:
+// the address, or "loopback" for this machine.
+std::string hostKey(std::string host) {
+    for (char& c : host) {
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    while (!host.empty() && host.back() == '.') {
+        host.pop_back();
+    }
+    const auto v4Key = [](uint32_t a) -> std::string {
+        if ((a >> 24) == 127u || a == 0u) {
+            return "loopback";  // 0.0.0.0 as a destination is this machine too
+        }
+        return std::to_string(a >> 24) + "." + std::to_string((a >> 16) & 0xFFu) + "." +
+               std::to_string((a >> 8) & 0xFFu) + "." + std::to_string(a & 0xFFu);
+    };
+    if (host == "localhost" ||
+        (host.size() > 10 && host.compare(host.size() - 10, 10, ".localhost") == 0)) {
+        return "loopback";
+    }
+    in_addr a4{};
+    if (::inet_aton(host.c_str(), &a4) != 0) {
+        return v4Key(ntohl(a4.s_addr));
+    }
+    in6_addr a6{};
+    if (::inet_pton(AF_INET6, host.c_str(), &a6) == 1) {
+        if (IN6_IS_ADDR_LOOPBACK(&a6) || IN6_IS_ADDR_UNSPECIFIED(&a6)) {
+            return "loopback";
+        }
+        if (IN6_IS_ADDR_V4MAPPED(&a6)) {
+            uint32_t v = 0;
+            std::memcpy(&v, &a6.s6_addr[12], 4);
+            return v4Key(ntohl(v));
+        }
+        char buf[INET6_ADDRSTRLEN] = {};
+        ::inet_ntop(AF_INET6, &a6, buf, sizeof buf);
+        return buf;
+    }
+    return host;  // a name other than localhost: not looked up (no DNS while loading a file)
+}
+
 }  // namespace
+
+std::optional<std::string> vehicleNameProblem(std::string_view name) {
+    const auto allowed = [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '.' || c == '-';
+    };
+    if (name.empty()) {
+        return "a vehicle needs a name";
+    }
+    if (name.size() > kMaxVehicleNameLength) {
+        return "the name '" + printableText(name) + "' is " + std::to_string(name.size()) +
+               " characters long (at most " + std::to_string(kMaxVehicleNameLength) + ")";
+    }
+    for (char c : name) {
+        if (static_cast<unsigned char>(c) >= 0x80 || !allowed(c)) {
+            return "the name '" + printableText(name) + "' contains '" +
+                   printableText(std::string_view(&c, 1)) +
+                   "' (names use letters, digits, '_', '.' and '-')";
+        }
+    }
+    if (name.front() == '.' || name.front() == '-') {
+        return "the name '" + std::string(name) + "' must begin with a letter, a digit or '_'";
+    }
+    return std::nullopt;
+}
+
+std::string printableText(std::string_view text) {
+    constexpr std::size_t kShown = 40;
+    std::string out;
+    std::size_t i = 0;
+    for (; i < text.size() && out.size() < kShown; ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c >= 0x20 && c < 0x7F) {
+            out += static_cast<char>(c);
+        } else {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02X", c);
+            out += buf;
+        }
+    }
+    if (i < text.size()) {
+        out += "... (" + std::to_string(text.size()) + " characters)";
+    }
+    return out;
+}
+
+std::optional<std::string> endpointKey(std::string_view text) {
+    const radio::UriParseResult r = radio::tryParseUri(text);
+    if (!r.uri) {
+        return std::nullopt;
+    }
+    const radio::Uri& u = *r.uri;
+    switch (u.scheme) {
+        case radio::UriScheme::Radio:
+        case radio::UriScheme::RadioBroadcast: {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "radio:%u/%d/%010llX", unsigned{u.channel},
+                          static_cast<int>(u.dataRate), static_cast<unsigned long long>(u.address));
+            return std::string(buf) + (u.addressWildcard ? "*" : "");
+        }
+        case radio::UriScheme::Udp:
+            return "udp:" + hostKey(u.host) + ":" + std::to_string(u.port);
+        case radio::UriScheme::Usb:
+            return "usb:" + std::to_string(u.usbIndex);
+    }
+    return std::nullopt;
+}
 
 const VehicleSpec* Roster::find(std::string_view name) const {
     for (const VehicleSpec& v : vehicles) {
@@ -297,54 +621,85 @@ std::string crazyswarmUri(int id, int channel) {
     return buf;
 }
 
-void validateRoster(const Roster& roster) {
-    const auto fail = [](const std::string& field, const std::string& why) {
-        throw RosterError("roster: " + field + ": " + why, 0, field);
-    };
-    std::set<std::string> names, uris;
+namespace {
+
+// What validateRoster() remembers of the entries before the one it checks.
+struct Seen {
+    std::set<std::string> names;
+    std::map<std::string, std::size_t> endpoints;  // endpointKey -> entry
     std::map<int32_t, std::string> mocap;
     std::map<std::pair<int, int>, std::string> packed;  // (channel, low byte) -> name
-    for (const VehicleSpec& v : roster.vehicles) {
-        if (v.name.empty()) {
-            fail("name", "a vehicle has no name");
+};
+
+void validateEntry(const Roster& roster, std::size_t i, Seen& seen) {
+    const VehicleSpec& v = roster.vehicles[i];
+    const auto fail = [i](const std::string& field, const std::string& why) {
+        throw RosterError("roster: " + field + ": " + why, 0, field, static_cast<int>(i));
+    };
+    if (const auto why = vehicleNameProblem(v.name)) {
+        fail("name", *why);
+    }
+    if (!seen.names.insert(v.name).second) {
+        fail(v.name, "the name is used twice");
+    }
+    const radio::UriParseResult r = radio::tryParseUri(v.uri);
+    if (!r.uri) {
+        fail(v.name + ".uri", printableText(r.error));
+    }
+    if (r.uri->scheme == radio::UriScheme::RadioBroadcast || r.uri->broadcast() ||
+        r.uri->addressWildcard) {
+        fail(v.name + ".uri", "a broadcast or wildcard URI cannot address one vehicle");
+    }
+    const std::string key = endpointKey(v.uri).value_or(v.uri);
+    if (auto [it, fresh] = seen.endpoints.emplace(key, i); !fresh) {
+        const VehicleSpec& first = roster.vehicles[it->second];
+        fail(v.name + ".uri", v.uri + " reaches the same vehicle as " + first.name + "'s " +
+                                  first.uri + " (docs/station.md, \"The roster\")");
+    }
+    if (!v.enabled) {
+        return;
+    }
+    if (auto [it, fresh] = seen.mocap.emplace(v.mocapId, v.name); !fresh) {
+        fail(v.name + ".mocapId",
+             std::to_string(v.mocapId) + " is also " + it->second + "'s rigid body");
+    }
+    if (r.uri->isRadio()) {
+        const auto packed = std::make_pair(int{r.uri->channel}, int(r.uri->address & 0xFFu));
+        if (auto [it, fresh] = seen.packed.emplace(packed, v.name); !fresh) {
+            fail(v.name + ".uri", "same channel and low address byte as " + it->second +
+                                      ": packed poses could not tell them apart");
         }
-        if (!names.insert(v.name).second) {
-            fail(v.name, "the name is used twice");
-        }
-        const radio::UriParseResult r = radio::tryParseUri(v.uri);
-        if (!r.uri) {
-            fail(v.name + ".uri", r.error);
-        }
-        if (r.uri->scheme == radio::UriScheme::RadioBroadcast || r.uri->broadcast()) {
-            fail(v.name + ".uri", "a broadcast URI cannot address one vehicle");
-        }
-        if (!uris.insert(radio::formatUri(*r.uri)).second) {
-            fail(v.name + ".uri", v.uri + " is used by another vehicle");
-        }
-        if (!v.enabled) {
-            continue;
-        }
-        if (auto [it, fresh] = mocap.emplace(v.mocapId, v.name); !fresh) {
-            fail(v.name + ".mocapId",
-                 std::to_string(v.mocapId) + " is also " + it->second + "'s rigid body");
-        }
-        if (r.uri->isRadio()) {
-            const auto key = std::make_pair(int{r.uri->channel}, int(r.uri->address & 0xFFu));
-            if (auto [it, fresh] = packed.emplace(key, v.name); !fresh) {
-                fail(v.name + ".uri", "same channel and low address byte as " + it->second +
-                                          ": packed poses could not tell them apart");
-            }
-        }
-        if (!(v.mass_kg > 0.005f && v.mass_kg < 0.5f)) {
-            fail(v.name + ".mass", "out of range");
-        }
-        if (!v.initialPosition_m.allFinite()) {
-            fail(v.name + ".initialPosition", "not finite");
-        }
+    }
+    if (!(v.mass_kg > 0.005f && v.mass_kg < 0.5f)) {
+        fail(v.name + ".mass", "out of range");
+    }
+    if (!v.initialPosition_m.allFinite()) {
+        fail(v.name + ".initialPosition", "not finite");
+    }
+}
+
+}  // namespace
+
+void validateRoster(const Roster& roster) {
+    if (roster.vehicles.size() > kMaxRosterVehicles) {
+        throw RosterError("roster: " + std::to_string(roster.vehicles.size()) +
+                              " vehicles; a roster holds at most " +
+                              std::to_string(kMaxRosterVehicles),
+                          0, "", static_cast<int>(kMaxRosterVehicles));
+    }
+    Seen seen;
+    for (std::size_t i = 0; i < roster.vehicles.size(); ++i) {
+        validateEntry(roster, i, seen);
     }
 }
 
 Roster parseRoster(const std::string& yaml_text, const std::string& source) {
+    if (yaml_text.size() > kMaxFileBytes) {
+        throw RosterError(source + ": " + std::to_string(yaml_text.size()) +
+                              " bytes; a roster file is at most " +
+                              std::to_string(kMaxFileBytes >> 20) + " MiB",
+                          0, "");
+    }
     YAML::Node root;
     try {
         root = YAML::Load(yaml_text);
@@ -353,35 +708,11 @@ Roster parseRoster(const std::string& yaml_text, const std::string& source) {
                           e.mark.line + 1, "");
     }
     Parser p(source);
-    if (!root.IsMap()) {
-        throw RosterError(source + ": expected a map with 'crazyflies' or 'robots'", 0, "");
-    }
-    Roster out;
-    if (YAML::Node v1 = root["crazyflies"]) {
-        p.version1(v1, out);
-    } else if (YAML::Node v2 = root["robots"]) {
-        p.version2(v2, out);
-    } else {
-        throw RosterError(source +
-                              ": neither 'crazyflies' (Crazyswarm) nor 'robots' "
-                              "(Crazyswarm2) is there",
-                          1, "crazyflies");
-    }
+    Roster out = p.document(root);
     try {
         validateRoster(out);
     } catch (const RosterError& e) {
-        // Point at the entry the problem is about.
-        for (std::size_t i = 0; i < out.vehicles.size(); ++i) {
-            const std::string& n = out.vehicles[i].name;
-            const bool about = e.field() == n || e.field().rfind(n + ".", 0) == 0;
-            if (about && i < p.lines_.size()) {
-                const std::string msg = e.what();
-                const std::string stripped = msg.rfind("roster: ", 0) == 0 ? msg.substr(8) : msg;
-                throw RosterError(source + ":" + std::to_string(p.lines_[i]) + ": " + stripped,
-                                  p.lines_[i], e.field());
-            }
-        }
-        throw RosterError(source + ": " + std::string(e.what()).substr(8), 0, e.field());
+        p.relocate(e);
     }
     return out;
 }
@@ -391,9 +722,11 @@ Roster loadRoster(const std::filesystem::path& path) {
     if (!in) {
         throw RosterError(path.string() + ": cannot open the file", 0, "");
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseRoster(text.str(), path.string());
+    // At most one byte past the limit: a huge file (or /dev/zero) is refused, not read whole.
+    std::string text(kMaxFileBytes + 1, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    return parseRoster(text, path.string());
 }
 
 }  // namespace station
@@ -450,6 +783,10 @@ std::string rosterToYaml(const Roster& roster) {
 
 void saveRoster(const Roster& roster, const std::filesystem::path& path) {
     validateRoster(roster);
+    if (roster.vehicles.empty()) {
+        // parseRoster() refuses a file without vehicles; never write one.
+        throw RosterError("roster: no vehicles to save", 0, "");
+    }
     const std::string text = rosterToYaml(roster);
     std::filesystem::path tmp = path;
     tmp += ".tmp";

@@ -20,7 +20,12 @@
 //   mass / nominal_mass                kg (default 0.034, the paper's vehicle)
 //   enabled                            false: listed, never connected
 //   name                               v1 only (default "cf<id>")
+// Keys Crazyswarm reads and the station does not (v1 firmwareParams; Crazyswarm2 fileversion,
+// robot_types, all, firmware_params, firmware_logging, reference_frame) are accepted and
+// ignored; any other key is an error naming its line and the closest known key
+// (docs/station.md, "The roster").
 // A bad file raises RosterError naming the line and the field.
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -34,17 +39,40 @@ namespace station {
 
 class RosterError : public std::runtime_error {
 public:
-    RosterError(const std::string& what, int line, std::string field)
-        : std::runtime_error(what), line_(line), field_(std::move(field)) {}
+    RosterError(const std::string& what, int line, std::string field, int vehicle = -1)
+        : std::runtime_error(what), line_(line), field_(std::move(field)), vehicle_(vehicle) {}
     int line() const { return line_; }  // 1-based; 0 when the error is not tied to a line
     const std::string& field() const { return field_; }
+    // validateRoster(): index of the entry at fault (of a clash, the later one); -1 when none.
+    int vehicle() const { return vehicle_; }
 
 private:
     int line_;
     std::string field_;
+    int vehicle_;
 };
 
 inline constexpr float kDefaultMass_kg = 0.034f;  // paper section 4
+
+// At most this many entries (enabled or not). A radio channel tells vehicles apart by the low
+// address byte (packed poses carry only that byte), so 256 per channel is the hard ceiling;
+// nanoswarm-sim serve stops at 250 for the same reason, and the station keeps one link (and,
+// for UDP, one receive thread) per vehicle. A 1 000-entry file is a mistake, not a swarm.
+inline constexpr std::size_t kMaxRosterVehicles = 250;
+// Vehicle names: 1..32 characters of [A-Za-z0-9_.-], beginning with a letter, digit or '_'.
+// That covers Crazyswarm's "cf<id>" and ROS 2 node names (Crazyswarm2 names its nodes after
+// them); a name is a table cell, a plot legend and a log column, never free text.
+inline constexpr std::size_t kMaxVehicleNameLength = 32;
+// Why `name` is not a vehicle name; nothing when it is one.
+std::optional<std::string> vehicleNameProblem(std::string_view name);
+// `text` fit for a message: control and non-ASCII bytes as \xNN, cut after 40 characters.
+std::string printableText(std::string_view text);
+// The same vehicle behind two spellings of a URI: udp hosts compared as addresses (localhost,
+// every 127.x.y.z, 0.0.0.0, ::1 and ::ffff:127.x are this machine; "127.1" = "127.0.0.1"),
+// radio URIs by channel, data rate and address (the dongle does not matter: every dongle on
+// the channel reaches the same Crazyflie; flags do not change who answers), usb:// by index.
+// Nothing for a URI that does not parse.
+std::optional<std::string> endpointKey(std::string_view uri);
 
 struct VehicleSpec {
     std::string name;
@@ -70,18 +98,20 @@ struct Roster {
 Roster parseRoster(const std::string& yaml_text, const std::string& source = "roster");
 Roster loadRoster(const std::filesystem::path& path);
 
-// Checks that can fail on a roster built in code as well: unique names, URIs and mocap ids,
-// parseable URIs, distinct packed ids (low address byte) on each radio channel, sane masses.
-// Throws RosterError (line 0).
+// Checks that can fail on a roster built in code as well: at most kMaxRosterVehicles entries,
+// names (vehicleNameProblem), unique names, endpoints (endpointKey) and mocap ids, parseable
+// URIs, distinct packed ids (low address byte) on each radio channel, sane masses. Throws
+// RosterError (line 0, vehicle() = the entry at fault). An empty roster passes: the engine may
+// run without vehicles; a file or a save with none is refused (parseRoster, saveRoster).
 void validateRoster(const Roster& roster);
 
 // The roster as a Crazyswarm2-style crazyflies.yaml (`robots:` map, snake_case keys; every
 // field written out, q_bm as [w, x, y, z] and mass only when set) that parseRoster() reads back
 // equal. Comments and the v1 layout of a loaded file are not preserved.
 std::string rosterToYaml(const Roster& roster);
-// validateRoster() first (throws RosterError), then writes a temporary file beside `path` and
-// renames it over, so a failed save leaves the old file whole. Throws RosterError (line 0,
-// field "file") when the file cannot be written.
+// validateRoster() and at least one vehicle first (throws RosterError), then writes a temporary
+// file beside `path` and renames it over, so a failed save leaves the old file whole. Throws
+// RosterError (line 0, field "file") when the file cannot be written.
 void saveRoster(const Roster& roster, const std::filesystem::path& path);
 
 // Crazyswarm's URI for v1 entries.

@@ -197,6 +197,11 @@ bool RosterTableModel::setField(station::VehicleSpec& v, int column, const QVari
                 *why = tr("a vehicle needs a name");
                 return false;
             }
+            // Length and characters as the loader checks them (English, like its errors).
+            if (const auto problem = station::vehicleNameProblem(text.toStdString())) {
+                *why = qs(*problem);
+                return false;
+            }
             v.name = text.toStdString();
             return true;
         case UriColumn: {
@@ -377,6 +382,12 @@ std::optional<RosterTableModel::Problem> RosterTableModel::validate() const {
         Problem p;
         p.message = QString::fromStdString(e.what());
         const std::string& field = e.field();
+        if (e.vehicle() >= 0 && e.vehicle() < rowCount()) {
+            // The entry at fault (of two clashing rows, the later one).
+            p.row = e.vehicle();
+            p.column = columnOfField(field);
+            return p;
+        }
         for (std::size_t i = 0; i < roster_.vehicles.size(); ++i) {
             const std::string& n = roster_.vehicles[i].name;
             if (field == n || field.rfind(n + ".", 0) == 0) {

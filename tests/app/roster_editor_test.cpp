@@ -165,3 +165,25 @@ TEST(RosterEditor, BadCellsAreRefusedAndConflictsBlockSaving) {
     // The notice says plainly when an edit takes effect.
     EXPECT_NE(editor.noticeText().indexOf(QStringLiteral("next start")), -1);
 }
+
+TEST(RosterEditor, NamesAreCheckedAsTheLoaderChecksThem) {
+    console::app();  // one QApplication for the whole suite
+    TempFile good("good3.yaml", kGood), out("never3.yaml");
+    RosterEditor editor;
+    ASSERT_TRUE(editor.openFile(good.q()));
+    RosterTableModel& m = *editor.model();
+    // Each of these loaded before and made the table (and the window) as wide as the name.
+    EXPECT_FALSE(edit(m, 0, RosterTableModel::NameColumn, QString(100000, QLatin1Char('a'))));
+    EXPECT_FALSE(edit(m, 0, RosterTableModel::NameColumn, QStringLiteral("left wing")));
+    EXPECT_FALSE(edit(m, 0, RosterTableModel::NameColumn, QStringLiteral("cf\u0007")));
+    EXPECT_EQ(m.roster().vehicles[0].name, "cf1");
+    EXPECT_TRUE(edit(m, 0, RosterTableModel::NameColumn, QStringLiteral("wing_1.a-b")));
+
+    // A file with a misspelt key is refused with its line and the key it probably meant.
+    TempFile typo("typo.yaml", std::string(kGood) + "    chanel: 90\n");
+    EXPECT_FALSE(editor.openFile(typo.q()));
+    EXPECT_NE(editor.errorText().indexOf(QStringLiteral("did you mean 'channel'")), -1)
+        << editor.errorText().toStdString();
+    EXPECT_NE(editor.errorText().indexOf(QStringLiteral("Line 8")), -1)
+        << editor.errorText().toStdString();
+}

@@ -24,7 +24,7 @@ Roster sample() {
     a.initialPosition_m = ns::Vec3(0.1f, -0.35f, 0.0f);
     r.vehicles.push_back(a);
     VehicleSpec b;
-    b.name = "left wing";  // needs quoting as a YAML key
+    b.name = "no";  // a YAML 1.1 boolean when plain: must come back as the name
     b.uri = "radio://0/90/2M/E7E7E7E70A";
     b.mocapId = 42;
     b.initialPosition_m = ns::Vec3(1.0f / 3.0f, 2.5f, 0.02f);
@@ -119,7 +119,7 @@ TEST(RosterSave, AnInvalidRosterIsRefusedAndTheOldFileKept) {
         saveRoster(bad, path);
         FAIL() << "saved a roster with a duplicate mocap id";
     } catch (const RosterError& e) {
-        EXPECT_EQ(e.field(), "left wing.mocapId");
+        EXPECT_EQ(e.field(), "no.mocapId");
         EXPECT_NE(std::string(e.what()).find("cf1"), std::string::npos) << e.what();
     }
     EXPECT_EQ(slurp(path), before);
@@ -150,7 +150,7 @@ TEST(RosterSave, AnEditedFieldThatIsWrongNamesItsLine) {
         FAIL();
     } catch (const RosterError& e) {
         EXPECT_EQ(e.line(), line);
-        EXPECT_EQ(e.field(), "robots.left wing.mass");
+        EXPECT_EQ(e.field(), "robots.no.mass");
         EXPECT_NE(std::string(e.what()).find("edited.yaml:" + std::to_string(line)),
                   std::string::npos)
             << e.what();
