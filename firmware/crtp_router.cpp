@@ -52,6 +52,7 @@ CrtpRouter::CrtpRouter(Vehicle& vehicle, const RouterConfig& config)
       loc_(out_, vehicle, supervisor_, log_frame_, id_),
       params_(out_, param_table_),
       log_(out_, log_table_, vehicle.telemetry(), log_frame_),
+      mem_(out_, memories_),
       stock_(vehicle, console_, service_params_, supervisor_, log_) {
     Line banner;
     banner.add("SYS: nanoswarm ")
@@ -113,8 +114,11 @@ void CrtpRouter::handle(const crtp::Packet& in, bool broadcast) {
         case crtp::Port::Platform:
             platform_.handle(in);
             return;
+        case crtp::Port::Mem:
+            mem_.handle(in);
+            return;
         default:
-            ++unroutable_;  // console is downlink only; memory (port 4) is not implemented
+            ++unroutable_;  // console is downlink only
             return;
     }
 }
@@ -140,7 +144,7 @@ void CrtpRouter::onVehicleEvent(VehicleEvent e) {
 std::uint32_t CrtpRouter::rejected() const {
     return link_.rejected() + platform_.rejected() + supervisor_service_.rejected() +
            commander_service_.rejected() + hl_.rejected() + loc_.rejected() + params_.rejected() +
-           log_.rejected();
+           log_.rejected() + mem_.rejected();
 }
 
 void CrtpRouter::fillLog() {

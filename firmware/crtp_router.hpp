@@ -7,6 +7,7 @@
 //
 // Per firmware tick (1 kHz): hand over the uplink packets that arrived (handle), then tick(),
 // then Vehicle::tick(). No heap, no clock: time is the tick count (ms since boot).
+#include <array>
 #include <cstdint>
 #include <string_view>
 
@@ -14,6 +15,7 @@
 #include "firmware/services/commander.hpp"
 #include "firmware/services/console.hpp"
 #include "firmware/services/log_service.hpp"
+#include "firmware/services/memory_service.hpp"
 #include "firmware/services/packet_ring.hpp"
 #include "firmware/services/param_service.hpp"
 #include "firmware/services/port_services.hpp"
@@ -72,6 +74,9 @@ public:
     const LogTable& logTable() const { return log_table_; }
     LogService& logService() { return log_; }
     LocalizationService& localization() { return loc_; }
+    MemoryService& memoryService() { return mem_; }
+    // The uploaded trajectories (port 4, memory type 0x12), read-only for the planner.
+    const TrajectoryMemory& trajectoryMemory() const { return trajectory_memory_; }
     ServiceParams& serviceParams() { return service_params_; }
     const ServiceLogFrame& serviceLog() const { return log_frame_; }
     const PowerMonitor& power() const { return power_; }
@@ -98,6 +103,9 @@ private:
     Commander commander_;
     ParamTable param_table_;
     LogTable log_table_;
+    // Before the services, so any of them may be handed the trajectory memory.
+    TrajectoryMemory trajectory_memory_;
+    std::array<MemoryDevice*, 1> memories_{&trajectory_memory_};
 
     LinkService link_;
     PlatformService platform_;
@@ -107,6 +115,7 @@ private:
     LocalizationService loc_;
     ParamService params_;
     LogService log_;
+    MemoryService mem_;
     StockCompat stock_;
 };
 

@@ -7,6 +7,7 @@
 #include "core/crtp/link.hpp"
 #include "core/crtp/localization.hpp"
 #include "core/crtp/log.hpp"
+#include "core/crtp/memory.hpp"
 #include "core/crtp/packet.hpp"
 #include "core/crtp/param.hpp"
 #include "core/crtp/platform.hpp"
