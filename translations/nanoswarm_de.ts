@@ -1197,6 +1197,10 @@
         <source>The time window must be at least 1 ms long.</source>
         <translation>Das Zeitfenster muss mindestens 1 ms lang sein.</translation>
     </message>
+    <message>
+        <source>&apos;%1&apos; has no samples of the %2 preset between %3 s and %4 s: no figure.</source>
+        <translation>„%1“ enthält zwischen %3 s und %4 s keine Werte der Vorlage %2: keine Abbildung.</translation>
+    </message>
 </context>
 <context>
     <name>nsui::Calibration</name>
@@ -1600,6 +1604,10 @@
             <numerusform>%n beschädigter Block übersprungen</numerusform>
             <numerusform>%n beschädigte Blöcke übersprungen</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>damaged file, showing what could be read: %1</source>
+        <translation>beschädigte Datei, gezeigt wird, was lesbar war: %1</translation>
     </message>
     <message>
         <source>Open flight log</source>

@@ -1199,6 +1199,10 @@
         <source>The time window must be at least 1 ms long.</source>
         <translation>Časové okno musí byť dlhé aspoň 1 ms.</translation>
     </message>
+    <message>
+        <source>&apos;%1&apos; has no samples of the %2 preset between %3 s and %4 s: no figure.</source>
+        <translation>„%1“ nemá medzi %3 s a %4 s žiadne vzorky predvoľby %2: obrázok nevznikol.</translation>
+    </message>
 </context>
 <context>
     <name>nsui::Calibration</name>
@@ -1604,6 +1608,10 @@
             <numerusform>%n poškodené bloky preskočené</numerusform>
             <numerusform>%n poškodených blokov preskočených</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>damaged file, showing what could be read: %1</source>
+        <translation>poškodený súbor, zobrazené je, čo sa dalo prečítať: %1</translation>
     </message>
     <message>
         <source>Open flight log</source>

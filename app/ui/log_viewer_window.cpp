@@ -196,7 +196,12 @@ void LogViewerWindow::updateStatus() {
         parts << tr("not closed cleanly (the recorder stopped early): showing what was saved");
     }
     const auto damaged = reader_->damagedChunksSeen();
-    if (damaged > 0) {
+    const ns::rec::LogRecovery recovery = reader_->recovery();
+    if (recovery.recovered || recovery.chunks_out_of_range + recovery.events_out_of_range > 0) {
+        // A truncated or damaged file: what was read and what was lost (the reader's words).
+        parts << tr("damaged file, showing what could be read: %1")
+                     .arg(QString::fromStdString(reader_->recoveryReport()));
+    } else if (damaged > 0) {
         parts << tr("%n damaged chunk(s) skipped", nullptr, static_cast<int>(damaged));
     }
     if (!note_.isEmpty()) {

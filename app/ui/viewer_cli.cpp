@@ -174,6 +174,9 @@ QImage renderLogFigure(const FigureRequest& request, QString* error, FigureInfo*
     } catch (const std::exception& e) {
         return fail(QString::fromUtf8(e.what()));
     }
+    if (info != nullptr) {
+        info->warning = QString::fromStdString(reader->recoveryReport());
+    }
     const LogListings l = logListings(*reader);
     QList<int> vehicles = request.vehicles;
     for (const QString& name : request.vehicle_names) {
@@ -228,6 +231,19 @@ QImage renderLogFigure(const FigureRequest& request, QString* error, FigureInfo*
         return fail(
             tr("'%1' has none of the channels of the %2 preset (%3).")
                 .arg(request.log, request.preset, layout.missing.join(QStringLiteral(", "))));
+    }
+    // A figure with nothing on it is an error, not a blank PNG (from the chunk rows alone).
+    int64_t in_window = 0;
+    for (const auto& s : layout.series) {
+        in_window += reader->sampleCount(s.channel, from_s, to_s);
+    }
+    for (const auto& t : layout.tracks) {
+        in_window += std::min(reader->sampleCount(t.x_channel, from_s, to_s),
+                              reader->sampleCount(t.y_channel, from_s, to_s));
+    }
+    if (in_window == 0) {
+        return fail(tr("'%1' has no samples of the %2 preset between %3 s and %4 s: no figure.")
+                        .arg(request.log, request.preset, seconds(from_s), seconds(to_s)));
     }
     auto source = std::make_shared<LogReaderSource>(reader);
     ns::widgets::LogTimeModel time;
@@ -284,6 +300,7 @@ QImage renderLogFigure(const FigureRequest& request, QString* error, FigureInfo*
             }
         }
         info->vehicles = vehicles;
+        info->warning = QString::fromStdString(reader->recoveryReport());  // damage seen drawing
     }
     if (image.size() != request.size) {
         image = image.scaled(request.size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
@@ -344,7 +361,12 @@ std::optional<int> runViewerCli(const QCommandLineParser& parser) {
             std::fprintf(stderr, "nanoswarm: %s\n", qPrintable(why));
             return 1;
         }
-        const QImage image = renderLogFigure(*r, &why);
+        FigureInfo info;
+        const QImage image = renderLogFigure(*r, &why, &info);
+        if (!info.warning.isEmpty()) {
+            std::fprintf(stderr, "nanoswarm: %s: %s\n", qPrintable(r->log),
+                         qPrintable(info.warning));
+        }
         if (image.isNull()) {
             std::fprintf(stderr, "nanoswarm: %s\n", qPrintable(why));
             return 1;

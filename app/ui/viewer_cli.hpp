@@ -2,7 +2,9 @@
 // The log viewer's command line: `nanoswarm LOGFILE` opens only the viewer (no live swarm), and
 // `nanoswarm --render LOGFILE --preset NAME --out FIG.png [--size WxH] [--vehicles 0,1]
 // [--vehicle NAME] [--from S] [--to S]` draws a paper-style figure headless and exits (0; a bad
-// file, preset, vehicle or time range: a message and 1).
+// file, preset, vehicle or time range, or a window without a sample of the preset's channels:
+// a message and 1). A damaged log is drawn from what could be read, its recovery report on
+// stderr.
 #include <QImage>
 #include <QList>
 #include <QSize>
@@ -46,9 +48,11 @@ struct FigureInfo {
     double t0_s = 0.0;  // the time axis (the time window of an x–y track)
     double t1_s = 0.0;
     QList<int> vehicles;
+    QString warning;  // the log's recovery report (a damaged file), empty when intact
 };
 // The figure as an image; null with *error set when the log, preset, vehicle or time range is
-// bad (a window that is empty, reversed or outside the recording).
+// bad (a window that is empty, reversed or outside the recording, or has no sample of the
+// preset's channels: no blank figures).
 QImage renderLogFigure(const FigureRequest& request, QString* error, FigureInfo* info = nullptr);
 
 }  // namespace nsui

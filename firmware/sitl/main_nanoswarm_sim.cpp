@@ -12,6 +12,8 @@
 // Bad input: one line on stderr, exit status 2. A plugin that cannot be loaded or created: one
 // line, exit status 1. A controller that failed in flight (NaN, ...): the JSON is still printed,
 // the failure goes to stderr in one line, exit status 3.
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -45,13 +47,25 @@ const char* kUsage =
     "       nanoswarm-sim serve [--vehicles N] [--udp-base-port P] [--bind ADDR] [--help]\n"
     "scenarios: hover step manual landing collision upset\n";
 
-std::uint64_t parseCount(const std::string& opt, const std::string& text, std::uint64_t min) {
-    char* end = nullptr;
-    errno = 0;
-    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-    if (text.empty() || text[0] == '-' || end != text.c_str() + text.size() || errno != 0 ||
-        v < min) {
-        throw UsageError("bad value '" + text + "' for " + opt);
+// More seeds than this is a typo: suite runs 18 flights per seed (about 0.5 s) and prints every
+// run in its JSON line, so 1 000 seeds is minutes and megabytes; 2^31 wrapped to a negative int
+// and printed a table of zeros.
+constexpr std::uint64_t kMaxSeeds = 1000;
+
+// The whole of `text` as a decimal number within [min, max]: digits only — no sign, no spaces,
+// no "0x" (strtoull took " 5", "+5" and "-1" = 2^64 - 1), and no value past max.
+std::uint64_t parseCount(const std::string& opt, const std::string& text, std::uint64_t min,
+                         std::uint64_t max) {
+    const std::string range = std::to_string(min) + ".." + std::to_string(max);
+    std::uint64_t v = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, v, 10);
+    if (text.empty() || text[0] < '0' || text[0] > '9' || ec == std::errc::invalid_argument ||
+        ptr != end) {
+        throw UsageError(opt + " wants a whole number " + range + ", got '" + text + "'");
+    }
+    if (ec == std::errc::result_out_of_range || v < min || v > max) {
+        throw UsageError(opt + " must be within " + range + ", got '" + text + "'");
     }
     return v;
 }
@@ -96,7 +110,7 @@ int run(const std::vector<std::string>& args) {
         for (std::size_t i = 2; i < args.size(); ++i) {
             const std::string& a = args[i];
             if (a == "--seed") {
-                o.seed = parseCount(a, needValue(args, i), 0);
+                o.seed = parseCount(a, needValue(args, i), 0, UINT64_MAX);
             } else if (a == "--controller") {
                 const ns::sitl::ControllerChoice c =
                     ns::sitl::parseControllerChoice(needValue(args, i));
@@ -155,7 +169,7 @@ int run(const std::vector<std::string>& args) {
         for (std::size_t i = 1; i < args.size(); ++i) {
             const std::string& a = args[i];
             if (a == "--seeds") {
-                o.seeds = static_cast<int>(parseCount(a, needValue(args, i), 1));
+                o.seeds = static_cast<int>(parseCount(a, needValue(args, i), 1, kMaxSeeds));
             } else if (a == "--set") {
                 o.assignments.push_back(needValue(args, i));
             } else {
@@ -175,7 +189,7 @@ int run(const std::vector<std::string>& args) {
                 o.controllers = ns::sitl::parseControllerList(needValue(args, i));
                 has_controllers = true;
             } else if (a == "--seeds") {
-                o.seeds = static_cast<int>(parseCount(a, needValue(args, i), 1));
+                o.seeds = static_cast<int>(parseCount(a, needValue(args, i), 1, kMaxSeeds));
             } else if (a == "--controller-config") {
                 o.plugin_config = needValue(args, i);
             } else if (a == "--set") {

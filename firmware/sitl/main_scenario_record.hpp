@@ -11,12 +11,22 @@
 //   setpoint   the streamed setpoint whenever the ground station sends one (100 Hz)
 //   events     flight-state changes (mode; takeoff; estop), landing and collision detections
 //   params     every firmware parameter at the start and whenever one changes
+//
+// Nothing recorded is lost, nothing else is overwritten (docs/recorder.md): the log is written
+// to a temporary file next to FILE and moved into place at the scenario's first tick (the
+// command was valid, the plugin loaded); an existing FILE that is not a flight log is refused
+// unless replaceAny (--force); the writer commits every 0.2 s of simulated time as well as
+// every 0.5 s of wall time, so a crash mid-run loses at most the last 0.5 s of simulated time.
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "app/station/recorder/log_reader.hpp"
 #include "app/station/recorder/log_writer.hpp"
 #include "core/flight/state_machine.hpp"
 #include "firmware/params.hpp"
@@ -28,15 +38,27 @@ namespace ns::sitl {
 
 class ScenarioRecorder {
 public:
-    // Throws std::invalid_argument with the writer's one-line reason if the file cannot be made.
-    ScenarioRecorder(const std::string& path, const ScenarioOptions& o, int telemetryEvery = 10)
-        : every_(telemetryEvery > 0 ? telemetryEvery : 1) {
+    // Simulated time between commits; the producer waits for the commit before the last one,
+    // so at most two steps (0.4 s) plus one sample period are uncommitted at any time.
+    static constexpr double kCommitEverySim_s = 0.2;
+
+    // Throws std::invalid_argument with a one-line reason if `path` may not be replaced (it is
+    // not a flight log and !replaceAny, or a folder) or the temporary file cannot be made.
+    ScenarioRecorder(const std::string& path, const ScenarioOptions& o, bool replaceAny = false,
+                     int telemetryEvery = 10)
+        : every_(telemetryEvery > 0 ? telemetryEvery : 1),
+          target_(path),
+          temp_(path + "." + std::to_string(::getpid()) + ".part") {
+        checkTarget(path, replaceAny);
         rec::WriterOptions wo;
         wo.application = "nanoswarm-sim";
         wo.source = "sim";
+        wo.commitEveryLog_s = kCommitEverySim_s;
+        wo.waitForLogCommits = true;
         std::string err;
-        writer_ = rec::LogWriter::create(path, wo, &err);
+        writer_ = rec::LogWriter::create(temp_, wo, &err);
         if (!writer_) {
+            removeTemp();
             throw std::invalid_argument(err);
         }
         writer_->setMeta("scenario", o.name);
@@ -75,7 +97,25 @@ public:
         params_.assign(fw::paramCount(), NAN);
     }
 
+    // A run that never started (a bad --set, a missing plugin) leaves no file and FILE as it was.
+    ~ScenarioRecorder() {
+        if (!moved_) {
+            writer_.reset();
+            removeTemp();
+        }
+    }
+    ScenarioRecorder(const ScenarioRecorder&) = delete;
+    ScenarioRecorder& operator=(const ScenarioRecorder&) = delete;
+
     void onTick(const Harness& h) {
+        if (!moved_) {
+            // The first tick: the scenario has started, the log replaces FILE now.
+            std::string err;
+            if (!writer_->moveTo(target_, &err)) {
+                throw std::runtime_error(err);
+            }
+            moved_ = true;
+        }
         const double t = h.time_s();
         const fw::Vehicle& v = h.vehicle();
         if (h.ticks() % static_cast<std::uint64_t>(every_) == 0) {
@@ -157,6 +197,27 @@ public:
     }
 
 private:
+    static void checkTarget(const std::string& path, bool replaceAny) {
+        std::error_code ec;
+        const auto st = std::filesystem::symlink_status(path, ec);
+        if (!std::filesystem::exists(st)) {
+            return;
+        }
+        if (std::filesystem::is_directory(std::filesystem::status(path, ec))) {
+            throw std::invalid_argument("cannot create flight log '" + path + "': is a directory");
+        }
+        if (!replaceAny && !rec::isFlightLog(path)) {
+            throw std::invalid_argument("--record: '" + path +
+                                        "' exists and is not a flight log; not replacing it "
+                                        "(--force replaces it)");
+        }
+    }
+    void removeTemp() const {
+        std::error_code ec;
+        for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+            std::filesystem::remove(temp_ + suffix, ec);
+        }
+    }
     int ch(const std::string& name, const char* unit, rec::ChannelKind kind) {
         return writer_->channel(vehicle_, name, unit, kind);
     }
@@ -172,6 +233,8 @@ private:
     }
 
     int every_;
+    std::string target_, temp_;
+    bool moved_ = false;
     std::unique_ptr<rec::LogWriter> writer_;
     int vehicle_ = 0;
     std::vector<int> tel_, mocap_, sp_, truth_;

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -33,6 +34,22 @@ SimRun sim(const std::string& args, const rectest::TempDir& dir) {
     r.out = slurp(out);
     r.err = slurp(err);
     return r;
+}
+
+std::string slurpFile(const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+
+// Files in `dir` whose name contains ".part" (a temporary log left behind).
+int partFiles(const rectest::TempDir& dir) {
+    int n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
+        n += e.path().filename().string().find(".part") != std::string::npos;
+    }
+    return n;
 }
 
 long long samples(const rectest::LogDb& db, const std::string& channel) {
@@ -110,6 +127,56 @@ TEST(SimRecord, UnwritableRecordPathIsAUsageErrorBeforeFlying) {
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("cannot create flight log"), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty()) << "no scenario ran";
+}
+
+// A command that fails before the scenario starts (a bad --set, a missing plugin) leaves an
+// existing log byte for byte as it was, and no temporary file; a good one replaces it.
+TEST(SimRecord, BadCommandLeavesAnExistingLogByteIdentical) {
+    rectest::TempDir dir;
+    const auto path = dir.file("keep.nslog");
+    ASSERT_EQ(sim("scenario hover --seed 5 --record " + path, dir).status, 0);
+    const std::string before = slurpFile(path);
+    ASSERT_GT(before.size(), 10000u);
+
+    const SimRun badSet = sim("scenario hover --set no.such.param=1 --record " + path, dir);
+    EXPECT_EQ(badSet.status, 2) << badSet.err;
+    const SimRun badValue = sim("scenario hover --set vehicle.mass_kg=abc --record " + path, dir);
+    EXPECT_EQ(badValue.status, 2) << badValue.err;
+    const SimRun noPlugin =
+        sim("scenario hover --controller plugin:/no/such/plugin.so --record " + path, dir);
+    EXPECT_EQ(noPlugin.status, 1) << noPlugin.err;
+    EXPECT_TRUE(slurpFile(path) == before) << "the old log was changed";
+    EXPECT_FALSE(std::filesystem::exists(path + "-wal"));
+    EXPECT_EQ(partFiles(dir), 0);
+
+    // A good run replaces the old log (it is a flight log: no --force needed).
+    ASSERT_EQ(sim("scenario step --record " + path, dir).status, 0);
+    rectest::LogDb db(path);
+    EXPECT_EQ(db.scalar("SELECT value FROM meta WHERE key='scenario'"), "step");
+    EXPECT_EQ(partFiles(dir), 0);
+}
+
+// A file that is not a flight log is not replaced unless --force says so.
+TEST(SimRecord, RefusesToReplaceAFileThatIsNotAFlightLogUnlessForced) {
+    rectest::TempDir dir;
+    const auto path = dir.file("notes.txt");
+    std::ofstream(path) << "my flight notes\n";
+    const SimRun refused = sim("scenario hover --record " + path, dir);
+    EXPECT_EQ(refused.status, 2);
+    EXPECT_NE(refused.err.find("not a flight log"), std::string::npos) << refused.err;
+    EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+    EXPECT_TRUE(refused.out.empty()) << "no scenario ran";
+    EXPECT_EQ(slurpFile(path), "my flight notes\n");
+    EXPECT_EQ(partFiles(dir), 0);
+
+    const SimRun forced = sim("scenario hover --record " + path + " --force", dir);
+    ASSERT_EQ(forced.status, 0) << forced.err;
+    rectest::LogDb db(path);
+    EXPECT_EQ(db.scalar("SELECT value FROM meta WHERE key='scenario'"), "hover");
+
+    const SimRun lone = sim("scenario hover --force", dir);
+    EXPECT_EQ(lone.status, 2);
+    EXPECT_NE(lone.err.find("--force needs --record"), std::string::npos) << lone.err;
 }
 
 #endif

@@ -99,3 +99,19 @@ TEST(Cli, CsvHasTelemetryAndTruthColumns) {
     }
     EXPECT_GT(rows, 1000);
 }
+
+TEST(Cli, IntegerOptionsAreWholeNumbersInRange) {
+    // 2^31 wrapped to a negative int and 2^32 to 0: a table of zeros and exit status 0.
+    expectUsageError("compare --controllers nanoswarm,paper --seeds 2147483648", "1..1000");
+    expectUsageError("compare --controllers nanoswarm --seeds 4294967296", "4294967296");
+    expectUsageError("suite --seeds 1001", "--seeds");
+    expectUsageError("suite --seeds 18446744073709551616", "--seeds");  // past 2^64
+    // strtoull skipped leading spaces and took a sign.
+    expectUsageError("scenario hover --seed ' 5'", "' 5'");
+    expectUsageError("scenario hover --seed '5 '", "'5 '");
+    expectUsageError("scenario hover --seed +5", "+5");
+    expectUsageError("scenario hover --seed -1", "-1");  // was 2^64 - 1
+    expectUsageError("scenario hover --seed 0x10", "0x10");
+    expectUsageError("scenario hover --seed ''", "--seed");
+    expectUsageError("scenario hover --seed 18446744073709551616", "--seed");
+}

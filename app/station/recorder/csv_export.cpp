@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <system_error>
 
+#include "app/station/recorder/log_limits.hpp"
 #include "app/station/recorder/log_reader.hpp"
 
 namespace ns::rec {
@@ -20,7 +23,7 @@ constexpr double kWindow_s = 10.0;
 constexpr double kSameTime_s = 5e-7;
 
 void putTime(std::string& out, double t_s) {
-    char buf[64];
+    char buf[400];  // enough for any double in fixed notation with 6 decimals
     auto r = std::to_chars(buf, buf + sizeof buf, t_s, std::chars_format::fixed, 6);
     out.append(buf, r.ptr);
 }
@@ -111,6 +114,9 @@ CsvExportResult exportCsv(const std::string& logPath, const std::string& outDir,
     if (!(o.rate_hz >= 0.0) || !std::isfinite(o.rate_hz)) {
         return fail("CSV export: invalid rate");
     }
+    if ((o.t0_s && !std::isfinite(*o.t0_s)) || (o.t1_s && !std::isfinite(*o.t1_s))) {
+        return fail("CSV export: the time range must be finite seconds");
+    }
     std::unique_ptr<LogReader> reader;
     try {
         reader = std::make_unique<LogReader>(logPath);
@@ -123,8 +129,18 @@ CsvExportResult exportCsv(const std::string& logPath, const std::string& outDir,
         return fail("cannot create folder '" + outDir + "': " + ec.message());
     }
     const LogTimeRange all = reader->timeRange();
-    Range range{o.t0_s.value_or(all.t0_s), o.t1_s.value_or(all.t1_s)};
+    Range range{std::max(o.t0_s.value_or(all.t0_s), -kMaxLogTime_s),
+                std::min(o.t1_s.value_or(all.t1_s), kMaxLogTime_s)};
     const bool empty = all.empty() || !(range.t1 >= range.t0);
+    if (!empty && o.rate_hz > 0.0 && (range.t1 - range.t0) * o.rate_hz > kMaxCsvGridRows) {
+        char why[200];
+        std::snprintf(why, sizeof why,
+                      "CSV export: %.6g s at %.6g Hz would be %.3g rows (at most %.3g); choose "
+                      "a shorter range or a lower rate",
+                      range.t1 - range.t0, o.rate_hz, (range.t1 - range.t0) * o.rate_hz,
+                      kMaxCsvGridRows);
+        return fail(why);
+    }
     const std::string base = (std::filesystem::path(outDir) / stem).string();
 
     std::map<int, std::string> vehicleName;
@@ -132,18 +148,34 @@ CsvExportResult exportCsv(const std::string& logPath, const std::string& outDir,
         vehicleName[v.id] = v.name;
     }
 
-    // Calls fn(w0, w1, last) for every window of the range.
-    auto forWindows = [&](auto&& fn) {
+    // The earliest data of `chans` at or after t (empty: none).
+    auto nextData = [&](const std::vector<const LogChannel*>& chans, double t) {
+        std::optional<double> next;
+        for (const auto* c : chans) {
+            if (const auto n = reader->nextDataTime(c->id, t); n && (!next || *n < *next)) {
+                next = n;
+            }
+        }
+        return next;
+    };
+    // Calls fn(w0, w1, last) for every window of the range: kWindow_s long where `chans` have
+    // data, one window over each stretch without (the range is within ±kMaxLogTime_s, so
+    // w0 + kWindow_s > w0 and every window moves on).
+    auto forWindows = [&](const std::vector<const LogChannel*>& chans, auto&& fn) {
         if (empty) {
             return;
         }
-        for (double w0 = range.t0;; w0 += kWindow_s) {
-            const double w1 = std::min(w0 + kWindow_s, range.t1);
+        for (double w0 = range.t0;;) {
+            double w1 = std::min(w0 + kWindow_s, range.t1);
+            if (const auto next = nextData(chans, w0); !next || *next > w1) {
+                w1 = next ? std::min(*next, range.t1) : range.t1;  // [w0, next) has no data
+            }
             const bool last = w1 >= range.t1;
             fn(w0, w1, last);
             if (last) {
                 break;
             }
+            w0 = w1;
         }
     };
 
@@ -167,7 +199,7 @@ CsvExportResult exportCsv(const std::string& logPath, const std::string& outDir,
             buf += '\n';
             std::vector<std::optional<double>> held(chans.size());
             uint64_t gridIndex = 0;
-            forWindows([&](double w0, double w1, bool last) {
+            forWindows(chans, [&](double w0, double w1, bool last) {
                 std::vector<std::vector<LogSample>> s(chans.size());
                 std::vector<double> times;
                 for (std::size_t i = 0; i < chans.size(); ++i) {
@@ -231,7 +263,7 @@ CsvExportResult exportCsv(const std::string& logPath, const std::string& outDir,
             return fail("cannot write '" + out.path() + "'");
         }
         std::string buf = "t_s,vehicle,channel,value\n";
-        forWindows([&](double w0, double w1, bool last) {
+        forWindows(chans, [&](double w0, double w1, bool last) {
             struct Row {
                 double t;
                 const LogChannel* c;
@@ -292,6 +324,7 @@ CsvExportResult exportCsv(const std::string& logPath, const std::string& outDir,
         res.files.push_back(out.path());
     }
     res.ok = true;
+    res.warning = reader->recoveryReport();
     return res;
 }
 

@@ -14,7 +14,10 @@
 //   per sample, in time order.
 //   Events go to a separate file in both layouts: `t_s,vehicle,kind,text`.
 //
-// The log is read in time windows, so memory stays bounded on an hour-long file.
+// The log is read in time windows, so memory stays bounded on an hour-long file; a stretch
+// without data is one window however long, so the work follows the data, not the time span
+// (a stray time of 1e6 s costs two windows, not 100 000). A requested range must be finite; it
+// is clamped to ±kMaxLogTime_s (log_limits.hpp), beyond which the reader holds no data.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -38,7 +41,14 @@ struct CsvExportResult {
     std::string error;               // one line when !ok
     std::vector<std::string> files;  // written, in order (vehicles by id, then events)
     uint64_t rows = 0;               // data rows over all files (header rows not counted)
+    // The log's LogReader::recoveryReport(): what of a damaged file could not be exported
+    // (empty for an intact file). Show it to the user.
+    std::string warning;
 };
+
+// A fixed-rate wide export of more rows than this is refused (choose a shorter range or a
+// lower rate) rather than filling the disk.
+inline constexpr double kMaxCsvGridRows = 1e8;
 
 // Writes into `outDir` (created if missing) files named `<stem>_<vehicle>.csv` (wide) or
 // `<stem>.csv` (long), plus `<stem>_events.csv`. Vehicle names are made file-name safe.

@@ -30,6 +30,8 @@ struct sqlite3;
 
 namespace ns::rec {
 
+class PageSalvager;
+
 // Thrown by LogReader's constructor; what() is a sentence for the user.
 class LogReadError : public std::runtime_error {
 public:
@@ -37,6 +39,11 @@ public:
 };
 
 inline constexpr int kLogFormatVersion = 1;
+
+// True when `path` is an SQLite file whose meta table has a format_version: a flight log of any
+// version, which a new recording may replace (`nanoswarm-sim --record`); anything else — a text
+// file, another database, a file too damaged to tell — is not.
+bool isFlightLog(const std::string& path);
 
 struct LogVehicle {
     int id = 0;
@@ -92,6 +99,28 @@ struct Overview {
                           // envelope is coarser than asked, and samples() is the better answer
 };
 
+// What a damaged file still gave (LogReader::recovery()); all zero for an intact file.
+struct LogRecovery {
+    // The file did not open whole (a truncated or damaged file): it was read row by row,
+    // damaged pages skipped, and everything below comes from what could be read.
+    bool recovered = false;
+    bool truncated = false;      // the file is shorter than its header says
+    int64_t file_bytes = 0;      // truncated: the file's size ...
+    int64_t expected_bytes = 0;  // ... and the size its header gives (page count x page size)
+    int64_t chunks_read = 0;     // recovered: chunk rows read
+    int64_t samples_read = 0;    // recovered: samples in the intact chunk rows read
+    // recovered: chunk / event / parameter rows known lost in damaged pages (the rowids between
+    // readable rows; rows lost at the end of a truncated table are not known, so not counted)
+    int64_t chunks_lost = 0;
+    int64_t events_lost = 0;
+    int64_t params_lost = 0;
+    // Chunks and events whose time lies beyond ±kMaxLogTime_s (log_limits.hpp): skipped, so no
+    // impossible time widens the range the viewer and the export walk. A chunk whose end alone
+    // is impossible is found when it is read and counted with the damaged chunks instead.
+    int64_t chunks_out_of_range = 0;
+    int64_t events_out_of_range = 0;
+};
+
 struct LogTimeRange {
     double t0_s = 0.0;
     double t1_s = 0.0;
@@ -129,6 +158,11 @@ public:
     // decision without reading blobs.
     int64_t sampleCount(int channel_id, double t0_s, double t1_s) const;
 
+    // The earliest time ≥ t_s at which the channel has an intact chunk (t_s itself when one
+    // spans it), from the chunk rows; empty when no data follows. A walk over a time range
+    // jumps over empty stretches with it instead of stepping through them.
+    std::optional<double> nextDataTime(int channel_id, double t_s) const;
+
     // Damaged chunks met so far by overview()/samples() (each counted once).
     int64_t damagedChunksSeen() const;
     // Counts every damaged chunk in the file (a full scan of the chunk rows; seconds on a big
@@ -136,6 +170,13 @@ public:
     int64_t scanDamagedChunks() const;
     // "3 damaged chunks skipped", or empty when none were seen.
     std::string damageReport() const;
+    // What a damaged file still gave and what was lost (filled at open, or when a query first
+    // meets a damaged page: then every chunk row is read again row by row).
+    LogRecovery recovery() const;
+    // One line for the user, e.g. "damaged file (truncated to 3.6 MB of 4.0 MB): recovered 1200
+    // chunks (310000 samples); at least 40 chunk rows lost in damaged pages; 2 damaged chunks
+    // skipped" — the recovery, the impossible times and damageReport(); empty when all is well.
+    std::string recoveryReport() const;
 
 private:
     struct Stmt;
@@ -152,14 +193,27 @@ private:
         std::vector<ChunkRow> rows;           // in t0_s order, as the file's index walks them
         std::vector<int64_t> ids_at_last_t0;  // rows sharing the last t0_s (the tail re-reads it)
     };
-    // The channel's chunk rows, read or extended by their tail. Caller holds mutex_.
+    // The channel's chunk rows, read or extended by their tail (a recovered file: the rows read
+    // at open). Caller holds mutex_.
     const ChunkIndex& chunkIndex(int channel_id) const;
+    // samples() one blob at a time from the held rows: a damaged blob costs only its chunk.
+    void samplesByRow(int channel_id, double t0_s, double t1_s, std::vector<LogSample>& out) const;
+    void openConnection(bool recovery);
+    void checkMeta() const;
+    // Reads the rows of every table-leaf page of the file (log_salvage.hpp): the chunk rows into
+    // chunk_index_ (replacing what it held) and, with `listings`, meta (if SQLite could not read
+    // it), vehicles, channels, events and params. Counts into recovery_, sets
+    // recovery_.recovered. Caller holds mutex_ (or is the constructor).
+    void salvage(bool listings) const;
+    void adoptSalvagedListings();  // the constructor: salvage(true)'s listings become the log's
+    void noteTruncation();
     // The rows forEachChunk would hand out for [t0_s, t1_s], as a half-open index range.
     static std::pair<size_t, size_t> rowsInRange(const ChunkIndex& ix, double t0_s, double t1_s);
     // The chunk rows of one channel that may hold samples in [t0_s, t1_s], each handed to `row`;
-    // a corrupt page mid-way ends the walk with what was read before it. Caller holds mutex_.
+    // a corrupt page mid-way ends the walk with what was read before it (returns false then).
+    // Caller holds mutex_.
     template <class Row>
-    void forEachChunk(int channel_id, double t0_s, double t1_s, bool with_data, Row&& row) const;
+    bool forEachChunk(int channel_id, double t0_s, double t1_s, bool with_data, Row&& row) const;
     void loadMeta();
     void loadListings();
 
@@ -174,6 +228,15 @@ private:
     std::map<int, size_t> channel_index_;
     std::vector<LogEvent> events_;
     LogTimeRange range_;
+    mutable LogRecovery recovery_;  // guarded by mutex_ after the constructor
+    // A recovered file: the page reader and where each chunk row was found (page, cell).
+    mutable std::unique_ptr<PageSalvager> salvager_;
+    mutable std::map<int64_t, std::pair<uint32_t, uint16_t>> chunk_at_;
+    mutable std::vector<LogParamChange> salvaged_params_;
+    mutable std::map<std::string, std::string> salvaged_meta_;
+    mutable std::vector<LogVehicle> salvaged_vehicles_;
+    mutable std::vector<LogChannel> salvaged_channels_;
+    mutable std::vector<LogEvent> salvaged_events_;
 };
 
 }  // namespace ns::rec

@@ -9,6 +9,9 @@
 #include <cmath>
 #include <filesystem>
 #include <system_error>
+#include <utility>
+
+#include "app/station/recorder/log_limits.hpp"
 
 namespace ns::rec {
 
@@ -148,19 +151,27 @@ std::unique_ptr<LogWriter> LogWriter::create(const std::string& path, WriterOpti
     }
 
     std::unique_ptr<LogWriter> w(new LogWriter(path, std::move(options)));
-    w->db_ = std::make_unique<Db>();
-    Db& d = *w->db_;
-    if (sqlite3_open_v2(path.c_str(), &d.db,
-                        SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
-                        nullptr) != SQLITE_OK) {
-        return failWith(d.message());
+    if (const std::string why = w->openDb(path, true); !why.empty()) {
+        return failWith(why);
+    }
+    w->thread_ = std::thread([p = w.get()] { p->run(); });
+    return w;
+}
+
+std::string LogWriter::openDb(const std::string& path, bool fresh) {
+    db_ = std::make_unique<Db>();
+    Db& d = *db_;
+    const int flags =
+        SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX | (fresh ? SQLITE_OPEN_CREATE : 0);
+    if (sqlite3_open_v2(path.c_str(), &d.db, flags, nullptr) != SQLITE_OK) {
+        return d.message();
     }
     sqlite3_extended_result_codes(d.db, 1);
     // WAL + synchronous=NORMAL: a commit is in the WAL (in the OS) when it returns, so a killed
     // process loses nothing committed; only a power cut may lose the last commits.
     sqlite3_stmt* mode = nullptr;
     if (sqlite3_prepare_v2(d.db, "PRAGMA journal_mode=WAL", -1, &mode, nullptr) != SQLITE_OK) {
-        return failWith(d.message());
+        return d.message();
     }
     std::string journal;
     if (sqlite3_step(mode) == SQLITE_ROW) {
@@ -168,17 +179,20 @@ std::unique_ptr<LogWriter> LogWriter::create(const std::string& path, WriterOpti
     }
     sqlite3_finalize(mode);
     if (journal != "wal") {
-        return failWith(journal.empty() ? d.message() : "WAL mode refused (" + journal + ")");
+        return journal.empty() ? d.message() : "WAL mode refused (" + journal + ")";
     }
-    if (!d.exec("PRAGMA synchronous=NORMAL") || !d.exec("BEGIN") || !d.exec(kSchema)) {
-        return failWith(d.message());
+    if (!d.exec("PRAGMA synchronous=NORMAL")) {
+        return d.message();
     }
-    if (w->options_.maxPageCount) {
+    if (options_.maxPageCount) {
         const std::string pragma =
-            "PRAGMA max_page_count=" + std::to_string(*w->options_.maxPageCount);
+            "PRAGMA max_page_count=" + std::to_string(*options_.maxPageCount);
         if (!d.exec(pragma.c_str())) {
-            return failWith(d.message());
+            return d.message();
         }
+    }
+    if (fresh && (!d.exec("BEGIN") || !d.exec(kSchema))) {
+        return d.message();
     }
     if (!d.prepare("INSERT INTO vehicles (id, name, uri, mocap_id) VALUES (?,?,?,?)",
                    &d.insVehicle) ||
@@ -192,28 +206,77 @@ std::unique_ptr<LogWriter> LogWriter::create(const std::string& path, WriterOpti
                    &d.insEvent) ||
         !d.prepare("INSERT INTO params (t_s, vehicle_id, name, value) VALUES (?,?,?,?)",
                    &d.insParam)) {
-        return failWith(d.message());
+        return d.message();
     }
-    const double start = w->options_.startUnix_s.value_or(
+    if (!fresh) {
+        return {};
+    }
+    const double start = options_.startUnix_s.value_or(
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
     const std::pair<std::string, std::string> meta[] = {
         {"format_version", "1"},
-        {"application", w->options_.application},
-        {"source", w->options_.source},
+        {"application", options_.application},
+        {"source", options_.source},
         {"start_unix_s", formatDouble(start)},
     };
     for (const auto& [k, v] : meta) {
         sqlite3_bind_text(d.insMeta, 1, k.c_str(), -1, SQLITE_TRANSIENT);
         sqlite3_bind_text(d.insMeta, 2, v.c_str(), -1, SQLITE_TRANSIENT);
         if (!d.step(d.insMeta)) {
-            return failWith(d.message());
+            return d.message();
         }
     }
-    if (!d.exec("COMMIT")) {
-        return failWith(d.message());
+    return d.exec("COMMIT") ? std::string() : d.message();
+}
+
+std::string LogWriter::reopenAt(const std::string& target) {
+    const std::string from = path_;
+    // The last connection closing checkpoints the WAL into the file and deletes it, so the
+    // renamed file holds everything committed.
+    db_.reset();
+    std::error_code ec;
+    std::string why;
+    if (std::filesystem::exists(from + "-wal", ec)) {
+        why = "its write-ahead log was not checkpointed";
+    } else {
+        // Stale WAL/SHM files of the replaced file would be replayed onto this one.
+        for (const char* suffix : {"-wal", "-shm", "-journal"}) {
+            std::filesystem::remove(target + suffix, ec);
+        }
+        std::filesystem::rename(from, target, ec);
+        if (ec) {
+            why = "cannot move '" + from + "' to '" + target + "': " + ec.message();
+        }
     }
-    w->thread_ = std::thread([p = w.get()] { p->run(); });
-    return w;
+    const std::string at = why.empty() ? target : from;
+    if (const std::string open = openDb(at, false); !open.empty()) {
+        why += (why.empty() ? "" : "; ") + ("cannot reopen '" + at + "': " + open);
+        db_.reset();
+    }
+    std::lock_guard lock(mutex_);
+    path_ = at;
+    return why;
+}
+
+bool LogWriter::moveTo(const std::string& path, std::string* error) {
+    std::unique_lock lock(mutex_);
+    if (closed_ || !db_) {
+        if (error) {
+            *error = "flight log '" + path_ + "' is closed";
+        }
+        return false;
+    }
+    moveTo_ = path;
+    const uint64_t target = ++enqueuedSeq_;
+    flushRequested_ = true;
+    wake_.notify_one();
+    flushed_.wait(lock, [&] { return committedSeq_ >= target; });
+    if (!moveError_.empty() && error) {
+        *error = moveError_;
+    }
+    const bool ok = moveError_.empty();
+    moveError_.clear();
+    return ok;
 }
 
 LogWriter::~LogWriter() {
@@ -252,32 +315,51 @@ std::size_t LogWriter::earlyCommit() const {
     return std::max<std::size_t>(1, std::min(kEarlyCommitSamples, options_.maxQueuedSamples / 2));
 }
 
-void LogWriter::noteTime(double t_s) {
+void LogWriter::noteTime(double t_s, std::unique_lock<std::mutex>& lock) {
     if (!anyTime_ || t_s > latest_s_) {
         latest_s_ = t_s;
         anyTime_ = true;
     }
-}
-
-void LogWriter::sample(int channel, double t_s, double value) {
-    std::lock_guard lock(mutex_);
-    sampleLocked(channel, t_s, value);
-}
-
-void LogWriter::samples(std::span<const Sample> batch) {
-    std::lock_guard lock(mutex_);
-    for (const Sample& s : batch) {
-        sampleLocked(s.channel, s.t_s, s.value);
+    const auto step = options_.commitEveryLog_s;
+    if (!step || (nextLogCommit_s_ && t_s < *nextLogCommit_s_)) {
+        return;
+    }
+    // The next boundary after t_s, as a multiple of the step (a time of 1e300 is one boundary).
+    const double next = (std::floor(t_s / *step) + 1.0) * *step;
+    const bool first = !nextLogCommit_s_;
+    nextLogCommit_s_ = next > t_s ? next : std::nextafter(t_s, INFINITY);
+    if (first) {
+        return;  // the first time seen starts the count; nothing is due yet
+    }
+    const uint64_t previous = logCommitSeq_;
+    logCommitSeq_ = ++enqueuedSeq_;
+    flushRequested_ = true;
+    wake_.notify_one();
+    if (options_.waitForLogCommits) {
+        flushed_.wait(lock, [&] { return committedSeq_ >= previous; });
     }
 }
 
-void LogWriter::sampleLocked(int channel, double t_s, double value) {
+void LogWriter::sample(int channel, double t_s, double value) {
+    std::unique_lock lock(mutex_);
+    sampleLocked(channel, t_s, value, lock);
+}
+
+void LogWriter::samples(std::span<const Sample> batch) {
+    std::unique_lock lock(mutex_);
+    for (const Sample& s : batch) {
+        sampleLocked(s.channel, s.t_s, s.value, lock);
+    }
+}
+
+void LogWriter::sampleLocked(int channel, double t_s, double value,
+                             std::unique_lock<std::mutex>& lock) {
     if (closed_) {
         ++stats_.samplesDropped;
         return;
     }
     if (channel < 0 || static_cast<std::size_t>(channel) >= channelVehicle_.size() ||
-        !std::isfinite(t_s) || !std::isfinite(value)) {
+        !plausibleLogTime(t_s) || !std::isfinite(value)) {
         ++stats_.samplesRejected;
         return;
     }
@@ -287,28 +369,28 @@ void LogWriter::sampleLocked(int channel, double t_s, double value) {
     }
     queue_.samples.push_back({static_cast<uint32_t>(channel), t_s, value});
     ++stats_.samplesQueued;
-    noteTime(t_s);
     if (queue_.samples.size() == earlyCommit()) {
         wake_.notify_one();
     }
+    noteTime(t_s, lock);
 }
 
 void LogWriter::event(double t_s, int vehicle, std::string_view kind, std::string_view text) {
-    std::lock_guard lock(mutex_);
-    if (closed_ || !std::isfinite(t_s)) {
+    std::unique_lock lock(mutex_);
+    if (closed_ || !plausibleLogTime(t_s)) {
         return;
     }
     queue_.events.push_back({t_s, vehicle, std::string(kind), std::string(text)});
-    noteTime(t_s);
+    noteTime(t_s, lock);
 }
 
 void LogWriter::param(double t_s, int vehicle, std::string_view name, double value) {
-    std::lock_guard lock(mutex_);
-    if (closed_ || !std::isfinite(t_s) || !std::isfinite(value)) {
+    std::unique_lock lock(mutex_);
+    if (closed_ || !plausibleLogTime(t_s) || !std::isfinite(value)) {
         return;
     }
     queue_.params.push_back({t_s, vehicle, std::string(name), value});
-    noteTime(t_s);
+    noteTime(t_s, lock);
 }
 
 void LogWriter::setMeta(std::string_view key, std::string_view value) {
@@ -389,6 +471,7 @@ void LogWriter::run() {
         const bool closing = closing_;
         const uint64_t seq = enqueuedSeq_;
         flushRequested_ = false;
+        std::optional<std::string> move = std::exchange(moveTo_, std::nullopt);
         if (closing) {
             batch.meta.emplace_back("end_t_s", formatDouble(endTime_s_.value_or(0.0)));
         }
@@ -406,7 +489,14 @@ void LogWriter::run() {
         if (!batch.empty()) {
             writeBatch(batch, true);
         }
+        const std::string moved = move && !closing ? reopenAt(*move) : std::string();
+        if (!moved.empty() && !db_) {
+            fail(moved);
+        }
         lock.lock();
+        if (move) {
+            moveError_ = closing ? "flight log '" + path_ + "' is closing" : moved;
+        }
         committedSeq_ = seq;
         flushed_.notify_all();
         if (closing) {
@@ -420,6 +510,12 @@ void LogWriter::run() {
 }
 
 void LogWriter::writeBatch(Batch& batch, bool closeChunks) {
+    if (!db_) {  // a moveTo() whose file did not reopen: its error() says why
+        std::lock_guard lock(mutex_);
+        ++stats_.failedCommits;
+        stats_.samplesDropped += batch.samples.size();
+        return;
+    }
     Db& d = *db_;
     uint64_t chunks = 0, committed = 0, rejected = 0;
     std::string failure;

@@ -51,13 +51,25 @@ struct WriterOptions {
     std::optional<double> startUnix_s;  // default: the wall clock at create()
     // SQLite's PRAGMA max_page_count: caps the file (a full disk, in tests). Default: no cap.
     std::optional<uint64_t> maxPageCount;
+    // Also commit whenever the log's time (the latest t_s handed in) passes a multiple of this,
+    // in seconds of log time. A simulator runs up to 180x faster than the wall clock, so the
+    // wall-time interval alone would leave tens of simulated seconds uncommitted. Unset: the
+    // wall clock only (the station, whose log time is the wall clock anyway).
+    std::optional<double> commitEveryLog_s;
+    // With commitEveryLog_s: the producer that crosses a boundary waits until the batch of the
+    // boundary before it is committed, so a crash loses at most 2 x commitEveryLog_s of log time
+    // (plus one sample period). Only for a producer without a real-time duty (the simulator);
+    // the station's producers never wait on the disk.
+    bool waitForLogCommits = false;
 };
 
 struct WriterStats {
     uint64_t samplesQueued = 0;     // accepted by sample()
     uint64_t samplesCommitted = 0;  // in committed chunks
     uint64_t samplesDropped = 0;    // queue full, failed batch, or after close
-    uint64_t samplesRejected = 0;   // non-finite value/time, unknown channel, older than the last
+    // non-finite value, time not finite or beyond ±kMaxLogTime_s (log_limits.hpp), unknown
+    // channel, older than the channel's last sample
+    uint64_t samplesRejected = 0;
     uint64_t chunksCommitted = 0;
     uint64_t eventsCommitted = 0;
     uint64_t paramsCommitted = 0;
@@ -69,6 +81,7 @@ class LogWriter {
 public:
     // Creates (replacing an existing file) `path` and starts the writer thread. Returns null and
     // sets `error` to a one-line reason when the file cannot be created.
+    // (`nanoswarm-sim --record` creates a temporary file and moveTo()s it into place.)
     static std::unique_ptr<LogWriter> create(const std::string& path, WriterOptions options,
                                              std::string* error = nullptr);
     ~LogWriter();  // close()
@@ -89,6 +102,7 @@ public:
     };
     // Many samples under one lock (a telemetry frame, a tick of a scenario).
     void samples(std::span<const Sample> batch);
+    // An event or parameter change at a time beyond ±kMaxLogTime_s (log_limits.hpp) is dropped.
     // vehicle < 0: the whole station. kind: takeoff | landing | collision | estop | link_lost |
     // link_up | mode | note (docs/log-format.md).
     void event(double t_s, int vehicle, std::string_view kind, std::string_view text = {});
@@ -97,6 +111,13 @@ public:
 
     // Blocks until everything queued so far is committed (tests, clean hand-over).
     void flush();
+    // Commits what is queued, closes the file, renames it to `path` (replacing what is there,
+    // with any stale -wal/-shm of it) and reopens it there; recording goes on. Closing first
+    // matters: SQLite names the WAL after the path it opened, so a file renamed while open
+    // would lose its WAL on a crash. Same folder (a rename, atomic). False with `error` set if
+    // the rename fails (recording goes on in the old file) or the file does not reopen.
+    // Call from the one producer thread; path() changes.
+    bool moveTo(const std::string& path, std::string* error = nullptr);
     // Commits what is queued, writes meta.end_t_s (default: the latest time seen) and closes.
     // Later calls to the producer functions are ignored.
     void close(std::optional<double> end_t_s = std::nullopt);
@@ -146,11 +167,16 @@ private:
     struct OpenChunk;
 
     LogWriter(std::string path, WriterOptions options);
+    // Opens db_ at `path` (WAL, synchronous=NORMAL, the page cap, the statements); `fresh`:
+    // also the schema and the first meta rows. Empty on success, else the reason.
+    std::string openDb(const std::string& path, bool fresh);
+    std::string reopenAt(const std::string& target);  // writer thread: moveTo()'s work
     void run();
     void writeBatch(Batch& batch, bool closeChunks);
     void fail(const std::string& what);
-    void noteTime(double t_s);
-    void sampleLocked(int channel, double t_s, double value);
+    // Caller holds `lock` (on mutex_); may wait on it (waitForLogCommits).
+    void noteTime(double t_s, std::unique_lock<std::mutex>& lock);
+    void sampleLocked(int channel, double t_s, double value, std::unique_lock<std::mutex>& lock);
     std::size_t earlyCommit() const;  // queued samples that wake the writer before its time
 
     std::string path_;
@@ -169,6 +195,10 @@ private:
     std::optional<double> endTime_s_;
     double latest_s_ = 0.0;
     bool anyTime_ = false;
+    std::optional<double> nextLogCommit_s_;  // commitEveryLog_s: the next boundary
+    uint64_t logCommitSeq_ = 0;              // the batch requested at the last boundary
+    std::optional<std::string> moveTo_;      // moveTo(): the target, for the writer thread
+    std::string moveError_;
     std::map<std::pair<int, std::string>, int, std::less<>> channelIds_;
     std::vector<int> channelVehicle_;
     int vehicles_ = 0;
