@@ -4,12 +4,15 @@
 
 namespace ns::fw {
 
-void PropTest::Accumulator::add(const std::array<float, 3>& a, float vbat_V) {
+void PropTest::Accumulator::add(const std::array<float, 3>& a, float vbat_V, float current_A) {
     if (n == 0) {
         shift = a;
         vbat_start = vbat_V;
         vbat_min = vbat_V;
+        current_max = current_A;
     }
+    current_sum += current_A;
+    current_max = current_A > current_max ? current_A : current_max;
     for (std::size_t k = 0; k < 3; ++k) {
         const float d = a[k] - shift[k];
         sum[k] += d;
@@ -34,6 +37,8 @@ PropTest::Window PropTest::Accumulator::result() const {
     w.var_xy = var[0] + var[1];
     w.var_z = var[2];
     w.sag_V = vbat_start - vbat_min;
+    w.current_mean_A = current_sum / nf;
+    w.current_peak_A = current_max;
     return w;
 }
 
@@ -85,7 +90,7 @@ void PropTest::abort(const char* why) {
     console_.print(l.add("HEALTH: propeller test aborted: ").add(why).add("\n").view());
 }
 
-void PropTest::tick(std::uint32_t now_ms, float vbat_V) {
+void PropTest::tick(std::uint32_t now_ms, float vbat_V, float current_A) {
     if (phase_ == Phase::Verdicts) {
         printVerdict(verdict_++);  // one line a tick: the console buffer stays small
         return;
@@ -97,14 +102,14 @@ void PropTest::tick(std::uint32_t now_ms, float vbat_V) {
         abort(why);
         return;
     }
-    runStep(now_ms - start_ms_, vbat_V);
+    runStep(now_ms - start_ms_, vbat_V, current_A);
 }
 
-void PropTest::runStep(std::uint32_t t_ms, float vbat_V) {
+void PropTest::runStep(std::uint32_t t_ms, float vbat_V, float current_A) {
     const TelemetryFrame& tel = vehicle_.telemetry();
     const std::array<float, 3> a{tel.acc_x, tel.acc_y, tel.acc_z};
     if (t_ms < kFloor_ms) {
-        acc_.add(a, vbat_V);
+        acc_.add(a, vbat_V, current_A);
         if (t_ms + 1 == kFloor_ms) {
             finishWindow(-1);
         }
@@ -120,7 +125,7 @@ void PropTest::runStep(std::uint32_t t_ms, float vbat_V) {
     const std::uint32_t within = u % kPeriod_ms;
     driveMotor(within < kOn_ms ? motor : -1);
     if (within < kWindow_ms) {
-        acc_.add(a, vbat_V);
+        acc_.add(a, vbat_V, current_A);
         if (within + 1 == kWindow_ms) {
             finishWindow(motor);
         }
@@ -149,7 +154,8 @@ void PropTest::finishWindow(int index) {
         motors_[static_cast<std::size_t>(index)] = w;
         l.add("HEALTH: Motor M").add(static_cast<std::int32_t>(index + 1)).add(" variance X+Y: ");
         l.fixed(w.var_xy, 4).add(" (Z:").fixed(w.var_z, 4).add("), voltage sag:");
-        l.fixed(w.sag_V, 2).add("\n");
+        l.fixed(w.sag_V, 2).add(", current rise:");
+        l.fixed(w.current_peak_A - floor_.current_mean_A, 2).add("\n");
     }
     console_.print(l.view());
 }
@@ -164,18 +170,26 @@ void PropTest::printVerdict(int motor) {
         console_.print(l.view());
         return;
     }
-    const float low =
-        floor_.var_xy * kFloorFactor > kMinVariance ? floor_.var_xy * kFloorFactor : kMinVariance;
-    const float measured = motors_[static_cast<std::size_t>(motor)].var_xy;
-    const bool pass = measured > low;
+    const Window& w = motors_[static_cast<std::size_t>(motor)];
+    const bool pass = passed(w);
     if (pass) {
         pass_bits_ = static_cast<std::uint8_t>(pass_bits_ | (1u << motor));
     }
     Line l;
     l.add("HEALTH: Propeller test on M").add(static_cast<std::int32_t>(motor + 1));
-    l.add(pass ? " [PASS]. low: " : " [FAIL]. low: ").fixed(low, 4).add(", measured: ");
-    l.fixed(measured, 4).add("\n");
+    l.add(pass ? " [PASS]. low: " : " [FAIL]. low: ").fixed(varianceLow(), 4);
+    l.add(", measured: ").fixed(w.var_xy, 4).add(", current: ");
+    l.fixed(w.current_peak_A - floor_.current_mean_A, 2).add(" A\n");
     console_.print(l.view());
+}
+
+float PropTest::varianceLow() const {
+    const float f = floor_.var_xy * kFloorFactor;
+    return f > kMinVariance ? f : kMinVariance;
+}
+
+bool PropTest::passed(const Window& w) const {
+    return w.var_xy > varianceLow() || w.current_peak_A - floor_.current_mean_A > kMinCurrentRise_A;
 }
 
 }  // namespace ns::fw

@@ -56,7 +56,7 @@ void StockCompat::tick(std::uint32_t now_ms, const ServiceLogFrame& frame) {
         params_.prop_test = 0;
         prop_test_.start(now_ms);
     }
-    prop_test_.tick(now_ms, frame.pm_vbat_V);
+    prop_test_.tick(now_ms, frame.pm_vbat_V, frame.curr_raw_A);
 }
 
 float StockCompat::sinceUpdate_s() const {

@@ -163,24 +163,24 @@ TEST(StockSurface, CfclientMotorsBlockDeliversUint16Pwm) {
     f.take(crtp::Port::Log, 2);
     ASSERT_EQ(crtp::decodeLogControlReply(*f.exchange(*crtp::encodeLogStartBlock(7, 100)))->result,
               0);
-    f.tickWithPose(150, groundPose());
-    const auto data = f.take(crtp::Port::Log, 2);
-    ASSERT_FALSE(data.empty());
+    std::vector<crtp::Packet> data;
+    for (int i = 0; i < 150 && data.empty(); ++i) {
+        f.tickWithPose(1, groundPose());
+        data = f.take(crtp::Port::Log, 2);
+    }
+    ASSERT_EQ(data.size(), 1u);
     const auto d = crtp::decodeLogData(data.back());
     ASSERT_TRUE(d);
     ASSERT_EQ(d->values.size, 2u + 4u * 2u + 1u + 2u);  // uint16 ×5, uint8, uint16
     const std::uint8_t* b = d->values.bytes.data();
     auto u16 = [&](int at) { return static_cast<int>(b[at] | (b[at + 1] << 8)); };
-    const float max_N = f.vehicle.params().allocation.motor_max_N;
+    const ServiceLogFrame& s = f.router.serviceLog();  // what that tick sampled
+    const int expected[4] = {s.motor_m1, s.motor_m2, s.motor_m3, s.motor_m4};
     for (int i = 0; i < 4; ++i) {
-        const int pwm = u16(2 + 2 * i);
-        EXPECT_GT(pwm, 0) << i;
-        // The thrust fraction of the motor as stock's PWM ratio (the motors move little between
-        // the sample and now at hover).
-        EXPECT_NEAR(pwm, f.vehicle.motorCommands()[static_cast<std::size_t>(i)] / max_N * 65535.0f,
-                    1500.0f)
-            << i;
+        EXPECT_GT(u16(2 + 2 * i), 1000) << i;
+        EXPECT_EQ(u16(2 + 2 * i), expected[i]) << i;
     }
+    EXPECT_NEAR(u16(0), s.stab_thrust, 1.0f);
     EXPECT_EQ(b[10], 1);  // sys.canfly: armed, a fresh pose
     EXPECT_TRUE(u16(11) & crtp::supervisor_bits::kCanFly);
     EXPECT_EQ(f.router.serviceLog().sys_is_flying, 1);
@@ -195,6 +195,17 @@ TEST(StockSurface, MotorPwmIsTheThrustFractionAndCanflyFollowsTheSupervisor) {
     f.tickWithPose(200, groundPose());
     EXPECT_EQ(f.router.serviceLog().sys_canfly, 1);
     EXPECT_EQ(f.router.serviceLog().sys_is_flying, 0);
+    // In the air: each motor's thrust as a fraction of allocation.motor_max_N, 0..65535.
+    takeOff(f);
+    f.router.tick();  // fills the log from the motor commands of the last vehicle tick
+    const float max_N = f.vehicle.params().allocation.motor_max_N;
+    const std::array<float, 4>& m = f.vehicle.motorCommands();
+    const ServiceLogFrame& s = f.router.serviceLog();
+    const int pwm[4] = {s.motor_m1, s.motor_m2, s.motor_m3, s.motor_m4};
+    for (std::size_t i = 0; i < 4; ++i) {
+        EXPECT_GT(m[i], 0.0f);
+        EXPECT_NEAR(pwm[i], m[i] / max_N * 65535.0f, 0.5f) << i;
+    }
 }
 
 // cflib's reset_estimator: write 1, 0.1 s, write 0, then a 500 ms block of varPX/PY/PZ until
@@ -331,19 +342,30 @@ TEST(StockSurface, TaskDumpPrintsTheLoopRates) {
 
 // An airframe whose accelerometer answers the motors: each motor tilts it on its legs, so the
 // horizontal specific force follows that motor's thrust. `dead` motors move nothing.
-void tickAirframe(RouterFixture& f, int n, std::array<bool, 4> dead = {}) {
+// With `current`, the accelerometer stays still (the simulator: no vibration) and the current
+// measurement sees the motors draw instead (0.1 A idle, 1 A per motor at full thrust).
+void tickAirframe(RouterFixture& f, int n, std::array<bool, 4> dead = {}, bool current = false) {
     const float max_N = f.vehicle.params().allocation.motor_max_N;
     for (int i = 0; i < n; ++i) {
         f.router.tick();
         ImuSample s = test::restingImu();
+        PowerSample power;
+        power.vbat_V = 4.0f;
+        power.current_A = 0.1f;
         const auto& m = f.hal.last;
         const float sx[4] = {1.0f, -1.0f, -1.0f, 1.0f}, sy[4] = {-1.0f, -1.0f, 1.0f, 1.0f};
         for (std::size_t k = 0; k < 4; ++k) {
-            if (!dead[k]) {
+            if (dead[k]) {
+                continue;
+            }
+            if (current) {
+                power.current_A += m[k] / max_N;
+            } else {
                 s.accel_m_s2.x() += 2.0f * sx[k] * m[k] / max_N;
                 s.accel_m_s2.y() += 2.0f * sy[k] * m[k] / max_N;
             }
         }
+        f.router.setPower(power);
         f.vehicle.tick(s);
         f.drain();
     }
@@ -394,6 +416,19 @@ TEST(StockSurface, PropTestFailsAMotorThatMovesNothing) {
     const std::string text = consoleText(f);
     EXPECT_NE(text.find("HEALTH: Propeller test on M3 [FAIL]"), std::string::npos) << text;
     EXPECT_EQ(f.router.serviceLog().health_motor_pass, 0x8B);
+}
+
+TEST(StockSurface, PropTestPassesOnTheMeasuredCurrentWhenNothingVibrates) {
+    RouterFixture f;
+    tickAirframe(f, 200, {}, true);
+    writeUint8(f, "health", "startPropTest", 1);
+    tickAirframe(f, static_cast<int>(PropTest::kDuration_ms) + 50, {false, true, false, false},
+                 true);
+    const std::string text = consoleText(f);
+    EXPECT_NE(text.find("HEALTH: Propeller test on M1 [PASS]"), std::string::npos) << text;
+    EXPECT_NE(text.find("HEALTH: Propeller test on M2 [FAIL]"), std::string::npos) << text;
+    EXPECT_NE(text.find(", current rise:1.00"), std::string::npos) << text;
+    EXPECT_EQ(f.router.serviceLog().health_motor_pass, 0x8D);
 }
 
 TEST(StockSurface, PropTestIsRefusedWhileFlying) {
