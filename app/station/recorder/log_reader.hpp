@@ -3,6 +3,10 @@
 // libsqlite3, no Qt. The file is opened read-only: a live recording (WAL being written) and a
 // file left by a SIGKILL (WAL not checkpointed) both read, SQLite replays the WAL on open.
 //
+// A truncated or damaged file opens too: its rows are then read from its pages (log_salvage.hpp)
+// and recovery() / recoveryReport() say what was read and what was lost; a chunk or event at a
+// time beyond ±kMaxLogTime_s (log_limits.hpp) is skipped and counted (docs/log-format.md).
+//
 // overview() answers from the chunk rows alone (per-chunk min/max), so a plot of an hour of data
 // never decodes a blob; samples() decodes the blobs of the requested range. A chunk whose blob
 // does not hold 8·n bytes is skipped by both and counted once (damagedChunksSeen()).
@@ -101,16 +105,16 @@ struct Overview {
 
 // What a damaged file still gave (LogReader::recovery()); all zero for an intact file.
 struct LogRecovery {
-    // The file did not open whole (a truncated or damaged file): it was read row by row,
-    // damaged pages skipped, and everything below comes from what could be read.
+    // The file did not open whole (a truncated or damaged file): its rows were read from its
+    // table-leaf pages (log_salvage.hpp), and everything below comes from what could be read.
     bool recovered = false;
     bool truncated = false;      // the file is shorter than its header says
     int64_t file_bytes = 0;      // truncated: the file's size ...
     int64_t expected_bytes = 0;  // ... and the size its header gives (page count x page size)
     int64_t chunks_read = 0;     // recovered: chunk rows read
     int64_t samples_read = 0;    // recovered: samples in the intact chunk rows read
-    // recovered: chunk / event / parameter rows known lost in damaged pages (the rowids between
-    // readable rows; rows lost at the end of a truncated table are not known, so not counted)
+    // recovered: chunk / event / parameter rows known lost in damaged pages (the rowids missing
+    // below the largest one found; rows lost after it are not known, so not counted)
     int64_t chunks_lost = 0;
     int64_t events_lost = 0;
     int64_t params_lost = 0;
@@ -173,9 +177,9 @@ public:
     // What a damaged file still gave and what was lost (filled at open, or when a query first
     // meets a damaged page: then every chunk row is read again row by row).
     LogRecovery recovery() const;
-    // One line for the user, e.g. "damaged file (truncated to 3.6 MB of 4.0 MB): recovered 1200
-    // chunks (310000 samples); at least 40 chunk rows lost in damaged pages; 2 damaged chunks
-    // skipped" — the recovery, the impossible times and damageReport(); empty when all is well.
+    // One line for the user, e.g. "damaged file (truncated to 5.2 MB of 5.7 MB): recovered 22033
+    // chunks (442003 samples); the end of the recording is missing; 2 damaged chunks skipped" —
+    // the recovery, the impossible times and damageReport(); empty when all is well.
     std::string recoveryReport() const;
 
 private:
