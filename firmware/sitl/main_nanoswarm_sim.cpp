@@ -2,7 +2,7 @@
 //
 //   nanoswarm-sim scenario NAME [--seed N] [--controller nanoswarm|paper|euler-pid|plugin:PATH.so]
 //                               [--controller-config "k=v ..."] [--set key=value]... [--csv FILE]
-//                               [--record FILE.nslog]
+//                               [--record FILE.nslog [--force]]
 //   nanoswarm-sim suite [--seeds N] [--set key=value]...
 //   nanoswarm-sim compare --controllers A,B,... [--seeds N] [--controller-config "k=v ..."]
 //                         [--set key=value]...
@@ -39,7 +39,7 @@ struct UsageError : std::invalid_argument {
 const char* kUsage =
     "usage: nanoswarm-sim scenario NAME [--seed N] "
     "[--controller nanoswarm|paper|euler-pid|plugin:PATH.so] [--controller-config \"k=v ...\"] "
-    "[--set key=value]... [--csv FILE] [--record FILE.nslog]\n"
+    "[--set key=value]... [--csv FILE] [--record FILE.nslog [--force]]\n"
     "       nanoswarm-sim suite [--seeds N] [--set key=value]...\n"
     "       nanoswarm-sim compare --controllers A,B,... [--seeds N] "
     "[--controller-config \"k=v ...\"] [--set key=value]...\n"
@@ -107,6 +107,7 @@ int run(const std::vector<std::string>& args) {
         }
         bool has_config = false;
         std::string record_path;
+        bool force_record = false;  // --force: --record may replace a file that is not a log
         for (std::size_t i = 2; i < args.size(); ++i) {
             const std::string& a = args[i];
             if (a == "--seed") {
@@ -125,6 +126,8 @@ int run(const std::vector<std::string>& args) {
                 o.csv_path = needValue(args, i);
             } else if (a == "--record") {
                 record_path = needValue(args, i);
+            } else if (a == "--force") {
+                force_record = true;
             } else {
                 throw UsageError("unknown option '" + a + "'");
             }
@@ -132,11 +135,15 @@ int run(const std::vector<std::string>& args) {
         if (has_config && o.plugin_path.empty()) {
             throw UsageError("--controller-config needs --controller plugin:PATH.so");
         }
+        if (force_record && record_path.empty()) {
+            throw UsageError("--force needs --record FILE.nslog");
+        }
 #ifdef NANOSWARM_HAVE_RECORDER
         // The flight log (docs/log-format.md): the program links the recorder, ns_sitl does not.
+        // FILE is replaced only once the scenario has started (main_scenario_record.hpp).
         std::unique_ptr<ns::sitl::ScenarioRecorder> recorder;
         if (!record_path.empty()) {
-            recorder = std::make_unique<ns::sitl::ScenarioRecorder>(record_path, o);
+            recorder = std::make_unique<ns::sitl::ScenarioRecorder>(record_path, o, force_record);
             o.observer = [&recorder](const ns::sitl::Harness& h) { recorder->onTick(h); };
         }
 #else
