@@ -119,8 +119,14 @@ bool UdpServer::send(std::size_t vehicle, const crtp::Packet& packet) {
     sa.sin_family = AF_INET;
     sa.sin_addr.s_addr = to.addr_be;
     sa.sin_port = to.port_be;
-    const ssize_t sent = ::sendto(fds_[vehicle], wire.data(), n, MSG_DONTWAIT,
-                                  reinterpret_cast<sockaddr*>(&sa), sizeof sa);
+    ssize_t sent = ::sendto(fds_[vehicle], wire.data(), n, MSG_DONTWAIT,
+                            reinterpret_cast<sockaddr*>(&sa), sizeof sa);
+    if (sent < 0 && errno == ECONNREFUSED) {
+        // An ICMP error of an earlier reply is reported once, by whichever call comes next:
+        // this datagram was not sent. The error itself is read from the error queue.
+        sent = ::sendto(fds_[vehicle], wire.data(), n, MSG_DONTWAIT,
+                        reinterpret_cast<sockaddr*>(&sa), sizeof sa);
+    }
     if (sent == static_cast<ssize_t>(n)) {
         ++out_;
         return true;
@@ -191,8 +197,11 @@ void UdpServer::readErrors(std::size_t vehicle) {
 }
 
 void UdpServer::receive(std::size_t vehicle) {
+    // A bounded batch per socket and poll round: a flood on one vehicle's port must not keep the
+    // thread from the others.
+    constexpr int kBatch = 256;
     std::array<std::uint8_t, 64> buf{};
-    for (;;) {
+    for (int k = 0; k < kBatch; ++k) {
         sockaddr_in sa{};
         socklen_t len = sizeof sa;
         const ssize_t n = ::recvfrom(fds_[vehicle], buf.data(), buf.size(), MSG_DONTWAIT,

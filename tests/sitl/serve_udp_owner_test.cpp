@@ -16,9 +16,9 @@ namespace {
 using namespace std::chrono_literals;
 using test::UdpClient;
 
-ServeConfig ownerConfig(double owner_timeout_s) {
+ServeConfig ownerConfig(double owner_timeout_s, int vehicles = 1) {
     ServeConfig c;
-    c.vehicles = 1;
+    c.vehicles = vehicles;
     c.udp_ephemeral = true;
     c.radio = false;
     c.natnet.enabled = false;
@@ -112,11 +112,12 @@ TEST(ServeUdpOwner, ASecondSocketCannotWriteParametersOrTakeTheTelemetry) {
 }
 
 TEST(ServeUdpOwner, AFloodFromASecondSocketDivertsNoReply) {
-    ServeEngine engine(ownerConfig(3.0));
+    ServeEngine engine(ownerConfig(3.0, 2));
     engine.start();
-    UdpClient owner, flooder;
+    UdpClient owner, flooder, neighbour;
     const std::uint16_t port = engine.udpPort(0);
     ASSERT_TRUE(askTocInfo(owner, port));
+    ASSERT_TRUE(askTocInfo(neighbour, engine.udpPort(1)));
     std::atomic<bool> flooding{true};
     std::atomic<std::uint64_t> flooded{0};
     std::thread flood([&] {
@@ -131,9 +132,11 @@ TEST(ServeUdpOwner, AFloodFromASecondSocketDivertsNoReply) {
     while (flooded < 5000) {  // the flood is on before the owner asks, and stays on
         std::this_thread::sleep_for(1ms);
     }
-    int answered = 0;
+    int answered = 0, neighbour_answered = 0;
     for (int k = 0; k < 20; ++k) {
         answered += askTocInfo(owner, port) ? 1 : 0;
+        // The other vehicle's link, on the same receive thread, is not starved by the flood.
+        neighbour_answered += askTocInfo(neighbour, engine.udpPort(1)) ? 1 : 0;
     }
     flooding = false;
     flood.join();
@@ -142,6 +145,7 @@ TEST(ServeUdpOwner, AFloodFromASecondSocketDivertsNoReply) {
     std::printf("[ flood    ] %llu datagrams; the owner got %d of 20 answers, the flooder %zu\n",
                 static_cast<unsigned long long>(flooded.load()), answered, diverted);
     EXPECT_EQ(diverted, 0u);
+    EXPECT_GE(neighbour_answered, 15);
     EXPECT_GT(engine.stats().udp_foreign, 2000u);
     // serve's status lines say what was dropped and from whom.
     ServeStatusReporter status;
