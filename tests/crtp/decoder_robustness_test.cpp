@@ -32,6 +32,13 @@ Name nm(std::string_view s) {
     return n;
 }
 
+MemReadReply memReadReply(uint8_t status, std::size_t n) {
+    MemReadReply r;
+    r.status = status;
+    r.data.size = static_cast<uint8_t>(n);
+    return r;
+}
+
 ParamValue val(std::size_t n) {
     ParamValue v;
     v.size = static_cast<uint8_t>(n);
@@ -217,6 +224,22 @@ std::vector<Case> allCases() {
         {"sup command reply",
          *encodeSupervisorCommandReply(SupervisorCommandReply{SupervisorCommand::Recover, 1, 1}),
          DEC(decodeSupervisorCommandReply), true, true, false},
+        // memory
+        {"mem count", encodeMemCountRequest(), DEC(decodeMemCountRequest), true, true, false},
+        {"mem count reply", encodeMemCountReply({1}), DEC(decodeMemCountReply), true, true, false},
+        {"mem info", encodeMemInfoRequest({0}), DEC(decodeMemInfoRequest), true, true, false},
+        {"mem info reply", encodeMemInfoReply(MemInfo{}), DEC(decodeMemInfoReply), true, false,
+         false},
+        {"mem read", encodeMemReadRequest({0, 24, 24}), DEC(decodeMemReadRequest), true, true,
+         false},
+        {"mem read reply", *encodeMemReadReply(memReadReply(kMemStatusOk, 3)),
+         DEC(decodeMemReadReply), false, false, false},
+        {"mem read refused", *encodeMemReadReply(memReadReply(kMemStatusIoError, 0)),
+         DEC(decodeMemReadReply), true, true, false},
+        {"mem write", *encodeMemWriteRequest(MemWriteRequest{0, 24, {}}),
+         DEC(decodeMemWriteRequest), true, false, false},
+        {"mem write reply", encodeMemWriteReply({0, 24, kMemStatusIoError}),
+         DEC(decodeMemWriteReply), true, true, false},
     };
 }
 
