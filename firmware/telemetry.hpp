@@ -11,7 +11,8 @@ namespace ns::fw {
 
 struct TelemetryFrame {
     float time_s;
-    // Estimate (body in the mocap frame I_V). Euler angles in degrees as bitcraze logs them.
+    // Estimate (body in the mocap frame I_V). Euler angles in degrees as bitcraze logs them
+    // (pitch with the stock's legacy sign, nose up positive; att.pitch is the right-handed one).
     float est_x, est_y, est_z, est_vx, est_vy, est_vz;
     float est_roll_deg, est_pitch_deg, est_yaw_deg;
     float est_qw, est_qx, est_qy, est_qz;

@@ -802,7 +802,7 @@ void Vehicle::writeTelemetry() {
     const Vec3 rpy = quatToEuler(q_bi_);
     put3(t.att_roll, t.att_pitch, t.att_yaw, rpy);
     t.est_roll_deg = radToDeg(rpy.x());
-    t.est_pitch_deg = radToDeg(rpy.y());
+    t.est_pitch_deg = -radToDeg(rpy.y());  // bitcraze's legacy sign: nose up is positive
     t.est_yaw_deg = radToDeg(rpy.z());
     t.est_qw = q_bi_.w();
     put3(t.est_qx, t.est_qy, t.est_qz, q_bi_.vec());

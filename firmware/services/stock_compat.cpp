@@ -183,16 +183,16 @@ void StockCompat::fill(ServiceLogFrame& f) const {
 
 // The names of cfclient's PID-tuning configurations, from what this stack's loops track: the
 // desired attitude q_di, the prefiltered body rate ω_df, the commanded torque and thrust, the
-// position loop's filtered reference. Angles in the convention of stateEstimate.*, so the
-// configurations' plots compare like with like.
+// position loop's filtered reference. Angles in the convention of stateEstimate.* (pitch and
+// pitch rate with the stock's legacy sign), so the configurations' plots compare like with like.
 void StockCompat::fillController(ServiceLogFrame& f) const {
     constexpr float kDeg = 57.2957795f;
     const TelemetryFrame& t = vehicle_.telemetry();
     f.ctl_roll_deg = t.attd_roll * kDeg;
-    f.ctl_pitch_deg = t.attd_pitch * kDeg;
+    f.ctl_pitch_deg = -t.attd_pitch * kDeg;  // legacy sign, as stateEstimate.pitch
     f.ctl_yaw_deg = t.attd_yaw * kDeg;
     f.ctl_roll_rate = t.attf_wx * kDeg;
-    f.ctl_pitch_rate = t.attf_wy * kDeg;
+    f.ctl_pitch_rate = -t.attf_wy * kDeg;  // stock's rate loop runs on -gyro.y as well
     f.ctl_yaw_rate = t.attf_wz * kDeg;
     const float max_N = 4.0f * vehicle_.params().allocation.motor_max_N;
     f.ctl_cmd_thrust = max_N > 0.0f ? t.thrust_N / max_N * 65535.0f : 0.0f;

@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "core/math/quaternion.hpp"
 #include "crtp_test_fixture.hpp"
 
 namespace ns::fw {
@@ -275,6 +276,21 @@ TEST(StockSurface, ResetEstimationResetsAndTheVarianceConvergesWithPoses) {
 }
 
 // The control for the test above: without the reset the same pose step is filtered.
+// Stock logs pitch with the legacy sign (kalman_core.c negates it): nose up is positive, in
+// stateEstimate.pitch and stabilizer.pitch alike; att.pitch stays right-handed.
+TEST(StockSurface, PitchHasTheStockLegacySign) {
+    RouterFixture f;
+    PoseMeasurement nose_up = groundPose();
+    nose_up.attitude_mv = eulerToQuat(0.0f, -0.2f, 0.0f);  // +x tilted towards +z
+    nose_up.has_attitude = true;
+    f.tickWithPose(300, nose_up);
+    const TelemetryFrame& t = f.vehicle.telemetry();
+    EXPECT_LT(t.att_pitch, -0.1f);
+    EXPECT_GT(t.est_pitch_deg, 5.0f);
+    EXPECT_NEAR(t.est_pitch_deg, -t.att_pitch * 57.29578f, 1e-3f);
+    EXPECT_GT(f.router.serviceLog().stab_pitch, 5.0f);
+}
+
 TEST(StockSurface, WithoutAResetAPoseStepIsFiltered) {
     RouterFixture f;
     f.tickWithPose(300, groundPose());
