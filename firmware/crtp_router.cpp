@@ -54,6 +54,7 @@ CrtpRouter::CrtpRouter(Vehicle& vehicle, const RouterConfig& config)
       log_(out_, log_table_, vehicle.telemetry(), log_frame_),
       mem_(out_, memories_),
       stock_(vehicle, console_, service_params_, supervisor_, log_) {
+    params_.setConsole(&console_);  // refusals in flight say why
     Line banner;
     banner.add("SYS: nanoswarm ")
         .add(firmwareVersion())

@@ -158,6 +158,17 @@ const ParamDescriptor kParams[] = {
     NS_F("failsafe", "kVz", "1/s", 0.0f, 50.0f, p.vehicle.failsafe_vz_gain),
     NS_F("failsafe", "maxTime", "s", 0.1f, 60.0f, p.vehicle.failsafe_max_s),
     NS_F("failsafe", "minTime", "s", 0.0f, 10.0f, p.vehicle.failsafe_min_s),
+    // Flight volume and plausibility limits (SafetyConfig; ground-only).
+    NS_F("safety", "xMin", "m", -100.0f, 100.0f, p.safety.x_min_m),
+    NS_F("safety", "xMax", "m", -100.0f, 100.0f, p.safety.x_max_m),
+    NS_F("safety", "yMin", "m", -100.0f, 100.0f, p.safety.y_min_m),
+    NS_F("safety", "yMax", "m", -100.0f, 100.0f, p.safety.y_max_m),
+    NS_F("safety", "zMin", "m", -10.0f, 100.0f, p.safety.z_min_m),
+    NS_F("safety", "zMax", "m", -10.0f, 100.0f, p.safety.z_max_m),
+    NS_F("safety", "maxSpeed", "m/s", 0.1f, 10.0f, p.safety.max_speed_m_s),
+    NS_F("safety", "maxAccel", "m/s2", 1.0f, 50.0f, p.safety.max_accel_m_s2),
+    NS_F("safety", "poseJump", "m", 0.01f, 5.0f, p.safety.pose_jump_m),
+    NS_F("safety", "poseMargin", "m", 0.0f, 5.0f, p.safety.pose_margin_m),
     // Marker calibration q_bm and its ground calibration.
     NS_F("calib", "qbmRoll", "rad", -0.5f, 0.5f, p.vehicle.qbm_roll_rad),
     NS_F("calib", "qbmPitch", "rad", -0.5f, 0.5f, p.vehicle.qbm_pitch_rad),
@@ -169,15 +180,15 @@ const ParamDescriptor kParams[] = {
     NS_F("calib", "gyroMax", "rad/s", 0.0f, 1.0f, p.level_calibration.gyro_max_rad_s),
     NS_F("calib", "maxResid", "rad", 0.0f, 0.5f, p.level_calibration.max_residual_rad),
     // Attitude law (eq. 6, 10).
-    NS_V3("attCtl", "kp", "1/s2", 0.0f, 2000.0f, p.attitude.kp),
-    NS_V3("attCtl", "kd", "1/s", 0.0f, 200.0f, p.attitude.kd),
+    NS_V3("attCtl", "kp", "1/s2", 10.0f, 2000.0f, p.attitude.kp),
+    NS_V3("attCtl", "kd", "1/s", 1.0f, 200.0f, p.attitude.kd),
     NS_B("attCtl", "fullRange", p.attitude.full_range_error),
     NS_U("attCtl", "thrProj", 0.0f, 1.0f, p.vehicle.thrust_projection),
     NS_F("attCtl", "lagComp", "s", 0.0f, 0.2f, p.vehicle.torque_lag_comp_s),
     NS_F("attCtl", "minThrust", "N", 0.0f, 0.3f, p.vehicle.min_thrust_N),
     // Quaternion prefilter (eq. 7–9).
-    NS_F("attFilt", "stiffness", "1/s2", 0.0f, 10000.0f, p.prefilter.stiffness),
-    NS_F("attFilt", "damping", "1/s", 0.0f, 1000.0f, p.prefilter.damping),
+    NS_F("attFilt", "stiffness", "1/s2", 1.0f, 10000.0f, p.prefilter.stiffness),
+    NS_F("attFilt", "damping", "1/s", 1.0f, 1000.0f, p.prefilter.damping),
     NS_B("attFilt", "fullRange", p.prefilter.full_range_error),
     // Torque observer (eq. 11–12).
     NS_V3("attObs", "k", "1/s", 0.0f, 100.0f, p.torque_observer.gain),
@@ -190,12 +201,12 @@ const ParamDescriptor kParams[] = {
     NS_F("alloc", "thrMax", "N", 0.01f, 0.5f, p.allocation.motor_max_N),
     NS_F("alloc", "shiftMax", "N", 0.0f, 0.6f, p.allocation.thrust_shift_max_N),
     // Position law (eq. 17, 19, 25) and limits.
-    NS_V3("posCtl", "kp", "1/s2", 0.0f, 100.0f, p.position.kp),
-    NS_V3("posCtl", "kd", "1/s", 0.0f, 50.0f, p.position.kd),
+    NS_V3("posCtl", "kp", "1/s2", 0.5f, 100.0f, p.position.kp),
+    NS_V3("posCtl", "kd", "1/s", 0.5f, 50.0f, p.position.kd),
     NS_V3("posCtl", "ki", "1/s3", 0.0f, 50.0f, p.position.ki),
     NS_F("posCtl", "fxyMax", "N", 0.0f, 1.0f, p.position.f_xy_max_N),
     NS_F("posCtl", "fzMin", "N", 0.0f, 1.0f, p.position.f_z_min_N),
-    NS_F("posCtl", "fzMax", "N", 0.0f, 1.0f, p.position.f_z_max_N),
+    NS_F("posCtl", "fzMax", "N", 0.4f, 1.0f, p.position.f_z_max_N),
     NS_F("posCtl", "iMax", "m/s2", 0.0f, 10.0f, p.position.integral_max_m_s2),
     NS_F("posCtl", "ffLead", "s", 0.0f, 0.3f, p.vehicle.accel_ff_lead_s),
     // Force observer (eq. 22–24) and its thrust model.
@@ -249,9 +260,9 @@ const ParamDescriptor kParams[] = {
     NS_B("ahrs", "snapFirst", p.ahrs.snap_to_first_mocap),
     NS_F("ahrs", "biasMax", "rad/s", 0.0f, 1.0f, p.ahrs.gyro_bias_max_rad_s),
     // Euler PID baseline. Bitcraze names where the quantity and unit are the same.
-    NS_F("posCtlPid", "xKp", "1/s", 0.0f, 50.0f, p.euler_pid.pos_kp[0]),
-    NS_F("posCtlPid", "yKp", "1/s", 0.0f, 50.0f, p.euler_pid.pos_kp[1]),
-    NS_F("posCtlPid", "zKp", "1/s", 0.0f, 50.0f, p.euler_pid.pos_kp[2]),
+    NS_F("posCtlPid", "xKp", "1/s", 0.2f, 50.0f, p.euler_pid.pos_kp[0]),
+    NS_F("posCtlPid", "yKp", "1/s", 0.2f, 50.0f, p.euler_pid.pos_kp[1]),
+    NS_F("posCtlPid", "zKp", "1/s", 0.2f, 50.0f, p.euler_pid.pos_kp[2]),
     NS_F("posCtlPid", "xKi", "1/s2", 0.0f, 50.0f, p.euler_pid.pos_ki[0]),
     NS_F("posCtlPid", "yKi", "1/s2", 0.0f, 50.0f, p.euler_pid.pos_ki[1]),
     NS_F("posCtlPid", "zKi", "1/s2", 0.0f, 50.0f, p.euler_pid.pos_ki[2]),
@@ -260,28 +271,28 @@ const ParamDescriptor kParams[] = {
     NS_F("posCtlPid", "zVelMax", "m/s", 0.0f, 5.0f, p.euler_pid.vel_max_z_m_s),
     NS_F("posCtlPid", "rpLimit", "rad", 0.0f, 1.2f, p.euler_pid.angle_limit_rad),
     NS_F("posCtlPid", "thrustMin", "N", 0.0f, 1.0f, p.euler_pid.thrust_min_N),
-    NS_F("posCtlPid", "thrustMax", "N", 0.0f, 1.0f, p.euler_pid.thrust_max_N),
+    NS_F("posCtlPid", "thrustMax", "N", 0.4f, 1.0f, p.euler_pid.thrust_max_N),
     NS_B("posCtlPid", "tiltComp", p.euler_pid.tilt_compensation),
-    NS_F("velCtlPid", "vxKp", "rad s/m", 0.0f, 10.0f, p.euler_pid.vel_kp[0]),
-    NS_F("velCtlPid", "vyKp", "rad s/m", 0.0f, 10.0f, p.euler_pid.vel_kp[1]),
-    NS_F("velCtlPid", "vzKp", "1/s", 0.0f, 100.0f, p.euler_pid.vel_kp[2]),
+    NS_F("velCtlPid", "vxKp", "rad s/m", 0.02f, 10.0f, p.euler_pid.vel_kp[0]),
+    NS_F("velCtlPid", "vyKp", "rad s/m", 0.02f, 10.0f, p.euler_pid.vel_kp[1]),
+    NS_F("velCtlPid", "vzKp", "1/s", 0.5f, 100.0f, p.euler_pid.vel_kp[2]),
     NS_F("velCtlPid", "vxKi", "rad/m", 0.0f, 10.0f, p.euler_pid.vel_ki[0]),
     NS_F("velCtlPid", "vyKi", "rad/m", 0.0f, 10.0f, p.euler_pid.vel_ki[1]),
     NS_F("velCtlPid", "vzKi", "1/s2", 0.0f, 100.0f, p.euler_pid.vel_ki[2]),
     NS_F("velCtlPid", "iLimit", "m", 0.0f, 10.0f, p.euler_pid.vel_integral_limit_m),
-    NS_F("pid_attitude", "roll_kp", "1/s", 0.0f, 50.0f, p.euler_pid.att_kp[0]),
-    NS_F("pid_attitude", "pitch_kp", "1/s", 0.0f, 50.0f, p.euler_pid.att_kp[1]),
-    NS_F("pid_attitude", "yaw_kp", "1/s", 0.0f, 50.0f, p.euler_pid.att_kp[2]),
+    NS_F("pid_attitude", "roll_kp", "1/s", 0.5f, 50.0f, p.euler_pid.att_kp[0]),
+    NS_F("pid_attitude", "pitch_kp", "1/s", 0.5f, 50.0f, p.euler_pid.att_kp[1]),
+    NS_F("pid_attitude", "yaw_kp", "1/s", 0.5f, 50.0f, p.euler_pid.att_kp[2]),
     NS_F("pid_attitude", "roll_ki", "1/s2", 0.0f, 50.0f, p.euler_pid.att_ki[0]),
     NS_F("pid_attitude", "pitch_ki", "1/s2", 0.0f, 50.0f, p.euler_pid.att_ki[1]),
     NS_F("pid_attitude", "yaw_ki", "1/s2", 0.0f, 50.0f, p.euler_pid.att_ki[2]),
     NS_F("pid_attitude", "iLimit", "rad s", 0.0f, 5.0f, p.euler_pid.att_integral_limit_rad_s),
-    NS_F("pidRate", "rollKp", "1/s", 0.0f, 1000.0f, p.euler_pid.rate_kp[0]),
-    NS_F("pidRate", "pitchKp", "1/s", 0.0f, 1000.0f, p.euler_pid.rate_kp[1]),
-    NS_F("pidRate", "yawKp", "1/s", 0.0f, 1000.0f, p.euler_pid.rate_kp[2]),
-    NS_F("pidRate", "rollMax", "rad/s", 0.0f, 20.0f, p.euler_pid.rate_max_rad_s[0]),
-    NS_F("pidRate", "pitchMax", "rad/s", 0.0f, 20.0f, p.euler_pid.rate_max_rad_s[1]),
-    NS_F("pidRate", "yawMax", "rad/s", 0.0f, 20.0f, p.euler_pid.rate_max_rad_s[2]),
+    NS_F("pidRate", "rollKp", "1/s", 2.0f, 1000.0f, p.euler_pid.rate_kp[0]),
+    NS_F("pidRate", "pitchKp", "1/s", 2.0f, 1000.0f, p.euler_pid.rate_kp[1]),
+    NS_F("pidRate", "yawKp", "1/s", 2.0f, 1000.0f, p.euler_pid.rate_kp[2]),
+    NS_F("pidRate", "rollMax", "rad/s", 0.2f, 20.0f, p.euler_pid.rate_max_rad_s[0]),
+    NS_F("pidRate", "pitchMax", "rad/s", 0.2f, 20.0f, p.euler_pid.rate_max_rad_s[1]),
+    NS_F("pidRate", "yawMax", "rad/s", 0.2f, 20.0f, p.euler_pid.rate_max_rad_s[2]),
     // stock names for bitcraze's clients (docs/stock-surface.md): cfclient's Tuning tab names
     // the rate loop's P gains pid_rate.*_kp; here they are a second name of pidRate.*Kp (the
     // Euler-PID rate loop, ctrl.type 2). Its I and D terms do not exist (service_params.cpp).
@@ -387,8 +398,114 @@ const char* paramStatusText(ParamStatus status) {
             return "value out of range";
         case ParamStatus::NotInteger:
             return "value must be an integer";
+        case ParamStatus::GroundOnly:
+            return "may only change on the ground";
+        case ParamStatus::OutsideBand:
+            return "outside the band allowed in flight";
     }
     return "?";
+}
+
+// --- writes in flight -------------------------------------------------------------------------
+
+namespace {
+
+bool nameIs(const ParamDescriptor& d, const char* group, const char* name_prefix) {
+    return std::strcmp(d.group, group) == 0 &&
+           std::strncmp(d.name, name_prefix, std::strlen(name_prefix)) == 0;
+}
+
+}  // namespace
+
+namespace {
+
+FlightWriteRule namedFlightWriteRule(const ParamDescriptor& d);
+
+}  // namespace
+
+FlightWriteRule flightWriteRule(const ParamDescriptor& d) {
+    // A parameter under a second name (a stock alias of the same field) has the rule of the
+    // name the table below knows: the field decides, not the spelling.
+    static FlightParams probe{};
+    const void* field = d.field(probe);
+    FlightWriteRule rule = namedFlightWriteRule(d);
+    for (const ParamDescriptor& other : kParams) {
+        if (rule.kind != FlightWrite::GroundOnly) {
+            break;
+        }
+        if (&other != &d && other.field(probe) == field) {
+            rule = namedFlightWriteRule(other);
+        }
+    }
+    return rule;
+}
+
+namespace {
+
+FlightWriteRule namedFlightWriteRule(const ParamDescriptor& d) {
+    // Gains a tuning session adjusts in the air: between half and twice the preset keeps the
+    // loops stable (the attitude loop's damping ratio stays above ~0.5 and its stiffness is
+    // never zero; docs/protocol.md lists the bands).
+    constexpr FlightWriteRule kBand{FlightWrite::Banded, 0.5f, 2.0f};
+    const char* const banded[][2] = {
+        {"attCtl", "kp"},           {"attCtl", "kd"},
+        {"attFilt", "stiffness"},   {"attFilt", "damping"},
+        {"posCtl", "kp"},           {"posCtl", "kd"},
+        {"posCtl", "ki"},           {"attObs", "k"},
+        {"posCtlPid", "xK"},        {"posCtlPid", "yK"},
+        {"posCtlPid", "zK"},        {"velCtlPid", "vxK"},
+        {"velCtlPid", "vyK"},       {"velCtlPid", "vzK"},
+        {"pid_attitude", "roll_k"}, {"pid_attitude", "pitch_k"},
+        {"pid_attitude", "yaw_k"},  {"pidRate", "rollKp"},
+        {"pidRate", "pitchKp"},     {"pidRate", "yawKp"},
+    };
+    for (const auto& b : banded) {
+        if (nameIs(d, b[0], b[1]) && d.type == ParamType::Float) {
+            return kBand;
+        }
+    }
+    // Shaping of the reference only: any value in the table's limits flies.
+    const char* const free[][2] = {
+        {"posFilt", "lamSp"}, {"posFilt", "spExtrap"}, {"fsm", "tkoffH"},
+        {"fsm", "tkoffV"},    {"fsm", "landV"},
+    };
+    for (const auto& f : free) {
+        if (nameIs(d, f[0], f[1])) {
+            return {FlightWrite::Free, 1.0f, 1.0f};
+        }
+    }
+    // Everything else (vehicle model, filters, allocation, detectors, the failsafe, the flight
+    // volume, feature switches) would change the loops under the vehicle: ground only.
+    return {};
+}
+
+}  // namespace
+
+ParamStatus checkFlightWrite(const FlightParams& current, const ParamDescriptor& d, float value,
+                             float* band_lo, float* band_hi) {
+    if (value == getParam(current, d)) {
+        return ParamStatus::Ok;
+    }
+    const FlightWriteRule rule = flightWriteRule(d);
+    switch (rule.kind) {
+        case FlightWrite::Free:
+            return ParamStatus::Ok;
+        case FlightWrite::GroundOnly:
+            return ParamStatus::GroundOnly;
+        case FlightWrite::Banded:
+            break;
+    }
+    FlightParams preset = current;
+    applyControllerPreset(preset, static_cast<ControllerKind>(current.controller));
+    const float ref = getParam(preset, d);
+    const float lo = rule.lo * ref, hi = rule.hi * ref;
+    if (band_lo != nullptr) {
+        *band_lo = lo;
+    }
+    if (band_hi != nullptr) {
+        *band_hi = hi;
+    }
+    return value >= lo && value <= hi ? ParamStatus::Ok : ParamStatus::OutsideBand;
 }
 
 }  // namespace ns::fw

@@ -105,6 +105,25 @@ struct VehicleConfig {
     std::uint8_t landing_only_when_landing = 0;
 };
 
+// The flight volume and the limits of what the vehicle believes and obeys (docs/protocol.md,
+// "Flight volume"). Poses, setpoints, go-to goals and take-off heights are checked against it;
+// what lies outside is refused, never clamped.
+struct SafetyConfig {
+    float x_min_m = -10.0f, x_max_m = 10.0f;
+    float y_min_m = -10.0f, y_max_m = 10.0f;
+    float z_min_m = -0.5f, z_max_m = 3.0f;
+    // Commanded speeds above this are refused (setpoint velocities, the peak speed of a
+    // high-level segment); poses that would need more than twice it are implausible.
+    float max_speed_m_s = 3.0f;
+    float max_accel_m_s2 = 20.0f;  // feed-forward acceleration of a full-state setpoint
+    // A pose further than this (plus 2 × max speed × the time since the last accepted one) from
+    // the last accepted pose is a glitch (marker swap, corrupted packet) and is refused.
+    float pose_jump_m = 0.25f;
+    // Poses are still believed this far outside the volume (a vehicle overshooting its edge);
+    // beyond it they are refused and, in flight, the pose failsafe takes over.
+    float pose_margin_m = 0.5f;
+};
+
 struct FlightParams {
     std::uint8_t controller = static_cast<std::uint8_t>(ControllerKind::Nanoswarm);
     VehicleConfig vehicle;
@@ -120,6 +139,7 @@ struct FlightParams {
     MahonyAhrs::Config ahrs;
     LevelCalibration::Config level_calibration;
     EulerPidConfig euler_pid;
+    SafetyConfig safety;
 };
 
 // The defaults: the nanoswarm preset on top of the core units' defaults (the paper's values).
@@ -140,7 +160,15 @@ struct ParamDescriptor {
     void* (*field)(FlightParams&);
 };
 
-enum class ParamStatus : std::uint8_t { Ok, Unknown, ReadOnly, OutOfRange, NotInteger };
+enum class ParamStatus : std::uint8_t {
+    Ok,
+    Unknown,
+    ReadOnly,
+    OutOfRange,
+    NotInteger,
+    GroundOnly,   // checkFlightWrite: may only change on the ground
+    OutsideBand,  // checkFlightWrite: beyond the band allowed in flight
+};
 
 std::size_t paramCount();
 const ParamDescriptor& paramAt(std::size_t index);
@@ -151,5 +179,21 @@ float defaultParam(const ParamDescriptor& d);  // value in defaultFlightParams()
 ParamStatus setParam(FlightParams& params, const ParamDescriptor& d, float value);
 ParamStatus setParam(FlightParams& params, const char* full_name, float value);
 const char* paramStatusText(ParamStatus status);
+
+// What a link may change while the vehicle flies (docs/protocol.md, "Parameters in flight").
+// Banded: within [lo, hi] × the running controller's preset value. GroundOnly: not at all.
+// Free: anything the table's limits allow. Writing the value a parameter already has is
+// always fine.
+enum class FlightWrite : std::uint8_t { Free, Banded, GroundOnly };
+struct FlightWriteRule {
+    FlightWrite kind = FlightWrite::GroundOnly;
+    float lo = 1.0f;  // Banded: factors of the preset value
+    float hi = 1.0f;
+};
+FlightWriteRule flightWriteRule(const ParamDescriptor& d);
+// Ok, GroundOnly or OutsideBand for a write of `value` while airborne; band_lo/hi (if given)
+// get the allowed range of a Banded parameter.
+ParamStatus checkFlightWrite(const FlightParams& current, const ParamDescriptor& d, float value,
+                             float* band_lo = nullptr, float* band_hi = nullptr);
 
 }  // namespace ns::fw

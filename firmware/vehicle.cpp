@@ -95,20 +95,27 @@ void Vehicle::applyParams() {
 
 // --- commands ---------------------------------------------------------------------------------
 
-bool Vehicle::takeoff() {
+bool Vehicle::takeoffAllowed() {
     if (params_dirty_) {
         applyParams();
     }
     const FlightState s = fsm_.state();
-    const float pose_age = static_cast<float>(ticks_ - pose_tick_) * kTick_s;
-    if ((s != FlightState::Idle && s != FlightState::Landed) || !ahrs_ready_ || !meas_ready_ ||
-        pose_age > params_.vehicle.pose_timeout_s || failsafe_) {
+    if ((s != FlightState::Idle && s != FlightState::Landed) || !ahrs_ready_ || failsafe_ ||
+        !estimateValid()) {
         return false;
     }
     if (controller() == ControllerKind::Nanoswarm && params_.vehicle.ground_calibration) {
         finishGroundCalibration();
     }
-    return fsm_.command(FlightCommand::Takeoff);
+    return true;
+}
+
+bool Vehicle::takeoff() {
+    return takeoffAllowed() && fsm_.command(FlightCommand::Takeoff);
+}
+
+bool Vehicle::takeoffTo(float z_m, float duration_s) {
+    return takeoffAllowed() && fsm_.commandTakeoffTo(z_m, duration_s);
 }
 
 bool Vehicle::land() {
@@ -180,14 +187,86 @@ void Vehicle::stopMotors() {
 
 // --- inputs -----------------------------------------------------------------------------------
 
-void Vehicle::onExternalPose(const PoseMeasurement& pose) {
+namespace {
+
+bool finite3(const Vec3& v) {
+    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+}  // namespace
+
+bool Vehicle::insideVolume(const Vec3& p, float margin_m) const {
+    const SafetyConfig& c = params_.safety;
+    // Written so that NaN is outside.
+    return p.x() >= c.x_min_m - margin_m && p.x() <= c.x_max_m + margin_m &&
+           p.y() >= c.y_min_m - margin_m && p.y() <= c.y_max_m + margin_m &&
+           p.z() >= c.z_min_m - margin_m && p.z() <= c.z_max_m + margin_m;
+}
+
+bool Vehicle::plausiblePose(const PoseMeasurement& pose) const {
+    const SafetyConfig& c = params_.safety;
+    if (!insideVolume(pose.position_m, c.pose_margin_m)) {
+        return false;  // also every non-finite position
+    }
+    if (pose.has_attitude) {
+        const Quat& q = pose.attitude_mv;
+        const float n = q.norm();
+        if (!(std::isfinite(n) && std::fabs(n - 1.0f) < 0.01f)) {
+            return false;
+        }
+    }
+    if (!have_pose_) {
+        return true;
+    }
+    const float since_s = static_cast<float>(ticks_ - pose_tick_) * kTick_s;
+    if (since_s > params_.vehicle.pose_timeout_s) {
+        return true;  // re-acquire: the estimate is stale anyway
+    }
+    const float reach_m = c.pose_jump_m + 2.0f * c.max_speed_m_s * since_s;
+    return (pose.position_m - pose_p_).norm() <= reach_m;
+}
+
+bool Vehicle::estimateValid() const {
+    return estimateProblem() == nullptr;
+}
+
+const char* Vehicle::estimateProblem() const {
+    const bool refusing =
+        rejected_poses_ > 0 && static_cast<float>(ticks_ - reject_tick_) * kTick_s <= 1.0f;
+    if (!have_pose_ || !meas_ready_) {
+        return refusing ? "poses implausible" : "no pose";
+    }
+    const float pose_age = static_cast<float>(ticks_ - pose_tick_) * kTick_s;
+    if (pose_age > params_.vehicle.pose_timeout_s) {
+        return refusing ? "poses implausible" : "pose stale";
+    }
+    const Vec3 p = meas_filter_.p();
+    if (!finite3(p) || !finite3(meas_filter_.v()) || !finite3(meas_filter_.a())) {
+        return "estimate not finite";
+    }
+    if (!insideVolume(p, params_.safety.pose_margin_m)) {
+        return "estimate outside the flight volume";
+    }
+    return nullptr;
+}
+
+bool Vehicle::onExternalPose(const PoseMeasurement& pose) {
+    if (params_dirty_) {
+        applyParams();  // the volume the pose is checked against
+    }
+    if (!plausiblePose(pose)) {
+        ++rejected_poses_;
+        reject_tick_ = ticks_;
+        return false;
+    }
     pose_p_ = pose.position_m;
     pose_tick_ = ticks_;
     have_pose_ = true;
     if (pose.has_attitude) {
-        pose_q_mv_ = pose.attitude_mv;
+        pose_q_mv_ = pose.attitude_mv.normalized();
         pose_attitude_pending_ = true;
     }
+    return true;
 }
 
 void Vehicle::onSetpoint(const Setpoint& setpoint) {
@@ -300,16 +379,18 @@ void Vehicle::positionStep(float dt_s) {
     const bool paper_like = kind != ControllerKind::Nanoswarm;
 
     if (have_pose_) {
-        if (!meas_ready_) {
+        const bool broken =
+            !finite3(meas_filter_.p()) || !finite3(meas_filter_.v()) || !finite3(meas_filter_.a());
+        if (!meas_ready_ || broken) {
+            // First pose, or a filter state that is no number any more: start from the pose.
             meas_filter_.reset(pose_p_);
             meas_ready_ = true;
         } else {
             meas_filter_.step(dt_s, pose_p_);  // held between poses: robust to loss and jitter
         }
     }
-    const float pose_age = static_cast<float>(ticks_ - pose_tick_) * kTick_s;
-    if (!failsafe_ && airborne() && (!have_pose_ || pose_age > v.pose_timeout_s)) {
-        enterFailsafe();
+    if (!failsafe_ && airborne() && !estimateValid()) {
+        enterFailsafe();  // no pose, a stale one, or an estimate no one can fly on
     }
 
     // Force observer (eq. 22–24). The paper feeds it the commanded thrust; the nanoswarm
@@ -395,7 +476,14 @@ void Vehicle::positionStep(float dt_s) {
     sp_in_ = p_in;
     yaw_d_ = yaw_in;
     yaw_rate_d_ = out.yaw_rate_rad_s;
-    sp_filter_.step(dt_s, p_in);  // eq. 18, Λ = 5 (also the reference of the tracking metrics)
+    if (fsm_.takeoffProfileActive()) {
+        // The high-level take-off's climb is already rest-to-rest smooth: tracked as it is, so
+        // the vehicle reaches the height in the duration asked for (the Λ = 5 filter would add
+        // its 3/Λ = 0.6 s of lag); the filter continues from the profile's state afterwards.
+        sp_filter_.reset(out.position_m, out.velocity_m_s, out.accel_m_s2);
+    } else {
+        sp_filter_.step(dt_s, p_in);  // eq. 18, Λ = 5 (also the reference of the tracking metrics)
+    }
     ext_sp_ = out;
     ext_sp_.position_m = p_in;
     ext_sp_.yaw_rad = yaw_in;
@@ -499,13 +587,16 @@ void Vehicle::enterFailsafe() {
     failsafe_ = true;
     failsafe_s_ = 0.0f;
     failsafe_stopped_s_ = 0.0f;
-    failsafe_vz_ = meas_filter_.v().z();
+    // The estimate may be what failed: nothing non-finite goes into the blind descent.
+    const float vz = meas_filter_.v().z();
+    failsafe_vz_ = std::isfinite(vz) ? vz : 0.0f;
     failsafe_yaw_ = quatToEuler(q_bi_).z();
-    failsafe_fe_ = force_obs_.f_e_hat;  // the mass error it had learnt, frozen
+    failsafe_fe_ = finite3(force_obs_.f_e_hat) ? force_obs_.f_e_hat : Vec3::Zero();
     // The last height known above the take-off point bounds how long the descent can take. The
     // dead-reckoned speed drifts with the accelerometer bias, so "stopped" may never show on
     // the floor; past this time the descent is treated as down there (see runFailsafe).
-    const float height_m = std::fmax(0.0f, meas_filter_.p().z() - fsm_.takeoffOrigin().z());
+    const float z = meas_filter_.p().z() - fsm_.takeoffOrigin().z();
+    const float height_m = std::isfinite(z) ? std::fmin(std::fmax(0.0f, z), 5.0f) : 2.0f;
     failsafe_ground_s_ = params_.vehicle.failsafe_min_s +
                          height_m / std::fmax(0.05f, params_.vehicle.failsafe_descent_m_s) + 0.5f;
     tel_.ev_pose_lost += 1.0f;
@@ -633,14 +724,6 @@ void Vehicle::attitudeStep(float dt_s) {
 }
 
 // --- external controller (1 kHz) -------------------------------------------------------------
-
-namespace {
-
-bool finite3(const Vec3& v) {
-    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
-}
-
-}  // namespace
 
 void Vehicle::externalStep(const ImuSample& imu) {
     const VehicleConfig& v = params_.vehicle;

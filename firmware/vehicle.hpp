@@ -43,9 +43,16 @@ public:
 
     // --- inputs ------------------------------------------------------------------------------
     void tick(const ImuSample& imu);
-    void onExternalPose(const PoseMeasurement& pose);
+    // False if the pose is refused as implausible (rejectedPoses() counts them): not finite, an
+    // attitude that is no rotation, outside the flight volume by more than safety.poseMargin,
+    // or a jump from the last accepted pose no vehicle can fly (safety.poseJump plus twice
+    // safety.maxSpeed over the time between them). After pose_timeout_s without an accepted
+    // pose the jump test is waived, so the estimator re-acquires a vehicle that was moved.
+    bool onExternalPose(const PoseMeasurement& pose);
     void onSetpoint(const Setpoint& setpoint);
     bool takeoff();  // false if refused (no pose yet, or not on the ground)
+    // The high-level take-off: a smooth climb to z_m in duration_s (FlightStateMachine).
+    bool takeoffTo(float z_m, float duration_s);
     bool land();
     void emergencyStop();  // motors off at once, from any state
     void reset();          // back to Idle (after an e-stop or a landing); keeps the parameters
@@ -85,6 +92,14 @@ public:
     std::uint64_t motorWrites() const { return motor_writes_; }
     const Quat& attitudeEstimate() const { return q_bi_; }
     Vec3 positionEstimate() const { return meas_filter_.p(); }
+    // A usable estimate: fed by accepted poses, fresh (pose_timeout_s), finite, and inside the
+    // flight volume (with safety.poseMargin). What can-fly and the pose failsafe go by.
+    bool estimateValid() const;
+    // Why the estimate is not usable (nullptr when it is), for console lines.
+    const char* estimateProblem() const;
+    std::uint32_t rejectedPoses() const { return rejected_poses_; }
+    // Inside the flight volume grown by margin_m on every side.
+    bool insideVolume(const Vec3& p, float margin_m = 0.0f) const;
     const Quat& markerCalibration() const { return q_bm_; }
     float massEstimate_kg() const { return mass_; }
     const std::array<float, 4>& motorCommands() const { return motors_; }
@@ -101,6 +116,8 @@ private:
     void updateMassEstimate(float dt_s, float thrust_N);
     void landingProbe(float dt_s, FlightState now);
     void enterFailsafe();
+    bool plausiblePose(const PoseMeasurement& pose) const;
+    bool takeoffAllowed();
     void stopMotors();
     void collectGroundCalibration();
     void finishGroundCalibration();
@@ -137,6 +154,8 @@ private:
     Vec3 pose_p_ = Vec3::Zero();
     Quat pose_q_mv_ = Quat::Identity();
     std::uint64_t pose_tick_ = 0;
+    std::uint32_t rejected_poses_ = 0;
+    std::uint64_t reject_tick_ = 0;
     bool meas_ready_ = false;
     ThirdOrderFilter3 meas_filter_;
 

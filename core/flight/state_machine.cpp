@@ -72,6 +72,7 @@ bool FlightStateMachine::command(FlightCommand cmd) {
     switch (cmd) {
         case FlightCommand::Takeoff:
             valid = state_ == FlightState::Idle || state_ == FlightState::Landed;
+            profile_pending_ = profile_pending_ && !valid;  // a plain take-off: the ramp
             break;
         case FlightCommand::Land:
             valid = state_ == FlightState::TakingOff || state_ == FlightState::Flying ||
@@ -93,6 +94,16 @@ bool FlightStateMachine::command(FlightCommand cmd) {
         has_pending_ = true;
     }
     return valid;
+}
+
+bool FlightStateMachine::commandTakeoffTo(float z_m, float duration_s) {
+    if (!command(FlightCommand::Takeoff)) {
+        return false;
+    }
+    profile_z_ = z_m;
+    profile_s_ = duration_s > 0.1f ? duration_s : 0.1f;
+    profile_pending_ = true;
+    return true;
 }
 
 void FlightStateMachine::setSetpoint(const Setpoint& sp) {
@@ -157,7 +168,14 @@ void FlightStateMachine::applyPendingCommand(const FlightInputs& in) {
             origin_ = in.position_m;
             hold_yaw_ = in.yaw_rad;
             ramp_z_ = origin_.z();
-            hover_ = origin_ + Vec3(0.0f, 0.0f, config.takeoff_height_m);
+            if (profile_pending_) {
+                profile_z_ = std::fmax(profile_z_, origin_.z() + 0.05f);
+            } else {
+                profile_s_ = 0.0f;
+            }
+            profile_pending_ = false;
+            hover_ = profile_s_ > 0.0f ? Vec3(origin_.x(), origin_.y(), profile_z_)
+                                       : origin_ + Vec3(0.0f, 0.0f, config.takeoff_height_m);
             takeoff_cmd_s_ = time_s_;
             gs_time_s_ = -1.0f;  // a setpoint streamed before take-off is stale
             enter(FlightState::TakingOff);
@@ -268,6 +286,40 @@ void FlightStateMachine::startCollisionReaction(const CollisionEvent& c) {
     emit(FlightEventType::CollisionDetected, c.direction, c.magnitude_N);
 }
 
+void FlightStateMachine::stepTakeoff(float dt_s) {
+    bool done = false;
+    if (profile_s_ > 0.0f) {
+        // s(τ) = 35τ⁴ − 84τ⁵ + 70τ⁶ − 20τ⁷: rest to rest, jerk-free at both ends.
+        const float T = profile_s_;
+        const float tau = std::fmin((time_s_ - takeoff_cmd_s_) / T, 1.0f);
+        const float t2 = tau * tau, t3 = t2 * tau;
+        const float s = t2 * t2 * (35.0f + tau * (-84.0f + tau * (70.0f - 20.0f * tau)));
+        const float ds = t3 * (140.0f + tau * (-420.0f + tau * (420.0f - 140.0f * tau)));
+        const float dds = t2 * (420.0f + tau * (-1680.0f + tau * (2100.0f - 840.0f * tau)));
+        const float dz = profile_z_ - origin_.z();
+        ramp_z_ = origin_.z() + dz * s;
+        out_ = holdAt(Vec3(origin_.x(), origin_.y(), ramp_z_), hold_yaw_);
+        done = tau >= 1.0f;
+        if (!done) {
+            out_.velocity_m_s.z() = dz * ds / T;
+            out_.accel_m_s2.z() = dz * dds / (T * T);
+        }
+    } else {
+        const float target = origin_.z() + config.takeoff_height_m;
+        ramp_z_ = std::fmin(target, ramp_z_ + config.takeoff_speed_m_s * dt_s);
+        out_ = holdAt(Vec3(origin_.x(), origin_.y(), ramp_z_), hold_yaw_);
+        done = ramp_z_ >= target;
+        if (!done) {
+            out_.velocity_m_s.z() = config.takeoff_speed_m_s;
+        }
+    }
+    if (done) {
+        airborne_s_ = time_s_;
+        enter(FlightState::Flying);
+        emit(FlightEventType::TakeoffComplete);
+    }
+}
+
 const Setpoint& FlightStateMachine::step(float dt_s, const FlightInputs& in) {
     if (dt_s > 0.0f) {
         time_s_ += dt_s;
@@ -291,19 +343,9 @@ const Setpoint& FlightStateMachine::step(float dt_s, const FlightInputs& in) {
             out_ = holdAt(in.position_m, in.yaw_rad);
             break;
 
-        case FlightState::TakingOff: {
-            const float target = origin_.z() + config.takeoff_height_m;
-            ramp_z_ = std::fmin(target, ramp_z_ + config.takeoff_speed_m_s * dt_s);
-            out_ = holdAt(Vec3(origin_.x(), origin_.y(), ramp_z_), hold_yaw_);
-            if (ramp_z_ >= target) {
-                airborne_s_ = time_s_;
-                enter(FlightState::Flying);
-                emit(FlightEventType::TakeoffComplete);
-            } else {
-                out_.velocity_m_s.z() = config.takeoff_speed_m_s;
-            }
+        case FlightState::TakingOff:
+            stepTakeoff(dt_s);
             break;
-        }
 
         case FlightState::Flying:
             checkSetpointTimeout();

@@ -107,6 +107,11 @@ public:
     // EmergencyStop acts at once; the others take effect at the next step(), which knows where
     // the vehicle is.
     bool command(FlightCommand cmd);
+    // Takeoff to an absolute height in a given time (a high-level take-off) instead of the
+    // configured ramp: a rest-to-rest 7th-order climb from where the vehicle is, so it reaches
+    // z_m in duration_s with no detour over takeoff_height_m and no overshoot in the setpoint.
+    // A target at or below the take-off point climbs by the configured minimum of 5 cm.
+    bool commandTakeoffTo(float z_m, float duration_s);
     // The ground station's raw setpoint (p_d,0, feed-forward, yaw, yaw rate). Used in Flying once
     // one has arrived after the take-off command; until then the vehicle holds its take-off point.
     void setSetpoint(const Setpoint& sp);
@@ -115,6 +120,11 @@ public:
     const Setpoint& step(float dt_s, const FlightInputs& in);
 
     FlightState state() const { return state_; }
+    // A commandTakeoffTo climb is running: its setpoint is smooth (position, velocity and
+    // acceleration consistent), so the firmware may track it without filtering it again.
+    bool takeoffProfileActive() const {
+        return state_ == FlightState::TakingOff && profile_s_ > 0.0f;
+    }
     bool motorsEnabled() const;
     const Setpoint& setpoint() const { return out_; }
     float time_s() const { return time_s_; }
@@ -138,6 +148,7 @@ private:
     void startCollisionReaction(const CollisionEvent& c);
     void checkSetpointTimeout();
     Setpoint holdAt(const Vec3& p, float yaw) const;
+    void stepTakeoff(float dt_s);
 
     FlightState state_ = FlightState::Idle;
     bool has_pending_ = false;
@@ -152,6 +163,9 @@ private:
     float hold_yaw_ = 0.0f;
     Vec3 hover_ = Vec3::Zero();  // where Flying holds before a ground-station setpoint arrives
     float ramp_z_ = 0.0f;        // the take-off / landing setpoint z
+    float profile_z_ = 0.0f;     // commandTakeoffTo: the target height ...
+    float profile_s_ = 0.0f;     // ... and duration; 0: the configured ramp
+    bool profile_pending_ = false;
     float floor_reached_s_ = -1.0f;
 
     Setpoint gs_{};            // latest ground-station setpoint

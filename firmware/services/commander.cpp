@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/math/quaternion.hpp"
+#include "firmware/services/text.hpp"
 
 namespace ns::fw {
 namespace {
@@ -12,6 +13,13 @@ constexpr float kMaxTiltRef_rad = 0.6f;        // attitude reference: at most ~3
 constexpr float kTakeoffTailMin_s = 0.5f;      // shortest segment after the onboard climb
 constexpr float kTakeoffTailSpeed_m_s = 1.0f;  // ... and at most about this fast
 constexpr std::uint32_t kTakeoffStartGrace_ms = 50;
+constexpr float kTakeoffYawRate_rad_s = 1.0f;  // peak yaw rate of the turn after a take-off
+constexpr float kLiftoffClimb_m_s = 0.05f;     // a vertical speed command that asks to lift off
+constexpr std::uint32_t kRefuseLineEvery_ms = 1000;  // console lines of refusals, at most
+
+bool finite3(const Vec3& v) {
+    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
 
 Vec3 rotateYaw(const Vec3& v, float yaw) {
     const float c = std::cos(yaw), s = std::sin(yaw);
@@ -46,21 +54,167 @@ bool Commander::following() const {
            !vehicle_.failsafeActive();
 }
 
-bool Commander::startTakeoff() {
-    if (!supervisor_.canFly()) {
+bool Commander::startTakeoff(bool high_level) {
+    if (const char* why = supervisor_.flyBlocker()) {
+        Line l;
+        l.add("SUP: take-off refused: ").add(why).add("\n");
+        console_.print(l.view());
         return false;
     }
     if (vehicle_.state() == FlightState::Emergency) {
         vehicle_.reset();  // after a STOP (not a lock: canFly checked that)
     }
-    return vehicle_.takeoff();
+    const bool ok = high_level ? vehicle_.takeoffTo(takeoff_goal_.z(), takeoff_duration_s_)
+                               : vehicle_.takeoff();
+    if (!ok) {
+        console_.print("SUP: take-off refused: estimator not ready\n");
+    }
+    return ok;
 }
 
 bool Commander::autoTakeoff() {
     if (wdt_lockout_) {
         return false;  // landed by the watchdog: only an explicit take-off flies again
     }
-    return startTakeoff();
+    if (!supervisor_.canFly()) {
+        // Said once a second at most: a stream keeps asking at its own rate.
+        if (!refuse_line_any_ || now_ms_ - refuse_line_ms_ >= kRefuseLineEvery_ms) {
+            refuse_line_any_ = true;
+            refuse_line_ms_ = now_ms_;
+            startTakeoff(false);  // prints why
+        }
+        return false;
+    }
+    lift_count_ = 0;
+    return startTakeoff(false);
+}
+
+// --- the take-off stream rule -----------------------------------------------------------------
+
+void Commander::noteLiftoff(bool asks, std::uint32_t now_ms) {
+    const auto gap_ms = static_cast<std::uint32_t>(params_.wdt_hold_s * 1000.0f);
+    if (!asks || (lift_count_ > 0 && now_ms - lift_last_ms_ > gap_ms)) {
+        lift_count_ = 0;
+    }
+    if (!asks) {
+        return;
+    }
+    if (lift_count_ == 0) {
+        lift_first_ms_ = now_ms;
+    }
+    if (lift_count_ < 1000) {
+        ++lift_count_;
+    }
+    lift_last_ms_ = now_ms;
+}
+
+bool Commander::liftoffStream() const {
+    // Several packets that keep coming over a while: what a client flying the vehicle sends.
+    // A single packet (a zero RPYT at close_link, a stale setpoint) has no span; a backlog
+    // that a link flushes after a reconnect arrives within a few milliseconds.
+    return lift_count_ >= kStreamPackets && lift_last_ms_ - lift_first_ms_ >= kStreamSpan_ms;
+}
+
+float Commander::hoverThrustFrac() const {
+    const FlightParams& fp = vehicle_.params();
+    const float max_N = 4.0f * fp.allocation.motor_max_N;
+    return max_N > 0.0f ? fp.vehicle.mass_kg * kGravity_m_s2 / max_N : 1.0f;
+}
+
+// --- validation ----------------------------------------------------------------------------
+
+void Commander::refuseLine(const char* what, const char* why, const char* axis, float value,
+                           float limit) {
+    if (refuse_line_any_ && now_ms_ - refuse_line_ms_ < kRefuseLineEvery_ms) {
+        return;  // a refused stream: one line a second
+    }
+    refuse_line_any_ = true;
+    refuse_line_ms_ = now_ms_;
+    Line l;
+    l.add("CMD: ").add(what).add(" refused: ").add(why);
+    if (axis != nullptr) {
+        l.add(" (").add(axis).add(" ").fixed(value, 2).add(", limit ").fixed(limit, 2).add(")");
+    }
+    l.add("\n");
+    console_.print(l.view());
+}
+
+bool Commander::checkPoint(const char* what, const Vec3& p) {
+    if (!finite3(p)) {
+        refuseLine(what, "not a number", nullptr, 0.0f, 0.0f);
+        return false;
+    }
+    const SafetyConfig& c = vehicle_.params().safety;
+    const float lo[3] = {c.x_min_m, c.y_min_m, c.z_min_m};
+    const float hi[3] = {c.x_max_m, c.y_max_m, c.z_max_m};
+    const char* const names[3] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) {
+        if (p[i] < lo[i] || p[i] > hi[i]) {
+            refuseLine(what, "outside the flight volume", names[i], p[i],
+                       p[i] < lo[i] ? lo[i] : hi[i]);
+            return false;
+        }
+    }
+    return true;
+}
+
+bool Commander::checkHeight(const char* what, float z_m) {
+    const SafetyConfig& c = vehicle_.params().safety;
+    if (!std::isfinite(z_m)) {
+        refuseLine(what, "not a number", nullptr, 0.0f, 0.0f);
+        return false;
+    }
+    if (z_m < c.z_min_m || z_m > c.z_max_m) {
+        refuseLine(what, "outside the flight volume", "z", z_m,
+                   z_m < c.z_min_m ? c.z_min_m : c.z_max_m);
+        return false;
+    }
+    return true;
+}
+
+bool Commander::checkSpeed(const char* what, float speed_m_s) {
+    const float max = vehicle_.params().safety.max_speed_m_s;
+    if (!(speed_m_s <= max)) {  // NaN too
+        refuseLine(what, "too fast", "speed", speed_m_s, max);
+        return false;
+    }
+    return true;
+}
+
+bool Commander::checkSetpoint(const Setpoint& sp) {
+    const char* what = "setpoint";
+    if (!checkPoint(what, sp.position_m) || !finite3(sp.velocity_m_s) ||
+        !checkSpeed(what, sp.velocity_m_s.norm())) {
+        return false;
+    }
+    const float amax = vehicle_.params().safety.max_accel_m_s2;
+    const float a = sp.accel_m_s2.norm();
+    if (!(a <= amax) || !std::isfinite(sp.yaw_rad) || !std::isfinite(sp.yaw_rate_rad_s)) {
+        refuseLine(what, "acceleration or yaw out of range", "accel", a, amax);
+        return false;
+    }
+    return true;
+}
+
+void Commander::holdInsideVolume() {
+    // An integrated reference (velocity, hover, attitude modes) stops at the edge of the
+    // volume; said on the console once per excursion.
+    const SafetyConfig& c = vehicle_.params().safety;
+    const float lo[3] = {c.x_min_m, c.y_min_m, c.z_min_m};
+    const float hi[3] = {c.x_max_m, c.y_max_m, c.z_max_m};
+    bool at_edge = false;
+    for (int i = 0; i < 3; ++i) {
+        if (ref_.p[i] < lo[i] || ref_.p[i] > hi[i]) {
+            ref_.p[i] = clampf(ref_.p[i], lo[i], hi[i]);
+            ref_.v[i] = 0.0f;
+            ref_.a[i] = 0.0f;
+            at_edge = true;
+        }
+    }
+    if (at_edge && !edge_reported_) {
+        console_.print("CMD: reference stopped at the flight-volume edge\n");
+    }
+    edge_reported_ = at_edge;
 }
 
 void Commander::softStop() {
@@ -116,6 +270,17 @@ void Commander::initReference(const TrajectoryPoint& from) {
     ref_valid_ = true;
 }
 
+void Commander::takeOverHighLevel() {
+    source_ = CommandSource::HighLevel;
+    relaxed_ = false;
+    // Nothing of the low-level session survives the hand-over: its reference, re-seeded in the
+    // air, was what a later single RPYT on the ground took for a lift-off.
+    mode_ = LowMode::None;
+    ref_valid_ = false;
+    ll_new_ = false;
+    lift_count_ = 0;
+}
+
 // --- low level ------------------------------------------------------------------------------
 
 bool Commander::enterLowLevel(std::uint32_t now_ms) {
@@ -144,6 +309,11 @@ void Commander::stop(std::uint32_t now_ms) {
 }
 
 void Commander::position(const Setpoint& sp, std::uint32_t now_ms) {
+    now_ms_ = now_ms;
+    if (!checkSetpoint(sp)) {
+        ++refused_;
+        return;  // refused: not obeyed, and no proof of a live client for the watchdog
+    }
     if (!enterLowLevel(now_ms)) {
         return;
     }
@@ -151,9 +321,16 @@ void Commander::position(const Setpoint& sp, std::uint32_t now_ms) {
     ll_sp_ = sp;
     ll_new_ = true;
     ref_valid_ = false;
+    noteLiftoff(sp.position_m.z() > ground_z_ + kTakeoffTrigger_m, now_ms);
 }
 
 void Commander::velocityWorld(const Vec3& v_m_s, float yaw_rate_rad_s, std::uint32_t now_ms) {
+    now_ms_ = now_ms;
+    if (!finite3(v_m_s) || !std::isfinite(yaw_rate_rad_s) ||
+        !checkSpeed("velocity setpoint", v_m_s.norm())) {
+        ++refused_;
+        return;
+    }
     const LowMode before = mode_;
     const TrajectoryPoint from = currentPoint(now_ms);  // before the planner is stopped
     if (!enterLowLevel(now_ms)) {
@@ -165,10 +342,19 @@ void Commander::velocityWorld(const Vec3& v_m_s, float yaw_rate_rad_s, std::uint
     mode_ = LowMode::Velocity;
     cmd_v_ = v_m_s;
     cmd_yaw_rate_ = yaw_rate_rad_s;
+    ll_new_ = true;
+    noteLiftoff(v_m_s.z() > kLiftoffClimb_m_s, now_ms);
 }
 
 void Commander::hover(float vx_body_m_s, float vy_body_m_s, float yaw_rate_rad_s, float z_m,
                       std::uint32_t now_ms) {
+    now_ms_ = now_ms;
+    if (!std::isfinite(yaw_rate_rad_s) ||
+        !checkSpeed("hover setpoint", std::hypot(vx_body_m_s, vy_body_m_s)) ||
+        !checkHeight("hover setpoint", z_m)) {
+        ++refused_;
+        return;
+    }
     const LowMode before = mode_;
     const TrajectoryPoint from = currentPoint(now_ms);
     if (!enterLowLevel(now_ms)) {
@@ -181,9 +367,24 @@ void Commander::hover(float vx_body_m_s, float vy_body_m_s, float yaw_rate_rad_s
     cmd_v_ = Vec3(vx_body_m_s, vy_body_m_s, 0.0f);
     cmd_z_ = z_m;
     cmd_yaw_rate_ = yaw_rate_rad_s;
+    ll_new_ = true;
+    noteLiftoff(z_m > ground_z_ + kTakeoffTrigger_m, now_ms);
 }
 
 void Commander::attitude(const AttitudeCommand& cmd, std::uint32_t now_ms) {
+    now_ms_ = now_ms;
+    const bool finite = std::isfinite(cmd.roll_rad) && std::isfinite(cmd.pitch_rad) &&
+                        std::isfinite(cmd.yaw_rate_rad_s) && std::isfinite(cmd.thrust_frac);
+    bool ok = finite;
+    if (ok && cmd.vertical == AttitudeCommand::Vertical::Height) {
+        ok = checkHeight("z-distance setpoint", cmd.z_m);
+    } else if (ok && cmd.vertical == AttitudeCommand::Vertical::Speed) {
+        ok = checkSpeed("alt-hold setpoint", std::fabs(cmd.vz_m_s));
+    }
+    if (!ok) {
+        ++refused_;
+        return;
+    }
     const LowMode before = mode_;
     const TrajectoryPoint from = currentPoint(now_ms);
     if (!enterLowLevel(now_ms)) {
@@ -195,6 +396,19 @@ void Commander::attitude(const AttitudeCommand& cmd, std::uint32_t now_ms) {
     mode_ = LowMode::Attitude;
     att_ = cmd;
     cmd_yaw_rate_ = cmd.yaw_rate_rad_s;
+    ll_new_ = true;
+    switch (cmd.vertical) {
+        case AttitudeCommand::Vertical::Thrust:
+            // Only more than hover thrust can lift the vehicle; idle or zero thrust never does.
+            noteLiftoff(cmd.thrust_frac > hoverThrustFrac(), now_ms);
+            break;
+        case AttitudeCommand::Vertical::Height:
+            noteLiftoff(cmd.z_m > ground_z_ + kTakeoffTrigger_m, now_ms);
+            break;
+        case AttitudeCommand::Vertical::Speed:
+            noteLiftoff(cmd.vz_m_s > kLiftoffClimb_m_s, now_ms);
+            break;
+    }
     if (att_.vertical == AttitudeCommand::Vertical::Thrust && att_.thrust_frac <= 0.0f &&
         !grounded()) {
         // Zero thrust means motors off on a Crazyflie.
@@ -214,8 +428,7 @@ void Commander::notifySetpointStop(std::uint32_t now_ms) {
     // setpoint stays in force (and ages, as on the stock firmware) until a high-level command.
     relaxed_ = true;
     if (hl_ != HlState::Idle && hl_ != HlState::Stopped) {
-        source_ = CommandSource::HighLevel;
-        relaxed_ = false;
+        takeOverHighLevel();
     }
 }
 
@@ -286,28 +499,28 @@ void Commander::integrateReference(float dt_s) {
         ref_.v.z() = std::fmax(ref_.v.z(), 0.0f);
         ref_.a.z() = std::fmax(ref_.a.z(), 0.0f);
     }
-    if (grounded()) {
-        // Sitting on the ground: only the height matters (does the command ask to lift off?).
-        const Vec3 est = vehicle_.positionEstimate();
-        ref_.p.x() = est.x();
-        ref_.p.y() = est.y();
-        ref_.v.x() = ref_.v.y() = 0.0f;
-    }
+    holdInsideVolume();
 }
 
 void Commander::runLowLevel(std::uint32_t now_ms) {
+    if (grounded() && mode_ != LowMode::Stop && mode_ != LowMode::None) {
+        // On the ground only the take-off stream rule can start the motors, and only at a new
+        // packet of the stream; no reference is integrated here (whatever it did on the floor
+        // must not become a lift-off later).
+        const bool fresh = ll_new_;
+        ll_new_ = false;
+        ref_valid_ = false;
+        if (fresh && liftoffStream()) {
+            autoTakeoff();
+        }
+        return;
+    }
     switch (mode_) {
         case LowMode::Position:
             if (!ll_new_) {
                 return;
             }
             ll_new_ = false;
-            if (grounded()) {
-                if (ll_sp_.position_m.z() > ground_z_ + kTakeoffTrigger_m) {
-                    autoTakeoff();
-                }
-                return;
-            }
             if (following()) {
                 Setpoint sp = ll_sp_;
                 vehicle_.onSetpoint(sp);
@@ -325,12 +538,6 @@ void Commander::runLowLevel(std::uint32_t now_ms) {
                 return;  // the onboard climb runs; the reference restarts where it ends
             }
             integrateReference(kTick_s);
-            if (grounded()) {
-                if (ref_.p.z() > ground_z_ + kTakeoffTrigger_m) {
-                    autoTakeoff();
-                }
-                return;
-            }
             if (following()) {
                 feed(ref_);
             }
@@ -360,11 +567,21 @@ std::uint8_t Commander::hlTakeoff(float height_m, float yaw_rad, bool use_curren
     if (!grounded()) {
         return kErrNotIdle;
     }
-    if (!supervisor_.canFly()) {
+    if (const char* why = supervisor_.flyBlocker()) {
+        Line l;
+        l.add("SUP: take-off refused: ").add(why).add("\n");
+        console_.print(l.view());
         return kErrBusy;
     }
-    wdt_lockout_ = false;
     const TrajectoryPoint here = estimatePoint();
+    refuse_line_any_ = false;  // one command, one answer on the console
+    if (!std::isfinite(duration_s) || duration_s < 0.0f || !std::isfinite(yaw_rad) ||
+        !checkPoint("take-off", Vec3(here.p.x(), here.p.y(), height_m)) ||
+        !checkSpeed("take-off", kSegmentPeakFactor * std::fabs(height_m - here.p.z()) /
+                                    std::fmax(duration_s, Segment::kMinDuration_s))) {
+        return kErrInval;
+    }
+    wdt_lockout_ = false;
     takeoff_goal_ = Vec3(here.p.x(), here.p.y(), height_m);
     takeoff_yaw_ = yaw_rad;
     takeoff_current_yaw_ = use_current_yaw;
@@ -373,10 +590,9 @@ std::uint8_t Commander::hlTakeoff(float height_m, float yaw_rad, bool use_curren
     hl_ = HlState::TakeoffWait;
     takeoff_pending_ = true;
     if (hlAllowed()) {
-        source_ = CommandSource::HighLevel;
-        relaxed_ = false;
+        takeOverHighLevel();
         takeoff_pending_ = false;
-        if (!startTakeoff()) {
+        if (!startTakeoff(true)) {
             hl_ = HlState::Idle;
             return kErrBusy;
         }
@@ -390,12 +606,25 @@ std::uint8_t Commander::hlLand(float height_m, float yaw_rad, bool use_current_y
     if (grounded() || hl_ == HlState::Landing || hl_ == HlState::Touchdown) {
         return kOk;
     }
+    refuse_line_any_ = false;
+    const Vec3 here = vehicle_.positionEstimate();
+    if (!std::isfinite(duration_s) || !std::isfinite(yaw_rad) || !checkHeight("land", height_m)) {
+        return kErrInval;
+    }
+    if (finite3(here)) {
+        // Too fast a descent is slowed to the speed limit, not refused: a landing must happen.
+        const float need_s = kSegmentPeakFactor * std::fabs(here.z() - height_m) /
+                             vehicle_.params().safety.max_speed_m_s;
+        if (duration_s < need_s) {
+            console_.print("HL: land slowed to safety.maxSpeed\n");
+            duration_s = need_s;
+        }
+    }
     if (wdt_ == WatchdogState::Landing) {
         return kOk;  // already landing
     }
     if (hlAllowed()) {
-        source_ = CommandSource::HighLevel;
-        relaxed_ = false;
+        takeOverHighLevel();
     }
     if (vehicle_.state() == FlightState::TakingOff || vehicle_.state() == FlightState::Landing) {
         vehicle_.land();
@@ -417,12 +646,18 @@ std::uint8_t Commander::hlGoTo(bool relative, bool linear, const Vec3& p_m, floa
         return kErrNotIdle;
     }
     if (hlAllowed()) {
-        source_ = CommandSource::HighLevel;
-        relaxed_ = false;
+        takeOverHighLevel();
     }
     const TrajectoryPoint from = currentPoint(now_ms);
     const Vec3 goal = relative ? Vec3(from.p + p_m) : p_m;
     const float yaw = relative ? from.yaw + yaw_rad : yaw_rad;
+    refuse_line_any_ = false;
+    const float T = std::fmax(duration_s, Segment::kMinDuration_s);
+    const float peak = (linear ? 1.0f : kSegmentPeakFactor) * (goal - from.p).norm() / T;
+    if (!std::isfinite(duration_s) || !std::isfinite(yaw) || !checkPoint("go-to", goal) ||
+        !checkSpeed("go-to", peak)) {
+        return kErrInval;
+    }
     planSegment(from, goal, yaw, duration_s, linear, HlState::Moving, now_ms);
     return kOk;
 }
@@ -444,9 +679,8 @@ void Commander::runHighLevel(std::uint32_t now_ms) {
             if (takeoff_pending_ && grounded()) {
                 takeoff_pending_ = false;
                 takeoff_ms_ = now_ms;
-                if (!startTakeoff()) {
-                    hl_ = HlState::Idle;
-                    console_.print("HL: take-off refused\n");
+                if (!startTakeoff(true)) {
+                    hl_ = HlState::Idle;  // startTakeoff said why
                 }
                 return;
             }
@@ -461,15 +695,15 @@ void Commander::runHighLevel(std::uint32_t now_ms) {
                 }
                 return;
             }
-            // The onboard climb is done: glide from where it left the vehicle to the height
-            // asked for, in what is left of the requested duration.
+            // The onboard climb went to the requested height in the requested time
+            // (Vehicle::takeoffTo); hold there, turning to the requested yaw if one was asked.
             TrajectoryPoint from = currentPoint(now_ms);
             from.v.setZero();
-            const float elapsed = static_cast<float>(now_ms - takeoff_ms_) * 0.001f;
-            const float dz = std::fabs(takeoff_goal_.z() - from.p.z());
-            const float tail = std::fmax(takeoff_duration_s_ - elapsed,
-                                         kTakeoffTailMin_s + dz / kTakeoffTailSpeed_m_s);
             const float yaw = takeoff_current_yaw_ ? from.yaw : takeoff_yaw_;
+            const float dz = std::fabs(takeoff_goal_.z() - from.p.z());
+            const float turn_s =
+                kSegmentPeakFactor * std::fabs(angleDiff(from.yaw, yaw)) / kTakeoffYawRate_rad_s;
+            const float tail = std::fmax(kTakeoffTailMin_s + dz / kTakeoffTailSpeed_m_s, turn_s);
             planSegment(from, takeoff_goal_, yaw, tail, false, HlState::Moving, now_ms);
             feed(segment_.eval(0.0f));
             return;
@@ -559,7 +793,18 @@ void Commander::tick(std::uint32_t now_ms) {
     now_ms_ = now_ms;
     const FlightState s = vehicle_.state();
     if (grounded()) {
-        ground_z_ = vehicle_.positionEstimate().z();
+        const float z = vehicle_.positionEstimate().z();
+        if (std::isfinite(z)) {
+            ground_z_ = z;
+        }
+        const bool was_grounded = prev_state_ == FlightState::Idle ||
+                                  prev_state_ == FlightState::Landed ||
+                                  prev_state_ == FlightState::Emergency;
+        if (!was_grounded) {
+            // Just down: a stream must show itself again before it may lift the vehicle.
+            lift_count_ = 0;
+            ll_new_ = false;
+        }
     }
     if (prev_state_ == FlightState::TakingOff && s != FlightState::TakingOff && ref_valid_) {
         // Join the stream where the onboard climb ended, not where the reference asked for it.

@@ -12,8 +12,19 @@
 //                           reference: tilt → horizontal acceleration g·tan, thrust → vertical
 //                           acceleration through the vehicle's mass and motor limits, with a
 //                           small drag (cmdrWdt.attDrag) so a levelled stick stops.
-// On the ground, a low-level command asking for more than 0.1 m of height starts the onboard
-// take-off; the vehicle joins the stream when the take-off completes.
+// On the ground, the motors start only on an explicit take-off (docs/protocol.md, "Take-off
+// rule"): a high-level take-off, or a low-level STREAM that asks to lift off — at least
+// kStreamPackets setpoints of a flyable kind, none more than cmdrWdt.holdTmo after the one
+// before, spanning at least kStreamSpan_ms, every one asking for more than 0.1 m of height (or
+// climbing, or more than hover thrust). One stale packet (cflib's close_link sends a zero
+// RPYT) or a backlog flushed at once after a reconnect is no stream. A thrust setpoint at or
+// below hover thrust never starts the motors. The vehicle joins the stream when the onboard
+// take-off completes.
+//
+// Validation (docs/protocol.md, "Flight volume"): setpoints outside the flight volume
+// (safety.*), or faster than safety.maxSpeed, are refused (dropped, with a console line; they
+// do not feed the watchdog), high-level commands outside it are answered kErrInval (EINVAL) —
+// never clamped.
 //
 // Watchdog (docs/protocol.md): in the air, under low-level control, no setpoint for
 // cmdrWdt.holdTmo (0.5 s) → hold the current position; for cmdrWdt.landTmo (2 s) → land with
@@ -64,6 +75,14 @@ public:
     static constexpr std::uint8_t kOk = 0;
     static constexpr std::uint8_t kErrNotIdle = 1;  // the planner's "not in a state for this"
     static constexpr std::uint8_t kErrBusy = 16;    // EBUSY: the supervisor blocks
+    // EINVAL (newlib's 22, the errno family the stock high-level commander answers with):
+    // an argument outside the flight volume or the speed limit, or not a number.
+    static constexpr std::uint8_t kErrInval = 22;
+    // The take-off stream rule (see above).
+    static constexpr int kStreamPackets = 3;
+    static constexpr std::uint32_t kStreamSpan_ms = 200;
+    // Peak speed of the 7th-order rest-to-rest segment: 35/16 · distance / duration.
+    static constexpr float kSegmentPeakFactor = 2.1875f;
 
     Commander(Vehicle& vehicle, Supervisor& supervisor, Console& console,
               const ServiceParams& params);
@@ -107,16 +126,32 @@ public:
     std::uint32_t setpointsFed() const { return fed_; }
     bool thrustLocked() const { return thrust_locked_; }
     void unlockThrust() { thrust_locked_ = false; }
+    // Setpoints refused by the validation (out of the volume, too fast, not finite).
+    std::uint32_t refusedSetpoints() const { return refused_; }
+    // Inside the flight volume (safety.*) and finite: what every goal must be.
+    bool insideVolume(const Vec3& p) const { return vehicle_.insideVolume(p); }
 
 private:
     enum class LowMode : std::uint8_t { None, Stop, Position, Velocity, Hover, Attitude };
 
     bool enterLowLevel(std::uint32_t now_ms);
+    void takeOverHighLevel();
     bool hlAllowed() const { return source_ != CommandSource::Crtp || relaxed_; }
     bool grounded() const;
     bool following() const;  // the state machine follows external setpoints now
-    bool startTakeoff();
-    bool autoTakeoff();  // a low-level setpoint asking to lift off
+    bool startTakeoff(bool high_level);
+    bool autoTakeoff();  // a low-level stream asking to lift off
+    // The take-off stream rule: one setpoint that does (or does not) ask to lift off.
+    void noteLiftoff(bool asks, std::uint32_t now_ms);
+    bool liftoffStream() const;
+    // Validation; false (with a console line) refuses.
+    bool checkPoint(const char* what, const Vec3& p);
+    bool checkHeight(const char* what, float z_m);
+    bool checkSpeed(const char* what, float speed_m_s);
+    bool checkSetpoint(const Setpoint& sp);
+    void refuseLine(const char* what, const char* why, const char* axis, float value, float limit);
+    void holdInsideVolume();
+    float hoverThrustFrac() const;
     void softStop();
     void feed(const TrajectoryPoint& p);
     TrajectoryPoint currentPoint(std::uint32_t now_ms) const;
@@ -172,6 +207,14 @@ private:
     // Set when the watchdog landed the vehicle: a stale low-level setpoint arriving after the link
     // returns must not launch it again; an explicit take-off (HL) or notify-stop re-arms.
     bool wdt_lockout_ = false;
+    // Take-off stream rule: the run of lift-off setpoints so far.
+    int lift_count_ = 0;
+    std::uint32_t lift_first_ms_ = 0;
+    std::uint32_t lift_last_ms_ = 0;
+    std::uint32_t refused_ = 0;
+    std::uint32_t refuse_line_ms_ = 0;
+    bool refuse_line_any_ = false;
+    bool edge_reported_ = false;
 
     FlightState prev_state_ = FlightState::Idle;
     Setpoint last_sp_{};

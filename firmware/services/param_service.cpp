@@ -1,6 +1,7 @@
 #include "firmware/services/param_service.hpp"
 
 #include "core/crtp/param.hpp"
+#include "firmware/services/text.hpp"
 
 namespace ns::fw {
 namespace {
@@ -40,6 +41,23 @@ void ParamService::remember(std::uint16_t id) {
             --pending_count_;
         }
     }
+}
+
+void ParamService::explainRefusal(std::uint16_t id) {
+    if (console_ == nullptr) {
+        return;
+    }
+    const ParamEntry e = table_.entry(id);
+    const ParamRefusal& r = table_.lastRefusal();
+    Line l;
+    l.add("PARAM: ").add(e.group).add(".").add(e.name).add(" refused in flight: ");
+    if (r.status == ParamStatus::OutsideBand) {
+        l.add("band ").fixed(r.band_lo, 3).add("..").fixed(r.band_hi, 3);
+    } else {
+        l.add("ground only");
+    }
+    l.add("\n");
+    console_->print(l.view());
 }
 
 void ParamService::handle(const crtp::Packet& in) {
@@ -121,6 +139,9 @@ void ParamService::handleWrite(const crtp::Packet& in) {
             accepted();
             reply(crtp::encodeParamWriteNotFound(id));
             return;
+        case ParamWriteResult::RefusedInFlight:
+            explainRefusal(id);
+            [[fallthrough]];
         case ParamWriteResult::Refused: {
             accepted();
             remember(id);
@@ -168,6 +189,10 @@ void ParamService::handleMisc(const crtp::Packet& in) {
             } else {
                 const ParamWriteResult wr = table_.write(uid, m.value.value);
                 r.result = wr == ParamWriteResult::Ok ? 0 : crtp::kErrInval;
+                if (wr == ParamWriteResult::RefusedInFlight) {
+                    explainRefusal(uid);
+                    r.result = crtp::kErrAccess;
+                }
                 remember(uid);
             }
         }

@@ -6,10 +6,14 @@
 //
 // One deviation from the stock firmware, which stores whatever it is sent: a value outside the
 // table's limits is refused, and the write reply then carries the value actually kept, so a
-// client that updates its cache from the reply (cflib does) stays right.
+// client that updates its cache from the reply (cflib does) stays right. In flight, a change
+// to a ground-only parameter or beyond a gain's flight band (firmware/params.hpp,
+// checkFlightWrite) is refused the same way, with a console line saying why; set-by-name
+// answers it with EACCES, as the stock firmware does for a read-only parameter.
 #include <array>
 #include <cstdint>
 
+#include "firmware/services/console.hpp"
 #include "firmware/services/crtp_service.hpp"
 #include "firmware/services/param_table.hpp"
 
@@ -26,6 +30,8 @@ public:
     void tick(std::uint32_t now_ms) override;
 
     ParamTable& table() { return table_; }
+    // Where refusals in flight are explained (the vehicle console); none: silent.
+    void setConsole(Console* console) { console_ = console; }
     std::uint32_t valueUpdatesSent() const { return updates_sent_; }
     // Take the current values as known to the host (no pushes for them).
     void resync();
@@ -36,8 +42,10 @@ private:
     void handleWrite(const crtp::Packet& in);
     void handleMisc(const crtp::Packet& in);
     void remember(std::uint16_t id);
+    void explainRefusal(std::uint16_t id);
 
     ParamTable& table_;
+    Console* console_ = nullptr;
     std::array<std::uint32_t, kMaxParams> shadow_{};
     std::array<bool, kMaxParams> pending_{};
     std::size_t pending_count_ = 0;  // the push loop runs only when something is pending

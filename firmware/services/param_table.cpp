@@ -227,15 +227,31 @@ ParamWriteResult ParamTable::write(std::uint16_t id, const crtp::ParamValue& val
         return ParamWriteResult::BadSize;
     }
     const float v = floatOf(e.type, value);
+    refusal_ = {};
+    const FlightState fs = vehicle_.state();
+    const bool flying = fs == FlightState::TakingOff || fs == FlightState::Flying ||
+                        fs == FlightState::CollisionReaction || fs == FlightState::Landing;
     if (e.service) {
         const ServiceParamDescriptor& d = serviceParamAt(e.index);
         if (!(v >= d.min && v <= d.max)) {
             return ParamWriteResult::Refused;
         }
+        if (flying && serviceParamGroundOnly(d) && v != serviceGet(service_, d)) {
+            refusal_.status = ParamStatus::GroundOnly;
+            return ParamWriteResult::RefusedInFlight;
+        }
         serviceSet(service_, d, v);
         return ParamWriteResult::Ok;
     }
     const ParamDescriptor& d = paramAt(e.index);
+    if (flying) {
+        const ParamStatus s =
+            checkFlightWrite(vehicle_.params(), d, v, &refusal_.band_lo, &refusal_.band_hi);
+        if (s != ParamStatus::Ok && v >= d.min && v <= d.max) {
+            refusal_.status = s;
+            return ParamWriteResult::RefusedInFlight;
+        }
+    }
     char full[64];
     const std::size_t gl = std::strlen(d.group);
     const std::size_t nl = std::strlen(d.name);

@@ -22,7 +22,21 @@ struct ParamEntry {
     std::size_t index = 0;
 };
 
-enum class ParamWriteResult : std::uint8_t { Ok, Unknown, ReadOnly, BadSize, Refused };
+// RefusedInFlight: a change the vehicle allows on the ground only, or beyond the band it
+// allows in flight (checkFlightWrite in firmware/params.hpp); lastRefusal() says which.
+enum class ParamWriteResult : std::uint8_t {
+    Ok,
+    Unknown,
+    ReadOnly,
+    BadSize,
+    Refused,
+    RefusedInFlight
+};
+
+struct ParamRefusal {
+    ParamStatus status = ParamStatus::Ok;
+    float band_lo = 0.0f, band_hi = 0.0f;  // OutsideBand: the allowed range
+};
 
 class ParamTable {
 public:
@@ -40,6 +54,7 @@ public:
     // Raw bytes of exactly the declared size. Refused: out of the descriptor's range or not an
     // integer where one is needed; the value is then unchanged.
     ParamWriteResult write(std::uint16_t id, const crtp::ParamValue& value);
+    const ParamRefusal& lastRefusal() const { return refusal_; }
 
     // The TOC CRC of any table in the firmware's chaining (exposed for tests and the log TOC).
     static std::uint32_t chainCrc(std::size_t count, const char* (*group)(std::size_t, void*),
@@ -50,6 +65,7 @@ private:
     Vehicle& vehicle_;
     ServiceParams& service_;
     std::uint32_t crc_ = 0;
+    ParamRefusal refusal_{};
 };
 
 std::uint8_t crtpTypeOf(const ParamDescriptor& d);

@@ -1,5 +1,6 @@
 #include "firmware/services/service_params.hpp"
 
+#include <cstring>
 #include <type_traits>
 
 #include "core/crtp/param.hpp"
@@ -42,6 +43,9 @@ constexpr ServiceParamDescriptor kServiceParams[] = {
     NS_SP("kalman", "resetEstimation", kUint8, 0.0f, 255.0f, kalman_reset),
     NS_SP("system", "taskDump", kUint8, 0.0f, 255.0f, task_dump),
     NS_SP("health", "startPropTest", kUint8, 0.0f, 255.0f, prop_test),
+    NS_SP("health", "startBatTest", kUint8, 0.0f, 255.0f, bat_test),
+    NS_SP("system", "storageStats", kUint8, 0.0f, 255.0f, storage_stats),
+    NS_SP("system", "assertInfo", kUint8, 0.0f, 255.0f, assert_info),
     // cfclient's Tuning tab: terms this stack's PID (ctrl.type 2) does not have.
     NS_SP("pid_rate", "roll_ki", kFloat, 0.0f, 0.0f, absent_gain),
     NS_SP("pid_rate", "roll_kd", kFloat, 0.0f, 0.0f, absent_gain),
@@ -75,6 +79,10 @@ std::size_t serviceParamCount() {
 
 const ServiceParamDescriptor& serviceParamAt(std::size_t index) {
     return kServiceParams[index];
+}
+
+bool serviceParamGroundOnly(const ServiceParamDescriptor& d) {
+    return std::strcmp(d.group, "cmdrWdt") == 0;
 }
 
 }  // namespace ns::fw

@@ -42,6 +42,9 @@ struct ServiceParams {
     std::uint8_t kalman_reset = 0;  // kalman.resetEstimation
     std::uint8_t task_dump = 0;     // system.taskDump
     std::uint8_t prop_test = 0;     // health.startPropTest
+    std::uint8_t bat_test = 0;      // health.startBatTest
+    std::uint8_t storage_stats = 0;  // system.storageStats
+    std::uint8_t assert_info = 0;    // system.assertInfo
     // Terms of the stock PID controller that this stack's loops do not have (the rate loop's I
     // and D, the D terms, velocity feed-forward, the PWM hover base): cfclient's Tuning tab
     // writes them, so they exist, read 0, and refuse any other value.
@@ -60,5 +63,9 @@ struct ServiceParamDescriptor {
 
 std::size_t serviceParamCount();
 const ServiceParamDescriptor& serviceParamAt(std::size_t index);
+// Whether a link may change it only on the ground (docs/protocol.md, "Parameters in flight"):
+// the setpoint watchdog's timings. Everything else here (the e-stop flag, group mask, ...)
+// stays writable in flight.
+bool serviceParamGroundOnly(const ServiceParamDescriptor& d);
 
 }  // namespace ns::fw

@@ -19,8 +19,24 @@ bool Supervisor::poseFresh() const {
     return have_pose_ && age_s <= vehicle_.params().vehicle.pose_timeout_s;
 }
 
-bool Supervisor::canFly() const {
-    return armed_ && !locked_ && !crashed_ && poseFresh();
+const char* Supervisor::flyBlocker() const {
+    if (locked_) {
+        return "locked";
+    }
+    if (!armed_) {
+        return "disarmed";
+    }
+    if (crashed_) {
+        return "crashed";
+    }
+    if (!have_pose_) {
+        return "no pose";
+    }
+    if (!poseFresh()) {
+        return "pose stale";
+    }
+    // Poses arrive, but the estimator refused them or cannot use them.
+    return vehicle_.estimateProblem();
 }
 
 void Supervisor::emergencyStop(StopReason reason) {

@@ -41,8 +41,12 @@ public:
         have_pose_ = true;
         pose_ms_ = now_ms;
     }
-    // Armed, not locked or crashed, and a fresh pose (the estimator is usable).
-    bool canFly() const;
+    // Armed, not locked or crashed, a fresh pose and a valid estimate (finite, inside the
+    // flight volume: Vehicle::estimateValid).
+    bool canFly() const { return flyBlocker() == nullptr; }
+    // Why the vehicle may not fly ("locked", "no pose", "estimate not finite", ...), nullptr
+    // when it may: the reason a refused take-off prints on the console.
+    const char* flyBlocker() const;
     bool estopWatchdogArmed() const { return wdt_armed_; }
     // State bits; the high-level bits come from the commander.
     std::uint16_t bits(bool hl_active, bool hl_finished, bool hl_disabled) const;

@@ -82,6 +82,18 @@ struct RouterFixture {
         }
     }
 
+    // A setpoint stream as a client flying the vehicle sends it: `p` every period_ms for
+    // duration_ms, poses at 100 Hz in between (the take-off stream rule of the commander).
+    void stream(const crtp::Packet& p, int duration_ms, const PoseMeasurement& pose,
+                int period_ms = 20, bool broadcast = false) {
+        for (int t = 0; t < duration_ms; ++t) {
+            if (t % period_ms == 0) {
+                router.handle(p, broadcast);
+            }
+            tickWithPose(1, pose);
+        }
+    }
+
     NullHal hal;
     Vehicle vehicle{hal};
     CrtpRouter router;

@@ -125,22 +125,19 @@ TEST(ServicesCommander, RpytThrustIsLockedUntilAZeroThrustPacket) {
     EXPECT_EQ(f.vehicle.state(), FlightState::TakingOff);
 }
 
-TEST(ServicesCommander, PositionSetpointAboveTheGroundStartsTheTakeoff) {
+TEST(ServicesCommander, PositionSetpointStreamAboveTheGroundStartsTheTakeoff) {
     RouterFixture f;
     f.tickWithPose(300, groundPose());
-    f.send(crtp::encodePositionSetpoint({0.0f, 0.0f, 0.05f, 0.0f}));
-    f.tickWithPose(20, groundPose());
+    f.stream(crtp::encodePositionSetpoint({0.0f, 0.0f, 0.05f, 0.0f}), 400, groundPose());
     EXPECT_EQ(f.vehicle.state(), FlightState::Idle);  // 3 cm: not a take-off
-    f.send(crtp::encodePositionSetpoint({0.0f, 0.0f, 0.8f, 0.0f}));
-    f.tickWithPose(20, groundPose());
+    f.stream(crtp::encodePositionSetpoint({0.0f, 0.0f, 0.8f, 0.0f}), 260, groundPose());
     EXPECT_EQ(f.vehicle.state(), FlightState::TakingOff);
     f.send(crtp::encodeStopSetpoint());
     f.tickWithPose(2, groundPose());
     EXPECT_EQ(f.vehicle.state(), FlightState::Emergency);  // stop = motors off
     EXPECT_FALSE(f.router.supervisor().locked());          // ... but not a lock
-    // And it can take off again.
-    f.send(crtp::encodePositionSetpoint({0.0f, 0.0f, 0.8f, 0.0f}));
-    f.tickWithPose(20, groundPose());
+    // And a stream takes it off again.
+    f.stream(crtp::encodePositionSetpoint({0.0f, 0.0f, 0.8f, 0.0f}), 260, groundPose());
     EXPECT_EQ(f.vehicle.state(), FlightState::TakingOff);
 }
 

@@ -77,12 +77,16 @@ TEST(ServicesLocalization, ExternalPositionPoseAndPackedPositions) {
     pose.x_m = -1.0f;
     pose.z_m = 0.5f;
     pose.q = crtp::fromQuat(eulerToQuat(0.0f, 0.0f, -0.3f));
+    // The poses jump by metres: accepted only after the pose timeout, as a re-acquisition
+    // (a jump within it is refused as implausible; services_safety_test.cpp).
+    f.tick(250);
     f.send(crtp::encodeExtPose(pose));
     f.tick();
     EXPECT_NEAR(f.vehicle.telemetry().pose_x, -1.0f, 1e-6f);
     EXPECT_NEAR(f.router.serviceLog().loc_qw, std::cos(0.15f), 1e-5f);
     crtp::PackedPosition a{3, 2.0f, 2.5f, 0.75f}, b{7, 9.0f, 9.0f, 9.0f};
     const crtp::PackedPosition items[] = {b, a};
+    f.tick(250);
     f.send(*crtp::encodePackedPositions(items), true);
     f.tick();
     EXPECT_NEAR(f.vehicle.telemetry().pose_y, 2.5f, 0.001f);

@@ -36,9 +36,9 @@ TEST(ServicesPackedSetpoint, OnlyOurItemCountsAndItTakesOff) {
     f.tickWithPose(20, groundPose());
     EXPECT_EQ(f.vehicle.state(), FlightState::Idle);
     EXPECT_EQ(f.router.commander().source(), CommandSource::None);
-    // Ours in the middle of three.
-    f.send(packedFor({item(4, 0.8f), item(5, 0.8f), item(6, 0.8f)}), true);
-    f.tickWithPose(20, groundPose());
+    // Ours in the middle of three, streamed (one packet is no take-off: the stream rule).
+    f.stream(packedFor({item(4, 0.8f), item(5, 0.8f), item(6, 0.8f)}), 260, groundPose(), 20,
+             true);
     EXPECT_EQ(f.vehicle.state(), FlightState::TakingOff);
     EXPECT_EQ(f.router.commander().source(), CommandSource::Crtp);
     EXPECT_EQ(f.router.rejected(), rejected);

@@ -212,6 +212,7 @@ TEST(ServeWatchdog, WithoutPoseTheVehicleLevelsOutAndLands) {
     };
     ASSERT_GT(rig.until([&] { return !rig.engine.snapshot(0).motors_on; }, 8.0), 0.0);
     const double off = rig.engine.time_s() - lost;
+    rig.run(0.3);  // motors off at the touch-down spike: let the bounce settle before looking
     const VehicleSnapshot s = rig.engine.snapshot(0);
     std::cout << "[no pose] failsafe after " << blind << " s, touch-down after " << touchdown
               << " s, motors off after " << off << " s; min vz " << tr.min_vz << " m/s, max tilt "
