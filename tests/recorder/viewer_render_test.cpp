@@ -18,6 +18,8 @@
 #include "app/ui/viewer_cli.hpp"
 #include "tests/recorder/log_db.hpp"
 #include "tests/recorder/log_reader_fixture.hpp"
+#include "widgets/log_viewer/log_time_model.hpp"
+#include "widgets/log_viewer/log_viewer_widget.hpp"
 
 namespace {
 
@@ -189,6 +191,39 @@ TEST(ViewerRender, TheViewerOpensATruncatedLogAndSaysSo) {
         << w.statusText().toStdString();
     EXPECT_TRUE(w.statusText().contains(QStringLiteral("recovered")))
         << w.statusText().toStdString();
+}
+
+// The widest range a log can have (events at ±9.9e6 s, 5 s of data): the viewer opens it, shows
+// the whole recording and zooms into the data without a loop that walks the 2e7 s.
+TEST(ViewerRender, TheViewerShowsTheWidestPossibleRangeInBoundedTime) {
+    app();
+    rectest::TempDir dir;
+    const auto log = dir.file("wide.nslog");
+    {
+        ns::rec::test::FixtureLog more(log, false);
+        more.vehicle(0, "cf1");
+        const int c = more.channel(0, "stateEstimate.x", "m", "telemetry");
+        more.samples(c, ns::rec::test::wiggle(0.0, 5.0, 100.0, 0.0));
+        more.event(-9.9e6, -1, "note", "far past");
+        more.event(9.9e6, -1, "note", "far future");
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    nsui::LogViewerWindow w;
+    QString why;
+    ASSERT_TRUE(w.openLog(QString::fromStdString(log), &why, true)) << why.toStdString();
+    w.show();
+    for (int i = 0; i < 20; ++i) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    }
+    ASSERT_NE(w.viewer(), nullptr);
+    w.viewer()->timeModel()->showAll();
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+    w.viewer()->timeModel()->setView(0.0, 5.0);
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+    const double took_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LT(took_s, 10.0);
+    EXPECT_NEAR(w.viewer()->timeModel()->viewEnd(), 5.0, 1e-6);
 }
 
 #endif
