@@ -4,6 +4,7 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -561,6 +562,18 @@ std::vector<std::string> serveStartupLines(const ServeConfig& c, const ServeEngi
             : "pose: mocap - vehicles fly only on poses a ground station relays over the link "
               "(external position); without them take-off is refused");
     lines.push_back(natnetLine(c, engine));
+    const std::vector<ServeSocket> sockets = engine.sockets();
+    std::vector<std::string> addresses;
+    std::string where;
+    for (const ServeSocket& s : sockets) {
+        if (std::find(addresses.begin(), addresses.end(), s.address) == addresses.end()) {
+            addresses.push_back(s.address);
+            where += (where.empty() ? "" : ", ") + s.address;
+        }
+    }
+    if (!sockets.empty()) {
+        lines.push_back("sockets: " + std::to_string(sockets.size()) + ", bound to " + where);
+    }
     if (engine.udpPort(0) != 0) {
         std::snprintf(buf, sizeof buf,
                       "udp: a link belongs to its first client until it is %.1f s quiet or gone; "

@@ -51,6 +51,7 @@ TEST(ServeCli, StartupLinesSayThePoseModeAndWhereNatNetGoes) {
         EXPECT_TRUE(anyLineHas(
             lines, "command port 127.0.0.1:" + std::to_string(engine.natnetCommandPort())));
         EXPECT_TRUE(anyLineHas(lines, "udp: a link belongs to its first client", "3.0 s"));
+        EXPECT_TRUE(anyLineHas(lines, "sockets: 4, bound to 127.0.0.1"));  // 2 UDP + 2 NatNet
     }
     ServeConfig m = parsed({"--mocap-pose", "--natnet", "off", "--udp-base-port", "0"});
     m.radio = false;
