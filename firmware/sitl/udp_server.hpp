@@ -10,9 +10,9 @@
 //   - the owner has been quiet for `owner_timeout` (cflib's udp driver sends nothing while idle,
 //     so a quiet owner keeps its replies and its link until somebody else actually sends: only
 //     then does the other sender take over), or
-//   - the owner is gone: cflib's close() sends no goodbye, it just closes its socket, so the
-//     next reply to it comes back as ICMP "port unreachable" (read with IP_RECVERR), which
-//     releases the link at once.
+//   - the owner is gone: cflib has no goodbye (close_link() sends a zero setpoint, an ordinary
+//     command, then the driver closes its socket), so the next reply to it comes back as ICMP
+//     "port unreachable" (read with IP_RECVERR), which releases the link at once.
 // This is not authentication: any local process that waits for a quiet owner, or binds the
 // owner's port after it left, gets the link.
 #include <atomic>
