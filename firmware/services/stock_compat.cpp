@@ -56,6 +56,7 @@ void StockCompat::tick(std::uint32_t now_ms, const ServiceLogFrame& frame) {
         params_.prop_test = 0;
         prop_test_.start(now_ms);
     }
+    pollConsoleButtons();
     prop_test_.tick(now_ms, frame.pm_vbat_V, frame.curr_raw_A);
 }
 
@@ -85,6 +86,23 @@ void StockCompat::trackPoses() {
         c.update(elapsed_s, std_m * std_m);
     }
     update_ms_ = now_ms_;
+}
+
+// The other buttons of cfclient's Console tab: each answers on the console, as stock does.
+void StockCompat::pollConsoleButtons() {
+    if (params_.bat_test != 0) {
+        params_.bat_test = 0;
+        // Stock runs all four motors at PWM 40000 (61 %): more than this airframe weighs.
+        console_.print("HEALTH: battery test not available: it would lift the vehicle\n");
+    }
+    if (params_.storage_stats != 0) {
+        params_.storage_stats = 0;
+        console_.print("STORAGE: no persistent storage, parameters start from defaults\n");
+    }
+    if (params_.assert_info != 0) {
+        params_.assert_info = 0;
+        console_.print("SYS: No assert information\n");  // this stack has no asserts to keep
+    }
 }
 
 void StockCompat::pollReset() {

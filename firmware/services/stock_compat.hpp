@@ -77,6 +77,7 @@ private:
     void resetCovariance();
     void pollReset();
     void pollTaskDump();
+    void pollConsoleButtons();
     void printDumpLine();
     float sinceUpdate_s() const;
 

@@ -96,7 +96,8 @@ TEST(StockSurface, ParamTocHasTheStockNamesWithTheStockTypes) {
         EXPECT_EQ(r->value.size, 1u);
         EXPECT_EQ(r->value.bytes[0], 0);
     }
-    for (const char* n : {"kalman.resetEstimation", "system.taskDump", "health.startPropTest"}) {
+    for (const char* n : {"kalman.resetEstimation", "system.taskDump", "health.startPropTest",
+                          "health.startBatTest", "system.storageStats", "system.assertInfo"}) {
         ASSERT_TRUE(toc.count(n)) << n;
         EXPECT_EQ(toc.at(n).second, pt::kUint8) << n;
     }
@@ -354,6 +355,23 @@ TEST(StockSurface, TaskDumpPrintsTheLoopRates) {
     const std::string again = consoleText(f);
     EXPECT_NE(again.find("SYSLOAD: 1000.00 \t3020 \timu+filters\n"), std::string::npos) << again;
     EXPECT_NE(again.find("SYSLOAD: 100.00 \t302 \tposition\n"), std::string::npos) << again;
+}
+
+// cfclient's other Console-tab buttons: each write gets its console answer and clears itself.
+TEST(StockSurface, ConsoleButtonsAnswerOnTheConsole) {
+    RouterFixture f;
+    f.tick(10);
+    consoleText(f);
+    writeUint8(f, "health", "startBatTest", 1);
+    writeUint8(f, "system", "storageStats", 1);
+    writeUint8(f, "system", "assertInfo", 1);
+    f.tick(5);
+    const std::string text = consoleText(f);
+    EXPECT_NE(text.find("HEALTH: battery test not available"), std::string::npos) << text;
+    EXPECT_NE(text.find("STORAGE: no persistent storage"), std::string::npos) << text;
+    EXPECT_NE(text.find("SYS: No assert information"), std::string::npos) << text;
+    EXPECT_EQ(f.router.serviceParams().bat_test, 0);
+    EXPECT_EQ(f.hal.last, (std::array<float, 4>{}));  // no motor moved
 }
 
 // An airframe whose accelerometer answers the motors: each motor tilts it on its legs, so the
