@@ -30,6 +30,8 @@ if(TARGET ns_widgets AND TARGET ns_sitl)
     set_target_properties(ns_ui PROPERTIES AUTOMOC ON AUTORCC ON)
     # Q_SIGNALS / Q_EMIT: core/ has members named emit.
     target_compile_definitions(ns_ui PUBLIC QT_NO_KEYWORDS)
+    # `nanoswarm --version` (app/ui/console_cli.cpp).
+    target_compile_definitions(ns_ui PRIVATE NANOSWARM_VERSION="${PROJECT_VERSION}")
     nanoswarm_warnings(ns_ui)
     if(TARGET ns_gamepad)
         target_link_libraries(ns_ui PUBLIC ns_gamepad)

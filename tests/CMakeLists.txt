@@ -59,6 +59,11 @@ if(TARGET ns_ui)
     find_package(Qt6 6.4 COMPONENTS Test)
     if(Qt6Test_FOUND)
         nanoswarm_test_suite(test_app app ns_ui Qt6::Test ENV QT_QPA_PLATFORM=offscreen)
+        if(TARGET test_app AND TARGET nanoswarm)
+            # The command-line test runs the real program (without a display, too).
+            target_compile_definitions(test_app PRIVATE NANOSWARM_PATH="$<TARGET_FILE:nanoswarm>")
+            add_dependencies(test_app nanoswarm)
+        endif()
     endif()
     # Every visible string translated into every language of translations/.
     add_subdirectory(i18n)

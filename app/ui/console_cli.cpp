@@ -1,0 +1,283 @@
+#include "app/ui/console_cli.hpp"
+
+#include <QCoreApplication>
+#include <cmath>
+#include <cstdio>
+
+#include "app/ui/translator.hpp"
+#include "app/ui/viewer_cli.hpp"
+
+#ifndef NANOSWARM_VERSION
+#define NANOSWARM_VERSION "unknown"
+#endif
+
+namespace nsui {
+namespace {
+
+const QString kRoster = QStringLiteral("roster");
+const QString kSim = QStringLiteral("sim");
+const QString kScreenshot = QStringLiteral("screenshot");
+const QString kAfter = QStringLiteral("after-s");
+const QString kRender = QStringLiteral("render");
+// viewer_cli.hpp's options that only mean something to --render.
+const QStringList kFigureOptions = {QStringLiteral("preset"),  QStringLiteral("out"),
+                                    QStringLiteral("size"),    QStringLiteral("vehicles"),
+                                    QStringLiteral("vehicle"), QStringLiteral("from"),
+                                    QStringLiteral("to")};
+
+// A whole decimal number, digits only: QString::toInt took " 5" and "+5".
+std::optional<int> wholeNumber(const QString& text) {
+    if (text.isEmpty() || text.size() > 9) {
+        return std::nullopt;
+    }
+    int v = 0;
+    for (const QChar c : text) {
+        if (c < QLatin1Char('0') || c > QLatin1Char('9')) {
+            return std::nullopt;
+        }
+        v = v * 10 + (c.unicode() - '0');
+    }
+    return v;
+}
+
+// QGuiApplication's own options (QApplication takes them out of argv): a first parse before
+// the application exists must not call them unknown.
+QStringList withoutQtOptions(const QStringList& args) {
+    static const QStringList with_value = {
+        QStringLiteral("platform"),      QStringLiteral("platformpluginpath"),
+        QStringLiteral("platformtheme"), QStringLiteral("plugin"),
+        QStringLiteral("qmljsdebugger"), QStringLiteral("style"),
+        QStringLiteral("stylesheet"),    QStringLiteral("session"),
+        QStringLiteral("display"),       QStringLiteral("qwindowgeometry"),
+        QStringLiteral("geometry"),      QStringLiteral("qwindowtitle"),
+        QStringLiteral("title"),         QStringLiteral("qwindowicon"),
+        QStringLiteral("icon")};
+    static const QStringList flags = {QStringLiteral("reverse"), QStringLiteral("widgetcount"),
+                                      QStringLiteral("nograb"), QStringLiteral("dograb"),
+                                      QStringLiteral("sync")};
+    QStringList out;
+    for (qsizetype i = 0; i < args.size(); ++i) {
+        const QString& a = args[i];
+        if (a == QStringLiteral("--")) {
+            out << args.mid(i);
+            break;
+        }
+        QString name = a;
+        if (name.startsWith(QStringLiteral("--"))) {
+            name.remove(0, 1);
+        }
+        if (i > 0 && name.startsWith(QLatin1Char('-'))) {
+            name.remove(0, 1);
+            if (with_value.contains(name) && i + 1 < args.size()) {
+                ++i;
+                continue;
+            }
+            if (flags.contains(name)) {
+                continue;
+            }
+        }
+        out << a;
+    }
+    return out;
+}
+
+}  // namespace
+
+ConsoleCommandLine::ConsoleCommandLine() {
+    parser_.setApplicationDescription(
+        QCoreApplication::translate("main", "Crazyflie swarm ground station"));
+    parser_.addHelpOption();
+    parser_.addVersionOption();
+    const QCommandLineOption roster(
+        kRoster, QCoreApplication::translate("main", "Swarm file (Crazyswarm crazyflies.yaml)."),
+        QStringLiteral("FILE"));
+    const QCommandLineOption sim(
+        kSim, QCoreApplication::translate("main", "Run N simulated vehicles (default 4)."),
+        QStringLiteral("N"));
+    QCommandLineOption shot(kScreenshot,
+                            QStringLiteral("Take off all, wait, save a PNG of the window, quit."),
+                            QStringLiteral("FILE"));
+    shot.setFlags(QCommandLineOption::HiddenFromHelp);
+    QCommandLineOption after(kAfter,
+                             QStringLiteral("Seconds to wait for --screenshot (default 8)."),
+                             QStringLiteral("S"));
+    after.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser_.addOptions({roster, sim, shot, after, languageOption()});
+    addViewerOptions(parser_);
+}
+
+bool ConsoleCommandLine::refuse(const QString& why) {
+    error_ = why;
+    return false;
+}
+
+// An option given twice: the parser keeps the last, which is rarely what was meant.
+bool ConsoleCommandLine::checkRepeats() {
+    for (const QString& name : parser_.optionNames()) {
+        if (name == QStringLiteral("vehicle")) {
+            continue;  // viewer_cli.hpp: repeat it to name several vehicles
+        }
+        if (parser_.values(name).size() > 1) {
+            return refuse(QStringLiteral("--%1 is given twice; give it once").arg(name));
+        }
+    }
+    return true;
+}
+
+bool ConsoleCommandLine::checkViewer() {
+    const QStringList logs = parser_.positionalArguments();
+    const bool render = parser_.isSet(kRender);
+    if (logs.size() > 1) {
+        return refuse(QStringLiteral("one flight log at a time (got %1: %2); open one, then "
+                                     "the next with File > Open log... in the viewer")
+                          .arg(logs.size())
+                          .arg(logs.join(QStringLiteral(", "))));
+    }
+    if (render && !logs.isEmpty()) {
+        return refuse(QStringLiteral("--render draws the log given to it; '%1' would be ignored")
+                          .arg(logs.front()));
+    }
+    if (!render) {
+        for (const QString& o : kFigureOptions) {
+            if (parser_.isSet(o)) {
+                return refuse(QStringLiteral("--%1 only goes with --render LOGFILE").arg(o));
+            }
+        }
+    }
+    if (render || !logs.isEmpty()) {
+        for (const QString& o : {kRoster, kSim, kScreenshot, kAfter}) {
+            if (parser_.isSet(o)) {
+                return refuse(
+                    QStringLiteral("--%1 is for the live console; %2 opens no swarm")
+                        .arg(o, render ? QStringLiteral("--render") : QStringLiteral("a LOGFILE")));
+            }
+        }
+    }
+    return true;
+}
+
+bool ConsoleCommandLine::checkConsole() {
+    if (parser_.isSet(kRoster) && parser_.isSet(kSim)) {
+        return refuse(
+            QStringLiteral("--roster and --sim exclude each other (--roster FILE flies "
+                           "the file's vehicles, --sim N simulated ones)"));
+    }
+    if (parser_.isSet(kSim)) {
+        const QString text = parser_.value(kSim);
+        const auto n = wholeNumber(text);
+        if (!n || *n < 1 || *n > kMaxSimVehicles) {
+            return refuse(QStringLiteral("--sim wants 1..%1 vehicles, got '%2'")
+                              .arg(kMaxSimVehicles)
+                              .arg(text));
+        }
+        session_.simVehicles = *n;
+    }
+    if (parser_.isSet(kRoster)) {
+        const QString file = parser_.value(kRoster);
+        if (file.isEmpty()) {
+            return refuse(QStringLiteral("--roster wants a file name"));
+        }
+        session_.roster = file.toStdString();
+    }
+    if (parser_.isSet(kAfter) && !parser_.isSet(kScreenshot)) {
+        return refuse(QStringLiteral("--after-s only goes with --screenshot FILE"));
+    }
+    if (parser_.isSet(kScreenshot)) {
+        screenshot_ = parser_.value(kScreenshot);
+        if (parser_.isSet(kAfter)) {
+            bool ok = false;
+            const double s = parser_.value(kAfter).toDouble(&ok);
+            if (!ok || !std::isfinite(s) || s < 0.0 || s > 600.0) {
+                return refuse(QStringLiteral("--after-s wants 0..600 seconds, got '%1'")
+                                  .arg(parser_.value(kAfter)));
+            }
+            screenshot_after_s_ = s;
+        }
+    }
+    return true;
+}
+
+ConsoleCommandLine::Outcome ConsoleCommandLine::parse(const QStringList& arguments) {
+    error_.clear();
+    session_ = SessionOptions{};
+    screenshot_.reset();
+    screenshot_after_s_ = 8.0;
+    if (!parser_.parse(arguments)) {
+        error_ = parser_.errorText();
+        return Outcome::Error;
+    }
+    if (parser_.isSet(QStringLiteral("help")) || parser_.isSet(QStringLiteral("help-all"))) {
+        return Outcome::Help;
+    }
+    if (parser_.isSet(QStringLiteral("version"))) {
+        return Outcome::Version;
+    }
+    if (!checkRepeats() || !checkViewer()) {
+        return Outcome::Error;
+    }
+    if (parser_.isSet(kRender) || !parser_.positionalArguments().isEmpty()) {
+        return Outcome::Viewer;
+    }
+    return checkConsole() ? Outcome::Console : Outcome::Error;
+}
+
+bool wantsHelpOrVersion(const QStringList& arguments) {
+    static const QStringList flags = {QStringLiteral("-h"), QStringLiteral("--help"),
+                                      QStringLiteral("-?"), QStringLiteral("--help-all"),
+                                      QStringLiteral("-v"), QStringLiteral("--version")};
+    for (qsizetype i = 1; i < arguments.size(); ++i) {
+        if (arguments[i] == QStringLiteral("--")) {
+            return false;  // what follows are file names
+        }
+        if (flags.contains(arguments[i])) {
+            return true;
+        }
+    }
+    return false;
+}
+
+QStringList argumentsOf(int argc, char** argv) {
+    QStringList out;
+    for (int i = 0; i < argc; ++i) {
+        out << QString::fromLocal8Bit(argv[i]);
+    }
+    return out;
+}
+
+void setApplicationNames() {
+    QCoreApplication::setApplicationName(QStringLiteral("nanoswarm"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(NANOSWARM_VERSION));
+}
+
+std::optional<int> answerWithoutWindow(int argc, char** argv) {
+    const QStringList args = argumentsOf(argc, argv);
+    const bool text_only = wantsHelpOrVersion(args);
+    if (!text_only) {
+        // Parsed before the translator exists: only a refusal (English) is answered here.
+        ConsoleCommandLine first;
+        if (first.parse(withoutQtOptions(args)) != ConsoleCommandLine::Outcome::Error) {
+            return std::nullopt;
+        }
+    }
+    QCoreApplication app(argc, argv);
+    setApplicationNames();
+    setUpLanguage(QCoreApplication::arguments());  // --help in the chosen language
+    ConsoleCommandLine cli;
+    switch (cli.parse(withoutQtOptions(args))) {
+        case ConsoleCommandLine::Outcome::Help:
+            std::fputs(qPrintable(cli.helpText()), stdout);
+            return 0;
+        case ConsoleCommandLine::Outcome::Version:
+            std::printf("nanoswarm %s\n", NANOSWARM_VERSION);
+            return 0;
+        case ConsoleCommandLine::Outcome::Error:
+            std::fprintf(stderr, "nanoswarm: %s (see nanoswarm --help)\n", qPrintable(cli.error()));
+            return kUsageExitCode;
+        case ConsoleCommandLine::Outcome::Console:
+        case ConsoleCommandLine::Outcome::Viewer:
+            break;
+    }
+    return std::nullopt;  // not reached: the first parse said otherwise
+}
+
+}  // namespace nsui
