@@ -357,6 +357,83 @@ TEST(StockSurface, TaskDumpPrintsTheLoopRates) {
     EXPECT_NE(again.find("SYSLOAD: 100.00 \t302 \tposition\n"), std::string::npos) << again;
 }
 
+// cfclient's shipped log configurations (src/cfclient/configs/log/PID_tuning/*.json and the
+// stabilizer one): each block is accepted as a whole, fetched as float at its 10 ms period.
+TEST(StockSurface, CfclientPidTuningLogConfigurationsAreAccepted) {
+    RouterFixture f;
+    const auto toc = logToc(f);
+    const std::vector<std::vector<const char*>> configs = {
+        {"controller.pitch", "controller.roll", "controller.yaw", "stateEstimate.pitch",
+         "stateEstimate.roll", "stateEstimate.yaw"},
+        {"controller.pitchRate", "controller.rollRate", "controller.yawRate", "gyro.x", "gyro.y",
+         "gyro.z"},
+        {"posCtl.targetX", "posCtl.targetY", "posCtl.targetZ", "stateEstimate.x", "stateEstimate.y",
+         "stateEstimate.z"},
+        {"posCtl.targetVX", "posCtl.targetVY", "posCtl.targetVZ", "stateEstimate.vx",
+         "stateEstimate.vy", "stateEstimate.vz"},
+        {"stabilizer.roll", "stabilizer.pitch", "stabilizer.yaw"},
+        {"controller.cmd_thrust", "controller.cmd_roll", "controller.cmd_pitch",
+         "controller.cmd_yaw"},
+    };
+    std::uint8_t block = 20;
+    for (const auto& names : configs) {
+        std::vector<crtp::LogBlockVar> vars;
+        for (const char* n : names) {
+            ASSERT_TRUE(toc.count(n)) << n;
+            EXPECT_EQ(static_cast<LogType>(toc.at(n).second), LogType::Float) << n;
+            crtp::LogBlockVar v;
+            v.var_id = toc.at(n).first;
+            v.format = crtp::LogBlockVar::makeFormat(LogType::Float, LogType::Float);
+            vars.push_back(v);
+        }
+        const auto r =
+            crtp::decodeLogControlReply(*f.exchange(*crtp::encodeLogCreateBlock(block, vars)));
+        ASSERT_TRUE(r);
+        EXPECT_EQ(r->result, 0) << names.front();
+        EXPECT_EQ(
+            crtp::decodeLogControlReply(*f.exchange(*crtp::encodeLogStartBlock(block, 10)))->result,
+            0);
+        ++block;
+    }
+    takeOff(f);
+    // In the air the targets are the position loop's: posCtl.targetZ is ctrltarget.z.
+    f.router.tick();
+    const ServiceLogFrame& s = f.router.serviceLog();
+    EXPECT_EQ(s.pos_target_z, f.vehicle.telemetry().des_z);
+    EXPECT_GT(s.pos_target_z, 0.0f);
+    EXPECT_NEAR(s.ctl_cmd_thrust, s.stab_thrust, 1.0f);
+}
+
+// cfclient's Tuning tab: the rate loop's P gains are a second name of pidRate.*Kp; the terms
+// this stack's PID does not have read 0 and keep 0.
+TEST(StockSurface, TuningTabNamesAliasOrStayZero) {
+    RouterFixture f;
+    const auto toc = paramToc(f);
+    auto writeFloat = [&](const char* n, float value) {
+        crtp::ParamValue v;
+        v.size = 4;
+        std::memcpy(v.bytes.data(), &value, 4);
+        const auto reply = f.exchange(*crtp::encodeParamWrite(toc.at(n).first, v));
+        EXPECT_TRUE(reply) << n;
+        const auto echo = crtp::decodeParamWriteReply(*reply);
+        float kept = -1.0f;
+        std::memcpy(&kept, echo->value.bytes.data(), 4);
+        return kept;
+    };
+    EXPECT_EQ(writeFloat("pid_rate.roll_kp", 123.0f), 123.0f);
+    EXPECT_EQ(f.vehicle.params().euler_pid.rate_kp[0], 123.0f);
+    for (const char* n : {"pid_rate.roll_ki", "pid_rate.pitch_kd", "pid_attitude.yaw_kd",
+                          "posCtlPid.zKd", "velCtlPid.vxKd", "velCtlPid.vyKFF"}) {
+        ASSERT_TRUE(toc.count(n)) << n;
+        EXPECT_EQ(toc.at(n).second, pt::kFloat) << n;
+        EXPECT_EQ(writeFloat(n, 2.5f), 0.0f) << n;  // refused; the reply tells the kept 0
+    }
+    EXPECT_EQ(toc.at("posCtlPid.thrustBase").second, pt::kUint16);
+    for (const char* n : {"pid_attitude.roll_kp", "posCtlPid.xKp", "velCtlPid.vzKi"}) {
+        EXPECT_EQ(toc.at(n).second, pt::kFloat) << n;  // this stack's Euler-PID gains
+    }
+}
+
 // cfclient's other Console-tab buttons: each write gets its console answer and clears itself.
 TEST(StockSurface, ConsoleButtonsAnswerOnTheConsole) {
     RouterFixture f;
