@@ -27,7 +27,7 @@ TEST(ParamCatalog, FirmwareTableDescribesEveryEntryWithItsLimitsAndDefault) {
     ASSERT_NE(kp, nullptr);
     EXPECT_EQ(kp->unit, "1/s2");
     EXPECT_EQ(kp->typeName, "float");
-    EXPECT_DOUBLE_EQ(kp->min, 0.0);
+    EXPECT_DOUBLE_EQ(kp->min, 0.5);  // no zero stiffness (docs/protocol.md, parameters in flight)
     EXPECT_DOUBLE_EQ(kp->max, 100.0);
     ASSERT_TRUE(kp->defaultValue.has_value());
     EXPECT_FLOAT_EQ(static_cast<float>(*kp->defaultValue),
