@@ -15,8 +15,9 @@
 // Nothing recorded is lost, nothing else is overwritten (docs/recorder.md): the log is written
 // to a temporary file next to FILE and moved into place at the scenario's first tick (the
 // command was valid, the plugin loaded); an existing FILE that is not a flight log is refused
-// unless replaceAny (--force); the writer commits every 0.2 s of simulated time as well as
-// every 0.5 s of wall time, so a crash mid-run loses at most the last 0.5 s of simulated time.
+// unless replaceAny (--force); the writer commits every 0.5 s of wall time and whenever 0.4 s of
+// simulated time is uncommitted (the simulation waits for it), so a crash mid-run loses at
+// most the last 0.5 s of simulated time.
 #include <unistd.h>
 
 #include <cmath>
@@ -38,9 +39,9 @@ namespace ns::sitl {
 
 class ScenarioRecorder {
 public:
-    // Simulated time between commits; the producer waits for the commit before the last one,
-    // so at most two steps (0.4 s) plus one sample period are uncommitted at any time.
-    static constexpr double kCommitEverySim_s = 0.2;
+    // The most simulated time that may be uncommitted (the simulation waits for the disk beyond
+    // it): a crash loses at most 0.4 s plus one sample period (10 ms).
+    static constexpr double kMaxUncommittedSim_s = 0.4;
 
     // Throws std::invalid_argument with a one-line reason if `path` may not be replaced (it is
     // not a flight log and !replaceAny, or a folder) or the temporary file cannot be made.
@@ -53,8 +54,7 @@ public:
         rec::WriterOptions wo;
         wo.application = "nanoswarm-sim";
         wo.source = "sim";
-        wo.commitEveryLog_s = kCommitEverySim_s;
-        wo.waitForLogCommits = true;
+        wo.maxUncommittedLog_s = kMaxUncommittedSim_s;
         std::string err;
         writer_ = rec::LogWriter::create(temp_, wo, &err);
         if (!writer_) {

@@ -57,8 +57,7 @@ TEST(LogCommitCrash, FastProducerKilledKeepsAllButTheLastHalfSecondOfLogTime) {
     runKilledChild([&] {
         WriterOptions o;
         o.commitInterval_s = 60.0;
-        o.commitEveryLog_s = 0.2;
-        o.waitForLogCommits = true;
+        o.maxUncommittedLog_s = 0.4;
         auto w = LogWriter::create(path, o);
         if (!w) {
             _exit(4);

@@ -316,27 +316,27 @@ std::size_t LogWriter::earlyCommit() const {
 }
 
 void LogWriter::noteTime(double t_s, std::unique_lock<std::mutex>& lock) {
+    if (!anyTime_) {
+        committedBefore_s_ = t_s;  // nothing before the first time to commit
+    }
     if (!anyTime_ || t_s > latest_s_) {
         latest_s_ = t_s;
         anyTime_ = true;
     }
-    const auto step = options_.commitEveryLog_s;
-    if (!step || (nextLogCommit_s_ && t_s < *nextLogCommit_s_)) {
+    const auto most = options_.maxUncommittedLog_s;
+    if (!most || t_s - committedBefore_s_ <= *most / 2) {
         return;
     }
-    // The next boundary after t_s, as a multiple of the step (a time of 1e300 is one boundary).
-    const double next = (std::floor(t_s / *step) + 1.0) * *step;
-    const bool first = !nextLogCommit_s_;
-    nextLogCommit_s_ = next > t_s ? next : std::nextafter(t_s, INFINITY);
-    if (first) {
-        return;  // the first time seen starts the count; nothing is due yet
+    // Half the allowance used: the writer starts on it while the producer goes on, so the
+    // producer seldom has to wait. All of it used: hand everything over and wait.
+    if (!logCommitAsked_ || t_s - committedBefore_s_ > *most) {
+        ++enqueuedSeq_;
+        flushRequested_ = true;
+        logCommitAsked_ = true;
+        wake_.notify_one();
     }
-    const uint64_t previous = logCommitSeq_;
-    logCommitSeq_ = ++enqueuedSeq_;
-    flushRequested_ = true;
-    wake_.notify_one();
-    if (options_.waitForLogCommits) {
-        flushed_.wait(lock, [&] { return committedSeq_ >= previous; });
+    if (t_s - committedBefore_s_ > *most) {
+        flushed_.wait(lock, [&] { return closing_ || t_s - committedBefore_s_ <= *most; });
     }
 }
 
@@ -470,6 +470,10 @@ void LogWriter::run() {
         queue_.samples.reserve(std::min<std::size_t>(batch.samples.size(), kEarlyCommitSamples));
         const bool closing = closing_;
         const uint64_t seq = enqueuedSeq_;
+        // Everything noted before this time is in the batch (a producer notes a time after
+        // queueing its record, under the same lock).
+        const double cut_s = anyTime_ ? latest_s_ : -INFINITY;
+        logCommitAsked_ = false;
         flushRequested_ = false;
         std::optional<std::string> move = std::exchange(moveTo_, std::nullopt);
         if (closing) {
@@ -498,6 +502,8 @@ void LogWriter::run() {
             moveError_ = closing ? "flight log '" + path_ + "' is closing" : moved;
         }
         committedSeq_ = seq;
+        // Also after a failed batch (counted and reported): a producer must not wait for ever.
+        committedBefore_s_ = std::max(committedBefore_s_, cut_s);
         flushed_.notify_all();
         if (closing) {
             return;

@@ -9,6 +9,7 @@
 // Errors on the writer thread (disk full, I/O error) are recorded and readable through
 // error(); the failing batch is rolled back (what was committed stays) and later batches are
 // tried again. A producer is never blocked by the disk and never sees an exception.
+#include <cmath>
 #include <condition_variable>
 #include <cstdint>
 #include <map>
@@ -51,16 +52,14 @@ struct WriterOptions {
     std::optional<double> startUnix_s;  // default: the wall clock at create()
     // SQLite's PRAGMA max_page_count: caps the file (a full disk, in tests). Default: no cap.
     std::optional<uint64_t> maxPageCount;
-    // Also commit whenever the log's time (the latest t_s handed in) passes a multiple of this,
-    // in seconds of log time. A simulator runs up to 180x faster than the wall clock, so the
-    // wall-time interval alone would leave tens of simulated seconds uncommitted. Unset: the
-    // wall clock only (the station, whose log time is the wall clock anyway).
-    std::optional<double> commitEveryLog_s;
-    // With commitEveryLog_s: the producer that crosses a boundary waits until the batch of the
-    // boundary before it is committed, so a crash loses at most 2 x commitEveryLog_s of log time
-    // (plus one sample period). Only for a producer without a real-time duty (the simulator);
-    // the station's producers never wait on the disk.
-    bool waitForLogCommits = false;
+    // Commit on log time too: a producer whose log time (the latest t_s handed in) runs more
+    // than this ahead of what is committed hands the queue over and waits until it is
+    // committed, so a crash loses at most this much log time (plus one sample period). For a
+    // producer without a real-time duty that runs far faster than the wall clock (nanoswarm-sim,
+    // up to 300x: the wall-time interval alone left tens of simulated seconds uncommitted); it
+    // runs then no faster than the disk commits. The station's producers never wait on the
+    // disk (and their log time is the wall clock). Unset: never wait.
+    std::optional<double> maxUncommittedLog_s;
 };
 
 struct WriterStats {
@@ -174,7 +173,7 @@ private:
     void run();
     void writeBatch(Batch& batch, bool closeChunks);
     void fail(const std::string& what);
-    // Caller holds `lock` (on mutex_); may wait on it (waitForLogCommits).
+    // Caller holds `lock` (on mutex_); may wait on it (maxUncommittedLog_s).
     void noteTime(double t_s, std::unique_lock<std::mutex>& lock);
     void sampleLocked(int channel, double t_s, double value, std::unique_lock<std::mutex>& lock);
     std::size_t earlyCommit() const;  // queued samples that wake the writer before its time
@@ -195,9 +194,10 @@ private:
     std::optional<double> endTime_s_;
     double latest_s_ = 0.0;
     bool anyTime_ = false;
-    std::optional<double> nextLogCommit_s_;  // commitEveryLog_s: the next boundary
-    uint64_t logCommitSeq_ = 0;              // the batch requested at the last boundary
-    std::optional<std::string> moveTo_;      // moveTo(): the target, for the writer thread
+    // Every sample, event and param older than this is committed (maxUncommittedLog_s).
+    double committedBefore_s_ = -INFINITY;
+    bool logCommitAsked_ = false;        // a commit asked for on log time, not yet taken
+    std::optional<std::string> moveTo_;  // moveTo(): the target, for the writer thread
     std::string moveError_;
     std::map<std::pair<int, std::string>, int, std::less<>> channelIds_;
     std::vector<int> channelVehicle_;
