@@ -12,12 +12,14 @@
 // Bad input: one line on stderr, exit status 2. A plugin that cannot be loaded or created: one
 // line, exit status 1. A controller that failed in flight (NaN, ...): the JSON is still printed,
 // the failure goes to stderr in one line, exit status 3.
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -70,6 +72,13 @@ std::uint64_t parseCount(const std::string& opt, const std::string& text, std::u
     return v;
 }
 
+// An option given twice: the later value used to win silently. --set may repeat.
+void once(std::set<std::string>& seen, const std::string& option) {
+    if (option.rfind("--", 0) == 0 && option != "--set" && !seen.insert(option).second) {
+        throw UsageError(option + " is given twice; give it once");
+    }
+}
+
 std::string needValue(const std::vector<std::string>& args, std::size_t& i) {
     if (i + 1 >= args.size()) {
         throw UsageError("option " + args[i] + " needs a value");
@@ -108,8 +117,10 @@ int run(const std::vector<std::string>& args) {
         bool has_config = false;
         std::string record_path;
         bool force_record = false;  // --force: --record may replace a file that is not a log
+        std::set<std::string> seen;
         for (std::size_t i = 2; i < args.size(); ++i) {
             const std::string& a = args[i];
+            once(seen, a);
             if (a == "--seed") {
                 o.seed = parseCount(a, needValue(args, i), 0, UINT64_MAX);
             } else if (a == "--controller") {
@@ -173,8 +184,10 @@ int run(const std::vector<std::string>& args) {
     }
     if (cmd == "suite") {
         ns::sitl::SuiteOptions o;
+        std::set<std::string> seen;
         for (std::size_t i = 1; i < args.size(); ++i) {
             const std::string& a = args[i];
+            once(seen, a);
             if (a == "--seeds") {
                 o.seeds = static_cast<int>(parseCount(a, needValue(args, i), 1, kMaxSeeds));
             } else if (a == "--set") {
@@ -190,8 +203,10 @@ int run(const std::vector<std::string>& args) {
     if (cmd == "compare") {
         ns::sitl::CompareOptions o;
         bool has_controllers = false;
+        std::set<std::string> seen;
         for (std::size_t i = 1; i < args.size(); ++i) {
             const std::string& a = args[i];
+            once(seen, a);
             if (a == "--controllers") {
                 o.controllers = ns::sitl::parseControllerList(needValue(args, i));
                 has_controllers = true;
@@ -207,6 +222,12 @@ int run(const std::vector<std::string>& args) {
         }
         if (!has_controllers) {
             throw UsageError("compare needs --controllers A,B,...");
+        }
+        if (seen.count("--controller-config") != 0 &&
+            std::none_of(o.controllers.begin(), o.controllers.end(),
+                         [](const ns::sitl::ControllerChoice& c) { return !c.plugin_path.empty(); })) {
+            // Only plugins read it: without one it was ignored.
+            throw UsageError("--controller-config needs a plugin:PATH.so in --controllers");
         }
         const ns::sitl::CompareResult r = ns::sitl::runCompare(o);
         std::cout << r.markdown << '\n' << r.json << std::endl;

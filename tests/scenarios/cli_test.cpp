@@ -115,3 +115,14 @@ TEST(Cli, IntegerOptionsAreWholeNumbersInRange) {
     expectUsageError("scenario hover --seed ''", "--seed");
     expectUsageError("scenario hover --seed 18446744073709551616", "--seed");
 }
+
+TEST(Cli, AnOptionTwiceOrOneThatWouldBeIgnoredIsRefused) {
+    // The later value used to win silently.
+    expectUsageError("scenario hover --seed 1 --seed 2", "--seed is given twice");
+    expectUsageError("scenario hover --controller paper --controller nanoswarm", "--controller");
+    expectUsageError("suite --seeds 2 --seeds 3", "--seeds is given twice");
+    expectUsageError("compare --controllers nanoswarm --controllers paper", "--controllers");
+    // Only plugins read --controller-config: with none in the list it was ignored.
+    expectUsageError("compare --controllers nanoswarm,paper --controller-config 'k=1'",
+                     "needs a plugin");
+}
