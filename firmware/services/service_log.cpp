@@ -81,6 +81,9 @@ constexpr ServiceLogDescriptor kServiceLog[] = {
     NS_SL("posCtl", "targetVX", Float, pos_target_vx),
     NS_SL("posCtl", "targetVY", Float, pos_target_vy),
     NS_SL("posCtl", "targetVZ", Float, pos_target_vz),
+    NS_SL("kalman", "stateX", Float, kalman_state_x),
+    NS_SL("kalman", "stateY", Float, kalman_state_y),
+    NS_SL("kalman", "stateZ", Float, kalman_state_z),
 };
 
 #undef NS_SL

@@ -63,6 +63,8 @@ struct ServiceLogFrame {
     float ctl_cmd_thrust = 0.0f, ctl_cmd_roll = 0.0f, ctl_cmd_pitch = 0.0f, ctl_cmd_yaw = 0.0f;
     float pos_target_x = 0.0f, pos_target_y = 0.0f, pos_target_z = 0.0f;
     float pos_target_vx = 0.0f, pos_target_vy = 0.0f, pos_target_vz = 0.0f;
+    // kalman.stateX/Y/Z: the position estimate (m), what cflib's examples log under that name.
+    float kalman_state_x = 0.0f, kalman_state_y = 0.0f, kalman_state_z = 0.0f;
 };
 
 struct ServiceLogDescriptor {

@@ -223,6 +223,9 @@ void StockCompat::fillController(ServiceLogFrame& f) const {
     f.pos_target_vx = t.des_vx;
     f.pos_target_vy = t.des_vy;
     f.pos_target_vz = t.des_vz;
+    f.kalman_state_x = t.est_x;
+    f.kalman_state_y = t.est_y;
+    f.kalman_state_z = t.est_z;
 }
 
 }  // namespace ns::fw

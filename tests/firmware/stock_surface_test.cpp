@@ -402,6 +402,10 @@ TEST(StockSurface, CfclientPidTuningLogConfigurationsAreAccepted) {
     EXPECT_EQ(s.pos_target_z, f.vehicle.telemetry().des_z);
     EXPECT_GT(s.pos_target_z, 0.0f);
     EXPECT_NEAR(s.ctl_cmd_thrust, s.stab_thrust, 1.0f);
+    EXPECT_EQ(s.kalman_state_z, f.vehicle.telemetry().est_z);
+    for (const char* n : {"kalman.stateX", "kalman.stateY", "kalman.stateZ"}) {
+        EXPECT_EQ(static_cast<LogType>(toc.at(n).second), LogType::Float) << n;
+    }
 }
 
 // cfclient's Tuning tab: the rate loop's P gains are a second name of pidRate.*Kp; the terms
