@@ -108,6 +108,7 @@ ServeEngine::ServeEngine(ServeConfig config) : config_(std::move(config)) {
                 },
                 std::chrono::milliseconds(
                     static_cast<std::int64_t>(config_.udp_owner_timeout_s * 1000.0 + 0.5)));
+            udp_owner_changes_.assign(vehicles_.size(), 0);
         }
         if (config_.natnet.enabled) {
             std::vector<natnet::BodyDescription> bodies;
@@ -241,11 +242,29 @@ void ServeEngine::drainLocked(std::size_t i) {
     }
 }
 
+void ServeEngine::noteUdpOwnerLocked(std::size_t i) {
+    if (!udp_) {
+        return;
+    }
+    const std::uint64_t changes = udp_->ownerChanges(i);
+    if (changes == udp_owner_changes_[i]) {
+        return;
+    }
+    // A new client took the link: the last one's session is over, as when a radio link is lost
+    // (its log blocks must not stream to the newcomer). Before step(), which handles the new
+    // owner's first packets and marks the UDP link connected again.
+    if (udp_owner_changes_[i] != 0) {
+        vehicles_[i]->router().setLinkConnected(false);
+    }
+    udp_owner_changes_[i] = changes;
+}
+
 void ServeEngine::tickLocked() {
     natnet::Frame frame;
     bool have_frame = false;
     for (std::size_t i = 0; i < vehicles_.size(); ++i) {
         SimVehicle& v = *vehicles_[i];
+        noteUdpOwnerLocked(i);
         v.step();
         for (const StampedPose& f : v.mocapFrames()) {
             natnet::RigidBody rb;

@@ -135,6 +135,7 @@ public:
 private:
     void tickLocked();
     void drainLocked(std::size_t i);
+    void noteUdpOwnerLocked(std::size_t i);
     void loop();
 
     ServeConfig config_;
@@ -144,6 +145,7 @@ private:
     std::vector<radio::EmulatedAir::PeerId> peer_ids_;
     std::vector<std::vector<crtp::Packet>> direct_;
     std::unique_ptr<UdpServer> udp_;
+    std::vector<std::uint64_t> udp_owner_changes_;  // as last seen by the simulation thread
     std::unique_ptr<NatNetEmitter> natnet_;
     std::function<void(const natnet::Frame&)> mocap_hook_;
     std::int32_t natnet_frame_ = 0;

@@ -25,7 +25,10 @@ std::string UdpEndpoint::toString() const {
 
 UdpServer::UdpServer(const std::string& bind_address, std::uint16_t base_port, std::size_t count,
                      Handler handler, std::chrono::milliseconds owner_timeout)
-    : handler_(std::move(handler)), owner_timeout_(owner_timeout), links_(count) {
+    : handler_(std::move(handler)),
+      owner_timeout_(owner_timeout),
+      links_(count),
+      owner_changes_(std::make_unique<std::atomic<std::uint64_t>[]>(count)) {
     in_addr addr{};
     if (inet_pton(AF_INET, bind_address.c_str(), &addr) != 1) {
         throw std::runtime_error("UDP: '" + bind_address + "' is not an IPv4 address");
@@ -156,6 +159,7 @@ bool UdpServer::admit(std::size_t vehicle, const UdpEndpoint& from, bool takes_o
         link.owner = from;
         link.last_heard = now;
         ++link.status.owner_changes;
+        owner_changes_[vehicle].store(link.status.owner_changes, std::memory_order_release);
     }
     return true;
 }

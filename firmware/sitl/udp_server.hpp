@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -63,6 +64,10 @@ public:
     std::uint16_t port(std::size_t vehicle) const { return ports_.at(vehicle); }
     bool hasClient(std::size_t vehicle) const;
     UdpLinkStatus linkStatus(std::size_t vehicle) const;
+    // How often the link got a new owner (lock-free: the simulation asks every tick).
+    std::uint64_t ownerChanges(std::size_t vehicle) const {
+        return owner_changes_[vehicle].load(std::memory_order_acquire);
+    }
     // The socket of a vehicle's link (getsockname in tests; never read or write it).
     int socketFd(std::size_t vehicle) const { return fds_.at(vehicle); }
     std::uint64_t datagramsIn() const { return in_.load(); }
@@ -91,6 +96,7 @@ private:
     std::vector<std::uint16_t> ports_;
     mutable std::mutex mutex_;
     std::vector<Link> links_;
+    std::unique_ptr<std::atomic<std::uint64_t>[]> owner_changes_;
     int wake_[2] = {-1, -1};
     std::atomic<bool> running_{true};
     std::thread thread_;

@@ -180,6 +180,8 @@ TEST(ServeUdpOwner, AQuietOwnerKeepsItsRepliesUntilAnotherClientTakesOver) {
     std::this_thread::sleep_for(400ms);
     EXPECT_TRUE(askTocInfo(second, port));
     EXPECT_FALSE(askTocInfo(first, port, 100ms));
+    // The first client's session ended with it: its log block does not stream to the newcomer.
+    EXPECT_EQ(countLogData(second, 200ms), 0);
     const auto link = engine.udpLink(0);
     ASSERT_TRUE(link && link->owner);
     EXPECT_EQ(ntohs(link->owner->port_be), second.port());
