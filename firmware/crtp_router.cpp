@@ -69,6 +69,7 @@ CrtpRouter::CrtpRouter(Vehicle& vehicle, const RouterConfig& config)
         .hex(config.radio_address, 10)
         .add("\n");
     console_.print(id.view());
+    commander_.printFlightVolume();
 }
 
 void CrtpRouter::handle(const crtp::Packet& in, bool broadcast) {

@@ -139,6 +139,27 @@ void Commander::refuseLine(const char* what, const char* why, const char* axis, 
     console_.print(l.view());
 }
 
+void Commander::printFlightVolume() {
+    const SafetyConfig& c = vehicle_.params().safety;
+    Line l;
+    l.add("SAFE: volume x ")
+        .fixed(c.x_min_m, 1)
+        .add("..")
+        .fixed(c.x_max_m, 1)
+        .add(" y ")
+        .fixed(c.y_min_m, 1)
+        .add("..")
+        .fixed(c.y_max_m, 1)
+        .add(" z ")
+        .fixed(c.z_min_m, 1)
+        .add("..")
+        .fixed(c.z_max_m, 1)
+        .add(" m, max ")
+        .fixed(c.max_speed_m_s, 1)
+        .add(" m/s\n");
+    console_.print(l.view());
+}
+
 bool Commander::checkPoint(const char* what, const Vec3& p) {
     if (!finite3(p)) {
         refuseLine(what, "not a number", nullptr, 0.0f, 0.0f);

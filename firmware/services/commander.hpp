@@ -128,6 +128,8 @@ public:
     void unlockThrust() { thrust_locked_ = false; }
     // Setpoints refused by the validation (out of the volume, too fast, not finite).
     std::uint32_t refusedSetpoints() const { return refused_; }
+    // One console line with the flight volume and the speed limit (at boot).
+    void printFlightVolume();
     // Inside the flight volume (safety.*) and finite: what every goal must be.
     bool insideVolume(const Vec3& p) const { return vehicle_.insideVolume(p); }
 

@@ -223,6 +223,14 @@ TEST(ServicesSafety, RefusedTakeoffSaysWhyOnTheConsole) {
 
 // --- the flight volume --------------------------------------------------------------------------
 
+TEST(ServicesSafety, TheFlightVolumeIsOnTheBootConsole) {
+    RouterFixture f;
+    f.tick(5);
+    EXPECT_NE(
+        consoleText(f).find("SAFE: volume x -10.0..10.0 y -10.0..10.0 z -0.5..3.0 m, max 3.0 m/s"),
+        std::string::npos);
+}
+
 // Old firmware: answered 0 and climbed.
 TEST(ServicesSafety, GoalsOutsideTheVolumeAreRefusedWithEinval) {
     RouterFixture f;
