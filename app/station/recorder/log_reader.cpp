@@ -60,10 +60,9 @@ std::string text(sqlite3_stmt* s, int col) {
 }
 
 // A page SQLite cannot read (damaged, or beyond the end of a truncated file), as opposed to a
-// file that is not a log at all.
+// file that is not a log at all or an I/O error (a disk error is reported, not worked around).
 bool isDamage(int rc) {
-    const int primary = rc & 0xff;
-    return primary == SQLITE_CORRUPT || primary == SQLITE_IOERR;
+    return (rc & 0xff) == SQLITE_CORRUPT;
 }
 
 // Thrown by Stmt for a damaged page: the constructor then reads the file row by row.
