@@ -1,9 +1,12 @@
 // Every decoder path of the vehicle's CRTP stack against hostile input: random bytes on every
 // port and channel, empty and oversize payloads, corrupt size fields. Nothing may crash, every
-// reply must be a well-formed packet, and the outbox never grows past its capacity.
+// reply must be a well-formed packet, the outbox never grows past its capacity, and the safety
+// property holds throughout (safety_property.hpp: a finite estimate inside the flight volume,
+// can-fly only with a valid estimate, finite motor commands).
 #include <random>
 
 #include "crtp_test_fixture.hpp"
+#include "safety_property.hpp"
 
 namespace ns::fw {
 namespace {
@@ -33,6 +36,8 @@ TEST(ServicesRobustness, RandomPacketsOnEveryPortNeverCrash) {
         f.router.handle(p, (i & 7) == 0);
         if (i % 50 == 0) {
             f.tick();
+            const char* violation = test::safetyViolation(f.router);
+            ASSERT_EQ(violation, nullptr) << i << ": " << violation;
         }
         f.drain();
         checkReplies(f);
