@@ -45,6 +45,11 @@ struct ServiceParams {
     std::uint8_t bat_test = 0;      // health.startBatTest
     std::uint8_t storage_stats = 0;  // system.storageStats
     std::uint8_t assert_info = 0;    // system.assertInfo
+    // stabilizer.controller: stock's controller number, mapped onto ctrl.type by StockCompat
+    // (0 auto, 1 PID → euler-pid; 2 Mellinger, 4 Brescianini, 5 Lee → this stack's geometric
+    // law; 3 INDI refused). stabilizer.estimator: 1 (complementary) is all this stack has.
+    std::uint8_t stock_controller = 0;
+    std::uint8_t stock_estimator = 1;
     // Terms of the stock PID controller that this stack's loops do not have (the rate loop's I
     // and D, the D terms, velocity feed-forward, the PWM hover base): cfclient's Tuning tab
     // writes them, so they exist, read 0, and refuse any other value.

@@ -57,6 +57,7 @@ void StockCompat::tick(std::uint32_t now_ms, const ServiceLogFrame& frame) {
         prop_test_.start(now_ms);
     }
     pollConsoleButtons();
+    pollController();
     prop_test_.tick(now_ms, frame.pm_vbat_V, frame.curr_raw_A);
 }
 
@@ -103,6 +104,44 @@ void StockCompat::pollConsoleButtons() {
         params_.assert_info = 0;
         console_.print("SYS: No assert information\n");  // this stack has no asserts to keep
     }
+}
+
+// stabilizer.controller (cflib's PositionHlCommander(controller=...), the examples' "1" / "2"):
+// stock's PID is this stack's Euler-PID cascade; Mellinger, Brescianini and Lee are geometric
+// tracking laws, whose nearest here is the quaternion law of ctrl.type nanoswarm (or paper, if
+// that flies already); INDI has no counterpart. A write of ctrl.type shows here too.
+void StockCompat::pollController() {
+    const std::uint8_t want = params_.stock_controller;
+    const bool pid_now = vehicle_.controller() == ControllerKind::EulerPid;
+    if (want == controller_seen_) {
+        if (pid_now != (want == 1)) {  // ctrl.type changed underneath
+            params_.stock_controller = pid_now ? 1 : 0;
+            controller_seen_ = params_.stock_controller;
+        }
+        return;
+    }
+    const FlightState s = vehicle_.state();
+    const char* refusal = want == 3 ? "INDI is not available"
+                          : (s != FlightState::Idle && s != FlightState::Landed) ? "in flight"
+                                                                                 : nullptr;
+    if (refusal != nullptr) {
+        params_.stock_controller = controller_seen_;  // pushed back to the client's cache
+        Line l;
+        l.add("STAB: stabilizer.controller ").add(static_cast<std::int32_t>(want));
+        console_.print(l.add(" refused: ").add(refusal).add("\n").view());
+        return;
+    }
+    controller_seen_ = want;
+    if (want == 1 && !pid_now) {
+        vehicle_.selectController(ControllerKind::EulerPid);
+    } else if (want != 1 && pid_now) {
+        vehicle_.selectController(ControllerKind::Nanoswarm);
+    }
+    Line l;
+    l.add("STAB: stabilizer.controller ")
+        .add(static_cast<std::int32_t>(want))
+        .add(" -> ctrl.type ");
+    console_.print(l.add(controllerName(vehicle_.controller())).add("\n").view());
 }
 
 void StockCompat::pollReset() {

@@ -78,6 +78,7 @@ private:
     void pollReset();
     void pollTaskDump();
     void pollConsoleButtons();
+    void pollController();
     void printDumpLine();
     float sinceUpdate_s() const;
 
@@ -92,6 +93,7 @@ private:
     std::uint32_t update_ms_ = 0;  // last covariance update (reset or pose)
     float last_pose_age_s_ = 0.0f;
     std::uint32_t resets_ = 0;
+    std::uint8_t controller_seen_ = 0;  // stabilizer.controller as last applied
 
     LoopCounters dump_prev_{};
     LoopCounters dump_now_{};

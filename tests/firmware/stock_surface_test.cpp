@@ -97,7 +97,8 @@ TEST(StockSurface, ParamTocHasTheStockNamesWithTheStockTypes) {
         EXPECT_EQ(r->value.bytes[0], 0);
     }
     for (const char* n : {"kalman.resetEstimation", "system.taskDump", "health.startPropTest",
-                          "health.startBatTest", "system.storageStats", "system.assertInfo"}) {
+                          "health.startBatTest", "system.storageStats", "system.assertInfo",
+                          "stabilizer.controller", "stabilizer.estimator"}) {
         ASSERT_TRUE(toc.count(n)) << n;
         EXPECT_EQ(toc.at(n).second, pt::kUint8) << n;
     }
@@ -436,6 +437,43 @@ TEST(StockSurface, TuningTabNamesAliasOrStayZero) {
     for (const char* n : {"pid_attitude.roll_kp", "posCtlPid.xKp", "velCtlPid.vzKi"}) {
         EXPECT_EQ(toc.at(n).second, pt::kFloat) << n;  // this stack's Euler-PID gains
     }
+}
+
+// cflib's PositionHlCommander(controller=...) and the examples write stabilizer.controller
+// ("1" PID, "2" Mellinger) and stabilizer.estimator ("2" EKF).
+TEST(StockSurface, StabilizerControllerSelectsTheNearestControllerHere) {
+    RouterFixture f;
+    f.tickWithPose(100, groundPose());
+    consoleText(f);
+    writeUint8(f, "stabilizer", "controller", 1);
+    f.tickWithPose(2, groundPose());
+    EXPECT_EQ(f.vehicle.controller(), ControllerKind::EulerPid);
+    EXPECT_NE(consoleText(f).find("STAB: stabilizer.controller 1 -> ctrl.type euler-pid"),
+              std::string::npos);
+    writeUint8(f, "stabilizer", "controller", 2);
+    f.tickWithPose(2, groundPose());
+    EXPECT_EQ(f.vehicle.controller(), ControllerKind::Nanoswarm);
+    writeUint8(f, "stabilizer", "controller", 3);  // INDI
+    f.tickWithPose(2, groundPose());
+    EXPECT_EQ(f.router.serviceParams().stock_controller, 2);  // kept, pushed back
+    EXPECT_NE(consoleText(f).find("controller 3 refused: INDI is not available"),
+              std::string::npos);
+    // ctrl.type written directly shows up here.
+    f.vehicle.selectController(ControllerKind::EulerPid);
+    f.tickWithPose(2, groundPose());
+    EXPECT_EQ(f.router.serviceParams().stock_controller, 1);
+    // In flight the controller stays.
+    f.vehicle.selectController(ControllerKind::Nanoswarm);
+    takeOff(f);
+    consoleText(f);
+    writeUint8(f, "stabilizer", "controller", 1);
+    f.tickWithPose(2, groundPose());
+    EXPECT_EQ(f.vehicle.controller(), ControllerKind::Nanoswarm);
+    EXPECT_EQ(f.router.serviceParams().stock_controller, 0);
+    EXPECT_NE(consoleText(f).find("controller 1 refused: in flight"), std::string::npos);
+    // One estimator: 1 (complementary) stays, a write of 2 (EKF) is refused.
+    writeUint8(f, "stabilizer", "estimator", 2);
+    EXPECT_EQ(f.router.serviceParams().stock_estimator, 1);
 }
 
 // cfclient's other Console-tab buttons: each write gets its console answer and clears itself.
