@@ -1,7 +1,11 @@
 #pragma once
 // CRTP over UDP, client side, as cflib's current udp:// driver frames it (crtp.md §8): exactly one
 // CRTP packet (header + 0..30 payload bytes) per datagram, no checksum, no handshake, no polling,
-// no Safelink; the server pushes downlink packets on its own. A receive thread delivers them.
+// no Safelink; the server pushes downlink packets on its own. One receive thread of the process
+// (UdpReceiver in udp_connection.cpp) polls every open connection's socket and delivers their
+// packets in turn: a thread per link made 1 000 vehicles 1 005 threads at 119 % CPU idle. A
+// receive handler therefore runs on that shared thread and must not block (none waits for
+// another link's packets).
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -10,7 +14,6 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "radio/crtp_connection.hpp"
@@ -51,14 +54,22 @@ public:
     std::string uri() const override;
     void close();
 
+    // The number of threads that receive for all UdpConnections of the process (0 before the
+    // first one is opened, then 1).
+    static int receiveThreads();
+
 private:
-    void receiveLoop();
+    friend class UdpReceiver;
+    // On the receive thread: the socket is readable (or has an error pending).
+    void onReadable();
+    // On the receive thread, every 50 ms: Lost after silenceTimeout without a datagram.
+    void checkSilence();
+    void deliver(const ns::crtp::Packet& packet);
     void setState(LinkState s, const std::string& reason);
 
     UdpConfig config_;
     std::atomic<int> fd_{-1};
     std::atomic<bool> running_{false};
-    std::thread thread_;
 
     mutable std::mutex mutex_;
     std::condition_variable cv_;

@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <filesystem>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -196,4 +198,48 @@ TEST(UdpConnection, UnresolvableHostThrowsWithTheUri) {
                   std::string::npos);
     }
     EXPECT_THROW(UdpConnection::open(parseUri("radio://0/80/2M")), TransportError);
+}
+
+TEST(UdpConnection, AllConnectionsShareOneReceiveThread) {
+    // A thread per link made 1 000 vehicles 1 005 threads; now the process has one for all.
+    const auto threads = [] {
+        int n = 0;
+        for ([[maybe_unused]] const auto& e :
+             std::filesystem::directory_iterator("/proc/self/task")) {
+            ++n;
+        }
+        return n;
+    };
+    std::vector<std::unique_ptr<EchoServer>> servers;
+    for (int i = 0; i < 8; ++i) {
+        servers.push_back(std::make_unique<EchoServer>());
+    }
+    const int before = threads();
+    std::vector<std::unique_ptr<UdpConnection>> links;
+    for (const auto& s : servers) {
+        links.push_back(
+            UdpConnection::open(parseUri("udp://127.0.0.1:" + std::to_string(s->port()))));
+    }
+    EXPECT_LE(threads() - before, 1) << "one receive thread per link";
+    EXPECT_EQ(UdpConnection::receiveThreads(), 1);
+    // Every link still gets its own replies, and only its own.
+    for (std::size_t i = 0; i < links.size(); ++i) {
+        ASSERT_TRUE(links[i]->send(packet(3, 1, {static_cast<uint8_t>(i)})));
+    }
+    for (std::size_t i = 0; i < links.size(); ++i) {
+        const auto p = links[i]->receive(1000ms);
+        ASSERT_TRUE(p) << "link " << i;
+        EXPECT_EQ(p->data[0], i);
+        EXPECT_EQ(links[i]->state(), LinkState::Connected);
+    }
+    // Closing some links while the others keep receiving.
+    for (std::size_t i = 0; i < links.size(); i += 2) {
+        links[i].reset();
+    }
+    for (std::size_t i = 1; i < links.size(); i += 2) {
+        ASSERT_TRUE(links[i]->send(packet(3, 1, {static_cast<uint8_t>(100 + i)})));
+        const auto p = links[i]->receive(1000ms);
+        ASSERT_TRUE(p) << "link " << i;
+        EXPECT_EQ(p->data[0], 100 + i);
+    }
 }
