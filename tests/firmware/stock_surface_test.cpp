@@ -454,8 +454,16 @@ TEST(StockSurface, StabilizerControllerSelectsTheNearestControllerHere) {
     f.tickWithPose(2, groundPose());
     EXPECT_EQ(f.vehicle.controller(), ControllerKind::Nanoswarm);
     writeUint8(f, "stabilizer", "controller", 3);  // INDI
-    f.tickWithPose(2, groundPose());
-    EXPECT_EQ(f.router.serviceParams().stock_controller, 2);  // kept, pushed back
+    f.take(crtp::Port::Param);
+    f.tickWithPose(20, groundPose());
+    EXPECT_EQ(f.router.serviceParams().stock_controller, 2);  // kept, and pushed back:
+    const int id = f.router.paramTable().find("stabilizer", "controller");
+    bool pushed = false;
+    for (const crtp::Packet& p : f.take(crtp::Port::Param)) {
+        const auto u = crtp::decodeParamValueUpdated(p);
+        pushed = pushed || (u && u->id == id && u->value.bytes[0] == 2);
+    }
+    EXPECT_TRUE(pushed);
     EXPECT_NE(consoleText(f).find("controller 3 refused: INDI is not available"),
               std::string::npos);
     // ctrl.type written directly shows up here.
