@@ -460,6 +460,47 @@ int64_t missingBelowMax(const std::set<int64_t>& ids) {
     return ids.empty() ? 0 : *ids.rbegin() - static_cast<int64_t>(ids.size());
 }
 
+LogVehicle vehicleOf(const SalvagedRow& r) {
+    LogVehicle x;
+    x.id = static_cast<int>(r.rowid);
+    x.name = r.values[1].bytes;
+    x.uri = r.values[2].bytes;
+    if (r.values[3].type == SalvagedValue::Type::Int) {
+        x.mocap_id = static_cast<int>(r.values[3].i);
+    }
+    return x;
+}
+
+LogChannel channelOf(const SalvagedRow& r) {
+    LogChannel c;
+    c.id = static_cast<int>(r.rowid);
+    c.vehicle_id = static_cast<int>(r.values[1].i);
+    c.name = r.values[2].bytes;
+    c.unit = r.values[3].bytes;
+    c.kind = r.values[4].bytes;
+    return c;
+}
+
+LogEvent eventOf(const SalvagedRow& r) {
+    LogEvent e;
+    e.t_s = r.values[1].number();
+    if (r.values[2].type == SalvagedValue::Type::Int) {
+        e.vehicle_id = static_cast<int>(r.values[2].i);
+    }
+    e.kind = r.values[3].bytes;
+    e.text = r.values[4].bytes;
+    return e;
+}
+
+LogParamChange paramOf(const SalvagedRow& r) {
+    LogParamChange p;
+    p.t_s = r.values[1].number();
+    p.vehicle_id = static_cast<int>(r.values[2].i);
+    p.name = r.values[3].bytes;
+    p.value = r.values[4].number();
+    return p;
+}
+
 }  // namespace
 
 void LogReader::salvage(bool listings) const {
@@ -472,100 +513,62 @@ void LogReader::salvage(bool listings) const {
     }
     std::set<int64_t> chunk_ids, event_ids, param_ids, vehicle_ids, channel_ids;
     std::vector<std::pair<int, ChunkRow>> rows;
+    const auto chunk = [&](const SalvagedRow& r) {
+        const auto& v = r.values;
+        ChunkRow c;
+        c.id = r.rowid;
+        c.t0_s = v[2].number();
+        c.t1_s = v[3].number();
+        c.n = static_cast<int32_t>(std::clamp<int64_t>(v[4].i, 0, INT32_MAX));
+        c.vmin = v[5].number();
+        c.vmax = v[6].number();
+        c.intact = v[4].i > 0 && v[4].i <= INT32_MAX && v[7].i == 8 * v[4].i &&
+                   plausibleChunk(c.t0_s, c.t1_s);
+        rows.emplace_back(static_cast<int>(v[1].i), c);
+        chunk_at_[c.id] = {r.page, r.cell};
+    };
     salvager_->forEachRow(
         [&](const SalvagedRow& r) {
-            const auto& v = r.values;
-            switch (kindOf(r)) {
-                case RowKind::Chunk: {
-                    if (!chunk_ids.insert(r.rowid).second) {
-                        return;
-                    }
-                    ChunkRow c;
-                    c.id = r.rowid;
-                    c.t0_s = v[2].number();
-                    c.t1_s = v[3].number();
-                    c.n = static_cast<int32_t>(std::clamp<int64_t>(v[4].i, 0, INT32_MAX));
-                    c.vmin = v[5].number();
-                    c.vmax = v[6].number();
-                    c.intact = v[4].i > 0 && v[4].i <= INT32_MAX && v[7].i == 8 * v[4].i &&
-                               plausibleChunk(c.t0_s, c.t1_s);
-                    rows.emplace_back(static_cast<int>(v[1].i), c);
-                    chunk_at_[c.id] = {r.page, r.cell};
-                    return;
+            const RowKind kind = kindOf(r);
+            if (kind == RowKind::Chunk && chunk_ids.insert(r.rowid).second) {
+                chunk(r);
+            }
+            if (!listings) {
+                return;
+            }
+            if (kind == RowKind::Meta) {
+                salvaged_meta_.emplace(r.values[0].bytes, r.values[1].bytes);
+            } else if (kind == RowKind::Vehicle && vehicle_ids.insert(r.rowid).second) {
+                salvaged_vehicles_.push_back(vehicleOf(r));
+            } else if (kind == RowKind::Channel && channel_ids.insert(r.rowid).second) {
+                salvaged_channels_.push_back(channelOf(r));
+            } else if (kind == RowKind::Event && event_ids.insert(r.rowid).second) {
+                if (LogEvent e = eventOf(r); plausibleLogTime(e.t_s)) {
+                    salvaged_events_.push_back(std::move(e));
+                } else {
+                    ++recovery_.events_out_of_range;
                 }
-                case RowKind::Meta:
-                    if (listings) {
-                        salvaged_meta_.emplace(v[0].bytes, v[1].bytes);
-                    }
-                    return;
-                case RowKind::Vehicle:
-                    if (listings && vehicle_ids.insert(r.rowid).second) {
-                        LogVehicle x;
-                        x.id = static_cast<int>(r.rowid);
-                        x.name = v[1].bytes;
-                        x.uri = v[2].bytes;
-                        if (v[3].type == SalvagedValue::Type::Int) {
-                            x.mocap_id = static_cast<int>(v[3].i);
-                        }
-                        salvaged_vehicles_.push_back(std::move(x));
-                    }
-                    return;
-                case RowKind::Channel:
-                    if (listings && channel_ids.insert(r.rowid).second) {
-                        LogChannel c;
-                        c.id = static_cast<int>(r.rowid);
-                        c.vehicle_id = static_cast<int>(v[1].i);
-                        c.name = v[2].bytes;
-                        c.unit = v[3].bytes;
-                        c.kind = v[4].bytes;
-                        salvaged_channels_.push_back(std::move(c));
-                    }
-                    return;
-                case RowKind::Event:
-                    if (listings && event_ids.insert(r.rowid).second) {
-                        LogEvent e;
-                        e.t_s = v[1].number();
-                        if (v[2].type == SalvagedValue::Type::Int) {
-                            e.vehicle_id = static_cast<int>(v[2].i);
-                        }
-                        e.kind = v[3].bytes;
-                        e.text = v[4].bytes;
-                        if (!plausibleLogTime(e.t_s)) {
-                            ++recovery_.events_out_of_range;
-                            return;
-                        }
-                        salvaged_events_.push_back(std::move(e));
-                    }
-                    return;
-                case RowKind::Param:
-                    if (listings && param_ids.insert(r.rowid).second) {
-                        LogParamChange p;
-                        p.t_s = v[1].number();
-                        p.vehicle_id = static_cast<int>(v[2].i);
-                        p.name = v[3].bytes;
-                        p.value = v[4].number();
-                        if (plausibleLogTime(p.t_s)) {
-                            salvaged_params_.push_back(std::move(p));
-                        }
-                    }
-                    return;
-                case RowKind::Other:
-                    return;
+            } else if (kind == RowKind::Param && param_ids.insert(r.rowid).second) {
+                if (LogParamChange p = paramOf(r); plausibleLogTime(p.t_s)) {
+                    salvaged_params_.push_back(std::move(p));
+                }
             }
         },
         0);
     if (listings) {
         recovery_.events_lost = missingBelowMax(event_ids);
         recovery_.params_lost = missingBelowMax(param_ids);
-        for (const auto& c : salvaged_channels_) {
-            channel_ids.insert(c.id);
-        }
     } else {
         for (const auto& c : channels_) {
             channel_ids.insert(c.id);
         }
     }
     recovery_.chunks_lost = missingBelowMax(chunk_ids);
+    indexSalvagedChunks(rows, channel_ids);
+}
+
+void LogReader::indexSalvagedChunks(std::vector<std::pair<int, ChunkRow>>& rows,
+                                    const std::set<int64_t>& channel_ids) const {
     for (auto& [channel, c] : rows) {
         if (channel_ids.count(channel) == 0) {
             damaged_.insert(c.id);  // a row of no known channel
@@ -960,7 +963,7 @@ std::string LogReader::recoveryReport() const {
     std::vector<std::string> parts;
     const auto mb = [](int64_t bytes) {
         char buf[32];
-        if (bytes < 10'000'000) {
+        if (bytes < 1'000'000) {
             std::snprintf(buf, sizeof buf, "%.0f kB", static_cast<double>(bytes) / 1e3);
         } else {
             std::snprintf(buf, sizeof buf, "%.1f MB", static_cast<double>(bytes) / 1e6);

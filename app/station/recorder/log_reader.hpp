@@ -209,6 +209,10 @@ private:
     // it), vehicles, channels, events and params. Counts into recovery_, sets
     // recovery_.recovered. Caller holds mutex_ (or is the constructor).
     void salvage(bool listings) const;
+    // salvage()'s chunk rows (with their channel) into chunk_index_, counted; the rows of a
+    // channel not in `channel_ids` and out-of-range ones skipped.
+    void indexSalvagedChunks(std::vector<std::pair<int, ChunkRow>>& rows,
+                             const std::set<int64_t>& channel_ids) const;
     void adoptSalvagedListings();  // the constructor: salvage(true)'s listings become the log's
     void noteTruncation();
     // The rows forEachChunk would hand out for [t0_s, t1_s], as a half-open index range.
