@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstring>
 
+#include "../firmware/cflib_wire.hpp"
 #include "serve_test_util.hpp"
 #include "udp_test_client.hpp"
 
@@ -15,15 +16,7 @@ namespace ns::sitl {
 namespace {
 
 using namespace std::chrono_literals;
-using Bytes = std::vector<std::uint8_t>;
-
-crtp::Packet cflibPacket(crtp::Port port, std::uint8_t channel, const Bytes& data) {
-    crtp::Packet p;
-    p.setHeader(port, channel, crtp::kLinkBitsHost);
-    p.size = static_cast<std::uint8_t>(data.size());
-    std::copy(data.begin(), data.end(), p.data.begin());
-    return p;
-}
+using namespace ns::cflib;
 
 struct CflibUdp {
     test::UdpClient socket;
@@ -54,18 +47,6 @@ struct CflibUdp {
         return std::nullopt;
     }
 };
-
-Bytes lohi(std::uint16_t id) {
-    return {static_cast<std::uint8_t>(id), static_cast<std::uint8_t>(id >> 8)};
-}
-Bytes cat(Bytes a, const Bytes& b) {
-    a.insert(a.end(), b.begin(), b.end());
-    return a;
-}
-Bytes le32(std::uint32_t v) {
-    return {static_cast<std::uint8_t>(v), static_cast<std::uint8_t>(v >> 8),
-            static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 24)};
-}
 
 // The TOC (log or param) after its v2 info request: how many items answered.
 std::size_t fetchToc(CflibUdp& c, crtp::Port port, std::vector<std::uint8_t>* types) {
@@ -148,7 +129,7 @@ TEST(ServeCflibConnect, OpenLinkCompletesOnEveryVehicleAndAFullTrajectoryReadsBa
         }
         for (std::uint32_t at = 0; at < data.size(); at += 24) {
             const std::size_t n = std::min<std::size_t>(24, data.size() - at);
-            const Bytes head = cat({0}, le32(at));
+            const Bytes head = cat({0}, le32Bytes(at));
             const Bytes chunk(data.begin() + at,
                               data.begin() + static_cast<std::ptrdiff_t>(at + n));
             const auto r = c.ask(cflibPacket(crtp::Port::Mem, 2, cat(head, chunk)), head, 1000ms);
@@ -157,7 +138,7 @@ TEST(ServeCflibConnect, OpenLinkCompletesOnEveryVehicleAndAFullTrajectoryReadsBa
         Bytes back;
         for (std::uint32_t at = 0; at < data.size(); at += 24) {
             const auto n = static_cast<std::uint8_t>(std::min<std::size_t>(24, data.size() - at));
-            const Bytes head = cat({0}, le32(at));
+            const Bytes head = cat({0}, le32Bytes(at));
             const auto r = c.ask(cflibPacket(crtp::Port::Mem, 1, cat(head, {n})), head, 1000ms);
             ASSERT_TRUE(r && r->size() == 6u + n && (*r)[5] == 0) << at;
             back.insert(back.end(), r->begin() + 6, r->end());
