@@ -201,6 +201,10 @@ TEST(RosterValidation, ARosterHoldsAtMost250Vehicles) {
     ASSERT_TRUE(b);
     EXPECT_TRUE(mentions(*b, "MiB")) << b->what();
     EXPECT_LT(took_s, 0.5);
+    // Deep nesting is refused by yaml-cpp at 2000 levels; the message says so.
+    const auto deep = errorOf("robots: " + std::string(100000, '['));
+    ASSERT_TRUE(deep);
+    EXPECT_TRUE(mentions(*deep, "nested more than 2000 levels")) << deep->what();
 }
 
 TEST(RosterValidation, ADuplicateIsReportedAtTheDuplicatesLine) {
