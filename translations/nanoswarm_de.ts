@@ -26,6 +26,22 @@
         <source>Run N simulated vehicles (default 4).</source>
         <translation>N simulierte Drohnen starten (Standard: 4).</translation>
     </message>
+    <message>
+        <source>Motive PC&apos;s IPv4 address (with --roster; default the roster&apos;s motion_capture.hostname, else 127.0.0.1).</source>
+        <translation>IPv4-Adresse des Motive-PCs (mit --roster; Standard: motion_capture.hostname der Schwarmdatei, sonst 127.0.0.1).</translation>
+    </message>
+    <message>
+        <source>This machine&apos;s IPv4 address on the mocap network.</source>
+        <translation>IPv4-Adresse dieses Rechners im Mocap-Netz.</translation>
+    </message>
+    <message>
+        <source>Motive streams unicast (default: multicast).</source>
+        <translation>Motive sendet per Unicast (Standard: Multicast).</translation>
+    </message>
+    <message>
+        <source>Motive&apos;s streaming Up Axis: y or z (default z).</source>
+        <translation>Up Axis des Motive-Streamings: y oder z (Standard: z).</translation>
+    </message>
 </context>
 <context>
     <name>ns::widgets</name>

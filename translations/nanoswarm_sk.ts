@@ -26,6 +26,22 @@
         <source>Run N simulated vehicles (default 4).</source>
         <translation>Simulovať N dronov (predvolene 4).</translation>
     </message>
+    <message>
+        <source>Motive PC&apos;s IPv4 address (with --roster; default the roster&apos;s motion_capture.hostname, else 127.0.0.1).</source>
+        <translation>IPv4 adresa počítača s Motive (s --roster; predvolene motion_capture.hostname zo súboru roja, inak 127.0.0.1).</translation>
+    </message>
+    <message>
+        <source>This machine&apos;s IPv4 address on the mocap network.</source>
+        <translation>IPv4 adresa tohto počítača v sieti snímania pohybu.</translation>
+    </message>
+    <message>
+        <source>Motive streams unicast (default: multicast).</source>
+        <translation>Motive vysiela unicastom (predvolene: multicast).</translation>
+    </message>
+    <message>
+        <source>Motive&apos;s streaming Up Axis: y or z (default z).</source>
+        <translation>Os Up Axis streamovania v Motive: y alebo z (predvolene z).</translation>
+    </message>
 </context>
 <context>
     <name>ns::widgets</name>

@@ -6,6 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -34,6 +35,25 @@ const ns::Quat& yUpToZUp() {
 }
 
 }  // namespace
+
+NatNetClientConfig natNetConfig(const MocapSettings& settings) {
+    NatNetClientConfig c;
+    c.multicast = settings.multicast;
+    c.multicastGroup = settings.multicastGroup;
+    c.serverAddress = settings.serverAddress;
+    c.localAddress = settings.localAddress;
+    c.commandPort = settings.commandPort;
+    c.dataPort = settings.dataPort;
+    c.upAxis = settings.yUp ? UpAxis::Y : UpAxis::Z;
+    c.scale = settings.scale;
+    return c;
+}
+
+std::string natNetNoAnswerText(const NatNetClientConfig& config) {
+    return "NatNet: no answer from " + config.serverAddress + ":" +
+           std::to_string(config.commandPort) +
+           " \u2014 is Motive streaming, is the address right?";
+}
 
 NatNetClient::NatNetClient(NatNetClientConfig config)
     : config_(std::move(config)), version_(config_.version) {}
@@ -160,11 +180,17 @@ void NatNetClient::sendConnect() {
 void NatNetClient::loop() {
     // NatNet frames are far below the 64 KiB a UDP datagram can hold.
     std::array<uint8_t, 65536> buffer{};
-    auto next_connect = std::chrono::steady_clock::now();
+    const auto first_connect = std::chrono::steady_clock::now();
+    auto next_connect = first_connect;
+    lastHeard_ = {};
+    silenceReported_ = false;
     while (running_) {
         if (config_.sendConnect && std::chrono::steady_clock::now() >= next_connect) {
             sendConnect();
             next_connect = std::chrono::steady_clock::now() + config_.keepAlive;
+        }
+        if (config_.sendConnect) {
+            checkAnswer(first_connect);
         }
         std::array<pollfd, 2> fds{};
         nfds_t n = 0;
@@ -188,6 +214,15 @@ void NatNetClient::loop() {
     }
 }
 
+void NatNetClient::checkAnswer(std::chrono::steady_clock::time_point first_connect) {
+    const auto since = std::max(first_connect, lastHeard_);
+    if (!silenceReported_ && std::chrono::steady_clock::now() - since >= config_.answerTimeout) {
+        // Said once per silence; the connect goes on being repeated every keepAlive.
+        silenceReported_ = true;
+        setError(natNetNoAnswerText(config_));
+    }
+}
+
 void NatNetClient::receive(int fd, bool command, std::span<uint8_t> buffer) {
     sockaddr_in from{};
     socklen_t len = sizeof from;
@@ -198,6 +233,11 @@ void NatNetClient::receive(int fd, bool command, std::span<uint8_t> buffer) {
     }
     const std::span<const uint8_t> bytes(buffer.data(), static_cast<std::size_t>(got));
     if (fromServer(from, command, bytes)) {
+        lastHeard_ = std::chrono::steady_clock::now();
+        if (silenceReported_) {
+            silenceReported_ = false;
+            setError("NatNet: " + config_.serverAddress + " answers again");
+        }
         handleDatagram(bytes);
         return;
     }

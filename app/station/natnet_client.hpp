@@ -28,6 +28,7 @@
 
 #include "app/station/mocap_source.hpp"
 #include "app/station/natnet_protocol.hpp"
+#include "app/station/roster.hpp"
 
 namespace station {
 
@@ -47,7 +48,16 @@ struct NatNetClientConfig {
     // +90° rotation about x (positions and attitudes).
     UpAxis upAxis = UpAxis::Z;
     double scale = 1.0;  // position units to metres (1 for Motive's default, 0.001 for mm)
+    // With sendConnect: when neither server info nor a frame came from the server this long
+    // after the first connect (and after each silence as long), lastError says "no answer from
+    // <server>:<command port>"; the connect is repeated every keepAlive regardless.
+    std::chrono::milliseconds answerTimeout{3000};
 };
+
+// The roster's motion_capture section as a client configuration (docs/mocap-natnet.md).
+NatNetClientConfig natNetConfig(const MocapSettings& settings);
+// "NatNet: no answer from 192.168.1.10:1510 — is Motive streaming, is the address right?"
+std::string natNetNoAnswerText(const NatNetClientConfig& config);
 
 class NatNetClient final : public MocapSource {
 public:
@@ -79,6 +89,8 @@ public:
 private:
     void loop();
     void sendConnect();
+    // The "no answer" line when the server has been silent for answerTimeout.
+    void checkAnswer(std::chrono::steady_clock::time_point first_connect);
     void receive(int fd, bool command, std::span<uint8_t> buffer);
     // Whether a datagram from `from` on the data (or command) socket is the server's.
     bool fromServer(const sockaddr_in& from, bool command, std::span<const uint8_t> bytes);
@@ -93,6 +105,10 @@ private:
     uint16_t lastStrangerPort_be_ = 0;
     std::atomic<bool> running_{false};
     std::thread thread_;
+    // Receive thread: when the server was last heard from (any datagram of its own); the
+    // steady clock's epoch until then.
+    std::chrono::steady_clock::time_point lastHeard_{};
+    bool silenceReported_ = false;
 
     mutable std::mutex versionMutex_;
     std::optional<NatNetVersion> version_;

@@ -30,8 +30,21 @@ constexpr std::size_t kMaxFileBytes = 4u << 20;
 
 // The keys of each level. The ones the station does not use are Crazyswarm's own: accepted so
 // a Crazyswarm file loads, and ignored (docs/station.md, "The roster").
-constexpr std::string_view kTopKeys[] = {"crazyflies", "robots", "fileversion", "robot_types",
-                                         "all"};
+constexpr std::string_view kTopKeys[] = {
+    "crazyflies", "robots", "fileversion", "robot_types", "all", "motion_capture", "mocap"};
+// The motion_capture section (roster.hpp, MocapSettings): Crazyswarm2's motion_capture.yaml
+// names (hostname, interface_ip, port_command) plus the NatNet streaming settings.
+constexpr std::string_view kMocapKeys[] = {"type",
+                                           "hostname",
+                                           "interface_ip",
+                                           "transmission",
+                                           "multicast_group",
+                                           "multicast_address",
+                                           "port_command",
+                                           "port_data",
+                                           "up_axis",
+                                           "length_unit",
+                                           "scale"};
 constexpr std::string_view kV1Keys[] = {"id",
                                         "channel",
                                         "initialPosition",
@@ -443,6 +456,95 @@ public:
         }
     }
 
+    std::string ipv4(const YAML::Node& n, const std::string& field) const {
+        const std::string s = text(n, field);
+        in_addr a{};
+        if (::inet_pton(AF_INET, s.c_str(), &a) != 1) {
+            fail(n, field,
+                 "expected an IPv4 address like 192.168.1.10, got '" + printableText(s) +
+                     "' (no host names: loading does no DNS)");
+        }
+        return s;
+    }
+
+    uint16_t port(const YAML::Node& n, const std::string& field) const {
+        const long p = integer(n, field);
+        if (p < 1 || p > 65535) {
+            fail(n, field, "must be 1..65535");
+        }
+        return static_cast<uint16_t>(p);
+    }
+
+    // One of `choices` (case ignored), as its index.
+    std::size_t choice(const YAML::Node& n, const std::string& field,
+                       std::initializer_list<std::string_view> choices) const {
+        const std::string s = folded(text(n, field));
+        std::string list;
+        std::size_t i = 0;
+        for (std::string_view c : choices) {
+            if (s == c) {
+                return i;
+            }
+            list += (i++ ? ", " : "") + std::string(c);
+        }
+        fail(n, field, "expected one of " + list + ", got '" + printableText(n.Scalar()) + "'");
+    }
+
+    void mocapStream(const YAML::Node& m, MocapSettings& out) const {
+        if (YAML::Node t = m["transmission"]) {
+            out.multicast = choice(t, "motion_capture.transmission", {"multicast", "unicast"}) == 0;
+        }
+        std::string key;
+        if (YAML::Node g =
+                get(m, {"multicast_group", "multicast_address"}, "motion_capture", &key)) {
+            out.multicastGroup = ipv4(g, "motion_capture." + key);
+            in_addr a{};
+            ::inet_pton(AF_INET, out.multicastGroup.c_str(), &a);
+            if (!IN_MULTICAST(ntohl(a.s_addr))) {
+                fail(g, "motion_capture." + key, "not a multicast address (224.0.0.0/4)");
+            }
+        }
+        if (YAML::Node u = m["up_axis"]) {
+            out.yUp = choice(u, "motion_capture.up_axis", {"z", "y"}) == 1;
+        }
+        if (YAML::Node l = get(m, {"length_unit", "scale"}, "motion_capture", &key)) {
+            if (key == "scale") {
+                out.scale = number(l, "motion_capture.scale");
+                if (!(out.scale > 0.0) || out.scale > 1000.0) {
+                    fail(l, "motion_capture.scale", "must be above 0 and at most 1000");
+                }
+            } else {
+                static constexpr double kUnits[] = {1.0, 0.01, 0.001};
+                out.scale = kUnits[choice(l, "motion_capture.length_unit", {"m", "cm", "mm"})];
+            }
+        }
+    }
+
+    MocapSettings mocapSection(const YAML::Node& m, const std::string& key) const {
+        if (!m.IsMap()) {
+            fail(m, key, "expected a map (hostname, interface_ip, transmission, up_axis, ...)");
+        }
+        checkKeys(m, kMocapKeys, key);
+        MocapSettings out;
+        if (YAML::Node t = m["type"]) {
+            choice(t, "motion_capture.type", {"optitrack", "natnet"});
+        }
+        if (YAML::Node h = m["hostname"]) {
+            out.serverAddress = ipv4(h, "motion_capture.hostname");
+        }
+        if (YAML::Node i = m["interface_ip"]) {
+            out.localAddress = ipv4(i, "motion_capture.interface_ip");
+        }
+        if (YAML::Node c = m["port_command"]) {
+            out.commandPort = port(c, "motion_capture.port_command");
+        }
+        if (YAML::Node d = m["port_data"]) {
+            out.dataPort = port(d, "motion_capture.port_data");
+        }
+        mocapStream(m, out);
+        return out;
+    }
+
     Roster document(const YAML::Node& root) const {
         if (!root.IsMap()) {
             throw RosterError(source_ + ": expected a map with 'crazyflies' or 'robots'", 0, "");
@@ -465,6 +567,14 @@ public:
                                   ": neither 'crazyflies' (Crazyswarm) nor 'robots' "
                                   "(Crazyswarm2) is there",
                               1, "crazyflies");
+        }
+        const YAML::Node mc = root["motion_capture"];
+        const YAML::Node short_mc = root["mocap"];
+        if (mc && short_mc) {
+            fail(short_mc, "mocap", "also given as 'motion_capture'; keep one");
+        }
+        if (mc || short_mc) {
+            out.mocap = mocapSection(mc ? mc : short_mc, mc ? "motion_capture" : "mocap");
         }
         return out;
     }
@@ -783,7 +893,23 @@ std::string rosterToYaml(const Roster& roster) {
         }
         out << YAML::EndMap;
     }
-    out << YAML::EndMap << YAML::EndMap;
+    out << YAML::EndMap;
+    if (roster.mocap) {
+        const MocapSettings& m = *roster.mocap;
+        out << YAML::Key << "motion_capture" << YAML::Value << YAML::BeginMap;
+        out << YAML::Key << "type" << YAML::Value << m.type;
+        out << YAML::Key << "hostname" << YAML::Value << m.serverAddress;
+        out << YAML::Key << "interface_ip" << YAML::Value << m.localAddress;
+        out << YAML::Key << "transmission" << YAML::Value
+            << (m.multicast ? "multicast" : "unicast");
+        out << YAML::Key << "multicast_group" << YAML::Value << m.multicastGroup;
+        out << YAML::Key << "port_command" << YAML::Value << m.commandPort;
+        out << YAML::Key << "port_data" << YAML::Value << m.dataPort;
+        out << YAML::Key << "up_axis" << YAML::Value << (m.yUp ? "y" : "z");
+        out << YAML::Key << "scale" << YAML::Value << m.scale;
+        out << YAML::EndMap;
+    }
+    out << YAML::EndMap;
     return std::string(out.c_str()) + "\n";
 }
 

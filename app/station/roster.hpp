@@ -87,8 +87,35 @@ struct VehicleSpec {
     std::string type;
 };
 
+// The roster's `motion_capture:` section (also spelt `mocap:`): where the OptiTrack Motive PC
+// is and how it streams (docs/mocap-natnet.md). Key names follow Crazyswarm2's
+// motion_capture.yaml / libmotioncapture where they have one:
+//   type: optitrack                 the only source so far (NatNet); also `natnet`
+//   hostname: 192.168.1.10          the Motive PC (IPv4, no DNS): the only sender heard
+//   interface_ip: 192.168.1.20      this machine's address on the mocap network (0.0.0.0: any)
+//   transmission: multicast         or unicast (Motive's Streaming "Transmission Type")
+//   multicast_group: 239.255.42.99  (also multicast_address)
+//   port_command: 1510, port_data: 1511
+//   up_axis: z                      or y (Motive's Streaming "Up Axis"; y is turned to z once)
+//   length_unit: m                  or cm, mm; or `scale`: the factor from stream units to m
+// A roster without the section gets these defaults with hostname 127.0.0.1 (a Motive or
+// simulator on this machine).
+struct MocapSettings {
+    std::string type = "optitrack";
+    std::string serverAddress = "127.0.0.1";
+    std::string localAddress = "0.0.0.0";
+    bool multicast = true;
+    std::string multicastGroup = "239.255.42.99";
+    uint16_t commandPort = 1510;
+    uint16_t dataPort = 1511;
+    bool yUp = false;    // the stream is Y-up (Motive's default); false: Z-up
+    double scale = 1.0;  // stream length unit to metres
+    friend bool operator==(const MocapSettings&, const MocapSettings&) = default;
+};
+
 struct Roster {
     std::vector<VehicleSpec> vehicles;
+    std::optional<MocapSettings> mocap;  // nullopt: the file has no motion_capture section
 
     const VehicleSpec* find(std::string_view name) const;
     std::vector<const VehicleSpec*> enabled() const;

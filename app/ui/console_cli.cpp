@@ -1,5 +1,7 @@
 #include "app/ui/console_cli.hpp"
 
+#include <arpa/inet.h>
+
 #include <QCoreApplication>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +21,12 @@ const QString kSim = QStringLiteral("sim");
 const QString kScreenshot = QStringLiteral("screenshot");
 const QString kAfter = QStringLiteral("after-s");
 const QString kRender = QStringLiteral("render");
+// The Motive PC (docs/mocap-natnet.md); over the roster's motion_capture section.
+const QString kNatNetServer = QStringLiteral("natnet-server");
+const QString kNatNetLocal = QStringLiteral("natnet-local");
+const QString kNatNetUnicast = QStringLiteral("natnet-unicast");
+const QString kNatNetUp = QStringLiteral("natnet-up");
+const QStringList kNatNetOptions = {kNatNetServer, kNatNetLocal, kNatNetUnicast, kNatNetUp};
 // viewer_cli.hpp's options that only mean something to --render.
 const QStringList kFigureOptions = {QStringLiteral("preset"),  QStringLiteral("out"),
                                     QStringLiteral("size"),    QStringLiteral("vehicles"),
@@ -81,6 +89,32 @@ QStringList withoutQtOptions(const QStringList& args) {
     return out;
 }
 
+bool isIpv4(const QString& text) {
+    in_addr a{};
+    return ::inet_pton(AF_INET, text.toStdString().c_str(), &a) == 1;
+}
+
+void addNatNetOptions(QCommandLineParser& parser) {
+    parser.addOptions(
+        {QCommandLineOption(
+             kNatNetServer,
+             QCoreApplication::translate("main",
+                                         "Motive PC's IPv4 address (with --roster; default the "
+                                         "roster's motion_capture.hostname, else 127.0.0.1)."),
+             QStringLiteral("ADDR")),
+         QCommandLineOption(kNatNetLocal,
+                            QCoreApplication::translate(
+                                "main", "This machine's IPv4 address on the mocap network."),
+                            QStringLiteral("ADDR")),
+         QCommandLineOption(
+             kNatNetUnicast,
+             QCoreApplication::translate("main", "Motive streams unicast (default: multicast).")),
+         QCommandLineOption(
+             kNatNetUp,
+             QCoreApplication::translate("main", "Motive's streaming Up Axis: y or z (default z)."),
+             QStringLiteral("y|z"))});
+}
+
 }  // namespace
 
 ConsoleCommandLine::ConsoleCommandLine() {
@@ -103,6 +137,7 @@ ConsoleCommandLine::ConsoleCommandLine() {
                              QStringLiteral("S"));
     after.setFlags(QCommandLineOption::HiddenFromHelp);
     parser_.addOptions({roster, sim, shot, after, languageOption()});
+    addNatNetOptions(parser_);
     addViewerOptions(parser_);
 }
 
@@ -145,7 +180,7 @@ bool ConsoleCommandLine::checkViewer() {
         }
     }
     if (render || !logs.isEmpty()) {
-        for (const QString& o : {kRoster, kSim, kScreenshot, kAfter}) {
+        for (const QString& o : QStringList{kRoster, kSim, kScreenshot, kAfter} + kNatNetOptions) {
             if (parser_.isSet(o)) {
                 return refuse(
                     QStringLiteral("--%1 is for the live console; %2 opens no swarm")
@@ -179,6 +214,9 @@ bool ConsoleCommandLine::checkConsole() {
         }
         session_.roster = file.toStdString();
     }
+    if (!checkNatNet()) {
+        return false;
+    }
     if (parser_.isSet(kAfter) && !parser_.isSet(kScreenshot)) {
         return refuse(QStringLiteral("--after-s only goes with --screenshot FILE"));
     }
@@ -193,6 +231,38 @@ bool ConsoleCommandLine::checkConsole() {
             }
             screenshot_after_s_ = s;
         }
+    }
+    return true;
+}
+
+bool ConsoleCommandLine::checkNatNet() {
+    for (const QString& o : kNatNetOptions) {
+        if (parser_.isSet(o) && !parser_.isSet(kRoster)) {
+            return refuse(QStringLiteral("--%1 only goes with --roster FILE (the simulated swarm "
+                                         "has no NatNet)")
+                              .arg(o));
+        }
+    }
+    for (const QString& o : {kNatNetServer, kNatNetLocal}) {
+        if (parser_.isSet(o) && !isIpv4(parser_.value(o))) {
+            return refuse(QStringLiteral("--%1 wants an IPv4 address like 192.168.1.10, got '%2'")
+                              .arg(o, parser_.value(o)));
+        }
+    }
+    if (parser_.isSet(kNatNetServer)) {
+        session_.natnetServer = parser_.value(kNatNetServer).toStdString();
+    }
+    if (parser_.isSet(kNatNetLocal)) {
+        session_.natnetLocal = parser_.value(kNatNetLocal).toStdString();
+    }
+    session_.natnetUnicast = parser_.isSet(kNatNetUnicast);
+    if (parser_.isSet(kNatNetUp)) {
+        const QString up = parser_.value(kNatNetUp).toLower();
+        if (up != QStringLiteral("y") && up != QStringLiteral("z")) {
+            return refuse(QStringLiteral("--natnet-up wants y or z (Motive's Up Axis), got '%1'")
+                              .arg(parser_.value(kNatNetUp)));
+        }
+        session_.natnetYUp = up == QStringLiteral("y");
     }
     return true;
 }

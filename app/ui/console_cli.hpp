@@ -2,6 +2,8 @@
 // nanoswarm's command line, parsed before any window exists:
 //
 //   nanoswarm [--sim N | --roster FILE] [--lang CODE]   the console (default: 4 simulated)
+//             [--natnet-server ADDR] [--natnet-local ADDR] [--natnet-unicast] [--natnet-up y|z]
+//                                                        with --roster: the Motive PC
 //   nanoswarm LOGFILE                                    the log viewer alone
 //   nanoswarm --render LOGFILE --out FIG.png [...]       a figure, headless (viewer_cli.hpp)
 //   nanoswarm --help | --version
@@ -53,6 +55,7 @@ private:
     bool checkRepeats();
     bool checkViewer();
     bool checkConsole();
+    bool checkNatNet();
 
     QCommandLineParser parser_;
     QString error_;

@@ -232,6 +232,23 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
     }
 }
 
+station::MocapSettings natNetSettings(const station::Roster& roster, const SessionOptions& o) {
+    station::MocapSettings m = roster.mocap.value_or(station::MocapSettings{});
+    if (o.natnetServer) {
+        m.serverAddress = *o.natnetServer;
+    }
+    if (o.natnetLocal) {
+        m.localAddress = *o.natnetLocal;
+    }
+    if (o.natnetUnicast) {
+        m.multicast = false;
+    }
+    if (o.natnetYUp) {
+        m.yUp = *o.natnetYUp;
+    }
+    return m;
+}
+
 void ConsoleSession::openReal(const station::Roster& roster) {
     station::StationConfig c = baseConfig();
     c.roster = roster;
@@ -247,7 +264,8 @@ void ConsoleSession::openReal(const station::Roster& roster) {
         c.dongles.push_back(radio::CrazyradioUsb::open(static_cast<unsigned>(k)));
     }
     station_ = std::make_unique<station::Station>(c);
-    auto natnet = std::make_unique<station::NatNetClient>();
+    auto natnet = std::make_unique<station::NatNetClient>(
+        station::natNetConfig(natNetSettings(roster, options_)));
     station_->attachMocap(*natnet);
     mocap_ = std::move(natnet);
     try {

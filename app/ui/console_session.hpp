@@ -41,7 +41,17 @@ struct SessionOptions {
     std::vector<std::string> telemetryVariables;
     bool plotTelemetry = true;
     uint16_t telemetryPeriod_ms = 20;
+    // The command line's NatNet settings (--natnet-server, --natnet-local, --natnet-unicast,
+    // --natnet-up), over the roster's motion_capture section; a real swarm only.
+    std::optional<std::string> natnetServer;
+    std::optional<std::string> natnetLocal;
+    bool natnetUnicast = false;
+    std::optional<bool> natnetYUp;
 };
+
+// The Motive PC's settings for a real swarm: the roster's section (or its defaults), then the
+// command line's overrides.
+station::MocapSettings natNetSettings(const station::Roster& roster, const SessionOptions& o);
 
 class ConsoleSession {
 public:

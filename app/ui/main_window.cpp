@@ -329,6 +329,9 @@ void MainWindow::updateWarnings() {
         const auto ms = m->stats();
         const bool fresh = ms.lastFrameAge && *ms.lastFrameAge < std::chrono::milliseconds(500);
         mocapRate_hz = fresh ? ms.rate_hz : 0.0;
+        if (!fresh && ms.lastError.rfind("NatNet: no answer", 0) == 0) {
+            warn << QString::fromStdString(ms.lastError);  // natnet_client.hpp: names the PC
+        }
     }
     if (!last_.empty() && mocapRate_hz < 50.0) {
         warn << tr("mocap %1 Hz (expected ≥ 50)").arg(mocapRate_hz, 0, 'f', 0);
