@@ -17,7 +17,7 @@ struct TelemetryFrame {
     float est_roll_deg, est_pitch_deg, est_yaw_deg;
     float est_qw, est_qx, est_qy, est_qz;
     float att_roll, att_pitch, att_yaw;  // rad
-    float gyro_x, gyro_y, gyro_z;        // rad/s, after the 80 Hz low-pass
+    float gyro_x, gyro_y, gyro_z;        // deg/s (stock's unit), after the 80 Hz low-pass
     float acc_x, acc_y, acc_z;           // m/s², after the 30 Hz low-pass
     // Last external pose (position of the marker frame), age since it arrived.
     float pose_x, pose_y, pose_z, pose_age_s;

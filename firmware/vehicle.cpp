@@ -889,7 +889,7 @@ void Vehicle::writeTelemetry() {
     t.est_yaw_deg = radToDeg(rpy.z());
     t.est_qw = q_bi_.w();
     put3(t.est_qx, t.est_qy, t.est_qz, q_bi_.vec());
-    put3(t.gyro_x, t.gyro_y, t.gyro_z, gyro_);
+    put3(t.gyro_x, t.gyro_y, t.gyro_z, gyro_ * radToDeg(1.0f));  // deg/s, as stock logs it
     put3(t.acc_x, t.acc_y, t.acc_z, acc_);
     put3(t.pose_x, t.pose_y, t.pose_z, pose_p_);
     t.pose_age_s = static_cast<float>(ticks_ - pose_tick_) * kTick_s;

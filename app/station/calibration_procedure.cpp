@@ -373,8 +373,10 @@ void CalibrationProcedure::onTelemetry(const TelemetryHub::Batch& batch) {
             m.t_s = p.t_s;
             m.acc = ns::Vec3(static_cast<float>(p.v[0]), static_cast<float>(p.v[1]),
                              static_cast<float>(p.v[2]));
-            m.gyro = ns::Vec3(static_cast<float>(p.v[3]), static_cast<float>(p.v[4]),
-                              static_cast<float>(p.v[5]));
+            // gyro.* is in deg/s, as bitcraze logs it (docs/stock-surface.md).
+            m.gyro = ns::degToRad(1.0f) * ns::Vec3(static_cast<float>(p.v[3]),
+                                                    static_cast<float>(p.v[4]),
+                                                    static_cast<float>(p.v[5]));
             if (m.acc.allFinite() && m.gyro.allFinite() &&
                 (t->imu.empty() || m.t_s > t->imu.back().t_s)) {
                 t->imu.push_back(m);

@@ -277,6 +277,20 @@ TEST(StockSurface, ResetEstimationResetsAndTheVarianceConvergesWithPoses) {
     EXPECT_LE(samples, 12);
 }
 
+// gyro.* in stock's unit: deg/s (the PID-tuning rate plots compare it with controller.*Rate).
+TEST(StockSurface, GyroIsLoggedInDegreesPerSecond) {
+    RouterFixture f;
+    ImuSample s = test::restingImu();
+    s.gyro_rad_s = Vec3(1.0f, 0.0f, -0.5f);
+    for (int i = 0; i < 200; ++i) {
+        f.router.tick();
+        f.vehicle.tick(s);
+    }
+    EXPECT_NEAR(f.vehicle.telemetry().gyro_x, 57.29578f, 0.01f);
+    EXPECT_NEAR(f.vehicle.telemetry().gyro_z, -28.64789f, 0.01f);
+    EXPECT_STREQ(findLogVar("gyro.x")->unit, "deg/s");
+}
+
 // The control for the test above: without the reset the same pose step is filtered.
 // Stock logs pitch with the legacy sign (kalman_core.c negates it): nose up is positive, in
 // stateEstimate.pitch and stabilizer.pitch alike; att.pitch stays right-handed.
