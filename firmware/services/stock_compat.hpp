@@ -10,6 +10,9 @@
 //   system.taskDump         the loops' measured rates and run counts on the console
 //   health.startPropTest    PropTest (firmware/services/prop_test.hpp)
 //   motor.m1..m4, sys.*     the motor commands as the stock PWM ratio, supervisor.info bits
+//   stabilizer.controller   stock's controller numbers onto ctrl.type (on the ground)
+//   controller.*, posCtl.*  what this stack's loops track, for cfclient's PID-tuning configs
+//   health.startBatTest, system.storageStats / assertInfo   console answers, as stock's
 //
 // Triggers behave as the stock firmware's: a nonzero write acts at the next tick and the flag
 // clears itself (the client's cache keeps the written value, as with stock).
