@@ -1,8 +1,15 @@
 // The console's NatNet settings (issue 13 item 1): --natnet-server, --natnet-local,
 // --natnet-unicast and --natnet-up on top of the roster's motion_capture section
 // (app/ui/console_cli.hpp, app/ui/console_session.hpp natNetSettings()).
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
+#include <array>
+#include <fstream>
 #include <string>
 
 #include "app/station/roster.hpp"
@@ -79,4 +86,75 @@ TEST(ConsoleNatNet, BadOrMisplacedOptionsAreRefused) {
     expectRefused({roster, file, QStringLiteral("--natnet-up"), QStringLiteral("x")}, "y or z");
     expectRefused({QStringLiteral("f.nslog"), QStringLiteral("--natnet-up"), QStringLiteral("y")},
                   "for the live console");
+}
+
+namespace {
+
+// A UDP socket on a loopback address, port of the kernel's choosing.
+struct Udp {
+    explicit Udp(const char* address) {
+        fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+        sockaddr_in sa{};
+        sa.sin_family = AF_INET;
+        ::inet_pton(AF_INET, address, &sa.sin_addr);
+        ok = ::bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa) == 0;
+        socklen_t len = sizeof sa;
+        ::getsockname(fd, reinterpret_cast<sockaddr*>(&sa), &len);
+        port = ntohs(sa.sin_port);
+    }
+    ~Udp() { ::close(fd); }
+    Udp(const Udp&) = delete;
+    Udp& operator=(const Udp&) = delete;
+    bool receivedWithin(int ms) const {
+        pollfd p{fd, POLLIN, 0};
+        if (::poll(&p, 1, ms) != 1) {
+            return false;
+        }
+        std::array<char, 512> buf{};
+        return ::recv(fd, buf.data(), buf.size(), 0) > 0;
+    }
+    int fd = -1;
+    bool ok = false;
+    uint16_t port = 0;
+};
+
+uint16_t freePort() {
+    const Udp probe("127.0.0.1");
+    return probe.port;  // closed again: free for the client's data socket
+}
+
+}  // namespace
+
+// The console's real-swarm path builds its NatNet client from the roster's section: the connect
+// goes to the Motive PC the file names (before, always to 127.0.0.1:1510), and a PC that does
+// not answer is named in the source's last error.
+TEST(ConsoleNatNet, TheConsoleConnectsToTheRostersMotivePcAndSaysWhenItIsSilent) {
+    console::app();
+    const Udp motive("127.0.0.2");  // takes the connect, never answers
+    ASSERT_TRUE(motive.ok) << "127.0.0.2 is not usable here";
+    const console::TempDir dir;
+    const auto file = dir.path / "lab.yaml";
+    {
+        std::ofstream f(file);
+        f << "robots:\n  cf1:\n    uri: udp://127.0.0.1:" << freePort()
+          << "\n    mocap_id: 1\n    initial_position: [0, 0, 0]\n"
+          << "motion_capture:\n  hostname: 127.0.0.2\n  interface_ip: 127.0.0.1\n"
+          << "  transmission: unicast\n  port_command: " << motive.port
+          << "\n  port_data: " << freePort() << "\n";
+    }
+    nsui::SessionOptions o;
+    o.roster = file;
+    o.tocCacheDir = console::sharedCache();
+    nsui::ConsoleSession session(o);
+    ASSERT_FALSE(session.simulated()) << session.problem();
+    ASSERT_NE(session.mocap(), nullptr);
+    EXPECT_NE(session.mocap()->name().find("unicast 127.0.0.2"), std::string::npos)
+        << session.mocap()->name();
+    EXPECT_TRUE(motive.receivedWithin(2000)) << "no connect reached 127.0.0.2";
+    const std::string expected = "NatNet: no answer from 127.0.0.2:" + std::to_string(motive.port) +
+                                 " \u2014 is Motive streaming, is the address right?";
+    EXPECT_TRUE(
+        console::waitFor([&] { return session.mocap()->stats().lastError == expected; }, 5000))
+        << "last error: '" << session.mocap()->stats().lastError << "'";
+    session.stop();
 }
