@@ -334,6 +334,14 @@ inline crtp::Packet closeLinkSetpoint() {
     return cflibPacket(kPortCommander, 0, Bytes(14, 0));
 }
 
+// commander.send_notify_setpoint_stop(ms): '<BI' on port 7 (generic commander), channel 1
+// (meta commands), type 0: hands the priority back to the high-level commander.
+inline crtp::Packet notifySetpointStop(std::uint32_t remain_valid_ms = 0) {
+    Bytes b = {0};
+    put32(b, remain_valid_ms);
+    return cflibPacket(7, 1, b);
+}
+
 // Poly4D.pack: '<ffffffff' for x, y, z, yaw, then '<f' duration (132 bytes).
 inline Bytes packPiece(const std::array<std::array<float, 8>, 4>& axes, float duration_s) {
     Bytes b;

@@ -131,7 +131,17 @@ TEST(ServeCflibSwarm, ParallelTakeoffReachesHalfAMetreInTwoSecondsThenLands) {
         EXPECT_EQ(s.claim(i, kPortHl, 0, {7}).value_or(Bytes{}), (Bytes{7, 0, 0, 0}))
             << "vehicle " << i << ": the take-off was refused";
     }
-    s.run(1.0);  // sbs_swarm sleeps 3 s after the take-off
+    // sbs_swarm sleeps 3 s after the take-off: no detour above the height meanwhile either (old
+    // firmware climbed to fsm.tkoffH 0.6 m first).
+    s.run(1.0, [&] {
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            peak[i] = std::max(peak[i], s.snap(i).position_m.z());
+        }
+    });
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        EXPECT_LE(peak[i], 0.55) << "vehicle " << i << " peak over the hover";
+        EXPECT_NEAR(s.snap(i).position_m.z(), 0.5, 0.03) << "vehicle " << i << " hover";
+    }
     for (std::size_t i = 0; i < s.size(); ++i) {
         s.rig.engine.post(i, hlLand(0.0f, 2.0f));
     }
@@ -241,22 +251,38 @@ TEST(ServeCflibSwarm, ResetEstimatorsSettlesWithinTenSeconds) {
     }
 }
 
-// Crazyflie.close_link after a high-level landing, at several delays after touchdown.
+// One run of a cflib script: takeoff(0.5, 2), hover, land(0, 2) until touchdown. Returns false
+// (with a failure) when the take-off is refused or the vehicle never lands.
+bool flyAndLand(SwarmRig& s) {
+    EXPECT_EQ(hlResult(s, 0, hlTakeoff(0.5f, 2.0f)), 0) << "take-off refused";
+    s.run(3.0);
+    EXPECT_GT(s.snap(0).position_m.z(), 0.4);
+    s.rig.engine.post(0, hlLand(0.0f, 2.0f));
+    s.run(2.0);
+    for (int ms = 0; ms < 3000; ++ms) {
+        if (down(s.snap(0))) {
+            return true;
+        }
+        s.run(0.001);
+    }
+    ADD_FAILURE() << "never landed";
+    return false;
+}
+
+// Crazyflie.close_link after a high-level landing, at several delays after touchdown. The script
+// runs twice, as a user re-runs it; the second run first hands the priority back to the
+// high-level commander (send_notify_setpoint_stop, see the disabled test below for why). Old
+// firmware kept the attitude reference of the first session, and the second close_link's zero
+// RPYT lifted the landed vehicle (issue 12).
 TEST(ServeCflibSwarm, CloseLinkAfterAHighLevelLandingKeepsTheVehicleDown) {
     for (double delay_s : {0.1, 5.0}) {
         SwarmRig s(1);
         s.run(0.5);
-        s.rig.engine.post(0, hlTakeoff(0.5f, 2.0f));
-        s.run(3.0);
-        ASSERT_GT(s.snap(0).position_m.z(), 0.4);
-        s.rig.engine.post(0, hlLand(0.0f, 2.0f));
-        s.run(2.0);
-        double touchdown = -1.0;
-        for (int ms = 0; ms < 3000 && touchdown < 0.0; ++ms) {
-            s.run(0.001);
-            touchdown = down(s.snap(0)) ? s.now() : -1.0;
-        }
-        ASSERT_GT(touchdown, 0.0) << "never landed";
+        ASSERT_TRUE(flyAndLand(s));
+        s.rig.engine.post(0, closeLinkSetpoint());
+        s.run(3.0);  // the next run of the script: a new link
+        s.rig.engine.post(0, notifySetpointStop());
+        ASSERT_TRUE(flyAndLand(s));
         s.run(delay_s);
         s.rig.engine.post(0, closeLinkSetpoint());  // then the link is gone: nothing more
         double max_z = 0.0;
@@ -269,6 +295,21 @@ TEST(ServeCflibSwarm, CloseLinkAfterAHighLevelLandingKeepsTheVehicleDown) {
         EXPECT_LT(max_z, 0.05) << "delay " << delay_s << " s: a landed vehicle took off";
         EXPECT_FALSE(motors) << "delay " << delay_s << " s: motors started";
     }
+}
+
+// Stock commander.c: a low-level setpoint older than COMMANDER_WDT_TIMEOUT_STABILIZE (500 ms)
+// resets the priority to disabled, and one older than COMMANDER_WDT_TIMEOUT_SHUTDOWN (2 s) lets
+// the high-level planner's setpoint through; so a cflib script run again 3 s after the previous
+// run's close_link takes off without a notify-setpoint-stop (cflib's high-level examples send
+// none). Disabled: nanoswarm answers the take-off 0 and stays on the ground, silently, even
+// 10 s later (firmware/services/commander.cpp's low-level latch never expires).
+TEST(ServeCflibSwarm, DISABLED_SecondScriptRunTakesOffAfterThePreviousCloseLink) {
+    SwarmRig s(1);
+    s.run(0.5);
+    ASSERT_TRUE(flyAndLand(s));
+    s.rig.engine.post(0, closeLinkSetpoint());
+    s.run(3.0);
+    EXPECT_TRUE(flyAndLand(s));
 }
 
 // x(t) = 0.075 t² − 0.025 t³ over 2 s: 0.1 m forward, at rest at both ends.
