@@ -4,8 +4,9 @@
 // end with an exit status and a message, never a crash; nothing is run: a last
 // `--set fuzz.nothing=1` makes every scenario, suite and comparison stop at its validation,
 // before any simulation, file or plugin is touched. Arguments that would leave the process's
-// own scratch state are neutralized first: `serve` (it would run until stopped) is not called,
-// and a plugin path is replaced by one that does not exist. stdout is closed by the test's
+// own scratch state are neutralized first: `serve` (it would run until stopped) is not run,
+// and a plugin path is replaced by one that does not exist. A `serve` command line goes to its
+// parser, parseServeArgs (firmware/sitl/serve_engine.cpp), instead. stdout is closed by the test's
 // -close_fd_mask=1; stderr is sent to /dev/null during the call unless NS_FUZZ_VERBOSE is set.
 #include <fcntl.h>
 #include <unistd.h>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "firmware/sitl/compare.hpp"
+#include "firmware/sitl/serve_engine.hpp"
 #include "fuzz_common.hpp"
 
 int nanoswarm_sim_main(int argc, char** argv);
@@ -74,6 +76,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
         }
     }
     if (!args.empty() && args[0] == "serve") {
+        // Its parser alone: a valid serve command line would run until stopped.
+        try {
+            (void)ns::sitl::parseServeArgs(std::vector<std::string>(args.begin() + 1, args.end()));
+        } catch (const std::invalid_argument& e) {
+            ns::crtp::fuzz::require(*e.what() != '\0');
+        }
         return 0;
     }
     for (std::string& a : args) {
