@@ -48,6 +48,7 @@ constexpr ServiceParamDescriptor kServiceParams[] = {
     NS_SP("system", "assertInfo", kUint8, 0.0f, 255.0f, assert_info),
     NS_SP("stabilizer", "controller", kUint8, 0.0f, 5.0f, stock_controller),
     NS_SP("stabilizer", "estimator", kUint8, 1.0f, 1.0f, stock_estimator),
+    NS_SP("led", "bitmask", kUint8, 0.0f, 255.0f, led_bitmask),
     // cfclient's Tuning tab: terms this stack's PID (ctrl.type 2) does not have.
     NS_SP("pid_rate", "roll_ki", kFloat, 0.0f, 0.0f, absent_gain),
     NS_SP("pid_rate", "roll_kd", kFloat, 0.0f, 0.0f, absent_gain),

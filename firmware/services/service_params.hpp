@@ -50,6 +50,9 @@ struct ServiceParams {
     // law; 3 INDI refused). stabilizer.estimator: 1 (complementary) is all this stack has.
     std::uint8_t stock_controller = 0;
     std::uint8_t stock_estimator = 1;
+    // led.bitmask: stock overrides the onboard LEDs with it; this vehicle drives no LEDs, so a
+    // change is answered on the console (cflib's sbs_swarm.py light check writes 255, then 0).
+    std::uint8_t led_bitmask = 0;
     // Terms of the stock PID controller that this stack's loops do not have (the rate loop's I
     // and D, the D terms, velocity feed-forward, the PWM hover base): cfclient's Tuning tab
     // writes them, so they exist, read 0, and refuse any other value.

@@ -104,6 +104,12 @@ void StockCompat::pollConsoleButtons() {
         params_.assert_info = 0;
         console_.print("SYS: No assert information\n");  // this stack has no asserts to keep
     }
+    if (params_.led_bitmask != led_seen_) {
+        led_seen_ = params_.led_bitmask;
+        Line l;
+        l.add("LED: bitmask 0x").hex(led_seen_, 2).add(" (this vehicle drives no LEDs)\n");
+        console_.print(l.view());
+    }
 }
 
 // stabilizer.controller (cflib's PositionHlCommander(controller=...), the examples' "1" / "2"):

@@ -97,6 +97,7 @@ private:
     float last_pose_age_s_ = 0.0f;
     std::uint32_t resets_ = 0;
     std::uint8_t controller_seen_ = 0;  // stabilizer.controller as last applied
+    std::uint8_t led_seen_ = 0;         // led.bitmask as last answered
 
     LoopCounters dump_prev_{};
     LoopCounters dump_now_{};

@@ -506,11 +506,13 @@ TEST(StockSurface, ConsoleButtonsAnswerOnTheConsole) {
     writeUint8(f, "health", "startBatTest", 1);
     writeUint8(f, "system", "storageStats", 1);
     writeUint8(f, "system", "assertInfo", 1);
+    writeUint8(f, "led", "bitmask", 255);  // cflib's sbs_swarm.py light check
     f.tick(5);
     const std::string text = consoleText(f);
     EXPECT_NE(text.find("HEALTH: battery test not available"), std::string::npos) << text;
     EXPECT_NE(text.find("STORAGE: no persistent storage"), std::string::npos) << text;
     EXPECT_NE(text.find("SYS: No assert information"), std::string::npos) << text;
+    EXPECT_NE(text.find("LED: bitmask 0xFF (this vehicle drives no LEDs)"), std::string::npos);
     EXPECT_EQ(f.router.serviceParams().bat_test, 0);
     EXPECT_EQ(f.hal.last, (std::array<float, 4>{}));  // no motor moved
 }
