@@ -153,6 +153,58 @@ TEST(ServeCflibSwarm, ParallelTakeoffReachesHalfAMetreInTwoSecondsThenLands) {
     }
 }
 
+// The last data packet of a block kept in vehicle i's inbox (older ones dropped).
+std::optional<Bytes> lastData(SwarmRig& s, std::size_t i, std::uint8_t block) {
+    std::optional<Bytes> last;
+    while (auto d = s.claim(i, kPortLog, 2, {block})) {
+        last = d;
+    }
+    return last;
+}
+
+// cfclient's Flight-tab "Motors" and main window's "Battery" blocks in a hover: the values the
+// bars and labels show are in the stock units (PWM ratio 0..65535, volts, pm.c's state enum).
+TEST(ServeCflibSwarm, CfclientMotorsAndBatteryBlocksCarryStockUnitsInAHover) {
+    SwarmRig s(1);
+    Link l{s, 0};
+    const std::vector<TocEntry> log = logStage(l);
+    auto id = [&](const char* name) {
+        const TocEntry* e = findEntry(log, name);
+        EXPECT_NE(e, nullptr) << name;
+        return e ? e->id : std::uint16_t{0};
+    };
+    const std::vector<LogVar> motors = {
+        {id("stabilizer.thrust"), kLogUint16}, {id("motor.m1"), kLogUint16},
+        {id("motor.m2"), kLogUint16},          {id("motor.m3"), kLogUint16},
+        {id("motor.m4"), kLogUint16},          {id("sys.canfly"), kLogUint8}};
+    EXPECT_EQ(s.ask(0, logCreateV2(1, motors), {6, 1}), (Bytes{6, 1, 0}));
+    EXPECT_EQ(s.ask(0, logStart(1, 100), {3, 1}), (Bytes{3, 1, 0}));
+    const std::vector<LogVar> battery = {{id("pm.vbat"), kLogFloat}, {id("pm.state"), kLogInt8}};
+    EXPECT_EQ(s.ask(0, logCreateV2(2, battery), {6, 2}), (Bytes{6, 2, 0}));
+    EXPECT_EQ(s.ask(0, logStart(2, 1000), {3, 2}), (Bytes{3, 2, 0}));
+    s.rig.engine.post(0, hlTakeoff(0.5f, 2.0f));
+    s.run(3.0);
+    const auto m = lastData(s, 0, 1);
+    ASSERT_TRUE(m && m->size() == 15u);  // [block, u24 time, thrust, m1..m4 u16, canfly u8]
+    double mean = 0.0;
+    for (std::size_t at = 6; at < 14; at += 2) {
+        const std::uint16_t pwm = le16(*m, at);
+        EXPECT_GT(pwm, 10000) << "byte " << at << ": a hovering motor";
+        EXPECT_LT(pwm, 60000) << "byte " << at;
+        mean += pwm / 4.0;
+    }
+    // stabilizer.thrust is the collective command on the same PWM scale (stabilizer.c).
+    EXPECT_NEAR(le16(*m, 4), mean, 0.15 * mean);
+    EXPECT_EQ((*m)[14], 1) << "sys.canfly while flying";
+    const auto b = lastData(s, 0, 2);
+    ASSERT_TRUE(b && b->size() == 9u);  // [block, u24 time, vbat float, state int8]
+    EXPECT_GT(leFloat(*b, 4), 3.0f);
+    EXPECT_LT(leFloat(*b, 4), 4.3f);
+    EXPECT_EQ((*b)[8], 0) << "pm.state: on battery";
+    std::printf("hover: thrust %u, motors mean %.0f, vbat %.2f V\n", le16(*m, 4), mean,
+                leFloat(*b, 4));
+}
+
 // The TOC ids of the names a helper uses: vehicle 0's TOCs fetched in full; the others asked
 // only for the TOC info, whose CRC must match (cflib's TOC cache does the same).
 struct Names {
