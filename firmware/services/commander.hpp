@@ -132,6 +132,10 @@ public:
     void printFlightVolume();
     // Inside the flight volume (safety.*) and finite: what every goal must be.
     bool insideVolume(const Vec3& p) const { return vehicle_.insideVolume(p); }
+    // The same check with the console line of a refusal ("CMD: <what> refused: outside the
+    // flight volume (z ..., limit ...)"), for every point a command would fly to, e.g. each
+    // piece of an uploaded trajectory before it starts.
+    bool checkGoal(const char* what, const Vec3& p) { return checkPoint(what, p); }
 
 private:
     enum class LowMode : std::uint8_t { None, Stop, Position, Velocity, Hover, Attitude };

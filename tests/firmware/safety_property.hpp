@@ -24,14 +24,17 @@ inline bool finite3(const Vec3& v) {
     return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
 }
 
-// nullptr when the property holds, else what broke.
-inline const char* safetyViolation(CrtpRouter& router) {
+// nullptr when the property holds, else what broke. A sequence that writes the volume itself
+// (safety.*, on the ground) can leave a resting vehicle outside the new volume: pass
+// volume_may_change = true, and an estimate outside it must then at least be flagged invalid.
+inline const char* safetyViolation(CrtpRouter& router, bool volume_may_change = false) {
     Vehicle& v = router.vehicle();
     const Vec3 p = v.positionEstimate();
     if (!finite3(p)) {
         return "estimate not finite";
     }
-    if (!v.insideVolume(p, v.params().safety.pose_margin_m + 1e-3f)) {
+    if (!v.insideVolume(p, v.params().safety.pose_margin_m + 1e-3f) &&
+        (!volume_may_change || v.estimateValid())) {
         return "estimate outside the flight volume";
     }
     if (router.supervisor().canFly() && !v.estimateValid()) {
@@ -47,14 +50,25 @@ inline const char* safetyViolation(CrtpRouter& router) {
 
 class SafetyFuzzer {
 public:
-    explicit SafetyFuzzer(std::uint32_t seed) : rng_(seed) {}
+    // param_writes: also random writes to random parameter ids (the flight volume among them);
+    // check with safetyViolation(router, true) then.
+    explicit SafetyFuzzer(std::uint32_t seed, bool param_writes = false)
+        : rng_(seed), param_writes_(param_writes) {}
 
     // One tick's worth of uplink traffic (often nothing).
     void step(CrtpRouter& r) {
         ++t_;
         walk();
-        if (t_ % 10 == 0 && chance(0.9f)) {
+        // Now and then the mocap drops out for a while (only bad poses, if any, arrive).
+        if (outage_ > 0) {
+            --outage_;
+        } else if (chance(1.0f / 1500.0f)) {
+            outage_ = 100 + pick(700);
+        }
+        if (outage_ == 0 && t_ % 10 == 0 && chance(0.9f)) {
             goodPose(r);
+        } else if (outage_ > 0 && chance(0.02f)) {
+            badPose(r);
         }
         const float u = uniform(0.0f, 1.0f);
         if (u < 0.01f) {
@@ -63,6 +77,8 @@ public:
             setpoint(r);
         } else if (u < 0.056f) {
             highLevel(r);
+        } else if (param_writes_ && u < 0.06f) {
+            paramWrite(r);
         }
     }
 
@@ -194,9 +210,27 @@ private:
         }
     }
 
+    void paramWrite(CrtpRouter& r) {
+        ParamTable& t = r.paramTable();
+        const auto id = static_cast<std::uint16_t>(pick(static_cast<int>(t.count())));
+        const std::uint8_t type = t.entry(id).type;
+        const ParamEntry e = t.entry(id);
+        if (std::strcmp(e.group, "stabilizer") == 0) {
+            return;  // the e-stop latch would end the sequence
+        }
+        const float value = chance(0.5f) ? anyFloat() : uniform(-20.0f, 20.0f);
+        if (const auto v = crtp::paramValueFromFloat(type, value)) {
+            if (const auto p = crtp::encodeParamWrite(id, *v)) {
+                r.handle(*p);
+            }
+        }
+    }
+
     std::mt19937 rng_;
+    bool param_writes_ = false;
     Vec3 truth_ = Vec3(0.0f, 0.0f, 0.02f);
     std::uint64_t t_ = 0;
+    int outage_ = 0;
 };
 
 }  // namespace ns::fw::test

@@ -4,6 +4,7 @@
 // failed on the firmware before these rules (noted per test). Closed-loop versions of the
 // take-off cases fly in tests/sitl/serve_ground_safety_test.cpp.
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -340,13 +341,39 @@ TEST(ServicesSafety, ImplausiblePosesInFlightEnterThePoseFailsafe) {
 // --- property: random and adversarial packet sequences ----------------------------------------
 
 TEST(ServicesSafety, PropertyEstimateFiniteInsideTheVolumeAndCanFlyOnlyWhenValid) {
+    int airborne = 0, can_fly = 0, cannot_fly = 0;
+    std::uint32_t rejected = 0;
     for (std::uint32_t seed = 1; seed <= 12; ++seed) {
         RouterFixture f;
         test::SafetyFuzzer fuzz(seed);
         for (int step = 0; step < 4000; ++step) {
             fuzz.step(f.router);
             f.tick();
+            airborne += grounded(f.vehicle.state()) ? 0 : 1;
+            (f.router.supervisor().canFly() ? can_fly : cannot_fly) += 1;
             const char* violation = test::safetyViolation(f.router);
+            ASSERT_EQ(violation, nullptr)
+                << "seed " << seed << " step " << step << ": " << (violation ? violation : "");
+        }
+        rejected += f.vehicle.rejectedPoses();
+    }
+    // The sequences reach every side of the property: flight, can-fly on and off, bad poses.
+    std::printf("property: %d airborne ticks, can-fly %d / %d, %u poses refused\n", airborne,
+                can_fly, cannot_fly, rejected);
+    EXPECT_GT(airborne, 1000);
+    EXPECT_GT(can_fly, 1000);
+    EXPECT_GT(cannot_fly, 1000);
+    EXPECT_GT(rejected, 100u);
+}
+
+TEST(ServicesSafety, PropertyHoldsWithRandomParameterWritesToo) {
+    for (std::uint32_t seed = 101; seed <= 106; ++seed) {
+        RouterFixture f;
+        test::SafetyFuzzer fuzz(seed, true);
+        for (int step = 0; step < 4000; ++step) {
+            fuzz.step(f.router);
+            f.tick();
+            const char* violation = test::safetyViolation(f.router, true);
             ASSERT_EQ(violation, nullptr)
                 << "seed " << seed << " step " << step << ": " << (violation ? violation : "");
         }
