@@ -184,12 +184,14 @@ void NatNetClient::loop() {
     auto next_connect = first_connect;
     lastHeard_ = {};
     silenceReported_ = false;
+    lastFrame_ = {};
+    noFramesReported_ = false;
     while (running_) {
         if (config_.sendConnect && std::chrono::steady_clock::now() >= next_connect) {
             sendConnect();
             next_connect = std::chrono::steady_clock::now() + config_.keepAlive;
         }
-        if (config_.sendConnect) {
+        if (config_.sendConnect && commandFd_ >= 0) {
             checkAnswer(first_connect);
         }
         std::array<pollfd, 2> fds{};
@@ -220,6 +222,17 @@ void NatNetClient::checkAnswer(std::chrono::steady_clock::time_point first_conne
         // Said once per silence; the connect goes on being repeated every keepAlive.
         silenceReported_ = true;
         setError(natNetNoAnswerText(config_));
+        return;
+    }
+    const bool answered = lastHeard_ != std::chrono::steady_clock::time_point{};
+    if (answered && !silenceReported_ && !noFramesReported_ &&
+        std::chrono::steady_clock::now() - std::max(answeredSince_, lastFrame_) >=
+            config_.answerTimeout) {
+        // Server info but no frames: usually multicast vs. unicast, or the wrong interface.
+        noFramesReported_ = true;
+        setError("NatNet: " + config_.serverAddress +
+                 " answers, but no frames reach this machine \u2014 check Motive's Transmission "
+                 "Type (multicast/unicast), its Local Interface and interface_ip");
     }
 }
 
@@ -233,10 +246,21 @@ void NatNetClient::receive(int fd, bool command, std::span<uint8_t> buffer) {
     }
     const std::span<const uint8_t> bytes(buffer.data(), static_cast<std::size_t>(got));
     if (fromServer(from, command, bytes)) {
+        if (lastHeard_ == std::chrono::steady_clock::time_point{} || silenceReported_) {
+            answeredSince_ = std::chrono::steady_clock::now();  // frames are due from here
+        }
         lastHeard_ = std::chrono::steady_clock::now();
         if (silenceReported_) {
             silenceReported_ = false;
             setError("NatNet: " + config_.serverAddress + " answers again");
+        }
+        if (bytes.size() >= 2 &&
+            (bytes[0] | bytes[1] << 8) == static_cast<int>(NatNetMessage::FrameOfData)) {
+            lastFrame_ = lastHeard_;
+            if (noFramesReported_) {
+                noFramesReported_ = false;
+                setError("NatNet: frames from " + config_.serverAddress + " again");
+            }
         }
         handleDatagram(bytes);
         return;

@@ -50,7 +50,8 @@ struct NatNetClientConfig {
     double scale = 1.0;  // position units to metres (1 for Motive's default, 0.001 for mm)
     // With sendConnect: when neither server info nor a frame came from the server this long
     // after the first connect (and after each silence as long), lastError says "no answer from
-    // <server>:<command port>"; the connect is repeated every keepAlive regardless.
+    // <server>:<command port>"; the connect is repeated every keepAlive regardless. When the
+    // server answers but sends no frame this long, it says "no frames reach this machine".
     std::chrono::milliseconds answerTimeout{3000};
 };
 
@@ -89,7 +90,8 @@ public:
 private:
     void loop();
     void sendConnect();
-    // The "no answer" line when the server has been silent for answerTimeout.
+    // The "no answer" line when the server has been silent for answerTimeout, and the "no
+    // frames" line when it answers but no frame of its own arrived for as long.
     void checkAnswer(std::chrono::steady_clock::time_point first_connect);
     void receive(int fd, bool command, std::span<uint8_t> buffer);
     // Whether a datagram from `from` on the data (or command) socket is the server's.
@@ -109,6 +111,10 @@ private:
     // steady clock's epoch until then.
     std::chrono::steady_clock::time_point lastHeard_{};
     bool silenceReported_ = false;
+    // Receive thread: when the server's last frame came; whether its absence was reported.
+    std::chrono::steady_clock::time_point answeredSince_{};
+    std::chrono::steady_clock::time_point lastFrame_{};
+    bool noFramesReported_ = false;
 
     mutable std::mutex versionMutex_;
     std::optional<NatNetVersion> version_;

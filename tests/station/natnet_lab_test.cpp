@@ -316,6 +316,18 @@ TEST(NatNetLab, ASilentServerIsNamedAndTheConnectIsRepeated) {
              sizeof from);
     ASSERT_TRUE(waitFor([&] { return client.serverInfo().has_value(); }));
     EXPECT_EQ(client.stats().lastError, "NatNet: 127.0.0.2 answers again");
+    // ... and goes on answering every connect, as Motive does, but sends no frames (multicast
+    // to another interface, say): that is said too.
+    bool said = false;
+    for (int i = 0; i < 40 && !said; ++i) {
+        if (silent.drain(50, &from) > 0) {
+            ::sendto(silent.fd, info.data(), info.size(), 0, reinterpret_cast<sockaddr*>(&from),
+                     sizeof from);
+        }
+        said = client.stats().lastError.find("answers, but no frames reach this machine") !=
+               std::string::npos;
+    }
+    EXPECT_TRUE(said) << client.stats().lastError;
     client.stop();
 }
 
