@@ -329,7 +329,9 @@ void MainWindow::updateWarnings() {
         const auto ms = m->stats();
         const bool fresh = ms.lastFrameAge && *ms.lastFrameAge < std::chrono::milliseconds(500);
         mocapRate_hz = fresh ? ms.rate_hz : 0.0;
-        if (!fresh && ms.lastError.rfind("NatNet: no answer", 0) == 0) {
+        if (!fresh && ms.lastError.rfind("NatNet: ", 0) == 0 &&
+            (ms.lastError.find("no answer") != std::string::npos ||
+             ms.lastError.find("no frames") != std::string::npos)) {
             warn << QString::fromStdString(ms.lastError);  // natnet_client.hpp: names the PC
         }
     }

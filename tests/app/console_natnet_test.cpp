@@ -8,6 +8,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <QLabel>
 #include <array>
 #include <fstream>
 #include <string>
@@ -123,6 +124,16 @@ uint16_t freePort() {
     return probe.port;  // closed again: free for the client's data socket
 }
 
+// One udp:// vehicle (nobody answers) and the Motive PC on 127.0.0.2, unicast, ephemeral ports.
+void writeLabRoster(const std::filesystem::path& file, uint16_t motive_command_port) {
+    std::ofstream f(file);
+    f << "robots:\n  cf1:\n    uri: udp://127.0.0.1:" << freePort()
+      << "\n    mocap_id: 1\n    initial_position: [0, 0, 0]\n"
+      << "motion_capture:\n  hostname: 127.0.0.2\n  interface_ip: 127.0.0.1\n"
+      << "  transmission: unicast\n  port_command: " << motive_command_port
+      << "\n  port_data: " << freePort() << "\n";
+}
+
 }  // namespace
 
 // The console's real-swarm path builds its NatNet client from the roster's section: the connect
@@ -134,14 +145,7 @@ TEST(ConsoleNatNet, TheConsoleConnectsToTheRostersMotivePcAndSaysWhenItIsSilent)
     ASSERT_TRUE(motive.ok) << "127.0.0.2 is not usable here";
     const console::TempDir dir;
     const auto file = dir.path / "lab.yaml";
-    {
-        std::ofstream f(file);
-        f << "robots:\n  cf1:\n    uri: udp://127.0.0.1:" << freePort()
-          << "\n    mocap_id: 1\n    initial_position: [0, 0, 0]\n"
-          << "motion_capture:\n  hostname: 127.0.0.2\n  interface_ip: 127.0.0.1\n"
-          << "  transmission: unicast\n  port_command: " << motive.port
-          << "\n  port_data: " << freePort() << "\n";
-    }
+    writeLabRoster(file, motive.port);
     nsui::SessionOptions o;
     o.roster = file;
     o.tocCacheDir = console::sharedCache();
@@ -157,4 +161,23 @@ TEST(ConsoleNatNet, TheConsoleConnectsToTheRostersMotivePcAndSaysWhenItIsSilent)
         console::waitFor([&] { return session.mocap()->stats().lastError == expected; }, 5000))
         << "last error: '" << session.mocap()->stats().lastError << "'";
     session.stop();
+}
+
+// The same silence in the window: the warning line names the PC.
+TEST(ConsoleNatNet, TheWarningLineNamesASilentMotivePc) {
+    console::app();
+    const Udp motive("127.0.0.2");
+    ASSERT_TRUE(motive.ok) << "127.0.0.2 is not usable here";
+    const console::TempDir dir;
+    const auto file = dir.path / "lab.yaml";
+    writeLabRoster(file, motive.port);
+    nsui::SessionOptions o = console::Console::options(1);
+    o.roster = file;
+    console::Console c(o);
+    auto* banner = c.window->findChild<QLabel*>(QStringLiteral("banner"));
+    ASSERT_NE(banner, nullptr);
+    const QString expected = QStringLiteral("NatNet: no answer from 127.0.0.2:%1").arg(motive.port);
+    EXPECT_TRUE(console::waitFor(
+        [&] { return banner->isVisible() && banner->text().contains(expected); }, 6000))
+        << banner->text().toStdString();
 }
