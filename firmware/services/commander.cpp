@@ -610,13 +610,18 @@ std::uint8_t Commander::hlTakeoff(float height_m, float yaw_rad, bool use_curren
     takeoff_ms_ = now_ms;
     hl_ = HlState::TakeoffWait;
     takeoff_pending_ = true;
-    if (hlAllowed()) {
-        takeOverHighLevel();
-        takeoff_pending_ = false;
-        if (!startTakeoff(true)) {
-            hl_ = HlState::Idle;
-            return kErrBusy;
-        }
+    if (!hlAllowed()) {
+        // As stock since 2023 (its commander.c keeps the low-level priority until
+        // commanderRelaxPriority): the take-off waits. Say so, or a re-run script sits silently.
+        console_.print("HL: take-off waits: low-level setpoints have priority, "
+                       "send notify-setpoint-stop\n");
+        return kOk;
+    }
+    takeOverHighLevel();
+    takeoff_pending_ = false;
+    if (!startTakeoff(true)) {
+        hl_ = HlState::Idle;
+        return kErrBusy;
     }
     return kOk;
 }

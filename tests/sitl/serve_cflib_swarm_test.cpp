@@ -15,6 +15,7 @@
 // - Crazyflie.close_link: commander.send_setpoint(0, 0, 0, 0), then the link closes.
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "../firmware/cflib_wire.hpp"
 #include "serve_test_util.hpp"
@@ -349,19 +350,33 @@ TEST(ServeCflibSwarm, CloseLinkAfterAHighLevelLandingKeepsTheVehicleDown) {
     }
 }
 
-// Stock commander.c: a low-level setpoint older than COMMANDER_WDT_TIMEOUT_STABILIZE (500 ms)
-// resets the priority to disabled, and one older than COMMANDER_WDT_TIMEOUT_SHUTDOWN (2 s) lets
-// the high-level planner's setpoint through; so a cflib script run again 3 s after the previous
-// run's close_link takes off without a notify-setpoint-stop (cflib's high-level examples send
-// none). Disabled: nanoswarm answers the take-off 0 and stays on the ground, silently, even
-// 10 s later (firmware/services/commander.cpp's low-level latch never expires).
-TEST(ServeCflibSwarm, DISABLED_SecondScriptRunTakesOffAfterThePreviousCloseLink) {
+// A second run of a script after the first run's close_link: its zero RPYT took the low-level
+// priority, and current stock firmware (commander.c since 2023) keeps it until a
+// notify-setpoint-stop, so a high-level take-off is accepted but not flown. nanoswarm does the
+// same, and says why on the console; after notify-setpoint-stop the script flies.
+TEST(ServeCflibSwarm, AfterCloseLinkATakeoffWaitsForNotifySetpointStopAndSaysWhy) {
     SwarmRig s(1);
     s.run(0.5);
     ASSERT_TRUE(flyAndLand(s));
     s.rig.engine.post(0, closeLinkSetpoint());
     s.run(3.0);
-    EXPECT_TRUE(flyAndLand(s));
+    EXPECT_EQ(hlResult(s, 0, hlTakeoff(0.5f, 2.0f)), 0);
+    s.run(2.5);
+    EXPECT_TRUE(down(s.snap(0))) << "flew under the low-level priority";
+    std::string console;
+    for (const crtp::Packet& p : s.inbox[0]) {
+        if (static_cast<std::uint8_t>(p.port()) == 0) {
+            const Bytes b = payloadOf(p);
+            console.append(b.begin(), b.end());
+        }
+    }
+    EXPECT_NE(console.find("notify-setpoint-stop"), std::string::npos) << console;
+    s.rig.engine.post(0, notifySetpointStop());  // the waiting take-off goes ahead now
+    s.run(3.0);
+    EXPECT_GT(s.snap(0).position_m.z(), 0.4);
+    s.rig.engine.post(0, hlLand(0.0f, 2.0f));
+    s.run(3.0);
+    EXPECT_TRUE(down(s.snap(0)));
 }
 
 // x(t) = 0.075 t² − 0.025 t³ over 2 s: 0.1 m forward, at rest at both ends.
