@@ -159,6 +159,42 @@ void NatNetClient::stop() {
     }
 }
 
+std::vector<NatNetBodyName> NatNetClient::modelDefinitions() const {
+    std::lock_guard lock(versionMutex_);
+    return models_.value_or(std::vector<NatNetBodyName>{});
+}
+
+void NatNetClient::sendRequest(NatNetMessage id) {
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_port = htons(config_.commandPort);
+    to.sin_addr.s_addr = serverAddr_be_;
+    const auto msg = encodeNatNetRequest(id);
+    ::sendto(commandFd_, msg.data(), msg.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
+}
+
+void NatNetClient::renumber(MocapFrame& frame) const {
+    std::lock_guard lock(versionMutex_);
+    std::erase_if(frame.bodies, [&](RigidBodyPose& b) {
+        if (models_) {
+            for (const NatNetBodyName& m : *models_) {
+                if (m.id != b.id) {
+                    continue;
+                }
+                for (const NatNetBodyName& want : config_.rigidBodies) {
+                    if (want.name == m.name) {
+                        b.id = want.id;
+                        return false;
+                    }
+                }
+            }
+        }
+        // Not one of the named bodies: dropped when it would pass for one of their vehicles.
+        return std::any_of(config_.rigidBodies.begin(), config_.rigidBodies.end(),
+                           [&](const NatNetBodyName& want) { return want.id == b.id; });
+    });
+}
+
 void NatNetClient::sendConnect() {
     if (commandFd_ < 0) {
         return;
@@ -189,6 +225,10 @@ void NatNetClient::loop() {
     while (running_) {
         if (config_.sendConnect && std::chrono::steady_clock::now() >= next_connect) {
             sendConnect();
+            if (!config_.rigidBodies.empty() && commandFd_ >= 0 && serverInfo() &&
+                modelDefinitions().empty()) {
+                sendRequest(NatNetMessage::RequestModelDef);  // names to streaming ids
+            }
             next_connect = std::chrono::steady_clock::now() + config_.keepAlive;
         }
         if (config_.sendConnect && commandFd_ >= 0) {
@@ -320,6 +360,11 @@ void NatNetClient::handleDatagram(std::span<const uint8_t> bytes, Nanos received
             }
             break;
         }
+        case NatNetDecoded::Kind::ModelDef: {
+            std::lock_guard lock(versionMutex_);
+            models_ = std::move(d.bodyNames);
+            break;
+        }
         case NatNetDecoded::Kind::Other:
             break;
         case NatNetDecoded::Kind::Frame: {
@@ -327,6 +372,9 @@ void NatNetClient::handleDatagram(std::span<const uint8_t> bytes, Nanos received
             f.received = received == Nanos{0} ? now() : received;
             for (RigidBodyPose& b : f.bodies) {
                 b = toZUp(b, config_.upAxis, config_.scale);
+            }
+            if (!config_.rigidBodies.empty()) {
+                renumber(f);
             }
             deliver(f);
             return;

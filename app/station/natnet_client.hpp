@@ -53,6 +53,11 @@ struct NatNetClientConfig {
     // <server>:<command port>"; the connect is repeated every keepAlive regardless. When the
     // server answers but sends no frame this long, it says "no frames reach this machine".
     std::chrono::milliseconds answerTimeout{3000};
+    // Rigid bodies by Motive's name: {name, the id the station knows the vehicle by (its
+    // mocapId)}. When not empty the client asks for the model definitions after server info
+    // and renumbers those bodies; until they came, and for bodies of other names whose streaming
+    // id is one of these ids, such bodies are dropped (never delivered as the wrong vehicle).
+    std::vector<NatNetBodyName> rigidBodies;
 };
 
 // The roster's motion_capture section as a client configuration (docs/mocap-natnet.md).
@@ -76,6 +81,8 @@ public:
     std::optional<NatNetVersion> streamVersion() const;
     std::optional<NatNetServerInfo> serverInfo() const;
     uint16_t boundDataPort() const { return boundDataPort_; }
+    // Motive's streaming id of each named rigid body, once the model definitions came.
+    std::vector<NatNetBodyName> modelDefinitions() const;
     // Datagrams dropped because they did not come from the configured server.
     uint64_t foreignDatagrams() const { return foreign_.load(); }
 
@@ -90,6 +97,9 @@ public:
 private:
     void loop();
     void sendConnect();
+    void sendRequest(NatNetMessage id);
+    // Named rigid bodies renumbered to the vehicles' ids (rigidBodies); others kept.
+    void renumber(MocapFrame& frame) const;
     // The "no answer" line when the server has been silent for answerTimeout, and the "no
     // frames" line when it answers but no frame of its own arrived for as long.
     void checkAnswer(std::chrono::steady_clock::time_point first_connect);
@@ -119,6 +129,7 @@ private:
     mutable std::mutex versionMutex_;
     std::optional<NatNetVersion> version_;
     std::optional<NatNetServerInfo> server_;
+    std::optional<std::vector<NatNetBodyName>> models_;  // from NAT_MODELDEF
 };
 
 }  // namespace station

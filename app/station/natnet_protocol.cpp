@@ -289,6 +289,70 @@ void decodeFrame(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
     }
 }
 
+// A rigid body description after its type (NatNet SDK layout): name, id, parent, offset, then
+// 3.0+ the markers' positions and labels, 4.0+ also their names.
+void rigidBodyDescription(Reader& r, const NatNetVersion& v, std::vector<NatNetBodyName>& out) {
+    NatNetBodyName b;
+    b.name = r.cstring(kNatNetMaxNameBytes, "rigid body description name");
+    b.id = r.read<int32_t>("rigid body description id");
+    r.skip(4 + 12, "rigid body description parent and offset");
+    const uint32_t markers = r.count("rigid body description markers", 16);
+    r.skip(static_cast<std::size_t>(markers) * 16, "rigid body description marker positions");
+    if (v.major >= 4) {
+        for (uint32_t i = 0; i < markers && r.ok(); ++i) {
+            r.cstring(kNatNetMaxNameBytes, "rigid body description marker name");
+        }
+    }
+    if (r.ok()) {
+        out.push_back(std::move(b));
+    }
+}
+
+// False at a description kind that cannot be skipped in a stream without byte counts.
+bool oldDescription(Reader& r, const NatNetVersion& v, int32_t type,
+                    std::vector<NatNetBodyName>& out) {
+    if (type == 0) {  // marker set: name, count, marker names
+        r.cstring(kNatNetMaxNameBytes, "marker set description name");
+        const uint32_t n = r.count("marker set description markers", 1);
+        for (uint32_t i = 0; i < n && r.ok(); ++i) {
+            r.cstring(kNatNetMaxNameBytes, "marker set description marker name");
+        }
+        return true;
+    }
+    if (type == 1) {
+        rigidBodyDescription(r, v, out);
+        return true;
+    }
+    return false;
+}
+
+void decodeModelDef(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
+    const uint32_t n = r.count("description count", 4);
+    for (uint32_t i = 0; i < n && r.ok(); ++i) {
+        const int32_t type = r.read<int32_t>("description type");
+        if (!v.hasSectionSizes()) {
+            if (!oldDescription(r, v, type, out.bodyNames)) {
+                return;
+            }
+            continue;
+        }
+        const uint32_t bytes = r.count("description bytes", 0);
+        if (bytes > r.left()) {
+            r.fail("description of " + std::to_string(bytes) + " bytes does not fit");
+            return;
+        }
+        const std::size_t end = r.pos() + bytes;
+        if (type == 1) {
+            rigidBodyDescription(r, v, out.bodyNames);
+        }
+        if (r.ok() && r.pos() <= end) {
+            r.skip(end - r.pos(), "description");
+        } else if (r.ok()) {
+            r.fail("rigid body description longer than its byte count");
+        }
+    }
+}
+
 }  // namespace
 
 std::string toString(const NatNetVersion& v) {
@@ -342,6 +406,15 @@ NatNetDecoded decodeNatNet(std::span<const uint8_t> datagram, const NatNetVersio
             out.kind = NatNetDecoded::Kind::ServerInfo;
             return out;
         }
+        case NatNetMessage::ModelDef:
+            decodeModelDef(r, version, out);
+            if (!r.ok()) {
+                out.error = "model definitions: " + r.error();
+                out.bodyNames.clear();
+                return out;
+            }
+            out.kind = NatNetDecoded::Kind::ModelDef;
+            return out;
         default:
             out.kind = NatNetDecoded::Kind::Other;
             return out;

@@ -86,14 +86,25 @@ struct NatNetFrameInfo {
              forcePlates = 0, devices = 0;
 };
 
+// A rigid body's description in NAT_MODELDEF: Motive's name and its streaming id.
+struct NatNetBodyName {
+    std::string name;
+    int32_t id = 0;
+    friend bool operator==(const NatNetBodyName&, const NatNetBodyName&) = default;
+};
+
 struct NatNetDecoded {
-    enum class Kind : uint8_t { Frame, ServerInfo, Other, Malformed };
+    enum class Kind : uint8_t { Frame, ServerInfo, ModelDef, Other, Malformed };
     Kind kind = Kind::Malformed;
     uint16_t messageId = 0;
     MocapFrame frame;  // Kind::Frame (frame.received is left empty)
     NatNetFrameInfo info;
     NatNetServerInfo server;  // Kind::ServerInfo
-    std::string error;        // Kind::Malformed: what was wrong, naming the field
+    // Kind::ModelDef: the rigid bodies described (NatNet 3.x / 4.0: marker sets and rigid
+    // bodies are read, and the list ends at the first other kind; 4.1+: every description has
+    // its byte count, so the others are skipped).
+    std::vector<NatNetBodyName> bodyNames;
+    std::string error;  // Kind::Malformed: what was wrong, naming the field
 };
 
 NatNetDecoded decodeNatNet(std::span<const uint8_t> datagram, const NatNetVersion& version);

@@ -60,6 +60,8 @@ constexpr std::string_view kV1Keys[] = {"id",
                                         "nominalMass",
                                         "markerCalibration",
                                         "marker_calibration",
+                                        "rigidBody",
+                                        "rigid_body",
                                         "firmwareParams"};
 constexpr std::string_view kV2Keys[] = {"uri",
                                         "initial_position",
@@ -73,6 +75,8 @@ constexpr std::string_view kV2Keys[] = {"uri",
                                         "nominalMass",
                                         "marker_calibration",
                                         "markerCalibration",
+                                        "rigid_body",
+                                        "rigidBody",
                                         "firmware_params",
                                         "firmware_logging",
                                         "reference_frame"};
@@ -310,6 +314,12 @@ public:
             }
             v.mass_kg = static_cast<float>(kg);
             v.hasMass = true;
+        }
+        if (YAML::Node n = get(m, {"rigid_body", "rigidBody"}, prefix, &key)) {
+            v.rigidBody = text(n, prefix + "." + key);
+            if (v.rigidBody.empty()) {
+                fail(n, prefix + "." + key, "empty; leave the key out to match by mocap_id");
+            }
         }
         if (YAML::Node n = m["enabled"]) {
             v.enabled = boolean(n, prefix + ".enabled");
@@ -739,6 +749,7 @@ struct Seen {
     std::set<std::string> names;
     std::map<std::string, std::size_t> endpoints;  // endpointKey -> entry
     std::map<int32_t, std::string> mocap;
+    std::map<std::string, std::string> rigidBodies;     // Motive name -> vehicle
     std::map<std::pair<int, int>, std::string> packed;  // (channel, low byte) -> name
 };
 
@@ -773,6 +784,12 @@ void validateEntry(const Roster& roster, std::size_t i, Seen& seen) {
     if (auto [it, fresh] = seen.mocap.emplace(v.mocapId, v.name); !fresh) {
         fail(v.name + ".mocapId",
              std::to_string(v.mocapId) + " is also " + it->second + "'s rigid body");
+    }
+    if (!v.rigidBody.empty()) {
+        if (auto [it, fresh] = seen.rigidBodies.emplace(v.rigidBody, v.name); !fresh) {
+            fail(v.name + ".rigid_body",
+                 "'" + printableText(v.rigidBody) + "' is also " + it->second + "'s rigid body");
+        }
     }
     if (r.uri->isRadio()) {
         const auto packed = std::make_pair(int{r.uri->channel}, int(r.uri->address & 0xFFu));
@@ -890,6 +907,9 @@ std::string rosterToYaml(const Roster& roster) {
         }
         if (!v.type.empty()) {
             out << YAML::Key << "type" << YAML::Value << v.type;
+        }
+        if (!v.rigidBody.empty()) {
+            out << YAML::Key << "rigid_body" << YAML::Value << v.rigidBody;
         }
         out << YAML::EndMap;
     }

@@ -18,6 +18,7 @@
 //   markerCalibration / marker_calibration
 //                                      q_bm as {roll, pitch, yaw} in rad or [w, x, y, z]
 //   mass / nominal_mass                kg (default 0.034, the paper's vehicle)
+//   rigidBody / rigid_body             Motive's rigid-body name (NatNet model definitions)
 //   enabled                            false: listed, never connected
 //   name                               v1 only (default "cf<id>")
 // Keys Crazyswarm reads and the station does not (v1 firmwareParams; Crazyswarm2 fileversion,
@@ -85,6 +86,9 @@ struct VehicleSpec {
     bool hasMass = false;  // false: leave veh.mass alone
     bool enabled = true;
     std::string type;
+    // Motive's name of the vehicle's rigid body (`rigid_body` / `rigidBody`); empty: matched by
+    // mocapId alone. With a name the NatNet client renumbers that body to mocapId.
+    std::string rigidBody;
 };
 
 // The roster's `motion_capture:` section (also spelt `mocap:`): where the OptiTrack Motive PC

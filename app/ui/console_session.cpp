@@ -264,8 +264,13 @@ void ConsoleSession::openReal(const station::Roster& roster) {
         c.dongles.push_back(radio::CrazyradioUsb::open(static_cast<unsigned>(k)));
     }
     station_ = std::make_unique<station::Station>(c);
-    auto natnet = std::make_unique<station::NatNetClient>(
-        station::natNetConfig(natNetSettings(roster, options_)));
+    station::NatNetClientConfig nc = station::natNetConfig(natNetSettings(roster, options_));
+    for (const auto* v : roster.enabled()) {
+        if (!v->rigidBody.empty()) {
+            nc.rigidBodies.push_back({v->rigidBody, v->mocapId});
+        }
+    }
+    auto natnet = std::make_unique<station::NatNetClient>(nc);
     station_->attachMocap(*natnet);
     mocap_ = std::move(natnet);
     try {

@@ -359,3 +359,147 @@ TEST(NatNetLab, AnAnsweringServerGetsNoComplaint) {
         << client.stats().lastError;
     client.stop();
 }
+
+// --- rigid bodies by name -----------------------------------------------------------------------
+
+namespace {
+
+struct Le {
+    std::vector<uint8_t> b;
+    Le& i32(int32_t v) {
+        const auto* p = reinterpret_cast<const uint8_t*>(&v);
+        b.insert(b.end(), p, p + 4);
+        return *this;
+    }
+    Le& f32(float v) {
+        const auto* p = reinterpret_cast<const uint8_t*>(&v);
+        b.insert(b.end(), p, p + 4);
+        return *this;
+    }
+    Le& str(const std::string& s) {
+        b.insert(b.end(), s.begin(), s.end());
+        b.push_back(0);
+        return *this;
+    }
+    Le& raw(const std::vector<uint8_t>& r) {
+        b.insert(b.end(), r.begin(), r.end());
+        return *this;
+    }
+    std::vector<uint8_t> message(uint16_t id) const {
+        std::vector<uint8_t> m = {static_cast<uint8_t>(id), static_cast<uint8_t>(id >> 8),
+                                  static_cast<uint8_t>(b.size()),
+                                  static_cast<uint8_t>(b.size() >> 8)};
+        m.insert(m.end(), b.begin(), b.end());
+        return m;
+    }
+};
+
+}  // namespace
+
+TEST(NatNetModelDef, NamesAndIdsOf31And41Descriptions) {
+    // The simulator's NatNet 3.1 model definitions.
+    const auto old = decodeNatNet(ns::sitl::natnet::encodeModelDef({{"cf1", 1}, {"wand", 42}}),
+                                  NatNetVersion{3, 1});
+    ASSERT_EQ(old.kind, NatNetDecoded::Kind::ModelDef) << old.error;
+    EXPECT_EQ(old.bodyNames, (std::vector<NatNetBodyName>{{"cf1", 1}, {"wand", 42}}));
+
+    // NatNet 4.1 as Motive 3 sends it: a marker set, a rigid body with two markers (positions,
+    // labels, names), a camera (type 5, skipped by its byte count).
+    Le markerset;
+    markerset.str("drone_a").i32(1).str("m0");
+    Le body;
+    body.str("drone_a").i32(7).i32(-1).f32(0).f32(0).f32(0).i32(2);
+    for (int i = 0; i < 6; ++i) {
+        body.f32(0.01f * static_cast<float>(i));
+    }
+    body.i32(0).i32(0).str("Marker1").str("Marker2");
+    Le camera;
+    camera.str("Prime 13").f32(1).f32(2).f32(3).f32(0).f32(0).f32(0).f32(1);
+    Le all;
+    all.i32(3);
+    all.i32(0).i32(static_cast<int32_t>(markerset.b.size())).raw(markerset.b);
+    all.i32(1).i32(static_cast<int32_t>(body.b.size())).raw(body.b);
+    all.i32(5).i32(static_cast<int32_t>(camera.b.size())).raw(camera.b);
+    const auto v41 = decodeNatNet(all.message(5), NatNetVersion{4, 1});
+    ASSERT_EQ(v41.kind, NatNetDecoded::Kind::ModelDef) << v41.error;
+    EXPECT_EQ(v41.bodyNames, (std::vector<NatNetBodyName>{{"drone_a", 7}}));
+
+    // A byte count past the end is rejected, not read.
+    Le bad;
+    bad.i32(1).i32(1).i32(1000).raw(body.b);
+    EXPECT_EQ(decodeNatNet(bad.message(5), NatNetVersion{4, 1}).kind,
+              NatNetDecoded::Kind::Malformed);
+}
+
+TEST(NatNetModelDef, RosterNamesARigidBodyAndTheClientRenumbersIt) {
+    const Roster r = parseRoster(R"(robots:
+  cf1:
+    uri: radio://0/80/2M/E7E7E7E701
+    initial_position: [0, 0, 0]
+    rigid_body: drone_a
+)");
+    ASSERT_EQ(r.vehicles.at(0).rigidBody, "drone_a");
+    EXPECT_EQ(parseRoster(rosterToYaml(r)).vehicles.at(0).rigidBody, "drone_a");
+    EXPECT_THROW(parseRoster(R"(robots:
+  cf1:
+    uri: radio://0/80/2M/E7E7E7E701
+    initial_position: [0, 0, 0]
+    rigid_body: drone_a
+  cf2:
+    uri: radio://0/80/2M/E7E7E7E702
+    initial_position: [1, 0, 0]
+    rigid_body: drone_a
+)"),
+                 RosterError);
+
+    // Motive streams drone_a as id 7, and another body, "wand", as id 1: cf1's id.
+    ns::sitl::NatNetConfig motive_cfg;
+    motive_cfg.multicast = false;
+    motive_cfg.interface_address = "127.0.0.2";
+    motive_cfg.command_port = 0;
+    ns::sitl::NatNetEmitter motive(motive_cfg, {{"drone_a", 7}, {"wand", 1}});
+    NatNetClientConfig c;
+    c.multicast = false;
+    c.serverAddress = "127.0.0.2";
+    c.localAddress = "127.0.0.1";
+    c.dataPort = 0;
+    c.commandPort = motive.commandPort();
+    c.keepAlive = std::chrono::milliseconds(50);
+    c.rigidBodies = {{r.vehicles[0].rigidBody, r.vehicles[0].mocapId}};
+    NatNetClient client(c);
+    std::mutex mutex;
+    std::vector<MocapFrame> got;
+    client.setFrameHandler([&](const MocapFrame& m) {
+        std::lock_guard lock(mutex);
+        got.push_back(m);
+    });
+    client.start();
+    ns::sitl::natnet::Frame f = bodyFrame(1, 0.0f, 0.0f, 1.0f);
+    f.bodies[0].id = 7;
+    ns::sitl::natnet::RigidBody wand;
+    wand.id = 1;
+    wand.x = wand.y = wand.z = 5.0f;
+    f.bodies.push_back(wand);
+    // Before the model definitions, neither body may pass for cf1.
+    ASSERT_TRUE(waitFor([&] { return client.serverInfo().has_value(); }));
+    motive.send(f);
+    ASSERT_TRUE(waitFor([&] { return !client.modelDefinitions().empty(); }));
+    for (int i = 0; i < 3; ++i) {
+        f.number = 2 + i;
+        motive.send(f);
+    }
+    ASSERT_TRUE(waitFor([&] { return client.stats().frames >= 4; }));
+    client.stop();
+    std::lock_guard lock(mutex);
+    for (const MocapFrame& m : got) {
+        if (m.frameNumber == 1) {
+            for (const RigidBodyPose& b : m.bodies) {
+                EXPECT_NE(b.id, 1);  // names not known yet: nobody is cf1 (the wand is dropped)
+            }
+            continue;
+        }
+        ASSERT_EQ(m.bodies.size(), 1u) << "frame " << m.frameNumber;
+        EXPECT_EQ(m.bodies[0].id, 1);  // drone_a, as cf1's id
+        EXPECT_NEAR(m.bodies[0].position_m.z(), 1.0f, 1e-6f);
+    }
+}
