@@ -1,5 +1,6 @@
 #include "app/station/natnet_protocol.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -343,7 +344,15 @@ void decodeModelDef(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
         }
         const std::size_t end = r.pos() + bytes;
         if (type == 1) {
-            rigidBodyDescription(r, v, out.bodyNames);
+            // Only the name and the id, which come first: the rest is skipped by the count,
+            // so a field a later version adds cannot shift the next description.
+            NatNetBodyName b;
+            b.name = r.cstring(std::min<std::size_t>(kNatNetMaxNameBytes, bytes),
+                               "rigid body description name");
+            b.id = r.read<int32_t>("rigid body description id");
+            if (r.ok() && r.pos() <= end) {
+                out.bodyNames.push_back(std::move(b));
+            }
         }
         if (r.ok() && r.pos() <= end) {
             r.skip(end - r.pos(), "description");
