@@ -48,7 +48,7 @@ CrtpRouter::CrtpRouter(Vehicle& vehicle, const RouterConfig& config)
       platform_(out_, supervisor_, config.device_type_name),
       supervisor_service_(out_, supervisor_, commander_),
       commander_service_(out_, commander_, id_),
-      hl_(out_, commander_, service_params_, vehicle),
+      hl_(out_, commander_, service_params_, vehicle, trajectory_memory_),
       loc_(out_, vehicle, supervisor_, log_frame_, id_),
       params_(out_, param_table_),
       log_(out_, log_table_, vehicle.telemetry(), log_frame_),

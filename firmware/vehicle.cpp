@@ -269,7 +269,8 @@ bool Vehicle::onExternalPose(const PoseMeasurement& pose) {
     return true;
 }
 
-void Vehicle::onSetpoint(const Setpoint& setpoint) {
+void Vehicle::onSetpoint(const Setpoint& setpoint, bool smooth) {
+    gs_smooth_ = smooth;
     gs_ = setpoint;
     gs_tick_ = ticks_;
     have_gs_ = true;
@@ -476,11 +477,14 @@ void Vehicle::positionStep(float dt_s) {
     sp_in_ = p_in;
     yaw_d_ = yaw_in;
     yaw_rate_d_ = out.yaw_rate_rad_s;
-    if (fsm_.takeoffProfileActive()) {
+    // A smooth planner setpoint is tracked as it is while it keeps coming every tick.
+    const bool smooth_gs = gs_smooth_ && have_gs_ && ticks_ - gs_tick_ <= kTicksPerAttitude &&
+                           (now == FlightState::Flying || now == FlightState::CollisionReaction);
+    if (fsm_.takeoffProfileActive() || smooth_gs) {
         // The high-level take-off's climb is already rest-to-rest smooth: tracked as it is, so
         // the vehicle reaches the height in the duration asked for (the Λ = 5 filter would add
         // its 3/Λ = 0.6 s of lag); the filter continues from the profile's state afterwards.
-        sp_filter_.reset(out.position_m, out.velocity_m_s, out.accel_m_s2);
+        sp_filter_.reset(smooth_gs ? p_in : out.position_m, out.velocity_m_s, out.accel_m_s2);
     } else {
         sp_filter_.step(dt_s, p_in);  // eq. 18, Λ = 5 (also the reference of the tracking metrics)
     }

@@ -49,7 +49,10 @@ public:
     // safety.maxSpeed over the time between them). After pose_timeout_s without an accepted
     // pose the jump test is waived, so the estimator re-acquires a vehicle that was moved.
     bool onExternalPose(const PoseMeasurement& pose);
-    void onSetpoint(const Setpoint& setpoint);
+    // `smooth`: the setpoint is one point of a smooth trajectory with consistent velocity and
+    // acceleration (the high-level planner's), tracked as it is rather than through the
+    // posFilt.lamSp filter, whose lag would leave the vehicle behind the trajectory.
+    void onSetpoint(const Setpoint& setpoint, bool smooth = false);
     bool takeoff();  // false if refused (no pose yet, or not on the ground)
     // The high-level take-off: a smooth climb to z_m in duration_s (FlightStateMachine).
     bool takeoffTo(float z_m, float duration_s);
@@ -163,6 +166,7 @@ private:
     Setpoint gs_{};
     std::uint64_t gs_tick_ = 0;
     bool have_gs_ = false;
+    bool gs_smooth_ = false;
     ThirdOrderFilter3 sp_filter_;
     bool sp_ready_ = false;
     Vec3 sp_in_ = Vec3::Zero();

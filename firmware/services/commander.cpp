@@ -245,14 +245,14 @@ void Commander::softStop() {
     }
 }
 
-void Commander::feed(const TrajectoryPoint& p) {
+void Commander::feed(const TrajectoryPoint& p, bool smooth) {
     Setpoint sp;
     sp.position_m = p.p;
     sp.velocity_m_s = p.v;
     sp.accel_m_s2 = p.a;
     sp.yaw_rad = p.yaw;
     sp.yaw_rate_rad_s = p.yaw_rate;
-    vehicle_.onSetpoint(sp);
+    vehicle_.onSetpoint(sp, smooth);
     last_sp_ = sp;
     ++fed_;
 }
@@ -267,6 +267,9 @@ TrajectoryPoint Commander::estimatePoint() const {
 TrajectoryPoint Commander::currentPoint(std::uint32_t now_ms) const {
     if (hl_ == HlState::Moving || hl_ == HlState::Hovering || hl_ == HlState::Landing) {
         return segment_.eval(segmentTime(now_ms));
+    }
+    if (hl_ == HlState::Trajectory) {
+        return trajectory_.eval(segmentTime(now_ms));
     }
     if (ref_valid_ &&
         (mode_ == LowMode::Velocity || mode_ == LowMode::Hover || mode_ == LowMode::Attitude)) {
@@ -699,8 +702,71 @@ std::uint8_t Commander::hlStop(std::uint32_t now_ms) {
     return kOk;
 }
 
+bool Commander::checkTrajectory(const PiecewiseTrajectory& t) {
+    const char* what = "trajectory";
+    const float T = t.duration_s();
+    const int n = static_cast<int>(std::ceil(T / kTrajectoryCheck_s));
+    for (int i = 0; i <= n; ++i) {
+        // The last sample is the end itself, whatever the rounding of the step.
+        const float ts = i == n ? T : static_cast<float>(i) * kTrajectoryCheck_s;
+        const TrajectoryPoint p = t.eval(ts);
+        if (!checkPoint(what, p.p) || !finite3(p.v) || !checkSpeed(what, p.v.norm()) ||
+            !std::isfinite(p.yaw) || !std::isfinite(p.yaw_rate)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+std::uint8_t Commander::hlStartTrajectory(std::span<const crtp::Poly4dPiece> pieces,
+                                          const TrajectoryStart& how, std::uint32_t now_ms) {
+    now_ms_ = now_ms;
+    if (grounded() || hl_ == HlState::Touchdown || hl_ == HlState::TakeoffWait ||
+        wdt_ == WatchdogState::Landing) {
+        return kErrNotIdle;  // the take-off rule: a trajectory never lifts a vehicle off
+    }
+    const TrajectoryPoint from = currentPoint(now_ms);
+    TrajectoryStart start = how;
+    start.start_p = from.p;
+    start.start_yaw = from.yaw;
+    refuse_line_any_ = false;
+    // Loaded into a scratch copy: a refused start leaves a flying trajectory untouched.
+    PiecewiseTrajectory& candidate = trajectory_candidate_;
+    if (!candidate.load(pieces, start)) {
+        console_.print("HL: trajectory refused: no pieces, or a duration / time scale <= 0\n");
+        return kErrInval;
+    }
+    if (!checkTrajectory(candidate)) {
+        return kErrInval;
+    }
+    if (hlAllowed()) {
+        takeOverHighLevel();
+    }
+    trajectory_ = candidate;
+    seg_start_ms_ = now_ms;
+    hl_ = HlState::Trajectory;
+    return kOk;
+}
+
 void Commander::runHighLevel(std::uint32_t now_ms) {
     switch (hl_) {
+        case HlState::Trajectory: {
+            if (!following()) {
+                if (grounded()) {
+                    hl_ = HlState::Idle;
+                }
+                return;
+            }
+            const float t = segmentTime(now_ms);
+            feed(trajectory_.eval(t), true);  // tracked without the setpoint filter's lag
+            if (trajectory_.finished(t)) {
+                // Hover at the last point (stock: the planner holds the end of the trajectory).
+                segment_.hold(trajectory_.eval(trajectory_.duration_s()));
+                seg_start_ms_ = now_ms;
+                hl_ = HlState::Hovering;
+            }
+            return;
+        }
         case HlState::TakeoffWait: {
             if (takeoff_pending_ && grounded()) {
                 takeoff_pending_ = false;

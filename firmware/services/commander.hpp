@@ -36,6 +36,7 @@
 
 #include "firmware/services/console.hpp"
 #include "firmware/services/hl_planner.hpp"
+#include "firmware/services/hl_trajectory.hpp"
 #include "firmware/services/service_params.hpp"
 #include "firmware/services/supervisor.hpp"
 #include "firmware/vehicle.hpp"
@@ -52,6 +53,7 @@ enum class HlState : std::uint8_t {
     Landing = 4,      // the descent segment of a land command
     Touchdown = 5,    // the onboard landing (descent + landing detection) finishes it
     Stopped = 6,      // STOP: motors off, planner disabled until the next take-off
+    Trajectory = 7,   // an uploaded trajectory (START_TRAJECTORY); then Hovering at its end
 };
 
 // An attitude-type command. Angles right-handed in the body frame: roll > 0 lowers the right
@@ -104,6 +106,12 @@ public:
     std::uint8_t hlGoTo(bool relative, bool linear, const Vec3& p_m, float yaw_rad,
                         float duration_s, std::uint32_t now_ms);
     std::uint8_t hlStop(std::uint32_t now_ms);
+    // Flies `pieces` (copied) from the current setpoint; every point, sampled every
+    // kTrajectoryCheck_s, must lie in the flight volume and within safety.maxSpeed, or the
+    // start is refused with kErrInval and a console line. Flying only (kErrNotIdle otherwise).
+    std::uint8_t hlStartTrajectory(std::span<const crtp::Poly4dPiece> pieces,
+                                   const TrajectoryStart& how, std::uint32_t now_ms);
+    static constexpr float kTrajectoryCheck_s = 0.01f;
 
     // --- link ---
     void onLinkActivity(std::uint32_t now_ms) { link_ms_ = now_ms; }
@@ -114,6 +122,7 @@ public:
     // Once per tick, before Vehicle::tick.
     void tick(std::uint32_t now_ms);
 
+    Console& console() { return console_; }
     CommandSource source() const { return source_; }
     WatchdogState watchdog() const { return wdt_; }
     float watchdogAge_s() const { return wdt_age_s_; }
@@ -155,11 +164,13 @@ private:
     bool checkHeight(const char* what, float z_m);
     bool checkSpeed(const char* what, float speed_m_s);
     bool checkSetpoint(const Setpoint& sp);
+    bool checkTrajectory(const PiecewiseTrajectory& t);
     void refuseLine(const char* what, const char* why, const char* axis, float value, float limit);
     void holdInsideVolume();
     float hoverThrustFrac() const;
     void softStop();
-    void feed(const TrajectoryPoint& p);
+    // `smooth`: a point of an uploaded trajectory, tracked as it is (Vehicle::onSetpoint).
+    void feed(const TrajectoryPoint& p, bool smooth = false);
     TrajectoryPoint currentPoint(std::uint32_t now_ms) const;
     TrajectoryPoint estimatePoint() const;
     void initReference(const TrajectoryPoint& from);
@@ -203,6 +214,8 @@ private:
 
     HlState hl_ = HlState::Idle;
     Segment segment_;
+    PiecewiseTrajectory trajectory_;            // HlState::Trajectory
+    PiecewiseTrajectory trajectory_candidate_;  // checked before it replaces trajectory_
     std::uint32_t seg_start_ms_ = 0;
     Vec3 takeoff_goal_ = Vec3::Zero();
     float takeoff_yaw_ = 0.0f;

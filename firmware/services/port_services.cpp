@@ -384,6 +384,46 @@ void CommanderService::handleGeneric(const crtp::Packet& in) {
 
 // --- high-level commander ---------------------------------------------------------------------
 
+std::uint8_t HlCommanderService::defineTrajectory(const crtp::HlDefineTrajectory& m) {
+    TrajectoryDescription d;
+    d.location = m.location;
+    d.type = m.type;
+    d.offset = m.offset;
+    d.n_pieces = m.n_pieces;
+    // ENOEXEC is the stock answer for a bad id; pieces outside the memory get it too.
+    return trajectories_.define(m.trajectory_id, d, memory_.size()) ? 0 : kErrNoExec;
+}
+
+std::uint8_t HlCommanderService::startTrajectory(const crtp::HlStartTrajectory& m) {
+    const auto d = trajectories_.find(m.trajectory_id);
+    if (!d) {
+        // Stock answers 0 and does nothing; a script must learn that nothing flies.
+        commander_.console().print("HL: trajectory refused: id not defined\n");
+        return kErrNoExec;
+    }
+    if (d->type != TrajectoryTable::kTypePoly4d) {
+        commander_.console().print("HL: trajectory refused: compressed format not supported\n");
+        return kErrNoExec;
+    }
+    auto& pieces = pieces_;  // a member: 4 KB is too much for a task stack
+    if (d->n_pieces > pieces.size()) {
+        return kErrNoExec;
+    }
+    for (std::uint32_t i = 0; i < d->n_pieces; ++i) {
+        const auto p = memory_.poly4d(d->offset, i);
+        if (!p) {
+            return kErrNoExec;  // defined inside the memory, so not reached
+        }
+        pieces[i] = *p;
+    }
+    TrajectoryStart how;
+    how.time_scale = m.time_scale;
+    how.reversed = m.reversed;
+    how.relative_position = m.relative_position;
+    how.relative_yaw = m.relative_position && m.relative_yaw;
+    return commander_.hlStartTrajectory(std::span(pieces.data(), d->n_pieces), how, now_ms_);
+}
+
 std::uint8_t HlCommanderService::execute(const crtp::Packet& in, bool& decoded) {
     using crtp::HlCommand;
     decoded = false;
@@ -492,14 +532,16 @@ std::uint8_t HlCommanderService::execute(const crtp::Packet& in, bool& decoded) 
                 return 0;
             }
             decoded = true;
-            return applies(m->group_mask) ? kErrNoExec : 0;  // no trajectory memory
+            return applies(m->group_mask) ? startTrajectory(*m) : 0;
         }
-        case HlCommand::DefineTrajectory:
-            if (!crtp::decodeHlDefineTrajectory(in)) {
+        case HlCommand::DefineTrajectory: {
+            const auto m = crtp::decodeHlDefineTrajectory(in);
+            if (!m) {
                 return 0;
             }
             decoded = true;
-            return kErrNoExec;
+            return defineTrajectory(*m);  // no group mask, as stock
+        }
         case HlCommand::Spiral: {
             const auto m = crtp::decodeHlSpiral(in);
             if (!m) {

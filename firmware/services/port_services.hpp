@@ -9,6 +9,9 @@
 
 #include "firmware/services/commander.hpp"
 #include "firmware/services/crtp_service.hpp"
+#include "core/crtp/hl_commander.hpp"
+#include "firmware/services/hl_trajectory.hpp"
+#include "firmware/services/memory_service.hpp"
 #include "firmware/services/service_log.hpp"
 #include "firmware/services/supervisor.hpp"
 
@@ -72,24 +75,35 @@ private:
     std::uint32_t now_ms_ = 0;
 };
 
-// §9: take-off, land, go-to, stop with group masks; every command is answered with
-// [request bytes 0..2, result]. Trajectories and spirals: ENOEXEC (no trajectory memory yet).
+// §9: take-off, land, go-to, stop, uploaded trajectories (DEFINE_TRAJECTORY into a fixed table,
+// START_TRAJECTORY(_2) flying poly4d pieces of the trajectory memory) with group masks; every
+// command is answered with [request bytes 0..2, result]. Spirals and the compressed trajectory
+// format: ENOEXEC.
 class HlCommanderService final : public CrtpService {
 public:
     static constexpr std::uint8_t kErrNoExec = 8;
 
     HlCommanderService(Outbox& out, Commander& commander, ServiceParams& params,
-                       const Vehicle& vehicle)
-        : CrtpService(out), commander_(commander), params_(params), vehicle_(vehicle) {}
+                       const Vehicle& vehicle, const TrajectoryMemory& memory)
+        : CrtpService(out),
+          commander_(commander),
+          params_(params),
+          vehicle_(vehicle),
+          memory_(memory) {}
     crtp::Port port() const override { return crtp::Port::SetpointHl; }
     void handle(const crtp::Packet& in) override;
     void setNow(std::uint32_t now_ms) { now_ms_ = now_ms; }
 
 private:
     std::uint8_t execute(const crtp::Packet& in, bool& decoded);
+    std::uint8_t defineTrajectory(const crtp::HlDefineTrajectory& m);
+    std::uint8_t startTrajectory(const crtp::HlStartTrajectory& m);
     Commander& commander_;
     ServiceParams& params_;
     const Vehicle& vehicle_;
+    const TrajectoryMemory& memory_;
+    TrajectoryTable trajectories_;
+    std::array<crtp::Poly4dPiece, PiecewiseTrajectory::kMaxPieces> pieces_{};  // decoding scratch
     std::uint32_t now_ms_ = 0;
 };
 

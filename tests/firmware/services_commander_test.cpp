@@ -81,8 +81,10 @@ TEST(ServicesCommander, GoToOnTheGroundAndTrajectoriesAreRefused) {
     EXPECT_EQ(hlResult(f, crtp::encodeHlGoTo2(g)), Commander::kErrNotIdle);
     crtp::HlStartTrajectory s;
     s.trajectory_id = 1;
-    EXPECT_EQ(hlResult(f, crtp::encodeHlStartTrajectory2(s)), 8);
-    EXPECT_EQ(hlResult(f, crtp::encodeHlDefineTrajectory({})), 8);
+    EXPECT_EQ(hlResult(f, crtp::encodeHlStartTrajectory2(s)), 8);  // id 1 not defined
+    EXPECT_EQ(hlResult(f, crtp::encodeHlDefineTrajectory({})), 0);
+    s.trajectory_id = 0;  // defined now, but a trajectory never lifts a vehicle off
+    EXPECT_EQ(hlResult(f, crtp::encodeHlStartTrajectory2(s)), Commander::kErrNotIdle);
     // Stop on the ground: fine, planner disabled.
     EXPECT_EQ(hlResult(f, crtp::encodeHlStop({0})), 0);
     EXPECT_EQ(f.router.commander().hlState(), HlState::Stopped);

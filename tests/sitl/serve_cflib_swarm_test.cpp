@@ -404,20 +404,28 @@ TEST(ServeCflibSwarm, TrajectoryUploadDefineAndStartAsCflibExamplesDo) {
                   data.begin() + std::min<std::size_t>(data.size(), at + 24));
         EXPECT_EQ(s.ask(0, cflibPacket(kPortMem, 2, pk), head), cat(head, {0})) << at;
     }
-    s.rig.engine.post(0, hlTakeoff(0.5f, 2.0f));
-    s.run(2.5);
+    // The radio link polls every 10 ms as cflib's does, so the high-level link watchdog
+    // (cmdrWdt.hlLink) sees a live link throughout.
+    int ms = 0;
+    const auto polls = [&] {
+        if (++ms % 10 == 0) {
+            s.rig.engine.post(0, crtp::makePollPacket());
+        }
+    };
+    s.run(0.5, polls);  // the estimator settles while cflib connects
+    ASSERT_EQ(hlResult(s, 0, hlTakeoff(0.5f, 2.0f)), 0) << "take-off refused";
+    s.run(6.0, polls);  // the hover settles: the relative start is the setpoint, not the drift
     const Vec3d before = s.snap(0).position_m;
-    const std::uint8_t defined = hlResult(s, 0, hlDefineTrajectory(1, 0, 1));
-    if (defined == kEnoexec) {
-        GTEST_SKIP() << "upload accepted; DEFINE_TRAJECTORY answers ENOEXEC (8): the onboard "
-                        "planner does not fly the trajectory memory yet (issue 12, item 2), so "
-                        "start_trajectory is not tested";
-    }
-    ASSERT_EQ(defined, 0) << "define_trajectory refused";
+    ASSERT_EQ(hlResult(s, 0, hlDefineTrajectory(1, 0, 1)), 0) << "define_trajectory refused";
     EXPECT_EQ(hlResult(s, 0, hlStartTrajectory2(1, 1.0f, true)), 0);
-    s.run(2.5);
+    s.run(1.0, polls);  // half-way along the piece: x(1 s) = 0.05 m
+    const double mid = s.snap(0).position_m.x() - before.x();
+    std::printf("trajectory: x %.4f m at 1 s (piece 0.0500)\n", mid);
+    EXPECT_NEAR(mid, 0.05, 0.03);
+    s.run(2.0, polls);  // the piece ended at 2 s; the vehicle hovers at its end
     const Vec3d after = s.snap(0).position_m;
-    EXPECT_NEAR(after.x() - before.x(), 0.1, 0.03);
+    std::printf("trajectory: x %.4f m at 3 s (end 0.1000)\n", after.x() - before.x());
+    EXPECT_NEAR(after.x() - before.x(), 0.1, 0.01);
     EXPECT_NEAR(after.z(), before.z(), 0.05);
 }
 

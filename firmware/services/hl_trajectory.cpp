@@ -1,0 +1,135 @@
+#include "firmware/services/hl_trajectory.hpp"
+
+#include <cmath>
+
+namespace ns::fw {
+namespace {
+
+// Value, first and second derivative of Σ c_k t^k (Horner).
+void polyval(const std::array<float, crtp::kPolyCoefficients>& c, float t, float& p, float& dp,
+             float& ddp) {
+    p = 0.0f;
+    dp = 0.0f;
+    ddp = 0.0f;
+    for (std::size_t k = c.size(); k-- > 0;) {
+        ddp = ddp * t + 2.0f * dp;
+        dp = dp * t + p;
+        p = p * t + c[k];
+    }
+}
+
+Vec3 rotateZ(const Vec3& v, float a) {
+    const float c = std::cos(a), s = std::sin(a);
+    return Vec3(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());
+}
+
+}  // namespace
+
+bool TrajectoryTable::define(std::uint8_t id, const TrajectoryDescription& d,
+                             std::uint32_t memory_bytes) {
+    if (id >= kMaxTrajectories || d.location != kLocationMem) {
+        return false;
+    }
+    // Stock does not check the range (its planner would read past the buffer); poly4d pieces
+    // must lie wholly inside the memory. The compressed format has no fixed piece size: only
+    // its start must.
+    const std::uint64_t bytes =
+        d.type == kTypePoly4d ? static_cast<std::uint64_t>(d.n_pieces) * crtp::kPoly4dBytes : 1u;
+    if (d.offset + bytes > memory_bytes) {
+        return false;
+    }
+    table_[id] = d;
+    return true;
+}
+
+std::optional<TrajectoryDescription> TrajectoryTable::find(std::uint8_t id) const {
+    if (id >= kMaxTrajectories || table_[id].location != kLocationMem) {
+        return std::nullopt;
+    }
+    return table_[id];
+}
+
+bool PiecewiseTrajectory::load(std::span<const crtp::Poly4dPiece> pieces,
+                               const TrajectoryStart& start) {
+    n_ = 0;
+    if (pieces.empty() || pieces.size() > kMaxPieces || !std::isfinite(start.time_scale) ||
+        !(start.time_scale > 0.0f)) {
+        return false;
+    }
+    float total = 0.0f;
+    for (const crtp::Poly4dPiece& p : pieces) {
+        if (!std::isfinite(p.duration_s) || !(p.duration_s > 0.0f)) {
+            return false;
+        }
+        total += p.duration_s;
+    }
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        pieces_[i] = pieces[i];
+    }
+    n_ = pieces.size();
+    raw_total_s_ = total;
+    scale_ = start.time_scale;
+    total_s_ = total * scale_;
+    reversed_ = start.reversed;
+    shift_.setZero();
+    rot_ = 0.0f;
+    if (start.relative_position) {
+        const TrajectoryPoint first = eval(0.0f);
+        if (start.relative_yaw) {
+            rot_ = angleDiff(first.yaw, start.start_yaw);
+        }
+        // Rotate first, then shift so that the first point is exactly where the vehicle is
+        // (stock shifts by the unrotated start, which moves a rotated trajectory off it).
+        shift_ = start.start_p - rotateZ(first.p, rot_);
+    }
+    return true;
+}
+
+TrajectoryPoint PiecewiseTrajectory::evalPiece(std::size_t i, float tau_s) const {
+    TrajectoryPoint out;
+    float p[4], dp[4], ddp[4];
+    for (std::size_t a = 0; a < 4; ++a) {
+        polyval(pieces_[i].axes[a], tau_s, p[a], dp[a], ddp[a]);
+    }
+    out.p = Vec3(p[0], p[1], p[2]);
+    out.v = Vec3(dp[0], dp[1], dp[2]);
+    out.a = Vec3(ddp[0], ddp[1], ddp[2]);
+    out.yaw = p[3];
+    out.yaw_rate = dp[3];
+    return out;
+}
+
+TrajectoryPoint PiecewiseTrajectory::evalRaw(float t_s) const {
+    float t = t_s;
+    for (std::size_t i = 0; i < n_; ++i) {
+        const float d = pieces_[i].duration_s;
+        if (t <= d || i + 1 == n_) {
+            return evalPiece(i, std::fmin(std::fmax(t, 0.0f), d));
+        }
+        t -= d;
+    }
+    return {};
+}
+
+TrajectoryPoint PiecewiseTrajectory::eval(float t_s) const {
+    if (n_ == 0) {
+        return {};
+    }
+    const bool ended = !(t_s < total_s_);
+    const float t = std::fmin(std::fmax(t_s, 0.0f), total_s_) / scale_;  // piece time
+    TrajectoryPoint raw = evalRaw(reversed_ ? raw_total_s_ - t : t);
+    // d/dt of p(t / s) is p'/s, the second derivative p''/s²; reversed flips the first.
+    const float k1 = (reversed_ ? -1.0f : 1.0f) / scale_;
+    const float k2 = 1.0f / (scale_ * scale_);
+    TrajectoryPoint out;
+    out.p = rotateZ(raw.p, rot_) + shift_;
+    out.yaw = raw.yaw + rot_;
+    if (!ended) {
+        out.v = rotateZ(raw.v, rot_) * k1;
+        out.a = rotateZ(raw.a, rot_) * k2;
+        out.yaw_rate = raw.yaw_rate * k1;
+    }
+    return out;
+}
+
+}  // namespace ns::fw
