@@ -47,7 +47,7 @@ const char* kUsage =
     "[--controller-config \"k=v ...\"] [--set key=value]...\n"
     "       nanoswarm-sim params\n"
     "       nanoswarm-sim serve [--vehicles N] [--udp-base-port P] [--bind ADDR] [--help]\n"
-    "scenarios: hover step manual landing collision upset\n";
+    "scenarios: hover step manual landing collision upset figure8\n";
 
 // More seeds than this is a typo: suite runs 18 flights per seed (about 0.5 s) and prints every
 // run in its JSON line, so 1 000 seeds is minutes and megabytes; 2^31 wrapped to a negative int

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/pilot/manual_pilot.hpp"
+#include "firmware/services/hl_trajectory.hpp"
 #include "firmware/sitl/scenario_harness.hpp"
 
 namespace ns::sitl {
@@ -156,6 +157,133 @@ void hover(Run& r, const fw::FlightParams& fp, ScenarioMetrics&) {
     beginWindow(r);
     r.run(30.0);
     endWindow(r);
+    r.land(15.0);
+}
+
+// --- figure8: an uploaded poly4d trajectory, flown by the onboard trajectory planner ---------
+
+// The figure-8 x = a·sin θ, y = (b/2)·sin 2θ around the hover point, θ = ω·φ(t): φ′ ramps
+// 0 → 1 in kFig8Ramp_s (smoothstep), stays 1, ramps back to 0, so the 8 starts and ends at rest.
+// Peak speed ω·√(a² + b²) = 0.76 m/s at θ = π (Crazyswarm's figure-8 speed).
+constexpr double kFig8A_m = 1.0;
+constexpr double kFig8B_m = 0.5;
+constexpr double kFig8PeakSpeed_m_s = 0.76;
+constexpr double kFig8Ramp_s = 2.0;
+constexpr int kFig8Pieces = 24;
+
+struct Fig8Clock {
+    double omega = kFig8PeakSpeed_m_s / std::sqrt(kFig8A_m * kFig8A_m + kFig8B_m * kFig8B_m);
+    double mid_s = (2.0 * kPiD - omega * kFig8Ramp_s) / omega;  // one full loop of θ in all
+    double total_s() const { return 2.0 * kFig8Ramp_s + mid_s; }
+    // θ and its first three time derivatives.
+    std::array<double, 4> theta(double t) const {
+        const double T = kFig8Ramp_s;
+        double phi, r, dr, ddr;
+        if (t < T) {
+            const double u = t / T;
+            phi = T * (u * u * u - 0.5 * u * u * u * u);
+            r = 3 * u * u - 2 * u * u * u;
+            dr = (6 * u - 6 * u * u) / T;
+            ddr = (6 - 12 * u) / (T * T);
+        } else if (t < T + mid_s) {
+            phi = 0.5 * T + (t - T);
+            r = 1.0, dr = 0.0, ddr = 0.0;
+        } else {
+            const double u = std::min(1.0, (t - T - mid_s) / T);
+            phi = 0.5 * T + mid_s + T * (u - u * u * u + 0.5 * u * u * u * u);
+            r = 1.0 - (3 * u * u - 2 * u * u * u);
+            dr = -(6 * u - 6 * u * u) / T;
+            ddr = -(6 - 12 * u) / (T * T);
+        }
+        return {omega * phi, omega * r, omega * dr, omega * ddr};
+    }
+};
+
+// c·sin(kθ(t)) and its first three time derivatives.
+std::array<double, 4> sinChain(double c, double k, const std::array<double, 4>& th) {
+    const double s = std::sin(k * th[0]), co = std::cos(k * th[0]);
+    const double d1 = k * th[1], d2 = k * th[2], d3 = k * th[3];
+    return {c * s, c * co * d1, c * (-s * d1 * d1 + co * d2),
+            c * (-co * d1 * d1 * d1 - 3.0 * s * d1 * d2 + co * d3)};
+}
+
+// The 7th-order polynomial with value and three derivatives q0 at τ = 0 and q1 at τ = T
+// (coefficients of τ^k), as a client's trajectory generator would upload it.
+std::array<float, 8> hermite7(const std::array<double, 4>& q0, const std::array<double, 4>& q1,
+                              double T) {
+    // Inverse of the end-condition matrix for d4..d7 (normalised d_k = c_k T^k), as in
+    // firmware/services/hl_planner.cpp.
+    static constexpr double kInv[4][4] = {{35, -15, 2.5, -1.0 / 6.0},
+                                          {-84, 39, -7, 0.5},
+                                          {70, -34, 6.5, -0.5},
+                                          {-20, 10, -2, 1.0 / 6.0}};
+    double d[8] = {q0[0], q0[1] * T, q0[2] * T * T / 2.0, q0[3] * T * T * T / 6.0};
+    const double res[4] = {q1[0] - (d[0] + d[1] + d[2] + d[3]),
+                           q1[1] * T - (d[1] + 2 * d[2] + 3 * d[3]),
+                           q1[2] * T * T - (2 * d[2] + 6 * d[3]), q1[3] * T * T * T - 6 * d[3]};
+    for (int i = 0; i < 4; ++i) {
+        d[4 + i] = 0.0;
+        for (int j = 0; j < 4; ++j) {
+            d[4 + i] += kInv[i][j] * res[j];
+        }
+    }
+    std::array<float, 8> c{};
+    for (int k = 0; k < 8; ++k) {
+        c[static_cast<std::size_t>(k)] = static_cast<float>(d[k] / std::pow(T, k));
+    }
+    return c;
+}
+
+std::vector<crtp::Poly4dPiece> figure8Pieces(const Fig8Clock& clock) {
+    std::vector<crtp::Poly4dPiece> pieces(kFig8Pieces);
+    const double T = clock.total_s() / kFig8Pieces;
+    for (int i = 0; i < kFig8Pieces; ++i) {
+        const auto th0 = clock.theta(i * T), th1 = clock.theta((i + 1) * T);
+        crtp::Poly4dPiece& p = pieces[static_cast<std::size_t>(i)];
+        p.duration_s = static_cast<float>(T);
+        p.axes[0] = hermite7(sinChain(kFig8A_m, 1.0, th0), sinChain(kFig8A_m, 1.0, th1), T);
+        p.axes[1] =
+            hermite7(sinChain(kFig8B_m / 2.0, 2.0, th0), sinChain(kFig8B_m / 2.0, 2.0, th1), T);
+    }
+    return pieces;
+}
+
+// The vehicle flies the uploaded figure-8 (relative to its hover point) as the high-level
+// commander does: the onboard planner evaluates the pieces every tick and feeds them as smooth
+// setpoints (firmware/services/commander.cpp, HlState::Trajectory). The upload itself is
+// acknowledged and retried on the real link, so it goes straight to the planner here.
+// rmse_m is against the trajectory, rmse_raw_m too (the reference is the trajectory).
+void figure8(Run& r, const fw::FlightParams& fp, ScenarioMetrics&) {
+    r.run(2.0);
+    const Vec3d c0 = r.takeoff(fp.fsm.takeoff_height_m);
+    r.streamPosition(c0);
+    r.run(3.0);
+    const Fig8Clock clock;
+    const std::vector<crtp::Poly4dPiece> pieces = figure8Pieces(clock);
+    fw::TrajectoryStart how;
+    how.relative_position = true;
+    how.start_p = c0.cast<float>();
+    fw::PiecewiseTrajectory traj;
+    if (!traj.load(pieces, how)) {
+        throw std::runtime_error("figure8: the generated trajectory was refused");
+    }
+    r.h.stream(std::nullopt);  // the planner has the vehicle now
+    beginWindow(r);
+    const double t0 = r.t();
+    while (r.t() - t0 < traj.duration_s() + 1.0) {
+        const fw::TrajectoryPoint p = traj.eval(static_cast<float>(r.t() - t0));
+        Setpoint sp;
+        sp.position_m = p.p;
+        sp.velocity_m_s = p.v;
+        sp.accel_m_s2 = p.a;
+        sp.yaw_rad = p.yaw;
+        sp.yaw_rate_rad_s = p.yaw_rate;
+        r.v().onSetpoint(sp, true);
+        r.raw_ref = p.p.cast<double>();
+        r.tick();
+    }
+    endWindow(r);
+    r.streamPosition(r.raw_ref);
     r.land(15.0);
 }
 
@@ -401,7 +529,10 @@ const std::vector<std::string>& scenarioNames() {
 
 bool isScenarioName(const std::string& name) {
     const auto& n = scenarioNames();
-    return std::find(n.begin(), n.end(), name) != n.end();
+    // figure8 runs on its own (`scenario figure8`), not in compare / suite: it feeds the onboard
+    // planner's setpoints past the harness's ground-station stream, which controller plugins
+    // are compared on.
+    return name == "figure8" || std::find(n.begin(), n.end(), name) != n.end();
 }
 
 void applyAssignment(WorldParams& world, fw::FlightParams& flight, const std::string& assignment) {
@@ -469,6 +600,8 @@ ScenarioResult runScenario(const ScenarioOptions& o) {
             landing(r, flight, o.seed, m);
         } else if (o.name == "collision") {
             collision(r, flight, o.seed, m);
+        } else if (o.name == "figure8") {
+            figure8(r, flight, m);
         } else {
             upset(r, m, o.seed);
         }
