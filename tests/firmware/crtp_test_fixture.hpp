@@ -100,4 +100,26 @@ struct RouterFixture {
     std::vector<crtp::Packet> out;
 };
 
+
+// A vehicle standing on the floor, as the mocap sees it.
+inline PoseMeasurement groundPose() {
+    PoseMeasurement p;
+    p.position_m = Vec3(0.0f, 0.0f, 0.02f);
+    return p;
+}
+
+// The result byte of a high-level command's reply (255 when there is none or it is not the
+// reply to this command).
+inline std::uint8_t hlResult(RouterFixture& f, const crtp::Packet& req) {
+    const auto reply = f.exchange(req);
+    EXPECT_TRUE(reply);
+    const auto d = reply ? crtp::decodeHlReply(*reply) : crtp::Decoded<crtp::HlReply>{};
+    EXPECT_TRUE(d);
+    if (!d) {
+        return 255;
+    }
+    EXPECT_EQ(d->command, req.data[0]);
+    return d->result;
+}
+
 }  // namespace ns::fw::test

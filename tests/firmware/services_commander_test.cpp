@@ -7,24 +7,8 @@ namespace ns::fw {
 namespace {
 
 using test::RouterFixture;
-
-PoseMeasurement groundPose() {
-    PoseMeasurement p;
-    p.position_m = Vec3(0.0f, 0.0f, 0.02f);
-    return p;
-}
-
-std::uint8_t hlResult(RouterFixture& f, const crtp::Packet& req) {
-    const auto reply = f.exchange(req);
-    EXPECT_TRUE(reply);
-    if (!reply) {
-        return 255;
-    }
-    const auto d = crtp::decodeHlReply(*reply);
-    EXPECT_TRUE(d);
-    EXPECT_EQ(d->command, req.data[0]);
-    return d->result;
-}
+using test::groundPose;
+using test::hlResult;
 
 crtp::HlTakeoffLand2 takeoff(std::uint8_t mask, float h = 0.5f) {
     crtp::HlTakeoffLand2 t;

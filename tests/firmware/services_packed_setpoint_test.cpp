@@ -8,12 +8,7 @@ namespace ns::fw {
 namespace {
 
 using test::RouterFixture;
-
-PoseMeasurement groundPose() {
-    PoseMeasurement p;
-    p.position_m = Vec3(0.0f, 0.0f, 0.02f);
-    return p;
-}
+using test::groundPose;
 
 crtp::Packet packedFor(std::initializer_list<crtp::PackedSetpoint> items) {
     const std::vector<crtp::PackedSetpoint> v(items);

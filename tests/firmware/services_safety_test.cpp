@@ -15,23 +15,8 @@ namespace ns::fw {
 namespace {
 
 using test::RouterFixture;
-
-PoseMeasurement groundPose() {
-    PoseMeasurement p;
-    p.position_m = Vec3(0.0f, 0.0f, 0.02f);
-    return p;
-}
-
-std::uint8_t hlResult(RouterFixture& f, const crtp::Packet& req) {
-    const auto reply = f.exchange(req);
-    EXPECT_TRUE(reply);
-    if (!reply) {
-        return 255;
-    }
-    const auto d = crtp::decodeHlReply(*reply);
-    EXPECT_TRUE(d);
-    return d ? d->result : 255;
-}
+using test::groundPose;
+using test::hlResult;
 
 crtp::Packet takeoff(float h, float d) {
     crtp::HlTakeoffLand2 t;

@@ -13,6 +13,8 @@ namespace ns::fw {
 namespace {
 
 using test::RouterFixture;
+using test::groundPose;
+using test::hlResult;
 
 // x(t) = t³ on [0, 1], then (1 + τ)³ on [0, 1]: one cubic cut in two, C∞ at the join. y a
 // quadratic, z constant 0.5 + a small cubic, yaw linear.
@@ -139,19 +141,6 @@ TEST(ServicesTrajectory, BadPiecesAndTableEntriesAreRefused) {
 }
 
 // --- packet level -----------------------------------------------------------------------------
-
-PoseMeasurement groundPose() {
-    PoseMeasurement p;
-    p.position_m = Vec3(0.0f, 0.0f, 0.02f);
-    return p;
-}
-
-std::uint8_t hlResult(RouterFixture& f, const crtp::Packet& req) {
-    const auto reply = f.exchange(req);
-    EXPECT_TRUE(reply);
-    const auto d = reply ? crtp::decodeHlReply(*reply) : crtp::Decoded<crtp::HlReply>{};
-    return d ? d->result : 255;
-}
 
 void upload(RouterFixture& f, const std::vector<crtp::Poly4dPiece>& pieces, std::uint32_t at) {
     std::vector<std::uint8_t> bytes(pieces.size() * crtp::kPoly4dBytes);

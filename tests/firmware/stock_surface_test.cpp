@@ -16,13 +16,8 @@ namespace {
 
 using crtp::LogType;
 using test::RouterFixture;
+using test::groundPose;
 namespace pt = crtp::param_type;
-
-PoseMeasurement groundPose() {
-    PoseMeasurement p;
-    p.position_m = Vec3(0.0f, 0.0f, 0.02f);
-    return p;
-}
 
 std::map<std::string, std::pair<std::uint16_t, std::uint8_t>> paramToc(RouterFixture& f) {
     std::map<std::string, std::pair<std::uint16_t, std::uint8_t>> toc;
