@@ -93,6 +93,10 @@ CommandResult StationEngine::takeoff(const std::vector<std::string>& names, floa
     }
     const double t = seconds();
     for (auto& [v, p] : start) {
+        // Leave any low-level session first: a vehicle that last heard a low-level setpoint (ours
+        // before a link loss, another client's close_link) keeps that priority, as stock does, and
+        // would answer the take-off but wait (docs/protocol.md, "Low-level latch").
+        sendRequest(*v, ns::crtp::encodeNotifySetpointStop(0));
         if (!(v->isRadio && broadcast_lanes.count(v->ref.scheduler))) {
             ns::crtp::HlTakeoffLand2 m;
             m.height_m = height_m;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "core/crtp/setpoint.hpp"
 #include "core/math/quaternion.hpp"
 #include "serve_rig.hpp"
 
@@ -102,6 +103,22 @@ TEST(Engine, ASubsetTakesOffByUnicastAndTheRestStaysDown) {
     ASSERT_TRUE(r.runUntil([&] { return r.status()[1].mode == PilotMode::Grounded; }, 10s));
     r.run(500ms);
     EXPECT_EQ(r.serve->snapshot(1).state, ns::FlightState::Landed);
+}
+
+// Another client's last packet was a zero RPYT (cflib's close_link): the vehicle keeps the
+// low-level priority, as stock, so a bare high-level take-off would wait on the ground. The
+// station leaves any low-level session (notify-setpoint-stop) before it takes off.
+TEST(Engine, ATakeOffFliesAfterAnotherClientsCloseLink) {
+    rig::Options o;
+    o.vehicles = 1;
+    rig::ServeRig r(o);
+    ASSERT_TRUE(connectAll(r)) << r.describe();
+    r.serve->post(0, ns::crtp::encodeRpyt(ns::crtp::Rpyt{}));
+    r.run(500ms);
+    ASSERT_TRUE(r.station->takeoff({"cf1"}, 0.8f).ok);
+    ASSERT_TRUE(r.runUntil([&] { return r.status()[0].mode == PilotMode::Hovering; }, 10s))
+        << r.describe();
+    EXPECT_NEAR(r.serve->snapshot(0).position_m.z(), 0.8, 0.05);
 }
 
 // A gamepad refreshes its sticks at its poll rate; the engine treats sticks that stop coming as
