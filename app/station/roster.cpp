@@ -9,6 +9,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -22,6 +23,33 @@
 
 namespace station {
 namespace {
+
+// Whether `s` is well-formed UTF-8: shortest forms only, no surrogates, at most U+10FFFF.
+bool validUtf8(std::string_view s) {
+    std::size_t i = 0;
+    while (i < s.size()) {
+        const auto b = static_cast<unsigned char>(s[i]);
+        const std::size_t n = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xE ? 3
+                                                               : (b >> 3) == 0x1E ? 4 : 0;
+        if (n == 0 || i + n > s.size()) {
+            return false;
+        }
+        std::uint32_t cp = n == 1 ? b : b & (0x7F >> n);
+        for (std::size_t k = 1; k < n; ++k) {
+            const auto c = static_cast<unsigned char>(s[i + k]);
+            if ((c >> 6) != 0x2) {
+                return false;
+            }
+            cp = (cp << 6) | (c & 0x3F);
+        }
+        const std::uint32_t shortest[] = {0, 0, 0x80, 0x800, 0x10000};
+        if (cp < shortest[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) {
+            return false;
+        }
+        i += n;
+    }
+    return true;
+}
 
 // Longer strings (a type, a URI, a name) are a broken file, not a setting.
 constexpr std::size_t kMaxTextLength = 256;
@@ -242,6 +270,11 @@ public:
             if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
                 fail(n, field, "contains a control character: '" + printableText(s) + "'");
             }
+        }
+        if (!validUtf8(s)) {
+            // yaml-cpp writes such bytes back as U+FFFD: a roster that loads must save and load
+            // as the same text (found by tests/fuzz/fuzz_roster.cpp).
+            fail(n, field, "is not valid UTF-8: '" + printableText(s) + "'");
         }
         return s;
     }

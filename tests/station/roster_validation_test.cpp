@@ -281,3 +281,19 @@ TEST(RosterValidation, AFileWithoutVehiclesIsRefused) {
     EXPECT_THROW(saveRoster(Roster{}, path), RosterError);
     EXPECT_FALSE(std::filesystem::exists(path));
 }
+
+// Found by tests/fuzz/fuzz_roster.cpp: a `type` with bytes that are not UTF-8 loaded, but saved
+// (yaml-cpp writes them as U+FFFD, three bytes each) it no longer loaded. Text must be UTF-8.
+TEST(RosterValidation, TextThatIsNotUtf8IsRefused) {
+    const std::string roster = "crazyflies:\n  - id: 1\n    initialPosition: [0, 0, 0]\n"
+                               "    type: \"def\xff\xfeult\"\n";
+    const auto bad = errorOf(roster);
+    ASSERT_TRUE(bad);
+    EXPECT_EQ(bad->line(), 4);
+    EXPECT_TRUE(mentions(*bad, "not valid UTF-8")) << bad->what();
+    EXPECT_TRUE(mentions(*errorOf("crazyflies:\n  - id: 1\n    initialPosition: [0, 0, 0]\n"
+                                  "    type: \"\xc0\xafx\"\n"),  // an overlong '/'
+                         "not valid UTF-8"));
+    EXPECT_FALSE(errorOf("crazyflies:\n  - id: 1\n    initialPosition: [0, 0, 0]\n"
+                         "    type: \"d\xc3\xa9" "faut \xe2\x9c\x93\"\n"));  // é and ✓ load
+}
