@@ -29,8 +29,11 @@ bool validUtf8(std::string_view s) {
     std::size_t i = 0;
     while (i < s.size()) {
         const auto b = static_cast<unsigned char>(s[i]);
-        const std::size_t n = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xE ? 3
-                                                               : (b >> 3) == 0x1E ? 4 : 0;
+        const std::size_t n = b < 0x80           ? 1
+                              : (b >> 5) == 0x6  ? 2
+                              : (b >> 4) == 0xE  ? 3
+                              : (b >> 3) == 0x1E ? 4
+                                                 : 0;
         if (n == 0 || i + n > s.size()) {
             return false;
         }
@@ -73,24 +76,11 @@ constexpr std::string_view kMocapKeys[] = {"type",
                                            "up_axis",
                                            "length_unit",
                                            "scale"};
-constexpr std::string_view kV1Keys[] = {"id",
-                                        "channel",
-                                        "initialPosition",
-                                        "initial_position",
-                                        "name",
-                                        "uri",
-                                        "type",
-                                        "enabled",
-                                        "mocapId",
-                                        "mocap_id",
-                                        "mass",
-                                        "nominal_mass",
-                                        "nominalMass",
-                                        "markerCalibration",
-                                        "marker_calibration",
-                                        "rigidBody",
-                                        "rigid_body",
-                                        "firmwareParams"};
+constexpr std::string_view kV1Keys[] = {
+    "id",        "channel",      "initialPosition", "initial_position",  "name",
+    "uri",       "type",         "enabled",         "mocapId",           "mocap_id",
+    "mass",      "nominal_mass", "nominalMass",     "markerCalibration", "marker_calibration",
+    "rigidBody", "rigid_body",   "firmwareParams"};
 constexpr std::string_view kV2Keys[] = {"uri",
                                         "initial_position",
                                         "initialPosition",
