@@ -2,9 +2,9 @@
 // nRF24L01+ Enhanced ShockBurst timing, so link budgets computed against the emulated dongle mean
 // something. Frame = preamble 1 byte + address 5 bytes + packet control field 9 bits (6-bit length,
 // 2-bit PID, no-ack flag) + payload + CRC 2 bytes (nRF24L01+ product spec. 7.3; Crazyflie uses a
-// 5-byte address and CRC-16, crtp.md §2.5). Every radio state change (standby -> TX, TX -> RX,
-// RX -> TX) costs the 130 us PLL settling time (spec. Tstby2a). ARD is measured from the end of a
-// transmission to the start of the retransmission (spec. 7.4.2).
+// 5-byte address and CRC-16, docs/crtp.md, docs/protocol.md). Every radio state change (standby ->
+// TX, TX -> RX, RX -> TX) costs the 130 us PLL settling time (spec. Tstby2a). ARD is measured from
+// the end of a transmission to the start of the retransmission (spec. 7.4.2).
 #include <chrono>
 #include <cstddef>
 #include <cstdint>

@@ -1,9 +1,10 @@
 #pragma once
 // Broadcasts on one channel (radiobroadcast://, address 0xFFE7E7E7E7, no ack, no Safelink): every
 // vehicle on the channel receives, none answers. Packets can be queued with a repeat count, as
-// Crazyswarm repeats safety/high-level broadcasts 15 times (crtp.md §10); repeats of different
-// packets are interleaved so a burst of interference does not take out all copies of one.
-// Two queued packets of equal size go out in one USB transfer where the dongle allows.
+// Crazyswarm repeats safety/high-level broadcasts 15 times (docs/crtp.md, docs/protocol.md);
+// repeats of different packets are interleaved so a burst of interference does not take out all
+// copies of one. Two queued packets of equal size go out in one USB transfer where the dongle
+// allows.
 #include <deque>
 #include <mutex>
 

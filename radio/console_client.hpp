@@ -1,7 +1,7 @@
 #pragma once
-// Console text of one vehicle (port 0 channel 0, crtp.md §1.5): packets of 0..30 bytes split
-// anywhere, assembled into lines. "\r\n" and "\n" both end a line; bytes are passed through
-// as they come (the firmware does not promise UTF-8).
+// Console text of one vehicle (port 0 channel 0, docs/crtp.md, docs/protocol.md): packets of 0..30
+// bytes split anywhere, assembled into lines. "\r\n" and "\n" both end a line; bytes are passed
+// through as they come (the firmware does not promise UTF-8).
 #include <deque>
 #include <functional>
 #include <mutex>

@@ -10,7 +10,7 @@
 namespace radio {
 namespace {
 
-// Vendor requests (crtp.md §2.2, §2.4).
+// Vendor requests (docs/crtp.md, docs/protocol.md).
 constexpr uint8_t kSetRadioChannel = 0x01;
 constexpr uint8_t kSetRadioAddress = 0x02;
 constexpr uint8_t kSetDataRate = 0x03;
@@ -287,7 +287,8 @@ CrazyradioUsb::CrazyradioUsb(std::shared_ptr<UsbContext> ctx, libusb_device_hand
             : device_.product;
     info_.serial = device_.serial;
     info_.firmwareBcd = device_.bcdDevice;
-    // Double broadcast: PA builds flagged 99.55 and the 2.0's legacy protocol (crtp.md §2.3).
+    // Double broadcast: PA builds flagged 99.55 and the 2.0's legacy protocol (docs/crtp.md,
+    // docs/protocol.md).
     info_.doubleBroadcast =
         device_.model == DongleModel::Crazyradio2 || device_.bcdDevice >= 0x9955;
     info_.inlineSettings = device_.model == DongleModel::Crazyradio2 && probeInlineMode();

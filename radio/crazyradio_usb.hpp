@@ -1,10 +1,10 @@
 #pragma once
 // Crazyradio PA and Crazyradio 2.0 over libusb-1.0 (VID 0x1915, PID 0x7777): enumeration, hotplug,
-// open by index or serial, the vendor requests and the status byte (crtp.md §2.1-2.4). The 2.0's
-// inline mode (settings carried with each packet) is used for transfer() when the firmware has it.
-// Failures at open are exceptions (CrazyradioError) with a message that says what to do; once
-// open, every failure is a DongleError value: an unplugged dongle gives Disconnected, never a
-// crash or a hang (every USB call has a timeout).
+// open by index or serial, the vendor requests and the status byte (docs/crtp.md,
+// docs/protocol.md). The 2.0's inline mode (settings carried with each packet) is used for
+// transfer() when the firmware has it. Failures at open are exceptions (CrazyradioError) with a
+// message that says what to do; once open, every failure is a DongleError value: an unplugged
+// dongle gives Disconnected, never a crash or a hang (every USB call has a timeout).
 #include <atomic>
 #include <functional>
 #include <memory>

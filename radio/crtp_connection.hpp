@@ -12,7 +12,8 @@
 namespace radio {
 
 // Outbound order: lower value first; FIFO within one priority. The firmware keeps order within a
-// port only (crtp.md §1.3), so mixing priorities on one port may reorder those packets.
+// port only (docs/crtp.md, docs/protocol.md), so mixing priorities on one port may reorder those
+// packets.
 enum class Priority : uint8_t { Emergency = 0, High = 1, Normal = 2, Low = 3 };
 inline constexpr std::size_t kPriorityCount = 4;
 

@@ -248,7 +248,7 @@ DongleError Dongle::checkSettingsLocked(const RadioSettings& s) const {
     }
     if (doInfo().model == DongleModel::Crazyradio2 &&
         (s.dataRate == DataRate::k250K || s.channel > 100)) {
-        return DongleError::Unsupported;  // crtp.md §2.4
+        return DongleError::Unsupported;  // docs/crtp.md, docs/protocol.md
     }
     return DongleError::None;
 }

@@ -42,7 +42,7 @@ struct DongleInfo {
     bool inlineSettings = false;   // Crazyradio 2.0 inline mode: settings ride with each packet
 };
 
-// Result of one send: status byte decoded (crtp.md §2.3).
+// Result of one send: status byte decoded (docs/crtp.md, docs/protocol.md).
 struct SendResult {
     DongleError error = DongleError::None;
     bool ackRequested = true;  // false: sent in no-ack mode, nothing was waited for
@@ -102,7 +102,7 @@ public:
     // Broadcast: settings with ack forced off. Returns the error of the USB transfer.
     DongleError broadcast(const RadioSettings& s, const AirPacket& packet);
     // Two broadcasts; one USB transfer if both have the same size and the dongle supports it
-    // (crtp.md §2.3 "double broadcast"), two otherwise.
+    // (docs/crtp.md, docs/protocol.md), two otherwise.
     DongleError broadcastPair(const RadioSettings& s, const AirPacket& first,
                               const AirPacket& second);
     // Software scan (like cflib): sends `probe` on every channel of every rate, reports which

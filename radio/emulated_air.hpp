@@ -2,7 +2,7 @@
 // The emulated 2.4 GHz medium: emulated radio peers (vehicles) listen on (channel, data rate,
 // address), emulated dongles transmit into it. A peer hears a packet when channel and rate match
 // and the address is its own (pipe 0, acked) or the broadcast address 0xFFE7E7E7E7 (pipe 1, never
-// acked), like the Crazyflie's nRF51 (crtp.md §2.5).
+// acked), like the Crazyflie's nRF51 (docs/crtp.md, docs/protocol.md).
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -37,7 +37,7 @@ public:
 };
 
 struct PeerTuning {
-    uint8_t channel = 80;  // Crazyflie defaults (crtp.md §2.5)
+    uint8_t channel = 80;  // Crazyflie defaults (docs/crtp.md, docs/protocol.md)
     DataRate dataRate = DataRate::k2M;
     uint64_t address = kDefaultAddress;
     bool listenBroadcast = true;

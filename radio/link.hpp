@@ -1,9 +1,9 @@
 #pragma once
-// One vehicle over a Dongle (which may be shared with other links): Safelink (crtp.md §2.7),
-// polling when idle, resending until acked, a priority queue, downlink delivery, statistics and
-// link-lost detection. The link does not own a thread: someone calls transferOnce() (the swarm
-// scheduler, or RadioConnection's thread for a single vehicle). send()/receive()/stats() are
-// thread-safe; transferOnce() and connect() must not run concurrently with each other.
+// One vehicle over a Dongle (which may be shared with other links): Safelink (docs/crtp.md,
+// docs/protocol.md), polling when idle, resending until acked, a priority queue, downlink delivery,
+// statistics and link-lost detection. The link does not own a thread: someone calls transferOnce()
+// (the swarm scheduler, or RadioConnection's thread for a single vehicle). send()/receive()/stats()
+// are thread-safe; transferOnce() and connect() must not run concurrently with each other.
 #include <array>
 #include <condition_variable>
 #include <deque>

@@ -1,6 +1,7 @@
 #pragma once
 // Rolling link statistics over the last N transfers, derived from the Crazyradio status byte
-// (crtp.md §2.8: the ground station owns "link quality"; cflib uses the retry count).
+// (docs/crtp.md, docs/protocol.md: the ground station owns "link quality"; cflib uses the retry
+// count).
 #include <cstddef>
 #include <cstdint>
 #include <vector>

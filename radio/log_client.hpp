@@ -1,8 +1,8 @@
 #pragma once
-// Telemetry of one vehicle (port 5, TOC v2, crtp.md §6): log TOC fetch (cached by CRC like the
-// param TOC), log configurations built from a list of variable names and split by the client
-// into as many blocks as the 26-byte payload budget needs, start/stop/delete/reset, and data
-// packets decoded into samples (variable, vehicle time in ms, value) with the 24-bit timestamp
+// Telemetry of one vehicle (port 5, TOC v2, docs/crtp.md, docs/protocol.md): log TOC fetch (cached
+// by CRC like the param TOC), log configurations built from a list of variable names and split by
+// the client into as many blocks as the 26-byte payload budget needs, start/stop/delete/reset, and
+// data packets decoded into samples (variable, vehicle time in ms, value) with the 24-bit timestamp
 // unwrapped.
 //
 // Asynchronous like ParamClient: callbacks run on the thread that delivers replies or ticks.

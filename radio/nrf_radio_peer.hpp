@@ -3,7 +3,7 @@
 // bits, the downlink queue that feeds ack payloads, empty acks, the broadcast pipe. It hands
 // uplink CRTP packets to the vehicle and takes the vehicle's downlink CRTP packets; a simulated
 // vehicle only has to plug its CRTP stack into the two ends. Behaviour follows
-// crazyflie2-nrf-firmware src/esb.c as summarised in crtp.md §1.4 and §2.7.
+// crazyflie2-nrf-firmware src/esb.c as summarised in docs/crtp.md, docs/protocol.md
 #include <deque>
 #include <functional>
 #include <mutex>

@@ -1,8 +1,8 @@
 #pragma once
-// Parameters of one vehicle (port 2, TOC v2, crtp.md §5): TOC fetch with progress and an on-disk
-// cache by CRC, typed read/write by "group.name", writes confirmed by the vehicle's echo, and the
-// vehicle's value-updated pushes. A fresh fetchToc() after a reconnect re-reads the TOC info and
-// refetches the items when the CRC changed (new firmware).
+// Parameters of one vehicle (port 2, TOC v2, docs/crtp.md, docs/protocol.md): TOC fetch with
+// progress and an on-disk cache by CRC, typed read/write by "group.name", writes confirmed by the
+// vehicle's echo, and the vehicle's value-updated pushes. A fresh fetchToc() after a reconnect
+// re-reads the TOC info and refetches the items when the CRC changed (new firmware).
 //
 // Asynchronous: calls return at once and report through callbacks, which run on the thread that
 // delivers the reply (the link's) or calls tick() (timeouts). Feed downlink packets through a

@@ -72,7 +72,7 @@ void RadioConnection::run() {
             pause = options_.retryInterval;
         } else if (!r.sent || (r.poll && !r.downlinkData)) {
             // An empty ack is 1 byte (0xF3), so count delivered data, not ack length: cflib's
-            // back-off checks the length and never triggers (crtp.md §2.8).
+            // back-off checks the length and never triggers (docs/crtp.md, docs/protocol.md).
             ++empty_polls;
         } else {
             empty_polls = 0;

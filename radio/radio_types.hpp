@@ -1,7 +1,7 @@
 #pragma once
 // Vocabulary shared by every radio transport: nRF24 settings as the Crazyradio takes them, and the
 // raw air packet (what the nRF24 actually carries: up to 32 bytes, usually one CRTP packet but also
-// Safelink and bootloader side channels). Reference: shared/reference/crtp.md §2.
+// Safelink and bootloader side channels). docs/crtp.md, docs/protocol.md
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -21,7 +21,7 @@ enum class DataRate : uint8_t { k250K = 0, k1M = 1, k2M = 2 };
 enum class RadioPower : uint8_t { kMinus18dBm = 0, kMinus12dBm = 1, kMinus6dBm = 2, k0dBm = 3 };
 
 inline constexpr uint64_t kDefaultAddress = 0xE7E7E7E7E7ull;
-// Pipe 1 of every Crazyflie: never acked, routed like unicast (crtp.md §2.5).
+// Pipe 1 of every Crazyflie: never acked, routed like unicast (docs/crtp.md, docs/protocol.md).
 inline constexpr uint64_t kBroadcastAddress = 0xFFE7E7E7E7ull;
 inline constexpr uint64_t kAddressMask = 0xFFFFFFFFFFull;  // 5 address bytes
 inline constexpr uint8_t kMaxChannel = 125;
@@ -38,7 +38,7 @@ constexpr uint8_t ardForAckBytes(uint8_t n) {
 uint8_t ardForMicroseconds(unsigned us);
 
 // Everything a Crazyradio needs to address one vehicle. Defaults are the dongle's power-on state
-// after the cflib/link-cpp init sequence (crtp.md §2.2).
+// after the cflib/link-cpp init sequence (docs/crtp.md, docs/protocol.md).
 struct RadioSettings {
     uint8_t channel = 2;
     DataRate dataRate = DataRate::k2M;

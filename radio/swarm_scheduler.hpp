@@ -1,6 +1,6 @@
 #pragma once
 // One Crazyradio serving every vehicle on its channel, the way Crazyswarm drives a swarm
-// (crtp.md §10), with standard CRTP messages unless packSetpoints is set:
+// (docs/crtp.md, docs/protocol.md), with standard CRTP messages unless packSetpoints is set:
 //   * motion-capture poses go out once per mocap frame as packed-pose broadcasts (port 6 ch 1
 //     type 9, two vehicles per packet; vehicles without orientation as packed positions, four per
 //     packet), paired into one USB transfer where the dongle can;

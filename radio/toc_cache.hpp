@@ -1,8 +1,9 @@
 #pragma once
-// Tables of contents of the param (port 2) and log (port 5) services, TOC v2 (crtp.md §5.1,
-// §6.1): the in-memory table, its on-disk cache keyed by the vehicle's TOC CRC (like cflib's
-// toccache: a vehicle with an unchanged firmware answers GET_INFO and is ready without fetching
-// hundreds of items), and the fetcher that downloads info and items through a RequestQueue.
+// Tables of contents of the param (port 2) and log (port 5) services, TOC v2 (docs/crtp.md,
+// docs/protocol.md, §6.1): the in-memory table, its on-disk cache keyed by the vehicle's TOC CRC
+// (like cflib's toccache: a vehicle with an unchanged firmware answers GET_INFO and is ready
+// without fetching hundreds of items), and the fetcher that downloads info and items through a
+// RequestQueue.
 //
 // Cache files are text, one item per line, ending with a CRC-32 of everything before it; a file
 // that fails any check (truncated, edited, wrong kind/CRC/count) is ignored and refetched.

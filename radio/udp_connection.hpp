@@ -1,11 +1,11 @@
 #pragma once
-// CRTP over UDP, client side, as cflib's current udp:// driver frames it (crtp.md §8): exactly one
-// CRTP packet (header + 0..30 payload bytes) per datagram, no checksum, no handshake, no polling,
-// no Safelink; the server pushes downlink packets on its own. One receive thread of the process
-// (UdpReceiver in udp_connection.cpp) polls every open connection's socket and delivers their
-// packets in turn: a thread per link made 1 000 vehicles 1 005 threads at 119 % CPU idle. A
-// receive handler therefore runs on that shared thread and must not block (none waits for
-// another link's packets).
+// CRTP over UDP, client side, as cflib's current udp:// driver frames it (docs/crtp.md,
+// docs/protocol.md): exactly one CRTP packet (header + 0..30 payload bytes) per datagram, no
+// checksum, no handshake, no polling, no Safelink; the server pushes downlink packets on its own.
+// One receive thread of the process (UdpReceiver in udp_connection.cpp) polls every open
+// connection's socket and delivers their packets in turn: a thread per link made 1 000 vehicles 1
+// 005 threads at 119 % CPU idle. A receive handler therefore runs on that shared thread and must
+// not block (none waits for another link's packets).
 #include <atomic>
 #include <chrono>
 #include <condition_variable>

@@ -1,5 +1,5 @@
 #pragma once
-// Link URIs as cflib and crazyflie-link-cpp write them (crtp.md §2.6):
+// Link URIs as cflib and crazyflie-link-cpp write them (docs/crtp.md, docs/protocol.md):
 //   radio://<dongle>/<channel>/<rate>/<address>[?flags]   dongle = index, serial or '*'
 //   radiobroadcast://<dongle>/<channel>/<rate>            address 0xFFE7E7E7E7, no ack
 //   udp://<host>:<port>                                   one CRTP packet per datagram

@@ -8,8 +8,9 @@
 namespace ns {
 
 // Gains are the firmware's legacy PID defaults converted to SI for a 33 g vehicle
-// (crazyflie-model.md §2.2), using a hover thrust slope of ≈2.5e-6 N per PWM count per motor,
-// L cos45° = 0.0325 m, k = 0.006 m and the legacy mixer (±roll/2, ±pitch/2, ±yaw per motor):
+// (docs/core-api.md, "Vehicle model facts"), using a hover thrust slope of ≈2.5e-6 N per PWM count
+// per motor, L cos45° = 0.0325 m, k = 0.006 m and the legacy mixer (±roll/2, ±pitch/2, ±yaw per
+// motor):
 //  - rate roll/pitch KP 250 /(°/s) → τ = 2.4e-3 N·m per rad/s → /J ≈ 140 1/s; yaw KP 120 →
 //    4.2e-4 N·m per rad/s → /J_z ≈ 14 1/s;
 //  - attitude KP 6, KI 3 (yaw KI 1), integral limit 20°·s — unit-free;

@@ -1,8 +1,8 @@
 #pragma once
-// Port 8 channel 0: the high-level commander (reference crtp.md §9). Payload = [command][fields]
-// with the exact packed sizes listed there. Every command is answered by the vehicle with
-// [first three request bytes, result]. A command applies when its group mask is 0 or shares a
-// bit with the vehicle's param hlCommander.groupmask.
+// Port 8 channel 0: the high-level commander (docs/crtp.md, docs/protocol.md). Payload =
+// [command][fields] with the exact packed sizes listed there. Every command is answered by the
+// vehicle with [first three request bytes, result]. A command applies when its group mask is 0 or
+// shares a bit with the vehicle's param hlCommander.groupmask.
 #include <cstdint>
 
 #include "core/crtp/packet.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Port 15, the link service (reference crtp.md §1.4–1.5): echo (ch 0), source (ch 1), sink
+// Port 15, the link service (docs/crtp.md, docs/protocol.md): echo (ch 0), source (ch 1), sink
 // (ch 2) and null packets (ch 3). A lone 0xFF byte on the wire is a poll: header 0xFF, no payload.
 #include <span>
 #include <string_view>

@@ -1,8 +1,8 @@
 #pragma once
-// Port 6, localization (reference crtp.md §4): external position (ch 0), the generic channel
-// (ch 1, [type][data]: external pose, packed poses, legacy emergency stop) and packed positions
-// (ch 2). Packed items address a vehicle by the low byte of its radio address; positions are
-// int16 millimetres (±32.767 m).
+// Port 6, localization (docs/crtp.md, docs/protocol.md): external position (ch 0), the generic
+// channel (ch 1, [type][data]: external pose, packed poses, legacy emergency stop) and packed
+// positions (ch 2). Packed items address a vehicle by the low byte of its radio address; positions
+// are int16 millimetres (±32.767 m).
 #include <array>
 #include <cstdint>
 #include <optional>

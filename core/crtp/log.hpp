@@ -1,6 +1,6 @@
 #pragma once
-// Port 5, logging, TOC v2 (reference crtp.md §6). Channels: 0 TOC, 1 block control, 2 data.
-// Block ids are 8-bit, variable ids 16-bit. A block carries at most 26 data bytes.
+// Port 5, logging, TOC v2 (docs/crtp.md, docs/protocol.md). Channels: 0 TOC, 1 block control, 2
+// data. Block ids are 8-bit, variable ids 16-bit. A block carries at most 26 data bytes.
 #include <array>
 #include <cstdint>
 #include <optional>

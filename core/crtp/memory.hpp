@@ -1,5 +1,5 @@
 #pragma once
-// Port 4: the memory subsystem (reference crtp.md §1.3 and §9). Channel 0 lists the memories
+// Port 4: the memory subsystem (docs/crtp.md, docs/protocol.md). Channel 0 lists the memories
 // (count, then type / size / serial per id), channel 1 reads and channel 2 writes bytes of one
 // memory by id and address. Read and write replies echo [id, address] and add a status byte:
 // 0 or EIO (5) — the stock firmware has no other code on this port. Also the byte layout of a

@@ -1,7 +1,7 @@
 #pragma once
 // The CRTP packet as it travels on radio, USB and UDP: one header byte and up to 30 payload bytes
-// (reference crtp.md §1). Header = port (bits 7..4) | link bits (3..2) | channel (1..0). The link
-// bits carry Safelink sequence numbers on the radio; receivers never route on them.
+// (docs/crtp.md, docs/protocol.md). Header = port (bits 7..4) | link bits (3..2) | channel (1..0).
+// The link bits carry Safelink sequence numbers on the radio; receivers never route on them.
 #include <array>
 #include <cstddef>
 #include <cstdint>

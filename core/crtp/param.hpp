@@ -1,6 +1,6 @@
 #pragma once
-// Port 2, parameters, TOC v2 with 16-bit ids (reference crtp.md §5). Channels: 0 TOC, 1 read,
-// 2 write, 3 misc. Values travel as raw little-endian bytes of the declared size.
+// Port 2, parameters, TOC v2 with 16-bit ids (docs/crtp.md, docs/protocol.md). Channels: 0 TOC, 1
+// read, 2 write, 3 misc. Values travel as raw little-endian bytes of the declared size.
 #include <cstdint>
 #include <optional>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Port 13, platform (reference crtp.md §7.1): ch 0 platform commands, ch 1 version queries,
+// Port 13, platform (docs/crtp.md, docs/protocol.md): ch 0 platform commands, ch 1 version queries,
 // ch 2 the app channel. Arming and crash recovery here are the deprecated paths (port 9 is the
 // current one) that crazyflie_cpp / Crazyswarm still use.
 #include <cstdint>

@@ -1,10 +1,10 @@
 #pragma once
 // The 32-bit "smallest three" quaternion of packed poses and the full-state setpoint (reference
-// crtp.md §4.6, FW quatcompress.h). Component order is x, y, z, w as in the firmware's
-// quaternion_t overlay. Bits 31..30 = index of the largest |component| (dropped, recovered as
-// sqrt(1 − Σ others²) ≥ 0); then three 10-bit fields, lowest index first: sign bit, 9-bit
-// magnitude in units of (1/√2)/511. The largest component comes back non-negative: the decoder
-// returns q or −q, the same rotation.
+// docs/crtp.md, docs/protocol.md, FW quatcompress.h). Component order is x, y, z, w as in the
+// firmware's quaternion_t overlay. Bits 31..30 = index of the largest |component| (dropped,
+// recovered as sqrt(1 − Σ others²) ≥ 0); then three 10-bit fields, lowest index first: sign bit,
+// 9-bit magnitude in units of (1/√2)/511. The largest component comes back non-negative: the
+// decoder returns q or −q, the same rotation.
 #include <cstdint>
 
 #include "core/math/types.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Port 3 channel 0: the legacy roll/pitch/yaw/thrust commander (reference crtp.md §3.1).
+// Port 3 channel 0: the legacy roll/pitch/yaw/thrust commander (docs/crtp.md, docs/protocol.md).
 // 14 bytes: roll, pitch, yaw floats then thrust u16. The fields are carried as they are on the
 // wire; their meaning depends on the flightmode params (angle vs rate, deg vs deg/s), cflib
 // sends −pitch and the firmware negates yaw in rate mode — that belongs to the commander

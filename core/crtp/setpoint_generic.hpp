@@ -1,5 +1,5 @@
 #pragma once
-// Port 7: generic setpoints on channel 0 ([type u8][data], reference crtp.md §3.2) and meta
+// Port 7: generic setpoints on channel 0 ([type u8][data], docs/crtp.md, docs/protocol.md) and meta
 // commands on channel 1 (§3.3). Every decoder checks the exact length the firmware asserts.
 //
 // Yaw rates: `yaw_rate_deg_s` is always the rate the firmware's commander uses

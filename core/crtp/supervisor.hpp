@@ -1,7 +1,7 @@
 #pragma once
-// Port 9, supervisor (reference crtp.md §7.2, protocol 12): ch 0 state queries, ch 1 commands
-// (arm, crash recovery, emergency stop, e-stop watchdog keep-alive). Replies set bit 7 of the
-// command byte.
+// Port 9, supervisor (docs/crtp.md, docs/protocol.md, protocol 12): ch 0 state queries, ch 1
+// commands (arm, crash recovery, emergency stop, e-stop watchdog keep-alive). Replies set bit 7 of
+// the command byte.
 #include <cstdint>
 
 #include "core/crtp/packet.hpp"

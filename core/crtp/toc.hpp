@@ -1,7 +1,7 @@
 #pragma once
 // TOC v2, shared by the param (port 2) and log (port 5) services on their channel 0 (reference
-// crtp.md §5.1, §6.1): GET_INFO_V2 [0x03] and GET_ITEM_V2 [0x02, id u16]. Item replies carry
-// [0x02, id u16, type u8, group\0, name\0]; an id out of range is answered by [0x02] alone.
+// docs/crtp.md, docs/protocol.md): GET_INFO_V2 [0x03] and GET_ITEM_V2 [0x02, id u16]. Item replies
+// carry [0x02, id u16, type u8, group\0, name\0]; an id out of range is answered by [0x02] alone.
 // param.hpp and log.hpp wrap these for their port; use those.
 #include <cstdint>
 

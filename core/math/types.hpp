@@ -12,7 +12,7 @@ using Mat3 = Eigen::Matrix3f;
 using Mat4 = Eigen::Matrix4f;
 using Quat = Eigen::Quaternionf;  // mind: coeffs() is x y z w; text and logs use w x y z
 
-// World frame z is up; gravity acts along -z with this magnitude (DESIGN.md, Conventions).
+// World frame z is up; gravity acts along -z with this magnitude (docs/design.md, Conventions).
 inline constexpr float kGravity_m_s2 = 9.81f;
 inline constexpr float kPi = 3.14159265358979f;
 

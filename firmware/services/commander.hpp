@@ -1,7 +1,7 @@
 #pragma once
 // Who tells the vehicle where to be, and what happens when nobody does.
 //
-// Sources and priorities as in the stock firmware (reference crtp.md §3.4): the high-level
+// Sources and priorities as in the stock firmware (docs/crtp.md, docs/protocol.md): the high-level
 // commander (priority 1) and low-level CRTP setpoints (ports 3 and 7, priority 2). A low-level
 // setpoint stops the high-level planner; the planner takes over again only after the meta
 // command "notify setpoint stop". The vehicle is position controlled (paper section 3), so every

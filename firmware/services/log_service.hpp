@@ -1,6 +1,6 @@
 #pragma once
-// Port 5, logging (TOC v2), reference crtp.md §6. The TOC is every telemetry variable of the
-// flight stack (firmware/telemetry.hpp, float) followed by the services' variables
+// Port 5, logging (TOC v2), docs/crtp.md, docs/protocol.md The TOC is every telemetry variable of
+// the flight stack (firmware/telemetry.hpp, float) followed by the services' variables
 // (service_log.hpp, typed). Blocks as the stock firmware keeps them: at most 16 blocks and 128
 // variable slots in fixed pools, ≤ 26 data bytes per block; create / append / delete / start
 // (10 ms units, or ms with v2) / stop / reset; data packets carry the block id, a 24-bit

@@ -1,7 +1,7 @@
 #pragma once
-// Port 2, parameters (TOC v2, 16-bit ids), reference crtp.md §5: TOC info + CRC and items, read,
-// write (echo; unknown id → [id, ENOENT]; read-only → no reply), set-by-name, extended type and
-// default value (misc v2), and VALUE_UPDATED pushes whenever the firmware itself changes a
+// Port 2, parameters (TOC v2, 16-bit ids), docs/crtp.md, docs/protocol.md: TOC info + CRC and
+// items, read, write (echo; unknown id → [id, ENOENT]; read-only → no reply), set-by-name, extended
+// type and default value (misc v2), and VALUE_UPDATED pushes whenever the firmware itself changes a
 // parameter (e.g. the ground calibration of q_bm or a controller preset).
 //
 // One deviation from the stock firmware, which stores whatever it is sent: a value outside the

@@ -194,7 +194,7 @@ void CommanderService::handleRpyt(const crtp::Packet& in) {
         return;
     }
     accepted();
-    // Thrust lock: zero thrust until a zero-thrust packet arrived (crtp.md §3.1).
+    // Thrust lock: zero thrust until a zero-thrust packet arrived (docs/crtp.md, docs/protocol.md).
     if (m.value.thrust == 0) {
         commander_.unlockThrust();
     }

@@ -2,7 +2,7 @@
 // The small CRTP services: link (port 15), platform (13), supervisor (9), commander (3 and 7),
 // high-level commander (8) and localization (6). Each decodes with core/crtp, acts on the
 // vehicle through the commander / supervisor, and answers exactly as the stock firmware does
-// (reference crtp.md, sections noted per class).
+// (docs/crtp.md, docs/protocol.md).
 #include <array>
 #include <cstdint>
 #include <string_view>

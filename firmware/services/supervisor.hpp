@@ -1,8 +1,8 @@
 #pragma once
-// The vehicle's supervisor as the CRTP clients see it (reference crtp.md §7.2): arming (auto-arm,
-// as a stock Crazyflie 2.1), the latching emergency stop (port 9 cmd 3, the legacy port-6 path,
-// param stabilizer.stop) and its keep-alive watchdog (armed by the first keep-alive, then one at
-// least every 1000 ms), crash state and recovery, and the supervisor.info bitfield.
+// The vehicle's supervisor as the CRTP clients see it (docs/crtp.md, docs/protocol.md): arming
+// (auto-arm, as a stock Crazyflie 2.1), the latching emergency stop (port 9 cmd 3, the legacy
+// port-6 path, param stabilizer.stop) and its keep-alive watchdog (armed by the first keep-alive,
+// then one at least every 1000 ms), crash state and recovery, and the supervisor.info bitfield.
 #include <cstdint>
 
 #include "firmware/services/console.hpp"

@@ -4,7 +4,7 @@
 // a nearly constant voltage current follows power), plus the electronics' idle draw. Defaults:
 // k = 21 A/N^1.5 gives 0.5 A per motor at the 34 g vehicle's hover thrust (~2.1 A total, about
 // 7 min from a 250 mAh pack, what a Crazyflie 2.1 flies); internal resistance 0.15 Ω reproduces
-// the sag of crazyflie-model.md §1.4 (4.0 V → ~3.3 V at full thrust).
+// the sag of docs/core-api.md, "Vehicle model facts" (4.0 V → ~3.3 V at full thrust).
 #include <array>
 #include <cstdint>
 

@@ -1,8 +1,8 @@
 #pragma once
-// CRTP over UDP, server side, as cflib's current udp:// driver expects it (reference crtp.md §8):
-// one socket per vehicle at base_port + i, exactly one CRTP packet (header + 0..30 bytes) per
-// datagram, no checksum, no handshake. A lone 0xFF (cflib's scan probe) is answered with a null
-// packet [0xF3] and not handed on.
+// CRTP over UDP, server side, as cflib's current udp:// driver expects it (docs/crtp.md,
+// docs/protocol.md): one socket per vehicle at base_port + i, exactly one CRTP packet (header +
+// 0..30 bytes) per datagram, no checksum, no handshake. A lone 0xFF (cflib's scan probe) is
+// answered with a null packet [0xF3] and not handed on.
 //
 // One owner per link (docs/security.md): the first sender (address + port) of a CRTP packet owns
 // the vehicle's link. Datagrams from anybody else are dropped and counted, and every reply goes

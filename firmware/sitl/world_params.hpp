@@ -1,7 +1,7 @@
 #pragma once
 // Every physical and sensor parameter of the simulated Crazyflie world, with a key=value
 // registry so nanoswarm-sim can offer `--set key=value` and `params`. Defaults follow
-// shared/reference/crazyflie-model.md section 7 and issue 2 (true mass 0.034 kg, a mocap frame
+// docs/results.md (world defaults) and issue 2 (true mass 0.034 kg, a mocap frame
 // tilted 0.5° against gravity, markers misaligned 2° from the body).
 //
 // Host only: double precision, std::string and exceptions are fine here.

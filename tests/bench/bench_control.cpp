@@ -1,5 +1,5 @@
 // Cost of one controller step on the host (the firmware budget is set by the Cortex-M4F; see
-// crazyflie-model.md §6). Inputs vary per iteration so nothing is constant-folded.
+// docs/results.md). Inputs vary per iteration so nothing is constant-folded.
 #include <benchmark/benchmark.h>
 
 #include "core/control/allocation.hpp"

@@ -1,9 +1,9 @@
 #pragma once
 // A small stand-in for the vehicle's CRTP services (param and log TOC v2, param read/write with
 // echo, value-updated pushes, log blocks with periodic data, console), written from the protocol
-// reference (crtp.md §5, §6) so the ground clients can be tested before and independently of the
-// firmware's services. Plus two transports for it: a direct CrtpConnection with a virtual clock
-// (FakeConnection) and, in radio_vehicle.hpp, a vehicle on the emulated air.
+// reference (docs/crtp.md, docs/protocol.md) so the ground clients can be tested before and
+// independently of the firmware's services. Plus two transports for it: a direct CrtpConnection
+// with a virtual clock (FakeConnection) and, in radio_vehicle.hpp, a vehicle on the emulated air.
 #include <atomic>
 #include <chrono>
 #include <cstring>

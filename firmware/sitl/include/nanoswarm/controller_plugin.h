@@ -72,7 +72,7 @@
  * NS_OUTPUT_THRUST_TORQUE). The scenario's tracking metrics use the firmware's own filtered
  * setpoint (eq. 18, Lambda = 5) as the reference, whatever the plugin does with the setpoint.
  *
- * Units are SI (m, s, kg, N, N m, rad, rad/s). Frames as in nanoswarm's DESIGN.md:
+ * Units are SI (m, s, kg, N, N m, rad, rad/s). Frames as in nanoswarm's docs/design.md:
  *   world: the motion-capture frame I_V, z up, gravity (0, 0, -9.81) m/s^2;
  *   body:  x forward, y left, z up;
  *   quaternions: [w x y z], q_bi rotates body vectors into the world (v_world = q v_body q*);
