@@ -25,6 +25,9 @@ find_package(Threads REQUIRED)
 add_subdirectory(core)
 add_subdirectory(firmware)
 add_subdirectory(radio)
+# Host programs and libraries without Qt: the flight recorder and the simulator (nanoswarm-sim).
+add_subdirectory(app/recorder)
+add_subdirectory(app/sim)
 
 # Reusable Qt views (live plots, swarm table, top view); without Qt Widgets/Charts they are skipped.
 find_package(Qt6 6.4 COMPONENTS Widgets Charts)

@@ -3,9 +3,6 @@
 # Gui, no Widgets) and yaml-cpp for the Crazyswarm-style swarm file.
 find_package(yaml-cpp REQUIRED)
 
-# The flight recorder (SQLite, no Qt): the station and nanoswarm-sim both link it.
-add_subdirectory(station/recorder)
-
 file(GLOB NS_STATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/station/*.cpp)
 add_library(ns_station STATIC ${NS_STATION_SOURCES})
 # ns_firmware: the tuning views take units, limits and defaults from the one parameter table.
@@ -22,11 +19,13 @@ add_subdirectory(station/gamepad)
 
 # The operator console (app/main.cpp + app/ui/): main window, the built-in simulated swarm.
 # Needs widgets/ (Qt Widgets + Charts) and the simulator; skipped without them.
-if(TARGET ns_widgets AND TARGET ns_sitl)
+if(TARGET ns_widgets AND TARGET ns_sim)
     file(GLOB NS_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp
          ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.hpp)
     add_library(ns_ui STATIC ${NS_UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/nanoswarm.qrc)
-    target_link_libraries(ns_ui PUBLIC ns_widgets ns_station ns_sitl ns_radio Qt6::Widgets)
+    # ns_sim only for app/ui/console_session.cpp, which embeds a simulated swarm when no hardware
+    # is configured.
+    target_link_libraries(ns_ui PUBLIC ns_widgets ns_station ns_radio Qt6::Widgets PRIVATE ns_sim)
     set_target_properties(ns_ui PROPERTIES AUTOMOC ON AUTORCC ON)
     # Q_SIGNALS / Q_EMIT: core/ has members named emit.
     target_compile_definitions(ns_ui PUBLIC QT_NO_KEYWORDS)

@@ -6,4 +6,3 @@ set_target_properties(ns_firmware PROPERTIES POSITION_INDEPENDENT_CODE ON)  # li
 target_link_libraries(ns_firmware PUBLIC ns_core)
 nanoswarm_core_flags(ns_firmware)
 
-add_subdirectory(sitl)

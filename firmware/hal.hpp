@@ -1,5 +1,5 @@
 #pragma once
-// The only way the flight stack touches hardware. The simulator implements it in firmware/sitl;
+// The only way the flight stack touches hardware. The simulator implements it in app/sim;
 // the Crazyflie board will implement it with its PWM timers (thrust → PWM through the motor
 // map lives on that side, so the stack speaks newtons only).
 #include <array>

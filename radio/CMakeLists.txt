@@ -1,8 +1,8 @@
+add_subdirectory(air)
+
 # radio/: the ground side of every link (URIs, Crazyradio over libusb, emulated dongle, CRTP link,
 # swarm scheduler, param/log clients). Plain C++ + libusb; no Qt.
-file(GLOB_RECURSE NS_RADIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NS_RADIO_SOURCES)
-    add_library(ns_radio STATIC ${NS_RADIO_SOURCES})
-    target_link_libraries(ns_radio PUBLIC ns_core PkgConfig::LIBUSB Threads::Threads)
-    nanoswarm_warnings(ns_radio)
-endif()
+file(GLOB NS_RADIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(ns_radio STATIC ${NS_RADIO_SOURCES})
+target_link_libraries(ns_radio PUBLIC ns_air ns_core PkgConfig::LIBUSB Threads::Threads)
+nanoswarm_warnings(ns_radio)

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "radio/radio_types.hpp"
+#include "radio/air/radio_types.hpp"
 
 namespace radio {
 

@@ -11,9 +11,9 @@
 #include <random>
 #include <string>
 
-#include "radio/air_time.hpp"
+#include "radio/air/air_time.hpp"
 #include "radio/dongle.hpp"
-#include "radio/emulated_air.hpp"
+#include "radio/air/emulated_air.hpp"
 
 namespace radio {
 

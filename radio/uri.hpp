@@ -13,7 +13,7 @@
 #include <string>
 #include <string_view>
 
-#include "radio/radio_types.hpp"
+#include "radio/air/radio_types.hpp"
 
 namespace radio {
 

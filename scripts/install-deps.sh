@@ -16,7 +16,7 @@ packages=(
     # Translations (translations/): lupdate/lrelease build the .qm; Qt's own Slovak and German
     # strings (standard buttons, dialogs) come from qt6-translations-l10n.
     qt6-translations-l10n
-    # The flight recorder (app/station/recorder, ns_recorder): SQLite flight logs.
+    # The flight recorder (app/recorder, ns_recorder): SQLite flight logs.
     libsqlite3-dev
     # Gamepad manual flight (app/station/gamepad): SDL2's GameController API.
     libsdl2-dev

@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 ./scripts/build.sh --target nanoswarm-sim nanoswarm
-./build/firmware/sitl/nanoswarm-sim suite
+./build/app/sim/nanoswarm-sim suite
 if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ]; then
     echo "run: no display; start the console with: xvfb-run -a ./build/app/nanoswarm" >&2
     exit 0

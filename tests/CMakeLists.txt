@@ -20,8 +20,8 @@ endfunction()
 
 nanoswarm_test_suite(test_core core ns_core)
 nanoswarm_test_suite(test_firmware firmware ns_firmware)
-nanoswarm_test_suite(test_sitl sitl ns_sitl)
-nanoswarm_test_suite(test_scenarios scenarios ns_sitl)
+nanoswarm_test_suite(test_sim sim ns_sim)
+nanoswarm_test_suite(test_scenarios scenarios ns_sim)
 if(TARGET test_scenarios AND TARGET nanoswarm-sim)
     # The CLI test runs the real program.
     target_compile_definitions(test_scenarios PRIVATE NANOSWARM_SIM_PATH="$<TARGET_FILE:nanoswarm-sim>")
@@ -30,11 +30,11 @@ endif()
 nanoswarm_test_suite(test_crtp crtp ns_core)
 nanoswarm_test_suite(test_radio radio ns_radio ns_firmware)
 if(TARGET ns_station)
-    nanoswarm_test_suite(test_station station ns_station ns_sitl Qt6::Core)
+    nanoswarm_test_suite(test_station station ns_station ns_sim Qt6::Core)
 endif()
 if(TARGET ns_recorder)
-    # ns_station, ns_sitl: the station recorder's test flies the lockstep rig of tests/station.
-    nanoswarm_test_suite(test_recorder recorder ns_recorder ns_station ns_sitl Qt6::Core
+    # ns_station, ns_sim: the station recorder's test flies the lockstep rig of tests/station.
+    nanoswarm_test_suite(test_recorder recorder ns_recorder ns_station ns_sim Qt6::Core
                          ENV QT_QPA_PLATFORM=offscreen)
     if(TARGET test_recorder AND TARGET ns_ui)
         # The console's recorder controls, offscreen.
@@ -58,7 +58,7 @@ if(TARGET ns_ui)
     # The operator console (main window over the built-in simulated swarm), offscreen.
     find_package(Qt6 6.4 COMPONENTS Test)
     if(Qt6Test_FOUND)
-        nanoswarm_test_suite(test_app app ns_ui Qt6::Test ENV QT_QPA_PLATFORM=offscreen)
+        nanoswarm_test_suite(test_app app ns_ui ns_sim Qt6::Test ENV QT_QPA_PLATFORM=offscreen)
         if(TARGET test_app AND TARGET nanoswarm)
             # The command-line test runs the real program (without a display, too).
             target_compile_definitions(test_app PRIVATE NANOSWARM_PATH="$<TARGET_FILE:nanoswarm>")
@@ -76,7 +76,13 @@ if(Python3_Interpreter_FOUND)
     set(_check_deps ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/design/check_dependencies.py)
     add_test(NAME design.dependencies COMMAND ${_check_deps} --root ${PROJECT_SOURCE_DIR})
     add_test(NAME design.dependencies_selftest COMMAND ${_check_deps} --self-test)
-    set_tests_properties(design.dependencies design.dependencies_selftest PROPERTIES LABELS design)
+    # No function over 80 lines or lambda over 50 unless docs/design.md says why
+    # (tests/design/check_function_length.py).
+    set(_check_len ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/design/check_function_length.py)
+    add_test(NAME design.function_length COMMAND ${_check_len} --root ${PROJECT_SOURCE_DIR})
+    add_test(NAME design.function_length_selftest COMMAND ${_check_len} --self-test)
+    set_tests_properties(design.dependencies design.dependencies_selftest design.function_length
+                         design.function_length_selftest PROPERTIES LABELS design)
 endif()
 
 if(NANOSWARM_BUILD_BENCHMARKS)
@@ -96,17 +102,17 @@ if(NANOSWARM_BUILD_BENCHMARKS)
         endif()
         if(_n STREQUAL "bench_live_plots")
             # A Qt program that prints CPU and frame rate, not a Google Benchmark; needs widgets/.
-            # ns_sitl: it replays simulated flights.
+            # ns_sim: it replays simulated flights.
             if(TARGET ns_widgets)
                 add_executable(${_n} ${_b})
-                target_link_libraries(${_n} PRIVATE ns_widgets ns_sitl Threads::Threads)
+                target_link_libraries(${_n} PRIVATE ns_widgets ns_sim Threads::Threads)
                 target_compile_definitions(${_n} PRIVATE QT_NO_KEYWORDS)  # core/ has emit()
                 nanoswarm_warnings(${_n})
             endif()
             continue()
         endif()
         add_executable(${_n} ${_b})
-        target_link_libraries(${_n} PRIVATE ns_sitl ns_radio benchmark::benchmark)
+        target_link_libraries(${_n} PRIVATE ns_sim ns_radio benchmark::benchmark)
         nanoswarm_warnings(${_n})
     endforeach()
 endif()

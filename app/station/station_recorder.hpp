@@ -26,7 +26,7 @@
 #include <thread>
 #include <vector>
 
-#include "app/station/recorder/log_writer.hpp"
+#include "app/recorder/log_writer.hpp"
 #include "app/station/station_engine.hpp"
 
 namespace station {

@@ -10,9 +10,9 @@
 #include "app/station/natnet_client.hpp"
 #include "app/station/roster.hpp"
 #include "app/ui/plot_variables.hpp"
-#include "firmware/sitl/serve_engine.hpp"
+#include "app/sim/serve_engine.hpp"
 #include "radio/crazyradio_usb.hpp"
-#include "radio/emulated_air.hpp"
+#include "radio/air/emulated_air.hpp"
 #include "radio/emulated_dongle.hpp"
 #include "radio/uri.hpp"
 
@@ -35,7 +35,7 @@ bool isEmergencyStop(const radio::AirPacket& p) {
            (port == kSupervisorPort || port == kLocalizationPort);
 }
 
-station::MocapFrame toMocapFrame(const ns::sitl::natnet::Frame& f) {
+station::MocapFrame toMocapFrame(const ns::sim::natnet::Frame& f) {
     station::MocapFrame out;
     out.frameNumber = static_cast<uint64_t>(f.number);
     out.timestamp_s = f.timestamp_s;
@@ -184,12 +184,12 @@ station::StationConfig ConsoleSession::baseConfig() const {
 }
 
 void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>& names) {
-    ns::sitl::ServeConfig sc;
+    ns::sim::ServeConfig sc;
     sc.vehicles = vehicles;
     sc.udp_base_port = 0;       // in-process only: no sockets a second instance would fight for
     sc.natnet.enabled = false;  // frames reach the station through the hook below
     sc.spacing_m = options_.spacing_m;
-    sim_ = std::make_unique<ns::sitl::ServeEngine>(sc);
+    sim_ = std::make_unique<ns::sim::ServeEngine>(sc);
 
     radio::EmulatedDongleConfig dc;
     dc.model = radio::DongleModel::Crazyradio2;
@@ -210,7 +210,7 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
         v.uri = sim_->radioUri(i);
         v.mocapId = static_cast<int32_t>(sim_->radioAddress(i) & 0xFFu);
         v.initialPosition_m =
-            ns::sitl::serveStartPosition(static_cast<int>(i), vehicles, options_.spacing_m)
+            ns::sim::serveStartPosition(static_cast<int>(i), vehicles, options_.spacing_m)
                 .cast<float>();
         c.roster.vehicles.push_back(v);
     }
@@ -223,7 +223,7 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
     station_->attachMocap(*mocap_);
     mocap_->start();
     sim_->onMocapFrame(
-        [source](const ns::sitl::natnet::Frame& f) { source->publish(toMocapFrame(f)); });
+        [source](const ns::sim::natnet::Frame& f) { source->publish(toMocapFrame(f)); });
     sim_->start();
     station_->start();
     description_ = "built-in simulated swarm, " + std::to_string(vehicles) + " vehicles";

@@ -18,7 +18,7 @@
 #include "app/station/mocap_source.hpp"
 #include "app/station/station.hpp"
 
-namespace ns::sitl {
+namespace ns::sim {
 class ServeEngine;
 }
 namespace radio {
@@ -62,7 +62,7 @@ public:
 
     station::Station& station() { return *station_; }
     bool simulated() const { return sim_ != nullptr; }
-    ns::sitl::ServeEngine* simulator() { return sim_.get(); }
+    ns::sim::ServeEngine* simulator() { return sim_.get(); }
     radio::EmulatedDongle* emulatedDongle() { return emulated_.get(); }
     station::MocapSource* mocap() { return mocap_.get(); }
     // "built-in simulated swarm, 4 vehicles" / "crazyflies.yaml, 6 vehicles"
@@ -84,7 +84,7 @@ private:
     void openReal(const station::Roster& roster);
 
     SessionOptions options_;
-    std::unique_ptr<ns::sitl::ServeEngine> sim_;
+    std::unique_ptr<ns::sim::ServeEngine> sim_;
     std::shared_ptr<radio::EmulatedDongle> emulated_;
     std::shared_ptr<EstopSniffer> sniffer_;
     std::unique_ptr<station::MocapSource> mocap_;

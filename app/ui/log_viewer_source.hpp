@@ -4,7 +4,7 @@
 #include <QList>
 #include <memory>
 
-#include "app/station/recorder/log_reader.hpp"
+#include "app/recorder/log_reader.hpp"
 #include "widgets/log_viewer/log_data.hpp"
 
 namespace nsui {

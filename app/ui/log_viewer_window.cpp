@@ -15,8 +15,8 @@
 #include <QTimer>
 #include <QUrl>
 
-#include "app/station/recorder/csv_export.hpp"
-#include "app/station/recorder/log_reader.hpp"
+#include "app/recorder/csv_export.hpp"
+#include "app/recorder/log_reader.hpp"
 #include "app/ui/log_viewer_source.hpp"
 #include "app/ui/main_window.hpp"
 

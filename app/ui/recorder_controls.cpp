@@ -10,7 +10,7 @@
 #include <QMenu>
 #include <QMessageBox>
 
-#include "app/station/recorder/csv_export.hpp"
+#include "app/recorder/csv_export.hpp"
 #include "app/ui/main_window.hpp"
 
 namespace nsui {

@@ -15,7 +15,7 @@
 #include <cstring>
 #include <memory>
 
-#include "app/station/recorder/log_reader.hpp"
+#include "app/recorder/log_reader.hpp"
 #include "app/ui/log_viewer_source.hpp"
 #include "app/ui/log_viewer_window.hpp"
 #include "widgets/log_viewer/log_plot_panel.hpp"

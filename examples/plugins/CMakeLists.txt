@@ -1,4 +1,4 @@
-# Controller plugins for nanoswarm-sim (firmware/sitl/include/nanoswarm/controller_plugin.h).
+# Controller plugins for nanoswarm-sim (app/sim/include/nanoswarm/controller_plugin.h).
 #
 # A plugin is a shared library exporting the ns_plugin_* symbols. These link the flight stack
 # (ns_firmware, ns_core) statically, so those are built position-independent; every symbol but
@@ -8,7 +8,7 @@ function(nanoswarm_controller_plugin target)
     cmake_parse_arguments(ARG "" "" "SOURCES;DEFINITIONS" ${ARGN})
     add_library(${target} MODULE ${ARG_SOURCES})
     target_link_libraries(${target} PRIVATE ns_firmware)
-    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/firmware/sitl/include)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/app/sim/include)
     target_compile_definitions(${target} PRIVATE ${ARG_DEFINITIONS})
     set_target_properties(${target} PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
                                                VISIBILITY_INLINES_HIDDEN ON)

@@ -1,6 +1,6 @@
 #pragma once
 // The nanoswarm controller (firmware/vehicle.cpp, ctrl.type = nanoswarm) behind the controller
-// plugin ABI (firmware/sitl/include/nanoswarm/controller_plugin.h); nanoswarm_plugin.cpp exports
+// plugin ABI (app/sim/include/nanoswarm/controller_plugin.h); nanoswarm_plugin.cpp exports
 // it. It runs the same core/ units in the same order on the same inputs as the built-in
 // pipeline, so a scenario flown through it gives the built-in controller's numbers; it is the
 // reference a new plugin can start from.

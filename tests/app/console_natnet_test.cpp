@@ -1,4 +1,4 @@
-// The console's NatNet settings (issue 13 item 1): --natnet-server, --natnet-local,
+// The console's NatNet settings (a real Motive PC's settings, docs/mocap-natnet.md): --natnet-server, --natnet-local,
 // --natnet-unicast and --natnet-up on top of the roster's motion_capture section
 // (app/ui/console_cli.hpp, app/ui/console_session.hpp natNetSettings()).
 #include <arpa/inet.h>

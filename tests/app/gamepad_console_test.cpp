@@ -16,7 +16,7 @@
 #include "app/ui/roster_editor.hpp"
 #include "app/ui/roster_table_model.hpp"
 #include "console_fixture.hpp"
-#include "firmware/sitl/serve_engine.hpp"
+#include "app/sim/serve_engine.hpp"
 
 namespace {
 

@@ -20,7 +20,7 @@
 #include "app/station/station.hpp"
 #include "app/ui/gamepad_panel.hpp"
 #include "console_fixture.hpp"
-#include "firmware/sitl/serve_engine.hpp"
+#include "app/sim/serve_engine.hpp"
 #include "radio/emulated_dongle.hpp"
 #include "widgets/gamepad/manual_status_strip.hpp"
 
@@ -102,12 +102,12 @@ private:
 
 struct SimSwarm {
     explicit SimSwarm(int n) {
-        ns::sitl::ServeConfig sc;
+        ns::sim::ServeConfig sc;
         sc.vehicles = n;
         sc.udp_base_port = 0;
         sc.natnet.enabled = false;  // frames through the hook below
         sc.air = air;
-        serve = std::make_unique<ns::sitl::ServeEngine>(sc);
+        serve = std::make_unique<ns::sim::ServeEngine>(sc);
         radio::EmulatedDongleConfig dc;
         dc.model = radio::DongleModel::Crazyradio2;
         dc.realTime = true;
@@ -131,8 +131,8 @@ struct SimSwarm {
         natnet = std::make_unique<station::NatNetClient>(nc);
         st = std::make_unique<station::Station>(c);
         st->attachMocap(*natnet);
-        serve->onMocapFrame([this](const ns::sitl::natnet::Frame& f) {
-            natnet->handleDatagram(ns::sitl::natnet::encodeFrame(f));
+        serve->onMocapFrame([this](const ns::sim::natnet::Frame& f) {
+            natnet->handleDatagram(ns::sim::natnet::encodeFrame(f));
         });
         serve->start();
         st->start();
@@ -154,7 +154,7 @@ struct SimSwarm {
     }
 
     std::shared_ptr<radio::EmulatedAir> air = std::make_shared<radio::EmulatedAir>();
-    std::unique_ptr<ns::sitl::ServeEngine> serve;
+    std::unique_ptr<ns::sim::ServeEngine> serve;
     std::shared_ptr<radio::EmulatedDongle> dongle;
     std::unique_ptr<station::NatNetClient> natnet;
     std::unique_ptr<station::Station> st;

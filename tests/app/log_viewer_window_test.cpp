@@ -20,8 +20,8 @@
 #include <memory>
 #include <vector>
 
-#include "app/station/recorder/log_reader.hpp"
-#include "app/station/recorder/log_writer.hpp"
+#include "app/recorder/log_reader.hpp"
+#include "app/recorder/log_writer.hpp"
 #include "app/ui/log_viewer_window.hpp"
 #include "app/ui/viewer_cli.hpp"
 #include "tests/app/console_fixture.hpp"

@@ -16,7 +16,7 @@
 
 #include "app/ui/main_window.hpp"
 #include "console_fixture.hpp"
-#include "firmware/sitl/serve_engine.hpp"
+#include "app/sim/serve_engine.hpp"
 
 namespace {
 

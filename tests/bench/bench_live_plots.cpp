@@ -1,7 +1,7 @@
 // bench_live_plots: the live-plot load of a small swarm. 4 vehicles × 12 traces at 100 Hz are
 // pushed from a producer thread into one TelemetryModel and shown in 3 open plot docks redrawn at
 // 30 fps for 10 s. The samples are real telemetry: before the measurement, 4 simulated vehicles
-// (firmware/sitl, the full flight stack) take off and fly the paper's square of 1 m steps, and
+// (app/sim, the full flight stack) take off and fly the paper's square of 1 m steps, and
 // the producer replays their log variables at the telemetry rate. Prints the process CPU time
 // over wall time (% of one core) and the frame rate actually painted; the last line is JSON.
 // Goal: ≤ 25 % of one core, raster, under Xvfb:
@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "firmware/params.hpp"
-#include "firmware/sitl/scenario_harness.hpp"
+#include "app/sim/scenario_harness.hpp"
 #include "firmware/telemetry.hpp"
 #include "widgets/plot/plot_dock.hpp"
 #include "widgets/plot/plot_presets.hpp"
@@ -90,13 +90,13 @@ std::vector<std::vector<float>> flyAndRecord(const std::vector<std::pair<int, QS
     }
     const int every = std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz * 0.001))));
     for (int v : vehicles) {
-        ns::sitl::Harness h(ns::sitl::WorldParams{}, ns::fw::defaultFlightParams(),
+        ns::sim::Harness h(ns::sim::WorldParams{}, ns::fw::defaultFlightParams(),
                             static_cast<std::uint64_t>(v));
         const float corners[4][2] = {{0.0f, 0.0f}, {1.0f, 0.0f}, {1.0f, 1.0f}, {0.0f, 1.0f}};
         bool took_off = false;
-        const long ticks = static_cast<long>(seconds / ns::sitl::Harness::kTick_s);
+        const long ticks = static_cast<long>(seconds / ns::sim::Harness::kTick_s);
         for (long k = 0; k < ticks; ++k) {
-            const double t = k * ns::sitl::Harness::kTick_s;
+            const double t = k * ns::sim::Harness::kTick_s;
             if (!took_off && t >= 1.0) {
                 took_off = h.vehicle().takeoff();
             }

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "app/station/recorder/log_writer.hpp"
+#include "app/recorder/log_writer.hpp"
 #include "app/ui/log_viewer_window.hpp"
 
 namespace {

@@ -3,14 +3,14 @@
 // is ≥ 500× real time on one core, i.e. ≤ 2 ms per simulated second.
 #include <benchmark/benchmark.h>
 
-#include "firmware/sitl/scenario_harness.hpp"
+#include "app/sim/scenario_harness.hpp"
 
 namespace {
 
 void flyOneSecond(benchmark::State& state, ns::fw::ControllerKind kind) {
     ns::fw::FlightParams flight = ns::fw::defaultFlightParams();
     ns::fw::applyControllerPreset(flight, kind);
-    ns::sitl::Harness h(ns::sitl::WorldParams{}, flight, 1);
+    ns::sim::Harness h(ns::sim::WorldParams{}, flight, 1);
     h.run(1.0);
     h.vehicle().takeoff();
     h.run(4.0);  // climbed and settled

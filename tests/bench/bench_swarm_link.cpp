@@ -1,7 +1,7 @@
 // How many vehicles one emulated Crazyradio serves with the swarm scheduler at 100 Hz packed
 // poses + 50 Hz setpoints + 10 Hz telemetry each. Not a test: a program that searches the
 // largest N for which every vehicle's achieved rates are within 95 % of those targets, on the
-// emulated dongle's virtual clock (USB transfer costs + nRF24 air time, radio/air_time.hpp), for
+// emulated dongle's virtual clock (USB transfer costs + nRF24 air time, radio/air/air_time.hpp), for
 // each dongle model, prints a breakdown of where the time goes, and ends with one JSON line.
 //
 //   bench_swarm_link [--seconds S] [--max N]
@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "radio/air_time.hpp"
+#include "radio/air/air_time.hpp"
 #include "tests/radio/swarm_rig.hpp"
 
 namespace {

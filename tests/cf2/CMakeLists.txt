@@ -40,7 +40,7 @@ nanoswarm_core_flags(ns_cf2_host)
 
 # --- vectors recorded on the host --------------------------------------------------------------
 add_executable(cf2_record_vectors record_vectors.cpp)
-target_link_libraries(cf2_record_vectors PRIVATE ns_cf2_host ns_sitl)
+target_link_libraries(cf2_record_vectors PRIVATE ns_cf2_host ns_sim)
 nanoswarm_warnings(cf2_record_vectors)
 
 set(NS_CF2_VECTORS ${CMAKE_BINARY_DIR}/cf2-vectors/cf2_vectors.inc)
@@ -102,7 +102,7 @@ endif()
 # Host unit tests of the cf2 code (the out-of-tree controller flying the simulator).
 file(GLOB _cf2_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(test_cf2 ${_cf2_tests})
-target_link_libraries(test_cf2 PRIVATE ns_cf2_host ns_sitl GTest::gtest GTest::gtest_main)
+target_link_libraries(test_cf2 PRIVATE ns_cf2_host ns_sim GTest::gtest GTest::gtest_main)
 nanoswarm_warnings(test_cf2)
 gtest_discover_tests(test_cf2 DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cf2)
 

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "firmware/cf2/bitcraze/nanoswarm_oot.hpp"
-#include "firmware/sitl/world.hpp"
+#include "app/sim/world.hpp"
 
 namespace {
 
@@ -31,7 +31,7 @@ public:
         const int steps = static_cast<int>(seconds * 1000.0 + 0.5);
         for (int i = 0; i < steps; ++i) {
             const ns::ImuSample imu = world.sampleImu();
-            const ns::sitl::TruthState t = world.truth();
+            const ns::sim::TruthState t = world.truth();
             OotInput in;
             in.tick = ++tick;
             in.position_mode = position_mode;
@@ -47,13 +47,13 @@ public:
             world.setMotorThrusts(out.motors_on ? out.motor_thrust_N
                                                 : std::array<float, 4>{0.0f, 0.0f, 0.0f, 0.0f});
             world.advance(0.001);
-            max_tilt_deg = std::max(max_tilt_deg, ns::sitl::tiltDeg(world.truth().q_bg));
+            max_tilt_deg = std::max(max_tilt_deg, ns::sim::tiltDeg(world.truth().q_bg));
         }
     }
 
     Vec3 position() const { return world.truth().position_v_m.cast<float>(); }
 
-    ns::sitl::World world{ns::sitl::WorldParams{}, 7};
+    ns::sim::World world{ns::sim::WorldParams{}, 7};
     OotController controller;
     OotOutput last;
     std::uint32_t tick = 0;
@@ -90,7 +90,7 @@ TEST(OotController, TakesOffFromTheFloorAndHovers) {
 
 TEST(OotController, PositionAndYawStepConverge) {
     OotFlight f;
-    f.world.resetState(ns::sitl::Vec3d(0.0, 0.0, 1.0), ns::sitl::Quatd::Identity());
+    f.world.resetState(ns::sim::Vec3d(0.0, 0.0, 1.0), ns::sim::Quatd::Identity());
     f.world.resetMotors(0.033 * 9.81 / 4.0);
     f.fly(1.0, Vec3(0.0f, 0.0f, 1.0f));
     const Vec3 target(0.3f, -0.2f, 1.2f);
@@ -104,7 +104,7 @@ TEST(OotController, PositionAndYawStepConverge) {
 
 TEST(OotController, DroppingThePositionSetpointCutsTheMotorsAndReengagesFromTheState) {
     OotFlight f;
-    f.world.resetState(ns::sitl::Vec3d(0.0, 0.0, 1.0), ns::sitl::Quatd::Identity());
+    f.world.resetState(ns::sim::Vec3d(0.0, 0.0, 1.0), ns::sim::Quatd::Identity());
     f.world.resetMotors(0.033 * 9.81 / 4.0);
     f.fly(1.0, Vec3(0.0f, 0.0f, 1.0f));
     ASSERT_TRUE(f.last.motors_on);

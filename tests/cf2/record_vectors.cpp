@@ -4,7 +4,7 @@
 //   cf2_record_vectors <out.inc>            write the tables (hex-float literals: exact)
 //   cf2_record_vectors --check              fly the recording run and check it flew
 //
-// The steps run in closed loop with the host simulator (firmware/sitl World: motor lag, drag,
+// The steps run in closed loop with the host simulator (app/sim World: motor lag, drag,
 // IMU noise and bias, mocap noise and latency): a hover at 1 m, then a position and yaw step.
 // The CRTP vectors are encoded messages with random fields plus corrupted variants (truncated,
 // extended, wrong channel, random bytes, NaN fields), so the decoders' error paths are compared
@@ -30,7 +30,7 @@
 #include "firmware/cf2/flight_steps.hpp"
 #include "firmware/cf2/step_vectors.hpp"
 #include "firmware/params.hpp"
-#include "firmware/sitl/world.hpp"
+#include "app/sim/world.hpp"
 
 namespace {
 
@@ -63,8 +63,8 @@ Recording flyRecordingRun() {
     AttitudeStep attitude(attitudeStepConfig(params));
     PositionStep position(positionStepConfig(params));
 
-    sitl::World world(sitl::WorldParams{}, 1);
-    world.resetState(kStart_m.cast<double>(), sitl::Quatd::Identity());
+    sim::World world(sim::WorldParams{}, 1);
+    world.resetState(kStart_m.cast<double>(), sim::Quatd::Identity());
     const float hover_N = params.vehicle.mass_kg * kGravity_m_s2;
     world.resetMotors(hover_N / 4.0f);
     attitude.reset(Quat::Identity());
@@ -82,7 +82,7 @@ Recording flyRecordingRun() {
         while (const std::optional<PoseMeasurement> pose = world.pollMocap()) {
             pose_m = pose->position_m;
         }
-        const sitl::TruthState truth = world.truth();
+        const sim::TruthState truth = world.truth();
         const Quat q_bi = truth.q_bv.cast<float>();
         const bool stepped = world.time_s() >= kStepTime_s;
 
@@ -119,10 +119,10 @@ Recording flyRecordingRun() {
         world.setMotorThrusts(motors);
         world.advance(0.001);
 
-        const float tilt_deg = static_cast<float>(sitl::tiltDeg(world.truth().q_bg));
+        const float tilt_deg = static_cast<float>(sim::tiltDeg(world.truth().q_bg));
         rec.max_tilt_deg = std::max(rec.max_tilt_deg, tilt_deg);
     }
-    const sitl::TruthState end = world.truth();
+    const sim::TruthState end = world.truth();
     rec.final_distance_m = (kTarget_m - end.position_v_m.cast<float>()).norm();
     rec.final_yaw_rad = quatToEuler(end.q_bv.cast<float>()).z();
     for (const auto& row : rec.att_out) {

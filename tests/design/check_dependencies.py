@@ -87,7 +87,7 @@ def source_files(root):
 
 def resolve_quoted(root, rel_file, target):
     candidates = [target, os.path.join(os.path.dirname(rel_file), target),
-                  os.path.join("firmware/sitl/include", target)]
+                  os.path.join("app/sim/include", target)]
     for c in candidates:
         c = os.path.normpath(c).replace(os.sep, "/")
         if os.path.isfile(os.path.join(root, c)):

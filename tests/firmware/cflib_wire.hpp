@@ -1,7 +1,7 @@
 #pragma once
 // What bitcraze's Python client puts on the wire and how it reads the answers, built and parsed by
 // hand (not with core/crtp, so a layout error in the shared codec cannot hide itself). Shared by
-// the conformance tests over the CRTP router (tests/firmware) and over serve (tests/sitl).
+// the conformance tests over the CRTP router (tests/firmware) and over serve (tests/sim).
 //
 // A replay `R` is anything with `Bytes ask(const crtp::Packet&, const Bytes& expected)`: cflib's
 // send_packet(pk, expected_reply), the payload of the one answer on the request's port and

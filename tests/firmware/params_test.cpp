@@ -17,7 +17,7 @@ TEST(ParamTable, NamesAreUniqueShortAndDefaultsWithinLimits) {
         const ParamDescriptor& d = paramAt(i);
         const std::string name = std::string(d.group) + "." + d.name;
         EXPECT_TRUE(names.insert(name).second) << "duplicate " << name;
-        // The CRTP TOC (issue 3) carries group and name in one packet.
+        // The CRTP TOC (docs/crtp.md) carries group and name in one packet.
         EXPECT_LE(std::strlen(d.group) + std::strlen(d.name), 24u) << name;
         EXPECT_LE(d.min, d.max) << name;
         const float def = defaultParam(d);

@@ -1,5 +1,5 @@
 #pragma once
-// The vehicle-side safety property (issue 17 item 1), for the property tests of
+// The vehicle-side safety property (docs/security.md: validation of state and commands), for the property tests of
 // services_safety_test.cpp and for fuzzers of the stateful services:
 //
 //   after any sequence of uplink packets and ticks,

@@ -1,5 +1,5 @@
 // Commander services on the ground (packet level; flight is tested closed loop in
-// tests/sitl/serve_*): setpoint priorities, the RPYT thrust lock, high-level group masks and
+// tests/sim/serve_*): setpoint priorities, the RPYT thrust lock, high-level group masks and
 // replies, and rejection of malformed setpoints.
 #include "crtp_test_fixture.hpp"
 

@@ -2,7 +2,7 @@
 // explicit take-off), the high-level take-off profile, the flight volume and its refusals, the
 // pose plausibility gate, and parameters that refuse unsafe writes in flight. Each case below
 // failed on the firmware before these rules (noted per test). Closed-loop versions of the
-// take-off cases fly in tests/sitl/serve_ground_safety_test.cpp.
+// take-off cases fly in tests/sim/serve_ground_safety_test.cpp.
 #include <cmath>
 #include <cstdio>
 #include <cstring>

@@ -1,4 +1,4 @@
-// Uploaded poly4d trajectories (issue 12, item 2): the piecewise evaluation (continuity at the
+// Uploaded poly4d trajectories (the memory subsystem, docs/protocol.md): the piecewise evaluation (continuity at the
 // joins, derivatives, time scale, reversed, relative position and yaw) and, at packet level,
 // DEFINE_TRAJECTORY / START_TRAJECTORY(_2) with group masks and the flight-volume check. Before
 // this both commands answered ENOEXEC and nothing flew.

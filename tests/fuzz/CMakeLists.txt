@@ -20,8 +20,8 @@ nanoswarm_core_flags(ns_crtp_fuzz)
 
 # Targets over the project's libraries (docs/fuzzing.md): each needs one of them. They are only
 # built when the library exists here (Qt Core, yaml-cpp, SQLite, SDL2 found).
-set(_lib_fuzzers fuzz_services_estimator:ns_sitl fuzz_sim_udp:ns_sitl fuzz_sim_natnet_command:ns_sitl
-                 fuzz_sim_cli:ns_sitl fuzz_toc_cache:ns_radio fuzz_roster:ns_station
+set(_lib_fuzzers fuzz_services_estimator:ns_sim fuzz_sim_udp:ns_sim fuzz_sim_natnet_command:ns_sim
+                 fuzz_sim_cli:ns_sim fuzz_toc_cache:ns_radio fuzz_roster:ns_station
                  fuzz_gain_profile:ns_station fuzz_calibration_store:ns_station
                  fuzz_flight_log:ns_recorder fuzz_gamepad_mapping:ns_gamepad)
 set(_long_inputs fuzz_natnet fuzz_radio_clients fuzz_services_estimator fuzz_sim_udp
@@ -34,7 +34,7 @@ set(_file_inputs fuzz_toc_cache fuzz_roster fuzz_gain_profile fuzz_calibration_s
 # for a build directory of its own (build-fuzz): it makes every program there an ASan build.
 option(NANOSWARM_FUZZ_INSTRUMENT_LIBS "Instrument the project libraries for the fuzz targets" OFF)
 if(NANOSWARM_FUZZ_INSTRUMENT_LIBS)
-    foreach(_lib ns_core ns_firmware ns_radio ns_sitl ns_recorder ns_station ns_gamepad)
+    foreach(_lib ns_core ns_firmware ns_air ns_radio ns_sim ns_recorder ns_station ns_gamepad)
         if(TARGET ${_lib})
             target_compile_options(${_lib} PRIVATE -fsanitize=fuzzer-no-link ${_san})
         endif()
@@ -116,7 +116,7 @@ if(TARGET fuzz_radio_clients)
 endif()
 if(TARGET fuzz_sim_cli)
     # The program's own main, renamed, so the target can call it with fuzzed arguments.
-    set(_sim_main ${PROJECT_SOURCE_DIR}/firmware/sitl/main_nanoswarm_sim.cpp)
+    set(_sim_main ${PROJECT_SOURCE_DIR}/app/sim/main_nanoswarm_sim.cpp)
     target_sources(fuzz_sim_cli PRIVATE ${_sim_main})
     set_source_files_properties(${_sim_main} PROPERTIES
                                 COMPILE_DEFINITIONS main=nanoswarm_sim_main)

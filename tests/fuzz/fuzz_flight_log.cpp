@@ -1,4 +1,4 @@
-// The flight-log reader and the CSV export (app/station/recorder/log_reader.cpp, csv_export.cpp)
+// The flight-log reader and the CSV export (app/recorder/log_reader.cpp, csv_export.cpp)
 // on damaged files. A small valid log is written once at start-up with the recorder's own
 // LogWriter; each input then damages a copy of it (records of 4 bytes: op, offset hi, offset
 // lo, value: set or xor a byte, overwrite 8 bytes, or truncate there), or, if its first byte is
@@ -9,9 +9,9 @@
 #include <iterator>
 #include <vector>
 
-#include "app/station/recorder/csv_export.hpp"
-#include "app/station/recorder/log_reader.hpp"
-#include "app/station/recorder/log_writer.hpp"
+#include "app/recorder/csv_export.hpp"
+#include "app/recorder/log_reader.hpp"
+#include "app/recorder/log_writer.hpp"
 #include "fuzz_file_common.hpp"
 
 namespace {

@@ -18,7 +18,7 @@
 
 #include "core/crtp/hl_commander.hpp"
 #include "core/crtp/localization.hpp"
-#include "firmware/sitl/serve_vehicle.hpp"
+#include "app/sim/serve_vehicle.hpp"
 #include "fuzz_common.hpp"
 
 namespace {
@@ -54,7 +54,7 @@ public:
         std::memcpy(&f, b, sizeof f);
         return f;
     }
-    void tick(ns::sitl::SimVehicle& sim) {
+    void tick(ns::sim::SimVehicle& sim) {
         sim.step();
         ++ticks_;
         const ns::fw::Vehicle& v = sim.vehicle();
@@ -77,14 +77,14 @@ private:
     int ticks_ = 0;
 };
 
-void post(ns::sitl::SimVehicle& sim, const ns::crtp::Packet& p) {
-    sim.post(p, ns::sitl::Transport::Direct);
+void post(ns::sim::SimVehicle& sim, const ns::crtp::Packet& p) {
+    sim.post(p, ns::sim::Transport::Direct);
 }
 
-void goodPoses(Script& s, ns::sitl::SimVehicle& sim, int ticks) {
+void goodPoses(Script& s, ns::sim::SimVehicle& sim, int ticks) {
     for (int i = 0; i < ticks && s.more(); ++i) {
         if (i % 10 == 0) {
-            const ns::sitl::Vec3d t = sim.world().truth().position_m;
+            const ns::sim::Vec3d t = sim.world().truth().position_m;
             post(sim,
                  ns::crtp::encodeExtPosition({static_cast<float>(t.x()), static_cast<float>(t.y()),
                                               static_cast<float>(t.z())}));
@@ -96,10 +96,10 @@ void goodPoses(Script& s, ns::sitl::SimVehicle& sim, int ticks) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
-    ns::sitl::ServeVehicleConfig config;
-    config.world = ns::sitl::serveWorldParams();
+    ns::sim::ServeVehicleConfig config;
+    config.world = ns::sim::serveWorldParams();
     config.direct_is_radio = true;
-    ns::sitl::SimVehicle sim(config);
+    ns::sim::SimVehicle sim(config);
     Script s(data, size);
     while (s.more()) {
         const uint8_t op = s.byte();

@@ -1,12 +1,12 @@
-// nanoswarm-sim's command line (firmware/sitl/main_nanoswarm_sim.cpp, compiled into this target
-// with its main renamed) and the controller-list parser behind it (firmware/sitl/compare.cpp).
+// nanoswarm-sim's command line (app/sim/main_nanoswarm_sim.cpp, compiled into this target
+// with its main renamed) and the controller-list parser behind it (app/sim/compare.cpp).
 // The input is split at NUL and newline bytes into at most 16 arguments. Every command line must
 // end with an exit status and a message, never a crash; nothing is run: a last
 // `--set fuzz.nothing=1` makes every scenario, suite and comparison stop at its validation,
 // before any simulation, file or plugin is touched. Arguments that would leave the process's
 // own scratch state are neutralized first: `serve` (it would run until stopped) is not run,
 // and a plugin path is replaced by one that does not exist. A `serve` command line goes to its
-// parser, parseServeArgs (firmware/sitl/serve_engine.cpp), instead. stdout is closed by the test's
+// parser, parseServeArgs (app/sim/serve_engine.cpp), instead. stdout is closed by the test's
 // -close_fd_mask=1; stderr is sent to /dev/null during the call unless NS_FUZZ_VERBOSE is set.
 #include <fcntl.h>
 #include <unistd.h>
@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "firmware/sitl/compare.hpp"
-#include "firmware/sitl/serve_engine.hpp"
+#include "app/sim/compare.hpp"
+#include "app/sim/serve_engine.hpp"
 #include "fuzz_common.hpp"
 
 int nanoswarm_sim_main(int argc, char** argv);
@@ -67,10 +67,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     std::vector<std::string> args = split(data, size);
     for (const std::string& a : args) {
         try {
-            for (const ns::sitl::ControllerChoice& c : ns::sitl::parseControllerList(a)) {
+            for (const ns::sim::ControllerChoice& c : ns::sim::parseControllerList(a)) {
                 (void)c;
             }
-            (void)ns::sitl::parseControllerChoice(a);
+            (void)ns::sim::parseControllerChoice(a);
         } catch (const std::invalid_argument& e) {
             ns::crtp::fuzz::require(*e.what() != '\0');
         }
@@ -78,7 +78,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     if (!args.empty() && args[0] == "serve") {
         // Its parser alone: a valid serve command line would run until stopped.
         try {
-            (void)ns::sitl::parseServeArgs(std::vector<std::string>(args.begin() + 1, args.end()));
+            (void)ns::sim::parseServeArgs(std::vector<std::string>(args.begin() + 1, args.end()));
         } catch (const std::invalid_argument& e) {
             ns::crtp::fuzz::require(*e.what() != '\0');
         }

@@ -1,11 +1,11 @@
-// The simulator's NatNet command port (firmware/sitl/natnet.cpp, NatNetEmitter::commandLoop):
+// The simulator's NatNet command port (app/sim/natnet.cpp, NatNetEmitter::commandLoop):
 // datagrams from two loopback clients to a real emitter on an ephemeral command port. The input
 // is a list of datagrams: [length byte: bit 7 = from the second client, bits 0..6 = length, or
 // 0x7F: a well-formed message follows, id byte + length byte][bytes]. After them a model
 // definition request is sent and its answer awaited (up to three times 2 s), so every datagram
 // before it was handled and the port is still alive.
 // Every answer must be a well-formed NatNet message.
-#include "firmware/sitl/natnet.hpp"
+#include "app/sim/natnet.hpp"
 #include "fuzz_common.hpp"
 #include "fuzz_socket_common.hpp"
 
@@ -14,7 +14,7 @@ namespace {
 using ns::crtp::fuzz::require;
 
 std::vector<std::uint8_t> message(std::uint16_t id, const uint8_t* payload, std::size_t n) {
-    return ns::sitl::natnet::encodeMessage(id, std::span<const std::uint8_t>(payload, n));
+    return ns::sim::natnet::encodeMessage(id, std::span<const std::uint8_t>(payload, n));
 }
 
 // Reads answers until the model definition (the sync) arrives; checks each.
@@ -24,9 +24,9 @@ bool awaitSync(const ns::fuzz::LoopbackClient& c) {
         if (!c.receive(got, 2000)) {
             return false;
         }
-        const auto id = ns::sitl::natnet::messageId(got);
+        const auto id = ns::sim::natnet::messageId(got);
         require(id.has_value());
-        if (*id == ns::sitl::natnet::kModelDef) {
+        if (*id == ns::sim::natnet::kModelDef) {
             return true;
         }
     }
@@ -38,13 +38,13 @@ bool awaitSync(const ns::fuzz::LoopbackClient& c) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     // One emitter for the whole run (its command thread polls every 50 ms, so stopping one per
     // input would dominate the time); it keeps its client list (at most 16) between inputs.
-    static ns::sitl::NatNetEmitter emitter = [] {
-        ns::sitl::NatNetConfig config;
+    static ns::sim::NatNetEmitter emitter = [] {
+        ns::sim::NatNetConfig config;
         config.multicast = false;
         config.command_port = 0;
-        return ns::sitl::NatNetEmitter(config, {{"cf1", 1}, {"cf2", 2}});
+        return ns::sim::NatNetEmitter(config, {{"cf1", 1}, {"cf2", 2}});
     }();
-    ns::sitl::natnet::Frame frame;
+    ns::sim::natnet::Frame frame;
     frame.number = 1;
     frame.bodies.resize(2);
     emitter.send(frame);
@@ -66,7 +66,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     }
     // Loopback drops a datagram when a receive buffer is full, and a loaded machine may stall
     // the command thread for a while: three tries of 2 s before the port counts as hung.
-    const auto sync = message(ns::sitl::natnet::kRequestModelDef, nullptr, 0);
+    const auto sync = message(ns::sim::natnet::kRequestModelDef, nullptr, 0);
     bool answered = false;
     for (int attempt = 0; attempt < 3 && !answered; ++attempt) {
         a.send(emitter.commandPort(), sync.data(), sync.size());

@@ -1,4 +1,4 @@
-// The simulator's CRTP-over-UDP server (firmware/sitl/udp_server.cpp) with the vehicle behind
+// The simulator's CRTP-over-UDP server (app/sim/udp_server.cpp) with the vehicle behind
 // it, as `nanoswarm-sim serve` wires them: datagrams from two loopback clients go to a real
 // UdpServer on an ephemeral port; what it hands on goes into a SimVehicle's inbox, the vehicle
 // runs, and its replies go back through UdpServer::send. The input is a list of datagrams:
@@ -7,21 +7,21 @@
 #include <atomic>
 #include <cstdio>
 
-#include "firmware/sitl/serve_vehicle.hpp"
-#include "firmware/sitl/udp_server.hpp"
+#include "app/sim/serve_vehicle.hpp"
+#include "app/sim/udp_server.hpp"
 #include "fuzz_common.hpp"
 #include "fuzz_socket_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
-    ns::sitl::ServeVehicleConfig config;
-    config.world = ns::sitl::serveWorldParams();
-    ns::sitl::SimVehicle sim(config);
+    ns::sim::ServeVehicleConfig config;
+    config.world = ns::sim::serveWorldParams();
+    ns::sim::SimVehicle sim(config);
     std::atomic<std::uint64_t> handed{0};
-    ns::sitl::UdpServer server("127.0.0.1", 0, 1,
+    ns::sim::UdpServer server("127.0.0.1", 0, 1,
                                [&](std::size_t vehicle, const ns::crtp::Packet& p) {
                                    ns::crtp::fuzz::require(vehicle == 0);
                                    ns::crtp::fuzz::require(p.sizeValid());
-                                   sim.post(p, ns::sitl::Transport::Udp);
+                                   sim.post(p, ns::sim::Transport::Udp);
                                    ++handed;
                                });
     const ns::fuzz::LoopbackClient a, b;

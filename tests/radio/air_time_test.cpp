@@ -1,4 +1,4 @@
-#include "radio/air_time.hpp"
+#include "radio/air/air_time.hpp"
 
 #include <gtest/gtest.h>
 

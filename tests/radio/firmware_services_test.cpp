@@ -10,7 +10,7 @@
 #include "firmware/crtp_router.hpp"
 #include "radio/emulated_dongle.hpp"
 #include "radio/log_client.hpp"
-#include "radio/nrf_radio_peer.hpp"
+#include "radio/air/nrf_radio_peer.hpp"
 #include "radio/param_client.hpp"
 #include "radio/swarm_scheduler.hpp"
 #include "swarm_rig.hpp"

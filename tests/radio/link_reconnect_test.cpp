@@ -9,7 +9,7 @@
 #include "core/crtp/setpoint_generic.hpp"
 #include "radio/emulated_dongle.hpp"
 #include "radio/link.hpp"
-#include "radio/nrf_radio_peer.hpp"
+#include "radio/air/nrf_radio_peer.hpp"
 
 using namespace radio;
 using namespace std::chrono_literals;

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "radio/emulated_dongle.hpp"
-#include "radio/nrf_radio_peer.hpp"
+#include "radio/air/nrf_radio_peer.hpp"
 
 using namespace radio;
 using namespace std::chrono_literals;

@@ -16,8 +16,8 @@
 #include "core/crtp/setpoint_generic.hpp"
 #include "core/crtp/supervisor.hpp"
 #include "fake_vehicle.hpp"
-#include "radio/emulated_air.hpp"
-#include "radio/nrf_radio_peer.hpp"
+#include "radio/air/emulated_air.hpp"
+#include "radio/air/nrf_radio_peer.hpp"
 
 namespace fake {
 

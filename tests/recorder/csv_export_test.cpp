@@ -1,6 +1,6 @@
 // CSV export: written by the real LogWriter, exported, parsed back (here and by Python's csv
 // module, which is what pandas' default parser accepts too).
-#include "app/station/recorder/csv_export.hpp"
+#include "app/recorder/csv_export.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <map>
 #include <sstream>
 
-#include "app/station/recorder/log_writer.hpp"
+#include "app/recorder/log_writer.hpp"
 #include "tests/recorder/log_db.hpp"
 
 using namespace ns::rec;

@@ -12,9 +12,9 @@
 #include <sstream>
 #include <string>
 
-#include "app/station/recorder/log_writer.hpp"
-#include "firmware/sitl/main_scenario_record.hpp"
-#include "firmware/sitl/scenario.hpp"
+#include "app/recorder/log_writer.hpp"
+#include "app/sim/main_scenario_record.hpp"
+#include "app/sim/scenario.hpp"
 #include "tests/recorder/log_db.hpp"
 
 using ns::rec::ChannelKind;
@@ -83,23 +83,23 @@ TEST(LogCommitCrash, FastProducerKilledKeepsAllButTheLastHalfSecondOfLogTime) {
     }
 }
 
-// The scenario recorder of nanoswarm-sim (firmware/sitl/main_scenario_record.hpp) as the program
+// The scenario recorder of nanoswarm-sim (app/sim/main_scenario_record.hpp) as the program
 // runs it, dying 8 s into a hover (as a crashing controller plugin takes the process down): the
 // log is at FILE (moved there at the start) and holds the flight up to at least 7.5 s.
 TEST(LogCommitCrash, ScenarioKilledAtEightSecondsKeepsSevenAndAHalf) {
     TempDir dir;
     const auto path = dir.file("crash.nslog");
     runKilledChild([&] {
-        ns::sitl::ScenarioOptions o;
+        ns::sim::ScenarioOptions o;
         o.name = "hover";
-        ns::sitl::ScenarioRecorder rec(path, o);
-        o.observer = [&rec](const ns::sitl::Harness& h) {
+        ns::sim::ScenarioRecorder rec(path, o);
+        o.observer = [&rec](const ns::sim::Harness& h) {
             rec.onTick(h);
             if (h.time_s() >= 8.0) {
                 raise(SIGKILL);
             }
         };
-        ns::sitl::runScenario(o);
+        ns::sim::runScenario(o);
     });
     ASSERT_TRUE(std::filesystem::exists(path));
     LogDb db(path);

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "app/station/recorder/log_reader.hpp"
+#include "app/recorder/log_reader.hpp"
 #include "tests/recorder/log_reader_fixture.hpp"
 
 namespace {

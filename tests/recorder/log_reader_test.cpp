@@ -2,7 +2,7 @@
 // that talks to SQLite directly: listings, overview envelope = exact extremes, exact samples,
 // clear errors for files that are not logs, damaged chunks skipped and counted, and files with a
 // live or orphaned (SIGKILL) WAL.
-#include "app/station/recorder/log_reader.hpp"
+#include "app/recorder/log_reader.hpp"
 
 #include <gtest/gtest.h>
 #include <signal.h>

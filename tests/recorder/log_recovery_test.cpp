@@ -15,9 +15,9 @@
 #include <thread>
 #include <vector>
 
-#include "app/station/recorder/csv_export.hpp"
-#include "app/station/recorder/log_reader.hpp"
-#include "app/station/recorder/log_writer.hpp"
+#include "app/recorder/csv_export.hpp"
+#include "app/recorder/log_reader.hpp"
+#include "app/recorder/log_writer.hpp"
 #include "tests/recorder/log_db.hpp"
 #include "tests/recorder/log_reader_fixture.hpp"
 

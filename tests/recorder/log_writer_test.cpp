@@ -1,5 +1,5 @@
 // The flight-log writer against the format of docs/log-format.md, read back with plain SQL.
-#include "app/station/recorder/log_writer.hpp"
+#include "app/recorder/log_writer.hpp"
 
 #include <gtest/gtest.h>
 #include <signal.h>

@@ -13,7 +13,7 @@
 #include <filesystem>
 #include <string>
 
-#include "app/station/recorder/log_writer.hpp"
+#include "app/recorder/log_writer.hpp"
 #include "app/ui/log_viewer_window.hpp"
 #include "app/ui/viewer_cli.hpp"
 #include "tests/recorder/log_db.hpp"

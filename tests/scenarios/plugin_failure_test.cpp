@@ -5,13 +5,13 @@
 #include <memory>
 #include <string>
 
-#include "firmware/sitl/plugin_controller.hpp"
-#include "firmware/sitl/scenario.hpp"
-#include "firmware/sitl/scenario_harness.hpp"
+#include "app/sim/plugin_controller.hpp"
+#include "app/sim/scenario.hpp"
+#include "app/sim/scenario_harness.hpp"
 #include "plugin_test_paths.hpp"
 
 using namespace ns;
-using namespace ns::sitl;
+using namespace ns::sim;
 
 namespace {
 

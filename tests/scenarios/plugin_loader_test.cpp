@@ -5,13 +5,13 @@
 #include <fstream>
 #include <string>
 
-#include "firmware/sitl/compare.hpp"
-#include "firmware/sitl/plugin_controller.hpp"
-#include "firmware/sitl/plugin_library.hpp"
+#include "app/sim/compare.hpp"
+#include "app/sim/plugin_controller.hpp"
+#include "app/sim/plugin_library.hpp"
 #include "plugin_test_paths.hpp"
 
 using namespace ns;
-using namespace ns::sitl;
+using namespace ns::sim;
 
 namespace {
 

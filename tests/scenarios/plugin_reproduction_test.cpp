@@ -6,12 +6,12 @@
 #include <cmath>
 #include <string>
 
-#include "firmware/sitl/plugin_library.hpp"
-#include "firmware/sitl/scenario.hpp"
+#include "app/sim/plugin_library.hpp"
+#include "app/sim/scenario.hpp"
 #include "plugin_test_paths.hpp"
 
 using namespace ns;
-using namespace ns::sitl;
+using namespace ns::sim;
 
 namespace {
 

@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include "firmware/sitl/scenario.hpp"
+#include "app/sim/scenario.hpp"
 
 using namespace ns;
-using namespace ns::sitl;
+using namespace ns::sim;
 
 namespace {
 

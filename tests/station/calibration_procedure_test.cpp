@@ -48,10 +48,10 @@ rig::Options calibrationRig(const CalibrationCase& c = kCases[0]) {
     if (const char* e = std::getenv("NS_CALIBRATION_SEED")) {
         o.seed = std::strtoull(e, nullptr, 10);
     }
-    o.serve = [c](ns::sitl::ServeConfig& sc) {
+    o.serve = [c](ns::sim::ServeConfig& sc) {
         sc.world.mocap.frame_tilt_deg = 0.5;
         sc.world.mocap.frame_tilt_axis_deg = c.frameAxis_deg;
-        sc.vehicle_world = [c](int i, ns::sitl::WorldParams& w) {
+        sc.vehicle_world = [c](int i, ns::sim::WorldParams& w) {
             w.marker.misalign_deg = 2.0;
             w.marker.misalign_axis_deg = c.axis_deg[i % 2];
             w.marker.misalign_yaw_deg = c.yaw_deg[i % 2];
@@ -107,7 +107,7 @@ std::optional<station::CalibrationReport> runProcedure(rig::ServeRig& r,
         if (proc.progress().stage == station::CalibrationStage::Motion) {
             Eigen::Quaterniond q_bg;
             r.serve->withVehicle(0,
-                                 [&](ns::sitl::SimVehicle& sv) { q_bg = sv.world().truth().q_bg; });
+                                 [&](ns::sim::SimVehicle& sv) { q_bg = sv.world().truth().q_bg; });
             const double tilt =
                 std::acos(std::min(1.0, (q_bg * Eigen::Vector3d::UnitZ()).z())) * 180.0 / M_PI;
             tilt_ss += tilt * tilt;
@@ -145,7 +145,7 @@ void expectAccurate(rig::ServeRig& r, const station::CalibrationReport& rep, con
         const auto& v = rep.vehicles[i];
         Eigen::Quaterniond truth;
         r.serve->withVehicle(
-            i, [&](ns::sitl::SimVehicle& sv) { truth = sv.world().trueMarkerCalibration(); });
+            i, [&](ns::sim::SimVehicle& sv) { truth = sv.world().trueMarkerCalibration(); });
         const double err = angleDeg(v.q_bm.cast<double>(), truth);
         const Eigen::AngleAxisd e(truth.conjugate() * v.q_bm.cast<double>());
         const Eigen::Vector3d ev = e.axis() * e.angle() * 180.0 / M_PI;
@@ -170,7 +170,7 @@ void expectAccurate(rig::ServeRig& r, const station::CalibrationReport& rep, con
         EXPECT_LE(v.confidence_deg, 0.06) << name << " " << v.vehicle;
     }
     Eigen::Quaterniond q_vg;
-    r.serve->withVehicle(0, [&](ns::sitl::SimVehicle& sv) { q_vg = sv.world().trueFrameTilt(); });
+    r.serve->withVehicle(0, [&](ns::sim::SimVehicle& sv) { q_vg = sv.world().trueFrameTilt(); });
     const double frame_err = angleDeg(rep.frame.q_correction.cast<double>(), q_vg);
     std::printf(
         "%s frame: tilt %.3f deg (true 0.5), error %.3f deg, 1-sigma %.4f deg, observability "
@@ -207,7 +207,7 @@ TEST(Calibration, RecoversMarkerMisalignmentsAndFrameTiltWithinATenthOfADegree) 
     const station::CalibrationReport rep = *report;
     expectAccurate(r, rep, "case 0");
     Eigen::Quaterniond q_vg;
-    r.serve->withVehicle(0, [&](ns::sitl::SimVehicle& sv) { q_vg = sv.world().trueFrameTilt(); });
+    r.serve->withVehicle(0, [&](ns::sim::SimVehicle& sv) { q_vg = sv.world().trueFrameTilt(); });
 
     // Accept: the station applies q_bm and the correction; the vehicle's own q_bm is zeroed.
     std::optional<station::CommandResult> applied;
@@ -240,7 +240,7 @@ TEST(Calibration, RecoversMarkerMisalignmentsAndFrameTiltWithinATenthOfADegree) 
     r.run(500ms);
     for (std::size_t i = 0; i < 2; ++i) {
         Eigen::Quaterniond q_bg;
-        r.serve->withVehicle(i, [&](ns::sitl::SimVehicle& sv) { q_bg = sv.world().truth().q_bg; });
+        r.serve->withVehicle(i, [&](ns::sim::SimVehicle& sv) { q_bg = sv.world().truth().q_bg; });
         const double att = angleDeg(r.status()[i].q_bv.cast<double>(), q_bg);
         std::printf("cf%zu: station's attitude %.3f deg from the truth (gravity frame)\n", i + 1,
                     att);

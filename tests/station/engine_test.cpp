@@ -239,13 +239,13 @@ TEST(Engine, MarkerCalibrationIsAppliedOnceByTheStation) {
     Eigen::Quaterniond true_q_bm;
     {
         // The simulated vehicle's true marker misalignment (2° about a body axis by default).
-        ns::sitl::ServeConfig sc;
+        ns::sim::ServeConfig sc;
         sc.vehicles = 1;
         sc.udp_base_port = 0;
         sc.natnet.enabled = false;
-        ns::sitl::ServeEngine probe(sc);
+        ns::sim::ServeEngine probe(sc);
         probe.withVehicle(
-            0, [&](ns::sitl::SimVehicle& v) { true_q_bm = v.world().trueMarkerCalibration(); });
+            0, [&](ns::sim::SimVehicle& v) { true_q_bm = v.world().trueMarkerCalibration(); });
     }
     o.station = [&](station::StationConfig& c) {
         c.roster.vehicles[0].q_bm = true_q_bm.cast<float>();
@@ -253,7 +253,7 @@ TEST(Engine, MarkerCalibrationIsAppliedOnceByTheStation) {
     };
     rig::ServeRig r(o);
     // Give the vehicle a q_bm of its own first, to see the station take it away.
-    r.serve->withVehicle(0, [](ns::sitl::SimVehicle& v) {
+    r.serve->withVehicle(0, [](ns::sim::SimVehicle& v) {
         ASSERT_EQ(v.vehicle().setParam("calib.qbmYaw", 0.3f), ns::fw::ParamStatus::Ok);
     });
     ASSERT_TRUE(connectAll(r)) << r.describe();
@@ -267,7 +267,7 @@ TEST(Engine, MarkerCalibrationIsAppliedOnceByTheStation) {
     const auto s = r.status()[0];
     const auto truth = r.serve->snapshot(0);
     Eigen::Quaterniond q_mv_raw;
-    r.serve->withVehicle(0, [&](ns::sitl::SimVehicle& v) { q_mv_raw = v.world().truth().q_mv; });
+    r.serve->withVehicle(0, [&](ns::sim::SimVehicle& v) { q_mv_raw = v.world().truth().q_mv; });
     const double with = angleDeg(s.q_bv.cast<double>(), truth.q_bv);
     const double without = angleDeg(q_mv_raw, truth.q_bv);
     std::printf("q_bm: station's q_bv %.2f deg from the truth, raw marker attitude %.2f deg\n",
@@ -282,7 +282,7 @@ TEST(Engine, TwoChannelsOnTwoDonglesFlyAsOneSwarm) {
     rig::Options o;
     o.vehicles = 4;
     o.dongles = 2;
-    o.serve = [](ns::sitl::ServeConfig& c) { c.channels = {80, 90}; };
+    o.serve = [](ns::sim::ServeConfig& c) { c.channels = {80, 90}; };
     rig::ServeRig r(o);
     ASSERT_EQ(r.station->radio()->schedulerCount(), 2u);
     std::string why;

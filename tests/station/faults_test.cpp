@@ -61,7 +61,7 @@ void observe(rig::ServeRig& r, std::vector<Watch>& w, const std::vector<std::siz
 // is and then lands on its own; the other three fly on, undisturbed.
 TEST(Faults, LinkLossOfOneVehicleItHoldsThenLandsTheOthersFlyOn) {
     rig::Options o;
-    o.serve = [](ns::sitl::ServeConfig& c) { c.onboard_pose = true; };
+    o.serve = [](ns::sim::ServeConfig& c) { c.onboard_pose = true; };
     rig::ServeRig r(o);
     std::string why;
     ASSERT_TRUE(r.connectAndTakeOff(1.0f, &why)) << why;
@@ -123,7 +123,7 @@ TEST(Faults, LinkLossOfOneVehicleItHoldsThenLandsTheOthersFlyOn) {
 // the vehicles every one holds and then lands.
 TEST(Faults, DongleGoneEveryVehicleHoldsThenLands) {
     rig::Options o;
-    o.serve = [](ns::sitl::ServeConfig& c) { c.onboard_pose = true; };
+    o.serve = [](ns::sim::ServeConfig& c) { c.onboard_pose = true; };
     rig::ServeRig r(o);
     std::string why;
     ASSERT_TRUE(r.connectAndTakeOff(1.0f, &why)) << why;

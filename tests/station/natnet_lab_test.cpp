@@ -1,4 +1,4 @@
-// NatNet as a real lab runs it (issue 13 item 1): the roster's motion_capture section, Motive's
+// NatNet as a real lab runs it (docs/mocap-natnet.md): the roster's motion_capture section, Motive's
 // Y-up stream turned into the z-up world once, a station that hears only the Motive PC it is
 // given (the simulator's NatNet server on 127.0.0.2, a stranger on 127.0.0.1), and the line it
 // reports when that PC does not answer. Loopback only: Linux routes all of 127.0.0.0/8 to lo.
@@ -17,7 +17,7 @@
 
 #include "app/station/natnet_client.hpp"
 #include "app/station/roster.hpp"
-#include "firmware/sitl/natnet.hpp"
+#include "app/sim/natnet.hpp"
 
 using namespace station;
 
@@ -83,10 +83,10 @@ struct Socket {
     uint16_t port = 0;
 };
 
-ns::sitl::natnet::Frame bodyFrame(int32_t number, float x, float y, float z) {
-    ns::sitl::natnet::Frame f;
+ns::sim::natnet::Frame bodyFrame(int32_t number, float x, float y, float z) {
+    ns::sim::natnet::Frame f;
     f.number = number;
-    ns::sitl::natnet::RigidBody b;
+    ns::sim::natnet::RigidBody b;
     b.id = 1;
     b.x = x;
     b.y = y;
@@ -186,7 +186,7 @@ TEST(NatNetRoster, AMisspeltKeyIsAnErrorNamingTheRightOne) {
 // A Y-up frame as Motive streams it by default: the body hovers 1.2 m high, which Motive puts on
 // y, and is turned by 30° about Motive's up axis.
 TEST(NatNetYUp, AYUpFrameComesOutZUpThroughARotation) {
-    ns::sitl::natnet::Frame f = bodyFrame(7, 0.5f, 1.2f, -0.3f);
+    ns::sim::natnet::Frame f = bodyFrame(7, 0.5f, 1.2f, -0.3f);
     const ns::Quat yaw_yup(Eigen::AngleAxisf(ns::kPi / 6.0f, ns::Vec3::UnitY()));
     f.bodies[0].qx = yaw_yup.x();
     f.bodies[0].qy = yaw_yup.y();
@@ -199,7 +199,7 @@ TEST(NatNetYUp, AYUpFrameComesOutZUpThroughARotation) {
     NatNetClient client(c);
     std::vector<MocapFrame> got;
     client.setFrameHandler([&](const MocapFrame& m) { got.push_back(m); });
-    client.handleDatagram(ns::sitl::natnet::encodeFrame(f));
+    client.handleDatagram(ns::sim::natnet::encodeFrame(f));
     ASSERT_EQ(got.size(), 1u);
     ASSERT_EQ(got[0].bodies.size(), 1u);
     const RigidBodyPose& b = got[0].bodies[0];
@@ -236,11 +236,11 @@ TEST(NatNetYUp, AYUpFrameComesOutZUpThroughARotation) {
 // configured from a roster; a second simulator left running on 127.0.0.1 streams at the
 // station's data port too. Only the first one's frames come through.
 TEST(NatNetLab, StationHearsTheMotivePcItIsGivenAndNoOtherServer) {
-    ns::sitl::NatNetConfig motive_cfg;
+    ns::sim::NatNetConfig motive_cfg;
     motive_cfg.multicast = false;
     motive_cfg.interface_address = "127.0.0.2";
     motive_cfg.command_port = 0;
-    ns::sitl::NatNetEmitter motive(motive_cfg, {{"cf1", 1}});
+    ns::sim::NatNetEmitter motive(motive_cfg, {{"cf1", 1}});
     const Roster r = parseRoster(withSection(R"(motion_capture:
   hostname: 127.0.0.2
   interface_ip: 127.0.0.1
@@ -262,12 +262,12 @@ TEST(NatNetLab, StationHearsTheMotivePcItIsGivenAndNoOtherServer) {
     ASSERT_TRUE(waitFor([&] { return client.serverInfo().has_value(); }))
         << "no server info from 127.0.0.2: " << client.stats().lastError;
 
-    ns::sitl::NatNetConfig other_cfg;
+    ns::sim::NatNetConfig other_cfg;
     other_cfg.multicast = false;
     other_cfg.command = false;
     other_cfg.interface_address = "127.0.0.1";
     other_cfg.unicast = {"127.0.0.1:" + std::to_string(client.boundDataPort())};
-    ns::sitl::NatNetEmitter other(other_cfg, {{"cf1", 1}});
+    ns::sim::NatNetEmitter other(other_cfg, {{"cf1", 1}});
     for (int i = 0; i < 5; ++i) {
         other.send(bodyFrame(900 + i, 9.0f, 9.0f, 9.0f));
         motive.send(bodyFrame(1 + i, 0.1f * static_cast<float>(i), 0.0f, 1.0f));
@@ -311,7 +311,7 @@ TEST(NatNetLab, ASilentServerIsNamedAndTheConnectIsRepeated) {
     // The PC answers at last: the line says so.
     sockaddr_in from{};
     ASSERT_GE(silent.drain(500, &from), 1);
-    const auto info = ns::sitl::natnet::encodeServerInfo({});
+    const auto info = ns::sim::natnet::encodeServerInfo({});
     ::sendto(silent.fd, info.data(), info.size(), 0, reinterpret_cast<sockaddr*>(&from),
              sizeof from);
     ASSERT_TRUE(waitFor([&] { return client.serverInfo().has_value(); }));
@@ -332,11 +332,11 @@ TEST(NatNetLab, ASilentServerIsNamedAndTheConnectIsRepeated) {
 }
 
 TEST(NatNetLab, AnAnsweringServerGetsNoComplaint) {
-    ns::sitl::NatNetConfig motive_cfg;
+    ns::sim::NatNetConfig motive_cfg;
     motive_cfg.multicast = false;
     motive_cfg.interface_address = "127.0.0.2";
     motive_cfg.command_port = 0;
-    ns::sitl::NatNetEmitter motive(motive_cfg, {{"cf1", 1}});
+    ns::sim::NatNetEmitter motive(motive_cfg, {{"cf1", 1}});
     NatNetClientConfig c;
     c.multicast = false;
     c.serverAddress = "127.0.0.2";
@@ -398,7 +398,7 @@ struct Le {
 
 TEST(NatNetModelDef, NamesAndIdsOf31And41Descriptions) {
     // The simulator's NatNet 3.1 model definitions.
-    const auto old = decodeNatNet(ns::sitl::natnet::encodeModelDef({{"cf1", 1}, {"wand", 42}}),
+    const auto old = decodeNatNet(ns::sim::natnet::encodeModelDef({{"cf1", 1}, {"wand", 42}}),
                                   NatNetVersion{3, 1});
     ASSERT_EQ(old.kind, NatNetDecoded::Kind::ModelDef) << old.error;
     EXPECT_EQ(old.bodyNames, (std::vector<NatNetBodyName>{{"cf1", 1}, {"wand", 42}}));
@@ -453,11 +453,11 @@ TEST(NatNetModelDef, RosterNamesARigidBodyAndTheClientRenumbersIt) {
                  RosterError);
 
     // Motive streams drone_a as id 7, and another body, "wand", as id 1: cf1's id.
-    ns::sitl::NatNetConfig motive_cfg;
+    ns::sim::NatNetConfig motive_cfg;
     motive_cfg.multicast = false;
     motive_cfg.interface_address = "127.0.0.2";
     motive_cfg.command_port = 0;
-    ns::sitl::NatNetEmitter motive(motive_cfg, {{"drone_a", 7}, {"wand", 1}});
+    ns::sim::NatNetEmitter motive(motive_cfg, {{"drone_a", 7}, {"wand", 1}});
     NatNetClientConfig c;
     c.multicast = false;
     c.serverAddress = "127.0.0.2";
@@ -474,9 +474,9 @@ TEST(NatNetModelDef, RosterNamesARigidBodyAndTheClientRenumbersIt) {
         got.push_back(m);
     });
     client.start();
-    ns::sitl::natnet::Frame f = bodyFrame(1, 0.0f, 0.0f, 1.0f);
+    ns::sim::natnet::Frame f = bodyFrame(1, 0.0f, 0.0f, 1.0f);
     f.bodies[0].id = 7;
-    ns::sitl::natnet::RigidBody wand;
+    ns::sim::natnet::RigidBody wand;
     wand.id = 1;
     wand.x = wand.y = wand.z = 5.0f;
     f.bodies.push_back(wand);

@@ -1,4 +1,4 @@
-// A roster refuses what it does not understand (issue 17, item 5): unknown keys name the line and
+// A roster refuses what it does not understand (docs/security.md): unknown keys name the line and
 // the closest known key, names are checked, the size is capped, duplicates and aliases of one
 // endpoint are reported at the duplicate's line, and a file without vehicles is refused. These
 // cases use only parseRoster / saveRoster, so they also run against the loader before the fix

@@ -14,7 +14,7 @@
 
 #include "app/station/natnet_client.hpp"
 #include "app/station/station_engine.hpp"
-#include "firmware/sitl/serve_engine.hpp"
+#include "app/sim/serve_engine.hpp"
 #include "radio/emulated_dongle.hpp"
 
 namespace rig {
@@ -23,7 +23,7 @@ using namespace std::chrono_literals;
 
 // The roster entry of simulated vehicle i: cf<i+1> on its radio URI, its mocap id the address's
 // low byte (what the simulator's NatNet stream uses).
-inline station::VehicleSpec vehicleSpecOf(const ns::sitl::ServeEngine& serve, std::size_t i) {
+inline station::VehicleSpec vehicleSpecOf(const ns::sim::ServeEngine& serve, std::size_t i) {
     station::VehicleSpec v;
     v.name = "cf" + std::to_string(i + 1);
     v.uri = serve.radioUri(i);
@@ -57,7 +57,7 @@ struct Options {
         c.model = radio::DongleModel::Crazyradio2;
         return c;
     }();
-    std::function<void(ns::sitl::ServeConfig&)> serve;
+    std::function<void(ns::sim::ServeConfig&)> serve;
     std::function<void(station::StationConfig&)> station;
     std::filesystem::path cacheDir;  // empty: a fresh temporary one
     int dongles = 1;                 // one per radio channel in use
@@ -68,7 +68,7 @@ struct Options {
 class ServeRig {
 public:
     explicit ServeRig(Options o = {}) : options_(std::move(o)) {
-        ns::sitl::ServeConfig sc;
+        ns::sim::ServeConfig sc;
         sc.vehicles = options_.vehicles;
         sc.udp_base_port = 0;       // radio only
         sc.natnet.enabled = false;  // frames come through the hook below, not sockets
@@ -78,13 +78,13 @@ public:
         if (options_.serve) {
             options_.serve(sc);
         }
-        serve = std::make_unique<ns::sitl::ServeEngine>(sc);
+        serve = std::make_unique<ns::sim::ServeEngine>(sc);
         dongle = std::make_shared<radio::EmulatedDongle>(air, options_.dongle);
 
         station::StationConfig c;
         for (std::size_t i = 0; i < serve->vehicleCount(); ++i) {
             station::VehicleSpec v = vehicleSpecOf(*serve, i);
-            const auto p = ns::sitl::serveStartPosition(static_cast<int>(i), options_.vehicles,
+            const auto p = ns::sim::serveStartPosition(static_cast<int>(i), options_.vehicles,
                                                         options_.spacing_m);
             v.initialPosition_m = p.cast<float>();
             c.roster.vehicles.push_back(v);
@@ -107,8 +107,8 @@ public:
         nc.sendConnect = false;  // no sockets: datagrams are handed over below
         mocap = std::make_unique<station::NatNetClient>(nc);
         station->attachMocap(*mocap);
-        serve->onMocapFrame([this](const ns::sitl::natnet::Frame& f) {
-            auto bytes = ns::sitl::natnet::encodeFrame(f);
+        serve->onMocapFrame([this](const ns::sim::natnet::Frame& f) {
+            auto bytes = ns::sim::natnet::encodeFrame(f);
             if (options_.mocapDelay <= std::chrono::nanoseconds{0}) {
                 mocap->handleDatagram(bytes);
             } else {
@@ -234,7 +234,7 @@ public:
     Options options_;
     TempDir cache;
     std::shared_ptr<radio::EmulatedAir> air = std::make_shared<radio::EmulatedAir>();
-    std::unique_ptr<ns::sitl::ServeEngine> serve;
+    std::unique_ptr<ns::sim::ServeEngine> serve;
     std::shared_ptr<radio::EmulatedDongle> dongle;
     std::vector<std::shared_ptr<radio::EmulatedDongle>> extraDongles;
     std::unique_ptr<station::StationEngine> station;

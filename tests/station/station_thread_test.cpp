@@ -14,7 +14,7 @@
 
 #include "app/station/natnet_client.hpp"
 #include "app/station/station.hpp"
-#include "firmware/sitl/serve_engine.hpp"
+#include "app/sim/serve_engine.hpp"
 #include "radio/emulated_dongle.hpp"
 #include "serve_rig.hpp"
 
@@ -58,7 +58,7 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
     ASSERT_NE(natnet.boundDataPort(), 0);
 
     auto air = std::make_shared<radio::EmulatedAir>();
-    ns::sitl::ServeConfig sc;
+    ns::sim::ServeConfig sc;
     sc.vehicles = 2;
     sc.udp_base_port = 0;
     sc.air = air;
@@ -66,7 +66,7 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
     sc.natnet.command = false;
     sc.natnet.interface_address = "127.0.0.1";
     sc.natnet.unicast = {"127.0.0.1:" + std::to_string(natnet.boundDataPort())};
-    ns::sitl::ServeEngine serve(sc);
+    ns::sim::ServeEngine serve(sc);
 
     radio::EmulatedDongleConfig dc;
     dc.model = radio::DongleModel::Crazyradio2;

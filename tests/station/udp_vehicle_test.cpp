@@ -8,19 +8,19 @@
 
 #include "app/station/natnet_client.hpp"
 #include "app/station/station_engine.hpp"
-#include "firmware/sitl/serve_engine.hpp"
+#include "app/sim/serve_engine.hpp"
 #include "serve_rig.hpp"
 
 using namespace std::chrono_literals;
 using station::PilotMode;
 
 TEST(UdpVehicle, ConnectsTakesOffAndLandsOverUdp) {
-    ns::sitl::ServeConfig sc;
+    ns::sim::ServeConfig sc;
     sc.vehicles = 1;
     sc.radio = false;
     sc.udp_ephemeral = true;
     sc.natnet.enabled = false;
-    ns::sitl::ServeEngine serve(sc);
+    ns::sim::ServeEngine serve(sc);
 
     rig::TempDir cache;
     station::StationConfig c;
@@ -35,8 +35,8 @@ TEST(UdpVehicle, ConnectsTakesOffAndLandsOverUdp) {
     nc.sendConnect = false;
     station::NatNetClient natnet(nc);
     st.attachMocap(natnet);
-    serve.onMocapFrame([&](const ns::sitl::natnet::Frame& f) {
-        natnet.handleDatagram(ns::sitl::natnet::encodeFrame(f));
+    serve.onMocapFrame([&](const ns::sim::natnet::Frame& f) {
+        natnet.handleDatagram(ns::sim::natnet::encodeFrame(f));
     });
     serve.start();
     const auto until = [&](auto done, std::chrono::milliseconds budget) {

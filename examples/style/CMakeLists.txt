@@ -1,0 +1,11 @@
+# examples/style/: the compiled example of docs/style.md, with its test beside it.
+add_library(ns_style_example STATIC slew_limiter.cpp)
+target_link_libraries(ns_style_example PUBLIC ns_core)
+nanoswarm_core_flags(ns_style_example)
+if(NANOSWARM_BUILD_TESTS)
+    add_executable(test_style_example slew_limiter_test.cpp)
+    target_link_libraries(test_style_example PRIVATE ns_style_example GTest::gtest GTest::gtest_main)
+    nanoswarm_warnings(test_style_example)
+    add_test(NAME style_example COMMAND test_style_example)
+    set_tests_properties(style_example PROPERTIES LABELS design)
+endif()

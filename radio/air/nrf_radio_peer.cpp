@@ -1,0 +1,138 @@
+#include "radio/air/nrf_radio_peer.hpp"
+
+namespace radio {
+
+NrfRadioPeer::NrfRadioPeer(UplinkHandler handler, std::size_t downlink_capacity)
+    : handler_(std::move(handler)), capacity_(downlink_capacity) {
+    lastSent_.bytes[0] = 0xF3;
+    lastSent_.size = 1;
+}
+
+bool NrfRadioPeer::pushDownlink(const ns::crtp::Packet& packet) {
+    if (!packet.sizeValid()) {
+        return false;
+    }
+    std::lock_guard lock(mutex_);
+    if (downlink_.size() >= capacity_) {
+        return false;
+    }
+    downlink_.push_back(packet);
+    return true;
+}
+
+std::size_t NrfRadioPeer::downlinkQueued() const {
+    std::lock_guard lock(mutex_);
+    return downlink_.size();
+}
+
+std::deque<ns::crtp::Packet> NrfRadioPeer::takeUplink() {
+    std::lock_guard lock(mutex_);
+    std::deque<ns::crtp::Packet> out;
+    out.swap(uplink_);
+    return out;
+}
+
+bool NrfRadioPeer::safelinkActive() const {
+    std::lock_guard lock(mutex_);
+    return safelink_;
+}
+uint64_t NrfRadioPeer::uplinkDelivered() const {
+    std::lock_guard lock(mutex_);
+    return delivered_;
+}
+uint64_t NrfRadioPeer::uplinkDuplicates() const {
+    std::lock_guard lock(mutex_);
+    return duplicates_;
+}
+uint64_t NrfRadioPeer::broadcastsDelivered() const {
+    std::lock_guard lock(mutex_);
+    return broadcasts_;
+}
+
+void NrfRadioPeer::deliver(const AirPacket& packet, const AirInfo& info) {
+    // Nulls and nRF-local side channels (FF 03 .., FF FE .., P2P FF 8x) never reach the CRTP
+    // stack of the STM32.
+    if (packet.empty() || packet.isNull()) {
+        return;
+    }
+    const auto crtp = packet.toCrtp();
+    if (!crtp) {
+        return;
+    }
+    {
+        std::lock_guard lock(mutex_);
+        if (info.broadcastPipe) {
+            ++broadcasts_;
+        } else {
+            ++delivered_;
+        }
+        if (!handler_) {
+            uplink_.push_back(*crtp);
+            return;
+        }
+    }
+    handler_(*crtp, info);
+}
+
+AirPacket NrfRadioPeer::nextAckLocked() {
+    if (lastSentFromQueue_ && !downlink_.empty()) {
+        downlink_.pop_front();  // the host showed it received it
+    }
+    lastSentFromQueue_ = false;
+    AirPacket a;
+    if (!downlink_.empty()) {
+        a = AirPacket::fromCrtp(downlink_.front());
+        if (safelink_) {
+            a.bytes[0] = static_cast<uint8_t>((a.bytes[0] & 0xF3) | currDown_ << 2);
+        }
+        lastSentFromQueue_ = true;
+    } else {
+        a.bytes[0] = static_cast<uint8_t>(0xF3 | currDown_ << 2);  // empty ack
+        a.size = 1;
+    }
+    lastSent_ = a;
+    return a;
+}
+
+std::optional<AirPacket> NrfRadioPeer::onAirPacket(const AirPacket& packet, const AirInfo& info) {
+    if (info.broadcastPipe) {
+        deliver(packet, info);  // Safelink bits are ignored on the broadcast pipe
+        return std::nullopt;
+    }
+    bool is_new = true;
+    AirPacket ack;
+    {
+        std::lock_guard lock(mutex_);
+        if (packet.size == 3 && ns::crtp::isNullHeader(packet.bytes[0]) &&
+            packet.bytes[1] == 0x05) {
+            safelink_ = packet.bytes[2] != 0;
+            currUp_ = 1;
+            currDown_ = 1;
+            lastSent_ = packet;  // echo as ack payload
+            lastSentFromQueue_ = false;
+            return packet;
+        }
+        if (packet.empty()) {
+            return nextAckLocked();
+        }
+        const uint8_t h = packet.bytes[0];
+        if (safelink_ && ((h & 0x08) != 0) == (currUp_ != 0)) {
+            is_new = false;
+            ++duplicates_;
+        } else {
+            currUp_ = 1 - currUp_;
+        }
+        if (!safelink_ || ((h & 0x04) != 0) != (currDown_ != 0)) {
+            currDown_ = 1 - currDown_;
+            ack = nextAckLocked();
+        } else {
+            ack = lastSent_;  // the host missed our last ack: send it again
+        }
+    }
+    if (is_new) {
+        deliver(packet, info);
+    }
+    return ack;
+}
+
+}  // namespace radio

@@ -1,0 +1,56 @@
+#pragma once
+// The Crazyflie's radio chip (nRF51 ESB receiver) as an EmulatedRadioPeer: Safelink sequence
+// bits, the downlink queue that feeds ack payloads, empty acks, the broadcast pipe. It hands
+// uplink CRTP packets to the vehicle and takes the vehicle's downlink CRTP packets; a simulated
+// vehicle only has to plug its CRTP stack into the two ends. Behaviour follows
+// crazyflie2-nrf-firmware src/esb.c as summarised in docs/crtp.md, docs/protocol.md
+#include <deque>
+#include <functional>
+#include <mutex>
+
+#include "core/crtp/packet.hpp"
+#include "radio/air/emulated_air.hpp"
+
+namespace radio {
+
+class NrfRadioPeer : public EmulatedRadioPeer {
+public:
+    // Called (on the dongle's thread) for each new uplink CRTP packet; nulls/side channels and
+    // Safelink duplicates are filtered out.
+    using UplinkHandler = std::function<void(const ns::crtp::Packet&, const AirInfo&)>;
+
+    explicit NrfRadioPeer(UplinkHandler handler = {}, std::size_t downlink_capacity = 16);
+
+    // Queue a packet for the host; false when the queue is full (the firmware then blocks/drops).
+    bool pushDownlink(const ns::crtp::Packet& packet);
+    std::size_t downlinkQueued() const;
+    // Without a handler uplink packets are kept here.
+    std::deque<ns::crtp::Packet> takeUplink();
+
+    bool safelinkActive() const;
+    uint64_t uplinkDelivered() const;   // CRTP packets handed to the vehicle (unicast)
+    uint64_t uplinkDuplicates() const;  // dropped by Safelink
+    uint64_t broadcastsDelivered() const;
+
+    std::optional<AirPacket> onAirPacket(const AirPacket& packet, const AirInfo& info) override;
+
+private:
+    void deliver(const AirPacket& packet, const AirInfo& info);
+    AirPacket nextAckLocked();
+
+    UplinkHandler handler_;
+    std::size_t capacity_;
+    mutable std::mutex mutex_;
+    std::deque<ns::crtp::Packet> downlink_;
+    std::deque<ns::crtp::Packet> uplink_;
+    bool safelink_ = false;
+    int currUp_ = 1;
+    int currDown_ = 1;
+    AirPacket lastSent_;
+    bool lastSentFromQueue_ = false;
+    uint64_t delivered_ = 0;
+    uint64_t duplicates_ = 0;
+    uint64_t broadcasts_ = 0;
+};
+
+}  // namespace radio
