@@ -20,8 +20,8 @@ endfunction()
 
 nanoswarm_test_suite(test_core core ns_core)
 nanoswarm_test_suite(test_firmware firmware ns_firmware)
-nanoswarm_test_suite(test_sim sim ns_sim)
-nanoswarm_test_suite(test_scenarios scenarios ns_sim)
+nanoswarm_test_suite(test_sim sim ns_sim ns_radio)
+nanoswarm_test_suite(test_scenarios scenarios ns_sim ns_radio)
 if(TARGET test_scenarios AND TARGET nanoswarm-sim)
     # The CLI test runs the real program.
     target_compile_definitions(test_scenarios PRIVATE NANOSWARM_SIM_PATH="$<TARGET_FILE:nanoswarm-sim>")
