@@ -13,7 +13,7 @@
 namespace ns::sim {
 
 struct WorldParams {
-    struct Vehicle {
+    struct Airframe {  // the true vehicle the firmware flies (its own model is firmware/params.hpp)
         double mass_kg = 0.034;  // true mass; the firmware's nominal is 0.033 kg
         double inertia_x_kgm2 = 16.571710e-6;
         double inertia_y_kgm2 = 16.655602e-6;
