@@ -40,17 +40,6 @@ const char* paperRmse(const std::string& scenario) {
     return "—";
 }
 
-std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-        }
-        out += c;
-    }
-    return out + "\"";
-}
-
 // Loads and creates each plugin once: a broken plugin should stop the comparison before it
 // starts, not fill every row with the same error.
 void preflight(const CompareOptions& o) {

@@ -100,25 +100,31 @@ std::string num(double v) {
     return buf;
 }
 
-std::string quoted(const std::string& s) {
+}  // namespace
+
+std::string jsonString(const std::string& s) {
     std::string out = "\"";
     for (char c : s) {
         if (c == '"' || c == '\\') {
             out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char esc[8];  // a control character (a newline in a plugin's message) as \u00XX
+            std::snprintf(esc, sizeof esc, "\\u%04x", static_cast<unsigned>(c));
+            out += esc;
+        } else {
+            out += c;
         }
-        out += c;
     }
     return out + "\"";
 }
-
-}  // namespace
 
 std::string metricsJson(const ScenarioMetrics& m, const std::string& world_params_json,
                         const std::string& overrides_json) {
     std::ostringstream o;
     auto opt = [](const std::optional<double>& v) { return v ? num(*v) : std::string("null"); };
-    o << "{\"scenario\":" << quoted(m.scenario) << ",\"seed\":" << m.seed
-      << ",\"controller\":" << quoted(m.controller) << ",\"duration_s\":" << num(m.duration_s)
+    o << "{\"scenario\":" << jsonString(m.scenario) << ",\"seed\":" << m.seed
+      << ",\"controller\":" << jsonString(m.controller) << ",\"duration_s\":" << num(m.duration_s)
       << ",\"rmse_m\":" << num(m.rmse_m) << ",\"rmse_raw_m\":" << num(m.rmse_raw_m)
       << ",\"max_err_m\":" << num(m.max_err_m)
       << ",\"mean_xy_offset_m\":" << num(m.mean_xy_offset_m)
@@ -139,7 +145,7 @@ std::string metricsJson(const ScenarioMetrics& m, const std::string& world_param
       << ",\"pose_lost_events\":" << m.pose_lost_events
       << ",\"emergency_stops\":" << m.emergency_stops
       << ",\"realtime_factor\":" << num(m.realtime_factor)
-      << ",\"failure\":" << (m.failure.empty() ? std::string("null") : quoted(m.failure))
+      << ",\"failure\":" << (m.failure.empty() ? std::string("null") : jsonString(m.failure))
       << (m.controller.rfind("plugin:", 0) == 0
               ? ",\"plugin_steps\":" + std::to_string(m.plugin_steps) +
                     ",\"plugin_slow_steps\":" + std::to_string(m.plugin_slow_steps) +

@@ -112,6 +112,9 @@ CollisionTally tallyCollisions(const std::vector<BumpWindow>& bumps,
                                double count_from_s, double count_to_s);
 
 // One JSON object (single line). world_params_json is spliced in as "world" (left out if empty).
+// s as a JSON string literal: quotes, backslashes and control characters escaped.
+std::string jsonString(const std::string& s);
+
 std::string metricsJson(const ScenarioMetrics& m, const std::string& world_params_json,
                         const std::string& overrides_json);
 
