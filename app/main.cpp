@@ -15,33 +15,33 @@
 #include "app/ui/viewer_cli.hpp"
 
 int main(int argc, char** argv) {
-    if (const auto rc = nsui::answerWithoutWindow(argc, argv)) {
+    if (const auto rc = ns::ui::answerWithoutWindow(argc, argv)) {
         return *rc;
     }
-    nsui::prepareViewerCli(argc, argv);  // --render: offscreen, no display needed
+    ns::ui::prepareViewerCli(argc, argv);  // --render: offscreen, no display needed
     QApplication app(argc, argv);
-    nsui::setApplicationNames();
+    ns::ui::setApplicationNames();
     QApplication::setApplicationDisplayName(QStringLiteral("nanoswarm"));
     QApplication::setDesktopFileName(QStringLiteral("nanoswarm"));
     // Before any translated text: --lang, NANOSWARM_LANG or View → Language (translator.hpp).
-    nsui::setUpLanguage(QApplication::arguments());
+    ns::ui::setUpLanguage(QApplication::arguments());
 
-    nsui::ConsoleCommandLine cli;
+    ns::ui::ConsoleCommandLine cli;
     const auto outcome = cli.parse(QApplication::arguments());  // Qt's own options taken out
-    if (outcome == nsui::ConsoleCommandLine::Outcome::Error) {
+    if (outcome == ns::ui::ConsoleCommandLine::Outcome::Error) {
         std::fprintf(stderr, "nanoswarm: %s (see nanoswarm --help)\n", qPrintable(cli.error()));
-        return nsui::kUsageExitCode;
+        return ns::ui::kUsageExitCode;
     }
     // `nanoswarm LOGFILE` (only the log viewer) and `--render`: no live swarm.
-    if (outcome == nsui::ConsoleCommandLine::Outcome::Viewer) {
-        if (const auto rc = nsui::runViewerCli(cli.parser())) {
+    if (outcome == ns::ui::ConsoleCommandLine::Outcome::Viewer) {
+        if (const auto rc = ns::ui::runViewerCli(cli.parser())) {
             return *rc;
         }
     }
 
-    std::unique_ptr<nsui::ConsoleSession> session;
+    std::unique_ptr<ns::ui::ConsoleSession> session;
     try {
-        session = std::make_unique<nsui::ConsoleSession>(cli.session());
+        session = std::make_unique<ns::ui::ConsoleSession>(cli.session());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "nanoswarm: cannot start the station: %s\n", e.what());
         return 1;
@@ -49,10 +49,10 @@ int main(int argc, char** argv) {
     if (!session->problem().empty()) {
         std::fprintf(stderr, "nanoswarm: %s\n", session->problem().c_str());
     }
-    nsui::MainWindow window(std::move(session));
+    ns::ui::MainWindow window(std::move(session));
     window.show();
     if (const auto shot = cli.screenshot()) {
-        nsui::scheduleScreenshot(window, *shot, cli.screenshotAfter_s());
+        ns::ui::scheduleScreenshot(window, *shot, cli.screenshotAfter_s());
     }
     return QApplication::exec();
 }

@@ -1,6 +1,6 @@
 #include "radio/broadcast_link.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 BroadcastLink::BroadcastLink(Dongle& dongle, RadioSettings settings, std::size_t queue_capacity)
     : dongle_(dongle), settings_(settings), capacity_(queue_capacity) {
@@ -145,4 +145,4 @@ BroadcastStats BroadcastLink::stats() const {
     return stats_;
 }
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -12,7 +12,7 @@
 #include "radio/dongle.hpp"
 #include "radio/uri.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 struct BroadcastStats {
     uint64_t usbTransfers = 0;
@@ -59,4 +59,4 @@ private:
     BroadcastStats stats_;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

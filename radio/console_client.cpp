@@ -2,7 +2,7 @@
 
 #include "core/crtp/console.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 ConsoleClient::ConsoleClient(std::size_t history, std::size_t max_line)
     : history_(history), maxLine_(max_line == 0 ? 1 : max_line) {}
@@ -90,4 +90,4 @@ bool ConsoleClient::handlePacket(const ns::crtp::Packet& packet) {
     return true;
 }
 
-}  // namespace radio
+}  // namespace ns::radio

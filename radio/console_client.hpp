@@ -11,7 +11,7 @@
 #include "core/crtp/packet.hpp"
 #include "radio/crtp_router.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 class ConsoleClient : public LinkClient {
 public:
@@ -42,4 +42,4 @@ private:
     uint64_t bytes_ = 0;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

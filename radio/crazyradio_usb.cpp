@@ -7,7 +7,7 @@
 #include <cctype>
 #include <mutex>
 
-namespace radio {
+namespace ns::radio {
 namespace {
 
 // Vendor requests (docs/crtp.md, docs/protocol.md).
@@ -556,4 +556,4 @@ void CrazyradioHotplug::dispatch(Event e, const CrazyradioDeviceInfo& info) {
     }
 }
 
-}  // namespace radio
+}  // namespace ns::radio

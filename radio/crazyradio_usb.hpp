@@ -19,7 +19,7 @@
 struct libusb_context;
 struct libusb_device_handle;
 
-namespace radio {
+namespace ns::radio {
 
 inline constexpr uint16_t kCrazyradioVid = 0x1915;
 inline constexpr uint16_t kCrazyradioPid = 0x7777;
@@ -137,4 +137,4 @@ private:
     std::thread thread_;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -9,7 +9,7 @@
 
 #include "core/crtp/packet.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 // Outbound order: lower value first; FIFO within one priority. The firmware keeps order within a
 // port only (docs/crtp.md, docs/protocol.md), so mixing priorities on one port may reorder those
@@ -63,4 +63,4 @@ public:
     virtual std::string uri() const = 0;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

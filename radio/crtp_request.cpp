@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace radio {
+namespace ns::radio {
 
 RequestQueue::RequestQueue(CrtpConnection& connection, ClientClock clock, RequestOptions options)
     : connection_(connection),
@@ -133,4 +133,4 @@ RequestQueue::Stats RequestQueue::stats() const {
     return stats_;
 }
 
-}  // namespace radio
+}  // namespace ns::radio

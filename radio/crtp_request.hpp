@@ -18,7 +18,7 @@
 #include "radio/crtp_connection.hpp"
 #include "radio/crtp_router.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 struct RequestOptions {
     std::chrono::nanoseconds timeout{std::chrono::milliseconds(200)};
@@ -81,4 +81,4 @@ private:
     Stats stats_;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

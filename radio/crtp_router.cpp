@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace radio {
+namespace ns::radio {
 
 ClientClock steadyClientClock() {
     return [] {
@@ -65,4 +65,4 @@ void CrtpRouter::tick() {
     }
 }
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -11,7 +11,7 @@
 #include "core/crtp/packet.hpp"
 #include "radio/crtp_connection.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 using ClientClock = std::function<std::chrono::nanoseconds()>;
 // steady_clock since its epoch; for emulated links pass the dongle's clock instead.
@@ -52,4 +52,4 @@ private:
     std::function<void(const ns::crtp::Packet&)> fallback_;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

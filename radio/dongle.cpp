@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 
-namespace radio {
+namespace ns::radio {
 namespace {
 
 // Runs the steps in order and stops at the first failure (a gone dongle must not cost one USB
@@ -335,4 +335,4 @@ SendResult Dongle::sendLocked(const AirPacket& packet) {
     return r;
 }
 
-}  // namespace radio
+}  // namespace ns::radio

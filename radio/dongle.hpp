@@ -18,7 +18,7 @@
 
 #include "radio/air/radio_types.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 enum class DongleError : uint8_t {
     None = 0,
@@ -168,4 +168,4 @@ private:
     } cache_;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

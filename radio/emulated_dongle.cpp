@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <thread>
 
-namespace radio {
+namespace ns::radio {
 
 using airtime::Nanos;
 
@@ -294,4 +294,4 @@ bool EmulatedDongle::doPresent() const {
     return !unplugged_;
 }
 
-}  // namespace radio
+}  // namespace ns::radio

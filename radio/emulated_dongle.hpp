@@ -15,7 +15,7 @@
 #include "radio/dongle.hpp"
 #include "radio/air/emulated_air.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 // Host-side USB cost of one operation.
 struct UsbTiming {
@@ -120,4 +120,4 @@ private:
     Nanos finishAir_{0};  // air time of the last sendAcked
 };
 
-}  // namespace radio
+}  // namespace ns::radio

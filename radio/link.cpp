@@ -1,6 +1,6 @@
 #include "radio/link.hpp"
 
-namespace radio {
+namespace ns::radio {
 namespace {
 
 constexpr double kLatencyEwma = 0.1;
@@ -481,4 +481,4 @@ LinkStats Link::stats() const {
     return s;
 }
 
-}  // namespace radio
+}  // namespace ns::radio

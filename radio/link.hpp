@@ -17,7 +17,7 @@
 #include "radio/link_quality.hpp"
 #include "radio/uri.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 struct LinkConfig {
     RadioSettings radio;  // channel, rate, address, ARC/ARD of this vehicle
@@ -132,4 +132,4 @@ private:
     uint8_t down_ = 0;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

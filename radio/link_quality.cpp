@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace radio {
+namespace ns::radio {
 
 LinkQualityWindow::LinkQualityWindow(std::size_t window)
     : ring_(std::max<std::size_t>(window, 1)) {}
@@ -68,4 +68,4 @@ double LinkQualityWindow::meanRetries() const {
     return acked > 0.0 ? retries / acked : 0.0;
 }
 
-}  // namespace radio
+}  // namespace ns::radio

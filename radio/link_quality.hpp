@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace radio {
+namespace ns::radio {
 
 class LinkQualityWindow {
 public:
@@ -36,4 +36,4 @@ private:
     std::size_t count_ = 0;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -4,7 +4,7 @@
 
 #include "core/crtp/fp16.hpp"
 
-namespace radio {
+namespace ns::radio {
 namespace {
 
 using ns::crtp::LogControl;
@@ -507,4 +507,4 @@ void LogClient::tick() {
     requests_.tick();
 }
 
-}  // namespace radio
+}  // namespace ns::radio

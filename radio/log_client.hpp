@@ -20,7 +20,7 @@
 #include "radio/crtp_router.hpp"
 #include "radio/toc_cache.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 // Order-preserving split of values with these byte sizes into blocks of at most `budget` bytes:
 // a block takes variables until the next one would not fit. Each inner vector lists indices.
@@ -172,4 +172,4 @@ private:
     Stats stats_;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -2,7 +2,7 @@
 
 #include "core/calib/marker_calibration.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 MocapForwarder::MocapForwarder(Sink sink) : sink_(std::move(sink)) {}
 
@@ -75,4 +75,4 @@ MocapForwarder::Stats MocapForwarder::stats() const {
     return stats_;
 }
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -15,7 +15,7 @@
 #include "core/math/types.hpp"
 #include "radio/swarm_scheduler.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 struct MocapBody {
     int32_t bodyId = 0;  // the mocap system's rigid-body id
@@ -61,4 +61,4 @@ private:
     Stats stats_;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -8,7 +8,7 @@
 
 #include "core/crtp/fp16.hpp"
 
-namespace radio {
+namespace ns::radio {
 namespace {
 
 using namespace ns::crtp::param_type;
@@ -468,4 +468,4 @@ void ParamClient::tick() {
     requests_.tick();
 }
 
-}  // namespace radio
+}  // namespace ns::radio

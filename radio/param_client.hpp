@@ -20,7 +20,7 @@
 #include "radio/crtp_router.hpp"
 #include "radio/toc_cache.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 // A parameter value with its type: raw little-endian bytes as on the wire.
 struct ParamNumber {
@@ -116,4 +116,4 @@ private:
     UpdateHandler onUpdate_;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

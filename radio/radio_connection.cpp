@@ -2,7 +2,7 @@
 
 #include "radio/crazyradio_usb.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 RadioConnection::RadioConnection(std::shared_ptr<Dongle> dongle, LinkConfig config,
                                  RadioConnectionOptions options)
@@ -131,4 +131,4 @@ std::unique_ptr<CrtpConnection> openConnection(std::string_view text, DongleProv
                                              LinkConfig::fromUri(uri), options);
 }
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -12,7 +12,7 @@
 #include "radio/link.hpp"
 #include "radio/udp_connection.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 struct RadioConnectionOptions {
     // After this many polls without downlink data, poll only every idlePollInterval.
@@ -89,4 +89,4 @@ std::unique_ptr<CrtpConnection> openConnection(std::string_view uri,
                                                DongleProvider* radios = nullptr,
                                                RadioConnectionOptions options = {});
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -8,7 +8,7 @@
 #include "core/crtp/supervisor.hpp"
 #include "radio/emulated_dongle.hpp"
 
-namespace radio {
+namespace ns::radio {
 namespace {
 
 constexpr uint32_t kSetpointKey = 0x5E7901u;
@@ -935,4 +935,4 @@ void SwarmRadio::runUntil(std::chrono::nanoseconds t) {
     }
 }
 
-}  // namespace radio
+}  // namespace ns::radio

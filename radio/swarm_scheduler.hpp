@@ -41,7 +41,7 @@
 #include "radio/dongle.hpp"
 #include "radio/link.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 struct MocapPose {
     uint8_t id = 0;  // low byte of the vehicle's radio address (the firmware's packed id)
@@ -304,4 +304,4 @@ private:
     std::atomic<bool> running_{false};
 };
 
-}  // namespace radio
+}  // namespace ns::radio

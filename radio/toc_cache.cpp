@@ -10,7 +10,7 @@
 #include "core/crtp/log.hpp"
 #include "core/crtp/param.hpp"
 
-namespace radio {
+namespace ns::radio {
 namespace {
 
 constexpr std::string_view kMagic = "nanoswarm-toc 1";
@@ -472,4 +472,4 @@ void TocFetcher::finish(uint64_t gen, Result result) {
     }
 }
 
-}  // namespace radio
+}  // namespace ns::radio

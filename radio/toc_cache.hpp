@@ -21,7 +21,7 @@
 #include "core/crtp/toc.hpp"
 #include "radio/crtp_request.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 enum class TocKind : uint8_t { Param, Log };
 const char* toString(TocKind k);
@@ -124,4 +124,4 @@ private:
     std::shared_ptr<const Toc> last_;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-namespace radio {
+namespace ns::radio {
 namespace {
 
 // Socket connected to host:port (so only that peer's datagrams are received).
@@ -362,4 +362,4 @@ std::vector<Uri> scanUdp(const std::string& host, uint16_t first_port, unsigned 
     return found;
 }
 
-}  // namespace radio
+}  // namespace ns::radio

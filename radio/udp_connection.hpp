@@ -19,7 +19,7 @@
 #include "radio/crtp_connection.hpp"
 #include "radio/uri.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 class TransportError : public std::runtime_error {
 public:
@@ -86,4 +86,4 @@ std::vector<Uri> scanUdp(const std::string& host = "127.0.0.1", uint16_t first_p
                          unsigned count = 10,
                          std::chrono::milliseconds timeout = std::chrono::milliseconds(100));
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <vector>
 
-namespace radio {
+namespace ns::radio {
 namespace {
 
 constexpr std::string_view kRadio = "radio://";
@@ -433,4 +433,4 @@ Uri broadcastUriFor(const Uri& unicast) {
     return b;
 }
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -15,7 +15,7 @@
 
 #include "radio/air/radio_types.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 class UriError : public std::invalid_argument {
 public:
@@ -93,4 +93,4 @@ std::string formatUri(const Uri& uri);
 // radiobroadcast://<same dongle>/<channel>/<rate> for a radio:// URI (Crazyswarm convention).
 Uri broadcastUriFor(const Uri& unicast);
 
-}  // namespace radio
+}  // namespace ns::radio

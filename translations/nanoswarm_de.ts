@@ -1124,7 +1124,7 @@
     </message>
 </context>
 <context>
-    <name>nsui</name>
+    <name>ns::ui</name>
     <message>
         <source>Draw a figure of the flight log LOGFILE without a window and exit.</source>
         <translation>Eine Abbildung des Fluglogs LOGFILE ohne Fenster zeichnen und beenden.</translation>
@@ -1219,7 +1219,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::Calibration</name>
+    <name>ns::ui::Calibration</name>
     <message>
         <source>Marker calibration (q_bm)…</source>
         <translation>Markerkalibrierung (q_bm)…</translation>
@@ -1238,7 +1238,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::CalibrationController</name>
+    <name>ns::ui::CalibrationController</name>
     <message>
         <source>cancelled by the operator</source>
         <translation>vom Bediener abgebrochen</translation>
@@ -1249,14 +1249,14 @@
     </message>
 </context>
 <context>
-    <name>nsui::GamepadDock</name>
+    <name>ns::ui::GamepadDock</name>
     <message>
         <source>Gamepad</source>
         <translation>Gamepad</translation>
     </message>
 </context>
 <context>
-    <name>nsui::GamepadPanel</name>
+    <name>ns::ui::GamepadPanel</name>
     <message>
         <source>Gamepads unavailable (SDL: %1). The rest of the station works.</source>
         <translation>Gamepads nicht verfügbar (SDL: %1). Der Rest der Station funktioniert.</translation>
@@ -1507,7 +1507,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::LanguageMenu</name>
+    <name>ns::ui::LanguageMenu</name>
     <message>
         <source>The console will be in %1 from its next start.</source>
         <translation>Die Konsole ist ab dem nächsten Start auf %1.</translation>
@@ -1530,7 +1530,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::LogViewerWindow</name>
+    <name>ns::ui::LogViewerWindow</name>
     <message>
         <source>Log viewer</source>
         <translation>Log-Betrachter</translation>
@@ -1671,7 +1671,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::MainWindow</name>
+    <name>ns::ui::MainWindow</name>
     <message>
         <source>Go-to</source>
         <translation>Anflug</translation>
@@ -1818,7 +1818,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::RecorderControls</name>
+    <name>ns::ui::RecorderControls</name>
     <message>
         <source>Recorder</source>
         <translation>Rekorder</translation>
@@ -1916,7 +1916,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::RosterEditor</name>
+    <name>ns::ui::RosterEditor</name>
     <message>
         <source>Line %1, field %2.</source>
         <translation>Zeile %1, Feld %2.</translation>
@@ -2015,7 +2015,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::RosterTableModel</name>
+    <name>ns::ui::RosterTableModel</name>
     <message>
         <source>On</source>
         <translation>An</translation>
@@ -2110,14 +2110,14 @@
     </message>
 </context>
 <context>
-    <name>nsui::Translator</name>
+    <name>ns::ui::Translator</name>
     <message>
         <source>Language of the console: en, sk or de (default: the one chosen in View → Language, else the system&apos;s).</source>
         <translation>Sprache der Konsole: en, sk oder de (Standard: die unter Ansicht → Sprache gewählte, sonst die des Systems).</translation>
     </message>
 </context>
 <context>
-    <name>nsui::TuningController</name>
+    <name>ns::ui::TuningController</name>
     <message>
         <source>Gains</source>
         <translation>Verstärkungen</translation>
@@ -2194,7 +2194,7 @@
     </message>
 </context>
 <context>
-    <name>station::AxisMonitorModel</name>
+    <name>ns::station::AxisMonitorModel</name>
     <message>
         <source>no gamepad</source>
         <translation>kein Gamepad</translation>
@@ -2233,7 +2233,7 @@
     </message>
 </context>
 <context>
-    <name>station::GamepadAction</name>
+    <name>ns::station::GamepadAction</name>
     <message>
         <source>Forward / back (x)</source>
         <translation>Vor / zurück (x)</translation>
@@ -2276,7 +2276,7 @@
     </message>
 </context>
 <context>
-    <name>station::MappingEditorModel</name>
+    <name>ns::station::MappingEditorModel</name>
     <message>
         <source>cancelled</source>
         <translation>abgebrochen</translation>

@@ -1126,7 +1126,7 @@
     </message>
 </context>
 <context>
-    <name>nsui</name>
+    <name>ns::ui</name>
     <message>
         <source>Draw a figure of the flight log LOGFILE without a window and exit.</source>
         <translation>Nakresliť graf letového záznamu LOGFILE bez okna a skončiť.</translation>
@@ -1221,7 +1221,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::Calibration</name>
+    <name>ns::ui::Calibration</name>
     <message>
         <source>Marker calibration (q_bm)…</source>
         <translation>Kalibrácia značiek (q_bm)…</translation>
@@ -1240,7 +1240,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::CalibrationController</name>
+    <name>ns::ui::CalibrationController</name>
     <message>
         <source>cancelled by the operator</source>
         <translation>zrušené operátorom</translation>
@@ -1251,14 +1251,14 @@
     </message>
 </context>
 <context>
-    <name>nsui::GamepadDock</name>
+    <name>ns::ui::GamepadDock</name>
     <message>
         <source>Gamepad</source>
         <translation>Gamepad</translation>
     </message>
 </context>
 <context>
-    <name>nsui::GamepadPanel</name>
+    <name>ns::ui::GamepadPanel</name>
     <message>
         <source>Gamepads unavailable (SDL: %1). The rest of the station works.</source>
         <translation>Gamepady nie sú dostupné (SDL: %1). Zvyšok stanice funguje.</translation>
@@ -1509,7 +1509,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::LanguageMenu</name>
+    <name>ns::ui::LanguageMenu</name>
     <message>
         <source>The console will be in %1 from its next start.</source>
         <translation>Konzola bude od ďalšieho spustenia v jazyku %1.</translation>
@@ -1532,7 +1532,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::LogViewerWindow</name>
+    <name>ns::ui::LogViewerWindow</name>
     <message>
         <source>Log viewer</source>
         <translation>Prehliadač záznamov</translation>
@@ -1675,7 +1675,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::MainWindow</name>
+    <name>ns::ui::MainWindow</name>
     <message>
         <source>Go-to</source>
         <translation>Presun</translation>
@@ -1822,7 +1822,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::RecorderControls</name>
+    <name>ns::ui::RecorderControls</name>
     <message>
         <source>Recorder</source>
         <translation>Záznamník</translation>
@@ -1921,7 +1921,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::RosterEditor</name>
+    <name>ns::ui::RosterEditor</name>
     <message>
         <source>Line %1, field %2.</source>
         <translation>Riadok %1, pole %2.</translation>
@@ -2020,7 +2020,7 @@
     </message>
 </context>
 <context>
-    <name>nsui::RosterTableModel</name>
+    <name>ns::ui::RosterTableModel</name>
     <message>
         <source>On</source>
         <translation>Zap.</translation>
@@ -2115,14 +2115,14 @@
     </message>
 </context>
 <context>
-    <name>nsui::Translator</name>
+    <name>ns::ui::Translator</name>
     <message>
         <source>Language of the console: en, sk or de (default: the one chosen in View → Language, else the system&apos;s).</source>
         <translation>Jazyk konzoly: en, sk alebo de (predvolene ten zvolený v Zobraziť → Jazyk, inak jazyk systému).</translation>
     </message>
 </context>
 <context>
-    <name>nsui::TuningController</name>
+    <name>ns::ui::TuningController</name>
     <message>
         <source>Gains</source>
         <translation>Zosilnenia</translation>
@@ -2199,7 +2199,7 @@
     </message>
 </context>
 <context>
-    <name>station::AxisMonitorModel</name>
+    <name>ns::station::AxisMonitorModel</name>
     <message>
         <source>no gamepad</source>
         <translation>žiadny gamepad</translation>
@@ -2238,7 +2238,7 @@
     </message>
 </context>
 <context>
-    <name>station::GamepadAction</name>
+    <name>ns::station::GamepadAction</name>
     <message>
         <source>Forward / back (x)</source>
         <translation>Dopredu / dozadu (x)</translation>
@@ -2281,7 +2281,7 @@
     </message>
 </context>
 <context>
-    <name>station::MappingEditorModel</name>
+    <name>ns::station::MappingEditorModel</name>
     <message>
         <source>cancelled</source>
         <translation>zrušené</translation>

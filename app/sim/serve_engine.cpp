@@ -17,20 +17,20 @@
 
 namespace ns::sim {
 
-// The vehicle's nRF: Safelink and ack payloads from radio::NrfRadioPeer, uplink into the
+// The vehicle's nRF: Safelink and ack payloads from ns::radio::NrfRadioPeer, uplink into the
 // vehicle's inbox, and every unicast frame (polls too) counted as link activity.
-class VehicleRadioPeer final : public radio::NrfRadioPeer {
+class VehicleRadioPeer final : public ns::radio::NrfRadioPeer {
 public:
     explicit VehicleRadioPeer(std::shared_ptr<VehicleInbox> inbox)
         : NrfRadioPeer(
-              [inbox](const crtp::Packet& p, const radio::AirInfo& info) {
+              [inbox](const crtp::Packet& p, const ns::radio::AirInfo& info) {
                   inbox->post(p, Transport::Radio, info.broadcastPipe);
               },
               16),
           inbox_(std::move(inbox)) {}
 
-    std::optional<radio::AirPacket> onAirPacket(const radio::AirPacket& packet,
-                                                const radio::AirInfo& info) override {
+    std::optional<ns::radio::AirPacket> onAirPacket(const ns::radio::AirPacket& packet,
+                                                const ns::radio::AirInfo& info) override {
         if (!info.broadcastPipe) {
             inbox_->noteRadioActivity();
         }
@@ -57,7 +57,7 @@ ServeEngine::ServeEngine(ServeConfig config) : config_(std::move(config)) {
         throw std::invalid_argument("serve: at least one radio channel");
     }
     for (std::uint8_t c : config_.channels) {
-        if (c > radio::kMaxChannel) {
+        if (c > ns::radio::kMaxChannel) {
             throw std::invalid_argument("serve: radio channel " + std::to_string(c) +
                                         " beyond 125");
         }
@@ -67,7 +67,7 @@ ServeEngine::ServeEngine(ServeConfig config) : config_(std::move(config)) {
             "serve: the addresses of all vehicles must share the upper "
             "four bytes (low byte + vehicles - 1 <= 0xFF)");
     }
-    air_ = config_.air ? config_.air : std::make_shared<radio::EmulatedAir>();
+    air_ = config_.air ? config_.air : std::make_shared<ns::radio::EmulatedAir>();
     const int n = config_.vehicles;
     for (int i = 0; i < n; ++i) {
         ServeVehicleConfig vc;
@@ -89,7 +89,7 @@ ServeEngine::ServeEngine(ServeConfig config) : config_(std::move(config)) {
         direct_.emplace_back();
         if (config_.radio) {
             auto peer = std::make_shared<VehicleRadioPeer>(vehicles_.back()->inbox());
-            radio::PeerTuning t;
+            ns::radio::PeerTuning t;
             t.channel = channel(static_cast<std::size_t>(i));
             t.dataRate = config_.data_rate;
             t.address = vc.radio_address;
@@ -152,7 +152,7 @@ std::string ServeEngine::radioUri(std::size_t i) const {
     char addr[16];
     std::snprintf(addr, sizeof addr, "%010llX", static_cast<unsigned long long>(radioAddress(i)));
     return "radio://0/" + std::to_string(channel(i)) + "/" +
-           std::string(radio::toString(config_.data_rate)) + "/" + addr;
+           std::string(ns::radio::toString(config_.data_rate)) + "/" + addr;
 }
 
 std::string ServeEngine::udpUri(std::size_t i) const {

@@ -1,10 +1,10 @@
 #pragma once
 // `nanoswarm-sim serve`, also embeddable in-process (integration tests, the GUI's built-in
 // swarm): N simulated Crazyflies, each reachable
-//   (1) through the emulated Crazyradio: a radio peer per vehicle on a shared radio::EmulatedAir,
+//   (1) through the emulated Crazyradio: a radio peer per vehicle on a shared ns::radio::EmulatedAir,
 //       address base_address + i (E7E7E7E701, E7E7E7E702, ... as Crazyswarm numbers cf1, cf2),
 //       channel channels[i % channels.size()], 2 Mbit/s — a station attaches with
-//       radio::EmulatedDongle(engine.air()) and opens radio://0/80/2M/E7E7E7E701;
+//       ns::radio::EmulatedDongle(engine.air()) and opens radio://0/80/2M/E7E7E7E701;
 //   (2) over UDP at bind_address:(udp_base_port + i) with cflib's framing, one owner per link
 //       (udp_server.hpp: the first client until it goes quiet or away; others are dropped).
 // Motion capture is published as NatNet (natnet.hpp), rigid body id = vehicle index + 1 = the
@@ -42,9 +42,9 @@ struct ServeConfig {
     // Emulated radio. Vehicle i listens on channels[i % size].
     bool radio = true;
     std::vector<std::uint8_t> channels{80};
-    radio::DataRate data_rate = radio::DataRate::k2M;
+    ns::radio::DataRate data_rate = ns::radio::DataRate::k2M;
     std::uint64_t base_address = 0xE7E7E7E701ull;
-    std::shared_ptr<radio::EmulatedAir> air;  // null: the engine makes its own
+    std::shared_ptr<ns::radio::EmulatedAir> air;  // null: the engine makes its own
     // Simulation.
     std::uint64_t seed = 1;
     double spacing_m = 0.5;
@@ -107,7 +107,7 @@ public:
     void step(int ticks = 1);
     void runFor(double seconds) { step(static_cast<int>(seconds * 1000.0 + 0.5)); }
 
-    std::shared_ptr<radio::EmulatedAir> air() const { return air_; }
+    std::shared_ptr<ns::radio::EmulatedAir> air() const { return air_; }
     std::size_t vehicleCount() const { return vehicles_.size(); }
     std::uint64_t radioAddress(std::size_t i) const;
     std::uint8_t channel(std::size_t i) const;
@@ -139,10 +139,10 @@ private:
     void loop();
 
     ServeConfig config_;
-    std::shared_ptr<radio::EmulatedAir> air_;
+    std::shared_ptr<ns::radio::EmulatedAir> air_;
     std::vector<std::unique_ptr<SimVehicle>> vehicles_;
     std::vector<std::shared_ptr<VehicleRadioPeer>> peers_;
-    std::vector<radio::EmulatedAir::PeerId> peer_ids_;
+    std::vector<ns::radio::EmulatedAir::PeerId> peer_ids_;
     std::vector<std::vector<crtp::Packet>> direct_;
     std::unique_ptr<UdpServer> udp_;
     std::vector<std::uint64_t> udp_owner_changes_;  // as last seen by the simulation thread

@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-namespace station {
+namespace ns::station {
 
 namespace {
 
@@ -459,4 +459,4 @@ MarkerFitResult fitMarkerCalibration(std::span<const MarkerFitImu> imu,
     return out;
 }
 
-}  // namespace station
+}  // namespace ns::station

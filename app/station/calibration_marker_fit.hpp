@@ -22,7 +22,7 @@
 #include <Eigen/Geometry>
 #include <span>
 
-namespace station {
+namespace ns::station {
 
 struct MarkerFitImu {
     double t_s = 0.0;
@@ -74,4 +74,4 @@ MarkerFitResult fitMarkerCalibration(std::span<const MarkerFitImu> imu,
                                      const Eigen::Quaterniond& q0, const Eigen::Vector3d& bias0,
                                      const MarkerFitOptions& options = {});
 
-}  // namespace station
+}  // namespace ns::station

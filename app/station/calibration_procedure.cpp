@@ -11,7 +11,7 @@
 #include "core/calib/marker_calibration.hpp"
 #include "core/math/quaternion.hpp"
 
-namespace station {
+namespace ns::station {
 
 namespace {
 
@@ -77,7 +77,7 @@ Trajectory rockingPath(const TrajectoryPoint& home, const ns::Vec3& dir,
 void restoreParam(StationEngine& engine, const std::string& vehicle, const std::string& param,
                   double value, int tries) {
     engine.setParam(vehicle, param, value,
-                    [&engine, vehicle, param, value, tries](const radio::ParamResult& r) {
+                    [&engine, vehicle, param, value, tries](const ns::radio::ParamResult& r) {
                         if (!r.ok() && tries > 1) {
                             restoreParam(engine, vehicle, param, value, tries - 1);
                         }
@@ -233,7 +233,7 @@ CommandResult CalibrationProcedure::start() {
         std::weak_ptr<int> alive = alive_;
         for (std::size_t k = 0; k < tracks_.size(); ++k) {
             engine_.readParam(tracks_[k].name, "posFilt.lamSp",
-                              [this, alive, k](const radio::ParamResult& p) {
+                              [this, alive, k](const ns::radio::ParamResult& p) {
                                   if (alive.lock() && p.ok() && p.value && k < tracks_.size()) {
                                       tracks_[k].lambda0 = p.value->toDouble();
                                   }
@@ -299,7 +299,7 @@ void CalibrationProcedure::setLambda(bool motion) {
         }
         t.lambdaAsked = true;
         engine_.setParam(t.name, "posFilt.lamSp", options_.setpointLambda_rad_s,
-                         [this, alive, k](const radio::ParamResult& r) {
+                         [this, alive, k](const ns::radio::ParamResult& r) {
                              if (alive.lock() && r.ok() && k < tracks_.size()) {
                                  tracks_[k].lambdaSet = true;
                              }
@@ -488,7 +488,7 @@ void CalibrationProcedure::tick() {
     }
     for (const Track& t : tracks_) {
         const auto s = engine_.status(t.name);
-        if (s && (s->link == radio::LinkState::Lost || s->mode == PilotMode::Stopped ||
+        if (s && (s->link == ns::radio::LinkState::Lost || s->mode == PilotMode::Stopped ||
                   s->mode == PilotMode::LinkLost)) {
             fail(t.name + ": " + (s->mode == PilotMode::Stopped ? "stopped" : "link lost"));
             return;
@@ -860,4 +860,4 @@ CommandResult CalibrationProcedure::accept(std::function<void(CommandResult)> do
     return {};
 }
 
-}  // namespace station
+}  // namespace ns::station

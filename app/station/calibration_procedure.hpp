@@ -32,7 +32,7 @@
 
 #include "app/station/station_engine.hpp"
 
-namespace station {
+namespace ns::station {
 
 // The log variables the procedures need (acc.x/y/z, gyro.x/y/z: the vehicle's filtered IMU).
 const std::vector<std::string>& calibrationTelemetryVariables();
@@ -240,4 +240,4 @@ private:
     CalibrationProgress progress_;
 };
 
-}  // namespace station
+}  // namespace ns::station

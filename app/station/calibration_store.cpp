@@ -6,7 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace station {
+namespace ns::station {
 
 void saveFrameCorrection(const std::filesystem::path& path, const ns::Quat& q_in) {
     const ns::Quat q = q_in.normalized();
@@ -84,4 +84,4 @@ std::filesystem::path frameCorrectionPathFor(const std::filesystem::path& roster
     return p;
 }
 
-}  // namespace station
+}  // namespace ns::station

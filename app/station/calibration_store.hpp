@@ -11,7 +11,7 @@
 
 #include "core/math/types.hpp"
 
-namespace station {
+namespace ns::station {
 
 // Writes a temporary file and renames it over `path`. Throws std::runtime_error on failure.
 void saveFrameCorrection(const std::filesystem::path& path, const ns::Quat& q);
@@ -21,4 +21,4 @@ std::optional<ns::Quat> loadFrameCorrection(const std::filesystem::path& path);
 // <roster stem>.mocap-alignment.yaml beside the roster.
 std::filesystem::path frameCorrectionPathFor(const std::filesystem::path& roster);
 
-}  // namespace station
+}  // namespace ns::station

@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace station {
+namespace ns::station {
 
 const char* toString(FormationShape s) {
     switch (s) {
@@ -127,4 +127,4 @@ std::vector<std::size_t> assignTargets(std::span<const ns::Vec3> starts,
     return out;
 }
 
-}  // namespace station
+}  // namespace ns::station

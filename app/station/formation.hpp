@@ -10,7 +10,7 @@
 
 #include "core/math/types.hpp"
 
-namespace station {
+namespace ns::station {
 
 enum class FormationShape : uint8_t { Grid, Circle, Line };
 
@@ -30,4 +30,4 @@ std::vector<ns::Vec3> formationTargets(const FormationSpec& spec, std::size_t co
 std::vector<std::size_t> assignTargets(std::span<const ns::Vec3> starts,
                                        std::span<const ns::Vec3> targets);
 
-}  // namespace station
+}  // namespace ns::station

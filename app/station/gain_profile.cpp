@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace station {
+namespace ns::station {
 
 namespace {
 
@@ -168,4 +168,4 @@ GainProfileLoad loadGainProfile(const std::filesystem::path& path, const ParamCa
     }
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -21,7 +21,7 @@
 
 #include "app/station/param_catalog.hpp"
 
-namespace station {
+namespace ns::station {
 
 struct GainProfile {
     std::string name;
@@ -56,4 +56,4 @@ GainProfileLoad gainProfileFromYaml(const std::string& text, const ParamCatalog&
 // Throws GainProfileError (see above); bad entries are issues, not exceptions.
 GainProfileLoad loadGainProfile(const std::filesystem::path& path, const ParamCatalog& catalog);
 
-}  // namespace station
+}  // namespace ns::station

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-namespace station {
+namespace ns::station {
 
 Clock steadyClock() {
     return [] {
@@ -168,4 +168,4 @@ void PushMocapSource::publish(MocapFrame frame) {
     deliver(frame);
 }
 
-}  // namespace station
+}  // namespace ns::station

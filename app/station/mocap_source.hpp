@@ -19,7 +19,7 @@
 
 #include "core/math/types.hpp"
 
-namespace station {
+namespace ns::station {
 
 // Station time: nanoseconds on the station's clock (steady_clock in real time, the emulated
 // dongle's virtual clock in lockstep tests). Every timestamp the engine compares is on it.
@@ -131,4 +131,4 @@ private:
     bool running_ = false;
 };
 
-}  // namespace station
+}  // namespace ns::station

@@ -12,7 +12,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace station {
+namespace ns::station {
 namespace {
 
 std::runtime_error socketError(const std::string& step) {
@@ -396,4 +396,4 @@ RigidBodyPose NatNetClient::toZUp(const RigidBodyPose& pose, UpAxis axis, double
     return out;
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -30,7 +30,7 @@
 #include "app/station/natnet_protocol.hpp"
 #include "app/station/roster.hpp"
 
-namespace station {
+namespace ns::station {
 
 enum class UpAxis : uint8_t { Z, Y };
 
@@ -132,4 +132,4 @@ private:
     std::optional<std::vector<NatNetBodyName>> models_;  // from NAT_MODELDEF
 };
 
-}  // namespace station
+}  // namespace ns::station

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <optional>
 
-namespace station {
+namespace ns::station {
 namespace {
 
 // Bounded little-endian reader. The first failure sticks and names the field; later reads return
@@ -447,4 +447,4 @@ std::vector<uint8_t> encodeNatNetConnect() {
     return encodeNatNetRequest(NatNetMessage::Connect, kPing);
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -33,7 +33,7 @@
 
 #include "app/station/mocap_source.hpp"
 
-namespace station {
+namespace ns::station {
 
 enum class NatNetMessage : uint16_t {
     Connect = 0,
@@ -114,4 +114,4 @@ std::vector<uint8_t> encodeNatNetRequest(NatNetMessage id, std::span<const uint8
 // NAT_CONNECT as the SDK clients send it: "Ping\0" (servers answer NAT_SERVERINFO).
 std::vector<uint8_t> encodeNatNetConnect();
 
-}  // namespace station
+}  // namespace ns::station

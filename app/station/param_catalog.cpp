@@ -8,7 +8,7 @@
 #include "firmware/params.hpp"
 #include "radio/toc_cache.hpp"
 
-namespace station {
+namespace ns::station {
 
 namespace pt = ns::crtp::param_type;
 
@@ -120,10 +120,10 @@ void describe(ParamEntry& e, const ns::fw::ParamDescriptor* d) {
 
 }  // namespace
 
-ParamCatalog ParamCatalog::fromToc(const radio::Toc& toc) {
+ParamCatalog ParamCatalog::fromToc(const ns::radio::Toc& toc) {
     ParamCatalog c;
     c.entries_.reserve(toc.size());
-    for (const radio::TocEntry& t : toc.entries()) {
+    for (const ns::radio::TocEntry& t : toc.entries()) {
         ParamEntry e;
         e.group = t.group;
         e.name = t.name;
@@ -207,4 +207,4 @@ std::optional<std::string> ParamCatalog::checkWrite(std::string_view fullName, d
     return std::nullopt;
 }
 
-}  // namespace station
+}  // namespace ns::station

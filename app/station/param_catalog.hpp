@@ -11,11 +11,11 @@
 #include <string_view>
 #include <vector>
 
-namespace radio {
+namespace ns::radio {
 class Toc;
 }
 
-namespace station {
+namespace ns::station {
 
 struct ParamEntry {
     std::string group;
@@ -39,7 +39,7 @@ class ParamCatalog {
 public:
     ParamCatalog() = default;
     // The vehicle's TOC, described by the firmware table where it has the parameter.
-    static ParamCatalog fromToc(const radio::Toc& toc);
+    static ParamCatalog fromToc(const ns::radio::Toc& toc);
     // The firmware table alone (every parameter Float/Uint8/… as the table types it), for a
     // profile check without a vehicle and for the views before a TOC has arrived.
     static ParamCatalog fromFirmwareTable();
@@ -67,4 +67,4 @@ const char* paramTypeName(uint8_t tocType);
 // Limits of the wire type (floats: ±FLT_MAX).
 void paramTypeRange(uint8_t tocType, double& min, double& max);
 
-}  // namespace station
+}  // namespace ns::station

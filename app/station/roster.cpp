@@ -21,7 +21,7 @@
 #include "core/math/quaternion.hpp"
 #include "radio/uri.hpp"
 
-namespace station {
+namespace ns::station {
 namespace {
 
 // Whether `s` is well-formed UTF-8: shortest forms only, no surrogates, at most U+10FFFF.
@@ -352,7 +352,7 @@ public:
         }
         if (YAML::Node n = m["uri"]) {
             v.uri = text(n, prefix + ".uri");
-            const radio::UriParseResult r = radio::tryParseUri(v.uri);
+            const ns::radio::UriParseResult r = ns::radio::tryParseUri(v.uri);
             if (!r.uri) {
                 fail(n, prefix + ".uri", printableText(r.error));
             }
@@ -360,7 +360,7 @@ public:
     }
 
     static int32_t lowAddressByte(const std::string& uri) {
-        const radio::UriParseResult r = radio::tryParseUri(uri);
+        const ns::radio::UriParseResult r = ns::radio::tryParseUri(uri);
         if (r.uri && r.uri->isRadio()) {
             return static_cast<int32_t>(r.uri->address & 0xFFu);
         }
@@ -719,22 +719,22 @@ std::string printableText(std::string_view text) {
 }
 
 std::optional<std::string> endpointKey(std::string_view text) {
-    const radio::UriParseResult r = radio::tryParseUri(text);
+    const ns::radio::UriParseResult r = ns::radio::tryParseUri(text);
     if (!r.uri) {
         return std::nullopt;
     }
-    const radio::Uri& u = *r.uri;
+    const ns::radio::Uri& u = *r.uri;
     switch (u.scheme) {
-        case radio::UriScheme::Radio:
-        case radio::UriScheme::RadioBroadcast: {
+        case ns::radio::UriScheme::Radio:
+        case ns::radio::UriScheme::RadioBroadcast: {
             char buf[64];
             std::snprintf(buf, sizeof buf, "radio:%u/%d/%010llX", unsigned{u.channel},
                           static_cast<int>(u.dataRate), static_cast<unsigned long long>(u.address));
             return std::string(buf) + (u.addressWildcard ? "*" : "");
         }
-        case radio::UriScheme::Udp:
+        case ns::radio::UriScheme::Udp:
             return "udp:" + hostKey(u.host) + ":" + std::to_string(u.port);
-        case radio::UriScheme::Usb:
+        case ns::radio::UriScheme::Usb:
             return "usb:" + std::to_string(u.usbIndex);
     }
     return std::nullopt;
@@ -787,11 +787,11 @@ void validateEntry(const Roster& roster, std::size_t i, Seen& seen) {
     if (!seen.names.insert(v.name).second) {
         fail(v.name, "the name is used twice");
     }
-    const radio::UriParseResult r = radio::tryParseUri(v.uri);
+    const ns::radio::UriParseResult r = ns::radio::tryParseUri(v.uri);
     if (!r.uri) {
         fail(v.name + ".uri", printableText(r.error));
     }
-    if (r.uri->scheme == radio::UriScheme::RadioBroadcast || r.uri->broadcast() ||
+    if (r.uri->scheme == ns::radio::UriScheme::RadioBroadcast || r.uri->broadcast() ||
         r.uri->addressWildcard) {
         fail(v.name + ".uri", "a broadcast or wildcard URI cannot address one vehicle");
     }
@@ -885,9 +885,9 @@ Roster loadRoster(const std::filesystem::path& path) {
     return parseRoster(text, path.string());
 }
 
-}  // namespace station
+}  // namespace ns::station
 
-namespace station {
+namespace ns::station {
 namespace {
 
 // Shortest text that reads back as the same float.
@@ -983,4 +983,4 @@ void saveRoster(const Roster& roster, const std::filesystem::path& path) {
     }
 }
 
-}  // namespace station
+}  // namespace ns::station

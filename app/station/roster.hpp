@@ -36,7 +36,7 @@
 
 #include "core/math/types.hpp"
 
-namespace station {
+namespace ns::station {
 
 class RosterError : public std::runtime_error {
 public:
@@ -148,4 +148,4 @@ void saveRoster(const Roster& roster, const std::filesystem::path& path);
 // Crazyswarm's URI for v1 entries.
 std::string crazyswarmUri(int id, int channel);
 
-}  // namespace station
+}  // namespace ns::station

@@ -3,11 +3,11 @@
 #include <QMetaObject>
 #include <QTimer>
 
-namespace station {
+namespace ns::station {
 
 Station::Station(StationConfig config, QObject* parent)
     : QObject(parent), engine_(std::make_unique<StationEngine>(std::move(config))) {
-    qRegisterMetaType<TelemetryBatchPtr>("station::TelemetryBatchPtr");
+    qRegisterMetaType<TelemetryBatchPtr>("ns::station::TelemetryBatchPtr");
     thread_.setObjectName("station");
     engine_->setEventHandler([this](const StationEvent& e) {
         Q_EMIT eventRaised(QString::fromStdString(e.vehicle), QString::fromStdString(e.text));
@@ -132,17 +132,17 @@ void Station::setSticks(const ns::Sticks& sticks) {
 
 namespace {
 
-std::future<radio::ParamResult> paramCall(
+std::future<ns::radio::ParamResult> paramCall(
     Station& s, const std::function<CommandResult(StationEngine&, StationEngine::ParamDone)>& call,
     const std::string& param) {
-    auto promise = std::make_shared<std::promise<radio::ParamResult>>();
-    std::future<radio::ParamResult> fut = promise->get_future();
+    auto promise = std::make_shared<std::promise<ns::radio::ParamResult>>();
+    std::future<ns::radio::ParamResult> fut = promise->get_future();
     s.invoke([call, promise, param](StationEngine& e) {
         const CommandResult r =
-            call(e, [promise](const radio::ParamResult& p) { promise->set_value(p); });
+            call(e, [promise](const ns::radio::ParamResult& p) { promise->set_value(p); });
         if (!r.ok) {
-            radio::ParamResult p;
-            p.status = radio::ParamStatus::UnknownName;
+            ns::radio::ParamResult p;
+            p.status = ns::radio::ParamStatus::UnknownName;
             p.name = param;
             promise->set_value(p);
         }
@@ -153,7 +153,7 @@ std::future<radio::ParamResult> paramCall(
 
 }  // namespace
 
-std::future<radio::ParamResult> Station::setParam(std::string vehicle, std::string param,
+std::future<ns::radio::ParamResult> Station::setParam(std::string vehicle, std::string param,
                                                   double value) {
     return paramCall(
         *this,
@@ -163,7 +163,7 @@ std::future<radio::ParamResult> Station::setParam(std::string vehicle, std::stri
         param);
 }
 
-std::future<radio::ParamResult> Station::readParam(std::string vehicle, std::string param) {
+std::future<ns::radio::ParamResult> Station::readParam(std::string vehicle, std::string param) {
     return paramCall(
         *this,
         [vehicle, param](StationEngine& e, StationEngine::ParamDone done) {
@@ -172,4 +172,4 @@ std::future<radio::ParamResult> Station::readParam(std::string vehicle, std::str
         param);
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-namespace station {
+namespace ns::station {
 
 using TelemetryBatchPtr = std::shared_ptr<const TelemetryHub::Batch>;
 
@@ -54,8 +54,8 @@ public:
     std::future<CommandResult> startManual(std::string name);
     std::future<CommandResult> stopManual();
     void setSticks(const ns::Sticks& sticks);  // immediate, any thread
-    std::future<radio::ParamResult> setParam(std::string vehicle, std::string param, double value);
-    std::future<radio::ParamResult> readParam(std::string vehicle, std::string param);
+    std::future<ns::radio::ParamResult> setParam(std::string vehicle, std::string param, double value);
+    std::future<ns::radio::ParamResult> readParam(std::string vehicle, std::string param);
 
     // Any work on the station thread, with the engine.
     template <class F>
@@ -79,7 +79,7 @@ Q_SIGNALS:
     void statusUpdated();
     void eventRaised(const QString& vehicle, const QString& text);
     void connectProgress(const QString& vehicle, const QString& stage);
-    void telemetryBatch(station::TelemetryBatchPtr batch);
+    void telemetryBatch(ns::station::TelemetryBatchPtr batch);
 
 private:
     void queue(std::function<void()> work);
@@ -94,6 +94,6 @@ private:
     std::vector<ConnectStage> lastStage_;
 };
 
-}  // namespace station
+}  // namespace ns::station
 
-Q_DECLARE_METATYPE(station::TelemetryBatchPtr)
+Q_DECLARE_METATYPE(ns::station::TelemetryBatchPtr)

@@ -8,7 +8,7 @@
 #include "app/station/station_internal.hpp"
 #include "core/calib/marker_calibration.hpp"
 
-namespace station {
+namespace ns::station {
 
 CommandResult StationEngine::startExtraTelemetry(const std::vector<std::string>& names,
                                                  const std::vector<std::string>& variables,
@@ -32,17 +32,17 @@ CommandResult StationEngine::startExtraTelemetry(const std::vector<std::string>&
         }
     }
     stopExtraTelemetry(names);
-    std::vector<radio::LogVariable> vars;
+    std::vector<ns::radio::LogVariable> vars;
     for (const std::string& n : variables) {
         vars.push_back({n, std::nullopt});
     }
     for (Vehicle* v : vs) {
         Vehicle* raw = v;
-        auto id = std::make_shared<radio::LogConfigId>(0);
+        auto id = std::make_shared<ns::radio::LogConfigId>(0);
         const std::string name = v->spec.name;
-        const radio::LogStatus s = v->logs->add(
+        const ns::radio::LogStatus s = v->logs->add(
             vars, period_ms, *id,
-            [this, raw, id, name, done](const radio::LogResult& added) {
+            [this, raw, id, name, done](const ns::radio::LogResult& added) {
                 post([this, raw, id, name, done, added] {
                     if (!added.ok()) {
                         if (done) {
@@ -50,7 +50,7 @@ CommandResult StationEngine::startExtraTelemetry(const std::vector<std::string>&
                         }
                         return;
                     }
-                    raw->logs->start(*id, [this, name, done](const radio::LogResult& sr) {
+                    raw->logs->start(*id, [this, name, done](const ns::radio::LogResult& sr) {
                         post([name, done, sr] {
                             if (done) {
                                 done(name, sr.ok() ? std::string() : "starting it: " + sr.detail);
@@ -59,12 +59,12 @@ CommandResult StationEngine::startExtraTelemetry(const std::vector<std::string>&
                     });
                 });
             },
-            [this, raw](const radio::LogPacket& p) {
+            [this, raw](const ns::radio::LogPacket& p) {
                 const Nanos arrived = now();
                 post([this, raw, p, arrived] { onLogPacket(*raw, p, arrived); });
             });
-        if (s != radio::LogStatus::Ok) {
-            return CommandResult::fail("extra telemetry: " + name + ": " + radio::toString(s));
+        if (s != ns::radio::LogStatus::Ok) {
+            return CommandResult::fail("extra telemetry: " + name + ": " + ns::radio::toString(s));
         }
         extraLogs_[name] = *id;
     }
@@ -81,7 +81,7 @@ void StationEngine::stopExtraTelemetry(const std::vector<std::string>& names) {
             continue;
         }
         if (v->logs) {
-            v->logs->remove(it->second, [](const radio::LogResult&) {});
+            v->logs->remove(it->second, [](const ns::radio::LogResult&) {});
         }
         it = extraLogs_.erase(it);
     }
@@ -132,7 +132,7 @@ CommandResult StationEngine::setMarkerCalibration(const std::string& vehicle, co
     for (const auto& [name, value] : writes) {
         const std::string n = name;
         const CommandResult r =
-            setParam(vehicle, n, value, [pending, n, done, vehicle](const radio::ParamResult& p) {
+            setParam(vehicle, n, value, [pending, n, done, vehicle](const ns::radio::ParamResult& p) {
                 if (!p.ok()) {
                     pending->failed += (pending->failed.empty() ? "" : ", ") + n;
                 }
@@ -266,4 +266,4 @@ MocapFrame StationEngine::calibrateFrame(const MocapFrame& raw) {
     return f;
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -13,7 +13,7 @@
 #include "core/math/quaternion.hpp"
 #include "radio/uri.hpp"
 
-namespace station {
+namespace ns::station {
 
 // --- connect
 // --------------------------------------------------------------------------------------
@@ -38,9 +38,9 @@ void StationEngine::advanceConnect(Vehicle& v) {
     if (v.progress.stage != ConnectStage::Link) {
         return;
     }
-    const radio::LinkState s = v.connection->state();
+    const ns::radio::LinkState s = v.connection->state();
     // A UDP link is "connecting" until the vehicle first answers: the TOC requests do that.
-    const bool up = s == radio::LinkState::Connected || (!v.isRadio && s != radio::LinkState::Lost);
+    const bool up = s == ns::radio::LinkState::Connected || (!v.isRadio && s != ns::radio::LinkState::Lost);
     if (up) {
         v.progress.linkUp = true;
         startParamToc(v);
@@ -63,7 +63,7 @@ void StationEngine::startParamToc(Vehicle& v) {
                 raw->progress.paramTotal = total;
             });
         },
-        [this, raw](const radio::TocFetcher::Result& r) {
+        [this, raw](const ns::radio::TocFetcher::Result& r) {
             post([this, raw, r] {
                 if (raw->progress.stage != ConnectStage::ParamToc) {
                     return;
@@ -109,14 +109,14 @@ void StationEngine::configure(Vehicle& v) {
     Vehicle* raw = &v;
     for (const auto& [name, value] : writes) {
         const std::string n = name;
-        const radio::ParamStatus s =
-            v.params->write(n, value, [this, raw, n](const radio::ParamResult& r) {
+        const ns::radio::ParamStatus s =
+            v.params->write(n, value, [this, raw, n](const ns::radio::ParamResult& r) {
                 post([this, raw, n, r] {
                     if (raw->progress.stage != ConnectStage::Configure) {
                         return;
                     }
                     if (!r.ok()) {
-                        failConnect(*raw, "writing " + n + ": " + radio::toString(r.status));
+                        failConnect(*raw, "writing " + n + ": " + ns::radio::toString(r.status));
                         return;
                     }
                     if (--raw->pendingWrites == 0) {
@@ -124,8 +124,8 @@ void StationEngine::configure(Vehicle& v) {
                     }
                 });
             });
-        if (s != radio::ParamStatus::Ok) {
-            failConnect(v, "writing " + n + ": " + radio::toString(s));
+        if (s != ns::radio::ParamStatus::Ok) {
+            failConnect(v, "writing " + n + ": " + ns::radio::toString(s));
             return;
         }
     }
@@ -141,7 +141,7 @@ void StationEngine::startLogToc(Vehicle& v) {
                 raw->progress.logTotal = total;
             });
         },
-        [this, raw](const radio::TocFetcher::Result& r) {
+        [this, raw](const ns::radio::TocFetcher::Result& r) {
             post([this, raw, r] {
                 if (raw->progress.stage != ConnectStage::LogToc) {
                     return;
@@ -170,7 +170,7 @@ void StationEngine::startLogBlocks(Vehicle& v) {
     v.logConfigs.clear();
     const auto toc = v.logs->toc();
     struct Group {
-        std::vector<radio::LogVariable> vars;
+        std::vector<ns::radio::LogVariable> vars;
         uint16_t period_ms;
     };
     std::vector<Group> groups;
@@ -195,7 +195,7 @@ void StationEngine::startLogBlocks(Vehicle& v) {
     }
     Vehicle* raw = &v;
     // Reset first (as cflib does): blocks of an earlier session may still exist.
-    v.logs->reset([this, raw, groups](const radio::LogResult& r) {
+    v.logs->reset([this, raw, groups](const ns::radio::LogResult& r) {
         post([this, raw, groups, r] {
             if (raw->progress.stage != ConnectStage::LogBlocks) {
                 return;
@@ -211,18 +211,18 @@ void StationEngine::startLogBlocks(Vehicle& v) {
             }
             raw->progress.blocks = groups.size();
             for (const Group& g : groups) {
-                auto id = std::make_shared<radio::LogConfigId>(0);
-                const radio::LogStatus s = raw->logs->add(
+                auto id = std::make_shared<ns::radio::LogConfigId>(0);
+                const ns::radio::LogStatus s = raw->logs->add(
                     g.vars, g.period_ms, *id,
-                    [this, raw, id](const radio::LogResult& ar) {
+                    [this, raw, id](const ns::radio::LogResult& ar) {
                         post([this, raw, id, ar] { startLogBlock(*raw, *id, ar); });
                     },
-                    [this, raw](const radio::LogPacket& p) {
+                    [this, raw](const ns::radio::LogPacket& p) {
                         const Nanos arrived = now();
                         post([this, raw, p, arrived] { onLogPacket(*raw, p, arrived); });
                     });
-                if (s != radio::LogStatus::Ok) {
-                    failConnect(*raw, std::string("log block: ") + radio::toString(s));
+                if (s != ns::radio::LogStatus::Ok) {
+                    failConnect(*raw, std::string("log block: ") + ns::radio::toString(s));
                     return;
                 }
                 raw->logConfigs.push_back(*id);
@@ -231,18 +231,18 @@ void StationEngine::startLogBlocks(Vehicle& v) {
     });
 }
 
-void StationEngine::startLogBlock(Vehicle& v, radio::LogConfigId id,
-                                  const radio::LogResult& added) {
+void StationEngine::startLogBlock(Vehicle& v, ns::radio::LogConfigId id,
+                                  const ns::radio::LogResult& added) {
     if (v.progress.stage != ConnectStage::LogBlocks) {
         return;
     }
     if (!added.ok()) {
-        failConnect(v, "creating a log block: " + std::string(radio::toString(added.status)) + " " +
+        failConnect(v, "creating a log block: " + std::string(ns::radio::toString(added.status)) + " " +
                            added.detail);
         return;
     }
     Vehicle* raw = &v;
-    const radio::LogStatus s = v.logs->start(id, [this, raw](const radio::LogResult& sr) {
+    const ns::radio::LogStatus s = v.logs->start(id, [this, raw](const ns::radio::LogResult& sr) {
         post([this, raw, sr] {
             if (raw->progress.stage != ConnectStage::LogBlocks) {
                 return;
@@ -257,18 +257,18 @@ void StationEngine::startLogBlock(Vehicle& v, radio::LogConfigId id,
             }
         });
     });
-    if (s != radio::LogStatus::Ok) {
-        failConnect(v, std::string("starting a log block: ") + radio::toString(s));
+    if (s != ns::radio::LogStatus::Ok) {
+        failConnect(v, std::string("starting a log block: ") + ns::radio::toString(s));
     }
 }
 
-void StationEngine::onLinkState(Vehicle& v, radio::LinkState s, const std::string& reason) {
-    const radio::LinkState before = v.link;
+void StationEngine::onLinkState(Vehicle& v, ns::radio::LinkState s, const std::string& reason) {
+    const ns::radio::LinkState before = v.link;
     v.link = s;
     if (s == before) {
         return;
     }
-    if (s == radio::LinkState::Lost) {
+    if (s == ns::radio::LinkState::Lost) {
         event(&v, "link lost" + (reason.empty() ? std::string() : " (" + reason + ")"));
         if (flying(v.mode) || v.mode == PilotMode::TakingOff || v.mode == PilotMode::Touchdown) {
             v.mode = PilotMode::LinkLost;
@@ -284,7 +284,7 @@ void StationEngine::onLinkState(Vehicle& v, radio::LinkState s, const std::strin
             }
             event(&v, "in the air without a link: its watchdog holds, then lands");
         }
-    } else if (s == radio::LinkState::Connected) {
+    } else if (s == ns::radio::LinkState::Connected) {
         if (v.wasConnected) {
             event(&v, "link back");
             // Packets queued in the vehicle's radio while the link was down arrive now: only
@@ -300,7 +300,7 @@ void StationEngine::onLinkState(Vehicle& v, radio::LinkState s, const std::strin
     }
 }
 
-void StationEngine::onLogPacket(Vehicle& v, const radio::LogPacket& p, Nanos arrived) {
+void StationEngine::onLogPacket(Vehicle& v, const ns::radio::LogPacket& p, Nanos arrived) {
     // The clock map holds for as long as the vehicle's clock runs on: a link that drops and
     // comes back keeps it; a vehicle that rebooted (its time went back) gets a new one.
     if (v.clock.valid() && p.timestamp_ms + 1000 < v.lastVehicleTime_ms) {
@@ -315,7 +315,7 @@ void StationEngine::onLogPacket(Vehicle& v, const radio::LogPacket& p, Nanos arr
     TelemetryHub::Batch batch;
     batch.reserve(p.samples.size());
     const double station_s = v.clock.toStation_s(p.timestamp_ms, arrived);
-    for (const radio::LogSample& s : p.samples) {
+    for (const ns::radio::LogSample& s : p.samples) {
         const double at =
             station_s +
             (static_cast<double>(s.timestamp_ms) - static_cast<double>(p.timestamp_ms)) * 1e-3;
@@ -328,4 +328,4 @@ void StationEngine::onLogPacket(Vehicle& v, const radio::LogPacket& p, Nanos arr
     telemetry_.publish(batch);
 }
 
-}  // namespace station
+}  // namespace ns::station

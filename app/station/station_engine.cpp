@@ -13,7 +13,7 @@
 #include "core/math/quaternion.hpp"
 #include "radio/uri.hpp"
 
-namespace station {
+namespace ns::station {
 
 namespace {
 constexpr std::size_t kEventHistory = 200;
@@ -103,7 +103,7 @@ bool flying(PilotMode m) {
 void PoseSink::forward(const MocapFrame& frame) {
     bodies_.clear();
     for (const RigidBodyPose& b : frame.bodies) {
-        radio::MocapBody m;
+        ns::radio::MocapBody m;
         m.bodyId = b.id;
         m.position_m = b.position_m;
         m.q_mv = b.q_mv;
@@ -119,7 +119,7 @@ void PoseSink::forward(const MocapFrame& frame) {
         const ns::Quat q = ns::applyMarkerCalibration(b->q_mv, t.q_bm);
         ns::crtp::ExtPose e{b->position_m.x(), b->position_m.y(), b->position_m.z(),
                             ns::crtp::fromQuat(q)};
-        t.connection->send(ns::crtp::encodeExtPose(e), radio::Priority::High);
+        t.connection->send(ns::crtp::encodeExtPose(e), ns::radio::Priority::High);
     }
 }
 
@@ -134,7 +134,7 @@ StationEngine::StationEngine(StationConfig config)
     if (config_.clock) {
         clock_ = config_.clock;
     } else if (!config_.dongles.empty() && config_.dongles.front()) {
-        std::shared_ptr<radio::Dongle> d = config_.dongles.front();
+        std::shared_ptr<ns::radio::Dongle> d = config_.dongles.front();
         clock_ = [d] { return d->now(); };
     } else {
         clock_ = steadyClock();
@@ -143,13 +143,13 @@ StationEngine::StationEngine(StationConfig config)
 
     bool any_radio = false;
     for (const VehicleSpec& s : config_.roster.vehicles) {
-        any_radio = any_radio || (s.enabled && radio::parseUri(s.uri).isRadio());
+        any_radio = any_radio || (s.enabled && ns::radio::parseUri(s.uri).isRadio());
     }
     if (any_radio) {
         if (config_.dongles.empty()) {
             throw std::invalid_argument("station: the roster has radio:// vehicles but no dongle");
         }
-        radio_ = std::make_unique<radio::SwarmRadio>(config_.dongles, config_.scheduler);
+        radio_ = std::make_unique<ns::radio::SwarmRadio>(config_.dongles, config_.scheduler);
     }
     poses_ = std::make_unique<PoseSink>(radio_.get());
 
@@ -158,22 +158,22 @@ StationEngine::StationEngine(StationConfig config)
         v->index = i;
         v->spec = config_.roster.vehicles[i];
         v->groundZ_m = v->spec.initialPosition_m.z();
-        const radio::Uri uri = radio::parseUri(v->spec.uri);
+        const ns::radio::Uri uri = ns::radio::parseUri(v->spec.uri);
         v->isRadio = uri.isRadio();
         v->packedId = ns::crtp::packedIdFromAddress(uri.address);
         if (v->spec.enabled) {
             if (v->isRadio) {
                 v->ref = radio_->addVehicle(v->spec.uri);
                 v->connection = &radio_->link(v->ref);
-                radio::MocapForwarder::Assignment a;
+                ns::radio::MocapForwarder::Assignment a;
                 a.bodyId = v->spec.mocapId;
                 a.packedId = v->packedId;
                 if (config_.applyMarkerCalibration && v->spec.hasMarkerCalibration) {
                     a.q_bm = v->spec.q_bm;
                 }
                 poses_->forwarder().assign(a);
-            } else if (uri.scheme == radio::UriScheme::Udp) {
-                v->udp = radio::UdpConnection::open(uri);
+            } else if (uri.scheme == ns::radio::UriScheme::Udp) {
+                v->udp = ns::radio::UdpConnection::open(uri);
                 v->connection = v->udp.get();
                 PoseSink::UdpTarget t;
                 t.body = v->spec.mocapId;
@@ -186,18 +186,18 @@ StationEngine::StationEngine(StationConfig config)
                 throw std::invalid_argument("station: " + v->spec.name + ": " + v->spec.uri +
                                             " is not supported (radio:// or udp://)");
             }
-            radio::ParamClientConfig pc;
+            ns::radio::ParamClientConfig pc;
             pc.cacheDir = config_.tocCacheDir;
             pc.requests = config_.requests;
             pc.clock = clock_;
-            radio::LogClientConfig lc;
+            ns::radio::LogClientConfig lc;
             lc.cacheDir = config_.tocCacheDir;
             lc.requests = config_.requests;
             lc.clock = clock_;
-            v->params = std::make_unique<radio::ParamClient>(*v->connection, pc);
-            v->logs = std::make_unique<radio::LogClient>(*v->connection, lc);
-            v->console = std::make_unique<radio::ConsoleClient>();
-            v->router = std::make_unique<radio::CrtpRouter>(*v->connection);
+            v->params = std::make_unique<ns::radio::ParamClient>(*v->connection, pc);
+            v->logs = std::make_unique<ns::radio::LogClient>(*v->connection, lc);
+            v->console = std::make_unique<ns::radio::ConsoleClient>();
+            v->router = std::make_unique<ns::radio::CrtpRouter>(*v->connection);
             v->router->add(*v->params);
             v->router->add(*v->logs);
             v->router->add(*v->console);
@@ -210,8 +210,8 @@ StationEngine::StationEngine(StationConfig config)
     }
     if (radio_) {
         for (std::size_t s = 0; s < radio_->schedulerCount(); ++s) {
-            radio_->scheduler(s).setStateHandler([this, s](radio::SwarmScheduler::VehicleId id,
-                                                           radio::LinkState state,
+            radio_->scheduler(s).setStateHandler([this, s](ns::radio::SwarmScheduler::VehicleId id,
+                                                           ns::radio::LinkState state,
                                                            const std::string& reason) {
                 post([this, s, id, state, reason] {
                     for (auto& v : vehicles_) {
@@ -402,7 +402,7 @@ void StationEngine::tick() {
         if (!v->isRadio) {
             v->link = v->connection->state();
         } else if (radio_) {
-            const radio::LinkState s = radio_->state(v->ref);
+            const ns::radio::LinkState s = radio_->state(v->ref);
             if (s != v->link) {
                 onLinkState(*v, s, "");
             }
@@ -432,7 +432,7 @@ void StationEngine::publishStatus() {
         s.setpointsSent = v->setpointsSent;
         if (v->connection != nullptr) {
             s.link = v->isRadio && radio_ ? radio_->state(v->ref) : v->connection->state();
-            const radio::LinkStats ls = v->connection->stats();
+            const ns::radio::LinkStats ls = v->connection->stats();
             s.linkQuality_pct = ls.linkQuality_pct;
             s.latency_ms = ls.latency_s * 1e3;
             s.packetLoss = ls.packetLoss;
@@ -486,4 +486,4 @@ std::optional<VehicleStatus> StationEngine::status(const std::string& name) cons
     return std::nullopt;
 }
 
-}  // namespace station
+}  // namespace ns::station

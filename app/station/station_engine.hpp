@@ -45,7 +45,7 @@
 #include "radio/param_client.hpp"
 #include "radio/swarm_scheduler.hpp"
 
-namespace station {
+namespace ns::station {
 
 enum class ConnectStage : uint8_t {
     Idle,       // connect not asked for yet
@@ -91,7 +91,7 @@ struct VehicleStatus {
     std::string name;
     std::string uri;
     bool enabled = true;
-    radio::LinkState link = radio::LinkState::Disconnected;
+    ns::radio::LinkState link = ns::radio::LinkState::Disconnected;
     double linkQuality_pct = 0.0;
     double latency_ms = 0.0;
     double packetLoss = 0.0;
@@ -133,8 +133,8 @@ struct StationEvent {
 struct StationConfig {
     Roster roster;
     // Dongles for radio:// vehicles (one per channel in use; real CrazyradioUsb or emulated).
-    std::vector<std::shared_ptr<radio::Dongle>> dongles;
-    radio::SwarmSchedulerConfig scheduler;
+    std::vector<std::shared_ptr<ns::radio::Dongle>> dongles;
+    ns::radio::SwarmSchedulerConfig scheduler;
     // Run the radio's worker threads (real time). False: whoever drives the engine pumps
     // radio()->runUntil() itself (lockstep tests on the emulated dongle's virtual clock).
     bool radioThreads = true;
@@ -143,7 +143,7 @@ struct StationConfig {
     Clock clock;
     double setpointRate_hz = 50.0;      // the paper's ground station streams at 50 Hz
     std::filesystem::path tocCacheDir;  // empty: no TOC cache on disk
-    radio::RequestOptions requests;
+    ns::radio::RequestOptions requests;
 
     // Status telemetry (each only if the vehicle's log TOC has it), and its period.
     std::vector<std::string> statusVariables = {
@@ -217,7 +217,7 @@ public:
     void setManualPilotConfig(const ns::ManualPilot::Config& c);
     ns::ManualPilot::Config manualPilotConfig() const;
 
-    using ParamDone = std::function<void(const radio::ParamResult&)>;
+    using ParamDone = std::function<void(const ns::radio::ParamResult&)>;
     // `done` runs on the engine's thread.
     CommandResult setParam(const std::string& vehicle, const std::string& param, double value,
                            ParamDone done = {});
@@ -312,7 +312,7 @@ public:
     void post(std::function<void()> work);
     void setWakeHandler(std::function<void()> wake);
     // The swarm radio (lockstep drivers pump it; fault tests reach its dongles).
-    radio::SwarmRadio* radio() { return radio_.get(); }
+    ns::radio::SwarmRadio* radio() { return radio_.get(); }
     const StationConfig& config() const { return config_; }
 
 private:
@@ -326,10 +326,10 @@ private:
     void configure(Vehicle& v);
     void startLogToc(Vehicle& v);
     void startLogBlocks(Vehicle& v);
-    void startLogBlock(Vehicle& v, radio::LogConfigId id, const radio::LogResult& added);
+    void startLogBlock(Vehicle& v, ns::radio::LogConfigId id, const ns::radio::LogResult& added);
     void failConnect(Vehicle& v, const std::string& why);
-    void onLinkState(Vehicle& v, radio::LinkState s, const std::string& reason);
-    void onLogPacket(Vehicle& v, const radio::LogPacket& p, Nanos arrived);
+    void onLinkState(Vehicle& v, ns::radio::LinkState s, const std::string& reason);
+    void onLogPacket(Vehicle& v, const ns::radio::LogPacket& p, Nanos arrived);
     void advanceFlight(Vehicle& v, double t);
     void stream(Vehicle& v, const TrajectoryPoint& sp);
     void sendRequest(Vehicle& v, const ns::crtp::Packet& p);
@@ -349,7 +349,7 @@ private:
 
     StationConfig config_;
     Clock clock_;
-    std::unique_ptr<radio::SwarmRadio> radio_;
+    std::unique_ptr<ns::radio::SwarmRadio> radio_;
     std::unique_ptr<class PoseSink> poses_;
     std::vector<std::unique_ptr<Vehicle>> vehicles_;
     TelemetryHub telemetry_;
@@ -361,7 +361,7 @@ private:
     ns::Quat frameCorrection_ = ns::Quat::Identity();
     bool hasFrameCorrection_ = false;
     MocapObserver mocapObserver_;
-    std::map<std::string, radio::LogConfigId> extraLogs_;
+    std::map<std::string, ns::radio::LogConfigId> extraLogs_;
     ParamUpdateHandler onParamUpdate_;
     std::shared_ptr<struct StepTestRun> stepRun_;
     std::shared_ptr<const RecordingTap> recordingTap() const;
@@ -389,4 +389,4 @@ private:
     std::deque<StationEvent> events_;
 };
 
-}  // namespace station
+}  // namespace ns::station

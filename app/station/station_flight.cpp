@@ -13,7 +13,7 @@
 #include "core/math/quaternion.hpp"
 #include "radio/uri.hpp"
 
-namespace station {
+namespace ns::station {
 
 namespace {
 // hlCommander.state values of the vehicle's planner (firmware/services/commander.hpp).
@@ -25,9 +25,9 @@ constexpr int kHlHovering = 3;
 
 void StationEngine::sendRequest(Vehicle& v, const ns::crtp::Packet& p) {
     if (v.isRadio) {
-        radio_->scheduler(v.ref.scheduler).sendRequest(v.ref.id, p, radio::Priority::High);
+        radio_->scheduler(v.ref.scheduler).sendRequest(v.ref.id, p, ns::radio::Priority::High);
     } else {
-        v.connection->send(p, radio::Priority::High);
+        v.connection->send(p, ns::radio::Priority::High);
     }
 }
 
@@ -44,7 +44,7 @@ CommandResult StationEngine::takeoff(const std::vector<std::string>& names, floa
     std::vector<std::string> problems;
     std::map<Vehicle*, ns::Vec3> start;
     for (Vehicle* v : sel) {
-        if (v->link != radio::LinkState::Connected && v->isRadio) {
+        if (v->link != ns::radio::LinkState::Connected && v->isRadio) {
             problems.push_back(v->spec.name + ": no link");
             continue;
         }
@@ -365,7 +365,7 @@ CommandResult StationEngine::emergencyStop(const std::vector<std::string>& names
             if (v->isRadio) {
                 radio_->scheduler(v->ref.scheduler).emergencyStop(v->ref.id);
             } else {
-                v->connection->send(ns::crtp::encodeLocEmergencyStop(), radio::Priority::Emergency);
+                v->connection->send(ns::crtp::encodeLocEmergencyStop(), ns::radio::Priority::Emergency);
             }
         }
         v->mode = PilotMode::Stopped;
@@ -444,8 +444,8 @@ CommandResult StationEngine::setParam(const std::string& vehicle, const std::str
     if (v == nullptr || !v->params) {
         return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
     }
-    const radio::ParamStatus s =
-        v->params->write(param, value, [this, done, vehicle](const radio::ParamResult& r) {
+    const ns::radio::ParamStatus s =
+        v->params->write(param, value, [this, done, vehicle](const ns::radio::ParamResult& r) {
             if (const auto tap = recordingTap(); tap && tap->param && r.ok() && r.value) {
                 tap->param(vehicle, r.name, r.value->toDouble());
             }
@@ -453,8 +453,8 @@ CommandResult StationEngine::setParam(const std::string& vehicle, const std::str
                 post([done, r] { done(r); });
             }
         });
-    if (s != radio::ParamStatus::Ok) {
-        return CommandResult::fail(vehicle + ": " + param + ": " + radio::toString(s));
+    if (s != ns::radio::ParamStatus::Ok) {
+        return CommandResult::fail(vehicle + ": " + param + ": " + ns::radio::toString(s));
     }
     return {};
 }
@@ -465,13 +465,13 @@ CommandResult StationEngine::readParam(const std::string& vehicle, const std::st
     if (v == nullptr || !v->params) {
         return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
     }
-    const radio::ParamStatus s = v->params->read(param, [this, done](const radio::ParamResult& r) {
+    const ns::radio::ParamStatus s = v->params->read(param, [this, done](const ns::radio::ParamResult& r) {
         if (done) {
             post([done, r] { done(r); });
         }
     });
-    if (s != radio::ParamStatus::Ok) {
-        return CommandResult::fail(vehicle + ": " + param + ": " + radio::toString(s));
+    if (s != ns::radio::ParamStatus::Ok) {
+        return CommandResult::fail(vehicle + ": " + param + ": " + ns::radio::toString(s));
     }
     return {};
 }
@@ -509,7 +509,7 @@ void StationEngine::stream(Vehicle& v, const TrajectoryPoint& sp) {
     if (v.isRadio) {
         sent = radio_->submitSetpoint(v.ref, *packet);
     } else {
-        sent = v.connection->send(*packet, radio::Priority::Normal);
+        sent = v.connection->send(*packet, ns::radio::Priority::Normal);
     }
     if (sent) {
         ++v.setpointsSent;
@@ -570,7 +570,7 @@ void StationEngine::advanceFlight(Vehicle& v, double t) {
         }
         case PilotMode::LinkLost: {
             // Wait for the link; then find out what the watchdog did.
-            if (v.link != radio::LinkState::Connected && v.isRadio) {
+            if (v.link != ns::radio::LinkState::Connected && v.isRadio) {
                 return;
             }
             if (!fsm) {
@@ -665,10 +665,10 @@ void StationEngine::advanceFlight(Vehicle& v, double t) {
         handOverLanding(v);
         return;
     }
-    if (v.link == radio::LinkState::Lost) {
+    if (v.link == ns::radio::LinkState::Lost) {
         return;
     }
     stream(v, v.plan.sample(t));
 }
 
-}  // namespace station
+}  // namespace ns::station

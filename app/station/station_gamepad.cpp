@@ -3,7 +3,7 @@
 // it sets the pilot's own shaping to the identity and its speeds to the operator's.
 #include "app/station/station_engine.hpp"
 
-namespace station {
+namespace ns::station {
 
 void StationEngine::setManualPilotConfig(const ns::ManualPilot::Config& c) {
     const ns::Vec3 lo = config_.manual.bounds_min_m, hi = config_.manual.bounds_max_m;
@@ -27,4 +27,4 @@ ns::ManualPilot::Config StationEngine::manualPilotConfig() const {
     return config_.manual;
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -14,7 +14,7 @@
 #include "radio/mocap_forwarder.hpp"
 #include "radio/udp_connection.hpp"
 
-namespace station {
+namespace ns::station {
 
 inline double toSeconds(Nanos t) {
     return std::chrono::duration<double>(t).count();
@@ -32,23 +32,23 @@ public:
     struct UdpTarget {
         int32_t body = 0;
         ns::Quat q_bm = ns::Quat::Identity();
-        radio::CrtpConnection* connection = nullptr;
+        ns::radio::CrtpConnection* connection = nullptr;
     };
 
-    explicit PoseSink(radio::SwarmRadio* radio)
+    explicit PoseSink(ns::radio::SwarmRadio* radio)
         : forwarder_(radio
-                         ? radio::MocapForwarder::sinkFor(*radio)
-                         : radio::MocapForwarder::Sink([](std::span<const radio::MocapPose>) {})) {}
+                         ? ns::radio::MocapForwarder::sinkFor(*radio)
+                         : ns::radio::MocapForwarder::Sink([](std::span<const ns::radio::MocapPose>) {})) {}
 
-    radio::MocapForwarder& forwarder() { return forwarder_; }
+    ns::radio::MocapForwarder& forwarder() { return forwarder_; }
     void addUdp(const UdpTarget& t) { udp_.push_back(t); }
 
     void forward(const MocapFrame& frame);
 
 private:
-    radio::MocapForwarder forwarder_;
+    ns::radio::MocapForwarder forwarder_;
     std::vector<UdpTarget> udp_;
-    std::vector<radio::MocapBody> bodies_;  // the mocap thread's scratch
+    std::vector<ns::radio::MocapBody> bodies_;  // the mocap thread's scratch
 };
 
 // --- per-vehicle state ---------------------------------------------------------------------------
@@ -58,19 +58,19 @@ struct StationEngine::Vehicle {
     VehicleSpec spec;
     uint8_t packedId = 0;
     bool isRadio = false;
-    radio::SwarmRadio::VehicleRef ref;
-    std::unique_ptr<radio::UdpConnection> udp;
-    radio::CrtpConnection* connection = nullptr;
-    std::unique_ptr<radio::CrtpRouter> router;
-    std::unique_ptr<radio::ParamClient> params;
-    std::unique_ptr<radio::LogClient> logs;
-    std::unique_ptr<radio::ConsoleClient> console;
+    ns::radio::SwarmRadio::VehicleRef ref;
+    std::unique_ptr<ns::radio::UdpConnection> udp;
+    ns::radio::CrtpConnection* connection = nullptr;
+    std::unique_ptr<ns::radio::CrtpRouter> router;
+    std::unique_ptr<ns::radio::ParamClient> params;
+    std::unique_ptr<ns::radio::LogClient> logs;
+    std::unique_ptr<ns::radio::ConsoleClient> console;
 
     ConnectProgress progress;
-    radio::LinkState link = radio::LinkState::Disconnected;
+    ns::radio::LinkState link = ns::radio::LinkState::Disconnected;
     bool wasConnected = false;
     int pendingWrites = 0;
-    std::vector<radio::LogConfigId> logConfigs;
+    std::vector<ns::radio::LogConfigId> logConfigs;
 
     PilotMode mode = PilotMode::Grounded;
     Trajectory plan;         // what is streamed while flying
@@ -114,4 +114,4 @@ struct StationEngine::Vehicle {
     }
 };
 
-}  // namespace station
+}  // namespace ns::station

@@ -5,7 +5,7 @@
 #include "app/station/station_engine.hpp"
 #include "app/station/station_internal.hpp"
 
-namespace station {
+namespace ns::station {
 
 std::optional<ParamCatalog> StationEngine::paramCatalog(const std::string& vehicle) {
     Vehicle* v = find(vehicle);
@@ -17,7 +17,7 @@ std::optional<ParamCatalog> StationEngine::paramCatalog(const std::string& vehic
         return std::nullopt;
     }
     ParamCatalog c = ParamCatalog::fromToc(*toc);
-    for (const radio::TocEntry& e : toc->entries()) {
+    for (const ns::radio::TocEntry& e : toc->entries()) {
         if (const auto value = v->params->value(e.fullName())) {
             c.setValue(e.fullName(), value->toDouble());
         }
@@ -33,7 +33,7 @@ CommandResult StationEngine::readAllParams(const std::string& vehicle,
         return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
     }
     // Callbacks arrive on the radio's thread: hop to the engine's.
-    const radio::ParamStatus s = v->params->readAll(
+    const ns::radio::ParamStatus s = v->params->readAll(
         [this, progress](std::size_t got, std::size_t total) {
             if (progress) {
                 post([progress, got, total] { progress(got, total); });
@@ -44,8 +44,8 @@ CommandResult StationEngine::readAllParams(const std::string& vehicle,
                 post([done, failed] { done(failed); });
             }
         });
-    if (s != radio::ParamStatus::Ok) {
-        return CommandResult::fail(vehicle + ": reading the parameters: " + radio::toString(s));
+    if (s != ns::radio::ParamStatus::Ok) {
+        return CommandResult::fail(vehicle + ": reading the parameters: " + ns::radio::toString(s));
     }
     return {};
 }
@@ -70,7 +70,7 @@ void StationEngine::setParamUpdateHandler(ParamUpdateHandler handler) {
         }
         const std::string name = v->spec.name;
         v->params->setUpdateHandler(
-            [this, name](const std::string& param, const radio::ParamNumber& value) {
+            [this, name](const std::string& param, const ns::radio::ParamNumber& value) {
                 const double x = value.toDouble();
                 post([this, name, param, x] {
                     if (onParamUpdate_) {
@@ -81,4 +81,4 @@ void StationEngine::setParamUpdateHandler(ParamUpdateHandler handler) {
     }
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -10,7 +10,7 @@
 
 #include "firmware/telemetry.hpp"
 
-namespace station {
+namespace ns::station {
 
 namespace {
 
@@ -390,9 +390,9 @@ void StationRecorder::trackStatus(const VehicleStatus& st, VehicleTrack& tr, dou
         tr.fsm = f;
     }
     if (!tr.link || *tr.link != st.link) {
-        if (tr.link && st.link == radio::LinkState::Lost) {
+        if (tr.link && st.link == ns::radio::LinkState::Lost) {
             w.event(now_s, vid, "link_lost", "");
-        } else if (tr.link && st.link == radio::LinkState::Connected) {
+        } else if (tr.link && st.link == ns::radio::LinkState::Connected) {
             w.event(now_s, vid, "link_up", "");
         }
         tr.link = st.link;
@@ -478,4 +478,4 @@ void StationRecorder::onTick() {
     s.lastEvent = newest;
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -29,7 +29,7 @@
 #include "app/recorder/log_writer.hpp"
 #include "app/station/station_engine.hpp"
 
-namespace station {
+namespace ns::station {
 
 struct RecorderConfig {
     std::filesystem::path folder;  // empty: defaultRecordingsFolder()
@@ -83,7 +83,7 @@ private:
     struct VehicleTrack {
         std::optional<PilotMode> mode;
         std::optional<ns::FlightState> fsm;
-        std::optional<radio::LinkState> link;
+        std::optional<ns::radio::LinkState> link;
         uint64_t setpointsSent = 0;
         std::map<std::string, double> eventCounters;  // firmware event.* log variables
     };
@@ -112,4 +112,4 @@ private:
     std::vector<std::thread> closers_;
 };
 
-}  // namespace station
+}  // namespace ns::station

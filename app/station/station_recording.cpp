@@ -1,7 +1,7 @@
 // The station engine's taps for the flight recorder (declared in station_engine.hpp).
 #include "app/station/station_engine.hpp"
 
-namespace station {
+namespace ns::station {
 
 void StationEngine::setRecordingTap(std::shared_ptr<const RecordingTap> tap) {
     std::lock_guard lock(tapMutex_);
@@ -18,4 +18,4 @@ ns::Sticks StationEngine::sticks() const {
     return sticks_;
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -8,7 +8,7 @@
 #include "app/station/station_engine.hpp"
 #include "app/station/station_internal.hpp"
 
-namespace station {
+namespace ns::station {
 
 struct StepTestRun {
     StepTestRequest request;
@@ -211,4 +211,4 @@ CommandResult StationEngine::cancelStepTest() {
     return {};
 }
 
-}  // namespace station
+}  // namespace ns::station

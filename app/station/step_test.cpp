@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace station {
+namespace ns::station {
 
 const char* toString(StepAxis a) {
     switch (a) {
@@ -129,4 +129,4 @@ StepMetrics analyzeStep(std::span<const StepSample> all, double tStep_s, double 
     return m;
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace station {
+namespace ns::station {
 
 enum class StepAxis : uint8_t { X = 0, Y = 1, Z = 2 };
 const char* toString(StepAxis a);
@@ -66,4 +66,4 @@ struct StepTestResult {
     std::vector<StepSample> setpoint;
 };
 
-}  // namespace station
+}  // namespace ns::station

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace station {
+namespace ns::station {
 
 void VehicleClockMap::reset() {
     valid_ = false;
@@ -60,4 +60,4 @@ uint64_t TelemetryHub::published() const {
     return published_;
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -17,7 +17,7 @@
 
 #include "app/station/mocap_source.hpp"
 
-namespace station {
+namespace ns::station {
 
 struct TelemetrySample {
     std::size_t vehicle = 0;  // index in the station's vehicle list
@@ -64,4 +64,4 @@ private:
     uint64_t published_ = 0;
 };
 
-}  // namespace station
+}  // namespace ns::station

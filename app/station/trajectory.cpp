@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-namespace station {
+namespace ns::station {
 namespace {
 
 constexpr double kPeakSpeed = 1.875;   // max of ds/dτ for s = 10τ³ − 15τ⁴ + 6τ⁵
@@ -219,4 +219,4 @@ double minimumSeparation(std::span<const PlannedPath> paths, double dt_s) {
     return best;
 }
 
-}  // namespace station
+}  // namespace ns::station

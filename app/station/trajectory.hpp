@@ -16,7 +16,7 @@
 
 #include "core/math/types.hpp"
 
-namespace station {
+namespace ns::station {
 
 struct TrajectoryPoint {
     ns::Vec3 p = ns::Vec3::Zero();
@@ -99,4 +99,4 @@ std::optional<SeparationConflict> checkSeparation(std::span<const PlannedPath> p
 // Smallest pairwise distance found (for reports); infinity with fewer than two paths.
 double minimumSeparation(std::span<const PlannedPath> paths, double dt_s = 0.01);
 
-}  // namespace station
+}  // namespace ns::station

@@ -8,12 +8,12 @@
 #include "app/station/calibration_store.hpp"
 #include "app/ui/main_window.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 namespace {
 
 using ns::widgets::CalibrationPhase;
-using station::CalibrationStage;
+using ns::station::CalibrationStage;
 
 CalibrationPhase phaseOf(CalibrationStage s) {
     switch (s) {
@@ -34,7 +34,7 @@ CalibrationPhase phaseOf(CalibrationStage s) {
     }
 }
 
-ns::widgets::CalibrationResultData toView(const station::CalibrationReport& r) {
+ns::widgets::CalibrationResultData toView(const ns::station::CalibrationReport& r) {
     ns::widgets::CalibrationResultData out;
     for (const auto& v : r.vehicles) {
         out.vehicles.push_back({QString::fromStdString(v.vehicle), v.valid, v.angle_deg,
@@ -53,9 +53,9 @@ ns::widgets::CalibrationResultData toView(const station::CalibrationReport& r) {
 
 }  // namespace
 
-CalibrationController::CalibrationController(station::Station& station,
+CalibrationController::CalibrationController(ns::station::Station& station,
                                              ns::widgets::CalibrationKind kind, NamesFn vehicles,
-                                             station::CalibrationOptions base, QObject* parent)
+                                             ns::station::CalibrationOptions base, QObject* parent)
     : QObject(parent),
       station_(station),
       kind_(kind),
@@ -100,13 +100,13 @@ void CalibrationController::start() {
     if (proc_ || !station_.running()) {
         return;
     }
-    station::CalibrationOptions o = base_;
+    ns::station::CalibrationOptions o = base_;
     o.vehicles = vehicles_();
-    auto proc = std::make_shared<std::shared_ptr<station::CalibrationProcedure>>();
+    auto proc = std::make_shared<std::shared_ptr<ns::station::CalibrationProcedure>>();
     shownResult_ = false;
     applied_ = std::make_shared<Applied>();
-    starting_ = station_.invoke([o, proc](station::StationEngine& e) {
-        *proc = std::make_shared<station::CalibrationProcedure>(e, o);
+    starting_ = station_.invoke([o, proc](ns::station::StationEngine& e) {
+        *proc = std::make_shared<ns::station::CalibrationProcedure>(e, o);
         return (*proc)->start();
     });
     // The procedure object exists once the station ran the lambda; poll() picks it up.
@@ -120,7 +120,7 @@ void CalibrationController::poll() {
         if (starting_->wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
             return;
         }
-        const station::CommandResult r = starting_->get();
+        const ns::station::CommandResult r = starting_->get();
         starting_.reset();
         proc_ = *startingProc_;
         startingProc_.reset();
@@ -135,8 +135,8 @@ void CalibrationController::poll() {
         return;
     }
     auto p = proc_;
-    station_.invoke([p](station::StationEngine&) { p->tick(); });
-    const station::CalibrationProgress pr = p->progress();
+    station_.invoke([p](ns::station::StationEngine&) { p->tick(); });
+    const ns::station::CalibrationProgress pr = p->progress();
     if (pr.stage == CalibrationStage::Failed) {
         wizard_->showFailed(QString::fromStdString(pr.error));
         release();
@@ -157,7 +157,7 @@ void CalibrationController::poll() {
         return;
     }
     if (pr.stage == CalibrationStage::Applying || pr.stage == CalibrationStage::Done) {
-        std::optional<station::CommandResult> done;
+        std::optional<ns::station::CommandResult> done;
         {
             std::lock_guard lock(applied_->mutex);
             done = applied_->result;
@@ -189,8 +189,8 @@ void CalibrationController::acceptResult() {
     }
     auto p = proc_;
     auto applied = applied_;
-    station_.invoke([p, applied](station::StationEngine&) {
-        const station::CommandResult r = p->accept([applied](station::CommandResult c) {
+    station_.invoke([p, applied](ns::station::StationEngine&) {
+        const ns::station::CommandResult r = p->accept([applied](ns::station::CommandResult c) {
             std::lock_guard lock(applied->mutex);
             applied->result = c;
         });
@@ -208,7 +208,7 @@ void CalibrationController::cancel() {
         return;
     }
     auto p = proc_;
-    station_.invoke([p](station::StationEngine&) { p->cancel(); });
+    station_.invoke([p](ns::station::StationEngine&) { p->cancel(); });
 }
 
 void CalibrationController::release() {
@@ -217,19 +217,19 @@ void CalibrationController::release() {
         // Destroyed on the station thread: its destructor talks to the engine.
         auto p = std::move(proc_);
         if (station_.running()) {
-            station_.invoke([p](station::StationEngine&) mutable { p.reset(); });
+            station_.invoke([p](ns::station::StationEngine&) mutable { p.reset(); });
         }
     }
 }
 
 void installCalibration(MainWindow& window) {
     const std::filesystem::path roster = window.session().options().roster;
-    station::CalibrationOptions base;
+    ns::station::CalibrationOptions base;
     if (!roster.empty()) {
         base.rosterPath = roster.string();
-        base.frameCorrectionPath = station::frameCorrectionPathFor(roster).string();
+        base.frameCorrectionPath = ns::station::frameCorrectionPathFor(roster).string();
         try {
-            if (const auto q = station::loadFrameCorrection(base.frameCorrectionPath)) {
+            if (const auto q = ns::station::loadFrameCorrection(base.frameCorrectionPath)) {
                 window.station().engine().setFrameCorrection(*q);
             }
         } catch (const std::exception& e) {
@@ -263,11 +263,11 @@ void installCalibration(MainWindow& window) {
         });
     };
     add(ns::widgets::CalibrationKind::Marker,
-        QCoreApplication::translate("nsui::Calibration", "Marker calibration (q_bm)…"),
-        QCoreApplication::translate("nsui::Calibration", "Marker calibration"));
+        QCoreApplication::translate("ns::ui::Calibration", "Marker calibration (q_bm)…"),
+        QCoreApplication::translate("ns::ui::Calibration", "Marker calibration"));
     add(ns::widgets::CalibrationKind::FrameAlignment,
-        QCoreApplication::translate("nsui::Calibration", "Align mocap frame to gravity…"),
-        QCoreApplication::translate("nsui::Calibration", "Mocap frame alignment"));
+        QCoreApplication::translate("ns::ui::Calibration", "Align mocap frame to gravity…"),
+        QCoreApplication::translate("ns::ui::Calibration", "Mocap frame alignment"));
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

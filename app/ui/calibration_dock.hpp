@@ -20,7 +20,7 @@
 class QDockWidget;
 class QTimer;
 
-namespace nsui {
+namespace ns::ui {
 
 class MainWindow;
 
@@ -32,8 +32,8 @@ class CalibrationController : public QObject {
 
 public:
     using NamesFn = std::function<std::vector<std::string>()>;
-    CalibrationController(station::Station& station, ns::widgets::CalibrationKind kind,
-                          NamesFn vehicles, station::CalibrationOptions base,
+    CalibrationController(ns::station::Station& station, ns::widgets::CalibrationKind kind,
+                          NamesFn vehicles, ns::station::CalibrationOptions base,
                           QObject* parent = nullptr);
     ~CalibrationController() override;
 
@@ -48,21 +48,21 @@ private:
     void cancel();
     void release();
 
-    station::Station& station_;
+    ns::station::Station& station_;
     ns::widgets::CalibrationKind kind_;
     NamesFn vehicles_;
-    station::CalibrationOptions base_;
+    ns::station::CalibrationOptions base_;
     ns::widgets::CalibrationWizard* wizard_;
     QTimer* timer_;
-    std::shared_ptr<station::CalibrationProcedure> proc_;
-    std::optional<std::future<station::CommandResult>> starting_;
-    std::shared_ptr<std::shared_ptr<station::CalibrationProcedure>> startingProc_;
+    std::shared_ptr<ns::station::CalibrationProcedure> proc_;
+    std::optional<std::future<ns::station::CommandResult>> starting_;
+    std::shared_ptr<std::shared_ptr<ns::station::CalibrationProcedure>> startingProc_;
     struct Applied {
         std::mutex mutex;
-        std::optional<station::CommandResult> result;
+        std::optional<ns::station::CommandResult> result;
     };
     std::shared_ptr<Applied> applied_;
     bool shownResult_ = false;
 };
 
-}  // namespace nsui
+}  // namespace ns::ui

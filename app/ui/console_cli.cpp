@@ -13,7 +13,7 @@
 #define NANOSWARM_VERSION "unknown"
 #endif
 
-namespace nsui {
+namespace ns::ui {
 namespace {
 
 const QString kRoster = QStringLiteral("roster");
@@ -350,4 +350,4 @@ std::optional<int> answerWithoutWindow(int argc, char** argv) {
     return std::nullopt;  // not reached: the first parse said otherwise
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -24,7 +24,7 @@
 
 #include "app/ui/console_session.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 inline constexpr int kUsageExitCode = 2;
 inline constexpr int kMaxSimVehicles = 32;
@@ -78,4 +78,4 @@ std::optional<int> answerWithoutWindow(int argc, char** argv);
 // main()'s application names and version, for QCoreApplication and QApplication alike.
 void setApplicationNames();
 
-}  // namespace nsui
+}  // namespace ns::ui

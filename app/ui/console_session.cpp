@@ -16,7 +16,7 @@
 #include "radio/emulated_dongle.hpp"
 #include "radio/uri.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 namespace {
 using Steady = std::chrono::steady_clock;
@@ -25,7 +25,7 @@ constexpr uint8_t kSupervisorPort = 9;
 constexpr uint8_t kLocalizationPort = 6;
 
 // Supervisor ch 1 cmd 0x03, or the legacy localization generic type 3.
-bool isEmergencyStop(const radio::AirPacket& p) {
+bool isEmergencyStop(const ns::radio::AirPacket& p) {
     if (p.size < 2) {
         return false;
     }
@@ -35,13 +35,13 @@ bool isEmergencyStop(const radio::AirPacket& p) {
            (port == kSupervisorPort || port == kLocalizationPort);
 }
 
-station::MocapFrame toMocapFrame(const ns::sim::natnet::Frame& f) {
-    station::MocapFrame out;
+ns::station::MocapFrame toMocapFrame(const ns::sim::natnet::Frame& f) {
+    ns::station::MocapFrame out;
     out.frameNumber = static_cast<uint64_t>(f.number);
     out.timestamp_s = f.timestamp_s;
     out.bodies.reserve(f.bodies.size());
     for (const auto& b : f.bodies) {
-        station::RigidBodyPose p;
+        ns::station::RigidBodyPose p;
         p.id = b.id;
         p.position_m = ns::Vec3(b.x, b.y, b.z);
         p.q_mv = ns::Quat(b.qw, b.qx, b.qy, b.qz);
@@ -64,10 +64,10 @@ std::filesystem::path defaultCacheDir() {
 // A listener on the broadcast pipe of the simulated swarm's channel: it hears every broadcast
 // the dongle puts on the air (and never acks), so the time an e-stop left the host can be
 // measured without touching the radio code.
-class EstopSniffer final : public radio::EmulatedRadioPeer {
+class EstopSniffer final : public ns::radio::EmulatedRadioPeer {
 public:
-    std::optional<radio::AirPacket> onAirPacket(const radio::AirPacket& packet,
-                                                const radio::AirInfo&) override {
+    std::optional<ns::radio::AirPacket> onAirPacket(const ns::radio::AirPacket& packet,
+                                                const ns::radio::AirInfo&) override {
         if (armed_.load() && isEmergencyStop(packet)) {
             std::lock_guard lock(mutex_);
             if (!seen_) {
@@ -103,10 +103,10 @@ ConsoleSession::ConsoleSession(SessionOptions options) : options_(std::move(opti
         openSimulated(std::clamp(options_.simVehicles, 1, 32), {});
         return;
     }
-    std::optional<station::Roster> roster;
+    std::optional<ns::station::Roster> roster;
     try {
-        roster = station::loadRoster(options_.roster);
-    } catch (const station::RosterError& e) {
+        roster = ns::station::loadRoster(options_.roster);
+    } catch (const ns::station::RosterError& e) {
         problem_ = "Could not load the swarm file " + options_.roster.string() + " (line " +
                    std::to_string(e.line()) + ", field '" + e.field() + "'): " + e.what() +
                    "\nRunning the built-in simulated swarm instead.";
@@ -121,13 +121,13 @@ ConsoleSession::ConsoleSession(SessionOptions options) : options_(std::move(opti
     try {
         openReal(*roster);
         return;
-    } catch (const radio::CrazyradioError& e) {
+    } catch (const ns::radio::CrazyradioError& e) {
         problem_ = std::string("Cannot open the Crazyradio for ") + options_.roster.string() +
                    ": " + e.what();
         if (problem_.find("udev") == std::string::npos) {
             // libusb itself failed (no USB in a container, ...): the rule is the usual fix.
             problem_ += "\nIf a Crazyradio is plugged in, check `lsusb` and the udev rule:\n" +
-                        radio::udevHint();
+                        ns::radio::udevHint();
         }
     } catch (const std::exception& e) {
         problem_ =
@@ -166,8 +166,8 @@ void ConsoleSession::stop() {
     }
 }
 
-station::StationConfig ConsoleSession::baseConfig() const {
-    station::StationConfig c;
+ns::station::StationConfig ConsoleSession::baseConfig() const {
+    ns::station::StationConfig c;
     c.tocCacheDir = options_.tocCacheDir;
     c.telemetryVariables = options_.telemetryVariables;
     c.telemetryPeriod_ms = options_.telemetryPeriod_ms;
@@ -191,21 +191,21 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
     sc.spacing_m = options_.spacing_m;
     sim_ = std::make_unique<ns::sim::ServeEngine>(sc);
 
-    radio::EmulatedDongleConfig dc;
-    dc.model = radio::DongleModel::Crazyradio2;
+    ns::radio::EmulatedDongleConfig dc;
+    dc.model = ns::radio::DongleModel::Crazyradio2;
     dc.realTime = true;  // the console should see real radio pacing
-    emulated_ = std::make_shared<radio::EmulatedDongle>(sim_->air(), dc);
+    emulated_ = std::make_shared<ns::radio::EmulatedDongle>(sim_->air(), dc);
 
     sniffer_ = std::make_shared<EstopSniffer>();
-    radio::PeerTuning tune;
+    ns::radio::PeerTuning tune;
     tune.channel = sim_->channel(0);
     tune.address = 0xE7E7E7E7FEull;  // no vehicle has it; only the broadcast pipe matters
     tune.listenBroadcast = true;
     sim_->air()->addPeer(sniffer_, tune);
 
-    station::StationConfig c = baseConfig();
+    ns::station::StationConfig c = baseConfig();
     for (std::size_t i = 0; i < sim_->vehicleCount(); ++i) {
-        station::VehicleSpec v;
+        ns::station::VehicleSpec v;
         v.name = i < names.size() ? names[i] : "cf" + std::to_string(i + 1);
         v.uri = sim_->radioUri(i);
         v.mocapId = static_cast<int32_t>(sim_->radioAddress(i) & 0xFFu);
@@ -215,10 +215,10 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
         c.roster.vehicles.push_back(v);
     }
     c.dongles = {emulated_};
-    station_ = std::make_unique<station::Station>(c);
+    station_ = std::make_unique<ns::station::Station>(c);
 
-    auto push = std::make_unique<station::PushMocapSource>("simulator");
-    station::PushMocapSource* source = push.get();
+    auto push = std::make_unique<ns::station::PushMocapSource>("simulator");
+    ns::station::PushMocapSource* source = push.get();
     mocap_ = std::move(push);
     station_->attachMocap(*mocap_);
     mocap_->start();
@@ -232,8 +232,8 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
     }
 }
 
-station::MocapSettings natNetSettings(const station::Roster& roster, const SessionOptions& o) {
-    station::MocapSettings m = roster.mocap.value_or(station::MocapSettings{});
+ns::station::MocapSettings natNetSettings(const ns::station::Roster& roster, const SessionOptions& o) {
+    ns::station::MocapSettings m = roster.mocap.value_or(ns::station::MocapSettings{});
     if (o.natnetServer) {
         m.serverAddress = *o.natnetServer;
     }
@@ -249,28 +249,28 @@ station::MocapSettings natNetSettings(const station::Roster& roster, const Sessi
     return m;
 }
 
-void ConsoleSession::openReal(const station::Roster& roster) {
-    station::StationConfig c = baseConfig();
+void ConsoleSession::openReal(const ns::station::Roster& roster) {
+    ns::station::StationConfig c = baseConfig();
     c.roster = roster;
     // One Crazyradio per radio channel in use (the swarm radio gives each channel a dongle).
     std::set<int> channels;
     for (const auto* v : roster.enabled()) {
-        const radio::Uri uri = radio::parseUri(v->uri);
+        const ns::radio::Uri uri = ns::radio::parseUri(v->uri);
         if (uri.isRadio()) {
             channels.insert(uri.channel);
         }
     }
     for (std::size_t k = 0; k < channels.size(); ++k) {
-        c.dongles.push_back(radio::CrazyradioUsb::open(static_cast<unsigned>(k)));
+        c.dongles.push_back(ns::radio::CrazyradioUsb::open(static_cast<unsigned>(k)));
     }
-    station_ = std::make_unique<station::Station>(c);
-    station::NatNetClientConfig nc = station::natNetConfig(natNetSettings(roster, options_));
+    station_ = std::make_unique<ns::station::Station>(c);
+    ns::station::NatNetClientConfig nc = ns::station::natNetConfig(natNetSettings(roster, options_));
     for (const auto* v : roster.enabled()) {
         if (!v->rigidBody.empty()) {
             nc.rigidBodies.push_back({v->rigidBody, v->mocapId});
         }
     }
-    auto natnet = std::make_unique<station::NatNetClient>(nc);
+    auto natnet = std::make_unique<ns::station::NatNetClient>(nc);
     station_->attachMocap(*natnet);
     mocap_ = std::move(natnet);
     try {
@@ -294,4 +294,4 @@ std::optional<std::chrono::steady_clock::time_point> ConsoleSession::estopSeen()
     return sniffer_ ? sniffer_->seen() : std::nullopt;
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

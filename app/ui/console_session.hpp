@@ -1,5 +1,5 @@
 #pragma once
-// What the console runs on: a station::Station (the engine on its own thread) and, for the
+// What the console runs on: a ns::station::Station (the engine on its own thread) and, for the
 // built-in simulated swarm, the world it flies in — the in-process serve engine in real time,
 // an emulated Crazyradio on its air, and the simulator's motion-capture frames pushed into the
 // station's mocap input. With a roster file it is the real swarm: Crazyradio dongles over USB
@@ -21,11 +21,11 @@
 namespace ns::sim {
 class ServeEngine;
 }
-namespace radio {
+namespace ns::radio {
 class EmulatedDongle;
 }
 
-namespace nsui {
+namespace ns::ui {
 
 class EstopSniffer;
 
@@ -51,7 +51,7 @@ struct SessionOptions {
 
 // The Motive PC's settings for a real swarm: the roster's section (or its defaults), then the
 // command line's overrides.
-station::MocapSettings natNetSettings(const station::Roster& roster, const SessionOptions& o);
+ns::station::MocapSettings natNetSettings(const ns::station::Roster& roster, const SessionOptions& o);
 
 class ConsoleSession {
 public:
@@ -60,11 +60,11 @@ public:
     ConsoleSession(const ConsoleSession&) = delete;
     ConsoleSession& operator=(const ConsoleSession&) = delete;
 
-    station::Station& station() { return *station_; }
+    ns::station::Station& station() { return *station_; }
     bool simulated() const { return sim_ != nullptr; }
     ns::sim::ServeEngine* simulator() { return sim_.get(); }
-    radio::EmulatedDongle* emulatedDongle() { return emulated_.get(); }
-    station::MocapSource* mocap() { return mocap_.get(); }
+    ns::radio::EmulatedDongle* emulatedDongle() { return emulated_.get(); }
+    ns::station::MocapSource* mocap() { return mocap_.get(); }
     // "built-in simulated swarm, 4 vehicles" / "crazyflies.yaml, 6 vehicles"
     const std::string& description() const { return description_; }
     // Empty, or what went wrong while opening and what is running instead (operator-facing).
@@ -79,19 +79,19 @@ public:
     void stop();  // idempotent; the destructor does it
 
 private:
-    station::StationConfig baseConfig() const;
+    ns::station::StationConfig baseConfig() const;
     void openSimulated(int vehicles, const std::vector<std::string>& names);
-    void openReal(const station::Roster& roster);
+    void openReal(const ns::station::Roster& roster);
 
     SessionOptions options_;
     std::unique_ptr<ns::sim::ServeEngine> sim_;
-    std::shared_ptr<radio::EmulatedDongle> emulated_;
+    std::shared_ptr<ns::radio::EmulatedDongle> emulated_;
     std::shared_ptr<EstopSniffer> sniffer_;
-    std::unique_ptr<station::MocapSource> mocap_;
-    std::unique_ptr<station::Station> station_;
+    std::unique_ptr<ns::station::MocapSource> mocap_;
+    std::unique_ptr<ns::station::Station> station_;
     std::string description_;
     std::string problem_;
     bool stopped_ = false;
 };
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -8,12 +8,12 @@
 #include "app/ui/gamepad_panel.hpp"
 #endif
 
-namespace nsui {
+namespace ns::ui {
 
 void installGamepadDock(MainWindow& window) {
 #ifdef NANOSWARM_HAVE_GAMEPAD
     auto* dock =
-        new QDockWidget(QCoreApplication::translate("nsui::GamepadDock", "Gamepad"), &window);
+        new QDockWidget(QCoreApplication::translate("ns::ui::GamepadDock", "Gamepad"), &window);
     dock->setObjectName(QStringLiteral("gamepadDock"));
     auto* panel = new GamepadPanel(window.station(), GamepadPanelOptions{}, dock);
     panel->setObjectName(QStringLiteral("gamepadPanel"));
@@ -32,4 +32,4 @@ void installGamepadDock(MainWindow& window) {
 #endif
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

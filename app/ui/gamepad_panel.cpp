@@ -23,11 +23,11 @@
 #include "widgets/gamepad/manual_status_strip.hpp"
 #include "widgets/gamepad/mapping_editor_view.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
-using station::GamepadAction;
-using station::ManualFlightEvent;
-using station::ManualMode;
+using ns::station::GamepadAction;
+using ns::station::ManualFlightEvent;
+using ns::station::ManualMode;
 
 namespace {
 
@@ -40,16 +40,16 @@ QString qs(std::string_view s) {
 
 // While a binding is being captured only the e-stop's input may act: the button the operator
 // presses to bind must not also take off or switch the target.
-station::GamepadState onlyEStop(station::GamepadState s, const station::ActionMapping& m) {
-    const station::InputSource estop = m.binding(GamepadAction::EStop).source;
-    for (int b = 0; b < station::kGamepadButtonCount; ++b) {
-        if (!(estop.kind == station::InputSource::Kind::Button && estop.index == b)) {
+ns::station::GamepadState onlyEStop(ns::station::GamepadState s, const ns::station::ActionMapping& m) {
+    const ns::station::InputSource estop = m.binding(GamepadAction::EStop).source;
+    for (int b = 0; b < ns::station::kGamepadButtonCount; ++b) {
+        if (!(estop.kind == ns::station::InputSource::Kind::Button && estop.index == b)) {
             s.buttons[static_cast<std::size_t>(b)] = false;
             s.presses[static_cast<std::size_t>(b)] = 0;
         }
     }
-    for (int a = 0; a < station::kGamepadAxisCount; ++a) {
-        if (!(estop.kind == station::InputSource::Kind::Axis && estop.index == a)) {
+    for (int a = 0; a < ns::station::kGamepadAxisCount; ++a) {
+        if (!(estop.kind == ns::station::InputSource::Kind::Axis && estop.index == a)) {
             s.axes[static_cast<std::size_t>(a)] = 0.0f;
         }
     }
@@ -77,13 +77,13 @@ void GamepadPanel::whenReady(std::future<T> f, std::function<void(T)> done) {
     });
 }
 
-GamepadPanel::GamepadPanel(station::Station& station, GamepadPanelOptions options, QWidget* parent)
+GamepadPanel::GamepadPanel(ns::station::Station& station, GamepadPanelOptions options, QWidget* parent)
     : QWidget(parent), station_(station), options_(std::move(options)), input_(options_.input) {
     if (options_.mappingPath.empty()) {
-        options_.mappingPath = station::defaultMappingPath();
+        options_.mappingPath = ns::station::defaultMappingPath();
     }
-    monitor_ = new station::AxisMonitorModel(this);
-    mapping_ = new station::MappingEditorModel(this);
+    monitor_ = new ns::station::AxisMonitorModel(this);
+    mapping_ = new ns::station::MappingEditorModel(this);
     buildUi();
 
     std::string error;
@@ -185,10 +185,10 @@ void GamepadPanel::buildUi() {
     auto* tabs = new QTabWidget(this);
     monitorView_ = new ns::widgets::AxisMonitorView(tabs);
     monitorView_->setModel(monitor_);
-    monitorView_->setBarColumn(station::AxisMonitorModel::RawColumn,
-                               station::AxisMonitorModel::ValueRole);
-    monitorView_->setBarColumn(station::AxisMonitorModel::ShapedColumn,
-                               station::AxisMonitorModel::ShapedRole);
+    monitorView_->setBarColumn(ns::station::AxisMonitorModel::RawColumn,
+                               ns::station::AxisMonitorModel::ValueRole);
+    monitorView_->setBarColumn(ns::station::AxisMonitorModel::ShapedColumn,
+                               ns::station::AxisMonitorModel::ShapedRole);
     mappingView_ = new ns::widgets::MappingEditorView(tabs);
     mappingView_->setModel(mapping_);
     tabs->addTab(monitorView_, tr("Axes"));
@@ -224,13 +224,13 @@ void GamepadPanel::buildUi() {
     connect(deadband_, &QDoubleSpinBox::valueChanged, this, &GamepadPanel::setDeadband);
     connect(expo_, &QDoubleSpinBox::valueChanged, this, &GamepadPanel::setExpo);
 
-    connect(mapping_, &station::MappingEditorModel::mappingChanged, this,
+    connect(mapping_, &ns::station::MappingEditorModel::mappingChanged, this,
             &GamepadPanel::applyMappingToController);
-    connect(mapping_, &station::MappingEditorModel::captureFinished, this,
+    connect(mapping_, &ns::station::MappingEditorModel::captureFinished, this,
             [this](int, bool bound, const QString& text) {
                 mappingView_->showCaptureResult(bound, text);
             });
-    connect(monitor_, &station::AxisMonitorModel::deviceChanged, this,
+    connect(monitor_, &ns::station::AxisMonitorModel::deviceChanged, this,
             [this](const QString& text) { monitorView_->setDeviceText(text); });
     connect(mappingView_, &ns::widgets::MappingEditorView::bindRequested, this,
             &GamepadPanel::startCapture);
@@ -261,18 +261,18 @@ void GamepadPanel::buildUi() {
 }
 
 void GamepadPanel::wireController() {
-    station::ManualFlightController::Config c;
+    ns::station::ManualFlightController::Config c;
     c.pilot = options_.pilot;
     c.estop_all = true;  // the gamepad's e-stop is the swarm's, whatever it targets
     c.switch_target_while_manual = false;
     controller_.setConfig(c);
 
-    station::ManualFlightController::Callbacks cb;
+    ns::station::ManualFlightController::Callbacks cb;
     cb.estop = [this](const std::optional<std::string>&) {
         // Everyone: estop_all is set, and an e-stop never waits for anything.
         suppressStop_ = true;  // manual mode ends with it; no stopManual behind it
-        whenReady<station::CommandResult>(station_.emergencyStop({}),
-                                          [this](station::CommandResult r) {
+        whenReady<ns::station::CommandResult>(station_.emergencyStop({}),
+                                          [this](ns::station::CommandResult r) {
                                               if (!r.ok) {
                                                   showMessage(tr("E-stop: %1").arg(qs(r.message)));
                                               }
@@ -280,17 +280,17 @@ void GamepadPanel::wireController() {
         Q_EMIT estopSent();
     };
     cb.takeoff = [this](const std::string& name) {
-        whenReady<station::CommandResult>(
+        whenReady<ns::station::CommandResult>(
             station_.takeoff({name}, options_.takeoffHeight_m),
-            [this, name](station::CommandResult r) {
+            [this, name](ns::station::CommandResult r) {
                 if (!r.ok) {
                     showMessage(tr("Take-off of %1 refused: %2").arg(qs(name), qs(r.message)));
                 }
             });
     };
     cb.land = [this](const std::string& name) {
-        whenReady<station::CommandResult>(
-            station_.land({name}), [this, name](station::CommandResult r) {
+        whenReady<ns::station::CommandResult>(
+            station_.land({name}), [this, name](ns::station::CommandResult r) {
                 if (!r.ok) {
                     showMessage(tr("Landing of %1 refused: %2").arg(qs(name), qs(r.message)));
                 }
@@ -356,19 +356,19 @@ void GamepadPanel::wireController() {
     controller_.setCallbacks(std::move(cb));
 }
 
-std::optional<station::ManualFlightController::StartPose> GamepadPanel::startPose(
+std::optional<ns::station::ManualFlightController::StartPose> GamepadPanel::startPose(
     const std::string& name) {
     const auto s = station_.engine().status(name);
     if (!s) {
         return std::nullopt;
     }
-    using station::PilotMode;
+    using ns::station::PilotMode;
     if (s->mode != PilotMode::Hovering && s->mode != PilotMode::Moving &&
         s->mode != PilotMode::Manual) {
         return std::nullopt;
     }
     // Where the station streams now, so starting manual mode makes no jump.
-    return station::ManualFlightController::StartPose{s->setpoint.p, s->setpoint.yaw_rad};
+    return ns::station::ManualFlightController::StartPose{s->setpoint.p, s->setpoint.yaw_rad};
 }
 
 void GamepadPanel::onModeChanged(const std::string& name, ManualMode mode) {
@@ -379,8 +379,8 @@ void GamepadPanel::onModeChanged(const std::string& name, ManualMode mode) {
         starting_ = true;
         sawManualStatus_ = false;
         station_.setSticks(ns::Sticks{});  // the engine's pilot engages on centred sticks
-        whenReady<station::CommandResult>(
-            station_.startManual(name), [this, name](station::CommandResult r) {
+        whenReady<ns::station::CommandResult>(
+            station_.startManual(name), [this, name](ns::station::CommandResult r) {
                 starting_ = false;
                 const bool still = controller_.manual() && controller_.target() == name;
                 if (r.ok && still) {
@@ -403,7 +403,7 @@ void GamepadPanel::onModeChanged(const std::string& name, ManualMode mode) {
     if ((stationManual_ || starting_) && !suppressStop_) {
         station_.setSticks(ns::Sticks{});
         // Queued after any startManual, so the order holds; the station hovers the vehicle.
-        whenReady<station::CommandResult>(station_.stopManual(), {});
+        whenReady<ns::station::CommandResult>(station_.stopManual(), {});
     }
     stationManual_ = false;
     sawManualStatus_ = false;
@@ -418,7 +418,7 @@ void GamepadPanel::watchStation() {
     if (!s) {
         return;
     }
-    if (s->mode == station::PilotMode::Manual) {
+    if (s->mode == ns::station::PilotMode::Manual) {
         sawManualStatus_ = true;
         return;
     }
@@ -434,7 +434,7 @@ void GamepadPanel::watchStation() {
     controller_.disengage();
     suppressStop_ = false;
     showMessage(tr("Manual mode on %1 ended by the station (%2).")
-                    .arg(qs(name), QString::fromUtf8(station::toString(s->mode))));
+                    .arg(qs(name), QString::fromUtf8(ns::station::toString(s->mode))));
 }
 
 void GamepadPanel::pollOnce() {
@@ -450,7 +450,7 @@ void GamepadPanel::pollOnce() {
             refreshDevices();
         }
     }
-    const station::GamepadState state = input_.activeState();
+    const ns::station::GamepadState state = input_.activeState();
     suppressStop_ = false;
     if (mapping_->captureRow() >= 0) {
         if (controller_.manual()) {
@@ -483,17 +483,17 @@ void GamepadPanel::pollOnce() {
     if (polls_ % 3 == 0) {  // ~33 Hz is plenty for eyes
         monitor_->update(controller_.monitor());
         std::vector<ns::widgets::ButtonLight> lights;
-        lights.reserve(station::kGamepadButtonCount);
-        for (int b = 0; b < station::kGamepadButtonCount; ++b) {
-            const auto button = static_cast<station::GamepadButton>(b);
+        lights.reserve(ns::station::kGamepadButtonCount);
+        for (int b = 0; b < ns::station::kGamepadButtonCount; ++b) {
+            const auto button = static_cast<ns::station::GamepadButton>(b);
             ns::widgets::ButtonLight l;
-            l.name = qs(station::buttonName(button));
+            l.name = qs(ns::station::buttonName(button));
             l.down = state.connected && state.button(button);
-            for (int a = 0; a < station::kGamepadActionCount; ++a) {
+            for (int a = 0; a < ns::station::kGamepadActionCount; ++a) {
                 const auto action = static_cast<GamepadAction>(a);
                 if (controller_.mapping().binding(action).source ==
-                    station::InputSource::button(button)) {
-                    l.action = station::actionText(action);
+                    ns::station::InputSource::button(button)) {
+                    l.action = ns::station::actionText(action);
                 }
             }
             lights.push_back(l);
@@ -546,7 +546,7 @@ void GamepadPanel::setMaxSpeed(double m_s) {
 }
 
 void GamepadPanel::setDeadband(double deadband) {
-    station::ActionMapping m = mapping_->mapping();
+    ns::station::ActionMapping m = mapping_->mapping();
     for (GamepadAction a :
          {GamepadAction::X, GamepadAction::Y, GamepadAction::Z, GamepadAction::Yaw}) {
         m.binding(a).deadband = static_cast<float>(deadband);
@@ -557,7 +557,7 @@ void GamepadPanel::setDeadband(double deadband) {
 }
 
 void GamepadPanel::setExpo(double expo) {
-    station::ActionMapping m = mapping_->mapping();
+    ns::station::ActionMapping m = mapping_->mapping();
     for (GamepadAction a :
          {GamepadAction::X, GamepadAction::Y, GamepadAction::Z, GamepadAction::Yaw}) {
         m.binding(a).expo = static_cast<float>(expo);
@@ -568,19 +568,19 @@ void GamepadPanel::setExpo(double expo) {
 }
 
 void GamepadPanel::pushPilotConfig() {
-    station::ManualFlightController::Config c = controller_.config();
+    ns::station::ManualFlightController::Config c = controller_.config();
     c.pilot = options_.pilot;
     controller_.setConfig(c);
     // The engine's pilot gets the sticks already shaped by the mapping: no second deadband.
     ns::ManualPilot::Config engine = options_.pilot;
     engine.deadband = 0.0f;
     engine.expo = 0.0f;
-    station_.invoke([engine](station::StationEngine& e) { e.setManualPilotConfig(engine); });
+    station_.invoke([engine](ns::station::StationEngine& e) { e.setManualPilotConfig(engine); });
 }
 
 void GamepadPanel::applyMappingToController() {
     controller_.setMapping(mapping_->mapping());
-    const station::Binding& x = mapping_->mapping().binding(GamepadAction::X);
+    const ns::station::Binding& x = mapping_->mapping().binding(GamepadAction::X);
     const QSignalBlocker b1(deadband_), b2(expo_);
     deadband_->setValue(static_cast<double>(x.deadband));
     expo_->setValue(static_cast<double>(x.expo));
@@ -597,7 +597,7 @@ void GamepadPanel::startCapture(int row) {
         return;
     }
     mapping_->startCapture(row, input_.activeState());
-    mappingView_->showCapturing(station::actionText(station::MappingEditorModel::actionAt(row)));
+    mappingView_->showCapturing(ns::station::actionText(ns::station::MappingEditorModel::actionAt(row)));
 }
 
 void GamepadPanel::refreshDevices() {
@@ -605,7 +605,7 @@ void GamepadPanel::refreshDevices() {
     devices_->clear();
     QStringList unmapped;
     const auto active = input_.activeDevice();
-    for (const station::GamepadDeviceInfo& d : input_.devices()) {
+    for (const ns::station::GamepadDeviceInfo& d : input_.devices()) {
         if (d.mapped) {
             devices_->addItem(qs(d.name), d.instance_id);
             if (active && *active == d.instance_id) {
@@ -614,7 +614,7 @@ void GamepadPanel::refreshDevices() {
         } else {
             unmapped << tr("%1 has no mapping (GUID %2): add a line for it to %3.")
                             .arg(qs(d.name), qs(d.guid),
-                                 qs(station::GamepadInput::defaultUserMappingsPath()));
+                                 qs(ns::station::GamepadInput::defaultUserMappingsPath()));
         }
     }
     if (devices_->count() == 0) {
@@ -690,6 +690,6 @@ QString GamepadPanel::messageText() const {
     return message_->text();
 }
 
-}  // namespace nsui
+}  // namespace ns::ui
 
 #endif  // NANOSWARM_HAVE_GAMEPAD

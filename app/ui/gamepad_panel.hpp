@@ -36,10 +36,10 @@ class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 
-namespace station {
+namespace ns::station {
 class AxisMonitorModel;
 class MappingEditorModel;
-}  // namespace station
+}  // namespace ns::station
 
 namespace ns::widgets {
 class AxisMonitorView;
@@ -47,11 +47,11 @@ class MappingEditorView;
 class ManualStatusStrip;
 }  // namespace ns::widgets
 
-namespace nsui {
+namespace ns::ui {
 
 struct GamepadPanelOptions {
-    station::GamepadInput::Config input;  // user mappings file etc.
-    std::string mappingPath;              // empty: station::defaultMappingPath()
+    ns::station::GamepadInput::Config input;  // user mappings file etc.
+    std::string mappingPath;              // empty: ns::station::defaultMappingPath()
     float takeoffHeight_m = 1.0f;
     int pollInterval_ms = 10;       // 100 Hz
     ns::ManualPilot::Config pilot;  // speeds (the shaping is the mapping's)
@@ -60,7 +60,7 @@ struct GamepadPanelOptions {
 class GamepadPanel : public QWidget {
     Q_OBJECT
 public:
-    explicit GamepadPanel(station::Station& station, GamepadPanelOptions options = {},
+    explicit GamepadPanel(ns::station::Station& station, GamepadPanelOptions options = {},
                           QWidget* parent = nullptr);
     ~GamepadPanel() override;
 
@@ -78,10 +78,10 @@ public:
     void setDeadband(double deadband);  // all four stick axes
     void setExpo(double expo);
 
-    station::ManualFlightController& controller() { return controller_; }
-    station::GamepadInput& input() { return input_; }
-    station::MappingEditorModel& mappingModel() { return *mapping_; }
-    station::AxisMonitorModel& monitorModel() { return *monitor_; }
+    ns::station::ManualFlightController& controller() { return controller_; }
+    ns::station::GamepadInput& input() { return input_; }
+    ns::station::MappingEditorModel& mappingModel() { return *mapping_; }
+    ns::station::AxisMonitorModel& monitorModel() { return *monitor_; }
     ns::widgets::ManualStatusStrip* statusStrip() const { return strip_; }
     ns::widgets::MappingEditorView* mappingView() const { return mappingView_; }
     QComboBox* deviceCombo() const { return devices_; }
@@ -103,17 +103,17 @@ private:
     void refreshDevices();
     void refreshTargetUi();
     void showMessage(const QString& text);
-    void onModeChanged(const std::string& target, station::ManualMode mode);
+    void onModeChanged(const std::string& target, ns::station::ManualMode mode);
     void watchStation();
     void pushPilotConfig();
     void applyMappingToController();
     void startCapture(int row);
-    std::optional<station::ManualFlightController::StartPose> startPose(const std::string& name);
+    std::optional<ns::station::ManualFlightController::StartPose> startPose(const std::string& name);
 
-    station::Station& station_;
+    ns::station::Station& station_;
     GamepadPanelOptions options_;
-    station::GamepadInput input_;
-    station::ManualFlightController controller_;
+    ns::station::GamepadInput input_;
+    ns::station::ManualFlightController controller_;
     bool inputOk_ = false;
     QString inputError_;
 
@@ -130,8 +130,8 @@ private:
     qint64 manualSince_ms_ = 0;
     int polls_ = 0;
 
-    station::AxisMonitorModel* monitor_ = nullptr;
-    station::MappingEditorModel* mapping_ = nullptr;
+    ns::station::AxisMonitorModel* monitor_ = nullptr;
+    ns::station::MappingEditorModel* mapping_ = nullptr;
     ns::widgets::ManualStatusStrip* strip_ = nullptr;
     ns::widgets::AxisMonitorView* monitorView_ = nullptr;
     ns::widgets::MappingEditorView* mappingView_ = nullptr;
@@ -149,4 +149,4 @@ private:
     QLabel* deviceNote_ = nullptr;
 };
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -9,7 +9,7 @@
 #include "app/ui/roster_editor.hpp"
 #include "app/ui/tuning_dock.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 // One line per panel: installXxx(window), declared in that panel's own header.
 void installPanels([[maybe_unused]] MainWindow& window) {
@@ -22,4 +22,4 @@ void installPanels([[maybe_unused]] MainWindow& window) {
     installLanguageMenu(window);
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

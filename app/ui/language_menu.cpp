@@ -10,12 +10,12 @@
 #include "app/ui/main_window.hpp"
 #include "app/ui/translator.hpp"
 
-namespace nsui {
+namespace ns::ui {
 namespace {
 
-constexpr const char* kContext = "nsui::LanguageMenu";
+constexpr const char* kContext = "ns::ui::LanguageMenu";
 const char* const kNextStart =
-    QT_TRANSLATE_NOOP("nsui::LanguageMenu", "The console will be in %1 from its next start.");
+    QT_TRANSLATE_NOOP("ns::ui::LanguageMenu", "The console will be in %1 from its next start.");
 
 QString nativeName(const QString& code) {
     for (const auto& l : uiLanguages()) {
@@ -42,7 +42,7 @@ QString inLanguage(const QString& code, const char* source) {
 void showNextStartNote(MainWindow& window, const QString& code) {
     const QString now = currentLanguage().code;
     QString text =
-        QCoreApplication::translate("nsui::LanguageMenu", kNextStart).arg(nativeName(code));
+        QCoreApplication::translate("ns::ui::LanguageMenu", kNextStart).arg(nativeName(code));
     if (code != now) {
         text += QStringLiteral("\n\n") + inLanguage(code, kNextStart).arg(nativeName(code));
     }
@@ -50,14 +50,14 @@ void showNextStartNote(MainWindow& window, const QString& code) {
     if (source == LanguageSource::CommandLine || source == LanguageSource::Environment) {
         text += QStringLiteral("\n\n") +
                 QCoreApplication::translate(
-                    "nsui::LanguageMenu",
+                    "ns::ui::LanguageMenu",
                     "This start's language was set by %1, which takes precedence "
                     "over this menu while it is given.")
                     .arg(source == LanguageSource::CommandLine ? QStringLiteral("--lang")
                                                                : QStringLiteral("NANOSWARM_LANG"));
     }
     auto* box = new QMessageBox(QMessageBox::Information,
-                                QCoreApplication::translate("nsui::LanguageMenu", "Language"), text,
+                                QCoreApplication::translate("ns::ui::LanguageMenu", "Language"), text,
                                 QMessageBox::Ok, &window);
     box->setObjectName(QStringLiteral("languageNote"));
     box->setAttribute(Qt::WA_DeleteOnClose);
@@ -72,7 +72,7 @@ void installLanguageMenu(MainWindow& window) {
         return;
     }
     view->addSeparator();
-    QMenu* menu = view->addMenu(QCoreApplication::translate("nsui::LanguageMenu", "&Language"));
+    QMenu* menu = view->addMenu(QCoreApplication::translate("ns::ui::LanguageMenu", "&Language"));
     menu->setObjectName(QStringLiteral("languageMenu"));
     auto* group = new QActionGroup(menu);
     group->setExclusive(true);
@@ -84,7 +84,7 @@ void installLanguageMenu(MainWindow& window) {
     pending->setEnabled(false);
     auto showPending = [pending, running](const QString& code) {
         pending->setText(
-            QCoreApplication::translate("nsui::LanguageMenu", "Now %1; %2 from the next start")
+            QCoreApplication::translate("ns::ui::LanguageMenu", "Now %1; %2 from the next start")
                 .arg(nativeName(running), nativeName(code)));
         pending->setVisible(code != running);
     };
@@ -110,4 +110,4 @@ void installLanguageMenu(MainWindow& window) {
     showPending(next);
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

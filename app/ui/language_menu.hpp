@@ -5,11 +5,11 @@
 // in the other. A note says so, in the current and in the chosen language.
 class QMenu;
 
-namespace nsui {
+namespace ns::ui {
 
 class MainWindow;
 
 // Adds the submenu (object name "languageMenu") to the window's View menu.
 void installLanguageMenu(MainWindow& window);
 
-}  // namespace nsui
+}  // namespace ns::ui

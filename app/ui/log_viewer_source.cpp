@@ -2,7 +2,7 @@
 
 #include <map>
 
-namespace nsui {
+namespace ns::ui {
 
 ns::widgets::LogEnvelope LogReaderSource::overview(int channel, double t0_s, double t1_s,
                                                    int buckets) const {
@@ -57,4 +57,4 @@ LogListings logListings(const ns::rec::LogReader& reader) {
     return l;
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -7,7 +7,7 @@
 #include "app/recorder/log_reader.hpp"
 #include "widgets/log_viewer/log_data.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 class LogReaderSource : public ns::widgets::LogDataSource {
 public:
@@ -31,4 +31,4 @@ struct LogListings {
 };
 LogListings logListings(const ns::rec::LogReader& reader);
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -20,7 +20,7 @@
 #include "app/ui/log_viewer_source.hpp"
 #include "app/ui/main_window.hpp"
 
-namespace nsui {
+namespace ns::ui {
 namespace {
 
 const char* kLogSuffix = "nslog";
@@ -329,12 +329,12 @@ LogViewerWindow* openLogViewer(const QString& path, QWidget* parent) {
 void installLogViewerMenu(MainWindow& window) {
     QMenu* file = window.fileMenu();
     QAction* open =
-        new QAction(QCoreApplication::translate("nsui::LogViewerWindow", "Open &log…"), &window);
+        new QAction(QCoreApplication::translate("ns::ui::LogViewerWindow", "Open &log…"), &window);
     QObject::connect(open, &QAction::triggered, &window, [&window] {
         const QString path = QFileDialog::getOpenFileName(
-            &window, QCoreApplication::translate("nsui::LogViewerWindow", "Open flight log"),
+            &window, QCoreApplication::translate("ns::ui::LogViewerWindow", "Open flight log"),
             QString(),
-            QCoreApplication::translate("nsui::LogViewerWindow",
+            QCoreApplication::translate("ns::ui::LogViewerWindow",
                                         "Flight logs (*.nslog);;All files (*)"));
         if (!path.isEmpty()) {
             openLogViewer(path, &window);
@@ -348,4 +348,4 @@ void installLogViewerMenu(MainWindow& window) {
     window.installEventFilter(new LogDropFilter(&window));
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

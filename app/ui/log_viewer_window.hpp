@@ -21,7 +21,7 @@ namespace ns::rec {
 class LogReader;
 }
 
-namespace nsui {
+namespace ns::ui {
 
 class MainWindow;
 
@@ -77,4 +77,4 @@ LogViewerWindow* openLogViewer(const QString& path, QWidget* parent = nullptr);
 // File → Open log… in the console's menu, and .nslog files dropped on the console open a viewer.
 void installLogViewerMenu(MainWindow& window);
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -20,7 +20,7 @@
 #include "app/ui/status_view.hpp"
 #include "widgets/plot/plot_presets.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 namespace {
 std::unique_ptr<ConsoleSession> orDefault(std::unique_ptr<ConsoleSession> s) {
@@ -39,7 +39,7 @@ MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
     // per batch, no per-sample signal through the GUI's event loop.
     telemetryToken_ = station().engine().telemetry().subscribe(
         [model = telemetry_, names = std::unordered_map<std::string, QString>()](
-            const station::TelemetryHub::Batch& batch) mutable {
+            const ns::station::TelemetryHub::Batch& batch) mutable {
             std::vector<ns::widgets::TelemetrySample> out;
             out.reserve(batch.size());
             for (const auto& s : batch) {
@@ -111,13 +111,13 @@ MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
     connect(top_, &ns::widgets::TopView::goToRequested, this, [this](int id, double x, double y) {
         const auto* v = top_->vehicle(id);
         const double z = v && v->has_setpoint ? v->setpoint_altitude_m : takeoffHeight_m_;
-        station::GoToTarget t;
+        ns::station::GoToTarget t;
         t.vehicle = nameOf(id);
         t.position_m =
             ns::Vec3(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
         track(station().goTo({t}), tr("Go-to"));
     });
-    connect(&station(), &station::Station::eventRaised, this,
+    connect(&station(), &ns::station::Station::eventRaised, this,
             [this](const QString& vehicle, const QString& text) {
                 statusBar()->showMessage(
                     vehicle.isEmpty() ? text : vehicle + QStringLiteral(": ") + text, 6000);
@@ -371,7 +371,7 @@ void MainWindow::updateWarnings() {
         tr("mocap %1 Hz · worst link %2 %").arg(mocapRate_hz, 0, 'f', 0).arg(worstAck, 0, 'f', 0));
 }
 
-void MainWindow::track(std::future<station::CommandResult> result, const QString& what) {
+void MainWindow::track(std::future<ns::station::CommandResult> result, const QString& what) {
     pending_.push_back({std::move(result), what});
     if (!results_.isActive()) {
         results_.start();
@@ -384,11 +384,11 @@ void MainWindow::collectResults() {
             ++it;
             continue;
         }
-        station::CommandResult r;
+        ns::station::CommandResult r;
         try {
             r = it->result.get();
         } catch (const std::exception& e) {
-            r = station::CommandResult::fail(e.what());
+            r = ns::station::CommandResult::fail(e.what());
         }
         report(r, it->what);
         it = pending_.erase(it);
@@ -398,7 +398,7 @@ void MainWindow::collectResults() {
     }
 }
 
-void MainWindow::report(const station::CommandResult& r, const QString& what) {
+void MainWindow::report(const ns::station::CommandResult& r, const QString& what) {
     const QString text = r.message.empty()
                              ? what + tr(": done")
                              : what + QStringLiteral(": ") + QString::fromStdString(r.message);
@@ -440,24 +440,24 @@ void MainWindow::formation(int shape, const QString& what) {
     if (n > 0) {
         centre /= static_cast<float>(n);
     }
-    station::FormationSpec spec;
-    spec.shape = static_cast<station::FormationShape>(shape);
+    ns::station::FormationSpec spec;
+    spec.shape = static_cast<ns::station::FormationShape>(shape);
     spec.center_m = ns::Vec3(centre.x(), centre.y(), takeoffHeight_m_);
     spec.spacing_m = 0.6f;
     track(station().formation(targetNames(), spec), what);
 }
 
 void MainWindow::formationGrid() {
-    formation(static_cast<int>(station::FormationShape::Grid), tr("Grid"));
+    formation(static_cast<int>(ns::station::FormationShape::Grid), tr("Grid"));
 }
 void MainWindow::formationCircle() {
-    formation(static_cast<int>(station::FormationShape::Circle), tr("Circle"));
+    formation(static_cast<int>(ns::station::FormationShape::Circle), tr("Circle"));
 }
 
 void MainWindow::goToDialog() {
     const auto ids = targetIds();
     if (ids.size() != 1) {
-        report(station::CommandResult::fail(
+        report(ns::station::CommandResult::fail(
                    tr("select one vehicle (N / P) for a go-to").toStdString()),
                tr("Go-to"));
         return;
@@ -486,7 +486,7 @@ void MainWindow::goToDialog() {
     connect(buttons, &QDialogButtonBox::accepted, &dlg, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
     if (dlg.exec() == QDialog::Accepted) {
-        station::GoToTarget t;
+        ns::station::GoToTarget t;
         t.vehicle = nameOf(id);
         t.position_m =
             ns::Vec3(static_cast<float>(box[0]->value()), static_cast<float>(box[1]->value()),
@@ -537,4 +537,4 @@ void MainWindow::selectAll() {
     setSelection({});
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -1,5 +1,5 @@
 #pragma once
-// The operator console on a station::Station: swarm table and top view from the station's
+// The operator console on a ns::station::Station: swarm table and top view from the station's
 // status (a copy polled at 20 Hz on the GUI thread — no radio work happens here), an action
 // toolbar for the selection or, with nothing selected, everyone, an always-visible E-STOP on
 // Space / Esc that works in every window of the application, plot docks fed with the station's
@@ -26,7 +26,7 @@
 #include "widgets/swarm_table/swarm_table.hpp"
 #include "widgets/top_view/top_view.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -37,7 +37,7 @@ public:
     ~MainWindow() override;
 
     // --- for the panels (install_panels.cpp) ---
-    station::Station& station() { return session_->station(); }
+    ns::station::Station& station() { return session_->station(); }
     ConsoleSession& session() { return *session_; }
     // The vehicles the operator selected (table or top view), in roster order; empty: none.
     std::vector<std::string> selectedVehicleNames() const;
@@ -58,7 +58,7 @@ public:
     // Vehicles the actions apply to: the selection, or every vehicle when nothing is selected.
     std::vector<int> targetIds() const;
     std::vector<std::string> targetNames() const;
-    const std::vector<station::VehicleStatus>& lastStatus() const { return last_; }
+    const std::vector<ns::station::VehicleStatus>& lastStatus() const { return last_; }
     float takeoffHeight_m() const { return takeoffHeight_m_; }
 
 public Q_SLOTS:
@@ -80,7 +80,7 @@ Q_SIGNALS:
 
 private:
     struct Pending {
-        std::future<station::CommandResult> result;
+        std::future<ns::station::CommandResult> result;
         QString what;
     };
 
@@ -91,9 +91,9 @@ private:
     // After the panels are in: the side panels as tabs, the first vehicle's attitude traces
     // live at the bottom (what an operator watches first).
     void arrangeDefaultLayout();
-    void track(std::future<station::CommandResult> result, const QString& what);
+    void track(std::future<ns::station::CommandResult> result, const QString& what);
     void collectResults();
-    void report(const station::CommandResult& r, const QString& what);
+    void report(const ns::station::CommandResult& r, const QString& what);
     void setSelection(const QList<int>& ids);
     void stepSelection(int delta);
     void updateWarnings();
@@ -123,7 +123,7 @@ private:
     QList<int> selection_;
     bool syncingSelection_ = false;
     float takeoffHeight_m_ = 1.0f;
-    std::vector<station::VehicleStatus> last_;
+    std::vector<ns::station::VehicleStatus> last_;
 };
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -5,7 +5,7 @@
 #include "firmware/telemetry.hpp"
 #include "widgets/plot/plot_presets.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 std::vector<std::string> presetTelemetryVariables() {
     std::vector<std::string> out;
@@ -47,4 +47,4 @@ QString firmwareUnit(const QString& variable) {
     return unit;
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

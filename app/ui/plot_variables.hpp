@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace nsui {
+namespace ns::ui {
 
 // Every variable of every preset's traces, once, in preset order.
 std::vector<std::string> presetTelemetryVariables();
@@ -15,4 +15,4 @@ std::vector<std::string> eventCounterVariables();
 // "rad", "N", "m/s" ...; empty when the firmware does not log the variable.
 QString firmwareUnit(const QString& variable);
 
-}  // namespace nsui
+}  // namespace ns::ui

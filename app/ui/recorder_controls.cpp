@@ -13,7 +13,7 @@
 #include "app/recorder/csv_export.hpp"
 #include "app/ui/main_window.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 namespace {
 
@@ -27,14 +27,14 @@ QString elapsedText(double s) {
 
 }  // namespace
 
-RecorderControls::RecorderControls(station::Station& station, QWidget* window,
-                                   station::RecorderConfig config)
+RecorderControls::RecorderControls(ns::station::Station& station, QWidget* window,
+                                   ns::station::RecorderConfig config)
     : QObject(window), station_(&station), window_(window) {
-    recorder_ = std::make_shared<station::StationRecorder>(station.engine(), std::move(config));
+    recorder_ = std::make_shared<ns::station::StationRecorder>(station.engine(), std::move(config));
     // Direct: on the station's thread right after each tick; the recorder only enqueues. The
     // lambda holds the recorder, so a tick in progress keeps it alive during our destruction.
     tick_ = connect(
-        &station, &station::Station::statusUpdated, this, [rec = recorder_] { rec->onTick(); },
+        &station, &ns::station::Station::statusUpdated, this, [rec = recorder_] { rec->onTick(); },
         Qt::DirectConnection);
 
     bar_ = new QToolBar(tr("Recorder"), window);
@@ -96,7 +96,7 @@ void RecorderControls::stopForQuit() {
 }
 
 void RecorderControls::refresh() {
-    const station::RecorderInfo i = recorder_->info();
+    const ns::station::RecorderInfo i = recorder_->info();
     record_->setChecked(i.recording);
     record_->setText(i.recording ? tr("■ Stop recording") : tr("● Record"));
     const QString file = QFileInfo(QString::fromStdString(i.file)).fileName();
@@ -184,4 +184,4 @@ void installRecorder(MainWindow& window) {
     file->insertAction(actions.isEmpty() ? nullptr : actions.back(), controls->exportAction());
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -19,7 +19,7 @@
 #include "app/station/station.hpp"
 #include "app/station/station_recorder.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 class MainWindow;
 
@@ -28,13 +28,13 @@ class RecorderControls : public QObject {
 public:
     // Builds the tool bar (parented to `window`, not yet added to it) and starts feeding the
     // recorder from the station.
-    RecorderControls(station::Station& station, QWidget* window,
-                     station::RecorderConfig config = {});
+    RecorderControls(ns::station::Station& station, QWidget* window,
+                     ns::station::RecorderConfig config = {});
     ~RecorderControls() override;
 
     QToolBar* toolBar() const { return bar_; }
     QAction* exportAction() const { return export_; }
-    station::StationRecorder& recorder() { return *recorder_; }
+    ns::station::StationRecorder& recorder() { return *recorder_; }
     QToolButton* recordButton() const { return record_; }
     QCheckBox* autoBox() const { return auto_; }
     QLabel* indicator() const { return label_; }
@@ -51,9 +51,9 @@ Q_SIGNALS:
 private:
     void showExportResult(bool ok, const QString& message);
 
-    QPointer<station::Station> station_;
+    QPointer<ns::station::Station> station_;
     QWidget* window_ = nullptr;
-    std::shared_ptr<station::StationRecorder> recorder_;
+    std::shared_ptr<ns::station::StationRecorder> recorder_;
     QMetaObject::Connection tick_;
     QToolBar* bar_ = nullptr;
     QToolButton* record_ = nullptr;
@@ -67,4 +67,4 @@ private:
 // Adds the tool bar and the File menu entry to the console (install_panels.cpp).
 void installRecorder(MainWindow& window);
 
-}  // namespace nsui
+}  // namespace ns::ui

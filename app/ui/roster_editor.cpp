@@ -12,20 +12,20 @@
 
 #include "app/ui/roster_table_model.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
-QString describeRosterError(const station::RosterError& e) {
+QString describeRosterError(const ns::station::RosterError& e) {
     QString text = QString::fromStdString(e.what());
     if (e.line() > 0 && !e.field().empty()) {
         text += QLatin1Char('\n') +
-                QCoreApplication::translate("nsui::RosterEditor", "Line %1, field %2.")
+                QCoreApplication::translate("ns::ui::RosterEditor", "Line %1, field %2.")
                     .arg(e.line())
                     .arg(QString::fromStdString(e.field()));
     } else if (e.line() > 0) {
         text += QLatin1Char('\n') +
-                QCoreApplication::translate("nsui::RosterEditor", "Line %1.").arg(e.line());
+                QCoreApplication::translate("ns::ui::RosterEditor", "Line %1.").arg(e.line());
     } else if (!e.field().empty()) {
-        text += QLatin1Char('\n') + QCoreApplication::translate("nsui::RosterEditor", "Field %1.")
+        text += QLatin1Char('\n') + QCoreApplication::translate("ns::ui::RosterEditor", "Field %1.")
                                         .arg(QString::fromStdString(e.field()));
     }
     return text;
@@ -110,7 +110,7 @@ RosterEditor::RosterEditor(QWidget* parent) : QDialog(parent) {
     updateTitle();
 }
 
-void RosterEditor::setRoster(const station::Roster& roster, const QString& source) {
+void RosterEditor::setRoster(const ns::station::Roster& roster, const QString& source) {
     model_->setRoster(roster);
     path_ = source;
     table_->resizeColumnsToContents();
@@ -118,16 +118,16 @@ void RosterEditor::setRoster(const station::Roster& roster, const QString& sourc
     updateTitle();
 }
 
-station::Roster RosterEditor::roster() const {
+ns::station::Roster RosterEditor::roster() const {
     return model_->roster();
 }
 
 bool RosterEditor::openFile(const QString& path) {
     try {
-        const station::Roster r = station::loadRoster(path.toStdString());
+        const ns::station::Roster r = ns::station::loadRoster(path.toStdString());
         setRoster(r, path);
         return true;
-    } catch (const station::RosterError& e) {
+    } catch (const ns::station::RosterError& e) {
         showError(tr("Not loaded: %1").arg(describeRosterError(e)));
     } catch (const std::exception& e) {
         // yaml-cpp or the file system beyond what the loader turns into RosterError.
@@ -141,8 +141,8 @@ bool RosterEditor::saveTo(const QString& path) {
         return false;
     }
     try {
-        station::saveRoster(model_->roster(), path.toStdString());
-    } catch (const station::RosterError& e) {
+        ns::station::saveRoster(model_->roster(), path.toStdString());
+    } catch (const ns::station::RosterError& e) {
         showError(tr("Not saved: %1").arg(describeRosterError(e)));
         return false;
     }
@@ -206,4 +206,4 @@ void RosterEditor::updateTitle() {
         tr("Roster — %1%2").arg(file, model_->modified() ? QStringLiteral(" *") : QString()));
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

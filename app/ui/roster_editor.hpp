@@ -14,7 +14,7 @@
 class QLabel;
 class QTableView;
 
-namespace nsui {
+namespace ns::ui {
 
 class MainWindow;
 class RosterTableModel;
@@ -24,8 +24,8 @@ class RosterEditor : public QDialog {
 public:
     explicit RosterEditor(QWidget* parent = nullptr);
 
-    void setRoster(const station::Roster& roster, const QString& source = QString());
-    station::Roster roster() const;
+    void setRoster(const ns::station::Roster& roster, const QString& source = QString());
+    ns::station::Roster roster() const;
 
     // False (the editor unchanged, errorText() naming line and field) if the file is bad.
     bool openFile(const QString& path);
@@ -57,10 +57,10 @@ private:
 };
 
 // A RosterError as the operator reads it: the message, then "line N, field F" when known.
-QString describeRosterError(const station::RosterError& e);
+QString describeRosterError(const ns::station::RosterError& e);
 
 // File → Open roster… / Edit roster… / Save roster as…, on one editor owned by the window.
 // Edit starts from the roster the window's Station runs.
 void installRosterEditor(MainWindow& window);
 
-}  // namespace nsui
+}  // namespace ns::ui

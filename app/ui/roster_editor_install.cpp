@@ -6,7 +6,7 @@
 #include "app/ui/roster_editor.hpp"
 #include "app/ui/roster_table_model.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 void installRosterEditor(MainWindow& window) {
     auto* editor = new RosterEditor(&window);
@@ -14,11 +14,11 @@ void installRosterEditor(MainWindow& window) {
     QMenu* file = window.fileMenu();
     QAction* first = file->actions().isEmpty() ? nullptr : file->actions().constFirst();
     auto* open =
-        new QAction(QCoreApplication::translate("nsui::RosterEditor", "Open roster…"), &window);
+        new QAction(QCoreApplication::translate("ns::ui::RosterEditor", "Open roster…"), &window);
     auto* edit =
-        new QAction(QCoreApplication::translate("nsui::RosterEditor", "Edit roster…"), &window);
+        new QAction(QCoreApplication::translate("ns::ui::RosterEditor", "Edit roster…"), &window);
     auto* save =
-        new QAction(QCoreApplication::translate("nsui::RosterEditor", "Save roster as…"), &window);
+        new QAction(QCoreApplication::translate("ns::ui::RosterEditor", "Save roster as…"), &window);
     open->setObjectName(QStringLiteral("openRosterAction"));
     edit->setObjectName(QStringLiteral("editRosterAction"));
     save->setObjectName(QStringLiteral("saveRosterAction"));
@@ -48,4 +48,4 @@ void installRosterEditor(MainWindow& window) {
     });
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -11,7 +11,7 @@
 #include "core/math/quaternion.hpp"
 #include "radio/uri.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 namespace {
 
@@ -60,7 +60,7 @@ int columnOfField(const std::string& field) {
 
 RosterTableModel::RosterTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
-void RosterTableModel::setRoster(const station::Roster& roster) {
+void RosterTableModel::setRoster(const ns::station::Roster& roster) {
     beginResetModel();
     roster_ = roster;
     modified_ = false;
@@ -109,7 +109,7 @@ QVariant RosterTableModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.row() >= rowCount()) {
         return {};
     }
-    const station::VehicleSpec& v = roster_.vehicles[static_cast<std::size_t>(index.row())];
+    const ns::station::VehicleSpec& v = roster_.vehicles[static_cast<std::size_t>(index.row())];
     const int c = index.column();
     if (role == Qt::CheckStateRole && c == EnabledColumn) {
         return v.enabled ? Qt::Checked : Qt::Unchecked;
@@ -185,7 +185,7 @@ Qt::ItemFlags RosterTableModel::flags(const QModelIndex& index) const {
     return f | Qt::ItemIsEditable;
 }
 
-bool RosterTableModel::setField(station::VehicleSpec& v, int column, const QVariant& value,
+bool RosterTableModel::setField(ns::station::VehicleSpec& v, int column, const QVariant& value,
                                 QString* why) const {
     const QString text = value.toString().trimmed();
     switch (column) {
@@ -198,14 +198,14 @@ bool RosterTableModel::setField(station::VehicleSpec& v, int column, const QVari
                 return false;
             }
             // Length and characters as the loader checks them (English, like its errors).
-            if (const auto problem = station::vehicleNameProblem(text.toStdString())) {
+            if (const auto problem = ns::station::vehicleNameProblem(text.toStdString())) {
                 *why = qs(*problem);
                 return false;
             }
             v.name = text.toStdString();
             return true;
         case UriColumn: {
-            const radio::UriParseResult r = radio::tryParseUri(text.toStdString());
+            const ns::radio::UriParseResult r = ns::radio::tryParseUri(text.toStdString());
             if (!r.uri) {
                 *why = qs(r.error);
                 return false;
@@ -266,7 +266,7 @@ bool RosterTableModel::setField(station::VehicleSpec& v, int column, const QVari
         case MassColumn: {
             if (text.isEmpty() || text == tr("(vehicle's)")) {
                 v.hasMass = false;
-                v.mass_kg = station::kDefaultMass_kg;
+                v.mass_kg = ns::station::kDefaultMass_kg;
                 return true;
             }
             const auto g = parseNumber(text);
@@ -294,8 +294,8 @@ bool RosterTableModel::setData(const QModelIndex& index, const QVariant& value, 
     if (!check && role != Qt::EditRole) {
         return false;
     }
-    station::VehicleSpec& v = roster_.vehicles[static_cast<std::size_t>(index.row())];
-    station::VehicleSpec edited = v;
+    ns::station::VehicleSpec& v = roster_.vehicles[static_cast<std::size_t>(index.row())];
+    ns::station::VehicleSpec edited = v;
     QString why;
     if (!setField(edited, index.column(), value, &why)) {
         Q_EMIT editRejected(index.row(), index.column(), why);
@@ -318,14 +318,14 @@ int RosterTableModel::addVehicle() {
     }
     int channel = 80;
     if (!roster_.vehicles.empty()) {
-        const auto r = radio::tryParseUri(roster_.vehicles.back().uri);
+        const auto r = ns::radio::tryParseUri(roster_.vehicles.back().uri);
         if (r.uri && r.uri->isRadio()) {
             channel = r.uri->channel;
         }
     }
-    station::VehicleSpec v;
+    ns::station::VehicleSpec v;
     for (int id = 1; id < 256; ++id) {
-        const std::string uri = station::crazyswarmUri(id, channel);
+        const std::string uri = ns::station::crazyswarmUri(id, channel);
         if (!names.count("cf" + std::to_string(id)) && !uris.count(uri) && !bodies.count(id)) {
             v.name = "cf" + std::to_string(id);
             v.uri = uri;
@@ -335,7 +335,7 @@ int RosterTableModel::addVehicle() {
     }
     if (v.name.empty()) {
         v.name = "cf" + std::to_string(roster_.vehicles.size() + 1);
-        v.uri = station::crazyswarmUri(0, channel);
+        v.uri = ns::station::crazyswarmUri(0, channel);
     }
     const int row = rowCount();
     beginInsertRows(QModelIndex(), row, row);
@@ -350,9 +350,9 @@ int RosterTableModel::duplicateVehicle(int row) {
     if (row < 0 || row >= rowCount()) {
         return -1;
     }
-    const station::VehicleSpec copy = roster_.vehicles[static_cast<std::size_t>(row)];
+    const ns::station::VehicleSpec copy = roster_.vehicles[static_cast<std::size_t>(row)];
     const int added = addVehicle();
-    station::VehicleSpec& v = roster_.vehicles[static_cast<std::size_t>(added)];
+    ns::station::VehicleSpec& v = roster_.vehicles[static_cast<std::size_t>(added)];
     // A copy keeps the settings, not the identity: name, URI and rigid body are fresh.
     const std::string name = v.name, uri = v.uri;
     const int32_t body = v.mocapId;
@@ -377,8 +377,8 @@ void RosterTableModel::removeVehicle(int row) {
 
 std::optional<RosterTableModel::Problem> RosterTableModel::validate() const {
     try {
-        station::validateRoster(roster_);
-    } catch (const station::RosterError& e) {
+        ns::station::validateRoster(roster_);
+    } catch (const ns::station::RosterError& e) {
         Problem p;
         p.message = QString::fromStdString(e.what());
         const std::string& field = e.field();
@@ -400,4 +400,4 @@ std::optional<RosterTableModel::Problem> RosterTableModel::validate() const {
     return std::nullopt;
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -10,7 +10,7 @@
 
 #include "app/station/roster.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 class RosterTableModel : public QAbstractTableModel {
     Q_OBJECT
@@ -31,8 +31,8 @@ public:
 
     explicit RosterTableModel(QObject* parent = nullptr);
 
-    void setRoster(const station::Roster& roster);
-    const station::Roster& roster() const { return roster_; }
+    void setRoster(const ns::station::Roster& roster);
+    const ns::station::Roster& roster() const { return roster_; }
 
     // A new row with a free name, URI (next address on the last row's channel) and rigid body.
     int addVehicle();
@@ -62,10 +62,10 @@ Q_SIGNALS:
     void rosterEdited();
 
 private:
-    bool setField(station::VehicleSpec& v, int column, const QVariant& value, QString* why) const;
+    bool setField(ns::station::VehicleSpec& v, int column, const QVariant& value, QString* why) const;
 
-    station::Roster roster_;
+    ns::station::Roster roster_;
     bool modified_ = false;
 };
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -8,10 +8,10 @@
 
 #include "app/ui/main_window.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 namespace {
-bool readyToFly(const std::vector<station::VehicleStatus>& status) {
+bool readyToFly(const std::vector<ns::station::VehicleStatus>& status) {
     for (const auto& s : status) {
         if (s.enabled && (!s.connect.ready() || !s.hasPose || s.mocapLost)) {
             return false;
@@ -45,4 +45,4 @@ void scheduleScreenshot(MainWindow& window, const QString& file, double after_s)
     wait->start();
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -4,9 +4,9 @@
 // 0 (saved) or 1.
 #include <QString>
 
-namespace nsui {
+namespace ns::ui {
 
 class MainWindow;
 void scheduleScreenshot(MainWindow& window, const QString& file, double after_s);
 
-}  // namespace nsui
+}  // namespace ns::ui

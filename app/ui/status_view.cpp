@@ -2,48 +2,48 @@
 
 #include "core/crtp/supervisor.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
-ns::widgets::LinkHealth linkHealth(radio::LinkState s) {
+ns::widgets::LinkHealth linkHealth(ns::radio::LinkState s) {
     switch (s) {
-        case radio::LinkState::Connecting:
+        case ns::radio::LinkState::Connecting:
             return ns::widgets::LinkHealth::Connecting;
-        case radio::LinkState::Connected:
+        case ns::radio::LinkState::Connected:
             return ns::widgets::LinkHealth::Connected;
-        case radio::LinkState::Lost:
+        case ns::radio::LinkState::Lost:
             return ns::widgets::LinkHealth::Lost;
-        case radio::LinkState::Disconnected:
+        case ns::radio::LinkState::Disconnected:
             break;
     }
     return ns::widgets::LinkHealth::Disconnected;
 }
 
-ns::widgets::StationMode stationMode(station::PilotMode m) {
+ns::widgets::StationMode stationMode(ns::station::PilotMode m) {
     using W = ns::widgets::StationMode;
     switch (m) {
-        case station::PilotMode::Grounded:
+        case ns::station::PilotMode::Grounded:
             return W::Grounded;
-        case station::PilotMode::TakingOff:
+        case ns::station::PilotMode::TakingOff:
             return W::TakingOff;
-        case station::PilotMode::Hovering:
+        case ns::station::PilotMode::Hovering:
             return W::Hovering;
-        case station::PilotMode::Moving:
+        case ns::station::PilotMode::Moving:
             return W::Moving;
-        case station::PilotMode::Landing:
+        case ns::station::PilotMode::Landing:
             return W::Landing;
-        case station::PilotMode::Touchdown:
+        case ns::station::PilotMode::Touchdown:
             return W::Touchdown;
-        case station::PilotMode::Manual:
+        case ns::station::PilotMode::Manual:
             return W::Manual;
-        case station::PilotMode::Stopped:
+        case ns::station::PilotMode::Stopped:
             return W::Stopped;
-        case station::PilotMode::LinkLost:
+        case ns::station::PilotMode::LinkLost:
             return W::LinkLost;
     }
     return W::Unknown;
 }
 
-ns::widgets::VehicleStatus toWidgetStatus(const station::VehicleStatus& s) {
+ns::widgets::VehicleStatus toWidgetStatus(const ns::station::VehicleStatus& s) {
     ns::widgets::VehicleStatus w;
     w.id = vehicleId(s.index);
     w.name = QString::fromStdString(s.name);
@@ -60,7 +60,7 @@ ns::widgets::VehicleStatus toWidgetStatus(const station::VehicleStatus& s) {
     if (s.battery_V) {
         w.battery_V = *s.battery_V;
     }
-    if (s.link != radio::LinkState::Disconnected) {
+    if (s.link != ns::radio::LinkState::Disconnected) {
         w.link_quality_pct = static_cast<float>(s.linkQuality_pct);
         w.latency_ms = static_cast<float>(s.latency_ms);
     }
@@ -76,10 +76,10 @@ ns::widgets::VehicleStatus toWidgetStatus(const station::VehicleStatus& s) {
     }
     w.station_mode = stationMode(s.mode);
     switch (s.connect.stage) {
-        case station::ConnectStage::Idle:
-        case station::ConnectStage::Ready:
+        case ns::station::ConnectStage::Idle:
+        case ns::station::ConnectStage::Ready:
             break;
-        case station::ConnectStage::Failed:
+        case ns::station::ConnectStage::Failed:
             w.connect_error = QString::fromStdString(s.connect.error);
             break;
         default:
@@ -92,4 +92,4 @@ ns::widgets::VehicleStatus toWidgetStatus(const station::VehicleStatus& s) {
     return w;
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

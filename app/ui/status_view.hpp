@@ -4,14 +4,14 @@
 #include "app/station/station_engine.hpp"
 #include "widgets/swarm_table/vehicle_status.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 // Widget id of the station's vehicle index: 1-based, the table's and top view's key.
 inline int vehicleId(std::size_t index) {
     return static_cast<int>(index) + 1;
 }
-ns::widgets::LinkHealth linkHealth(radio::LinkState s);
-ns::widgets::StationMode stationMode(station::PilotMode m);
-ns::widgets::VehicleStatus toWidgetStatus(const station::VehicleStatus& s);
+ns::widgets::LinkHealth linkHealth(ns::radio::LinkState s);
+ns::widgets::StationMode stationMode(ns::station::PilotMode m);
+ns::widgets::VehicleStatus toWidgetStatus(const ns::station::VehicleStatus& s);
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -9,7 +9,7 @@
 #include <QTranslator>
 #include <cstdio>
 
-namespace nsui {
+namespace ns::ui {
 namespace {
 
 const QString kSettingsKey = QStringLiteral("ui/language");
@@ -151,7 +151,7 @@ LanguageChoice currentLanguage() {
 QCommandLineOption languageOption() {
     return QCommandLineOption(
         QStringLiteral("lang"),
-        QCoreApplication::translate("nsui::Translator",
+        QCoreApplication::translate("ns::ui::Translator",
                                     "Language of the console: en, sk or de (default: the one "
                                     "chosen in View → Language, else the system's)."),
         QStringLiteral("CODE"));
@@ -174,4 +174,4 @@ QString setUpLanguage(const QStringList& args) {
     return choice.code;
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

@@ -10,7 +10,7 @@
 #include <QStringList>
 #include <vector>
 
-namespace nsui {
+namespace ns::ui {
 
 struct UiLanguage {
     QString code;        // "en", "sk", "de"
@@ -53,4 +53,4 @@ QCommandLineOption languageOption();
 // Chooses, installs and returns the language; an unknown --lang value is reported on stderr.
 QString setUpLanguage(const QStringList& args);
 
-}  // namespace nsui
+}  // namespace ns::ui

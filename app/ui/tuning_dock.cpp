@@ -14,7 +14,7 @@
 #include "app/station/gain_profile.hpp"
 #include "app/ui/main_window.hpp"
 
-namespace nsui {
+namespace ns::ui {
 
 namespace {
 
@@ -22,7 +22,7 @@ QString q(const std::string& s) {
     return QString::fromStdString(s);
 }
 
-ns::widgets::StepScores toScores(const station::StepMetrics& m) {
+ns::widgets::StepScores toScores(const ns::station::StepMetrics& m) {
     ns::widgets::StepScores s;
     s.valid = m.valid;
     s.error = q(m.error);
@@ -36,7 +36,7 @@ ns::widgets::StepScores toScores(const station::StepMetrics& m) {
 
 }  // namespace
 
-TuningController::TuningController(station::Station& station, Selection selection, QObject* parent)
+TuningController::TuningController(ns::station::Station& station, Selection selection, QObject* parent)
     : QObject(parent),
       station_(station),
       selection_(std::move(selection)),
@@ -59,16 +59,16 @@ TuningController::TuningController(station::Station& station, Selection selectio
             &TuningController::loadProfile);
     connect(step_, &ns::widgets::StepTestPage::runRequested, this, &TuningController::runStep);
     connect(step_, &ns::widgets::StepTestPage::cancelRequested, this, [this, g] {
-        station_.invoke([](station::StationEngine& e) { return e.cancelStepTest(); });
+        station_.invoke([](ns::station::StationEngine& e) { return e.cancelStepTest(); });
     });
     // A vehicle that finished connecting has its TOC now.
-    connect(&station_, &station::Station::connectProgress, this,
+    connect(&station_, &ns::station::Station::connectProgress, this,
             [this, g](const QString& vehicle, const QString&) {
                 if (vehicle == vehicle_ && !catalogue_) {
                     reload();
                 }
             });
-    station_.invoke([this, g](station::StationEngine& e) {
+    station_.invoke([this, g](ns::station::StationEngine& e) {
         e.setParamUpdateHandler(
             [this, g](const std::string& vehicle, const std::string& param, double value) {
                 const QString v = q(vehicle), p = q(param);
@@ -93,10 +93,10 @@ void TuningController::postTo(const std::shared_ptr<GuiGuard>& g, std::function<
 }
 
 std::vector<ns::widgets::TuningParam> TuningController::toTuningParams(
-    const station::ParamCatalog& c) {
+    const ns::station::ParamCatalog& c) {
     std::vector<ns::widgets::TuningParam> out;
     out.reserve(c.size());
-    for (const station::ParamEntry& e : c.entries()) {
+    for (const ns::station::ParamEntry& e : c.entries()) {
         ns::widgets::TuningParam p;
         p.group = q(e.group);
         p.name = q(e.name);
@@ -113,10 +113,10 @@ std::vector<ns::widgets::TuningParam> TuningController::toTuningParams(
     return out;
 }
 
-ns::widgets::StepTestView TuningController::toView(const station::StepTestResult& r) {
+ns::widgets::StepTestView TuningController::toView(const ns::station::StepTestResult& r) {
     ns::widgets::StepTestView v;
     v.vehicle = q(r.request.vehicle);
-    v.axis = QString::fromLatin1(station::toString(r.request.axis));
+    v.axis = QString::fromLatin1(ns::station::toString(r.request.axis));
     v.amplitude_m = r.request.amplitude_m;
     v.error = q(r.error);
     v.out = toScores(r.out);
@@ -152,7 +152,7 @@ void TuningController::reload() {
         return;
     }
     const std::string name = vehicle_.toStdString();
-    station_.invoke([this, g, name](station::StationEngine& e) {
+    station_.invoke([this, g, name](ns::station::StationEngine& e) {
         auto c = e.paramCatalog(name);
         postTo(g, [this, g, name, c = std::move(c)] { showCatalogue(q(name), c); });
         return 0;
@@ -160,7 +160,7 @@ void TuningController::reload() {
 }
 
 void TuningController::showCatalogue(const QString& vehicle,
-                                     const std::optional<station::ParamCatalog>& c) {
+                                     const std::optional<ns::station::ParamCatalog>& c) {
     if (vehicle != vehicle_) {
         return;  // the selection moved on meanwhile
     }
@@ -186,7 +186,7 @@ void TuningController::readAll() {
         return;
     }
     const std::string name = vehicle_.toStdString();
-    station_.invoke([this, g, name](station::StationEngine& e) {
+    station_.invoke([this, g, name](ns::station::StationEngine& e) {
         const auto r = e.readAllParams(
             name,
             [this, g, name](std::size_t got, std::size_t total) {
@@ -237,8 +237,8 @@ void TuningController::write(const QString& name, double value) {
         return;
     }
     const std::string v = vehicle_.toStdString(), n = name.toStdString();
-    station_.invoke([this, g, v, n, value](station::StationEngine& e) {
-        const auto r = e.writeParam(v, n, value, [this, g, v, n](const radio::ParamResult& p) {
+    station_.invoke([this, g, v, n, value](ns::station::StationEngine& e) {
+        const auto r = e.writeParam(v, n, value, [this, g, v, n](const ns::radio::ParamResult& p) {
             postTo(g, [this, g, v, n, p] {
                 if (q(v) != vehicle_) {
                     return;
@@ -250,7 +250,7 @@ void TuningController::write(const QString& name, double value) {
                                                 .arg(p.value->toDouble(), 0, 'g', 7));
                 } else {
                     browser_->writeFailed(q(n), tr("%1: %2: write failed (%3)")
-                                                    .arg(q(v), q(n), q(radio::toString(p.status))));
+                                                    .arg(q(v), q(n), q(ns::radio::toString(p.status))));
                 }
             });
         });
@@ -306,12 +306,12 @@ void TuningController::applyGains(ns::widgets::ApplyTarget target,
                                       .arg(tally->problems.join(QStringLiteral("; "))));
         }
     };
-    station_.invoke([this, g, vehicles, writes, tally, report](station::StationEngine& e) {
+    station_.invoke([this, g, vehicles, writes, tally, report](ns::station::StationEngine& e) {
         for (const std::string& v : vehicles) {
             for (const auto& [n, x] : writes) {
                 const std::string name = n;
                 const auto r = e.writeParam(
-                    v, name, x, [this, g, v, name, tally, report](const radio::ParamResult& p) {
+                    v, name, x, [this, g, v, name, tally, report](const ns::radio::ParamResult& p) {
                         postTo(g, [this, g, v, name, p, tally, report] {
                             if (p.ok()) {
                                 ++tally->ok;
@@ -319,7 +319,7 @@ void TuningController::applyGains(ns::widgets::ApplyTarget target,
                                 ++tally->failed;
                                 tally->problems
                                     << tr("%1: %2: %3")
-                                           .arg(q(v), q(name), q(radio::toString(p.status)));
+                                           .arg(q(v), q(name), q(ns::radio::toString(p.status)));
                             }
                             report();
                         });
@@ -343,16 +343,16 @@ void TuningController::saveProfile(const std::vector<ns::widgets::ParamValue>& v
     if (path.isEmpty()) {
         return;
     }
-    station::GainProfile p;
+    ns::station::GainProfile p;
     p.name = QFileInfo(path).completeBaseName().toStdString();
     p.description = vehicle_.isEmpty() ? std::string() : "from " + vehicle_.toStdString();
     for (const auto& v : values) {
         p.values.emplace_back(v.name.toStdString(), v.value);
     }
     try {
-        station::saveGainProfile(p, path.toStdString());
+        ns::station::saveGainProfile(p, path.toStdString());
         panel_->setStatusText(tr("Saved %1 gain(s) to %2").arg(values.size()).arg(path));
-    } catch (const station::GainProfileError& e) {
+    } catch (const ns::station::GainProfileError& e) {
         QMessageBox::warning(panel_, tr("Save gain profile"), q(e.what()));
     }
 }
@@ -363,10 +363,10 @@ void TuningController::loadProfile() {
     if (path.isEmpty()) {
         return;
     }
-    const station::ParamCatalog table =
-        catalogue_ ? *catalogue_ : station::ParamCatalog::fromFirmwareTable();
+    const ns::station::ParamCatalog table =
+        catalogue_ ? *catalogue_ : ns::station::ParamCatalog::fromFirmwareTable();
     try {
-        const station::GainProfileLoad l = station::loadGainProfile(path.toStdString(), table);
+        const ns::station::GainProfileLoad l = ns::station::loadGainProfile(path.toStdString(), table);
         std::vector<ns::widgets::ParamValue> values;
         for (const auto& [n, v] : l.profile.values) {
             values.push_back({q(n), v});
@@ -379,7 +379,7 @@ void TuningController::loadProfile() {
             QMessageBox::warning(panel_, tr("Load gain profile"),
                                  tr("Some entries were left out:\n%1").arg(q(l.describeIssues())));
         }
-    } catch (const station::GainProfileError& e) {
+    } catch (const ns::station::GainProfileError& e) {
         QMessageBox::warning(panel_, tr("Load gain profile"), q(e.what()));
     }
 }
@@ -389,16 +389,16 @@ void TuningController::runStep(const QString& axis, double amplitude_m, double h
     if (vehicle_.isEmpty()) {
         return;
     }
-    station::StepTestRequest r;
+    ns::station::StepTestRequest r;
     r.vehicle = vehicle_.toStdString();
-    r.axis = axis == QStringLiteral("y")   ? station::StepAxis::Y
-             : axis == QStringLiteral("z") ? station::StepAxis::Z
-                                           : station::StepAxis::X;
+    r.axis = axis == QStringLiteral("y")   ? ns::station::StepAxis::Y
+             : axis == QStringLiteral("z") ? ns::station::StepAxis::Z
+                                           : ns::station::StepAxis::X;
     r.amplitude_m = amplitude_m;
     r.hold_s = hold_s;
     step_->setRunning(true);
-    station_.invoke([this, g, r](station::StationEngine& e) {
-        const auto c = e.stepTest(r, [this, g](const station::StepTestResult& res) {
+    station_.invoke([this, g, r](ns::station::StationEngine& e) {
+        const auto c = e.stepTest(r, [this, g](const ns::station::StepTestResult& res) {
             postTo(g, [this, g, v = toView(res)] {
                 step_->setResult(v);
                 Q_EMIT stepTestFinished(v.vehicle);
@@ -406,7 +406,7 @@ void TuningController::runStep(const QString& axis, double amplitude_m, double h
         });
         if (!c.ok) {
             postTo(g, [this, g, r, m = q(c.message)] {
-                station::StepTestResult res;
+                ns::station::StepTestResult res;
                 res.request = r;
                 res.error = m.toStdString();
                 res.out.error = res.back.error = "refused";
@@ -433,4 +433,4 @@ void installTuning(MainWindow& window) {
                      &TuningController::onSelectionChanged);
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

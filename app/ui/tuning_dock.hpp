@@ -20,7 +20,7 @@
 
 class QTabWidget;
 
-namespace nsui {
+namespace ns::ui {
 
 class MainWindow;
 
@@ -33,7 +33,7 @@ class TuningController : public QObject {
 
 public:
     using Selection = std::function<std::vector<std::string>()>;
-    TuningController(station::Station& station, Selection selection, QObject* parent = nullptr);
+    TuningController(ns::station::Station& station, Selection selection, QObject* parent = nullptr);
     ~TuningController() override;
 
     ns::widgets::ParamBrowser* browser() const { return browser_; }
@@ -43,8 +43,8 @@ public:
     const QString& vehicle() const { return vehicle_; }
 
     // Converters (public for tests).
-    static std::vector<ns::widgets::TuningParam> toTuningParams(const station::ParamCatalog& c);
-    static ns::widgets::StepTestView toView(const station::StepTestResult& r);
+    static std::vector<ns::widgets::TuningParam> toTuningParams(const ns::station::ParamCatalog& c);
+    static ns::widgets::StepTestView toView(const ns::station::StepTestResult& r);
 
 public Q_SLOTS:
     void onSelectionChanged();  // shows the first selected vehicle
@@ -56,7 +56,7 @@ Q_SIGNALS:
     void stepTestFinished(const QString& vehicle);
 
 private:
-    void showCatalogue(const QString& vehicle, const std::optional<station::ParamCatalog>& c);
+    void showCatalogue(const QString& vehicle, const std::optional<ns::station::ParamCatalog>& c);
     void write(const QString& name, double value);
     void applyGains(ns::widgets::ApplyTarget target,
                     const std::vector<ns::widgets::ParamValue>& values);
@@ -73,14 +73,14 @@ private:
     static void postTo(const std::shared_ptr<GuiGuard>& g, std::function<void()> f);
     std::shared_ptr<GuiGuard> guard_ = std::make_shared<GuiGuard>();
 
-    station::Station& station_;
+    ns::station::Station& station_;
     Selection selection_;
     QString vehicle_;
-    std::optional<station::ParamCatalog> catalogue_;
+    std::optional<ns::station::ParamCatalog> catalogue_;
     ns::widgets::ParamBrowser* browser_;
     QTabWidget* tabs_;
     ns::widgets::TuningPanel* panel_;
     ns::widgets::StepTestPage* step_;
 };
 
-}  // namespace nsui
+}  // namespace ns::ui

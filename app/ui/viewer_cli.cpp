@@ -22,12 +22,12 @@
 #include "widgets/log_viewer/log_presets.hpp"
 #include "widgets/log_viewer/log_xy_panel.hpp"
 
-namespace nsui {
+namespace ns::ui {
 namespace {
 
 // lupdate files tr() in these free functions under the enclosing namespace (docs/translations.md).
 QString tr(const char* text) {
-    return QCoreApplication::translate("nsui", text);
+    return QCoreApplication::translate("ns::ui", text);
 }
 
 // Larger type and a white background: a figure for a paper, not a screen.
@@ -394,4 +394,4 @@ std::optional<int> runViewerCli(const QCommandLineParser& parser) {
     return std::nullopt;
 }
 
-}  // namespace nsui
+}  // namespace ns::ui

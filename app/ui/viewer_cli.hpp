@@ -16,7 +16,7 @@ QT_BEGIN_NAMESPACE
 class QCommandLineParser;
 QT_END_NAMESPACE
 
-namespace nsui {
+namespace ns::ui {
 
 // Before the QApplication exists: --render runs on the offscreen platform unless
 // QT_QPA_PLATFORM says otherwise, so it works without a display.
@@ -55,4 +55,4 @@ struct FigureInfo {
 // preset's channels: no blank figures).
 QImage renderLogFigure(const FigureRequest& request, QString* error, FigureInfo* info = nullptr);
 
-}  // namespace nsui
+}  // namespace ns::ui

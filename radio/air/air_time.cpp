@@ -1,6 +1,6 @@
 #include "radio/air/air_time.hpp"
 
-namespace radio::airtime {
+namespace ns::radio::airtime {
 
 Nanos ardWait(uint8_t ard, DataRate rate) {
     constexpr Nanos kStep{250'000};
@@ -30,4 +30,4 @@ Nanos ardWait(uint8_t ard, DataRate rate) {
     return kStep * (step + 1);
 }
 
-}  // namespace radio::airtime
+}  // namespace ns::radio::airtime

@@ -11,7 +11,7 @@
 
 #include "radio/air/radio_types.hpp"
 
-namespace radio::airtime {
+namespace ns::radio::airtime {
 
 using Nanos = std::chrono::nanoseconds;
 
@@ -71,4 +71,4 @@ constexpr Nanos noAckTransmission(DataRate rate, std::size_t bytes) {
     return kSettle + frameTime(rate, bytes);
 }
 
-}  // namespace radio::airtime
+}  // namespace ns::radio::airtime

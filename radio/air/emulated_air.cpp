@@ -1,6 +1,6 @@
 #include "radio/air/emulated_air.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 EmulatedAir::PeerId EmulatedAir::addPeer(std::shared_ptr<EmulatedRadioPeer> peer,
                                          const PeerTuning& tuning) {
@@ -57,4 +57,4 @@ std::vector<EmulatedAir::Listener> EmulatedAir::listeners(uint8_t channel, DataR
     return out;
 }
 
-}  // namespace radio
+}  // namespace ns::radio

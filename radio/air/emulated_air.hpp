@@ -13,7 +13,7 @@
 
 #include "radio/air/radio_types.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 struct AirInfo {
     uint8_t channel = 0;
@@ -76,4 +76,4 @@ private:
     PeerId next_ = 1;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

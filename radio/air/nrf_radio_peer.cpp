@@ -1,6 +1,6 @@
 #include "radio/air/nrf_radio_peer.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 NrfRadioPeer::NrfRadioPeer(UplinkHandler handler, std::size_t downlink_capacity)
     : handler_(std::move(handler)), capacity_(downlink_capacity) {
@@ -135,4 +135,4 @@ std::optional<AirPacket> NrfRadioPeer::onAirPacket(const AirPacket& packet, cons
     return ack;
 }
 
-}  // namespace radio
+}  // namespace ns::radio

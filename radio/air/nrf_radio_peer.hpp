@@ -11,7 +11,7 @@
 #include "core/crtp/packet.hpp"
 #include "radio/air/emulated_air.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 class NrfRadioPeer : public EmulatedRadioPeer {
 public:
@@ -53,4 +53,4 @@ private:
     uint64_t broadcasts_ = 0;
 };
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace radio {
+namespace ns::radio {
 
 std::string_view toString(DataRate rate) {
     switch (rate) {
@@ -70,4 +70,4 @@ bool operator==(const AirPacket& a, const AirPacket& b) {
            std::equal(a.bytes.begin(), a.bytes.begin() + a.size, b.bytes.begin());
 }
 
-}  // namespace radio
+}  // namespace ns::radio

@@ -11,7 +11,7 @@
 
 #include "core/crtp/packet.hpp"
 
-namespace radio {
+namespace ns::radio {
 
 inline constexpr std::size_t kMaxAirPayload = 32;  // nRF24 dynamic payload limit
 
@@ -74,4 +74,4 @@ struct AirPacket {
     friend bool operator==(const AirPacket& a, const AirPacket& b);
 };
 
-}  // namespace radio
+}  // namespace ns::radio

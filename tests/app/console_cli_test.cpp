@@ -18,8 +18,8 @@
 #error "NANOSWARM_PATH must name the nanoswarm binary"
 #endif
 
-using nsui::ConsoleCommandLine;
-using Outcome = nsui::ConsoleCommandLine::Outcome;
+using ns::ui::ConsoleCommandLine;
+using Outcome = ns::ui::ConsoleCommandLine::Outcome;
 
 namespace {
 
@@ -138,8 +138,8 @@ TEST(ConsoleCli, WhatIsAcceptedStillWorks) {
     EXPECT_EQ(parse(cli, {QStringLiteral("--help")}).outcome, Outcome::Help);
     EXPECT_EQ(parse(cli, {QStringLiteral("--version")}).outcome, Outcome::Version);
     // Qt's own options are QApplication's: main() parses after it took them out.
-    EXPECT_TRUE(nsui::wantsHelpOrVersion({QStringLiteral("nanoswarm"), QStringLiteral("-h")}));
-    EXPECT_FALSE(nsui::wantsHelpOrVersion(
+    EXPECT_TRUE(ns::ui::wantsHelpOrVersion({QStringLiteral("nanoswarm"), QStringLiteral("-h")}));
+    EXPECT_FALSE(ns::ui::wantsHelpOrVersion(
         {QStringLiteral("nanoswarm"), QStringLiteral("--"), QStringLiteral("--help")}));
 }
 
@@ -157,7 +157,7 @@ TEST(ConsoleCli, ARefusedCommandLineIsOneLineAndStatus2WithoutADisplay) {
     for (const char* args : {"a.nslog b.nslog", "--roster x.yaml --sim 2", "--sim ' 5'",
                              "--sim 2147483648", "--bogus", "-platform offscreen --sim 0"}) {
         const ProgramRun r = runWithoutDisplay(args);
-        EXPECT_EQ(r.status, nsui::kUsageExitCode) << args << ": " << r.err;
+        EXPECT_EQ(r.status, ns::ui::kUsageExitCode) << args << ": " << r.err;
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
         EXPECT_EQ(r.err.rfind("nanoswarm: ", 0), 0u) << args << ": " << r.err;
         EXPECT_TRUE(r.out.empty()) << args;

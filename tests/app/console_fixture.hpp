@@ -57,23 +57,23 @@ inline bool waitFor(const std::function<bool()>& done, int timeout_ms) {
 }
 
 struct Console {
-    static nsui::SessionOptions options(int vehicles) {
-        nsui::SessionOptions o;
+    static ns::ui::SessionOptions options(int vehicles) {
+        ns::ui::SessionOptions o;
         o.simVehicles = vehicles;
         o.tocCacheDir = sharedCache();
         return o;
     }
     explicit Console(int vehicles) : Console(options(vehicles)) {}
-    explicit Console(const nsui::SessionOptions& o) {
+    explicit Console(const ns::ui::SessionOptions& o) {
         app();
-        window = std::make_unique<nsui::MainWindow>(std::make_unique<nsui::ConsoleSession>(o));
+        window = std::make_unique<ns::ui::MainWindow>(std::make_unique<ns::ui::ConsoleSession>(o));
         window->show();
         QApplication::setActiveWindow(window.get());
     }
 
-    nsui::ConsoleSession& session() { return window->session(); }
-    std::vector<station::VehicleStatus> status() { return window->station().status(); }
-    bool all(const std::function<bool(const station::VehicleStatus&)>& pred) {
+    ns::ui::ConsoleSession& session() { return window->session(); }
+    std::vector<ns::station::VehicleStatus> status() { return window->station().status(); }
+    bool all(const std::function<bool(const ns::station::VehicleStatus&)>& pred) {
         const auto st = status();
         for (const auto& s : st) {
             if (!pred(s)) {
@@ -88,7 +88,7 @@ struct Console {
             [&] {
                 return all([](const auto& s) {
                     return s.connect.ready() && s.hasPose && !s.mocapLost &&
-                           s.link == radio::LinkState::Connected;
+                           s.link == ns::radio::LinkState::Connected;
                 });
             },
             timeout_ms);
@@ -97,7 +97,7 @@ struct Console {
         return waitFor(
             [&] {
                 return all([&](const auto& s) {
-                    return s.mode == station::PilotMode::Hovering && s.position_m.z() > min_z;
+                    return s.mode == ns::station::PilotMode::Hovering && s.position_m.z() > min_z;
                 });
             },
             timeout_ms);
@@ -109,13 +109,13 @@ struct Console {
         }
         for (const auto& s : status()) {
             out += "\n  " + s.name + ": " + s.connect.describe() + ", " +
-                   station::toString(s.mode) + ", link " + radio::toString(s.link) +
+                   ns::station::toString(s.mode) + ", link " + ns::radio::toString(s.link) +
                    (s.mocapLost ? ", mocap lost" : "");
         }
         return out;
     }
 
-    std::unique_ptr<nsui::MainWindow> window;
+    std::unique_ptr<ns::ui::MainWindow> window;
 };
 
 }  // namespace console

@@ -17,7 +17,7 @@ namespace {
 using console::Console;
 using console::waitFor;
 
-QString adviceOf(nsui::MainWindow& w, int row) {
+QString adviceOf(ns::ui::MainWindow& w, int row) {
     auto* m = w.swarmTable()->swarmModel();
     return m->data(m->index(row, ns::widgets::SwarmTableModel::AdviceColumn)).toString();
 }
@@ -74,7 +74,7 @@ TEST(ConsoleLink, UnpluggedDongleKeepsTheWindowResponsiveAndTheTableSaysLinkLost
         << c.window->bannerText().toStdString();
     // The engine knows too: the vehicles are left to their watchdogs.
     for (const auto& s : c.status()) {
-        EXPECT_EQ(s.mode, station::PilotMode::LinkLost) << s.name;
+        EXPECT_EQ(s.mode, ns::station::PilotMode::LinkLost) << s.name;
     }
 }
 

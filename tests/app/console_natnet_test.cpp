@@ -18,8 +18,8 @@
 #include "app/ui/console_session.hpp"
 #include "console_fixture.hpp"
 
-using nsui::ConsoleCommandLine;
-using Outcome = nsui::ConsoleCommandLine::Outcome;
+using ns::ui::ConsoleCommandLine;
+using Outcome = ns::ui::ConsoleCommandLine::Outcome;
 
 namespace {
 
@@ -57,8 +57,8 @@ TEST(ConsoleNatNet, OptionsOverTheRostersSection) {
                           QStringLiteral("Z")}),
               Outcome::Console)
         << cli.error().toStdString();
-    const station::Roster r = station::parseRoster(kRoster);
-    const station::MocapSettings m = nsui::natNetSettings(r, cli.session());
+    const ns::station::Roster r = ns::station::parseRoster(kRoster);
+    const ns::station::MocapSettings m = ns::ui::natNetSettings(r, cli.session());
     EXPECT_EQ(m.serverAddress, "10.0.0.7");     // the option
     EXPECT_EQ(m.localAddress, "192.168.1.20");  // the roster
     EXPECT_FALSE(m.multicast);                  // the option
@@ -66,11 +66,11 @@ TEST(ConsoleNatNet, OptionsOverTheRostersSection) {
 
     ASSERT_EQ(parse(cli, {QStringLiteral("--roster"), QStringLiteral("lab.yaml")}),
               Outcome::Console);
-    const station::MocapSettings from_file = nsui::natNetSettings(r, cli.session());
+    const ns::station::MocapSettings from_file = ns::ui::natNetSettings(r, cli.session());
     EXPECT_EQ(from_file, *r.mocap);
     // Neither a section nor options: what the console always did.
-    EXPECT_EQ(nsui::natNetSettings(station::Roster{}, cli.session()), station::MocapSettings{});
-    EXPECT_EQ(station::MocapSettings{}.serverAddress, "127.0.0.1");
+    EXPECT_EQ(ns::ui::natNetSettings(ns::station::Roster{}, cli.session()), ns::station::MocapSettings{});
+    EXPECT_EQ(ns::station::MocapSettings{}.serverAddress, "127.0.0.1");
 }
 
 TEST(ConsoleNatNet, BadOrMisplacedOptionsAreRefused) {
@@ -146,10 +146,10 @@ TEST(ConsoleNatNet, TheConsoleConnectsToTheRostersMotivePcAndSaysWhenItIsSilent)
     const console::TempDir dir;
     const auto file = dir.path / "lab.yaml";
     writeLabRoster(file, motive.port);
-    nsui::SessionOptions o;
+    ns::ui::SessionOptions o;
     o.roster = file;
     o.tocCacheDir = console::sharedCache();
-    nsui::ConsoleSession session(o);
+    ns::ui::ConsoleSession session(o);
     ASSERT_FALSE(session.simulated()) << session.problem();
     ASSERT_NE(session.mocap(), nullptr);
     EXPECT_NE(session.mocap()->name().find("unicast 127.0.0.2"), std::string::npos)
@@ -171,7 +171,7 @@ TEST(ConsoleNatNet, TheWarningLineNamesASilentMotivePc) {
     const console::TempDir dir;
     const auto file = dir.path / "lab.yaml";
     writeLabRoster(file, motive.port);
-    nsui::SessionOptions o = console::Console::options(1);
+    ns::ui::SessionOptions o = console::Console::options(1);
     o.roster = file;
     console::Console c(o);
     auto* banner = c.window->findChild<QLabel*>(QStringLiteral("banner"));

@@ -37,9 +37,9 @@ bool menuHas(QMenu* menu, const QString& text) {
 
 TEST(GamepadConsole, DockAndRosterMenusAreInstalled) {
     Console c(2);
-    auto* panel = c.window->findChild<nsui::GamepadPanel*>();
+    auto* panel = c.window->findChild<ns::ui::GamepadPanel*>();
     ASSERT_NE(panel, nullptr);
-    EXPECT_EQ(c.window->findChildren<nsui::GamepadPanel*>().size(), 1);
+    EXPECT_EQ(c.window->findChildren<ns::ui::GamepadPanel*>().size(), 1);
     auto* dock = qobject_cast<QDockWidget*>(panel->parentWidget());
     ASSERT_NE(dock, nullptr);
     EXPECT_TRUE(menuHas(c.window->viewMenu(), dock->windowTitle()));
@@ -51,7 +51,7 @@ TEST(GamepadConsole, DockAndRosterMenusAreInstalled) {
     EXPECT_NE(c.window->findChild<QAction*>(QStringLiteral("saveRosterAction")), nullptr);
     EXPECT_TRUE(c.window->fileMenu()->actions().contains(edit));
     edit->trigger();
-    auto* editor = c.window->findChild<nsui::RosterEditor*>();
+    auto* editor = c.window->findChild<ns::ui::RosterEditor*>();
     ASSERT_NE(editor, nullptr);
     EXPECT_TRUE(editor->isVisible());
     // The roster the station runs, to edit and save.
@@ -61,12 +61,12 @@ TEST(GamepadConsole, DockAndRosterMenusAreInstalled) {
 }
 
 TEST(GamepadConsole, GamepadEStopButtonReachesTheRadioForEveryone) {
-    station::test::SdlJoystickScope sdl;
+    ns::station::test::SdlJoystickScope sdl;
     ASSERT_TRUE(sdl.ok());
-    station::test::VirtualPad pad;
+    ns::station::test::VirtualPad pad;
     ASSERT_TRUE(pad.attachController("Console Pad"));
     Console c(2);
-    auto* panel = c.window->findChild<nsui::GamepadPanel*>();
+    auto* panel = c.window->findChild<ns::ui::GamepadPanel*>();
     ASSERT_NE(panel, nullptr);
     ASSERT_TRUE(waitFor([&] { return panel->controller().gamepadConnected(); }, 2000));
     ASSERT_TRUE(c.waitReady()) << c.describe();
@@ -76,10 +76,10 @@ TEST(GamepadConsole, GamepadEStopButtonReachesTheRadioForEveryone) {
 
     c.session().armEstopProbe();
     const auto pressed = Steady::now();
-    pad.setButton(station::GamepadButton::B, true);
+    pad.setButton(ns::station::GamepadButton::B, true);
     ASSERT_TRUE(waitFor([&] { return c.session().estopSeen().has_value(); }, 1000))
         << "no e-stop packet reached the radio";
-    pad.setButton(station::GamepadButton::B, false);
+    pad.setButton(ns::station::GamepadButton::B, false);
     const double latency_ms =
         std::chrono::duration<double, std::milli>(*c.session().estopSeen() - pressed).count();
     std::printf("gamepad e-stop button -> packet on the emulated radio: %.2f ms\n", latency_ms);

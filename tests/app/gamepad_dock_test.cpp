@@ -25,11 +25,11 @@
 #include "widgets/gamepad/manual_status_strip.hpp"
 
 using namespace std::chrono_literals;
-using station::GamepadAxis;
-using station::GamepadButton;
-using station::ManualMode;
-using station::PilotMode;
-using station::test::VirtualPad;
+using ns::station::GamepadAxis;
+using ns::station::GamepadButton;
+using ns::station::ManualMode;
+using ns::station::PilotMode;
+using ns::station::test::VirtualPad;
 
 namespace {
 
@@ -53,15 +53,15 @@ void pump(int ms) {
 }
 
 // Hears what the dongle puts on the air for one vehicle: its unicast pipe and the broadcast.
-class Sniffer final : public radio::EmulatedRadioPeer {
+class Sniffer final : public ns::radio::EmulatedRadioPeer {
 public:
     struct Heard {
         std::chrono::steady_clock::time_point at;
         ns::Setpoint sp;
     };
 
-    std::optional<radio::AirPacket> onAirPacket(const radio::AirPacket& packet,
-                                                const radio::AirInfo&) override {
+    std::optional<ns::radio::AirPacket> onAirPacket(const ns::radio::AirPacket& packet,
+                                                const ns::radio::AirInfo&) override {
         if (packet.size >= 2) {
             const uint8_t port = packet.bytes[0] >> 4;
             const uint8_t channel = packet.bytes[0] & 0x03;
@@ -72,7 +72,7 @@ public:
             }
         }
         if (const auto crtp = packet.toCrtp()) {
-            if (const auto sp = station::decodeFullStateSetpoint(*crtp)) {
+            if (const auto sp = ns::station::decodeFullStateSetpoint(*crtp)) {
                 std::lock_guard lock(mutex_);
                 setpoints_.push_back({std::chrono::steady_clock::now(), *sp});
             }
@@ -108,15 +108,15 @@ struct SimSwarm {
         sc.natnet.enabled = false;  // frames through the hook below
         sc.air = air;
         serve = std::make_unique<ns::sim::ServeEngine>(sc);
-        radio::EmulatedDongleConfig dc;
-        dc.model = radio::DongleModel::Crazyradio2;
+        ns::radio::EmulatedDongleConfig dc;
+        dc.model = ns::radio::DongleModel::Crazyradio2;
         dc.realTime = true;
-        dongle = std::make_shared<radio::EmulatedDongle>(air, dc);
-        station::StationConfig c;
+        dongle = std::make_shared<ns::radio::EmulatedDongle>(air, dc);
+        ns::station::StationConfig c;
         for (std::size_t i = 0; i < serve->vehicleCount(); ++i) {
             c.roster.vehicles.push_back(rig::vehicleSpecOf(*serve, i));
             auto s = std::make_shared<Sniffer>();
-            radio::PeerTuning t;
+            ns::radio::PeerTuning t;
             t.channel = serve->channel(i);
             t.address = serve->radioAddress(i);
             t.listenBroadcast = true;
@@ -126,10 +126,10 @@ struct SimSwarm {
         c.dongles = {dongle};
         c.tocCacheDir = std::filesystem::temp_directory_path() /
                         ("ns_gamepad_dock_" + std::to_string(::getpid()));
-        station::NatNetClientConfig nc;
+        ns::station::NatNetClientConfig nc;
         nc.sendConnect = false;
-        natnet = std::make_unique<station::NatNetClient>(nc);
-        st = std::make_unique<station::Station>(c);
+        natnet = std::make_unique<ns::station::NatNetClient>(nc);
+        st = std::make_unique<ns::station::Station>(c);
         st->attachMocap(*natnet);
         serve->onMocapFrame([this](const ns::sim::natnet::Frame& f) {
             natnet->handleDatagram(ns::sim::natnet::encodeFrame(f));
@@ -141,7 +141,7 @@ struct SimSwarm {
         st->stop();
         serve->stop();
     }
-    bool all(const std::function<bool(const station::VehicleStatus&)>& pred) const {
+    bool all(const std::function<bool(const ns::station::VehicleStatus&)>& pred) const {
         for (const auto& s : st->status()) {
             if (!pred(s)) {
                 return false;
@@ -149,20 +149,20 @@ struct SimSwarm {
         }
         return true;
     }
-    std::optional<station::VehicleStatus> status(const std::string& name) const {
+    std::optional<ns::station::VehicleStatus> status(const std::string& name) const {
         return st->engine().status(name);
     }
 
-    std::shared_ptr<radio::EmulatedAir> air = std::make_shared<radio::EmulatedAir>();
+    std::shared_ptr<ns::radio::EmulatedAir> air = std::make_shared<ns::radio::EmulatedAir>();
     std::unique_ptr<ns::sim::ServeEngine> serve;
-    std::shared_ptr<radio::EmulatedDongle> dongle;
-    std::unique_ptr<station::NatNetClient> natnet;
-    std::unique_ptr<station::Station> st;
+    std::shared_ptr<ns::radio::EmulatedDongle> dongle;
+    std::unique_ptr<ns::station::NatNetClient> natnet;
+    std::unique_ptr<ns::station::Station> st;
     std::map<std::string, std::shared_ptr<Sniffer>> sniffers;
 };
 
-nsui::GamepadPanelOptions panelOptions() {
-    nsui::GamepadPanelOptions o;
+ns::ui::GamepadPanelOptions panelOptions() {
+    ns::ui::GamepadPanelOptions o;
     o.input.user_mappings_path.clear();
     o.mappingPath = (std::filesystem::temp_directory_path() /
                      ("ns_gamepad_dock_" + std::to_string(::getpid()) + ".yaml"))
@@ -174,13 +174,13 @@ nsui::GamepadPanelOptions panelOptions() {
 
 TEST(GamepadDock, SticksFlyExactlyTheTargetAfterCentringAndTheEStopButtonStopsAll) {
     console::app();  // one QApplication for the whole suite
-    station::test::SdlJoystickScope sdl;
+    ns::station::test::SdlJoystickScope sdl;
     ASSERT_TRUE(sdl.ok()) << SDL_GetError();
     VirtualPad pad;
     ASSERT_TRUE(pad.attachController("Dock Test Pad"));
 
     SimSwarm sim(3);
-    nsui::GamepadPanel panel(*sim.st, panelOptions());
+    ns::ui::GamepadPanel panel(*sim.st, panelOptions());
     ASSERT_TRUE(waitFor([&] { return panel.controller().gamepadConnected(); }, 2000));
     EXPECT_EQ(panel.deviceCombo()->currentText(), QStringLiteral("Dock Test Pad"));
 
@@ -277,9 +277,9 @@ TEST(GamepadDock, SticksFlyExactlyTheTargetAfterCentringAndTheEStopButtonStopsAl
 
 TEST(GamepadDock, NoGamepadNoManualModeAndTheStationIsNeverAskedForIt) {
     console::app();  // one QApplication for the whole suite
-    station::test::SdlJoystickScope sdl;
+    ns::station::test::SdlJoystickScope sdl;
     SimSwarm sim(1);
-    nsui::GamepadPanel panel(*sim.st, panelOptions());
+    ns::ui::GamepadPanel panel(*sim.st, panelOptions());
     ASSERT_TRUE(panel.setTargetChoice(QStringLiteral("cf1")));
     ASSERT_TRUE(panel.applyTarget());
     pump(50);

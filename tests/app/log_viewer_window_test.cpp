@@ -90,7 +90,7 @@ TEST(LogViewerWindow, OpensARecordingAndShowsTheFirstPlot) {
     app();
     TempDir dir;
     const auto path = writeFlight(dir.path);
-    nsui::LogViewerWindow w;
+    ns::ui::LogViewerWindow w;
     w.show();
     QString why;
     ASSERT_TRUE(w.openLog(QString::fromStdString(path), &why, true)) << why.toStdString();
@@ -110,7 +110,7 @@ TEST(LogViewerWindow, ExportsTheVisibleRangeAsCsvAndThePanelAsPng) {
     app();
     TempDir dir;
     const auto path = writeFlight(dir.path);
-    nsui::LogViewerWindow w;
+    ns::ui::LogViewerWindow w;
     w.resize(1200, 800);
     w.show();
     ASSERT_TRUE(w.openLog(QString::fromStdString(path), nullptr, true));
@@ -153,7 +153,7 @@ TEST(LogViewerWindow, RefusesABadFileWithAClearMessageAndStaysUsable) {
     TempDir dir;
     const auto bad = dir.path / "notes.nslog";
     std::ofstream(bad) << "this is not a flight log\n";
-    nsui::LogViewerWindow w;
+    ns::ui::LogViewerWindow w;
     QString why;
     EXPECT_FALSE(w.openLog(QString::fromStdString(bad.string()), &why, true));
     EXPECT_TRUE(why.contains(QStringLiteral("not an SQLite file"))) << why.toStdString();
@@ -179,7 +179,7 @@ TEST(LogViewerWindow, ReportsDamagedChunksAndShowsTheRest) {
                   SQLITE_OK);
         sqlite3_close(db);
     }
-    nsui::LogViewerWindow w;
+    ns::ui::LogViewerWindow w;
     w.show();
     ASSERT_TRUE(w.openLog(QString::fromStdString(path), nullptr, true));
     w.viewer()->timeModel()->setView(4.0, 8.0);  // zoomed in: exact samples are decoded
@@ -196,11 +196,11 @@ TEST(LogViewerWindow, OpensALogDroppedOnIt) {
     app();
     TempDir dir;
     const auto path = writeFlight(dir.path);
-    nsui::LogViewerWindow w;
+    ns::ui::LogViewerWindow w;
     w.show();
     QMimeData mime;
     mime.setUrls({QUrl::fromLocalFile(QString::fromStdString(path))});
-    EXPECT_EQ(nsui::LogViewerWindow::logFileIn(&mime), QString::fromStdString(path));
+    EXPECT_EQ(ns::ui::LogViewerWindow::logFileIn(&mime), QString::fromStdString(path));
     // As a drag does: enter (accepted: a log), then drop.
     QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(&w, &enter);
@@ -211,7 +211,7 @@ TEST(LogViewerWindow, OpensALogDroppedOnIt) {
     ASSERT_NE(w.viewer(), nullptr);
     QMimeData text;
     text.setUrls({QUrl::fromLocalFile(QStringLiteral("/tmp/x.csv"))});
-    EXPECT_TRUE(nsui::LogViewerWindow::logFileIn(&text).isEmpty());
+    EXPECT_TRUE(ns::ui::LogViewerWindow::logFileIn(&text).isEmpty());
 }
 
 TEST(LogViewerWindow, RenderWritesANonBlankFigureOfTheAskedSize) {
@@ -222,13 +222,13 @@ TEST(LogViewerWindow, RenderWritesANonBlankFigureOfTheAskedSize) {
         const QString out =
             QString::fromStdString((dir.path / (std::string(preset) + ".png")).string());
         QCommandLineParser parser;
-        nsui::addViewerOptions(parser);
+        ns::ui::addViewerOptions(parser);
         ASSERT_TRUE(parser.parse({QStringLiteral("nanoswarm"), QStringLiteral("--render"), log,
                                   QStringLiteral("--preset"), QString::fromLatin1(preset),
                                   QStringLiteral("--out"), out, QStringLiteral("--size"),
                                   QStringLiteral("900x600")}))
             << parser.errorText().toStdString();
-        const auto rc = nsui::runViewerCli(parser);
+        const auto rc = ns::ui::runViewerCli(parser);
         ASSERT_TRUE(rc.has_value());
         EXPECT_EQ(*rc, 0) << preset;
         const QImage image(out);
@@ -243,17 +243,17 @@ TEST(LogViewerWindow, RenderWritesANonBlankFigureOfTheAskedSize) {
                       QStringLiteral("nonsense")}}) {
         const QString out = QString::fromStdString((dir.path / "bad.png").string());
         QCommandLineParser parser;
-        nsui::addViewerOptions(parser);
+        ns::ui::addViewerOptions(parser);
         ASSERT_TRUE(parser.parse(QStringList{QStringLiteral("nanoswarm")} + args +
                                  QStringList{QStringLiteral("--out"), out}));
-        EXPECT_EQ(nsui::runViewerCli(parser).value_or(-1), 1);
+        EXPECT_EQ(ns::ui::runViewerCli(parser).value_or(-1), 1);
         EXPECT_FALSE(QFile::exists(out));
     }
     // No viewer arguments: the console starts as usual.
     QCommandLineParser parser;
-    nsui::addViewerOptions(parser);
+    ns::ui::addViewerOptions(parser);
     ASSERT_TRUE(parser.parse({QStringLiteral("nanoswarm")}));
-    EXPECT_FALSE(nsui::runViewerCli(parser).has_value());
+    EXPECT_FALSE(ns::ui::runViewerCli(parser).has_value());
 }
 
 TEST(LogViewerWindow, RenderDrawsTheAskedTimeWindowAndRefusesABadOne) {
@@ -263,7 +263,7 @@ TEST(LogViewerWindow, RenderDrawsTheAskedTimeWindowAndRefusesABadOne) {
     const QString out = QString::fromStdString((dir.path / "window.png").string());
     const auto parse = [&](const QStringList& extra) {
         auto parser = std::make_unique<QCommandLineParser>();
-        nsui::addViewerOptions(*parser);
+        ns::ui::addViewerOptions(*parser);
         EXPECT_TRUE(
             parser->parse(QStringList{QStringLiteral("nanoswarm"), QStringLiteral("--render"), log,
                                       QStringLiteral("--out"), out} +
@@ -274,17 +274,17 @@ TEST(LogViewerWindow, RenderDrawsTheAskedTimeWindowAndRefusesABadOne) {
     const QStringList window = {QStringLiteral("--from"),    QStringLiteral("5"),
                                 QStringLiteral("--to"),      QStringLiteral("12.5"),
                                 QStringLiteral("--vehicle"), QStringLiteral("cf1")};
-    EXPECT_EQ(nsui::runViewerCli(*parse(window)).value_or(-1), 0);
+    EXPECT_EQ(ns::ui::runViewerCli(*parse(window)).value_or(-1), 0);
     const QImage image(out);
     ASSERT_FALSE(image.isNull());
     EXPECT_GT(greyStdDev(image), 0.05);
     // The axis the figure was drawn with is the asked window, for the asked vehicle.
     QString ignored;
     QString why;
-    const auto request = nsui::figureRequestFrom(*parse(window), &ignored, &why);
+    const auto request = ns::ui::figureRequestFrom(*parse(window), &ignored, &why);
     ASSERT_TRUE(request) << why.toStdString();
-    nsui::FigureInfo info;
-    const QImage again = nsui::renderLogFigure(*request, &why, &info);
+    ns::ui::FigureInfo info;
+    const QImage again = ns::ui::renderLogFigure(*request, &why, &info);
     ASSERT_FALSE(again.isNull()) << why.toStdString();
     EXPECT_NEAR(info.t0_s, 5.0, 1e-9);
     EXPECT_NEAR(info.t1_s, 12.5, 1e-9);
@@ -294,9 +294,9 @@ TEST(LogViewerWindow, RenderDrawsTheAskedTimeWindowAndRefusesABadOne) {
         cf1 = v.name == "cf1" ? v.id : cf1;
     }
     EXPECT_EQ(info.vehicles, QList<int>{cf1});
-    nsui::FigureInfo whole;
+    ns::ui::FigureInfo whole;
     ASSERT_FALSE(
-        nsui::renderLogFigure(*nsui::figureRequestFrom(*parse({}), &ignored, &why), &why, &whole)
+        ns::ui::renderLogFigure(*ns::ui::figureRequestFrom(*parse({}), &ignored, &why), &why, &whole)
             .isNull());
     EXPECT_NEAR(whole.t0_s, 0.0, 1e-9);
     EXPECT_GT(whole.t1_s, 29.0);
@@ -322,12 +322,12 @@ TEST(LogViewerWindow, RenderDrawsTheAskedTimeWindowAndRefusesABadOne) {
     for (const Bad& b : bad) {
         SCOPED_TRACE(b.args.join(' ').toStdString());
         QFile::remove(out);
-        EXPECT_EQ(nsui::runViewerCli(*parse(b.args)).value_or(-1), 1);
+        EXPECT_EQ(ns::ui::runViewerCli(*parse(b.args)).value_or(-1), 1);
         EXPECT_FALSE(QFile::exists(out));
         QString message;
-        const auto r = nsui::figureRequestFrom(*parse(b.args), &ignored, &message);
+        const auto r = ns::ui::figureRequestFrom(*parse(b.args), &ignored, &message);
         if (r) {
-            EXPECT_TRUE(nsui::renderLogFigure(*r, &message).isNull());
+            EXPECT_TRUE(ns::ui::renderLogFigure(*r, &message).isNull());
         }
         EXPECT_TRUE(message.contains(b.says)) << message.toStdString();
     }
@@ -359,7 +359,7 @@ TEST(LogViewerWindow, LiveStatisticsOfHalfAnHourAreExact) {
         w->samples(batch);
         w->close();
     }
-    nsui::LogViewerWindow win;
+    ns::ui::LogViewerWindow win;
     win.show();
     QString why;
     ASSERT_TRUE(win.openLog(QString::fromStdString(path), &why, true)) << why.toStdString();

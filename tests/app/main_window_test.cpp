@@ -99,7 +99,7 @@ TEST(MainWindow, SpaceEStopsEveryVehicleWithinTwentyMilliseconds) {
         [&] {
             c.window->refresh();
             for (const auto& s : c.window->lastStatus()) {
-                if (s.mode != station::PilotMode::Stopped) {
+                if (s.mode != ns::station::PilotMode::Stopped) {
                     return false;
                 }
             }
@@ -131,7 +131,7 @@ TEST(MainWindow, KeyboardSelectsOneVehicleAndTakesOnlyItOff) {
     Console c(3);
     ASSERT_TRUE(c.waitReady()) << c.describe();
     int changes = 0;
-    QObject::connect(c.window.get(), &nsui::MainWindow::selectionChanged, [&] { ++changes; });
+    QObject::connect(c.window.get(), &ns::ui::MainWindow::selectionChanged, [&] { ++changes; });
     QTest::keyClick(c.window.get(), Qt::Key_N);  // cf1
     QTest::keyClick(c.window.get(), Qt::Key_N);  // cf2
     QTest::keyClick(c.window.get(), Qt::Key_N);  // cf3
@@ -163,13 +163,13 @@ TEST(MainWindow, AGoToThatWouldCollideIsRefusedWithTheNames) {
     ASSERT_TRUE(c.waitFlying(0.8f)) << c.describe();
     // cf1 onto cf2's spot while cf2 holds there.
     const auto s = c.status();
-    station::GoToTarget onto{"cf1", s[1].position_m, std::nullopt};
+    ns::station::GoToTarget onto{"cf1", s[1].position_m, std::nullopt};
     const auto r = c.window->station().goTo({onto}).get();
     EXPECT_FALSE(r.ok);
     EXPECT_NE(r.message.find("cf1"), std::string::npos) << r.message;
     EXPECT_NE(r.message.find("cf2"), std::string::npos) << r.message;
     // A move clear of the other is accepted.
-    station::GoToTarget away{"cf1", s[0].position_m - ns::Vec3(0.5f, 0.0f, 0.0f), std::nullopt};
+    ns::station::GoToTarget away{"cf1", s[0].position_m - ns::Vec3(0.5f, 0.0f, 0.0f), std::nullopt};
     const auto ok = c.window->station().goTo({away}).get();
     EXPECT_TRUE(ok.ok) << ok.message;
 }
@@ -178,7 +178,7 @@ TEST(MainWindow, ABadRosterIsNamedByLineAndFieldAndTheSimulatedSwarmRuns) {
     console::TempDir dir;
     const auto file = dir.path / "crazyflies.yaml";
     std::ofstream(file) << "crazyflies:\n  - id: 1\n    channel: 80\n    initialPosition: [0, 0]\n";
-    nsui::SessionOptions o = Console::options(2);
+    ns::ui::SessionOptions o = Console::options(2);
     o.roster = file;
     Console c(o);
     EXPECT_TRUE(c.session().simulated());
@@ -197,7 +197,7 @@ TEST(MainWindow, ARosterWithoutItsDongleSaysHowToFixItAndSimulatesTheRoster) {
                            "    initial_position: [0, 0, 0]\n"
                            "  beta:\n    uri: radio://0/80/2M/E7E7E7E702\n"
                            "    initial_position: [0.5, 0, 0]\n";
-    nsui::SessionOptions o = Console::options(4);
+    ns::ui::SessionOptions o = Console::options(4);
     o.roster = file;
     Console c(o);
     // This machine has no Crazyradio plugged in (the test would see a real one otherwise).

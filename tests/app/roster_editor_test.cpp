@@ -17,8 +17,8 @@
 #include "console_fixture.hpp"
 #include "core/math/quaternion.hpp"
 
-using nsui::RosterEditor;
-using nsui::RosterTableModel;
+using ns::ui::RosterEditor;
+using ns::ui::RosterTableModel;
 
 namespace {
 
@@ -77,10 +77,10 @@ TEST(RosterEditor, EditSaveReloadGivesWhatWasTyped) {
 
     ASSERT_TRUE(editor.saveTo(out.q())) << editor.errorText().toStdString();
     EXPECT_FALSE(m.modified());
-    const station::Roster back = station::loadRoster(out.path);
+    const ns::station::Roster back = ns::station::loadRoster(out.path);
     ASSERT_EQ(back.vehicles.size(), 3u);
     EXPECT_FALSE(back.vehicles[0].enabled);
-    const station::VehicleSpec& w = back.vehicles[1];
+    const ns::station::VehicleSpec& w = back.vehicles[1];
     EXPECT_EQ(w.name, "wing");
     EXPECT_EQ(w.uri, "radio://0/90/2M/E7E7E7E705");
     EXPECT_EQ(w.mocapId, 17);
@@ -96,7 +96,7 @@ TEST(RosterEditor, EditSaveReloadGivesWhatWasTyped) {
     // What the editor holds and what came back from the file are the same roster (q_bm up to
     // the loader's renormalisation).
     EXPECT_LT(w.q_bm.angularDistance(editor.roster().vehicles[1].q_bm), 1e-6f);
-    EXPECT_EQ(station::rosterToYaml(back), station::rosterToYaml(station::loadRoster(out.path)));
+    EXPECT_EQ(ns::station::rosterToYaml(back), ns::station::rosterToYaml(ns::station::loadRoster(out.path)));
 
     // Reopening the saved file shows the same table.
     RosterEditor again;
@@ -144,14 +144,14 @@ TEST(RosterEditor, BadCellsAreRefusedAndConflictsBlockSaving) {
     ASSERT_TRUE(editor.openFile(good.q()));
     RosterTableModel& m = *editor.model();
     QSignalSpy rejected(&m, &RosterTableModel::editRejected);
-    const std::string before = station::rosterToYaml(m.roster());
+    const std::string before = ns::station::rosterToYaml(m.roster());
     EXPECT_FALSE(edit(m, 0, RosterTableModel::UriColumn, QStringLiteral("radio://0/200/2M")));
     EXPECT_FALSE(edit(m, 0, RosterTableModel::MassColumn, QStringLiteral("9000")));
     EXPECT_FALSE(edit(m, 0, RosterTableModel::MarkerColumn, QStringLiteral("45, 0, 0")));
     EXPECT_FALSE(edit(m, 0, RosterTableModel::MocapIdColumn, QStringLiteral("-3")));
     EXPECT_FALSE(edit(m, 0, RosterTableModel::XColumn, QStringLiteral("left")));
     EXPECT_EQ(rejected.count(), 5);
-    EXPECT_EQ(station::rosterToYaml(m.roster()), before);
+    EXPECT_EQ(ns::station::rosterToYaml(m.roster()), before);
     EXPECT_FALSE(editor.errorText().isEmpty());
 
     // Two vehicles on one rigid body: refused at save, the cell at fault selected.

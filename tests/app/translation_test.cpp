@@ -26,12 +26,12 @@ protected:
     void SetUp() override {
         console::app();
         QStandardPaths::setTestModeEnabled(true);  // QSettings goes to a scratch location
-        nsui::saveLanguage(QString());
+        ns::ui::saveLanguage(QString());
         qunsetenv("NANOSWARM_LANG");
     }
     void TearDown() override {
-        nsui::installTranslators(QStringLiteral("en"));
-        nsui::saveLanguage(QString());
+        ns::ui::installTranslators(QStringLiteral("en"));
+        ns::ui::saveLanguage(QString());
         qunsetenv("NANOSWARM_LANG");
     }
 };
@@ -41,77 +41,77 @@ QString tr(const char* context, const char* source) {
 }
 
 TEST_F(Translation, LanguageNamesAreNormalized) {
-    EXPECT_EQ(nsui::normalizeLanguage(QStringLiteral("sk")), QStringLiteral("sk"));
-    EXPECT_EQ(nsui::normalizeLanguage(QStringLiteral("sk_SK")), QStringLiteral("sk"));
-    EXPECT_EQ(nsui::normalizeLanguage(QStringLiteral(" DE ")), QStringLiteral("de"));
-    EXPECT_EQ(nsui::normalizeLanguage(QStringLiteral("de-AT")), QStringLiteral("de"));
-    EXPECT_EQ(nsui::normalizeLanguage(QStringLiteral("de_DE.UTF-8")), QStringLiteral("de"));
-    EXPECT_EQ(nsui::normalizeLanguage(QStringLiteral("en_US")), QStringLiteral("en"));
-    EXPECT_TRUE(nsui::normalizeLanguage(QStringLiteral("fr")).isEmpty());
-    EXPECT_TRUE(nsui::normalizeLanguage(QStringLiteral("C")).isEmpty());
-    EXPECT_TRUE(nsui::normalizeLanguage(QString()).isEmpty());
+    EXPECT_EQ(ns::ui::normalizeLanguage(QStringLiteral("sk")), QStringLiteral("sk"));
+    EXPECT_EQ(ns::ui::normalizeLanguage(QStringLiteral("sk_SK")), QStringLiteral("sk"));
+    EXPECT_EQ(ns::ui::normalizeLanguage(QStringLiteral(" DE ")), QStringLiteral("de"));
+    EXPECT_EQ(ns::ui::normalizeLanguage(QStringLiteral("de-AT")), QStringLiteral("de"));
+    EXPECT_EQ(ns::ui::normalizeLanguage(QStringLiteral("de_DE.UTF-8")), QStringLiteral("de"));
+    EXPECT_EQ(ns::ui::normalizeLanguage(QStringLiteral("en_US")), QStringLiteral("en"));
+    EXPECT_TRUE(ns::ui::normalizeLanguage(QStringLiteral("fr")).isEmpty());
+    EXPECT_TRUE(ns::ui::normalizeLanguage(QStringLiteral("C")).isEmpty());
+    EXPECT_TRUE(ns::ui::normalizeLanguage(QString()).isEmpty());
 }
 
 TEST_F(Translation, CommandLineBeatsEnvironmentBeatsSavedChoice) {
     const QStringList plain{QStringLiteral("nanoswarm")};
-    nsui::saveLanguage(QStringLiteral("de"));
-    EXPECT_EQ(nsui::savedLanguage(), QStringLiteral("de"));
-    auto c = nsui::chooseLanguage(plain);
+    ns::ui::saveLanguage(QStringLiteral("de"));
+    EXPECT_EQ(ns::ui::savedLanguage(), QStringLiteral("de"));
+    auto c = ns::ui::chooseLanguage(plain);
     EXPECT_EQ(c.code, QStringLiteral("de"));
-    EXPECT_EQ(c.source, nsui::LanguageSource::Settings);
+    EXPECT_EQ(c.source, ns::ui::LanguageSource::Settings);
 
     qputenv("NANOSWARM_LANG", "sk_SK");
-    c = nsui::chooseLanguage(plain);
+    c = ns::ui::chooseLanguage(plain);
     EXPECT_EQ(c.code, QStringLiteral("sk"));
-    EXPECT_EQ(c.source, nsui::LanguageSource::Environment);
+    EXPECT_EQ(c.source, ns::ui::LanguageSource::Environment);
 
-    c = nsui::chooseLanguage(
+    c = ns::ui::chooseLanguage(
         {QStringLiteral("nanoswarm"), QStringLiteral("--lang"), QStringLiteral("en")});
     EXPECT_EQ(c.code, QStringLiteral("en"));
-    EXPECT_EQ(c.source, nsui::LanguageSource::CommandLine);
-    c = nsui::chooseLanguage({QStringLiteral("nanoswarm"), QStringLiteral("--lang=de")});
+    EXPECT_EQ(c.source, ns::ui::LanguageSource::CommandLine);
+    c = ns::ui::chooseLanguage({QStringLiteral("nanoswarm"), QStringLiteral("--lang=de")});
     EXPECT_EQ(c.code, QStringLiteral("de"));
-    EXPECT_EQ(c.source, nsui::LanguageSource::CommandLine);
+    EXPECT_EQ(c.source, ns::ui::LanguageSource::CommandLine);
 
     // An unknown --lang falls through to the next source; an unknown variable likewise.
-    c = nsui::chooseLanguage(
+    c = ns::ui::chooseLanguage(
         {QStringLiteral("nanoswarm"), QStringLiteral("--lang"), QStringLiteral("fr")});
     EXPECT_EQ(c.code, QStringLiteral("sk"));
     qputenv("NANOSWARM_LANG", "klingon");
-    c = nsui::chooseLanguage(plain);
+    c = ns::ui::chooseLanguage(plain);
     EXPECT_EQ(c.code, QStringLiteral("de"));
     // After `--` come file names, not options.
-    c = nsui::chooseLanguage({QStringLiteral("nanoswarm"), QStringLiteral("--"),
+    c = ns::ui::chooseLanguage({QStringLiteral("nanoswarm"), QStringLiteral("--"),
                               QStringLiteral("--lang"), QStringLiteral("sk")});
     EXPECT_EQ(c.code, QStringLiteral("de"));
 }
 
 TEST_F(Translation, BothCataloguesAreBuiltInAndTranslateKnownStrings) {
-    ASSERT_TRUE(nsui::installTranslators(QStringLiteral("sk")));
-    EXPECT_EQ(nsui::currentLanguage().code, QStringLiteral("sk"));
-    EXPECT_EQ(tr("nsui::MainWindow", "&File"), QString::fromUtf8("&Súbor"));
-    EXPECT_EQ(tr("nsui::MainWindow", "Take off"), QString::fromUtf8("Vzlietnuť"));
+    ASSERT_TRUE(ns::ui::installTranslators(QStringLiteral("sk")));
+    EXPECT_EQ(ns::ui::currentLanguage().code, QStringLiteral("sk"));
+    EXPECT_EQ(tr("ns::ui::MainWindow", "&File"), QString::fromUtf8("&Súbor"));
+    EXPECT_EQ(tr("ns::ui::MainWindow", "Take off"), QString::fromUtf8("Vzlietnuť"));
     EXPECT_EQ(tr("ns::widgets::SwarmTableModel", "Battery"), QString::fromUtf8("Batéria"));
 
     // Switching replaces the catalogue: no Slovak left behind.
-    ASSERT_TRUE(nsui::installTranslators(QStringLiteral("de")));
-    EXPECT_EQ(tr("nsui::MainWindow", "&File"), QStringLiteral("&Datei"));
-    EXPECT_EQ(tr("nsui::MainWindow", "Land"), QStringLiteral("Landen"));
+    ASSERT_TRUE(ns::ui::installTranslators(QStringLiteral("de")));
+    EXPECT_EQ(tr("ns::ui::MainWindow", "&File"), QStringLiteral("&Datei"));
+    EXPECT_EQ(tr("ns::ui::MainWindow", "Land"), QStringLiteral("Landen"));
     EXPECT_EQ(tr("ns::widgets::SwarmTableModel", "Battery"), QStringLiteral("Akku"));
 
-    ASSERT_TRUE(nsui::installTranslators(QStringLiteral("en")));
-    EXPECT_EQ(tr("nsui::MainWindow", "&File"), QStringLiteral("&File"));
-    EXPECT_FALSE(nsui::installTranslators(QStringLiteral("fr")));
-    EXPECT_EQ(tr("nsui::MainWindow", "&File"), QStringLiteral("&File"));
+    ASSERT_TRUE(ns::ui::installTranslators(QStringLiteral("en")));
+    EXPECT_EQ(tr("ns::ui::MainWindow", "&File"), QStringLiteral("&File"));
+    EXPECT_FALSE(ns::ui::installTranslators(QStringLiteral("fr")));
+    EXPECT_EQ(tr("ns::ui::MainWindow", "&File"), QStringLiteral("&File"));
 }
 
-QMenu* languageMenu(nsui::MainWindow& w) {
+QMenu* languageMenu(ns::ui::MainWindow& w) {
     return w.viewMenu() != nullptr ? w.viewMenu()->findChild<QMenu*>(QStringLiteral("languageMenu"))
                                    : nullptr;
 }
 
 TEST_F(Translation, MainWindowComesUpInSlovakAndTheMenuSavesTheNextLanguage) {
-    ASSERT_TRUE(nsui::installTranslators(QStringLiteral("sk")));
+    ASSERT_TRUE(ns::ui::installTranslators(QStringLiteral("sk")));
     console::Console c(1);
     auto& w = *c.window;
     EXPECT_EQ(w.fileMenu()->title(), QString::fromUtf8("&Súbor"));
@@ -143,7 +143,7 @@ TEST_F(Translation, MainWindowComesUpInSlovakAndTheMenuSavesTheNextLanguage) {
                                   QStringLiteral("Deutsch")}));
     ASSERT_NE(german, nullptr);
     german->trigger();
-    EXPECT_EQ(nsui::savedLanguage(), QStringLiteral("de"));
+    EXPECT_EQ(ns::ui::savedLanguage(), QStringLiteral("de"));
     EXPECT_TRUE(german->isChecked());
     // The running console stays Slovak; the note says what happens, in Slovak and in German.
     EXPECT_EQ(w.fileMenu()->title(), QString::fromUtf8("&Súbor"));
@@ -156,7 +156,7 @@ TEST_F(Translation, MainWindowComesUpInSlovakAndTheMenuSavesTheNextLanguage) {
     note->close();
 
     // The next start with no override uses the saved choice.
-    EXPECT_EQ(nsui::chooseLanguage({QStringLiteral("nanoswarm")}).code, QStringLiteral("de"));
+    EXPECT_EQ(ns::ui::chooseLanguage({QStringLiteral("nanoswarm")}).code, QStringLiteral("de"));
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ TEST(TuningDock, EditsAreConfirmedByTheVehicleAndTheStepTestRuns) {
     }
     EXPECT_TRUE(docks.contains(QStringLiteral("Parameters"))) << docks.join(',').toStdString();
     EXPECT_TRUE(docks.contains(QStringLiteral("Tuning")));
-    auto* t = c.window->findChild<nsui::TuningController*>();
+    auto* t = c.window->findChild<ns::ui::TuningController*>();
     ASSERT_NE(t, nullptr);
 
     c.window->selectNext();  // cf1 (selectAll means "no selection: everybody")
@@ -52,7 +52,7 @@ TEST(TuningDock, EditsAreConfirmedByTheVehicleAndTheStepTestRuns) {
     ASSERT_TRUE(c.waitFlying(0.8f)) << c.describe();
     QTest::qWait(1500);
     bool finished = false;
-    QObject::connect(t, &nsui::TuningController::stepTestFinished, [&] { finished = true; });
+    QObject::connect(t, &ns::ui::TuningController::stepTestFinished, [&] { finished = true; });
     t->stepPage()->runButton()->click();
     ASSERT_TRUE(waitFor([&] { return finished; }, 15000)) << c.describe();
     const QString rise = t->stepPage()->results()->item(0, 0)->text();

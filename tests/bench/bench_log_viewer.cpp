@@ -139,7 +139,7 @@ Recorded record(const Options& o) {
     return r;
 }
 
-bool waitCurrent(nsui::LogViewerWindow& w, double timeout_s) {
+bool waitCurrent(ns::ui::LogViewerWindow& w, double timeout_s) {
     const auto start = Clock::now();
     while (since(start) < timeout_s) {
         QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
@@ -230,7 +230,7 @@ int main(int argc, char** argv) {
                  rec.file_mb);
 
     // Open → first plot: the window the user gets, with its Position preset of cf0.
-    nsui::LogViewerWindow window;
+    ns::ui::LogViewerWindow window;
     window.resize(1600, 900);
     window.show();
     QCoreApplication::processEvents();

@@ -30,7 +30,7 @@ constexpr double kCriterion = 0.95;
 
 struct Model {
     const char* name;
-    radio::DongleModel model;
+    ns::radio::DongleModel model;
     bool inlineMode;
     bool packSetpoints;  // nanoswarm packed setpoint broadcasts (SwarmSchedulerConfig)
 };
@@ -47,10 +47,10 @@ struct Outcome {
 };
 
 Outcome measure(const Model& m, int n, std::chrono::milliseconds seconds) {
-    radio::EmulatedDongleConfig dc;
+    ns::radio::EmulatedDongleConfig dc;
     dc.model = m.model;
     dc.inlineSettings = m.inlineMode;
-    radio::SwarmSchedulerConfig sc;
+    ns::radio::SwarmSchedulerConfig sc;
     sc.packSetpoints = m.packSetpoints;
     SwarmRig rig(n, dc, sc);
     // Telemetry is counted where it arrives: log data packets handed to each vehicle's link.
@@ -127,15 +127,15 @@ Outcome measure(const Model& m, int n, std::chrono::milliseconds seconds) {
 
 struct Result {
     Model model;
-    radio::UsbTiming usb;
+    ns::radio::UsbTiming usb;
     Outcome best;
     Outcome firstFail;
 };
 
 Result search(const Model& m, int max_n, std::chrono::milliseconds seconds) {
     Result r{m,
-             m.model == radio::DongleModel::Crazyradio2 ? radio::UsbTiming::crazyradio2()
-                                                        : radio::UsbTiming::crazyradioPA(),
+             m.model == ns::radio::DongleModel::Crazyradio2 ? ns::radio::UsbTiming::crazyradio2()
+                                                        : ns::radio::UsbTiming::crazyradioPA(),
              {},
              {}};
     // Rates fall monotonically with N once the channel is full; stop after two failures in a row
@@ -164,9 +164,9 @@ double us(std::chrono::nanoseconds t) {
 // dongle time per vehicle-second. Unicast setpoints bring the telemetry back in their acks; packed
 // (broadcast) setpoints cannot, so then each 10 Hz log packet costs one poll.
 double printBudget(const Result& r) {
-    using namespace radio::airtime;
-    const auto rate = radio::DataRate::k2M;
-    const Nanos ard = ardWait(radio::ardForAckBytes(32), rate);
+    using namespace ns::radio::airtime;
+    const auto rate = ns::radio::DataRate::k2M;
+    const Nanos ard = ardWait(ns::radio::ardForAckBytes(32), rate);
     const double usb_uni = us(r.usb.bulkOut + r.usb.bulkIn);
     const double usb_bc = r.model.inlineMode ? usb_uni : us(r.usb.bulkOut);
     const double pose_air = us(noAckTransmission(rate, 24));  // header + [9] + 2 × 11
@@ -216,11 +216,11 @@ int main(int argc, char** argv) {
         }
     }
     const std::vector<Model> models = {
-        {"Crazyradio PA", radio::DongleModel::CrazyradioPA, false, false},
-        {"Crazyradio 2.0 (PA-compatible mode)", radio::DongleModel::Crazyradio2, false, false},
-        {"Crazyradio 2.0 (inline mode)", radio::DongleModel::Crazyradio2, true, false},
-        {"Crazyradio PA, packed setpoints", radio::DongleModel::CrazyradioPA, false, true},
-        {"Crazyradio 2.0 (inline mode), packed setpoints", radio::DongleModel::Crazyradio2, true,
+        {"Crazyradio PA", ns::radio::DongleModel::CrazyradioPA, false, false},
+        {"Crazyradio 2.0 (PA-compatible mode)", ns::radio::DongleModel::Crazyradio2, false, false},
+        {"Crazyradio 2.0 (inline mode)", ns::radio::DongleModel::Crazyradio2, true, false},
+        {"Crazyradio PA, packed setpoints", ns::radio::DongleModel::CrazyradioPA, false, true},
+        {"Crazyradio 2.0 (inline mode), packed setpoints", ns::radio::DongleModel::Crazyradio2, true,
          true},
     };
     std::vector<Result> results;

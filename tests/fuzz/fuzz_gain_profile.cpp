@@ -8,11 +8,11 @@
 #include "fuzz_file_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
-    static const station::ParamCatalog catalog = station::ParamCatalog::fromFirmwareTable();
-    station::GainProfileLoad load;
+    static const ns::station::ParamCatalog catalog = ns::station::ParamCatalog::fromFirmwareTable();
+    ns::station::GainProfileLoad load;
     try {
-        load = station::gainProfileFromYaml(ns::fuzz::text(data, size), catalog);
-    } catch (const station::GainProfileError& e) {
+        load = ns::station::gainProfileFromYaml(ns::fuzz::text(data, size), catalog);
+    } catch (const ns::station::GainProfileError& e) {
         ns::fuzz::require(e.what() != nullptr);
         return 0;
     }
@@ -21,8 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
         ns::fuzz::require(std::isfinite(value));
         ns::fuzz::require(catalog.find(name) != nullptr);
     }
-    const station::GainProfileLoad again =
-        station::gainProfileFromYaml(station::gainProfileToYaml(load.profile), catalog);
+    const ns::station::GainProfileLoad again =
+        ns::station::gainProfileFromYaml(ns::station::gainProfileToYaml(load.profile), catalog);
     ns::fuzz::require(again.ok());
     ns::fuzz::require(again.profile.values.size() == load.profile.values.size());
     return 0;

@@ -5,7 +5,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     std::string error;
-    const auto mapping = station::ActionMapping::fromYaml(ns::fuzz::text(data, size), &error);
+    const auto mapping = ns::station::ActionMapping::fromYaml(ns::fuzz::text(data, size), &error);
     if (!mapping) {
         ns::fuzz::require(!error.empty());
         return 0;
@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     (void)mapping->validate();
     (void)mapping->conflicts();
     std::string again_error;
-    const auto again = station::ActionMapping::fromYaml(mapping->toYaml(), &again_error);
+    const auto again = ns::station::ActionMapping::fromYaml(mapping->toYaml(), &again_error);
     ns::fuzz::require(again.has_value());
     ns::fuzz::require(*again == *mapping);
     return 0;

@@ -19,27 +19,27 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     if (size == 0) {
         return 0;
     }
-    static constexpr station::NatNetVersion kVersions[] = {{2, 9}, {3, 0}, {3, 1}, {4, 0},
+    static constexpr ns::station::NatNetVersion kVersions[] = {{2, 9}, {3, 0}, {3, 1}, {4, 0},
                                                            {4, 1}, {4, 2}, {5, 0}};
-    const station::NatNetVersion v = kVersions[data[0] % (sizeof kVersions / sizeof kVersions[0])];
+    const ns::station::NatNetVersion v = kVersions[data[0] % (sizeof kVersions / sizeof kVersions[0])];
     const std::span<const uint8_t> datagram(data + 1, size - 1);
-    const station::NatNetDecoded d = station::decodeNatNet(datagram, v);
+    const ns::station::NatNetDecoded d = ns::station::decodeNatNet(datagram, v);
     switch (d.kind) {
-        case station::NatNetDecoded::Kind::Malformed:
+        case ns::station::NatNetDecoded::Kind::Malformed:
             require(!d.error.empty());  // a rejection always says why
             break;
-        case station::NatNetDecoded::Kind::Frame:
-            require(datagram.size() >= station::kNatNetHeaderBytes);
+        case ns::station::NatNetDecoded::Kind::Frame:
+            require(datagram.size() >= ns::station::kNatNetHeaderBytes);
             // A body costs 38 bytes on the wire: more bodies than bytes means a read past the end.
-            require(d.frame.bodies.size() * station::kNatNetRigidBodyBytes <= datagram.size());
+            require(d.frame.bodies.size() * ns::station::kNatNetRigidBodyBytes <= datagram.size());
             for (const auto& b : d.frame.bodies) {
                 (void)std::isfinite(b.position_m.x());
             }
             break;
-        case station::NatNetDecoded::Kind::ServerInfo:
-            require(d.server.application.size() < station::kNatNetMaxNameBytes);
+        case ns::station::NatNetDecoded::Kind::ServerInfo:
+            require(d.server.application.size() < ns::station::kNatNetMaxNameBytes);
             break;
-        case station::NatNetDecoded::Kind::Other:
+        case ns::station::NatNetDecoded::Kind::Other:
             break;
     }
     return 0;

@@ -1,4 +1,4 @@
-// The ground side's downlink: radio::CrtpRouter feeding the param, log and console clients, with
+// The ground side's downlink: ns::radio::CrtpRouter feeding the param, log and console clients, with
 // both TOC fetches running and, once a TOC is in, reads, writes and log blocks in flight. The
 // input is a script: a byte >= 0xC0 advances the clients' clock by (byte & 0x3F) ms and ticks the
 // router; 0xA0..0xBF issues a client call; anything else is the length of the next downlink
@@ -16,9 +16,9 @@
 
 namespace {
 
-class ScriptConnection final : public radio::CrtpConnection {
+class ScriptConnection final : public ns::radio::CrtpConnection {
 public:
-    bool send(const ns::crtp::Packet& p, radio::Priority) override {
+    bool send(const ns::crtp::Packet& p, ns::radio::Priority) override {
         if (!p.sizeValid()) {
             return false;
         }
@@ -31,8 +31,8 @@ public:
     std::optional<ns::crtp::Packet> receive(std::chrono::milliseconds) override {
         return std::nullopt;
     }
-    radio::LinkState state() const override { return radio::LinkState::Connected; }
-    radio::LinkStats stats() const override { return {}; }
+    ns::radio::LinkState state() const override { return ns::radio::LinkState::Connected; }
+    ns::radio::LinkStats stats() const override { return {}; }
     std::string uri() const override { return "fuzz://0"; }
 
     std::function<void(const ns::crtp::Packet&)> handler;
@@ -44,19 +44,19 @@ public:
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     ScriptConnection conn;
     std::chrono::nanoseconds now{0};
-    const radio::ClientClock clock = [&now] { return now; };
-    radio::CrtpRouter router(conn);
-    radio::ParamClient params(conn, radio::ParamClientConfig{{}, {}, clock});
-    radio::LogClient logs(conn, radio::LogClientConfig{{}, {}, clock});
-    radio::ConsoleClient console(8, 64);
+    const ns::radio::ClientClock clock = [&now] { return now; };
+    ns::radio::CrtpRouter router(conn);
+    ns::radio::ParamClient params(conn, ns::radio::ParamClientConfig{{}, {}, clock});
+    ns::radio::LogClient logs(conn, ns::radio::LogClientConfig{{}, {}, clock});
+    ns::radio::ConsoleClient console(8, 64);
     router.add(params);
     router.add(logs);
     router.add(console);
     params.fetchToc({}, {});
     logs.fetchToc({}, {});
     params.setUpdateHandler(
-        [](const std::string&, const radio::ParamNumber& v) { (void)v.toString(); });
-    logs.setSampleHandler([](const radio::LogPacket& p) { (void)p.samples.size(); });
+        [](const std::string&, const ns::radio::ParamNumber& v) { (void)v.toString(); });
+    logs.setSampleHandler([](const ns::radio::LogPacket& p) { (void)p.samples.size(); });
 
     std::size_t i = 0;
     unsigned calls = 0;
@@ -80,12 +80,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
                 }
             }
             if (const auto toc = logs.toc(); toc && toc->size() > 0) {
-                std::vector<radio::LogVariable> vars;
+                std::vector<ns::radio::LogVariable> vars;
                 for (std::size_t k = 0; k < toc->size() && k < (op & 0x1Fu) + 1u; ++k) {
                     vars.push_back({toc->entries()[k].fullName(), std::nullopt});
                 }
-                radio::LogConfigId id{};
-                if (logs.add(vars, 10, id, {}, {}) == radio::LogStatus::Ok) {
+                ns::radio::LogConfigId id{};
+                if (logs.add(vars, 10, id, {}, {}) == ns::radio::LogStatus::Ok) {
                     logs.start(id, {});
                 }
             }

@@ -5,15 +5,15 @@
 #include "fuzz_file_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
-    station::Roster roster;
+    ns::station::Roster roster;
     try {
-        roster = station::parseRoster(ns::fuzz::text(data, size), "fuzz");
-        station::validateRoster(roster);
+        roster = ns::station::parseRoster(ns::fuzz::text(data, size), "fuzz");
+        ns::station::validateRoster(roster);
     } catch (const std::exception& e) {
         ns::fuzz::require(e.what() != nullptr);
         return 0;
     }
-    const station::Roster again = station::parseRoster(station::rosterToYaml(roster), "again");
+    const ns::station::Roster again = ns::station::parseRoster(ns::station::rosterToYaml(roster), "again");
     ns::fuzz::require(again.vehicles.size() == roster.vehicles.size());
     for (std::size_t i = 0; i < roster.vehicles.size(); ++i) {
         ns::fuzz::require(again.vehicles[i].name == roster.vehicles[i].name);

@@ -28,22 +28,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     data = reinterpret_cast<const uint8_t*>(file.data());
     size = file.size();
     const std::string_view bytes(file);
-    if (const auto toc = radio::TocCache::parse(bytes)) {
-        const auto again = radio::TocCache::parse(radio::TocCache::serialize(*toc));
+    if (const auto toc = ns::radio::TocCache::parse(bytes)) {
+        const auto again = ns::radio::TocCache::parse(ns::radio::TocCache::serialize(*toc));
         ns::fuzz::require(again.has_value());
         ns::fuzz::require(again->size() == toc->size() && again->crc() == toc->crc());
         for (std::size_t i = 0; i < toc->size(); ++i) {
-            const radio::TocEntry& a = toc->entries()[i];
-            const radio::TocEntry& b = again->entries()[i];
+            const ns::radio::TocEntry& a = toc->entries()[i];
+            const ns::radio::TocEntry& b = again->entries()[i];
             ns::fuzz::require(a.id == b.id && a.type == b.type && a.group == b.group &&
                               a.name == b.name);
             ns::fuzz::require(toc->byId(a.id) != nullptr);
         }
     }
     // The same bytes as the cache file of a param and a log table (the path the client uses).
-    static const radio::TocCache cache(ns::fuzz::scratchDir() / "toc");
+    static const ns::radio::TocCache cache(ns::fuzz::scratchDir() / "toc");
     std::filesystem::create_directories(cache.directory());
-    for (const radio::TocKind kind : {radio::TocKind::Param, radio::TocKind::Log}) {
+    for (const ns::radio::TocKind kind : {ns::radio::TocKind::Param, ns::radio::TocKind::Log}) {
         const std::filesystem::path p = cache.pathFor(kind, 0x12345678u);
         ns::fuzz::writeInput(p.lexically_relative(ns::fuzz::scratchDir()).string(), data, size);
         (void)cache.load(kind, 0x12345678u);

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-namespace station {
+namespace ns::station {
 namespace {
 
 GamepadState padState() {
@@ -205,4 +205,4 @@ TEST(ActionMapping, ConfigDirFollowsXdg) {
 }
 
 }  // namespace
-}  // namespace station
+}  // namespace ns::station

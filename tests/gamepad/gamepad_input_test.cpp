@@ -10,7 +10,7 @@
 
 #include "tests/gamepad/virtual_pad.hpp"
 
-namespace station {
+namespace ns::station {
 namespace {
 
 using test::SdlJoystickScope;
@@ -204,4 +204,4 @@ TEST(GamepadInput, DefaultUserMappingsPathIsInTheConfigFolder) {
 }
 
 }  // namespace
-}  // namespace station
+}  // namespace ns::station

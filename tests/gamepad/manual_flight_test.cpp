@@ -9,7 +9,7 @@
 #include "app/station/gamepad/setpoint_wire.hpp"
 #include "tests/gamepad/virtual_pad.hpp"
 
-namespace station {
+namespace ns::station {
 namespace {
 
 using test::VirtualPad;
@@ -412,4 +412,4 @@ TEST(ManualFlightNoPad, NoGamepadNoManualButEStopApiWorks) {
 }
 
 }  // namespace
-}  // namespace station
+}  // namespace ns::station

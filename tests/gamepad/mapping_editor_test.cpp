@@ -9,7 +9,7 @@
 #include "app/station/gamepad/axis_monitor_model.hpp"
 #include "app/station/gamepad/binding_capture.hpp"
 
-namespace station {
+namespace ns::station {
 namespace {
 
 GamepadState pad(uint64_t seq = 1) {
@@ -214,4 +214,4 @@ TEST(AxisMonitorModel, ShowsRawShapedAndCommand) {
 }
 
 }  // namespace
-}  // namespace station
+}  // namespace ns::station

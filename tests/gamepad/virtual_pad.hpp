@@ -7,7 +7,7 @@
 
 #include "app/station/gamepad/gamepad_types.hpp"
 
-namespace station::test {
+namespace ns::station::test {
 
 // Keeps SDL's joystick subsystem alive for the test so virtual devices can exist before and
 // after a GamepadInput (which inits/quits the game-controller subsystem itself).
@@ -111,4 +111,4 @@ private:
     SDL_Joystick* js_ = nullptr;
 };
 
-}  // namespace station::test
+}  // namespace ns::station::test

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-using namespace radio;
+using namespace ns::radio;
 using namespace std::chrono_literals;
 using airtime::Nanos;
 

@@ -4,7 +4,7 @@
 
 #include "core/crtp/console.hpp"
 
-using namespace radio;
+using namespace ns::radio;
 
 namespace {
 

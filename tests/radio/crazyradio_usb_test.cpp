@@ -5,7 +5,7 @@
 #include <atomic>
 #include <chrono>
 
-using namespace radio;
+using namespace ns::radio;
 
 TEST(CrazyradioUsb, UdevHintNamesTheRuleAndItsFile) {
     const std::string hint = udevHint();

@@ -6,7 +6,7 @@
 #include <thread>
 #include <vector>
 
-using namespace radio;
+using namespace ns::radio;
 using namespace std::chrono_literals;
 using airtime::Nanos;
 

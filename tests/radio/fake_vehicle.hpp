@@ -327,7 +327,7 @@ private:
 
 // A CrtpConnection straight into FakeServices with a virtual clock: sent packets are handled on
 // pump(), replies are delivered `latency` later; replies can be dropped at random.
-class FakeConnection : public radio::CrtpConnection {
+class FakeConnection : public ns::radio::CrtpConnection {
 public:
     explicit FakeConnection(FakeServices& services, double reply_loss = 0.0, uint64_t seed = 3)
         : services_(services), loss_(reply_loss), rng_(seed) {}
@@ -337,11 +337,11 @@ public:
     int sent = 0;
     bool refuseSends = false;
 
-    radio::ClientClock clock() {
+    ns::radio::ClientClock clock() {
         return [this] { return now; };
     }
 
-    bool send(const Packet& packet, radio::Priority) override {
+    bool send(const Packet& packet, ns::radio::Priority) override {
         std::lock_guard lock(m_);
         if (refuseSends) {
             return false;
@@ -355,8 +355,8 @@ public:
         handler_ = std::move(h);
     }
     std::optional<Packet> receive(std::chrono::milliseconds) override { return std::nullopt; }
-    radio::LinkState state() const override { return radio::LinkState::Connected; }
-    radio::LinkStats stats() const override { return {}; }
+    ns::radio::LinkState state() const override { return ns::radio::LinkState::Connected; }
+    ns::radio::LinkStats stats() const override { return {}; }
     std::string uri() const override { return "fake://0"; }
 
     // Pushes a packet from the vehicle (console text, value updates).

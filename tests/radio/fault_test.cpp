@@ -8,7 +8,7 @@
 #include "radio/swarm_scheduler.hpp"
 #include "swarm_rig.hpp"
 
-using namespace radio;
+using namespace ns::radio;
 using namespace std::chrono_literals;
 using fake::SwarmRig;
 

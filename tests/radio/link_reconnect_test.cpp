@@ -11,7 +11,7 @@
 #include "radio/link.hpp"
 #include "radio/air/nrf_radio_peer.hpp"
 
-using namespace radio;
+using namespace ns::radio;
 using namespace std::chrono_literals;
 
 namespace {

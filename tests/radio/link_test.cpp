@@ -7,7 +7,7 @@
 #include "radio/emulated_dongle.hpp"
 #include "radio/air/nrf_radio_peer.hpp"
 
-using namespace radio;
+using namespace ns::radio;
 using namespace std::chrono_literals;
 
 namespace {

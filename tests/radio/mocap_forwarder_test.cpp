@@ -5,7 +5,7 @@
 #include "core/crtp/quat_compress.hpp"
 #include "swarm_rig.hpp"
 
-using namespace radio;
+using namespace ns::radio;
 using namespace std::chrono_literals;
 
 TEST(MocapForwarder, AppliesTheMarkerCalibrationAndMapsBodiesToVehicles) {

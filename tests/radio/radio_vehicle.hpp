@@ -30,13 +30,13 @@ public:
         ns::crtp::PackedPose pose;
     };
 
-    RadioVehicle(std::shared_ptr<radio::EmulatedAir> air, uint64_t address, uint8_t channel = 80,
+    RadioVehicle(std::shared_ptr<ns::radio::EmulatedAir> air, uint64_t address, uint8_t channel = 80,
                  std::size_t downlink_capacity = 32)
         : air_(std::move(air)), address_(address) {
-        peer_ = std::make_shared<radio::NrfRadioPeer>(
-            [this](const ns::crtp::Packet& p, const radio::AirInfo& info) { onUplink(p, info); },
+        peer_ = std::make_shared<ns::radio::NrfRadioPeer>(
+            [this](const ns::crtp::Packet& p, const ns::radio::AirInfo& info) { onUplink(p, info); },
             downlink_capacity);
-        radio::PeerTuning t;
+        ns::radio::PeerTuning t;
         t.channel = channel;
         t.address = address;
         id_ = air_->addPeer(peer_, t);
@@ -50,7 +50,7 @@ public:
         }
     }
     uint8_t mocapId() const { return static_cast<uint8_t>(address_ & 0xFF); }
-    radio::NrfRadioPeer& peer() { return *peer_; }
+    ns::radio::NrfRadioPeer& peer() { return *peer_; }
 
     // What arrived (all guarded by mutex()).
     std::mutex& mutex() const { return m_; }
@@ -117,7 +117,7 @@ public:
     }
 
 private:
-    void onUplink(const ns::crtp::Packet& p, const radio::AirInfo& info) {
+    void onUplink(const ns::crtp::Packet& p, const ns::radio::AirInfo& info) {
         std::lock_guard lock(m_);
         using ns::crtp::Port;
         if (p.port() == Port::SetpointGeneric && info.broadcastPipe) {
@@ -185,10 +185,10 @@ private:
         }
     }
 
-    std::shared_ptr<radio::EmulatedAir> air_;
+    std::shared_ptr<ns::radio::EmulatedAir> air_;
     uint64_t address_;
-    std::shared_ptr<radio::NrfRadioPeer> peer_;
-    radio::EmulatedAir::PeerId id_ = 0;
+    std::shared_ptr<ns::radio::NrfRadioPeer> peer_;
+    ns::radio::EmulatedAir::PeerId id_ = 0;
     bool on_ = true;
     mutable std::mutex m_;
     std::deque<std::pair<Nanos, ns::crtp::Packet>> pending_;

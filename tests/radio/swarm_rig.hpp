@@ -22,23 +22,23 @@ inline std::string vehicleUri(int i, int channel = 80) {
 }
 
 struct SwarmRig {
-    explicit SwarmRig(int n, radio::EmulatedDongleConfig dc = crazyradio2(),
-                      radio::SwarmSchedulerConfig sc = {}) {
-        dongle = std::make_unique<radio::EmulatedDongle>(air, dc);
-        scheduler = std::make_unique<radio::SwarmScheduler>(*dongle, sc);
+    explicit SwarmRig(int n, ns::radio::EmulatedDongleConfig dc = crazyradio2(),
+                      ns::radio::SwarmSchedulerConfig sc = {}) {
+        dongle = std::make_unique<ns::radio::EmulatedDongle>(air, dc);
+        scheduler = std::make_unique<ns::radio::SwarmScheduler>(*dongle, sc);
         for (int i = 0; i < n; ++i) {
             vehicles.push_back(std::make_unique<RadioVehicle>(air, vehicleAddress(i)));
             scheduler->addVehicle(vehicleUri(i));
         }
     }
-    static radio::EmulatedDongleConfig crazyradio2() {
-        radio::EmulatedDongleConfig c;
-        c.model = radio::DongleModel::Crazyradio2;
+    static ns::radio::EmulatedDongleConfig crazyradio2() {
+        ns::radio::EmulatedDongleConfig c;
+        c.model = ns::radio::DongleModel::Crazyradio2;
         return c;
     }
-    static radio::EmulatedDongleConfig crazyradioPA() {
-        radio::EmulatedDongleConfig c;
-        c.model = radio::DongleModel::CrazyradioPA;
+    static ns::radio::EmulatedDongleConfig crazyradioPA() {
+        ns::radio::EmulatedDongleConfig c;
+        c.model = ns::radio::DongleModel::CrazyradioPA;
         return c;
     }
 
@@ -71,9 +71,9 @@ struct SwarmRig {
 
     // Mocap frame with every vehicle at a position that encodes its index and the frame.
     void submitFrame(int64_t frame) {
-        std::vector<radio::MocapPose> f;
+        std::vector<ns::radio::MocapPose> f;
         for (std::size_t i = 0; i < vehicles.size(); ++i) {
-            radio::MocapPose p;
+            ns::radio::MocapPose p;
             p.id = vehicles[i]->mocapId();
             p.x_m = 0.1f * static_cast<float>(i);
             p.y_m = 0.001f * static_cast<float>(frame % 1000);
@@ -100,9 +100,9 @@ struct SwarmRig {
         };
     }
 
-    std::shared_ptr<radio::EmulatedAir> air = std::make_shared<radio::EmulatedAir>();
-    std::unique_ptr<radio::EmulatedDongle> dongle;
-    std::unique_ptr<radio::SwarmScheduler> scheduler;
+    std::shared_ptr<ns::radio::EmulatedAir> air = std::make_shared<ns::radio::EmulatedAir>();
+    std::unique_ptr<ns::radio::EmulatedDongle> dongle;
+    std::unique_ptr<ns::radio::SwarmScheduler> scheduler;
     std::vector<std::unique_ptr<RadioVehicle>> vehicles;
     int64_t ms_ = 0;
     Nanos nextSlice_{0};

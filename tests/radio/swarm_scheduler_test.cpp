@@ -7,7 +7,7 @@
 #include "radio/param_client.hpp"
 #include "swarm_rig.hpp"
 
-using namespace radio;
+using namespace ns::radio;
 using namespace std::chrono_literals;
 using fake::SwarmRig;
 

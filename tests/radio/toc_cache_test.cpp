@@ -6,7 +6,7 @@
 
 #include "fake_vehicle.hpp"
 
-using namespace radio;
+using namespace ns::radio;
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-using namespace radio;
+using namespace ns::radio;
 
 TEST(Uri, ParsesCflibRadioUri) {
     const Uri u = parseUri("radio://0/80/2M/E7E7E7E701");

@@ -39,14 +39,14 @@ void spin(int ms) {
 TEST(RecorderControls, RecordButtonRecordsAndTheIndicatorShowsIt) {
     app();
     rectest::TempDir dir;
-    station::Station st{station::StationConfig{}};
+    ns::station::Station st{ns::station::StationConfig{}};
     st.start();
     QMainWindow window;
-    station::RecorderConfig rc;
+    ns::station::RecorderConfig rc;
     rc.folder = dir.path();
     rc.autoRecord = false;
     rc.commitInterval_s = 0.1;
-    auto* c = new nsui::RecorderControls(st, &window, rc);
+    auto* c = new ns::ui::RecorderControls(st, &window, rc);
     EXPECT_FALSE(c->autoBox()->isChecked());
     c->autoBox()->setChecked(true);
     EXPECT_TRUE(c->recorder().autoRecord());
@@ -82,12 +82,12 @@ TEST(RecorderControls, RecordButtonRecordsAndTheIndicatorShowsIt) {
 TEST(RecorderControls, StationDestroyedFirstWhileRecording) {
     app();
     rectest::TempDir dir;
-    auto st = std::make_unique<station::Station>(station::StationConfig{});
+    auto st = std::make_unique<ns::station::Station>(ns::station::StationConfig{});
     st->start();
     auto window = std::make_unique<QMainWindow>();
-    station::RecorderConfig rc;
+    ns::station::RecorderConfig rc;
     rc.folder = dir.path();
-    auto* c = new nsui::RecorderControls(*st, window.get(), rc);
+    auto* c = new ns::ui::RecorderControls(*st, window.get(), rc);
     ASSERT_TRUE(c->recorder().start());
     spin(300);
     const auto file = c->recorder().info().file;

@@ -29,14 +29,14 @@ TEST(StationRecorder, AutoRecordsAFlightWithTelemetryMocapSetpointsAndEvents) {
     rectest::TempDir dir;
     rig::Options o;
     o.vehicles = 2;
-    o.station = [](station::StationConfig& c) {
+    o.station = [](ns::station::StationConfig& c) {
         c.telemetryVariables = {"event.landing", "event.collision", "ctrl.thrust"};
     };
     rig::ServeRig r(o);
-    station::RecorderConfig rc;
+    ns::station::RecorderConfig rc;
     rc.folder = dir.path() / "recordings";
     rc.autoStopAfter_s = 1.0;
-    station::StationRecorder rec(*r.station, rc);
+    ns::station::StationRecorder rec(*r.station, rc);
     r.afterTick = [&] { rec.onTick(); };
 
     // Connecting is not flying: nothing is recorded yet.
@@ -52,7 +52,7 @@ TEST(StationRecorder, AutoRecordsAFlightWithTelemetryMocapSetpointsAndEvents) {
     r.run(2s);
     ASSERT_TRUE(r.station->land().ok);
     ASSERT_TRUE(r.runUntil(
-        [&] { return r.all([](auto& s) { return s.mode == station::PilotMode::Grounded; }); }, 20s))
+        [&] { return r.all([](auto& s) { return s.mode == ns::station::PilotMode::Grounded; }); }, 20s))
         << r.describe();
     EXPECT_TRUE(rec.info().recording);  // the tail after landing
     r.run(1500ms);
@@ -121,10 +121,10 @@ TEST(StationRecorder, ManualStartStopAndParamWrites) {
     rig::Options o;
     o.vehicles = 1;
     rig::ServeRig r(o);
-    station::RecorderConfig rc;
+    ns::station::RecorderConfig rc;
     rc.folder = dir.path();
     rc.autoRecord = false;
-    station::StationRecorder rec(*r.station, rc);
+    ns::station::StationRecorder rec(*r.station, rc);
     r.afterTick = [&] { rec.onTick(); };
     ASSERT_TRUE(r.station->connect().ok);
     ASSERT_TRUE(r.runUntil([&] { return r.all([](auto& s) { return s.connect.ready(); }); }, 60s));
@@ -135,7 +135,7 @@ TEST(StationRecorder, ManualStartStopAndParamWrites) {
     bool confirmed = false;
     ASSERT_TRUE(r.station
                     ->setParam("cf1", "posCtl.kpX", 4.5,
-                               [&](const radio::ParamResult& p) { confirmed = p.ok(); })
+                               [&](const ns::radio::ParamResult& p) { confirmed = p.ok(); })
                     .ok);
     ASSERT_TRUE(r.runUntil([&] { return confirmed; }, 5s));
     r.run(500ms);
@@ -164,9 +164,9 @@ TEST(StationRecorder, UnwritableFolderIsReportedAndNothingBreaks) {
     rig::Options o;
     o.vehicles = 1;
     rig::ServeRig r(o);
-    station::RecorderConfig rc;
+    ns::station::RecorderConfig rc;
     rc.folder = dir.path() / "plainfile" / "recordings";
-    station::StationRecorder rec(*r.station, rc);
+    ns::station::StationRecorder rec(*r.station, rc);
     r.afterTick = [&] { rec.onTick(); };
     EXPECT_FALSE(rec.start());
     EXPECT_NE(rec.info().error.find("plainfile"), std::string::npos) << rec.info().error;

@@ -72,23 +72,23 @@ void writeShortFlight(const std::string& path, bool absurd) {
 struct Render {
     int rc = -1;
     QString error;
-    nsui::FigureInfo info;
+    ns::ui::FigureInfo info;
     QImage image;
 };
 
 Render render(const QString& log, const QStringList& extra, const QString& out) {
     app();
     QCommandLineParser parser;
-    nsui::addViewerOptions(parser);
+    ns::ui::addViewerOptions(parser);
     EXPECT_TRUE(parser.parse(QStringList{QStringLiteral("nanoswarm"), QStringLiteral("--render"),
                                          log, QStringLiteral("--out"), out} +
                              extra));
     Render r;
-    r.rc = nsui::runViewerCli(parser).value_or(-1);
+    r.rc = ns::ui::runViewerCli(parser).value_or(-1);
     QString ignored;
-    const auto request = nsui::figureRequestFrom(parser, &ignored, &r.error);
+    const auto request = ns::ui::figureRequestFrom(parser, &ignored, &r.error);
     if (request) {
-        r.image = nsui::renderLogFigure(*request, &r.error, &r.info);
+        r.image = ns::ui::renderLogFigure(*request, &r.error, &r.info);
     }
     return r;
 }
@@ -184,7 +184,7 @@ TEST(ViewerRender, TheViewerOpensATruncatedLogAndSaysSo) {
     rectest::TempDir dir;
     const auto log = dir.file("cut.nslog");
     writeTruncatedFlight(log);
-    nsui::LogViewerWindow w;
+    ns::ui::LogViewerWindow w;
     QString why;
     ASSERT_TRUE(w.openLog(QString::fromStdString(log), &why, true)) << why.toStdString();
     EXPECT_TRUE(w.statusText().contains(QStringLiteral("damaged file")))
@@ -208,7 +208,7 @@ TEST(ViewerRender, TheViewerShowsTheWidestPossibleRangeInBoundedTime) {
         more.event(9.9e6, -1, "note", "far future");
     }
     const auto t0 = std::chrono::steady_clock::now();
-    nsui::LogViewerWindow w;
+    ns::ui::LogViewerWindow w;
     QString why;
     ASSERT_TRUE(w.openLog(QString::fromStdString(log), &why, true)) << why.toStdString();
     w.show();

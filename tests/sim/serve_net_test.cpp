@@ -164,11 +164,11 @@ TEST(ServeNet, StationAttachesThroughTheEmulatedRadio) {
     c.udp_base_port = 0;
     ServeEngine engine(c);
     engine.start();
-    radio::EmulatedDongleConfig dc;
+    ns::radio::EmulatedDongleConfig dc;
     dc.realTime = true;
-    radio::FixedDongleProvider radios(std::make_shared<radio::EmulatedDongle>(engine.air(), dc));
-    auto conn = radio::openConnection(engine.radioUri(1), &radios);
-    auto* rc = dynamic_cast<radio::RadioConnection*>(conn.get());
+    ns::radio::FixedDongleProvider radios(std::make_shared<ns::radio::EmulatedDongle>(engine.air(), dc));
+    auto conn = ns::radio::openConnection(engine.radioUri(1), &radios);
+    auto* rc = dynamic_cast<ns::radio::RadioConnection*>(conn.get());
     ASSERT_NE(rc, nullptr);
     ASSERT_TRUE(rc->waitConnected(2000ms));
     EXPECT_TRUE(rc->link().safelinkActive());

@@ -24,8 +24,8 @@ double angleDeg(const Quaterniond& a, const Quaterniond& b) {
 }
 
 struct Synthetic {
-    std::vector<station::MarkerFitImu> imu;
-    std::vector<station::MarkerFitPose> poses;
+    std::vector<ns::station::MarkerFitImu> imu;
+    std::vector<ns::station::MarkerFitPose> poses;
 };
 
 // 40 s of body rates (tilting about x and y if `tilt`, turning about z), integrated at 1 kHz;
@@ -78,7 +78,7 @@ TEST(MarkerFit, RecoversTheMarkerRotationLagAndBiasWithinTheStatedSigma) {
     for (unsigned seed : {1u, 2u, 3u}) {
         const Synthetic d = makeData(kTruth, bias, 0.023, true, seed);
         // Start from no q_bm and a bias off by 2 mrad/s, as a still phase might give.
-        const station::MarkerFitResult r = station::fitMarkerCalibration(
+        const ns::station::MarkerFitResult r = ns::station::fitMarkerCalibration(
             d.imu, d.poses, Quaterniond::Identity(), bias + Vector3d(0.002, 0.0, -0.002));
         ASSERT_TRUE(r.ok);
         const double err = angleDeg(r.q_bm, kTruth);
@@ -96,8 +96,8 @@ TEST(MarkerFit, RecoversTheMarkerRotationLagAndBiasWithinTheStatedSigma) {
 
 TEST(MarkerFit, DropsMocapGlitches) {
     const Synthetic d = makeData(kTruth, Vector3d::Zero(), 0.01, true, 6, 0.01);
-    const station::MarkerFitResult r =
-        station::fitMarkerCalibration(d.imu, d.poses, Quaterniond::Identity(), Vector3d::Zero());
+    const ns::station::MarkerFitResult r =
+        ns::station::fitMarkerCalibration(d.imu, d.poses, Quaterniond::Identity(), Vector3d::Zero());
     ASSERT_TRUE(r.ok);
     // About 1 % of 3900 frames.
     EXPECT_GT(r.rejected, 20);
@@ -109,8 +109,8 @@ TEST(MarkerFit, DropsMocapGlitches) {
 
 TEST(MarkerFit, TurnsAloneLeaveTheYawUndeterminedAndSaySo) {
     const Synthetic d = makeData(kTruth, Vector3d::Zero(), 0.01, false, 4);
-    const station::MarkerFitResult r =
-        station::fitMarkerCalibration(d.imu, d.poses, Quaterniond::Identity(), Vector3d::Zero());
+    const ns::station::MarkerFitResult r =
+        ns::station::fitMarkerCalibration(d.imu, d.poses, Quaterniond::Identity(), Vector3d::Zero());
     ASSERT_TRUE(r.ok);
     // Body z (roll and pitch of q_bm) is still found; the yaw's σ is large.
     const Vector3d z_err = (r.q_bm * Vector3d::UnitZ()) - (kTruth * Vector3d::UnitZ());
@@ -119,13 +119,13 @@ TEST(MarkerFit, TurnsAloneLeaveTheYawUndeterminedAndSaySo) {
 }
 
 TEST(MarkerFit, RefusesTooLittleData) {
-    std::vector<station::MarkerFitImu> imu;
-    std::vector<station::MarkerFitPose> poses;
+    std::vector<ns::station::MarkerFitImu> imu;
+    std::vector<ns::station::MarkerFitPose> poses;
     EXPECT_FALSE(
-        station::fitMarkerCalibration(imu, poses, Quaterniond::Identity(), Vector3d::Zero()).ok);
+        ns::station::fitMarkerCalibration(imu, poses, Quaterniond::Identity(), Vector3d::Zero()).ok);
     const Synthetic d = makeData(kTruth, Vector3d::Zero(), 0.0, true, 5);
     // Half a second of it: fewer frames than one window needs.
-    const std::vector<station::MarkerFitImu> few(d.imu.begin(), d.imu.begin() + 50);
+    const std::vector<ns::station::MarkerFitImu> few(d.imu.begin(), d.imu.begin() + 50);
     EXPECT_FALSE(
-        station::fitMarkerCalibration(few, d.poses, Quaterniond::Identity(), Vector3d::Zero()).ok);
+        ns::station::fitMarkerCalibration(few, d.poses, Quaterniond::Identity(), Vector3d::Zero()).ok);
 }

@@ -92,9 +92,9 @@ double hoverRmse(rig::ServeRig& r, const Eigen::Quaterniond& frame, std::chrono:
 }
 
 // Runs the procedure to its result; nullopt (and a failure) if it does not get there.
-std::optional<station::CalibrationReport> runProcedure(rig::ServeRig& r,
-                                                       station::CalibrationProcedure& proc,
-                                                       std::set<station::CalibrationStage>* seen) {
+std::optional<ns::station::CalibrationReport> runProcedure(rig::ServeRig& r,
+                                                       ns::station::CalibrationProcedure& proc,
+                                                       std::set<ns::station::CalibrationStage>* seen) {
     if (!proc.start().ok) {
         ADD_FAILURE() << "start refused";
         return std::nullopt;
@@ -104,7 +104,7 @@ std::optional<station::CalibrationReport> runProcedure(rig::ServeRig& r,
     int tilt_n = 0;
     r.afterTick = [&] {
         proc.tick();
-        if (proc.progress().stage == station::CalibrationStage::Motion) {
+        if (proc.progress().stage == ns::station::CalibrationStage::Motion) {
             Eigen::Quaterniond q_bg;
             r.serve->withVehicle(0,
                                  [&](ns::sim::SimVehicle& sv) { q_bg = sv.world().truth().q_bg; });
@@ -131,7 +131,7 @@ std::optional<station::CalibrationReport> runProcedure(rig::ServeRig& r,
     std::printf("motion: tilt %.1f deg rms, %.1f deg max (cf1)\n",
                 std::sqrt(tilt_ss / std::max(1, tilt_n)), tilt_max);
     if (!ended || !proc.report()) {
-        ADD_FAILURE() << station::toString(proc.progress().stage) << ": " << proc.progress().error
+        ADD_FAILURE() << ns::station::toString(proc.progress().stage) << ": " << proc.progress().error
                       << r.describe();
         return std::nullopt;
     }
@@ -139,7 +139,7 @@ std::optional<station::CalibrationReport> runProcedure(rig::ServeRig& r,
 }
 
 // The bounds every case must meet, with the figures printed (docs/calibration.md quotes them).
-void expectAccurate(rig::ServeRig& r, const station::CalibrationReport& rep, const char* name) {
+void expectAccurate(rig::ServeRig& r, const ns::station::CalibrationReport& rep, const char* name) {
     ASSERT_EQ(rep.vehicles.size(), 2u);
     for (std::size_t i = 0; i < 2; ++i) {
         const auto& v = rep.vehicles[i];
@@ -189,48 +189,48 @@ TEST(Calibration, RecoversMarkerMisalignmentsAndFrameTiltWithinATenthOfADegree) 
     rig::ServeRig r(calibrationRig());
     ASSERT_TRUE(connectAll(r)) << r.describe();
 
-    station::CalibrationOptions opt;
+    ns::station::CalibrationOptions opt;
     rig::TempDir dir;
     opt.frameCorrectionPath = (dir.path / "alignment.yaml").string();
-    station::CalibrationProcedure proc(*r.station, opt);
-    std::set<station::CalibrationStage> stages;
+    ns::station::CalibrationProcedure proc(*r.station, opt);
+    std::set<ns::station::CalibrationStage> stages;
     const double sim0 = r.seconds();
     const auto report = runProcedure(r, proc, &stages);
     ASSERT_TRUE(report);
     std::printf("case 0: procedure %.1f s simulated in %.2f s wall\n", r.seconds() - sim0,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
     EXPECT_LE(r.seconds() - sim0, 60.0);
-    for (auto s : {station::CalibrationStage::StillBefore, station::CalibrationStage::Motion,
-                   station::CalibrationStage::Landing, station::CalibrationStage::StillAfter}) {
-        EXPECT_TRUE(stages.count(s)) << station::toString(s);
+    for (auto s : {ns::station::CalibrationStage::StillBefore, ns::station::CalibrationStage::Motion,
+                   ns::station::CalibrationStage::Landing, ns::station::CalibrationStage::StillAfter}) {
+        EXPECT_TRUE(stages.count(s)) << ns::station::toString(s);
     }
-    const station::CalibrationReport rep = *report;
+    const ns::station::CalibrationReport rep = *report;
     expectAccurate(r, rep, "case 0");
     Eigen::Quaterniond q_vg;
     r.serve->withVehicle(0, [&](ns::sim::SimVehicle& sv) { q_vg = sv.world().trueFrameTilt(); });
 
     // Accept: the station applies q_bm and the correction; the vehicle's own q_bm is zeroed.
-    std::optional<station::CommandResult> applied;
-    ASSERT_TRUE(proc.accept([&](station::CommandResult c) { applied = c; }).ok);
+    std::optional<ns::station::CommandResult> applied;
+    ASSERT_TRUE(proc.accept([&](ns::station::CommandResult c) { applied = c; }).ok);
     ASSERT_TRUE(r.runUntil([&] { return applied.has_value(); }, 3s));
     EXPECT_TRUE(applied->ok) << applied->message;
-    EXPECT_EQ(proc.progress().stage, station::CalibrationStage::Done);
+    EXPECT_EQ(proc.progress().stage, ns::station::CalibrationStage::Done);
     const auto roster = r.station->currentRoster();
     for (std::size_t i = 0; i < 2; ++i) {
         EXPECT_TRUE(roster.vehicles[i].hasMarkerCalibration);
         EXPECT_TRUE(roster.vehicles[i].q_bm.isApprox(rep.vehicles[i].q_bm));
     }
     EXPECT_TRUE(r.station->frameCorrection().isApprox(rep.frame.q_correction));
-    const auto saved = station::loadFrameCorrection(opt.frameCorrectionPath);
+    const auto saved = ns::station::loadFrameCorrection(opt.frameCorrectionPath);
     ASSERT_TRUE(saved.has_value());
     EXPECT_LT(angleDeg(saved->cast<double>(), q_vg), 0.1);
-    std::optional<radio::ParamResult> yaw;
+    std::optional<ns::radio::ParamResult> yaw;
     ASSERT_TRUE(r.station->readParam("cf1", "calib.qbmYaw", [&](auto& p) { yaw = p; }).ok);
     ASSERT_TRUE(r.runUntil([&] { return yaw.has_value(); }, 2s));
     ASSERT_TRUE(yaw->value.has_value());
     EXPECT_EQ(yaw->value->toDouble(), 0.0);
     // The setpoint filter the motion sharpened is back at the paper's Λ = 5.
-    std::optional<radio::ParamResult> lambda;
+    std::optional<ns::radio::ParamResult> lambda;
     ASSERT_TRUE(r.station->readParam("cf2", "posFilt.lamSp", [&](auto& p) { lambda = p; }).ok);
     ASSERT_TRUE(r.runUntil([&] { return lambda.has_value(); }, 2s));
     ASSERT_TRUE(lambda->value.has_value());
@@ -256,7 +256,7 @@ TEST_P(CalibrationCases, RecoverWithinATenthOfADegreeWithAnHonestConfidence) {
     const int k = GetParam();
     rig::ServeRig r(calibrationRig(kCases[k]));
     ASSERT_TRUE(connectAll(r)) << r.describe();
-    station::CalibrationProcedure proc(*r.station, {});
+    ns::station::CalibrationProcedure proc(*r.station, {});
     const auto report = runProcedure(r, proc, nullptr);
     ASSERT_TRUE(report);
     const std::string name = "case " + std::to_string(k);
@@ -277,13 +277,13 @@ TEST(Calibration, HoverAfterCalibrationMeetsTheGoalAndIsNoWorse) {
     {
         rig::ServeRig r(calibrationRig());
         ASSERT_TRUE(connectAll(r)) << r.describe();
-        station::CalibrationProcedure proc(*r.station, {});
+        ns::station::CalibrationProcedure proc(*r.station, {});
         ASSERT_TRUE(proc.start().ok);
         r.afterTick = [&] { proc.tick(); };
         ASSERT_TRUE(r.runUntil([&] { return proc.report().has_value() || proc.finished(); }, 120s));
         ASSERT_TRUE(proc.report()) << proc.progress().error;
-        std::optional<station::CommandResult> applied;
-        ASSERT_TRUE(proc.accept([&](station::CommandResult c) { applied = c; }).ok);
+        std::optional<ns::station::CommandResult> applied;
+        ASSERT_TRUE(proc.accept([&](ns::station::CommandResult c) { applied = c; }).ok);
         ASSERT_TRUE(r.runUntil([&] { return applied.has_value(); }, 3s));
         ASSERT_TRUE(applied->ok) << applied->message;
         r.afterTick = nullptr;
@@ -300,20 +300,20 @@ TEST(Calibration, HoverAfterCalibrationMeetsTheGoalAndIsNoWorse) {
 TEST(Calibration, CancelDuringTheMotionLandsAndRestoresTheSetpointFilter) {
     rig::ServeRig r(calibrationRig());
     ASSERT_TRUE(connectAll(r)) << r.describe();
-    station::CalibrationProcedure proc(*r.station, {});
+    ns::station::CalibrationProcedure proc(*r.station, {});
     ASSERT_TRUE(proc.start().ok);
     r.afterTick = [&] { proc.tick(); };
     ASSERT_TRUE(r.runUntil(
-        [&] { return proc.progress().stage == station::CalibrationStage::Motion; }, 30s));
+        [&] { return proc.progress().stage == ns::station::CalibrationStage::Motion; }, 30s));
     r.run(5s);  // rocking, with the sharper filter
-    ASSERT_EQ(proc.progress().stage, station::CalibrationStage::Motion);
+    ASSERT_EQ(proc.progress().stage, ns::station::CalibrationStage::Motion);
     proc.cancel();
-    EXPECT_EQ(proc.progress().stage, station::CalibrationStage::Cancelled);
+    EXPECT_EQ(proc.progress().stage, ns::station::CalibrationStage::Cancelled);
     ASSERT_TRUE(r.runUntil(
-        [&] { return r.all([](auto& s) { return s.mode == station::PilotMode::Grounded; }); }, 15s))
+        [&] { return r.all([](auto& s) { return s.mode == ns::station::PilotMode::Grounded; }); }, 15s))
         << r.describe();
     for (const char* n : {"cf1", "cf2"}) {
-        std::optional<radio::ParamResult> lambda;
+        std::optional<ns::radio::ParamResult> lambda;
         ASSERT_TRUE(r.station->readParam(n, "posFilt.lamSp", [&](auto& p) { lambda = p; }).ok);
         ASSERT_TRUE(r.runUntil([&] { return lambda.has_value(); }, 2s));
         ASSERT_TRUE(lambda->value.has_value());
@@ -330,13 +330,13 @@ TEST(Calibration, CalibrationMotionIsCheckedLikeAGoTo) {
     ASSERT_TRUE(r.connectAndTakeOff(0.8f, &why)) << why;
     const auto s = r.status();
     auto path = [&](std::size_t i, const ns::Vec3& offset, const ns::Vec3& to, double T) {
-        station::TrajectoryPoint from = s[i].setpoint;
+        ns::station::TrajectoryPoint from = s[i].setpoint;
         from.p += offset;
-        station::Trajectory tr(0.0);
-        tr.append(station::Segment::plan(from, from.p + to, from.yaw_rad, T));
-        return station::PlannedPath{s[i].name, tr};
+        ns::station::Trajectory tr(0.0);
+        tr.append(ns::station::Segment::plan(from, from.p + to, from.yaw_rad, T));
+        return ns::station::PlannedPath{s[i].name, tr};
     };
-    auto refused = [&](std::vector<station::PlannedPath> p, const char* why) {
+    auto refused = [&](std::vector<ns::station::PlannedPath> p, const char* why) {
         const auto res = r.station->flyCalibrationMotion(p);
         EXPECT_FALSE(res.ok) << why;
         EXPECT_NE(res.message.find("calibration motion refused"), std::string::npos) << res.message;
@@ -349,10 +349,10 @@ TEST(Calibration, CalibrationMotionIsCheckedLikeAGoTo) {
     refused({path(0, none, ns::Vec3(0.5f, 0, 0), 0.3)}, "cf1: the path leaves the flight bounds");
     refused({path(0, none, ns::Vec3(0, 0, -0.7f), 3.0)}, "cf1: the path leaves the flight bounds");
     refused({path(0, none, ns::Vec3(0.6f, 0, 0), 3.0)}, "cf1 and cf2 would come within");
-    refused({{"cf9", station::Trajectory(0.0)}}, "cf9: no such enabled vehicle");
-    refused({{"cf1", station::Trajectory(0.0)}}, "cf1: two paths, or an empty one");
+    refused({{"cf9", ns::station::Trajectory(0.0)}}, "cf9: no such enabled vehicle");
+    refused({{"cf1", ns::station::Trajectory(0.0)}}, "cf1: two paths, or an empty one");
     for (const auto& st : r.status()) {
-        EXPECT_EQ(st.mode, station::PilotMode::Hovering) << "a refusal changes nothing";
+        EXPECT_EQ(st.mode, ns::station::PilotMode::Hovering) << "a refusal changes nothing";
     }
     // Both, 0.1 m along y in 0.6 s (1.6 m/s² peak): flown, then hovering again.
     ASSERT_TRUE(r.station
@@ -360,9 +360,9 @@ TEST(Calibration, CalibrationMotionIsCheckedLikeAGoTo) {
                                             path(1, none, ns::Vec3(0, 0.1f, 0), 0.6)})
                     .ok);
     r.run(100ms);  // status() is as of the last tick
-    EXPECT_EQ(r.status()[0].mode, station::PilotMode::Moving);
+    EXPECT_EQ(r.status()[0].mode, ns::station::PilotMode::Moving);
     ASSERT_TRUE(r.runUntil(
-        [&] { return r.all([](auto& v) { return v.mode == station::PilotMode::Hovering; }); }, 3s));
+        [&] { return r.all([](auto& v) { return v.mode == ns::station::PilotMode::Hovering; }); }, 3s));
     EXPECT_NEAR(r.status()[0].setpoint.p.y(), s[0].setpoint.p.y() + 0.1f, 1e-3f);
 }
 
@@ -371,14 +371,14 @@ TEST(Calibration, RefusesVehiclesThatAreNotReady) {
     o.vehicles = 1;
     rig::ServeRig r(o);
     {
-        station::CalibrationProcedure proc(*r.station, {});
+        ns::station::CalibrationProcedure proc(*r.station, {});
         const auto res = proc.start();
         EXPECT_FALSE(res.ok);
         EXPECT_NE(res.message.find("cf1"), std::string::npos) << res.message;
     }
-    station::CalibrationOptions none;
+    ns::station::CalibrationOptions none;
     none.marker = none.frame = false;
-    station::CalibrationProcedure proc(*r.station, none);
+    ns::station::CalibrationProcedure proc(*r.station, none);
     EXPECT_FALSE(proc.start().ok);
     EXPECT_FALSE(proc.accept().ok);  // nothing to accept before a result
 }
@@ -386,17 +386,17 @@ TEST(Calibration, RefusesVehiclesThatAreNotReady) {
 TEST(Calibration, FrameCorrectionFileRoundTripsAndRejectsGarbage) {
     rig::TempDir dir;
     const auto p = dir.path / "a.yaml";
-    EXPECT_FALSE(station::loadFrameCorrection(p).has_value());
+    EXPECT_FALSE(ns::station::loadFrameCorrection(p).has_value());
     const ns::Quat q(Eigen::AngleAxisf(0.01f, ns::Vec3(0.3f, 0.9f, 0.0f).normalized()));
-    station::saveFrameCorrection(p, q);
-    const auto back = station::loadFrameCorrection(p);
+    ns::station::saveFrameCorrection(p, q);
+    const auto back = ns::station::loadFrameCorrection(p);
     ASSERT_TRUE(back.has_value());
     EXPECT_TRUE(back->isApprox(q, 1e-6f));
     for (const char* bad : {"frame_correction: [1, 0, 0]\n", "frame_correction: [2, 0, 0, 0]\n",
                             "frame_correction: [a, 0, 0, 0]\n", "{{{{\n", "- 1\n"}) {
         std::ofstream(p) << bad;
-        EXPECT_THROW(station::loadFrameCorrection(p), std::runtime_error) << bad;
+        EXPECT_THROW(ns::station::loadFrameCorrection(p), std::runtime_error) << bad;
     }
-    EXPECT_EQ(station::frameCorrectionPathFor("/x/crazyflies.yaml"),
+    EXPECT_EQ(ns::station::frameCorrectionPathFor("/x/crazyflies.yaml"),
               std::filesystem::path("/x/crazyflies.mocap-alignment.yaml"));
 }

@@ -12,17 +12,17 @@
 #include "serve_rig.hpp"
 
 using namespace std::chrono_literals;
-using station::ConnectStage;
-using station::PilotMode;
+using ns::station::ConnectStage;
+using ns::station::PilotMode;
 
 namespace {
 
-std::string describe(const std::vector<station::VehicleStatus>& all) {
+std::string describe(const std::vector<ns::station::VehicleStatus>& all) {
     std::string out;
     for (const auto& s : all) {
         char buf[256];
         std::snprintf(buf, sizeof buf, "\n  %s: %s, %s, fsm %d, pos (%.2f %.2f %.2f)%s",
-                      s.name.c_str(), s.connect.describe().c_str(), station::toString(s.mode),
+                      s.name.c_str(), s.connect.describe().c_str(), ns::station::toString(s.mode),
                       s.flightState ? static_cast<int>(*s.flightState) : -1, s.position_m.x(),
                       s.position_m.y(), s.position_m.z(), s.mocapLost ? " mocap lost" : "");
         out += buf;
@@ -41,7 +41,7 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
     std::map<std::size_t, std::set<std::string>> seen;
     uint64_t samples = 0;
     double last_station_time = 0.0;
-    st.telemetry().subscribe([&](const station::TelemetryHub::Batch& b) {
+    st.telemetry().subscribe([&](const ns::station::TelemetryHub::Batch& b) {
         for (const auto& s : b) {
             seen[s.vehicle].insert(s.variable);
             ++samples;
@@ -65,7 +65,7 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
         EXPECT_GT(s.connect.logTotal, 50u) << s.name;
         EXPECT_GE(s.connect.blocks, 1u);
         EXPECT_EQ(s.connect.blocksStarted, s.connect.blocks);
-        EXPECT_EQ(s.link, radio::LinkState::Connected);
+        EXPECT_EQ(s.link, ns::radio::LinkState::Connected);
     }
     EXPECT_TRUE(stages.count(ConnectStage::ParamToc));
     EXPECT_TRUE(stages.count(ConnectStage::LogToc));
@@ -73,13 +73,13 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
     const double connected_s = r.seconds();
 
     // A gain: write, confirmed by the vehicle's echo, then read back.
-    std::optional<radio::ParamResult> wrote, read;
+    std::optional<ns::radio::ParamResult> wrote, read;
     ASSERT_TRUE(
-        st.setParam("cf2", "posCtl.kpZ", 8.5, [&](const radio::ParamResult& p) { wrote = p; }).ok);
+        st.setParam("cf2", "posCtl.kpZ", 8.5, [&](const ns::radio::ParamResult& p) { wrote = p; }).ok);
     ASSERT_TRUE(r.runUntil([&] { return wrote.has_value(); }, 3s));
-    ASSERT_TRUE(wrote->ok()) << radio::toString(wrote->status);
+    ASSERT_TRUE(wrote->ok()) << ns::radio::toString(wrote->status);
     ASSERT_TRUE(
-        st.readParam("cf2", "posCtl.kpZ", [&](const radio::ParamResult& p) { read = p; }).ok);
+        st.readParam("cf2", "posCtl.kpZ", [&](const ns::radio::ParamResult& p) { read = p; }).ok);
     ASSERT_TRUE(r.runUntil([&] { return read.has_value(); }, 3s));
     ASSERT_TRUE(read->ok());
     ASSERT_TRUE(read->value.has_value());
@@ -121,12 +121,12 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
     }
 
     // A formation change: the take-off grid to a circle, in one synchronised move.
-    station::FormationSpec f;
-    f.shape = station::FormationShape::Circle;
+    ns::station::FormationSpec f;
+    f.shape = ns::station::FormationShape::Circle;
     f.center_m = ns::Vec3(0.25f, 0.25f, 1.2f);
     f.spacing_m = 0.7f;
     f.rotation_rad = 0.4f;
-    const auto targets = station::formationTargets(f, 4);
+    const auto targets = ns::station::formationTargets(f, 4);
     const auto res = st.formation({}, f);
     ASSERT_TRUE(res.ok) << res.message;
     double worst_tracking = 0.0;

@@ -10,7 +10,7 @@
 #include "serve_rig.hpp"
 
 using namespace std::chrono_literals;
-using station::PilotMode;
+using ns::station::PilotMode;
 
 namespace {
 
@@ -247,7 +247,7 @@ TEST(Engine, MarkerCalibrationIsAppliedOnceByTheStation) {
         probe.withVehicle(
             0, [&](ns::sim::SimVehicle& v) { true_q_bm = v.world().trueMarkerCalibration(); });
     }
-    o.station = [&](station::StationConfig& c) {
+    o.station = [&](ns::station::StationConfig& c) {
         c.roster.vehicles[0].q_bm = true_q_bm.cast<float>();
         c.roster.vehicles[0].hasMarkerCalibration = true;
     };
@@ -257,7 +257,7 @@ TEST(Engine, MarkerCalibrationIsAppliedOnceByTheStation) {
         ASSERT_EQ(v.vehicle().setParam("calib.qbmYaw", 0.3f), ns::fw::ParamStatus::Ok);
     });
     ASSERT_TRUE(connectAll(r)) << r.describe();
-    std::optional<radio::ParamResult> yaw;
+    std::optional<ns::radio::ParamResult> yaw;
     ASSERT_TRUE(r.station->readParam("cf1", "calib.qbmYaw", [&](auto& p) { yaw = p; }).ok);
     ASSERT_TRUE(r.runUntil([&] { return yaw.has_value(); }, 2s));
     ASSERT_TRUE(yaw->value.has_value());
@@ -287,8 +287,8 @@ TEST(Engine, TwoChannelsOnTwoDonglesFlyAsOneSwarm) {
     ASSERT_EQ(r.station->radio()->schedulerCount(), 2u);
     std::string why;
     ASSERT_TRUE(r.connectAndTakeOff(0.9f, &why)) << why;
-    station::FormationSpec f;
-    f.shape = station::FormationShape::Grid;
+    ns::station::FormationSpec f;
+    f.shape = ns::station::FormationShape::Grid;
     f.center_m = ns::Vec3(0.25f, 0.25f, 1.1f);
     f.spacing_m = 0.8f;
     ASSERT_TRUE(r.station->formation({}, f).ok);

@@ -13,7 +13,7 @@
 #include "serve_rig.hpp"
 
 using namespace std::chrono_literals;
-using station::PilotMode;
+using ns::station::PilotMode;
 
 namespace {
 
@@ -128,8 +128,8 @@ TEST(Faults, DongleGoneEveryVehicleHoldsThenLands) {
     std::string why;
     ASSERT_TRUE(r.connectAndTakeOff(1.0f, &why)) << why;
     // Mid-move, to make holding mean something.
-    station::FormationSpec f;
-    f.shape = station::FormationShape::Line;
+    ns::station::FormationSpec f;
+    f.shape = ns::station::FormationShape::Line;
     f.center_m = ns::Vec3(0.25f, 0.25f, 1.0f);
     f.spacing_m = 0.6f;
     ASSERT_TRUE(r.station->formation({}, f).ok);
@@ -159,7 +159,7 @@ TEST(Faults, DongleGoneEveryVehicleHoldsThenLands) {
     }
     for (const auto& s : r.status()) {
         EXPECT_EQ(s.mode, PilotMode::LinkLost) << s.name;
-        EXPECT_EQ(s.link, radio::LinkState::Lost) << s.name;
+        EXPECT_EQ(s.link, ns::radio::LinkState::Lost) << s.name;
     }
     // Plugged in again: links come back, the station finds everybody on the ground (and lands
     // anyone a setpoint left over from before the outage lifted off again).
@@ -243,8 +243,8 @@ TEST(Faults, TenPercentLossAndThirtyMsLatencyFlightStaysStable) {
     r.run(1s);
     r.afterTick = [&] { track(hover_worst); };
     r.run(4s);
-    station::FormationSpec f;
-    f.shape = station::FormationShape::Circle;
+    ns::station::FormationSpec f;
+    f.shape = ns::station::FormationShape::Circle;
     f.center_m = ns::Vec3(0.25f, 0.25f, 1.0f);
     f.spacing_m = 0.7f;
     ASSERT_TRUE(r.station->formation({}, f).ok);
@@ -253,7 +253,7 @@ TEST(Faults, TenPercentLossAndThirtyMsLatencyFlightStaysStable) {
         [&] { return r.all([](auto& s) { return s.mode == PilotMode::Hovering; }); }, 15s));
     r.run(2s);
     r.afterTick = {};
-    const auto targets = station::formationTargets(f, 4);
+    const auto targets = ns::station::formationTargets(f, 4);
     for (const auto& s : r.status()) {
         double best = 1e9;
         for (const auto& t : targets) {

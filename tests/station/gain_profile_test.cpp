@@ -8,8 +8,8 @@
 
 namespace {
 
-const station::ParamCatalog& table() {
-    static const station::ParamCatalog c = station::ParamCatalog::fromFirmwareTable();
+const ns::station::ParamCatalog& table() {
+    static const ns::station::ParamCatalog c = ns::station::ParamCatalog::fromFirmwareTable();
     return c;
 }
 
@@ -21,7 +21,7 @@ void write(const std::filesystem::path& p, const std::string& text) {
 
 TEST(GainProfile, SaveLoadRoundTripKeepsEveryValueAndItsOrder) {
     rig::TempDir dir;
-    station::GainProfile p;
+    ns::station::GainProfile p;
     p.name = "stiff: position";
     p.description = "kp up, \"quoted\"";
     p.values = {{"posCtl.kpX", 7.3f},
@@ -30,8 +30,8 @@ TEST(GainProfile, SaveLoadRoundTripKeepsEveryValueAndItsOrder) {
                 {"ctrl.type", 1.0},
                 {"land.thresh", 0.123456789f}};
     const auto path = dir.path / "p.yaml";
-    station::saveGainProfile(p, path);
-    const auto l = station::loadGainProfile(path, table());
+    ns::station::saveGainProfile(p, path);
+    const auto l = ns::station::loadGainProfile(path, table());
     EXPECT_TRUE(l.ok()) << l.describeIssues();
     EXPECT_EQ(l.profile.name, p.name);
     EXPECT_EQ(l.profile.description, p.description);
@@ -60,7 +60,7 @@ TEST(GainProfile, BadEntriesAreReportedWithNameAndLineTheRestLoads) {
           "  ctrl.type: 1.5\n"        // 9: not an integer
           "  sys.tickHz: 1000\n"      // 10: read-only
           "  posCtl.kdY: [1, 2]\n");  // 11: not a scalar
-    const auto l = station::loadGainProfile(path, table());
+    const auto l = ns::station::loadGainProfile(path, table());
     ASSERT_EQ(l.profile.values.size(), 1u);
     EXPECT_EQ(l.profile.values[0].first, "posCtl.kpX");
     ASSERT_EQ(l.issues.size(), 6u) << l.describeIssues();
@@ -82,9 +82,9 @@ TEST(GainProfile, NotAProfileIsAClearErrorNotACrash) {
         const auto path = dir.path / "x.yaml";
         write(path, text);
         try {
-            (void)station::loadGainProfile(path, table());
+            (void)ns::station::loadGainProfile(path, table());
             ADD_FAILURE() << "no error for: " << text;
-        } catch (const station::GainProfileError& e) {
+        } catch (const ns::station::GainProfileError& e) {
             EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
         }
     };
@@ -94,8 +94,8 @@ TEST(GainProfile, NotAProfileIsAClearErrorNotACrash) {
     expectError("params: 3\n", "params");
     expectError("format: roster\nparams: {}\n", "format");
     expectError("version: 7\nparams: {}\n", "version");
-    EXPECT_THROW((void)station::loadGainProfile(dir.path / "missing.yaml", table()),
-                 station::GainProfileError);
-    EXPECT_THROW(station::saveGainProfile({}, dir.path / "no" / "dir" / "p.yaml"),
-                 station::GainProfileError);
+    EXPECT_THROW((void)ns::station::loadGainProfile(dir.path / "missing.yaml", table()),
+                 ns::station::GainProfileError);
+    EXPECT_THROW(ns::station::saveGainProfile({}, dir.path / "no" / "dir" / "p.yaml"),
+                 ns::station::GainProfileError);
 }

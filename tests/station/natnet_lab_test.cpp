@@ -19,7 +19,7 @@
 #include "app/station/roster.hpp"
 #include "app/sim/natnet.hpp"
 
-using namespace station;
+using namespace ns::station;
 
 namespace {
 

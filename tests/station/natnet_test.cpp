@@ -19,7 +19,7 @@
 #include "app/station/natnet_client.hpp"
 #include "app/station/natnet_protocol.hpp"
 
-using namespace station;
+using namespace ns::station;
 
 namespace {
 

@@ -21,7 +21,7 @@ bool connectOne(rig::ServeRig& r) {
 }  // namespace
 
 TEST(ParamCatalog, FirmwareTableDescribesEveryEntryWithItsLimitsAndDefault) {
-    const auto c = station::ParamCatalog::fromFirmwareTable();
+    const auto c = ns::station::ParamCatalog::fromFirmwareTable();
     ASSERT_EQ(c.size(), ns::fw::paramCount());
     const auto* kp = c.find("posCtl.kpX");
     ASSERT_NE(kp, nullptr);
@@ -100,13 +100,13 @@ TEST(ParamCatalog, VehicleTocMergedWithTheTableReadAllAndConfirmedWrite) {
 
     // A write within the limits: the vehicle's echo confirms it, the catalogue shows it.
     updates.clear();
-    std::optional<radio::ParamResult> reply;
+    std::optional<ns::radio::ParamResult> reply;
     ASSERT_TRUE(
         r.station
-            ->writeParam("cf1", "posCtl.kpX", 7.25, [&](const radio::ParamResult& p) { reply = p; })
+            ->writeParam("cf1", "posCtl.kpX", 7.25, [&](const ns::radio::ParamResult& p) { reply = p; })
             .ok);
     ASSERT_TRUE(r.runUntil([&] { return reply.has_value(); }, 5s));
-    ASSERT_TRUE(reply->ok()) << radio::toString(reply->status);
+    ASSERT_TRUE(reply->ok()) << ns::radio::toString(reply->status);
     ASSERT_TRUE(reply->value.has_value());
     EXPECT_DOUBLE_EQ(reply->value->toDouble(), 7.25);
     EXPECT_DOUBLE_EQ(*r.station->paramCatalog("cf1")->find("posCtl.kpX")->value, 7.25);
@@ -120,7 +120,7 @@ TEST(ParamCatalog, VehicleTocMergedWithTheTableReadAllAndConfirmedWrite) {
     // Beyond the limits, read-only, unknown: refused at once, nothing sent, the value stays.
     bool called = false;
     const auto beyond = r.station->writeParam("cf1", "posCtl.kpX", 1000.0,
-                                              [&](const radio::ParamResult&) { called = true; });
+                                              [&](const ns::radio::ParamResult&) { called = true; });
     EXPECT_FALSE(beyond.ok);
     EXPECT_NE(beyond.message.find("posCtl.kpX"), std::string::npos) << beyond.message;
     EXPECT_NE(beyond.message.find("outside"), std::string::npos) << beyond.message;
@@ -129,10 +129,10 @@ TEST(ParamCatalog, VehicleTocMergedWithTheTableReadAllAndConfirmedWrite) {
     EXPECT_FALSE(r.station->writeParam("cf9", "posCtl.kpX", 1.0).ok);
     r.run(200ms);
     EXPECT_FALSE(called);
-    std::optional<radio::ParamResult> readBack;
+    std::optional<ns::radio::ParamResult> readBack;
     ASSERT_TRUE(
         r.station
-            ->readParam("cf1", "posCtl.kpX", [&](const radio::ParamResult& p) { readBack = p; })
+            ->readParam("cf1", "posCtl.kpX", [&](const ns::radio::ParamResult& p) { readBack = p; })
             .ok);
     ASSERT_TRUE(r.runUntil([&] { return readBack.has_value(); }, 5s));
     ASSERT_TRUE(readBack->ok());

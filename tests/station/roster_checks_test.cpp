@@ -4,7 +4,7 @@
 
 #include "app/station/roster.hpp"
 
-using namespace station;
+using namespace ns::station;
 
 namespace {
 

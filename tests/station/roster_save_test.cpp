@@ -11,7 +11,7 @@
 #include "app/station/roster.hpp"
 #include "core/math/quaternion.hpp"
 
-using namespace station;
+using namespace ns::station;
 
 namespace {
 

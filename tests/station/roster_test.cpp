@@ -7,7 +7,7 @@
 #include "app/station/roster.hpp"
 #include "core/math/quaternion.hpp"
 
-using namespace station;
+using namespace ns::station;
 
 TEST(Roster, ReadsCrazyswarmV1Files) {
     const Roster r = parseRoster(R"(

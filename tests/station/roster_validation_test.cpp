@@ -14,7 +14,7 @@
 
 #include "app/station/roster.hpp"
 
-using namespace station;
+using namespace ns::station;
 
 namespace {
 

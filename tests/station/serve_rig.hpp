@@ -23,8 +23,8 @@ using namespace std::chrono_literals;
 
 // The roster entry of simulated vehicle i: cf<i+1> on its radio URI, its mocap id the address's
 // low byte (what the simulator's NatNet stream uses).
-inline station::VehicleSpec vehicleSpecOf(const ns::sim::ServeEngine& serve, std::size_t i) {
-    station::VehicleSpec v;
+inline ns::station::VehicleSpec vehicleSpecOf(const ns::sim::ServeEngine& serve, std::size_t i) {
+    ns::station::VehicleSpec v;
     v.name = "cf" + std::to_string(i + 1);
     v.uri = serve.radioUri(i);
     v.mocapId = static_cast<int32_t>(serve.radioAddress(i) & 0xFFu);
@@ -52,13 +52,13 @@ struct Options {
     int vehicles = 4;
     double spacing_m = 0.5;
     uint64_t seed = 1;
-    radio::EmulatedDongleConfig dongle = [] {
-        radio::EmulatedDongleConfig c;
-        c.model = radio::DongleModel::Crazyradio2;
+    ns::radio::EmulatedDongleConfig dongle = [] {
+        ns::radio::EmulatedDongleConfig c;
+        c.model = ns::radio::DongleModel::Crazyradio2;
         return c;
     }();
     std::function<void(ns::sim::ServeConfig&)> serve;
-    std::function<void(station::StationConfig&)> station;
+    std::function<void(ns::station::StationConfig&)> station;
     std::filesystem::path cacheDir;  // empty: a fresh temporary one
     int dongles = 1;                 // one per radio channel in use
     // Extra latency on the pose path (mocap -> station -> vehicle).
@@ -79,11 +79,11 @@ public:
             options_.serve(sc);
         }
         serve = std::make_unique<ns::sim::ServeEngine>(sc);
-        dongle = std::make_shared<radio::EmulatedDongle>(air, options_.dongle);
+        dongle = std::make_shared<ns::radio::EmulatedDongle>(air, options_.dongle);
 
-        station::StationConfig c;
+        ns::station::StationConfig c;
         for (std::size_t i = 0; i < serve->vehicleCount(); ++i) {
-            station::VehicleSpec v = vehicleSpecOf(*serve, i);
+            ns::station::VehicleSpec v = vehicleSpecOf(*serve, i);
             const auto p = ns::sim::serveStartPosition(static_cast<int>(i), options_.vehicles,
                                                         options_.spacing_m);
             v.initialPosition_m = p.cast<float>();
@@ -91,10 +91,10 @@ public:
         }
         c.dongles = {dongle};
         for (int k = 1; k < options_.dongles; ++k) {
-            radio::EmulatedDongleConfig dc = options_.dongle;
+            ns::radio::EmulatedDongleConfig dc = options_.dongle;
             dc.serial = "EMULATED" + std::to_string(k);
             dc.seed = options_.dongle.seed + static_cast<uint64_t>(k);
-            extraDongles.push_back(std::make_shared<radio::EmulatedDongle>(air, dc));
+            extraDongles.push_back(std::make_shared<ns::radio::EmulatedDongle>(air, dc));
             c.dongles.push_back(extraDongles.back());
         }
         c.radioThreads = false;
@@ -102,10 +102,10 @@ public:
         if (options_.station) {
             options_.station(c);
         }
-        station = std::make_unique<station::StationEngine>(c);
-        station::NatNetClientConfig nc;
+        station = std::make_unique<ns::station::StationEngine>(c);
+        ns::station::NatNetClientConfig nc;
         nc.sendConnect = false;  // no sockets: datagrams are handed over below
-        mocap = std::make_unique<station::NatNetClient>(nc);
+        mocap = std::make_unique<ns::station::NatNetClient>(nc);
         station->attachMocap(*mocap);
         serve->onMocapFrame([this](const ns::sim::natnet::Frame& f) {
             auto bytes = ns::sim::natnet::encodeFrame(f);
@@ -159,11 +159,11 @@ public:
     // With `loss` < 1 the link is only bad: that share of transfers is lost each way.
     void cutLink(std::size_t i, bool cut, double loss = 1.0) {
         for (const auto& l :
-             air->listeners(serve->channel(i), radio::DataRate::k2M, serve->radioAddress(i))) {
+             air->listeners(serve->channel(i), ns::radio::DataRate::k2M, serve->radioAddress(i))) {
             if (l.broadcastPipe) {
                 continue;
             }
-            radio::PeerTuning t = l.tuning;
+            ns::radio::PeerTuning t = l.tuning;
             t.uplinkLoss = cut ? loss : 0.0;
             t.downlinkLoss = cut ? loss : 0.0;
             air->retune(l.id, t);
@@ -189,7 +189,7 @@ public:
             return false;
         }
         if (!runUntil(
-                [&] { return all([](auto& s) { return s.mode == station::PilotMode::Hovering; }); },
+                [&] { return all([](auto& s) { return s.mode == ns::station::PilotMode::Hovering; }); },
                 15s)) {
             if (why) {
                 *why = "take-off: " + describe();
@@ -212,8 +212,8 @@ public:
             char buf[320];
             std::snprintf(
                 buf, sizeof buf, "\n  %s: %s, %s, link %s, fsm %d, wdt %d, pos (%.2f %.2f %.2f)%s",
-                s.name.c_str(), s.connect.describe().c_str(), station::toString(s.mode),
-                radio::toString(s.link), s.flightState ? static_cast<int>(*s.flightState) : -1,
+                s.name.c_str(), s.connect.describe().c_str(), ns::station::toString(s.mode),
+                ns::radio::toString(s.link), s.flightState ? static_cast<int>(*s.flightState) : -1,
                 s.watchdogState ? *s.watchdogState : -1, s.position_m.x(), s.position_m.y(),
                 s.position_m.z(), s.mocapLost ? " mocap lost" : "");
             out += buf;
@@ -221,8 +221,8 @@ public:
         return out;
     }
 
-    std::vector<station::VehicleStatus> status() const { return station->status(); }
-    bool all(const std::function<bool(const station::VehicleStatus&)>& pred) const {
+    std::vector<ns::station::VehicleStatus> status() const { return station->status(); }
+    bool all(const std::function<bool(const ns::station::VehicleStatus&)>& pred) const {
         for (const auto& s : station->status()) {
             if (s.enabled && !pred(s)) {
                 return false;
@@ -233,12 +233,12 @@ public:
 
     Options options_;
     TempDir cache;
-    std::shared_ptr<radio::EmulatedAir> air = std::make_shared<radio::EmulatedAir>();
+    std::shared_ptr<ns::radio::EmulatedAir> air = std::make_shared<ns::radio::EmulatedAir>();
     std::unique_ptr<ns::sim::ServeEngine> serve;
-    std::shared_ptr<radio::EmulatedDongle> dongle;
-    std::vector<std::shared_ptr<radio::EmulatedDongle>> extraDongles;
-    std::unique_ptr<station::StationEngine> station;
-    std::unique_ptr<station::NatNetClient> mocap;
+    std::shared_ptr<ns::radio::EmulatedDongle> dongle;
+    std::vector<std::shared_ptr<ns::radio::EmulatedDongle>> extraDongles;
+    std::unique_ptr<ns::station::StationEngine> station;
+    std::unique_ptr<ns::station::NatNetClient> mocap;
     std::function<void()> afterTick;
 
 private:

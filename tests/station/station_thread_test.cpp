@@ -19,7 +19,7 @@
 #include "serve_rig.hpp"
 
 using namespace std::chrono_literals;
-using station::PilotMode;
+using ns::station::PilotMode;
 
 namespace {
 
@@ -48,16 +48,16 @@ bool waitFor(F done, std::chrono::milliseconds budget) {
 TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
     app();
     const auto wall0 = std::chrono::steady_clock::now();
-    station::NatNetClientConfig nc;
+    ns::station::NatNetClientConfig nc;
     nc.multicast = false;
     nc.localAddress = "127.0.0.1";
     nc.dataPort = 0;
     nc.sendConnect = false;
-    station::NatNetClient natnet(nc);
+    ns::station::NatNetClient natnet(nc);
     natnet.start();
     ASSERT_NE(natnet.boundDataPort(), 0);
 
-    auto air = std::make_shared<radio::EmulatedAir>();
+    auto air = std::make_shared<ns::radio::EmulatedAir>();
     ns::sim::ServeConfig sc;
     sc.vehicles = 2;
     sc.udp_base_port = 0;
@@ -68,34 +68,34 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
     sc.natnet.unicast = {"127.0.0.1:" + std::to_string(natnet.boundDataPort())};
     ns::sim::ServeEngine serve(sc);
 
-    radio::EmulatedDongleConfig dc;
-    dc.model = radio::DongleModel::Crazyradio2;
+    ns::radio::EmulatedDongleConfig dc;
+    dc.model = ns::radio::DongleModel::Crazyradio2;
     dc.realTime = true;
-    auto dongle = std::make_shared<radio::EmulatedDongle>(air, dc);
+    auto dongle = std::make_shared<ns::radio::EmulatedDongle>(air, dc);
 
     rig::TempDir cache;
-    station::StationConfig c;
+    ns::station::StationConfig c;
     for (std::size_t i = 0; i < serve.vehicleCount(); ++i) {
         c.roster.vehicles.push_back(rig::vehicleSpecOf(serve, i));
     }
     c.dongles = {dongle};
     c.tocCacheDir = cache.path;
-    station::Station st(c);
+    ns::station::Station st(c);
     std::atomic<int> ticks{0}, events{0}, batches{0}, progress{0};
     QObject::connect(
-        &st, &station::Station::statusUpdated, &st, [&] { ++ticks; }, Qt::DirectConnection);
+        &st, &ns::station::Station::statusUpdated, &st, [&] { ++ticks; }, Qt::DirectConnection);
     QObject::connect(
-        &st, &station::Station::eventRaised, &st, [&](const QString&, const QString&) { ++events; },
+        &st, &ns::station::Station::eventRaised, &st, [&](const QString&, const QString&) { ++events; },
         Qt::DirectConnection);
     QObject::connect(
-        &st, &station::Station::telemetryBatch, &st,
-        [&](station::TelemetryBatchPtr b) { batches += b && !b->empty(); }, Qt::DirectConnection);
+        &st, &ns::station::Station::telemetryBatch, &st,
+        [&](ns::station::TelemetryBatchPtr b) { batches += b && !b->empty(); }, Qt::DirectConnection);
     // Connect stages are sampled once per tick, so a fast connect may skip some; every vehicle
     // must still report some progress and end on "ready".
     std::mutex stagesMutex;
     std::map<QString, QString> lastStage;
     QObject::connect(
-        &st, &station::Station::connectProgress, &st,
+        &st, &ns::station::Station::connectProgress, &st,
         [&](const QString& vehicle, const QString& stage) {
             ++progress;
             std::lock_guard lock(stagesMutex);
@@ -118,7 +118,7 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
         std::string out;
         for (const auto& s : st.status()) {
             out += "\n  " + s.name + ": " + s.connect.describe() + ", " +
-                   station::toString(s.mode) + (s.mocapLost ? ", mocap lost" : "");
+                   ns::station::toString(s.mode) + (s.mocapLost ? ", mocap lost" : "");
         }
         return out;
     };
@@ -134,7 +134,7 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
     EXPECT_FALSE(natnet.streamVersion()->hasSectionSizes());  // svc's emitter streams 3.1
 
     const auto gain = st.setParam("cf1", "posCtl.kdZ", 6.5).get();
-    EXPECT_TRUE(gain.ok()) << radio::toString(gain.status);
+    EXPECT_TRUE(gain.ok()) << ns::radio::toString(gain.status);
     const auto back = st.readParam("cf1", "posCtl.kdZ").get();
     ASSERT_TRUE(back.ok());
     EXPECT_NEAR(back.value->toDouble(), 6.5, 1e-6);
@@ -144,8 +144,8 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
         waitFor([&] { return all([](auto& s) { return s.mode == PilotMode::Hovering; }); }, 10s))
         << describe();
     std::this_thread::sleep_for(1s);
-    station::FormationSpec f;
-    f.shape = station::FormationShape::Line;
+    ns::station::FormationSpec f;
+    f.shape = ns::station::FormationShape::Line;
     f.center_m = ns::Vec3(0.25f, 0.5f, 1.0f);
     f.spacing_m = 0.8f;
     f.rotation_rad = 1.0f;
@@ -157,7 +157,7 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
         waitFor([&] { return all([](auto& s) { return s.mode == PilotMode::Hovering; }); }, 10s))
         << describe();
     std::this_thread::sleep_for(1500ms);
-    const auto targets = station::formationTargets(f, 2);
+    const auto targets = ns::station::formationTargets(f, 2);
     for (const auto& s : st.status()) {
         double best = 1e9;
         for (const auto& t : targets) {

@@ -9,7 +9,7 @@
 #include "serve_rig.hpp"
 
 using namespace std::chrono_literals;
-using station::StepSample;
+using ns::station::StepSample;
 
 namespace {
 
@@ -40,7 +40,7 @@ TEST(StepMetrics, FirstOrderResponseMatchesTheAnalyticValues) {
     const double tau = 0.3, t0 = 2.0, from = 1.0, to = 1.5, T = 4.0;
     const auto y = [&](double t) { return to + (from - to) * std::exp(-(t - t0) / tau); };
     const auto s = sampled(y, t0, t0 + T, 0.001);
-    const auto m = station::analyzeStep(s, t0, t0 + T, from, to);
+    const auto m = ns::station::analyzeStep(s, t0, t0 + T, from, to);
     ASSERT_TRUE(m.valid) << m.error;
     EXPECT_NEAR(m.riseTime_s, tau * std::log(9.0), 1e-3);
     EXPECT_NEAR(m.overshoot_pct, 0.0, 1e-9);
@@ -53,14 +53,14 @@ TEST(StepMetrics, FirstOrderResponseMatchesTheAnalyticValues) {
     EXPECT_NEAR(m.finalError_m, 0.0, 1e-4);
 
     // Coarse 50 Hz samples (the station's tick): interpolation keeps the rise within a tick.
-    const auto coarse = station::analyzeStep(sampled(y, t0, t0 + T, 0.02), t0, t0 + T, from, to);
+    const auto coarse = ns::station::analyzeStep(sampled(y, t0, t0 + T, 0.02), t0, t0 + T, from, to);
     EXPECT_NEAR(coarse.riseTime_s, tau * std::log(9.0), 0.02);
     EXPECT_NEAR(coarse.settlingTime_s, tau * std::log(50.0), 0.02);
 
     // The same step downwards, and a 5 cm band instead of 2 %.
     const auto yd = [&](double t) { return from + (to - from) * std::exp(-(t - t0) / tau); };
     const auto md =
-        station::analyzeStep(sampled(yd, t0, t0 + T, 0.001), t0, t0 + T, to, from, 0.05);
+        ns::station::analyzeStep(sampled(yd, t0, t0 + T, 0.001), t0, t0 + T, to, from, 0.05);
     ASSERT_TRUE(md.valid) << md.error;
     EXPECT_NEAR(md.riseTime_s, tau * std::log(9.0), 1e-3);
     EXPECT_NEAR(md.settlingTime_s, tau * std::log(10.0), 2e-3);  // 0.05 m = 10 % of the step
@@ -77,7 +77,7 @@ TEST(StepMetrics, UnderdampedSecondOrderOvershootAndRiseMatchTheAnalyticResponse
                    std::exp(-zeta * wn * t) / std::sqrt(1.0 - zeta * zeta) * std::sin(wd * t + phi);
         };
         const auto y = [&](double t) { return 0.2 + 0.5 * unit(t - t0); };
-        const auto m = station::analyzeStep(sampled(y, t0, t0 + T, 0.001), t0, t0 + T, 0.2, 0.7);
+        const auto m = ns::station::analyzeStep(sampled(y, t0, t0 + T, 0.001), t0, t0 + T, 0.2, 0.7);
         ASSERT_TRUE(m.valid) << m.error;
         const double os = 100.0 * std::exp(-kPi * zeta / std::sqrt(1.0 - zeta * zeta));
         EXPECT_NEAR(m.overshoot_pct, os, 0.05) << "zeta " << zeta;
@@ -95,45 +95,45 @@ TEST(StepMetrics, UnderdampedSecondOrderOvershootAndRiseMatchTheAnalyticResponse
 
 TEST(StepMetrics, NoResponseOrNoSamplesIsNotValidAndSaysWhy) {
     const auto flat = sampled([](double) { return 0.0; }, 0.0, 3.0, 0.02);
-    const auto m = station::analyzeStep(flat, 0.0, 3.0, 0.0, 0.5);
+    const auto m = ns::station::analyzeStep(flat, 0.0, 3.0, 0.0, 0.5);
     EXPECT_FALSE(m.valid);
     EXPECT_FALSE(m.error.empty());
     EXPECT_TRUE(std::isnan(m.riseTime_s));
     EXPECT_TRUE(std::isnan(m.settlingTime_s));
-    const auto few = station::analyzeStep(std::vector<StepSample>{{0.1, 0.4}}, 0.0, 3.0, 0.0, 0.5);
+    const auto few = ns::station::analyzeStep(std::vector<StepSample>{{0.1, 0.4}}, 0.0, 3.0, 0.0, 0.5);
     EXPECT_FALSE(few.valid);
     EXPECT_NE(few.error.find("samples"), std::string::npos);
-    EXPECT_FALSE(station::analyzeStep(flat, 0.0, 3.0, 0.5, 0.5).valid);
+    EXPECT_FALSE(ns::station::analyzeStep(flat, 0.0, 3.0, 0.5, 0.5).valid);
 }
 
 namespace {
 
 // Takes off, optionally changes gains, flies one x step test; the result.
-station::StepTestResult flyStep(const std::vector<std::pair<std::string, double>>& gains) {
+ns::station::StepTestResult flyStep(const std::vector<std::pair<std::string, double>>& gains) {
     rig::Options o;
     o.vehicles = 1;
     rig::ServeRig r(o);
     std::string why;
     EXPECT_TRUE(r.connectAndTakeOff(1.0f, &why)) << why;
     for (const auto& [name, value] : gains) {
-        std::optional<radio::ParamResult> reply;
+        std::optional<ns::radio::ParamResult> reply;
         EXPECT_TRUE(
             r.station->writeParam("cf1", name, value, [&](const auto& p) { reply = p; }).ok);
         EXPECT_TRUE(r.runUntil([&] { return reply.has_value(); }, 5s));
         EXPECT_TRUE(reply && reply->ok());
     }
     r.run(1500ms);
-    std::optional<station::StepTestResult> res;
-    station::StepTestRequest q;
+    std::optional<ns::station::StepTestResult> res;
+    ns::station::StepTestRequest q;
     q.vehicle = "cf1";
-    q.axis = station::StepAxis::X;
+    q.axis = ns::station::StepAxis::X;
     q.amplitude_m = 0.5;
     q.hold_s = 5.0;
-    const auto c = r.station->stepTest(q, [&](const station::StepTestResult& x) { res = x; });
+    const auto c = r.station->stepTest(q, [&](const ns::station::StepTestResult& x) { res = x; });
     EXPECT_TRUE(c.ok) << c.message;
     EXPECT_FALSE(r.station->stepTest(q, {}).ok);  // one at a time
     EXPECT_TRUE(r.runUntil([&] { return res.has_value(); }, 15s)) << r.describe();
-    return res.value_or(station::StepTestResult{});
+    return res.value_or(ns::station::StepTestResult{});
 }
 
 }  // namespace
@@ -182,13 +182,13 @@ TEST(StepTest, RefusedUnlessHoveringAndInsideTheBounds) {
     rig::Options o;
     o.vehicles = 1;
     rig::ServeRig r(o);
-    station::StepTestRequest q;
+    ns::station::StepTestRequest q;
     q.vehicle = "cf1";
     EXPECT_FALSE(r.station->stepTest(q, {}).ok);  // on the ground
     std::string why;
     ASSERT_TRUE(r.connectAndTakeOff(1.0f, &why)) << why;
     r.run(1s);
-    q.axis = station::StepAxis::Z;
+    q.axis = ns::station::StepAxis::Z;
     q.amplitude_m = -0.9;  // below the minimum flight height
     const auto low = r.station->stepTest(q, {});
     EXPECT_FALSE(low.ok);
@@ -198,7 +198,7 @@ TEST(StepTest, RefusedUnlessHoveringAndInsideTheBounds) {
     // Cancel mid-test: the vehicle is back at its hover point, the result says cancelled.
     q.vehicle = "cf1";
     q.amplitude_m = 0.3;
-    std::optional<station::StepTestResult> res;
+    std::optional<ns::station::StepTestResult> res;
     ASSERT_TRUE(r.station->stepTest(q, [&](const auto& x) { res = x; }).ok);
     r.run(500ms);
     EXPECT_TRUE(r.station->stepTestRunning());
@@ -210,6 +210,6 @@ TEST(StepTest, RefusedUnlessHoveringAndInsideTheBounds) {
     r.run(3s);
     const auto s = r.station->status("cf1");
     ASSERT_TRUE(s.has_value());
-    EXPECT_EQ(s->mode, station::PilotMode::Hovering);
+    EXPECT_EQ(s->mode, ns::station::PilotMode::Hovering);
     EXPECT_NEAR(s->position_m.z(), 1.0, 0.05);
 }

@@ -8,7 +8,7 @@
 #include "app/station/formation.hpp"
 #include "app/station/trajectory.hpp"
 
-using namespace station;
+using namespace ns::station;
 
 TEST(Trajectory, RestToRestMoveRespectsItsLimitsAndEndsAtRest) {
     MotionLimits lim;

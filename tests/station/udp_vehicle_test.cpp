@@ -12,7 +12,7 @@
 #include "serve_rig.hpp"
 
 using namespace std::chrono_literals;
-using station::PilotMode;
+using ns::station::PilotMode;
 
 TEST(UdpVehicle, ConnectsTakesOffAndLandsOverUdp) {
     ns::sim::ServeConfig sc;
@@ -23,17 +23,17 @@ TEST(UdpVehicle, ConnectsTakesOffAndLandsOverUdp) {
     ns::sim::ServeEngine serve(sc);
 
     rig::TempDir cache;
-    station::StationConfig c;
-    station::VehicleSpec v;
+    ns::station::StationConfig c;
+    ns::station::VehicleSpec v;
     v.name = "sim1";
     v.uri = serve.udpUri(0);
     v.mocapId = 1;
     c.roster.vehicles.push_back(v);
     c.tocCacheDir = cache.path;
-    station::StationEngine st(c);
-    station::NatNetClientConfig nc;
+    ns::station::StationEngine st(c);
+    ns::station::NatNetClientConfig nc;
     nc.sendConnect = false;
-    station::NatNetClient natnet(nc);
+    ns::station::NatNetClient natnet(nc);
     st.attachMocap(natnet);
     serve.onMocapFrame([&](const ns::sim::natnet::Frame& f) {
         natnet.handleDatagram(ns::sim::natnet::encodeFrame(f));
@@ -57,7 +57,7 @@ TEST(UdpVehicle, ConnectsTakesOffAndLandsOverUdp) {
     ASSERT_TRUE(until([&] { return !st.status()[0].mocapLost; }, 2s));
     ASSERT_TRUE(st.takeoff({}, 0.6f).ok);
     ASSERT_TRUE(until([&] { return mode() == PilotMode::Hovering; }, 8s))
-        << station::toString(mode());
+        << ns::station::toString(mode());
     until([] { return false; }, 1s);
     EXPECT_NEAR(serve.snapshot(0).position_m.z(), 0.6, 0.05);
     ASSERT_TRUE(st.goTo({{"sim1", ns::Vec3(0.4f, -0.3f, 0.8f), std::nullopt}}).ok);
@@ -67,7 +67,7 @@ TEST(UdpVehicle, ConnectsTakesOffAndLandsOverUdp) {
               0.05f);
     ASSERT_TRUE(st.land().ok);
     ASSERT_TRUE(until([&] { return mode() == PilotMode::Grounded; }, 10s))
-        << station::toString(mode());
+        << ns::station::toString(mode());
     serve.stop();
     EXPECT_EQ(serve.snapshot(0).state, ns::FlightState::Landed);
 }

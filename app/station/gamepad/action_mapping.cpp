@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace station {
+namespace ns::station {
 
 namespace {
 
@@ -20,16 +20,16 @@ struct ActionText {
 
 constexpr std::array<ActionText, kGamepadActionCount> kActions{{
     // Labels in English; the GUI shows them through actionText() (mapping_editor_model.hpp).
-    {"x", QT_TRANSLATE_NOOP("station::GamepadAction", "Forward / back (x)")},
-    {"y", QT_TRANSLATE_NOOP("station::GamepadAction", "Left / right (y)")},
-    {"z", QT_TRANSLATE_NOOP("station::GamepadAction", "Up / down (z)")},
-    {"yaw", QT_TRANSLATE_NOOP("station::GamepadAction", "Yaw (counter-clockwise)")},
-    {"takeoff", QT_TRANSLATE_NOOP("station::GamepadAction", "Take off")},
-    {"land", QT_TRANSLATE_NOOP("station::GamepadAction", "Land")},
-    {"estop", QT_TRANSLATE_NOOP("station::GamepadAction", "E-stop")},
-    {"engage_manual", QT_TRANSLATE_NOOP("station::GamepadAction", "Manual mode on / off")},
-    {"next_target", QT_TRANSLATE_NOOP("station::GamepadAction", "Next vehicle")},
-    {"prev_target", QT_TRANSLATE_NOOP("station::GamepadAction", "Previous vehicle")},
+    {"x", QT_TRANSLATE_NOOP("ns::station::GamepadAction", "Forward / back (x)")},
+    {"y", QT_TRANSLATE_NOOP("ns::station::GamepadAction", "Left / right (y)")},
+    {"z", QT_TRANSLATE_NOOP("ns::station::GamepadAction", "Up / down (z)")},
+    {"yaw", QT_TRANSLATE_NOOP("ns::station::GamepadAction", "Yaw (counter-clockwise)")},
+    {"takeoff", QT_TRANSLATE_NOOP("ns::station::GamepadAction", "Take off")},
+    {"land", QT_TRANSLATE_NOOP("ns::station::GamepadAction", "Land")},
+    {"estop", QT_TRANSLATE_NOOP("ns::station::GamepadAction", "E-stop")},
+    {"engage_manual", QT_TRANSLATE_NOOP("ns::station::GamepadAction", "Manual mode on / off")},
+    {"next_target", QT_TRANSLATE_NOOP("ns::station::GamepadAction", "Next vehicle")},
+    {"prev_target", QT_TRANSLATE_NOOP("ns::station::GamepadAction", "Previous vehicle")},
 }};
 
 std::string lineOf(const YAML::Node& n) {
@@ -369,4 +369,4 @@ std::string defaultMappingPath() {
     return gamepadConfigDir() + "/gamepad.yaml";
 }
 
-}  // namespace station
+}  // namespace ns::station

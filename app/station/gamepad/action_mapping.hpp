@@ -16,7 +16,7 @@
 #include "app/station/gamepad/gamepad_types.hpp"
 #include "core/pilot/manual_pilot.hpp"
 
-namespace station {
+namespace ns::station {
 
 enum class GamepadAction : uint8_t {
     X,    // forward (+x)
@@ -109,4 +109,4 @@ private:
 std::string gamepadConfigDir();
 std::string defaultMappingPath();  // <config dir>/gamepad.yaml
 
-}  // namespace station
+}  // namespace ns::station

@@ -1,6 +1,6 @@
 #include "app/station/gamepad/axis_monitor.hpp"
 
-namespace station {
+namespace ns::station {
 
 AxisMonitorSnapshot makeAxisMonitorSnapshot(const GamepadState& state, const ActionMapping& mapping,
                                             const ns::ManualPilot::Config& pilot) {
@@ -28,4 +28,4 @@ AxisMonitorSnapshot makeAxisMonitorSnapshot(const GamepadState& state, const Act
     return out;
 }
 
-}  // namespace station
+}  // namespace ns::station

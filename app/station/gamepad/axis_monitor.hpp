@@ -9,7 +9,7 @@
 #include "app/station/gamepad/gamepad_types.hpp"
 #include "core/pilot/manual_pilot.hpp"
 
-namespace station {
+namespace ns::station {
 
 struct AxisMonitorRow {
     GamepadAction action = GamepadAction::X;
@@ -31,4 +31,4 @@ struct AxisMonitorSnapshot {
 AxisMonitorSnapshot makeAxisMonitorSnapshot(const GamepadState& state, const ActionMapping& mapping,
                                             const ns::ManualPilot::Config& pilot);
 
-}  // namespace station
+}  // namespace ns::station

@@ -3,7 +3,7 @@
 #include "app/station/gamepad/mapping_editor_model.hpp"  // actionText
 #include "core/math/types.hpp"
 
-namespace station {
+namespace ns::station {
 
 namespace {
 
@@ -125,4 +125,4 @@ QVariant AxisMonitorModel::headerData(int section, Qt::Orientation o, int role) 
     }
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -7,7 +7,7 @@
 
 #include "app/station/gamepad/axis_monitor.hpp"
 
-namespace station {
+namespace ns::station {
 
 class AxisMonitorModel : public QAbstractTableModel {
     Q_OBJECT
@@ -35,4 +35,4 @@ private:
     AxisMonitorSnapshot snap_;
 };
 
-}  // namespace station
+}  // namespace ns::station

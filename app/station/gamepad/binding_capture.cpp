@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace station {
+namespace ns::station {
 
 void BindingCapture::start(GamepadAction action, const GamepadState& baseline) {
     action_ = action;
@@ -46,4 +46,4 @@ std::optional<CapturedInput> BindingCapture::feed(const GamepadState& s) {
     return CapturedInput{InputSource::axis(static_cast<GamepadAxis>(best)), s.axes[best] < 0.0f};
 }
 
-}  // namespace station
+}  // namespace ns::station

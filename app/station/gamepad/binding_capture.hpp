@@ -8,7 +8,7 @@
 #include "app/station/gamepad/action_mapping.hpp"
 #include "app/station/gamepad/gamepad_types.hpp"
 
-namespace station {
+namespace ns::station {
 
 struct CapturedInput {
     InputSource source;
@@ -35,4 +35,4 @@ private:
     std::array<bool, kGamepadButtonCount> held_{};
 };
 
-}  // namespace station
+}  // namespace ns::station

@@ -7,7 +7,7 @@
 
 #include "app/station/gamepad/action_mapping.hpp"
 
-namespace station {
+namespace ns::station {
 
 static_assert(kGamepadAxisCount == SDL_CONTROLLER_AXIS_MAX);
 static_assert(kGamepadButtonCount == SDL_CONTROLLER_BUTTON_MAX);
@@ -336,4 +336,4 @@ std::string GamepadInput::mappingFor(int32_t id) const {
     return out;
 }
 
-}  // namespace station
+}  // namespace ns::station

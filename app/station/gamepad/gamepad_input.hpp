@@ -21,7 +21,7 @@
 
 struct _SDL_GameController;
 
-namespace station {
+namespace ns::station {
 
 struct GamepadDeviceInfo {
     int32_t instance_id = -1;
@@ -107,4 +107,4 @@ private:
     uint64_t sequence_ = 0;
 };
 
-}  // namespace station
+}  // namespace ns::station

@@ -1,6 +1,6 @@
 #include "app/station/gamepad/gamepad_types.hpp"
 
-namespace station {
+namespace ns::station {
 
 namespace {
 
@@ -62,4 +62,4 @@ float normaliseAxis(int16_t raw) {
     return raw >= 0 ? static_cast<float>(raw) / 32767.0f : static_cast<float>(raw) / 32768.0f;
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace station {
+namespace ns::station {
 
 enum class GamepadAxis : uint8_t { LeftX, LeftY, RightX, RightY, TriggerLeft, TriggerRight };
 inline constexpr int kGamepadAxisCount = 6;
@@ -72,4 +72,4 @@ struct GamepadState {
     bool pressedSincePoll(GamepadButton b) const { return presses[static_cast<int>(b)] > 0; }
 };
 
-}  // namespace station
+}  // namespace ns::station

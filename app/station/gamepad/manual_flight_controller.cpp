@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace station {
+namespace ns::station {
 
 namespace {
 
@@ -286,4 +286,4 @@ void ManualFlightController::tick(float dt_s, const GamepadState& s) {
     }
 }
 
-}  // namespace station
+}  // namespace ns::station

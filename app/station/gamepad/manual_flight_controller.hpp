@@ -27,7 +27,7 @@
 #include "app/station/gamepad/gamepad_types.hpp"
 #include "core/pilot/manual_pilot.hpp"
 
-namespace station {
+namespace ns::station {
 
 enum class ManualMode : uint8_t {
     Off,               // no setpoints from the gamepad
@@ -150,4 +150,4 @@ private:
     AxisMonitorSnapshot monitor_;
 };
 
-}  // namespace station
+}  // namespace ns::station

@@ -2,7 +2,7 @@
 
 #include <QCoreApplication>
 
-namespace station {
+namespace ns::station {
 
 namespace {
 
@@ -16,7 +16,7 @@ QString inputText(const Binding& b) {
     }
     QString t = qs(b.source.name());
     if (b.invert) {
-        t += QCoreApplication::translate("station::MappingEditorModel", " (inverted)");
+        t += QCoreApplication::translate("ns::station::MappingEditorModel", " (inverted)");
     }
     return t;
 }
@@ -25,7 +25,7 @@ QString inputText(const Binding& b) {
 
 QString actionText(GamepadAction a) {
     // The labels are string literals, so data() is terminated.
-    return QCoreApplication::translate("station::GamepadAction", actionLabel(a).data());
+    return QCoreApplication::translate("ns::station::GamepadAction", actionLabel(a).data());
 }
 
 MappingEditorModel::MappingEditorModel(QObject* parent) : QAbstractTableModel(parent) {}
@@ -311,4 +311,4 @@ bool MappingEditorModel::setData(const QModelIndex& index, const QVariant& value
     return true;
 }
 
-}  // namespace station
+}  // namespace ns::station

@@ -8,12 +8,12 @@
 #include "app/station/gamepad/action_mapping.hpp"
 #include "app/station/gamepad/binding_capture.hpp"
 
-namespace station {
-// actionLabel(a) in the operator's language (context station::GamepadAction).
+namespace ns::station {
+// actionLabel(a) in the operator's language (context ns::station::GamepadAction).
 QString actionText(GamepadAction a);
-}  // namespace station
+}  // namespace ns::station
 
-namespace station {
+namespace ns::station {
 
 class MappingEditorModel : public QAbstractTableModel {
     Q_OBJECT
@@ -70,4 +70,4 @@ private:
     BindingCapture capture_;
 };
 
-}  // namespace station
+}  // namespace ns::station

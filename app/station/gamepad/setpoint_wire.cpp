@@ -2,7 +2,7 @@
 
 #include "core/math/quaternion.hpp"
 
-namespace station {
+namespace ns::station {
 
 std::optional<ns::crtp::Packet> encodeFullStateSetpoint(const ns::Setpoint& sp) {
     ns::crtp::FullState m;
@@ -41,4 +41,4 @@ std::optional<ns::Setpoint> decodeFullStateSetpoint(const ns::crtp::Packet& p) {
     return sp;
 }
 
-}  // namespace station
+}  // namespace ns::station

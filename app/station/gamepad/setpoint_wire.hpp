@@ -7,7 +7,7 @@
 #include "core/crtp/setpoint_generic.hpp"
 #include "core/flight/messages.hpp"
 
-namespace station {
+namespace ns::station {
 
 // nullopt when a field does not fit the wire's int16 fixed point (|x| > 32.767 in its unit).
 std::optional<ns::crtp::Packet> encodeFullStateSetpoint(const ns::Setpoint& sp);
@@ -16,4 +16,4 @@ ns::crtp::Packet encodePositionSetpoint(const ns::Setpoint& sp);
 // The inverse of encodeFullStateSetpoint (yaw from the quaternion), for tests and the recorder.
 std::optional<ns::Setpoint> decodeFullStateSetpoint(const ns::crtp::Packet& p);
 
-}  // namespace station
+}  // namespace ns::station
