@@ -13,7 +13,11 @@
 namespace ns::sim {
 
 struct WorldParams {
-    struct Airframe {  // the true vehicle the firmware flies (its own model is firmware/params.hpp)
+    // The true vehicle the firmware flies. Its figures start from the firmware's nominal model
+    // (core/model/crazyflie_constants.hpp) but are the world's own, in double precision: the
+    // truth may differ from the model (the mass does), and a float constant widened to double
+    // would not be these values.
+    struct Airframe {
         double mass_kg = 0.034;  // true mass; the firmware's nominal is 0.033 kg
         double inertia_x_kgm2 = 16.571710e-6;
         double inertia_y_kgm2 = 16.655602e-6;
