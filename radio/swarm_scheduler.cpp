@@ -393,62 +393,84 @@ std::optional<SwarmScheduler::VehicleId> SwarmScheduler::roundRobinLocked(
     return std::nullopt;
 }
 
-SwarmScheduler::Action SwarmScheduler::decideLocked(Nanos now, Nanos& next_due) {
+SwarmScheduler::Action SwarmScheduler::unicastAction(VehicleId vehicle, Slot slot) {
     Action a;
-    next_due = kNever;
-    if (vehicles_.empty() || !broadcastSettings_) {
-        return a;
+    a.kind = Action::Kind::Unicast;
+    a.vehicle = vehicle;
+    a.slot = slot;
+    return a;
+}
+
+AirPacket SwarmScheduler::takeRepeatedCopyLocked(std::deque<BroadcastCopy>& queue) {
+    // Copies rotate to the back, so the repeats of several packets interleave instead of one
+    // packet going out n times in a row.
+    BroadcastCopy c = queue.front();
+    queue.pop_front();
+    if (--c.remaining > 0) {
+        queue.push_back(c);
     }
-    if (!emergency_.empty()) {
-        a.kind = Action::Kind::Emergency;
-        BroadcastCopy c = emergency_.front();
-        emergency_.pop_front();
-        a.first = c.air;
-        if (--c.remaining > 0) {
-            emergency_.push_back(c);
-        }
-        return a;
+    return c.air;
+}
+
+std::optional<SwarmScheduler::Action> SwarmScheduler::emergencyActionLocked() {
+    if (emergency_.empty()) {
+        return std::nullopt;
     }
-    auto unicast = [&](VehicleId i, Slot s) {
-        a.kind = Action::Kind::Unicast;
-        a.vehicle = i;
-        a.slot = s;
-        return a;
-    };
+    Action a;
+    a.kind = Action::Kind::Emergency;
+    a.first = takeRepeatedCopyLocked(emergency_);
+    return a;
+}
+
+std::optional<SwarmScheduler::Action> SwarmScheduler::urgentActionLocked(Nanos now) {
+    // Scanned from the first vehicle each time: every flagged vehicle (a unicast e-stop) goes
+    // out before any other traffic, so the order among them does not matter.
     std::size_t urgent_cursor = 0;
     if (auto i = roundRobinLocked(urgent_cursor, now, [](const Vehicle& v) { return v.urgent; })) {
-        return unicast(*i, Slot::Urgent);
+        return unicastAction(*i, Slot::Urgent);
     }
-    if (!poses_.empty()) {
-        a.kind = Action::Kind::Poses;
-        PosePacket p = std::move(poses_.front());
+    return std::nullopt;
+}
+
+std::optional<SwarmScheduler::Action> SwarmScheduler::posesActionLocked() {
+    if (poses_.empty()) {
+        return std::nullopt;
+    }
+    Action a;
+    a.kind = Action::Kind::Poses;
+    PosePacket p = std::move(poses_.front());
+    poses_.pop_front();
+    a.first = p.air;
+    a.poseVehicles = std::move(p.vehicles);
+    // Two equal-size packets share one USB transfer on dongles with double broadcast.
+    if (!poses_.empty() && poses_.front().air.size == a.first.size &&
+        a.first.size > kMaxAirPayload / 2) {
+        a.second = poses_.front().air;
+        a.poseVehicles.insert(a.poseVehicles.end(), poses_.front().vehicles.begin(),
+                              poses_.front().vehicles.end());
         poses_.pop_front();
-        a.first = p.air;
-        a.poseVehicles = std::move(p.vehicles);
-        // Two equal-size packets share one USB transfer on dongles with double broadcast.
-        if (!poses_.empty() && poses_.front().air.size == a.first.size &&
-            a.first.size > kMaxAirPayload / 2) {
-            a.second = poses_.front().air;
-            a.poseVehicles.insert(a.poseVehicles.end(), poses_.front().vehicles.begin(),
-                                  poses_.front().vehicles.end());
-            poses_.pop_front();
-        }
-        return a;
     }
-    if (!commands_.empty()) {
-        if (now >= nextCommandAt_) {
-            a.kind = Action::Kind::Command;
-            BroadcastCopy c = commands_.front();
-            commands_.pop_front();
-            a.first = c.air;
-            if (--c.remaining > 0) {
-                commands_.push_back(c);
-            }
-            nextCommandAt_ = now + config_.repeatSpacing;
-            return a;
-        }
+    return a;
+}
+
+std::optional<SwarmScheduler::Action> SwarmScheduler::commandActionLocked(Nanos now,
+                                                                          Nanos& next_due) {
+    if (commands_.empty()) {
+        return std::nullopt;
+    }
+    // Copies are spaced (repeatSpacing) so that one burst of interference cannot take them all.
+    if (now < nextCommandAt_) {
         next_due = std::min(next_due, nextCommandAt_);
+        return std::nullopt;
     }
+    Action a;
+    a.kind = Action::Kind::Command;
+    a.first = takeRepeatedCopyLocked(commands_);
+    nextCommandAt_ = now + config_.repeatSpacing;
+    return a;
+}
+
+void SwarmScheduler::dropStaleSetpointsLocked(Nanos now) {
     for (auto& v : vehicles_) {
         if ((v->setpoint || v->packed) && now - v->setpointAt > config_.setpointMaxAge) {
             v->setpoint.reset();
@@ -456,46 +478,57 @@ SwarmScheduler::Action SwarmScheduler::decideLocked(Nanos now, Nanos& next_due) 
             ++v->stats.setpointsStale;
         }
     }
-    {
-        std::vector<VehicleId> who;
-        if (auto air = packSetpointsLocked(who)) {
-            a.kind = Action::Kind::PackedSetpoints;
-            a.first = *air;
-            // Where the dongle pairs equal-size broadcasts a second full packet rides along
-            // (packSetpointsLocked only takes a full second packet).
-            if (a.first.size ==
-                1 + ns::crtp::kMaxPackedSetpoints * ns::crtp::kPackedSetpointItemBytes) {
-                if (auto air2 = packSetpointsLocked(who, true)) {
-                    a.second = *air2;
-                }
-            }
-            a.poseVehicles = std::move(who);
-            return a;
+}
+
+std::optional<SwarmScheduler::Action> SwarmScheduler::packedSetpointsActionLocked() {
+    std::vector<VehicleId> who;
+    auto air = packSetpointsLocked(who);
+    if (!air) {
+        return std::nullopt;
+    }
+    Action a;
+    a.kind = Action::Kind::PackedSetpoints;
+    a.first = *air;
+    // Where the dongle pairs equal-size broadcasts a second full packet rides along
+    // (packSetpointsLocked only takes a full second packet).
+    if (a.first.size == 1 + ns::crtp::kMaxPackedSetpoints * ns::crtp::kPackedSetpointItemBytes) {
+        if (auto air2 = packSetpointsLocked(who, true)) {
+            a.second = *air2;
         }
     }
+    a.poseVehicles = std::move(who);
+    return a;
+}
+
+std::optional<SwarmScheduler::Action> SwarmScheduler::streamedUnicastActionLocked(Nanos now) {
     auto has_request = [](const Vehicle& v) { return v.link->hasPending(); };
+    // Setpoints outrank requests, but a long run of setpoints yields one slot to a request so
+    // that a parameter read cannot starve while the swarm flies.
     const bool share_due =
         config_.requestShareEvery != 0 && setpointRun_ >= config_.requestShareEvery;
     if (share_due) {
-        if (auto i = roundRobinLocked(requestCursor_, now,
-                                      [&](const Vehicle& v) { return has_request(v); })) {
+        if (auto i = roundRobinLocked(requestCursor_, now, has_request)) {
             setpointRun_ = 0;
-            return unicast(*i, Slot::Request);
+            return unicastAction(*i, Slot::Request);
         }
     }
     if (auto i = roundRobinLocked(setpointCursor_, now,
                                   [](const Vehicle& v) { return v.setpoint.has_value(); })) {
         ++setpointRun_;
-        return unicast(*i, Slot::Setpoint);
+        return unicastAction(*i, Slot::Setpoint);
     }
     setpointRun_ = 0;
     if (auto i = roundRobinLocked(requestCursor_, now, has_request)) {
-        return unicast(*i, Slot::Request);
+        return unicastAction(*i, Slot::Request);
     }
     if (auto i = roundRobinLocked(drainCursor_, now, [](const Vehicle& v) { return v.drain; })) {
-        return unicast(*i, Slot::Drain);
+        return unicastAction(*i, Slot::Drain);
     }
-    // Periodic polls: the vehicle waiting longest first.
+    return std::nullopt;
+}
+
+std::optional<SwarmScheduler::Action> SwarmScheduler::pollActionLocked(Nanos now, Nanos& next_due) {
+    // The vehicle waiting longest first.
     std::optional<VehicleId> oldest;
     for (std::size_t i = 0; i < vehicles_.size(); ++i) {
         const Vehicle& v = *vehicles_[i];
@@ -509,15 +542,51 @@ SwarmScheduler::Action SwarmScheduler::decideLocked(Nanos now, Nanos& next_due) 
         }
     }
     if (oldest) {
-        return unicast(*oldest, Slot::Poll);
+        return unicastAction(*oldest, Slot::Poll);
     }
-    // Vehicles in backoff with something to send.
+    return std::nullopt;
+}
+
+void SwarmScheduler::noteBackoffDueLocked(Nanos now, Nanos& next_due) const {
+    // Vehicles in backoff with something to send wake the scheduler when their backoff ends.
     for (const auto& v : vehicles_) {
         if (!eligibleLocked(*v, now) && (v->setpoint || v->urgent || v->drain)) {
             next_due = std::min(next_due, v->nextAttempt);
         }
     }
-    return a;
+}
+
+// The order of service in radio/swarm_scheduler.hpp, one step per line; the first step with
+// something to do decides.
+SwarmScheduler::Action SwarmScheduler::decideLocked(Nanos now, Nanos& next_due) {
+    next_due = kNever;
+    if (vehicles_.empty() || !broadcastSettings_) {
+        return {};
+    }
+    if (auto a = emergencyActionLocked()) {
+        return std::move(*a);
+    }
+    if (auto a = urgentActionLocked(now)) {
+        return std::move(*a);
+    }
+    if (auto a = posesActionLocked()) {
+        return std::move(*a);
+    }
+    if (auto a = commandActionLocked(now, next_due)) {
+        return std::move(*a);
+    }
+    dropStaleSetpointsLocked(now);
+    if (auto a = packedSetpointsActionLocked()) {
+        return std::move(*a);
+    }
+    if (auto a = streamedUnicastActionLocked(now)) {
+        return std::move(*a);
+    }
+    if (auto a = pollActionLocked(now, next_due)) {
+        return std::move(*a);
+    }
+    noteBackoffDueLocked(now, next_due);
+    return {};
 }
 
 SwarmScheduler::StepResult SwarmScheduler::step() {

@@ -216,7 +216,20 @@ private:
         std::vector<VehicleId> poseVehicles;
     };
 
+    // The next thing to do; when nothing is due, Kind::None and next_due says when to look again.
     Action decideLocked(Nanos now, Nanos& next_due);
+    // The steps of decideLocked in order of service; each returns an action when it has one.
+    static Action unicastAction(VehicleId vehicle, Slot slot);
+    static AirPacket takeRepeatedCopyLocked(std::deque<BroadcastCopy>& queue);
+    std::optional<Action> emergencyActionLocked();
+    std::optional<Action> urgentActionLocked(Nanos now);
+    std::optional<Action> posesActionLocked();
+    std::optional<Action> commandActionLocked(Nanos now, Nanos& next_due);
+    void dropStaleSetpointsLocked(Nanos now);
+    std::optional<Action> packedSetpointsActionLocked();
+    std::optional<Action> streamedUnicastActionLocked(Nanos now);
+    std::optional<Action> pollActionLocked(Nanos now, Nanos& next_due);
+    void noteBackoffDueLocked(Nanos now, Nanos& next_due) const;
     bool eligibleLocked(const Vehicle& v, Nanos now) const;
     std::optional<VehicleId> roundRobinLocked(std::size_t& cursor, Nanos now,
                                               const std::function<bool(const Vehicle&)>& want);
