@@ -185,118 +185,137 @@ void Link::dropStaleSetpointsLocked(std::chrono::nanoseconds now) {
     }
 }
 
-Link::TransferReport Link::transferOnce(bool poll_if_idle) {
+Link::TransferReport Link::transferSafelinkHandshake() {
+    // Safelink enable: the vehicle echoes FF 05 01 and resets its sequence bits.
     TransferReport report;
-    if (needHandshake_) {
-        // Safelink enable: the vehicle echoes FF 05 01 and resets its sequence bits.
-        report.sent = true;
-        const SendResult r = dongle_.transfer(config_.radio, safelinkEnablePacket());
-        report.error = r.error;
-        if (!r.ok()) {
-            noteFailure(r.error);
-            return report;
-        }
-        recordTransfer(r, config_.radio.arc);
-        report.acked = r.acked;
-        if (!r.acked) {
-            noteFailure(DongleError::None);
-            return report;
-        }
-        {
-            std::lock_guard lock(queueMutex_);
-            needHandshake_ = false;
-            safelinkOn_ = isSafelinkEcho(r.ack);  // no echo: firmware without Safelink
-            up_ = 0;
-            down_ = 0;
-            // Both sides start over, so a packet that never got its ack may be stamped afresh.
-            if (inFlight_) {
-                if (!inFlight_->poll) {
-                    queues_[static_cast<std::size_t>(inFlight_->priority)].push_front(*inFlight_);
-                }
-                inFlight_.reset();
-            }
-            dropStaleSetpointsLocked(dongle_.now());
-        }
-        noteAck(safelinkActive() ? "connected (safelink)" : "connected (no safelink)");
+    report.sent = true;
+    const SendResult r = dongle_.transfer(config_.radio, safelinkEnablePacket());
+    report.error = r.error;
+    if (!r.ok()) {
+        noteFailure(r.error);
         return report;
     }
+    recordTransfer(r, config_.radio.arc);
+    report.acked = r.acked;
+    if (!r.acked) {
+        noteFailure(DongleError::None);
+        return report;
+    }
+    restartSequence(isSafelinkEcho(r.ack));  // no echo: firmware without Safelink
+    noteAck(safelinkActive() ? "connected (safelink)" : "connected (no safelink)");
+    return report;
+}
 
-    Outgoing o;
-    bool from_flight = false;
-    AirPacket air;
+void Link::restartSequence(bool safelink_echoed) {
+    std::lock_guard lock(queueMutex_);
+    needHandshake_ = false;
+    safelinkOn_ = safelink_echoed;
+    up_ = 0;
+    down_ = 0;
+    // Both sides start over, so a packet that never got its ack may be stamped afresh.
+    if (inFlight_) {
+        if (!inFlight_->poll) {
+            queues_[static_cast<std::size_t>(inFlight_->priority)].push_front(*inFlight_);
+        }
+        inFlight_.reset();
+    }
+    dropStaleSetpointsLocked(dongle_.now());
+}
+
+std::optional<Link::PendingTransfer> Link::takePendingTransfer(bool poll_if_idle) {
     const auto now = dongle_.now();
     const bool lost = state() == LinkState::Lost;
+    std::lock_guard lock(queueMutex_);
+    if (lost) {
+        // Probing a lost vehicle (without Safelink there is no handshake to do it at).
+        dropStaleSetpointsLocked(now);
+    }
+    PendingTransfer pending;
+    if (inFlight_) {
+        pending.outgoing = *inFlight_;
+        pending.fromFlight = true;
+    } else if (auto next = takeNextLocked()) {
+        pending.outgoing = *next;
+    } else if (config_.autoping && poll_if_idle) {
+        pending.outgoing.poll = true;
+        pending.outgoing.queuedAt = now;
+    } else {
+        return std::nullopt;
+    }
+    pending.air = stamp(pending.outgoing);
+    return pending;
+}
+
+void Link::noteTransferAcked(const PendingTransfer& pending, bool acked) {
     {
         std::lock_guard lock(queueMutex_);
-        if (lost) {
-            // Probing a lost vehicle (without Safelink there is no handshake to do it at).
-            dropStaleSetpointsLocked(now);
+        if (pending.fromFlight) {
+            inFlight_.reset();
         }
-        if (inFlight_) {
-            o = *inFlight_;
-            from_flight = true;
-        } else if (auto next = takeNextLocked()) {
-            o = *next;
-        } else if (config_.autoping && poll_if_idle) {
-            o.poll = true;
-            o.queuedAt = now;
-        } else {
-            return report;
+        if (safelinkOn_ && acked) {
+            up_ ^= 1;
         }
-        air = stamp(o);
     }
+    {
+        std::lock_guard lock(stateMutex_);
+        if (!pending.outgoing.poll) {
+            ++stats_.packetsSent;
+            const double lat_s =
+                std::chrono::duration<double>(dongle_.now() - pending.outgoing.queuedAt).count();
+            // The first packet seeds the average; after that an EWMA follows the recent latency.
+            stats_.latency_s = stats_.packetsSent == 1
+                                   ? lat_s
+                                   : stats_.latency_s + kLatencyEwma * (lat_s - stats_.latency_s);
+        } else {
+            ++stats_.polls;
+        }
+        stats_.consecutiveFailures = 0;
+        stats_.lastAck = dongle_.now();
+    }
+    if (state() != LinkState::Connected) {
+        setState(LinkState::Connected, "acked");
+    }
+}
+
+void Link::requeueUnacked(const Outgoing& o) {
+    // The packet must go out again. With Safelink exactly as it was (same sequence bit), so a copy
+    // the vehicle did get is recognised as a duplicate. Without it, back to the front of its queue
+    // so a more urgent packet may overtake it.
+    std::lock_guard lock(queueMutex_);
+    if (safelinkOn_) {
+        inFlight_ = o;
+    } else if (!o.poll) {
+        queues_[static_cast<std::size_t>(o.priority)].push_front(o);
+    }
+}
+
+Link::TransferReport Link::transferOnce(bool poll_if_idle) {
+    if (needHandshake_) {
+        return transferSafelinkHandshake();
+    }
+    const std::optional<PendingTransfer> pending = takePendingTransfer(poll_if_idle);
+    if (!pending) {
+        return {};
+    }
+    TransferReport report;
     report.sent = true;
-    report.poll = o.poll;
-    const SendResult r = dongle_.transfer(config_.radio, air);
+    report.poll = pending->outgoing.poll;
+    const SendResult r = dongle_.transfer(config_.radio, pending->air);
     report.error = r.error;
     if (r.ok()) {
         recordTransfer(r, config_.radio.arc);
     }
+    // A broadcast (no ack requested) counts as delivered once it is on the air.
     if (r.ok() && (r.acked || !r.ackRequested)) {
         report.acked = r.acked;
-        report.delivered = !o.poll;
-        {
-            std::lock_guard lock(queueMutex_);
-            if (from_flight) {
-                inFlight_.reset();
-            }
-            if (safelinkOn_ && r.acked) {
-                up_ ^= 1;
-            }
-        }
-        {
-            std::lock_guard lock(stateMutex_);
-            if (!o.poll) {
-                ++stats_.packetsSent;
-                const double lat =
-                    std::chrono::duration<double>(dongle_.now() - o.queuedAt).count();
-                stats_.latency_s = stats_.packetsSent == 1
-                                       ? lat
-                                       : stats_.latency_s + kLatencyEwma * (lat - stats_.latency_s);
-            } else {
-                ++stats_.polls;
-            }
-            stats_.consecutiveFailures = 0;
-            stats_.lastAck = dongle_.now();
-        }
-        if (state() != LinkState::Connected) {
-            setState(LinkState::Connected, "acked");
-        }
+        report.delivered = !pending->outgoing.poll;
+        noteTransferAcked(*pending, r.acked);
         report.received = !r.ack.empty();
         report.downlinkData = handleAck(r.ack);
         return report;
     }
-    // Not acked (or USB error): the packet must go out again. With Safelink exactly as it was
-    // (same sequence bit), so a copy the vehicle did get is recognised as a duplicate. Without
-    // it, back to the front of its queue so a more urgent packet may overtake it.
-    {
-        std::lock_guard lock(queueMutex_);
-        if (safelinkOn_) {
-            inFlight_ = o;
-        } else if (!o.poll) {
-            queues_[static_cast<std::size_t>(o.priority)].push_front(o);
-        }
-    }
+    // Not acked (or USB error).
+    requeueUnacked(pending->outgoing);
     noteFailure(r.error);
     return report;
 }

@@ -95,7 +95,19 @@ private:
         bool poll = false;
     };
 
-    bool handshakeSafelink();
+    // What transferOnce sends next, taken off the queues (or the packet awaiting resend).
+    struct PendingTransfer {
+        Outgoing outgoing;
+        bool fromFlight = false;  // it is inFlight_, sent before and not acked
+        AirPacket air;            // stamped with the Safelink bits
+    };
+
+    // The steps of transferOnce.
+    TransferReport transferSafelinkHandshake();
+    void restartSequence(bool safelink_echoed);
+    std::optional<PendingTransfer> takePendingTransfer(bool poll_if_idle);
+    void noteTransferAcked(const PendingTransfer& pending, bool acked);
+    void requeueUnacked(const Outgoing& o);
     void dropStaleSetpointsLocked(std::chrono::nanoseconds now);
     std::optional<Outgoing> takeNextLocked();
     AirPacket stamp(const Outgoing& o) const;
