@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QStringList>
 #include <cmath>
+#include <optional>
 
 #include "core/crtp/supervisor.hpp"
 
@@ -132,91 +133,132 @@ QString stateText(const VehicleStatus& s) {
     return text;
 }
 
-StatusAdvice adviseStatus(const VehicleStatus& s, const StatusThresholds& t) {
-    using S = StatusSeverity;
-    const bool air = isAirborne(s);
+namespace {
+
+using S = StatusSeverity;
+
+// What stops the vehicle flying until the operator acts: a lost link, a failed connect, and the
+// supervisor's and the state machine's own fault states.
+std::optional<StatusAdvice> faultAdvice(const VehicleStatus& s, bool air) {
     const uint16_t sup = s.supervisor_known ? s.supervisor : 0;
     if (s.link == LinkHealth::Lost || s.station_mode == StationMode::LinkLost) {
         // The onboard setpoint timeout lands a vehicle that stops hearing from us.
-        return {S::Critical, air || s.station_mode == StationMode::LinkLost
-                                 ? tr("link lost — landing")
-                                 : tr("link lost — check power and radio")};
+        return StatusAdvice{S::Critical, air || s.station_mode == StationMode::LinkLost
+                                             ? tr("link lost — landing")
+                                             : tr("link lost — check power and radio")};
     }
     if (!s.connect_error.isEmpty()) {
-        return {S::Critical, tr("connect failed — %1; press C to retry").arg(s.connect_error)};
+        return StatusAdvice{S::Critical,
+                            tr("connect failed — %1; press C to retry").arg(s.connect_error)};
     }
     if (sup & sb::kIsLocked) {
-        return {S::Critical, tr("locked — reboot")};
+        return StatusAdvice{S::Critical, tr("locked — reboot")};
     }
     if (s.flight_state_known && s.flight_state == FlightState::Emergency) {
-        return {S::Critical, tr("e-stopped — reset before flying")};
+        return StatusAdvice{S::Critical, tr("e-stopped — reset before flying")};
     }
     if (sup & sb::kIsCrashed) {
-        return {S::Critical, tr("crashed — recover or reboot")};
+        return StatusAdvice{S::Critical, tr("crashed — recover or reboot")};
     }
     if (sup & sb::kIsTumbled) {
-        return {S::Critical, tr("tumbled — set it upright")};
+        return StatusAdvice{S::Critical, tr("tumbled — set it upright")};
     }
+    return std::nullopt;
+}
+
+// Battery, setpoint watchdog, motion capture and radio quality against the thresholds, most
+// urgent first.
+std::optional<StatusAdvice> hazardAdvice(const VehicleStatus& s, const StatusThresholds& t,
+                                         bool air) {
     if (known(s.battery_V) && s.battery_V <= t.battery_critical_V) {
-        return {S::Critical, air ? tr("battery empty — land now") : tr("battery empty — replace")};
+        return StatusAdvice{S::Critical,
+                            air ? tr("battery empty — land now") : tr("battery empty — replace")};
     }
     if (air && s.watchdog_state == 2) {
-        return {S::Critical, tr("no setpoints — landing on its own")};
+        return StatusAdvice{S::Critical, tr("no setpoints — landing on its own")};
     }
     if (known(s.mocap_age_ms) && s.mocap_age_ms >= t.mocap_age_lost_ms) {
         return air ? StatusAdvice{S::Critical, tr("mocap lost — landing")}
                    : StatusAdvice{S::Warning, tr("no mocap — check markers and cameras")};
     }
     if (known(s.battery_V) && s.battery_V <= t.battery_low_V) {
-        return {S::Warning, air ? tr("battery low — land") : tr("battery low — charge")};
+        return StatusAdvice{S::Warning,
+                            air ? tr("battery low — land") : tr("battery low — charge")};
     }
     if (s.link == LinkHealth::Connected) {
         if (known(s.link_quality_pct) && s.link_quality_pct < t.link_quality_warn_pct) {
-            return {S::Warning, tr("weak link — check radio and channel")};
+            return StatusAdvice{S::Warning, tr("weak link — check radio and channel")};
         }
         if (known(s.latency_ms) && s.latency_ms > t.latency_warn_ms) {
-            return {S::Warning, tr("high latency — fewer vehicles per radio")};
+            return StatusAdvice{S::Warning, tr("high latency — fewer vehicles per radio")};
         }
     }
     if (air && s.watchdog_state == 1) {
-        return {S::Warning, tr("no setpoints — holding")};
+        return StatusAdvice{S::Warning, tr("no setpoints — holding")};
     }
     if (known(s.mocap_age_ms) && s.mocap_age_ms >= t.mocap_age_warn_ms) {
-        return {S::Warning, tr("mocap stale — check cameras")};
+        return StatusAdvice{S::Warning, tr("mocap stale — check cameras")};
     }
+    return std::nullopt;
+}
+
+// Not (yet) connected: what the connect sequence is doing, or that it has not started.
+std::optional<StatusAdvice> connectionAdvice(const VehicleStatus& s) {
     if (s.link == LinkHealth::Connecting) {
-        return {S::Info, s.connect_stage.isEmpty() ? tr("connecting…")
-                                                   : tr("connecting: %1").arg(s.connect_stage)};
+        return StatusAdvice{S::Info, s.connect_stage.isEmpty()
+                                         ? tr("connecting…")
+                                         : tr("connecting: %1").arg(s.connect_stage)};
     }
     if (!s.connect_stage.isEmpty()) {
-        return {S::Info, tr("connecting: %1").arg(s.connect_stage)};
+        return StatusAdvice{S::Info, tr("connecting: %1").arg(s.connect_stage)};
     }
     if (s.link == LinkHealth::Disconnected) {
-        return {S::Info, tr("not connected — connect")};
+        return StatusAdvice{S::Info, tr("not connected — connect")};
     }
-    if (air) {
-        if (s.flight_state_known && s.flight_state == FlightState::CollisionReaction) {
-            return {S::Warning, tr("collision — backing off")};
-        }
-        if (s.flight_state_known && s.flight_state == FlightState::TakingOff) {
-            return {S::Ok, tr("taking off")};
-        }
-        if (s.flight_state_known && s.flight_state == FlightState::Landing) {
-            return {S::Ok, tr("landing")};
-        }
-        if (s.station_mode == StationMode::Manual) {
-            return {S::Ok, tr("manual — flown by the gamepad")};
-        }
-        if (s.station_mode == StationMode::Grounded || s.station_mode == StationMode::Stopped) {
-            // Airborne without the station streaming to it: nobody is flying it from here.
-            return {S::Warning, tr("flying on its own — land or e-stop")};
-        }
-        return {S::Ok, tr("flying")};
+    return std::nullopt;
+}
+
+StatusAdvice airborneAdvice(const VehicleStatus& s) {
+    if (s.flight_state_known && s.flight_state == FlightState::CollisionReaction) {
+        return {S::Warning, tr("collision — backing off")};
     }
+    if (s.flight_state_known && s.flight_state == FlightState::TakingOff) {
+        return {S::Ok, tr("taking off")};
+    }
+    if (s.flight_state_known && s.flight_state == FlightState::Landing) {
+        return {S::Ok, tr("landing")};
+    }
+    if (s.station_mode == StationMode::Manual) {
+        return {S::Ok, tr("manual — flown by the gamepad")};
+    }
+    if (s.station_mode == StationMode::Grounded || s.station_mode == StationMode::Stopped) {
+        // Airborne without the station streaming to it: nobody is flying it from here.
+        return {S::Warning, tr("flying on its own — land or e-stop")};
+    }
+    return {S::Ok, tr("flying")};
+}
+
+StatusAdvice groundAdvice(const VehicleStatus& s) {
     if (!s.position_valid) {
         return {S::Warning, tr("no position — check mocap rigid body")};
     }
     return {S::Ok, tr("ready — take off")};
+}
+
+}  // namespace
+
+StatusAdvice adviseStatus(const VehicleStatus& s, const StatusThresholds& t) {
+    const bool air = isAirborne(s);
+    if (auto advice = faultAdvice(s, air)) {
+        return *advice;
+    }
+    if (auto advice = hazardAdvice(s, t, air)) {
+        return *advice;
+    }
+    if (auto advice = connectionAdvice(s)) {
+        return *advice;
+    }
+    return air ? airborneAdvice(s) : groundAdvice(s);
 }
 
 QColor severityColor(StatusSeverity severity) {
