@@ -31,14 +31,24 @@ CalibrationWizard::CalibrationWizard(CalibrationKind kind, QWidget* parent)
     auto* outer = new QVBoxLayout(this);
     stack_ = new QStackedWidget(this);
     outer->addWidget(stack_);
+    // The pages in Page order.
+    stack_->addWidget(buildInstructionsPage());
+    stack_->addWidget(buildProgressPage());
+    stack_->addWidget(buildResultPage());
+    stack_->addWidget(buildFinishedPage());
+    outer->addLayout(buildCancelRow());
+    connectButtons();
+    setVehicles({});
+    setPage(Page::Instructions);
+}
 
-    // Instructions.
+QWidget* CalibrationWizard::buildInstructionsPage() {
     auto* intro = new QWidget(stack_);
     auto* il = new QVBoxLayout(intro);
     instructions_ = new QLabel(intro);
     instructions_->setWordWrap(true);
     instructions_->setText(
-        kind == CalibrationKind::Marker
+        kind_ == CalibrationKind::Marker
             ? tr("Marker calibration (q_bm). Place each vehicle level on the floor, at least "
                  "1 m from obstacles, with room for 0.5 m moves in x and y. The wizard records "
                  "the vehicles standing still, takes them off, rocks them briskly back and forth "
@@ -56,9 +66,10 @@ CalibrationWizard::CalibrationWizard(CalibrationKind kind, QWidget* parent)
     il->addWidget(vehicles_);
     il->addStretch(1);
     il->addWidget(start_, 0, Qt::AlignRight);
-    stack_->addWidget(intro);
+    return intro;
+}
 
-    // Progress.
+QWidget* CalibrationWizard::buildProgressPage() {
     auto* prog = new QWidget(stack_);
     auto* pl = new QVBoxLayout(prog);
     phase_ = new QLabel(prog);
@@ -72,9 +83,10 @@ CalibrationWizard::CalibrationWizard(CalibrationKind kind, QWidget* parent)
     pl->addWidget(residual_);
     pl->addWidget(counts_);
     pl->addStretch(1);
-    stack_->addWidget(prog);
+    return prog;
+}
 
-    // Result.
+QWidget* CalibrationWizard::buildResultPage() {
     auto* res = new QWidget(stack_);
     auto* rl = new QVBoxLayout(res);
     table_ = new QTableWidget(0, 6, res);
@@ -89,9 +101,10 @@ CalibrationWizard::CalibrationWizard(CalibrationKind kind, QWidget* parent)
     rl->addWidget(table_, 1);
     rl->addWidget(frame_);
     rl->addWidget(accept_, 0, Qt::AlignRight);
-    stack_->addWidget(res);
+    return res;
+}
 
-    // Finished.
+QWidget* CalibrationWizard::buildFinishedPage() {
     auto* fin = new QWidget(stack_);
     auto* fl = new QVBoxLayout(fin);
     finished_ = new QLabel(fin);
@@ -100,21 +113,23 @@ CalibrationWizard::CalibrationWizard(CalibrationKind kind, QWidget* parent)
     fl->addWidget(finished_);
     fl->addStretch(1);
     fl->addWidget(close_, 0, Qt::AlignRight);
-    stack_->addWidget(fin);
+    return fin;
+}
 
-    // Cancel is always there while something runs or waits for a decision.
+// Cancel is always there while something runs or waits for a decision.
+QHBoxLayout* CalibrationWizard::buildCancelRow() {
     cancel_ = new QPushButton(tr("Cancel"), this);
     auto* bottom = new QHBoxLayout;
     bottom->addStretch(1);
     bottom->addWidget(cancel_);
-    outer->addLayout(bottom);
+    return bottom;
+}
 
+void CalibrationWizard::connectButtons() {
     connect(start_, &QPushButton::clicked, this, [this] { Q_EMIT startRequested(); });
     connect(accept_, &QPushButton::clicked, this, [this] { Q_EMIT acceptRequested(); });
     connect(cancel_, &QPushButton::clicked, this, [this] { Q_EMIT cancelRequested(); });
     connect(close_, &QPushButton::clicked, this, [this] { Q_EMIT closeRequested(); });
-    setVehicles({});
-    setPage(Page::Instructions);
 }
 
 void CalibrationWizard::setVehicles(const QStringList& names) {

@@ -7,6 +7,7 @@
 
 #include "widgets/calibration/calibration_view_data.hpp"
 
+class QHBoxLayout;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -50,6 +51,13 @@ Q_SIGNALS:
     void closeRequested();
 
 private:
+    // The constructor's steps: each page builds its widgets as children of stack_.
+    QWidget* buildInstructionsPage();
+    QWidget* buildProgressPage();
+    QWidget* buildResultPage();
+    QWidget* buildFinishedPage();
+    QHBoxLayout* buildCancelRow();
+    void connectButtons();
     void setPage(Page p);
 
     CalibrationKind kind_;
