@@ -20,6 +20,7 @@
 #include "core/detect/landing_detector.hpp"
 #include "core/estimate/mahony_ahrs.hpp"
 #include "core/flight/state_machine.hpp"
+#include "core/model/crazyflie_constants.hpp"
 
 namespace ns::fw {
 
@@ -41,7 +42,7 @@ struct VehicleConfig {
     float position_rate_hz = 100.0f;
 
     float mass_kg = 0.033f;  // nominal mass m (paper section 4)
-    Vec3 inertia_kgm2{16.571710e-6f, 16.655602e-6f, 29.261652e-6f};  // Förster
+    Vec3 inertia_kgm2 = crazyflie::inertia_kgm2();  // Förster (core/model/crazyflie_constants.hpp)
     float gyro_lpf_hz = 80.0f;
     float accel_lpf_hz = 30.0f;
 

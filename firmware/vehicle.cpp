@@ -10,10 +10,6 @@
 namespace ns::fw {
 namespace {
 
-float clampf(float v, float lo, float hi) {
-    return v < lo ? lo : (v > hi ? hi : v);
-}
-
 // Jerk of a third-order filter axis (eq. 18, last row): the derivative of its acceleration.
 float filterJerk(const ThirdOrderFilter& f) {
     const float l = f.lambda_rad_s;
@@ -366,9 +362,7 @@ Vec3 Vehicle::measuredVelocity() const {
 }
 
 bool Vehicle::airborne() const {
-    const FlightState s = fsm_.state();
-    return s == FlightState::TakingOff || s == FlightState::Flying ||
-           s == FlightState::CollisionReaction || s == FlightState::Landing;
+    return isAirborne(fsm_.state());
 }
 
 // --- position loop (100 Hz) -------------------------------------------------------------------

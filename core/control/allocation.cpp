@@ -12,10 +12,6 @@ constexpr float kSign[4][4] = {
 };
 constexpr float kCos45 = 0.70710678f;
 
-float clampf(float v, float lo, float hi) {
-    return v < lo ? lo : (v > hi ? hi : v);
-}
-
 // Largest s in [0, 1] with lo ≤ base_i + s·delta_i ≤ hi for all i, given base feasible.
 float maxFeasibleScale(const float base[4], const float delta[4], float lo, float hi) {
     float s = 1.0f;

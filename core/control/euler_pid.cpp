@@ -5,12 +5,6 @@
 #include "core/math/quaternion.hpp"
 
 namespace ns {
-namespace {
-float clampf(float v, float lo, float hi) {
-    return v < lo ? lo : (v > hi ? hi : v);
-}
-}  // namespace
-
 void EulerPid::reset() {
     pos_integral.setZero();
     vel_integral.setZero();

@@ -1,12 +1,6 @@
 #include "core/control/position_controller.hpp"
 
 namespace ns {
-namespace {
-float clampf(float v, float lo, float hi) {
-    return v < lo ? lo : (v > hi ? hi : v);
-}
-}  // namespace
-
 void PositionController::reset() {
     integral.setZero();
     f_i.setZero();

@@ -32,6 +32,13 @@ enum class FlightState : uint8_t {
     Emergency,
 };
 
+// In the air or leaving/reaching it: the motors carry the vehicle (or may, while taking off), so
+// what would be harmless on the ground (an estimator reset, a tumble, pose loss) is not.
+inline constexpr bool isAirborne(FlightState s) {
+    return s == FlightState::TakingOff || s == FlightState::Flying ||
+           s == FlightState::CollisionReaction || s == FlightState::Landing;
+}
+
 enum class FlightCommand : uint8_t {
     Takeoff,        // from Idle or Landed
     Land,           // from TakingOff, Flying or CollisionReaction

@@ -16,7 +16,17 @@ using Quat = Eigen::Quaternionf;  // mind: coeffs() is x y z w; text and logs us
 inline constexpr float kGravity_m_s2 = 9.81f;
 inline constexpr float kPi = 3.14159265358979f;
 
-inline constexpr float degToRad(float deg) { return deg * (kPi / 180.0f); }
-inline constexpr float radToDeg(float rad) { return rad * (180.0f / kPi); }
+inline constexpr float degToRad(float deg) {
+    return deg * (kPi / 180.0f);
+}
+inline constexpr float radToDeg(float rad) {
+    return rad * (180.0f / kPi);
+}
+
+// v limited to [lo, hi] (lo ≤ hi). Written as two comparisons, not std::clamp, so every caller
+// keeps the exact arithmetic it had: a NaN v passes through unchanged.
+inline constexpr float clampf(float v, float lo, float hi) {
+    return v < lo ? lo : (v > hi ? hi : v);
+}
 
 }  // namespace ns

@@ -21,12 +21,13 @@
 #include "core/control/third_order_filter.hpp"
 #include "core/control/torque_observer.hpp"
 #include "core/math/types.hpp"
+#include "core/model/crazyflie_constants.hpp"
 #include "firmware/params.hpp"
 
 namespace ns::cf2 {
 
 struct AttitudeStepConfig {
-    Vec3 inertia_kgm2{16.571710e-6f, 16.655602e-6f, 29.261652e-6f};
+    Vec3 inertia_kgm2 = crazyflie::inertia_kgm2();
     AttitudeGains gains;
     QuaternionPrefilter::Config prefilter;
     TorqueObserver::Config torque_observer;
@@ -72,7 +73,7 @@ private:
 };
 
 struct PositionStepConfig {
-    float mass_kg = 0.033f;
+    float mass_kg = crazyflie::kMass_kg;
     float setpoint_lambda_rad_s = 5.0f;      // eq. 18 feed-forward filter
     float measurement_lambda_rad_s = 30.0f;  // position measurement → p̂, v̂
     // false: the caller's estimator supplies p̂ and v̂ (the stock firmware's Kalman filter).

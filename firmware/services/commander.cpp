@@ -26,10 +26,6 @@ Vec3 rotateYaw(const Vec3& v, float yaw) {
     return Vec3(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());
 }
 
-float clampf(float v, float lo, float hi) {
-    return v < lo ? lo : (v > hi ? hi : v);
-}
-
 }  // namespace
 
 Commander::Commander(Vehicle& vehicle, Supervisor& supervisor, Console& console,

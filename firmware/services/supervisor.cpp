@@ -9,9 +9,7 @@ Supervisor::Supervisor(Vehicle& vehicle, Console& console, const ServiceParams& 
     : vehicle_(vehicle), console_(console), params_(params) {}
 
 bool Supervisor::airborne() const {
-    const FlightState s = vehicle_.state();
-    return s == FlightState::TakingOff || s == FlightState::Flying ||
-           s == FlightState::CollisionReaction || s == FlightState::Landing;
+    return isAirborne(vehicle_.state());
 }
 
 bool Supervisor::poseFresh() const {
