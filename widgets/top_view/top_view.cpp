@@ -305,34 +305,17 @@ void TopView::paintEvent(QPaintEvent*) {
     const QPointF br = worldToWidget(QPointF(area_.right(), area_.top()));
     const QRectF area_px(tl, br);
     p.fillRect(area_px, QColor(250, 250, 250));
+    paintGrid(p, area_px);
+    for (int id : order_) {
+        paintVehicle(p, id);
+    }
+}
 
-    // Grid, the world axes a little darker, labelled along the bottom and left edges.
+// Grid, the world axes a little darker, labelled along the bottom and left edges; the frame.
+void TopView::paintGrid(QPainter& p, const QRectF& area_px) const {
+    paintGridLines(p, area_px, area_.left(), area_.right(), true);
+    paintGridLines(p, area_px, area_.top(), area_.bottom(), false);
     const QFontMetrics fm = p.fontMetrics();
-    const auto gridLines = [&](double lo, double hi, bool vertical) {
-        const double first = std::ceil(lo / grid_m_ - 1e-9) * grid_m_;
-        for (double g = first; g <= hi + 1e-9; g += grid_m_) {
-            const bool axis = std::abs(g) < 1e-9;
-            p.setPen(QPen(axis ? QColor(150, 150, 150) : QColor(222, 222, 222), axis ? 1.5 : 1.0));
-            const QString label = QString::number(g, 'g', 3);
-            if (vertical) {
-                const double x = worldToWidget(QPointF(g, 0.0)).x();
-                p.drawLine(QPointF(x, area_px.top()), QPointF(x, area_px.bottom()));
-                p.setPen(QColor(110, 110, 110));
-                p.drawText(QPointF(x - fm.horizontalAdvance(label) / 2.0,
-                                   area_px.bottom() + fm.ascent() + 2),
-                           label);
-            } else {
-                const double y = worldToWidget(QPointF(0.0, g)).y();
-                p.drawLine(QPointF(area_px.left(), y), QPointF(area_px.right(), y));
-                p.setPen(QColor(110, 110, 110));
-                p.drawText(QPointF(area_px.left() - fm.horizontalAdvance(label) - 3,
-                                   y + fm.ascent() / 2.0 - 1),
-                           label);
-            }
-        }
-    };
-    gridLines(area_.left(), area_.right(), true);
-    gridLines(area_.top(), area_.bottom(), false);
     p.setPen(QPen(QColor(90, 90, 90), 1.5));
     p.setBrush(Qt::NoBrush);
     p.drawRect(area_px);
@@ -340,75 +323,119 @@ void TopView::paintEvent(QPaintEvent*) {
                QStringLiteral("x [m]"));
     p.drawText(QPointF(area_px.left() + 4, area_px.top() + fm.ascent() + 2),
                QStringLiteral("y [m]"));
+}
 
-    for (int id : order_) {
-        const Entry& e = vehicles_[id];
-        const TopViewVehicle& v = e.v;
-        const bool selected = selected_.contains(id);
-        const QColor accent = selected ? QColor(0, 90, 200) : QColor(70, 70, 70);
-
-        if (e.trail.size() >= 2) {
-            QPainterPath path(worldToWidget(e.trail.front()));
-            for (std::size_t i = 1; i < e.trail.size(); ++i) {
-                path.lineTo(worldToWidget(e.trail[i]));
-            }
-            QColor c = accent;
-            c.setAlpha(90);
-            p.setPen(QPen(c, 1.5));
-            p.setBrush(Qt::NoBrush);
-            p.drawPath(path);
-        }
-
-        const bool dragging_this = dragging_ && press_id_ == id;
-        const bool show_sp = v.has_setpoint || dragging_this;
-        const QPointF sp_world = dragging_this ? drag_world_m_ : v.setpoint_m;
-        if (show_sp) {
-            const QPointF sp = worldToWidget(sp_world);
-            if (v.position_valid) {
-                p.setPen(QPen(accent, 1.0, Qt::DashLine));
-                p.drawLine(worldToWidget(v.position_m), sp);
-            }
-            p.setPen(QPen(dragging_this ? QColor(0, 140, 0) : accent, 1.5));
-            p.setBrush(Qt::NoBrush);
-            p.drawEllipse(sp, kSetpointRadiusPx, kSetpointRadiusPx);
-            p.drawLine(sp - QPointF(kSetpointRadiusPx, 0), sp + QPointF(kSetpointRadiusPx, 0));
-            p.drawLine(sp - QPointF(0, kSetpointRadiusPx), sp + QPointF(0, kSetpointRadiusPx));
-            if (dragging_this) {
-                const QString t = QStringLiteral("go to %1, %2")
-                                      .arg(sp_world.x(), 0, 'f', 2)
-                                      .arg(sp_world.y(), 0, 'f', 2);
-                p.drawText(sp + QPointF(kSetpointRadiusPx + 3, kSetpointRadiusPx + fm.ascent()), t);
-            }
-        }
-
-        if (v.position_valid) {
-            const QPointF c = worldToWidget(v.position_m);
-            p.setPen(QPen(accent, selected ? 3.0 : 1.5));
-            p.setBrush(severityColor(v.severity));
-            p.drawEllipse(c, kVehicleRadiusPx, kVehicleRadiusPx);
-            const QString name = v.name.isEmpty() ? QStringLiteral("cf%1").arg(v.id) : v.name;
-            // Name above and altitude below, each centred: side-by-side labels of neighbours
-            // a formation spacing apart ran into each other.
-            const QString altitude = QStringLiteral("%1 m").arg(v.altitude_m, 0, 'f', 2);
-            p.setPen(accent);
-            const QFontMetricsF nfm(p.font());
-            p.drawText(c + QPointF(-nfm.horizontalAdvance(name) / 2.0, -kVehicleRadiusPx - 3),
-                       name);
-            const QFont normal = p.font();
-            QFont small = normal;
-            if (normal.pointSizeF() > 0) {
-                small.setPointSizeF(normal.pointSizeF() * 0.8);
-            } else {
-                small.setPixelSize(std::max(8, normal.pixelSize() * 4 / 5));
-            }
-            p.setFont(small);
-            const QFontMetricsF afm(small);
-            p.drawText(c + QPointF(-afm.horizontalAdvance(altitude) / 2.0,
-                                   kVehicleRadiusPx + 2 + afm.ascent()),
-                       altitude);
-            p.setFont(normal);
+void TopView::paintGridLines(QPainter& p, const QRectF& area_px, double lo_m, double hi_m,
+                             bool vertical) const {
+    const QFontMetrics fm = p.fontMetrics();
+    const double first = std::ceil(lo_m / grid_m_ - 1e-9) * grid_m_;
+    for (double g = first; g <= hi_m + 1e-9; g += grid_m_) {
+        const bool axis = std::abs(g) < 1e-9;
+        p.setPen(QPen(axis ? QColor(150, 150, 150) : QColor(222, 222, 222), axis ? 1.5 : 1.0));
+        const QString label = QString::number(g, 'g', 3);
+        if (vertical) {
+            const double x = worldToWidget(QPointF(g, 0.0)).x();
+            p.drawLine(QPointF(x, area_px.top()), QPointF(x, area_px.bottom()));
+            p.setPen(QColor(110, 110, 110));
+            p.drawText(
+                QPointF(x - fm.horizontalAdvance(label) / 2.0, area_px.bottom() + fm.ascent() + 2),
+                label);
+        } else {
+            const double y = worldToWidget(QPointF(0.0, g)).y();
+            p.drawLine(QPointF(area_px.left(), y), QPointF(area_px.right(), y));
+            p.setPen(QColor(110, 110, 110));
+            p.drawText(QPointF(area_px.left() - fm.horizontalAdvance(label) - 3,
+                               y + fm.ascent() / 2.0 - 1),
+                       label);
         }
     }
+}
+
+// One vehicle: its trail, its setpoint (or the drag in progress) and the vehicle itself on top.
+void TopView::paintVehicle(QPainter& p, int id) const {
+    const auto it = vehicles_.constFind(id);
+    if (it == vehicles_.constEnd()) {
+        return;  // order_ and vehicles_ hold the same ids; a reference, not a copy of the trail
+    }
+    const Entry& e = *it;
+    const bool selected = selected_.contains(id);
+    const QColor accent = selected ? QColor(0, 90, 200) : QColor(70, 70, 70);
+    paintTrail(p, e.trail, accent);
+    paintSetpoint(p, id, e.v, accent);
+    if (e.v.position_valid) {
+        paintMarker(p, e.v, selected, accent);
+    }
+}
+
+void TopView::paintTrail(QPainter& p, const std::deque<QPointF>& trail,
+                         const QColor& accent) const {
+    if (trail.size() < 2) {
+        return;
+    }
+    QPainterPath path(worldToWidget(trail.front()));
+    for (std::size_t i = 1; i < trail.size(); ++i) {
+        path.lineTo(worldToWidget(trail[i]));
+    }
+    QColor c = accent;
+    c.setAlpha(90);
+    p.setPen(QPen(c, 1.5));
+    p.setBrush(Qt::NoBrush);
+    p.drawPath(path);
+}
+
+void TopView::paintSetpoint(QPainter& p, int id, const TopViewVehicle& v,
+                            const QColor& accent) const {
+    const bool dragging_this = dragging_ && press_id_ == id;
+    if (!v.has_setpoint && !dragging_this) {
+        return;
+    }
+    const QPointF sp_world = dragging_this ? drag_world_m_ : v.setpoint_m;
+    const QPointF sp = worldToWidget(sp_world);
+    if (v.position_valid) {
+        p.setPen(QPen(accent, 1.0, Qt::DashLine));
+        p.drawLine(worldToWidget(v.position_m), sp);
+    }
+    p.setPen(QPen(dragging_this ? QColor(0, 140, 0) : accent, 1.5));
+    p.setBrush(Qt::NoBrush);
+    p.drawEllipse(sp, kSetpointRadiusPx, kSetpointRadiusPx);
+    p.drawLine(sp - QPointF(kSetpointRadiusPx, 0), sp + QPointF(kSetpointRadiusPx, 0));
+    p.drawLine(sp - QPointF(0, kSetpointRadiusPx), sp + QPointF(0, kSetpointRadiusPx));
+    if (dragging_this) {
+        const QString t = QStringLiteral("go to %1, %2")
+                              .arg(sp_world.x(), 0, 'f', 2)
+                              .arg(sp_world.y(), 0, 'f', 2);
+        const QFontMetrics fm = p.fontMetrics();
+        p.drawText(sp + QPointF(kSetpointRadiusPx + 3, kSetpointRadiusPx + fm.ascent()), t);
+    }
+}
+
+// The vehicle's disc in its severity colour, the name above and the altitude below it.
+void TopView::paintMarker(QPainter& p, const TopViewVehicle& v, bool selected,
+                          const QColor& accent) const {
+    const QPointF c = worldToWidget(v.position_m);
+    p.setPen(QPen(accent, selected ? 3.0 : 1.5));
+    p.setBrush(severityColor(v.severity));
+    p.drawEllipse(c, kVehicleRadiusPx, kVehicleRadiusPx);
+    const QString name = v.name.isEmpty() ? QStringLiteral("cf%1").arg(v.id) : v.name;
+    // Name above and altitude below, each centred: side-by-side labels of neighbours
+    // a formation spacing apart ran into each other.
+    const QString altitude = QStringLiteral("%1 m").arg(v.altitude_m, 0, 'f', 2);
+    p.setPen(accent);
+    const QFontMetricsF nfm(p.font());
+    p.drawText(c + QPointF(-nfm.horizontalAdvance(name) / 2.0, -kVehicleRadiusPx - 3), name);
+    const QFont normal = p.font();
+    QFont small = normal;
+    if (normal.pointSizeF() > 0) {
+        small.setPointSizeF(normal.pointSizeF() * 0.8);
+    } else {
+        small.setPixelSize(std::max(8, normal.pixelSize() * 4 / 5));
+    }
+    p.setFont(small);
+    const QFontMetricsF afm(small);
+    p.drawText(
+        c + QPointF(-afm.horizontalAdvance(altitude) / 2.0, kVehicleRadiusPx + 2 + afm.ascent()),
+        altitude);
+    p.setFont(normal);
 }
 
 }  // namespace ns::widgets

@@ -13,6 +13,8 @@
 
 #include "widgets/swarm_table/vehicle_status.hpp"
 
+class QPainter;
+
 namespace ns::widgets {
 
 struct TopViewVehicle {
@@ -78,6 +80,15 @@ private:
     QPointF clampToArea(const QPointF& world_m) const;
     void appendTrail(Entry& e);
     void emitSelection();
+    // paintEvent's layers, back to front.
+    void paintGrid(QPainter& p, const QRectF& area_px) const;
+    void paintGridLines(QPainter& p, const QRectF& area_px, double lo_m, double hi_m,
+                        bool vertical) const;
+    void paintVehicle(QPainter& p, int id) const;
+    void paintTrail(QPainter& p, const std::deque<QPointF>& trail, const QColor& accent) const;
+    void paintSetpoint(QPainter& p, int id, const TopViewVehicle& v, const QColor& accent) const;
+    void paintMarker(QPainter& p, const TopViewVehicle& v, bool selected,
+                     const QColor& accent) const;
 
     QRectF area_{-2.0, -2.0, 4.0, 4.0};
     double grid_m_ = 0.5;
