@@ -1,7 +1,13 @@
 #include "firmware/params.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <iterator>
+#include <type_traits>
+#include <utility>
+
+#include "core/catalog/catalog.hpp"
 
 namespace ns::fw {
 
@@ -113,201 +119,266 @@ FlightParams defaultFlightParams() {
     return p;
 }
 
-// --- the table --------------------------------------------------------------------------------
+// --- the table ---------------------------------------------------------------------------------
 
 namespace {
 
-#define NS_P(group, name, type, unit, lo, hi, ro, expr)                          \
-    {                                                                            \
-        group, name, ParamType::type, unit, lo, hi, ro,                          \
-            [](FlightParams& p) -> void* { return static_cast<void*>(&(expr)); } \
-    }
-#define NS_F(group, name, unit, lo, hi, expr) NS_P(group, name, Float, unit, lo, hi, false, expr)
-#define NS_U(group, name, lo, hi, expr) NS_P(group, name, Uint8, "enum", lo, hi, false, expr)
-#define NS_B(group, name, expr) NS_P(group, name, Bool, "bool", 0.0f, 1.0f, false, expr)
-#define NS_V3(group, base, unit, lo, hi, expr)          \
-    NS_F(group, base "X", unit, lo, hi, (expr)[0]),     \
-        NS_F(group, base "Y", unit, lo, hi, (expr)[1]), \
-        NS_F(group, base "Z", unit, lo, hi, (expr)[2])
+// Where each described parameter lives. Everything else about it (type, unit, limits, default,
+// what may change in flight) is in the one description, core/catalog/params.tsv; the checks
+// below make sure this list names the same entries in the same order with the same types.
+struct ParamBinding {
+    const char* full_name;  // "group.name"
+    ParamType storage;      // what the field's C++ type is
+    void* (*field)(FlightParams&);
+};
 
-const ParamDescriptor kParams[] = {
+template <class Field>
+constexpr ParamType storageTypeOf() {
+    using T = std::remove_cvref_t<Field>;
+    if constexpr (std::is_same_v<T, float>) {
+        return ParamType::Float;
+    } else if constexpr (std::is_same_v<T, bool>) {
+        return ParamType::Bool;
+    } else if constexpr (std::is_enum_v<T>) {
+        static_assert(std::is_same_v<std::underlying_type_t<T>, std::uint8_t>,
+                      "an enum parameter is stored as uint8");
+        return ParamType::Uint8;
+    } else if constexpr (std::is_same_v<T, std::uint8_t>) {
+        return ParamType::Uint8;
+    } else {
+        static_assert(std::is_integral_v<T> && std::is_signed_v<T> && sizeof(T) == 4,
+                      "parameters are float, bool, uint8 or a 32-bit signed integer");
+        return ParamType::Int32;
+    }
+}
+
+#define NS_BIND(full_name, member)                                                  \
+    ParamBinding {                                                                  \
+        full_name, storageTypeOf<decltype(std::declval<FlightParams&>().member)>(), \
+            [](FlightParams& p) -> void* { return static_cast<void*>(&p.member); }  \
+    }
+#define NS_BIND_V3(full_name, member)                                     \
+    NS_BIND(full_name "X", member[0]), NS_BIND(full_name "Y", member[1]), \
+        NS_BIND(full_name "Z", member[2])
+
+constexpr ParamBinding kBindings[] = {
     // Controller selection: 0 nanoswarm, 1 paper, 2 euler-pid.
-    NS_U("ctrl", "type", 0.0f, 2.0f, p.controller),
+    NS_BIND("ctrl.type", controller),
     // Loop rates (fixed by the scheduler).
-    NS_P("sys", "tickHz", Float, "Hz", 1000.0f, 1000.0f, true, p.vehicle.tick_rate_hz),
-    NS_P("sys", "attHz", Float, "Hz", 500.0f, 500.0f, true, p.vehicle.attitude_rate_hz),
-    NS_P("sys", "posHz", Float, "Hz", 100.0f, 100.0f, true, p.vehicle.position_rate_hz),
+    NS_BIND("sys.tickHz", vehicle.tick_rate_hz),
+    NS_BIND("sys.attHz", vehicle.attitude_rate_hz),
+    NS_BIND("sys.posHz", vehicle.position_rate_hz),
     // Vehicle model.
-    NS_F("veh", "mass", "kg", 0.01f, 0.1f, p.vehicle.mass_kg),
-    NS_F("veh", "massAdapt", "s", 0.0f, 60.0f, p.vehicle.thrust_ratio_time_s),
-    NS_F("veh", "Jx", "kgm2", 1e-6f, 1e-4f, p.vehicle.inertia_kgm2[0]),
-    NS_F("veh", "Jy", "kgm2", 1e-6f, 1e-4f, p.vehicle.inertia_kgm2[1]),
-    NS_F("veh", "Jz", "kgm2", 1e-6f, 1e-4f, p.vehicle.inertia_kgm2[2]),
-    NS_F("imuFilt", "gyroHz", "Hz", 0.0f, 499.0f, p.vehicle.gyro_lpf_hz),
-    NS_F("imuFilt", "accHz", "Hz", 0.0f, 499.0f, p.vehicle.accel_lpf_hz),
+    NS_BIND("veh.mass", vehicle.mass_kg),
+    NS_BIND("veh.massAdapt", vehicle.thrust_ratio_time_s),
+    NS_BIND("veh.Jx", vehicle.inertia_kgm2[0]),
+    NS_BIND("veh.Jy", vehicle.inertia_kgm2[1]),
+    NS_BIND("veh.Jz", vehicle.inertia_kgm2[2]),
+    NS_BIND("imuFilt.gyroHz", vehicle.gyro_lpf_hz),
+    NS_BIND("imuFilt.accHz", vehicle.accel_lpf_hz),
     // Third-order filters (eq. 18) and the measurement path.
-    NS_F("posFilt", "lamSp", "rad/s", 0.5f, 50.0f, p.vehicle.setpoint_lambda_rad_s),
-    NS_F("posFilt", "lamMeas", "rad/s", 1.0f, 200.0f, p.vehicle.measurement_lambda_rad_s),
-    NS_U("posFilt", "linHold", 0.0f, 1.0f, p.vehicle.measurement_linear_hold),
-    NS_U("posFilt", "lagComp", 0.0f, 1.0f, p.vehicle.measurement_lag_compensation),
-    NS_F("posFilt", "latency", "s", 0.0f, 0.2f, p.vehicle.pose_latency_s),
-    NS_F("posFilt", "spExtrap", "s", 0.0f, 1.0f, p.vehicle.setpoint_extrapolate_s),
+    NS_BIND("posFilt.lamSp", vehicle.setpoint_lambda_rad_s),
+    NS_BIND("posFilt.lamMeas", vehicle.measurement_lambda_rad_s),
+    NS_BIND("posFilt.linHold", vehicle.measurement_linear_hold),
+    NS_BIND("posFilt.lagComp", vehicle.measurement_lag_compensation),
+    NS_BIND("posFilt.latency", vehicle.pose_latency_s),
+    NS_BIND("posFilt.spExtrap", vehicle.setpoint_extrapolate_s),
     // Pose watchdog and blind descent.
-    NS_F("failsafe", "poseTmo", "s", 0.05f, 5.0f, p.vehicle.pose_timeout_s),
-    NS_F("failsafe", "vDown", "m/s", 0.05f, 2.0f, p.vehicle.failsafe_descent_m_s),
-    NS_F("failsafe", "kVz", "1/s", 0.0f, 50.0f, p.vehicle.failsafe_vz_gain),
-    NS_F("failsafe", "maxTime", "s", 0.1f, 60.0f, p.vehicle.failsafe_max_s),
-    NS_F("failsafe", "minTime", "s", 0.0f, 10.0f, p.vehicle.failsafe_min_s),
+    NS_BIND("failsafe.poseTmo", vehicle.pose_timeout_s),
+    NS_BIND("failsafe.vDown", vehicle.failsafe_descent_m_s),
+    NS_BIND("failsafe.kVz", vehicle.failsafe_vz_gain),
+    NS_BIND("failsafe.maxTime", vehicle.failsafe_max_s),
+    NS_BIND("failsafe.minTime", vehicle.failsafe_min_s),
     // Flight volume and plausibility limits (SafetyConfig; ground-only).
-    NS_F("safety", "xMin", "m", -100.0f, 100.0f, p.safety.x_min_m),
-    NS_F("safety", "xMax", "m", -100.0f, 100.0f, p.safety.x_max_m),
-    NS_F("safety", "yMin", "m", -100.0f, 100.0f, p.safety.y_min_m),
-    NS_F("safety", "yMax", "m", -100.0f, 100.0f, p.safety.y_max_m),
-    NS_F("safety", "zMin", "m", -10.0f, 100.0f, p.safety.z_min_m),
-    NS_F("safety", "zMax", "m", -10.0f, 100.0f, p.safety.z_max_m),
-    NS_F("safety", "maxSpeed", "m/s", 0.1f, 10.0f, p.safety.max_speed_m_s),
-    NS_F("safety", "maxAccel", "m/s2", 1.0f, 50.0f, p.safety.max_accel_m_s2),
-    NS_F("safety", "poseJump", "m", 0.01f, 5.0f, p.safety.pose_jump_m),
-    NS_F("safety", "poseMargin", "m", 0.0f, 5.0f, p.safety.pose_margin_m),
+    NS_BIND("safety.xMin", safety.x_min_m),
+    NS_BIND("safety.xMax", safety.x_max_m),
+    NS_BIND("safety.yMin", safety.y_min_m),
+    NS_BIND("safety.yMax", safety.y_max_m),
+    NS_BIND("safety.zMin", safety.z_min_m),
+    NS_BIND("safety.zMax", safety.z_max_m),
+    NS_BIND("safety.maxSpeed", safety.max_speed_m_s),
+    NS_BIND("safety.maxAccel", safety.max_accel_m_s2),
+    NS_BIND("safety.poseJump", safety.pose_jump_m),
+    NS_BIND("safety.poseMargin", safety.pose_margin_m),
     // Marker calibration q_bm and its ground calibration.
-    NS_F("calib", "qbmRoll", "rad", -0.5f, 0.5f, p.vehicle.qbm_roll_rad),
-    NS_F("calib", "qbmPitch", "rad", -0.5f, 0.5f, p.vehicle.qbm_pitch_rad),
-    NS_F("calib", "qbmYaw", "rad", -3.1416f, 3.1416f, p.vehicle.qbm_yaw_rad),
-    NS_U("calib", "onGround", 0.0f, 1.0f, p.vehicle.ground_calibration),
-    NS_P("calib", "samples", Int32, "1", 10.0f, 100000.0f, false,
-         p.level_calibration.samples_required),
-    NS_F("calib", "accTol", "m/s2", 0.0f, 5.0f, p.level_calibration.accel_tolerance_m_s2),
-    NS_F("calib", "gyroMax", "rad/s", 0.0f, 1.0f, p.level_calibration.gyro_max_rad_s),
-    NS_F("calib", "maxResid", "rad", 0.0f, 0.5f, p.level_calibration.max_residual_rad),
+    NS_BIND("calib.qbmRoll", vehicle.qbm_roll_rad),
+    NS_BIND("calib.qbmPitch", vehicle.qbm_pitch_rad),
+    NS_BIND("calib.qbmYaw", vehicle.qbm_yaw_rad),
+    NS_BIND("calib.onGround", vehicle.ground_calibration),
+    NS_BIND("calib.samples", level_calibration.samples_required),
+    NS_BIND("calib.accTol", level_calibration.accel_tolerance_m_s2),
+    NS_BIND("calib.gyroMax", level_calibration.gyro_max_rad_s),
+    NS_BIND("calib.maxResid", level_calibration.max_residual_rad),
     // Attitude law (eq. 6, 10).
-    NS_V3("attCtl", "kp", "1/s2", 10.0f, 2000.0f, p.attitude.kp),
-    NS_V3("attCtl", "kd", "1/s", 1.0f, 200.0f, p.attitude.kd),
-    NS_B("attCtl", "fullRange", p.attitude.full_range_error),
-    NS_U("attCtl", "thrProj", 0.0f, 1.0f, p.vehicle.thrust_projection),
-    NS_F("attCtl", "lagComp", "s", 0.0f, 0.2f, p.vehicle.torque_lag_comp_s),
-    NS_F("attCtl", "minThrust", "N", 0.0f, 0.3f, p.vehicle.min_thrust_N),
+    NS_BIND_V3("attCtl.kp", attitude.kp),
+    NS_BIND_V3("attCtl.kd", attitude.kd),
+    NS_BIND("attCtl.fullRange", attitude.full_range_error),
+    NS_BIND("attCtl.thrProj", vehicle.thrust_projection),
+    NS_BIND("attCtl.lagComp", vehicle.torque_lag_comp_s),
+    NS_BIND("attCtl.minThrust", vehicle.min_thrust_N),
     // Quaternion prefilter (eq. 7–9).
-    NS_F("attFilt", "stiffness", "1/s2", 1.0f, 10000.0f, p.prefilter.stiffness),
-    NS_F("attFilt", "damping", "1/s", 1.0f, 1000.0f, p.prefilter.damping),
-    NS_B("attFilt", "fullRange", p.prefilter.full_range_error),
+    NS_BIND("attFilt.stiffness", prefilter.stiffness),
+    NS_BIND("attFilt.damping", prefilter.damping),
+    NS_BIND("attFilt.fullRange", prefilter.full_range_error),
     // Torque observer (eq. 11–12).
-    NS_V3("attObs", "k", "1/s", 0.0f, 100.0f, p.torque_observer.gain),
-    NS_B("attObs", "enable", p.torque_observer.enabled),
-    NS_F("attObs", "actTau", "s", 0.0f, 0.5f, p.torque_observer.actuator_time_constant_s),
+    NS_BIND_V3("attObs.k", torque_observer.gain),
+    NS_BIND("attObs.enable", torque_observer.enabled),
+    NS_BIND("attObs.actTau", torque_observer.actuator_time_constant_s),
     // Allocation (eq. 13–16).
-    NS_F("alloc", "arm", "m", 0.01f, 0.2f, p.allocation.arm_m),
-    NS_F("alloc", "k", "m", 0.001f, 0.05f, p.allocation.torque_ratio_m),
-    NS_F("alloc", "thrMin", "N", 0.0f, 0.1f, p.allocation.motor_min_N),
-    NS_F("alloc", "thrMax", "N", 0.01f, 0.5f, p.allocation.motor_max_N),
-    NS_F("alloc", "shiftMax", "N", 0.0f, 0.6f, p.allocation.thrust_shift_max_N),
+    NS_BIND("alloc.arm", allocation.arm_m),
+    NS_BIND("alloc.k", allocation.torque_ratio_m),
+    NS_BIND("alloc.thrMin", allocation.motor_min_N),
+    NS_BIND("alloc.thrMax", allocation.motor_max_N),
+    NS_BIND("alloc.shiftMax", allocation.thrust_shift_max_N),
     // Position law (eq. 17, 19, 25) and limits.
-    NS_V3("posCtl", "kp", "1/s2", 0.5f, 100.0f, p.position.kp),
-    NS_V3("posCtl", "kd", "1/s", 0.5f, 50.0f, p.position.kd),
-    NS_V3("posCtl", "ki", "1/s3", 0.0f, 50.0f, p.position.ki),
-    NS_F("posCtl", "fxyMax", "N", 0.0f, 1.0f, p.position.f_xy_max_N),
-    NS_F("posCtl", "fzMin", "N", 0.0f, 1.0f, p.position.f_z_min_N),
-    NS_F("posCtl", "fzMax", "N", 0.4f, 1.0f, p.position.f_z_max_N),
-    NS_F("posCtl", "iMax", "m/s2", 0.0f, 10.0f, p.position.integral_max_m_s2),
-    NS_F("posCtl", "ffLead", "s", 0.0f, 0.3f, p.vehicle.accel_ff_lead_s),
+    NS_BIND_V3("posCtl.kp", position.kp),
+    NS_BIND_V3("posCtl.kd", position.kd),
+    NS_BIND_V3("posCtl.ki", position.ki),
+    NS_BIND("posCtl.fxyMax", position.f_xy_max_N),
+    NS_BIND("posCtl.fzMin", position.f_z_min_N),
+    NS_BIND("posCtl.fzMax", position.f_z_max_N),
+    NS_BIND("posCtl.iMax", position.integral_max_m_s2),
+    NS_BIND("posCtl.ffLead", vehicle.accel_ff_lead_s),
     // Force observer (eq. 22–24) and its thrust model.
-    NS_V3("posObs", "k", "1/s", 0.0f, 100.0f, p.force_observer.gain),
-    NS_B("posObs", "enable", p.force_observer.enabled),
-    NS_F("posObs", "tauUp", "s", 0.0f, 0.5f, p.vehicle.motor_tau_up_s),
-    NS_F("posObs", "tauDown", "s", 0.0f, 0.5f, p.vehicle.motor_tau_down_s),
-    NS_U("posObs", "lpfMatch", 0.0f, 1.0f, p.vehicle.thrust_model_lpf),
+    NS_BIND_V3("posObs.k", force_observer.gain),
+    NS_BIND("posObs.enable", force_observer.enabled),
+    NS_BIND("posObs.tauUp", vehicle.motor_tau_up_s),
+    NS_BIND("posObs.tauDown", vehicle.motor_tau_down_s),
+    NS_BIND("posObs.lpfMatch", vehicle.thrust_model_lpf),
     // Landing detector.
-    NS_F("land", "thresh", "N", 0.0f, 1.0f, p.landing.threshold_N),
-    NS_F("land", "hold", "s", 0.0f, 5.0f, p.landing.hold_s),
-    NS_F("land", "inputK", "1/s", 0.0f, 100.0f, p.landing.input_gain),
-    NS_F("land", "fastK", "1/s", 0.0f, 100.0f, p.vehicle.landing_fast_gain),
-    NS_F("land", "probeThr", "1", 0.0f, 1.0f, p.vehicle.landing_probe_thrust),
-    NS_F("land", "probeTrig", "N", 0.0f, 1.0f, p.vehicle.landing_probe_trigger_N),
-    NS_F("land", "probeTime", "s", 0.0f, 2.0f, p.vehicle.landing_probe_max_s),
-    NS_U("land", "onlyLanding", 0.0f, 1.0f, p.vehicle.landing_only_when_landing),
+    NS_BIND("land.thresh", landing.threshold_N),
+    NS_BIND("land.hold", landing.hold_s),
+    NS_BIND("land.inputK", landing.input_gain),
+    NS_BIND("land.fastK", vehicle.landing_fast_gain),
+    NS_BIND("land.probeThr", vehicle.landing_probe_thrust),
+    NS_BIND("land.probeTrig", vehicle.landing_probe_trigger_N),
+    NS_BIND("land.probeTime", vehicle.landing_probe_max_s),
+    NS_BIND("land.onlyLanding", vehicle.landing_only_when_landing),
     // Collision detector (eq. 28–31).
-    NS_F("coll", "lpK", "1/s", 0.1f, 1000.0f, p.collision.lp_gain),
-    NS_F("coll", "hpT", "s", 0.001f, 10.0f, p.collision.hp_time_s),
-    NS_F("coll", "thresh", "N", 0.0f, 1.0f, p.collision.threshold_N),
-    NS_F("coll", "thrRate", "N/s", 0.0f, 100.0f, p.vehicle.collision_thrust_rate_N_s),
-    NS_F("coll", "refract", "s", 0.0f, 10.0f, p.collision.refractory_s),
+    NS_BIND("coll.lpK", collision.lp_gain),
+    NS_BIND("coll.hpT", collision.hp_time_s),
+    NS_BIND("coll.thresh", collision.threshold_N),
+    NS_BIND("coll.thrRate", vehicle.collision_thrust_rate_N_s),
+    NS_BIND("coll.refract", collision.refractory_s),
     // Flight state machine.
-    NS_F("fsm", "tkoffH", "m", 0.05f, 3.0f, p.fsm.takeoff_height_m),
-    NS_F("fsm", "tkoffV", "m/s", 0.05f, 3.0f, p.fsm.takeoff_speed_m_s),
-    NS_F("fsm", "landV", "m/s", 0.05f, 3.0f, p.fsm.land_speed_m_s),
-    NS_F("fsm", "floorZ", "m", -5.0f, 5.0f, p.fsm.land_floor_z_m),
-    NS_F("fsm", "landTmo", "s", 0.0f, 60.0f, p.fsm.land_timeout_s),
-    NS_F("fsm", "collOff", "m", 0.0f, 2.0f, p.fsm.collision_offset_m),
-    NS_F("fsm", "collHold", "s", 0.0f, 30.0f, p.fsm.collision_hold_s),
-    NS_F("fsm", "collMinH", "m", 0.0f, 2.0f, p.fsm.collision_min_height_m),
-    NS_F("fsm", "collGrace", "s", 0.0f, 10.0f, p.fsm.collision_grace_s),
-    NS_F("fsm", "landGrace", "s", 0.0f, 10.0f, p.fsm.landing_grace_s),
-    NS_B("fsm", "landInAir", p.fsm.landing_in_flight),
-    NS_F("fsm", "landHoldAir", "s", 0.0f, 5.0f, p.fsm.landing_hold_in_flight_s),
-    NS_F("fsm", "landMargin", "m", 0.0f, 1.0f, p.fsm.landing_support_margin_m),
-    NS_F("fsm", "spTimeout", "s", 0.0f, 10.0f, p.fsm.setpoint_timeout_s),
-    NS_U("fsm", "spTmoAction", 0.0f, 2.0f, p.fsm.setpoint_timeout_action),
+    NS_BIND("fsm.tkoffH", fsm.takeoff_height_m),
+    NS_BIND("fsm.tkoffV", fsm.takeoff_speed_m_s),
+    NS_BIND("fsm.landV", fsm.land_speed_m_s),
+    NS_BIND("fsm.floorZ", fsm.land_floor_z_m),
+    NS_BIND("fsm.landTmo", fsm.land_timeout_s),
+    NS_BIND("fsm.collOff", fsm.collision_offset_m),
+    NS_BIND("fsm.collHold", fsm.collision_hold_s),
+    NS_BIND("fsm.collMinH", fsm.collision_min_height_m),
+    NS_BIND("fsm.collGrace", fsm.collision_grace_s),
+    NS_BIND("fsm.landGrace", fsm.landing_grace_s),
+    NS_BIND("fsm.landInAir", fsm.landing_in_flight),
+    NS_BIND("fsm.landHoldAir", fsm.landing_hold_in_flight_s),
+    NS_BIND("fsm.landMargin", fsm.landing_support_margin_m),
+    NS_BIND("fsm.spTimeout", fsm.setpoint_timeout_s),
+    NS_BIND("fsm.spTmoAction", fsm.setpoint_timeout_action),
     // Mahony AHRS.
-    NS_F("ahrs", "accKp", "rad/s", 0.0f, 100.0f, p.ahrs.accel_kp),
-    NS_F("ahrs", "accKi", "rad/s2", 0.0f, 10.0f, p.ahrs.accel_ki),
-    NS_F("ahrs", "accGate", "m/s2", 0.0f, 20.0f, p.ahrs.accel_gate_m_s2),
-    NS_F("ahrs", "accKpMocap", "rad/s", 0.0f, 100.0f, p.ahrs.accel_kp_with_mocap),
-    NS_F("ahrs", "accKiMocap", "rad/s2", 0.0f, 10.0f, p.ahrs.accel_ki_with_mocap),
-    NS_F("ahrs", "mocapKp", "1/s", 0.0f, 100.0f, p.ahrs.mocap_kp),
-    NS_F("ahrs", "mocapKi", "1/s2", 0.0f, 100.0f, p.ahrs.mocap_ki),
-    NS_F("ahrs", "biasMaxErr", "rad", 0.0f, 3.2f, p.ahrs.mocap_bias_max_error_rad),
-    NS_F("ahrs", "mocapTmo", "s", 0.0f, 10.0f, p.ahrs.mocap_timeout_s),
-    NS_F("ahrs", "mocapLat", "s", 0.0f, 0.06f, p.ahrs.mocap_latency_s),
-    NS_B("ahrs", "snapFirst", p.ahrs.snap_to_first_mocap),
-    NS_F("ahrs", "biasMax", "rad/s", 0.0f, 1.0f, p.ahrs.gyro_bias_max_rad_s),
+    NS_BIND("ahrs.accKp", ahrs.accel_kp),
+    NS_BIND("ahrs.accKi", ahrs.accel_ki),
+    NS_BIND("ahrs.accGate", ahrs.accel_gate_m_s2),
+    NS_BIND("ahrs.accKpMocap", ahrs.accel_kp_with_mocap),
+    NS_BIND("ahrs.accKiMocap", ahrs.accel_ki_with_mocap),
+    NS_BIND("ahrs.mocapKp", ahrs.mocap_kp),
+    NS_BIND("ahrs.mocapKi", ahrs.mocap_ki),
+    NS_BIND("ahrs.biasMaxErr", ahrs.mocap_bias_max_error_rad),
+    NS_BIND("ahrs.mocapTmo", ahrs.mocap_timeout_s),
+    NS_BIND("ahrs.mocapLat", ahrs.mocap_latency_s),
+    NS_BIND("ahrs.snapFirst", ahrs.snap_to_first_mocap),
+    NS_BIND("ahrs.biasMax", ahrs.gyro_bias_max_rad_s),
     // Euler PID baseline. Bitcraze names where the quantity and unit are the same.
-    NS_F("posCtlPid", "xKp", "1/s", 0.2f, 50.0f, p.euler_pid.pos_kp[0]),
-    NS_F("posCtlPid", "yKp", "1/s", 0.2f, 50.0f, p.euler_pid.pos_kp[1]),
-    NS_F("posCtlPid", "zKp", "1/s", 0.2f, 50.0f, p.euler_pid.pos_kp[2]),
-    NS_F("posCtlPid", "xKi", "1/s2", 0.0f, 50.0f, p.euler_pid.pos_ki[0]),
-    NS_F("posCtlPid", "yKi", "1/s2", 0.0f, 50.0f, p.euler_pid.pos_ki[1]),
-    NS_F("posCtlPid", "zKi", "1/s2", 0.0f, 50.0f, p.euler_pid.pos_ki[2]),
-    NS_F("posCtlPid", "iLimit", "m s", 0.0f, 10.0f, p.euler_pid.pos_integral_limit_m_s),
-    NS_F("posCtlPid", "xyVelMax", "m/s", 0.0f, 5.0f, p.euler_pid.vel_max_xy_m_s),
-    NS_F("posCtlPid", "zVelMax", "m/s", 0.0f, 5.0f, p.euler_pid.vel_max_z_m_s),
-    NS_F("posCtlPid", "rpLimit", "rad", 0.0f, 1.2f, p.euler_pid.angle_limit_rad),
-    NS_F("posCtlPid", "thrustMin", "N", 0.0f, 1.0f, p.euler_pid.thrust_min_N),
-    NS_F("posCtlPid", "thrustMax", "N", 0.4f, 1.0f, p.euler_pid.thrust_max_N),
-    NS_B("posCtlPid", "tiltComp", p.euler_pid.tilt_compensation),
-    NS_F("velCtlPid", "vxKp", "rad s/m", 0.02f, 10.0f, p.euler_pid.vel_kp[0]),
-    NS_F("velCtlPid", "vyKp", "rad s/m", 0.02f, 10.0f, p.euler_pid.vel_kp[1]),
-    NS_F("velCtlPid", "vzKp", "1/s", 0.5f, 100.0f, p.euler_pid.vel_kp[2]),
-    NS_F("velCtlPid", "vxKi", "rad/m", 0.0f, 10.0f, p.euler_pid.vel_ki[0]),
-    NS_F("velCtlPid", "vyKi", "rad/m", 0.0f, 10.0f, p.euler_pid.vel_ki[1]),
-    NS_F("velCtlPid", "vzKi", "1/s2", 0.0f, 100.0f, p.euler_pid.vel_ki[2]),
-    NS_F("velCtlPid", "iLimit", "m", 0.0f, 10.0f, p.euler_pid.vel_integral_limit_m),
-    NS_F("pid_attitude", "roll_kp", "1/s", 0.5f, 50.0f, p.euler_pid.att_kp[0]),
-    NS_F("pid_attitude", "pitch_kp", "1/s", 0.5f, 50.0f, p.euler_pid.att_kp[1]),
-    NS_F("pid_attitude", "yaw_kp", "1/s", 0.5f, 50.0f, p.euler_pid.att_kp[2]),
-    NS_F("pid_attitude", "roll_ki", "1/s2", 0.0f, 50.0f, p.euler_pid.att_ki[0]),
-    NS_F("pid_attitude", "pitch_ki", "1/s2", 0.0f, 50.0f, p.euler_pid.att_ki[1]),
-    NS_F("pid_attitude", "yaw_ki", "1/s2", 0.0f, 50.0f, p.euler_pid.att_ki[2]),
-    NS_F("pid_attitude", "iLimit", "rad s", 0.0f, 5.0f, p.euler_pid.att_integral_limit_rad_s),
-    NS_F("pidRate", "rollKp", "1/s", 2.0f, 1000.0f, p.euler_pid.rate_kp[0]),
-    NS_F("pidRate", "pitchKp", "1/s", 2.0f, 1000.0f, p.euler_pid.rate_kp[1]),
-    NS_F("pidRate", "yawKp", "1/s", 2.0f, 1000.0f, p.euler_pid.rate_kp[2]),
-    NS_F("pidRate", "rollMax", "rad/s", 0.2f, 20.0f, p.euler_pid.rate_max_rad_s[0]),
-    NS_F("pidRate", "pitchMax", "rad/s", 0.2f, 20.0f, p.euler_pid.rate_max_rad_s[1]),
-    NS_F("pidRate", "yawMax", "rad/s", 0.2f, 20.0f, p.euler_pid.rate_max_rad_s[2]),
+    NS_BIND("posCtlPid.xKp", euler_pid.pos_kp[0]),
+    NS_BIND("posCtlPid.yKp", euler_pid.pos_kp[1]),
+    NS_BIND("posCtlPid.zKp", euler_pid.pos_kp[2]),
+    NS_BIND("posCtlPid.xKi", euler_pid.pos_ki[0]),
+    NS_BIND("posCtlPid.yKi", euler_pid.pos_ki[1]),
+    NS_BIND("posCtlPid.zKi", euler_pid.pos_ki[2]),
+    NS_BIND("posCtlPid.iLimit", euler_pid.pos_integral_limit_m_s),
+    NS_BIND("posCtlPid.xyVelMax", euler_pid.vel_max_xy_m_s),
+    NS_BIND("posCtlPid.zVelMax", euler_pid.vel_max_z_m_s),
+    NS_BIND("posCtlPid.rpLimit", euler_pid.angle_limit_rad),
+    NS_BIND("posCtlPid.thrustMin", euler_pid.thrust_min_N),
+    NS_BIND("posCtlPid.thrustMax", euler_pid.thrust_max_N),
+    NS_BIND("posCtlPid.tiltComp", euler_pid.tilt_compensation),
+    NS_BIND("velCtlPid.vxKp", euler_pid.vel_kp[0]),
+    NS_BIND("velCtlPid.vyKp", euler_pid.vel_kp[1]),
+    NS_BIND("velCtlPid.vzKp", euler_pid.vel_kp[2]),
+    NS_BIND("velCtlPid.vxKi", euler_pid.vel_ki[0]),
+    NS_BIND("velCtlPid.vyKi", euler_pid.vel_ki[1]),
+    NS_BIND("velCtlPid.vzKi", euler_pid.vel_ki[2]),
+    NS_BIND("velCtlPid.iLimit", euler_pid.vel_integral_limit_m),
+    NS_BIND("pid_attitude.roll_kp", euler_pid.att_kp[0]),
+    NS_BIND("pid_attitude.pitch_kp", euler_pid.att_kp[1]),
+    NS_BIND("pid_attitude.yaw_kp", euler_pid.att_kp[2]),
+    NS_BIND("pid_attitude.roll_ki", euler_pid.att_ki[0]),
+    NS_BIND("pid_attitude.pitch_ki", euler_pid.att_ki[1]),
+    NS_BIND("pid_attitude.yaw_ki", euler_pid.att_ki[2]),
+    NS_BIND("pid_attitude.iLimit", euler_pid.att_integral_limit_rad_s),
+    NS_BIND("pidRate.rollKp", euler_pid.rate_kp[0]),
+    NS_BIND("pidRate.pitchKp", euler_pid.rate_kp[1]),
+    NS_BIND("pidRate.yawKp", euler_pid.rate_kp[2]),
+    NS_BIND("pidRate.rollMax", euler_pid.rate_max_rad_s[0]),
+    NS_BIND("pidRate.pitchMax", euler_pid.rate_max_rad_s[1]),
+    NS_BIND("pidRate.yawMax", euler_pid.rate_max_rad_s[2]),
     // stock names for bitcraze's clients (docs/stock-surface.md): cfclient's Tuning tab names
     // the rate loop's P gains pid_rate.*_kp; here they are a second name of pidRate.*Kp (the
     // Euler-PID rate loop, ctrl.type 2). Its I and D terms do not exist (service_params.cpp).
-    NS_F("pid_rate", "roll_kp", "1/s", 2.0f, 1000.0f, p.euler_pid.rate_kp[0]),
-    NS_F("pid_rate", "pitch_kp", "1/s", 2.0f, 1000.0f, p.euler_pid.rate_kp[1]),
-    NS_F("pid_rate", "yaw_kp", "1/s", 2.0f, 1000.0f, p.euler_pid.rate_kp[2]),
+    NS_BIND("pid_rate.roll_kp", euler_pid.rate_kp[0]),
+    NS_BIND("pid_rate.pitch_kp", euler_pid.rate_kp[1]),
+    NS_BIND("pid_rate.yaw_kp", euler_pid.rate_kp[2]),
 };
 
-#undef NS_V3
-#undef NS_B
-#undef NS_U
-#undef NS_F
-#undef NS_P
+#undef NS_BIND_V3
+#undef NS_BIND
 
-constexpr std::size_t kCount = sizeof(kParams) / sizeof(kParams[0]);
+constexpr std::size_t kCount = catalog::kParamSpecCount;
+static_assert(std::size(kBindings) == kCount,
+              "one storage binding per parameter of core/catalog/params.tsv");
+
+constexpr ParamType paramTypeOf(catalog::ValueType type) {
+    switch (type) {
+        case catalog::ValueType::Float:
+            return ParamType::Float;
+        case catalog::ValueType::Uint8:
+            return ParamType::Uint8;
+        case catalog::ValueType::Bool:
+            return ParamType::Bool;
+        case catalog::ValueType::Int32:
+            return ParamType::Int32;
+    }
+    return ParamType::Float;
+}
+
+// The index of the first binding that names another parameter than the description at its
+// position or stores another type; kCount if there is none.
+consteval std::size_t firstMismatchedBinding() {
+    for (std::size_t i = 0; i < kCount; ++i) {
+        const catalog::ParamSpec& s = catalog::kParamSpecs[i];
+        if (!catalog::isFullName(s.group, s.name, kBindings[i].full_name) ||
+            kBindings[i].storage != paramTypeOf(s.type)) {
+            return i;
+        }
+    }
+    return kCount;
+}
+static_assert(firstMismatchedBinding() == kCount,
+              "kBindings and core/catalog/params.tsv disagree (name, order or type) at the index "
+              "the compiler shows");
+
+constexpr ParamDescriptor describe(const catalog::ParamSpec& s, const ParamBinding& b) {
+    return {s.group, s.name, paramTypeOf(s.type), s.unit, s.min, s.max, s.read_only, b.field};
+}
+
+template <std::size_t... I>
+constexpr std::array<ParamDescriptor, kCount> describeAll(std::index_sequence<I...>) {
+    return {{describe(catalog::kParamSpecs[I], kBindings[I])...}};
+}
+
+constexpr std::array<ParamDescriptor, kCount> kParams =
+    describeAll(std::make_index_sequence<kCount>{});
 
 }  // namespace
 
@@ -321,9 +392,7 @@ const ParamDescriptor& paramAt(std::size_t index) {
 
 const ParamDescriptor* findParam(const char* full_name) {
     for (const ParamDescriptor& d : kParams) {
-        const std::size_t gl = std::strlen(d.group);
-        if (std::strncmp(full_name, d.group, gl) == 0 && full_name[gl] == '.' &&
-            std::strcmp(full_name + gl + 1, d.name) == 0) {
+        if (catalog::isFullName(d.group, d.name, full_name)) {
             return &d;
         }
     }
@@ -408,78 +477,27 @@ const char* paramStatusText(ParamStatus status) {
 
 // --- writes in flight -------------------------------------------------------------------------
 
-namespace {
-
-bool nameIs(const ParamDescriptor& d, const char* group, const char* name_prefix) {
-    return std::strcmp(d.group, group) == 0 &&
-           std::strncmp(d.name, name_prefix, std::strlen(name_prefix)) == 0;
-}
-
-}  // namespace
-
-namespace {
-
-FlightWriteRule namedFlightWriteRule(const ParamDescriptor& d);
-
-}  // namespace
-
 FlightWriteRule flightWriteRule(const ParamDescriptor& d) {
-    // A parameter under a second name (a stock alias of the same field) has the rule of the
-    // name the table below knows: the field decides, not the spelling.
-    static FlightParams probe{};
-    const void* field = d.field(probe);
-    FlightWriteRule rule = namedFlightWriteRule(d);
-    for (const ParamDescriptor& other : kParams) {
-        if (rule.kind != FlightWrite::GroundOnly) {
-            break;
+    // The description says it (in_flight in core/catalog/params.tsv, bands in docs/protocol.md);
+    // a stock alias of a field is described with the rule of the field's own name.
+    for (const catalog::ParamSpec& s : catalog::kParamSpecs) {
+        if (std::strcmp(s.group, d.group) != 0 || std::strcmp(s.name, d.name) != 0) {
+            continue;
         }
-        if (&other != &d && other.field(probe) == field) {
-            rule = namedFlightWriteRule(other);
+        switch (s.in_flight) {
+            case catalog::InFlight::Free:
+                return {FlightWrite::Free, 1.0f, 1.0f};
+            case catalog::InFlight::Banded:
+                return {FlightWrite::Banded, s.band_lo, s.band_hi};
+            case catalog::InFlight::GroundOnly:
+                break;
         }
-    }
-    return rule;
-}
-
-namespace {
-
-FlightWriteRule namedFlightWriteRule(const ParamDescriptor& d) {
-    // Gains a tuning session adjusts in the air: between half and twice the preset keeps the
-    // loops stable (the attitude loop's damping ratio stays above ~0.5 and its stiffness is
-    // never zero; docs/protocol.md lists the bands).
-    constexpr FlightWriteRule kBand{FlightWrite::Banded, 0.5f, 2.0f};
-    const char* const banded[][2] = {
-        {"attCtl", "kp"},           {"attCtl", "kd"},
-        {"attFilt", "stiffness"},   {"attFilt", "damping"},
-        {"posCtl", "kp"},           {"posCtl", "kd"},
-        {"posCtl", "ki"},           {"attObs", "k"},
-        {"posCtlPid", "xK"},        {"posCtlPid", "yK"},
-        {"posCtlPid", "zK"},        {"velCtlPid", "vxK"},
-        {"velCtlPid", "vyK"},       {"velCtlPid", "vzK"},
-        {"pid_attitude", "roll_k"}, {"pid_attitude", "pitch_k"},
-        {"pid_attitude", "yaw_k"},  {"pidRate", "rollKp"},
-        {"pidRate", "pitchKp"},     {"pidRate", "yawKp"},
-    };
-    for (const auto& b : banded) {
-        if (nameIs(d, b[0], b[1]) && d.type == ParamType::Float) {
-            return kBand;
-        }
-    }
-    // Shaping of the reference only: any value in the table's limits flies.
-    const char* const free[][2] = {
-        {"posFilt", "lamSp"}, {"posFilt", "spExtrap"}, {"fsm", "tkoffH"},
-        {"fsm", "tkoffV"},    {"fsm", "landV"},
-    };
-    for (const auto& f : free) {
-        if (nameIs(d, f[0], f[1])) {
-            return {FlightWrite::Free, 1.0f, 1.0f};
-        }
+        break;
     }
     // Everything else (vehicle model, filters, allocation, detectors, the failsafe, the flight
     // volume, feature switches) would change the loops under the vehicle: ground only.
     return {};
 }
-
-}  // namespace
 
 ParamStatus checkFlightWrite(const FlightParams& current, const ParamDescriptor& d, float value,
                              float* band_lo, float* band_hi) {

@@ -68,8 +68,13 @@ target_include_directories(ns_cf2_flags SYSTEM INTERFACE ${NS_EIGEN_INCLUDE_DIR}
 file(GLOB_RECURSE NS_CF2_CORE_SOURCES CONFIGURE_DEPENDS ${NS_ROOT}/core/*.cpp)
 file(GLOB NS_CF2_FIRMWARE_SOURCES CONFIGURE_DEPENDS ${NS_ROOT}/firmware/*.cpp
      ${NS_ROOT}/firmware/services/*.cpp)
+# The parameter and log tables, generated from core/catalog/*.tsv as in the host build.
+include(${NS_ROOT}/core/catalog/catalog.cmake)
+nanoswarm_catalog_headers(${CMAKE_CURRENT_BINARY_DIR}/generated NS_CF2_CATALOG_HEADERS)
+target_include_directories(ns_cf2_flags INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_library(ns_flight STATIC ${NS_CF2_CORE_SOURCES} ${NS_CF2_FIRMWARE_SOURCES}
-            ${NS_CF2_DIR}/flight_steps.cpp ${NS_CF2_DIR}/bitcraze/nanoswarm_oot.cpp)
+            ${NS_CF2_DIR}/flight_steps.cpp ${NS_CF2_DIR}/bitcraze/nanoswarm_oot.cpp
+            ${NS_CF2_CATALOG_HEADERS})
 target_link_libraries(ns_flight PUBLIC ns_cf2_flags)
 
 # --- runtime and images -----------------------------------------------------------------------
