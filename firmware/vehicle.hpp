@@ -6,22 +6,18 @@
 //   every 10th:    (before the attitude step) measurement and setpoint filters, force observer,
 //                  landing/collision detectors, state machine, position controller
 //
-// No clock: time is the tick count. No heap. The controller (ctrl.type) picks one of three
-// pipelines that share the estimator, filters, detectors and state machine. An external
-// controller (firmware/external_controller.hpp), when set, replaces the pipeline's position and
-// attitude laws and is called at every tick instead of the attitude step.
+// No clock: time is the tick count. No heap. The loop is a list of steps over named parts with
+// their own state and tests (firmware/stabilizer/): measurement filter, pose-loss failsafe, mass
+// and thrust model, detectors, setpoint input, landing probe, ground calibration. The controller
+// (ctrl.type) is one entry of the table in firmware/stabilizer/controller_table.hpp: its laws and
+// the traits that say which of the shared parts it uses; the loop never asks which it is. An
+// external controller (firmware/external_controller.hpp), when set, replaces the entry's position
+// and attitude laws and is called at every tick instead of the attitude step.
 #include <array>
 #include <cstdint>
+#include <optional>
 
-#include "core/calib/level_calibration.hpp"
-#include "core/control/euler_pid.hpp"
 #include "core/control/force_observer.hpp"
-#include "core/control/position_controller.hpp"
-#include "core/control/quaternion_prefilter.hpp"
-#include "core/control/third_order_filter.hpp"
-#include "core/control/torque_observer.hpp"
-#include "core/detect/collision_detector.hpp"
-#include "core/detect/landing_detector.hpp"
 #include "core/estimate/mahony_ahrs.hpp"
 #include "core/filter/lowpass2.hpp"
 #include "core/flight/messages.hpp"
@@ -29,6 +25,14 @@
 #include "firmware/external_controller.hpp"
 #include "firmware/hal.hpp"
 #include "firmware/params.hpp"
+#include "firmware/stabilizer/controller_table.hpp"
+#include "firmware/stabilizer/flight_detectors.hpp"
+#include "firmware/stabilizer/ground_calibration.hpp"
+#include "firmware/stabilizer/landing_probe.hpp"
+#include "firmware/stabilizer/mass_model.hpp"
+#include "firmware/stabilizer/measurement_filter.hpp"
+#include "firmware/stabilizer/pose_loss_failsafe.hpp"
+#include "firmware/stabilizer/setpoint_input.hpp"
 #include "firmware/telemetry.hpp"
 
 namespace ns::fw {
@@ -87,14 +91,14 @@ public:
     // --- outputs -----------------------------------------------------------------------------
     const TelemetryFrame& telemetry() const { return tel_; }
     FlightState state() const { return fsm_.state(); }
-    bool failsafeActive() const { return failsafe_; }
+    bool failsafeActive() const { return failsafe_.active(); }
     float time_s() const { return static_cast<float>(ticks_) * kTick_s; }
     std::uint64_t ticks() const { return ticks_; }
     std::uint64_t attitudeUpdates() const { return attitude_updates_; }
     std::uint64_t positionUpdates() const { return position_updates_; }
     std::uint64_t motorWrites() const { return motor_writes_; }
     const Quat& attitudeEstimate() const { return q_bi_; }
-    Vec3 positionEstimate() const { return meas_filter_.p(); }
+    Vec3 positionEstimate() const { return meas_.p(); }
     // A usable estimate: fed by accepted poses, fresh (pose_timeout_s), finite, and inside the
     // flight volume (with safety.poseMargin). What can-fly and the pose failsafe go by.
     bool estimateValid() const;
@@ -104,30 +108,48 @@ public:
     // Inside the flight volume grown by margin_m on every side.
     bool insideVolume(const Vec3& p, float margin_m = 0.0f) const;
     const Quat& markerCalibration() const { return q_bm_; }
-    float massEstimate_kg() const { return mass_; }
+    float massEstimate_kg() const { return mass_.mass_kg(); }
     const std::array<float, 4>& motorCommands() const { return motors_; }
     // Last collision the state machine accepted (valid once telemetry().ev_coll > 0).
     const Vec3& lastCollisionDirection() const { return last_coll_dir_; }
 
 private:
+    // The selected controller's table entry (firmware/stabilizer/controller_table.hpp).
+    const ControllerEntry& activeController() const { return controllerEntry(controller()); }
     void applyParams();
+
+    // The stabilizer loop's steps, in the order tick() runs them.
+    void filterImu(const ImuSample& imu);
+    void updateAttitudeEstimate();
     void positionStep(float dt_s);
     void attitudeStep(float dt_s);
     void externalStep(const ImuSample& imu);
-    void updateThrustModel(float dt_s);
-    void runFailsafe(float dt_s);
-    void updateMassEstimate(float dt_s, float thrust_N);
-    void landingProbe(float dt_s, FlightState now);
-    void enterFailsafe();
-    bool plausiblePose(const PoseMeasurement& pose) const;
-    bool takeoffAllowed();
+
+    // Parts of the position step.
+    void stepMeasurementFilter(float dt_s);
+    void enterFailsafeOnPoseLoss();
+    Vec3 stepForceObserver(float dt_s);
+    void flyFailsafe(float dt_s);
+    DetectorResult stepDetectors(float dt_s, FlightState before, const Vec3& f_raw);
+    void resetLoopsForTakeoff(const FlightInputs& in, const Vec3& f_collision_N);
+    void holdOnGround(const FlightInputs& in, const Setpoint& out);
+    void stepSetpointInput(float dt_s, const Setpoint& out, FlightState now);
+    void runPositionLaw(float dt_s, FlightState now);
+    void applyLandingProbe(float dt_s, FlightState now);
+    ControllerInput controllerInput(float dt_s) const;
+
+    // Motors.
+    void idleMotors();
+    void writeMotors(const std::array<float, 4>& thrust_N);
     void stopMotors();
+
+    bool plausiblePose(const PoseMeasurement& pose) const;
+    float poseAge_s() const;  // since the last accepted pose
+    bool takeoffAllowed();
     void collectGroundCalibration();
     void finishGroundCalibration();
     void drainFsmEvents();
     void writeTelemetry();
-    Vec3 measuredPosition() const;
-    Vec3 measuredVelocity() const;
     bool airborne() const;
 
     Hal& hal_;
@@ -139,7 +161,7 @@ private:
     std::uint64_t position_updates_ = 0;
     std::uint64_t motor_writes_ = 0;
 
-    // Sensors.
+    // Sensors and attitude estimate.
     LowPass2Vec3 gyro_lpf_;
     LowPass2Vec3 acc_lpf_;
     Vec3 gyro_ = Vec3::Zero();
@@ -159,65 +181,25 @@ private:
     std::uint64_t pose_tick_ = 0;
     std::uint32_t rejected_poses_ = 0;
     std::uint64_t reject_tick_ = 0;
-    bool meas_ready_ = false;
-    ThirdOrderFilter3 meas_filter_;
 
-    // Setpoint path.
-    Setpoint gs_{};
-    std::uint64_t gs_tick_ = 0;
-    bool have_gs_ = false;
-    bool gs_smooth_ = false;
-    ThirdOrderFilter3 sp_filter_;
-    bool sp_ready_ = false;
-    Vec3 sp_in_ = Vec3::Zero();
-    float yaw_d_ = 0.0f;
-    float yaw_rate_d_ = 0.0f;
-
-    // Position loop.
+    // The parts of the stabilizer loop (firmware/stabilizer/).
+    MeasurementFilter meas_;
+    SetpointInput setpoint_;
     FlightStateMachine fsm_;
-    PositionController pos_ctl_;
     ForceObserver force_obs_;
-    LandingDetector land_det_;
-    CollisionDetector coll_det_;
-    EulerPid pid_;
-    Vec3 land_fast_ = Vec3::Zero();
-    float thrust_ratio_ = 1.0f;  // measured / modelled specific force along body z
-    float mass_ = 0.033f;        // the mass the loops fly with (nominal / thrust_ratio_)
-    float probe_s_ = -1.0f;      // < 0: no landing probe running
-    float probe_cooldown_s_ = 0.0f;
-    Quat q_di_ = Quat::Identity();
-    float thrust_cmd_ = 0.0f;
-    Vec3 f_cmd_ = Vec3::Zero();
+    ThrustModel thrust_model_;
+    MassEstimate mass_;
+    FlightDetectors detectors_;
+    LandingProbe probe_;
+    GroundCalibration ground_cal_;
+    PoseLossFailsafe failsafe_;
+    ControllerLaws laws_;
+    ControllerOutput cmd_;  // what the laws (or the failsafe) command: q_di, thrust, τ, motors
 
-    // Attitude loop.
-    QuaternionPrefilter prefilter_;
-    TorqueObserver torque_obs_;
-    Vec3 tau_cmd_ = Vec3::Zero();
-    Vec3 tau_applied_ = Vec3::Zero();
     std::array<float, 4> motors_{};
     bool motors_on_ = false;
     bool motor_test_ = false;  // setMotorTest: motor_test_N_ drives the motors on the ground
     std::array<float, 4> motor_test_N_{};
-
-    // Thrust model for the force observer (motor lag + accelerometer-matched low-pass).
-    std::array<float, 4> motor_model_{};
-    LowPass2 thrust_lpf_;
-    float thrust_model_ = 0.0f;
-    float thrust_model_prev_ = 0.0f;  // at the previous position step
-    Vec3 tau_model_ = Vec3::Zero();   // torque of the modelled motor thrusts
-
-    // Ground calibration.
-    LevelCalibration level_cal_;
-    float calib_roll_ = 0.0f, calib_pitch_ = 0.0f;
-
-    // Pose-loss failsafe.
-    bool failsafe_ = false;
-    float failsafe_s_ = 0.0f;
-    float failsafe_vz_ = 0.0f;
-    float failsafe_stopped_s_ = 0.0f;
-    float failsafe_yaw_ = 0.0f;
-    Vec3 failsafe_fe_ = Vec3::Zero();
-    float failsafe_ground_s_ = 0.0f;  // when the descent should have reached the floor
 
     // External controller.
     ExternalController* ext_ = nullptr;

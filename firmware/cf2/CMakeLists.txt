@@ -67,7 +67,7 @@ target_include_directories(ns_cf2_flags SYSTEM INTERFACE ${NS_EIGEN_INCLUDE_DIR}
 # Same globs as the host build: new files in core/ and firmware/ (services) join automatically.
 file(GLOB_RECURSE NS_CF2_CORE_SOURCES CONFIGURE_DEPENDS ${NS_ROOT}/core/*.cpp)
 file(GLOB NS_CF2_FIRMWARE_SOURCES CONFIGURE_DEPENDS ${NS_ROOT}/firmware/*.cpp
-     ${NS_ROOT}/firmware/services/*.cpp)
+     ${NS_ROOT}/firmware/services/*.cpp ${NS_ROOT}/firmware/stabilizer/*.cpp)
 # The parameter and log tables, generated from core/catalog/*.tsv as in the host build.
 include(${NS_ROOT}/core/catalog/catalog.cmake)
 nanoswarm_catalog_headers(${CMAKE_CURRENT_BINARY_DIR}/generated NS_CF2_CATALOG_HEADERS)

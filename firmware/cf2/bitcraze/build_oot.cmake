@@ -58,7 +58,8 @@ file(WRITE ${_app}/Kbuild "obj-y += src/\n")
 configure_file(${NS_ROOT}/firmware/cf2/bitcraze/app-config ${_app}/app-config COPYONLY)
 
 file(GLOB_RECURSE _core ${NS_ROOT}/core/*.cpp)
-file(GLOB _fw ${NS_ROOT}/firmware/*.cpp ${NS_ROOT}/firmware/services/*.cpp)
+file(GLOB _fw ${NS_ROOT}/firmware/*.cpp ${NS_ROOT}/firmware/services/*.cpp
+     ${NS_ROOT}/firmware/stabilizer/*.cpp)
 set(_sources ${_core} ${_fw} ${NS_ROOT}/firmware/cf2/flight_steps.cpp
     ${NS_ROOT}/firmware/cf2/bitcraze/nanoswarm_oot.cpp
     ${NS_ROOT}/firmware/cf2/bitcraze/controller_nanoswarm.cpp)

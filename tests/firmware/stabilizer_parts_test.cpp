@@ -1,0 +1,306 @@
+// Unit tests of the stabilizer loop's parts (firmware/stabilizer/), each on its own, without the
+// Vehicle around it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/math/quaternion.hpp"
+#include "firmware/stabilizer/controller_table.hpp"
+#include "firmware/stabilizer/flight_detectors.hpp"
+#include "firmware/stabilizer/ground_calibration.hpp"
+#include "firmware/stabilizer/landing_probe.hpp"
+#include "firmware/stabilizer/mass_model.hpp"
+#include "firmware/stabilizer/measurement_filter.hpp"
+#include "firmware/stabilizer/pose_loss_failsafe.hpp"
+#include "firmware/stabilizer/setpoint_input.hpp"
+
+using namespace ns;
+using namespace ns::fw;
+
+namespace {
+
+constexpr float kDt = 0.01f;
+const Vec3 kAtRest(0.0f, 0.0f, kGravity_m_s2);  // what the accelerometer reads hovering level
+
+// --- pose-loss failsafe --------------------------------------------------------------------
+
+TEST(PoseLossFailsafe, DescendsLevelWithTheYawHeldAndStopsOnTheFloor) {
+    const FlightParams params = defaultFlightParams();
+    PoseLossFailsafe fs;
+    fs.enter(0.0f, 0.7f, Vec3::Zero(), 1.0f, params.vehicle);
+    ASSERT_TRUE(fs.active());
+    const float mass = 0.033f;
+    const FailsafeCommand first =
+        fs.step(kDt, Quat::Identity(), kAtRest, Vec3::Zero(), mass, params);
+    EXPECT_FALSE(first.motors_off);
+    EXPECT_FLOAT_EQ(first.yaw_rad, 0.7f);
+    // Told to descend at 0.4 m/s from rest: less than the hover thrust.
+    EXPECT_LT(first.thrust_N, mass * kGravity_m_s2);
+    EXPECT_GT(first.thrust_N, 0.0f);
+    // The floor's support in the fast f_e, after the minimum time: motors off.
+    const Vec3 support(0.0f, 0.0f, 0.2f);
+    FailsafeCommand c;
+    for (int i = 0; i < 100 && !c.motors_off; ++i) {
+        c = fs.step(kDt, Quat::Identity(), kAtRest, support, mass, params);
+    }
+    EXPECT_TRUE(c.motors_off);
+    fs.cancel();
+    EXPECT_FALSE(fs.active());
+}
+
+TEST(PoseLossFailsafe, NonFiniteEstimateDoesNotReachTheCommand) {
+    const FlightParams params = defaultFlightParams();
+    PoseLossFailsafe fs;
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    fs.enter(nan, 0.0f, Vec3(nan, 0.0f, 0.0f), nan, params.vehicle);
+    const FailsafeCommand c = fs.step(kDt, Quat::Identity(), kAtRest, Vec3::Zero(), 0.033f, params);
+    EXPECT_TRUE(std::isfinite(c.thrust_N));
+}
+
+TEST(PoseLossFailsafe, GivesUpAfterTheMaximumTime) {
+    const FlightParams params = defaultFlightParams();
+    PoseLossFailsafe fs;
+    fs.enter(0.0f, 0.0f, Vec3::Zero(), 1.0f, params.vehicle);
+    int steps = 0;
+    while (!fs.step(kDt, Quat::Identity(), kAtRest, Vec3::Zero(), 0.033f, params).motors_off) {
+        ASSERT_LT(++steps, 10000);
+    }
+    EXPECT_NEAR(steps * kDt, params.vehicle.failsafe_max_s, 2 * kDt);
+}
+
+// --- mass and thrust model -----------------------------------------------------------------
+
+TEST(ThrustModel, MotorsFollowTheCommandWithTheirLag) {
+    VehicleConfig v;
+    v.thrust_model_lpf = 0;
+    ThrustModel m;
+    m.configureLowPass(1000.0f, 30.0f);
+    const std::array<float, 4> cmd{0.1f, 0.1f, 0.1f, 0.1f};
+    // One time constant up: 1 − 1/e of the step.
+    const int n = static_cast<int>(std::lround(v.motor_tau_up_s / 0.001f));
+    for (int i = 0; i < n; ++i) {
+        m.step(0.001f, cmd, v, AllocationConfig{});
+    }
+    EXPECT_NEAR(m.thrust_N(), 0.4f * (1.0f - std::exp(-1.0f)), 1e-3f);
+    EXPECT_NEAR(m.torque_Nm().norm(), 0.0f, 1e-7f);  // equal thrusts: no torque
+}
+
+TEST(MassEstimate, LearnsTheThrustRatioInFreeFlightOnly) {
+    VehicleConfig v;
+    v.thrust_ratio_time_s = 0.5f;
+    MassEstimate m;
+    m.onNominalMass(v.mass_kg);
+    // The vehicle is 10 % heavier than nominal: the hover thrust gives 1/1.1 of g.
+    const float thrust = v.mass_kg * kGravity_m_s2;
+    const float accel_z = kGravity_m_s2 / 1.1f;
+    MassEstimate::FlightCondition on_ground;
+    for (int i = 0; i < 500; ++i) {
+        m.step(kDt, true, on_ground, accel_z, thrust, v);
+    }
+    EXPECT_FLOAT_EQ(m.mass_kg(), v.mass_kg);  // on the ground: nothing learnt
+    MassEstimate::FlightCondition flying;
+    flying.flying = true;
+    for (int i = 0; i < 500; ++i) {
+        m.step(kDt, true, flying, accel_z, thrust, v);
+    }
+    EXPECT_NEAR(m.mass_kg(), 1.1f * v.mass_kg, 1e-4f);
+    m.step(kDt, false, flying, accel_z, thrust, v);  // a controller that does not adapt
+    EXPECT_FLOAT_EQ(m.mass_kg(), v.mass_kg);
+}
+
+// --- ground calibration --------------------------------------------------------------------
+
+TEST(GroundCalibration, TooFewSamplesKeepTheConfiguredMarker) {
+    GroundCalibration cal;
+    cal.collect(Vec3::Zero(), kAtRest, Quat::Identity());
+    EXPECT_FALSE(cal.finish().has_value());
+    EXPECT_EQ(cal.roll_rad(), 0.0f);
+}
+
+TEST(GroundCalibration, FindsTheMarkersTilt) {
+    GroundCalibration cal;
+    // The body sits level; the marker reports a 3° roll.
+    const Quat q_mv = eulerToQuat(degToRad(3.0f), 0.0f, 0.0f);
+    for (int i = 0; i < cal.config().samples_required + 10; ++i) {
+        cal.collect(Vec3::Zero(), kAtRest, q_mv);
+    }
+    const std::optional<Vec3> rpy = cal.finish();
+    ASSERT_TRUE(rpy.has_value());
+    EXPECT_NEAR(std::fabs(rpy->x()), degToRad(3.0f), degToRad(0.2f));
+    EXPECT_FLOAT_EQ(cal.roll_rad(), rpy->x());
+    EXPECT_FALSE(cal.finish().has_value());  // a new collection started
+}
+
+// --- landing probe -------------------------------------------------------------------------
+
+TEST(LandingProbe, CapsTheThrustOnASpikeForAtMostItsTimeThenCoolsDown) {
+    VehicleConfig v;
+    v.landing_probe_thrust = 0.5f;
+    LandingProbe probe;
+    const float mass = 0.033f;
+    EXPECT_FALSE(probe.step(kDt, true, 0.0f, mass, v).has_value());  // no spike
+    const std::optional<float> cap = probe.step(kDt, true, 1.0f, mass, v);
+    ASSERT_TRUE(cap.has_value());
+    EXPECT_FLOAT_EQ(*cap, 0.5f * mass * kGravity_m_s2);
+    int probing = 1;
+    while (probe.step(kDt, true, 1.0f, mass, v).has_value()) {
+        ++probing;
+        ASSERT_LT(probing, 100);
+    }
+    EXPECT_NEAR(probing * kDt, v.landing_probe_max_s, 1.5f * kDt);
+    // Cooling down: the spike that is still there starts no new probe at once.
+    EXPECT_FALSE(probe.step(kDt, true, 1.0f, mass, v).has_value());
+}
+
+TEST(LandingProbe, OnlyWhileLanding) {
+    VehicleConfig v;
+    v.landing_probe_thrust = 0.5f;
+    LandingProbe probe;
+    EXPECT_FALSE(probe.step(kDt, false, 1.0f, 0.033f, v).has_value());
+    EXPECT_FALSE(probe.probing());
+    v.landing_probe_thrust = 0.0f;  // off
+    EXPECT_FALSE(probe.step(kDt, true, 1.0f, 0.033f, v).has_value());
+}
+
+// --- measurement filter --------------------------------------------------------------------
+
+TEST(MeasurementFilter, StartsAtTheFirstPoseAndRestartsWhenNotFinite) {
+    MeasurementFilter f;
+    f.configure(30.0f, true);
+    EXPECT_FALSE(f.ready());
+    f.step(kDt, Vec3(1.0f, 2.0f, 3.0f));
+    EXPECT_TRUE(f.ready());
+    EXPECT_EQ(f.p(), Vec3(1.0f, 2.0f, 3.0f));
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    f.step(kDt, Vec3(nan, 0.0f, 0.0f));
+    EXPECT_FALSE(f.finite());
+    f.step(kDt, Vec3(0.5f, 0.5f, 0.5f));
+    EXPECT_TRUE(f.finite());
+    EXPECT_EQ(f.p(), Vec3(0.5f, 0.5f, 0.5f));
+}
+
+TEST(MeasurementFilter, LagCompensationAddsBackTheFiltersLag) {
+    VehicleConfig v;
+    v.measurement_lag_compensation = 1;
+    MeasurementFilter f;
+    f.configure(v.measurement_lambda_rad_s, true);
+    // A body moving at 1 m/s along x: the filter's output lags by 3/Λ, the compensation
+    // removes most of it.
+    for (int i = 0; i <= 200; ++i) {
+        f.step(kDt, Vec3(i * kDt, 0.0f, 0.0f));
+    }
+    const float truth = 200 * kDt;
+    EXPECT_LT(std::fabs(f.position_m(true, v).x() - truth),
+              0.2f * std::fabs(f.position_m(false, v).x() - truth));
+    EXPECT_EQ(f.position_m(false, v), f.p());
+}
+
+// --- setpoint input ------------------------------------------------------------------------
+
+TEST(SetpointInput, ExtrapolatesAnOldSetpointAlongItsVelocity) {
+    SetpointInput in;
+    Setpoint sp;
+    sp.position_m = Vec3(1.0f, 0.0f, 1.0f);
+    sp.velocity_m_s = Vec3(1.0f, 0.0f, 0.0f);
+    in.receive(sp, false, 100);
+    SetpointInput::Timing t;
+    t.tick = 150;  // 50 ms later
+    t.extrapolate_max_s = 0.1f;
+    const Setpoint out = in.step(kDt, sp, true, false, t);
+    EXPECT_NEAR(out.position_m.x(), 1.05f, 1e-6f);
+    EXPECT_NEAR(in.extrapolated_m().x(), 1.05f, 1e-6f);
+    t.tick = 1100;  // 1 s later: no further than the limit
+    EXPECT_NEAR(in.step(kDt, sp, true, false, t).position_m.x(), 1.1f, 1e-6f);
+    EXPECT_NEAR(in.step(kDt, sp, false, false, t).position_m.x(), 1.0f, 1e-6f);  // not flying
+}
+
+TEST(SetpointInput, ASmoothSetpointIsTrackedAsItIs) {
+    SetpointInput in;
+    in.setLambda(5.0f);
+    Setpoint sp;
+    sp.position_m = Vec3(0.3f, 0.0f, 1.0f);
+    in.receive(sp, true, 10);
+    SetpointInput::Timing t;
+    t.tick = 10;
+    in.step(kDt, sp, true, false, t);
+    EXPECT_EQ(in.filter().p(), sp.position_m);
+    in.receive(sp, false, 10);  // the same point, not smooth: through the filter
+    in.holdAt(Vec3::Zero());
+    in.step(kDt, sp, true, false, t);
+    EXPECT_LT(in.filter().p().x(), 0.3f);
+}
+
+// --- detectors -----------------------------------------------------------------------------
+
+TEST(FlightDetectors, ThrustRateCompensationIgnoresBodyZDuringFastThrustChanges) {
+    FlightParams params = defaultFlightParams();
+    params.vehicle.collision_thrust_rate_N_s = 1.0f;
+    FlightDetectors with, without;
+    with.configure(params.landing, params.collision);
+    without.configure(params.landing, params.collision);
+    DetectorInput in;
+    in.f_e_raw_N = Vec3(0.0f, 0.0f, 0.3f);  // along body z (level vehicle)
+    in.thrust_model_N = 0.0f;
+    DetectorResult a = with.step(kDt, in, {false, true}, params.vehicle);
+    in.thrust_model_N = 0.5f;  // 50 N/s: far above the rate of full compensation
+    a = with.step(kDt, in, {false, true}, params.vehicle);
+    EXPECT_NEAR(a.f_collision_N.norm(), 0.0f, 1e-6f);
+    const DetectorResult b = without.step(kDt, in, {false, false}, params.vehicle);
+    EXPECT_EQ(b.f_collision_N, in.f_e_raw_N);
+}
+
+TEST(FlightDetectors, FastForceFollowsTheRawForce) {
+    VehicleConfig v;
+    v.landing_fast_gain = 20.0f;
+    FlightDetectors d;
+    for (int i = 0; i < 100; ++i) {
+        d.updateFastForce(kDt, Vec3(0.0f, 0.0f, 0.1f), v);
+    }
+    EXPECT_NEAR(d.fastForce_N().z(), 0.1f, 1e-4f);
+}
+
+// --- the controller table ------------------------------------------------------------------
+
+TEST(ControllerTable, EveryKindHasItsEntryAndUnknownFliesThePaper) {
+    for (ControllerKind k :
+         {ControllerKind::Nanoswarm, ControllerKind::Paper, ControllerKind::EulerPid}) {
+        EXPECT_EQ(controllerEntry(k).kind, k);
+        EXPECT_NE(controllerEntry(k).positionLaw, nullptr);
+        EXPECT_NE(controllerEntry(k).attitudeLaw, nullptr);
+    }
+    EXPECT_EQ(controllerEntry(static_cast<ControllerKind>(200)).kind, ControllerKind::Paper);
+    EXPECT_TRUE(controllerEntry(ControllerKind::Nanoswarm).traits.landing_probe);
+    EXPECT_FALSE(controllerEntry(ControllerKind::Paper).traits.landing_probe);
+}
+
+TEST(ControllerTable, EachEntryHoversAtRest) {
+    // At the setpoint, at rest, level: every law asks for the weight and (almost) no torque.
+    for (ControllerKind k :
+         {ControllerKind::Nanoswarm, ControllerKind::Paper, ControllerKind::EulerPid}) {
+        FlightParams params = defaultFlightParams();
+        applyControllerPreset(params, k);
+        ControllerLaws laws;
+        laws.configure(params);
+        laws.reset(Quat::Identity());
+        ControllerInput in;
+        in.dt_s = kDt;
+        in.params = &params;
+        in.mass_kg = params.vehicle.mass_kg;
+        in.p_d_m = in.p_hat_m = Vec3(0.0f, 0.0f, 1.0f);
+        ControllerOutput out;
+        const ControllerEntry& e = controllerEntry(k);
+        e.positionLaw(laws, in, out);
+        EXPECT_NEAR(out.thrust_N, params.vehicle.mass_kg * kGravity_m_s2, 0.02f) << int(k);
+        in.dt_s = 0.002f;
+        in.q_di = out.q_di;
+        in.thrust_N = out.thrust_N;
+        e.attitudeLaw(laws, in, out);
+        EXPECT_NEAR(out.tau_cmd_Nm.norm(), 0.0f, 1e-6f) << int(k);
+        const float sum = out.motor_thrust_N[0] + out.motor_thrust_N[1] + out.motor_thrust_N[2] +
+                          out.motor_thrust_N[3];
+        EXPECT_NEAR(sum, out.thrust_N, 0.01f) << int(k);
+    }
+}
+
+}  // namespace
