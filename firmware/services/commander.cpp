@@ -612,8 +612,9 @@ std::uint8_t Commander::hlTakeoff(float height_m, float yaw_rad, bool use_curren
     if (!hlAllowed()) {
         // As stock since 2023 (its commander.c keeps the low-level priority until
         // commanderRelaxPriority): the take-off waits. Say so, or a re-run script sits silently.
-        console_.print("HL: take-off waits: low-level setpoints have priority, "
-                       "send notify-setpoint-stop\n");
+        console_.print(
+            "HL: take-off waits: low-level setpoints have priority, "
+            "send notify-setpoint-stop\n");
         return kOk;
     }
     takeOverHighLevel();
@@ -746,86 +747,19 @@ std::uint8_t Commander::hlStartTrajectory(std::span<const crtp::Poly4dPiece> pie
 
 void Commander::runHighLevel(std::uint32_t now_ms) {
     switch (hl_) {
-        case HlState::Trajectory: {
-            if (!following()) {
-                if (grounded()) {
-                    hl_ = HlState::Idle;
-                }
-                return;
-            }
-            const float t = segmentTime(now_ms);
-            feed(trajectory_.eval(t), true);  // tracked without the setpoint filter's lag
-            if (trajectory_.finished(t)) {
-                // Hover at the last point (stock: the planner holds the end of the trajectory).
-                segment_.hold(trajectory_.eval(trajectory_.duration_s()));
-                seg_start_ms_ = now_ms;
-                hl_ = HlState::Hovering;
-            }
+        case HlState::Trajectory:
+            runTrajectory(now_ms);
             return;
-        }
-        case HlState::TakeoffWait: {
-            if (takeoff_pending_ && grounded()) {
-                takeoff_pending_ = false;
-                takeoff_ms_ = now_ms;
-                if (!startTakeoff(true)) {
-                    hl_ = HlState::Idle;  // startTakeoff said why
-                }
-                return;
-            }
-            const FlightState s = vehicle_.state();
-            if (s == FlightState::TakingOff) {
-                return;
-            }
-            if (!following()) {
-                // The state machine takes the command at its next position step (≤ 10 ms).
-                if (grounded() && now_ms - takeoff_ms_ > kTakeoffStartGrace_ms) {
-                    hl_ = HlState::Idle;
-                }
-                return;
-            }
-            // The onboard climb went to the requested height in the requested time
-            // (Vehicle::takeoffTo); hold there, turning to the requested yaw if one was asked.
-            TrajectoryPoint from = currentPoint(now_ms);
-            from.v.setZero();
-            const float yaw = takeoff_current_yaw_ ? from.yaw : takeoff_yaw_;
-            const float dz = std::fabs(takeoff_goal_.z() - from.p.z());
-            const float turn_s =
-                kSegmentPeakFactor * std::fabs(angleDiff(from.yaw, yaw)) / kTakeoffYawRate_rad_s;
-            const float tail = std::fmax(kTakeoffTailMin_s + dz / kTakeoffTailSpeed_m_s, turn_s);
-            planSegment(from, takeoff_goal_, yaw, tail, false, HlState::Moving, now_ms);
-            feed(segment_.eval(0.0f));
+        case HlState::TakeoffWait:
+            runTakeoffWait(now_ms);
             return;
-        }
         case HlState::Moving:
-        case HlState::Hovering: {
-            if (!following()) {
-                if (grounded()) {
-                    hl_ = HlState::Idle;
-                }
-                return;
-            }
-            const float t = segmentTime(now_ms);
-            feed(segment_.eval(t));
-            if (hl_ == HlState::Moving && segment_.finished(t)) {
-                hl_ = HlState::Hovering;
-            }
+        case HlState::Hovering:
+            runSegment(now_ms);
             return;
-        }
-        case HlState::Landing: {
-            if (!following()) {
-                if (grounded()) {
-                    hl_ = HlState::Idle;
-                }
-                return;
-            }
-            const float t = segmentTime(now_ms);
-            feed(segment_.eval(t));
-            if (segment_.finished(t)) {
-                vehicle_.land();  // the onboard landing detects the touch-down
-                hl_ = HlState::Touchdown;
-            }
+        case HlState::Landing:
+            runLandingSegment(now_ms);
             return;
-        }
         case HlState::Touchdown:
             if (grounded()) {
                 hl_ = HlState::Idle;
@@ -834,6 +768,87 @@ void Commander::runHighLevel(std::uint32_t now_ms) {
         case HlState::Idle:
         case HlState::Stopped:
             return;
+    }
+}
+
+// Not following the high-level commands (any more): back to Idle once on the ground.
+bool Commander::leftHighLevel() {
+    if (following()) {
+        return false;
+    }
+    if (grounded()) {
+        hl_ = HlState::Idle;
+    }
+    return true;
+}
+
+void Commander::runTrajectory(std::uint32_t now_ms) {
+    if (leftHighLevel()) {
+        return;
+    }
+    const float t = segmentTime(now_ms);
+    feed(trajectory_.eval(t), true);  // tracked without the setpoint filter's lag
+    if (trajectory_.finished(t)) {
+        // Hover at the last point (stock: the planner holds the end of the trajectory).
+        segment_.hold(trajectory_.eval(trajectory_.duration_s()));
+        seg_start_ms_ = now_ms;
+        hl_ = HlState::Hovering;
+    }
+}
+
+void Commander::runTakeoffWait(std::uint32_t now_ms) {
+    if (takeoff_pending_ && grounded()) {
+        takeoff_pending_ = false;
+        takeoff_ms_ = now_ms;
+        if (!startTakeoff(true)) {
+            hl_ = HlState::Idle;  // startTakeoff said why
+        }
+        return;
+    }
+    const FlightState s = vehicle_.state();
+    if (s == FlightState::TakingOff) {
+        return;
+    }
+    if (!following()) {
+        // The state machine takes the command at its next position step (≤ 10 ms).
+        if (grounded() && now_ms - takeoff_ms_ > kTakeoffStartGrace_ms) {
+            hl_ = HlState::Idle;
+        }
+        return;
+    }
+    // The onboard climb went to the requested height in the requested time
+    // (Vehicle::takeoffTo); hold there, turning to the requested yaw if one was asked.
+    TrajectoryPoint from = currentPoint(now_ms);
+    from.v.setZero();
+    const float yaw = takeoff_current_yaw_ ? from.yaw : takeoff_yaw_;
+    const float dz = std::fabs(takeoff_goal_.z() - from.p.z());
+    const float turn_s =
+        kSegmentPeakFactor * std::fabs(angleDiff(from.yaw, yaw)) / kTakeoffYawRate_rad_s;
+    const float tail = std::fmax(kTakeoffTailMin_s + dz / kTakeoffTailSpeed_m_s, turn_s);
+    planSegment(from, takeoff_goal_, yaw, tail, false, HlState::Moving, now_ms);
+    feed(segment_.eval(0.0f));
+}
+
+void Commander::runSegment(std::uint32_t now_ms) {
+    if (leftHighLevel()) {
+        return;
+    }
+    const float t = segmentTime(now_ms);
+    feed(segment_.eval(t));
+    if (hl_ == HlState::Moving && segment_.finished(t)) {
+        hl_ = HlState::Hovering;
+    }
+}
+
+void Commander::runLandingSegment(std::uint32_t now_ms) {
+    if (leftHighLevel()) {
+        return;
+    }
+    const float t = segmentTime(now_ms);
+    feed(segment_.eval(t));
+    if (segment_.finished(t)) {
+        vehicle_.land();  // the onboard landing detects the touch-down
+        hl_ = HlState::Touchdown;
     }
 }
 

@@ -178,6 +178,12 @@ private:
     void runWatchdog(std::uint32_t now_ms);
     void runLowLevel(std::uint32_t now_ms);
     void runHighLevel(std::uint32_t now_ms);
+    // The high-level states' steps (runHighLevel dispatches on hl_).
+    bool leftHighLevel();
+    void runTrajectory(std::uint32_t now_ms);
+    void runTakeoffWait(std::uint32_t now_ms);
+    void runSegment(std::uint32_t now_ms);
+    void runLandingSegment(std::uint32_t now_ms);
     void planSegment(const TrajectoryPoint& from, const Vec3& p1, float yaw1, float duration_s,
                      bool linear, HlState state, std::uint32_t now_ms);
     float segmentTime(std::uint32_t now_ms) const {

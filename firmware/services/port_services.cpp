@@ -233,7 +233,6 @@ void CommanderService::handlePacked(const crtp::Packet& in) {
 }
 
 void CommanderService::handleGeneric(const crtp::Packet& in) {
-    using crtp::GenericType;
     if (in.channel() == static_cast<std::uint8_t>(crtp::GenericChannel::Meta)) {
         if (crtp::decodeNotifySetpointStop(in)) {
             accepted();
@@ -252,134 +251,165 @@ void CommanderService::handleGeneric(const crtp::Packet& in) {
         return;
     }
     const auto type = crtp::genericSetpointType(in);
-    if (!type) {
+    if (!type || !handleGenericSetpoint(*type, in)) {
         reject();
-        return;
     }
-    switch (*type) {
+}
+
+// One handler per generic setpoint type; each returns false when the packet does not decode.
+bool CommanderService::handleGenericSetpoint(crtp::GenericType type, const crtp::Packet& in) {
+    using crtp::GenericType;
+    switch (type) {
         case GenericType::Stop:
-            if (!crtp::decodeStopSetpoint(in)) {
-                break;
-            }
-            accepted();
-            commander_.stop(now_ms_);
-            return;
+            return genericStop(in);
         case GenericType::VelocityWorldLegacy:
-        case GenericType::VelocityWorld: {
-            const auto m = crtp::decodeVelocityWorld(in);
-            if (!m) {
-                break;
-            }
-            accepted();
-            commander_.velocityWorld(Vec3(m->vx_m_s, m->vy_m_s, m->vz_m_s),
-                                     degToRad(m->yaw_rate_deg_s), now_ms_);
-            return;
-        }
+        case GenericType::VelocityWorld:
+            return genericVelocityWorld(in);
         case GenericType::ZDistanceLegacy:
-        case GenericType::ZDistance: {
-            const auto m = crtp::decodeZDistance(in);
-            if (!m) {
-                break;
-            }
-            accepted();
-            AttitudeCommand c;
-            c.roll_rad = degToRad(m->roll_deg);
-            c.pitch_rad = -degToRad(m->pitch_deg);
-            c.yaw_rate_rad_s = degToRad(m->yaw_rate_deg_s);
-            c.vertical = AttitudeCommand::Vertical::Height;
-            c.z_m = m->z_m;
-            commander_.attitude(c, now_ms_);
-            return;
-        }
-        case GenericType::CppmEmu: {
-            const auto m = crtp::decodeCppmEmu(in);
-            if (!m) {
-                break;
-            }
-            accepted();
-            AttitudeCommand c;
-            c.rates = m->num_aux > 0 && m->aux[0] < 1500;
-            const float scale = c.rates ? kCppmRate_deg_s : kCppmAngle_deg;
-            c.roll_rad = degToRad(cppmUnit(m->roll) * scale);
-            c.pitch_rad = degToRad(cppmUnit(m->pitch) * scale);
-            c.yaw_rate_rad_s = -degToRad(cppmUnit(m->yaw) * kCppmYawRate_deg_s);
-            c.vertical = AttitudeCommand::Vertical::Thrust;
-            const float t = (static_cast<float>(m->thrust) - 1000.0f) / 1000.0f;
-            c.thrust_frac = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
-            commander_.attitude(c, now_ms_);
-            return;
-        }
-        case GenericType::AltHold: {
-            const auto m = crtp::decodeAltHold(in);
-            if (!m) {
-                break;
-            }
-            accepted();
-            AttitudeCommand c;
-            c.roll_rad = degToRad(m->roll);
-            c.pitch_rad = -degToRad(m->pitch);
-            c.yaw_rate_rad_s = degToRad(m->yaw_rate_deg_s);
-            c.vertical = AttitudeCommand::Vertical::Speed;
-            c.vz_m_s = m->vz_m_s;
-            commander_.attitude(c, now_ms_);
-            return;
-        }
+        case GenericType::ZDistance:
+            return genericZDistance(in);
+        case GenericType::CppmEmu:
+            return genericCppmEmu(in);
+        case GenericType::AltHold:
+            return genericAltHold(in);
         case GenericType::HoverLegacy:
-        case GenericType::Hover: {
-            const auto m = crtp::decodeHover(in);
-            if (!m) {
-                break;
-            }
-            accepted();
-            commander_.hover(m->vx_m_s, m->vy_m_s, degToRad(m->yaw_rate_deg_s), m->z_m, now_ms_);
-            return;
-        }
-        case GenericType::FullState: {
-            const auto m = crtp::decodeFullState(in);
-            if (!m) {
-                break;
-            }
-            accepted();
-            Setpoint sp;
-            sp.position_m = Vec3(m->position_m[0], m->position_m[1], m->position_m[2]);
-            sp.velocity_m_s = Vec3(m->velocity_m_s[0], m->velocity_m_s[1], m->velocity_m_s[2]);
-            sp.accel_m_s2 = Vec3(m->accel_m_s2[0], m->accel_m_s2[1], m->accel_m_s2[2]);
-            sp.yaw_rad = yawOf(m->attitude);
-            sp.yaw_rate_rad_s = m->rate_rad_s[2];
-            commander_.position(sp, now_ms_);
-            return;
-        }
-        case GenericType::Position: {
-            const auto m = crtp::decodePositionSetpoint(in);
-            if (!m) {
-                break;
-            }
-            accepted();
-            Setpoint sp;
-            sp.position_m = Vec3(m->x_m, m->y_m, m->z_m);
-            sp.yaw_rad = degToRad(m->yaw_deg);
-            commander_.position(sp, now_ms_);
-            return;
-        }
-        case GenericType::Manual: {
-            const auto m = crtp::decodeManualSetpoint(in);
-            if (!m) {
-                break;
-            }
-            accepted();
-            AttitudeCommand c;
-            c.rates = m->rate;
-            c.roll_rad = degToRad(m->roll);
-            c.pitch_rad = -degToRad(m->pitch);  // cflib sends −pitch, as for RPYT
-            c.yaw_rate_rad_s = degToRad(m->yaw_rate_deg_s);
-            c.vertical = AttitudeCommand::Vertical::Thrust;
-            c.thrust_frac =
-                static_cast<float>(crtp::rpytEffectiveThrust(m->thrust)) / kThrustFullScale;
-            commander_.attitude(c, now_ms_);
-            return;
-        }
+        case GenericType::Hover:
+            return genericHover(in);
+        case GenericType::FullState:
+            return genericFullState(in);
+        case GenericType::Position:
+            return genericPosition(in);
+        case GenericType::Manual:
+            return genericManual(in);
     }
-    reject();
+    return false;
+}
+
+bool CommanderService::genericStop(const crtp::Packet& in) {
+    if (!crtp::decodeStopSetpoint(in)) {
+        return false;
+    }
+    accepted();
+    commander_.stop(now_ms_);
+    return true;
+}
+
+bool CommanderService::genericVelocityWorld(const crtp::Packet& in) {
+    const auto m = crtp::decodeVelocityWorld(in);
+    if (!m) {
+        return false;
+    }
+    accepted();
+    commander_.velocityWorld(Vec3(m->vx_m_s, m->vy_m_s, m->vz_m_s), degToRad(m->yaw_rate_deg_s),
+                             now_ms_);
+    return true;
+}
+
+bool CommanderService::genericZDistance(const crtp::Packet& in) {
+    const auto m = crtp::decodeZDistance(in);
+    if (!m) {
+        return false;
+    }
+    accepted();
+    AttitudeCommand c;
+    c.roll_rad = degToRad(m->roll_deg);
+    c.pitch_rad = -degToRad(m->pitch_deg);
+    c.yaw_rate_rad_s = degToRad(m->yaw_rate_deg_s);
+    c.vertical = AttitudeCommand::Vertical::Height;
+    c.z_m = m->z_m;
+    commander_.attitude(c, now_ms_);
+    return true;
+}
+
+bool CommanderService::genericCppmEmu(const crtp::Packet& in) {
+    const auto m = crtp::decodeCppmEmu(in);
+    if (!m) {
+        return false;
+    }
+    accepted();
+    AttitudeCommand c;
+    c.rates = m->num_aux > 0 && m->aux[0] < 1500;
+    const float scale = c.rates ? kCppmRate_deg_s : kCppmAngle_deg;
+    c.roll_rad = degToRad(cppmUnit(m->roll) * scale);
+    c.pitch_rad = degToRad(cppmUnit(m->pitch) * scale);
+    c.yaw_rate_rad_s = -degToRad(cppmUnit(m->yaw) * kCppmYawRate_deg_s);
+    c.vertical = AttitudeCommand::Vertical::Thrust;
+    const float t = (static_cast<float>(m->thrust) - 1000.0f) / 1000.0f;
+    c.thrust_frac = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
+    commander_.attitude(c, now_ms_);
+    return true;
+}
+
+bool CommanderService::genericAltHold(const crtp::Packet& in) {
+    const auto m = crtp::decodeAltHold(in);
+    if (!m) {
+        return false;
+    }
+    accepted();
+    AttitudeCommand c;
+    c.roll_rad = degToRad(m->roll);
+    c.pitch_rad = -degToRad(m->pitch);
+    c.yaw_rate_rad_s = degToRad(m->yaw_rate_deg_s);
+    c.vertical = AttitudeCommand::Vertical::Speed;
+    c.vz_m_s = m->vz_m_s;
+    commander_.attitude(c, now_ms_);
+    return true;
+}
+
+bool CommanderService::genericHover(const crtp::Packet& in) {
+    const auto m = crtp::decodeHover(in);
+    if (!m) {
+        return false;
+    }
+    accepted();
+    commander_.hover(m->vx_m_s, m->vy_m_s, degToRad(m->yaw_rate_deg_s), m->z_m, now_ms_);
+    return true;
+}
+
+bool CommanderService::genericFullState(const crtp::Packet& in) {
+    const auto m = crtp::decodeFullState(in);
+    if (!m) {
+        return false;
+    }
+    accepted();
+    Setpoint sp;
+    sp.position_m = Vec3(m->position_m[0], m->position_m[1], m->position_m[2]);
+    sp.velocity_m_s = Vec3(m->velocity_m_s[0], m->velocity_m_s[1], m->velocity_m_s[2]);
+    sp.accel_m_s2 = Vec3(m->accel_m_s2[0], m->accel_m_s2[1], m->accel_m_s2[2]);
+    sp.yaw_rad = yawOf(m->attitude);
+    sp.yaw_rate_rad_s = m->rate_rad_s[2];
+    commander_.position(sp, now_ms_);
+    return true;
+}
+
+bool CommanderService::genericPosition(const crtp::Packet& in) {
+    const auto m = crtp::decodePositionSetpoint(in);
+    if (!m) {
+        return false;
+    }
+    accepted();
+    Setpoint sp;
+    sp.position_m = Vec3(m->x_m, m->y_m, m->z_m);
+    sp.yaw_rad = degToRad(m->yaw_deg);
+    commander_.position(sp, now_ms_);
+    return true;
+}
+
+bool CommanderService::genericManual(const crtp::Packet& in) {
+    const auto m = crtp::decodeManualSetpoint(in);
+    if (!m) {
+        return false;
+    }
+    accepted();
+    AttitudeCommand c;
+    c.rates = m->rate;
+    c.roll_rad = degToRad(m->roll);
+    c.pitch_rad = -degToRad(m->pitch);  // cflib sends −pitch, as for RPYT
+    c.yaw_rate_rad_s = degToRad(m->yaw_rate_deg_s);
+    c.vertical = AttitudeCommand::Vertical::Thrust;
+    c.thrust_frac = static_cast<float>(crtp::rpytEffectiveThrust(m->thrust)) / kThrustFullScale;
+    commander_.attitude(c, now_ms_);
+    return true;
 }
 
 // --- high-level commander ---------------------------------------------------------------------
@@ -424,6 +454,10 @@ std::uint8_t HlCommanderService::startTrajectory(const crtp::HlStartTrajectory& 
     return commander_.hlStartTrajectory(std::span(pieces.data(), d->n_pieces), how, now_ms_);
 }
 
+bool HlCommanderService::applies(std::uint8_t group_mask) const {
+    return crtp::hlGroupMaskApplies(group_mask, params_.hl_groupmask);
+}
+
 std::uint8_t HlCommanderService::execute(const crtp::Packet& in, bool& decoded) {
     using crtp::HlCommand;
     decoded = false;
@@ -431,10 +465,6 @@ std::uint8_t HlCommanderService::execute(const crtp::Packet& in, bool& decoded) 
     if (!cmd) {
         return 0;
     }
-    const std::uint32_t t = now_ms_;
-    auto applies = [&](std::uint8_t mask) {
-        return crtp::hlGroupMaskApplies(mask, params_.hl_groupmask);
-    };
     switch (*cmd) {
         case HlCommand::SetGroupMask: {
             const auto m = crtp::decodeHlSetGroupMask(in);
@@ -446,84 +476,25 @@ std::uint8_t HlCommanderService::execute(const crtp::Packet& in, bool& decoded) 
             return 0;
         }
         case HlCommand::Takeoff:
-        case HlCommand::Land: {
-            const auto m =
-                *cmd == HlCommand::Takeoff ? crtp::decodeHlTakeoff(in) : crtp::decodeHlLand(in);
-            if (!m) {
-                return 0;
-            }
-            decoded = true;
-            if (!applies(m->group_mask)) {
-                return 0;
-            }
-            return *cmd == HlCommand::Takeoff
-                       ? commander_.hlTakeoff(m->height_m, 0.0f, true, m->duration_s, t)
-                       : commander_.hlLand(m->height_m, 0.0f, true, m->duration_s, t);
-        }
+        case HlCommand::Land:
+            return takeoffOrLand(*cmd == HlCommand::Takeoff, in, decoded);
         case HlCommand::Takeoff2:
-        case HlCommand::Land2: {
-            const auto m =
-                *cmd == HlCommand::Takeoff2 ? crtp::decodeHlTakeoff2(in) : crtp::decodeHlLand2(in);
-            if (!m) {
-                return 0;
-            }
-            decoded = true;
-            if (!applies(m->group_mask)) {
-                return 0;
-            }
-            return *cmd == HlCommand::Takeoff2
-                       ? commander_.hlTakeoff(m->height_m, m->yaw_rad, m->use_current_yaw,
-                                              m->duration_s, t)
-                       : commander_.hlLand(m->height_m, m->yaw_rad, m->use_current_yaw,
-                                           m->duration_s, t);
-        }
+        case HlCommand::Land2:
+            return takeoffOrLand2(*cmd == HlCommand::Takeoff2, in, decoded);
         case HlCommand::TakeoffWithVelocity:
-        case HlCommand::LandWithVelocity: {
-            const bool takeoff = *cmd == HlCommand::TakeoffWithVelocity;
-            const auto m = takeoff ? crtp::decodeHlTakeoffWithVelocity(in)
-                                   : crtp::decodeHlLandWithVelocity(in);
-            if (!m) {
-                return 0;
-            }
-            decoded = true;
-            if (!applies(m->group_mask)) {
-                return 0;
-            }
-            const float z = vehicle_.positionEstimate().z();
-            float target = m->height_m;
-            if (m->height_is_relative) {
-                target = takeoff ? z + m->height_m : z - m->height_m;
-            }
-            const float v = m->velocity_m_s > 0.0f
-                                ? m->velocity_m_s
-                                : (takeoff ? params_.hl_vtoff_m_s : params_.hl_vland_m_s);
-            const float duration = std::fabs(target - z) / v;
-            return takeoff
-                       ? commander_.hlTakeoff(target, m->yaw_rad, m->use_current_yaw, duration, t)
-                       : commander_.hlLand(target, m->yaw_rad, m->use_current_yaw, duration, t);
-        }
+        case HlCommand::LandWithVelocity:
+            return takeoffOrLandWithVelocity(*cmd == HlCommand::TakeoffWithVelocity, in, decoded);
         case HlCommand::Stop: {
             const auto m = crtp::decodeHlStop(in);
             if (!m) {
                 return 0;
             }
             decoded = true;
-            return applies(m->group_mask) ? commander_.hlStop(t) : 0;
+            return applies(m->group_mask) ? commander_.hlStop(now_ms_) : 0;
         }
         case HlCommand::GoTo:
-        case HlCommand::GoTo2: {
-            const auto m =
-                *cmd == HlCommand::GoTo ? crtp::decodeHlGoTo(in) : crtp::decodeHlGoTo2(in);
-            if (!m) {
-                return 0;
-            }
-            decoded = true;
-            if (!applies(m->group_mask)) {
-                return 0;
-            }
-            return commander_.hlGoTo(m->relative, m->linear, Vec3(m->x_m, m->y_m, m->z_m),
-                                     m->yaw_rad, m->duration_s, t);
-        }
+        case HlCommand::GoTo2:
+            return goTo(*cmd == HlCommand::GoTo2, in, decoded);
         case HlCommand::StartTrajectory:
         case HlCommand::StartTrajectory2: {
             const auto m = *cmd == HlCommand::StartTrajectory ? crtp::decodeHlStartTrajectory(in)
@@ -552,6 +523,75 @@ std::uint8_t HlCommanderService::execute(const crtp::Packet& in, bool& decoded) 
         }
     }
     return 0;
+}
+
+std::uint8_t HlCommanderService::takeoffOrLand(bool takeoff, const crtp::Packet& in,
+                                               bool& decoded) {
+    const auto m = takeoff ? crtp::decodeHlTakeoff(in) : crtp::decodeHlLand(in);
+    if (!m) {
+        return 0;
+    }
+    decoded = true;
+    if (!applies(m->group_mask)) {
+        return 0;
+    }
+    return takeoff ? commander_.hlTakeoff(m->height_m, 0.0f, true, m->duration_s, now_ms_)
+                   : commander_.hlLand(m->height_m, 0.0f, true, m->duration_s, now_ms_);
+}
+
+std::uint8_t HlCommanderService::takeoffOrLand2(bool takeoff, const crtp::Packet& in,
+                                                bool& decoded) {
+    const auto m = takeoff ? crtp::decodeHlTakeoff2(in) : crtp::decodeHlLand2(in);
+    if (!m) {
+        return 0;
+    }
+    decoded = true;
+    if (!applies(m->group_mask)) {
+        return 0;
+    }
+    return takeoff ? commander_.hlTakeoff(m->height_m, m->yaw_rad, m->use_current_yaw,
+                                          m->duration_s, now_ms_)
+                   : commander_.hlLand(m->height_m, m->yaw_rad, m->use_current_yaw, m->duration_s,
+                                       now_ms_);
+}
+
+// The velocity variants: the duration follows from the distance and the speed (the default speed
+// parameter when the packet gives none); a relative height counts from the estimate.
+std::uint8_t HlCommanderService::takeoffOrLandWithVelocity(bool takeoff, const crtp::Packet& in,
+                                                           bool& decoded) {
+    const auto m =
+        takeoff ? crtp::decodeHlTakeoffWithVelocity(in) : crtp::decodeHlLandWithVelocity(in);
+    if (!m) {
+        return 0;
+    }
+    decoded = true;
+    if (!applies(m->group_mask)) {
+        return 0;
+    }
+    const float z = vehicle_.positionEstimate().z();
+    float target = m->height_m;
+    if (m->height_is_relative) {
+        target = takeoff ? z + m->height_m : z - m->height_m;
+    }
+    const float v = m->velocity_m_s > 0.0f
+                        ? m->velocity_m_s
+                        : (takeoff ? params_.hl_vtoff_m_s : params_.hl_vland_m_s);
+    const float duration = std::fabs(target - z) / v;
+    return takeoff ? commander_.hlTakeoff(target, m->yaw_rad, m->use_current_yaw, duration, now_ms_)
+                   : commander_.hlLand(target, m->yaw_rad, m->use_current_yaw, duration, now_ms_);
+}
+
+std::uint8_t HlCommanderService::goTo(bool version2, const crtp::Packet& in, bool& decoded) {
+    const auto m = version2 ? crtp::decodeHlGoTo2(in) : crtp::decodeHlGoTo(in);
+    if (!m) {
+        return 0;
+    }
+    decoded = true;
+    if (!applies(m->group_mask)) {
+        return 0;
+    }
+    return commander_.hlGoTo(m->relative, m->linear, Vec3(m->x_m, m->y_m, m->z_m), m->yaw_rad,
+                             m->duration_s, now_ms_);
 }
 
 void HlCommanderService::handle(const crtp::Packet& in) {
@@ -613,106 +653,128 @@ void LocalizationService::peer(std::uint8_t id, const Vec3& p) {
 
 void LocalizationService::handle(const crtp::Packet& in) {
     using crtp::LocChannel;
-    using crtp::LocGenericType;
     switch (static_cast<LocChannel>(in.channel())) {
-        case LocChannel::ExtPosition: {
-            const auto m = crtp::decodeExtPosition(in);
-            if (!m) {
-                reject();
-                return;
-            }
-            accepted();
-            PoseMeasurement pose;
-            pose.position_m = Vec3(m->x_m, m->y_m, m->z_m);
-            pose.has_attitude = false;
-            deliver(pose);
+        case LocChannel::ExtPosition:
+            handleExtPosition(in);
             return;
-        }
-        case LocChannel::ExtPositionPacked: {
-            const auto m = crtp::decodePackedPositions(in);
-            if (!m) {
-                reject();
-                return;
-            }
-            accepted();
-            for (std::size_t i = 0; i < m->count; ++i) {
-                const crtp::PackedPosition& item = m->items[i];
-                const Vec3 p(item.x_m, item.y_m, item.z_m);
-                if (item.id == id_) {
-                    PoseMeasurement pose;
-                    pose.position_m = p;
-                    pose.has_attitude = false;
-                    deliver(pose);
-                } else {
-                    peer(item.id, p);
-                }
-            }
+        case LocChannel::ExtPositionPacked:
+            handleExtPositionPacked(in);
             return;
-        }
         case LocChannel::Generic:
-            break;
+            handleGeneric(in);
+            return;
         default:
             reject();
             return;
     }
+}
+
+void LocalizationService::handleExtPosition(const crtp::Packet& in) {
+    const auto m = crtp::decodeExtPosition(in);
+    if (!m) {
+        reject();
+        return;
+    }
+    accepted();
+    PoseMeasurement pose;
+    pose.position_m = Vec3(m->x_m, m->y_m, m->z_m);
+    pose.has_attitude = false;
+    deliver(pose);
+}
+
+// Several vehicles' positions in one broadcast: ours is a pose, the others' are peers.
+void LocalizationService::handleExtPositionPacked(const crtp::Packet& in) {
+    const auto m = crtp::decodePackedPositions(in);
+    if (!m) {
+        reject();
+        return;
+    }
+    accepted();
+    for (std::size_t i = 0; i < m->count; ++i) {
+        const crtp::PackedPosition& item = m->items[i];
+        const Vec3 p(item.x_m, item.y_m, item.z_m);
+        if (item.id == id_) {
+            PoseMeasurement pose;
+            pose.position_m = p;
+            pose.has_attitude = false;
+            deliver(pose);
+        } else {
+            peer(item.id, p);
+        }
+    }
+}
+
+void LocalizationService::handleGeneric(const crtp::Packet& in) {
+    using crtp::LocGenericType;
     const auto type = crtp::locGenericTypeOf(in);
     if (!type) {
         reject();
         return;
     }
+    bool decoded = false;
     switch (static_cast<LocGenericType>(*type)) {
-        case LocGenericType::ExtPose: {
-            const auto m = crtp::decodeExtPose(in);
-            if (!m) {
-                break;
-            }
-            accepted();
-            PoseMeasurement pose;
-            pose.position_m = Vec3(m->x_m, m->y_m, m->z_m);
-            pose.attitude_mv = crtp::toQuat(m->q).normalized();
-            pose.has_attitude = true;
-            deliver(pose);
-            return;
-        }
-        case LocGenericType::ExtPosePacked: {
-            const auto m = crtp::decodePackedPoses(in);
-            if (!m) {
-                break;
-            }
-            accepted();
-            for (std::size_t i = 0; i < m->count; ++i) {
-                const crtp::PackedPose& item = m->items[i];
-                const Vec3 p(item.x_m, item.y_m, item.z_m);
-                if (item.id == id_) {
-                    PoseMeasurement pose;
-                    pose.position_m = p;
-                    pose.attitude_mv = crtp::toQuat(item.q).normalized();
-                    pose.has_attitude = true;
-                    deliver(pose);
-                } else {
-                    peer(item.id, p);
-                }
-            }
-            return;
-        }
+        case LocGenericType::ExtPose:
+            decoded = handleExtPose(in);
+            break;
+        case LocGenericType::ExtPosePacked:
+            decoded = handleExtPosePacked(in);
+            break;
         case LocGenericType::EmergencyStop:
-            if (!crtp::decodeLocEmergencyStop(in)) {
-                break;
+            decoded = crtp::decodeLocEmergencyStop(in).ok();
+            if (decoded) {
+                accepted();
+                supervisor_.emergencyStop(StopReason::Command);
             }
-            accepted();
-            supervisor_.emergencyStop(StopReason::Command);
-            return;
+            break;
         case LocGenericType::EmergencyStopWatchdog:
-            if (!crtp::decodeLocEmergencyStopWatchdog(in)) {
-                break;
+            decoded = crtp::decodeLocEmergencyStopWatchdog(in).ok();
+            if (decoded) {
+                accepted();
+                supervisor_.watchdogKeepAlive(now_ms_);
             }
-            accepted();
-            supervisor_.watchdogKeepAlive(now_ms_);
-            return;
+            break;
         default:
             break;  // ranging, LPP, GNSS, lighthouse: no such hardware
     }
-    reject();
+    if (!decoded) {
+        reject();
+    }
+}
+
+bool LocalizationService::handleExtPose(const crtp::Packet& in) {
+    const auto m = crtp::decodeExtPose(in);
+    if (!m) {
+        return false;
+    }
+    accepted();
+    PoseMeasurement pose;
+    pose.position_m = Vec3(m->x_m, m->y_m, m->z_m);
+    pose.attitude_mv = crtp::toQuat(m->q).normalized();
+    pose.has_attitude = true;
+    deliver(pose);
+    return true;
+}
+
+bool LocalizationService::handleExtPosePacked(const crtp::Packet& in) {
+    const auto m = crtp::decodePackedPoses(in);
+    if (!m) {
+        return false;
+    }
+    accepted();
+    for (std::size_t i = 0; i < m->count; ++i) {
+        const crtp::PackedPose& item = m->items[i];
+        const Vec3 p(item.x_m, item.y_m, item.z_m);
+        if (item.id == id_) {
+            PoseMeasurement pose;
+            pose.position_m = p;
+            pose.attitude_mv = crtp::toQuat(item.q).normalized();
+            pose.has_attitude = true;
+            deliver(pose);
+        } else {
+            peer(item.id, p);
+        }
+    }
+    return true;
 }
 
 }  // namespace ns::fw

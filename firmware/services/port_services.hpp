@@ -7,9 +7,10 @@
 #include <cstdint>
 #include <string_view>
 
+#include "core/crtp/hl_commander.hpp"
+#include "core/crtp/setpoint_generic.hpp"
 #include "firmware/services/commander.hpp"
 #include "firmware/services/crtp_service.hpp"
-#include "core/crtp/hl_commander.hpp"
 #include "firmware/services/hl_trajectory.hpp"
 #include "firmware/services/memory_service.hpp"
 #include "firmware/services/service_log.hpp"
@@ -69,6 +70,16 @@ public:
 private:
     void handleRpyt(const crtp::Packet& in);
     void handleGeneric(const crtp::Packet& in);
+    bool handleGenericSetpoint(crtp::GenericType type, const crtp::Packet& in);
+    bool genericStop(const crtp::Packet& in);
+    bool genericVelocityWorld(const crtp::Packet& in);
+    bool genericZDistance(const crtp::Packet& in);
+    bool genericCppmEmu(const crtp::Packet& in);
+    bool genericAltHold(const crtp::Packet& in);
+    bool genericHover(const crtp::Packet& in);
+    bool genericFullState(const crtp::Packet& in);
+    bool genericPosition(const crtp::Packet& in);
+    bool genericManual(const crtp::Packet& in);
     void handlePacked(const crtp::Packet& in);
     Commander& commander_;
     std::uint8_t id_;
@@ -96,6 +107,11 @@ public:
 
 private:
     std::uint8_t execute(const crtp::Packet& in, bool& decoded);
+    bool applies(std::uint8_t group_mask) const;  // the command is for this vehicle's groups
+    std::uint8_t takeoffOrLand(bool takeoff, const crtp::Packet& in, bool& decoded);
+    std::uint8_t takeoffOrLand2(bool takeoff, const crtp::Packet& in, bool& decoded);
+    std::uint8_t takeoffOrLandWithVelocity(bool takeoff, const crtp::Packet& in, bool& decoded);
+    std::uint8_t goTo(bool version2, const crtp::Packet& in, bool& decoded);
     std::uint8_t defineTrajectory(const crtp::HlDefineTrajectory& m);
     std::uint8_t startTrajectory(const crtp::HlStartTrajectory& m);
     Commander& commander_;
@@ -135,6 +151,11 @@ public:
     std::uint8_t ownId() const { return id_; }
 
 private:
+    void handleExtPosition(const crtp::Packet& in);
+    void handleExtPositionPacked(const crtp::Packet& in);
+    void handleGeneric(const crtp::Packet& in);
+    bool handleExtPose(const crtp::Packet& in);  // false: the packet does not decode
+    bool handleExtPosePacked(const crtp::Packet& in);
     void peer(std::uint8_t id, const Vec3& p);
     Vehicle& vehicle_;
     Supervisor& supervisor_;
