@@ -26,6 +26,15 @@ namespace {
 std::unique_ptr<ConsoleSession> orDefault(std::unique_ptr<ConsoleSession> s) {
     return s ? std::move(s) : std::make_unique<ConsoleSession>();
 }
+
+// A word-wrapped strip over the central widget (the problem and warning banners).
+QLabel* bannerLabel(QWidget* parent, const QString& objectName, const QString& styleSheet) {
+    auto* label = new QLabel(parent);
+    label->setObjectName(objectName);
+    label->setStyleSheet(styleSheet);
+    label->setWordWrap(true);
+    return label;
+}
 }  // namespace
 
 MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
@@ -34,7 +43,25 @@ MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
     setWindowIcon(QIcon(QStringLiteral(":/icons/nanoswarm.svg")));
     names_ = station().engine().vehicleNames();
     telemetry_ = new ns::widgets::TelemetryModel(this);
+    subscribeTelemetry();
 
+    buildCentralWidget();
+    buildStatusBar();
+    buildMenus();
+    buildActions();
+    buildPlotsMenu();
+    showSessionProblem();
+    connectViews();
+    startPolling();
+
+    refresh();
+    setSelection({});
+    resize(1280, 860);
+    installPanels(*this);
+    arrangeDefaultLayout();
+}
+
+void MainWindow::subscribeTelemetry() {
     // Telemetry straight from the station's thread into the plots' thread-safe queue: one lock
     // per batch, no per-sample signal through the GUI's event loop.
     telemetryToken_ = station().engine().telemetry().subscribe(
@@ -51,23 +78,21 @@ MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
             }
             model->push(out);
         });
+}
 
+void MainWindow::buildCentralWidget() {
     auto* central = new QWidget(this);
     auto* layout = new QVBoxLayout(central);
     layout->setContentsMargins(4, 4, 4, 4);
-    problem_ = new QLabel(central);
-    problem_->setObjectName(QStringLiteral("problem"));
-    problem_->setStyleSheet(QStringLiteral(
-        "QLabel { background: #d9302c; color: white; font-weight: bold; padding: 4px; }"));
-    problem_->setWordWrap(true);
+    problem_ = bannerLabel(central, QStringLiteral("problem"),
+                           QStringLiteral("QLabel { background: #d9302c; color: white; "
+                                          "font-weight: bold; padding: 4px; }"));
     problem_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     problem_->hide();
     layout->addWidget(problem_);
-    banner_ = new QLabel(central);
-    banner_->setObjectName(QStringLiteral("banner"));
-    banner_->setStyleSheet(QStringLiteral(
-        "QLabel { background: #f0ad4e; color: black; font-weight: bold; padding: 4px; }"));
-    banner_->setWordWrap(true);
+    banner_ = bannerLabel(central, QStringLiteral("banner"),
+                          QStringLiteral("QLabel { background: #f0ad4e; color: black; "
+                                         "font-weight: bold; padding: 4px; }"));
     banner_->hide();
     layout->addWidget(banner_);
 
@@ -82,21 +107,23 @@ MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
     split->setSizes({680, 520});
     layout->addWidget(split, 1);
     setCentralWidget(central);
+}
 
+void MainWindow::buildStatusBar() {
     targetLabel_ = new QLabel(this);
     linkLabel_ = new QLabel(this);
     statusBar()->addWidget(targetLabel_);
     statusBar()->addPermanentWidget(linkLabel_);
+}
 
-    buildMenus();
-    buildActions();
-    buildPlotsMenu();
-
+void MainWindow::showSessionProblem() {
     if (!session_->problem().empty()) {
         problem_->setText(QStringLiteral("✖ ") + QString::fromStdString(session_->problem()));
         problem_->show();
     }
+}
 
+void MainWindow::connectViews() {
     connect(table_, &ns::widgets::SwarmTable::vehicleSelectionChanged, this,
             [this](const QList<int>& ids) {
                 if (!syncingSelection_) {
@@ -108,31 +135,31 @@ MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
             setSelection(ids);
         }
     });
-    connect(top_, &ns::widgets::TopView::goToRequested, this, [this](int id, double x, double y) {
-        const auto* v = top_->vehicle(id);
-        const double z = v && v->has_setpoint ? v->setpoint_altitude_m : takeoffHeight_m_;
-        station::GoToTarget t;
-        t.vehicle = nameOf(id);
-        t.position_m =
-            ns::Vec3(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-        track(station().goTo({t}), tr("Go-to"));
-    });
+    connect(top_, &ns::widgets::TopView::goToRequested, this, &MainWindow::goToFromTopView);
     connect(&station(), &station::Station::eventRaised, this,
             [this](const QString& vehicle, const QString& text) {
                 statusBar()->showMessage(
                     vehicle.isEmpty() ? text : vehicle + QStringLiteral(": ") + text, 6000);
             });
+}
 
+void MainWindow::goToFromTopView(int id, double x_m, double y_m) {
+    // A drag in the top view keeps the vehicle's setpoint altitude (or the take-off height).
+    const auto* v = top_->vehicle(id);
+    const double z_m = v && v->has_setpoint ? v->setpoint_altitude_m : takeoffHeight_m_;
+    station::GoToTarget t;
+    t.vehicle = nameOf(id);
+    t.position_m =
+        ns::Vec3(static_cast<float>(x_m), static_cast<float>(y_m), static_cast<float>(z_m));
+    track(station().goTo({t}), tr("Go-to"));
+}
+
+void MainWindow::startPolling() {
     poll_.setInterval(50);  // 20 Hz
     connect(&poll_, &QTimer::timeout, this, &MainWindow::refresh);
     poll_.start();
     results_.setInterval(20);
     connect(&results_, &QTimer::timeout, this, &MainWindow::collectResults);
-    refresh();
-    setSelection({});
-    resize(1280, 860);
-    installPanels(*this);
-    arrangeDefaultLayout();
 }
 
 MainWindow::~MainWindow() {

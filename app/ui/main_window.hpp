@@ -84,6 +84,14 @@ private:
         QString what;
     };
 
+    // Steps of the constructor (which also runs buildMenus, buildActions and buildPlotsMenu).
+    void subscribeTelemetry();
+    void buildCentralWidget();  // the problem and warning banners over the table and top view
+    void buildStatusBar();
+    void showSessionProblem();
+    void connectViews();  // selection between table and top view, top-view go-to, events
+    void goToFromTopView(int id, double x_m, double y_m);
+    void startPolling();
     void buildMenus();
     void buildActions();
     void buildPlotsMenu();
