@@ -130,7 +130,20 @@ void GamepadPanel::buildUi() {
     auto* layout = new QVBoxLayout(this);
     strip_ = new ns::widgets::ManualStatusStrip(this);
     layout->addWidget(strip_);
+    layout->addLayout(buildDeviceAndTargetForm());
+    layout->addLayout(buildFlightButtons());
+    layout->addWidget(buildStickSettings());
+    layout->addWidget(buildMonitorAndMappingTabs(), 1);
 
+    message_ = new QLabel(this);
+    message_->setWordWrap(true);
+    layout->addWidget(message_);
+
+    connectFlightControls();
+    connectMappingEditor();
+}
+
+QFormLayout* GamepadPanel::buildDeviceAndTargetForm() {
     auto* form = new QFormLayout;
     devices_ = new QComboBox(this);
     devices_->setToolTip(tr("Plugged-in gamepads; the chosen one flies"));
@@ -149,8 +162,10 @@ void GamepadPanel::buildUi() {
     targetRow->addWidget(targets_, 1);
     targetRow->addWidget(applyTarget_);
     form->addRow(tr("Vehicle"), targetRow);
-    layout->addLayout(form);
+    return form;
+}
 
+QHBoxLayout* GamepadPanel::buildFlightButtons() {
     start_ = new QPushButton(tr("Start manual"), this);
     stop_ = new QPushButton(tr("Stop manual"), this);
     takeoff_ = new QPushButton(tr("Take off"), this);
@@ -161,8 +176,10 @@ void GamepadPanel::buildUi() {
     actions->addStretch(1);
     actions->addWidget(takeoff_);
     actions->addWidget(land_);
-    layout->addLayout(actions);
+    return actions;
+}
 
+QGroupBox* GamepadPanel::buildStickSettings() {
     auto* settings = new QGroupBox(tr("Sticks"), this);
     auto* sform = new QFormLayout(settings);
     speed_ = new QDoubleSpinBox(settings);
@@ -180,8 +197,10 @@ void GamepadPanel::buildUi() {
     sform->addRow(tr("Max speed"), speed_);
     sform->addRow(tr("Deadband (all sticks)"), deadband_);
     sform->addRow(tr("Expo (all sticks)"), expo_);
-    layout->addWidget(settings);
+    return settings;
+}
 
+QTabWidget* GamepadPanel::buildMonitorAndMappingTabs() {
     auto* tabs = new QTabWidget(this);
     monitorView_ = new ns::widgets::AxisMonitorView(tabs);
     monitorView_->setModel(monitor_);
@@ -193,12 +212,10 @@ void GamepadPanel::buildUi() {
     mappingView_->setModel(mapping_);
     tabs->addTab(monitorView_, tr("Axes"));
     tabs->addTab(mappingView_, tr("Mapping"));
-    layout->addWidget(tabs, 1);
+    return tabs;
+}
 
-    message_ = new QLabel(this);
-    message_->setWordWrap(true);
-    layout->addWidget(message_);
-
+void GamepadPanel::connectFlightControls() {
     connect(applyTarget_, &QPushButton::clicked, this, [this] { applyTarget(); });
     connect(start_, &QPushButton::clicked, this, &GamepadPanel::startManual);
     connect(stop_, &QPushButton::clicked, this, &GamepadPanel::stopManual);
@@ -223,7 +240,9 @@ void GamepadPanel::buildUi() {
     connect(speed_, &QDoubleSpinBox::valueChanged, this, &GamepadPanel::setMaxSpeed);
     connect(deadband_, &QDoubleSpinBox::valueChanged, this, &GamepadPanel::setDeadband);
     connect(expo_, &QDoubleSpinBox::valueChanged, this, &GamepadPanel::setExpo);
+}
 
+void GamepadPanel::connectMappingEditor() {
     connect(mapping_, &station::MappingEditorModel::mappingChanged, this,
             &GamepadPanel::applyMappingToController);
     connect(mapping_, &station::MappingEditorModel::captureFinished, this,
@@ -299,61 +318,56 @@ void GamepadPanel::wireController() {
     cb.start_pose = [this](const std::string& name) { return startPose(name); };
     cb.mode_changed = [this](const std::string& name, ManualMode m) { onModeChanged(name, m); };
     cb.event = [this](const ManualFlightEvent& e) {
-        const QString who = qs(e.target);
-        using K = ManualFlightEvent::Kind;
-        switch (e.kind) {
-            case K::TargetChanged:
-                showMessage(who.isEmpty() ? tr("The gamepad flies no vehicle.")
-                                          : tr("The gamepad flies %1.").arg(who));
-                break;
-            case K::Engaged:
-                showMessage(tr("Manual: the sticks fly %1.").arg(who));
-                break;
-            case K::WaitingForCentre:
-                showMessage(tr("Manual: centre all sticks — %1 holds until then.").arg(who));
-                break;
-            case K::Centred:
-                showMessage(tr("Sticks centred: the sticks fly %1.").arg(who));
-                break;
-            case K::Disengaged:
-                showMessage(tr("Manual mode off for %1.").arg(who));
-                break;
-            case K::EngageRefused:
-                if (!controller_.target()) {
-                    showMessage(tr("Manual mode refused: choose a vehicle first."));
-                } else if (!controller_.gamepadConnected()) {
-                    showMessage(
-                        tr("Manual mode refused: no gamepad — plug one in (or check "
-                           "its mapping)."));
-                } else {
-                    showMessage(
-                        tr("Manual mode refused: %1 is not flying — take off first.").arg(who));
-                }
-                break;
-            case K::GamepadLost:
-                showMessage(tr("Gamepad lost — %1 holds its setpoint; reconnect and start "
-                               "manual again, or land it.")
-                                .arg(who));
-                break;
-            case K::GamepadConnected:
-                showMessage(tr("Gamepad ready."));
-                break;
-            case K::EStop:
-                showMessage(tr("E-STOP sent to every vehicle — motors off, reboot to fly."));
-                break;
-            case K::Takeoff:
-                showMessage(tr("Taking off %1.").arg(who));
-                break;
-            case K::Land:
-                showMessage(tr("Landing %1.").arg(who));
-                break;
-            case K::SwitchRefused:
-                showMessage(tr("Target not switched: stop manual mode on %1 first.").arg(who));
-                break;
+        if (const auto text = eventText(e)) {
+            showMessage(*text);
         }
         refreshTargetUi();
     };
     controller_.setCallbacks(std::move(cb));
+}
+
+// What the operator reads for each of the controller's events.
+std::optional<QString> GamepadPanel::eventText(const ManualFlightEvent& e) const {
+    const QString who = qs(e.target);
+    using K = ManualFlightEvent::Kind;
+    switch (e.kind) {
+        case K::TargetChanged:
+            return who.isEmpty() ? tr("The gamepad flies no vehicle.")
+                                 : tr("The gamepad flies %1.").arg(who);
+        case K::Engaged:
+            return tr("Manual: the sticks fly %1.").arg(who);
+        case K::WaitingForCentre:
+            return tr("Manual: centre all sticks — %1 holds until then.").arg(who);
+        case K::Centred:
+            return tr("Sticks centred: the sticks fly %1.").arg(who);
+        case K::Disengaged:
+            return tr("Manual mode off for %1.").arg(who);
+        case K::EngageRefused:
+            if (!controller_.target()) {
+                return tr("Manual mode refused: choose a vehicle first.");
+            }
+            if (!controller_.gamepadConnected()) {
+                return tr(
+                    "Manual mode refused: no gamepad — plug one in (or check "
+                    "its mapping).");
+            }
+            return tr("Manual mode refused: %1 is not flying — take off first.").arg(who);
+        case K::GamepadLost:
+            return tr("Gamepad lost — %1 holds its setpoint; reconnect and start "
+                      "manual again, or land it.")
+                .arg(who);
+        case K::GamepadConnected:
+            return tr("Gamepad ready.");
+        case K::EStop:
+            return tr("E-STOP sent to every vehicle — motors off, reboot to fly.");
+        case K::Takeoff:
+            return tr("Taking off %1.").arg(who);
+        case K::Land:
+            return tr("Landing %1.").arg(who);
+        case K::SwitchRefused:
+            return tr("Target not switched: stop manual mode on %1 first.").arg(who);
+    }
+    return std::nullopt;
 }
 
 std::optional<station::ManualFlightController::StartPose> GamepadPanel::startPose(

@@ -33,8 +33,12 @@
 
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
+class QGroupBox;
+class QHBoxLayout;
 class QLabel;
 class QPushButton;
+class QTabWidget;
 
 namespace station {
 class AxisMonitorModel;
@@ -98,8 +102,16 @@ Q_SIGNALS:
 private:
     template <class T>
     void whenReady(std::future<T> f, std::function<void(T)> done);
+    // buildUi's steps, top to bottom as the operator sees them, then the wiring.
     void buildUi();
+    QFormLayout* buildDeviceAndTargetForm();
+    QHBoxLayout* buildFlightButtons();
+    QGroupBox* buildStickSettings();
+    QTabWidget* buildMonitorAndMappingTabs();
+    void connectFlightControls();
+    void connectMappingEditor();
     void wireController();
+    std::optional<QString> eventText(const station::ManualFlightEvent& e) const;
     void refreshDevices();
     void refreshTargetUi();
     void showMessage(const QString& text);
