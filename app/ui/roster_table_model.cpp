@@ -185,6 +185,8 @@ Qt::ItemFlags RosterTableModel::flags(const QModelIndex& index) const {
     return f | Qt::ItemIsEditable;
 }
 
+// One cell's edit: parsed and range-checked as the roster loader checks it; on refusal `why`
+// says what the cell takes and `v` is left as it was.
 bool RosterTableModel::setField(station::VehicleSpec& v, int column, const QVariant& value,
                                 QString* why) const {
     const QString text = value.toString().trimmed();
@@ -193,97 +195,118 @@ bool RosterTableModel::setField(station::VehicleSpec& v, int column, const QVari
             v.enabled = value.toInt() == Qt::Checked;
             return true;
         case NameColumn:
-            if (text.isEmpty()) {
-                *why = tr("a vehicle needs a name");
-                return false;
-            }
-            // Length and characters as the loader checks them (English, like its errors).
-            if (const auto problem = station::vehicleNameProblem(text.toStdString())) {
-                *why = qs(*problem);
-                return false;
-            }
-            v.name = text.toStdString();
-            return true;
-        case UriColumn: {
-            const radio::UriParseResult r = radio::tryParseUri(text.toStdString());
-            if (!r.uri) {
-                *why = qs(r.error);
-                return false;
-            }
-            v.uri = text.toStdString();
-            return true;
-        }
-        case MocapIdColumn: {
-            bool ok = false;
-            const qlonglong id = text.toLongLong(&ok);
-            if (!ok || id < 0 || id > 0x7FFFFFFF) {
-                *why = tr("a rigid-body id is a whole number from 0 to 2147483647");
-                return false;
-            }
-            v.mocapId = static_cast<int32_t>(id);
-            return true;
-        }
+            return setName(v, text, why);
+        case UriColumn:
+            return setUri(v, text, why);
+        case MocapIdColumn:
+            return setMocapId(v, text, why);
         case XColumn:
         case YColumn:
-        case ZColumn: {
-            const auto d = parseNumber(text);
-            if (!d || std::fabs(*d) > 1000.0) {
-                *why = tr("a position in metres, e.g. 0.5");
-                return false;
-            }
-            v.initialPosition_m[column - XColumn] = static_cast<float>(*d);
-            return true;
-        }
-        case MarkerColumn: {
-            if (text.isEmpty() || text == tr("none")) {
-                v.hasMarkerCalibration = false;
-                v.q_bm = ns::Quat::Identity();
-                return true;
-            }
-            const QStringList parts = text.split(QLatin1Char(','), Qt::SkipEmptyParts);
-            float rpy[3] = {0.0f, 0.0f, 0.0f};
-            if (parts.size() != 3) {
-                *why = tr("three angles in degrees: roll, pitch, yaw");
-                return false;
-            }
-            for (int i = 0; i < 3; ++i) {
-                const auto d = parseNumber(parts[i]);
-                if (!d) {
-                    *why = tr("three angles in degrees: roll, pitch, yaw");
-                    return false;
-                }
-                rpy[i] = ns::degToRad(static_cast<float>(*d));
-            }
-            if (std::fabs(rpy[0]) > 0.5f || std::fabs(rpy[1]) > 0.5f) {
-                // The vehicle's calib.qbmRoll/Pitch stop at ±0.5 rad, as the loader checks.
-                *why = tr("roll and pitch must be within ±28.6° (0.5 rad)");
-                return false;
-            }
-            v.q_bm = ns::eulerToQuat(rpy[0], rpy[1], rpy[2]);
-            v.hasMarkerCalibration = true;
-            return true;
-        }
-        case MassColumn: {
-            if (text.isEmpty() || text == tr("(vehicle's)")) {
-                v.hasMass = false;
-                v.mass_kg = station::kDefaultMass_kg;
-                return true;
-            }
-            const auto g = parseNumber(text);
-            if (!g || *g <= 5.0 || *g >= 500.0) {
-                *why = tr("mass in grams, between 5 and 500");
-                return false;
-            }
-            v.mass_kg = static_cast<float>(*g / 1000.0);
-            v.hasMass = true;
-            return true;
-        }
+        case ZColumn:
+            return setInitialPosition(v, column - XColumn, text, why);
+        case MarkerColumn:
+            return setMarkerCalibration(v, text, why);
+        case MassColumn:
+            return setMass(v, text, why);
         case TypeColumn:
             v.type = text.toStdString();
             return true;
         default:
             return false;
     }
+}
+
+bool RosterTableModel::setName(station::VehicleSpec& v, const QString& text, QString* why) {
+    if (text.isEmpty()) {
+        *why = tr("a vehicle needs a name");
+        return false;
+    }
+    // Length and characters as the loader checks them (English, like its errors).
+    if (const auto problem = station::vehicleNameProblem(text.toStdString())) {
+        *why = qs(*problem);
+        return false;
+    }
+    v.name = text.toStdString();
+    return true;
+}
+
+bool RosterTableModel::setUri(station::VehicleSpec& v, const QString& text, QString* why) {
+    const radio::UriParseResult r = radio::tryParseUri(text.toStdString());
+    if (!r.uri) {
+        *why = qs(r.error);
+        return false;
+    }
+    v.uri = text.toStdString();
+    return true;
+}
+
+bool RosterTableModel::setMocapId(station::VehicleSpec& v, const QString& text, QString* why) {
+    bool ok = false;
+    const qlonglong id = text.toLongLong(&ok);
+    if (!ok || id < 0 || id > 0x7FFFFFFF) {
+        *why = tr("a rigid-body id is a whole number from 0 to 2147483647");
+        return false;
+    }
+    v.mocapId = static_cast<int32_t>(id);
+    return true;
+}
+
+bool RosterTableModel::setInitialPosition(station::VehicleSpec& v, int axis, const QString& text,
+                                          QString* why) {
+    const auto d = parseNumber(text);
+    if (!d || std::fabs(*d) > 1000.0) {
+        *why = tr("a position in metres, e.g. 0.5");
+        return false;
+    }
+    v.initialPosition_m[axis] = static_cast<float>(*d);
+    return true;
+}
+
+bool RosterTableModel::setMarkerCalibration(station::VehicleSpec& v, const QString& text,
+                                            QString* why) {
+    if (text.isEmpty() || text == tr("none")) {
+        v.hasMarkerCalibration = false;
+        v.q_bm = ns::Quat::Identity();
+        return true;
+    }
+    const QStringList parts = text.split(QLatin1Char(','), Qt::SkipEmptyParts);
+    float rpy[3] = {0.0f, 0.0f, 0.0f};
+    if (parts.size() != 3) {
+        *why = tr("three angles in degrees: roll, pitch, yaw");
+        return false;
+    }
+    for (int i = 0; i < 3; ++i) {
+        const auto d = parseNumber(parts[i]);
+        if (!d) {
+            *why = tr("three angles in degrees: roll, pitch, yaw");
+            return false;
+        }
+        rpy[i] = ns::degToRad(static_cast<float>(*d));
+    }
+    if (std::fabs(rpy[0]) > 0.5f || std::fabs(rpy[1]) > 0.5f) {
+        // The vehicle's calib.qbmRoll/Pitch stop at ±0.5 rad, as the loader checks.
+        *why = tr("roll and pitch must be within ±28.6° (0.5 rad)");
+        return false;
+    }
+    v.q_bm = ns::eulerToQuat(rpy[0], rpy[1], rpy[2]);
+    v.hasMarkerCalibration = true;
+    return true;
+}
+
+bool RosterTableModel::setMass(station::VehicleSpec& v, const QString& text, QString* why) {
+    if (text.isEmpty() || text == tr("(vehicle's)")) {
+        v.hasMass = false;
+        v.mass_kg = station::kDefaultMass_kg;
+        return true;
+    }
+    const auto g = parseNumber(text);
+    if (!g || *g <= 5.0 || *g >= 500.0) {
+        *why = tr("mass in grams, between 5 and 500");
+        return false;
+    }
+    v.mass_kg = static_cast<float>(*g / 1000.0);
+    v.hasMass = true;
+    return true;
 }
 
 bool RosterTableModel::setData(const QModelIndex& index, const QVariant& value, int role) {

@@ -63,6 +63,14 @@ Q_SIGNALS:
 
 private:
     bool setField(station::VehicleSpec& v, int column, const QVariant& value, QString* why) const;
+    // setField's columns that need checking; each refuses (false, `why`) without touching `v`.
+    static bool setName(station::VehicleSpec& v, const QString& text, QString* why);
+    static bool setUri(station::VehicleSpec& v, const QString& text, QString* why);
+    static bool setMocapId(station::VehicleSpec& v, const QString& text, QString* why);
+    static bool setInitialPosition(station::VehicleSpec& v, int axis, const QString& text,
+                                   QString* why);
+    static bool setMarkerCalibration(station::VehicleSpec& v, const QString& text, QString* why);
+    static bool setMass(station::VehicleSpec& v, const QString& text, QString* why);
 
     station::Roster roster_;
     bool modified_ = false;
