@@ -8,8 +8,9 @@ add_subdirectory(station/recorder)
 
 file(GLOB NS_STATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/station/*.cpp)
 add_library(ns_station STATIC ${NS_STATION_SOURCES})
-# ns_firmware: the tuning views take units, limits and defaults from the one parameter table.
-target_link_libraries(ns_station PUBLIC ns_recorder ns_radio ns_firmware ns_core Qt6::Core yaml-cpp
+# Units, limits and defaults of parameters and log variables come from the description in
+# core/catalog (docs/parameters.md), not from the firmware.
+target_link_libraries(ns_station PUBLIC ns_recorder ns_radio ns_core Qt6::Core yaml-cpp
                       Threads::Threads)
 set_target_properties(ns_station PROPERTIES AUTOMOC ON)
 # core/ has members named `emit`; Qt's keyword macros would break them. Everything that uses the

@@ -2,9 +2,12 @@
 // The one parameter table of the flight stack. Every tunable of every core unit and of the
 // vehicle lives once in FlightParams (the core units' own Config structs, embedded); the
 // descriptor table names each field "group.name" with its type, unit, limits and read-only flag.
-// Defaults are not repeated in the table: they are whatever defaultFlightParams() holds.
-// The CRTP param TOC (issue 3) and the ground station's tuning panel are built from this table;
-// group + name stay ≤ 24 characters, and bitcraze names are used where the quantity is the same.
+// Those come from the one description, core/catalog/params.tsv (docs/parameters.md); params.cpp
+// only binds each entry to its field. The defaults are whatever defaultFlightParams() holds; the
+// description repeats them for the ground station, and tests/firmware/catalog_agreement_test.cpp
+// keeps the two equal. The CRTP param TOC is built from this table, the ground station's tuning
+// panel from the same description; group + name stay ≤ 24 characters, and bitcraze names are
+// used where the quantity is the same.
 #include <cstddef>
 #include <cstdint>
 

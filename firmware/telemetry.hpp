@@ -3,7 +3,8 @@
 // names. The vehicle fills one TelemetryFrame (plain floats, standard layout) at the end of each
 // tick; the descriptor table maps "group.name" to a field of that frame, so a log service (CRTP
 // log TOC, issue 3) or the simulator's CSV writer can read any variable by name without the
-// vehicle knowing who listens.
+// vehicle knowing who listens. Names and units come from the one description,
+// core/catalog/log_vars.tsv (docs/parameters.md); telemetry.cpp only binds each to its field.
 #include <cstddef>
 #include <cstdint>
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/catalog/catalog.hpp"
 #include "core/crtp/param.hpp"
-#include "firmware/params.hpp"
 #include "radio/toc_cache.hpp"
 
 namespace station {
@@ -83,25 +83,25 @@ bool integerType(uint8_t tocType) {
     return v != pt::kFloat && v != pt::kFp16 && v != pt::kDouble;
 }
 
-// The TOC type byte the firmware's param service gives a table type.
-uint8_t wireType(const ns::fw::ParamDescriptor& d) {
+// The TOC type byte the firmware's param service gives a described type.
+uint8_t wireType(const ns::catalog::ParamSpec& d) {
     uint8_t t = pt::kFloat;
     switch (d.type) {
-        case ns::fw::ParamType::Float:
+        case ns::catalog::ValueType::Float:
             t = pt::kFloat;
             break;
-        case ns::fw::ParamType::Uint8:
-        case ns::fw::ParamType::Bool:
+        case ns::catalog::ValueType::Uint8:
+        case ns::catalog::ValueType::Bool:
             t = pt::kUint8;
             break;
-        case ns::fw::ParamType::Int32:
+        case ns::catalog::ValueType::Int32:
             t = pt::kInt32;
             break;
     }
     return d.read_only ? static_cast<uint8_t>(t | pt::kReadOnly) : t;
 }
 
-void describe(ParamEntry& e, const ns::fw::ParamDescriptor* d) {
+void describe(ParamEntry& e, const ns::catalog::ParamSpec* d) {
     e.typeName = paramTypeName(e.tocType);
     e.integer = integerType(e.tocType);
     paramTypeRange(e.tocType, e.min, e.max);
@@ -110,12 +110,12 @@ void describe(ParamEntry& e, const ns::fw::ParamDescriptor* d) {
     }
     e.inFirmwareTable = true;
     e.unit = d->unit;
-    // The table's limits are what the firmware accepts; they can only narrow the wire type's.
+    // The described limits are what the firmware accepts; they can only narrow the wire type's.
     e.min = std::max(e.min, static_cast<double>(d->min));
     e.max = std::min(e.max, static_cast<double>(d->max));
-    e.integer = e.integer || d->type != ns::fw::ParamType::Float;
+    e.integer = e.integer || d->type != ns::catalog::ValueType::Float;
     e.readOnly = e.readOnly || d->read_only;
-    e.defaultValue = static_cast<double>(ns::fw::defaultParam(*d));
+    e.defaultValue = static_cast<double>(d->default_value);
 }
 
 }  // namespace
@@ -130,7 +130,7 @@ ParamCatalog ParamCatalog::fromToc(const radio::Toc& toc) {
         e.id = t.id;
         e.tocType = t.type;
         e.readOnly = ns::crtp::paramReadOnly(t.type);
-        describe(e, ns::fw::findParam(t.fullName().c_str()));
+        describe(e, ns::catalog::findParamSpec(t.fullName().c_str()));
         c.entries_.push_back(std::move(e));
     }
     c.index();
@@ -139,8 +139,8 @@ ParamCatalog ParamCatalog::fromToc(const radio::Toc& toc) {
 
 ParamCatalog ParamCatalog::fromFirmwareTable() {
     ParamCatalog c;
-    for (std::size_t i = 0; i < ns::fw::paramCount(); ++i) {
-        const ns::fw::ParamDescriptor& d = ns::fw::paramAt(i);
+    for (std::size_t i = 0; i < ns::catalog::kParamSpecCount; ++i) {
+        const ns::catalog::ParamSpec& d = ns::catalog::kParamSpecs[i];
         ParamEntry e;
         e.group = d.group;
         e.name = d.name;

@@ -1,9 +1,10 @@
 #pragma once
 // One vehicle's parameters as the tuning views show them: the vehicle's TOC (group, name, type,
-// read-only, as the firmware that flies reports it) merged with the firmware's one parameter
-// table (firmware/params.hpp: unit, limits, default), and the last value the vehicle told us.
-// Parameters the table does not describe (service parameters, a newer firmware) keep the limits
-// of their wire type and have no default. A write is checked here before it goes to the radio.
+// read-only, as the firmware that flies reports it) merged with the one description the
+// firmware's parameter table is built from (core/catalog/catalog.hpp: unit, limits, default),
+// and the last value the vehicle told us. Parameters the description does not have (service
+// parameters, a newer firmware) keep the limits of their wire type and have no default. A write
+// is checked here before it goes to the radio.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -38,10 +39,10 @@ struct ParamEntry {
 class ParamCatalog {
 public:
     ParamCatalog() = default;
-    // The vehicle's TOC, described by the firmware table where it has the parameter.
+    // The vehicle's TOC, described by the description where it has the parameter.
     static ParamCatalog fromToc(const radio::Toc& toc);
-    // The firmware table alone (every parameter Float/Uint8/… as the table types it), for a
-    // profile check without a vehicle and for the views before a TOC has arrived.
+    // The description alone (every parameter Float/Uint8/… as it types it, ids in TOC order),
+    // for a profile check without a vehicle and for the views before a TOC has arrived.
     static ParamCatalog fromFirmwareTable();
 
     const std::vector<ParamEntry>& entries() const { return entries_; }

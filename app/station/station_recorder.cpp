@@ -8,7 +8,7 @@
 #include <system_error>
 #include <unordered_map>
 
-#include "firmware/telemetry.hpp"
+#include "core/catalog/catalog.hpp"
 
 namespace station {
 
@@ -298,8 +298,8 @@ void StationRecorder::onTelemetry(const TelemetryHub::Batch& batch) {
         auto& known = s.telemetryChannels[x.vehicle];
         auto it = known.find(x.variable);
         if (it == known.end()) {
-            // Units from the firmware's log table (the same table the vehicle's TOC comes from).
-            const ns::fw::LogVarDescriptor* d = ns::fw::findLogVar(x.variable.c_str());
+            // Units from the catalog (the same description the vehicle's TOC comes from).
+            const ns::catalog::LogVarSpec* d = ns::catalog::findLogVarSpec(x.variable.c_str());
             it = known
                      .emplace(x.variable,
                               s.writer->channel(vid, ns::rec::telemetryChannelName(x.variable),

@@ -1,12 +1,14 @@
 // The tuning side of the engine against a simulated vehicle in lockstep: the parameter
-// catalogue (TOC + firmware table), read-all, checked writes confirmed by the vehicle, and the
-// refusal of out-of-limits writes before anything goes on air.
+// catalogue (TOC + the description in core/catalog), read-all, checked writes confirmed by the
+// vehicle, and the refusal of out-of-limits writes before anything goes on air.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "app/station/param_catalog.hpp"
 #include "firmware/params.hpp"
+#include "firmware/services/param_table.hpp"
 #include "serve_rig.hpp"
 
 using namespace std::chrono_literals;
@@ -46,6 +48,27 @@ TEST(ParamCatalog, FirmwareTableDescribesEveryEntryWithItsLimitsAndDefault) {
     EXPECT_TRUE(c.checkWrite("ctrl.type", 1.5).has_value());
     EXPECT_FALSE(c.checkWrite("ctrl.type", 1.0).has_value());
     EXPECT_TRUE(c.checkWrite("nope.nothing", 1.0).has_value());
+}
+
+TEST(ParamCatalog, DescriptionSeenByTheStationIsTheFirmwaresTable) {
+    // The station reads core/catalog, the firmware binds the same description to its fields:
+    // name, TOC id and type byte, unit, limits and default agree for every parameter.
+    const auto c = station::ParamCatalog::fromFirmwareTable();
+    ASSERT_EQ(c.size(), ns::fw::paramCount());
+    for (std::size_t i = 0; i < ns::fw::paramCount(); ++i) {
+        const ns::fw::ParamDescriptor& d = ns::fw::paramAt(i);
+        const station::ParamEntry& e = c.entries()[i];
+        const std::string name = std::string(d.group) + "." + d.name;
+        EXPECT_EQ(e.fullName(), name);
+        EXPECT_EQ(e.id, i) << name;
+        EXPECT_EQ(e.tocType, ns::fw::crtpTypeOf(d)) << name;
+        EXPECT_EQ(e.unit, d.unit) << name;
+        EXPECT_EQ(e.min, static_cast<double>(d.min)) << name;
+        EXPECT_EQ(e.max, static_cast<double>(d.max)) << name;
+        EXPECT_EQ(e.readOnly, d.read_only) << name;
+        ASSERT_TRUE(e.defaultValue.has_value()) << name;
+        EXPECT_EQ(*e.defaultValue, static_cast<double>(ns::fw::defaultParam(d))) << name;
+    }
 }
 
 TEST(ParamCatalog, VehicleTocMergedWithTheTableReadAllAndConfirmedWrite) {
