@@ -47,9 +47,9 @@ LogListings logListings(const ns::rec::LogReader& reader) {
         l.channels.append(d);
     }
     for (const auto& e : reader.events()) {
-        l.events.append(ns::widgets::LogEventMark{e.t_s, e.vehicle_id.value_or(-1),
-                                                  QString::fromStdString(e.kind),
-                                                  QString::fromStdString(e.text)});
+        l.events.append(ns::widgets::recordedEvent(e.t_s, e.vehicle_id.value_or(-1),
+                                                   QString::fromStdString(e.kind),
+                                                   QString::fromStdString(e.text)));
     }
     const auto r = reader.timeRange();
     l.t0_s = r.t0_s;

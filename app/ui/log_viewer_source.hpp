@@ -25,7 +25,7 @@ private:
 struct LogListings {
     QList<ns::widgets::LogVehicleDesc> vehicles;
     QList<ns::widgets::LogChannelDesc> channels;
-    QList<ns::widgets::LogEventMark> events;
+    QList<ns::widgets::PlotEvent> events;
     double t0_s = 0.0;
     double t1_s = 1.0;
 };

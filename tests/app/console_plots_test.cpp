@@ -122,7 +122,7 @@ TEST(ConsolePlots, EveryPresetTraceGetsSamplesWhileTheSwarmFlies) {
             model.drain();
             int landings = 0;
             for (const auto& e : model.events()) {
-                landings += e.kind == ns::widgets::PlotEventKind::Landing ? 1 : 0;
+                landings += e.kind == ns::widgets::EventKind::Landing ? 1 : 0;
             }
             return landings >= 2;
         },

@@ -58,7 +58,8 @@ struct Rig {
         viewer->resize(1400, 800);
         viewer->setLog(
             {{0, "cf0"}, {1, "cf1"}}, channels,
-            {{100.0, 0, "takeoff", ""}, {300.0, 1, "collision", "bump"}, {450.0, -1, "estop", ""}},
+            {recordedEvent(100.0, 0, "takeoff", ""), recordedEvent(300.0, 1, "collision", "bump"),
+             recordedEvent(450.0, -1, "estop", "")},
             0.0, 600.0);
         viewer->show();
     }

@@ -14,7 +14,8 @@
 #include "tests/widgets/qt_test_app.hpp"
 #include "widgets/log_viewer/log_plot_panel.hpp"
 #include "widgets/log_viewer/log_xy_panel.hpp"
-#include "widgets/log_viewer/nice_ticks.hpp"
+#include "widgets/plot/plot_panel.hpp"
+#include "widgets/plot_model/nice_ticks.hpp"
 
 namespace {
 
@@ -88,6 +89,16 @@ TEST(NiceTicks, EmptyOrNonFiniteRangesGetNone) {
     EXPECT_FALSE(niceTicks(2.0, 1.0));
     EXPECT_FALSE(niceTicks(0.0, std::nan("")));
     EXPECT_FALSE(niceTicks(-INFINITY, 1.0));
+}
+
+TEST(NiceTicks, NiceStepIsTheSmallestOneTwoFiveAtOrAbove) {
+    EXPECT_DOUBLE_EQ(niceStep(1.0), 1.0);
+    EXPECT_DOUBLE_EQ(niceStep(1.01), 2.0);
+    EXPECT_DOUBLE_EQ(niceStep(0.3), 0.5);
+    EXPECT_DOUBLE_EQ(niceStep(6.0), 10.0);
+    EXPECT_DOUBLE_EQ(niceStep(1234.0), 2000.0);
+    EXPECT_DOUBLE_EQ(niceStep(0.0), 1.0);
+    EXPECT_DOUBLE_EQ(niceStep(std::nan("")), 1.0);
 }
 
 TEST(NiceTicks, AxisGetsDynamicTicksOnTheRange) {
@@ -171,6 +182,41 @@ TEST(NiceTicks, TrackPanelAxesUseThemToo) {
         EXPECT_TRUE(isOneTwoFive(axis->tickInterval())) << axis->tickInterval();
         const double k = axis->tickAnchor() / axis->tickInterval();
         EXPECT_NEAR(k, std::round(k), 1e-6);
+    }
+}
+
+TEST(NiceTicks, LivePlotAxesUseThemToo) {
+    ns::widgets::test::testApp();
+    TelemetryModel model;
+    PlotPanel panel(&model);
+    panel.setFrameRate(0);
+    PlotPanelSpec spec;
+    TraceSpec t;
+    t.vehicle = 1;
+    t.variable = QStringLiteral("stateEstimate.z");
+    spec.traces << t;
+    panel.setSpec(spec);
+    panel.resize(600, 400);
+    panel.show();
+    for (int i = 0; i < 500; ++i) {
+        model.push(1, t.variable, i * 0.01, 0.37 + 0.61 * std::sin(i * 0.01));
+    }
+    panel.renderFrame();
+    const auto* x = qobject_cast<QValueAxis*>(panel.chart()->axes(Qt::Horizontal).front());
+    ASSERT_NE(x, nullptr);
+    EXPECT_DOUBLE_EQ(x->min(), -10.0);
+    EXPECT_DOUBLE_EQ(x->tickInterval(), 2.0);  // −10, −8, … 0
+    EXPECT_EQ(x->labelFormat(), QStringLiteral("%.0f"));
+    panel.setTimeWindow(60.0);
+    EXPECT_DOUBLE_EQ(x->tickInterval(), 10.0);
+    for (auto* a : panel.chart()->axes(Qt::Vertical)) {
+        auto* axis = qobject_cast<QValueAxis*>(a);
+        ASSERT_NE(axis, nullptr);
+        EXPECT_EQ(axis->tickType(), QValueAxis::TicksDynamic);
+        EXPECT_TRUE(isOneTwoFive(axis->tickInterval())) << axis->tickInterval();
+        const auto ticks = niceTicks(axis->min(), axis->max(), 5);
+        ASSERT_TRUE(ticks);
+        EXPECT_EQ(axis->labelFormat(), niceTickFormat(*ticks));
     }
 }
 

@@ -9,16 +9,16 @@
 #include "core/math/quaternion.hpp"
 #include "firmware/telemetry.hpp"
 #include "tests/widgets/qt_test_app.hpp"
-#include "widgets/plot/decimate.hpp"
 #include "widgets/plot/plot_presets.hpp"
-#include "widgets/plot/sample_ring.hpp"
 #include "widgets/plot/telemetry_model.hpp"
+#include "widgets/plot_model/decimate.hpp"
+#include "widgets/plot_model/time_series.hpp"
 
 namespace ns::widgets {
 namespace {
 
-TEST(SampleRing, WrapsKeepingTheNewestInOrder) {
-    SampleRing r(5);
+TEST(TimeSeries, WrapsKeepingTheNewestInOrder) {
+    TimeSeries r(5);
     for (int i = 0; i < 8; ++i) {
         EXPECT_TRUE(r.push(i * 0.1, i));
     }
@@ -32,8 +32,8 @@ TEST(SampleRing, WrapsKeepingTheNewestInOrder) {
     EXPECT_EQ(r.lowerBound(10.0), 5u);
 }
 
-TEST(SampleRing, DropsSamplesOlderThanTheNewest) {
-    SampleRing r(4);
+TEST(TimeSeries, DropsSamplesOlderThanTheNewest) {
+    TimeSeries r(4);
     r.push(1.0, 1.0);
     r.push(2.0, 2.0);
     EXPECT_FALSE(r.push(1.5, 9.0));
@@ -44,8 +44,8 @@ TEST(SampleRing, DropsSamplesOlderThanTheNewest) {
 }
 
 // A noisy signal with isolated one-sample spikes, wrapped around the ring a few times.
-SampleRing noisyRing(std::size_t capacity, std::size_t count, double rate_hz) {
-    SampleRing r(capacity);
+TimeSeries noisyRing(std::size_t capacity, std::size_t count, double rate_hz) {
+    TimeSeries r(capacity);
     std::mt19937 rng(7);
     std::normal_distribution<double> noise(0.0, 0.2);
     for (std::size_t i = 0; i < count; ++i) {
@@ -60,7 +60,7 @@ SampleRing noisyRing(std::size_t capacity, std::size_t count, double rate_hz) {
 }
 
 TEST(Decimate, KeepsMinAndMaxOfEveryColumn) {
-    const SampleRing ring = noisyRing(6000, 15000, 100.0);  // wraps 2.5 times
+    const TimeSeries ring = noisyRing(6000, 15000, 100.0);  // wraps 2.5 times
     DecimateRequest req;
     req.t1_s = ring.newest().time_s;
     req.t0_s = req.t1_s - 40.0;
@@ -116,7 +116,7 @@ TEST(Decimate, KeepsMinAndMaxOfEveryColumn) {
 }
 
 TEST(Decimate, SparseWindowPassesThroughWithScaleAndContext) {
-    SampleRing ring(100);
+    TimeSeries ring(100);
     for (int i = 0; i < 50; ++i) {
         ring.push(i * 0.1, i);
     }
@@ -211,7 +211,7 @@ TEST(TelemetryModel, SamplesFromAnotherThreadLandInBoundedRings) {
     model.drain();
     EXPECT_EQ(updates, 1);
     for (int v = 1; v <= 4; ++v) {
-        const SampleRing* r = model.ring(v, QStringLiteral("stateEstimate.z"));
+        const TimeSeries* r = model.ring(v, QStringLiteral("stateEstimate.z"));
         ASSERT_NE(r, nullptr);
         EXPECT_EQ(r->size(), model.ringCapacity());
         EXPECT_EQ(r->size(), 201u);
@@ -237,15 +237,15 @@ TEST(TelemetryModel, EventCountersBecomeEventsOnlyWhenTheyStep) {
     model.push(2, land, 4.0, 4.0);
     model.push(3, QStringLiteral("event.collision"), 1.0, 0.0);
     model.push(3, QStringLiteral("event.collision"), 5.0, 1.0);
-    model.pushEvent({1, PlotEventKind::EmergencyStop, 6.0, {}});
+    model.pushEvent({6.0, 1, EventKind::EmergencyStop, {}, {}});
     model.drain();
     ASSERT_EQ(model.events().size(), 3u);
-    EXPECT_EQ(model.events()[0].kind, PlotEventKind::Landing);
+    EXPECT_EQ(model.events()[0].kind, EventKind::Landing);
     EXPECT_EQ(model.events()[0].vehicle, 2);
     EXPECT_DOUBLE_EQ(model.events()[0].time_s, 3.0);
-    EXPECT_EQ(model.events()[1].kind, PlotEventKind::Collision);
+    EXPECT_EQ(model.events()[1].kind, EventKind::Collision);
     EXPECT_DOUBLE_EQ(model.events()[1].time_s, 5.0);
-    EXPECT_EQ(model.events()[2].kind, PlotEventKind::EmergencyStop);
+    EXPECT_EQ(model.events()[2].kind, EventKind::EmergencyStop);
 }
 
 TEST(TelemetryModel, AttitudeQuaternionBecomesEulerAngles) {
@@ -253,9 +253,9 @@ TEST(TelemetryModel, AttitudeQuaternionBecomesEulerAngles) {
     TelemetryModel model;
     model.pushAttitude(1, QStringLiteral("attDes"), 0.5, eulerToQuat(0.1f, -0.2f, 0.3f));
     model.drain();
-    const SampleRing* roll = model.ring(1, QStringLiteral("attDes.roll"));
-    const SampleRing* pitch = model.ring(1, QStringLiteral("attDes.pitch"));
-    const SampleRing* yaw = model.ring(1, QStringLiteral("attDes.yaw"));
+    const TimeSeries* roll = model.ring(1, QStringLiteral("attDes.roll"));
+    const TimeSeries* pitch = model.ring(1, QStringLiteral("attDes.pitch"));
+    const TimeSeries* yaw = model.ring(1, QStringLiteral("attDes.yaw"));
     ASSERT_TRUE(roll && pitch && yaw);
     EXPECT_NEAR(roll->newest().value, 0.1, 1e-5);
     EXPECT_NEAR(pitch->newest().value, -0.2, 1e-5);

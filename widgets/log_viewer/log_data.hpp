@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "widgets/plot_model/plot_event.hpp"
+
 namespace ns::widgets {
 
 struct LogChannelDesc {
@@ -21,13 +23,6 @@ struct LogChannelDesc {
 struct LogVehicleDesc {
     int id = 0;
     QString name;
-};
-
-struct LogEventMark {
-    double t_s = 0.0;
-    int vehicle = -1;  // -1: the whole station
-    QString kind;      // takeoff | landing | collision | estop | link_lost | …
-    QString text;
 };
 
 // Min/max of one time bucket; n == 0: no data there.

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "widgets/plot_model/decimate.hpp"
+
 namespace ns::widgets {
 namespace {
 
@@ -38,33 +40,15 @@ QList<QPointF> envelopePoints(const LogEnvelope& e) {
 
 namespace {
 
-QList<QPointF> minMaxPerColumn(const QList<QPointF>& s, double t0, double t1, int columns) {
+// Min/max per column of exact samples, by the decimation the live plots use.
+QList<QPointF> minMaxPerColumn(const QList<QPointF>& samples, double t0, double t1, int columns) {
+    DecimateRequest req;
+    req.t0_s = t0;
+    req.t1_s = t1;
+    req.columns = columns;
+    req.left_context = false;
     QList<QPointF> out;
-    out.reserve(2 * columns);
-    const double w = (t1 - t0) / columns;
-    int i = 0;
-    const int n = static_cast<int>(s.size());
-    while (i < n) {
-        const int col = static_cast<int>(std::floor((s[i].x() - t0) / w));
-        int lo = i;
-        int hi = i;
-        int j = i + 1;
-        while (j < n && static_cast<int>(std::floor((s[j].x() - t0) / w)) == col) {
-            if (s[j].y() < s[lo].y()) {
-                lo = j;
-            }
-            if (s[j].y() > s[hi].y()) {
-                hi = j;
-            }
-            ++j;
-        }
-        // Keep the pair in time order so the line does not double back.
-        out.append(s[std::min(lo, hi)]);
-        if (lo != hi) {
-            out.append(s[std::max(lo, hi)]);
-        }
-        i = j;
-    }
+    decimateMinMax(TimeSeries::fromPoints(samples), req, out);
     return out;
 }
 

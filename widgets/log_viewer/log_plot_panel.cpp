@@ -2,7 +2,6 @@
 
 #include <QChart>
 #include <QGraphicsLineItem>
-#include <QGraphicsSimpleTextItem>
 #include <QHeaderView>
 #include <QLegend>
 #include <QLineSeries>
@@ -16,8 +15,9 @@
 #include <set>
 
 #include "widgets/log_viewer/log_chart_view.hpp"
-#include "widgets/log_viewer/log_trace_item.hpp"
-#include "widgets/log_viewer/nice_ticks.hpp"
+#include "widgets/plot_model/nice_ticks.hpp"
+#include "widgets/plot_model/palette.hpp"
+#include "widgets/plot_model/trace_item.hpp"
 
 namespace ns::widgets {
 namespace {
@@ -32,32 +32,6 @@ constexpr int kXTicks = 8;          // nice_ticks targets: time labels are short
 constexpr int kYTicks = 5;
 
 enum Column { kColSeries, kColValue, kColUnit, kColScale, kColOffset, kColCount };
-
-QColor paletteColor(int i) {
-    static const QColor kColors[] = {
-        QColor(31, 119, 180),  QColor(214, 39, 40),  QColor(44, 160, 44), QColor(255, 127, 14),
-        QColor(148, 103, 189), QColor(23, 190, 207), QColor(140, 86, 75), QColor(227, 119, 194)};
-    return kColors[i % static_cast<int>(std::size(kColors))];
-}
-
-QColor eventColor(const QString& kind) {
-    if (kind == QLatin1String("takeoff")) {
-        return QColor(0, 150, 0);
-    }
-    if (kind == QLatin1String("landing")) {
-        return QColor(0, 90, 200);
-    }
-    if (kind == QLatin1String("collision")) {
-        return QColor(220, 0, 0);
-    }
-    if (kind == QLatin1String("estop")) {
-        return QColor(200, 0, 200);
-    }
-    if (kind == QLatin1String("link_lost")) {
-        return QColor(230, 120, 0);
-    }
-    return QColor(120, 120, 120);
-}
 
 QString formatValue(double v) {
     return QString::number(v, 'g', 6);
@@ -86,11 +60,12 @@ LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* par
 
     view_ = new LogChartView(chart_, time_, this);
     view_->setRenderHint(QPainter::Antialiasing, true);
-    traces_ = new LogTraceItem(chart_, x_axis_);
+    traces_ = new TraceItem(chart_, x_axis_);
     traces_->setZValue(5);  // over the grid, under the markers and the cursor
     for (QValueAxis* a : {x_axis_, left_axis_, right_axis_}) {
         connect(a, &QValueAxis::rangeChanged, this, [this] { traces_->changed(); });
     }
+    markers_ = std::make_unique<EventMarkers>(chart_, 10.0);
     cursor_line_ = new QGraphicsLineItem(chart_);
     cursor_line_->setPen(QPen(QColor(60, 60, 60), 1.0, Qt::DashLine));
     cursor_line_->setZValue(20);
@@ -211,7 +186,7 @@ void LogPlotPanel::addSeries(const LogSeriesSpec& spec) {
     auto s = std::make_unique<Series>();
     s->spec = spec;
     if (!s->spec.color.isValid()) {
-        s->spec.color = paletteColor(palette_++);
+        s->spec.color = seriesColor(palette_++);
     }
     s->line = new QLineSeries(chart_);
     s->line->setName(spec.label);
@@ -279,7 +254,7 @@ void LogPlotPanel::setTransform(int channel, const SeriesTransform& t) {
     rebuildTable();
 }
 
-void LogPlotPanel::setEvents(const QList<LogEventMark>& events) {
+void LogPlotPanel::setEvents(const QList<PlotEvent>& events) {
     events_ = events;
     updateMarkers();
 }
@@ -348,7 +323,7 @@ void LogPlotPanel::apply(const FetchResult& r) {
     const auto start = std::chrono::steady_clock::now();
     for (const auto& t : r.traces) {
         if (Series* s = find(t.channel)) {
-            s->raw = t.points;
+            s->raw = TimeSeries::fromPoints(t.points);
             s->exact = t.exact;
             applyPoints(*s);
         }
@@ -364,14 +339,11 @@ void LogPlotPanel::apply(const FetchResult& r) {
 
 void LogPlotPanel::applyPoints(Series& s) {
     const SeriesTransform& t = s.spec.transform;
-    if (t.scale == 1.0 && t.offset == 0.0) {
-        s.shown = s.raw;
-    } else {
-        s.shown.clear();
-        s.shown.reserve(s.raw.size());
-        for (const auto& p : s.raw) {
-            s.shown.append(QPointF(p.x(), t.apply(p.y())));
-        }
+    s.shown.clear();
+    s.shown.reserve(static_cast<qsizetype>(s.raw.size()));
+    for (std::size_t i = 0; i < s.raw.size(); ++i) {
+        const TimedValue& p = s.raw.at(i);
+        s.shown.append(QPointF(p.time_s, t.apply(p.value)));
     }
     s.data->replace(s.shown);  // not in the chart: the points for the API, nothing laid out
     syncTraces();
@@ -391,12 +363,15 @@ void LogPlotPanel::rescaleY(bool keep_if_fits) {
             if (s->spec.right_axis != (axis == 1)) {
                 continue;
             }
-            for (const auto& p : s->shown) {
-                if (p.x() >= t0 && p.x() <= t1 && std::isfinite(p.y())) {
-                    lo = std::min(lo, p.y());
-                    hi = std::max(hi, p.y());
-                }
+            const ValueRange r = s->raw.valueRange(t0, t1);
+            if (!r.valid) {
+                continue;
             }
+            // A negative scale turns the range over.
+            const double a = s->spec.transform.apply(r.min);
+            const double b = s->spec.transform.apply(r.max);
+            lo = std::min({lo, a, b});
+            hi = std::max({hi, a, b});
         }
         QValueAxis* a = axis == 0 ? left_axis_ : right_axis_;
         if (!std::isfinite(lo)) {
@@ -415,10 +390,11 @@ void LogPlotPanel::rescaleY(bool keep_if_fits) {
 }
 
 void LogPlotPanel::syncTraces() {
-    std::vector<LogTraceItem::Trace> t;
+    std::vector<TraceItem::Trace> t;
     t.reserve(series_.size());
     for (const auto& s : series_) {
-        t.push_back({s->shown, s->data->pen(), s->spec.right_axis ? right_axis_ : left_axis_});
+        t.push_back(
+            {s->shown, s->data->pen(), s->spec.right_axis ? right_axis_ : left_axis_, true});
     }
     traces_->setTraces(std::move(t));
 }
@@ -477,40 +453,15 @@ void LogPlotPanel::updateMarkers() {
         if (shown >= kMaxMarkers) {
             break;
         }
-        if (e.t_s < time_->viewStart() || e.t_s > time_->viewEnd()) {
+        if (e.time_s < time_->viewStart() || e.time_s > time_->viewEnd()) {
             continue;
         }
         if (e.vehicle >= 0 && vehicles.count(e.vehicle) == 0) {
             continue;
         }
-        if (shown >= static_cast<int>(markers_.size())) {
-            Marker m;
-            m.line = new QGraphicsLineItem(chart_);
-            m.text = new QGraphicsSimpleTextItem(chart_);
-            m.line->setZValue(10);
-            m.text->setZValue(10);
-            markers_.push_back(m);
-        }
-        Marker& m = markers_[shown++];
-        const QColor c = eventColor(e.kind);
-        const double x = view_->xOf(e.t_s);
-        m.line->setPen(QPen(c, 1.0, Qt::DotLine));
-        m.line->setLine(x, area.top(), x, area.bottom());
-        m.text->setBrush(c);
-        QString label = e.kind;
-        if (e.vehicle >= 0) {
-            label += QStringLiteral(" cf%1").arg(e.vehicle);
-        }
-        m.text->setText(label);
-        m.text->setPos(x + 2, area.top() + 2 + 12 * (shown % 3));
-        m.line->show();
-        m.text->show();
+        markers_->place(shown++, e, view_->xOf(e.time_s), area);
     }
-    for (size_t i = static_cast<size_t>(shown); i < markers_.size(); ++i) {
-        markers_[i].line->hide();
-        markers_[i].text->hide();
-    }
-    markers_shown_ = shown;
+    markers_->finish(shown);
 }
 
 void LogPlotPanel::rebuildTable() {

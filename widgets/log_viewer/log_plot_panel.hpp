@@ -7,7 +7,8 @@
 // While the view moves (drag, wheel, keys) the lines are drawn 1 px wide without antialiasing —
 // the raster engine's fast path, several times cheaper than a 1.5 px antialiased stroke — and
 // redrawn in full quality once the view has rested for kSettle_ms. The traces are drawn by one
-// item of our own (log_trace_item.hpp), not by Qt Charts' series.
+// item of our own (widgets/plot_model/trace_item.hpp, the live docks' too), not by Qt Charts'
+// series.
 #include <QColor>
 #include <QList>
 #include <QPen>
@@ -20,6 +21,8 @@
 #include "widgets/log_viewer/log_fetcher.hpp"
 #include "widgets/log_viewer/log_stats.hpp"
 #include "widgets/log_viewer/log_time_model.hpp"
+#include "widgets/plot_model/event_markers.hpp"
+#include "widgets/plot_model/time_series.hpp"
 
 QT_BEGIN_NAMESPACE
 class QChart;
@@ -27,7 +30,6 @@ class QChartView;
 class QValueAxis;
 class QLineSeries;
 class QGraphicsLineItem;
-class QGraphicsSimpleTextItem;
 class QTableWidget;
 class QLabel;
 class QTimer;
@@ -36,7 +38,7 @@ QT_END_NAMESPACE
 namespace ns::widgets {
 
 class LogChartView;
-class LogTraceItem;
+class TraceItem;
 
 struct LogSeriesSpec {
     int channel = 0;
@@ -63,8 +65,8 @@ public:
     void clearSeries();
     QList<LogSeriesSpec> seriesSpecs() const;
     void setTransform(int channel, const SeriesTransform& t);
-    void setEvents(const QList<LogEventMark>& events);
-    int visibleMarkerCount() const { return markers_shown_; }
+    void setEvents(const QList<PlotEvent>& events);
+    int visibleMarkerCount() const { return markers_->shown(); }
     void setReadoutVisible(bool visible);
 
     // The shown value (transform applied) of a series at the cursor: the last stored sample at
@@ -76,7 +78,7 @@ public:
     QChart* chart() const { return chart_; }
     QChartView* chartView() const;
     // The shown points (transform applied) and pen of a series; the chart's legend entry is a
-    // separate, empty series — the traces are drawn by one LogTraceItem.
+    // separate, empty series — the traces are drawn by one TraceItem.
     QLineSeries* series(int channel) const;
     QTableWidget* readoutTable() const { return table_; }
     QPair<double, double> yRange(bool right = false) const;
@@ -108,15 +110,11 @@ private:
         LogSeriesSpec spec;
         QLineSeries* line = nullptr;  // in the chart, for the legend; holds no points
         QLineSeries* data = nullptr;  // not in the chart: the shown points and pen (series())
-        QList<QPointF> raw;           // as fetched, untransformed
+        TimeSeries raw;               // as fetched, untransformed
         QList<QPointF> shown;         // transform applied, as drawn
         bool exact = false;
         std::optional<double> at_cursor;  // stored value at the cursor (the readout), untransformed
         QPen pen;                         // the full-quality pen, kept while moving
-    };
-    struct Marker {
-        QGraphicsLineItem* line = nullptr;
-        QGraphicsSimpleTextItem* text = nullptr;
     };
     Series* find(int channel);
     const Series* find(int channel) const;
@@ -150,12 +148,11 @@ private:
     QTimer* fetch_timer_ = nullptr;
     QTimer* settle_timer_ = nullptr;
     QTimer* hold_timer_ = nullptr;
-    LogTraceItem* traces_ = nullptr;
+    TraceItem* traces_ = nullptr;
     QGraphicsLineItem* cursor_line_ = nullptr;
     std::vector<std::unique_ptr<Series>> series_;
-    QList<LogEventMark> events_;
-    std::vector<Marker> markers_;
-    int markers_shown_ = 0;
+    QList<PlotEvent> events_;
+    std::unique_ptr<EventMarkers> markers_;
     int palette_ = 0;
     uint64_t requested_generation_ = 0;
     uint64_t shown_generation_ = 0;

@@ -53,8 +53,8 @@ LogViewerWidget::~LogViewerWidget() {
 }
 
 void LogViewerWidget::setLog(const QList<LogVehicleDesc>& vehicles,
-                             const QList<LogChannelDesc>& channels,
-                             const QList<LogEventMark>& events, double t0_s, double t1_s) {
+                             const QList<LogChannelDesc>& channels, const QList<PlotEvent>& events,
+                             double t0_s, double t1_s) {
     clearPanels();
     vehicles_ = vehicles;
     channels_ = channels;

@@ -34,7 +34,7 @@ public:
     ~LogViewerWidget() override;
 
     void setLog(const QList<LogVehicleDesc>& vehicles, const QList<LogChannelDesc>& channels,
-                const QList<LogEventMark>& events, double t0_s, double t1_s);
+                const QList<PlotEvent>& events, double t0_s, double t1_s);
     const QList<LogChannelDesc>& channels() const { return channels_; }
     const QList<LogVehicleDesc>& vehicles() const { return vehicles_; }
     std::optional<LogChannelDesc> channel(int id) const;
@@ -107,7 +107,7 @@ private:
     LogPlotPanel* current_ = nullptr;
     QList<LogVehicleDesc> vehicles_;
     QList<LogChannelDesc> channels_;
-    QList<LogEventMark> events_;
+    QList<PlotEvent> events_;
 };
 
 }  // namespace ns::widgets

@@ -10,7 +10,8 @@
 #include <cmath>
 
 #include "widgets/log_viewer/log_stats.hpp"
-#include "widgets/log_viewer/nice_ticks.hpp"
+#include "widgets/plot_model/nice_ticks.hpp"
+#include "widgets/plot_model/palette.hpp"
 
 namespace ns::widgets {
 
@@ -65,12 +66,10 @@ void LogXYPanel::setTracks(const QList<LogXYTrack>& tracks) {
     }
     lines_.clear();
     tracks_ = tracks;
-    static const QColor kColors[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44),
-                                     QColor(255, 127, 14)};
     for (int i = 0; i < tracks_.size(); ++i) {
         auto* l = new QLineSeries(chart_);
         l->setName(tracks_[i].label);
-        QPen pen(tracks_[i].color.isValid() ? tracks_[i].color : kColors[i % 4]);
+        QPen pen(tracks_[i].color.isValid() ? tracks_[i].color : seriesColor(i));
         pen.setWidthF(1.5);
         l->setPen(pen);
         chart_->addSeries(l);

@@ -2,8 +2,6 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QGraphicsLineItem>
-#include <QGraphicsSimpleTextItem>
 #include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QOpenGLContext>
@@ -19,6 +17,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "widgets/plot_model/nice_ticks.hpp"
+#include "widgets/plot_model/palette.hpp"
+
 namespace ns::widgets {
 namespace {
 
@@ -27,44 +28,8 @@ constexpr int kMaxMarkers = 32;
 // the axis does not breathe with every oscillation.
 constexpr int kShrinkFrames = 30;
 
-const QColor kPalette[] = {
-    QColor(31, 119, 180),  QColor(214, 39, 40),  QColor(44, 160, 44),   QColor(255, 127, 14),
-    QColor(148, 103, 189), QColor(140, 86, 75),  QColor(227, 119, 194), QColor(127, 127, 127),
-    QColor(188, 189, 34),  QColor(23, 190, 207),
-};
-
-QColor eventColor(PlotEventKind k) {
-    switch (k) {
-        case PlotEventKind::Landing:
-            return QColor(220, 0, 0);
-        case PlotEventKind::Collision:
-            return QColor(255, 140, 0);
-        case PlotEventKind::EmergencyStop:
-            return QColor(200, 0, 200);
-        case PlotEventKind::Other:
-            break;
-    }
-    return QColor(60, 60, 60);
-}
-
-// 1, 2 or 5 × 10^k, the smallest such step >= raw.
-double niceStep(double raw) {
-    if (!(raw > 0.0) || !std::isfinite(raw)) {
-        return 1.0;
-    }
-    const double p = std::pow(10.0, std::floor(std::log10(raw)));
-    const double m = raw / p;
-    if (m <= 1.0) {
-        return p;
-    }
-    if (m <= 2.0) {
-        return 2.0 * p;
-    }
-    if (m <= 5.0) {
-        return 5.0 * p;
-    }
-    return 10.0 * p;
-}
+constexpr int kTimeTicks = 6;  // nice_ticks targets
+constexpr int kValueTicks = 5;
 
 QString defaultLabel(int vehicle, const QString& variable) {
     return QStringLiteral("cf%1 %2").arg(vehicle).arg(variable);
@@ -82,20 +47,17 @@ PlotPanel::PlotPanel(TelemetryModel* model, UnitLookup units, QWidget* parent)
     x_axis_ = new QValueAxis(chart_);
     left_.axis = new QValueAxis(chart_);
     right_.axis = new QValueAxis(chart_);
-    for (QValueAxis* a : {x_axis_, left_.axis, right_.axis}) {
-        a->setLabelFormat(QStringLiteral("%g"));
-        a->setTickType(QValueAxis::TicksDynamic);
-        a->setTickAnchor(0.0);
-    }
     chart_->addAxis(x_axis_, Qt::AlignBottom);
     chart_->addAxis(left_.axis, Qt::AlignLeft);
     chart_->addAxis(right_.axis, Qt::AlignRight);
-    left_.axis->setRange(left_.min, left_.max);
-    right_.axis->setRange(right_.min, right_.max);
-    left_.axis->setTickInterval(0.5);
-    right_.axis->setTickInterval(0.5);
+    trace_item_ = new TraceItem(chart_, x_axis_);
+    trace_item_->setZValue(5);  // over the grid, under the markers
+    connect(chart_, &QChart::plotAreaChanged, this, [this] { trace_item_->changed(); });
+    setNiceRange(left_.axis, left_.min, left_.max, kValueTicks);
+    setNiceRange(right_.axis, right_.min, right_.max, kValueTicks);
     xy_x_.axis = x_axis_;
 
+    markers_ = std::make_unique<EventMarkers>(chart_, 100.0);
     view_ = new QChartView(chart_, this);
     // Raster, no antialiasing; each frame repaints the rectangle around what changed (the plot
     // area), not the legend and axis labels around it.
@@ -174,13 +136,12 @@ void PlotPanel::clearTraces() {
 }
 
 QColor PlotPanel::nextColor() {
-    const QColor c = kPalette[palette_index_ % std::size(kPalette)];
-    ++palette_index_;
-    return c;
+    return seriesColor(palette_index_++);
 }
 
 void PlotPanel::attachSeries(Trace& t) {
-    t.series = new QLineSeries();
+    t.series = new QLineSeries(this);
+    t.legend = new QLineSeries(chart_);
     const QString label = t.is_xy ? t.xy.label : t.spec.label;
     const QColor color = t.is_xy ? t.xy.color : t.spec.color;
     const Qt::PenStyle style = t.is_xy ? t.xy.style : t.spec.style;
@@ -192,11 +153,32 @@ void PlotPanel::attachSeries(Trace& t) {
     pen.setWidth(1);
     pen.setStyle(style);
     t.series->setPen(pen);
-    t.series->setUseOpenGL(use_gl_);
-    chart_->addSeries(t.series);
-    t.series->attachAxis(x_axis_);
+    t.legend->setName(t.series->name());
+    t.legend->setPen(pen);
+    chart_->addSeries(t.legend);
+    t.legend->attachAxis(x_axis_);
     const bool right = !t.is_xy && t.spec.axis == PlotAxis::Right;
-    t.series->attachAxis(right ? right_.axis : left_.axis);
+    t.legend->attachAxis(right ? right_.axis : left_.axis);
+}
+
+void PlotPanel::removeTraces() {
+    chart_->removeAllSeries();  // deletes the legend series
+    for (Trace& t : traces_) {
+        delete t.series;
+    }
+    traces_.clear();
+    trace_item_->setTraces({});
+}
+
+void PlotPanel::drawTraces() {
+    std::vector<TraceItem::Trace> drawn;
+    drawn.reserve(traces_.size());
+    for (const Trace& t : traces_) {
+        const bool right = !t.is_xy && t.spec.axis == PlotAxis::Right;
+        drawn.push_back(
+            {t.series->points(), t.series->pen(), right ? right_.axis : left_.axis, !t.is_xy});
+    }
+    trace_item_->setTraces(std::move(drawn));
 }
 
 bool PlotPanel::hasRightAxis() const {
@@ -208,8 +190,7 @@ bool PlotPanel::hasRightAxis() const {
 }
 
 void PlotPanel::rebuildChart() {
-    chart_->removeAllSeries();
-    traces_.clear();
+    removeTraces();
     palette_index_ = 0;
     chart_->setTitle(title_visible_ ? spec_.title : QString());
     if (spec_.kind == PlotPanelSpec::Kind::XY) {
@@ -235,16 +216,11 @@ void PlotPanel::rebuildChart() {
         a->shrink_frames = 0;
     }
     if (spec_.kind == PlotPanelSpec::Kind::Time) {
-        x_axis_->setRange(-spec_.window_s, 0.0);
-        x_axis_->setTickInterval(niceStep(spec_.window_s / 6.0));
+        setNiceRange(x_axis_, -spec_.window_s, 0.0, kTimeTicks);
     }
     window_box_->setCurrentIndex(window_box_->findData(static_cast<int>(spec_.window_s)));
     refreshAxisTitles();
-    for (Marker& m : markers_) {
-        m.line->setVisible(false);
-        m.text->setVisible(false);
-    }
-    markers_shown_ = 0;
+    markers_->hideAll();
 }
 
 QString PlotPanel::axisTitle(PlotAxis axis) const {
@@ -320,11 +296,8 @@ void PlotPanel::clear() {
     for (Trace& t : traces_) {
         t.series->clear();
     }
-    for (Marker& m : markers_) {
-        m.line->setVisible(false);
-        m.text->setVisible(false);
-    }
-    markers_shown_ = 0;
+    drawTraces();
+    markers_->hideAll();
 }
 
 void PlotPanel::setTimeWindow(double window_s) {
@@ -333,8 +306,7 @@ void PlotPanel::setTimeWindow(double window_s) {
     }
     spec_.window_s = window_s;
     if (spec_.kind == PlotPanelSpec::Kind::Time) {
-        x_axis_->setRange(-window_s, 0.0);
-        x_axis_->setTickInterval(niceStep(window_s / 6.0));
+        setNiceRange(x_axis_, -window_s, 0.0, kTimeTicks);
     }
     const int i = window_box_->findData(static_cast<int>(window_s));
     if (i >= 0 && std::abs(window_s - static_cast<int>(window_s)) < 1e-9) {
@@ -365,8 +337,7 @@ void PlotPanel::setFixedRange(PlotAxis axis, double min, double max) {
     AxisState& a = axis == PlotAxis::Left ? left_ : right_;
     a.min = min;
     a.max = max;
-    a.axis->setRange(min, max);
-    a.axis->setTickInterval(niceStep((max - min) / 5.0));
+    setNiceRange(a.axis, min, max, kValueTicks);
 }
 
 QPair<double, double> PlotPanel::range(PlotAxis axis) const {
@@ -400,12 +371,8 @@ bool PlotPanel::openGLUsable() {
     return ctx.create();
 }
 
-bool PlotPanel::setUseOpenGL(bool on) {
-    use_gl_ = on && openGLUsable();
-    for (Trace& t : traces_) {
-        t.series->setUseOpenGL(use_gl_);
-    }
-    return use_gl_;
+bool PlotPanel::setUseOpenGL(bool /*on*/) {
+    return false;
 }
 
 QXYSeries* PlotPanel::series(int vehicle, const QString& variable) const {
@@ -419,7 +386,7 @@ QXYSeries* PlotPanel::series(int vehicle, const QString& variable) const {
 }
 
 int PlotPanel::visibleMarkerCount() const {
-    return markers_shown_;
+    return markers_->shown();
 }
 
 int PlotPanel::plotColumns() const {
@@ -463,8 +430,7 @@ void PlotPanel::applyAutoRange(AxisState& a, const ValueRange& r, bool instant) 
     a.min = nlo;
     a.max = nhi;
     a.shrink_frames = 0;
-    a.axis->setRange(nlo, nhi);
-    a.axis->setTickInterval(niceStep((nhi - nlo) / 5.0));
+    setNiceRange(a.axis, nlo, nhi, kValueTicks);
 }
 
 void PlotPanel::renderFrame() {
@@ -507,7 +473,7 @@ void PlotPanel::updateTimeTraces(double now_s) {
     ValueRange left_range;
     ValueRange right_range;
     for (Trace& t : traces_) {
-        const SampleRing* ring = model_->ring(t.spec.vehicle, t.spec.variable);
+        const TimeSeries* ring = model_->ring(t.spec.vehicle, t.spec.variable);
         if (ring == nullptr) {
             if (t.series->count() > 0) {
                 t.series->clear();
@@ -526,6 +492,7 @@ void PlotPanel::updateTimeTraces(double now_s) {
     const bool instant = frames_ == 0;
     applyAutoRange(left_, left_range, instant);
     applyAutoRange(right_, right_range, instant);
+    drawTraces();
 }
 
 void PlotPanel::updateXYTraces(double now_s) {
@@ -537,8 +504,8 @@ void PlotPanel::updateXYTraces(double now_s) {
     ValueRange xr;
     ValueRange yr;
     for (Trace& t : traces_) {
-        const SampleRing* rx = model_->ring(t.xy.vehicle, t.xy.x_variable);
-        const SampleRing* ry = model_->ring(t.xy.vehicle, t.xy.y_variable);
+        const TimeSeries* rx = model_->ring(t.xy.vehicle, t.xy.x_variable);
+        const TimeSeries* ry = model_->ring(t.xy.vehicle, t.xy.y_variable);
         scratch_.clear();
         if (rx == nullptr || ry == nullptr) {
             if (t.series->count() > 0) {
@@ -577,6 +544,7 @@ void PlotPanel::updateXYTraces(double now_s) {
     const bool instant = frames_ == 0;
     applyAutoRange(xy_x_, xr, instant);
     applyAutoRange(left_, yr, instant);
+    drawTraces();
 }
 
 void PlotPanel::updateMarkers(double now_s) {
@@ -599,37 +567,12 @@ void PlotPanel::updateMarkers(double now_s) {
             if (it->time_s > now_s || !vehicles.contains(it->vehicle)) {
                 continue;
             }
-            if (shown >= static_cast<int>(markers_.size())) {
-                Marker m;
-                m.line = new QGraphicsLineItem(chart_);
-                m.text = new QGraphicsSimpleTextItem(chart_);
-                m.line->setZValue(100);
-                m.text->setZValue(100);
-                markers_.push_back(m);
-            }
-            Marker& m = markers_[shown];
             const double x =
-                chart_->mapToPosition(QPointF(it->time_s - now_s, 0.0), traces_.front().series).x();
-            QPen pen(eventColor(it->kind));
-            pen.setWidth(2);
-            m.line->setPen(pen);
-            m.line->setLine(x, plot.top(), x, plot.bottom());
-            m.text->setBrush(eventColor(it->kind));
-            m.text->setText(
-                QStringLiteral("%1 cf%2")
-                    .arg(it->text.isEmpty() ? QString::fromUtf8(plotEventName(it->kind)) : it->text)
-                    .arg(it->vehicle));
-            m.text->setPos(x + 3, plot.top() + 2 + 14 * (shown % 3));
-            m.line->setVisible(true);
-            m.text->setVisible(true);
-            ++shown;
+                chart_->mapToPosition(QPointF(it->time_s - now_s, 0.0), traces_.front().legend).x();
+            markers_->place(shown++, *it, x, plot);
         }
     }
-    for (int i = shown; i < markers_shown_; ++i) {
-        markers_[i].line->setVisible(false);
-        markers_[i].text->setVisible(false);
-    }
-    markers_shown_ = shown;
+    markers_->finish(shown);
 }
 
 }  // namespace ns::widgets

@@ -1,19 +1,23 @@
 #pragma once
 // A live plot: one Qt Charts chart whose traces are keyed by (vehicle, variable) and read from a
 // TelemetryModel. A timer (30 Hz by default) drains the model, decimates every trace to min/max
-// per pixel column over the time window and hands each series its points once per frame with
-// replace(). The time axis is relative to the newest sample ("−10 … 0 s"), so it does not have to
-// be laid out again every frame; y ranges snap to round numbers and shrink only after a while.
-// Raster drawing only: OpenGL series crash under the offscreen platform (see setUseOpenGL).
+// per pixel column over the time window and hands the points to the chart's trace item
+// (widgets/plot_model/trace_item.hpp, the log viewer's too) once per frame; the chart's own
+// series only carry the legend. The time axis is relative to the newest sample ("−10 … 0 s"), so
+// it does not have to be laid out again every frame; y ranges snap to round numbers
+// (widgets/plot_model/nice_ticks.hpp) and shrink only after a while. Raster drawing only.
 #include <QColor>
 #include <QList>
 #include <QString>
 #include <QWidget>
 #include <functional>
+#include <memory>
 #include <vector>
 
-#include "widgets/plot/decimate.hpp"
 #include "widgets/plot/telemetry_model.hpp"
+#include "widgets/plot_model/decimate.hpp"
+#include "widgets/plot_model/event_markers.hpp"
+#include "widgets/plot_model/trace_item.hpp"
 
 QT_BEGIN_NAMESPACE
 class QChart;
@@ -21,8 +25,6 @@ class QChartView;
 class QValueAxis;
 class QXYSeries;
 class QLineSeries;
-class QGraphicsLineItem;
-class QGraphicsSimpleTextItem;
 class QTimer;
 class QToolButton;
 class QComboBox;
@@ -96,14 +98,16 @@ public:
     double simplifyTolerance() const { return simplify_px_; }
     void setControlsVisible(bool visible);
     void setTitleVisible(bool visible);  // the chart's own title (a dock shows it in its bar)
-    // OpenGL series only where a GL context can be made and the platform is not offscreen;
-    // returns whether GL is now in use.
+    // Whether GL is in use: never, the trace item draws raster (it is cheaper than Qt Charts'
+    // GL series for these traces, and GL series crash under the offscreen platform). Kept for
+    // callers that ask.
     bool setUseOpenGL(bool on);
     static bool openGLUsable();
 
     QChart* chart() const { return chart_; }
     QChartView* chartView() const { return view_; }
-    // The series of a time trace / of an x–y trace (by its x variable); nullptr if absent.
+    // The series of a time trace / of an x–y trace (by its x variable): the points drawn in the
+    // last frame and the pen; not in the chart (nothing is laid out). nullptr if absent.
     QXYSeries* series(int vehicle, const QString& variable) const;
     int visibleMarkerCount() const;
     int frameCount() const { return frames_; }
@@ -124,7 +128,8 @@ private:
         TraceSpec spec;
         XYTraceSpec xy;
         bool is_xy = false;
-        QLineSeries* series = nullptr;
+        QLineSeries* legend = nullptr;  // in the chart, for the legend and axes; holds no points
+        QLineSeries* series = nullptr;  // not in the chart: the drawn points and pen (series())
     };
     struct AxisState {
         QValueAxis* axis = nullptr;
@@ -133,14 +138,12 @@ private:
         double max = 1.0;
         int shrink_frames = 0;  // consecutive frames the data would fit a smaller range
     };
-    struct Marker {
-        QGraphicsLineItem* line = nullptr;
-        QGraphicsSimpleTextItem* text = nullptr;
-    };
 
     void buildControls();
     void rebuildChart();
+    void removeTraces();
     void attachSeries(Trace& t);
+    void drawTraces();  // hands every trace's points to the trace item
     QColor nextColor();
     void updateTimeTraces(double now_s);
     void updateXYTraces(double now_s);
@@ -157,11 +160,11 @@ private:
     QChart* chart_ = nullptr;
     QChartView* view_ = nullptr;
     QValueAxis* x_axis_ = nullptr;
+    TraceItem* trace_item_ = nullptr;
     AxisState left_;
     AxisState right_;
     AxisState xy_x_;  // Kind::XY: the horizontal value axis
-    std::vector<Marker> markers_;
-    int markers_shown_ = 0;
+    std::unique_ptr<EventMarkers> markers_;
     QTimer* timer_ = nullptr;
     QWidget* controls_ = nullptr;
     QToolButton* pause_button_ = nullptr;
@@ -174,7 +177,6 @@ private:
     double last_now_s_ = 0.0;
     int palette_index_ = 0;
     int frames_ = 0;
-    bool use_gl_ = false;
     bool title_visible_ = true;
     double simplify_px_ = 0.5;
 };

@@ -5,27 +5,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "widgets/plot_model/palette.hpp"
+
 namespace ns::widgets {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-
-// One hue per vehicle; the desired trace is a lighter shade of the actual one, so pairs read
-// together without dashed pens (dashes make Qt Charts stroke whole paths, much slower).
-QColor vehicleColor(int index, int shade) {
-    static const int kHues[] = {210, 0, 120, 30, 280, 180, 330, 60};
-    const int hue = kHues[index % static_cast<int>(std::size(kHues))];
-    const int value = shade == 0 ? 200 : 255;
-    const int saturation = shade == 0 ? 255 : 110;
-    return QColor::fromHsv(hue, saturation, value);
-}
-
-// Components of one vehicle keep its hue family but step in hue; with one vehicle on the plot
-// there is no family to keep, so they step far enough apart to tell roll from pitch at once.
-QColor componentColor(int vehicle_index, int component, bool secondary, int hue_step) {
-    QColor c = vehicleColor(vehicle_index, secondary ? 1 : 0);
-    return QColor::fromHsv((c.hsvHue() + hue_step * component) % 360, c.hsvSaturation(), c.value());
-}
 
 TraceSpec trace(int vehicle, const QString& variable, const QString& label, QColor color,
                 PlotAxis axis = PlotAxis::Left, double scale = 1.0, const QString& unit = {}) {
@@ -69,6 +54,8 @@ PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
     PlotPanelSpec spec;
     spec.title = QStringLiteral("%1 — %2").arg(
         QCoreApplication::translate("ns::widgets", plotPresetName(preset)), vehicleList(vehicles));
+    // Components of one vehicle keep its hue family but step in hue; with one vehicle on the
+    // plot there is no family to keep, so they step far enough apart to tell roll from pitch.
     const int hue_step = vehicles.size() == 1 ? 90 : 25;
     auto colorOf = [hue_step](int vehicle_index, int component, bool secondary) {
         return componentColor(vehicle_index, component, secondary, hue_step);

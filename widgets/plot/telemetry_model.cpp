@@ -6,20 +6,6 @@
 
 namespace ns::widgets {
 
-const char* plotEventName(PlotEventKind kind) {
-    switch (kind) {
-        case PlotEventKind::Landing:
-            return "landing";
-        case PlotEventKind::Collision:
-            return "collision";
-        case PlotEventKind::EmergencyStop:
-            return "e-stop";
-        case PlotEventKind::Other:
-            break;
-    }
-    return "event";
-}
-
 TelemetryModel::TelemetryModel(QObject* parent) : TelemetryModel(Config{}, parent) {}
 
 TelemetryModel::TelemetryModel(const Config& config, QObject* parent)
@@ -78,38 +64,48 @@ std::uint64_t TelemetryModel::droppedSamples() const {
     return dropped_;
 }
 
-SampleRing& TelemetryModel::ringFor(const TraceKey& key) {
+TimeSeries& TelemetryModel::ringFor(const TraceKey& key) {
     auto it = rings_.find(key);
     if (it == rings_.end()) {
-        it = rings_.insert(key, std::make_shared<SampleRing>(capacity_));
+        it = rings_.insert(key, std::make_shared<TimeSeries>(capacity_));
     }
     return **it;
 }
 
+namespace {
+
+// The firmware's event counters (log group `event`) that become plot events.
+std::optional<EventKind> counterEventKind(const QString& variable) {
+    static const QString kGroup = QStringLiteral("event.");
+    if (!variable.startsWith(kGroup)) {
+        return std::nullopt;
+    }
+    // The counter's name is the kind the recorder writes for it (event.estop → "estop").
+    const EventKind kind = eventKindFromString(QStringView(variable).mid(kGroup.size()));
+    if (kind == EventKind::Landing || kind == EventKind::Collision ||
+        kind == EventKind::EmergencyStop) {
+        return kind;
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
 void TelemetryModel::takeSample(const TelemetrySample& s) {
-    static const QString kLanding = QStringLiteral("event.landing");
-    static const QString kCollision = QStringLiteral("event.collision");
-    static const QString kEstop = QStringLiteral("event.estop");
     const TraceKey key{s.vehicle, s.variable};
     ringFor(key).push(s.time_s, s.value);
     if (!have_latest_ || s.time_s > latest_s_) {
         latest_s_ = s.time_s;
         have_latest_ = true;
     }
-    PlotEventKind kind;
-    if (s.variable == kLanding) {
-        kind = PlotEventKind::Landing;
-    } else if (s.variable == kCollision) {
-        kind = PlotEventKind::Collision;
-    } else if (s.variable == kEstop) {
-        kind = PlotEventKind::EmergencyStop;
-    } else {
+    const std::optional<EventKind> kind = counterEventKind(s.variable);
+    if (!kind) {
         return;
     }
     // The first value is history from before we listened; only a step up is an event.
     auto it = last_counter_.find(key);
     if (it != last_counter_.end() && s.value > *it) {
-        events_.push_back({s.vehicle, kind, s.time_s, {}});
+        events_.push_back(PlotEvent{s.time_s, s.vehicle, *kind, {}, {}});
     }
     last_counter_.insert(key, s.value);
 }
@@ -137,7 +133,7 @@ void TelemetryModel::drain() {
     Q_EMIT updated();
 }
 
-const SampleRing* TelemetryModel::ring(int vehicle, const QString& variable) const {
+const TimeSeries* TelemetryModel::ring(int vehicle, const QString& variable) const {
     const auto it = rings_.constFind(TraceKey{vehicle, variable});
     return it == rings_.constEnd() ? nullptr : it->get();
 }

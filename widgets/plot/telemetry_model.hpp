@@ -1,7 +1,8 @@
 #pragma once
 // The sample store behind every live plot. Producers (the station engine's thread, a simulator)
 // push (vehicle, variable, time, value) from any thread into a locked queue; the GUI thread
-// drains it into one fixed-capacity ring per (vehicle, variable) once per frame, so the rings
+// drains it into one fixed-capacity ring (a TimeSeries, the store the log viewer uses too) per
+// (vehicle, variable) once per frame, so the rings
 // themselves are only ever touched by the GUI thread and drawing never waits on a producer.
 // Variable names are the firmware's log names ("group.name", firmware/telemetry.cpp).
 #include <QHash>
@@ -16,7 +17,8 @@
 #include <vector>
 
 #include "core/math/types.hpp"
-#include "widgets/plot/sample_ring.hpp"
+#include "widgets/plot_model/plot_event.hpp"
+#include "widgets/plot_model/time_series.hpp"
 
 namespace ns::widgets {
 
@@ -36,16 +38,6 @@ struct TelemetrySample {
     QString variable;
     double time_s = 0.0;  // station time
     double value = 0.0;
-};
-
-enum class PlotEventKind : uint8_t { Landing, Collision, EmergencyStop, Other };
-const char* plotEventName(PlotEventKind kind);
-
-struct PlotEvent {
-    int vehicle = 0;
-    PlotEventKind kind = PlotEventKind::Other;
-    double time_s = 0.0;
-    QString text;  // shown next to the marker; empty = the kind's name
 };
 
 class TelemetryModel : public QObject {
@@ -77,8 +69,8 @@ public:
     // "event.estop" (they only grow) become events when they step up. Emits updated() if
     // anything arrived.
     void drain();
-    const SampleRing* ring(int vehicle, const QString& variable) const;
-    const SampleRing* ring(const TraceKey& key) const { return ring(key.vehicle, key.variable); }
+    const TimeSeries* ring(int vehicle, const QString& variable) const;
+    const TimeSeries* ring(const TraceKey& key) const { return ring(key.vehicle, key.variable); }
     QList<TraceKey> keys() const;
     const std::deque<PlotEvent>& events() const { return events_; }
     // Newest sample time over every ring; empty if there is none.
@@ -90,7 +82,7 @@ Q_SIGNALS:
     void updated();
 
 private:
-    SampleRing& ringFor(const TraceKey& key);
+    TimeSeries& ringFor(const TraceKey& key);
     void takeSample(const TelemetrySample& s);
 
     Config config_;
@@ -102,7 +94,7 @@ private:
     std::uint64_t dropped_ = 0;
 
     std::vector<TelemetrySample> draining_;  // swapped with pending_, keeps its allocation
-    QHash<TraceKey, std::shared_ptr<SampleRing>> rings_;
+    QHash<TraceKey, std::shared_ptr<TimeSeries>> rings_;
     QHash<TraceKey, double> last_counter_;
     std::deque<PlotEvent> events_;
     bool have_latest_ = false;

@@ -1,12 +1,13 @@
 #pragma once
-// Min/max decimation for live plots: a window of samples is split into as many time columns as
+// Min/max decimation for drawing (the live docks per frame, the log viewer's fetch thread when
+// a window holds too many exact samples): a window of samples is split into as many time columns as
 // the plot has pixel columns, and each column keeps only its smallest and its largest sample, in
 // the order they happened. Whatever the sample rate, a spike between two pixels still reaches the
 // screen, and a series never carries more than two points per pixel.
 #include <QList>
 #include <QPointF>
 
-#include "widgets/plot/sample_ring.hpp"
+#include "widgets/plot_model/time_series.hpp"
 
 namespace ns::widgets {
 
@@ -19,18 +20,11 @@ struct DecimateRequest {
     bool left_context = true;  // prepend the last sample before t0
 };
 
-struct ValueRange {
-    double min = 0.0;
-    double max = 0.0;
-    bool valid = false;
-    void include(double v);
-    void include(const ValueRange& r);
-};
-
 // Replaces `out` with the decimated points. If the window holds at most two samples per column
-// the samples go out unchanged. The last sample before t0 is prepended so the line reaches the
-// left edge. Returns the range of the emitted y values inside the window.
-ValueRange decimateMinMax(const SampleRing& ring, const DecimateRequest& req, QList<QPointF>& out);
+// the samples go out unchanged. With left_context the last sample before t0 is prepended so the
+// line reaches the left edge. Returns the range of the emitted y values inside the window.
+ValueRange decimateMinMax(const TimeSeries& series, const DecimateRequest& req,
+                          QList<QPointF>& out);
 
 // Drops the points of a polyline (x strictly increasing) that lie within `tolerance` of the line
 // drawn without them, measured vertically after scaling x by x_scale and y by y_scale (pixels

@@ -1,6 +1,7 @@
 #pragma once
 // Axis ticks a reader can use: steps of 1, 2 or 5 × 10^k, the first tick on a multiple of the
-// step, labels with just the decimals the step needs (7.5, 8.0, 8.5 — never 7.4975).
+// step, labels with just the decimals the step needs (7.5, 8.0, 8.5 — never 7.4975). The one
+// tick generator of every plot: the live docks' time and value axes and the log viewer's.
 #include <QString>
 #include <QStringList>
 #include <optional>
@@ -17,6 +18,10 @@ struct NiceTicks {
     int decimals = 0;     // of the labels: max(0, −k)
     int count = 0;        // ticks inside [lo, hi]
 };
+
+// The smallest 1, 2 or 5 × 10^k that is >= raw (1 for a raw that is not a positive number):
+// a round unit to snap a range's ends to.
+double niceStep(double raw);
 
 // Ticks for [lo, hi] as close to target_ticks (clamped to 3…8) as the 1-2-5 steps allow, always
 // 3…10 of them. Empty for an empty or non-finite range.

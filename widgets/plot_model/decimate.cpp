@@ -1,4 +1,4 @@
-#include "widgets/plot/decimate.hpp"
+#include "widgets/plot_model/decimate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,24 +6,7 @@
 
 namespace ns::widgets {
 
-void ValueRange::include(double v) {
-    if (!valid) {
-        min = max = v;
-        valid = true;
-        return;
-    }
-    min = std::min(min, v);
-    max = std::max(max, v);
-}
-
-void ValueRange::include(const ValueRange& r) {
-    if (r.valid) {
-        include(r.min);
-        include(r.max);
-    }
-}
-
-ValueRange decimateMinMax(const SampleRing& ring, const DecimateRequest& req, QList<QPointF>& out) {
+ValueRange decimateMinMax(const TimeSeries& ring, const DecimateRequest& req, QList<QPointF>& out) {
     out.clear();
     ValueRange range;
     const std::size_t first = ring.lowerBound(req.t0_s);

@@ -1,4 +1,4 @@
-#include "widgets/log_viewer/nice_ticks.hpp"
+#include "widgets/plot_model/nice_ticks.hpp"
 
 #include <QValueAxis>
 #include <algorithm>
@@ -29,6 +29,24 @@ Candidate candidate(double lo, double hi, int mantissa, int exponent) {
 }
 
 }  // namespace
+
+double niceStep(double raw) {
+    if (!(raw > 0.0) || !std::isfinite(raw)) {
+        return 1.0;
+    }
+    const double p = std::pow(10.0, std::floor(std::log10(raw)));
+    const double m = raw / p;
+    if (m <= 1.0) {
+        return p;
+    }
+    if (m <= 2.0) {
+        return 2.0 * p;
+    }
+    if (m <= 5.0) {
+        return 5.0 * p;
+    }
+    return 10.0 * p;
+}
 
 std::optional<NiceTicks> niceTicks(double lo, double hi, int target_ticks) {
     if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo) || !std::isfinite(hi - lo)) {

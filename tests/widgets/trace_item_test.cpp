@@ -1,6 +1,6 @@
-// The panel's own trace item draws a series where the axes say, clipped to the plot area, and
-// follows a pan: a constant trace is found on the pixel row its value maps to, never left or
-// right of the plot, and at the same row after the view moved.
+// The trace item (widgets/plot_model) draws, in a log panel, a series where the axes say, clipped
+// to the plot area, and follows a pan: a constant trace is found on the pixel row its value maps
+// to, never left or right of the plot, and at the same row after the view moved.
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -74,7 +74,7 @@ struct TwoTracePanel {
     std::unique_ptr<LogPlotPanel> panel;
 };
 
-TEST(LogTraceItem, DrawsWhereTheAxesSayClippedToThePlot) {
+TEST(TraceItem, DrawsWhereTheAxesSayClippedToThePlot) {
     testApp();
     QList<QPointF> level;
     for (int i = 0; i <= 1000; ++i) {
@@ -119,7 +119,7 @@ TEST(LogTraceItem, DrawsWhereTheAxesSayClippedToThePlot) {
     check("settled again");
 }
 
-TEST(LogTraceItem, ANonFiniteSampleIsAGapNotAStroke) {
+TEST(TraceItem, ANonFiniteSampleIsAGapNotAStroke) {
     testApp();
     QList<QPointF> level;
     for (int i = 0; i <= 1000; ++i) {
