@@ -9,8 +9,7 @@ namespace ns::fw {
 
 Vehicle::Vehicle(Hal& hal, const FlightParams& params) : hal_(hal), params_(params) {
     applyParams();
-    gyro_lpf_.reset();
-    acc_lpf_.reset(Vec3(0.0f, 0.0f, kGravity_m_s2));
+    att_.resetFilters();
     reset();
 }
 
@@ -47,17 +46,8 @@ void Vehicle::selectController(ControllerKind kind, bool load_preset) {
 void Vehicle::applyParams() {
     params_dirty_ = false;
     const VehicleConfig& v = params_.vehicle;
-    // Re-initialising a low-pass resets its state, so only do it when the cutoff changes.
-    if (gyro_lpf_.axis[0].config.cutoff_hz != v.gyro_lpf_hz ||
-        gyro_lpf_.axis[0].config.sample_rate_hz != v.tick_rate_hz) {
-        gyro_lpf_.init(v.tick_rate_hz, v.gyro_lpf_hz);
-        gyro_lpf_.reset(gyro_);
-    }
-    if (acc_lpf_.axis[0].config.cutoff_hz != v.accel_lpf_hz ||
-        acc_lpf_.axis[0].config.sample_rate_hz != v.tick_rate_hz) {
-        acc_lpf_.init(v.tick_rate_hz, v.accel_lpf_hz);
-        acc_lpf_.reset(acc_);
-        thrust_model_.configureLowPass(v.tick_rate_hz, v.accel_lpf_hz);
+    if (att_.configure(params_)) {
+        thrust_model_.configureLowPass(v.tick_rate_hz, v.accel_lpf_hz);  // the same low-pass
     }
     meas_.configure(v.measurement_lambda_rad_s, v.measurement_linear_hold != 0);
     setpoint_.setLambda(v.setpoint_lambda_rad_s);
@@ -66,7 +56,6 @@ void Vehicle::applyParams() {
     force_obs_.config = params_.force_observer;
     detectors_.configure(params_.landing, params_.collision);
     laws_.configure(params_);
-    ahrs_.config = params_.ahrs;
     ground_cal_.config() = params_.level_calibration;
     q_bm_ = eulerToQuat(v.qbm_roll_rad, v.qbm_pitch_rad, v.qbm_yaw_rad);
     mass_.onNominalMass(v.mass_kg);
@@ -79,7 +68,7 @@ bool Vehicle::takeoffAllowed() {
         applyParams();
     }
     const FlightState s = fsm_.state();
-    if ((s != FlightState::Idle && s != FlightState::Landed) || !ahrs_ready_ ||
+    if ((s != FlightState::Idle && s != FlightState::Landed) || !att_.ready() ||
         failsafe_.active() || !estimateValid()) {
         return false;
     }
@@ -110,7 +99,7 @@ void Vehicle::emergencyStop() {
 
 void Vehicle::reset() {
     fsm_.reset();
-    laws_.reset(q_bi_);
+    laws_.reset(att_.q_bi());
     force_obs_.reset();
     detectors_.reset();
     ground_cal_.reset();
@@ -127,9 +116,8 @@ bool Vehicle::resetEstimator() {
     if (motors_on_ || airborne()) {
         return false;
     }
-    have_pose_ = false;
+    pose_.forget();
     meas_.forget();
-    pose_attitude_pending_ = false;
     return true;
 }
 
@@ -184,34 +172,7 @@ bool finite3(const Vec3& v) {
 }  // namespace
 
 bool Vehicle::insideVolume(const Vec3& p, float margin_m) const {
-    const SafetyConfig& c = params_.safety;
-    // Written so that NaN is outside.
-    return p.x() >= c.x_min_m - margin_m && p.x() <= c.x_max_m + margin_m &&
-           p.y() >= c.y_min_m - margin_m && p.y() <= c.y_max_m + margin_m &&
-           p.z() >= c.z_min_m - margin_m && p.z() <= c.z_max_m + margin_m;
-}
-
-bool Vehicle::plausiblePose(const PoseMeasurement& pose) const {
-    const SafetyConfig& c = params_.safety;
-    if (!insideVolume(pose.position_m, c.pose_margin_m)) {
-        return false;  // also every non-finite position
-    }
-    if (pose.has_attitude) {
-        const Quat& q = pose.attitude_mv;
-        const float n = q.norm();
-        if (!(std::isfinite(n) && std::fabs(n - 1.0f) < 0.01f)) {
-            return false;
-        }
-    }
-    if (!have_pose_) {
-        return true;
-    }
-    const float since_s = poseAge_s();
-    if (since_s > params_.vehicle.pose_timeout_s) {
-        return true;  // re-acquire: the estimate is stale anyway
-    }
-    const float reach_m = c.pose_jump_m + 2.0f * c.max_speed_m_s * since_s;
-    return (pose.position_m - pose_p_).norm() <= reach_m;
+    return insideFlightVolume(params_.safety, p, margin_m);
 }
 
 bool Vehicle::estimateValid() const {
@@ -219,9 +180,8 @@ bool Vehicle::estimateValid() const {
 }
 
 const char* Vehicle::estimateProblem() const {
-    const bool refusing =
-        rejected_poses_ > 0 && static_cast<float>(ticks_ - reject_tick_) * kTick_s <= 1.0f;
-    if (!have_pose_ || !meas_.ready()) {
+    const bool refusing = pose_.refusing(ticks_, kTick_s);
+    if (!pose_.have() || !meas_.ready()) {
         return refusing ? "poses implausible" : "no pose";
     }
     if (poseAge_s() > params_.vehicle.pose_timeout_s) {
@@ -241,19 +201,7 @@ bool Vehicle::onExternalPose(const PoseMeasurement& pose) {
     if (params_dirty_) {
         applyParams();  // the volume the pose is checked against
     }
-    if (!plausiblePose(pose)) {
-        ++rejected_poses_;
-        reject_tick_ = ticks_;
-        return false;
-    }
-    pose_p_ = pose.position_m;
-    pose_tick_ = ticks_;
-    have_pose_ = true;
-    if (pose.has_attitude) {
-        pose_q_mv_ = pose.attitude_mv.normalized();
-        pose_attitude_pending_ = true;
-    }
-    return true;
+    return pose_.offer(pose, ticks_, kTick_s, params_);
 }
 
 void Vehicle::onSetpoint(const Setpoint& setpoint, bool smooth) {
@@ -262,7 +210,7 @@ void Vehicle::onSetpoint(const Setpoint& setpoint, bool smooth) {
 }
 
 float Vehicle::poseAge_s() const {
-    return static_cast<float>(ticks_ - pose_tick_) * kTick_s;
+    return pose_.age_s(ticks_, kTick_s);
 }
 
 bool Vehicle::airborne() const {
@@ -276,7 +224,7 @@ void Vehicle::tick(const ImuSample& imu) {
         applyParams();
     }
     ++ticks_;
-    filterImu(imu);
+    att_.filterImu(imu);
     thrust_model_.step(kTick_s, motors_on_ ? motors_ : std::array<float, 4>{}, params_.vehicle,
                        params_.allocation);
     collectGroundCalibration();
@@ -295,28 +243,15 @@ void Vehicle::tick(const ImuSample& imu) {
     writeTelemetry();
 }
 
-void Vehicle::filterImu(const ImuSample& imu) {
-    gyro_ = gyro_lpf_.step(imu.gyro_rad_s);
-    acc_ = acc_lpf_.step(imu.accel_m_s2);
-}
-
 void Vehicle::updateAttitudeEstimate() {
     const float dt = kTick_s * kTicksPerAttitude;
-    ImuSample filtered;
-    filtered.gyro_rad_s = gyro_;
-    filtered.accel_m_s2 = acc_;
-    ahrs_.update(dt, filtered);
-    if (pose_attitude_pending_) {
-        // The first correction snaps the AHRS onto the mocap attitude (no start-up transient).
-        const float since =
-            ahrs_ready_ ? static_cast<float>(ticks_ - last_correction_tick_) * kTick_s : 0.01f;
-        ahrs_.correctWithMocap(since, (pose_q_mv_ * q_bm_).normalized());
-        last_correction_tick_ = ticks_;
-        pose_attitude_pending_ = false;
-        ahrs_ready_ = true;
+    if (pose_.attitudePending()) {
+        const Quat q_bv = (pose_.attitude_mv() * q_bm_).normalized();
+        att_.update(dt, ticks_, kTick_s, &q_bv);
+        pose_.takeAttitude();
+    } else {
+        att_.update(dt, ticks_, kTick_s, nullptr);
     }
-    q_bi_ = ahrs_.q;
-    omega_ = ahrs_.omega_body;
 }
 
 // --- position loop (100 Hz) -------------------------------------------------------------------
@@ -334,7 +269,7 @@ void Vehicle::positionStep(float dt_s) {
     const DetectorResult detected = stepDetectors(dt_s, before, f_raw);
     FlightInputs in;
     in.position_m = meas_.p();
-    in.yaw_rad = quatToEuler(q_bi_).z();
+    in.yaw_rad = quatToEuler(att_.q_bi()).z();
     in.landing_detected = detected.landed;
     in.collision = detected.collision;
     const Setpoint& out = fsm_.step(dt_s, in);
@@ -356,8 +291,8 @@ void Vehicle::positionStep(float dt_s) {
 }
 
 void Vehicle::stepMeasurementFilter(float dt_s) {
-    if (have_pose_) {
-        meas_.step(dt_s, pose_p_);
+    if (pose_.have()) {
+        meas_.step(dt_s, pose_.position_m());
     }
 }
 
@@ -365,7 +300,7 @@ void Vehicle::enterFailsafeOnPoseLoss() {
     if (failsafe_.active() || !airborne() || estimateValid()) {
         return;  // only no pose, a stale one, or an estimate no one can fly on, in the air
     }
-    failsafe_.enter(meas_.v().z(), quatToEuler(q_bi_).z(), force_obs_.f_e_hat,
+    failsafe_.enter(meas_.v().z(), quatToEuler(att_.q_bi()).z(), force_obs_.f_e_hat,
                     meas_.p().z() - fsm_.takeoffOrigin().z(), params_.vehicle);
     tel_.ev_pose_lost += 1.0f;
     hal_.onEvent(VehicleEvent::PoseLost);
@@ -385,8 +320,9 @@ Vec3 Vehicle::stepForceObserver(float dt_s) {
     flight.z_m = meas_.p().z();
     flight.takeoff_z_m = fsm_.takeoffOrigin().z();
     flight.failsafe = failsafe_.active();
-    mass_.step(dt_s, traits.adapts_mass, flight, acc_.z(), thrust_for_obs, params_.vehicle);
-    force_obs_.step(dt_s, mass_.mass_kg(), q_bi_, acc_, thrust_for_obs);
+    mass_.step(dt_s, traits.adapts_mass, flight, att_.accel_m_s2().z(), thrust_for_obs,
+               params_.vehicle);
+    force_obs_.step(dt_s, mass_.mass_kg(), att_.q_bi(), att_.accel_m_s2(), thrust_for_obs);
     const Vec3 f_raw = force_obs_.f_e_raw;
     ext_f_raw_ = f_raw;
     detectors_.updateFastForce(dt_s, f_raw, params_.vehicle);
@@ -394,8 +330,8 @@ Vec3 Vehicle::stepForceObserver(float dt_s) {
 }
 
 void Vehicle::flyFailsafe(float dt_s) {
-    const FailsafeCommand c =
-        failsafe_.step(dt_s, q_bi_, acc_, detectors_.fastForce_N(), mass_.mass_kg(), params_);
+    const FailsafeCommand c = failsafe_.step(dt_s, att_.q_bi(), att_.accel_m_s2(),
+                                             detectors_.fastForce_N(), mass_.mass_kg(), params_);
     if (c.motors_off) {
         hal_.onEvent(VehicleEvent::FailsafeMotorsOff);
         fsm_.command(FlightCommand::EmergencyStop);
@@ -419,7 +355,7 @@ DetectorResult Vehicle::stepDetectors(float dt_s, FlightState before, const Vec3
     in.f_e_raw_N = f_raw;
     in.landing = before == FlightState::Landing;
     in.thrust_model_N = thrust_model_.thrust_N();
-    in.q_bi = q_bi_;
+    in.q_bi = att_.q_bi();
     const DetectorOptions options{traits.fast_landing, traits.collision_thrust_rate_comp};
     return detectors_.step(dt_s, in, options, params_.vehicle);
 }
@@ -427,7 +363,7 @@ DetectorResult Vehicle::stepDetectors(float dt_s, FlightState before, const Vec3
 // Take-off: start every loop from where the vehicle is.
 void Vehicle::resetLoopsForTakeoff(const FlightInputs& in, const Vec3& f_collision_N) {
     setpoint_.restartAt(in.position_m, in.yaw_rad);
-    laws_.reset(q_bi_);
+    laws_.reset(att_.q_bi());
     force_obs_.reset();  // f̂_e held the ground's support force
     detectors_.reset(f_collision_N);
     ext_loops_reset_ = true;
@@ -456,8 +392,8 @@ ControllerInput Vehicle::controllerInput(float dt_s) const {
     in.params = &params_;
     in.mass_kg = mass_.mass_kg();
     in.q_di = cmd_.q_di;
-    in.q_bi = q_bi_;
-    in.omega_body_rad_s = omega_;
+    in.q_bi = att_.q_bi();
+    in.omega_body_rad_s = att_.omega_rad_s();
     in.thrust_N = cmd_.thrust_N;
     in.yaw_rate_d_rad_s = setpoint_.yawRate_rad_s();
     in.tau_model_Nm = thrust_model_.torque_Nm();
@@ -500,7 +436,7 @@ void Vehicle::attitudeStep(float dt_s) {
     ++attitude_updates_;
     motor_test_ = motor_test_ && !motors_on_;  // a take-off ends a motor test for good
     if (!motors_on_) {
-        laws_.prefilter.reset(q_bi_);
+        laws_.prefilter.reset(att_.q_bi());
         laws_.torque_observer.reset();
         const FlightState s = fsm_.state();
         if (motor_test_ && (s == FlightState::Idle || s == FlightState::Landed)) {
@@ -535,9 +471,9 @@ void Vehicle::externalStep(const ImuSample& imu) {
     in.position_m = meas_.p();
     in.velocity_m_s = meas_.v();
     in.accel_m_s2 = meas_.a();
-    in.attitude = q_bi_;
-    in.body_rate_rad_s = omega_;
-    in.pose_valid = have_pose_ && poseAge_s() <= v.pose_timeout_s;
+    in.attitude = att_.q_bi();
+    in.body_rate_rad_s = att_.omega_rad_s();
+    in.pose_valid = pose_.have() && poseAge_s() <= v.pose_timeout_s;
     in.imu_raw = imu;
     in.mass_kg = mass_.mass_kg();
     in.external_force_N = force_obs_.f_e_hat;
@@ -589,14 +525,14 @@ void Vehicle::collectGroundCalibration() {
     const FlightState s = fsm_.state();
     const bool resting =
         !motors_on_ && !motor_test_ && (s == FlightState::Idle || s == FlightState::Landed);
-    if (!resting || !have_pose_ || !activeController().traits.calibrates_on_ground ||
+    if (!resting || !pose_.have() || !activeController().traits.calibrates_on_ground ||
         !params_.vehicle.ground_calibration) {
         return;
     }
     if (poseAge_s() > params_.vehicle.pose_timeout_s) {
         return;
     }
-    ground_cal_.collect(gyro_, acc_, pose_q_mv_);
+    ground_cal_.collect(att_.gyro_rad_s(), att_.accel_m_s2(), pose_.attitude_mv());
 }
 
 void Vehicle::finishGroundCalibration() {
@@ -608,9 +544,8 @@ void Vehicle::finishGroundCalibration() {
     params_.vehicle.qbm_pitch_rad = rpy->y();
     q_bm_ = eulerToQuat(rpy->x(), rpy->y(), params_.vehicle.qbm_yaw_rad);
     // Restart the AHRS on the calibrated attitude so the change is not a step to chase.
-    ahrs_.reset((pose_q_mv_ * q_bm_).normalized(), ahrs_.gyro_bias);
-    q_bi_ = ahrs_.q;
-    laws_.prefilter.reset(q_bi_);
+    att_.restartAt((pose_.attitude_mv() * q_bm_).normalized());
+    laws_.prefilter.reset(att_.q_bi());
     hal_.onEvent(VehicleEvent::CalibrationDone);
 }
 
@@ -660,16 +595,17 @@ void Vehicle::writeTelemetry() {
     const Vec3 p = meas_.p(), vel = meas_.v();
     put3(t.est_x, t.est_y, t.est_z, p);
     put3(t.est_vx, t.est_vy, t.est_vz, vel);
-    const Vec3 rpy = quatToEuler(q_bi_);
+    const Vec3 rpy = quatToEuler(att_.q_bi());
     put3(t.att_roll, t.att_pitch, t.att_yaw, rpy);
     t.est_roll_deg = radToDeg(rpy.x());
     t.est_pitch_deg = -radToDeg(rpy.y());  // bitcraze's legacy sign: nose up is positive
     t.est_yaw_deg = radToDeg(rpy.z());
-    t.est_qw = q_bi_.w();
-    put3(t.est_qx, t.est_qy, t.est_qz, q_bi_.vec());
-    put3(t.gyro_x, t.gyro_y, t.gyro_z, gyro_ * radToDeg(1.0f));  // deg/s, as stock logs it
-    put3(t.acc_x, t.acc_y, t.acc_z, acc_);
-    put3(t.pose_x, t.pose_y, t.pose_z, pose_p_);
+    t.est_qw = att_.q_bi().w();
+    put3(t.est_qx, t.est_qy, t.est_qz, att_.q_bi().vec());
+    put3(t.gyro_x, t.gyro_y, t.gyro_z,
+         att_.gyro_rad_s() * radToDeg(1.0f));  // deg/s, as stock logs it
+    put3(t.acc_x, t.acc_y, t.acc_z, att_.accel_m_s2());
+    put3(t.pose_x, t.pose_y, t.pose_z, pose_.position_m());
     t.pose_age_s = poseAge_s();
     put3(t.sp_x, t.sp_y, t.sp_z, setpoint_.extrapolated_m());
     t.sp_yaw = setpoint_.yaw_rad();

@@ -18,19 +18,20 @@
 #include <optional>
 
 #include "core/control/force_observer.hpp"
-#include "core/estimate/mahony_ahrs.hpp"
 #include "core/filter/lowpass2.hpp"
 #include "core/flight/messages.hpp"
 #include "core/flight/state_machine.hpp"
 #include "firmware/external_controller.hpp"
 #include "firmware/hal.hpp"
 #include "firmware/params.hpp"
+#include "firmware/stabilizer/attitude_estimate.hpp"
 #include "firmware/stabilizer/controller_table.hpp"
 #include "firmware/stabilizer/flight_detectors.hpp"
 #include "firmware/stabilizer/ground_calibration.hpp"
 #include "firmware/stabilizer/landing_probe.hpp"
 #include "firmware/stabilizer/mass_model.hpp"
 #include "firmware/stabilizer/measurement_filter.hpp"
+#include "firmware/stabilizer/pose_input.hpp"
 #include "firmware/stabilizer/pose_loss_failsafe.hpp"
 #include "firmware/stabilizer/setpoint_input.hpp"
 #include "firmware/telemetry.hpp"
@@ -97,14 +98,14 @@ public:
     std::uint64_t attitudeUpdates() const { return attitude_updates_; }
     std::uint64_t positionUpdates() const { return position_updates_; }
     std::uint64_t motorWrites() const { return motor_writes_; }
-    const Quat& attitudeEstimate() const { return q_bi_; }
+    const Quat& attitudeEstimate() const { return att_.q_bi(); }
     Vec3 positionEstimate() const { return meas_.p(); }
     // A usable estimate: fed by accepted poses, fresh (pose_timeout_s), finite, and inside the
     // flight volume (with safety.poseMargin). What can-fly and the pose failsafe go by.
     bool estimateValid() const;
     // Why the estimate is not usable (nullptr when it is), for console lines.
     const char* estimateProblem() const;
-    std::uint32_t rejectedPoses() const { return rejected_poses_; }
+    std::uint32_t rejectedPoses() const { return pose_.rejected(); }
     // Inside the flight volume grown by margin_m on every side.
     bool insideVolume(const Vec3& p, float margin_m = 0.0f) const;
     const Quat& markerCalibration() const { return q_bm_; }
@@ -119,7 +120,6 @@ private:
     void applyParams();
 
     // The stabilizer loop's steps, in the order tick() runs them.
-    void filterImu(const ImuSample& imu);
     void updateAttitudeEstimate();
     void positionStep(float dt_s);
     void attitudeStep(float dt_s);
@@ -143,7 +143,6 @@ private:
     void writeMotors(const std::array<float, 4>& thrust_N);
     void stopMotors();
 
-    bool plausiblePose(const PoseMeasurement& pose) const;
     float poseAge_s() const;  // since the last accepted pose
     bool takeoffAllowed();
     void collectGroundCalibration();
@@ -161,28 +160,11 @@ private:
     std::uint64_t position_updates_ = 0;
     std::uint64_t motor_writes_ = 0;
 
-    // Sensors and attitude estimate.
-    LowPass2Vec3 gyro_lpf_;
-    LowPass2Vec3 acc_lpf_;
-    Vec3 gyro_ = Vec3::Zero();
-    Vec3 acc_ = Vec3::Zero();
-    MahonyAhrs ahrs_;
-    bool ahrs_ready_ = false;
-    Quat q_bi_ = Quat::Identity();
-    Vec3 omega_ = Vec3::Zero();  // bias-corrected body rate from the AHRS
-    std::uint64_t last_correction_tick_ = 0;
-
-    // External pose.
-    Quat q_bm_ = Quat::Identity();
-    bool have_pose_ = false;
-    bool pose_attitude_pending_ = false;
-    Vec3 pose_p_ = Vec3::Zero();
-    Quat pose_q_mv_ = Quat::Identity();
-    std::uint64_t pose_tick_ = 0;
-    std::uint32_t rejected_poses_ = 0;
-    std::uint64_t reject_tick_ = 0;
+    AttitudeEstimate att_;          // IMU low-passes and AHRS
+    Quat q_bm_ = Quat::Identity();  // marker calibration (veh.qbm*, the ground calibration)
 
     // The parts of the stabilizer loop (firmware/stabilizer/).
+    PoseInput pose_;
     MeasurementFilter meas_;
     SetpointInput setpoint_;
     FlightStateMachine fsm_;

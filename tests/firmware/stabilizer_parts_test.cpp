@@ -6,12 +6,14 @@
 #include <limits>
 
 #include "core/math/quaternion.hpp"
+#include "firmware/stabilizer/attitude_estimate.hpp"
 #include "firmware/stabilizer/controller_table.hpp"
 #include "firmware/stabilizer/flight_detectors.hpp"
 #include "firmware/stabilizer/ground_calibration.hpp"
 #include "firmware/stabilizer/landing_probe.hpp"
 #include "firmware/stabilizer/mass_model.hpp"
 #include "firmware/stabilizer/measurement_filter.hpp"
+#include "firmware/stabilizer/pose_input.hpp"
 #include "firmware/stabilizer/pose_loss_failsafe.hpp"
 #include "firmware/stabilizer/setpoint_input.hpp"
 
@@ -301,6 +303,91 @@ TEST(ControllerTable, EachEntryHoversAtRest) {
                           out.motor_thrust_N[3];
         EXPECT_NEAR(sum, out.thrust_N, 0.01f) << int(k);
     }
+}
+
+}  // namespace
+
+namespace {
+
+// --- pose input ----------------------------------------------------------------------------
+
+PoseMeasurement poseAt(const Vec3& p) {
+    PoseMeasurement pose;
+    pose.position_m = p;
+    return pose;
+}
+
+TEST(PoseInput, RefusesJumpsAndNonFinitePosesButReacquiresAfterTheTimeout) {
+    const FlightParams params = defaultFlightParams();
+    PoseInput in;
+    EXPECT_FALSE(in.have());
+    ASSERT_TRUE(in.offer(poseAt(Vec3(0.0f, 0.0f, 0.0f)), 0, 0.001f, params));
+    EXPECT_TRUE(in.have());
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_FALSE(in.offer(poseAt(Vec3(nan, 0.0f, 0.0f)), 10, 0.001f, params));
+    EXPECT_FALSE(in.offer(poseAt(Vec3(1.0f, 0.0f, 0.0f)), 10, 0.001f, params));  // 1 m in 10 ms
+    EXPECT_EQ(in.rejected(), 2u);
+    EXPECT_TRUE(in.refusing(20, 0.001f));
+    // Long after the last accepted pose: the vehicle may have been carried there.
+    const auto later = static_cast<std::uint64_t>(1000.0f * (params.vehicle.pose_timeout_s + 0.5f));
+    EXPECT_TRUE(in.offer(poseAt(Vec3(1.0f, 0.0f, 0.0f)), later, 0.001f, params));
+    EXPECT_FALSE(in.refusing(later + 2000, 0.001f));
+}
+
+TEST(PoseInput, AnAttitudeIsPendingUntilTaken) {
+    const FlightParams params = defaultFlightParams();
+    PoseInput in;
+    PoseMeasurement pose = poseAt(Vec3::Zero());
+    pose.has_attitude = true;
+    pose.attitude_mv = Quat(2.0f, 0.0f, 0.0f, 0.0f);  // no rotation: refused
+    EXPECT_FALSE(in.offer(pose, 0, 0.001f, params));
+    pose.attitude_mv = Quat::Identity();
+    ASSERT_TRUE(in.offer(pose, 0, 0.001f, params));
+    EXPECT_TRUE(in.attitudePending());
+    in.takeAttitude();
+    EXPECT_FALSE(in.attitudePending());
+    in.forget();
+    EXPECT_FALSE(in.have());
+}
+
+TEST(PoseInput, FlightVolumeWithMarginAndNanOutside) {
+    const SafetyConfig c = defaultFlightParams().safety;
+    EXPECT_TRUE(insideFlightVolume(c, Vec3(0.0f, 0.0f, 1.0f), 0.0f));
+    EXPECT_FALSE(insideFlightVolume(c, Vec3(c.x_max_m + 0.1f, 0.0f, 1.0f), 0.0f));
+    EXPECT_TRUE(insideFlightVolume(c, Vec3(c.x_max_m + 0.1f, 0.0f, 1.0f), 0.2f));
+    EXPECT_FALSE(insideFlightVolume(c, Vec3(std::nanf(""), 0.0f, 1.0f), 1.0f));
+}
+
+}  // namespace
+
+namespace {
+
+// --- attitude estimate ---------------------------------------------------------------------
+
+TEST(AttitudeEstimate, TheFirstMocapAttitudeIsTakenAtOnce) {
+    const FlightParams params = defaultFlightParams();
+    AttitudeEstimate est;
+    est.configure(params);
+    est.resetFilters();
+    EXPECT_FALSE(est.ready());
+    ImuSample rest;
+    rest.accel_m_s2 = kAtRest;
+    est.filterImu(rest);
+    const Quat q_bv = quatFromYaw(1.0f);
+    est.update(0.002f, 2, 0.001f, &q_bv);
+    EXPECT_TRUE(est.ready());
+    EXPECT_LT(est.q_bi().angularDistance(q_bv), degToRad(0.5f));
+    est.update(0.002f, 4, 0.001f, nullptr);  // no new pose: the AHRS carries on
+    EXPECT_LT(est.q_bi().angularDistance(q_bv), degToRad(0.5f));
+}
+
+TEST(AttitudeEstimate, ReconfiguresOnlyWhenACutoffChanges) {
+    FlightParams params = defaultFlightParams();
+    AttitudeEstimate est;
+    EXPECT_TRUE(est.configure(params));   // first time: set up
+    EXPECT_FALSE(est.configure(params));  // unchanged: the filters keep their state
+    params.vehicle.accel_lpf_hz += 5.0f;
+    EXPECT_TRUE(est.configure(params));
 }
 
 }  // namespace
