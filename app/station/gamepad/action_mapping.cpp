@@ -216,6 +216,104 @@ std::string ActionMapping::toYaml() const {
     return out.str();
 }
 
+namespace {
+
+// The messages below name the line and the field ("line 4: field x.expo: ..."), so a user can
+// find the mistake in the file; each reader returns the message, or nothing when all is well.
+
+std::optional<std::string> readVersion(const YAML::Node& v) {
+    std::string why;
+    int version = 0;
+    if (!readScalar(v, version, lineOf(v) + ": field version: ", "a number", why)) {
+        return why;
+    }
+    if (version != 1) {
+        return lineOf(v) + ": field version: only version 1 is known";
+    }
+    return std::nullopt;
+}
+
+// One field of an action's binding (`key` names the action), into `b`.
+std::optional<std::string> readBindingField(const std::string& key, GamepadAction action,
+                                            const YAML::Node& field, const YAML::Node& value,
+                                            Binding& b) {
+    std::string why;
+    std::string fk;
+    if (!readScalar(field, fk, lineOf(field) + ": field " + key + ": ", "a name", why)) {
+        return why;
+    }
+    const std::string where = lineOf(value) + ": field " + key + "." + fk + ": ";
+    if (fk == "source") {
+        std::string name;
+        if (!readScalar(value, name, where, "an input name", why)) {
+            return why;
+        }
+        const auto src = InputSource::fromName(name);
+        if (!src) {
+            return where + "unknown input '" + name + "'";
+        }
+        b.source = *src;
+        return std::nullopt;
+    }
+    if (fk == "invert") {
+        if (!readScalar(value, b.invert, where, "true or false", why)) {
+            return why;
+        }
+        return std::nullopt;
+    }
+    // Deadband and expo shape a stick; a button action has neither.
+    if (fk == "deadband" && isStickAction(action)) {
+        if (!readScalar(value, b.deadband, where, "a number", why)) {
+            return why;
+        }
+        if (!(b.deadband >= 0.0f && b.deadband < 0.9f)) {
+            return where + "must be in [0, 0.9)";
+        }
+        return std::nullopt;
+    }
+    if (fk == "expo" && isStickAction(action)) {
+        if (!readScalar(value, b.expo, where, "a number", why)) {
+            return why;
+        }
+        if (!(b.expo >= 0.0f && b.expo <= 1.0f)) {
+            return where + "must be in [0, 1]";
+        }
+        return std::nullopt;
+    }
+    return where + "not a field of this action";
+}
+
+// One top-level entry: the version, or an action's binding into `m`.
+std::optional<std::string> readEntry(const YAML::Node& name, const YAML::Node& v,
+                                     ActionMapping& m) {
+    std::string why;
+    std::string key;
+    if (!readScalar(name, key, lineOf(name) + ": ", "an action name", why)) {
+        return why;
+    }
+    if (key == "version") {
+        return readVersion(v);
+    }
+    const auto action = actionFromKey(key);
+    if (!action) {
+        return lineOf(name) + ": field " + key + ": not an action";
+    }
+    if (!v.IsMap()) {
+        return lineOf(v) + ": field " + key + ": expected {source: ...}";
+    }
+    // Fields the entry leaves out keep the binding they had.
+    Binding b = m.binding(*action);
+    for (const auto& f : v) {
+        if (auto error = readBindingField(key, *action, f.first, f.second, b)) {
+            return error;
+        }
+    }
+    m.setBinding(*action, b);
+    return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<ActionMapping> ActionMapping::fromYaml(const std::string& text, std::string* error) {
     auto fail = [&](const std::string& why) -> std::optional<ActionMapping> {
         if (error != nullptr) {
@@ -234,69 +332,10 @@ std::optional<ActionMapping> ActionMapping::fromYaml(const std::string& text, st
     }
     // Actions the file leaves out keep their defaults, so an old file still loads.
     ActionMapping m;
-    std::string why;
     for (const auto& kv : root) {
-        std::string key;
-        if (!readScalar(kv.first, key, lineOf(kv.first) + ": ", "an action name", why)) {
-            return fail(why);
+        if (auto why = readEntry(kv.first, kv.second, m)) {
+            return fail(*why);
         }
-        const YAML::Node& v = kv.second;
-        if (key == "version") {
-            int version = 0;
-            if (!readScalar(v, version, lineOf(v) + ": field version: ", "a number", why)) {
-                return fail(why);
-            }
-            if (version != 1) {
-                return fail(lineOf(v) + ": field version: only version 1 is known");
-            }
-            continue;
-        }
-        const auto action = actionFromKey(key);
-        if (!action) {
-            return fail(lineOf(kv.first) + ": field " + key + ": not an action");
-        }
-        if (!v.IsMap()) {
-            return fail(lineOf(v) + ": field " + key + ": expected {source: ...}");
-        }
-        Binding b = m.binding(*action);
-        for (const auto& f : v) {
-            std::string fk;
-            if (!readScalar(f.first, fk, lineOf(f.first) + ": field " + key + ": ", "a name",
-                            why)) {
-                return fail(why);
-            }
-            const std::string where = lineOf(f.second) + ": field " + key + "." + fk + ": ";
-            bool ok = true;
-            if (fk == "source") {
-                std::string name;
-                ok = readScalar(f.second, name, where, "an input name", why);
-                const auto src = InputSource::fromName(name);
-                if (ok && !src) {
-                    return fail(where + "unknown input '" + name + "'");
-                }
-                if (ok) {
-                    b.source = *src;
-                }
-            } else if (fk == "invert") {
-                ok = readScalar(f.second, b.invert, where, "true or false", why);
-            } else if (fk == "deadband" && isStickAction(*action)) {
-                ok = readScalar(f.second, b.deadband, where, "a number", why);
-                if (ok && !(b.deadband >= 0.0f && b.deadband < 0.9f)) {
-                    return fail(where + "must be in [0, 0.9)");
-                }
-            } else if (fk == "expo" && isStickAction(*action)) {
-                ok = readScalar(f.second, b.expo, where, "a number", why);
-                if (ok && !(b.expo >= 0.0f && b.expo <= 1.0f)) {
-                    return fail(where + "must be in [0, 1]");
-                }
-            } else {
-                return fail(where + "not a field of this action");
-            }
-            if (!ok) {
-                return fail(why);
-            }
-        }
-        m.setBinding(*action, b);
     }
     if (const std::string invalid = m.validate(); !invalid.empty()) {
         return fail(invalid);
