@@ -200,7 +200,7 @@ bool ManualFlightController::land() {
     return true;
 }
 
-void ManualFlightController::tick(float dt_s, const GamepadState& s) {
+bool ManualFlightController::notePoll(float dt_s, const GamepadState& s) {
     const bool fresh = s.sequence != last_sequence_;
     if (fresh) {
         last_sequence_ = s.sequence;
@@ -208,11 +208,13 @@ void ManualFlightController::tick(float dt_s, const GamepadState& s) {
     } else if (dt_s > 0.0f) {
         same_sequence_s_ += dt_s;
     }
-    const bool was_usable = usable_;
-    usable_ = s.connected && same_sequence_s_ < config_.stale_after_s;
+    return fresh;
+}
 
+ManualFlightController::ActionEdges ManualFlightController::pressEdges(const GamepadState& s,
+                                                                       bool fresh) {
     // Edges only from a fresh poll: a re-read of the same snapshot carries no new presses.
-    std::array<bool, kGamepadActionCount> edges{};
+    ActionEdges edges{};
     for (int i = 0; i < kGamepadActionCount; ++i) {
         const auto a = static_cast<GamepadAction>(i);
         const bool now = s.connected && mapping_.pressed(a, s);
@@ -220,18 +222,12 @@ void ManualFlightController::tick(float dt_s, const GamepadState& s) {
             fresh && s.connected && (mapping_.pressedSincePoll(a, s) || (now && !was_pressed_[i]));
         was_pressed_[i] = now;
     }
-    auto edge = [&](GamepadAction a) { return edges[static_cast<int>(a)]; };
-    last_ = s;
-    monitor_ = makeAxisMonitorSnapshot(s, mapping_, config_.pilot);
+    return edges;
+}
 
-    if (edge(GamepadAction::EStop)) {
-        estop();
-        return;  // whatever else was pressed with it is not acted on
-    }
-
-    if (usable_ && !was_usable) {
-        report(ManualFlightEvent::Kind::GamepadConnected, "gamepad: " + s.name);
-    }
+void ManualFlightController::holdIfGamepadLost(const GamepadState& s) {
+    // Another pad than the one manual mode was engaged with counts as lost too: its sticks
+    // may rest anywhere.
     const bool flying_manual =
         mode_ == ManualMode::WaitingForCentre || mode_ == ManualMode::Engaged;
     if (flying_manual && (!usable_ || s.instance_id != engaged_device_)) {
@@ -241,36 +237,40 @@ void ManualFlightController::tick(float dt_s, const GamepadState& s) {
                "gamepad lost — " + target_.value_or("?") +
                    " holds its setpoint; reconnect and engage, or land it");
     }
+}
 
-    if (usable_) {
-        const bool next = edge(GamepadAction::NextTarget);
-        const bool prev = !next && edge(GamepadAction::PrevTarget);
-        if ((next || prev) && manual() && !config_.switch_target_while_manual) {
-            report(ManualFlightEvent::Kind::SwitchRefused,
-                   "target not switched: stop manual mode on " + target_.value_or("?") + " first");
-        } else if (next) {
-            nextTarget();
-        } else if (prev) {
-            prevTarget();
-        }
-        if (edge(GamepadAction::Land)) {
-            land();
-        } else if (edge(GamepadAction::Takeoff)) {
-            takeoff();
-        }
-        if (edge(GamepadAction::EngageManual)) {
-            if (mode_ == ManualMode::Off || mode_ == ManualMode::Holding) {
-                engage();
-            } else {
-                disengage();
-            }
+void ManualFlightController::actOnButtons(const ActionEdges& edges) {
+    auto edge = [&](GamepadAction a) { return edges[static_cast<int>(a)]; };
+    const bool next = edge(GamepadAction::NextTarget);
+    const bool prev = !next && edge(GamepadAction::PrevTarget);
+    if ((next || prev) && manual() && !config_.switch_target_while_manual) {
+        report(ManualFlightEvent::Kind::SwitchRefused,
+               "target not switched: stop manual mode on " + target_.value_or("?") + " first");
+    } else if (next) {
+        nextTarget();
+    } else if (prev) {
+        prevTarget();
+    }
+    if (edge(GamepadAction::Land)) {
+        land();
+    } else if (edge(GamepadAction::Takeoff)) {
+        takeoff();
+    }
+    if (edge(GamepadAction::EngageManual)) {
+        if (mode_ == ManualMode::Off || mode_ == ManualMode::Holding) {
+            engage();
+        } else {
+            disengage();
         }
     }
+}
 
+void ManualFlightController::streamSetpoint(float dt_s, const GamepadState& s) {
     if (mode_ == ManualMode::Off || !target_) {
         return;
     }
     if (mode_ == ManualMode::Holding) {
+        // Centred sticks: the pilot keeps the frozen point.
         pilot_.step(dt_s, ns::Sticks{});
     } else {
         const bool was_waiting = pilot_.waitingForCentre();
@@ -284,6 +284,28 @@ void ManualFlightController::tick(float dt_s, const GamepadState& s) {
     if (cb_.setpoint) {
         cb_.setpoint(*target_, pilot_.setpoint());
     }
+}
+
+void ManualFlightController::tick(float dt_s, const GamepadState& s) {
+    const bool fresh = notePoll(dt_s, s);
+    const bool was_usable = usable_;
+    usable_ = s.connected && same_sequence_s_ < config_.stale_after_s;
+    const ActionEdges edges = pressEdges(s, fresh);
+    last_ = s;
+    monitor_ = makeAxisMonitorSnapshot(s, mapping_, config_.pilot);
+
+    if (edges[static_cast<int>(GamepadAction::EStop)]) {
+        estop();
+        return;  // whatever else was pressed with it is not acted on
+    }
+    if (usable_ && !was_usable) {
+        report(ManualFlightEvent::Kind::GamepadConnected, "gamepad: " + s.name);
+    }
+    holdIfGamepadLost(s);
+    if (usable_) {
+        actOnButtons(edges);
+    }
+    streamSetpoint(dt_s, s);
 }
 
 }  // namespace station

@@ -16,6 +16,7 @@
 //
 // Single-threaded: tick() and every call on the thread that polls GamepadInput. Callbacks run
 // inside those calls.
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -134,6 +135,14 @@ private:
     void endManual(const std::string& why);
     void switchTarget(std::optional<std::string> id);
 
+    // The steps of tick(), in order.
+    using ActionEdges = std::array<bool, kGamepadActionCount>;  // pressed since the last tick
+    bool notePoll(float dt_s, const GamepadState& s);           // true: a new snapshot
+    ActionEdges pressEdges(const GamepadState& s, bool fresh);
+    void holdIfGamepadLost(const GamepadState& s);
+    void actOnButtons(const ActionEdges& edges);
+    void streamSetpoint(float dt_s, const GamepadState& s);
+
     Config config_;
     Callbacks cb_;
     ActionMapping mapping_;
@@ -142,8 +151,8 @@ private:
     std::optional<std::string> target_;
     ManualMode mode_ = ManualMode::Off;
     GamepadState last_;
-    bool usable_ = false;  // connected and fresh
-    int32_t engaged_device_ = -1;
+    bool usable_ = false;                    // connected and fresh
+    std::optional<int32_t> engaged_device_;  // the pad manual mode was engaged with
     uint64_t last_sequence_ = 0;
     float same_sequence_s_ = 0.0f;
     std::array<bool, kGamepadActionCount> was_pressed_{};
