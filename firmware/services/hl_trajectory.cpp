@@ -2,21 +2,10 @@
 
 #include <cmath>
 
+#include "core/trajectory/poly4d.hpp"
+
 namespace ns::fw {
 namespace {
-
-// Value, first and second derivative of Σ c_k t^k (Horner).
-void polyval(const std::array<float, crtp::kPolyCoefficients>& c, float t, float& p, float& dp,
-             float& ddp) {
-    p = 0.0f;
-    dp = 0.0f;
-    ddp = 0.0f;
-    for (std::size_t k = c.size(); k-- > 0;) {
-        ddp = ddp * t + 2.0f * dp;
-        dp = dp * t + p;
-        p = p * t + c[k];
-    }
-}
 
 Vec3 rotateZ(const Vec3& v, float a) {
     const float c = std::cos(a), s = std::sin(a);
@@ -85,30 +74,17 @@ bool PiecewiseTrajectory::load(std::span<const crtp::Poly4dPiece> pieces,
     return true;
 }
 
-TrajectoryPoint PiecewiseTrajectory::evalPiece(std::size_t i, float tau_s) const {
-    TrajectoryPoint out;
-    float p[4], dp[4], ddp[4];
-    for (std::size_t a = 0; a < 4; ++a) {
-        polyval(pieces_[i].axes[a], tau_s, p[a], dp[a], ddp[a]);
-    }
-    out.p = Vec3(p[0], p[1], p[2]);
-    out.v = Vec3(dp[0], dp[1], dp[2]);
-    out.a = Vec3(ddp[0], ddp[1], ddp[2]);
-    out.yaw = p[3];
-    out.yaw_rate = dp[3];
-    return out;
-}
-
 TrajectoryPoint PiecewiseTrajectory::evalRaw(float t_s) const {
-    float t = t_s;
-    for (std::size_t i = 0; i < n_; ++i) {
-        const float d = pieces_[i].duration_s;
-        if (t <= d || i + 1 == n_) {
-            return evalPiece(i, std::fmin(std::fmax(t, 0.0f), d));
-        }
-        t -= d;
-    }
-    return {};
+    // The evaluation the station's checks use too (core/trajectory/poly4d.hpp).
+    const trajectory::Poly4dState s =
+        trajectory::evalPoly4d(std::span<const crtp::Poly4dPiece>(pieces_.data(), n_), t_s);
+    TrajectoryPoint out;
+    out.p = s.p;
+    out.v = s.v;
+    out.a = s.a;
+    out.yaw = s.yaw_rad;
+    out.yaw_rate = s.yaw_rate_rad_s;
+    return out;
 }
 
 TrajectoryPoint PiecewiseTrajectory::eval(float t_s) const {

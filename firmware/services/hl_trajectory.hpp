@@ -63,7 +63,6 @@ public:
 private:
     // The piece polynomials in the uploaded frame, at piece time (unscaled), not reversed.
     TrajectoryPoint evalRaw(float t_s) const;
-    TrajectoryPoint evalPiece(std::size_t i, float tau_s) const;
 
     std::array<crtp::Poly4dPiece, kMaxPieces> pieces_{};
     std::size_t n_ = 0;
