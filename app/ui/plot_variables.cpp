@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "firmware/telemetry.hpp"
+#include "core/catalog/catalog.hpp"
 #include "widgets/plot/plot_presets.hpp"
 
 namespace nsui {
@@ -34,7 +34,7 @@ std::vector<std::string> eventCounterVariables() {
 
 QString firmwareUnit(const QString& variable) {
     const QByteArray name = variable.toLatin1();
-    const auto* d = ns::fw::findLogVar(name.constData());
+    const auto* d = ns::catalog::findLogVarSpec(name.constData());
     if (d == nullptr || d->unit == nullptr) {
         return {};
     }
