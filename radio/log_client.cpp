@@ -178,83 +178,21 @@ void LogClient::reset(Done done) {
                   });
 }
 
-LogStatus LogClient::add(const std::vector<LogVariable>& variables, uint16_t period_ms,
-                         LogConfigId& id, Done done, SampleHandler handler) {
-    if (period_ms >= 1 && period_ms <= 4) {
-        return LogStatus::InvalidPeriod;
-    }
-    std::vector<Block> created;
-    {
-        std::lock_guard lock(mutex_);
-        if (!toc_) {
-            return LogStatus::NoToc;
-        }
-        std::vector<Var> vars;
-        std::vector<std::size_t> sizes;
-        for (const LogVariable& v : variables) {
-            const TocEntry* e = toc_->find(v.name);
-            if (e == nullptr) {
-                return LogStatus::UnknownVariable;
-            }
-            Var var;
-            var.name = e->fullName();
-            var.varId = e->id;
-            var.stored = static_cast<LogType>(e->type);
-            var.sent = v.sendAs.value_or(var.stored);
-            if (!ns::crtp::logTypeValid(static_cast<uint8_t>(var.sent))) {
-                return LogStatus::InvalidType;
-            }
-            sizes.push_back(ns::crtp::logTypeSize(var.sent));
-            vars.push_back(std::move(var));
-        }
-        const auto plan = planLogBlocks(sizes);
-        if (plan.empty() && !vars.empty()) {
-            return LogStatus::InvalidType;
-        }
-        const std::size_t max_blocks =
-            info_.max_blocks != 0 ? info_.max_blocks : ns::crtp::kLogMaxBlocks;
-        const std::size_t max_ops = info_.max_ops != 0 ? info_.max_ops : ns::crtp::kLogMaxOps;
-        if (blocks_.size() + plan.size() > max_blocks || opsUsed_ + vars.size() > max_ops) {
-            return LogStatus::TooManyBlocks;
-        }
-        id = nextConfig_++;
-        Config config;
-        config.period_ms = period_ms;
-        config.handler = std::move(handler);
-        uint8_t next_id = 0;
-        for (const auto& members : plan) {
-            while (blocks_.count(next_id) != 0) {
-                ++next_id;
-            }
-            Block b;
-            b.id = next_id;
-            b.config = id;
-            for (std::size_t i : members) {
-                b.vars.push_back(vars[i]);
-                b.bytes += sizes[i];
-            }
-            blocks_[b.id] = b;
-            config.blocks.push_back(b.id);
-            created.push_back(std::move(b));
-        }
-        opsUsed_ += vars.size();
-        configs_[id] = std::move(config);
-    }
+namespace {
+
+// One completion for `count` block creations: `done` runs once, after the last of them, with
+// the first failure (or Ok).
+std::shared_ptr<std::function<void(const LogResult&)>> completionAfterAll(std::size_t count,
+                                                                          LogClient::Done done) {
     struct Tally {
         std::mutex m;
         std::size_t left = 0;
         LogResult first;
     };
     auto tally = std::make_shared<Tally>();
-    tally->left = created.size();
-    if (created.empty()) {
-        if (done) {
-            done(LogResult{});
-        }
-        return LogStatus::Ok;
-    }
-    auto one =
-        std::make_shared<std::function<void(const LogResult&)>>([tally, done](const LogResult& r) {
+    tally->left = count;
+    return std::make_shared<std::function<void(const LogResult&)>>(
+        [tally, done](const LogResult& r) {
             bool last;
             LogResult result;
             {
@@ -269,6 +207,105 @@ LogStatus LogClient::add(const std::vector<LogVariable>& variables, uint16_t per
                 done(result);
             }
         });
+}
+
+}  // namespace
+
+LogStatus LogClient::resolveVariablesLocked(const std::vector<LogVariable>& variables,
+                                            std::vector<Var>& vars) const {
+    for (const LogVariable& v : variables) {
+        const TocEntry* e = toc_->find(v.name);
+        if (e == nullptr) {
+            return LogStatus::UnknownVariable;
+        }
+        Var var;
+        var.name = e->fullName();
+        var.varId = e->id;
+        var.stored = static_cast<LogType>(e->type);
+        var.sent = v.sendAs.value_or(var.stored);
+        if (!ns::crtp::logTypeValid(static_cast<uint8_t>(var.sent))) {
+            return LogStatus::InvalidType;
+        }
+        vars.push_back(std::move(var));
+    }
+    return LogStatus::Ok;
+}
+
+bool LogClient::fitsOnVehicleLocked(std::size_t new_blocks, std::size_t new_vars) const {
+    // A TOC info of 0 means the vehicle did not say: assume the firmware's defaults.
+    const std::size_t max_blocks =
+        info_.max_blocks != 0 ? info_.max_blocks : ns::crtp::kLogMaxBlocks;
+    const std::size_t max_ops = info_.max_ops != 0 ? info_.max_ops : ns::crtp::kLogMaxOps;
+    return blocks_.size() + new_blocks <= max_blocks && opsUsed_ + new_vars <= max_ops;
+}
+
+std::vector<LogClient::Block> LogClient::registerConfigLocked(
+    LogConfigId id, Config config, const std::vector<Var>& vars,
+    const std::vector<std::size_t>& sizes, const std::vector<std::vector<std::size_t>>& plan) {
+    std::vector<Block> created;
+    uint8_t next_id = 0;
+    for (const auto& members : plan) {
+        // The lowest block id not in use by another config.
+        while (blocks_.count(next_id) != 0) {
+            ++next_id;
+        }
+        Block b;
+        b.id = next_id;
+        b.config = id;
+        for (std::size_t i : members) {
+            b.vars.push_back(vars[i]);
+            b.bytes += sizes[i];
+        }
+        blocks_[b.id] = b;
+        config.blocks.push_back(b.id);
+        created.push_back(std::move(b));
+    }
+    opsUsed_ += vars.size();
+    configs_[id] = std::move(config);
+    return created;
+}
+
+LogStatus LogClient::add(const std::vector<LogVariable>& variables, uint16_t period_ms,
+                         LogConfigId& id, Done done, SampleHandler handler) {
+    // start() sends the legacy START in 10 ms units, where 1..4 ms would round to 0 ("sample
+    // once"): refused rather than given another meaning.
+    if (period_ms >= 1 && period_ms <= 4) {
+        return LogStatus::InvalidPeriod;
+    }
+    std::vector<Block> created;
+    {
+        std::lock_guard lock(mutex_);
+        if (!toc_) {
+            return LogStatus::NoToc;
+        }
+        std::vector<Var> vars;
+        if (const LogStatus s = resolveVariablesLocked(variables, vars); s != LogStatus::Ok) {
+            return s;
+        }
+        std::vector<std::size_t> sizes;
+        for (const Var& var : vars) {
+            sizes.push_back(ns::crtp::logTypeSize(var.sent));
+        }
+        const auto plan = planLogBlocks(sizes);
+        if (plan.empty() && !vars.empty()) {
+            return LogStatus::InvalidType;
+        }
+        if (!fitsOnVehicleLocked(plan.size(), vars.size())) {
+            return LogStatus::TooManyBlocks;
+        }
+        id = nextConfig_++;
+        Config config;
+        config.period_ms = period_ms;
+        config.handler = std::move(handler);
+        created = registerConfigLocked(id, std::move(config), vars, sizes, plan);
+    }
+    if (created.empty()) {
+        if (done) {
+            done(LogResult{});
+        }
+        return LogStatus::Ok;
+    }
+    auto one = completionAfterAll(created.size(), done);
     for (const Block& b : created) {
         createBlock(b, one, false);
     }
@@ -324,35 +361,15 @@ void LogClient::createBlock(const Block& block,
 void LogClient::forBlocks(const std::vector<uint8_t>& blocks, Done done,
                           const std::function<ns::crtp::Packet(uint8_t)>& encode,
                           uint8_t reply_command) {
-    struct Tally {
-        std::mutex m;
-        std::size_t left = 0;
-        LogResult first;
-    };
-    auto tally = std::make_shared<Tally>();
-    tally->left = blocks.size();
     if (blocks.empty()) {
         if (done) {
             done(LogResult{});
         }
         return;
     }
+    auto one = completionAfterAll(blocks.size(), done);
     for (uint8_t b : blocks) {
-        submitControl(encode(b), reply_command, b, [tally, done](const LogResult& r) {
-            bool last;
-            LogResult result;
-            {
-                std::lock_guard lock(tally->m);
-                if (!r.ok() && tally->first.ok()) {
-                    tally->first = r;
-                }
-                last = --tally->left == 0;
-                result = tally->first;
-            }
-            if (last && done) {
-                done(result);
-            }
-        });
+        submitControl(encode(b), reply_command, b, [one](const LogResult& r) { (*one)(r); });
     }
 }
 

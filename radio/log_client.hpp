@@ -150,6 +150,15 @@ private:
     // Sends one control command per block and calls `done` once all replied (first error wins).
     void forBlocks(const std::vector<uint8_t>& blocks, Done done,
                    const std::function<ns::crtp::Packet(uint8_t)>& encode, uint8_t reply_command);
+    // The steps of add(): the TOC entries of the variables (UnknownVariable/InvalidType at the
+    // first bad one), whether the vehicle has room, and the bookkeeping of the new blocks.
+    LogStatus resolveVariablesLocked(const std::vector<LogVariable>& variables,
+                                     std::vector<Var>& vars) const;
+    bool fitsOnVehicleLocked(std::size_t new_blocks, std::size_t new_vars) const;
+    std::vector<Block> registerConfigLocked(LogConfigId id, Config config,
+                                            const std::vector<Var>& vars,
+                                            const std::vector<std::size_t>& sizes,
+                                            const std::vector<std::vector<std::size_t>>& plan);
     void createBlock(const Block& block, std::shared_ptr<std::function<void(const LogResult&)>> one,
                      bool retried_exists);
     void submitControl(const ns::crtp::Packet& request, uint8_t command, uint8_t block_id,
