@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace station {
@@ -356,29 +357,11 @@ MatX dominating(const MatX& a, const MatX& b) {
            L.transpose();
 }
 
-}  // namespace
-
-Eigen::Vector3d MarkerFitResult::sigma_rad() const {
-    return covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
-}
-
-double MarkerFitResult::worstSigma_rad() const {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance);
-    return std::sqrt(std::max(0.0, eig.eigenvalues()[2]));
-}
-
-MarkerFitResult fitMarkerCalibration(std::span<const MarkerFitImu> imu,
-                                     std::span<const MarkerFitPose> poses,
-                                     const Eigen::Quaterniond& q0, const Eigen::Vector3d& bias0,
-                                     const MarkerFitOptions& options) {
-    MarkerFitResult out;
-    if (imu.size() < 10 || poses.size() < 10) {
-        return out;
-    }
-    Problem p(imu, poses, options);
-    State best;
-    best.q = q0.normalized();
-    // Coarse lag search: q and the anchors fitted at every candidate, lag and bias held.
+// Coarse lag search: q and the anchors fitted at every candidate lag, lag and bias held. The
+// best candidate, or none when no lag leaves two windows to fit.
+std::optional<State> searchLag(Problem& p, const Eigen::Quaterniond& q0,
+                               const Eigen::Vector3d& bias0, const MarkerFitOptions& options) {
+    std::optional<State> best;
     double best_cost = std::numeric_limits<double>::infinity();
     const int steps = options.fitLag && options.lagStep_s > 0.0
                           ? static_cast<int>(std::ceil(options.maxLag_s / options.lagStep_s))
@@ -402,9 +385,14 @@ MarkerFitResult fitMarkerCalibration(std::span<const MarkerFitImu> imu,
         }
     }
     if (!std::isfinite(best_cost)) {
-        return out;
+        return std::nullopt;
     }
-    // The full fit from the best candidate.
+    return best;
+}
+
+// The full fit from the lag search's best candidate; returns how many frames it dropped as
+// outliers.
+int refine(Problem& p, State& best, const Eigen::Vector3d& bias0, const MarkerFitOptions& options) {
     p.buildWindows(best.lag);
     p.setBias(bias0);
     p.initAnchors(best);
@@ -414,18 +402,26 @@ MarkerFitResult fitMarkerCalibration(std::span<const MarkerFitImu> imu,
     // Frames far off the fit (beyond 5× the RMS, at least 1°) are not mocap noise: without
     // them, two more rounds.
     const double rms = std::sqrt(p.cost(best));
-    out.rejected = p.rejectOutliers(best, std::max(5.0 * rms, 1.0 * kPi / 180.0));
-    if (out.rejected > 0) {
+    const int rejected = p.rejectOutliers(best, std::max(5.0 * rms, 1.0 * kPi / 180.0));
+    if (rejected > 0) {
         p.step(best, options.fitLag, options.fitBias);
         p.step(best, options.fitLag, options.fitBias);
     }
+    return rejected;
+}
+
+// The covariances (Cramér–Rao and cluster-robust, see calibration_marker_fit.hpp) and the
+// result's figures at the refined state. False, leaving `out` as it is, when fewer than 100
+// frames (or no degrees of freedom) remain.
+bool reportSolution(Problem& p, const State& best, const MarkerFitOptions& options,
+                    MarkerFitResult& out) {
     p.integrate();
     Problem::Normal n = p.evaluate(best, true);
     const int P = static_cast<int>(n.N.rows());
     p.fixUnfitted(n.N, options.fitLag, options.fitBias);
     const int dof = 3 * n.frames - P;
     if (n.frames < 100 || dof <= 0) {
-        return out;
+        return false;
     }
     const Eigen::LDLT<MatX> ldlt(n.N);
     const MatX Ni = ldlt.solve(MatX::Identity(P, P));
@@ -446,6 +442,7 @@ MarkerFitResult fitMarkerCalibration(std::span<const MarkerFitImu> imu,
     out.covariance = both;
     out.lagSigma_s = std::sqrt(std::max(crb(3, 3), robust(3, 3)));
     out.q_bm = best.q;
+    // One sign for the same rotation, so results compare coefficient by coefficient.
     if (out.q_bm.w() < 0.0) {
         out.q_bm.coeffs() = -out.q_bm.coeffs();
     }
@@ -455,6 +452,37 @@ MarkerFitResult fitMarkerCalibration(std::span<const MarkerFitImu> imu,
     out.frames = n.frames;
     out.windows = static_cast<int>(p.windowCount());
     out.clusters = C;
+    return true;
+}
+
+}  // namespace
+
+Eigen::Vector3d MarkerFitResult::sigma_rad() const {
+    return covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+}
+
+double MarkerFitResult::worstSigma_rad() const {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance);
+    return std::sqrt(std::max(0.0, eig.eigenvalues()[2]));
+}
+
+MarkerFitResult fitMarkerCalibration(std::span<const MarkerFitImu> imu,
+                                     std::span<const MarkerFitPose> poses,
+                                     const Eigen::Quaterniond& q0, const Eigen::Vector3d& bias0,
+                                     const MarkerFitOptions& options) {
+    MarkerFitResult out;
+    if (imu.size() < 10 || poses.size() < 10) {
+        return out;
+    }
+    Problem p(imu, poses, options);
+    std::optional<State> best = searchLag(p, q0, bias0, options);
+    if (!best) {
+        return out;
+    }
+    out.rejected = refine(p, *best, bias0, options);
+    if (!reportSolution(p, *best, options, out)) {
+        return out;
+    }
     out.ok = out.covariance.allFinite() && out.windows >= 2;
     return out;
 }
