@@ -176,82 +176,68 @@ uint32_t skipAnalog(Reader& r, const char* what) {
     return n;
 }
 
-void decodeFrame(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
-    const int32_t number = r.read<int32_t>("frame number");
-    out.frame.frameNumber = static_cast<uint64_t>(static_cast<uint32_t>(number));
-
-    // Marker sets.
-    out.info.markerSets = r.count("marker set count", 5);
+// Marker sets: skipped (the byte count where there is one, else set by set).
+void skipMarkerSets(Reader& r, const NatNetVersion& v, NatNetFrameInfo& info) {
+    info.markerSets = r.count("marker set count", 5);
     if (auto bytes = sectionBytes(r, v, "marker set bytes")) {
         r.skip(*bytes, "marker sets");
-    } else {
-        for (uint32_t i = 0; i < out.info.markerSets && r.ok(); ++i) {
-            r.cstring(kNatNetMaxNameBytes, "marker set name");
-            const uint32_t n = r.count("marker count", 12);
-            r.skip(static_cast<std::size_t>(n) * 12, "marker positions");
-        }
+        return;
     }
-
-    // Other (legacy unlabeled) markers.
-    out.info.otherMarkers = r.count("other marker count", 12);
-    {
-        auto bytes = sectionBytes(r, v, "other marker bytes");
-        const std::size_t start = r.pos();
-        r.skip(static_cast<std::size_t>(out.info.otherMarkers) * 12, "other markers");
-        checkSectionEnd(r, start, bytes, "other markers");
+    for (uint32_t i = 0; i < info.markerSets && r.ok(); ++i) {
+        r.cstring(kNatNetMaxNameBytes, "marker set name");
+        const uint32_t n = r.count("marker count", 12);
+        r.skip(static_cast<std::size_t>(n) * 12, "marker positions");
     }
+}
 
-    // Rigid bodies: what we are here for.
+// A section of `count` items of `item_bytes` each, skipped, and checked against its declared
+// byte count where the version has one.
+void skipFixedItems(Reader& r, const NatNetVersion& v, uint32_t count, std::size_t item_bytes,
+                    const char* bytes_field, const char* section) {
+    auto bytes = sectionBytes(r, v, bytes_field);
+    const std::size_t start = r.pos();
+    r.skip(static_cast<std::size_t>(count) * item_bytes, section);
+    checkSectionEnd(r, start, bytes, section);
+}
+
+// Rigid bodies: what we are here for.
+void readRigidBodies(Reader& r, const NatNetVersion& v, MocapFrame& frame) {
     const uint32_t bodies = r.count("rigid body count", kNatNetRigidBodyBytes);
-    {
-        auto bytes = sectionBytes(r, v, "rigid body bytes");
-        const std::size_t start = r.pos();
-        out.frame.bodies.reserve(bodies);
-        for (uint32_t i = 0; i < bodies && r.ok(); ++i) {
-            RigidBodyPose b = readRigidBody(r);
-            if (r.ok()) {
-                out.frame.bodies.push_back(b);
-            }
+    auto bytes = sectionBytes(r, v, "rigid body bytes");
+    const std::size_t start = r.pos();
+    frame.bodies.reserve(bodies);
+    for (uint32_t i = 0; i < bodies && r.ok(); ++i) {
+        RigidBodyPose b = readRigidBody(r);
+        if (r.ok()) {
+            frame.bodies.push_back(b);
         }
-        checkSectionEnd(r, start, bytes, "rigid bodies");
     }
+    checkSectionEnd(r, start, bytes, "rigid bodies");
+}
 
-    // Skeletons: rigid bodies of their own; skipped.
-    out.info.skeletons = r.count("skeleton count", 8);
+// Skeletons: rigid bodies of their own; skipped.
+void skipSkeletons(Reader& r, const NatNetVersion& v, NatNetFrameInfo& info) {
+    info.skeletons = r.count("skeleton count", 8);
     if (auto bytes = sectionBytes(r, v, "skeleton bytes")) {
         r.skip(*bytes, "skeletons");
-    } else {
-        for (uint32_t i = 0; i < out.info.skeletons && r.ok(); ++i) {
-            r.read<int32_t>("skeleton id");
-            const uint32_t n = r.count("skeleton rigid body count", kNatNetRigidBodyBytes);
-            r.skip(static_cast<std::size_t>(n) * kNatNetRigidBodyBytes, "skeleton rigid bodies");
-        }
+        return;
     }
-
-    // Assets (trained markersets, NatNet 4.1+), always with a byte count.
-    if (v.hasSectionSizes()) {
-        out.info.assets = r.count("asset count", 0);
-        if (auto bytes = sectionBytes(r, v, "asset bytes")) {
-            r.skip(*bytes, "assets");
-        }
+    for (uint32_t i = 0; i < info.skeletons && r.ok(); ++i) {
+        r.read<int32_t>("skeleton id");
+        const uint32_t n = r.count("skeleton rigid body count", kNatNetRigidBodyBytes);
+        r.skip(static_cast<std::size_t>(n) * kNatNetRigidBodyBytes, "skeleton rigid bodies");
     }
+}
 
-    out.info.labeledMarkers = r.count("labeled marker count", kNatNetLabeledMarkerBytes);
-    {
-        auto bytes = sectionBytes(r, v, "labeled marker bytes");
-        const std::size_t start = r.pos();
-        r.skip(static_cast<std::size_t>(out.info.labeledMarkers) * kNatNetLabeledMarkerBytes,
-               "labeled markers");
-        checkSectionEnd(r, start, bytes, "labeled markers");
-    }
-
+// Force plates and devices, in that order: a byte count to skip (4.1+), else walked.
+void skipAnalogSections(Reader& r, const NatNetVersion& v, NatNetFrameInfo& info) {
     struct Analog {
         const char* count;
         const char* bytes;
         uint32_t* n;
     };
-    for (const Analog& a : {Analog{"force plate count", "force plate bytes", &out.info.forcePlates},
-                            Analog{"device count", "device bytes", &out.info.devices}}) {
+    for (const Analog& a : {Analog{"force plate count", "force plate bytes", &info.forcePlates},
+                            Analog{"device count", "device bytes", &info.devices}}) {
         if (v.hasSectionSizes()) {
             *a.n = r.count(a.count, 0);
             if (auto bytes = sectionBytes(r, v, a.bytes)) {
@@ -261,8 +247,10 @@ void decodeFrame(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
             *a.n = skipAnalog(r, a.count);
         }
     }
+}
 
-    // Suffix.
+// Timecode, timestamps and the frame parameters; then nothing but an optional end marker.
+void readSuffix(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
     out.info.timecode = r.read<uint32_t>("timecode");
     out.info.timecodeSubframe = r.read<uint32_t>("timecode subframe");
     const double timestamp = r.read<double>("timestamp");
@@ -288,6 +276,31 @@ void decodeFrame(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
     } else if (r.left() != 0) {
         r.fail(std::to_string(r.left()) + " unexpected bytes after the frame suffix");
     }
+}
+
+// A frame's sections in the order the SDK sends them; a failure sticks in the reader, so the
+// later steps read nothing.
+void decodeFrame(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
+    const int32_t number = r.read<int32_t>("frame number");
+    out.frame.frameNumber = static_cast<uint64_t>(static_cast<uint32_t>(number));
+    skipMarkerSets(r, v, out.info);
+    // Other (legacy unlabeled) markers.
+    out.info.otherMarkers = r.count("other marker count", 12);
+    skipFixedItems(r, v, out.info.otherMarkers, 12, "other marker bytes", "other markers");
+    readRigidBodies(r, v, out.frame);
+    skipSkeletons(r, v, out.info);
+    // Assets (trained markersets, NatNet 4.1+), always with a byte count.
+    if (v.hasSectionSizes()) {
+        out.info.assets = r.count("asset count", 0);
+        if (auto bytes = sectionBytes(r, v, "asset bytes")) {
+            r.skip(*bytes, "assets");
+        }
+    }
+    out.info.labeledMarkers = r.count("labeled marker count", kNatNetLabeledMarkerBytes);
+    skipFixedItems(r, v, out.info.labeledMarkers, kNatNetLabeledMarkerBytes, "labeled marker bytes",
+                   "labeled markers");
+    skipAnalogSections(r, v, out.info);
+    readSuffix(r, v, out);
 }
 
 // A rigid body description after its type (NatNet SDK layout): name, id, parent, offset, then
