@@ -155,10 +155,142 @@ void addViewerOptions(QCommandLineParser& parser) {
                                  QStringLiteral("[LOGFILE]"));
 }
 
+namespace {
+
+struct FigureWindow {
+    double from_s = 0.0;
+    double to_s = 0.0;
+};
+
+// The ids asked for plus the vehicles named; empty with *why when a name is not in the log.
+std::optional<QList<int>> figureVehicles(const FigureRequest& request, const LogListings& l,
+                                         QString* why) {
+    QList<int> vehicles = request.vehicles;
+    for (const QString& name : request.vehicle_names) {
+        QStringList known;
+        std::optional<int> id;
+        for (const auto& v : l.vehicles) {
+            known << QStringLiteral("%1 (id %2)").arg(v.name).arg(v.id);  // --vehicles takes ids
+            if (v.name == name) {
+                id = v.id;
+            }
+        }
+        if (!id) {
+            *why = tr("'%1' has no vehicle named '%2' (it has: %3).")
+                       .arg(request.log, name, known.join(QStringLiteral(", ")));
+            return std::nullopt;
+        }
+        if (!vehicles.contains(*id)) {
+            vehicles << *id;
+        }
+    }
+    return vehicles;
+}
+
+// The window in the log's own time axis, checked against the recording; empty with *why.
+std::optional<FigureWindow> figureWindow(const FigureRequest& request, const LogListings& l,
+                                         QString* why) {
+    const FigureWindow w{request.from_s.value_or(l.t0_s), request.to_s.value_or(l.t1_s)};
+    // A little slack for a value printed from the log's own times.
+    const double slack_s = 1e-9 * std::max({1.0, std::abs(l.t0_s), std::abs(l.t1_s)});
+    if (!(w.from_s < w.to_s)) {
+        *why = tr("The time window must end after it starts (--from %1 s, --to %2 s).")
+                   .arg(seconds(w.from_s), seconds(w.to_s));
+        return std::nullopt;
+    }
+    if (w.from_s < l.t0_s - slack_s || w.to_s > l.t1_s + slack_s) {
+        *why = tr("The time window %1 s … %2 s is not inside the recording (%3 s … %4 s).")
+                   .arg(seconds(w.from_s), seconds(w.to_s), seconds(l.t0_s), seconds(l.t1_s));
+        return std::nullopt;
+    }
+    if (w.to_s - w.from_s < ns::widgets::LogTimeModel::kMinSpan_s) {
+        *why = tr("The time window must be at least 1 ms long.");
+        return std::nullopt;
+    }
+    return w;
+}
+
+// Samples of the layout's channels in the window, from the chunk rows alone.
+int64_t samplesInWindow(const ns::rec::LogReader& reader,
+                        const ns::widgets::LogPresetLayout& layout, const FigureWindow& w) {
+    int64_t n = 0;
+    for (const auto& s : layout.series) {
+        n += reader.sampleCount(s.channel, w.from_s, w.to_s);
+    }
+    for (const auto& t : layout.tracks) {
+        n += std::min(reader.sampleCount(t.x_channel, w.from_s, w.to_s),
+                      reader.sampleCount(t.y_channel, w.from_s, w.to_s));
+    }
+    return n;
+}
+
+// The figure's panel (a time plot or an x–y track) in the paper style, with its data.
+std::unique_ptr<QWidget> figurePanel(const ns::widgets::LogPresetLayout& layout,
+                                     const LogListings& l, ns::widgets::LogTimeModel* time,
+                                     ns::widgets::LogFetcher* fetcher) {
+    if (layout.xy) {
+        auto xy = std::make_unique<ns::widgets::LogXYPanel>(time, fetcher);
+        xy->setTitle(layout.title);
+        xy->setTracks(layout.tracks);
+        paperStyle(xy->chart());
+        return xy;
+    }
+    auto p = std::make_unique<ns::widgets::LogPlotPanel>(time, fetcher);
+    p->setReadoutVisible(false);
+    p->setTitle(layout.title);
+    p->setAxisTitles(layout.left_title, layout.right_title);
+    p->setEvents(l.events);
+    for (const auto& s : layout.series) {
+        p->addSeries(s);
+    }
+    paperStyle(p->chart());
+    return p;
+}
+
+// Lays the panel out at `size` off screen and grabs its chart.
+QImage grabFigure(QWidget* panel, QSize size) {
+    panel->setAttribute(Qt::WA_DontShowOnScreen);
+    panel->resize(size);
+    panel->show();
+    QCoreApplication::processEvents();
+    // The first fetch used the width before layout; ask again at the final size.
+    QChartView* view = nullptr;
+    if (auto* p = qobject_cast<ns::widgets::LogPlotPanel*>(panel)) {
+        p->refetch();
+        view = p->chartView();
+    } else if (auto* xy = qobject_cast<ns::widgets::LogXYPanel*>(panel)) {
+        xy->refetch();
+        view = xy->chartView();
+    }
+    QCoreApplication::processEvents();
+    QImage image = view->grab().toImage();
+    if (image.size() != size) {
+        image = image.scaled(size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+    }
+    return image;
+}
+
+// The time axis the figure was drawn with, not only what was asked for.
+void describeFigure(const QWidget* panel, const ns::widgets::LogTimeModel& time, FigureInfo* info) {
+    info->t0_s = time.viewStart();
+    info->t1_s = time.viewEnd();
+    if (const auto* p = qobject_cast<const ns::widgets::LogPlotPanel*>(panel)) {
+        if (const auto axes = p->chart()->axes(Qt::Horizontal); !axes.isEmpty()) {
+            if (const auto* x = qobject_cast<const QValueAxis*>(axes.front())) {
+                info->t0_s = x->min();
+                info->t1_s = x->max();
+            }
+        }
+    }
+}
+
+}  // namespace
+
 QImage renderLogFigure(const FigureRequest& request, QString* error, FigureInfo* info) {
-    auto fail = [&](const QString& why) {
+    QString why;
+    auto fail = [&](const QString& reason) {
         if (error != nullptr) {
-            *error = why;
+            *error = reason;
         }
         return QImage();
     };
@@ -178,43 +310,16 @@ QImage renderLogFigure(const FigureRequest& request, QString* error, FigureInfo*
         info->warning = QString::fromStdString(reader->recoveryReport());
     }
     const LogListings l = logListings(*reader);
-    QList<int> vehicles = request.vehicles;
-    for (const QString& name : request.vehicle_names) {
-        QStringList known;
-        std::optional<int> id;
-        for (const auto& v : l.vehicles) {
-            known << QStringLiteral("%1 (id %2)").arg(v.name).arg(v.id);  // --vehicles takes ids
-            if (v.name == name) {
-                id = v.id;
-            }
-        }
-        if (!id) {
-            return fail(tr("'%1' has no vehicle named '%2' (it has: %3).")
-                            .arg(request.log, name, known.join(QStringLiteral(", "))));
-        }
-        if (!vehicles.contains(*id)) {
-            vehicles << *id;
-        }
+    std::optional<QList<int>> vehicles = figureVehicles(request, l, &why);
+    const std::optional<FigureWindow> window =
+        vehicles ? figureWindow(request, l, &why) : std::nullopt;
+    if (!vehicles || !window) {
+        return fail(why);
     }
-    // The window in the log's own time axis; a little slack for a value printed from it.
-    const double from_s = request.from_s.value_or(l.t0_s);
-    const double to_s = request.to_s.value_or(l.t1_s);
-    const double slack_s = 1e-9 * std::max({1.0, std::abs(l.t0_s), std::abs(l.t1_s)});
-    if (!(from_s < to_s)) {
-        return fail(tr("The time window must end after it starts (--from %1 s, --to %2 s).")
-                        .arg(seconds(from_s), seconds(to_s)));
+    if (vehicles->isEmpty() && !l.vehicles.isEmpty()) {
+        *vehicles << l.vehicles.front().id;
     }
-    if (from_s < l.t0_s - slack_s || to_s > l.t1_s + slack_s) {
-        return fail(tr("The time window %1 s … %2 s is not inside the recording (%3 s … %4 s).")
-                        .arg(seconds(from_s), seconds(to_s), seconds(l.t0_s), seconds(l.t1_s)));
-    }
-    if (to_s - from_s < ns::widgets::LogTimeModel::kMinSpan_s) {
-        return fail(tr("The time window must be at least 1 ms long."));
-    }
-    if (vehicles.isEmpty() && !l.vehicles.isEmpty()) {
-        vehicles << l.vehicles.front().id;
-    }
-    if (vehicles.isEmpty()) {
+    if (vehicles->isEmpty()) {
         return fail(tr("'%1' has no vehicles to plot.").arg(request.log));
     }
     const auto lookup = [&l](int v,
@@ -226,86 +331,31 @@ QImage renderLogFigure(const FigureRequest& request, QString* error, FigureInfo*
         }
         return std::nullopt;
     };
-    const auto layout = ns::widgets::logPreset(*preset, vehicles, lookup);
+    const auto layout = ns::widgets::logPreset(*preset, *vehicles, lookup);
     if (layout.series.isEmpty() && layout.tracks.isEmpty()) {
         return fail(
             tr("'%1' has none of the channels of the %2 preset (%3).")
                 .arg(request.log, request.preset, layout.missing.join(QStringLiteral(", "))));
     }
-    // A figure with nothing on it is an error, not a blank PNG (from the chunk rows alone).
-    int64_t in_window = 0;
-    for (const auto& s : layout.series) {
-        in_window += reader->sampleCount(s.channel, from_s, to_s);
+    // A figure with nothing on it is an error, not a blank PNG.
+    if (samplesInWindow(*reader, layout, *window) == 0) {
+        return fail(
+            tr("'%1' has no samples of the %2 preset between %3 s and %4 s: no figure.")
+                .arg(request.log, request.preset, seconds(window->from_s), seconds(window->to_s)));
     }
-    for (const auto& t : layout.tracks) {
-        in_window += std::min(reader->sampleCount(t.x_channel, from_s, to_s),
-                              reader->sampleCount(t.y_channel, from_s, to_s));
-    }
-    if (in_window == 0) {
-        return fail(tr("'%1' has no samples of the %2 preset between %3 s and %4 s: no figure.")
-                        .arg(request.log, request.preset, seconds(from_s), seconds(to_s)));
-    }
-    auto source = std::make_shared<LogReaderSource>(reader);
     ns::widgets::LogTimeModel time;
     time.setFullRange(l.t0_s, l.t1_s);
-    time.setView(from_s, to_s);
-    ns::widgets::LogFetcher fetcher(source);
+    time.setView(window->from_s, window->to_s);
+    ns::widgets::LogFetcher fetcher(std::make_shared<LogReaderSource>(reader));
     fetcher.setSynchronous(true);  // the figure is drawn once, with its data
-    QImage image;
-    QWidget* panel = nullptr;
-    QChartView* view = nullptr;
-    std::unique_ptr<QWidget> owner;
-    if (layout.xy) {
-        auto* xy = new ns::widgets::LogXYPanel(&time, &fetcher);
-        owner.reset(xy);
-        xy->setTitle(layout.title);
-        xy->setTracks(layout.tracks);
-        paperStyle(xy->chart());
-        panel = xy;
-        view = xy->chartView();
-    } else {
-        auto* p = new ns::widgets::LogPlotPanel(&time, &fetcher);
-        owner.reset(p);
-        p->setReadoutVisible(false);
-        p->setTitle(layout.title);
-        p->setAxisTitles(layout.left_title, layout.right_title);
-        p->setEvents(l.events);
-        for (const auto& s : layout.series) {
-            p->addSeries(s);
-        }
-        paperStyle(p->chart());
-        panel = p;
-        view = p->chartView();
-    }
-    panel->setAttribute(Qt::WA_DontShowOnScreen);
-    panel->resize(request.size);
-    panel->show();
-    QCoreApplication::processEvents();
-    // The first fetch used the width before layout; ask again at the final size.
-    if (auto* p = qobject_cast<ns::widgets::LogPlotPanel*>(panel)) {
-        p->refetch();
-    } else if (auto* xy = qobject_cast<ns::widgets::LogXYPanel*>(panel)) {
-        xy->refetch();
-    }
-    QCoreApplication::processEvents();
-    image = view->grab().toImage();
+    std::unique_ptr<QWidget> panel = figurePanel(layout, l, &time, &fetcher);
+    const QImage image = grabFigure(panel.get(), request.size);
     if (info != nullptr) {
-        info->t0_s = time.viewStart();
-        info->t1_s = time.viewEnd();
-        // The axis the figure was drawn with, not only what was asked for.
-        if (const auto axes = view->chart()->axes(Qt::Horizontal); !layout.xy && !axes.isEmpty()) {
-            if (const auto* x = qobject_cast<const QValueAxis*>(axes.front())) {
-                info->t0_s = x->min();
-                info->t1_s = x->max();
-            }
-        }
-        info->vehicles = vehicles;
+        describeFigure(panel.get(), time, info);
+        info->vehicles = *vehicles;
         info->warning = QString::fromStdString(reader->recoveryReport());  // damage seen drawing
     }
-    if (image.size() != request.size) {
-        image = image.scaled(request.size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
-    }
-    owner.reset();
+    panel.reset();
     return image;
 }
 

@@ -41,6 +41,23 @@ QString formatValue(double v) {
 
 LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* parent)
     : QWidget(parent), time_(time), fetcher_(fetcher) {
+    buildChart();
+    buildOverlays();
+    buildTable();
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    layout->addWidget(view_, 1);
+    layout->addWidget(table_);
+    buildTimers();
+    connect(time_, &LogTimeModel::viewChanged, this, &LogPlotPanel::onView);
+    connect(time_, &LogTimeModel::cursorChanged, this, &LogPlotPanel::onCursor);
+    connect(chart_, &QChart::plotAreaChanged, this, &LogPlotPanel::onPlotArea);
+    connect(table_, &QTableWidget::itemChanged, this, &LogPlotPanel::onTableEdit);
+    setNiceRange(x_axis_, time_->viewStart(), time_->viewEnd(), kXTicks);
+}
+
+void LogPlotPanel::buildChart() {
     chart_ = new QChart();
     chart_->setAnimationOptions(QChart::NoAnimation);
     chart_->legend()->setAlignment(Qt::AlignTop);
@@ -57,9 +74,11 @@ LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* par
     // The grid follows the left axis only: two value axes' grids at their own ticks interleave.
     right_axis_->setGridLineVisible(false);
     right_axis_->setMinorGridLineVisible(false);
-
     view_ = new LogChartView(chart_, time_, this);
     view_->setRenderHint(QPainter::Antialiasing, true);
+}
+
+void LogPlotPanel::buildOverlays() {
     traces_ = new TraceItem(chart_, x_axis_);
     traces_->setZValue(5);  // over the grid, under the markers and the cursor
     for (QValueAxis* a : {x_axis_, left_axis_, right_axis_}) {
@@ -70,7 +89,9 @@ LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* par
     cursor_line_->setPen(QPen(QColor(60, 60, 60), 1.0, Qt::DashLine));
     cursor_line_->setZValue(20);
     cursor_line_->hide();
+}
 
+void LogPlotPanel::buildTable() {
     table_ = new QTableWidget(0, kColCount, this);
     table_->setHorizontalHeaderLabels(
         {tr("Series"), tr("At cursor"), tr("Unit"), tr("Scale"), tr("Offset")});
@@ -79,13 +100,9 @@ LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* par
     table_->setMaximumHeight(130);
     table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
                             QAbstractItemView::AnyKeyPressed);
+}
 
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(0, 0, 0, 0);
-    layout->setSpacing(2);
-    layout->addWidget(view_, 1);
-    layout->addWidget(table_);
-
+void LogPlotPanel::buildTimers() {
     fetch_timer_ = new QTimer(this);
     fetch_timer_->setSingleShot(true);
     fetch_timer_->setInterval(0);  // coalesces the view changes of one event-loop pass
@@ -98,43 +115,43 @@ LogPlotPanel::LogPlotPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* par
     hold_timer_->setSingleShot(true);
     hold_timer_->setInterval(kHoldPaint_ms);
     connect(hold_timer_, &QTimer::timeout, this, &LogPlotPanel::releasePaint);
+}
 
-    connect(time_, &LogTimeModel::viewChanged, this, &LogPlotPanel::onView);
-    connect(time_, &LogTimeModel::cursorChanged, this, [this] {
-        updateCursor();
-        for (auto& s : series_) {
-            readCursorValue(*s);
-        }
-        updateReadout();
-    });
-    connect(chart_, &QChart::plotAreaChanged, this, [this] {
-        traces_->changed();
-        updateCursor();
-        updateMarkers();
-        // The value labels of the first data usually shift the plot by a few pixels: not worth
-        // a second fetch and paint. A real change of width is.
-        const int columns = plotColumns();
-        if (std::abs(columns - fetched_columns_) > std::max(3, columns / 100)) {
-            scheduleFetch();
-        }
-    });
-    connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
-        if (filling_table_ || item->column() < kColScale) {
-            return;
-        }
-        const int row = item->row();
-        if (row < 0 || row >= static_cast<int>(series_.size())) {
-            return;
-        }
-        bool ok = false;
-        const double v = item->text().toDouble(&ok);
-        SeriesTransform t = series_[row]->spec.transform;
-        if (ok && std::isfinite(v)) {
-            (item->column() == kColScale ? t.scale : t.offset) = v;
-        }
-        setTransform(series_[row]->spec.channel, t);
-    });
-    setNiceRange(x_axis_, time_->viewStart(), time_->viewEnd(), kXTicks);
+void LogPlotPanel::onCursor() {
+    updateCursor();
+    for (auto& s : series_) {
+        readCursorValue(*s);
+    }
+    updateReadout();
+}
+
+void LogPlotPanel::onPlotArea() {
+    traces_->changed();
+    updateCursor();
+    updateMarkers();
+    // The value labels of the first data usually shift the plot by a few pixels: not worth a
+    // second fetch and paint. A real change of width is.
+    const int columns = plotColumns();
+    if (std::abs(columns - fetched_columns_) > std::max(3, columns / 100)) {
+        scheduleFetch();
+    }
+}
+
+void LogPlotPanel::onTableEdit(QTableWidgetItem* item) {
+    if (filling_table_ || item->column() < kColScale) {
+        return;
+    }
+    const int row = item->row();
+    if (row < 0 || row >= static_cast<int>(series_.size())) {
+        return;
+    }
+    bool ok = false;
+    const double v = item->text().toDouble(&ok);
+    SeriesTransform t = series_[row]->spec.transform;
+    if (ok && std::isfinite(v)) {
+        (item->column() == kColScale ? t.scale : t.offset) = v;
+    }
+    setTransform(series_[row]->spec.channel, t);
 }
 
 LogPlotPanel::~LogPlotPanel() {

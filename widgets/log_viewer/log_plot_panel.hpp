@@ -31,6 +31,7 @@ class QValueAxis;
 class QLineSeries;
 class QGraphicsLineItem;
 class QTableWidget;
+class QTableWidgetItem;
 class QLabel;
 class QTimer;
 QT_END_NAMESPACE
@@ -116,6 +117,13 @@ private:
         std::optional<double> at_cursor;  // stored value at the cursor (the readout), untransformed
         QPen pen;                         // the full-quality pen, kept while moving
     };
+    void buildChart();
+    void buildOverlays();  // the trace item, the event markers, the cursor line
+    void buildTable();
+    void buildTimers();
+    void onCursor();
+    void onPlotArea();
+    void onTableEdit(QTableWidgetItem* item);
     Series* find(int channel);
     const Series* find(int channel) const;
     void onView(double t0_s, double t1_s);
