@@ -86,6 +86,17 @@ void restoreParam(StationEngine& engine, const std::string& vehicle, const std::
 
 const char* const kImuVars[6] = {"acc.x", "acc.y", "acc.z", "gyro.x", "gyro.y", "gyro.z"};
 
+// Where a log variable goes in a Partial (the last match, as the names are distinct).
+std::optional<int> imuVariableIndex(const std::string& variable) {
+    std::optional<int> k;
+    for (int i = 0; i < 6; ++i) {
+        if (variable == kImuVars[i]) {
+            k = i;
+        }
+    }
+    return k;
+}
+
 }  // namespace
 
 const std::vector<std::string>& calibrationTelemetryVariables() {
@@ -139,11 +150,7 @@ CalibrationProcedure::~CalibrationProcedure() {
     if (subscribed_) {
         engine_.telemetry().unsubscribe(token_);
     }
-    std::vector<std::string> names;
-    for (const Track& t : tracks_) {
-        names.push_back(t.name);
-    }
-    if (!names.empty()) {
+    if (const std::vector<std::string> names = trackNames(); !names.empty()) {
         engine_.stopExtraTelemetry(names);
     }
 }
@@ -152,13 +159,39 @@ double CalibrationProcedure::seconds() const {
     return std::chrono::duration<double>(engine_.now()).count();
 }
 
-CommandResult CalibrationProcedure::start() {
-    if (stage_ != CalibrationStage::Idle) {
-        return CommandResult::fail("calibration: already started");
+std::vector<std::string> CalibrationProcedure::trackNames() const {
+    std::vector<std::string> names;
+    for (const Track& t : tracks_) {
+        names.push_back(t.name);
     }
-    if (!options_.marker && !options_.frame) {
-        return CommandResult::fail("calibration: nothing to calibrate");
+    return names;
+}
+
+namespace {
+
+// Why a vehicle cannot take part, if it cannot: the motion needs it connected, on the ground and
+// seen by the motion capture.
+std::optional<std::string> refusalFor(const std::string& name, const VehicleStatus* status,
+                                      const VehicleSpec* spec) {
+    if (status == nullptr || spec == nullptr || !status->enabled) {
+        return "calibration: no enabled vehicle " + name;
     }
+    if (!status->connect.ready()) {
+        return "calibration: " + name + " is not connected";
+    }
+    if (status->mode != PilotMode::Grounded) {
+        return "calibration: " + name + " must be on the ground (it is " + toString(status->mode) +
+               ")";
+    }
+    if (!status->hasPose || status->mocapLost) {
+        return "calibration: the motion capture does not see " + name;
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+CommandResult CalibrationProcedure::chooseTracks() {
     const Roster roster = engine_.currentRoster();
     const auto all = engine_.status();
     std::vector<std::string> names = options_.vehicles;
@@ -178,30 +211,28 @@ CommandResult CalibrationProcedure::start() {
     std::vector<Track> tracks;
     for (const std::string& n : names) {
         const auto it = std::find_if(all.begin(), all.end(), [&](auto& s) { return s.name == n; });
+        const VehicleStatus* status = it == all.end() ? nullptr : &*it;
         const VehicleSpec* spec = roster.find(n);
-        if (it == all.end() || spec == nullptr || !it->enabled) {
-            return CommandResult::fail("calibration: no enabled vehicle " + n);
-        }
-        if (!it->connect.ready()) {
-            return CommandResult::fail("calibration: " + n + " is not connected");
-        }
-        if (it->mode != PilotMode::Grounded) {
-            return CommandResult::fail("calibration: " + n + " must be on the ground (it is " +
-                                       toString(it->mode) + ")");
-        }
-        if (!it->hasPose || it->mocapLost) {
-            return CommandResult::fail("calibration: the motion capture does not see " + n);
+        if (const auto why = refusalFor(n, status, spec)) {
+            return CommandResult::fail(*why);
         }
         Track t;
         t.name = n;
-        t.index = it->index;
+        t.index = status->index;
         t.body = spec->mocapId;
         tracks.push_back(std::move(t));
     }
+    // Only a complete set replaces the tracks: a refusal leaves the procedure untouched.
     tracks_ = std::move(tracks);
+    return {};
+}
+
+void CalibrationProcedure::attachToEngine() {
     token_ =
         engine_.telemetry().subscribe([this](const TelemetryHub::Batch& b) { onTelemetry(b); });
     subscribed_ = true;
+    // The observer runs on the mocap thread and may outlive the procedure: it holds the inbox
+    // weakly and only queues frames for tick().
     std::weak_ptr<MocapInbox> weak = inbox_;
     engine_.setMocapObserver([weak](const MocapFrame& f) {
         if (auto in = weak.lock()) {
@@ -210,35 +241,55 @@ CommandResult CalibrationProcedure::start() {
             ++in->count;
         }
     });
-    const CommandResult r = engine_.startExtraTelemetry(
-        names, calibrationTelemetryVariables(), options_.telemetryPeriod_ms,
-        [this](const std::string& vehicle, std::string error) {
-            if (!error.empty()) {
-                fail("telemetry for " + vehicle + ": " + error);
-                return;
-            }
-            for (Track& t : tracks_) {
-                if (t.name == vehicle) {
-                    t.telemetryStarted = true;
-                }
-            }
-        });
-    if (!r.ok) {
+}
+
+CommandResult CalibrationProcedure::startImuTelemetry() {
+    return engine_.startExtraTelemetry(trackNames(), calibrationTelemetryVariables(),
+                                       options_.telemetryPeriod_ms,
+                                       [this](const std::string& vehicle, std::string error) {
+                                           if (!error.empty()) {
+                                               fail("telemetry for " + vehicle + ": " + error);
+                                               return;
+                                           }
+                                           for (Track& t : tracks_) {
+                                               if (t.name == vehicle) {
+                                                   t.telemetryStarted = true;
+                                               }
+                                           }
+                                       });
+}
+
+void CalibrationProcedure::readOldLambdas() {
+    // The old setpoint filter, to restore after the motion. A vehicle without the parameter
+    // (or that does not answer) keeps its own and rocks more gently.
+    std::weak_ptr<int> alive = alive_;
+    for (std::size_t k = 0; k < tracks_.size(); ++k) {
+        engine_.readParam(tracks_[k].name, "posFilt.lamSp",
+                          [this, alive, k](const radio::ParamResult& p) {
+                              if (alive.lock() && p.ok() && p.value && k < tracks_.size()) {
+                                  tracks_[k].lambda0 = p.value->toDouble();
+                              }
+                          });
+    }
+}
+
+CommandResult CalibrationProcedure::start() {
+    if (stage_ != CalibrationStage::Idle) {
+        return CommandResult::fail("calibration: already started");
+    }
+    if (!options_.marker && !options_.frame) {
+        return CommandResult::fail("calibration: nothing to calibrate");
+    }
+    if (const CommandResult r = chooseTracks(); !r.ok) {
+        return r;
+    }
+    attachToEngine();
+    if (const CommandResult r = startImuTelemetry(); !r.ok) {
         fail(r.message);
         return r;
     }
     if (options_.marker && options_.setpointLambda_rad_s > 0.0) {
-        // The old setpoint filter, to restore after the motion. A vehicle without the parameter
-        // (or that does not answer) keeps its own and rocks more gently.
-        std::weak_ptr<int> alive = alive_;
-        for (std::size_t k = 0; k < tracks_.size(); ++k) {
-            engine_.readParam(tracks_[k].name, "posFilt.lamSp",
-                              [this, alive, k](const radio::ParamResult& p) {
-                                  if (alive.lock() && p.ok() && p.value && k < tracks_.size()) {
-                                      tracks_[k].lambda0 = p.value->toDouble();
-                                  }
-                              });
-        }
+        readOldLambdas();
     }
     enter(CalibrationStage::StartingTelemetry);
     return {};
@@ -270,11 +321,7 @@ void CalibrationProcedure::fail(const std::string& why) {
 void CalibrationProcedure::landAndDetach() {
     setLambda(false);
     if (flew_) {
-        std::vector<std::string> names;
-        for (const Track& t : tracks_) {
-            names.push_back(t.name);
-        }
-        engine_.land(names);
+        engine_.land(trackNames());
     }
     engine_.setMocapObserver({});
 }
@@ -313,8 +360,7 @@ void CalibrationProcedure::setLambda(bool motion) {
 // The motion waits for the filter change (2 s at most: without it the fit still works, on
 // smaller tilts and with a larger σ).
 bool CalibrationProcedure::lambdaReady(double now) const {
-    if (!(options_.setpointLambda_rad_s > 0.0) || lambdaAsked_s_ < 0.0 ||
-        now - lambdaAsked_s_ > 2.0) {
+    if (!(options_.setpointLambda_rad_s > 0.0) || !lambdaAsked_s_ || now - *lambdaAsked_s_ > 2.0) {
         return true;
     }
     return std::all_of(tracks_.begin(), tracks_.end(),
@@ -355,19 +401,14 @@ void CalibrationProcedure::onTelemetry(const TelemetryHub::Batch& batch) {
         if (t == nullptr) {
             continue;
         }
-        int k = -1;
-        for (int i = 0; i < 6; ++i) {
-            if (s.variable == kImuVars[i]) {
-                k = i;
-            }
-        }
-        if (k < 0) {
+        const std::optional<int> k = imuVariableIndex(s.variable);
+        if (!k) {
             continue;
         }
         Partial& p = t->partial[s.vehicleTime_ms];
         p.t_s = s.stationTime_s;
-        p.v[k] = s.value;
-        p.mask |= 1u << k;
+        p.v[*k] = s.value;
+        p.mask |= 1u << *k;
         if (p.mask == 0x3Fu) {
             ImuSample m;
             m.t_s = p.t_s;
@@ -375,8 +416,8 @@ void CalibrationProcedure::onTelemetry(const TelemetryHub::Batch& batch) {
                              static_cast<float>(p.v[2]));
             // gyro.* is in deg/s, as bitcraze logs it (docs/stock-surface.md).
             m.gyro = ns::degToRad(1.0f) * ns::Vec3(static_cast<float>(p.v[3]),
-                                                    static_cast<float>(p.v[4]),
-                                                    static_cast<float>(p.v[5]));
+                                                   static_cast<float>(p.v[4]),
+                                                   static_cast<float>(p.v[5]));
             if (m.acc.allFinite() && m.gyro.allFinite() &&
                 (t->imu.empty() || m.t_s > t->imu.back().t_s)) {
                 t->imu.push_back(m);
@@ -475,145 +516,191 @@ bool CalibrationProcedure::commandLeg() {
     return true;
 }
 
-void CalibrationProcedure::tick() {
-    if (finished() || stage_ == CalibrationStage::Idle) {
-        return;
-    }
-    drainMocap();
-    const double now = seconds();
-    const double in_stage = now - stageStart_s_;
-    std::vector<std::string> names;
-    for (const Track& t : tracks_) {
-        names.push_back(t.name);
-    }
+std::optional<std::string> CalibrationProcedure::lostVehicle() const {
     for (const Track& t : tracks_) {
         const auto s = engine_.status(t.name);
         if (s && (s->link == radio::LinkState::Lost || s->mode == PilotMode::Stopped ||
                   s->mode == PilotMode::LinkLost)) {
-            fail(t.name + ": " + (s->mode == PilotMode::Stopped ? "stopped" : "link lost"));
-            return;
+            return t.name + ": " + (s->mode == PilotMode::Stopped ? "stopped" : "link lost");
         }
     }
+    return std::nullopt;
+}
+
+bool CalibrationProcedure::stageTimedOut(double in_stage) const {
+    // Timed stages end by themselves; the motion has a timeout per leg; Result and Applying
+    // wait for the user and the vehicles' replies.
     const bool timed = stage_ == CalibrationStage::StillBefore ||
                        stage_ == CalibrationStage::StillAfter ||
                        stage_ == CalibrationStage::Settling;
-    if (!timed && stage_ != CalibrationStage::Result && stage_ != CalibrationStage::Applying &&
-        stage_ != CalibrationStage::Motion && in_stage > options_.stageTimeout_s) {
-        fail(std::string("timed out: ") + toString(stage_));
+    return !timed && stage_ != CalibrationStage::Result && stage_ != CalibrationStage::Applying &&
+           stage_ != CalibrationStage::Motion && in_stage > options_.stageTimeout_s;
+}
+
+double CalibrationProcedure::stageFraction(double in_stage) const {
+    switch (stage_) {
+        case CalibrationStage::StillBefore:
+        case CalibrationStage::StillAfter:
+            return in_stage / options_.still_s;
+        case CalibrationStage::Settling:
+            return in_stage / options_.settle_s;
+        case CalibrationStage::Motion:
+            return static_cast<double>(leg_) / static_cast<double>(legsFor(options_).size());
+        default:
+            return 0.0;
+    }
+}
+
+void CalibrationProcedure::tickStartingTelemetry() {
+    // 20 samples of each: the stream is running, not just its first packet.
+    const bool ready = std::all_of(tracks_.begin(), tracks_.end(), [](const Track& t) {
+        return t.telemetryStarted && t.imu.size() >= 20 && t.poses.size() >= 20;
+    });
+    if (ready) {
+        enter(CalibrationStage::StillBefore);
+        stillBefore_.begin_s = seconds();
+    }
+}
+
+bool CalibrationProcedure::tickStillBefore(double now, double in_stage) {
+    if (in_stage >= options_.still_s) {
+        stillBefore_.end_s = now;
+        const CommandResult r = engine_.takeoff(trackNames(), options_.height_m);
+        if (!r.ok) {
+            fail("take-off: " + r.message);
+            return false;
+        }
+        flew_ = true;
+        enter(CalibrationStage::TakingOff);
+    }
+    return true;
+}
+
+void CalibrationProcedure::tickTakingOff() {
+    if (!allModes(PilotMode::Hovering)) {
         return;
     }
-    double fraction = 0.0;
-    switch (stage_) {
-        case CalibrationStage::StartingTelemetry: {
-            const bool ready = std::all_of(tracks_.begin(), tracks_.end(), [](const Track& t) {
-                return t.telemetryStarted && t.imu.size() >= 20 && t.poses.size() >= 20;
-            });
-            if (ready) {
-                enter(CalibrationStage::StillBefore);
-                stillBefore_.begin_s = seconds();
-            }
-            break;
-        }
-        case CalibrationStage::StillBefore:
-            fraction = in_stage / options_.still_s;
-            if (in_stage >= options_.still_s) {
-                stillBefore_.end_s = now;
-                const CommandResult r = engine_.takeoff(names, options_.height_m);
-                if (!r.ok) {
-                    fail("take-off: " + r.message);
-                    return;
-                }
-                flew_ = true;
-                enter(CalibrationStage::TakingOff);
-            }
-            break;
-        case CalibrationStage::TakingOff:
-            if (allModes(PilotMode::Hovering)) {
-                for (Track& t : tracks_) {
-                    const auto s = engine_.status(t.name);
-                    t.home = s->setpoint.p;
-                    t.yaw0_rad = s->setpoint.yaw_rad;
-                }
-                enter(CalibrationStage::Motion);
-                motion_.begin_s = seconds();
-                leg_ = 0;
-                legSent_s_ = seconds() - 1.0;  // the first leg as soon as the filter is set
-                if (options_.marker) {
-                    setLambda(true);
-                }
-            }
-            break;
-        case CalibrationStage::Motion: {
-            const std::size_t n = legsFor(options_).size();
-            fraction = static_cast<double>(leg_) / static_cast<double>(n);
-            if (now - legSent_s_ > options_.stageTimeout_s) {
-                fail("timed out: motion");
-                return;
-            }
-            if (options_.marker && now - lastLive_s_ >= 3.0) {
-                lastLive_s_ = now;
-                motion_.end_s = now;
-                std::optional<double> worst;
-                for (const Track& t : tracks_) {
-                    const VehicleCalibrationResult r = estimateMarker(t, nullptr, true);
-                    if (r.pairs > 0) {
-                        worst = std::max(worst.value_or(0.0), r.residual_deg);
-                    }
-                }
-                liveResidual_deg_ = worst;
-            }
-            if (now - legSent_s_ >= 0.5 && allModes(PilotMode::Hovering) && lambdaReady(now)) {
-                if (leg_ >= n) {
-                    motion_.end_s = now;
-                    setLambda(false);
-                    const CommandResult r = engine_.land(names);
-                    if (!r.ok) {
-                        fail("landing: " + r.message);
-                        return;
-                    }
-                    enter(CalibrationStage::Landing);
-                } else if (!commandLeg()) {
-                    return;
-                }
-            }
-            break;
-        }
-        case CalibrationStage::Landing: {
-            bool down = allModes(PilotMode::Grounded);
-            for (const Track& t : tracks_) {
-                const auto s = engine_.status(t.name);
-                down = down && s && s->flightState &&
-                       (*s->flightState == ns::FlightState::Landed ||
-                        *s->flightState == ns::FlightState::Idle);
-            }
-            if (down) {
-                flew_ = false;
-                enter(CalibrationStage::Settling);
-            }
-            break;
-        }
-        case CalibrationStage::Settling:
-            fraction = in_stage / options_.settle_s;
-            if (in_stage >= options_.settle_s) {
-                enter(CalibrationStage::StillAfter);
-                stillAfter_.begin_s = seconds();
-            }
-            break;
-        case CalibrationStage::StillAfter:
-            fraction = in_stage / options_.still_s;
-            if (in_stage >= options_.still_s) {
-                stillAfter_.end_s = now;
-                engine_.stopExtraTelemetry(names);
-                engine_.setMocapObserver({});
-                CalibrationReport r = estimate();
-                enter(CalibrationStage::Result);
-                std::lock_guard lock(stateMutex_);
-                report_ = std::move(r);
-            }
-            break;
-        default:
-            break;
+    // The motion is planned around where each vehicle hovers and the heading it has there.
+    for (Track& t : tracks_) {
+        const auto s = engine_.status(t.name);
+        t.home = s->setpoint.p;
+        t.yaw0_rad = s->setpoint.yaw_rad;
     }
+    enter(CalibrationStage::Motion);
+    motion_.begin_s = seconds();
+    leg_ = 0;
+    legSent_s_ = seconds() - 1.0;  // the first leg as soon as the filter is set
+    if (options_.marker) {
+        setLambda(true);
+    }
+}
+
+void CalibrationProcedure::updateLiveResidual(double now) {
+    // A coarse fit every 3 s: enough for the wizard's live figure, cheap enough for the tick.
+    if (!options_.marker || now - lastLive_s_ < 3.0) {
+        return;
+    }
+    lastLive_s_ = now;
+    motion_.end_s = now;
+    std::optional<double> worst;
+    for (const Track& t : tracks_) {
+        const VehicleCalibrationResult r = estimateMarker(t, nullptr, true);
+        if (r.pairs > 0) {
+            worst = std::max(worst.value_or(0.0), r.residual_deg);
+        }
+    }
+    liveResidual_deg_ = worst;
+}
+
+bool CalibrationProcedure::tickMotion(double now) {
+    if (now - legSent_s_ > options_.stageTimeout_s) {
+        fail("timed out: motion");
+        return false;
+    }
+    updateLiveResidual(now);
+    // The next leg once every vehicle has finished the last one (and half a second has passed,
+    // so a mode that has not switched yet is not mistaken for the end of the leg).
+    if (!(now - legSent_s_ >= 0.5 && allModes(PilotMode::Hovering) && lambdaReady(now))) {
+        return true;
+    }
+    if (leg_ < legsFor(options_).size()) {
+        return commandLeg();
+    }
+    motion_.end_s = now;
+    setLambda(false);
+    const CommandResult r = engine_.land(trackNames());
+    if (!r.ok) {
+        fail("landing: " + r.message);
+        return false;
+    }
+    enter(CalibrationStage::Landing);
+    return true;
+}
+
+void CalibrationProcedure::tickLanding() {
+    // Down means the station's mode and the vehicle's own state machine agree: the second still
+    // phase must not begin while the motors still run.
+    bool down = allModes(PilotMode::Grounded);
+    for (const Track& t : tracks_) {
+        const auto s = engine_.status(t.name);
+        down = down && s && s->flightState &&
+               (*s->flightState == ns::FlightState::Landed ||
+                *s->flightState == ns::FlightState::Idle);
+    }
+    if (down) {
+        flew_ = false;
+        enter(CalibrationStage::Settling);
+    }
+}
+
+void CalibrationProcedure::tickSettling(double in_stage) {
+    if (in_stage >= options_.settle_s) {
+        enter(CalibrationStage::StillAfter);
+        stillAfter_.begin_s = seconds();
+    }
+}
+
+void CalibrationProcedure::tickStillAfter(double now, double in_stage) {
+    if (in_stage >= options_.still_s) {
+        stillAfter_.end_s = now;
+        engine_.stopExtraTelemetry(trackNames());
+        engine_.setMocapObserver({});
+        CalibrationReport r = estimate();
+        enter(CalibrationStage::Result);
+        std::lock_guard lock(stateMutex_);
+        report_ = std::move(r);
+    }
+}
+
+bool CalibrationProcedure::advanceStage(double now, double in_stage) {
+    switch (stage_) {
+        case CalibrationStage::StartingTelemetry:
+            tickStartingTelemetry();
+            return true;
+        case CalibrationStage::StillBefore:
+            return tickStillBefore(now, in_stage);
+        case CalibrationStage::TakingOff:
+            tickTakingOff();
+            return true;
+        case CalibrationStage::Motion:
+            return tickMotion(now);
+        case CalibrationStage::Landing:
+            tickLanding();
+            return true;
+        case CalibrationStage::Settling:
+            tickSettling(in_stage);
+            return true;
+        case CalibrationStage::StillAfter:
+            tickStillAfter(now, in_stage);
+            return true;
+        default:
+            return true;
+    }
+}
+
+void CalibrationProcedure::publishProgress(double fraction) {
+    // Each stage's share of the whole run, Idle to Result: the stages before the current one
+    // count in full, the current one by its fraction; from Applying on the run is complete.
     static const double kWeights[] = {0, 0.02, 0.15, 0.08, 0.45, 0.08, 0.05, 0.15, 0.02};
     double overall = 0.0;
     const int si = static_cast<int>(stage_);
@@ -631,30 +718,62 @@ void CalibrationProcedure::tick() {
     progress_.liveResidual_deg = liveResidual_deg_;
 }
 
-VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t, ns::Quat* q_bm_used,
-                                                              bool live) const {
-    VehicleCalibrationResult out;
-    out.vehicle = t.name;
-    const Roster roster = engine_.currentRoster();
-    if (const VehicleSpec* spec = roster.find(t.name); spec && spec->hasMarkerCalibration) {
-        out.hadPrevious = true;
-        out.previous_q_bm = spec->q_bm;
+void CalibrationProcedure::tick() {
+    if (finished() || stage_ == CalibrationStage::Idle) {
+        return;
     }
+    drainMocap();
+    const double now = seconds();
+    const double in_stage = now - stageStart_s_;
+    if (const auto why = lostVehicle()) {
+        fail(*why);
+        return;
+    }
+    if (stageTimedOut(in_stage)) {
+        fail(std::string("timed out: ") + toString(stage_));
+        return;
+    }
+    // Taken before the step, of the stage the tick began in: on a stage change the new stage
+    // shows it until the next tick.
+    const double fraction = stageFraction(in_stage);
+    // A failed step has already set the progress (fail()).
+    if (advanceStage(now, in_stage)) {
+        publishProgress(fraction);
+    }
+}
+
+namespace {
+
+// The largest 1σ of a covariance, in degrees: the worst-determined direction.
+double worstSigmaDeg(const Eigen::Matrix3d& covariance) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> e(covariance);
+    return std::sqrt(std::max(0.0, e.eigenvalues()[2])) * kRadToDeg;
+}
+
+}  // namespace
+
+bool CalibrationProcedure::isStill(double t_s) const {
+    return stillBefore_.contains(t_s) || stillAfter_.contains(t_s);
+}
+
+ns::MarkerCalibration CalibrationProcedure::stillPhases(const Track& t) const {
     ns::MarkerCalibration still;
-    auto inside = [](const Interval& i, double s) { return s >= i.begin_s && s <= i.end_s; };
     for (const ImuSample& m : t.imu) {
-        if (inside(stillBefore_, m.t_s) || inside(stillAfter_, m.t_s)) {
+        if (isStill(m.t_s)) {
             if (const auto q = poseAt(t, m.t_s)) {
                 still.addStill(m.acc, m.gyro, *q);
             }
         }
     }
-    const ns::MarkerCalibrationResult still_r = still.estimate();
-    out.stillSamples = still.stillSamples();
+    return still;
+}
+
+MarkerFitResult CalibrationProcedure::fitMotion(const Track& t, const ns::Vec3& gyroBias_rad_s,
+                                                bool live) const {
     // The motion's samples and frames, in order (frames a little beyond it: the lag).
     std::vector<MarkerFitImu> imu;
     for (const ImuSample& m : t.imu) {
-        if (inside(motion_, m.t_s)) {
+        if (motion_.contains(m.t_s)) {
             imu.push_back({m.t_s, m.gyro.cast<double>()});
         }
     }
@@ -662,7 +781,7 @@ VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t, ns
     const Interval around{motion_.begin_s - options_.maxLag_s - 0.1,
                           motion_.end_s + options_.maxLag_s + 0.1};
     for (const PoseAt& p : t.poses) {
-        if (inside(around, p.t_s)) {
+        if (around.contains(p.t_s)) {
             poses.push_back({p.t_s, p.q_mv.cast<double>().normalized()});
         }
     }
@@ -675,17 +794,14 @@ VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t, ns
         fo.lagStep_s = 0.02;
         fo.iterations = 2;
     }
-    const MarkerFitResult fit = fitMarkerCalibration(imu, poses, Eigen::Quaterniond::Identity(),
-                                                     still.gyroBias_rad_s().cast<double>(), fo);
-    if (q_bm_used) {
-        *q_bm_used = out.hadPrevious ? out.previous_q_bm : ns::Quat::Identity();
-    }
-    if (!fit.ok) {
-        out.problem = "too little motion in the data";
-        out.pairs = fit.frames;
-        return out;
-    }
-    const double max_sigma_rad = options_.maxSigma_deg / kRadToDeg;
+    return fitMarkerCalibration(imu, poses, Eigen::Quaterniond::Identity(),
+                                gyroBias_rad_s.cast<double>(), fo);
+}
+
+namespace {
+
+// The fit's figures in the report's units.
+void reportFit(const MarkerFitResult& fit, VehicleCalibrationResult& out) {
     out.q_bm = fit.q_bm.cast<float>().normalized();
     out.pairs = fit.frames;
     out.rejected = fit.rejected;
@@ -695,22 +811,18 @@ VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t, ns
     out.sigmaRoll_deg = sd.x();
     out.sigmaPitch_deg = sd.y();
     out.sigmaYaw_deg = sd.z();
-    auto worst = [](const Eigen::Matrix3d& c) {
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> e(c);
-        return std::sqrt(std::max(0.0, e.eigenvalues()[2])) * kRadToDeg;
-    };
-    out.crbSigma_deg = worst(fit.crbCovariance);
-    out.robustSigma_deg = worst(fit.robustCovariance);
+    out.crbSigma_deg = worstSigmaDeg(fit.crbCovariance);
+    out.robustSigma_deg = worstSigmaDeg(fit.robustCovariance);
     out.lag_ms = fit.lag_s * 1e3;
     out.lagSigma_ms = fit.lagSigma_s * 1e3;
-    if (out.stillSamples > 0) {
-        const ns::Vec3 z_fit = out.q_bm * ns::Vec3::UnitZ();
-        const ns::Vec3 z_grav = still_r.gravity_q_bm * ns::Vec3::UnitZ();
-        out.gravityDisagreement_deg =
-            std::acos(std::clamp(static_cast<double>(z_fit.dot(z_grav)), -1.0, 1.0)) * kRadToDeg;
-    }
-    out.angle_deg = angleDeg(out.q_bm);
-    out.change_deg = angleDeg(out.previous_q_bm.conjugate() * out.q_bm);
+}
+
+}  // namespace
+
+void CalibrationProcedure::judgeMarkerFit(const MarkerFitResult& fit,
+                                          const ns::MarkerCalibration& still,
+                                          VehicleCalibrationResult& out) const {
+    const double max_sigma_rad = options_.maxSigma_deg / kRadToDeg;
     const bool enough_still = out.stillSamples >= still.config.min_still_samples;
     const bool fits = fit.residual_rad <= still.config.max_residual_rad;
     const bool sure = fit.worstSigma_rad() <= max_sigma_rad;
@@ -720,9 +832,44 @@ VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t, ns
                       : !fits       ? "the residual is too large (did the vehicle touch something?)"
                                     : "the motion did not excite every axis well enough";
     }
+}
+
+VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t, ns::Quat* q_bm_used,
+                                                              bool live) const {
+    VehicleCalibrationResult out;
+    out.vehicle = t.name;
+    const Roster roster = engine_.currentRoster();
+    if (const VehicleSpec* spec = roster.find(t.name); spec && spec->hasMarkerCalibration) {
+        out.hadPrevious = true;
+        out.previous_q_bm = spec->q_bm;
+    }
+    // What the frame alignment uses when this run gives no valid q_bm.
+    const ns::Quat fallback_q_bm = out.hadPrevious ? out.previous_q_bm : ns::Quat::Identity();
+    const ns::MarkerCalibration still = stillPhases(t);
+    const ns::MarkerCalibrationResult still_r = still.estimate();
+    out.stillSamples = still.stillSamples();
+    const MarkerFitResult fit = fitMotion(t, still.gyroBias_rad_s(), live);
     if (q_bm_used) {
-        *q_bm_used =
-            out.valid ? out.q_bm : (out.hadPrevious ? out.previous_q_bm : ns::Quat::Identity());
+        *q_bm_used = fallback_q_bm;
+    }
+    if (!fit.ok) {
+        out.problem = "too little motion in the data";
+        out.pairs = fit.frames;
+        return out;
+    }
+    reportFit(fit, out);
+    if (out.stillSamples > 0) {
+        // The still phases' gravity gives q_bm's roll and pitch independently of the fit.
+        const ns::Vec3 z_fit = out.q_bm * ns::Vec3::UnitZ();
+        const ns::Vec3 z_grav = still_r.gravity_q_bm * ns::Vec3::UnitZ();
+        out.gravityDisagreement_deg =
+            std::acos(std::clamp(static_cast<double>(z_fit.dot(z_grav)), -1.0, 1.0)) * kRadToDeg;
+    }
+    out.angle_deg = angleDeg(out.q_bm);
+    out.change_deg = angleDeg(out.previous_q_bm.conjugate() * out.q_bm);
+    judgeMarkerFit(fit, still, out);
+    if (q_bm_used) {
+        *q_bm_used = out.valid ? out.q_bm : fallback_q_bm;
     }
     return out;
 }
@@ -748,9 +895,7 @@ CalibrationReport CalibrationProcedure::estimate() const {
         }
         if (options_.frame) {
             for (const ImuSample& m : t.imu) {
-                const bool still = (m.t_s >= stillBefore_.begin_s && m.t_s <= stillBefore_.end_s) ||
-                                   (m.t_s >= stillAfter_.begin_s && m.t_s <= stillAfter_.end_s);
-                if (still) {
+                if (isStill(m.t_s)) {
                     if (const auto q = poseAt(t, m.t_s)) {
                         fa.addSample(static_cast<int>(j), m.acc,
                                      ns::applyMarkerCalibration(*q, q_bm));

@@ -30,7 +30,9 @@
 #include <string>
 #include <vector>
 
+#include "app/station/calibration_marker_fit.hpp"
 #include "app/station/station_engine.hpp"
+#include "core/calib/marker_calibration.hpp"
 
 namespace station {
 
@@ -191,7 +193,8 @@ private:
         bool lambdaSet = false;         // and confirmed
     };
     struct Interval {
-        double begin_s = 0.0, end_s = -1.0;
+        double begin_s = 0.0, end_s = -1.0;  // empty until the stage has run
+        bool contains(double t_s) const { return t_s >= begin_s && t_s <= end_s; }
     };
 
     void enter(CalibrationStage s);
@@ -203,6 +206,37 @@ private:
     void onTelemetry(const TelemetryHub::Batch& batch);
     bool allModes(PilotMode m) const;
     bool commandLeg();
+    std::vector<std::string> trackNames() const;
+
+    // The steps of start(): the vehicles (all refused if one is not ready), the engine's
+    // telemetry and mocap feeds, the IMU log blocks, the setpoint filters to restore later.
+    CommandResult chooseTracks();
+    void attachToEngine();
+    CommandResult startImuTelemetry();
+    void readOldLambdas();
+
+    // The steps of tick(). The tick... functions returning bool return false when they failed
+    // the procedure (fail() has then set the progress).
+    std::optional<std::string> lostVehicle() const;  // why the run cannot go on, if so
+    bool stageTimedOut(double in_stage) const;
+    double stageFraction(double in_stage) const;
+    bool advanceStage(double now, double in_stage);
+    void tickStartingTelemetry();
+    bool tickStillBefore(double now, double in_stage);
+    void tickTakingOff();
+    bool tickMotion(double now);
+    void updateLiveResidual(double now);
+    void tickLanding();
+    void tickSettling(double in_stage);
+    void tickStillAfter(double now, double in_stage);
+    void publishProgress(double fraction);
+
+    // The steps of estimateMarker().
+    bool isStill(double t_s) const;  // in either still phase
+    ns::MarkerCalibration stillPhases(const Track& t) const;
+    MarkerFitResult fitMotion(const Track& t, const ns::Vec3& gyroBias_rad_s, bool live) const;
+    void judgeMarkerFit(const MarkerFitResult& fit, const ns::MarkerCalibration& still,
+                        VehicleCalibrationResult& out) const;
     std::optional<ns::Quat> poseAt(const Track& t, double t_s) const;
     VehicleCalibrationResult estimateMarker(const Track& t, ns::Quat* q_bm_used,
                                             bool live = false) const;
@@ -214,7 +248,7 @@ private:
     TelemetryHub::Token token_ = 0;
     bool subscribed_ = false;
     bool flew_ = false;
-    double lambdaAsked_s_ = -1.0;
+    std::optional<double> lambdaAsked_s_;  // when the motion's filter was sent
     // Parameter replies may come after the procedure is gone: they check this first.
     std::shared_ptr<int> alive_ = std::make_shared<int>(0);
 
