@@ -8,8 +8,8 @@
 //   xvfb-run -a -s "-screen 0 1280x800x24" ./build/tests/bench_live_plots
 // Options: --seconds S, --vehicles N, --rate HZ, --fps F, --window S, --presets (the full paper
 // presets instead of 12 traces per vehicle), --synthetic (sines with 15 Hz noise on every trace
-// instead of flight data), --opengl (GL series where usable), --simplify PX (the panels' line
-// simplification tolerance; 0 = off), --screenshot FILE.PNG.
+// instead of flight data), --opengl (asks for GL; the trace item draws raster, so no change),
+// --simplify PX (the panels' line simplification tolerance; 0 = off), --screenshot FILE.PNG.
 #include <sys/resource.h>
 
 #include <QApplication>
