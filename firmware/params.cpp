@@ -477,25 +477,44 @@ const char* paramStatusText(ParamStatus status) {
 
 // --- writes in flight -------------------------------------------------------------------------
 
+namespace {
+
+constexpr FlightWriteRule flightWriteRuleOf(const catalog::ParamSpec& s) {
+    switch (s.in_flight) {
+        case catalog::InFlight::Free:
+            return {FlightWrite::Free, 1.0f, 1.0f};
+        case catalog::InFlight::Banded:
+            return {FlightWrite::Banded, s.band_lo, s.band_hi};
+        case catalog::InFlight::GroundOnly:
+            break;
+    }
+    return {};
+}
+
+template <std::size_t... I>
+constexpr std::array<FlightWriteRule, kCount> flightWriteRules(std::index_sequence<I...>) {
+    return {{flightWriteRuleOf(catalog::kParamSpecs[I])...}};
+}
+
+// Taken out of the description at compile time, so the flight image carries the rules and not
+// the description's text.
+constexpr std::array<FlightWriteRule, kCount> kFlightWriteRules =
+    flightWriteRules(std::make_index_sequence<kCount>{});
+
+}  // namespace
+
 FlightWriteRule flightWriteRule(const ParamDescriptor& d) {
     // The description says it (in_flight in core/catalog/params.tsv, bands in docs/protocol.md);
-    // a stock alias of a field is described with the rule of the field's own name.
-    for (const catalog::ParamSpec& s : catalog::kParamSpecs) {
-        if (std::strcmp(s.group, d.group) != 0 || std::strcmp(s.name, d.name) != 0) {
-            continue;
+    // a stock alias of a field is described with the rule of the field's own name. A descriptor
+    // that is no entry of the table (a copy) is found by its name.
+    for (std::size_t i = 0; i < kCount; ++i) {
+        const ParamDescriptor& own = kParams[i];
+        if (&own == &d ||
+            (std::strcmp(own.group, d.group) == 0 && std::strcmp(own.name, d.name) == 0)) {
+            return kFlightWriteRules[i];
         }
-        switch (s.in_flight) {
-            case catalog::InFlight::Free:
-                return {FlightWrite::Free, 1.0f, 1.0f};
-            case catalog::InFlight::Banded:
-                return {FlightWrite::Banded, s.band_lo, s.band_hi};
-            case catalog::InFlight::GroundOnly:
-                break;
-        }
-        break;
     }
-    // Everything else (vehicle model, filters, allocation, detectors, the failsafe, the flight
-    // volume, feature switches) would change the loops under the vehicle: ground only.
+    // Not described: ground only, as everything that would change the loops under the vehicle.
     return {};
 }
 

@@ -77,6 +77,10 @@ if(Python3_Interpreter_FOUND)
     add_test(NAME design.dependencies COMMAND ${_check_deps} --root ${PROJECT_SOURCE_DIR})
     add_test(NAME design.dependencies_selftest COMMAND ${_check_deps} --self-test)
     set_tests_properties(design.dependencies design.dependencies_selftest PROPERTIES LABELS design)
+    # The generator of the parameter and log tables (core/catalog, docs/parameters.md).
+    add_test(NAME catalog.generator
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/core/catalog_generator_test.py)
+    set_tests_properties(catalog.generator PROPERTIES LABELS core)
 endif()
 
 if(NANOSWARM_BUILD_BENCHMARKS)
