@@ -1,49 +1,77 @@
-// StationEngine's calibration hooks (declared in station_engine.hpp): extra telemetry for the
-// procedures, the marker calibration taken over by the station, the mocap frame correction.
+// The engine's calibration service (station_calibration.hpp): extra telemetry for the
+// procedures, the marker calibration taken over by the station, the procedures' own motion, the
+// mocap frame correction.
+#include "app/station/station_calibration.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 
-#include "app/station/station_engine.hpp"
-#include "app/station/station_internal.hpp"
+#include "app/station/station_connect.hpp"
+#include "app/station/station_flight.hpp"
+#include "app/station/station_params.hpp"
 #include "core/calib/marker_calibration.hpp"
 
 namespace station {
 
-CommandResult StationEngine::startExtraTelemetry(const std::vector<std::string>& names,
-                                                 const std::vector<std::string>& variables,
-                                                 uint16_t period_ms, TelemetryStarted done) {
-    std::vector<Vehicle*> vs;
-    if (CommandResult r = select(names, vs); !r.ok) {
-        return r;
-    }
-    if (variables.empty() || period_ms < 10) {
-        return CommandResult::fail("extra telemetry: no variables, or a period below 10 ms");
-    }
-    for (Vehicle* v : vs) {
+namespace {
+// Extra telemetry faster than this would crowd out the status blocks and the setpoints.
+constexpr uint16_t kMinExtraPeriod_ms = 10;
+// Sanity bounds for a procedure's own motion: well inside what the vehicles' attitude loop
+// follows (about 20° of tilt), yet beyond go-to's comfortable 1 m/s².
+constexpr double kMaxAccel_m_s2 = 3.5;
+constexpr double kMaxSpeed_m_s = 1.5;
+// A path must start where the vehicle hovers, within this.
+constexpr double kMaxJump_m = 0.02;
+constexpr double kMotionCheckStep_s = 0.01;  // how finely the path is checked
+}  // namespace
+
+// --- extra telemetry
+// ------------------------------------------------------------------------------
+
+std::optional<std::string> CalibrationService::extraTelemetryRefusal(
+    const std::vector<StationVehicle*>& vs, const std::vector<std::string>& variables) {
+    for (const StationVehicle* v : vs) {
         if (!v->progress.ready() || !v->logs || !v->logs->toc()) {
-            return CommandResult::fail("extra telemetry: " + v->spec.name + " is not connected");
+            return "extra telemetry: " + v->spec.name + " is not connected";
         }
         for (const std::string& n : variables) {
             if (v->logs->toc()->find(n) == nullptr) {
-                return CommandResult::fail("extra telemetry: " + v->spec.name + " has no " + n +
-                                           " in its log TOC");
+                return "extra telemetry: " + v->spec.name + " has no " + n + " in its log TOC";
             }
         }
+    }
+    return std::nullopt;
+}
+
+CommandResult CalibrationService::startExtraTelemetry(const std::vector<std::string>& names,
+                                                      const std::vector<std::string>& variables,
+                                                      uint16_t period_ms,
+                                                      StationEngine::TelemetryStarted done) {
+    std::vector<StationVehicle*> vs;
+    if (CommandResult r = ctx_.select(names, vs); !r.ok) {
+        return r;
+    }
+    if (variables.empty() || period_ms < kMinExtraPeriod_ms) {
+        return CommandResult::fail("extra telemetry: no variables, or a period below 10 ms");
+    }
+    if (const auto why = extraTelemetryRefusal(vs, variables)) {
+        return CommandResult::fail(*why);
     }
     stopExtraTelemetry(names);
     std::vector<radio::LogVariable> vars;
     for (const std::string& n : variables) {
         vars.push_back({n, std::nullopt});
     }
-    for (Vehicle* v : vs) {
-        Vehicle* raw = v;
+    for (StationVehicle* v : vs) {
+        StationVehicle* raw = v;
         auto id = std::make_shared<radio::LogConfigId>(0);
         const std::string name = v->spec.name;
         const radio::LogStatus s = v->logs->add(
             vars, period_ms, *id,
             [this, raw, id, name, done](const radio::LogResult& added) {
-                post([this, raw, id, name, done, added] {
+                ctx_.post([this, raw, id, name, done, added] {
                     if (!added.ok()) {
                         if (done) {
                             done(name, "creating the log block: " + added.detail);
@@ -51,7 +79,7 @@ CommandResult StationEngine::startExtraTelemetry(const std::vector<std::string>&
                         return;
                     }
                     raw->logs->start(*id, [this, name, done](const radio::LogResult& sr) {
-                        post([name, done, sr] {
+                        ctx_.post([name, done, sr] {
                             if (done) {
                                 done(name, sr.ok() ? std::string() : "starting it: " + sr.detail);
                             }
@@ -59,10 +87,7 @@ CommandResult StationEngine::startExtraTelemetry(const std::vector<std::string>&
                     });
                 });
             },
-            [this, raw](const radio::LogPacket& p) {
-                const Nanos arrived = now();
-                post([this, raw, p, arrived] { onLogPacket(*raw, p, arrived); });
-            });
+            connect_.packetsTo(*raw));
         if (s != radio::LogStatus::Ok) {
             return CommandResult::fail("extra telemetry: " + name + ": " + radio::toString(s));
         }
@@ -71,11 +96,11 @@ CommandResult StationEngine::startExtraTelemetry(const std::vector<std::string>&
     return {};
 }
 
-void StationEngine::stopExtraTelemetry(const std::vector<std::string>& names) {
+void CalibrationService::stopExtraTelemetry(const std::vector<std::string>& names) {
     for (auto it = extraLogs_.begin(); it != extraLogs_.end();) {
         const bool wanted =
             names.empty() || std::find(names.begin(), names.end(), it->first) != names.end();
-        Vehicle* v = wanted ? find(it->first) : nullptr;
+        StationVehicle* v = wanted ? ctx_.find(it->first) : nullptr;
         if (v == nullptr) {
             ++it;
             continue;
@@ -87,9 +112,13 @@ void StationEngine::stopExtraTelemetry(const std::vector<std::string>& names) {
     }
 }
 
-CommandResult StationEngine::setMarkerCalibration(const std::string& vehicle, const ns::Quat& q_bm,
-                                                  std::function<void(CommandResult)> done) {
-    Vehicle* v = find(vehicle);
+// --- marker calibration
+// ---------------------------------------------------------------------------
+
+CommandResult CalibrationService::setMarkerCalibration(const std::string& vehicle,
+                                                       const ns::Quat& q_bm,
+                                                       std::function<void(CommandResult)> done) {
+    StationVehicle* v = ctx_.find(vehicle);
     if (v == nullptr) {
         return CommandResult::fail("marker calibration: no vehicle " + vehicle);
     }
@@ -101,7 +130,7 @@ CommandResult StationEngine::setMarkerCalibration(const std::string& vehicle, co
                                    " is not a radio vehicle; put the q_bm in the roster and "
                                    "restart the station");
     }
-    if (!config_.applyMarkerCalibration) {
+    if (!ctx_.config.applyMarkerCalibration) {
         return CommandResult::fail(
             "marker calibration: this station does not apply q_bm "
             "(StationConfig::applyMarkerCalibration is off)");
@@ -109,20 +138,25 @@ CommandResult StationEngine::setMarkerCalibration(const std::string& vehicle, co
     const ns::Quat q = q_bm.normalized();
     v->spec.q_bm = q;
     v->spec.hasMarkerCalibration = true;
-    poses_->forwarder().setMarkerCalibration(v->spec.mocapId, q);
-    event(v, "marker calibration applied by the station");
-
-    // Applied once: the vehicle's own q_bm and its ground level calibration off.
-    const std::vector<std::pair<std::string, double>> writes = {{"calib.qbmRoll", 0.0},
-                                                                {"calib.qbmPitch", 0.0},
-                                                                {"calib.qbmYaw", 0.0},
-                                                                {"calib.onGround", 0.0}};
+    ctx_.poses.forwarder().setMarkerCalibration(v->spec.mocapId, q);
+    ctx_.event(v, "marker calibration applied by the station");
     if (!v->progress.ready() || !v->params) {
         if (done) {
             done({true, vehicle + " not connected: its calib.qbm* are zeroed at the next connect"});
         }
         return {};
     }
+    writeMarkerCalibrationParams(vehicle, std::move(done));
+    return {};
+}
+
+void CalibrationService::writeMarkerCalibrationParams(const std::string& vehicle,
+                                                      std::function<void(CommandResult)> done) {
+    // Applied once: the vehicle's own q_bm and its ground level calibration off.
+    const std::vector<std::pair<std::string, double>> writes = {{"calib.qbmRoll", 0.0},
+                                                                {"calib.qbmPitch", 0.0},
+                                                                {"calib.qbmYaw", 0.0},
+                                                                {"calib.onGround", 0.0}};
     struct Pending {
         int left = 0;
         std::string failed;
@@ -131,8 +165,8 @@ CommandResult StationEngine::setMarkerCalibration(const std::string& vehicle, co
     pending->left = static_cast<int>(writes.size());
     for (const auto& [name, value] : writes) {
         const std::string n = name;
-        const CommandResult r =
-            setParam(vehicle, n, value, [pending, n, done, vehicle](const radio::ParamResult& p) {
+        const CommandResult r = params_.setParam(
+            vehicle, n, value, [pending, n, done, vehicle](const radio::ParamResult& p) {
                 if (!p.ok()) {
                     pending->failed += (pending->failed.empty() ? "" : ", ") + n;
                 }
@@ -151,30 +185,52 @@ CommandResult StationEngine::setMarkerCalibration(const std::string& vehicle, co
     if (pending->left == 0 && done) {
         done(CommandResult::fail(vehicle + ": writing " + pending->failed + " failed"));
     }
-    return {};
 }
 
-CommandResult StationEngine::flyCalibrationMotion(const std::vector<PlannedPath>& paths) {
-    // Sanity bounds for a procedure's own motion: well inside what the vehicles' attitude loop
-    // follows (about 20° of tilt), yet beyond go-to's comfortable 1 m/s².
-    constexpr double kMaxAccel_m_s2 = 3.5;
-    constexpr double kMaxSpeed_m_s = 1.5;
-    constexpr double kMaxJump_m = 0.02;
-    const double t = seconds();
+// --- the procedures' motion
+// -----------------------------------------------------------------------
+
+bool CalibrationService::insideMotionLimits(const Trajectory& tr, double t) const {
+    for (double s = t; s <= tr.end() + 1e-9; s += kMotionCheckStep_s) {
+        const TrajectoryPoint p = tr.sample(s);
+        // Written so that a NaN fails too.
+        if (!flight_.insideFlightBounds(p.p) || !(p.a.norm() <= kMaxAccel_m_s2) ||
+            !(p.v.norm() <= kMaxSpeed_m_s)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+std::optional<std::string> CalibrationService::motionRefusal(const PlannedPath& path,
+                                                             const StationVehicle* v,
+                                                             const Trajectory& tr, double t) const {
+    if (v == nullptr || !v->spec.enabled) {
+        return path.vehicle + ": no such enabled vehicle";
+    }
+    if (path.trajectory.empty()) {
+        return path.vehicle + ": two paths, or an empty one";
+    }
+    if (v->pilot.mode != PilotMode::Hovering && v->pilot.mode != PilotMode::Moving) {
+        return path.vehicle + ": " + toString(v->pilot.mode) + ", not hovering";
+    }
+    if ((tr.sample(t).p - flight_.currentSetpoint(*v, t).p).norm() > kMaxJump_m) {
+        return path.vehicle + ": the path does not start where it hovers";
+    }
+    if (!insideMotionLimits(tr, t)) {
+        return path.vehicle + ": the path leaves the flight bounds or is too fast";
+    }
+    return std::nullopt;
+}
+
+CommandResult CalibrationService::flyCalibrationMotion(const std::vector<PlannedPath>& paths) {
+    const double t = ctx_.seconds();
     std::vector<std::string> problems;
-    std::map<Vehicle*, Trajectory> plans;
+    std::map<StationVehicle*, Trajectory> plans;
     for (const PlannedPath& path : paths) {
-        Vehicle* v = find(path.vehicle);
-        if (v == nullptr || !v->spec.enabled) {
-            problems.push_back(path.vehicle + ": no such enabled vehicle");
-            continue;
-        }
-        if (plans.count(v) || path.trajectory.empty()) {
+        StationVehicle* v = ctx_.find(path.vehicle);
+        if (v != nullptr && v->spec.enabled && plans.count(v)) {
             problems.push_back(path.vehicle + ": two paths, or an empty one");
-            continue;
-        }
-        if (v->mode != PilotMode::Hovering && v->mode != PilotMode::Moving) {
-            problems.push_back(path.vehicle + ": " + toString(v->mode) + ", not hovering");
             continue;
         }
         // The same segments, starting now.
@@ -182,20 +238,8 @@ CommandResult StationEngine::flyCalibrationMotion(const std::vector<PlannedPath>
         for (const Segment& s : path.trajectory.segments()) {
             tr.append(s);
         }
-        if ((tr.sample(t).p - currentSetpoint(*v, t).p).norm() > kMaxJump_m) {
-            problems.push_back(path.vehicle + ": the path does not start where it hovers");
-            continue;
-        }
-        bool inside = true;
-        for (double s = t; s <= tr.end() + 1e-9 && inside; s += 0.01) {
-            const TrajectoryPoint p = tr.sample(s);
-            inside = p.p.allFinite() && (p.p.array() >= config_.boundsMin_m.array()).all() &&
-                     (p.p.array() <= config_.boundsMax_m.array()).all() &&
-                     p.p.z() >= config_.minFlightHeight_m && p.a.norm() <= kMaxAccel_m_s2 &&
-                     p.v.norm() <= kMaxSpeed_m_s;
-        }
-        if (!inside) {
-            problems.push_back(path.vehicle + ": the path leaves the flight bounds or is too fast");
+        if (const auto why = motionRefusal(path, v, tr, t)) {
+            problems.push_back(*why);
             continue;
         }
         plans[v] = tr;
@@ -204,54 +248,57 @@ CommandResult StationEngine::flyCalibrationMotion(const std::vector<PlannedPath>
         return CommandResult::fail("calibration motion refused: " + joinNames(problems));
     }
     std::vector<PlannedPath> all;
-    for (auto& v : vehicles_) {
+    for (auto& v : ctx_.vehicles) {
         if (!v->spec.enabled) {
             continue;
         }
         if (auto it = plans.find(v.get()); it != plans.end()) {
             all.push_back({v->spec.name, it->second});
-        } else if (auto o = obstaclePath(*v, t)) {
+        } else if (auto o = flight_.obstaclePath(*v, t)) {
             all.push_back({v->spec.name, std::move(*o)});
         }
     }
-    if (const auto c = checkSeparation(all, config_.minSeparation_m)) {
+    if (const auto c = checkSeparation(all, ctx_.config.minSeparation_m)) {
         return CommandResult::fail("calibration motion refused: " + c->message());
     }
     for (auto& [v, tr] : plans) {
-        startPlan(*v, tr, t);
+        flight_.startPlan(*v, tr, t);
     }
     return {};
 }
 
-Roster StationEngine::currentRoster() const {
+Roster CalibrationService::currentRoster() const {
     Roster r;
-    for (const auto& v : vehicles_) {
+    for (const auto& v : ctx_.vehicles) {
         r.vehicles.push_back(v->spec);
     }
     return r;
 }
 
-void StationEngine::setFrameCorrection(const ns::Quat& q) {
-    std::lock_guard lock(calibrationMutex_);
+// --- the mocap frame (the mocap thread)
+// -----------------------------------------------------------
+
+void CalibrationService::setFrameCorrection(const ns::Quat& q) {
+    std::lock_guard lock(frameMutex_);
     frameCorrection_ = q.normalized();
     hasFrameCorrection_ = !frameCorrection_.isApprox(ns::Quat::Identity(), 1e-7f);
 }
 
-ns::Quat StationEngine::frameCorrection() const {
-    std::lock_guard lock(calibrationMutex_);
+ns::Quat CalibrationService::frameCorrection() const {
+    std::lock_guard lock(frameMutex_);
     return frameCorrection_;
 }
 
-void StationEngine::setMocapObserver(MocapObserver observer) {
-    std::lock_guard lock(calibrationMutex_);
+void CalibrationService::setMocapObserver(StationEngine::MocapObserver observer) {
+    std::lock_guard lock(frameMutex_);
     mocapObserver_ = std::move(observer);
 }
 
-MocapFrame StationEngine::calibrateFrame(const MocapFrame& raw) {
+MocapFrame CalibrationService::calibrateFrame(const MocapFrame& raw) {
     MocapFrame f = raw;
-    MocapObserver observer;
+    StationEngine::MocapObserver observer;
     {
-        std::lock_guard lock(calibrationMutex_);
+        std::lock_guard lock(frameMutex_);
         if (hasFrameCorrection_) {
             for (RigidBodyPose& b : f.bodies) {
                 b.position_m = frameCorrection_ * b.position_m;

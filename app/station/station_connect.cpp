@@ -1,4 +1,4 @@
-#include "app/station/station_engine.hpp"
+#include "app/station/station_connect.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,23 +18,37 @@ namespace station {
 // --- connect
 // --------------------------------------------------------------------------------------
 
-CommandResult StationEngine::connect(const std::vector<std::string>& names) {
-    std::vector<Vehicle*> sel;
-    if (auto r = select(names, sel); !r.ok) {
+CommandResult ConnectSequence::connect(const std::vector<std::string>& names) {
+    std::vector<StationVehicle*> sel;
+    if (auto r = ctx_.select(names, sel); !r.ok) {
         return r;
     }
-    for (Vehicle* v : sel) {
+    for (StationVehicle* v : sel) {
         if (v->progress.stage == ConnectStage::Idle || v->progress.stage == ConnectStage::Failed) {
             v->progress = ConnectProgress{};
             v->progress.stage = ConnectStage::Link;
-            event(v, "connecting to " + v->spec.uri);
-            advanceConnect(*v);
+            ctx_.event(v, "connecting to " + v->spec.uri);
+            advance(*v);
         }
     }
     return {};
 }
 
-void StationEngine::advanceConnect(Vehicle& v) {
+CommandResult ConnectSequence::refreshTocs(const std::string& vehicle) {
+    StationVehicle* v = ctx_.find(vehicle);
+    if (v == nullptr || !v->params) {
+        return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
+    }
+    if (v->progress.stage != ConnectStage::Ready && v->progress.stage != ConnectStage::Failed) {
+        return CommandResult::fail(vehicle + ": still connecting");
+    }
+    v->progress = ConnectProgress{};
+    v->progress.stage = ConnectStage::Link;
+    advance(*v);
+    return {};
+}
+
+void ConnectSequence::advance(StationVehicle& v) {
     if (v.progress.stage != ConnectStage::Link) {
         return;
     }
@@ -47,24 +61,24 @@ void StationEngine::advanceConnect(Vehicle& v) {
     }
 }
 
-void StationEngine::failConnect(Vehicle& v, const std::string& why) {
+void ConnectSequence::failConnect(StationVehicle& v, const std::string& why) {
     v.progress.stage = ConnectStage::Failed;
     v.progress.error = why;
-    event(&v, "connect failed: " + why);
+    ctx_.event(&v, "connect failed: " + why);
 }
 
-void StationEngine::startParamToc(Vehicle& v) {
+void ConnectSequence::startParamToc(StationVehicle& v) {
     v.progress.stage = ConnectStage::ParamToc;
-    Vehicle* raw = &v;
+    StationVehicle* raw = &v;
     const bool started = v.params->fetchToc(
         [this, raw](std::size_t got, std::size_t total) {
-            post([raw, got, total] {
+            ctx_.post([raw, got, total] {
                 raw->progress.paramReceived = got;
                 raw->progress.paramTotal = total;
             });
         },
         [this, raw](const radio::TocFetcher::Result& r) {
-            post([this, raw, r] {
+            ctx_.post([this, raw, r] {
                 if (raw->progress.stage != ConnectStage::ParamToc) {
                     return;
                 }
@@ -75,8 +89,8 @@ void StationEngine::startParamToc(Vehicle& v) {
                 raw->progress.paramFromCache = r.fromCache;
                 raw->progress.paramTotal = r.toc ? r.toc->size() : 0;
                 raw->progress.paramReceived = raw->progress.paramTotal;
-                event(raw, "parameter TOC: " + std::to_string(raw->progress.paramTotal) +
-                               " entries" + (r.fromCache ? " (from the cache)" : ""));
+                ctx_.event(raw, "parameter TOC: " + std::to_string(raw->progress.paramTotal) +
+                                    " entries" + (r.fromCache ? " (from the cache)" : ""));
                 configure(*raw);
             });
         });
@@ -85,12 +99,12 @@ void StationEngine::startParamToc(Vehicle& v) {
     }
 }
 
-void StationEngine::configure(Vehicle& v) {
+void ConnectSequence::configure(StationVehicle& v) {
     v.progress.stage = ConnectStage::Configure;
     std::vector<std::pair<std::string, double>> writes;
     const auto toc = v.params->toc();
     const auto has = [&](const char* n) { return toc && toc->find(n) != nullptr; };
-    if (config_.applyMarkerCalibration && v.spec.hasMarkerCalibration) {
+    if (ctx_.config.applyMarkerCalibration && v.spec.hasMarkerCalibration) {
         // The station applies q_bm to the poses: the vehicle must not apply it again.
         for (const char* n : {"calib.qbmRoll", "calib.qbmPitch", "calib.qbmYaw"}) {
             if (has(n)) {
@@ -98,7 +112,7 @@ void StationEngine::configure(Vehicle& v) {
             }
         }
     }
-    if (config_.writeMass && v.spec.hasMass && has("veh.mass")) {
+    if (ctx_.config.writeMass && v.spec.hasMass && has("veh.mass")) {
         writes.emplace_back("veh.mass", v.spec.mass_kg);
     }
     v.pendingWrites = static_cast<int>(writes.size());
@@ -106,12 +120,12 @@ void StationEngine::configure(Vehicle& v) {
         startLogToc(v);
         return;
     }
-    Vehicle* raw = &v;
+    StationVehicle* raw = &v;
     for (const auto& [name, value] : writes) {
         const std::string n = name;
         const radio::ParamStatus s =
             v.params->write(n, value, [this, raw, n](const radio::ParamResult& r) {
-                post([this, raw, n, r] {
+                ctx_.post([this, raw, n, r] {
                     if (raw->progress.stage != ConnectStage::Configure) {
                         return;
                     }
@@ -131,18 +145,18 @@ void StationEngine::configure(Vehicle& v) {
     }
 }
 
-void StationEngine::startLogToc(Vehicle& v) {
+void ConnectSequence::startLogToc(StationVehicle& v) {
     v.progress.stage = ConnectStage::LogToc;
-    Vehicle* raw = &v;
+    StationVehicle* raw = &v;
     const bool started = v.logs->fetchToc(
         [this, raw](std::size_t got, std::size_t total) {
-            post([raw, got, total] {
+            ctx_.post([raw, got, total] {
                 raw->progress.logReceived = got;
                 raw->progress.logTotal = total;
             });
         },
         [this, raw](const radio::TocFetcher::Result& r) {
-            post([this, raw, r] {
+            ctx_.post([this, raw, r] {
                 if (raw->progress.stage != ConnectStage::LogToc) {
                     return;
                 }
@@ -153,8 +167,8 @@ void StationEngine::startLogToc(Vehicle& v) {
                 raw->progress.logFromCache = r.fromCache;
                 raw->progress.logTotal = r.toc ? r.toc->size() : 0;
                 raw->progress.logReceived = raw->progress.logTotal;
-                event(raw, "log TOC: " + std::to_string(raw->progress.logTotal) + " variables" +
-                               (r.fromCache ? " (from the cache)" : ""));
+                ctx_.event(raw, "log TOC: " + std::to_string(raw->progress.logTotal) +
+                                    " variables" + (r.fromCache ? " (from the cache)" : ""));
                 startLogBlocks(*raw);
             });
         });
@@ -163,7 +177,7 @@ void StationEngine::startLogToc(Vehicle& v) {
     }
 }
 
-void StationEngine::startLogBlocks(Vehicle& v) {
+void ConnectSequence::startLogBlocks(StationVehicle& v) {
     v.progress.stage = ConnectStage::LogBlocks;
     v.progress.blocksStarted = 0;
     v.progress.blocks = 0;
@@ -176,8 +190,8 @@ void StationEngine::startLogBlocks(Vehicle& v) {
     std::vector<Group> groups;
     std::vector<std::string> missing;
     for (const auto& [list, period] :
-         {std::make_pair(&config_.statusVariables, config_.statusPeriod_ms),
-          std::make_pair(&config_.telemetryVariables, config_.telemetryPeriod_ms)}) {
+         {std::make_pair(&ctx_.config.statusVariables, ctx_.config.statusPeriod_ms),
+          std::make_pair(&ctx_.config.telemetryVariables, ctx_.config.telemetryPeriod_ms)}) {
         Group g{{}, period};
         for (const std::string& n : *list) {
             if (toc && toc->find(n) != nullptr) {
@@ -191,12 +205,12 @@ void StationEngine::startLogBlocks(Vehicle& v) {
         }
     }
     if (!missing.empty()) {
-        event(&v, "not in the log TOC, not logged: " + joinNames(missing));
+        ctx_.event(&v, "not in the log TOC, not logged: " + joinNames(missing));
     }
-    Vehicle* raw = &v;
+    StationVehicle* raw = &v;
     // Reset first (as cflib does): blocks of an earlier session may still exist.
     v.logs->reset([this, raw, groups](const radio::LogResult& r) {
-        post([this, raw, groups, r] {
+        ctx_.post([this, raw, groups, r] {
             if (raw->progress.stage != ConnectStage::LogBlocks) {
                 return;
             }
@@ -206,7 +220,7 @@ void StationEngine::startLogBlocks(Vehicle& v) {
             }
             if (groups.empty()) {
                 raw->progress.stage = ConnectStage::Ready;
-                event(raw, "connected (no telemetry)");
+                ctx_.event(raw, "connected (no telemetry)");
                 return;
             }
             raw->progress.blocks = groups.size();
@@ -215,12 +229,9 @@ void StationEngine::startLogBlocks(Vehicle& v) {
                 const radio::LogStatus s = raw->logs->add(
                     g.vars, g.period_ms, *id,
                     [this, raw, id](const radio::LogResult& ar) {
-                        post([this, raw, id, ar] { startLogBlock(*raw, *id, ar); });
+                        ctx_.post([this, raw, id, ar] { startLogBlock(*raw, *id, ar); });
                     },
-                    [this, raw](const radio::LogPacket& p) {
-                        const Nanos arrived = now();
-                        post([this, raw, p, arrived] { onLogPacket(*raw, p, arrived); });
-                    });
+                    packetsTo(*raw));
                 if (s != radio::LogStatus::Ok) {
                     failConnect(*raw, std::string("log block: ") + radio::toString(s));
                     return;
@@ -231,8 +242,8 @@ void StationEngine::startLogBlocks(Vehicle& v) {
     });
 }
 
-void StationEngine::startLogBlock(Vehicle& v, radio::LogConfigId id,
-                                  const radio::LogResult& added) {
+void ConnectSequence::startLogBlock(StationVehicle& v, radio::LogConfigId id,
+                                    const radio::LogResult& added) {
     if (v.progress.stage != ConnectStage::LogBlocks) {
         return;
     }
@@ -241,9 +252,9 @@ void StationEngine::startLogBlock(Vehicle& v, radio::LogConfigId id,
                            added.detail);
         return;
     }
-    Vehicle* raw = &v;
+    StationVehicle* raw = &v;
     const radio::LogStatus s = v.logs->start(id, [this, raw](const radio::LogResult& sr) {
-        post([this, raw, sr] {
+        ctx_.post([this, raw, sr] {
             if (raw->progress.stage != ConnectStage::LogBlocks) {
                 return;
             }
@@ -253,7 +264,7 @@ void StationEngine::startLogBlock(Vehicle& v, radio::LogConfigId id,
             }
             if (++raw->progress.blocksStarted == raw->progress.blocks) {
                 raw->progress.stage = ConnectStage::Ready;
-                event(raw, "connected");
+                ctx_.event(raw, "connected");
             }
         });
     });
@@ -262,51 +273,36 @@ void StationEngine::startLogBlock(Vehicle& v, radio::LogConfigId id,
     }
 }
 
-void StationEngine::onLinkState(Vehicle& v, radio::LinkState s, const std::string& reason) {
-    const radio::LinkState before = v.link;
-    v.link = s;
-    if (s == before) {
-        return;
-    }
-    if (s == radio::LinkState::Lost) {
-        event(&v, "link lost" + (reason.empty() ? std::string() : " (" + reason + ")"));
-        if (flying(v.mode) || v.mode == PilotMode::TakingOff || v.mode == PilotMode::Touchdown) {
-            v.mode = PilotMode::LinkLost;
-            v.modeSince_s = seconds();
-            v.lostAt_s = v.modeSince_s;
-            v.streaming = false;
-            // Setpoints still queued for it must not fly it when the link comes back: drop the
-            // link's queue and overwrite the scheduler's pending setpoint with a harmless one
-            // (notify-setpoint-stop changes nothing on a vehicle its watchdog has landed).
-            if (v.isRadio) {
-                radio_->link(v.ref).clearQueue();
-                radio_->submitSetpoint(v.ref, ns::crtp::encodeNotifySetpointStop(0));
-            }
-            event(&v, "in the air without a link: its watchdog holds, then lands");
+void ConnectSequence::onLinkUp(StationVehicle& v) {
+    if (v.wasConnected) {
+        ctx_.event(&v, "link back");
+        // Packets queued in the vehicle's radio while the link was down arrive now: only what is
+        // sampled from here on tells what the vehicle does.
+        v.freshAfter_s = ctx_.seconds();
+        v.backAt_s = v.freshAfter_s;
+        // The vehicle reset its logging after the silence: start the blocks again.
+        if (v.progress.stage == ConnectStage::Ready) {
+            startLogBlocks(v);
         }
-    } else if (s == radio::LinkState::Connected) {
-        if (v.wasConnected) {
-            event(&v, "link back");
-            // Packets queued in the vehicle's radio while the link was down arrive now: only
-            // what is sampled from here on tells what the vehicle does.
-            v.freshAfter_s = seconds();
-            v.backAt_s = v.freshAfter_s;
-            // The vehicle reset its logging after the silence: start the blocks again.
-            if (v.progress.stage == ConnectStage::Ready) {
-                startLogBlocks(v);
-            }
-        }
-        v.wasConnected = true;
     }
+    v.wasConnected = true;
 }
 
-void StationEngine::onLogPacket(Vehicle& v, const radio::LogPacket& p, Nanos arrived) {
+radio::LogClient::SampleHandler ConnectSequence::packetsTo(StationVehicle& v) {
+    StationVehicle* raw = &v;
+    return [this, raw](const radio::LogPacket& p) {
+        const Nanos arrived = ctx_.now();
+        ctx_.post([this, raw, p, arrived] { onLogPacket(*raw, p, arrived); });
+    };
+}
+
+void ConnectSequence::onLogPacket(StationVehicle& v, const radio::LogPacket& p, Nanos arrived) {
     // The clock map holds for as long as the vehicle's clock runs on: a link that drops and
     // comes back keeps it; a vehicle that rebooted (its time went back) gets a new one.
     if (v.clock.valid() && p.timestamp_ms + 1000 < v.lastVehicleTime_ms) {
         v.clock.reset();
         v.latest.clear();
-        event(&v, "vehicle clock restarted (reboot?)");
+        ctx_.event(&v, "vehicle clock restarted (reboot?)");
     }
     v.lastVehicleTime_ms = std::max(v.lastVehicleTime_ms, p.timestamp_ms);
     if (!v.clock.valid()) {
@@ -325,7 +321,7 @@ void StationEngine::onLogPacket(Vehicle& v, const radio::LogPacket& p, Nanos arr
         }
         batch.push_back({v.index, s.name, s.timestamp_ms, at, s.value});
     }
-    telemetry_.publish(batch);
+    ctx_.telemetry.publish(batch);
 }
 
 }  // namespace station

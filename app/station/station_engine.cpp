@@ -6,7 +6,13 @@
 #include <set>
 #include <stdexcept>
 
+#include "app/station/station_calibration.hpp"
+#include "app/station/station_connect.hpp"
+#include "app/station/station_context.hpp"
+#include "app/station/station_flight.hpp"
 #include "app/station/station_internal.hpp"
+#include "app/station/station_params.hpp"
+#include "app/station/station_step.hpp"
 #include "core/calib/marker_calibration.hpp"
 #include "core/crtp/hl_commander.hpp"
 #include "core/crtp/setpoint_generic.hpp"
@@ -71,35 +77,6 @@ std::string ConnectProgress::describe() const {
     return o.str();
 }
 
-const char* toString(PilotMode m) {
-    switch (m) {
-        case PilotMode::Grounded:
-            return "grounded";
-        case PilotMode::TakingOff:
-            return "taking off";
-        case PilotMode::Hovering:
-            return "hovering";
-        case PilotMode::Moving:
-            return "moving";
-        case PilotMode::Landing:
-            return "landing";
-        case PilotMode::Touchdown:
-            return "touchdown";
-        case PilotMode::Manual:
-            return "manual";
-        case PilotMode::Stopped:
-            return "stopped";
-        case PilotMode::LinkLost:
-            return "link lost";
-    }
-    return "?";
-}
-
-bool flying(PilotMode m) {
-    return m == PilotMode::Hovering || m == PilotMode::Moving || m == PilotMode::Landing ||
-           m == PilotMode::Manual;
-}
-
 void PoseSink::forward(const MocapFrame& frame) {
     bodies_.clear();
     for (const RigidBodyPose& b : frame.bodies) {
@@ -128,106 +105,144 @@ void PoseSink::forward(const MocapFrame& frame) {
 
 StationEngine::StationEngine(StationConfig config)
     : config_(std::move(config)),
+      clock_(stationClock(config_)),
       tracker_(std::chrono::duration_cast<Nanos>(
           std::chrono::duration<double>(config_.mocapLostAfter_s))) {
     validateRoster(config_.roster);
-    if (config_.clock) {
-        clock_ = config_.clock;
-    } else if (!config_.dongles.empty() && config_.dongles.front()) {
-        std::shared_ptr<radio::Dongle> d = config_.dongles.front();
-        clock_ = [d] { return d->now(); };
-    } else {
-        clock_ = steadyClock();
-    }
-    pilot_ = ns::ManualPilot(config_.manual);
-
-    bool any_radio = false;
-    for (const VehicleSpec& s : config_.roster.vehicles) {
-        any_radio = any_radio || (s.enabled && radio::parseUri(s.uri).isRadio());
-    }
-    if (any_radio) {
+    if (anyRadioVehicle(config_.roster)) {
         if (config_.dongles.empty()) {
             throw std::invalid_argument("station: the roster has radio:// vehicles but no dongle");
         }
         radio_ = std::make_unique<radio::SwarmRadio>(config_.dongles, config_.scheduler);
     }
     poses_ = std::make_unique<PoseSink>(radio_.get());
-
+    makeServices();
     for (std::size_t i = 0; i < config_.roster.vehicles.size(); ++i) {
-        auto v = std::make_unique<Vehicle>();
-        v->index = i;
-        v->spec = config_.roster.vehicles[i];
-        v->groundZ_m = v->spec.initialPosition_m.z();
-        const radio::Uri uri = radio::parseUri(v->spec.uri);
-        v->isRadio = uri.isRadio();
-        v->packedId = ns::crtp::packedIdFromAddress(uri.address);
-        if (v->spec.enabled) {
-            if (v->isRadio) {
-                v->ref = radio_->addVehicle(v->spec.uri);
-                v->connection = &radio_->link(v->ref);
-                radio::MocapForwarder::Assignment a;
-                a.bodyId = v->spec.mocapId;
-                a.packedId = v->packedId;
-                if (config_.applyMarkerCalibration && v->spec.hasMarkerCalibration) {
-                    a.q_bm = v->spec.q_bm;
-                }
-                poses_->forwarder().assign(a);
-            } else if (uri.scheme == radio::UriScheme::Udp) {
-                v->udp = radio::UdpConnection::open(uri);
-                v->connection = v->udp.get();
-                PoseSink::UdpTarget t;
-                t.body = v->spec.mocapId;
-                if (config_.applyMarkerCalibration && v->spec.hasMarkerCalibration) {
-                    t.q_bm = v->spec.q_bm;
-                }
-                t.connection = v->connection;
-                poses_->addUdp(t);
-            } else {
-                throw std::invalid_argument("station: " + v->spec.name + ": " + v->spec.uri +
-                                            " is not supported (radio:// or udp://)");
-            }
-            radio::ParamClientConfig pc;
-            pc.cacheDir = config_.tocCacheDir;
-            pc.requests = config_.requests;
-            pc.clock = clock_;
-            radio::LogClientConfig lc;
-            lc.cacheDir = config_.tocCacheDir;
-            lc.requests = config_.requests;
-            lc.clock = clock_;
-            v->params = std::make_unique<radio::ParamClient>(*v->connection, pc);
-            v->logs = std::make_unique<radio::LogClient>(*v->connection, lc);
-            v->console = std::make_unique<radio::ConsoleClient>();
-            v->router = std::make_unique<radio::CrtpRouter>(*v->connection);
-            v->router->add(*v->params);
-            v->router->add(*v->logs);
-            v->router->add(*v->console);
-            Vehicle* raw = v.get();
-            v->console->setLineHandler([this, raw](const std::string& line) {
-                post([this, raw, line] { event(raw, "console: " + line); });
-            });
-        }
-        vehicles_.push_back(std::move(v));
+        vehicles_.push_back(makeVehicle(i));
     }
     if (radio_) {
-        for (std::size_t s = 0; s < radio_->schedulerCount(); ++s) {
-            radio_->scheduler(s).setStateHandler([this, s](radio::SwarmScheduler::VehicleId id,
-                                                           radio::LinkState state,
-                                                           const std::string& reason) {
-                post([this, s, id, state, reason] {
-                    for (auto& v : vehicles_) {
-                        if (v->isRadio && v->connection != nullptr && v->ref.scheduler == s &&
-                            v->ref.id == id) {
-                            onLinkState(*v, state, reason);
-                        }
-                    }
-                });
-            });
-        }
+        routeLinkStates();
         if (config_.radioThreads) {
             radio_->start();
         }
     }
     publishStatus();
+}
+
+Clock StationEngine::stationClock(const StationConfig& config) {
+    if (config.clock) {
+        return config.clock;
+    }
+    if (!config.dongles.empty() && config.dongles.front()) {
+        std::shared_ptr<radio::Dongle> d = config.dongles.front();
+        return [d] { return d->now(); };
+    }
+    return steadyClock();
+}
+
+bool StationEngine::anyRadioVehicle(const Roster& roster) {
+    return std::any_of(roster.vehicles.begin(), roster.vehicles.end(), [](const VehicleSpec& s) {
+        return s.enabled && radio::parseUri(s.uri).isRadio();
+    });
+}
+
+std::unique_ptr<StationVehicle> StationEngine::makeVehicle(std::size_t index) {
+    auto v = std::make_unique<StationVehicle>();
+    v->index = index;
+    v->spec = config_.roster.vehicles[index];
+    v->groundZ_m = v->spec.initialPosition_m.z();
+    const radio::Uri uri = radio::parseUri(v->spec.uri);
+    v->isRadio = uri.isRadio();
+    v->packedId = ns::crtp::packedIdFromAddress(uri.address);
+    if (!v->spec.enabled) {
+        return v;
+    }
+    if (v->isRadio) {
+        attachRadioLink(*v);
+    } else if (uri.scheme == radio::UriScheme::Udp) {
+        attachUdpLink(*v, uri);
+    } else {
+        throw std::invalid_argument("station: " + v->spec.name + ": " + v->spec.uri +
+                                    " is not supported (radio:// or udp://)");
+    }
+    attachClients(*v);
+    return v;
+}
+
+void StationEngine::attachRadioLink(StationVehicle& v) {
+    v.ref = radio_->addVehicle(v.spec.uri);
+    v.connection = &radio_->link(v.ref);
+    radio::MocapForwarder::Assignment a;
+    a.bodyId = v.spec.mocapId;
+    a.packedId = v.packedId;
+    if (config_.applyMarkerCalibration && v.spec.hasMarkerCalibration) {
+        a.q_bm = v.spec.q_bm;
+    }
+    poses_->forwarder().assign(a);
+}
+
+void StationEngine::attachUdpLink(StationVehicle& v, const radio::Uri& uri) {
+    v.udp = radio::UdpConnection::open(uri);
+    v.connection = v.udp.get();
+    PoseSink::UdpTarget t;
+    t.body = v.spec.mocapId;
+    if (config_.applyMarkerCalibration && v.spec.hasMarkerCalibration) {
+        t.q_bm = v.spec.q_bm;
+    }
+    t.connection = v.connection;
+    poses_->addUdp(t);
+}
+
+void StationEngine::attachClients(StationVehicle& v) {
+    radio::ParamClientConfig pc;
+    pc.cacheDir = config_.tocCacheDir;
+    pc.requests = config_.requests;
+    pc.clock = clock_;
+    radio::LogClientConfig lc;
+    lc.cacheDir = config_.tocCacheDir;
+    lc.requests = config_.requests;
+    lc.clock = clock_;
+    v.params = std::make_unique<radio::ParamClient>(*v.connection, pc);
+    v.logs = std::make_unique<radio::LogClient>(*v.connection, lc);
+    v.console = std::make_unique<radio::ConsoleClient>();
+    v.router = std::make_unique<radio::CrtpRouter>(*v.connection);
+    v.router->add(*v.params);
+    v.router->add(*v.logs);
+    v.router->add(*v.console);
+    StationVehicle* raw = &v;
+    v.console->setLineHandler([this, raw](const std::string& line) {
+        post([this, raw, line] { event(raw, "console: " + line); });
+    });
+}
+
+void StationEngine::makeServices() {
+    context_ = std::make_unique<StationContext>(StationContext{
+        config_, clock_, radio_.get(), *poses_, vehicles_, tracker_, telemetry_,
+        [this](std::function<void()> work) { post(std::move(work)); },
+        [this](const StationVehicle* v, const std::string& text) { event(v, text); }});
+    connect_ = std::make_unique<ConnectSequence>(*context_);
+    flight_ = std::make_unique<FlightService>(*context_);
+    params_ = std::make_unique<ParamService>(*context_, [this] { return recordingTap(); });
+    steps_ = std::make_unique<StepTestService>(*context_, *flight_);
+    calibration_ = std::make_unique<CalibrationService>(*context_, *connect_, *params_, *flight_);
+}
+
+void StationEngine::routeLinkStates() {
+    // The schedulers report on their worker threads: hop to the engine's.
+    for (std::size_t s = 0; s < radio_->schedulerCount(); ++s) {
+        radio_->scheduler(s).setStateHandler([this, s](radio::SwarmScheduler::VehicleId id,
+                                                       radio::LinkState state,
+                                                       const std::string& reason) {
+            post([this, s, id, state, reason] {
+                for (auto& v : vehicles_) {
+                    if (v->isRadio && v->connection != nullptr && v->ref.scheduler == s &&
+                        v->ref.id == id) {
+                        onLinkState(*v, state, reason);
+                    }
+                }
+            });
+        });
+    }
 }
 
 StationEngine::~StationEngine() {
@@ -288,7 +303,7 @@ void StationEngine::setEventHandler(EventHandler handler) {
     onEvent_ = std::move(handler);
 }
 
-void StationEngine::event(const Vehicle* v, const std::string& text) {
+void StationEngine::event(const StationVehicle* v, const std::string& text) {
     StationEvent e{now(), v ? v->spec.name : std::string(), text};
     {
         std::lock_guard lock(statusMutex_);
@@ -315,63 +330,6 @@ std::vector<std::string> StationEngine::vehicleNames() const {
     return out;
 }
 
-StationEngine::Vehicle* StationEngine::find(const std::string& name) {
-    for (auto& v : vehicles_) {
-        if (v->spec.name == name) {
-            return v.get();
-        }
-    }
-    return nullptr;
-}
-
-CommandResult StationEngine::select(const std::vector<std::string>& names,
-                                    std::vector<Vehicle*>& out) {
-    out.clear();
-    if (names.empty()) {
-        for (auto& v : vehicles_) {
-            if (v->spec.enabled) {
-                out.push_back(v.get());
-            }
-        }
-        if (out.empty()) {
-            return CommandResult::fail("no enabled vehicle in the roster");
-        }
-        return {};
-    }
-    std::set<std::string> seen;
-    for (const std::string& n : names) {
-        Vehicle* v = find(n);
-        if (v == nullptr) {
-            return CommandResult::fail(n + ": no such vehicle in the roster");
-        }
-        if (!v->spec.enabled) {
-            return CommandResult::fail(n + ": disabled in the roster");
-        }
-        if (seen.insert(n).second) {
-            out.push_back(v);
-        }
-    }
-    return {};
-}
-
-std::optional<ns::Vec3> StationEngine::mocapPosition(const Vehicle& v) const {
-    const auto b = tracker_.body(v.spec.mocapId, now());
-    if (!b || b->lost) {
-        return std::nullopt;
-    }
-    return b->pose.position_m;
-}
-
-TrajectoryPoint StationEngine::currentSetpoint(const Vehicle& v, double t) const {
-    if (v.mode == PilotMode::Manual) {
-        return v.lastSetpoint;
-    }
-    if (!v.plan.empty()) {
-        return v.plan.sample(t);
-    }
-    return v.lastSetpoint;
-}
-
 // --- mocap
 // ----------------------------------------------------------------------------------------
 
@@ -381,7 +339,7 @@ void StationEngine::attachMocap(MocapSource& source) {
 }
 
 void StationEngine::onMocapFrame(const MocapFrame& raw) {
-    const MocapFrame frame = calibrateFrame(raw);  // frame alignment, observers
+    const MocapFrame frame = calibration_->calibrateFrame(raw);  // frame alignment, observers
     tracker_.update(frame);
     if (const auto tap = recordingTap(); tap && tap->mocap) {
         tap->mocap(frame);
@@ -408,67 +366,85 @@ void StationEngine::tick() {
             }
         }
         v->router->tick();
-        advanceConnect(*v);
-        advanceFlight(*v, t);
+        connect_->advance(*v);
+        flight_->advance(*v, t);
     }
-    advanceStepTest(t);
-    lastTick_s_ = t;
+    steps_->advance(t);  // after the flight: it records what was streamed this tick
+    flight_->endTick(t);
     publishStatus();
+}
+
+void StationEngine::onLinkState(StationVehicle& v, radio::LinkState s, const std::string& reason) {
+    const radio::LinkState before = v.link;
+    v.link = s;
+    if (s == before) {
+        return;
+    }
+    if (s == radio::LinkState::Lost) {
+        event(&v, "link lost" + (reason.empty() ? std::string() : " (" + reason + ")"));
+        flight_->onLinkLost(v);
+    } else if (s == radio::LinkState::Connected) {
+        connect_->onLinkUp(v);
+    }
 }
 
 void StationEngine::publishStatus() {
     std::vector<VehicleStatus> out;
     const Nanos n = now();
     for (const auto& v : vehicles_) {
-        VehicleStatus s;
-        s.index = v->index;
-        s.name = v->spec.name;
-        s.uri = v->spec.uri;
-        s.enabled = v->spec.enabled;
-        s.connect = v->progress;
-        s.mode = v->mode;
-        s.streaming = v->streaming;
-        s.setpoint = v->lastSetpoint;
-        s.setpointsSent = v->setpointsSent;
-        if (v->connection != nullptr) {
-            s.link = v->isRadio && radio_ ? radio_->state(v->ref) : v->connection->state();
-            const radio::LinkStats ls = v->connection->stats();
-            s.linkQuality_pct = ls.linkQuality_pct;
-            s.latency_ms = ls.latency_s * 1e3;
-            s.packetLoss = ls.packetLoss;
-        }
-        const double t = toSeconds(n);
-        s.flightState = v->flightState(t);
-        if (auto b = v->value("pm.vbat", t)) {
-            s.battery_V = static_cast<float>(*b);
-        }
-        if (auto b = v->value("supervisor.info", t)) {
-            s.supervisorInfo = static_cast<uint16_t>(*b);
-        }
-        if (auto b = v->value("cmdrWdt.state", t)) {
-            s.watchdogState = static_cast<int>(*b);
-        }
-        const auto x = v->value("stateEstimate.x", t), y = v->value("stateEstimate.y", t),
-                   z = v->value("stateEstimate.z", t);
-        if (x && y && z) {
-            s.estimate_m =
-                ns::Vec3(static_cast<float>(*x), static_cast<float>(*y), static_cast<float>(*z));
-        }
-        if (const auto b = tracker_.body(v->spec.mocapId, n)) {
-            s.hasPose = true;
-            s.mocapLost = b->lost;
-            s.position_m = b->pose.position_m;
-            s.q_bv = config_.applyMarkerCalibration && v->spec.hasMarkerCalibration
-                         ? ns::applyMarkerCalibration(b->pose.q_mv, v->spec.q_bm)
-                         : b->pose.q_mv;
-            if (const auto age = tracker_.age(v->spec.mocapId, n)) {
-                s.mocapAge_s = toSeconds(*age);
-            }
-        }
-        out.push_back(std::move(s));
+        out.push_back(statusOf(*v, n));
     }
     std::lock_guard lock(statusMutex_);
     status_ = std::move(out);
+}
+
+VehicleStatus StationEngine::statusOf(const StationVehicle& v, Nanos n) const {
+    VehicleStatus s;
+    s.index = v.index;
+    s.name = v.spec.name;
+    s.uri = v.spec.uri;
+    s.enabled = v.spec.enabled;
+    s.connect = v.progress;
+    s.mode = v.pilot.mode;
+    s.streaming = v.streaming;
+    s.setpoint = v.lastSetpoint;
+    s.setpointsSent = v.setpointsSent;
+    if (v.connection != nullptr) {
+        s.link = v.isRadio && radio_ ? radio_->state(v.ref) : v.connection->state();
+        const radio::LinkStats ls = v.connection->stats();
+        s.linkQuality_pct = ls.linkQuality_pct;
+        s.latency_ms = ls.latency_s * 1e3;
+        s.packetLoss = ls.packetLoss;
+    }
+    const double t = toSeconds(n);
+    s.flightState = v.flightState(t);
+    if (auto b = v.value("pm.vbat", t)) {
+        s.battery_V = static_cast<float>(*b);
+    }
+    if (auto b = v.value("supervisor.info", t)) {
+        s.supervisorInfo = static_cast<uint16_t>(*b);
+    }
+    if (auto b = v.value("cmdrWdt.state", t)) {
+        s.watchdogState = static_cast<int>(*b);
+    }
+    const auto x = v.value("stateEstimate.x", t), y = v.value("stateEstimate.y", t),
+               z = v.value("stateEstimate.z", t);
+    if (x && y && z) {
+        s.estimate_m =
+            ns::Vec3(static_cast<float>(*x), static_cast<float>(*y), static_cast<float>(*z));
+    }
+    if (const auto b = tracker_.body(v.spec.mocapId, n)) {
+        s.hasPose = true;
+        s.mocapLost = b->lost;
+        s.position_m = b->pose.position_m;
+        s.q_bv = config_.applyMarkerCalibration && v.spec.hasMarkerCalibration
+                     ? ns::applyMarkerCalibration(b->pose.q_mv, v.spec.q_bm)
+                     : b->pose.q_mv;
+        if (const auto age = tracker_.age(v.spec.mocapId, n)) {
+            s.mocapAge_s = toSeconds(*age);
+        }
+    }
+    return s;
 }
 
 std::vector<VehicleStatus> StationEngine::status() const {

@@ -34,6 +34,7 @@
 #include "app/station/formation.hpp"
 #include "app/station/mocap_source.hpp"
 #include "app/station/param_catalog.hpp"
+#include "app/station/pilot_mode.hpp"
 #include "app/station/roster.hpp"
 #include "app/station/step_test.hpp"
 #include "app/station/telemetry.hpp"
@@ -45,7 +46,13 @@
 #include "radio/param_client.hpp"
 #include "radio/swarm_scheduler.hpp"
 
+namespace radio {
+struct Uri;
+}  // namespace radio
+
 namespace station {
+
+struct StationVehicle;  // the engine's per-vehicle state (station_internal.hpp)
 
 enum class ConnectStage : uint8_t {
     Idle,       // connect not asked for yet
@@ -71,20 +78,6 @@ struct ConnectProgress {
     bool ready() const { return stage == ConnectStage::Ready; }
     std::string describe() const;
 };
-
-enum class PilotMode : uint8_t {
-    Grounded,   // on the ground; nothing is streamed
-    TakingOff,  // the vehicle's onboard take-off runs
-    Hovering,   // streaming a hold point
-    Moving,     // streaming a trajectory (go-to, formation)
-    Landing,    // streaming the descent
-    Touchdown,  // the vehicle's onboard landing finishes it
-    Manual,     // streaming the manual pilot's setpoint
-    Stopped,    // e-stopped
-    LinkLost,   // link lost in the air: the vehicle's watchdog holds, then lands
-};
-const char* toString(PilotMode m);
-bool flying(PilotMode m);  // the station streams (or should stream) setpoints
 
 struct VehicleStatus {
     std::size_t index = 0;
@@ -250,7 +243,7 @@ public:
     using StepTestDone = std::function<void(const StepTestResult&)>;
     CommandResult stepTest(const StepTestRequest& request, StepTestDone done);
     CommandResult cancelStepTest();
-    bool stepTestRunning() const { return stepRun_ != nullptr; }
+    bool stepTestRunning() const;
 
     // --- calibration (station_calibration.cpp, docs/calibration.md) ---------------------------
     // An extra log block on connected vehicles (the calibration procedures' acc.* and gyro.*);
@@ -316,69 +309,42 @@ public:
     const StationConfig& config() const { return config_; }
 
 private:
-    struct Vehicle;
+    // Construction (station_engine.cpp).
+    static Clock stationClock(const StationConfig& config);
+    static bool anyRadioVehicle(const Roster& roster);
+    std::unique_ptr<StationVehicle> makeVehicle(std::size_t index);
+    void attachRadioLink(StationVehicle& v);
+    void attachUdpLink(StationVehicle& v, const radio::Uri& uri);
+    void attachClients(StationVehicle& v);  // param, log and console clients on its link
+    void makeServices();
+    void routeLinkStates();
 
-    Vehicle* find(const std::string& name);
-    CommandResult select(const std::vector<std::string>& names, std::vector<Vehicle*>& out);
-    void event(const Vehicle* v, const std::string& text);
-    void advanceConnect(Vehicle& v);
-    void startParamToc(Vehicle& v);
-    void configure(Vehicle& v);
-    void startLogToc(Vehicle& v);
-    void startLogBlocks(Vehicle& v);
-    void startLogBlock(Vehicle& v, radio::LogConfigId id, const radio::LogResult& added);
-    void failConnect(Vehicle& v, const std::string& why);
-    void onLinkState(Vehicle& v, radio::LinkState s, const std::string& reason);
-    void onLogPacket(Vehicle& v, const radio::LogPacket& p, Nanos arrived);
-    void advanceFlight(Vehicle& v, double t);
-    void stream(Vehicle& v, const TrajectoryPoint& sp);
-    void sendRequest(Vehicle& v, const ns::crtp::Packet& p);
-    void handOverLanding(Vehicle& v);
-    TrajectoryPoint currentSetpoint(const Vehicle& v, double t) const;
-    std::optional<ns::Vec3> mocapPosition(const Vehicle& v) const;
-    // Where a vehicle that is not being replanned is or goes, for the separation check of
-    // someone else's new path; nullopt if it is nowhere known (grounded without a pose).
-    std::optional<Trajectory> obstaclePath(const Vehicle& v, double t) const;
-    // `v` flies `plan` from now on (mode Moving); the manual pilot lets go of it.
-    void startPlan(Vehicle& v, const Trajectory& plan, double t);
-    void publishStatus();
+    void event(const StationVehicle* v, const std::string& text);
+    void onLinkState(StationVehicle& v, radio::LinkState s, const std::string& reason);
     double seconds() const;
-    MocapFrame calibrateFrame(const MocapFrame& raw);  // station_calibration.cpp
-    void advanceStepTest(double t);                    // every tick (station_step.cpp)
-    void finishStepTest(std::string error);
+    void publishStatus();
+    VehicleStatus statusOf(const StationVehicle& v, Nanos now) const;
+    std::shared_ptr<const RecordingTap> recordingTap() const;
 
     StationConfig config_;
     Clock clock_;
     std::unique_ptr<radio::SwarmRadio> radio_;
     std::unique_ptr<class PoseSink> poses_;
-    std::vector<std::unique_ptr<Vehicle>> vehicles_;
+    std::vector<std::unique_ptr<StationVehicle>> vehicles_;
     TelemetryHub telemetry_;
     MocapTracker tracker_;
     EventHandler onEvent_;
 
-    // Calibration (station_calibration.cpp).
-    mutable std::mutex calibrationMutex_;
-    ns::Quat frameCorrection_ = ns::Quat::Identity();
-    bool hasFrameCorrection_ = false;
-    MocapObserver mocapObserver_;
-    std::map<std::string, radio::LogConfigId> extraLogs_;
-    ParamUpdateHandler onParamUpdate_;
-    std::shared_ptr<struct StepTestRun> stepRun_;
-    std::shared_ptr<const RecordingTap> recordingTap() const;
+    // The services (station_context.hpp): what they share, then each with its own state.
+    std::unique_ptr<struct StationContext> context_;
+    std::unique_ptr<class ConnectSequence> connect_;
+    std::unique_ptr<class FlightService> flight_;
+    std::unique_ptr<class ParamService> params_;
+    std::unique_ptr<class StepTestService> steps_;
+    std::unique_ptr<class CalibrationService> calibration_;
+
     mutable std::mutex tapMutex_;
     std::shared_ptr<const RecordingTap> tap_;
-
-    // Manual pilot.
-    Vehicle* manualVehicle_ = nullptr;
-    ns::ManualPilot pilot_;
-    mutable std::mutex sticksMutex_;
-    ns::Sticks sticks_{};
-    uint64_t sticksSeq_ = 0;  // counts setSticks() calls, so the engine can tell fresh from held
-    uint64_t sticksSeqSeen_ = 0;
-    double sticksFresh_s_ = 0.0;
-    bool sticksStale_ = false;
-
-    double lastTick_s_ = -1.0;
 
     mutable std::mutex inboxMutex_;
     std::vector<std::function<void()>> inbox_;

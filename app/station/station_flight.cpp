@@ -1,8 +1,9 @@
-#include "app/station/station_engine.hpp"
+#include "app/station/station_flight.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 
@@ -18,206 +19,246 @@ namespace station {
 namespace {
 // hlCommander.state values of the vehicle's planner (firmware/services/commander.hpp).
 constexpr int kHlHovering = 3;
+// A take-off asked for in less time than this still gets it: the planner's climb must stay gentle.
+constexpr double kMinTakeoffClimb_s = 0.5;
+// The computed climb time adds this to height / speed, for the planner's smooth start and stop.
+constexpr double kTakeoffClimbMargin_s = 1.0;
+// LAND_2's duration: the hand-over height plus this margin at landSpeed_m_s, so the vehicle's own
+// descent is a shade slower than the streamed one and never faster; and never shorter than the
+// minimum.
+constexpr double kTouchdownMargin_m = 0.05;
+constexpr double kMinTouchdown_s = 0.5;
+// A late tick must not integrate the manual pilot's sticks over the whole gap.
+constexpr double kMaxManualStep_s = 0.1;
+// hover(): a stop is never shorter than this, and the braking assumes at least this deceleration.
+constexpr double kMinStop_s = 0.5;
+constexpr double kMinStopDecel_m_s2 = 0.1;
 }  // namespace
+
+FlightService::FlightService(StationContext& context)
+    : ctx_(context), pilot_(context.config.manual) {}
 
 // --- flight commands
 // ------------------------------------------------------------------------------
 
-void StationEngine::sendRequest(Vehicle& v, const ns::crtp::Packet& p) {
-    if (v.isRadio) {
-        radio_->scheduler(v.ref.scheduler).sendRequest(v.ref.id, p, radio::Priority::High);
-    } else {
-        v.connection->send(p, radio::Priority::High);
-    }
-}
-
-CommandResult StationEngine::takeoff(const std::vector<std::string>& names, float height_m,
+CommandResult FlightService::takeoff(const std::vector<std::string>& names, float height_m,
                                      std::optional<double> duration_s) {
-    std::vector<Vehicle*> sel;
-    if (auto r = select(names, sel); !r.ok) {
+    std::vector<StationVehicle*> sel;
+    if (auto r = ctx_.select(names, sel); !r.ok) {
         return r;
     }
-    if (!(height_m >= config_.minFlightHeight_m) || height_m > config_.boundsMax_m.z()) {
+    if (!(height_m >= ctx_.config.minFlightHeight_m) || height_m > ctx_.config.boundsMax_m.z()) {
         return CommandResult::fail("take-off height " + std::to_string(height_m) +
                                    " m is outside the flight bounds");
     }
     std::vector<std::string> problems;
-    std::map<Vehicle*, ns::Vec3> start;
-    for (Vehicle* v : sel) {
-        if (v->link != radio::LinkState::Connected && v->isRadio) {
-            problems.push_back(v->spec.name + ": no link");
-            continue;
-        }
-        if (!v->progress.ready()) {
-            problems.push_back(v->spec.name + ": not connected (" + v->progress.describe() + ")");
-            continue;
-        }
-        if (v->mode != PilotMode::Grounded) {
-            problems.push_back(v->spec.name + ": " + toString(v->mode) + ", not on the ground");
-            continue;
-        }
-        const auto p = mocapPosition(*v);
-        if (!p) {
-            problems.push_back(v->spec.name + ": not tracked by the motion capture");
-            continue;
-        }
-        start[v] = *p;
-    }
+    const TakeoffStarts starts = takeoffStarts(sel, problems);
     if (!problems.empty()) {
         return CommandResult::fail("take-off refused: " + joinNames(problems));
     }
-    double T = 0.0;
-    for (auto& [v, p] : start) {
-        T = std::max(T, (height_m - p.z()) / config_.takeoffSpeed_m_s + 1.0);
-    }
-    if (duration_s) {
-        T = std::max(*duration_s, 0.5);
-    }
-    // Broadcast when every vehicle on a channel takes off (what Crazyswarm does); unicast to
-    // the others.
-    std::set<std::size_t> broadcast_lanes;
-    if (radio_) {
-        for (std::size_t s = 0; s < radio_->schedulerCount(); ++s) {
-            std::size_t on_lane = 0, chosen = 0;
-            for (auto& v : vehicles_) {
-                if (v->spec.enabled && v->isRadio && v->ref.scheduler == s) {
-                    ++on_lane;
-                    chosen += start.count(v.get());
-                }
-            }
-            if (on_lane > 0 && chosen == on_lane) {
-                broadcast_lanes.insert(s);
-                radio_->scheduler(s).takeoffAll(height_m, static_cast<float>(T));
-            }
-        }
-    }
-    const double t = seconds();
-    for (auto& [v, p] : start) {
-        // Leave any low-level session first: a vehicle that last heard a low-level setpoint (ours
-        // before a link loss, another client's close_link) keeps that priority, as stock does, and
-        // would answer the take-off but wait (docs/protocol.md, "Low-level latch").
-        sendRequest(*v, ns::crtp::encodeNotifySetpointStop(0));
-        if (!(v->isRadio && broadcast_lanes.count(v->ref.scheduler))) {
-            ns::crtp::HlTakeoffLand2 m;
-            m.height_m = height_m;
-            m.use_current_yaw = true;
-            m.duration_s = static_cast<float>(T);
-            sendRequest(*v, ns::crtp::encodeHlTakeoff2(m));
-        }
-        v->mode = PilotMode::TakingOff;
-        v->modeSince_s = t;
-        v->modeDeadline_s = t + T + config_.takeoffTimeout_s;
-        v->takeoffGoal = ns::Vec3(p.x(), p.y(), height_m);
-        v->groundZ_m = p.z();
-        v->plan = Trajectory();
-        v->streaming = false;
-        const auto b = tracker_.body(v->spec.mocapId, now());
-        v->yaw_rad =
-            b ? ns::quatToEuler(ns::applyMarkerCalibration(b->pose.q_mv, v->spec.q_bm)).z() : 0.0f;
-        event(v, "taking off to " + std::to_string(height_m) + " m");
+    const double climb_s = takeoffClimb_s(starts, height_m, duration_s);
+    const std::set<std::size_t> broadcastLanes = broadcastTakeoff(starts, height_m, climb_s);
+    for (const auto& [v, from] : starts) {
+        const bool broadcast = v->isRadio && broadcastLanes.count(v->ref.scheduler) > 0;
+        startTakeoff(*v, from, height_m, climb_s, broadcast);
     }
     return {};
 }
 
-CommandResult StationEngine::goTo(const std::vector<GoToTarget>& targets,
+FlightService::TakeoffStarts FlightService::takeoffStarts(const std::vector<StationVehicle*>& sel,
+                                                          std::vector<std::string>& problems) {
+    TakeoffStarts starts;
+    for (StationVehicle* v : sel) {
+        if (v->link != radio::LinkState::Connected && v->isRadio) {
+            problems.push_back(v->spec.name + ": no link");
+        } else if (!v->progress.ready()) {
+            problems.push_back(v->spec.name + ": not connected (" + v->progress.describe() + ")");
+        } else if (v->pilot.mode != PilotMode::Grounded) {
+            problems.push_back(v->spec.name + ": " + toString(v->pilot.mode) +
+                               ", not on the ground");
+        } else if (const auto p = ctx_.mocapPosition(*v)) {
+            starts[v] = *p;
+        } else {
+            problems.push_back(v->spec.name + ": not tracked by the motion capture");
+        }
+    }
+    return starts;
+}
+
+double FlightService::takeoffClimb_s(const TakeoffStarts& starts, float height_m,
+                                     std::optional<double> duration_s) const {
+    if (duration_s) {
+        return std::max(*duration_s, kMinTakeoffClimb_s);
+    }
+    // The lowest vehicle sets the pace.
+    double climb_s = 0.0;
+    for (const auto& [v, p] : starts) {
+        climb_s = std::max(
+            climb_s, (height_m - p.z()) / ctx_.config.takeoffSpeed_m_s + kTakeoffClimbMargin_s);
+    }
+    return climb_s;
+}
+
+std::set<std::size_t> FlightService::broadcastTakeoff(const TakeoffStarts& starts, float height_m,
+                                                      double climb_s) {
+    // Broadcast when every vehicle on a channel takes off (what Crazyswarm does); unicast to
+    // the others.
+    std::set<std::size_t> lanes;
+    if (!ctx_.radio) {
+        return lanes;
+    }
+    for (std::size_t s = 0; s < ctx_.radio->schedulerCount(); ++s) {
+        std::size_t onLane = 0, chosen = 0;
+        for (const auto& v : ctx_.vehicles) {
+            if (v->spec.enabled && v->isRadio && v->ref.scheduler == s) {
+                ++onLane;
+                chosen += starts.count(v.get());
+            }
+        }
+        if (onLane > 0 && chosen == onLane) {
+            lanes.insert(s);
+            ctx_.radio->scheduler(s).takeoffAll(height_m, static_cast<float>(climb_s));
+        }
+    }
+    return lanes;
+}
+
+void FlightService::startTakeoff(StationVehicle& v, const ns::Vec3& from, float height_m,
+                                 double climb_s, bool broadcast) {
+    // Leave any low-level session first: a vehicle that last heard a low-level setpoint (ours
+    // before a link loss, another client's close_link) keeps that priority, as stock does, and
+    // would answer the take-off but wait (docs/protocol.md, "Low-level latch").
+    ctx_.sendRequest(v, ns::crtp::encodeNotifySetpointStop(0));
+    if (!broadcast) {
+        ns::crtp::HlTakeoffLand2 m;
+        m.height_m = height_m;
+        m.use_current_yaw = true;
+        m.duration_s = static_cast<float>(climb_s);
+        ctx_.sendRequest(v, ns::crtp::encodeHlTakeoff2(m));
+    }
+    v.pilot = enterTakeoff(v.pilot, ctx_.seconds(), climb_s, pilotTimings());
+    v.takeoffGoal = ns::Vec3(from.x(), from.y(), height_m);
+    v.groundZ_m = from.z();
+    v.plan = Trajectory();
+    v.streaming = false;
+    const auto b = ctx_.tracker.body(v.spec.mocapId, ctx_.now());
+    v.yaw_rad =
+        b ? ns::quatToEuler(ns::applyMarkerCalibration(b->pose.q_mv, v.spec.q_bm)).z() : 0.0f;
+    ctx_.event(&v, "taking off to " + std::to_string(height_m) + " m");
+}
+
+CommandResult FlightService::goTo(const std::vector<GoToTarget>& targets,
                                   std::optional<double> duration_s) {
     if (targets.empty()) {
         return CommandResult::fail("go-to without targets");
     }
-    const double t = seconds();
+    const double t = ctx_.seconds();
     std::vector<std::string> problems;
-    std::map<Vehicle*, std::pair<TrajectoryPoint, GoToTarget>> movers;
-    for (const GoToTarget& g : targets) {
-        Vehicle* v = find(g.vehicle);
-        if (v == nullptr || !v->spec.enabled) {
-            problems.push_back(g.vehicle + ": no such (enabled) vehicle");
-            continue;
-        }
-        if (movers.count(v)) {
-            problems.push_back(g.vehicle + ": two targets");
-            continue;
-        }
-        if (v->mode != PilotMode::Hovering && v->mode != PilotMode::Moving) {
-            problems.push_back(g.vehicle + ": " + toString(v->mode) + ", not hovering");
-            continue;
-        }
-        const ns::Vec3& p = g.position_m;
-        if (!p.allFinite() || (p.array() < config_.boundsMin_m.array()).any() ||
-            (p.array() > config_.boundsMax_m.array()).any() || p.z() < config_.minFlightHeight_m) {
-            problems.push_back(g.vehicle + ": target outside the flight bounds");
-            continue;
-        }
-        movers[v] = {currentSetpoint(*v, t), g};
-    }
+    const GoToMoves moves = goToMoves(targets, t, problems);
     if (!problems.empty()) {
         return CommandResult::fail("go-to refused: " + joinNames(problems));
     }
-    // One duration for everybody: synchronised moves keep the assignment's spacing.
-    double needed = 0.0;
-    for (auto& [v, m] : movers) {
-        const float yaw = m.second.yaw_rad.value_or(m.first.yaw_rad);
-        const double dyaw = std::fabs(
-            std::remainder(static_cast<double>(yaw - m.first.yaw_rad), 2.0 * 3.14159265358979));
-        needed = std::max(needed, minimumJerkDuration((m.second.position_m - m.first.p).norm(),
-                                                      dyaw, config_.limits));
-        // A vehicle still moving needs room to turn round: at least its stopping time.
-        needed = std::max(needed, 2.0 * m.first.v.norm() / config_.limits.maxAccel_m_s2);
+    const double needed_s = goToDuration_s(moves);
+    if (duration_s && *duration_s + 1e-9 < needed_s) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "go-to refused: %.2f s is too short, the limits need %.2f s",
+                      *duration_s, needed_s);
+        return CommandResult::fail(buf);
     }
-    double T = needed;
-    if (duration_s) {
-        if (*duration_s + 1e-9 < needed) {
-            char buf[128];
-            std::snprintf(buf, sizeof buf,
-                          "go-to refused: %.2f s is too short, the limits need %.2f s", *duration_s,
-                          needed);
-            return CommandResult::fail(buf);
-        }
-        T = *duration_s;
+    const double move_s = duration_s.value_or(needed_s);
+    std::map<StationVehicle*, Trajectory> plans;
+    for (const auto& [v, m] : moves) {
+        Trajectory tr(t);
+        tr.append(Segment::plan(m.from, m.target.position_m,
+                                m.target.yaw_rad.value_or(m.from.yaw_rad), move_s));
+        plans[v] = std::move(tr);
     }
-    std::map<Vehicle*, Trajectory> plans;
-    std::vector<PlannedPath> paths;
-    for (auto& v : vehicles_) {
-        if (!v->spec.enabled) {
-            continue;
-        }
-        auto it = movers.find(v.get());
-        if (it != movers.end()) {
-            const auto& [from, g] = it->second;
-            Trajectory tr(t);
-            tr.append(Segment::plan(from, g.position_m, g.yaw_rad.value_or(from.yaw_rad), T));
-            plans[v.get()] = tr;
-            paths.push_back({v->spec.name, tr});
-            continue;
-        }
-        // Everybody else is an obstacle where it is or goes.
-        if (auto o = obstaclePath(*v, t)) {
-            paths.push_back({v->spec.name, std::move(*o)});
-        }
-    }
-    if (const auto c = checkSeparation(paths, config_.minSeparation_m)) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, " (%.1f s into the move)", std::max(0.0, c->time_s - t));
-        return CommandResult::fail("go-to refused: " + c->message() + buf);
+    if (const auto clash = separationClash(plans, t)) {
+        return CommandResult::fail("go-to refused: " + *clash);
     }
     for (auto& [v, tr] : plans) {
         startPlan(*v, tr, t);
     }
     char buf[64];
-    std::snprintf(buf, sizeof buf, "go-to: %zu vehicle(s), %.1f s", plans.size(), T);
-    event(nullptr, buf);
+    std::snprintf(buf, sizeof buf, "go-to: %zu vehicle(s), %.1f s", plans.size(), move_s);
+    ctx_.event(nullptr, buf);
     return {};
 }
 
-CommandResult StationEngine::formation(const std::vector<std::string>& names,
+FlightService::GoToMoves FlightService::goToMoves(const std::vector<GoToTarget>& targets, double t,
+                                                  std::vector<std::string>& problems) {
+    GoToMoves moves;
+    for (const GoToTarget& g : targets) {
+        StationVehicle* v = ctx_.find(g.vehicle);
+        if (v == nullptr || !v->spec.enabled) {
+            problems.push_back(g.vehicle + ": no such (enabled) vehicle");
+        } else if (moves.count(v)) {
+            problems.push_back(g.vehicle + ": two targets");
+        } else if (v->pilot.mode != PilotMode::Hovering && v->pilot.mode != PilotMode::Moving) {
+            problems.push_back(g.vehicle + ": " + toString(v->pilot.mode) + ", not hovering");
+        } else if (!insideFlightBounds(g.position_m)) {
+            problems.push_back(g.vehicle + ": target outside the flight bounds");
+        } else {
+            moves[v] = {currentSetpoint(*v, t), g};
+        }
+    }
+    return moves;
+}
+
+bool FlightService::insideFlightBounds(const ns::Vec3& p) const {
+    return p.allFinite() && (p.array() >= ctx_.config.boundsMin_m.array()).all() &&
+           (p.array() <= ctx_.config.boundsMax_m.array()).all() &&
+           p.z() >= ctx_.config.minFlightHeight_m;
+}
+
+double FlightService::goToDuration_s(const GoToMoves& moves) const {
+    // One duration for everybody: synchronised moves keep the assignment's spacing.
+    double needed_s = 0.0;
+    for (const auto& [v, m] : moves) {
+        const float yaw = m.target.yaw_rad.value_or(m.from.yaw_rad);
+        const double yawChange_rad = std::fabs(
+            std::remainder(static_cast<double>(yaw - m.from.yaw_rad), 2.0 * std::numbers::pi));
+        needed_s = std::max(needed_s, minimumJerkDuration((m.target.position_m - m.from.p).norm(),
+                                                          yawChange_rad, ctx_.config.limits));
+        // A vehicle still moving needs room to turn round: at least its stopping time.
+        needed_s = std::max(needed_s, 2.0 * m.from.v.norm() / ctx_.config.limits.maxAccel_m_s2);
+    }
+    return needed_s;
+}
+
+std::optional<std::string> FlightService::separationClash(
+    const std::map<StationVehicle*, Trajectory>& plans, double t) const {
+    std::vector<PlannedPath> paths;
+    for (const auto& v : ctx_.vehicles) {
+        if (!v->spec.enabled) {
+            continue;
+        }
+        if (const auto it = plans.find(v.get()); it != plans.end()) {
+            paths.push_back({v->spec.name, it->second});
+        } else if (auto o = obstaclePath(*v, t)) {
+            // Everybody else is an obstacle where it is or goes.
+            paths.push_back({v->spec.name, std::move(*o)});
+        }
+    }
+    const auto c = checkSeparation(paths, ctx_.config.minSeparation_m);
+    if (!c) {
+        return std::nullopt;
+    }
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " (%.1f s into the move)", std::max(0.0, c->time_s - t));
+    return c->message() + buf;
+}
+
+CommandResult FlightService::formation(const std::vector<std::string>& names,
                                        const FormationSpec& spec,
                                        std::optional<double> duration_s) {
-    std::vector<Vehicle*> sel;
-    if (auto r = select(names, sel); !r.ok) {
+    std::vector<StationVehicle*> sel;
+    if (auto r = ctx_.select(names, sel); !r.ok) {
         return r;
     }
-    const double t = seconds();
+    const double t = ctx_.seconds();
     std::vector<ns::Vec3> starts;
-    for (Vehicle* v : sel) {
+    for (StationVehicle* v : sel) {
         starts.push_back(currentSetpoint(*v, t).p);
     }
     const std::vector<ns::Vec3> targets = formationTargets(spec, sel.size());
@@ -228,21 +269,22 @@ CommandResult StationEngine::formation(const std::vector<std::string>& names,
     }
     CommandResult r = goTo(go, duration_s);
     if (r.ok) {
-        event(nullptr, std::string("formation: ") + toString(spec.shape) + " of " +
-                           std::to_string(sel.size()));
+        ctx_.event(nullptr, std::string("formation: ") + toString(spec.shape) + " of " +
+                                std::to_string(sel.size()));
     }
     return r;
 }
 
-std::optional<Trajectory> StationEngine::obstaclePath(const Vehicle& v, double t) const {
-    if (flying(v.mode) && !v.plan.empty()) {
+std::optional<Trajectory> FlightService::obstaclePath(const StationVehicle& v, double t) const {
+    if (flying(v.pilot.mode) && !v.plan.empty()) {
         return v.plan;
     }
     std::optional<ns::Vec3> at;
-    if (flying(v.mode) || v.mode == PilotMode::TakingOff || v.mode == PilotMode::Touchdown) {
-        at = v.mode == PilotMode::TakingOff ? v.takeoffGoal : v.lastSetpoint.p;
+    if (flying(v.pilot.mode) || v.pilot.mode == PilotMode::TakingOff ||
+        v.pilot.mode == PilotMode::Touchdown) {
+        at = v.pilot.mode == PilotMode::TakingOff ? v.takeoffGoal : v.lastSetpoint.p;
     } else {
-        at = mocapPosition(v);
+        at = ctx_.mocapPosition(v);
     }
     if (!at) {
         return std::nullopt;
@@ -252,245 +294,196 @@ std::optional<Trajectory> StationEngine::obstaclePath(const Vehicle& v, double t
     return hold;
 }
 
-void StationEngine::startPlan(Vehicle& v, const Trajectory& plan, double t) {
+void FlightService::startPlan(StationVehicle& v, const Trajectory& plan, double t) {
     v.plan = plan;
-    v.mode = PilotMode::Moving;
-    v.modeSince_s = t;
+    v.pilot = enterMode(v.pilot, PilotMode::Moving, t);
+    releaseManual(v);
+}
+
+void FlightService::releaseManual(const StationVehicle& v) {
     if (manualVehicle_ == &v) {
         manualVehicle_ = nullptr;
         pilot_.disengage();
     }
 }
 
-CommandResult StationEngine::hover(const std::vector<std::string>& names) {
-    std::vector<Vehicle*> sel;
-    if (auto r = select(names, sel); !r.ok) {
+CommandResult FlightService::hover(const std::vector<std::string>& names) {
+    std::vector<StationVehicle*> sel;
+    if (auto r = ctx_.select(names, sel); !r.ok) {
         return r;
     }
-    const double t = seconds();
-    for (Vehicle* v : sel) {
-        if (v->mode != PilotMode::Moving && v->mode != PilotMode::Manual) {
+    const double t = ctx_.seconds();
+    for (StationVehicle* v : sel) {
+        if (v->pilot.mode != PilotMode::Moving && v->pilot.mode != PilotMode::Manual) {
             continue;
         }
         // Brake along the current motion instead of stopping dead.
         const TrajectoryPoint from = currentSetpoint(*v, t);
-        const double stop_T =
-            std::max(0.5, 2.0 * from.v.norm() / std::max(0.1, config_.limits.maxAccel_m_s2));
-        const ns::Vec3 stop = from.p + from.v * static_cast<float>(0.5 * stop_T);
+        const double stop_s = std::max(
+            kMinStop_s,
+            2.0 * from.v.norm() / std::max(kMinStopDecel_m_s2, ctx_.config.limits.maxAccel_m_s2));
+        const ns::Vec3 stop = from.p + from.v * static_cast<float>(0.5 * stop_s);
         Trajectory tr(t);
-        tr.append(Segment::plan(from, stop, from.yaw_rad, stop_T));
+        tr.append(Segment::plan(from, stop, from.yaw_rad, stop_s));
         v->plan = tr;
-        v->mode = PilotMode::Hovering;
-        v->modeSince_s = t;
-        if (manualVehicle_ == v) {
-            manualVehicle_ = nullptr;
-            pilot_.disengage();
-        }
+        v->pilot = enterMode(v->pilot, PilotMode::Hovering, t);
+        releaseManual(*v);
     }
     return {};
 }
 
-CommandResult StationEngine::land(const std::vector<std::string>& names) {
-    std::vector<Vehicle*> sel;
-    if (auto r = select(names, sel); !r.ok) {
+CommandResult FlightService::land(const std::vector<std::string>& names) {
+    std::vector<StationVehicle*> sel;
+    if (auto r = ctx_.select(names, sel); !r.ok) {
         return r;
     }
-    const double t = seconds();
+    const double t = ctx_.seconds();
     std::vector<std::string> landing;
-    for (Vehicle* v : sel) {
-        if (v->mode == PilotMode::TakingOff) {
+    for (StationVehicle* v : sel) {
+        if (v->pilot.mode == PilotMode::TakingOff) {
             // Not streamed yet: the vehicle's own landing takes it down from where it is.
             v->streaming = false;
             handOverLanding(*v);
             landing.push_back(v->spec.name);
             continue;
         }
-        if (!flying(v->mode) || v->mode == PilotMode::Landing) {
+        if (!flying(v->pilot.mode) || v->pilot.mode == PilotMode::Landing) {
             continue;
         }
-        if (manualVehicle_ == v) {
-            manualVehicle_ = nullptr;
-            pilot_.disengage();
-        }
-        const TrajectoryPoint from = currentSetpoint(*v, t);
-        const ns::Vec3 to(from.p.x(), from.p.y(),
-                          v->groundZ_m + static_cast<float>(config_.landHandover_m));
-        MotionLimits lim = config_.limits;
-        lim.maxSpeed_m_s = std::min(lim.maxSpeed_m_s, config_.landSpeed_m_s);
-        const double T = std::max(minimumJerkDuration((to - from.p).norm(), 0.0, lim),
-                                  2.0 * from.v.norm() / lim.maxAccel_m_s2);
-        Trajectory tr(t);
-        tr.append(Segment::plan(from, to, from.yaw_rad, T));
-        v->plan = tr;
-        v->mode = PilotMode::Landing;
-        v->modeSince_s = t;
+        releaseManual(*v);
+        v->plan = descentPlan(*v, t);
+        v->pilot = enterMode(v->pilot, PilotMode::Landing, t);
         landing.push_back(v->spec.name);
     }
     if (!landing.empty()) {
-        event(nullptr, "landing: " + joinNames(landing));
+        ctx_.event(nullptr, "landing: " + joinNames(landing));
     }
     return {};
 }
 
-void StationEngine::handOverLanding(Vehicle& v) {
+Trajectory FlightService::descentPlan(const StationVehicle& v, double t) const {
+    // Down to the hand-over height above where it took off, no faster than landSpeed_m_s, and
+    // never quicker than it can stop what it is doing now.
+    const TrajectoryPoint from = currentSetpoint(v, t);
+    const ns::Vec3 to(from.p.x(), from.p.y(),
+                      v.groundZ_m + static_cast<float>(ctx_.config.landHandover_m));
+    MotionLimits lim = ctx_.config.limits;
+    lim.maxSpeed_m_s = std::min(lim.maxSpeed_m_s, ctx_.config.landSpeed_m_s);
+    const double descent_s = std::max(minimumJerkDuration((to - from.p).norm(), 0.0, lim),
+                                      2.0 * from.v.norm() / lim.maxAccel_m_s2);
+    Trajectory tr(t);
+    tr.append(Segment::plan(from, to, from.yaw_rad, descent_s));
+    return tr;
+}
+
+void FlightService::handOverLanding(StationVehicle& v) {
+    sendLandingHandOver(v);
+    v.pilot = enterTouchdown(v.pilot, ctx_.seconds(), pilotTimings());
+}
+
+void FlightService::sendLandingHandOver(StationVehicle& v) {
     // Hand the vehicle back to its own commander (notify-setpoint-stop), which then lands it:
     // the LAND_2 segment to the ground and the onboard landing detection after it.
-    sendRequest(v, ns::crtp::encodeNotifySetpointStop(0));
+    ctx_.sendRequest(v, ns::crtp::encodeNotifySetpointStop(0));
     ns::crtp::HlTakeoffLand2 m;
     m.height_m = v.groundZ_m;
     m.use_current_yaw = true;
-    m.duration_s =
-        static_cast<float>(std::max(0.5, (config_.landHandover_m + 0.05) / config_.landSpeed_m_s));
-    sendRequest(v, ns::crtp::encodeHlLand2(m));
-    const double t = seconds();
+    m.duration_s = static_cast<float>(
+        std::max(kMinTouchdown_s,
+                 (ctx_.config.landHandover_m + kTouchdownMargin_m) / ctx_.config.landSpeed_m_s));
+    ctx_.sendRequest(v, ns::crtp::encodeHlLand2(m));
     v.streaming = false;
     v.plan = Trajectory();
-    v.mode = PilotMode::Touchdown;
-    v.modeSince_s = t;
-    v.modeDeadline_s = t + config_.touchdownTimeout_s;
-    ++v.landAttempts;
 }
 
-CommandResult StationEngine::emergencyStop(const std::vector<std::string>& names) {
-    std::vector<Vehicle*> sel;
-    if (auto r = select(names, sel); !r.ok) {
+CommandResult FlightService::emergencyStop(const std::vector<std::string>& names) {
+    std::vector<StationVehicle*> sel;
+    if (auto r = ctx_.select(names, sel); !r.ok) {
         return r;
     }
     const bool all = names.empty();
-    if (all && radio_) {
-        radio_->emergencyStopAll();
+    if (all && ctx_.radio) {
+        ctx_.radio->emergencyStopAll();
     }
-    for (Vehicle* v : sel) {
+    for (StationVehicle* v : sel) {
         if (!(all && v->isRadio)) {
             if (v->isRadio) {
-                radio_->scheduler(v->ref.scheduler).emergencyStop(v->ref.id);
+                ctx_.radio->scheduler(v->ref.scheduler).emergencyStop(v->ref.id);
             } else {
                 v->connection->send(ns::crtp::encodeLocEmergencyStop(), radio::Priority::Emergency);
             }
         }
-        v->mode = PilotMode::Stopped;
-        v->modeSince_s = seconds();
+        v->pilot = enterMode(v->pilot, PilotMode::Stopped, ctx_.seconds());
         v->streaming = false;
         v->plan = Trajectory();
-        if (manualVehicle_ == v) {
-            manualVehicle_ = nullptr;
-            pilot_.disengage();
-        }
+        releaseManual(*v);
     }
-    event(nullptr, all ? "EMERGENCY STOP: all" : "EMERGENCY STOP: " + joinNames(names));
+    ctx_.event(nullptr, all ? "EMERGENCY STOP: all" : "EMERGENCY STOP: " + joinNames(names));
     return {};
 }
 
-CommandResult StationEngine::startManual(const std::string& name) {
-    Vehicle* v = find(name);
+CommandResult FlightService::startManual(const std::string& name) {
+    StationVehicle* v = ctx_.find(name);
     if (v == nullptr) {
         return CommandResult::fail(name + ": no such vehicle in the roster");
     }
-    if (v->mode != PilotMode::Hovering && v->mode != PilotMode::Moving &&
-        v->mode != PilotMode::Manual) {
-        return CommandResult::fail(name + ": " + toString(v->mode) + ", not hovering");
+    if (v->pilot.mode != PilotMode::Hovering && v->pilot.mode != PilotMode::Moving &&
+        v->pilot.mode != PilotMode::Manual) {
+        return CommandResult::fail(name + ": " + toString(v->pilot.mode) + ", not hovering");
     }
     if (manualVehicle_ != nullptr && manualVehicle_ != v) {
         return CommandResult::fail("the manual pilot flies " + manualVehicle_->spec.name +
                                    " already");
     }
-    const TrajectoryPoint sp = currentSetpoint(*v, seconds());
+    const TrajectoryPoint sp = currentSetpoint(*v, ctx_.seconds());
     ns::Sticks s;
     {
         std::lock_guard lock(sticksMutex_);
         s = sticks_;
         sticksSeqSeen_ = sticksSeq_;
     }
-    sticksFresh_s_ = seconds();
+    sticksFresh_s_ = ctx_.seconds();
     sticksStale_ = false;
-    ns::ManualPilot::Config c = config_.manual;
-    c.bounds_min_m = config_.boundsMin_m.cwiseMax(
-        ns::Vec3(-1e3f, -1e3f, static_cast<float>(config_.minFlightHeight_m)));
-    c.bounds_max_m = config_.boundsMax_m;
+    ns::ManualPilot::Config c = ctx_.config.manual;
+    c.bounds_min_m = ctx_.config.boundsMin_m.cwiseMax(
+        ns::Vec3(-1e3f, -1e3f, static_cast<float>(ctx_.config.minFlightHeight_m)));
+    c.bounds_max_m = ctx_.config.boundsMax_m;
     pilot_ = ns::ManualPilot(c);
     const bool engaged = pilot_.engage(sp.p, sp.yaw_rad, s);
     manualVehicle_ = v;
-    v->mode = PilotMode::Manual;
-    v->modeSince_s = seconds();
+    v->pilot = enterMode(v->pilot, PilotMode::Manual, ctx_.seconds());
     v->plan = Trajectory();
     v->lastSetpoint = sp;
     v->lastSetpoint.v.setZero();
     v->lastSetpoint.a.setZero();
-    event(v, engaged ? "manual pilot engaged" : "manual pilot: centre the sticks to engage");
+    ctx_.event(v, engaged ? "manual pilot engaged" : "manual pilot: centre the sticks to engage");
     return {};
 }
 
-CommandResult StationEngine::stopManual() {
+CommandResult FlightService::stopManual() {
     if (manualVehicle_ == nullptr) {
         return CommandResult::fail("the manual pilot flies nothing");
     }
-    Vehicle* v = manualVehicle_;
+    StationVehicle* v = manualVehicle_;
     hover({v->spec.name});
     manualVehicle_ = nullptr;
     pilot_.disengage();
-    event(v, "manual pilot off");
+    ctx_.event(v, "manual pilot off");
     return {};
 }
 
-void StationEngine::setSticks(const ns::Sticks& sticks) {
+ns::Sticks FlightService::sticks() const {
+    std::lock_guard lock(sticksMutex_);
+    return sticks_;
+}
+
+void FlightService::setSticks(const ns::Sticks& sticks) {
     std::lock_guard lock(sticksMutex_);
     sticks_ = sticks;
     ++sticksSeq_;
 }
 
-CommandResult StationEngine::setParam(const std::string& vehicle, const std::string& param,
-                                      double value, ParamDone done) {
-    Vehicle* v = find(vehicle);
-    if (v == nullptr || !v->params) {
-        return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
-    }
-    const radio::ParamStatus s =
-        v->params->write(param, value, [this, done, vehicle](const radio::ParamResult& r) {
-            if (const auto tap = recordingTap(); tap && tap->param && r.ok() && r.value) {
-                tap->param(vehicle, r.name, r.value->toDouble());
-            }
-            if (done) {
-                post([done, r] { done(r); });
-            }
-        });
-    if (s != radio::ParamStatus::Ok) {
-        return CommandResult::fail(vehicle + ": " + param + ": " + radio::toString(s));
-    }
-    return {};
-}
-
-CommandResult StationEngine::readParam(const std::string& vehicle, const std::string& param,
-                                       ParamDone done) {
-    Vehicle* v = find(vehicle);
-    if (v == nullptr || !v->params) {
-        return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
-    }
-    const radio::ParamStatus s = v->params->read(param, [this, done](const radio::ParamResult& r) {
-        if (done) {
-            post([done, r] { done(r); });
-        }
-    });
-    if (s != radio::ParamStatus::Ok) {
-        return CommandResult::fail(vehicle + ": " + param + ": " + radio::toString(s));
-    }
-    return {};
-}
-
-CommandResult StationEngine::refreshTocs(const std::string& vehicle) {
-    Vehicle* v = find(vehicle);
-    if (v == nullptr || !v->params) {
-        return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
-    }
-    if (v->progress.stage != ConnectStage::Ready && v->progress.stage != ConnectStage::Failed) {
-        return CommandResult::fail(vehicle + ": still connecting");
-    }
-    v->progress = ConnectProgress{};
-    v->progress.stage = ConnectStage::Link;
-    advanceConnect(*v);
-    return {};
-}
-
-void StationEngine::stream(Vehicle& v, const TrajectoryPoint& sp) {
+void FlightService::stream(StationVehicle& v, const TrajectoryPoint& sp) {
     ns::crtp::FullState fs;
     for (int i = 0; i < 3; ++i) {
         fs.position_m[static_cast<std::size_t>(i)] = sp.p[i];
@@ -507,7 +500,7 @@ void StationEngine::stream(Vehicle& v, const TrajectoryPoint& sp) {
     }
     bool sent = false;
     if (v.isRadio) {
-        sent = radio_->submitSetpoint(v.ref, *packet);
+        sent = ctx_.radio->submitSetpoint(v.ref, *packet);
     } else {
         sent = v.connection->send(*packet, radio::Priority::Normal);
     }
@@ -516,159 +509,161 @@ void StationEngine::stream(Vehicle& v, const TrajectoryPoint& sp) {
     }
 }
 
-void StationEngine::advanceFlight(Vehicle& v, double t) {
-    const auto fsm = v.flightState(t);
-    switch (v.mode) {
-        case PilotMode::Grounded:
-        case PilotMode::Stopped:
+TrajectoryPoint FlightService::currentSetpoint(const StationVehicle& v, double t) const {
+    if (v.pilot.mode == PilotMode::Manual) {
+        return v.lastSetpoint;
+    }
+    if (!v.plan.empty()) {
+        return v.plan.sample(t);
+    }
+    return v.lastSetpoint;
+}
+
+void FlightService::onLinkLost(StationVehicle& v) {
+    if (!flying(v.pilot.mode) && v.pilot.mode != PilotMode::TakingOff &&
+        v.pilot.mode != PilotMode::Touchdown) {
+        return;
+    }
+    v.pilot = enterMode(v.pilot, PilotMode::LinkLost, ctx_.seconds());
+    v.lostAt_s = v.pilot.since_s;
+    v.streaming = false;
+    // Setpoints still queued for it must not fly it when the link comes back: drop the link's
+    // queue and overwrite the scheduler's pending setpoint with a harmless one
+    // (notify-setpoint-stop changes nothing on a vehicle its watchdog has landed).
+    if (v.isRadio) {
+        ctx_.radio->link(v.ref).clearQueue();
+        ctx_.radio->submitSetpoint(v.ref, ns::crtp::encodeNotifySetpointStop(0));
+    }
+    ctx_.event(&v, "in the air without a link: its watchdog holds, then lands");
+}
+
+PilotTimings FlightService::pilotTimings() const {
+    return {ctx_.config.takeoffTimeout_s, ctx_.config.touchdownTimeout_s,
+            ctx_.config.watchdogLand_s};
+}
+
+void FlightService::advance(StationVehicle& v, double t) {
+    const PilotStep step = stepPilotMode(v.pilot, pilotFacts(v, t), pilotTimings());
+    v.pilot = step.state;
+    carryOut(v, step.actions, t);
+}
+
+PilotFacts FlightService::pilotFacts(const StationVehicle& v, double t) const {
+    PilotFacts f;
+    f.now_s = t;
+    f.flightState = v.flightState(t);
+    const auto planner = v.value("hlCommander.state", t);
+    f.plannerHovering = planner && static_cast<int>(*planner) == kHlHovering;
+    f.linkUp = v.link == radio::LinkState::Connected || !v.isRadio;
+    f.linkLost = v.link == radio::LinkState::Lost;
+    f.planFinished = v.plan.finished(t);
+    f.outage_s = v.backAt_s - v.lostAt_s;
+    return f;
+}
+
+void FlightService::carryOut(StationVehicle& v, const PilotActions& a, double t) {
+    if (a.hold) {
+        holdAt(v, *a.hold, t);
+    }
+    if (a.note) {
+        ctx_.event(&v, noteText(v, *a.note, t));
+    }
+    if (a.handOverLanding) {
+        sendLandingHandOver(v);
+    }
+    switch (a.setpoints) {
+        case SetpointAction::Keep:
+            break;
+        case SetpointAction::StopStreaming:
             v.streaming = false;
-            return;
-        case PilotMode::TakingOff: {
-            const auto hl = v.value("hlCommander.state", t);
-            const bool airborne = fsm && (*fsm == ns::FlightState::Flying);
-            const double T = v.modeDeadline_s - config_.takeoffTimeout_s - v.modeSince_s;
-            const bool done = airborne && ((hl && static_cast<int>(*hl) == kHlHovering) ||
-                                           t >= v.modeSince_s + T);
-            // Without telemetry, time alone decides.
-            const bool blind = !fsm && t >= v.modeSince_s + T + 0.5;
-            if (done || blind) {
-                v.plan = Trajectory(t);
-                v.plan.append(Segment::hold(v.takeoffGoal, v.yaw_rad));
-                v.mode = PilotMode::Hovering;
-                v.modeSince_s = t;
-                event(&v, "airborne, hovering");
-                break;
-            }
-            if (t > v.modeDeadline_s) {
-                v.mode = PilotMode::Grounded;
-                event(&v, "take-off did not complete (vehicle state " +
-                              std::string(fsm ? ns::flightStateName(*fsm) : "unknown") + ")");
-            }
-            return;
-        }
-        case PilotMode::Touchdown: {
-            const bool down =
-                fsm && (*fsm == ns::FlightState::Landed || *fsm == ns::FlightState::Idle ||
-                        *fsm == ns::FlightState::Emergency);
-            if (down) {
-                v.mode = PilotMode::Grounded;
-                v.modeSince_s = t;
-                v.landAttempts = 0;
-                event(&v, "landed");
-            } else if (t > v.modeDeadline_s) {
-                if (v.landAttempts < 3) {
-                    event(&v, "no touch-down yet, asking again");
-                    handOverLanding(v);
-                } else {
-                    v.mode = PilotMode::Grounded;
-                    event(&v, "touch-down not confirmed; assuming it is down");
-                }
-            } else if (!fsm && t > v.modeSince_s + 3.0) {
-                v.mode = PilotMode::Grounded;  // no telemetry to wait for
-            }
-            return;
-        }
-        case PilotMode::LinkLost: {
-            // Wait for the link; then find out what the watchdog did.
-            if (v.link != radio::LinkState::Connected && v.isRadio) {
-                return;
-            }
-            if (!fsm) {
-                return;  // no fresh telemetry yet
-            }
-            // Past cmdrWdt.landTmo the vehicle's watchdog has started its landing: anything
-            // airborne after an outage that long was not asked for by us.
-            const double outage = v.backAt_s - v.lostAt_s;
-            const bool outlived_watchdog = outage > config_.watchdogLand_s;
-            switch (*fsm) {
-                case ns::FlightState::Landed:
-                case ns::FlightState::Idle:
-                case ns::FlightState::Emergency:
-                    v.mode = PilotMode::Grounded;
-                    event(&v, "down (its watchdog landed it)");
-                    return;
-                case ns::FlightState::Landing:
-                    v.mode = PilotMode::Touchdown;
-                    v.modeSince_s = t;
-                    v.modeDeadline_s = t + config_.touchdownTimeout_s;
-                    v.landAttempts = 0;
-                    return;
-                case ns::FlightState::TakingOff:
-                    event(&v,
-                          "taking off by itself after the outage (a stale setpoint?): landing it");
-                    handOverLanding(v);
-                    return;
-                default:
-                    break;
-            }
-            if (outlived_watchdog) {
-                event(&v, "airborne after an outage its watchdog should have ended: landing it");
-                handOverLanding(v);
-                return;
-            }
-            // Holding where the watchdog stopped it: resume from there.
-            const auto p = mocapPosition(v);
-            v.plan = Trajectory(t);
-            v.plan.append(Segment::hold(p ? *p : v.lastSetpoint.p, v.lastSetpoint.yaw_rad));
-            v.mode = PilotMode::Hovering;
-            v.modeSince_s = t;
-            event(&v, "link back in time: hovering again");
-            return;
-        }
-        case PilotMode::Manual: {
-            ns::Sticks s;
-            bool fresh = false;
-            {
-                std::lock_guard lock(sticksMutex_);
-                s = sticks_;
-                fresh = sticksSeq_ != sticksSeqSeen_;
-                sticksSeqSeen_ = sticksSeq_;
-            }
-            if (fresh) {
-                sticksFresh_s_ = t;
-                if (sticksStale_) {
-                    sticksStale_ = false;
-                    // Resume from the held point, and only through centred sticks: a stick
-                    // held over from before the stall must not fly off at once.
-                    const ns::Setpoint held = pilot_.setpoint();
-                    event(&v, pilot_.engage(held.position_m, held.yaw_rad, s)
-                                  ? "gamepad input back: manual pilot resumed"
-                                  : "gamepad input back: centre the sticks to resume");
-                }
-            } else if (config_.manualInputTimeout_s > 0.0 && !sticksStale_ &&
-                       t - sticksFresh_s_ > config_.manualInputTimeout_s) {
-                sticksStale_ = true;
-                pilot_.disengage();
-                event(&v, "gamepad input stale: holding position");
-            }
-            const double dt = lastTick_s_ < 0.0 ? 1.0 / config_.setpointRate_hz : t - lastTick_s_;
-            const ns::Setpoint& sp = pilot_.step(static_cast<float>(std::clamp(dt, 0.0, 0.1)), s);
-            TrajectoryPoint p;
-            p.p = sp.position_m;
-            p.v = sp.velocity_m_s;
-            p.a = sp.accel_m_s2;
-            p.yaw_rad = sp.yaw_rad;
-            p.yawRate_rad_s = sp.yaw_rate_rad_s;
-            stream(v, p);
-            return;
-        }
-        case PilotMode::Hovering:
-        case PilotMode::Moving:
-        case PilotMode::Landing:
+            break;
+        case SetpointAction::StreamPlan:
+            stream(v, v.plan.sample(t));
+            break;
+        case SetpointAction::StreamManual:
+            flyManual(v, t);
             break;
     }
-    if (v.mode == PilotMode::Moving && v.plan.finished(t)) {
-        v.mode = PilotMode::Hovering;
-        v.modeSince_s = t;
-    }
-    if (v.mode == PilotMode::Landing && v.plan.finished(t)) {
-        handOverLanding(v);
+}
+
+void FlightService::holdAt(StationVehicle& v, HoldAt where, double t) {
+    v.plan = Trajectory(t);
+    if (where == HoldAt::TakeoffGoal) {
+        v.plan.append(Segment::hold(v.takeoffGoal, v.yaw_rad));
         return;
     }
-    if (v.link == radio::LinkState::Lost) {
-        return;
+    const auto p = ctx_.mocapPosition(v);
+    v.plan.append(Segment::hold(p ? *p : v.lastSetpoint.p, v.lastSetpoint.yaw_rad));
+}
+
+std::string FlightService::noteText(const StationVehicle& v, PilotNote note, double t) const {
+    switch (note) {
+        case PilotNote::Airborne:
+            return "airborne, hovering";
+        case PilotNote::TakeoffIncomplete: {
+            const auto fsm = v.flightState(t);
+            return "take-off did not complete (vehicle state " +
+                   std::string(fsm ? ns::flightStateName(*fsm) : "unknown") + ")";
+        }
+        case PilotNote::Landed:
+            return "landed";
+        case PilotNote::LandAgain:
+            return "no touch-down yet, asking again";
+        case PilotNote::TouchdownAssumed:
+            return "touch-down not confirmed; assuming it is down";
+        case PilotNote::WatchdogLanded:
+            return "down (its watchdog landed it)";
+        case PilotNote::TakeoffAfterOutage:
+            return "taking off by itself after the outage (a stale setpoint?): landing it";
+        case PilotNote::AirborneAfterLongOutage:
+            return "airborne after an outage its watchdog should have ended: landing it";
+        case PilotNote::LinkBackHovering:
+            return "link back in time: hovering again";
     }
-    stream(v, v.plan.sample(t));
+    return "?";
+}
+
+void FlightService::flyManual(StationVehicle& v, double t) {
+    const ns::Sticks s = freshSticks(v, t);
+    const double dt_s = lastTick_s_ ? t - *lastTick_s_ : 1.0 / ctx_.config.setpointRate_hz;
+    const ns::Setpoint& sp =
+        pilot_.step(static_cast<float>(std::clamp(dt_s, 0.0, kMaxManualStep_s)), s);
+    TrajectoryPoint p;
+    p.p = sp.position_m;
+    p.v = sp.velocity_m_s;
+    p.a = sp.accel_m_s2;
+    p.yaw_rad = sp.yaw_rad;
+    p.yawRate_rad_s = sp.yaw_rate_rad_s;
+    stream(v, p);
+}
+
+ns::Sticks FlightService::freshSticks(StationVehicle& v, double t) {
+    ns::Sticks s;
+    bool fresh = false;
+    {
+        std::lock_guard lock(sticksMutex_);
+        s = sticks_;
+        fresh = sticksSeq_ != sticksSeqSeen_;
+        sticksSeqSeen_ = sticksSeq_;
+    }
+    if (fresh) {
+        sticksFresh_s_ = t;
+        if (sticksStale_) {
+            sticksStale_ = false;
+            // Resume from the held point, and only through centred sticks: a stick held over
+            // from before the stall must not fly off at once.
+            const ns::Setpoint held = pilot_.setpoint();
+            ctx_.event(&v, pilot_.engage(held.position_m, held.yaw_rad, s)
+                               ? "gamepad input back: manual pilot resumed"
+                               : "gamepad input back: centre the sticks to resume");
+        }
+    } else if (ctx_.config.manualInputTimeout_s > 0.0 && !sticksStale_ &&
+               t - sticksFresh_s_ > ctx_.config.manualInputTimeout_s) {
+        sticksStale_ = true;
+        pilot_.disengage();
+        ctx_.event(&v, "gamepad input stale: holding position");
+    }
+    return s;
 }
 
 }  // namespace station

@@ -1,15 +1,15 @@
 // The gamepad dock's settings reaching the engine's manual pilot (station.hpp's startManual /
 // setSticks): the dock shapes the sticks itself (per-axis deadband and expo of its mapping), so
 // it sets the pilot's own shaping to the identity and its speeds to the operator's.
-#include "app/station/station_engine.hpp"
+#include "app/station/station_flight.hpp"
 
 namespace station {
 
-void StationEngine::setManualPilotConfig(const ns::ManualPilot::Config& c) {
-    const ns::Vec3 lo = config_.manual.bounds_min_m, hi = config_.manual.bounds_max_m;
-    config_.manual = c;
-    config_.manual.bounds_min_m = lo;  // the flight area is the station's, not the gamepad's
-    config_.manual.bounds_max_m = hi;
+void FlightService::setManualPilotConfig(const ns::ManualPilot::Config& c) {
+    const ns::Vec3 lo = ctx_.config.manual.bounds_min_m, hi = ctx_.config.manual.bounds_max_m;
+    ctx_.config.manual = c;
+    ctx_.config.manual.bounds_min_m = lo;  // the flight area is the station's, not the gamepad's
+    ctx_.config.manual.bounds_max_m = hi;
     if (manualVehicle_ != nullptr) {
         // Live: startManual() set the bounds of this flight; keep them.
         ns::ManualPilot::Config live = pilot_.config;
@@ -23,8 +23,8 @@ void StationEngine::setManualPilotConfig(const ns::ManualPilot::Config& c) {
     }
 }
 
-ns::ManualPilot::Config StationEngine::manualPilotConfig() const {
-    return config_.manual;
+ns::ManualPilot::Config FlightService::manualPilotConfig() const {
+    return ctx_.config.manual;
 }
 
 }  // namespace station

@@ -53,7 +53,9 @@ private:
 
 // --- per-vehicle state ---------------------------------------------------------------------------
 
-struct StationEngine::Vehicle {
+// One roster entry as the engine flies it (named apart from the firmware's and the simulator's
+// Vehicle types).
+struct StationVehicle {
     std::size_t index = 0;
     VehicleSpec spec;
     uint8_t packedId = 0;
@@ -72,17 +74,14 @@ struct StationEngine::Vehicle {
     int pendingWrites = 0;
     std::vector<radio::LogConfigId> logConfigs;
 
-    PilotMode mode = PilotMode::Grounded;
-    Trajectory plan;         // what is streamed while flying
-    double modeSince_s = 0;  // when `mode` began
-    double modeDeadline_s = 0;
+    PilotModeState pilot;  // the mode and its timing (pilot_mode.hpp)
+    Trajectory plan;       // what is streamed while flying
     ns::Vec3 takeoffGoal = ns::Vec3::Zero();
     float groundZ_m = 0.0f;  // where it took off from
     float yaw_rad = 0.0f;
     TrajectoryPoint lastSetpoint;
     bool streaming = false;
     uint64_t setpointsSent = 0;
-    int landAttempts = 0;
 
     VehicleClockMap clock;
     uint64_t lastVehicleTime_ms = 0;

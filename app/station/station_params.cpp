@@ -2,14 +2,56 @@
 // values), read-all, checked writes and the value-update fan-out.
 #include <utility>
 
-#include "app/station/station_engine.hpp"
-#include "app/station/station_internal.hpp"
+#include "app/station/station_params.hpp"
 
 namespace station {
 
-std::optional<ParamCatalog> StationEngine::paramCatalog(const std::string& vehicle) {
-    Vehicle* v = find(vehicle);
-    if (v == nullptr || !v->params) {
+StationVehicle* ParamService::withParams(const std::string& vehicle) {
+    StationVehicle* v = ctx_.find(vehicle);
+    return v != nullptr && v->params ? v : nullptr;
+}
+
+CommandResult ParamService::setParam(const std::string& vehicle, const std::string& param,
+                                     double value, StationEngine::ParamDone done) {
+    StationVehicle* v = withParams(vehicle);
+    if (v == nullptr) {
+        return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
+    }
+    const radio::ParamStatus s =
+        v->params->write(param, value, [this, done, vehicle](const radio::ParamResult& r) {
+            if (const auto tap = tap_(); tap && tap->param && r.ok() && r.value) {
+                tap->param(vehicle, r.name, r.value->toDouble());
+            }
+            if (done) {
+                ctx_.post([done, r] { done(r); });
+            }
+        });
+    if (s != radio::ParamStatus::Ok) {
+        return CommandResult::fail(vehicle + ": " + param + ": " + radio::toString(s));
+    }
+    return {};
+}
+
+CommandResult ParamService::readParam(const std::string& vehicle, const std::string& param,
+                                      StationEngine::ParamDone done) {
+    StationVehicle* v = withParams(vehicle);
+    if (v == nullptr) {
+        return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
+    }
+    const radio::ParamStatus s = v->params->read(param, [this, done](const radio::ParamResult& r) {
+        if (done) {
+            ctx_.post([done, r] { done(r); });
+        }
+    });
+    if (s != radio::ParamStatus::Ok) {
+        return CommandResult::fail(vehicle + ": " + param + ": " + radio::toString(s));
+    }
+    return {};
+}
+
+std::optional<ParamCatalog> ParamService::paramCatalog(const std::string& vehicle) {
+    StationVehicle* v = withParams(vehicle);
+    if (v == nullptr) {
         return std::nullopt;
     }
     const auto toc = v->params->toc();
@@ -25,23 +67,23 @@ std::optional<ParamCatalog> StationEngine::paramCatalog(const std::string& vehic
     return c;
 }
 
-CommandResult StationEngine::readAllParams(const std::string& vehicle,
-                                           std::function<void(std::size_t, std::size_t)> progress,
-                                           std::function<void(std::size_t failed)> done) {
-    Vehicle* v = find(vehicle);
-    if (v == nullptr || !v->params) {
+CommandResult ParamService::readAllParams(const std::string& vehicle,
+                                          std::function<void(std::size_t, std::size_t)> progress,
+                                          std::function<void(std::size_t failed)> done) {
+    StationVehicle* v = withParams(vehicle);
+    if (v == nullptr) {
         return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
     }
     // Callbacks arrive on the radio's thread: hop to the engine's.
     const radio::ParamStatus s = v->params->readAll(
         [this, progress](std::size_t got, std::size_t total) {
             if (progress) {
-                post([progress, got, total] { progress(got, total); });
+                ctx_.post([progress, got, total] { progress(got, total); });
             }
         },
         [this, done](std::size_t failed) {
             if (done) {
-                post([done, failed] { done(failed); });
+                ctx_.post([done, failed] { done(failed); });
             }
         });
     if (s != radio::ParamStatus::Ok) {
@@ -50,8 +92,8 @@ CommandResult StationEngine::readAllParams(const std::string& vehicle,
     return {};
 }
 
-CommandResult StationEngine::writeParam(const std::string& vehicle, const std::string& param,
-                                        double value, ParamDone done) {
+CommandResult ParamService::writeParam(const std::string& vehicle, const std::string& param,
+                                       double value, StationEngine::ParamDone done) {
     const auto catalog = paramCatalog(vehicle);
     if (!catalog) {
         return CommandResult::fail(vehicle + ": no parameter table yet (not connected?)");
@@ -62,9 +104,9 @@ CommandResult StationEngine::writeParam(const std::string& vehicle, const std::s
     return setParam(vehicle, param, value, std::move(done));
 }
 
-void StationEngine::setParamUpdateHandler(ParamUpdateHandler handler) {
+void ParamService::setParamUpdateHandler(StationEngine::ParamUpdateHandler handler) {
     onParamUpdate_ = std::move(handler);
-    for (auto& v : vehicles_) {
+    for (auto& v : ctx_.vehicles) {
         if (!v->params) {
             continue;
         }
@@ -72,7 +114,7 @@ void StationEngine::setParamUpdateHandler(ParamUpdateHandler handler) {
         v->params->setUpdateHandler(
             [this, name](const std::string& param, const radio::ParamNumber& value) {
                 const double x = value.toDouble();
-                post([this, name, param, x] {
+                ctx_.post([this, name, param, x] {
                     if (onParamUpdate_) {
                         onParamUpdate_(name, param, x);
                     }

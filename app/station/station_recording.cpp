@@ -13,9 +13,4 @@ std::shared_ptr<const StationEngine::RecordingTap> StationEngine::recordingTap()
     return tap_;
 }
 
-ns::Sticks StationEngine::sticks() const {
-    std::lock_guard lock(sticksMutex_);
-    return sticks_;
-}
-
 }  // namespace station

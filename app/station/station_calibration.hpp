@@ -1,0 +1,67 @@
+#pragma once
+// The engine's calibration service (not part of the API; station_engine.hpp and
+// docs/calibration.md have the contracts): extra telemetry for the procedures, the marker
+// calibration taken over by the station, the procedures' own motion, and the mocap frame
+// correction. The correction and the mocap observer are read on the mocap thread: they have their
+// own lock; everything else runs on the engine's thread.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/station/station_context.hpp"
+
+namespace station {
+
+class ConnectSequence;
+class FlightService;
+class ParamService;
+
+class CalibrationService {
+public:
+    CalibrationService(StationContext& context, ConnectSequence& connect, ParamService& params,
+                       FlightService& flight)
+        : ctx_(context), connect_(connect), params_(params), flight_(flight) {}
+
+    CommandResult startExtraTelemetry(const std::vector<std::string>& names,
+                                      const std::vector<std::string>& variables, uint16_t period_ms,
+                                      StationEngine::TelemetryStarted done);
+    void stopExtraTelemetry(const std::vector<std::string>& names);
+    CommandResult setMarkerCalibration(const std::string& vehicle, const ns::Quat& q_bm,
+                                       std::function<void(CommandResult)> done);
+    CommandResult flyCalibrationMotion(const std::vector<PlannedPath>& paths);
+    Roster currentRoster() const;
+
+    // Thread-safe.
+    void setFrameCorrection(const ns::Quat& q);
+    ns::Quat frameCorrection() const;
+    void setMocapObserver(StationEngine::MocapObserver observer);
+    // On the mocap thread: the frame as everything else sees it (corrected, then observed).
+    MocapFrame calibrateFrame(const MocapFrame& raw);
+
+private:
+    std::optional<std::string> extraTelemetryRefusal(const std::vector<StationVehicle*>& vs,
+                                                     const std::vector<std::string>& variables);
+    void writeMarkerCalibrationParams(const std::string& vehicle,
+                                      std::function<void(CommandResult)> done);
+    // The path as `v` would fly it from `t`, or why it may not.
+    std::optional<std::string> motionRefusal(const PlannedPath& path, const StationVehicle* v,
+                                             const Trajectory& tr, double t) const;
+    bool insideMotionLimits(const Trajectory& tr, double t) const;
+
+    StationContext& ctx_;
+    ConnectSequence& connect_;
+    ParamService& params_;
+    FlightService& flight_;
+    std::map<std::string, radio::LogConfigId> extraLogs_;  // by vehicle name
+
+    mutable std::mutex frameMutex_;
+    ns::Quat frameCorrection_ = ns::Quat::Identity();
+    bool hasFrameCorrection_ = false;  // not the identity: the frames are rotated
+    StationEngine::MocapObserver mocapObserver_;
+};
+
+}  // namespace station

@@ -1,0 +1,40 @@
+#pragma once
+// The engine's connect sequencing (not part of the API): link, parameter TOC, configuration
+// writes (marker calibration, mass), log TOC, status log blocks — per vehicle, driven by the
+// replies the param and log clients post back to the engine's thread — and the status telemetry
+// those blocks deliver. Its state is each vehicle's ConnectProgress.
+#include <string>
+#include <vector>
+
+#include "app/station/station_context.hpp"
+
+namespace station {
+
+class ConnectSequence {
+public:
+    explicit ConnectSequence(StationContext& context) : ctx_(context) {}
+
+    CommandResult connect(const std::vector<std::string>& names);
+    // Refetch the TOCs (e.g. after a firmware update): with an unchanged CRC the cache answers.
+    CommandResult refreshTocs(const std::string& vehicle);
+    // Every tick: a vehicle waiting for its link goes on once the link is up.
+    void advance(StationVehicle& v);
+    // The link is (back) up: after an outage the vehicle's telemetry restarts.
+    void onLinkUp(StationVehicle& v);
+    // A log packet of any of the vehicle's blocks (status, extra telemetry).
+    void onLogPacket(StationVehicle& v, const radio::LogPacket& p, Nanos arrived);
+    // The log block's packets go to onLogPacket() on the engine's thread.
+    radio::LogClient::SampleHandler packetsTo(StationVehicle& v);
+
+private:
+    void startParamToc(StationVehicle& v);
+    void configure(StationVehicle& v);
+    void startLogToc(StationVehicle& v);
+    void startLogBlocks(StationVehicle& v);
+    void startLogBlock(StationVehicle& v, radio::LogConfigId id, const radio::LogResult& added);
+    void failConnect(StationVehicle& v, const std::string& why);
+
+    StationContext& ctx_;
+};
+
+}  // namespace station

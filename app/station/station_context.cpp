@@ -1,0 +1,62 @@
+#include "app/station/station_context.hpp"
+
+#include <set>
+
+namespace station {
+
+StationVehicle* StationContext::find(const std::string& name) const {
+    for (const auto& v : vehicles) {
+        if (v->spec.name == name) {
+            return v.get();
+        }
+    }
+    return nullptr;
+}
+
+CommandResult StationContext::select(const std::vector<std::string>& names,
+                                     std::vector<StationVehicle*>& out) const {
+    out.clear();
+    if (names.empty()) {
+        for (const auto& v : vehicles) {
+            if (v->spec.enabled) {
+                out.push_back(v.get());
+            }
+        }
+        if (out.empty()) {
+            return CommandResult::fail("no enabled vehicle in the roster");
+        }
+        return {};
+    }
+    std::set<std::string> seen;
+    for (const std::string& n : names) {
+        StationVehicle* v = find(n);
+        if (v == nullptr) {
+            return CommandResult::fail(n + ": no such vehicle in the roster");
+        }
+        if (!v->spec.enabled) {
+            return CommandResult::fail(n + ": disabled in the roster");
+        }
+        if (seen.insert(n).second) {
+            out.push_back(v);
+        }
+    }
+    return {};
+}
+
+std::optional<ns::Vec3> StationContext::mocapPosition(const StationVehicle& v) const {
+    const auto b = tracker.body(v.spec.mocapId, now());
+    if (!b || b->lost) {
+        return std::nullopt;
+    }
+    return b->pose.position_m;
+}
+
+void StationContext::sendRequest(StationVehicle& v, const ns::crtp::Packet& p) const {
+    if (v.isRadio) {
+        radio->scheduler(v.ref.scheduler).sendRequest(v.ref.id, p, radio::Priority::High);
+    } else {
+        v.connection->send(p, radio::Priority::High);
+    }
+}
+
+}  // namespace station

@@ -1,0 +1,163 @@
+// The engine's public commands, each handed to the service that owns it (station_context.hpp):
+// the API of station_engine.hpp stays as the UI and the tests know it.
+#include "app/station/station_calibration.hpp"
+#include "app/station/station_connect.hpp"
+#include "app/station/station_engine.hpp"
+#include "app/station/station_flight.hpp"
+#include "app/station/station_params.hpp"
+#include "app/station/station_step.hpp"
+
+namespace station {
+
+// --- connect sequencing
+// ---------------------------------------------------------------------------
+
+CommandResult StationEngine::connect(const std::vector<std::string>& names) {
+    return connect_->connect(names);
+}
+
+CommandResult StationEngine::refreshTocs(const std::string& vehicle) {
+    return connect_->refreshTocs(vehicle);
+}
+
+// --- flight
+// ---------------------------------------------------------------------------------------
+
+CommandResult StationEngine::takeoff(const std::vector<std::string>& names, float height_m,
+                                     std::optional<double> duration_s) {
+    return flight_->takeoff(names, height_m, duration_s);
+}
+
+CommandResult StationEngine::land(const std::vector<std::string>& names) {
+    return flight_->land(names);
+}
+
+CommandResult StationEngine::goTo(const std::vector<GoToTarget>& targets,
+                                  std::optional<double> duration_s) {
+    return flight_->goTo(targets, duration_s);
+}
+
+CommandResult StationEngine::formation(const std::vector<std::string>& names,
+                                       const FormationSpec& spec,
+                                       std::optional<double> duration_s) {
+    return flight_->formation(names, spec, duration_s);
+}
+
+CommandResult StationEngine::hover(const std::vector<std::string>& names) {
+    return flight_->hover(names);
+}
+
+CommandResult StationEngine::emergencyStop(const std::vector<std::string>& names) {
+    return flight_->emergencyStop(names);
+}
+
+CommandResult StationEngine::startManual(const std::string& name) {
+    return flight_->startManual(name);
+}
+
+CommandResult StationEngine::stopManual() {
+    return flight_->stopManual();
+}
+
+void StationEngine::setSticks(const ns::Sticks& sticks) {
+    flight_->setSticks(sticks);
+}
+
+ns::Sticks StationEngine::sticks() const {
+    return flight_->sticks();
+}
+
+void StationEngine::setManualPilotConfig(const ns::ManualPilot::Config& c) {
+    flight_->setManualPilotConfig(c);
+}
+
+ns::ManualPilot::Config StationEngine::manualPilotConfig() const {
+    return flight_->manualPilotConfig();
+}
+
+// --- parameters
+// -----------------------------------------------------------------------------------
+
+CommandResult StationEngine::setParam(const std::string& vehicle, const std::string& param,
+                                      double value, ParamDone done) {
+    return params_->setParam(vehicle, param, value, std::move(done));
+}
+
+CommandResult StationEngine::readParam(const std::string& vehicle, const std::string& param,
+                                       ParamDone done) {
+    return params_->readParam(vehicle, param, std::move(done));
+}
+
+std::optional<ParamCatalog> StationEngine::paramCatalog(const std::string& vehicle) {
+    return params_->paramCatalog(vehicle);
+}
+
+CommandResult StationEngine::readAllParams(const std::string& vehicle,
+                                           std::function<void(std::size_t, std::size_t)> progress,
+                                           std::function<void(std::size_t failed)> done) {
+    return params_->readAllParams(vehicle, std::move(progress), std::move(done));
+}
+
+CommandResult StationEngine::writeParam(const std::string& vehicle, const std::string& param,
+                                        double value, ParamDone done) {
+    return params_->writeParam(vehicle, param, value, std::move(done));
+}
+
+void StationEngine::setParamUpdateHandler(ParamUpdateHandler handler) {
+    params_->setParamUpdateHandler(std::move(handler));
+}
+
+// --- step test
+// ------------------------------------------------------------------------------------
+
+CommandResult StationEngine::stepTest(const StepTestRequest& request, StepTestDone done) {
+    return steps_->start(request, std::move(done));
+}
+
+CommandResult StationEngine::cancelStepTest() {
+    return steps_->cancel();
+}
+
+bool StationEngine::stepTestRunning() const {
+    return steps_->running();
+}
+
+// --- calibration
+// ----------------------------------------------------------------------------------
+
+CommandResult StationEngine::startExtraTelemetry(const std::vector<std::string>& names,
+                                                 const std::vector<std::string>& variables,
+                                                 uint16_t period_ms, TelemetryStarted done) {
+    return calibration_->startExtraTelemetry(names, variables, period_ms, std::move(done));
+}
+
+void StationEngine::stopExtraTelemetry(const std::vector<std::string>& names) {
+    calibration_->stopExtraTelemetry(names);
+}
+
+CommandResult StationEngine::setMarkerCalibration(const std::string& vehicle, const ns::Quat& q_bm,
+                                                  std::function<void(CommandResult)> done) {
+    return calibration_->setMarkerCalibration(vehicle, q_bm, std::move(done));
+}
+
+CommandResult StationEngine::flyCalibrationMotion(const std::vector<PlannedPath>& paths) {
+    return calibration_->flyCalibrationMotion(paths);
+}
+
+Roster StationEngine::currentRoster() const {
+    return calibration_->currentRoster();
+}
+
+void StationEngine::setFrameCorrection(const ns::Quat& q) {
+    calibration_->setFrameCorrection(q);
+}
+
+ns::Quat StationEngine::frameCorrection() const {
+    return calibration_->frameCorrection();
+}
+
+void StationEngine::setMocapObserver(MocapObserver observer) {
+    calibration_->setMocapObserver(std::move(observer));
+}
+
+}  // namespace station
