@@ -29,9 +29,9 @@ ParamStatus Vehicle::setParam(const char* full_name, float value) {
 }
 
 void Vehicle::setExternalController(ExternalController* controller) {
-    ext_ = controller;
-    ext_failed_ = false;
-    ext_loops_reset_ = true;
+    ext_.controller = controller;
+    ext_.failed = false;
+    ext_.loops_reset = true;
 }
 
 void Vehicle::selectController(ControllerKind kind, bool load_preset) {
@@ -107,8 +107,8 @@ void Vehicle::reset() {
     setpoint_.forget();
     cmd_.thrust_N = 0.0f;
     cmd_.tau_applied_Nm.setZero();
-    ext_failed_ = false;
-    ext_loops_reset_ = true;
+    ext_.failed = false;
+    ext_.loops_reset = true;
     stopMotors();
 }
 
@@ -123,14 +123,13 @@ bool Vehicle::resetEstimator() {
 
 bool Vehicle::setMotorTest(const std::array<float, 4>& thrust_N) {
     const FlightState s = fsm_.state();
-    if (motors_on_ || (ext_ && !ext_failed_) ||
-        (s != FlightState::Idle && s != FlightState::Landed)) {
+    if (motors_on_ || ext_.flies() || (s != FlightState::Idle && s != FlightState::Landed)) {
         return false;
     }
     for (std::size_t i = 0; i < 4; ++i) {
-        motor_test_N_[i] = clampf(thrust_N[i], 0.0f, params_.allocation.motor_max_N);
+        motor_test_.thrust_N[i] = clampf(thrust_N[i], 0.0f, params_.allocation.motor_max_N);
     }
-    motor_test_ = true;
+    motor_test_.active = true;
     return true;
 }
 
@@ -143,10 +142,10 @@ void Vehicle::writeMotors(const std::array<float, 4>& thrust_N) {
 }
 
 void Vehicle::stopMotors() {
-    motor_test_ = false;
+    motor_test_.active = false;
     motors_on_ = false;
     cmd_.thrust_N = 0.0f;
-    ext_thrust_N_ = 0.0f;
+    ext_.thrust_N = 0.0f;
     cmd_.tau_cmd_Nm.setZero();
     cmd_.tau_applied_Nm.setZero();
     writeMotors({0.0f, 0.0f, 0.0f, 0.0f});
@@ -235,7 +234,7 @@ void Vehicle::tick(const ImuSample& imu) {
     if (ticks_ % kTicksPerPosition == 0) {
         positionStep(kTick_s * kTicksPerPosition);
     }
-    if (ext_ && !ext_failed_) {
+    if (ext_.flies()) {
         externalStep(imu);
     } else if (attitude_tick) {
         attitudeStep(kTick_s * kTicksPerAttitude);
@@ -284,7 +283,7 @@ void Vehicle::positionStep(float dt_s) {
         return;
     }
     stepSetpointInput(dt_s, out, now);
-    if (ext_ && !ext_failed_) {
+    if (ext_.flies()) {
         return;  // the external controller has the laws
     }
     runPositionLaw(dt_s, now);
@@ -310,7 +309,7 @@ void Vehicle::enterFailsafeOnPoseLoss() {
 // the nanoswarm controller the motor-lag model, so manoeuvres do not look like disturbances.
 Vec3 Vehicle::stepForceObserver(float dt_s) {
     const ControllerTraits& traits = activeController().traits;
-    const float thrust_cmd = ext_ ? ext_thrust_N_ : cmd_.thrust_N;
+    const float thrust_cmd = ext_.controller ? ext_.thrust_N : cmd_.thrust_N;
     const float thrust_for_obs = traits.observer_thrust_from_model
                                      ? thrust_model_.thrust_N()
                                      : (motors_on_ ? thrust_cmd : 0.0f);
@@ -324,7 +323,7 @@ Vec3 Vehicle::stepForceObserver(float dt_s) {
                params_.vehicle);
     force_obs_.step(dt_s, mass_.mass_kg(), att_.q_bi(), att_.accel_m_s2(), thrust_for_obs);
     const Vec3 f_raw = force_obs_.f_e_raw;
-    ext_f_raw_ = f_raw;
+    ext_.f_raw_N = f_raw;
     detectors_.updateFastForce(dt_s, f_raw, params_.vehicle);
     return f_raw;
 }
@@ -366,14 +365,14 @@ void Vehicle::resetLoopsForTakeoff(const FlightInputs& in, const Vec3& f_collisi
     laws_.reset(att_.q_bi());
     force_obs_.reset();  // f̂_e held the ground's support force
     detectors_.reset(f_collision_N);
-    ext_loops_reset_ = true;
+    ext_.loops_reset = true;
 }
 
 void Vehicle::holdOnGround(const FlightInputs& in, const Setpoint& out) {
     setpoint_.holdAt(in.position_m);
     cmd_.q_di = quatFromYaw(in.yaw_rad);
     cmd_.thrust_N = 0.0f;
-    ext_sp_ = out;
+    ext_.setpoint = out;
 }
 
 void Vehicle::stepSetpointInput(float dt_s, const Setpoint& out, FlightState now) {
@@ -383,7 +382,7 @@ void Vehicle::stepSetpointInput(float dt_s, const Setpoint& out, FlightState now
     timing.smooth_max_ticks = kTicksPerAttitude;
     timing.extrapolate_max_s = params_.vehicle.setpoint_extrapolate_s;
     const bool tracking = now == FlightState::Flying || now == FlightState::CollisionReaction;
-    ext_sp_ = setpoint_.step(dt_s, out, tracking, fsm_.takeoffProfileActive(), timing);
+    ext_.setpoint = setpoint_.step(dt_s, out, tracking, fsm_.takeoffProfileActive(), timing);
 }
 
 ControllerInput Vehicle::controllerInput(float dt_s) const {
@@ -434,13 +433,14 @@ void Vehicle::applyLandingProbe(float dt_s, FlightState now) {
 
 void Vehicle::attitudeStep(float dt_s) {
     ++attitude_updates_;
-    motor_test_ = motor_test_ && !motors_on_;  // a take-off ends a motor test for good
+    // A take-off ends a motor test for good.
+    motor_test_.active = motor_test_.active && !motors_on_;
     if (!motors_on_) {
         laws_.prefilter.reset(att_.q_bi());
         laws_.torque_observer.reset();
         const FlightState s = fsm_.state();
-        if (motor_test_ && (s == FlightState::Idle || s == FlightState::Landed)) {
-            writeMotors(motor_test_N_);  // setMotorTest: the ground motor test
+        if (motor_test_.active && (s == FlightState::Idle || s == FlightState::Landed)) {
+            writeMotors(motor_test_.thrust_N);  // setMotorTest: the ground motor test
         } else {
             idleMotors();
         }
@@ -460,9 +460,9 @@ void Vehicle::externalStep(const ImuSample& imu) {
     in.position_tick = ticks_ % kTicksPerPosition == 0;
     in.state = fsm_.state();
     in.motors_enabled = motors_on_;
-    in.loops_reset = ext_loops_reset_;
-    ext_loops_reset_ = false;
-    in.setpoint = ext_sp_;
+    in.loops_reset = ext_.loops_reset;
+    ext_.loops_reset = false;
+    in.setpoint = ext_.setpoint;
     in.failsafe = failsafe_.active();
     if (in.failsafe) {
         in.failsafe_thrust_N = cmd_.thrust_N;
@@ -477,11 +477,11 @@ void Vehicle::externalStep(const ImuSample& imu) {
     in.imu_raw = imu;
     in.mass_kg = mass_.mass_kg();
     in.external_force_N = force_obs_.f_e_hat;
-    in.external_force_raw_N = ext_f_raw_;
+    in.external_force_raw_N = ext_.f_raw_N;
     in.motor_thrust_model_N = thrust_model_.motorThrusts_N();
 
     ExternalControllerOutput out;
-    bool ok = ext_->step(in, out);
+    bool ok = ext_.controller->step(in, out);
     if (ok && out.mode == ExternalOutputMode::MotorThrusts) {
         for (float t : out.motor_thrust_N) {
             ok = ok && std::isfinite(t);
@@ -491,7 +491,7 @@ void Vehicle::externalStep(const ImuSample& imu) {
     }
     if (!ok) {
         // Nothing it says can be trusted any more: motors off, as an e-stop.
-        ext_failed_ = true;
+        ext_.failed = true;
         emergencyStop();
         return;
     }
@@ -508,13 +508,13 @@ void Vehicle::externalStep(const ImuSample& imu) {
         const Vec4 omega = allocationMatrix(params_.allocation) * Vec4(u[0], u[1], u[2], u[3]);
         cmd_.tau_cmd_Nm = omega.head<3>();
         cmd_.tau_applied_Nm = cmd_.tau_cmd_Nm;
-        ext_thrust_N_ = omega[3];
+        ext_.thrust_N = omega[3];
     } else {
         const AllocationResult r = allocate(params_.allocation, out.torque_Nm, out.thrust_N);
         u = r.thrust_N;
         cmd_.tau_cmd_Nm = out.torque_Nm;
         cmd_.tau_applied_Nm = r.tau_achieved_Nm;
-        ext_thrust_N_ = r.thrust_achieved_N;
+        ext_.thrust_N = r.thrust_achieved_N;
     }
     writeMotors(u);
 }
@@ -524,7 +524,7 @@ void Vehicle::externalStep(const ImuSample& imu) {
 void Vehicle::collectGroundCalibration() {
     const FlightState s = fsm_.state();
     const bool resting =
-        !motors_on_ && !motor_test_ && (s == FlightState::Idle || s == FlightState::Landed);
+        !motors_on_ && !motor_test_.active && (s == FlightState::Idle || s == FlightState::Landed);
     if (!resting || !pose_.have() || !activeController().traits.calibrates_on_ground ||
         !params_.vehicle.ground_calibration) {
         return;
@@ -625,7 +625,7 @@ void Vehicle::writeTelemetry() {
     put3(t.tau_x, t.tau_y, t.tau_z, cmd_.tau_cmd_Nm);
     put3(t.taua_x, t.taua_y, t.taua_z, cmd_.tau_applied_Nm);
     put3(t.dhat_x, t.dhat_y, t.dhat_z, laws_.torque_observer.d_hat);
-    t.thrust_N = ext_ ? ext_thrust_N_ : cmd_.thrust_N;
+    t.thrust_N = ext_.controller ? ext_.thrust_N : cmd_.thrust_N;
     put3(t.fi_x, t.fi_y, t.fi_z, laws_.position.f_i);
     put3(t.f_x, t.f_y, t.f_z, cmd_.f_cmd_N);
     put3(t.int_x, t.int_y, t.int_z, laws_.position.integral);

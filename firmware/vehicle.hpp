@@ -72,7 +72,7 @@ public:
     // vehicle is Idle or Landed with its motors off and no external controller flies. False if
     // it is not; any take-off, e-stop, reset or clearMotorTest() ends the test.
     bool setMotorTest(const std::array<float, 4>& thrust_N);
-    void clearMotorTest() { motor_test_ = false; }
+    void clearMotorTest() { motor_test_.active = false; }
 
     // --- parameters --------------------------------------------------------------------------
     const FlightParams& params() const { return params_; }
@@ -84,10 +84,10 @@ public:
     ControllerKind controller() const { return static_cast<ControllerKind>(params_.controller); }
     // nullptr: the built-in laws fly. Not owned; must outlive the Vehicle or be unset first.
     void setExternalController(ExternalController* controller);
-    ExternalController* externalController() const { return ext_; }
+    ExternalController* externalController() const { return ext_.controller; }
     // The external controller failed (or gave a non-finite output): motors stopped by an
     // emergency stop. Cleared by reset().
-    bool externalControllerFailed() const { return ext_failed_; }
+    bool externalControllerFailed() const { return ext_.failed; }
 
     // --- outputs -----------------------------------------------------------------------------
     const TelemetryFrame& telemetry() const { return tel_; }
@@ -180,16 +180,21 @@ private:
 
     std::array<float, 4> motors_{};
     bool motors_on_ = false;
-    bool motor_test_ = false;  // setMotorTest: motor_test_N_ drives the motors on the ground
-    std::array<float, 4> motor_test_N_{};
+    struct MotorTest {  // setMotorTest: these thrusts drive the motors on the ground
+        bool active = false;
+        std::array<float, 4> thrust_N{};
+    } motor_test_;
 
-    // External controller.
-    ExternalController* ext_ = nullptr;
-    bool ext_failed_ = false;
-    bool ext_loops_reset_ = true;
-    Setpoint ext_sp_{};
-    Vec3 ext_f_raw_ = Vec3::Zero();  // f_e at the last position step, before any reset
-    float ext_thrust_N_ = 0.0f;      // the collective it commands
+    // The external controller (setExternalController) and what the loop keeps for it.
+    struct ExternalLink {
+        ExternalController* controller = nullptr;
+        bool failed = false;
+        bool loops_reset = true;
+        Setpoint setpoint{};
+        Vec3 f_raw_N = Vec3::Zero();  // f_e at the last position step, before any reset
+        float thrust_N = 0.0f;        // the collective it commands
+        bool flies() const { return controller != nullptr && !failed; }  // its laws are in charge
+    } ext_;
 
     Vec3 last_coll_dir_ = Vec3::Zero();
     TelemetryFrame tel_{};
