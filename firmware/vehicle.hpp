@@ -18,19 +18,20 @@
 #include <optional>
 
 #include "core/control/force_observer.hpp"
-#include "core/estimate/mahony_ahrs.hpp"
 #include "core/filter/lowpass2.hpp"
 #include "core/flight/messages.hpp"
 #include "core/flight/state_machine.hpp"
 #include "firmware/external_controller.hpp"
 #include "firmware/hal.hpp"
 #include "firmware/params.hpp"
+#include "firmware/stabilizer/attitude_estimate.hpp"
 #include "firmware/stabilizer/controller_table.hpp"
 #include "firmware/stabilizer/flight_detectors.hpp"
 #include "firmware/stabilizer/ground_calibration.hpp"
 #include "firmware/stabilizer/landing_probe.hpp"
 #include "firmware/stabilizer/mass_model.hpp"
 #include "firmware/stabilizer/measurement_filter.hpp"
+#include "firmware/stabilizer/pose_input.hpp"
 #include "firmware/stabilizer/pose_loss_failsafe.hpp"
 #include "firmware/stabilizer/setpoint_input.hpp"
 #include "firmware/telemetry.hpp"
@@ -71,7 +72,7 @@ public:
     // vehicle is Idle or Landed with its motors off and no external controller flies. False if
     // it is not; any take-off, e-stop, reset or clearMotorTest() ends the test.
     bool setMotorTest(const std::array<float, 4>& thrust_N);
-    void clearMotorTest() { motor_test_ = false; }
+    void clearMotorTest() { motor_test_.active = false; }
 
     // --- parameters --------------------------------------------------------------------------
     const FlightParams& params() const { return params_; }
@@ -83,10 +84,10 @@ public:
     ControllerKind controller() const { return static_cast<ControllerKind>(params_.controller); }
     // nullptr: the built-in laws fly. Not owned; must outlive the Vehicle or be unset first.
     void setExternalController(ExternalController* controller);
-    ExternalController* externalController() const { return ext_; }
+    ExternalController* externalController() const { return ext_.controller; }
     // The external controller failed (or gave a non-finite output): motors stopped by an
     // emergency stop. Cleared by reset().
-    bool externalControllerFailed() const { return ext_failed_; }
+    bool externalControllerFailed() const { return ext_.failed; }
 
     // --- outputs -----------------------------------------------------------------------------
     const TelemetryFrame& telemetry() const { return tel_; }
@@ -97,14 +98,14 @@ public:
     std::uint64_t attitudeUpdates() const { return attitude_updates_; }
     std::uint64_t positionUpdates() const { return position_updates_; }
     std::uint64_t motorWrites() const { return motor_writes_; }
-    const Quat& attitudeEstimate() const { return q_bi_; }
+    const Quat& attitudeEstimate() const { return att_.q_bi(); }
     Vec3 positionEstimate() const { return meas_.p(); }
     // A usable estimate: fed by accepted poses, fresh (pose_timeout_s), finite, and inside the
     // flight volume (with safety.poseMargin). What can-fly and the pose failsafe go by.
     bool estimateValid() const;
     // Why the estimate is not usable (nullptr when it is), for console lines.
     const char* estimateProblem() const;
-    std::uint32_t rejectedPoses() const { return rejected_poses_; }
+    std::uint32_t rejectedPoses() const { return pose_.rejected(); }
     // Inside the flight volume grown by margin_m on every side.
     bool insideVolume(const Vec3& p, float margin_m = 0.0f) const;
     const Quat& markerCalibration() const { return q_bm_; }
@@ -119,7 +120,6 @@ private:
     void applyParams();
 
     // The stabilizer loop's steps, in the order tick() runs them.
-    void filterImu(const ImuSample& imu);
     void updateAttitudeEstimate();
     void positionStep(float dt_s);
     void attitudeStep(float dt_s);
@@ -143,7 +143,6 @@ private:
     void writeMotors(const std::array<float, 4>& thrust_N);
     void stopMotors();
 
-    bool plausiblePose(const PoseMeasurement& pose) const;
     float poseAge_s() const;  // since the last accepted pose
     bool takeoffAllowed();
     void collectGroundCalibration();
@@ -161,28 +160,11 @@ private:
     std::uint64_t position_updates_ = 0;
     std::uint64_t motor_writes_ = 0;
 
-    // Sensors and attitude estimate.
-    LowPass2Vec3 gyro_lpf_;
-    LowPass2Vec3 acc_lpf_;
-    Vec3 gyro_ = Vec3::Zero();
-    Vec3 acc_ = Vec3::Zero();
-    MahonyAhrs ahrs_;
-    bool ahrs_ready_ = false;
-    Quat q_bi_ = Quat::Identity();
-    Vec3 omega_ = Vec3::Zero();  // bias-corrected body rate from the AHRS
-    std::uint64_t last_correction_tick_ = 0;
-
-    // External pose.
-    Quat q_bm_ = Quat::Identity();
-    bool have_pose_ = false;
-    bool pose_attitude_pending_ = false;
-    Vec3 pose_p_ = Vec3::Zero();
-    Quat pose_q_mv_ = Quat::Identity();
-    std::uint64_t pose_tick_ = 0;
-    std::uint32_t rejected_poses_ = 0;
-    std::uint64_t reject_tick_ = 0;
+    AttitudeEstimate att_;          // IMU low-passes and AHRS
+    Quat q_bm_ = Quat::Identity();  // marker calibration (veh.qbm*, the ground calibration)
 
     // The parts of the stabilizer loop (firmware/stabilizer/).
+    PoseInput pose_;
     MeasurementFilter meas_;
     SetpointInput setpoint_;
     FlightStateMachine fsm_;
@@ -198,16 +180,21 @@ private:
 
     std::array<float, 4> motors_{};
     bool motors_on_ = false;
-    bool motor_test_ = false;  // setMotorTest: motor_test_N_ drives the motors on the ground
-    std::array<float, 4> motor_test_N_{};
+    struct MotorTest {  // setMotorTest: these thrusts drive the motors on the ground
+        bool active = false;
+        std::array<float, 4> thrust_N{};
+    } motor_test_;
 
-    // External controller.
-    ExternalController* ext_ = nullptr;
-    bool ext_failed_ = false;
-    bool ext_loops_reset_ = true;
-    Setpoint ext_sp_{};
-    Vec3 ext_f_raw_ = Vec3::Zero();  // f_e at the last position step, before any reset
-    float ext_thrust_N_ = 0.0f;      // the collective it commands
+    // The external controller (setExternalController) and what the loop keeps for it.
+    struct ExternalLink {
+        ExternalController* controller = nullptr;
+        bool failed = false;
+        bool loops_reset = true;
+        Setpoint setpoint{};
+        Vec3 f_raw_N = Vec3::Zero();  // f_e at the last position step, before any reset
+        float thrust_N = 0.0f;        // the collective it commands
+        bool flies() const { return controller != nullptr && !failed; }  // its laws are in charge
+    } ext_;
 
     Vec3 last_coll_dir_ = Vec3::Zero();
     TelemetryFrame tel_{};

@@ -83,6 +83,10 @@ if(Python3_Interpreter_FOUND)
     add_test(NAME design.function_length_selftest COMMAND ${_check_len} --self-test)
     set_tests_properties(design.dependencies design.dependencies_selftest design.function_length
                          design.function_length_selftest PROPERTIES LABELS design)
+    # The generator of the parameter and log tables (core/catalog, docs/parameters.md).
+    add_test(NAME catalog.generator
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/core/catalog_generator_test.py)
+    set_tests_properties(catalog.generator PROPERTIES LABELS core)
 endif()
 
 if(NANOSWARM_BUILD_BENCHMARKS)

@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "core/catalog/catalog.hpp"
+#include "core/flight/state_machine.hpp"
 
 namespace ns::station {
 
@@ -20,14 +21,9 @@ double toSeconds(Nanos t) {
     return std::chrono::duration<double>(t).count();
 }
 
-bool airborne(ns::FlightState s) {
-    return s == ns::FlightState::TakingOff || s == ns::FlightState::Flying ||
-           s == ns::FlightState::CollisionReaction || s == ns::FlightState::Landing;
-}
-
 bool vehicleFlying(const VehicleStatus& s) {
     return flying(s.mode) || s.mode == PilotMode::LinkLost ||
-           (s.flightState && airborne(*s.flightState));
+           (s.flightState && ns::isAirborne(*s.flightState));
 }
 
 std::string dateTimeName(int attempt) {
@@ -379,7 +375,7 @@ void StationRecorder::trackStatus(const VehicleStatus& st, VehicleTrack& tr, dou
         w.event(now_s, vid, "mode", std::string("fsm ") + ns::flightStateName(f));
         // Without the firmware's event counters the state machine tells the detections.
         if (!counters && tr.fsm) {
-            if (f == ns::FlightState::Landed && airborne(*tr.fsm)) {
+            if (f == ns::FlightState::Landed && ns::isAirborne(*tr.fsm)) {
                 w.event(now_s, vid, "landing", "fsm landed");
             } else if (f == ns::FlightState::CollisionReaction) {
                 w.event(now_s, vid, "collision", "fsm collision reaction");

@@ -159,8 +159,8 @@ bool RosterEditor::validate() {
         return true;
     }
     showError(problem->message);
-    if (problem->row >= 0) {
-        table_->setCurrentIndex(model_->index(problem->row, problem->column));
+    if (problem->cell) {
+        table_->setCurrentIndex(model_->index(problem->cell->row, problem->cell->column));
     }
     return false;
 }

@@ -407,15 +407,13 @@ std::optional<RosterTableModel::Problem> RosterTableModel::validate() const {
         const std::string& field = e.field();
         if (e.vehicle() >= 0 && e.vehicle() < rowCount()) {
             // The entry at fault (of two clashing rows, the later one).
-            p.row = e.vehicle();
-            p.column = columnOfField(field);
+            p.cell = Cell{e.vehicle(), columnOfField(field)};
             return p;
         }
         for (std::size_t i = 0; i < roster_.vehicles.size(); ++i) {
             const std::string& n = roster_.vehicles[i].name;
             if (field == n || field.rfind(n + ".", 0) == 0) {
-                p.row = static_cast<int>(i);
-                p.column = columnOfField(field);
+                p.cell = Cell{static_cast<int>(i), columnOfField(field)};
             }
         }
         return p;

@@ -39,11 +39,14 @@ public:
     void removeVehicle(int row);
     int duplicateVehicle(int row);
 
-    // validateRoster(); on failure the message and the row/column the field names.
+    // validateRoster(); on failure the message and, when the field names one, the cell at fault.
+    struct Cell {
+        int row = 0;
+        int column = 0;
+    };
     struct Problem {
         QString message;
-        int row = -1;
-        int column = -1;
+        std::optional<Cell> cell;
     };
     std::optional<Problem> validate() const;
 

@@ -6,6 +6,7 @@
 
 #include "core/crtp/crc32.hpp"
 #include "core/crtp/toc.hpp"
+#include "core/flight/state_machine.hpp"
 
 namespace ns::fw {
 namespace {
@@ -228,9 +229,7 @@ ParamWriteResult ParamTable::write(std::uint16_t id, const crtp::ParamValue& val
     }
     const float v = floatOf(e.type, value);
     refusal_ = {};
-    const FlightState fs = vehicle_.state();
-    const bool flying = fs == FlightState::TakingOff || fs == FlightState::Flying ||
-                        fs == FlightState::CollisionReaction || fs == FlightState::Landing;
+    const bool flying = isAirborne(vehicle_.state());
     if (e.service) {
         const ServiceParamDescriptor& d = serviceParamAt(e.index);
         if (!(v >= d.min && v <= d.max)) {

@@ -82,15 +82,7 @@ QString vehicleName(const VehicleStatus& s) {
 
 bool isAirborne(const VehicleStatus& s) {
     if (s.flight_state_known) {
-        switch (s.flight_state) {
-            case FlightState::TakingOff:
-            case FlightState::Flying:
-            case FlightState::CollisionReaction:
-            case FlightState::Landing:
-                return true;
-            default:
-                return false;
-        }
+        return ns::isAirborne(s.flight_state);  // this overload hides the core one
     }
     return s.supervisor_known && (s.supervisor & sb::kIsFlying) != 0;
 }
