@@ -1,6 +1,7 @@
 #include "firmware/services/log_service.hpp"
 
 #include <cstring>
+#include <optional>
 
 #include "firmware/services/param_table.hpp"
 
@@ -141,78 +142,70 @@ void LogService::handleControl(const crtp::Packet& in) {
     crtp::LogControlReply r;
     r.command = static_cast<crtp::LogControl>(in.data[0]);
     r.block_id = in.size > 1 ? in.data[1] : 0;
-    switch (r.command) {
+    const std::optional<std::uint8_t> result = runControl(r.command, in);
+    if (!result) {
+        reject();  // malformed for its command: no reply
+        return;
+    }
+    r.result = *result;
+    accepted();
+    reply(crtp::encodeLogControlReply(r));
+}
+
+std::optional<std::uint8_t> LogService::runControl(crtp::LogControl command,
+                                                   const crtp::Packet& in) {
+    switch (command) {
         case crtp::LogControl::CreateBlockV2: {
             const auto v = crtp::decodeLogCreateBlock(in);
-            if (!v) {
-                reject();
-                return;
-            }
-            r.result = create(v.value);
-            break;
+            return v ? std::optional(create(v.value)) : std::nullopt;
         }
         case crtp::LogControl::AppendBlockV2: {
             const auto v = crtp::decodeLogAppendBlock(in);
-            if (!v) {
-                reject();
-                return;
-            }
-            r.result = append(v.value);
-            break;
+            return v ? std::optional(append(v.value)) : std::nullopt;
         }
         case crtp::LogControl::DeleteBlock: {
             const auto id = crtp::decodeLogDeleteBlock(in);
-            if (!id) {
-                reject();
-                return;
-            }
-            Block* b = findBlock(id.value);
-            r.result = b ? kErrOk : crtp::kLogErrNoEnt;
-            if (b) {
-                release(*b);
-            }
-            break;
+            return id ? std::optional(deleteBlock(id.value)) : std::nullopt;
         }
         case crtp::LogControl::StartBlock:
         case crtp::LogControl::StartBlockV2: {
             // The two differ only in the period's unit on the wire (10 ms vs 1 ms).
-            const auto s = r.command == crtp::LogControl::StartBlock
+            const auto s = command == crtp::LogControl::StartBlock
                                ? crtp::decodeLogStartBlock(in)
                                : crtp::decodeLogStartBlockV2(in);
-            if (!s) {
-                reject();
-                return;
-            }
-            r.result = start(s.value.block_id, s.value.period_ms);
-            break;
+            return s ? std::optional(start(s.value.block_id, s.value.period_ms)) : std::nullopt;
         }
         case crtp::LogControl::StopBlock: {
             const auto id = crtp::decodeLogStopBlock(in);
-            if (!id) {
-                reject();
-                return;
-            }
-            Block* b = findBlock(id.value);
-            r.result = b ? kErrOk : crtp::kLogErrNoEnt;
-            if (b) {
-                b->running = false;
-            }
-            break;
+            return id ? std::optional(stopBlock(id.value)) : std::nullopt;
         }
         case crtp::LogControl::Reset:
             if (!crtp::decodeLogReset(in)) {
-                reject();
-                return;
+                return std::nullopt;
             }
             reset();
-            r.result = kErrOk;
-            break;
+            return kErrOk;
         default:
-            r.result = crtp::kLogErrNoExec;  // the removed v1 create/append and anything else
-            break;
+            return crtp::kLogErrNoExec;  // the removed v1 create/append and anything else
     }
-    accepted();
-    reply(crtp::encodeLogControlReply(r));
+}
+
+std::uint8_t LogService::deleteBlock(std::uint8_t id) {
+    Block* b = findBlock(id);
+    if (!b) {
+        return crtp::kLogErrNoEnt;
+    }
+    release(*b);
+    return kErrOk;
+}
+
+std::uint8_t LogService::stopBlock(std::uint8_t id) {
+    Block* b = findBlock(id);
+    if (!b) {
+        return crtp::kLogErrNoEnt;
+    }
+    b->running = false;
+    return kErrOk;
 }
 
 LogService::Block* LogService::findBlock(std::uint8_t id) {

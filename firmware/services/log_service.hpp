@@ -7,6 +7,7 @@
 // millisecond timestamp and the values converted to the requested types.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 
 #include "core/crtp/log.hpp"
@@ -71,6 +72,10 @@ private:
 
     void handleToc(const crtp::Packet& in);
     void handleControl(const crtp::Packet& in);
+    // The command's result code (0 or an errno), or nothing for a malformed packet.
+    std::optional<std::uint8_t> runControl(crtp::LogControl command, const crtp::Packet& in);
+    std::uint8_t deleteBlock(std::uint8_t id);
+    std::uint8_t stopBlock(std::uint8_t id);
     Block* findBlock(std::uint8_t id);
     std::uint8_t create(const crtp::LogBlockVars& v);
     std::uint8_t append(const crtp::LogBlockVars& v);
