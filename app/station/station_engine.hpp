@@ -19,6 +19,13 @@
 // gives the touch-down to the vehicle's onboard landing (LAND_2: descent and landing
 // detection), so a vehicle never drops. If a link dies, the vehicle's setpoint watchdog holds
 // and then lands on its own (docs/station.md has the timings).
+//
+// Inside. The engine keeps the thread, the inbox, the status and the link handling; the work is
+// done by services it owns, each with its own state, sharing a StationContext
+// (station_context.hpp): ConnectSequence (station_connect.*), FlightService (station_flight.*,
+// whose tick is the pure pilot-mode step of pilot_mode.hpp), ParamService (station_params.*),
+// StepTestService (station_step.*) and CalibrationService (station_calibration.*). The public
+// commands below forward to them (station_services.cpp).
 #include <atomic>
 #include <chrono>
 #include <deque>
