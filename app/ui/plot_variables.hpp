@@ -1,7 +1,8 @@
 #pragma once
 // Which log variables the console asks every vehicle for, and their units: exactly what the plot
 // presets (widgets/plot/plot_presets.hpp) draw, so every preset has data, with the units from
-// the firmware's own log table (firmware/telemetry.cpp), so the axes say what they show.
+// the log description the firmware's log table is built from (core/catalog/log_vars.tsv), so the
+// axes say what they show.
 #include <QString>
 #include <string>
 #include <vector>
