@@ -308,6 +308,13 @@ TEST(LogViewer, XYPanelPairsSamplesByTime) {
     for (const auto& p : pts) {
         EXPECT_NEAR(std::hypot(p.x(), p.y()), 1.0, 2e-4);  // a unit circle
     }
+    // Drawn by the trace item in the track's colour; the legend entry holds no points.
+    xy.resize(500, 500);
+    xy.show();
+    QApplication::processEvents();
+    const QColor colour = xy.series(0)->pen().color();
+    EXPECT_GT(ns::widgets::test::countColor(xy.renderImage(), colour, 30), 500);
+    EXPECT_EQ(xy.series(1), nullptr);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "widgets/log_viewer/log_stats.hpp"
 #include "widgets/plot_model/nice_ticks.hpp"
 #include "widgets/plot_model/palette.hpp"
+#include "widgets/plot_model/trace_item.hpp"
 
 namespace ns::widgets {
 
@@ -29,6 +30,12 @@ LogXYPanel::LogXYPanel(LogTimeModel* time, LogFetcher* fetcher, QWidget* parent)
     chart_->addAxis(y_axis_, Qt::AlignLeft);
     view_ = new QChartView(chart_, this);
     view_->setRenderHint(QPainter::Antialiasing, true);
+    trace_item_ = new TraceItem(chart_, x_axis_);
+    trace_item_->setZValue(5);  // over the grid
+    for (QValueAxis* a : {x_axis_, y_axis_}) {
+        connect(a, &QValueAxis::rangeChanged, this, [this] { trace_item_->changed(); });
+    }
+    connect(chart_, &QChart::plotAreaChanged, this, [this] { trace_item_->changed(); });
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(view_);
@@ -64,7 +71,9 @@ void LogXYPanel::setTracks(const QList<LogXYTrack>& tracks) {
         chart_->removeSeries(l);
         delete l;
     }
+    qDeleteAll(data_);
     lines_.clear();
+    data_.clear();
     tracks_ = tracks;
     for (int i = 0; i < tracks_.size(); ++i) {
         auto* l = new QLineSeries(chart_);
@@ -76,12 +85,26 @@ void LogXYPanel::setTracks(const QList<LogXYTrack>& tracks) {
         l->attachAxis(x_axis_);
         l->attachAxis(y_axis_);
         lines_.append(l);
+        auto* d = new QLineSeries(this);
+        d->setName(l->name());
+        d->setPen(pen);
+        data_.append(d);
     }
+    drawTracks();
     refetch();
 }
 
+void LogXYPanel::drawTracks() {
+    std::vector<TraceItem::Trace> drawn;
+    drawn.reserve(static_cast<std::size_t>(data_.size()));
+    for (const QLineSeries* d : data_) {
+        drawn.push_back({d->points(), d->pen(), y_axis_, false});
+    }
+    trace_item_->setTraces(std::move(drawn));
+}
+
 QLineSeries* LogXYPanel::series(int index) const {
-    return index >= 0 && index < lines_.size() ? lines_[index] : nullptr;
+    return index >= 0 && index < data_.size() ? data_[index] : nullptr;
 }
 
 void LogXYPanel::refetch() {
@@ -117,8 +140,9 @@ void LogXYPanel::apply(const FetchResult& r) {
                 y1 = std::max(y1, *y);
             }
         }
-        lines_[i]->replace(pts);
+        data_[i]->replace(pts);
     }
+    drawTracks();
     if (std::isfinite(x0)) {
         const double span = std::max({x1 - x0, y1 - y0, 0.1}) * 1.1;
         const double cx = 0.5 * (x0 + x1);

@@ -1,7 +1,8 @@
 #pragma once
 // An x–y track (figs. 18, 22) over the visible time window of the shared LogTimeModel: the x
 // channel's samples paired with the y channel interpolated at their times. Both axes get the
-// same span so a circle looks like one.
+// same span so a circle looks like one. The tracks are drawn by the trace item the time plots
+// use (widgets/plot_model/trace_item.hpp); the chart's series carry the legend.
 #include <QColor>
 #include <QList>
 #include <QString>
@@ -20,6 +21,8 @@ QT_END_NAMESPACE
 
 namespace ns::widgets {
 
+class TraceItem;
+
 struct LogXYTrack {
     int x_channel = 0;
     int y_channel = 0;
@@ -37,6 +40,7 @@ public:
     void setAxisTitles(const QString& x, const QString& y);
     void setTracks(const QList<LogXYTrack>& tracks);
     const QList<LogXYTrack>& tracks() const { return tracks_; }
+    // The drawn points and pen of a track (not in the chart); nullptr if there is none.
     QLineSeries* series(int index) const;
     QChart* chart() const { return chart_; }
     QChartView* chartView() const { return view_; }
@@ -53,6 +57,7 @@ Q_SIGNALS:
 
 private:
     void apply(const FetchResult& r);
+    void drawTracks();
     LogTimeModel* time_;
     LogFetcher* fetcher_;
     QChart* chart_ = nullptr;
@@ -61,7 +66,9 @@ private:
     QValueAxis* y_axis_ = nullptr;
     QTimer* fetch_timer_ = nullptr;
     QList<LogXYTrack> tracks_;
-    QList<QLineSeries*> lines_;
+    QList<QLineSeries*> lines_;  // in the chart, for the legend; hold no points
+    QList<QLineSeries*> data_;   // not in the chart: the drawn points and pen
+    TraceItem* trace_item_ = nullptr;
     uint64_t requested_generation_ = 0;
     uint64_t shown_generation_ = 0;
     bool fetch_pending_ = false;
