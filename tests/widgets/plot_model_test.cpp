@@ -16,6 +16,7 @@
 #include "tests/widgets/qt_test_app.hpp"
 #include "widgets/log_viewer/log_plot_panel.hpp"
 #include "widgets/plot/plot_panel.hpp"
+#include "widgets/plot_model/decimate.hpp"
 #include "widgets/plot_model/palette.hpp"
 #include "widgets/plot_model/plot_event.hpp"
 #include "widgets/plot_model/time_series.hpp"
@@ -44,6 +45,26 @@ TEST(TimeSeries, UnboundedKeepsEverySampleAndAnswersRanges) {
     EXPECT_FALSE(s.valueRange(20.0, 30.0).valid);
     EXPECT_EQ(s.points().size(), 1000);
     EXPECT_DOUBLE_EQ(s.points(9.99).back().x(), 0.0);
+}
+
+TEST(TimeSeries, PointsAndTheStoreDecimateAlike) {
+    QList<QPointF> pts;
+    for (int i = 0; i < 20000; ++i) {
+        pts.append(QPointF(i * 0.001, std::sin(i * 0.013) + (i % 97 == 0 ? 3.0 : 0.0)));
+    }
+    DecimateRequest req;
+    req.t0_s = 2.0;
+    req.t1_s = 17.0;
+    req.columns = 300;
+    req.left_context = false;
+    QList<QPointF> from_points;
+    QList<QPointF> from_store;
+    const ValueRange a = decimateMinMax(pts, req, from_points);
+    const ValueRange b = decimateMinMax(TimeSeries::fromPoints(pts), req, from_store);
+    EXPECT_EQ(from_points, from_store);
+    EXPECT_LE(from_points.size(), 2 * req.columns);
+    EXPECT_DOUBLE_EQ(a.min, b.min);
+    EXPECT_DOUBLE_EQ(a.max, b.max);
 }
 
 TEST(TimeSeries, ARingAnswersOverWhatItStillHolds) {

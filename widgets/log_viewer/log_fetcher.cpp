@@ -48,7 +48,7 @@ QList<QPointF> minMaxPerColumn(const QList<QPointF>& samples, double t0, double 
     req.columns = columns;
     req.left_context = false;
     QList<QPointF> out;
-    decimateMinMax(TimeSeries::fromPoints(samples), req, out);
+    decimateMinMax(samples, req, out);
     return out;
 }
 

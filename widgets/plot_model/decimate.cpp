@@ -5,8 +5,31 @@
 #include <limits>
 
 namespace ns::widgets {
+namespace {
 
-ValueRange decimateMinMax(const TimeSeries& ring, const DecimateRequest& req, QList<QPointF>& out) {
+// Points in time order (x = time), read in place as samples: the log viewer's exact samples
+// are decimated without a copy into a TimeSeries.
+class PointSamples {
+public:
+    explicit PointSamples(const QList<QPointF>& points) : points_(points) {}
+    std::size_t size() const { return static_cast<std::size_t>(points_.size()); }
+    TimedValue at(std::size_t i) const {
+        const QPointF& p = points_[static_cast<qsizetype>(i)];
+        return {p.x(), p.y()};
+    }
+    std::size_t lowerBound(double t) const {
+        const auto it = std::lower_bound(points_.begin(), points_.end(), t,
+                                         [](const QPointF& p, double x) { return p.x() < x; });
+        return static_cast<std::size_t>(it - points_.begin());
+    }
+
+private:
+    const QList<QPointF>& points_;
+};
+
+// Samples: size(), at(i) with time_s and value, lowerBound(t) — a TimeSeries or PointSamples.
+template <class Samples>
+ValueRange decimateSamples(const Samples& ring, const DecimateRequest& req, QList<QPointF>& out) {
     out.clear();
     ValueRange range;
     const std::size_t first = ring.lowerBound(req.t0_s);
@@ -70,6 +93,18 @@ ValueRange decimateMinMax(const TimeSeries& ring, const DecimateRequest& req, QL
         flush();
     }
     return range;
+}
+
+}  // namespace
+
+ValueRange decimateMinMax(const TimeSeries& series, const DecimateRequest& req,
+                          QList<QPointF>& out) {
+    return decimateSamples(series, req, out);
+}
+
+ValueRange decimateMinMax(const QList<QPointF>& points, const DecimateRequest& req,
+                          QList<QPointF>& out) {
+    return decimateSamples(PointSamples(points), req, out);
 }
 
 void simplifyPolyline(QList<QPointF>& points, double x_scale, double y_scale, double tolerance) {

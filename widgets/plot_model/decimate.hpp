@@ -25,6 +25,9 @@ struct DecimateRequest {
 // line reaches the left edge. Returns the range of the emitted y values inside the window.
 ValueRange decimateMinMax(const TimeSeries& series, const DecimateRequest& req,
                           QList<QPointF>& out);
+// The same over points in time order (x = time, y = value), as a LogDataSource returns them.
+ValueRange decimateMinMax(const QList<QPointF>& points, const DecimateRequest& req,
+                          QList<QPointF>& out);
 
 // Drops the points of a polyline (x strictly increasing) that lie within `tolerance` of the line
 // drawn without them, measured vertically after scaling x by x_scale and y by y_scale (pixels
