@@ -12,8 +12,8 @@
 #include <string>
 
 #include "radio/air/air_time.hpp"
-#include "radio/dongle.hpp"
 #include "radio/air/emulated_air.hpp"
+#include "radio/dongle.hpp"
 
 namespace ns::radio {
 

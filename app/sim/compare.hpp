@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "firmware/params.hpp"
 #include "app/sim/metrics.hpp"
+#include "firmware/params.hpp"
 
 namespace ns::sim {
 

@@ -29,10 +29,10 @@
 
 #include "app/recorder/log_reader.hpp"
 #include "app/recorder/log_writer.hpp"
-#include "core/flight/state_machine.hpp"
-#include "firmware/params.hpp"
 #include "app/sim/scenario.hpp"
 #include "app/sim/scenario_harness.hpp"
+#include "core/flight/state_machine.hpp"
+#include "firmware/params.hpp"
 #include "firmware/telemetry.hpp"
 
 namespace ns::sim {

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "app/sim/plugin_library.hpp"
 #include "firmware/external_controller.hpp"
 #include "firmware/params.hpp"
-#include "app/sim/plugin_library.hpp"
 
 namespace ns::sim {
 

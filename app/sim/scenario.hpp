@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "firmware/params.hpp"
 #include "app/sim/metrics.hpp"
 #include "app/sim/world_params.hpp"
+#include "firmware/params.hpp"
 
 namespace ns::sim {
 

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "firmware/hal.hpp"
-#include "firmware/params.hpp"
 #include "app/sim/metrics.hpp"
 #include "app/sim/plugin_controller.hpp"
 #include "app/sim/world.hpp"
+#include "firmware/hal.hpp"
+#include "firmware/params.hpp"
 #include "firmware/vehicle.hpp"
 
 namespace ns::sim {

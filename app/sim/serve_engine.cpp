@@ -30,7 +30,7 @@ public:
           inbox_(std::move(inbox)) {}
 
     std::optional<ns::radio::AirPacket> onAirPacket(const ns::radio::AirPacket& packet,
-                                                const ns::radio::AirInfo& info) override {
+                                                    const ns::radio::AirInfo& info) override {
         if (!info.broadcastPipe) {
             inbox_->noteRadioActivity();
         }

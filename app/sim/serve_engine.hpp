@@ -1,7 +1,8 @@
 #pragma once
 // `nanoswarm-sim serve`, also embeddable in-process (integration tests, the GUI's built-in
 // swarm): N simulated Crazyflies, each reachable
-//   (1) through the emulated Crazyradio: a radio peer per vehicle on a shared ns::radio::EmulatedAir,
+//   (1) through the emulated Crazyradio: a radio peer per vehicle on a shared
+//   ns::radio::EmulatedAir,
 //       address base_address + i (E7E7E7E701, E7E7E7E702, ... as Crazyswarm numbers cf1, cf2),
 //       channel channels[i % channels.size()], 2 Mbit/s — a station attaches with
 //       ns::radio::EmulatedDongle(engine.air()) and opens radio://0/80/2M/E7E7E7E701;

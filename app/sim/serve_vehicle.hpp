@@ -11,9 +11,9 @@
 #include <optional>
 #include <vector>
 
-#include "firmware/crtp_router.hpp"
 #include "app/sim/serve_battery.hpp"
 #include "app/sim/world.hpp"
+#include "firmware/crtp_router.hpp"
 #include "firmware/vehicle.hpp"
 
 namespace ns::sim {

@@ -25,10 +25,10 @@
 #include <optional>
 #include <vector>
 
-#include "core/flight/messages.hpp"
 #include "app/sim/delayed_lossy_queue.hpp"
 #include "app/sim/sim_random.hpp"
 #include "app/sim/world_params.hpp"
+#include "core/flight/messages.hpp"
 
 namespace ns::sim {
 

@@ -154,7 +154,7 @@ std::future<ns::radio::ParamResult> paramCall(
 }  // namespace
 
 std::future<ns::radio::ParamResult> Station::setParam(std::string vehicle, std::string param,
-                                                  double value) {
+                                                      double value) {
     return paramCall(
         *this,
         [vehicle, param, value](StationEngine& e, StationEngine::ParamDone done) {

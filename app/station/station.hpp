@@ -54,7 +54,8 @@ public:
     std::future<CommandResult> startManual(std::string name);
     std::future<CommandResult> stopManual();
     void setSticks(const ns::Sticks& sticks);  // immediate, any thread
-    std::future<ns::radio::ParamResult> setParam(std::string vehicle, std::string param, double value);
+    std::future<ns::radio::ParamResult> setParam(std::string vehicle, std::string param,
+                                                 double value);
     std::future<ns::radio::ParamResult> readParam(std::string vehicle, std::string param);
 
     // Any work on the station thread, with the engine.

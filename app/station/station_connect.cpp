@@ -54,7 +54,8 @@ void ConnectSequence::advance(StationVehicle& v) {
     }
     const ns::radio::LinkState s = v.connection->state();
     // A UDP link is "connecting" until the vehicle first answers: the TOC requests do that.
-    const bool up = s == ns::radio::LinkState::Connected || (!v.isRadio && s != ns::radio::LinkState::Lost);
+    const bool up =
+        s == ns::radio::LinkState::Connected || (!v.isRadio && s != ns::radio::LinkState::Lost);
     if (up) {
         v.progress.linkUp = true;
         startParamToc(v);
@@ -248,8 +249,8 @@ void ConnectSequence::startLogBlock(StationVehicle& v, ns::radio::LogConfigId id
         return;
     }
     if (!added.ok()) {
-        failConnect(v, "creating a log block: " + std::string(ns::radio::toString(added.status)) + " " +
-                           added.detail);
+        failConnect(v, "creating a log block: " + std::string(ns::radio::toString(added.status)) +
+                           " " + added.detail);
         return;
     }
     StationVehicle* raw = &v;

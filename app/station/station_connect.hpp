@@ -31,7 +31,8 @@ private:
     void configure(StationVehicle& v);
     void startLogToc(StationVehicle& v);
     void startLogBlocks(StationVehicle& v);
-    void startLogBlock(StationVehicle& v, ns::radio::LogConfigId id, const ns::radio::LogResult& added);
+    void startLogBlock(StationVehicle& v, ns::radio::LogConfigId id,
+                       const ns::radio::LogResult& added);
     void failConnect(StationVehicle& v, const std::string& why);
 
     StationContext& ctx_;

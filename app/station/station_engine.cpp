@@ -374,7 +374,8 @@ void StationEngine::tick() {
     publishStatus();
 }
 
-void StationEngine::onLinkState(StationVehicle& v, ns::radio::LinkState s, const std::string& reason) {
+void StationEngine::onLinkState(StationVehicle& v, ns::radio::LinkState s,
+                                const std::string& reason) {
     const ns::radio::LinkState before = v.link;
     v.link = s;
     if (s == before) {

@@ -410,7 +410,8 @@ CommandResult FlightService::emergencyStop(const std::vector<std::string>& names
             if (v->isRadio) {
                 ctx_.radio->scheduler(v->ref.scheduler).emergencyStop(v->ref.id);
             } else {
-                v->connection->send(ns::crtp::encodeLocEmergencyStop(), ns::radio::Priority::Emergency);
+                v->connection->send(ns::crtp::encodeLocEmergencyStop(),
+                                    ns::radio::Priority::Emergency);
             }
         }
         v->pilot = enterMode(v->pilot, PilotMode::Stopped, ctx_.seconds());

@@ -36,9 +36,9 @@ public:
     };
 
     explicit PoseSink(ns::radio::SwarmRadio* radio)
-        : forwarder_(radio
-                         ? ns::radio::MocapForwarder::sinkFor(*radio)
-                         : ns::radio::MocapForwarder::Sink([](std::span<const ns::radio::MocapPose>) {})) {}
+        : forwarder_(radio ? ns::radio::MocapForwarder::sinkFor(*radio)
+                           : ns::radio::MocapForwarder::Sink(
+                                 [](std::span<const ns::radio::MocapPose>) {})) {}
 
     ns::radio::MocapForwarder& forwarder() { return forwarder_; }
     void addUdp(const UdpTarget& t) { udp_.push_back(t); }

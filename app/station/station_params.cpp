@@ -38,11 +38,12 @@ CommandResult ParamService::readParam(const std::string& vehicle, const std::str
     if (v == nullptr) {
         return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
     }
-    const ns::radio::ParamStatus s = v->params->read(param, [this, done](const ns::radio::ParamResult& r) {
-        if (done) {
-            ctx_.post([done, r] { done(r); });
-        }
-    });
+    const ns::radio::ParamStatus s =
+        v->params->read(param, [this, done](const ns::radio::ParamResult& r) {
+            if (done) {
+                ctx_.post([done, r] { done(r); });
+            }
+        });
     if (s != ns::radio::ParamStatus::Ok) {
         return CommandResult::fail(vehicle + ": " + param + ": " + ns::radio::toString(s));
     }

@@ -12,8 +12,8 @@ namespace ns::ui {
 
 namespace {
 
-using ns::widgets::CalibrationPhase;
 using ns::station::CalibrationStage;
+using ns::widgets::CalibrationPhase;
 
 CalibrationPhase phaseOf(CalibrationStage s) {
     switch (s) {

@@ -7,12 +7,12 @@
 #include <mutex>
 #include <set>
 
+#include "app/sim/serve_engine.hpp"
 #include "app/station/natnet_client.hpp"
 #include "app/station/roster.hpp"
 #include "app/ui/plot_variables.hpp"
-#include "app/sim/serve_engine.hpp"
-#include "radio/crazyradio_usb.hpp"
 #include "radio/air/emulated_air.hpp"
+#include "radio/crazyradio_usb.hpp"
 #include "radio/emulated_dongle.hpp"
 #include "radio/uri.hpp"
 
@@ -67,7 +67,7 @@ std::filesystem::path defaultCacheDir() {
 class EstopSniffer final : public ns::radio::EmulatedRadioPeer {
 public:
     std::optional<ns::radio::AirPacket> onAirPacket(const ns::radio::AirPacket& packet,
-                                                const ns::radio::AirInfo&) override {
+                                                    const ns::radio::AirInfo&) override {
         if (armed_.load() && isEmergencyStop(packet)) {
             std::lock_guard lock(mutex_);
             if (!seen_) {
@@ -232,7 +232,8 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
     }
 }
 
-ns::station::MocapSettings natNetSettings(const ns::station::Roster& roster, const SessionOptions& o) {
+ns::station::MocapSettings natNetSettings(const ns::station::Roster& roster,
+                                          const SessionOptions& o) {
     ns::station::MocapSettings m = roster.mocap.value_or(ns::station::MocapSettings{});
     if (o.natnetServer) {
         m.serverAddress = *o.natnetServer;
@@ -264,7 +265,8 @@ void ConsoleSession::openReal(const ns::station::Roster& roster) {
         c.dongles.push_back(ns::radio::CrazyradioUsb::open(static_cast<unsigned>(k)));
     }
     station_ = std::make_unique<ns::station::Station>(c);
-    ns::station::NatNetClientConfig nc = ns::station::natNetConfig(natNetSettings(roster, options_));
+    ns::station::NatNetClientConfig nc =
+        ns::station::natNetConfig(natNetSettings(roster, options_));
     for (const auto* v : roster.enabled()) {
         if (!v->rigidBody.empty()) {
             nc.rigidBodies.push_back({v->rigidBody, v->mocapId});

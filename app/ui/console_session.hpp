@@ -51,7 +51,8 @@ struct SessionOptions {
 
 // The Motive PC's settings for a real swarm: the roster's section (or its defaults), then the
 // command line's overrides.
-ns::station::MocapSettings natNetSettings(const ns::station::Roster& roster, const SessionOptions& o);
+ns::station::MocapSettings natNetSettings(const ns::station::Roster& roster,
+                                          const SessionOptions& o);
 
 class ConsoleSession {
 public:

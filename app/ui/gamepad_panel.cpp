@@ -40,7 +40,8 @@ QString qs(std::string_view s) {
 
 // While a binding is being captured only the e-stop's input may act: the button the operator
 // presses to bind must not also take off or switch the target.
-ns::station::GamepadState onlyEStop(ns::station::GamepadState s, const ns::station::ActionMapping& m) {
+ns::station::GamepadState onlyEStop(ns::station::GamepadState s,
+                                    const ns::station::ActionMapping& m) {
     const ns::station::InputSource estop = m.binding(GamepadAction::EStop).source;
     for (int b = 0; b < ns::station::kGamepadButtonCount; ++b) {
         if (!(estop.kind == ns::station::InputSource::Kind::Button && estop.index == b)) {
@@ -77,7 +78,8 @@ void GamepadPanel::whenReady(std::future<T> f, std::function<void(T)> done) {
     });
 }
 
-GamepadPanel::GamepadPanel(ns::station::Station& station, GamepadPanelOptions options, QWidget* parent)
+GamepadPanel::GamepadPanel(ns::station::Station& station, GamepadPanelOptions options,
+                           QWidget* parent)
     : QWidget(parent), station_(station), options_(std::move(options)), input_(options_.input) {
     if (options_.mappingPath.empty()) {
         options_.mappingPath = ns::station::defaultMappingPath();
@@ -290,12 +292,12 @@ void GamepadPanel::wireController() {
     cb.estop = [this](const std::optional<std::string>&) {
         // Everyone: estop_all is set, and an e-stop never waits for anything.
         suppressStop_ = true;  // manual mode ends with it; no stopManual behind it
-        whenReady<ns::station::CommandResult>(station_.emergencyStop({}),
-                                          [this](ns::station::CommandResult r) {
-                                              if (!r.ok) {
-                                                  showMessage(tr("E-stop: %1").arg(qs(r.message)));
-                                              }
-                                          });
+        whenReady<ns::station::CommandResult>(
+            station_.emergencyStop({}), [this](ns::station::CommandResult r) {
+                if (!r.ok) {
+                    showMessage(tr("E-stop: %1").arg(qs(r.message)));
+                }
+            });
         Q_EMIT estopSent();
     };
     cb.takeoff = [this](const std::string& name) {
@@ -611,7 +613,8 @@ void GamepadPanel::startCapture(int row) {
         return;
     }
     mapping_->startCapture(row, input_.activeState());
-    mappingView_->showCapturing(ns::station::actionText(ns::station::MappingEditorModel::actionAt(row)));
+    mappingView_->showCapturing(
+        ns::station::actionText(ns::station::MappingEditorModel::actionAt(row)));
 }
 
 void GamepadPanel::refreshDevices() {

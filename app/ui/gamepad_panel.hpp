@@ -55,7 +55,7 @@ namespace ns::ui {
 
 struct GamepadPanelOptions {
     ns::station::GamepadInput::Config input;  // user mappings file etc.
-    std::string mappingPath;              // empty: ns::station::defaultMappingPath()
+    std::string mappingPath;                  // empty: ns::station::defaultMappingPath()
     float takeoffHeight_m = 1.0f;
     int pollInterval_ms = 10;       // 100 Hz
     ns::ManualPilot::Config pilot;  // speeds (the shaping is the mapping's)
@@ -120,7 +120,8 @@ private:
     void pushPilotConfig();
     void applyMappingToController();
     void startCapture(int row);
-    std::optional<ns::station::ManualFlightController::StartPose> startPose(const std::string& name);
+    std::optional<ns::station::ManualFlightController::StartPose> startPose(
+        const std::string& name);
 
     ns::station::Station& station_;
     GamepadPanelOptions options_;

@@ -57,8 +57,8 @@ void showNextStartNote(MainWindow& window, const QString& code) {
                                                                : QStringLiteral("NANOSWARM_LANG"));
     }
     auto* box = new QMessageBox(QMessageBox::Information,
-                                QCoreApplication::translate("ns::ui::LanguageMenu", "Language"), text,
-                                QMessageBox::Ok, &window);
+                                QCoreApplication::translate("ns::ui::LanguageMenu", "Language"),
+                                text, QMessageBox::Ok, &window);
     box->setObjectName(QStringLiteral("languageNote"));
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->open();  // not modal to the application: the console keeps flying

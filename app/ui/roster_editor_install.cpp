@@ -17,8 +17,8 @@ void installRosterEditor(MainWindow& window) {
         new QAction(QCoreApplication::translate("ns::ui::RosterEditor", "Open roster…"), &window);
     auto* edit =
         new QAction(QCoreApplication::translate("ns::ui::RosterEditor", "Edit roster…"), &window);
-    auto* save =
-        new QAction(QCoreApplication::translate("ns::ui::RosterEditor", "Save roster as…"), &window);
+    auto* save = new QAction(QCoreApplication::translate("ns::ui::RosterEditor", "Save roster as…"),
+                             &window);
     open->setObjectName(QStringLiteral("openRosterAction"));
     edit->setObjectName(QStringLiteral("editRosterAction"));
     save->setObjectName(QStringLiteral("saveRosterAction"));

@@ -251,8 +251,8 @@ bool RosterTableModel::setMocapId(ns::station::VehicleSpec& v, const QString& te
     return true;
 }
 
-bool RosterTableModel::setInitialPosition(ns::station::VehicleSpec& v, int axis, const QString& text,
-                                          QString* why) {
+bool RosterTableModel::setInitialPosition(ns::station::VehicleSpec& v, int axis,
+                                          const QString& text, QString* why) {
     const auto d = parseNumber(text);
     if (!d || std::fabs(*d) > 1000.0) {
         *why = tr("a position in metres, e.g. 0.5");

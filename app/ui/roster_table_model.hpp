@@ -65,14 +65,16 @@ Q_SIGNALS:
     void rosterEdited();
 
 private:
-    bool setField(ns::station::VehicleSpec& v, int column, const QVariant& value, QString* why) const;
+    bool setField(ns::station::VehicleSpec& v, int column, const QVariant& value,
+                  QString* why) const;
     // setField's columns that need checking; each refuses (false, `why`) without touching `v`.
     static bool setName(ns::station::VehicleSpec& v, const QString& text, QString* why);
     static bool setUri(ns::station::VehicleSpec& v, const QString& text, QString* why);
     static bool setMocapId(ns::station::VehicleSpec& v, const QString& text, QString* why);
     static bool setInitialPosition(ns::station::VehicleSpec& v, int axis, const QString& text,
                                    QString* why);
-    static bool setMarkerCalibration(ns::station::VehicleSpec& v, const QString& text, QString* why);
+    static bool setMarkerCalibration(ns::station::VehicleSpec& v, const QString& text,
+                                     QString* why);
     static bool setMass(ns::station::VehicleSpec& v, const QString& text, QString* why);
 
     ns::station::Roster roster_;

@@ -36,7 +36,8 @@ ns::widgets::StepScores toScores(const ns::station::StepMetrics& m) {
 
 }  // namespace
 
-TuningController::TuningController(ns::station::Station& station, Selection selection, QObject* parent)
+TuningController::TuningController(ns::station::Station& station, Selection selection,
+                                   QObject* parent)
     : QObject(parent),
       station_(station),
       selection_(std::move(selection)),
@@ -249,8 +250,9 @@ void TuningController::write(const QString& name, double value) {
                                                 .arg(q(v), q(n))
                                                 .arg(p.value->toDouble(), 0, 'g', 7));
                 } else {
-                    browser_->writeFailed(q(n), tr("%1: %2: write failed (%3)")
-                                                    .arg(q(v), q(n), q(ns::radio::toString(p.status))));
+                    browser_->writeFailed(q(n),
+                                          tr("%1: %2: write failed (%3)")
+                                              .arg(q(v), q(n), q(ns::radio::toString(p.status))));
                 }
             });
         });
@@ -366,7 +368,8 @@ void TuningController::loadProfile() {
     const ns::station::ParamCatalog table =
         catalogue_ ? *catalogue_ : ns::station::ParamCatalog::fromFirmwareTable();
     try {
-        const ns::station::GainProfileLoad l = ns::station::loadGainProfile(path.toStdString(), table);
+        const ns::station::GainProfileLoad l =
+            ns::station::loadGainProfile(path.toStdString(), table);
         std::vector<ns::widgets::ParamValue> values;
         for (const auto& [n, v] : l.profile.values) {
             values.push_back({q(n), v});

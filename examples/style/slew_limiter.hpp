@@ -22,7 +22,7 @@ public:
     std::optional<Vec3> output_m() const { return output_m_; }
 
 private:
-    float max_speed_m_s_;        // [m/s], > 0
+    float max_speed_m_s_;           // [m/s], > 0
     std::optional<Vec3> output_m_;  // [m]
 };
 

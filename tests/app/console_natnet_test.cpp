@@ -1,4 +1,5 @@
-// The console's NatNet settings (a real Motive PC's settings, docs/mocap-natnet.md): --natnet-server, --natnet-local,
+// The console's NatNet settings (a real Motive PC's settings, docs/mocap-natnet.md):
+// --natnet-server, --natnet-local,
 // --natnet-unicast and --natnet-up on top of the roster's motion_capture section
 // (app/ui/console_cli.hpp, app/ui/console_session.hpp natNetSettings()).
 #include <arpa/inet.h>
@@ -69,7 +70,8 @@ TEST(ConsoleNatNet, OptionsOverTheRostersSection) {
     const ns::station::MocapSettings from_file = ns::ui::natNetSettings(r, cli.session());
     EXPECT_EQ(from_file, *r.mocap);
     // Neither a section nor options: what the console always did.
-    EXPECT_EQ(ns::ui::natNetSettings(ns::station::Roster{}, cli.session()), ns::station::MocapSettings{});
+    EXPECT_EQ(ns::ui::natNetSettings(ns::station::Roster{}, cli.session()),
+              ns::station::MocapSettings{});
     EXPECT_EQ(ns::station::MocapSettings{}.serverAddress, "127.0.0.1");
 }
 

@@ -12,11 +12,11 @@
 #include <cstdio>
 
 #include "../gamepad/virtual_pad.hpp"
+#include "app/sim/serve_engine.hpp"
 #include "app/ui/gamepad_panel.hpp"
 #include "app/ui/roster_editor.hpp"
 #include "app/ui/roster_table_model.hpp"
 #include "console_fixture.hpp"
-#include "app/sim/serve_engine.hpp"
 
 namespace {
 

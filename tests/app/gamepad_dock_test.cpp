@@ -15,12 +15,12 @@
 
 #include "../gamepad/virtual_pad.hpp"
 #include "../station/serve_rig.hpp"
+#include "app/sim/serve_engine.hpp"
 #include "app/station/gamepad/setpoint_wire.hpp"
 #include "app/station/natnet_client.hpp"
 #include "app/station/station.hpp"
 #include "app/ui/gamepad_panel.hpp"
 #include "console_fixture.hpp"
-#include "app/sim/serve_engine.hpp"
 #include "radio/emulated_dongle.hpp"
 #include "widgets/gamepad/manual_status_strip.hpp"
 
@@ -61,7 +61,7 @@ public:
     };
 
     std::optional<ns::radio::AirPacket> onAirPacket(const ns::radio::AirPacket& packet,
-                                                const ns::radio::AirInfo&) override {
+                                                    const ns::radio::AirInfo&) override {
         if (packet.size >= 2) {
             const uint8_t port = packet.bytes[0] >> 4;
             const uint8_t channel = packet.bytes[0] & 0x03;

@@ -295,9 +295,9 @@ TEST(LogViewerWindow, RenderDrawsTheAskedTimeWindowAndRefusesABadOne) {
     }
     EXPECT_EQ(info.vehicles, QList<int>{cf1});
     ns::ui::FigureInfo whole;
-    ASSERT_FALSE(
-        ns::ui::renderLogFigure(*ns::ui::figureRequestFrom(*parse({}), &ignored, &why), &why, &whole)
-            .isNull());
+    ASSERT_FALSE(ns::ui::renderLogFigure(*ns::ui::figureRequestFrom(*parse({}), &ignored, &why),
+                                         &why, &whole)
+                     .isNull());
     EXPECT_NEAR(whole.t0_s, 0.0, 1e-9);
     EXPECT_GT(whole.t1_s, 29.0);
     // Reversed, empty, outside the recording, not a number, an unknown vehicle: exit 1, no PNG,

@@ -14,9 +14,9 @@
 #include <fstream>
 #include <functional>
 
+#include "app/sim/serve_engine.hpp"
 #include "app/ui/main_window.hpp"
 #include "console_fixture.hpp"
-#include "app/sim/serve_engine.hpp"
 
 namespace {
 

@@ -96,7 +96,8 @@ TEST(RosterEditor, EditSaveReloadGivesWhatWasTyped) {
     // What the editor holds and what came back from the file are the same roster (q_bm up to
     // the loader's renormalisation).
     EXPECT_LT(w.q_bm.angularDistance(editor.roster().vehicles[1].q_bm), 1e-6f);
-    EXPECT_EQ(ns::station::rosterToYaml(back), ns::station::rosterToYaml(ns::station::loadRoster(out.path)));
+    EXPECT_EQ(ns::station::rosterToYaml(back),
+              ns::station::rosterToYaml(ns::station::loadRoster(out.path)));
 
     // Reopening the saved file shows the same table.
     RosterEditor again;

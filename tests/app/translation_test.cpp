@@ -82,7 +82,7 @@ TEST_F(Translation, CommandLineBeatsEnvironmentBeatsSavedChoice) {
     EXPECT_EQ(c.code, QStringLiteral("de"));
     // After `--` come file names, not options.
     c = ns::ui::chooseLanguage({QStringLiteral("nanoswarm"), QStringLiteral("--"),
-                              QStringLiteral("--lang"), QStringLiteral("sk")});
+                                QStringLiteral("--lang"), QStringLiteral("sk")});
     EXPECT_EQ(c.code, QStringLiteral("de"));
 }
 

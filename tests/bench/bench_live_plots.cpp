@@ -29,8 +29,8 @@
 #include <thread>
 #include <vector>
 
-#include "firmware/params.hpp"
 #include "app/sim/scenario_harness.hpp"
+#include "firmware/params.hpp"
 #include "firmware/telemetry.hpp"
 #include "widgets/plot/plot_dock.hpp"
 #include "widgets/plot/plot_presets.hpp"
@@ -91,7 +91,7 @@ std::vector<std::vector<float>> flyAndRecord(const std::vector<std::pair<int, QS
     const int every = std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz * 0.001))));
     for (int v : vehicles) {
         ns::sim::Harness h(ns::sim::WorldParams{}, ns::fw::defaultFlightParams(),
-                            static_cast<std::uint64_t>(v));
+                           static_cast<std::uint64_t>(v));
         const float corners[4][2] = {{0.0f, 0.0f}, {1.0f, 0.0f}, {1.0f, 1.0f}, {0.0f, 1.0f}};
         bool took_off = false;
         const long ticks = static_cast<long>(seconds / ns::sim::Harness::kTick_s);

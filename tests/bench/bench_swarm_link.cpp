@@ -1,8 +1,8 @@
 // How many vehicles one emulated Crazyradio serves with the swarm scheduler at 100 Hz packed
 // poses + 50 Hz setpoints + 10 Hz telemetry each. Not a test: a program that searches the
 // largest N for which every vehicle's achieved rates are within 95 % of those targets, on the
-// emulated dongle's virtual clock (USB transfer costs + nRF24 air time, radio/air/air_time.hpp), for
-// each dongle model, prints a breakdown of where the time goes, and ends with one JSON line.
+// emulated dongle's virtual clock (USB transfer costs + nRF24 air time, radio/air/air_time.hpp),
+// for each dongle model, prints a breakdown of where the time goes, and ends with one JSON line.
 //
 //   bench_swarm_link [--seconds S] [--max N]
 #include <algorithm>
@@ -135,7 +135,7 @@ struct Result {
 Result search(const Model& m, int max_n, std::chrono::milliseconds seconds) {
     Result r{m,
              m.model == ns::radio::DongleModel::Crazyradio2 ? ns::radio::UsbTiming::crazyradio2()
-                                                        : ns::radio::UsbTiming::crazyradioPA(),
+                                                            : ns::radio::UsbTiming::crazyradioPA(),
              {},
              {}};
     // Rates fall monotonically with N once the channel is full; stop after two failures in a row
@@ -220,8 +220,8 @@ int main(int argc, char** argv) {
         {"Crazyradio 2.0 (PA-compatible mode)", ns::radio::DongleModel::Crazyradio2, false, false},
         {"Crazyradio 2.0 (inline mode)", ns::radio::DongleModel::Crazyradio2, true, false},
         {"Crazyradio PA, packed setpoints", ns::radio::DongleModel::CrazyradioPA, false, true},
-        {"Crazyradio 2.0 (inline mode), packed setpoints", ns::radio::DongleModel::Crazyradio2, true,
-         true},
+        {"Crazyradio 2.0 (inline mode), packed setpoints", ns::radio::DongleModel::Crazyradio2,
+         true, true},
     };
     std::vector<Result> results;
     std::vector<double> budgets;

@@ -7,8 +7,8 @@
 #include <array>
 #include <cmath>
 
-#include "firmware/cf2/bitcraze/nanoswarm_oot.hpp"
 #include "app/sim/world.hpp"
+#include "firmware/cf2/bitcraze/nanoswarm_oot.hpp"
 
 namespace {
 

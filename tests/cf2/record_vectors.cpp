@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "app/sim/world.hpp"
 #include "core/crtp/hl_commander.hpp"
 #include "core/crtp/localization.hpp"
 #include "core/crtp/param.hpp"
@@ -30,7 +31,6 @@
 #include "firmware/cf2/flight_steps.hpp"
 #include "firmware/cf2/step_vectors.hpp"
 #include "firmware/params.hpp"
-#include "app/sim/world.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 #pragma once
-// The vehicle-side safety property (docs/security.md: validation of state and commands), for the property tests of
-// services_safety_test.cpp and for fuzzers of the stateful services:
+// The vehicle-side safety property (docs/security.md: validation of state and commands), for the
+// property tests of services_safety_test.cpp and for fuzzers of the stateful services:
 //
 //   after any sequence of uplink packets and ticks,
 //   - the position estimate is finite and inside the flight volume (safety.*, grown by

@@ -1,7 +1,7 @@
-// Uploaded poly4d trajectories (the memory subsystem, docs/protocol.md): the piecewise evaluation (continuity at the
-// joins, derivatives, time scale, reversed, relative position and yaw) and, at packet level,
-// DEFINE_TRAJECTORY / START_TRAJECTORY(_2) with group masks and the flight-volume check. Before
-// this both commands answered ENOEXEC and nothing flew.
+// Uploaded poly4d trajectories (the memory subsystem, docs/protocol.md): the piecewise evaluation
+// (continuity at the joins, derivatives, time scale, reversed, relative position and yaw) and, at
+// packet level, DEFINE_TRAJECTORY / START_TRAJECTORY(_2) with group masks and the flight-volume
+// check. Before this both commands answered ENOEXEC and nothing flew.
 #include <cmath>
 #include <string>
 #include <vector>

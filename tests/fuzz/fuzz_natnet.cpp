@@ -20,8 +20,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
         return 0;
     }
     static constexpr ns::station::NatNetVersion kVersions[] = {{2, 9}, {3, 0}, {3, 1}, {4, 0},
-                                                           {4, 1}, {4, 2}, {5, 0}};
-    const ns::station::NatNetVersion v = kVersions[data[0] % (sizeof kVersions / sizeof kVersions[0])];
+                                                               {4, 1}, {4, 2}, {5, 0}};
+    const ns::station::NatNetVersion v =
+        kVersions[data[0] % (sizeof kVersions / sizeof kVersions[0])];
     const std::span<const uint8_t> datagram(data + 1, size - 1);
     const ns::station::NatNetDecoded d = ns::station::decodeNatNet(datagram, v);
     switch (d.kind) {

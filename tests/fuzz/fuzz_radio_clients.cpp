@@ -1,5 +1,5 @@
-// The ground side's downlink: ns::radio::CrtpRouter feeding the param, log and console clients, with
-// both TOC fetches running and, once a TOC is in, reads, writes and log blocks in flight. The
+// The ground side's downlink: ns::radio::CrtpRouter feeding the param, log and console clients,
+// with both TOC fetches running and, once a TOC is in, reads, writes and log blocks in flight. The
 // input is a script: a byte >= 0xC0 advances the clients' clock by (byte & 0x3F) ms and ticks the
 // router; 0xA0..0xBF issues a client call; anything else is the length of the next downlink
 // packet ([header][payload]). Replies in any order, duplicated, truncated or invented must never

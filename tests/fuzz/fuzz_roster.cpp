@@ -13,7 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
         ns::fuzz::require(e.what() != nullptr);
         return 0;
     }
-    const ns::station::Roster again = ns::station::parseRoster(ns::station::rosterToYaml(roster), "again");
+    const ns::station::Roster again =
+        ns::station::parseRoster(ns::station::rosterToYaml(roster), "again");
     ns::fuzz::require(again.vehicles.size() == roster.vehicles.size());
     for (std::size_t i = 0; i < roster.vehicles.size(); ++i) {
         ns::fuzz::require(again.vehicles[i].name == roster.vehicles[i].name);

@@ -16,9 +16,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "app/sim/serve_vehicle.hpp"
 #include "core/crtp/hl_commander.hpp"
 #include "core/crtp/localization.hpp"
-#include "app/sim/serve_vehicle.hpp"
 #include "fuzz_common.hpp"
 
 namespace {

@@ -18,12 +18,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     ns::sim::SimVehicle sim(config);
     std::atomic<std::uint64_t> handed{0};
     ns::sim::UdpServer server("127.0.0.1", 0, 1,
-                               [&](std::size_t vehicle, const ns::crtp::Packet& p) {
-                                   ns::crtp::fuzz::require(vehicle == 0);
-                                   ns::crtp::fuzz::require(p.sizeValid());
-                                   sim.post(p, ns::sim::Transport::Udp);
-                                   ++handed;
-                               });
+                              [&](std::size_t vehicle, const ns::crtp::Packet& p) {
+                                  ns::crtp::fuzz::require(vehicle == 0);
+                                  ns::crtp::fuzz::require(p.sizeValid());
+                                  sim.post(p, ns::sim::Transport::Udp);
+                                  ++handed;
+                              });
     const ns::fuzz::LoopbackClient a, b;
     std::uint64_t sent = 0;
     // Loopback drops datagrams when the server's receive buffer is full, so the clients wait

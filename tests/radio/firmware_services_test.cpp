@@ -8,9 +8,9 @@
 #include <set>
 
 #include "firmware/crtp_router.hpp"
+#include "radio/air/nrf_radio_peer.hpp"
 #include "radio/emulated_dongle.hpp"
 #include "radio/log_client.hpp"
-#include "radio/air/nrf_radio_peer.hpp"
 #include "radio/param_client.hpp"
 #include "radio/swarm_scheduler.hpp"
 #include "swarm_rig.hpp"

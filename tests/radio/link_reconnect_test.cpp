@@ -7,9 +7,9 @@
 
 #include "core/crtp/param.hpp"
 #include "core/crtp/setpoint_generic.hpp"
+#include "radio/air/nrf_radio_peer.hpp"
 #include "radio/emulated_dongle.hpp"
 #include "radio/link.hpp"
-#include "radio/air/nrf_radio_peer.hpp"
 
 using namespace ns::radio;
 using namespace std::chrono_literals;

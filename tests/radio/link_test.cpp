@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "radio/emulated_dongle.hpp"
 #include "radio/air/nrf_radio_peer.hpp"
+#include "radio/emulated_dongle.hpp"
 
 using namespace ns::radio;
 using namespace std::chrono_literals;

@@ -11,9 +11,9 @@
 #include <random>
 
 #include "firmware/crtp_router.hpp"
+#include "radio/air/nrf_radio_peer.hpp"
 #include "radio/emulated_dongle.hpp"
 #include "radio/memory_client.hpp"
-#include "radio/air/nrf_radio_peer.hpp"
 #include "radio/swarm_scheduler.hpp"
 #include "radio/trajectory_upload.hpp"
 #include "swarm_rig.hpp"

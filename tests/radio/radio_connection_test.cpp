@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "radio/air/nrf_radio_peer.hpp"
 #include "radio/crazyradio_usb.hpp"
 #include "radio/emulated_dongle.hpp"
-#include "radio/air/nrf_radio_peer.hpp"
 
 using namespace ns::radio;
 using namespace std::chrono_literals;

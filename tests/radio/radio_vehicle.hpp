@@ -30,11 +30,13 @@ public:
         ns::crtp::PackedPose pose;
     };
 
-    RadioVehicle(std::shared_ptr<ns::radio::EmulatedAir> air, uint64_t address, uint8_t channel = 80,
-                 std::size_t downlink_capacity = 32)
+    RadioVehicle(std::shared_ptr<ns::radio::EmulatedAir> air, uint64_t address,
+                 uint8_t channel = 80, std::size_t downlink_capacity = 32)
         : air_(std::move(air)), address_(address) {
         peer_ = std::make_shared<ns::radio::NrfRadioPeer>(
-            [this](const ns::crtp::Packet& p, const ns::radio::AirInfo& info) { onUplink(p, info); },
+            [this](const ns::crtp::Packet& p, const ns::radio::AirInfo& info) {
+                onUplink(p, info);
+            },
             downlink_capacity);
         ns::radio::PeerTuning t;
         t.channel = channel;

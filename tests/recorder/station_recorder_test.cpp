@@ -52,7 +52,8 @@ TEST(StationRecorder, AutoRecordsAFlightWithTelemetryMocapSetpointsAndEvents) {
     r.run(2s);
     ASSERT_TRUE(r.station->land().ok);
     ASSERT_TRUE(r.runUntil(
-        [&] { return r.all([](auto& s) { return s.mode == ns::station::PilotMode::Grounded; }); }, 20s))
+        [&] { return r.all([](auto& s) { return s.mode == ns::station::PilotMode::Grounded; }); },
+        20s))
         << r.describe();
     EXPECT_TRUE(rec.info().recording);  // the tail after landing
     r.run(1500ms);

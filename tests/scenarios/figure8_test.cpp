@@ -1,7 +1,8 @@
-// The figure8 scenario (an uploaded trajectory, docs/protocol.md): one vehicle flies an uploaded figure-8 (poly4d pieces,
-// 0.76 m/s peak) through the onboard trajectory planner. The goal is rmse_m ≤ 0.01 m;
-// the default controller lags the trajectory by about 0.15 s today (rmse_m ≈ 0.107 m on seeds
-// 1–5), so this test pins what is reached and stays below the step scenario's bound, not the goal.
+// The figure8 scenario (an uploaded trajectory, docs/protocol.md): one vehicle flies an uploaded
+// figure-8 (poly4d pieces, 0.76 m/s peak) through the onboard trajectory planner. The goal
+// is rmse_m ≤ 0.01 m; the default controller lags the trajectory by about 0.15 s today (rmse_m ≈
+// 0.107 m on seeds 1–5), so this test pins what is reached and stays below the step scenario's
+// bound, not the goal.
 #include <gtest/gtest.h>
 
 #include "app/sim/scenario.hpp"

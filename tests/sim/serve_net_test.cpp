@@ -166,7 +166,8 @@ TEST(ServeNet, StationAttachesThroughTheEmulatedRadio) {
     engine.start();
     ns::radio::EmulatedDongleConfig dc;
     dc.realTime = true;
-    ns::radio::FixedDongleProvider radios(std::make_shared<ns::radio::EmulatedDongle>(engine.air(), dc));
+    ns::radio::FixedDongleProvider radios(
+        std::make_shared<ns::radio::EmulatedDongle>(engine.air(), dc));
     auto conn = ns::radio::openConnection(engine.radioUri(1), &radios);
     auto* rc = dynamic_cast<ns::radio::RadioConnection*>(conn.get());
     ASSERT_NE(rc, nullptr);

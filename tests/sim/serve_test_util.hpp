@@ -7,8 +7,8 @@
 #include <functional>
 #include <vector>
 
-#include "core/crtp/crtp.hpp"
 #include "app/sim/serve_engine.hpp"
+#include "core/crtp/crtp.hpp"
 
 namespace ns::sim::test {
 

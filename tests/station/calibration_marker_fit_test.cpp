@@ -96,8 +96,8 @@ TEST(MarkerFit, RecoversTheMarkerRotationLagAndBiasWithinTheStatedSigma) {
 
 TEST(MarkerFit, DropsMocapGlitches) {
     const Synthetic d = makeData(kTruth, Vector3d::Zero(), 0.01, true, 6, 0.01);
-    const ns::station::MarkerFitResult r =
-        ns::station::fitMarkerCalibration(d.imu, d.poses, Quaterniond::Identity(), Vector3d::Zero());
+    const ns::station::MarkerFitResult r = ns::station::fitMarkerCalibration(
+        d.imu, d.poses, Quaterniond::Identity(), Vector3d::Zero());
     ASSERT_TRUE(r.ok);
     // About 1 % of 3900 frames.
     EXPECT_GT(r.rejected, 20);
@@ -109,8 +109,8 @@ TEST(MarkerFit, DropsMocapGlitches) {
 
 TEST(MarkerFit, TurnsAloneLeaveTheYawUndeterminedAndSaySo) {
     const Synthetic d = makeData(kTruth, Vector3d::Zero(), 0.01, false, 4);
-    const ns::station::MarkerFitResult r =
-        ns::station::fitMarkerCalibration(d.imu, d.poses, Quaterniond::Identity(), Vector3d::Zero());
+    const ns::station::MarkerFitResult r = ns::station::fitMarkerCalibration(
+        d.imu, d.poses, Quaterniond::Identity(), Vector3d::Zero());
     ASSERT_TRUE(r.ok);
     // Body z (roll and pitch of q_bm) is still found; the yaw's σ is large.
     const Vector3d z_err = (r.q_bm * Vector3d::UnitZ()) - (kTruth * Vector3d::UnitZ());
@@ -122,10 +122,12 @@ TEST(MarkerFit, RefusesTooLittleData) {
     std::vector<ns::station::MarkerFitImu> imu;
     std::vector<ns::station::MarkerFitPose> poses;
     EXPECT_FALSE(
-        ns::station::fitMarkerCalibration(imu, poses, Quaterniond::Identity(), Vector3d::Zero()).ok);
+        ns::station::fitMarkerCalibration(imu, poses, Quaterniond::Identity(), Vector3d::Zero())
+            .ok);
     const Synthetic d = makeData(kTruth, Vector3d::Zero(), 0.0, true, 5);
     // Half a second of it: fewer frames than one window needs.
     const std::vector<ns::station::MarkerFitImu> few(d.imu.begin(), d.imu.begin() + 50);
     EXPECT_FALSE(
-        ns::station::fitMarkerCalibration(few, d.poses, Quaterniond::Identity(), Vector3d::Zero()).ok);
+        ns::station::fitMarkerCalibration(few, d.poses, Quaterniond::Identity(), Vector3d::Zero())
+            .ok);
 }

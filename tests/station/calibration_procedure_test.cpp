@@ -92,9 +92,9 @@ double hoverRmse(rig::ServeRig& r, const Eigen::Quaterniond& frame, std::chrono:
 }
 
 // Runs the procedure to its result; nullopt (and a failure) if it does not get there.
-std::optional<ns::station::CalibrationReport> runProcedure(rig::ServeRig& r,
-                                                       ns::station::CalibrationProcedure& proc,
-                                                       std::set<ns::station::CalibrationStage>* seen) {
+std::optional<ns::station::CalibrationReport> runProcedure(
+    rig::ServeRig& r, ns::station::CalibrationProcedure& proc,
+    std::set<ns::station::CalibrationStage>* seen) {
     if (!proc.start().ok) {
         ADD_FAILURE() << "start refused";
         return std::nullopt;
@@ -131,8 +131,8 @@ std::optional<ns::station::CalibrationReport> runProcedure(rig::ServeRig& r,
     std::printf("motion: tilt %.1f deg rms, %.1f deg max (cf1)\n",
                 std::sqrt(tilt_ss / std::max(1, tilt_n)), tilt_max);
     if (!ended || !proc.report()) {
-        ADD_FAILURE() << ns::station::toString(proc.progress().stage) << ": " << proc.progress().error
-                      << r.describe();
+        ADD_FAILURE() << ns::station::toString(proc.progress().stage) << ": "
+                      << proc.progress().error << r.describe();
         return std::nullopt;
     }
     return proc.report();
@@ -200,8 +200,9 @@ TEST(Calibration, RecoversMarkerMisalignmentsAndFrameTiltWithinATenthOfADegree) 
     std::printf("case 0: procedure %.1f s simulated in %.2f s wall\n", r.seconds() - sim0,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
     EXPECT_LE(r.seconds() - sim0, 60.0);
-    for (auto s : {ns::station::CalibrationStage::StillBefore, ns::station::CalibrationStage::Motion,
-                   ns::station::CalibrationStage::Landing, ns::station::CalibrationStage::StillAfter}) {
+    for (auto s :
+         {ns::station::CalibrationStage::StillBefore, ns::station::CalibrationStage::Motion,
+          ns::station::CalibrationStage::Landing, ns::station::CalibrationStage::StillAfter}) {
         EXPECT_TRUE(stages.count(s)) << ns::station::toString(s);
     }
     const ns::station::CalibrationReport rep = *report;
@@ -310,7 +311,8 @@ TEST(Calibration, CancelDuringTheMotionLandsAndRestoresTheSetpointFilter) {
     proc.cancel();
     EXPECT_EQ(proc.progress().stage, ns::station::CalibrationStage::Cancelled);
     ASSERT_TRUE(r.runUntil(
-        [&] { return r.all([](auto& s) { return s.mode == ns::station::PilotMode::Grounded; }); }, 15s))
+        [&] { return r.all([](auto& s) { return s.mode == ns::station::PilotMode::Grounded; }); },
+        15s))
         << r.describe();
     for (const char* n : {"cf1", "cf2"}) {
         std::optional<ns::radio::ParamResult> lambda;
@@ -362,7 +364,8 @@ TEST(Calibration, CalibrationMotionIsCheckedLikeAGoTo) {
     r.run(100ms);  // status() is as of the last tick
     EXPECT_EQ(r.status()[0].mode, ns::station::PilotMode::Moving);
     ASSERT_TRUE(r.runUntil(
-        [&] { return r.all([](auto& v) { return v.mode == ns::station::PilotMode::Hovering; }); }, 3s));
+        [&] { return r.all([](auto& v) { return v.mode == ns::station::PilotMode::Hovering; }); },
+        3s));
     EXPECT_NEAR(r.status()[0].setpoint.p.y(), s[0].setpoint.p.y() + 0.1f, 1e-3f);
 }
 

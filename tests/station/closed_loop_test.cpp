@@ -74,8 +74,9 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
 
     // A gain: write, confirmed by the vehicle's echo, then read back.
     std::optional<ns::radio::ParamResult> wrote, read;
-    ASSERT_TRUE(
-        st.setParam("cf2", "posCtl.kpZ", 8.5, [&](const ns::radio::ParamResult& p) { wrote = p; }).ok);
+    ASSERT_TRUE(st.setParam("cf2", "posCtl.kpZ", 8.5, [&](const ns::radio::ParamResult& p) {
+                      wrote = p;
+                  }).ok);
     ASSERT_TRUE(r.runUntil([&] { return wrote.has_value(); }, 3s));
     ASSERT_TRUE(wrote->ok()) << ns::radio::toString(wrote->status);
     ASSERT_TRUE(

@@ -1,6 +1,6 @@
-// NatNet as a real lab runs it (docs/mocap-natnet.md): the roster's motion_capture section, Motive's
-// Y-up stream turned into the z-up world once, a station that hears only the Motive PC it is
-// given (the simulator's NatNet server on 127.0.0.2, a stranger on 127.0.0.1), and the line it
+// NatNet as a real lab runs it (docs/mocap-natnet.md): the roster's motion_capture section,
+// Motive's Y-up stream turned into the z-up world once, a station that hears only the Motive PC it
+// is given (the simulator's NatNet server on 127.0.0.2, a stranger on 127.0.0.1), and the line it
 // reports when that PC does not answer. Loopback only: Linux routes all of 127.0.0.0/8 to lo.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
@@ -15,9 +15,9 @@
 #include <thread>
 #include <vector>
 
+#include "app/sim/natnet.hpp"
 #include "app/station/natnet_client.hpp"
 #include "app/station/roster.hpp"
-#include "app/sim/natnet.hpp"
 
 using namespace ns::station;
 

@@ -124,10 +124,10 @@ TEST(ParamCatalog, VehicleTocMergedWithTheTableReadAllAndConfirmedWrite) {
     // A write within the limits: the vehicle's echo confirms it, the catalogue shows it.
     updates.clear();
     std::optional<ns::radio::ParamResult> reply;
-    ASSERT_TRUE(
-        r.station
-            ->writeParam("cf1", "posCtl.kpX", 7.25, [&](const ns::radio::ParamResult& p) { reply = p; })
-            .ok);
+    ASSERT_TRUE(r.station
+                    ->writeParam("cf1", "posCtl.kpX", 7.25,
+                                 [&](const ns::radio::ParamResult& p) { reply = p; })
+                    .ok);
     ASSERT_TRUE(r.runUntil([&] { return reply.has_value(); }, 5s));
     ASSERT_TRUE(reply->ok()) << ns::radio::toString(reply->status);
     ASSERT_TRUE(reply->value.has_value());
@@ -142,8 +142,8 @@ TEST(ParamCatalog, VehicleTocMergedWithTheTableReadAllAndConfirmedWrite) {
 
     // Beyond the limits, read-only, unknown: refused at once, nothing sent, the value stays.
     bool called = false;
-    const auto beyond = r.station->writeParam("cf1", "posCtl.kpX", 1000.0,
-                                              [&](const ns::radio::ParamResult&) { called = true; });
+    const auto beyond = r.station->writeParam(
+        "cf1", "posCtl.kpX", 1000.0, [&](const ns::radio::ParamResult&) { called = true; });
     EXPECT_FALSE(beyond.ok);
     EXPECT_NE(beyond.message.find("posCtl.kpX"), std::string::npos) << beyond.message;
     EXPECT_NE(beyond.message.find("outside"), std::string::npos) << beyond.message;

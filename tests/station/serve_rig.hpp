@@ -12,9 +12,9 @@
 #include <memory>
 #include <string>
 
+#include "app/sim/serve_engine.hpp"
 #include "app/station/natnet_client.hpp"
 #include "app/station/station_engine.hpp"
-#include "app/sim/serve_engine.hpp"
 #include "radio/emulated_dongle.hpp"
 
 namespace rig {
@@ -85,7 +85,7 @@ public:
         for (std::size_t i = 0; i < serve->vehicleCount(); ++i) {
             ns::station::VehicleSpec v = vehicleSpecOf(*serve, i);
             const auto p = ns::sim::serveStartPosition(static_cast<int>(i), options_.vehicles,
-                                                        options_.spacing_m);
+                                                       options_.spacing_m);
             v.initialPosition_m = p.cast<float>();
             c.roster.vehicles.push_back(v);
         }
@@ -189,7 +189,9 @@ public:
             return false;
         }
         if (!runUntil(
-                [&] { return all([](auto& s) { return s.mode == ns::station::PilotMode::Hovering; }); },
+                [&] {
+                    return all([](auto& s) { return s.mode == ns::station::PilotMode::Hovering; });
+                },
                 15s)) {
             if (why) {
                 *why = "take-off: " + describe();

@@ -12,9 +12,9 @@
 #include <mutex>
 #include <thread>
 
+#include "app/sim/serve_engine.hpp"
 #include "app/station/natnet_client.hpp"
 #include "app/station/station.hpp"
-#include "app/sim/serve_engine.hpp"
 #include "radio/emulated_dongle.hpp"
 #include "serve_rig.hpp"
 
@@ -85,11 +85,12 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
     QObject::connect(
         &st, &ns::station::Station::statusUpdated, &st, [&] { ++ticks; }, Qt::DirectConnection);
     QObject::connect(
-        &st, &ns::station::Station::eventRaised, &st, [&](const QString&, const QString&) { ++events; },
-        Qt::DirectConnection);
+        &st, &ns::station::Station::eventRaised, &st,
+        [&](const QString&, const QString&) { ++events; }, Qt::DirectConnection);
     QObject::connect(
         &st, &ns::station::Station::telemetryBatch, &st,
-        [&](ns::station::TelemetryBatchPtr b) { batches += b && !b->empty(); }, Qt::DirectConnection);
+        [&](ns::station::TelemetryBatchPtr b) { batches += b && !b->empty(); },
+        Qt::DirectConnection);
     // Connect stages are sampled once per tick, so a fast connect may skip some; every vehicle
     // must still report some progress and end on "ready".
     std::mutex stagesMutex;

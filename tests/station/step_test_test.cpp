@@ -53,7 +53,8 @@ TEST(StepMetrics, FirstOrderResponseMatchesTheAnalyticValues) {
     EXPECT_NEAR(m.finalError_m, 0.0, 1e-4);
 
     // Coarse 50 Hz samples (the station's tick): interpolation keeps the rise within a tick.
-    const auto coarse = ns::station::analyzeStep(sampled(y, t0, t0 + T, 0.02), t0, t0 + T, from, to);
+    const auto coarse =
+        ns::station::analyzeStep(sampled(y, t0, t0 + T, 0.02), t0, t0 + T, from, to);
     EXPECT_NEAR(coarse.riseTime_s, tau * std::log(9.0), 0.02);
     EXPECT_NEAR(coarse.settlingTime_s, tau * std::log(50.0), 0.02);
 
@@ -77,7 +78,8 @@ TEST(StepMetrics, UnderdampedSecondOrderOvershootAndRiseMatchTheAnalyticResponse
                    std::exp(-zeta * wn * t) / std::sqrt(1.0 - zeta * zeta) * std::sin(wd * t + phi);
         };
         const auto y = [&](double t) { return 0.2 + 0.5 * unit(t - t0); };
-        const auto m = ns::station::analyzeStep(sampled(y, t0, t0 + T, 0.001), t0, t0 + T, 0.2, 0.7);
+        const auto m =
+            ns::station::analyzeStep(sampled(y, t0, t0 + T, 0.001), t0, t0 + T, 0.2, 0.7);
         ASSERT_TRUE(m.valid) << m.error;
         const double os = 100.0 * std::exp(-kPi * zeta / std::sqrt(1.0 - zeta * zeta));
         EXPECT_NEAR(m.overshoot_pct, os, 0.05) << "zeta " << zeta;
@@ -100,7 +102,8 @@ TEST(StepMetrics, NoResponseOrNoSamplesIsNotValidAndSaysWhy) {
     EXPECT_FALSE(m.error.empty());
     EXPECT_TRUE(std::isnan(m.riseTime_s));
     EXPECT_TRUE(std::isnan(m.settlingTime_s));
-    const auto few = ns::station::analyzeStep(std::vector<StepSample>{{0.1, 0.4}}, 0.0, 3.0, 0.0, 0.5);
+    const auto few =
+        ns::station::analyzeStep(std::vector<StepSample>{{0.1, 0.4}}, 0.0, 3.0, 0.0, 0.5);
     EXPECT_FALSE(few.valid);
     EXPECT_NE(few.error.find("samples"), std::string::npos);
     EXPECT_FALSE(ns::station::analyzeStep(flat, 0.0, 3.0, 0.5, 0.5).valid);

@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <vector>
 
+#include "app/sim/serve_engine.hpp"
 #include "app/station/trajectory_check.hpp"
 #include "app/station/trajectory_generator.hpp"
 #include "core/crtp/hl_commander.hpp"
-#include "app/sim/serve_engine.hpp"
 #include "radio/emulated_dongle.hpp"
 #include "radio/memory_client.hpp"
 #include "radio/swarm_scheduler.hpp"
@@ -38,8 +38,8 @@ struct FlightRig {
         ns::radio::MemoryClientConfig mc;
         mc.clock = [this] { return dongle->now(); };
         memory = std::make_unique<ns::radio::MemoryClient>(scheduler->link(0), mc);
-        uploader = std::make_unique<ns::radio::TrajectoryUploader>(scheduler->link(0), *memory,
-                                                               ns::radio::RequestOptions{}, mc.clock);
+        uploader = std::make_unique<ns::radio::TrajectoryUploader>(
+            scheduler->link(0), *memory, ns::radio::RequestOptions{}, mc.clock);
         router = std::make_unique<ns::radio::CrtpRouter>(scheduler->link(0));
         router->add(*memory);
         router->add(*uploader);

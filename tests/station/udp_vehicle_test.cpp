@@ -6,9 +6,9 @@
 #include <chrono>
 #include <thread>
 
+#include "app/sim/serve_engine.hpp"
 #include "app/station/natnet_client.hpp"
 #include "app/station/station_engine.hpp"
-#include "app/sim/serve_engine.hpp"
 #include "serve_rig.hpp"
 
 using namespace std::chrono_literals;
