@@ -40,6 +40,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
         case ns::station::NatNetDecoded::Kind::ServerInfo:
             require(d.server.application.size() < ns::station::kNatNetMaxNameBytes);
             break;
+        case ns::station::NatNetDecoded::Kind::ModelDef: {
+            // Every name was read from the datagram: together they cannot outgrow it.
+            std::size_t name_bytes = 0;
+            for (const auto& b : d.bodyNames) {
+                name_bytes += b.name.size();
+            }
+            require(name_bytes <= datagram.size());
+            break;
+        }
         case ns::station::NatNetDecoded::Kind::Other:
             break;
     }
