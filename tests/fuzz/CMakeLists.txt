@@ -27,7 +27,7 @@ set(_lib_fuzzers fuzz_services_estimator:ns_sim fuzz_sim_udp:ns_sim fuzz_sim_nat
 set(_long_inputs fuzz_natnet fuzz_radio_clients fuzz_services_estimator fuzz_sim_udp
                  fuzz_sim_natnet_command fuzz_sim_cli)
 set(_file_inputs fuzz_toc_cache fuzz_roster fuzz_gain_profile fuzz_calibration_store
-                 fuzz_flight_log fuzz_gamepad_mapping)
+                 fuzz_flight_log fuzz_gamepad_mapping fuzz_trajectory_file)
 
 # NANOSWARM_FUZZ_INSTRUMENT_LIBS: compile those libraries (and what they link) with the
 # fuzzer's coverage instrumentation and the sanitizers too, so libFuzzer sees inside them. Only
@@ -105,6 +105,10 @@ endforeach()
 if(TARGET fuzz_natnet)
     target_sources(fuzz_natnet PRIVATE ${PROJECT_SOURCE_DIR}/app/station/natnet_protocol.cpp
                                        ${PROJECT_SOURCE_DIR}/app/station/mocap_source.cpp)
+endif()
+if(TARGET fuzz_trajectory_file)
+    target_sources(fuzz_trajectory_file PRIVATE ${PROJECT_SOURCE_DIR}/app/station/trajectory_file.cpp
+                                                ${PROJECT_SOURCE_DIR}/core/trajectory/poly4d.cpp)
 endif()
 if(TARGET fuzz_radio_clients)
     find_package(Threads REQUIRED)
