@@ -95,10 +95,12 @@ PilotStep stepTouchdown(const PilotModeState& s, const PilotFacts& f, const Pilo
             out.actions.note = PilotNote::LandAgain;
         } else {
             out.state.mode = PilotMode::Grounded;
+            out.state.landRequests = 0;  // the next landing gets its own requests
             out.actions.note = PilotNote::TouchdownAssumed;
         }
     } else if (!f.flightState && f.now_s > s.since_s + kBlindTouchdown_s) {
         out.state.mode = PilotMode::Grounded;
+        out.state.landRequests = 0;
     }
     return out;
 }

@@ -240,6 +240,21 @@ TEST(PilotModeTouchdown, PastTheDeadlineItAsksAgainUpToTheLimit) {
     EXPECT_FALSE(out.actions.handOverLanding);
     EXPECT_EQ(out.actions.note, PilotNote::TouchdownAssumed);
     EXPECT_DOUBLE_EQ(out.state.since_s, now_s);  // a give-up keeps the start
+    EXPECT_EQ(out.state.landRequests, 0);
+}
+
+// A give-up used to keep its count: the vehicle's next landing then gave up at its first missed
+// deadline without asking again.
+TEST(PilotModeTouchdown, AfterAGiveUpTheNextLandingAsksAgain) {
+    PilotModeState s = touchdown(kMaxLandRequests - 1);  // the last request of a landing
+    const PilotStep gaveUp = step(s, facts(s.deadline_s + 0.01, FlightState::Flying));
+    ASSERT_EQ(gaveUp.actions.note, PilotNote::TouchdownAssumed);
+    const PilotModeState next = enterTouchdown(gaveUp.state, 100.0, kTimings);
+    EXPECT_EQ(next.landRequests, 1);
+    const PilotStep again = step(next, facts(next.deadline_s + 0.01, FlightState::Flying));
+    EXPECT_EQ(again.state.mode, PilotMode::Touchdown);
+    EXPECT_TRUE(again.actions.handOverLanding);
+    EXPECT_EQ(again.actions.note, PilotNote::LandAgain);
 }
 
 TEST(PilotModeTouchdown, WithoutTelemetryItCountsAsDownAfterAWhile) {
@@ -247,7 +262,7 @@ TEST(PilotModeTouchdown, WithoutTelemetryItCountsAsDownAfterAWhile) {
     const PilotStep out = step(touchdown(), facts(10.0 + kBlindTouchdown_s + 0.01));
     EXPECT_EQ(out.state.mode, PilotMode::Grounded);
     EXPECT_TRUE(quiet(out.actions));
-    EXPECT_EQ(out.state.landRequests, 1);
+    EXPECT_EQ(out.state.landRequests, 0);
 }
 
 TEST(PilotModeTouchdown, TheDeadlineComesBeforeTheBlindRule) {
