@@ -317,10 +317,10 @@ std::vector<std::string> MainWindow::targetNames() const {
 
 void MainWindow::refresh() {
     last_ = station().status();
-    QList<ns::widgets::VehicleStatus> rows;
+    QList<ns::widgets::VehicleSnapshot> rows;
     QList<ns::widgets::TopViewVehicle> tops;
     for (const auto& s : last_) {
-        const ns::widgets::VehicleStatus w = toWidgetStatus(s);
+        const ns::widgets::VehicleSnapshot w = toWidgetStatus(s);
         rows << w;
         ns::widgets::TopViewVehicle t;
         t.id = w.id;

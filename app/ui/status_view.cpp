@@ -43,8 +43,8 @@ ns::widgets::StationMode stationMode(ns::station::PilotMode m) {
     return W::Unknown;
 }
 
-ns::widgets::VehicleStatus toWidgetStatus(const ns::station::VehicleStatus& s) {
-    ns::widgets::VehicleStatus w;
+ns::widgets::VehicleSnapshot toWidgetStatus(const ns::station::VehicleStatus& s) {
+    ns::widgets::VehicleSnapshot w;
     w.id = vehicleId(s.index);
     w.name = QString::fromStdString(s.name);
     if (s.flightState) {

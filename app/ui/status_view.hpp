@@ -1,6 +1,6 @@
 #pragma once
 // The station's per-vehicle status (app/station) turned into what the widgets show
-// (ns::widgets::VehicleStatus): the glue between engine and table lives here, not in widgets/.
+// (ns::widgets::VehicleSnapshot): the glue between engine and table lives here, not in widgets/.
 #include "app/station/station_engine.hpp"
 #include "widgets/swarm_table/vehicle_status.hpp"
 
@@ -12,6 +12,6 @@ inline int vehicleId(std::size_t index) {
 }
 ns::widgets::LinkHealth linkHealth(ns::radio::LinkState s);
 ns::widgets::StationMode stationMode(ns::station::PilotMode m);
-ns::widgets::VehicleStatus toWidgetStatus(const ns::station::VehicleStatus& s);
+ns::widgets::VehicleSnapshot toWidgetStatus(const ns::station::VehicleStatus& s);
 
 }  // namespace ns::ui

@@ -12,8 +12,8 @@ namespace {
 
 namespace sb = ns::crtp::supervisor_bits;
 
-VehicleStatus connected(FlightState state) {
-    VehicleStatus s;
+VehicleSnapshot connected(FlightState state) {
+    VehicleSnapshot s;
     s.id = 1;
     s.flight_state_known = true;
     s.flight_state = state;
@@ -29,7 +29,7 @@ VehicleStatus connected(FlightState state) {
     return s;
 }
 
-void expectAdvice(const VehicleStatus& s, StatusSeverity severity, const char* text) {
+void expectAdvice(const VehicleSnapshot& s, StatusSeverity severity, const char* text) {
     const StatusAdvice a = adviseStatus(s);
     EXPECT_EQ(a.text, QString::fromUtf8(text));
     EXPECT_EQ(a.severity, severity) << text;
@@ -41,7 +41,7 @@ protected:
 };
 
 TEST_F(StatusAdviceOrder, AFaultComesBeforeAHazard) {
-    VehicleStatus s = connected(FlightState::Flying);
+    VehicleSnapshot s = connected(FlightState::Flying);
     s.battery_V = 3.0f;  // empty
     s.mocap_age_ms = 900.0f;
     s.supervisor |= sb::kIsTumbled;
@@ -59,7 +59,7 @@ TEST_F(StatusAdviceOrder, AFaultComesBeforeAHazard) {
 }
 
 TEST_F(StatusAdviceOrder, HazardsInTheirOwnOrder) {
-    VehicleStatus s = connected(FlightState::Flying);
+    VehicleSnapshot s = connected(FlightState::Flying);
     s.mocap_age_ms = 300.0f;  // stale, not lost
     expectAdvice(s, StatusSeverity::Warning, "mocap stale — check cameras");
     s.watchdog_state = 1;
@@ -79,7 +79,7 @@ TEST_F(StatusAdviceOrder, HazardsInTheirOwnOrder) {
 }
 
 TEST_F(StatusAdviceOrder, AHazardComesBeforeTheConnectSequence) {
-    VehicleStatus s = connected(FlightState::Idle);
+    VehicleSnapshot s = connected(FlightState::Idle);
     s.link = LinkHealth::Connecting;
     s.connect_stage = QStringLiteral("log TOC");
     expectAdvice(s, StatusSeverity::Info, "connecting: log TOC");
@@ -92,7 +92,7 @@ TEST_F(StatusAdviceOrder, AHazardComesBeforeTheConnectSequence) {
 }
 
 TEST_F(StatusAdviceOrder, TheConnectSequenceComesBeforeWhatTheVehicleDoes) {
-    VehicleStatus s = connected(FlightState::Flying);
+    VehicleSnapshot s = connected(FlightState::Flying);
     s.link = LinkHealth::Connecting;
     expectAdvice(s, StatusSeverity::Info, "connecting…");
     s.link = LinkHealth::Connected;
@@ -104,7 +104,7 @@ TEST_F(StatusAdviceOrder, TheConnectSequenceComesBeforeWhatTheVehicleDoes) {
 }
 
 TEST_F(StatusAdviceOrder, InTheAirTheFlightStateThenWhoFliesIt) {
-    VehicleStatus s = connected(FlightState::CollisionReaction);
+    VehicleSnapshot s = connected(FlightState::CollisionReaction);
     s.station_mode = StationMode::Grounded;
     expectAdvice(s, StatusSeverity::Warning, "collision — backing off");
     s.flight_state = FlightState::TakingOff;
@@ -122,7 +122,7 @@ TEST_F(StatusAdviceOrder, InTheAirTheFlightStateThenWhoFliesIt) {
 }
 
 TEST_F(StatusAdviceOrder, OnTheGroundAPositionIsNeededToTakeOff) {
-    VehicleStatus s = connected(FlightState::Landed);
+    VehicleSnapshot s = connected(FlightState::Landed);
     s.station_mode = StationMode::Grounded;
     expectAdvice(s, StatusSeverity::Ok, "ready — take off");
     s.position_valid = false;

@@ -12,8 +12,8 @@ namespace {
 
 namespace sb = ns::crtp::supervisor_bits;
 
-VehicleStatus healthy(int id, FlightState state) {
-    VehicleStatus s;
+VehicleSnapshot healthy(int id, FlightState state) {
+    VehicleSnapshot s;
     s.id = id;
     s.flight_state_known = true;
     s.flight_state = state;
@@ -43,60 +43,60 @@ protected:
 
 TEST_F(SwarmTableTest, AdviceNamesTheProblemAndWhatToDo) {
     struct Case {
-        VehicleStatus s;
+        VehicleSnapshot s;
         QString text;
         StatusSeverity severity;
     };
     std::vector<Case> cases;
     {
-        VehicleStatus s = healthy(1, FlightState::Flying);
+        VehicleSnapshot s = healthy(1, FlightState::Flying);
         s.link = LinkHealth::Lost;
         cases.push_back({s, "link lost — landing", StatusSeverity::Critical});
     }
     {
-        VehicleStatus s = healthy(2, FlightState::Idle);
+        VehicleSnapshot s = healthy(2, FlightState::Idle);
         s.supervisor |= sb::kIsLocked;
         cases.push_back({s, "locked — reboot", StatusSeverity::Critical});
     }
     {
-        VehicleStatus s = healthy(3, FlightState::Flying);
+        VehicleSnapshot s = healthy(3, FlightState::Flying);
         s.battery_V = 3.25f;
         cases.push_back({s, "battery low — land", StatusSeverity::Warning});
     }
     {
-        VehicleStatus s = healthy(4, FlightState::Flying);
+        VehicleSnapshot s = healthy(4, FlightState::Flying);
         cases.push_back({s, "flying", StatusSeverity::Ok});
     }
     {
-        VehicleStatus s = healthy(5, FlightState::Idle);
+        VehicleSnapshot s = healthy(5, FlightState::Idle);
         cases.push_back({s, "ready — take off", StatusSeverity::Ok});
     }
     {
-        VehicleStatus s = healthy(6, FlightState::Emergency);
+        VehicleSnapshot s = healthy(6, FlightState::Emergency);
         cases.push_back({s, "e-stopped — reset before flying", StatusSeverity::Critical});
     }
     {
-        VehicleStatus s = healthy(7, FlightState::Flying);
+        VehicleSnapshot s = healthy(7, FlightState::Flying);
         s.mocap_age_ms = 800.0f;
         cases.push_back({s, "mocap lost — landing", StatusSeverity::Critical});
     }
     {
-        VehicleStatus s = healthy(8, FlightState::Idle);
+        VehicleSnapshot s = healthy(8, FlightState::Idle);
         s.link = LinkHealth::Lost;
         cases.push_back({s, "link lost — check power and radio", StatusSeverity::Critical});
     }
     {
-        VehicleStatus s = healthy(9, FlightState::Flying);
+        VehicleSnapshot s = healthy(9, FlightState::Flying);
         s.link_quality_pct = 40.0f;
         cases.push_back({s, "weak link — check radio and channel", StatusSeverity::Warning});
     }
     {
-        VehicleStatus s;
+        VehicleSnapshot s;
         s.id = 10;
         cases.push_back({s, "not connected — connect", StatusSeverity::Info});
     }
     SwarmTableModel model;
-    QList<VehicleStatus> all;
+    QList<VehicleSnapshot> all;
     for (const Case& c : cases) {
         all << c.s;
     }
@@ -120,7 +120,7 @@ TEST_F(SwarmTableTest, AdviceNamesTheProblemAndWhatToDo) {
 
 TEST_F(SwarmTableTest, TheStationsSideChangesTheAdvice) {
     // Link lost in the air as the station sees it, before the link state has caught up.
-    VehicleStatus s = healthy(1, FlightState::Flying);
+    VehicleSnapshot s = healthy(1, FlightState::Flying);
     s.station_mode = StationMode::LinkLost;
     auto a = adviseStatus(s);
     EXPECT_EQ(a.severity, StatusSeverity::Critical);
@@ -154,7 +154,7 @@ TEST_F(SwarmTableTest, TheStationsSideChangesTheAdvice) {
 
 TEST_F(SwarmTableTest, CellsShowStateAndMeasurementsWithUnits) {
     SwarmTableModel model;
-    VehicleStatus s = healthy(3, FlightState::Flying);
+    VehicleSnapshot s = healthy(3, FlightState::Flying);
     s.battery_V = 3.2f;
     s.mocap_age_ms = 150.0f;
     model.updateVehicle(s);
@@ -181,7 +181,7 @@ TEST_F(SwarmTableTest, CellsShowStateAndMeasurementsWithUnits) {
     EXPECT_EQ(background(model, 0, SwarmTableModel::LinkColumn),
               severityColor(StatusSeverity::Critical));
 
-    VehicleStatus unknown;
+    VehicleSnapshot unknown;
     unknown.id = 1;
     model.updateVehicle(unknown);
     EXPECT_EQ(model.rowOf(1), 0);
@@ -213,7 +213,7 @@ TEST_F(SwarmTableTest, UpdatesTouchOneRowAndKeepIdOrder) {
 
 TEST_F(SwarmTableTest, ViewSelectsVehiclesAndPaintsTheRowColour) {
     SwarmTable table;
-    VehicleStatus lost = healthy(2, FlightState::Flying);
+    VehicleSnapshot lost = healthy(2, FlightState::Flying);
     lost.link = LinkHealth::Lost;
     table.swarmModel()->setVehicles(
         {healthy(1, FlightState::Flying), lost, healthy(3, FlightState::Idle)});

@@ -24,15 +24,15 @@ void SwarmTableModel::setThresholds(const StatusThresholds& t) {
     }
 }
 
-void SwarmTableModel::setVehicles(const QList<VehicleStatus>& vehicles) {
+void SwarmTableModel::setVehicles(const QList<VehicleSnapshot>& vehicles) {
     beginResetModel();
     rows_ = vehicles;
     std::stable_sort(rows_.begin(), rows_.end(),
-                     [](const VehicleStatus& a, const VehicleStatus& b) { return a.id < b.id; });
+                     [](const VehicleSnapshot& a, const VehicleSnapshot& b) { return a.id < b.id; });
     endResetModel();
 }
 
-void SwarmTableModel::updateVehicle(const VehicleStatus& status) {
+void SwarmTableModel::updateVehicle(const VehicleSnapshot& status) {
     const int row = rowOf(status.id);
     if (row >= 0) {
         rows_[row] = status;
@@ -40,7 +40,7 @@ void SwarmTableModel::updateVehicle(const VehicleStatus& status) {
         return;
     }
     const auto it = std::lower_bound(rows_.begin(), rows_.end(), status.id,
-                                     [](const VehicleStatus& s, int id) { return s.id < id; });
+                                     [](const VehicleSnapshot& s, int id) { return s.id < id; });
     const int at = static_cast<int>(it - rows_.begin());
     beginInsertRows({}, at, at);
     rows_.insert(at, status);
@@ -67,14 +67,14 @@ int SwarmTableModel::rowOf(int id) const {
     return -1;
 }
 
-const VehicleStatus* SwarmTableModel::vehicle(int id) const {
+const VehicleSnapshot* SwarmTableModel::vehicle(int id) const {
     const int row = rowOf(id);
     return row < 0 ? nullptr : &rows_[row];
 }
 
 QList<int> SwarmTableModel::vehicleIds() const {
     QList<int> ids;
-    for (const VehicleStatus& s : rows_) {
+    for (const VehicleSnapshot& s : rows_) {
         ids << s.id;
     }
     return ids;
@@ -88,7 +88,7 @@ int SwarmTableModel::columnCount(const QModelIndex& parent) const {
     return parent.isValid() ? 0 : ColumnCount;
 }
 
-QString SwarmTableModel::cellText(const VehicleStatus& s, int column) const {
+QString SwarmTableModel::cellText(const VehicleSnapshot& s, int column) const {
     switch (column) {
         case VehicleColumn:
             return vehicleName(s);
@@ -122,7 +122,7 @@ QString SwarmTableModel::cellText(const VehicleStatus& s, int column) const {
     }
 }
 
-QVariant SwarmTableModel::cellBackground(const VehicleStatus& s, int column) const {
+QVariant SwarmTableModel::cellBackground(const VehicleSnapshot& s, int column) const {
     const StatusThresholds& t = thresholds_;
     switch (column) {
         case VehicleColumn:
@@ -172,7 +172,7 @@ QVariant SwarmTableModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.row() >= rows_.size() || index.column() >= ColumnCount) {
         return {};
     }
-    const VehicleStatus& s = rows_[index.row()];
+    const VehicleSnapshot& s = rows_[index.row()];
     switch (role) {
         case Qt::DisplayRole:
             return cellText(s, index.column());

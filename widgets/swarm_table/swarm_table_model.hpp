@@ -1,5 +1,5 @@
 #pragma once
-// One row per vehicle, ordered by id. The station pushes whole VehicleStatus structs; only the
+// One row per vehicle, ordered by id. The station pushes whole VehicleSnapshot structs; only the
 // row that changed is repainted.
 #include <QAbstractTableModel>
 #include <QList>
@@ -29,12 +29,12 @@ public:
 
     void setThresholds(const StatusThresholds& t);
     const StatusThresholds& thresholds() const { return thresholds_; }
-    void setVehicles(const QList<VehicleStatus>& vehicles);
-    void updateVehicle(const VehicleStatus& status);  // inserts a new id in order
+    void setVehicles(const QList<VehicleSnapshot>& vehicles);
+    void updateVehicle(const VehicleSnapshot& status);  // inserts a new id in order
     bool removeVehicle(int id);
     int rowOf(int id) const;  // −1 if absent
-    const VehicleStatus* vehicle(int id) const;
-    const VehicleStatus& at(int row) const { return rows_.at(row); }
+    const VehicleSnapshot* vehicle(int id) const;
+    const VehicleSnapshot& at(int row) const { return rows_.at(row); }
     QList<int> vehicleIds() const;
 
     int rowCount(const QModelIndex& parent = {}) const override;
@@ -44,10 +44,10 @@ public:
                         int role = Qt::DisplayRole) const override;
 
 private:
-    QString cellText(const VehicleStatus& s, int column) const;
-    QVariant cellBackground(const VehicleStatus& s, int column) const;
+    QString cellText(const VehicleSnapshot& s, int column) const;
+    QVariant cellBackground(const VehicleSnapshot& s, int column) const;
 
-    QList<VehicleStatus> rows_;
+    QList<VehicleSnapshot> rows_;
     StatusThresholds thresholds_;
 };
 

@@ -76,11 +76,11 @@ const char* stationModeName(StationMode mode) {
     return "?";
 }
 
-QString vehicleName(const VehicleStatus& s) {
+QString vehicleName(const VehicleSnapshot& s) {
     return s.name.isEmpty() ? QStringLiteral("cf%1").arg(s.id) : s.name;
 }
 
-bool isAirborne(const VehicleStatus& s) {
+bool isAirborne(const VehicleSnapshot& s) {
     if (s.flight_state_known) {
         return ns::isAirborne(s.flight_state);  // this overload hides the core one
     }
@@ -114,7 +114,7 @@ QString supervisorText(uint16_t bits) {
     return words.join(", ");
 }
 
-QString stateText(const VehicleStatus& s) {
+QString stateText(const VehicleSnapshot& s) {
     QString text = s.flight_state_known ? tr(flightStateName(s.flight_state)) : QStringLiteral("?");
     if (s.supervisor_known) {
         text += QStringLiteral(" · ") + supervisorText(s.supervisor);
@@ -131,7 +131,7 @@ using S = StatusSeverity;
 
 // What stops the vehicle flying until the operator acts: a lost link, a failed connect, and the
 // supervisor's and the state machine's own fault states.
-std::optional<StatusAdvice> faultAdvice(const VehicleStatus& s, bool air) {
+std::optional<StatusAdvice> faultAdvice(const VehicleSnapshot& s, bool air) {
     const uint16_t sup = s.supervisor_known ? s.supervisor : 0;
     if (s.link == LinkHealth::Lost || s.station_mode == StationMode::LinkLost) {
         // The onboard setpoint timeout lands a vehicle that stops hearing from us.
@@ -160,7 +160,7 @@ std::optional<StatusAdvice> faultAdvice(const VehicleStatus& s, bool air) {
 
 // Battery, setpoint watchdog, motion capture and radio quality against the thresholds, most
 // urgent first.
-std::optional<StatusAdvice> hazardAdvice(const VehicleStatus& s, const StatusThresholds& t,
+std::optional<StatusAdvice> hazardAdvice(const VehicleSnapshot& s, const StatusThresholds& t,
                                          bool air) {
     if (known(s.battery_V) && s.battery_V <= t.battery_critical_V) {
         return StatusAdvice{S::Critical,
@@ -195,7 +195,7 @@ std::optional<StatusAdvice> hazardAdvice(const VehicleStatus& s, const StatusThr
 }
 
 // Not (yet) connected: what the connect sequence is doing, or that it has not started.
-std::optional<StatusAdvice> connectionAdvice(const VehicleStatus& s) {
+std::optional<StatusAdvice> connectionAdvice(const VehicleSnapshot& s) {
     if (s.link == LinkHealth::Connecting) {
         return StatusAdvice{S::Info, s.connect_stage.isEmpty()
                                          ? tr("connecting…")
@@ -210,7 +210,7 @@ std::optional<StatusAdvice> connectionAdvice(const VehicleStatus& s) {
     return std::nullopt;
 }
 
-StatusAdvice airborneAdvice(const VehicleStatus& s) {
+StatusAdvice airborneAdvice(const VehicleSnapshot& s) {
     if (s.flight_state_known && s.flight_state == FlightState::CollisionReaction) {
         return {S::Warning, tr("collision — backing off")};
     }
@@ -230,7 +230,7 @@ StatusAdvice airborneAdvice(const VehicleStatus& s) {
     return {S::Ok, tr("flying")};
 }
 
-StatusAdvice groundAdvice(const VehicleStatus& s) {
+StatusAdvice groundAdvice(const VehicleSnapshot& s) {
     if (!s.position_valid) {
         return {S::Warning, tr("no position — check mocap rigid body")};
     }
@@ -239,7 +239,7 @@ StatusAdvice groundAdvice(const VehicleStatus& s) {
 
 }  // namespace
 
-StatusAdvice adviseStatus(const VehicleStatus& s, const StatusThresholds& t) {
+StatusAdvice adviseStatus(const VehicleSnapshot& s, const StatusThresholds& t) {
     const bool air = isAirborne(s);
     if (auto advice = faultAdvice(s, air)) {
         return *advice;

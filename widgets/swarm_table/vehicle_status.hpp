@@ -1,7 +1,7 @@
 #pragma once
 // What the swarm table shows for one vehicle, and the rule that turns it into a colour and a few
-// words telling the operator what to do. The station engine fills VehicleStatus; nothing here
-// talks to a radio.
+// words telling the operator what to do. The console fills a VehicleSnapshot from the station's
+// VehicleStatus (app/ui/status_view.cpp); nothing here talks to a radio.
 #include <QColor>
 #include <QString>
 #include <cstdint>
@@ -35,7 +35,7 @@ enum class StationMode : uint8_t {
 };
 const char* stationModeName(StationMode mode);
 
-struct VehicleStatus {
+struct VehicleSnapshot {
     static constexpr float kUnknown = std::numeric_limits<float>::quiet_NaN();
 
     int id = 0;
@@ -76,11 +76,11 @@ struct StatusAdvice {
 
 // The most urgent problem wins: link, supervisor lock, e-stop, crash, battery, mocap, link
 // quality, connection state, then the normal state.
-StatusAdvice adviseStatus(const VehicleStatus& s, const StatusThresholds& t = {});
-bool isAirborne(const VehicleStatus& s);
-QString vehicleName(const VehicleStatus& s);
+StatusAdvice adviseStatus(const VehicleSnapshot& s, const StatusThresholds& t = {});
+bool isAirborne(const VehicleSnapshot& s);
+QString vehicleName(const VehicleSnapshot& s);
 // "Flying · armed, can fly · station: hovering"
-QString stateText(const VehicleStatus& s);
+QString stateText(const VehicleSnapshot& s);
 QString supervisorText(uint16_t bits);
 QColor severityColor(StatusSeverity severity);
 
