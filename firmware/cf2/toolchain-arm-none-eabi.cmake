@@ -1,5 +1,5 @@
 # CMake toolchain for the Crazyflie 2.x MCU (STM32F405, Cortex-M4F, hard float), bare metal with
-# newlib. Flags from shared/reference/toolchain.md; warnings are errors so a double promotion or
+# newlib. Flags as docs/cf2.md gives them (Cortex-M4F, hard float); warnings are errors so a double promotion or
 # any other warning in the flight stack fails the cross build.
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "fake_vehicle.hpp"
+#include "log_client_rig.hpp"
 #include "radio/log_client.hpp"
 
 using namespace ns::radio;
@@ -12,32 +13,7 @@ using ns::crtp::LogType;
 
 namespace {
 
-struct AddRig {
-    AddRig() : services(fake::standardVehicle()), conn(services) {
-        LogClientConfig c;
-        c.clock = conn.clock();
-        client = std::make_unique<LogClient>(conn, c);
-        router = std::make_unique<CrtpRouter>(conn);
-        router->add(*client);
-    }
-    void pump(std::chrono::nanoseconds dt) {
-        conn.pump(dt, [this] { router->tick(); });
-    }
-    bool fetch() {
-        std::optional<TocFetcher::Result> r;
-        client->fetchToc({}, [&](const TocFetcher::Result& x) { r = x; });
-        for (int i = 0; i < 3000 && !r; ++i) {
-            pump(1ms);
-        }
-        return r && r->ok;
-    }
-    LogResult wait(std::optional<LogResult>& r) {
-        for (int i = 0; i < 5000 && !r; ++i) {
-            pump(1ms);
-        }
-        EXPECT_TRUE(r.has_value());
-        return r.value_or(LogResult{LogStatus::Timeout, 0, {}});
-    }
+struct AddRig : ns::radio::testing::LogClientRig {
     // Adds and waits for the vehicle to confirm; the config's id.
     LogConfigId addAndWait(const std::vector<LogVariable>& variables) {
         LogConfigId id = 0;
@@ -47,10 +23,6 @@ struct AddRig {
         EXPECT_TRUE(wait(done).ok());
         return id;
     }
-    fake::FakeServices services;
-    fake::FakeConnection conn;
-    std::unique_ptr<LogClient> client;
-    std::unique_ptr<CrtpRouter> router;
 };
 
 // The first variable of the standard vehicle's log TOC.

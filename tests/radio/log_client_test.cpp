@@ -5,6 +5,7 @@
 #include <map>
 
 #include "fake_vehicle.hpp"
+#include "log_client_rig.hpp"
 
 using namespace ns::radio;
 using namespace std::chrono_literals;
@@ -12,39 +13,7 @@ using ns::crtp::LogType;
 
 namespace {
 
-struct Rig {
-    explicit Rig(fake::FakeServices s = fake::standardVehicle(), std::filesystem::path cache = {})
-        : services(std::move(s)), conn(services) {
-        LogClientConfig c;
-        c.cacheDir = std::move(cache);
-        c.clock = conn.clock();
-        client = std::make_unique<LogClient>(conn, c);
-        router = std::make_unique<CrtpRouter>(conn);
-        router->add(*client);
-    }
-    void pump(std::chrono::nanoseconds dt) {
-        conn.pump(dt, [this] { router->tick(); });
-    }
-    bool fetch() {
-        std::optional<TocFetcher::Result> r;
-        client->fetchToc({}, [&](const TocFetcher::Result& x) { r = x; });
-        for (int i = 0; i < 3000 && !r; ++i) {
-            pump(1ms);
-        }
-        return r && r->ok;
-    }
-    LogResult wait(std::optional<LogResult>& r) {
-        for (int i = 0; i < 5000 && !r; ++i) {
-            pump(1ms);
-        }
-        EXPECT_TRUE(r.has_value());
-        return r.value_or(LogResult{LogStatus::Timeout, 0, {}});
-    }
-    fake::FakeServices services;
-    fake::FakeConnection conn;
-    std::unique_ptr<LogClient> client;
-    std::unique_ptr<CrtpRouter> router;
-};
+using Rig = ns::radio::testing::LogClientRig;
 
 fake::FakeServices manyFloats(int n) {
     fake::FakeServices s;
