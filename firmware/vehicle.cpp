@@ -413,7 +413,7 @@ void Vehicle::runPositionLaw(float dt_s, FlightState now) {
     in.f_e_hat_N = force_obs_.f_e_hat;
     in.yaw_d_rad = setpoint_.yaw_rad();
     in.integrate = now == FlightState::Flying || now == FlightState::CollisionReaction;
-    controller.positionLaw(laws_, in, cmd_);
+    controller.position_law(laws_, in, cmd_);
     if (controller.traits.landing_probe) {
         applyLandingProbe(dt_s, now);
     }
@@ -446,7 +446,7 @@ void Vehicle::attitudeStep(float dt_s) {
         }
         return;
     }
-    activeController().attitudeLaw(laws_, controllerInput(dt_s), cmd_);
+    activeController().attitude_law(laws_, controllerInput(dt_s), cmd_);
     writeMotors(cmd_.motor_thrust_N);
 }
 

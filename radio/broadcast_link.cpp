@@ -5,14 +5,14 @@ namespace ns::radio {
 BroadcastLink::BroadcastLink(Dongle& dongle, RadioSettings settings, std::size_t queue_capacity)
     : dongle_(dongle), settings_(settings), capacity_(queue_capacity) {
     settings_.address = kBroadcastAddress;
-    settings_.ackEnable = false;
+    settings_.ack_enable = false;
     settings_.arc = 0;
 }
 
 RadioSettings BroadcastLink::settingsFor(const Uri& uri) {
     RadioSettings s = uri.radioSettings();
     s.address = kBroadcastAddress;
-    s.ackEnable = false;
+    s.ack_enable = false;
     s.arc = 0;
     return s;
 }
@@ -36,7 +36,7 @@ bool BroadcastLink::sendLatest(const ns::crtp::Packet& packet, uint32_t key, uns
         }
     }
     if (queue_.size() >= capacity_) {
-        ++stats_.queueRejected;
+        ++stats_.queue_rejected;
         return false;
     }
     queue_.push_back(Entry{AirPacket::fromCrtp(packet), key, repeats});
@@ -46,7 +46,7 @@ bool BroadcastLink::sendLatest(const ns::crtp::Packet& packet, uint32_t key, uns
 DongleError BroadcastLink::sendNow(const ns::crtp::Packet& packet) {
     const DongleError e = dongle_.broadcast(settings_, AirPacket::fromCrtp(packet));
     std::lock_guard lock(mutex_);
-    ++stats_.usbTransfers;
+    ++stats_.usb_transfers;
     if (e == DongleError::None) {
         ++stats_.packets;
     } else {
@@ -62,9 +62,9 @@ DongleError BroadcastLink::sendNowPair(const ns::crtp::Packet& first,
     const AirPacket b = AirPacket::fromCrtp(second);
     const DongleError e = dongle_.broadcastPair(settings_, a, b);
     std::lock_guard lock(mutex_);
-    const bool one = before.doubleBroadcast && !before.inlineSettings && a.size == b.size &&
+    const bool one = before.double_broadcast && !before.inline_settings && a.size == b.size &&
                      a.size > kMaxAirPayload / 2;
-    stats_.usbTransfers += one ? 1 : 2;
+    stats_.usb_transfers += one ? 1 : 2;
     if (e == DongleError::None) {
         stats_.packets += 2;
     } else {
@@ -106,13 +106,13 @@ bool BroadcastLink::transferOnce() {
     unsigned transfers = 1;
     if (second) {
         const auto inf = dongle_.info();
-        transfers = inf.doubleBroadcast && !inf.inlineSettings ? 1 : 2;
+        transfers = inf.double_broadcast && !inf.inline_settings ? 1 : 2;
         e = dongle_.broadcastPair(settings_, first.air, second->air);
     } else {
         e = dongle_.broadcast(settings_, first.air);
     }
     std::lock_guard lock(mutex_);
-    stats_.usbTransfers += transfers;
+    stats_.usb_transfers += transfers;
     if (e == DongleError::None) {
         stats_.packets += second ? 2 : 1;
     } else {

@@ -15,10 +15,10 @@
 namespace ns::radio {
 
 struct BroadcastStats {
-    uint64_t usbTransfers = 0;
+    uint64_t usb_transfers = 0;
     uint64_t packets = 0;  // air packets, repeats included
     uint64_t errors = 0;
-    uint64_t queueRejected = 0;
+    uint64_t queue_rejected = 0;
 };
 
 class BroadcastLink {

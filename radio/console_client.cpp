@@ -5,11 +5,11 @@
 namespace ns::radio {
 
 ConsoleClient::ConsoleClient(std::size_t history, std::size_t max_line)
-    : history_(history), maxLine_(max_line == 0 ? 1 : max_line) {}
+    : history_(history), max_line_(max_line == 0 ? 1 : max_line) {}
 
 void ConsoleClient::setLineHandler(LineHandler handler) {
     std::lock_guard lock(mutex_);
-    onLine_ = std::move(handler);
+    on_line_ = std::move(handler);
 }
 
 std::vector<std::string> ConsoleClient::lines() const {
@@ -48,7 +48,7 @@ void ConsoleClient::flush() {
             return;
         }
         emitLocked(out);
-        handler = onLine_;
+        handler = on_line_;
     }
     if (handler) {
         for (const auto& l : out) {
@@ -75,12 +75,12 @@ bool ConsoleClient::handlePacket(const ns::crtp::Packet& packet) {
                 emitLocked(out);
                 continue;
             }
-            if (partial_.size() >= maxLine_) {
+            if (partial_.size() >= max_line_) {
                 emitLocked(out);
             }
             partial_ += c;
         }
-        handler = onLine_;
+        handler = on_line_;
     }
     if (handler) {
         for (const auto& l : out) {

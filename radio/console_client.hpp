@@ -34,11 +34,11 @@ private:
     void emitLocked(std::vector<std::string>& out);
 
     std::size_t history_;
-    std::size_t maxLine_;
+    std::size_t max_line_;
     mutable std::mutex mutex_;
     std::string partial_;
     std::deque<std::string> lines_;
-    LineHandler onLine_;
+    LineHandler on_line_;
     uint64_t bytes_ = 0;
 };
 

@@ -80,23 +80,23 @@ CrazyradioDeviceInfo describe(libusb_device* dev, const libusb_device_descriptor
     CrazyradioDeviceInfo info;
     info.index = index;
     info.bus = libusb_get_bus_number(dev);
-    info.deviceAddress = libusb_get_device_address(dev);
-    info.portPath = portPathOf(dev);
-    info.bcdDevice = d.bcdDevice;
+    info.device_address = libusb_get_device_address(dev);
+    info.port_path = portPathOf(dev);
+    info.bcd_device = d.bcdDevice;
     info.model = modelOf(d.bcdDevice, {});
     return info;
 }
 
 std::string accessMessage(int rc, const CrazyradioDeviceInfo& info) {
     if (rc == LIBUSB_ERROR_ACCESS) {
-        return "permission denied opening Crazyradio at USB " + info.portPath +
+        return "permission denied opening Crazyradio at USB " + info.port_path +
                ". Give your user access with a udev rule:\n" + udevHint();
     }
     if (rc == LIBUSB_ERROR_BUSY) {
-        return "Crazyradio at USB " + info.portPath +
+        return "Crazyradio at USB " + info.port_path +
                " is in use by another program (cfclient, another station?)";
     }
-    return std::string("cannot open Crazyradio at USB ") + info.portPath + ": " +
+    return std::string("cannot open Crazyradio at USB ") + info.port_path + ": " +
            libusb_error_name(rc);
 }
 
@@ -182,7 +182,7 @@ std::vector<CrazyradioDeviceInfo> CrazyradioUsb::enumerate() {
             info.model = modelOf(desc.bcdDevice, info.product);
             libusb_close(h);
         } else {
-            info.accessError = accessMessage(rc, info);
+            info.access_error = accessMessage(rc, info);
         }
         libusb_unref_device(dev);
         out.push_back(std::move(info));
@@ -254,7 +254,7 @@ std::unique_ptr<CrazyradioUsb> CrazyradioUsb::open(const DongleSelector& selecto
                 const DongleError e = dongle->initialiseLocked();
                 if (e != DongleError::None) {
                     throw CrazyradioError(CrazyradioError::Kind::Usb,
-                                          "Crazyradio at USB " + dongle->device_.portPath +
+                                          "Crazyradio at USB " + dongle->device_.port_path +
                                               ": initial settings failed: " + toString(e));
                 }
                 return dongle;
@@ -286,12 +286,12 @@ CrazyradioUsb::CrazyradioUsb(std::shared_ptr<UsbContext> ctx, libusb_device_hand
             ? (device_.model == DongleModel::Crazyradio2 ? "Crazyradio 2.0" : "Crazyradio PA")
             : device_.product;
     info_.serial = device_.serial;
-    info_.firmwareBcd = device_.bcdDevice;
+    info_.firmware_bcd = device_.bcd_device;
     // Double broadcast: PA builds flagged 99.55 and the 2.0's legacy protocol (docs/crtp.md,
     // docs/protocol.md).
-    info_.doubleBroadcast =
-        device_.model == DongleModel::Crazyradio2 || device_.bcdDevice >= 0x9955;
-    info_.inlineSettings = device_.model == DongleModel::Crazyradio2 && probeInlineMode();
+    info_.double_broadcast =
+        device_.model == DongleModel::Crazyradio2 || device_.bcd_device >= 0x9955;
+    info_.inline_settings = device_.model == DongleModel::Crazyradio2 && probeInlineMode();
 }
 
 CrazyradioUsb::~CrazyradioUsb() {
@@ -341,7 +341,7 @@ DongleError CrazyradioUsb::vendorOut(uint8_t request, uint16_t value, uint16_t i
 DongleError CrazyradioUsb::radioSetting(uint8_t request, uint16_t value,
                                         std::span<const uint8_t> data) {
     const DongleError e = vendorOut(request, value, 0, data);
-    inlineActive_ = false;  // the 2.0 leaves inline mode on any of these
+    inline_active_ = false;  // the 2.0 leaves inline mode on any of these
     return e;
 }
 
@@ -371,7 +371,7 @@ DongleError CrazyradioUsb::doSetArd(uint8_t ard) {
 DongleError CrazyradioUsb::doSetAckEnable(bool enable) {
     const DongleError e = radioSetting(kAckEnable, enable ? 1 : 0);
     if (e == DongleError::None) {
-        ackEnabled_ = enable;
+        ack_enabled_ = enable;
     }
     return e;
 }
@@ -384,7 +384,7 @@ SendResult CrazyradioUsb::doSend(std::span<const uint8_t> bytes) {
         return SendResult::failure(DongleError::Disconnected);
     }
     if (bytes.empty() || bytes.size() > 2 * kMaxAirPayload ||
-        (bytes.size() > kMaxAirPayload && ackEnabled_)) {
+        (bytes.size() > kMaxAirPayload && ack_enabled_)) {
         return SendResult::failure(DongleError::InvalidArgument);
     }
     std::array<unsigned char, 2 * kMaxAirPayload> out{};
@@ -398,7 +398,7 @@ SendResult CrazyradioUsb::doSend(std::span<const uint8_t> bytes) {
     if (transferred != static_cast<int>(bytes.size())) {
         return SendResult::failure(DongleError::Io);
     }
-    if (!ackEnabled_) {
+    if (!ack_enabled_) {
         return SendResult::unacknowledged();  // no IN transfer in no-ack mode
     }
     std::array<unsigned char, 64> in{};
@@ -414,7 +414,7 @@ SendResult CrazyradioUsb::doSend(std::span<const uint8_t> bytes) {
     r.status = in[0];
     r.acked = (in[0] & 0x01) != 0;
     if (r.acked) {
-        r.powerDetector = (in[0] & 0x02) != 0;
+        r.power_detector = (in[0] & 0x02) != 0;
         r.retries = static_cast<uint8_t>(in[0] >> 4);
         const auto n =
             std::min<std::size_t>(static_cast<std::size_t>(transferred) - 1, kMaxAirPayload);
@@ -430,18 +430,18 @@ SendResult CrazyradioUsb::doSendInline(const RadioSettings& s, std::span<const u
     if (gone_) {
         return SendResult::failure(DongleError::Disconnected);
     }
-    if (!inlineActive_) {
+    if (!inline_active_) {
         if (const DongleError e = vendorOut(kSetInlineMode, 1, 0); e != DongleError::None) {
             return SendResult::failure(e);
         }
-        inlineActive_ = true;
+        inline_active_ = true;
     }
     // OUT: [total length, rate | ack<<4, channel, address (5, as SET_RADIO_ADDRESS), payload].
     constexpr std::size_t kHeader = 8;
     std::array<unsigned char, kHeader + kMaxAirPayload> out{};
     out[0] = static_cast<unsigned char>(kHeader + bytes.size());
     out[1] =
-        static_cast<unsigned char>(static_cast<uint8_t>(s.dataRate) | (s.ackEnable ? 0x10 : 0));
+        static_cast<unsigned char>(static_cast<uint8_t>(s.data_rate) | (s.ack_enable ? 0x10 : 0));
     out[2] = s.channel;
     const auto a = addressBytes(s.address);
     std::copy(a.begin(), a.end(), out.begin() + 3);
@@ -452,7 +452,7 @@ SendResult CrazyradioUsb::doSendInline(const RadioSettings& s, std::span<const u
     if (rc != 0) {
         return SendResult::failure(mapError(rc));
     }
-    ackEnabled_ = s.ackEnable;
+    ack_enabled_ = s.ack_enable;
     // IN (always, even without ack): [total length, status, ack payload].
     std::array<unsigned char, 64> in{};
     rc = libusb_bulk_transfer(handle_, kEndpointIn, in.data(), static_cast<int>(in.size()),
@@ -466,13 +466,13 @@ SendResult CrazyradioUsb::doSendInline(const RadioSettings& s, std::span<const u
     if ((in[1] & 0x04) != 0) {
         return SendResult::failure(DongleError::Unsupported);  // "invalid settings"
     }
-    if (!s.ackEnable) {
+    if (!s.ack_enable) {
         return SendResult::unacknowledged();
     }
     SendResult r;
     r.status = in[1];
     r.acked = (in[1] & 0x01) != 0;
-    r.powerDetector = (in[1] & 0x02) != 0;
+    r.power_detector = (in[1] & 0x02) != 0;
     r.retries = r.acked ? static_cast<uint8_t>(in[1] >> 4) : s.arc;
     if (r.acked) {
         const std::size_t total =

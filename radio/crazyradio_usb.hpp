@@ -45,14 +45,14 @@ private:
 struct CrazyradioDeviceInfo {
     unsigned index = 0;  // enumeration order, what radio://<index>/... refers to
     uint8_t bus = 0;
-    uint8_t deviceAddress = 0;
-    std::string portPath;  // e.g. "1-2.3"
-    uint16_t bcdDevice = 0;
+    uint8_t device_address = 0;
+    std::string port_path;  // e.g. "1-2.3"
+    uint16_t bcd_device = 0;
     DongleModel model = DongleModel::CrazyradioPA;
     std::string serial;   // empty if the device could not be opened to read it
     std::string product;  // ditto
     bool accessible = false;
-    std::string accessError;  // why it could not be opened (permissions, busy)
+    std::string access_error;  // why it could not be opened (permissions, busy)
 };
 
 // One libusb context per process, shared by dongles and hotplug watchers.
@@ -108,8 +108,8 @@ private:
     CrazyradioDeviceInfo device_;
     DongleInfo info_;
     bool gone_ = false;
-    bool inlineActive_ = false;
-    bool ackEnabled_ = true;
+    bool inline_active_ = false;
+    bool ack_enabled_ = true;
     uint8_t arc_ = 3;
 };
 

@@ -30,23 +30,23 @@ struct LinkStats {
     uint64_t transfers = 0;  // dongle transfers (USB OUT) made by this link
     uint64_t acked = 0;
     uint64_t failed = 0;           // no ack after the dongle's ARC retransmissions
-    uint64_t radioRetries = 0;     // sum of ESB retransmissions (status bits 4..7)
-    uint64_t packetsSent = 0;      // CRTP packets acknowledged (polls excluded)
+    uint64_t radio_retries = 0;    // sum of ESB retransmissions (status bits 4..7)
+    uint64_t packets_sent = 0;     // CRTP packets acknowledged (polls excluded)
     uint64_t polls = 0;            // null packets sent to fetch downlink data
-    uint64_t packetsReceived = 0;  // CRTP packets delivered to the client
-    uint64_t emptyAcks = 0;
-    uint64_t duplicatesDropped = 0;      // downlink duplicates removed by Safelink
-    uint64_t queueRejected = 0;          // send() refused: queue full
-    uint64_t staleSetpointsDropped = 0;  // setpoints not sent after a reconnect (too old)
-    unsigned consecutiveFailures = 0;
+    uint64_t packets_received = 0;  // CRTP packets delivered to the client
+    uint64_t empty_acks = 0;
+    uint64_t duplicates_dropped = 0;       // downlink duplicates removed by Safelink
+    uint64_t queue_rejected = 0;           // send() refused: queue full
+    uint64_t stale_setpoints_dropped = 0;  // setpoints not sent after a reconnect (too old)
+    unsigned consecutive_failures = 0;
 
-    // Over the last `window` transfers (LinkConfig::statsWindow).
-    double ackRate = 0.0;        // acked / transfers
-    double linkQuality_pct = 0;  // 100 = every packet acked at the first try, 0 = nothing acked
-    double packetLoss = 0.0;     // per air attempt: 1 - acks / attempts
-    double meanRetries = 0.0;    // retransmissions per acked transfer
+    // Over the last `window` transfers (LinkConfig::stats_window).
+    double ack_rate = 0.0;        // acked / transfers
+    double link_quality_pct = 0;  // 100 = every packet acked at the first try, 0 = nothing acked
+    double packet_loss = 0.0;     // per air attempt: 1 - acks / attempts
+    double mean_retries = 0.0;    // retransmissions per acked transfer
     double latency_s = 0.0;      // queued -> acked, running mean (EWMA)
-    std::chrono::nanoseconds lastAck{0};  // dongle clock
+    std::chrono::nanoseconds last_ack{0};  // dongle clock
 };
 
 class CrtpConnection {

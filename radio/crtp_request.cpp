@@ -25,10 +25,10 @@ void RequestQueue::submit(const ns::crtp::Packet& request, Matcher matches, Comp
 
 std::vector<ns::crtp::Packet> RequestQueue::fillWindowLocked(std::chrono::nanoseconds now) {
     std::vector<ns::crtp::Packet> out;
-    for (auto it = waiting_.begin(); it != waiting_.end() && inFlight_.size() < options_.window;) {
+    for (auto it = waiting_.begin(); it != waiting_.end() && in_flight_.size() < options_.window;) {
         const uint32_t key = it->key;
         const bool blocked =
-            key != 0 && std::any_of(inFlight_.begin(), inFlight_.end(),
+            key != 0 && std::any_of(in_flight_.begin(), in_flight_.end(),
                                     [key](const Entry& e) { return e.key == key; });
         if (blocked) {
             ++it;
@@ -39,7 +39,7 @@ std::vector<ns::crtp::Packet> RequestQueue::fillWindowLocked(std::chrono::nanose
         e.attempts = 1;
         e.deadline = now + options_.timeout;
         out.push_back(e.request);
-        inFlight_.push_back(std::move(e));
+        in_flight_.push_back(std::move(e));
     }
     return out;
 }
@@ -50,7 +50,7 @@ void RequestQueue::sendAll(const std::vector<ns::crtp::Packet>& packets) {
         std::lock_guard lock(mutex_);
         ++stats_.sent;
         if (!ok) {
-            ++stats_.sendRejected;  // the deadline still runs: it is resent like a lost one
+            ++stats_.send_rejected;  // the deadline still runs: it is resent like a lost one
         }
     }
 }
@@ -60,13 +60,13 @@ bool RequestQueue::handle(const ns::crtp::Packet& reply) {
     std::vector<ns::crtp::Packet> out;
     {
         std::lock_guard lock(mutex_);
-        auto it = std::find_if(inFlight_.begin(), inFlight_.end(),
+        auto it = std::find_if(in_flight_.begin(), in_flight_.end(),
                                [&](const Entry& e) { return e.matches && e.matches(reply); });
-        if (it == inFlight_.end()) {
+        if (it == in_flight_.end()) {
             return false;
         }
         done = std::move(it->done);
-        inFlight_.erase(it);
+        in_flight_.erase(it);
         ++stats_.answered;
         out = fillWindowLocked(clock_());
     }
@@ -83,7 +83,7 @@ void RequestQueue::tick() {
     {
         std::lock_guard lock(mutex_);
         const auto now = clock_();
-        for (auto it = inFlight_.begin(); it != inFlight_.end();) {
+        for (auto it = in_flight_.begin(); it != in_flight_.end();) {
             if (now < it->deadline) {
                 ++it;
                 continue;
@@ -96,9 +96,9 @@ void RequestQueue::tick() {
                 ++it;
                 continue;
             }
-            ++stats_.timedOut;
+            ++stats_.timed_out;
             failed.push_back(std::move(it->done));
-            it = inFlight_.erase(it);
+            it = in_flight_.erase(it);
         }
         auto more = fillWindowLocked(now);
         out.insert(out.end(), more.begin(), more.end());
@@ -117,7 +117,8 @@ void RequestQueue::cancel(uint64_t tag) {
         std::lock_guard lock(mutex_);
         auto gone = [tag](const Entry& e) { return e.tag == tag; };
         waiting_.erase(std::remove_if(waiting_.begin(), waiting_.end(), gone), waiting_.end());
-        inFlight_.erase(std::remove_if(inFlight_.begin(), inFlight_.end(), gone), inFlight_.end());
+        in_flight_.erase(std::remove_if(in_flight_.begin(), in_flight_.end(), gone),
+                         in_flight_.end());
         out = fillWindowLocked(clock_());
     }
     sendAll(out);
@@ -125,7 +126,7 @@ void RequestQueue::cancel(uint64_t tag) {
 
 std::size_t RequestQueue::pending() const {
     std::lock_guard lock(mutex_);
-    return waiting_.size() + inFlight_.size();
+    return waiting_.size() + in_flight_.size();
 }
 
 RequestQueue::Stats RequestQueue::stats() const {

@@ -38,8 +38,8 @@ public:
         uint64_t sent = 0;  // first attempts and resends
         uint64_t resent = 0;
         uint64_t answered = 0;
-        uint64_t timedOut = 0;
-        uint64_t sendRejected = 0;  // the connection refused a packet (queue full, closed)
+        uint64_t timed_out = 0;
+        uint64_t send_rejected = 0;  // the connection refused a packet (queue full, closed)
     };
 
     RequestQueue(CrtpConnection& connection, ClientClock clock, RequestOptions options = {});
@@ -77,7 +77,7 @@ private:
     RequestOptions options_;
     mutable std::mutex mutex_;
     std::deque<Entry> waiting_;
-    std::vector<Entry> inFlight_;
+    std::vector<Entry> in_flight_;
     Stats stats_;
 };
 

@@ -11,32 +11,32 @@ ClientClock steadyClientClock() {
     };
 }
 
-CrtpRouter::CrtpRouter(CrtpConnection& connection) : connection_(connection) {
+CrtpClientRouter::CrtpClientRouter(CrtpConnection& connection) : connection_(connection) {
     connection_.setReceiveHandler([this](const ns::crtp::Packet& p) { dispatch(p); });
 }
 
-CrtpRouter::~CrtpRouter() {
+CrtpClientRouter::~CrtpClientRouter() {
     connection_.setReceiveHandler({});
 }
 
-void CrtpRouter::add(LinkClient& client) {
+void CrtpClientRouter::add(LinkClient& client) {
     std::lock_guard lock(mutex_);
     if (std::find(clients_.begin(), clients_.end(), &client) == clients_.end()) {
         clients_.push_back(&client);
     }
 }
 
-void CrtpRouter::remove(LinkClient& client) {
+void CrtpClientRouter::remove(LinkClient& client) {
     std::lock_guard lock(mutex_);
     clients_.erase(std::remove(clients_.begin(), clients_.end(), &client), clients_.end());
 }
 
-void CrtpRouter::setFallback(std::function<void(const ns::crtp::Packet&)> handler) {
+void CrtpClientRouter::setFallback(std::function<void(const ns::crtp::Packet&)> handler) {
     std::lock_guard lock(mutex_);
     fallback_ = std::move(handler);
 }
 
-void CrtpRouter::dispatch(const ns::crtp::Packet& packet) {
+void CrtpClientRouter::dispatch(const ns::crtp::Packet& packet) {
     std::vector<LinkClient*> clients;
     std::function<void(const ns::crtp::Packet&)> fallback;
     {
@@ -54,7 +54,7 @@ void CrtpRouter::dispatch(const ns::crtp::Packet& packet) {
     }
 }
 
-void CrtpRouter::tick() {
+void CrtpClientRouter::tick() {
     std::vector<LinkClient*> clients;
     {
         std::lock_guard lock(mutex_);

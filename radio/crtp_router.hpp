@@ -27,13 +27,13 @@ public:
     virtual void tick() = 0;
 };
 
-class CrtpRouter {
+class CrtpClientRouter {
 public:
     // Installs itself as `connection`'s receive handler (and removes it again on destruction).
-    explicit CrtpRouter(CrtpConnection& connection);
-    ~CrtpRouter();
-    CrtpRouter(const CrtpRouter&) = delete;
-    CrtpRouter& operator=(const CrtpRouter&) = delete;
+    explicit CrtpClientRouter(CrtpConnection& connection);
+    ~CrtpClientRouter();
+    CrtpClientRouter(const CrtpClientRouter&) = delete;
+    CrtpClientRouter& operator=(const CrtpClientRouter&) = delete;
 
     // Clients must outlive the router or be removed first.
     void add(LinkClient& client);

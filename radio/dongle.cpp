@@ -87,12 +87,12 @@ RadioSettings Dongle::settings() const {
     std::lock_guard lock(mutex_);
     RadioSettings s;
     s.channel = cache_.channel.value_or(s.channel);
-    s.dataRate = cache_.dataRate.value_or(s.dataRate);
+    s.data_rate = cache_.data_rate.value_or(s.data_rate);
     s.address = cache_.address.value_or(s.address);
     s.power = cache_.power.value_or(s.power);
     s.arc = cache_.arc.value_or(s.arc);
     s.ard = cache_.ard.value_or(s.ard);
-    s.ackEnable = cache_.ackEnable.value_or(s.ackEnable);
+    s.ack_enable = cache_.ack_enable.value_or(s.ack_enable);
     return s;
 }
 
@@ -106,7 +106,7 @@ SendResult Dongle::transfer(const RadioSettings& s, const AirPacket& packet) {
     if (packet.size == 0 || packet.size > kMaxAirPayload) {
         return SendResult::failure(DongleError::InvalidArgument);
     }
-    if (!doInfo().inlineSettings) {
+    if (!doInfo().inline_settings) {
         if (const DongleError e = applyLocked(s); e != DongleError::None) {
             return SendResult::failure(e);
         }
@@ -125,9 +125,9 @@ SendResult Dongle::transfer(const RadioSettings& s, const AirPacket& packet) {
     SendResult r = doSendInline(s, packet.view());
     if (r.error == DongleError::None) {
         cache_.channel = s.channel;
-        cache_.dataRate = s.dataRate;
+        cache_.data_rate = s.data_rate;
         cache_.address = s.address & kAddressMask;
-        cache_.ackEnable = s.ackEnable;
+        cache_.ack_enable = s.ack_enable;
     } else {
         invalidateCacheLocked();
     }
@@ -136,20 +136,20 @@ SendResult Dongle::transfer(const RadioSettings& s, const AirPacket& packet) {
 
 DongleError Dongle::broadcast(const RadioSettings& s, const AirPacket& packet) {
     RadioSettings b = s;
-    b.ackEnable = false;
+    b.ack_enable = false;
     return transfer(b, packet).error;
 }
 
 DongleError Dongle::broadcastPair(const RadioSettings& s, const AirPacket& first,
                                   const AirPacket& second) {
     RadioSettings b = s;
-    b.ackEnable = false;
+    b.ack_enable = false;
     {
         std::lock_guard lock(mutex_);
         const DongleInfo inf = doInfo();
         // The dongle splits an OUT transfer longer than 32 bytes into two equal halves, so the
         // pair only works for equal sizes above 16 bytes; shorter pairs would go out as one packet.
-        if (inf.doubleBroadcast && !inf.inlineSettings && first.size == second.size &&
+        if (inf.double_broadcast && !inf.inline_settings && first.size == second.size &&
             first.size > kMaxAirPayload / 2 && first.size <= kMaxAirPayload) {
             if (const DongleError e = applyLocked(b); e != DongleError::None) {
                 return e;
@@ -172,7 +172,7 @@ std::vector<ScanHit> Dongle::scan(uint64_t address, std::span<const DataRate> ra
     const bool cr2 = info().model == DongleModel::Crazyradio2;
     RadioSettings s = settings();
     s.address = address;
-    s.ackEnable = true;
+    s.ack_enable = true;
     for (DataRate rate : rates) {
         if (cr2 && rate == DataRate::k250K) {
             continue;
@@ -182,7 +182,7 @@ std::vector<ScanHit> Dongle::scan(uint64_t address, std::span<const DataRate> ra
                 break;
             }
             s.channel = static_cast<uint8_t>(ch);
-            s.dataRate = rate;
+            s.data_rate = rate;
             const SendResult r = transfer(s, probe);
             if (r.error == DongleError::Disconnected) {
                 return hits;
@@ -228,7 +228,7 @@ DongleError Dongle::initialiseLocked() {
     invalidateCacheLocked();
     const RadioSettings d;
     return firstError(
-        [&] { return setDataRateLocked(d.dataRate); }, [&] { return setChannelLocked(d.channel); },
+        [&] { return setDataRateLocked(d.data_rate); }, [&] { return setChannelLocked(d.channel); },
         [&] {
             const DongleError e = doSetContinuousCarrier(false);
             if (e == DongleError::None) {
@@ -238,16 +238,16 @@ DongleError Dongle::initialiseLocked() {
         },
         [&] { return setAddressLocked(d.address); }, [&] { return setPowerLocked(d.power); },
         [&] { return setArcLocked(d.arc); }, [&] { return setArdLocked(d.ard); },
-        [&] { return setAckEnableLocked(d.ackEnable); });
+        [&] { return setAckEnableLocked(d.ack_enable); });
 }
 
 DongleError Dongle::checkSettingsLocked(const RadioSettings& s) const {
-    if (s.channel > kMaxChannel || s.arc > 15 || static_cast<uint8_t>(s.dataRate) > 2 ||
+    if (s.channel > kMaxChannel || s.arc > 15 || static_cast<uint8_t>(s.data_rate) > 2 ||
         static_cast<uint8_t>(s.power) > 3) {
         return DongleError::InvalidArgument;
     }
     if (doInfo().model == DongleModel::Crazyradio2 &&
-        (s.dataRate == DataRate::k250K || s.channel > 100)) {
+        (s.data_rate == DataRate::k250K || s.channel > 100)) {
         return DongleError::Unsupported;  // docs/crtp.md, docs/protocol.md
     }
     return DongleError::None;
@@ -258,10 +258,10 @@ DongleError Dongle::applyLocked(const RadioSettings& s) {
         return e;
     }
     return firstError(
-        [&] { return setDataRateLocked(s.dataRate); }, [&] { return setChannelLocked(s.channel); },
+        [&] { return setDataRateLocked(s.data_rate); }, [&] { return setChannelLocked(s.channel); },
         [&] { return setAddressLocked(s.address); }, [&] { return setPowerLocked(s.power); },
         [&] { return setArcLocked(s.arc); }, [&] { return setArdLocked(s.ard); },
-        [&] { return setAckEnableLocked(s.ackEnable); });
+        [&] { return setAckEnableLocked(s.ack_enable); });
 }
 
 // Each cached setter: skip when unchanged; on failure forget the value (the dongle state is
@@ -294,7 +294,7 @@ DongleError Dongle::setDataRateLocked(DataRate rate) {
     if (doInfo().model == DongleModel::Crazyradio2 && rate == DataRate::k250K) {
         return DongleError::Unsupported;
     }
-    NS_RADIO_CACHED_SET(dataRate, rate, doSetDataRate(rate));
+    NS_RADIO_CACHED_SET(data_rate, rate, doSetDataRate(rate));
 }
 DongleError Dongle::setAddressLocked(uint64_t address) {
     const uint64_t a = address & kAddressMask;
@@ -319,7 +319,7 @@ DongleError Dongle::setArdLocked(uint8_t ard) {
     NS_RADIO_CACHED_SET(ard, ard, doSetArd(ard));
 }
 DongleError Dongle::setAckEnableLocked(bool enable) {
-    NS_RADIO_CACHED_SET(ackEnable, enable, doSetAckEnable(enable));
+    NS_RADIO_CACHED_SET(ack_enable, enable, doSetAckEnable(enable));
 }
 
 #undef NS_RADIO_CACHED_SET

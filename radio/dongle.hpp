@@ -37,17 +37,17 @@ struct DongleInfo {
     bool emulated = false;
     std::string name;              // USB product string
     std::string serial;            // USB serial string (upper case hex for real dongles)
-    uint16_t firmwareBcd = 0;      // bcdDevice
-    bool doubleBroadcast = false;  // two same-size no-ack packets per USB transfer
-    bool inlineSettings = false;   // Crazyradio 2.0 inline mode: settings ride with each packet
+    uint16_t firmware_bcd = 0;     // bcdDevice
+    bool double_broadcast = false;  // two same-size no-ack packets per USB transfer
+    bool inline_settings = false;   // Crazyradio 2.0 inline mode: settings ride with each packet
 };
 
 // Result of one send: status byte decoded (docs/crtp.md, docs/protocol.md).
 struct SendResult {
     DongleError error = DongleError::None;
-    bool ackRequested = true;  // false: sent in no-ack mode, nothing was waited for
+    bool ack_requested = true;  // false: sent in no-ack mode, nothing was waited for
     bool acked = false;
-    bool powerDetector = false;
+    bool power_detector = false;
     uint8_t retries = 0;  // retransmissions (status bits 4..7); ARC when no ack came back
     uint8_t status = 0;   // raw status byte
     std::optional<uint8_t> rssi_dBm;  // positive magnitude, Crazyradio 2.0 inline-RSSI mode only
@@ -61,14 +61,14 @@ struct SendResult {
     }
     static SendResult unacknowledged() {
         SendResult r;
-        r.ackRequested = false;
+        r.ack_requested = false;
         return r;
     }
 };
 
 struct ScanHit {
     uint8_t channel = 0;
-    DataRate dataRate = DataRate::k2M;
+    DataRate data_rate = DataRate::k2M;
     friend bool operator==(const ScanHit&, const ScanHit&) = default;
 };
 
@@ -95,7 +95,7 @@ public:
     RadioSettings settings() const;
 
     // One packet (1..32 bytes) with the current settings. In no-ack mode the result has
-    // ackRequested = false and nothing is read back.
+    // ack_requested = false and nothing is read back.
     SendResult send(const AirPacket& packet);
     // Settings + send as one atomic step (uses Crazyradio 2.0 inline mode when available).
     SendResult transfer(const RadioSettings& s, const AirPacket& packet);
@@ -129,7 +129,7 @@ protected:
     virtual DongleError doSetArd(uint8_t ard) = 0;
     virtual DongleError doSetAckEnable(bool enable) = 0;
     virtual DongleError doSetContinuousCarrier(bool on) = 0;
-    // bytes: 1..32, or 2..64 (two equal halves) in no-ack mode when doubleBroadcast is supported.
+    // bytes: 1..32, or 2..64 (two equal halves) in no-ack mode when double_broadcast is supported.
     virtual SendResult doSend(std::span<const uint8_t> bytes) = 0;
     // Inline mode: channel, rate, address and ack travel with the packet. Only called when
     // info().inlineSettings; the cache is updated by the caller.
@@ -158,12 +158,12 @@ private:
 
     struct Cache {
         std::optional<uint8_t> channel;
-        std::optional<DataRate> dataRate;
+        std::optional<DataRate> data_rate;
         std::optional<uint64_t> address;
         std::optional<RadioPower> power;
         std::optional<uint8_t> arc;
         std::optional<uint8_t> ard;
-        std::optional<bool> ackEnable;
+        std::optional<bool> ack_enable;
         std::optional<bool> carrier;
     } cache_;
 };

@@ -14,7 +14,7 @@ EmulatedDongle::EmulatedDongle(std::shared_ptr<EmulatedAir> air, EmulatedDongleC
                                     ? UsbTiming::crazyradio2()
                                     : UsbTiming::crazyradioPA())),
       rng_(config_.seed),
-      wallStart_(Clock::now()) {
+      wall_start_(Clock::now()) {
     std::lock_guard lock(mutex_);
     initialiseLocked();
 }
@@ -31,8 +31,8 @@ void EmulatedDongle::setUnplugged(bool unplugged) {
 
 void EmulatedDongle::setLoss(double uplink, double downlink) {
     std::lock_guard lock(mutex_);
-    config_.uplinkLoss = uplink;
-    config_.downlinkLoss = downlink;
+    config_.uplink_loss = uplink;
+    config_.downlink_loss = downlink;
 }
 
 void EmulatedDongle::advance(Nanos dt) {
@@ -49,8 +49,8 @@ void EmulatedDongle::advanceTo(Nanos t) {
 
 Nanos EmulatedDongle::now() const {
     std::lock_guard lock(mutex_);
-    if (config_.realTime) {
-        return std::max(clock_, std::chrono::duration_cast<Nanos>(Clock::now() - wallStart_));
+    if (config_.real_time) {
+        return std::max(clock_, std::chrono::duration_cast<Nanos>(Clock::now() - wall_start_));
     }
     return clock_;
 }
@@ -66,18 +66,18 @@ void EmulatedDongle::resetStats() {
 }
 
 Nanos EmulatedDongle::beginLocked() {
-    if (config_.realTime) {
-        clock_ = std::max(clock_, std::chrono::duration_cast<Nanos>(Clock::now() - wallStart_));
+    if (config_.real_time) {
+        clock_ = std::max(clock_, std::chrono::duration_cast<Nanos>(Clock::now() - wall_start_));
     }
     return clock_;
 }
 
 void EmulatedDongle::finishLocked(Nanos start, Nanos usb, Nanos air) {
     clock_ = start + usb + air;
-    stats_.usbTime += usb;
-    stats_.airTime += air;
-    if (config_.realTime) {
-        std::this_thread::sleep_until(wallStart_ + clock_);
+    stats_.usb_time += usb;
+    stats_.air_time += air;
+    if (config_.real_time) {
+        std::this_thread::sleep_until(wall_start_ + clock_);
     }
 }
 
@@ -86,8 +86,8 @@ DongleError EmulatedDongle::control() {
         return DongleError::Disconnected;
     }
     const Nanos start = beginLocked();
-    ++stats_.controlTransfers;
-    finishLocked(start, usb_.controlTransfer, Nanos{0});
+    ++stats_.control_transfers;
+    finishLocked(start, usb_.control_transfer, Nanos{0});
     return DongleError::None;
 }
 
@@ -103,7 +103,7 @@ DongleError EmulatedDongle::doSetChannel(uint8_t channel) {
 DongleError EmulatedDongle::doSetDataRate(DataRate rate) {
     const DongleError e = control();
     if (e == DongleError::None) {
-        radio_.dataRate = rate;
+        radio_.data_rate = rate;
     }
     return e;
 }
@@ -134,7 +134,7 @@ DongleError EmulatedDongle::doSetArd(uint8_t ard) {
 DongleError EmulatedDongle::doSetAckEnable(bool enable) {
     const DongleError e = control();
     if (e == DongleError::None) {
-        radio_.ackEnable = enable;
+        radio_.ack_enable = enable;
     }
     return e;
 }
@@ -155,25 +155,25 @@ bool EmulatedDongle::draw(double probability) {
 
 SendResult EmulatedDongle::sendAcked(const Radio& r, const AirPacket& p, Nanos t_start) {
     SendResult result;
-    const Nanos ard = airtime::ardWait(r.ard, r.dataRate);
-    const Nanos up = airtime::frameTime(r.dataRate, p.size);
-    const auto listeners = air_->listeners(r.channel, r.dataRate, r.address);
-    AirInfo info{r.channel, r.dataRate, r.address, false, true, 0, Nanos{0}};
+    const Nanos ard = airtime::ardWait(r.ard, r.data_rate);
+    const Nanos up = airtime::frameTime(r.data_rate, p.size);
+    const auto listeners = air_->listeners(r.channel, r.data_rate, r.address);
+    AirInfo info{r.channel, r.data_rate, r.address, false, true, 0, Nanos{0}};
     for (unsigned attempt = 0; attempt <= r.arc; ++attempt) {
-        ++stats_.uplinkFrames;
+        ++stats_.uplink_frames;
         info.attempt = attempt;
         info.time = t_start + airtime::kSettle + static_cast<int>(attempt) * (up + ard) + up;
         std::optional<AirPacket> ack;
         int ackers = 0;
         for (const auto& l : listeners) {
-            if (draw(config_.uplinkLoss) || draw(l.tuning.uplinkLoss)) {
+            if (draw(config_.uplink_loss) || draw(l.tuning.uplink_loss)) {
                 continue;
             }
-            info.broadcastPipe = l.broadcastPipe;
+            info.broadcast_pipe = l.broadcast_pipe;
             std::optional<AirPacket> a = l.peer->onAirPacket(p, info);
-            if (a && !l.broadcastPipe) {
+            if (a && !l.broadcast_pipe) {
                 ++ackers;
-                if (!draw(config_.downlinkLoss) && !draw(l.tuning.downlinkLoss)) {
+                if (!draw(config_.downlink_loss) && !draw(l.tuning.downlink_loss)) {
                     ack = a;
                 }
             }
@@ -181,40 +181,40 @@ SendResult EmulatedDongle::sendAcked(const Radio& r, const AirPacket& p, Nanos t
         // Two transmitters answering at once garble each other.
         const bool heard =
             ackers == 1 && ack.has_value() &&
-            (!config_.enforceArdWindow || airtime::ackFitsArd(r.dataRate, ack->size, ard));
+            (!config_.enforce_ard_window || airtime::ackFitsArd(r.data_rate, ack->size, ard));
         if (heard) {
-            ++stats_.ackFrames;
-            ++stats_.ackedSends;
+            ++stats_.ack_frames;
+            ++stats_.acked_sends;
             result.acked = true;
-            result.powerDetector = true;
+            result.power_detector = true;
             result.retries = static_cast<uint8_t>(attempt);
             result.ack = *ack;
             result.status = static_cast<uint8_t>(attempt << 4 | 0x02 | 0x01);
-            finishAir_ = airtime::ackedExchange(r.dataRate, p.size, ack->size, attempt, ard);
+            finish_air_ = airtime::ackedExchange(r.data_rate, p.size, ack->size, attempt, ard);
             return result;
         }
     }
-    ++stats_.failedSends;
+    ++stats_.failed_sends;
     // The PA reports status 0 for a failed transfer; cflib then takes retries = ARC.
     result.retries = r.arc;
     result.status = 0;
-    finishAir_ = airtime::failedExchange(r.dataRate, p.size, r.arc, ard);
+    finish_air_ = airtime::failedExchange(r.data_rate, p.size, r.arc, ard);
     return result;
 }
 
 void EmulatedDongle::sendNoAck(const Radio& r, std::span<const uint8_t> bytes, Nanos t_start,
                                Nanos& air) {
     const auto p = AirPacket::fromBytes(bytes);
-    const auto listeners = air_->listeners(r.channel, r.dataRate, r.address);
-    ++stats_.uplinkFrames;
-    ++stats_.broadcastFrames;
-    const Nanos t = airtime::noAckTransmission(r.dataRate, bytes.size());
-    AirInfo info{r.channel, r.dataRate, r.address, false, false, 0, t_start + air + t};
+    const auto listeners = air_->listeners(r.channel, r.data_rate, r.address);
+    ++stats_.uplink_frames;
+    ++stats_.broadcast_frames;
+    const Nanos t = airtime::noAckTransmission(r.data_rate, bytes.size());
+    AirInfo info{r.channel, r.data_rate, r.address, false, false, 0, t_start + air + t};
     for (const auto& l : listeners) {
-        if (draw(config_.uplinkLoss) || draw(l.tuning.uplinkLoss)) {
+        if (draw(config_.uplink_loss) || draw(l.tuning.uplink_loss)) {
             continue;
         }
-        info.broadcastPipe = l.broadcastPipe;
+        info.broadcast_pipe = l.broadcast_pipe;
         l.peer->onAirPacket(*p, info);  // a unicast-pipe receiver would ack; nobody listens
     }
     air += t;
@@ -225,28 +225,28 @@ SendResult EmulatedDongle::doSend(std::span<const uint8_t> bytes) {
         return SendResult::failure(DongleError::Disconnected);
     }
     const Nanos start = beginLocked();
-    ++stats_.bulkTransfers;
-    if (!radio_.ackEnable) {
+    ++stats_.bulk_transfers;
+    if (!radio_.ack_enable) {
         Nanos air{0};
         if (bytes.size() > kMaxAirPayload) {
-            if (!doInfo().doubleBroadcast || bytes.size() % 2 != 0 ||
+            if (!doInfo().double_broadcast || bytes.size() % 2 != 0 ||
                 bytes.size() > 2 * kMaxAirPayload) {
                 return SendResult::failure(DongleError::InvalidArgument);
             }
             const std::size_t half = bytes.size() / 2;
-            sendNoAck(radio_, bytes.first(half), start + usb_.bulkOut, air);
-            sendNoAck(radio_, bytes.subspan(half), start + usb_.bulkOut, air);
+            sendNoAck(radio_, bytes.first(half), start + usb_.bulk_out, air);
+            sendNoAck(radio_, bytes.subspan(half), start + usb_.bulk_out, air);
         } else {
-            sendNoAck(radio_, bytes, start + usb_.bulkOut, air);
+            sendNoAck(radio_, bytes, start + usb_.bulk_out, air);
         }
-        finishLocked(start, usb_.bulkOut, air);
+        finishLocked(start, usb_.bulk_out, air);
         return SendResult::unacknowledged();
     }
     if (bytes.size() > kMaxAirPayload) {
         return SendResult::failure(DongleError::InvalidArgument);
     }
-    SendResult r = sendAcked(radio_, *AirPacket::fromBytes(bytes), start + usb_.bulkOut);
-    finishLocked(start, usb_.bulkOut + usb_.bulkIn, finishAir_);
+    SendResult r = sendAcked(radio_, *AirPacket::fromBytes(bytes), start + usb_.bulk_out);
+    finishLocked(start, usb_.bulk_out + usb_.bulk_in, finish_air_);
     return r;
 }
 
@@ -255,20 +255,20 @@ SendResult EmulatedDongle::doSendInline(const RadioSettings& s, std::span<const 
         return SendResult::failure(DongleError::Disconnected);
     }
     radio_.channel = s.channel;
-    radio_.dataRate = s.dataRate;
+    radio_.data_rate = s.data_rate;
     radio_.address = s.address & kAddressMask;
-    radio_.ackEnable = s.ackEnable;
+    radio_.ack_enable = s.ack_enable;
     const Nanos start = beginLocked();
-    ++stats_.bulkTransfers;
+    ++stats_.bulk_transfers;
     // Inline mode always answers on the IN endpoint, even without ack.
-    if (!s.ackEnable) {
+    if (!s.ack_enable) {
         Nanos air{0};
-        sendNoAck(radio_, bytes, start + usb_.bulkOut, air);
-        finishLocked(start, usb_.bulkOut + usb_.bulkIn, air);
+        sendNoAck(radio_, bytes, start + usb_.bulk_out, air);
+        finishLocked(start, usb_.bulk_out + usb_.bulk_in, air);
         return SendResult::unacknowledged();
     }
-    SendResult r = sendAcked(radio_, *AirPacket::fromBytes(bytes), start + usb_.bulkOut);
-    finishLocked(start, usb_.bulkOut + usb_.bulkIn, finishAir_);
+    SendResult r = sendAcked(radio_, *AirPacket::fromBytes(bytes), start + usb_.bulk_out);
+    finishLocked(start, usb_.bulk_out + usb_.bulk_in, finish_air_);
     return r;
 }
 
@@ -279,14 +279,14 @@ DongleInfo EmulatedDongle::doInfo() const {
     i.serial = config_.serial;
     if (config_.model == DongleModel::Crazyradio2) {
         i.name = "Crazyradio 2.0 (emulated)";
-        i.firmwareBcd = 0x0504;
-        i.inlineSettings = config_.inlineSettings.value_or(true);
+        i.firmware_bcd = 0x0504;
+        i.inline_settings = config_.inline_settings.value_or(true);
     } else {
         i.name = "Crazyradio PA (emulated)";
-        i.firmwareBcd = 0x9955;
-        i.inlineSettings = config_.inlineSettings.value_or(false);
+        i.firmware_bcd = 0x9955;
+        i.inline_settings = config_.inline_settings.value_or(false);
     }
-    i.doubleBroadcast = true;
+    i.double_broadcast = true;
     return i;
 }
 

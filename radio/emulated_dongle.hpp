@@ -19,9 +19,9 @@ namespace ns::radio {
 
 // Host-side USB cost of one operation.
 struct UsbTiming {
-    std::chrono::nanoseconds controlTransfer{0};  // one vendor request (settings)
-    std::chrono::nanoseconds bulkOut{0};          // packet to the dongle
-    std::chrono::nanoseconds bulkIn{0};           // status + ack back to the host
+    std::chrono::nanoseconds control_transfer{0};  // one vendor request (settings)
+    std::chrono::nanoseconds bulk_out{0};          // packet to the dongle
+    std::chrono::nanoseconds bulk_in{0};           // status + ack back to the host
 
     // Crazyradio 2.0: a vendor request measured at ~2.5 ms, a bulk OUT+IN round trip at ~0.7 ms
     // including the air exchange (bitcraze/crazyradio2-firmware issue #9, 2025). PA: its USB
@@ -38,25 +38,25 @@ struct EmulatedDongleConfig {
     DongleModel model = DongleModel::CrazyradioPA;
     std::string serial = "EMULATED0";
     uint64_t seed = 1;
-    double uplinkLoss = 0.0;       // probability a host->vehicle frame is lost (every attempt)
-    double downlinkLoss = 0.0;     // probability a vehicle->host ack is lost
+    double uplink_loss = 0.0;      // probability a host->vehicle frame is lost (every attempt)
+    double downlink_loss = 0.0;    // probability a vehicle->host ack is lost
     std::optional<UsbTiming> usb;  // default: the model's (see UsbTiming)
-    bool realTime = false;
+    bool real_time = false;
     // An ack that cannot arrive within ARD (turnaround + ack frame) is missed, as on the nRF24.
-    bool enforceArdWindow = true;
-    std::optional<bool> inlineSettings;  // default: on for the 2.0 (firmware >= 5.4), off for PA
+    bool enforce_ard_window = true;
+    std::optional<bool> inline_settings;  // default: on for the 2.0 (firmware >= 5.4), off for PA
 };
 
 struct EmulatedDongleStats {
-    uint64_t controlTransfers = 0;
-    uint64_t bulkTransfers = 0;  // OUT transfers
-    uint64_t uplinkFrames = 0;   // frames put on air, retransmissions included
-    uint64_t ackFrames = 0;      // acks that reached the dongle
-    uint64_t ackedSends = 0;
-    uint64_t failedSends = 0;             // acked mode, no ack after ARC retransmissions
-    uint64_t broadcastFrames = 0;         // no-ack frames
-    std::chrono::nanoseconds airTime{0};  // radio busy (settle, frames, ARD waits)
-    std::chrono::nanoseconds usbTime{0};
+    uint64_t control_transfers = 0;
+    uint64_t bulk_transfers = 0;  // OUT transfers
+    uint64_t uplink_frames = 0;   // frames put on air, retransmissions included
+    uint64_t ack_frames = 0;      // acks that reached the dongle
+    uint64_t acked_sends = 0;
+    uint64_t failed_sends = 0;             // acked mode, no ack after ARC retransmissions
+    uint64_t broadcast_frames = 0;         // no-ack frames
+    std::chrono::nanoseconds air_time{0};  // radio busy (settle, frames, ARD waits)
+    std::chrono::nanoseconds usb_time{0};
 };
 
 class EmulatedDongle final : public Dongle {
@@ -92,11 +92,11 @@ protected:
 private:
     struct Radio {
         uint8_t channel = 2;
-        DataRate dataRate = DataRate::k2M;
+        DataRate data_rate = DataRate::k2M;
         uint64_t address = kDefaultAddress;
         uint8_t arc = 3;
         uint8_t ard = ardForAckBytes(32);
-        bool ackEnable = true;
+        bool ack_enable = true;
         bool carrier = false;
     };
 
@@ -115,9 +115,9 @@ private:
     std::uniform_real_distribution<double> uniform_{0.0, 1.0};
     bool unplugged_ = false;
     Nanos clock_{0};
-    Clock::time_point wallStart_;
+    Clock::time_point wall_start_;
     EmulatedDongleStats stats_;
-    Nanos finishAir_{0};  // air time of the last sendAcked
+    Nanos finish_air_{0};  // air time of the last sendAcked
 };
 
 }  // namespace ns::radio

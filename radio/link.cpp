@@ -44,24 +44,24 @@ LinkConfig LinkConfig::fromUri(const Uri& uri) {
 }
 
 Link::Link(Dongle& dongle, LinkConfig config)
-    : dongle_(dongle), config_(std::move(config)), window_(config_.statsWindow) {
-    needHandshake_ = config_.safelink && config_.radio.ackEnable;
+    : dongle_(dongle), config_(std::move(config)), window_(config_.stats_window) {
+    need_handshake_ = config_.safelink && config_.radio.ack_enable;
 }
 
 bool Link::connect() {
-    if (!config_.radio.ackEnable) {
+    if (!config_.radio.ack_enable) {
         // Broadcast: nobody answers, so there is nothing to wait for.
         setState(LinkState::Connected, "broadcasting (no ack)");
         return true;
     }
     setState(LinkState::Connecting, "connecting");
-    const unsigned attempts = std::max(1u, config_.safelinkAttempts);
+    const unsigned attempts = std::max(1u, config_.safelink_attempts);
     for (unsigned i = 0; i < attempts; ++i) {
         const TransferReport r = transferOnce(true);
         if (r.error == DongleError::Disconnected) {
             return false;
         }
-        if (state() == LinkState::Connected && !needHandshake_) {
+        if (state() == LinkState::Connected && !need_handshake_) {
             return true;
         }
     }
@@ -69,8 +69,8 @@ bool Link::connect() {
 }
 
 bool Link::safelinkActive() const {
-    std::lock_guard lock(queueMutex_);
-    return safelinkOn_;
+    std::lock_guard lock(queue_mutex_);
+    return safelink_on_;
 }
 
 bool Link::send(const ns::crtp::Packet& packet, Priority priority) {
@@ -83,38 +83,38 @@ bool Link::sendLatest(const ns::crtp::Packet& packet, uint32_t key, Priority pri
     }
     const auto now = dongle_.now();
     {
-        std::lock_guard lock(queueMutex_);
+        std::lock_guard lock(queue_mutex_);
         if (key != 0) {
             for (auto& q : queues_) {
                 for (auto& o : q) {
                     if (o.key == key) {
                         o.packet = packet;
-                        o.queuedAt = now;
+                        o.queued_at = now;
                         return true;
                     }
                 }
             }
         }
         auto& q = queues_[static_cast<std::size_t>(priority)];
-        if (q.size() < config_.queueCapacity) {
+        if (q.size() < config_.queue_capacity) {
             q.push_back(Outgoing{packet, key, priority, now, false});
             return true;
         }
     }
-    std::lock_guard lock(stateMutex_);
-    ++stats_.queueRejected;
+    std::lock_guard lock(state_mutex_);
+    ++stats_.queue_rejected;
     return false;
 }
 
 void Link::clearQueue() {
-    std::lock_guard lock(queueMutex_);
+    std::lock_guard lock(queue_mutex_);
     for (auto& q : queues_) {
         q.clear();
     }
 }
 
 std::size_t Link::queued() const {
-    std::lock_guard lock(queueMutex_);
+    std::lock_guard lock(queue_mutex_);
     std::size_t n = 0;
     for (const auto& q : queues_) {
         n += q.size();
@@ -123,8 +123,8 @@ std::size_t Link::queued() const {
 }
 
 bool Link::hasPending() const {
-    std::lock_guard lock(queueMutex_);
-    if (inFlight_ || needHandshake_) {
+    std::lock_guard lock(queue_mutex_);
+    if (in_flight_ || need_handshake_) {
         return true;
     }
     for (const auto& q : queues_) {
@@ -153,7 +153,7 @@ AirPacket Link::stamp(const Outgoing& o) const {
     } else {
         a = AirPacket::fromCrtp(o.packet);
     }
-    if (safelinkOn_) {
+    if (safelink_on_) {
         a.bytes[0] = static_cast<uint8_t>((a.bytes[0] & 0xF3) | up_ << 3 | down_ << 2);
     }
     return a;
@@ -175,13 +175,13 @@ void Link::dropStaleSetpointsLocked(std::chrono::nanoseconds now) {
     for (auto& q : queues_) {
         const auto n = q.size();
         std::erase_if(q, [&](const Outgoing& o) {
-            return isSetpoint(o.packet) && now - o.queuedAt >= config_.setpointMaxAge;
+            return isSetpoint(o.packet) && now - o.queued_at >= config_.setpoint_max_age;
         });
         dropped += n - q.size();
     }
     if (dropped > 0) {
-        std::lock_guard lock(stateMutex_);
-        stats_.staleSetpointsDropped += dropped;
+        std::lock_guard lock(state_mutex_);
+        stats_.stale_setpoints_dropped += dropped;
     }
 }
 
@@ -207,17 +207,17 @@ Link::TransferReport Link::transferSafelinkHandshake() {
 }
 
 void Link::restartSequence(bool safelink_echoed) {
-    std::lock_guard lock(queueMutex_);
-    needHandshake_ = false;
-    safelinkOn_ = safelink_echoed;
+    std::lock_guard lock(queue_mutex_);
+    need_handshake_ = false;
+    safelink_on_ = safelink_echoed;
     up_ = 0;
     down_ = 0;
     // Both sides start over, so a packet that never got its ack may be stamped afresh.
-    if (inFlight_) {
-        if (!inFlight_->poll) {
-            queues_[static_cast<std::size_t>(inFlight_->priority)].push_front(*inFlight_);
+    if (in_flight_) {
+        if (!in_flight_->poll) {
+            queues_[static_cast<std::size_t>(in_flight_->priority)].push_front(*in_flight_);
         }
-        inFlight_.reset();
+        in_flight_.reset();
     }
     dropStaleSetpointsLocked(dongle_.now());
 }
@@ -225,20 +225,20 @@ void Link::restartSequence(bool safelink_echoed) {
 std::optional<Link::PendingTransfer> Link::takePendingTransfer(bool poll_if_idle) {
     const auto now = dongle_.now();
     const bool lost = state() == LinkState::Lost;
-    std::lock_guard lock(queueMutex_);
+    std::lock_guard lock(queue_mutex_);
     if (lost) {
         // Probing a lost vehicle (without Safelink there is no handshake to do it at).
         dropStaleSetpointsLocked(now);
     }
     PendingTransfer pending;
-    if (inFlight_) {
-        pending.outgoing = *inFlight_;
-        pending.fromFlight = true;
+    if (in_flight_) {
+        pending.outgoing = *in_flight_;
+        pending.from_flight = true;
     } else if (auto next = takeNextLocked()) {
         pending.outgoing = *next;
     } else if (config_.autoping && poll_if_idle) {
         pending.outgoing.poll = true;
-        pending.outgoing.queuedAt = now;
+        pending.outgoing.queued_at = now;
     } else {
         return std::nullopt;
     }
@@ -248,29 +248,29 @@ std::optional<Link::PendingTransfer> Link::takePendingTransfer(bool poll_if_idle
 
 void Link::noteTransferAcked(const PendingTransfer& pending, bool acked) {
     {
-        std::lock_guard lock(queueMutex_);
-        if (pending.fromFlight) {
-            inFlight_.reset();
+        std::lock_guard lock(queue_mutex_);
+        if (pending.from_flight) {
+            in_flight_.reset();
         }
-        if (safelinkOn_ && acked) {
+        if (safelink_on_ && acked) {
             up_ ^= 1;
         }
     }
     {
-        std::lock_guard lock(stateMutex_);
+        std::lock_guard lock(state_mutex_);
         if (!pending.outgoing.poll) {
-            ++stats_.packetsSent;
+            ++stats_.packets_sent;
             const double lat_s =
-                std::chrono::duration<double>(dongle_.now() - pending.outgoing.queuedAt).count();
+                std::chrono::duration<double>(dongle_.now() - pending.outgoing.queued_at).count();
             // The first packet seeds the average; after that an EWMA follows the recent latency.
-            stats_.latency_s = stats_.packetsSent == 1
+            stats_.latency_s = stats_.packets_sent == 1
                                    ? lat_s
                                    : stats_.latency_s + kLatencyEwma * (lat_s - stats_.latency_s);
         } else {
             ++stats_.polls;
         }
-        stats_.consecutiveFailures = 0;
-        stats_.lastAck = dongle_.now();
+        stats_.consecutive_failures = 0;
+        stats_.last_ack = dongle_.now();
     }
     if (state() != LinkState::Connected) {
         setState(LinkState::Connected, "acked");
@@ -281,16 +281,16 @@ void Link::requeueUnacked(const Outgoing& o) {
     // The packet must go out again. With Safelink exactly as it was (same sequence bit), so a copy
     // the vehicle did get is recognised as a duplicate. Without it, back to the front of its queue
     // so a more urgent packet may overtake it.
-    std::lock_guard lock(queueMutex_);
-    if (safelinkOn_) {
-        inFlight_ = o;
+    std::lock_guard lock(queue_mutex_);
+    if (safelink_on_) {
+        in_flight_ = o;
     } else if (!o.poll) {
         queues_[static_cast<std::size_t>(o.priority)].push_front(o);
     }
 }
 
 Link::TransferReport Link::transferOnce(bool poll_if_idle) {
-    if (needHandshake_) {
+    if (need_handshake_) {
         return transferSafelinkHandshake();
     }
     const std::optional<PendingTransfer> pending = takePendingTransfer(poll_if_idle);
@@ -306,12 +306,12 @@ Link::TransferReport Link::transferOnce(bool poll_if_idle) {
         recordTransfer(r, config_.radio.arc);
     }
     // A broadcast (no ack requested) counts as delivered once it is on the air.
-    if (r.ok() && (r.acked || !r.ackRequested)) {
+    if (r.ok() && (r.acked || !r.ack_requested)) {
         report.acked = r.acked;
         report.delivered = !pending->outgoing.poll;
         noteTransferAcked(*pending, r.acked);
         report.received = !r.ack.empty();
-        report.downlinkData = handleAck(r.ack);
+        report.downlink_data = handleAck(r.ack);
         return report;
     }
     // Not acked (or USB error).
@@ -321,14 +321,14 @@ Link::TransferReport Link::transferOnce(bool poll_if_idle) {
 }
 
 void Link::recordTransfer(const SendResult& r, unsigned arc) {
-    std::lock_guard lock(stateMutex_);
+    std::lock_guard lock(state_mutex_);
     ++stats_.transfers;
-    if (!r.ackRequested) {
+    if (!r.ack_requested) {
         return;
     }
     if (r.acked) {
         ++stats_.acked;
-        stats_.radioRetries += r.retries;
+        stats_.radio_retries += r.retries;
     } else {
         ++stats_.failed;
     }
@@ -337,9 +337,9 @@ void Link::recordTransfer(const SendResult& r, unsigned arc) {
 
 void Link::noteAck(const char* reason) {
     {
-        std::lock_guard lock(stateMutex_);
-        stats_.consecutiveFailures = 0;
-        stats_.lastAck = dongle_.now();
+        std::lock_guard lock(state_mutex_);
+        stats_.consecutive_failures = 0;
+        stats_.last_ack = dongle_.now();
     }
     setState(LinkState::Connected, reason);
 }
@@ -347,28 +347,28 @@ void Link::noteAck(const char* reason) {
 void Link::noteFailure(DongleError e) {
     std::string reason;
     {
-        std::lock_guard lock(stateMutex_);
-        ++stats_.consecutiveFailures;
-        const auto silence = dongle_.now() - stats_.lastAck;
+        std::lock_guard lock(state_mutex_);
+        ++stats_.consecutive_failures;
+        const auto silence = dongle_.now() - stats_.last_ack;
         if (e == DongleError::Disconnected) {
             reason = "dongle disconnected";
-        } else if (stats_.consecutiveFailures >= config_.lostAfterFailures) {
-            reason = std::to_string(stats_.consecutiveFailures) + " consecutive transfers failed";
+        } else if (stats_.consecutive_failures >= config_.lost_after_failures) {
+            reason = std::to_string(stats_.consecutive_failures) + " consecutive transfers failed";
             if (e != DongleError::None) {
                 reason += std::string(" (") + toString(e) + ")";
             }
-        } else if (config_.lostAfterSilence.count() > 0 && stats_.lastAck.count() > 0 &&
-                   silence > config_.lostAfterSilence) {
+        } else if (config_.lost_after_silence.count() > 0 && stats_.last_ack.count() > 0 &&
+                   silence > config_.lost_after_silence) {
             reason = "no ack for " +
                      std::to_string(std::chrono::duration<double>(silence).count()) + " s";
         }
     }
     if (!reason.empty() && state() != LinkState::Lost) {
         {
-            std::lock_guard lock(queueMutex_);
+            std::lock_guard lock(queue_mutex_);
             // The vehicle may reboot or time out its side; start Safelink over when it answers.
-            if (config_.safelink && config_.radio.ackEnable) {
-                needHandshake_ = true;
+            if (config_.safelink && config_.radio.ack_enable) {
+                need_handshake_ = true;
             }
         }
         setState(LinkState::Lost, reason);
@@ -377,16 +377,16 @@ void Link::noteFailure(DongleError e) {
 
 bool Link::handleAck(const AirPacket& ack) {
     if (ack.empty()) {
-        std::lock_guard lock(stateMutex_);
-        ++stats_.emptyAcks;
+        std::lock_guard lock(state_mutex_);
+        ++stats_.empty_acks;
         return false;
     }
     {
-        std::lock_guard lock(queueMutex_);
-        if (safelinkOn_) {
+        std::lock_guard lock(queue_mutex_);
+        if (safelink_on_) {
             if (((ack.bytes[0] & 0x04) != 0) != (down_ != 0)) {
-                std::lock_guard slock(stateMutex_);
-                ++stats_.duplicatesDropped;
+                std::lock_guard slock(state_mutex_);
+                ++stats_.duplicates_dropped;
                 return false;
             }
             down_ ^= 1;
@@ -400,8 +400,8 @@ bool Link::handleAck(const AirPacket& ack) {
     p->setLinkBits(ns::crtp::kLinkBitsVehicle);
     if (p->isNull()) {
         {
-            std::lock_guard lock(stateMutex_);
-            ++stats_.emptyAcks;
+            std::lock_guard lock(state_mutex_);
+            ++stats_.empty_acks;
         }
         if (config_.ackfilter) {
             return false;
@@ -413,15 +413,15 @@ bool Link::handleAck(const AirPacket& ack) {
 
 void Link::deliver(const ns::crtp::Packet& p) {
     {
-        std::lock_guard lock(stateMutex_);
-        ++stats_.packetsReceived;
+        std::lock_guard lock(state_mutex_);
+        ++stats_.packets_received;
     }
     std::function<void(const ns::crtp::Packet&)> handler;
     {
-        std::lock_guard lock(rxMutex_);
-        handler = rxHandler_;
+        std::lock_guard lock(rx_mutex_);
+        handler = rx_handler_;
         if (!handler) {
-            if (rx_.size() >= config_.receiveCapacity) {
+            if (rx_.size() >= config_.receive_capacity) {
                 rx_.pop_front();  // the client is not reading: keep the newest
             }
             rx_.push_back(p);
@@ -430,18 +430,18 @@ void Link::deliver(const ns::crtp::Packet& p) {
     if (handler) {
         handler(p);
     } else {
-        rxCv_.notify_one();
+        rx_cv_.notify_one();
     }
 }
 
 void Link::setReceiveHandler(std::function<void(const ns::crtp::Packet&)> handler) {
-    std::lock_guard lock(rxMutex_);
-    rxHandler_ = std::move(handler);
+    std::lock_guard lock(rx_mutex_);
+    rx_handler_ = std::move(handler);
 }
 
 std::optional<ns::crtp::Packet> Link::receive(std::chrono::milliseconds timeout) {
-    std::unique_lock lock(rxMutex_);
-    if (!rxCv_.wait_for(lock, timeout, [&] { return !rx_.empty(); })) {
+    std::unique_lock lock(rx_mutex_);
+    if (!rx_cv_.wait_for(lock, timeout, [&] { return !rx_.empty(); })) {
         return std::nullopt;
     }
     ns::crtp::Packet p = rx_.front();
@@ -450,7 +450,7 @@ std::optional<ns::crtp::Packet> Link::receive(std::chrono::milliseconds timeout)
 }
 
 std::optional<ns::crtp::Packet> Link::tryReceive() {
-    std::lock_guard lock(rxMutex_);
+    std::lock_guard lock(rx_mutex_);
     if (rx_.empty()) {
         return std::nullopt;
     }
@@ -460,20 +460,20 @@ std::optional<ns::crtp::Packet> Link::tryReceive() {
 }
 
 void Link::setStateHandler(std::function<void(LinkState, const std::string&)> handler) {
-    std::lock_guard lock(stateMutex_);
-    stateHandler_ = std::move(handler);
+    std::lock_guard lock(state_mutex_);
+    state_handler_ = std::move(handler);
 }
 
 void Link::setState(LinkState s, const std::string& reason) {
     std::function<void(LinkState, const std::string&)> handler;
     {
-        std::lock_guard lock(stateMutex_);
+        std::lock_guard lock(state_mutex_);
         if (state_ == s) {
             return;
         }
         state_ = s;
         reason_ = reason;
-        handler = stateHandler_;
+        handler = state_handler_;
     }
     if (handler) {
         handler(s, reason);
@@ -481,22 +481,22 @@ void Link::setState(LinkState s, const std::string& reason) {
 }
 
 LinkState Link::state() const {
-    std::lock_guard lock(stateMutex_);
+    std::lock_guard lock(state_mutex_);
     return state_;
 }
 
 std::string Link::lastReason() const {
-    std::lock_guard lock(stateMutex_);
+    std::lock_guard lock(state_mutex_);
     return reason_;
 }
 
 LinkStats Link::stats() const {
-    std::lock_guard lock(stateMutex_);
+    std::lock_guard lock(state_mutex_);
     LinkStats s = stats_;
-    s.ackRate = window_.ackRate();
-    s.linkQuality_pct = window_.quality_pct();
-    s.packetLoss = window_.packetLoss();
-    s.meanRetries = window_.meanRetries();
+    s.ack_rate = window_.ackRate();
+    s.link_quality_pct = window_.quality_pct();
+    s.packet_loss = window_.packetLoss();
+    s.mean_retries = window_.meanRetries();
     return s;
 }
 

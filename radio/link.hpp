@@ -24,17 +24,17 @@ struct LinkConfig {
     bool safelink = true;
     bool autoping = true;   // poll with null packets when the queue is empty
     bool ackfilter = true;  // drop empty acks and null packets instead of delivering them
-    unsigned lostAfterFailures = 100;  // consecutive un-acked transfers (cflib's value)
+    unsigned lost_after_failures = 100;  // consecutive un-acked transfers (cflib's value)
     // Also lost when the last ack is older than this while transfers fail; 0 = off.
-    std::chrono::nanoseconds lostAfterSilence{0};
-    unsigned safelinkAttempts = 10;  // handshake tries, as cflib
-    std::size_t queueCapacity = 64;  // per priority
-    std::size_t receiveCapacity = 256;
-    std::size_t statsWindow = 100;
+    std::chrono::nanoseconds lost_after_silence{0};
+    unsigned safelink_attempts = 10;  // handshake tries, as cflib
+    std::size_t queue_capacity = 64;  // per priority
+    std::size_t receive_capacity = 256;
+    std::size_t stats_window = 100;
     // After a reconnect, setpoints (ports 3 and 7 except meta commands) queued or in flight for
     // longer than this are dropped instead of sent: flying an old setpoint is worse than none.
     // Requests (param, log, ...) always survive. 0 = drop every pending setpoint.
-    std::chrono::nanoseconds setpointMaxAge{std::chrono::milliseconds(100)};
+    std::chrono::nanoseconds setpoint_max_age{std::chrono::milliseconds(100)};
     std::string uri;  // for reports
 
     // Channel/rate/address and flags of a radio:// URI.
@@ -66,7 +66,7 @@ public:
         bool acked = false;
         bool delivered = false;     // a queued CRTP packet got through
         bool received = false;      // an ack payload came back (before filtering)
-        bool downlinkData = false;  // a CRTP packet was delivered to the client
+        bool downlink_data = false;  // a CRTP packet was delivered to the client
         DongleError error = DongleError::None;
     };
     // One transfer: the packet waiting for resend, else the highest-priority queued packet, else
@@ -91,14 +91,14 @@ private:
         ns::crtp::Packet packet;
         uint32_t key = 0;
         Priority priority = Priority::Normal;
-        std::chrono::nanoseconds queuedAt{0};
+        std::chrono::nanoseconds queued_at{0};
         bool poll = false;
     };
 
     // What transferOnce sends next, taken off the queues (or the packet awaiting resend).
     struct PendingTransfer {
         Outgoing outgoing;
-        bool fromFlight = false;  // it is inFlight_, sent before and not acked
+        bool from_flight = false;  // it is in_flight_, sent before and not acked
         AirPacket air;            // stamped with the Safelink bits
     };
 
@@ -121,25 +121,25 @@ private:
     Dongle& dongle_;
     const LinkConfig config_;
 
-    mutable std::mutex queueMutex_;
+    mutable std::mutex queue_mutex_;
     std::array<std::deque<Outgoing>, kPriorityCount> queues_;
-    std::optional<Outgoing> inFlight_;  // sent but not acked: must go out again unchanged
+    std::optional<Outgoing> in_flight_;  // sent but not acked: must go out again unchanged
 
-    mutable std::mutex rxMutex_;
-    std::condition_variable rxCv_;
+    mutable std::mutex rx_mutex_;
+    std::condition_variable rx_cv_;
     std::deque<ns::crtp::Packet> rx_;
-    std::function<void(const ns::crtp::Packet&)> rxHandler_;
+    std::function<void(const ns::crtp::Packet&)> rx_handler_;
 
-    mutable std::mutex stateMutex_;
+    mutable std::mutex state_mutex_;
     LinkState state_ = LinkState::Disconnected;
     std::string reason_;
-    std::function<void(LinkState, const std::string&)> stateHandler_;
+    std::function<void(LinkState, const std::string&)> state_handler_;
     LinkStats stats_;
     LinkQualityWindow window_;
 
     // Safelink bits (host side): toggled on every ack / every accepted downlink payload.
-    bool safelinkOn_ = false;
-    bool needHandshake_ = false;
+    bool safelink_on_ = false;
+    bool need_handshake_ = false;
     uint8_t up_ = 0;
     uint8_t down_ = 0;
 };

@@ -10,8 +10,8 @@ namespace {
 using ns::crtp::LogControl;
 using ns::crtp::LogType;
 
-constexpr uint8_t kControlChannel = static_cast<uint8_t>(ns::crtp::LogChannel::Control);
-constexpr uint8_t kDataChannel = static_cast<uint8_t>(ns::crtp::LogChannel::Data);
+constexpr uint8_t kControlChannel = static_cast<uint8_t>(ns::crtp::LogPortChannel::Control);
+constexpr uint8_t kDataChannel = static_cast<uint8_t>(ns::crtp::LogPortChannel::Data);
 constexpr int64_t kRing = int64_t{1} << 24;
 
 uint8_t cmd(LogControl c) {
@@ -116,7 +116,7 @@ LogClient::LogClient(CrtpConnection& connection, LogClientConfig config)
     : connection_(connection),
       config_(std::move(config)),
       requests_(connection_, config_.clock ? config_.clock : steadyClientClock(), config_.requests),
-      fetcher_(TocKind::Log, requests_, TocCache(config_.cacheDir)) {}
+      fetcher_(TocKind::Log, requests_, TocCache(config_.cache_dir)) {}
 
 bool LogClient::fetchToc(Progress progress, TocDone done) {
     return fetcher_.start(std::move(progress), [this, done](const TocFetcher::Result& r) {
@@ -154,7 +154,7 @@ void LogClient::submitControl(const ns::crtp::Packet& request, uint8_t command, 
                 r.detail = ns::crtp::toString(d.error);
             } else if (d->result != 0 && d->command != LogControl::Reset) {
                 r.status = LogStatus::Rejected;
-                r.errorCode = d->result;
+                r.error_code = d->result;
             }
             if (done) {
                 done(r);
@@ -170,7 +170,7 @@ void LogClient::reset(Done done) {
                           std::lock_guard lock(mutex_);
                           blocks_.clear();
                           configs_.clear();
-                          opsUsed_ = 0;
+                          ops_used_ = 0;
                       }
                       if (done) {
                           done(r);
@@ -220,9 +220,9 @@ LogStatus LogClient::resolveVariablesLocked(const std::vector<LogVariable>& vari
         }
         Var var;
         var.name = e->fullName();
-        var.varId = e->id;
+        var.var_id = e->id;
         var.stored = static_cast<LogType>(e->type);
-        var.sent = v.sendAs.value_or(var.stored);
+        var.sent = v.send_as.value_or(var.stored);
         if (!ns::crtp::logTypeValid(static_cast<uint8_t>(var.sent))) {
             return LogStatus::InvalidType;
         }
@@ -236,7 +236,7 @@ bool LogClient::fitsOnVehicleLocked(std::size_t new_blocks, std::size_t new_vars
     const std::size_t max_blocks =
         info_.max_blocks != 0 ? info_.max_blocks : ns::crtp::kLogMaxBlocks;
     const std::size_t max_ops = info_.max_ops != 0 ? info_.max_ops : ns::crtp::kLogMaxOps;
-    return blocks_.size() + new_blocks <= max_blocks && opsUsed_ + new_vars <= max_ops;
+    return blocks_.size() + new_blocks <= max_blocks && ops_used_ + new_vars <= max_ops;
 }
 
 std::vector<LogClient::Block> LogClient::registerConfigLocked(
@@ -260,7 +260,7 @@ std::vector<LogClient::Block> LogClient::registerConfigLocked(
         config.blocks.push_back(b.id);
         created.push_back(std::move(b));
     }
-    opsUsed_ += vars.size();
+    ops_used_ += vars.size();
     configs_[id] = std::move(config);
     return created;
 }
@@ -293,7 +293,7 @@ LogStatus LogClient::add(const std::vector<LogVariable>& variables, uint16_t per
         if (!fitsOnVehicleLocked(plan.size(), vars.size())) {
             return LogStatus::TooManyBlocks;
         }
-        id = nextConfig_++;
+        id = next_config_++;
         Config config;
         config.period_ms = period_ms;
         config.handler = std::move(handler);
@@ -320,7 +320,7 @@ void LogClient::createBlock(const Block& block,
     std::vector<ns::crtp::LogBlockVar> wire;
     for (const Var& v : block.vars) {
         wire.push_back(
-            ns::crtp::LogBlockVar{ns::crtp::LogBlockVar::makeFormat(v.sent, v.stored), v.varId});
+            ns::crtp::LogBlockVar{ns::crtp::LogBlockVar::makeFormat(v.sent, v.stored), v.var_id});
     }
     // The chain holds itself only through the pending request's completion (weak otherwise),
     // so it is freed once the last reply is handled.
@@ -339,7 +339,7 @@ void LogClient::createBlock(const Block& block,
                       [this, offset, n, total = wire.size(), self, one, block, retried_exists,
                        first](const LogResult& r) {
                           if (first && !retried_exists && r.status == LogStatus::Rejected &&
-                              r.errorCode == ns::crtp::kLogErrExist) {
+                              r.error_code == ns::crtp::kLogErrExist) {
                               // Left over from an earlier session: delete it and start again.
                               submitControl(ns::crtp::encodeLogDeleteBlock(block.id),
                                             cmd(LogControl::DeleteBlock), block.id,
@@ -426,7 +426,7 @@ LogStatus LogClient::remove(LogConfigId id, Done done) {
         for (uint8_t b : blocks) {
             const auto bit = blocks_.find(b);
             if (bit != blocks_.end()) {
-                opsUsed_ -= std::min(opsUsed_, bit->second.vars.size());
+                ops_used_ -= std::min(ops_used_, bit->second.vars.size());
                 blocks_.erase(bit);
             }
         }
@@ -458,7 +458,7 @@ std::vector<std::string> LogClient::variablesOf(uint8_t block_id) const {
 
 void LogClient::setSampleHandler(SampleHandler handler) {
     std::lock_guard lock(mutex_);
-    onSamples_ = std::move(handler);
+    on_samples_ = std::move(handler);
 }
 
 LogClient::Stats LogClient::stats() const {
@@ -485,7 +485,7 @@ bool LogClient::handlePacket(const ns::crtp::Packet& packet) {
         }
         const auto it = blocks_.find(d->block_id);
         if (it == blocks_.end()) {
-            ++stats_.unknownBlock;
+            ++stats_.unknown_block;
             return false;  // maybe another client's block
         }
         const Block& b = it->second;
@@ -495,18 +495,18 @@ bool LogClient::handlePacket(const ns::crtp::Packet& packet) {
             return true;
         }
         out.config = b.config;
-        out.blockId = b.id;
+        out.block_id = b.id;
         out.timestamp_ms = clock_.unwrap(d->timestamp_ms);
         std::size_t pos = 0;
         for (const Var& v : b.vars) {
             const std::size_t n = ns::crtp::logTypeSize(v.sent);
-            out.samples.push_back(
-                LogSample{v.name, out.timestamp_ms, decodeValue(v.sent, values.subspan(pos, n))});
+            out.samples.push_back(LogVariableSample{v.name, out.timestamp_ms,
+                                                    decodeValue(v.sent, values.subspan(pos, n))});
             pos += n;
         }
-        ++stats_.dataPackets;
+        ++stats_.data_packets;
         stats_.samples += out.samples.size();
-        global = onSamples_;
+        global = on_samples_;
         if (const auto c = configs_.find(b.config); c != configs_.end()) {
             own = c->second.handler;
         }

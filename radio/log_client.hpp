@@ -42,10 +42,10 @@ private:
 
 struct LogVariable {
     std::string name;                         // "group.name"
-    std::optional<ns::crtp::LogType> sendAs;  // default: as stored (e.g. Fp16 halves a float)
+    std::optional<ns::crtp::LogType> send_as;  // default: as stored (e.g. Fp16 halves a float)
 };
 
-struct LogSample {
+struct LogVariableSample {
     std::string name;
     uint64_t timestamp_ms = 0;  // unwrapped vehicle time
     double value = 0.0;
@@ -55,33 +55,33 @@ using LogConfigId = uint32_t;
 
 struct LogPacket {
     LogConfigId config = 0;
-    uint8_t blockId = 0;
+    uint8_t block_id = 0;
     uint64_t timestamp_ms = 0;
-    std::vector<LogSample> samples;
+    std::vector<LogVariableSample> samples;
 };
 
 enum class LogStatus : uint8_t {
     Ok,
     NoToc,
     UnknownVariable,
-    InvalidType,    // sendAs is not a log type
+    InvalidType,    // send_as is not a log type
     TooManyBlocks,  // more blocks or variables than the vehicle offers
     NoSuchConfig,
     InvalidPeriod,  // 1..4 ms, or above 65535
-    Rejected,       // the vehicle answered an errno (see LogResult::errorCode)
+    Rejected,       // the vehicle answered an errno (see LogResult::error_code)
     Timeout,
 };
 const char* toString(LogStatus s);
 
 struct LogResult {
     LogStatus status = LogStatus::Ok;
-    uint8_t errorCode = 0;  // errno from the vehicle for Rejected
+    uint8_t error_code = 0;  // errno from the vehicle for Rejected
     std::string detail;
     bool ok() const { return status == LogStatus::Ok; }
 };
 
 struct LogClientConfig {
-    std::filesystem::path cacheDir;  // empty: no disk cache
+    std::filesystem::path cache_dir;  // empty: no disk cache
     RequestOptions requests;
     ClientClock clock;
 };
@@ -117,10 +117,10 @@ public:
     void setSampleHandler(SampleHandler handler);
 
     struct Stats {
-        uint64_t dataPackets = 0;
+        uint64_t data_packets = 0;
         uint64_t samples = 0;
         uint64_t malformed = 0;     // wrong length for the block's layout, undecodable
-        uint64_t unknownBlock = 0;  // data for a block this client did not create
+        uint64_t unknown_block = 0;  // data for a block this client did not create
     };
     Stats stats() const;
 
@@ -132,7 +132,7 @@ public:
 private:
     struct Var {
         std::string name;
-        uint16_t varId = 0;
+        uint16_t var_id = 0;
         ns::crtp::LogType stored = ns::crtp::LogType::Float;
         ns::crtp::LogType sent = ns::crtp::LogType::Float;
     };
@@ -174,10 +174,10 @@ private:
     ns::crtp::TocInfo info_;
     std::map<uint8_t, Block> blocks_;
     std::map<LogConfigId, Config> configs_;
-    LogConfigId nextConfig_ = 1;
-    std::size_t opsUsed_ = 0;
+    LogConfigId next_config_ = 1;
+    std::size_t ops_used_ = 0;
     TimestampUnwrapper clock_;
-    SampleHandler onSamples_;
+    SampleHandler on_samples_;
     Stats stats_;
 };
 

@@ -18,7 +18,7 @@ void MocapForwarder::assign(const Assignment& a) {
     std::lock_guard lock(mutex_);
     Assignment copy = a;
     copy.q_bm.normalize();
-    assignments_[a.bodyId] = copy;
+    assignments_[a.body_id] = copy;
 }
 
 void MocapForwarder::unassign(int32_t body_id) {
@@ -42,7 +42,7 @@ std::size_t MocapForwarder::forward(std::span<const MocapBody> bodies) {
         std::lock_guard lock(mutex_);
         ++stats_.frames;
         for (const MocapBody& b : bodies) {
-            const auto it = assignments_.find(b.bodyId);
+            const auto it = assignments_.find(b.body_id);
             if (it == assignments_.end()) {
                 ++stats_.unassigned;
                 continue;
@@ -53,13 +53,13 @@ std::size_t MocapForwarder::forward(std::span<const MocapBody> bodies) {
             }
             const Assignment& a = it->second;
             MocapPose p;
-            p.id = a.packedId;
+            p.id = a.packed_id;
             p.x_m = b.position_m.x();
             p.y_m = b.position_m.y();
             p.z_m = b.position_m.z();
             // Section 3.3: the body attitude from the marker attitude.
             p.q = ns::crtp::fromQuat(ns::applyMarkerCalibration(b.q_mv, a.q_bm));
-            p.hasOrientation = a.sendOrientation;
+            p.has_orientation = a.send_orientation;
             frame.push_back(p);
         }
         stats_.poses += frame.size();

@@ -18,7 +18,7 @@
 namespace ns::radio {
 
 struct MocapBody {
-    int32_t bodyId = 0;  // the mocap system's rigid-body id
+    int32_t body_id = 0;  // the mocap system's rigid-body id
     ns::Vec3 position_m = ns::Vec3::Zero();
     ns::Quat q_mv = ns::Quat::Identity();  // marker frame in the mocap frame
     bool tracked = true;
@@ -29,10 +29,10 @@ public:
     using Sink = std::function<void(std::span<const MocapPose>)>;
 
     struct Assignment {
-        int32_t bodyId = 0;
-        uint8_t packedId = 0;
+        int32_t body_id = 0;
+        uint8_t packed_id = 0;
         ns::Quat q_bm = ns::Quat::Identity();
-        bool sendOrientation = true;  // false: packed position only (e.g. a poor rigid body)
+        bool send_orientation = true;  // false: packed position only (e.g. a poor rigid body)
     };
 
     explicit MocapForwarder(Sink sink);

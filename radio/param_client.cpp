@@ -56,23 +56,23 @@ uint16_t idOf(const ns::crtp::Packet& p) {
 
 }  // namespace
 
-const char* toString(ParamStatus s) {
+const char* toString(ParamClientStatus s) {
     switch (s) {
-        case ParamStatus::Ok:
+        case ParamClientStatus::Ok:
             return "ok";
-        case ParamStatus::NoToc:
+        case ParamClientStatus::NoToc:
             return "no TOC yet";
-        case ParamStatus::UnknownName:
+        case ParamClientStatus::UnknownName:
             return "unknown parameter";
-        case ParamStatus::ReadOnly:
+        case ParamClientStatus::ReadOnly:
             return "parameter is read-only";
-        case ParamStatus::InvalidValue:
+        case ParamClientStatus::InvalidValue:
             return "value not representable in the parameter's type";
-        case ParamStatus::NotFound:
+        case ParamClientStatus::NotFound:
             return "vehicle does not know the parameter";
-        case ParamStatus::Mismatch:
+        case ParamClientStatus::Mismatch:
             return "write echo differs from the value written";
-        case ParamStatus::Timeout:
+        case ParamClientStatus::Timeout:
             return "no reply from the vehicle";
     }
     return "?";
@@ -225,7 +225,7 @@ ParamClient::ParamClient(CrtpConnection& connection, ParamClientConfig config)
     : connection_(connection),
       config_(std::move(config)),
       requests_(connection_, config_.clock ? config_.clock : steadyClientClock(), config_.requests),
-      fetcher_(TocKind::Param, requests_, TocCache(config_.cacheDir)) {}
+      fetcher_(TocKind::Param, requests_, TocCache(config_.cache_dir)) {}
 
 bool ParamClient::fetchToc(Progress progress, TocDone done) {
     return fetcher_.start(std::move(progress), [this, done](const TocFetcher::Result& r) {
@@ -255,14 +255,14 @@ bool ParamClient::tocFetching() const {
     return fetcher_.busy();
 }
 
-ParamStatus ParamClient::read(std::string_view name, Done done) {
+ParamClientStatus ParamClient::read(std::string_view name, Done done) {
     std::shared_ptr<const Toc> toc = this->toc();
     if (!toc) {
-        return ParamStatus::NoToc;
+        return ParamClientStatus::NoToc;
     }
     const TocEntry* e = toc->find(name);
     if (e == nullptr) {
-        return ParamStatus::UnknownName;
+        return ParamClientStatus::UnknownName;
     }
     const TocEntry entry = *e;
     const uint16_t id = entry.id;
@@ -275,60 +275,61 @@ ParamStatus ParamClient::read(std::string_view name, Done done) {
             ParamResult r;
             r.name = entry.fullName();
             if (reply == nullptr) {
-                r.status = ParamStatus::Timeout;
+                r.status = ParamClientStatus::Timeout;
             } else if (const auto d = ns::crtp::decodeParamReadReply(*reply); !d) {
-                r.status = ParamStatus::Mismatch;
+                r.status = ParamClientStatus::Mismatch;
             } else if (d->status != 0) {
-                r.status = ParamStatus::NotFound;
+                r.status = ParamClientStatus::NotFound;
             } else if (auto v = ParamNumber::fromRaw(entry.type, d->value.view())) {
                 r.value = *v;
                 learn(entry, *v);
             } else {
-                r.status = ParamStatus::Mismatch;  // size differs from the declared type
+                r.status = ParamClientStatus::Mismatch;  // size differs from the declared type
             }
             if (done) {
                 done(r);
             }
         },
         0, static_cast<uint32_t>(id) + 1);
-    return ParamStatus::Ok;
+    return ParamClientStatus::Ok;
 }
 
-ParamStatus ParamClient::write(std::string_view name, double value, Done done) {
+ParamClientStatus ParamClient::write(std::string_view name, double value, Done done) {
     std::shared_ptr<const Toc> toc = this->toc();
     if (!toc) {
-        return ParamStatus::NoToc;
+        return ParamClientStatus::NoToc;
     }
     const TocEntry* e = toc->find(name);
     if (e == nullptr) {
-        return ParamStatus::UnknownName;
+        return ParamClientStatus::UnknownName;
     }
     const auto v = ParamNumber::fromDouble(e->type, value);
     if (!v) {
-        return ns::crtp::paramReadOnly(e->type) ? ParamStatus::ReadOnly : ParamStatus::InvalidValue;
+        return ns::crtp::paramReadOnly(e->type) ? ParamClientStatus::ReadOnly
+                                                : ParamClientStatus::InvalidValue;
     }
     return write(name, *v, std::move(done));
 }
 
-ParamStatus ParamClient::write(std::string_view name, const ParamNumber& value, Done done) {
+ParamClientStatus ParamClient::write(std::string_view name, const ParamNumber& value, Done done) {
     std::shared_ptr<const Toc> toc = this->toc();
     if (!toc) {
-        return ParamStatus::NoToc;
+        return ParamClientStatus::NoToc;
     }
     const TocEntry* e = toc->find(name);
     if (e == nullptr) {
-        return ParamStatus::UnknownName;
+        return ParamClientStatus::UnknownName;
     }
     if (ns::crtp::paramReadOnly(e->type)) {
-        return ParamStatus::ReadOnly;
+        return ParamClientStatus::ReadOnly;
     }
     if (ns::crtp::paramValueType(value.type) != ns::crtp::paramValueType(e->type) ||
         value.raw.size != ns::crtp::paramValueSize(e->type)) {
-        return ParamStatus::InvalidValue;
+        return ParamClientStatus::InvalidValue;
     }
     const auto packet = ns::crtp::encodeParamWrite(e->id, value.raw);
     if (!packet) {
-        return ParamStatus::InvalidValue;
+        return ParamClientStatus::InvalidValue;
     }
     const TocEntry entry = *e;
     const uint16_t id = entry.id;
@@ -341,18 +342,18 @@ ParamStatus ParamClient::write(std::string_view name, const ParamNumber& value, 
             ParamResult r;
             r.name = entry.fullName();
             if (reply == nullptr) {
-                r.status = ParamStatus::Timeout;
+                r.status = ParamClientStatus::Timeout;
             } else {
                 const auto echoed = reply->payload().subspan(2);
                 const std::size_t n = ns::crtp::paramValueSize(entry.type);
                 if (n != 1 && echoed.size() == 1 && echoed[0] == ns::crtp::kErrNoEnt) {
-                    r.status = ParamStatus::NotFound;
+                    r.status = ParamClientStatus::NotFound;
                 } else if (auto v = ParamNumber::fromRaw(entry.type, echoed)) {
                     r.value = *v;
-                    r.status = *v == value ? ParamStatus::Ok : ParamStatus::Mismatch;
+                    r.status = *v == value ? ParamClientStatus::Ok : ParamClientStatus::Mismatch;
                     learn(entry, *v);
                 } else {
-                    r.status = ParamStatus::Mismatch;
+                    r.status = ParamClientStatus::Mismatch;
                 }
             }
             if (done) {
@@ -360,13 +361,13 @@ ParamStatus ParamClient::write(std::string_view name, const ParamNumber& value, 
             }
         },
         0, static_cast<uint32_t>(id) + 1);
-    return ParamStatus::Ok;
+    return ParamClientStatus::Ok;
 }
 
-ParamStatus ParamClient::readAll(Progress progress, std::function<void(std::size_t)> done) {
+ParamClientStatus ParamClient::readAll(Progress progress, std::function<void(std::size_t)> done) {
     std::shared_ptr<const Toc> toc = this->toc();
     if (!toc) {
-        return ParamStatus::NoToc;
+        return ParamClientStatus::NoToc;
     }
     struct Tally {
         std::mutex m;
@@ -379,7 +380,7 @@ ParamStatus ParamClient::readAll(Progress progress, std::function<void(std::size
         if (done) {
             done(0);
         }
-        return ParamStatus::Ok;
+        return ParamClientStatus::Ok;
     }
     for (const TocEntry& e : toc->entries()) {
         read(e.fullName(), [tally, total, progress, done](const ParamResult& r) {
@@ -401,7 +402,7 @@ ParamStatus ParamClient::readAll(Progress progress, std::function<void(std::size
             }
         });
     }
-    return ParamStatus::Ok;
+    return ParamClientStatus::Ok;
 }
 
 std::optional<ParamNumber> ParamClient::value(std::string_view name) const {
@@ -419,7 +420,7 @@ std::optional<ParamNumber> ParamClient::value(std::string_view name) const {
 
 void ParamClient::setUpdateHandler(UpdateHandler handler) {
     std::lock_guard lock(mutex_);
-    onUpdate_ = std::move(handler);
+    on_update_ = std::move(handler);
 }
 
 void ParamClient::learn(const TocEntry& e, const ParamNumber& v) {
@@ -427,7 +428,7 @@ void ParamClient::learn(const TocEntry& e, const ParamNumber& v) {
     {
         std::lock_guard lock(mutex_);
         values_[e.id] = v;
-        handler = onUpdate_;
+        handler = on_update_;
     }
     if (handler) {
         handler(e.fullName(), v);

@@ -6,7 +6,7 @@
 //
 // Asynchronous: calls return at once and report through callbacks, which run on the thread that
 // delivers the reply (the link's) or calls tick() (timeouts). Feed downlink packets through a
-// CrtpRouter (or handlePacket) and call tick() periodically.
+// CrtpClientRouter (or handlePacket) and call tick() periodically.
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -45,7 +45,7 @@ struct ParamNumber {
     }
 };
 
-enum class ParamStatus : uint8_t {
+enum class ParamClientStatus : uint8_t {
     Ok,
     NoToc,         // fetchToc() has not completed
     UnknownName,   // not in the TOC
@@ -55,17 +55,17 @@ enum class ParamStatus : uint8_t {
     Mismatch,      // the write echo carried other bytes than were written
     Timeout,       // no reply after every retry
 };
-const char* toString(ParamStatus s);
+const char* toString(ParamClientStatus s);
 
 struct ParamResult {
-    ParamStatus status = ParamStatus::Ok;
+    ParamClientStatus status = ParamClientStatus::Ok;
     std::string name;
     std::optional<ParamNumber> value;  // read: the value; write: the confirmed value
-    bool ok() const { return status == ParamStatus::Ok; }
+    bool ok() const { return status == ParamClientStatus::Ok; }
 };
 
 struct ParamClientConfig {
-    std::filesystem::path cacheDir;  // empty: no disk cache (TocCache::defaultDirectory() is one)
+    std::filesystem::path cache_dir;  // empty: no disk cache (TocCache::defaultDirectory() is one)
     RequestOptions requests;
     ClientClock clock;  // default steady_clock; pass the dongle's clock for emulated links
 };
@@ -84,12 +84,12 @@ public:
     std::shared_ptr<const Toc> toc() const;
     bool tocFetching() const;
 
-    ParamStatus read(std::string_view name, Done done);
+    ParamClientStatus read(std::string_view name, Done done);
     // Completes when the vehicle's echo arrives (or after the last retry, Timeout).
-    ParamStatus write(std::string_view name, double value, Done done);
-    ParamStatus write(std::string_view name, const ParamNumber& value, Done done);
+    ParamClientStatus write(std::string_view name, double value, Done done);
+    ParamClientStatus write(std::string_view name, const ParamNumber& value, Done done);
     // Reads every parameter (cflib does this after the TOC); `done` gets the number that failed.
-    ParamStatus readAll(Progress progress, std::function<void(std::size_t failed)> done);
+    ParamClientStatus readAll(Progress progress, std::function<void(std::size_t failed)> done);
 
     // Last known value (from a read, a confirmed write or a push).
     std::optional<ParamNumber> value(std::string_view name) const;
@@ -113,7 +113,7 @@ private:
     mutable std::mutex mutex_;
     std::shared_ptr<const Toc> toc_;
     std::unordered_map<uint16_t, ParamNumber> values_;
-    UpdateHandler onUpdate_;
+    UpdateHandler on_update_;
 };
 
 }  // namespace ns::radio

@@ -17,7 +17,7 @@ RadioConnection::~RadioConnection() {
 void RadioConnection::close() {
     if (running_.exchange(false)) {
         {
-            std::lock_guard lock(wakeMutex_);
+            std::lock_guard lock(wake_mutex_);
             kicked_ = true;
         }
         wake_.notify_all();
@@ -32,7 +32,7 @@ bool RadioConnection::send(const ns::crtp::Packet& packet, Priority priority) {
         return false;
     }
     {
-        std::lock_guard lock(wakeMutex_);
+        std::lock_guard lock(wake_mutex_);
         kicked_ = true;
     }
     wake_.notify_one();
@@ -61,29 +61,29 @@ bool RadioConnection::waitConnected(std::chrono::milliseconds timeout) {
 void RadioConnection::run() {
     link_.connect();
     unsigned empty_polls = 0;
-    const auto min_period = options_.rateLimit > 0
-                                ? std::chrono::microseconds(1'000'000 / options_.rateLimit)
+    const auto min_period = options_.rate_limit > 0
+                                ? std::chrono::microseconds(1'000'000 / options_.rate_limit)
                                 : std::chrono::microseconds(0);
     while (running_) {
         const auto started = std::chrono::steady_clock::now();
         const Link::TransferReport r = link_.transferOnce(true);
         std::chrono::microseconds pause{0};
         if (r.error == DongleError::Disconnected) {
-            pause = options_.retryInterval;
-        } else if (!r.sent || (r.poll && !r.downlinkData)) {
+            pause = options_.retry_interval;
+        } else if (!r.sent || (r.poll && !r.downlink_data)) {
             // An empty ack is 1 byte (0xF3), so count delivered data, not ack length: cflib's
             // back-off checks the length and never triggers (docs/crtp.md, docs/protocol.md).
             ++empty_polls;
         } else {
             empty_polls = 0;
         }
-        if (empty_polls >= options_.emptyPollsBeforeBackoff) {
-            pause = std::max(pause, options_.idlePollInterval);
+        if (empty_polls >= options_.empty_polls_before_backoff) {
+            pause = std::max(pause, options_.idle_poll_interval);
         }
         pause = std::max(pause, std::chrono::duration_cast<std::chrono::microseconds>(
                                     min_period - (std::chrono::steady_clock::now() - started)));
         if (pause.count() > 0) {
-            std::unique_lock lock(wakeMutex_);
+            std::unique_lock lock(wake_mutex_);
             wake_.wait_for(lock, pause, [&] { return kicked_; });
             if (kicked_) {
                 empty_polls = 0;
@@ -118,14 +118,14 @@ std::unique_ptr<CrtpConnection> openConnection(std::string_view text, DongleProv
         case UriScheme::RadioBroadcast:
             break;
     }
-    if (uri.addressWildcard) {
+    if (uri.address_wildcard) {
         throw TransportError("radio URI with address '*' sniffs, it cannot talk to a vehicle: " +
                              std::string(text));
     }
     static UsbDongleProvider usb;
     DongleProvider& provider = radios != nullptr ? *radios : usb;
-    if (uri.flags.rateLimit) {
-        options.rateLimit = *uri.flags.rateLimit;
+    if (uri.flags.rate_limit) {
+        options.rate_limit = *uri.flags.rate_limit;
     }
     return std::make_unique<RadioConnection>(provider.dongleFor(uri.dongle),
                                              LinkConfig::fromUri(uri), options);

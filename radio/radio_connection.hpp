@@ -1,7 +1,7 @@
 #pragma once
 // A Link with its own thread, for talking to one vehicle the way cflib does (the swarm scheduler
 // drives Links itself instead). The thread connects, then transfers continuously while there is
-// traffic and backs off to `idlePollInterval` after a run of empty polls. Plus openConnection():
+// traffic and backs off to `idle_poll_interval` after a run of empty polls. Plus openConnection():
 // a URI in, a CrtpConnection out.
 #include <atomic>
 #include <condition_variable>
@@ -15,13 +15,13 @@
 namespace ns::radio {
 
 struct RadioConnectionOptions {
-    // After this many polls without downlink data, poll only every idlePollInterval.
-    unsigned emptyPollsBeforeBackoff = 10;
-    std::chrono::microseconds idlePollInterval{10'000};
+    // After this many polls without downlink data, poll only every idle_poll_interval.
+    unsigned empty_polls_before_backoff = 10;
+    std::chrono::microseconds idle_poll_interval{10'000};
     // cflib rate_limit: at most this many transfers per second (0 = unlimited).
-    unsigned rateLimit = 0;
+    unsigned rate_limit = 0;
     // While Lost because the dongle is gone, retry this often.
-    std::chrono::milliseconds retryInterval{100};
+    std::chrono::milliseconds retry_interval{100};
 };
 
 class RadioConnection : public CrtpConnection {
@@ -50,7 +50,7 @@ private:
     Link link_;
     RadioConnectionOptions options_;
     std::atomic<bool> running_{true};
-    std::mutex wakeMutex_;
+    std::mutex wake_mutex_;
     std::condition_variable wake_;
     bool kicked_ = false;
     std::thread thread_;

@@ -73,41 +73,41 @@ SwarmScheduler::~SwarmScheduler() = default;
 
 SwarmScheduler::VehicleId SwarmScheduler::addVehicle(LinkConfig config,
                                                      std::optional<uint8_t> mocap_id) {
-    if (!config.radio.ackEnable) {
+    if (!config.radio.ack_enable) {
         throw std::invalid_argument("swarm scheduler: " + config.uri +
                                     " is a broadcast link; vehicles need acked links");
     }
     config.autoping = true;  // the scheduler decides when to poll
-    config.lostAfterFailures = config_.lostAfterFailures;
-    config.lostAfterSilence = config_.lostAfterSilence;
+    config.lost_after_failures = config_.lost_after_failures;
+    config.lost_after_silence = config_.lost_after_silence;
     std::lock_guard lock(mutex_);
-    if (broadcastSettings_) {
-        if (config.radio.channel != broadcastSettings_->channel ||
-            config.radio.dataRate != broadcastSettings_->dataRate) {
+    if (broadcast_settings_) {
+        if (config.radio.channel != broadcast_settings_->channel ||
+            config.radio.data_rate != broadcast_settings_->data_rate) {
             throw std::invalid_argument("swarm scheduler: " + config.uri + " is not on channel " +
-                                        std::to_string(broadcastSettings_->channel) + "/" +
-                                        std::string(toString(broadcastSettings_->dataRate)) +
+                                        std::to_string(broadcast_settings_->channel) + "/" +
+                                        std::string(toString(broadcast_settings_->data_rate)) +
                                         " served by this dongle");
         }
         // One ARC/ARD/power for everybody keeps unicast<->broadcast switches to address + ack.
-        config.radio.arc = broadcastSettings_->arc;
-        config.radio.ard = broadcastSettings_->ard;
-        config.radio.power = broadcastSettings_->power;
+        config.radio.arc = broadcast_settings_->arc;
+        config.radio.ard = broadcast_settings_->ard;
+        config.radio.power = broadcast_settings_->power;
     } else {
         RadioSettings b = config.radio;
         b.address = kBroadcastAddress;
-        b.ackEnable = false;
-        broadcastSettings_ = b;
+        b.ack_enable = false;
+        broadcast_settings_ = b;
     }
-    auto v = std::make_unique<Vehicle>();
-    v->mocapId = mocap_id.value_or(ns::crtp::packedIdFromAddress(config.radio.address));
+    auto v = std::make_unique<ScheduledVehicle>();
+    v->mocap_id = mocap_id.value_or(ns::crtp::packedIdFromAddress(config.radio.address));
     v->link = std::make_unique<Link>(dongle_, std::move(config));
     const VehicleId id = vehicles_.size();
     v->link->setStateHandler([this, id](LinkState s, const std::string& reason) {
         StateHandler h;
         {
             std::lock_guard l(mutex_);
-            h = onState_;
+            h = on_state_;
         }
         if (h) {
             h(id, s, reason);
@@ -138,7 +138,7 @@ std::optional<RadioSettings> SwarmScheduler::radioSettings() const {
 std::optional<SwarmScheduler::VehicleId> SwarmScheduler::findByMocapId(uint8_t id) const {
     std::lock_guard lock(mutex_);
     for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-        if (vehicles_[i]->mocapId == id) {
+        if (vehicles_[i]->mocap_id == id) {
             return i;
         }
     }
@@ -147,7 +147,7 @@ std::optional<SwarmScheduler::VehicleId> SwarmScheduler::findByMocapId(uint8_t i
 
 uint8_t SwarmScheduler::mocapId(VehicleId v) const {
     std::lock_guard lock(mutex_);
-    return vehicles_.at(v)->mocapId;
+    return vehicles_.at(v)->mocap_id;
 }
 
 Link& SwarmScheduler::link(VehicleId v) {
@@ -157,19 +157,19 @@ Link& SwarmScheduler::link(VehicleId v) {
 
 void SwarmScheduler::wake() {
     {
-        std::lock_guard lock(wakeMutex_);
+        std::lock_guard lock(wake_mutex_);
         woken_ = true;
     }
-    wakeCv_.notify_all();
+    wake_cv_.notify_all();
 }
 
 void SwarmScheduler::submitPoses(std::span<const MocapPose> frame) {
     {
         std::lock_guard lock(mutex_);
-        ++stats_.poseFrames;
-        stats_.posePacketsSuperseded += poses_.size();
+        ++stats_.pose_frames;
+        stats_.pose_packets_superseded += poses_.size();
         poses_.clear();
-        if (dongleGone_ || vehicles_.empty()) {
+        if (dongle_gone_ || vehicles_.empty()) {
             return;
         }
         std::vector<std::pair<ns::crtp::PackedPose, std::size_t>> with_q;
@@ -178,15 +178,15 @@ void SwarmScheduler::submitPoses(std::span<const MocapPose> frame) {
         for (const MocapPose& m : frame) {
             std::size_t who = kNobody;
             for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-                if (vehicles_[i]->mocapId == m.id) {
+                if (vehicles_[i]->mocap_id == m.id) {
                     who = i;
                     break;
                 }
             }
-            if (who == kNobody && !config_.forwardAllPoses) {
+            if (who == kNobody && !config_.forward_all_poses) {
                 continue;
             }
-            if (m.hasOrientation && ns::crtp::quatUsable(m.q)) {
+            if (m.has_orientation && ns::crtp::quatUsable(m.q)) {
                 with_q.emplace_back(ns::crtp::PackedPose{m.id, m.x_m, m.y_m, m.z_m, m.q}, who);
             } else {
                 without_q.emplace_back(ns::crtp::PackedPosition{m.id, m.x_m, m.y_m, m.z_m}, who);
@@ -198,10 +198,10 @@ void SwarmScheduler::submitPoses(std::span<const MocapPose> frame) {
             std::rotate(
                 with_q.begin(),
                 with_q.begin() + static_cast<std::ptrdiff_t>(
-                                     (frameCounter_ * ns::crtp::kMaxPackedPoses) % with_q.size()),
+                                     (frame_counter_ * ns::crtp::kMaxPackedPoses) % with_q.size()),
                 with_q.end());
         }
-        ++frameCounter_;
+        ++frame_counter_;
         std::vector<std::pair<AirPacket, std::vector<std::size_t>>> packets;
         packInto<ns::crtp::PackedPose, ns::crtp::kMaxPackedPoses>(
             with_q, [](auto s) { return ns::crtp::encodePackedPoses(s); }, packets);
@@ -228,20 +228,20 @@ bool SwarmScheduler::submitSetpoint(VehicleId v, const ns::crtp::Packet& setpoin
     const Nanos now = dongle_.now();  // not under mutex_: the dongle's lock is held on air
     {
         std::lock_guard lock(mutex_);
-        Vehicle& veh = *vehicles_.at(v);
-        ++veh.stats.setpointsSubmitted;
+        ScheduledVehicle& veh = *vehicles_.at(v);
+        ++veh.stats.setpoints_submitted;
         if (veh.setpoint) {
-            ++veh.stats.setpointsSuperseded;
+            ++veh.stats.setpoints_superseded;
         }
         if (veh.packed) {
-            ++veh.stats.setpointsSuperseded;
+            ++veh.stats.setpoints_superseded;
         }
         veh.packed.reset();
         veh.setpoint.reset();
-        if (config_.packSetpoints) {
-            veh.packed = packable(setpoint, veh.mocapId);
+        if (config_.pack_setpoints) {
+            veh.packed = packable(setpoint, veh.mocap_id);
         }
-        veh.setpointAt = now;
+        veh.setpoint_at = now;
         if (!veh.packed) {
             // Held here, not in the link's queue, so that a request slot for this vehicle really
             // sends the request instead of the (higher-priority) setpoint.
@@ -277,7 +277,7 @@ bool SwarmScheduler::broadcast(const ns::crtp::Packet& packet, unsigned repeats)
     {
         std::lock_guard lock(mutex_);
         ok = queueBroadcastLocked(commands_, packet,
-                                  repeats == 0 ? config_.commandRepeats : repeats);
+                                  repeats == 0 ? config_.command_repeats : repeats);
     }
     wake();
     return ok;
@@ -316,10 +316,10 @@ void SwarmScheduler::emergencyStopAll() {
         // Copies of the two kinds alternate (the queue is worked round-robin), so a burst of
         // interference cannot take out every copy of one kind.
         queueBroadcastLocked(emergency_, ns::crtp::encodeSupervisorEmergencyStop(),
-                             config_.emergencyRepeats);
-        if (config_.legacyEmergencyStop) {
+                             config_.emergency_repeats);
+        if (config_.legacy_emergency_stop) {
             queueBroadcastLocked(emergency_, ns::crtp::encodeLocEmergencyStop(),
-                                 config_.emergencyRepeats);
+                                 config_.emergency_repeats);
         }
         for (auto& v : vehicles_) {
             v->urgent = true;
@@ -336,9 +336,9 @@ void SwarmScheduler::emergencyStop(VehicleId v) {
     Link* l;
     {
         std::lock_guard lock(mutex_);
-        Vehicle& veh = *vehicles_.at(v);
+        ScheduledVehicle& veh = *vehicles_.at(v);
         veh.urgent = true;
-        veh.nextAttempt = Nanos{0};  // an e-stop skips the backoff
+        veh.next_attempt = Nanos{0};  // an e-stop skips the backoff
         l = veh.link.get();
     }
     l->send(ns::crtp::encodeSupervisorEmergencyStop(), Priority::Emergency);
@@ -350,7 +350,7 @@ std::optional<AirPacket> SwarmScheduler::packSetpointsLocked(std::vector<Vehicle
     const std::size_t n = vehicles_.size();
     std::vector<std::size_t> picked;
     for (std::size_t k = 0; k < n && picked.size() < ns::crtp::kMaxPackedSetpoints; ++k) {
-        const std::size_t i = (packedCursor_ + k) % n;
+        const std::size_t i = (packed_cursor_ + k) % n;
         if (vehicles_[i]->packed) {
             picked.push_back(i);
         }
@@ -364,7 +364,7 @@ std::optional<AirPacket> SwarmScheduler::packSetpointsLocked(std::vector<Vehicle
     }
     const auto p = ns::crtp::encodePackedSetpoints(
         std::span<const ns::crtp::PackedSetpoint>(items.data(), picked.size()));
-    packedCursor_ = (picked.back() + 1) % n;
+    packed_cursor_ = (picked.back() + 1) % n;
     for (std::size_t i : picked) {
         vehicles_[i]->packed.reset();
     }
@@ -375,16 +375,16 @@ std::optional<AirPacket> SwarmScheduler::packSetpointsLocked(std::vector<Vehicle
     return AirPacket::fromCrtp(*p);
 }
 
-bool SwarmScheduler::eligibleLocked(const Vehicle& v, Nanos now) const {
-    return now >= v.nextAttempt;
+bool SwarmScheduler::eligibleLocked(const ScheduledVehicle& v, Nanos now) const {
+    return now >= v.next_attempt;
 }
 
 std::optional<SwarmScheduler::VehicleId> SwarmScheduler::roundRobinLocked(
-    std::size_t& cursor, Nanos now, const std::function<bool(const Vehicle&)>& want) {
+    std::size_t& cursor, Nanos now, const std::function<bool(const ScheduledVehicle&)>& want) {
     const std::size_t n = vehicles_.size();
     for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = (cursor + k) % n;
-        const Vehicle& v = *vehicles_[i];
+        const ScheduledVehicle& v = *vehicles_[i];
         if (eligibleLocked(v, now) && want(v)) {
             cursor = (i + 1) % n;
             return i;
@@ -426,7 +426,8 @@ std::optional<SwarmScheduler::Action> SwarmScheduler::urgentActionLocked(Nanos n
     // Scanned from the first vehicle each time: every flagged vehicle (a unicast e-stop) goes
     // out before any other traffic, so the order among them does not matter.
     std::size_t urgent_cursor = 0;
-    if (auto i = roundRobinLocked(urgent_cursor, now, [](const Vehicle& v) { return v.urgent; })) {
+    if (auto i = roundRobinLocked(urgent_cursor, now,
+                                  [](const ScheduledVehicle& v) { return v.urgent; })) {
         return unicastAction(*i, Slot::Urgent);
     }
     return std::nullopt;
@@ -441,13 +442,13 @@ std::optional<SwarmScheduler::Action> SwarmScheduler::posesActionLocked() {
     PosePacket p = std::move(poses_.front());
     poses_.pop_front();
     a.first = p.air;
-    a.poseVehicles = std::move(p.vehicles);
+    a.pose_vehicles = std::move(p.vehicles);
     // Two equal-size packets share one USB transfer on dongles with double broadcast.
     if (!poses_.empty() && poses_.front().air.size == a.first.size &&
         a.first.size > kMaxAirPayload / 2) {
         a.second = poses_.front().air;
-        a.poseVehicles.insert(a.poseVehicles.end(), poses_.front().vehicles.begin(),
-                              poses_.front().vehicles.end());
+        a.pose_vehicles.insert(a.pose_vehicles.end(), poses_.front().vehicles.begin(),
+                               poses_.front().vehicles.end());
         poses_.pop_front();
     }
     return a;
@@ -458,24 +459,24 @@ std::optional<SwarmScheduler::Action> SwarmScheduler::commandActionLocked(Nanos 
     if (commands_.empty()) {
         return std::nullopt;
     }
-    // Copies are spaced (repeatSpacing) so that one burst of interference cannot take them all.
-    if (now < nextCommandAt_) {
-        next_due = std::min(next_due, nextCommandAt_);
+    // Copies are spaced (repeat_spacing) so that one burst of interference cannot take them all.
+    if (now < next_command_at_) {
+        next_due = std::min(next_due, next_command_at_);
         return std::nullopt;
     }
     Action a;
     a.kind = Action::Kind::Command;
     a.first = takeRepeatedCopyLocked(commands_);
-    nextCommandAt_ = now + config_.repeatSpacing;
+    next_command_at_ = now + config_.repeat_spacing;
     return a;
 }
 
 void SwarmScheduler::dropStaleSetpointsLocked(Nanos now) {
     for (auto& v : vehicles_) {
-        if ((v->setpoint || v->packed) && now - v->setpointAt > config_.setpointMaxAge) {
+        if ((v->setpoint || v->packed) && now - v->setpoint_at > config_.setpoint_max_age) {
             v->setpoint.reset();
             v->packed.reset();
-            ++v->stats.setpointsStale;
+            ++v->stats.setpoints_stale;
         }
     }
 }
@@ -496,32 +497,34 @@ std::optional<SwarmScheduler::Action> SwarmScheduler::packedSetpointsActionLocke
             a.second = *air2;
         }
     }
-    a.poseVehicles = std::move(who);
+    a.pose_vehicles = std::move(who);
     return a;
 }
 
 std::optional<SwarmScheduler::Action> SwarmScheduler::streamedUnicastActionLocked(Nanos now) {
-    auto has_request = [](const Vehicle& v) { return v.link->hasPending(); };
+    auto has_request = [](const ScheduledVehicle& v) { return v.link->hasPending(); };
     // Setpoints outrank requests, but a long run of setpoints yields one slot to a request so
     // that a parameter read cannot starve while the swarm flies.
     const bool share_due =
-        config_.requestShareEvery != 0 && setpointRun_ >= config_.requestShareEvery;
+        config_.request_share_every != 0 && setpoint_run_ >= config_.request_share_every;
     if (share_due) {
-        if (auto i = roundRobinLocked(requestCursor_, now, has_request)) {
-            setpointRun_ = 0;
+        if (auto i = roundRobinLocked(request_cursor_, now, has_request)) {
+            setpoint_run_ = 0;
             return unicastAction(*i, Slot::Request);
         }
     }
-    if (auto i = roundRobinLocked(setpointCursor_, now,
-                                  [](const Vehicle& v) { return v.setpoint.has_value(); })) {
-        ++setpointRun_;
+    if (auto i = roundRobinLocked(setpoint_cursor_, now, [](const ScheduledVehicle& v) {
+            return v.setpoint.has_value();
+        })) {
+        ++setpoint_run_;
         return unicastAction(*i, Slot::Setpoint);
     }
-    setpointRun_ = 0;
-    if (auto i = roundRobinLocked(requestCursor_, now, has_request)) {
+    setpoint_run_ = 0;
+    if (auto i = roundRobinLocked(request_cursor_, now, has_request)) {
         return unicastAction(*i, Slot::Request);
     }
-    if (auto i = roundRobinLocked(drainCursor_, now, [](const Vehicle& v) { return v.drain; })) {
+    if (auto i = roundRobinLocked(drain_cursor_, now,
+                                  [](const ScheduledVehicle& v) { return v.drain; })) {
         return unicastAction(*i, Slot::Drain);
     }
     return std::nullopt;
@@ -531,13 +534,13 @@ std::optional<SwarmScheduler::Action> SwarmScheduler::pollActionLocked(Nanos now
     // The vehicle waiting longest first.
     std::optional<VehicleId> oldest;
     for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-        const Vehicle& v = *vehicles_[i];
-        const Nanos due = std::max(v.lastTransfer + config_.pollInterval, v.nextAttempt);
+        const ScheduledVehicle& v = *vehicles_[i];
+        const Nanos due = std::max(v.last_transfer + config_.poll_interval, v.next_attempt);
         if (due > now) {
             next_due = std::min(next_due, due);
             continue;
         }
-        if (!oldest || v.lastTransfer < vehicles_[*oldest]->lastTransfer) {
+        if (!oldest || v.last_transfer < vehicles_[*oldest]->last_transfer) {
             oldest = i;
         }
     }
@@ -551,7 +554,7 @@ void SwarmScheduler::noteBackoffDueLocked(Nanos now, Nanos& next_due) const {
     // Vehicles in backoff with something to send wake the scheduler when their backoff ends.
     for (const auto& v : vehicles_) {
         if (!eligibleLocked(*v, now) && (v->setpoint || v->urgent || v->drain)) {
-            next_due = std::min(next_due, v->nextAttempt);
+            next_due = std::min(next_due, v->next_attempt);
         }
     }
 }
@@ -560,7 +563,7 @@ void SwarmScheduler::noteBackoffDueLocked(Nanos now, Nanos& next_due) const {
 // something to do decides.
 SwarmScheduler::Action SwarmScheduler::decideLocked(Nanos now, Nanos& next_due) {
     next_due = kNever;
-    if (vehicles_.empty() || !broadcastSettings_) {
+    if (vehicles_.empty() || !broadcast_settings_) {
         return {};
     }
     if (auto a = emergencyActionLocked()) {
@@ -596,34 +599,34 @@ SwarmScheduler::StepResult SwarmScheduler::step() {
     {
         std::lock_guard lock(mutex_);
         ++stats_.steps;
-        if (dongleGone_) {
-            if (now < nextDongleProbe_) {
-                ++stats_.idleSteps;
-                result.nextDue = nextDongleProbe_;
+        if (dongle_gone_) {
+            if (now < next_dongle_probe_) {
+                ++stats_.idle_steps;
+                result.next_due = next_dongle_probe_;
                 return result;
             }
-            nextDongleProbe_ = now + config_.dongleRetryInterval;
+            next_dongle_probe_ = now + config_.dongle_retry_interval;
         }
     }
     if (dongleLost()) {
         if (!dongle_.present()) {
-            result.nextDue = now + config_.dongleRetryInterval;
+            result.next_due = now + config_.dongle_retry_interval;
             return result;
         }
         // Back: the links are Lost and redo their handshake on their next transfer.
         std::lock_guard lock(mutex_);
-        dongleGone_ = false;
+        dongle_gone_ = false;
         for (auto& v : vehicles_) {
             v->failures = 0;
-            v->nextAttempt = Nanos{0};
+            v->next_attempt = Nanos{0};
             v->backoff = Nanos{0};
         }
     }
     {
         std::lock_guard lock(mutex_);
-        a = decideLocked(now, result.nextDue);
+        a = decideLocked(now, result.next_due);
         if (a.kind == Action::Kind::None) {
-            ++stats_.idleSteps;
+            ++stats_.idle_steps;
             return result;
         }
     }
@@ -640,7 +643,7 @@ void SwarmScheduler::performBroadcast(const Action& a) {
     RadioSettings s;
     {
         std::lock_guard lock(mutex_);
-        s = *broadcastSettings_;
+        s = *broadcast_settings_;
     }
     const DongleError e =
         a.second ? dongle_.broadcastPair(s, a.first, *a.second) : dongle_.broadcast(s, a.first);
@@ -651,34 +654,34 @@ void SwarmScheduler::performBroadcast(const Action& a) {
     const DongleInfo info = dongle_.info();
     std::lock_guard lock(mutex_);
     const unsigned packets = a.second ? 2 : 1;
-    stats_.broadcastUsbTransfers +=
-        a.second && !(info.doubleBroadcast && !info.inlineSettings) ? 2 : 1;
+    stats_.broadcast_usb_transfers +=
+        a.second && !(info.double_broadcast && !info.inline_settings) ? 2 : 1;
     if (e != DongleError::None) {
-        ++stats_.dongleErrors;
+        ++stats_.dongle_errors;
         return;
     }
-    stats_.broadcastPackets += packets;
+    stats_.broadcast_packets += packets;
     switch (a.kind) {
         case Action::Kind::Emergency:
-            ++stats_.emergencyCopies;
+            ++stats_.emergency_copies;
             break;
         case Action::Kind::Command:
-            ++stats_.commandCopies;
+            ++stats_.command_copies;
             break;
         case Action::Kind::PackedSetpoints:
-            stats_.packedSetpointPackets += packets;
-            for (VehicleId v : a.poseVehicles) {
+            stats_.packed_setpoint_packets += packets;
+            for (VehicleId v : a.pose_vehicles) {
                 if (v < vehicles_.size()) {
-                    ++vehicles_[v]->stats.setpointsSent;
-                    ++vehicles_[v]->stats.setpointsPacked;
+                    ++vehicles_[v]->stats.setpoints_sent;
+                    ++vehicles_[v]->stats.setpoints_packed;
                 }
             }
             break;
         case Action::Kind::Poses:
-            stats_.posePacketsSent += packets;
-            for (VehicleId v : a.poseVehicles) {
+            stats_.pose_packets_sent += packets;
+            for (VehicleId v : a.pose_vehicles) {
                 if (v < vehicles_.size()) {
-                    ++vehicles_[v]->stats.posesBroadcast;
+                    ++vehicles_[v]->stats.poses_broadcast;
                 }
             }
             break;
@@ -691,7 +694,7 @@ void SwarmScheduler::performUnicast(const Action& a, Nanos now) {
     Link* link;
     {
         std::lock_guard lock(mutex_);
-        Vehicle& v = *vehicles_[a.vehicle];
+        ScheduledVehicle& v = *vehicles_[a.vehicle];
         link = v.link.get();
         if (a.slot == Slot::Setpoint && v.setpoint) {
             // Replaces an older setpoint still queued after a failed transfer. If that transfer
@@ -706,43 +709,43 @@ void SwarmScheduler::performUnicast(const Action& a, Nanos now) {
         return;
     }
     std::lock_guard lock(mutex_);
-    ++stats_.unicastTransfers;
-    Vehicle& v = *vehicles_[a.vehicle];
-    v.lastTransfer = now;
+    ++stats_.unicast_transfers;
+    ScheduledVehicle& v = *vehicles_[a.vehicle];
+    v.last_transfer = now;
     if (r.error != DongleError::None) {
-        ++stats_.dongleErrors;
+        ++stats_.dongle_errors;
     }
     if (r.poll) {
         ++v.stats.polls;
     } else if (a.slot == Slot::Request) {
-        ++v.stats.requestTransfers;
+        ++v.stats.request_transfers;
     }
     if (!r.poll && a.slot != Slot::Setpoint) {
-        v.lastRequest = now;
+        v.last_request = now;
     }
     if (r.acked) {
         v.failures = 0;
         v.backoff = Nanos{0};
-        v.nextAttempt = Nanos{0};
+        v.next_attempt = Nanos{0};
         if (r.delivered) {
             if (a.slot == Slot::Setpoint) {
-                ++v.stats.setpointsSent;
+                ++v.stats.setpoints_sent;
             } else if (a.slot == Slot::Urgent) {
                 v.urgent = false;
             }
         }
         // An ack that carried data suggests more is queued on the vehicle when it comes in a
         // burst or answers a request; a lone periodic log packet does not.
-        v.drain = r.downlinkData &&
-                  (v.lastAckHadData || now - v.lastRequest <= config_.drainAfterRequest);
-        v.lastAckHadData = r.downlinkData;
+        v.drain = r.downlink_data &&
+                  (v.last_ack_had_data || now - v.last_request <= config_.drain_after_request);
+        v.last_ack_had_data = r.downlink_data;
         return;
     }
-    ++v.stats.failedTransfers;
-    if (++v.failures >= config_.failuresBeforeBackoff) {
-        v.backoff = v.backoff.count() == 0 ? config_.backoffMin
-                                           : std::min(config_.backoffMax, v.backoff * 2);
-        v.nextAttempt = now + v.backoff;
+    ++v.stats.failed_transfers;
+    if (++v.failures >= config_.failures_before_backoff) {
+        v.backoff = v.backoff.count() == 0 ? config_.backoff_min
+                                           : std::min(config_.backoff_max, v.backoff * 2);
+        v.next_attempt = now + v.backoff;
         ++v.stats.backoffs;
     }
 }
@@ -751,12 +754,12 @@ void SwarmScheduler::dongleGone() {
     std::vector<Link*> links;
     {
         std::lock_guard lock(mutex_);
-        if (!dongleGone_) {
-            ++stats_.dongleLosses;
+        if (!dongle_gone_) {
+            ++stats_.dongle_losses;
         }
-        dongleGone_ = true;
-        nextDongleProbe_ = dongle_.now() + config_.dongleRetryInterval;
-        stats_.posePacketsSuperseded += poses_.size();
+        dongle_gone_ = true;
+        next_dongle_probe_ = dongle_.now() + config_.dongle_retry_interval;
+        stats_.pose_packets_superseded += poses_.size();
         poses_.clear();
         for (auto& v : vehicles_) {
             links.push_back(v->link.get());
@@ -775,14 +778,14 @@ void SwarmScheduler::runUntil(Nanos t) {
     while (dongle_.now() < t) {
         const StepResult r = step();
         if (!r.worked) {
-            idleUntil(std::min(r.nextDue, t));
+            idleUntil(std::min(r.next_due, t));
         }
     }
 }
 
 void SwarmScheduler::idleUntil(Nanos t) {
     if (auto* emu = dynamic_cast<EmulatedDongle*>(&dongle_);
-        emu != nullptr && !emu->config().realTime) {
+        emu != nullptr && !emu->config().real_time) {
         emu->advanceTo(t);
         return;
     }
@@ -790,15 +793,15 @@ void SwarmScheduler::idleUntil(Nanos t) {
     if (wait <= Nanos{0}) {
         return;
     }
-    std::unique_lock lock(wakeMutex_);
-    wakeCv_.wait_for(lock, std::min<Nanos>(wait, std::chrono::milliseconds(50)),
-                     [this] { return woken_; });
+    std::unique_lock lock(wake_mutex_);
+    wake_cv_.wait_for(lock, std::min<Nanos>(wait, std::chrono::milliseconds(50)),
+                      [this] { return woken_; });
     woken_ = false;
 }
 
 LinkState SwarmScheduler::state(VehicleId v) const {
     std::lock_guard lock(mutex_);
-    if (dongleGone_) {
+    if (dongle_gone_) {
         return LinkState::Lost;
     }
     return vehicles_.at(v)->link->state();
@@ -806,15 +809,15 @@ LinkState SwarmScheduler::state(VehicleId v) const {
 
 bool SwarmScheduler::dongleLost() const {
     std::lock_guard lock(mutex_);
-    return dongleGone_;
+    return dongle_gone_;
 }
 
 SwarmVehicleStats SwarmScheduler::vehicleStats(VehicleId v) const {
     std::lock_guard lock(mutex_);
-    const Vehicle& veh = *vehicles_.at(v);
+    const ScheduledVehicle& veh = *vehicles_.at(v);
     SwarmVehicleStats s = veh.stats;
     s.link = veh.link->stats();
-    s.state = dongleGone_ ? LinkState::Lost : veh.link->state();
+    s.state = dongle_gone_ ? LinkState::Lost : veh.link->state();
     return s;
 }
 
@@ -825,7 +828,7 @@ SwarmSchedulerStats SwarmScheduler::stats() const {
 
 void SwarmScheduler::setStateHandler(StateHandler handler) {
     std::lock_guard lock(mutex_);
-    onState_ = std::move(handler);
+    on_state_ = std::move(handler);
 }
 
 // --- SwarmRadio ---
@@ -848,7 +851,7 @@ SwarmScheduler& SwarmRadio::laneFor(const RadioSettings& s, std::size_t& index) 
     for (std::size_t i = 0; i < lanes_.size(); ++i) {
         if (lanes_[i].scheduler) {
             const auto r = lanes_[i].scheduler->radioSettings();
-            if (r && r->channel == s.channel && r->dataRate == s.dataRate) {
+            if (r && r->channel == s.channel && r->data_rate == s.data_rate) {
                 index = i;
                 return *lanes_[i].scheduler;
             }
@@ -864,7 +867,7 @@ SwarmScheduler& SwarmRadio::laneFor(const RadioSettings& s, std::size_t& index) 
         }
     }
     throw std::runtime_error("SwarmRadio: channel " + std::to_string(s.channel) + "/" +
-                             std::string(toString(s.dataRate)) + " needs a dongle; all " +
+                             std::string(toString(s.data_rate)) + " needs a dongle; all " +
                              std::to_string(lanes_.size()) + " serve other channels");
 }
 
@@ -962,7 +965,7 @@ void SwarmRadio::start() {
                 const auto r = s->step();
                 if (!r.worked) {
                     const auto now = s->now();
-                    s->idleUntil(std::min(r.nextDue, now + std::chrono::milliseconds(5)));
+                    s->idleUntil(std::min(r.next_due, now + std::chrono::milliseconds(5)));
                 }
             }
         });

@@ -1,6 +1,6 @@
 #pragma once
 // One Crazyradio serving every vehicle on its channel, the way Crazyswarm drives a swarm
-// (docs/crtp.md, docs/protocol.md), with standard CRTP messages unless packSetpoints is set:
+// (docs/crtp.md, docs/protocol.md), with standard CRTP messages unless pack_setpoints is set:
 //   * motion-capture poses go out once per mocap frame as packed-pose broadcasts (port 6 ch 1
 //     type 9, two vehicles per packet; vehicles without orientation as packed positions, four per
 //     packet), paired into one USB transfer where the dongle can;
@@ -9,14 +9,14 @@
 //     nothing else to receive;
 //   * high-level / safety broadcasts (takeoff, land, stop, e-stop) are repeated for reliability.
 // Order of service: e-stop broadcasts, unicast e-stops, this frame's poses, broadcast commands
-// (spaced copies), packed setpoint broadcasts (packSetpoints), setpoints (round-robin), requests
+// (spaced copies), packed setpoint broadcasts (pack_setpoints), setpoints (round-robin), requests
 // (round-robin, with a guaranteed share), drain polls after an ack brought data, then periodic
 // polls (oldest first).
 //
 // Broadcasts use the vehicles' ARC/ARD/power so that switching between broadcast and unicast
 // changes only address and ack mode (a Crazyradio 2.0 in inline mode then needs no control
 // transfer at all). A vehicle whose transfers fail is tried less and less often (exponential
-// backoff up to backoffMax), so a dead vehicle cannot stall the others; when the dongle itself
+// backoff up to backoff_max), so a dead vehicle cannot stall the others; when the dongle itself
 // reports Disconnected every vehicle is Lost at once and the dongle is re-probed periodically.
 //
 // No thread of its own: call step() / runUntil() from one thread (SwarmRadio does that, one
@@ -47,70 +47,70 @@ struct MocapPose {
     uint8_t id = 0;  // low byte of the vehicle's radio address (the firmware's packed id)
     float x_m = 0.0f, y_m = 0.0f, z_m = 0.0f;
     ns::crtp::WireQuat q;
-    bool hasOrientation = true;  // false: goes out as a packed position
+    bool has_orientation = true;  // false: goes out as a packed position
 };
 
 struct SwarmSchedulerConfig {
-    unsigned commandRepeats = 5;    // takeoff/land/stop/go-to broadcasts
-    unsigned emergencyRepeats = 5;  // per e-stop packet kind (supervisor and legacy)
-    std::chrono::nanoseconds repeatSpacing{std::chrono::milliseconds(1)};
-    bool legacyEmergencyStop = true;  // also port 6 type 3 (crazyflie_cpp, firmware < proto 12)
+    unsigned command_repeats = 5;    // takeoff/land/stop/go-to broadcasts
+    unsigned emergency_repeats = 5;  // per e-stop packet kind (supervisor and legacy)
+    std::chrono::nanoseconds repeat_spacing{std::chrono::milliseconds(1)};
+    bool legacy_emergency_stop = true;  // also port 6 type 3 (crazyflie_cpp, firmware < proto 12)
     // A vehicle without other traffic is polled this often, so its telemetry drains.
-    std::chrono::nanoseconds pollInterval{std::chrono::milliseconds(10)};
+    std::chrono::nanoseconds poll_interval{std::chrono::milliseconds(10)};
     // Under setpoint load every n-th unicast goes to a waiting request (0 = strict priority).
-    unsigned requestShareEvery = 8;
-    unsigned failuresBeforeBackoff = 2;
-    std::chrono::nanoseconds backoffMin{std::chrono::milliseconds(10)};
-    std::chrono::nanoseconds backoffMax{std::chrono::milliseconds(100)};
+    unsigned request_share_every = 8;
+    unsigned failures_before_backoff = 2;
+    std::chrono::nanoseconds backoff_min{std::chrono::milliseconds(10)};
+    std::chrono::nanoseconds backoff_max{std::chrono::milliseconds(100)};
     // Link-lost rules applied to every vehicle's Link.
-    unsigned lostAfterFailures = 10;
-    std::chrono::nanoseconds lostAfterSilence{std::chrono::milliseconds(500)};
-    std::chrono::nanoseconds dongleRetryInterval{std::chrono::milliseconds(100)};
+    unsigned lost_after_failures = 10;
+    std::chrono::nanoseconds lost_after_silence{std::chrono::milliseconds(500)};
+    std::chrono::nanoseconds dongle_retry_interval{std::chrono::milliseconds(100)};
     // Also broadcast poses of bodies that are not this scheduler's vehicles (peer positions).
-    bool forwardAllPoses = false;
+    bool forward_all_poses = false;
     // Nanoswarm packed setpoints (port 7 ch 2, core/crtp/packed_setpoint.hpp): a submitted
     // position or full-state setpoint with yaw 0 (±0.5°), no yaw rate and |v| <= 2.54 m/s per axis
     // goes out in a broadcast with up to two other vehicles' (its acceleration feed-forward is not
     // carried); anything else stays unicast. Only for vehicles running the nanoswarm firmware.
-    bool packSetpoints = false;
+    bool pack_setpoints = false;
     // Poll again right after an ack that carried data only while it looks like a burst (the one
     // before carried data too, or a request went out within this time): a lone periodic log
     // packet then costs one poll, not two.
-    std::chrono::nanoseconds drainAfterRequest{std::chrono::milliseconds(50)};
+    std::chrono::nanoseconds drain_after_request{std::chrono::milliseconds(50)};
     // A submitted setpoint not sent within this time (vehicle in backoff, dongle gone) is
     // dropped, never sent late: the station streams a newer one if it still means it.
-    std::chrono::nanoseconds setpointMaxAge{std::chrono::milliseconds(100)};
+    std::chrono::nanoseconds setpoint_max_age{std::chrono::milliseconds(100)};
 };
 
 struct SwarmVehicleStats {
     LinkState state = LinkState::Disconnected;
     LinkStats link;
-    uint64_t setpointsSubmitted = 0;
-    uint64_t setpointsSent = 0;        // transfers in the setpoint slot that got through
-    uint64_t setpointsPacked = 0;      // ... of which went out in packed broadcasts
-    uint64_t setpointsSuperseded = 0;  // replaced by a newer one before going out
-    uint64_t setpointsStale = 0;       // dropped unsent after setpointMaxAge
-    uint64_t requestTransfers = 0;
+    uint64_t setpoints_submitted = 0;
+    uint64_t setpoints_sent = 0;        // transfers in the setpoint slot that got through
+    uint64_t setpoints_packed = 0;      // ... of which went out in packed broadcasts
+    uint64_t setpoints_superseded = 0;  // replaced by a newer one before going out
+    uint64_t setpoints_stale = 0;       // dropped unsent after setpoint_max_age
+    uint64_t request_transfers = 0;
     uint64_t polls = 0;
-    uint64_t failedTransfers = 0;
+    uint64_t failed_transfers = 0;
     uint64_t backoffs = 0;
-    uint64_t posesBroadcast = 0;  // pose packets that carried this vehicle
+    uint64_t poses_broadcast = 0;  // pose packets that carried this vehicle
 };
 
 struct SwarmSchedulerStats {
     uint64_t steps = 0;
-    uint64_t idleSteps = 0;
-    uint64_t unicastTransfers = 0;
-    uint64_t broadcastUsbTransfers = 0;
-    uint64_t broadcastPackets = 0;  // air packets
-    uint64_t poseFrames = 0;
-    uint64_t posePacketsSent = 0;
-    uint64_t posePacketsSuperseded = 0;  // a new frame arrived before they went out
-    uint64_t packedSetpointPackets = 0;
-    uint64_t commandCopies = 0;
-    uint64_t emergencyCopies = 0;
-    uint64_t dongleErrors = 0;
-    uint64_t dongleLosses = 0;
+    uint64_t idle_steps = 0;
+    uint64_t unicast_transfers = 0;
+    uint64_t broadcast_usb_transfers = 0;
+    uint64_t broadcast_packets = 0;  // air packets
+    uint64_t pose_frames = 0;
+    uint64_t pose_packets_sent = 0;
+    uint64_t pose_packets_superseded = 0;  // a new frame arrived before they went out
+    uint64_t packed_setpoint_packets = 0;
+    uint64_t command_copies = 0;
+    uint64_t emergency_copies = 0;
+    uint64_t dongle_errors = 0;
+    uint64_t dongle_losses = 0;
 };
 
 class SwarmScheduler {
@@ -143,7 +143,7 @@ public:
     bool submitSetpoint(VehicleId v, const ns::crtp::Packet& setpoint);
     bool sendRequest(VehicleId v, const ns::crtp::Packet& packet,
                      Priority priority = Priority::Normal);
-    // A broadcast to every vehicle on the channel, repeated (0 = commandRepeats).
+    // A broadcast to every vehicle on the channel, repeated (0 = command_repeats).
     bool broadcast(const ns::crtp::Packet& packet, unsigned repeats = 0);
     // High-level commander for a group (mask 0 = everyone), TAKEOFF_2 / LAND_2 / STOP / GO_TO_2.
     bool takeoffAll(float height_m, float duration_s, uint8_t group_mask = 0);
@@ -157,7 +157,7 @@ public:
 
     struct StepResult {
         bool worked = false;                                    // a transfer was made
-        Nanos nextDue{std::numeric_limits<Nanos::rep>::max()};  // when idle: next timed work
+        Nanos next_due{std::numeric_limits<Nanos::rep>::max()};  // when idle: next timed work
     };
     // At most one scheduling decision (one USB transfer, or a pair of broadcasts).
     StepResult step();
@@ -176,20 +176,20 @@ public:
 
 private:
     enum class Slot : uint8_t { Urgent, Setpoint, Request, Drain, Poll };
-    struct Vehicle {
+    struct ScheduledVehicle {
         std::unique_ptr<Link> link;
-        uint8_t mocapId = 0;
+        uint8_t mocap_id = 0;
         std::optional<ns::crtp::Packet> setpoint;        // newest, not yet handed to the link
         std::optional<ns::crtp::PackedSetpoint> packed;  // newest, for a packed broadcast
-        Nanos setpointAt{0};                             // when it was submitted
+        Nanos setpoint_at{0};                            // when it was submitted
         bool urgent = false;
         bool drain = false;
-        bool lastAckHadData = false;
-        Nanos lastRequest{std::numeric_limits<Nanos::rep>::min() / 2};
+        bool last_ack_had_data = false;
+        Nanos last_request{std::numeric_limits<Nanos::rep>::min() / 2};
         unsigned failures = 0;
         Nanos backoff{0};
-        Nanos nextAttempt{0};
-        Nanos lastTransfer{std::numeric_limits<Nanos::rep>::min() / 2};
+        Nanos next_attempt{0};
+        Nanos last_transfer{std::numeric_limits<Nanos::rep>::min() / 2};
         SwarmVehicleStats stats;
     };
     struct BroadcastCopy {
@@ -213,7 +213,7 @@ private:
         Slot slot = Slot::Poll;
         AirPacket first;
         std::optional<AirPacket> second;
-        std::vector<VehicleId> poseVehicles;
+        std::vector<VehicleId> pose_vehicles;
     };
 
     // The next thing to do; when nothing is due, Kind::None and next_due says when to look again.
@@ -230,9 +230,9 @@ private:
     std::optional<Action> streamedUnicastActionLocked(Nanos now);
     std::optional<Action> pollActionLocked(Nanos now, Nanos& next_due);
     void noteBackoffDueLocked(Nanos now, Nanos& next_due) const;
-    bool eligibleLocked(const Vehicle& v, Nanos now) const;
-    std::optional<VehicleId> roundRobinLocked(std::size_t& cursor, Nanos now,
-                                              const std::function<bool(const Vehicle&)>& want);
+    bool eligibleLocked(const ScheduledVehicle& v, Nanos now) const;
+    std::optional<VehicleId> roundRobinLocked(
+        std::size_t& cursor, Nanos now, const std::function<bool(const ScheduledVehicle&)>& want);
     void performUnicast(const Action& a, Nanos now);
     void performBroadcast(const Action& a);
     void dongleGone();
@@ -246,25 +246,25 @@ private:
     const SwarmSchedulerConfig config_;
 
     mutable std::mutex mutex_;
-    std::vector<std::unique_ptr<Vehicle>> vehicles_;
-    std::optional<RadioSettings> broadcastSettings_;
+    std::vector<std::unique_ptr<ScheduledVehicle>> vehicles_;
+    std::optional<RadioSettings> broadcast_settings_;
     std::deque<BroadcastCopy> emergency_;
     std::deque<BroadcastCopy> commands_;
-    Nanos nextCommandAt_{0};
+    Nanos next_command_at_{0};
     std::deque<PosePacket> poses_;
-    uint64_t frameCounter_ = 0;
-    std::size_t setpointCursor_ = 0;
-    std::size_t packedCursor_ = 0;
-    std::size_t requestCursor_ = 0;
-    std::size_t drainCursor_ = 0;
-    unsigned setpointRun_ = 0;
-    bool dongleGone_ = false;
-    Nanos nextDongleProbe_{0};
+    uint64_t frame_counter_ = 0;
+    std::size_t setpoint_cursor_ = 0;
+    std::size_t packed_cursor_ = 0;
+    std::size_t request_cursor_ = 0;
+    std::size_t drain_cursor_ = 0;
+    unsigned setpoint_run_ = 0;
+    bool dongle_gone_ = false;
+    Nanos next_dongle_probe_{0};
     SwarmSchedulerStats stats_;
-    StateHandler onState_;
+    StateHandler on_state_;
 
-    std::mutex wakeMutex_;
-    std::condition_variable wakeCv_;
+    std::mutex wake_mutex_;
+    std::condition_variable wake_cv_;
     bool woken_ = false;
 };
 

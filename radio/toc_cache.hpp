@@ -88,7 +88,7 @@ public:
     using Progress = std::function<void(std::size_t received, std::size_t total)>;
     struct Result {
         bool ok = false;
-        bool fromCache = false;
+        bool from_cache = false;
         std::string error;
         std::shared_ptr<const Toc> toc;
         ns::crtp::TocInfo info;

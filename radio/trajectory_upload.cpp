@@ -169,7 +169,7 @@ void TrajectoryUploader::writePieces(const std::shared_ptr<Job>& job, const Memo
 
 void TrajectoryUploader::define(const std::shared_ptr<Job>& job) {
     ns::crtp::HlDefineTrajectory d;
-    d.trajectory_id = job->request.trajectoryId;
+    d.trajectory_id = job->request.trajectory_id;
     d.location = 1;  // the trajectory memory
     d.type = 0;      // poly4d
     d.offset = job->request.offset_bytes;

@@ -33,13 +33,13 @@ const char* toString(TrajectoryUploadStatus s);
 struct TrajectoryUploadResult {
     TrajectoryUploadStatus status = TrajectoryUploadStatus::Ok;
     std::string message;        // a sentence for the console; empty when ok
-    uint8_t vehicleResult = 0;  // DEFINE / START's answer (8 ENOEXEC, 1 not flying, …)
+    uint8_t vehicle_result = 0;  // DEFINE / START's answer (8 ENOEXEC, 1 not flying, …)
     bool ok() const { return status == TrajectoryUploadStatus::Ok; }
 };
 
 struct TrajectoryUploadRequest {
     std::vector<ns::crtp::Poly4dPiece> pieces;
-    uint8_t trajectoryId = 1;
+    uint8_t trajectory_id = 1;
     uint32_t offset_bytes = 0;  // in the trajectory memory; several trajectories may share it
 };
 

@@ -73,7 +73,7 @@ public:
     void remove(UdpConnection* c) {
         std::unique_lock lock(mutex_);
         std::erase_if(links_, [c](const Entry& e) { return e.link == c; });
-        if (std::this_thread::get_id() != threadId_) {
+        if (std::this_thread::get_id() != thread_id_) {
             idle_.wait(lock, [&] { return busy_ != c; });
         }
         wake();
@@ -101,7 +101,7 @@ private:
         if (!started_) {
             started_ = true;
             std::thread t([this] { loop(); });
-            threadId_ = t.get_id();
+            thread_id_ = t.get_id();
             t.detach();
         }
     }
@@ -172,7 +172,7 @@ private:
     std::vector<Entry> links_;
     UdpConnection* busy_ = nullptr;  // whose callback runs now
     bool started_ = false;
-    std::thread::id threadId_;
+    std::thread::id thread_id_;
     int wake_[2] = {-1, -1};
 };
 
@@ -222,21 +222,21 @@ bool UdpConnection::send(const ns::crtp::Packet& packet, Priority) {
     ++stats_.transfers;
     if (sent != static_cast<ssize_t>(n)) {
         ++stats_.failed;
-        ++stats_.consecutiveFailures;
+        ++stats_.consecutive_failures;
         return false;
     }
-    ++stats_.packetsSent;
+    ++stats_.packets_sent;
     return true;
 }
 
 void UdpConnection::checkSilence() {
     std::unique_lock lock(mutex_);
-    const bool silent = config_.silenceTimeout.count() > 0 && state_ == LinkState::Connected &&
-                        std::chrono::steady_clock::now() - lastRx_ > config_.silenceTimeout;
+    const bool silent = config_.silence_timeout.count() > 0 && state_ == LinkState::Connected &&
+                        std::chrono::steady_clock::now() - last_rx_ > config_.silence_timeout;
     lock.unlock();
     if (silent) {
         setState(LinkState::Lost,
-                 "no datagram for " + std::to_string(config_.silenceTimeout.count()) + " ms");
+                 "no datagram for " + std::to_string(config_.silence_timeout.count()) + " ms");
     }
 }
 
@@ -268,12 +268,12 @@ void UdpConnection::deliver(const ns::crtp::Packet& packet) {
     std::function<void(const ns::crtp::Packet&)> handler;
     {
         std::lock_guard lock(mutex_);
-        lastRx_ = std::chrono::steady_clock::now();
-        ++stats_.packetsReceived;
-        stats_.consecutiveFailures = 0;
+        last_rx_ = std::chrono::steady_clock::now();
+        ++stats_.packets_received;
+        stats_.consecutive_failures = 0;
         handler = handler_;
         if (!handler) {
-            if (rx_.size() >= config_.receiveCapacity) {
+            if (rx_.size() >= config_.receive_capacity) {
                 rx_.pop_front();
             }
             rx_.push_back(packet);

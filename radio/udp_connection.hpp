@@ -29,9 +29,9 @@ public:
 struct UdpConfig {
     std::string host = "127.0.0.1";
     uint16_t port = kDefaultUdpPort;
-    std::size_t receiveCapacity = 256;
+    std::size_t receive_capacity = 256;
     // Lost when nothing arrived for this long after the last datagram; 0 = never.
-    std::chrono::milliseconds silenceTimeout{0};
+    std::chrono::milliseconds silence_timeout{0};
 };
 
 class UdpConnection : public CrtpConnection {
@@ -62,7 +62,7 @@ private:
     friend class UdpReceiver;
     // On the receive thread: the socket is readable (or has an error pending).
     void onReadable();
-    // On the receive thread, every 50 ms: Lost after silenceTimeout without a datagram.
+    // On the receive thread, every 50 ms: Lost after silence_timeout without a datagram.
     void checkSilence();
     void deliver(const ns::crtp::Packet& packet);
     void setState(LinkState s, const std::string& reason);
@@ -78,7 +78,7 @@ private:
     LinkState state_ = LinkState::Connecting;
     std::string reason_;
     LinkStats stats_;
-    std::chrono::steady_clock::time_point lastRx_{};
+    std::chrono::steady_clock::time_point last_rx_{};
 };
 
 // cflib's UDP scan: a lone 0xFF to each port, any reply within `timeout` means a vehicle.

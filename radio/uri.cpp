@@ -158,14 +158,14 @@ UriFlags parseFlags(std::string_view text, std::string_view query) {
         } else if (key == "broadcast") {
             target = &flags.broadcast;
         } else if (key == "rate_limit") {
-            if (flags.rateLimit) {
+            if (flags.rate_limit) {
                 fail(text, "flag rate_limit given twice");
             }
             const auto v = toUnsigned(value);
             if (!v || *v == 0) {
                 fail(text, "rate_limit '" + std::string(value) + "' must be a positive integer");
             }
-            flags.rateLimit = static_cast<unsigned>(*v);
+            flags.rate_limit = static_cast<unsigned>(*v);
             continue;
         } else {
             fail(text, "unknown flag '" + std::string(key) +
@@ -209,7 +209,7 @@ Uri parseRadio(std::string_view text, std::string_view rest, bool broadcast_sche
         fail(text, "radiobroadcast:// needs a channel and a data rate");
     }
     if (parts.size() > 2) {
-        uri.dataRate = parseRate(text, parts[2]);
+        uri.data_rate = parseRate(text, parts[2]);
     } else if (broadcast_scheme) {
         fail(text, "radiobroadcast:// needs a data rate");
     }
@@ -220,7 +220,7 @@ Uri parseRadio(std::string_view text, std::string_view rest, bool broadcast_sche
     if (parts.size() > 3) {
         const std::string_view a = parts[3];
         if (a == "*") {
-            uri.addressWildcard = true;
+            uri.address_wildcard = true;
         } else if (!allHex(a)) {
             fail(text, "address '" + std::string(a) + "' is not hexadecimal");
         } else if (a.size() > 10) {
@@ -300,7 +300,7 @@ Uri parseUsb(std::string_view text, std::string_view rest) {
     }
     Uri uri;
     uri.scheme = UriScheme::Usb;
-    uri.usbIndex = static_cast<unsigned>(*v);
+    uri.usb_index = static_cast<unsigned>(*v);
     return uri;
 }
 
@@ -330,10 +330,10 @@ bool Uri::broadcast() const {
 RadioSettings Uri::radioSettings() const {
     RadioSettings s;
     s.channel = channel;
-    s.dataRate = dataRate;
+    s.data_rate = data_rate;
     s.address = address;
-    s.ackEnable = !broadcast();
-    if (!s.ackEnable) {
+    s.ack_enable = !broadcast();
+    if (!s.ack_enable) {
         s.arc = 0;
     }
     return s;
@@ -373,7 +373,7 @@ std::string formatUri(const Uri& uri) {
             return out;
         }
         case UriScheme::Usb:
-            return std::string(kUsb) + std::to_string(uri.usbIndex);
+            return std::string(kUsb) + std::to_string(uri.usb_index);
         case UriScheme::Radio:
         case UriScheme::RadioBroadcast:
             break;
@@ -390,11 +390,11 @@ std::string formatUri(const Uri& uri) {
             out += uri.dongle.serial;
             break;
     }
-    out += '/' + std::to_string(uri.channel) + '/' + std::string(toString(uri.dataRate));
+    out += '/' + std::to_string(uri.channel) + '/' + std::string(toString(uri.data_rate));
     if (uri.scheme == UriScheme::RadioBroadcast) {
         return out;
     }
-    if (uri.addressWildcard) {
+    if (uri.address_wildcard) {
         out += "/*";
     } else {
         char hex[16];
@@ -417,8 +417,8 @@ std::string formatUri(const Uri& uri) {
     if (uri.flags.broadcast) {
         appendFlag(out, first, "broadcast", b(*uri.flags.broadcast));
     }
-    if (uri.flags.rateLimit) {
-        appendFlag(out, first, "rate_limit", std::to_string(*uri.flags.rateLimit));
+    if (uri.flags.rate_limit) {
+        appendFlag(out, first, "rate_limit", std::to_string(*uri.flags.rate_limit));
     }
     return out;
 }
@@ -428,7 +428,7 @@ Uri broadcastUriFor(const Uri& unicast) {
     b.scheme = UriScheme::RadioBroadcast;
     b.dongle = unicast.dongle;
     b.channel = unicast.channel;
-    b.dataRate = unicast.dataRate;
+    b.data_rate = unicast.data_rate;
     b.address = kBroadcastAddress;
     return b;
 }

@@ -40,7 +40,7 @@ struct UriFlags {
     std::optional<bool> autoping;       // default on: poll with null packets when idle
     std::optional<bool> ackfilter;      // default on: drop empty / null acks
     std::optional<bool> broadcast;      // default off: send without ack
-    std::optional<unsigned> rateLimit;  // cflib rate_limit, packets per second
+    std::optional<unsigned> rate_limit;  // cflib rate_limit, packets per second
 
     friend bool operator==(const UriFlags&, const UriFlags&) = default;
 };
@@ -53,9 +53,9 @@ struct Uri {
     // radio:// and radiobroadcast://
     DongleSelector dongle;
     uint8_t channel = 2;
-    DataRate dataRate = DataRate::k2M;
+    DataRate data_rate = DataRate::k2M;
     uint64_t address = kDefaultAddress;
-    bool addressWildcard = false;  // link-cpp "radio://*/80/2M/*" (sniffing); no unicast possible
+    bool address_wildcard = false;  // link-cpp "radio://*/80/2M/*" (sniffing); no unicast possible
     UriFlags flags;
 
     // udp://
@@ -63,7 +63,7 @@ struct Uri {
     uint16_t port = kDefaultUdpPort;
 
     // usb://
-    unsigned usbIndex = 0;
+    unsigned usb_index = 0;
 
     bool isRadio() const {
         return scheme == UriScheme::Radio || scheme == UriScheme::RadioBroadcast;

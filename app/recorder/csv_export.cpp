@@ -113,7 +113,7 @@ public:
     CsvExporter(std::unique_ptr<LogReader> reader, const CsvExportOptions& o, std::string base)
         : reader_(std::move(reader)), o_(o), base_(std::move(base)) {
         for (const auto& v : reader_->vehicles()) {
-            vehicleName_[v.id] = v.name;
+            vehicle_name_[v.id] = v.name;
         }
         const LogTimeRange all = reader_->timeRange();
         range_ = {std::max(o.t0_s.value_or(all.t0_s), -kMaxLogTime_s),
@@ -204,10 +204,10 @@ private:
     std::unique_ptr<LogReader> reader_;
     const CsvExportOptions& o_;
     std::string base_;
-    std::map<int, std::string> vehicleName_;
+    std::map<int, std::string> vehicle_name_;
     Range range_{};
     bool empty_ = true;
-    uint64_t gridIndex_ = 0;  // the wide grid's next row, per vehicle file
+    uint64_t grid_index_ = 0;  // the wide grid's next row, per vehicle file
     CsvExportResult res_;
 };
 
@@ -217,8 +217,8 @@ std::vector<double> CsvExporter::wideRowTimes(const std::vector<std::vector<LogS
     std::vector<double> times;
     if (o_.rate_hz > 0.0) {
         // Grid times from an integer index: no drift over an hour.
-        for (;; ++gridIndex_) {
-            const double t = range_.t0 + static_cast<double>(gridIndex_) / o_.rate_hz;
+        for (;; ++grid_index_) {
+            const double t = range_.t0 + static_cast<double>(grid_index_) / o_.rate_hz;
             if (last ? t > w1 : t >= w1) {
                 break;
             }
@@ -254,7 +254,7 @@ ExportError CsvExporter::exportWideVehicle(const LogVehicle& v) {
     }
     buf += '\n';
     std::vector<std::optional<double>> held(chans.size());
-    gridIndex_ = 0;
+    grid_index_ = 0;
     forWindows(chans, [&](double w0, double w1, bool last) {
         std::vector<std::vector<LogSample>> s(chans.size());
         for (std::size_t i = 0; i < chans.size(); ++i) {
@@ -306,7 +306,7 @@ ExportError CsvExporter::exportLong() {
         for (const auto& r : rows) {
             putTime(buf, r.t);
             buf += ',';
-            putText(buf, vehicleName_[r.c->vehicle_id]);
+            putText(buf, vehicle_name_[r.c->vehicle_id]);
             buf += ',';
             putText(buf, r.c->name);
             buf += ',';
@@ -332,7 +332,7 @@ ExportError CsvExporter::exportEvents() {
         putTime(buf, e.t_s);
         buf += ',';
         if (e.vehicle_id) {
-            putText(buf, vehicleName_[*e.vehicle_id]);
+            putText(buf, vehicle_name_[*e.vehicle_id]);
         }
         buf += ',';
         putText(buf, e.kind);

@@ -80,15 +80,15 @@ void putFloatLe(std::vector<unsigned char>& out, float f) {
 
 struct LogWriter::Db {
     sqlite3* db = nullptr;
-    sqlite3_stmt* insVehicle = nullptr;
-    sqlite3_stmt* insChannel = nullptr;
-    sqlite3_stmt* insMeta = nullptr;
-    sqlite3_stmt* insChunk = nullptr;
-    sqlite3_stmt* insEvent = nullptr;
-    sqlite3_stmt* insParam = nullptr;
+    sqlite3_stmt* ins_vehicle = nullptr;
+    sqlite3_stmt* ins_channel = nullptr;
+    sqlite3_stmt* ins_meta = nullptr;
+    sqlite3_stmt* ins_chunk = nullptr;
+    sqlite3_stmt* ins_event = nullptr;
+    sqlite3_stmt* ins_param = nullptr;
 
     ~Db() {
-        for (auto* s : {insVehicle, insChannel, insMeta, insChunk, insEvent, insParam}) {
+        for (auto* s : {ins_vehicle, ins_channel, ins_meta, ins_chunk, ins_event, ins_param}) {
             sqlite3_finalize(s);
         }
         sqlite3_close(db);
@@ -134,8 +134,8 @@ std::unique_ptr<LogWriter> LogWriter::create(const std::string& path, WriterOpti
     if (path.empty()) {
         return failWith("empty path");
     }
-    if (!(options.commitInterval_s > 0.0) || options.maxChunkSamples == 0 ||
-        !(options.maxChunkSpan_s > 0.0)) {
+    if (!(options.commit_interval_s > 0.0) || options.max_chunk_samples == 0 ||
+        !(options.max_chunk_span_s > 0.0)) {
         return failWith("invalid writer options");
     }
     std::error_code ec;
@@ -184,9 +184,9 @@ std::string LogWriter::openDb(const std::string& path, bool fresh) {
     if (!d.exec("PRAGMA synchronous=NORMAL")) {
         return d.message();
     }
-    if (options_.maxPageCount) {
+    if (options_.max_page_count) {
         const std::string pragma =
-            "PRAGMA max_page_count=" + std::to_string(*options_.maxPageCount);
+            "PRAGMA max_page_count=" + std::to_string(*options_.max_page_count);
         if (!d.exec(pragma.c_str())) {
             return d.message();
         }
@@ -195,23 +195,23 @@ std::string LogWriter::openDb(const std::string& path, bool fresh) {
         return d.message();
     }
     if (!d.prepare("INSERT INTO vehicles (id, name, uri, mocap_id) VALUES (?,?,?,?)",
-                   &d.insVehicle) ||
+                   &d.ins_vehicle) ||
         !d.prepare("INSERT INTO channels (id, vehicle_id, name, unit, kind) VALUES (?,?,?,?,?)",
-                   &d.insChannel) ||
-        !d.prepare("INSERT OR REPLACE INTO meta (key, value) VALUES (?,?)", &d.insMeta) ||
+                   &d.ins_channel) ||
+        !d.prepare("INSERT OR REPLACE INTO meta (key, value) VALUES (?,?)", &d.ins_meta) ||
         !d.prepare("INSERT INTO chunks (channel_id, t0_s, t1_s, n, vmin, vmax, data) "
                    "VALUES (?,?,?,?,?,?,?)",
-                   &d.insChunk) ||
+                   &d.ins_chunk) ||
         !d.prepare("INSERT INTO events (t_s, vehicle_id, kind, text) VALUES (?,?,?,?)",
-                   &d.insEvent) ||
+                   &d.ins_event) ||
         !d.prepare("INSERT INTO params (t_s, vehicle_id, name, value) VALUES (?,?,?,?)",
-                   &d.insParam)) {
+                   &d.ins_param)) {
         return d.message();
     }
     if (!fresh) {
         return {};
     }
-    const double start = options_.startUnix_s.value_or(
+    const double start = options_.start_unix_s.value_or(
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
     const std::pair<std::string, std::string> meta[] = {
         {"format_version", "1"},
@@ -220,9 +220,9 @@ std::string LogWriter::openDb(const std::string& path, bool fresh) {
         {"start_unix_s", formatDouble(start)},
     };
     for (const auto& [k, v] : meta) {
-        sqlite3_bind_text(d.insMeta, 1, k.c_str(), -1, SQLITE_TRANSIENT);
-        sqlite3_bind_text(d.insMeta, 2, v.c_str(), -1, SQLITE_TRANSIENT);
-        if (!d.step(d.insMeta)) {
+        sqlite3_bind_text(d.ins_meta, 1, k.c_str(), -1, SQLITE_TRANSIENT);
+        sqlite3_bind_text(d.ins_meta, 2, v.c_str(), -1, SQLITE_TRANSIENT);
+        if (!d.step(d.ins_meta)) {
             return d.message();
         }
     }
@@ -266,16 +266,16 @@ bool LogWriter::moveTo(const std::string& path, std::string* error) {
         }
         return false;
     }
-    moveTo_ = path;
-    const uint64_t target = ++enqueuedSeq_;
-    flushRequested_ = true;
+    move_to_ = path;
+    const uint64_t target = ++enqueued_seq_;
+    flush_requested_ = true;
     wake_.notify_one();
-    flushed_.wait(lock, [&] { return committedSeq_ >= target; });
-    if (!moveError_.empty() && error) {
-        *error = moveError_;
+    flushed_.wait(lock, [&] { return committed_seq_ >= target; });
+    if (!move_error_.empty() && error) {
+        *error = move_error_;
     }
-    const bool ok = moveError_.empty();
-    moveError_.clear();
+    const bool ok = move_error_.empty();
+    move_error_.clear();
     return ok;
 }
 
@@ -298,13 +298,13 @@ int LogWriter::channel(int vehicle, std::string_view name, std::string_view unit
     if (vehicle < 0 || vehicle >= vehicles_) {
         return -1;
     }
-    auto it = channelIds_.find(std::make_pair(vehicle, std::string(name)));
-    if (it != channelIds_.end()) {
+    auto it = channel_ids_.find(std::make_pair(vehicle, std::string(name)));
+    if (it != channel_ids_.end()) {
         return it->second;
     }
-    const int id = static_cast<int>(channelVehicle_.size());
-    channelVehicle_.push_back(vehicle);
-    channelIds_.emplace(std::make_pair(vehicle, std::string(name)), id);
+    const int id = static_cast<int>(channel_vehicle_.size());
+    channel_vehicle_.push_back(vehicle);
+    channel_ids_.emplace(std::make_pair(vehicle, std::string(name)), id);
     if (!closed_) {
         queue_.channels.push_back({id, vehicle, std::string(name), std::string(unit), kind});
     }
@@ -312,31 +312,31 @@ int LogWriter::channel(int vehicle, std::string_view name, std::string_view unit
 }
 
 std::size_t LogWriter::earlyCommit() const {
-    return std::max<std::size_t>(1, std::min(kEarlyCommitSamples, options_.maxQueuedSamples / 2));
+    return std::max<std::size_t>(1, std::min(kEarlyCommitSamples, options_.max_queued_samples / 2));
 }
 
 void LogWriter::noteTime(double t_s, std::unique_lock<std::mutex>& lock) {
-    if (!anyTime_) {
-        committedBefore_s_ = t_s;  // nothing before the first time to commit
+    if (!any_time_) {
+        committed_before_s_ = t_s;  // nothing before the first time to commit
     }
-    if (!anyTime_ || t_s > latest_s_) {
+    if (!any_time_ || t_s > latest_s_) {
         latest_s_ = t_s;
-        anyTime_ = true;
+        any_time_ = true;
     }
-    const auto most = options_.maxUncommittedLog_s;
-    if (!most || t_s - committedBefore_s_ <= *most / 2) {
+    const auto most = options_.max_uncommitted_log_s;
+    if (!most || t_s - committed_before_s_ <= *most / 2) {
         return;
     }
     // Half the allowance used: the writer starts on it while the producer goes on, so the
     // producer seldom has to wait. All of it used: hand everything over and wait.
-    if (!logCommitAsked_ || t_s - committedBefore_s_ > *most) {
-        ++enqueuedSeq_;
-        flushRequested_ = true;
-        logCommitAsked_ = true;
+    if (!log_commit_asked_ || t_s - committed_before_s_ > *most) {
+        ++enqueued_seq_;
+        flush_requested_ = true;
+        log_commit_asked_ = true;
         wake_.notify_one();
     }
-    if (t_s - committedBefore_s_ > *most) {
-        flushed_.wait(lock, [&] { return closing_ || t_s - committedBefore_s_ <= *most; });
+    if (t_s - committed_before_s_ > *most) {
+        flushed_.wait(lock, [&] { return closing_ || t_s - committed_before_s_ <= *most; });
     }
 }
 
@@ -355,20 +355,20 @@ void LogWriter::samples(std::span<const Sample> batch) {
 void LogWriter::sampleLocked(int channel, double t_s, double value,
                              std::unique_lock<std::mutex>& lock) {
     if (closed_) {
-        ++stats_.samplesDropped;
+        ++stats_.samples_dropped;
         return;
     }
-    if (channel < 0 || static_cast<std::size_t>(channel) >= channelVehicle_.size() ||
+    if (channel < 0 || static_cast<std::size_t>(channel) >= channel_vehicle_.size() ||
         !plausibleLogTime(t_s) || !std::isfinite(value)) {
-        ++stats_.samplesRejected;
+        ++stats_.samples_rejected;
         return;
     }
-    if (queue_.samples.size() >= options_.maxQueuedSamples) {
-        ++stats_.samplesDropped;
+    if (queue_.samples.size() >= options_.max_queued_samples) {
+        ++stats_.samples_dropped;
         return;
     }
     queue_.samples.push_back({static_cast<uint32_t>(channel), t_s, value});
-    ++stats_.samplesQueued;
+    ++stats_.samples_queued;
     if (queue_.samples.size() == earlyCommit()) {
         wake_.notify_one();
     }
@@ -405,10 +405,10 @@ void LogWriter::flush() {
     if (closed_) {
         return;
     }
-    const uint64_t target = ++enqueuedSeq_;
-    flushRequested_ = true;
+    const uint64_t target = ++enqueued_seq_;
+    flush_requested_ = true;
     wake_.notify_one();
-    flushed_.wait(lock, [&] { return committedSeq_ >= target; });
+    flushed_.wait(lock, [&] { return committed_seq_ >= target; });
 }
 
 void LogWriter::close(std::optional<double> end_t_s) {
@@ -419,7 +419,7 @@ void LogWriter::close(std::optional<double> end_t_s) {
         }
         closed_ = true;
         closing_ = true;
-        endTime_s_ = end_t_s ? end_t_s : (anyTime_ ? std::optional(latest_s_) : 0.0);
+        end_time_s_ = end_t_s ? end_t_s : (any_time_ ? std::optional(latest_s_) : 0.0);
         wake_.notify_one();
     }
     if (thread_.joinable()) {
@@ -458,26 +458,26 @@ void LogWriter::fail(const std::string& what) {
 void LogWriter::run() {
     using Clock = std::chrono::steady_clock;
     const auto interval = std::chrono::duration_cast<Clock::duration>(
-        std::chrono::duration<double>(options_.commitInterval_s));
+        std::chrono::duration<double>(options_.commit_interval_s));
     auto due = Clock::now() + interval;
     std::unique_lock lock(mutex_);
     for (;;) {
         wake_.wait_until(lock, due, [&] {
-            return closing_ || flushRequested_ || queue_.samples.size() >= earlyCommit();
+            return closing_ || flush_requested_ || queue_.samples.size() >= earlyCommit();
         });
         Batch batch = std::move(queue_);
         queue_ = Batch{};
         queue_.samples.reserve(std::min<std::size_t>(batch.samples.size(), kEarlyCommitSamples));
         const bool closing = closing_;
-        const uint64_t seq = enqueuedSeq_;
+        const uint64_t seq = enqueued_seq_;
         // Everything noted before this time is in the batch (a producer notes a time after
         // queueing its record, under the same lock).
-        const double cut_s = anyTime_ ? latest_s_ : -INFINITY;
-        logCommitAsked_ = false;
-        flushRequested_ = false;
-        std::optional<std::string> move = std::exchange(moveTo_, std::nullopt);
+        const double cut_s = any_time_ ? latest_s_ : -INFINITY;
+        log_commit_asked_ = false;
+        flush_requested_ = false;
+        std::optional<std::string> move = std::exchange(move_to_, std::nullopt);
         if (closing) {
-            batch.meta.emplace_back("end_t_s", formatDouble(endTime_s_.value_or(0.0)));
+            batch.meta.emplace_back("end_t_s", formatDouble(end_time_s_.value_or(0.0)));
         }
         lock.unlock();
         if (!retry_.empty()) {
@@ -499,11 +499,11 @@ void LogWriter::run() {
         }
         lock.lock();
         if (move) {
-            moveError_ = closing ? "flight log '" + path_ + "' is closing" : moved;
+            move_error_ = closing ? "flight log '" + path_ + "' is closing" : moved;
         }
-        committedSeq_ = seq;
+        committed_seq_ = seq;
         // Also after a failed batch (counted and reported): a producer must not wait for ever.
-        committedBefore_s_ = std::max(committedBefore_s_, cut_s);
+        committed_before_s_ = std::max(committed_before_s_, cut_s);
         flushed_.notify_all();
         if (closing) {
             return;
@@ -524,8 +524,8 @@ struct LogWriter::BatchTally {
 void LogWriter::writeBatch(Batch& batch, bool closeChunks) {
     if (!db_) {  // a moveTo() whose file did not reopen: its error() says why
         std::lock_guard lock(mutex_);
-        ++stats_.failedCommits;
-        stats_.samplesDropped += batch.samples.size();
+        ++stats_.failed_commits;
+        stats_.samples_dropped += batch.samples.size();
         return;
     }
     BatchTally tally;
@@ -555,25 +555,25 @@ bool LogWriter::writeBatchRows(Batch& batch, bool closeChunks, BatchTally& tally
 bool LogWriter::writeDefinitions(const Batch& batch) {
     Db& d = *db_;
     for (const auto& v : batch.vehicles) {
-        sqlite3_bind_int(d.insVehicle, 1, v.id);
-        sqlite3_bind_text(d.insVehicle, 2, v.info.name.c_str(), -1, SQLITE_STATIC);
+        sqlite3_bind_int(d.ins_vehicle, 1, v.id);
+        sqlite3_bind_text(d.ins_vehicle, 2, v.info.name.c_str(), -1, SQLITE_STATIC);
         if (!v.info.uri.empty()) {
-            sqlite3_bind_text(d.insVehicle, 3, v.info.uri.c_str(), -1, SQLITE_STATIC);
+            sqlite3_bind_text(d.ins_vehicle, 3, v.info.uri.c_str(), -1, SQLITE_STATIC);
         }
-        if (v.info.mocapId) {
-            sqlite3_bind_int(d.insVehicle, 4, *v.info.mocapId);
+        if (v.info.mocap_id) {
+            sqlite3_bind_int(d.ins_vehicle, 4, *v.info.mocap_id);
         }
-        if (!d.step(d.insVehicle)) {
+        if (!d.step(d.ins_vehicle)) {
             return false;
         }
     }
     for (const auto& c : batch.channels) {
-        sqlite3_bind_int(d.insChannel, 1, c.id);
-        sqlite3_bind_int(d.insChannel, 2, c.vehicle);
-        sqlite3_bind_text(d.insChannel, 3, c.name.c_str(), -1, SQLITE_STATIC);
-        sqlite3_bind_text(d.insChannel, 4, c.unit.c_str(), -1, SQLITE_STATIC);
-        sqlite3_bind_text(d.insChannel, 5, toString(c.kind), -1, SQLITE_STATIC);
-        if (!d.step(d.insChannel)) {
+        sqlite3_bind_int(d.ins_channel, 1, c.id);
+        sqlite3_bind_int(d.ins_channel, 2, c.vehicle);
+        sqlite3_bind_text(d.ins_channel, 3, c.name.c_str(), -1, SQLITE_STATIC);
+        sqlite3_bind_text(d.ins_channel, 4, c.unit.c_str(), -1, SQLITE_STATIC);
+        sqlite3_bind_text(d.ins_channel, 5, toString(c.kind), -1, SQLITE_STATIC);
+        if (!d.step(d.ins_channel)) {
             return false;
         }
         if (chunks_.size() <= static_cast<std::size_t>(c.id)) {
@@ -581,9 +581,9 @@ bool LogWriter::writeDefinitions(const Batch& batch) {
         }
     }
     for (const auto& [k, v] : batch.meta) {
-        sqlite3_bind_text(d.insMeta, 1, k.c_str(), -1, SQLITE_STATIC);
-        sqlite3_bind_text(d.insMeta, 2, v.c_str(), -1, SQLITE_STATIC);
-        if (!d.step(d.insMeta)) {
+        sqlite3_bind_text(d.ins_meta, 1, k.c_str(), -1, SQLITE_STATIC);
+        sqlite3_bind_text(d.ins_meta, 2, v.c_str(), -1, SQLITE_STATIC);
+        if (!d.step(d.ins_meta)) {
             return false;
         }
     }
@@ -606,7 +606,7 @@ bool LogWriter::appendSamples(std::vector<SampleRec>& samples, BatchTally& tally
             continue;
         }
         if (c.n > 0 &&
-            (c.n >= options_.maxChunkSamples || s.t_s - c.t0_s > options_.maxChunkSpan_s)) {
+            (c.n >= options_.max_chunk_samples || s.t_s - c.t0_s > options_.max_chunk_span_s)) {
             if (!emitChunk(static_cast<int>(s.channel), c, tally)) {
                 return false;
             }
@@ -614,7 +614,7 @@ bool LogWriter::appendSamples(std::vector<SampleRec>& samples, BatchTally& tally
         if (c.n == 0) {
             c.t0_s = s.t_s;
             c.vmin = c.vmax = s.value;
-            c.data.reserve(8 * options_.maxChunkSamples);
+            c.data.reserve(8 * options_.max_chunk_samples);
         }
         c.t1_s = s.t_s;
         c.last_s = s.t_s;
@@ -632,14 +632,15 @@ bool LogWriter::emitChunk(int channel, OpenChunk& c, BatchTally& tally) {
         return true;
     }
     Db& d = *db_;
-    sqlite3_bind_int(d.insChunk, 1, channel);
-    sqlite3_bind_double(d.insChunk, 2, c.t0_s);
-    sqlite3_bind_double(d.insChunk, 3, c.t1_s);
-    sqlite3_bind_int64(d.insChunk, 4, static_cast<sqlite3_int64>(c.n));
-    sqlite3_bind_double(d.insChunk, 5, c.vmin);
-    sqlite3_bind_double(d.insChunk, 6, c.vmax);
-    sqlite3_bind_blob(d.insChunk, 7, c.data.data(), static_cast<int>(c.data.size()), SQLITE_STATIC);
-    const bool ok = d.step(d.insChunk);
+    sqlite3_bind_int(d.ins_chunk, 1, channel);
+    sqlite3_bind_double(d.ins_chunk, 2, c.t0_s);
+    sqlite3_bind_double(d.ins_chunk, 3, c.t1_s);
+    sqlite3_bind_int64(d.ins_chunk, 4, static_cast<sqlite3_int64>(c.n));
+    sqlite3_bind_double(d.ins_chunk, 5, c.vmin);
+    sqlite3_bind_double(d.ins_chunk, 6, c.vmax);
+    sqlite3_bind_blob(d.ins_chunk, 7, c.data.data(), static_cast<int>(c.data.size()),
+                      SQLITE_STATIC);
+    const bool ok = d.step(d.ins_chunk);
     tally.committed += c.n;
     ++tally.chunks;
     c.n = 0;
@@ -650,22 +651,22 @@ bool LogWriter::emitChunk(int channel, OpenChunk& c, BatchTally& tally) {
 bool LogWriter::writeEventsAndParams(const Batch& batch) {
     Db& d = *db_;
     for (const auto& e : batch.events) {
-        sqlite3_bind_double(d.insEvent, 1, e.t_s);
+        sqlite3_bind_double(d.ins_event, 1, e.t_s);
         if (e.vehicle >= 0) {
-            sqlite3_bind_int(d.insEvent, 2, e.vehicle);
+            sqlite3_bind_int(d.ins_event, 2, e.vehicle);
         }
-        sqlite3_bind_text(d.insEvent, 3, e.kind.c_str(), -1, SQLITE_STATIC);
-        sqlite3_bind_text(d.insEvent, 4, e.text.c_str(), -1, SQLITE_STATIC);
-        if (!d.step(d.insEvent)) {
+        sqlite3_bind_text(d.ins_event, 3, e.kind.c_str(), -1, SQLITE_STATIC);
+        sqlite3_bind_text(d.ins_event, 4, e.text.c_str(), -1, SQLITE_STATIC);
+        if (!d.step(d.ins_event)) {
             return false;
         }
     }
     for (const auto& p : batch.params) {
-        sqlite3_bind_double(d.insParam, 1, p.t_s);
-        sqlite3_bind_int(d.insParam, 2, p.vehicle);
-        sqlite3_bind_text(d.insParam, 3, p.name.c_str(), -1, SQLITE_STATIC);
-        sqlite3_bind_double(d.insParam, 4, p.value);
-        if (!d.step(d.insParam)) {
+        sqlite3_bind_double(d.ins_param, 1, p.t_s);
+        sqlite3_bind_int(d.ins_param, 2, p.vehicle);
+        sqlite3_bind_text(d.ins_param, 3, p.name.c_str(), -1, SQLITE_STATIC);
+        sqlite3_bind_double(d.ins_param, 4, p.value);
+        if (!d.step(d.ins_param)) {
             return false;
         }
     }
@@ -694,16 +695,16 @@ void LogWriter::rollBackBatch(Batch& batch) {
 
 void LogWriter::countBatch(const Batch& batch, bool ok, const BatchTally& tally) {
     std::lock_guard lock(mutex_);
-    stats_.samplesRejected += tally.rejected;
+    stats_.samples_rejected += tally.rejected;
     if (ok) {
         ++stats_.commits;
-        stats_.samplesCommitted += tally.committed;
-        stats_.chunksCommitted += tally.chunks;
-        stats_.eventsCommitted += batch.events.size();
-        stats_.paramsCommitted += batch.params.size();
+        stats_.samples_committed += tally.committed;
+        stats_.chunks_committed += tally.chunks;
+        stats_.events_committed += batch.events.size();
+        stats_.params_committed += batch.params.size();
     } else {
-        ++stats_.failedCommits;
-        stats_.samplesDropped += batch.samples.size() - tally.rejected;
+        ++stats_.failed_commits;
+        stats_.samples_dropped += batch.samples.size() - tally.rejected;
     }
 }
 

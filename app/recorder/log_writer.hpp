@@ -37,21 +37,21 @@ std::string telemetryChannelName(std::string_view variable);
 struct VehicleInfo {
     std::string name;
     std::string uri;
-    std::optional<int> mocapId;
+    std::optional<int> mocap_id;
 };
 
 struct WriterOptions {
-    double commitInterval_s = 0.5;      // a batch is committed at least this often
-    std::size_t maxChunkSamples = 512;  // docs/log-format.md: ≤ 512 samples ...
-    double maxChunkSpan_s = 0.5;        // ... and ≤ 0.5 s per chunk
+    double commit_interval_s = 0.5;       // a batch is committed at least this often
+    std::size_t max_chunk_samples = 512;  // docs/log-format.md: ≤ 512 samples ...
+    double max_chunk_span_s = 0.5;        // ... and ≤ 0.5 s per chunk
     // Beyond this many queued samples (the disk cannot keep up) new samples are dropped and
     // counted instead of growing memory without bound. 24 bytes each.
-    std::size_t maxQueuedSamples = std::size_t{1} << 22;
+    std::size_t max_queued_samples = std::size_t{1} << 22;
     std::string application = "nanoswarm";
     std::string source = "station";     // "station" | "sim"
-    std::optional<double> startUnix_s;  // default: the wall clock at create()
+    std::optional<double> start_unix_s;  // default: the wall clock at create()
     // SQLite's PRAGMA max_page_count: caps the file (a full disk, in tests). Default: no cap.
-    std::optional<uint64_t> maxPageCount;
+    std::optional<uint64_t> max_page_count;
     // Commit on log time too: a producer whose log time (the latest t_s handed in) runs more
     // than this ahead of what is committed hands the queue over and waits until it is
     // committed, so a crash loses at most this much log time (plus one sample period). For a
@@ -59,21 +59,21 @@ struct WriterOptions {
     // up to 300x: the wall-time interval alone left tens of simulated seconds uncommitted); it
     // runs then no faster than the disk commits. The station's producers never wait on the
     // disk (and their log time is the wall clock). Unset: never wait.
-    std::optional<double> maxUncommittedLog_s;
+    std::optional<double> max_uncommitted_log_s;
 };
 
 struct WriterStats {
-    uint64_t samplesQueued = 0;     // accepted by sample()
-    uint64_t samplesCommitted = 0;  // in committed chunks
-    uint64_t samplesDropped = 0;    // queue full, failed batch, or after close
+    uint64_t samples_queued = 0;     // accepted by sample()
+    uint64_t samples_committed = 0;  // in committed chunks
+    uint64_t samples_dropped = 0;    // queue full, failed batch, or after close
     // non-finite value, time not finite or beyond ±kMaxLogTime_s (log_limits.hpp), unknown
     // channel, older than the channel's last sample
-    uint64_t samplesRejected = 0;
-    uint64_t chunksCommitted = 0;
-    uint64_t eventsCommitted = 0;
-    uint64_t paramsCommitted = 0;
+    uint64_t samples_rejected = 0;
+    uint64_t chunks_committed = 0;
+    uint64_t events_committed = 0;
+    uint64_t params_committed = 0;
     uint64_t commits = 0;
-    uint64_t failedCommits = 0;
+    uint64_t failed_commits = 0;
 };
 
 class LogWriter {
@@ -182,7 +182,7 @@ private:
     void rollBackBatch(Batch& batch);
     void countBatch(const Batch& batch, bool ok, const BatchTally& tally);
     void fail(const std::string& what);
-    // Caller holds `lock` (on mutex_); may wait on it (maxUncommittedLog_s).
+    // Caller holds `lock` (on mutex_); may wait on it (max_uncommitted_log_s).
     void noteTime(double t_s, std::unique_lock<std::mutex>& lock);
     void sampleLocked(int channel, double t_s, double value, std::unique_lock<std::mutex>& lock);
     std::size_t earlyCommit() const;  // queued samples that wake the writer before its time
@@ -197,19 +197,19 @@ private:
     Batch queue_;
     bool closing_ = false;
     bool closed_ = false;
-    uint64_t enqueuedSeq_ = 0;   // batches handed in (bumped by flush())
-    uint64_t committedSeq_ = 0;  // batches written
-    bool flushRequested_ = false;
-    std::optional<double> endTime_s_;
+    uint64_t enqueued_seq_ = 0;   // batches handed in (bumped by flush())
+    uint64_t committed_seq_ = 0;  // batches written
+    bool flush_requested_ = false;
+    std::optional<double> end_time_s_;
     double latest_s_ = 0.0;
-    bool anyTime_ = false;
-    // Every sample, event and param older than this is committed (maxUncommittedLog_s).
-    double committedBefore_s_ = -INFINITY;
-    bool logCommitAsked_ = false;        // a commit asked for on log time, not yet taken
-    std::optional<std::string> moveTo_;  // moveTo(): the target, for the writer thread
-    std::string moveError_;
-    std::map<std::pair<int, std::string>, int, std::less<>> channelIds_;
-    std::vector<int> channelVehicle_;
+    bool any_time_ = false;
+    // Every sample, event and param older than this is committed (max_uncommitted_log_s).
+    double committed_before_s_ = -INFINITY;
+    bool log_commit_asked_ = false;       // a commit asked for on log time, not yet taken
+    std::optional<std::string> move_to_;  // moveTo(): the target, for the writer thread
+    std::string move_error_;
+    std::map<std::pair<int, std::string>, int, std::less<>> channel_ids_;
+    std::vector<int> channel_vehicle_;
     int vehicles_ = 0;
     std::string error_;
     WriterStats stats_;

@@ -54,7 +54,7 @@ public:
         rec::WriterOptions wo;
         wo.application = "nanoswarm-sim";
         wo.source = "sim";
-        wo.maxUncommittedLog_s = kMaxUncommittedSim_s;
+        wo.max_uncommitted_log_s = kMaxUncommittedSim_s;
         std::string err;
         writer_ = rec::LogWriter::create(temp_, wo, &err);
         if (!writer_) {
@@ -180,8 +180,8 @@ public:
                           c.direction.x(), c.direction.y(), c.direction.z());
             writer_->event(c.time_s, vehicle_, "collision", text);
         }
-        if (h.poseLostEvents() > poseLost_) {
-            poseLost_ = h.poseLostEvents();
+        if (h.poseLostEvents() > pose_lost_) {
+            pose_lost_ = h.poseLostEvents();
             writer_->event(t, vehicle_, "note", "pose lost");
         }
     }
@@ -243,7 +243,7 @@ private:
     std::uint64_t poses_ = 0;
     std::optional<FlightState> state_;
     std::size_t landings_ = 0, collisions_ = 0;
-    int poseLost_ = 0;
+    int pose_lost_ = 0;
 };
 
 }  // namespace ns::sim

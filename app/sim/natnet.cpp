@@ -15,7 +15,7 @@ namespace ns::sim {
 namespace natnet {
 namespace {
 
-class Out {
+class NatNetWriter {
 public:
     void u8(std::uint8_t v) { b.push_back(v); }
     void u16(std::uint16_t v) {
@@ -98,7 +98,7 @@ private:
 };
 
 std::vector<std::uint8_t> wrap(std::uint16_t id, const std::vector<std::uint8_t>& payload) {
-    Out o;
+    NatNetWriter o;
     o.u16(id);
     o.u16(static_cast<std::uint16_t>(payload.size()));
     o.b.insert(o.b.end(), payload.begin(), payload.end());
@@ -124,7 +124,7 @@ std::optional<std::uint16_t> messageId(std::span<const std::uint8_t> packet) {
 }
 
 std::vector<std::uint8_t> encodeFrame(const Frame& f) {
-    Out o;
+    NatNetWriter o;
     o.i32(f.number);
     o.i32(0);  // marker sets
     o.i32(0);  // unlabelled ("other") markers
@@ -218,7 +218,7 @@ std::optional<Frame> decodeFrame(std::span<const std::uint8_t> packet) {
 }
 
 std::vector<std::uint8_t> encodeServerInfo(const ServerInfo& s) {
-    Out o;
+    NatNetWriter o;
     o.fixedStr(s.name, 256);
     for (std::uint8_t v : s.app_version) {
         o.u8(v);
@@ -262,7 +262,7 @@ std::optional<ServerInfo> decodeServerInfo(std::span<const std::uint8_t> packet)
 }
 
 std::vector<std::uint8_t> encodeModelDef(const std::vector<BodyDescription>& bodies) {
-    Out o;
+    NatNetWriter o;
     o.i32(static_cast<std::int32_t>(bodies.size()));
     for (const BodyDescription& b : bodies) {
         o.i32(1);  // rigid body

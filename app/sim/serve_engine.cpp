@@ -24,14 +24,14 @@ public:
     explicit VehicleRadioPeer(std::shared_ptr<VehicleInbox> inbox)
         : NrfRadioPeer(
               [inbox](const crtp::Packet& p, const ns::radio::AirInfo& info) {
-                  inbox->post(p, Transport::Radio, info.broadcastPipe);
+                  inbox->post(p, Transport::Radio, info.broadcast_pipe);
               },
               16),
           inbox_(std::move(inbox)) {}
 
     std::optional<ns::radio::AirPacket> onAirPacket(const ns::radio::AirPacket& packet,
                                                     const ns::radio::AirInfo& info) override {
-        if (!info.broadcastPipe) {
+        if (!info.broadcast_pipe) {
             inbox_->noteRadioActivity();
         }
         return NrfRadioPeer::onAirPacket(packet, info);
@@ -91,9 +91,9 @@ ServeEngine::ServeEngine(ServeConfig config) : config_(std::move(config)) {
             auto peer = std::make_shared<VehicleRadioPeer>(vehicles_.back()->inbox());
             ns::radio::PeerTuning t;
             t.channel = channel(static_cast<std::size_t>(i));
-            t.dataRate = config_.data_rate;
+            t.data_rate = config_.data_rate;
             t.address = vc.radio_address;
-            t.listenBroadcast = true;
+            t.listen_broadcast = true;
             peer_ids_.push_back(air_->addPeer(peer, t));
             peers_.push_back(std::move(peer));
         }
@@ -354,11 +354,11 @@ void ServeEngine::loop() {
     }
 }
 
-VehicleSnapshot ServeEngine::snapshot(std::size_t i) const {
+SimVehicleSnapshot ServeEngine::snapshot(std::size_t i) const {
     std::lock_guard lock(mutex_);
     const SimVehicle& v = *vehicles_.at(i);
     const TruthState t = v.world().truth();
-    VehicleSnapshot s;
+    SimVehicleSnapshot s;
     s.time_s = t.time_s;
     s.position_m = t.position_v_m;
     s.q_bv = t.q_bv;
@@ -373,8 +373,8 @@ VehicleSnapshot ServeEngine::snapshot(std::size_t i) const {
     return s;
 }
 
-std::vector<VehicleSnapshot> ServeEngine::snapshots() const {
-    std::vector<VehicleSnapshot> out;
+std::vector<SimVehicleSnapshot> ServeEngine::snapshots() const {
+    std::vector<SimVehicleSnapshot> out;
     for (std::size_t i = 0; i < vehicles_.size(); ++i) {
         out.push_back(snapshot(i));
     }

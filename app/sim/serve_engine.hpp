@@ -70,7 +70,7 @@ struct ServeSocket {
     std::uint16_t port = 0;
 };
 
-struct VehicleSnapshot {
+struct SimVehicleSnapshot {
     double time_s = 0.0;
     Vec3d position_m = Vec3d::Zero();  // truth, mocap frame I_V
     Quatd q_bv = Quatd::Identity();
@@ -121,8 +121,8 @@ public:
     std::vector<ServeSocket> sockets() const;
     double time_s() const;
 
-    VehicleSnapshot snapshot(std::size_t i) const;
-    std::vector<VehicleSnapshot> snapshots() const;
+    SimVehicleSnapshot snapshot(std::size_t i) const;
+    std::vector<SimVehicleSnapshot> snapshots() const;
     ServeStats stats() const;
     // Runs `f` on a vehicle between two ticks (the simulation thread is held meanwhile).
     void withVehicle(std::size_t i, const std::function<void(SimVehicle&)>& f);

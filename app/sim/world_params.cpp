@@ -19,7 +19,7 @@ std::string formatDouble(double v) {
 
 std::string formatValue(const WorldParamSpec& spec, const WorldParams& params) {
     auto& p = const_cast<WorldParams&>(params);  // accessors are non-const; we only read
-    if (spec.type() == ParamType::Bool) {
+    if (spec.type() == WorldParamType::Bool) {
         return std::get<1>(spec.field)(p) ? "true" : "false";
     }
     return formatDouble(std::get<0>(spec.field)(p));
@@ -154,7 +154,7 @@ bool trySetWorldParam(WorldParams& params, std::string_view key, std::string_vie
     if (spec == nullptr) {
         return false;
     }
-    if (spec->type() == ParamType::Bool) {
+    if (spec->type() == WorldParamType::Bool) {
         std::get<1>(spec->field)(params) = parseBool(key, value);
         return true;
     }
@@ -191,7 +191,7 @@ std::string getWorldParam(const WorldParams& params, std::string_view key) {
 
 void validateWorldParams(const WorldParams& p) {
     for (const auto& s : kSpecs) {
-        if (s.type() == ParamType::Double) {
+        if (s.type() == WorldParamType::Double) {
             const double v = std::get<0>(s.field)(const_cast<WorldParams&>(p));
             if (!std::isfinite(v) || v < s.min || v > s.max) {
                 throw std::invalid_argument(std::string(s.key) + " = " + formatDouble(v) +

@@ -95,7 +95,7 @@ struct WorldParams {
     } sim;
 };
 
-enum class ParamType { Double, Bool };
+enum class WorldParamType { Double, Bool };
 
 // One registry entry. The accessors are captureless lambdas, so the table is a static constant.
 struct WorldParamSpec {
@@ -105,7 +105,9 @@ struct WorldParamSpec {
     std::variant<double& (*)(WorldParams&), bool& (*)(WorldParams&)> field;
     double min;  // inclusive limits for doubles (ignored for bools)
     double max;
-    ParamType type() const { return field.index() == 0 ? ParamType::Double : ParamType::Bool; }
+    WorldParamType type() const {
+        return field.index() == 0 ? WorldParamType::Double : WorldParamType::Bool;
+    }
 };
 
 const std::vector<WorldParamSpec>& worldParamSpecs();

@@ -49,8 +49,8 @@ struct Window {
     Vec3 bias = Vec3::Zero();        // b_k
     int cluster = 0;
     // Integration from j0 with the current bias: rotation D and ∫D ds at every sample.
-    std::vector<Quat> D;
-    std::vector<Mat3> S;
+    std::vector<Quat> d;
+    std::vector<Mat3> s;
     std::vector<Vec3> rate;  // bias-corrected mean rate of step j → j+1
 };
 
@@ -71,7 +71,7 @@ public:
         std::size_t run = 0;
         while (run + 1 < imu_.size()) {
             std::size_t end = run;
-            while (end + 1 < imu_.size() && imu_[end + 1].t_s - imu_[end].t_s <= o_.maxGap_s &&
+            while (end + 1 < imu_.size() && imu_[end + 1].t_s - imu_[end].t_s <= o_.max_gap_s &&
                    imu_[end + 1].t_s > imu_[end].t_s) {
                 ++end;
             }
@@ -94,14 +94,14 @@ public:
                 for (; it != poses_.end() && it->t_s - lag <= hi; ++it) {
                     w.poses.push_back(static_cast<std::size_t>(it - poses_.begin()));
                 }
-                if (static_cast<int>(w.poses.size()) >= o_.minFramesPerWindow) {
+                if (static_cast<int>(w.poses.size()) >= o_.min_frames_per_window) {
                     windows_.push_back(std::move(w));
                 }
                 j0 = j1;
             }
             run = end + 1;
         }
-        const int per = std::max(1, o_.clusterWindows);
+        const int per = std::max(1, o_.cluster_windows);
         for (std::size_t k = 0; k < windows_.size(); ++k) {
             windows_[k].cluster = static_cast<int>(k) / per;
         }
@@ -128,8 +128,8 @@ public:
         for (Window& w : windows_) {
             const Vec3& bias = w.bias;
             const std::size_t n = w.j1 - w.j0 + 1;
-            w.D.assign(n, Quat::Identity());
-            w.S.assign(n, Mat3::Zero());
+            w.d.assign(n, Quat::Identity());
+            w.s.assign(n, Mat3::Zero());
             w.rate.assign(n, Vec3::Zero());
             for (std::size_t k = 0; k + 1 < n; ++k) {
                 const MarkerFitImu& a = imu_[w.j0 + k];
@@ -137,9 +137,9 @@ public:
                 const double dt = b.t_s - a.t_s;
                 const Vec3 rate = 0.5 * (a.gyro_rad_s + b.gyro_rad_s) - bias;
                 w.rate[k] = rate;
-                w.D[k + 1] = (w.D[k] * expMap(rate * dt)).normalized();
-                w.S[k + 1] =
-                    w.S[k] + 0.5 * dt * (w.D[k].toRotationMatrix() + w.D[k + 1].toRotationMatrix());
+                w.d[k + 1] = (w.d[k] * expMap(rate * dt)).normalized();
+                w.s[k + 1] =
+                    w.s[k] + 0.5 * dt * (w.d[k].toRotationMatrix() + w.d[k + 1].toRotationMatrix());
             }
         }
     }
@@ -157,8 +157,8 @@ public:
         k = k == 0 ? 0 : k - 1;
         const double u = s - imu_[w.j0 + k].t_s;
         rate = w.rate[std::min(k, w.rate.size() - 1)];
-        D = (w.D[k] * expMap(rate * u)).normalized();
-        S = w.S[k] + 0.5 * u * (w.D[k].toRotationMatrix() + D.toRotationMatrix());
+        D = (w.d[k] * expMap(rate * u)).normalized();
+        S = w.s[k] + 0.5 * u * (w.d[k].toRotationMatrix() + D.toRotationMatrix());
         return true;
     }
 
@@ -195,9 +195,9 @@ public:
     }
 
     struct Normal {
-        MatX N;
+        MatX n;
         VecX g;
-        std::vector<VecX> clusterScore;
+        std::vector<VecX> cluster_score;
         double sse = 0.0;
         int frames = 0;
     };
@@ -206,10 +206,10 @@ public:
     Normal evaluate(const State& st, bool scores) const {
         const int P = kGlobal + kLocal * static_cast<int>(windows_.size());
         Normal out;
-        out.N = MatX::Zero(P, P);
+        out.n = MatX::Zero(P, P);
         out.g = VecX::Zero(P);
         if (scores) {
-            out.clusterScore.assign(static_cast<std::size_t>(clusterCount()), VecX::Zero(P));
+            out.cluster_score.assign(static_cast<std::size_t>(clusterCount()), VecX::Zero(P));
         }
         const Mat3 Q = st.q.toRotationMatrix();
         constexpr int L = kGlobal + kLocal;
@@ -242,14 +242,14 @@ public:
                 ++out.frames;
             }
             // Scatter the local (global, a_k) blocks.
-            out.N.block<kGlobal, kGlobal>(0, 0) += Nl.block<kGlobal, kGlobal>(0, 0);
-            out.N.block<kGlobal, kLocal>(0, ak) += Nl.block<kGlobal, kLocal>(0, kGlobal);
-            out.N.block<kLocal, kGlobal>(ak, 0) += Nl.block<kLocal, kGlobal>(kGlobal, 0);
-            out.N.block<kLocal, kLocal>(ak, ak) += Nl.block<kLocal, kLocal>(kGlobal, kGlobal);
+            out.n.block<kGlobal, kGlobal>(0, 0) += Nl.block<kGlobal, kGlobal>(0, 0);
+            out.n.block<kGlobal, kLocal>(0, ak) += Nl.block<kGlobal, kLocal>(0, kGlobal);
+            out.n.block<kLocal, kGlobal>(ak, 0) += Nl.block<kLocal, kGlobal>(kGlobal, 0);
+            out.n.block<kLocal, kLocal>(ak, ak) += Nl.block<kLocal, kLocal>(kGlobal, kGlobal);
             out.g.segment<kGlobal>(0) += gl.segment<kGlobal>(0);
             out.g.segment<kLocal>(ak) += gl.segment<kLocal>(kGlobal);
             if (scores) {
-                VecX& s = out.clusterScore[static_cast<std::size_t>(w.cluster)];
+                VecX& s = out.cluster_score[static_cast<std::size_t>(w.cluster)];
                 s.segment<kGlobal>(0) += gl.segment<kGlobal>(0);
                 s.segment<kLocal>(ak) += gl.segment<kLocal>(kGlobal);
             }
@@ -279,10 +279,10 @@ public:
     double step(State& st, bool fitLag, bool fitBias) {
         integrate();
         Normal n = evaluate(st, false);
-        fixUnfitted(n.N, fitLag, fitBias);
+        fixUnfitted(n.n, fitLag, fitBias);
         // A whisper of damping keeps a nearly unexcited direction from jumping.
-        n.N.diagonal() *= 1.0 + 1e-9;
-        const VecX dx = -n.N.ldlt().solve(n.g);
+        n.n.diagonal() *= 1.0 + 1e-9;
+        const VecX dx = -n.n.ldlt().solve(n.g);
         if (!dx.allFinite()) {
             return n.sse;
         }
@@ -363,13 +363,13 @@ std::optional<State> searchLag(Problem& p, const Eigen::Quaterniond& q0,
                                const Eigen::Vector3d& bias0, const MarkerFitOptions& options) {
     std::optional<State> best;
     double best_cost = std::numeric_limits<double>::infinity();
-    const int steps = options.fitLag && options.lagStep_s > 0.0
-                          ? static_cast<int>(std::ceil(options.maxLag_s / options.lagStep_s))
+    const int steps = options.fit_lag && options.lag_step_s > 0.0
+                          ? static_cast<int>(std::ceil(options.max_lag_s / options.lag_step_s))
                           : 0;
     for (int k = -steps; k <= steps; ++k) {
         State st;
         st.q = q0.normalized();
-        st.lag = k * options.lagStep_s;
+        st.lag = k * options.lag_step_s;
         p.buildWindows(st.lag);
         if (p.windowCount() < 2) {
             continue;
@@ -397,15 +397,15 @@ int refine(Problem& p, State& best, const Eigen::Vector3d& bias0, const MarkerFi
     p.setBias(bias0);
     p.initAnchors(best);
     for (int it = 0; it < options.iterations; ++it) {
-        p.step(best, options.fitLag, options.fitBias);
+        p.step(best, options.fit_lag, options.fit_bias);
     }
     // Frames far off the fit (beyond 5× the RMS, at least 1°) are not mocap noise: without
     // them, two more rounds.
     const double rms = std::sqrt(p.cost(best));
     const int rejected = p.rejectOutliers(best, std::max(5.0 * rms, 1.0 * kPi / 180.0));
     if (rejected > 0) {
-        p.step(best, options.fitLag, options.fitBias);
-        p.step(best, options.fitLag, options.fitBias);
+        p.step(best, options.fit_lag, options.fit_bias);
+        p.step(best, options.fit_lag, options.fit_bias);
     }
     return rejected;
 }
@@ -417,37 +417,37 @@ bool reportSolution(Problem& p, const State& best, const MarkerFitOptions& optio
                     MarkerFitResult& out) {
     p.integrate();
     Problem::Normal n = p.evaluate(best, true);
-    const int P = static_cast<int>(n.N.rows());
-    p.fixUnfitted(n.N, options.fitLag, options.fitBias);
+    const int P = static_cast<int>(n.n.rows());
+    p.fixUnfitted(n.n, options.fit_lag, options.fit_bias);
     const int dof = 3 * n.frames - P;
     if (n.frames < 100 || dof <= 0) {
         return false;
     }
-    const Eigen::LDLT<MatX> ldlt(n.N);
+    const Eigen::LDLT<MatX> ldlt(n.n);
     const MatX Ni = ldlt.solve(MatX::Identity(P, P));
     const double sigma2 = n.sse / dof;
     const MatX crb = sigma2 * Ni.topLeftCorner<kGlobal, kGlobal>();
     MatX meat = MatX::Zero(P, P);
-    for (const VecX& s : n.clusterScore) {
+    for (const VecX& s : n.cluster_score) {
         meat.noalias() += s * s.transpose();
     }
-    const int C = static_cast<int>(n.clusterScore.size());
+    const int C = static_cast<int>(n.cluster_score.size());
     const double small_sample = C > 1 ? static_cast<double>(C) / (C - 1) : 1.0;
     const MatX robust = small_sample * (Ni * meat * Ni).topLeftCorner<kGlobal, kGlobal>();
     // q's error in body axes: Q ← Exp(δ_m) Q = Q Exp(Qᵀ δ_m).
     const Mat3 Qt = best.q.toRotationMatrix().transpose();
-    out.crbCovariance = Qt * crb.topLeftCorner<3, 3>() * Qt.transpose();
-    out.robustCovariance = Qt * robust.topLeftCorner<3, 3>() * Qt.transpose();
-    const MatX both = dominating(out.crbCovariance, out.robustCovariance);
+    out.crb_covariance = Qt * crb.topLeftCorner<3, 3>() * Qt.transpose();
+    out.robust_covariance = Qt * robust.topLeftCorner<3, 3>() * Qt.transpose();
+    const MatX both = dominating(out.crb_covariance, out.robust_covariance);
     out.covariance = both;
-    out.lagSigma_s = std::sqrt(std::max(crb(3, 3), robust(3, 3)));
+    out.lag_sigma_s = std::sqrt(std::max(crb(3, 3), robust(3, 3)));
     out.q_bm = best.q;
     // One sign for the same rotation, so results compare coefficient by coefficient.
     if (out.q_bm.w() < 0.0) {
         out.q_bm.coeffs() = -out.q_bm.coeffs();
     }
     out.lag_s = best.lag;
-    out.gyroBias_rad_s = p.meanBias();
+    out.gyro_bias_rad_s = p.meanBias();
     out.residual_rad = std::sqrt(n.sse / n.frames);
     out.frames = n.frames;
     out.windows = static_cast<int>(p.windowCount());

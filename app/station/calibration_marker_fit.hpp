@@ -17,7 +17,7 @@
 // integration error and any unmodelled timing error are correlated within a window. So the
 // covariance reported is the larger of that and the cluster-robust ("sandwich") one,
 // (HᵀH)⁻¹ (Σ_c s_c s_cᵀ) (HᵀH)⁻¹ · C/(C−1), s_c = Σ_{i∈c} Hᵢᵀ rᵢ the score of a cluster of
-// `clusterWindows` consecutive windows: it measures the scatter the data really have.
+// `cluster_windows` consecutive windows: it measures the scatter the data really have.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <span>
@@ -36,14 +36,14 @@ struct MarkerFitPose {
 
 struct MarkerFitOptions {
     double window_s = 2.0;
-    int clusterWindows = 2;   // windows per cluster of the robust covariance
-    double maxLag_s = 0.08;   // the coarse lag search spans ±this
-    double lagStep_s = 0.01;  // its step; Gauss–Newton refines from the best
+    int cluster_windows = 2;   // windows per cluster of the robust covariance
+    double max_lag_s = 0.08;   // the coarse lag search spans ±this
+    double lag_step_s = 0.01;  // its step; Gauss–Newton refines from the best
     int iterations = 6;
-    double maxGap_s = 0.05;  // a longer gap in the telemetry ends a window
-    int minFramesPerWindow = 20;
-    bool fitLag = true;
-    bool fitBias = true;
+    double max_gap_s = 0.05;  // a longer gap in the telemetry ends a window
+    int min_frames_per_window = 20;
+    bool fit_lag = true;
+    bool fit_bias = true;
 };
 
 struct MarkerFitResult {
@@ -52,11 +52,11 @@ struct MarkerFitResult {
     // Covariance of the error of q_bm as a rotation vector in body axes (rad²): the one
     // reported (the larger of the two below, direction by direction) and its two sources.
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
-    Eigen::Matrix3d crbCovariance = Eigen::Matrix3d::Identity();
-    Eigen::Matrix3d robustCovariance = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d crb_covariance = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d robust_covariance = Eigen::Matrix3d::Identity();
     double lag_s = 0.0;
-    double lagSigma_s = 0.0;
-    Eigen::Vector3d gyroBias_rad_s = Eigen::Vector3d::Zero();  // mean over the windows
+    double lag_sigma_s = 0.0;
+    Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();  // mean over the windows
     double residual_rad = 0.0;  // RMS attitude residual per frame (vector norm)
     int frames = 0;
     int rejected = 0;  // frames dropped as outliers (beyond 5× the RMS residual, at least 1°)

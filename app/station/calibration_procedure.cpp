@@ -31,7 +31,7 @@ double angleDeg(const ns::Quat& q) {
 // the frame alignment needs.
 struct Leg {
     bool rock = false;
-    float dirX = 0.0f, dirY = 0.0f;  // rock: the world direction
+    float dir_x = 0.0f, dir_y = 0.0f;  // rock: the world direction
     float yaw = 0.0f;                // turn: the heading from the start heading
 };
 std::vector<Leg> legsFor(const CalibrationOptions& o) {
@@ -46,25 +46,24 @@ std::vector<Leg> legsFor(const CalibrationOptions& o) {
 
 // Rest-to-rest swings between ±amplitude along `dir` from `home`, each timed for the peak
 // acceleration (a quintic over d in T peaks at 5.774 d/T²), starting and ending at home.
-Trajectory rockingPath(const TrajectoryPoint& home, const ns::Vec3& dir,
-                       const CalibrationOptions& o) {
-    const double A = o.rockAmplitude_m;
+Trajectory rockingPath(const PlannedPoint& home, const ns::Vec3& dir, const CalibrationOptions& o) {
+    const double A = o.rock_amplitude_m;
     auto duration = [&](double d) {
-        return std::max(0.3, std::sqrt(5.774 * d / std::max(0.1, o.rockAccel_m_s2)));
+        return std::max(0.3, std::sqrt(5.774 * d / std::max(0.1, o.rock_accel_m_s2)));
     };
     std::vector<double> stops;
-    for (int i = 0; i < 2 * std::max(1, o.rockCycles); ++i) {
+    for (int i = 0; i < 2 * std::max(1, o.rock_cycles); ++i) {
         stops.push_back(i % 2 == 0 ? A : -A);
     }
     stops.push_back(0.0);
     Trajectory tr(0.0);
-    TrajectoryPoint from = home;
+    PlannedPoint from = home;
     from.v.setZero();
     from.a.setZero();
     double at = 0.0;
     for (const double s : stops) {
         const ns::Vec3 to = home.p + static_cast<float>(s) * dir;
-        tr.append(Segment::plan(from, to, home.yaw_rad, duration(std::fabs(s - at))));
+        tr.append(QuinticSegment::plan(from, to, home.yaw_rad, duration(std::fabs(s - at))));
         from.p = to;
         at = s;
     }
@@ -183,7 +182,7 @@ std::optional<std::string> refusalFor(const std::string& name, const VehicleStat
         return "calibration: " + name + " must be on the ground (it is " + toString(status->mode) +
                ")";
     }
-    if (!status->hasPose || status->mocapLost) {
+    if (!status->has_pose || status->mocap_lost) {
         return "calibration: the motion capture does not see " + name;
     }
     return std::nullopt;
@@ -219,7 +218,7 @@ CommandResult CalibrationProcedure::chooseTracks() {
         Track t;
         t.name = n;
         t.index = status->index;
-        t.body = spec->mocapId;
+        t.body = spec->mocap_id;
         tracks.push_back(std::move(t));
     }
     // Only a complete set replaces the tracks: a refusal leaves the procedure untouched.
@@ -245,7 +244,7 @@ void CalibrationProcedure::attachToEngine() {
 
 CommandResult CalibrationProcedure::startImuTelemetry() {
     return engine_.startExtraTelemetry(trackNames(), calibrationTelemetryVariables(),
-                                       options_.telemetryPeriod_ms,
+                                       options_.telemetry_period_ms,
                                        [this](const std::string& vehicle, std::string error) {
                                            if (!error.empty()) {
                                                fail("telemetry for " + vehicle + ": " + error);
@@ -253,7 +252,7 @@ CommandResult CalibrationProcedure::startImuTelemetry() {
                                            }
                                            for (Track& t : tracks_) {
                                                if (t.name == vehicle) {
-                                                   t.telemetryStarted = true;
+                                                   t.telemetry_started = true;
                                                }
                                            }
                                        });
@@ -288,7 +287,7 @@ CommandResult CalibrationProcedure::start() {
         fail(r.message);
         return r;
     }
-    if (options_.marker && options_.setpointLambda_rad_s > 0.0) {
+    if (options_.marker && options_.setpoint_lambda_rad_s > 0.0) {
         readOldLambdas();
     }
     enter(CalibrationStage::StartingTelemetry);
@@ -297,10 +296,10 @@ CommandResult CalibrationProcedure::start() {
 
 void CalibrationProcedure::enter(CalibrationStage s) {
     stage_ = s;
-    stageStart_s_ = seconds();
-    std::lock_guard lock(stateMutex_);
+    stage_start_s_ = seconds();
+    std::lock_guard lock(state_mutex_);
     progress_.stage = s;
-    progress_.stageFraction = 0.0;
+    progress_.stage_fraction = 0.0;
     progress_.detail = toString(s);
 }
 
@@ -312,7 +311,7 @@ void CalibrationProcedure::fail(const std::string& why) {
     error_ = why;
     landAndDetach();
     enter(CalibrationStage::Failed);
-    std::lock_guard lock(stateMutex_);
+    std::lock_guard lock(state_mutex_);
     progress_.error = why;
 }
 
@@ -329,42 +328,43 @@ void CalibrationProcedure::landAndDetach() {
 // The motion's setpoint filter (motion) or each vehicle's old one. Replies land in the tracks
 // (engine thread), unless the procedure is gone by then.
 void CalibrationProcedure::setLambda(bool motion) {
-    if (!(options_.setpointLambda_rad_s > 0.0)) {
+    if (!(options_.setpoint_lambda_rad_s > 0.0)) {
         return;
     }
     std::weak_ptr<int> alive = alive_;
     for (std::size_t k = 0; k < tracks_.size(); ++k) {
         Track& t = tracks_[k];
         // Restored once asked for, confirmed or not: the write may have landed unconfirmed.
-        if (!t.lambda0 || (!motion && !t.lambdaAsked)) {
+        if (!t.lambda0 || (!motion && !t.lambda_asked)) {
             continue;
         }
         if (!motion) {
-            t.lambdaAsked = t.lambdaSet = false;
+            t.lambda_asked = t.lambda_set = false;
             restoreParam(engine_, t.name, "posFilt.lamSp", *t.lambda0, 3);
             continue;
         }
-        t.lambdaAsked = true;
-        engine_.setParam(t.name, "posFilt.lamSp", options_.setpointLambda_rad_s,
+        t.lambda_asked = true;
+        engine_.setParam(t.name, "posFilt.lamSp", options_.setpoint_lambda_rad_s,
                          [this, alive, k](const ns::radio::ParamResult& r) {
                              if (alive.lock() && r.ok() && k < tracks_.size()) {
-                                 tracks_[k].lambdaSet = true;
+                                 tracks_[k].lambda_set = true;
                              }
                          });
     }
     if (motion) {
-        lambdaAsked_s_ = seconds();
+        lambda_asked_s_ = seconds();
     }
 }
 
 // The motion waits for the filter change (2 s at most: without it the fit still works, on
 // smaller tilts and with a larger σ).
 bool CalibrationProcedure::lambdaReady(double now) const {
-    if (!(options_.setpointLambda_rad_s > 0.0) || !lambdaAsked_s_ || now - *lambdaAsked_s_ > 2.0) {
+    if (!(options_.setpoint_lambda_rad_s > 0.0) || !lambda_asked_s_ ||
+        now - *lambda_asked_s_ > 2.0) {
         return true;
     }
     return std::all_of(tracks_.begin(), tracks_.end(),
-                       [](const Track& t) { return !t.lambda0 || t.lambdaSet; });
+                       [](const Track& t) { return !t.lambda0 || t.lambda_set; });
 }
 
 void CalibrationProcedure::cancel() {
@@ -381,12 +381,12 @@ bool CalibrationProcedure::finished() const {
 }
 
 CalibrationProgress CalibrationProcedure::progress() const {
-    std::lock_guard lock(stateMutex_);
+    std::lock_guard lock(state_mutex_);
     return progress_;
 }
 
 std::optional<CalibrationReport> CalibrationProcedure::report() const {
-    std::lock_guard lock(stateMutex_);
+    std::lock_guard lock(state_mutex_);
     return report_;
 }
 
@@ -405,8 +405,8 @@ void CalibrationProcedure::onTelemetry(const TelemetryHub::Batch& batch) {
         if (!k) {
             continue;
         }
-        Partial& p = t->partial[s.vehicleTime_ms];
-        p.t_s = s.stationTime_s;
+        Partial& p = t->partial[s.vehicle_time_ms];
+        p.t_s = s.station_time_s;
         p.v[*k] = s.value;
         p.mask |= 1u << *k;
         if (p.mask == 0x3Fu) {
@@ -422,10 +422,10 @@ void CalibrationProcedure::onTelemetry(const TelemetryHub::Batch& batch) {
                 (t->imu.empty() || m.t_s > t->imu.back().t_s)) {
                 t->imu.push_back(m);
             }
-            t->partial.erase(s.vehicleTime_ms);
+            t->partial.erase(s.vehicle_time_ms);
         }
         // Incomplete samples older than a second will not complete (a lost packet half).
-        while (!t->partial.empty() && t->partial.begin()->first + 1000 < s.vehicleTime_ms) {
+        while (!t->partial.empty() && t->partial.begin()->first + 1000 < s.vehicle_time_ms) {
             t->partial.erase(t->partial.begin());
         }
     }
@@ -451,9 +451,9 @@ void CalibrationProcedure::drainMocap() {
     for (const Track& t : tracks_) {
         imu += t.imu.size();
     }
-    std::lock_guard lock(stateMutex_);
-    progress_.mocapFrames = count;
-    progress_.imuSamples = imu;
+    std::lock_guard lock(state_mutex_);
+    progress_.mocap_frames = count;
+    progress_.imu_samples = imu;
 }
 
 std::optional<ns::Quat> CalibrationProcedure::poseAt(const Track& t, double t_s) const {
@@ -493,9 +493,10 @@ bool CalibrationProcedure::commandLeg() {
         std::vector<PlannedPath> paths;
         for (const Track& t : tracks_) {
             const auto s = engine_.status(t.name);
-            TrajectoryPoint home = s ? s->setpoint : TrajectoryPoint{};
+            PlannedPoint home = s ? s->setpoint : PlannedPoint{};
             home.p = t.home;
-            paths.push_back({t.name, rockingPath(home, ns::Vec3(l.dirX, l.dirY, 0.0f), options_)});
+            paths.push_back(
+                {t.name, rockingPath(home, ns::Vec3(l.dir_x, l.dir_y, 0.0f), options_)});
         }
         r = engine_.flyCalibrationMotion(paths);
     } else {
@@ -512,7 +513,7 @@ bool CalibrationProcedure::commandLeg() {
         return false;
     }
     ++leg_;
-    legSent_s_ = seconds();
+    leg_sent_s_ = seconds();
     return true;
 }
 
@@ -534,7 +535,7 @@ bool CalibrationProcedure::stageTimedOut(double in_stage) const {
                        stage_ == CalibrationStage::StillAfter ||
                        stage_ == CalibrationStage::Settling;
     return !timed && stage_ != CalibrationStage::Result && stage_ != CalibrationStage::Applying &&
-           stage_ != CalibrationStage::Motion && in_stage > options_.stageTimeout_s;
+           stage_ != CalibrationStage::Motion && in_stage > options_.stage_timeout_s;
 }
 
 double CalibrationProcedure::stageFraction(double in_stage) const {
@@ -554,17 +555,17 @@ double CalibrationProcedure::stageFraction(double in_stage) const {
 void CalibrationProcedure::tickStartingTelemetry() {
     // 20 samples of each: the stream is running, not just its first packet.
     const bool ready = std::all_of(tracks_.begin(), tracks_.end(), [](const Track& t) {
-        return t.telemetryStarted && t.imu.size() >= 20 && t.poses.size() >= 20;
+        return t.telemetry_started && t.imu.size() >= 20 && t.poses.size() >= 20;
     });
     if (ready) {
         enter(CalibrationStage::StillBefore);
-        stillBefore_.begin_s = seconds();
+        still_before_.begin_s = seconds();
     }
 }
 
 bool CalibrationProcedure::tickStillBefore(double now, double in_stage) {
     if (in_stage >= options_.still_s) {
-        stillBefore_.end_s = now;
+        still_before_.end_s = now;
         const CommandResult r = engine_.takeoff(trackNames(), options_.height_m);
         if (!r.ok) {
             fail("take-off: " + r.message);
@@ -589,7 +590,7 @@ void CalibrationProcedure::tickTakingOff() {
     enter(CalibrationStage::Motion);
     motion_.begin_s = seconds();
     leg_ = 0;
-    legSent_s_ = seconds() - 1.0;  // the first leg as soon as the filter is set
+    leg_sent_s_ = seconds() - 1.0;  // the first leg as soon as the filter is set
     if (options_.marker) {
         setLambda(true);
     }
@@ -597,10 +598,10 @@ void CalibrationProcedure::tickTakingOff() {
 
 void CalibrationProcedure::updateLiveResidual(double now) {
     // A coarse fit every 3 s: enough for the wizard's live figure, cheap enough for the tick.
-    if (!options_.marker || now - lastLive_s_ < 3.0) {
+    if (!options_.marker || now - last_live_s_ < 3.0) {
         return;
     }
-    lastLive_s_ = now;
+    last_live_s_ = now;
     motion_.end_s = now;
     std::optional<double> worst;
     for (const Track& t : tracks_) {
@@ -609,18 +610,18 @@ void CalibrationProcedure::updateLiveResidual(double now) {
             worst = std::max(worst.value_or(0.0), r.residual_deg);
         }
     }
-    liveResidual_deg_ = worst;
+    live_residual_deg_ = worst;
 }
 
 bool CalibrationProcedure::tickMotion(double now) {
-    if (now - legSent_s_ > options_.stageTimeout_s) {
+    if (now - leg_sent_s_ > options_.stage_timeout_s) {
         fail("timed out: motion");
         return false;
     }
     updateLiveResidual(now);
     // The next leg once every vehicle has finished the last one (and half a second has passed,
     // so a mode that has not switched yet is not mistaken for the end of the leg).
-    if (!(now - legSent_s_ >= 0.5 && allModes(PilotMode::Hovering) && lambdaReady(now))) {
+    if (!(now - leg_sent_s_ >= 0.5 && allModes(PilotMode::Hovering) && lambdaReady(now))) {
         return true;
     }
     if (leg_ < legsFor(options_).size()) {
@@ -643,9 +644,9 @@ void CalibrationProcedure::tickLanding() {
     bool down = allModes(PilotMode::Grounded);
     for (const Track& t : tracks_) {
         const auto s = engine_.status(t.name);
-        down = down && s && s->flightState &&
-               (*s->flightState == ns::FlightState::Landed ||
-                *s->flightState == ns::FlightState::Idle);
+        down = down && s && s->flight_state &&
+               (*s->flight_state == ns::FlightState::Landed ||
+                *s->flight_state == ns::FlightState::Idle);
     }
     if (down) {
         flew_ = false;
@@ -656,18 +657,18 @@ void CalibrationProcedure::tickLanding() {
 void CalibrationProcedure::tickSettling(double in_stage) {
     if (in_stage >= options_.settle_s) {
         enter(CalibrationStage::StillAfter);
-        stillAfter_.begin_s = seconds();
+        still_after_.begin_s = seconds();
     }
 }
 
 void CalibrationProcedure::tickStillAfter(double now, double in_stage) {
     if (in_stage >= options_.still_s) {
-        stillAfter_.end_s = now;
+        still_after_.end_s = now;
         engine_.stopExtraTelemetry(trackNames());
         engine_.setMocapObserver({});
         CalibrationReport r = estimate();
         enter(CalibrationStage::Result);
-        std::lock_guard lock(stateMutex_);
+        std::lock_guard lock(state_mutex_);
         report_ = std::move(r);
     }
 }
@@ -712,10 +713,10 @@ void CalibrationProcedure::publishProgress(double fraction) {
     } else {
         overall = 1.0;
     }
-    std::lock_guard lock(stateMutex_);
-    progress_.stageFraction = std::clamp(fraction, 0.0, 1.0);
+    std::lock_guard lock(state_mutex_);
+    progress_.stage_fraction = std::clamp(fraction, 0.0, 1.0);
     progress_.overall = std::clamp(overall, 0.0, 1.0);
-    progress_.liveResidual_deg = liveResidual_deg_;
+    progress_.live_residual_deg = live_residual_deg_;
 }
 
 void CalibrationProcedure::tick() {
@@ -724,7 +725,7 @@ void CalibrationProcedure::tick() {
     }
     drainMocap();
     const double now = seconds();
-    const double in_stage = now - stageStart_s_;
+    const double in_stage = now - stage_start_s_;
     if (const auto why = lostVehicle()) {
         fail(*why);
         return;
@@ -753,7 +754,7 @@ double worstSigmaDeg(const Eigen::Matrix3d& covariance) {
 }  // namespace
 
 bool CalibrationProcedure::isStill(double t_s) const {
-    return stillBefore_.contains(t_s) || stillAfter_.contains(t_s);
+    return still_before_.contains(t_s) || still_after_.contains(t_s);
 }
 
 ns::MarkerCalibration CalibrationProcedure::stillPhases(const Track& t) const {
@@ -778,8 +779,8 @@ MarkerFitResult CalibrationProcedure::fitMotion(const Track& t, const ns::Vec3& 
         }
     }
     std::vector<MarkerFitPose> poses;
-    const Interval around{motion_.begin_s - options_.maxLag_s - 0.1,
-                          motion_.end_s + options_.maxLag_s + 0.1};
+    const Interval around{motion_.begin_s - options_.max_lag_s - 0.1,
+                          motion_.end_s + options_.max_lag_s + 0.1};
     for (const PoseAt& p : t.poses) {
         if (around.contains(p.t_s)) {
             poses.push_back({p.t_s, p.q_mv.cast<double>().normalized()});
@@ -787,11 +788,11 @@ MarkerFitResult CalibrationProcedure::fitMotion(const Track& t, const ns::Vec3& 
     }
     MarkerFitOptions fo;
     fo.window_s = options_.window_s;
-    fo.clusterWindows = options_.clusterWindows;
-    fo.maxLag_s = options_.maxLag_s;
+    fo.cluster_windows = options_.cluster_windows;
+    fo.max_lag_s = options_.max_lag_s;
     if (live) {
         // The live figure only: a coarser lag search, fewer rounds.
-        fo.lagStep_s = 0.02;
+        fo.lag_step_s = 0.02;
         fo.iterations = 2;
     }
     return fitMarkerCalibration(imu, poses, Eigen::Quaterniond::Identity(),
@@ -808,13 +809,13 @@ void reportFit(const MarkerFitResult& fit, VehicleCalibrationResult& out) {
     out.residual_deg = fit.residual_rad * kRadToDeg;
     out.confidence_deg = fit.worstSigma_rad() * kRadToDeg;
     const Eigen::Vector3d sd = fit.sigma_rad() * kRadToDeg;
-    out.sigmaRoll_deg = sd.x();
-    out.sigmaPitch_deg = sd.y();
-    out.sigmaYaw_deg = sd.z();
-    out.crbSigma_deg = worstSigmaDeg(fit.crbCovariance);
-    out.robustSigma_deg = worstSigmaDeg(fit.robustCovariance);
+    out.sigma_roll_deg = sd.x();
+    out.sigma_pitch_deg = sd.y();
+    out.sigma_yaw_deg = sd.z();
+    out.crb_sigma_deg = worstSigmaDeg(fit.crb_covariance);
+    out.robust_sigma_deg = worstSigmaDeg(fit.robust_covariance);
     out.lag_ms = fit.lag_s * 1e3;
-    out.lagSigma_ms = fit.lagSigma_s * 1e3;
+    out.lag_sigma_ms = fit.lag_sigma_s * 1e3;
 }
 
 }  // namespace
@@ -822,8 +823,8 @@ void reportFit(const MarkerFitResult& fit, VehicleCalibrationResult& out) {
 void CalibrationProcedure::judgeMarkerFit(const MarkerFitResult& fit,
                                           const ns::MarkerCalibration& still,
                                           VehicleCalibrationResult& out) const {
-    const double max_sigma_rad = options_.maxSigma_deg / kRadToDeg;
-    const bool enough_still = out.stillSamples >= still.config.min_still_samples;
+    const double max_sigma_rad = options_.max_sigma_deg / kRadToDeg;
+    const bool enough_still = out.still_samples >= still.config.min_still_samples;
     const bool fits = fit.residual_rad <= still.config.max_residual_rad;
     const bool sure = fit.worstSigma_rad() <= max_sigma_rad;
     out.valid = enough_still && fits && sure;
@@ -839,15 +840,15 @@ VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t, ns
     VehicleCalibrationResult out;
     out.vehicle = t.name;
     const Roster roster = engine_.currentRoster();
-    if (const VehicleSpec* spec = roster.find(t.name); spec && spec->hasMarkerCalibration) {
-        out.hadPrevious = true;
+    if (const VehicleSpec* spec = roster.find(t.name); spec && spec->has_marker_calibration) {
+        out.had_previous = true;
         out.previous_q_bm = spec->q_bm;
     }
     // What the frame alignment uses when this run gives no valid q_bm.
-    const ns::Quat fallback_q_bm = out.hadPrevious ? out.previous_q_bm : ns::Quat::Identity();
+    const ns::Quat fallback_q_bm = out.had_previous ? out.previous_q_bm : ns::Quat::Identity();
     const ns::MarkerCalibration still = stillPhases(t);
     const ns::MarkerCalibrationResult still_r = still.estimate();
-    out.stillSamples = still.stillSamples();
+    out.still_samples = still.stillSamples();
     const MarkerFitResult fit = fitMotion(t, still.gyroBias_rad_s(), live);
     if (q_bm_used) {
         *q_bm_used = fallback_q_bm;
@@ -858,11 +859,11 @@ VehicleCalibrationResult CalibrationProcedure::estimateMarker(const Track& t, ns
         return out;
     }
     reportFit(fit, out);
-    if (out.stillSamples > 0) {
+    if (out.still_samples > 0) {
         // The still phases' gravity gives q_bm's roll and pitch independently of the fit.
         const ns::Vec3 z_fit = out.q_bm * ns::Vec3::UnitZ();
         const ns::Vec3 z_grav = still_r.gravity_q_bm * ns::Vec3::UnitZ();
-        out.gravityDisagreement_deg =
+        out.gravity_disagreement_deg =
             std::acos(std::clamp(static_cast<double>(z_fit.dot(z_grav)), -1.0, 1.0)) * kRadToDeg;
     }
     out.angle_deg = angleDeg(out.q_bm);
@@ -886,9 +887,9 @@ CalibrationReport CalibrationProcedure::estimate() const {
         } else {
             v.vehicle = t.name;
             const Roster roster = engine_.currentRoster();
-            if (const VehicleSpec* s = roster.find(t.name); s && s->hasMarkerCalibration) {
+            if (const VehicleSpec* s = roster.find(t.name); s && s->has_marker_calibration) {
                 q_bm = s->q_bm;
-                v.hadPrevious = true;
+                v.had_previous = true;
                 v.previous_q_bm = s->q_bm;
             }
             v.problem = "not estimated";
@@ -925,7 +926,7 @@ CalibrationReport CalibrationProcedure::estimate() const {
                                                                  : "too uncertain");
         }
         for (std::size_t j = 0; j < rep.vehicles.size(); ++j) {
-            rep.vehicles[j].accelBodyTerm_m_s2 = fa.bodyTerm_m_s2(static_cast<int>(j));
+            rep.vehicles[j].accel_body_term_m_s2 = fa.bodyTerm_m_s2(static_cast<int>(j));
         }
     }
     return rep;
@@ -955,7 +956,7 @@ CommandResult CalibrationProcedure::accept(std::function<void(CommandResult)> do
             pending->failed.empty() ? CommandResult{} : CommandResult::fail(pending->failed);
         enter(r.ok ? CalibrationStage::Done : CalibrationStage::Failed);
         if (!r.ok) {
-            std::lock_guard lock(stateMutex_);
+            std::lock_guard lock(state_mutex_);
             progress_.error = r.message;
         }
         if (pending->done) {
@@ -983,9 +984,9 @@ CommandResult CalibrationProcedure::accept(std::function<void(CommandResult)> do
                 --pending->left;
             }
         }
-        if (!options_.rosterPath.empty()) {
+        if (!options_.roster_path.empty()) {
             try {
-                saveRoster(engine_.currentRoster(), options_.rosterPath);
+                saveRoster(engine_.currentRoster(), options_.roster_path);
             } catch (const std::exception& e) {
                 note(std::string("saving the roster: ") + e.what());
             }
@@ -993,9 +994,9 @@ CommandResult CalibrationProcedure::accept(std::function<void(CommandResult)> do
     }
     if (options_.frame && rep.frame.valid) {
         engine_.setFrameCorrection(rep.frame.q_correction);
-        if (!options_.frameCorrectionPath.empty()) {
+        if (!options_.frame_correction_path.empty()) {
             try {
-                saveFrameCorrection(options_.frameCorrectionPath, rep.frame.q_correction);
+                saveFrameCorrection(options_.frame_correction_path, rep.frame.q_correction);
             } catch (const std::exception& e) {
                 note(std::string("saving the frame correction: ") + e.what());
             }

@@ -48,23 +48,23 @@ struct CalibrationOptions {
     // The tilting motion (docs/calibration.md): rocking back and forth along a horizontal
     // direction, rest to rest, with this amplitude and peak acceleration (≈ 14° of tilt), this
     // many cycles per direction.
-    float rockAmplitude_m = 0.1f;
-    double rockAccel_m_s2 = 2.5;
-    int rockCycles = 3;
+    float rock_amplitude_m = 0.1f;
+    double rock_accel_m_s2 = 2.5;
+    int rock_cycles = 3;
     // The vehicles' setpoint filter (posFilt.lamSp, eq. 18; the paper's Λ = 5 rad/s would
     // smooth the rocking to 6° of tilt) during the motion; the old value comes back before the
     // landing, and on cancel or failure. 0: leave it.
-    double setpointLambda_rad_s = 20.0;
+    double setpoint_lambda_rad_s = 20.0;
     double window_s = 3.0;      // the fit's windows (calibration_marker_fit.hpp)
-    int clusterWindows = 1;     // windows per cluster of its robust confidence
-    double maxLag_s = 0.08;     // searched telemetry-to-mocap time offset, ±
-    double maxSigma_deg = 0.2;  // a result is valid only if its worst 1σ is below this
+    int cluster_windows = 1;    // windows per cluster of its robust confidence
+    double max_lag_s = 0.08;    // searched telemetry-to-mocap time offset, ±
+    double max_sigma_deg = 0.2;  // a result is valid only if its worst 1σ is below this
     double settle_s = 1.5;      // after the landing, before the second still phase
-    double stageTimeout_s = 25.0;
-    uint16_t telemetryPeriod_ms = 10;
+    double stage_timeout_s = 25.0;
+    uint16_t telemetry_period_ms = 10;
     // On accept: save the roster (q_bm) and the frame correction there, if set.
-    std::string rosterPath;
-    std::string frameCorrectionPath;
+    std::string roster_path;
+    std::string frame_correction_path;
 };
 
 enum class CalibrationStage : uint8_t {
@@ -86,11 +86,11 @@ const char* toString(CalibrationStage s);
 
 struct CalibrationProgress {
     CalibrationStage stage = CalibrationStage::Idle;
-    double stageFraction = 0.0;  // 0..1 within the stage (timed stages)
+    double stage_fraction = 0.0;  // 0..1 within the stage (timed stages)
     double overall = 0.0;        // 0..1
-    std::size_t imuSamples = 0;
-    std::size_t mocapFrames = 0;
-    std::optional<double> liveResidual_deg;  // marker fit so far (worst vehicle)
+    std::size_t imu_samples = 0;
+    std::size_t mocap_frames = 0;
+    std::optional<double> live_residual_deg;  // marker fit so far (worst vehicle)
     std::string detail;                      // English; for logs (the wizard shows its own text)
     std::string error;                       // Failed: why
 };
@@ -100,22 +100,22 @@ struct VehicleCalibrationResult {
     bool valid = false;
     ns::Quat q_bm = ns::Quat::Identity();
     ns::Quat previous_q_bm = ns::Quat::Identity();
-    bool hadPrevious = false;
+    bool had_previous = false;
     double change_deg = 0.0;      // new against previous (identity if none)
     double angle_deg = 0.0;       // size of q_bm
     double residual_deg = 0.0;    // RMS attitude misfit per mocap frame
     double confidence_deg = 0.0;  // 1σ of the worst-determined direction
-    double sigmaRoll_deg = 0.0, sigmaPitch_deg = 0.0, sigmaYaw_deg = 0.0;
+    double sigma_roll_deg = 0.0, sigma_pitch_deg = 0.0, sigma_yaw_deg = 0.0;
     double lag_ms = 0.0;  // telemetry-to-mocap offset found
-    double lagSigma_ms = 0.0;
+    double lag_sigma_ms = 0.0;
     // The two confidences the reported one is the larger of: Cramér–Rao from the residual,
     // and the robust one from the scatter between clusters of windows (worst direction).
-    double crbSigma_deg = 0.0, robustSigma_deg = 0.0;
-    double gravityDisagreement_deg = 0.0;
+    double crb_sigma_deg = 0.0, robust_sigma_deg = 0.0;
+    double gravity_disagreement_deg = 0.0;
     int pairs = 0;     // mocap frames used
     int rejected = 0;  // mocap frames dropped as glitches
-    int stillSamples = 0;
-    ns::Vec3 accelBodyTerm_m_s2 = ns::Vec3::Zero();  // from the frame alignment
+    int still_samples = 0;
+    ns::Vec3 accel_body_term_m_s2 = ns::Vec3::Zero();  // from the frame alignment
     std::string problem;                             // why not valid
 };
 
@@ -187,10 +187,10 @@ private:
         std::vector<PoseAt> poses;
         ns::Vec3 home = ns::Vec3::Zero();
         float yaw0_rad = 0.0f;
-        bool telemetryStarted = false;
+        bool telemetry_started = false;
         std::optional<double> lambda0;  // posFilt.lamSp before the motion (once read)
-        bool lambdaAsked = false;       // the motion's value sent
-        bool lambdaSet = false;         // and confirmed
+        bool lambda_asked = false;      // the motion's value sent
+        bool lambda_set = false;        // and confirmed
     };
     struct Interval {
         double begin_s = 0.0, end_s = -1.0;  // empty until the stage has run
@@ -248,17 +248,17 @@ private:
     TelemetryHub::Token token_ = 0;
     bool subscribed_ = false;
     bool flew_ = false;
-    std::optional<double> lambdaAsked_s_;  // when the motion's filter was sent
+    std::optional<double> lambda_asked_s_;  // when the motion's filter was sent
     // Parameter replies may come after the procedure is gone: they check this first.
     std::shared_ptr<int> alive_ = std::make_shared<int>(0);
 
     CalibrationStage stage_ = CalibrationStage::Idle;
-    double stageStart_s_ = 0.0;
-    Interval stillBefore_, motion_, stillAfter_;
+    double stage_start_s_ = 0.0;
+    Interval still_before_, motion_, still_after_;
     std::size_t leg_ = 0;
-    double legSent_s_ = -1.0;
-    double lastLive_s_ = 0.0;
-    std::optional<double> liveResidual_deg_;
+    double leg_sent_s_ = -1.0;
+    double last_live_s_ = 0.0;
+    std::optional<double> live_residual_deg_;
     std::optional<CalibrationReport> report_;
     std::string error_;
 
@@ -270,7 +270,7 @@ private:
     };
     std::shared_ptr<MocapInbox> inbox_ = std::make_shared<MocapInbox>();
 
-    mutable std::mutex stateMutex_;  // progress_, report_ copies for other threads
+    mutable std::mutex state_mutex_;  // progress_, report_ copies for other threads
     CalibrationProgress progress_;
 };
 

@@ -129,7 +129,7 @@ GainProfileLoad gainProfileFromYaml(const std::string& text, const ParamCatalog&
         const auto issue = [&](const std::string& why) {
             r.issues.push_back({key, line, key + ": " + why});
         };
-        const ParamEntry* e = catalog.find(key);
+        const CatalogParam* e = catalog.find(key);
         if (e == nullptr) {
             issue("no such parameter");
             continue;

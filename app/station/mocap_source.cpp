@@ -44,7 +44,7 @@ MocapStats MocapSource::stats() const {
     std::lock_guard lock(mutex_);
     MocapStats s = stats_;
     if (last_) {
-        s.lastFrameAge = t - *last_;
+        s.last_frame_age = t - *last_;
     }
     return s;
 }
@@ -54,18 +54,19 @@ void MocapSource::deliver(const MocapFrame& frame) {
     {
         std::lock_guard lock(mutex_);
         ++stats_.frames;
-        if (lastNumber_ && frame.frameNumber > *lastNumber_ + 1) {
-            stats_.dropped += frame.frameNumber - *lastNumber_ - 1;
+        if (last_number_ && frame.frame_number > *last_number_ + 1) {
+            stats_.dropped += frame.frame_number - *last_number_ - 1;
         }
-        lastNumber_ = frame.frameNumber;
+        last_number_ = frame.frame_number;
         if (last_) {
             const double dt = std::chrono::duration<double>(frame.received - *last_).count();
             if (dt >= 0.0) {
                 // Mean interval over ~20 frames (a mean of 1/dt would explode on frames that
                 // arrive in a burst); steady enough to display, quick to follow a rate change.
-                meanInterval_s_ =
-                    meanInterval_s_ <= 0.0 ? dt : meanInterval_s_ + (dt - meanInterval_s_) / 20.0;
-                stats_.rate_hz = meanInterval_s_ > 0.0 ? 1.0 / meanInterval_s_ : 0.0;
+                mean_interval_s_ = mean_interval_s_ <= 0.0
+                                       ? dt
+                                       : mean_interval_s_ + (dt - mean_interval_s_) / 20.0;
+                stats_.rate_hz = mean_interval_s_ > 0.0 ? 1.0 / mean_interval_s_ : 0.0;
             }
         }
         last_ = frame.received;
@@ -79,7 +80,7 @@ void MocapSource::deliver(const MocapFrame& frame) {
 void MocapSource::countMalformed(const std::string& why) {
     std::lock_guard lock(mutex_);
     ++stats_.malformed;
-    stats_.lastError = why;
+    stats_.last_error = why;
 }
 
 void MocapSource::countIgnored() {
@@ -89,12 +90,12 @@ void MocapSource::countIgnored() {
 
 void MocapSource::setError(const std::string& why) {
     std::lock_guard lock(mutex_);
-    stats_.lastError = why;
+    stats_.last_error = why;
 }
 
 // --- MocapTracker -------------------------------------------------------------------------------
 
-MocapTracker::MocapTracker(Nanos lost_after) : lostAfter_(lost_after) {}
+MocapTracker::MocapTracker(Nanos lost_after) : lost_after_(lost_after) {}
 
 void MocapTracker::update(const MocapFrame& frame) {
     std::lock_guard lock(mutex_);
@@ -103,11 +104,11 @@ void MocapTracker::update(const MocapFrame& frame) {
         if (p.tracked) {
             b.pose = p;
             b.seen = frame.received;
-            b.everTracked = true;
+            b.ever_tracked = true;
             b.lost = false;
         } else if (!b.lost) {
             b.lost = true;
-            ++b.lostEvents;
+            ++b.lost_events;
         }
     }
 }
@@ -119,7 +120,7 @@ std::optional<MocapTracker::Body> MocapTracker::body(int32_t id, Nanos now) cons
         return std::nullopt;
     }
     Body b = it->second;
-    if (!b.lost && now - b.seen > lostAfter_) {
+    if (!b.lost && now - b.seen > lost_after_) {
         b.lost = true;  // silently gone: Motive stops listing a body it cannot see
     }
     return b;
@@ -128,7 +129,7 @@ std::optional<MocapTracker::Body> MocapTracker::body(int32_t id, Nanos now) cons
 std::optional<Nanos> MocapTracker::age(int32_t id, Nanos now) const {
     std::lock_guard lock(mutex_);
     auto it = bodies_.find(id);
-    if (it == bodies_.end() || !it->second.everTracked) {
+    if (it == bodies_.end() || !it->second.ever_tracked) {
         return std::nullopt;
     }
     return now - it->second.seen;
@@ -144,17 +145,17 @@ bool MocapTracker::lost(int32_t id, Nanos now) const {
 PushMocapSource::PushMocapSource(std::string name) : name_(std::move(name)) {}
 
 void PushMocapSource::start() {
-    std::lock_guard lock(runMutex_);
+    std::lock_guard lock(run_mutex_);
     running_ = true;
 }
 
 void PushMocapSource::stop() {
-    std::lock_guard lock(runMutex_);
+    std::lock_guard lock(run_mutex_);
     running_ = false;
 }
 
 bool PushMocapSource::running() const {
-    std::lock_guard lock(runMutex_);
+    std::lock_guard lock(run_mutex_);
     return running_;
 }
 

@@ -32,11 +32,11 @@ struct RigidBodyPose {
     ns::Vec3 position_m = ns::Vec3::Zero();
     ns::Quat q_mv = ns::Quat::Identity();  // marker frame M in I_V
     bool tracked = true;                   // false: the system lost the body in this frame
-    float meanError_m = 0.0f;              // mean marker residual, when the source reports one
+    float mean_error_m = 0.0f;             // mean marker residual, when the source reports one
 };
 
 struct MocapFrame {
-    uint64_t frameNumber = 0;
+    uint64_t frame_number = 0;
     double timestamp_s = 0.0;  // the source's own clock (Motive: seconds since start)
     Nanos received{0};         // station clock when the frame arrived
     std::vector<RigidBodyPose> bodies;
@@ -50,8 +50,8 @@ struct MocapStats {
     uint64_t ignored = 0;    // well-formed messages that are not frames (server info, ...)
     uint64_t dropped = 0;    // gaps in the frame numbers
     double rate_hz = 0.0;    // measured frame rate (running mean)
-    std::optional<Nanos> lastFrameAge;  // nullopt before the first frame
-    std::string lastError;              // why the last packet was rejected / the socket failed
+    std::optional<Nanos> last_frame_age;  // nullopt before the first frame
+    std::string last_error;               // why the last packet was rejected / the socket failed
 };
 
 class MocapSource {
@@ -84,8 +84,8 @@ private:
     Clock clock_ = steadyClock();
     MocapStats stats_;
     std::optional<Nanos> last_;
-    double meanInterval_s_ = 0.0;
-    std::optional<uint64_t> lastNumber_;
+    double mean_interval_s_ = 0.0;
+    std::optional<uint64_t> last_number_;
 };
 
 // Per-body tracking state across frames: age of the last tracked pose and whether the body
@@ -98,8 +98,8 @@ public:
     struct Body {
         RigidBodyPose pose;  // last tracked pose
         Nanos seen{0};       // when that pose arrived
-        bool everTracked = false;
-        uint64_t lostEvents = 0;  // tracked -> lost transitions
+        bool ever_tracked = false;
+        uint64_t lost_events = 0;  // tracked -> lost transitions
         bool lost = true;
     };
     std::optional<Body> body(int32_t id, Nanos now) const;
@@ -108,7 +108,7 @@ public:
     bool lost(int32_t id, Nanos now) const;
 
 private:
-    Nanos lostAfter_;
+    Nanos lost_after_;
     mutable std::mutex mutex_;
     std::map<int32_t, Body> bodies_;
 };
@@ -127,7 +127,7 @@ public:
 
 private:
     std::string name_;
-    mutable std::mutex runMutex_;
+    mutable std::mutex run_mutex_;
     bool running_ = false;
 };
 

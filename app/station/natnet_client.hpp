@@ -4,12 +4,12 @@
 // of its own (Qt Network is not needed for two UDP sockets).
 //
 // The client sends NAT_CONNECT to the server's command port (1510) at start and every
-// `keepAlive` after (unicast servers stream to clients that keep asking; multicast servers
+// `keep_alive` after (unicast servers stream to clients that keep asking; multicast servers
 // answer with NAT_SERVERINFO, which tells the stream version). Frames are accepted on the data
 // socket and, for servers that answer on the command socket, there too.
 //
 // Only the configured server is heard (docs/security.md): frames are taken from datagrams whose
-// source address is `serverAddress`, server info only from serverAddress:commandPort (the port
+// source address is `server_address`, server info only from server_address:command_port (the port
 // the connect went to). Anything else is dropped and counted (foreignDatagrams()); the first
 // stranger, and each new one, is named in stats().lastError. In multicast mode the data socket
 // is bound to the group address, so unicast datagrams to the data port are not even delivered.
@@ -36,28 +36,28 @@ enum class UpAxis : uint8_t { Z, Y };
 
 struct NatNetClientConfig {
     bool multicast = true;
-    std::string multicastGroup = "239.255.42.99";
-    std::string serverAddress = "127.0.0.1";  // Motive's machine: the only source heard
-    std::string localAddress = "0.0.0.0";     // interface to bind / join the group on
-    uint16_t dataPort = 1511;
-    uint16_t commandPort = 1510;
+    std::string multicast_group = "239.255.42.99";
+    std::string server_address = "127.0.0.1";  // Motive's machine: the only source heard
+    std::string local_address = "0.0.0.0";     // interface to bind / join the group on
+    uint16_t data_port = 1511;
+    uint16_t command_port = 1510;
     std::optional<NatNetVersion> version;  // nullopt: from the server, else detected per frame
-    bool sendConnect = true;               // NAT_CONNECT at start and as keep-alive
-    std::chrono::milliseconds keepAlive{1000};
+    bool send_connect = true;              // NAT_CONNECT at start and as keep-alive
+    std::chrono::milliseconds keep_alive{1000};
     // Motive's "Up Axis" streaming setting. Y-up streams are turned into our z-up frame by a
     // +90° rotation about x (positions and attitudes).
-    UpAxis upAxis = UpAxis::Z;
+    UpAxis up_axis = UpAxis::Z;
     double scale = 1.0;  // position units to metres (1 for Motive's default, 0.001 for mm)
-    // With sendConnect: when neither server info nor a frame came from the server this long
-    // after the first connect (and after each silence as long), lastError says "no answer from
-    // <server>:<command port>"; the connect is repeated every keepAlive regardless. When the
+    // With send_connect: when neither server info nor a frame came from the server this long
+    // after the first connect (and after each silence as long), last_error says "no answer from
+    // <server>:<command port>"; the connect is repeated every keep_alive regardless. When the
     // server answers but sends no frame this long, it says "no frames reach this machine".
-    std::chrono::milliseconds answerTimeout{3000};
+    std::chrono::milliseconds answer_timeout{3000};
     // Rigid bodies by Motive's name: {name, the id the station knows the vehicle by (its
-    // mocapId)}. When not empty the client asks for the model definitions after server info
+    // mocap_id)}. When not empty the client asks for the model definitions after server info
     // and renumbers those bodies; until they came, and for bodies of other names whose streaming
     // id is one of these ids, such bodies are dropped (never delivered as the wrong vehicle).
-    std::vector<NatNetBodyName> rigidBodies;
+    std::vector<NatNetBodyName> rigid_bodies;
 };
 
 // The roster's motion_capture section as a client configuration (docs/mocap-natnet.md).
@@ -80,7 +80,7 @@ public:
     // The stream version in use (configured, learnt or detected), if known yet.
     std::optional<NatNetVersion> streamVersion() const;
     std::optional<NatNetServerInfo> serverInfo() const;
-    uint16_t boundDataPort() const { return boundDataPort_; }
+    uint16_t boundDataPort() const { return bound_data_port_; }
     // Motive's streaming id of each named rigid body, once the model definitions came.
     std::vector<NatNetBodyName> modelDefinitions() const;
     // Datagrams dropped because they did not come from the configured server.
@@ -98,9 +98,9 @@ private:
     void loop();
     void sendConnect();
     void sendRequest(NatNetMessage id);
-    // Named rigid bodies renumbered to the vehicles' ids (rigidBodies); others kept.
+    // Named rigid bodies renumbered to the vehicles' ids (rigid_bodies); others kept.
     void renumber(MocapFrame& frame) const;
-    // The "no answer" line when the server has been silent for answerTimeout, and the "no
+    // The "no answer" line when the server has been silent for answer_timeout, and the "no
     // frames" line when it answers but no frame of its own arrived for as long.
     void checkAnswer(std::chrono::steady_clock::time_point first_connect);
     void receive(int fd, bool command, std::span<uint8_t> buffer);
@@ -108,25 +108,25 @@ private:
     bool fromServer(const sockaddr_in& from, bool command, std::span<const uint8_t> bytes);
 
     NatNetClientConfig config_;
-    int dataFd_ = -1;
-    int commandFd_ = -1;
-    uint16_t boundDataPort_ = 0;
-    uint32_t serverAddr_be_ = 0;
+    int data_fd_ = -1;
+    int command_fd_ = -1;
+    uint16_t bound_data_port_ = 0;
+    uint32_t server_addr_be_ = 0;
     std::atomic<uint64_t> foreign_{0};
-    uint32_t lastStranger_be_ = 0;  // receive thread only: whom the last error line named
-    uint16_t lastStrangerPort_be_ = 0;
+    uint32_t last_stranger_be_ = 0;  // receive thread only: whom the last error line named
+    uint16_t last_stranger_port_be_ = 0;
     std::atomic<bool> running_{false};
     std::thread thread_;
     // Receive thread: when the server was last heard from (any datagram of its own); the
     // steady clock's epoch until then.
-    std::chrono::steady_clock::time_point lastHeard_{};
-    bool silenceReported_ = false;
+    std::chrono::steady_clock::time_point last_heard_{};
+    bool silence_reported_ = false;
     // Receive thread: when the server's last frame came; whether its absence was reported.
-    std::chrono::steady_clock::time_point answeredSince_{};
-    std::chrono::steady_clock::time_point lastFrame_{};
-    bool noFramesReported_ = false;
+    std::chrono::steady_clock::time_point answered_since_{};
+    std::chrono::steady_clock::time_point last_frame_{};
+    bool no_frames_reported_ = false;
 
-    mutable std::mutex versionMutex_;
+    mutable std::mutex version_mutex_;
     std::optional<NatNetVersion> version_;
     std::optional<NatNetServerInfo> server_;
     std::optional<std::vector<NatNetBodyName>> models_;  // from NAT_MODELDEF

@@ -10,9 +10,9 @@ namespace {
 
 // Bounded little-endian reader. The first failure sticks and names the field; later reads return
 // zeros, so the decoder can be written straight through and checked once at the end of a section.
-class Reader {
+class NatNetReader {
 public:
-    explicit Reader(std::span<const uint8_t> data) : data_(data) {}
+    explicit NatNetReader(std::span<const uint8_t> data) : data_(data) {}
 
     bool ok() const { return error_.empty(); }
     const std::string& error() const { return error_; }
@@ -100,7 +100,8 @@ private:
 
 // NatNet 4.1+: the byte count that follows a section count. The section is then skipped or
 // checked against it.
-std::optional<std::size_t> sectionBytes(Reader& r, const NatNetVersion& v, const char* field) {
+std::optional<std::size_t> sectionBytes(NatNetReader& r, const NatNetVersion& v,
+                                        const char* field) {
     if (!v.hasSectionSizes()) {
         return std::nullopt;
     }
@@ -116,7 +117,7 @@ std::optional<std::size_t> sectionBytes(Reader& r, const NatNetVersion& v, const
     return static_cast<std::size_t>(n);
 }
 
-void checkSectionEnd(Reader& r, std::size_t start, std::optional<std::size_t> declared,
+void checkSectionEnd(NatNetReader& r, std::size_t start, std::optional<std::size_t> declared,
                      const char* section) {
     if (r.ok() && declared && r.pos() - start != *declared) {
         r.fail(std::string(section) + ": declared " + std::to_string(*declared) +
@@ -128,7 +129,7 @@ bool finite(float f) {
     return std::isfinite(f);
 }
 
-RigidBodyPose readRigidBody(Reader& r) {
+RigidBodyPose readRigidBody(NatNetReader& r) {
     RigidBodyPose b;
     b.id = r.read<int32_t>("rigid body id");
     const float x = r.read<float>("rigid body x");
@@ -138,7 +139,7 @@ RigidBodyPose readRigidBody(Reader& r) {
     const float qy = r.read<float>("rigid body qy");
     const float qz = r.read<float>("rigid body qz");
     const float qw = r.read<float>("rigid body qw");
-    b.meanError_m = r.read<float>("rigid body mean error");
+    b.mean_error_m = r.read<float>("rigid body mean error");
     const int16_t params = r.read<int16_t>("rigid body params");
     if (!r.ok()) {
         return b;
@@ -156,14 +157,14 @@ RigidBodyPose readRigidBody(Reader& r) {
         return b;
     }
     b.q_mv = ns::Quat(qw / norm, qx / norm, qy / norm, qz / norm);
-    if (!finite(b.meanError_m)) {
-        b.meanError_m = 0.0f;
+    if (!finite(b.mean_error_m)) {
+        b.mean_error_m = 0.0f;
     }
     return b;
 }
 
 // Force plates and devices share a layout.
-uint32_t skipAnalog(Reader& r, const char* what) {
+uint32_t skipAnalog(NatNetReader& r, const char* what) {
     const uint32_t n = r.count(what, 8);
     for (uint32_t i = 0; i < n && r.ok(); ++i) {
         r.read<int32_t>(what);
@@ -177,13 +178,13 @@ uint32_t skipAnalog(Reader& r, const char* what) {
 }
 
 // Marker sets: skipped (the byte count where there is one, else set by set).
-void skipMarkerSets(Reader& r, const NatNetVersion& v, NatNetFrameInfo& info) {
-    info.markerSets = r.count("marker set count", 5);
+void skipMarkerSets(NatNetReader& r, const NatNetVersion& v, NatNetFrameInfo& info) {
+    info.marker_sets = r.count("marker set count", 5);
     if (auto bytes = sectionBytes(r, v, "marker set bytes")) {
         r.skip(*bytes, "marker sets");
         return;
     }
-    for (uint32_t i = 0; i < info.markerSets && r.ok(); ++i) {
+    for (uint32_t i = 0; i < info.marker_sets && r.ok(); ++i) {
         r.cstring(kNatNetMaxNameBytes, "marker set name");
         const uint32_t n = r.count("marker count", 12);
         r.skip(static_cast<std::size_t>(n) * 12, "marker positions");
@@ -192,7 +193,7 @@ void skipMarkerSets(Reader& r, const NatNetVersion& v, NatNetFrameInfo& info) {
 
 // A section of `count` items of `item_bytes` each, skipped, and checked against its declared
 // byte count where the version has one.
-void skipFixedItems(Reader& r, const NatNetVersion& v, uint32_t count, std::size_t item_bytes,
+void skipFixedItems(NatNetReader& r, const NatNetVersion& v, uint32_t count, std::size_t item_bytes,
                     const char* bytes_field, const char* section) {
     auto bytes = sectionBytes(r, v, bytes_field);
     const std::size_t start = r.pos();
@@ -201,7 +202,7 @@ void skipFixedItems(Reader& r, const NatNetVersion& v, uint32_t count, std::size
 }
 
 // Rigid bodies: what we are here for.
-void readRigidBodies(Reader& r, const NatNetVersion& v, MocapFrame& frame) {
+void readRigidBodies(NatNetReader& r, const NatNetVersion& v, MocapFrame& frame) {
     const uint32_t bodies = r.count("rigid body count", kNatNetRigidBodyBytes);
     auto bytes = sectionBytes(r, v, "rigid body bytes");
     const std::size_t start = r.pos();
@@ -216,7 +217,7 @@ void readRigidBodies(Reader& r, const NatNetVersion& v, MocapFrame& frame) {
 }
 
 // Skeletons: rigid bodies of their own; skipped.
-void skipSkeletons(Reader& r, const NatNetVersion& v, NatNetFrameInfo& info) {
+void skipSkeletons(NatNetReader& r, const NatNetVersion& v, NatNetFrameInfo& info) {
     info.skeletons = r.count("skeleton count", 8);
     if (auto bytes = sectionBytes(r, v, "skeleton bytes")) {
         r.skip(*bytes, "skeletons");
@@ -230,13 +231,13 @@ void skipSkeletons(Reader& r, const NatNetVersion& v, NatNetFrameInfo& info) {
 }
 
 // Force plates and devices, in that order: a byte count to skip (4.1+), else walked.
-void skipAnalogSections(Reader& r, const NatNetVersion& v, NatNetFrameInfo& info) {
+void skipAnalogSections(NatNetReader& r, const NatNetVersion& v, NatNetFrameInfo& info) {
     struct Analog {
         const char* count;
         const char* bytes;
         uint32_t* n;
     };
-    for (const Analog& a : {Analog{"force plate count", "force plate bytes", &info.forcePlates},
+    for (const Analog& a : {Analog{"force plate count", "force plate bytes", &info.force_plates},
                             Analog{"device count", "device bytes", &info.devices}}) {
         if (v.hasSectionSizes()) {
             *a.n = r.count(a.count, 0);
@@ -250,12 +251,12 @@ void skipAnalogSections(Reader& r, const NatNetVersion& v, NatNetFrameInfo& info
 }
 
 // Timecode, timestamps and the frame parameters; then nothing but an optional end marker.
-void readSuffix(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
+void readSuffix(NatNetReader& r, const NatNetVersion& v, NatNetDecoded& out) {
     out.info.timecode = r.read<uint32_t>("timecode");
-    out.info.timecodeSubframe = r.read<uint32_t>("timecode subframe");
+    out.info.timecode_subframe = r.read<uint32_t>("timecode subframe");
     const double timestamp = r.read<double>("timestamp");
-    out.info.cameraMidExposure = r.read<uint64_t>("mid-exposure timestamp");
-    out.info.dataReceived = r.read<uint64_t>("data-received timestamp");
+    out.info.camera_mid_exposure = r.read<uint64_t>("mid-exposure timestamp");
+    out.info.data_received = r.read<uint64_t>("data-received timestamp");
     out.info.transmit = r.read<uint64_t>("transmit timestamp");
     if (v.hasSectionSizes()) {
         r.read<uint32_t>("precision timestamp");
@@ -280,13 +281,13 @@ void readSuffix(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
 
 // A frame's sections in the order the SDK sends them; a failure sticks in the reader, so the
 // later steps read nothing.
-void decodeFrame(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
+void decodeFrame(NatNetReader& r, const NatNetVersion& v, NatNetDecoded& out) {
     const int32_t number = r.read<int32_t>("frame number");
-    out.frame.frameNumber = static_cast<uint64_t>(static_cast<uint32_t>(number));
+    out.frame.frame_number = static_cast<uint64_t>(static_cast<uint32_t>(number));
     skipMarkerSets(r, v, out.info);
     // Other (legacy unlabeled) markers.
-    out.info.otherMarkers = r.count("other marker count", 12);
-    skipFixedItems(r, v, out.info.otherMarkers, 12, "other marker bytes", "other markers");
+    out.info.other_markers = r.count("other marker count", 12);
+    skipFixedItems(r, v, out.info.other_markers, 12, "other marker bytes", "other markers");
     readRigidBodies(r, v, out.frame);
     skipSkeletons(r, v, out.info);
     // Assets (trained markersets, NatNet 4.1+), always with a byte count.
@@ -296,16 +297,17 @@ void decodeFrame(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
             r.skip(*bytes, "assets");
         }
     }
-    out.info.labeledMarkers = r.count("labeled marker count", kNatNetLabeledMarkerBytes);
-    skipFixedItems(r, v, out.info.labeledMarkers, kNatNetLabeledMarkerBytes, "labeled marker bytes",
-                   "labeled markers");
+    out.info.labeled_markers = r.count("labeled marker count", kNatNetLabeledMarkerBytes);
+    skipFixedItems(r, v, out.info.labeled_markers, kNatNetLabeledMarkerBytes,
+                   "labeled marker bytes", "labeled markers");
     skipAnalogSections(r, v, out.info);
     readSuffix(r, v, out);
 }
 
 // A rigid body description after its type (NatNet SDK layout): name, id, parent, offset, then
 // 3.0+ the markers' positions and labels, 4.0+ also their names.
-void rigidBodyDescription(Reader& r, const NatNetVersion& v, std::vector<NatNetBodyName>& out) {
+void rigidBodyDescription(NatNetReader& r, const NatNetVersion& v,
+                          std::vector<NatNetBodyName>& out) {
     NatNetBodyName b;
     b.name = r.cstring(kNatNetMaxNameBytes, "rigid body description name");
     b.id = r.read<int32_t>("rigid body description id");
@@ -323,7 +325,7 @@ void rigidBodyDescription(Reader& r, const NatNetVersion& v, std::vector<NatNetB
 }
 
 // False at a description kind that cannot be skipped in a stream without byte counts.
-bool oldDescription(Reader& r, const NatNetVersion& v, int32_t type,
+bool oldDescription(NatNetReader& r, const NatNetVersion& v, int32_t type,
                     std::vector<NatNetBodyName>& out) {
     if (type == 0) {  // marker set: name, count, marker names
         r.cstring(kNatNetMaxNameBytes, "marker set description name");
@@ -340,12 +342,12 @@ bool oldDescription(Reader& r, const NatNetVersion& v, int32_t type,
     return false;
 }
 
-void decodeModelDef(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
+void decodeModelDef(NatNetReader& r, const NatNetVersion& v, NatNetDecoded& out) {
     const uint32_t n = r.count("description count", 4);
     for (uint32_t i = 0; i < n && r.ok(); ++i) {
         const int32_t type = r.read<int32_t>("description type");
         if (!v.hasSectionSizes()) {
-            if (!oldDescription(r, v, type, out.bodyNames)) {
+            if (!oldDescription(r, v, type, out.body_names)) {
                 return;
             }
             continue;
@@ -364,7 +366,7 @@ void decodeModelDef(Reader& r, const NatNetVersion& v, NatNetDecoded& out) {
                                "rigid body description name");
             b.id = r.read<int32_t>("rigid body description id");
             if (r.ok() && r.pos() <= end) {
-                out.bodyNames.push_back(std::move(b));
+                out.body_names.push_back(std::move(b));
             }
         }
         if (r.ok() && r.pos() <= end) {
@@ -391,14 +393,14 @@ NatNetDecoded decodeNatNet(std::span<const uint8_t> datagram, const NatNetVersio
     uint16_t id = 0, size = 0;
     std::memcpy(&id, datagram.data(), 2);
     std::memcpy(&size, datagram.data() + 2, 2);
-    out.messageId = id;
+    out.message_id = id;
     const std::size_t payload = datagram.size() - kNatNetHeaderBytes;
     if (size != payload) {
         out.error = "length field says " + std::to_string(size) + " payload bytes, datagram has " +
                     std::to_string(payload);
         return out;
     }
-    Reader r(datagram.subspan(kNatNetHeaderBytes));
+    NatNetReader r(datagram.subspan(kNatNetHeaderBytes));
     switch (static_cast<NatNetMessage>(id)) {
         case NatNetMessage::FrameOfData:
             if (!version.supported()) {
@@ -421,10 +423,10 @@ NatNetDecoded decodeNatNet(std::span<const uint8_t> datagram, const NatNetVersio
             }
             const auto* name = reinterpret_cast<const char*>(datagram.data() + kNatNetHeaderBytes);
             out.server.application.assign(name, strnlen(name, kNatNetMaxNameBytes));
-            std::memcpy(out.server.applicationVersion.data(),
+            std::memcpy(out.server.application_version.data(),
                         datagram.data() + kNatNetHeaderBytes + 256, 4);
-            std::memcpy(out.server.natNetVersion.data(), datagram.data() + kNatNetHeaderBytes + 260,
-                        4);
+            std::memcpy(out.server.nat_net_version.data(),
+                        datagram.data() + kNatNetHeaderBytes + 260, 4);
             out.kind = NatNetDecoded::Kind::ServerInfo;
             return out;
         }
@@ -432,7 +434,7 @@ NatNetDecoded decodeNatNet(std::span<const uint8_t> datagram, const NatNetVersio
             decodeModelDef(r, version, out);
             if (!r.ok()) {
                 out.error = "model definitions: " + r.error();
-                out.bodyNames.clear();
+                out.body_names.clear();
                 return out;
             }
             out.kind = NatNetDecoded::Kind::ModelDef;

@@ -71,19 +71,19 @@ inline constexpr std::size_t kNatNetMaxNameBytes = 256;
 
 struct NatNetServerInfo {
     std::string application;
-    std::array<uint8_t, 4> applicationVersion{};
-    std::array<uint8_t, 4> natNetVersion{};
+    std::array<uint8_t, 4> application_version{};
+    std::array<uint8_t, 4> nat_net_version{};
 };
 
 struct NatNetFrameInfo {
     uint32_t timecode = 0;
-    uint32_t timecodeSubframe = 0;
-    uint64_t cameraMidExposure = 0;  // high-resolution ticks
-    uint64_t dataReceived = 0;
+    uint32_t timecode_subframe = 0;
+    uint64_t camera_mid_exposure = 0;  // high-resolution ticks
+    uint64_t data_received = 0;
     uint64_t transmit = 0;
     int16_t params = 0;
-    uint32_t markerSets = 0, otherMarkers = 0, skeletons = 0, assets = 0, labeledMarkers = 0,
-             forcePlates = 0, devices = 0;
+    uint32_t marker_sets = 0, other_markers = 0, skeletons = 0, assets = 0, labeled_markers = 0,
+             force_plates = 0, devices = 0;
 };
 
 // A rigid body's description in NAT_MODELDEF: Motive's name and its streaming id.
@@ -96,14 +96,14 @@ struct NatNetBodyName {
 struct NatNetDecoded {
     enum class Kind : uint8_t { Frame, ServerInfo, ModelDef, Other, Malformed };
     Kind kind = Kind::Malformed;
-    uint16_t messageId = 0;
+    uint16_t message_id = 0;
     MocapFrame frame;  // Kind::Frame (frame.received is left empty)
     NatNetFrameInfo info;
     NatNetServerInfo server;  // Kind::ServerInfo
     // Kind::ModelDef: the rigid bodies described (NatNet 3.x / 4.0: marker sets and rigid
     // bodies are read, and the list ends at the first other kind; 4.1+: every description has
     // its byte count, so the others are skipped).
-    std::vector<NatNetBodyName> bodyNames;
+    std::vector<NatNetBodyName> body_names;
     std::string error;  // Kind::Malformed: what was wrong, naming the field
 };
 

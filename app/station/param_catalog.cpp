@@ -101,21 +101,21 @@ uint8_t wireType(const ns::catalog::ParamSpec& d) {
     return d.read_only ? static_cast<uint8_t>(t | pt::kReadOnly) : t;
 }
 
-void describe(ParamEntry& e, const ns::catalog::ParamSpec* d) {
-    e.typeName = paramTypeName(e.tocType);
-    e.integer = integerType(e.tocType);
-    paramTypeRange(e.tocType, e.min, e.max);
+void describe(CatalogParam& e, const ns::catalog::ParamSpec* d) {
+    e.type_name = paramTypeName(e.toc_type);
+    e.integer = integerType(e.toc_type);
+    paramTypeRange(e.toc_type, e.min, e.max);
     if (d == nullptr) {
         return;
     }
-    e.inFirmwareTable = true;
+    e.in_firmware_table = true;
     e.unit = d->unit;
     // The described limits are what the firmware accepts; they can only narrow the wire type's.
     e.min = std::max(e.min, static_cast<double>(d->min));
     e.max = std::min(e.max, static_cast<double>(d->max));
     e.integer = e.integer || d->type != ns::catalog::ValueType::Float;
-    e.readOnly = e.readOnly || d->read_only;
-    e.defaultValue = static_cast<double>(d->default_value);
+    e.read_only = e.read_only || d->read_only;
+    e.default_value = static_cast<double>(d->default_value);
 }
 
 }  // namespace
@@ -124,12 +124,12 @@ ParamCatalog ParamCatalog::fromToc(const ns::radio::Toc& toc) {
     ParamCatalog c;
     c.entries_.reserve(toc.size());
     for (const ns::radio::TocEntry& t : toc.entries()) {
-        ParamEntry e;
+        CatalogParam e;
         e.group = t.group;
         e.name = t.name;
         e.id = t.id;
-        e.tocType = t.type;
-        e.readOnly = ns::crtp::paramReadOnly(t.type);
+        e.toc_type = t.type;
+        e.read_only = ns::crtp::paramReadOnly(t.type);
         describe(e, ns::catalog::findParamSpec(t.fullName().c_str()));
         c.entries_.push_back(std::move(e));
     }
@@ -141,12 +141,12 @@ ParamCatalog ParamCatalog::fromFirmwareTable() {
     ParamCatalog c;
     for (std::size_t i = 0; i < ns::catalog::kParamSpecCount; ++i) {
         const ns::catalog::ParamSpec& d = ns::catalog::kParamSpecs[i];
-        ParamEntry e;
+        CatalogParam e;
         e.group = d.group;
         e.name = d.name;
         e.id = static_cast<uint16_t>(i);
-        e.tocType = wireType(d);
-        e.readOnly = d.read_only;
+        e.toc_type = wireType(d);
+        e.read_only = d.read_only;
         describe(e, &d);
         c.entries_.push_back(std::move(e));
     }
@@ -155,20 +155,20 @@ ParamCatalog ParamCatalog::fromFirmwareTable() {
 }
 
 void ParamCatalog::index() {
-    byName_.clear();
+    by_name_.clear();
     for (std::size_t i = 0; i < entries_.size(); ++i) {
-        byName_.emplace(entries_[i].fullName(), i);
+        by_name_.emplace(entries_[i].fullName(), i);
     }
 }
 
-const ParamEntry* ParamCatalog::find(std::string_view fullName) const {
-    const auto it = byName_.find(fullName);
-    return it == byName_.end() ? nullptr : &entries_[it->second];
+const CatalogParam* ParamCatalog::find(std::string_view fullName) const {
+    const auto it = by_name_.find(fullName);
+    return it == by_name_.end() ? nullptr : &entries_[it->second];
 }
 
 bool ParamCatalog::setValue(std::string_view fullName, double value) {
-    const auto it = byName_.find(fullName);
-    if (it == byName_.end()) {
+    const auto it = by_name_.find(fullName);
+    if (it == by_name_.end()) {
         return false;
     }
     entries_[it->second].value = value;
@@ -177,26 +177,26 @@ bool ParamCatalog::setValue(std::string_view fullName, double value) {
 
 std::size_t ParamCatalog::valuesKnown() const {
     std::size_t n = 0;
-    for (const ParamEntry& e : entries_) {
+    for (const CatalogParam& e : entries_) {
         n += e.value.has_value() ? 1 : 0;
     }
     return n;
 }
 
 std::optional<std::string> ParamCatalog::checkWrite(std::string_view fullName, double value) const {
-    const ParamEntry* e = find(fullName);
+    const CatalogParam* e = find(fullName);
     const std::string name(fullName);
     if (e == nullptr) {
         return name + ": no such parameter";
     }
-    if (e->readOnly) {
+    if (e->read_only) {
         return name + ": read-only";
     }
     if (!std::isfinite(value)) {
         return name + ": not a number";
     }
     if (e->integer && value != std::floor(value)) {
-        return name + ": must be an integer (" + e->typeName + ")";
+        return name + ": must be an integer (" + e->type_name + ")";
     }
     if (value < e->min || value > e->max) {
         char buf[160];

@@ -18,19 +18,19 @@ class Toc;
 
 namespace ns::station {
 
-struct ParamEntry {
+struct CatalogParam {
     std::string group;
     std::string name;
     uint16_t id = 0;
-    uint8_t tocType = 0;   // the TOC's type byte (flags included)
-    std::string typeName;  // "float", "uint8", … (the wire type)
-    bool readOnly = false;
+    uint8_t toc_type = 0;   // the TOC's type byte (flags included)
+    std::string type_name;  // "float", "uint8", … (the wire type)
+    bool read_only = false;
     bool integer = false;  // integer wire type, or an integer type in the firmware table
-    bool inFirmwareTable = false;
+    bool in_firmware_table = false;
     std::string unit;  // "" when the table does not know it
     double min = 0.0;
     double max = 0.0;
-    std::optional<double> defaultValue;
+    std::optional<double> default_value;
     std::optional<double> value;  // last known (read, confirmed write, or the vehicle's push)
 
     std::string fullName() const { return group + "." + name; }
@@ -45,10 +45,10 @@ public:
     // for a profile check without a vehicle and for the views before a TOC has arrived.
     static ParamCatalog fromFirmwareTable();
 
-    const std::vector<ParamEntry>& entries() const { return entries_; }
+    const std::vector<CatalogParam>& entries() const { return entries_; }
     std::size_t size() const { return entries_.size(); }
     bool empty() const { return entries_.empty(); }
-    const ParamEntry* find(std::string_view fullName) const;
+    const CatalogParam* find(std::string_view fullName) const;
     // False if the name is unknown.
     bool setValue(std::string_view fullName, double value);
     std::size_t valuesKnown() const;
@@ -59,8 +59,8 @@ public:
 
 private:
     void index();
-    std::vector<ParamEntry> entries_;
-    std::map<std::string, std::size_t, std::less<>> byName_;
+    std::vector<CatalogParam> entries_;
+    std::map<std::string, std::size_t, std::less<>> by_name_;
 };
 
 // "float", "uint8", …; "?" for an unknown type byte.

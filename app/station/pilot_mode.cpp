@@ -40,15 +40,15 @@ PilotModeState enterMode(PilotModeState state, PilotMode mode, double now_s) {
 PilotModeState enterTakeoff(PilotModeState state, double now_s, double climb_s,
                             const PilotTimings& timings) {
     state = enterMode(state, PilotMode::TakingOff, now_s);
-    state.takeoffDuration_s = climb_s;
-    state.deadline_s = now_s + climb_s + timings.takeoffTimeout_s;
+    state.takeoff_duration_s = climb_s;
+    state.deadline_s = now_s + climb_s + timings.takeoff_timeout_s;
     return state;
 }
 
 PilotModeState enterTouchdown(PilotModeState state, double now_s, const PilotTimings& timings) {
     state = enterMode(state, PilotMode::Touchdown, now_s);
-    state.deadline_s = now_s + timings.touchdownTimeout_s;
-    ++state.landRequests;
+    state.deadline_s = now_s + timings.touchdown_timeout_s;
+    ++state.land_requests;
     return state;
 }
 
@@ -61,14 +61,14 @@ bool onTheGround(ns::FlightState s) {
 
 // Streaming needs a link; without one the vehicle's watchdog is in charge.
 SetpointAction streamPlanUnlessLost(const PilotFacts& f) {
-    return f.linkLost ? SetpointAction::Keep : SetpointAction::StreamPlan;
+    return f.link_lost ? SetpointAction::Keep : SetpointAction::StreamPlan;
 }
 
 PilotStep stepTakingOff(const PilotModeState& s, const PilotFacts& f) {
-    const double climbEnd_s = s.since_s + s.takeoffDuration_s;
-    const bool airborne = f.flightState == ns::FlightState::Flying;
-    const bool done = airborne && (f.plannerHovering || f.now_s >= climbEnd_s);
-    const bool blind = !f.flightState && f.now_s >= climbEnd_s + kBlindTakeoffMargin_s;
+    const double climbEnd_s = s.since_s + s.takeoff_duration_s;
+    const bool airborne = f.flight_state == ns::FlightState::Flying;
+    const bool done = airborne && (f.planner_hovering || f.now_s >= climbEnd_s);
+    const bool blind = !f.flight_state && f.now_s >= climbEnd_s + kBlindTakeoffMargin_s;
     PilotStep out{s, {}};
     if (done || blind) {
         out.state = enterMode(s, PilotMode::Hovering, f.now_s);
@@ -84,23 +84,23 @@ PilotStep stepTakingOff(const PilotModeState& s, const PilotFacts& f) {
 
 PilotStep stepTouchdown(const PilotModeState& s, const PilotFacts& f, const PilotTimings& timings) {
     PilotStep out{s, {}};
-    if (f.flightState && onTheGround(*f.flightState)) {
+    if (f.flight_state && onTheGround(*f.flight_state)) {
         out.state = enterMode(s, PilotMode::Grounded, f.now_s);
-        out.state.landRequests = 0;
+        out.state.land_requests = 0;
         out.actions.note = PilotNote::Landed;
     } else if (f.now_s > s.deadline_s) {
-        if (s.landRequests < kMaxLandRequests) {
+        if (s.land_requests < kMaxLandRequests) {
             out.state = enterTouchdown(s, f.now_s, timings);
-            out.actions.handOverLanding = true;
+            out.actions.hand_over_landing = true;
             out.actions.note = PilotNote::LandAgain;
         } else {
             out.state.mode = PilotMode::Grounded;
-            out.state.landRequests = 0;  // the next landing gets its own requests
+            out.state.land_requests = 0;  // the next landing gets its own requests
             out.actions.note = PilotNote::TouchdownAssumed;
         }
-    } else if (!f.flightState && f.now_s > s.since_s + kBlindTouchdown_s) {
+    } else if (!f.flight_state && f.now_s > s.since_s + kBlindTouchdown_s) {
         out.state.mode = PilotMode::Grounded;
-        out.state.landRequests = 0;
+        out.state.land_requests = 0;
     }
     return out;
 }
@@ -115,18 +115,18 @@ PilotStep stepLinkBack(const PilotModeState& s, const PilotFacts& f, const Pilot
     } else if (vehicle == ns::FlightState::Landing) {
         // Its own landing runs (the watchdog's): wait for the touch-down without a request.
         out.state = enterMode(s, PilotMode::Touchdown, f.now_s);
-        out.state.deadline_s = f.now_s + timings.touchdownTimeout_s;
-        out.state.landRequests = 0;
+        out.state.deadline_s = f.now_s + timings.touchdown_timeout_s;
+        out.state.land_requests = 0;
     } else if (vehicle == ns::FlightState::TakingOff) {
         // Nobody asked for a take-off: a setpoint queued before the outage, most likely.
         out.state = enterTouchdown(s, f.now_s, timings);
-        out.actions.handOverLanding = true;
+        out.actions.hand_over_landing = true;
         out.actions.note = PilotNote::TakeoffAfterOutage;
-    } else if (f.outage_s > timings.watchdogLand_s) {
+    } else if (f.outage_s > timings.watchdog_land_s) {
         // Past cmdrWdt.landTmo the watchdog has started its landing: airborne now means
         // something other than us flies it.
         out.state = enterTouchdown(s, f.now_s, timings);
-        out.actions.handOverLanding = true;
+        out.actions.hand_over_landing = true;
         out.actions.note = PilotNote::AirborneAfterLongOutage;
     } else {
         // Holding where the watchdog stopped it: resume from there.
@@ -138,20 +138,20 @@ PilotStep stepLinkBack(const PilotModeState& s, const PilotFacts& f, const Pilot
 }
 
 PilotStep stepLinkLost(const PilotModeState& s, const PilotFacts& f, const PilotTimings& timings) {
-    if (!f.linkUp || !f.flightState) {
+    if (!f.link_up || !f.flight_state) {
         return {s, {}};  // wait for the link, then for fresh telemetry
     }
-    return stepLinkBack(s, f, timings, *f.flightState);
+    return stepLinkBack(s, f, timings, *f.flight_state);
 }
 
 PilotStep stepStreaming(const PilotModeState& s, const PilotFacts& f, const PilotTimings& timings) {
     PilotStep out{s, {}};
-    if (s.mode == PilotMode::Moving && f.planFinished) {
+    if (s.mode == PilotMode::Moving && f.plan_finished) {
         out.state = enterMode(s, PilotMode::Hovering, f.now_s);
     }
-    if (s.mode == PilotMode::Landing && f.planFinished) {
+    if (s.mode == PilotMode::Landing && f.plan_finished) {
         out.state = enterTouchdown(s, f.now_s, timings);
-        out.actions.handOverLanding = true;
+        out.actions.hand_over_landing = true;
         return out;
     }
     out.actions.setpoints = streamPlanUnlessLost(f);

@@ -7,11 +7,11 @@
 //
 //   TakingOff ──Flying and (planner hovering or the climb's time is up)──▶ Hovering
 //   TakingOff ──no telemetry, climb time + kBlindTakeoffMargin_s─────────▶ Hovering
-//   TakingOff ──past the climb + takeoffTimeout_s──────────────────────────▶ Grounded
+//   TakingOff ──past the climb + takeoff_timeout_s──────────────────────────▶ Grounded
 //   Moving    ──plan finished──▶ Hovering
 //   Landing   ──plan finished──▶ Touchdown (LAND_2 hand-over)
 //   Touchdown ──Landed/Idle/Emergency──▶ Grounded
-//   Touchdown ──touchdownTimeout_s──▶ Touchdown again (up to kMaxLandRequests), then Grounded
+//   Touchdown ──touchdown_timeout_s──▶ Touchdown again (up to kMaxLandRequests), then Grounded
 //   Touchdown ──no telemetry for kBlindTouchdown_s──▶ Grounded
 //   LinkLost  ──link back, the vehicle's state tells what its watchdog did──▶ Grounded /
 //             Touchdown / Hovering (short outage) / a hand-over (it flies when it should not)
@@ -50,27 +50,27 @@ inline constexpr int kMaxLandRequests = 3;
 
 // The timeouts of StationConfig the transitions use.
 struct PilotTimings {
-    double takeoffTimeout_s = 4.0;    // beyond the planned climb
-    double touchdownTimeout_s = 6.0;  // per LAND_2 request
-    double watchdogLand_s = 2.0;      // the vehicles' cmdrWdt.landTmo
+    double takeoff_timeout_s = 4.0;    // beyond the planned climb
+    double touchdown_timeout_s = 6.0;  // per LAND_2 request
+    double watchdog_land_s = 2.0;      // the vehicles' cmdrWdt.landTmo
 };
 
 struct PilotModeState {
     PilotMode mode = PilotMode::Grounded;
     double since_s = 0.0;     // when `mode` began (a give-up to Grounded keeps the old value)
     double deadline_s = 0.0;  // TakingOff, Touchdown: stop waiting after this
-    double takeoffDuration_s = 0.0;  // TakingOff: the planned climb
-    int landRequests = 0;            // LAND_2 requests since the last confirmed touch-down
+    double takeoff_duration_s = 0.0;  // TakingOff: the planned climb
+    int land_requests = 0;            // LAND_2 requests since the last confirmed touch-down
 };
 
 // What the vehicle and its link tell at this tick.
 struct PilotFacts {
     double now_s = 0.0;
-    std::optional<ns::FlightState> flightState;  // fsm.state, if fresh
-    bool plannerHovering = false;                // hlCommander.state: the climb has ended
-    bool linkUp = false;        // connected (a UDP vehicle always counts as connected)
-    bool linkLost = false;      // LinkState::Lost: nothing can be streamed
-    bool planFinished = false;  // the streamed plan has ended
+    std::optional<ns::FlightState> flight_state;  // fsm.state, if fresh
+    bool planner_hovering = false;                // hlCommander.state: the climb has ended
+    bool link_up = false;        // connected (a UDP vehicle always counts as connected)
+    bool link_lost = false;      // LinkState::Lost: nothing can be streamed
+    bool plan_finished = false;  // the streamed plan has ended
     double outage_s = 0.0;      // LinkLost: how long the last outage lasted
 };
 
@@ -101,7 +101,7 @@ enum class SetpointAction : uint8_t {
 
 struct PilotActions {
     std::optional<HoldAt> hold;    // replace the plan by a hold there, from now
-    bool handOverLanding = false;  // notify-setpoint-stop + LAND_2: the vehicle lands itself
+    bool hand_over_landing = false;  // notify-setpoint-stop + LAND_2: the vehicle lands itself
     SetpointAction setpoints = SetpointAction::Keep;
     std::optional<PilotNote> note;
 };

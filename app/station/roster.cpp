@@ -323,12 +323,12 @@ public:
             if (id < 0 || id > 0x7FFFFFFF) {
                 fail(n, prefix + "." + key, "must be a non-negative 32-bit id");
             }
-            v.mocapId = static_cast<int32_t>(id);
+            v.mocap_id = static_cast<int32_t>(id);
             has_mocap = true;
         }
         if (YAML::Node n = get(m, {"markerCalibration", "marker_calibration"}, prefix, &key)) {
             v.q_bm = markerCalibration(n, prefix + "." + key);
-            v.hasMarkerCalibration = true;
+            v.has_marker_calibration = true;
         }
         if (YAML::Node n = get(m, {"mass", "nominal_mass", "nominalMass"}, prefix, &key)) {
             const double kg = number(n, prefix + "." + key);
@@ -336,11 +336,11 @@ public:
                 fail(n, prefix + "." + key, "mass in kg must be within 0.005 .. 0.5");
             }
             v.mass_kg = static_cast<float>(kg);
-            v.hasMass = true;
+            v.has_mass = true;
         }
         if (YAML::Node n = get(m, {"rigid_body", "rigidBody"}, prefix, &key)) {
-            v.rigidBody = text(n, prefix + "." + key);
-            if (v.rigidBody.empty()) {
+            v.rigid_body = text(n, prefix + "." + key);
+            if (v.rigid_body.empty()) {
                 fail(n, prefix + "." + key, "empty; leave the key out to match by mocap_id");
             }
         }
@@ -413,7 +413,7 @@ public:
         }
         std::string key;
         if (YAML::Node p = get(m, {"initialPosition", "initial_position"}, prefix, &key)) {
-            v.initialPosition_m = vec3(p, prefix + "." + key);
+            v.initial_position_m = vec3(p, prefix + "." + key);
         } else {
             fail(m, prefix + ".initialPosition", "missing");
         }
@@ -429,7 +429,7 @@ public:
         bool has_mocap = false;
         extras(m, prefix, v, has_mocap);
         if (!has_mocap) {
-            v.mocapId = static_cast<int32_t>(id);
+            v.mocap_id = static_cast<int32_t>(id);
         }
         return v;
     }
@@ -460,7 +460,7 @@ public:
         }
         std::string which;
         if (YAML::Node p = get(m, {"initial_position", "initialPosition"}, prefix, &which)) {
-            v.initialPosition_m = vec3(p, prefix + "." + which);
+            v.initial_position_m = vec3(p, prefix + "." + which);
         } else {
             fail(key, prefix + ".initial_position", "missing");
         }
@@ -472,7 +472,7 @@ public:
                 fail(m["uri"], prefix + ".mocap_id",
                      "needed for a vehicle without a radio address");
             }
-            v.mocapId = low;
+            v.mocap_id = low;
         }
         return v;
     }
@@ -530,15 +530,15 @@ public:
         std::string key;
         if (YAML::Node g =
                 get(m, {"multicast_group", "multicast_address"}, "motion_capture", &key)) {
-            out.multicastGroup = ipv4(g, "motion_capture." + key);
+            out.multicast_group = ipv4(g, "motion_capture." + key);
             in_addr a{};
-            ::inet_pton(AF_INET, out.multicastGroup.c_str(), &a);
+            ::inet_pton(AF_INET, out.multicast_group.c_str(), &a);
             if (!IN_MULTICAST(ntohl(a.s_addr))) {
                 fail(g, "motion_capture." + key, "not a multicast address (224.0.0.0/4)");
             }
         }
         if (YAML::Node u = m["up_axis"]) {
-            out.yUp = choice(u, "motion_capture.up_axis", {"z", "y"}) == 1;
+            out.y_up = choice(u, "motion_capture.up_axis", {"z", "y"}) == 1;
         }
         if (YAML::Node l = get(m, {"length_unit", "scale"}, "motion_capture", &key)) {
             if (key == "scale") {
@@ -563,16 +563,16 @@ public:
             choice(t, "motion_capture.type", {"optitrack", "natnet"});
         }
         if (YAML::Node h = m["hostname"]) {
-            out.serverAddress = ipv4(h, "motion_capture.hostname");
+            out.server_address = ipv4(h, "motion_capture.hostname");
         }
         if (YAML::Node i = m["interface_ip"]) {
-            out.localAddress = ipv4(i, "motion_capture.interface_ip");
+            out.local_address = ipv4(i, "motion_capture.interface_ip");
         }
         if (YAML::Node c = m["port_command"]) {
-            out.commandPort = port(c, "motion_capture.port_command");
+            out.command_port = port(c, "motion_capture.port_command");
         }
         if (YAML::Node d = m["port_data"]) {
-            out.dataPort = port(d, "motion_capture.port_data");
+            out.data_port = port(d, "motion_capture.port_data");
         }
         mocapStream(m, out);
         return out;
@@ -729,13 +729,14 @@ std::optional<std::string> endpointKey(std::string_view text) {
         case ns::radio::UriScheme::RadioBroadcast: {
             char buf[64];
             std::snprintf(buf, sizeof buf, "radio:%u/%d/%010llX", unsigned{u.channel},
-                          static_cast<int>(u.dataRate), static_cast<unsigned long long>(u.address));
-            return std::string(buf) + (u.addressWildcard ? "*" : "");
+                          static_cast<int>(u.data_rate),
+                          static_cast<unsigned long long>(u.address));
+            return std::string(buf) + (u.address_wildcard ? "*" : "");
         }
         case ns::radio::UriScheme::Udp:
             return "udp:" + hostKey(u.host) + ":" + std::to_string(u.port);
         case ns::radio::UriScheme::Usb:
-            return "usb:" + std::to_string(u.usbIndex);
+            return "usb:" + std::to_string(u.usb_index);
     }
     return std::nullopt;
 }
@@ -772,7 +773,7 @@ struct Seen {
     std::set<std::string> names;
     std::map<std::string, std::size_t> endpoints;  // endpointKey -> entry
     std::map<int32_t, std::string> mocap;
-    std::map<std::string, std::string> rigidBodies;     // Motive name -> vehicle
+    std::map<std::string, std::string> rigid_bodies;    // Motive name -> vehicle
     std::map<std::pair<int, int>, std::string> packed;  // (channel, low byte) -> name
 };
 
@@ -792,7 +793,7 @@ void validateEntry(const Roster& roster, std::size_t i, Seen& seen) {
         fail(v.name + ".uri", printableText(r.error));
     }
     if (r.uri->scheme == ns::radio::UriScheme::RadioBroadcast || r.uri->broadcast() ||
-        r.uri->addressWildcard) {
+        r.uri->address_wildcard) {
         fail(v.name + ".uri", "a broadcast or wildcard URI cannot address one vehicle");
     }
     const std::string key = endpointKey(v.uri).value_or(v.uri);
@@ -804,14 +805,14 @@ void validateEntry(const Roster& roster, std::size_t i, Seen& seen) {
     if (!v.enabled) {
         return;
     }
-    if (auto [it, fresh] = seen.mocap.emplace(v.mocapId, v.name); !fresh) {
+    if (auto [it, fresh] = seen.mocap.emplace(v.mocap_id, v.name); !fresh) {
         fail(v.name + ".mocapId",
-             std::to_string(v.mocapId) + " is also " + it->second + "'s rigid body");
+             std::to_string(v.mocap_id) + " is also " + it->second + "'s rigid body");
     }
-    if (!v.rigidBody.empty()) {
-        if (auto [it, fresh] = seen.rigidBodies.emplace(v.rigidBody, v.name); !fresh) {
+    if (!v.rigid_body.empty()) {
+        if (auto [it, fresh] = seen.rigid_bodies.emplace(v.rigid_body, v.name); !fresh) {
             fail(v.name + ".rigid_body",
-                 "'" + printableText(v.rigidBody) + "' is also " + it->second + "'s rigid body");
+                 "'" + printableText(v.rigid_body) + "' is also " + it->second + "'s rigid body");
         }
     }
     if (r.uri->isRadio()) {
@@ -824,7 +825,7 @@ void validateEntry(const Roster& roster, std::size_t i, Seen& seen) {
     if (!(v.mass_kg > 0.005f && v.mass_kg < 0.5f)) {
         fail(v.name + ".mass", "out of range");
     }
-    if (!v.initialPosition_m.allFinite()) {
+    if (!v.initial_position_m.allFinite()) {
         fail(v.name + ".initialPosition", "not finite");
     }
 }
@@ -918,21 +919,21 @@ std::string rosterToYaml(const Roster& roster) {
         out << YAML::Key << v.name << YAML::Value << YAML::BeginMap;
         out << YAML::Key << "enabled" << YAML::Value << v.enabled;
         out << YAML::Key << "uri" << YAML::Value << v.uri;
-        out << YAML::Key << "mocap_id" << YAML::Value << v.mocapId;
+        out << YAML::Key << "mocap_id" << YAML::Value << v.mocap_id;
         out << YAML::Key << "initial_position" << YAML::Value;
-        floats(out, {v.initialPosition_m.x(), v.initialPosition_m.y(), v.initialPosition_m.z()});
-        if (v.hasMarkerCalibration) {
+        floats(out, {v.initial_position_m.x(), v.initial_position_m.y(), v.initial_position_m.z()});
+        if (v.has_marker_calibration) {
             out << YAML::Key << "marker_calibration" << YAML::Value;
             floats(out, {v.q_bm.w(), v.q_bm.x(), v.q_bm.y(), v.q_bm.z()});
         }
-        if (v.hasMass) {
+        if (v.has_mass) {
             out << YAML::Key << "mass" << YAML::Value << floatText(v.mass_kg);
         }
         if (!v.type.empty()) {
             out << YAML::Key << "type" << YAML::Value << v.type;
         }
-        if (!v.rigidBody.empty()) {
-            out << YAML::Key << "rigid_body" << YAML::Value << v.rigidBody;
+        if (!v.rigid_body.empty()) {
+            out << YAML::Key << "rigid_body" << YAML::Value << v.rigid_body;
         }
         out << YAML::EndMap;
     }
@@ -941,14 +942,14 @@ std::string rosterToYaml(const Roster& roster) {
         const MocapSettings& m = *roster.mocap;
         out << YAML::Key << "motion_capture" << YAML::Value << YAML::BeginMap;
         out << YAML::Key << "type" << YAML::Value << m.type;
-        out << YAML::Key << "hostname" << YAML::Value << m.serverAddress;
-        out << YAML::Key << "interface_ip" << YAML::Value << m.localAddress;
+        out << YAML::Key << "hostname" << YAML::Value << m.server_address;
+        out << YAML::Key << "interface_ip" << YAML::Value << m.local_address;
         out << YAML::Key << "transmission" << YAML::Value
             << (m.multicast ? "multicast" : "unicast");
-        out << YAML::Key << "multicast_group" << YAML::Value << m.multicastGroup;
-        out << YAML::Key << "port_command" << YAML::Value << m.commandPort;
-        out << YAML::Key << "port_data" << YAML::Value << m.dataPort;
-        out << YAML::Key << "up_axis" << YAML::Value << (m.yUp ? "y" : "z");
+        out << YAML::Key << "multicast_group" << YAML::Value << m.multicast_group;
+        out << YAML::Key << "port_command" << YAML::Value << m.command_port;
+        out << YAML::Key << "port_data" << YAML::Value << m.data_port;
+        out << YAML::Key << "up_axis" << YAML::Value << (m.y_up ? "y" : "z");
         out << YAML::Key << "scale" << YAML::Value << m.scale;
         out << YAML::EndMap;
     }

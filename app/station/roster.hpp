@@ -78,17 +78,17 @@ std::optional<std::string> endpointKey(std::string_view uri);
 struct VehicleSpec {
     std::string name;
     std::string uri;
-    int32_t mocapId = 0;
-    ns::Vec3 initialPosition_m = ns::Vec3::Zero();
+    int32_t mocap_id = 0;
+    ns::Vec3 initial_position_m = ns::Vec3::Zero();
     ns::Quat q_bm = ns::Quat::Identity();
-    bool hasMarkerCalibration = false;  // false: leave the vehicle's own q_bm params alone
+    bool has_marker_calibration = false;  // false: leave the vehicle's own q_bm params alone
     float mass_kg = kDefaultMass_kg;
-    bool hasMass = false;  // false: leave veh.mass alone
+    bool has_mass = false;  // false: leave veh.mass alone
     bool enabled = true;
     std::string type;
-    // Motive's name of the vehicle's rigid body (`rigid_body` / `rigidBody`); empty: matched by
-    // mocapId alone. With a name the NatNet client renumbers that body to mocapId.
-    std::string rigidBody;
+    // Motive's name of the vehicle's rigid body (`rigid_body` / `rigidBody` in the file); empty:
+    // matched by mocap_id alone. With a name the NatNet client renumbers that body to mocap_id.
+    std::string rigid_body;
 };
 
 // The roster's `motion_capture:` section (also spelt `mocap:`): where the OptiTrack Motive PC
@@ -106,13 +106,13 @@ struct VehicleSpec {
 // simulator on this machine).
 struct MocapSettings {
     std::string type = "optitrack";
-    std::string serverAddress = "127.0.0.1";
-    std::string localAddress = "0.0.0.0";
+    std::string server_address = "127.0.0.1";
+    std::string local_address = "0.0.0.0";
     bool multicast = true;
-    std::string multicastGroup = "239.255.42.99";
-    uint16_t commandPort = 1510;
-    uint16_t dataPort = 1511;
-    bool yUp = false;    // the stream is Y-up (Motive's default); false: Z-up
+    std::string multicast_group = "239.255.42.99";
+    uint16_t command_port = 1510;
+    uint16_t data_port = 1511;
+    bool y_up = false;   // the stream is Y-up (Motive's default); false: Z-up
     double scale = 1.0;  // stream length unit to metres
     friend bool operator==(const MocapSettings&, const MocapSettings&) = default;
 };

@@ -30,17 +30,17 @@ void Station::start() {
     worker_->moveToThread(&thread_);
     timer->setTimerType(Qt::PreciseTimer);
     const int period_ms =
-        std::max(1, static_cast<int>(1000.0 / engine_->config().setpointRate_hz + 0.5));
+        std::max(1, static_cast<int>(1000.0 / engine_->config().setpoint_rate_hz + 0.5));
     timer->setInterval(period_ms);
     QObject::connect(timer, &QTimer::timeout, worker_, [this] { onTick(); });
     QObject::connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
     engine_->setWakeHandler([this] {
         // Coalesce: one queued drain at a time, however much the radio posts.
-        if (!drainQueued_.exchange(true)) {
+        if (!drain_queued_.exchange(true)) {
             QMetaObject::invokeMethod(
                 worker_,
                 [this] {
-                    drainQueued_ = false;
+                    drain_queued_ = false;
                     engine_->drainPosted();
                 },
                 Qt::QueuedConnection);
@@ -76,10 +76,10 @@ void Station::onTick() {
     engine_->tick();
     ++ticks_;
     const auto st = engine_->status();
-    lastStage_.resize(st.size(), ConnectStage::Idle);
+    last_stage_.resize(st.size(), ConnectStage::Idle);
     for (std::size_t i = 0; i < st.size(); ++i) {
-        if (st[i].connect.stage != lastStage_[i]) {
-            lastStage_[i] = st[i].connect.stage;
+        if (st[i].connect.stage != last_stage_[i]) {
+            last_stage_[i] = st[i].connect.stage;
             Q_EMIT connectProgress(QString::fromStdString(st[i].name),
                                    QString::fromStdString(st[i].connect.describe()));
         }
@@ -142,7 +142,7 @@ std::future<ns::radio::ParamResult> paramCall(
             call(e, [promise](const ns::radio::ParamResult& p) { promise->set_value(p); });
         if (!r.ok) {
             ns::radio::ParamResult p;
-            p.status = ns::radio::ParamStatus::UnknownName;
+            p.status = ns::radio::ParamClientStatus::UnknownName;
             p.name = param;
             promise->set_value(p);
         }

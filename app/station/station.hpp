@@ -90,9 +90,9 @@ private:
     QThread thread_;
     QObject* worker_ = nullptr;  // lives on thread_
     std::atomic<bool> running_{false};
-    std::atomic<bool> drainQueued_{false};
+    std::atomic<bool> drain_queued_{false};
     std::atomic<uint64_t> ticks_{0};
-    std::vector<ConnectStage> lastStage_;
+    std::vector<ConnectStage> last_stage_;
 };
 
 }  // namespace ns::station

@@ -91,13 +91,13 @@ CommandResult CalibrationService::startExtraTelemetry(const std::vector<std::str
         if (s != ns::radio::LogStatus::Ok) {
             return CommandResult::fail("extra telemetry: " + name + ": " + ns::radio::toString(s));
         }
-        extraLogs_[name] = *id;
+        extra_logs_[name] = *id;
     }
     return {};
 }
 
 void CalibrationService::stopExtraTelemetry(const std::vector<std::string>& names) {
-    for (auto it = extraLogs_.begin(); it != extraLogs_.end();) {
+    for (auto it = extra_logs_.begin(); it != extra_logs_.end();) {
         const bool wanted =
             names.empty() || std::find(names.begin(), names.end(), it->first) != names.end();
         StationVehicle* v = wanted ? ctx_.find(it->first) : nullptr;
@@ -108,7 +108,7 @@ void CalibrationService::stopExtraTelemetry(const std::vector<std::string>& name
         if (v->logs) {
             v->logs->remove(it->second, [](const ns::radio::LogResult&) {});
         }
-        it = extraLogs_.erase(it);
+        it = extra_logs_.erase(it);
     }
 }
 
@@ -125,20 +125,20 @@ CommandResult CalibrationService::setMarkerCalibration(const std::string& vehicl
     if (!q_bm.coeffs().allFinite() || std::fabs(q_bm.norm() - 1.0f) > 1e-3f) {
         return CommandResult::fail("marker calibration: not a unit quaternion");
     }
-    if (!v->isRadio) {
+    if (!v->is_radio) {
         return CommandResult::fail("marker calibration: " + vehicle +
                                    " is not a radio vehicle; put the q_bm in the roster and "
                                    "restart the station");
     }
-    if (!ctx_.config.applyMarkerCalibration) {
+    if (!ctx_.config.apply_marker_calibration) {
         return CommandResult::fail(
             "marker calibration: this station does not apply q_bm "
             "(StationConfig::applyMarkerCalibration is off)");
     }
     const ns::Quat q = q_bm.normalized();
     v->spec.q_bm = q;
-    v->spec.hasMarkerCalibration = true;
-    ctx_.poses.forwarder().setMarkerCalibration(v->spec.mocapId, q);
+    v->spec.has_marker_calibration = true;
+    ctx_.poses.forwarder().setMarkerCalibration(v->spec.mocap_id, q);
     ctx_.event(v, "marker calibration applied by the station");
     if (!v->progress.ready() || !v->params) {
         if (done) {
@@ -192,7 +192,7 @@ void CalibrationService::writeMarkerCalibrationParams(const std::string& vehicle
 
 bool CalibrationService::insideMotionLimits(const Trajectory& tr, double t) const {
     for (double s = t; s <= tr.end() + 1e-9; s += kMotionCheckStep_s) {
-        const TrajectoryPoint p = tr.sample(s);
+        const PlannedPoint p = tr.sample(s);
         // Written so that a NaN fails too.
         if (!flight_.insideFlightBounds(p.p) || !(p.a.norm() <= kMaxAccel_m_s2) ||
             !(p.v.norm() <= kMaxSpeed_m_s)) {
@@ -235,7 +235,7 @@ CommandResult CalibrationService::flyCalibrationMotion(const std::vector<Planned
         }
         // The same segments, starting now.
         Trajectory tr(t);
-        for (const Segment& s : path.trajectory.segments()) {
+        for (const QuinticSegment& s : path.trajectory.segments()) {
             tr.append(s);
         }
         if (const auto why = motionRefusal(path, v, tr, t)) {
@@ -258,7 +258,7 @@ CommandResult CalibrationService::flyCalibrationMotion(const std::vector<Planned
             all.push_back({v->spec.name, std::move(*o)});
         }
     }
-    if (const auto c = checkSeparation(all, ctx_.config.minSeparation_m)) {
+    if (const auto c = checkSeparation(all, ctx_.config.min_separation_m)) {
         return CommandResult::fail("calibration motion refused: " + c->message());
     }
     for (auto& [v, tr] : plans) {
@@ -279,33 +279,33 @@ Roster CalibrationService::currentRoster() const {
 // -----------------------------------------------------------
 
 void CalibrationService::setFrameCorrection(const ns::Quat& q) {
-    std::lock_guard lock(frameMutex_);
-    frameCorrection_ = q.normalized();
-    hasFrameCorrection_ = !frameCorrection_.isApprox(ns::Quat::Identity(), 1e-7f);
+    std::lock_guard lock(frame_mutex_);
+    frame_correction_ = q.normalized();
+    has_frame_correction_ = !frame_correction_.isApprox(ns::Quat::Identity(), 1e-7f);
 }
 
 ns::Quat CalibrationService::frameCorrection() const {
-    std::lock_guard lock(frameMutex_);
-    return frameCorrection_;
+    std::lock_guard lock(frame_mutex_);
+    return frame_correction_;
 }
 
 void CalibrationService::setMocapObserver(StationEngine::MocapObserver observer) {
-    std::lock_guard lock(frameMutex_);
-    mocapObserver_ = std::move(observer);
+    std::lock_guard lock(frame_mutex_);
+    mocap_observer_ = std::move(observer);
 }
 
 MocapFrame CalibrationService::calibrateFrame(const MocapFrame& raw) {
     MocapFrame f = raw;
     StationEngine::MocapObserver observer;
     {
-        std::lock_guard lock(frameMutex_);
-        if (hasFrameCorrection_) {
+        std::lock_guard lock(frame_mutex_);
+        if (has_frame_correction_) {
             for (RigidBodyPose& b : f.bodies) {
-                b.position_m = frameCorrection_ * b.position_m;
-                b.q_mv = (frameCorrection_ * b.q_mv).normalized();
+                b.position_m = frame_correction_ * b.position_m;
+                b.q_mv = (frame_correction_ * b.q_mv).normalized();
             }
         }
-        observer = mocapObserver_;
+        observer = mocap_observer_;
     }
     if (observer) {
         observer(f);

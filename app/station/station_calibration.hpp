@@ -18,12 +18,12 @@ namespace ns::station {
 
 class ConnectSequence;
 class FlightService;
-class ParamService;
+class StationParamService;
 
 class CalibrationService {
 public:
-    CalibrationService(StationContext& context, ConnectSequence& connect, ParamService& params,
-                       FlightService& flight)
+    CalibrationService(StationContext& context, ConnectSequence& connect,
+                       StationParamService& params, FlightService& flight)
         : ctx_(context), connect_(connect), params_(params), flight_(flight) {}
 
     CommandResult startExtraTelemetry(const std::vector<std::string>& names,
@@ -54,14 +54,14 @@ private:
 
     StationContext& ctx_;
     ConnectSequence& connect_;
-    ParamService& params_;
+    StationParamService& params_;
     FlightService& flight_;
-    std::map<std::string, ns::radio::LogConfigId> extraLogs_;  // by vehicle name
+    std::map<std::string, ns::radio::LogConfigId> extra_logs_;  // by vehicle name
 
-    mutable std::mutex frameMutex_;
-    ns::Quat frameCorrection_ = ns::Quat::Identity();
-    bool hasFrameCorrection_ = false;  // not the identity: the frames are rotated
-    StationEngine::MocapObserver mocapObserver_;
+    mutable std::mutex frame_mutex_;
+    ns::Quat frame_correction_ = ns::Quat::Identity();
+    bool has_frame_correction_ = false;  // not the identity: the frames are rotated
+    StationEngine::MocapObserver mocap_observer_;
 };
 
 }  // namespace ns::station

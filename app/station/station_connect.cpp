@@ -55,9 +55,9 @@ void ConnectSequence::advance(StationVehicle& v) {
     const ns::radio::LinkState s = v.connection->state();
     // A UDP link is "connecting" until the vehicle first answers: the TOC requests do that.
     const bool up =
-        s == ns::radio::LinkState::Connected || (!v.isRadio && s != ns::radio::LinkState::Lost);
+        s == ns::radio::LinkState::Connected || (!v.is_radio && s != ns::radio::LinkState::Lost);
     if (up) {
-        v.progress.linkUp = true;
+        v.progress.link_up = true;
         startParamToc(v);
     }
 }
@@ -74,8 +74,8 @@ void ConnectSequence::startParamToc(StationVehicle& v) {
     const bool started = v.params->fetchToc(
         [this, raw](std::size_t got, std::size_t total) {
             ctx_.post([raw, got, total] {
-                raw->progress.paramReceived = got;
-                raw->progress.paramTotal = total;
+                raw->progress.param_received = got;
+                raw->progress.param_total = total;
             });
         },
         [this, raw](const ns::radio::TocFetcher::Result& r) {
@@ -87,11 +87,11 @@ void ConnectSequence::startParamToc(StationVehicle& v) {
                     failConnect(*raw, "parameter TOC: " + r.error);
                     return;
                 }
-                raw->progress.paramFromCache = r.fromCache;
-                raw->progress.paramTotal = r.toc ? r.toc->size() : 0;
-                raw->progress.paramReceived = raw->progress.paramTotal;
-                ctx_.event(raw, "parameter TOC: " + std::to_string(raw->progress.paramTotal) +
-                                    " entries" + (r.fromCache ? " (from the cache)" : ""));
+                raw->progress.param_from_cache = r.from_cache;
+                raw->progress.param_total = r.toc ? r.toc->size() : 0;
+                raw->progress.param_received = raw->progress.param_total;
+                ctx_.event(raw, "parameter TOC: " + std::to_string(raw->progress.param_total) +
+                                    " entries" + (r.from_cache ? " (from the cache)" : ""));
                 configure(*raw);
             });
         });
@@ -105,7 +105,7 @@ void ConnectSequence::configure(StationVehicle& v) {
     std::vector<std::pair<std::string, double>> writes;
     const auto toc = v.params->toc();
     const auto has = [&](const char* n) { return toc && toc->find(n) != nullptr; };
-    if (ctx_.config.applyMarkerCalibration && v.spec.hasMarkerCalibration) {
+    if (ctx_.config.apply_marker_calibration && v.spec.has_marker_calibration) {
         // The station applies q_bm to the poses: the vehicle must not apply it again.
         for (const char* n : {"calib.qbmRoll", "calib.qbmPitch", "calib.qbmYaw"}) {
             if (has(n)) {
@@ -113,10 +113,10 @@ void ConnectSequence::configure(StationVehicle& v) {
             }
         }
     }
-    if (ctx_.config.writeMass && v.spec.hasMass && has("veh.mass")) {
+    if (ctx_.config.write_mass && v.spec.has_mass && has("veh.mass")) {
         writes.emplace_back("veh.mass", v.spec.mass_kg);
     }
-    v.pendingWrites = static_cast<int>(writes.size());
+    v.pending_writes = static_cast<int>(writes.size());
     if (writes.empty()) {
         startLogToc(v);
         return;
@@ -124,7 +124,7 @@ void ConnectSequence::configure(StationVehicle& v) {
     StationVehicle* raw = &v;
     for (const auto& [name, value] : writes) {
         const std::string n = name;
-        const ns::radio::ParamStatus s =
+        const ns::radio::ParamClientStatus s =
             v.params->write(n, value, [this, raw, n](const ns::radio::ParamResult& r) {
                 ctx_.post([this, raw, n, r] {
                     if (raw->progress.stage != ConnectStage::Configure) {
@@ -134,12 +134,12 @@ void ConnectSequence::configure(StationVehicle& v) {
                         failConnect(*raw, "writing " + n + ": " + ns::radio::toString(r.status));
                         return;
                     }
-                    if (--raw->pendingWrites == 0) {
+                    if (--raw->pending_writes == 0) {
                         startLogToc(*raw);
                     }
                 });
             });
-        if (s != ns::radio::ParamStatus::Ok) {
+        if (s != ns::radio::ParamClientStatus::Ok) {
             failConnect(v, "writing " + n + ": " + ns::radio::toString(s));
             return;
         }
@@ -152,8 +152,8 @@ void ConnectSequence::startLogToc(StationVehicle& v) {
     const bool started = v.logs->fetchToc(
         [this, raw](std::size_t got, std::size_t total) {
             ctx_.post([raw, got, total] {
-                raw->progress.logReceived = got;
-                raw->progress.logTotal = total;
+                raw->progress.log_received = got;
+                raw->progress.log_total = total;
             });
         },
         [this, raw](const ns::radio::TocFetcher::Result& r) {
@@ -165,11 +165,11 @@ void ConnectSequence::startLogToc(StationVehicle& v) {
                     failConnect(*raw, "log TOC: " + r.error);
                     return;
                 }
-                raw->progress.logFromCache = r.fromCache;
-                raw->progress.logTotal = r.toc ? r.toc->size() : 0;
-                raw->progress.logReceived = raw->progress.logTotal;
-                ctx_.event(raw, "log TOC: " + std::to_string(raw->progress.logTotal) +
-                                    " variables" + (r.fromCache ? " (from the cache)" : ""));
+                raw->progress.log_from_cache = r.from_cache;
+                raw->progress.log_total = r.toc ? r.toc->size() : 0;
+                raw->progress.log_received = raw->progress.log_total;
+                ctx_.event(raw, "log TOC: " + std::to_string(raw->progress.log_total) +
+                                    " variables" + (r.from_cache ? " (from the cache)" : ""));
                 startLogBlocks(*raw);
             });
         });
@@ -180,9 +180,9 @@ void ConnectSequence::startLogToc(StationVehicle& v) {
 
 void ConnectSequence::startLogBlocks(StationVehicle& v) {
     v.progress.stage = ConnectStage::LogBlocks;
-    v.progress.blocksStarted = 0;
+    v.progress.blocks_started = 0;
     v.progress.blocks = 0;
-    v.logConfigs.clear();
+    v.log_configs.clear();
     const auto toc = v.logs->toc();
     struct Group {
         std::vector<ns::radio::LogVariable> vars;
@@ -191,8 +191,8 @@ void ConnectSequence::startLogBlocks(StationVehicle& v) {
     std::vector<Group> groups;
     std::vector<std::string> missing;
     for (const auto& [list, period] :
-         {std::make_pair(&ctx_.config.statusVariables, ctx_.config.statusPeriod_ms),
-          std::make_pair(&ctx_.config.telemetryVariables, ctx_.config.telemetryPeriod_ms)}) {
+         {std::make_pair(&ctx_.config.status_variables, ctx_.config.status_period_ms),
+          std::make_pair(&ctx_.config.telemetry_variables, ctx_.config.telemetry_period_ms)}) {
         Group g{{}, period};
         for (const std::string& n : *list) {
             if (toc && toc->find(n) != nullptr) {
@@ -237,7 +237,7 @@ void ConnectSequence::startLogBlocks(StationVehicle& v) {
                     failConnect(*raw, std::string("log block: ") + ns::radio::toString(s));
                     return;
                 }
-                raw->logConfigs.push_back(*id);
+                raw->log_configs.push_back(*id);
             }
         });
     });
@@ -263,7 +263,7 @@ void ConnectSequence::startLogBlock(StationVehicle& v, ns::radio::LogConfigId id
                 failConnect(*raw, "starting a log block: " + sr.detail);
                 return;
             }
-            if (++raw->progress.blocksStarted == raw->progress.blocks) {
+            if (++raw->progress.blocks_started == raw->progress.blocks) {
                 raw->progress.stage = ConnectStage::Ready;
                 ctx_.event(raw, "connected");
             }
@@ -275,18 +275,18 @@ void ConnectSequence::startLogBlock(StationVehicle& v, ns::radio::LogConfigId id
 }
 
 void ConnectSequence::onLinkUp(StationVehicle& v) {
-    if (v.wasConnected) {
+    if (v.was_connected) {
         ctx_.event(&v, "link back");
         // Packets queued in the vehicle's radio while the link was down arrive now: only what is
         // sampled from here on tells what the vehicle does.
-        v.freshAfter_s = ctx_.seconds();
-        v.backAt_s = v.freshAfter_s;
+        v.fresh_after_s = ctx_.seconds();
+        v.back_at_s = v.fresh_after_s;
         // The vehicle reset its logging after the silence: start the blocks again.
         if (v.progress.stage == ConnectStage::Ready) {
             startLogBlocks(v);
         }
     }
-    v.wasConnected = true;
+    v.was_connected = true;
 }
 
 ns::radio::LogClient::SampleHandler ConnectSequence::packetsTo(StationVehicle& v) {
@@ -300,19 +300,19 @@ ns::radio::LogClient::SampleHandler ConnectSequence::packetsTo(StationVehicle& v
 void ConnectSequence::onLogPacket(StationVehicle& v, const ns::radio::LogPacket& p, Nanos arrived) {
     // The clock map holds for as long as the vehicle's clock runs on: a link that drops and
     // comes back keeps it; a vehicle that rebooted (its time went back) gets a new one.
-    if (v.clock.valid() && p.timestamp_ms + 1000 < v.lastVehicleTime_ms) {
+    if (v.clock.valid() && p.timestamp_ms + 1000 < v.last_vehicle_time_ms) {
         v.clock.reset();
         v.latest.clear();
         ctx_.event(&v, "vehicle clock restarted (reboot?)");
     }
-    v.lastVehicleTime_ms = std::max(v.lastVehicleTime_ms, p.timestamp_ms);
+    v.last_vehicle_time_ms = std::max(v.last_vehicle_time_ms, p.timestamp_ms);
     if (!v.clock.valid()) {
-        v.lastVehicleTime_ms = p.timestamp_ms;
+        v.last_vehicle_time_ms = p.timestamp_ms;
     }
     TelemetryHub::Batch batch;
     batch.reserve(p.samples.size());
     const double station_s = v.clock.toStation_s(p.timestamp_ms, arrived);
-    for (const ns::radio::LogSample& s : p.samples) {
+    for (const ns::radio::LogVariableSample& s : p.samples) {
         const double at =
             station_s +
             (static_cast<double>(s.timestamp_ms) - static_cast<double>(p.timestamp_ms)) * 1e-3;

@@ -44,7 +44,7 @@ CommandResult StationContext::select(const std::vector<std::string>& names,
 }
 
 std::optional<ns::Vec3> StationContext::mocapPosition(const StationVehicle& v) const {
-    const auto b = tracker.body(v.spec.mocapId, now());
+    const auto b = tracker.body(v.spec.mocap_id, now());
     if (!b || b->lost) {
         return std::nullopt;
     }
@@ -52,7 +52,7 @@ std::optional<ns::Vec3> StationContext::mocapPosition(const StationVehicle& v) c
 }
 
 void StationContext::sendRequest(StationVehicle& v, const ns::crtp::Packet& p) const {
-    if (v.isRadio) {
+    if (v.is_radio) {
         radio->scheduler(v.ref.scheduler).sendRequest(v.ref.id, p, ns::radio::Priority::High);
     } else {
         v.connection->send(p, ns::radio::Priority::High);

@@ -60,13 +60,13 @@ std::string ConnectProgress::describe() const {
     o << toString(stage);
     switch (stage) {
         case ConnectStage::ParamToc:
-            o << " " << paramReceived << "/" << paramTotal;
+            o << " " << param_received << "/" << param_total;
             break;
         case ConnectStage::LogToc:
-            o << " " << logReceived << "/" << logTotal;
+            o << " " << log_received << "/" << log_total;
             break;
         case ConnectStage::LogBlocks:
-            o << " " << blocksStarted << "/" << blocks;
+            o << " " << blocks_started << "/" << blocks;
             break;
         case ConnectStage::Failed:
             o << ": " << error;
@@ -81,7 +81,7 @@ void PoseSink::forward(const MocapFrame& frame) {
     bodies_.clear();
     for (const RigidBodyPose& b : frame.bodies) {
         ns::radio::MocapBody m;
-        m.bodyId = b.id;
+        m.body_id = b.id;
         m.position_m = b.position_m;
         m.q_mv = b.q_mv;
         m.tracked = b.tracked;
@@ -107,7 +107,7 @@ StationEngine::StationEngine(StationConfig config)
     : config_(std::move(config)),
       clock_(stationClock(config_)),
       tracker_(std::chrono::duration_cast<Nanos>(
-          std::chrono::duration<double>(config_.mocapLostAfter_s))) {
+          std::chrono::duration<double>(config_.mocap_lost_after_s))) {
     validateRoster(config_.roster);
     if (anyRadioVehicle(config_.roster)) {
         if (config_.dongles.empty()) {
@@ -122,7 +122,7 @@ StationEngine::StationEngine(StationConfig config)
     }
     if (radio_) {
         routeLinkStates();
-        if (config_.radioThreads) {
+        if (config_.radio_threads) {
             radio_->start();
         }
     }
@@ -150,14 +150,14 @@ std::unique_ptr<StationVehicle> StationEngine::makeVehicle(std::size_t index) {
     auto v = std::make_unique<StationVehicle>();
     v->index = index;
     v->spec = config_.roster.vehicles[index];
-    v->groundZ_m = v->spec.initialPosition_m.z();
+    v->ground_z_m = v->spec.initial_position_m.z();
     const ns::radio::Uri uri = ns::radio::parseUri(v->spec.uri);
-    v->isRadio = uri.isRadio();
-    v->packedId = ns::crtp::packedIdFromAddress(uri.address);
+    v->is_radio = uri.isRadio();
+    v->packed_id = ns::crtp::packedIdFromAddress(uri.address);
     if (!v->spec.enabled) {
         return v;
     }
-    if (v->isRadio) {
+    if (v->is_radio) {
         attachRadioLink(*v);
     } else if (uri.scheme == ns::radio::UriScheme::Udp) {
         attachUdpLink(*v, uri);
@@ -173,9 +173,9 @@ void StationEngine::attachRadioLink(StationVehicle& v) {
     v.ref = radio_->addVehicle(v.spec.uri);
     v.connection = &radio_->link(v.ref);
     ns::radio::MocapForwarder::Assignment a;
-    a.bodyId = v.spec.mocapId;
-    a.packedId = v.packedId;
-    if (config_.applyMarkerCalibration && v.spec.hasMarkerCalibration) {
+    a.body_id = v.spec.mocap_id;
+    a.packed_id = v.packed_id;
+    if (config_.apply_marker_calibration && v.spec.has_marker_calibration) {
         a.q_bm = v.spec.q_bm;
     }
     poses_->forwarder().assign(a);
@@ -185,8 +185,8 @@ void StationEngine::attachUdpLink(StationVehicle& v, const ns::radio::Uri& uri) 
     v.udp = ns::radio::UdpConnection::open(uri);
     v.connection = v.udp.get();
     PoseSink::UdpTarget t;
-    t.body = v.spec.mocapId;
-    if (config_.applyMarkerCalibration && v.spec.hasMarkerCalibration) {
+    t.body = v.spec.mocap_id;
+    if (config_.apply_marker_calibration && v.spec.has_marker_calibration) {
         t.q_bm = v.spec.q_bm;
     }
     t.connection = v.connection;
@@ -195,17 +195,17 @@ void StationEngine::attachUdpLink(StationVehicle& v, const ns::radio::Uri& uri) 
 
 void StationEngine::attachClients(StationVehicle& v) {
     ns::radio::ParamClientConfig pc;
-    pc.cacheDir = config_.tocCacheDir;
+    pc.cache_dir = config_.toc_cache_dir;
     pc.requests = config_.requests;
     pc.clock = clock_;
     ns::radio::LogClientConfig lc;
-    lc.cacheDir = config_.tocCacheDir;
+    lc.cache_dir = config_.toc_cache_dir;
     lc.requests = config_.requests;
     lc.clock = clock_;
     v.params = std::make_unique<ns::radio::ParamClient>(*v.connection, pc);
     v.logs = std::make_unique<ns::radio::LogClient>(*v.connection, lc);
     v.console = std::make_unique<ns::radio::ConsoleClient>();
-    v.router = std::make_unique<ns::radio::CrtpRouter>(*v.connection);
+    v.router = std::make_unique<ns::radio::CrtpClientRouter>(*v.connection);
     v.router->add(*v.params);
     v.router->add(*v.logs);
     v.router->add(*v.console);
@@ -222,7 +222,7 @@ void StationEngine::makeServices() {
         [this](const StationVehicle* v, const std::string& text) { event(v, text); }});
     connect_ = std::make_unique<ConnectSequence>(*context_);
     flight_ = std::make_unique<FlightService>(*context_);
-    params_ = std::make_unique<ParamService>(*context_, [this] { return recordingTap(); });
+    params_ = std::make_unique<StationParamService>(*context_, taps_);
     steps_ = std::make_unique<StepTestService>(*context_, *flight_);
     calibration_ = std::make_unique<CalibrationService>(*context_, *connect_, *params_, *flight_);
 }
@@ -235,7 +235,7 @@ void StationEngine::routeLinkStates() {
                                                        const std::string& reason) {
             post([this, s, id, state, reason] {
                 for (auto& v : vehicles_) {
-                    if (v->isRadio && v->connection != nullptr && v->ref.scheduler == s &&
+                    if (v->is_radio && v->connection != nullptr && v->ref.scheduler == s &&
                         v->ref.id == id) {
                         onLinkState(*v, state, reason);
                     }
@@ -269,7 +269,7 @@ double StationEngine::seconds() const {
 void StationEngine::post(std::function<void()> work) {
     std::function<void()> wake;
     {
-        std::lock_guard lock(inboxMutex_);
+        std::lock_guard lock(inbox_mutex_);
         inbox_.push_back(std::move(work));
         wake = wake_;
     }
@@ -279,7 +279,7 @@ void StationEngine::post(std::function<void()> work) {
 }
 
 void StationEngine::setWakeHandler(std::function<void()> wake) {
-    std::lock_guard lock(inboxMutex_);
+    std::lock_guard lock(inbox_mutex_);
     wake_ = std::move(wake);
 }
 
@@ -287,7 +287,7 @@ void StationEngine::drainPosted() {
     for (int round = 0; round < 8; ++round) {  // work may post more work
         std::vector<std::function<void()>> work;
         {
-            std::lock_guard lock(inboxMutex_);
+            std::lock_guard lock(inbox_mutex_);
             work.swap(inbox_);
         }
         if (work.empty()) {
@@ -300,25 +300,25 @@ void StationEngine::drainPosted() {
 }
 
 void StationEngine::setEventHandler(EventHandler handler) {
-    onEvent_ = std::move(handler);
+    on_event_ = std::move(handler);
 }
 
 void StationEngine::event(const StationVehicle* v, const std::string& text) {
     StationEvent e{now(), v ? v->spec.name : std::string(), text};
     {
-        std::lock_guard lock(statusMutex_);
+        std::lock_guard lock(status_mutex_);
         events_.push_back(e);
         while (events_.size() > kEventHistory) {
             events_.pop_front();
         }
     }
-    if (onEvent_) {
-        onEvent_(e);
+    if (on_event_) {
+        on_event_(e);
     }
 }
 
 std::vector<StationEvent> StationEngine::events() const {
-    std::lock_guard lock(statusMutex_);
+    std::lock_guard lock(status_mutex_);
     return {events_.begin(), events_.end()};
 }
 
@@ -341,9 +341,7 @@ void StationEngine::attachMocap(MocapSource& source) {
 void StationEngine::onMocapFrame(const MocapFrame& raw) {
     const MocapFrame frame = calibration_->calibrateFrame(raw);  // frame alignment, observers
     tracker_.update(frame);
-    if (const auto tap = recordingTap(); tap && tap->mocap) {
-        tap->mocap(frame);
-    }
+    taps_.mocap(frame);
     poses_->forward(frame);
 }
 
@@ -357,7 +355,7 @@ void StationEngine::tick() {
         if (!v->spec.enabled) {
             continue;
         }
-        if (!v->isRadio) {
+        if (!v->is_radio) {
             v->link = v->connection->state();
         } else if (radio_) {
             const ns::radio::LinkState s = radio_->state(v->ref);
@@ -395,7 +393,7 @@ void StationEngine::publishStatus() {
     for (const auto& v : vehicles_) {
         out.push_back(statusOf(*v, n));
     }
-    std::lock_guard lock(statusMutex_);
+    std::lock_guard lock(status_mutex_);
     status_ = std::move(out);
 }
 
@@ -408,25 +406,25 @@ VehicleStatus StationEngine::statusOf(const StationVehicle& v, Nanos n) const {
     s.connect = v.progress;
     s.mode = v.pilot.mode;
     s.streaming = v.streaming;
-    s.setpoint = v.lastSetpoint;
-    s.setpointsSent = v.setpointsSent;
+    s.setpoint = v.last_setpoint;
+    s.setpoints_sent = v.setpoints_sent;
     if (v.connection != nullptr) {
-        s.link = v.isRadio && radio_ ? radio_->state(v.ref) : v.connection->state();
+        s.link = v.is_radio && radio_ ? radio_->state(v.ref) : v.connection->state();
         const ns::radio::LinkStats ls = v.connection->stats();
-        s.linkQuality_pct = ls.linkQuality_pct;
+        s.link_quality_pct = ls.link_quality_pct;
         s.latency_ms = ls.latency_s * 1e3;
-        s.packetLoss = ls.packetLoss;
+        s.packet_loss = ls.packet_loss;
     }
     const double t = toSeconds(n);
-    s.flightState = v.flightState(t);
+    s.flight_state = v.flightState(t);
     if (auto b = v.value("pm.vbat", t)) {
         s.battery_V = static_cast<float>(*b);
     }
     if (auto b = v.value("supervisor.info", t)) {
-        s.supervisorInfo = static_cast<uint16_t>(*b);
+        s.supervisor_info = static_cast<uint16_t>(*b);
     }
     if (auto b = v.value("cmdrWdt.state", t)) {
-        s.watchdogState = static_cast<int>(*b);
+        s.watchdog_state = static_cast<int>(*b);
     }
     const auto x = v.value("stateEstimate.x", t), y = v.value("stateEstimate.y", t),
                z = v.value("stateEstimate.z", t);
@@ -434,27 +432,27 @@ VehicleStatus StationEngine::statusOf(const StationVehicle& v, Nanos n) const {
         s.estimate_m =
             ns::Vec3(static_cast<float>(*x), static_cast<float>(*y), static_cast<float>(*z));
     }
-    if (const auto b = tracker_.body(v.spec.mocapId, n)) {
-        s.hasPose = true;
-        s.mocapLost = b->lost;
+    if (const auto b = tracker_.body(v.spec.mocap_id, n)) {
+        s.has_pose = true;
+        s.mocap_lost = b->lost;
         s.position_m = b->pose.position_m;
-        s.q_bv = config_.applyMarkerCalibration && v.spec.hasMarkerCalibration
+        s.q_bv = config_.apply_marker_calibration && v.spec.has_marker_calibration
                      ? ns::applyMarkerCalibration(b->pose.q_mv, v.spec.q_bm)
                      : b->pose.q_mv;
-        if (const auto age = tracker_.age(v.spec.mocapId, n)) {
-            s.mocapAge_s = toSeconds(*age);
+        if (const auto age = tracker_.age(v.spec.mocap_id, n)) {
+            s.mocap_age_s = toSeconds(*age);
         }
     }
     return s;
 }
 
 std::vector<VehicleStatus> StationEngine::status() const {
-    std::lock_guard lock(statusMutex_);
+    std::lock_guard lock(status_mutex_);
     return status_;
 }
 
 std::optional<VehicleStatus> StationEngine::status(const std::string& name) const {
-    std::lock_guard lock(statusMutex_);
+    std::lock_guard lock(status_mutex_);
     for (const VehicleStatus& s : status_) {
         if (s.name == name) {
             return s;

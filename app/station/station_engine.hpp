@@ -23,9 +23,10 @@
 // Inside. The engine keeps the thread, the inbox, the status and the link handling; the work is
 // done by services it owns, each with its own state, sharing a StationContext
 // (station_context.hpp): ConnectSequence (station_connect.*), FlightService (station_flight.*,
-// whose tick is the pure pilot-mode step of pilot_mode.hpp), ParamService (station_params.*),
-// StepTestService (station_step.*) and CalibrationService (station_calibration.*). The public
-// commands below forward to them (station_services.cpp).
+// whose tick is the pure pilot-mode step of pilot_mode.hpp), StationParamService
+// (station_params.*), StepTestService (station_step.*), CalibrationService (station_calibration.*)
+// and the recorder's RecordingTaps (recording_taps.*). The public commands below forward to them
+// (station_services.cpp).
 #include <atomic>
 #include <chrono>
 #include <deque>
@@ -42,6 +43,7 @@
 #include "app/station/mocap_source.hpp"
 #include "app/station/param_catalog.hpp"
 #include "app/station/pilot_mode.hpp"
+#include "app/station/recording_taps.hpp"
 #include "app/station/roster.hpp"
 #include "app/station/step_test.hpp"
 #include "app/station/telemetry.hpp"
@@ -75,12 +77,12 @@ const char* toString(ConnectStage s);
 
 struct ConnectProgress {
     ConnectStage stage = ConnectStage::Idle;
-    bool linkUp = false;
-    std::size_t paramReceived = 0, paramTotal = 0;
-    bool paramFromCache = false;
-    std::size_t logReceived = 0, logTotal = 0;
-    bool logFromCache = false;
-    std::size_t blocksStarted = 0, blocks = 0;
+    bool link_up = false;
+    std::size_t param_received = 0, param_total = 0;
+    bool param_from_cache = false;
+    std::size_t log_received = 0, log_total = 0;
+    bool log_from_cache = false;
+    std::size_t blocks_started = 0, blocks = 0;
     std::string error;  // Failed: why
     bool ready() const { return stage == ConnectStage::Ready; }
     std::string describe() const;
@@ -92,24 +94,24 @@ struct VehicleStatus {
     std::string uri;
     bool enabled = true;
     ns::radio::LinkState link = ns::radio::LinkState::Disconnected;
-    double linkQuality_pct = 0.0;
+    double link_quality_pct = 0.0;
     double latency_ms = 0.0;
-    double packetLoss = 0.0;
+    double packet_loss = 0.0;
     ConnectProgress connect;
     PilotMode mode = PilotMode::Grounded;
-    std::optional<ns::FlightState> flightState;  // the vehicle's state machine (log fsm.state)
+    std::optional<ns::FlightState> flight_state;  // the vehicle's state machine (log fsm.state)
     std::optional<float> battery_V;              // pm.vbat
-    std::optional<uint16_t> supervisorInfo;      // supervisor.info bits
-    std::optional<int> watchdogState;            // cmdrWdt.state: 0 ok, 1 hold, 2 landing
-    std::optional<double> mocapAge_s;
-    bool mocapLost = true;
-    bool hasPose = false;
+    std::optional<uint16_t> supervisor_info;     // supervisor.info bits
+    std::optional<int> watchdog_state;           // cmdrWdt.state: 0 ok, 1 hold, 2 landing
+    std::optional<double> mocap_age_s;
+    bool mocap_lost = true;
+    bool has_pose = false;
     ns::Vec3 position_m = ns::Vec3::Zero();  // mocap, body frame origin
     ns::Quat q_bv = ns::Quat::Identity();    // q_mv with the roster's q_bm applied
     std::optional<ns::Vec3> estimate_m;      // the vehicle's own (stateEstimate.x/y/z)
     bool streaming = false;
-    TrajectoryPoint setpoint;  // what was last streamed
-    uint64_t setpointsSent = 0;
+    PlannedPoint setpoint;  // what was last streamed
+    uint64_t setpoints_sent = 0;
 };
 
 struct CommandResult {
@@ -137,47 +139,47 @@ struct StationConfig {
     ns::radio::SwarmSchedulerConfig scheduler;
     // Run the radio's worker threads (real time). False: whoever drives the engine pumps
     // radio()->runUntil() itself (lockstep tests on the emulated dongle's virtual clock).
-    bool radioThreads = true;
+    bool radio_threads = true;
     // Station clock. Default: the first dongle's (steady_clock for hardware, the virtual clock
     // of an emulated dongle), else steady_clock.
     Clock clock;
-    double setpointRate_hz = 50.0;      // the paper's ground station streams at 50 Hz
-    std::filesystem::path tocCacheDir;  // empty: no TOC cache on disk
+    double setpoint_rate_hz = 50.0;       // the paper's ground station streams at 50 Hz
+    std::filesystem::path toc_cache_dir;  // empty: no TOC cache on disk
     ns::radio::RequestOptions requests;
 
     // Status telemetry (each only if the vehicle's log TOC has it), and its period.
-    std::vector<std::string> statusVariables = {
+    std::vector<std::string> status_variables = {
         "fsm.state",       "pm.vbat",         "stateEstimate.x", "stateEstimate.y",
         "stateEstimate.z", "supervisor.info", "cmdrWdt.state",   "hlCommander.state"};
-    uint16_t statusPeriod_ms = 100;
+    uint16_t status_period_ms = 100;
     // More log variables for the views (same rule), and their period.
-    std::vector<std::string> telemetryVariables;
-    uint16_t telemetryPeriod_ms = 20;
+    std::vector<std::string> telemetry_variables;
+    uint16_t telemetry_period_ms = 20;
 
     // Flight.
     MotionLimits limits;
-    double takeoffSpeed_m_s = 0.5;
-    double landSpeed_m_s = 0.4;
-    double landHandover_m = 0.15;  // above the take-off point: the vehicle's landing takes over
-    double minSeparation_m = 0.3;
-    double minFlightHeight_m = 0.2;
-    ns::Vec3 boundsMin_m = ns::Vec3(-50.0f, -50.0f, 0.0f);
-    ns::Vec3 boundsMax_m = ns::Vec3(50.0f, 50.0f, 5.0f);
-    double takeoffTimeout_s = 4.0;  // beyond the take-off duration
+    double takeoff_speed_m_s = 0.5;
+    double land_speed_m_s = 0.4;
+    double land_handover_m = 0.15;  // above the take-off point: the vehicle's landing takes over
+    double min_separation_m = 0.3;
+    double min_flight_height_m = 0.2;
+    ns::Vec3 bounds_min_m = ns::Vec3(-50.0f, -50.0f, 0.0f);
+    ns::Vec3 bounds_max_m = ns::Vec3(50.0f, 50.0f, 5.0f);
+    double takeoff_timeout_s = 4.0;  // beyond the take-off duration
     // The vehicles' cmdrWdt.landTmo: an outage longer than this has ended in a watchdog landing.
-    double watchdogLand_s = 2.0;
-    double touchdownTimeout_s = 6.0;
-    double mocapLostAfter_s = 0.1;
+    double watchdog_land_s = 2.0;
+    double touchdown_timeout_s = 6.0;
+    double mocap_lost_after_s = 0.1;
     ns::ManualPilot::Config manual;
     // Sticks not refreshed by setSticks() for this long (a stalled GUI, an unplugged pad): the
     // manual pilot holds its point and resumes only once fresh sticks are centred. 0: never.
-    double manualInputTimeout_s = 0.5;
+    double manual_input_timeout_s = 0.5;
     // Where q_bm is applied (docs/station.md): the station composes the roster's q_bm into
     // the poses it sends and, so that it is applied once only, zeroes the vehicle's own
     // calib.qbm* params for those vehicles at connect. The vehicle's on-ground level
     // calibration then only estimates what is left over.
-    bool applyMarkerCalibration = true;
-    bool writeMass = true;  // roster `mass` -> veh.mass at connect
+    bool apply_marker_calibration = true;
+    bool write_mass = true;  // roster `mass` -> veh.mass at connect
 };
 
 class StationEngine {
@@ -285,16 +287,12 @@ public:
     using EventHandler = std::function<void(const StationEvent&)>;
     void setEventHandler(EventHandler handler);  // called on the engine's thread
 
-    // --- flight recorder taps (station_recording.cpp) -------------------------------------------
+    // --- flight recorder taps (recording_taps.hpp) ----------------------------------------------
     // What the recorder needs beyond status(), events() and telemetry(): every mocap frame as it
     // goes to the vehicles (called on the mocap thread) and every parameter value a vehicle
     // confirmed after setParam() (on the radio's thread). Thread-safe; nullptr removes the tap.
-    struct RecordingTap {
-        std::function<void(const MocapFrame&)> mocap;
-        std::function<void(const std::string& vehicle, const std::string& param, double value)>
-            param;
-    };
-    void setRecordingTap(std::shared_ptr<const RecordingTap> tap);
+    using RecordingTap = RecordingTaps::Handlers;
+    void setRecordingTap(std::shared_ptr<const RecordingTap> tap) { taps_.set(std::move(tap)); }
     ns::Sticks sticks() const;  // thread-safe: the last setSticks()
 
     // --- thread-safe ---------------------------------------------------------------------------
@@ -331,7 +329,6 @@ private:
     double seconds() const;
     void publishStatus();
     VehicleStatus statusOf(const StationVehicle& v, Nanos now) const;
-    std::shared_ptr<const RecordingTap> recordingTap() const;
 
     StationConfig config_;
     Clock clock_;
@@ -340,24 +337,23 @@ private:
     std::vector<std::unique_ptr<StationVehicle>> vehicles_;
     TelemetryHub telemetry_;
     MocapTracker tracker_;
-    EventHandler onEvent_;
+    EventHandler on_event_;
 
     // The services (station_context.hpp): what they share, then each with its own state.
     std::unique_ptr<struct StationContext> context_;
     std::unique_ptr<class ConnectSequence> connect_;
     std::unique_ptr<class FlightService> flight_;
-    std::unique_ptr<class ParamService> params_;
+    std::unique_ptr<class StationParamService> params_;
     std::unique_ptr<class StepTestService> steps_;
     std::unique_ptr<class CalibrationService> calibration_;
 
-    mutable std::mutex tapMutex_;
-    std::shared_ptr<const RecordingTap> tap_;
+    RecordingTaps taps_;
 
-    mutable std::mutex inboxMutex_;
+    mutable std::mutex inbox_mutex_;
     std::vector<std::function<void()>> inbox_;
     std::function<void()> wake_;
 
-    mutable std::mutex statusMutex_;
+    mutable std::mutex status_mutex_;
     std::vector<VehicleStatus> status_;
     std::deque<StationEvent> events_;
 };

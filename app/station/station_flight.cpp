@@ -23,7 +23,7 @@ constexpr int kHlHovering = 3;
 constexpr double kMinTakeoffClimb_s = 0.5;
 // The computed climb time adds this to height / speed, for the planner's smooth start and stop.
 constexpr double kTakeoffClimbMargin_s = 1.0;
-// LAND_2's duration: the hand-over height plus this margin at landSpeed_m_s, so the vehicle's own
+// LAND_2's duration: the hand-over height plus this margin at land_speed_m_s, so the vehicle's own
 // descent is a shade slower than the streamed one and never faster; and never shorter than the
 // minimum.
 constexpr double kTouchdownMargin_m = 0.05;
@@ -47,7 +47,7 @@ CommandResult FlightService::takeoff(const std::vector<std::string>& names, floa
     if (auto r = ctx_.select(names, sel); !r.ok) {
         return r;
     }
-    if (!(height_m >= ctx_.config.minFlightHeight_m) || height_m > ctx_.config.boundsMax_m.z()) {
+    if (!(height_m >= ctx_.config.min_flight_height_m) || height_m > ctx_.config.bounds_max_m.z()) {
         return CommandResult::fail("take-off height " + std::to_string(height_m) +
                                    " m is outside the flight bounds");
     }
@@ -59,7 +59,7 @@ CommandResult FlightService::takeoff(const std::vector<std::string>& names, floa
     const double climb_s = takeoffClimb_s(starts, height_m, duration_s);
     const std::set<std::size_t> broadcastLanes = broadcastTakeoff(starts, height_m, climb_s);
     for (const auto& [v, from] : starts) {
-        const bool broadcast = v->isRadio && broadcastLanes.count(v->ref.scheduler) > 0;
+        const bool broadcast = v->is_radio && broadcastLanes.count(v->ref.scheduler) > 0;
         startTakeoff(*v, from, height_m, climb_s, broadcast);
     }
     return {};
@@ -69,7 +69,7 @@ FlightService::TakeoffStarts FlightService::takeoffStarts(const std::vector<Stat
                                                           std::vector<std::string>& problems) {
     TakeoffStarts starts;
     for (StationVehicle* v : sel) {
-        if (v->link != ns::radio::LinkState::Connected && v->isRadio) {
+        if (v->link != ns::radio::LinkState::Connected && v->is_radio) {
             problems.push_back(v->spec.name + ": no link");
         } else if (!v->progress.ready()) {
             problems.push_back(v->spec.name + ": not connected (" + v->progress.describe() + ")");
@@ -94,7 +94,7 @@ double FlightService::takeoffClimb_s(const TakeoffStarts& starts, float height_m
     double climb_s = 0.0;
     for (const auto& [v, p] : starts) {
         climb_s = std::max(
-            climb_s, (height_m - p.z()) / ctx_.config.takeoffSpeed_m_s + kTakeoffClimbMargin_s);
+            climb_s, (height_m - p.z()) / ctx_.config.takeoff_speed_m_s + kTakeoffClimbMargin_s);
     }
     return climb_s;
 }
@@ -110,7 +110,7 @@ std::set<std::size_t> FlightService::broadcastTakeoff(const TakeoffStarts& start
     for (std::size_t s = 0; s < ctx_.radio->schedulerCount(); ++s) {
         std::size_t onLane = 0, chosen = 0;
         for (const auto& v : ctx_.vehicles) {
-            if (v->spec.enabled && v->isRadio && v->ref.scheduler == s) {
+            if (v->spec.enabled && v->is_radio && v->ref.scheduler == s) {
                 ++onLane;
                 chosen += starts.count(v.get());
             }
@@ -137,11 +137,11 @@ void FlightService::startTakeoff(StationVehicle& v, const ns::Vec3& from, float 
         ctx_.sendRequest(v, ns::crtp::encodeHlTakeoff2(m));
     }
     v.pilot = enterTakeoff(v.pilot, ctx_.seconds(), climb_s, pilotTimings());
-    v.takeoffGoal = ns::Vec3(from.x(), from.y(), height_m);
-    v.groundZ_m = from.z();
+    v.takeoff_goal = ns::Vec3(from.x(), from.y(), height_m);
+    v.ground_z_m = from.z();
     v.plan = Trajectory();
     v.streaming = false;
-    const auto b = ctx_.tracker.body(v.spec.mocapId, ctx_.now());
+    const auto b = ctx_.tracker.body(v.spec.mocap_id, ctx_.now());
     v.yaw_rad =
         b ? ns::quatToEuler(ns::applyMarkerCalibration(b->pose.q_mv, v.spec.q_bm)).z() : 0.0f;
     ctx_.event(&v, "taking off to " + std::to_string(height_m) + " m");
@@ -169,8 +169,8 @@ CommandResult FlightService::goTo(const std::vector<GoToTarget>& targets,
     std::map<StationVehicle*, Trajectory> plans;
     for (const auto& [v, m] : moves) {
         Trajectory tr(t);
-        tr.append(Segment::plan(m.from, m.target.position_m,
-                                m.target.yaw_rad.value_or(m.from.yaw_rad), move_s));
+        tr.append(QuinticSegment::plan(m.from, m.target.position_m,
+                                       m.target.yaw_rad.value_or(m.from.yaw_rad), move_s));
         plans[v] = std::move(tr);
     }
     if (const auto clash = separationClash(plans, t)) {
@@ -206,9 +206,9 @@ FlightService::GoToMoves FlightService::goToMoves(const std::vector<GoToTarget>&
 }
 
 bool FlightService::insideFlightBounds(const ns::Vec3& p) const {
-    return p.allFinite() && (p.array() >= ctx_.config.boundsMin_m.array()).all() &&
-           (p.array() <= ctx_.config.boundsMax_m.array()).all() &&
-           p.z() >= ctx_.config.minFlightHeight_m;
+    return p.allFinite() && (p.array() >= ctx_.config.bounds_min_m.array()).all() &&
+           (p.array() <= ctx_.config.bounds_max_m.array()).all() &&
+           p.z() >= ctx_.config.min_flight_height_m;
 }
 
 double FlightService::goToDuration_s(const GoToMoves& moves) const {
@@ -221,7 +221,7 @@ double FlightService::goToDuration_s(const GoToMoves& moves) const {
         needed_s = std::max(needed_s, minimumJerkDuration((m.target.position_m - m.from.p).norm(),
                                                           yawChange_rad, ctx_.config.limits));
         // A vehicle still moving needs room to turn round: at least its stopping time.
-        needed_s = std::max(needed_s, 2.0 * m.from.v.norm() / ctx_.config.limits.maxAccel_m_s2);
+        needed_s = std::max(needed_s, 2.0 * m.from.v.norm() / ctx_.config.limits.max_accel_m_s2);
     }
     return needed_s;
 }
@@ -240,7 +240,7 @@ std::optional<std::string> FlightService::separationClash(
             paths.push_back({v->spec.name, std::move(*o)});
         }
     }
-    const auto c = checkSeparation(paths, ctx_.config.minSeparation_m);
+    const auto c = checkSeparation(paths, ctx_.config.min_separation_m);
     if (!c) {
         return std::nullopt;
     }
@@ -282,7 +282,7 @@ std::optional<Trajectory> FlightService::obstaclePath(const StationVehicle& v, d
     std::optional<ns::Vec3> at;
     if (flying(v.pilot.mode) || v.pilot.mode == PilotMode::TakingOff ||
         v.pilot.mode == PilotMode::Touchdown) {
-        at = v.pilot.mode == PilotMode::TakingOff ? v.takeoffGoal : v.lastSetpoint.p;
+        at = v.pilot.mode == PilotMode::TakingOff ? v.takeoff_goal : v.last_setpoint.p;
     } else {
         at = ctx_.mocapPosition(v);
     }
@@ -290,7 +290,7 @@ std::optional<Trajectory> FlightService::obstaclePath(const StationVehicle& v, d
         return std::nullopt;
     }
     Trajectory hold(t);
-    hold.append(Segment::hold(*at, 0.0f));
+    hold.append(QuinticSegment::hold(*at, 0.0f));
     return hold;
 }
 
@@ -301,8 +301,8 @@ void FlightService::startPlan(StationVehicle& v, const Trajectory& plan, double 
 }
 
 void FlightService::releaseManual(const StationVehicle& v) {
-    if (manualVehicle_ == &v) {
-        manualVehicle_ = nullptr;
+    if (manual_vehicle_ == &v) {
+        manual_vehicle_ = nullptr;
         pilot_.disengage();
     }
 }
@@ -318,13 +318,13 @@ CommandResult FlightService::hover(const std::vector<std::string>& names) {
             continue;
         }
         // Brake along the current motion instead of stopping dead.
-        const TrajectoryPoint from = currentSetpoint(*v, t);
+        const PlannedPoint from = currentSetpoint(*v, t);
         const double stop_s = std::max(
             kMinStop_s,
-            2.0 * from.v.norm() / std::max(kMinStopDecel_m_s2, ctx_.config.limits.maxAccel_m_s2));
+            2.0 * from.v.norm() / std::max(kMinStopDecel_m_s2, ctx_.config.limits.max_accel_m_s2));
         const ns::Vec3 stop = from.p + from.v * static_cast<float>(0.5 * stop_s);
         Trajectory tr(t);
-        tr.append(Segment::plan(from, stop, from.yaw_rad, stop_s));
+        tr.append(QuinticSegment::plan(from, stop, from.yaw_rad, stop_s));
         v->plan = tr;
         v->pilot = enterMode(v->pilot, PilotMode::Hovering, t);
         releaseManual(*v);
@@ -362,17 +362,17 @@ CommandResult FlightService::land(const std::vector<std::string>& names) {
 }
 
 Trajectory FlightService::descentPlan(const StationVehicle& v, double t) const {
-    // Down to the hand-over height above where it took off, no faster than landSpeed_m_s, and
+    // Down to the hand-over height above where it took off, no faster than land_speed_m_s, and
     // never quicker than it can stop what it is doing now.
-    const TrajectoryPoint from = currentSetpoint(v, t);
+    const PlannedPoint from = currentSetpoint(v, t);
     const ns::Vec3 to(from.p.x(), from.p.y(),
-                      v.groundZ_m + static_cast<float>(ctx_.config.landHandover_m));
+                      v.ground_z_m + static_cast<float>(ctx_.config.land_handover_m));
     MotionLimits lim = ctx_.config.limits;
-    lim.maxSpeed_m_s = std::min(lim.maxSpeed_m_s, ctx_.config.landSpeed_m_s);
+    lim.max_speed_m_s = std::min(lim.max_speed_m_s, ctx_.config.land_speed_m_s);
     const double descent_s = std::max(minimumJerkDuration((to - from.p).norm(), 0.0, lim),
-                                      2.0 * from.v.norm() / lim.maxAccel_m_s2);
+                                      2.0 * from.v.norm() / lim.max_accel_m_s2);
     Trajectory tr(t);
-    tr.append(Segment::plan(from, to, from.yaw_rad, descent_s));
+    tr.append(QuinticSegment::plan(from, to, from.yaw_rad, descent_s));
     return tr;
 }
 
@@ -386,11 +386,11 @@ void FlightService::sendLandingHandOver(StationVehicle& v) {
     // the LAND_2 segment to the ground and the onboard landing detection after it.
     ctx_.sendRequest(v, ns::crtp::encodeNotifySetpointStop(0));
     ns::crtp::HlTakeoffLand2 m;
-    m.height_m = v.groundZ_m;
+    m.height_m = v.ground_z_m;
     m.use_current_yaw = true;
     m.duration_s = static_cast<float>(
         std::max(kMinTouchdown_s,
-                 (ctx_.config.landHandover_m + kTouchdownMargin_m) / ctx_.config.landSpeed_m_s));
+                 (ctx_.config.land_handover_m + kTouchdownMargin_m) / ctx_.config.land_speed_m_s));
     ctx_.sendRequest(v, ns::crtp::encodeHlLand2(m));
     v.streaming = false;
     v.plan = Trajectory();
@@ -406,8 +406,8 @@ CommandResult FlightService::emergencyStop(const std::vector<std::string>& names
         ctx_.radio->emergencyStopAll();
     }
     for (StationVehicle* v : sel) {
-        if (!(all && v->isRadio)) {
-            if (v->isRadio) {
+        if (!(all && v->is_radio)) {
+            if (v->is_radio) {
                 ctx_.radio->scheduler(v->ref.scheduler).emergencyStop(v->ref.id);
             } else {
                 v->connection->send(ns::crtp::encodeLocEmergencyStop(),
@@ -432,59 +432,59 @@ CommandResult FlightService::startManual(const std::string& name) {
         v->pilot.mode != PilotMode::Manual) {
         return CommandResult::fail(name + ": " + toString(v->pilot.mode) + ", not hovering");
     }
-    if (manualVehicle_ != nullptr && manualVehicle_ != v) {
-        return CommandResult::fail("the manual pilot flies " + manualVehicle_->spec.name +
+    if (manual_vehicle_ != nullptr && manual_vehicle_ != v) {
+        return CommandResult::fail("the manual pilot flies " + manual_vehicle_->spec.name +
                                    " already");
     }
-    const TrajectoryPoint sp = currentSetpoint(*v, ctx_.seconds());
+    const PlannedPoint sp = currentSetpoint(*v, ctx_.seconds());
     ns::Sticks s;
     {
-        std::lock_guard lock(sticksMutex_);
+        std::lock_guard lock(sticks_mutex_);
         s = sticks_;
-        sticksSeqSeen_ = sticksSeq_;
+        sticks_seq_seen_ = sticks_seq_;
     }
-    sticksFresh_s_ = ctx_.seconds();
-    sticksStale_ = false;
+    sticks_fresh_s_ = ctx_.seconds();
+    sticks_stale_ = false;
     ns::ManualPilot::Config c = ctx_.config.manual;
-    c.bounds_min_m = ctx_.config.boundsMin_m.cwiseMax(
-        ns::Vec3(-1e3f, -1e3f, static_cast<float>(ctx_.config.minFlightHeight_m)));
-    c.bounds_max_m = ctx_.config.boundsMax_m;
+    c.bounds_min_m = ctx_.config.bounds_min_m.cwiseMax(
+        ns::Vec3(-1e3f, -1e3f, static_cast<float>(ctx_.config.min_flight_height_m)));
+    c.bounds_max_m = ctx_.config.bounds_max_m;
     pilot_ = ns::ManualPilot(c);
     const bool engaged = pilot_.engage(sp.p, sp.yaw_rad, s);
-    manualVehicle_ = v;
+    manual_vehicle_ = v;
     v->pilot = enterMode(v->pilot, PilotMode::Manual, ctx_.seconds());
     v->plan = Trajectory();
-    v->lastSetpoint = sp;
-    v->lastSetpoint.v.setZero();
-    v->lastSetpoint.a.setZero();
+    v->last_setpoint = sp;
+    v->last_setpoint.v.setZero();
+    v->last_setpoint.a.setZero();
     ctx_.event(v, engaged ? "manual pilot engaged" : "manual pilot: centre the sticks to engage");
     return {};
 }
 
 CommandResult FlightService::stopManual() {
-    if (manualVehicle_ == nullptr) {
+    if (manual_vehicle_ == nullptr) {
         return CommandResult::fail("the manual pilot flies nothing");
     }
-    StationVehicle* v = manualVehicle_;
+    StationVehicle* v = manual_vehicle_;
     hover({v->spec.name});
-    manualVehicle_ = nullptr;
+    manual_vehicle_ = nullptr;
     pilot_.disengage();
     ctx_.event(v, "manual pilot off");
     return {};
 }
 
 ns::Sticks FlightService::sticks() const {
-    std::lock_guard lock(sticksMutex_);
+    std::lock_guard lock(sticks_mutex_);
     return sticks_;
 }
 
 void FlightService::setSticks(const ns::Sticks& sticks) {
-    std::lock_guard lock(sticksMutex_);
+    std::lock_guard lock(sticks_mutex_);
     sticks_ = sticks;
-    ++sticksSeq_;
+    ++sticks_seq_;
 }
 
-void FlightService::stream(StationVehicle& v, const TrajectoryPoint& sp) {
+void FlightService::stream(StationVehicle& v, const PlannedPoint& sp) {
     ns::crtp::FullState fs;
     for (int i = 0; i < 3; ++i) {
         fs.position_m[static_cast<std::size_t>(i)] = sp.p[i];
@@ -492,32 +492,32 @@ void FlightService::stream(StationVehicle& v, const TrajectoryPoint& sp) {
         fs.accel_m_s2[static_cast<std::size_t>(i)] = sp.a[i];
     }
     fs.attitude = ns::crtp::fromQuat(ns::quatFromYaw(sp.yaw_rad));
-    fs.rate_rad_s = {0.0f, 0.0f, sp.yawRate_rad_s};
+    fs.rate_rad_s = {0.0f, 0.0f, sp.yaw_rate_rad_s};
     const auto packet = ns::crtp::encodeFullState(fs);
-    v.lastSetpoint = sp;
+    v.last_setpoint = sp;
     v.streaming = true;
     if (!packet) {
         return;  // out of the encodable range: the bounds check keeps us from here
     }
     bool sent = false;
-    if (v.isRadio) {
+    if (v.is_radio) {
         sent = ctx_.radio->submitSetpoint(v.ref, *packet);
     } else {
         sent = v.connection->send(*packet, ns::radio::Priority::Normal);
     }
     if (sent) {
-        ++v.setpointsSent;
+        ++v.setpoints_sent;
     }
 }
 
-TrajectoryPoint FlightService::currentSetpoint(const StationVehicle& v, double t) const {
+PlannedPoint FlightService::currentSetpoint(const StationVehicle& v, double t) const {
     if (v.pilot.mode == PilotMode::Manual) {
-        return v.lastSetpoint;
+        return v.last_setpoint;
     }
     if (!v.plan.empty()) {
         return v.plan.sample(t);
     }
-    return v.lastSetpoint;
+    return v.last_setpoint;
 }
 
 void FlightService::onLinkLost(StationVehicle& v) {
@@ -526,12 +526,12 @@ void FlightService::onLinkLost(StationVehicle& v) {
         return;
     }
     v.pilot = enterMode(v.pilot, PilotMode::LinkLost, ctx_.seconds());
-    v.lostAt_s = v.pilot.since_s;
+    v.lost_at_s = v.pilot.since_s;
     v.streaming = false;
     // Setpoints still queued for it must not fly it when the link comes back: drop the link's
     // queue and overwrite the scheduler's pending setpoint with a harmless one
     // (notify-setpoint-stop changes nothing on a vehicle its watchdog has landed).
-    if (v.isRadio) {
+    if (v.is_radio) {
         ctx_.radio->link(v.ref).clearQueue();
         ctx_.radio->submitSetpoint(v.ref, ns::crtp::encodeNotifySetpointStop(0));
     }
@@ -539,8 +539,8 @@ void FlightService::onLinkLost(StationVehicle& v) {
 }
 
 PilotTimings FlightService::pilotTimings() const {
-    return {ctx_.config.takeoffTimeout_s, ctx_.config.touchdownTimeout_s,
-            ctx_.config.watchdogLand_s};
+    return {ctx_.config.takeoff_timeout_s, ctx_.config.touchdown_timeout_s,
+            ctx_.config.watchdog_land_s};
 }
 
 void FlightService::advance(StationVehicle& v, double t) {
@@ -552,13 +552,13 @@ void FlightService::advance(StationVehicle& v, double t) {
 PilotFacts FlightService::pilotFacts(const StationVehicle& v, double t) const {
     PilotFacts f;
     f.now_s = t;
-    f.flightState = v.flightState(t);
+    f.flight_state = v.flightState(t);
     const auto planner = v.value("hlCommander.state", t);
-    f.plannerHovering = planner && static_cast<int>(*planner) == kHlHovering;
-    f.linkUp = v.link == ns::radio::LinkState::Connected || !v.isRadio;
-    f.linkLost = v.link == ns::radio::LinkState::Lost;
-    f.planFinished = v.plan.finished(t);
-    f.outage_s = v.backAt_s - v.lostAt_s;
+    f.planner_hovering = planner && static_cast<int>(*planner) == kHlHovering;
+    f.link_up = v.link == ns::radio::LinkState::Connected || !v.is_radio;
+    f.link_lost = v.link == ns::radio::LinkState::Lost;
+    f.plan_finished = v.plan.finished(t);
+    f.outage_s = v.back_at_s - v.lost_at_s;
     return f;
 }
 
@@ -569,7 +569,7 @@ void FlightService::carryOut(StationVehicle& v, const PilotActions& a, double t)
     if (a.note) {
         ctx_.event(&v, noteText(v, *a.note, t));
     }
-    if (a.handOverLanding) {
+    if (a.hand_over_landing) {
         sendLandingHandOver(v);
     }
     switch (a.setpoints) {
@@ -590,11 +590,11 @@ void FlightService::carryOut(StationVehicle& v, const PilotActions& a, double t)
 void FlightService::holdAt(StationVehicle& v, HoldAt where, double t) {
     v.plan = Trajectory(t);
     if (where == HoldAt::TakeoffGoal) {
-        v.plan.append(Segment::hold(v.takeoffGoal, v.yaw_rad));
+        v.plan.append(QuinticSegment::hold(v.takeoff_goal, v.yaw_rad));
         return;
     }
     const auto p = ctx_.mocapPosition(v);
-    v.plan.append(Segment::hold(p ? *p : v.lastSetpoint.p, v.lastSetpoint.yaw_rad));
+    v.plan.append(QuinticSegment::hold(p ? *p : v.last_setpoint.p, v.last_setpoint.yaw_rad));
 }
 
 std::string FlightService::noteText(const StationVehicle& v, PilotNote note, double t) const {
@@ -626,15 +626,15 @@ std::string FlightService::noteText(const StationVehicle& v, PilotNote note, dou
 
 void FlightService::flyManual(StationVehicle& v, double t) {
     const ns::Sticks s = freshSticks(v, t);
-    const double dt_s = lastTick_s_ ? t - *lastTick_s_ : 1.0 / ctx_.config.setpointRate_hz;
+    const double dt_s = last_tick_s_ ? t - *last_tick_s_ : 1.0 / ctx_.config.setpoint_rate_hz;
     const ns::Setpoint& sp =
         pilot_.step(static_cast<float>(std::clamp(dt_s, 0.0, kMaxManualStep_s)), s);
-    TrajectoryPoint p;
+    PlannedPoint p;
     p.p = sp.position_m;
     p.v = sp.velocity_m_s;
     p.a = sp.accel_m_s2;
     p.yaw_rad = sp.yaw_rad;
-    p.yawRate_rad_s = sp.yaw_rate_rad_s;
+    p.yaw_rate_rad_s = sp.yaw_rate_rad_s;
     stream(v, p);
 }
 
@@ -642,15 +642,15 @@ ns::Sticks FlightService::freshSticks(StationVehicle& v, double t) {
     ns::Sticks s;
     bool fresh = false;
     {
-        std::lock_guard lock(sticksMutex_);
+        std::lock_guard lock(sticks_mutex_);
         s = sticks_;
-        fresh = sticksSeq_ != sticksSeqSeen_;
-        sticksSeqSeen_ = sticksSeq_;
+        fresh = sticks_seq_ != sticks_seq_seen_;
+        sticks_seq_seen_ = sticks_seq_;
     }
     if (fresh) {
-        sticksFresh_s_ = t;
-        if (sticksStale_) {
-            sticksStale_ = false;
+        sticks_fresh_s_ = t;
+        if (sticks_stale_) {
+            sticks_stale_ = false;
             // Resume from the held point, and only through centred sticks: a stick held over
             // from before the stall must not fly off at once.
             const ns::Setpoint held = pilot_.setpoint();
@@ -658,9 +658,9 @@ ns::Sticks FlightService::freshSticks(StationVehicle& v, double t) {
                                ? "gamepad input back: manual pilot resumed"
                                : "gamepad input back: centre the sticks to resume");
         }
-    } else if (ctx_.config.manualInputTimeout_s > 0.0 && !sticksStale_ &&
-               t - sticksFresh_s_ > ctx_.config.manualInputTimeout_s) {
-        sticksStale_ = true;
+    } else if (ctx_.config.manual_input_timeout_s > 0.0 && !sticks_stale_ &&
+               t - sticks_fresh_s_ > ctx_.config.manual_input_timeout_s) {
+        sticks_stale_ = true;
         pilot_.disengage();
         ctx_.event(&v, "gamepad input stale: holding position");
     }

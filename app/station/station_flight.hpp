@@ -38,14 +38,14 @@ public:
 
     // --- the tick ------------------------------------------------------------------------------
     void advance(StationVehicle& v, double t);
-    void endTick(double t) { lastTick_s_ = t; }
+    void endTick(double t) { last_tick_s_ = t; }
     // The link went down while it flew: its watchdog takes over (the engine's link handling).
     void onLinkLost(StationVehicle& v);
 
     // --- for the other services (step test, calibration motion) ---------------------------------
     // `v` flies `plan` from now on (mode Moving); the manual pilot lets go of it.
     void startPlan(StationVehicle& v, const Trajectory& plan, double t);
-    TrajectoryPoint currentSetpoint(const StationVehicle& v, double t) const;
+    PlannedPoint currentSetpoint(const StationVehicle& v, double t) const;
     // Where a vehicle that is not being replanned is or goes, for the separation check of
     // someone else's new path; none if it is nowhere known (grounded without a pose).
     std::optional<Trajectory> obstaclePath(const StationVehicle& v, double t) const;
@@ -71,7 +71,7 @@ private:
                       bool broadcast);
 
     struct GoToMove {
-        TrajectoryPoint from;
+        PlannedPoint from;
         GoToTarget target;
     };
     using GoToMoves = std::map<StationVehicle*, GoToMove>;
@@ -84,23 +84,23 @@ private:
 
     Trajectory descentPlan(const StationVehicle& v, double t) const;
     void releaseManual(const StationVehicle& v);  // if the manual pilot flies `v`
-    void stream(StationVehicle& v, const TrajectoryPoint& sp);
+    void stream(StationVehicle& v, const PlannedPoint& sp);
     void handOverLanding(StationVehicle& v);      // the packets and the Touchdown mode
     void sendLandingHandOver(StationVehicle& v);  // the packets alone
 
     StationContext& ctx_;
 
     // The manual pilot.
-    StationVehicle* manualVehicle_ = nullptr;
+    StationVehicle* manual_vehicle_ = nullptr;
     ns::ManualPilot pilot_;
-    mutable std::mutex sticksMutex_;
+    mutable std::mutex sticks_mutex_;
     ns::Sticks sticks_{};
-    uint64_t sticksSeq_ = 0;  // counts setSticks() calls, so the tick can tell fresh from held
-    uint64_t sticksSeqSeen_ = 0;
-    double sticksFresh_s_ = 0.0;
-    bool sticksStale_ = false;
+    uint64_t sticks_seq_ = 0;  // counts setSticks() calls, so the tick can tell fresh from held
+    uint64_t sticks_seq_seen_ = 0;
+    double sticks_fresh_s_ = 0.0;
+    bool sticks_stale_ = false;
 
-    std::optional<double> lastTick_s_;  // none before the first tick
+    std::optional<double> last_tick_s_;  // none before the first tick
 };
 
 }  // namespace ns::station

@@ -10,7 +10,7 @@ void FlightService::setManualPilotConfig(const ns::ManualPilot::Config& c) {
     ctx_.config.manual = c;
     ctx_.config.manual.bounds_min_m = lo;  // the flight area is the station's, not the gamepad's
     ctx_.config.manual.bounds_max_m = hi;
-    if (manualVehicle_ != nullptr) {
+    if (manual_vehicle_ != nullptr) {
         // Live: startManual() set the bounds of this flight; keep them.
         ns::ManualPilot::Config live = pilot_.config;
         live.max_speed_m_s = c.max_speed_m_s;

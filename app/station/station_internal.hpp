@@ -58,47 +58,47 @@ private:
 struct StationVehicle {
     std::size_t index = 0;
     VehicleSpec spec;
-    uint8_t packedId = 0;
-    bool isRadio = false;
+    uint8_t packed_id = 0;
+    bool is_radio = false;
     ns::radio::SwarmRadio::VehicleRef ref;
     std::unique_ptr<ns::radio::UdpConnection> udp;
     ns::radio::CrtpConnection* connection = nullptr;
-    std::unique_ptr<ns::radio::CrtpRouter> router;
+    std::unique_ptr<ns::radio::CrtpClientRouter> router;
     std::unique_ptr<ns::radio::ParamClient> params;
     std::unique_ptr<ns::radio::LogClient> logs;
     std::unique_ptr<ns::radio::ConsoleClient> console;
 
     ConnectProgress progress;
     ns::radio::LinkState link = ns::radio::LinkState::Disconnected;
-    bool wasConnected = false;
-    int pendingWrites = 0;
-    std::vector<ns::radio::LogConfigId> logConfigs;
+    bool was_connected = false;
+    int pending_writes = 0;
+    std::vector<ns::radio::LogConfigId> log_configs;
 
     PilotModeState pilot;  // the mode and its timing (pilot_mode.hpp)
     Trajectory plan;       // what is streamed while flying
-    ns::Vec3 takeoffGoal = ns::Vec3::Zero();
-    float groundZ_m = 0.0f;  // where it took off from
+    ns::Vec3 takeoff_goal = ns::Vec3::Zero();
+    float ground_z_m = 0.0f;  // where it took off from
     float yaw_rad = 0.0f;
-    TrajectoryPoint lastSetpoint;
+    PlannedPoint last_setpoint;
     bool streaming = false;
-    uint64_t setpointsSent = 0;
+    uint64_t setpoints_sent = 0;
 
     VehicleClockMap clock;
-    uint64_t lastVehicleTime_ms = 0;
+    uint64_t last_vehicle_time_ms = 0;
     struct Sample {
         double value = 0.0;
         double station_s = 0.0;  // when it was sampled, on the station clock
     };
     std::map<std::string, Sample> latest;  // status telemetry, newest value per variable
-    double freshAfter_s = 0.0;  // samples older than this say nothing about now (link came back)
-    double lostAt_s = 0.0;      // when the link was lost in the air
-    double backAt_s = 0.0;      // when it came back
+    double fresh_after_s = 0.0;  // samples older than this say nothing about now (link came back)
+    double lost_at_s = 0.0;      // when the link was lost in the air
+    double back_at_s = 0.0;      // when it came back
 
-    // The newest value, if it was sampled after `freshAfter_s` and at most `max_age_s` ago.
+    // The newest value, if it was sampled after `fresh_after_s` and at most `max_age_s` ago.
     std::optional<double> value(const std::string& name, double now_s,
                                 double max_age_s = 1.0) const {
         auto it = latest.find(name);
-        if (it == latest.end() || it->second.station_s < freshAfter_s ||
+        if (it == latest.end() || it->second.station_s < fresh_after_s ||
             now_s - it->second.station_s > max_age_s) {
             return std::nullopt;
         }

@@ -6,51 +6,51 @@
 
 namespace ns::station {
 
-StationVehicle* ParamService::withParams(const std::string& vehicle) {
+StationVehicle* StationParamService::withParams(const std::string& vehicle) {
     StationVehicle* v = ctx_.find(vehicle);
     return v != nullptr && v->params ? v : nullptr;
 }
 
-CommandResult ParamService::setParam(const std::string& vehicle, const std::string& param,
-                                     double value, StationEngine::ParamDone done) {
+CommandResult StationParamService::setParam(const std::string& vehicle, const std::string& param,
+                                            double value, StationEngine::ParamDone done) {
     StationVehicle* v = withParams(vehicle);
     if (v == nullptr) {
         return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
     }
-    const ns::radio::ParamStatus s =
+    const ns::radio::ParamClientStatus s =
         v->params->write(param, value, [this, done, vehicle](const ns::radio::ParamResult& r) {
-            if (const auto tap = tap_(); tap && tap->param && r.ok() && r.value) {
-                tap->param(vehicle, r.name, r.value->toDouble());
+            if (r.ok() && r.value) {
+                taps_.param(vehicle, r.name, r.value->toDouble());
             }
             if (done) {
                 ctx_.post([done, r] { done(r); });
             }
         });
-    if (s != ns::radio::ParamStatus::Ok) {
+    if (s != ns::radio::ParamClientStatus::Ok) {
         return CommandResult::fail(vehicle + ": " + param + ": " + ns::radio::toString(s));
     }
     return {};
 }
 
-CommandResult ParamService::readParam(const std::string& vehicle, const std::string& param,
-                                      StationEngine::ParamDone done) {
+CommandResult StationParamService::readParam(const std::string& vehicle, const std::string& param,
+                                             StationEngine::ParamDone done) {
     StationVehicle* v = withParams(vehicle);
     if (v == nullptr) {
         return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
     }
-    const ns::radio::ParamStatus s =
+    const ns::radio::ParamClientStatus s =
         v->params->read(param, [this, done](const ns::radio::ParamResult& r) {
             if (done) {
                 ctx_.post([done, r] { done(r); });
             }
         });
-    if (s != ns::radio::ParamStatus::Ok) {
+    if (s != ns::radio::ParamClientStatus::Ok) {
         return CommandResult::fail(vehicle + ": " + param + ": " + ns::radio::toString(s));
     }
     return {};
 }
 
-std::optional<ParamCatalog> ParamService::paramCatalog(const std::string& vehicle) {
+std::optional<ParamCatalog> StationParamService::paramCatalog(const std::string& vehicle) {
     StationVehicle* v = withParams(vehicle);
     if (v == nullptr) {
         return std::nullopt;
@@ -68,15 +68,15 @@ std::optional<ParamCatalog> ParamService::paramCatalog(const std::string& vehicl
     return c;
 }
 
-CommandResult ParamService::readAllParams(const std::string& vehicle,
-                                          std::function<void(std::size_t, std::size_t)> progress,
-                                          std::function<void(std::size_t failed)> done) {
+CommandResult StationParamService::readAllParams(
+    const std::string& vehicle, std::function<void(std::size_t, std::size_t)> progress,
+    std::function<void(std::size_t failed)> done) {
     StationVehicle* v = withParams(vehicle);
     if (v == nullptr) {
         return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
     }
     // Callbacks arrive on the radio's thread: hop to the engine's.
-    const ns::radio::ParamStatus s = v->params->readAll(
+    const ns::radio::ParamClientStatus s = v->params->readAll(
         [this, progress](std::size_t got, std::size_t total) {
             if (progress) {
                 ctx_.post([progress, got, total] { progress(got, total); });
@@ -87,14 +87,14 @@ CommandResult ParamService::readAllParams(const std::string& vehicle,
                 ctx_.post([done, failed] { done(failed); });
             }
         });
-    if (s != ns::radio::ParamStatus::Ok) {
+    if (s != ns::radio::ParamClientStatus::Ok) {
         return CommandResult::fail(vehicle + ": reading the parameters: " + ns::radio::toString(s));
     }
     return {};
 }
 
-CommandResult ParamService::writeParam(const std::string& vehicle, const std::string& param,
-                                       double value, StationEngine::ParamDone done) {
+CommandResult StationParamService::writeParam(const std::string& vehicle, const std::string& param,
+                                              double value, StationEngine::ParamDone done) {
     const auto catalog = paramCatalog(vehicle);
     if (!catalog) {
         return CommandResult::fail(vehicle + ": no parameter table yet (not connected?)");
@@ -105,8 +105,8 @@ CommandResult ParamService::writeParam(const std::string& vehicle, const std::st
     return setParam(vehicle, param, value, std::move(done));
 }
 
-void ParamService::setParamUpdateHandler(StationEngine::ParamUpdateHandler handler) {
-    onParamUpdate_ = std::move(handler);
+void StationParamService::setParamUpdateHandler(StationEngine::ParamUpdateHandler handler) {
+    on_param_update_ = std::move(handler);
     for (auto& v : ctx_.vehicles) {
         if (!v->params) {
             continue;
@@ -116,8 +116,8 @@ void ParamService::setParamUpdateHandler(StationEngine::ParamUpdateHandler handl
             [this, name](const std::string& param, const ns::radio::ParamNumber& value) {
                 const double x = value.toDouble();
                 ctx_.post([this, name, param, x] {
-                    if (onParamUpdate_) {
-                        onParamUpdate_(name, param, x);
+                    if (on_param_update_) {
+                        on_param_update_(name, param, x);
                     }
                 });
             });

@@ -9,15 +9,16 @@
 #include <optional>
 #include <string>
 
+#include "app/station/recording_taps.hpp"
 #include "app/station/station_context.hpp"
 
 namespace ns::station {
 
-class ParamService {
+class StationParamService {
 public:
-    using TapSource = std::function<std::shared_ptr<const StationEngine::RecordingTap>()>;
     // `tap`: the recorder's tap, asked at every confirmed write (thread-safe).
-    ParamService(StationContext& context, TapSource tap) : ctx_(context), tap_(std::move(tap)) {}
+    StationParamService(StationContext& context, const RecordingTaps& taps)
+        : ctx_(context), taps_(taps) {}
 
     CommandResult setParam(const std::string& vehicle, const std::string& param, double value,
                            StationEngine::ParamDone done);
@@ -35,8 +36,8 @@ private:
     StationVehicle* withParams(const std::string& vehicle);  // null: unknown, or no link
 
     StationContext& ctx_;
-    TapSource tap_;
-    StationEngine::ParamUpdateHandler onParamUpdate_;
+    const RecordingTaps& taps_;  // confirmed writes go to the recorder
+    StationEngine::ParamUpdateHandler on_param_update_;
 };
 
 }  // namespace ns::station

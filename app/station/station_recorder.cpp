@@ -23,7 +23,7 @@ double toSeconds(Nanos t) {
 
 bool vehicleFlying(const VehicleStatus& s) {
     return flying(s.mode) || s.mode == PilotMode::LinkLost ||
-           (s.flightState && ns::isAirborne(*s.flightState));
+           (s.flight_state && ns::isAirborne(*s.flight_state));
 }
 
 std::string dateTimeName(int attempt) {
@@ -69,13 +69,13 @@ struct StationRecorder::Session {
     std::unique_ptr<ns::rec::LogWriter> writer;
     Nanos t0{0};
     bool automatic = false;
-    std::vector<int> vehicleIds;         // by station index
-    std::map<int32_t, int> byMocapId;    // mocap rigid body → writer vehicle
-    std::map<std::string, int> byName;   // vehicle name → writer vehicle
+    std::vector<int> vehicle_ids;        // by station index
+    std::map<int32_t, int> by_mocap_id;  // mocap rigid body → writer vehicle
+    std::map<std::string, int> by_name;  // vehicle name → writer vehicle
     std::vector<VehicleTrack> tracks;    // by station index
-    std::vector<bool> hasEventCounters;  // firmware event.* seen: they give the events
-    std::vector<std::unordered_map<std::string, int>> telemetryChannels;  // by station index
-    Nanos lastEvent{0};
+    std::vector<bool> has_event_counters;  // firmware event.* seen: they give the events
+    std::vector<std::unordered_map<std::string, int>> telemetry_channels;  // by station index
+    Nanos last_event{0};
 };
 
 StationRecorder::StationRecorder(StationEngine& engine, RecorderConfig config)
@@ -83,7 +83,7 @@ StationRecorder::StationRecorder(StationEngine& engine, RecorderConfig config)
     if (config_.folder.empty()) {
         config_.folder = defaultRecordingsFolder();
     }
-    telemetryToken_ =
+    telemetry_token_ =
         engine_.telemetry().subscribe([this](const TelemetryHub::Batch& b) { onTelemetry(b); });
     auto tap = std::make_shared<StationEngine::RecordingTap>();
     tap->mocap = [this](const MocapFrame& f) { onMocap(f); };
@@ -95,11 +95,11 @@ StationRecorder::~StationRecorder() {
     bool gone = false;
     {
         std::lock_guard lock(mutex_);
-        gone = engineGone_;
+        gone = engine_gone_;
     }
     if (!gone) {
         engine_.setRecordingTap(nullptr);
-        engine_.telemetry().unsubscribe(telemetryToken_);
+        engine_.telemetry().unsubscribe(telemetry_token_);
     }
     {
         std::lock_guard lock(mutex_);
@@ -114,7 +114,7 @@ double StationRecorder::t(Nanos station) const {
 
 bool StationRecorder::start() {
     std::lock_guard lock(mutex_);
-    suppressAuto_ = false;
+    suppress_auto_ = false;
     if (session_) {
         session_->automatic = false;  // a manual start takes over a running auto recording
         return true;
@@ -123,7 +123,7 @@ bool StationRecorder::start() {
 }
 
 bool StationRecorder::startLocked(bool automatic) {
-    if (engineGone_) {
+    if (engine_gone_) {
         last_.error = "the station has stopped";
         return false;
     }
@@ -144,7 +144,7 @@ bool StationRecorder::startLocked(bool automatic) {
     ns::rec::WriterOptions wo;
     wo.application = "nanoswarm";
     wo.source = "station";
-    wo.commitInterval_s = config_.commitInterval_s;
+    wo.commit_interval_s = config_.commit_interval_s;
     std::string err;
     auto writer = ns::rec::LogWriter::create(path.string(), wo, &err);
     if (!writer) {
@@ -155,7 +155,7 @@ bool StationRecorder::startLocked(bool automatic) {
     s->writer = std::move(writer);
     s->t0 = engine_.now();
     s->automatic = automatic;
-    s->lastEvent = s->t0;
+    s->last_event = s->t0;
     const auto& roster = engine_.config().roster;
     const auto names = engine_.vehicleNames();
     for (const std::string& name : names) {
@@ -163,18 +163,18 @@ bool StationRecorder::startLocked(bool automatic) {
         info.name = name;
         if (const VehicleSpec* spec = roster.find(name)) {
             info.uri = spec->uri;
-            info.mocapId = spec->mocapId;
+            info.mocap_id = spec->mocap_id;
         }
         const int id = s->writer->addVehicle(info);
-        s->vehicleIds.push_back(id);
-        s->byName[name] = id;
-        if (info.mocapId) {
-            s->byMocapId[*info.mocapId] = id;
+        s->vehicle_ids.push_back(id);
+        s->by_name[name] = id;
+        if (info.mocap_id) {
+            s->by_mocap_id[*info.mocap_id] = id;
         }
     }
     s->tracks.resize(names.size());
-    s->hasEventCounters.assign(names.size(), false);
-    s->telemetryChannels.resize(names.size());
+    s->has_event_counters.assign(names.size(), false);
+    s->telemetry_channels.resize(names.size());
     s->writer->event(0.0, -1, "note", automatic ? "recording started (auto)" : "recording started");
     last_ = RecorderInfo{};
     last_.recording = true;
@@ -188,7 +188,7 @@ void StationRecorder::stop() {
     std::lock_guard lock(mutex_);
     if (session_ && session_->automatic) {
         // Respected until every vehicle has landed; then auto-record arms again.
-        suppressAuto_ = true;
+        suppress_auto_ = true;
     }
     stopLocked();
 }
@@ -204,7 +204,7 @@ void StationRecorder::stopLocked() {
     const auto st = s->writer->stats();
     last_.recording = false;
     last_.elapsed_s = end;
-    last_.samples = st.samplesQueued;
+    last_.samples = st.samples_queued;
     if (!s->writer->ok()) {
         last_.error = s->writer->error();
     }
@@ -215,11 +215,11 @@ void StationRecorder::stopLocked() {
 
 void StationRecorder::detachEngine() {
     std::lock_guard lock(mutex_);
-    engineGone_ = true;
+    engine_gone_ = true;
 }
 
 Nanos StationRecorder::engineNow() const {
-    return engineGone_ ? lastNow_ : engine_.now();
+    return engine_gone_ ? last_now_ : engine_.now();
 }
 
 void StationRecorder::waitClosed() {
@@ -242,17 +242,17 @@ void StationRecorder::flush() {
 
 void StationRecorder::setAutoRecord(bool on) {
     std::lock_guard lock(mutex_);
-    config_.autoRecord = on;
+    config_.auto_record = on;
 }
 
 bool StationRecorder::autoRecord() const {
     std::lock_guard lock(mutex_);
-    return config_.autoRecord;
+    return config_.auto_record;
 }
 
 void StationRecorder::setAutoStopAfter(double seconds) {
     std::lock_guard lock(mutex_);
-    config_.autoStopAfter_s = seconds;
+    config_.auto_stop_after_s = seconds;
 }
 
 RecorderInfo StationRecorder::info() const {
@@ -263,7 +263,7 @@ RecorderInfo StationRecorder::info() const {
         i.automatic = session_->automatic;
         i.elapsed_s = toSeconds(engineNow() - session_->t0);
         const auto st = session_->writer->stats();
-        i.samples = st.samplesQueued;
+        i.samples = st.samples_queued;
         if (!session_->writer->ok()) {
             i.error = session_->writer->error();
         }
@@ -272,8 +272,8 @@ RecorderInfo StationRecorder::info() const {
 }
 
 int StationRecorder::vehicleId(const std::string& name) const {
-    const auto it = session_->byName.find(name);
-    return it == session_->byName.end() ? -1 : it->second;
+    const auto it = session_->by_name.find(name);
+    return it == session_->by_name.end() ? -1 : it->second;
 }
 
 void StationRecorder::onTelemetry(const TelemetryHub::Batch& batch) {
@@ -286,12 +286,12 @@ void StationRecorder::onTelemetry(const TelemetryHub::Batch& batch) {
     std::vector<ns::rec::LogWriter::Sample> out;
     out.reserve(batch.size());
     for (const TelemetrySample& x : batch) {
-        if (x.vehicle >= s.vehicleIds.size()) {
+        if (x.vehicle >= s.vehicle_ids.size()) {
             continue;
         }
-        const int vid = s.vehicleIds[x.vehicle];
-        const double t_s = x.stationTime_s - t0;
-        auto& known = s.telemetryChannels[x.vehicle];
+        const int vid = s.vehicle_ids[x.vehicle];
+        const double t_s = x.station_time_s - t0;
+        auto& known = s.telemetry_channels[x.vehicle];
         auto it = known.find(x.variable);
         if (it == known.end()) {
             // Units from the catalog (the same description the vehicle's TOC comes from).
@@ -305,8 +305,8 @@ void StationRecorder::onTelemetry(const TelemetryHub::Batch& batch) {
         out.push_back({it->second, t_s, x.value});
         // The firmware's own event counters: an increase is a detection, at the vehicle's time.
         if (const char* kind = counterKind(x.variable)) {
-            s.hasEventCounters[x.vehicle] = true;
-            auto& seen = s.tracks[x.vehicle].eventCounters;
+            s.has_event_counters[x.vehicle] = true;
+            auto& seen = s.tracks[x.vehicle].event_counters;
             const auto it = seen.find(x.variable);
             if (it != seen.end() && x.value > it->second) {
                 s.writer->event(t_s, vid, kind,
@@ -328,8 +328,8 @@ void StationRecorder::onMocap(const MocapFrame& frame) {
     static const char* names[] = {"mocap.x",  "mocap.y",  "mocap.z", "mocap.qw",
                                   "mocap.qx", "mocap.qy", "mocap.qz"};
     for (const RigidBodyPose& b : frame.bodies) {
-        const auto it = s.byMocapId.find(b.id);
-        if (it == s.byMocapId.end() || !b.tracked) {
+        const auto it = s.by_mocap_id.find(b.id);
+        if (it == s.by_mocap_id.end() || !b.tracked) {
             continue;
         }
         const double v[] = {b.position_m.x(), b.position_m.y(), b.position_m.z(), b.q_mv.w(),
@@ -356,9 +356,9 @@ void StationRecorder::onParam(const std::string& vehicle, const std::string& par
 void StationRecorder::trackStatus(const VehicleStatus& st, VehicleTrack& tr, double now_s,
                                   bool first) {
     Session& s = *session_;
-    const int vid = s.vehicleIds[st.index];
+    const int vid = s.vehicle_ids[st.index];
     auto& w = *s.writer;
-    const bool counters = s.hasEventCounters[st.index];
+    const bool counters = s.has_event_counters[st.index];
     if (!tr.mode || *tr.mode != st.mode) {
         w.event(now_s, vid, "mode", toString(st.mode));
         if (st.mode == PilotMode::TakingOff) {
@@ -370,8 +370,8 @@ void StationRecorder::trackStatus(const VehicleStatus& st, VehicleTrack& tr, dou
         }
         tr.mode = st.mode;
     }
-    if (st.flightState && (!tr.fsm || *tr.fsm != *st.flightState)) {
-        const ns::FlightState f = *st.flightState;
+    if (st.flight_state && (!tr.fsm || *tr.fsm != *st.flight_state)) {
+        const ns::FlightState f = *st.flight_state;
         w.event(now_s, vid, "mode", std::string("fsm ") + ns::flightStateName(f));
         // Without the firmware's event counters the state machine tells the detections.
         if (!counters && tr.fsm) {
@@ -393,8 +393,8 @@ void StationRecorder::trackStatus(const VehicleStatus& st, VehicleTrack& tr, dou
         }
         tr.link = st.link;
     }
-    if (st.setpointsSent != tr.setpointsSent || (first && st.streaming)) {
-        tr.setpointsSent = st.setpointsSent;
+    if (st.setpoints_sent != tr.setpoints_sent || (first && st.streaming)) {
+        tr.setpoints_sent = st.setpoints_sent;
         if (st.streaming) {
             static const char* names[] = {
                 "setpoint.x",  "setpoint.y",  "setpoint.z",  "setpoint.vx", "setpoint.vy",
@@ -422,7 +422,7 @@ void StationRecorder::trackStatus(const VehicleStatus& st, VehicleTrack& tr, dou
 void StationRecorder::onTick() {
     {
         std::lock_guard lock(mutex_);
-        if (engineGone_) {
+        if (engine_gone_) {
             return;
         }
     }
@@ -430,25 +430,25 @@ void StationRecorder::onTick() {
     const Nanos now = engine_.now();
     const double now_abs = toSeconds(now);
     std::lock_guard lock(mutex_);
-    lastNow_ = now;
+    last_now_ = now;
 
     bool anyFlying = false;
     for (const auto& s : status) {
         anyFlying = anyFlying || vehicleFlying(s);
     }
     if (anyFlying) {
-        allLandedSince_s_.reset();
-    } else if (!allLandedSince_s_) {
-        allLandedSince_s_ = now_abs;
+        all_landed_since_s_.reset();
+    } else if (!all_landed_since_s_) {
+        all_landed_since_s_ = now_abs;
     }
     if (!anyFlying) {
-        suppressAuto_ = false;
+        suppress_auto_ = false;
     }
-    if (!session_ && config_.autoRecord && anyFlying && !suppressAuto_) {
+    if (!session_ && config_.auto_record && anyFlying && !suppress_auto_) {
         startLocked(true);
     }
-    if (session_ && session_->automatic && allLandedSince_s_ &&
-        now_abs - *allLandedSince_s_ >= config_.autoStopAfter_s) {
+    if (session_ && session_->automatic && all_landed_since_s_ &&
+        now_abs - *all_landed_since_s_ >= config_.auto_stop_after_s) {
         stopLocked();
     }
     if (!session_) {
@@ -463,15 +463,15 @@ void StationRecorder::onTick() {
         }
     }
     // The station's own messages (connect, refusals, hand-overs, ...), as notes.
-    Nanos newest = s.lastEvent;
+    Nanos newest = s.last_event;
     for (const StationEvent& e : engine_.events()) {
-        if (e.time <= s.lastEvent) {
+        if (e.time <= s.last_event) {
             continue;
         }
         newest = std::max(newest, e.time);
         s.writer->event(t(e.time), e.vehicle.empty() ? -1 : vehicleId(e.vehicle), "note", e.text);
     }
-    s.lastEvent = newest;
+    s.last_event = newest;
 }
 
 }  // namespace ns::station

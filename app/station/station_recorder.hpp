@@ -10,7 +10,7 @@
 //   events     takeoff, landing, collision, estop, link_lost, link_up, mode, and the station's
 //              own messages as note
 //
-// Auto-record: a recording starts when any vehicle starts flying and stops `autoStopAfter_s`
+// Auto-record: a recording starts when any vehicle starts flying and stops `auto_stop_after_s`
 // after all have landed. A manual start is only ended by a manual stop; a manual stop during
 // an auto recording is respected until every vehicle has landed.
 //
@@ -33,9 +33,9 @@ namespace ns::station {
 
 struct RecorderConfig {
     std::filesystem::path folder;  // empty: defaultRecordingsFolder()
-    bool autoRecord = true;
-    double autoStopAfter_s = 5.0;  // after the last vehicle has landed
-    double commitInterval_s = 0.5;
+    bool auto_record = true;
+    double auto_stop_after_s = 5.0;  // after the last vehicle has landed
+    double commit_interval_s = 0.5;
 };
 
 // QStandardPaths' AppDataLocation + "/recordings".
@@ -84,8 +84,8 @@ private:
         std::optional<PilotMode> mode;
         std::optional<ns::FlightState> fsm;
         std::optional<ns::radio::LinkState> link;
-        uint64_t setpointsSent = 0;
-        std::map<std::string, double> eventCounters;  // firmware event.* log variables
+        uint64_t setpoints_sent = 0;
+        std::map<std::string, double> event_counters;  // firmware event.* log variables
     };
 
     bool startLocked(bool automatic);
@@ -100,14 +100,14 @@ private:
 
     StationEngine& engine_;
     RecorderConfig config_;
-    TelemetryHub::Token telemetryToken_ = 0;
+    TelemetryHub::Token telemetry_token_ = 0;
 
     mutable std::mutex mutex_;
-    bool engineGone_ = false;
-    Nanos lastNow_{0};  // the engine's clock at the last onTick()
+    bool engine_gone_ = false;
+    Nanos last_now_{0};  // the engine's clock at the last onTick()
     std::unique_ptr<Session> session_;
-    bool suppressAuto_ = false;  // a manual stop while flying: no auto start until all landed
-    std::optional<double> allLandedSince_s_;
+    bool suppress_auto_ = false;  // a manual stop while flying: no auto start until all landed
+    std::optional<double> all_landed_since_s_;
     RecorderInfo last_;
     std::vector<std::thread> closers_;
 };

@@ -14,13 +14,13 @@ struct StepTestService::Run {
     StepTestRequest request;
     StationEngine::StepTestDone done;
     std::size_t vehicle = 0;  // index into the engine's vehicles
-    double planStart_s = 0.0;
+    double plan_start_s = 0.0;
     ns::Vec3 home = ns::Vec3::Zero();
     ns::Vec3 stepped = ns::Vec3::Zero();
-    std::optional<double> tStart_s;  // the jump out left (the first tick of the plan)
-    std::optional<double> tBack_s;   // the jump back left
-    std::optional<double> lastPose_s;
-    double lastSeen_s = 0.0;  // when a tracked pose was last recorded
+    std::optional<double> t_start_s;  // the jump out left (the first tick of the plan)
+    std::optional<double> t_back_s;   // the jump back left
+    std::optional<double> last_pose_s;
+    double last_seen_s = 0.0;  // when a tracked pose was last recorded
     std::vector<StepSample> position;
     std::vector<StepSample> setpoint;
 };
@@ -72,7 +72,7 @@ CommandResult StepTestService::start(const StepTestRequest& request,
         return CommandResult::fail(*why);
     }
     const double t = ctx_.seconds();
-    const TrajectoryPoint from = flight_.currentSetpoint(*v, t);
+    const PlannedPoint from = flight_.currentSetpoint(*v, t);
     if (from.v.norm() > kMaxStartSpeed_m_s) {
         return CommandResult::fail("step test refused: " + request.vehicle +
                                    " is still moving to its hover point");
@@ -86,22 +86,22 @@ CommandResult StepTestService::start(const StepTestRequest& request,
         return CommandResult::fail(*why);
     }
     // The real plan: a constant at the stepped point, then a hold at home — two jumps.
-    TrajectoryPoint at;
+    PlannedPoint at;
     at.p = to;
     at.yaw_rad = from.yaw_rad;
     Trajectory plan(t);
-    plan.append(Segment::plan(at, to, from.yaw_rad, request.hold_s));
-    plan.append(Segment::hold(from.p, from.yaw_rad));
+    plan.append(QuinticSegment::plan(at, to, from.yaw_rad, request.hold_s));
+    plan.append(QuinticSegment::hold(from.p, from.yaw_rad));
     flight_.startPlan(*v, plan, t);
 
     run_ = std::make_unique<Run>();
     run_->request = request;
     run_->done = std::move(done);
     run_->vehicle = v->index;
-    run_->planStart_s = t;
+    run_->plan_start_s = t;
     run_->home = from.p;
     run_->stepped = to;
-    run_->lastSeen_s = t;
+    run_->last_seen_s = t;
     char buf[96];
     std::snprintf(buf, sizeof buf, "step test: %+.2f m on %s, %.1f s each way", request.amplitude_m,
                   toString(request.axis), request.hold_s);
@@ -110,17 +110,17 @@ CommandResult StepTestService::start(const StepTestRequest& request,
 }
 
 std::optional<std::string> StepTestService::separationRefusal(const StationVehicle& v,
-                                                              const TrajectoryPoint& from,
+                                                              const PlannedPoint& from,
                                                               const ns::Vec3& to, double hold_s,
                                                               double t) const {
     // The separation check sees the jump as a quick move there and back.
     Trajectory sweep(t);
-    sweep.append(Segment::plan(from, to, from.yaw_rad, kJumpAsMove_s));
-    TrajectoryPoint at;
+    sweep.append(QuinticSegment::plan(from, to, from.yaw_rad, kJumpAsMove_s));
+    PlannedPoint at;
     at.p = to;
     at.yaw_rad = from.yaw_rad;
-    sweep.append(Segment::plan(at, to, from.yaw_rad, hold_s - kJumpAsMove_s));
-    sweep.append(Segment::plan(at, from.p, from.yaw_rad, kJumpAsMove_s));
+    sweep.append(QuinticSegment::plan(at, to, from.yaw_rad, hold_s - kJumpAsMove_s));
+    sweep.append(QuinticSegment::plan(at, from.p, from.yaw_rad, kJumpAsMove_s));
     std::vector<PlannedPath> paths{{v.spec.name, sweep}};
     for (const auto& o : ctx_.vehicles) {
         if (o.get() == &v || !o->spec.enabled) {
@@ -130,7 +130,7 @@ std::optional<std::string> StepTestService::separationRefusal(const StationVehic
             paths.push_back({o->spec.name, std::move(*path)});
         }
     }
-    if (const auto c = checkSeparation(paths, ctx_.config.minSeparation_m)) {
+    if (const auto c = checkSeparation(paths, ctx_.config.min_separation_m)) {
         return "step test refused: " + c->message();
     }
     return std::nullopt;
@@ -143,31 +143,31 @@ void StepTestService::advance(double t) {
     Run& r = *run_;
     StationVehicle& v = *ctx_.vehicles[r.vehicle];
     if ((v.pilot.mode != PilotMode::Moving && v.pilot.mode != PilotMode::Hovering) ||
-        v.plan.start() != r.planStart_s) {
+        v.plan.start() != r.plan_start_s) {
         finish(std::string("interrupted (") + toString(v.pilot.mode) + ")");
         return;
     }
     const int axis = static_cast<int>(r.request.axis);
     // The flight service has streamed this tick's setpoint already: the jumps leave now.
-    if (!r.tStart_s) {
-        r.tStart_s = t;
+    if (!r.t_start_s) {
+        r.t_start_s = t;
     }
-    if (!r.tBack_s && t >= r.planStart_s + r.request.hold_s) {
-        r.tBack_s = t;
+    if (!r.t_back_s && t >= r.plan_start_s + r.request.hold_s) {
+        r.t_back_s = t;
     }
-    r.setpoint.push_back({t, static_cast<double>(v.lastSetpoint.p[axis])});
-    if (const auto b = ctx_.tracker.body(v.spec.mocapId, ctx_.now()); b && !b->lost) {
+    r.setpoint.push_back({t, static_cast<double>(v.last_setpoint.p[axis])});
+    if (const auto b = ctx_.tracker.body(v.spec.mocap_id, ctx_.now()); b && !b->lost) {
         const double seen = toSeconds(b->seen);
-        if (!r.lastPose_s || seen > *r.lastPose_s) {
+        if (!r.last_pose_s || seen > *r.last_pose_s) {
             r.position.push_back({seen, static_cast<double>(b->pose.position_m[axis])});
-            r.lastPose_s = seen;
+            r.last_pose_s = seen;
         }
-        r.lastSeen_s = t;
-    } else if (t - r.lastSeen_s > kMocapGap_s) {
+        r.last_seen_s = t;
+    } else if (t - r.last_seen_s > kMocapGap_s) {
         finish("motion capture lost during the test");
         return;
     }
-    if (r.tBack_s && t >= *r.tBack_s + r.request.hold_s) {
+    if (r.t_back_s && t >= *r.t_back_s + r.request.hold_s) {
         finish("");
     }
 }
@@ -177,24 +177,24 @@ StepTestResult StepTestService::score(const Run& run, std::string error) const {
     StepTestResult res;
     res.request = run.request;
     res.error = std::move(error);
-    res.tStart_s = run.tStart_s.value_or(t);
-    res.tBack_s = run.tBack_s.value_or(t);
-    res.tEnd_s = t;
+    res.t_start_s = run.t_start_s.value_or(t);
+    res.t_back_s = run.t_back_s.value_or(t);
+    res.t_end_s = t;
     const int axis = static_cast<int>(run.request.axis);
     const double home = run.home[axis], stepped = run.stepped[axis];
-    res.out = analyzeStep(run.position, res.tStart_s, res.tBack_s, home, stepped,
-                          run.request.settleBand_m);
-    if (run.tBack_s) {
-        res.back = analyzeStep(run.position, res.tBack_s, res.tEnd_s, stepped, home,
-                               run.request.settleBand_m);
+    res.out = analyzeStep(run.position, res.t_start_s, res.t_back_s, home, stepped,
+                          run.request.settle_band_m);
+    if (run.t_back_s) {
+        res.back = analyzeStep(run.position, res.t_back_s, res.t_end_s, stepped, home,
+                               run.request.settle_band_m);
     } else {
         res.back.error = "not reached";
     }
     for (const StepSample& s : run.position) {
-        res.position.push_back({s.t_s - res.tStart_s, s.value_m});
+        res.position.push_back({s.t_s - res.t_start_s, s.value_m});
     }
     for (const StepSample& s : run.setpoint) {
-        res.setpoint.push_back({s.t_s - res.tStart_s, s.value_m});
+        res.setpoint.push_back({s.t_s - res.t_start_s, s.value_m});
     }
     res.ok = res.error.empty() && res.out.valid && res.back.valid;
     if (res.error.empty() && !res.ok) {
@@ -211,7 +211,7 @@ void StepTestService::report(const StationVehicle* v, const StepTestResult& res)
     char buf[160];
     std::snprintf(
         buf, sizeof buf, "step test: rise %.2f s, overshoot %.0f %%, settling %.2f s, RMSE %.3f m",
-        res.out.riseTime_s, res.out.overshoot_pct, res.out.settlingTime_s, res.out.rmse_m);
+        res.out.rise_time_s, res.out.overshoot_pct, res.out.settling_time_s, res.out.rmse_m);
     ctx_.event(v, buf);
 }
 
@@ -234,10 +234,10 @@ CommandResult StepTestService::cancel() {
     }
     StationVehicle& v = *ctx_.vehicles[run_->vehicle];
     if ((v.pilot.mode == PilotMode::Moving || v.pilot.mode == PilotMode::Hovering) &&
-        v.plan.start() == run_->planStart_s) {
+        v.plan.start() == run_->plan_start_s) {
         const double t = ctx_.seconds();
         v.plan = Trajectory(t);
-        v.plan.append(Segment::hold(run_->home, v.lastSetpoint.yaw_rad));
+        v.plan.append(QuinticSegment::hold(run_->home, v.last_setpoint.yaw_rad));
         v.pilot = enterMode(v.pilot, PilotMode::Hovering, t);
     }
     finish("cancelled");

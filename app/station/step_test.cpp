@@ -55,7 +55,7 @@ StepMetrics analyzeStep(std::span<const StepSample> all, double tStep_s, double 
     m.from_m = from_m;
     m.to_m = to_m;
     const double step = to_m - from_m;
-    m.settleBand_m = band_m ? *band_m : 0.02 * std::fabs(step);
+    m.settle_band_m = band_m ? *band_m : 0.02 * std::fabs(step);
     std::vector<StepSample> s;
     for (const StepSample& p : all) {
         if (p.t_s >= tStep_s && p.t_s <= tEnd_s && std::isfinite(p.value_m)) {
@@ -75,7 +75,7 @@ StepMetrics analyzeStep(std::span<const StepSample> all, double tStep_s, double 
     const std::span<const StepSample> view(s);
     const double t10 = firstCrossing(view, tStep_s, 0.1, normalised, from_m, to_m);
     const double t90 = firstCrossing(view, tStep_s, 0.9, normalised, from_m, to_m);
-    m.riseTime_s = std::isfinite(t10) && std::isfinite(t90) ? t90 - t10 : kNaN;
+    m.rise_time_s = std::isfinite(t10) && std::isfinite(t90) ? t90 - t10 : kNaN;
 
     double peak = -std::numeric_limits<double>::infinity();
     double sum2 = 0.0;
@@ -90,10 +90,10 @@ StepMetrics analyzeStep(std::span<const StepSample> all, double tStep_s, double 
 
     // Settled from the moment after the last sample outside the band (interpolated exit).
     const auto outside = [&](const StepSample& p) {
-        return std::fabs(p.value_m - to_m) > m.settleBand_m;
+        return std::fabs(p.value_m - to_m) > m.settle_band_m;
     };
     if (outside(s.back())) {
-        m.settlingTime_s = kNaN;
+        m.settling_time_s = kNaN;
     } else {
         std::size_t last = s.size();
         for (std::size_t i = s.size(); i-- > 0;) {
@@ -103,13 +103,13 @@ StepMetrics analyzeStep(std::span<const StepSample> all, double tStep_s, double 
             }
         }
         if (last == s.size()) {
-            m.settlingTime_s = s.front().t_s - tStep_s;
+            m.settling_time_s = s.front().t_s - tStep_s;
         } else {
             const StepSample& a = s[last];
             const StepSample& b = s[last + 1];
             const double ea = std::fabs(a.value_m - to_m), eb = std::fabs(b.value_m - to_m);
-            const double f = ea == eb ? 1.0 : (ea - m.settleBand_m) / (ea - eb);
-            m.settlingTime_s = a.t_s + std::clamp(f, 0.0, 1.0) * (b.t_s - a.t_s) - tStep_s;
+            const double f = ea == eb ? 1.0 : (ea - m.settle_band_m) / (ea - eb);
+            m.settling_time_s = a.t_s + std::clamp(f, 0.0, 1.0) * (b.t_s - a.t_s) - tStep_s;
         }
     }
 
@@ -118,7 +118,7 @@ StepMetrics analyzeStep(std::span<const StepSample> all, double tStep_s, double 
     for (std::size_t i = s.size() - tail; i < s.size(); ++i) {
         tailSum += s[i].value_m;
     }
-    m.finalError_m = tailSum / static_cast<double>(tail) - to_m;
+    m.final_error_m = tailSum / static_cast<double>(tail) - to_m;
     if (!(peak >= 0.5)) {
         m.error = "the vehicle did not follow the step (it reached " +
                   std::to_string(static_cast<int>(peak * 100.0)) + " % of it)";

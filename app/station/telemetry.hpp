@@ -22,8 +22,8 @@ namespace ns::station {
 struct TelemetrySample {
     std::size_t vehicle = 0;  // index in the station's vehicle list
     std::string variable;     // "group.name"
-    uint64_t vehicleTime_ms = 0;
-    double stationTime_s = 0.0;
+    uint64_t vehicle_time_ms = 0;
+    double station_time_s = 0.0;
     double value = 0.0;
 };
 

@@ -58,32 +58,32 @@ double closestApproach(const ns::Vec3& a0, const ns::Vec3& a1, const ns::Vec3& b
 }  // namespace
 
 double minimumJerkDuration(double distance_m, double yaw_change_rad, const MotionLimits& l) {
-    double t = l.minDuration_s;
+    double t = l.min_duration_s;
     const double d = std::fabs(distance_m);
-    if (l.maxSpeed_m_s > 0.0) {
-        t = std::max(t, kPeakSpeed * d / l.maxSpeed_m_s);
+    if (l.max_speed_m_s > 0.0) {
+        t = std::max(t, kPeakSpeed * d / l.max_speed_m_s);
     }
-    if (l.maxAccel_m_s2 > 0.0) {
-        t = std::max(t, std::sqrt(kPeakAccel * d / l.maxAccel_m_s2));
+    if (l.max_accel_m_s2 > 0.0) {
+        t = std::max(t, std::sqrt(kPeakAccel * d / l.max_accel_m_s2));
     }
-    if (l.maxYawRate_rad_s > 0.0) {
-        t = std::max(t, kPeakSpeed * std::fabs(yaw_change_rad) / l.maxYawRate_rad_s);
+    if (l.max_yaw_rate_rad_s > 0.0) {
+        t = std::max(t, kPeakSpeed * std::fabs(yaw_change_rad) / l.max_yaw_rate_rad_s);
     }
     return t;
 }
 
-Segment::Segment() {
+QuinticSegment::QuinticSegment() {
     for (auto& c : c_) {
         c.setZero();
     }
 }
 
-Segment Segment::plan(const TrajectoryPoint& from, const ns::Vec3& to, float yaw_to,
-                      double duration_s) {
+QuinticSegment QuinticSegment::plan(const PlannedPoint& from, const ns::Vec3& to, float yaw_to,
+                                    double duration_s) {
     if (!(duration_s > 0.0)) {
         return hold(to, yaw_to);
     }
-    Segment s;
+    QuinticSegment s;
     s.duration_ = duration_s;
     for (int axis = 0; axis < 3; ++axis) {
         const auto c = quintic(from.p[axis], from.v[axis], from.a[axis], to[axis], duration_s);
@@ -94,21 +94,21 @@ Segment Segment::plan(const TrajectoryPoint& from, const ns::Vec3& to, float yaw
     // Yaw the shorter way round, continuous from the start yaw.
     const double y0 = from.yaw_rad;
     const double y1 = y0 + wrapPi(static_cast<double>(yaw_to) - y0);
-    s.yaw_ = quintic(y0, from.yawRate_rad_s, 0.0, y1, duration_s);
+    s.yaw_ = quintic(y0, from.yaw_rate_rad_s, 0.0, y1, duration_s);
     return s;
 }
 
-Segment Segment::hold(const ns::Vec3& at, float yaw_rad) {
-    Segment s;
+QuinticSegment QuinticSegment::hold(const ns::Vec3& at, float yaw_rad) {
+    QuinticSegment s;
     s.c_[0] = at.cast<double>();
     s.yaw_[0] = yaw_rad;
     s.duration_ = 0.0;
     return s;
 }
 
-TrajectoryPoint Segment::sample(double t_s) const {
+PlannedPoint QuinticSegment::sample(double t_s) const {
     const double t = std::clamp(t_s, 0.0, duration_);
-    TrajectoryPoint out;
+    PlannedPoint out;
     for (int axis = 0; axis < 3; ++axis) {
         std::array<double, 6> c{};
         for (std::size_t k = 0; k < 6; ++k) {
@@ -123,25 +123,25 @@ TrajectoryPoint Segment::sample(double t_s) const {
     double y, yr, ya;
     eval(yaw_, t, y, yr, ya);
     out.yaw_rad = static_cast<float>(wrapPi(y));
-    out.yawRate_rad_s = static_cast<float>(yr);
+    out.yaw_rate_rad_s = static_cast<float>(yr);
     if (t_s >= duration_) {
         // Exactly at rest at the end (the float coefficients leave a few µm/s otherwise).
         out.v.setZero();
         out.a.setZero();
-        out.yawRate_rad_s = 0.0f;
+        out.yaw_rate_rad_s = 0.0f;
     }
     return out;
 }
 
 double Trajectory::end() const {
     double t = start_;
-    for (const Segment& s : segments_) {
+    for (const QuinticSegment& s : segments_) {
         t += s.duration();
     }
     return t;
 }
 
-TrajectoryPoint Trajectory::sample(double t_s) const {
+PlannedPoint Trajectory::sample(double t_s) const {
     if (segments_.empty()) {
         return {};
     }
@@ -149,7 +149,7 @@ TrajectoryPoint Trajectory::sample(double t_s) const {
     if (t <= 0.0) {
         return segments_.front().sample(0.0);
     }
-    for (const Segment& s : segments_) {
+    for (const QuinticSegment& s : segments_) {
         if (t <= s.duration()) {
             return s.sample(t);
         }

@@ -3,7 +3,7 @@
 // acceleration feed-forward at 50 Hz, as in the paper's ground station), and the separation
 // check every multi-vehicle plan passes before it is flown.
 //
-// A Segment is the minimum-jerk quintic from any start state (position, velocity,
+// A QuinticSegment is the minimum-jerk quintic from any start state (position, velocity,
 // acceleration — so a new command can take over a vehicle that is still moving) to rest at the
 // goal; yaw follows the same profile along the shorter way round. Its duration comes from the
 // speed and acceleration limits: for a rest-to-rest move of length d, the quintic's peak speed is
@@ -18,34 +18,34 @@
 
 namespace ns::station {
 
-struct TrajectoryPoint {
+struct PlannedPoint {
     ns::Vec3 p = ns::Vec3::Zero();
     ns::Vec3 v = ns::Vec3::Zero();
     ns::Vec3 a = ns::Vec3::Zero();
     float yaw_rad = 0.0f;
-    float yawRate_rad_s = 0.0f;
+    float yaw_rate_rad_s = 0.0f;
 };
 
 struct MotionLimits {
-    double maxSpeed_m_s = 1.0;
-    double maxAccel_m_s2 = 1.0;
-    double maxYawRate_rad_s = 1.5;
-    double minDuration_s = 0.5;
+    double max_speed_m_s = 1.0;
+    double max_accel_m_s2 = 1.0;
+    double max_yaw_rate_rad_s = 1.5;
+    double min_duration_s = 0.5;
 };
 
 // Shortest rest-to-rest quintic duration for a move of `distance` (and `yaw_change`).
 double minimumJerkDuration(double distance_m, double yaw_change_rad, const MotionLimits& limits);
 
-class Segment {
+class QuinticSegment {
 public:
-    Segment();  // a hold at the origin
+    QuinticSegment();  // a hold at the origin
     // From `from` (position, velocity, acceleration, yaw) to rest at `to` / `yaw_to` in
     // `duration_s` (> 0; a zero-length hold if duration is 0).
-    static Segment plan(const TrajectoryPoint& from, const ns::Vec3& to, float yaw_to,
-                        double duration_s);
-    static Segment hold(const ns::Vec3& at, float yaw_rad);
+    static QuinticSegment plan(const PlannedPoint& from, const ns::Vec3& to, float yaw_to,
+                               double duration_s);
+    static QuinticSegment hold(const ns::Vec3& at, float yaw_rad);
 
-    TrajectoryPoint sample(double t_s) const;  // clamped to [0, duration]
+    PlannedPoint sample(double t_s) const;  // clamped to [0, duration]
     double duration() const { return duration_; }
     ns::Vec3 start() const { return sample(0.0).p; }
     ns::Vec3 end() const { return sample(duration_).p; }
@@ -64,17 +64,17 @@ class Trajectory {
 public:
     Trajectory() = default;
     explicit Trajectory(double start_s) : start_(start_s) {}
-    void append(const Segment& s) { segments_.push_back(s); }
+    void append(const QuinticSegment& s) { segments_.push_back(s); }
     bool empty() const { return segments_.empty(); }
     double start() const { return start_; }
     double end() const;
     bool finished(double t_s) const { return t_s >= end(); }
-    TrajectoryPoint sample(double t_s) const;
-    const std::vector<Segment>& segments() const { return segments_; }
+    PlannedPoint sample(double t_s) const;
+    const std::vector<QuinticSegment>& segments() const { return segments_; }
 
 private:
     double start_ = 0.0;
-    std::vector<Segment> segments_;
+    std::vector<QuinticSegment> segments_;
 };
 
 // One vehicle's part of a plan: its trajectory, or a fixed point for a vehicle that stays put

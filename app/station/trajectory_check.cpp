@@ -64,10 +64,10 @@ std::string format(const char* fmt, auto... args) {
 // The first coordinate of `p` outside the volume: axis index and the bound it crossed.
 std::optional<std::pair<int, bool>> outside(const ns::Vec3& p, const TrajectoryLimits& l) {
     for (int a = 0; a < 3; ++a) {
-        if (!(p[a] >= l.volumeMin_m[a])) {
+        if (!(p[a] >= l.volume_min_m[a])) {
             return std::pair{a, false};
         }
-        if (!(p[a] <= l.volumeMax_m[a])) {
+        if (!(p[a] <= l.volume_max_m[a])) {
             return std::pair{a, true};
         }
     }
@@ -82,7 +82,7 @@ TrajectoryIssue volumeIssue(const std::string& name, double t_s, const ns::Vec3&
     issue.vehicle = name;
     issue.time_s = t_s;
     issue.value = p[axis];
-    issue.limit = above ? l.volumeMax_m[axis] : l.volumeMin_m[axis];
+    issue.limit = above ? l.volume_max_m[axis] : l.volume_min_m[axis];
     issue.message = format("%s leaves the flight volume at t = %.2f s: %s = %.3f m, %s %.3f m",
                            name.c_str(), t_s, kAxis[axis], issue.value,
                            above ? "above the maximum" : "below the minimum", issue.limit);
@@ -92,7 +92,7 @@ TrajectoryIssue volumeIssue(const std::string& name, double t_s, const ns::Vec3&
 // The worst sample of one vehicle for speed and acceleration, and the first outside the volume.
 struct VehicleExtremes {
     std::optional<TrajectoryIssue> volume;
-    double speed = 0.0, speedAt = 0.0, accel = 0.0, accelAt = 0.0;
+    double speed = 0.0, speed_at = 0.0, accel = 0.0, accel_at = 0.0;
 };
 
 VehicleExtremes scanVehicle(const PolyTrajectory& trajectory, const TrajectoryVehicle& v,
@@ -108,11 +108,11 @@ VehicleExtremes scanVehicle(const PolyTrajectory& trajectory, const TrajectoryVe
         }
         if (const double speed = s.v.norm(); speed > out.speed) {
             out.speed = speed;
-            out.speedAt = t;
+            out.speed_at = t;
         }
         if (const double accel = s.a.norm(); accel > out.accel) {
             out.accel = accel;
-            out.accelAt = t;
+            out.accel_at = t;
         }
     }
     return out;
@@ -146,13 +146,13 @@ TrajectorySummary summarizeTrajectory(const PolyTrajectory& trajectory, double d
         const auto s = trajectory.sample(t);
         out.min_m = out.min_m.cwiseMin(s.p);
         out.max_m = out.max_m.cwiseMax(s.p);
-        if (s.v.norm() > out.peakSpeed_m_s) {
-            out.peakSpeed_m_s = s.v.norm();
-            out.peakSpeedAt_s = t;
+        if (s.v.norm() > out.peak_speed_m_s) {
+            out.peak_speed_m_s = s.v.norm();
+            out.peak_speed_at_s = t;
         }
-        if (s.a.norm() > out.peakAccel_m_s2) {
-            out.peakAccel_m_s2 = s.a.norm();
-            out.peakAccelAt_s = t;
+        if (s.a.norm() > out.peak_accel_m_s2) {
+            out.peak_accel_m_s2 = s.a.norm();
+            out.peak_accel_at_s = t;
         }
     }
     return out;
@@ -173,13 +173,13 @@ std::vector<TrajectoryIssue> checkTrajectoryLimits(const PolyTrajectory& traject
         if (e.volume) {
             issues.push_back(*e.volume);
         }
-        if (!(e.speed <= limits.maxSpeed_m_s)) {
-            issues.push_back(limitIssue(TrajectoryIssueKind::TooFast, v.name, e.speedAt, e.speed,
-                                        limits.maxSpeed_m_s));
+        if (!(e.speed <= limits.max_speed_m_s)) {
+            issues.push_back(limitIssue(TrajectoryIssueKind::TooFast, v.name, e.speed_at, e.speed,
+                                        limits.max_speed_m_s));
         }
-        if (!(e.accel <= limits.maxAccel_m_s2)) {
-            issues.push_back(limitIssue(TrajectoryIssueKind::TooHardAcceleration, v.name, e.accelAt,
-                                        e.accel, limits.maxAccel_m_s2));
+        if (!(e.accel <= limits.max_accel_m_s2)) {
+            issues.push_back(limitIssue(TrajectoryIssueKind::TooHardAcceleration, v.name,
+                                        e.accel_at, e.accel, limits.max_accel_m_s2));
         }
     }
     return issues;

@@ -21,10 +21,10 @@ struct TrajectorySummary {
     double duration_s = 0.0;
     ns::Vec3 min_m = ns::Vec3::Zero();  // bounding box of the positions
     ns::Vec3 max_m = ns::Vec3::Zero();
-    double peakSpeed_m_s = 0.0;
-    double peakSpeedAt_s = 0.0;
-    double peakAccel_m_s2 = 0.0;
-    double peakAccelAt_s = 0.0;
+    double peak_speed_m_s = 0.0;
+    double peak_speed_at_s = 0.0;
+    double peak_accel_m_s2 = 0.0;
+    double peak_accel_at_s = 0.0;
     std::size_t samples = 0;
 };
 TrajectorySummary summarizeTrajectory(const PolyTrajectory& trajectory,
@@ -37,10 +37,10 @@ struct TrajectoryVehicle {
 };
 
 struct TrajectoryLimits {
-    ns::Vec3 volumeMin_m = ns::Vec3(-2.0f, -2.0f, 0.0f);
-    ns::Vec3 volumeMax_m = ns::Vec3(2.0f, 2.0f, 2.0f);
-    double maxSpeed_m_s = 1.0;
-    double maxAccel_m_s2 = 4.0;
+    ns::Vec3 volume_min_m = ns::Vec3(-2.0f, -2.0f, 0.0f);
+    ns::Vec3 volume_max_m = ns::Vec3(2.0f, 2.0f, 2.0f);
+    double max_speed_m_s = 1.0;
+    double max_accel_m_s2 = 4.0;
 };
 
 enum class TrajectoryIssueKind { OutsideVolume, TooFast, TooHardAcceleration, TooClose };
@@ -61,7 +61,7 @@ std::vector<TrajectoryIssue> checkTrajectoryLimits(const PolyTrajectory& traject
                                                    const TrajectoryLimits& limits,
                                                    double dt_s = kTrajectoryCheckStep_s);
 
-// Every pair that comes closer than `minSeparation_m`, at its closest sample.
+// Every pair that comes closer than `min_separation_m`, at its closest sample.
 std::vector<TrajectoryIssue> checkTrajectorySeparation(
     const PolyTrajectory& trajectory, const std::vector<TrajectoryVehicle>& vehicles,
     double minSeparation_m, double dt_s = kTrajectoryCheckStep_s);

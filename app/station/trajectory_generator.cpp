@@ -157,7 +157,7 @@ GeneratedTrajectory generateFigure8(const Figure8Spec& spec) {
     if (!positive(spec.width_m) || !positive(spec.height_m)) {
         return {std::nullopt, "the figure-8's width and height must be positive"};
     }
-    if (!positive(spec.peakSpeed_m_s)) {
+    if (!positive(spec.peak_speed_m_s)) {
         return {std::nullopt, "the figure-8's peak speed must be positive"};
     }
     if (auto why = rampProblem(spec.ramp)) {
@@ -165,7 +165,7 @@ GeneratedTrajectory generateFigure8(const Figure8Spec& spec) {
     }
     const double a = spec.width_m / 2.0, b = spec.height_m / 2.0;
     // |dc/dθ| peaks at θ = 0 and π: √(a² + (2b)²).
-    const double omega = spec.peakSpeed_m_s / std::sqrt(a * a + 4.0 * b * b);
+    const double omega = spec.peak_speed_m_s / std::sqrt(a * a + 4.0 * b * b);
     const Curve eight = [a, b](double th) {
         return std::array<Jet, 2>{sinusoid(a, 1.0, 0.0, 0.0, th), sinusoid(b, 2.0, 0.0, 0.0, th)};
     };

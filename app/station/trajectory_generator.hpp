@@ -27,7 +27,7 @@ struct TrajectoryRamp {
 struct Figure8Spec {
     double width_m = 2.0;   // x extent
     double height_m = 1.0;  // y extent
-    double peakSpeed_m_s = 0.76;
+    double peak_speed_m_s = 0.76;
     TrajectoryRamp ramp;
 };
 

@@ -103,14 +103,14 @@ void CalibrationController::start() {
     ns::station::CalibrationOptions o = base_;
     o.vehicles = vehicles_();
     auto proc = std::make_shared<std::shared_ptr<ns::station::CalibrationProcedure>>();
-    shownResult_ = false;
+    shown_result_ = false;
     applied_ = std::make_shared<Applied>();
     starting_ = station_.invoke([o, proc](ns::station::StationEngine& e) {
         *proc = std::make_shared<ns::station::CalibrationProcedure>(e, o);
         return (*proc)->start();
     });
     // The procedure object exists once the station ran the lambda; poll() picks it up.
-    startingProc_ = proc;
+    starting_proc_ = proc;
     wizard_->showProgress({});
     timer_->start();
 }
@@ -122,8 +122,8 @@ void CalibrationController::poll() {
         }
         const ns::station::CommandResult r = starting_->get();
         starting_.reset();
-        proc_ = *startingProc_;
-        startingProc_.reset();
+        proc_ = *starting_proc_;
+        starting_proc_.reset();
         if (!r.ok) {
             wizard_->showFailed(QString::fromStdString(r.message));
             release();
@@ -148,10 +148,10 @@ void CalibrationController::poll() {
         return;
     }
     if (pr.stage == CalibrationStage::Result) {
-        if (!shownResult_) {
+        if (!shown_result_) {
             if (const auto rep = p->report()) {
                 wizard_->showResult(toView(*rep));
-                shownResult_ = true;
+                shown_result_ = true;
             }
         }
         return;
@@ -164,7 +164,7 @@ void CalibrationController::poll() {
         }
         if (done) {
             QString note;
-            if (base_.rosterPath.empty()) {
+            if (base_.roster_path.empty()) {
                 note = tr("The roster in memory is updated (no roster file to save to).");
             }
             wizard_->showFinished(done->ok,
@@ -175,11 +175,11 @@ void CalibrationController::poll() {
     }
     ns::widgets::CalibrationProgressData d;
     d.phase = phaseOf(pr.stage);
-    d.phaseFraction = pr.stageFraction;
+    d.phase_fraction = pr.stage_fraction;
     d.overall = pr.overall;
-    d.liveResidual_deg = pr.liveResidual_deg;
-    d.imuSamples = static_cast<int>(pr.imuSamples);
-    d.mocapFrames = static_cast<int>(pr.mocapFrames);
+    d.live_residual_deg = pr.live_residual_deg;
+    d.imu_samples = static_cast<int>(pr.imu_samples);
+    d.mocap_frames = static_cast<int>(pr.mocap_frames);
     wizard_->showProgress(d);
 }
 
@@ -226,10 +226,10 @@ void installCalibration(MainWindow& window) {
     const std::filesystem::path roster = window.session().options().roster;
     ns::station::CalibrationOptions base;
     if (!roster.empty()) {
-        base.rosterPath = roster.string();
-        base.frameCorrectionPath = ns::station::frameCorrectionPathFor(roster).string();
+        base.roster_path = roster.string();
+        base.frame_correction_path = ns::station::frameCorrectionPathFor(roster).string();
         try {
-            if (const auto q = ns::station::loadFrameCorrection(base.frameCorrectionPath)) {
+            if (const auto q = ns::station::loadFrameCorrection(base.frame_correction_path)) {
                 window.station().engine().setFrameCorrection(*q);
             }
         } catch (const std::exception& e) {

@@ -56,13 +56,13 @@ private:
     QTimer* timer_;
     std::shared_ptr<ns::station::CalibrationProcedure> proc_;
     std::optional<std::future<ns::station::CommandResult>> starting_;
-    std::shared_ptr<std::shared_ptr<ns::station::CalibrationProcedure>> startingProc_;
+    std::shared_ptr<std::shared_ptr<ns::station::CalibrationProcedure>> starting_proc_;
     struct Applied {
         std::mutex mutex;
         std::optional<ns::station::CommandResult> result;
     };
     std::shared_ptr<Applied> applied_;
-    bool shownResult_ = false;
+    bool shown_result_ = false;
 };
 
 }  // namespace ns::ui

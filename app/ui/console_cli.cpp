@@ -205,7 +205,7 @@ bool ConsoleCommandLine::checkConsole() {
                               .arg(kMaxSimVehicles)
                               .arg(text));
         }
-        session_.simVehicles = *n;
+        session_.sim_vehicles = *n;
     }
     if (parser_.isSet(kRoster)) {
         const QString file = parser_.value(kRoster);
@@ -250,19 +250,19 @@ bool ConsoleCommandLine::checkNatNet() {
         }
     }
     if (parser_.isSet(kNatNetServer)) {
-        session_.natnetServer = parser_.value(kNatNetServer).toStdString();
+        session_.natnet_server = parser_.value(kNatNetServer).toStdString();
     }
     if (parser_.isSet(kNatNetLocal)) {
-        session_.natnetLocal = parser_.value(kNatNetLocal).toStdString();
+        session_.natnet_local = parser_.value(kNatNetLocal).toStdString();
     }
-    session_.natnetUnicast = parser_.isSet(kNatNetUnicast);
+    session_.natnet_unicast = parser_.isSet(kNatNetUnicast);
     if (parser_.isSet(kNatNetUp)) {
         const QString up = parser_.value(kNatNetUp).toLower();
         if (up != QStringLiteral("y") && up != QStringLiteral("z")) {
             return refuse(QStringLiteral("--natnet-up wants y or z (Motive's Up Axis), got '%1'")
                               .arg(parser_.value(kNatNetUp)));
         }
-        session_.natnetYUp = up == QStringLiteral("y");
+        session_.natnet_y_up = up == QStringLiteral("y");
     }
     return true;
 }

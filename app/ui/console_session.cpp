@@ -37,7 +37,7 @@ bool isEmergencyStop(const ns::radio::AirPacket& p) {
 
 ns::station::MocapFrame toMocapFrame(const ns::sim::natnet::Frame& f) {
     ns::station::MocapFrame out;
-    out.frameNumber = static_cast<uint64_t>(f.number);
+    out.frame_number = static_cast<uint64_t>(f.number);
     out.timestamp_s = f.timestamp_s;
     out.bodies.reserve(f.bodies.size());
     for (const auto& b : f.bodies) {
@@ -46,7 +46,7 @@ ns::station::MocapFrame toMocapFrame(const ns::sim::natnet::Frame& f) {
         p.position_m = ns::Vec3(b.x, b.y, b.z);
         p.q_mv = ns::Quat(b.qw, b.qx, b.qy, b.qz);
         p.tracked = b.tracked;
-        p.meanError_m = b.mean_error_m;
+        p.mean_error_m = b.mean_error_m;
         out.bodies.push_back(p);
     }
     return out;
@@ -93,14 +93,14 @@ private:
 };
 
 ConsoleSession::ConsoleSession(SessionOptions options) : options_(std::move(options)) {
-    if (options_.tocCacheDir.empty()) {
-        options_.tocCacheDir = defaultCacheDir();
+    if (options_.toc_cache_dir.empty()) {
+        options_.toc_cache_dir = defaultCacheDir();
     }
-    if (options_.telemetryVariables.empty() && options_.plotTelemetry) {
-        options_.telemetryVariables = presetTelemetryVariables();
+    if (options_.telemetry_variables.empty() && options_.plot_telemetry) {
+        options_.telemetry_variables = presetTelemetryVariables();
     }
     if (options_.roster.empty()) {
-        openSimulated(std::clamp(options_.simVehicles, 1, 32), {});
+        openSimulated(std::clamp(options_.sim_vehicles, 1, 32), {});
         return;
     }
     std::optional<ns::station::Roster> roster;
@@ -115,7 +115,7 @@ ConsoleSession::ConsoleSession(SessionOptions options) : options_(std::move(opti
                    "\nRunning the built-in simulated swarm instead.";
     }
     if (!roster) {
-        openSimulated(std::clamp(options_.simVehicles, 1, 32), {});
+        openSimulated(std::clamp(options_.sim_vehicles, 1, 32), {});
         return;
     }
     try {
@@ -168,17 +168,17 @@ void ConsoleSession::stop() {
 
 ns::station::StationConfig ConsoleSession::baseConfig() const {
     ns::station::StationConfig c;
-    c.tocCacheDir = options_.tocCacheDir;
-    c.telemetryVariables = options_.telemetryVariables;
-    c.telemetryPeriod_ms = options_.telemetryPeriod_ms;
+    c.toc_cache_dir = options_.toc_cache_dir;
+    c.telemetry_variables = options_.telemetry_variables;
+    c.telemetry_period_ms = options_.telemetry_period_ms;
     // A variable the plots log fast (the position) also serves the status; logging it twice
     // would only cost air time. The event counters ride with the status (they only grow).
-    std::erase_if(c.statusVariables, [&](const std::string& v) {
-        return std::find(c.telemetryVariables.begin(), c.telemetryVariables.end(), v) !=
-               c.telemetryVariables.end();
+    std::erase_if(c.status_variables, [&](const std::string& v) {
+        return std::find(c.telemetry_variables.begin(), c.telemetry_variables.end(), v) !=
+               c.telemetry_variables.end();
     });
     for (const auto& v : eventCounterVariables()) {
-        c.statusVariables.push_back(v);
+        c.status_variables.push_back(v);
     }
     return c;
 }
@@ -193,14 +193,14 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
 
     ns::radio::EmulatedDongleConfig dc;
     dc.model = ns::radio::DongleModel::Crazyradio2;
-    dc.realTime = true;  // the console should see real radio pacing
+    dc.real_time = true;  // the console should see real radio pacing
     emulated_ = std::make_shared<ns::radio::EmulatedDongle>(sim_->air(), dc);
 
     sniffer_ = std::make_shared<EstopSniffer>();
     ns::radio::PeerTuning tune;
     tune.channel = sim_->channel(0);
     tune.address = 0xE7E7E7E7FEull;  // no vehicle has it; only the broadcast pipe matters
-    tune.listenBroadcast = true;
+    tune.listen_broadcast = true;
     sim_->air()->addPeer(sniffer_, tune);
 
     ns::station::StationConfig c = baseConfig();
@@ -208,8 +208,8 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
         ns::station::VehicleSpec v;
         v.name = i < names.size() ? names[i] : "cf" + std::to_string(i + 1);
         v.uri = sim_->radioUri(i);
-        v.mocapId = static_cast<int32_t>(sim_->radioAddress(i) & 0xFFu);
-        v.initialPosition_m =
+        v.mocap_id = static_cast<int32_t>(sim_->radioAddress(i) & 0xFFu);
+        v.initial_position_m =
             ns::sim::serveStartPosition(static_cast<int>(i), vehicles, options_.spacing_m)
                 .cast<float>();
         c.roster.vehicles.push_back(v);
@@ -227,7 +227,7 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
     sim_->start();
     station_->start();
     description_ = "built-in simulated swarm, " + std::to_string(vehicles) + " vehicles";
-    if (options_.autoConnect) {
+    if (options_.auto_connect) {
         station_->connectVehicles();  // links come up by themselves; the result is in the table
     }
 }
@@ -235,17 +235,17 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
 ns::station::MocapSettings natNetSettings(const ns::station::Roster& roster,
                                           const SessionOptions& o) {
     ns::station::MocapSettings m = roster.mocap.value_or(ns::station::MocapSettings{});
-    if (o.natnetServer) {
-        m.serverAddress = *o.natnetServer;
+    if (o.natnet_server) {
+        m.server_address = *o.natnet_server;
     }
-    if (o.natnetLocal) {
-        m.localAddress = *o.natnetLocal;
+    if (o.natnet_local) {
+        m.local_address = *o.natnet_local;
     }
-    if (o.natnetUnicast) {
+    if (o.natnet_unicast) {
         m.multicast = false;
     }
-    if (o.natnetYUp) {
-        m.yUp = *o.natnetYUp;
+    if (o.natnet_y_up) {
+        m.y_up = *o.natnet_y_up;
     }
     return m;
 }
@@ -268,8 +268,8 @@ void ConsoleSession::openReal(const ns::station::Roster& roster) {
     ns::station::NatNetClientConfig nc =
         ns::station::natNetConfig(natNetSettings(roster, options_));
     for (const auto* v : roster.enabled()) {
-        if (!v->rigidBody.empty()) {
-            nc.rigidBodies.push_back({v->rigidBody, v->mocapId});
+        if (!v->rigid_body.empty()) {
+            nc.rigid_bodies.push_back({v->rigid_body, v->mocap_id});
         }
     }
     auto natnet = std::make_unique<ns::station::NatNetClient>(nc);

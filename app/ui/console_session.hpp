@@ -30,23 +30,23 @@ namespace ns::ui {
 class EstopSniffer;
 
 struct SessionOptions {
-    int simVehicles = 4;
+    int sim_vehicles = 4;
     std::filesystem::path roster;  // empty: the built-in simulated swarm
     // Where parameter/log TOCs are cached; empty: the user's cache folder.
-    std::filesystem::path tocCacheDir;
-    bool autoConnect = true;  // simulated swarm: connect everyone at start
+    std::filesystem::path toc_cache_dir;
+    bool auto_connect = true;  // simulated swarm: connect everyone at start
     double spacing_m = 0.6;   // simulated swarm: distance between start positions
-    // Log variables for the plots (StationConfig::telemetryVariables) and their period. Empty:
-    // every variable of the plot presets (plot_variables.hpp), unless plotTelemetry is false.
-    std::vector<std::string> telemetryVariables;
-    bool plotTelemetry = true;
-    uint16_t telemetryPeriod_ms = 20;
+    // Log variables for the plots (StationConfig::telemetry_variables) and their period. Empty:
+    // every variable of the plot presets (plot_variables.hpp), unless plot_telemetry is false.
+    std::vector<std::string> telemetry_variables;
+    bool plot_telemetry = true;
+    uint16_t telemetry_period_ms = 20;
     // The command line's NatNet settings (--natnet-server, --natnet-local, --natnet-unicast,
     // --natnet-up), over the roster's motion_capture section; a real swarm only.
-    std::optional<std::string> natnetServer;
-    std::optional<std::string> natnetLocal;
-    bool natnetUnicast = false;
-    std::optional<bool> natnetYUp;
+    std::optional<std::string> natnet_server;
+    std::optional<std::string> natnet_local;
+    bool natnet_unicast = false;
+    std::optional<bool> natnet_y_up;
 };
 
 // The Motive PC's settings for a real swarm: the roster's section (or its defaults), then the

@@ -81,20 +81,20 @@ void GamepadPanel::whenReady(std::future<T> f, std::function<void(T)> done) {
 GamepadPanel::GamepadPanel(ns::station::Station& station, GamepadPanelOptions options,
                            QWidget* parent)
     : QWidget(parent), station_(station), options_(std::move(options)), input_(options_.input) {
-    if (options_.mappingPath.empty()) {
-        options_.mappingPath = ns::station::defaultMappingPath();
+    if (options_.mapping_path.empty()) {
+        options_.mapping_path = ns::station::defaultMappingPath();
     }
     monitor_ = new ns::station::AxisMonitorModel(this);
     mapping_ = new ns::station::MappingEditorModel(this);
     buildUi();
 
     std::string error;
-    inputOk_ = input_.open(&error);
-    if (!inputOk_) {
-        inputError_ =
+    input_ok_ = input_.open(&error);
+    if (!input_ok_) {
+        input_error_ =
             tr("Gamepads unavailable (SDL: %1). The rest of the station works.").arg(qs(error));
     }
-    const QString path = qs(options_.mappingPath);
+    const QString path = qs(options_.mapping_path);
     if (QFileInfo::exists(path)) {
         QString why;
         if (!mapping_->load(path, &why)) {
@@ -116,7 +116,7 @@ GamepadPanel::GamepadPanel(ns::station::Station& station, GamepadPanelOptions op
     clock_.start();
     timer_.setTimerType(Qt::PreciseTimer);
     connect(&timer_, &QTimer::timeout, this, &GamepadPanel::pollOnce);
-    timer_.start(options_.pollInterval_ms);
+    timer_.start(options_.poll_interval_ms);
 }
 
 GamepadPanel::~GamepadPanel() {
@@ -150,19 +150,19 @@ QFormLayout* GamepadPanel::buildDeviceAndTargetForm() {
     devices_ = new QComboBox(this);
     devices_->setToolTip(tr("Plugged-in gamepads; the chosen one flies"));
     form->addRow(tr("Gamepad"), devices_);
-    deviceNote_ = new QLabel(this);
-    deviceNote_->setWordWrap(true);
-    deviceNote_->hide();
-    form->addRow(deviceNote_);
+    device_note_ = new QLabel(this);
+    device_note_->setWordWrap(true);
+    device_note_->hide();
+    form->addRow(device_note_);
 
     targets_ = new QComboBox(this);
-    applyTarget_ = new QPushButton(tr("Fly this vehicle"), this);
-    applyTarget_->setToolTip(
+    apply_target_ = new QPushButton(tr("Fly this vehicle"), this);
+    apply_target_->setToolTip(
         tr("Make the chosen vehicle the gamepad's target (stop manual "
            "mode on the current one first)"));
     auto* targetRow = new QHBoxLayout;
     targetRow->addWidget(targets_, 1);
-    targetRow->addWidget(applyTarget_);
+    targetRow->addWidget(apply_target_);
     form->addRow(tr("Vehicle"), targetRow);
     return form;
 }
@@ -204,21 +204,21 @@ QGroupBox* GamepadPanel::buildStickSettings() {
 
 QTabWidget* GamepadPanel::buildMonitorAndMappingTabs() {
     auto* tabs = new QTabWidget(this);
-    monitorView_ = new ns::widgets::AxisMonitorView(tabs);
-    monitorView_->setModel(monitor_);
-    monitorView_->setBarColumn(ns::station::AxisMonitorModel::RawColumn,
-                               ns::station::AxisMonitorModel::ValueRole);
-    monitorView_->setBarColumn(ns::station::AxisMonitorModel::ShapedColumn,
-                               ns::station::AxisMonitorModel::ShapedRole);
-    mappingView_ = new ns::widgets::MappingEditorView(tabs);
-    mappingView_->setModel(mapping_);
-    tabs->addTab(monitorView_, tr("Axes"));
-    tabs->addTab(mappingView_, tr("Mapping"));
+    monitor_view_ = new ns::widgets::AxisMonitorView(tabs);
+    monitor_view_->setModel(monitor_);
+    monitor_view_->setBarColumn(ns::station::AxisMonitorModel::RawColumn,
+                                ns::station::AxisMonitorModel::ValueRole);
+    monitor_view_->setBarColumn(ns::station::AxisMonitorModel::ShapedColumn,
+                                ns::station::AxisMonitorModel::ShapedRole);
+    mapping_view_ = new ns::widgets::MappingEditorView(tabs);
+    mapping_view_->setModel(mapping_);
+    tabs->addTab(monitor_view_, tr("Axes"));
+    tabs->addTab(mapping_view_, tr("Mapping"));
     return tabs;
 }
 
 void GamepadPanel::connectFlightControls() {
-    connect(applyTarget_, &QPushButton::clicked, this, [this] { applyTarget(); });
+    connect(apply_target_, &QPushButton::clicked, this, [this] { applyTarget(); });
     connect(start_, &QPushButton::clicked, this, &GamepadPanel::startManual);
     connect(stop_, &QPushButton::clicked, this, &GamepadPanel::stopManual);
     connect(takeoff_, &QPushButton::clicked, this, [this] {
@@ -249,35 +249,35 @@ void GamepadPanel::connectMappingEditor() {
             &GamepadPanel::applyMappingToController);
     connect(mapping_, &ns::station::MappingEditorModel::captureFinished, this,
             [this](int, bool bound, const QString& text) {
-                mappingView_->showCaptureResult(bound, text);
+                mapping_view_->showCaptureResult(bound, text);
             });
     connect(monitor_, &ns::station::AxisMonitorModel::deviceChanged, this,
-            [this](const QString& text) { monitorView_->setDeviceText(text); });
-    connect(mappingView_, &ns::widgets::MappingEditorView::bindRequested, this,
+            [this](const QString& text) { monitor_view_->setDeviceText(text); });
+    connect(mapping_view_, &ns::widgets::MappingEditorView::bindRequested, this,
             &GamepadPanel::startCapture);
-    connect(mappingView_, &ns::widgets::MappingEditorView::cancelCaptureRequested, this, [this] {
+    connect(mapping_view_, &ns::widgets::MappingEditorView::cancelCaptureRequested, this, [this] {
         mapping_->cancelCapture();
-        mappingView_->showCaptureResult(false, tr("Binding cancelled."));
+        mapping_view_->showCaptureResult(false, tr("Binding cancelled."));
     });
-    connect(mappingView_, &ns::widgets::MappingEditorView::clearRequested, this, [this](int row) {
+    connect(mapping_view_, &ns::widgets::MappingEditorView::clearRequested, this, [this](int row) {
         QString why;
         if (!mapping_->clearBinding(row, &why)) {
-            mappingView_->setMessage(why);
+            mapping_view_->setMessage(why);
         }
     });
-    connect(mappingView_, &ns::widgets::MappingEditorView::defaultsRequested, this,
+    connect(mapping_view_, &ns::widgets::MappingEditorView::defaultsRequested, this,
             [this] { mapping_->resetToDefaults(); });
-    connect(mappingView_, &ns::widgets::MappingEditorView::reloadRequested, this, [this] {
+    connect(mapping_view_, &ns::widgets::MappingEditorView::reloadRequested, this, [this] {
         QString why;
-        const QString path = qs(options_.mappingPath);
-        mappingView_->setMessage(mapping_->load(path, &why) ? tr("Loaded %1").arg(path)
-                                                            : tr("%1: %2").arg(path, why));
+        const QString path = qs(options_.mapping_path);
+        mapping_view_->setMessage(mapping_->load(path, &why) ? tr("Loaded %1").arg(path)
+                                                             : tr("%1: %2").arg(path, why));
     });
-    connect(mappingView_, &ns::widgets::MappingEditorView::saveRequested, this, [this] {
+    connect(mapping_view_, &ns::widgets::MappingEditorView::saveRequested, this, [this] {
         QString why;
-        const QString path = qs(options_.mappingPath);
-        mappingView_->setMessage(mapping_->save(path, &why) ? tr("Saved %1").arg(path)
-                                                            : tr("Not saved: %1").arg(why));
+        const QString path = qs(options_.mapping_path);
+        mapping_view_->setMessage(mapping_->save(path, &why) ? tr("Saved %1").arg(path)
+                                                             : tr("Not saved: %1").arg(why));
     });
 }
 
@@ -291,7 +291,7 @@ void GamepadPanel::wireController() {
     ns::station::ManualFlightController::Callbacks cb;
     cb.estop = [this](const std::optional<std::string>&) {
         // Everyone: estop_all is set, and an e-stop never waits for anything.
-        suppressStop_ = true;  // manual mode ends with it; no stopManual behind it
+        suppress_stop_ = true;  // manual mode ends with it; no stopManual behind it
         whenReady<ns::station::CommandResult>(
             station_.emergencyStop({}), [this](ns::station::CommandResult r) {
                 if (!r.ok) {
@@ -302,7 +302,7 @@ void GamepadPanel::wireController() {
     };
     cb.takeoff = [this](const std::string& name) {
         whenReady<ns::station::CommandResult>(
-            station_.takeoff({name}, options_.takeoffHeight_m),
+            station_.takeoff({name}, options_.takeoff_height_m),
             [this, name](ns::station::CommandResult r) {
                 if (!r.ok) {
                     showMessage(tr("Take-off of %1 refused: %2").arg(qs(name), qs(r.message)));
@@ -389,44 +389,44 @@ std::optional<ns::station::ManualFlightController::StartPose> GamepadPanel::star
 
 void GamepadPanel::onModeChanged(const std::string& name, ManualMode mode) {
     if (mode != ManualMode::Off) {
-        if (starting_ || stationManual_) {
+        if (starting_ || station_manual_) {
             return;  // WaitingForCentre → Engaged → Holding: the station keeps streaming
         }
         starting_ = true;
-        sawManualStatus_ = false;
+        saw_manual_status_ = false;
         station_.setSticks(ns::Sticks{});  // the engine's pilot engages on centred sticks
         whenReady<ns::station::CommandResult>(
             station_.startManual(name), [this, name](ns::station::CommandResult r) {
                 starting_ = false;
                 const bool still = controller_.manual() && controller_.target() == name;
                 if (r.ok && still) {
-                    stationManual_ = true;
-                    manualSince_ms_ = clock_.elapsed();
+                    station_manual_ = true;
+                    manual_since_ms_ = clock_.elapsed();
                     return;
                 }
                 if (!r.ok) {
                     showMessage(tr("The station refused manual mode for %1: %2")
                                     .arg(qs(name), qs(r.message)));
                     if (still) {
-                        suppressStop_ = true;
+                        suppress_stop_ = true;
                         controller_.disengage();
-                        suppressStop_ = false;
+                        suppress_stop_ = false;
                     }
                 }
             });
         return;
     }
-    if ((stationManual_ || starting_) && !suppressStop_) {
+    if ((station_manual_ || starting_) && !suppress_stop_) {
         station_.setSticks(ns::Sticks{});
         // Queued after any startManual, so the order holds; the station hovers the vehicle.
         whenReady<ns::station::CommandResult>(station_.stopManual(), {});
     }
-    stationManual_ = false;
-    sawManualStatus_ = false;
+    station_manual_ = false;
+    saw_manual_status_ = false;
 }
 
 void GamepadPanel::watchStation() {
-    if (!stationManual_ || !controller_.target()) {
+    if (!station_manual_ || !controller_.target()) {
         return;
     }
     const std::string name = *controller_.target();
@@ -435,20 +435,20 @@ void GamepadPanel::watchStation() {
         return;
     }
     if (s->mode == ns::station::PilotMode::Manual) {
-        sawManualStatus_ = true;
+        saw_manual_status_ = true;
         return;
     }
     // The status is a tick old when startManual answers: give it a second to show Manual.
-    if (!sawManualStatus_ && clock_.elapsed() - manualSince_ms_ < 1000) {
+    if (!saw_manual_status_ && clock_.elapsed() - manual_since_ms_ < 1000) {
         return;
     }
     // The station ended manual mode itself (land, e-stop, link lost): follow it, and do not
     // ask it to stop (that would turn a landing into a hover).
-    stationManual_ = false;
-    sawManualStatus_ = false;
-    suppressStop_ = true;
+    station_manual_ = false;
+    saw_manual_status_ = false;
+    suppress_stop_ = true;
     controller_.disengage();
-    suppressStop_ = false;
+    suppress_stop_ = false;
     showMessage(tr("Manual mode on %1 ended by the station (%2).")
                     .arg(qs(name), QString::fromUtf8(ns::station::toString(s->mode))));
 }
@@ -456,34 +456,35 @@ void GamepadPanel::watchStation() {
 void GamepadPanel::pollOnce() {
     const qint64 now = clock_.elapsed();
     const float dt_s =
-        lastPoll_ms_ < 0 ? 0.0f
-                         : std::clamp(static_cast<float>(now - lastPoll_ms_) / 1000.0f, 0.0f, 0.1f);
-    lastPoll_ms_ = now;
+        last_poll_ms_ < 0
+            ? 0.0f
+            : std::clamp(static_cast<float>(now - last_poll_ms_) / 1000.0f, 0.0f, 0.1f);
+    last_poll_ms_ = now;
     ++polls_;
 
-    if (inputOk_) {
+    if (input_ok_) {
         if (!input_.poll().empty()) {
             refreshDevices();
         }
     }
     const ns::station::GamepadState state = input_.activeState();
-    suppressStop_ = false;
+    suppress_stop_ = false;
     if (mapping_->captureRow() >= 0) {
         if (controller_.manual()) {
             mapping_->cancelCapture();
-            mappingView_->showCaptureResult(false, tr("Binding cancelled: manual mode is on."));
+            mapping_view_->showCaptureResult(false, tr("Binding cancelled: manual mode is on."));
         } else {
             mapping_->feed(state);
         }
     }
     controller_.tick(dt_s,
                      mapping_->captureRow() >= 0 ? onlyEStop(state, controller_.mapping()) : state);
-    suppressStop_ = false;
+    suppress_stop_ = false;
 
     // Sticks reach the station only once the controller says Engaged — that is, after every
     // stick has been centred since manual mode started — and the station confirmed it.
     ns::Sticks sticks{};
-    if (controller_.mode() == ManualMode::Engaged && stationManual_) {
+    if (controller_.mode() == ManualMode::Engaged && station_manual_) {
         sticks = controller_.mapping().shapedSticks(state);
     }
     station_.setSticks(sticks);
@@ -514,7 +515,7 @@ void GamepadPanel::pollOnce() {
             }
             lights.push_back(l);
         }
-        monitorView_->setButtons(lights);
+        monitor_view_->setButtons(lights);
         refreshTargetUi();
     }
 }
@@ -600,20 +601,20 @@ void GamepadPanel::applyMappingToController() {
     const QSignalBlocker b1(deadband_), b2(expo_);
     deadband_->setValue(static_cast<double>(x.deadband));
     expo_->setValue(static_cast<double>(x.expo));
-    mappingView_->setConflictText(mapping_->conflictText());
+    mapping_view_->setConflictText(mapping_->conflictText());
 }
 
 void GamepadPanel::startCapture(int row) {
     if (controller_.manual()) {
-        mappingView_->setMessage(tr("Stop manual mode before changing a binding."));
+        mapping_view_->setMessage(tr("Stop manual mode before changing a binding."));
         return;
     }
     if (!controller_.gamepadConnected()) {
-        mappingView_->setMessage(tr("Plug in a gamepad first."));
+        mapping_view_->setMessage(tr("Plug in a gamepad first."));
         return;
     }
     mapping_->startCapture(row, input_.activeState());
-    mappingView_->showCapturing(
+    mapping_view_->showCapturing(
         ns::station::actionText(ns::station::MappingEditorModel::actionAt(row)));
 }
 
@@ -635,13 +636,13 @@ void GamepadPanel::refreshDevices() {
         }
     }
     if (devices_->count() == 0) {
-        devices_->addItem(inputOk_ ? tr("no gamepad — plug one in") : tr("gamepads unavailable"));
+        devices_->addItem(input_ok_ ? tr("no gamepad — plug one in") : tr("gamepads unavailable"));
     }
-    if (!inputOk_) {
-        unmapped.prepend(inputError_);
+    if (!input_ok_) {
+        unmapped.prepend(input_error_);
     }
-    deviceNote_->setText(unmapped.join(QLatin1Char('\n')));
-    deviceNote_->setVisible(!unmapped.isEmpty());
+    device_note_->setText(unmapped.join(QLatin1Char('\n')));
+    device_note_->setVisible(!unmapped.isEmpty());
 }
 
 void GamepadPanel::refreshTargetUi() {
@@ -673,9 +674,9 @@ void GamepadPanel::refreshTargetUi() {
                           .arg(name);
             break;
         case ManualMode::Engaged:
-            strip_->setMode(
-                stationManual_ ? tr("MANUAL — sticks fly") : tr("MANUAL — waiting for the station"),
-                ns::widgets::StripSeverity::Active);
+            strip_->setMode(station_manual_ ? tr("MANUAL — sticks fly")
+                                            : tr("MANUAL — waiting for the station"),
+                            ns::widgets::StripSeverity::Active);
             break;
         case ManualMode::Holding:
             strip_->setMode(tr("holding — gamepad lost"), ns::widgets::StripSeverity::Danger);
@@ -687,12 +688,12 @@ void GamepadPanel::refreshTargetUi() {
     strip_->setWarning(warning);
 
     const std::string choice = targets_->currentText().toStdString();
-    applyTarget_->setEnabled(!choice.empty() && (!manual || target == choice) && target != choice);
+    apply_target_->setEnabled(!choice.empty() && (!manual || target == choice) && target != choice);
     start_->setEnabled(target.has_value() && !manual);
     stop_->setEnabled(manual);
     takeoff_->setEnabled(target.has_value() && !manual);
     land_->setEnabled(target.has_value());
-    mappingView_->setEnabled(!manual);  // no re-binding under a flying vehicle
+    mapping_view_->setEnabled(!manual);  // no re-binding under a flying vehicle
     if (target && !manual && targets_->currentText().isEmpty()) {
         setTargetChoice(name);
     }

@@ -55,9 +55,9 @@ namespace ns::ui {
 
 struct GamepadPanelOptions {
     ns::station::GamepadInput::Config input;  // user mappings file etc.
-    std::string mappingPath;                  // empty: ns::station::defaultMappingPath()
-    float takeoffHeight_m = 1.0f;
-    int pollInterval_ms = 10;       // 100 Hz
+    std::string mapping_path;                 // empty: ns::station::defaultMappingPath()
+    float takeoff_height_m = 1.0f;
+    int poll_interval_ms = 10;      // 100 Hz
     ns::ManualPilot::Config pilot;  // speeds (the shaping is the mapping's)
 };
 
@@ -87,12 +87,12 @@ public:
     ns::station::MappingEditorModel& mappingModel() { return *mapping_; }
     ns::station::AxisMonitorModel& monitorModel() { return *monitor_; }
     ns::widgets::ManualStatusStrip* statusStrip() const { return strip_; }
-    ns::widgets::MappingEditorView* mappingView() const { return mappingView_; }
+    ns::widgets::MappingEditorView* mappingView() const { return mapping_view_; }
     QComboBox* deviceCombo() const { return devices_; }
     QComboBox* targetCombo() const { return targets_; }
     QString messageText() const;
     // True once the station confirmed manual mode for the target and until it ended.
-    bool stationManual() const { return stationManual_; }
+    bool stationManual() const { return station_manual_; }
     std::optional<std::string> target() const { return controller_.target(); }
 
 Q_SIGNALS:
@@ -127,30 +127,30 @@ private:
     GamepadPanelOptions options_;
     ns::station::GamepadInput input_;
     ns::station::ManualFlightController controller_;
-    bool inputOk_ = false;
-    QString inputError_;
+    bool input_ok_ = false;
+    QString input_error_;
 
     // Station-side manual state.
     bool starting_ = false;         // startManual queued, no answer yet
-    bool stationManual_ = false;    // the station said yes
-    bool sawManualStatus_ = false;  // and its status showed Manual since
-    bool suppressStop_ = false;     // the station ended it itself: do not ask it to stop again
+    bool station_manual_ = false;   // the station said yes
+    bool saw_manual_status_ = false;  // and its status showed Manual since
+    bool suppress_stop_ = false;      // the station ended it itself: do not ask it to stop again
 
     std::vector<std::function<bool()>> pending_;
     QTimer timer_;
     QElapsedTimer clock_;
-    qint64 lastPoll_ms_ = -1;
-    qint64 manualSince_ms_ = 0;
+    qint64 last_poll_ms_ = -1;
+    qint64 manual_since_ms_ = 0;
     int polls_ = 0;
 
     ns::station::AxisMonitorModel* monitor_ = nullptr;
     ns::station::MappingEditorModel* mapping_ = nullptr;
     ns::widgets::ManualStatusStrip* strip_ = nullptr;
-    ns::widgets::AxisMonitorView* monitorView_ = nullptr;
-    ns::widgets::MappingEditorView* mappingView_ = nullptr;
+    ns::widgets::AxisMonitorView* monitor_view_ = nullptr;
+    ns::widgets::MappingEditorView* mapping_view_ = nullptr;
     QComboBox* devices_ = nullptr;
     QComboBox* targets_ = nullptr;
-    QPushButton* applyTarget_ = nullptr;
+    QPushButton* apply_target_ = nullptr;
     QPushButton* start_ = nullptr;
     QPushButton* stop_ = nullptr;
     QPushButton* takeoff_ = nullptr;
@@ -159,7 +159,7 @@ private:
     QDoubleSpinBox* expo_ = nullptr;
     QDoubleSpinBox* speed_ = nullptr;
     QLabel* message_ = nullptr;
-    QLabel* deviceNote_ = nullptr;
+    QLabel* device_note_ = nullptr;
 };
 
 }  // namespace ns::ui

@@ -20,7 +20,7 @@ const char* const kNextStart =
 QString nativeName(const QString& code) {
     for (const auto& l : uiLanguages()) {
         if (l.code == code) {
-            return l.nativeName;
+            return l.native_name;
         }
     }
     return code;
@@ -89,7 +89,7 @@ void installLanguageMenu(MainWindow& window) {
         pending->setVisible(code != running);
     };
     for (const auto& l : uiLanguages()) {
-        QAction* a = menu->addAction(l.nativeName);
+        QAction* a = menu->addAction(l.native_name);
         a->setData(l.code);
         a->setCheckable(true);
         a->setChecked(l.code == next);

@@ -64,17 +64,17 @@ MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
 void MainWindow::subscribeTelemetry() {
     // Telemetry straight from the station's thread into the plots' thread-safe queue: one lock
     // per batch, no per-sample signal through the GUI's event loop.
-    telemetryToken_ = station().engine().telemetry().subscribe(
+    telemetry_token_ = station().engine().telemetry().subscribe(
         [model = telemetry_, names = std::unordered_map<std::string, QString>()](
             const ns::station::TelemetryHub::Batch& batch) mutable {
-            std::vector<ns::widgets::TelemetrySample> out;
+            std::vector<ns::widgets::TraceSample> out;
             out.reserve(batch.size());
             for (const auto& s : batch) {
                 auto it = names.find(s.variable);
                 if (it == names.end()) {
                     it = names.emplace(s.variable, QString::fromStdString(s.variable)).first;
                 }
-                out.push_back({vehicleId(s.vehicle), it->second, s.stationTime_s, s.value});
+                out.push_back({vehicleId(s.vehicle), it->second, s.station_time_s, s.value});
             }
             model->push(out);
         });
@@ -110,10 +110,10 @@ void MainWindow::buildCentralWidget() {
 }
 
 void MainWindow::buildStatusBar() {
-    targetLabel_ = new QLabel(this);
-    linkLabel_ = new QLabel(this);
-    statusBar()->addWidget(targetLabel_);
-    statusBar()->addPermanentWidget(linkLabel_);
+    target_label_ = new QLabel(this);
+    link_label_ = new QLabel(this);
+    statusBar()->addWidget(target_label_);
+    statusBar()->addPermanentWidget(link_label_);
 }
 
 void MainWindow::showSessionProblem() {
@@ -126,12 +126,12 @@ void MainWindow::showSessionProblem() {
 void MainWindow::connectViews() {
     connect(table_, &ns::widgets::SwarmTable::vehicleSelectionChanged, this,
             [this](const QList<int>& ids) {
-                if (!syncingSelection_) {
+                if (!syncing_selection_) {
                     setSelection(ids);
                 }
             });
     connect(top_, &ns::widgets::TopView::selectionChanged, this, [this](const QList<int>& ids) {
-        if (!syncingSelection_) {
+        if (!syncing_selection_) {
             setSelection(ids);
         }
     });
@@ -146,7 +146,7 @@ void MainWindow::connectViews() {
 void MainWindow::goToFromTopView(int id, double x_m, double y_m) {
     // A drag in the top view keeps the vehicle's setpoint altitude (or the take-off height).
     const auto* v = top_->vehicle(id);
-    const double z_m = v && v->has_setpoint ? v->setpoint_altitude_m : takeoffHeight_m_;
+    const double z_m = v && v->has_setpoint ? v->setpoint_altitude_m : takeoff_height_m_;
     ns::station::GoToTarget t;
     t.vehicle = nameOf(id);
     t.position_m =
@@ -164,30 +164,30 @@ void MainWindow::startPolling() {
 
 MainWindow::~MainWindow() {
     // The telemetry subscriber pushes into telemetry_ from the station's thread: gone first.
-    station().engine().telemetry().unsubscribe(telemetryToken_);
+    station().engine().telemetry().unsubscribe(telemetry_token_);
     poll_.stop();
     results_.stop();
     session_->stop();
 }
 
 void MainWindow::buildMenus() {
-    fileMenu_ = menuBar()->addMenu(tr("&File"));
-    swarmMenu_ = menuBar()->addMenu(tr("&Swarm"));
-    viewMenu_ = menuBar()->addMenu(tr("&View"));
-    plotsMenu_ = menuBar()->addMenu(tr("&Plots"));
-    toolsMenu_ = menuBar()->addMenu(tr("&Tools"));
+    file_menu_ = menuBar()->addMenu(tr("&File"));
+    swarm_menu_ = menuBar()->addMenu(tr("&Swarm"));
+    view_menu_ = menuBar()->addMenu(tr("&View"));
+    plots_menu_ = menuBar()->addMenu(tr("&Plots"));
+    tools_menu_ = menuBar()->addMenu(tr("&Tools"));
 }
 
 void MainWindow::buildActions() {
-    toolBar_ = addToolBar(tr("Actions"));
-    toolBar_->setObjectName(QStringLiteral("actions"));
-    toolBar_->setMovable(false);
-    toolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    tool_bar_ = addToolBar(tr("Actions"));
+    tool_bar_->setObjectName(QStringLiteral("actions"));
+    tool_bar_->setMovable(false);
+    tool_bar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
     auto add = [&](const QString& text, const QKeySequence& key, void (MainWindow::*slot)()) {
-        QAction* a = toolBar_->addAction(text, this, slot);
+        QAction* a = tool_bar_->addAction(text, this, slot);
         a->setShortcut(key);
         a->setToolTip(QStringLiteral("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText)));
-        swarmMenu_->addAction(a);
+        swarm_menu_->addAction(a);
         return a;
     };
     add(tr("Connect"), QKeySequence(Qt::Key_C), &MainWindow::connectTargets);
@@ -196,16 +196,16 @@ void MainWindow::buildActions() {
     add(tr("Go to…"), QKeySequence(Qt::Key_G), &MainWindow::goToDialog);
     add(tr("Grid"), QKeySequence(Qt::Key_F), &MainWindow::formationGrid);
     add(tr("Circle"), QKeySequence(Qt::Key_O), &MainWindow::formationCircle);
-    toolBar_->addSeparator();
-    swarmMenu_->addSeparator();
+    tool_bar_->addSeparator();
+    swarm_menu_->addSeparator();
     add(tr("◀ Prev"), QKeySequence(Qt::Key_P), &MainWindow::selectPrevious);
     add(tr("Next ▶"), QKeySequence(Qt::Key_N), &MainWindow::selectNext);
     add(tr("All"), QKeySequence(Qt::Key_A), &MainWindow::selectAll);
 
-    auto* spacer = new QWidget(toolBar_);
+    auto* spacer = new QWidget(tool_bar_);
     spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
-    toolBar_->addWidget(spacer);
-    estop_ = new QPushButton(tr("E-STOP  (Space / Esc)"), toolBar_);
+    tool_bar_->addWidget(spacer);
+    estop_ = new QPushButton(tr("E-STOP  (Space / Esc)"), tool_bar_);
     estop_->setObjectName(QStringLiteral("estop"));
     estop_->setFocusPolicy(Qt::NoFocus);  // Space must reach the shortcut, not a focused button
     estop_->setMinimumHeight(40);
@@ -214,7 +214,7 @@ void MainWindow::buildActions() {
         " padding: 6px 18px; border: 2px solid #7a1210; border-radius: 4px; }"
         "QPushButton:pressed { background: #8f1d1a; }"));
     connect(estop_, &QPushButton::clicked, this, &MainWindow::emergencyStopAll);
-    toolBar_->addWidget(estop_);
+    tool_bar_->addWidget(estop_);
 
     // Application-wide: works with a dialog or a plot dock focused, in every mode.
     for (const auto key : {Qt::Key_Space, Qt::Key_Escape}) {
@@ -224,16 +224,16 @@ void MainWindow::buildActions() {
         connect(sc, &QShortcut::activated, this, &MainWindow::emergencyStopAll);
     }
 
-    swarmMenu_->addSeparator();
-    swarmMenu_->addAction(tr("E-STOP all (Space / Esc)"), this, &MainWindow::emergencyStopAll);
-    fileMenu_->addAction(tr("Quit"), QKeySequence::Quit, qApp, &QApplication::quit);
-    viewMenu_->addAction(toolBar_->toggleViewAction());
-    viewMenu_->addSeparator();
+    swarm_menu_->addSeparator();
+    swarm_menu_->addAction(tr("E-STOP all (Space / Esc)"), this, &MainWindow::emergencyStopAll);
+    file_menu_->addAction(tr("Quit"), QKeySequence::Quit, qApp, &QApplication::quit);
+    view_menu_->addAction(tool_bar_->toggleViewAction());
+    view_menu_->addSeparator();
 }
 
 void MainWindow::buildPlotsMenu() {
     for (const auto preset : ns::widgets::kAllPlotPresets) {
-        plotsMenu_->addAction(
+        plots_menu_->addAction(
             QCoreApplication::translate("ns::widgets", ns::widgets::plotPresetName(preset)), this,
             [this, preset] {
                 QList<int> ids;
@@ -281,7 +281,7 @@ void MainWindow::addDock(QDockWidget* dock, Qt::DockWidgetArea area) {
         dock->setObjectName(dock->windowTitle());
     }
     addDockWidget(area, dock);
-    viewMenu_->addAction(dock->toggleViewAction());
+    view_menu_->addAction(dock->toggleViewAction());
 }
 
 std::string MainWindow::nameOf(int id) const {
@@ -334,7 +334,7 @@ void MainWindow::refresh() {
         t.severity = ns::widgets::adviseStatus(w, table_->swarmModel()->thresholds()).severity;
         tops << t;
     }
-    syncingSelection_ = true;
+    syncing_selection_ = true;
     // Row updates keep the table's selection; a first fill sets all rows.
     if (table_->swarmModel()->rowCount() != rows.size()) {
         table_->swarmModel()->setVehicles(rows);
@@ -344,7 +344,7 @@ void MainWindow::refresh() {
         }
     }
     top_->setVehicles(tops);
-    syncingSelection_ = false;
+    syncing_selection_ = false;
     updateWarnings();
 }
 
@@ -354,12 +354,12 @@ void MainWindow::updateWarnings() {
     double mocapRate_hz = 0.0;
     if (auto* m = session_->mocap()) {
         const auto ms = m->stats();
-        const bool fresh = ms.lastFrameAge && *ms.lastFrameAge < std::chrono::milliseconds(500);
+        const bool fresh = ms.last_frame_age && *ms.last_frame_age < std::chrono::milliseconds(500);
         mocapRate_hz = fresh ? ms.rate_hz : 0.0;
-        if (!fresh && ms.lastError.rfind("NatNet: ", 0) == 0 &&
-            (ms.lastError.find("no answer") != std::string::npos ||
-             ms.lastError.find("no frames") != std::string::npos)) {
-            warn << QString::fromStdString(ms.lastError);  // natnet_client.hpp: names the PC
+        if (!fresh && ms.last_error.rfind("NatNet: ", 0) == 0 &&
+            (ms.last_error.find("no answer") != std::string::npos ||
+             ms.last_error.find("no frames") != std::string::npos)) {
+            warn << QString::fromStdString(ms.last_error);  // natnet_client.hpp: names the PC
         }
     }
     if (!last_.empty() && mocapRate_hz < 50.0) {
@@ -394,7 +394,7 @@ void MainWindow::updateWarnings() {
         banner_->setText(tr("⚠ Link health: ") + warn.join(QStringLiteral(" · ")));
         banner_->show();
     }
-    linkLabel_->setText(
+    link_label_->setText(
         tr("mocap %1 Hz · worst link %2 %").arg(mocapRate_hz, 0, 'f', 0).arg(worstAck, 0, 'f', 0));
 }
 
@@ -446,7 +446,7 @@ void MainWindow::connectTargets() {
     track(station().connectVehicles(targetNames()), tr("Connect"));
 }
 void MainWindow::takeoffTargets() {
-    track(station().takeoff(targetNames(), takeoffHeight_m_), tr("Take off"));
+    track(station().takeoff(targetNames(), takeoff_height_m_), tr("Take off"));
 }
 void MainWindow::landTargets() {
     track(station().land(targetNames()), tr("Land"));
@@ -469,7 +469,7 @@ void MainWindow::formation(int shape, const QString& what) {
     }
     ns::station::FormationSpec spec;
     spec.shape = static_cast<ns::station::FormationShape>(shape);
-    spec.center_m = ns::Vec3(centre.x(), centre.y(), takeoffHeight_m_);
+    spec.center_m = ns::Vec3(centre.x(), centre.y(), takeoff_height_m_);
     spec.spacing_m = 0.6f;
     track(station().formation(targetNames(), spec), what);
 }
@@ -490,7 +490,7 @@ void MainWindow::goToDialog() {
         return;
     }
     const int id = ids.front();
-    ns::Vec3 start = ns::Vec3(0.0f, 0.0f, takeoffHeight_m_);
+    ns::Vec3 start = ns::Vec3(0.0f, 0.0f, takeoff_height_m_);
     for (const auto& s : last_) {
         if (vehicleId(s.index) == id) {
             start = s.streaming ? s.setpoint.p : s.position_m;
@@ -525,16 +525,16 @@ void MainWindow::goToDialog() {
 void MainWindow::setSelection(const QList<int>& ids) {
     const bool changed = ids != selection_;
     selection_ = ids;
-    syncingSelection_ = true;
+    syncing_selection_ = true;
     table_->selectVehicles(ids);
     top_->setSelectedIds(ids);
-    syncingSelection_ = false;
+    syncing_selection_ = false;
     QStringList names;
     for (int id : ids) {
         names << QString::fromStdString(nameOf(id));
     }
-    targetLabel_->setText(ids.isEmpty() ? tr("Target: all vehicles")
-                                        : tr("Target: %1").arg(names.join(QStringLiteral(", "))));
+    target_label_->setText(ids.isEmpty() ? tr("Target: all vehicles")
+                                         : tr("Target: %1").arg(names.join(QStringLiteral(", "))));
     if (changed) {
         Q_EMIT selectionChanged();
     }

@@ -43,10 +43,10 @@ public:
     std::vector<std::string> selectedVehicleNames() const;
     // Docks `dock` and lists it in the View menu.
     void addDock(QDockWidget* dock, Qt::DockWidgetArea area = Qt::RightDockWidgetArea);
-    QMenu* fileMenu() const { return fileMenu_; }
-    QMenu* viewMenu() const { return viewMenu_; }
-    QMenu* toolsMenu() const { return toolsMenu_; }
-    QToolBar* mainToolBar() const { return toolBar_; }
+    QMenu* fileMenu() const { return file_menu_; }
+    QMenu* viewMenu() const { return view_menu_; }
+    QMenu* toolsMenu() const { return tools_menu_; }
+    QToolBar* mainToolBar() const { return tool_bar_; }
     ns::widgets::TelemetryModel* telemetry() const { return telemetry_; }
 
     // --- views and state, for tests ---
@@ -59,7 +59,7 @@ public:
     std::vector<int> targetIds() const;
     std::vector<std::string> targetNames() const;
     const std::vector<ns::station::VehicleStatus>& lastStatus() const { return last_; }
-    float takeoffHeight_m() const { return takeoffHeight_m_; }
+    float takeoffHeight_m() const { return takeoff_height_m_; }
 
 public Q_SLOTS:
     void refresh();  // poll the station's status now
@@ -113,24 +113,24 @@ private:
     ns::widgets::SwarmTable* table_ = nullptr;
     ns::widgets::TopView* top_ = nullptr;
     ns::widgets::TelemetryModel* telemetry_ = nullptr;
-    uint64_t telemetryToken_ = 0;
+    uint64_t telemetry_token_ = 0;
     QLabel* problem_ = nullptr;
     QLabel* banner_ = nullptr;
-    QLabel* targetLabel_ = nullptr;
-    QLabel* linkLabel_ = nullptr;
+    QLabel* target_label_ = nullptr;
+    QLabel* link_label_ = nullptr;
     QPushButton* estop_ = nullptr;
-    QMenu* fileMenu_ = nullptr;
-    QMenu* swarmMenu_ = nullptr;
-    QMenu* viewMenu_ = nullptr;
-    QMenu* plotsMenu_ = nullptr;
-    QMenu* toolsMenu_ = nullptr;
-    QToolBar* toolBar_ = nullptr;
+    QMenu* file_menu_ = nullptr;
+    QMenu* swarm_menu_ = nullptr;
+    QMenu* view_menu_ = nullptr;
+    QMenu* plots_menu_ = nullptr;
+    QMenu* tools_menu_ = nullptr;
+    QToolBar* tool_bar_ = nullptr;
     QTimer poll_;
     QTimer results_;
     std::vector<Pending> pending_;
     QList<int> selection_;
-    bool syncingSelection_ = false;
-    float takeoffHeight_m_ = 1.0f;
+    bool syncing_selection_ = false;
+    float takeoff_height_m_ = 1.0f;
     std::vector<ns::station::VehicleStatus> last_;
 };
 

@@ -114,20 +114,20 @@ QVariant RosterTableModel::data(const QModelIndex& index, int role) const {
     if (role == Qt::CheckStateRole && c == EnabledColumn) {
         return v.enabled ? Qt::Checked : Qt::Unchecked;
     }
-    if (role == Qt::ForegroundRole && ((c == MarkerColumn && !v.hasMarkerCalibration) ||
-                                       (c == MassColumn && !v.hasMass) || !v.enabled)) {
+    if (role == Qt::ForegroundRole && ((c == MarkerColumn && !v.has_marker_calibration) ||
+                                       (c == MassColumn && !v.has_mass) || !v.enabled)) {
         return QBrush(QColor(0x80, 0x80, 0x80));  // defaults and disabled rows recede
     }
     if (role == Qt::ToolTipRole) {
         switch (c) {
             case MarkerColumn:
-                return v.hasMarkerCalibration
+                return v.has_marker_calibration
                            ? tr("q_bm from the roster; the station applies it to the poses")
                            : tr("None: the vehicle's own calibration is used. Type roll, pitch, "
                                 "yaw in degrees to set one.");
             case MassColumn:
-                return v.hasMass ? tr("Written to the vehicle's veh.mass at connect")
-                                 : tr("Empty: the vehicle keeps its own mass parameter");
+                return v.has_mass ? tr("Written to the vehicle's veh.mass at connect")
+                                  : tr("Empty: the vehicle keeps its own mass parameter");
             case UriColumn:
                 return tr("radio://<dongle>/<channel>/<rate>/<address> or udp://host:port");
             default:
@@ -146,15 +146,15 @@ QVariant RosterTableModel::data(const QModelIndex& index, int role) const {
         case UriColumn:
             return qs(v.uri);
         case MocapIdColumn:
-            return v.mocapId;
+            return v.mocap_id;
         case XColumn:
-            return number(v.initialPosition_m.x(), 3);
+            return number(v.initial_position_m.x(), 3);
         case YColumn:
-            return number(v.initialPosition_m.y(), 3);
+            return number(v.initial_position_m.y(), 3);
         case ZColumn:
-            return number(v.initialPosition_m.z(), 3);
+            return number(v.initial_position_m.z(), 3);
         case MarkerColumn: {
-            if (!v.hasMarkerCalibration) {
+            if (!v.has_marker_calibration) {
                 return role == Qt::EditRole ? QString() : tr("none");
             }
             const ns::Vec3 e = ns::quatToEuler(v.q_bm);
@@ -163,7 +163,7 @@ QVariant RosterTableModel::data(const QModelIndex& index, int role) const {
                      number(ns::radToDeg(e.z()), 2));
         }
         case MassColumn:
-            if (!v.hasMass) {
+            if (!v.has_mass) {
                 return role == Qt::EditRole ? QString() : tr("(vehicle's)");
             }
             return number(v.mass_kg * 1000.0f, 1);
@@ -247,7 +247,7 @@ bool RosterTableModel::setMocapId(ns::station::VehicleSpec& v, const QString& te
         *why = tr("a rigid-body id is a whole number from 0 to 2147483647");
         return false;
     }
-    v.mocapId = static_cast<int32_t>(id);
+    v.mocap_id = static_cast<int32_t>(id);
     return true;
 }
 
@@ -258,14 +258,14 @@ bool RosterTableModel::setInitialPosition(ns::station::VehicleSpec& v, int axis,
         *why = tr("a position in metres, e.g. 0.5");
         return false;
     }
-    v.initialPosition_m[axis] = static_cast<float>(*d);
+    v.initial_position_m[axis] = static_cast<float>(*d);
     return true;
 }
 
 bool RosterTableModel::setMarkerCalibration(ns::station::VehicleSpec& v, const QString& text,
                                             QString* why) {
     if (text.isEmpty() || text == tr("none")) {
-        v.hasMarkerCalibration = false;
+        v.has_marker_calibration = false;
         v.q_bm = ns::Quat::Identity();
         return true;
     }
@@ -289,13 +289,13 @@ bool RosterTableModel::setMarkerCalibration(ns::station::VehicleSpec& v, const Q
         return false;
     }
     v.q_bm = ns::eulerToQuat(rpy[0], rpy[1], rpy[2]);
-    v.hasMarkerCalibration = true;
+    v.has_marker_calibration = true;
     return true;
 }
 
 bool RosterTableModel::setMass(ns::station::VehicleSpec& v, const QString& text, QString* why) {
     if (text.isEmpty() || text == tr("(vehicle's)")) {
-        v.hasMass = false;
+        v.has_mass = false;
         v.mass_kg = ns::station::kDefaultMass_kg;
         return true;
     }
@@ -305,7 +305,7 @@ bool RosterTableModel::setMass(ns::station::VehicleSpec& v, const QString& text,
         return false;
     }
     v.mass_kg = static_cast<float>(*g / 1000.0);
-    v.hasMass = true;
+    v.has_mass = true;
     return true;
 }
 
@@ -337,7 +337,7 @@ int RosterTableModel::addVehicle() {
     for (const auto& v : roster_.vehicles) {
         names.insert(v.name);
         uris.insert(v.uri);
-        bodies.insert(v.mocapId);
+        bodies.insert(v.mocap_id);
     }
     int channel = 80;
     if (!roster_.vehicles.empty()) {
@@ -352,7 +352,7 @@ int RosterTableModel::addVehicle() {
         if (!names.count("cf" + std::to_string(id)) && !uris.count(uri) && !bodies.count(id)) {
             v.name = "cf" + std::to_string(id);
             v.uri = uri;
-            v.mocapId = id;
+            v.mocap_id = id;
             break;
         }
     }
@@ -378,11 +378,11 @@ int RosterTableModel::duplicateVehicle(int row) {
     ns::station::VehicleSpec& v = roster_.vehicles[static_cast<std::size_t>(added)];
     // A copy keeps the settings, not the identity: name, URI and rigid body are fresh.
     const std::string name = v.name, uri = v.uri;
-    const int32_t body = v.mocapId;
+    const int32_t body = v.mocap_id;
     v = copy;
     v.name = name;
     v.uri = uri;
-    v.mocapId = body;
+    v.mocap_id = body;
     Q_EMIT dataChanged(index(added, 0), index(added, ColumnCount - 1));
     return added;
 }

@@ -13,7 +13,7 @@ namespace ns::ui {
 namespace {
 bool readyToFly(const std::vector<ns::station::VehicleStatus>& status) {
     for (const auto& s : status) {
-        if (s.enabled && (!s.connect.ready() || !s.hasPose || s.mocapLost)) {
+        if (s.enabled && (!s.connect.ready() || !s.has_pose || s.mocap_lost)) {
             return false;
         }
     }

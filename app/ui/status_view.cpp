@@ -47,27 +47,27 @@ ns::widgets::VehicleSnapshot toWidgetStatus(const ns::station::VehicleStatus& s)
     ns::widgets::VehicleSnapshot w;
     w.id = vehicleId(s.index);
     w.name = QString::fromStdString(s.name);
-    if (s.flightState) {
+    if (s.flight_state) {
         w.flight_state_known = true;
-        w.flight_state = *s.flightState;
+        w.flight_state = *s.flight_state;
     }
-    if (s.supervisorInfo) {
+    if (s.supervisor_info) {
         w.supervisor_known = true;
-        w.supervisor = *s.supervisorInfo;
-        w.armed = (*s.supervisorInfo & ns::crtp::supervisor_bits::kIsArmed) != 0;
+        w.supervisor = *s.supervisor_info;
+        w.armed = (*s.supervisor_info & ns::crtp::supervisor_bits::kIsArmed) != 0;
     }
     w.link = linkHealth(s.link);
     if (s.battery_V) {
         w.battery_V = *s.battery_V;
     }
     if (s.link != ns::radio::LinkState::Disconnected) {
-        w.link_quality_pct = static_cast<float>(s.linkQuality_pct);
+        w.link_quality_pct = static_cast<float>(s.link_quality_pct);
         w.latency_ms = static_cast<float>(s.latency_ms);
     }
-    if (s.mocapAge_s) {
-        w.mocap_age_ms = static_cast<float>(*s.mocapAge_s * 1e3);
+    if (s.mocap_age_s) {
+        w.mocap_age_ms = static_cast<float>(*s.mocap_age_s * 1e3);
     }
-    if (s.hasPose) {
+    if (s.has_pose) {
         w.position_valid = true;
         w.position_m = s.position_m;
     } else if (s.estimate_m) {
@@ -86,8 +86,8 @@ ns::widgets::VehicleSnapshot toWidgetStatus(const ns::station::VehicleStatus& s)
             w.connect_stage = QString::fromStdString(s.connect.describe());
             break;
     }
-    if (s.watchdogState) {
-        w.watchdog_state = *s.watchdogState;
+    if (s.watchdog_state) {
+        w.watchdog_state = *s.watchdog_state;
     }
     return w;
 }

@@ -14,7 +14,7 @@ namespace ns::ui {
 
 struct UiLanguage {
     QString code;        // "en", "sk", "de"
-    QString nativeName;  // the language's name in itself; never translated
+    QString native_name;  // the language's name in itself; never translated
 };
 
 // English first, then the translations in translations/.

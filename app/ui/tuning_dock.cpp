@@ -26,10 +26,10 @@ ns::widgets::StepScores toScores(const ns::station::StepMetrics& m) {
     ns::widgets::StepScores s;
     s.valid = m.valid;
     s.error = q(m.error);
-    s.riseTime_s = m.riseTime_s;
+    s.rise_time_s = m.rise_time_s;
     s.overshoot_pct = m.overshoot_pct;
-    s.settlingTime_s = m.settlingTime_s;
-    s.settleBand_m = m.settleBand_m;
+    s.settling_time_s = m.settling_time_s;
+    s.settle_band_m = m.settle_band_m;
     s.rmse_m = m.rmse_m;
     return s;
 }
@@ -97,18 +97,18 @@ std::vector<ns::widgets::TuningParam> TuningController::toTuningParams(
     const ns::station::ParamCatalog& c) {
     std::vector<ns::widgets::TuningParam> out;
     out.reserve(c.size());
-    for (const ns::station::ParamEntry& e : c.entries()) {
+    for (const ns::station::CatalogParam& e : c.entries()) {
         ns::widgets::TuningParam p;
         p.group = q(e.group);
         p.name = q(e.name);
-        p.type = q(e.typeName);
+        p.type = q(e.type_name);
         p.unit = q(e.unit);
-        p.readOnly = e.readOnly;
+        p.read_only = e.read_only;
         p.integer = e.integer;
         p.min = e.min;
         p.max = e.max;
         p.value = e.value;
-        p.defaultValue = e.defaultValue;
+        p.default_value = e.default_value;
         out.push_back(p);
     }
     return out;

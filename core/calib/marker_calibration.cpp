@@ -10,8 +10,8 @@ namespace ns {
 // --- RotationMatcher ----------------------------------------------------------------------------
 
 void RotationMatcher::reset() {
-    B_.setZero();
-    S_.setZero();
+    b_.setZero();
+    s_.setZero();
     sum_rr_ = sum_bb_ = sum_br_ = sum_w_ = 0.0f;
     n_ = 0;
 }
@@ -20,8 +20,8 @@ void RotationMatcher::add(const Vec3& r, const Vec3& b, float weight) {
     if (!(weight > 0.0f) || !r.allFinite() || !b.allFinite()) {
         return;
     }
-    B_ += weight * b * r.transpose();
-    S_ += weight * r * r.transpose();
+    b_ += weight * b * r.transpose();
+    s_ += weight * r * r.transpose();
     sum_rr_ += weight * r.squaredNorm();
     sum_bb_ += weight * b.squaredNorm();
     sum_br_ += weight * b.norm() * r.norm();
@@ -37,13 +37,13 @@ RotationFit RotationMatcher::solve() const {
     }
     // Davenport: max Σ w bᵀ R(q) r = qᵀ K q over unit q (w first), with
     // K = [[tr B, zᵀ], [z, B + Bᵀ − tr B · I]], z = Σ w r × b.
-    const float sigma = B_.trace();
-    const Vec3 z(B_(2, 1) - B_(1, 2), B_(0, 2) - B_(2, 0), B_(1, 0) - B_(0, 1));
+    const float sigma = b_.trace();
+    const Vec3 z(b_(2, 1) - b_(1, 2), b_(0, 2) - b_(2, 0), b_(1, 0) - b_(0, 1));
     Mat4 K;
     K(0, 0) = sigma;
     K.block<1, 3>(0, 1) = z.transpose();
     K.block<3, 1>(1, 0) = z;
-    K.block<3, 3>(1, 1) = B_ + B_.transpose() - sigma * Mat3::Identity();
+    K.block<3, 3>(1, 1) = b_ + b_.transpose() - sigma * Mat3::Identity();
     const Eigen::SelfAdjointEigenSolver<Mat4> eig(K);
     if (eig.info() != Eigen::Success) {
         return fit;
@@ -54,7 +54,7 @@ RotationFit RotationMatcher::solve() const {
         fit.q.coeffs() = -fit.q.coeffs();
     }
     const float lambda = eig.eigenvalues()[3];
-    fit.eigenGap = sum_br_ > 0.0f ? (lambda - eig.eigenvalues()[2]) / sum_br_ : 0.0f;
+    fit.eigen_gap = sum_br_ > 0.0f ? (lambda - eig.eigenvalues()[2]) / sum_br_ : 0.0f;
 
     // Σ w|b − R r|² = Σ w|b|² + Σ w|r|² − 2λ.
     float sse = sum_bb_ + sum_rr_ - 2.0f * lambda;
@@ -63,7 +63,7 @@ RotationFit RotationMatcher::solve() const {
 
     // A small rotation δ of the estimate changes the misfit by R (δ × r), so the information
     // about δ is Σ w (|r|² I − r rᵀ) / σ², σ² the per-component noise from the residual.
-    const Mat3 info = sum_rr_ * Mat3::Identity() - S_;
+    const Mat3 info = sum_rr_ * Mat3::Identity() - s_;
     const Eigen::SelfAdjointEigenSolver<Mat3> ie(info);
     fit.excitation = ie.info() == Eigen::Success ? ie.eigenvalues()[0] / sum_rr_ : 0.0f;
     const int dof = 3 * n_ - 3;
@@ -134,8 +134,8 @@ MarkerCalibrationResult MarkerCalibration::estimate() const {
     MarkerCalibrationResult r;
     r.fit = rates_.solve();
     r.q_bm = r.fit.q;
-    r.gyroBias_rad_s = gyro_mean_;
-    r.stillSamples = still_n_;
+    r.gyro_bias_rad_s = gyro_mean_;
+    r.still_samples = still_n_;
     if (still_n_ > 0) {
         // The gravity estimate in LevelCalibration's way: q_bm⁻¹ turns the marker's up onto
         // the accelerometer's.
@@ -143,7 +143,7 @@ MarkerCalibrationResult MarkerCalibration::estimate() const {
         const Vec3 z_fit = r.q_bm * Vec3::UnitZ();
         const Vec3 z_grav = r.gravity_q_bm * Vec3::UnitZ();
         const float c = z_fit.dot(z_grav);
-        r.gravityDisagreement_rad = std::acos(c > 1.0f ? 1.0f : (c < -1.0f ? -1.0f : c));
+        r.gravity_disagreement_rad = std::acos(c > 1.0f ? 1.0f : (c < -1.0f ? -1.0f : c));
     }
     r.valid = still_n_ >= config.min_still_samples && r.fit.pairs >= config.min_pairs &&
               r.fit.residual_rad <= config.max_residual_rad &&

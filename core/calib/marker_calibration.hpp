@@ -44,7 +44,7 @@ struct RotationFit {
     // axis of motion), 0.5 when r spans a plane evenly, 2/3 for isotropic motion.
     float excitation = 0.0f;
     // Largest minus second-largest eigenvalue of K over Σ w|b||r|: 0 = no unique solution.
-    float eigenGap = 0.0f;
+    float eigen_gap = 0.0f;
     float worstSigma_rad() const { return sigma_rad.maxCoeff(); }
 };
 
@@ -58,8 +58,8 @@ public:
     RotationFit solve() const;
 
 private:
-    Mat3 B_ = Mat3::Zero();  // Σ w b rᵀ
-    Mat3 S_ = Mat3::Zero();  // Σ w r rᵀ
+    Mat3 b_ = Mat3::Zero();  // Σ w b rᵀ
+    Mat3 s_ = Mat3::Zero();  // Σ w r rᵀ
     float sum_rr_ = 0.0f;    // Σ w |r|²
     float sum_bb_ = 0.0f;    // Σ w |b|²
     float sum_br_ = 0.0f;    // Σ w |b||r|
@@ -73,11 +73,11 @@ struct MarkerCalibrationResult {
     RotationFit fit;  // the rate fit (q = q_bm)
     // From the still phase: the gyro bias and the gravity-based q_bm (roll/pitch only, biased by
     // the accelerometer bias and the mocap frame tilt).
-    Vec3 gyroBias_rad_s = Vec3::Zero();
+    Vec3 gyro_bias_rad_s = Vec3::Zero();
     Quat gravity_q_bm = Quat::Identity();
-    int stillSamples = 0;
+    int still_samples = 0;
     // Angle between the rate fit's and the gravity estimate's body z axes (rad): a sanity check.
-    float gravityDisagreement_rad = 0.0f;
+    float gravity_disagreement_rad = 0.0f;
 };
 
 class MarkerCalibration {

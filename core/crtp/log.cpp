@@ -8,7 +8,7 @@
 namespace ns::crtp {
 namespace {
 
-constexpr uint8_t ch(LogChannel c) {
+constexpr uint8_t ch(LogPortChannel c) {
     return static_cast<uint8_t>(c);
 }
 constexpr uint8_t cmd(LogControl c) {
@@ -49,12 +49,12 @@ int32_t truncToInt32(float v) {
 
 Packet blockOnly(LogControl c, uint8_t block_id) {
     Packet p;
-    Writer(p, Port::Log, ch(LogChannel::Control), kLinkBitsHost).u8(cmd(c)).u8(block_id);
+    Writer(p, Port::Log, ch(LogPortChannel::Control), kLinkBitsHost).u8(cmd(c)).u8(block_id);
     return p;
 }
 
 Decoded<uint8_t> decodeBlockOnly(const Packet& p, LogControl c) {
-    DecodeError e = checkCommand(p, Port::Log, ch(LogChannel::Control), cmd(c));
+    DecodeError e = checkCommand(p, Port::Log, ch(LogPortChannel::Control), cmd(c));
     if (e == DecodeError::Ok) {
         e = checkSize(p, 2);
     }
@@ -70,7 +70,7 @@ std::optional<Packet> encodeVars(LogControl c, uint8_t block_id,
         return std::nullopt;
     }
     Packet p;
-    Writer w(p, Port::Log, ch(LogChannel::Control), kLinkBitsHost);
+    Writer w(p, Port::Log, ch(LogPortChannel::Control), kLinkBitsHost);
     w.u8(cmd(c)).u8(block_id);
     for (const LogBlockVar& v : vars) {
         if (!logTypeValid(v.format & 0x0F)) {
@@ -82,7 +82,7 @@ std::optional<Packet> encodeVars(LogControl c, uint8_t block_id,
 }
 
 Decoded<LogBlockVars> decodeVars(const Packet& p, LogControl c) {
-    const DecodeError e = checkCommand(p, Port::Log, ch(LogChannel::Control), cmd(c));
+    const DecodeError e = checkCommand(p, Port::Log, ch(LogPortChannel::Control), cmd(c));
     if (e != DecodeError::Ok) {
         return decodeFail<LogBlockVars>(e);
     }
@@ -269,12 +269,12 @@ Decoded<uint8_t> decodeLogStopBlock(const Packet& p) {
 
 Packet encodeLogReset() {
     Packet p;
-    Writer(p, Port::Log, ch(LogChannel::Control), kLinkBitsHost).u8(cmd(LogControl::Reset));
+    Writer(p, Port::Log, ch(LogPortChannel::Control), kLinkBitsHost).u8(cmd(LogControl::Reset));
     return p;
 }
 
 Decoded<Empty> decodeLogReset(const Packet& p) {
-    DecodeError e = checkCommand(p, Port::Log, ch(LogChannel::Control), cmd(LogControl::Reset));
+    DecodeError e = checkCommand(p, Port::Log, ch(LogPortChannel::Control), cmd(LogControl::Reset));
     if (e == DecodeError::Ok) {
         e = checkSize(p, 1);
     }
@@ -287,7 +287,7 @@ std::optional<Packet> encodeLogStartBlock(uint8_t block_id, uint16_t period_ms) 
         return std::nullopt;
     }
     Packet p;
-    Writer(p, Port::Log, ch(LogChannel::Control), kLinkBitsHost)
+    Writer(p, Port::Log, ch(LogPortChannel::Control), kLinkBitsHost)
         .u8(cmd(LogControl::StartBlock))
         .u8(block_id)
         .u8(static_cast<uint8_t>(units));
@@ -296,7 +296,7 @@ std::optional<Packet> encodeLogStartBlock(uint8_t block_id, uint16_t period_ms) 
 
 Decoded<LogBlockStart> decodeLogStartBlock(const Packet& p) {
     DecodeError e =
-        checkCommand(p, Port::Log, ch(LogChannel::Control), cmd(LogControl::StartBlock));
+        checkCommand(p, Port::Log, ch(LogPortChannel::Control), cmd(LogControl::StartBlock));
     if (e == DecodeError::Ok) {
         e = checkSize(p, 3);
     }
@@ -308,7 +308,7 @@ Decoded<LogBlockStart> decodeLogStartBlock(const Packet& p) {
 
 Packet encodeLogStartBlockV2(uint8_t block_id, uint16_t period_ms) {
     Packet p;
-    Writer(p, Port::Log, ch(LogChannel::Control), kLinkBitsHost)
+    Writer(p, Port::Log, ch(LogPortChannel::Control), kLinkBitsHost)
         .u8(cmd(LogControl::StartBlockV2))
         .u8(block_id)
         .u16(period_ms);
@@ -317,7 +317,7 @@ Packet encodeLogStartBlockV2(uint8_t block_id, uint16_t period_ms) {
 
 Decoded<LogBlockStart> decodeLogStartBlockV2(const Packet& p) {
     DecodeError e =
-        checkCommand(p, Port::Log, ch(LogChannel::Control), cmd(LogControl::StartBlockV2));
+        checkCommand(p, Port::Log, ch(LogPortChannel::Control), cmd(LogControl::StartBlockV2));
     if (e == DecodeError::Ok) {
         e = checkSize(p, 4);
     }
@@ -329,7 +329,7 @@ Decoded<LogBlockStart> decodeLogStartBlockV2(const Packet& p) {
 
 Packet encodeLogControlReply(const LogControlReply& m) {
     Packet p;
-    Writer(p, Port::Log, ch(LogChannel::Control), kLinkBitsVehicle)
+    Writer(p, Port::Log, ch(LogPortChannel::Control), kLinkBitsVehicle)
         .u8(cmd(m.command))
         .u8(m.block_id)
         .u8(m.result);
@@ -337,7 +337,7 @@ Packet encodeLogControlReply(const LogControlReply& m) {
 }
 
 Decoded<LogControlReply> decodeLogControlReply(const Packet& p) {
-    DecodeError e = checkRoute(p, Port::Log, ch(LogChannel::Control));
+    DecodeError e = checkRoute(p, Port::Log, ch(LogPortChannel::Control));
     if (e == DecodeError::Ok) {
         e = checkSize(p, 3);
     }
@@ -358,7 +358,7 @@ std::optional<Packet> encodeLogData(uint8_t block_id, uint32_t timestamp_ms,
         return std::nullopt;
     }
     Packet p;
-    Writer(p, Port::Log, ch(LogChannel::Data), kLinkBitsVehicle)
+    Writer(p, Port::Log, ch(LogPortChannel::Data), kLinkBitsVehicle)
         .u8(block_id)
         .u24(timestamp_ms & 0xFFFFFFu)
         .bytes(values);
@@ -366,7 +366,7 @@ std::optional<Packet> encodeLogData(uint8_t block_id, uint32_t timestamp_ms,
 }
 
 Decoded<LogData> decodeLogData(const Packet& p) {
-    const DecodeError e = checkRoute(p, Port::Log, ch(LogChannel::Data));
+    const DecodeError e = checkRoute(p, Port::Log, ch(LogPortChannel::Data));
     if (e != DecodeError::Ok) {
         return decodeFail<LogData>(e);
     }

@@ -12,7 +12,7 @@
 
 namespace ns::crtp {
 
-enum class LogChannel : uint8_t { Toc = 0, Control = 1, Data = 2 };
+enum class LogPortChannel : uint8_t { Toc = 0, Control = 1, Data = 2 };
 
 enum class LogControl : uint8_t {
     DeleteBlock = 0x02,

@@ -9,7 +9,7 @@
 namespace ns::cf2::vectors {
 namespace {
 
-struct Out {
+struct DecodedValues {
     float* v;
     int n = 0;
     void operator()(float x) { v[n++] = x; }
@@ -29,7 +29,7 @@ struct Out {
 
 template <class T, class Fields>
 int emit(const crtp::Decoded<T>& d, float* values, Fields fields) {
-    Out o{values};
+    DecodedValues o{values};
     o(static_cast<float>(d.error));
     if (d.ok()) {
         fields(o, d.value);
@@ -43,37 +43,38 @@ int decodeToValues(CrtpDecoder decoder, const crtp::Packet& p, float* values) {
     using namespace crtp;
     switch (decoder) {
         case CrtpDecoder::Rpyt:
-            return emit(decodeRpyt(p), values, [](Out& o, const Rpyt& m) {
+            return emit(decodeRpyt(p), values, [](DecodedValues& o, const Rpyt& m) {
                 o(m.roll);
                 o(m.pitch);
                 o(m.yaw);
                 o(static_cast<float>(m.thrust));
             });
         case CrtpDecoder::Stop:
-            return emit(decodeStopSetpoint(p), values, [](Out&, const Empty&) {});
+            return emit(decodeStopSetpoint(p), values, [](DecodedValues&, const Empty&) {});
         case CrtpDecoder::VelocityWorld:
-            return emit(decodeVelocityWorld(p), values, [](Out& o, const VelocityWorld& m) {
-                o(m.vx_m_s);
-                o(m.vy_m_s);
-                o(m.vz_m_s);
-                o(m.yaw_rate_deg_s);
-            });
+            return emit(decodeVelocityWorld(p), values,
+                        [](DecodedValues& o, const VelocityWorld& m) {
+                            o(m.vx_m_s);
+                            o(m.vy_m_s);
+                            o(m.vz_m_s);
+                            o(m.yaw_rate_deg_s);
+                        });
         case CrtpDecoder::ZDistance:
-            return emit(decodeZDistance(p), values, [](Out& o, const ZDistance& m) {
+            return emit(decodeZDistance(p), values, [](DecodedValues& o, const ZDistance& m) {
                 o(m.roll_deg);
                 o(m.pitch_deg);
                 o(m.yaw_rate_deg_s);
                 o(m.z_m);
             });
         case CrtpDecoder::Hover:
-            return emit(decodeHover(p), values, [](Out& o, const Hover& m) {
+            return emit(decodeHover(p), values, [](DecodedValues& o, const Hover& m) {
                 o(m.vx_m_s);
                 o(m.vy_m_s);
                 o(m.yaw_rate_deg_s);
                 o(m.z_m);
             });
         case CrtpDecoder::FullState:
-            return emit(decodeFullState(p), values, [](Out& o, const FullState& m) {
+            return emit(decodeFullState(p), values, [](DecodedValues& o, const FullState& m) {
                 o.arr(m.position_m);
                 o.arr(m.velocity_m_s);
                 o.arr(m.accel_m_s2);
@@ -81,46 +82,49 @@ int decodeToValues(CrtpDecoder decoder, const crtp::Packet& p, float* values) {
                 o.arr(m.rate_rad_s);
             });
         case CrtpDecoder::Position:
-            return emit(decodePositionSetpoint(p), values, [](Out& o, const PositionSetpoint& m) {
-                o(m.x_m);
-                o(m.y_m);
-                o(m.z_m);
-                o(m.yaw_deg);
-            });
+            return emit(decodePositionSetpoint(p), values,
+                        [](DecodedValues& o, const PositionSetpoint& m) {
+                            o(m.x_m);
+                            o(m.y_m);
+                            o(m.z_m);
+                            o(m.yaw_deg);
+                        });
         case CrtpDecoder::Manual:
-            return emit(decodeManualSetpoint(p), values, [](Out& o, const ManualSetpoint& m) {
-                o(m.roll);
-                o(m.pitch);
-                o(m.yaw_rate_deg_s);
-                o(static_cast<float>(m.thrust));
-                o(m.rate ? 1.0f : 0.0f);
-            });
+            return emit(decodeManualSetpoint(p), values,
+                        [](DecodedValues& o, const ManualSetpoint& m) {
+                            o(m.roll);
+                            o(m.pitch);
+                            o(m.yaw_rate_deg_s);
+                            o(static_cast<float>(m.thrust));
+                            o(m.rate ? 1.0f : 0.0f);
+                        });
         case CrtpDecoder::ExtPosition:
-            return emit(decodeExtPosition(p), values, [](Out& o, const ExtPosition& m) {
+            return emit(decodeExtPosition(p), values, [](DecodedValues& o, const ExtPosition& m) {
                 o(m.x_m);
                 o(m.y_m);
                 o(m.z_m);
             });
         case CrtpDecoder::ExtPose:
-            return emit(decodeExtPose(p), values, [](Out& o, const ExtPose& m) {
+            return emit(decodeExtPose(p), values, [](DecodedValues& o, const ExtPose& m) {
                 o(m.x_m);
                 o(m.y_m);
                 o(m.z_m);
                 o.quat(m.q);
             });
         case CrtpDecoder::PackedPositions:
-            return emit(decodePackedPositions(p), values, [](Out& o, const PackedPositions& m) {
-                o(static_cast<float>(m.count));
-                for (std::uint8_t i = 0; i < m.count; ++i) {
-                    const PackedPosition& it = m.items[i];
-                    o(static_cast<float>(it.id));
-                    o(it.x_m);
-                    o(it.y_m);
-                    o(it.z_m);
-                }
-            });
+            return emit(decodePackedPositions(p), values,
+                        [](DecodedValues& o, const PackedPositions& m) {
+                            o(static_cast<float>(m.count));
+                            for (std::uint8_t i = 0; i < m.count; ++i) {
+                                const PackedPosition& it = m.items[i];
+                                o(static_cast<float>(it.id));
+                                o(it.x_m);
+                                o(it.y_m);
+                                o(it.z_m);
+                            }
+                        });
         case CrtpDecoder::PackedPoses:
-            return emit(decodePackedPoses(p), values, [](Out& o, const PackedPoses& m) {
+            return emit(decodePackedPoses(p), values, [](DecodedValues& o, const PackedPoses& m) {
                 o(static_cast<float>(m.count));
                 for (std::uint8_t i = 0; i < m.count; ++i) {
                     const PackedPose& it = m.items[i];
@@ -135,7 +139,7 @@ int decodeToValues(CrtpDecoder decoder, const crtp::Packet& p, float* values) {
         case CrtpDecoder::HlLand2: {
             const auto d =
                 decoder == CrtpDecoder::HlTakeoff2 ? decodeHlTakeoff2(p) : decodeHlLand2(p);
-            return emit(d, values, [](Out& o, const HlTakeoffLand2& m) {
+            return emit(d, values, [](DecodedValues& o, const HlTakeoffLand2& m) {
                 o(static_cast<float>(m.group_mask));
                 o(m.height_m);
                 o(m.yaw_rad);
@@ -144,7 +148,7 @@ int decodeToValues(CrtpDecoder decoder, const crtp::Packet& p, float* values) {
             });
         }
         case CrtpDecoder::HlGoTo2:
-            return emit(decodeHlGoTo2(p), values, [](Out& o, const HlGoTo& m) {
+            return emit(decodeHlGoTo2(p), values, [](DecodedValues& o, const HlGoTo& m) {
                 o(static_cast<float>(m.group_mask));
                 o(m.relative ? 1.0f : 0.0f);
                 o(m.linear ? 1.0f : 0.0f);
@@ -155,7 +159,7 @@ int decodeToValues(CrtpDecoder decoder, const crtp::Packet& p, float* values) {
                 o(m.duration_s);
             });
         case CrtpDecoder::ParamWrite:
-            return emit(decodeParamWrite(p), values, [](Out& o, const ParamWrite& m) {
+            return emit(decodeParamWrite(p), values, [](DecodedValues& o, const ParamWrite& m) {
                 o(static_cast<float>(m.id));
                 o(static_cast<float>(m.value.size));
                 for (std::uint8_t i = 0; i < m.value.size; ++i) {

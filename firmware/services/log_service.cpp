@@ -88,11 +88,11 @@ LogService::LogService(Outbox& out, const LogTable& table, const TelemetryFrame&
     : CrtpService(out), table_(table), tel_(tel), svc_(svc) {}
 
 void LogService::handle(const crtp::Packet& in) {
-    switch (static_cast<crtp::LogChannel>(in.channel())) {
-        case crtp::LogChannel::Toc:
+    switch (static_cast<crtp::LogPortChannel>(in.channel())) {
+        case crtp::LogPortChannel::Toc:
             handleToc(in);
             break;
-        case crtp::LogChannel::Control:
+        case crtp::LogPortChannel::Control:
             handleControl(in);
             break;
         default:

@@ -77,8 +77,8 @@ struct ControllerOutput {
 struct ControllerEntry {
     ControllerKind kind;
     ControllerTraits traits;
-    void (*positionLaw)(ControllerLaws&, const ControllerInput&, ControllerOutput&);
-    void (*attitudeLaw)(ControllerLaws&, const ControllerInput&, ControllerOutput&);
+    void (*position_law)(ControllerLaws&, const ControllerInput&, ControllerOutput&);
+    void (*attitude_law)(ControllerLaws&, const ControllerInput&, ControllerOutput&);
 };
 
 // The entry for ctrl.type; a value outside the table flies as the paper (as it always did).

@@ -45,12 +45,12 @@ std::vector<EmulatedAir::Listener> EmulatedAir::listeners(uint8_t channel, DataR
     const uint64_t a = address & kAddressMask;
     std::lock_guard lock(mutex_);
     for (const auto& [id, e] : peers_) {
-        if (e.tuning.channel != channel || e.tuning.dataRate != rate) {
+        if (e.tuning.channel != channel || e.tuning.data_rate != rate) {
             continue;
         }
         if ((e.tuning.address & kAddressMask) == a) {
             out.push_back({id, e.peer, e.tuning, false});
-        } else if (a == kBroadcastAddress && e.tuning.listenBroadcast) {
+        } else if (a == kBroadcastAddress && e.tuning.listen_broadcast) {
             out.push_back({id, e.peer, e.tuning, true});
         }
     }

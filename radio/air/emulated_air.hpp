@@ -17,10 +17,10 @@ namespace ns::radio {
 
 struct AirInfo {
     uint8_t channel = 0;
-    DataRate dataRate = DataRate::k2M;
+    DataRate data_rate = DataRate::k2M;
     uint64_t address = 0;
-    bool broadcastPipe = false;        // arrived on the broadcast pipe: never acked
-    bool ackRequested = true;          // the transmitter waits for an ack
+    bool broadcast_pipe = false;       // arrived on the broadcast pipe: never acked
+    bool ack_requested = true;         // the transmitter waits for an ack
     unsigned attempt = 0;              // 0 = first transmission, n = n-th ESB retransmission
     std::chrono::nanoseconds time{0};  // transmitting dongle's clock at the end of the frame
 };
@@ -38,12 +38,12 @@ public:
 
 struct PeerTuning {
     uint8_t channel = 80;  // Crazyflie defaults (docs/crtp.md, docs/protocol.md)
-    DataRate dataRate = DataRate::k2M;
+    DataRate data_rate = DataRate::k2M;
     uint64_t address = kDefaultAddress;
-    bool listenBroadcast = true;
+    bool listen_broadcast = true;
     // Extra per-peer loss on top of the dongle's (distance, a failing vehicle, ...).
-    double uplinkLoss = 0.0;    // probability a host->peer frame is not received
-    double downlinkLoss = 0.0;  // probability a peer->host ack is not received
+    double uplink_loss = 0.0;    // probability a host->peer frame is not received
+    double downlink_loss = 0.0;  // probability a peer->host ack is not received
 };
 
 class EmulatedAir {
@@ -61,7 +61,7 @@ public:
         PeerId id = 0;
         std::shared_ptr<EmulatedRadioPeer> peer;
         PeerTuning tuning;
-        bool broadcastPipe = false;
+        bool broadcast_pipe = false;
     };
     // Snapshot, so peers can be added/removed while a dongle iterates.
     std::vector<Listener> listeners(uint8_t channel, DataRate rate, uint64_t address) const;

@@ -4,8 +4,8 @@ namespace ns::radio {
 
 NrfRadioPeer::NrfRadioPeer(UplinkHandler handler, std::size_t downlink_capacity)
     : handler_(std::move(handler)), capacity_(downlink_capacity) {
-    lastSent_.bytes[0] = 0xF3;
-    lastSent_.size = 1;
+    last_sent_.bytes[0] = 0xF3;
+    last_sent_.size = 1;
 }
 
 bool NrfRadioPeer::pushDownlink(const ns::crtp::Packet& packet) {
@@ -61,7 +61,7 @@ void NrfRadioPeer::deliver(const AirPacket& packet, const AirInfo& info) {
     }
     {
         std::lock_guard lock(mutex_);
-        if (info.broadcastPipe) {
+        if (info.broadcast_pipe) {
             ++broadcasts_;
         } else {
             ++delivered_;
@@ -75,27 +75,27 @@ void NrfRadioPeer::deliver(const AirPacket& packet, const AirInfo& info) {
 }
 
 AirPacket NrfRadioPeer::nextAckLocked() {
-    if (lastSentFromQueue_ && !downlink_.empty()) {
+    if (last_sent_from_queue_ && !downlink_.empty()) {
         downlink_.pop_front();  // the host showed it received it
     }
-    lastSentFromQueue_ = false;
+    last_sent_from_queue_ = false;
     AirPacket a;
     if (!downlink_.empty()) {
         a = AirPacket::fromCrtp(downlink_.front());
         if (safelink_) {
-            a.bytes[0] = static_cast<uint8_t>((a.bytes[0] & 0xF3) | currDown_ << 2);
+            a.bytes[0] = static_cast<uint8_t>((a.bytes[0] & 0xF3) | curr_down_ << 2);
         }
-        lastSentFromQueue_ = true;
+        last_sent_from_queue_ = true;
     } else {
-        a.bytes[0] = static_cast<uint8_t>(0xF3 | currDown_ << 2);  // empty ack
+        a.bytes[0] = static_cast<uint8_t>(0xF3 | curr_down_ << 2);  // empty ack
         a.size = 1;
     }
-    lastSent_ = a;
+    last_sent_ = a;
     return a;
 }
 
 std::optional<AirPacket> NrfRadioPeer::onAirPacket(const AirPacket& packet, const AirInfo& info) {
-    if (info.broadcastPipe) {
+    if (info.broadcast_pipe) {
         deliver(packet, info);  // Safelink bits are ignored on the broadcast pipe
         return std::nullopt;
     }
@@ -106,27 +106,27 @@ std::optional<AirPacket> NrfRadioPeer::onAirPacket(const AirPacket& packet, cons
         if (packet.size == 3 && ns::crtp::isNullHeader(packet.bytes[0]) &&
             packet.bytes[1] == 0x05) {
             safelink_ = packet.bytes[2] != 0;
-            currUp_ = 1;
-            currDown_ = 1;
-            lastSent_ = packet;  // echo as ack payload
-            lastSentFromQueue_ = false;
+            curr_up_ = 1;
+            curr_down_ = 1;
+            last_sent_ = packet;  // echo as ack payload
+            last_sent_from_queue_ = false;
             return packet;
         }
         if (packet.empty()) {
             return nextAckLocked();
         }
         const uint8_t h = packet.bytes[0];
-        if (safelink_ && ((h & 0x08) != 0) == (currUp_ != 0)) {
+        if (safelink_ && ((h & 0x08) != 0) == (curr_up_ != 0)) {
             is_new = false;
             ++duplicates_;
         } else {
-            currUp_ = 1 - currUp_;
+            curr_up_ = 1 - curr_up_;
         }
-        if (!safelink_ || ((h & 0x04) != 0) != (currDown_ != 0)) {
-            currDown_ = 1 - currDown_;
+        if (!safelink_ || ((h & 0x04) != 0) != (curr_down_ != 0)) {
+            curr_down_ = 1 - curr_down_;
             ack = nextAckLocked();
         } else {
-            ack = lastSent_;  // the host missed our last ack: send it again
+            ack = last_sent_;  // the host missed our last ack: send it again
         }
     }
     if (is_new) {

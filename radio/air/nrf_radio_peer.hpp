@@ -44,10 +44,10 @@ private:
     std::deque<ns::crtp::Packet> downlink_;
     std::deque<ns::crtp::Packet> uplink_;
     bool safelink_ = false;
-    int currUp_ = 1;
-    int currDown_ = 1;
-    AirPacket lastSent_;
-    bool lastSentFromQueue_ = false;
+    int curr_up_ = 1;
+    int curr_down_ = 1;
+    AirPacket last_sent_;
+    bool last_sent_from_queue_ = false;
     uint64_t delivered_ = 0;
     uint64_t duplicates_ = 0;
     uint64_t broadcasts_ = 0;

@@ -41,12 +41,12 @@ uint8_t ardForMicroseconds(unsigned us);
 // after the cflib/link-cpp init sequence (docs/crtp.md, docs/protocol.md).
 struct RadioSettings {
     uint8_t channel = 2;
-    DataRate dataRate = DataRate::k2M;
+    DataRate data_rate = DataRate::k2M;
     uint64_t address = kDefaultAddress;
     RadioPower power = RadioPower::k0dBm;
     uint8_t arc = 3;                   // retransmissions 0..15
     uint8_t ard = ardForAckBytes(32);  // SET_RADIO_ARD encoding
-    bool ackEnable = true;
+    bool ack_enable = true;
 
     friend bool operator==(const RadioSettings&, const RadioSettings&) = default;
 };

@@ -108,7 +108,7 @@ TEST(ConsoleCli, SimIsAWholeNumberInRange) {
     ConsoleCommandLine cli;
     ASSERT_EQ(parse(cli, {QStringLiteral("--sim"), QStringLiteral("32")}).outcome,
               Outcome::Console);
-    EXPECT_EQ(cli.session().simVehicles, 32);
+    EXPECT_EQ(cli.session().sim_vehicles, 32);
     EXPECT_TRUE(cli.session().roster.empty());
 }
 
@@ -116,7 +116,7 @@ TEST(ConsoleCli, WhatIsAcceptedStillWorks) {
     console::app();
     ConsoleCommandLine cli;
     ASSERT_EQ(parse(cli, {}).outcome, Outcome::Console) << cli.error().toStdString();
-    EXPECT_EQ(cli.session().simVehicles, 4);
+    EXPECT_EQ(cli.session().sim_vehicles, 4);
     ASSERT_EQ(parse(cli, {QStringLiteral("--roster"), QStringLiteral("lab.yaml"),
                           QStringLiteral("--lang"), QStringLiteral("de")})
                   .outcome,

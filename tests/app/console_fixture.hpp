@@ -59,8 +59,8 @@ inline bool waitFor(const std::function<bool()>& done, int timeout_ms) {
 struct Console {
     static ns::ui::SessionOptions options(int vehicles) {
         ns::ui::SessionOptions o;
-        o.simVehicles = vehicles;
-        o.tocCacheDir = sharedCache();
+        o.sim_vehicles = vehicles;
+        o.toc_cache_dir = sharedCache();
         return o;
     }
     explicit Console(int vehicles) : Console(options(vehicles)) {}
@@ -87,7 +87,7 @@ struct Console {
         return waitFor(
             [&] {
                 return all([](const auto& s) {
-                    return s.connect.ready() && s.hasPose && !s.mocapLost &&
+                    return s.connect.ready() && s.has_pose && !s.mocap_lost &&
                            s.link == ns::radio::LinkState::Connected;
                 });
             },
@@ -110,7 +110,7 @@ struct Console {
         for (const auto& s : status()) {
             out += "\n  " + s.name + ": " + s.connect.describe() + ", " +
                    ns::station::toString(s.mode) + ", link " + ns::radio::toString(s.link) +
-                   (s.mocapLost ? ", mocap lost" : "");
+                   (s.mocap_lost ? ", mocap lost" : "");
         }
         return out;
     }

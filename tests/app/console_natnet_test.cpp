@@ -60,10 +60,10 @@ TEST(ConsoleNatNet, OptionsOverTheRostersSection) {
         << cli.error().toStdString();
     const ns::station::Roster r = ns::station::parseRoster(kRoster);
     const ns::station::MocapSettings m = ns::ui::natNetSettings(r, cli.session());
-    EXPECT_EQ(m.serverAddress, "10.0.0.7");     // the option
-    EXPECT_EQ(m.localAddress, "192.168.1.20");  // the roster
+    EXPECT_EQ(m.server_address, "10.0.0.7");     // the option
+    EXPECT_EQ(m.local_address, "192.168.1.20");  // the roster
     EXPECT_FALSE(m.multicast);                  // the option
-    EXPECT_FALSE(m.yUp);                        // the option over the roster's y
+    EXPECT_FALSE(m.y_up);                       // the option over the roster's y
 
     ASSERT_EQ(parse(cli, {QStringLiteral("--roster"), QStringLiteral("lab.yaml")}),
               Outcome::Console);
@@ -72,7 +72,7 @@ TEST(ConsoleNatNet, OptionsOverTheRostersSection) {
     // Neither a section nor options: what the console always did.
     EXPECT_EQ(ns::ui::natNetSettings(ns::station::Roster{}, cli.session()),
               ns::station::MocapSettings{});
-    EXPECT_EQ(ns::station::MocapSettings{}.serverAddress, "127.0.0.1");
+    EXPECT_EQ(ns::station::MocapSettings{}.server_address, "127.0.0.1");
 }
 
 TEST(ConsoleNatNet, BadOrMisplacedOptionsAreRefused) {
@@ -150,7 +150,7 @@ TEST(ConsoleNatNet, TheConsoleConnectsToTheRostersMotivePcAndSaysWhenItIsSilent)
     writeLabRoster(file, motive.port);
     ns::ui::SessionOptions o;
     o.roster = file;
-    o.tocCacheDir = console::sharedCache();
+    o.toc_cache_dir = console::sharedCache();
     ns::ui::ConsoleSession session(o);
     ASSERT_FALSE(session.simulated()) << session.problem();
     ASSERT_NE(session.mocap(), nullptr);
@@ -160,8 +160,8 @@ TEST(ConsoleNatNet, TheConsoleConnectsToTheRostersMotivePcAndSaysWhenItIsSilent)
     const std::string expected = "NatNet: no answer from 127.0.0.2:" + std::to_string(motive.port) +
                                  " \u2014 is Motive streaming, is the address right?";
     EXPECT_TRUE(
-        console::waitFor([&] { return session.mocap()->stats().lastError == expected; }, 5000))
-        << "last error: '" << session.mocap()->stats().lastError << "'";
+        console::waitFor([&] { return session.mocap()->stats().last_error == expected; }, 5000))
+        << "last error: '" << session.mocap()->stats().last_error << "'";
     session.stop();
 }
 

@@ -110,7 +110,7 @@ struct SimSwarm {
         serve = std::make_unique<ns::sim::ServeEngine>(sc);
         ns::radio::EmulatedDongleConfig dc;
         dc.model = ns::radio::DongleModel::Crazyradio2;
-        dc.realTime = true;
+        dc.real_time = true;
         dongle = std::make_shared<ns::radio::EmulatedDongle>(air, dc);
         ns::station::StationConfig c;
         for (std::size_t i = 0; i < serve->vehicleCount(); ++i) {
@@ -119,15 +119,15 @@ struct SimSwarm {
             ns::radio::PeerTuning t;
             t.channel = serve->channel(i);
             t.address = serve->radioAddress(i);
-            t.listenBroadcast = true;
+            t.listen_broadcast = true;
             air->addPeer(s, t);
             sniffers[c.roster.vehicles.back().name] = s;
         }
         c.dongles = {dongle};
-        c.tocCacheDir = std::filesystem::temp_directory_path() /
-                        ("ns_gamepad_dock_" + std::to_string(::getpid()));
+        c.toc_cache_dir = std::filesystem::temp_directory_path() /
+                          ("ns_gamepad_dock_" + std::to_string(::getpid()));
         ns::station::NatNetClientConfig nc;
-        nc.sendConnect = false;
+        nc.send_connect = false;
         natnet = std::make_unique<ns::station::NatNetClient>(nc);
         st = std::make_unique<ns::station::Station>(c);
         st->attachMocap(*natnet);
@@ -164,9 +164,9 @@ struct SimSwarm {
 ns::ui::GamepadPanelOptions panelOptions() {
     ns::ui::GamepadPanelOptions o;
     o.input.user_mappings_path.clear();
-    o.mappingPath = (std::filesystem::temp_directory_path() /
-                     ("ns_gamepad_dock_" + std::to_string(::getpid()) + ".yaml"))
-                        .string();  // not there: the defaults (right stick y = forward)
+    o.mapping_path = (std::filesystem::temp_directory_path() /
+                      ("ns_gamepad_dock_" + std::to_string(::getpid()) + ".yaml"))
+                         .string();  // not there: the defaults (right stick y = forward)
     return o;
 }
 
@@ -186,8 +186,8 @@ TEST(GamepadDock, SticksFlyExactlyTheTargetAfterCentringAndTheEStopButtonStopsAl
 
     ASSERT_TRUE(sim.st->connectVehicles().get().ok);
     ASSERT_TRUE(waitFor([&] { return sim.all([](auto& s) { return s.connect.ready(); }); }, 30000));
-    ASSERT_TRUE(
-        waitFor([&] { return sim.all([](auto& s) { return s.hasPose && !s.mocapLost; }); }, 3000));
+    ASSERT_TRUE(waitFor(
+        [&] { return sim.all([](auto& s) { return s.has_pose && !s.mocap_lost; }); }, 3000));
     ASSERT_TRUE(sim.st->takeoff({}, 0.6f).get().ok);
     ASSERT_TRUE(waitFor(
         [&] { return sim.all([](auto& s) { return s.mode == PilotMode::Hovering; }); }, 10000));

@@ -83,15 +83,15 @@ TEST(RosterEditor, EditSaveReloadGivesWhatWasTyped) {
     const ns::station::VehicleSpec& w = back.vehicles[1];
     EXPECT_EQ(w.name, "wing");
     EXPECT_EQ(w.uri, "radio://0/90/2M/E7E7E7E705");
-    EXPECT_EQ(w.mocapId, 17);
-    EXPECT_FLOAT_EQ(w.initialPosition_m.x(), 1.25f);
-    EXPECT_FLOAT_EQ(w.initialPosition_m.z(), 0.02f);
-    ASSERT_TRUE(w.hasMarkerCalibration);
+    EXPECT_EQ(w.mocap_id, 17);
+    EXPECT_FLOAT_EQ(w.initial_position_m.x(), 1.25f);
+    EXPECT_FLOAT_EQ(w.initial_position_m.z(), 0.02f);
+    ASSERT_TRUE(w.has_marker_calibration);
     const ns::Vec3 rpy = ns::quatToEuler(w.q_bm);
     EXPECT_NEAR(ns::radToDeg(rpy.x()), 1.5f, 1e-3f);
     EXPECT_NEAR(ns::radToDeg(rpy.y()), -2.0f, 1e-3f);
     EXPECT_NEAR(ns::radToDeg(rpy.z()), 90.0f, 1e-3f);
-    ASSERT_TRUE(w.hasMass);
+    ASSERT_TRUE(w.has_mass);
     EXPECT_FLOAT_EQ(w.mass_kg, 0.0315f);
     // What the editor holds and what came back from the file are the same roster (q_bm up to
     // the loader's renormalisation).

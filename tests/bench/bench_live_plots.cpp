@@ -40,7 +40,7 @@ namespace {
 using ns::widgets::PlotDock;
 using ns::widgets::PlotPanelSpec;
 using ns::widgets::TelemetryModel;
-using ns::widgets::TelemetrySample;
+using ns::widgets::TraceSample;
 using Clock = std::chrono::steady_clock;
 
 double cpuSeconds() {
@@ -275,7 +275,7 @@ int main(int argc, char** argv) {
     };
     const Clock::time_point t0 = Clock::now();
     {
-        std::vector<TelemetrySample> batch;
+        std::vector<TraceSample> batch;
         for (int j = 0; j < preload; ++j) {
             const double t = (j - preload) / opt.rate_hz;
             for (std::size_t i = 0; i < streams.size(); ++i) {
@@ -288,7 +288,7 @@ int main(int argc, char** argv) {
     std::atomic<bool> stop{false};
     std::thread producer([&] {
         const auto period = std::chrono::duration<double>(1.0 / opt.rate_hz);
-        std::vector<TelemetrySample> batch;
+        std::vector<TraceSample> batch;
         batch.reserve(streams.size());
         Clock::time_point next = Clock::now();
         long k = preload;

@@ -128,12 +128,12 @@ Recorded record(const Options& o) {
     Recorded r;
     r.write_s = since(start);
     const auto st = w->stats();
-    r.samples = st.samplesCommitted;
-    if (st.samplesCommitted != samples) {
+    r.samples = st.samples_committed;
+    if (st.samples_committed != samples) {
         std::fprintf(stderr, "bench_log_viewer: %llu of %llu samples committed (%llu dropped)\n",
-                     static_cast<unsigned long long>(st.samplesCommitted),
+                     static_cast<unsigned long long>(st.samples_committed),
                      static_cast<unsigned long long>(samples),
-                     static_cast<unsigned long long>(st.samplesDropped));
+                     static_cast<unsigned long long>(st.samples_dropped));
     }
     r.file_mb = std::filesystem::file_size(o.file) / 1e6;
     return r;

@@ -31,32 +31,32 @@ constexpr double kCriterion = 0.95;
 struct Model {
     const char* name;
     ns::radio::DongleModel model;
-    bool inlineMode;
-    bool packSetpoints;  // nanoswarm packed setpoint broadcasts (SwarmSchedulerConfig)
+    bool inline_mode;
+    bool pack_setpoints;  // nanoswarm packed setpoint broadcasts (SwarmSchedulerConfig)
 };
 
 struct Outcome {
     int vehicles = 0;
     bool pass = false;
-    double minPoseHz = 0, minSetpointHz = 0, minTelemetryHz = 0;
-    double usbShare = 0, airShare = 0;  // of the measured wall of virtual time
-    double controlPerS = 0, bulkPerS = 0;
-    double broadcastUsbPerS = 0, unicastPerS = 0, pollsPerS = 0;
+    double min_pose_hz = 0, min_setpoint_hz = 0, min_telemetry_hz = 0;
+    double usb_share = 0, air_share = 0;  // of the measured wall of virtual time
+    double control_per_s = 0, bulk_per_s = 0;
+    double broadcast_usb_per_s = 0, unicast_per_s = 0, polls_per_s = 0;
     std::string limit;      // which target failed first
-    bool contentOk = true;  // every vehicle's setpoints and poses carried its own values
+    bool content_ok = true;  // every vehicle's setpoints and poses carried its own values
 };
 
 Outcome measure(const Model& m, int n, std::chrono::milliseconds seconds) {
     ns::radio::EmulatedDongleConfig dc;
     dc.model = m.model;
-    dc.inlineSettings = m.inlineMode;
+    dc.inline_settings = m.inline_mode;
     ns::radio::SwarmSchedulerConfig sc;
-    sc.packSetpoints = m.packSetpoints;
+    sc.pack_setpoints = m.pack_setpoints;
     SwarmRig rig(n, dc, sc);
     // Telemetry is counted where it arrives: log data packets handed to each vehicle's link.
     auto telemetry = std::make_shared<std::vector<std::size_t>>(rig.vehicles.size(), 0);
     for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
-        rig.vehicles[i]->telemetryPeriod =
+        rig.vehicles[i]->telemetry_period =
             std::chrono::milliseconds(static_cast<int>(1000 / kTelemetryHz));
         rig.scheduler->link(i).setReceiveHandler([telemetry, i](const ns::crtp::Packet& p) {
             if (p.is(ns::crtp::Port::Log, 2)) {
@@ -83,45 +83,45 @@ Outcome measure(const Model& m, int n, std::chrono::milliseconds seconds) {
 
     Outcome o;
     o.vehicles = n;
-    o.minPoseHz = o.minSetpointHz = o.minTelemetryHz = 1e9;
+    o.min_pose_hz = o.min_setpoint_hz = o.min_telemetry_hz = 1e9;
     for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
-        o.minPoseHz = std::min(o.minPoseHz, (rig.vehicles[i]->poseCount() - pose0[i]) / dt);
-        o.minSetpointHz =
-            std::min(o.minSetpointHz, (rig.vehicles[i]->setpointCount() - sp0[i]) / dt);
-        o.minTelemetryHz = std::min(o.minTelemetryHz, ((*telemetry)[i] - tel0[i]) / dt);
+        o.min_pose_hz = std::min(o.min_pose_hz, (rig.vehicles[i]->poseCount() - pose0[i]) / dt);
+        o.min_setpoint_hz =
+            std::min(o.min_setpoint_hz, (rig.vehicles[i]->setpointCount() - sp0[i]) / dt);
+        o.min_telemetry_hz = std::min(o.min_telemetry_hz, ((*telemetry)[i] - tel0[i]) / dt);
         // What arrived must be this vehicle's own setpoint and pose (rig: x = 0.1 m × index).
         std::lock_guard lock(rig.vehicles[i]->mutex());
         const float want_x = 0.1f * static_cast<float>(i);
         if (!rig.vehicles[i]->poses.empty() &&
             std::fabs(rig.vehicles[i]->poses.back().pose.x_m - want_x) > 0.002f) {
-            o.contentOk = false;
+            o.content_ok = false;
         }
-        if (m.packSetpoints &&
-            (rig.vehicles[i]->packedSetpoints.empty() ||
-             std::fabs(rig.vehicles[i]->packedSetpoints.back().position_m[0] - want_x) > 0.002f)) {
-            o.contentOk = false;
+        if (m.pack_setpoints &&
+            (rig.vehicles[i]->packed_setpoints.empty() ||
+             std::fabs(rig.vehicles[i]->packed_setpoints.back().position_m[0] - want_x) > 0.002f)) {
+            o.content_ok = false;
         }
     }
-    o.usbShare = std::chrono::duration<double>(d1.usbTime - d0.usbTime).count() / dt;
-    o.airShare = std::chrono::duration<double>(d1.airTime - d0.airTime).count() / dt;
-    o.controlPerS = (d1.controlTransfers - d0.controlTransfers) / dt;
-    o.bulkPerS = (d1.bulkTransfers - d0.bulkTransfers) / dt;
-    o.broadcastUsbPerS = (s1.broadcastUsbTransfers - s0.broadcastUsbTransfers) / dt;
-    o.unicastPerS = (s1.unicastTransfers - s0.unicastTransfers) / dt;
+    o.usb_share = std::chrono::duration<double>(d1.usb_time - d0.usb_time).count() / dt;
+    o.air_share = std::chrono::duration<double>(d1.air_time - d0.air_time).count() / dt;
+    o.control_per_s = (d1.control_transfers - d0.control_transfers) / dt;
+    o.bulk_per_s = (d1.bulk_transfers - d0.bulk_transfers) / dt;
+    o.broadcast_usb_per_s = (s1.broadcast_usb_transfers - s0.broadcast_usb_transfers) / dt;
+    o.unicast_per_s = (s1.unicast_transfers - s0.unicast_transfers) / dt;
     uint64_t polls = 0;
     for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
         polls += rig.scheduler->vehicleStats(i).polls;
     }
-    o.pollsPerS = static_cast<double>(polls - polls0) / dt;
-    const bool pose_ok = o.minPoseHz >= kCriterion * kPoseHz;
-    const bool sp_ok = o.minSetpointHz >= kCriterion * kSetpointHz;
-    const bool tel_ok = o.minTelemetryHz >= kCriterion * kTelemetryHz;
-    o.pass = pose_ok && sp_ok && tel_ok && o.contentOk;
-    o.limit = !pose_ok       ? "poses"
-              : !sp_ok       ? "setpoints"
-              : !tel_ok      ? "telemetry"
-              : !o.contentOk ? "content"
-                             : "";
+    o.polls_per_s = static_cast<double>(polls - polls0) / dt;
+    const bool pose_ok = o.min_pose_hz >= kCriterion * kPoseHz;
+    const bool sp_ok = o.min_setpoint_hz >= kCriterion * kSetpointHz;
+    const bool tel_ok = o.min_telemetry_hz >= kCriterion * kTelemetryHz;
+    o.pass = pose_ok && sp_ok && tel_ok && o.content_ok;
+    o.limit = !pose_ok        ? "poses"
+              : !sp_ok        ? "setpoints"
+              : !tel_ok       ? "telemetry"
+              : !o.content_ok ? "content"
+                              : "";
     return o;
 }
 
@@ -129,7 +129,7 @@ struct Result {
     Model model;
     ns::radio::UsbTiming usb;
     Outcome best;
-    Outcome firstFail;
+    Outcome first_fail;
 };
 
 Result search(const Model& m, int max_n, std::chrono::milliseconds seconds) {
@@ -148,7 +148,7 @@ Result search(const Model& m, int max_n, std::chrono::milliseconds seconds) {
             fails = 0;
         } else {
             if (fails == 0) {
-                r.firstFail = o;
+                r.first_fail = o;
             }
             ++fails;
         }
@@ -167,23 +167,23 @@ double printBudget(const Result& r) {
     using namespace ns::radio::airtime;
     const auto rate = ns::radio::DataRate::k2M;
     const Nanos ard = ardWait(ns::radio::ardForAckBytes(32), rate);
-    const double usb_uni = us(r.usb.bulkOut + r.usb.bulkIn);
-    const double usb_bc = r.model.inlineMode ? usb_uni : us(r.usb.bulkOut);
+    const double usb_uni = us(r.usb.bulk_out + r.usb.bulk_in);
+    const double usb_bc = r.model.inline_mode ? usb_uni : us(r.usb.bulk_out);
     const double pose_air = us(noAckTransmission(rate, 24));  // header + [9] + 2 × 11
     // PA: two equal broadcasts share one USB transfer (double broadcast); inline mode cannot.
     const double pose_per_vehicle =
-        r.model.inlineMode ? (usb_bc + pose_air) / 2 : (usb_bc + 2 * pose_air) / 4;
+        r.model.inline_mode ? (usb_bc + pose_air) / 2 : (usb_bc + 2 * pose_air) / 4;
     double sp_per_vehicle = 0, tel_per_vehicle = 0;
-    if (r.model.packSetpoints) {
+    if (r.model.pack_setpoints) {
         const double packed_air = us(noAckTransmission(rate, 31));  // header + 3 × 10
         sp_per_vehicle =
-            r.model.inlineMode ? (usb_bc + packed_air) / 3 : (usb_bc + 2 * packed_air) / 6;
+            r.model.inline_mode ? (usb_bc + packed_air) / 3 : (usb_bc + 2 * packed_air) / 6;
         // A poll (null packet up) whose ack carries one log packet (header + id + 3 + 24 bytes).
         tel_per_vehicle = usb_uni + us(ackedExchange(rate, 1, 29, 0, ard)) +
-                          (r.model.inlineMode ? 0.0 : us(r.usb.controlTransfer));
+                          (r.model.inline_mode ? 0.0 : us(r.usb.control_transfer));
     } else {
         sp_per_vehicle = usb_uni + us(ackedExchange(rate, 18, 1, 0, ard)) +
-                         (r.model.inlineMode ? 0.0 : us(r.usb.controlTransfer));
+                         (r.model.inline_mode ? 0.0 : us(r.usb.control_transfer));
     }
     std::printf(
         "  budget per vehicle: poses %.0f us x %.0f/s = %.1f ms/s, setpoints %.0f us x %.0f/s = "
@@ -191,12 +191,12 @@ double printBudget(const Result& r) {
         pose_per_vehicle, kPoseHz, pose_per_vehicle * kPoseHz / 1000, sp_per_vehicle, kSetpointHz,
         sp_per_vehicle * kSetpointHz / 1000, tel_per_vehicle, kTelemetryHz,
         tel_per_vehicle * kTelemetryHz / 1000,
-        r.model.inlineMode ? "" : " (incl. one SET_RADIO_ADDRESS per unicast)");
-    if (!r.model.inlineMode) {
+        r.model.inline_mode ? "" : " (incl. one SET_RADIO_ADDRESS per unicast)");
+    if (!r.model.inline_mode) {
         std::printf(
             "  plus per 10 ms mocap frame: switch to broadcast and back (address + ack mode) = "
             "%.1f ms/s\n",
-            3 * us(r.usb.controlTransfer) * kPoseHz / 1000);
+            3 * us(r.usb.control_transfer) * kPoseHz / 1000);
     }
     return (pose_per_vehicle * kPoseHz + sp_per_vehicle * kSetpointHz +
             tel_per_vehicle * kTelemetryHz) /
@@ -235,13 +235,13 @@ int main(int argc, char** argv) {
             "  at %d: min rates poses %.1f Hz, setpoints %.1f Hz, telemetry %.1f Hz; USB busy "
             "%.0f %%, air busy %.0f %%; %.0f control + %.0f bulk transfers/s (%.0f broadcast, %.0f "
             "unicast, %.0f polls)\n",
-            b.vehicles, b.minPoseHz, b.minSetpointHz, b.minTelemetryHz, 100 * b.usbShare,
-            100 * b.airShare, b.controlPerS, b.bulkPerS, b.broadcastUsbPerS, b.unicastPerS,
-            b.pollsPerS);
-        if (r.firstFail.vehicles > 0) {
+            b.vehicles, b.min_pose_hz, b.min_setpoint_hz, b.min_telemetry_hz, 100 * b.usb_share,
+            100 * b.air_share, b.control_per_s, b.bulk_per_s, b.broadcast_usb_per_s,
+            b.unicast_per_s, b.polls_per_s);
+        if (r.first_fail.vehicles > 0) {
             std::printf("  at %d: %s fall short (poses %.1f, setpoints %.1f, telemetry %.1f Hz)\n",
-                        r.firstFail.vehicles, r.firstFail.limit.c_str(), r.firstFail.minPoseHz,
-                        r.firstFail.minSetpointHz, r.firstFail.minTelemetryHz);
+                        r.first_fail.vehicles, r.first_fail.limit.c_str(), r.first_fail.min_pose_hz,
+                        r.first_fail.min_setpoint_hz, r.first_fail.min_telemetry_hz);
         }
     }
     for (std::size_t i = 0; i < results.size(); ++i) {
@@ -252,7 +252,7 @@ int main(int argc, char** argv) {
     }
     int standard_best = 0;
     for (const Result& r : results) {
-        if (!r.model.packSetpoints) {
+        if (!r.model.pack_setpoints) {
             standard_best = std::max(standard_best, r.best.vehicles);
         }
     }
@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
 
     std::string json = "{\"vehicles_per_dongle\": " + std::to_string(best->best.vehicles);
     json += ", \"dongle_model\": \"" + std::string(best->model.name) + "\"";
-    json += ", \"packed_setpoints\": " + std::string(best->model.packSetpoints ? "true" : "false");
+    json += ", \"packed_setpoints\": " + std::string(best->model.pack_setpoints ? "true" : "false");
     json += ", \"vehicles_per_dongle_standard_crtp\": " + std::to_string(standard_best);
     json += ", \"data_rate\": \"2M\", \"channel\": 80";
     char buf[512];
@@ -282,13 +282,13 @@ int main(int argc, char** argv) {
             "\"usb_control_us\": %.0f, \"usb_bulk_out_us\": %.0f, \"usb_bulk_in_us\": %.0f, "
             "\"vehicles\": %d, \"usb_busy\": %.3f, \"air_busy\": %.3f, "
             "\"busy_ms_per_vehicle_s\": %.1f, \"limit_at_next\": \"%s\"}",
-            i == 0 ? "" : ", ", r.model.name, r.model.inlineMode ? "true" : "false",
-            r.model.inlineMode ? "false" : "true", r.model.packSetpoints ? "true" : "false",
-            budgets[i], us(r.usb.controlTransfer), us(r.usb.bulkOut), us(r.usb.bulkIn),
-            r.best.vehicles, r.best.usbShare, r.best.airShare,
-            r.best.vehicles > 0 ? 1000.0 * (r.best.usbShare + r.best.airShare) / r.best.vehicles
+            i == 0 ? "" : ", ", r.model.name, r.model.inline_mode ? "true" : "false",
+            r.model.inline_mode ? "false" : "true", r.model.pack_setpoints ? "true" : "false",
+            budgets[i], us(r.usb.control_transfer), us(r.usb.bulk_out), us(r.usb.bulk_in),
+            r.best.vehicles, r.best.usb_share, r.best.air_share,
+            r.best.vehicles > 0 ? 1000.0 * (r.best.usb_share + r.best.air_share) / r.best.vehicles
                                 : 0.0,
-            r.firstFail.limit.c_str());
+            r.first_fail.limit.c_str());
         json += buf;
     }
     json +=

@@ -47,7 +47,7 @@ TEST(RotationMatcher, RecoversARotationFromNoiseFreePairs) {
     EXPECT_LT(angleBetween_deg(f.q, truth), 0.01f);  // b = q · r, not its inverse
     EXPECT_LT(f.residual_rad, 1e-3f);
     EXPECT_GT(f.excitation, 0.4f);
-    EXPECT_GT(f.eigenGap, 0.5f);
+    EXPECT_GT(f.eigen_gap, 0.5f);
 }
 
 TEST(RotationMatcher, OneAxisOfMotionLeavesTheRotationAboutItUndetermined) {
@@ -133,9 +133,9 @@ TEST(MarkerCalibration, RecoversATwoDegreeMisalignmentIncludingYawWithinATenthOf
         // The stated confidence is honest: the error within 4σ of the worst axis.
         EXPECT_LT(degToRad(err), 4.0f * s.result.fit.worstSigma_rad() + degToRad(0.01f));
         EXPECT_LT(radToDeg(s.result.fit.worstSigma_rad()), 0.15f);
-        EXPECT_LT((s.result.gyroBias_rad_s - Vec3(0.01f, -0.015f, 0.008f)).norm(), 1e-3f);
+        EXPECT_LT((s.result.gyro_bias_rad_s - Vec3(0.01f, -0.015f, 0.008f)).norm(), 1e-3f);
         // The gravity cross-check sees the same tilt (no accelerometer bias in this data).
-        EXPECT_LT(radToDeg(s.result.gravityDisagreement_rad), 0.1f);
+        EXPECT_LT(radToDeg(s.result.gravity_disagreement_rad), 0.1f);
     }
 }
 

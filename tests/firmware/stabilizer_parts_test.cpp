@@ -268,8 +268,8 @@ TEST(ControllerTable, EveryKindHasItsEntryAndUnknownFliesThePaper) {
     for (ControllerKind k :
          {ControllerKind::Nanoswarm, ControllerKind::Paper, ControllerKind::EulerPid}) {
         EXPECT_EQ(controllerEntry(k).kind, k);
-        EXPECT_NE(controllerEntry(k).positionLaw, nullptr);
-        EXPECT_NE(controllerEntry(k).attitudeLaw, nullptr);
+        EXPECT_NE(controllerEntry(k).position_law, nullptr);
+        EXPECT_NE(controllerEntry(k).attitude_law, nullptr);
     }
     EXPECT_EQ(controllerEntry(static_cast<ControllerKind>(200)).kind, ControllerKind::Paper);
     EXPECT_TRUE(controllerEntry(ControllerKind::Nanoswarm).traits.landing_probe);
@@ -292,12 +292,12 @@ TEST(ControllerTable, EachEntryHoversAtRest) {
         in.p_d_m = in.p_hat_m = Vec3(0.0f, 0.0f, 1.0f);
         ControllerOutput out;
         const ControllerEntry& e = controllerEntry(k);
-        e.positionLaw(laws, in, out);
+        e.position_law(laws, in, out);
         EXPECT_NEAR(out.thrust_N, params.vehicle.mass_kg * kGravity_m_s2, 0.02f) << int(k);
         in.dt_s = 0.002f;
         in.q_di = out.q_di;
         in.thrust_N = out.thrust_N;
-        e.attitudeLaw(laws, in, out);
+        e.attitude_law(laws, in, out);
         EXPECT_NEAR(out.tau_cmd_Nm.norm(), 0.0f, 1e-6f) << int(k);
         const float sum = out.motor_thrust_N[0] + out.motor_thrust_N[1] + out.motor_thrust_N[2] +
                           out.motor_thrust_N[3];

@@ -1,9 +1,9 @@
-// The ground side's downlink: ns::radio::CrtpRouter feeding the param, log and console clients,
-// with both TOC fetches running and, once a TOC is in, reads, writes and log blocks in flight. The
-// input is a script: a byte >= 0xC0 advances the clients' clock by (byte & 0x3F) ms and ticks the
-// router; 0xA0..0xBF issues a client call; anything else is the length of the next downlink
-// packet ([header][payload]). Replies in any order, duplicated, truncated or invented must never
-// crash or hang a client.
+// The ground side's downlink: ns::radio::CrtpClientRouter feeding the param, log and console
+// clients, with both TOC fetches running and, once a TOC is in, reads, writes and log blocks in
+// flight. The input is a script: a byte >= 0xC0 advances the clients' clock by (byte & 0x3F) ms and
+// ticks the router; 0xA0..0xBF issues a client call; anything else is the length of the next
+// downlink packet ([header][payload]). Replies in any order, duplicated, truncated or invented must
+// never crash or hang a client.
 #include <chrono>
 #include <deque>
 #include <functional>
@@ -45,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     ScriptConnection conn;
     std::chrono::nanoseconds now{0};
     const ns::radio::ClientClock clock = [&now] { return now; };
-    ns::radio::CrtpRouter router(conn);
+    ns::radio::CrtpClientRouter router(conn);
     ns::radio::ParamClient params(conn, ns::radio::ParamClientConfig{{}, {}, clock});
     ns::radio::LogClient logs(conn, ns::radio::LogClientConfig{{}, {}, clock});
     ns::radio::ConsoleClient console(8, 64);

@@ -25,7 +25,7 @@ struct Swarm {
             heard.emplace_back();
             auto peer = std::make_shared<NrfRadioPeer>(
                 [this, i](const ns::crtp::Packet& p, const AirInfo& info) {
-                    EXPECT_TRUE(info.broadcastPipe);
+                    EXPECT_TRUE(info.broadcast_pipe);
                     heard[static_cast<std::size_t>(i)].push_back(p.data[0]);
                 });
             PeerTuning t;
@@ -59,7 +59,7 @@ TEST(BroadcastLink, EveryVehicleOnTheChannelGetsEveryRepeatInterleaved) {
         EXPECT_EQ(h, (std::vector<uint8_t>{1, 2, 1, 2, 1}));
     }
     EXPECT_EQ(bc.stats().packets, 5u);
-    EXPECT_EQ(swarm.dongle->stats().ackFrames, 0u);
+    EXPECT_EQ(swarm.dongle->stats().ack_frames, 0u);
     EXPECT_EQ(swarm.peers[0]->uplinkDelivered(), 0u);  // nothing came in on the unicast pipe
     EXPECT_EQ(swarm.peers[0]->broadcastsDelivered(), 5u);
 }
@@ -72,13 +72,13 @@ TEST(BroadcastLink, EqualSizePacketsShareOneUsbTransfer) {
     for (uint8_t i = 0; i < 4; ++i) {
         bc.send(tagged(i, 23));
     }
-    const auto before = swarm.dongle->stats().bulkTransfers;
+    const auto before = swarm.dongle->stats().bulk_transfers;
     int calls = 0;
     while (bc.transferOnce()) {
         ++calls;
     }
     EXPECT_EQ(calls, 2);
-    EXPECT_EQ(swarm.dongle->stats().bulkTransfers - before, 2u);
+    EXPECT_EQ(swarm.dongle->stats().bulk_transfers - before, 2u);
     EXPECT_EQ(swarm.heard[1], (std::vector<uint8_t>{0, 1, 2, 3}));
 
     // On a Crazyradio 2.0 in inline mode each packet is its own transfer.
@@ -87,10 +87,10 @@ TEST(BroadcastLink, EqualSizePacketsShareOneUsbTransfer) {
                       BroadcastLink::settingsFor(parseUri("radiobroadcast://0/80/2M")));
     bc2.send(tagged(7, 23));
     bc2.send(tagged(8, 23));
-    const auto b2 = cr2.dongle->stats().bulkTransfers;
+    const auto b2 = cr2.dongle->stats().bulk_transfers;
     while (bc2.transferOnce()) {
     }
-    EXPECT_EQ(cr2.dongle->stats().bulkTransfers - b2, 2u);
+    EXPECT_EQ(cr2.dongle->stats().bulk_transfers - b2, 2u);
     EXPECT_EQ(cr2.heard[0], (std::vector<uint8_t>{7, 8}));
 }
 

@@ -36,7 +36,7 @@ TEST(CrazyradioUsb, EnumerationAndOpenGiveClearAnswers) {
     } else {
         for (std::size_t i = 0; i < radios.size(); ++i) {
             EXPECT_EQ(radios[i].index, i);
-            EXPECT_TRUE(radios[i].accessible || !radios[i].accessError.empty());
+            EXPECT_TRUE(radios[i].accessible || !radios[i].access_error.empty());
         }
         try {
             CrazyradioUsb::open(static_cast<unsigned>(radios.size()));

@@ -46,7 +46,7 @@ RadioSettings on(uint8_t channel, uint64_t address, DataRate rate = DataRate::k2
     RadioSettings s;
     s.channel = channel;
     s.address = address;
-    s.dataRate = rate;
+    s.data_rate = rate;
     return s;
 }
 
@@ -54,7 +54,7 @@ PeerTuning tuned(uint8_t channel, uint64_t address, DataRate rate = DataRate::k2
     PeerTuning t;
     t.channel = channel;
     t.address = address;
-    t.dataRate = rate;
+    t.data_rate = rate;
     return t;
 }
 
@@ -86,7 +86,7 @@ TEST(EmulatedDongle, PacketReachesOnlyThePeerOnItsChannelRateAndAddress) {
     EXPECT_EQ(r.ack, bytes({0x55, 0x01, 0x02}));
     ASSERT_EQ(target->count(), 1u);
     EXPECT_EQ(target->heard[0], bytes({0x30, 0xAA}));
-    EXPECT_FALSE(target->infos[0].broadcastPipe);
+    EXPECT_FALSE(target->infos[0].broadcast_pipe);
     EXPECT_EQ(other_address->count(), 0u);
     EXPECT_EQ(other_channel->count(), 0u);
     EXPECT_EQ(other_rate->count(), 0u);
@@ -103,7 +103,7 @@ TEST(EmulatedDongle, LostUplinkIsRetriedUpToArcThenReportedFailed) {
     auto air = std::make_shared<EmulatedAir>();
     auto peer = std::make_shared<RecordingPeer>();
     PeerTuning t = tuned(80, kDefaultAddress);
-    t.uplinkLoss = 1.0;
+    t.uplink_loss = 1.0;
     const auto id = air->addPeer(peer, t);
     EmulatedDongle dongle(air, instantUsb());
     RadioSettings s = on(80, kDefaultAddress);
@@ -113,12 +113,12 @@ TEST(EmulatedDongle, LostUplinkIsRetriedUpToArcThenReportedFailed) {
     EXPECT_FALSE(r.acked);
     EXPECT_EQ(r.retries, 5);
     EXPECT_EQ(peer->count(), 0u);
-    EXPECT_EQ(dongle.stats().uplinkFrames, 6u);  // first try + ARC retransmissions
-    EXPECT_EQ(dongle.stats().failedSends, 1u);
+    EXPECT_EQ(dongle.stats().uplink_frames, 6u);  // first try + ARC retransmissions
+    EXPECT_EQ(dongle.stats().failed_sends, 1u);
 
     // Lost acks: the peer hears every retransmission (no ESB duplicate filter on the nRF51).
-    t.uplinkLoss = 0.0;
-    t.downlinkLoss = 1.0;
+    t.uplink_loss = 0.0;
+    t.downlink_loss = 1.0;
     air->retune(id, t);
     const SendResult r2 = dongle.transfer(s, bytes({0xFF}));
     EXPECT_FALSE(r2.acked);
@@ -132,7 +132,7 @@ TEST(EmulatedDongle, RetryCountsFollowTheLossProbability) {
     auto air = std::make_shared<EmulatedAir>();
     air->addPeer(std::make_shared<RecordingPeer>(), tuned(80, kDefaultAddress));
     EmulatedDongleConfig c = instantUsb();
-    c.downlinkLoss = 0.5;
+    c.downlink_loss = 0.5;
     c.seed = 42;
     EmulatedDongle dongle(air, c);
     const int n = 4000;
@@ -159,7 +159,7 @@ TEST(EmulatedDongle, BroadcastReachesEveryListenerOnTheChannelWithoutAck) {
     air->addPeer(a, tuned(80, 0xE7E7E7E701));
     air->addPeer(b, tuned(80, 0xE7E7E7E702));
     PeerTuning no_bc = tuned(80, 0xE7E7E7E703);
-    no_bc.listenBroadcast = false;
+    no_bc.listen_broadcast = false;
     air->addPeer(deaf, no_bc);
     air->addPeer(elsewhere, tuned(90, 0xE7E7E7E704));
     EmulatedDongle dongle(air, instantUsb());
@@ -168,25 +168,25 @@ TEST(EmulatedDongle, BroadcastReachesEveryListenerOnTheChannelWithoutAck) {
               DongleError::None);
     ASSERT_EQ(a->count(), 1u);
     ASSERT_EQ(b->count(), 1u);
-    EXPECT_TRUE(a->infos[0].broadcastPipe);
-    EXPECT_FALSE(a->infos[0].ackRequested);
+    EXPECT_TRUE(a->infos[0].broadcast_pipe);
+    EXPECT_FALSE(a->infos[0].ack_requested);
     EXPECT_EQ(deaf->count(), 0u);
     EXPECT_EQ(elsewhere->count(), 0u);
-    EXPECT_EQ(dongle.stats().ackFrames, 0u);
-    EXPECT_FALSE(dongle.settings().ackEnable);
+    EXPECT_EQ(dongle.stats().ack_frames, 0u);
+    EXPECT_FALSE(dongle.settings().ack_enable);
 
     // Double broadcast: two equal 20-byte packets in one USB transfer, both on air.
-    const auto before = dongle.stats().bulkTransfers;
+    const auto before = dongle.stats().bulk_transfers;
     ASSERT_EQ(dongle.broadcastPair(on(80, kBroadcastAddress), filled(20, 0x61), filled(20, 0x62)),
               DongleError::None);
-    EXPECT_EQ(dongle.stats().bulkTransfers, before + 1);
+    EXPECT_EQ(dongle.stats().bulk_transfers, before + 1);
     ASSERT_EQ(a->count(), 3u);
     EXPECT_EQ(a->heard[1], filled(20, 0x61));
     EXPECT_EQ(a->heard[2], filled(20, 0x62));
     // Short packets would merge into one air packet on the dongle, so they go separately.
     ASSERT_EQ(dongle.broadcastPair(on(80, kBroadcastAddress), filled(10, 1), filled(10, 2)),
               DongleError::None);
-    EXPECT_EQ(dongle.stats().bulkTransfers, before + 3);
+    EXPECT_EQ(dongle.stats().bulk_transfers, before + 3);
     EXPECT_EQ(b->heard.back(), filled(10, 2));
 }
 
@@ -204,7 +204,7 @@ TEST(EmulatedDongle, ClockAdvancesByHandComputedAirTimeAt2M) {
 
     // Unanswered with ARC 3 and ARD 500 us: 130 + 4 * (164.5 + 500) us.
     PeerTuning t = tuned(80, kDefaultAddress);
-    t.uplinkLoss = 1.0;
+    t.uplink_loss = 1.0;
     air->retune(id, t);
     t0 = dongle.now();
     EXPECT_FALSE(dongle.send(filled(32, 0x22)).acked);
@@ -214,7 +214,7 @@ TEST(EmulatedDongle, ClockAdvancesByHandComputedAirTimeAt2M) {
     t0 = dongle.now();
     dongle.broadcast(on(80, kBroadcastAddress), filled(32, 0x33));
     EXPECT_EQ(dongle.now() - t0, Nanos(294'500));
-    EXPECT_EQ(dongle.stats().airTime, Nanos(589'000 + 2'788'000 + 294'500));
+    EXPECT_EQ(dongle.stats().air_time, Nanos(589'000 + 2'788'000 + 294'500));
 
     // Host idle time only passes when told.
     dongle.advance(1ms);
@@ -227,14 +227,14 @@ TEST(EmulatedDongle, UsbCostAndSettingsCache) {
     EmulatedDongleConfig c;
     c.usb = UsbTiming{1ms, 100us, 100us};
     EmulatedDongle dongle(air, c);
-    const auto base = dongle.stats().controlTransfers;
+    const auto base = dongle.stats().control_transfers;
     EXPECT_GE(base, 7u);  // the open sequence
 
     Nanos t0 = dongle.now();
     dongle.setChannel(80);
     EXPECT_EQ(dongle.now() - t0, 1ms);
     dongle.setChannel(80);  // cached: free
-    EXPECT_EQ(dongle.stats().controlTransfers, base + 1);
+    EXPECT_EQ(dongle.stats().control_transfers, base + 1);
     EXPECT_EQ(dongle.now() - t0, 1ms);
 
     t0 = dongle.now();
@@ -273,30 +273,30 @@ TEST(EmulatedDongle, Crazyradio2LimitsAndInlineMode) {
     EmulatedDongleConfig c;
     c.model = DongleModel::Crazyradio2;
     EmulatedDongle dongle(air, c);
-    EXPECT_TRUE(dongle.info().inlineSettings);
+    EXPECT_TRUE(dongle.info().inline_settings);
     EXPECT_EQ(dongle.setDataRate(DataRate::k250K), DongleError::Unsupported);
     EXPECT_EQ(dongle.setChannel(101), DongleError::Unsupported);
     EXPECT_EQ(dongle.transfer(on(101, 0xE7E7E7E701), bytes({0xFF})).error,
               DongleError::Unsupported);
 
     // Inline mode: switching vehicles costs no control transfer.
-    const auto controls = dongle.stats().controlTransfers;
+    const auto controls = dongle.stats().control_transfers;
     for (int i = 0; i < 10; ++i) {
         EXPECT_TRUE(dongle.transfer(on(80, 0xE7E7E7E701), bytes({0xFF})).acked);
         EXPECT_TRUE(dongle.transfer(on(80, 0xE7E7E7E702), bytes({0xFF})).acked);
     }
-    EXPECT_EQ(dongle.stats().controlTransfers, controls);
+    EXPECT_EQ(dongle.stats().control_transfers, controls);
     EXPECT_EQ(a->count(), 10u);
     EXPECT_EQ(b->count(), 10u);
 
     // The PA needs a SET_RADIO_ADDRESS for every switch.
     EmulatedDongle pa(air, EmulatedDongleConfig{});
-    const auto pa_controls = pa.stats().controlTransfers;
+    const auto pa_controls = pa.stats().control_transfers;
     for (int i = 0; i < 10; ++i) {
         pa.transfer(on(80, 0xE7E7E7E701), bytes({0xFF}));
         pa.transfer(on(80, 0xE7E7E7E702), bytes({0xFF}));
     }
-    EXPECT_EQ(pa.stats().controlTransfers, pa_controls + 1 + 20);  // channel once, 20 addresses
+    EXPECT_EQ(pa.stats().control_transfers, pa_controls + 1 + 20);  // channel once, 20 addresses
 }
 
 TEST(EmulatedDongle, UnpluggedGivesErrorsNotCrashes) {
@@ -355,7 +355,7 @@ TEST(EmulatedDongle, RealTimeModeTakesAtLeastTheModelledTime) {
     auto air = std::make_shared<EmulatedAir>();
     air->addPeer(std::make_shared<RecordingPeer>(), tuned(80, kDefaultAddress));
     EmulatedDongleConfig c;
-    c.realTime = true;
+    c.real_time = true;
     c.usb = UsbTiming{0ms, 1ms, 1ms};
     EmulatedDongle dongle(air, c);
     dongle.apply(on(80, kDefaultAddress));

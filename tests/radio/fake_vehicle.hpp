@@ -61,15 +61,15 @@ inline ns::crtp::ParamValue intValue(int64_t x, std::size_t n) {
 class FakeServices {
 public:
     std::vector<FakeParam> params;
-    std::vector<FakeLogVar> logVars;
-    uint32_t bootOffset_ms = 0;  // added to the clock the log timestamps come from
+    std::vector<FakeLogVar> log_vars;
+    uint32_t boot_offset_ms = 0;  // added to the clock the log timestamps come from
 
     // Counters the tests look at.
-    int paramTocInfoRequests = 0;
-    int paramTocItemRequests = 0;
-    int logTocItemRequests = 0;
-    int paramWrites = 0;
-    int dropParamWriteReplies = 0;  // swallow this many write echoes (retry tests)
+    int param_toc_info_requests = 0;
+    int param_toc_item_requests = 0;
+    int log_toc_item_requests = 0;
+    int param_writes = 0;
+    int drop_param_write_replies = 0;  // swallow this many write echoes (retry tests)
     std::vector<Packet> uplink;     // everything the vehicle got
 
     static uint32_t crcOf(const std::vector<std::pair<uint8_t, std::string>>& items) {
@@ -88,7 +88,7 @@ public:
     }
     uint32_t logCrc() const {
         std::vector<std::pair<uint8_t, std::string>> items;
-        for (const auto& v : logVars) {
+        for (const auto& v : log_vars) {
             items.emplace_back(static_cast<uint8_t>(v.type), v.group + "." + v.name);
         }
         return crcOf(items) ^ 0x5A5A5A5Au;
@@ -102,7 +102,7 @@ public:
         return nullptr;
     }
     FakeLogVar* logVar(const std::string& full) {
-        for (auto& v : logVars) {
+        for (auto& v : log_vars) {
             if (v.group + "." + v.name == full) {
                 return &v;
             }
@@ -152,11 +152,11 @@ public:
             std::array<uint8_t, 26> buf{};
             std::size_t pos = 0;
             for (const auto& [t, var] : b.vars) {
-                pos += ns::crtp::putLogValue(t, logVars[var].value,
+                pos += ns::crtp::putLogValue(t, log_vars[var].value,
                                              std::span<uint8_t>(buf.data() + pos, 26 - pos));
             }
             out.push_back(*ns::crtp::encodeLogData(id,
-                                                   static_cast<uint32_t>(now_ms + bootOffset_ms),
+                                                   static_cast<uint32_t>(now_ms + boot_offset_ms),
                                                    std::span<const uint8_t>(buf.data(), pos)));
         }
         return out;
@@ -167,10 +167,10 @@ private:
         using namespace ns::crtp;
         if (p.channel() == 0) {
             if (decodeParamTocInfoRequest(p)) {
-                ++paramTocInfoRequests;
+                ++param_toc_info_requests;
                 out.push_back(encodeParamTocInfo(static_cast<uint16_t>(params.size()), paramCrc()));
             } else if (auto id = decodeParamTocItemRequest(p)) {
-                ++paramTocItemRequests;
+                ++param_toc_item_requests;
                 if (*id >= params.size()) {
                     out.push_back(encodeParamTocItemNotFound());
                     return;
@@ -192,7 +192,7 @@ private:
             }
         } else if (p.channel() == 2) {
             if (auto w = decodeParamWrite(p)) {
-                ++paramWrites;
+                ++param_writes;
                 if (w->id >= params.size()) {
                     out.push_back(encodeParamWriteNotFound(w->id));
                     return;
@@ -202,8 +202,8 @@ private:
                     return;  // read-only: the firmware stays silent
                 }
                 fp.value = w->value;
-                if (dropParamWriteReplies > 0) {
-                    --dropParamWriteReplies;
+                if (drop_param_write_replies > 0) {
+                    --drop_param_write_replies;
                     return;
                 }
                 out.push_back(paramWriteReply(p));
@@ -216,22 +216,22 @@ private:
         if (p.channel() == 0) {
             if (decodeLogTocInfoRequest(p)) {
                 TocInfo info;
-                info.count = static_cast<uint16_t>(logVars.size());
+                info.count = static_cast<uint16_t>(log_vars.size());
                 info.crc = logCrc();
                 info.max_blocks = kLogMaxBlocks;
                 info.max_ops = kLogMaxOps;
                 out.push_back(encodeLogTocInfo(info));
             } else if (auto id = decodeLogTocItemRequest(p)) {
-                ++logTocItemRequests;
-                if (*id >= logVars.size()) {
+                ++log_toc_item_requests;
+                if (*id >= log_vars.size()) {
                     out.push_back(encodeLogTocItemNotFound());
                     return;
                 }
                 TocItem item;
                 item.id = *id;
-                item.type = static_cast<uint8_t>(logVars[*id].type);
-                item.group.assign(logVars[*id].group);
-                item.name.assign(logVars[*id].name);
+                item.type = static_cast<uint8_t>(log_vars[*id].type);
+                item.group.assign(log_vars[*id].group);
+                item.name.assign(log_vars[*id].name);
                 out.push_back(*encodeLogTocItem(item));
             }
             return;
@@ -264,7 +264,7 @@ private:
                 Block& b = blocks[m->block_id];
                 for (std::size_t i = 0; i < m->count; ++i) {
                     const auto& v = m->vars[i];
-                    if (v.var_id >= logVars.size()) {
+                    if (v.var_id >= log_vars.size()) {
                         reply(c, m->block_id, kLogErrNoEnt);
                         return;
                     }
@@ -335,7 +335,7 @@ public:
     std::chrono::nanoseconds latency{std::chrono::milliseconds(2)};
     std::chrono::nanoseconds now{0};
     int sent = 0;
-    bool refuseSends = false;
+    bool refuse_sends = false;
 
     ns::radio::ClientClock clock() {
         return [this] { return now; };
@@ -343,7 +343,7 @@ public:
 
     bool send(const Packet& packet, ns::radio::Priority) override {
         std::lock_guard lock(m_);
-        if (refuseSends) {
+        if (refuse_sends) {
             return false;
         }
         ++sent;
@@ -436,7 +436,7 @@ inline FakeServices standardVehicle() {
         {"ctrl", "offset", kInt16, intValue(-7, 2)},
         {"ctrl", "counter", kUint32, intValue(123456, 4)},
     };
-    s.logVars = {
+    s.log_vars = {
         {"stateEstimate", "x", ns::crtp::LogType::Float, 1.5f},
         {"stateEstimate", "y", ns::crtp::LogType::Float, -2.25f},
         {"stateEstimate", "z", ns::crtp::LogType::Float, 0.75f},

@@ -38,9 +38,9 @@ TEST(LinkFaults, ADeadVehicleDoesNotStallTheOthersAndComesBack) {
     rig.vehicles[4]->powerOff();
     const auto t_off = rig.now();
     const auto before = snapshot(rig);
-    const auto failed_before = rig.scheduler->vehicleStats(4).failedTransfers;
+    const auto failed_before = rig.scheduler->vehicleStats(4).failed_transfers;
     fake::Nanos lost_at{0};
-    rig.afterSlice = [&] {
+    rig.after_slice = [&] {
         if (lost_at.count() == 0 && rig.scheduler->state(4) == LinkState::Lost) {
             lost_at = rig.now();
         }
@@ -61,7 +61,7 @@ TEST(LinkFaults, ADeadVehicleDoesNotStallTheOthersAndComesBack) {
     ASSERT_FALSE(changes[4].empty());
     EXPECT_EQ(changes[4].back(), LinkState::Lost);
     // Backoff: the dead vehicle costs a few probes per second, not 50 setpoint attempts.
-    const auto failed = rig.scheduler->vehicleStats(4).failedTransfers - failed_before;
+    const auto failed = rig.scheduler->vehicleStats(4).failed_transfers - failed_before;
     EXPECT_LE(failed, 40u);
     EXPECT_GE(failed, 10u);  // but it is still being probed
 
@@ -92,7 +92,7 @@ TEST(LinkFaults, UnpluggedDongleMakesEveryVehicleLostPromptlyAndRecovers) {
         ASSERT_FALSE(changes[i].empty());
         EXPECT_EQ(changes[i].back(), LinkState::Lost);
     }
-    EXPECT_EQ(rig.scheduler->stats().dongleLosses, 1u);
+    EXPECT_EQ(rig.scheduler->stats().dongle_losses, 1u);
     // While gone: inputs are accepted and nothing blocks.
     rig.run(500ms, rig.standardLoad());
     rig.scheduler->emergencyStopAll();
@@ -116,29 +116,29 @@ TEST(LinkFaults, UnpluggedDongleMakesEveryVehicleLostPromptlyAndRecovers) {
 
 TEST(LinkFaults, TenPercentLossAndThirtyMillisecondsLatencyStillDeliverAtRate) {
     auto dc = SwarmRig::crazyradio2();
-    dc.uplinkLoss = 0.10;
-    dc.downlinkLoss = 0.10;
+    dc.uplink_loss = 0.10;
+    dc.downlink_loss = 0.10;
     dc.seed = 42;
     SwarmRig rig(8, dc);
     for (auto& v : rig.vehicles) {
         v->services = std::make_unique<fake::FakeServices>(fake::standardVehicle());
-        v->serviceLatency = 30ms;
-        v->telemetryPeriod = 100ms;
+        v->service_latency = 30ms;
+        v->telemetry_period = 100ms;
     }
     rig.run(500ms, rig.standardLoad());
     const auto before = snapshot(rig);
     std::vector<uint64_t> rx_before;
     for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
-        rx_before.push_back(rig.scheduler->link(i).stats().packetsReceived);
+        rx_before.push_back(rig.scheduler->link(i).stats().packets_received);
     }
 
     // A parameter write over the lossy, slow link, confirmed by the echo.
     ParamClientConfig pc;
     pc.clock = [&] { return rig.now(); };
     ParamClient client(rig.scheduler->link(2), pc);
-    CrtpRouter router(rig.scheduler->link(2));
+    CrtpClientRouter router(rig.scheduler->link(2));
     router.add(client);
-    rig.afterSlice = [&] { router.tick(); };
+    rig.after_slice = [&] { router.tick(); };
     std::optional<TocFetcher::Result> toc;
     client.fetchToc({}, [&](const TocFetcher::Result& r) { toc = r; });
     std::optional<ParamResult> written;
@@ -162,7 +162,8 @@ TEST(LinkFaults, TenPercentLossAndThirtyMillisecondsLatencyStillDeliverAtRate) {
         EXPECT_GE((after.poses[i] - before.poses[i]) / seconds, 0.85 * 100) << i;
         EXPECT_EQ(rig.scheduler->state(i), LinkState::Connected) << i;
         // Telemetry (10 Hz) plus the service replies all come back in ack payloads.
-        const double rx = (rig.scheduler->link(i).stats().packetsReceived - rx_before[i]) / seconds;
+        const double rx =
+            (rig.scheduler->link(i).stats().packets_received - rx_before[i]) / seconds;
         EXPECT_GE(rx, 0.95 * 10) << i;
     }
     ASSERT_TRUE(toc.has_value());
@@ -174,5 +175,5 @@ TEST(LinkFaults, TenPercentLossAndThirtyMillisecondsLatencyStillDeliverAtRate) {
     std::memcpy(&on_vehicle,
                 rig.vehicles[2]->services->param("pid_rate.roll_kp")->value.bytes.data(), 4);
     EXPECT_FLOAT_EQ(on_vehicle, 123.0f);
-    EXPECT_GT(rig.scheduler->link(0).stats().radioRetries, 0u);  // the loss was real
+    EXPECT_GT(rig.scheduler->link(0).stats().radio_retries, 0u);  // the loss was real
 }

@@ -35,13 +35,13 @@ struct Rig {
         }
         ParamClientConfig pc;
         pc.clock = [this] { return dongle->now(); };
-        pc.cacheDir = cache.path();
+        pc.cache_dir = cache.path();
         LogClientConfig lc;
         lc.clock = pc.clock;
-        lc.cacheDir = cache.path();
+        lc.cache_dir = cache.path();
         params = std::make_unique<ParamClient>(scheduler->link(0), pc);
         logs = std::make_unique<LogClient>(scheduler->link(0), lc);
-        router = std::make_unique<CrtpRouter>(scheduler->link(0));
+        router = std::make_unique<CrtpClientRouter>(scheduler->link(0));
         router->add(*params);
         router->add(*logs);
     }
@@ -70,7 +70,7 @@ struct Rig {
     std::vector<std::unique_ptr<FirmwareVehicle>> vehicles;
     std::unique_ptr<ParamClient> params;
     std::unique_ptr<LogClient> logs;
-    std::unique_ptr<CrtpRouter> router;
+    std::unique_ptr<CrtpClientRouter> router;
     std::chrono::nanoseconds next{0};
 };
 
@@ -96,7 +96,7 @@ TEST(FirmwareServices, ParamTocFetchWriteAndReadOnlyRefusal) {
 
     std::optional<ParamResult> w;
     ASSERT_EQ(rig.params->write("hlCommander.vtoff", 0.7, [&](const ParamResult& r) { w = r; }),
-              ParamStatus::Ok);
+              ParamClientStatus::Ok);
     ASSERT_TRUE(rig.runUntil([&] { return w.has_value(); }));
     EXPECT_TRUE(w->ok()) << toString(w->status);
     EXPECT_FLOAT_EQ(rig.vehicles[0]->router.serviceParams().hl_vtoff_m_s, 0.7f);
@@ -104,20 +104,20 @@ TEST(FirmwareServices, ParamTocFetchWriteAndReadOnlyRefusal) {
 
     std::optional<ParamResult> r;
     ASSERT_EQ(rig.params->read("hlCommander.vtoff", [&](const ParamResult& x) { r = x; }),
-              ParamStatus::Ok);
+              ParamClientStatus::Ok);
     ASSERT_TRUE(rig.runUntil([&] { return r.has_value(); }));
     EXPECT_NEAR(r->value->toDouble(), 0.7, 1e-6);
 
     for (const TocEntry& e : t->entries()) {
         if (ns::crtp::paramReadOnly(e.type)) {
-            EXPECT_EQ(rig.params->write(e.fullName(), 1.0, {}), ParamStatus::ReadOnly);
+            EXPECT_EQ(rig.params->write(e.fullName(), 1.0, {}), ParamClientStatus::ReadOnly);
         }
     }
 
     // Second session on the same cache: the TOC comes from disk.
     ParamClientConfig pc;
     pc.clock = [&] { return rig.dongle->now(); };
-    pc.cacheDir = rig.cache.path();
+    pc.cache_dir = rig.cache.path();
     ParamClient again(rig.scheduler->link(0), pc);
     rig.router->remove(*rig.params);
     rig.router->add(again);
@@ -125,7 +125,7 @@ TEST(FirmwareServices, ParamTocFetchWriteAndReadOnlyRefusal) {
     again.fetchToc({}, [&](const TocFetcher::Result& x) { cached = x; });
     ASSERT_TRUE(rig.runUntil([&] { return cached.has_value(); }));
     EXPECT_TRUE(cached->ok);
-    EXPECT_TRUE(cached->fromCache);
+    EXPECT_TRUE(cached->from_cache);
     rig.router->remove(again);
 }
 
@@ -154,11 +154,12 @@ TEST(FirmwareServices, LogBlocksFromAVariableListDeliverSamples) {
                   [&](const LogPacket& p) { packets.push_back(p); }),
               LogStatus::Ok);
     ASSERT_TRUE(rig.runUntil([&] { return created.has_value(); }));
-    ASSERT_TRUE(created->ok()) << toString(created->status) << " errno " << int(created->errorCode);
+    ASSERT_TRUE(created->ok()) << toString(created->status) << " errno "
+                               << int(created->error_code);
     EXPECT_EQ(rig.logs->blocksOf(id).size(), (vars.size() + 5) / 6);
     ASSERT_EQ(rig.logs->start(id, [&](const LogResult& r) { started = r; }), LogStatus::Ok);
     ASSERT_TRUE(rig.runUntil([&] { return started.has_value(); }));
-    ASSERT_TRUE(started->ok()) << int(started->errorCode);
+    ASSERT_TRUE(started->ok()) << int(started->error_code);
     rig.runUntil([] { return false; }, 1000ms);
     const std::size_t blocks = rig.logs->blocksOf(id).size();
     EXPECT_GE(packets.size(), 8 * blocks);
@@ -173,7 +174,7 @@ TEST(FirmwareServices, LogBlocksFromAVariableListDeliverSamples) {
     // Vehicle timestamps of one block step by the period.
     std::vector<uint64_t> ts;
     for (const auto& p : packets) {
-        if (p.blockId == rig.logs->blocksOf(id).front()) {
+        if (p.block_id == rig.logs->blocksOf(id).front()) {
             ts.push_back(p.timestamp_ms);
         }
     }

@@ -19,7 +19,7 @@ struct FirmwareVehicle {
         peer = std::make_shared<NrfRadioPeer>(
             [this](const ns::crtp::Packet& p, const AirInfo& info) {
                 std::lock_guard lock(m);
-                inbox.emplace_back(p, info.broadcastPipe);
+                inbox.emplace_back(p, info.broadcast_pipe);
             },
             kDownlink);
         PeerTuning t;

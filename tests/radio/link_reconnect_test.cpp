@@ -21,31 +21,31 @@ constexpr uint64_t kAddr = 0xE7E7E7E701;
 struct Rig {
     explicit Rig(bool safelink) {
         peer = std::make_shared<NrfRadioPeer>(
-            [this](const ns::crtp::Packet& p, const AirInfo&) { atVehicle.push_back(p); });
+            [this](const ns::crtp::Packet& p, const AirInfo&) { at_vehicle.push_back(p); });
         tuning.channel = 80;
         tuning.address = kAddr;
-        peerId = air->addPeer(peer, tuning);
+        peer_id = air->addPeer(peer, tuning);
         dongle = std::make_unique<EmulatedDongle>(air, EmulatedDongleConfig{});
         LinkConfig lc = LinkConfig::fromUri(parseUri("radio://0/80/2M/E7E7E7E701"));
         lc.safelink = safelink;
-        lc.lostAfterFailures = 5;
+        lc.lost_after_failures = 5;
         link = std::make_unique<Link>(*dongle, lc);
     }
     void vehicleGone(bool gone) {
-        tuning.uplinkLoss = gone ? 1.0 : 0.0;
-        air->retune(peerId, tuning);
+        tuning.uplink_loss = gone ? 1.0 : 0.0;
+        air->retune(peer_id, tuning);
     }
     int count(ns::crtp::Port port) const {
-        return static_cast<int>(std::count_if(atVehicle.begin(), atVehicle.end(),
+        return static_cast<int>(std::count_if(at_vehicle.begin(), at_vehicle.end(),
                                               [&](const auto& p) { return p.port() == port; }));
     }
     std::shared_ptr<EmulatedAir> air = std::make_shared<EmulatedAir>();
     std::shared_ptr<NrfRadioPeer> peer;
     PeerTuning tuning;
-    EmulatedAir::PeerId peerId = 0;
+    EmulatedAir::PeerId peer_id = 0;
     std::unique_ptr<EmulatedDongle> dongle;
     std::unique_ptr<Link> link;
-    std::vector<ns::crtp::Packet> atVehicle;
+    std::vector<ns::crtp::Packet> at_vehicle;
 };
 
 void loseAndReturn(Rig& rig) {
@@ -59,7 +59,7 @@ void loseAndReturn(Rig& rig) {
     }
     ASSERT_EQ(rig.link->state(), LinkState::Lost);
     rig.dongle->advance(300ms);  // the vehicle stays away longer than a setpoint period
-    rig.atVehicle.clear();
+    rig.at_vehicle.clear();
     rig.vehicleGone(false);
     for (int i = 0; i < 6; ++i) {
         rig.link->transferOnce();
@@ -75,7 +75,7 @@ TEST(LinkReconnect, StaleSetpointInFlightIsDroppedRequestsSurviveWithSafelink) {
     EXPECT_TRUE(rig.link->safelinkActive());
     EXPECT_EQ(rig.count(ns::crtp::Port::SetpointGeneric), 0);
     EXPECT_EQ(rig.count(ns::crtp::Port::Param), 1);
-    EXPECT_EQ(rig.link->stats().staleSetpointsDropped, 1u);
+    EXPECT_EQ(rig.link->stats().stale_setpoints_dropped, 1u);
     // A fresh setpoint after the reconnect goes out as usual.
     rig.link->send(ns::crtp::encodePositionSetpoint({0.0f, 0.0f, 0.5f, 0.0f}), Priority::High);
     rig.link->transferOnce();
@@ -87,7 +87,7 @@ TEST(LinkReconnect, StaleQueuedSetpointIsDroppedWithoutSafelink) {
     loseAndReturn(rig);
     EXPECT_EQ(rig.count(ns::crtp::Port::SetpointGeneric), 0);
     EXPECT_EQ(rig.count(ns::crtp::Port::Param), 1);
-    EXPECT_EQ(rig.link->stats().staleSetpointsDropped, 1u);
+    EXPECT_EQ(rig.link->stats().stale_setpoints_dropped, 1u);
 }
 
 TEST(LinkReconnect, NotifySetpointStopIsARequestAndSurvives) {
@@ -100,15 +100,15 @@ TEST(LinkReconnect, NotifySetpointStopIsARequestAndSurvives) {
     }
     ASSERT_EQ(rig.link->state(), LinkState::Lost);
     rig.dongle->advance(300ms);
-    rig.atVehicle.clear();
+    rig.at_vehicle.clear();
     rig.vehicleGone(false);
     for (int i = 0; i < 4; ++i) {
         rig.link->transferOnce();
     }
     ASSERT_EQ(rig.count(ns::crtp::Port::SetpointGeneric), 1);
-    const auto it = std::find_if(rig.atVehicle.begin(), rig.atVehicle.end(), [](const auto& p) {
+    const auto it = std::find_if(rig.at_vehicle.begin(), rig.at_vehicle.end(), [](const auto& p) {
         return p.port() == ns::crtp::Port::SetpointGeneric;
     });
     EXPECT_TRUE(ns::crtp::decodeNotifySetpointStop(*it));
-    EXPECT_EQ(rig.link->stats().staleSetpointsDropped, 0u);
+    EXPECT_EQ(rig.link->stats().stale_setpoints_dropped, 0u);
 }

@@ -31,15 +31,15 @@ struct Rig {
     explicit Rig(double up_loss = 0.0, double down_loss = 0.0, bool safelink = true,
                  uint8_t arc = 3, uint64_t seed = 7) {
         peer = std::make_shared<NrfRadioPeer>(
-            [this](const ns::crtp::Packet& p, const AirInfo&) { atVehicle.push_back(p); });
+            [this](const ns::crtp::Packet& p, const AirInfo&) { at_vehicle.push_back(p); });
         PeerTuning t;
         t.channel = 80;
         t.address = kAddr;
-        peerId = air->addPeer(peer, t);
+        peer_id = air->addPeer(peer, t);
         EmulatedDongleConfig c;
         c.seed = seed;
-        c.uplinkLoss = up_loss;
-        c.downlinkLoss = down_loss;
+        c.uplink_loss = up_loss;
+        c.downlink_loss = down_loss;
         dongle = std::make_unique<EmulatedDongle>(air, c);
         LinkConfig lc = LinkConfig::fromUri(parseUri("radio://0/80/2M/E7E7E7E701"));
         lc.safelink = safelink;
@@ -54,10 +54,10 @@ struct Rig {
     }
     std::shared_ptr<EmulatedAir> air = std::make_shared<EmulatedAir>();
     std::shared_ptr<NrfRadioPeer> peer;
-    EmulatedAir::PeerId peerId = 0;
+    EmulatedAir::PeerId peer_id = 0;
     std::unique_ptr<EmulatedDongle> dongle;
     std::unique_ptr<Link> link;
-    std::vector<ns::crtp::Packet> atVehicle;
+    std::vector<ns::crtp::Packet> at_vehicle;
 };
 
 std::vector<uint16_t> drain(Link& link) {
@@ -91,9 +91,9 @@ TEST(Link, SafelinkRemovesDuplicatesOfRetransmittedPackets) {
         }
     }
     EXPECT_GT(rig.peer->uplinkDuplicates(), 20u);                  // copies did arrive on air...
-    ASSERT_EQ(rig.atVehicle.size(), static_cast<std::size_t>(n));  // ...but were delivered once
+    ASSERT_EQ(rig.at_vehicle.size(), static_cast<std::size_t>(n));  // ...but were delivered once
     for (int i = 0; i < n; ++i) {
-        EXPECT_EQ(numberOf(rig.atVehicle[static_cast<std::size_t>(i)]), i);
+        EXPECT_EQ(numberOf(rig.at_vehicle[static_cast<std::size_t>(i)]), i);
     }
 }
 
@@ -106,7 +106,7 @@ TEST(Link, WithoutSafelinkLostAcksDuplicateUplinkPackets) {
             rig.link->transferOnce();
         }
     }
-    EXPECT_GT(rig.atVehicle.size(), 220u);  // this is why Safelink exists
+    EXPECT_GT(rig.at_vehicle.size(), 220u);  // this is why Safelink exists
 }
 
 TEST(Link, SurvivesTenPercentLossBothDirectionsWithEveryPacketOnceAndInOrder) {
@@ -132,9 +132,9 @@ TEST(Link, SurvivesTenPercentLossBothDirectionsWithEveryPacketOnceAndInOrder) {
     for (uint16_t d : drain(*rig.link)) {
         down.push_back(d);
     }
-    ASSERT_EQ(rig.atVehicle.size(), static_cast<std::size_t>(n));
+    ASSERT_EQ(rig.at_vehicle.size(), static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
-        EXPECT_EQ(numberOf(rig.atVehicle[static_cast<std::size_t>(i)]), i);
+        EXPECT_EQ(numberOf(rig.at_vehicle[static_cast<std::size_t>(i)]), i);
     }
     ASSERT_EQ(down.size(), static_cast<std::size_t>(next_down));
     EXPECT_GT(next_down, 250);
@@ -145,9 +145,9 @@ TEST(Link, SurvivesTenPercentLossBothDirectionsWithEveryPacketOnceAndInOrder) {
     ASSERT_EQ(states.size(), 2u);  // connecting, connected; never lost
     EXPECT_EQ(states[1], LinkState::Connected);
     const LinkStats s = rig.link->stats();
-    EXPECT_GT(s.radioRetries, 0u);
-    EXPECT_GT(s.packetLoss, 0.05);
-    EXPECT_LT(s.packetLoss, 0.35);
+    EXPECT_GT(s.radio_retries, 0u);
+    EXPECT_GT(s.packet_loss, 0.05);
+    EXPECT_LT(s.packet_loss, 0.35);
 }
 
 TEST(Link, DownlinkPacketsArriveThroughPollsAndNullsAreFiltered) {
@@ -165,8 +165,8 @@ TEST(Link, DownlinkPacketsArriveThroughPollsAndNullsAreFiltered) {
     ASSERT_EQ(got, (std::vector<uint16_t>{100, 101, 102, 103, 104}));
     const LinkStats s = rig.link->stats();
     EXPECT_EQ(s.polls, 20u);
-    EXPECT_GE(s.emptyAcks, 15u);
-    EXPECT_EQ(s.packetsReceived, 5u);
+    EXPECT_GE(s.empty_acks, 15u);
+    EXPECT_EQ(s.packets_received, 5u);
 
     // Link bits are stripped before delivery: clients never see Safelink state.
     rig.peer->pushDownlink(numbered(7, ns::crtp::Port::Console));
@@ -196,12 +196,12 @@ TEST(Link, EmergencyPacketsGoFirst) {
     rig.link->send(numbered(4), Priority::High);
     rig.link->send(numbered(5), Priority::Normal);
     rig.pump(5);
-    ASSERT_EQ(rig.atVehicle.size(), 5u);
-    EXPECT_EQ(numberOf(rig.atVehicle[0]), 3);
-    EXPECT_EQ(numberOf(rig.atVehicle[1]), 4);
-    EXPECT_EQ(numberOf(rig.atVehicle[2]), 2);
-    EXPECT_EQ(numberOf(rig.atVehicle[3]), 5);
-    EXPECT_EQ(numberOf(rig.atVehicle[4]), 1);
+    ASSERT_EQ(rig.at_vehicle.size(), 5u);
+    EXPECT_EQ(numberOf(rig.at_vehicle[0]), 3);
+    EXPECT_EQ(numberOf(rig.at_vehicle[1]), 4);
+    EXPECT_EQ(numberOf(rig.at_vehicle[2]), 2);
+    EXPECT_EQ(numberOf(rig.at_vehicle[3]), 5);
+    EXPECT_EQ(numberOf(rig.at_vehicle[4]), 1);
 }
 
 TEST(Link, SendLatestReplacesAStaleQueuedPacket) {
@@ -212,22 +212,22 @@ TEST(Link, SendLatestReplacesAStaleQueuedPacket) {
     rig.link->sendLatest(numbered(3), 42);  // supersedes 1 in its place
     EXPECT_EQ(rig.link->queued(), 2u);
     rig.pump(2);
-    ASSERT_EQ(rig.atVehicle.size(), 2u);
-    EXPECT_EQ(numberOf(rig.atVehicle[0]), 3);
-    EXPECT_EQ(numberOf(rig.atVehicle[1]), 2);
+    ASSERT_EQ(rig.at_vehicle.size(), 2u);
+    EXPECT_EQ(numberOf(rig.at_vehicle[0]), 3);
+    EXPECT_EQ(numberOf(rig.at_vehicle[1]), 2);
 }
 
 TEST(Link, QueueIsBounded) {
     Rig rig;
     LinkConfig c = rig.link->config();
-    c.queueCapacity = 4;
+    c.queue_capacity = 4;
     Link small(*rig.dongle, c);
     for (int i = 0; i < 4; ++i) {
         EXPECT_TRUE(small.send(numbered(static_cast<uint16_t>(i))));
     }
     EXPECT_FALSE(small.send(numbered(9)));
     EXPECT_TRUE(small.send(numbered(9), Priority::Emergency));
-    EXPECT_EQ(small.stats().queueRejected, 1u);
+    EXPECT_EQ(small.stats().queue_rejected, 1u);
 }
 
 TEST(Link, QualityFallsAsLossGrows) {
@@ -238,8 +238,8 @@ TEST(Link, QualityFallsAsLossGrows) {
         rig.link->connect();
         rig.pump(400);
         const LinkStats s = rig.link->stats();
-        quality.push_back(s.linkQuality_pct);
-        loss.push_back(s.packetLoss);
+        quality.push_back(s.link_quality_pct);
+        loss.push_back(s.packet_loss);
     }
     EXPECT_DOUBLE_EQ(quality[0], 100.0);
     EXPECT_DOUBLE_EQ(loss[0], 0.0);
@@ -271,9 +271,9 @@ TEST(Link, LinkLostAfterConsecutiveFailuresAndRecovers) {
     PeerTuning gone;
     gone.channel = 80;
     gone.address = kAddr;
-    gone.uplinkLoss = 1.0;
-    rig.air->retune(rig.peerId, gone);
-    const unsigned limit = rig.link->config().lostAfterFailures;
+    gone.uplink_loss = 1.0;
+    rig.air->retune(rig.peer_id, gone);
+    const unsigned limit = rig.link->config().lost_after_failures;
     for (unsigned i = 0; i + 1 < limit; ++i) {
         rig.link->transferOnce();
     }
@@ -282,30 +282,30 @@ TEST(Link, LinkLostAfterConsecutiveFailuresAndRecovers) {
     EXPECT_EQ(rig.link->state(), LinkState::Lost);
     ASSERT_EQ(changes.back().first, LinkState::Lost);
     EXPECT_NE(changes.back().second.find("consecutive"), std::string::npos);
-    EXPECT_EQ(rig.link->stats().consecutiveFailures, limit);
+    EXPECT_EQ(rig.link->stats().consecutive_failures, limit);
 
     // Queued packets wait; when the vehicle is back Safelink is renegotiated and they go out.
     rig.link->send(numbered(77));
-    gone.uplinkLoss = 0.0;
-    rig.air->retune(rig.peerId, gone);
+    gone.uplink_loss = 0.0;
+    rig.air->retune(rig.peer_id, gone);
     rig.pump(5);
     EXPECT_EQ(rig.link->state(), LinkState::Connected);
     EXPECT_TRUE(rig.link->safelinkActive());
-    ASSERT_FALSE(rig.atVehicle.empty());
-    EXPECT_EQ(numberOf(rig.atVehicle.back()), 77);
+    ASSERT_FALSE(rig.at_vehicle.empty());
+    EXPECT_EQ(numberOf(rig.at_vehicle.back()), 77);
 }
 
 TEST(Link, SilenceTimeoutDetectsLossOnASlowlyPolledLink) {
     Rig rig;
     LinkConfig c = rig.link->config();
-    c.lostAfterSilence = 500ms;
+    c.lost_after_silence = 500ms;
     Link link(*rig.dongle, c);
     ASSERT_TRUE(link.connect());
     PeerTuning gone;
     gone.channel = 80;
     gone.address = kAddr;
-    gone.uplinkLoss = 1.0;
-    rig.air->retune(rig.peerId, gone);
+    gone.uplink_loss = 1.0;
+    rig.air->retune(rig.peer_id, gone);
     link.transferOnce();
     EXPECT_EQ(link.state(), LinkState::Connected);
     rig.dongle->advance(600ms);  // a scheduler that polls this vehicle rarely
@@ -327,8 +327,8 @@ TEST(Link, UnpluggedDongleReportsLostImmediately) {
     rig.dongle->setUnplugged(false);
     rig.pump(4);
     EXPECT_EQ(rig.link->state(), LinkState::Connected);
-    ASSERT_EQ(rig.atVehicle.size(), 1u);
-    EXPECT_EQ(numberOf(rig.atVehicle[0]), 5);
+    ASSERT_EQ(rig.at_vehicle.size(), 1u);
+    EXPECT_EQ(numberOf(rig.at_vehicle[0]), 5);
 }
 
 TEST(Link, ConnectFailsWithoutVehicle) {
@@ -337,7 +337,7 @@ TEST(Link, ConnectFailsWithoutVehicle) {
     Link link(dongle, LinkConfig::fromUri(parseUri("radio://0/80/2M/E7E7E7E7E7")));
     EXPECT_FALSE(link.connect());
     EXPECT_EQ(link.state(), LinkState::Connecting);
-    EXPECT_EQ(link.stats().failed, link.config().safelinkAttempts);
+    EXPECT_EQ(link.stats().failed, link.config().safelink_attempts);
 }
 
 TEST(Link, WithoutAutopingAnIdleLinkSendsNothing) {

@@ -27,7 +27,7 @@ struct AddRig : ns::radio::testing::LogClientRig {
 
 // The first variable of the standard vehicle's log TOC.
 std::string someVariable(const AddRig& rig) {
-    const auto& v = rig.services.logVars.front();
+    const auto& v = rig.services.log_vars.front();
     return v.group + "." + v.name;
 }
 

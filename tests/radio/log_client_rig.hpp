@@ -1,6 +1,6 @@
 #pragma once
-// A LogClient on a CrtpRouter over a fake connection to a fake vehicle's log service: the rig of
-// the log client's tests.
+// A LogClient on a CrtpClientRouter over a fake connection to a fake vehicle's log service: the rig
+// of the log client's tests.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -20,10 +20,10 @@ struct LogClientRig {
                           std::filesystem::path cache = {})
         : services(std::move(s)), conn(services) {
         LogClientConfig c;
-        c.cacheDir = std::move(cache);
+        c.cache_dir = std::move(cache);
         c.clock = conn.clock();
         client = std::make_unique<LogClient>(conn, c);
-        router = std::make_unique<CrtpRouter>(conn);
+        router = std::make_unique<CrtpClientRouter>(conn);
         router->add(*client);
     }
     void pump(std::chrono::nanoseconds dt) {
@@ -47,7 +47,7 @@ struct LogClientRig {
     fake::FakeServices services;
     fake::FakeConnection conn;
     std::unique_ptr<LogClient> client;
-    std::unique_ptr<CrtpRouter> router;
+    std::unique_ptr<CrtpClientRouter> router;
 };
 
 }  // namespace ns::radio::testing

@@ -20,7 +20,7 @@ fake::FakeServices manyFloats(int n) {
     for (int i = 0; i < n; ++i) {
         std::string name = "f";
         name += std::to_string(i);
-        s.logVars.push_back({"g", name, LogType::Float, static_cast<float>(i)});
+        s.log_vars.push_back({"g", name, LogType::Float, static_cast<float>(i)});
     }
     return s;
 }
@@ -141,7 +141,7 @@ TEST(LogClient, PeriodGoesOutInTenMillisecondUnits) {
 
 TEST(LogClient, SamplesCarryNamesTypesAndUnwrappedTimestamps) {
     auto s = fake::standardVehicle();
-    s.bootOffset_ms = (1u << 24) - 150;  // the vehicle clock wraps 150 ms into the test
+    s.boot_offset_ms = (1u << 24) - 150;  // the vehicle clock wraps 150 ms into the test
     Rig rig(std::move(s));
     ASSERT_TRUE(rig.fetch());
     LogConfigId id = 0;
@@ -190,14 +190,14 @@ TEST(LogClient, StopHaltsAndRemoveDeletesBlocksOnTheVehicle) {
     ASSERT_EQ(rig.client->start(id, [&](const LogResult& r) { st = r; }), LogStatus::Ok);
     ASSERT_TRUE(rig.wait(st).ok());
     rig.pump(100ms);
-    const auto before = rig.client->stats().dataPackets;
+    const auto before = rig.client->stats().data_packets;
     EXPECT_GT(before, 5u);
     ASSERT_EQ(rig.client->stop(id, [&](const LogResult& r) { sp = r; }), LogStatus::Ok);
     ASSERT_TRUE(rig.wait(sp).ok());
     rig.pump(10ms);  // in flight
-    const auto after_stop = rig.client->stats().dataPackets;
+    const auto after_stop = rig.client->stats().data_packets;
     rig.pump(200ms);
-    EXPECT_EQ(rig.client->stats().dataPackets, after_stop);
+    EXPECT_EQ(rig.client->stats().data_packets, after_stop);
     ASSERT_EQ(rig.client->remove(id, [&](const LogResult& r) { rm = r; }), LogStatus::Ok);
     ASSERT_TRUE(rig.wait(rm).ok());
     EXPECT_TRUE(rig.services.blocks.empty());
@@ -252,11 +252,11 @@ TEST(LogClient, LogTocIsCachedByCrc) {
     {
         Rig a(fake::standardVehicle(), dir.path());
         ASSERT_TRUE(a.fetch());
-        EXPECT_EQ(a.services.logTocItemRequests, 7);
+        EXPECT_EQ(a.services.log_toc_item_requests, 7);
     }
     Rig b(fake::standardVehicle(), dir.path());
     ASSERT_TRUE(b.fetch());
-    EXPECT_EQ(b.services.logTocItemRequests, 0);
+    EXPECT_EQ(b.services.log_toc_item_requests, 0);
     EXPECT_NE(b.client->toc()->find("pm.vbat"), nullptr);
     EXPECT_EQ(b.client->toc()->kind(), TocKind::Log);
 }

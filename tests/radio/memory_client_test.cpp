@@ -39,7 +39,7 @@ struct Rig {
         memory = std::make_unique<MemoryClient>(scheduler->link(0), mc);
         uploader = std::make_unique<TrajectoryUploader>(scheduler->link(0), *memory,
                                                         RequestOptions{}, mc.clock);
-        router = std::make_unique<CrtpRouter>(scheduler->link(0));
+        router = std::make_unique<CrtpClientRouter>(scheduler->link(0));
         router->add(*memory);
         router->add(*uploader);
     }
@@ -62,7 +62,7 @@ struct Rig {
     std::unique_ptr<FirmwareVehicle> vehicle;
     std::unique_ptr<MemoryClient> memory;
     std::unique_ptr<TrajectoryUploader> uploader;
-    std::unique_ptr<CrtpRouter> router;
+    std::unique_ptr<CrtpClientRouter> router;
     std::chrono::nanoseconds next{0};
 };
 
@@ -161,13 +161,13 @@ TEST(TrajectoryUpload, TheVehiclesMemoryHoldsExactlyThePiecesAndDefineSucceeds) 
               TrajectoryUploadStatus::Ok);
     ASSERT_TRUE(rig.runUntil([&] { return started.has_value(); }));
     EXPECT_EQ(started->status, TrajectoryUploadStatus::Refused);
-    EXPECT_EQ(started->vehicleResult, 1);
+    EXPECT_EQ(started->vehicle_result, 1);
     EXPECT_NE(started->message.find("must be flying"), std::string::npos);
     started.reset();
     start.trajectory_id = 4;
     rig.uploader->start(start, [&](const auto& r) { started = r; });
     ASSERT_TRUE(rig.runUntil([&] { return started.has_value(); }));
-    EXPECT_EQ(started->vehicleResult, 8);
+    EXPECT_EQ(started->vehicle_result, 8);
 }
 
 TEST(TrajectoryUpload, ASecondTrajectoryAtAnOffsetAndAFullMemory) {
@@ -226,7 +226,7 @@ public:
     LinkStats stats() const override { return {}; }
     std::string uri() const override { return "scripted://0"; }
 
-    void run(std::chrono::milliseconds dt, CrtpRouter& router) {
+    void run(std::chrono::milliseconds dt, CrtpClientRouter& router) {
         for (auto end = now + dt; now < end;) {
             now += 1ms;
             while (!due_.empty() && due_.front().first <= now) {
@@ -287,14 +287,14 @@ struct ScriptedRig {
         mc.clock = [this] { return link.now; };
         memory = std::make_unique<MemoryClient>(link, mc);
         uploader = std::make_unique<TrajectoryUploader>(link, *memory, RequestOptions{}, mc.clock);
-        router = std::make_unique<CrtpRouter>(link);
+        router = std::make_unique<CrtpClientRouter>(link);
         router->add(*memory);
         router->add(*uploader);
     }
     ScriptedVehicle link;
     std::unique_ptr<MemoryClient> memory;
     std::unique_ptr<TrajectoryUploader> uploader;
-    std::unique_ptr<CrtpRouter> router;
+    std::unique_ptr<CrtpClientRouter> router;
 };
 
 }  // namespace

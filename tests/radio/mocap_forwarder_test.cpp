@@ -31,7 +31,7 @@ TEST(MocapForwarder, AppliesTheMarkerCalibrationAndMapsBodiesToVehicles) {
     const ns::Quat out = ns::crtp::toQuat(got[0].q);
     EXPECT_NEAR(out.angularDistance(q_bv), 0.0f, 1e-4f);  // the body's attitude, not the marker's
     EXPECT_EQ(got[1].id, 0x04);
-    EXPECT_FALSE(got[1].hasOrientation);
+    EXPECT_FALSE(got[1].has_orientation);
     const auto s = fwd.stats();
     EXPECT_EQ(s.unassigned, 1u);
     EXPECT_EQ(s.untracked, 1u);

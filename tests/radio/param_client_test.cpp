@@ -15,10 +15,10 @@ struct Rig {
     explicit Rig(std::filesystem::path cache = {}, double loss = 0.0)
         : services(fake::standardVehicle()), conn(services, loss) {
         ParamClientConfig c;
-        c.cacheDir = std::move(cache);
+        c.cache_dir = std::move(cache);
         c.clock = conn.clock();
         client = std::make_unique<ParamClient>(conn, c);
-        router = std::make_unique<CrtpRouter>(conn);
+        router = std::make_unique<CrtpClientRouter>(conn);
         router->add(*client);
     }
     void pump(std::chrono::nanoseconds dt) {
@@ -44,12 +44,12 @@ struct Rig {
             pump(1ms);
         }
         EXPECT_TRUE(r.has_value());
-        return r.value_or(ParamResult{ParamStatus::Timeout, {}, {}});
+        return r.value_or(ParamResult{ParamClientStatus::Timeout, {}, {}});
     }
     fake::FakeServices services;
     fake::FakeConnection conn;
     std::unique_ptr<ParamClient> client;
-    std::unique_ptr<CrtpRouter> router;
+    std::unique_ptr<CrtpClientRouter> router;
 };
 
 }  // namespace
@@ -59,7 +59,7 @@ TEST(ParamClient, FetchesTheTocWithProgressAndTypes) {
     std::vector<std::pair<std::size_t, std::size_t>> progress;
     const auto r = rig.fetch(&progress);
     ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_FALSE(r.fromCache);
+    EXPECT_FALSE(r.from_cache);
     const auto toc = rig.client->toc();
     ASSERT_TRUE(toc);
     ASSERT_EQ(toc->size(), rig.services.params.size());
@@ -71,7 +71,7 @@ TEST(ParamClient, FetchesTheTocWithProgressAndTypes) {
         EXPECT_EQ(e->id, i);
         EXPECT_EQ(e->type, p.type);
     }
-    EXPECT_EQ(rig.services.paramTocItemRequests, static_cast<int>(rig.services.params.size()));
+    EXPECT_EQ(rig.services.param_toc_item_requests, static_cast<int>(rig.services.params.size()));
     // Progress counts up to the total, ending at total/total.
     ASSERT_EQ(progress.size(), rig.services.params.size());
     for (std::size_t i = 0; i < progress.size(); ++i) {
@@ -89,9 +89,9 @@ TEST(ParamClient, SecondConnectLoadsTheTocFromTheDiskCache) {
     Rig second(dir.path());
     const auto r = second.fetch();
     ASSERT_TRUE(r.ok);
-    EXPECT_TRUE(r.fromCache);
-    EXPECT_EQ(second.services.paramTocInfoRequests, 1);
-    EXPECT_EQ(second.services.paramTocItemRequests, 0);
+    EXPECT_TRUE(r.from_cache);
+    EXPECT_EQ(second.services.param_toc_info_requests, 1);
+    EXPECT_EQ(second.services.param_toc_item_requests, 0);
     ASSERT_TRUE(second.client->toc());
     EXPECT_NE(second.client->toc()->find("ctrl.counter"), nullptr);
 }
@@ -114,8 +114,8 @@ TEST(ParamClient, CorruptCacheFileIsIgnoredAndRefetched) {
     Rig second(dir.path());
     const auto r = second.fetch();
     ASSERT_TRUE(r.ok);
-    EXPECT_FALSE(r.fromCache);
-    EXPECT_EQ(second.services.paramTocItemRequests,
+    EXPECT_FALSE(r.from_cache);
+    EXPECT_EQ(second.services.param_toc_item_requests,
               static_cast<int>(second.services.params.size()));
     // ...and the cache holds a good copy again.
     EXPECT_TRUE(TocCache(dir.path()).load(TocKind::Param, crc).has_value());
@@ -127,16 +127,16 @@ TEST(ParamClient, TocCrcChangeMakesTheNextConnectRefetch) {
     ASSERT_TRUE(rig.fetch().ok);
     const uint32_t old_crc = rig.client->toc()->crc();
     // Unchanged firmware: info only.
-    ASSERT_TRUE(rig.fetch().fromCache);
-    const int items_before = rig.services.paramTocItemRequests;
+    ASSERT_TRUE(rig.fetch().from_cache);
+    const int items_before = rig.services.param_toc_item_requests;
     // New firmware with one more parameter.
     rig.services.params.push_back(
         {"ctrl", "newGain", ns::crtp::param_type::kFloat, fake::floatValue(2.0f)});
     ASSERT_NE(rig.services.paramCrc(), old_crc);
     const auto r = rig.fetch();
     ASSERT_TRUE(r.ok);
-    EXPECT_FALSE(r.fromCache);
-    EXPECT_EQ(rig.services.paramTocItemRequests - items_before,
+    EXPECT_FALSE(r.from_cache);
+    EXPECT_EQ(rig.services.param_toc_item_requests - items_before,
               static_cast<int>(rig.services.params.size()));
     EXPECT_EQ(rig.client->toc()->crc(), rig.services.paramCrc());
     EXPECT_NE(rig.client->toc()->find("ctrl.newGain"), nullptr);
@@ -161,11 +161,11 @@ TEST(ParamClient, ReadReturnsTypedValues) {
     ASSERT_TRUE(rig.fetch().ok);
     std::optional<ParamResult> kp, off, cnt;
     ASSERT_EQ(rig.client->read("pid_rate.roll_kp", [&](const ParamResult& r) { kp = r; }),
-              ParamStatus::Ok);
+              ParamClientStatus::Ok);
     ASSERT_EQ(rig.client->read("ctrl.offset", [&](const ParamResult& r) { off = r; }),
-              ParamStatus::Ok);
+              ParamClientStatus::Ok);
     ASSERT_EQ(rig.client->read("ctrl.counter", [&](const ParamResult& r) { cnt = r; }),
-              ParamStatus::Ok);
+              ParamClientStatus::Ok);
     ASSERT_TRUE(rig.waitFor(kp).ok());
     ASSERT_TRUE(rig.waitFor(off).ok());
     ASSERT_TRUE(rig.waitFor(cnt).ok());
@@ -182,7 +182,7 @@ TEST(ParamClient, WriteCompletesOnlyWhenTheEchoArrives) {
     rig.conn.latency = 20ms;
     std::optional<ParamResult> r;
     ASSERT_EQ(rig.client->write("pid_rate.roll_kp", 300.0, [&](const ParamResult& x) { r = x; }),
-              ParamStatus::Ok);
+              ParamClientStatus::Ok);
     rig.pump(15ms);
     EXPECT_FALSE(r.has_value());  // request handled by the vehicle, echo still on its way
     float on_vehicle;
@@ -196,12 +196,12 @@ TEST(ParamClient, WriteCompletesOnlyWhenTheEchoArrives) {
 TEST(ParamClient, LostEchoesAreRetriedUntilConfirmed) {
     Rig rig;
     ASSERT_TRUE(rig.fetch().ok);
-    rig.services.dropParamWriteReplies = 2;
+    rig.services.drop_param_write_replies = 2;
     std::optional<ParamResult> r;
     ASSERT_EQ(rig.client->write("stabilizer.controller", 2.0, [&](const ParamResult& x) { r = x; }),
-              ParamStatus::Ok);
+              ParamClientStatus::Ok);
     ASSERT_TRUE(rig.waitFor(r).ok());
-    EXPECT_EQ(rig.services.paramWrites, 3);
+    EXPECT_EQ(rig.services.param_writes, 3);
     EXPECT_GE(rig.client->requestStats().resent, 2u);
     EXPECT_EQ(r->value->toInt(), 2);
 }
@@ -209,17 +209,17 @@ TEST(ParamClient, LostEchoesAreRetriedUntilConfirmed) {
 TEST(ParamClient, SilentVehicleGivesTimeoutAfterTheRetries) {
     Rig rig;
     ASSERT_TRUE(rig.fetch().ok);
-    rig.services.dropParamWriteReplies = 1000;
+    rig.services.drop_param_write_replies = 1000;
     std::optional<ParamResult> r;
     const auto t0 = rig.conn.now;
     ASSERT_EQ(rig.client->write("stabilizer.controller", 2.0, [&](const ParamResult& x) { r = x; }),
-              ParamStatus::Ok);
-    EXPECT_EQ(rig.waitFor(r, 10s).status, ParamStatus::Timeout);
+              ParamClientStatus::Ok);
+    EXPECT_EQ(rig.waitFor(r, 10s).status, ParamClientStatus::Timeout);
     const auto& o = rig.client->requestStats();
-    EXPECT_EQ(o.timedOut, 1u);
+    EXPECT_EQ(o.timed_out, 1u);
     // 1 + retries attempts, each waiting one timeout.
     const RequestOptions defaults;
-    EXPECT_EQ(rig.services.paramWrites, static_cast<int>(1 + defaults.retries));
+    EXPECT_EQ(rig.services.param_writes, static_cast<int>(1 + defaults.retries));
     EXPECT_GE(rig.conn.now - t0, defaults.timeout * (1 + defaults.retries));
 }
 
@@ -229,22 +229,25 @@ TEST(ParamClient, ReadOnlyParameterIsRefusedWithoutSending) {
     const int sent = rig.conn.sent;
     bool called = false;
     EXPECT_EQ(rig.client->write("deck.bcLoco", 1.0, [&](const ParamResult&) { called = true; }),
-              ParamStatus::ReadOnly);
+              ParamClientStatus::ReadOnly);
     rig.pump(50ms);
     EXPECT_FALSE(called);
     EXPECT_EQ(rig.conn.sent, sent);
-    EXPECT_EQ(rig.services.paramWrites, 0);
+    EXPECT_EQ(rig.services.param_writes, 0);
 }
 
 TEST(ParamClient, RefusesUnknownNamesOutOfRangeValuesAndCallsBeforeTheToc) {
     Rig rig;
-    EXPECT_EQ(rig.client->read("pid_rate.roll_kp", {}), ParamStatus::NoToc);
+    EXPECT_EQ(rig.client->read("pid_rate.roll_kp", {}), ParamClientStatus::NoToc);
     ASSERT_TRUE(rig.fetch().ok);
-    EXPECT_EQ(rig.client->read("pid_rate.nothing", {}), ParamStatus::UnknownName);
-    EXPECT_EQ(rig.client->write("stabilizer.controller", 300.0, {}), ParamStatus::InvalidValue);
-    EXPECT_EQ(rig.client->write("stabilizer.controller", -1.0, {}), ParamStatus::InvalidValue);
-    EXPECT_EQ(rig.client->write("pid_rate.roll_kp", std::nan(""), {}), ParamStatus::InvalidValue);
-    EXPECT_EQ(rig.services.paramWrites, 0);
+    EXPECT_EQ(rig.client->read("pid_rate.nothing", {}), ParamClientStatus::UnknownName);
+    EXPECT_EQ(rig.client->write("stabilizer.controller", 300.0, {}),
+              ParamClientStatus::InvalidValue);
+    EXPECT_EQ(rig.client->write("stabilizer.controller", -1.0, {}),
+              ParamClientStatus::InvalidValue);
+    EXPECT_EQ(rig.client->write("pid_rate.roll_kp", std::nan(""), {}),
+              ParamClientStatus::InvalidValue);
+    EXPECT_EQ(rig.services.param_writes, 0);
 }
 
 TEST(ParamClient, IntegerWritesRoundToNearest) {
@@ -252,7 +255,7 @@ TEST(ParamClient, IntegerWritesRoundToNearest) {
     ASSERT_TRUE(rig.fetch().ok);
     std::optional<ParamResult> r;
     ASSERT_EQ(rig.client->write("ctrl.offset", -3.6, [&](const ParamResult& x) { r = x; }),
-              ParamStatus::Ok);
+              ParamClientStatus::Ok);
     ASSERT_TRUE(rig.waitFor(r).ok());
     EXPECT_EQ(r->value->toInt(), -4);
 }
@@ -278,7 +281,7 @@ TEST(ParamClient, ReadAllSurvivesThirtyPercentReplyLoss) {
     std::size_t last_progress = 0;
     ASSERT_EQ(rig.client->readAll([&](std::size_t a, std::size_t) { last_progress = a; },
                                   [&](std::size_t f) { failed = f; }),
-              ParamStatus::Ok);
+              ParamClientStatus::Ok);
     for (int i = 0; i < 10000 && !failed; ++i) {
         rig.pump(1ms);
     }
@@ -310,17 +313,17 @@ TEST(ParamNumber, ConversionsRespectTypeRanges) {
 TEST(ParamClient, ReconnectWithoutDiskCacheReusesTheTocWhileTheCrcIsUnchanged) {
     Rig rig;  // no cache directory
     ASSERT_TRUE(rig.fetch().ok);
-    const int items = rig.services.paramTocItemRequests;
+    const int items = rig.services.param_toc_item_requests;
     const auto again = rig.fetch();
     ASSERT_TRUE(again.ok);
-    EXPECT_TRUE(again.fromCache);
-    EXPECT_EQ(rig.services.paramTocItemRequests, items);
-    EXPECT_EQ(rig.services.paramTocInfoRequests, 2);
+    EXPECT_TRUE(again.from_cache);
+    EXPECT_EQ(rig.services.param_toc_item_requests, items);
+    EXPECT_EQ(rig.services.param_toc_info_requests, 2);
     rig.services.params[0].name = "roll_kq";  // same count, other table: other CRC
     const auto changed = rig.fetch();
     ASSERT_TRUE(changed.ok);
-    EXPECT_FALSE(changed.fromCache);
-    EXPECT_EQ(rig.services.paramTocItemRequests, 2 * items);
+    EXPECT_FALSE(changed.from_cache);
+    EXPECT_EQ(rig.services.param_toc_item_requests, 2 * items);
     EXPECT_NE(rig.client->toc()->find("pid_rate.roll_kq"), nullptr);
     EXPECT_EQ(rig.client->toc()->find("pid_rate.roll_kp"), nullptr);
 }

@@ -63,7 +63,7 @@ TEST(RadioConnection, IdleLinkBacksOffInsteadOfSpinning) {
     EchoVehicle vehicle(*air, 0xE7E7E7E7E7);
     FixedDongleProvider radios(std::make_shared<EmulatedDongle>(air));
     RadioConnectionOptions o;
-    o.idlePollInterval = 20ms;
+    o.idle_poll_interval = 20ms;
     auto conn = openConnection("radio://0/80/2M/E7E7E7E7E7", &radios, o);
     auto* rc = dynamic_cast<RadioConnection*>(conn.get());
     ASSERT_TRUE(rc->waitConnected(1000ms));
@@ -96,7 +96,7 @@ TEST(RadioConnection, BroadcastUriSendsWithoutAck) {
     }
     EXPECT_EQ(a.peer->broadcastsDelivered(), 1u);
     EXPECT_EQ(b.peer->broadcastsDelivered(), 1u);
-    EXPECT_EQ(dongle->stats().ackFrames, 0u);
+    EXPECT_EQ(dongle->stats().ack_frames, 0u);
 }
 
 TEST(RadioConnection, OpenConnectionRejectsWithReadableErrors) {

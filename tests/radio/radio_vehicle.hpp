@@ -56,20 +56,20 @@ public:
 
     // What arrived (all guarded by mutex()).
     std::mutex& mutex() const { return m_; }
-    std::vector<Nanos> setpointTimes;
+    std::vector<Nanos> setpoint_times;
     std::vector<ns::crtp::Packet> setpoints;
-    std::vector<ns::crtp::PackedSetpoint> packedSetpoints;  // own items of packed broadcasts
+    std::vector<ns::crtp::PackedSetpoint> packed_setpoints;  // own items of packed broadcasts
     std::vector<Pose> poses;                                // own id only
-    std::vector<Nanos> estopTimes;
-    int estopBroadcastSupervisor = 0;
-    int estopBroadcastLegacy = 0;
-    int estopUnicast = 0;
-    std::vector<std::pair<Nanos, ns::crtp::HlCommand>> hlCommands;
-    uint64_t telemetrySent = 0;
-    uint64_t telemetryDropped = 0;  // downlink queue full
+    std::vector<Nanos> estop_times;
+    int estop_broadcast_supervisor = 0;
+    int estop_broadcast_legacy = 0;
+    int estop_unicast = 0;
+    std::vector<std::pair<Nanos, ns::crtp::HlCommand>> hl_commands;
+    uint64_t telemetry_sent = 0;
+    uint64_t telemetry_dropped = 0;  // downlink queue full
 
     // Services answer after this delay (vehicle-side processing + queueing latency).
-    Nanos serviceLatency{0};
+    Nanos service_latency{0};
     std::unique_ptr<FakeServices> services;
 
     // Call regularly with the dongle clock: delayed service replies, telemetry at `period`.
@@ -91,23 +91,23 @@ public:
                     out.push_back(d);
                 }
             }
-            if (telemetryPeriod.count() > 0 && now >= nextTelemetry_) {
-                nextTelemetry_ = now + telemetryPeriod;
+            if (telemetry_period.count() > 0 && now >= next_telemetry_) {
+                next_telemetry_ = now + telemetry_period;
                 std::array<uint8_t, 24> values{};
-                values[0] = static_cast<uint8_t>(telemetrySent);
+                values[0] = static_cast<uint8_t>(telemetry_sent);
                 out.push_back(*ns::crtp::encodeLogData(
                     0, static_cast<uint32_t>(now.count() / 1000000), values));
-                ++telemetrySent;
+                ++telemetry_sent;
             }
         }
         for (const auto& p : out) {
             if (!peer_->pushDownlink(p)) {
                 std::lock_guard lock(m_);
-                ++telemetryDropped;
+                ++telemetry_dropped;
             }
         }
     }
-    Nanos telemetryPeriod{0};
+    Nanos telemetry_period{0};
 
     std::size_t setpointCount() const {
         std::lock_guard lock(m_);
@@ -122,22 +122,22 @@ private:
     void onUplink(const ns::crtp::Packet& p, const ns::radio::AirInfo& info) {
         std::lock_guard lock(m_);
         using ns::crtp::Port;
-        if (p.port() == Port::SetpointGeneric && info.broadcastPipe) {
+        if (p.port() == Port::SetpointGeneric && info.broadcast_pipe) {
             // Packed setpoints: only our own item counts, as on the vehicle.
             if (const auto m = ns::crtp::decodePackedSetpoints(p)) {
                 for (std::size_t i = 0; i < m->count; ++i) {
                     if (m->items[i].id == mocapId()) {
-                        setpointTimes.push_back(info.time);
+                        setpoint_times.push_back(info.time);
                         setpoints.push_back(p);
-                        packedSetpoints.push_back(m->items[i]);
+                        packed_setpoints.push_back(m->items[i]);
                     }
                 }
             }
             return;
         }
         if (p.port() == Port::SetpointGeneric || p.port() == Port::Setpoint) {
-            if (!info.broadcastPipe) {
-                setpointTimes.push_back(info.time);
+            if (!info.broadcast_pipe) {
+                setpoint_times.push_back(info.time);
                 setpoints.push_back(p);
             }
             return;
@@ -162,28 +162,28 @@ private:
                     }
                 }
             } else if (ns::crtp::decodeLocEmergencyStop(p)) {
-                estopTimes.push_back(info.time);
-                ++estopBroadcastLegacy;
+                estop_times.push_back(info.time);
+                ++estop_broadcast_legacy;
             }
             return;
         }
         if (p.port() == Port::Supervisor && ns::crtp::decodeSupervisorEmergencyStop(p)) {
-            estopTimes.push_back(info.time);
-            if (info.broadcastPipe) {
-                ++estopBroadcastSupervisor;
+            estop_times.push_back(info.time);
+            if (info.broadcast_pipe) {
+                ++estop_broadcast_supervisor;
             } else {
-                ++estopUnicast;
+                ++estop_unicast;
             }
             return;
         }
         if (p.port() == Port::SetpointHl) {
             if (const auto c = ns::crtp::hlCommandOf(p)) {
-                hlCommands.emplace_back(info.time, *c);
+                hl_commands.emplace_back(info.time, *c);
             }
             return;
         }
         if (p.port() == Port::Param || p.port() == Port::Log) {
-            pending_.emplace_back(info.time + serviceLatency, p);
+            pending_.emplace_back(info.time + service_latency, p);
         }
     }
 
@@ -194,7 +194,7 @@ private:
     bool on_ = true;
     mutable std::mutex m_;
     std::deque<std::pair<Nanos, ns::crtp::Packet>> pending_;
-    Nanos nextTelemetry_{0};
+    Nanos next_telemetry_{0};
 };
 
 }  // namespace fake

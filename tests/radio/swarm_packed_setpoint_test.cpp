@@ -1,4 +1,4 @@
-// SwarmScheduler with packSetpoints: setpoints that fit go out three per broadcast and reach
+// SwarmScheduler with pack_setpoints: setpoints that fit go out three per broadcast and reach
 // exactly their vehicle with their own values; ones that do not fit (yaw, speed, other types)
 // stay unicast; telemetry still comes back through polls.
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@ namespace {
 
 SwarmSchedulerConfig packed() {
     SwarmSchedulerConfig c;
-    c.packSetpoints = true;
+    c.pack_setpoints = true;
     return c;
 }
 
@@ -26,7 +26,7 @@ SwarmSchedulerConfig packed() {
 TEST(SwarmPackedSetpoints, ThreePerBroadcastEachVehicleGetsItsOwn) {
     SwarmRig rig(7, SwarmRig::crazyradio2(), packed());
     for (auto& v : rig.vehicles) {
-        v->telemetryPeriod = 100ms;
+        v->telemetry_period = 100ms;
     }
     rig.run(300ms, rig.standardLoad());
     const auto s0 = rig.scheduler->stats();
@@ -39,7 +39,7 @@ TEST(SwarmPackedSetpoints, ThreePerBroadcastEachVehicleGetsItsOwn) {
     const double seconds = std::chrono::duration<double>(rig.now() - t0).count();
     const auto s1 = rig.scheduler->stats();
     // 7 vehicles at 50 Hz: 3 + 3 + 1 per 20 ms = 150 packets/s.
-    const double packets = (s1.packedSetpointPackets - s0.packedSetpointPackets) / seconds;
+    const double packets = (s1.packed_setpoint_packets - s0.packed_setpoint_packets) / seconds;
     EXPECT_NEAR(packets, 150.0, 8.0);
     for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
         auto& v = *rig.vehicles[i];
@@ -47,14 +47,14 @@ TEST(SwarmPackedSetpoints, ThreePerBroadcastEachVehicleGetsItsOwn) {
         EXPECT_GE(rate, 0.97 * 50) << i;
         EXPECT_LE(rate, 1.03 * 50) << i;
         std::lock_guard lock(v.mutex());
-        ASSERT_FALSE(v.packedSetpoints.empty());
-        EXPECT_NEAR(v.packedSetpoints.back().position_m[0], 0.1f * static_cast<float>(i), 0.001f);
-        EXPECT_NEAR(v.packedSetpoints.back().position_m[2], 1.0f, 0.001f);
+        ASSERT_FALSE(v.packed_setpoints.empty());
+        EXPECT_NEAR(v.packed_setpoints.back().position_m[0], 0.1f * static_cast<float>(i), 0.001f);
+        EXPECT_NEAR(v.packed_setpoints.back().position_m[2], 1.0f, 0.001f);
         const auto st = rig.scheduler->vehicleStats(i);
-        EXPECT_EQ(st.setpointsPacked, st.setpointsSent);
+        EXPECT_EQ(st.setpoints_packed, st.setpoints_sent);
         EXPECT_EQ(rig.scheduler->state(i), LinkState::Connected);
         // Telemetry (10 Hz) still drains through polls.
-        EXPECT_GE(rig.scheduler->link(i).stats().packetsReceived, 9u) << i;
+        EXPECT_GE(rig.scheduler->link(i).stats().packets_received, 9u) << i;
     }
 }
 
@@ -76,13 +76,13 @@ TEST(SwarmPackedSetpoints, SetpointsThatDoNotFitStayUnicast) {
     slow.velocity_m_s = {0.4f, 0.0f, 0.0f};
     rig.scheduler->submitSetpoint(1, *ns::crtp::encodeFullState(slow));
     rig.run(5ms);
-    EXPECT_EQ(rig.scheduler->vehicleStats(0).setpointsPacked, 0u);
-    EXPECT_EQ(rig.scheduler->vehicleStats(0).setpointsSent, 2u);
-    EXPECT_EQ(rig.scheduler->vehicleStats(1).setpointsPacked, 1u);
-    EXPECT_EQ(rig.scheduler->vehicleStats(1).setpointsSent, 2u);
+    EXPECT_EQ(rig.scheduler->vehicleStats(0).setpoints_packed, 0u);
+    EXPECT_EQ(rig.scheduler->vehicleStats(0).setpoints_sent, 2u);
+    EXPECT_EQ(rig.scheduler->vehicleStats(1).setpoints_packed, 1u);
+    EXPECT_EQ(rig.scheduler->vehicleStats(1).setpoints_sent, 2u);
     std::lock_guard lock(rig.vehicles[1]->mutex());
-    ASSERT_EQ(rig.vehicles[1]->packedSetpoints.size(), 1u);
-    EXPECT_NEAR(rig.vehicles[1]->packedSetpoints[0].velocity_m_s[0], 0.4f, 0.011f);
+    ASSERT_EQ(rig.vehicles[1]->packed_setpoints.size(), 1u);
+    EXPECT_NEAR(rig.vehicles[1]->packed_setpoints[0].velocity_m_s[0], 0.4f, 0.011f);
     EXPECT_EQ(rig.vehicles[1]->setpoints.size(), 2u);  // the unicast one and the packed one
 }
 
@@ -91,7 +91,7 @@ TEST(SwarmPackedSetpoints, SetpointsThatDoNotFitStayUnicast) {
 TEST(SwarmScheduler, SetpointsHeldThroughAnOutageAreDroppedNotSentLate) {
     for (const bool pack : {false, true}) {
         SwarmSchedulerConfig c;
-        c.packSetpoints = pack;
+        c.pack_setpoints = pack;
         SwarmRig rig(2, SwarmRig::crazyradio2(), c);
         rig.run(200ms);
         ASSERT_EQ(rig.scheduler->state(0), LinkState::Connected);
@@ -107,7 +107,7 @@ TEST(SwarmScheduler, SetpointsHeldThroughAnOutageAreDroppedNotSentLate) {
         rig.run(100ms);
         for (std::size_t i = 0; i < 2; ++i) {
             EXPECT_EQ(rig.vehicles[i]->setpointCount(), 0u) << pack << " " << i;
-            EXPECT_EQ(rig.scheduler->vehicleStats(i).setpointsStale, 1u) << pack << " " << i;
+            EXPECT_EQ(rig.scheduler->vehicleStats(i).setpoints_stale, 1u) << pack << " " << i;
         }
         // A fresh one goes out again.
         rig.submitSetpoints();

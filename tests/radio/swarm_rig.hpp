@@ -49,25 +49,25 @@ struct SwarmRig {
         // Slices on an absolute grid, so the overshoot of the last transfer in a slice does not
         // accumulate.
         const int64_t slices = duration.count();
-        if (nextSlice_ < now()) {
-            nextSlice_ = now();
+        if (next_slice_ < now()) {
+            next_slice_ = now();
         }
         for (int64_t k = 0; k < slices; ++k) {
             if (each_ms) {
                 each_ms(ms_);
             }
             ++ms_;
-            nextSlice_ += std::chrono::milliseconds(1);
-            scheduler->runUntil(nextSlice_);
+            next_slice_ += std::chrono::milliseconds(1);
+            scheduler->runUntil(next_slice_);
             for (auto& v : vehicles) {
                 v->tick(now());
             }
-            if (afterSlice) {
-                afterSlice();
+            if (after_slice) {
+                after_slice();
             }
         }
     }
-    std::function<void()> afterSlice;
+    std::function<void()> after_slice;
 
     // Mocap frame with every vehicle at a position that encodes its index and the frame.
     void submitFrame(int64_t frame) {
@@ -105,7 +105,7 @@ struct SwarmRig {
     std::unique_ptr<ns::radio::SwarmScheduler> scheduler;
     std::vector<std::unique_ptr<RadioVehicle>> vehicles;
     int64_t ms_ = 0;
-    Nanos nextSlice_{0};
+    Nanos next_slice_{0};
 };
 
 }  // namespace fake

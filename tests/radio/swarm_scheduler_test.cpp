@@ -58,9 +58,9 @@ TEST(SwarmScheduler, PosesArePackedTwoPerBroadcastAndDecodeToTheSubmittedPose) {
     rig.scheduler->submitPoses(frame);
     rig.run(5ms);
     const auto after = rig.scheduler->stats();
-    EXPECT_EQ(after.posePacketsSent - before.posePacketsSent, 3u);  // 6 vehicles, 2 per packet
+    EXPECT_EQ(after.pose_packets_sent - before.pose_packets_sent, 3u);  // 6 vehicles, 2 per packet
     // On the PA the three equal-size packets need two USB transfers (a pair + one).
-    EXPECT_EQ(after.broadcastUsbTransfers - before.broadcastUsbTransfers, 2u);
+    EXPECT_EQ(after.broadcast_usb_transfers - before.broadcast_usb_transfers, 2u);
     for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
         std::lock_guard lock(rig.vehicles[i]->mutex());
         ASSERT_EQ(rig.vehicles[i]->poses.size(), 1u);
@@ -80,13 +80,13 @@ TEST(SwarmScheduler, PosesWithoutOrientationGoAsPackedPositionsFourPerPacket) {
         MocapPose p;
         p.id = v->mocapId();
         p.z_m = 2.0f;
-        p.hasOrientation = false;
+        p.has_orientation = false;
         frame.push_back(p);
     }
     const auto before = rig.scheduler->stats();
     rig.scheduler->submitPoses(frame);
     rig.run(5ms);
-    EXPECT_EQ(rig.scheduler->stats().posePacketsSent - before.posePacketsSent, 2u);
+    EXPECT_EQ(rig.scheduler->stats().pose_packets_sent - before.pose_packets_sent, 2u);
     for (auto& v : rig.vehicles) {
         ASSERT_EQ(v->poseCount(), 1u);
     }
@@ -105,8 +105,8 @@ TEST(SwarmScheduler, NewFrameSupersedesUnsentPosesAndOtherBodiesAreNotSent) {
     rig.scheduler->submitPoses(frame);  // before anything went out
     rig.run(5ms);
     const auto after = rig.scheduler->stats();
-    EXPECT_EQ(after.posePacketsSuperseded - before.posePacketsSuperseded, 2u);
-    EXPECT_EQ(after.posePacketsSent - before.posePacketsSent, 2u);
+    EXPECT_EQ(after.pose_packets_superseded - before.pose_packets_superseded, 2u);
+    EXPECT_EQ(after.pose_packets_sent - before.pose_packets_sent, 2u);
 }
 
 TEST(SwarmScheduler, SaturatedChannelSharesUnicastFairly) {
@@ -127,7 +127,7 @@ TEST(SwarmScheduler, SaturatedChannelSharesUnicastFairly) {
     EXPECT_GT(*mn, 20u);
     EXPECT_LE(*mx - *mn, 2u) << "round-robin gives every vehicle the same number of slots";
     for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
-        EXPECT_GT(rig.scheduler->vehicleStats(i).setpointsSuperseded, 0u);
+        EXPECT_GT(rig.scheduler->vehicleStats(i).setpoints_superseded, 0u);
     }
 }
 
@@ -140,23 +140,23 @@ TEST(SwarmScheduler, RequestsStillProgressUnderSetpointSaturation) {
     ParamClientConfig pc;
     pc.clock = [&] { return rig.now(); };
     ParamClient client(rig.scheduler->link(3), pc);
-    CrtpRouter router(rig.scheduler->link(3));
+    CrtpClientRouter router(rig.scheduler->link(3));
     router.add(client);
     std::optional<TocFetcher::Result> toc;
     client.fetchToc({}, [&](const TocFetcher::Result& r) { toc = r; });
-    rig.afterSlice = [&] { router.tick(); };
+    rig.after_slice = [&] { router.tick(); };
     rig.run(3000ms, [&](int64_t) { rig.submitSetpoints(); });
     const auto st = client.requestStats();
     const auto vs = rig.scheduler->vehicleStats(3);
     ASSERT_TRUE(toc.has_value()) << st.sent << " " << st.answered << " " << st.resent << " "
-                                 << vs.requestTransfers << " " << vs.setpointsSent << " "
-                                 << vs.link.packetsReceived << " " << toString(vs.state);
+                                 << vs.request_transfers << " " << vs.setpoints_sent << " "
+                                 << vs.link.packets_received << " " << toString(vs.state);
     EXPECT_TRUE(toc->ok) << toc->error;
 }
 
 TEST(SwarmScheduler, EmergencyStopGoesAheadOfAFullScheduleAndIsRepeated) {
     SwarmSchedulerConfig sc;
-    sc.emergencyRepeats = 4;
+    sc.emergency_repeats = 4;
     SwarmRig rig(10, SwarmRig::crazyradioPA(), sc);
     for (auto& v : rig.vehicles) {
         v->services = std::make_unique<fake::FakeServices>(fake::standardVehicle());
@@ -175,28 +175,28 @@ TEST(SwarmScheduler, EmergencyStopGoesAheadOfAFullScheduleAndIsRepeated) {
     for (std::size_t i = 0; i < rig.vehicles.size(); ++i) {
         auto& v = *rig.vehicles[i];
         std::lock_guard lock(v.mutex());
-        EXPECT_EQ(v.estopBroadcastSupervisor, 4) << i;
-        EXPECT_EQ(v.estopBroadcastLegacy, 4) << i;
-        EXPECT_EQ(v.estopUnicast, 1) << i;
-        ASSERT_FALSE(v.estopTimes.empty());
+        EXPECT_EQ(v.estop_broadcast_supervisor, 4) << i;
+        EXPECT_EQ(v.estop_broadcast_legacy, 4) << i;
+        EXPECT_EQ(v.estop_unicast, 1) << i;
+        ASSERT_FALSE(v.estop_times.empty());
         // The first copy is the very next thing on air: within the control transfers of one
         // switch to broadcast plus one packet.
-        EXPECT_LT(v.estopTimes.front() - t_stop, 4ms) << i;
+        EXPECT_LT(v.estop_times.front() - t_stop, 4ms) << i;
         // ...and every vehicle also has its acknowledged unicast e-stop before any setpoint
         // submitted earlier got to it.
         const auto first_setpoint_after =
-            std::find_if(v.setpointTimes.begin(), v.setpointTimes.end(),
+            std::find_if(v.setpoint_times.begin(), v.setpoint_times.end(),
                          [&](fake::Nanos t) { return t > t_stop; });
-        if (first_setpoint_after != v.setpointTimes.end()) {
-            EXPECT_GT(*first_setpoint_after, v.estopTimes.back()) << i;
+        if (first_setpoint_after != v.setpoint_times.end()) {
+            EXPECT_GT(*first_setpoint_after, v.estop_times.back()) << i;
         }
     }
 }
 
 TEST(SwarmScheduler, BroadcastCommandsAreRepeatedAndSpaced) {
     SwarmSchedulerConfig sc;
-    sc.commandRepeats = 5;
-    sc.repeatSpacing = 2ms;
+    sc.command_repeats = 5;
+    sc.repeat_spacing = 2ms;
     SwarmRig rig(5, SwarmRig::crazyradio2(), sc);
     rig.run(200ms, rig.standardLoad());
     ASSERT_TRUE(rig.scheduler->takeoffAll(1.0f, 2.0f));
@@ -205,14 +205,14 @@ TEST(SwarmScheduler, BroadcastCommandsAreRepeatedAndSpaced) {
     for (auto& v : rig.vehicles) {
         std::lock_guard lock(v->mutex());
         std::vector<fake::Nanos> takeoffs, lands;
-        for (const auto& [t, c] : v->hlCommands) {
+        for (const auto& [t, c] : v->hl_commands) {
             (c == ns::crtp::HlCommand::Takeoff2 ? takeoffs : lands).push_back(t);
         }
         EXPECT_EQ(takeoffs.size(), 5u);
         EXPECT_EQ(lands.size(), 5u);
         // Copies of one command never back to back: at least the spacing, interleaved.
         std::vector<fake::Nanos> all;
-        for (const auto& [t, c] : v->hlCommands) {
+        for (const auto& [t, c] : v->hl_commands) {
             all.push_back(t);
         }
         for (std::size_t k = 1; k < all.size(); ++k) {
@@ -223,7 +223,7 @@ TEST(SwarmScheduler, BroadcastCommandsAreRepeatedAndSpaced) {
     const auto since = rig.now() - 100ms;  // not under a vehicle lock: the dongle locks first
     for (auto& v : rig.vehicles) {
         std::lock_guard lock(v->mutex());
-        EXPECT_GE(countSince(v->setpointTimes, since), 4u);
+        EXPECT_GE(countSince(v->setpoint_times, since), 4u);
     }
 }
 
@@ -234,7 +234,7 @@ TEST(SwarmScheduler, BroadcastsDoNotCostControlTransfersOnACrazyradio2) {
     rig.run(300ms, rig.standardLoad());
     const auto before = rig.dongle->stats();
     rig.run(500ms, rig.standardLoad());
-    EXPECT_EQ(rig.dongle->stats().controlTransfers, before.controlTransfers);
+    EXPECT_EQ(rig.dongle->stats().control_transfers, before.control_transfers);
 }
 
 TEST(SwarmScheduler, RejectsAVehicleOnAnotherChannel) {
@@ -295,7 +295,7 @@ TEST(SwarmRadio, WorkerThreadsServeTheSwarmInRealTime) {
     auto air = std::make_shared<EmulatedAir>();
     EmulatedDongleConfig c;
     c.model = DongleModel::Crazyradio2;
-    c.realTime = true;
+    c.real_time = true;
     auto d = std::make_shared<EmulatedDongle>(air, c);
     SwarmRadio swarm({d});
     std::vector<std::unique_ptr<fake::RadioVehicle>> vehicles;

@@ -22,14 +22,14 @@ namespace {
 struct Session {
     Session(SwarmRig& rig, const std::filesystem::path& cache) {
         ParamClientConfig pc;
-        pc.cacheDir = cache;
+        pc.cache_dir = cache;
         pc.clock = [&rig] { return rig.now(); };
         LogClientConfig lc;
-        lc.cacheDir = cache;
+        lc.cache_dir = cache;
         lc.clock = pc.clock;
         params = std::make_unique<ParamClient>(rig.scheduler->link(0), pc);
         logs = std::make_unique<LogClient>(rig.scheduler->link(0), lc);
-        router = std::make_unique<CrtpRouter>(rig.scheduler->link(0));
+        router = std::make_unique<CrtpClientRouter>(rig.scheduler->link(0));
         router->add(*params);
         router->add(*logs);
     }
@@ -51,7 +51,7 @@ struct Session {
     }
     std::unique_ptr<ParamClient> params;
     std::unique_ptr<LogClient> logs;
-    std::unique_ptr<CrtpRouter> router;
+    std::unique_ptr<CrtpClientRouter> router;
 };
 
 // Power the vehicle off long enough for the link to notice, then on with `firmware`.
@@ -81,9 +81,9 @@ TEST(TocCrcChange, SameFirmwareUsesTheCacheNewFirmwareIsRefetched) {
         Session s(rig, cache.path());
         const auto [p, l] = s.fetch(rig);
         ASSERT_TRUE(p.ok && l.ok) << p.error << " / " << l.error;
-        EXPECT_FALSE(p.fromCache);
-        EXPECT_FALSE(l.fromCache);
-        EXPECT_EQ(rig.vehicles[0]->services->paramTocItemRequests,
+        EXPECT_FALSE(p.from_cache);
+        EXPECT_FALSE(l.from_cache);
+        EXPECT_EQ(rig.vehicles[0]->services->param_toc_item_requests,
                   static_cast<int>(v1.params.size()));
         param_crc = p.toc->crc();
         log_crc = l.toc->crc();
@@ -95,19 +95,19 @@ TEST(TocCrcChange, SameFirmwareUsesTheCacheNewFirmwareIsRefetched) {
         Session s(rig, cache.path());
         const auto [p, l] = s.fetch(rig);
         ASSERT_TRUE(p.ok && l.ok);
-        EXPECT_TRUE(p.fromCache);
-        EXPECT_TRUE(l.fromCache);
+        EXPECT_TRUE(p.from_cache);
+        EXPECT_TRUE(l.from_cache);
         EXPECT_EQ(p.toc->crc(), param_crc);
-        EXPECT_EQ(rig.vehicles[0]->services->paramTocInfoRequests, 1);
-        EXPECT_EQ(rig.vehicles[0]->services->paramTocItemRequests, 0);
-        EXPECT_EQ(rig.vehicles[0]->services->logTocItemRequests, 0);
+        EXPECT_EQ(rig.vehicles[0]->services->param_toc_info_requests, 1);
+        EXPECT_EQ(rig.vehicles[0]->services->param_toc_item_requests, 0);
+        EXPECT_EQ(rig.vehicles[0]->services->log_toc_item_requests, 0);
     }
 
     // Restart with new firmware: one more parameter and log variable, so both CRCs change.
     fake::FakeServices v2 = v1;
     v2.params.push_back(
         {"firmware", "revision", ns::crtp::param_type::kUint16, fake::intValue(2, 2)});
-    v2.logVars.push_back({"pm", "current", ns::crtp::LogType::Float, 0.25f});
+    v2.log_vars.push_back({"pm", "current", ns::crtp::LogType::Float, 0.25f});
     ASSERT_NE(v2.paramCrc(), param_crc);
     ASSERT_NE(v2.logCrc(), log_crc);
     restart(rig, v2);
@@ -115,18 +115,18 @@ TEST(TocCrcChange, SameFirmwareUsesTheCacheNewFirmwareIsRefetched) {
         Session s(rig, cache.path());
         const auto [p, l] = s.fetch(rig);
         ASSERT_TRUE(p.ok && l.ok);
-        EXPECT_FALSE(p.fromCache);
-        EXPECT_FALSE(l.fromCache);
+        EXPECT_FALSE(p.from_cache);
+        EXPECT_FALSE(l.from_cache);
         EXPECT_EQ(p.toc->crc(), v2.paramCrc());
         EXPECT_EQ(l.toc->crc(), v2.logCrc());
-        EXPECT_EQ(rig.vehicles[0]->services->paramTocItemRequests,
+        EXPECT_EQ(rig.vehicles[0]->services->param_toc_item_requests,
                   static_cast<int>(v2.params.size()));
-        EXPECT_EQ(rig.vehicles[0]->services->logTocItemRequests,
-                  static_cast<int>(v2.logVars.size()));
+        EXPECT_EQ(rig.vehicles[0]->services->log_toc_item_requests,
+                  static_cast<int>(v2.log_vars.size()));
         // The new parameter is usable at once.
         std::optional<ParamResult> read;
         ASSERT_EQ(s.params->read("firmware.revision", [&](const ParamResult& r) { read = r; }),
-                  ParamStatus::Ok);
+                  ParamClientStatus::Ok);
         for (int ms = 0; ms < 1000 && !read; ms += 5) {
             rig.run(5ms);
             s.router->tick();

@@ -47,7 +47,7 @@ public:
     void push(const std::vector<uint8_t>& bytes) {
         std::lock_guard lock(m_);
         ::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&client_),
-                 clientLen_);
+                 client_len_);
     }
 
 private:
@@ -67,7 +67,7 @@ private:
             }
             std::lock_guard lock(m_);
             client_ = from;
-            clientLen_ = fl;
+            client_len_ = fl;
             got_.emplace_back(buf, buf + n);
             ::sendto(fd_, buf, static_cast<std::size_t>(n), 0, reinterpret_cast<sockaddr*>(&from),
                      fl);
@@ -80,7 +80,7 @@ private:
     std::mutex m_;
     std::vector<std::vector<uint8_t>> got_;
     sockaddr_storage client_{};
-    socklen_t clientLen_ = 0;
+    socklen_t client_len_ = 0;
 };
 
 ns::crtp::Packet packet(uint8_t port, uint8_t channel, std::vector<uint8_t> payload) {
@@ -124,8 +124,8 @@ TEST(UdpConnection, OneCrtpPacketPerDatagramWithoutChecksum) {
     EXPECT_EQ(wire[1].size(), 31u);
     EXPECT_EQ(wire[2], (std::vector<uint8_t>{0xD1}));
     EXPECT_EQ(conn->state(), LinkState::Connected);
-    EXPECT_EQ(conn->stats().packetsSent, 3u);
-    EXPECT_EQ(conn->stats().packetsReceived, 3u);
+    EXPECT_EQ(conn->stats().packets_sent, 3u);
+    EXPECT_EQ(conn->stats().packets_received, 3u);
     EXPECT_EQ(conn->uri(), "udp://127.0.0.1:" + std::to_string(server.port()));
 }
 

@@ -13,7 +13,7 @@ TEST(Uri, ParsesCflibRadioUri) {
     EXPECT_EQ(u.dongle.kind, DongleSelector::Kind::Index);
     EXPECT_EQ(u.dongle.index, 0u);
     EXPECT_EQ(u.channel, 80);
-    EXPECT_EQ(u.dataRate, DataRate::k2M);
+    EXPECT_EQ(u.data_rate, DataRate::k2M);
     EXPECT_EQ(u.address, 0xE7E7E7E701ull);
     EXPECT_TRUE(u.safelink());
     EXPECT_TRUE(u.autoping());
@@ -22,7 +22,7 @@ TEST(Uri, ParsesCflibRadioUri) {
     const RadioSettings s = u.radioSettings();
     EXPECT_EQ(s.channel, 80);
     EXPECT_EQ(s.address, 0xE7E7E7E701ull);
-    EXPECT_TRUE(s.ackEnable);
+    EXPECT_TRUE(s.ack_enable);
 }
 
 TEST(Uri, CanonicalStringsRoundTrip) {
@@ -54,7 +54,7 @@ TEST(Uri, CanonicalStringsRoundTrip) {
 TEST(Uri, CflibDefaultsAndPadding) {
     const Uri a = parseUri("radio://0");
     EXPECT_EQ(a.channel, 2);
-    EXPECT_EQ(a.dataRate, DataRate::k2M);
+    EXPECT_EQ(a.data_rate, DataRate::k2M);
     EXPECT_EQ(a.address, kDefaultAddress);
     EXPECT_EQ(formatUri(a), "radio://0/2/2M/E7E7E7E7E7");
 
@@ -87,12 +87,12 @@ TEST(Uri, BroadcastSchemeUsesPipeOneAddressWithoutAck) {
     EXPECT_TRUE(b.broadcast());
     EXPECT_FALSE(b.safelink());
     EXPECT_FALSE(b.autoping());
-    EXPECT_FALSE(b.radioSettings().ackEnable);
+    EXPECT_FALSE(b.radioSettings().ack_enable);
     EXPECT_EQ(broadcastUriFor(parseUri("radio://0/80/2M/E7E7E7E705")), b);
 
     const Uri f = parseUri("radio://0/80/2M/FFE7E7E7E7?broadcast=1");
     EXPECT_TRUE(f.broadcast());
-    EXPECT_FALSE(f.radioSettings().ackEnable);
+    EXPECT_FALSE(f.radioSettings().ack_enable);
 }
 
 TEST(Uri, UdpHostAndPort) {

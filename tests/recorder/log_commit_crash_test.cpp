@@ -56,8 +56,8 @@ TEST(LogCommitCrash, FastProducerKilledKeepsAllButTheLastHalfSecondOfLogTime) {
     const auto path = dir.file("fast.nslog");
     runKilledChild([&] {
         WriterOptions o;
-        o.commitInterval_s = 60.0;
-        o.maxUncommittedLog_s = 0.4;
+        o.commit_interval_s = 60.0;
+        o.max_uncommitted_log_s = 0.4;
         auto w = LogWriter::create(path, o);
         if (!w) {
             _exit(4);

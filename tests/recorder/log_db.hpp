@@ -19,7 +19,7 @@ struct Chunk {
     int64_t n = 0;
     double vmin = 0.0, vmax = 0.0;
     std::vector<std::pair<double, double>> samples;  // absolute t_s, value
-    bool blobOk = false;
+    bool blob_ok = false;
 };
 
 class LogDb {
@@ -81,8 +81,8 @@ public:
             c.vmax = sqlite3_column_double(s, 5);
             const auto* b = static_cast<const unsigned char*>(sqlite3_column_blob(s, 6));
             const int bytes = sqlite3_column_bytes(s, 6);
-            c.blobOk = bytes == 8 * c.n;
-            for (int i = 0; c.blobOk && i < c.n; ++i) {
+            c.blob_ok = bytes == 8 * c.n;
+            for (int i = 0; c.blob_ok && i < c.n; ++i) {
                 auto f = [&](int at) {
                     const uint32_t u = uint32_t(b[at]) | uint32_t(b[at + 1]) << 8 |
                                        uint32_t(b[at + 2]) << 16 | uint32_t(b[at + 3]) << 24;

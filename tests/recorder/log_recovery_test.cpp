@@ -260,7 +260,7 @@ TEST(LogRecovery, WriterRejectsImpossibleTimes) {
     w->event(1e300, v, "note", "x");
     w->param(-1e300, v, "a.b", 1.0);
     w->close();
-    EXPECT_EQ(w->stats().samplesRejected, 2u);
+    EXPECT_EQ(w->stats().samples_rejected, 2u);
     rectest::LogDb db(path);
     EXPECT_EQ(db.scalar("SELECT count(*) FROM events"), "0");
     EXPECT_EQ(db.scalar("SELECT count(*) FROM params"), "0");

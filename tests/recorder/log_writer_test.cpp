@@ -42,7 +42,7 @@ TEST(LogWriter, RoundTripOfSamplesEventsParamsAndMeta) {
     {
         WriterOptions o;
         o.source = "sim";
-        o.startUnix_s = 1.7e9;
+        o.start_unix_s = 1.7e9;
         auto w = make(path, o);
         const int v0 = w->addVehicle({"cf1", "radio://0/80/2M/E7E7E7E701", 3});
         const int v1 = w->addVehicle({"cf2", "", std::nullopt});
@@ -66,9 +66,9 @@ TEST(LogWriter, RoundTripOfSamplesEventsParamsAndMeta) {
         w->setMeta("scenario", "hover");
         w->close();
         const auto st = w->stats();
-        EXPECT_EQ(st.samplesQueued, 600u);
-        EXPECT_EQ(st.samplesCommitted, 600u);
-        EXPECT_EQ(st.samplesRejected, 3u);
+        EXPECT_EQ(st.samples_queued, 600u);
+        EXPECT_EQ(st.samples_committed, 600u);
+        EXPECT_EQ(st.samples_rejected, 3u);
         EXPECT_TRUE(w->ok()) << w->error();
     }
     LogDb db(path);
@@ -92,7 +92,7 @@ TEST(LogWriter, RoundTripOfSamplesEventsParamsAndMeta) {
     for (int c : {0, 1}) {
         std::vector<std::pair<double, double>> got;
         for (const auto& k : db.chunks("channel_id=" + std::to_string(c))) {
-            ASSERT_TRUE(k.blobOk);
+            ASSERT_TRUE(k.blob_ok);
             got.insert(got.end(), k.samples.begin(), k.samples.end());
         }
         ASSERT_EQ(got.size(), 300u);
@@ -117,7 +117,7 @@ TEST(LogWriter, ChunksHoldAtMost512SamplesAndHalfASecond) {
     const auto path = dir.file("c.nslog");
     {
         WriterOptions o;
-        o.commitInterval_s = 10.0;  // only the chunk rules cut (and the final commit)
+        o.commit_interval_s = 10.0;  // only the chunk rules cut (and the final commit)
         auto w = make(path, o);
         const int v = w->addVehicle({"cf1", "", {}});
         const int fast = w->channel(v, "fast", "", ChannelKind::Telemetry);  // 2 kHz
@@ -137,7 +137,7 @@ TEST(LogWriter, ChunksHoldAtMost512SamplesAndHalfASecond) {
     for (const auto& c : fast) {
         EXPECT_LE(c.n, 512);
         EXPECT_LE(c.t1_s - c.t0_s, 0.5 + 1e-12);
-        EXPECT_TRUE(c.blobOk);
+        EXPECT_TRUE(c.blob_ok);
         EXPECT_DOUBLE_EQ(c.vmin, c.samples.front().second);
         EXPECT_DOUBLE_EQ(c.vmax, c.samples.back().second);
         EXPECT_NEAR(c.t1_s, c.samples.back().first, 1e-6);
@@ -161,7 +161,7 @@ TEST(LogWriter, CommitsPeriodicallyWhileRecording) {
     TempDir dir;
     const auto path = dir.file("p.nslog");
     WriterOptions o;
-    o.commitInterval_s = 0.1;
+    o.commit_interval_s = 0.1;
     auto w = make(path, o);
     const int c = w->channel(w->addVehicle({"cf1", "", {}}), "x", "", ChannelKind::Telemetry);
     for (int i = 0; i < 10; ++i) {
@@ -184,8 +184,8 @@ TEST(LogWriter, OutOfOrderSampleOfAChannelIsRejected) {
     w->sample(c, 0.5, 2);
     w->sample(c, 1.0, 3);  // equal time is fine
     w->close();
-    EXPECT_EQ(w->stats().samplesRejected, 1u);
-    EXPECT_EQ(w->stats().samplesCommitted, 2u);
+    EXPECT_EQ(w->stats().samples_rejected, 1u);
+    EXPECT_EQ(w->stats().samples_committed, 2u);
 }
 
 TEST(LogWriter, UnwritablePathGivesAClearError) {
@@ -226,7 +226,7 @@ TEST(LogWriter, FullDiskIsReportedAndWhatWasCommittedStays) {
     TempDir dir;
     const auto path = dir.file("full.nslog");
     WriterOptions o;
-    o.maxPageCount = 40;  // 40 pages of 4 KiB: the "disk" fills after ~100 kB
+    o.max_page_count = 40;  // 40 pages of 4 KiB: the "disk" fills after ~100 kB
     auto w = make(path, o);
     const int c = w->channel(w->addVehicle({"cf1", "", {}}), "x", "", ChannelKind::Telemetry);
     for (int i = 0; i < 100; ++i) {
@@ -245,8 +245,8 @@ TEST(LogWriter, FullDiskIsReportedAndWhatWasCommittedStays) {
     w->flush();
     EXPECT_FALSE(w->ok());
     EXPECT_NE(w->error().find("full"), std::string::npos) << w->error();
-    EXPECT_GE(w->stats().failedCommits, 1u);
-    EXPECT_GT(w->stats().samplesDropped, 0u);
+    EXPECT_GE(w->stats().failed_commits, 1u);
+    EXPECT_GT(w->stats().samples_dropped, 0u);
     w->close();
     LogDb db(path);
     EXPECT_GE(std::stoi(db.scalar("SELECT sum(n) FROM chunks")), 100);
@@ -256,8 +256,8 @@ TEST(LogWriter, FullDiskIsReportedAndWhatWasCommittedStays) {
 TEST(LogWriter, FullQueueDropsInsteadOfGrowing) {
     TempDir dir;
     WriterOptions o;
-    o.maxQueuedSamples = 1000;
-    o.commitInterval_s = 10.0;
+    o.max_queued_samples = 1000;
+    o.commit_interval_s = 10.0;
     auto w = make(dir.file("q.nslog"), o);
     const int c = w->channel(w->addVehicle({"cf1", "", {}}), "x", "", ChannelKind::Telemetry);
     for (int i = 0; i < 5000; ++i) {
@@ -265,10 +265,10 @@ TEST(LogWriter, FullQueueDropsInsteadOfGrowing) {
     }
     w->close();
     const auto st = w->stats();
-    EXPECT_EQ(st.samplesQueued + st.samplesDropped, 5000u);
-    EXPECT_GT(st.samplesDropped, 0u);
-    EXPECT_LE(st.samplesQueued, 2000u);  // at most the cap per commit
-    EXPECT_EQ(st.samplesCommitted, st.samplesQueued);
+    EXPECT_EQ(st.samples_queued + st.samples_dropped, 5000u);
+    EXPECT_GT(st.samples_dropped, 0u);
+    EXPECT_LE(st.samples_queued, 2000u);  // at most the cap per commit
+    EXPECT_EQ(st.samples_committed, st.samples_queued);
 }
 
 // A recording process killed with SIGKILL: the file opens and holds everything up to at most
@@ -313,7 +313,7 @@ TEST(LogWriter, SigkillLosesAtMostTheLastSecond) {
     EXPECT_LE(last, killed_s);
     EXPECT_GT(last, killed_s - 1.0) << "lost " << killed_s - last << " s";
     for (const auto& c : db.chunks()) {
-        EXPECT_TRUE(c.blobOk);
+        EXPECT_TRUE(c.blob_ok);
     }
 }
 
@@ -341,10 +341,10 @@ TEST(LogWriter, ThroughputFarAboveTenVehiclesAt100Hz) {
     w->close();
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto st = w->stats();
-    ASSERT_EQ(st.samplesCommitted, static_cast<uint64_t>(steps) * ch.size());
-    const double rate = st.samplesCommitted / s;
+    ASSERT_EQ(st.samples_committed, static_cast<uint64_t>(steps) * ch.size());
+    const double rate = st.samples_committed / s;
     std::printf("record_rate_samples_per_s %.0f (%llu samples in %.3f s, %llu chunks)\n", rate,
-                static_cast<unsigned long long>(st.samplesCommitted), s,
-                static_cast<unsigned long long>(st.chunksCommitted));
+                static_cast<unsigned long long>(st.samples_committed), s,
+                static_cast<unsigned long long>(st.chunks_committed));
     EXPECT_GT(rate, 10 * 30000.0);  // ten times the need, on a loaded machine
 }

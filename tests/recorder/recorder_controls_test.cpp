@@ -44,8 +44,8 @@ TEST(RecorderControls, RecordButtonRecordsAndTheIndicatorShowsIt) {
     QMainWindow window;
     ns::station::RecorderConfig rc;
     rc.folder = dir.path();
-    rc.autoRecord = false;
-    rc.commitInterval_s = 0.1;
+    rc.auto_record = false;
+    rc.commit_interval_s = 0.1;
     auto* c = new ns::ui::RecorderControls(st, &window, rc);
     EXPECT_FALSE(c->autoBox()->isChecked());
     c->autoBox()->setChecked(true);

@@ -30,14 +30,14 @@ TEST(StationRecorder, AutoRecordsAFlightWithTelemetryMocapSetpointsAndEvents) {
     rig::Options o;
     o.vehicles = 2;
     o.station = [](ns::station::StationConfig& c) {
-        c.telemetryVariables = {"event.landing", "event.collision", "ctrl.thrust"};
+        c.telemetry_variables = {"event.landing", "event.collision", "ctrl.thrust"};
     };
     rig::ServeRig r(o);
     ns::station::RecorderConfig rc;
     rc.folder = dir.path() / "recordings";
-    rc.autoStopAfter_s = 1.0;
+    rc.auto_stop_after_s = 1.0;
     ns::station::StationRecorder rec(*r.station, rc);
-    r.afterTick = [&] { rec.onTick(); };
+    r.after_tick = [&] { rec.onTick(); };
 
     // Connecting is not flying: nothing is recorded yet.
     std::string why;
@@ -124,9 +124,9 @@ TEST(StationRecorder, ManualStartStopAndParamWrites) {
     rig::ServeRig r(o);
     ns::station::RecorderConfig rc;
     rc.folder = dir.path();
-    rc.autoRecord = false;
+    rc.auto_record = false;
     ns::station::StationRecorder rec(*r.station, rc);
-    r.afterTick = [&] { rec.onTick(); };
+    r.after_tick = [&] { rec.onTick(); };
     ASSERT_TRUE(r.station->connect().ok);
     ASSERT_TRUE(r.runUntil([&] { return r.all([](auto& s) { return s.connect.ready(); }); }, 60s));
 
@@ -168,7 +168,7 @@ TEST(StationRecorder, UnwritableFolderIsReportedAndNothingBreaks) {
     ns::station::RecorderConfig rc;
     rc.folder = dir.path() / "plainfile" / "recordings";
     ns::station::StationRecorder rec(*r.station, rc);
-    r.afterTick = [&] { rec.onTick(); };
+    r.after_tick = [&] { rec.onTick(); };
     EXPECT_FALSE(rec.start());
     EXPECT_NE(rec.info().error.find("plainfile"), std::string::npos) << rec.info().error;
     std::string why;

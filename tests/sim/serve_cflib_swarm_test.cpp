@@ -85,7 +85,7 @@ struct SwarmRig {
                       << int(request.channel());
         return {};
     }
-    VehicleSnapshot snap(std::size_t i) { return rig.engine.snapshot(i); }
+    SimVehicleSnapshot snap(std::size_t i) { return rig.engine.snapshot(i); }
 
     test::Rig rig;
     std::vector<std::vector<crtp::Packet>> inbox;
@@ -100,7 +100,7 @@ struct Link {
     std::size_t i;
 };
 
-bool down(const VehicleSnapshot& s) {
+bool down(const SimVehicleSnapshot& s) {
     return !s.motors_on && s.position_m.z() < 0.05;
 }
 
@@ -341,7 +341,7 @@ TEST(ServeCflibSwarm, CloseLinkAfterAHighLevelLandingKeepsTheVehicleDown) {
         double max_z = 0.0;
         bool motors = false;
         s.run(3.0, [&] {
-            const VehicleSnapshot v = s.snap(0);
+            const SimVehicleSnapshot v = s.snap(0);
             max_z = std::max(max_z, v.position_m.z());
             motors = motors || v.motors_on;
         });

@@ -104,7 +104,7 @@ TEST(ServeCli, AHighLevelTakeoffFliesOnTheDefaultConfiguration) {
     const auto replies = rig.replies(0, crtp::Port::SetpointHl);
     ASSERT_FALSE(replies.empty());
     EXPECT_EQ(crtp::decodeHlReply(replies.front())->result, 0);
-    const VehicleSnapshot s = rig.engine.snapshot(0);
+    const SimVehicleSnapshot s = rig.engine.snapshot(0);
     EXPECT_EQ(s.state, FlightState::Flying);
     EXPECT_NEAR(s.position_m.z(), 0.4, 0.08);
 }

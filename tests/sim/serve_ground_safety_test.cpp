@@ -29,7 +29,7 @@ crtp::Packet land2(float h, float d) {
     return crtp::encodeHlLand2(t);
 }
 
-bool down(const VehicleSnapshot& s) {
+bool down(const SimVehicleSnapshot& s) {
     return (s.state == FlightState::Landed || s.state == FlightState::Idle ||
             s.state == FlightState::Emergency) &&
            !s.motors_on;
@@ -62,7 +62,7 @@ TEST(ServeGroundSafety, ZeroRpytAfterALandingKeepsTheVehicleDown) {
         double max_z = 0.0;
         bool motors = false;
         rig.each_tick = [&](double) {
-            const VehicleSnapshot s = rig.engine.snapshot(0);
+            const SimVehicleSnapshot s = rig.engine.snapshot(0);
             max_z = std::max(max_z, s.position_m.z());
             motors = motors || s.motors_on;
         };
@@ -114,7 +114,7 @@ TEST(ServeGroundSafety, ZeroAttitudeGainsMidHoverAreRefused) {
     writeFloatParam(rig, "attCtl", "kpX", 0.0f);
     writeFloatParam(rig, "attCtl", "kdX", 0.0f);
     rig.run(10.0);
-    const VehicleSnapshot s = rig.engine.snapshot(0);
+    const SimVehicleSnapshot s = rig.engine.snapshot(0);
     EXPECT_EQ(s.state, FlightState::Flying);
     EXPECT_NEAR(s.position_m.z(), 0.8, 0.05);
     const Vec3d up = s.q_bv * Vec3d::UnitZ();

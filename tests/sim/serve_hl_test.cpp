@@ -53,8 +53,8 @@ TEST(ServeHighLevel, GroupMaskedTakeoffGoToAndLand) {
         rig.run(0.001);
     }
     rig.run(4.0);
-    VehicleSnapshot s0 = rig.engine.snapshot(0);
-    const VehicleSnapshot s1 = rig.engine.snapshot(1);
+    SimVehicleSnapshot s0 = rig.engine.snapshot(0);
+    const SimVehicleSnapshot s1 = rig.engine.snapshot(1);
     EXPECT_EQ(s0.state, FlightState::Flying);
     EXPECT_NEAR(s0.position_m.z(), 0.5, 0.05);
     EXPECT_NEAR(s0.position_m.x(), start0.x(), 0.05);
@@ -97,7 +97,7 @@ TEST(ServeHighLevel, GroupMaskedTakeoffGoToAndLand) {
     rig.broadcast(land2(0x01, 0.0f, 2.0f));
     const double landed = rig.until(
         [&] {
-            const VehicleSnapshot s = rig.engine.snapshot(0);
+            const SimVehicleSnapshot s = rig.engine.snapshot(0);
             return s.state == FlightState::Landed && !s.motors_on;
         },
         8.0);
@@ -119,7 +119,7 @@ TEST(ServeHighLevel, TakeoffWithVelocityAndStop) {
     t.velocity_m_s = 0.0f;  // hlCommander.vtoff
     rig.engine.post(0, crtp::encodeHlTakeoffWithVelocity(t));
     rig.run(4.0);
-    VehicleSnapshot s = rig.engine.snapshot(0);
+    SimVehicleSnapshot s = rig.engine.snapshot(0);
     const double rest_z = 0.0 + 0.3;  // relative to where it stood (rest height ~ a few mm)
     EXPECT_NEAR(s.position_m.z(), rest_z, 0.06);
     // STOP: motors off at once (a Crazyflie's stop), but not a lock: it can fly again.

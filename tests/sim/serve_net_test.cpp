@@ -165,7 +165,7 @@ TEST(ServeNet, StationAttachesThroughTheEmulatedRadio) {
     ServeEngine engine(c);
     engine.start();
     ns::radio::EmulatedDongleConfig dc;
-    dc.realTime = true;
+    dc.real_time = true;
     ns::radio::FixedDongleProvider radios(
         std::make_shared<ns::radio::EmulatedDongle>(engine.air(), dc));
     auto conn = ns::radio::openConnection(engine.radioUri(1), &radios);

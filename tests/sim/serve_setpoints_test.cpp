@@ -161,7 +161,7 @@ TEST(ServeSetpoints, RpytThrustTakesOffAndJoinsWhereTheClimbEnded) {
     double max_z = 0.0, worst_sink = 0.0;
     bool climbed = false;
     rig.each_tick = [&](double) {
-        const VehicleSnapshot s = rig.engine.snapshot(0);
+        const SimVehicleSnapshot s = rig.engine.snapshot(0);
         climbed = climbed || s.state == FlightState::Flying;
         max_z = std::max(max_z, s.position_m.z());
         if (climbed) {

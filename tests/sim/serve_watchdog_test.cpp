@@ -40,7 +40,7 @@ TEST(ServeWatchdog, LostSetpointStreamHoldsThenLandsWithMocapAlive) {
         rig.engine.post(0, hover(target));
         rig.run(0.02);
     }
-    VehicleSnapshot s = rig.engine.snapshot(0);
+    SimVehicleSnapshot s = rig.engine.snapshot(0);
     ASSERT_EQ(s.state, FlightState::Flying);
     ASSERT_LT((s.position_m - target).norm(), 0.05);
     // The stream stops (the last packet went out at the end of the loop above, 20 ms ago).
@@ -101,7 +101,7 @@ TEST(ServeWatchdog, StreamReturningDuringTheHoldResumesFlight) {
         rig.run(0.02);
     }
     EXPECT_EQ(wdt(rig), fw::WatchdogState::Ok);
-    const VehicleSnapshot s = rig.engine.snapshot(0);
+    const SimVehicleSnapshot s = rig.engine.snapshot(0);
     EXPECT_EQ(s.state, FlightState::Flying);
     EXPECT_LT((s.position_m - moved).norm(), 0.05);
 }
@@ -213,7 +213,7 @@ TEST(ServeWatchdog, WithoutPoseTheVehicleLevelsOutAndLands) {
     ASSERT_GT(rig.until([&] { return !rig.engine.snapshot(0).motors_on; }, 8.0), 0.0);
     const double off = rig.engine.time_s() - lost;
     rig.run(0.3);  // motors off at the touch-down spike: let the bounce settle before looking
-    const VehicleSnapshot s = rig.engine.snapshot(0);
+    const SimVehicleSnapshot s = rig.engine.snapshot(0);
     std::cout << "[no pose] failsafe after " << blind << " s, touch-down after " << touchdown
               << " s, motors off after " << off << " s; min vz " << tr.min_vz << " m/s, max tilt "
               << tr.max_tilt_deg << " deg\n";

@@ -87,7 +87,7 @@ TEST(MarkerFit, RecoversTheMarkerRotationLagAndBiasWithinTheStatedSigma) {
         EXPECT_LE(err, 3.0 * sigma_deg) << seed;
         EXPECT_LT(sigma_deg, 0.05) << seed;
         EXPECT_NEAR(r.lag_s, 0.023, 0.001) << seed;
-        EXPECT_LT((r.gyroBias_rad_s - bias).norm(), 5e-4) << seed;
+        EXPECT_LT((r.gyro_bias_rad_s - bias).norm(), 5e-4) << seed;
         // The residual is the mocap's noise (0.1° per axis, 0.17° as a vector).
         EXPECT_NEAR(r.residual_rad * 180.0 / M_PI, 0.17, 0.03) << seed;
         EXPECT_GT(r.windows, 10);

@@ -29,7 +29,7 @@ struct CalibrationCase {
     uint64_t seed;
     double axis_deg[2];
     double yaw_deg[2];
-    double frameAxis_deg;
+    double frame_axis_deg;
 };
 
 const CalibrationCase kCases[] = {
@@ -50,7 +50,7 @@ rig::Options calibrationRig(const CalibrationCase& c = kCases[0]) {
     }
     o.serve = [c](ns::sim::ServeConfig& sc) {
         sc.world.mocap.frame_tilt_deg = 0.5;
-        sc.world.mocap.frame_tilt_axis_deg = c.frameAxis_deg;
+        sc.world.mocap.frame_tilt_axis_deg = c.frame_axis_deg;
         sc.vehicle_world = [c](int i, ns::sim::WorldParams& w) {
             w.marker.misalign_deg = 2.0;
             w.marker.misalign_axis_deg = c.axis_deg[i % 2];
@@ -63,7 +63,8 @@ rig::Options calibrationRig(const CalibrationCase& c = kCases[0]) {
 bool connectAll(rig::ServeRig& r) {
     return r.station->connect().ok &&
            r.runUntil([&] { return r.all([](auto& s) { return s.connect.ready(); }); }, 30s) &&
-           r.runUntil([&] { return r.all([](auto& s) { return s.hasPose && !s.mocapLost; }); }, 2s);
+           r.runUntil([&] { return r.all([](auto& s) { return s.has_pose && !s.mocap_lost; }); },
+                      2s);
 }
 
 // Hover for `hold` after take-off settles; RMS of the true position's distance from the held
@@ -102,7 +103,7 @@ std::optional<ns::station::CalibrationReport> runProcedure(
     // The true tilt of the first vehicle during the motion: what the rocking achieves.
     double tilt_ss = 0.0, tilt_max = 0.0;
     int tilt_n = 0;
-    r.afterTick = [&] {
+    r.after_tick = [&] {
         proc.tick();
         if (proc.progress().stage == ns::station::CalibrationStage::Motion) {
             Eigen::Quaterniond q_bg;
@@ -115,9 +116,9 @@ std::optional<ns::station::CalibrationReport> runProcedure(
             ++tilt_n;
             // The rocking is a manoeuvre, not a bump: no collision reaction, no landing.
             for (const auto& st : r.status()) {
-                if (st.flightState) {
-                    EXPECT_NE(*st.flightState, ns::FlightState::CollisionReaction) << st.name;
-                    EXPECT_NE(*st.flightState, ns::FlightState::Landed) << st.name;
+                if (st.flight_state) {
+                    EXPECT_NE(*st.flight_state, ns::FlightState::CollisionReaction) << st.name;
+                    EXPECT_NE(*st.flight_state, ns::FlightState::Landed) << st.name;
                 }
             }
         }
@@ -127,7 +128,7 @@ std::optional<ns::station::CalibrationReport> runProcedure(
     };
     const bool ended =
         r.runUntil([&] { return proc.report().has_value() || proc.finished(); }, 120s);
-    r.afterTick = nullptr;
+    r.after_tick = nullptr;
     std::printf("motion: tilt %.1f deg rms, %.1f deg max (cf1)\n",
                 std::sqrt(tilt_ss / std::max(1, tilt_n)), tilt_max);
     if (!ended || !proc.report()) {
@@ -159,10 +160,10 @@ void expectAccurate(rig::ServeRig& r, const ns::station::CalibrationReport& rep,
             "%.2f, residual %.3f deg, lag %.1f +- %.2f ms, %d frames (%d dropped), gravity check "
             "%.2f deg\n",
             name, v.vehicle.c_str(), v.angle_deg, angleDeg(truth, Eigen::Quaterniond::Identity()),
-            err, ev.x(), ev.y(), ev.z(), z_err, v.confidence_deg, v.sigmaRoll_deg, v.sigmaPitch_deg,
-            v.sigmaYaw_deg, v.crbSigma_deg, v.robustSigma_deg, err / v.confidence_deg,
-            v.residual_deg, v.lag_ms, v.lagSigma_ms, v.pairs, v.rejected,
-            v.gravityDisagreement_deg);
+            err, ev.x(), ev.y(), ev.z(), z_err, v.confidence_deg, v.sigma_roll_deg,
+            v.sigma_pitch_deg, v.sigma_yaw_deg, v.crb_sigma_deg, v.robust_sigma_deg,
+            err / v.confidence_deg, v.residual_deg, v.lag_ms, v.lag_sigma_ms, v.pairs, v.rejected,
+            v.gravity_disagreement_deg);
         EXPECT_TRUE(v.valid) << v.problem;
         EXPECT_LE(err, 0.1) << name << " " << v.vehicle;
         // Honest: the real error within 3σ, and σ itself small enough to mean something.
@@ -191,7 +192,7 @@ TEST(Calibration, RecoversMarkerMisalignmentsAndFrameTiltWithinATenthOfADegree) 
 
     ns::station::CalibrationOptions opt;
     rig::TempDir dir;
-    opt.frameCorrectionPath = (dir.path / "alignment.yaml").string();
+    opt.frame_correction_path = (dir.path / "alignment.yaml").string();
     ns::station::CalibrationProcedure proc(*r.station, opt);
     std::set<ns::station::CalibrationStage> stages;
     const double sim0 = r.seconds();
@@ -218,11 +219,11 @@ TEST(Calibration, RecoversMarkerMisalignmentsAndFrameTiltWithinATenthOfADegree) 
     EXPECT_EQ(proc.progress().stage, ns::station::CalibrationStage::Done);
     const auto roster = r.station->currentRoster();
     for (std::size_t i = 0; i < 2; ++i) {
-        EXPECT_TRUE(roster.vehicles[i].hasMarkerCalibration);
+        EXPECT_TRUE(roster.vehicles[i].has_marker_calibration);
         EXPECT_TRUE(roster.vehicles[i].q_bm.isApprox(rep.vehicles[i].q_bm));
     }
     EXPECT_TRUE(r.station->frameCorrection().isApprox(rep.frame.q_correction));
-    const auto saved = ns::station::loadFrameCorrection(opt.frameCorrectionPath);
+    const auto saved = ns::station::loadFrameCorrection(opt.frame_correction_path);
     ASSERT_TRUE(saved.has_value());
     EXPECT_LT(angleDeg(saved->cast<double>(), q_vg), 0.1);
     std::optional<ns::radio::ParamResult> yaw;
@@ -280,14 +281,14 @@ TEST(Calibration, HoverAfterCalibrationMeetsTheGoalAndIsNoWorse) {
         ASSERT_TRUE(connectAll(r)) << r.describe();
         ns::station::CalibrationProcedure proc(*r.station, {});
         ASSERT_TRUE(proc.start().ok);
-        r.afterTick = [&] { proc.tick(); };
+        r.after_tick = [&] { proc.tick(); };
         ASSERT_TRUE(r.runUntil([&] { return proc.report().has_value() || proc.finished(); }, 120s));
         ASSERT_TRUE(proc.report()) << proc.progress().error;
         std::optional<ns::station::CommandResult> applied;
         ASSERT_TRUE(proc.accept([&](ns::station::CommandResult c) { applied = c; }).ok);
         ASSERT_TRUE(r.runUntil([&] { return applied.has_value(); }, 3s));
         ASSERT_TRUE(applied->ok) << applied->message;
-        r.afterTick = nullptr;
+        r.after_tick = nullptr;
         r.run(1s);
         with = hoverRmse(r, r.station->frameCorrection().cast<double>(), 8s);
     }
@@ -303,7 +304,7 @@ TEST(Calibration, CancelDuringTheMotionLandsAndRestoresTheSetpointFilter) {
     ASSERT_TRUE(connectAll(r)) << r.describe();
     ns::station::CalibrationProcedure proc(*r.station, {});
     ASSERT_TRUE(proc.start().ok);
-    r.afterTick = [&] { proc.tick(); };
+    r.after_tick = [&] { proc.tick(); };
     ASSERT_TRUE(r.runUntil(
         [&] { return proc.progress().stage == ns::station::CalibrationStage::Motion; }, 30s));
     r.run(5s);  // rocking, with the sharper filter
@@ -332,10 +333,10 @@ TEST(Calibration, CalibrationMotionIsCheckedLikeAGoTo) {
     ASSERT_TRUE(r.connectAndTakeOff(0.8f, &why)) << why;
     const auto s = r.status();
     auto path = [&](std::size_t i, const ns::Vec3& offset, const ns::Vec3& to, double T) {
-        ns::station::TrajectoryPoint from = s[i].setpoint;
+        ns::station::PlannedPoint from = s[i].setpoint;
         from.p += offset;
         ns::station::Trajectory tr(0.0);
-        tr.append(ns::station::Segment::plan(from, from.p + to, from.yaw_rad, T));
+        tr.append(ns::station::QuinticSegment::plan(from, from.p + to, from.yaw_rad, T));
         return ns::station::PlannedPath{s[i].name, tr};
     };
     auto refused = [&](std::vector<ns::station::PlannedPath> p, const char* why) {

@@ -22,7 +22,8 @@ rig::Options oneVehicle() {
 bool connectAll(rig::ServeRig& r) {
     return r.station->connect().ok &&
            r.runUntil([&] { return r.all([](auto& s) { return s.connect.ready(); }); }, 30s) &&
-           r.runUntil([&] { return r.all([](auto& s) { return s.hasPose && !s.mocapLost; }); }, 2s);
+           r.runUntil([&] { return r.all([](auto& s) { return s.has_pose && !s.mocap_lost; }); },
+                      2s);
 }
 
 }  // namespace
@@ -61,18 +62,18 @@ TEST(CalibrationSteps, ProgressIsTheStagesWeightedSumAndAStopFailsTheRun) {
     ASSERT_TRUE(connectAll(r)) << r.describe();
     ns::station::CalibrationProcedure proc(*r.station, {});
     ASSERT_TRUE(proc.start().ok);
-    r.afterTick = [&] { proc.tick(); };
+    r.after_tick = [&] { proc.tick(); };
     ASSERT_TRUE(
         r.runUntil([&] { return proc.progress().stage == CalibrationStage::StillBefore; }, 30s));
     r.run(1s);  // a third into the 3 s still phase
     const auto p = proc.progress();
     ASSERT_EQ(p.stage, CalibrationStage::StillBefore);
-    EXPECT_GT(p.stageFraction, 0.2);
-    EXPECT_LT(p.stageFraction, 0.5);
+    EXPECT_GT(p.stage_fraction, 0.2);
+    EXPECT_LT(p.stage_fraction, 0.5);
     // StartingTelemetry complete (0.02) and StillBefore by its fraction (0.15 in full).
-    EXPECT_NEAR(p.overall, 0.02 + 0.15 * p.stageFraction, 1e-9);
-    EXPECT_GT(p.imuSamples, 0u);
-    EXPECT_GT(p.mocapFrames, 0u);
+    EXPECT_NEAR(p.overall, 0.02 + 0.15 * p.stage_fraction, 1e-9);
+    EXPECT_GT(p.imu_samples, 0u);
+    EXPECT_GT(p.mocap_frames, 0u);
 
     ASSERT_TRUE(r.station->emergencyStop({"cf1"}).ok);
     ASSERT_TRUE(r.runUntil([&] { return proc.finished(); }, 5s));

@@ -23,8 +23,8 @@ std::string describe(const std::vector<ns::station::VehicleStatus>& all) {
         char buf[256];
         std::snprintf(buf, sizeof buf, "\n  %s: %s, %s, fsm %d, pos (%.2f %.2f %.2f)%s",
                       s.name.c_str(), s.connect.describe().c_str(), ns::station::toString(s.mode),
-                      s.flightState ? static_cast<int>(*s.flightState) : -1, s.position_m.x(),
-                      s.position_m.y(), s.position_m.z(), s.mocapLost ? " mocap lost" : "");
+                      s.flight_state ? static_cast<int>(*s.flight_state) : -1, s.position_m.x(),
+                      s.position_m.y(), s.position_m.z(), s.mocap_lost ? " mocap lost" : "");
         out += buf;
     }
     return out;
@@ -45,13 +45,13 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
         for (const auto& s : b) {
             seen[s.vehicle].insert(s.variable);
             ++samples;
-            last_station_time = s.stationTime_s;
+            last_station_time = s.station_time_s;
         }
     });
 
     // Connect all, with progress through every stage.
     std::set<ConnectStage> stages;
-    r.afterTick = [&] {
+    r.after_tick = [&] {
         for (const auto& s : st.status()) {
             stages.insert(s.connect.stage);
         }
@@ -60,11 +60,11 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
     ASSERT_TRUE(r.runUntil([&] { return r.all([](auto& s) { return s.connect.ready(); }); }, 30s))
         << describe(st.status());
     for (const auto& s : st.status()) {
-        EXPECT_TRUE(s.connect.linkUp);
-        EXPECT_GT(s.connect.paramTotal, 100u) << s.name;
-        EXPECT_GT(s.connect.logTotal, 50u) << s.name;
+        EXPECT_TRUE(s.connect.link_up);
+        EXPECT_GT(s.connect.param_total, 100u) << s.name;
+        EXPECT_GT(s.connect.log_total, 50u) << s.name;
         EXPECT_GE(s.connect.blocks, 1u);
-        EXPECT_EQ(s.connect.blocksStarted, s.connect.blocks);
+        EXPECT_EQ(s.connect.blocks_started, s.connect.blocks);
         EXPECT_EQ(s.link, ns::radio::LinkState::Connected);
     }
     EXPECT_TRUE(stages.count(ConnectStage::ParamToc));
@@ -103,11 +103,11 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
     for (const auto& s : st.status()) {
         ASSERT_TRUE(s.battery_V.has_value());
         EXPECT_GT(*s.battery_V, 3.0f);
-        ASSERT_TRUE(s.hasPose) << s.name;
-        EXPECT_FALSE(s.mocapLost) << s.name;
-        ASSERT_TRUE(s.mocapAge_s.has_value());
-        EXPECT_LT(*s.mocapAge_s, 0.05);
-        EXPECT_EQ(s.flightState, ns::FlightState::Idle);
+        ASSERT_TRUE(s.has_pose) << s.name;
+        EXPECT_FALSE(s.mocap_lost) << s.name;
+        ASSERT_TRUE(s.mocap_age_s.has_value());
+        EXPECT_LT(*s.mocap_age_s, 0.05);
+        EXPECT_EQ(s.flight_state, ns::FlightState::Idle);
     }
 
     // Take off all (one broadcast), then hover.
@@ -117,7 +117,7 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
         << describe(st.status());
     r.run(2s);
     for (const auto& s : st.status()) {
-        EXPECT_EQ(s.flightState, ns::FlightState::Flying) << s.name;
+        EXPECT_EQ(s.flight_state, ns::FlightState::Flying) << s.name;
         EXPECT_NEAR(s.position_m.z(), 1.0f, 0.05f) << s.name;
     }
 
@@ -131,7 +131,7 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
     const auto res = st.formation({}, f);
     ASSERT_TRUE(res.ok) << res.message;
     double worst_tracking = 0.0;
-    r.afterTick = [&] {
+    r.after_tick = [&] {
         for (const auto& s : st.status()) {
             if (s.mode == PilotMode::Moving) {
                 worst_tracking = std::max(
@@ -143,7 +143,7 @@ TEST(ClosedLoop, FourVehiclesConnectTuneFlyAFormationChangeAndLand) {
         [&] { return r.all([](auto& s) { return s.mode == PilotMode::Hovering; }); }, 15s))
         << describe(st.status());
     r.run(2s);
-    r.afterTick = {};
+    r.after_tick = {};
     std::map<std::string, ns::Vec3> goal;
     for (const auto& s : st.status()) {
         // Each vehicle sits on one of the circle's points.

@@ -17,7 +17,8 @@ namespace {
 bool connectAll(rig::ServeRig& r) {
     return r.station->connect().ok &&
            r.runUntil([&] { return r.all([](auto& s) { return s.connect.ready(); }); }, 30s) &&
-           r.runUntil([&] { return r.all([](auto& s) { return s.hasPose && !s.mocapLost; }); }, 2s);
+           r.runUntil([&] { return r.all([](auto& s) { return s.has_pose && !s.mocap_lost; }); },
+                      2s);
 }
 
 double angleDeg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
@@ -214,15 +215,15 @@ TEST(Engine, TocsComeFromTheCacheOnTheNextConnect) {
     for (int round = 0; round < 2; ++round) {
         rig::Options o;
         o.vehicles = 2;
-        o.cacheDir = cache.path;
+        o.cache_dir = cache.path;
         rig::ServeRig r(o);
         const double t0 = r.seconds();
         ASSERT_TRUE(connectAll(r));
         (round == 0 ? first_s : second_s) = r.seconds() - t0;
         for (const auto& s : r.status()) {
             if (round == 1) {
-                EXPECT_TRUE(s.connect.paramFromCache) << s.name;
-                EXPECT_TRUE(s.connect.logFromCache) << s.name;
+                EXPECT_TRUE(s.connect.param_from_cache) << s.name;
+                EXPECT_TRUE(s.connect.log_from_cache) << s.name;
             }
         }
     }
@@ -249,7 +250,7 @@ TEST(Engine, MarkerCalibrationIsAppliedOnceByTheStation) {
     }
     o.station = [&](ns::station::StationConfig& c) {
         c.roster.vehicles[0].q_bm = true_q_bm.cast<float>();
-        c.roster.vehicles[0].hasMarkerCalibration = true;
+        c.roster.vehicles[0].has_marker_calibration = true;
     };
     rig::ServeRig r(o);
     // Give the vehicle a q_bm of its own first, to see the station take it away.
@@ -297,10 +298,10 @@ TEST(Engine, TwoChannelsOnTwoDonglesFlyAsOneSwarm) {
     r.run(1s);
     for (const auto& s : r.status()) {
         EXPECT_NEAR(s.position_m.z(), 1.1f, 0.05f) << s.name;
-        EXPECT_GT(s.setpointsSent, 100u) << s.name;
+        EXPECT_GT(s.setpoints_sent, 100u) << s.name;
     }
-    EXPECT_GT(r.dongle->stats().bulkTransfers, 100u);
-    EXPECT_GT(r.extraDongles[0]->stats().bulkTransfers, 100u);
+    EXPECT_GT(r.dongle->stats().bulk_transfers, 100u);
+    EXPECT_GT(r.extra_dongles[0]->stats().bulk_transfers, 100u);
     ASSERT_TRUE(r.station->land().ok);
     ASSERT_TRUE(r.runUntil(
         [&] { return r.all([](auto& s) { return s.mode == PilotMode::Grounded; }); }, 15s));

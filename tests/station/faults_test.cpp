@@ -19,13 +19,13 @@ namespace {
 
 // What the simulated vehicle does after a fault, from the simulator's truth.
 struct Watch {
-    double faultAt_s = 0.0;
+    double fault_at_s = 0.0;
     ns::Vec3 at = ns::Vec3::Zero();     // where it was when the fault hit
-    double maxDriftHold_m = 0.0;        // from `at`, while still flying in the first 1.9 s
-    std::optional<double> landingAt_s;  // first time in Landing (onboard landing started)
-    std::optional<double> downAt_s;     // Landed / Idle with motors off
-    double maxTilt_deg = 0.0;
-    double minZ_m = 1e9;
+    double max_drift_hold_m = 0.0;      // from `at`, while still flying in the first 1.9 s
+    std::optional<double> landing_at_s;  // first time in Landing (onboard landing started)
+    std::optional<double> down_at_s;     // Landed / Idle with motors off
+    double max_tilt_deg = 0.0;
+    double min_z_m = 1e9;
 };
 
 double tiltDeg(const Eigen::Quaterniond& q) {
@@ -38,18 +38,18 @@ void observe(rig::ServeRig& r, std::vector<Watch>& w, const std::vector<std::siz
     for (std::size_t k = 0; k < who.size(); ++k) {
         const auto s = r.serve->snapshot(who[k]);
         Watch& x = w[k];
-        const double since = t - x.faultAt_s;
-        x.maxTilt_deg = std::max(x.maxTilt_deg, tiltDeg(s.q_bv));
-        x.minZ_m = std::min(x.minZ_m, s.position_m.z());
+        const double since = t - x.fault_at_s;
+        x.max_tilt_deg = std::max(x.max_tilt_deg, tiltDeg(s.q_bv));
+        x.min_z_m = std::min(x.min_z_m, s.position_m.z());
         if (since < 1.9 && s.state == ns::FlightState::Flying) {
-            x.maxDriftHold_m =
-                std::max(x.maxDriftHold_m, (s.position_m.cast<float>() - x.at).norm() * 1.0);
+            x.max_drift_hold_m =
+                std::max(x.max_drift_hold_m, (s.position_m.cast<float>() - x.at).norm() * 1.0);
         }
-        if (!x.landingAt_s && s.state == ns::FlightState::Landing) {
-            x.landingAt_s = since;
+        if (!x.landing_at_s && s.state == ns::FlightState::Landing) {
+            x.landing_at_s = since;
         }
-        if (!x.downAt_s && !s.motors_on && s.in_contact) {
-            x.downAt_s = since;
+        if (!x.down_at_s && !s.motors_on && s.in_contact) {
+            x.down_at_s = since;
         }
     }
 }
@@ -69,12 +69,12 @@ TEST(Faults, LinkLossOfOneVehicleItHoldsThenLandsTheOthersFlyOn) {
 
     const std::size_t lost = 1;  // cf2
     std::vector<Watch> w(1);
-    w[0].faultAt_s = r.seconds();
+    w[0].fault_at_s = r.seconds();
     w[0].at = r.serve->snapshot(lost).position_m.cast<float>();
     r.cutLink(lost, true);
     double others_worst = 0.0;
     bool station_noticed = false;
-    r.afterTick = [&] {
+    r.after_tick = [&] {
         observe(r, w, {lost});
         for (const auto& s : r.status()) {
             if (s.index != lost) {
@@ -90,22 +90,22 @@ TEST(Faults, LinkLossOfOneVehicleItHoldsThenLandsTheOthersFlyOn) {
     std::printf(
         "one link lost: drift during hold %.3f m, landing after %.2f s, down after %.2f s, "
         "max tilt %.1f deg; others' worst error %.3f m\n",
-        x.maxDriftHold_m, x.landingAt_s.value_or(-1), x.downAt_s.value_or(-1), x.maxTilt_deg,
+        x.max_drift_hold_m, x.landing_at_s.value_or(-1), x.down_at_s.value_or(-1), x.max_tilt_deg,
         others_worst);
     EXPECT_TRUE(station_noticed) << r.describe();
-    EXPECT_LT(x.maxDriftHold_m, 0.1);  // held where it was
-    ASSERT_TRUE(x.landingAt_s.has_value());
-    EXPECT_NEAR(*x.landingAt_s, 2.0, 0.15);  // cmdrWdt.landTmo
-    ASSERT_TRUE(x.downAt_s.has_value());
-    EXPECT_LT(*x.downAt_s, 6.0);
-    EXPECT_LT(x.maxTilt_deg, 15.0);
+    EXPECT_LT(x.max_drift_hold_m, 0.1);  // held where it was
+    ASSERT_TRUE(x.landing_at_s.has_value());
+    EXPECT_NEAR(*x.landing_at_s, 2.0, 0.15);  // cmdrWdt.landTmo
+    ASSERT_TRUE(x.down_at_s.has_value());
+    EXPECT_LT(*x.down_at_s, 6.0);
+    EXPECT_LT(x.max_tilt_deg, 15.0);
     const auto truth = r.serve->snapshot(lost);
     EXPECT_LT((truth.position_m.cast<float>() - x.at).head<2>().norm(), 0.1f);
     EXPECT_LT(others_worst, 0.05);
     for (const auto& s : r.status()) {
         if (s.index != lost) {
             EXPECT_EQ(s.mode, PilotMode::Hovering) << s.name;
-            EXPECT_EQ(s.flightState, ns::FlightState::Flying) << s.name;
+            EXPECT_EQ(s.flight_state, ns::FlightState::Flying) << s.name;
         }
     }
 
@@ -137,25 +137,25 @@ TEST(Faults, DongleGoneEveryVehicleHoldsThenLands) {
     std::vector<Watch> w(4);
     std::vector<std::size_t> all = {0, 1, 2, 3};
     for (std::size_t i = 0; i < 4; ++i) {
-        w[i].faultAt_s = r.seconds();
+        w[i].fault_at_s = r.seconds();
         w[i].at = r.serve->snapshot(i).position_m.cast<float>();
     }
     r.dongle->setUnplugged(true);
-    r.afterTick = [&] { observe(r, w, all); };
+    r.after_tick = [&] { observe(r, w, all); };
     r.run(8s);
     for (std::size_t i = 0; i < 4; ++i) {
         const Watch& x = w[i];
         std::printf(
             "dongle gone, cf%zu: drift during hold %.3f m, landing after %.2f s, down "
             "after %.2f s, max tilt %.1f deg\n",
-            i + 1, x.maxDriftHold_m, x.landingAt_s.value_or(-1), x.downAt_s.value_or(-1),
-            x.maxTilt_deg);
-        EXPECT_LT(x.maxDriftHold_m, 0.15) << i;
-        ASSERT_TRUE(x.landingAt_s.has_value()) << i;
-        EXPECT_NEAR(*x.landingAt_s, 2.0, 0.15) << i;
-        ASSERT_TRUE(x.downAt_s.has_value()) << i;
-        EXPECT_LT(*x.downAt_s, 6.0) << i;
-        EXPECT_LT(x.maxTilt_deg, 15.0) << i;
+            i + 1, x.max_drift_hold_m, x.landing_at_s.value_or(-1), x.down_at_s.value_or(-1),
+            x.max_tilt_deg);
+        EXPECT_LT(x.max_drift_hold_m, 0.15) << i;
+        ASSERT_TRUE(x.landing_at_s.has_value()) << i;
+        EXPECT_NEAR(*x.landing_at_s, 2.0, 0.15) << i;
+        ASSERT_TRUE(x.down_at_s.has_value()) << i;
+        EXPECT_LT(*x.down_at_s, 6.0) << i;
+        EXPECT_LT(x.max_tilt_deg, 15.0) << i;
     }
     for (const auto& s : r.status()) {
         EXPECT_EQ(s.mode, PilotMode::LinkLost) << s.name;
@@ -165,7 +165,7 @@ TEST(Faults, DongleGoneEveryVehicleHoldsThenLands) {
     // anyone a setpoint left over from before the outage lifted off again).
     r.dongle->setUnplugged(false);
     double max_z_after = 0.0;
-    r.afterTick = [&] {
+    r.after_tick = [&] {
         for (std::size_t i = 0; i < 4; ++i) {
             max_z_after = std::max(max_z_after, r.serve->snapshot(i).position_m.z());
         }
@@ -198,22 +198,22 @@ TEST(Faults, DongleGoneWithoutOnboardPoseEveryVehicleDescendsLevel) {
     r.run(2s);
     std::vector<Watch> w(4);
     for (std::size_t i = 0; i < 4; ++i) {
-        w[i].faultAt_s = r.seconds();
+        w[i].fault_at_s = r.seconds();
         w[i].at = r.serve->snapshot(i).position_m.cast<float>();
     }
     r.dongle->setUnplugged(true);
-    r.afterTick = [&] { observe(r, w, {0, 1, 2, 3}); };
+    r.after_tick = [&] { observe(r, w, {0, 1, 2, 3}); };
     r.run(9s);
     for (std::size_t i = 0; i < 4; ++i) {
         const auto s = r.serve->snapshot(i);
         std::printf(
             "no radio, no pose, cf%zu: down after %.2f s, max tilt %.1f deg, ends at z "
             "%.3f, %.2f m from where it was\n",
-            i + 1, w[i].downAt_s.value_or(-1), w[i].maxTilt_deg, s.position_m.z(),
+            i + 1, w[i].down_at_s.value_or(-1), w[i].max_tilt_deg, s.position_m.z(),
             (s.position_m.cast<float>() - w[i].at).head<2>().norm());
-        EXPECT_TRUE(w[i].downAt_s.has_value()) << i;
+        EXPECT_TRUE(w[i].down_at_s.has_value()) << i;
         EXPECT_FALSE(s.motors_on) << i;
-        EXPECT_LT(w[i].maxTilt_deg, 15.0) << i;
+        EXPECT_LT(w[i].max_tilt_deg, 15.0) << i;
         EXPECT_LT(std::fabs(s.position_m.z()), 0.05) << i;
         // A blind descent drifts: it has no pose to hold on to.
         EXPECT_LT((s.position_m.cast<float>() - w[i].at).head<2>().norm(), 1.5f) << i;
@@ -224,10 +224,10 @@ TEST(Faults, DongleGoneWithoutOnboardPoseEveryVehicleDescendsLevel) {
 // a formation change and the landing all still work, and the flight stays stable.
 TEST(Faults, TenPercentLossAndThirtyMsLatencyFlightStaysStable) {
     rig::Options o;
-    o.dongle.uplinkLoss = 0.10;
-    o.dongle.downlinkLoss = 0.10;
+    o.dongle.uplink_loss = 0.10;
+    o.dongle.downlink_loss = 0.10;
     o.dongle.seed = 42;
-    o.mocapDelay = 30ms;
+    o.mocap_delay = 30ms;
     rig::ServeRig r(o);
     std::string why;
     ASSERT_TRUE(r.connectAndTakeOff(1.0f, &why)) << why;
@@ -241,18 +241,18 @@ TEST(Faults, TenPercentLossAndThirtyMsLatencyFlightStaysStable) {
         }
     };
     r.run(1s);
-    r.afterTick = [&] { track(hover_worst); };
+    r.after_tick = [&] { track(hover_worst); };
     r.run(4s);
     ns::station::FormationSpec f;
     f.shape = ns::station::FormationShape::Circle;
     f.center_m = ns::Vec3(0.25f, 0.25f, 1.0f);
     f.spacing_m = 0.7f;
     ASSERT_TRUE(r.station->formation({}, f).ok);
-    r.afterTick = [&] { track(move_worst); };
+    r.after_tick = [&] { track(move_worst); };
     ASSERT_TRUE(r.runUntil(
         [&] { return r.all([](auto& s) { return s.mode == PilotMode::Hovering; }); }, 15s));
     r.run(2s);
-    r.afterTick = {};
+    r.after_tick = {};
     const auto targets = ns::station::formationTargets(f, 4);
     for (const auto& s : r.status()) {
         double best = 1e9;
@@ -260,8 +260,8 @@ TEST(Faults, TenPercentLossAndThirtyMsLatencyFlightStaysStable) {
             best = std::min(best, static_cast<double>((s.position_m - t).norm()));
         }
         EXPECT_LT(best, 0.08) << s.name;
-        EXPECT_LT(s.packetLoss, 0.5);
-        EXPECT_GT(s.packetLoss, 0.02) << "the loss is really there";
+        EXPECT_LT(s.packet_loss, 0.5);
+        EXPECT_GT(s.packet_loss, 0.02) << "the loss is really there";
     }
     ASSERT_TRUE(r.station->land().ok);
     ASSERT_TRUE(r.runUntil(
@@ -276,7 +276,7 @@ TEST(Faults, TenPercentLossAndThirtyMsLatencyFlightStaysStable) {
     std::printf(
         "10%% loss + 30 ms: hover error %.3f m, moving %.3f m, tilt %.1f deg, dongle "
         "link quality cf1 %.0f %%\n",
-        hover_worst, move_worst, tilt_worst, r.status()[0].linkQuality_pct);
+        hover_worst, move_worst, tilt_worst, r.status()[0].link_quality_pct);
     EXPECT_LT(hover_worst, 0.08);
     EXPECT_LT(move_worst, 0.35);
     EXPECT_LT(tilt_worst, 20.0);

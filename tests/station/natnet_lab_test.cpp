@@ -104,13 +104,13 @@ TEST(NatNetRoster, WithoutTheSectionTheClientKeepsTodaysDefaults) {
     EXPECT_FALSE(r.mocap.has_value());
     const NatNetClientConfig c = natNetConfig(r.mocap.value_or(MocapSettings{}));
     const NatNetClientConfig old;  // what the console built before the section existed
-    EXPECT_EQ(c.serverAddress, old.serverAddress);
-    EXPECT_EQ(c.localAddress, old.localAddress);
+    EXPECT_EQ(c.server_address, old.server_address);
+    EXPECT_EQ(c.local_address, old.local_address);
     EXPECT_EQ(c.multicast, old.multicast);
-    EXPECT_EQ(c.multicastGroup, old.multicastGroup);
-    EXPECT_EQ(c.commandPort, old.commandPort);
-    EXPECT_EQ(c.dataPort, old.dataPort);
-    EXPECT_EQ(c.upAxis, old.upAxis);
+    EXPECT_EQ(c.multicast_group, old.multicast_group);
+    EXPECT_EQ(c.command_port, old.command_port);
+    EXPECT_EQ(c.data_port, old.data_port);
+    EXPECT_EQ(c.up_axis, old.up_axis);
     EXPECT_EQ(c.scale, old.scale);
 }
 
@@ -128,13 +128,13 @@ TEST(NatNetRoster, CrazyswarmKeysSetEveryField) {
 )"));
     ASSERT_TRUE(r.mocap.has_value());
     const NatNetClientConfig c = natNetConfig(*r.mocap);
-    EXPECT_EQ(c.serverAddress, "192.168.1.10");
-    EXPECT_EQ(c.localAddress, "192.168.1.20");
+    EXPECT_EQ(c.server_address, "192.168.1.10");
+    EXPECT_EQ(c.local_address, "192.168.1.20");
     EXPECT_FALSE(c.multicast);
-    EXPECT_EQ(c.multicastGroup, "239.255.42.98");
-    EXPECT_EQ(c.commandPort, 1610);
-    EXPECT_EQ(c.dataPort, 1611);
-    EXPECT_EQ(c.upAxis, UpAxis::Y);
+    EXPECT_EQ(c.multicast_group, "239.255.42.98");
+    EXPECT_EQ(c.command_port, 1610);
+    EXPECT_EQ(c.data_port, 1611);
+    EXPECT_EQ(c.up_axis, UpAxis::Y);
     EXPECT_DOUBLE_EQ(c.scale, 0.001);
     // Written out and read back: the editor's save keeps the section.
     const Roster back = parseRoster(rosterToYaml(r));
@@ -152,10 +152,10 @@ mocap:
   scale: 0.01
 )");
     ASSERT_TRUE(r.mocap.has_value());
-    EXPECT_EQ(r.mocap->serverAddress, "10.0.0.5");
+    EXPECT_EQ(r.mocap->server_address, "10.0.0.5");
     EXPECT_DOUBLE_EQ(r.mocap->scale, 0.01);
     EXPECT_TRUE(r.mocap->multicast);
-    EXPECT_FALSE(r.mocap->yUp);
+    EXPECT_FALSE(r.mocap->y_up);
 }
 
 TEST(NatNetRoster, AMisspeltKeyIsAnErrorNamingTheRightOne) {
@@ -193,9 +193,9 @@ TEST(NatNetYUp, AYUpFrameComesOutZUpThroughARotation) {
     f.bodies[0].qz = yaw_yup.z();
     f.bodies[0].qw = yaw_yup.w();
     NatNetClientConfig c;
-    c.sendConnect = false;
+    c.send_connect = false;
     c.version = NatNetVersion{3, 1};
-    c.upAxis = UpAxis::Y;
+    c.up_axis = UpAxis::Y;
     NatNetClient client(c);
     std::vector<MocapFrame> got;
     client.setFrameHandler([&](const MocapFrame& m) { got.push_back(m); });
@@ -249,8 +249,8 @@ TEST(NatNetLab, StationHearsTheMotivePcItIsGivenAndNoOtherServer) {
                                              "\n"));
     ASSERT_TRUE(r.mocap.has_value());
     NatNetClientConfig c = natNetConfig(*r.mocap);
-    c.dataPort = 0;  // an ephemeral port, not 1511
-    c.keepAlive = std::chrono::milliseconds(100);
+    c.data_port = 0;  // an ephemeral port, not 1511
+    c.keep_alive = std::chrono::milliseconds(100);
     NatNetClient client(c);
     std::mutex mutex;
     std::vector<MocapFrame> got;
@@ -260,7 +260,7 @@ TEST(NatNetLab, StationHearsTheMotivePcItIsGivenAndNoOtherServer) {
     });
     client.start();
     ASSERT_TRUE(waitFor([&] { return client.serverInfo().has_value(); }))
-        << "no server info from 127.0.0.2: " << client.stats().lastError;
+        << "no server info from 127.0.0.2: " << client.stats().last_error;
 
     ns::sim::NatNetConfig other_cfg;
     other_cfg.multicast = false;
@@ -279,12 +279,12 @@ TEST(NatNetLab, StationHearsTheMotivePcItIsGivenAndNoOtherServer) {
     std::lock_guard lock(mutex);
     ASSERT_EQ(got.size(), 5u);
     for (std::size_t i = 0; i < got.size(); ++i) {
-        EXPECT_EQ(got[i].frameNumber, i + 1);
+        EXPECT_EQ(got[i].frame_number, i + 1);
         EXPECT_NEAR(got[i].bodies.at(0).position_m.z(), 1.0f, 1e-6f);
     }
     EXPECT_EQ(client.foreignDatagrams(), 5u);
-    EXPECT_NE(client.stats().lastError.find("127.0.0.1"), std::string::npos)
-        << client.stats().lastError;
+    EXPECT_NE(client.stats().last_error.find("127.0.0.1"), std::string::npos)
+        << client.stats().last_error;
 }
 
 // --- the Motive PC does not answer --------------------------------------------------------------
@@ -294,18 +294,18 @@ TEST(NatNetLab, ASilentServerIsNamedAndTheConnectIsRepeated) {
     ASSERT_TRUE(silent.ok) << "127.0.0.2 is not usable here";
     NatNetClientConfig c;
     c.multicast = false;
-    c.serverAddress = "127.0.0.2";
-    c.localAddress = "127.0.0.1";
-    c.dataPort = 0;
-    c.commandPort = silent.port;
-    c.keepAlive = std::chrono::milliseconds(100);
-    c.answerTimeout = std::chrono::milliseconds(400);
+    c.server_address = "127.0.0.2";
+    c.local_address = "127.0.0.1";
+    c.data_port = 0;
+    c.command_port = silent.port;
+    c.keep_alive = std::chrono::milliseconds(100);
+    c.answer_timeout = std::chrono::milliseconds(400);
     NatNetClient client(c);
     client.start();
     const std::string expected = "NatNet: no answer from 127.0.0.2:" + std::to_string(silent.port) +
                                  " \u2014 is Motive streaming, is the address right?";
-    ASSERT_TRUE(waitFor([&] { return client.stats().lastError == expected; }))
-        << "last error: '" << client.stats().lastError << "'";
+    ASSERT_TRUE(waitFor([&] { return client.stats().last_error == expected; }))
+        << "last error: '" << client.stats().last_error << "'";
     EXPECT_EQ(natNetNoAnswerText(c), expected);
     EXPECT_GE(silent.drain(200), 2) << "the connect is not repeated";
     // The PC answers at last: the line says so.
@@ -315,7 +315,7 @@ TEST(NatNetLab, ASilentServerIsNamedAndTheConnectIsRepeated) {
     ::sendto(silent.fd, info.data(), info.size(), 0, reinterpret_cast<sockaddr*>(&from),
              sizeof from);
     ASSERT_TRUE(waitFor([&] { return client.serverInfo().has_value(); }));
-    EXPECT_EQ(client.stats().lastError, "NatNet: 127.0.0.2 answers again");
+    EXPECT_EQ(client.stats().last_error, "NatNet: 127.0.0.2 answers again");
     // ... and goes on answering every connect, as Motive does, but sends no frames (multicast
     // to another interface, say): that is said too.
     bool said = false;
@@ -324,10 +324,10 @@ TEST(NatNetLab, ASilentServerIsNamedAndTheConnectIsRepeated) {
             ::sendto(silent.fd, info.data(), info.size(), 0, reinterpret_cast<sockaddr*>(&from),
                      sizeof from);
         }
-        said = client.stats().lastError.find("answers, but no frames reach this machine") !=
+        said = client.stats().last_error.find("answers, but no frames reach this machine") !=
                std::string::npos;
     }
-    EXPECT_TRUE(said) << client.stats().lastError;
+    EXPECT_TRUE(said) << client.stats().last_error;
     client.stop();
 }
 
@@ -339,12 +339,12 @@ TEST(NatNetLab, AnAnsweringServerGetsNoComplaint) {
     ns::sim::NatNetEmitter motive(motive_cfg, {{"cf1", 1}});
     NatNetClientConfig c;
     c.multicast = false;
-    c.serverAddress = "127.0.0.2";
-    c.localAddress = "127.0.0.1";
-    c.dataPort = 0;
-    c.commandPort = motive.commandPort();
-    c.keepAlive = std::chrono::milliseconds(100);
-    c.answerTimeout = std::chrono::milliseconds(300);
+    c.server_address = "127.0.0.2";
+    c.local_address = "127.0.0.1";
+    c.data_port = 0;
+    c.command_port = motive.commandPort();
+    c.keep_alive = std::chrono::milliseconds(100);
+    c.answer_timeout = std::chrono::milliseconds(300);
     NatNetClient client(c);
     client.start();
     // Frames keep it talking; four timeouts pass without the line.
@@ -355,8 +355,8 @@ TEST(NatNetLab, AnAnsweringServerGetsNoComplaint) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     EXPECT_GT(client.stats().frames, 0u);
-    EXPECT_EQ(client.stats().lastError.find("no answer"), std::string::npos)
-        << client.stats().lastError;
+    EXPECT_EQ(client.stats().last_error.find("no answer"), std::string::npos)
+        << client.stats().last_error;
     client.stop();
 }
 
@@ -401,7 +401,7 @@ TEST(NatNetModelDef, NamesAndIdsOf31And41Descriptions) {
     const auto old = decodeNatNet(ns::sim::natnet::encodeModelDef({{"cf1", 1}, {"wand", 42}}),
                                   NatNetVersion{3, 1});
     ASSERT_EQ(old.kind, NatNetDecoded::Kind::ModelDef) << old.error;
-    EXPECT_EQ(old.bodyNames, (std::vector<NatNetBodyName>{{"cf1", 1}, {"wand", 42}}));
+    EXPECT_EQ(old.body_names, (std::vector<NatNetBodyName>{{"cf1", 1}, {"wand", 42}}));
 
     // NatNet 4.1 as Motive 3 sends it: a marker set, a rigid body with two markers (positions,
     // labels, names), a camera (type 5, skipped by its byte count).
@@ -422,7 +422,7 @@ TEST(NatNetModelDef, NamesAndIdsOf31And41Descriptions) {
     all.i32(5).i32(static_cast<int32_t>(camera.b.size())).raw(camera.b);
     const auto v41 = decodeNatNet(all.message(5), NatNetVersion{4, 1});
     ASSERT_EQ(v41.kind, NatNetDecoded::Kind::ModelDef) << v41.error;
-    EXPECT_EQ(v41.bodyNames, (std::vector<NatNetBodyName>{{"drone_a", 7}}));
+    EXPECT_EQ(v41.body_names, (std::vector<NatNetBodyName>{{"drone_a", 7}}));
 
     // A byte count past the end is rejected, not read.
     Le bad;
@@ -438,8 +438,8 @@ TEST(NatNetModelDef, RosterNamesARigidBodyAndTheClientRenumbersIt) {
     initial_position: [0, 0, 0]
     rigid_body: drone_a
 )");
-    ASSERT_EQ(r.vehicles.at(0).rigidBody, "drone_a");
-    EXPECT_EQ(parseRoster(rosterToYaml(r)).vehicles.at(0).rigidBody, "drone_a");
+    ASSERT_EQ(r.vehicles.at(0).rigid_body, "drone_a");
+    EXPECT_EQ(parseRoster(rosterToYaml(r)).vehicles.at(0).rigid_body, "drone_a");
     EXPECT_THROW(parseRoster(R"(robots:
   cf1:
     uri: radio://0/80/2M/E7E7E7E701
@@ -460,12 +460,12 @@ TEST(NatNetModelDef, RosterNamesARigidBodyAndTheClientRenumbersIt) {
     ns::sim::NatNetEmitter motive(motive_cfg, {{"drone_a", 7}, {"wand", 1}});
     NatNetClientConfig c;
     c.multicast = false;
-    c.serverAddress = "127.0.0.2";
-    c.localAddress = "127.0.0.1";
-    c.dataPort = 0;
-    c.commandPort = motive.commandPort();
-    c.keepAlive = std::chrono::milliseconds(50);
-    c.rigidBodies = {{r.vehicles[0].rigidBody, r.vehicles[0].mocapId}};
+    c.server_address = "127.0.0.2";
+    c.local_address = "127.0.0.1";
+    c.data_port = 0;
+    c.command_port = motive.commandPort();
+    c.keep_alive = std::chrono::milliseconds(50);
+    c.rigid_bodies = {{r.vehicles[0].rigid_body, r.vehicles[0].mocap_id}};
     NatNetClient client(c);
     std::mutex mutex;
     std::vector<MocapFrame> got;
@@ -492,13 +492,13 @@ TEST(NatNetModelDef, RosterNamesARigidBodyAndTheClientRenumbersIt) {
     client.stop();
     std::lock_guard lock(mutex);
     for (const MocapFrame& m : got) {
-        if (m.frameNumber == 1) {
+        if (m.frame_number == 1) {
             for (const RigidBodyPose& b : m.bodies) {
                 EXPECT_NE(b.id, 1);  // names not known yet: nobody is cf1 (the wand is dropped)
             }
             continue;
         }
-        ASSERT_EQ(m.bodies.size(), 1u) << "frame " << m.frameNumber;
+        ASSERT_EQ(m.bodies.size(), 1u) << "frame " << m.frame_number;
         EXPECT_EQ(m.bodies[0].id, 1);  // drone_a, as cf1's id
         EXPECT_NEAR(m.bodies[0].position_m.z(), 1.0f, 1e-6f);
     }

@@ -143,7 +143,7 @@ TEST(NatNetDecoder, DecodesRigidBodiesOf41Frames) {
     const auto pkt = framePacket(true, 4242, kBodies, 33.25);
     const NatNetDecoded d = decodeNatNet(pkt, NatNetVersion{4, 1});
     ASSERT_EQ(d.kind, NatNetDecoded::Kind::Frame) << d.error;
-    EXPECT_EQ(d.frame.frameNumber, 4242u);
+    EXPECT_EQ(d.frame.frame_number, 4242u);
     EXPECT_DOUBLE_EQ(d.frame.timestamp_s, 33.25);
     ASSERT_EQ(d.frame.bodies.size(), 3u);
     const RigidBodyPose& a = d.frame.bodies[0];
@@ -157,10 +157,10 @@ TEST(NatNetDecoder, DecodesRigidBodiesOf41Frames) {
     EXPECT_NEAR(x_world.y(), std::sqrt(0.5f), 1e-5f);
     EXPECT_FALSE(d.frame.bodies[1].tracked);
     EXPECT_EQ(d.frame.bodies[2].id, 13);
-    EXPECT_EQ(d.info.markerSets, 2u);
+    EXPECT_EQ(d.info.marker_sets, 2u);
     EXPECT_EQ(d.info.skeletons, 1u);
-    EXPECT_EQ(d.info.labeledMarkers, 2u);
-    EXPECT_EQ(d.info.forcePlates, 1u);
+    EXPECT_EQ(d.info.labeled_markers, 2u);
+    EXPECT_EQ(d.info.force_plates, 1u);
     EXPECT_EQ(d.info.timecode, 0x01020304u);
     EXPECT_EQ(d.info.transmit, 333u);
 }
@@ -268,11 +268,11 @@ TEST(NatNetDecoder, ServerInfoGivesTheStreamVersion) {
     const NatNetDecoded d = decodeNatNet(msg.data(), NatNetVersion{3, 0});
     ASSERT_EQ(d.kind, NatNetDecoded::Kind::ServerInfo) << d.error;
     EXPECT_EQ(d.server.application, "Motive");
-    EXPECT_EQ(d.server.natNetVersion[0], 4);
-    EXPECT_EQ(d.server.natNetVersion[1], 1);
+    EXPECT_EQ(d.server.nat_net_version[0], 4);
+    EXPECT_EQ(d.server.nat_net_version[1], 1);
 
     NatNetClientConfig c;
-    c.sendConnect = false;
+    c.send_connect = false;
     NatNetClient client(c);
     client.handleDatagram(msg.data());
     ASSERT_TRUE(client.streamVersion().has_value());
@@ -290,7 +290,7 @@ TEST(NatNetDecoder, ConnectRequestIsAPingMessage) {
 
 TEST(NatNetClient, DetectsTheLayoutCountsMalformedAndDelivers) {
     NatNetClientConfig c;
-    c.sendConnect = false;
+    c.send_connect = false;
     NatNetClient client(c);
     std::vector<MocapFrame> got;
     client.setFrameHandler([&](const MocapFrame& f) { got.push_back(f); });
@@ -302,12 +302,12 @@ TEST(NatNetClient, DetectsTheLayoutCountsMalformedAndDelivers) {
     client.handleDatagram(junk);
     client.handleDatagram(framePacket(false, 5, kBodies));
     ASSERT_EQ(got.size(), 3u);
-    EXPECT_EQ(got[2].frameNumber, 5u);
+    EXPECT_EQ(got[2].frame_number, 5u);
     const MocapStats s = client.stats();
     EXPECT_EQ(s.frames, 3u);
     EXPECT_EQ(s.malformed, 1u);
     EXPECT_EQ(s.dropped, 2u);  // frames 3 and 4 never came
-    EXPECT_FALSE(s.lastError.empty());
+    EXPECT_FALSE(s.last_error.empty());
 }
 
 TEST(NatNetClient, YUpStreamsAreTurnedToZUp) {
@@ -332,9 +332,9 @@ TEST(NatNetClient, YUpStreamsAreTurnedToZUp) {
 TEST(NatNetClient, ReceivesUnicastFramesOverUdp) {
     NatNetClientConfig c;
     c.multicast = false;
-    c.localAddress = "127.0.0.1";
-    c.dataPort = 0;  // any free port
-    c.sendConnect = false;
+    c.local_address = "127.0.0.1";
+    c.data_port = 0;  // any free port
+    c.send_connect = false;
     c.version = NatNetVersion{4, 1};
     NatNetClient client(c);
     std::mutex m;
@@ -371,7 +371,7 @@ TEST(NatNetClient, ReceivesUnicastFramesOverUdp) {
     client.stop();
     std::lock_guard lock(m);
     ASSERT_EQ(got.size(), 5u);
-    EXPECT_EQ(got[4].frameNumber, 104u);
+    EXPECT_EQ(got[4].frame_number, 104u);
     EXPECT_EQ(client.stats().malformed, 1u);
     EXPECT_GT(client.stats().rate_hz, 0.0);
 }
@@ -436,17 +436,17 @@ TEST(NatNetClient, TakesFramesOnlyFromTheConfiguredServer) {
     ASSERT_TRUE(stranger.ok) << "127.0.0.2 is not usable here";
     NatNetClientConfig c;
     c.multicast = false;
-    c.serverAddress = "127.0.0.1";
-    c.localAddress = "127.0.0.1";
-    c.dataPort = 0;
-    c.sendConnect = false;
+    c.server_address = "127.0.0.1";
+    c.local_address = "127.0.0.1";
+    c.data_port = 0;
+    c.send_connect = false;
     c.version = NatNetVersion{4, 1};
     NatNetClient client(c);
     std::mutex m;
     std::vector<uint64_t> numbers;
     client.setFrameHandler([&](const MocapFrame& f) {
         std::lock_guard lock(m);
-        numbers.push_back(f.frameNumber);
+        numbers.push_back(f.frame_number);
     });
     client.start();
     // A stranger's frames (a body at the wrong place) first, then the server's.
@@ -461,19 +461,19 @@ TEST(NatNetClient, TakesFramesOnlyFromTheConfiguredServer) {
     ASSERT_EQ(numbers.size(), 1u);
     EXPECT_EQ(numbers[0], 1u);
     EXPECT_EQ(client.foreignDatagrams(), 3u);
-    EXPECT_NE(client.stats().lastError.find("127.0.0.2"), std::string::npos)
-        << client.stats().lastError;
+    EXPECT_NE(client.stats().last_error.find("127.0.0.2"), std::string::npos)
+        << client.stats().last_error;
 }
 
 TEST(NatNetClient, TakesServerInfoOnlyFromTheServersCommandPort) {
     LoopbackSocket server("127.0.0.1"), impostor("127.0.0.1");
     NatNetClientConfig c;
     c.multicast = false;
-    c.serverAddress = "127.0.0.1";
-    c.localAddress = "127.0.0.1";
-    c.dataPort = 0;
-    c.commandPort = server.port;
-    c.keepAlive = std::chrono::milliseconds(50);
+    c.server_address = "127.0.0.1";
+    c.local_address = "127.0.0.1";
+    c.data_port = 0;
+    c.command_port = server.port;
+    c.keep_alive = std::chrono::milliseconds(50);
     NatNetClient client(c);
     client.start();
     // The client's connect tells where its command socket is.

@@ -28,15 +28,15 @@ TEST(ParamCatalog, FirmwareTableDescribesEveryEntryWithItsLimitsAndDefault) {
     const auto* kp = c.find("posCtl.kpX");
     ASSERT_NE(kp, nullptr);
     EXPECT_EQ(kp->unit, "1/s2");
-    EXPECT_EQ(kp->typeName, "float");
+    EXPECT_EQ(kp->type_name, "float");
     EXPECT_DOUBLE_EQ(kp->min, 0.5);  // no zero stiffness (docs/protocol.md, parameters in flight)
     EXPECT_DOUBLE_EQ(kp->max, 100.0);
-    ASSERT_TRUE(kp->defaultValue.has_value());
-    EXPECT_FLOAT_EQ(static_cast<float>(*kp->defaultValue),
+    ASSERT_TRUE(kp->default_value.has_value());
+    EXPECT_FLOAT_EQ(static_cast<float>(*kp->default_value),
                     ns::fw::defaultFlightParams().position.kp.x());
     const auto* hz = c.find("sys.tickHz");
     ASSERT_NE(hz, nullptr);
-    EXPECT_TRUE(hz->readOnly);
+    EXPECT_TRUE(hz->read_only);
     EXPECT_TRUE(c.find("ctrl.type")->integer);
     EXPECT_EQ(c.find("nope.nothing"), nullptr);
 
@@ -57,17 +57,17 @@ TEST(ParamCatalog, DescriptionSeenByTheStationIsTheFirmwaresTable) {
     ASSERT_EQ(c.size(), ns::fw::paramCount());
     for (std::size_t i = 0; i < ns::fw::paramCount(); ++i) {
         const ns::fw::ParamDescriptor& d = ns::fw::paramAt(i);
-        const ns::station::ParamEntry& e = c.entries()[i];
+        const ns::station::CatalogParam& e = c.entries()[i];
         const std::string name = std::string(d.group) + "." + d.name;
         EXPECT_EQ(e.fullName(), name);
         EXPECT_EQ(e.id, i) << name;
-        EXPECT_EQ(e.tocType, ns::fw::crtpTypeOf(d)) << name;
+        EXPECT_EQ(e.toc_type, ns::fw::crtpTypeOf(d)) << name;
         EXPECT_EQ(e.unit, d.unit) << name;
         EXPECT_EQ(e.min, static_cast<double>(d.min)) << name;
         EXPECT_EQ(e.max, static_cast<double>(d.max)) << name;
-        EXPECT_EQ(e.readOnly, d.read_only) << name;
-        ASSERT_TRUE(e.defaultValue.has_value()) << name;
-        EXPECT_EQ(*e.defaultValue, static_cast<double>(ns::fw::defaultParam(d))) << name;
+        EXPECT_EQ(e.read_only, d.read_only) << name;
+        ASSERT_TRUE(e.default_value.has_value()) << name;
+        EXPECT_EQ(*e.default_value, static_cast<double>(ns::fw::defaultParam(d))) << name;
     }
 }
 
@@ -88,15 +88,15 @@ TEST(ParamCatalog, VehicleTocMergedWithTheTableReadAllAndConfirmedWrite) {
     EXPECT_GE(cat->size(), ns::fw::paramCount());  // the table plus the services' parameters
     const auto* kp = cat->find("posCtl.kpX");
     ASSERT_NE(kp, nullptr);
-    EXPECT_TRUE(kp->inFirmwareTable);
+    EXPECT_TRUE(kp->in_firmware_table);
     EXPECT_EQ(kp->unit, "1/s2");
-    EXPECT_TRUE(cat->find("sys.tickHz")->readOnly);  // from the TOC's flag and the table
+    EXPECT_TRUE(cat->find("sys.tickHz")->read_only);  // from the TOC's flag and the table
     // A service parameter the table does not describe still has its wire type and range.
     std::size_t outside_table = 0;
     for (const auto& e : cat->entries()) {
-        if (!e.inFirmwareTable) {
+        if (!e.in_firmware_table) {
             ++outside_table;
-            EXPECT_FALSE(e.defaultValue.has_value()) << e.fullName();
+            EXPECT_FALSE(e.default_value.has_value()) << e.fullName();
             EXPECT_LE(e.min, e.max) << e.fullName();
         }
     }
@@ -118,7 +118,7 @@ TEST(ParamCatalog, VehicleTocMergedWithTheTableReadAllAndConfirmedWrite) {
     cat = r.station->paramCatalog("cf1");
     EXPECT_EQ(cat->valuesKnown(), cat->size());
     // The vehicle flies the firmware defaults, so what it reports is the table's default.
-    EXPECT_NEAR(*cat->find("posCtl.kpX")->value, *cat->find("posCtl.kpX")->defaultValue, 1e-6);
+    EXPECT_NEAR(*cat->find("posCtl.kpX")->value, *cat->find("posCtl.kpX")->default_value, 1e-6);
     EXPECT_FALSE(updates.empty());
 
     // A write within the limits: the vehicle's echo confirms it, the catalogue shows it.

@@ -49,15 +49,15 @@ PilotModeState takingOff() {
 // A LAND_2 hand-over at 10 s: touch-down expected by 16 s.
 PilotModeState touchdown(int requestsBefore = 0) {
     PilotModeState s;
-    s.landRequests = requestsBefore;
+    s.land_requests = requestsBefore;
     return enterTouchdown(s, 10.0, kTimings);
 }
 
 PilotFacts facts(double now_s, std::optional<FlightState> fsm = std::nullopt) {
     PilotFacts f;
     f.now_s = now_s;
-    f.flightState = fsm;
-    f.linkUp = true;
+    f.flight_state = fsm;
+    f.link_up = true;
     return f;
 }
 
@@ -66,7 +66,7 @@ PilotStep step(const PilotModeState& s, const PilotFacts& f) {
 }
 
 bool quiet(const PilotActions& a) {
-    return !a.hold && !a.handOverLanding && a.setpoints == SetpointAction::Keep && !a.note;
+    return !a.hold && !a.hand_over_landing && a.setpoints == SetpointAction::Keep && !a.note;
 }
 
 // --- entries ------------------------------------------------------------------------------------
@@ -77,14 +77,14 @@ TEST(PilotModeEntry, EnterModeSetsTheModeAndItsStartAndKeepsTheRest) {
     EXPECT_EQ(e.mode, PilotMode::Hovering);
     EXPECT_DOUBLE_EQ(e.since_s, 42.0);
     EXPECT_DOUBLE_EQ(e.deadline_s, s.deadline_s);
-    EXPECT_EQ(e.landRequests, 2);
+    EXPECT_EQ(e.land_requests, 2);
 }
 
 TEST(PilotModeEntry, TakeoffDeadlineIsTheClimbPlusTheTimeout) {
     const PilotModeState s = takingOff();
     EXPECT_EQ(s.mode, PilotMode::TakingOff);
     EXPECT_DOUBLE_EQ(s.since_s, 10.0);
-    EXPECT_DOUBLE_EQ(s.takeoffDuration_s, 2.0);
+    EXPECT_DOUBLE_EQ(s.takeoff_duration_s, 2.0);
     EXPECT_DOUBLE_EQ(s.deadline_s, 16.0);
 }
 
@@ -93,7 +93,7 @@ TEST(PilotModeEntry, TouchdownCountsTheRequestAndSetsItsDeadline) {
     EXPECT_EQ(s.mode, PilotMode::Touchdown);
     EXPECT_DOUBLE_EQ(s.since_s, 10.0);
     EXPECT_DOUBLE_EQ(s.deadline_s, 16.0);
-    EXPECT_EQ(s.landRequests, 3);
+    EXPECT_EQ(s.land_requests, 3);
 }
 
 // --- on the ground, stopped, manual -------------------------------------------------------------
@@ -103,14 +103,14 @@ TEST(PilotMode, GroundedAndStoppedStreamNothingWhateverTheVehicleSays) {
         for (const auto& fsm : kFlightStates) {
             for (bool lost : {false, true}) {
                 PilotFacts f = facts(100.0, fsm);
-                f.linkLost = lost;
+                f.link_lost = lost;
                 const PilotStep out = step(state(m), f);
                 EXPECT_EQ(out.state.mode, m);
                 EXPECT_DOUBLE_EQ(out.state.since_s, 10.0);
                 EXPECT_EQ(out.actions.setpoints, SetpointAction::StopStreaming);
                 EXPECT_FALSE(out.actions.note);
                 EXPECT_FALSE(out.actions.hold);
-                EXPECT_FALSE(out.actions.handOverLanding);
+                EXPECT_FALSE(out.actions.hand_over_landing);
             }
         }
     }
@@ -129,7 +129,7 @@ TEST(PilotMode, ManualStreamsThePilotAndStaysManual) {
 
 TEST(PilotModeTakeoff, FlyingWithThePlannerHoveringEndsItEarly) {
     PilotFacts f = facts(11.0, FlightState::Flying);
-    f.plannerHovering = true;
+    f.planner_hovering = true;
     const PilotStep out = step(takingOff(), f);
     EXPECT_EQ(out.state.mode, PilotMode::Hovering);
     EXPECT_DOUBLE_EQ(out.state.since_s, 11.0);
@@ -150,7 +150,7 @@ TEST(PilotModeTakeoff, ThePlannerAloneDoesNotEndIt) {
             continue;
         }
         PilotFacts f = facts(13.0, fsm);
-        f.plannerHovering = true;
+        f.planner_hovering = true;
         const PilotStep out = step(takingOff(), f);
         EXPECT_EQ(out.state.mode, PilotMode::TakingOff) << static_cast<int>(*fsm);
         EXPECT_TRUE(quiet(out.actions));
@@ -180,7 +180,7 @@ TEST(PilotModeTakeoff, GivesUpAfterTheDeadlineKeepingItsStart) {
 
 TEST(PilotModeTakeoff, DoneWithTheLinkLostHoversWithoutStreaming) {
     PilotFacts f = facts(12.0, FlightState::Flying);
-    f.linkLost = true;
+    f.link_lost = true;
     const PilotStep out = step(takingOff(), f);
     EXPECT_EQ(out.state.mode, PilotMode::Hovering);
     EXPECT_EQ(out.actions.setpoints, SetpointAction::Keep);
@@ -204,9 +204,9 @@ TEST(PilotModeTouchdown, OnTheGroundIsLandedAndForgetsTheRequests) {
         const PilotStep out = step(touchdown(2), facts(11.0, fsm));
         EXPECT_EQ(out.state.mode, PilotMode::Grounded);
         EXPECT_DOUBLE_EQ(out.state.since_s, 11.0);
-        EXPECT_EQ(out.state.landRequests, 0);
+        EXPECT_EQ(out.state.land_requests, 0);
         EXPECT_EQ(out.actions.note, PilotNote::Landed);
-        EXPECT_FALSE(out.actions.handOverLanding);
+        EXPECT_FALSE(out.actions.hand_over_landing);
     }
 }
 
@@ -228,19 +228,19 @@ TEST(PilotModeTouchdown, PastTheDeadlineItAsksAgainUpToTheLimit) {
         now_s = s.deadline_s + 0.01;
         const PilotStep out = step(s, facts(now_s, FlightState::Flying));
         ASSERT_EQ(out.state.mode, PilotMode::Touchdown);
-        EXPECT_TRUE(out.actions.handOverLanding);
+        EXPECT_TRUE(out.actions.hand_over_landing);
         EXPECT_EQ(out.actions.note, PilotNote::LandAgain);
-        EXPECT_EQ(out.state.landRequests, request);
+        EXPECT_EQ(out.state.land_requests, request);
         EXPECT_DOUBLE_EQ(out.state.since_s, now_s);
-        EXPECT_DOUBLE_EQ(out.state.deadline_s, now_s + kTimings.touchdownTimeout_s);
+        EXPECT_DOUBLE_EQ(out.state.deadline_s, now_s + kTimings.touchdown_timeout_s);
         s = out.state;
     }
     const PilotStep out = step(s, facts(s.deadline_s + 0.01, FlightState::Flying));
     EXPECT_EQ(out.state.mode, PilotMode::Grounded);
-    EXPECT_FALSE(out.actions.handOverLanding);
+    EXPECT_FALSE(out.actions.hand_over_landing);
     EXPECT_EQ(out.actions.note, PilotNote::TouchdownAssumed);
     EXPECT_DOUBLE_EQ(out.state.since_s, now_s);  // a give-up keeps the start
-    EXPECT_EQ(out.state.landRequests, 0);
+    EXPECT_EQ(out.state.land_requests, 0);
 }
 
 // A give-up used to keep its count: the vehicle's next landing then gave up at its first missed
@@ -250,10 +250,10 @@ TEST(PilotModeTouchdown, AfterAGiveUpTheNextLandingAsksAgain) {
     const PilotStep gaveUp = step(s, facts(s.deadline_s + 0.01, FlightState::Flying));
     ASSERT_EQ(gaveUp.actions.note, PilotNote::TouchdownAssumed);
     const PilotModeState next = enterTouchdown(gaveUp.state, 100.0, kTimings);
-    EXPECT_EQ(next.landRequests, 1);
+    EXPECT_EQ(next.land_requests, 1);
     const PilotStep again = step(next, facts(next.deadline_s + 0.01, FlightState::Flying));
     EXPECT_EQ(again.state.mode, PilotMode::Touchdown);
-    EXPECT_TRUE(again.actions.handOverLanding);
+    EXPECT_TRUE(again.actions.hand_over_landing);
     EXPECT_EQ(again.actions.note, PilotNote::LandAgain);
 }
 
@@ -262,12 +262,12 @@ TEST(PilotModeTouchdown, WithoutTelemetryItCountsAsDownAfterAWhile) {
     const PilotStep out = step(touchdown(), facts(10.0 + kBlindTouchdown_s + 0.01));
     EXPECT_EQ(out.state.mode, PilotMode::Grounded);
     EXPECT_TRUE(quiet(out.actions));
-    EXPECT_EQ(out.state.landRequests, 0);
+    EXPECT_EQ(out.state.land_requests, 0);
 }
 
 TEST(PilotModeTouchdown, TheDeadlineComesBeforeTheBlindRule) {
     PilotTimings quick = kTimings;
-    quick.touchdownTimeout_s = 1.0;
+    quick.touchdown_timeout_s = 1.0;
     const PilotModeState s = enterTouchdown(PilotModeState{}, 10.0, quick);
     const PilotStep out = stepPilotMode(s, facts(14.0), quick);
     EXPECT_EQ(out.state.mode, PilotMode::Touchdown);
@@ -285,7 +285,7 @@ PilotFacts linkBack(double now_s, std::optional<FlightState> fsm, double outage_
 TEST(PilotModeLinkLost, WaitsForTheLinkAndThenForTelemetry) {
     for (const auto& fsm : kFlightStates) {
         PilotFacts f = linkBack(20.0, fsm, 0.5);
-        f.linkUp = false;
+        f.link_up = false;
         const PilotStep out = step(state(PilotMode::LinkLost), f);
         EXPECT_EQ(out.state.mode, PilotMode::LinkLost);
         EXPECT_TRUE(quiet(out.actions));
@@ -305,19 +305,19 @@ TEST(PilotModeLinkLost, DownMeansItsWatchdogLandedIt) {
             EXPECT_EQ(out.state.mode, PilotMode::Grounded);
             EXPECT_DOUBLE_EQ(out.state.since_s, 10.0);
             EXPECT_EQ(out.actions.note, PilotNote::WatchdogLanded);
-            EXPECT_FALSE(out.actions.handOverLanding);
+            EXPECT_FALSE(out.actions.hand_over_landing);
         }
     }
 }
 
 TEST(PilotModeLinkLost, ItsOwnLandingIsWaitedForWithoutARequest) {
     PilotModeState s = state(PilotMode::LinkLost);
-    s.landRequests = 2;
+    s.land_requests = 2;
     const PilotStep out = step(s, linkBack(20.0, FlightState::Landing, 5.0));
     EXPECT_EQ(out.state.mode, PilotMode::Touchdown);
     EXPECT_DOUBLE_EQ(out.state.since_s, 20.0);
     EXPECT_DOUBLE_EQ(out.state.deadline_s, 26.0);
-    EXPECT_EQ(out.state.landRequests, 0);
+    EXPECT_EQ(out.state.land_requests, 0);
     EXPECT_TRUE(quiet(out.actions));
 }
 
@@ -326,8 +326,8 @@ TEST(PilotModeLinkLost, ATakeoffNobodyAskedForIsLanded) {
         const PilotStep out =
             step(state(PilotMode::LinkLost), linkBack(20.0, FlightState::TakingOff, outage_s));
         EXPECT_EQ(out.state.mode, PilotMode::Touchdown);
-        EXPECT_EQ(out.state.landRequests, 1);
-        EXPECT_TRUE(out.actions.handOverLanding);
+        EXPECT_EQ(out.state.land_requests, 1);
+        EXPECT_TRUE(out.actions.hand_over_landing);
         EXPECT_EQ(out.actions.note, PilotNote::TakeoffAfterOutage);
     }
 }
@@ -335,24 +335,24 @@ TEST(PilotModeLinkLost, ATakeoffNobodyAskedForIsLanded) {
 TEST(PilotModeLinkLost, AirborneAfterALongOutageIsLanded) {
     for (FlightState fsm : {FlightState::Flying, FlightState::CollisionReaction}) {
         const PilotStep out =
-            step(state(PilotMode::LinkLost), linkBack(20.0, fsm, kTimings.watchdogLand_s + 0.01));
+            step(state(PilotMode::LinkLost), linkBack(20.0, fsm, kTimings.watchdog_land_s + 0.01));
         EXPECT_EQ(out.state.mode, PilotMode::Touchdown);
         EXPECT_DOUBLE_EQ(out.state.deadline_s, 26.0);
-        EXPECT_TRUE(out.actions.handOverLanding);
+        EXPECT_TRUE(out.actions.hand_over_landing);
         EXPECT_EQ(out.actions.note, PilotNote::AirborneAfterLongOutage);
     }
 }
 
 TEST(PilotModeLinkLost, AShortOutageHoversWhereItIsWithoutStreamingYet) {
     for (FlightState fsm : {FlightState::Flying, FlightState::CollisionReaction}) {
-        for (double outage_s : {0.2, kTimings.watchdogLand_s}) {  // the limit itself is short
+        for (double outage_s : {0.2, kTimings.watchdog_land_s}) {  // the limit itself is short
             const PilotStep out = step(state(PilotMode::LinkLost), linkBack(20.0, fsm, outage_s));
             EXPECT_EQ(out.state.mode, PilotMode::Hovering);
             EXPECT_DOUBLE_EQ(out.state.since_s, 20.0);
             EXPECT_EQ(out.actions.hold, HoldAt::WhereItIs);
             EXPECT_EQ(out.actions.note, PilotNote::LinkBackHovering);
             EXPECT_EQ(out.actions.setpoints, SetpointAction::Keep);
-            EXPECT_FALSE(out.actions.handOverLanding);
+            EXPECT_FALSE(out.actions.hand_over_landing);
         }
     }
 }
@@ -362,7 +362,7 @@ TEST(PilotModeLinkLost, AShortOutageHoversWhereItIsWithoutStreamingYet) {
 TEST(PilotModeStreaming, HoveringStreamsItsPlanForever) {
     for (bool finished : {false, true}) {
         PilotFacts f = facts(100.0, FlightState::Flying);
-        f.planFinished = finished;
+        f.plan_finished = finished;
         const PilotStep out = step(state(PilotMode::Hovering), f);
         EXPECT_EQ(out.state.mode, PilotMode::Hovering);
         EXPECT_DOUBLE_EQ(out.state.since_s, 10.0);
@@ -374,7 +374,7 @@ TEST(PilotModeStreaming, HoveringStreamsItsPlanForever) {
 TEST(PilotModeStreaming, MovingHoversWhenItsPlanEnds) {
     PilotFacts f = facts(20.0, FlightState::Flying);
     EXPECT_EQ(step(state(PilotMode::Moving), f).state.mode, PilotMode::Moving);
-    f.planFinished = true;
+    f.plan_finished = true;
     const PilotStep out = step(state(PilotMode::Moving), f);
     EXPECT_EQ(out.state.mode, PilotMode::Hovering);
     EXPECT_DOUBLE_EQ(out.state.since_s, 20.0);
@@ -387,12 +387,12 @@ TEST(PilotModeStreaming, LandingHandsOverWhenItsDescentEnds) {
     const PilotStep descending = step(state(PilotMode::Landing), f);
     EXPECT_EQ(descending.state.mode, PilotMode::Landing);
     EXPECT_EQ(descending.actions.setpoints, SetpointAction::StreamPlan);
-    f.planFinished = true;
+    f.plan_finished = true;
     const PilotStep out = step(state(PilotMode::Landing), f);
     EXPECT_EQ(out.state.mode, PilotMode::Touchdown);
     EXPECT_DOUBLE_EQ(out.state.deadline_s, 26.0);
-    EXPECT_EQ(out.state.landRequests, 1);
-    EXPECT_TRUE(out.actions.handOverLanding);
+    EXPECT_EQ(out.state.land_requests, 1);
+    EXPECT_TRUE(out.actions.hand_over_landing);
     EXPECT_EQ(out.actions.setpoints, SetpointAction::Keep);
     EXPECT_FALSE(out.actions.note);
 }
@@ -400,7 +400,7 @@ TEST(PilotModeStreaming, LandingHandsOverWhenItsDescentEnds) {
 TEST(PilotModeStreaming, NothingIsStreamedOverALostLink) {
     for (PilotMode m : {PilotMode::Hovering, PilotMode::Moving, PilotMode::Landing}) {
         PilotFacts f = facts(20.0, FlightState::Flying);
-        f.linkLost = true;
+        f.link_lost = true;
         const PilotStep out = step(state(m), f);
         EXPECT_EQ(out.state.mode, m);
         EXPECT_EQ(out.actions.setpoints, SetpointAction::Keep);
@@ -423,17 +423,17 @@ TEST(PilotModeAll, EveryTransitionKeepsTheInvariants) {
                                            : m == PilotMode::Touchdown ? touchdown()
                                                                        : state(m);
                         PilotFacts f = facts(now_s, fsm);
-                        f.plannerHovering = (bits & 1) != 0;
-                        f.linkUp = (bits & 2) != 0;
-                        f.linkLost = (bits & 4) != 0;
-                        f.planFinished = (bits & 8) != 0;
+                        f.planner_hovering = (bits & 1) != 0;
+                        f.link_up = (bits & 2) != 0;
+                        f.link_lost = (bits & 4) != 0;
+                        f.plan_finished = (bits & 8) != 0;
                         f.outage_s = outage_s;
                         const PilotStep out = step(s, f);
                         const PilotActions& a = out.actions;
                         ++combinations;
-                        if (a.handOverLanding) {
+                        if (a.hand_over_landing) {
                             EXPECT_EQ(out.state.mode, PilotMode::Touchdown);
-                            EXPECT_EQ(out.state.landRequests, s.landRequests + 1);
+                            EXPECT_EQ(out.state.land_requests, s.land_requests + 1);
                             EXPECT_DOUBLE_EQ(out.state.deadline_s, now_s + 6.0);
                         }
                         if (a.hold) {
@@ -441,7 +441,7 @@ TEST(PilotModeAll, EveryTransitionKeepsTheInvariants) {
                         }
                         if (a.setpoints == SetpointAction::StreamPlan) {
                             EXPECT_TRUE(flying(out.state.mode));
-                            EXPECT_FALSE(f.linkLost);
+                            EXPECT_FALSE(f.link_lost);
                         }
                         EXPECT_EQ(a.setpoints == SetpointAction::StreamManual,
                                   m == PilotMode::Manual);

@@ -12,7 +12,7 @@ VehicleSpec spec(const std::string& name, const std::string& uri, int32_t mocap)
     VehicleSpec v;
     v.name = name;
     v.uri = uri;
-    v.mocapId = mocap;
+    v.mocap_id = mocap;
     return v;
 }
 

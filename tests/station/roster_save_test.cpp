@@ -20,24 +20,24 @@ Roster sample() {
     VehicleSpec a;
     a.name = "cf1";
     a.uri = "radio://0/80/2M/E7E7E7E701";
-    a.mocapId = 7;
-    a.initialPosition_m = ns::Vec3(0.1f, -0.35f, 0.0f);
+    a.mocap_id = 7;
+    a.initial_position_m = ns::Vec3(0.1f, -0.35f, 0.0f);
     r.vehicles.push_back(a);
     VehicleSpec b;
     b.name = "no";  // a YAML 1.1 boolean when plain: must come back as the name
     b.uri = "radio://0/90/2M/E7E7E7E70A";
-    b.mocapId = 42;
-    b.initialPosition_m = ns::Vec3(1.0f / 3.0f, 2.5f, 0.02f);
+    b.mocap_id = 42;
+    b.initial_position_m = ns::Vec3(1.0f / 3.0f, 2.5f, 0.02f);
     b.q_bm = ns::eulerToQuat(0.02f, -0.01f, 1.5f);
-    b.hasMarkerCalibration = true;
+    b.has_marker_calibration = true;
     b.mass_kg = 0.0312f;
-    b.hasMass = true;
+    b.has_mass = true;
     b.type = "cf21";
     r.vehicles.push_back(b);
     VehicleSpec c;
     c.name = "spare";
     c.uri = "udp://127.0.0.1:19950";
-    c.mocapId = 7;  // same body as cf1, allowed because it is disabled
+    c.mocap_id = 7;  // same body as cf1, allowed because it is disabled
     c.enabled = false;
     r.vehicles.push_back(c);
     return r;
@@ -51,11 +51,11 @@ void expectSame(const Roster& a, const Roster& b, float quat_tol) {
         SCOPED_TRACE(x.name);
         EXPECT_EQ(x.name, y.name);
         EXPECT_EQ(x.uri, y.uri);
-        EXPECT_EQ(x.mocapId, y.mocapId);
-        EXPECT_EQ(x.initialPosition_m, y.initialPosition_m);  // bit-exact floats
-        EXPECT_EQ(x.hasMarkerCalibration, y.hasMarkerCalibration);
+        EXPECT_EQ(x.mocap_id, y.mocap_id);
+        EXPECT_EQ(x.initial_position_m, y.initial_position_m);  // bit-exact floats
+        EXPECT_EQ(x.has_marker_calibration, y.has_marker_calibration);
         EXPECT_LE(x.q_bm.angularDistance(y.q_bm), quat_tol);
-        EXPECT_EQ(x.hasMass, y.hasMass);
+        EXPECT_EQ(x.has_mass, y.has_mass);
         EXPECT_EQ(x.mass_kg, y.mass_kg);
         EXPECT_EQ(x.enabled, y.enabled);
         EXPECT_EQ(x.type, y.type);
@@ -114,7 +114,7 @@ TEST(RosterSave, AnInvalidRosterIsRefusedAndTheOldFileKept) {
     saveRoster(sample(), path);
     const std::string before = slurp(path);
     Roster bad = sample();
-    bad.vehicles[1].mocapId = 7;  // cf1's rigid body
+    bad.vehicles[1].mocap_id = 7;  // cf1's rigid body
     try {
         saveRoster(bad, path);
         FAIL() << "saved a roster with a duplicate mocap id";

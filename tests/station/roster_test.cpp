@@ -28,17 +28,17 @@ crazyflies:
     const VehicleSpec& a = r.vehicles[0];
     EXPECT_EQ(a.name, "cf1");
     EXPECT_EQ(a.uri, "radio://0/80/2M/E7E7E7E701");
-    EXPECT_EQ(a.mocapId, 1);
-    EXPECT_FLOAT_EQ(a.initialPosition_m.y(), 0.5f);
-    EXPECT_FALSE(a.hasMarkerCalibration);
-    EXPECT_FALSE(a.hasMass);
+    EXPECT_EQ(a.mocap_id, 1);
+    EXPECT_FLOAT_EQ(a.initial_position_m.y(), 0.5f);
+    EXPECT_FALSE(a.has_marker_calibration);
+    EXPECT_FALSE(a.has_mass);
     EXPECT_FLOAT_EQ(a.mass_kg, kDefaultMass_kg);
     const VehicleSpec& b = r.vehicles[1];
     EXPECT_EQ(b.uri, "radio://0/90/2M/E7E7E7E70A");  // Crazyswarm: id in hex
-    EXPECT_EQ(b.mocapId, 42);
-    EXPECT_TRUE(b.hasMass);
+    EXPECT_EQ(b.mocap_id, 42);
+    EXPECT_TRUE(b.has_mass);
     EXPECT_FLOAT_EQ(b.mass_kg, 0.031f);
-    ASSERT_TRUE(b.hasMarkerCalibration);
+    ASSERT_TRUE(b.has_marker_calibration);
     const ns::Vec3 rpy = ns::quatToEuler(b.q_bm);
     EXPECT_NEAR(rpy.x(), 0.02f, 1e-5f);
     EXPECT_NEAR(rpy.y(), 0.0f, 1e-5f);
@@ -65,11 +65,11 @@ robot_types:
 )");
     ASSERT_EQ(r.vehicles.size(), 2u);
     EXPECT_EQ(r.vehicles[0].name, "cf231");
-    EXPECT_EQ(r.vehicles[0].mocapId, 0xE7);  // default: the low address byte
+    EXPECT_EQ(r.vehicles[0].mocap_id, 0xE7);  // default: the low address byte
     EXPECT_TRUE(r.vehicles[0].enabled);
     EXPECT_FALSE(r.vehicles[1].enabled);
-    EXPECT_EQ(r.vehicles[1].mocapId, 2);
-    EXPECT_TRUE(r.vehicles[1].hasMarkerCalibration);
+    EXPECT_EQ(r.vehicles[1].mocap_id, 2);
+    EXPECT_TRUE(r.vehicles[1].has_marker_calibration);
     ASSERT_EQ(r.enabled().size(), 1u);
     EXPECT_EQ(r.find("sim2")->uri, "udp://127.0.0.1:19851");
 }

@@ -27,7 +27,7 @@ inline ns::station::VehicleSpec vehicleSpecOf(const ns::sim::ServeEngine& serve,
     ns::station::VehicleSpec v;
     v.name = "cf" + std::to_string(i + 1);
     v.uri = serve.radioUri(i);
-    v.mocapId = static_cast<int32_t>(serve.radioAddress(i) & 0xFFu);
+    v.mocap_id = static_cast<int32_t>(serve.radioAddress(i) & 0xFFu);
     return v;
 }
 
@@ -59,10 +59,10 @@ struct Options {
     }();
     std::function<void(ns::sim::ServeConfig&)> serve;
     std::function<void(ns::station::StationConfig&)> station;
-    std::filesystem::path cacheDir;  // empty: a fresh temporary one
+    std::filesystem::path cache_dir;  // empty: a fresh temporary one
     int dongles = 1;                 // one per radio channel in use
     // Extra latency on the pose path (mocap -> station -> vehicle).
-    std::chrono::nanoseconds mocapDelay{0};
+    std::chrono::nanoseconds mocap_delay{0};
 };
 
 class ServeRig {
@@ -86,7 +86,7 @@ public:
             ns::station::VehicleSpec v = vehicleSpecOf(*serve, i);
             const auto p = ns::sim::serveStartPosition(static_cast<int>(i), options_.vehicles,
                                                        options_.spacing_m);
-            v.initialPosition_m = p.cast<float>();
+            v.initial_position_m = p.cast<float>();
             c.roster.vehicles.push_back(v);
         }
         c.dongles = {dongle};
@@ -94,25 +94,25 @@ public:
             ns::radio::EmulatedDongleConfig dc = options_.dongle;
             dc.serial = "EMULATED" + std::to_string(k);
             dc.seed = options_.dongle.seed + static_cast<uint64_t>(k);
-            extraDongles.push_back(std::make_shared<ns::radio::EmulatedDongle>(air, dc));
-            c.dongles.push_back(extraDongles.back());
+            extra_dongles.push_back(std::make_shared<ns::radio::EmulatedDongle>(air, dc));
+            c.dongles.push_back(extra_dongles.back());
         }
-        c.radioThreads = false;
-        c.tocCacheDir = options_.cacheDir.empty() ? cache.path : options_.cacheDir;
+        c.radio_threads = false;
+        c.toc_cache_dir = options_.cache_dir.empty() ? cache.path : options_.cache_dir;
         if (options_.station) {
             options_.station(c);
         }
         station = std::make_unique<ns::station::StationEngine>(c);
         ns::station::NatNetClientConfig nc;
-        nc.sendConnect = false;  // no sockets: datagrams are handed over below
+        nc.send_connect = false;  // no sockets: datagrams are handed over below
         mocap = std::make_unique<ns::station::NatNetClient>(nc);
         station->attachMocap(*mocap);
         serve->onMocapFrame([this](const ns::sim::natnet::Frame& f) {
             auto bytes = ns::sim::natnet::encodeFrame(f);
-            if (options_.mocapDelay <= std::chrono::nanoseconds{0}) {
+            if (options_.mocap_delay <= std::chrono::nanoseconds{0}) {
                 mocap->handleDatagram(bytes);
             } else {
-                delayed_.push_back({next_ + options_.mocapDelay, std::move(bytes)});
+                delayed_.push_back({next_ + options_.mocap_delay, std::move(bytes)});
             }
         });
     }
@@ -129,12 +129,12 @@ public:
             delayed_.pop_front();
         }
         station->radio()->runUntil(next_);
-        if (next_ >= nextTick_) {
+        if (next_ >= next_tick_) {
             station->tick();
-            nextTick_ += std::chrono::nanoseconds(
-                static_cast<int64_t>(1e9 / station->config().setpointRate_hz));
-            if (afterTick) {
-                afterTick();
+            next_tick_ += std::chrono::nanoseconds(
+                static_cast<int64_t>(1e9 / station->config().setpoint_rate_hz));
+            if (after_tick) {
+                after_tick();
             }
             return true;
         }
@@ -160,12 +160,12 @@ public:
     void cutLink(std::size_t i, bool cut, double loss = 1.0) {
         for (const auto& l :
              air->listeners(serve->channel(i), ns::radio::DataRate::k2M, serve->radioAddress(i))) {
-            if (l.broadcastPipe) {
+            if (l.broadcast_pipe) {
                 continue;
             }
             ns::radio::PeerTuning t = l.tuning;
-            t.uplinkLoss = cut ? loss : 0.0;
-            t.downlinkLoss = cut ? loss : 0.0;
+            t.uplink_loss = cut ? loss : 0.0;
+            t.downlink_loss = cut ? loss : 0.0;
             air->retune(l.id, t);
         }
     }
@@ -180,7 +180,7 @@ public:
             return false;
         }
         // Mocap for everybody first.
-        runUntil([&] { return all([](auto& s) { return s.hasPose && !s.mocapLost; }); }, 2s);
+        runUntil([&] { return all([](auto& s) { return s.has_pose && !s.mocap_lost; }); }, 2s);
         const auto r = station->takeoff({}, height_m);
         if (!r.ok) {
             if (why) {
@@ -212,12 +212,13 @@ public:
         }
         for (const auto& s : station->status()) {
             char buf[320];
-            std::snprintf(
-                buf, sizeof buf, "\n  %s: %s, %s, link %s, fsm %d, wdt %d, pos (%.2f %.2f %.2f)%s",
-                s.name.c_str(), s.connect.describe().c_str(), ns::station::toString(s.mode),
-                ns::radio::toString(s.link), s.flightState ? static_cast<int>(*s.flightState) : -1,
-                s.watchdogState ? *s.watchdogState : -1, s.position_m.x(), s.position_m.y(),
-                s.position_m.z(), s.mocapLost ? " mocap lost" : "");
+            std::snprintf(buf, sizeof buf,
+                          "\n  %s: %s, %s, link %s, fsm %d, wdt %d, pos (%.2f %.2f %.2f)%s",
+                          s.name.c_str(), s.connect.describe().c_str(),
+                          ns::station::toString(s.mode), ns::radio::toString(s.link),
+                          s.flight_state ? static_cast<int>(*s.flight_state) : -1,
+                          s.watchdog_state ? *s.watchdog_state : -1, s.position_m.x(),
+                          s.position_m.y(), s.position_m.z(), s.mocap_lost ? " mocap lost" : "");
             out += buf;
         }
         return out;
@@ -238,15 +239,15 @@ public:
     std::shared_ptr<ns::radio::EmulatedAir> air = std::make_shared<ns::radio::EmulatedAir>();
     std::unique_ptr<ns::sim::ServeEngine> serve;
     std::shared_ptr<ns::radio::EmulatedDongle> dongle;
-    std::vector<std::shared_ptr<ns::radio::EmulatedDongle>> extraDongles;
+    std::vector<std::shared_ptr<ns::radio::EmulatedDongle>> extra_dongles;
     std::unique_ptr<ns::station::StationEngine> station;
     std::unique_ptr<ns::station::NatNetClient> mocap;
-    std::function<void()> afterTick;
+    std::function<void()> after_tick;
 
 private:
     std::deque<std::pair<std::chrono::nanoseconds, std::vector<uint8_t>>> delayed_;
     std::chrono::nanoseconds next_{0};
-    std::chrono::nanoseconds nextTick_{0};
+    std::chrono::nanoseconds next_tick_{0};
 };
 
 }  // namespace rig

@@ -50,9 +50,9 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
     const auto wall0 = std::chrono::steady_clock::now();
     ns::station::NatNetClientConfig nc;
     nc.multicast = false;
-    nc.localAddress = "127.0.0.1";
-    nc.dataPort = 0;
-    nc.sendConnect = false;
+    nc.local_address = "127.0.0.1";
+    nc.data_port = 0;
+    nc.send_connect = false;
     ns::station::NatNetClient natnet(nc);
     natnet.start();
     ASSERT_NE(natnet.boundDataPort(), 0);
@@ -70,7 +70,7 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
 
     ns::radio::EmulatedDongleConfig dc;
     dc.model = ns::radio::DongleModel::Crazyradio2;
-    dc.realTime = true;
+    dc.real_time = true;
     auto dongle = std::make_shared<ns::radio::EmulatedDongle>(air, dc);
 
     rig::TempDir cache;
@@ -79,7 +79,7 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
         c.roster.vehicles.push_back(rig::vehicleSpecOf(serve, i));
     }
     c.dongles = {dongle};
-    c.tocCacheDir = cache.path;
+    c.toc_cache_dir = cache.path;
     ns::station::Station st(c);
     std::atomic<int> ticks{0}, events{0}, batches{0}, progress{0};
     QObject::connect(
@@ -119,14 +119,15 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
         std::string out;
         for (const auto& s : st.status()) {
             out += "\n  " + s.name + ": " + s.connect.describe() + ", " +
-                   ns::station::toString(s.mode) + (s.mocapLost ? ", mocap lost" : "");
+                   ns::station::toString(s.mode) + (s.mocap_lost ? ", mocap lost" : "");
         }
         return out;
     };
     ASSERT_TRUE(st.connectVehicles().get().ok);
     ASSERT_TRUE(waitFor([&] { return all([](auto& s) { return s.connect.ready(); }); }, 20s))
         << describe();
-    ASSERT_TRUE(waitFor([&] { return all([](auto& s) { return s.hasPose && !s.mocapLost; }); }, 3s))
+    ASSERT_TRUE(
+        waitFor([&] { return all([](auto& s) { return s.has_pose && !s.mocap_lost; }); }, 3s))
         << describe();
     EXPECT_GT(natnet.stats().frames, 10u);
     EXPECT_EQ(natnet.stats().malformed, 0u);

@@ -42,29 +42,29 @@ TEST(StepMetrics, FirstOrderResponseMatchesTheAnalyticValues) {
     const auto s = sampled(y, t0, t0 + T, 0.001);
     const auto m = ns::station::analyzeStep(s, t0, t0 + T, from, to);
     ASSERT_TRUE(m.valid) << m.error;
-    EXPECT_NEAR(m.riseTime_s, tau * std::log(9.0), 1e-3);
+    EXPECT_NEAR(m.rise_time_s, tau * std::log(9.0), 1e-3);
     EXPECT_NEAR(m.overshoot_pct, 0.0, 1e-9);
-    EXPECT_NEAR(m.settleBand_m, 0.01, 1e-12);  // 2 % of 0.5 m
-    EXPECT_NEAR(m.settlingTime_s, tau * std::log(50.0), 2e-3);
+    EXPECT_NEAR(m.settle_band_m, 0.01, 1e-12);  // 2 % of 0.5 m
+    EXPECT_NEAR(m.settling_time_s, tau * std::log(50.0), 2e-3);
     const double step = to - from;
     const double rmse =
         std::fabs(step) * std::sqrt(tau / (2.0 * T) * (1.0 - std::exp(-2.0 * T / tau)));
     EXPECT_NEAR(m.rmse_m, rmse, 2e-3);
-    EXPECT_NEAR(m.finalError_m, 0.0, 1e-4);
+    EXPECT_NEAR(m.final_error_m, 0.0, 1e-4);
 
     // Coarse 50 Hz samples (the station's tick): interpolation keeps the rise within a tick.
     const auto coarse =
         ns::station::analyzeStep(sampled(y, t0, t0 + T, 0.02), t0, t0 + T, from, to);
-    EXPECT_NEAR(coarse.riseTime_s, tau * std::log(9.0), 0.02);
-    EXPECT_NEAR(coarse.settlingTime_s, tau * std::log(50.0), 0.02);
+    EXPECT_NEAR(coarse.rise_time_s, tau * std::log(9.0), 0.02);
+    EXPECT_NEAR(coarse.settling_time_s, tau * std::log(50.0), 0.02);
 
     // The same step downwards, and a 5 cm band instead of 2 %.
     const auto yd = [&](double t) { return from + (to - from) * std::exp(-(t - t0) / tau); };
     const auto md =
         ns::station::analyzeStep(sampled(yd, t0, t0 + T, 0.001), t0, t0 + T, to, from, 0.05);
     ASSERT_TRUE(md.valid) << md.error;
-    EXPECT_NEAR(md.riseTime_s, tau * std::log(9.0), 1e-3);
-    EXPECT_NEAR(md.settlingTime_s, tau * std::log(10.0), 2e-3);  // 0.05 m = 10 % of the step
+    EXPECT_NEAR(md.rise_time_s, tau * std::log(9.0), 1e-3);
+    EXPECT_NEAR(md.settling_time_s, tau * std::log(10.0), 2e-3);  // 0.05 m = 10 % of the step
 }
 
 TEST(StepMetrics, UnderdampedSecondOrderOvershootAndRiseMatchTheAnalyticResponse) {
@@ -86,12 +86,12 @@ TEST(StepMetrics, UnderdampedSecondOrderOvershootAndRiseMatchTheAnalyticResponse
         const double tp = kPi / wd;  // the first peak: the rise ends before it
         const double t10 = bisect([&](double t) { return unit(t) - 0.1; }, 0.0, tp);
         const double t90 = bisect([&](double t) { return unit(t) - 0.9; }, 0.0, tp);
-        EXPECT_NEAR(m.riseTime_s, t90 - t10, 1e-3) << "zeta " << zeta;
+        EXPECT_NEAR(m.rise_time_s, t90 - t10, 1e-3) << "zeta " << zeta;
         EXPECT_NEAR(m.peak_m, 0.7 + 0.5 * os / 100.0, 1e-4);
         // Settling (2 %): inside the envelope bound, and after the last extreme that is outside.
         const double envelope = -std::log(0.02 * std::sqrt(1.0 - zeta * zeta)) / (zeta * wn);
-        EXPECT_LE(m.settlingTime_s, envelope + 1e-3) << "zeta " << zeta;
-        EXPECT_GE(m.settlingTime_s, envelope - kPi / wd) << "zeta " << zeta;
+        EXPECT_LE(m.settling_time_s, envelope + 1e-3) << "zeta " << zeta;
+        EXPECT_GE(m.settling_time_s, envelope - kPi / wd) << "zeta " << zeta;
     }
 }
 
@@ -100,8 +100,8 @@ TEST(StepMetrics, NoResponseOrNoSamplesIsNotValidAndSaysWhy) {
     const auto m = ns::station::analyzeStep(flat, 0.0, 3.0, 0.0, 0.5);
     EXPECT_FALSE(m.valid);
     EXPECT_FALSE(m.error.empty());
-    EXPECT_TRUE(std::isnan(m.riseTime_s));
-    EXPECT_TRUE(std::isnan(m.settlingTime_s));
+    EXPECT_TRUE(std::isnan(m.rise_time_s));
+    EXPECT_TRUE(std::isnan(m.settling_time_s));
     const auto few =
         ns::station::analyzeStep(std::vector<StepSample>{{0.1, 0.4}}, 0.0, 3.0, 0.0, 0.5);
     EXPECT_FALSE(few.valid);
@@ -144,16 +144,16 @@ ns::station::StepTestResult flyStep(const std::vector<std::pair<std::string, dou
 TEST(StepTest, OnASimulatedVehicleGivesPlausibleNumbersAndFollowsTheFilterGain) {
     const auto base = flyStep({});
     ASSERT_TRUE(base.ok) << base.error;
-    EXPECT_GT(base.out.riseTime_s, 0.05);
-    EXPECT_LT(base.out.riseTime_s, 3.0);
+    EXPECT_GT(base.out.rise_time_s, 0.05);
+    EXPECT_LT(base.out.rise_time_s, 3.0);
     EXPECT_LT(base.out.overshoot_pct, 60.0);
-    EXPECT_TRUE(std::isfinite(base.out.settlingTime_s));
+    EXPECT_TRUE(std::isfinite(base.out.settling_time_s));
     EXPECT_GT(base.out.rmse_m, 0.02);  // the transient is in it
     EXPECT_LT(base.out.rmse_m, 0.4);
     EXPECT_NEAR(base.out.to_m - base.out.from_m, 0.5, 1e-4);
     EXPECT_TRUE(base.back.valid) << base.back.error;
     EXPECT_NEAR(base.back.to_m - base.back.from_m, -0.5, 1e-4);
-    EXPECT_NEAR(base.tBack_s - base.tStart_s, 5.0, 0.03);
+    EXPECT_NEAR(base.t_back_s - base.t_start_s, 5.0, 0.03);
     // The setpoint really jumps: consecutive streamed setpoints differ by the whole step.
     double biggest = 0.0;
     for (std::size_t i = 1; i < base.setpoint.size(); ++i) {
@@ -168,17 +168,17 @@ TEST(StepTest, OnASimulatedVehicleGivesPlausibleNumbersAndFollowsTheFilterGain) 
     // alone barely moves it: 6 → 3 measured 0.752 → 0.751 s, the feed-forward does the work.)
     const auto soft = flyStep({{"posFilt.lamSp", 2.5}});
     ASSERT_TRUE(soft.out.samples > 0) << soft.error;
-    ASSERT_TRUE(std::isfinite(soft.out.riseTime_s)) << soft.error;
+    ASSERT_TRUE(std::isfinite(soft.out.rise_time_s)) << soft.error;
     for (const auto* r : {&base, &soft}) {
         std::printf(
             "step x 0.5 m (%s): rise %.3f s, overshoot %.1f %%, settling %.3f s (band %.3f m), "
             "RMSE %.4f m; back: rise %.3f s, overshoot %.1f %%\n",
-            r == &base ? "default gains" : "posFilt.lamSp 2.5", r->out.riseTime_s,
-            r->out.overshoot_pct, r->out.settlingTime_s, r->out.settleBand_m, r->out.rmse_m,
-            r->back.riseTime_s, r->back.overshoot_pct);
+            r == &base ? "default gains" : "posFilt.lamSp 2.5", r->out.rise_time_s,
+            r->out.overshoot_pct, r->out.settling_time_s, r->out.settle_band_m, r->out.rmse_m,
+            r->back.rise_time_s, r->back.overshoot_pct);
     }
-    EXPECT_GT(soft.out.riseTime_s, base.out.riseTime_s * 1.6)
-        << "base " << base.out.riseTime_s << " s, soft " << soft.out.riseTime_s << " s";
+    EXPECT_GT(soft.out.rise_time_s, base.out.rise_time_s * 1.6)
+        << "base " << base.out.rise_time_s << " s, soft " << soft.out.rise_time_s << " s";
 }
 
 TEST(StepTest, RefusedUnlessHoveringAndInsideTheBounds) {

@@ -39,10 +39,10 @@ PolyTrajectory accelerate(float a_m_s2, float duration_s) {
 
 TrajectoryLimits roomyLimits() {
     TrajectoryLimits l;
-    l.volumeMin_m = ns::Vec3(-5, -5, 0);
-    l.volumeMax_m = ns::Vec3(5, 5, 3);
-    l.maxSpeed_m_s = 2.0;
-    l.maxAccel_m_s2 = 5.0;
+    l.volume_min_m = ns::Vec3(-5, -5, 0);
+    l.volume_max_m = ns::Vec3(5, 5, 3);
+    l.max_speed_m_s = 2.0;
+    l.max_accel_m_s2 = 5.0;
     return l;
 }
 
@@ -56,13 +56,13 @@ TEST(TrajectoryCheck, SummaryOfAKnownTrajectory) {
     EXPECT_NEAR(s.max_m.x(), 1.0, 1e-6);
     EXPECT_NEAR(s.min_m.z(), 1.0, 1e-6);
     EXPECT_NEAR(s.max_m.z(), 1.0, 1e-6);
-    EXPECT_NEAR(s.peakSpeed_m_s, 0.5, 1e-6);
-    EXPECT_NEAR(s.peakAccel_m_s2, 0.0, 1e-6);
+    EXPECT_NEAR(s.peak_speed_m_s, 0.5, 1e-6);
+    EXPECT_NEAR(s.peak_accel_m_s2, 0.0, 1e-6);
 
     const TrajectorySummary a = summarizeTrajectory(accelerate(2.0f, 1.5f));
-    EXPECT_NEAR(a.peakAccel_m_s2, 2.0, 1e-5);
-    EXPECT_NEAR(a.peakSpeed_m_s, 3.0, 1e-5);
-    EXPECT_NEAR(a.peakSpeedAt_s, 1.5, 1e-9);
+    EXPECT_NEAR(a.peak_accel_m_s2, 2.0, 1e-5);
+    EXPECT_NEAR(a.peak_speed_m_s, 3.0, 1e-5);
+    EXPECT_NEAR(a.peak_speed_at_s, 1.5, 1e-9);
     EXPECT_NEAR(a.max_m.x(), 2.25, 1e-5);
 
     EXPECT_EQ(summarizeTrajectory(PolyTrajectory{}).samples, 0u);
@@ -78,7 +78,7 @@ TEST(TrajectoryCheck, AWellInsideTrajectoryPasses) {
 
 TEST(TrajectoryCheck, FlightVolumeNamesTheVehicleTheTimeAndTheBound) {
     TrajectoryLimits l = roomyLimits();
-    l.volumeMax_m.x() = 2.0f;
+    l.volume_max_m.x() = 2.0f;
     const std::vector<TrajectoryVehicle> vehicles = {{"cf1", ns::Vec3(0, 0, 0), 0.0},
                                                      {"cf7", ns::Vec3(1.5f, 0, 0), 0.0}};
     // x = 0.5 t + 1.5 for cf7 passes 2.0 m after 1 s; cf1 never does.
@@ -103,8 +103,8 @@ TEST(TrajectoryCheck, FlightVolumeNamesTheVehicleTheTimeAndTheBound) {
 
 TEST(TrajectoryCheck, SpeedAndAccelerationLimits) {
     TrajectoryLimits l = roomyLimits();
-    l.maxSpeed_m_s = 2.5;
-    l.maxAccel_m_s2 = 1.5;
+    l.max_speed_m_s = 2.5;
+    l.max_accel_m_s2 = 1.5;
     const auto issues = checkTrajectoryLimits(accelerate(2.0f, 1.5f), {{"cf2", {}, 0.0}}, l);
     ASSERT_EQ(issues.size(), 2u);
     EXPECT_EQ(issues[0].kind, TrajectoryIssueKind::TooFast);

@@ -40,7 +40,7 @@ struct FlightRig {
         memory = std::make_unique<ns::radio::MemoryClient>(scheduler->link(0), mc);
         uploader = std::make_unique<ns::radio::TrajectoryUploader>(
             scheduler->link(0), *memory, ns::radio::RequestOptions{}, mc.clock);
-        router = std::make_unique<ns::radio::CrtpRouter>(scheduler->link(0));
+        router = std::make_unique<ns::radio::CrtpClientRouter>(scheduler->link(0));
         router->add(*memory);
         router->add(*uploader);
     }
@@ -69,7 +69,7 @@ struct FlightRig {
     std::unique_ptr<ns::radio::SwarmScheduler> scheduler;
     std::unique_ptr<ns::radio::MemoryClient> memory;
     std::unique_ptr<ns::radio::TrajectoryUploader> uploader;
-    std::unique_ptr<ns::radio::CrtpRouter> router;
+    std::unique_ptr<ns::radio::CrtpClientRouter> router;
     std::chrono::nanoseconds next{0};
 };
 
@@ -102,8 +102,8 @@ TEST(TrajectoryFlight, AGeneratedFigure8IsUploadedAndFlown) {
     // Checked where it will fly: 0.5 m above the vehicle's ground position.
     const ns::Vec3 hover = (ground + Eigen::Vector3d(0, 0, 0.5)).cast<float>();
     ns::station::TrajectoryLimits limits;
-    limits.volumeMin_m = hover + ns::Vec3(-1.5f, -1.0f, -0.4f);
-    limits.volumeMax_m = hover + ns::Vec3(1.5f, 1.0f, 0.4f);
+    limits.volume_min_m = hover + ns::Vec3(-1.5f, -1.0f, -0.4f);
+    limits.volume_max_m = hover + ns::Vec3(1.5f, 1.0f, 0.4f);
     ASSERT_TRUE(ns::station::checkTrajectoryLimits(eight, {{"cf1", hover, 0.0}}, limits).empty());
 
     std::optional<ns::radio::TrajectoryUploadResult> uploaded;

@@ -54,7 +54,7 @@ TEST(TrajectoryGenerator, Figure8AsCrazyswarmFliesIt) {
     expectSmoothJoints(t);
     expectRestAtTheStartPoint(t);
     const TrajectorySummary s = summarizeTrajectory(t);
-    EXPECT_NEAR(s.peakSpeed_m_s, 0.76, 0.02 * 0.76);
+    EXPECT_NEAR(s.peak_speed_m_s, 0.76, 0.02 * 0.76);
     EXPECT_NEAR(s.max_m.x() - s.min_m.x(), 2.0, 0.01);
     EXPECT_NEAR(s.max_m.y() - s.min_m.y(), 1.0, 0.01);
     EXPECT_NEAR(s.max_m.x(), 1.0, 0.01);  // centred on the start point
@@ -72,11 +72,11 @@ TEST(TrajectoryGenerator, Figure8PeakSpeedAcrossSizesAndSpeeds) {
             Figure8Spec spec;
             spec.width_m = w;
             spec.height_m = h;
-            spec.peakSpeed_m_s = speed;
+            spec.peak_speed_m_s = speed;
             const GeneratedTrajectory g = generateFigure8(spec);
             ASSERT_TRUE(g.trajectory) << g.error;
             const TrajectorySummary s = summarizeTrajectory(*g.trajectory);
-            EXPECT_NEAR(s.peakSpeed_m_s, speed, 0.02 * speed) << w << " × " << h << " m";
+            EXPECT_NEAR(s.peak_speed_m_s, speed, 0.02 * speed) << w << " × " << h << " m";
             EXPECT_NEAR(s.max_m.x() - s.min_m.x(), w, 0.02 * w);
             EXPECT_NEAR(s.max_m.y() - s.min_m.y(), h, 0.02 * h);
             expectSmoothJoints(*g.trajectory);
@@ -99,7 +99,7 @@ TEST(TrajectoryGenerator, CircleOfRadiusAndSpeed) {
             expectSmoothJoints(t);
             expectRestAtTheStartPoint(t);
             const TrajectorySummary s = summarizeTrajectory(t);
-            EXPECT_NEAR(s.peakSpeed_m_s, 0.6, 0.02 * 0.6) << radius;
+            EXPECT_NEAR(s.peak_speed_m_s, 0.6, 0.02 * 0.6) << radius;
             EXPECT_NEAR(s.max_m.x() - s.min_m.x(), 2 * radius, 0.01 * radius);
             EXPECT_NEAR(s.max_m.y(), 2 * radius, 0.01 * radius);
             EXPECT_NEAR(s.min_m.y(), 0.0, 0.01 * radius);
@@ -127,7 +127,7 @@ TEST(TrajectoryGenerator, PieceCountAndRampAreHonoured) {
     fast.ramp.ramp_s = 5.0;
     const GeneratedTrajectory c = generateCircle(fast);
     ASSERT_TRUE(c.trajectory) << c.error;
-    EXPECT_NEAR(summarizeTrajectory(*c.trajectory).peakSpeed_m_s, 1.0, 0.02);
+    EXPECT_NEAR(summarizeTrajectory(*c.trajectory).peak_speed_m_s, 1.0, 0.02);
     expectRestAtTheStartPoint(*c.trajectory);
 }
 
@@ -137,7 +137,7 @@ TEST(TrajectoryGenerator, ImpossibleRequestsAreRefusedWithAReason) {
     EXPECT_FALSE(generateFigure8(flat).trajectory);
     EXPECT_NE(generateFigure8(flat).error.find("width and height"), std::string::npos);
     Figure8Spec still;
-    still.peakSpeed_m_s = std::nan("");
+    still.peak_speed_m_s = std::nan("");
     EXPECT_FALSE(generateFigure8(still).trajectory);
     Figure8Spec no_ramp;
     no_ramp.ramp.ramp_s = 0.0;

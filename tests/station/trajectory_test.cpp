@@ -12,16 +12,16 @@ using namespace ns::station;
 
 TEST(Trajectory, RestToRestMoveRespectsItsLimitsAndEndsAtRest) {
     MotionLimits lim;
-    lim.maxSpeed_m_s = 0.8;
-    lim.maxAccel_m_s2 = 1.2;
-    const TrajectoryPoint from{ns::Vec3(0, 0, 1), ns::Vec3::Zero(), ns::Vec3::Zero(), 0.0f, 0.0f};
+    lim.max_speed_m_s = 0.8;
+    lim.max_accel_m_s2 = 1.2;
+    const PlannedPoint from{ns::Vec3(0, 0, 1), ns::Vec3::Zero(), ns::Vec3::Zero(), 0.0f, 0.0f};
     const ns::Vec3 to(2.0f, -1.0f, 1.5f);
     const double T = minimumJerkDuration((to - from.p).norm(), 0.0, lim);
-    const Segment s = Segment::plan(from, to, 0.0f, T);
+    const QuinticSegment s = QuinticSegment::plan(from, to, 0.0f, T);
     double vmax = 0, amax = 0;
-    TrajectoryPoint prev = s.sample(0.0);
+    PlannedPoint prev = s.sample(0.0);
     for (double t = 0.0; t <= T; t += 0.001) {
-        const TrajectoryPoint q = s.sample(t);
+        const PlannedPoint q = s.sample(t);
         vmax = std::max(vmax, static_cast<double>(q.v.norm()));
         amax = std::max(amax, static_cast<double>(q.a.norm()));
         if (t > 0.0) {
@@ -31,24 +31,24 @@ TEST(Trajectory, RestToRestMoveRespectsItsLimitsAndEndsAtRest) {
         }
         prev = q;
     }
-    EXPECT_LE(vmax, lim.maxSpeed_m_s * 1.001);
-    EXPECT_LE(amax, lim.maxAccel_m_s2 * 1.001);
+    EXPECT_LE(vmax, lim.max_speed_m_s * 1.001);
+    EXPECT_LE(amax, lim.max_accel_m_s2 * 1.001);
     // One of the limits is active: the move is not slower than it must be.
-    EXPECT_TRUE(vmax > 0.99 * lim.maxSpeed_m_s || amax > 0.99 * lim.maxAccel_m_s2);
-    const TrajectoryPoint end = s.sample(T);
+    EXPECT_TRUE(vmax > 0.99 * lim.max_speed_m_s || amax > 0.99 * lim.max_accel_m_s2);
+    const PlannedPoint end = s.sample(T);
     EXPECT_LT((end.p - to).norm(), 1e-5f);
     EXPECT_EQ(end.v.norm(), 0.0f);
     EXPECT_LT((s.sample(T * 0.999).v).norm(), 1e-3f);
 }
 
 TEST(Trajectory, TakesOverAMovingVehicleWithoutAJump) {
-    TrajectoryPoint from;
+    PlannedPoint from;
     from.p = ns::Vec3(1, 1, 1);
     from.v = ns::Vec3(0.5f, 0, -0.2f);
     from.a = ns::Vec3(0, 0.3f, 0);
     from.yaw_rad = 3.0f;
-    const Segment s = Segment::plan(from, ns::Vec3(0, 0, 1), -3.0f, 3.0);
-    const TrajectoryPoint q = s.sample(0.0);
+    const QuinticSegment s = QuinticSegment::plan(from, ns::Vec3(0, 0, 1), -3.0f, 3.0);
+    const PlannedPoint q = s.sample(0.0);
     EXPECT_LT((q.p - from.p).norm(), 1e-6f);
     EXPECT_LT((q.v - from.v).norm(), 1e-6f);
     EXPECT_LT((q.a - from.a).norm(), 1e-6f);
@@ -68,11 +68,11 @@ TEST(Trajectory, TakesOverAMovingVehicleWithoutAJump) {
 
 TEST(Trajectory, SegmentsChainAndClampOutsideTheirTime) {
     Trajectory tr(10.0);
-    const Segment a = Segment::plan({}, ns::Vec3(0, 0, 1), 0.0f, 2.0);
-    TrajectoryPoint mid;
+    const QuinticSegment a = QuinticSegment::plan({}, ns::Vec3(0, 0, 1), 0.0f, 2.0);
+    PlannedPoint mid;
     mid.p = ns::Vec3(0, 0, 1);
     tr.append(a);
-    tr.append(Segment::plan(mid, ns::Vec3(1, 0, 1), 0.0f, 3.0));
+    tr.append(QuinticSegment::plan(mid, ns::Vec3(1, 0, 1), 0.0f, 3.0));
     EXPECT_DOUBLE_EQ(tr.end(), 15.0);
     EXPECT_LT(tr.sample(0.0).p.norm(), 1e-6f);
     EXPECT_LT((tr.sample(12.0).p - ns::Vec3(0, 0, 1)).norm(), 1e-5f);
@@ -84,10 +84,10 @@ TEST(Trajectory, SegmentsChainAndClampOutsideTheirTime) {
 namespace {
 
 PlannedPath straight(const std::string& name, ns::Vec3 a, ns::Vec3 b, double T) {
-    TrajectoryPoint from;
+    PlannedPoint from;
     from.p = a;
     Trajectory tr(0.0);
-    tr.append(Segment::plan(from, b, 0.0f, T));
+    tr.append(QuinticSegment::plan(from, b, 0.0f, T));
     return {name, tr};
 }
 

@@ -27,12 +27,12 @@ TEST(UdpVehicle, ConnectsTakesOffAndLandsOverUdp) {
     ns::station::VehicleSpec v;
     v.name = "sim1";
     v.uri = serve.udpUri(0);
-    v.mocapId = 1;
+    v.mocap_id = 1;
     c.roster.vehicles.push_back(v);
-    c.tocCacheDir = cache.path;
+    c.toc_cache_dir = cache.path;
     ns::station::StationEngine st(c);
     ns::station::NatNetClientConfig nc;
-    nc.sendConnect = false;
+    nc.send_connect = false;
     ns::station::NatNetClient natnet(nc);
     st.attachMocap(natnet);
     serve.onMocapFrame([&](const ns::sim::natnet::Frame& f) {
@@ -54,7 +54,7 @@ TEST(UdpVehicle, ConnectsTakesOffAndLandsOverUdp) {
     ASSERT_TRUE(st.connect().ok);
     ASSERT_TRUE(until([&] { return st.status()[0].connect.ready(); }, 15s))
         << st.status()[0].connect.describe();
-    ASSERT_TRUE(until([&] { return !st.status()[0].mocapLost; }, 2s));
+    ASSERT_TRUE(until([&] { return !st.status()[0].mocap_lost; }, 2s));
     ASSERT_TRUE(st.takeoff({}, 0.6f).ok);
     ASSERT_TRUE(until([&] { return mode() == PilotMode::Hovering; }, 8s))
         << ns::station::toString(mode());

@@ -51,8 +51,8 @@ TEST(CalibrationWizard, WalksFromInstructionsThroughProgressToTheResultAndAccept
     CalibrationProgressData p;
     p.phase = CalibrationPhase::Motion;
     p.overall = 0.5;
-    p.liveResidual_deg = 0.61;
-    p.imuSamples = 1200;
+    p.live_residual_deg = 0.61;
+    p.imu_samples = 1200;
     w.showProgress(p);
     EXPECT_EQ(w.page(), Page::Progress);
     EXPECT_TRUE(w.cancelButton()->isEnabled());

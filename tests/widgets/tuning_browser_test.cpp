@@ -25,11 +25,11 @@ TuningParam param(const char* g, const char* n, double v, double lo, double hi,
     p.type = integer ? QStringLiteral("uint8") : QStringLiteral("float");
     p.unit = integer ? QString() : QStringLiteral("1/s2");
     p.integer = integer;
-    p.readOnly = ro;
+    p.read_only = ro;
     p.min = lo;
     p.max = hi;
     p.value = v;
-    p.defaultValue = v;
+    p.default_value = v;
     return p;
 }
 

@@ -32,7 +32,7 @@ std::vector<TuningParam> gains() {
                 p.min = 0.0;
                 p.max = n == QStringLiteral("veh.mass") ? 0.1 : 100.0;
                 p.value = n == QStringLiteral("veh.mass") ? 0.033 : 10.0;
-                p.defaultValue = p.value;
+                p.default_value = p.value;
                 out.push_back(p);
             }
         }

@@ -25,11 +25,11 @@ enum class CalibrationPhase {
 
 struct CalibrationProgressData {
     CalibrationPhase phase = CalibrationPhase::Preparing;
-    double phaseFraction = 0.0;  // 0..1
+    double phase_fraction = 0.0;  // 0..1
     double overall = 0.0;        // 0..1
-    std::optional<double> liveResidual_deg;
-    int imuSamples = 0;
-    int mocapFrames = 0;
+    std::optional<double> live_residual_deg;
+    int imu_samples = 0;
+    int mocap_frames = 0;
 };
 
 struct CalibrationVehicleResult {

@@ -162,10 +162,10 @@ QString CalibrationWizard::phaseName(CalibrationPhase phase) {
 void CalibrationWizard::showProgress(const CalibrationProgressData& p) {
     phase_->setText(phaseName(p.phase));
     bar_->setValue(static_cast<int>(std::clamp(p.overall, 0.0, 1.0) * 1000.0));
-    residual_->setText(p.liveResidual_deg
-                           ? tr("Live residual: %1").arg(degrees(*p.liveResidual_deg))
+    residual_->setText(p.live_residual_deg
+                           ? tr("Live residual: %1").arg(degrees(*p.live_residual_deg))
                            : tr("Live residual: —"));
-    counts_->setText(tr("%1 IMU samples, %2 mocap frames").arg(p.imuSamples).arg(p.mocapFrames));
+    counts_->setText(tr("%1 IMU samples, %2 mocap frames").arg(p.imu_samples).arg(p.mocap_frames));
     cancel_->setEnabled(true);
     setPage(Page::Progress);
 }

@@ -16,10 +16,10 @@ TelemetryModel::TelemetryModel(const Config& config, QObject* parent)
 TelemetryModel::~TelemetryModel() = default;
 
 void TelemetryModel::push(int vehicle, const QString& variable, double time_s, double value) {
-    push(TelemetrySample{vehicle, variable, time_s, value});
+    push(TraceSample{vehicle, variable, time_s, value});
 }
 
-void TelemetryModel::push(const TelemetrySample& sample) {
+void TelemetryModel::push(const TraceSample& sample) {
     std::lock_guard lock(mutex_);
     if (pending_.size() >= config_.max_pending) {
         ++dropped_;
@@ -28,9 +28,9 @@ void TelemetryModel::push(const TelemetrySample& sample) {
     pending_.push_back(sample);
 }
 
-void TelemetryModel::push(const std::vector<TelemetrySample>& samples) {
+void TelemetryModel::push(const std::vector<TraceSample>& samples) {
     std::lock_guard lock(mutex_);
-    for (const TelemetrySample& s : samples) {
+    for (const TraceSample& s : samples) {
         if (pending_.size() >= config_.max_pending) {
             ++dropped_;
             continue;
@@ -91,7 +91,7 @@ std::optional<EventKind> counterEventKind(const QString& variable) {
 
 }  // namespace
 
-void TelemetryModel::takeSample(const TelemetrySample& s) {
+void TelemetryModel::takeSample(const TraceSample& s) {
     const TraceKey key{s.vehicle, s.variable};
     ringFor(key).push(s.time_s, s.value);
     if (!have_latest_ || s.time_s > latest_s_) {
@@ -120,7 +120,7 @@ void TelemetryModel::drain() {
     if (draining_.empty() && new_events.empty()) {
         return;
     }
-    for (const TelemetrySample& s : draining_) {
+    for (const TraceSample& s : draining_) {
         takeSample(s);
     }
     draining_.clear();

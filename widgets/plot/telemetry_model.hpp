@@ -33,7 +33,7 @@ inline size_t qHash(const TraceKey& k, size_t seed = 0) {
     return ::qHash(k.variable, seed) ^ (static_cast<size_t>(k.vehicle) * 0x9E3779B97F4A7C15ull);
 }
 
-struct TelemetrySample {
+struct TraceSample {
     int vehicle = 0;
     QString variable;
     double time_s = 0.0;  // station time
@@ -56,8 +56,8 @@ public:
 
     // --- any thread ---
     void push(int vehicle, const QString& variable, double time_s, double value);
-    void push(const TelemetrySample& sample);
-    void push(const std::vector<TelemetrySample>& samples);
+    void push(const TraceSample& sample);
+    void push(const std::vector<TraceSample>& samples);
     // Euler angles from a quaternion (ZYX, rad) as <group>.roll/.pitch/.yaw, for links that log
     // only the attitude quaternions (the paper's figures plot Euler angles of q_bi and q_di).
     void pushAttitude(int vehicle, const QString& group, double time_s, const Quat& q);
@@ -83,17 +83,17 @@ Q_SIGNALS:
 
 private:
     TimeSeries& ringFor(const TraceKey& key);
-    void takeSample(const TelemetrySample& s);
+    void takeSample(const TraceSample& s);
 
     Config config_;
     std::size_t capacity_;
 
     mutable std::mutex mutex_;
-    std::vector<TelemetrySample> pending_;
+    std::vector<TraceSample> pending_;
     std::vector<PlotEvent> pending_events_;
     std::uint64_t dropped_ = 0;
 
-    std::vector<TelemetrySample> draining_;  // swapped with pending_, keeps its allocation
+    std::vector<TraceSample> draining_;  // swapped with pending_, keeps its allocation
     QHash<TraceKey, std::shared_ptr<TimeSeries>> rings_;
     QHash<TraceKey, double> last_counter_;
     std::deque<PlotEvent> events_;

@@ -70,7 +70,7 @@ ParamBrowser::ParamBrowser(QWidget* parent)
       filter_(new QLineEdit(this)),
       vehicle_(new QLabel(this)),
       status_(new QLabel(this)),
-      readAll_(new QPushButton(tr("Read all"), this)) {
+      read_all_(new QPushButton(tr("Read all"), this)) {
     proxy_->setSourceModel(model_);
     proxy_->setFilterRole(ParamTreeModel::FullNameRole);
     proxy_->setFilterKeyColumn(ParamTreeModel::NameColumn);
@@ -86,12 +86,12 @@ ParamBrowser::ParamBrowser(QWidget* parent)
     view_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
     filter_->setPlaceholderText(tr("Filter (e.g. posCtl or kp)"));
     filter_->setClearButtonEnabled(true);
-    readAll_->setToolTip(tr("Read every parameter from the vehicle"));
+    read_all_->setToolTip(tr("Read every parameter from the vehicle"));
 
     auto* top = new QHBoxLayout;
     top->addWidget(vehicle_);
     top->addWidget(filter_, 1);
-    top->addWidget(readAll_);
+    top->addWidget(read_all_);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addLayout(top);
@@ -104,7 +104,7 @@ ParamBrowser::ParamBrowser(QWidget* parent)
             view_->expandAll();
         }
     });
-    connect(readAll_, &QPushButton::clicked, this, &ParamBrowser::readAllRequested);
+    connect(read_all_, &QPushButton::clicked, this, &ParamBrowser::readAllRequested);
     connect(model_, &ParamTreeModel::writeRequested, this, &ParamBrowser::writeRequested);
     connect(model_, &ParamTreeModel::editRejected, this,
             [this](const QString&, const QString& why) { setStatusText(why); });
@@ -113,7 +113,7 @@ ParamBrowser::ParamBrowser(QWidget* parent)
 
 void ParamBrowser::setVehicle(const QString& name) {
     vehicle_->setText(name.isEmpty() ? tr("No vehicle") : name);
-    readAll_->setEnabled(!name.isEmpty());
+    read_all_->setEnabled(!name.isEmpty());
 }
 
 void ParamBrowser::setParams(const std::vector<TuningParam>& params) {

@@ -47,7 +47,7 @@ private:
     QLineEdit* filter_;
     QLabel* vehicle_;
     QLabel* status_;
-    QPushButton* readAll_;
+    QPushButton* read_all_;
 };
 
 }  // namespace ns::widgets

@@ -14,8 +14,8 @@ void ParamTreeModel::setParams(const std::vector<TuningParam>& params) {
     beginResetModel();
     rows_.clear();
     groups_.clear();
-    groupOf_.clear();
-    byName_.clear();
+    group_of_.clear();
+    by_name_.clear();
     std::map<QString, int> groupIndex;
     for (const TuningParam& p : params) {
         auto [it, fresh] = groupIndex.emplace(p.group, static_cast<int>(groups_.size()));
@@ -24,25 +24,25 @@ void ParamTreeModel::setParams(const std::vector<TuningParam>& params) {
         }
         const int r = static_cast<int>(rows_.size());
         rows_.push_back({p, false});
-        groupOf_.push_back(it->second);
+        group_of_.push_back(it->second);
         groups_[static_cast<std::size_t>(it->second)].rows.push_back(r);
-        byName_[p.fullName()] = r;
+        by_name_[p.fullName()] = r;
     }
     endResetModel();
 }
 
 const TuningParam* ParamTreeModel::param(const QString& fullName) const {
-    const auto it = byName_.find(fullName);
-    return it == byName_.end() ? nullptr : &rows_[static_cast<std::size_t>(it->second)].p;
+    const auto it = by_name_.find(fullName);
+    return it == by_name_.end() ? nullptr : &rows_[static_cast<std::size_t>(it->second)].p;
 }
 
 QModelIndex ParamTreeModel::indexOf(const QString& fullName, int column) const {
-    const auto it = byName_.find(fullName);
-    if (it == byName_.end()) {
+    const auto it = by_name_.find(fullName);
+    if (it == by_name_.end()) {
         return {};
     }
     const int r = it->second;
-    const Group& g = groups_[static_cast<std::size_t>(groupOf_[static_cast<std::size_t>(r)])];
+    const Group& g = groups_[static_cast<std::size_t>(group_of_[static_cast<std::size_t>(r)])];
     int within = 0;
     for (std::size_t k = 0; k < g.rows.size(); ++k) {
         if (g.rows[k] == r) {
@@ -53,8 +53,8 @@ QModelIndex ParamTreeModel::indexOf(const QString& fullName, int column) const {
 }
 
 bool ParamTreeModel::updateValue(const QString& fullName, double value) {
-    const auto it = byName_.find(fullName);
-    if (it == byName_.end()) {
+    const auto it = by_name_.find(fullName);
+    if (it == by_name_.end()) {
         return false;
     }
     Row& row = rows_[static_cast<std::size_t>(it->second)];
@@ -65,8 +65,8 @@ bool ParamTreeModel::updateValue(const QString& fullName, double value) {
 }
 
 void ParamTreeModel::writeFailed(const QString& fullName) {
-    const auto it = byName_.find(fullName);
-    if (it == byName_.end()) {
+    const auto it = by_name_.find(fullName);
+    if (it == by_name_.end()) {
         return;
     }
     rows_[static_cast<std::size_t>(it->second)].pending = false;
@@ -103,7 +103,7 @@ QModelIndex ParamTreeModel::parent(const QModelIndex& child) const {
     if (!child.isValid() || child.internalId() == 0) {
         return {};
     }
-    const int g = groupOf_[static_cast<std::size_t>(child.internalId() - 1)];
+    const int g = group_of_[static_cast<std::size_t>(child.internalId() - 1)];
     return createIndex(g, 0, quintptr(0));
 }
 
@@ -150,23 +150,23 @@ QVariant ParamTreeModel::data(const QModelIndex& index, int role) const {
                 case ValueColumn:
                     return format(p, p.value);
                 case DefaultColumn:
-                    return format(p, p.defaultValue);
+                    return format(p, p.default_value);
                 case UnitColumn:
                     return p.unit;
                 case TypeColumn:
                     return p.type;
                 case AccessColumn:
-                    return p.readOnly ? tr("read-only") : tr("read/write");
+                    return p.read_only ? tr("read-only") : tr("read/write");
             }
             return {};
         case Qt::EditRole:
             if (index.column() == ValueColumn) {
-                return p.value ? QVariant(*p.value) : QVariant(p.defaultValue.value_or(p.min));
+                return p.value ? QVariant(*p.value) : QVariant(p.default_value.value_or(p.min));
             }
             return data(index, Qt::DisplayRole);
         case Qt::ToolTipRole:
             return tr("%1 (%2%3), limits %4 … %5%6")
-                .arg(p.fullName(), p.type, p.readOnly ? tr(", read-only") : QString(),
+                .arg(p.fullName(), p.type, p.read_only ? tr(", read-only") : QString(),
                      QString::number(p.min, 'g', 6), QString::number(p.max, 'g', 6),
                      p.unit.isEmpty() ? QString() : QStringLiteral(" ") + p.unit);
         case Qt::FontRole:
@@ -175,16 +175,16 @@ QVariant ParamTreeModel::data(const QModelIndex& index, int role) const {
                 f.setItalic(true);
                 return f;
             }
-            if (index.column() == ValueColumn && p.value && p.defaultValue &&
-                std::fabs(*p.value - *p.defaultValue) >
-                    1e-6 * std::max(1.0, std::fabs(*p.defaultValue))) {
+            if (index.column() == ValueColumn && p.value && p.default_value &&
+                std::fabs(*p.value - *p.default_value) >
+                    1e-6 * std::max(1.0, std::fabs(*p.default_value))) {
                 QFont f;
                 f.setBold(true);  // differs from the firmware default
                 return f;
             }
             return {};
         case Qt::ForegroundRole:
-            if (p.readOnly) {
+            if (p.read_only) {
                 return QGuiApplication::palette().brush(QPalette::Disabled, QPalette::Text);
             }
             return {};
@@ -211,7 +211,7 @@ bool ParamTreeModel::setData(const QModelIndex& index, const QVariant& value, in
     bool ok = false;
     const double v = value.toDouble(&ok);
     QString why;
-    if (p.readOnly) {
+    if (p.read_only) {
         why = tr("%1 is read-only").arg(p.fullName());
     } else if (!ok || !std::isfinite(v)) {
         why = tr("%1: not a number").arg(p.fullName());
@@ -241,7 +241,7 @@ Qt::ItemFlags ParamTreeModel::flags(const QModelIndex& index) const {
     }
     Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
     const Row* row = rowAt(index);
-    if (row != nullptr && index.column() == ValueColumn && !row->p.readOnly) {
+    if (row != nullptr && index.column() == ValueColumn && !row->p.read_only) {
         f |= Qt::ItemIsEditable;
     }
     return f;

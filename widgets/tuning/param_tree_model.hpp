@@ -74,8 +74,8 @@ private:
 
     std::vector<Row> rows_;
     std::vector<Group> groups_;
-    std::vector<int> groupOf_;  // rows_ index → groups_ index
-    std::map<QString, int> byName_;
+    std::vector<int> group_of_;  // rows_ index → groups_ index
+    std::map<QString, int> by_name_;
 };
 
 }  // namespace ns::widgets

@@ -117,14 +117,14 @@ void StepTestPage::setResult(const StepTestView& r) {
             }
             continue;
         }
-        cell(RiseRow, c, seconds(s.riseTime_s));
+        cell(RiseRow, c, seconds(s.rise_time_s));
         cell(OvershootRow, c, tr("%1 %").arg(s.overshoot_pct, 0, 'f', 1));
         cell(SettlingRow, c,
-             std::isfinite(s.settlingTime_s)
+             std::isfinite(s.settling_time_s)
                  ? tr("%1 s (±%2 cm)")
-                       .arg(s.settlingTime_s, 0, 'f', 2)
-                       .arg(s.settleBand_m * 100.0, 0, 'f', 1)
-                 : tr("not settled (±%1 cm)").arg(s.settleBand_m * 100.0, 0, 'f', 1));
+                       .arg(s.settling_time_s, 0, 'f', 2)
+                       .arg(s.settle_band_m * 100.0, 0, 'f', 1)
+                 : tr("not settled (±%1 cm)").arg(s.settle_band_m * 100.0, 0, 'f', 1));
         cell(RmseRow, c, tr("%1 cm").arg(s.rmse_m * 100.0, 0, 'f', 1));
     }
     plot_->setData(r.position, r.setpoint);

@@ -91,11 +91,11 @@ std::vector<GainGroupSpec> paperGainLayout() {
 
 TuningPanel::TuningPanel(QWidget* parent)
     : QWidget(parent),
-      vehicleLabel_(new QLabel(this)),
+      vehicle_label_(new QLabel(this)),
       status_(new QLabel(this)),
       target_(new QComboBox(this)),
-      applyButton_(new QPushButton(tr("Apply"), this)),
-      revertButton_(new QPushButton(tr("Revert"), this)) {
+      apply_button_(new QPushButton(tr("Apply"), this)),
+      revert_button_(new QPushButton(tr("Revert"), this)) {
     auto* body = new QWidget;
     auto* bodyLayout = new QVBoxLayout(body);
     for (const GainGroupSpec& g : paperGainLayout()) {
@@ -106,7 +106,7 @@ TuningPanel::TuningPanel(QWidget* parent)
             for (const QString& name : r.params) {
                 auto* s = new QDoubleSpinBox(box);
                 s->setObjectName(name);
-                s->setToolTip(r.toolTip + QStringLiteral("\n") + name);
+                s->setToolTip(r.tool_tip + QStringLiteral("\n") + name);
                 s->setEnabled(false);  // until the vehicle's parameters arrive
                 s->setKeyboardTracking(false);
                 s->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
@@ -116,7 +116,7 @@ TuningPanel::TuningPanel(QWidget* parent)
                         [this, name](double) { markDirty(name); });
             }
             auto* label = new QLabel(r.label, box);
-            label->setToolTip(r.toolTip);
+            label->setToolTip(r.tool_tip);
             form->addRow(label, row);
         }
         bodyLayout->addWidget(box);
@@ -131,14 +131,14 @@ TuningPanel::TuningPanel(QWidget* parent)
     target_->addItem(tr("All vehicles"), static_cast<int>(ApplyTarget::All));
     auto* save = new QPushButton(tr("Save profile…"), this);
     auto* load = new QPushButton(tr("Load profile…"), this);
-    applyButton_->setToolTip(tr("Write the edited gains"));
-    revertButton_->setToolTip(tr("Back to the values from before the edits"));
+    apply_button_->setToolTip(tr("Write the edited gains"));
+    revert_button_->setToolTip(tr("Back to the values from before the edits"));
 
     auto* actions = new QHBoxLayout;
     actions->addWidget(new QLabel(tr("Apply to"), this));
     actions->addWidget(target_);
-    actions->addWidget(applyButton_);
-    actions->addWidget(revertButton_);
+    actions->addWidget(apply_button_);
+    actions->addWidget(revert_button_);
     actions->addStretch(1);
     auto* files = new QHBoxLayout;
     files->addWidget(save);
@@ -146,15 +146,15 @@ TuningPanel::TuningPanel(QWidget* parent)
     files->addStretch(1);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
-    layout->addWidget(vehicleLabel_);
+    layout->addWidget(vehicle_label_);
     layout->addWidget(scroll, 1);
     layout->addLayout(actions);
     layout->addLayout(files);
     layout->addWidget(status_);
     status_->setWordWrap(true);
 
-    connect(applyButton_, &QPushButton::clicked, this, &TuningPanel::apply);
-    connect(revertButton_, &QPushButton::clicked, this, &TuningPanel::revert);
+    connect(apply_button_, &QPushButton::clicked, this, &TuningPanel::apply);
+    connect(revert_button_, &QPushButton::clicked, this, &TuningPanel::revert);
     connect(save, &QPushButton::clicked, this,
             [this] { Q_EMIT saveProfileRequested(editorValues()); });
     connect(load, &QPushButton::clicked, this, &TuningPanel::loadProfileRequested);
@@ -162,8 +162,8 @@ TuningPanel::TuningPanel(QWidget* parent)
 }
 
 void TuningPanel::setVehicle(const QString& name) {
-    vehicleLabel_->setText(name.isEmpty() ? tr("No vehicle selected")
-                                          : tr("Gains of %1").arg(name));
+    vehicle_label_->setText(name.isEmpty() ? tr("No vehicle selected")
+                                           : tr("Gains of %1").arg(name));
 }
 
 void TuningPanel::setParams(const std::vector<TuningParam>& params) {
@@ -184,9 +184,9 @@ void TuningPanel::setParams(const std::vector<TuningParam>& params) {
         s->setRange(p.min, p.max);
         s->setSuffix(p.unit.isEmpty() ? QString() : QStringLiteral(" ") + p.unit);
         integer_[p.fullName()] = p.integer;
-        const double v = p.value.value_or(p.defaultValue.value_or(p.min));
+        const double v = p.value.value_or(p.default_value.value_or(p.min));
         s->setValue(v);
-        s->setEnabled(!p.readOnly && p.value.has_value());
+        s->setEnabled(!p.read_only && p.value.has_value());
         if (p.value) {
             vehicle_[p.fullName()] = *p.value;
             snapshot_[p.fullName()] = *p.value;
@@ -306,9 +306,9 @@ void TuningPanel::apply() {
             applied_.push_back(v.name);
         }
     }
-    appliedTarget_ = target();
+    applied_target_ = target();
     setStatusText(tr("Writing %n gain(s)…", nullptr, static_cast<int>(edits.size())));
-    Q_EMIT applyRequested(appliedTarget_, edits);
+    Q_EMIT applyRequested(applied_target_, edits);
 }
 
 void TuningPanel::revert() {
@@ -325,7 +325,7 @@ void TuningPanel::revert() {
     if (!restore.empty()) {
         setStatusText(tr("Writing back %n gain(s) from before the edits…", nullptr,
                          static_cast<int>(restore.size())));
-        Q_EMIT applyRequested(appliedTarget_, restore);
+        Q_EMIT applyRequested(applied_target_, restore);
     } else {
         setStatusText(tr("Edits discarded."));
     }

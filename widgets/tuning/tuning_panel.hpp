@@ -25,7 +25,7 @@ namespace ns::widgets {
 
 struct GainRowSpec {
     QString label;                // e.g. "K_p"
-    QString toolTip;              // what it is, with the equation
+    QString tool_tip;             // what it is, with the equation
     std::vector<QString> params;  // one, or x/y/z
 };
 struct GainGroupSpec {
@@ -80,13 +80,13 @@ private:
     std::map<QString, double> snapshot_;  // before the edits
     std::map<QString, bool> integer_;
     std::vector<QString> applied_;  // names written since the snapshot
-    ApplyTarget appliedTarget_ = ApplyTarget::Vehicle;
+    ApplyTarget applied_target_ = ApplyTarget::Vehicle;
     bool loading_ = false;
-    QLabel* vehicleLabel_;
+    QLabel* vehicle_label_;
     QLabel* status_;
     QComboBox* target_;
-    QPushButton* applyButton_;
-    QPushButton* revertButton_;
+    QPushButton* apply_button_;
+    QPushButton* revert_button_;
 };
 
 }  // namespace ns::widgets

@@ -14,12 +14,12 @@ struct TuningParam {
     QString name;
     QString type;  // "float", "uint8", …
     QString unit;  // "" if unknown
-    bool readOnly = false;
+    bool read_only = false;
     bool integer = false;
     double min = 0.0;
     double max = 0.0;
     std::optional<double> value;         // what the vehicle reported last
-    std::optional<double> defaultValue;  // the firmware table's
+    std::optional<double> default_value;  // the firmware table's
     QString fullName() const { return group + QLatin1Char('.') + name; }
 };
 
@@ -34,10 +34,10 @@ enum class ApplyTarget { Vehicle, Selection, All };
 struct StepScores {
     bool valid = false;
     QString error;
-    double riseTime_s = 0.0;  // NaN: not reached
+    double rise_time_s = 0.0;  // NaN: not reached
     double overshoot_pct = 0.0;
-    double settlingTime_s = 0.0;  // NaN: never settled
-    double settleBand_m = 0.0;
+    double settling_time_s = 0.0;  // NaN: never settled
+    double settle_band_m = 0.0;
     double rmse_m = 0.0;
 };
 
