@@ -20,6 +20,7 @@ void SetpointInput::receive(const Setpoint& setpoint, bool smooth, std::uint64_t
 
 void SetpointInput::restartAt(const Vec3& position_m, float yaw_rad) {
     filter_.reset(position_m);
+    tracked_as_is_ = false;
     yaw_rad_ = yaw_rad;
 }
 
@@ -45,8 +46,9 @@ Setpoint SetpointInput::step(float dt_s, const Setpoint& out, bool tracking, boo
         // The high-level take-off's climb is already rest-to-rest smooth: tracked as it is, so
         // the vehicle reaches the height in the duration asked for (the Λ = 5 filter would add
         // its 3/Λ = 0.6 s of lag); the filter continues from the profile's state afterwards.
-        filter_.reset(smooth ? p_in : out.position_m, out.velocity_m_s, out.accel_m_s2);
+        trackAsIs(dt_s, smooth ? p_in : out.position_m, out);
     } else {
+        tracked_as_is_ = false;
         filter_.step(dt_s, p_in);  // eq. 18, Λ = 5 (also the reference of the tracking metrics)
     }
     Setpoint extrapolated = out;
@@ -55,11 +57,22 @@ Setpoint SetpointInput::step(float dt_s, const Setpoint& out, bool tracking, boo
     return extrapolated;
 }
 
+// The filter's state is set from outside here, so its own jerk (its state against its last
+// input) means nothing: it would read as −3Λ²v − 3Λa, a brake against the reference's motion.
+// The lead uses the setpoint's own jerk instead, the change of its acceleration over the step.
+void SetpointInput::trackAsIs(float dt_s, const Vec3& position_m, const Setpoint& out) {
+    tracked_jerk_m_s3_ =
+        tracked_as_is_ && dt_s > 0.0f ? Vec3((out.accel_m_s2 - filter_.a()) / dt_s) : Vec3::Zero();
+    filter_.reset(position_m, out.velocity_m_s, out.accel_m_s2);
+    tracked_as_is_ = true;
+}
+
 Vec3 SetpointInput::accelerationWithLead(float lead_s) const {
     Vec3 a_d = filter_.a();
     if (lead_s > 0.0f) {
         for (int i = 0; i < 3; ++i) {
-            a_d[i] += lead_s * filterJerk(filter_.axis[i]);
+            a_d[i] +=
+                lead_s * (tracked_as_is_ ? tracked_jerk_m_s3_[i] : filterJerk(filter_.axis[i]));
         }
     }
     return a_d;

@@ -27,7 +27,10 @@ public:
     void forget() { have_ = false; }  // no ground-station setpoint any more (Vehicle::reset)
 
     // Motors off: the reference rests where the vehicle is.
-    void holdAt(const Vec3& position_m) { filter_.reset(position_m); }
+    void holdAt(const Vec3& position_m) {
+        filter_.reset(position_m);
+        tracked_as_is_ = false;
+    }
     // Take-off: the reference starts where the vehicle is, at its yaw.
     void restartAt(const Vec3& position_m, float yaw_rad);
 
@@ -37,8 +40,9 @@ public:
     Setpoint step(float dt_s, const Setpoint& out, bool tracking, bool profile_active,
                   const Timing& timing);
 
-    // a_d with a lead of lead_s along the filter's jerk (0: none): the motors' lag eats the
-    // feed-forward's first milliseconds.
+    // a_d with a lead of lead_s along the reference's jerk (0: none): the motors' lag eats the
+    // feed-forward's first milliseconds. The jerk is the filter's, or while a smooth setpoint or
+    // the take-off profile is tracked as it is, the setpoint's own.
     Vec3 accelerationWithLead(float lead_s) const;
 
     const ThirdOrderFilter3& filter() const { return filter_; }
@@ -52,11 +56,15 @@ public:
     }
 
 private:
+    void trackAsIs(float dt_s, const Vec3& position_m, const Setpoint& out);
+
     Setpoint received_{};
     std::uint64_t received_tick_ = 0;
     bool have_ = false;
     bool smooth_ = false;
     ThirdOrderFilter3 filter_;
+    bool tracked_as_is_ = false;  // the last step set the filter to the setpoint (no filtering)
+    Vec3 tracked_jerk_m_s3_ = Vec3::Zero();
     Vec3 p_in_m_ = Vec3::Zero();  // the extrapolated position fed to the filter
     float yaw_rad_ = 0.0f;
     float yaw_rate_rad_s_ = 0.0f;

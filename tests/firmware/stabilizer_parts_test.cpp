@@ -233,6 +233,36 @@ TEST(SetpointInput, ASmoothSetpointIsTrackedAsItIs) {
     EXPECT_LT(in.filter().p().x(), 0.3f);
 }
 
+// The feed-forward lead of a setpoint tracked as it is follows the setpoint's own jerk. It once
+// took the filter's (its state against its last input), which after the filter is set from
+// outside reads −3Λ²v − 3Λa: with a 20 ms lead a brake of 1.05 m/s² at 0.7 m/s, the figure-8's
+// 0.1 m lag (docs/results.md).
+TEST(SetpointInput, TheLeadOfATrackedSetpointFollowsItsOwnJerk) {
+    SetpointInput in;
+    in.setLambda(5.0f);
+    SetpointInput::Timing t;
+    constexpr float kLead_s = 0.02f;
+    constexpr float kJerk_m_s3 = 2.0f;
+    Setpoint sp;
+    for (int i = 0; i < 10; ++i) {  // constant speed: no acceleration, no jerk
+        t.tick = static_cast<std::uint64_t>(i);
+        sp.position_m = Vec3(0.7f * kDt * static_cast<float>(i), 0.0f, 1.0f);
+        sp.velocity_m_s = Vec3(0.7f, 0.0f, 0.0f);
+        in.receive(sp, true, t.tick);
+        in.step(kDt, sp, true, false, t);
+    }
+    EXPECT_NEAR(in.accelerationWithLead(kLead_s).x(), 0.0f, 1e-4f);
+    for (int i = 10; i < 20; ++i) {  // a = j·t: the lead adds j·lead
+        t.tick = static_cast<std::uint64_t>(i);
+        sp.accel_m_s2 = Vec3(kJerk_m_s3 * kDt * static_cast<float>(i - 9), 0.0f, 0.0f);
+        in.receive(sp, true, t.tick);
+        in.step(kDt, sp, true, false, t);
+    }
+    EXPECT_NEAR(in.accelerationWithLead(kLead_s).x(), sp.accel_m_s2.x() + kLead_s * kJerk_m_s3,
+                1e-3f);
+    EXPECT_NEAR(in.accelerationWithLead(0.0f).x(), sp.accel_m_s2.x(), 1e-6f);
+}
+
 // --- detectors -----------------------------------------------------------------------------
 
 TEST(FlightDetectors, ThrustRateCompensationIgnoresBodyZDuringFastThrustChanges) {
