@@ -2,7 +2,7 @@
 // Named log variables: every trace of the paper's figures 13–26 plus bitcraze's stateEstimate
 // names. The vehicle fills one TelemetryFrame (plain floats, standard layout) at the end of each
 // tick; the descriptor table maps "group.name" to a field of that frame, so a log service (CRTP
-// log TOC, issue 3) or the simulator's CSV writer can read any variable by name without the
+// log TOC, docs/crtp.md) or the simulator's CSV writer can read any variable by name without the
 // vehicle knowing who listens. Names and units come from the one description,
 // core/catalog/log_vars.tsv (docs/parameters.md); telemetry.cpp only binds each to its field.
 #include <cstddef>

@@ -1,8 +1,9 @@
-// Vehicle-side safety at packet level (issues 12 and 17): the take-off rule (no motors without an
-// explicit take-off), the high-level take-off profile, the flight volume and its refusals, the
-// pose plausibility gate, and parameters that refuse unsafe writes in flight. Each case below
-// failed on the firmware before these rules (noted per test). Closed-loop versions of the
-// take-off cases fly in tests/sim/serve_ground_safety_test.cpp.
+// Vehicle-side safety at packet level (the no-self-take-off rule and the hostile-input checks,
+// docs/security.md): the take-off rule (no motors without an explicit take-off), the high-level
+// take-off profile, the flight volume and its refusals, the pose plausibility gate, and parameters
+// that refuse unsafe writes in flight. Each case below failed on the firmware before these rules
+// (noted per test). Closed-loop versions of the take-off cases fly in
+// tests/sim/serve_ground_safety_test.cpp.
 #include <cmath>
 #include <cstdio>
 #include <cstring>

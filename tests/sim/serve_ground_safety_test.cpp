@@ -1,7 +1,8 @@
-// Vehicle-side safety closed loop in the simulator (issues 12 and 17): a landed vehicle starts
-// its motors only on an explicit take-off; the high-level take-off climbs to the height in the
-// duration without a detour; absurd setpoints and weaponised gains are refused in flight.
-// Packet-level versions: tests/firmware/services_safety_test.cpp.
+// Vehicle-side safety closed loop in the simulator (the no-self-take-off rule and the hostile-input
+// checks, docs/security.md): a landed vehicle starts its motors only on an explicit take-off; the
+// high-level take-off climbs to the height in the duration without a detour; absurd setpoints and
+// weaponised gains are refused in flight. Packet-level versions:
+// tests/firmware/services_safety_test.cpp.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
