@@ -19,7 +19,7 @@ namespace {
 std::vector<uint8_t> makeBaseLog() {
     const std::filesystem::path p = ns::fuzz::scratchDir() / "base.nslog";
     ns::rec::WriterOptions o;
-    o.maxChunkSamples = 64;
+    o.max_chunk_samples = 64;
     o.source = "sim";
     std::string error;
     auto w = ns::rec::LogWriter::create(p.string(), o, &error);

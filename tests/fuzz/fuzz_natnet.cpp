@@ -43,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
         case ns::station::NatNetDecoded::Kind::ModelDef: {
             // Every name was read from the datagram: together they cannot outgrow it.
             std::size_t name_bytes = 0;
-            for (const auto& b : d.bodyNames) {
+            for (const auto& b : d.body_names) {
                 name_bytes += b.name.size();
             }
             require(name_bytes <= datagram.size());
