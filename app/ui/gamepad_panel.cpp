@@ -456,9 +456,8 @@ void GamepadPanel::watchStation() {
 void GamepadPanel::pollOnce() {
     const qint64 now = clock_.elapsed();
     const float dt_s =
-        last_poll_ms_ < 0
-            ? 0.0f
-            : std::clamp(static_cast<float>(now - last_poll_ms_) / 1000.0f, 0.0f, 0.1f);
+        last_poll_ms_ ? std::clamp(static_cast<float>(now - *last_poll_ms_) / 1000.0f, 0.0f, 0.1f)
+                      : 0.0f;
     last_poll_ms_ = now;
     ++polls_;
 

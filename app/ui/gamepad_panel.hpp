@@ -139,7 +139,7 @@ private:
     std::vector<std::function<bool()>> pending_;
     QTimer timer_;
     QElapsedTimer clock_;
-    qint64 last_poll_ms_ = -1;
+    std::optional<qint64> last_poll_ms_;  // none before the first poll
     qint64 manual_since_ms_ = 0;
     int polls_ = 0;
 
