@@ -1,6 +1,5 @@
 #pragma once
-// A LogClient on a CrtpClientRouter over a fake connection to a fake vehicle's log service: the rig
-// of the log client's tests.
+// The log client's test rig (client_rig.hpp) with its TOC fetch and the wait for an answer.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -9,26 +8,15 @@
 #include <optional>
 #include <vector>
 
-#include "fake_vehicle.hpp"
-#include "radio/crtp_router.hpp"
+#include "client_rig.hpp"
 #include "radio/log_client.hpp"
 
 namespace ns::radio::testing {
 
-struct LogClientRig {
+struct LogClientRig : ClientRig<LogClient, LogClientConfig> {
     explicit LogClientRig(fake::FakeServices s = fake::standardVehicle(),
                           std::filesystem::path cache = {})
-        : services(std::move(s)), conn(services) {
-        LogClientConfig c;
-        c.cache_dir = std::move(cache);
-        c.clock = conn.clock();
-        client = std::make_unique<LogClient>(conn, c);
-        router = std::make_unique<CrtpClientRouter>(conn);
-        router->add(*client);
-    }
-    void pump(std::chrono::nanoseconds dt) {
-        conn.pump(dt, [this] { router->tick(); });
-    }
+        : ClientRig(std::move(s), std::move(cache)) {}
     bool fetch() {
         std::optional<TocFetcher::Result> r;
         client->fetchToc({}, [&](const TocFetcher::Result& x) { r = x; });
@@ -44,10 +32,6 @@ struct LogClientRig {
         EXPECT_TRUE(r.has_value());
         return r.value_or(LogResult{LogStatus::Timeout, 0, {}});
     }
-    fake::FakeServices services;
-    fake::FakeConnection conn;
-    std::unique_ptr<LogClient> client;
-    std::unique_ptr<CrtpClientRouter> router;
 };
 
 }  // namespace ns::radio::testing

@@ -4,26 +4,16 @@
 
 #include <fstream>
 
-#include "fake_vehicle.hpp"
+#include "client_rig.hpp"
 
 using namespace ns::radio;
 using namespace std::chrono_literals;
 
 namespace {
 
-struct Rig {
+struct Rig : ns::radio::testing::ClientRig<ParamClient, ParamClientConfig> {
     explicit Rig(std::filesystem::path cache = {}, double loss = 0.0)
-        : services(fake::standardVehicle()), conn(services, loss) {
-        ParamClientConfig c;
-        c.cache_dir = std::move(cache);
-        c.clock = conn.clock();
-        client = std::make_unique<ParamClient>(conn, c);
-        router = std::make_unique<CrtpClientRouter>(conn);
-        router->add(*client);
-    }
-    void pump(std::chrono::nanoseconds dt) {
-        conn.pump(dt, [this] { router->tick(); });
-    }
+        : ClientRig(fake::standardVehicle(), std::move(cache), loss) {}
     TocFetcher::Result fetch(std::vector<std::pair<std::size_t, std::size_t>>* progress = nullptr) {
         std::optional<TocFetcher::Result> result;
         EXPECT_TRUE(client->fetchToc(
@@ -46,10 +36,6 @@ struct Rig {
         EXPECT_TRUE(r.has_value());
         return r.value_or(ParamResult{ParamClientStatus::Timeout, {}, {}});
     }
-    fake::FakeServices services;
-    fake::FakeConnection conn;
-    std::unique_ptr<ParamClient> client;
-    std::unique_ptr<CrtpClientRouter> router;
 };
 
 }  // namespace
