@@ -57,6 +57,7 @@ void resetControllerSections(FlightParams& p) {
     v.pose_latency_s = c.pose_latency_s;
     v.ground_calibration = 0;
     v.accel_ff_lead_s = c.accel_ff_lead_s;
+    v.tracked_ff_lead_s = c.tracked_ff_lead_s;
     v.torque_lag_comp_s = c.torque_lag_comp_s;
     v.thrust_ratio_time_s = c.thrust_ratio_time_s;
     v.collision_thrust_rate_N_s = c.collision_thrust_rate_N_s;
@@ -76,6 +77,7 @@ void nanoswarmPreset(FlightParams& p) {
     v.measurement_lag_compensation = 1;  // the Λ = 30 filter and the mocap latency lag ~0.12 s
     v.pose_latency_s = 0.02f;
     v.accel_ff_lead_s = 0.02f;
+    v.tracked_ff_lead_s = 0.06f;  // the slower of the motors' time constants (posObs.tauDown)
     v.torque_lag_comp_s = 0.05f;
     v.thrust_ratio_time_s = 2.0f;
     v.collision_thrust_rate_N_s = 2.0f;
@@ -239,6 +241,7 @@ constexpr ParamBinding kBindings[] = {
     NS_BIND("posCtl.fzMax", position.f_z_max_N),
     NS_BIND("posCtl.iMax", position.integral_max_m_s2),
     NS_BIND("posCtl.ffLead", vehicle.accel_ff_lead_s),
+    NS_BIND("posCtl.ffLeadTrk", vehicle.tracked_ff_lead_s),
     // Force observer (eq. 22–24) and its thrust model.
     NS_BIND_V3("posObs.k", force_observer.gain),
     NS_BIND("posObs.enable", force_observer.enabled),

@@ -93,6 +93,10 @@ struct VehicleConfig {
     // Acceleration feed-forward lead (s): a_ff = a_d + lead·ȧ_d, covering the attitude and motor
     // lag between a force command and the force. 0 = the paper.
     float accel_ff_lead_s = 0.0f;
+    // The same lead for a reference tracked as it is (an uploaded trajectory, the high-level
+    // planner, the take-off climb), whose jerk is the reference's own rather than the filter's
+    // estimate of it, so it can cover the whole motor lag (posObs.tauUp, tauDown). 0 = the paper.
+    float tracked_ff_lead_s = 0.0f;
     // Thrust projection: T = f·z_b (body z) instead of ‖f‖ while the tilt error is large.
     std::uint8_t thrust_projection = 0;
     float min_thrust_N = 0.0f;  // collective floor in flight (keeps torque authority)

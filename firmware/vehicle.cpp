@@ -406,8 +406,9 @@ void Vehicle::runPositionLaw(float dt_s, FlightState now) {
     ControllerInput in = controllerInput(dt_s);
     in.p_d_m = setpoint_.filter().p();
     in.v_d_m_s = setpoint_.filter().v();
-    in.a_d_m_s2 = setpoint_.accelerationWithLead(
-        controller.traits.accel_feedforward_lead ? v.accel_ff_lead_s : 0.0f);
+    const bool lead = controller.traits.accel_feedforward_lead;
+    in.a_d_m_s2 = setpoint_.accelerationWithLead(lead ? v.accel_ff_lead_s : 0.0f,
+                                                 lead ? v.tracked_ff_lead_s : 0.0f);
     in.p_hat_m = meas_.position_m(controller.traits.compensates_measurement_lag, v);
     in.v_hat_m_s = meas_.velocity_m_s(controller.traits.compensates_measurement_lag, v);
     in.f_e_hat_N = force_obs_.f_e_hat;
@@ -592,7 +593,12 @@ void put3(float& x, float& y, float& z, const Vec3& v) {
 void Vehicle::writeTelemetry() {
     TelemetryFrame& t = tel_;
     t.time_s = time_s();
-    const Vec3 p = meas_.p(), vel = meas_.v();
+    // The estimate the position law uses (with the filter's lag added back when the controller
+    // compensates it): what a client logs as stateEstimate is where the vehicle is, not where it
+    // was ~0.1 s ago (the Λ = 30 filter plus the pose latency).
+    const bool compensate = activeController().traits.compensates_measurement_lag;
+    const Vec3 p = meas_.position_m(compensate, params_.vehicle);
+    const Vec3 vel = meas_.velocity_m_s(compensate, params_.vehicle);
     put3(t.est_x, t.est_y, t.est_z, p);
     put3(t.est_vx, t.est_vy, t.est_vz, vel);
     const Vec3 rpy = quatToEuler(att_.q_bi());

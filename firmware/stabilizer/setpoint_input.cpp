@@ -67,8 +67,9 @@ void SetpointInput::trackAsIs(float dt_s, const Vec3& position_m, const Setpoint
     tracked_as_is_ = true;
 }
 
-Vec3 SetpointInput::accelerationWithLead(float lead_s) const {
+Vec3 SetpointInput::accelerationWithLead(float filtered_lead_s, float tracked_lead_s) const {
     Vec3 a_d = filter_.a();
+    const float lead_s = tracked_as_is_ ? tracked_lead_s : filtered_lead_s;
     if (lead_s > 0.0f) {
         for (int i = 0; i < 3; ++i) {
             a_d[i] +=

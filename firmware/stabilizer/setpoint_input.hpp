@@ -40,10 +40,11 @@ public:
     Setpoint step(float dt_s, const Setpoint& out, bool tracking, bool profile_active,
                   const Timing& timing);
 
-    // a_d with a lead of lead_s along the reference's jerk (0: none): the motors' lag eats the
-    // feed-forward's first milliseconds. The jerk is the filter's, or while a smooth setpoint or
-    // the take-off profile is tracked as it is, the setpoint's own.
-    Vec3 accelerationWithLead(float lead_s) const;
+    // a_d with a lead along the reference's jerk (0: none): the motors' lag eats the
+    // feed-forward's first milliseconds. The jerk is the filter's, with filtered_lead_s, or while
+    // a smooth setpoint or the take-off profile is tracked as it is, the setpoint's own, with
+    // tracked_lead_s.
+    Vec3 accelerationWithLead(float filtered_lead_s, float tracked_lead_s) const;
 
     const ThirdOrderFilter3& filter() const { return filter_; }
     const Vec3& extrapolated_m() const { return p_in_m_; }

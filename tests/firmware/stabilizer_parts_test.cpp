@@ -251,16 +251,37 @@ TEST(SetpointInput, TheLeadOfATrackedSetpointFollowsItsOwnJerk) {
         in.receive(sp, true, t.tick);
         in.step(kDt, sp, true, false, t);
     }
-    EXPECT_NEAR(in.accelerationWithLead(kLead_s).x(), 0.0f, 1e-4f);
+    EXPECT_NEAR(in.accelerationWithLead(0.0f, kLead_s).x(), 0.0f, 1e-4f);
     for (int i = 10; i < 20; ++i) {  // a = j·t: the lead adds j·lead
         t.tick = static_cast<std::uint64_t>(i);
         sp.accel_m_s2 = Vec3(kJerk_m_s3 * kDt * static_cast<float>(i - 9), 0.0f, 0.0f);
         in.receive(sp, true, t.tick);
         in.step(kDt, sp, true, false, t);
     }
-    EXPECT_NEAR(in.accelerationWithLead(kLead_s).x(), sp.accel_m_s2.x() + kLead_s * kJerk_m_s3,
-                1e-3f);
-    EXPECT_NEAR(in.accelerationWithLead(0.0f).x(), sp.accel_m_s2.x(), 1e-6f);
+    EXPECT_NEAR(in.accelerationWithLead(0.0f, kLead_s).x(),
+                sp.accel_m_s2.x() + kLead_s * kJerk_m_s3, 1e-3f);
+    EXPECT_NEAR(in.accelerationWithLead(kLead_s, 0.0f).x(), sp.accel_m_s2.x(), 1e-6f);
+}
+
+// Through the filter, the lead is the filtered one: a reference that jumps makes the filter
+// accelerate, and only filtered_lead_s adds the filter's jerk to it.
+TEST(SetpointInput, AFilteredSetpointTakesTheFilteredLead) {
+    SetpointInput in;
+    in.setLambda(5.0f);
+    SetpointInput::Timing t;
+    Setpoint sp;
+    sp.position_m = Vec3(0.0f, 0.0f, 1.0f);
+    in.restartAt(sp.position_m, 0.0f);
+    sp.position_m = Vec3(1.0f, 0.0f, 1.0f);
+    for (int i = 0; i < 5; ++i) {
+        t.tick = static_cast<std::uint64_t>(i);
+        in.receive(sp, false, t.tick);
+        in.step(kDt, sp, true, false, t);
+    }
+    const float a_x = in.filter().a().x();
+    EXPECT_GT(a_x, 0.0f);
+    EXPECT_FLOAT_EQ(in.accelerationWithLead(0.0f, 0.05f).x(), a_x);
+    EXPECT_GT(std::fabs(in.accelerationWithLead(0.05f, 0.0f).x() - a_x), 1e-3f);
 }
 
 // --- detectors -----------------------------------------------------------------------------

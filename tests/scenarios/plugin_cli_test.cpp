@@ -105,7 +105,9 @@ TEST(PluginCli, NanPluginExitsNonZeroWithTheFailureInTheJson) {
     const Result r = sim(std::string("scenario hover --controller plugin:") +
                          NS_PLUGIN_TEST_NAN_PATH + " --controller-config fail_after_s=0.5");
     EXPECT_EQ(r.status, 3) << r.err;
-    EXPECT_EQ(count(r.err, "\n"), 1) << r.err;
+    // One line says what failed. The step-budget warning is wall-clock time and comes on a
+    // loaded machine only, so it is not counted.
+    EXPECT_EQ(count(r.err, "\n") - count(r.err, "warning: "), 1) << r.err;
     EXPECT_NE(r.err.find("returned NaN"), std::string::npos) << r.err;
     const std::string json = lastLine(r.out);
     ASSERT_FALSE(json.empty());
