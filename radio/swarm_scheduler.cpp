@@ -309,6 +309,10 @@ bool SwarmScheduler::goToAll(const ns::crtp::HlGoTo& go_to) {
     return broadcast(ns::crtp::encodeHlGoTo2(go_to));
 }
 
+bool SwarmScheduler::startTrajectoryAll(const ns::crtp::HlStartTrajectory& start) {
+    return broadcast(ns::crtp::encodeHlStartTrajectory2(start), 1);
+}
+
 void SwarmScheduler::emergencyStopAll() {
     std::vector<Link*> links;
     {

@@ -150,6 +150,9 @@ public:
     bool landAll(float height_m, float duration_s, uint8_t group_mask = 0);
     bool stopAll(uint8_t group_mask = 0);
     bool goToAll(const ns::crtp::HlGoTo& go_to);
+    // START_TRAJECTORY_2 for a group, sent once: unlike the commands above a repeat is not
+    // harmless, every copy a vehicle hears restarts its trajectory from where it then is.
+    bool startTrajectoryAll(const ns::crtp::HlStartTrajectory& start);
     // E-stop every vehicle: repeated broadcasts (supervisor + legacy) and a unicast e-stop to
     // each, ahead of any other traffic.
     void emergencyStopAll();

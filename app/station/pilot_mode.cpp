@@ -18,6 +18,8 @@ const char* toString(PilotMode m) {
             return "touchdown";
         case PilotMode::Manual:
             return "manual";
+        case PilotMode::Trajectory:
+            return "trajectory";
         case PilotMode::Stopped:
             return "stopped";
         case PilotMode::LinkLost:
@@ -28,7 +30,7 @@ const char* toString(PilotMode m) {
 
 bool flying(PilotMode m) {
     return m == PilotMode::Hovering || m == PilotMode::Moving || m == PilotMode::Landing ||
-           m == PilotMode::Manual;
+           m == PilotMode::Manual || m == PilotMode::Trajectory;
 }
 
 PilotModeState enterMode(PilotModeState state, PilotMode mode, double now_s) {
@@ -158,6 +160,16 @@ PilotStep stepStreaming(const PilotModeState& s, const PilotFacts& f, const Pilo
     return out;
 }
 
+// The vehicle's planner flies it; at the end of the plan the station streams the end point.
+PilotStep stepTrajectory(const PilotModeState& s, const PilotFacts& f) {
+    PilotStep out{s, {}};
+    if (f.plan_finished) {
+        out.state = enterMode(s, PilotMode::Hovering, f.now_s);
+        out.actions.setpoints = streamPlanUnlessLost(f);
+    }
+    return out;
+}
+
 }  // namespace
 
 PilotStep stepPilotMode(const PilotModeState& state, const PilotFacts& facts,
@@ -174,6 +186,8 @@ PilotStep stepPilotMode(const PilotModeState& state, const PilotFacts& facts,
             return stepLinkLost(state, facts, timings);
         case PilotMode::Manual:
             return {state, {std::nullopt, false, SetpointAction::StreamManual, std::nullopt}};
+        case PilotMode::Trajectory:
+            return stepTrajectory(state, facts);
         case PilotMode::Hovering:
         case PilotMode::Moving:
         case PilotMode::Landing:

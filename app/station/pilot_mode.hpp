@@ -9,6 +9,7 @@
 //   TakingOff ──no telemetry, climb time + kBlindTakeoffMargin_s─────────▶ Hovering
 //   TakingOff ──past the climb + takeoff_timeout_s──────────────────────────▶ Grounded
 //   Moving    ──plan finished──▶ Hovering
+//   Trajectory──plan finished──▶ Hovering (at the trajectory's end, streamed again)
 //   Landing   ──plan finished──▶ Touchdown (LAND_2 hand-over)
 //   Touchdown ──Landed/Idle/Emergency──▶ Grounded
 //   Touchdown ──touchdown_timeout_s──▶ Touchdown again (up to kMaxLandRequests), then Grounded
@@ -30,11 +31,16 @@ enum class PilotMode : uint8_t {
     Landing,    // streaming the descent
     Touchdown,  // the vehicle's onboard landing finishes it
     Manual,     // streaming the manual pilot's setpoint
-    Stopped,    // e-stopped
-    LinkLost,   // link lost in the air: the vehicle's watchdog holds, then lands
+    // Flying an uploaded trajectory on its own high-level commander: nothing is streamed, the
+    // plan is where the trajectory puts it (station_trajectory.hpp).
+    Trajectory,
+    Stopped,   // e-stopped
+    LinkLost,  // link lost in the air: the vehicle's watchdog holds, then lands
 };
 const char* toString(PilotMode m);
-bool flying(PilotMode m);  // the station streams (or should stream) setpoints
+// In the air under the station's control: it streams setpoints, or (Trajectory) will again at
+// the end.
+bool flying(PilotMode m);
 
 // Without telemetry (no fsm.state in the vehicle's log TOC, or none fresh) the take-off counts as
 // done this long after its planned climb: the onboard planner has reached the height by then if

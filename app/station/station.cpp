@@ -130,6 +130,25 @@ void Station::setSticks(const ns::Sticks& sticks) {
     engine_->setSticks(sticks);
 }
 
+std::future<CommandResult> Station::uploadTrajectory(std::vector<std::string> names) {
+    return invoke([this, names](StationEngine& e) {
+        return e.uploadTrajectory(
+            names,
+            [this](const std::string& vehicle, double fraction) {
+                Q_EMIT trajectoryUploadProgress(QString::fromStdString(vehicle), fraction);
+            },
+            [this](const std::string& vehicle, const CommandResult& r) {
+                Q_EMIT trajectoryUploadFinished(QString::fromStdString(vehicle), r.ok,
+                                                QString::fromStdString(r.message));
+            });
+    });
+}
+
+std::future<CommandResult> Station::startTrajectory(std::vector<std::string> names,
+                                                    TrajectoryFlightOptions how) {
+    return invoke([=](StationEngine& e) { return e.startTrajectory(names, how); });
+}
+
 namespace {
 
 std::future<ns::radio::ParamResult> paramCall(

@@ -54,6 +54,11 @@ public:
     std::future<CommandResult> startManual(std::string name);
     std::future<CommandResult> stopManual();
     void setSticks(const ns::Sticks& sticks);  // immediate, any thread
+    // StationEngine::uploadTrajectory with its per-vehicle progress and outcome as the signals
+    // trajectoryUploadProgress / trajectoryUploadFinished.
+    std::future<CommandResult> uploadTrajectory(std::vector<std::string> names = {});
+    std::future<CommandResult> startTrajectory(std::vector<std::string> names,
+                                               TrajectoryFlightOptions how);
     std::future<ns::radio::ParamResult> setParam(std::string vehicle, std::string param,
                                                  double value);
     std::future<ns::radio::ParamResult> readParam(std::string vehicle, std::string param);
@@ -81,6 +86,8 @@ Q_SIGNALS:
     void eventRaised(const QString& vehicle, const QString& text);
     void connectProgress(const QString& vehicle, const QString& stage);
     void telemetryBatch(ns::station::TelemetryBatchPtr batch);
+    void trajectoryUploadProgress(const QString& vehicle, double fraction);  // 0..1
+    void trajectoryUploadFinished(const QString& vehicle, bool ok, const QString& message);
 
 private:
     void queue(std::function<void()> work);

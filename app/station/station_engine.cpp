@@ -13,6 +13,7 @@
 #include "app/station/station_internal.hpp"
 #include "app/station/station_params.hpp"
 #include "app/station/station_step.hpp"
+#include "app/station/station_trajectory.hpp"
 #include "core/calib/marker_calibration.hpp"
 #include "core/crtp/hl_commander.hpp"
 #include "core/crtp/setpoint_generic.hpp"
@@ -205,10 +206,17 @@ void StationEngine::attachClients(StationVehicle& v) {
     v.params = std::make_unique<ns::radio::ParamClient>(*v.connection, pc);
     v.logs = std::make_unique<ns::radio::LogClient>(*v.connection, lc);
     v.console = std::make_unique<ns::radio::ConsoleClient>();
+    ns::radio::MemoryClientConfig mc;
+    mc.clock = clock_;
+    v.memory = std::make_unique<ns::radio::MemoryClient>(*v.connection, mc);
+    v.uploader = std::make_unique<ns::radio::TrajectoryUploader>(*v.connection, *v.memory,
+                                                                 config_.requests, clock_);
     v.router = std::make_unique<ns::radio::CrtpClientRouter>(*v.connection);
     v.router->add(*v.params);
     v.router->add(*v.logs);
     v.router->add(*v.console);
+    v.router->add(*v.memory);
+    v.router->add(*v.uploader);
     StationVehicle* raw = &v;
     v.console->setLineHandler([this, raw](const std::string& line) {
         post([this, raw, line] { event(raw, "console: " + line); });
@@ -225,6 +233,7 @@ void StationEngine::makeServices() {
     params_ = std::make_unique<StationParamService>(*context_, taps_);
     steps_ = std::make_unique<StepTestService>(*context_, *flight_);
     calibration_ = std::make_unique<CalibrationService>(*context_, *connect_, *params_, *flight_);
+    trajectory_ = std::make_unique<TrajectoryService>(*context_, *flight_);
 }
 
 void StationEngine::routeLinkStates() {
@@ -365,6 +374,7 @@ void StationEngine::tick() {
         }
         v->router->tick();
         connect_->advance(*v);
+        trajectory_->advance(*v, t);
         flight_->advance(*v, t);
     }
     steps_->advance(t);  // after the flight: it records what was streamed this tick
@@ -383,6 +393,7 @@ void StationEngine::onLinkState(StationVehicle& v, ns::radio::LinkState s,
         event(&v, "link lost" + (reason.empty() ? std::string() : " (" + reason + ")"));
         flight_->onLinkLost(v);
     } else if (s == ns::radio::LinkState::Connected) {
+        trajectory_->onLinkUp(v);
         connect_->onLinkUp(v);
     }
 }

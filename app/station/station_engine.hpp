@@ -24,9 +24,9 @@
 // done by services it owns, each with its own state, sharing a StationContext
 // (station_context.hpp): ConnectSequence (station_connect.*), FlightService (station_flight.*,
 // whose tick is the pure pilot-mode step of pilot_mode.hpp), StationParamService
-// (station_params.*), StepTestService (station_step.*), CalibrationService (station_calibration.*)
-// and the recorder's RecordingTaps (recording_taps.*). The public commands below forward to them
-// (station_services.cpp).
+// (station_params.*), StepTestService (station_step.*), CalibrationService (station_calibration.*),
+// TrajectoryService (station_trajectory.*) and the recorder's RecordingTaps (recording_taps.*). The
+// public commands below forward to them (station_services.cpp).
 #include <atomic>
 #include <chrono>
 #include <deque>
@@ -48,6 +48,7 @@
 #include "app/station/step_test.hpp"
 #include "app/station/telemetry.hpp"
 #include "app/station/trajectory.hpp"
+#include "app/station/trajectory_commands.hpp"
 #include "core/flight/state_machine.hpp"
 #include "core/pilot/manual_pilot.hpp"
 #include "radio/dongle.hpp"
@@ -163,6 +164,10 @@ struct StationConfig {
     double land_handover_m = 0.15;  // above the take-off point: the vehicle's landing takes over
     double min_separation_m = 0.3;
     double min_flight_height_m = 0.2;
+    // An uploaded trajectory's limits besides the bounds (station_trajectory.cpp): the vehicles
+    // refuse one faster than their safety.maxSpeed, and a hard turn is not flown as planned.
+    double trajectory_max_speed_m_s = 1.0;
+    double trajectory_max_accel_m_s2 = 4.0;
     ns::Vec3 bounds_min_m = ns::Vec3(-50.0f, -50.0f, 0.0f);
     ns::Vec3 bounds_max_m = ns::Vec3(50.0f, 50.0f, 5.0f);
     double takeoff_timeout_s = 4.0;  // beyond the take-off duration
@@ -226,6 +231,39 @@ public:
     CommandResult readParam(const std::string& vehicle, const std::string& param, ParamDone done);
     // Refetch the TOCs (e.g. after a firmware update): with an unchanged CRC the cache answers.
     CommandResult refreshTocs(const std::string& vehicle);
+
+    // --- uploaded trajectories (station_trajectory.cpp, docs/trajectories.md) -------------------
+    // The one trajectory the station holds: a Crazyswarm CSV file, or a generated figure-8 /
+    // circle lifted to its height. A new one replaces it: what vehicles have defined from the old
+    // one does not count for startTrajectory() any more.
+    CommandResult loadTrajectory(const std::filesystem::path& file);
+    CommandResult generateTrajectory(const TrajectoryGenerateSpec& spec);
+    void unloadTrajectory();
+    std::optional<HeldTrajectory> heldTrajectory() const;
+    // The held trajectory, as flown with `how`, for each named vehicle (empty: every enabled
+    // one): the flight bounds with min_flight_height_m, the trajectory speed and acceleration
+    // limits and min_separation_m of every pair. Each vehicle flies it shifted by its offset:
+    // from `offsets` if given there, else (relative) from where it hovers — a grounded one from
+    // above where it stands, at the trajectory's first height — else none.
+    TrajectoryCheckReport checkTrajectory(const std::vector<std::string>& names,
+                                          const TrajectoryFlightOptions& how,
+                                          const std::map<std::string, ns::Vec3>& offsets = {});
+    // Writes the held trajectory into each vehicle's trajectory memory and defines it; refused
+    // for all unless every one is connected and not uploading or flying one. `progress` (0..1 of
+    // the memory write) and `done` (per vehicle: ok, or why not — a full memory, a failed write,
+    // no answer) run on the engine's thread.
+    using TrajectoryProgress = std::function<void(const std::string& vehicle, double fraction)>;
+    using TrajectoryUploaded = std::function<void(const std::string& vehicle, CommandResult)>;
+    CommandResult uploadTrajectory(const std::vector<std::string>& names,
+                                   TrajectoryProgress progress = {}, TrajectoryUploaded done = {});
+    // Flies the held trajectory: refused for all unless each hovers, has defined this trajectory
+    // and passes checkTrajectory() from where it is now. One START_TRAJECTORY_2 broadcast on each
+    // channel whose enabled vehicles are all named (empty names: every enabled one), a confirmed
+    // unicast to the others. Each vehicle is then PilotMode::Trajectory until the end, and hovers
+    // where the trajectory ends.
+    CommandResult startTrajectory(const std::vector<std::string>& names,
+                                  const TrajectoryFlightOptions& how);
+    std::vector<TrajectoryVehicleUpload> trajectoryUploads() const;  // every roster entry
 
     // --- tuning (station_params.cpp, station_step.cpp) -----------------------------------------
     // The vehicle's parameters: its TOC merged with the firmware table (units, limits, defaults)
@@ -346,6 +384,7 @@ private:
     std::unique_ptr<class StationParamService> params_;
     std::unique_ptr<class StepTestService> steps_;
     std::unique_ptr<class CalibrationService> calibration_;
+    std::unique_ptr<class TrajectoryService> trajectory_;
 
     RecordingTaps taps_;
 

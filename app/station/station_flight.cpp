@@ -314,7 +314,10 @@ CommandResult FlightService::hover(const std::vector<std::string>& names) {
     }
     const double t = ctx_.seconds();
     for (StationVehicle* v : sel) {
-        if (v->pilot.mode != PilotMode::Moving && v->pilot.mode != PilotMode::Manual) {
+        // A vehicle flying an uploaded trajectory is taken back from its planner by the
+        // streamed stop (a low-level setpoint stops the planner, firmware/services/commander.hpp).
+        if (v->pilot.mode != PilotMode::Moving && v->pilot.mode != PilotMode::Manual &&
+            v->pilot.mode != PilotMode::Trajectory) {
             continue;
         }
         // Brake along the current motion instead of stopping dead.

@@ -11,7 +11,9 @@
 #include "radio/console_client.hpp"
 #include "radio/crtp_router.hpp"
 #include "radio/log_client.hpp"
+#include "radio/memory_client.hpp"
 #include "radio/mocap_forwarder.hpp"
+#include "radio/trajectory_upload.hpp"
 #include "radio/udp_connection.hpp"
 
 namespace ns::station {
@@ -67,6 +69,10 @@ struct StationVehicle {
     std::unique_ptr<ns::radio::ParamClient> params;
     std::unique_ptr<ns::radio::LogClient> logs;
     std::unique_ptr<ns::radio::ConsoleClient> console;
+    // Trajectory uploads (station_trajectory.cpp): the memory client and the uploader that
+    // defines and starts what it wrote.
+    std::unique_ptr<ns::radio::MemoryClient> memory;
+    std::unique_ptr<ns::radio::TrajectoryUploader> uploader;
 
     ConnectProgress progress;
     ns::radio::LinkState link = ns::radio::LinkState::Disconnected;

@@ -6,6 +6,7 @@
 #include "app/station/station_flight.hpp"
 #include "app/station/station_params.hpp"
 #include "app/station/station_step.hpp"
+#include "app/station/station_trajectory.hpp"
 
 namespace ns::station {
 
@@ -158,6 +159,46 @@ ns::Quat StationEngine::frameCorrection() const {
 
 void StationEngine::setMocapObserver(MocapObserver observer) {
     calibration_->setMocapObserver(std::move(observer));
+}
+
+// --- uploaded trajectories
+// -----------------------------------------------------------------------
+
+CommandResult StationEngine::loadTrajectory(const std::filesystem::path& file) {
+    return trajectory_->load(file);
+}
+
+CommandResult StationEngine::generateTrajectory(const TrajectoryGenerateSpec& spec) {
+    return trajectory_->generate(spec);
+}
+
+void StationEngine::unloadTrajectory() {
+    trajectory_->unload();
+}
+
+std::optional<HeldTrajectory> StationEngine::heldTrajectory() const {
+    return trajectory_->held();
+}
+
+TrajectoryCheckReport StationEngine::checkTrajectory(
+    const std::vector<std::string>& names, const TrajectoryFlightOptions& how,
+    const std::map<std::string, ns::Vec3>& offsets) {
+    return trajectory_->check(names, how, offsets);
+}
+
+CommandResult StationEngine::uploadTrajectory(const std::vector<std::string>& names,
+                                              TrajectoryProgress progress,
+                                              TrajectoryUploaded done) {
+    return trajectory_->upload(names, std::move(progress), std::move(done));
+}
+
+CommandResult StationEngine::startTrajectory(const std::vector<std::string>& names,
+                                             const TrajectoryFlightOptions& how) {
+    return trajectory_->start(names, how);
+}
+
+std::vector<TrajectoryVehicleUpload> StationEngine::trajectoryUploads() const {
+    return trajectory_->uploads();
 }
 
 }  // namespace ns::station

@@ -35,6 +35,21 @@ std::array<double, 6> quintic(double x0, double v0, double a0, double x1, double
     return c;
 }
 
+// The general quintic: value, first and second derivative given at both ends.
+std::array<double, 6> hermite(double x0, double v0, double a0, double x1, double v1, double a1,
+                              double T) {
+    const double T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
+    const double d = x1 - x0;
+    std::array<double, 6> c{};
+    c[0] = x0;
+    c[1] = v0;
+    c[2] = 0.5 * a0;
+    c[3] = (20.0 * d - (8.0 * v1 + 12.0 * v0) * T - (3.0 * a0 - a1) * T2) / (2.0 * T3);
+    c[4] = (-30.0 * d + (14.0 * v1 + 16.0 * v0) * T + (3.0 * a0 - 2.0 * a1) * T2) / (2.0 * T4);
+    c[5] = (12.0 * d - (6.0 * v1 + 6.0 * v0) * T - (a0 - a1) * T2) / (2.0 * T5);
+    return c;
+}
+
 void eval(const std::array<double, 6>& c, double t, double& x, double& v, double& a) {
     x = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
     v = c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * (4.0 * c[4] + t * 5.0 * c[5])));
@@ -95,6 +110,25 @@ QuinticSegment QuinticSegment::plan(const PlannedPoint& from, const ns::Vec3& to
     const double y0 = from.yaw_rad;
     const double y1 = y0 + wrapPi(static_cast<double>(yaw_to) - y0);
     s.yaw_ = quintic(y0, from.yaw_rate_rad_s, 0.0, y1, duration_s);
+    return s;
+}
+
+QuinticSegment QuinticSegment::between(const PlannedPoint& from, const PlannedPoint& to,
+                                       double duration_s) {
+    if (!(duration_s > 0.0)) {
+        return hold(to.p, to.yaw_rad);
+    }
+    QuinticSegment s;
+    s.duration_ = duration_s;
+    for (int axis = 0; axis < 3; ++axis) {
+        const auto c = hermite(from.p[axis], from.v[axis], from.a[axis], to.p[axis], to.v[axis],
+                               to.a[axis], duration_s);
+        for (int k = 0; k < 6; ++k) {
+            s.c_[static_cast<std::size_t>(k)][axis] = c[static_cast<std::size_t>(k)];
+        }
+    }
+    s.yaw_ = hermite(from.yaw_rad, from.yaw_rate_rad_s, 0.0, to.yaw_rad, to.yaw_rate_rad_s, 0.0,
+                     duration_s);
     return s;
 }
 

@@ -44,6 +44,11 @@ public:
     static QuinticSegment plan(const PlannedPoint& from, const ns::Vec3& to, float yaw_to,
                                double duration_s);
     static QuinticSegment hold(const ns::Vec3& at, float yaw_rad);
+    // From `from` to `to`, matching position, velocity and acceleration at both ends (the quintic
+    // Hermite): a sampled curve followed piece by piece, as an uploaded trajectory is followed
+    // (station_trajectory.cpp). Yaw is taken as given, not the shorter way round.
+    static QuinticSegment between(const PlannedPoint& from, const PlannedPoint& to,
+                                  double duration_s);
 
     PlannedPoint sample(double t_s) const;  // clamped to [0, duration]
     double duration() const { return duration_; }

@@ -28,6 +28,7 @@ ns::widgets::StationMode stationMode(ns::station::PilotMode m) {
         case ns::station::PilotMode::Hovering:
             return W::Hovering;
         case ns::station::PilotMode::Moving:
+        case ns::station::PilotMode::Trajectory:  // moving, on its own planner
             return W::Moving;
         case ns::station::PilotMode::Landing:
             return W::Landing;
