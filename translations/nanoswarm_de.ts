@@ -2334,4 +2334,159 @@
         <translation> (invertiert)</translation>
     </message>
 </context>
+<context>
+    <name>ns::ui::TrajectoryPanel</name>
+    <message>
+        <source>Trajectory</source>
+        <translation>Trajektorie</translation>
+    </message>
+    <message>
+        <source>none loaded</source>
+        <translation>keine geladen</translation>
+    </message>
+    <message>
+        <source>Open file…</source>
+        <translation>Datei öffnen…</translation>
+    </message>
+    <message>
+        <source>Unload</source>
+        <translation>Entladen</translation>
+    </message>
+    <message>
+        <source>Generate</source>
+        <translation>Erzeugen</translation>
+    </message>
+    <message>
+        <source>Figure-8</source>
+        <translation>Acht</translation>
+    </message>
+    <message>
+        <source>Circle</source>
+        <translation>Kreis</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <source>Shape</source>
+        <translation>Form</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>Peak speed</source>
+        <translation>Höchstgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Höhe</translation>
+    </message>
+    <message>
+        <source>How it is flown</source>
+        <translation>Wie sie geflogen wird</translation>
+    </message>
+    <message>
+        <source>Above 1 slower, below 1 faster</source>
+        <translation>Über 1 langsamer, unter 1 schneller</translation>
+    </message>
+    <message>
+        <source>Relative (from where each vehicle hovers)</source>
+        <translation>Relativ (ab dem Schwebepunkt jeder Drohne)</translation>
+    </message>
+    <message>
+        <source>Reversed</source>
+        <translation>Rückwärts</translation>
+    </message>
+    <message>
+        <source>Time scale</source>
+        <translation>Zeitfaktor</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>Prüfen</translation>
+    </message>
+    <message>
+        <source>Check the selection</source>
+        <translation>Auswahl prüfen</translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation>Drohne</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>Upload and start</source>
+        <translation>Hochladen und starten</translation>
+    </message>
+    <message>
+        <source>Upload to the selection</source>
+        <translation>Auf die Auswahl hochladen</translation>
+    </message>
+    <message>
+        <source>Start the selection</source>
+        <translation>Auswahl starten</translation>
+    </message>
+    <message>
+        <source>Start all (broadcast)</source>
+        <translation>Alle starten (Broadcast)</translation>
+    </message>
+    <message>
+        <source>Open a trajectory</source>
+        <translation>Eine Trajektorie öffnen</translation>
+    </message>
+    <message>
+        <source>Trajectories (*.csv);;All files (*)</source>
+        <translation>Trajektorien (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Öffnen</translation>
+    </message>
+    <message>
+        <source>Upload</source>
+        <translation>Hochladen</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Starten</translation>
+    </message>
+    <message>
+        <source>%1: done</source>
+        <translation>%1: erledigt</translation>
+    </message>
+    <message>
+        <source>%1 refused: %2</source>
+        <translation>%1 abgelehnt: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 pieces, %3 s</source>
+        <translation>%1: %2 Stücke, %3 s</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>bestanden</translation>
+    </message>
+    <message>
+        <source>fail: %1</source>
+        <translation>nicht bestanden: %1</translation>
+    </message>
+    <message>
+        <source>%1: %p%</source>
+        <translation>%1: %p%</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
 </TS>

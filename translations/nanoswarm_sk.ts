@@ -2339,4 +2339,159 @@
         <translation> (invertované)</translation>
     </message>
 </context>
+<context>
+    <name>ns::ui::TrajectoryPanel</name>
+    <message>
+        <source>Trajectory</source>
+        <translation>Trajektória</translation>
+    </message>
+    <message>
+        <source>none loaded</source>
+        <translation>žiadna načítaná</translation>
+    </message>
+    <message>
+        <source>Open file…</source>
+        <translation>Otvoriť súbor…</translation>
+    </message>
+    <message>
+        <source>Unload</source>
+        <translation>Uvoľniť</translation>
+    </message>
+    <message>
+        <source>Generate</source>
+        <translation>Vytvoriť</translation>
+    </message>
+    <message>
+        <source>Figure-8</source>
+        <translation>Osmička</translation>
+    </message>
+    <message>
+        <source>Circle</source>
+        <translation>Kruh</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <source>Shape</source>
+        <translation>Tvar</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Veľkosť</translation>
+    </message>
+    <message>
+        <source>Peak speed</source>
+        <translation>Najvyššia rýchlosť</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Výška</translation>
+    </message>
+    <message>
+        <source>How it is flown</source>
+        <translation>Ako sa letí</translation>
+    </message>
+    <message>
+        <source>Above 1 slower, below 1 faster</source>
+        <translation>Nad 1 pomalšie, pod 1 rýchlejšie</translation>
+    </message>
+    <message>
+        <source>Relative (from where each vehicle hovers)</source>
+        <translation>Relatívne (od miesta, kde dron visí)</translation>
+    </message>
+    <message>
+        <source>Reversed</source>
+        <translation>Obrátene</translation>
+    </message>
+    <message>
+        <source>Time scale</source>
+        <translation>Časová mierka</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>Kontrola</translation>
+    </message>
+    <message>
+        <source>Check the selection</source>
+        <translation>Skontrolovať výber</translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation>Dron</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Výsledok</translation>
+    </message>
+    <message>
+        <source>Upload and start</source>
+        <translation>Nahrať a spustiť</translation>
+    </message>
+    <message>
+        <source>Upload to the selection</source>
+        <translation>Nahrať do výberu</translation>
+    </message>
+    <message>
+        <source>Start the selection</source>
+        <translation>Spustiť výber</translation>
+    </message>
+    <message>
+        <source>Start all (broadcast)</source>
+        <translation>Spustiť všetky (broadcast)</translation>
+    </message>
+    <message>
+        <source>Open a trajectory</source>
+        <translation>Otvoriť trajektóriu</translation>
+    </message>
+    <message>
+        <source>Trajectories (*.csv);;All files (*)</source>
+        <translation>Trajektórie (*.csv);;Všetky súbory (*)</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Otvoriť</translation>
+    </message>
+    <message>
+        <source>Upload</source>
+        <translation>Nahrať</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Spustiť</translation>
+    </message>
+    <message>
+        <source>%1: done</source>
+        <translation>%1: hotovo</translation>
+    </message>
+    <message>
+        <source>%1 refused: %2</source>
+        <translation>%1 odmietnuté: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 pieces, %3 s</source>
+        <translation>%1: %2 úsekov, %3 s</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>vyhovuje</translation>
+    </message>
+    <message>
+        <source>fail: %1</source>
+        <translation>nevyhovuje: %1</translation>
+    </message>
+    <message>
+        <source>%1: %p%</source>
+        <translation>%1: %p%</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
 </TS>

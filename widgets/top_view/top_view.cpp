@@ -5,6 +5,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QPolygonF>
 #include <algorithm>
 #include <cmath>
 
@@ -306,8 +307,27 @@ void TopView::paintEvent(QPaintEvent*) {
     const QRectF area_px(tl, br);
     p.fillRect(area_px, QColor(250, 250, 250));
     paintGrid(p, area_px);
+    paintPreview(p);
     for (int id : order_) {
         paintVehicle(p, id);
+    }
+}
+
+void TopView::setPreviewPaths(const QList<TopViewPath>& paths) {
+    preview_ = paths;
+    update();
+}
+
+void TopView::paintPreview(QPainter& p) const {
+    QPen pen(QColor(230, 120, 0), 1.5, Qt::DashLine);
+    p.setPen(pen);
+    p.setBrush(Qt::NoBrush);
+    for (const TopViewPath& path : preview_) {
+        QPolygonF px;
+        for (const QPointF& w : path.points_m) {
+            px << worldToWidget(w);
+        }
+        p.drawPolyline(px);
     }
 }
 

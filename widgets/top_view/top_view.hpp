@@ -29,6 +29,13 @@ struct TopViewVehicle {
     StatusSeverity severity = StatusSeverity::Ok;
 };
 
+// A path to preview (an uploaded trajectory as one vehicle would fly it), drawn dashed under the
+// vehicles; the view draws it and nothing else.
+struct TopViewPath {
+    int id = 0;  // the vehicle's, for its label; 0: none
+    QList<QPointF> points_m;
+};
+
 class TopView : public QWidget {
     Q_OBJECT
 public:
@@ -45,6 +52,10 @@ public:
     QList<int> vehicleIds() const;
     const TopViewVehicle* vehicle(int id) const;
     QList<QPointF> trail(int id) const;
+
+    void setPreviewPaths(const QList<TopViewPath>& paths);  // replaces the previous ones
+    void clearPreview() { setPreviewPaths({}); }
+    const QList<TopViewPath>& previewPaths() const { return preview_; }
 
     QList<int> selectedIds() const;
     void setSelectedIds(const QList<int>& ids);
@@ -85,6 +96,7 @@ private:
     void paintGridLines(QPainter& p, const QRectF& area_px, double lo_m, double hi_m,
                         bool vertical) const;
     void paintVehicle(QPainter& p, int id) const;
+    void paintPreview(QPainter& p) const;
     void paintTrail(QPainter& p, const std::deque<QPointF>& trail, const QColor& accent) const;
     void paintSetpoint(QPainter& p, int id, const TopViewVehicle& v, const QColor& accent) const;
     void paintMarker(QPainter& p, const TopViewVehicle& v, bool selected,
@@ -96,6 +108,7 @@ private:
     QList<int> order_;  // draw order (ids in insertion order)
     QHash<int, Entry> vehicles_;
     QSet<int> selected_;
+    QList<TopViewPath> preview_;
 
     // Pointer state: a press on a vehicle or setpoint becomes a drag once it moves far enough.
     Hit press_hit_ = Hit::None;
