@@ -140,7 +140,8 @@ TEST(TrajectoryFlight, AGeneratedFigure8IsUploadedAndFlown) {
     }
     // The ground's part is that the vehicle flies this 8: its size, and how closely it follows.
     // How tightly the flight stack tracks it is the simulator's figure8 scenario's business;
-    // measured here (seed 3): rmse 0.115 m, best 0.048 m when compared 0.2 s late (a lag).
+    // measured here (seed 3): rmse 0.011 m, no lag (it was 0.115 m, best 0.048 m compared 0.2 s
+    // late, while the feed-forward lead braked against the motion; docs/results.md).
     Eigen::Vector3d lo = track.front().second, hi = lo;
     for (const auto& [t, p] : track) {
         lo = lo.cwiseMin(p);
@@ -158,8 +159,8 @@ TEST(TrajectoryFlight, AGeneratedFigure8IsUploadedAndFlown) {
     }
     std::printf("figure-8 over the radio: rmse %.4f m, %.4f m compared %.2f s late\n",
                 rmseShifted(track, eight, 0.0), best, lag);
-    EXPECT_LT(rmseShifted(track, eight, 0.0), 0.15);
-    EXPECT_LT(best, 0.07);
+    EXPECT_LT(rmseShifted(track, eight, 0.0), 0.03);
+    EXPECT_LT(lag, 0.06);
     rig.run(1500ms);
     EXPECT_LT((rig.serve->snapshot(0).position_m - start).norm(), 0.1) << "back at the start";
 }
