@@ -1673,6 +1673,10 @@
 <context>
     <name>ns::ui::MainWindow</name>
     <message>
+        <source>Land all</source>
+        <translation>Alle landen</translation>
+    </message>
+    <message>
         <source>Go-to</source>
         <translation>Anflug</translation>
     </message>
@@ -1815,6 +1819,40 @@
     <message>
         <source>z (m)</source>
         <translation>z (m)</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::QuitGuard</name>
+    <message>
+        <source>1 vehicle is airborne.</source>
+        <translation>1 Drohne ist in der Luft.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vehicles are airborne.</source>
+        <translation>
+            <numerusform>%n Drohne ist in der Luft.</numerusform>
+            <numerusform>%n Drohnen sind in der Luft.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Quit nanoswarm</source>
+        <translation>nanoswarm beenden</translation>
+    </message>
+    <message>
+        <source>Land all and quit when they are down, E-STOP them and quit, or keep flying.</source>
+        <translation>Alle landen und beenden, sobald sie unten sind, per E-STOP stoppen und beenden, oder weiterfliegen.</translation>
+    </message>
+    <message>
+        <source>Land all</source>
+        <translation>Alle landen</translation>
+    </message>
+    <message>
+        <source>E-STOP</source>
+        <translation>E-STOP</translation>
+    </message>
+    <message>
+        <source>Landing every vehicle; nanoswarm quits when they are down.</source>
+        <translation>Alle Drohnen landen; nanoswarm wird beendet, sobald sie unten sind.</translation>
     </message>
 </context>
 <context>

@@ -1677,6 +1677,10 @@
 <context>
     <name>ns::ui::MainWindow</name>
     <message>
+        <source>Land all</source>
+        <translation>Pristáť všetky</translation>
+    </message>
+    <message>
         <source>Go-to</source>
         <translation>Presun</translation>
     </message>
@@ -1819,6 +1823,41 @@
     <message>
         <source>z (m)</source>
         <translation>z (m)</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::QuitGuard</name>
+    <message>
+        <source>1 vehicle is airborne.</source>
+        <translation>1 dron je vo vzduchu.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vehicles are airborne.</source>
+        <translation>
+            <numerusform>%n dron je vo vzduchu.</numerusform>
+            <numerusform>%n drony sú vo vzduchu.</numerusform>
+            <numerusform>%n dronov je vo vzduchu.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Quit nanoswarm</source>
+        <translation>Ukončiť nanoswarm</translation>
+    </message>
+    <message>
+        <source>Land all and quit when they are down, E-STOP them and quit, or keep flying.</source>
+        <translation>Nechajte všetky pristáť a ukončite, keď budú dole, zastavte ich cez E-STOP a ukončite, alebo lietajte ďalej.</translation>
+    </message>
+    <message>
+        <source>Land all</source>
+        <translation>Pristáť všetky</translation>
+    </message>
+    <message>
+        <source>E-STOP</source>
+        <translation>E-STOP</translation>
+    </message>
+    <message>
+        <source>Landing every vehicle; nanoswarm quits when they are down.</source>
+        <translation>Všetky drony pristávajú; nanoswarm sa ukončí, keď budú dole.</translation>
     </message>
 </context>
 <context>

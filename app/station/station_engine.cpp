@@ -25,6 +25,11 @@ namespace {
 constexpr std::size_t kEventHistory = 200;
 }  // namespace
 
+bool inTheAir(const VehicleStatus& s) {
+    return flying(s.mode) || s.mode == PilotMode::LinkLost ||
+           (s.flight_state && ns::isAirborne(*s.flight_state));
+}
+
 std::string joinNames(const std::vector<std::string>& v) {
     std::string out;
     for (const auto& s : v) {

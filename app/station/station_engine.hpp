@@ -114,6 +114,11 @@ struct VehicleStatus {
     uint64_t setpoints_sent = 0;
 };
 
+// In the air as far as the station can tell: it streams to the vehicle (or lost its link there),
+// or the vehicle's own state machine says so. The recorder's auto-record and the console's quit
+// question both count vehicles with this.
+bool inTheAir(const VehicleStatus& s);
+
 struct CommandResult {
     bool ok = true;
     std::string message;

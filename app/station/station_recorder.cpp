@@ -21,11 +21,6 @@ double toSeconds(Nanos t) {
     return std::chrono::duration<double>(t).count();
 }
 
-bool vehicleFlying(const VehicleStatus& s) {
-    return flying(s.mode) || s.mode == PilotMode::LinkLost ||
-           (s.flight_state && ns::isAirborne(*s.flight_state));
-}
-
 std::string dateTimeName(int attempt) {
     const std::time_t now = std::time(nullptr);
     std::tm tm{};
@@ -434,7 +429,7 @@ void StationRecorder::onTick() {
 
     bool anyFlying = false;
     for (const auto& s : status) {
-        anyFlying = anyFlying || vehicleFlying(s);
+        anyFlying = anyFlying || inTheAir(s);
     }
     if (anyFlying) {
         all_landed_since_s_.reset();

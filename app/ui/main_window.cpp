@@ -1,22 +1,25 @@
 #include "app/ui/main_window.hpp"
 
 #include <QApplication>
+#include <QCloseEvent>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QKeySequence>
 #include <QMenuBar>
-#include <QShortcut>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <unordered_map>
 
+#include "app/ui/estop_keys.hpp"
 #include "app/ui/install_panels.hpp"
 #include "app/ui/plot_variables.hpp"
+#include "app/ui/quit_guard.hpp"
 #include "app/ui/status_view.hpp"
 #include "widgets/plot/plot_presets.hpp"
 
@@ -147,11 +150,7 @@ void MainWindow::goToFromTopView(int id, double x_m, double y_m) {
     // A drag in the top view keeps the vehicle's setpoint altitude (or the take-off height).
     const auto* v = top_->vehicle(id);
     const double z_m = v && v->has_setpoint ? v->setpoint_altitude_m : takeoff_height_m_;
-    ns::station::GoToTarget t;
-    t.vehicle = nameOf(id);
-    t.position_m =
-        ns::Vec3(static_cast<float>(x_m), static_cast<float>(y_m), static_cast<float>(z_m));
-    track(station().goTo({t}), tr("Go-to"));
+    goTo(id, ns::Vec3(static_cast<float>(x_m), static_cast<float>(y_m), static_cast<float>(z_m)));
 }
 
 void MainWindow::startPolling() {
@@ -207,7 +206,7 @@ void MainWindow::buildActions() {
     tool_bar_->addWidget(spacer);
     estop_ = new QPushButton(tr("E-STOP  (Space / Esc)"), tool_bar_);
     estop_->setObjectName(QStringLiteral("estop"));
-    estop_->setFocusPolicy(Qt::NoFocus);  // Space must reach the shortcut, not a focused button
+    estop_->setFocusPolicy(Qt::NoFocus);  // never the focus that a dialog returns to
     estop_->setMinimumHeight(40);
     estop_->setStyleSheet(QStringLiteral(
         "QPushButton { background: #d9302c; color: white; font-weight: bold; font-size: 16px;"
@@ -216,17 +215,16 @@ void MainWindow::buildActions() {
     connect(estop_, &QPushButton::clicked, this, &MainWindow::emergencyStopAll);
     tool_bar_->addWidget(estop_);
 
-    // Application-wide: works with a dialog or a plot dock focused, in every mode.
-    for (const auto key : {Qt::Key_Space, Qt::Key_Escape}) {
-        auto* sc = new QShortcut(QKeySequence(key), this);
-        sc->setContext(Qt::ApplicationShortcut);
-        sc->setAutoRepeat(false);
-        connect(sc, &QShortcut::activated, this, &MainWindow::emergencyStopAll);
-    }
+    // Space / Esc in every window and dialog, modal or not, whatever has the focus: a filter
+    // on the application, not a QShortcut (estop_keys.hpp says why).
+    estop_keys_ = new EStopKeyFilter([this] { emergencyStopAll(); }, this);
+    quit_guard_ = new QuitGuard(*this);
 
     swarm_menu_->addSeparator();
     swarm_menu_->addAction(tr("E-STOP all (Space / Esc)"), this, &MainWindow::emergencyStopAll);
-    file_menu_->addAction(tr("Quit"), QKeySequence::Quit, qApp, &QApplication::quit);
+    // Ctrl+Q spelled out: QKeySequence::Quit has no binding under some platform themes.
+    file_menu_->addAction(tr("Quit"), QKeySequence(Qt::CTRL | Qt::Key_Q), this,
+                          &MainWindow::requestQuit);
     view_menu_->addAction(tool_bar_->toggleViewAction());
     view_menu_->addSeparator();
 }
@@ -442,6 +440,24 @@ void MainWindow::emergencyStopAll() {
     Q_EMIT estopRequested();
 }
 
+void MainWindow::landAll() {
+    track(station().land({}), tr("Land all"));
+}
+
+void MainWindow::requestQuit() {
+    if (close()) {
+        QApplication::quit();  // the log viewers this window opened go with it
+    }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (quit_guard_->mayClose()) {
+        event->accept();
+    } else {
+        event->ignore();  // the guard asked and closes the window itself when answered
+    }
+}
+
 void MainWindow::connectTargets() {
     track(station().connectVehicles(targetNames()), tr("Connect"));
 }
@@ -496,30 +512,38 @@ void MainWindow::goToDialog() {
             start = s.streaming ? s.setpoint.p : s.position_m;
         }
     }
-    QDialog dlg(this);
-    dlg.setWindowTitle(tr("Go to — %1").arg(QString::fromStdString(nameOf(id))));
-    auto* form = new QFormLayout(&dlg);
-    QDoubleSpinBox* box[3];
+    // Not modal: the E-STOP button in the tool bar stays clickable while the dialog is open.
+    auto* dlg = new QDialog(this);
+    dlg->setObjectName(QStringLiteral("goToDialog"));
+    dlg->setAttribute(Qt::WA_DeleteOnClose);
+    dlg->setWindowTitle(tr("Go to — %1").arg(QString::fromStdString(nameOf(id))));
+    auto* form = new QFormLayout(dlg);
+    std::array<QDoubleSpinBox*, 3> box{};
     const QString labels[3] = {tr("x (m)"), tr("y (m)"), tr("z (m)")};
     for (int k = 0; k < 3; ++k) {
-        box[k] = new QDoubleSpinBox(&dlg);
+        box[k] = new QDoubleSpinBox(dlg);
         box[k]->setRange(k == 2 ? 0.2 : -5.0, 5.0);
         box[k]->setSingleStep(0.1);
         box[k]->setValue(start[k]);
         form->addRow(labels[k], box[k]);
     }
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dlg);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, dlg);
     form->addRow(buttons);
-    connect(buttons, &QDialogButtonBox::accepted, &dlg, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
-    if (dlg.exec() == QDialog::Accepted) {
-        ns::station::GoToTarget t;
-        t.vehicle = nameOf(id);
-        t.position_m =
-            ns::Vec3(static_cast<float>(box[0]->value()), static_cast<float>(box[1]->value()),
-                     static_cast<float>(box[2]->value()));
-        track(station().goTo({t}), tr("Go-to"));
-    }
+    connect(buttons, &QDialogButtonBox::accepted, dlg, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, dlg, &QDialog::reject);
+    connect(dlg, &QDialog::accepted, this, [this, id, box] {
+        goTo(id, ns::Vec3(static_cast<float>(box[0]->value()), static_cast<float>(box[1]->value()),
+                          static_cast<float>(box[2]->value())));
+    });
+    dlg->show();
+    box[0]->setFocus();
+}
+
+void MainWindow::goTo(int id, const ns::Vec3& position_m) {
+    ns::station::GoToTarget t;
+    t.vehicle = nameOf(id);
+    t.position_m = position_m;
+    track(station().goTo({t}), tr("Go-to"));
 }
 
 void MainWindow::setSelection(const QList<int>& ids) {

@@ -28,6 +28,9 @@
 
 namespace ns::ui {
 
+class EStopKeyFilter;
+class QuitGuard;
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -60,10 +63,14 @@ public:
     std::vector<std::string> targetNames() const;
     const std::vector<ns::station::VehicleStatus>& lastStatus() const { return last_; }
     float takeoffHeight_m() const { return takeoff_height_m_; }
+    // Asks before the window closes with vehicles in the air (quit_guard.hpp).
+    QuitGuard* quitGuard() const { return quit_guard_; }
 
 public Q_SLOTS:
     void refresh();  // poll the station's status now
     void emergencyStopAll();
+    void landAll();      // every vehicle, whatever is selected
+    void requestQuit();  // File → Quit: closes the window (the quit guard may ask), then the app
     void connectTargets();
     void takeoffTargets();
     void landTargets();
@@ -77,6 +84,9 @@ public Q_SLOTS:
 Q_SIGNALS:
     void estopRequested();  // emitted right after the e-stop was queued to the station
     void selectionChanged();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
 
 private:
     struct Pending {
@@ -106,6 +116,7 @@ private:
     void stepSelection(int delta);
     void updateWarnings();
     void formation(int shape, const QString& what);
+    void goTo(int id, const ns::Vec3& position_m);
     std::string nameOf(int id) const;
 
     std::unique_ptr<ConsoleSession> session_;
@@ -119,6 +130,8 @@ private:
     QLabel* target_label_ = nullptr;
     QLabel* link_label_ = nullptr;
     QPushButton* estop_ = nullptr;
+    EStopKeyFilter* estop_keys_ = nullptr;
+    QuitGuard* quit_guard_ = nullptr;
     QMenu* file_menu_ = nullptr;
     QMenu* swarm_menu_ = nullptr;
     QMenu* view_menu_ = nullptr;

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "app/ui/main_window.hpp"
+#include "app/ui/quit_guard.hpp"
 
 namespace ns::ui {
 
@@ -22,6 +23,8 @@ bool readyToFly(const std::vector<ns::station::VehicleStatus>& status) {
 }  // namespace
 
 void scheduleScreenshot(MainWindow& window, const QString& file, double after_s) {
+    // Nobody is there to answer "vehicles are airborne": a close must not wait for an answer.
+    window.quitGuard()->setEnabled(false);
     auto* wait = new QTimer(&window);
     auto clock = std::make_shared<QElapsedTimer>();
     clock->start();
