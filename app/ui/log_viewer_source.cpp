@@ -47,9 +47,13 @@ LogListings logListings(const ns::rec::LogReader& reader) {
         l.channels.append(d);
     }
     for (const auto& e : reader.events()) {
-        l.events.append(ns::widgets::recordedEvent(e.t_s, e.vehicle_id.value_or(-1),
-                                                   QString::fromStdString(e.kind),
-                                                   QString::fromStdString(e.text)));
+        ns::widgets::PlotEvent pe = ns::widgets::recordedEvent(e.t_s, e.vehicle_id.value_or(-1),
+                                                               QString::fromStdString(e.kind),
+                                                               QString::fromStdString(e.text));
+        if (e.vehicle_id && names.count(*e.vehicle_id)) {
+            pe.vehicle_name = names[*e.vehicle_id];  // the marker says "landing cf5", not "cf0"
+        }
+        l.events.append(pe);
     }
     const auto r = reader.timeRange();
     l.t0_s = r.t0_s;

@@ -244,8 +244,10 @@ void MainWindow::buildPlotsMenu() {
 }
 
 void MainWindow::openPlotDock(int preset, const QList<int>& vehicles) {
+    // Legends and title by the roster's names: the widget id is only the row (index + 1).
+    auto names = [this](int id) { return QString::fromStdString(nameOf(id)); };
     auto* dock = ns::widgets::createPlotDock(static_cast<ns::widgets::PlotPreset>(preset), vehicles,
-                                             telemetry_, firmwareUnit, this);
+                                             telemetry_, firmwareUnit, names, this);
     dock->setAttribute(Qt::WA_DeleteOnClose);
     addDockWidget(Qt::BottomDockWidgetArea, dock);
 }

@@ -274,12 +274,22 @@ QImage grabFigure(QWidget* panel, QSize size) {
 void describeFigure(const QWidget* panel, const ns::widgets::LogTimeModel& time, FigureInfo* info) {
     info->t0_s = time.viewStart();
     info->t1_s = time.viewEnd();
+    const QChart* chart = nullptr;
     if (const auto* p = qobject_cast<const ns::widgets::LogPlotPanel*>(panel)) {
+        chart = p->chart();
         if (const auto axes = p->chart()->axes(Qt::Horizontal); !axes.isEmpty()) {
             if (const auto* x = qobject_cast<const QValueAxis*>(axes.front())) {
                 info->t0_s = x->min();
                 info->t1_s = x->max();
             }
+        }
+    } else if (const auto* xy = qobject_cast<const ns::widgets::LogXYPanel*>(panel)) {
+        chart = xy->chart();
+    }
+    if (chart != nullptr) {
+        info->title = chart->title();
+        for (const QAbstractSeries* s : chart->series()) {
+            info->legend << s->name();
         }
     }
 }
@@ -331,7 +341,8 @@ QImage renderLogFigure(const FigureRequest& request, QString* error, FigureInfo*
         }
         return std::nullopt;
     };
-    const auto layout = ns::widgets::logPreset(*preset, *vehicles, lookup);
+    const auto layout = ns::widgets::logPreset(*preset, *vehicles, lookup,
+                                               ns::widgets::logVehicleNames(l.vehicles));
     if (layout.series.isEmpty() && layout.tracks.isEmpty()) {
         return fail(
             tr("'%1' has none of the channels of the %2 preset (%3).")

@@ -48,7 +48,9 @@ struct FigureInfo {
     double t0_s = 0.0;  // the time axis (the time window of an x–y track)
     double t1_s = 0.0;
     QList<int> vehicles;
-    QString warning;  // the log's recovery report (a damaged file), empty when intact
+    QString title;       // the chart's title ("Position — cf5")
+    QStringList legend;  // the chart's legend entries, in order
+    QString warning;     // the log's recovery report (a damaged file), empty when intact
 };
 // The figure as an image; null with *error set when the log, preset, vehicle or time range is
 // bad (a window that is empty, reversed or outside the recording, or has no sample of the

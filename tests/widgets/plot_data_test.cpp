@@ -237,7 +237,7 @@ TEST(TelemetryModel, EventCountersBecomeEventsOnlyWhenTheyStep) {
     model.push(2, land, 4.0, 4.0);
     model.push(3, QStringLiteral("event.collision"), 1.0, 0.0);
     model.push(3, QStringLiteral("event.collision"), 5.0, 1.0);
-    model.pushEvent({6.0, 1, EventKind::EmergencyStop, {}, {}});
+    model.pushEvent({6.0, 1, EventKind::EmergencyStop, {}, {}, {}});
     model.drain();
     ASSERT_EQ(model.events().size(), 3u);
     EXPECT_EQ(model.events()[0].kind, EventKind::Landing);

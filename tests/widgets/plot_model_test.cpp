@@ -113,6 +113,9 @@ TEST(EventStyle, AnUnknownKindIsNeutralUnderItsOwnName) {
         recordedEvent(3.0, 2, QStringLiteral("battery_low"), QStringLiteral("3.1 V"));
     EXPECT_EQ(e.kind, EventKind::Other);
     EXPECT_EQ(eventLabel(e), QStringLiteral("battery_low cf2"));
+    PlotEvent named = e;
+    named.vehicle_name = QStringLiteral("cf9");  // the roster's name wins over the id
+    EXPECT_EQ(eventLabel(named), QStringLiteral("battery_low cf9"));
     EXPECT_EQ(eventStyle(e.kind).color, eventStyle(EventKind::Note).color);
     EXPECT_EQ(eventKindFromString(u""), EventKind::Other);
     const PlotEvent station = recordedEvent(1.0, -1, QStringLiteral("estop"), {});

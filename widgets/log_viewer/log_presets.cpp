@@ -33,9 +33,20 @@ std::optional<LogChannelDesc> resolve(const ChannelLookup& lookup, int vehicle,
 
 }  // namespace
 
+VehicleNameLookup logVehicleNames(const QList<LogVehicleDesc>& vehicles) {
+    return [vehicles](int id) {
+        for (const auto& v : vehicles) {
+            if (v.id == id) {
+                return v.name;
+            }
+        }
+        return QString();
+    };
+}
+
 LogPresetLayout logPreset(PlotPreset preset, const QList<int>& vehicles,
-                          const ChannelLookup& lookup) {
-    const PlotPanelSpec spec = plotPreset(preset, vehicles);
+                          const ChannelLookup& lookup, const VehicleNameLookup& names) {
+    const PlotPanelSpec spec = plotPreset(preset, vehicles, names);
     LogPresetLayout out;
     out.title = spec.title;
     out.left_title = spec.left_title;
@@ -44,14 +55,14 @@ LogPresetLayout logPreset(PlotPreset preset, const QList<int>& vehicles,
     for (const auto& t : spec.traces) {
         const auto c = resolve(lookup, t.vehicle, t.variable);
         if (!c) {
-            out.missing << QStringLiteral("cf%1 %2").arg(t.vehicle).arg(t.variable);
+            out.missing << vehicleLabel(names, t.vehicle) + QLatin1Char(' ') + t.variable;
             continue;
         }
         LogSeriesSpec s;
         s.channel = c->id;
         s.vehicle = t.vehicle;
-        s.label =
-            t.label.isEmpty() ? QStringLiteral("cf%1 %2").arg(t.vehicle).arg(c->name) : t.label;
+        s.label = t.label.isEmpty() ? vehicleLabel(names, t.vehicle) + QLatin1Char(' ') + c->name
+                                    : t.label;
         s.unit = t.unit.isEmpty() ? c->unit : t.unit;
         s.color = t.color;
         s.right_axis = t.axis == PlotAxis::Right;
@@ -62,8 +73,8 @@ LogPresetLayout logPreset(PlotPreset preset, const QList<int>& vehicles,
         const auto x = resolve(lookup, t.vehicle, t.x_variable);
         const auto y = resolve(lookup, t.vehicle, t.y_variable);
         if (!x || !y) {
-            out.missing
-                << QStringLiteral("cf%1 %2/%3").arg(t.vehicle).arg(t.x_variable, t.y_variable);
+            out.missing << QStringLiteral("%1 %2/%3")
+                               .arg(vehicleLabel(names, t.vehicle), t.x_variable, t.y_variable);
             continue;
         }
         out.tracks.append(LogXYTrack{x->id, y->id, t.label, t.color});

@@ -24,13 +24,17 @@ struct LogPresetLayout {
     QString right_title;
     QList<LogSeriesSpec> series;  // !xy
     QList<LogXYTrack> tracks;     // xy
-    QStringList missing;          // "cf0 att.roll": traces the recording lacks
+    QStringList missing;          // "cf5 att.roll": traces the recording lacks
 };
 
 // Traces a log lacks are looked up under their recorded stand-ins: the mocap pose for
 // stateEstimate.x/y/z and the station's setpoint for ctrltarget.x/y/z.
+// Titles and labels carry the vehicles' names in the recording (`names`: its vehicles table),
+// not their 0-based ids.
 LogPresetLayout logPreset(PlotPreset preset, const QList<int>& vehicles,
-                          const ChannelLookup& lookup);
+                          const ChannelLookup& lookup, const VehicleNameLookup& names);
+// The name lookup over a recording's vehicle list.
+VehicleNameLookup logVehicleNames(const QList<LogVehicleDesc>& vehicles);
 
 // "attitude", "position", "force", "track" (the --render names).
 std::optional<PlotPreset> plotPresetFromKey(const QString& key);

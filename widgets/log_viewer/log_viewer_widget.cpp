@@ -186,8 +186,9 @@ void LogViewerWidget::syncTree() {
 
 QStringList LogViewerWidget::applyPreset(PlotPreset preset, const QList<int>& vehicles) {
     clearPanels();
-    const LogPresetLayout layout =
-        logPreset(preset, vehicles, [this](int v, const QString& n) { return findChannel(v, n); });
+    const LogPresetLayout layout = logPreset(
+        preset, vehicles, [this](int v, const QString& n) { return findChannel(v, n); },
+        logVehicleNames(vehicles_));
     if (layout.xy) {
         xy_ = new LogXYPanel(time_, fetcher_, plots_);
         xy_->setTitle(layout.title);

@@ -31,11 +31,16 @@ constexpr int kShrinkFrames = 30;
 constexpr int kTimeTicks = 6;  // nice_ticks targets
 constexpr int kValueTicks = 5;
 
-QString defaultLabel(int vehicle, const QString& variable) {
-    return QStringLiteral("cf%1 %2").arg(vehicle).arg(variable);
-}
-
 }  // namespace
+
+QString vehicleLabel(const VehicleNameLookup& names, int vehicle) {
+    if (names) {
+        if (QString n = names(vehicle); !n.isEmpty()) {
+            return n;
+        }
+    }
+    return QStringLiteral("cf%1").arg(vehicle);
+}
 
 PlotPanel::PlotPanel(TelemetryModel* model, UnitLookup units, QWidget* parent)
     : QWidget(parent), model_(model), units_(std::move(units)) {
@@ -145,10 +150,12 @@ void PlotPanel::attachSeries(Trace& t) {
     const QString label = t.is_xy ? t.xy.label : t.spec.label;
     const QColor color = t.is_xy ? t.xy.color : t.spec.color;
     const Qt::PenStyle style = t.is_xy ? t.xy.style : t.spec.style;
-    t.series->setName(!label.isEmpty() ? label
-                      : t.is_xy
-                          ? defaultLabel(t.xy.vehicle, t.xy.y_variable + " vs " + t.xy.x_variable)
-                          : defaultLabel(t.spec.vehicle, t.spec.variable));
+    const int vehicle = t.is_xy ? t.xy.vehicle : t.spec.vehicle;
+    const QString what =
+        t.is_xy ? t.xy.y_variable + QStringLiteral(" vs ") + t.xy.x_variable : t.spec.variable;
+    t.series->setName(!label.isEmpty()
+                          ? label
+                          : vehicleLabel(spec_.vehicle_names, vehicle) + QLatin1Char(' ') + what);
     QPen pen(color.isValid() ? color : nextColor());
     pen.setWidth(1);
     pen.setStyle(style);
@@ -569,7 +576,11 @@ void PlotPanel::updateMarkers(double now_s) {
             }
             const double x =
                 chart_->mapToPosition(QPointF(it->time_s - now_s, 0.0), traces_.front().legend).x();
-            markers_->place(shown++, *it, x, plot);
+            PlotEvent e = *it;
+            if (e.vehicle_name.isEmpty() && e.vehicle >= 0) {
+                e.vehicle_name = vehicleLabel(spec_.vehicle_names, e.vehicle);
+            }
+            markers_->place(shown++, e, x, plot);
         }
     }
     markers_->finish(shown);

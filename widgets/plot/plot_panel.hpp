@@ -36,13 +36,19 @@ namespace ns::widgets {
 // Unit of a variable ("group.name" → "rad"); empty if unknown. The caller provides it, e.g. from
 // the firmware's log table or a log TOC.
 using UnitLookup = std::function<QString(const QString& variable)>;
+// The name the station knows a vehicle by (its roster name, "cf5") from the id a plot keys it
+// by; the ids are the host's (the console's index + 1, a recording's 0-based id), so a label
+// never prints the id itself.
+using VehicleNameLookup = std::function<QString(int vehicle)>;
+// names(vehicle), or "cf<vehicle>" when there is no lookup or it knows no name.
+QString vehicleLabel(const VehicleNameLookup& names, int vehicle);
 
 enum class PlotAxis : uint8_t { Left, Right };
 
 struct TraceSpec {
     int vehicle = 0;
     QString variable;  // firmware log name, "group.name"
-    QString label;     // legend text; empty = "cf<vehicle> <variable>"
+    QString label;     // legend text; empty = "<vehicle's name> <variable>"
     QColor color;      // invalid = next colour of the panel's palette
     Qt::PenStyle style = Qt::SolidLine;
     PlotAxis axis = PlotAxis::Left;
@@ -70,6 +76,7 @@ struct PlotPanelSpec {
     QString right_title = QStringLiteral("value");
     double window_s = 10.0;
     bool show_events = true;  // landing / collision / e-stop markers of the panel's vehicles
+    VehicleNameLookup vehicle_names;  // the markers' vehicle names (vehicleLabel)
 };
 
 class PlotPanel : public QWidget {

@@ -12,12 +12,19 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-TraceSpec trace(int vehicle, const QString& variable, const QString& label, QColor color,
-                PlotAxis axis = PlotAxis::Left, double scale = 1.0, const QString& unit = {}) {
+// One vehicle's traces: its id and the name its legends carry.
+struct PresetVehicle {
+    int id = 0;
+    QString name;
+};
+
+TraceSpec trace(const PresetVehicle& vehicle, const QString& variable, const QString& label,
+                QColor color, PlotAxis axis = PlotAxis::Left, double scale = 1.0,
+                const QString& unit = {}) {
     TraceSpec t;
-    t.vehicle = vehicle;
+    t.vehicle = vehicle.id;
     t.variable = variable;
-    t.label = QStringLiteral("cf%1 %2").arg(vehicle).arg(label);
+    t.label = vehicle.name + QLatin1Char(' ') + label;
     t.color = color;
     t.axis = axis;
     t.scale = scale;
@@ -25,12 +32,12 @@ TraceSpec trace(int vehicle, const QString& variable, const QString& label, QCol
     return t;
 }
 
-QString vehicleList(const QList<int>& vehicles) {
+QString vehicleList(const QList<int>& vehicles, const VehicleNameLookup& names) {
     QStringList s;
     for (int v : vehicles) {
-        s << QStringLiteral("cf%1").arg(v);
+        s << vehicleLabel(names, v);
     }
-    return s.join(", ");
+    return s.join(QStringLiteral(", "));
 }
 
 }  // namespace
@@ -50,10 +57,13 @@ const char* plotPresetName(PlotPreset preset) {
     return QT_TRANSLATE_NOOP("ns::widgets", "Plot");
 }
 
-PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
+PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles,
+                         const VehicleNameLookup& names) {
     PlotPanelSpec spec;
     spec.title = QStringLiteral("%1 — %2").arg(
-        QCoreApplication::translate("ns::widgets", plotPresetName(preset)), vehicleList(vehicles));
+        QCoreApplication::translate("ns::widgets", plotPresetName(preset)),
+        vehicleList(vehicles, names));
+    spec.vehicle_names = names;
     // Components of one vehicle keep its hue family but step in hue; with one vehicle on the
     // plot there is no family to keep, so they step far enough apart to tell roll from pitch.
     const int hue_step = vehicles.size() == 1 ? 90 : 25;
@@ -61,7 +71,7 @@ PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
         return componentColor(vehicle_index, component, secondary, hue_step);
     };
     for (int vi = 0; vi < vehicles.size(); ++vi) {
-        const int v = vehicles[vi];
+        const PresetVehicle v{vehicles[vi], vehicleLabel(names, vehicles[vi])};
         switch (preset) {
             case PlotPreset::Attitude: {
                 // Euler angles of q_bi (att.*) and of q_di (attDes.*), shown in degrees as in
@@ -111,15 +121,15 @@ PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
                 spec.kind = PlotPanelSpec::Kind::XY;
                 spec.window_s = 30.0;
                 XYTraceSpec actual;
-                actual.vehicle = v;
+                actual.vehicle = v.id;
                 actual.x_variable = QStringLiteral("stateEstimate.x");
                 actual.y_variable = QStringLiteral("stateEstimate.y");
-                actual.label = QStringLiteral("cf%1 p").arg(v);
+                actual.label = v.name + QStringLiteral(" p");
                 actual.color = colorOf(vi, 0, false);
                 XYTraceSpec desired = actual;
                 desired.x_variable = QStringLiteral("ctrltarget.x");
                 desired.y_variable = QStringLiteral("ctrltarget.y");
-                desired.label = QStringLiteral("cf%1 pd").arg(v);
+                desired.label = v.name + QStringLiteral(" pd");
                 desired.color = colorOf(vi, 0, true);
                 spec.xy_traces << actual << desired;
                 break;
@@ -130,8 +140,8 @@ PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles) {
 }
 
 PlotDock* createPlotDock(PlotPreset preset, const QList<int>& vehicles, TelemetryModel* model,
-                         UnitLookup units, QWidget* parent) {
-    return new PlotDock(model, std::move(units), plotPreset(preset, vehicles), parent);
+                         UnitLookup units, const VehicleNameLookup& names, QWidget* parent) {
+    return new PlotDock(model, std::move(units), plotPreset(preset, vehicles, names), parent);
 }
 
 }  // namespace ns::widgets

@@ -18,8 +18,12 @@ inline constexpr PlotPreset kAllPlotPresets[] = {PlotPreset::Attitude, PlotPrese
                                                  PlotPreset::Force, PlotPreset::Track};
 
 const char* plotPresetName(PlotPreset preset);
-PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles);
+// Titles and legends name each vehicle through `names` (the roster's names); without it, or for
+// an id it does not know, "cf<id>".
+PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles,
+                         const VehicleNameLookup& names = {});
 PlotDock* createPlotDock(PlotPreset preset, const QList<int>& vehicles, TelemetryModel* model,
-                         UnitLookup units, QWidget* parent = nullptr);
+                         UnitLookup units, const VehicleNameLookup& names,
+                         QWidget* parent = nullptr);
 
 }  // namespace ns::widgets

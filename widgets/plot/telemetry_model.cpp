@@ -105,7 +105,7 @@ void TelemetryModel::takeSample(const TraceSample& s) {
     // The first value is history from before we listened; only a step up is an event.
     auto it = last_counter_.find(key);
     if (it != last_counter_.end() && s.value > *it) {
-        events_.push_back(PlotEvent{s.time_s, s.vehicle, *kind, {}, {}});
+        events_.push_back(PlotEvent{s.time_s, s.vehicle, *kind, {}, {}, {}});
     }
     last_counter_.insert(key, s.value);
 }

@@ -55,14 +55,16 @@ const char* eventKindKey(EventKind kind) {
 }
 
 PlotEvent recordedEvent(double time_s, int vehicle, const QString& kind, const QString& text) {
-    return PlotEvent{time_s, vehicle, eventKindFromString(kind), text, kind};
+    return PlotEvent{time_s, vehicle, eventKindFromString(kind), text, kind, {}};
 }
 
 QString eventLabel(const PlotEvent& event) {
     QString label = event.kind == EventKind::Other && !event.recorded_kind.isEmpty()
                         ? event.recorded_kind
                         : QString::fromLatin1(eventStyle(event.kind).label);
-    if (event.vehicle >= 0) {
+    if (!event.vehicle_name.isEmpty()) {
+        label += QLatin1Char(' ') + event.vehicle_name;
+    } else if (event.vehicle >= 0) {
         label += QStringLiteral(" cf%1").arg(event.vehicle);
     }
     return label;

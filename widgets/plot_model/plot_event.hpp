@@ -41,11 +41,13 @@ struct PlotEvent {
     EventKind kind = EventKind::Other;
     QString text;           // what happened, in words (the marker's tooltip)
     QString recorded_kind;  // the kind as the log named it; the label of an Other
+    QString vehicle_name;   // the roster's name of `vehicle` ("cf5"); empty: "cf<vehicle>"
 };
 
 // A PlotEvent from a recorded kind string.
 PlotEvent recordedEvent(double time_s, int vehicle, const QString& kind, const QString& text);
-// The marker's text: the kind's label (an unknown kind: its recorded name) and the vehicle.
+// The marker's text: the kind's label (an unknown kind: its recorded name) and the vehicle's
+// name.
 QString eventLabel(const PlotEvent& event);
 // The marker line's pen.
 QPen eventPen(EventKind kind);
