@@ -4,13 +4,11 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QEvent>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
-#include <QKeyEvent>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -70,7 +68,6 @@ TrajectoryPanel::TrajectoryPanel(ns::station::Station& station, Selection select
     auto* timer = new QTimer(this);
     connect(timer, &QTimer::timeout, this, &TrajectoryPanel::collect);
     timer->start(50);
-    keepShortcuts();
     showHeld(std::nullopt);
 }
 
@@ -165,36 +162,6 @@ QWidget* TrajectoryPanel::buildUpload() {
     connect(start_, &QPushButton::clicked, this, &TrajectoryPanel::startSelection);
     connect(start_all_, &QPushButton::clicked, this, &TrajectoryPanel::startAll);
     return box;
-}
-
-void TrajectoryPanel::keepShortcuts() {
-    // A spin box takes Space as text before the application's e-stop shortcut
-    // (app/ui/main_window.cpp) sees it; buttons would take it as a click. Nobody here may.
-    for (QWidget* w : findChildren<QWidget*>()) {
-        w->installEventFilter(this);
-        if (qobject_cast<QPushButton*>(w) || qobject_cast<QCheckBox*>(w)) {
-            w->setFocusPolicy(Qt::NoFocus);
-        }
-    }
-}
-
-bool TrajectoryPanel::eventFilter(QObject* watched, QEvent* event) {
-    const bool key_event =
-        event->type() == QEvent::ShortcutOverride || event->type() == QEvent::KeyPress;
-    const int key = key_event ? static_cast<QKeyEvent*>(event)->key() : 0;
-    if (key != Qt::Key_Space && key != Qt::Key_Escape) {
-        return QWidget::eventFilter(watched, event);
-    }
-    if (event->type() == QEvent::ShortcutOverride) {
-        event->ignore();  // not wanted here: the application's shortcut may fire
-        return true;
-    }
-    // The field took the key before the shortcut (a spin box accepts Space as text): the e-stop
-    // is done here instead, and the field never sees the key.
-    if (estop_) {
-        estop_();
-    }
-    return true;
 }
 
 QString TrajectoryPanel::sourceText() const {
@@ -409,7 +376,6 @@ void installTrajectoryDock(MainWindow& window) {
         window.station(), [&window] { return window.selectedVehicleNames(); }, window.topView());
     auto* dock = new QDockWidget(TrajectoryPanel::tr("Trajectory"), &window);
     dock->setObjectName(QStringLiteral("trajectory"));
-    panel->setEmergencyStop([&window] { window.emergencyStopAll(); });
     dock->setWidget(panel);
     window.addDock(dock);
     QObject::connect(&window, &MainWindow::selectionChanged, panel,

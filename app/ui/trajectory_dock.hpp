@@ -47,7 +47,6 @@ public:
                     ns::widgets::TopView* top = nullptr, QWidget* parent = nullptr);
 
     // What Space / Esc do while a field of the panel has the focus (the window's e-stop).
-    void setEmergencyStop(std::function<void()> estop) { estop_ = std::move(estop); }
 
     // For tests and the menu.
     QPushButton* generateButton() const { return generate_; }
@@ -81,16 +80,12 @@ public Q_SLOTS:
     void startAll();
     void onSelectionChanged();  // a new preview and check
 
-protected:
-    bool eventFilter(QObject* watched, QEvent* event) override;
-
 private:
     QWidget* buildSource();
     QWidget* buildGenerator();
     QWidget* buildOptions();
     QWidget* buildCheck();
     QWidget* buildUpload();
-    void keepShortcuts();  // Space / Esc pass through every field to the e-stop
     ns::station::TrajectoryFlightOptions options() const;
     void run(std::future<ns::station::CommandResult> f, const QString& what, bool recheck);
     void collect();
@@ -110,7 +105,6 @@ private:
     ns::station::Station& station_;
     Selection selection_;
     ns::widgets::TopView* top_;
-    std::function<void()> estop_;
     std::optional<ns::station::HeldTrajectory> held_;
     std::vector<Pending> pending_;
     std::optional<std::future<ns::station::TrajectoryCheckReport>> checking_;

@@ -2,7 +2,7 @@
 // driven through its buttons: generate a figure-8 (the check passes, the top view previews one
 // path per vehicle), upload (a bar per vehicle reaching 100 %), start refused on the ground, take
 // off, start all, the vehicles fly it; unload clears the preview. Space still e-stops with a spin
-// box of the dock focused.
+// box of the dock focused (the console's key filter, app/ui/estop_keys.hpp).
 #include <gtest/gtest.h>
 
 #include <QDockWidget>
