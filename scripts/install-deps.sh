@@ -13,6 +13,8 @@ packages=(
     # libqt6opengl6-dev: Debian's Qt6Charts CMake config needs Qt6OpenGL's, which is not pulled in.
     qt6-base-dev qt6-charts-dev libqt6opengl6-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
     libqt6sql6-sqlite xvfb xauth
+    # libqt6svg6: Qt's SVG image plugin, without which the window and E-STOP icons (SVG) are blank.
+    libqt6svg6
     # Translations (translations/): lupdate/lrelease build the .qm; Qt's own Slovak and German
     # strings (standard buttons, dialogs) come from qt6-translations-l10n.
     qt6-translations-l10n

@@ -23,6 +23,13 @@
 #include "app/ui/status_view.hpp"
 #include "widgets/plot/plot_presets.hpp"
 
+// The console's icons are compiled into the static ns_ui library (resources/nanoswarm.qrc); the
+// linker drops a static library's resource initialiser unless something calls it, and then
+// ":/icons/…" does not exist. It has to be called from the global namespace.
+static void initConsoleResources() {
+    Q_INIT_RESOURCE(nanoswarm);
+}
+
 namespace ns::ui {
 
 namespace {
@@ -42,7 +49,9 @@ QLabel* bannerLabel(QWidget* parent, const QString& objectName, const QString& s
 
 MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
     : QMainWindow(parent), session_(orDefault(std::move(session))) {
-    setWindowTitle(tr("nanoswarm — %1").arg(QString::fromStdString(session_->description())));
+    initConsoleResources();
+    // Qt adds the application's display name ("— nanoswarm") to every window title itself.
+    setWindowTitle(QString::fromStdString(session_->description()));
     setWindowIcon(QIcon(QStringLiteral(":/icons/nanoswarm.svg")));
     names_ = station().engine().vehicleNames();
     telemetry_ = new ns::widgets::TelemetryModel(this);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QFile>
 #include <QImage>
 #include <QTest>
 #include <chrono>
@@ -37,6 +38,18 @@ double grayStdDev(const QImage& image) {
     }
     const double mean = sum / n;
     return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
+// The window icon is drawn from the SVG in the static library's resources (they were never
+// initialised, so Qt said "Cannot open ':/icons/nanoswarm.svg'" at every start), and the title
+// names the application once: Qt appends the display name itself.
+TEST(MainWindow, TheIconIsShownAndTheTitleNamesTheApplicationOnce) {
+    Console c(1);
+    EXPECT_TRUE(QFile::exists(QStringLiteral(":/icons/nanoswarm.svg")));
+    EXPECT_TRUE(QFile::exists(QStringLiteral(":/icons/estop.svg")));
+    EXPECT_FALSE(c.window->windowIcon().pixmap(32, 32).isNull()) << "no SVG icon (libqt6svg6?)";
+    EXPECT_FALSE(c.window->windowTitle().contains(QStringLiteral("nanoswarm")))
+        << c.window->windowTitle().toStdString();
 }
 
 TEST(MainWindow, FourSimulatedVehiclesTakeOffFlyAndTheScreenshotIsNotBlank) {
