@@ -4,6 +4,7 @@
 // checked before any window exists (app/ui/console_cli.hpp): --help, --version and a refused
 // command line are answered on the terminal, with no display needed.
 #include <QApplication>
+#include <QSettings>
 #include <cstdio>
 #include <memory>
 
@@ -13,6 +14,7 @@
 #include "app/ui/screenshot_run.hpp"
 #include "app/ui/translator.hpp"
 #include "app/ui/viewer_cli.hpp"
+#include "app/ui/window_layout.hpp"
 
 int main(int argc, char** argv) {
     if (const auto rc = ns::ui::answerWithoutWindow(argc, argv)) {
@@ -50,8 +52,15 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "nanoswarm: %s\n", session->problem().c_str());
     }
     ns::ui::MainWindow window(std::move(session));
+    QSettings settings;  // the operator's dock layout from the last run (app/ui/window_layout.hpp)
+    const auto shot = cli.screenshot();
+    if (!shot) {  // a screenshot shows the default layout, whatever this machine's user arranged
+        ns::ui::restoreWindowLayout(window, settings);
+        QObject::connect(&app, &QApplication::aboutToQuit,
+                         [&] { ns::ui::saveWindowLayout(window, settings); });
+    }
     window.show();
-    if (const auto shot = cli.screenshot()) {
+    if (shot) {
         ns::ui::scheduleScreenshot(window, *shot, cli.screenshotAfter_s());
     }
     return QApplication::exec();

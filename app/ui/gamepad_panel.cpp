@@ -135,7 +135,9 @@ void GamepadPanel::buildUi() {
     layout->addLayout(buildDeviceAndTargetForm());
     layout->addLayout(buildFlightButtons());
     layout->addWidget(buildStickSettings());
-    layout->addWidget(buildMonitorAndMappingTabs(), 1);
+    monitor_tabs_ = buildMonitorAndMappingTabs();
+    layout->addWidget(monitor_tabs_, 1);
+    layout->addStretch(0);  // with the tabs hidden, the rest sits at the top
 
     message_ = new QLabel(this);
     message_->setWordWrap(true);
@@ -642,6 +644,9 @@ void GamepadPanel::refreshDevices() {
     }
     device_note_->setText(unmapped.join(QLatin1Char('\n')));
     device_note_->setVisible(!unmapped.isEmpty());
+    // The axis monitor and mapping editor are for a plugged-in pad (mapped or not); without one
+    // they were a third of the window of empty rows.
+    monitor_tabs_->setVisible(!input_.devices().empty());
 }
 
 void GamepadPanel::refreshTargetUi() {

@@ -147,6 +147,7 @@ private:
     ns::station::MappingEditorModel* mapping_ = nullptr;
     ns::widgets::ManualStatusStrip* strip_ = nullptr;
     ns::widgets::AxisMonitorView* monitor_view_ = nullptr;
+    QTabWidget* monitor_tabs_ = nullptr;  // shown only while a gamepad is plugged in
     ns::widgets::MappingEditorView* mapping_view_ = nullptr;
     QComboBox* devices_ = nullptr;
     QComboBox* targets_ = nullptr;

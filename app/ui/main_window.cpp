@@ -21,6 +21,7 @@
 #include "app/ui/plot_variables.hpp"
 #include "app/ui/quit_guard.hpp"
 #include "app/ui/status_view.hpp"
+#include "app/ui/window_layout.hpp"
 #include "widgets/plot/plot_presets.hpp"
 
 // The console's icons are compiled into the static ns_ui library (resources/nanoswarm.qrc); the
@@ -68,7 +69,7 @@ MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
 
     refresh();
     setSelection({});
-    resize(1280, 860);
+    resize(defaultConsoleSize(screen()));  // fits a 1366 × 768 laptop (app/ui/window_layout.hpp)
     installPanels(*this);
     arrangeDefaultLayout();
 }
@@ -273,6 +274,9 @@ void MainWindow::arrangeDefaultLayout() {
     }
     if (!side.isEmpty()) {
         side.front()->raise();
+        // The side panels get under a third of the width: the swarm table and the map need it
+        // more (their columns are what the operator reads all the time).
+        resizeDocks({side.front()}, {width() * 3 / 10}, Qt::Horizontal);
     }
     if (!names_.empty()) {
         openPlotDock(static_cast<int>(ns::widgets::PlotPreset::Attitude), {vehicleId(0)});

@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -376,7 +377,13 @@ void installTrajectoryDock(MainWindow& window) {
         window.station(), [&window] { return window.selectedVehicleNames(); }, window.topView());
     auto* dock = new QDockWidget(TrajectoryPanel::tr("Trajectory"), &window);
     dock->setObjectName(QStringLiteral("trajectory"));
-    dock->setWidget(panel);
+    // The panel is taller than a laptop's screen allows a side dock (its minimum set the whole
+    // window's: 823 px at 1366 × 768); it scrolls instead.
+    auto* scroll = new QScrollArea(dock);
+    scroll->setWidget(panel);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    dock->setWidget(scroll);
     window.addDock(dock);
     QObject::connect(&window, &MainWindow::selectionChanged, panel,
                      &TrajectoryPanel::onSelectionChanged);

@@ -23,7 +23,7 @@ TEST(TrajectoryDock, GeneratesChecksUploadsAndStartsFromItsButtons) {
     ASSERT_TRUE(c.waitReady()) << c.describe();
     auto* panel = c.window->findChild<ns::ui::TrajectoryPanel*>();
     ASSERT_NE(panel, nullptr);
-    auto* dock = qobject_cast<QDockWidget*>(panel->parentWidget());
+    auto* dock = c.window->findChild<QDockWidget*>(QStringLiteral("trajectory"));  // it scrolls
     ASSERT_NE(dock, nullptr);
     EXPECT_EQ(dock->windowTitle(), QStringLiteral("Trajectory"));
     EXPECT_FALSE(panel->uploadButton()->isEnabled()) << "nothing loaded yet";
