@@ -118,7 +118,18 @@ ServeEngine::ServeEngine(ServeConfig config) : config_(std::move(config)) {
             }
             natnet_ = std::make_unique<NatNetEmitter>(config_.natnet, std::move(bodies));
         }
+        if (config_.vrpn.enabled) {
+            std::vector<natnet::BodyDescription> trackers;
+            for (int i = 0; i < n; ++i) {
+                const auto id = static_cast<std::int32_t>(radioAddress(i) & 0xFFu);
+                trackers.push_back({"cf" + std::to_string(id), id});
+            }
+            vrpn_ = std::make_unique<VrpnTrackerServer>(
+                config_.bind_address, config_.vrpn.ephemeral ? 0 : config_.vrpn.port,
+                std::move(trackers));
+        }
     } catch (...) {
+        natnet_.reset();
         udp_.reset();
         for (auto id : peer_ids_) {
             air_->removePeer(id);
@@ -132,6 +143,7 @@ ServeEngine::~ServeEngine() {
     for (auto id : peer_ids_) {
         air_->removePeer(id);
     }
+    vrpn_.reset();
     natnet_.reset();
     udp_.reset();
 }
@@ -157,6 +169,10 @@ std::string ServeEngine::radioUri(std::size_t i) const {
 
 std::string ServeEngine::udpUri(std::size_t i) const {
     return "udp://" + config_.bind_address + ":" + std::to_string(udpPort(i));
+}
+
+std::uint16_t ServeEngine::vrpnPort() const {
+    return vrpn_ ? vrpn_->port() : 0;
 }
 
 std::uint16_t ServeEngine::natnetCommandPort() const {
@@ -198,6 +214,9 @@ std::vector<ServeSocket> ServeEngine::sockets() const {
         if (natnet_->commandFd() >= 0) {
             out.push_back(describeSocket("natnet command", natnet_->commandFd()));
         }
+    }
+    if (vrpn_) {
+        out.push_back(describeSocket("vrpn", vrpn_->listenFd()));
     }
     return out;
 }
@@ -297,6 +316,9 @@ void ServeEngine::tickLocked() {
         if (natnet_) {
             natnet_->send(frame);
             ++stats_.natnet_frames;
+        }
+        if (vrpn_) {
+            vrpn_->send(frame);
         }
         if (mocap_hook_) {
             mocap_hook_(frame);
@@ -425,11 +447,12 @@ const char* kServeUsage =
     "                           [--channel C[,C...]] [--seed S] [--mocap-pose | --onboard-pose]\n"
     "                           [--natnet multicast|unicast|off] [--natnet-dest HOST:PORT]...\n"
     "                           [--natnet-command-port P] [--natnet-interface ADDR]\n"
-    "                           [--udp-owner-timeout S] [--set key=value]...\n"
+    "                           [--vrpn-port P] [--udp-owner-timeout S] [--set key=value]...\n"
     "  N vehicles (default 1) in real time until SIGINT/SIGTERM; vehicle i at\n"
     "  udp://ADDR:(P+i) (default 127.0.0.1:19850; P = 0 disables UDP) and as radio peer\n"
     "  E7E7E7E7(01+i) on the in-process emulated air; NatNet frames to 239.255.42.99:1511\n"
-    "  via ADDR (command port 1510). Every socket is bound to ADDR.\n"
+    "  via ADDR (command port 1510); VRPN trackers cf1..cfN at ADDR:3883 (--vrpn-port P,\n"
+    "  0 = off). Every socket is bound to ADDR.\n"
     "  Pose: by default each vehicle flies on the simulator's own mocap (--onboard-pose, so a\n"
     "  cflib script flies as is); --mocap-pose: only on poses a ground station relays.\n"
     "  A UDP link belongs to its first client until that client is quiet for S seconds\n"
@@ -493,6 +516,7 @@ std::optional<ServeConfig> parseServeArgs(const std::vector<std::string>& args) 
     ServeConfig c;
     c.world = serveWorldParams();
     c.onboard_pose = true;  // a cflib script has no station to relay poses
+    c.vrpn.enabled = true;
     std::vector<std::string> assignments;
     std::string natnet_mode = "multicast";
     bool interface_given = false;
@@ -546,6 +570,9 @@ std::optional<ServeConfig> parseServeArgs(const std::vector<std::string>& args) 
         } else if (a == "--natnet-interface") {
             c.natnet.interface_address = value();
             interface_given = true;
+        } else if (a == "--vrpn-port") {
+            c.vrpn.port = static_cast<std::uint16_t>(parseNumber(a, value(), 65535));
+            c.vrpn.enabled = c.vrpn.port != 0;
         } else if (a == "--set") {
             assignments.push_back(value());
         } else {
@@ -581,6 +608,10 @@ std::vector<std::string> serveStartupLines(const ServeConfig& c, const ServeEngi
             : "pose: mocap - vehicles fly only on poses a ground station relays over the link "
               "(external position); without them take-off is refused");
     lines.push_back(natnetLine(c, engine));
+    lines.push_back(engine.vrpnPort() == 0
+                        ? std::string("vrpn: off")
+                        : "vrpn: trackers cf1.. (one per vehicle, sensor 0) at " + c.bind_address +
+                              ":" + std::to_string(engine.vrpnPort()));
     const std::vector<ServeSocket> sockets = engine.sockets();
     std::vector<std::string> addresses;
     std::string where;

@@ -26,6 +26,7 @@
 #include "app/sim/natnet.hpp"
 #include "app/sim/serve_vehicle.hpp"
 #include "app/sim/udp_server.hpp"
+#include "app/sim/vrpn_server.hpp"
 #include "radio/air/emulated_air.hpp"
 
 namespace ns::sim {
@@ -60,6 +61,8 @@ struct ServeConfig {
     bool direct_is_radio = false;  // lockstep tests: injected packets behave like radio traffic
     // Motion capture out.
     NatNetConfig natnet{};
+    // And as VRPN trackers "cf<id>" on a TCP port of bind_address (vrpn_server.hpp).
+    VrpnServeConfig vrpn{};
 };
 
 // A socket of the engine and where it is bound (getsockname), for checks that nothing listens
@@ -116,6 +119,7 @@ public:
     std::string radioUri(std::size_t i) const;  // radio://0/<ch>/2M/<address>
     std::string udpUri(std::size_t i) const;    // udp://<bind>:<port>
     std::uint16_t natnetCommandPort() const;
+    std::uint16_t vrpnPort() const;  // 0 without the VRPN server
     // Vehicle i's UDP link: its owner and what was dropped (nullopt without UDP).
     std::optional<UdpLinkStatus> udpLink(std::size_t i) const;
     std::vector<ServeSocket> sockets() const;
@@ -148,6 +152,7 @@ private:
     std::unique_ptr<UdpServer> udp_;
     std::vector<std::uint64_t> udp_owner_changes_;  // as last seen by the simulation thread
     std::unique_ptr<NatNetEmitter> natnet_;
+    std::unique_ptr<VrpnTrackerServer> vrpn_;
     std::function<void(const natnet::Frame&)> mocap_hook_;
     std::int32_t natnet_frame_ = 0;
 

@@ -18,6 +18,7 @@
 #include <set>
 #include <span>
 
+#include "app/station/vrpn_client.hpp"
 #include "core/math/quaternion.hpp"
 #include "radio/uri.hpp"
 
@@ -65,22 +66,31 @@ constexpr std::string_view kTopKeys[] = {
     "crazyflies", "robots", "fileversion", "robot_types", "all", "motion_capture", "mocap"};
 // The motion_capture section (roster.hpp, MocapSettings): Crazyswarm2's motion_capture.yaml
 // names (hostname, interface_ip, port_command) plus the NatNet streaming settings.
-constexpr std::string_view kMocapKeys[] = {"type",
-                                           "hostname",
-                                           "interface_ip",
-                                           "transmission",
-                                           "multicast_group",
-                                           "multicast_address",
-                                           "port_command",
-                                           "port_data",
-                                           "up_axis",
-                                           "length_unit",
-                                           "scale"};
-constexpr std::string_view kV1Keys[] = {
-    "id",        "channel",      "initialPosition", "initial_position",  "name",
-    "uri",       "type",         "enabled",         "mocapId",           "mocap_id",
-    "mass",      "nominal_mass", "nominalMass",     "markerCalibration", "marker_calibration",
-    "rigidBody", "rigid_body",   "firmwareParams"};
+constexpr std::string_view kMocapKeys[] = {"type",         "hostname",        "interface_ip",
+                                           "transmission", "multicast_group", "multicast_address",
+                                           "port_command", "port_data",       "up_axis",
+                                           "length_unit",  "scale",           "port_vrpn"};
+constexpr std::string_view kV1Keys[] = {"id",
+                                        "channel",
+                                        "initialPosition",
+                                        "initial_position",
+                                        "name",
+                                        "uri",
+                                        "type",
+                                        "enabled",
+                                        "mocapId",
+                                        "mocap_id",
+                                        "mass",
+                                        "nominal_mass",
+                                        "nominalMass",
+                                        "markerCalibration",
+                                        "marker_calibration",
+                                        "rigidBody",
+                                        "rigid_body",
+                                        "firmwareParams",
+                                        "vrpn",
+                                        "vrpn_sensor",
+                                        "vrpnSensor"};
 constexpr std::string_view kV2Keys[] = {"uri",
                                         "initial_position",
                                         "initialPosition",
@@ -95,6 +105,9 @@ constexpr std::string_view kV2Keys[] = {"uri",
                                         "markerCalibration",
                                         "rigid_body",
                                         "rigidBody",
+                                        "vrpn",
+                                        "vrpn_sensor",
+                                        "vrpnSensor",
                                         "firmware_params",
                                         "firmware_logging",
                                         "reference_frame"};
@@ -344,6 +357,7 @@ public:
                 fail(n, prefix + "." + key, "empty; leave the key out to match by mocap_id");
             }
         }
+        vrpnExtras(m, prefix, v);
         if (YAML::Node n = m["enabled"]) {
             v.enabled = boolean(n, prefix + ".enabled");
         }
@@ -356,6 +370,26 @@ public:
             if (!r.uri) {
                 fail(n, prefix + ".uri", printableText(r.error));
             }
+        }
+    }
+
+    // The vehicle's VRPN tracker (docs/mocap-vrpn.md): "Tracker0" on the section's server or
+    // "Tracker0@host[:port]", and the sensor of that tracker that is this vehicle.
+    void vrpnExtras(const YAML::Node& m, const std::string& prefix, VehicleSpec& v) const {
+        std::string key;
+        if (YAML::Node n = m["vrpn"]) {
+            v.vrpn = text(n, prefix + ".vrpn");
+            if (!parseVrpnAddress(v.vrpn, "server")) {
+                fail(n, prefix + ".vrpn",
+                     "'" + printableText(v.vrpn) + "' is not Tracker or Tracker@host[:port]");
+            }
+        }
+        if (YAML::Node n = get(m, {"vrpn_sensor", "vrpnSensor"}, prefix, &key)) {
+            const long sensor = integer(n, prefix + "." + key);
+            if (sensor < 0 || sensor > 0xFFFF) {
+                fail(n, prefix + "." + key, "must be a sensor index 0..65535");
+            }
+            v.vrpn_sensor = static_cast<int32_t>(sensor);
         }
     }
 
@@ -560,7 +594,9 @@ public:
         checkKeys(m, kMocapKeys, key);
         MocapSettings out;
         if (YAML::Node t = m["type"]) {
-            choice(t, "motion_capture.type", {"optitrack", "natnet"});
+            const std::size_t kind =
+                choice(t, "motion_capture.type", {"optitrack", "natnet", "vrpn"});
+            out.type = kind == 2 ? "vrpn" : "optitrack";
         }
         if (YAML::Node h = m["hostname"]) {
             out.server_address = ipv4(h, "motion_capture.hostname");
@@ -573,6 +609,9 @@ public:
         }
         if (YAML::Node d = m["port_data"]) {
             out.data_port = port(d, "motion_capture.port_data");
+        }
+        if (YAML::Node d = m["port_vrpn"]) {
+            out.vrpn_port = port(d, "motion_capture.port_vrpn");
         }
         mocapStream(m, out);
         return out;
@@ -935,6 +974,12 @@ std::string rosterToYaml(const Roster& roster) {
         if (!v.rigid_body.empty()) {
             out << YAML::Key << "rigid_body" << YAML::Value << v.rigid_body;
         }
+        if (!v.vrpn.empty()) {
+            out << YAML::Key << "vrpn" << YAML::Value << v.vrpn;
+        }
+        if (v.vrpn_sensor != 0) {
+            out << YAML::Key << "vrpn_sensor" << YAML::Value << v.vrpn_sensor;
+        }
         out << YAML::EndMap;
     }
     out << YAML::EndMap;
@@ -949,6 +994,7 @@ std::string rosterToYaml(const Roster& roster) {
         out << YAML::Key << "multicast_group" << YAML::Value << m.multicast_group;
         out << YAML::Key << "port_command" << YAML::Value << m.command_port;
         out << YAML::Key << "port_data" << YAML::Value << m.data_port;
+        out << YAML::Key << "port_vrpn" << YAML::Value << m.vrpn_port;
         out << YAML::Key << "up_axis" << YAML::Value << (m.y_up ? "y" : "z");
         out << YAML::Key << "scale" << YAML::Value << m.scale;
         out << YAML::EndMap;

@@ -89,12 +89,18 @@ struct VehicleSpec {
     // Motive's name of the vehicle's rigid body (`rigid_body` / `rigidBody` in the file); empty:
     // matched by mocap_id alone. With a name the NatNet client renumbers that body to mocap_id.
     std::string rigid_body;
+    // Its VRPN tracker (`vrpn`: "Tracker0" on the motion_capture server, or
+    // "Tracker0@host[:port]"); empty: the rigid_body, else the name. `vrpn_sensor`: the sensor
+    // of that tracker (QTM serves every body as a sensor of one tracker; Motive and Vicon
+    // Tracker one tracker per body, sensor 0). docs/mocap-vrpn.md.
+    std::string vrpn;
+    int32_t vrpn_sensor = 0;
 };
 
 // The roster's `motion_capture:` section (also spelt `mocap:`): where the OptiTrack Motive PC
 // is and how it streams (docs/mocap-natnet.md). Key names follow Crazyswarm2's
 // motion_capture.yaml / libmotioncapture where they have one:
-//   type: optitrack                 the only source so far (NatNet); also `natnet`
+//   type: optitrack                 NatNet (also `natnet`), or `vrpn` (docs/mocap-vrpn.md)
 //   hostname: 192.168.1.10          the Motive PC (IPv4, no DNS): the only sender heard
 //   interface_ip: 192.168.1.20      this machine's address on the mocap network (0.0.0.0: any)
 //   transmission: multicast         or unicast (Motive's Streaming "Transmission Type")
@@ -102,6 +108,7 @@ struct VehicleSpec {
 //   port_command: 1510, port_data: 1511
 //   up_axis: z                      or y (Motive's Streaming "Up Axis"; y is turned to z once)
 //   length_unit: m                  or cm, mm; or `scale`: the factor from stream units to m
+//   port_vrpn: 3883                 the VRPN server's TCP port (type vrpn; hostname is the server)
 // A roster without the section gets these defaults with hostname 127.0.0.1 (a Motive or
 // simulator on this machine).
 struct MocapSettings {
@@ -112,6 +119,7 @@ struct MocapSettings {
     std::string multicast_group = "239.255.42.99";
     uint16_t command_port = 1510;
     uint16_t data_port = 1511;
+    uint16_t vrpn_port = 3883;
     bool y_up = false;   // the stream is Y-up (Motive's default); false: Z-up
     double scale = 1.0;  // stream length unit to metres
     friend bool operator==(const MocapSettings&, const MocapSettings&) = default;

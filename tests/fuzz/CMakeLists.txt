@@ -24,7 +24,7 @@ set(_lib_fuzzers fuzz_services_estimator:ns_sim fuzz_sim_udp:ns_sim fuzz_sim_nat
                  fuzz_sim_cli:ns_sim fuzz_toc_cache:ns_radio fuzz_roster:ns_station
                  fuzz_gain_profile:ns_station fuzz_calibration_store:ns_station
                  fuzz_flight_log:ns_recorder fuzz_gamepad_mapping:ns_gamepad)
-set(_long_inputs fuzz_natnet fuzz_radio_clients fuzz_services_estimator fuzz_sim_udp
+set(_long_inputs fuzz_natnet fuzz_vrpn fuzz_radio_clients fuzz_services_estimator fuzz_sim_udp
                  fuzz_sim_natnet_command fuzz_sim_cli)
 set(_file_inputs fuzz_toc_cache fuzz_roster fuzz_gain_profile fuzz_calibration_store
                  fuzz_flight_log fuzz_gamepad_mapping fuzz_trajectory_file)
@@ -100,11 +100,14 @@ foreach(_src ${_fuzzers})
     set_tests_properties(${_name} PROPERTIES LABELS fuzz TIMEOUT ${_timeout})
 endforeach()
 
-# Decoders outside core/crtp: the station's NatNet decoder (plain C++, no Qt) and the ground
+# Decoders outside core/crtp: the station's NatNet and VRPN decoders (plain C++, no Qt) and the ground
 # clients' reply handling behind radio::CrtpRouter, compiled here with the instrumentation.
 if(TARGET fuzz_natnet)
     target_sources(fuzz_natnet PRIVATE ${PROJECT_SOURCE_DIR}/app/station/natnet_protocol.cpp
                                        ${PROJECT_SOURCE_DIR}/app/station/mocap_source.cpp)
+endif()
+if(TARGET fuzz_vrpn)
+    target_sources(fuzz_vrpn PRIVATE ${PROJECT_SOURCE_DIR}/app/station/vrpn_protocol.cpp)
 endif()
 if(TARGET fuzz_trajectory_file)
     target_sources(fuzz_trajectory_file PRIVATE ${PROJECT_SOURCE_DIR}/app/station/trajectory_file.cpp

@@ -33,6 +33,7 @@ ServeConfig defaultServe(int vehicles) {
     c.udp_base_port = 0;
     c.radio = false;
     c.natnet.enabled = false;
+    c.vrpn.enabled = false;
     return c;
 }
 

@@ -38,8 +38,11 @@ TEST(ServeCli, FliesOnTheSimulatorsOwnPoseByDefault) {
 
 TEST(ServeCli, StartupLinesSayThePoseModeAndWhereNatNetGoes) {
     ServeConfig c = parsed({"--vehicles", "2", "--natnet-dest", "127.0.0.1:9"});
+    EXPECT_TRUE(c.vrpn.enabled);  // serve serves VRPN on 3883 unless told otherwise
+    EXPECT_EQ(c.vrpn.port, 3883);
     c.udp_ephemeral = true;
     c.natnet.command_port = 0;
+    c.vrpn.ephemeral = true;
     c.radio = false;
     {
         ServeEngine engine(c);
@@ -51,14 +54,19 @@ TEST(ServeCli, StartupLinesSayThePoseModeAndWhereNatNetGoes) {
         EXPECT_TRUE(anyLineHas(
             lines, "command port 127.0.0.1:" + std::to_string(engine.natnetCommandPort())));
         EXPECT_TRUE(anyLineHas(lines, "udp: a link belongs to its first client", "3.0 s"));
-        EXPECT_TRUE(anyLineHas(lines, "sockets: 4, bound to 127.0.0.1"));  // 2 UDP + 2 NatNet
+        EXPECT_TRUE(anyLineHas(lines, "vrpn: trackers cf1..",
+                               "127.0.0.1:" + std::to_string(engine.vrpnPort())));
+        EXPECT_TRUE(anyLineHas(lines, "sockets: 5, bound to 127.0.0.1"));  // 2 UDP, 2 NatNet, VRPN
     }
-    ServeConfig m = parsed({"--mocap-pose", "--natnet", "off", "--udp-base-port", "0"});
+    ServeConfig m =
+        parsed({"--mocap-pose", "--natnet", "off", "--udp-base-port", "0", "--vrpn-port", "0"});
+    EXPECT_FALSE(m.vrpn.enabled);
     m.radio = false;
     ServeEngine engine(m);
     const auto lines = serveStartupLines(m, engine);
     EXPECT_TRUE(anyLineHas(lines, "pose: mocap", "relays"));
     EXPECT_TRUE(anyLineHas(lines, "natnet: off"));
+    EXPECT_TRUE(anyLineHas(lines, "vrpn: off"));
     EXPECT_FALSE(anyLineHas(lines, "udp: a link"));
 }
 
@@ -71,13 +79,14 @@ TEST(ServeCli, EverySocketIsBoundToTheBindAddress) {
                                     "--natnet-dest", "127.0.0.1:9"});
             c.udp_ephemeral = true;  // free ports: tests may run side by side
             c.natnet.command_port = 0;
+            c.vrpn.ephemeral = true;
             ServeEngine engine(c);
             engine.start();  // a send would bind an unbound socket to 0.0.0.0
             std::this_thread::sleep_for(100ms);
             engine.stop();
             EXPECT_GT(engine.stats().natnet_frames, 0u);
             const std::vector<ServeSocket> sockets = engine.sockets();
-            ASSERT_EQ(sockets.size(), 3u + 2u);
+            ASSERT_EQ(sockets.size(), 3u + 2u + 1u);  // UDP, NatNet, VRPN
             for (const ServeSocket& s : sockets) {
                 EXPECT_EQ(s.address, bind) << s.role << " (" << natnet << ")";
                 EXPECT_NE(s.port, 0) << s.role;
@@ -93,6 +102,7 @@ TEST(ServeCli, AHighLevelTakeoffFliesOnTheDefaultConfiguration) {
     c.udp_base_port = 0;
     c.radio = false;
     c.natnet.enabled = false;
+    c.vrpn.enabled = false;
     test::Rig rig(c);
     rig.run(1.5);
     crtp::HlTakeoffLand2 t;
