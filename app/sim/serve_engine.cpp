@@ -110,24 +110,7 @@ ServeEngine::ServeEngine(ServeConfig config) : config_(std::move(config)) {
                     static_cast<std::int64_t>(config_.udp_owner_timeout_s * 1000.0 + 0.5)));
             udp_owner_changes_.assign(vehicles_.size(), 0);
         }
-        if (config_.natnet.enabled) {
-            std::vector<natnet::BodyDescription> bodies;
-            for (int i = 0; i < n; ++i) {
-                bodies.push_back({"cf" + std::to_string(radioAddress(i) & 0xFFu),
-                                  static_cast<std::int32_t>(radioAddress(i) & 0xFFu)});
-            }
-            natnet_ = std::make_unique<NatNetEmitter>(config_.natnet, std::move(bodies));
-        }
-        if (config_.vrpn.enabled) {
-            std::vector<natnet::BodyDescription> trackers;
-            for (int i = 0; i < n; ++i) {
-                const auto id = static_cast<std::int32_t>(radioAddress(i) & 0xFFu);
-                trackers.push_back({"cf" + std::to_string(id), id});
-            }
-            vrpn_ = std::make_unique<VrpnTrackerServer>(
-                config_.bind_address, config_.vrpn.ephemeral ? 0 : config_.vrpn.port,
-                std::move(trackers));
-        }
+        openMocapOutputs(n);
     } catch (...) {
         natnet_.reset();
         udp_.reset();
@@ -135,6 +118,28 @@ ServeEngine::ServeEngine(ServeConfig config) : config_(std::move(config)) {
             air_->removePeer(id);
         }
         throw;
+    }
+}
+
+// NatNet and VRPN out: one rigid body / tracker "cf<id>" per vehicle, id its low address byte.
+void ServeEngine::openMocapOutputs(int n) {
+    if (config_.natnet.enabled) {
+        std::vector<natnet::BodyDescription> bodies;
+        for (int i = 0; i < n; ++i) {
+            bodies.push_back({"cf" + std::to_string(radioAddress(i) & 0xFFu),
+                              static_cast<std::int32_t>(radioAddress(i) & 0xFFu)});
+        }
+        natnet_ = std::make_unique<NatNetEmitter>(config_.natnet, std::move(bodies));
+    }
+    if (config_.vrpn.enabled) {
+        std::vector<natnet::BodyDescription> trackers;
+        for (int i = 0; i < n; ++i) {
+            const auto id = static_cast<std::int32_t>(radioAddress(i) & 0xFFu);
+            trackers.push_back({"cf" + std::to_string(id), id});
+        }
+        vrpn_ = std::make_unique<VrpnTrackerServer>(config_.bind_address,
+                                                    config_.vrpn.ephemeral ? 0 : config_.vrpn.port,
+                                                    std::move(trackers));
     }
 }
 

@@ -138,6 +138,7 @@ public:
     void onMocapFrame(std::function<void(const natnet::Frame&)> f);
 
 private:
+    void openMocapOutputs(int n);
     void tickLocked();
     void drainLocked(std::size_t i);
     void noteUdpOwnerLocked(std::size_t i);

@@ -10,6 +10,7 @@
 #include "app/sim/serve_engine.hpp"
 #include "app/station/natnet_client.hpp"
 #include "app/station/roster.hpp"
+#include "app/station/vrpn_client.hpp"
 #include "app/ui/plot_variables.hpp"
 #include "radio/air/emulated_air.hpp"
 #include "radio/crazyradio_usb.hpp"
@@ -250,6 +251,26 @@ ns::station::MocapSettings natNetSettings(const ns::station::Roster& roster,
     return m;
 }
 
+namespace {
+
+// The roster's motion capture: VRPN (docs/mocap-vrpn.md) when its section says `type: vrpn`,
+// else NatNet; either is a MocapSource, so the station does not care which.
+std::unique_ptr<ns::station::MocapSource> mocapFor(const ns::station::Roster& roster,
+                                                   const SessionOptions& options) {
+    if (roster.mocap && roster.mocap->type == "vrpn") {
+        return std::make_unique<ns::station::VrpnClient>(ns::station::vrpnConfig(roster));
+    }
+    ns::station::NatNetClientConfig nc = ns::station::natNetConfig(natNetSettings(roster, options));
+    for (const auto* v : roster.enabled()) {
+        if (!v->rigid_body.empty()) {
+            nc.rigid_bodies.push_back({v->rigid_body, v->mocap_id});
+        }
+    }
+    return std::make_unique<ns::station::NatNetClient>(nc);
+}
+
+}  // namespace
+
 void ConsoleSession::openReal(const ns::station::Roster& roster) {
     ns::station::StationConfig c = baseConfig();
     c.roster = roster;
@@ -265,21 +286,13 @@ void ConsoleSession::openReal(const ns::station::Roster& roster) {
         c.dongles.push_back(ns::radio::CrazyradioUsb::open(static_cast<unsigned>(k)));
     }
     station_ = std::make_unique<ns::station::Station>(c);
-    ns::station::NatNetClientConfig nc =
-        ns::station::natNetConfig(natNetSettings(roster, options_));
-    for (const auto* v : roster.enabled()) {
-        if (!v->rigid_body.empty()) {
-            nc.rigid_bodies.push_back({v->rigid_body, v->mocap_id});
-        }
-    }
-    auto natnet = std::make_unique<ns::station::NatNetClient>(nc);
-    station_->attachMocap(*natnet);
-    mocap_ = std::move(natnet);
+    mocap_ = mocapFor(roster, options_);
+    station_->attachMocap(*mocap_);
     try {
         mocap_->start();
     } catch (const std::exception& e) {
         // The radio side still works (connect, parameters); without poses nobody may take off.
-        problem_ = std::string("Motion capture (NatNet) is not running: ") + e.what();
+        problem_ = "Motion capture (" + mocap_->name() + ") is not running: " + e.what();
     }
     station_->start();
     description_ = options_.roster.filename().string() + ", " +
