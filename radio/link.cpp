@@ -48,6 +48,15 @@ Link::Link(Dongle& dongle, LinkConfig config)
     need_handshake_ = config_.safelink && config_.radio.ack_enable;
 }
 
+void Link::restartSession() {
+    {
+        std::lock_guard lock(queue_mutex_);
+        need_handshake_ = config_.safelink && config_.radio.ack_enable;
+    }
+    std::lock_guard lock(state_mutex_);
+    stats_.consecutive_failures = 0;
+}
+
 bool Link::connect() {
     if (!config_.radio.ack_enable) {
         // Broadcast: nobody answers, so there is nothing to wait for.

@@ -56,6 +56,9 @@ public:
     bool sendLatest(const ns::crtp::Packet& packet, uint32_t key,
                     Priority priority = Priority::Normal);
     void clearQueue();
+    // Start over with the vehicle as after a connect: the Safelink handshake again before
+    // anything else (the vehicle rebooted, or the operator asks to reconnect a silent link).
+    void restartSession();
     std::size_t queued() const;
     // Something to send: queued packets or an un-acked one waiting to be resent.
     bool hasPending() const;

@@ -349,6 +349,20 @@ void SwarmScheduler::emergencyStop(VehicleId v) {
     wake();
 }
 
+void SwarmScheduler::reconnect(VehicleId v) {
+    Link* l;
+    {
+        std::lock_guard lock(mutex_);
+        ScheduledVehicle& veh = *vehicles_.at(v);
+        veh.failures = 0;
+        veh.backoff = Nanos{0};
+        veh.next_attempt = Nanos{0};
+        l = veh.link.get();
+    }
+    l->restartSession();
+    wake();
+}
+
 std::optional<AirPacket> SwarmScheduler::packSetpointsLocked(std::vector<VehicleId>& who,
                                                              bool full_only) {
     const std::size_t n = vehicles_.size();

@@ -157,6 +157,9 @@ public:
     // each, ahead of any other traffic.
     void emergencyStopAll();
     void emergencyStop(VehicleId v);
+    // Try the vehicle again now, from the Safelink handshake on (Link::restartSession), past any
+    // backoff: the operator's reconnect, or the vehicle rebooted.
+    void reconnect(VehicleId v);
 
     struct StepResult {
         bool worked = false;                                    // a transfer was made

@@ -27,7 +27,10 @@ public:
                   inbox->post(p, Transport::Radio, info.broadcast_pipe);
               },
               16),
-          inbox_(std::move(inbox)) {}
+          inbox_(std::move(inbox)) {
+        // The nRF's RESET restarts the whole platform: the flight stack boots on the next tick.
+        setResetHandler([inbox = inbox_] { inbox->requestReboot(); });
+    }
 
     std::optional<ns::radio::AirPacket> onAirPacket(const ns::radio::AirPacket& packet,
                                                     const ns::radio::AirInfo& info) override {
@@ -411,6 +414,19 @@ std::vector<crtp::Packet> ServeEngine::takeDirect(std::size_t i) {
 void ServeEngine::reboot(std::size_t i) {
     std::lock_guard lock(mutex_);
     vehicles_.at(i)->reboot();
+}
+
+void ServeEngine::setRadioCut(std::size_t i, bool cut) {
+    if (i >= peer_ids_.size()) {
+        return;
+    }
+    auto t = air_->tuning(peer_ids_[i]);
+    if (!t) {
+        return;
+    }
+    t->uplink_loss = cut ? 1.0 : 0.0;
+    t->downlink_loss = cut ? 1.0 : 0.0;
+    air_->retune(peer_ids_[i], *t);
 }
 
 void ServeEngine::onMocapFrame(std::function<void(const natnet::Frame&)> f) {

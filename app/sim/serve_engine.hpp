@@ -130,6 +130,10 @@ public:
     void post(std::size_t i, const crtp::Packet& p, bool broadcast = false);
     std::vector<crtp::Packet> takeDirect(std::size_t i);
     void reboot(std::size_t i);
+    // Vehicle i's radio beyond reach (fault tests, the console's rehearsals): every frame to and
+    // from it is lost on the air, as when it flies out of range or its radio dies. Its flight
+    // stack runs on and its watchdogs act; false gives it back the air.
+    void setRadioCut(std::size_t i, bool cut);
     // Called on the simulation thread for every NatNet frame (besides sending it).
     void onMocapFrame(std::function<void(const natnet::Frame&)> f);
 

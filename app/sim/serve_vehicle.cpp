@@ -49,6 +49,7 @@ void SimVehicle::boot() {
     hal_.router = router_.get();
     heard_radio_ = false;
     reply_transport_ = Transport::None;
+    ++boots_;
 }
 
 void SimVehicle::reboot() {
@@ -58,6 +59,9 @@ void SimVehicle::reboot() {
 
 void SimVehicle::step() {
     constexpr double kTick_s = 0.001;
+    if (inbox_->takeRebootRequest()) {
+        reboot();  // the nRF's RESET (radio/air/nrf_radio_peer.hpp) power-cycled the STM32
+    }
     ++ticks_;
     world_.setMotorThrusts(hal_.cmd);
     world_.advance(kTick_s);

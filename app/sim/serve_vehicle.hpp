@@ -55,12 +55,16 @@ public:
     void noteRadioActivity() { activity_.fetch_add(1, std::memory_order_relaxed); }
     std::uint64_t radioActivity() const { return activity_.load(std::memory_order_relaxed); }
     std::uint64_t dropped() const { return dropped_.load(std::memory_order_relaxed); }
+    // The nRF restarted the platform (its RESET command): the next step() boots the flight stack.
+    void requestReboot() { reboot_.store(true, std::memory_order_relaxed); }
+    bool takeRebootRequest() { return reboot_.exchange(false, std::memory_order_relaxed); }
 
 private:
     std::mutex mutex_;
     std::deque<Item> items_;
     std::atomic<std::uint64_t> activity_{0};
     std::atomic<std::uint64_t> dropped_{0};
+    std::atomic<bool> reboot_{false};
 };
 
 // The world parameters `serve` uses by default: the real link (emulated radio or UDP) carries
@@ -87,8 +91,10 @@ public:
     Transport replyTransport() const { return reply_transport_; }
     bool popOutbound(crtp::Packet& out) { return router_->popOutbound(out); }
     const crtp::Packet* peekOutbound() { return router_->outbox().front(); }
-    // A fresh boot of the flight stack (the world keeps its state).
+    // A fresh boot of the flight stack (the world keeps its state): every service starts over,
+    // an e-stop lock is gone, the tables (and so the TOCs) are the same.
     void reboot();
+    std::uint64_t boots() const { return boots_; }
 
     World& world() { return world_; }
     const World& world() const { return world_; }
@@ -128,6 +134,7 @@ private:
     Transport reply_transport_ = Transport::None;
     std::vector<StampedPose> frames_;
     std::uint64_t ticks_ = 0;
+    std::uint64_t boots_ = 0;
 };
 
 }  // namespace ns::sim

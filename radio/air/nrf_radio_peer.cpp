@@ -1,5 +1,7 @@
 #include "radio/air/nrf_radio_peer.hpp"
 
+#include <algorithm>
+
 namespace ns::radio {
 
 NrfRadioPeer::NrfRadioPeer(UplinkHandler handler, std::size_t downlink_capacity)
@@ -74,6 +76,57 @@ void NrfRadioPeer::deliver(const AirPacket& packet, const AirInfo& info) {
     handler_(*crtp, info);
 }
 
+void NrfRadioPeer::setResetHandler(ResetHandler handler) {
+    std::lock_guard lock(mutex_);
+    reset_handler_ = std::move(handler);
+}
+
+uint64_t NrfRadioPeer::resets() const {
+    std::lock_guard lock(mutex_);
+    return resets_;
+}
+
+namespace {
+// crazyflie2-nrf-firmware's bootloader command bytes (cflib/utils/power_switch.py names them).
+constexpr uint8_t kBootloaderTarget = 0xFE;  // the nRF51
+constexpr uint8_t kCmdResetInit = 0xFF;
+constexpr uint8_t kCmdReset = 0xF0;
+}  // namespace
+
+bool NrfRadioPeer::bootloaderCommandLocked(const AirPacket& packet, const AirInfo& info) {
+    if (packet.bytes[2] == kCmdResetInit) {
+        reset_armed_ = true;
+        // The answer carries the chip's 6-byte device address; ours is the radio address.
+        ns::crtp::Packet reply;
+        reply.header = 0xFF;
+        reply.data[0] = kBootloaderTarget;
+        reply.data[1] = kCmdResetInit;
+        const auto a = addressBytes(info.address);
+        std::copy(a.begin(), a.end(), reply.data.begin() + 2);
+        reply.size = 8;
+        if (downlink_.size() < capacity_) {
+            downlink_.push_back(reply);
+        }
+        return false;
+    }
+    // RESET is exactly FF FE F0 <mode>, and only after RESET_INIT (a stray F0 does nothing).
+    return packet.bytes[2] == kCmdReset && packet.size == 4 && reset_armed_;
+}
+
+void NrfRadioPeer::restartLocked() {
+    safelink_ = false;
+    curr_up_ = 1;
+    curr_down_ = 1;
+    downlink_.clear();
+    uplink_.clear();
+    last_sent_ = AirPacket{};
+    last_sent_.bytes[0] = 0xF3;
+    last_sent_.size = 1;
+    last_sent_from_queue_ = false;
+    reset_armed_ = false;
+    ++resets_;
+}
+
 AirPacket NrfRadioPeer::nextAckLocked() {
     if (last_sent_from_queue_ && !downlink_.empty()) {
         downlink_.pop_front();  // the host showed it received it
@@ -129,9 +182,24 @@ std::optional<AirPacket> NrfRadioPeer::onAirPacket(const AirPacket& packet, cons
             ack = last_sent_;  // the host missed our last ack: send it again
         }
     }
-    if (is_new) {
-        deliver(packet, info);
+    if (!is_new) {
+        return ack;
     }
+    if (packet.size >= 3 && packet.isNull() && packet.bytes[1] == kBootloaderTarget) {
+        ResetHandler restart;
+        {
+            std::lock_guard lock(mutex_);
+            if (bootloaderCommandLocked(packet, info)) {
+                restartLocked();
+                restart = reset_handler_;
+            }
+        }
+        if (restart) {
+            restart();
+        }
+        return ack;
+    }
+    deliver(packet, info);
     return ack;
 }
 

@@ -21,6 +21,17 @@ public:
 
     explicit NrfRadioPeer(UplinkHandler handler = {}, std::size_t downlink_capacity = 16);
 
+    // The nRF51's own commands (crazyflie2-nrf-firmware, what cflib's utils/power_switch.py
+    // sends): air packets FF FE <cmd> ..., port 15 channel 3 with any link bits, never handed to
+    // the STM32. RESET_INIT (FF) arms the reset and answers FF FE FF + 6 address bytes; RESET
+    // (F0) with one more byte, after RESET_INIT, restarts the platform: the nRF starts over
+    // (Safelink off, queues empty) and `handler` boots the flight stack again (the byte is 1 for
+    // the firmware, 0 for the bootloader, which a simulated vehicle does not have: it boots the
+    // firmware either way). docs/protocol.md, "Reboot".
+    using ResetHandler = std::function<void()>;
+    void setResetHandler(ResetHandler handler);
+    uint64_t resets() const;
+
     // Queue a packet for the host; false when the queue is full (the firmware then blocks/drops).
     bool pushDownlink(const ns::crtp::Packet& packet);
     std::size_t downlinkQueued() const;
@@ -37,6 +48,9 @@ public:
 private:
     void deliver(const AirPacket& packet, const AirInfo& info);
     AirPacket nextAckLocked();
+    // A bootloader command (FF FE ...): handled here; true if it restarts the platform.
+    bool bootloaderCommandLocked(const AirPacket& packet, const AirInfo& info);
+    void restartLocked();
 
     UplinkHandler handler_;
     std::size_t capacity_;
@@ -51,6 +65,9 @@ private:
     uint64_t delivered_ = 0;
     uint64_t duplicates_ = 0;
     uint64_t broadcasts_ = 0;
+    bool reset_armed_ = false;
+    uint64_t resets_ = 0;
+    ResetHandler reset_handler_;
 };
 
 }  // namespace ns::radio
