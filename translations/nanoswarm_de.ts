@@ -78,16 +78,16 @@
         <translation>nicht bereit</translation>
     </message>
     <message>
-        <source>link lost — landing</source>
-        <translation>Verbindung verloren — landet</translation>
+        <source>link lost — landing; press C to reconnect</source>
+        <translation>Verbindung verloren — landet; C drücken zum Neuverbinden</translation>
     </message>
     <message>
-        <source>link lost — check power and radio</source>
-        <translation>Verbindung verloren — Stromversorgung und Funk prüfen</translation>
+        <source>link lost — check power and radio, press C</source>
+        <translation>Verbindung verloren — Stromversorgung und Funk prüfen, C drücken</translation>
     </message>
     <message>
-        <source>locked — reboot</source>
-        <translation>gesperrt — neu starten</translation>
+        <source>locked — reboot (R)</source>
+        <translation>gesperrt — neu starten (R)</translation>
     </message>
     <message>
         <source>e-stopped — reset before flying</source>
@@ -274,8 +274,8 @@
         <translation>keine Sollwerte — landet selbstständig</translation>
     </message>
     <message>
-        <source>no setpoints — holding</source>
-        <translation>keine Sollwerte — hält die Position</translation>
+        <source>no setpoints — holding, then landing</source>
+        <translation>keine Sollwerte — hält die Position, landet dann</translation>
     </message>
     <message>
         <source>connecting: %1</source>
@@ -288,6 +288,18 @@
     <message>
         <source>flying on its own — land or e-stop</source>
         <translation>fliegt selbstständig — landen oder E-STOP</translation>
+    </message>
+    <message>
+        <source>no reports for %1 s — press C to reconnect</source>
+        <translation>seit %1 s keine Meldungen — C drücken zum Neuverbinden</translation>
+    </message>
+    <message>
+        <source>e-stopped — reboot (R) to fly again</source>
+        <translation>not-gestoppt — neu starten (R), um wieder zu fliegen</translation>
+    </message>
+    <message>
+        <source>rebooting…</source>
+        <translation>startet neu…</translation>
     </message>
 </context>
 <context>
@@ -1741,10 +1753,6 @@
         <translation>Mocap %1 Hz (erwartet ≥ 50)</translation>
     </message>
     <message>
-        <source>%1 link lost</source>
-        <translation>%1: Verbindung verloren</translation>
-    </message>
-    <message>
         <source>%1 latency %2 ms</source>
         <translation>%1: Latenz %2 ms</translation>
     </message>
@@ -1815,6 +1823,18 @@
     <message>
         <source>z (m)</source>
         <translation>z (m)</translation>
+    </message>
+    <message>
+        <source>Reboot</source>
+        <translation>Neu starten</translation>
+    </message>
+    <message>
+        <source>Reboot the selection, or every vehicle (R)</source>
+        <translation>Die Auswahl oder alle Drohnen neu starten (R)</translation>
+    </message>
+    <message>
+        <source>Reboot all</source>
+        <translation>Alle neu starten</translation>
     </message>
 </context>
 <context>

@@ -78,16 +78,16 @@
         <translation>nepripravený</translation>
     </message>
     <message>
-        <source>link lost — landing</source>
-        <translation>spojenie stratené — pristáva</translation>
+        <source>link lost — landing; press C to reconnect</source>
+        <translation>spojenie stratené — pristáva; stlačte C na opätovné pripojenie</translation>
     </message>
     <message>
-        <source>link lost — check power and radio</source>
-        <translation>spojenie stratené — skontrolujte napájanie a rádio</translation>
+        <source>link lost — check power and radio, press C</source>
+        <translation>spojenie stratené — skontrolujte napájanie a rádio, stlačte C</translation>
     </message>
     <message>
-        <source>locked — reboot</source>
-        <translation>zamknutý — reštartujte</translation>
+        <source>locked — reboot (R)</source>
+        <translation>zamknutý — reštartujte (R)</translation>
     </message>
     <message>
         <source>e-stopped — reset before flying</source>
@@ -274,8 +274,8 @@
         <translation>žiadne žiadané hodnoty — pristáva sám</translation>
     </message>
     <message>
-        <source>no setpoints — holding</source>
-        <translation>žiadne žiadané hodnoty — drží polohu</translation>
+        <source>no setpoints — holding, then landing</source>
+        <translation>žiadne žiadané hodnoty — drží polohu, potom pristane</translation>
     </message>
     <message>
         <source>connecting: %1</source>
@@ -288,6 +288,18 @@
     <message>
         <source>flying on its own — land or e-stop</source>
         <translation>letí sám — pristaňte alebo použite E-STOP</translation>
+    </message>
+    <message>
+        <source>no reports for %1 s — press C to reconnect</source>
+        <translation>žiadne hlásenia %1 s — stlačte C na opätovné pripojenie</translation>
+    </message>
+    <message>
+        <source>e-stopped — reboot (R) to fly again</source>
+        <translation>núdzovo zastavený — reštartujte (R), aby mohol znova letieť</translation>
+    </message>
+    <message>
+        <source>rebooting…</source>
+        <translation>reštartuje sa…</translation>
     </message>
 </context>
 <context>
@@ -1745,10 +1757,6 @@
         <translation>mocap %1 Hz (očakávané ≥ 50)</translation>
     </message>
     <message>
-        <source>%1 link lost</source>
-        <translation>%1: spojenie stratené</translation>
-    </message>
-    <message>
         <source>%1 latency %2 ms</source>
         <translation>%1: oneskorenie %2 ms</translation>
     </message>
@@ -1819,6 +1827,18 @@
     <message>
         <source>z (m)</source>
         <translation>z (m)</translation>
+    </message>
+    <message>
+        <source>Reboot</source>
+        <translation>Reštartovať</translation>
+    </message>
+    <message>
+        <source>Reboot the selection, or every vehicle (R)</source>
+        <translation>Reštartovať výber alebo všetky drony (R)</translation>
+    </message>
+    <message>
+        <source>Reboot all</source>
+        <translation>Reštartovať všetky</translation>
     </message>
 </context>
 <context>

@@ -114,6 +114,10 @@ std::future<CommandResult> Station::hover(std::vector<std::string> names) {
     return invoke([names](StationEngine& e) { return e.hover(names); });
 }
 
+std::future<CommandResult> Station::reboot(std::vector<std::string> names) {
+    return invoke([names](StationEngine& e) { return e.reboot(names); });
+}
+
 std::future<CommandResult> Station::emergencyStop(std::vector<std::string> names) {
     return invoke([names](StationEngine& e) { return e.emergencyStop(names); });
 }

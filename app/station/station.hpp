@@ -51,6 +51,7 @@ public:
                                          std::optional<double> duration_s = std::nullopt);
     std::future<CommandResult> hover(std::vector<std::string> names = {});
     std::future<CommandResult> emergencyStop(std::vector<std::string> names = {});
+    std::future<CommandResult> reboot(std::vector<std::string> names = {});
     std::future<CommandResult> startManual(std::string name);
     std::future<CommandResult> stopManual();
     void setSticks(const ns::Sticks& sticks);  // immediate, any thread

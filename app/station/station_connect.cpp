@@ -29,9 +29,100 @@ CommandResult ConnectSequence::connect(const std::vector<std::string>& names) {
             v->progress.stage = ConnectStage::Link;
             ctx_.event(v, "connecting to " + v->spec.uri);
             advance(*v);
+        } else if (needsReconnect(*v)) {
+            restart(*v, "reconnecting to " + v->spec.uri);
         }
     }
     return {};
+}
+
+bool ConnectSequence::needsReconnect(const StationVehicle& v) const {
+    if (v.link == ns::radio::LinkState::Lost) {
+        return true;
+    }
+    // Connected and ready, but the vehicle says nothing: it rebooted or reset its logging while
+    // the link looked fine (station_engine.hpp, report_stale_s).
+    const double t = ctx_.seconds();
+    const auto age = v.reportAge_s(t);
+    return v.progress.ready() && !ctx_.config.status_variables.empty() && age &&
+           *age > ctx_.config.report_stale_s;
+}
+
+void ConnectSequence::restart(StationVehicle& v, const std::string& why) {
+    ctx_.event(&v, why);
+    if (v.is_radio && ctx_.radio) {
+        ctx_.radio->scheduler(v.ref.scheduler).reconnect(v.ref.id);
+    }
+    // What it said before is no guide to what it does after: only new samples count.
+    v.fresh_after_s = ctx_.seconds();
+    v.progress = ConnectProgress{};
+    v.progress.stage = ConnectStage::Link;
+    advance(v);
+}
+
+namespace {
+// cflib's PowerSwitch.reboot_to_fw(): RESET_INIT, then RESET with 1 (boot the firmware), both to
+// the nRF (FE) on port 15 channel 3 (crazyflie2-nrf-firmware; radio/air/nrf_radio_peer.hpp).
+ns::crtp::Packet bootloaderPacket(std::initializer_list<uint8_t> bytes) {
+    ns::crtp::Packet p;
+    p.header = 0xFF;
+    for (uint8_t b : bytes) {
+        p.data[p.size++] = b;
+    }
+    return p;
+}
+// Long enough for the two packets to be acked even with a few retries; afterwards the station
+// reconnects whatever became of them.
+constexpr double kRebootSendTimeout_s = 1.0;
+}  // namespace
+
+CommandResult ConnectSequence::reboot(const std::vector<std::string>& names) {
+    std::vector<StationVehicle*> sel;
+    if (auto r = ctx_.select(names, sel); !r.ok) {
+        return r;
+    }
+    std::vector<std::string> problems;
+    for (StationVehicle* v : sel) {
+        if (!v->is_radio || !ctx_.radio) {
+            problems.push_back(v->spec.name + ": not on a radio link (reboot it by hand)");
+        } else if (v->link != ns::radio::LinkState::Connected) {
+            problems.push_back(v->spec.name + ": no link");
+        } else if (flying(v->pilot.mode) || v->pilot.mode == PilotMode::TakingOff ||
+                   v->pilot.mode == PilotMode::Touchdown) {
+            problems.push_back(v->spec.name + ": " + toString(v->pilot.mode) +
+                               " — land it first (a reboot stops the motors)");
+        }
+    }
+    if (!problems.empty()) {
+        return CommandResult::fail("reboot refused: " + joinNames(problems));
+    }
+    for (StationVehicle* v : sel) {
+        ns::radio::Link& link = ctx_.radio->link(v->ref);
+        link.send(bootloaderPacket({0xFE, 0xFF}), ns::radio::Priority::High);
+        link.send(bootloaderPacket({0xFE, 0xF0, 0x01}), ns::radio::Priority::High);
+        v->reboot_sent_s = ctx_.seconds();
+        v->pilot = enterMode(v->pilot, PilotMode::Grounded, ctx_.seconds());
+        v->streaming = false;
+        v->plan = Trajectory();
+        ctx_.event(v, "rebooting");
+    }
+    return {};
+}
+
+void ConnectSequence::advanceReboot(StationVehicle& v) {
+    if (!v.reboot_sent_s) {
+        return;
+    }
+    const bool out = !ctx_.radio->link(v.ref).hasPending();
+    if (!out && ctx_.seconds() - *v.reboot_sent_s < kRebootSendTimeout_s) {
+        return;
+    }
+    v.reboot_sent_s.reset();
+    // Its clock starts again from zero and its log blocks are gone: a new session.
+    v.clock.reset();
+    v.latest.clear();
+    v.last_vehicle_time_ms = 0;
+    restart(v, "rebooted: connecting again");
 }
 
 CommandResult ConnectSequence::refreshTocs(const std::string& vehicle) {

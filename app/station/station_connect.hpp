@@ -14,7 +14,12 @@ class ConnectSequence {
 public:
     explicit ConnectSequence(StationContext& context) : ctx_(context) {}
 
+    // Starts the sequence for vehicles not connected yet, and over again for those whose link is
+    // lost or silent (connected, but no status telemetry for report_stale_s).
     CommandResult connect(const std::vector<std::string>& names);
+    CommandResult reboot(const std::vector<std::string>& names);
+    // Every tick: a reboot whose packets are out restarts the link and the sequence.
+    void advanceReboot(StationVehicle& v);
     // Refetch the TOCs (e.g. after a firmware update): with an unchanged CRC the cache answers.
     CommandResult refreshTocs(const std::string& vehicle);
     // Every tick: a vehicle waiting for its link goes on once the link is up.
@@ -27,6 +32,8 @@ public:
     ns::radio::LogClient::SampleHandler packetsTo(StationVehicle& v);
 
 private:
+    bool needsReconnect(const StationVehicle& v) const;
+    void restart(StationVehicle& v, const std::string& why);
     void startParamToc(StationVehicle& v);
     void configure(StationVehicle& v);
     void startLogToc(StationVehicle& v);

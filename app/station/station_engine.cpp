@@ -219,8 +219,25 @@ void StationEngine::attachClients(StationVehicle& v) {
     v.router->add(*v.uploader);
     StationVehicle* raw = &v;
     v.console->setLineHandler([this, raw](const std::string& line) {
-        post([this, raw, line] { event(raw, "console: " + line); });
+        post([this, raw, line] {
+            noteWatchdogLine(*raw, line);
+            event(raw, "console: " + line);
+        });
     });
+}
+
+void StationEngine::noteWatchdogLine(StationVehicle& v, const std::string& line) {
+    // The vehicle's own words (firmware/services/commander.cpp) arrive before the next status
+    // sample would: count them as its cmdrWdt.state, 1 holding and 2 landing.
+    std::optional<double> state;
+    if (line.rfind("WDT: landing", 0) == 0) {
+        state = 2.0;
+    } else if (line.rfind("WDT: ", 0) == 0 && line.find("holding") != std::string::npos) {
+        state = 1.0;
+    }
+    if (state) {
+        v.latest["cmdrWdt.state"] = {*state, seconds()};
+    }
 }
 
 void StationEngine::makeServices() {
@@ -367,12 +384,13 @@ void StationEngine::tick() {
         if (!v->is_radio) {
             v->link = v->connection->state();
         } else if (radio_) {
-            const ns::radio::LinkState s = radio_->state(v->ref);
+            const ns::radio::LinkState s = linkState(*v, now());
             if (s != v->link) {
-                onLinkState(*v, s, "");
+                onLinkState(*v, s, s == ns::radio::LinkState::Lost ? "no ack" : "");
             }
         }
         v->router->tick();
+        connect_->advanceReboot(*v);
         connect_->advance(*v);
         trajectory_->advance(*v, t);
         flight_->advance(*v, t);
@@ -380,6 +398,17 @@ void StationEngine::tick() {
     steps_->advance(t);  // after the flight: it records what was streamed this tick
     flight_->endTick(t);
     publishStatus();
+}
+
+ns::radio::LinkState StationEngine::linkState(const StationVehicle& v, Nanos n) const {
+    const ns::radio::LinkState s = radio_->state(v.ref);
+    if (s != ns::radio::LinkState::Connected) {
+        return s;
+    }
+    const Nanos last_ack = v.connection->stats().last_ack;
+    const double silence_s = toSeconds(n - last_ack);
+    return last_ack.count() > 0 && silence_s > config_.link_silence_s ? ns::radio::LinkState::Lost
+                                                                      : s;
 }
 
 void StationEngine::onLinkState(StationVehicle& v, ns::radio::LinkState s,
@@ -419,14 +448,20 @@ VehicleStatus StationEngine::statusOf(const StationVehicle& v, Nanos n) const {
     s.streaming = v.streaming;
     s.setpoint = v.last_setpoint;
     s.setpoints_sent = v.setpoints_sent;
+    const double t = toSeconds(n);
     if (v.connection != nullptr) {
-        s.link = v.is_radio && radio_ ? radio_->state(v.ref) : v.connection->state();
+        s.link = v.is_radio && radio_ ? linkState(v, n) : v.connection->state();
         const ns::radio::LinkStats ls = v.connection->stats();
-        s.link_quality_pct = ls.link_quality_pct;
+        // The window holds the last transfers, however old: a lost link has no quality now.
+        s.link_quality_pct = s.link == ns::radio::LinkState::Lost ? 0.0 : ls.link_quality_pct;
         s.latency_ms = ls.latency_s * 1e3;
         s.packet_loss = ls.packet_loss;
+        if (v.is_radio && ls.last_ack.count() > 0) {
+            s.ack_age_s = std::max(0.0, toSeconds(n - ls.last_ack));
+        }
     }
-    const double t = toSeconds(n);
+    s.report_age_s = v.reportAge_s(t);
+    s.rebooting = v.reboot_sent_s.has_value();
     s.flight_state = v.flightState(t);
     if (auto b = v.value("pm.vbat", t)) {
         s.battery_V = static_cast<float>(*b);

@@ -99,6 +99,11 @@ struct VehicleStatus {
     double latency_ms = 0.0;
     double packet_loss = 0.0;
     ConnectProgress connect;
+    // How old the freshest word from the vehicle is: its status telemetry or a watchdog line on
+    // its console (none before the first). The link's last ack, likewise (radio vehicles).
+    std::optional<double> report_age_s;
+    std::optional<double> ack_age_s;
+    bool rebooting = false;  // reboot() sent, the vehicle not connected again yet
     PilotMode mode = PilotMode::Grounded;
     std::optional<ns::FlightState> flight_state;  // the vehicle's state machine (log fsm.state)
     std::optional<float> battery_V;              // pm.vbat
@@ -173,6 +178,12 @@ struct StationConfig {
     double takeoff_timeout_s = 4.0;  // beyond the take-off duration
     // The vehicles' cmdrWdt.landTmo: an outage longer than this has ended in a watchdog landing.
     double watchdog_land_s = 2.0;
+    // A radio link without an ack for this long counts as lost, whatever the radio's own
+    // failure counting says (a stalled radio thread makes no failures to count).
+    double link_silence_s = 0.5;
+    // A connected vehicle whose status telemetry is older than this is silent: it may have
+    // rebooted or reset its logging; connect() starts it over.
+    double report_stale_s = 1.0;
     double touchdown_timeout_s = 6.0;
     double mocap_lost_after_s = 0.1;
     ns::ManualPilot::Config manual;
@@ -215,6 +226,11 @@ public:
                             std::optional<double> duration_s = std::nullopt);
     CommandResult hover(const std::vector<std::string>& names = {});  // stop where you are
     CommandResult emergencyStop(const std::vector<std::string>& names = {});
+    // Restarts each named vehicle as cflib's PowerSwitch.reboot_to_fw() does (the nRF's
+    // RESET_INIT then RESET to the firmware, docs/protocol.md "Reboot"), then connects it again:
+    // its state is cleared and an e-stop lock gone. Refused for all unless each is on a radio
+    // link that answers and is not in the air under the station's control.
+    CommandResult reboot(const std::vector<std::string>& names = {});
     // The manual pilot (gamepad) on one flying vehicle; sticks via setSticks().
     CommandResult startManual(const std::string& name);
     CommandResult stopManual();
@@ -364,6 +380,9 @@ private:
 
     void event(const StationVehicle* v, const std::string& text);
     void onLinkState(StationVehicle& v, ns::radio::LinkState s, const std::string& reason);
+    // The radio's state, or Lost when no ack came for link_silence_s.
+    ns::radio::LinkState linkState(const StationVehicle& v, Nanos n) const;
+    void noteWatchdogLine(StationVehicle& v, const std::string& line);
     double seconds() const;
     void publishStatus();
     VehicleStatus statusOf(const StationVehicle& v, Nanos now) const;

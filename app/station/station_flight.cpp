@@ -11,6 +11,7 @@
 #include "core/calib/marker_calibration.hpp"
 #include "core/crtp/hl_commander.hpp"
 #include "core/crtp/setpoint_generic.hpp"
+#include "core/crtp/supervisor.hpp"
 #include "core/math/quaternion.hpp"
 #include "radio/uri.hpp"
 
@@ -69,8 +70,12 @@ FlightService::TakeoffStarts FlightService::takeoffStarts(const std::vector<Stat
                                                           std::vector<std::string>& problems) {
     TakeoffStarts starts;
     for (StationVehicle* v : sel) {
-        if (v->link != ns::radio::LinkState::Connected && v->is_radio) {
+        if (const auto why = stopReason(*v)) {
+            problems.push_back(v->spec.name + ": " + *why);
+        } else if (v->link != ns::radio::LinkState::Connected && v->is_radio) {
             problems.push_back(v->spec.name + ": no link");
+        } else if (const auto silent = silence(*v, ctx_.seconds())) {
+            problems.push_back(v->spec.name + ": " + *silent);
         } else if (!v->progress.ready()) {
             problems.push_back(v->spec.name + ": not connected (" + v->progress.describe() + ")");
         } else if (v->pilot.mode != PilotMode::Grounded) {
@@ -194,8 +199,12 @@ FlightService::GoToMoves FlightService::goToMoves(const std::vector<GoToTarget>&
             problems.push_back(g.vehicle + ": no such (enabled) vehicle");
         } else if (moves.count(v)) {
             problems.push_back(g.vehicle + ": two targets");
+        } else if (v->pilot.mode == PilotMode::LinkLost) {
+            problems.push_back(g.vehicle + ": link lost — its watchdog holds, then lands it");
         } else if (v->pilot.mode != PilotMode::Hovering && v->pilot.mode != PilotMode::Moving) {
             problems.push_back(g.vehicle + ": " + toString(v->pilot.mode) + ", not hovering");
+        } else if (const auto silent = silence(*v, t)) {
+            problems.push_back(g.vehicle + ": " + *silent);
         } else if (!insideFlightBounds(g.position_m)) {
             problems.push_back(g.vehicle + ": target outside the flight bounds");
         } else {
@@ -203,6 +212,34 @@ FlightService::GoToMoves FlightService::goToMoves(const std::vector<GoToTarget>&
         }
     }
     return moves;
+}
+
+std::optional<std::string> FlightService::stopReason(const StationVehicle& v) const {
+    const auto sup = v.value("supervisor.info", ctx_.seconds());
+    const bool locked =
+        sup && (static_cast<uint16_t>(*sup) & ns::crtp::supervisor_bits::kIsLocked) != 0;
+    if (v.pilot.mode == PilotMode::Stopped || locked) {
+        return std::string("e-stopped — reboot it first");
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> FlightService::silence(const StationVehicle& v, double t) const {
+    if (v.link == ns::radio::LinkState::Lost) {
+        return std::string("link lost");
+    }
+    // Its status telemetry is what tells whether it does what the station thinks it does.
+    if (!v.progress.ready() || ctx_.config.status_variables.empty()) {
+        return std::nullopt;
+    }
+    // None yet (the first samples of a new session are on their way) is not silence.
+    const auto age = v.reportAge_s(t);
+    if (!age || *age <= ctx_.config.report_stale_s) {
+        return std::nullopt;
+    }
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "no reports from it for %.1f s — connect it again", *age);
+    return std::string(buf);
 }
 
 bool FlightService::insideFlightBounds(const ns::Vec3& p) const {

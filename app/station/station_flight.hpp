@@ -50,6 +50,11 @@ public:
     // someone else's new path; none if it is nowhere known (grounded without a pose).
     std::optional<Trajectory> obstaclePath(const StationVehicle& v, double t) const;
     bool insideFlightBounds(const ns::Vec3& p) const;
+    // Why it must not fly until rebooted (an e-stop, the supervisor's lock); none: it may.
+    std::optional<std::string> stopReason(const StationVehicle& v) const;
+    // Why the station cannot tell what it does: the link is lost, or its status telemetry is
+    // older than report_stale_s; none when it reports.
+    std::optional<std::string> silence(const StationVehicle& v, double t) const;
 
 private:
     PilotTimings pilotTimings() const;

@@ -1,5 +1,6 @@
 #pragma once
 // Inside the station engine: the per-vehicle state and the pose path. Not part of the API.
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
@@ -99,6 +100,7 @@ struct StationVehicle {
     double fresh_after_s = 0.0;  // samples older than this say nothing about now (link came back)
     double lost_at_s = 0.0;      // when the link was lost in the air
     double back_at_s = 0.0;      // when it came back
+    std::optional<double> reboot_sent_s;  // reboot() queued its packets then (station clock)
 
     // The newest value, if it was sampled after `fresh_after_s` and at most `max_age_s` ago.
     std::optional<double> value(const std::string& name, double now_s,
@@ -109,6 +111,19 @@ struct StationVehicle {
             return std::nullopt;
         }
         return it->second.value;
+    }
+    // Age of the freshest status sample taken since `fresh_after_s`; none if there is none.
+    std::optional<double> reportAge_s(double now_s) const {
+        std::optional<double> newest;
+        for (const auto& [name, s] : latest) {
+            if (s.station_s >= fresh_after_s && (!newest || s.station_s > *newest)) {
+                newest = s.station_s;
+            }
+        }
+        if (!newest) {
+            return std::nullopt;
+        }
+        return std::max(0.0, now_s - *newest);
     }
     std::optional<ns::FlightState> flightState(double now_s) const {
         const auto s = value("fsm.state", now_s);

@@ -48,6 +48,10 @@ CommandResult StationEngine::hover(const std::vector<std::string>& names) {
     return flight_->hover(names);
 }
 
+CommandResult StationEngine::reboot(const std::vector<std::string>& names) {
+    return connect_->reboot(names);
+}
+
 CommandResult StationEngine::emergencyStop(const std::vector<std::string>& names) {
     return flight_->emergencyStop(names);
 }

@@ -4,6 +4,7 @@
 #include <QString>
 #include <algorithm>
 #include <atomic>
+#include <map>
 #include <mutex>
 #include <set>
 
@@ -50,6 +51,20 @@ ns::station::MocapFrame toMocapFrame(const ns::sim::natnet::Frame& f) {
         out.bodies.push_back(p);
     }
     return out;
+}
+
+// Past four vehicles on one Crazyradio the plots' log blocks (the presets' 20 variables every
+// 20 ms: four packets per vehicle) no longer fit the downlink next to the setpoints; the
+// vehicles' queues then fill and the status block arrives seconds late, so the table would show
+// what they did long ago. Measured on the built-in swarm: 8 vehicles lose their status at 20 and
+// 40 ms and keep it at 60 ms, so each vehicle on the busiest channel costs 8 ms of period.
+uint16_t telemetryPeriodFor(std::size_t busiest_channel, uint16_t asked_ms) {
+    constexpr std::size_t kFullRateVehicles = 4;
+    constexpr std::size_t kPerVehicle_ms = 8;
+    if (busiest_channel <= kFullRateVehicles) {
+        return asked_ms;
+    }
+    return static_cast<uint16_t>(std::max<std::size_t>(asked_ms, kPerVehicle_ms * busiest_channel));
 }
 
 std::filesystem::path defaultCacheDir() {
@@ -215,6 +230,7 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
         c.roster.vehicles.push_back(v);
     }
     c.dongles = {emulated_};
+    c.telemetry_period_ms = telemetryPeriodFor(sim_->vehicleCount(), c.telemetry_period_ms);
     station_ = std::make_unique<ns::station::Station>(c);
 
     auto push = std::make_unique<ns::station::PushMocapSource>("simulator");
@@ -255,12 +271,19 @@ void ConsoleSession::openReal(const ns::station::Roster& roster) {
     c.roster = roster;
     // One Crazyradio per radio channel in use (the swarm radio gives each channel a dongle).
     std::set<int> channels;
+    std::map<int, std::size_t> per_channel;
     for (const auto* v : roster.enabled()) {
         const ns::radio::Uri uri = ns::radio::parseUri(v->uri);
         if (uri.isRadio()) {
             channels.insert(uri.channel);
+            ++per_channel[uri.channel];
         }
     }
+    std::size_t busiest = 0;
+    for (const auto& [channel, n] : per_channel) {
+        busiest = std::max(busiest, n);
+    }
+    c.telemetry_period_ms = telemetryPeriodFor(busiest, c.telemetry_period_ms);
     for (std::size_t k = 0; k < channels.size(); ++k) {
         c.dongles.push_back(ns::radio::CrazyradioUsb::open(static_cast<unsigned>(k)));
     }

@@ -226,6 +226,13 @@ void MainWindow::buildActions() {
 
     swarm_menu_->addSeparator();
     swarm_menu_->addAction(tr("E-STOP all (Space / Esc)"), this, &MainWindow::emergencyStopAll);
+    // After an e-stop the vehicles are locked until they reboot (docs/station.md).
+    QAction* reboot = swarm_menu_->addAction(tr("Reboot"), this, &MainWindow::rebootTargets);
+    reboot->setShortcut(QKeySequence(Qt::Key_R));
+    reboot->setToolTip(tr("Reboot the selection, or every vehicle (R)"));
+    QAction* reboot_all = swarm_menu_->addAction(tr("Reboot all"), this, &MainWindow::rebootAll);
+    reboot_all->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_R));
+    tool_bar_->insertAction(tool_bar_->actions().value(6), reboot);
     file_menu_->addAction(tr("Quit"), QKeySequence::Quit, qApp, &QApplication::quit);
     view_menu_->addAction(tool_bar_->toggleViewAction());
     view_menu_->addSeparator();
@@ -369,8 +376,10 @@ void MainWindow::updateWarnings() {
     for (const auto& s : last_) {
         const auto st = toWidgetStatus(s);
         const QString n = ns::widgets::vehicleName(st);
-        if (st.link == ns::widgets::LinkHealth::Lost) {
-            warn << tr("%1 link lost").arg(n);
+        const ns::widgets::StatusAdvice advice = ns::widgets::adviseStatus(st, th);
+        if (advice.severity == ns::widgets::StatusSeverity::Critical) {
+            // Every vehicle in trouble, in the words of its row (what is wrong, what to do).
+            warn << QStringLiteral("%1: %2").arg(n, advice.text);
         }
         if (st.link != ns::widgets::LinkHealth::Connected) {
             continue;
@@ -440,6 +449,13 @@ void MainWindow::emergencyStopAll() {
     // First thing, before any GUI work: the station only queues the e-stop for the radio.
     track(station().emergencyStop({}), tr("E-STOP all"));
     Q_EMIT estopRequested();
+}
+
+void MainWindow::rebootTargets() {
+    track(station().reboot(targetNames()), tr("Reboot"));
+}
+void MainWindow::rebootAll() {
+    track(station().reboot({}), tr("Reboot all"));
 }
 
 void MainWindow::connectTargets() {

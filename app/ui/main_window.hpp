@@ -65,6 +65,8 @@ public Q_SLOTS:
     void refresh();  // poll the station's status now
     void emergencyStopAll();
     void connectTargets();
+    void rebootTargets();  // the selection, or every vehicle
+    void rebootAll();
     void takeoffTargets();
     void landTargets();
     void goToDialog();

@@ -90,6 +90,10 @@ ns::widgets::VehicleSnapshot toWidgetStatus(const ns::station::VehicleStatus& s)
     if (s.watchdog_state) {
         w.watchdog_state = *s.watchdog_state;
     }
+    if (s.report_age_s) {
+        w.report_age_ms = static_cast<float>(*s.report_age_s * 1e3);
+    }
+    w.rebooting = s.rebooting;
     return w;
 }
 

@@ -51,19 +51,17 @@ TEST_F(StatusAdviceOrder, AFaultComesBeforeAHazard) {
     s.flight_state = FlightState::Emergency;
     expectAdvice(s, StatusSeverity::Critical, "e-stopped — reset before flying");
     s.supervisor |= sb::kIsLocked;
-    expectAdvice(s, StatusSeverity::Critical, "locked — reboot");
+    expectAdvice(s, StatusSeverity::Critical, "locked — reboot (R)");
     s.connect_error = QStringLiteral("no ack");
     expectAdvice(s, StatusSeverity::Critical, "connect failed — no ack; press C to retry");
     s.link = LinkHealth::Lost;
-    expectAdvice(s, StatusSeverity::Critical, "link lost — check power and radio");
+    expectAdvice(s, StatusSeverity::Critical, "link lost — check power and radio, press C");
 }
 
 TEST_F(StatusAdviceOrder, HazardsInTheirOwnOrder) {
     VehicleSnapshot s = connected(FlightState::Flying);
     s.mocap_age_ms = 300.0f;  // stale, not lost
     expectAdvice(s, StatusSeverity::Warning, "mocap stale — check cameras");
-    s.watchdog_state = 1;
-    expectAdvice(s, StatusSeverity::Warning, "no setpoints — holding");
     s.latency_ms = 500.0f;
     expectAdvice(s, StatusSeverity::Warning, "high latency — fewer vehicles per radio");
     s.link_quality_pct = 30.0f;
@@ -132,6 +130,30 @@ TEST_F(StatusAdviceOrder, OnTheGroundAPositionIsNeededToTakeOff) {
     s.supervisor |= sb::kIsFlying;
     s.station_mode = StationMode::Hovering;
     expectAdvice(s, StatusSeverity::Ok, "flying");
+}
+
+// The vehicle's own word is gone, or it says it holds: red, and what to press.
+TEST_F(StatusAdviceOrder, SilenceAndTheWatchdogHoldAreCritical) {
+    VehicleSnapshot s = connected(FlightState::Flying);
+    s.report_age_ms = 200.0f;
+    expectAdvice(s, StatusSeverity::Ok, "flying");
+    s.watchdog_state = 1;
+    expectAdvice(s, StatusSeverity::Critical, "no setpoints — holding, then landing");
+    s.watchdog_state = 0;
+    s.report_age_ms = 2500.0f;
+    expectAdvice(s, StatusSeverity::Critical, "no reports for 2.5 s — press C to reconnect");
+    // Nothing known from the vehicle: the station's mode says it flies, so no "take off".
+    VehicleSnapshot blind;
+    blind.id = 2;
+    blind.link = LinkHealth::Connected;
+    blind.position_valid = true;
+    blind.station_mode = StationMode::Hovering;
+    expectAdvice(blind, StatusSeverity::Ok, "flying");
+    blind.station_mode = StationMode::Stopped;
+    expectAdvice(blind, StatusSeverity::Critical, "e-stopped — reboot (R) to fly again");
+    blind.station_mode = StationMode::Grounded;
+    blind.rebooting = true;
+    expectAdvice(blind, StatusSeverity::Info, "rebooting…");
 }
 
 }  // namespace

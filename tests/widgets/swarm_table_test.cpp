@@ -51,12 +51,12 @@ TEST_F(SwarmTableTest, AdviceNamesTheProblemAndWhatToDo) {
     {
         VehicleSnapshot s = healthy(1, FlightState::Flying);
         s.link = LinkHealth::Lost;
-        cases.push_back({s, "link lost — landing", StatusSeverity::Critical});
+        cases.push_back({s, "link lost — landing; press C to reconnect", StatusSeverity::Critical});
     }
     {
         VehicleSnapshot s = healthy(2, FlightState::Idle);
         s.supervisor |= sb::kIsLocked;
-        cases.push_back({s, "locked — reboot", StatusSeverity::Critical});
+        cases.push_back({s, "locked — reboot (R)", StatusSeverity::Critical});
     }
     {
         VehicleSnapshot s = healthy(3, FlightState::Flying);
@@ -83,7 +83,8 @@ TEST_F(SwarmTableTest, AdviceNamesTheProblemAndWhatToDo) {
     {
         VehicleSnapshot s = healthy(8, FlightState::Idle);
         s.link = LinkHealth::Lost;
-        cases.push_back({s, "link lost — check power and radio", StatusSeverity::Critical});
+        cases.push_back(
+            {s, "link lost — check power and radio, press C", StatusSeverity::Critical});
     }
     {
         VehicleSnapshot s = healthy(9, FlightState::Flying);
@@ -124,12 +125,12 @@ TEST_F(SwarmTableTest, TheStationsSideChangesTheAdvice) {
     s.station_mode = StationMode::LinkLost;
     auto a = adviseStatus(s);
     EXPECT_EQ(a.severity, StatusSeverity::Critical);
-    EXPECT_EQ(a.text, QStringLiteral("link lost — landing"));
+    EXPECT_EQ(a.text, QStringLiteral("link lost — landing; press C to reconnect"));
     // The vehicle's watchdog: holding, then landing on its own.
     s = healthy(1, FlightState::Flying);
     s.station_mode = StationMode::Hovering;
     s.watchdog_state = 1;
-    EXPECT_EQ(adviseStatus(s).severity, StatusSeverity::Warning);
+    EXPECT_EQ(adviseStatus(s).severity, StatusSeverity::Critical);
     EXPECT_TRUE(adviseStatus(s).text.contains(QStringLiteral("holding")));
     s.watchdog_state = 2;
     EXPECT_EQ(adviseStatus(s).severity, StatusSeverity::Critical);

@@ -84,7 +84,22 @@ bool isAirborne(const VehicleSnapshot& s) {
     if (s.flight_state_known) {
         return ns::isAirborne(s.flight_state);  // this overload hides the core one
     }
-    return s.supervisor_known && (s.supervisor & sb::kIsFlying) != 0;
+    if (s.supervisor_known) {
+        return (s.supervisor & sb::kIsFlying) != 0;
+    }
+    // No word from the vehicle: what the station does with it is the best guess.
+    switch (s.station_mode) {
+        case StationMode::TakingOff:
+        case StationMode::Hovering:
+        case StationMode::Moving:
+        case StationMode::Landing:
+        case StationMode::Touchdown:
+        case StationMode::Manual:
+        case StationMode::LinkLost:
+            return true;
+        default:
+            return false;
+    }
 }
 
 QString supervisorText(uint16_t bits) {
@@ -131,20 +146,31 @@ using S = StatusSeverity;
 
 // What stops the vehicle flying until the operator acts: a lost link, a failed connect, and the
 // supervisor's and the state machine's own fault states.
-std::optional<StatusAdvice> faultAdvice(const VehicleSnapshot& s, bool air) {
+std::optional<StatusAdvice> faultAdvice(const VehicleSnapshot& s, const StatusThresholds& t,
+                                        bool air) {
     const uint16_t sup = s.supervisor_known ? s.supervisor : 0;
     if (s.link == LinkHealth::Lost || s.station_mode == StationMode::LinkLost) {
         // The onboard setpoint timeout lands a vehicle that stops hearing from us.
         return StatusAdvice{S::Critical, air || s.station_mode == StationMode::LinkLost
-                                             ? tr("link lost — landing")
-                                             : tr("link lost — check power and radio")};
+                                             ? tr("link lost — landing; press C to reconnect")
+                                             : tr("link lost — check power and radio, press C")};
+    }
+    if (s.link == LinkHealth::Connected && s.connect_stage.isEmpty() && !s.rebooting &&
+        s.report_age_ms && *s.report_age_ms >= t.report_stale_ms) {
+        // Acks, but no telemetry: the row would show what the vehicle did a while ago.
+        return StatusAdvice{S::Critical, tr("no reports for %1 s — press C to reconnect")
+                                             .arg(*s.report_age_ms / 1000.0f, 0, 'f', 1)};
     }
     if (!s.connect_error.isEmpty()) {
         return StatusAdvice{S::Critical,
                             tr("connect failed — %1; press C to retry").arg(s.connect_error)};
     }
+    // E-stopped and still in the air: the e-stop did not reach it (airborneAdvice says so).
+    if (s.station_mode == StationMode::Stopped && !air) {
+        return StatusAdvice{S::Critical, tr("e-stopped — reboot (R) to fly again")};
+    }
     if (sup & sb::kIsLocked) {
-        return StatusAdvice{S::Critical, tr("locked — reboot")};
+        return StatusAdvice{S::Critical, tr("locked — reboot (R)")};
     }
     if (s.flight_state_known && s.flight_state == FlightState::Emergency) {
         return StatusAdvice{S::Critical, tr("e-stopped — reset before flying")};
@@ -169,6 +195,10 @@ std::optional<StatusAdvice> hazardAdvice(const VehicleSnapshot& s, const StatusT
     if (air && s.watchdog_state == 2) {
         return StatusAdvice{S::Critical, tr("no setpoints — landing on its own")};
     }
+    if (air && s.watchdog_state == 1) {
+        // The hold lasts until cmdrWdt.landTmo, then it lands: as urgent as the landing.
+        return StatusAdvice{S::Critical, tr("no setpoints — holding, then landing")};
+    }
     if (known(s.mocap_age_ms) && s.mocap_age_ms >= t.mocap_age_lost_ms) {
         return air ? StatusAdvice{S::Critical, tr("mocap lost — landing")}
                    : StatusAdvice{S::Warning, tr("no mocap — check markers and cameras")};
@@ -185,9 +215,6 @@ std::optional<StatusAdvice> hazardAdvice(const VehicleSnapshot& s, const StatusT
             return StatusAdvice{S::Warning, tr("high latency — fewer vehicles per radio")};
         }
     }
-    if (air && s.watchdog_state == 1) {
-        return StatusAdvice{S::Warning, tr("no setpoints — holding")};
-    }
     if (known(s.mocap_age_ms) && s.mocap_age_ms >= t.mocap_age_warn_ms) {
         return StatusAdvice{S::Warning, tr("mocap stale — check cameras")};
     }
@@ -196,6 +223,9 @@ std::optional<StatusAdvice> hazardAdvice(const VehicleSnapshot& s, const StatusT
 
 // Not (yet) connected: what the connect sequence is doing, or that it has not started.
 std::optional<StatusAdvice> connectionAdvice(const VehicleSnapshot& s) {
+    if (s.rebooting) {
+        return StatusAdvice{S::Info, tr("rebooting…")};
+    }
     if (s.link == LinkHealth::Connecting) {
         return StatusAdvice{S::Info, s.connect_stage.isEmpty()
                                          ? tr("connecting…")
@@ -241,7 +271,7 @@ StatusAdvice groundAdvice(const VehicleSnapshot& s) {
 
 StatusAdvice adviseStatus(const VehicleSnapshot& s, const StatusThresholds& t) {
     const bool air = isAirborne(s);
-    if (auto advice = faultAdvice(s, air)) {
+    if (auto advice = faultAdvice(s, t, air)) {
         return *advice;
     }
     if (auto advice = hazardAdvice(s, t, air)) {

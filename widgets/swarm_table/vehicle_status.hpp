@@ -6,6 +6,7 @@
 #include <QString>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 // FlightStateMachine has a member named emit, which Qt's keyword macro would rewrite; keep this
 // header usable from code that has Qt keywords on.
@@ -56,6 +57,9 @@ struct VehicleSnapshot {
     QString connect_stage;    // while connecting: "parameter TOC 120/300"; empty otherwise
     QString connect_error;    // the connect failed: why
     int watchdog_state = -1;  // the vehicle's setpoint watchdog: 0 ok, 1 hold, 2 land; -1 unknown
+    // Since the vehicle last said anything (status telemetry, a watchdog line); none: never.
+    std::optional<float> report_age_ms;
+    bool rebooting = false;  // a reboot was sent, the station connects again after it
 };
 
 struct StatusThresholds {
@@ -65,6 +69,9 @@ struct StatusThresholds {
     float latency_warn_ms = 30.0f;
     float mocap_age_warn_ms = 100.0f;  // a few dropped frames
     float mocap_age_lost_ms = 500.0f;  // the pose failsafe will act
+    // The status telemetry comes every 100 ms: a second without it means the vehicle's word on
+    // what it does is gone (it rebooted, reset its logging, or the radio cannot carry it).
+    float report_stale_ms = 1000.0f;
 };
 
 enum class StatusSeverity : uint8_t { Ok, Info, Warning, Critical };
@@ -74,8 +81,9 @@ struct StatusAdvice {
     QString text;
 };
 
-// The most urgent problem wins: link, supervisor lock, e-stop, crash, battery, mocap, link
-// quality, connection state, then the normal state.
+// The most urgent problem wins: link, silence, supervisor lock, e-stop, crash, battery, watchdog,
+// mocap, link quality, connection state, then the normal state. Where the vehicle's own report
+// is missing the station's view (its pilot mode) says whether it is in the air.
 StatusAdvice adviseStatus(const VehicleSnapshot& s, const StatusThresholds& t = {});
 bool isAirborne(const VehicleSnapshot& s);
 QString vehicleName(const VehicleSnapshot& s);
