@@ -179,8 +179,10 @@ struct StationConfig {
     // The vehicles' cmdrWdt.landTmo: an outage longer than this has ended in a watchdog landing.
     double watchdog_land_s = 2.0;
     // A radio link without an ack for this long counts as lost, whatever the radio's own
-    // failure counting says (a stalled radio thread makes no failures to count).
-    double link_silence_s = 0.5;
+    // failure counting says (a stalled radio thread makes no failures to count). The vehicle's
+    // own radio timeout (1 s, docs/protocol.md) resets its logging then; shorter, a loaded
+    // machine's scheduling hiccups would count as outages.
+    double link_silence_s = 1.0;
     // A connected vehicle whose status telemetry is older than this is silent: it may have
     // rebooted or reset its logging; connect() starts it over.
     double report_stale_s = 1.0;
