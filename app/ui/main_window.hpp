@@ -72,6 +72,8 @@ public Q_SLOTS:
     void landAll();      // every vehicle, whatever is selected
     void requestQuit();  // File → Quit: closes the window (the quit guard may ask), then the app
     void connectTargets();
+    void rebootTargets();  // the selection, or every vehicle
+    void rebootAll();
     void takeoffTargets();
     void landTargets();
     void goToDialog();
