@@ -20,21 +20,6 @@ double wrapPi(double a) {
     return a - 3.14159265358979323846;
 }
 
-// Quintic coefficients for one axis: x(0) = x0, x'(0) = v0, x''(0) = a0, x(T) = x1, x'(T) =
-// x''(T) = 0.
-std::array<double, 6> quintic(double x0, double v0, double a0, double x1, double T) {
-    const double T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
-    const double d = x1 - x0;
-    std::array<double, 6> c{};
-    c[0] = x0;
-    c[1] = v0;
-    c[2] = 0.5 * a0;
-    c[3] = (20.0 * d - (12.0 * v0) * T - (3.0 * a0) * T2) / (2.0 * T3);
-    c[4] = (-30.0 * d + (16.0 * v0) * T + (3.0 * a0) * T2) / (2.0 * T4);
-    c[5] = (12.0 * d - (6.0 * v0) * T - a0 * T2) / (2.0 * T5);
-    return c;
-}
-
 // The general quintic: value, first and second derivative given at both ends.
 std::array<double, 6> hermite(double x0, double v0, double a0, double x1, double v1, double a1,
                               double T) {
@@ -48,6 +33,12 @@ std::array<double, 6> hermite(double x0, double v0, double a0, double x1, double
     c[4] = (-30.0 * d + (14.0 * v1 + 16.0 * v0) * T + (3.0 * a0 - 2.0 * a1) * T2) / (2.0 * T4);
     c[5] = (12.0 * d - (6.0 * v1 + 6.0 * v0) * T - (a0 - a1) * T2) / (2.0 * T5);
     return c;
+}
+
+// Quintic coefficients for one axis, coming to rest: x(0) = x0, x'(0) = v0, x''(0) = a0,
+// x(T) = x1, x'(T) = x''(T) = 0.
+std::array<double, 6> quintic(double x0, double v0, double a0, double x1, double T) {
+    return hermite(x0, v0, a0, x1, 0.0, 0.0, T);
 }
 
 void eval(const std::array<double, 6>& c, double t, double& x, double& v, double& a) {
