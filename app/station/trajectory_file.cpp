@@ -131,11 +131,12 @@ double PolyTrajectory::duration_s() const {
     for (const auto& p : pieces) {
         total += p.duration_s;
     }
-    return total;
+    return total * static_cast<double>(playback.time_scale);
 }
 
 ns::trajectory::Poly4dState PolyTrajectory::sample(double t_s) const {
-    return ns::trajectory::evalPoly4d(pieces, static_cast<float>(t_s));
+    return ns::trajectory::evalPoly4dPlayback(pieces, ns::trajectory::poly4dDuration(pieces),
+                                              playback, static_cast<float>(t_s));
 }
 
 std::string TrajectoryFileError::describe() const {

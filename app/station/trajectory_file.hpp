@@ -25,8 +25,11 @@ namespace ns::station {
 // Pieces in flight order, positions relative to wherever the file puts its origin.
 struct PolyTrajectory {
     std::vector<ns::crtp::Poly4dPiece> pieces;
+    // As a start would play it (time scale, reversed; station::asFlown sets it). A file's, or a
+    // generated, trajectory plays as it is.
+    ns::trajectory::Poly4dPlayback playback;
 
-    double duration_s() const;
+    double duration_s() const;  // of the playback: the pieces' sum times the time scale
     // As the vehicle evaluates it (core/trajectory/poly4d.hpp), t_s clamped to [0, duration].
     ns::trajectory::Poly4dState sample(double t_s) const;
     bool empty() const { return pieces.empty(); }

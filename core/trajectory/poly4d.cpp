@@ -46,6 +46,19 @@ Poly4dState evalPoly4d(std::span<const crtp::Poly4dPiece> pieces, float t_s) {
     return {};
 }
 
+Poly4dState evalPoly4dPlayback(std::span<const crtp::Poly4dPiece> pieces, float raw_duration_s,
+                               const Poly4dPlayback& how, float t_s) {
+    const float s = how.time_scale;
+    const float t = std::fmin(std::fmax(t_s, 0.0f), raw_duration_s * s) / s;  // piece time
+    Poly4dState out = evalPoly4d(pieces, how.reversed ? raw_duration_s - t : t);
+    const float k1 = (how.reversed ? -1.0f : 1.0f) / s;
+    const float k2 = 1.0f / (s * s);
+    out.v = out.v * k1;
+    out.a = out.a * k2;
+    out.yaw_rate_rad_s = out.yaw_rate_rad_s * k1;
+    return out;
+}
+
 float poly4dDuration(std::span<const crtp::Poly4dPiece> pieces) {
     float total = 0.0f;
     for (const crtp::Poly4dPiece& p : pieces) {

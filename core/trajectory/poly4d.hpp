@@ -30,4 +30,18 @@ Poly4dState evalPoly4d(std::span<const crtp::Poly4dPiece> pieces, float t_s);
 // Sum of the piece durations (whatever they are: callers check them).
 float poly4dDuration(std::span<const crtp::Poly4dPiece> pieces);
 
+// How a START_TRAJECTORY plays the pieces back: its time scale (> 1 slower: piece time
+// t / time_scale) and reversed (from the end back to the start).
+struct Poly4dPlayback {
+    float time_scale = 1.0f;
+    bool reversed = false;
+};
+
+// The pieces played back at t_s from the start, t_s clamped to [0, raw_duration_s × time_scale]:
+// d/dt of p(t / s) is p'/s, the second derivative p''/s², and reversed flips the first.
+// raw_duration_s is poly4dDuration(pieces), which the caller keeps (the planner evaluates every
+// tick). What the vehicle does past the end (at rest) is the caller's business.
+Poly4dState evalPoly4dPlayback(std::span<const crtp::Poly4dPiece> pieces, float raw_duration_s,
+                               const Poly4dPlayback& how, float t_s);
+
 }  // namespace ns::trajectory

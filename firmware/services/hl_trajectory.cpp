@@ -74,36 +74,22 @@ bool PiecewiseTrajectory::load(std::span<const crtp::Poly4dPiece> pieces,
     return true;
 }
 
-TrajectoryPoint PiecewiseTrajectory::evalRaw(float t_s) const {
-    // The evaluation the station's checks use too (core/trajectory/poly4d.hpp).
-    const trajectory::Poly4dState s =
-        trajectory::evalPoly4d(std::span<const crtp::Poly4dPiece>(pieces_.data(), n_), t_s);
-    TrajectoryPoint out;
-    out.p = s.p;
-    out.v = s.v;
-    out.a = s.a;
-    out.yaw = s.yaw_rad;
-    out.yaw_rate = s.yaw_rate_rad_s;
-    return out;
-}
-
 TrajectoryPoint PiecewiseTrajectory::eval(float t_s) const {
     if (n_ == 0) {
         return {};
     }
     const bool ended = !(t_s < total_s_);
-    const float t = std::fmin(std::fmax(t_s, 0.0f), total_s_) / scale_;  // piece time
-    TrajectoryPoint raw = evalRaw(reversed_ ? raw_total_s_ - t : t);
-    // d/dt of p(t / s) is p'/s, the second derivative p''/s²; reversed flips the first.
-    const float k1 = (reversed_ ? -1.0f : 1.0f) / scale_;
-    const float k2 = 1.0f / (scale_ * scale_);
+    // The playback the station's checks evaluate too (core/trajectory/poly4d.hpp).
+    const trajectory::Poly4dState s =
+        trajectory::evalPoly4dPlayback(std::span<const crtp::Poly4dPiece>(pieces_.data(), n_),
+                                       raw_total_s_, {scale_, reversed_}, t_s);
     TrajectoryPoint out;
-    out.p = rotateZ(raw.p, rot_) + shift_;
-    out.yaw = raw.yaw + rot_;
-    if (!ended) {
-        out.v = rotateZ(raw.v, rot_) * k1;
-        out.a = rotateZ(raw.a, rot_) * k2;
-        out.yaw_rate = raw.yaw_rate * k1;
+    out.p = rotateZ(s.p, rot_) + shift_;
+    out.yaw = s.yaw_rad + rot_;
+    if (!ended) {  // past the end the vehicle holds the last point at rest
+        out.v = rotateZ(s.v, rot_);
+        out.a = rotateZ(s.a, rot_);
+        out.yaw_rate = s.yaw_rate_rad_s;
     }
     return out;
 }

@@ -61,9 +61,6 @@ public:
     bool finished(float t_s) const { return t_s >= total_s_; }
 
 private:
-    // The piece polynomials in the uploaded frame, at piece time (unscaled), not reversed.
-    TrajectoryPoint evalRaw(float t_s) const;
-
     std::array<crtp::Poly4dPiece, kMaxPieces> pieces_{};
     std::size_t n_ = 0;
     float raw_total_s_ = 0.0f;  // sum of the piece durations

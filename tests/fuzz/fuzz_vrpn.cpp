@@ -5,16 +5,9 @@
 #include <cstdlib>
 
 #include "app/station/vrpn_protocol.hpp"
+#include "fuzz_file_common.hpp"
 
-namespace {
-
-void require(bool condition) {
-    if (!condition) {
-        std::abort();
-    }
-}
-
-}  // namespace
+using ns::fuzz::require;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     if (size == 0) {
