@@ -1,5 +1,7 @@
 #include "app/sim/natnet.hpp"
 
+#include "app/sim/natnet_commands.hpp"
+
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -123,40 +125,90 @@ std::optional<std::uint16_t> messageId(std::span<const std::uint8_t> packet) {
     return id;
 }
 
-std::vector<std::uint8_t> encodeFrame(const Frame& f) {
+namespace {
+
+void writeRigidBody(NatNetWriter& o, const RigidBody& r) {
+    o.i32(r.id);
+    o.f32(r.x);
+    o.f32(r.y);
+    o.f32(r.z);
+    o.f32(r.qx);
+    o.f32(r.qy);
+    o.f32(r.qz);
+    o.f32(r.qw);
+    o.f32(r.mean_error_m);
+    o.u16(r.tracked ? 0x01 : 0x00);
+}
+
+constexpr std::int32_t kRigidBodyBytes = 38;
+
+// An empty section: its count, and in 4.1 its byte count.
+void emptySection(NatNetWriter& o, StreamVersion v) {
+    o.i32(0);
+    if (v.sectionSizes()) {
+        o.i32(0);
+    }
+}
+
+RigidBody readRigidBody(In& in) {
+    RigidBody r;
+    r.id = in.i32();
+    r.x = in.f32();
+    r.y = in.f32();
+    r.z = in.f32();
+    r.qx = in.f32();
+    r.qy = in.f32();
+    r.qz = in.f32();
+    r.qw = in.f32();
+    r.mean_error_m = in.f32();
+    r.tracked = (in.u16() & 0x01) != 0;
+    return r;
+}
+
+// An empty section as emptySection() writes it; false when it is not.
+bool readEmptySection(In& in, StreamVersion v) {
+    const bool empty = in.i32() == 0;
+    return (!v.sectionSizes() || in.i32() == 0) && empty && in.ok();
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodeFrame(const Frame& f, StreamVersion v) {
     NatNetWriter o;
     o.i32(f.number);
-    o.i32(0);  // marker sets
-    o.i32(0);  // unlabelled ("other") markers
+    emptySection(o, v);  // marker sets
+    emptySection(o, v);  // unlabelled ("other") markers
     o.i32(static_cast<std::int32_t>(f.bodies.size()));
-    for (const RigidBody& r : f.bodies) {
-        o.i32(r.id);
-        o.f32(r.x);
-        o.f32(r.y);
-        o.f32(r.z);
-        o.f32(r.qx);
-        o.f32(r.qy);
-        o.f32(r.qz);
-        o.f32(r.qw);
-        o.f32(r.mean_error_m);
-        o.u16(r.tracked ? 0x01 : 0x00);
+    if (v.sectionSizes()) {
+        o.i32(static_cast<std::int32_t>(f.bodies.size()) * kRigidBodyBytes);
     }
-    o.i32(0);  // skeletons
-    o.i32(0);  // labelled markers
-    o.i32(0);  // force plates
-    o.i32(0);  // devices
-    o.u32(0);  // timecode
-    o.u32(0);  // timecode sub-frame
+    for (const RigidBody& r : f.bodies) {
+        writeRigidBody(o, r);
+    }
+    emptySection(o, v);  // skeletons
+    if (v.sectionSizes()) {
+        emptySection(o, v);  // assets
+    }
+    emptySection(o, v);  // labelled markers
+    emptySection(o, v);  // force plates
+    emptySection(o, v);  // devices
+    o.u32(0);            // timecode
+    o.u32(0);            // timecode sub-frame
     o.f64(f.timestamp_s);
     o.u64(f.exposure_us);
     o.u64(f.received_us);
     o.u64(f.transmit_us);
+    if (v.sectionSizes()) {
+        // Precision (PTP) timestamp: 0 s, 0 fraction, as Motive sends it for cameras without PTP.
+        o.u32(0);
+        o.u32(0);
+    }
     o.u16(0);  // frame params
     o.i32(0);  // end of data
     return wrap(kFrameOfData, o.b);
 }
 
-std::optional<Frame> decodeFrame(std::span<const std::uint8_t> packet) {
+std::optional<Frame> decodeFrame(std::span<const std::uint8_t> packet, StreamVersion v) {
     const auto id = messageId(packet);
     if (!id || *id != kFrameOfData) {
         return std::nullopt;
@@ -164,42 +216,22 @@ std::optional<Frame> decodeFrame(std::span<const std::uint8_t> packet) {
     In in(packet.subspan(4));
     Frame f;
     f.number = in.i32();
-    const std::int32_t marker_sets = in.i32();
-    for (std::int32_t i = 0; i < marker_sets && in.ok(); ++i) {
-        while (in.ok() && in.le(1) != 0) {
-        }
-        const std::int32_t n = in.i32();
-        if (n < 0 || static_cast<std::size_t>(n) > in.remaining() / 12) {
-            return std::nullopt;
-        }
-        in.skip(static_cast<std::size_t>(n) * 12);
-    }
-    const std::int32_t other = in.i32();
-    if (other < 0 || static_cast<std::size_t>(other) > in.remaining() / 12) {
+    if (!readEmptySection(in, v) || !readEmptySection(in, v)) {
         return std::nullopt;
     }
-    in.skip(static_cast<std::size_t>(other) * 12);
     const std::int32_t n = in.i32();
-    if (!in.ok() || n < 0 || static_cast<std::size_t>(n) > in.remaining() / 38) {
+    if (v.sectionSizes() && in.i32() != n * kRigidBodyBytes) {
+        return std::nullopt;
+    }
+    if (!in.ok() || n < 0 || static_cast<std::size_t>(n) > in.remaining() / kRigidBodyBytes) {
         return std::nullopt;
     }
     for (std::int32_t i = 0; i < n; ++i) {
-        RigidBody r;
-        r.id = in.i32();
-        r.x = in.f32();
-        r.y = in.f32();
-        r.z = in.f32();
-        r.qx = in.f32();
-        r.qy = in.f32();
-        r.qz = in.f32();
-        r.qw = in.f32();
-        r.mean_error_m = in.f32();
-        r.tracked = (in.u16() & 0x01) != 0;
-        f.bodies.push_back(r);
+        f.bodies.push_back(readRigidBody(in));
     }
-    // Only empty skeleton / marker / force-plate / device sections are understood here.
-    for (int section = 0; section < 4; ++section) {
-        if (in.i32() != 0) {
+    const int empty_sections = v.sectionSizes() ? 5 : 4;  // skeletons, [assets,] markers, ...
+    for (int section = 0; section < empty_sections; ++section) {
+        if (!readEmptySection(in, v)) {
             return std::nullopt;
         }
     }
@@ -209,9 +241,13 @@ std::optional<Frame> decodeFrame(std::span<const std::uint8_t> packet) {
     f.exposure_us = in.u64();
     f.received_us = in.u64();
     f.transmit_us = in.u64();
+    if (v.sectionSizes()) {
+        in.u32();
+        in.u32();
+    }
     in.u16();
     in.i32();
-    if (!in.ok()) {
+    if (!in.ok() || in.remaining() != 0) {
         return std::nullopt;
     }
     return f;
@@ -261,18 +297,24 @@ std::optional<ServerInfo> decodeServerInfo(std::span<const std::uint8_t> packet)
     return s;
 }
 
-std::vector<std::uint8_t> encodeModelDef(const std::vector<BodyDescription>& bodies) {
+std::vector<std::uint8_t> encodeModelDef(const std::vector<BodyDescription>& bodies,
+                                         StreamVersion v) {
     NatNetWriter o;
     o.i32(static_cast<std::int32_t>(bodies.size()));
     for (const BodyDescription& b : bodies) {
+        NatNetWriter d;
+        d.cstr(b.name);
+        d.i32(b.id);
+        d.i32(-1);  // no parent
+        d.f32(0.0f);
+        d.f32(0.0f);
+        d.f32(0.0f);
+        d.i32(0);  // markers (3.0+: positions and labels follow, 4.0+: names; none here)
         o.i32(1);  // rigid body
-        o.cstr(b.name);
-        o.i32(b.id);
-        o.i32(-1);  // no parent
-        o.f32(0.0f);
-        o.f32(0.0f);
-        o.f32(0.0f);
-        o.i32(0);  // markers (NatNet 3: positions and active labels follow; none)
+        if (v.sectionSizes()) {
+            o.i32(static_cast<std::int32_t>(d.b.size()));  // 4.1: each description's bytes
+        }
+        o.b.insert(o.b.end(), d.b.begin(), d.b.end());
     }
     return wrap(kModelDef, o.b);
 }
@@ -295,7 +337,20 @@ std::uint32_t parseIpv4(const std::string& text) {
 
 NatNetEmitter::NatNetEmitter(const NatNetConfig& config,
                              std::vector<natnet::BodyDescription> bodies)
-    : config_(config), bodies_(std::move(bodies)) {
+    : config_(config), state_(std::make_unique<natnet::NatNetServerState>()) {
+    state_->info.name = config.server_name;
+    state_->info.data_port = config.data_port;
+    state_->unicast = !config.multicast;
+    state_->stream = config.version;
+    state_->newest = config.version;
+    state_->frame_rate_hz = config.frame_rate_hz;
+    state_->bodies = std::move(bodies);
+    {
+        in_addr g{};
+        if (inet_pton(AF_INET, config.group.c_str(), &g) == 1) {
+            std::memcpy(state_->info.multicast_group.data(), &g, 4);
+        }
+    }
     const std::uint32_t iface = parseIpv4(config.interface_address);
     data_fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
     if (data_fd_ < 0) {
@@ -371,7 +426,22 @@ NatNetEmitter::~NatNetEmitter() {
 
 std::size_t NatNetEmitter::clientCount() const {
     std::lock_guard lock(mutex_);
-    return clients_.size();
+    return state_->clients.size();
+}
+
+natnet::StreamVersion NatNetEmitter::streamVersion() const {
+    std::lock_guard lock(mutex_);
+    return state_->stream;
+}
+
+std::uint64_t NatNetEmitter::clockNowUsLocked() const {
+    if (last_send_ == std::chrono::steady_clock::time_point{}) {
+        return 0;
+    }
+    const auto since = std::chrono::steady_clock::now() - last_send_;
+    return last_transmit_us_ +
+           static_cast<std::uint64_t>(
+               std::chrono::duration_cast<std::chrono::microseconds>(since).count());
 }
 
 void NatNetEmitter::sendTo(const Dest& d, std::span<const std::uint8_t> bytes) {
@@ -387,18 +457,35 @@ void NatNetEmitter::sendTo(const Dest& d, std::span<const std::uint8_t> bytes) {
 }
 
 void NatNetEmitter::send(const natnet::Frame& frame) {
-    const std::vector<std::uint8_t> bytes = natnet::encodeFrame(frame);
-    for (const Dest& d : fixed_) {
-        sendTo(d, bytes);
-    }
-    std::vector<Dest> clients;
+    std::vector<std::pair<Dest, natnet::StreamVersion>> clients;
+    natnet::StreamVersion stream;
     {
         std::lock_guard lock(mutex_);
-        last_frame_ = bytes;
-        clients = clients_;
+        const auto now = std::chrono::steady_clock::now();
+        natnet::expireNatNetClients(*state_, now, config_.client_timeout);
+        state_->last_frame = frame;
+        last_transmit_us_ = frame.transmit_us;
+        last_send_ = now;
+        stream = state_->stream;
+        for (const natnet::UnicastClient& c : state_->clients) {
+            clients.push_back({Dest{c.at.addr_be, c.at.port_be}, c.version});
+        }
     }
-    for (const Dest& d : clients) {
-        sendTo(d, bytes);
+    // Encoded once per version in use (a 3.1 client beside 4.1 ones gets its own layout).
+    std::vector<std::pair<natnet::StreamVersion, std::vector<std::uint8_t>>> encoded;
+    const auto bytesFor = [&](natnet::StreamVersion v) -> const std::vector<std::uint8_t>& {
+        for (const auto& [version, bytes] : encoded) {
+            if (version == v) {
+                return bytes;
+            }
+        }
+        return encoded.emplace_back(v, natnet::encodeFrame(frame, v)).second;
+    };
+    for (const Dest& d : fixed_) {
+        sendTo(d, bytesFor(stream));
+    }
+    for (const auto& [d, version] : clients) {
+        sendTo(d, bytesFor(version));
     }
     ++sent_;
 }
@@ -418,48 +505,12 @@ void NatNetEmitter::commandLoop() {
             continue;
         }
         const std::span<const std::uint8_t> msg(buf.data(), static_cast<std::size_t>(n));
-        const std::uint16_t id = static_cast<std::uint16_t>(msg[0] | msg[1] << 8);
-        const Dest client{from.sin_addr.s_addr, from.sin_port};
         std::vector<std::uint8_t> answer;
-        switch (id) {
-            case natnet::kConnect: {
-                natnet::ServerInfo info;
-                info.name = config_.server_name;
-                info.data_port = config_.data_port;
-                info.multicast = config_.multicast;
-                in_addr g{};
-                if (inet_pton(AF_INET, config_.group.c_str(), &g) == 1) {
-                    std::memcpy(info.multicast_group.data(), &g, 4);
-                }
-                answer = natnet::encodeServerInfo(info);
-                std::lock_guard lock(mutex_);
-                bool known = false;
-                for (const Dest& d : clients_) {
-                    known = known || d == client;
-                }
-                if (!known && clients_.size() < 16) {
-                    clients_.push_back(client);
-                }
-                break;
-            }
-            case natnet::kRequestModelDef:
-                answer = natnet::encodeModelDef(bodies_);
-                break;
-            case natnet::kRequestFrame: {
-                std::lock_guard lock(mutex_);
-                answer = last_frame_;
-                break;
-            }
-            case natnet::kDisconnect: {
-                std::lock_guard lock(mutex_);
-                std::erase(clients_, client);
-                break;
-            }
-            case natnet::kKeepAlive:
-                break;
-            default:
-                answer = natnet::encodeMessage(natnet::kUnrecognized, {});
-                break;
+        {
+            std::lock_guard lock(mutex_);
+            answer = natnet::answerNatNetCommand(
+                *state_, msg, natnet::ClientEndpoint{from.sin_addr.s_addr, from.sin_port},
+                std::chrono::steady_clock::now(), clockNowUsLocked());
         }
         if (!answer.empty()) {
             ::sendto(command_fd_, answer.data(), answer.size(), MSG_DONTWAIT,

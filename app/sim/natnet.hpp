@@ -1,26 +1,33 @@
 #pragma once
-// Motion-capture frames in OptiTrack NatNet form (Motive's streaming protocol, bitstream version
-// 3.1), so the ground station's NatNet client runs its real code path against the simulator.
+// Motion-capture frames in OptiTrack NatNet form (Motive's streaming protocol), so the ground
+// station's NatNet client runs its real code path against the simulator. Bitstream 4.1 by
+// default (what Motive 3 streams), 3.1 when a client asks for it; docs/mocap-natnet.md.
 //
 // Every NatNet packet: uint16 message id, uint16 payload bytes, payload (little endian).
-// Frame of data (id 7), what we emit per mocap frame:
-//   int32 frame number; int32 marker sets (0); int32 unlabelled markers (0);
-//   int32 rigid bodies, each: int32 id, float x y z (m), float qx qy qz qw, float mean error (m),
-//                             int16 params (bit 0: tracked in this frame);
-//   int32 skeletons (0); int32 labelled markers (0); int32 force plates (0); int32 devices (0);
+// Frame of data (id 7), what we emit per mocap frame (4.1 adds the [bytes] fields):
+//   int32 frame number; int32 marker sets (0) [int32 bytes]; int32 unlabelled markers (0)
+//   [bytes]; int32 rigid bodies [bytes], each: int32 id, float x y z (m), float qx qy qz qw,
+//   float mean error (m), int16 params (bit 0: tracked in this frame); int32 skeletons (0)
+//   [bytes]; 4.1: int32 assets (0), int32 bytes; int32 labelled markers (0) [bytes]; int32 force
+//   plates (0) [bytes]; int32 devices (0) [bytes];
 //   uint32 timecode, uint32 timecode sub-frame; double timestamp (s);
 //   uint64 mid-exposure, camera-data-received and transmit timestamps (µs, server clock);
-//   int16 frame params (bit 0 recording, bit 1 tracked models changed); int32 end of data (0).
+//   4.1: uint32 precision timestamp seconds, uint32 fraction; int16 frame params (bit 0
+//   recording, bit 1 tracked models changed); int32 end of data (0).
 // Coordinates as Motive streams them with "Up axis: Z": z up, metres, the quaternion of the
 // rigid body (marker frame M) in the mocap frame I_V — q_mv, before any q_bm.
 //
-// The command port answers the client's connect (id 0 → server info, id 1), model definition
-// request (4 → 5, one rigid body "cf<id>" per vehicle), frame request (6 → 7) and disconnect
-// (9); anything else gets "unrecognized request" (100). A client that connects is also sent
-// every frame at its address (unicast), besides the multicast group and configured addresses.
+// The command port answers as Motive does (natnet_commands.cpp): connect and discovery with
+// server info, model definitions, a frame request, echo (clock sync), the FrameRate and
+// Bitstream commands; anything else gets "unrecognized request" (100). In unicast mode a client
+// that connects or sends a keep-alive is sent every frame at its address until it disconnects
+// or is silent for `client_timeout`; in multicast mode nobody is registered (frames go to the
+// group only, so a client that reads both sockets does not get each frame twice).
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <span>
@@ -43,10 +50,27 @@ inline constexpr std::uint16_t kFrameOfData = 7;
 inline constexpr std::uint16_t kMessageString = 8;
 inline constexpr std::uint16_t kDisconnect = 9;
 inline constexpr std::uint16_t kKeepAlive = 10;
+inline constexpr std::uint16_t kDisconnectByTimeout = 11;
+inline constexpr std::uint16_t kEchoRequest = 12;
+inline constexpr std::uint16_t kEchoResponse = 13;
+inline constexpr std::uint16_t kDiscovery = 14;
 inline constexpr std::uint16_t kUnrecognized = 100;
 
-inline constexpr std::array<std::uint8_t, 4> kVersion{3, 1, 0, 0};  // NatNet bitstream
-inline constexpr std::uint64_t kClockHz = 1000000;                  // timestamps in µs
+// A NatNet bitstream version. The frame layouts this server writes: 3.0 .. 4.0 (one layout) and
+// 4.1 (section byte counts, assets, precision timestamp).
+struct StreamVersion {
+    std::uint8_t major = 4;
+    std::uint8_t minor = 1;
+    bool sectionSizes() const { return major > 4 || (major == 4 && minor >= 1); }
+    bool operator==(const StreamVersion&) const = default;
+};
+inline constexpr StreamVersion kDefaultVersion{4, 1};
+inline constexpr std::uint64_t kClockHz = 1000000;  // timestamps in µs
+// The payload of a full-size connect request as NaturalPoint's clients send it: "Ping" in a
+// 256-byte name field, then two 4-byte version fields; the version the client asks for is at
+// kConnectVersionOffset (the SDK's own server layout, docs/mocap-natnet.md).
+inline constexpr std::size_t kConnectPayloadBytes = 271;
+inline constexpr std::size_t kConnectVersionOffset = 265;
 
 struct RigidBody {
     std::int32_t id = 0;
@@ -68,7 +92,7 @@ struct Frame {
 struct ServerInfo {
     std::string name = "nanoswarm-sim";
     std::array<std::uint8_t, 4> app_version{0, 1, 0, 0};
-    std::array<std::uint8_t, 4> natnet_version = kVersion;
+    std::array<std::uint8_t, 4> natnet_version{kDefaultVersion.major, kDefaultVersion.minor, 0, 0};
     std::uint64_t clock_hz = kClockHz;
     std::uint16_t data_port = 1511;
     bool multicast = true;
@@ -80,11 +104,14 @@ struct BodyDescription {
     std::int32_t id = 0;
 };
 
-std::vector<std::uint8_t> encodeFrame(const Frame& f);
-std::optional<Frame> decodeFrame(std::span<const std::uint8_t> packet);
+std::vector<std::uint8_t> encodeFrame(const Frame& f, StreamVersion v = kDefaultVersion);
+// Frames with empty sections other than rigid bodies (what encodeFrame writes).
+std::optional<Frame> decodeFrame(std::span<const std::uint8_t> packet,
+                                 StreamVersion v = kDefaultVersion);
 std::vector<std::uint8_t> encodeServerInfo(const ServerInfo& s);
 std::optional<ServerInfo> decodeServerInfo(std::span<const std::uint8_t> packet);
-std::vector<std::uint8_t> encodeModelDef(const std::vector<BodyDescription>& bodies);
+std::vector<std::uint8_t> encodeModelDef(const std::vector<BodyDescription>& bodies,
+                                         StreamVersion v = kDefaultVersion);
 std::vector<std::uint8_t> encodeMessage(std::uint16_t id, std::span<const std::uint8_t> payload);
 // Message id of a packet whose length field matches; nullopt otherwise.
 std::optional<std::uint16_t> messageId(std::span<const std::uint8_t> packet);
@@ -104,7 +131,17 @@ struct NatNetConfig {
     std::string interface_address = "127.0.0.1";
     std::vector<std::string> unicast;  // extra destinations "host:port"
     std::string server_name = "nanoswarm-sim";
+    // The stream's version until a client's Bitstream command changes it; a unicast client
+    // gets the version its connect request asks for.
+    natnet::StreamVersion version = natnet::kDefaultVersion;
+    // A unicast client silent this long (no connect, keep-alive or request) is sent no more.
+    std::chrono::milliseconds client_timeout{5000};
+    float frame_rate_hz = 100.0f;  // the answer to the FrameRate command
 };
+
+namespace natnet {
+struct NatNetServerState;
+}
 
 class NatNetEmitter {
 public:
@@ -118,7 +155,8 @@ public:
     std::uint16_t commandPort() const { return command_port_; }
     std::uint64_t framesSent() const { return sent_.load(); }
     std::uint64_t sendErrors() const { return errors_.load(); }
-    std::size_t clientCount() const;
+    std::size_t clientCount() const;  // registered unicast clients
+    natnet::StreamVersion streamVersion() const;
     // The sockets (getsockname in tests; never read or write them). commandFd() < 0: none.
     int dataFd() const { return data_fd_; }
     int commandFd() const { return command_fd_; }
@@ -131,16 +169,18 @@ private:
     };
     void commandLoop();
     void sendTo(const Dest& d, std::span<const std::uint8_t> bytes);
+    // The server clock now: the last frame's transmit time plus the time since it was sent.
+    std::uint64_t clockNowUsLocked() const;
 
     NatNetConfig config_;
-    std::vector<natnet::BodyDescription> bodies_;
     int data_fd_ = -1;
     int command_fd_ = -1;
     std::uint16_t command_port_ = 0;
     std::vector<Dest> fixed_;
     mutable std::mutex mutex_;
-    std::vector<Dest> clients_;
-    std::vector<std::uint8_t> last_frame_;
+    std::unique_ptr<natnet::NatNetServerState> state_;   // under mutex_
+    std::uint64_t last_transmit_us_ = 0;                 // under mutex_
+    std::chrono::steady_clock::time_point last_send_{};  // under mutex_
     std::atomic<bool> running_{false};
     std::thread thread_;
     std::atomic<std::uint64_t> sent_{0};

@@ -132,7 +132,9 @@ void ServeEngine::openMocapOutputs(int n) {
             bodies.push_back({"cf" + std::to_string(radioAddress(i) & 0xFFu),
                               static_cast<std::int32_t>(radioAddress(i) & 0xFFu)});
         }
-        natnet_ = std::make_unique<NatNetEmitter>(config_.natnet, std::move(bodies));
+        NatNetConfig natnet = config_.natnet;
+        natnet.frame_rate_hz = static_cast<float>(config_.world.mocap.rate_hz);
+        natnet_ = std::make_unique<NatNetEmitter>(natnet, std::move(bodies));
     }
     if (config_.vrpn.enabled) {
         std::vector<natnet::BodyDescription> trackers;
@@ -286,6 +288,26 @@ void ServeEngine::noteUdpOwnerLocked(std::size_t i) {
     udp_owner_changes_[i] = changes;
 }
 
+namespace {
+
+std::uint64_t roundedMicroseconds(double t_s) {
+    return static_cast<std::uint64_t>(std::llround(std::max(0.0, t_s) * 1e6));
+}
+
+}  // namespace
+
+// Where Motive stamps a frame: mid-exposure when the cameras saw it, camera data received when
+// the PC had the images, transmit when the frame left. The simulator's mocap latency is the whole
+// exposure-to-transmit time (`due`); Motive's own solve (received to transmit) is a few
+// milliseconds of it, modelled as 2 ms or half the latency if that is less.
+void stampNatNetFrame(natnet::Frame& frame, double capture_s, double due_s) {
+    constexpr double kSolve_s = 0.002;
+    frame.timestamp_s = capture_s;
+    frame.exposure_us = roundedMicroseconds(capture_s);
+    frame.received_us = roundedMicroseconds(due_s - std::min(kSolve_s, 0.5 * (due_s - capture_s)));
+    frame.transmit_us = roundedMicroseconds(due_s);
+}
+
 void ServeEngine::tickLocked() {
     natnet::Frame frame;
     bool have_frame = false;
@@ -304,11 +326,15 @@ void ServeEngine::tickLocked() {
             rb.qz = f.pose.attitude_mv.z();
             rb.qw = f.pose.attitude_mv.w();
             rb.mean_error_m = 0.0002f;
-            rb.tracked = true;
+            rb.tracked = f.tracked;
+            if (!f.tracked) {
+                rb = natnet::RigidBody{.id = rb.id,
+                                       .qw = 0.0f,
+                                       .mean_error_m = 0.0f,
+                                       .tracked = false};  // Motive's zeros for a lost body
+            }
             if (!have_frame) {
-                frame.timestamp_s = f.capture_s;
-                frame.exposure_us = static_cast<std::uint64_t>(f.capture_s * 1e6);
-                frame.received_us = static_cast<std::uint64_t>(f.due_s * 1e6);
+                stampNatNetFrame(frame, f.capture_s, f.due_s);
             }
             // One body per vehicle and frame (the newest if two arrived in one tick).
             std::erase_if(frame.bodies, [&](const natnet::RigidBody& b) { return b.id == rb.id; });
@@ -320,7 +346,6 @@ void ServeEngine::tickLocked() {
     ++stats_.ticks;
     if (have_frame) {
         frame.number = ++natnet_frame_;
-        frame.transmit_us = static_cast<std::uint64_t>(vehicles_.front()->world().time_s() * 1e6);
         if (natnet_) {
             natnet_->send(frame);
             ++stats_.natnet_frames;
@@ -443,6 +468,13 @@ void ServeEngine::reboot(std::size_t i) {
     vehicles_.at(i)->reboot();
 }
 
+void ServeEngine::occlude(std::size_t i, double duration_s) {
+    std::lock_guard lock(mutex_);
+    if (i < vehicles_.size()) {
+        vehicles_[i]->occlude(duration_s);
+    }
+}
+
 void ServeEngine::setRadioCut(std::size_t i, bool cut) {
     if (i >= peer_ids_.size()) {
         return;
@@ -468,6 +500,7 @@ const char* kServeUsage =
     "                           [--channel C[,C...]] [--seed S] [--mocap-pose | --onboard-pose]\n"
     "                           [--natnet multicast|unicast|off] [--natnet-dest HOST:PORT]...\n"
     "                           [--natnet-command-port P] [--natnet-interface ADDR]\n"
+    "                           [--natnet-version 3.1|4.1]\n"
     "                           [--vrpn-port P] [--udp-owner-timeout S] [--set key=value]...\n"
     "  N vehicles (default 1) in real time until SIGINT/SIGTERM; vehicle i at\n"
     "  udp://ADDR:(P+i) (default 127.0.0.1:19850; P = 0 disables UDP) and as radio peer\n"
@@ -520,15 +553,42 @@ std::string natnetLine(const ServeConfig& c, const ServeEngine& engine) {
     for (const std::string& d : c.natnet.unicast) {
         to += (to.empty() ? "" : ", ") + d;
     }
-    if (c.natnet.command) {
+    if (c.natnet.command && !c.natnet.multicast) {
         to += std::string(to.empty() ? "" : ", ") + "clients that connect";
     }
     line += to.empty() ? "nobody" : to;
+    line += ", NatNet " + std::to_string(c.natnet.version.major) + "." +
+            std::to_string(c.natnet.version.minor);
     if (c.natnet.command) {
         line += "; command port " + c.natnet.interface_address + ":" +
                 std::to_string(engine.natnetCommandPort());
     }
     return line;
+}
+
+// One --natnet* option and its value into `n` (`mode`: multicast, unicast or off).
+void parseNatNetOption(const std::string& a, const std::string& value, NatNetConfig& n,
+                       std::string& mode) {
+    if (a == "--natnet") {
+        if (value != "multicast" && value != "unicast" && value != "off") {
+            throw std::invalid_argument("--natnet takes multicast, unicast or off");
+        }
+        mode = value;
+    } else if (a == "--natnet-dest") {
+        n.unicast.push_back(value);
+    } else if (a == "--natnet-command-port") {
+        n.command_port = static_cast<std::uint16_t>(parseNumber(a, value, 65535));
+        n.command = n.command_port != 0;
+    } else if (a == "--natnet-version") {
+        if (value != "3.1" && value != "4.1") {
+            throw std::invalid_argument("--natnet-version takes 3.1 or 4.1");
+        }
+        n.version = value == "3.1" ? natnet::StreamVersion{3, 1} : natnet::kDefaultVersion;
+    } else if (a == "--natnet-interface") {
+        n.interface_address = value;
+    } else {
+        throw std::invalid_argument("unknown option '" + a + "'");
+    }
 }
 
 }  // namespace
@@ -578,19 +638,9 @@ std::optional<ServeConfig> parseServeArgs(const std::vector<std::string>& args) 
             c.onboard_pose = onboard;
         } else if (a == "--udp-owner-timeout") {
             c.udp_owner_timeout_s = parseSeconds(a, value());
-        } else if (a == "--natnet") {
-            natnet_mode = value();
-            if (natnet_mode != "multicast" && natnet_mode != "unicast" && natnet_mode != "off") {
-                throw std::invalid_argument("--natnet takes multicast, unicast or off");
-            }
-        } else if (a == "--natnet-dest") {
-            c.natnet.unicast.push_back(value());
-        } else if (a == "--natnet-command-port") {
-            c.natnet.command_port = static_cast<std::uint16_t>(parseNumber(a, value(), 65535));
-            c.natnet.command = c.natnet.command_port != 0;
-        } else if (a == "--natnet-interface") {
-            c.natnet.interface_address = value();
-            interface_given = true;
+        } else if (a.starts_with("--natnet")) {
+            parseNatNetOption(a, value(), c.natnet, natnet_mode);
+            interface_given = interface_given || a == "--natnet-interface";
         } else if (a == "--vrpn-port") {
             c.vrpn.port = static_cast<std::uint16_t>(parseNumber(a, value(), 65535));
             c.vrpn.enabled = c.vrpn.port != 0;

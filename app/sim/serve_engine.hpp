@@ -138,6 +138,8 @@ public:
     // from it is lost on the air, as when it flies out of range or its radio dies. Its flight
     // stack runs on and its watchdogs act; false gives it back the air.
     void setRadioCut(std::size_t i, bool cut);
+    // Vehicle i's body unseen by the cameras for duration_s (SimVehicle::occlude).
+    void occlude(std::size_t i, double duration_s);
     // Called on the simulation thread for every NatNet frame (besides sending it).
     void onMocapFrame(std::function<void(const natnet::Frame&)> f);
 
@@ -167,6 +169,10 @@ private:
     std::chrono::steady_clock::time_point wall_start_{};
     ServeStats stats_;
 };
+
+// A NatNet frame's timestamps from a pose captured at capture_s and sent at due_s (sim time,
+// rounded to the µs of the stream's clock), where Motive stamps them.
+void stampNatNetFrame(natnet::Frame& frame, double capture_s, double due_s);
 
 // Grid position of vehicle i of n, spacing apart, rows along x.
 Vec3d serveStartPosition(int i, int n, double spacing_m);

@@ -1,5 +1,7 @@
 #include "app/sim/serve_vehicle.hpp"
 
+#include <algorithm>
+
 namespace ns::sim {
 
 void VehicleInbox::post(const crtp::Packet& packet, Transport from, bool broadcast) {
@@ -57,6 +59,11 @@ void SimVehicle::reboot() {
     boot();
 }
 
+void SimVehicle::occlude(double duration_s) {
+    occluded_from_s_ = world_.time_s();
+    occluded_until_s_ = world_.time_s() + std::max(0.0, duration_s);
+}
+
 void SimVehicle::step() {
     constexpr double kTick_s = 0.001;
     if (inbox_->takeRebootRequest()) {
@@ -69,8 +76,9 @@ void SimVehicle::step() {
 
     frames_.clear();
     while (auto f = world_.pollMocapStamped()) {
+        f->tracked = f->capture_s < occluded_from_s_ || f->capture_s >= occluded_until_s_;
         frames_.push_back(*f);
-        if (config_.onboard_pose) {
+        if (config_.onboard_pose && f->tracked) {
             router_->onExternalPose(f->pose);
         }
     }

@@ -95,6 +95,9 @@ public:
     // an e-stop lock is gone, the tables (and so the TOCs) are the same.
     void reboot();
     std::uint64_t boots() const { return boots_; }
+    // The cameras lose the body for `duration_s` from now (a hand in the way, a marker knocked
+    // off): its frames say "not tracked", and an onboard-pose vehicle gets no pose meanwhile.
+    void occlude(double duration_s);
 
     World& world() { return world_; }
     const World& world() const { return world_; }
@@ -133,6 +136,7 @@ private:
     bool heard_radio_ = false;
     Transport reply_transport_ = Transport::None;
     std::vector<StampedPose> frames_;
+    double occluded_from_s_ = 0.0, occluded_until_s_ = 0.0;  // world time, capture times
     std::uint64_t ticks_ = 0;
     std::uint64_t boots_ = 0;
 };

@@ -64,6 +64,7 @@ struct StampedPose {
     double capture_s = 0.0;
     double due_s = 0.0;  // when it reaches the vehicle
     PoseMeasurement pose;
+    bool tracked = true;  // false: the cameras did not see the body (SimVehicle::occlude)
 };
 
 enum class BumpShape : std::uint8_t { HalfSine, Rectangle };

@@ -88,6 +88,16 @@ void MocapSource::countIgnored() {
     ++stats_.ignored;
 }
 
+void MocapSource::countRepeated() {
+    std::lock_guard lock(mutex_);
+    ++stats_.repeated;
+}
+
+void MocapSource::countBackwards() {
+    std::lock_guard lock(mutex_);
+    ++stats_.backwards;
+}
+
 void MocapSource::setError(const std::string& why) {
     std::lock_guard lock(mutex_);
     stats_.last_error = why;
@@ -102,14 +112,32 @@ void MocapTracker::update(const MocapFrame& frame) {
     for (const RigidBodyPose& p : frame.bodies) {
         Body& b = bodies_[p.id];
         if (p.tracked) {
+            if (b.ever_tracked) {
+                noteTrackedInterval(b, p, frame.received);
+            }
             b.pose = p;
             b.seen = frame.received;
+            b.latency_s = frame.latency_s;
             b.ever_tracked = true;
             b.lost = false;
         } else if (!b.lost) {
             b.lost = true;
             ++b.lost_events;
         }
+    }
+}
+
+void MocapTracker::noteTrackedInterval(Body& b, const RigidBodyPose& p, Nanos received) {
+    const double dt_s = std::chrono::duration<double>(received - b.seen).count();
+    if (dt_s <= 0.0) {
+        return;
+    }
+    // The mean interval, not a mean of 1/dt, which explodes on poses that arrive in a burst.
+    b.interval_s = b.interval_s <= 0.0 ? dt_s : b.interval_s + (dt_s - b.interval_s) / 20.0;
+    b.rate_hz = 1.0 / b.interval_s;
+    const float reach_m = kJump_m + kJumpSpeed_m_s * static_cast<float>(dt_s);
+    if ((p.position_m - b.pose.position_m).norm() > reach_m) {
+        ++b.jumps;
     }
 }
 

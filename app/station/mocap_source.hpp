@@ -39,6 +39,9 @@ struct MocapFrame {
     uint64_t frame_number = 0;
     double timestamp_s = 0.0;  // the source's own clock (Motive: seconds since start)
     Nanos received{0};         // station clock when the frame arrived
+    // Exposure to leaving the mocap system, when the source tells (NatNet: transmit minus
+    // mid-exposure on the server's clock); the network's share is not in it.
+    std::optional<double> latency_s;
     std::vector<RigidBodyPose> bodies;
 
     const RigidBodyPose* find(int32_t id) const;
@@ -49,6 +52,8 @@ struct MocapStats {
     uint64_t malformed = 0;  // packets rejected by the decoder
     uint64_t ignored = 0;    // well-formed messages that are not frames (server info, ...)
     uint64_t dropped = 0;    // gaps in the frame numbers
+    uint64_t repeated = 0;   // a frame number again (both sockets, or a repeat): not delivered
+    uint64_t backwards = 0;  // a frame number from the past: counted and not delivered
     double rate_hz = 0.0;    // measured frame rate (running mean)
     std::optional<Nanos> last_frame_age;  // nullopt before the first frame
     std::string last_error;               // why the last packet was rejected / the socket failed
@@ -76,6 +81,8 @@ protected:
     void deliver(const MocapFrame& frame);
     void countMalformed(const std::string& why);
     void countIgnored();
+    void countRepeated();
+    void countBackwards();
     void setError(const std::string& why);
 
 private:
@@ -101,13 +108,23 @@ public:
         bool ever_tracked = false;
         uint64_t lost_events = 0;  // tracked -> lost transitions
         bool lost = true;
+        double rate_hz = 0.0;     // tracked poses per second (over the last ~20 of them)
+        double interval_s = 0.0;  // their mean interval
+        // Tracked poses further from the one before than a vehicle flies (kJump_m plus
+        // kJumpSpeed_m_s over the time between them): a marker swap, a reflection.
+        uint64_t jumps = 0;
+        std::optional<double> latency_s;  // the last tracked pose's MocapFrame::latency_s
     };
+    static constexpr float kJump_m = 0.05f;
+    static constexpr float kJumpSpeed_m_s = 5.0f;
     std::optional<Body> body(int32_t id, Nanos now) const;
     // Age of the body's last tracked pose; nullopt if never tracked.
     std::optional<Nanos> age(int32_t id, Nanos now) const;
     bool lost(int32_t id, Nanos now) const;
 
 private:
+    static void noteTrackedInterval(Body& b, const RigidBodyPose& p, Nanos received);
+
     Nanos lost_after_;
     mutable std::mutex mutex_;
     std::map<int32_t, Body> bodies_;

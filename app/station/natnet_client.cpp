@@ -149,6 +149,10 @@ void NatNetClient::stop() {
     if (thread_.joinable()) {
         thread_.join();
     }
+    if (command_fd_ >= 0) {
+        sendRequest(NatNetMessage::Disconnect);  // a unicast server stops streaming to us now
+    }
+    connected_ = false;
     if (data_fd_ >= 0) {
         ::close(data_fd_);
         data_fd_ = -1;
@@ -206,10 +210,24 @@ void NatNetClient::sendConnect() {
         setError("server address '" + config_.server_address + "' is not an IPv4 address");
         return;
     }
-    const auto msg = encodeNatNetConnect();
+    const auto msg = encodeNatNetConnect(config_.version.value_or(NatNetVersion{4, 1}));
     if (::sendto(command_fd_, msg.data(), msg.size(), 0, reinterpret_cast<sockaddr*>(&to),
                  sizeof to) < 0) {
         setError(std::string("send NAT_CONNECT: ") + std::strerror(errno));
+    }
+}
+
+void NatNetClient::sendPeriodic() {
+    if (command_fd_ < 0) {
+        return;
+    }
+    if (!connected_) {
+        sendConnect();
+    } else if (!config_.multicast) {
+        sendRequest(NatNetMessage::KeepAlive);
+    }
+    if (!config_.rigid_bodies.empty() && connected_ && modelDefinitions().empty()) {
+        sendRequest(NatNetMessage::RequestModelDef);  // names to streaming ids
     }
 }
 
@@ -224,11 +242,7 @@ void NatNetClient::loop() {
     no_frames_reported_ = false;
     while (running_) {
         if (config_.send_connect && std::chrono::steady_clock::now() >= next_connect) {
-            sendConnect();
-            if (!config_.rigid_bodies.empty() && command_fd_ >= 0 && serverInfo() &&
-                modelDefinitions().empty()) {
-                sendRequest(NatNetMessage::RequestModelDef);  // names to streaming ids
-            }
+            sendPeriodic();
             next_connect = std::chrono::steady_clock::now() + config_.keep_alive;
         }
         if (config_.send_connect && command_fd_ >= 0) {
@@ -259,8 +273,10 @@ void NatNetClient::loop() {
 void NatNetClient::checkAnswer(std::chrono::steady_clock::time_point first_connect) {
     const auto since = std::max(first_connect, last_heard_);
     if (!silence_reported_ && std::chrono::steady_clock::now() - since >= config_.answer_timeout) {
-        // Said once per silence; the connect goes on being repeated every keep_alive.
+        // Said once per silence; the connect goes on being repeated every keep_alive (the
+        // server may have restarted, with another stream version).
         silence_reported_ = true;
+        connected_ = false;
         setError(natNetNoAnswerText(config_));
         return;
     }
@@ -354,6 +370,10 @@ void NatNetClient::handleDatagram(std::span<const uint8_t> bytes, Nanos received
             return;
         case NatNetDecoded::Kind::ServerInfo: {
             std::lock_guard lock(version_mutex_);
+            if (!connected_) {
+                order_.reset();  // a new session: the server may count from 1 again
+            }
+            connected_ = true;
             server_ = d.server;
             if (!config_.version && d.server.nat_net_version[0] != 0) {
                 version_ = NatNetVersion{d.server.nat_net_version[0], d.server.nat_net_version[1]};
@@ -370,6 +390,10 @@ void NatNetClient::handleDatagram(std::span<const uint8_t> bytes, Nanos received
         case NatNetDecoded::Kind::Frame: {
             MocapFrame f = std::move(d.frame);
             f.received = received == Nanos{0} ? now() : received;
+            if (!inOrder(f)) {
+                return;
+            }
+            f.latency_s = serverLatency(d.info);
             for (RigidBodyPose& b : f.bodies) {
                 b = toZUp(b, config_.up_axis, config_.scale);
             }
@@ -381,6 +405,35 @@ void NatNetClient::handleDatagram(std::span<const uint8_t> bytes, Nanos received
         }
     }
     countIgnored();
+}
+
+std::optional<double> NatNetClient::serverLatency(const NatNetFrameInfo& info) const {
+    std::lock_guard lock(version_mutex_);
+    if (!server_ || !server_->connection || server_->connection->clock_hz == 0 ||
+        info.camera_mid_exposure == 0 || info.transmit < info.camera_mid_exposure) {
+        return std::nullopt;
+    }
+    return static_cast<double>(info.transmit - info.camera_mid_exposure) /
+           static_cast<double>(server_->connection->clock_hz);
+}
+
+bool NatNetClient::inOrder(const MocapFrame& frame) {
+    FrameOrder::Verdict verdict;
+    {
+        std::lock_guard lock(version_mutex_);
+        verdict = order_.check(frame.frame_number, frame.received);
+    }
+    switch (verdict) {
+        case FrameOrder::Verdict::New:
+            return true;
+        case FrameOrder::Verdict::Repeat:
+            countRepeated();
+            return false;
+        case FrameOrder::Verdict::Backwards:
+            countBackwards();
+            return false;
+    }
+    return false;
 }
 
 RigidBodyPose NatNetClient::toZUp(const RigidBodyPose& pose, UpAxis axis, double scale) {

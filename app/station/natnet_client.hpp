@@ -3,10 +3,14 @@
 // 239.255.42.99:1511) or unicast, rigid bodies by streaming id. Plain POSIX sockets on a thread
 // of its own (Qt Network is not needed for two UDP sockets).
 //
-// The client sends NAT_CONNECT to the server's command port (1510) at start and every
-// `keep_alive` after (unicast servers stream to clients that keep asking; multicast servers
-// answer with NAT_SERVERINFO, which tells the stream version). Frames are accepted on the data
-// socket and, for servers that answer on the command socket, there too.
+// The client sends a full-size NAT_CONNECT to the server's command port (1510) at start and
+// every `keep_alive` until the server answers with NAT_SERVERINFO (which tells the stream
+// version), then, in unicast mode, NAT_KEEPALIVE every `keep_alive` (a unicast server streams
+// to clients that keep talking); after a silence of `answer_timeout` it connects again, and
+// stop() says NAT_DISCONNECT. Frames are accepted on the data socket and, for servers that
+// answer on the command socket, there too: a frame number seen already (the same frame on both
+// sockets) or one from the past is counted and dropped (frame_order.hpp), so every frame is
+// delivered once and poses never step back.
 //
 // Only the configured server is heard (docs/security.md): frames are taken from datagrams whose
 // source address is `server_address`, server info only from server_address:command_port (the port
@@ -26,6 +30,7 @@
 
 #include <netinet/in.h>
 
+#include "app/station/frame_order.hpp"
 #include "app/station/mocap_source.hpp"
 #include "app/station/natnet_protocol.hpp"
 #include "app/station/roster.hpp"
@@ -42,7 +47,7 @@ struct NatNetClientConfig {
     uint16_t data_port = 1511;
     uint16_t command_port = 1510;
     std::optional<NatNetVersion> version;  // nullopt: from the server, else detected per frame
-    bool send_connect = true;              // NAT_CONNECT at start and as keep-alive
+    bool send_connect = true;              // NAT_CONNECT, keep-alive and disconnect
     std::chrono::milliseconds keep_alive{1000};
     // Motive's "Up Axis" streaming setting. Y-up streams are turned into our z-up frame by a
     // +90° rotation about x (positions and attitudes).
@@ -85,6 +90,8 @@ public:
     std::vector<NatNetBodyName> modelDefinitions() const;
     // Datagrams dropped because they did not come from the configured server.
     uint64_t foreignDatagrams() const { return foreign_.load(); }
+    // Whether the server answered the connect (and has not gone silent since).
+    bool connected() const { return connected_.load(); }
 
     // One datagram through the decoder and into the handler, as if it had arrived (also what
     // the receive thread does): stamped with `received`, or now() when 0. The simulator's
@@ -98,6 +105,12 @@ private:
     void loop();
     void sendConnect();
     void sendRequest(NatNetMessage id);
+    // Connect until the server answers, then keep-alive (unicast); due every keep_alive.
+    void sendPeriodic();
+    // Exposure to transmit by the server's clock, once its server info gave the clock's rate.
+    std::optional<double> serverLatency(const NatNetFrameInfo& info) const;
+    // False for a frame seen already or from the past (counted).
+    bool inOrder(const MocapFrame& frame);
     // Named rigid bodies renumbered to the vehicles' ids (rigid_bodies); others kept.
     void renumber(MocapFrame& frame) const;
     // The "no answer" line when the server has been silent for answer_timeout, and the "no
@@ -116,6 +129,7 @@ private:
     uint32_t last_stranger_be_ = 0;  // receive thread only: whom the last error line named
     uint16_t last_stranger_port_be_ = 0;
     std::atomic<bool> running_{false};
+    std::atomic<bool> connected_{false};
     std::thread thread_;
     // Receive thread: when the server was last heard from (any datagram of its own); the
     // steady clock's epoch until then.
@@ -130,6 +144,7 @@ private:
     std::optional<NatNetVersion> version_;
     std::optional<NatNetServerInfo> server_;
     std::optional<std::vector<NatNetBodyName>> models_;  // from NAT_MODELDEF
+    FrameOrder order_;                                   // under version_mutex_
 };
 
 }  // namespace ns::station

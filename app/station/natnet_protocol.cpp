@@ -1,6 +1,7 @@
 #include "app/station/natnet_protocol.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -377,6 +378,16 @@ void decodeModelDef(NatNetReader& r, const NatNetVersion& v, NatNetDecoded& out)
     }
 }
 
+// The fields after the sender description: clock frequency, data port, multicast flag, group.
+NatNetServerConnection serverConnection(std::span<const uint8_t> b) {
+    NatNetServerConnection c;
+    std::memcpy(&c.clock_hz, b.data(), 8);
+    std::memcpy(&c.data_port, b.data() + 8, 2);
+    c.multicast = b[10] != 0;
+    std::memcpy(c.multicast_group.data(), b.data() + 11, 4);
+    return c;
+}
+
 }  // namespace
 
 std::string toString(const NatNetVersion& v) {
@@ -427,6 +438,10 @@ NatNetDecoded decodeNatNet(std::span<const uint8_t> datagram, const NatNetVersio
                         datagram.data() + kNatNetHeaderBytes + 256, 4);
             std::memcpy(out.server.nat_net_version.data(),
                         datagram.data() + kNatNetHeaderBytes + 260, 4);
+            if (payload >= kNatNetServerInfoBytes + kNatNetServerConnectionBytes) {
+                out.server.connection =
+                    serverConnection(datagram.subspan(kNatNetHeaderBytes + kNatNetServerInfoBytes));
+            }
             out.kind = NatNetDecoded::Kind::ServerInfo;
             return out;
         }
@@ -457,9 +472,13 @@ std::vector<uint8_t> encodeNatNetRequest(NatNetMessage id, std::span<const uint8
     return out;
 }
 
-std::vector<uint8_t> encodeNatNetConnect() {
-    static constexpr uint8_t kPing[] = {'P', 'i', 'n', 'g', 0};
-    return encodeNatNetRequest(NatNetMessage::Connect, kPing);
+std::vector<uint8_t> encodeNatNetConnect(NatNetVersion requested) {
+    std::array<uint8_t, kNatNetConnectPayloadBytes> payload{};
+    static constexpr char kPing[] = "Ping";
+    std::memcpy(payload.data(), kPing, 4);
+    payload[kNatNetConnectVersionOffset] = requested.major;
+    payload[kNatNetConnectVersionOffset + 1] = requested.minor;
+    return encodeNatNetRequest(NatNetMessage::Connect, payload);
 }
 
 }  // namespace ns::station

@@ -27,6 +27,7 @@
 // reason naming the field; it never crashes.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -47,6 +48,10 @@ enum class NatNetMessage : uint16_t {
     MessageString = 8,
     Disconnect = 9,
     KeepAlive = 10,
+    DisconnectByTimeout = 11,
+    EchoRequest = 12,
+    EchoResponse = 13,
+    Discovery = 14,
     UnrecognizedRequest = 100,
 };
 
@@ -69,10 +74,20 @@ inline constexpr std::size_t kNatNetServerInfoBytes =
     264;  // name[256], app version, NatNet version
 inline constexpr std::size_t kNatNetMaxNameBytes = 256;
 
+// What NatNet 3+ servers add after the sender description (279 bytes in all): how they stream.
+struct NatNetServerConnection {
+    uint64_t clock_hz = 0;  // the high-resolution timestamps' ticks per second
+    uint16_t data_port = 0;
+    bool multicast = false;
+    std::array<uint8_t, 4> multicast_group{};
+};
+inline constexpr std::size_t kNatNetServerConnectionBytes = 8 + 2 + 1 + 4;
+
 struct NatNetServerInfo {
     std::string application;
     std::array<uint8_t, 4> application_version{};
     std::array<uint8_t, 4> nat_net_version{};
+    std::optional<NatNetServerConnection> connection;  // absent from older servers' answers
 };
 
 struct NatNetFrameInfo {
@@ -111,7 +126,11 @@ NatNetDecoded decodeNatNet(std::span<const uint8_t> datagram, const NatNetVersio
 
 // Client requests (to the server's command port): [id][size][payload].
 std::vector<uint8_t> encodeNatNetRequest(NatNetMessage id, std::span<const uint8_t> payload = {});
-// NAT_CONNECT as the SDK clients send it: "Ping\0" (servers answer NAT_SERVERINFO).
-std::vector<uint8_t> encodeNatNetConnect();
+// NAT_CONNECT as NaturalPoint's clients send it: 271 payload bytes, "Ping" in a 256-byte name
+// field and the bitstream version the client asks for at byte 265 (servers answer
+// NAT_SERVERINFO; a server that cannot stream that version answers with its own).
+inline constexpr std::size_t kNatNetConnectPayloadBytes = 271;
+inline constexpr std::size_t kNatNetConnectVersionOffset = 265;
+std::vector<uint8_t> encodeNatNetConnect(NatNetVersion requested = NatNetVersion{4, 1});
 
 }  // namespace ns::station

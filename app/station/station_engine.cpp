@@ -243,6 +243,11 @@ void StationEngine::noteWatchdogLine(StationVehicle& v, const std::string& line)
     if (state) {
         v.latest["cmdrWdt.state"] = {*state, seconds()};
     }
+    // "EVT: pose lost, levelling out and descending" (firmware/crtp_router.cpp): the failsafe
+    // flies now, before the next status sample says so.
+    if (line.rfind("EVT: pose lost", 0) == 0) {
+        v.latest["fsm.failsafe"] = {1.0, seconds()};
+    }
 }
 
 void StationEngine::makeServices() {
@@ -442,6 +447,17 @@ void StationEngine::publishStatus() {
     status_ = std::move(out);
 }
 
+MocapHealth mocapHealth(const MocapTracker::Body& body, double link_latency_ms) {
+    MocapHealth h;
+    h.rate_hz = body.lost ? 0.0 : body.rate_hz;
+    h.occlusions = body.lost_events;
+    h.jumps = body.jumps;
+    if (body.latency_s) {
+        h.latency_ms = *body.latency_s * 1e3 + link_latency_ms;
+    }
+    return h;
+}
+
 VehicleStatus StationEngine::statusOf(const StationVehicle& v, Nanos n) const {
     VehicleStatus s;
     s.index = v.index;
@@ -477,6 +493,9 @@ VehicleStatus StationEngine::statusOf(const StationVehicle& v, Nanos n) const {
     if (auto b = v.value("cmdrWdt.state", t)) {
         s.watchdog_state = static_cast<int>(*b);
     }
+    if (auto b = v.value("fsm.failsafe", t)) {
+        s.pose_failsafe = *b > 0.5;
+    }
     const auto x = v.value("stateEstimate.x", t), y = v.value("stateEstimate.y", t),
                z = v.value("stateEstimate.z", t);
     if (x && y && z) {
@@ -493,6 +512,7 @@ VehicleStatus StationEngine::statusOf(const StationVehicle& v, Nanos n) const {
         if (const auto age = tracker_.age(v.spec.mocap_id, n)) {
             s.mocap_age_s = toSeconds(*age);
         }
+        s.mocap = mocapHealth(*b, s.latency_ms);
     }
     return s;
 }

@@ -89,6 +89,18 @@ struct ConnectProgress {
     std::string describe() const;
 };
 
+// How the motion capture sees one vehicle (docs/station.md, "Mocap health").
+struct MocapHealth {
+    double rate_hz = 0.0;  // tracked poses per second
+    // Exposure to the vehicle: the mocap system's own latency (MocapFrame::latency_s) plus the
+    // link's queued-to-acked time (the pose is on board before its ack is back, so this errs
+    // long by the ack's flight, well under a millisecond). Nullopt when the source does not
+    // tell its latency.
+    std::optional<double> latency_ms;
+    uint64_t occlusions = 0;  // times the body went from tracked to not tracked
+    uint64_t jumps = 0;       // poses further from the last than a vehicle flies
+};
+
 struct VehicleStatus {
     std::size_t index = 0;
     std::string name;
@@ -109,8 +121,11 @@ struct VehicleStatus {
     std::optional<float> battery_V;              // pm.vbat
     std::optional<uint16_t> supervisor_info;     // supervisor.info bits
     std::optional<int> watchdog_state;           // cmdrWdt.state: 0 ok, 1 hold, 2 landing
+    // fsm.failsafe: the vehicle lost its pose in the air and descends blind (pose_loss_failsafe)
+    std::optional<bool> pose_failsafe;
     std::optional<double> mocap_age_s;
     bool mocap_lost = true;
+    MocapHealth mocap;
     bool has_pose = false;
     ns::Vec3 position_m = ns::Vec3::Zero();  // mocap, body frame origin
     ns::Quat q_bv = ns::Quat::Identity();    // q_mv with the roster's q_bm applied
@@ -119,6 +134,9 @@ struct VehicleStatus {
     PlannedPoint setpoint;  // what was last streamed
     uint64_t setpoints_sent = 0;
 };
+
+// The health figures of a tracked body; `link_latency_ms` the link's queued-to-acked time.
+MocapHealth mocapHealth(const MocapTracker::Body& body, double link_latency_ms);
 
 // In the air as far as the station can tell: it streams to the vehicle (or lost its link there),
 // or the vehicle's own state machine says so. The recorder's auto-record and the console's quit
@@ -160,8 +178,9 @@ struct StationConfig {
 
     // Status telemetry (each only if the vehicle's log TOC has it), and its period.
     std::vector<std::string> status_variables = {
-        "fsm.state",       "pm.vbat",         "stateEstimate.x", "stateEstimate.y",
-        "stateEstimate.z", "supervisor.info", "cmdrWdt.state",   "hlCommander.state"};
+        "fsm.state",       "pm.vbat",           "stateEstimate.x",
+        "stateEstimate.y", "stateEstimate.z",   "supervisor.info",
+        "cmdrWdt.state",   "hlCommander.state", "fsm.failsafe"};
     uint16_t status_period_ms = 100;
     // More log variables for the views (same rule), and their period.
     std::vector<std::string> telemetry_variables;

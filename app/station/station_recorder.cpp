@@ -404,6 +404,7 @@ void StationRecorder::trackStatus(const VehicleStatus& st, VehicleTrack& tr, dou
             }
         }
     }
+    trackMocapHealth(st, tr, now_s);
     if (st.mode == PilotMode::Manual) {
         const ns::Sticks k = engine_.sticks();
         static const char* names[] = {"gamepad.x", "gamepad.y", "gamepad.z", "gamepad.yaw"};
@@ -411,6 +412,30 @@ void StationRecorder::trackStatus(const VehicleStatus& st, VehicleTrack& tr, dou
         for (int i = 0; i < 4; ++i) {
             w.sample(w.channel(vid, names[i], "", ChannelKind::Gamepad), now_s, v[i]);
         }
+    }
+}
+
+void StationRecorder::trackMocapHealth(const VehicleStatus& st, VehicleTrack& tr, double now_s) {
+    if (!st.has_pose) {
+        return;  // never seen: nothing to say yet
+    }
+    Session& s = *session_;
+    const int vid = s.vehicle_ids[st.index];
+    auto& w = *s.writer;
+    if (tr.mocap_lost && *tr.mocap_lost != st.mocap_lost) {
+        w.event(now_s, vid, "note", st.mocap_lost ? "mocap: lost" : "mocap: tracked again");
+    }
+    tr.mocap_lost = st.mocap_lost;
+    const auto sample = [&](const char* name, const char* unit, double value) {
+        w.sample(w.channel(vid, name, unit, ChannelKind::Mocap), now_s, value);
+    };
+    sample("mocap.tracked", "", st.mocap_lost ? 0.0 : 1.0);
+    sample("mocap.rate", "Hz", st.mocap.rate_hz);
+    if (st.mocap_age_s) {
+        sample("mocap.age", "ms", *st.mocap_age_s * 1e3);
+    }
+    if (st.mocap.latency_ms) {
+        sample("mocap.latency", "ms", *st.mocap.latency_ms);
     }
 }
 

@@ -86,6 +86,7 @@ private:
         std::optional<ns::radio::LinkState> link;
         uint64_t setpoints_sent = 0;
         std::map<std::string, double> event_counters;  // firmware event.* log variables
+        std::optional<bool> mocap_lost;
     };
 
     bool startLocked(bool automatic);
@@ -95,6 +96,9 @@ private:
     void onMocap(const MocapFrame& frame);
     void onParam(const std::string& vehicle, const std::string& param, double value);
     void trackStatus(const VehicleStatus& s, VehicleTrack& track, double now_s, bool first);
+    // The status's mocap figures as channels (mocap.age, .rate, .latency, .tracked), and a note
+    // when the body is lost or found again.
+    void trackMocapHealth(const VehicleStatus& s, VehicleTrack& track, double now_s);
     int vehicleId(const std::string& name) const;
     Nanos engineNow() const;  // under mutex_
 

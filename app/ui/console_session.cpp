@@ -41,12 +41,16 @@ ns::station::MocapFrame toMocapFrame(const ns::sim::natnet::Frame& f) {
     ns::station::MocapFrame out;
     out.frame_number = static_cast<uint64_t>(f.number);
     out.timestamp_s = f.timestamp_s;
+    if (f.transmit_us >= f.exposure_us) {
+        out.latency_s = static_cast<double>(f.transmit_us - f.exposure_us) * 1e-6;
+    }
     out.bodies.reserve(f.bodies.size());
     for (const auto& b : f.bodies) {
         ns::station::RigidBodyPose p;
         p.id = b.id;
         p.position_m = ns::Vec3(b.x, b.y, b.z);
-        p.q_mv = ns::Quat(b.qw, b.qx, b.qy, b.qz);
+        // A body the cameras lost comes as zeros (Motive's way): no rotation to normalise.
+        p.q_mv = b.tracked ? ns::Quat(b.qw, b.qx, b.qy, b.qz) : ns::Quat::Identity();
         p.tracked = b.tracked;
         p.mean_error_m = b.mean_error_m;
         out.bodies.push_back(p);

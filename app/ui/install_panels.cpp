@@ -7,6 +7,7 @@
 #include "app/ui/main_window.hpp"
 #include "app/ui/recorder_controls.hpp"
 #include "app/ui/roster_editor.hpp"
+#include "app/ui/sim_faults_menu.hpp"
 #include "app/ui/trajectory_dock.hpp"
 #include "app/ui/tuning_dock.hpp"
 
@@ -22,6 +23,7 @@ void installPanels([[maybe_unused]] MainWindow& window) {
     installCalibration(window);
     installTrajectoryDock(window);
     installLanguageMenu(window);
+    installSimFaultsMenu(window);
 }
 
 }  // namespace ns::ui

@@ -37,7 +37,8 @@ bool awaitSync(const ns::fuzz::LoopbackClient& c) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     // One emitter for the whole run (its command thread polls every 50 ms, so stopping one per
-    // input would dominate the time); it keeps its client list (at most 16) between inputs.
+    // input would dominate the time); it keeps its client list (at most 64, each forgotten
+    // after 5 s of silence) between inputs.
     static ns::sim::NatNetEmitter emitter = [] {
         ns::sim::NatNetConfig config;
         config.multicast = false;
@@ -53,7 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
         const uint8_t head = data[i++];
         const ns::fuzz::LoopbackClient& from = head & 0x80u ? b : a;
         if ((head & 0x7Fu) == 0x7Fu && i + 2 <= size) {
-            const std::uint16_t id = data[i] % 12;
+            const std::uint16_t id = data[i] % 15;
             const std::size_t n = std::min<std::size_t>(data[i + 1], size - i - 2);
             const auto m = message(id, data + i + 2, n);
             from.send(emitter.commandPort(), m.data(), m.size());

@@ -145,7 +145,8 @@ TEST(ServeNet, NatNetFramesCarryEveryVehicleAtItsStartPosition) {
         }
     }
     ASSERT_TRUE(info);
-    EXPECT_EQ(info->natnet_version[0], 3);
+    EXPECT_EQ(info->natnet_version[0], 4);  // Motive 3's bitstream unless a client asks
+    EXPECT_EQ(info->natnet_version[1], 1);
     EXPECT_EQ(info->clock_hz, 1000000u);
     // A connected client also gets the frames unicast.
     bool got_frame = false;

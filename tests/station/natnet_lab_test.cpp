@@ -199,7 +199,7 @@ TEST(NatNetYUp, AYUpFrameComesOutZUpThroughARotation) {
     NatNetClient client(c);
     std::vector<MocapFrame> got;
     client.setFrameHandler([&](const MocapFrame& m) { got.push_back(m); });
-    client.handleDatagram(ns::sim::natnet::encodeFrame(f));
+    client.handleDatagram(ns::sim::natnet::encodeFrame(f, {3, 1}));
     ASSERT_EQ(got.size(), 1u);
     ASSERT_EQ(got[0].bodies.size(), 1u);
     const RigidBodyPose& b = got[0].bodies[0];
@@ -397,11 +397,13 @@ struct Le {
 }  // namespace
 
 TEST(NatNetModelDef, NamesAndIdsOf31And41Descriptions) {
-    // The simulator's NatNet 3.1 model definitions.
-    const auto old = decodeNatNet(ns::sim::natnet::encodeModelDef({{"cf1", 1}, {"wand", 42}}),
-                                  NatNetVersion{3, 1});
-    ASSERT_EQ(old.kind, NatNetDecoded::Kind::ModelDef) << old.error;
-    EXPECT_EQ(old.body_names, (std::vector<NatNetBodyName>{{"cf1", 1}, {"wand", 42}}));
+    // The simulator's model definitions in both layouts.
+    for (const NatNetVersion v : {NatNetVersion{3, 1}, NatNetVersion{4, 1}}) {
+        const auto sim = decodeNatNet(
+            ns::sim::natnet::encodeModelDef({{"cf1", 1}, {"wand", 42}}, {v.major, v.minor}), v);
+        ASSERT_EQ(sim.kind, NatNetDecoded::Kind::ModelDef) << toString(v) << ": " << sim.error;
+        EXPECT_EQ(sim.body_names, (std::vector<NatNetBodyName>{{"cf1", 1}, {"wand", 42}}));
+    }
 
     // NatNet 4.1 as Motive 3 sends it: a marker set, a rigid body with two markers (positions,
     // labels, names), a camera (type 5, skipped by its byte count).

@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/sim/natnet.hpp"
 #include "app/station/natnet_client.hpp"
 #include "app/station/natnet_protocol.hpp"
 
@@ -279,13 +280,46 @@ TEST(NatNetDecoder, ServerInfoGivesTheStreamVersion) {
     EXPECT_EQ(*client.streamVersion(), (NatNetVersion{4, 1}));
 }
 
-TEST(NatNetDecoder, ConnectRequestIsAPingMessage) {
-    const auto m = encodeNatNetConnect();
-    ASSERT_EQ(m.size(), 9u);
+TEST(NatNetDecoder, ConnectRequestIsFullSizeWithTheVersionAskedFor) {
+    // As NaturalPoint's clients send it: 271 bytes, "Ping", the version at byte 265.
+    const auto m = encodeNatNetConnect(NatNetVersion{3, 1});
+    ASSERT_EQ(m.size(), 4u + 271u);
     EXPECT_EQ(m[0], 0);
     EXPECT_EQ(m[1], 0);
-    EXPECT_EQ(m[2], 5);
+    EXPECT_EQ(m[2] | m[3] << 8, 271);
     EXPECT_EQ(std::string(reinterpret_cast<const char*>(m.data() + 4)), "Ping");
+    EXPECT_EQ(m[4 + 265], 3);
+    EXPECT_EQ(m[4 + 266], 1);
+    EXPECT_EQ(encodeNatNetConnect()[4 + 265], 4);
+}
+
+TEST(NatNetDecoder, ServerInfoTellsHowTheServerStreams) {
+    ns::sim::natnet::ServerInfo s;
+    s.multicast = false;
+    s.data_port = 1600;
+    s.clock_hz = 3000000;
+    const NatNetDecoded d = decodeNatNet(ns::sim::natnet::encodeServerInfo(s), NatNetVersion{4, 1});
+    ASSERT_EQ(d.kind, NatNetDecoded::Kind::ServerInfo) << d.error;
+    ASSERT_TRUE(d.server.connection.has_value());
+    EXPECT_FALSE(d.server.connection->multicast);
+    EXPECT_EQ(d.server.connection->data_port, 1600);
+    EXPECT_EQ(d.server.connection->clock_hz, 3000000u);
+}
+
+TEST(NatNetClient, RepeatedAndOldFramesAreCountedNotDelivered) {
+    NatNetClientConfig c;
+    c.send_connect = false;
+    NatNetClient client(c);
+    std::vector<uint64_t> got;
+    client.setFrameHandler([&](const MocapFrame& f) { got.push_back(f.frame_number); });
+    for (int n : {1, 2, 2, 3, 1, 4}) {
+        client.handleDatagram(framePacket(true, n, kBodies));
+    }
+    EXPECT_EQ(got, (std::vector<uint64_t>{1, 2, 3, 4}));
+    const MocapStats s = client.stats();
+    EXPECT_EQ(s.repeated, 1u);
+    EXPECT_EQ(s.backwards, 1u);
+    EXPECT_EQ(s.frames, 4u);
 }
 
 TEST(NatNetClient, DetectsTheLayoutCountsMalformedAndDelivers) {

@@ -133,7 +133,8 @@ TEST(StationThread, RealTimeOverUdpNatNetConnectFlyAndLand) {
     EXPECT_EQ(natnet.stats().malformed, 0u);
     EXPECT_NEAR(natnet.stats().rate_hz, 100.0, 20.0);  // the simulator's capture rate
     ASSERT_TRUE(natnet.streamVersion().has_value());
-    EXPECT_FALSE(natnet.streamVersion()->hasSectionSizes());  // svc's emitter streams 3.1
+    EXPECT_TRUE(natnet.streamVersion()->hasSectionSizes());  // serve streams 4.1 (Motive 3)
+    EXPECT_EQ(natnet.stats().repeated, 0u);
 
     const auto gain = st.setParam("cf1", "posCtl.kdZ", 6.5).get();
     EXPECT_TRUE(gain.ok()) << ns::radio::toString(gain.status);
