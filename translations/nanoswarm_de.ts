@@ -1840,6 +1840,18 @@
         <source>Reboot all</source>
         <translation>Alle neu starten</translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Vehicle console</source>
+        <translation>Konsole der Drohne</translation>
+    </message>
+    <message>
+        <source>The console lines of the selected vehicle (or double-click it in the swarm table)</source>
+        <translation>Die Konsolenzeilen der gewählten Drohne (oder Doppelklick auf sie in der Schwarmtabelle)</translation>
+    </message>
 </context>
 <context>
     <name>ns::ui::QuitGuard</name>
@@ -2545,6 +2557,793 @@
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>EngineMessage</name>
+    <message>
+        <source>no enabled vehicle in the roster</source>
+        <translation>keine aktivierte Drohne in der Liste</translation>
+    </message>
+    <message>
+        <source>%1: no such vehicle in the roster</source>
+        <translation>%1: keine solche Drohne in der Liste</translation>
+    </message>
+    <message>
+        <source>%1: no such (enabled) vehicle</source>
+        <translation>%1: keine solche (aktivierte) Drohne</translation>
+    </message>
+    <message>
+        <source>%1: disabled in the roster</source>
+        <translation>%1: in der Liste deaktiviert</translation>
+    </message>
+    <message>
+        <source>%1: %P</source>
+        <translation>%1: %P</translation>
+    </message>
+    <message>
+        <source>%1: no link</source>
+        <translation>%1: keine Verbindung</translation>
+    </message>
+    <message>
+        <source>%1: not connected (%P)</source>
+        <translation>%1: nicht verbunden (%P)</translation>
+    </message>
+    <message>
+        <source>%1: %P, not on the ground</source>
+        <translation>%1: %P, nicht am Boden</translation>
+    </message>
+    <message>
+        <source>%1: %P, not hovering</source>
+        <translation>%1: %P, schwebt nicht</translation>
+    </message>
+    <message>
+        <source>%1: not tracked by the motion capture</source>
+        <translation>%1: vom Motion Capture nicht erfasst</translation>
+    </message>
+    <message>
+        <source>e-stopped — reboot it first</source>
+        <translation>per E-STOP gestoppt — erst neu starten</translation>
+    </message>
+    <message>
+        <source>link lost</source>
+        <translation>Verbindung verloren</translation>
+    </message>
+    <message>
+        <source>link lost (%1)</source>
+        <translation>Verbindung verloren (%1)</translation>
+    </message>
+    <message>
+        <source>no reports from it for %1 s — connect it again</source>
+        <translation>seit %1 s keine Meldungen — erneut verbinden</translation>
+    </message>
+    <message>
+        <source>take-off height %1 m is outside the flight bounds</source>
+        <translation>Abhebehöhe %1 m liegt außerhalb der Fluggrenzen</translation>
+    </message>
+    <message>
+        <source>take-off refused: %P</source>
+        <translation>Abheben abgelehnt: %P</translation>
+    </message>
+    <message>
+        <source>taking off to %1 m</source>
+        <translation>hebt ab auf %1 m</translation>
+    </message>
+    <message>
+        <source>go-to without targets</source>
+        <translation>Anflug ohne Ziele</translation>
+    </message>
+    <message>
+        <source>go-to refused: %P</source>
+        <translation>Anflug abgelehnt: %P</translation>
+    </message>
+    <message>
+        <source>go-to refused: %1 s is too short, the limits need %2 s</source>
+        <translation>Anflug abgelehnt: %1 s sind zu kurz, die Grenzen verlangen %2 s</translation>
+    </message>
+    <message>
+        <source>%1: two targets</source>
+        <translation>%1: zwei Ziele</translation>
+    </message>
+    <message>
+        <source>%1: link lost — its watchdog holds, then lands it</source>
+        <translation>%1: Verbindung verloren — sein Watchdog hält ihn und landet ihn dann</translation>
+    </message>
+    <message>
+        <source>%1: target outside the flight bounds</source>
+        <translation>%1: Ziel außerhalb der Fluggrenzen</translation>
+    </message>
+    <message>
+        <source>%1 and %2 would come within %3 m of each other (%4 s into the move)</source>
+        <translation>%1 und %2 kämen einander bis auf %3 m nahe (%4 s nach Beginn der Bewegung)</translation>
+    </message>
+    <message>
+        <source>%1 and %2 would come within %3 m of each other</source>
+        <translation>%1 und %2 kämen einander bis auf %3 m nahe</translation>
+    </message>
+    <message>
+        <source>go-to: %1 vehicle(s), %2 s</source>
+        <translation>Anflug: %1 Drohne(n), %2 s</translation>
+    </message>
+    <message>
+        <source>formation: %P of %1</source>
+        <translation>Formation: %P aus %1</translation>
+    </message>
+    <message>
+        <source>landing: %1</source>
+        <translation>landet: %1</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: all</source>
+        <translation>NOTHALT: alle</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: %1</source>
+        <translation>NOTHALT: %1</translation>
+    </message>
+    <message>
+        <source>the manual pilot flies %1 already</source>
+        <translation>der Handpilot fliegt bereits %1</translation>
+    </message>
+    <message>
+        <source>the manual pilot flies nothing</source>
+        <translation>der Handpilot fliegt nichts</translation>
+    </message>
+    <message>
+        <source>manual pilot engaged</source>
+        <translation>Handpilot aktiv</translation>
+    </message>
+    <message>
+        <source>manual pilot: centre the sticks to engage</source>
+        <translation>Handpilot: zum Aktivieren die Knüppel zentrieren</translation>
+    </message>
+    <message>
+        <source>manual pilot off</source>
+        <translation>Handpilot aus</translation>
+    </message>
+    <message>
+        <source>gamepad input back: manual pilot resumed</source>
+        <translation>Gamepad-Eingabe zurück: Handpilot fliegt weiter</translation>
+    </message>
+    <message>
+        <source>gamepad input back: centre the sticks to resume</source>
+        <translation>Gamepad-Eingabe zurück: zum Weiterfliegen die Knüppel zentrieren</translation>
+    </message>
+    <message>
+        <source>gamepad input stale: holding position</source>
+        <translation>Gamepad-Eingabe veraltet: hält die Position</translation>
+    </message>
+    <message>
+        <source>in the air without a link: its watchdog holds, then lands</source>
+        <translation>in der Luft ohne Verbindung: sein Watchdog hält ihn, dann landet er</translation>
+    </message>
+    <message>
+        <source>airborne, hovering</source>
+        <translation>in der Luft, schwebt</translation>
+    </message>
+    <message>
+        <source>take-off did not complete (vehicle state %1)</source>
+        <translation>Abheben nicht abgeschlossen (Zustand der Drohne %1)</translation>
+    </message>
+    <message>
+        <source>landed</source>
+        <translation>gelandet</translation>
+    </message>
+    <message>
+        <source>no touch-down yet, asking again</source>
+        <translation>noch nicht aufgesetzt, fordert erneut an</translation>
+    </message>
+    <message>
+        <source>touch-down not confirmed; assuming it is down</source>
+        <translation>Aufsetzen nicht bestätigt; wird als gelandet angenommen</translation>
+    </message>
+    <message>
+        <source>down (its watchdog landed it)</source>
+        <translation>unten (sein Watchdog hat ihn gelandet)</translation>
+    </message>
+    <message>
+        <source>taking off by itself after the outage (a stale setpoint?): landing it</source>
+        <translation>hebt nach dem Ausfall von selbst ab (veralteter Sollwert?): wird gelandet</translation>
+    </message>
+    <message>
+        <source>airborne after an outage its watchdog should have ended: landing it</source>
+        <translation>in der Luft nach einem Ausfall, den sein Watchdog hätte beenden sollen: wird gelandet</translation>
+    </message>
+    <message>
+        <source>link back in time: hovering again</source>
+        <translation>Verbindung rechtzeitig zurück: schwebt wieder</translation>
+    </message>
+    <message>
+        <source>connecting to %1</source>
+        <translation>verbindet mit %1</translation>
+    </message>
+    <message>
+        <source>reconnecting to %1</source>
+        <translation>verbindet erneut mit %1</translation>
+    </message>
+    <message>
+        <source>rebooted: connecting again</source>
+        <translation>neu gestartet: verbindet erneut</translation>
+    </message>
+    <message>
+        <source>connect failed: %1</source>
+        <translation>Verbinden fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>%1: still connecting</source>
+        <translation>%1: verbindet noch</translation>
+    </message>
+    <message>
+        <source>parameter TOC: %1 entries</source>
+        <translation>Parameter-TOC: %1 Einträge</translation>
+    </message>
+    <message>
+        <source>parameter TOC: %1 entries (from the cache)</source>
+        <translation>Parameter-TOC: %1 Einträge (aus dem Cache)</translation>
+    </message>
+    <message>
+        <source>log TOC: %1 variables</source>
+        <translation>Log-TOC: %1 Variablen</translation>
+    </message>
+    <message>
+        <source>log TOC: %1 variables (from the cache)</source>
+        <translation>Log-TOC: %1 Variablen (aus dem Cache)</translation>
+    </message>
+    <message>
+        <source>not in the log TOC, not logged: %1</source>
+        <translation>nicht im Log-TOC, nicht geloggt: %1</translation>
+    </message>
+    <message>
+        <source>connected (no telemetry)</source>
+        <translation>verbunden (ohne Telemetrie)</translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation>verbunden</translation>
+    </message>
+    <message>
+        <source>link back</source>
+        <translation>Verbindung zurück</translation>
+    </message>
+    <message>
+        <source>vehicle clock restarted (reboot?)</source>
+        <translation>Uhr der Drohne neu gestartet (Neustart?)</translation>
+    </message>
+    <message>
+        <source>%1: not on a radio link (reboot it by hand)</source>
+        <translation>%1: keine Funkverbindung (von Hand neu starten)</translation>
+    </message>
+    <message>
+        <source>%1: %P — land it first (a reboot stops the motors)</source>
+        <translation>%1: %P — erst landen (ein Neustart hält die Motoren an)</translation>
+    </message>
+    <message>
+        <source>reboot refused: %P</source>
+        <translation>Neustart abgelehnt: %P</translation>
+    </message>
+    <message>
+        <source>rebooting</source>
+        <translation>startet neu</translation>
+    </message>
+    <message>
+        <source>console: %1</source>
+        <translation>Konsole: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2: %3</source>
+        <translation>%1: %2: %3</translation>
+    </message>
+    <message>
+        <source>%1: reading the parameters: %2</source>
+        <translation>%1: Lesen der Parameter: %2</translation>
+    </message>
+    <message>
+        <source>%1: no parameter table yet (not connected?)</source>
+        <translation>%1: noch keine Parametertabelle (nicht verbunden?)</translation>
+    </message>
+    <message>
+        <source>trajectory: %1, %2 pieces</source>
+        <translation>Trajektorie: %1, %2 Abschnitte</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>no %1: %2</source>
+        <translation>keine Form %1: %2</translation>
+    </message>
+    <message>
+        <source>the trajectory&apos;s height must be above the ground</source>
+        <translation>die Höhe der Trajektorie muss über dem Boden liegen</translation>
+    </message>
+    <message>
+        <source>trajectory unloaded</source>
+        <translation>Trajektorie entladen</translation>
+    </message>
+    <message>
+        <source>upload refused: no trajectory loaded</source>
+        <translation>Hochladen abgelehnt: keine Trajektorie geladen</translation>
+    </message>
+    <message>
+        <source>upload refused: %P</source>
+        <translation>Hochladen abgelehnt: %P</translation>
+    </message>
+    <message>
+        <source>%1: an upload is running</source>
+        <translation>%1: ein Hochladen läuft</translation>
+    </message>
+    <message>
+        <source>%1: flying a trajectory</source>
+        <translation>%1: fliegt eine Trajektorie</translation>
+    </message>
+    <message>
+        <source>uploading the trajectory to %1 vehicle(s)</source>
+        <translation>Trajektorie wird auf %1 Drohne(n) hochgeladen</translation>
+    </message>
+    <message>
+        <source>trajectory uploaded and defined</source>
+        <translation>Trajektorie hochgeladen und definiert</translation>
+    </message>
+    <message>
+        <source>trajectory upload failed: %1</source>
+        <translation>Hochladen der Trajektorie fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>start refused: no trajectory loaded</source>
+        <translation>Start abgelehnt: keine Trajektorie geladen</translation>
+    </message>
+    <message>
+        <source>start refused: %P</source>
+        <translation>Start abgelehnt: %P</translation>
+    </message>
+    <message>
+        <source>start refused: %1</source>
+        <translation>Start abgelehnt: %1</translation>
+    </message>
+    <message>
+        <source>%1: this trajectory is not uploaded to it</source>
+        <translation>%1: diese Trajektorie ist nicht auf ihn hochgeladen</translation>
+    </message>
+    <message>
+        <source>trajectory started: %1</source>
+        <translation>Trajektorie gestartet: %1</translation>
+    </message>
+    <message>
+        <source>trajectory started: %1 (broadcast)</source>
+        <translation>Trajektorie gestartet: %1 (Broadcast)</translation>
+    </message>
+    <message>
+        <source>trajectory not started: %1; hovering</source>
+        <translation>Trajektorie nicht gestartet: %1; schwebt</translation>
+    </message>
+    <message>
+        <source>a step test is running already (%1)</source>
+        <translation>ein Sprungtest läuft bereits (%1)</translation>
+    </message>
+    <message>
+        <source>step test refused: %1 is still moving to its hover point</source>
+        <translation>Sprungtest abgelehnt: %1 fliegt noch zu seinem Schwebepunkt</translation>
+    </message>
+    <message>
+        <source>step test refused: %1: %P, not hovering</source>
+        <translation>Sprungtest abgelehnt: %1: %P, schwebt nicht</translation>
+    </message>
+    <message>
+        <source>step test refused: amplitude must be 0.01–2 m and the hold 0.5–20 s</source>
+        <translation>Sprungtest abgelehnt: die Amplitude muss 0,01–2 m und das Halten 0,5–20 s betragen</translation>
+    </message>
+    <message>
+        <source>step test refused: %1: not tracked by the motion capture</source>
+        <translation>Sprungtest abgelehnt: %1: vom Motion Capture nicht erfasst</translation>
+    </message>
+    <message>
+        <source>step test refused: %P</source>
+        <translation>Sprungtest abgelehnt: %P</translation>
+    </message>
+    <message>
+        <source>step test refused: the stepped point is outside the bounds</source>
+        <translation>Sprungtest abgelehnt: der Sprungpunkt liegt außerhalb der Grenzen</translation>
+    </message>
+    <message>
+        <source>no step test is running</source>
+        <translation>kein Sprungtest läuft</translation>
+    </message>
+    <message>
+        <source>step test: %1 m on %2, %3 s each way</source>
+        <translation>Sprungtest: %1 m auf %2, %3 s je Richtung</translation>
+    </message>
+    <message>
+        <source>step test: %1</source>
+        <translation>Sprungtest: %1</translation>
+    </message>
+    <message>
+        <source>step test: rise %1 s, overshoot %2 %, settling %3 s, RMSE %4 m</source>
+        <translation>Sprungtest: Anstieg %1 s, Überschwingen %2 %, Einschwingen %3 s, RMSE %4 m</translation>
+    </message>
+    <message>
+        <source>extra telemetry: %1 is not connected</source>
+        <translation>zusätzliche Telemetrie: %1 ist nicht verbunden</translation>
+    </message>
+    <message>
+        <source>extra telemetry: %1 has no %2 in its log TOC</source>
+        <translation>zusätzliche Telemetrie: %1 hat kein %2 im Log-TOC</translation>
+    </message>
+    <message>
+        <source>extra telemetry: no variables, or a period below 10 ms</source>
+        <translation>zusätzliche Telemetrie: keine Variablen oder eine Periode unter 10 ms</translation>
+    </message>
+    <message>
+        <source>extra telemetry: %1: %2</source>
+        <translation>zusätzliche Telemetrie: %1: %2</translation>
+    </message>
+    <message>
+        <source>marker calibration: no vehicle %1</source>
+        <translation>Marker-Kalibrierung: keine Drohne %1</translation>
+    </message>
+    <message>
+        <source>marker calibration: not a unit quaternion</source>
+        <translation>Marker-Kalibrierung: keine Einheitsquaternion</translation>
+    </message>
+    <message>
+        <source>marker calibration: %1 is not a radio vehicle; put the q_bm in the roster and restart the station</source>
+        <translation>Marker-Kalibrierung: %1 ist keine Funkdrohne; q_bm in die Liste eintragen und die Station neu starten</translation>
+    </message>
+    <message>
+        <source>marker calibration: this station does not apply q_bm (StationConfig::applyMarkerCalibration is off)</source>
+        <translation>Marker-Kalibrierung: diese Station wendet q_bm nicht an (StationConfig::applyMarkerCalibration ist aus)</translation>
+    </message>
+    <message>
+        <source>marker calibration applied by the station</source>
+        <translation>Marker-Kalibrierung von der Station angewandt</translation>
+    </message>
+    <message>
+        <source>%1 not connected: its calib.qbm* are zeroed at the next connect</source>
+        <translation>%1 nicht verbunden: seine calib.qbm* werden beim nächsten Verbinden genullt</translation>
+    </message>
+    <message>
+        <source>%1: writing %2 failed; the vehicle may apply q_bm again</source>
+        <translation>%1: Schreiben von %2 fehlgeschlagen; die Drohne wendet q_bm womöglich erneut an</translation>
+    </message>
+    <message>
+        <source>%1: writing %2 failed</source>
+        <translation>%1: Schreiben von %2 fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>%1: no such enabled vehicle</source>
+        <translation>%1: keine solche aktivierte Drohne</translation>
+    </message>
+    <message>
+        <source>%1: two paths, or an empty one</source>
+        <translation>%1: zwei Bahnen oder eine leere</translation>
+    </message>
+    <message>
+        <source>%1: the path does not start where it hovers</source>
+        <translation>%1: die Bahn beginnt nicht dort, wo er schwebt</translation>
+    </message>
+    <message>
+        <source>%1: the path leaves the flight bounds or is too fast</source>
+        <translation>%1: die Bahn verlässt die Fluggrenzen oder ist zu schnell</translation>
+    </message>
+    <message>
+        <source>calibration motion refused: %P</source>
+        <translation>Kalibrierbewegung abgelehnt: %P</translation>
+    </message>
+    <message>
+        <source>calibration: no vehicles</source>
+        <translation>Kalibrierung: keine Drohnen</translation>
+    </message>
+    <message>
+        <source>calibration: at most 32 vehicles at a time</source>
+        <translation>Kalibrierung: höchstens 32 Drohnen auf einmal</translation>
+    </message>
+    <message>
+        <source>calibration: no enabled vehicle %1</source>
+        <translation>Kalibrierung: keine aktivierte Drohne %1</translation>
+    </message>
+    <message>
+        <source>calibration: %1 is not connected</source>
+        <translation>Kalibrierung: %1 ist nicht verbunden</translation>
+    </message>
+    <message>
+        <source>calibration: %1 must be on the ground (it is %P)</source>
+        <translation>Kalibrierung: %1 muss am Boden sein (ist: %P)</translation>
+    </message>
+    <message>
+        <source>calibration: the motion capture does not see %1</source>
+        <translation>Kalibrierung: das Motion Capture sieht %1 nicht</translation>
+    </message>
+    <message>
+        <source>calibration: already started</source>
+        <translation>Kalibrierung: bereits gestartet</translation>
+    </message>
+    <message>
+        <source>calibration: nothing to calibrate</source>
+        <translation>Kalibrierung: nichts zu kalibrieren</translation>
+    </message>
+    <message>
+        <source>calibration: no result to accept</source>
+        <translation>Kalibrierung: kein Ergebnis zum Übernehmen</translation>
+    </message>
+    <message>
+        <source>calibration: nothing valid to apply</source>
+        <translation>Kalibrierung: nichts Gültiges anzuwenden</translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <translation>untätig</translation>
+    </message>
+    <message>
+        <source>waiting for the link</source>
+        <translation>wartet auf die Verbindung</translation>
+    </message>
+    <message>
+        <source>parameter TOC %1/%2</source>
+        <translation>Parameter-TOC %1/%2</translation>
+    </message>
+    <message>
+        <source>configuring</source>
+        <translation>wird konfiguriert</translation>
+    </message>
+    <message>
+        <source>log TOC %1/%2</source>
+        <translation>Log-TOC %1/%2</translation>
+    </message>
+    <message>
+        <source>log blocks %1/%2</source>
+        <translation>Log-Blöcke %1/%2</translation>
+    </message>
+    <message>
+        <source>ready</source>
+        <translation>bereit</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>grounded</source>
+        <translation>am Boden</translation>
+    </message>
+    <message>
+        <source>taking off</source>
+        <translation>hebt ab</translation>
+    </message>
+    <message>
+        <source>hovering</source>
+        <translation>schwebt</translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation>fliegt</translation>
+    </message>
+    <message>
+        <source>landing</source>
+        <translation>landet</translation>
+    </message>
+    <message>
+        <source>touchdown</source>
+        <translation>setzt auf</translation>
+    </message>
+    <message>
+        <source>manual</source>
+        <translation>manuell</translation>
+    </message>
+    <message>
+        <source>trajectory</source>
+        <translation>Trajektorie</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>gestoppt</translation>
+    </message>
+    <message>
+        <source>grid</source>
+        <translation>Raster</translation>
+    </message>
+    <message>
+        <source>circle</source>
+        <translation>Kreis</translation>
+    </message>
+    <message>
+        <source>line</source>
+        <translation>Linie</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::ConsoleSession</name>
+    <message>
+        <source>Could not load the swarm file %1 (line %2, field &apos;%3&apos;): %4
+Running the built-in simulated swarm instead.</source>
+        <translation>Die Schwarmdatei %1 konnte nicht geladen werden (Zeile %2, Feld &apos;%3&apos;): %4
+Stattdessen läuft der eingebaute simulierte Schwarm.</translation>
+    </message>
+    <message>
+        <source>Could not load the swarm file %1: %2
+Running the built-in simulated swarm instead.</source>
+        <translation>Die Schwarmdatei %1 konnte nicht geladen werden: %2
+Stattdessen läuft der eingebaute simulierte Schwarm.</translation>
+    </message>
+    <message>
+        <source>Cannot open the Crazyradio for %1: %2</source>
+        <translation>Crazyradio für %1 lässt sich nicht öffnen: %2</translation>
+    </message>
+    <message>
+        <source>
+If a Crazyradio is plugged in, check `lsusb` and the udev rule:
+%1</source>
+        <translation>
+Wenn ein Crazyradio eingesteckt ist, `lsusb` und die udev-Regel prüfen:
+%1</translation>
+    </message>
+    <message>
+        <source>Cannot reach the swarm of %1: %2</source>
+        <translation>Der Schwarm aus %1 ist nicht erreichbar: %2</translation>
+    </message>
+    <message>
+        <source>
+Simulating the roster&apos;s %1 vehicle(s) instead.</source>
+        <translation>
+Stattdessen werden die %1 Drohne(n) der Liste simuliert.</translation>
+    </message>
+    <message>
+        <source>built-in simulated swarm, %1 vehicles</source>
+        <translation>eingebauter simulierter Schwarm, %1 Drohnen</translation>
+    </message>
+    <message>
+        <source>Motion capture (%1) is not running: %2</source>
+        <translation>Motion Capture (%1) läuft nicht: %2</translation>
+    </message>
+    <message>
+        <source>%1, %2 vehicles</source>
+        <translation>%1, %2 Drohnen</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::EventLogDock</name>
+    <message>
+        <source>Event log</source>
+        <translation>Ereignisprotokoll</translation>
+    </message>
+    <message>
+        <source>Console of %1</source>
+        <translation>Konsole von %1</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::EventLogModel</name>
+    <message>
+        <source>event</source>
+        <translation>Ereignis</translation>
+    </message>
+    <message>
+        <source>refusal</source>
+        <translation>Ablehnung</translation>
+    </message>
+    <message>
+        <source>console</source>
+        <translation>Konsole</translation>
+    </message>
+    <message>
+        <source>command result</source>
+        <translation>Befehlsergebnis</translation>
+    </message>
+    <message>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation>Drohne</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Meldung</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::EventLogView</name>
+    <message>
+        <source>All vehicles</source>
+        <translation>Alle Drohnen</translation>
+    </message>
+    <message>
+        <source>All kinds</source>
+        <translation>Alle Arten</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Suchen</translation>
+    </message>
+    <message>
+        <source>Older entries dropped: %1 (the log keeps the newest %2).</source>
+        <translation>Ältere Einträge verworfen: %1 (das Protokoll behält die neuesten %2).</translation>
+    </message>
+</context>
+<context>
+    <name>QPlatformTheme</name>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Speichern</translation>
+    </message>
+    <message>
+        <source>Save All</source>
+        <translation>Alles speichern</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Öffnen</translation>
+    </message>
+    <message>
+        <source>&amp;Yes</source>
+        <translation>&amp;Ja</translation>
+    </message>
+    <message>
+        <source>Yes to &amp;All</source>
+        <translation>Ja für &amp;alle</translation>
+    </message>
+    <message>
+        <source>&amp;No</source>
+        <translation>&amp;Nein</translation>
+    </message>
+    <message>
+        <source>N&amp;o to All</source>
+        <translation>Nei&amp;n für alle</translation>
+    </message>
+    <message>
+        <source>Abort</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation>Wiederholen</translation>
+    </message>
+    <message>
+        <source>Ignore</source>
+        <translation>Ignorieren</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation>Hilfe</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Anwenden</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>Zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Restore Defaults</source>
+        <translation>Standardwerte wiederherstellen</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::RecordedEventsDock</name>
+    <message>
+        <source>Events</source>
+        <translation>Ereignisse</translation>
     </message>
 </context>
 </TS>

@@ -1844,6 +1844,18 @@
         <source>Reboot all</source>
         <translation>Reštartovať všetky</translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Vehicle console</source>
+        <translation>Konzola dronu</translation>
+    </message>
+    <message>
+        <source>The console lines of the selected vehicle (or double-click it in the swarm table)</source>
+        <translation>Riadky konzoly vybraného dronu (alebo naň dvakrát kliknite v tabuľke roja)</translation>
+    </message>
 </context>
 <context>
     <name>ns::ui::QuitGuard</name>
@@ -2551,6 +2563,793 @@
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>EngineMessage</name>
+    <message>
+        <source>no enabled vehicle in the roster</source>
+        <translation>v zozname nie je žiadny povolený dron</translation>
+    </message>
+    <message>
+        <source>%1: no such vehicle in the roster</source>
+        <translation>%1: taký dron v zozname nie je</translation>
+    </message>
+    <message>
+        <source>%1: no such (enabled) vehicle</source>
+        <translation>%1: taký (povolený) dron neexistuje</translation>
+    </message>
+    <message>
+        <source>%1: disabled in the roster</source>
+        <translation>%1: v zozname vypnutý</translation>
+    </message>
+    <message>
+        <source>%1: %P</source>
+        <translation>%1: %P</translation>
+    </message>
+    <message>
+        <source>%1: no link</source>
+        <translation>%1: bez spojenia</translation>
+    </message>
+    <message>
+        <source>%1: not connected (%P)</source>
+        <translation>%1: nepripojený (%P)</translation>
+    </message>
+    <message>
+        <source>%1: %P, not on the ground</source>
+        <translation>%1: %P, nie je na zemi</translation>
+    </message>
+    <message>
+        <source>%1: %P, not hovering</source>
+        <translation>%1: %P, nevznáša sa</translation>
+    </message>
+    <message>
+        <source>%1: not tracked by the motion capture</source>
+        <translation>%1: motion capture ho nesleduje</translation>
+    </message>
+    <message>
+        <source>e-stopped — reboot it first</source>
+        <translation>zastavený E-STOP — najprv ho reštartujte</translation>
+    </message>
+    <message>
+        <source>link lost</source>
+        <translation>spojenie stratené</translation>
+    </message>
+    <message>
+        <source>link lost (%1)</source>
+        <translation>spojenie stratené (%1)</translation>
+    </message>
+    <message>
+        <source>no reports from it for %1 s — connect it again</source>
+        <translation>žiadne hlásenia už %1 s — pripojte ho znova</translation>
+    </message>
+    <message>
+        <source>take-off height %1 m is outside the flight bounds</source>
+        <translation>výška vzletu %1 m je mimo letových hraníc</translation>
+    </message>
+    <message>
+        <source>take-off refused: %P</source>
+        <translation>vzlet odmietnutý: %P</translation>
+    </message>
+    <message>
+        <source>taking off to %1 m</source>
+        <translation>vzlieta do %1 m</translation>
+    </message>
+    <message>
+        <source>go-to without targets</source>
+        <translation>presun bez cieľov</translation>
+    </message>
+    <message>
+        <source>go-to refused: %P</source>
+        <translation>presun odmietnutý: %P</translation>
+    </message>
+    <message>
+        <source>go-to refused: %1 s is too short, the limits need %2 s</source>
+        <translation>presun odmietnutý: %1 s je príliš málo, limity vyžadujú %2 s</translation>
+    </message>
+    <message>
+        <source>%1: two targets</source>
+        <translation>%1: dva ciele</translation>
+    </message>
+    <message>
+        <source>%1: link lost — its watchdog holds, then lands it</source>
+        <translation>%1: spojenie stratené — jeho watchdog ho podrží a potom ho nechá pristáť</translation>
+    </message>
+    <message>
+        <source>%1: target outside the flight bounds</source>
+        <translation>%1: cieľ je mimo letových hraníc</translation>
+    </message>
+    <message>
+        <source>%1 and %2 would come within %3 m of each other (%4 s into the move)</source>
+        <translation>%1 a %2 by sa k sebe priblížili na %3 m (%4 s od začiatku presunu)</translation>
+    </message>
+    <message>
+        <source>%1 and %2 would come within %3 m of each other</source>
+        <translation>%1 a %2 by sa k sebe priblížili na %3 m</translation>
+    </message>
+    <message>
+        <source>go-to: %1 vehicle(s), %2 s</source>
+        <translation>presun: %1 dronov, %2 s</translation>
+    </message>
+    <message>
+        <source>formation: %P of %1</source>
+        <translation>formácia: %P z %1</translation>
+    </message>
+    <message>
+        <source>landing: %1</source>
+        <translation>pristáva: %1</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: all</source>
+        <translation>NÚDZOVÉ ZASTAVENIE: všetky</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: %1</source>
+        <translation>NÚDZOVÉ ZASTAVENIE: %1</translation>
+    </message>
+    <message>
+        <source>the manual pilot flies %1 already</source>
+        <translation>ručný pilot už riadi %1</translation>
+    </message>
+    <message>
+        <source>the manual pilot flies nothing</source>
+        <translation>ručný pilot neriadi nič</translation>
+    </message>
+    <message>
+        <source>manual pilot engaged</source>
+        <translation>ručný pilot zapnutý</translation>
+    </message>
+    <message>
+        <source>manual pilot: centre the sticks to engage</source>
+        <translation>ručný pilot: na zapnutie vycentrujte páky</translation>
+    </message>
+    <message>
+        <source>manual pilot off</source>
+        <translation>ručný pilot vypnutý</translation>
+    </message>
+    <message>
+        <source>gamepad input back: manual pilot resumed</source>
+        <translation>vstup z gamepadu je späť: ručný pilot pokračuje</translation>
+    </message>
+    <message>
+        <source>gamepad input back: centre the sticks to resume</source>
+        <translation>vstup z gamepadu je späť: na pokračovanie vycentrujte páky</translation>
+    </message>
+    <message>
+        <source>gamepad input stale: holding position</source>
+        <translation>vstup z gamepadu zastaral: drží polohu</translation>
+    </message>
+    <message>
+        <source>in the air without a link: its watchdog holds, then lands</source>
+        <translation>vo vzduchu bez spojenia: jeho watchdog ho podrží a potom pristane</translation>
+    </message>
+    <message>
+        <source>airborne, hovering</source>
+        <translation>vo vzduchu, vznáša sa</translation>
+    </message>
+    <message>
+        <source>take-off did not complete (vehicle state %1)</source>
+        <translation>vzlet sa nedokončil (stav dronu %1)</translation>
+    </message>
+    <message>
+        <source>landed</source>
+        <translation>pristál</translation>
+    </message>
+    <message>
+        <source>no touch-down yet, asking again</source>
+        <translation>zatiaľ nedosadol, žiada znova</translation>
+    </message>
+    <message>
+        <source>touch-down not confirmed; assuming it is down</source>
+        <translation>dosadnutie nepotvrdené; predpokladá sa, že je dole</translation>
+    </message>
+    <message>
+        <source>down (its watchdog landed it)</source>
+        <translation>dole (pristál ho jeho watchdog)</translation>
+    </message>
+    <message>
+        <source>taking off by itself after the outage (a stale setpoint?): landing it</source>
+        <translation>po výpadku vzlieta sám (zastaraný setpoint?): pristáva</translation>
+    </message>
+    <message>
+        <source>airborne after an outage its watchdog should have ended: landing it</source>
+        <translation>vo vzduchu po výpadku, ktorý mal jeho watchdog ukončiť: pristáva</translation>
+    </message>
+    <message>
+        <source>link back in time: hovering again</source>
+        <translation>spojenie včas späť: znova sa vznáša</translation>
+    </message>
+    <message>
+        <source>connecting to %1</source>
+        <translation>pripája sa k %1</translation>
+    </message>
+    <message>
+        <source>reconnecting to %1</source>
+        <translation>znova sa pripája k %1</translation>
+    </message>
+    <message>
+        <source>rebooted: connecting again</source>
+        <translation>reštartovaný: znova sa pripája</translation>
+    </message>
+    <message>
+        <source>connect failed: %1</source>
+        <translation>pripojenie zlyhalo: %1</translation>
+    </message>
+    <message>
+        <source>%1: still connecting</source>
+        <translation>%1: ešte sa pripája</translation>
+    </message>
+    <message>
+        <source>parameter TOC: %1 entries</source>
+        <translation>TOC parametrov: %1 položiek</translation>
+    </message>
+    <message>
+        <source>parameter TOC: %1 entries (from the cache)</source>
+        <translation>TOC parametrov: %1 položiek (z vyrovnávacej pamäte)</translation>
+    </message>
+    <message>
+        <source>log TOC: %1 variables</source>
+        <translation>TOC logu: %1 premenných</translation>
+    </message>
+    <message>
+        <source>log TOC: %1 variables (from the cache)</source>
+        <translation>TOC logu: %1 premenných (z vyrovnávacej pamäte)</translation>
+    </message>
+    <message>
+        <source>not in the log TOC, not logged: %1</source>
+        <translation>nie je v TOC logu, nezaznamenáva sa: %1</translation>
+    </message>
+    <message>
+        <source>connected (no telemetry)</source>
+        <translation>pripojený (bez telemetrie)</translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation>pripojený</translation>
+    </message>
+    <message>
+        <source>link back</source>
+        <translation>spojenie späť</translation>
+    </message>
+    <message>
+        <source>vehicle clock restarted (reboot?)</source>
+        <translation>hodiny dronu začali odznova (reštart?)</translation>
+    </message>
+    <message>
+        <source>%1: not on a radio link (reboot it by hand)</source>
+        <translation>%1: nie je na rádiovom spojení (reštartujte ho ručne)</translation>
+    </message>
+    <message>
+        <source>%1: %P — land it first (a reboot stops the motors)</source>
+        <translation>%1: %P — najprv ho nechajte pristáť (reštart zastaví motory)</translation>
+    </message>
+    <message>
+        <source>reboot refused: %P</source>
+        <translation>reštart odmietnutý: %P</translation>
+    </message>
+    <message>
+        <source>rebooting</source>
+        <translation>reštartuje sa</translation>
+    </message>
+    <message>
+        <source>console: %1</source>
+        <translation>konzola: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2: %3</source>
+        <translation>%1: %2: %3</translation>
+    </message>
+    <message>
+        <source>%1: reading the parameters: %2</source>
+        <translation>%1: čítanie parametrov: %2</translation>
+    </message>
+    <message>
+        <source>%1: no parameter table yet (not connected?)</source>
+        <translation>%1: zatiaľ bez tabuľky parametrov (nepripojený?)</translation>
+    </message>
+    <message>
+        <source>trajectory: %1, %2 pieces</source>
+        <translation>trajektória: %1, %2 úsekov</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>no %1: %2</source>
+        <translation>žiadny tvar %1: %2</translation>
+    </message>
+    <message>
+        <source>the trajectory&apos;s height must be above the ground</source>
+        <translation>výška trajektórie musí byť nad zemou</translation>
+    </message>
+    <message>
+        <source>trajectory unloaded</source>
+        <translation>trajektória uvoľnená</translation>
+    </message>
+    <message>
+        <source>upload refused: no trajectory loaded</source>
+        <translation>nahratie odmietnuté: nie je načítaná žiadna trajektória</translation>
+    </message>
+    <message>
+        <source>upload refused: %P</source>
+        <translation>nahratie odmietnuté: %P</translation>
+    </message>
+    <message>
+        <source>%1: an upload is running</source>
+        <translation>%1: nahrávanie prebieha</translation>
+    </message>
+    <message>
+        <source>%1: flying a trajectory</source>
+        <translation>%1: letí trajektóriu</translation>
+    </message>
+    <message>
+        <source>uploading the trajectory to %1 vehicle(s)</source>
+        <translation>nahráva sa trajektória do %1 dronov</translation>
+    </message>
+    <message>
+        <source>trajectory uploaded and defined</source>
+        <translation>trajektória nahratá a definovaná</translation>
+    </message>
+    <message>
+        <source>trajectory upload failed: %1</source>
+        <translation>nahratie trajektórie zlyhalo: %1</translation>
+    </message>
+    <message>
+        <source>start refused: no trajectory loaded</source>
+        <translation>štart odmietnutý: nie je načítaná žiadna trajektória</translation>
+    </message>
+    <message>
+        <source>start refused: %P</source>
+        <translation>štart odmietnutý: %P</translation>
+    </message>
+    <message>
+        <source>start refused: %1</source>
+        <translation>štart odmietnutý: %1</translation>
+    </message>
+    <message>
+        <source>%1: this trajectory is not uploaded to it</source>
+        <translation>%1: táto trajektória doň nie je nahratá</translation>
+    </message>
+    <message>
+        <source>trajectory started: %1</source>
+        <translation>trajektória spustená: %1</translation>
+    </message>
+    <message>
+        <source>trajectory started: %1 (broadcast)</source>
+        <translation>trajektória spustená: %1 (broadcast)</translation>
+    </message>
+    <message>
+        <source>trajectory not started: %1; hovering</source>
+        <translation>trajektória sa nespustila: %1; vznáša sa</translation>
+    </message>
+    <message>
+        <source>a step test is running already (%1)</source>
+        <translation>skokový test už prebieha (%1)</translation>
+    </message>
+    <message>
+        <source>step test refused: %1 is still moving to its hover point</source>
+        <translation>skokový test odmietnutý: %1 sa ešte presúva do bodu vznášania</translation>
+    </message>
+    <message>
+        <source>step test refused: %1: %P, not hovering</source>
+        <translation>skokový test odmietnutý: %1: %P, nevznáša sa</translation>
+    </message>
+    <message>
+        <source>step test refused: amplitude must be 0.01–2 m and the hold 0.5–20 s</source>
+        <translation>skokový test odmietnutý: amplitúda musí byť 0,01–2 m a výdrž 0,5–20 s</translation>
+    </message>
+    <message>
+        <source>step test refused: %1: not tracked by the motion capture</source>
+        <translation>skokový test odmietnutý: %1: motion capture ho nesleduje</translation>
+    </message>
+    <message>
+        <source>step test refused: %P</source>
+        <translation>skokový test odmietnutý: %P</translation>
+    </message>
+    <message>
+        <source>step test refused: the stepped point is outside the bounds</source>
+        <translation>skokový test odmietnutý: cieľový bod skoku je mimo hraníc</translation>
+    </message>
+    <message>
+        <source>no step test is running</source>
+        <translation>žiadny skokový test neprebieha</translation>
+    </message>
+    <message>
+        <source>step test: %1 m on %2, %3 s each way</source>
+        <translation>skokový test: %1 m v osi %2, %3 s každým smerom</translation>
+    </message>
+    <message>
+        <source>step test: %1</source>
+        <translation>skokový test: %1</translation>
+    </message>
+    <message>
+        <source>step test: rise %1 s, overshoot %2 %, settling %3 s, RMSE %4 m</source>
+        <translation>skokový test: nábeh %1 s, prekmit %2 %, ustálenie %3 s, RMSE %4 m</translation>
+    </message>
+    <message>
+        <source>extra telemetry: %1 is not connected</source>
+        <translation>ďalšia telemetria: %1 nie je pripojený</translation>
+    </message>
+    <message>
+        <source>extra telemetry: %1 has no %2 in its log TOC</source>
+        <translation>ďalšia telemetria: %1 nemá %2 v TOC logu</translation>
+    </message>
+    <message>
+        <source>extra telemetry: no variables, or a period below 10 ms</source>
+        <translation>ďalšia telemetria: žiadne premenné alebo perióda pod 10 ms</translation>
+    </message>
+    <message>
+        <source>extra telemetry: %1: %2</source>
+        <translation>ďalšia telemetria: %1: %2</translation>
+    </message>
+    <message>
+        <source>marker calibration: no vehicle %1</source>
+        <translation>kalibrácia značiek: žiadny dron %1</translation>
+    </message>
+    <message>
+        <source>marker calibration: not a unit quaternion</source>
+        <translation>kalibrácia značiek: nie je jednotkový kvaternión</translation>
+    </message>
+    <message>
+        <source>marker calibration: %1 is not a radio vehicle; put the q_bm in the roster and restart the station</source>
+        <translation>kalibrácia značiek: %1 nie je rádiový dron; zapíšte q_bm do zoznamu a reštartujte stanicu</translation>
+    </message>
+    <message>
+        <source>marker calibration: this station does not apply q_bm (StationConfig::applyMarkerCalibration is off)</source>
+        <translation>kalibrácia značiek: táto stanica q_bm neuplatňuje (StationConfig::applyMarkerCalibration je vypnuté)</translation>
+    </message>
+    <message>
+        <source>marker calibration applied by the station</source>
+        <translation>kalibráciu značiek uplatňuje stanica</translation>
+    </message>
+    <message>
+        <source>%1 not connected: its calib.qbm* are zeroed at the next connect</source>
+        <translation>%1 nepripojený: jeho calib.qbm* sa vynulujú pri ďalšom pripojení</translation>
+    </message>
+    <message>
+        <source>%1: writing %2 failed; the vehicle may apply q_bm again</source>
+        <translation>%1: zápis %2 zlyhal; dron môže q_bm uplatniť znova</translation>
+    </message>
+    <message>
+        <source>%1: writing %2 failed</source>
+        <translation>%1: zápis %2 zlyhal</translation>
+    </message>
+    <message>
+        <source>%1: no such enabled vehicle</source>
+        <translation>%1: taký povolený dron neexistuje</translation>
+    </message>
+    <message>
+        <source>%1: two paths, or an empty one</source>
+        <translation>%1: dve dráhy alebo prázdna dráha</translation>
+    </message>
+    <message>
+        <source>%1: the path does not start where it hovers</source>
+        <translation>%1: dráha nezačína tam, kde sa vznáša</translation>
+    </message>
+    <message>
+        <source>%1: the path leaves the flight bounds or is too fast</source>
+        <translation>%1: dráha opúšťa letové hranice alebo je príliš rýchla</translation>
+    </message>
+    <message>
+        <source>calibration motion refused: %P</source>
+        <translation>kalibračný pohyb odmietnutý: %P</translation>
+    </message>
+    <message>
+        <source>calibration: no vehicles</source>
+        <translation>kalibrácia: žiadne drony</translation>
+    </message>
+    <message>
+        <source>calibration: at most 32 vehicles at a time</source>
+        <translation>kalibrácia: najviac 32 dronov naraz</translation>
+    </message>
+    <message>
+        <source>calibration: no enabled vehicle %1</source>
+        <translation>kalibrácia: žiadny povolený dron %1</translation>
+    </message>
+    <message>
+        <source>calibration: %1 is not connected</source>
+        <translation>kalibrácia: %1 nie je pripojený</translation>
+    </message>
+    <message>
+        <source>calibration: %1 must be on the ground (it is %P)</source>
+        <translation>kalibrácia: %1 musí byť na zemi (je: %P)</translation>
+    </message>
+    <message>
+        <source>calibration: the motion capture does not see %1</source>
+        <translation>kalibrácia: motion capture nevidí %1</translation>
+    </message>
+    <message>
+        <source>calibration: already started</source>
+        <translation>kalibrácia: už beží</translation>
+    </message>
+    <message>
+        <source>calibration: nothing to calibrate</source>
+        <translation>kalibrácia: nie je čo kalibrovať</translation>
+    </message>
+    <message>
+        <source>calibration: no result to accept</source>
+        <translation>kalibrácia: žiadny výsledok na prijatie</translation>
+    </message>
+    <message>
+        <source>calibration: nothing valid to apply</source>
+        <translation>kalibrácia: nič platné na uplatnenie</translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <translation>nečinný</translation>
+    </message>
+    <message>
+        <source>waiting for the link</source>
+        <translation>čaká na spojenie</translation>
+    </message>
+    <message>
+        <source>parameter TOC %1/%2</source>
+        <translation>TOC parametrov %1/%2</translation>
+    </message>
+    <message>
+        <source>configuring</source>
+        <translation>nastavuje sa</translation>
+    </message>
+    <message>
+        <source>log TOC %1/%2</source>
+        <translation>TOC logu %1/%2</translation>
+    </message>
+    <message>
+        <source>log blocks %1/%2</source>
+        <translation>bloky logu %1/%2</translation>
+    </message>
+    <message>
+        <source>ready</source>
+        <translation>pripravený</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>zlyhalo: %1</translation>
+    </message>
+    <message>
+        <source>grounded</source>
+        <translation>na zemi</translation>
+    </message>
+    <message>
+        <source>taking off</source>
+        <translation>vzlieta</translation>
+    </message>
+    <message>
+        <source>hovering</source>
+        <translation>vznáša sa</translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation>presúva sa</translation>
+    </message>
+    <message>
+        <source>landing</source>
+        <translation>pristáva</translation>
+    </message>
+    <message>
+        <source>touchdown</source>
+        <translation>dosadá</translation>
+    </message>
+    <message>
+        <source>manual</source>
+        <translation>ručne</translation>
+    </message>
+    <message>
+        <source>trajectory</source>
+        <translation>trajektória</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>zastavený</translation>
+    </message>
+    <message>
+        <source>grid</source>
+        <translation>mriežka</translation>
+    </message>
+    <message>
+        <source>circle</source>
+        <translation>kruh</translation>
+    </message>
+    <message>
+        <source>line</source>
+        <translation>čiara</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::ConsoleSession</name>
+    <message>
+        <source>Could not load the swarm file %1 (line %2, field &apos;%3&apos;): %4
+Running the built-in simulated swarm instead.</source>
+        <translation>Súbor roja %1 sa nepodarilo načítať (riadok %2, pole &apos;%3&apos;): %4
+Namiesto neho beží vstavaný simulovaný roj.</translation>
+    </message>
+    <message>
+        <source>Could not load the swarm file %1: %2
+Running the built-in simulated swarm instead.</source>
+        <translation>Súbor roja %1 sa nepodarilo načítať: %2
+Namiesto neho beží vstavaný simulovaný roj.</translation>
+    </message>
+    <message>
+        <source>Cannot open the Crazyradio for %1: %2</source>
+        <translation>Crazyradio pre %1 sa nedá otvoriť: %2</translation>
+    </message>
+    <message>
+        <source>
+If a Crazyradio is plugged in, check `lsusb` and the udev rule:
+%1</source>
+        <translation>
+Ak je Crazyradio zapojené, skontrolujte `lsusb` a pravidlo udev:
+%1</translation>
+    </message>
+    <message>
+        <source>Cannot reach the swarm of %1: %2</source>
+        <translation>Roj zo súboru %1 je nedosiahnuteľný: %2</translation>
+    </message>
+    <message>
+        <source>
+Simulating the roster&apos;s %1 vehicle(s) instead.</source>
+        <translation>
+Namiesto toho sa simuluje %1 dronov zo zoznamu.</translation>
+    </message>
+    <message>
+        <source>built-in simulated swarm, %1 vehicles</source>
+        <translation>vstavaný simulovaný roj, %1 dronov</translation>
+    </message>
+    <message>
+        <source>Motion capture (%1) is not running: %2</source>
+        <translation>Motion capture (%1) nebeží: %2</translation>
+    </message>
+    <message>
+        <source>%1, %2 vehicles</source>
+        <translation>%1, %2 dronov</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::EventLogDock</name>
+    <message>
+        <source>Event log</source>
+        <translation>Denník udalostí</translation>
+    </message>
+    <message>
+        <source>Console of %1</source>
+        <translation>Konzola %1</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::EventLogModel</name>
+    <message>
+        <source>event</source>
+        <translation>udalosť</translation>
+    </message>
+    <message>
+        <source>refusal</source>
+        <translation>odmietnutie</translation>
+    </message>
+    <message>
+        <source>console</source>
+        <translation>konzola</translation>
+    </message>
+    <message>
+        <source>command result</source>
+        <translation>výsledok príkazu</translation>
+    </message>
+    <message>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation>Dron</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Druh</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Správa</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::EventLogView</name>
+    <message>
+        <source>All vehicles</source>
+        <translation>Všetky drony</translation>
+    </message>
+    <message>
+        <source>All kinds</source>
+        <translation>Všetky druhy</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Hľadať</translation>
+    </message>
+    <message>
+        <source>Older entries dropped: %1 (the log keeps the newest %2).</source>
+        <translation>Zahodené staršie záznamy: %1 (denník uchováva najnovších %2).</translation>
+    </message>
+</context>
+<context>
+    <name>QPlatformTheme</name>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Uložiť</translation>
+    </message>
+    <message>
+        <source>Save All</source>
+        <translation>Uložiť všetko</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Otvoriť</translation>
+    </message>
+    <message>
+        <source>&amp;Yes</source>
+        <translation>&amp;Áno</translation>
+    </message>
+    <message>
+        <source>Yes to &amp;All</source>
+        <translation>Áno pre &amp;všetky</translation>
+    </message>
+    <message>
+        <source>&amp;No</source>
+        <translation>&amp;Nie</translation>
+    </message>
+    <message>
+        <source>N&amp;o to All</source>
+        <translation>Nie pre vš&amp;etky</translation>
+    </message>
+    <message>
+        <source>Abort</source>
+        <translation>Prerušiť</translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation>Skúsiť znova</translation>
+    </message>
+    <message>
+        <source>Ignore</source>
+        <translation>Ignorovať</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Zavrieť</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Zrušiť</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Zahodiť</translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation>Pomocník</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Použiť</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>Obnoviť</translation>
+    </message>
+    <message>
+        <source>Restore Defaults</source>
+        <translation>Obnoviť predvolené</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::RecordedEventsDock</name>
+    <message>
+        <source>Events</source>
+        <translation>Udalosti</translation>
     </message>
 </context>
 </TS>

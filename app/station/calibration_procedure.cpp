@@ -170,20 +170,19 @@ namespace {
 
 // Why a vehicle cannot take part, if it cannot: the motion needs it connected, on the ground and
 // seen by the motion capture.
-std::optional<std::string> refusalFor(const std::string& name, const VehicleStatus* status,
-                                      const VehicleSpec* spec) {
+std::optional<StationMessage> refusalFor(const std::string& name, const VehicleStatus* status,
+                                         const VehicleSpec* spec) {
     if (status == nullptr || spec == nullptr || !status->enabled) {
-        return "calibration: no enabled vehicle " + name;
+        return stationMessage(MessageId::CalibNoEnabledVehicle, {name});
     }
     if (!status->connect.ready()) {
-        return "calibration: " + name + " is not connected";
+        return stationMessage(MessageId::CalibNotConnected, {name});
     }
     if (status->mode != PilotMode::Grounded) {
-        return "calibration: " + name + " must be on the ground (it is " + toString(status->mode) +
-               ")";
+        return stationMessage(MessageId::CalibNotOnGround, {name}, {modeMessage(status->mode)});
     }
     if (!status->has_pose || status->mocap_lost) {
-        return "calibration: the motion capture does not see " + name;
+        return stationMessage(MessageId::CalibNotSeen, {name});
     }
     return std::nullopt;
 }
@@ -202,10 +201,10 @@ CommandResult CalibrationProcedure::chooseTracks() {
         }
     }
     if (names.empty()) {
-        return CommandResult::fail("calibration: no vehicles");
+        return CommandResult::fail(stationMessage(MessageId::CalibNoVehicles));
     }
     if (static_cast<int>(names.size()) > ns::FrameAlignment::kMaxVehicles) {
-        return CommandResult::fail("calibration: at most 32 vehicles at a time");
+        return CommandResult::fail(stationMessage(MessageId::CalibTooMany));
     }
     std::vector<Track> tracks;
     for (const std::string& n : names) {
@@ -274,10 +273,10 @@ void CalibrationProcedure::readOldLambdas() {
 
 CommandResult CalibrationProcedure::start() {
     if (stage_ != CalibrationStage::Idle) {
-        return CommandResult::fail("calibration: already started");
+        return CommandResult::fail(stationMessage(MessageId::CalibStarted));
     }
     if (!options_.marker && !options_.frame) {
-        return CommandResult::fail("calibration: nothing to calibrate");
+        return CommandResult::fail(stationMessage(MessageId::CalibNothing));
     }
     if (const CommandResult r = chooseTracks(); !r.ok) {
         return r;
@@ -934,11 +933,11 @@ CalibrationReport CalibrationProcedure::estimate() const {
 
 CommandResult CalibrationProcedure::accept(std::function<void(CommandResult)> done) {
     if (stage_ != CalibrationStage::Result || !report_) {
-        return CommandResult::fail("calibration: no result to accept");
+        return CommandResult::fail(stationMessage(MessageId::CalibNoResult));
     }
     const CalibrationReport rep = *report_;
     if (!rep.anythingToApply()) {
-        return CommandResult::fail("calibration: nothing valid to apply");
+        return CommandResult::fail(stationMessage(MessageId::CalibNothingValid));
     }
     enter(CalibrationStage::Applying);
     struct Pending {

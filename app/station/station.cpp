@@ -8,9 +8,11 @@ namespace ns::station {
 Station::Station(StationConfig config, QObject* parent)
     : QObject(parent), engine_(std::make_unique<StationEngine>(std::move(config))) {
     qRegisterMetaType<TelemetryBatchPtr>("ns::station::TelemetryBatchPtr");
+    qRegisterMetaType<StationEvent>("ns::station::StationEvent");
     thread_.setObjectName("station");
     engine_->setEventHandler([this](const StationEvent& e) {
         Q_EMIT eventRaised(QString::fromStdString(e.vehicle), QString::fromStdString(e.text));
+        Q_EMIT stationEvent(e);
     });
     engine_->telemetry().subscribe([this](const TelemetryHub::Batch& b) {
         Q_EMIT telemetryBatch(std::make_shared<const TelemetryHub::Batch>(b));

@@ -85,6 +85,8 @@ public:
 Q_SIGNALS:
     void statusUpdated();
     void eventRaised(const QString& vehicle, const QString& text);
+    // The same event whole: its kind, time and message id (the console's event log).
+    void stationEvent(const ns::station::StationEvent& event);
     void connectProgress(const QString& vehicle, const QString& stage);
     void telemetryBatch(ns::station::TelemetryBatchPtr batch);
     void trajectoryUploadProgress(const QString& vehicle, double fraction);  // 0..1
@@ -106,3 +108,4 @@ private:
 }  // namespace ns::station
 
 Q_DECLARE_METATYPE(ns::station::TelemetryBatchPtr)
+Q_DECLARE_METATYPE(ns::station::StationEvent)

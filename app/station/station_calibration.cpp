@@ -30,15 +30,15 @@ constexpr double kMotionCheckStep_s = 0.01;  // how finely the path is checked
 // --- extra telemetry
 // ------------------------------------------------------------------------------
 
-std::optional<std::string> CalibrationService::extraTelemetryRefusal(
+std::optional<StationMessage> CalibrationService::extraTelemetryRefusal(
     const std::vector<StationVehicle*>& vs, const std::vector<std::string>& variables) {
     for (const StationVehicle* v : vs) {
         if (!v->progress.ready() || !v->logs || !v->logs->toc()) {
-            return "extra telemetry: " + v->spec.name + " is not connected";
+            return stationMessage(MessageId::ExtraNotConnected, {v->spec.name});
         }
         for (const std::string& n : variables) {
             if (v->logs->toc()->find(n) == nullptr) {
-                return "extra telemetry: " + v->spec.name + " has no " + n + " in its log TOC";
+                return stationMessage(MessageId::ExtraNoVariable, {v->spec.name, n});
             }
         }
     }
@@ -54,7 +54,7 @@ CommandResult CalibrationService::startExtraTelemetry(const std::vector<std::str
         return r;
     }
     if (variables.empty() || period_ms < kMinExtraPeriod_ms) {
-        return CommandResult::fail("extra telemetry: no variables, or a period below 10 ms");
+        return CommandResult::fail(stationMessage(MessageId::ExtraBadRequest));
     }
     if (const auto why = extraTelemetryRefusal(vs, variables)) {
         return CommandResult::fail(*why);
@@ -89,7 +89,8 @@ CommandResult CalibrationService::startExtraTelemetry(const std::vector<std::str
             },
             connect_.packetsTo(*raw));
         if (s != ns::radio::LogStatus::Ok) {
-            return CommandResult::fail("extra telemetry: " + name + ": " + ns::radio::toString(s));
+            return CommandResult::fail(
+                stationMessage(MessageId::ExtraFailed, {name, ns::radio::toString(s)}));
         }
         extra_logs_[name] = *id;
     }
@@ -120,29 +121,26 @@ CommandResult CalibrationService::setMarkerCalibration(const std::string& vehicl
                                                        std::function<void(CommandResult)> done) {
     StationVehicle* v = ctx_.find(vehicle);
     if (v == nullptr) {
-        return CommandResult::fail("marker calibration: no vehicle " + vehicle);
+        return CommandResult::fail(stationMessage(MessageId::MarkerNoVehicle, {vehicle}));
     }
     if (!q_bm.coeffs().allFinite() || std::fabs(q_bm.norm() - 1.0f) > 1e-3f) {
-        return CommandResult::fail("marker calibration: not a unit quaternion");
+        return CommandResult::fail(stationMessage(MessageId::MarkerNotUnit));
     }
     if (!v->is_radio) {
-        return CommandResult::fail("marker calibration: " + vehicle +
-                                   " is not a radio vehicle; put the q_bm in the roster and "
-                                   "restart the station");
+        return CommandResult::fail(stationMessage(MessageId::MarkerNotRadio, {vehicle}));
     }
     if (!ctx_.config.apply_marker_calibration) {
-        return CommandResult::fail(
-            "marker calibration: this station does not apply q_bm "
-            "(StationConfig::applyMarkerCalibration is off)");
+        return CommandResult::fail(stationMessage(MessageId::MarkerOff));
     }
     const ns::Quat q = q_bm.normalized();
     v->spec.q_bm = q;
     v->spec.has_marker_calibration = true;
     ctx_.poses.forwarder().setMarkerCalibration(v->spec.mocap_id, q);
-    ctx_.event(v, "marker calibration applied by the station");
+    ctx_.event(v, stationMessage(MessageId::MarkerApplied));
     if (!v->progress.ready() || !v->params) {
         if (done) {
-            done({true, vehicle + " not connected: its calib.qbm* are zeroed at the next connect"});
+            const StationMessage note = stationMessage(MessageId::MarkerZeroedLater, {vehicle});
+            done({true, englishText(note), note});
         }
         return {};
     }
@@ -173,8 +171,8 @@ void CalibrationService::writeMarkerCalibrationParams(const std::string& vehicle
                 if (--pending->left == 0 && done) {
                     done(pending->failed.empty()
                              ? CommandResult{}
-                             : CommandResult::fail(vehicle + ": writing " + pending->failed +
-                                                   " failed; the vehicle may apply q_bm again"));
+                             : CommandResult::fail(stationMessage(MessageId::MarkerWriteFailedAgain,
+                                                                  {vehicle, pending->failed})));
                 }
             });
         if (!r.ok) {
@@ -183,7 +181,8 @@ void CalibrationService::writeMarkerCalibrationParams(const std::string& vehicle
         }
     }
     if (pending->left == 0 && done) {
-        done(CommandResult::fail(vehicle + ": writing " + pending->failed + " failed"));
+        done(CommandResult::fail(
+            stationMessage(MessageId::MarkerWriteFailed, {vehicle, pending->failed})));
     }
 }
 
@@ -202,35 +201,36 @@ bool CalibrationService::insideMotionLimits(const Trajectory& tr, double t) cons
     return true;
 }
 
-std::optional<std::string> CalibrationService::motionRefusal(const PlannedPath& path,
-                                                             const StationVehicle* v,
-                                                             const Trajectory& tr, double t) const {
+std::optional<StationMessage> CalibrationService::motionRefusal(const PlannedPath& path,
+                                                                const StationVehicle* v,
+                                                                const Trajectory& tr,
+                                                                double t) const {
     if (v == nullptr || !v->spec.enabled) {
-        return path.vehicle + ": no such enabled vehicle";
+        return stationMessage(MessageId::MotionNoVehicle, {path.vehicle});
     }
     if (path.trajectory.empty()) {
-        return path.vehicle + ": two paths, or an empty one";
+        return stationMessage(MessageId::MotionTwoPaths, {path.vehicle});
     }
     if (v->pilot.mode != PilotMode::Hovering && v->pilot.mode != PilotMode::Moving) {
-        return path.vehicle + ": " + toString(v->pilot.mode) + ", not hovering";
+        return stationMessage(MessageId::NotHovering, {path.vehicle}, {modeMessage(v->pilot.mode)});
     }
     if ((tr.sample(t).p - flight_.currentSetpoint(*v, t).p).norm() > kMaxJump_m) {
-        return path.vehicle + ": the path does not start where it hovers";
+        return stationMessage(MessageId::MotionNotAtStart, {path.vehicle});
     }
     if (!insideMotionLimits(tr, t)) {
-        return path.vehicle + ": the path leaves the flight bounds or is too fast";
+        return stationMessage(MessageId::MotionTooFast, {path.vehicle});
     }
     return std::nullopt;
 }
 
 CommandResult CalibrationService::flyCalibrationMotion(const std::vector<PlannedPath>& paths) {
     const double t = ctx_.seconds();
-    std::vector<std::string> problems;
+    std::vector<StationMessage> problems;
     std::map<StationVehicle*, Trajectory> plans;
     for (const PlannedPath& path : paths) {
         StationVehicle* v = ctx_.find(path.vehicle);
         if (v != nullptr && v->spec.enabled && plans.count(v)) {
-            problems.push_back(path.vehicle + ": two paths, or an empty one");
+            problems.push_back(stationMessage(MessageId::MotionTwoPaths, {path.vehicle}));
             continue;
         }
         // The same segments, starting now.
@@ -245,7 +245,7 @@ CommandResult CalibrationService::flyCalibrationMotion(const std::vector<Planned
         plans[v] = tr;
     }
     if (!problems.empty()) {
-        return CommandResult::fail("calibration motion refused: " + joinNames(problems));
+        return CommandResult::fail(stationMessage(MessageId::MotionRefused, {}, problems));
     }
     std::vector<PlannedPath> all;
     for (auto& v : ctx_.vehicles) {
@@ -259,7 +259,8 @@ CommandResult CalibrationService::flyCalibrationMotion(const std::vector<Planned
         }
     }
     if (const auto c = checkSeparation(all, ctx_.config.min_separation_m)) {
-        return CommandResult::fail("calibration motion refused: " + c->message());
+        return CommandResult::fail(
+            stationMessage(MessageId::MotionRefused, {}, {conflictMessage(*c)}));
     }
     for (auto& [v, tr] : plans) {
         flight_.startPlan(*v, tr, t);

@@ -43,13 +43,13 @@ public:
     MocapFrame calibrateFrame(const MocapFrame& raw);
 
 private:
-    std::optional<std::string> extraTelemetryRefusal(const std::vector<StationVehicle*>& vs,
-                                                     const std::vector<std::string>& variables);
+    std::optional<StationMessage> extraTelemetryRefusal(const std::vector<StationVehicle*>& vs,
+                                                        const std::vector<std::string>& variables);
     void writeMarkerCalibrationParams(const std::string& vehicle,
                                       std::function<void(CommandResult)> done);
     // The path as `v` would fly it from `t`, or why it may not.
-    std::optional<std::string> motionRefusal(const PlannedPath& path, const StationVehicle* v,
-                                             const Trajectory& tr, double t) const;
+    std::optional<StationMessage> motionRefusal(const PlannedPath& path, const StationVehicle* v,
+                                                const Trajectory& tr, double t) const;
     bool insideMotionLimits(const Trajectory& tr, double t) const;
 
     StationContext& ctx_;

@@ -27,10 +27,10 @@ CommandResult ConnectSequence::connect(const std::vector<std::string>& names) {
         if (v->progress.stage == ConnectStage::Idle || v->progress.stage == ConnectStage::Failed) {
             v->progress = ConnectProgress{};
             v->progress.stage = ConnectStage::Link;
-            ctx_.event(v, "connecting to " + v->spec.uri);
+            ctx_.event(v, stationMessage(MessageId::ConnectingTo, {v->spec.uri}));
             advance(*v);
         } else if (needsReconnect(*v)) {
-            restart(*v, "reconnecting to " + v->spec.uri);
+            restart(*v, stationMessage(MessageId::ReconnectingTo, {v->spec.uri}));
         }
     }
     return {};
@@ -48,8 +48,8 @@ bool ConnectSequence::needsReconnect(const StationVehicle& v) const {
            *age > ctx_.config.report_stale_s;
 }
 
-void ConnectSequence::restart(StationVehicle& v, const std::string& why) {
-    ctx_.event(&v, why);
+void ConnectSequence::restart(StationVehicle& v, StationMessage why) {
+    ctx_.event(&v, std::move(why));
     if (v.is_radio && ctx_.radio) {
         ctx_.radio->scheduler(v.ref.scheduler).reconnect(v.ref.id);
     }
@@ -81,20 +81,20 @@ CommandResult ConnectSequence::reboot(const std::vector<std::string>& names) {
     if (auto r = ctx_.select(names, sel); !r.ok) {
         return r;
     }
-    std::vector<std::string> problems;
+    std::vector<StationMessage> problems;
     for (StationVehicle* v : sel) {
         if (!v->is_radio || !ctx_.radio) {
-            problems.push_back(v->spec.name + ": not on a radio link (reboot it by hand)");
+            problems.push_back(stationMessage(MessageId::NotOnRadio, {v->spec.name}));
         } else if (v->link != ns::radio::LinkState::Connected) {
-            problems.push_back(v->spec.name + ": no link");
+            problems.push_back(stationMessage(MessageId::NoLink, {v->spec.name}));
         } else if (flying(v->pilot.mode) || v->pilot.mode == PilotMode::TakingOff ||
                    v->pilot.mode == PilotMode::Touchdown) {
-            problems.push_back(v->spec.name + ": " + toString(v->pilot.mode) +
-                               " — land it first (a reboot stops the motors)");
+            problems.push_back(stationMessage(MessageId::LandItFirst, {v->spec.name},
+                                              {modeMessage(v->pilot.mode)}));
         }
     }
     if (!problems.empty()) {
-        return CommandResult::fail("reboot refused: " + joinNames(problems));
+        return CommandResult::fail(stationMessage(MessageId::RebootRefused, {}, problems));
     }
     for (StationVehicle* v : sel) {
         ns::radio::Link& link = ctx_.radio->link(v->ref);
@@ -104,7 +104,7 @@ CommandResult ConnectSequence::reboot(const std::vector<std::string>& names) {
         v->pilot = enterMode(v->pilot, PilotMode::Grounded, ctx_.seconds());
         v->streaming = false;
         v->plan = Trajectory();
-        ctx_.event(v, "rebooting");
+        ctx_.event(v, stationMessage(MessageId::Rebooting));
     }
     return {};
 }
@@ -122,16 +122,16 @@ void ConnectSequence::advanceReboot(StationVehicle& v) {
     v.clock.reset();
     v.latest.clear();
     v.last_vehicle_time_ms = 0;
-    restart(v, "rebooted: connecting again");
+    restart(v, stationMessage(MessageId::RebootedConnecting));
 }
 
 CommandResult ConnectSequence::refreshTocs(const std::string& vehicle) {
     StationVehicle* v = ctx_.find(vehicle);
     if (v == nullptr || !v->params) {
-        return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
+        return CommandResult::fail(stationMessage(MessageId::NoSuchEnabledVehicle, {vehicle}));
     }
     if (v->progress.stage != ConnectStage::Ready && v->progress.stage != ConnectStage::Failed) {
-        return CommandResult::fail(vehicle + ": still connecting");
+        return CommandResult::fail(stationMessage(MessageId::StillConnecting, {vehicle}));
     }
     v->progress = ConnectProgress{};
     v->progress.stage = ConnectStage::Link;
@@ -156,7 +156,7 @@ void ConnectSequence::advance(StationVehicle& v) {
 void ConnectSequence::failConnect(StationVehicle& v, const std::string& why) {
     v.progress.stage = ConnectStage::Failed;
     v.progress.error = why;
-    ctx_.event(&v, "connect failed: " + why);
+    ctx_.event(&v, stationMessage(MessageId::ConnectFailed, {why}));
 }
 
 void ConnectSequence::startParamToc(StationVehicle& v) {
@@ -181,8 +181,9 @@ void ConnectSequence::startParamToc(StationVehicle& v) {
                 raw->progress.param_from_cache = r.from_cache;
                 raw->progress.param_total = r.toc ? r.toc->size() : 0;
                 raw->progress.param_received = raw->progress.param_total;
-                ctx_.event(raw, "parameter TOC: " + std::to_string(raw->progress.param_total) +
-                                    " entries" + (r.from_cache ? " (from the cache)" : ""));
+                ctx_.event(raw, stationMessage(
+                                    r.from_cache ? MessageId::ParamTocCached : MessageId::ParamToc,
+                                    {std::to_string(raw->progress.param_total)}));
                 configure(*raw);
             });
         });
@@ -259,8 +260,9 @@ void ConnectSequence::startLogToc(StationVehicle& v) {
                 raw->progress.log_from_cache = r.from_cache;
                 raw->progress.log_total = r.toc ? r.toc->size() : 0;
                 raw->progress.log_received = raw->progress.log_total;
-                ctx_.event(raw, "log TOC: " + std::to_string(raw->progress.log_total) +
-                                    " variables" + (r.from_cache ? " (from the cache)" : ""));
+                ctx_.event(
+                    raw, stationMessage(r.from_cache ? MessageId::LogTocCached : MessageId::LogToc,
+                                        {std::to_string(raw->progress.log_total)}));
                 startLogBlocks(*raw);
             });
         });
@@ -297,7 +299,7 @@ void ConnectSequence::startLogBlocks(StationVehicle& v) {
         }
     }
     if (!missing.empty()) {
-        ctx_.event(&v, "not in the log TOC, not logged: " + joinNames(missing));
+        ctx_.event(&v, stationMessage(MessageId::NotInLogToc, {joinNames(missing)}));
     }
     StationVehicle* raw = &v;
     // Reset first (as cflib does): blocks of an earlier session may still exist.
@@ -312,7 +314,7 @@ void ConnectSequence::startLogBlocks(StationVehicle& v) {
             }
             if (groups.empty()) {
                 raw->progress.stage = ConnectStage::Ready;
-                ctx_.event(raw, "connected (no telemetry)");
+                ctx_.event(raw, stationMessage(MessageId::ConnectedNoTelemetry));
                 return;
             }
             raw->progress.blocks = groups.size();
@@ -356,7 +358,7 @@ void ConnectSequence::startLogBlock(StationVehicle& v, ns::radio::LogConfigId id
             }
             if (++raw->progress.blocks_started == raw->progress.blocks) {
                 raw->progress.stage = ConnectStage::Ready;
-                ctx_.event(raw, "connected");
+                ctx_.event(raw, stationMessage(MessageId::Connected));
             }
         });
     });
@@ -367,7 +369,7 @@ void ConnectSequence::startLogBlock(StationVehicle& v, ns::radio::LogConfigId id
 
 void ConnectSequence::onLinkUp(StationVehicle& v) {
     if (v.was_connected) {
-        ctx_.event(&v, "link back");
+        ctx_.event(&v, stationMessage(MessageId::LinkBack));
         // Packets queued in the vehicle's radio while the link was down arrive now: only what is
         // sampled from here on tells what the vehicle does.
         v.fresh_after_s = ctx_.seconds();
@@ -394,7 +396,7 @@ void ConnectSequence::onLogPacket(StationVehicle& v, const ns::radio::LogPacket&
     if (v.clock.valid() && p.timestamp_ms + 1000 < v.last_vehicle_time_ms) {
         v.clock.reset();
         v.latest.clear();
-        ctx_.event(&v, "vehicle clock restarted (reboot?)");
+        ctx_.event(&v, stationMessage(MessageId::ClockRestarted));
     }
     v.last_vehicle_time_ms = std::max(v.last_vehicle_time_ms, p.timestamp_ms);
     if (!v.clock.valid()) {

@@ -33,7 +33,7 @@ public:
 
 private:
     bool needsReconnect(const StationVehicle& v) const;
-    void restart(StationVehicle& v, const std::string& why);
+    void restart(StationVehicle& v, StationMessage why);
     void startParamToc(StationVehicle& v);
     void configure(StationVehicle& v);
     void startLogToc(StationVehicle& v);

@@ -23,7 +23,7 @@ CommandResult StationContext::select(const std::vector<std::string>& names,
             }
         }
         if (out.empty()) {
-            return CommandResult::fail("no enabled vehicle in the roster");
+            return CommandResult::fail(stationMessage(MessageId::NoEnabledVehicle));
         }
         return {};
     }
@@ -31,10 +31,10 @@ CommandResult StationContext::select(const std::vector<std::string>& names,
     for (const std::string& n : names) {
         StationVehicle* v = find(n);
         if (v == nullptr) {
-            return CommandResult::fail(n + ": no such vehicle in the roster");
+            return CommandResult::fail(stationMessage(MessageId::NoSuchVehicle, {n}));
         }
         if (!v->spec.enabled) {
-            return CommandResult::fail(n + ": disabled in the roster");
+            return CommandResult::fail(stationMessage(MessageId::VehicleDisabled, {n}));
         }
         if (seen.insert(n).second) {
             out.push_back(v);

@@ -25,7 +25,7 @@ struct StationContext {
     MocapTracker& tracker;
     TelemetryHub& telemetry;
     std::function<void(std::function<void()>)> post;  // work for the engine's thread
-    std::function<void(const StationVehicle*, const std::string&)> event;  // the event log
+    std::function<void(const StationVehicle*, StationMessage)> event;  // the event log
 
     Nanos now() const { return clock(); }
     double seconds() const { return toSeconds(now()); }

@@ -62,25 +62,32 @@ const char* toString(ConnectStage s) {
 }
 
 std::string ConnectProgress::describe() const {
-    std::ostringstream o;
-    o << toString(stage);
+    return englishText(message());
+}
+
+StationMessage ConnectProgress::message() const {
+    auto of = [](std::size_t done, std::size_t total) {
+        return std::vector<std::string>{std::to_string(done), std::to_string(total)};
+    };
     switch (stage) {
+        case ConnectStage::Idle:
+            return stationMessage(MessageId::StageIdle);
+        case ConnectStage::Link:
+            return stationMessage(MessageId::StageLink);
         case ConnectStage::ParamToc:
-            o << " " << param_received << "/" << param_total;
-            break;
+            return stationMessage(MessageId::StageParamToc, of(param_received, param_total));
+        case ConnectStage::Configure:
+            return stationMessage(MessageId::StageConfigure);
         case ConnectStage::LogToc:
-            o << " " << log_received << "/" << log_total;
-            break;
+            return stationMessage(MessageId::StageLogToc, of(log_received, log_total));
         case ConnectStage::LogBlocks:
-            o << " " << blocks_started << "/" << blocks;
-            break;
+            return stationMessage(MessageId::StageLogBlocks, of(blocks_started, blocks));
+        case ConnectStage::Ready:
+            return stationMessage(MessageId::StageReady);
         case ConnectStage::Failed:
-            o << ": " << error;
-            break;
-        default:
-            break;
+            return stationMessage(MessageId::StageFailed, {error});
     }
-    return o.str();
+    return stationMessage(MessageId::Verbatim, {"?"});
 }
 
 void PoseSink::forward(const MocapFrame& frame) {
@@ -226,7 +233,7 @@ void StationEngine::attachClients(StationVehicle& v) {
     v.console->setLineHandler([this, raw](const std::string& line) {
         post([this, raw, line] {
             noteWatchdogLine(*raw, line);
-            event(raw, "console: " + line);
+            event(raw, stationMessage(MessageId::ConsoleLine, {line}), StationEventKind::Console);
         });
     });
 }
@@ -249,7 +256,7 @@ void StationEngine::makeServices() {
     context_ = std::make_unique<StationContext>(StationContext{
         config_, clock_, radio_.get(), *poses_, vehicles_, tracker_, telemetry_,
         [this](std::function<void()> work) { post(std::move(work)); },
-        [this](const StationVehicle* v, const std::string& text) { event(v, text); }});
+        [this](const StationVehicle* v, StationMessage what) { event(v, std::move(what)); }});
     connect_ = std::make_unique<ConnectSequence>(*context_);
     flight_ = std::make_unique<FlightService>(*context_);
     params_ = std::make_unique<StationParamService>(*context_, taps_);
@@ -334,10 +341,28 @@ void StationEngine::setEventHandler(EventHandler handler) {
     on_event_ = std::move(handler);
 }
 
-void StationEngine::event(const StationVehicle* v, const std::string& text) {
-    StationEvent e{now(), v ? v->spec.name : std::string(), text};
+const char* recordedKind(StationEventKind kind) {
+    switch (kind) {
+        case StationEventKind::Event:
+            return "note";
+        case StationEventKind::Refusal:
+            return "refusal";
+        case StationEventKind::Console:
+            return "console";
+    }
+    return "note";
+}
+
+void StationEngine::event(const StationVehicle* v, StationMessage what, StationEventKind kind) {
+    StationEvent e;
+    e.time = now();
+    e.vehicle = v ? v->spec.name : std::string();
+    e.text = englishText(what);
+    e.kind = kind;
+    e.what = std::move(what);
     {
         std::lock_guard lock(status_mutex_);
+        e.sequence = ++event_sequence_;
         events_.push_back(e);
         while (events_.size() > kEventHistory) {
             events_.pop_front();
@@ -424,7 +449,8 @@ void StationEngine::onLinkState(StationVehicle& v, ns::radio::LinkState s,
         return;
     }
     if (s == ns::radio::LinkState::Lost) {
-        event(&v, "link lost" + (reason.empty() ? std::string() : " (" + reason + ")"));
+        event(&v, reason.empty() ? stationMessage(MessageId::LinkLost)
+                                 : stationMessage(MessageId::LinkLostBecause, {reason}));
         flight_->onLinkLost(v);
     } else if (s == ns::radio::LinkState::Connected) {
         trajectory_->onLinkUp(v);

@@ -45,6 +45,7 @@
 #include "app/station/pilot_mode.hpp"
 #include "app/station/recording_taps.hpp"
 #include "app/station/roster.hpp"
+#include "app/station/station_messages.hpp"
 #include "app/station/step_test.hpp"
 #include "app/station/telemetry.hpp"
 #include "app/station/trajectory.hpp"
@@ -86,7 +87,8 @@ struct ConnectProgress {
     std::size_t blocks_started = 0, blocks = 0;
     std::string error;  // Failed: why
     bool ready() const { return stage == ConnectStage::Ready; }
-    std::string describe() const;
+    std::string describe() const;  // englishText(message()): "parameter TOC 12/80"
+    StationMessage message() const;
 };
 
 struct VehicleStatus {
@@ -125,10 +127,20 @@ struct VehicleStatus {
 // question both count vehicles with this.
 bool inTheAir(const VehicleStatus& s);
 
+// `message` is the English (the CLI, logs and tests read it); `what` says the same as an id and
+// its arguments, for the console to translate (station_messages.hpp). A success has none.
 struct CommandResult {
     bool ok = true;
     std::string message;
-    static CommandResult fail(std::string why) { return {false, std::move(why)}; }
+    StationMessage what;
+    // A text from outside the engine (an exception's), shown as it is.
+    static CommandResult fail(std::string why) {
+        return {false, why, stationMessage(MessageId::Verbatim, {why})};
+    }
+    static CommandResult fail(StationMessage why) {
+        std::string english = englishText(why);
+        return {false, std::move(english), std::move(why)};
+    }
 };
 
 struct GoToTarget {
@@ -137,10 +149,19 @@ struct GoToTarget {
     std::optional<float> yaw_rad;  // default: keep the current heading
 };
 
+// What an event is: the engine's own (connect steps, take-off, hand-overs), a command it
+// refused, or a line from the vehicle's console. The recorder stores it as the kind "note",
+// "refusal" or "console".
+enum class StationEventKind : uint8_t { Event, Refusal, Console };
+const char* recordedKind(StationEventKind kind);
+
 struct StationEvent {
     Nanos time{0};
     std::string vehicle;  // empty: the whole station
-    std::string text;
+    std::string text;     // English: englishText(what)
+    StationEventKind kind = StationEventKind::Event;
+    StationMessage what;
+    uint64_t sequence = 0;  // 1, 2, ... in the order raised: events of one tick share a time
 };
 
 struct StationConfig {
@@ -385,7 +406,12 @@ private:
     void makeServices();
     void routeLinkStates();
 
-    void event(const StationVehicle* v, const std::string& text);
+    void event(const StationVehicle* v, StationMessage what,
+               StationEventKind kind = StationEventKind::Event);
+    // A refused command is an event too (the console's event log and the recording keep it),
+    // on the one vehicle it named, if it named one.
+    CommandResult noteRefusal(CommandResult r, const std::vector<std::string>& names = {});
+    CommandResult noteRefusal(CommandResult r, const std::string& vehicle);
     void onLinkState(StationVehicle& v, ns::radio::LinkState s, const std::string& reason);
     // The radio's state, or Lost when no ack came for link_silence_s.
     ns::radio::LinkState linkState(const StationVehicle& v, Nanos n) const;
@@ -421,6 +447,7 @@ private:
     mutable std::mutex status_mutex_;
     std::vector<VehicleStatus> status_;
     std::deque<StationEvent> events_;
+    uint64_t event_sequence_ = 0;
 };
 
 }  // namespace ns::station

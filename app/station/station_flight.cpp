@@ -49,13 +49,13 @@ CommandResult FlightService::takeoff(const std::vector<std::string>& names, floa
         return r;
     }
     if (!(height_m >= ctx_.config.min_flight_height_m) || height_m > ctx_.config.bounds_max_m.z()) {
-        return CommandResult::fail("take-off height " + std::to_string(height_m) +
-                                   " m is outside the flight bounds");
+        return CommandResult::fail(
+            stationMessage(MessageId::TakeoffHeightOutside, {std::to_string(height_m)}));
     }
-    std::vector<std::string> problems;
+    std::vector<StationMessage> problems;
     const TakeoffStarts starts = takeoffStarts(sel, problems);
     if (!problems.empty()) {
-        return CommandResult::fail("take-off refused: " + joinNames(problems));
+        return CommandResult::fail(stationMessage(MessageId::TakeoffRefused, {}, problems));
     }
     const double climb_s = takeoffClimb_s(starts, height_m, duration_s);
     const std::set<std::size_t> broadcastLanes = broadcastTakeoff(starts, height_m, climb_s);
@@ -67,24 +67,25 @@ CommandResult FlightService::takeoff(const std::vector<std::string>& names, floa
 }
 
 FlightService::TakeoffStarts FlightService::takeoffStarts(const std::vector<StationVehicle*>& sel,
-                                                          std::vector<std::string>& problems) {
+                                                          std::vector<StationMessage>& problems) {
     TakeoffStarts starts;
     for (StationVehicle* v : sel) {
         if (const auto why = stopReason(*v)) {
-            problems.push_back(v->spec.name + ": " + *why);
+            problems.push_back(stationMessage(MessageId::VehicleReason, {v->spec.name}, {*why}));
         } else if (v->link != ns::radio::LinkState::Connected && v->is_radio) {
-            problems.push_back(v->spec.name + ": no link");
+            problems.push_back(stationMessage(MessageId::NoLink, {v->spec.name}));
         } else if (const auto silent = silence(*v, ctx_.seconds())) {
-            problems.push_back(v->spec.name + ": " + *silent);
+            problems.push_back(stationMessage(MessageId::VehicleReason, {v->spec.name}, {*silent}));
         } else if (!v->progress.ready()) {
-            problems.push_back(v->spec.name + ": not connected (" + v->progress.describe() + ")");
+            problems.push_back(
+                stationMessage(MessageId::NotConnected, {v->spec.name}, {v->progress.message()}));
         } else if (v->pilot.mode != PilotMode::Grounded) {
-            problems.push_back(v->spec.name + ": " + toString(v->pilot.mode) +
-                               ", not on the ground");
+            problems.push_back(stationMessage(MessageId::NotOnTheGround, {v->spec.name},
+                                              {modeMessage(v->pilot.mode)}));
         } else if (const auto p = ctx_.mocapPosition(*v)) {
             starts[v] = *p;
         } else {
-            problems.push_back(v->spec.name + ": not tracked by the motion capture");
+            problems.push_back(stationMessage(MessageId::NotTracked, {v->spec.name}));
         }
     }
     return starts;
@@ -149,26 +150,24 @@ void FlightService::startTakeoff(StationVehicle& v, const ns::Vec3& from, float 
     const auto b = ctx_.tracker.body(v.spec.mocap_id, ctx_.now());
     v.yaw_rad =
         b ? ns::quatToEuler(ns::applyMarkerCalibration(b->pose.q_mv, v.spec.q_bm)).z() : 0.0f;
-    ctx_.event(&v, "taking off to " + std::to_string(height_m) + " m");
+    ctx_.event(&v, stationMessage(MessageId::TakingOffTo, {std::to_string(height_m)}));
 }
 
 CommandResult FlightService::goTo(const std::vector<GoToTarget>& targets,
                                   std::optional<double> duration_s) {
     if (targets.empty()) {
-        return CommandResult::fail("go-to without targets");
+        return CommandResult::fail(stationMessage(MessageId::GoToWithoutTargets));
     }
     const double t = ctx_.seconds();
-    std::vector<std::string> problems;
+    std::vector<StationMessage> problems;
     const GoToMoves moves = goToMoves(targets, t, problems);
     if (!problems.empty()) {
-        return CommandResult::fail("go-to refused: " + joinNames(problems));
+        return CommandResult::fail(stationMessage(MessageId::GoToRefused, {}, problems));
     }
     const double needed_s = goToDuration_s(moves);
     if (duration_s && *duration_s + 1e-9 < needed_s) {
-        char buf[128];
-        std::snprintf(buf, sizeof buf, "go-to refused: %.2f s is too short, the limits need %.2f s",
-                      *duration_s, needed_s);
-        return CommandResult::fail(buf);
+        return CommandResult::fail(stationMessage(
+            MessageId::GoToTooShort, {fixedText(*duration_s, 2), fixedText(needed_s, 2)}));
     }
     const double move_s = duration_s.value_or(needed_s);
     std::map<StationVehicle*, Trajectory> plans;
@@ -179,34 +178,34 @@ CommandResult FlightService::goTo(const std::vector<GoToTarget>& targets,
         plans[v] = std::move(tr);
     }
     if (const auto clash = separationClash(plans, t)) {
-        return CommandResult::fail("go-to refused: " + *clash);
+        return CommandResult::fail(stationMessage(MessageId::GoToRefused, {}, {*clash}));
     }
     for (auto& [v, tr] : plans) {
         startPlan(*v, tr, t);
     }
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "go-to: %zu vehicle(s), %.1f s", plans.size(), move_s);
-    ctx_.event(nullptr, buf);
+    ctx_.event(nullptr, stationMessage(MessageId::GoToStarted,
+                                       {std::to_string(plans.size()), fixedText(move_s, 1)}));
     return {};
 }
 
 FlightService::GoToMoves FlightService::goToMoves(const std::vector<GoToTarget>& targets, double t,
-                                                  std::vector<std::string>& problems) {
+                                                  std::vector<StationMessage>& problems) {
     GoToMoves moves;
     for (const GoToTarget& g : targets) {
         StationVehicle* v = ctx_.find(g.vehicle);
         if (v == nullptr || !v->spec.enabled) {
-            problems.push_back(g.vehicle + ": no such (enabled) vehicle");
+            problems.push_back(stationMessage(MessageId::NoSuchEnabledVehicle, {g.vehicle}));
         } else if (moves.count(v)) {
-            problems.push_back(g.vehicle + ": two targets");
+            problems.push_back(stationMessage(MessageId::TwoTargets, {g.vehicle}));
         } else if (v->pilot.mode == PilotMode::LinkLost) {
-            problems.push_back(g.vehicle + ": link lost — its watchdog holds, then lands it");
+            problems.push_back(stationMessage(MessageId::LinkLostWatchdogLands, {g.vehicle}));
         } else if (v->pilot.mode != PilotMode::Hovering && v->pilot.mode != PilotMode::Moving) {
-            problems.push_back(g.vehicle + ": " + toString(v->pilot.mode) + ", not hovering");
+            problems.push_back(
+                stationMessage(MessageId::NotHovering, {g.vehicle}, {modeMessage(v->pilot.mode)}));
         } else if (const auto silent = silence(*v, t)) {
-            problems.push_back(g.vehicle + ": " + *silent);
+            problems.push_back(stationMessage(MessageId::VehicleReason, {g.vehicle}, {*silent}));
         } else if (!insideFlightBounds(g.position_m)) {
-            problems.push_back(g.vehicle + ": target outside the flight bounds");
+            problems.push_back(stationMessage(MessageId::TargetOutside, {g.vehicle}));
         } else {
             moves[v] = {currentSetpoint(*v, t), g};
         }
@@ -214,19 +213,19 @@ FlightService::GoToMoves FlightService::goToMoves(const std::vector<GoToTarget>&
     return moves;
 }
 
-std::optional<std::string> FlightService::stopReason(const StationVehicle& v) const {
+std::optional<StationMessage> FlightService::stopReason(const StationVehicle& v) const {
     const auto sup = v.value("supervisor.info", ctx_.seconds());
     const bool locked =
         sup && (static_cast<uint16_t>(*sup) & ns::crtp::supervisor_bits::kIsLocked) != 0;
     if (v.pilot.mode == PilotMode::Stopped || locked) {
-        return std::string("e-stopped — reboot it first");
+        return stationMessage(MessageId::EStoppedRebootFirst);
     }
     return std::nullopt;
 }
 
-std::optional<std::string> FlightService::silence(const StationVehicle& v, double t) const {
+std::optional<StationMessage> FlightService::silence(const StationVehicle& v, double t) const {
     if (v.link == ns::radio::LinkState::Lost) {
-        return std::string("link lost");
+        return stationMessage(MessageId::LinkLost);
     }
     // Its status telemetry is what tells whether it does what the station thinks it does.
     if (!v.progress.ready() || ctx_.config.status_variables.empty()) {
@@ -237,9 +236,7 @@ std::optional<std::string> FlightService::silence(const StationVehicle& v, doubl
     if (!age || *age <= ctx_.config.report_stale_s) {
         return std::nullopt;
     }
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "no reports from it for %.1f s — connect it again", *age);
-    return std::string(buf);
+    return stationMessage(MessageId::NoReports, {fixedText(*age, 1)});
 }
 
 bool FlightService::insideFlightBounds(const ns::Vec3& p) const {
@@ -263,7 +260,7 @@ double FlightService::goToDuration_s(const GoToMoves& moves) const {
     return needed_s;
 }
 
-std::optional<std::string> FlightService::separationClash(
+std::optional<StationMessage> FlightService::separationClash(
     const std::map<StationVehicle*, Trajectory>& plans, double t) const {
     std::vector<PlannedPath> paths;
     for (const auto& v : ctx_.vehicles) {
@@ -281,9 +278,8 @@ std::optional<std::string> FlightService::separationClash(
     if (!c) {
         return std::nullopt;
     }
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " (%.1f s into the move)", std::max(0.0, c->time_s - t));
-    return c->message() + buf;
+    return stationMessage(MessageId::SeparationClash, {c->a, c->b, fixedText(c->distance_m, 2),
+                                                       fixedText(std::max(0.0, c->time_s - t), 1)});
 }
 
 CommandResult FlightService::formation(const std::vector<std::string>& names,
@@ -306,8 +302,9 @@ CommandResult FlightService::formation(const std::vector<std::string>& names,
     }
     CommandResult r = goTo(go, duration_s);
     if (r.ok) {
-        ctx_.event(nullptr, std::string("formation: ") + toString(spec.shape) + " of " +
-                                std::to_string(sel.size()));
+        ctx_.event(nullptr,
+                   stationMessage(MessageId::FormationStarted, {std::to_string(sel.size())},
+                                  {shapeMessage(spec.shape)}));
     }
     return r;
 }
@@ -396,7 +393,7 @@ CommandResult FlightService::land(const std::vector<std::string>& names) {
         landing.push_back(v->spec.name);
     }
     if (!landing.empty()) {
-        ctx_.event(nullptr, "landing: " + joinNames(landing));
+        ctx_.event(nullptr, stationMessage(MessageId::Landing, {joinNames(landing)}));
     }
     return {};
 }
@@ -459,22 +456,24 @@ CommandResult FlightService::emergencyStop(const std::vector<std::string>& names
         v->plan = Trajectory();
         releaseManual(*v);
     }
-    ctx_.event(nullptr, all ? "EMERGENCY STOP: all" : "EMERGENCY STOP: " + joinNames(names));
+    ctx_.event(nullptr, all ? stationMessage(MessageId::EStopAll)
+                            : stationMessage(MessageId::EStopSome, {joinNames(names)}));
     return {};
 }
 
 CommandResult FlightService::startManual(const std::string& name) {
     StationVehicle* v = ctx_.find(name);
     if (v == nullptr) {
-        return CommandResult::fail(name + ": no such vehicle in the roster");
+        return CommandResult::fail(stationMessage(MessageId::NoSuchVehicle, {name}));
     }
     if (v->pilot.mode != PilotMode::Hovering && v->pilot.mode != PilotMode::Moving &&
         v->pilot.mode != PilotMode::Manual) {
-        return CommandResult::fail(name + ": " + toString(v->pilot.mode) + ", not hovering");
+        return CommandResult::fail(
+            stationMessage(MessageId::NotHovering, {name}, {modeMessage(v->pilot.mode)}));
     }
     if (manual_vehicle_ != nullptr && manual_vehicle_ != v) {
-        return CommandResult::fail("the manual pilot flies " + manual_vehicle_->spec.name +
-                                   " already");
+        return CommandResult::fail(
+            stationMessage(MessageId::ManualFliesOther, {manual_vehicle_->spec.name}));
     }
     const PlannedPoint sp = currentSetpoint(*v, ctx_.seconds());
     ns::Sticks s;
@@ -497,19 +496,20 @@ CommandResult FlightService::startManual(const std::string& name) {
     v->last_setpoint = sp;
     v->last_setpoint.v.setZero();
     v->last_setpoint.a.setZero();
-    ctx_.event(v, engaged ? "manual pilot engaged" : "manual pilot: centre the sticks to engage");
+    ctx_.event(v,
+               stationMessage(engaged ? MessageId::ManualEngaged : MessageId::ManualCentreSticks));
     return {};
 }
 
 CommandResult FlightService::stopManual() {
     if (manual_vehicle_ == nullptr) {
-        return CommandResult::fail("the manual pilot flies nothing");
+        return CommandResult::fail(stationMessage(MessageId::ManualFliesNothing));
     }
     StationVehicle* v = manual_vehicle_;
     hover({v->spec.name});
     manual_vehicle_ = nullptr;
     pilot_.disengage();
-    ctx_.event(v, "manual pilot off");
+    ctx_.event(v, stationMessage(MessageId::ManualOff));
     return {};
 }
 
@@ -575,7 +575,7 @@ void FlightService::onLinkLost(StationVehicle& v) {
         ctx_.radio->link(v.ref).clearQueue();
         ctx_.radio->submitSetpoint(v.ref, ns::crtp::encodeNotifySetpointStop(0));
     }
-    ctx_.event(&v, "in the air without a link: its watchdog holds, then lands");
+    ctx_.event(&v, stationMessage(MessageId::InTheAirWithoutLink));
 }
 
 PilotTimings FlightService::pilotTimings() const {
@@ -637,31 +637,31 @@ void FlightService::holdAt(StationVehicle& v, HoldAt where, double t) {
     v.plan.append(QuinticSegment::hold(p ? *p : v.last_setpoint.p, v.last_setpoint.yaw_rad));
 }
 
-std::string FlightService::noteText(const StationVehicle& v, PilotNote note, double t) const {
+StationMessage FlightService::noteText(const StationVehicle& v, PilotNote note, double t) const {
     switch (note) {
         case PilotNote::Airborne:
-            return "airborne, hovering";
+            return stationMessage(MessageId::AirborneHovering);
         case PilotNote::TakeoffIncomplete: {
             const auto fsm = v.flightState(t);
-            return "take-off did not complete (vehicle state " +
-                   std::string(fsm ? ns::flightStateName(*fsm) : "unknown") + ")";
+            return stationMessage(MessageId::TakeoffIncomplete,
+                                  {fsm ? ns::flightStateName(*fsm) : "unknown"});
         }
         case PilotNote::Landed:
-            return "landed";
+            return stationMessage(MessageId::Landed);
         case PilotNote::LandAgain:
-            return "no touch-down yet, asking again";
+            return stationMessage(MessageId::LandAgain);
         case PilotNote::TouchdownAssumed:
-            return "touch-down not confirmed; assuming it is down";
+            return stationMessage(MessageId::TouchdownAssumed);
         case PilotNote::WatchdogLanded:
-            return "down (its watchdog landed it)";
+            return stationMessage(MessageId::WatchdogLanded);
         case PilotNote::TakeoffAfterOutage:
-            return "taking off by itself after the outage (a stale setpoint?): landing it";
+            return stationMessage(MessageId::TakeoffAfterOutage);
         case PilotNote::AirborneAfterLongOutage:
-            return "airborne after an outage its watchdog should have ended: landing it";
+            return stationMessage(MessageId::AirborneAfterLongOutage);
         case PilotNote::LinkBackHovering:
-            return "link back in time: hovering again";
+            return stationMessage(MessageId::LinkBackHovering);
     }
-    return "?";
+    return stationMessage(MessageId::Verbatim, {"?"});
 }
 
 void FlightService::flyManual(StationVehicle& v, double t) {
@@ -694,15 +694,15 @@ ns::Sticks FlightService::freshSticks(StationVehicle& v, double t) {
             // Resume from the held point, and only through centred sticks: a stick held over
             // from before the stall must not fly off at once.
             const ns::Setpoint held = pilot_.setpoint();
-            ctx_.event(&v, pilot_.engage(held.position_m, held.yaw_rad, s)
-                               ? "gamepad input back: manual pilot resumed"
-                               : "gamepad input back: centre the sticks to resume");
+            ctx_.event(&v, stationMessage(pilot_.engage(held.position_m, held.yaw_rad, s)
+                                              ? MessageId::GamepadBackResumed
+                                              : MessageId::GamepadBackCentre));
         }
     } else if (ctx_.config.manual_input_timeout_s > 0.0 && !sticks_stale_ &&
                t - sticks_fresh_s_ > ctx_.config.manual_input_timeout_s) {
         sticks_stale_ = true;
         pilot_.disengage();
-        ctx_.event(&v, "gamepad input stale: holding position");
+        ctx_.event(&v, stationMessage(MessageId::GamepadStale));
     }
     return s;
 }

@@ -51,23 +51,23 @@ public:
     std::optional<Trajectory> obstaclePath(const StationVehicle& v, double t) const;
     bool insideFlightBounds(const ns::Vec3& p) const;
     // Why it must not fly until rebooted (an e-stop, the supervisor's lock); none: it may.
-    std::optional<std::string> stopReason(const StationVehicle& v) const;
+    std::optional<StationMessage> stopReason(const StationVehicle& v) const;
     // Why the station cannot tell what it does: the link is lost, or its status telemetry is
     // older than report_stale_s; none when it reports.
-    std::optional<std::string> silence(const StationVehicle& v, double t) const;
+    std::optional<StationMessage> silence(const StationVehicle& v, double t) const;
 
 private:
     PilotTimings pilotTimings() const;
     PilotFacts pilotFacts(const StationVehicle& v, double t) const;
     void carryOut(StationVehicle& v, const PilotActions& actions, double t);
     void holdAt(StationVehicle& v, HoldAt where, double t);
-    std::string noteText(const StationVehicle& v, PilotNote note, double t) const;
+    StationMessage noteText(const StationVehicle& v, PilotNote note, double t) const;
     void flyManual(StationVehicle& v, double t);
     ns::Sticks freshSticks(StationVehicle& v, double t);  // and the stale-input hold
 
     using TakeoffStarts = std::map<StationVehicle*, ns::Vec3>;  // where each takes off from
     TakeoffStarts takeoffStarts(const std::vector<StationVehicle*>& sel,
-                                std::vector<std::string>& problems);
+                                std::vector<StationMessage>& problems);
     double takeoffClimb_s(const TakeoffStarts& starts, float height_m,
                           std::optional<double> duration_s) const;
     std::set<std::size_t> broadcastTakeoff(const TakeoffStarts& starts, float height_m,
@@ -81,11 +81,11 @@ private:
     };
     using GoToMoves = std::map<StationVehicle*, GoToMove>;
     GoToMoves goToMoves(const std::vector<GoToTarget>& targets, double t,
-                        std::vector<std::string>& problems);
+                        std::vector<StationMessage>& problems);
     double goToDuration_s(const GoToMoves& moves) const;
     // Why `plans` (and everybody else where they are or go) would come too close; none: fine.
-    std::optional<std::string> separationClash(const std::map<StationVehicle*, Trajectory>& plans,
-                                               double t) const;
+    std::optional<StationMessage> separationClash(
+        const std::map<StationVehicle*, Trajectory>& plans, double t) const;
 
     Trajectory descentPlan(const StationVehicle& v, double t) const;
     void releaseManual(const StationVehicle& v);  // if the manual pilot flies `v`

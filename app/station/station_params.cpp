@@ -15,7 +15,7 @@ CommandResult StationParamService::setParam(const std::string& vehicle, const st
                                             double value, StationEngine::ParamDone done) {
     StationVehicle* v = withParams(vehicle);
     if (v == nullptr) {
-        return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
+        return CommandResult::fail(stationMessage(MessageId::NoSuchEnabledVehicle, {vehicle}));
     }
     const ns::radio::ParamClientStatus s =
         v->params->write(param, value, [this, done, vehicle](const ns::radio::ParamResult& r) {
@@ -27,7 +27,8 @@ CommandResult StationParamService::setParam(const std::string& vehicle, const st
             }
         });
     if (s != ns::radio::ParamClientStatus::Ok) {
-        return CommandResult::fail(vehicle + ": " + param + ": " + ns::radio::toString(s));
+        return CommandResult::fail(
+            stationMessage(MessageId::ParamProblem, {vehicle, param, ns::radio::toString(s)}));
     }
     return {};
 }
@@ -36,7 +37,7 @@ CommandResult StationParamService::readParam(const std::string& vehicle, const s
                                              StationEngine::ParamDone done) {
     StationVehicle* v = withParams(vehicle);
     if (v == nullptr) {
-        return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
+        return CommandResult::fail(stationMessage(MessageId::NoSuchEnabledVehicle, {vehicle}));
     }
     const ns::radio::ParamClientStatus s =
         v->params->read(param, [this, done](const ns::radio::ParamResult& r) {
@@ -45,7 +46,8 @@ CommandResult StationParamService::readParam(const std::string& vehicle, const s
             }
         });
     if (s != ns::radio::ParamClientStatus::Ok) {
-        return CommandResult::fail(vehicle + ": " + param + ": " + ns::radio::toString(s));
+        return CommandResult::fail(
+            stationMessage(MessageId::ParamProblem, {vehicle, param, ns::radio::toString(s)}));
     }
     return {};
 }
@@ -73,7 +75,7 @@ CommandResult StationParamService::readAllParams(
     std::function<void(std::size_t failed)> done) {
     StationVehicle* v = withParams(vehicle);
     if (v == nullptr) {
-        return CommandResult::fail(vehicle + ": no such (enabled) vehicle");
+        return CommandResult::fail(stationMessage(MessageId::NoSuchEnabledVehicle, {vehicle}));
     }
     // Callbacks arrive on the radio's thread: hop to the engine's.
     const ns::radio::ParamClientStatus s = v->params->readAll(
@@ -88,7 +90,8 @@ CommandResult StationParamService::readAllParams(
             }
         });
     if (s != ns::radio::ParamClientStatus::Ok) {
-        return CommandResult::fail(vehicle + ": reading the parameters: " + ns::radio::toString(s));
+        return CommandResult::fail(
+            stationMessage(MessageId::ReadingParamsFailed, {vehicle, ns::radio::toString(s)}));
     }
     return {};
 }
@@ -97,10 +100,11 @@ CommandResult StationParamService::writeParam(const std::string& vehicle, const 
                                               double value, StationEngine::ParamDone done) {
     const auto catalog = paramCatalog(vehicle);
     if (!catalog) {
-        return CommandResult::fail(vehicle + ": no parameter table yet (not connected?)");
+        return CommandResult::fail(stationMessage(MessageId::NoParamTable, {vehicle}));
     }
     if (const auto why = catalog->checkWrite(param, value)) {
-        return CommandResult::fail(vehicle + ": " + *why);
+        return CommandResult::fail(stationMessage(MessageId::VehicleReason, {vehicle},
+                                                  {stationMessage(MessageId::Verbatim, {*why})}));
     }
     return setParam(vehicle, param, value, std::move(done));
 }

@@ -70,7 +70,7 @@ struct StationRecorder::Session {
     std::vector<VehicleTrack> tracks;    // by station index
     std::vector<bool> has_event_counters;  // firmware event.* seen: they give the events
     std::vector<std::unordered_map<std::string, int>> telemetry_channels;  // by station index
-    Nanos last_event{0};
+    uint64_t last_event_sequence = 0;  // the newest event written (or older than the recording)
 };
 
 StationRecorder::StationRecorder(StationEngine& engine, RecorderConfig config)
@@ -150,7 +150,9 @@ bool StationRecorder::startLocked(bool automatic) {
     s->writer = std::move(writer);
     s->t0 = engine_.now();
     s->automatic = automatic;
-    s->last_event = s->t0;
+    if (const auto before = engine_.events(); !before.empty()) {
+        s->last_event_sequence = before.back().sequence;
+    }
     const auto& roster = engine_.config().roster;
     const auto names = engine_.vehicleNames();
     for (const std::string& name : names) {
@@ -457,16 +459,17 @@ void StationRecorder::onTick() {
             trackStatus(st, s.tracks[st.index], now_s, first);
         }
     }
-    // The station's own messages (connect, refusals, hand-overs, ...), as notes.
-    Nanos newest = s.last_event;
+    // The station's own messages (connect, hand-overs, ...) as notes, the commands it refused
+    // and the vehicles' console lines, each under its kind. By sequence, not time: the events of
+    // one tick share a time.
     for (const StationEvent& e : engine_.events()) {
-        if (e.time <= s.last_event) {
+        if (e.sequence <= s.last_event_sequence) {
             continue;
         }
-        newest = std::max(newest, e.time);
-        s.writer->event(t(e.time), e.vehicle.empty() ? -1 : vehicleId(e.vehicle), "note", e.text);
+        s.last_event_sequence = e.sequence;
+        s.writer->event(t(e.time), e.vehicle.empty() ? -1 : vehicleId(e.vehicle),
+                        recordedKind(e.kind), e.text);
     }
-    s.last_event = newest;
 }
 
 }  // namespace ns::station

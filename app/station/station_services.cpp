@@ -2,6 +2,7 @@
 // the API of station_engine.hpp stays as the UI and the tests know it.
 #include "app/station/station_calibration.hpp"
 #include "app/station/station_connect.hpp"
+#include "app/station/station_context.hpp"
 #include "app/station/station_engine.hpp"
 #include "app/station/station_flight.hpp"
 #include "app/station/station_params.hpp"
@@ -10,15 +11,27 @@
 
 namespace ns::station {
 
+CommandResult StationEngine::noteRefusal(CommandResult r, const std::vector<std::string>& names) {
+    return noteRefusal(std::move(r), names.size() == 1 ? names.front() : std::string());
+}
+
+CommandResult StationEngine::noteRefusal(CommandResult r, const std::string& vehicle) {
+    if (!r.ok) {
+        event(vehicle.empty() ? nullptr : context_->find(vehicle), r.what,
+              StationEventKind::Refusal);
+    }
+    return r;
+}
+
 // --- connect sequencing
 // ---------------------------------------------------------------------------
 
 CommandResult StationEngine::connect(const std::vector<std::string>& names) {
-    return connect_->connect(names);
+    return noteRefusal(connect_->connect(names), names);
 }
 
 CommandResult StationEngine::refreshTocs(const std::string& vehicle) {
-    return connect_->refreshTocs(vehicle);
+    return noteRefusal(connect_->refreshTocs(vehicle), vehicle);
 }
 
 // --- flight
@@ -26,42 +39,46 @@ CommandResult StationEngine::refreshTocs(const std::string& vehicle) {
 
 CommandResult StationEngine::takeoff(const std::vector<std::string>& names, float height_m,
                                      std::optional<double> duration_s) {
-    return flight_->takeoff(names, height_m, duration_s);
+    return noteRefusal(flight_->takeoff(names, height_m, duration_s), names);
 }
 
 CommandResult StationEngine::land(const std::vector<std::string>& names) {
-    return flight_->land(names);
+    return noteRefusal(flight_->land(names), names);
 }
 
 CommandResult StationEngine::goTo(const std::vector<GoToTarget>& targets,
                                   std::optional<double> duration_s) {
-    return flight_->goTo(targets, duration_s);
+    std::vector<std::string> names;
+    for (const GoToTarget& g : targets) {
+        names.push_back(g.vehicle);
+    }
+    return noteRefusal(flight_->goTo(targets, duration_s), names);
 }
 
 CommandResult StationEngine::formation(const std::vector<std::string>& names,
                                        const FormationSpec& spec,
                                        std::optional<double> duration_s) {
-    return flight_->formation(names, spec, duration_s);
+    return noteRefusal(flight_->formation(names, spec, duration_s), names);
 }
 
 CommandResult StationEngine::hover(const std::vector<std::string>& names) {
-    return flight_->hover(names);
+    return noteRefusal(flight_->hover(names), names);
 }
 
 CommandResult StationEngine::reboot(const std::vector<std::string>& names) {
-    return connect_->reboot(names);
+    return noteRefusal(connect_->reboot(names), names);
 }
 
 CommandResult StationEngine::emergencyStop(const std::vector<std::string>& names) {
-    return flight_->emergencyStop(names);
+    return noteRefusal(flight_->emergencyStop(names), names);
 }
 
 CommandResult StationEngine::startManual(const std::string& name) {
-    return flight_->startManual(name);
+    return noteRefusal(flight_->startManual(name), name);
 }
 
 CommandResult StationEngine::stopManual() {
-    return flight_->stopManual();
+    return noteRefusal(flight_->stopManual());
 }
 
 void StationEngine::setSticks(const ns::Sticks& sticks) {
@@ -85,12 +102,12 @@ ns::ManualPilot::Config StationEngine::manualPilotConfig() const {
 
 CommandResult StationEngine::setParam(const std::string& vehicle, const std::string& param,
                                       double value, ParamDone done) {
-    return params_->setParam(vehicle, param, value, std::move(done));
+    return noteRefusal(params_->setParam(vehicle, param, value, std::move(done)), vehicle);
 }
 
 CommandResult StationEngine::readParam(const std::string& vehicle, const std::string& param,
                                        ParamDone done) {
-    return params_->readParam(vehicle, param, std::move(done));
+    return noteRefusal(params_->readParam(vehicle, param, std::move(done)), vehicle);
 }
 
 std::optional<ParamCatalog> StationEngine::paramCatalog(const std::string& vehicle) {
@@ -100,12 +117,13 @@ std::optional<ParamCatalog> StationEngine::paramCatalog(const std::string& vehic
 CommandResult StationEngine::readAllParams(const std::string& vehicle,
                                            std::function<void(std::size_t, std::size_t)> progress,
                                            std::function<void(std::size_t failed)> done) {
-    return params_->readAllParams(vehicle, std::move(progress), std::move(done));
+    return noteRefusal(params_->readAllParams(vehicle, std::move(progress), std::move(done)),
+                       vehicle);
 }
 
 CommandResult StationEngine::writeParam(const std::string& vehicle, const std::string& param,
                                         double value, ParamDone done) {
-    return params_->writeParam(vehicle, param, value, std::move(done));
+    return noteRefusal(params_->writeParam(vehicle, param, value, std::move(done)), vehicle);
 }
 
 void StationEngine::setParamUpdateHandler(ParamUpdateHandler handler) {
@@ -116,11 +134,11 @@ void StationEngine::setParamUpdateHandler(ParamUpdateHandler handler) {
 // ------------------------------------------------------------------------------------
 
 CommandResult StationEngine::stepTest(const StepTestRequest& request, StepTestDone done) {
-    return steps_->start(request, std::move(done));
+    return noteRefusal(steps_->start(request, std::move(done)), request.vehicle);
 }
 
 CommandResult StationEngine::cancelStepTest() {
-    return steps_->cancel();
+    return noteRefusal(steps_->cancel());
 }
 
 bool StationEngine::stepTestRunning() const {
@@ -133,7 +151,8 @@ bool StationEngine::stepTestRunning() const {
 CommandResult StationEngine::startExtraTelemetry(const std::vector<std::string>& names,
                                                  const std::vector<std::string>& variables,
                                                  uint16_t period_ms, TelemetryStarted done) {
-    return calibration_->startExtraTelemetry(names, variables, period_ms, std::move(done));
+    return noteRefusal(
+        calibration_->startExtraTelemetry(names, variables, period_ms, std::move(done)), names);
 }
 
 void StationEngine::stopExtraTelemetry(const std::vector<std::string>& names) {
@@ -142,11 +161,11 @@ void StationEngine::stopExtraTelemetry(const std::vector<std::string>& names) {
 
 CommandResult StationEngine::setMarkerCalibration(const std::string& vehicle, const ns::Quat& q_bm,
                                                   std::function<void(CommandResult)> done) {
-    return calibration_->setMarkerCalibration(vehicle, q_bm, std::move(done));
+    return noteRefusal(calibration_->setMarkerCalibration(vehicle, q_bm, std::move(done)), vehicle);
 }
 
 CommandResult StationEngine::flyCalibrationMotion(const std::vector<PlannedPath>& paths) {
-    return calibration_->flyCalibrationMotion(paths);
+    return noteRefusal(calibration_->flyCalibrationMotion(paths));
 }
 
 Roster StationEngine::currentRoster() const {
@@ -169,11 +188,11 @@ void StationEngine::setMocapObserver(MocapObserver observer) {
 // -----------------------------------------------------------------------
 
 CommandResult StationEngine::loadTrajectory(const std::filesystem::path& file) {
-    return trajectory_->load(file);
+    return noteRefusal(trajectory_->load(file));
 }
 
 CommandResult StationEngine::generateTrajectory(const TrajectoryGenerateSpec& spec) {
-    return trajectory_->generate(spec);
+    return noteRefusal(trajectory_->generate(spec));
 }
 
 void StationEngine::unloadTrajectory() {
@@ -193,12 +212,12 @@ TrajectoryCheckReport StationEngine::checkTrajectory(
 CommandResult StationEngine::uploadTrajectory(const std::vector<std::string>& names,
                                               TrajectoryProgress progress,
                                               TrajectoryUploaded done) {
-    return trajectory_->upload(names, std::move(progress), std::move(done));
+    return noteRefusal(trajectory_->upload(names, std::move(progress), std::move(done)), names);
 }
 
 CommandResult StationEngine::startTrajectory(const std::vector<std::string>& names,
                                              const TrajectoryFlightOptions& how) {
-    return trajectory_->start(names, how);
+    return noteRefusal(trajectory_->start(names, how), names);
 }
 
 std::vector<TrajectoryVehicleUpload> StationEngine::trajectoryUploads() const {

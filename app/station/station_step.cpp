@@ -41,22 +41,22 @@ StepTestService::StepTestService(StationContext& context, FlightService& flight)
 
 StepTestService::~StepTestService() = default;
 
-std::optional<std::string> StepTestService::refusal(const StepTestRequest& request,
-                                                    const StationVehicle* v) {
+std::optional<StationMessage> StepTestService::refusal(const StepTestRequest& request,
+                                                       const StationVehicle* v) {
     if (v == nullptr || !v->spec.enabled) {
-        return request.vehicle + ": no such (enabled) vehicle";
+        return stationMessage(MessageId::NoSuchEnabledVehicle, {request.vehicle});
     }
     if (v->pilot.mode != PilotMode::Hovering) {
-        return "step test refused: " + request.vehicle + ": " + toString(v->pilot.mode) +
-               ", not hovering";
+        return stationMessage(MessageId::StepNotHovering, {request.vehicle},
+                              {modeMessage(v->pilot.mode)});
     }
     const double amplitude_m = std::fabs(request.amplitude_m);
     if (!(amplitude_m >= kMinAmplitude_m && amplitude_m <= kMaxAmplitude_m) ||
         !(request.hold_s >= kMinHold_s && request.hold_s <= kMaxHold_s)) {
-        return "step test refused: amplitude must be 0.01–2 m and the hold 0.5–20 s";
+        return stationMessage(MessageId::StepLimits);
     }
     if (!ctx_.mocapPosition(*v)) {
-        return "step test refused: " + request.vehicle + ": not tracked by the motion capture";
+        return stationMessage(MessageId::StepNotTracked, {request.vehicle});
     }
     return std::nullopt;
 }
@@ -64,8 +64,7 @@ std::optional<std::string> StepTestService::refusal(const StepTestRequest& reque
 CommandResult StepTestService::start(const StepTestRequest& request,
                                      StationEngine::StepTestDone done) {
     if (run_) {
-        return CommandResult::fail("a step test is running already (" + run_->request.vehicle +
-                                   ")");
+        return CommandResult::fail(stationMessage(MessageId::StepRunning, {run_->request.vehicle}));
     }
     StationVehicle* v = ctx_.find(request.vehicle);
     if (const auto why = refusal(request, v)) {
@@ -74,13 +73,12 @@ CommandResult StepTestService::start(const StepTestRequest& request,
     const double t = ctx_.seconds();
     const PlannedPoint from = flight_.currentSetpoint(*v, t);
     if (from.v.norm() > kMaxStartSpeed_m_s) {
-        return CommandResult::fail("step test refused: " + request.vehicle +
-                                   " is still moving to its hover point");
+        return CommandResult::fail(stationMessage(MessageId::StepStillMoving, {request.vehicle}));
     }
     ns::Vec3 to = from.p;
     to[static_cast<int>(request.axis)] += static_cast<float>(request.amplitude_m);
     if (!flight_.insideFlightBounds(to)) {
-        return CommandResult::fail("step test refused: the stepped point is outside the bounds");
+        return CommandResult::fail(stationMessage(MessageId::StepOutside));
     }
     if (const auto why = separationRefusal(*v, from, to, request.hold_s, t)) {
         return CommandResult::fail(*why);
@@ -102,17 +100,17 @@ CommandResult StepTestService::start(const StepTestRequest& request,
     run_->home = from.p;
     run_->stepped = to;
     run_->last_seen_s = t;
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "step test: %+.2f m on %s, %.1f s each way", request.amplitude_m,
-                  toString(request.axis), request.hold_s);
-    ctx_.event(v, buf);
+    char amplitude[32];
+    std::snprintf(amplitude, sizeof amplitude, "%+.2f", request.amplitude_m);
+    ctx_.event(v, stationMessage(MessageId::StepStarted, {amplitude, toString(request.axis),
+                                                          fixedText(request.hold_s, 1)}));
     return {};
 }
 
-std::optional<std::string> StepTestService::separationRefusal(const StationVehicle& v,
-                                                              const PlannedPoint& from,
-                                                              const ns::Vec3& to, double hold_s,
-                                                              double t) const {
+std::optional<StationMessage> StepTestService::separationRefusal(const StationVehicle& v,
+                                                                 const PlannedPoint& from,
+                                                                 const ns::Vec3& to, double hold_s,
+                                                                 double t) const {
     // The separation check sees the jump as a quick move there and back.
     Trajectory sweep(t);
     sweep.append(QuinticSegment::plan(from, to, from.yaw_rad, kJumpAsMove_s));
@@ -131,7 +129,7 @@ std::optional<std::string> StepTestService::separationRefusal(const StationVehic
         }
     }
     if (const auto c = checkSeparation(paths, ctx_.config.min_separation_m)) {
-        return "step test refused: " + c->message();
+        return stationMessage(MessageId::StepSeparation, {}, {conflictMessage(*c)});
     }
     return std::nullopt;
 }
@@ -205,14 +203,13 @@ StepTestResult StepTestService::score(const Run& run, std::string error) const {
 
 void StepTestService::report(const StationVehicle* v, const StepTestResult& res) {
     if (!res.ok) {
-        ctx_.event(v, "step test: " + res.error);
+        ctx_.event(v, stationMessage(MessageId::StepFailed, {res.error}));
         return;
     }
-    char buf[160];
-    std::snprintf(
-        buf, sizeof buf, "step test: rise %.2f s, overshoot %.0f %%, settling %.2f s, RMSE %.3f m",
-        res.out.rise_time_s, res.out.overshoot_pct, res.out.settling_time_s, res.out.rmse_m);
-    ctx_.event(v, buf);
+    ctx_.event(
+        v, stationMessage(MessageId::StepResult,
+                          {fixedText(res.out.rise_time_s, 2), fixedText(res.out.overshoot_pct, 0),
+                           fixedText(res.out.settling_time_s, 2), fixedText(res.out.rmse_m, 3)}));
 }
 
 void StepTestService::finish(std::string error) {
@@ -230,7 +227,7 @@ void StepTestService::finish(std::string error) {
 
 CommandResult StepTestService::cancel() {
     if (!run_) {
-        return CommandResult::fail("no step test is running");
+        return CommandResult::fail(stationMessage(MessageId::StepNotRunning));
     }
     StationVehicle& v = *ctx_.vehicles[run_->vehicle];
     if ((v.pilot.mode == PilotMode::Moving || v.pilot.mode == PilotMode::Hovering) &&

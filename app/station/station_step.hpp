@@ -27,9 +27,10 @@ public:
 
 private:
     struct Run;
-    std::optional<std::string> refusal(const StepTestRequest& request, const StationVehicle* v);
-    std::optional<std::string> separationRefusal(const StationVehicle& v, const PlannedPoint& from,
-                                                 const ns::Vec3& to, double hold_s, double t) const;
+    std::optional<StationMessage> refusal(const StepTestRequest& request, const StationVehicle* v);
+    std::optional<StationMessage> separationRefusal(const StationVehicle& v,
+                                                    const PlannedPoint& from, const ns::Vec3& to,
+                                                    double hold_s, double t) const;
     void finish(std::string error);
     StepTestResult score(const Run& run, std::string error) const;
     void report(const StationVehicle* v, const StepTestResult& res);

@@ -80,15 +80,17 @@ CommandResult TrajectoryService::hold(PolyTrajectory trajectory, std::string sou
     h.source = std::move(source);
     h.generation = ++generation_;
     held_ = std::move(h);
-    ctx_.event(nullptr, "trajectory: " + held_->source + ", " +
-                            std::to_string(held_->trajectory.pieces.size()) + " pieces");
+    ctx_.event(nullptr,
+               stationMessage(MessageId::TrajectoryHeld,
+                              {held_->source, std::to_string(held_->trajectory.pieces.size())}));
     return {};
 }
 
 CommandResult TrajectoryService::load(const std::filesystem::path& file) {
     TrajectoryLoad l = loadTrajectoryFile(file);
     if (!l.ok()) {
-        return CommandResult::fail(file.filename().string() + ": " + l.error->describe());
+        return CommandResult::fail(stationMessage(MessageId::TrajectoryFileProblem,
+                                                  {file.filename().string(), l.error->describe()}));
     }
     return hold(std::move(l.trajectory), file.filename().string());
 }
@@ -108,10 +110,11 @@ CommandResult TrajectoryService::generate(const TrajectoryGenerateSpec& spec) {
         g = generateCircle(c);
     }
     if (!g.trajectory) {
-        return CommandResult::fail("no " + std::string(toString(spec.shape)) + ": " + g.error);
+        return CommandResult::fail(
+            stationMessage(MessageId::NoShape, {std::string(toString(spec.shape)), g.error}));
     }
     if (!(spec.height_m > 0.0)) {
-        return CommandResult::fail("the trajectory's height must be above the ground");
+        return CommandResult::fail(stationMessage(MessageId::TrajectoryBelowGround));
     }
     const ns::Vec3 up(0.0f, 0.0f, static_cast<float>(spec.height_m));
     return hold(shifted(*g.trajectory, up), describeHeld(spec));
@@ -119,7 +122,7 @@ CommandResult TrajectoryService::generate(const TrajectoryGenerateSpec& spec) {
 
 void TrajectoryService::unload() {
     if (held_) {
-        ctx_.event(nullptr, "trajectory unloaded");
+        ctx_.event(nullptr, stationMessage(MessageId::TrajectoryUnloaded));
     }
     held_.reset();
 }
@@ -207,19 +210,20 @@ TrajectoryCheckReport TrajectoryService::check(
 
 // --- upload --------------------------------------------------------------------------------------
 
-std::vector<std::string> TrajectoryService::uploadProblems(
+std::vector<StationMessage> TrajectoryService::uploadProblems(
     const std::vector<StationVehicle*>& sel) const {
-    std::vector<std::string> problems;
+    std::vector<StationMessage> problems;
     for (const StationVehicle* v : sel) {
         const auto it = uploads_.find(v);
         if (v->is_radio && v->link != ns::radio::LinkState::Connected) {
-            problems.push_back(v->spec.name + ": no link");
+            problems.push_back(stationMessage(MessageId::NoLink, {v->spec.name}));
         } else if (!v->progress.ready()) {
-            problems.push_back(v->spec.name + ": not connected (" + v->progress.describe() + ")");
+            problems.push_back(
+                stationMessage(MessageId::NotConnected, {v->spec.name}, {v->progress.message()}));
         } else if (it != uploads_.end() && it->second.phase == TrajectoryUploadPhase::Uploading) {
-            problems.push_back(v->spec.name + ": an upload is running");
+            problems.push_back(stationMessage(MessageId::UploadRunning, {v->spec.name}));
         } else if (v->pilot.mode == PilotMode::Trajectory) {
-            problems.push_back(v->spec.name + ": flying a trajectory");
+            problems.push_back(stationMessage(MessageId::FlyingTrajectory, {v->spec.name}));
         }
     }
     return problems;
@@ -228,20 +232,19 @@ std::vector<std::string> TrajectoryService::uploadProblems(
 CommandResult TrajectoryService::upload(const std::vector<std::string>& names, Progress progress,
                                         Uploaded done) {
     if (!held_) {
-        return CommandResult::fail("upload refused: no trajectory loaded");
+        return CommandResult::fail(stationMessage(MessageId::UploadNoTrajectory));
     }
     std::vector<StationVehicle*> sel;
     if (auto r = ctx_.select(names, sel); !r.ok) {
         return r;
     }
     if (const auto problems = uploadProblems(sel); !problems.empty()) {
-        return CommandResult::fail("upload refused: " + joinNames(problems));
+        return CommandResult::fail(stationMessage(MessageId::UploadRefused, {}, problems));
     }
     for (StationVehicle* v : sel) {
         uploadTo(*v, progress, done);
     }
-    ctx_.event(nullptr,
-               "uploading the trajectory to " + std::to_string(sel.size()) + " vehicle(s)");
+    ctx_.event(nullptr, stationMessage(MessageId::Uploading, {std::to_string(sel.size())}));
     return {};
 }
 
@@ -285,14 +288,16 @@ void TrajectoryService::onUploaded(StationVehicle& v, uint64_t generation,
         u.phase = TrajectoryUploadPhase::Defined;
         u.progress = 1.0;
         u.defined = generation;
-        ctx_.event(&v, "trajectory uploaded and defined");
+        ctx_.event(&v, stationMessage(MessageId::Uploaded));
     } else {
         u.phase = TrajectoryUploadPhase::Failed;
         u.error = r.message.empty() ? ns::radio::toString(r.status) : r.message;
-        ctx_.event(&v, "trajectory upload failed: " + u.error);
+        ctx_.event(&v, stationMessage(MessageId::UploadFailed, {u.error}));
     }
     if (done) {
-        done(v.spec.name, r.ok() ? CommandResult{} : CommandResult::fail(u.error));
+        done(v.spec.name,
+             r.ok() ? CommandResult{}
+                    : CommandResult::fail(stationMessage(MessageId::Verbatim, {u.error})));
     }
 }
 
@@ -316,18 +321,19 @@ void TrajectoryService::onLinkUp(StationVehicle& v) {
 
 // --- start ---------------------------------------------------------------------------------------
 
-std::vector<std::string> TrajectoryService::startProblems(
+std::vector<StationMessage> TrajectoryService::startProblems(
     const std::vector<StationVehicle*>& sel) const {
-    std::vector<std::string> problems;
+    std::vector<StationMessage> problems;
     for (const StationVehicle* v : sel) {
         const auto it = uploads_.find(v);
         const bool defined = it != uploads_.end() && it->second.defined == held_->generation;
         if (v->is_radio && v->link != ns::radio::LinkState::Connected) {
-            problems.push_back(v->spec.name + ": no link");
+            problems.push_back(stationMessage(MessageId::NoLink, {v->spec.name}));
         } else if (v->pilot.mode != PilotMode::Hovering) {
-            problems.push_back(v->spec.name + ": " + toString(v->pilot.mode) + ", not hovering");
+            problems.push_back(stationMessage(MessageId::NotHovering, {v->spec.name},
+                                              {modeMessage(v->pilot.mode)}));
         } else if (!defined) {
-            problems.push_back(v->spec.name + ": this trajectory is not uploaded to it");
+            problems.push_back(stationMessage(MessageId::NotUploaded, {v->spec.name}));
         }
     }
     return problems;
@@ -336,14 +342,14 @@ std::vector<std::string> TrajectoryService::startProblems(
 CommandResult TrajectoryService::start(const std::vector<std::string>& names,
                                        const TrajectoryFlightOptions& how) {
     if (!held_) {
-        return CommandResult::fail("start refused: no trajectory loaded");
+        return CommandResult::fail(stationMessage(MessageId::StartNoTrajectory));
     }
     std::vector<StationVehicle*> sel;
     if (auto r = ctx_.select(names, sel); !r.ok) {
         return r;
     }
     if (const auto problems = startProblems(sel); !problems.empty()) {
-        return CommandResult::fail("start refused: " + joinNames(problems));
+        return CommandResult::fail(stationMessage(MessageId::StartRefused, {}, problems));
     }
     std::vector<std::string> selected;
     for (const StationVehicle* v : sel) {
@@ -356,8 +362,8 @@ CommandResult TrajectoryService::start(const std::vector<std::string>& names,
         for (const TrajectoryIssue& i : report.issues) {
             why.push_back(i.message);
         }
-        return CommandResult::fail("start refused: " +
-                                   (why.empty() ? report.summary : joinNames(why)));
+        return CommandResult::fail(stationMessage(MessageId::StartRefusedWhy,
+                                                  {why.empty() ? report.summary : joinNames(why)}));
     }
     ns::crtp::HlStartTrajectory m;
     m.trajectory_id = kTrajectoryId;
@@ -379,8 +385,9 @@ CommandResult TrajectoryService::start(const std::vector<std::string>& names,
             startUnicast(*v, m);
         }
     }
-    ctx_.event(nullptr, "trajectory started: " + joinNames(selected) +
-                            (lanes.empty() ? "" : " (broadcast)"));
+    ctx_.event(nullptr, stationMessage(lanes.empty() ? MessageId::TrajectoryStarted
+                                                     : MessageId::TrajectoryStartedBroadcast,
+                                       {joinNames(selected)}));
     return {};
 }
 
@@ -468,7 +475,7 @@ void TrajectoryService::abandon(StationVehicle& v, const std::string& why) {
     v.plan.append(QuinticSegment::hold(at.p, at.yaw_rad));
     v.pilot = enterMode(v.pilot, PilotMode::Hovering, t);
     flights_.erase(&v);
-    ctx_.event(&v, "trajectory not started: " + why + "; hovering");
+    ctx_.event(&v, stationMessage(MessageId::TrajectoryNotStarted, {why}));
 }
 
 }  // namespace ns::station

@@ -63,8 +63,8 @@ private:
     CommandResult hold(PolyTrajectory trajectory, std::string source);
     TrajectoryLimits limits() const;
     ns::Vec3 startPoint(const StationVehicle& v, const PolyTrajectory& flown, double t) const;
-    std::vector<std::string> uploadProblems(const std::vector<StationVehicle*>& sel) const;
-    std::vector<std::string> startProblems(const std::vector<StationVehicle*>& sel) const;
+    std::vector<StationMessage> uploadProblems(const std::vector<StationVehicle*>& sel) const;
+    std::vector<StationMessage> startProblems(const std::vector<StationVehicle*>& sel) const;
     void uploadTo(StationVehicle& v, const Progress& progress, const Uploaded& done);
     void onUploaded(StationVehicle& v, uint64_t generation,
                     const ns::radio::TrajectoryUploadResult& r, const Uploaded& done);

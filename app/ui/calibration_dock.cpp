@@ -6,6 +6,7 @@
 #include <QTimer>
 
 #include "app/station/calibration_store.hpp"
+#include "app/ui/engine_messages.hpp"
 #include "app/ui/main_window.hpp"
 
 namespace ns::ui {
@@ -125,7 +126,7 @@ void CalibrationController::poll() {
         proc_ = *starting_proc_;
         starting_proc_.reset();
         if (!r.ok) {
-            wizard_->showFailed(QString::fromStdString(r.message));
+            wizard_->showFailed(engineText(r));
             release();
             return;
         }
@@ -167,8 +168,7 @@ void CalibrationController::poll() {
             if (base_.roster_path.empty()) {
                 note = tr("The roster in memory is updated (no roster file to save to).");
             }
-            wizard_->showFinished(done->ok,
-                                  done->ok ? note : QString::fromStdString(done->message));
+            wizard_->showFinished(done->ok, done->ok ? note : engineText(*done));
             release();
         }
         return;

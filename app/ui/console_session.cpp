@@ -1,5 +1,6 @@
 #include "app/ui/console_session.hpp"
 
+#include <QCoreApplication>
 #include <QStandardPaths>
 #include <QString>
 #include <algorithm>
@@ -21,6 +22,16 @@
 namespace ns::ui {
 
 namespace {
+
+// An operator-facing sentence of the session (the window title, the problem banner) in the
+// console's language; the arguments (file names, exception texts) as they are.
+std::string sessionText(const char* source, const std::vector<std::string>& args) {
+    QString text = QCoreApplication::translate("ns::ui::ConsoleSession", source);
+    for (const std::string& a : args) {
+        text = text.arg(QString::fromStdString(a));
+    }
+    return text.toStdString();
+}
 using Steady = std::chrono::steady_clock;
 
 constexpr uint8_t kSupervisorPort = 9;
@@ -123,12 +134,17 @@ ConsoleSession::ConsoleSession(SessionOptions options) : options_(std::move(opti
     try {
         roster = ns::station::loadRoster(options_.roster);
     } catch (const ns::station::RosterError& e) {
-        problem_ = "Could not load the swarm file " + options_.roster.string() + " (line " +
-                   std::to_string(e.line()) + ", field '" + e.field() + "'): " + e.what() +
-                   "\nRunning the built-in simulated swarm instead.";
+        problem_ =
+            sessionText(QT_TRANSLATE_NOOP("ns::ui::ConsoleSession",
+                                          "Could not load the swarm file %1 (line %2, field "
+                                          "'%3'): %4\nRunning the built-in simulated swarm "
+                                          "instead."),
+                        {options_.roster.string(), std::to_string(e.line()), e.field(), e.what()});
     } catch (const std::exception& e) {
-        problem_ = "Could not load the swarm file " + options_.roster.string() + ": " + e.what() +
-                   "\nRunning the built-in simulated swarm instead.";
+        problem_ = sessionText(QT_TRANSLATE_NOOP("ns::ui::ConsoleSession",
+                                                 "Could not load the swarm file %1: %2\nRunning "
+                                                 "the built-in simulated swarm instead."),
+                               {options_.roster.string(), e.what()});
     }
     if (!roster) {
         openSimulated(std::clamp(options_.sim_vehicles, 1, 32), {});
@@ -138,16 +154,20 @@ ConsoleSession::ConsoleSession(SessionOptions options) : options_(std::move(opti
         openReal(*roster);
         return;
     } catch (const ns::radio::CrazyradioError& e) {
-        problem_ = std::string("Cannot open the Crazyradio for ") + options_.roster.string() +
-                   ": " + e.what();
+        problem_ = sessionText(
+            QT_TRANSLATE_NOOP("ns::ui::ConsoleSession", "Cannot open the Crazyradio for %1: %2"),
+            {options_.roster.string(), e.what()});
         if (problem_.find("udev") == std::string::npos) {
             // libusb itself failed (no USB in a container, ...): the rule is the usual fix.
-            problem_ += "\nIf a Crazyradio is plugged in, check `lsusb` and the udev rule:\n" +
-                        ns::radio::udevHint();
+            problem_ += sessionText(QT_TRANSLATE_NOOP("ns::ui::ConsoleSession",
+                                                      "\nIf a Crazyradio is plugged in, check "
+                                                      "`lsusb` and the udev rule:\n%1"),
+                                    {ns::radio::udevHint()});
         }
     } catch (const std::exception& e) {
-        problem_ =
-            std::string("Cannot reach the swarm of ") + options_.roster.string() + ": " + e.what();
+        problem_ = sessionText(
+            QT_TRANSLATE_NOOP("ns::ui::ConsoleSession", "Cannot reach the swarm of %1: %2"),
+            {options_.roster.string(), e.what()});
     }
     // The real swarm is out of reach (no dongle, no permission, a socket): fly its vehicles in
     // the simulator meanwhile, under their roster names, so the operator can still rehearse.
@@ -158,7 +178,9 @@ ConsoleSession::ConsoleSession(SessionOptions options) : options_(std::move(opti
         names.push_back(v->name);
     }
     const int n = std::max<int>(1, static_cast<int>(names.size()));
-    problem_ += "\nSimulating the roster's " + std::to_string(n) + " vehicle(s) instead.";
+    problem_ += sessionText(QT_TRANSLATE_NOOP("ns::ui::ConsoleSession",
+                                              "\nSimulating the roster's %1 vehicle(s) instead."),
+                            {std::to_string(n)});
     openSimulated(std::min(n, 32), names);
 }
 
@@ -243,7 +265,9 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
         [source](const ns::sim::natnet::Frame& f) { source->publish(toMocapFrame(f)); });
     sim_->start();
     station_->start();
-    description_ = "built-in simulated swarm, " + std::to_string(vehicles) + " vehicles";
+    description_ = sessionText(
+        QT_TRANSLATE_NOOP("ns::ui::ConsoleSession", "built-in simulated swarm, %1 vehicles"),
+        {std::to_string(vehicles)});
     if (options_.auto_connect) {
         station_->connectVehicles();  // links come up by themselves; the result is in the table
     }
@@ -315,11 +339,14 @@ void ConsoleSession::openReal(const ns::station::Roster& roster) {
         mocap_->start();
     } catch (const std::exception& e) {
         // The radio side still works (connect, parameters); without poses nobody may take off.
-        problem_ = "Motion capture (" + mocap_->name() + ") is not running: " + e.what();
+        problem_ = sessionText(
+            QT_TRANSLATE_NOOP("ns::ui::ConsoleSession", "Motion capture (%1) is not running: %2"),
+            {mocap_->name(), e.what()});
     }
     station_->start();
-    description_ = options_.roster.filename().string() + ", " +
-                   std::to_string(roster.enabled().size()) + " vehicles";
+    description_ =
+        sessionText(QT_TRANSLATE_NOOP("ns::ui::ConsoleSession", "%1, %2 vehicles"),
+                    {options_.roster.filename().string(), std::to_string(roster.enabled().size())});
 }
 
 void ConsoleSession::armEstopProbe() {

@@ -5,6 +5,7 @@
 #ifdef NANOSWARM_HAVE_GAMEPAD
 #include <QDockWidget>
 
+#include "app/ui/event_log_dock.hpp"
 #include "app/ui/gamepad_panel.hpp"
 #endif
 
@@ -19,6 +20,10 @@ void installGamepadDock(MainWindow& window) {
     panel->setObjectName(QStringLiteral("gamepadPanel"));
     dock->setWidget(panel);
     window.addDock(dock, Qt::RightDockWidgetArea);
+    // Its notes (a refused take-off, a mapping problem) stay in the event log, too.
+    QObject::connect(panel, &GamepadPanel::message, &window, [&window](const QString& text) {
+        window.eventLog()->addConsoleEntry(QString::fromLatin1(kEventKindCommand), QString(), text);
+    });
     // The combo offers the vehicle selected in the swarm table; flying it is still the
     // explicit "Fly this vehicle" button.
     QObject::connect(&window, &MainWindow::selectionChanged, panel, [&window, panel] {

@@ -1,6 +1,7 @@
 // Built only with SDL2 (ns_gamepad); app/CMakeLists.txt defines NANOSWARM_HAVE_GAMEPAD then.
 #ifdef NANOSWARM_HAVE_GAMEPAD
 #include "app/ui/gamepad_panel.hpp"
+#include "app/ui/engine_messages.hpp"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -297,7 +298,7 @@ void GamepadPanel::wireController() {
         whenReady<ns::station::CommandResult>(
             station_.emergencyStop({}), [this](ns::station::CommandResult r) {
                 if (!r.ok) {
-                    showMessage(tr("E-stop: %1").arg(qs(r.message)));
+                    showMessage(tr("E-stop: %1").arg(engineText(r)));
                 }
             });
         Q_EMIT estopSent();
@@ -307,7 +308,7 @@ void GamepadPanel::wireController() {
             station_.takeoff({name}, options_.takeoff_height_m),
             [this, name](ns::station::CommandResult r) {
                 if (!r.ok) {
-                    showMessage(tr("Take-off of %1 refused: %2").arg(qs(name), qs(r.message)));
+                    showMessage(tr("Take-off of %1 refused: %2").arg(qs(name), engineText(r)));
                 }
             });
     };
@@ -315,7 +316,7 @@ void GamepadPanel::wireController() {
         whenReady<ns::station::CommandResult>(
             station_.land({name}), [this, name](ns::station::CommandResult r) {
                 if (!r.ok) {
-                    showMessage(tr("Landing of %1 refused: %2").arg(qs(name), qs(r.message)));
+                    showMessage(tr("Landing of %1 refused: %2").arg(qs(name), engineText(r)));
                 }
             });
     };
@@ -408,7 +409,7 @@ void GamepadPanel::onModeChanged(const std::string& name, ManualMode mode) {
                 }
                 if (!r.ok) {
                     showMessage(tr("The station refused manual mode for %1: %2")
-                                    .arg(qs(name), qs(r.message)));
+                                    .arg(qs(name), engineText(r)));
                     if (still) {
                         suppress_stop_ = true;
                         controller_.disengage();
@@ -452,7 +453,7 @@ void GamepadPanel::watchStation() {
     controller_.disengage();
     suppress_stop_ = false;
     showMessage(tr("Manual mode on %1 ended by the station (%2).")
-                    .arg(qs(name), QString::fromUtf8(ns::station::toString(s->mode))));
+                    .arg(qs(name), engineText(ns::station::modeMessage(s->mode))));
 }
 
 void GamepadPanel::pollOnce() {

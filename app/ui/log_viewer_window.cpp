@@ -19,6 +19,7 @@
 #include "app/recorder/log_reader.hpp"
 #include "app/ui/log_viewer_source.hpp"
 #include "app/ui/main_window.hpp"
+#include "app/ui/recorded_events_dock.hpp"
 
 namespace ns::ui {
 namespace {
@@ -62,6 +63,9 @@ LogViewerWindow::LogViewerWindow(QWidget* parent) : QMainWindow(parent) {
     status_timer_ = new QTimer(this);
     status_timer_->setInterval(1000);  // damaged chunks are found while plots fetch
     connect(status_timer_, &QTimer::timeout, this, &LogViewerWindow::updateStatus);
+    events_ = new RecordedEventsDock(this);
+    addDockWidget(Qt::BottomDockWidgetArea, events_);
+    events_->hide();  // View → Events: the plots keep the height until asked
     buildMenus();
     auto* hint =
         new QLabel(tr("Open a flight log (.nslog) with File → Open log…, or drop one here."), this);
@@ -112,6 +116,7 @@ void LogViewerWindow::buildMenus() {
         }
     });
     all->setShortcut(Qt::CTRL | Qt::Key_0);
+    view->addAction(events_->toggleViewAction());
     preset_menu_ = menuBar()->addMenu(tr("&Presets"));
     rebuildPresetMenu();
 }
@@ -160,6 +165,7 @@ bool LogViewerWindow::openLog(const QString& path, QString* error, bool quiet) {
     viewer_ = new ns::widgets::LogViewerWidget(source, this);
     const LogListings l = logListings(*reader_);
     viewer_->setLog(l.vehicles, l.channels, l.events, l.t0_s, l.t1_s);
+    events_->showEventsOf(*reader_);
     connect(viewer_, &ns::widgets::LogViewerWidget::status, this, [this](const QString& s) {
         note_ = s;
         updateStatus();

@@ -24,6 +24,7 @@ class LogReader;
 namespace ns::ui {
 
 class MainWindow;
+class RecordedEventsDock;
 
 class LogViewerWindow : public QMainWindow {
     Q_OBJECT
@@ -37,6 +38,8 @@ public:
     QString logPath() const { return path_; }
     ns::widgets::LogViewerWidget* viewer() const { return viewer_; }
     const ns::rec::LogReader* reader() const { return reader_.get(); }
+    // The recording's events as a list (View → Events).
+    RecordedEventsDock* eventsDock() const { return events_; }
     QString statusText() const;
 
     // Every channel over the visible window through the recorder's CSV export (long format:
@@ -63,6 +66,7 @@ private:
 
     std::shared_ptr<const ns::rec::LogReader> reader_;
     ns::widgets::LogViewerWidget* viewer_ = nullptr;
+    RecordedEventsDock* events_ = nullptr;
     QMenu* preset_menu_ = nullptr;
     QLabel* status_ = nullptr;
     QTimer* status_timer_ = nullptr;

@@ -16,7 +16,9 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "app/ui/engine_messages.hpp"
 #include "app/ui/estop_keys.hpp"
+#include "app/ui/event_log_dock.hpp"
 #include "app/ui/install_panels.hpp"
 #include "app/ui/plot_variables.hpp"
 #include "app/ui/quit_guard.hpp"
@@ -56,6 +58,8 @@ MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
     setWindowIcon(QIcon(QStringLiteral(":/icons/nanoswarm.svg")));
     names_ = station().engine().vehicleNames();
     telemetry_ = new ns::widgets::TelemetryModel(this);
+    // First: the panels may log into it, and it must see the station's first events.
+    event_log_ = new EventLogDock(station(), this);
     subscribeTelemetry();
 
     buildCentralWidget();
@@ -71,6 +75,7 @@ MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
     setSelection({});
     resize(defaultConsoleSize(screen()));  // fits a 1366 × 768 laptop (app/ui/window_layout.hpp)
     installPanels(*this);
+    installEventLog();
     arrangeDefaultLayout();
 }
 
@@ -149,11 +154,19 @@ void MainWindow::connectViews() {
         }
     });
     connect(top_, &ns::widgets::TopView::goToRequested, this, &MainWindow::goToFromTopView);
-    connect(&station(), &ns::station::Station::eventRaised, this,
-            [this](const QString& vehicle, const QString& text) {
-                statusBar()->showMessage(
-                    vehicle.isEmpty() ? text : vehicle + QStringLiteral(": ") + text, 6000);
+    connect(&station(), &ns::station::Station::stationEvent, this,
+            [this](const ns::station::StationEvent& e) {
+                // The event log has it already (event_log_dock.cpp): the status bar only flashes.
+                const QString text = engineText(e);
+                const QString vehicle = QString::fromStdString(e.vehicle);
+                statusBar()->showMessage(vehicle.isEmpty() ? text : tr("%1: %2").arg(vehicle, text),
+                                         6000);
             });
+    connect(table_, &ns::widgets::SwarmTable::vehicleActivated, this, [this](int id) {
+        if (const std::string n = nameOf(id); !n.empty()) {
+            event_log_->showConsoleOf(QString::fromStdString(n));
+        }
+    });
 }
 
 void MainWindow::goToFromTopView(int id, double x_m, double y_m) {
@@ -296,6 +309,28 @@ void MainWindow::arrangeDefaultLayout() {
     }
 }
 
+void MainWindow::installEventLog() {
+    addDock(event_log_, Qt::RightDockWidgetArea);
+    auto* console =
+        view_menu_->addAction(tr("Vehicle console"), this, &MainWindow::showVehicleConsole);
+    console->setObjectName(QStringLiteral("vehicleConsoleAction"));
+    console->setToolTip(
+        tr("The console lines of the selected vehicle (or double-click it in the "
+           "swarm table)"));
+}
+
+void MainWindow::showVehicleConsole() {
+    const std::vector<std::string> names = targetNames();
+    if (!names.empty()) {
+        event_log_->showConsoleOf(QString::fromStdString(names.front()));
+    }
+}
+
+void MainWindow::showStatus(const QString& text, int timeout_ms) {
+    statusBar()->showMessage(text, timeout_ms);
+    event_log_->addConsoleEntry(QString::fromLatin1(kEventKindCommand), QString(), text);
+}
+
 void MainWindow::addDock(QDockWidget* dock, Qt::DockWidgetArea area) {
     if (dock->objectName().isEmpty()) {
         dock->setObjectName(dock->windowTitle());
@@ -434,12 +469,14 @@ void MainWindow::collectResults() {
             continue;
         }
         ns::station::CommandResult r;
+        bool from_station = true;
         try {
             r = it->result.get();
         } catch (const std::exception& e) {
             r = ns::station::CommandResult::fail(e.what());
+            from_station = false;
         }
-        report(r, it->what);
+        report(r, it->what, from_station);
         it = pending_.erase(it);
     }
     if (pending_.empty()) {
@@ -447,11 +484,15 @@ void MainWindow::collectResults() {
     }
 }
 
-void MainWindow::report(const ns::station::CommandResult& r, const QString& what) {
-    const QString text = r.message.empty()
-                             ? what + tr(": done")
-                             : what + QStringLiteral(": ") + QString::fromStdString(r.message);
+void MainWindow::report(const ns::station::CommandResult& r, const QString& what,
+                        bool from_station) {
+    const QString message = engineText(r);
+    const QString text = message.isEmpty() ? what + tr(": done") : tr("%1: %2").arg(what, message);
     statusBar()->showMessage(text, r.ok ? 4000 : 10000);
+    if (r.ok || !from_station) {
+        event_log_->addConsoleEntry(
+            QString::fromLatin1(r.ok ? kEventKindCommand : kEventKindRefusal), QString(), text);
+    }
     if (!r.ok) {
         banner_->setText(QStringLiteral("✖ ") + text);
         banner_->show();
@@ -533,7 +574,7 @@ void MainWindow::goToDialog() {
     if (ids.size() != 1) {
         report(ns::station::CommandResult::fail(
                    tr("select one vehicle (N / P) for a go-to").toStdString()),
-               tr("Go-to"));
+               tr("Go-to"), false);
         return;
     }
     const int id = ids.front();

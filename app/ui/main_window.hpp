@@ -29,6 +29,7 @@
 namespace ns::ui {
 
 class EStopKeyFilter;
+class EventLogDock;
 class QuitGuard;
 
 class MainWindow : public QMainWindow {
@@ -51,6 +52,10 @@ public:
     QMenu* toolsMenu() const { return tools_menu_; }
     QToolBar* mainToolBar() const { return tool_bar_; }
     ns::widgets::TelemetryModel* telemetry() const { return telemetry_; }
+    // Every station event, refusal, console line and status message of the session.
+    EventLogDock* eventLog() const { return event_log_; }
+    // Flashes `text` in the status bar for `timeout_ms` and keeps it in the event log.
+    void showStatus(const QString& text, int timeout_ms = 6000);
 
     // --- views and state, for tests ---
     ns::widgets::SwarmTable* swarmTable() const { return table_; }
@@ -82,6 +87,8 @@ public Q_SLOTS:
     void selectNext();
     void selectPrevious();
     void selectAll();
+    // The event log showing only the console lines of the one selected vehicle (or the first).
+    void showVehicleConsole();
 
 Q_SIGNALS:
     void estopRequested();  // emitted right after the e-stop was queued to the station
@@ -113,7 +120,9 @@ private:
     void arrangeDefaultLayout();
     void track(std::future<ns::station::CommandResult> result, const QString& what);
     void collectResults();
-    void report(const ns::station::CommandResult& r, const QString& what);
+    // `from_station`: a refusal the station raised itself, already in the event log.
+    void report(const ns::station::CommandResult& r, const QString& what, bool from_station = true);
+    void installEventLog();  // after the panels: the event log is the last of the side tabs
     void setSelection(const QList<int>& ids);
     void stepSelection(int delta);
     void updateWarnings();
@@ -134,6 +143,7 @@ private:
     QPushButton* estop_ = nullptr;
     EStopKeyFilter* estop_keys_ = nullptr;
     QuitGuard* quit_guard_ = nullptr;
+    EventLogDock* event_log_ = nullptr;
     QMenu* file_menu_ = nullptr;
     QMenu* swarm_menu_ = nullptr;
     QMenu* view_menu_ = nullptr;

@@ -69,8 +69,7 @@ void QuitGuard::ask(int airborne) {
 
 void QuitGuard::landThenClose() {
     window_.landAll();
-    window_.statusBar()->showMessage(
-        tr("Landing every vehicle; nanoswarm quits when they are down."));
+    window_.showStatus(tr("Landing every vehicle; nanoswarm quits when they are down."), 0);
     auto* timer = new QTimer(this);
     auto clock = std::make_shared<QElapsedTimer>();
     clock->start();

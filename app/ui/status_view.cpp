@@ -1,5 +1,6 @@
 #include "app/ui/status_view.hpp"
 
+#include "app/ui/engine_messages.hpp"
 #include "core/crtp/supervisor.hpp"
 
 namespace ns::ui {
@@ -84,7 +85,7 @@ ns::widgets::VehicleSnapshot toWidgetStatus(const ns::station::VehicleStatus& s)
             w.connect_error = QString::fromStdString(s.connect.error);
             break;
         default:
-            w.connect_stage = QString::fromStdString(s.connect.describe());
+            w.connect_stage = engineText(s.connect.message());
             break;
     }
     if (s.watchdog_state) {

@@ -19,6 +19,7 @@
 
 #include <chrono>
 
+#include "app/ui/engine_messages.hpp"
 #include "app/ui/main_window.hpp"
 #include "widgets/top_view/top_view.hpp"
 
@@ -271,7 +272,7 @@ void TrajectoryPanel::collect() {
         }
         const ns::station::CommandResult r = it->result.get();
         status_->setText(r.ok ? tr("%1: done").arg(it->what)
-                              : tr("%1 refused: %2").arg(it->what, q(r.message)));
+                              : tr("%1 refused: %2").arg(it->what, engineText(r)));
         if (it->recheck && !fetching_) {
             fetching_ =
                 station_.invoke([](ns::station::StationEngine& e) { return e.heldTrajectory(); });

@@ -144,6 +144,31 @@ bool installTranslators(const QString& code) {
     return true;
 }
 
+const std::vector<const char*>& standardButtonSources() {
+    // The sources of QPlatformTheme::defaultStandardButtonText (Qt 6.4), for lupdate.
+    static const std::vector<const char*> kSources = {
+        QT_TRANSLATE_NOOP("QPlatformTheme", "OK"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Save"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Save All"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Open"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "&Yes"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Yes to &All"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "&No"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "N&o to All"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Abort"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Retry"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Ignore"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Close"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Cancel"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Discard"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Help"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Apply"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Reset"),
+        QT_TRANSLATE_NOOP("QPlatformTheme", "Restore Defaults"),
+    };
+    return kSources;
+}
+
 LanguageChoice currentLanguage() {
     return installed().choice;
 }

@@ -43,6 +43,11 @@ LanguageChoice chooseLanguage(const QStringList& args);
 // for `code` is missing; the console then stays English.
 bool installTranslators(const QString& code);
 
+// The texts of Qt's standard buttons (OK, Cancel, …) as Qt 6 looks them up (context
+// "QPlatformTheme"). The console's own catalogue translates them too: Debian's qtbase_sk has them
+// only under the Qt 5 context QDialogButtonBox, so without this Slovak dialogs say "Cancel".
+const std::vector<const char*>& standardButtonSources();
+
 // The language installed last (what this process shows), and what decided it.
 LanguageChoice currentLanguage();
 

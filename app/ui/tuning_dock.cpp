@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "app/station/gain_profile.hpp"
+#include "app/ui/engine_messages.hpp"
 #include "app/ui/main_window.hpp"
 
 namespace ns::ui {
@@ -215,7 +216,7 @@ void TuningController::readAll() {
                 });
             });
         if (!r.ok) {
-            postTo(g, [this, g, m = q(r.message)] { browser_->setStatusText(m); });
+            postTo(g, [this, g, m = engineText(r)] { browser_->setStatusText(m); });
         }
         return 0;
     });
@@ -257,7 +258,7 @@ void TuningController::write(const QString& name, double value) {
             });
         });
         if (!r.ok) {
-            postTo(g, [this, g, n, m = q(r.message)] { browser_->writeFailed(q(n), m); });
+            postTo(g, [this, g, n, m = engineText(r)] { browser_->writeFailed(q(n), m); });
         }
         return 0;
     });
@@ -327,7 +328,7 @@ void TuningController::applyGains(ns::widgets::ApplyTarget target,
                         });
                     });
                 if (!r.ok) {
-                    postTo(g, [g, tally, report, m = q(r.message)] {
+                    postTo(g, [g, tally, report, m = engineText(r)] {
                         ++tally->failed;
                         tally->problems << m;
                         report();

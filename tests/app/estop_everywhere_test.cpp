@@ -17,6 +17,7 @@
 #include <QTableView>
 #include <QTest>
 #include <QTimer>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,10 @@ TEST(EStopEverywhere, SpaceAndEscStopTheSwarmFromEveryDockAndItsFields) {
     EStopProbe probe(c);
     const auto docks = c.window->findChildren<QDockWidget*>();
     ASSERT_GE(docks.size(), 4);  // gamepad, parameters, tuning, two calibrations, a plot
+    // The event log (and the vehicle console it becomes) is one of them.
+    EXPECT_TRUE(std::any_of(docks.begin(), docks.end(), [](const QDockWidget* d) {
+        return d->objectName() == QStringLiteral("eventLog");
+    }));
     for (QDockWidget* dock : docks) {
         dock->show();
         dock->raise();

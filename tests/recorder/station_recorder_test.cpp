@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 
+#include "app/recorder/log_reader.hpp"
 #include "tests/recorder/log_db.hpp"
 #include "tests/station/serve_rig.hpp"
 
@@ -96,7 +98,7 @@ TEST(StationRecorder, AutoRecordsAFlightWithTelemetryMocapSetpointsAndEvents) {
             v + "' ORDER BY e.t_s");
         std::vector<std::string> kinds;
         for (const auto& row : ev) {
-            if (row[0] != "mode" && row[0] != "note") {
+            if (row[0] != "mode" && row[0] != "note" && row[0] != "console") {
                 kinds.push_back(row[0]);
             }
         }
@@ -154,6 +156,48 @@ TEST(StationRecorder, ManualStartStopAndParamWrites) {
     EXPECT_GT(std::stoi(db.scalar("SELECT coalesce(sum(n),0) FROM chunks k JOIN channels c ON "
                                   "c.id=k.channel_id WHERE c.kind='mocap'")),
               0);
+}
+
+TEST(StationRecorder, KeepsRefusalsAndConsoleLinesUnderTheirKindAndVehicle) {
+    rectest::TempDir dir;
+    rig::Options o;
+    o.vehicles = 2;
+    rig::ServeRig r(o);
+    ns::station::RecorderConfig rc;
+    rc.folder = dir.path();
+    rc.auto_record = false;
+    ns::station::StationRecorder rec(*r.station, rc);
+    r.after_tick = [&] { rec.onTick(); };
+    ASSERT_TRUE(r.station->connect().ok);
+    ASSERT_TRUE(r.runUntil([&] { return r.all([](auto& s) { return s.connect.ready(); }); }, 60s));
+    ASSERT_TRUE(rec.start()) << rec.info().error;
+    // Two refusals in the same tick (same time): both are kept.
+    const auto g = r.station->goTo({{"cf2", ns::Vec3(0, 0, 1), std::nullopt}});
+    ASSERT_FALSE(g.ok);
+    ASSERT_FALSE(r.station->startManual("cf1").ok);
+    // The e-stop's words on cf1's console (firmware/services/commander.cpp).
+    ASSERT_TRUE(r.station->emergencyStop({"cf1"}).ok);
+    r.run(1s);
+    rec.stop();
+    rec.waitClosed();
+    ns::rec::LogReader log(rec.info().file);
+    std::map<int, std::string> names;
+    for (const auto& v : log.vehicles()) {
+        names[v.id] = v.name;
+    }
+    auto find = [&](const std::string& kind, const std::string& vehicle, const std::string& text) {
+        for (const auto& e : log.events()) {
+            const std::string who = e.vehicle_id ? names[*e.vehicle_id] : std::string();
+            if (e.kind == kind && who == vehicle && e.text.find(text) != std::string::npos) {
+                return true;
+            }
+        }
+        return false;
+    };
+    EXPECT_TRUE(find("refusal", "cf2", g.message)) << g.message;
+    EXPECT_TRUE(find("refusal", "cf1", "not hovering"));
+    EXPECT_TRUE(find("console", "cf1", "console: "));
+    EXPECT_TRUE(find("note", "", "EMERGENCY STOP: cf1"));
 }
 
 TEST(StationRecorder, UnwritableFolderIsReportedAndNothingBreaks) {
