@@ -1,6 +1,7 @@
 #include "app/ui/event_log_view.hpp"
 
 #include <QComboBox>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -76,6 +77,16 @@ EventLogView::EventLogView(EventLogModel* model, QWidget* parent)
     table_->verticalHeader()->hide();
     table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 4);
     table_->horizontalHeader()->setStretchLastSection(true);
+    // Fixed widths (not ResizeToContents, which measures every one of 20 000 rows): the text
+    // gets the rest.
+    const QFontMetrics fm = table_->fontMetrics();
+    table_->setColumnWidth(EventLogModel::TimeColumn,
+                           fm.horizontalAdvance(QStringLiteral("00000.00")) + 12);
+    table_->setColumnWidth(EventLogModel::VehicleColumn,
+                           fm.horizontalAdvance(QStringLiteral("cf00")) + 16);
+    table_->setColumnWidth(
+        EventLogModel::KindColumn,
+        fm.horizontalAdvance(eventKindLabel(QString::fromLatin1(kEventKindCommand))) + 12);
     table_->setWordWrap(false);
 
     auto* bar = new QHBoxLayout;

@@ -58,8 +58,9 @@ MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
     setWindowIcon(QIcon(QStringLiteral(":/icons/nanoswarm.svg")));
     names_ = station().engine().vehicleNames();
     telemetry_ = new ns::widgets::TelemetryModel(this);
-    // First: the panels may log into it, and it must see the station's first events.
-    event_log_ = new EventLogDock(station(), this);
+    // First: the panels may log into it, and it must see the station's first events. No parent
+    // until installEventLog() docks it: it is the last of the side tabs, not the one raised.
+    event_log_ = new EventLogDock(station());
     subscribeTelemetry();
 
     buildCentralWidget();
