@@ -3346,4 +3346,35 @@ Stattdessen werden die %1 Drohne(n) der Liste simuliert.</translation>
         <translation>Ereignisse</translation>
     </message>
 </context>
+<context>
+    <name>ns::ui::SimFaultsMenu</name>
+    <message>
+        <source>&amp;Simulation</source>
+        <translation>&amp;Simulation</translation>
+    </message>
+    <message>
+        <source>&amp;Hide from the cameras for 0.5 s</source>
+        <translation>Vor den Kameras &amp;verbergen (0,5 s)</translation>
+    </message>
+    <message>
+        <source>Simulation: %1 vehicle(s) hidden from the cameras for 0.5 s</source>
+        <translation>Simulation: %1 Fahrzeug(e) 0,5 s vor den Kameras verborgen</translation>
+    </message>
+    <message>
+        <source>&amp;Cut the radio link</source>
+        <translation>Funkverbindung &amp;trennen</translation>
+    </message>
+    <message>
+        <source>Simulation: radio link of %1 vehicle(s) cut</source>
+        <translation>Simulation: Funkverbindung von %1 Fahrzeug(en) getrennt</translation>
+    </message>
+    <message>
+        <source>&amp;Restore the radio link</source>
+        <translation>Funkverbindung &amp;wiederherstellen</translation>
+    </message>
+    <message>
+        <source>Simulation: radio link of %1 vehicle(s) restored</source>
+        <translation>Simulation: Funkverbindung von %1 Fahrzeug(en) wiederhergestellt</translation>
+    </message>
+</context>
 </TS>

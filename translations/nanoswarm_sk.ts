@@ -3352,4 +3352,35 @@ Namiesto toho sa simuluje %1 dronov zo zoznamu.</translation>
         <translation>Udalosti</translation>
     </message>
 </context>
+<context>
+    <name>ns::ui::SimFaultsMenu</name>
+    <message>
+        <source>&amp;Simulation</source>
+        <translation>&amp;Simulácia</translation>
+    </message>
+    <message>
+        <source>&amp;Hide from the cameras for 0.5 s</source>
+        <translation>&amp;Skryť pred kamerami na 0,5 s</translation>
+    </message>
+    <message>
+        <source>Simulation: %1 vehicle(s) hidden from the cameras for 0.5 s</source>
+        <translation>Simulácia: %1 dron(ov) skrytých pred kamerami na 0,5 s</translation>
+    </message>
+    <message>
+        <source>&amp;Cut the radio link</source>
+        <translation>&amp;Prerušiť rádiové spojenie</translation>
+    </message>
+    <message>
+        <source>Simulation: radio link of %1 vehicle(s) cut</source>
+        <translation>Simulácia: rádiové spojenie %1 dron(ov) prerušené</translation>
+    </message>
+    <message>
+        <source>&amp;Restore the radio link</source>
+        <translation>&amp;Obnoviť rádiové spojenie</translation>
+    </message>
+    <message>
+        <source>Simulation: radio link of %1 vehicle(s) restored</source>
+        <translation>Simulácia: rádiové spojenie %1 dron(ov) obnovené</translation>
+    </message>
+</context>
 </TS>
