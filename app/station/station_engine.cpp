@@ -251,9 +251,22 @@ void StationEngine::noteWatchdogLine(StationVehicle& v, const std::string& line)
         v.latest["cmdrWdt.state"] = {*state, seconds()};
     }
     // "EVT: pose lost, levelling out and descending" (firmware/crtp_router.cpp): the failsafe
-    // flies now, before the next status sample says so.
+    // flies now. No status variable carries it: one more would split the status block in two
+    // packets, too many for eight vehicles on a radio (console_session.cpp, telemetryPeriodFor).
     if (line.rfind("EVT: pose lost", 0) == 0) {
-        v.latest["fsm.failsafe"] = {1.0, seconds()};
+        v.pose_failsafe_s = seconds();
+    }
+}
+
+void StationEngine::endPoseFailsafe(StationVehicle& v, double now_s) {
+    if (!v.pose_failsafe_s) {
+        return;
+    }
+    const auto it = v.latest.find("fsm.state");
+    const auto state = v.flightState(now_s);
+    if (it != v.latest.end() && it->second.station_s > *v.pose_failsafe_s && state &&
+        !ns::isAirborne(*state)) {
+        v.pose_failsafe_s.reset();
     }
 }
 
@@ -425,6 +438,7 @@ void StationEngine::tick() {
             }
         }
         v->router->tick();
+        endPoseFailsafe(*v, t);
         connect_->advanceReboot(*v);
         connect_->advance(*v);
         trajectory_->advance(*v, t);
@@ -519,9 +533,7 @@ VehicleStatus StationEngine::statusOf(const StationVehicle& v, Nanos n) const {
     if (auto b = v.value("cmdrWdt.state", t)) {
         s.watchdog_state = static_cast<int>(*b);
     }
-    if (auto b = v.value("fsm.failsafe", t)) {
-        s.pose_failsafe = *b > 0.5;
-    }
+    s.pose_failsafe = v.pose_failsafe_s.has_value();
     const auto x = v.value("stateEstimate.x", t), y = v.value("stateEstimate.y", t),
                z = v.value("stateEstimate.z", t);
     if (x && y && z) {

@@ -123,8 +123,9 @@ struct VehicleStatus {
     std::optional<float> battery_V;              // pm.vbat
     std::optional<uint16_t> supervisor_info;     // supervisor.info bits
     std::optional<int> watchdog_state;           // cmdrWdt.state: 0 ok, 1 hold, 2 landing
-    // fsm.failsafe: the vehicle lost its pose in the air and descends blind (pose_loss_failsafe)
-    std::optional<bool> pose_failsafe;
+    // The vehicle lost its pose in the air and descends blind (its console said "EVT: pose
+    // lost"), until its state machine reports it down (firmware/stabilizer/pose_loss_failsafe).
+    bool pose_failsafe = false;
     std::optional<double> mocap_age_s;
     bool mocap_lost = true;
     MocapHealth mocap;
@@ -435,6 +436,8 @@ private:
     // The radio's state, or Lost when no ack came for link_silence_s.
     ns::radio::LinkState linkState(const StationVehicle& v, Nanos n) const;
     void noteWatchdogLine(StationVehicle& v, const std::string& line);
+    // The pose failsafe is over once a state sample after it says the vehicle is down.
+    static void endPoseFailsafe(StationVehicle& v, double now_s);
     double seconds() const;
     void publishStatus();
     VehicleStatus statusOf(const StationVehicle& v, Nanos now) const;

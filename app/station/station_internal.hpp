@@ -101,6 +101,7 @@ struct StationVehicle {
     double lost_at_s = 0.0;      // when the link was lost in the air
     double back_at_s = 0.0;      // when it came back
     std::optional<double> reboot_sent_s;  // reboot() queued its packets then (station clock)
+    std::optional<double> pose_failsafe_s;  // "EVT: pose lost" came then, until it is down
 
     // The newest value, if it was sampled after `fresh_after_s` and at most `max_age_s` ago.
     std::optional<double> value(const std::string& name, double now_s,

@@ -69,8 +69,7 @@ TEST(ConsoleOcclusion, HalfASecondUnseenEndsInThePoseFailsafeAndIsInTheLog) {
     EXPECT_EQ(vehicle(c.status(), "cf2").mocap.occlusions, 1u);
     EXPECT_FALSE(vehicle(c.status(), "cf1").mocap_lost);
     // The failsafe, told by the vehicle.
-    ASSERT_TRUE(
-        waitFor([&] { return vehicle(c.status(), "cf2").pose_failsafe.value_or(false); }, 2000))
+    ASSERT_TRUE(waitFor([&] { return vehicle(c.status(), "cf2").pose_failsafe; }, 2000))
         << c.describe();
     // Seen again after 0.5 s, but the failsafe goes on to the floor and stops the motors.
     ASSERT_TRUE(waitFor([&] { return !vehicle(c.status(), "cf2").mocap_lost; }, 2000));
@@ -81,6 +80,8 @@ TEST(ConsoleOcclusion, HalfASecondUnseenEndsInThePoseFailsafeAndIsInTheLog) {
         },
         8000))
         << c.describe();
+    // Down: the failsafe is over, as far as the engine is concerned.
+    EXPECT_TRUE(waitFor([&] { return !vehicle(c.status(), "cf2").pose_failsafe; }, 1000));
     EXPECT_GT(vehicle(c.status(), "cf1").position_m.z(), 0.4f);
     EXPECT_GT(vehicle(c.status(), "cf3").position_m.z(), 0.4f);
 
