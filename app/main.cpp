@@ -11,6 +11,7 @@
 #include "app/ui/console_cli.hpp"
 #include "app/ui/console_session.hpp"
 #include "app/ui/main_window.hpp"
+#include "app/ui/plot_docks.hpp"
 #include "app/ui/screenshot_run.hpp"
 #include "app/ui/translator.hpp"
 #include "app/ui/viewer_cli.hpp"
@@ -55,13 +56,17 @@ int main(int argc, char** argv) {
     QSettings settings;  // the operator's dock layout from the last run (app/ui/window_layout.hpp)
     const auto shot = cli.screenshot();
     if (!shot) {  // a screenshot shows the default layout, whatever this machine's user arranged
+        // The plot docks first: the window layout puts them back by their names.
+        window.plotDocks()->restore(settings);
         ns::ui::restoreWindowLayout(window, settings);
-        QObject::connect(&app, &QApplication::aboutToQuit,
-                         [&] { ns::ui::saveWindowLayout(window, settings); });
+        QObject::connect(&app, &QApplication::aboutToQuit, [&] {
+            window.plotDocks()->save(settings);
+            ns::ui::saveWindowLayout(window, settings);
+        });
     }
     window.show();
     if (shot) {
-        ns::ui::scheduleScreenshot(window, *shot, cli.screenshotAfter_s());
+        ns::ui::scheduleScreenshot(window, *shot, cli.screenshotAfter_s(), cli.screenshotPlot());
     }
     return QApplication::exec();
 }

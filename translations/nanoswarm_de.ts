@@ -1142,8 +1142,8 @@
         <translation>Eine Abbildung des Fluglogs LOGFILE ohne Fenster zeichnen und beenden.</translation>
     </message>
     <message>
-        <source>Figure preset: attitude, position, force, track.</source>
-        <translation>Abbildungsvorlage: attitude, position, force, track.</translation>
+        <source>Figure preset: %1.</source>
+        <translation>Abbildungsvorlage: %1.</translation>
     </message>
     <message>
         <source>PNG file the figure goes to.</source>
@@ -1162,8 +1162,8 @@
         <translation>Ein Fluglog (.nslog), das im Log-Betrachter geöffnet wird.</translation>
     </message>
     <message>
-        <source>Unknown preset &apos;%1&apos; (attitude, position, force, track).</source>
-        <translation>Unbekannte Vorlage „%1“ (attitude, position, force, track).</translation>
+        <source>Unknown preset &apos;%1&apos; (%2).</source>
+        <translation>Unbekannte Vorlage „%1“ (%2).</translation>
     </message>
     <message>
         <source>&apos;%1&apos; has no vehicles to plot.</source>
@@ -2545,6 +2545,101 @@
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets</name>
+    <message>
+        <source>Attitude</source>
+        <translation>Lage</translation>
+    </message>
+    <message>
+        <source>Torque and torque disturbance</source>
+        <translation>Moment und Momentstörung</translation>
+    </message>
+    <message>
+        <source>force, disturbance</source>
+        <translation>Kraft, Störung</translation>
+    </message>
+    <message>
+        <source>thrust</source>
+        <translation>Schub</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::LogConfigDialog</name>
+    <message>
+        <source>Plot log variables</source>
+        <translation>Log-Variablen darstellen</translation>
+    </message>
+    <message>
+        <source>Search variables (name, unit or description)</source>
+        <translation>Variablen suchen (Name, Einheit oder Beschreibung)</translation>
+    </message>
+    <message>
+        <source>Variable</source>
+        <translation>Variable</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Typ</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation>Beschreibung</translation>
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <source>Rate</source>
+        <translation>Rate</translation>
+    </message>
+    <message>
+        <source>Vehicles</source>
+        <translation>Drohnen</translation>
+    </message>
+    <message>
+        <source>Tick the variables to plot.</source>
+        <translation>Die darzustellenden Variablen ankreuzen.</translation>
+    </message>
+    <message>
+        <source>A variable is larger than a log block can carry.</source>
+        <translation>Eine Variable ist größer, als ein Log-Block tragen kann.</translation>
+    </message>
+    <message>
+        <source>Log blocks per vehicle: %1 (%2 variables at %3 Hz; vehicles: %4).</source>
+        <translation>Log-Blöcke pro Drohne: %1 (%2 Variablen mit %3 Hz; Drohnen: %4).</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::PlotDocks</name>
+    <message>
+        <source>Plot log variables</source>
+        <translation>Log-Variablen darstellen</translation>
+    </message>
+    <message>
+        <source>No vehicle has sent its log TOC yet: connect one first.</source>
+        <translation>Noch keine Drohne hat ihr Log-Verzeichnis gesendet: zuerst eine verbinden.</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::MainWindow</name>
+    <message>
+        <source>Log variables…</source>
+        <translation>Log-Variablen…</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::LogViewerWindow</name>
+    <message>
+        <source>No series on the panels to export.</source>
+        <translation>Keine Reihen in den Diagrammen zum Exportieren.</translation>
     </message>
 </context>
 </TS>

@@ -1144,8 +1144,8 @@
         <translation>Nakresliť graf letového záznamu LOGFILE bez okna a skončiť.</translation>
     </message>
     <message>
-        <source>Figure preset: attitude, position, force, track.</source>
-        <translation>Predvoľba grafu: attitude, position, force, track.</translation>
+        <source>Figure preset: %1.</source>
+        <translation>Predvoľba grafu: %1.</translation>
     </message>
     <message>
         <source>PNG file the figure goes to.</source>
@@ -1164,8 +1164,8 @@
         <translation>Letový záznam (.nslog), ktorý sa otvorí v prehliadači záznamov.</translation>
     </message>
     <message>
-        <source>Unknown preset &apos;%1&apos; (attitude, position, force, track).</source>
-        <translation>Neznáma predvoľba „%1“ (attitude, position, force, track).</translation>
+        <source>Unknown preset &apos;%1&apos; (%2).</source>
+        <translation>Neznáma predvoľba „%1“ (%2).</translation>
     </message>
     <message>
         <source>&apos;%1&apos; has no vehicles to plot.</source>
@@ -2551,6 +2551,101 @@
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets</name>
+    <message>
+        <source>Attitude</source>
+        <translation>Orientácia</translation>
+    </message>
+    <message>
+        <source>Torque and torque disturbance</source>
+        <translation>Moment a momentová porucha</translation>
+    </message>
+    <message>
+        <source>force, disturbance</source>
+        <translation>sila, porucha</translation>
+    </message>
+    <message>
+        <source>thrust</source>
+        <translation>ťah</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::LogConfigDialog</name>
+    <message>
+        <source>Plot log variables</source>
+        <translation>Graf premenných logu</translation>
+    </message>
+    <message>
+        <source>Search variables (name, unit or description)</source>
+        <translation>Hľadať premenné (názov, jednotka alebo popis)</translation>
+    </message>
+    <message>
+        <source>Variable</source>
+        <translation>Premenná</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Typ</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Jednotka</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation>Popis</translation>
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <source>Rate</source>
+        <translation>Frekvencia</translation>
+    </message>
+    <message>
+        <source>Vehicles</source>
+        <translation>Drony</translation>
+    </message>
+    <message>
+        <source>Tick the variables to plot.</source>
+        <translation>Zaškrtnite premenné, ktoré sa majú zobraziť.</translation>
+    </message>
+    <message>
+        <source>A variable is larger than a log block can carry.</source>
+        <translation>Premenná je väčšia, než unesie blok logu.</translation>
+    </message>
+    <message>
+        <source>Log blocks per vehicle: %1 (%2 variables at %3 Hz; vehicles: %4).</source>
+        <translation>Bloky logu na dron: %1 (%2 premenných pri %3 Hz; drony: %4).</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::PlotDocks</name>
+    <message>
+        <source>Plot log variables</source>
+        <translation>Graf premenných logu</translation>
+    </message>
+    <message>
+        <source>No vehicle has sent its log TOC yet: connect one first.</source>
+        <translation>Zatiaľ žiadny dron neposlal obsah svojho logu: najprv jeden pripojte.</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::MainWindow</name>
+    <message>
+        <source>Log variables…</source>
+        <translation>Premenné logu…</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::LogViewerWindow</name>
+    <message>
+        <source>No series on the panels to export.</source>
+        <translation>Na paneloch nie sú žiadne rady na export.</translation>
     </message>
 </context>
 </TS>

@@ -51,7 +51,11 @@ void putText(std::string& out, const std::string& s) {
 }
 
 bool wanted(const LogChannel& c, const CsvExportOptions& o) {
-    return o.kinds.empty() || std::find(o.kinds.begin(), o.kinds.end(), c.kind) != o.kinds.end();
+    const bool kind =
+        o.kinds.empty() || std::find(o.kinds.begin(), o.kinds.end(), c.kind) != o.kinds.end();
+    const bool channel = o.channels.empty() ||
+                         std::find(o.channels.begin(), o.channels.end(), c.id) != o.channels.end();
+    return kind && channel;
 }
 
 // One window's samples of a channel: [w0, w1), or [w0, w1] for the last window.
@@ -288,7 +292,8 @@ ExportError CsvExporter::exportLong() {
     if (!out.ok()) {
         return "cannot write '" + out.path() + "'";
     }
-    std::string buf = "t_s,vehicle,channel,value\n";
+    std::string buf =
+        o_.unit_column ? "t_s,vehicle,channel,unit,value\n" : "t_s,vehicle,channel,value\n";
     forWindows(chans, [&](double w0, double w1, bool last) {
         struct Row {
             double t;
@@ -310,6 +315,10 @@ ExportError CsvExporter::exportLong() {
             buf += ',';
             putText(buf, r.c->name);
             buf += ',';
+            if (o_.unit_column) {
+                putText(buf, r.c->unit);
+                buf += ',';
+            }
             putValue(buf, r.v);
             buf += '\n';
             out.write(buf);

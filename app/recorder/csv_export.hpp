@@ -11,7 +11,7 @@
 //   Before a channel's first sample its cells are empty (pandas reads NaN, PlotJuggler skips
 //   them); nothing is invented backwards in time.
 //   Long (one file for all vehicles, tidy data for pandas): `t_s,vehicle,channel,value`, one row
-//   per sample, in time order.
+//   per sample, in time order; with unit_column `t_s,vehicle,channel,unit,value`.
 //   Events go to a separate file in both layouts: `t_s,vehicle,kind,text`.
 //
 // The log is read in time windows, so memory stays bounded on an hour-long file; a stretch
@@ -33,6 +33,9 @@ struct CsvExportOptions {
     // Wide only: rows at this fixed rate instead of at every sample time (0: every sample time).
     double rate_hz = 0.0;
     std::vector<std::string> kinds;  // channel kinds to export (telemetry, mocap, …); empty: all
+    std::vector<int> channels;       // channel ids to export (a viewer panel's series); empty: all
+    // Long only: a `unit` column after `channel` (the channel's unit as recorded, may be empty).
+    bool unit_column = false;
     bool events = true;              // also write the events file
 };
 

@@ -48,7 +48,8 @@ std::optional<std::string> CalibrationService::extraTelemetryRefusal(
 CommandResult CalibrationService::startExtraTelemetry(const std::vector<std::string>& names,
                                                       const std::vector<std::string>& variables,
                                                       uint16_t period_ms,
-                                                      StationEngine::TelemetryStarted done) {
+                                                      StationEngine::TelemetryStarted done,
+                                                      const std::string& owner) {
     std::vector<StationVehicle*> vs;
     if (CommandResult r = ctx_.select(names, vs); !r.ok) {
         return r;
@@ -59,7 +60,7 @@ CommandResult CalibrationService::startExtraTelemetry(const std::vector<std::str
     if (const auto why = extraTelemetryRefusal(vs, variables)) {
         return CommandResult::fail(*why);
     }
-    stopExtraTelemetry(names);
+    stopExtraTelemetry(names, owner);
     std::vector<ns::radio::LogVariable> vars;
     for (const std::string& n : variables) {
         vars.push_back({n, std::nullopt});
@@ -91,16 +92,19 @@ CommandResult CalibrationService::startExtraTelemetry(const std::vector<std::str
         if (s != ns::radio::LogStatus::Ok) {
             return CommandResult::fail("extra telemetry: " + name + ": " + ns::radio::toString(s));
         }
-        extra_logs_[name] = *id;
+        extra_logs_[{owner, name}] = *id;
     }
     return {};
 }
 
-void CalibrationService::stopExtraTelemetry(const std::vector<std::string>& names) {
+void CalibrationService::stopExtraTelemetry(const std::vector<std::string>& names,
+                                            const std::string& owner) {
     for (auto it = extra_logs_.begin(); it != extra_logs_.end();) {
+        const std::string& name = it->first.second;
         const bool wanted =
-            names.empty() || std::find(names.begin(), names.end(), it->first) != names.end();
-        StationVehicle* v = wanted ? ctx_.find(it->first) : nullptr;
+            it->first.first == owner &&
+            (names.empty() || std::find(names.begin(), names.end(), name) != names.end());
+        StationVehicle* v = wanted ? ctx_.find(name) : nullptr;
         if (v == nullptr) {
             ++it;
             continue;
@@ -110,6 +114,19 @@ void CalibrationService::stopExtraTelemetry(const std::vector<std::string>& name
         }
         it = extra_logs_.erase(it);
     }
+}
+
+std::vector<StationEngine::LogTocVariable> CalibrationService::logToc(
+    const std::string& vehicle) const {
+    std::vector<StationEngine::LogTocVariable> out;
+    const StationVehicle* v = ctx_.find(vehicle);
+    if (v == nullptr || !v->logs || !v->logs->toc()) {
+        return out;
+    }
+    for (const auto& e : v->logs->toc()->entries()) {
+        out.push_back({e.fullName(), e.type});
+    }
+    return out;
 }
 
 // --- marker calibration

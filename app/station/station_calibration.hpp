@@ -28,8 +28,10 @@ public:
 
     CommandResult startExtraTelemetry(const std::vector<std::string>& names,
                                       const std::vector<std::string>& variables, uint16_t period_ms,
-                                      StationEngine::TelemetryStarted done);
-    void stopExtraTelemetry(const std::vector<std::string>& names);
+                                      StationEngine::TelemetryStarted done,
+                                      const std::string& owner = {});
+    void stopExtraTelemetry(const std::vector<std::string>& names, const std::string& owner = {});
+    std::vector<StationEngine::LogTocVariable> logToc(const std::string& vehicle) const;
     CommandResult setMarkerCalibration(const std::string& vehicle, const ns::Quat& q_bm,
                                        std::function<void(CommandResult)> done);
     CommandResult flyCalibrationMotion(const std::vector<PlannedPath>& paths);
@@ -56,7 +58,9 @@ private:
     ConnectSequence& connect_;
     StationParamService& params_;
     FlightService& flight_;
-    std::map<std::string, ns::radio::LogConfigId> extra_logs_;  // by vehicle name
+    // By (owner, vehicle name): the calibration's block (owner "") and the plots' chosen
+    // variables ("plots") live side by side.
+    std::map<std::pair<std::string, std::string>, ns::radio::LogConfigId> extra_logs_;
 
     mutable std::mutex frame_mutex_;
     ns::Quat frame_correction_ = ns::Quat::Identity();

@@ -321,10 +321,20 @@ public:
     // after a link loss (the vehicle resets its logging). `done` runs on the engine's thread with
     // the vehicle and an empty error once its block runs.
     using TelemetryStarted = std::function<void(const std::string& vehicle, std::string error)>;
+    // `owner` keeps blocks of different users apart: the calibration's (""), the live plots'
+    // chosen variables ("plots"); a start replaces only the same owner's block.
     CommandResult startExtraTelemetry(const std::vector<std::string>& names,
                                       const std::vector<std::string>& variables, uint16_t period_ms,
-                                      TelemetryStarted done = {});
-    void stopExtraTelemetry(const std::vector<std::string>& names = {});
+                                      TelemetryStarted done = {}, const std::string& owner = {});
+    void stopExtraTelemetry(const std::vector<std::string>& names = {},
+                            const std::string& owner = {});
+    // The vehicle's log TOC as it sent it (name "group.name", the CRTP log type code); empty
+    // until it is connected.
+    struct LogTocVariable {
+        std::string name;
+        uint8_t type = 0;
+    };
+    std::vector<LogTocVariable> logToc(const std::string& vehicle) const;
     // From now on the station applies `q_bm` to this vehicle's poses and status (q_bv = q_mv *
     // q_bm) and, so that it is applied once, writes the vehicle's calib.qbmRoll/Pitch/Yaw = 0
     // (and calib.onGround = 0: its ground level calibration would fold the accelerometer bias

@@ -132,12 +132,18 @@ bool StationEngine::stepTestRunning() const {
 
 CommandResult StationEngine::startExtraTelemetry(const std::vector<std::string>& names,
                                                  const std::vector<std::string>& variables,
-                                                 uint16_t period_ms, TelemetryStarted done) {
-    return calibration_->startExtraTelemetry(names, variables, period_ms, std::move(done));
+                                                 uint16_t period_ms, TelemetryStarted done,
+                                                 const std::string& owner) {
+    return calibration_->startExtraTelemetry(names, variables, period_ms, std::move(done), owner);
 }
 
-void StationEngine::stopExtraTelemetry(const std::vector<std::string>& names) {
-    calibration_->stopExtraTelemetry(names);
+void StationEngine::stopExtraTelemetry(const std::vector<std::string>& names,
+                                       const std::string& owner) {
+    calibration_->stopExtraTelemetry(names, owner);
+}
+
+std::vector<StationEngine::LogTocVariable> StationEngine::logToc(const std::string& vehicle) const {
+    return calibration_->logToc(vehicle);
 }
 
 CommandResult StationEngine::setMarkerCalibration(const std::string& vehicle, const ns::Quat& q_bm,

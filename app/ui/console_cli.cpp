@@ -19,6 +19,7 @@ namespace {
 const QString kRoster = QStringLiteral("roster");
 const QString kSim = QStringLiteral("sim");
 const QString kScreenshot = QStringLiteral("screenshot");
+const QString kScreenshotPlot = QStringLiteral("screenshot-plot");
 const QString kAfter = QStringLiteral("after-s");
 const QString kRender = QStringLiteral("render");
 // The Motive PC (docs/mocap-natnet.md); over the roster's motion_capture section.
@@ -136,7 +137,12 @@ ConsoleCommandLine::ConsoleCommandLine() {
                              QStringLiteral("Seconds to wait for --screenshot (default 8)."),
                              QStringLiteral("S"));
     after.setFlags(QCommandLineOption::HiddenFromHelp);
-    parser_.addOptions({roster, sim, shot, after, languageOption()});
+    QCommandLineOption plot(
+        kScreenshotPlot,
+        QStringLiteral("With --screenshot: the plot to show (app/ui/screenshot_run.hpp)."),
+        QStringLiteral("PRESET|VARIABLES"));
+    plot.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser_.addOptions({roster, sim, shot, after, plot, languageOption()});
     addNatNetOptions(parser_);
     addViewerOptions(parser_);
 }
@@ -220,8 +226,12 @@ bool ConsoleCommandLine::checkConsole() {
     if (parser_.isSet(kAfter) && !parser_.isSet(kScreenshot)) {
         return refuse(QStringLiteral("--after-s only goes with --screenshot FILE"));
     }
+    if (parser_.isSet(kScreenshotPlot) && !parser_.isSet(kScreenshot)) {
+        return refuse(QStringLiteral("--screenshot-plot only goes with --screenshot FILE"));
+    }
     if (parser_.isSet(kScreenshot)) {
         screenshot_ = parser_.value(kScreenshot);
+        screenshot_plot_ = parser_.value(kScreenshotPlot);
         if (parser_.isSet(kAfter)) {
             bool ok = false;
             const double s = parser_.value(kAfter).toDouble(&ok);
@@ -272,6 +282,7 @@ ConsoleCommandLine::Outcome ConsoleCommandLine::parse(const QStringList& argumen
     session_ = SessionOptions{};
     screenshot_.reset();
     screenshot_after_s_ = 8.0;
+    screenshot_plot_.clear();
     if (!parser_.parse(arguments)) {
         error_ = parser_.errorText();
         return Outcome::Error;

@@ -46,6 +46,7 @@ public:
     const SessionOptions& session() const { return session_; }
     std::optional<QString> screenshot() const { return screenshot_; }
     double screenshotAfter_s() const { return screenshot_after_s_; }
+    QString screenshotPlot() const { return screenshot_plot_; }
     // For runViewerCli() after Outcome::Viewer, and for the help text.
     const QCommandLineParser& parser() const { return parser_; }
     QString helpText() const { return parser_.helpText(); }
@@ -62,6 +63,7 @@ private:
     SessionOptions session_;
     std::optional<QString> screenshot_;
     double screenshot_after_s_ = 8.0;
+    QString screenshot_plot_;
 };
 
 // True when `arguments` ask for --help (-h, -?, --help-all) or --version (-v) before a "--".

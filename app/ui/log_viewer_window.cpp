@@ -225,10 +225,19 @@ bool LogViewerWindow::exportVisibleCsv(const QString& path, QString* error) cons
         }
         return false;
     }
-    // The recorder's exporter (long format), cut to the visible window.
+    // The recorder's exporter (long format with units), cut to the visible window and to the
+    // series on the panels (docs/log-viewer.md), not every channel of the log.
     const QFileInfo target(path);
     ns::rec::CsvExportOptions options;
     options.layout = ns::rec::CsvLayout::Long;
+    options.unit_column = true;
+    options.channels = viewer_->plottedChannels();
+    if (options.channels.empty()) {
+        if (error != nullptr) {
+            *error = tr("No series on the panels to export.");
+        }
+        return false;
+    }
     options.t0_s = viewer_->timeModel()->viewStart();
     options.t1_s = viewer_->timeModel()->viewEnd();
     const auto result =

@@ -18,6 +18,7 @@
 
 #include "app/ui/estop_keys.hpp"
 #include "app/ui/install_panels.hpp"
+#include "app/ui/plot_docks.hpp"
 #include "app/ui/plot_variables.hpp"
 #include "app/ui/quit_guard.hpp"
 #include "app/ui/status_view.hpp"
@@ -57,6 +58,7 @@ MainWindow::MainWindow(std::unique_ptr<ConsoleSession> session, QWidget* parent)
     names_ = station().engine().vehicleNames();
     telemetry_ = new ns::widgets::TelemetryModel(this);
     subscribeTelemetry();
+    plot_docks_ = new PlotDocks(*this);
 
     buildCentralWidget();
     buildStatusBar();
@@ -258,15 +260,14 @@ void MainWindow::buildPlotsMenu() {
                 openPlotDock(static_cast<int>(preset), ids);
             });
     }
+    plots_menu_->addSeparator();
+    QAction* variables =
+        plots_menu_->addAction(tr("Log variables…"), plot_docks_, &PlotDocks::chooseVariables);
+    variables->setObjectName(QStringLiteral("logVariables"));
 }
 
 void MainWindow::openPlotDock(int preset, const QList<int>& vehicles) {
-    // Legends and title by the roster's names: the widget id is only the row (index + 1).
-    auto names = [this](int id) { return QString::fromStdString(nameOf(id)); };
-    auto* dock = ns::widgets::createPlotDock(static_cast<ns::widgets::PlotPreset>(preset), vehicles,
-                                             telemetry_, firmwareUnit, names, this);
-    dock->setAttribute(Qt::WA_DeleteOnClose);
-    addDockWidget(Qt::BottomDockWidgetArea, dock);
+    plot_docks_->openPreset(static_cast<ns::widgets::PlotPreset>(preset), vehicles);
 }
 
 void MainWindow::arrangeDefaultLayout() {

@@ -29,6 +29,7 @@
 namespace ns::ui {
 
 class EStopKeyFilter;
+class PlotDocks;
 class QuitGuard;
 
 class MainWindow : public QMainWindow {
@@ -51,6 +52,8 @@ public:
     QMenu* toolsMenu() const { return tools_menu_; }
     QToolBar* mainToolBar() const { return tool_bar_; }
     ns::widgets::TelemetryModel* telemetry() const { return telemetry_; }
+    // The live plot docks: presets, chosen log variables, kept between runs (plot_docks.hpp).
+    PlotDocks* plotDocks() const { return plot_docks_; }
 
     // --- views and state, for tests ---
     ns::widgets::SwarmTable* swarmTable() const { return table_; }
@@ -138,6 +141,7 @@ private:
     QMenu* swarm_menu_ = nullptr;
     QMenu* view_menu_ = nullptr;
     QMenu* plots_menu_ = nullptr;
+    PlotDocks* plot_docks_ = nullptr;
     QMenu* tools_menu_ = nullptr;
     QToolBar* tool_bar_ = nullptr;
     QTimer poll_;

@@ -74,9 +74,18 @@ const QCommandLineOption& renderOption() {
         QStringLiteral("LOGFILE"));
     return o;
 }
+// "attitude, torque, position, force, track": every preset's --render key.
+QString presetKeys() {
+    QStringList keys;
+    for (const auto p : ns::widgets::kAllPlotPresets) {
+        keys << ns::widgets::plotPresetKey(p);
+    }
+    return keys.join(QStringLiteral(", "));
+}
+
 const QCommandLineOption& presetOption() {
     static const QCommandLineOption o(QStringLiteral("preset"),
-                                      tr("Figure preset: attitude, position, force, track."),
+                                      tr("Figure preset: %1.").arg(presetKeys()),
                                       QStringLiteral("NAME"), QStringLiteral("position"));
     return o;
 }
@@ -306,8 +315,7 @@ QImage renderLogFigure(const FigureRequest& request, QString* error, FigureInfo*
     };
     const auto preset = ns::widgets::plotPresetFromKey(request.preset);
     if (!preset) {
-        return fail(
-            tr("Unknown preset '%1' (attitude, position, force, track).").arg(request.preset));
+        return fail(tr("Unknown preset '%1' (%2).").arg(request.preset, presetKeys()));
     }
     std::shared_ptr<const ns::rec::LogReader> reader;
     try {

@@ -87,7 +87,10 @@ TEST(ConsolePlots, EveryPresetTraceGetsSamplesWhileTheSwarmFlies) {
     const auto opened = c.window->findChildren<ns::widgets::PlotDock*>().size();
     EXPECT_EQ(opened, 1);
     for (QAction* a : plots->actions()) {
-        a->trigger();
+        // The presets; "Log variables…" opens the editor (tests/app/console_log_variables_test).
+        if (!a->isSeparator() && a->objectName() != QLatin1String("logVariables")) {
+            a->trigger();
+        }
     }
     const auto docks = c.window->findChildren<ns::widgets::PlotDock*>();
     ASSERT_EQ(static_cast<std::size_t>(docks.size() - opened),

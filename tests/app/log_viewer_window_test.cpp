@@ -11,6 +11,7 @@
 #include <QMenu>
 #include <QMimeData>
 #include <QTextStream>
+#include <QTreeWidget>
 #include <QUrl>
 #include <chrono>
 #include <cmath>
@@ -122,23 +123,28 @@ TEST(LogViewerWindow, ExportsTheVisibleRangeAsCsvAndThePanelAsPng) {
     QFile f(csv);
     ASSERT_TRUE(f.open(QIODevice::ReadOnly | QIODevice::Text));
     QTextStream in(&f);
-    EXPECT_EQ(in.readLine(), QStringLiteral("t_s,vehicle,channel,value"));
+    // The panel's series only (the Position preset of cf0), each with its unit.
+    EXPECT_EQ(in.readLine(), QStringLiteral("t_s,vehicle,channel,unit,value"));
     int rows = 0;
     bool in_range = true;
+    bool only_panel = true;
     double x_at_11 = NAN;
     while (!in.atEnd()) {
         const QStringList cells = in.readLine().split(QLatin1Char(','));
-        ASSERT_EQ(cells.size(), 4);
+        ASSERT_EQ(cells.size(), 5);
         const double t = cells[0].toDouble();
         in_range = in_range && t >= 10.0 - 1e-6 && t <= 12.0 + 1e-6;
+        only_panel =
+            only_panel && cells[1] == QLatin1String("cf0") && cells[3] == QLatin1String("m");
         if (cells[1] == QLatin1String("cf0") && cells[2] == QLatin1String("stateEstimate.x") &&
             std::abs(t - 11.0) < 1e-6) {
-            x_at_11 = cells[3].toDouble();
+            x_at_11 = cells[4].toDouble();
         }
         ++rows;
     }
     EXPECT_TRUE(in_range);
-    EXPECT_EQ(rows, 2 * 6 * 201);  // two vehicles, six channels, 100 Hz, both ends included
+    EXPECT_TRUE(only_panel);
+    EXPECT_EQ(rows, 6 * 201);  // the panel's six channels, 100 Hz, both ends included
     EXPECT_TRUE(QFile::exists(QString::fromStdString((dir.path / "visible_events.csv").string())));
     EXPECT_NEAR(x_at_11, std::cos(0.4 * 11.0) + 0.01 * std::sin(440.0), 1e-6);
     const QString png = QString::fromStdString((dir.path / "panel.png").string());
@@ -146,6 +152,34 @@ TEST(LogViewerWindow, ExportsTheVisibleRangeAsCsvAndThePanelAsPng) {
     const QImage image(png);
     ASSERT_FALSE(image.isNull());
     EXPECT_GT(greyStdDev(image), 0.02);  // a white chart with axes and lines, not blank
+}
+
+TEST(LogViewerWindow, AxesCarryUnitsAndTheChannelColumnIsReadable) {
+    app();
+    TempDir dir;
+    const auto path = writeFlight(dir.path);
+    ns::ui::LogViewerWindow w;
+    w.resize(1366, 768);
+    w.show();
+    ASSERT_TRUE(w.openLog(QString::fromStdString(path), nullptr, true));
+    ASSERT_TRUE(waitFor([&] { return w.viewer()->dataCurrent(); }, 5000));
+    auto* panel = w.viewer()->panels().front();
+    EXPECT_EQ(panel->axisTitle(false), QStringLiteral("position [m]"));
+    // A channel ticked by hand: the axis names its unit too.
+    w.viewer()->clearPanels();
+    auto* own = w.viewer()->addPanel();
+    own->addSeries({w.viewer()->findChannel(1, QStringLiteral("stateEstimate.z"))->id,
+                    1,
+                    QStringLiteral("cf1 z"),
+                    QStringLiteral("m"),
+                    {},
+                    false,
+                    {}});
+    EXPECT_EQ(own->axisTitle(false), QStringLiteral("[m]"));
+    QCoreApplication::processEvents();
+    // The channel names get the tree's room (it opened 30 px wide).
+    const QTreeWidget* tree = w.viewer()->channelTree()->tree();
+    EXPECT_GE(tree->columnWidth(0), 100) << tree->columnWidth(0);
 }
 
 TEST(LogViewerWindow, RefusesABadFileWithAClearMessageAndStaysUsable) {

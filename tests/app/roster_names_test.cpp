@@ -78,8 +78,9 @@ TEST(RosterNames, LivePlotTitlesLegendsAndMarkersCarryTheRosterNames) {
     EXPECT_TRUE(first->windowTitle().contains(QStringLiteral("cf5")))
         << first->windowTitle().toStdString();
     ASSERT_NE(first->panel()->series(1, QStringLiteral("att.roll")), nullptr);
-    EXPECT_EQ(first->panel()->series(1, QStringLiteral("att.roll"))->name(),
-              QStringLiteral("cf5 Φ"));
+    // One vehicle: the title names it, the legend entries are the bare quantities (readable in
+    // full, not "cf…").
+    EXPECT_EQ(first->panel()->series(1, QStringLiteral("att.roll"))->name(), QStringLiteral("Φ"));
 
     // The second vehicle selected, Plots → Position.
     c.window->selectNext();
@@ -103,7 +104,7 @@ TEST(RosterNames, LivePlotTitlesLegendsAndMarkersCarryTheRosterNames) {
     for (auto* s : second->panel()->chart()->series()) {
         legend << s->name();
     }
-    EXPECT_TRUE(legend.contains(QStringLiteral("cf9 x"))) << legend.join(", ").toStdString();
+    EXPECT_TRUE(legend.contains(QStringLiteral("x"))) << legend.join(", ").toStdString();
     EXPECT_FALSE(legend.join(' ').contains(QStringLiteral("cf2")))
         << legend.join(", ").toStdString();
 

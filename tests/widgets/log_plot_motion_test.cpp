@@ -22,6 +22,7 @@
 #include "widgets/log_viewer/log_fetcher.hpp"
 #include "widgets/log_viewer/log_plot_panel.hpp"
 #include "widgets/log_viewer/log_time_model.hpp"
+#include "widgets/plot_model/number_format.hpp"
 
 namespace {
 
@@ -277,7 +278,8 @@ TEST(LogPlotMotion, TheReadoutIsNotReadAgainOnPans) {
     ASSERT_TRUE(rig.settled(p));  // 600 s: the chunk summaries, no samples read
     rig.time.setCursor(250.0);
     const QString shown = p->readoutTable()->item(0, 1)->text();
-    ASSERT_EQ(shown, QString::number(*p->valueAt(1, 250.0), 'g', 6));
+    const auto [lo, hi] = p->yRange();
+    ASSERT_EQ(shown, formatPlotValue(*p->valueAt(1, 250.0), hi - lo));
     const int reads = rig.source->sample_calls.load();
     for (int k = 0; k < 5; ++k) {
         rig.time.pan(-0.02);
@@ -289,7 +291,7 @@ TEST(LogPlotMotion, TheReadoutIsNotReadAgainOnPans) {
     rig.time.setCursor(251.0);
     EXPECT_GT(rig.source->sample_calls.load(), reads);
     EXPECT_EQ(p->readoutTable()->item(0, 1)->text(),
-              QString::number(*p->valueAt(1, 251.0), 'g', 6));
+              formatPlotValue(*p->valueAt(1, 251.0), p->yRange().second - p->yRange().first));
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include "tests/widgets/log_viewer_source_fixture.hpp"
 #include "tests/widgets/qt_test_app.hpp"
 #include "widgets/log_viewer/log_viewer_widget.hpp"
+#include "widgets/plot_model/number_format.hpp"
 
 namespace {
 
@@ -162,7 +163,11 @@ TEST(LogViewer, CursorReadoutShowsTheSampleAtTheCursor) {
         const auto last = std::find_if(sp.rbegin(), sp.rend(), [&](auto& s) { return s.x() <= t; });
         ASSERT_NE(last, sp.rend());
         EXPECT_DOUBLE_EQ(*p->valueAt(2, t), last->y());
-        EXPECT_EQ(p->readoutTable()->item(0, 1)->text(), QString::number(x[k].y(), 'g', 6));
+        // To a thousandth of the axis span, without floating-point noise.
+        const auto [lo, hi] = p->yRange();
+        const QString text = p->readoutTable()->item(0, 1)->text();
+        EXPECT_EQ(text, formatPlotValue(x[k].y(), hi - lo));
+        EXPECT_NEAR(text.toDouble(), x[k].y(), (hi - lo) * 1e-3);
     }
     // A click in the plot puts the cursor under the mouse.
     auto* view = p->chartView();

@@ -264,7 +264,7 @@ TEST_F(PlotPanelTest, PresetsLabelAxesWithFirmwareUnits) {
     TelemetryModel model;
     PlotDock dock(&model, firmwareUnits(), plotPreset(PlotPreset::Attitude, {3}));
     EXPECT_EQ(dock.panel()->axisTitle(PlotAxis::Left), "attitude [deg]");
-    EXPECT_EQ(dock.panel()->axisTitle(PlotAxis::Right), "torque [Nm]");
+    EXPECT_FALSE(dock.panel()->chart()->axes(Qt::Vertical).back()->isVisible());  // one axis
     // Shown in degrees: 0.1 rad → 5.73°.
     dock.panel()->setFrameRate(0);
     dock.resize(600, 400);
@@ -278,7 +278,11 @@ TEST_F(PlotPanelTest, PresetsLabelAxesWithFirmwareUnits) {
 
     PlotPanel force(&model, firmwareUnits());
     force.setSpec(plotPreset(PlotPreset::Force, {3}));
-    EXPECT_EQ(force.axisTitle(PlotAxis::Left), "force [N]");
+    EXPECT_EQ(force.axisTitle(PlotAxis::Left), "force, disturbance [N]");
+    EXPECT_EQ(force.axisTitle(PlotAxis::Right), "thrust [N]");
+    PlotPanel torque(&model, firmwareUnits());
+    torque.setSpec(plotPreset(PlotPreset::Torque, {3}));
+    EXPECT_EQ(torque.axisTitle(PlotAxis::Left), "torque [Nm]");
 }
 
 TEST_F(PlotPanelTest, TrackPresetPairsXAndYByTime) {

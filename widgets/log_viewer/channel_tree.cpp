@@ -9,6 +9,7 @@
 namespace ns::widgets {
 namespace {
 constexpr int kChannelRole = Qt::UserRole + 1;
+constexpr int kMinTreeWidth_px = 220;  // "stateEstimate.vx", its unit and kind side by side
 }
 
 ChannelTree::ChannelTree(QWidget* parent) : QWidget(parent) {
@@ -18,8 +19,14 @@ ChannelTree::ChannelTree(QWidget* parent) : QWidget(parent) {
     tree_ = new QTreeWidget(this);
     tree_->setColumnCount(3);
     tree_->setHeaderLabels({tr("Channel"), tr("Unit"), tr("Kind")});
+    // The channel's name gets the room: unit and kind are short and sized to their text (with
+    // the default 100 px each the name column opened 30 px wide in a 260 px tree).
     tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    tree_->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
     tree_->header()->setStretchLastSection(false);
+    tree_->header()->setMinimumSectionSize(24);
+    setMinimumWidth(kMinTreeWidth_px);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(filter_);

@@ -15,7 +15,9 @@
 #include <set>
 
 #include "widgets/log_viewer/log_chart_view.hpp"
+#include "widgets/plot_model/decimate.hpp"
 #include "widgets/plot_model/nice_ticks.hpp"
+#include "widgets/plot_model/number_format.hpp"
 #include "widgets/plot_model/palette.hpp"
 #include "widgets/plot_model/trace_item.hpp"
 
@@ -33,8 +35,9 @@ constexpr int kYTicks = 5;
 
 enum Column { kColSeries, kColValue, kColUnit, kColScale, kColOffset, kColCount };
 
+// Scale and offset as typed: short, but never "1e-17" for a zero.
 QString formatValue(double v) {
-    return QString::number(v, 'g', 6);
+    return formatPlotValue(v, 0.0);
 }
 
 }  // namespace
@@ -166,8 +169,26 @@ QString LogPlotPanel::title() const {
 }
 
 void LogPlotPanel::setAxisTitles(const QString& left, const QString& right) {
-    left_axis_->setTitleText(left);
-    right_axis_->setTitleText(right);
+    left_quantity_ = left;
+    right_quantity_ = right;
+    refreshAxisTitles();
+}
+
+QString LogPlotPanel::axisTitle(bool right) const {
+    return (right ? right_axis_ : left_axis_)->titleText();
+}
+
+void LogPlotPanel::refreshAxisTitles() {
+    // The quantity the caller named and the units of the series on each axis.
+    QStringList units[2];
+    for (const auto& s : series_) {
+        QStringList& list = units[s->spec.right_axis ? 1 : 0];
+        if (!s->spec.unit.isEmpty() && !list.contains(s->spec.unit)) {
+            list << s->spec.unit;
+        }
+    }
+    left_axis_->setTitleText(axisTitleWithUnits(left_quantity_, units[0]));
+    right_axis_->setTitleText(axisTitleWithUnits(right_quantity_, units[1]));
 }
 
 QChartView* LogPlotPanel::chartView() const {
@@ -224,6 +245,7 @@ void LogPlotPanel::addSeries(const LogSeriesSpec& spec) {
     series_.push_back(std::move(s));
     right_axis_->setVisible(usesRightAxis());
     rebuildTable();
+    refreshAxisTitles();
     scheduleFetch();
     Q_EMIT seriesChanged();
 }
@@ -241,6 +263,7 @@ void LogPlotPanel::removeSeries(int channel) {
     syncTraces();
     right_axis_->setVisible(usesRightAxis());
     rebuildTable();
+    refreshAxisTitles();
     rescaleY();
     updateMarkers();
     Q_EMIT seriesChanged();
@@ -269,6 +292,7 @@ void LogPlotPanel::setTransform(int channel, const SeriesTransform& t) {
     applyPoints(*s);
     rescaleY();
     rebuildTable();
+    refreshAxisTitles();
 }
 
 void LogPlotPanel::setEvents(const QList<PlotEvent>& events) {
@@ -358,8 +382,15 @@ void LogPlotPanel::applyPoints(Series& s) {
     const SeriesTransform& t = s.spec.transform;
     s.shown.clear();
     s.shown.reserve(static_cast<qsizetype>(s.raw.size()));
+    // A stretch without telemetry (a lost link, a pause in the recording) is not bridged by a
+    // line: a break point (y = NaN, not drawn through) goes into the gap.
+    const std::optional<double> gap_s = gapThreshold_s(s.raw);
     for (std::size_t i = 0; i < s.raw.size(); ++i) {
         const TimedValue& p = s.raw.at(i);
+        if (gap_s && i > 0 && p.time_s - s.raw.at(i - 1).time_s > *gap_s) {
+            const double mid = 0.5 * (p.time_s + s.raw.at(i - 1).time_s);
+            s.shown.append(QPointF(mid, std::numeric_limits<double>::quiet_NaN()));
+        }
         s.shown.append(QPointF(p.time_s, t.apply(p.value)));
     }
     s.data->replace(s.shown);  // not in the chart: the points for the API, nothing laid out
@@ -521,8 +552,11 @@ void LogPlotPanel::updateReadout() {
     filling_table_ = true;
     for (int row = 0; row < static_cast<int>(series_.size()); ++row) {
         const Series& s = *series_[row];
-        const QString text =
-            s.at_cursor ? formatValue(s.spec.transform.apply(*s.at_cursor)) : QStringLiteral("—");
+        // Resolved to a thousandth of the series' axis, tiny values as 0 (no "-2.77556e-17").
+        const QValueAxis* axis = s.spec.right_axis ? right_axis_ : left_axis_;
+        const QString text = s.at_cursor ? formatPlotValue(s.spec.transform.apply(*s.at_cursor),
+                                                           axis->max() - axis->min())
+                                         : QStringLiteral("—");
         if (QTableWidgetItem* item = table_->item(row, kColValue)) {
             item->setText(text);
         }

@@ -59,7 +59,10 @@ public:
 
     void setTitle(const QString& title);
     QString title() const;
+    // The quantities on the two axes ("attitude"); the titles add the series' units
+    // ("attitude [deg]") and follow as series come and go.
     void setAxisTitles(const QString& left, const QString& right);
+    QString axisTitle(bool right) const;
     void addSeries(const LogSeriesSpec& spec);
     bool hasSeries(int channel) const;
     void removeSeries(int channel);
@@ -142,6 +145,7 @@ private:
     void enterMotion();
     void leaveMotion();
     void rebuildTable();
+    void refreshAxisTitles();
     int plotColumns() const;
     bool usesRightAxis() const;
 
@@ -172,6 +176,8 @@ private:
     bool paint_held_ = false;
     int fetched_columns_ = 0;  // plotColumns() of the last request
     FetchRequest last_request_;
+    QString left_quantity_;
+    QString right_quantity_;
 };
 
 }  // namespace ns::widgets

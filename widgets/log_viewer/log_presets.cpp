@@ -61,8 +61,12 @@ LogPresetLayout logPreset(PlotPreset preset, const QList<int>& vehicles,
         LogSeriesSpec s;
         s.channel = c->id;
         s.vehicle = t.vehicle;
-        s.label = t.label.isEmpty() ? vehicleLabel(names, t.vehicle) + QLatin1Char(' ') + c->name
-                                    : t.label;
+        // The live preset leaves a lone vehicle's name to the title; here series of other
+        // vehicles may join the panel and the statistics list them together: the name stays.
+        const QString prefix = vehicleLabel(names, t.vehicle) + QLatin1Char(' ');
+        s.label = t.label.isEmpty()      ? prefix + c->name
+                  : vehicles.size() == 1 ? prefix + t.label
+                                         : t.label;
         s.unit = t.unit.isEmpty() ? c->unit : t.unit;
         s.color = t.color;
         s.right_axis = t.axis == PlotAxis::Right;
@@ -77,7 +81,10 @@ LogPresetLayout logPreset(PlotPreset preset, const QList<int>& vehicles,
                                .arg(vehicleLabel(names, t.vehicle), t.x_variable, t.y_variable);
             continue;
         }
-        out.tracks.append(LogXYTrack{x->id, y->id, t.label, t.color});
+        const QString label = vehicles.size() == 1
+                                  ? vehicleLabel(names, t.vehicle) + QLatin1Char(' ') + t.label
+                                  : t.label;
+        out.tracks.append(LogXYTrack{x->id, y->id, label, t.color});
     }
     return out;
 }
@@ -95,6 +102,8 @@ QString plotPresetKey(PlotPreset preset) {
     switch (preset) {
         case PlotPreset::Attitude:
             return QStringLiteral("attitude");
+        case PlotPreset::Torque:
+            return QStringLiteral("torque");
         case PlotPreset::Position:
             return QStringLiteral("position");
         case PlotPreset::Force:

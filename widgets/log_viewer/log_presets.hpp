@@ -36,7 +36,7 @@ LogPresetLayout logPreset(PlotPreset preset, const QList<int>& vehicles,
 // The name lookup over a recording's vehicle list.
 VehicleNameLookup logVehicleNames(const QList<LogVehicleDesc>& vehicles);
 
-// "attitude", "position", "force", "track" (the --render names).
+// "attitude", "torque", "position", "force", "track" (the --render names).
 std::optional<PlotPreset> plotPresetFromKey(const QString& key);
 QString plotPresetKey(PlotPreset preset);
 

@@ -7,10 +7,16 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "widgets/plot_model/number_format.hpp"
+
 namespace ns::widgets {
 namespace {
 QString num(double v) {
     return QString::number(v, 'g', 5);
+}
+// A statistic of a series, to a thousandth of its range: no "-4.06e-44" for a zero mean.
+QString statNum(double v, const SeriesStats& s) {
+    return formatPlotValue(v, s.max - s.min);
 }
 }  // namespace
 
@@ -103,9 +109,10 @@ void LogStatsView::showResult(const StatsResult& result) {
     table_->setRowCount(static_cast<int>(q.series.size()));
     for (int i = 0; i < q.series.size(); ++i) {
         const SeriesStats s = stats(i);
-        const QStringList cells = {
-            q.series[i].label, QString::number(s.n), s.n ? num(s.mean) : QStringLiteral("—"),
-            s.n ? num(s.min) : QStringLiteral("—"), s.n ? num(s.max) : QStringLiteral("—")};
+        const QStringList cells = {q.series[i].label, QString::number(s.n),
+                                   s.n ? statNum(s.mean, s) : QStringLiteral("—"),
+                                   s.n ? statNum(s.min, s) : QStringLiteral("—"),
+                                   s.n ? statNum(s.max, s) : QStringLiteral("—")};
         for (int c = 0; c < cells.size(); ++c) {
             table_->setItem(i, c, new QTableWidgetItem(cells[c]));
         }

@@ -1,5 +1,7 @@
 #include "widgets/log_viewer/log_viewer_widget.hpp"
 
+#include <algorithm>
+
 #include <QChartView>
 #include <QEvent>
 #include <QHBoxLayout>
@@ -207,6 +209,27 @@ QStringList LogViewerWidget::applyPreset(PlotPreset preset, const QList<int>& ve
             tr("Not in this recording: %1").arg(layout.missing.join(QStringLiteral(", "))));
     }
     return layout.missing;
+}
+
+std::vector<int> LogViewerWidget::plottedChannels() const {
+    std::vector<int> out;
+    const auto add = [&out](int channel) {
+        if (std::find(out.begin(), out.end(), channel) == out.end()) {
+            out.push_back(channel);
+        }
+    };
+    for (const auto* p : panels_) {
+        for (const auto& s : p->seriesSpecs()) {
+            add(s.channel);
+        }
+    }
+    if (xy_ != nullptr) {
+        for (const auto& t : xy_->tracks()) {
+            add(t.x_channel);
+            add(t.y_channel);
+        }
+    }
+    return out;
 }
 
 bool LogViewerWidget::dataCurrent() const {

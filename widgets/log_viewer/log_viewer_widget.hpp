@@ -8,6 +8,7 @@
 #include <QWidget>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "widgets/log_viewer/channel_tree.hpp"
 #include "widgets/log_viewer/log_data.hpp"
@@ -47,6 +48,9 @@ public:
     LogStatsWorker* statsWorker() const { return stats_worker_; }
     QList<LogPlotPanel*> panels() const { return panels_; }
     LogXYPanel* xyPanel() const { return xy_; }
+    // The channel ids of every series on the panels (x–y tracks included), each once, in panel
+    // order: what "Export visible range to CSV" writes.
+    std::vector<int> plottedChannels() const;
     LogPlotPanel* currentPanel() const { return current_; }
 
     LogPlotPanel* addPanel();

@@ -12,12 +12,14 @@
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 #include <algorithm>
 #include <cmath>
 
 #include "widgets/plot_model/nice_ticks.hpp"
+#include "widgets/plot_model/number_format.hpp"
 #include "widgets/plot_model/palette.hpp"
 
 namespace ns::widgets {
@@ -166,6 +168,81 @@ void PlotPanel::attachSeries(Trace& t) {
     t.legend->attachAxis(x_axis_);
     const bool right = !t.is_xy && t.spec.axis == PlotAxis::Right;
     t.legend->attachAxis(right ? right_.axis : left_.axis);
+    t.visible = t.is_xy || t.spec.visible;
+    connectLegendMarker(t);
+    showVisibility(t);
+}
+
+void PlotPanel::connectLegendMarker(Trace& t) {
+    const QList<QLegendMarker*> markers = chart_->legend()->markers(t.legend);
+    if (markers.isEmpty()) {
+        return;
+    }
+    QLineSeries* key = t.legend;
+    connect(markers.front(), &QLegendMarker::clicked, this, [this, key] {
+        for (Trace& trace : traces_) {
+            if (trace.legend == key) {
+                trace.visible = !trace.visible;
+                if (!trace.is_xy) {
+                    setTraceVisible(trace.spec.vehicle, trace.spec.variable, trace.visible);
+                } else {
+                    showVisibility(trace);
+                    drawTraces();
+                }
+                return;
+            }
+        }
+    });
+}
+
+void PlotPanel::showVisibility(Trace& t) {
+    const QList<QLegendMarker*> markers = chart_->legend()->markers(t.legend);
+    if (markers.isEmpty()) {
+        return;
+    }
+    QLegendMarker* m = markers.front();
+    QColor text = chart_->legend()->labelColor();
+    QColor swatch = t.series->pen().color();
+    if (!t.visible) {
+        text.setAlphaF(0.35);
+        swatch.setAlphaF(0.25);
+    }
+    m->setLabelBrush(QBrush(text));
+    m->setBrush(QBrush(swatch));
+    QPen pen = m->pen();
+    pen.setColor(swatch);
+    m->setPen(pen);
+}
+
+void PlotPanel::setTraceVisible(int vehicle, const QString& variable, bool visible) {
+    bool changed = false;
+    for (int i = 0; i < static_cast<int>(traces_.size()); ++i) {
+        Trace& t = traces_[static_cast<std::size_t>(i)];
+        if (t.is_xy || t.spec.vehicle != vehicle || t.spec.variable != variable) {
+            continue;
+        }
+        t.visible = visible;
+        changed = changed || spec_.traces[i].visible != visible;
+        spec_.traces[i].visible = visible;
+        t.spec.visible = visible;
+        showVisibility(t);
+    }
+    for (AxisState* a : {&left_, &right_}) {
+        a->shrink_frames = kShrinkFrames;  // the range follows the traces left at once
+    }
+    drawTraces();
+    if (changed) {
+        Q_EMIT specChanged();
+    }
+}
+
+bool PlotPanel::traceVisible(int vehicle, const QString& variable) const {
+    for (const Trace& t : traces_) {
+        if (!t.is_xy && t.spec.vehicle == vehicle && t.spec.variable == variable) {
+            return t.visible;
+        }
+    }
+    return false;
 }
 
 void PlotPanel::removeTraces() {
@@ -182,8 +259,8 @@ void PlotPanel::drawTraces() {
     drawn.reserve(traces_.size());
     for (const Trace& t : traces_) {
         const bool right = !t.is_xy && t.spec.axis == PlotAxis::Right;
-        drawn.push_back(
-            {t.series->points(), t.series->pen(), right ? right_.axis : left_.axis, !t.is_xy});
+        drawn.push_back({t.visible ? t.series->points() : QList<QPointF>(), t.series->pen(),
+                         right ? right_.axis : left_.axis, !t.is_xy});
     }
     trace_item_->setTraces(std::move(drawn));
 }
@@ -241,10 +318,7 @@ void PlotPanel::refreshAxisTitles() {
     const auto unitOf = [this](const QString& variable) {
         return units_ ? units_(variable) : QString();
     };
-    const auto withUnits = [](const QString& quantity, const QStringList& units) {
-        return units.isEmpty() ? quantity
-                               : QStringLiteral("%1 [%2]").arg(quantity, units.join(", "));
-    };
+    const auto withUnits = axisTitleWithUnits;
     if (spec_.kind == PlotPanelSpec::Kind::XY) {
         QStringList xu, yu;
         QStringList xn, yn;
@@ -488,13 +562,16 @@ void PlotPanel::updateTimeTraces(double now_s) {
             continue;
         }
         req.y_scale = t.spec.scale;
+        req.max_gap_s = gapThreshold_s(*ring);
         const ValueRange r = decimateMinMax(*ring, req, scratch_);
         const bool right = t.spec.axis == PlotAxis::Right;
         if (simplify_px_ > 0.0 && plot.width() > 1.0) {
             simplifyPolyline(scratch_, x_px, right ? right_px : left_px, simplify_px_);
         }
         t.series->replace(scratch_);
-        (right ? right_range : left_range).include(r);
+        if (t.visible) {
+            (right ? right_range : left_range).include(r);
+        }
     }
     const bool instant = frames_ == 0;
     applyAutoRange(left_, left_range, instant);

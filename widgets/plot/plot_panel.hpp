@@ -54,6 +54,7 @@ struct TraceSpec {
     PlotAxis axis = PlotAxis::Left;
     double scale = 1.0;  // shown value = value × scale
     QString unit;        // unit after scaling; empty = the lookup's unit
+    bool visible = true;  // false: hidden by a click on its legend entry (kept in saved configs)
 };
 
 // A trajectory in the plane: x from one variable, y from another, paired by sample time.
@@ -77,6 +78,9 @@ struct PlotPanelSpec {
     double window_s = 10.0;
     bool show_events = true;  // landing / collision / e-stop markers of the panel's vehicles
     VehicleNameLookup vehicle_names;  // the markers' vehicle names (vehicleLabel)
+    // Chosen log variables (not the presets' telemetry): the rate the station logs them at for
+    // this plot. 0: the plot shows the presets' telemetry and asks for nothing.
+    double log_rate_hz = 0.0;
 };
 
 class PlotPanel : public QWidget {
@@ -117,6 +121,11 @@ public:
     // last frame and the pen; not in the chart (nothing is laid out). nullptr if absent.
     QXYSeries* series(int vehicle, const QString& variable) const;
     int visibleMarkerCount() const;
+    const EventMarkers& markers() const { return *markers_; }
+    // A click on a legend entry hides its trace (the entry fades) and a second click shows it;
+    // a hidden trace neither draws nor widens the y range.
+    void setTraceVisible(int vehicle, const QString& variable, bool visible);
+    bool traceVisible(int vehicle, const QString& variable) const;
     int frameCount() const { return frames_; }
     QString axisTitle(PlotAxis axis) const;
 
@@ -129,6 +138,7 @@ public Q_SLOTS:
 Q_SIGNALS:
     void pausedChanged(bool paused);
     void frameRendered();
+    void specChanged();  // a trace was shown or hidden (the saved configuration follows)
 
 private:
     struct Trace {
@@ -137,6 +147,7 @@ private:
         bool is_xy = false;
         QLineSeries* legend = nullptr;  // in the chart, for the legend and axes; holds no points
         QLineSeries* series = nullptr;  // not in the chart: the drawn points and pen (series())
+        bool visible = true;
     };
     struct AxisState {
         QValueAxis* axis = nullptr;
@@ -150,6 +161,8 @@ private:
     void rebuildChart();
     void removeTraces();
     void attachSeries(Trace& t);
+    void connectLegendMarker(Trace& t);
+    void showVisibility(Trace& t);  // the legend entry's look
     void drawTraces();  // hands every trace's points to the trace item
     QColor nextColor();
     void updateTimeTraces(double now_s);

@@ -24,7 +24,7 @@ TraceSpec trace(const PresetVehicle& vehicle, const QString& variable, const QSt
     TraceSpec t;
     t.vehicle = vehicle.id;
     t.variable = variable;
-    t.label = vehicle.name + QLatin1Char(' ') + label;
+    t.label = vehicle.name.isEmpty() ? label : vehicle.name + QLatin1Char(' ') + label;
     t.color = color;
     t.axis = axis;
     t.scale = scale;
@@ -46,7 +46,9 @@ const char* plotPresetName(PlotPreset preset) {
     switch (preset) {
         // English; shown through QCoreApplication::translate("ns::widgets", name).
         case PlotPreset::Attitude:
-            return QT_TRANSLATE_NOOP("ns::widgets", "Attitude, torque, disturbance");
+            return QT_TRANSLATE_NOOP("ns::widgets", "Attitude");
+        case PlotPreset::Torque:
+            return QT_TRANSLATE_NOOP("ns::widgets", "Torque and torque disturbance");
         case PlotPreset::Position:
             return QT_TRANSLATE_NOOP("ns::widgets", "Position");
         case PlotPreset::Force:
@@ -57,84 +59,113 @@ const char* plotPresetName(PlotPreset preset) {
     return QT_TRANSLATE_NOOP("ns::widgets", "Plot");
 }
 
+namespace {
+
+QString tr(const char* text) {
+    return QCoreApplication::translate("ns::widgets", text);
+}
+
+// Component colours of one vehicle: its hue family, stepped in hue; with one vehicle on the plot
+// there is no family to keep, so they step far enough apart to tell roll from pitch.
+struct PresetColors {
+    int hue_step = 25;
+    QColor operator()(int vehicle_index, int component, bool secondary) const {
+        return componentColor(vehicle_index, component, secondary, hue_step);
+    }
+};
+
+void addAttitude(PlotPanelSpec& spec, const PresetVehicle& v, int vi, const PresetColors& c) {
+    // Euler angles of q_bi (att.*) and of q_di (attDes.*), in degrees as in the figures.
+    spec.left_title = tr("attitude");
+    const QString deg = QStringLiteral("deg");
+    spec.traces << trace(v, "att.roll", "Φ", c(vi, 0, false), PlotAxis::Left, kRadToDeg, deg)
+                << trace(v, "attDes.roll", "Φd", c(vi, 0, true), PlotAxis::Left, kRadToDeg, deg)
+                << trace(v, "att.pitch", "Θ", c(vi, 1, false), PlotAxis::Left, kRadToDeg, deg)
+                << trace(v, "attDes.pitch", "Θd", c(vi, 1, true), PlotAxis::Left, kRadToDeg, deg);
+}
+
+void addTorque(PlotPanelSpec& spec, const PresetVehicle& v, int vi, const PresetColors& c) {
+    // τ (eq. 10) and d̂ (eq. 12): both torques, one axis.
+    spec.left_title = tr("torque");
+    spec.traces << trace(v, "tau.x", "τΦ", c(vi, 0, false))
+                << trace(v, "torqueObs.x", "d̂Φ", c(vi, 0, true))
+                << trace(v, "tau.y", "τΘ", c(vi, 1, false))
+                << trace(v, "torqueObs.y", "d̂Θ", c(vi, 1, true));
+}
+
+void addPosition(PlotPanelSpec& spec, const PresetVehicle& v, int vi, const PresetColors& c) {
+    // p̂_b against the filtered desired position p_d (eq. 18).
+    spec.left_title = tr("position");
+    const char* axes[] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) {
+        const QString a = QString::fromLatin1(axes[k]);
+        spec.traces << trace(v, "stateEstimate." + a, a, c(vi, k, false))
+                    << trace(v, "ctrltarget." + a, a + "d", c(vi, k, true));
+    }
+}
+
+void addForce(PlotPanelSpec& spec, const PresetVehicle& v, int vi, const PresetColors& c) {
+    // f_i (eq. 19) and f̂_e (eq. 24); the hover thrust f_i,z (m g ≈ 0.33 N) on the right axis, so
+    // it does not flatten the lateral forces and the disturbance around zero.
+    spec.left_title = tr("force, disturbance");
+    spec.right_title = tr("thrust");
+    spec.traces << trace(v, "forceCtl.fiX", "fi,x", c(vi, 0, false))
+                << trace(v, "forceObs.x", "f̂e,x", c(vi, 0, true))
+                << trace(v, "forceCtl.fiY", "fi,y", c(vi, 1, false))
+                << trace(v, "forceObs.y", "f̂e,y", c(vi, 1, true))
+                << trace(v, "forceObs.z", "f̂e,z", c(vi, 2, true))
+                << trace(v, "forceCtl.fiZ", "fi,z", c(vi, 2, false), PlotAxis::Right);
+}
+
+void addTrack(PlotPanelSpec& spec, const PresetVehicle& v, int vi, const PresetColors& c) {
+    spec.kind = PlotPanelSpec::Kind::XY;
+    spec.window_s = 30.0;
+    XYTraceSpec actual;
+    actual.vehicle = v.id;
+    actual.x_variable = QStringLiteral("stateEstimate.x");
+    actual.y_variable = QStringLiteral("stateEstimate.y");
+    actual.label = v.name.isEmpty() ? QStringLiteral("p") : v.name + QStringLiteral(" p");
+    actual.color = c(vi, 0, false);
+    XYTraceSpec desired = actual;
+    desired.x_variable = QStringLiteral("ctrltarget.x");
+    desired.y_variable = QStringLiteral("ctrltarget.y");
+    desired.label = v.name.isEmpty() ? QStringLiteral("pd") : v.name + QStringLiteral(" pd");
+    desired.color = c(vi, 0, true);
+    spec.xy_traces << actual << desired;
+}
+
+using PresetBuilder = void (*)(PlotPanelSpec&, const PresetVehicle&, int, const PresetColors&);
+
+PresetBuilder builderOf(PlotPreset preset) {
+    switch (preset) {
+        case PlotPreset::Attitude:
+            return addAttitude;
+        case PlotPreset::Torque:
+            return addTorque;
+        case PlotPreset::Position:
+            return addPosition;
+        case PlotPreset::Force:
+            return addForce;
+        case PlotPreset::Track:
+            return addTrack;
+    }
+    return addPosition;
+}
+
+}  // namespace
+
 PlotPanelSpec plotPreset(PlotPreset preset, const QList<int>& vehicles,
                          const VehicleNameLookup& names) {
     PlotPanelSpec spec;
-    spec.title = QStringLiteral("%1 — %2").arg(
-        QCoreApplication::translate("ns::widgets", plotPresetName(preset)),
-        vehicleList(vehicles, names));
+    spec.title =
+        QStringLiteral("%1 — %2").arg(tr(plotPresetName(preset)), vehicleList(vehicles, names));
     spec.vehicle_names = names;
-    // Components of one vehicle keep its hue family but step in hue; with one vehicle on the
-    // plot there is no family to keep, so they step far enough apart to tell roll from pitch.
-    const int hue_step = vehicles.size() == 1 ? 90 : 25;
-    auto colorOf = [hue_step](int vehicle_index, int component, bool secondary) {
-        return componentColor(vehicle_index, component, secondary, hue_step);
-    };
+    const PresetColors colors{vehicles.size() == 1 ? 90 : 25};
+    const PresetBuilder build = builderOf(preset);
     for (int vi = 0; vi < vehicles.size(); ++vi) {
-        const PresetVehicle v{vehicles[vi], vehicleLabel(names, vehicles[vi])};
-        switch (preset) {
-            case PlotPreset::Attitude: {
-                // Euler angles of q_bi (att.*) and of q_di (attDes.*), shown in degrees as in
-                // the figures; τ (eq. 10) and d̂ (eq. 12) on the right axis.
-                spec.left_title = QCoreApplication::translate("ns::widgets", "attitude");
-                spec.right_title = QCoreApplication::translate("ns::widgets", "torque");
-                const QString deg = QStringLiteral("deg");
-                spec.traces << trace(v, "att.roll", "Φ", colorOf(vi, 0, false), PlotAxis::Left,
-                                     kRadToDeg, deg)
-                            << trace(v, "attDes.roll", "Φd", colorOf(vi, 0, true), PlotAxis::Left,
-                                     kRadToDeg, deg)
-                            << trace(v, "att.pitch", "Θ", colorOf(vi, 1, false), PlotAxis::Left,
-                                     kRadToDeg, deg)
-                            << trace(v, "attDes.pitch", "Θd", colorOf(vi, 1, true), PlotAxis::Left,
-                                     kRadToDeg, deg)
-                            << trace(v, "tau.x", "τΦ", colorOf(vi, 2, false), PlotAxis::Right)
-                            << trace(v, "tau.y", "τΘ", colorOf(vi, 3, false), PlotAxis::Right)
-                            << trace(v, "torqueObs.x", "d̂Φ", colorOf(vi, 2, true), PlotAxis::Right)
-                            << trace(v, "torqueObs.y", "d̂Θ", colorOf(vi, 3, true), PlotAxis::Right);
-                break;
-            }
-            case PlotPreset::Position: {
-                // p̂_b against the filtered desired position p_d (eq. 18).
-                spec.left_title = QCoreApplication::translate("ns::widgets", "position");
-                const char* axes[] = {"x", "y", "z"};
-                for (int k = 0; k < 3; ++k) {
-                    const QString a = QString::fromLatin1(axes[k]);
-                    spec.traces << trace(v, "stateEstimate." + a, a, colorOf(vi, k, false))
-                                << trace(v, "ctrltarget." + a, a + "d", colorOf(vi, k, true));
-                }
-                break;
-            }
-            case PlotPreset::Force: {
-                // f_i (eq. 19) and f̂_e (eq. 24); landing events as markers (fig. 24).
-                spec.left_title = QCoreApplication::translate("ns::widgets", "force");
-                const char* fi[] = {"forceCtl.fiX", "forceCtl.fiY", "forceCtl.fiZ"};
-                const char* fe[] = {"forceObs.x", "forceObs.y", "forceObs.z"};
-                const char* axes[] = {"x", "y", "z"};
-                for (int k = 0; k < 3; ++k) {
-                    const QString a = QString::fromLatin1(axes[k]);
-                    spec.traces << trace(v, fi[k], "fi," + a, colorOf(vi, k, false))
-                                << trace(v, fe[k], "f̂e," + a, colorOf(vi, k, true));
-                }
-                break;
-            }
-            case PlotPreset::Track: {
-                spec.kind = PlotPanelSpec::Kind::XY;
-                spec.window_s = 30.0;
-                XYTraceSpec actual;
-                actual.vehicle = v.id;
-                actual.x_variable = QStringLiteral("stateEstimate.x");
-                actual.y_variable = QStringLiteral("stateEstimate.y");
-                actual.label = v.name + QStringLiteral(" p");
-                actual.color = colorOf(vi, 0, false);
-                XYTraceSpec desired = actual;
-                desired.x_variable = QStringLiteral("ctrltarget.x");
-                desired.y_variable = QStringLiteral("ctrltarget.y");
-                desired.label = v.name + QStringLiteral(" pd");
-                desired.color = colorOf(vi, 0, true);
-                spec.xy_traces << actual << desired;
-                break;
-            }
-        }
+        // One vehicle: its name is in the title, the legend needs only the quantity.
+        const QString name = vehicles.size() == 1 ? QString() : vehicleLabel(names, vehicles[vi]);
+        build(spec, PresetVehicle{vehicles[vi], name}, vi, colors);
     }
     return spec;
 }

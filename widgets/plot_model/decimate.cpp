@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace ns::widgets {
 namespace {
+
+constexpr double kBreak = std::numeric_limits<double>::quiet_NaN();
 
 // Points in time order (x = time), read in place as samples: the log viewer's exact samples
 // are decimated without a copy into a TimeSeries.
@@ -43,7 +46,21 @@ ValueRange decimateSamples(const Samples& ring, const DecimateRequest& req, QLis
         out.append(QPointF(s.time_s - req.x_origin_s, y));
         range.include(y);
     };
-    if (req.left_context && first > 0 && first <= ring.size()) {
+    // Whether sample i follows sample i − 1 after a gap; if so the break point goes out.
+    const auto breaksBefore = [&](std::size_t i) {
+        if (!req.max_gap_s || i == 0) {
+            return false;
+        }
+        const double t0 = ring.at(i - 1).time_s;
+        const double t1 = ring.at(i).time_s;
+        if (!(t1 - t0 > *req.max_gap_s)) {
+            return false;
+        }
+        out.append(QPointF(0.5 * (t0 + t1) - req.x_origin_s, kBreak));
+        return true;
+    };
+    const bool context = req.left_context && first > 0 && first <= ring.size();
+    if (context) {
         const TimedValue& s = ring.at(first - 1);
         out.append(QPointF(s.time_s - req.x_origin_s, s.value * req.y_scale));
     }
@@ -52,6 +69,9 @@ ValueRange decimateSamples(const Samples& ring, const DecimateRequest& req, QLis
     if (n <= 2 * static_cast<std::size_t>(columns)) {
         out.reserve(out.size() + static_cast<qsizetype>(n));
         for (std::size_t i = first; i < end; ++i) {
+            if (i > first || context) {
+                breaksBefore(i);
+            }
             put(i);
         }
         return range;
@@ -72,6 +92,14 @@ ValueRange decimateSamples(const Samples& ring, const DecimateRequest& req, QLis
     };
     for (std::size_t i = first; i < end; ++i) {
         const TimedValue& s = ring.at(i);
+        if (req.max_gap_s && (i > first || context) &&
+            s.time_s - ring.at(i - 1).time_s > *req.max_gap_s) {
+            if (column >= 0) {
+                flush();  // the column before the gap ends there
+            }
+            breaksBefore(i);
+            column = -1;
+        }
         const int c =
             std::clamp(static_cast<int>(std::floor((s.time_s - req.t0_s) * per_s)), 0, columns - 1);
         if (c != column) {
@@ -107,10 +135,63 @@ ValueRange decimateMinMax(const QList<QPointF>& points, const DecimateRequest& r
     return decimateSamples(PointSamples(points), req, out);
 }
 
+std::optional<double> typicalInterval_s(const TimeSeries& series) {
+    constexpr std::size_t kIntervals = 33;
+    const std::size_t n = series.size();
+    if (n < 2) {
+        return std::nullopt;
+    }
+    std::vector<double> dt;
+    const std::size_t from = n > kIntervals + 1 ? n - kIntervals - 1 : 0;
+    for (std::size_t i = from + 1; i < n; ++i) {
+        dt.push_back(series.at(i).time_s - series.at(i - 1).time_s);
+    }
+    std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
+    return dt[dt.size() / 2];
+}
+
+std::optional<double> gapThreshold_s(const TimeSeries& series, double floor_s) {
+    const auto dt = typicalInterval_s(series);
+    if (!dt || !(*dt > 0.0)) {
+        return std::nullopt;
+    }
+    return std::max(kGapIntervals * *dt, floor_s);
+}
+
+namespace {
+// simplifyPolyline over points[begin, end), a run without break points, written from `kept` on.
+qsizetype simplifyRun(QList<QPointF>& points, qsizetype begin, qsizetype end, qsizetype kept,
+                      double x_scale, double y_scale, double tolerance);
+}  // namespace
+
 void simplifyPolyline(QList<QPointF>& points, double x_scale, double y_scale, double tolerance) {
-    const qsizetype n = points.size();
-    if (n < 3 || !(tolerance > 0.0) || !(x_scale > 0.0) || !(y_scale > 0.0)) {
+    if (points.size() < 3 || !(tolerance > 0.0) || !(x_scale > 0.0) || !(y_scale > 0.0)) {
         return;
+    }
+    qsizetype kept = 0;
+    qsizetype begin = 0;
+    const qsizetype n = points.size();
+    for (qsizetype i = 0; i <= n; ++i) {
+        if (i < n && !isBreakPoint(points[i])) {
+            continue;
+        }
+        kept = simplifyRun(points, begin, i, kept, x_scale, y_scale, tolerance);
+        if (i < n) {
+            points[kept++] = points[i];  // the break itself
+        }
+        begin = i + 1;
+    }
+    points.resize(kept);
+}
+
+namespace {
+qsizetype simplifyRun(QList<QPointF>& points, qsizetype begin, qsizetype end, qsizetype kept,
+                      double x_scale, double y_scale, double tolerance) {
+    if (end - begin < 3) {
+        for (qsizetype i = begin; i < end; ++i) {
+            points[kept++] = points[i];
+        }
+        return kept;
     }
     constexpr double kInf = std::numeric_limits<double>::infinity();
     // Sliding cone: every point skipped since the last kept one (the anchor) must stay within the
@@ -119,12 +200,12 @@ void simplifyPolyline(QList<QPointF>& points, double x_scale, double y_scale, do
     const auto px = [&](qsizetype i) {
         return QPointF(points[i].x() * x_scale, points[i].y() * y_scale);
     };
-    qsizetype kept = 1;  // points[0] stays
-    QPointF anchor = px(0);
+    points[kept++] = points[begin];  // the run's first point stays
+    QPointF anchor = px(begin);
     qsizetype last = -1;  // the farthest point the current segment can end at
     double lo = -kInf;
     double hi = kInf;
-    for (qsizetype i = 1; i < n; ++i) {
+    for (qsizetype i = begin + 1; i < end; ++i) {
         const QPointF q = px(i);
         double dx = q.x() - anchor.x();
         if (dx > 0.0) {
@@ -158,7 +239,8 @@ void simplifyPolyline(QList<QPointF>& points, double x_scale, double y_scale, do
     if (last >= 0) {
         points[kept++] = points[last];
     }
-    points.resize(kept);
+    return kept;
 }
+}  // namespace
 
 }  // namespace ns::widgets
