@@ -2558,10 +2558,6 @@
         <translation>Moment und Momentstörung</translation>
     </message>
     <message>
-        <source>force, disturbance</source>
-        <translation>Kraft, Störung</translation>
-    </message>
-    <message>
         <source>thrust</source>
         <translation>Schub</translation>
     </message>

@@ -2564,10 +2564,6 @@
         <translation>Moment a momentová porucha</translation>
     </message>
     <message>
-        <source>force, disturbance</source>
-        <translation>sila, porucha</translation>
-    </message>
-    <message>
         <source>thrust</source>
         <translation>ťah</translation>
     </message>

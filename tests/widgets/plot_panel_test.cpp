@@ -278,7 +278,7 @@ TEST_F(PlotPanelTest, PresetsLabelAxesWithFirmwareUnits) {
 
     PlotPanel force(&model, firmwareUnits());
     force.setSpec(plotPreset(PlotPreset::Force, {3}));
-    EXPECT_EQ(force.axisTitle(PlotAxis::Left), "force, disturbance [N]");
+    EXPECT_EQ(force.axisTitle(PlotAxis::Left), "force [N]");
     EXPECT_EQ(force.axisTitle(PlotAxis::Right), "thrust [N]");
     PlotPanel torque(&model, firmwareUnits());
     torque.setSpec(plotPreset(PlotPreset::Torque, {3}));

@@ -195,6 +195,14 @@ TEST_F(PlotReadability, EventLabelsInLanesDoNotOverlap) {
     for (const QRectF& r : spread) {
         EXPECT_DOUBLE_EQ(r.top(), spread.front().top());
     }
+    // At the right edge a label goes left of its line instead of being cut off.
+    PlotEvent note;
+    note.kind = EventKind::Note;
+    note.vehicle_name = QStringLiteral("cf1");
+    markers.place(0, note, 598.0, area);
+    markers.finish(1);
+    ASSERT_EQ(markers.visibleLabelRects().size(), 1);
+    EXPECT_LE(markers.visibleLabelRects().front().right(), 598.0);
 }
 
 TEST(PlotConfig, SpecRoundTripsThroughJson) {

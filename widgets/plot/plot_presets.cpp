@@ -107,7 +107,7 @@ void addPosition(PlotPanelSpec& spec, const PresetVehicle& v, int vi, const Pres
 void addForce(PlotPanelSpec& spec, const PresetVehicle& v, int vi, const PresetColors& c) {
     // f_i (eq. 19) and f̂_e (eq. 24); the hover thrust f_i,z (m g ≈ 0.33 N) on the right axis, so
     // it does not flatten the lateral forces and the disturbance around zero.
-    spec.left_title = tr("force, disturbance");
+    spec.left_title = tr("force");
     spec.right_title = tr("thrust");
     spec.traces << trace(v, "forceCtl.fiX", "fi,x", c(vi, 0, false))
                 << trace(v, "forceObs.x", "f̂e,x", c(vi, 0, true))

@@ -31,96 +31,116 @@ private:
 };
 
 // Samples: size(), at(i) with time_s and value, lowerBound(t) — a TimeSeries or PointSamples.
+// One decimation: the window [first, end) of the samples into `out`, as named steps.
 template <class Samples>
-ValueRange decimateSamples(const Samples& ring, const DecimateRequest& req, QList<QPointF>& out) {
-    out.clear();
-    ValueRange range;
-    const std::size_t first = ring.lowerBound(req.t0_s);
-    std::size_t end = first;
-    while (end < ring.size() && ring.at(end).time_s <= req.t1_s) {
-        ++end;
+class Decimation {
+public:
+    Decimation(const Samples& ring, const DecimateRequest& req, QList<QPointF>& out)
+        : ring_(ring), req_(req), out_(out) {
+        first_ = ring.lowerBound(req.t0_s);
+        end_ = first_;
+        while (end_ < ring.size() && ring.at(end_).time_s <= req.t1_s) {
+            ++end_;
+        }
+        context_ = req.left_context && first_ > 0 && first_ <= ring.size();
     }
-    const auto put = [&](std::size_t i) {
-        const TimedValue& s = ring.at(i);
-        const double y = s.value * req.y_scale;
-        out.append(QPointF(s.time_s - req.x_origin_s, y));
-        range.include(y);
-    };
-    // Whether sample i follows sample i − 1 after a gap; if so the break point goes out.
-    const auto breaksBefore = [&](std::size_t i) {
-        if (!req.max_gap_s || i == 0) {
+
+    ValueRange run() {
+        out_.clear();
+        if (context_) {
+            const TimedValue& s = ring_.at(first_ - 1);
+            out_.append(QPointF(s.time_s - req_.x_origin_s, s.value * req_.y_scale));
+        }
+        const int columns = std::max(1, req_.columns);
+        if (end_ - first_ <= 2 * static_cast<std::size_t>(columns)) {
+            exact();
+        } else {
+            byColumn(columns);
+        }
+        return range_;
+    }
+
+private:
+    void put(std::size_t i) {
+        const TimedValue& s = ring_.at(i);
+        const double y = s.value * req_.y_scale;
+        out_.append(QPointF(s.time_s - req_.x_origin_s, y));
+        range_.include(y);
+    }
+    // Whether sample i follows the one before it (the left context too) after a gap.
+    bool gapBefore(std::size_t i) const {
+        if (!req_.max_gap_s || i == 0 || (i == first_ && !context_)) {
             return false;
         }
-        const double t0 = ring.at(i - 1).time_s;
-        const double t1 = ring.at(i).time_s;
-        if (!(t1 - t0 > *req.max_gap_s)) {
-            return false;
-        }
-        out.append(QPointF(0.5 * (t0 + t1) - req.x_origin_s, kBreak));
-        return true;
-    };
-    const bool context = req.left_context && first > 0 && first <= ring.size();
-    if (context) {
-        const TimedValue& s = ring.at(first - 1);
-        out.append(QPointF(s.time_s - req.x_origin_s, s.value * req.y_scale));
+        return ring_.at(i).time_s - ring_.at(i - 1).time_s > *req_.max_gap_s;
     }
-    const std::size_t n = end - first;
-    const int columns = std::max(1, req.columns);
-    if (n <= 2 * static_cast<std::size_t>(columns)) {
-        out.reserve(out.size() + static_cast<qsizetype>(n));
-        for (std::size_t i = first; i < end; ++i) {
-            if (i > first || context) {
-                breaksBefore(i);
+    void putBreak(std::size_t i) {
+        const double mid = 0.5 * (ring_.at(i - 1).time_s + ring_.at(i).time_s);
+        out_.append(QPointF(mid - req_.x_origin_s, kBreak));
+    }
+    void exact() {
+        out_.reserve(out_.size() + static_cast<qsizetype>(end_ - first_));
+        for (std::size_t i = first_; i < end_; ++i) {
+            if (gapBefore(i)) {
+                putBreak(i);
             }
             put(i);
         }
-        return range;
     }
-    out.reserve(out.size() + 2 * columns);
-    const double span = req.t1_s - req.t0_s;
-    const double per_s = span > 0.0 ? columns / span : 0.0;
-    int column = -1;
-    std::size_t lo = first;
-    std::size_t hi = first;
-    const auto flush = [&] {
+    void flush(std::size_t lo, std::size_t hi) {
         if (lo == hi) {
             put(lo);
         } else {
             put(std::min(lo, hi));
             put(std::max(lo, hi));
         }
-    };
-    for (std::size_t i = first; i < end; ++i) {
-        const TimedValue& s = ring.at(i);
-        if (req.max_gap_s && (i > first || context) &&
-            s.time_s - ring.at(i - 1).time_s > *req.max_gap_s) {
-            if (column >= 0) {
-                flush();  // the column before the gap ends there
+    }
+    void byColumn(int columns) {
+        out_.reserve(out_.size() + 2 * columns);
+        const double span = req_.t1_s - req_.t0_s;
+        const double per_s = span > 0.0 ? columns / span : 0.0;
+        int column = -1;
+        std::size_t lo = first_;
+        std::size_t hi = first_;
+        for (std::size_t i = first_; i < end_; ++i) {
+            const TimedValue& s = ring_.at(i);
+            if (gapBefore(i)) {
+                if (column >= 0) {
+                    flush(lo, hi);  // the column before the gap ends there
+                }
+                putBreak(i);
+                column = -1;
             }
-            breaksBefore(i);
-            column = -1;
-        }
-        const int c =
-            std::clamp(static_cast<int>(std::floor((s.time_s - req.t0_s) * per_s)), 0, columns - 1);
-        if (c != column) {
-            if (column >= 0) {
-                flush();
+            const int c = std::clamp(static_cast<int>(std::floor((s.time_s - req_.t0_s) * per_s)),
+                                     0, columns - 1);
+            if (c != column) {
+                if (column >= 0) {
+                    flush(lo, hi);
+                }
+                column = c;
+                lo = hi = i;
+                continue;
             }
-            column = c;
-            lo = hi = i;
-            continue;
+            lo = s.value < ring_.at(lo).value ? i : lo;
+            hi = s.value > ring_.at(hi).value ? i : hi;
         }
-        if (s.value < ring.at(lo).value) {
-            lo = i;
-        }
-        if (s.value > ring.at(hi).value) {
-            hi = i;
+        if (column >= 0) {
+            flush(lo, hi);
         }
     }
-    if (column >= 0) {
-        flush();
-    }
-    return range;
+
+    const Samples& ring_;
+    const DecimateRequest& req_;
+    QList<QPointF>& out_;
+    ValueRange range_;
+    std::size_t first_ = 0;
+    std::size_t end_ = 0;
+    bool context_ = false;
+};
+
+template <class Samples>
+ValueRange decimateSamples(const Samples& ring, const DecimateRequest& req, QList<QPointF>& out) {
+    return Decimation<Samples>(ring, req, out).run();
 }
 
 }  // namespace

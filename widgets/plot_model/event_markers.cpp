@@ -47,7 +47,15 @@ void EventMarkers::layOutLabels(int shown) {
     std::array<int, kLanes> lane_extra{};
     for (int i : order) {
         Marker& m = markers_[static_cast<std::size_t>(i)];
-        const double left = m.x + kLabelOffset_px;
+        if (m.text->text() != m.label) {
+            m.text->setText(m.label);
+        }
+        // Right of its line; near the plot's right edge, left of it, so it is not cut off.
+        const double width = m.text->boundingRect().width();
+        double left = m.x + kLabelOffset_px;
+        if (left + width > area_.right()) {
+            left = std::max(area_.left(), m.x - kLabelOffset_px - width);
+        }
         int lane = 0;
         while (lane < kLanes && lane_end[lane] + kLabelGap_px > left) {
             ++lane;
@@ -61,9 +69,6 @@ void EventMarkers::layOutLabels(int shown) {
             host->text->setToolTip(host->text->toolTip() + QLatin1Char('\n') + m.tooltip);
             lane_end[kLanes - 1] = host->text->mapRectToParent(host->text->boundingRect()).right();
             continue;
-        }
-        if (m.text->text() != m.label) {
-            m.text->setText(m.label);
         }
         if (m.text->toolTip() != m.tooltip) {
             m.text->setToolTip(m.tooltip);
