@@ -30,6 +30,7 @@ namespace ns::ui {
 
 class EStopKeyFilter;
 class EventLogDock;
+class PlotDocks;
 class QuitGuard;
 
 class MainWindow : public QMainWindow {
@@ -56,6 +57,8 @@ public:
     EventLogDock* eventLog() const { return event_log_; }
     // Flashes `text` in the status bar for `timeout_ms` and keeps it in the event log.
     void showStatus(const QString& text, int timeout_ms = 6000);
+    // The live plot docks: presets, chosen log variables, kept between runs (plot_docks.hpp).
+    PlotDocks* plotDocks() const { return plot_docks_; }
 
     // --- views and state, for tests ---
     ns::widgets::SwarmTable* swarmTable() const { return table_; }
@@ -148,6 +151,7 @@ private:
     QMenu* swarm_menu_ = nullptr;
     QMenu* view_menu_ = nullptr;
     QMenu* plots_menu_ = nullptr;
+    PlotDocks* plot_docks_ = nullptr;
     QMenu* tools_menu_ = nullptr;
     QToolBar* tool_bar_ = nullptr;
     QTimer poll_;
