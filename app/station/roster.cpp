@@ -327,6 +327,176 @@ public:
         fail(n, field, "expected [w, x, y, z] or {roll, pitch, yaw}");
     }
 
+    // --- Crazyswarm2's robot_types and all (roster.hpp)
+
+    // What a robot type gives its robots.
+    struct TypeSettings {
+        std::vector<FirmwareParamSetting> params;
+        std::optional<BatteryThresholds> battery;
+        std::string reference_frame;
+    };
+
+    // firmware_params: {group: {name: value}}; a value is a number or true/false.
+    std::vector<FirmwareParamSetting> firmwareParams(const YAML::Node& n, const std::string& field,
+                                                     const std::string& origin) const {
+        std::vector<FirmwareParamSetting> out;
+        if (n.IsNull()) {
+            return out;  // "firmware_params:" with everything under it commented out
+        }
+        if (!n.IsMap()) {
+            fail(n, field, "expected a map of parameter groups ({group: {name: value}})");
+        }
+        checkKeys(n, {}, field);
+        for (auto g = n.begin(); g != n.end(); ++g) {
+            const std::string group = text(g->first, field);
+            const std::string gfield = field + "." + group;
+            if (g->second.IsNull()) {
+                continue;
+            }
+            if (!g->second.IsMap()) {
+                fail(g->second, gfield, "expected a map of parameter name to value");
+            }
+            checkKeys(g->second, {}, gfield);
+            for (auto e = g->second.begin(); e != g->second.end(); ++e) {
+                const std::string name = text(e->first, gfield);
+                if (group.empty() || name.empty() || group.find('.') != std::string::npos ||
+                    name.find('.') != std::string::npos) {
+                    fail(e->first, gfield, "a parameter is group: {name: value}");
+                }
+                out.push_back(
+                    {group + "." + name, paramValue(e->second, gfield + "." + name), origin});
+            }
+        }
+        return out;
+    }
+
+    double paramValue(const YAML::Node& n, const std::string& field) const {
+        if (n.IsScalar()) {
+            bool b = false;
+            if (YAML::convert<bool>::decode(n, b)) {
+                return b ? 1.0 : 0.0;
+            }
+        }
+        return number(n, field);
+    }
+
+    // `over` replaces the settings of `into` with the same name (the more specific level wins).
+    static void mergeParams(std::vector<FirmwareParamSetting>& into,
+                            const std::vector<FirmwareParamSetting>& over) {
+        for (const FirmwareParamSetting& p : over) {
+            auto it = std::find_if(into.begin(), into.end(),
+                                   [&](const FirmwareParamSetting& q) { return q.name == p.name; });
+            if (it == into.end()) {
+                into.push_back(p);
+            } else {
+                *it = p;
+            }
+        }
+        std::sort(into.begin(), into.end(),
+                  [](const auto& a, const auto& b) { return a.name < b.name; });
+    }
+
+    BatteryThresholds battery(const YAML::Node& n, const std::string& field) const {
+        static constexpr std::string_view kKeys[] = {"voltage_warning", "voltage_critical"};
+        if (!n.IsMap()) {
+            fail(n, field, "expected voltage_warning and voltage_critical (V)");
+        }
+        checkKeys(n, kKeys, field);
+        const auto volts = [&](const char* key) {
+            const YAML::Node v = n[key];
+            if (!v) {
+                fail(n, field + "." + key, "missing");
+            }
+            const double x = number(v, field + "." + key);
+            if (x < 2.5 || x > 4.5) {
+                // A 1S LiPo lives between 3.0 and 4.2 V; anything else is a typo (mV?).
+                fail(v, field + "." + key, "a 1S battery voltage in V, 2.5 .. 4.5");
+            }
+            return static_cast<float>(x);
+        };
+        BatteryThresholds b{volts("voltage_warning"), volts("voltage_critical")};
+        if (b.warning_V < b.critical_V) {
+            fail(n["voltage_warning"], field + ".voltage_warning",
+                 "is below voltage_critical: warning comes first");
+        }
+        return b;
+    }
+
+    std::string frame(const YAML::Node& m, const std::string& field) const {
+        const YAML::Node f = m["reference_frame"];
+        return f ? text(f, field + ".reference_frame") : std::string();
+    }
+
+    TypeSettings typeSettings(const YAML::Node& m, const std::string& field) const {
+        TypeSettings t;
+        if (m.IsNull()) {
+            return t;
+        }
+        if (!m.IsMap()) {
+            fail(m, field, "expected a map (motion_capture, battery, firmware_params, ...)");
+        }
+        if (const YAML::Node p = m["firmware_params"]) {
+            t.params = firmwareParams(p, field + ".firmware_params", field);
+            mergeParams(t.params, {});  // sorted
+        }
+        if (const YAML::Node b = m["battery"]) {
+            t.battery = battery(b, field + ".battery");
+        }
+        t.reference_frame = frame(m, field);
+        return t;
+    }
+
+    // The all and robot_types sections, before the robots that use them.
+    void sharedSections(const YAML::Node& root) const {
+        if (const YAML::Node all = root["all"]; all && !all.IsNull()) {
+            all_ = typeSettings(all, "all");
+            all_.battery.reset();  // Crazyswarm2 has battery levels per type only
+        }
+        const YAML::Node types = root["robot_types"];
+        if (!types || types.IsNull()) {
+            return;
+        }
+        if (!types.IsMap()) {
+            fail(types, "robot_types", "expected a map of type name to settings");
+        }
+        checkKeys(types, {}, "robot_types");
+        has_types_ = true;
+        for (auto it = types.begin(); it != types.end(); ++it) {
+            const std::string t = text(it->first, "robot_types");
+            types_[t] = typeSettings(it->second, "robot_types." + t);
+        }
+    }
+
+    // all < robot_types.<type> < the robot's own firmware_params and reference_frame.
+    void applyShared(const YAML::Node& m, const std::string& prefix, VehicleSpec& v,
+                     const char* own_params_key) const {
+        v.firmware_params = all_.params;
+        v.reference_frame = all_.reference_frame;
+        if (!v.type.empty() && has_types_) {
+            const auto it = types_.find(v.type);
+            if (it == types_.end()) {
+                std::string known;
+                for (const auto& [name, _] : types_) {
+                    known += (known.empty() ? "" : ", ") + name;
+                }
+                fail(m["type"], prefix + ".type",
+                     "'" + printableText(v.type) + "' is not in robot_types (" + known + ")");
+            }
+            mergeParams(v.firmware_params, it->second.params);
+            v.battery = it->second.battery;
+            if (!it->second.reference_frame.empty()) {
+                v.reference_frame = it->second.reference_frame;
+            }
+        }
+        if (const YAML::Node p = m[own_params_key]) {
+            mergeParams(v.firmware_params,
+                        firmwareParams(p, prefix + "." + own_params_key, prefix));
+        }
+        if (const std::string f = frame(m, prefix); !f.empty()) {
+            v.reference_frame = f;
+        }
+    }
+
     // Station additions shared by both layouts.
     void extras(const YAML::Node& m, const std::string& prefix, VehicleSpec& v,
                 bool& has_mocap) const {
@@ -465,6 +635,8 @@ public:
         if (!has_mocap) {
             v.mocap_id = static_cast<int32_t>(id);
         }
+        applyShared(m, prefix, v, "firmwareParams");
+        v.source_key = v.name;
         return v;
     }
 
@@ -508,6 +680,8 @@ public:
             }
             v.mocap_id = low;
         }
+        applyShared(m, prefix, v, "firmware_params");
+        v.source_key = v.name;
         return v;
     }
 
@@ -629,6 +803,7 @@ public:
                  "a file is either Crazyswarm ('crazyflies', line " + std::to_string(lineOf(v1)) +
                      ") or Crazyswarm2 ('robots'), not both");
         }
+        sharedSections(root);
         Roster out;
         if (v1) {
             version1(v1, out);
@@ -667,6 +842,10 @@ public:
     mutable std::vector<int> lines_;  // 1-based line of each entry
 
 private:
+    mutable TypeSettings all_;
+    mutable std::map<std::string, TypeSettings> types_;
+    mutable bool has_types_ = false;
+
     std::string source_;
 };
 
@@ -789,6 +968,15 @@ const VehicleSpec* Roster::find(std::string_view name) const {
     return nullptr;
 }
 
+const FirmwareParamSetting* VehicleSpec::firmwareParam(std::string_view param) const {
+    for (const FirmwareParamSetting& p : firmware_params) {
+        if (p.name == param) {
+            return &p;
+        }
+    }
+    return nullptr;
+}
+
 std::vector<const VehicleSpec*> Roster::enabled() const {
     std::vector<const VehicleSpec*> out;
     for (const VehicleSpec& v : vehicles) {
@@ -905,6 +1093,7 @@ Roster parseRoster(const std::string& yaml_text, const std::string& source) {
     }
     Parser p(source);
     Roster out = p.document(root);
+    out.document_yaml = yaml_text;
     try {
         validateRoster(out);
     } catch (const RosterError& e) {
@@ -923,111 +1112,6 @@ Roster loadRoster(const std::filesystem::path& path) {
     in.read(text.data(), static_cast<std::streamsize>(text.size()));
     text.resize(static_cast<std::size_t>(in.gcount()));
     return parseRoster(text, path.string());
-}
-
-}  // namespace ns::station
-
-namespace ns::station {
-namespace {
-
-// Shortest text that reads back as the same float.
-std::string floatText(float v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    std::string s(buf, r.ptr);
-    if (s.find_first_of(".eEn") == std::string::npos) {
-        s += ".0";  // stays a float to a reader that guesses types
-    }
-    return s;
-}
-
-void floats(YAML::Emitter& out, std::initializer_list<float> values) {
-    out << YAML::Flow << YAML::BeginSeq;
-    for (float v : values) {
-        out << floatText(v);
-    }
-    out << YAML::EndSeq;
-}
-
-}  // namespace
-
-std::string rosterToYaml(const Roster& roster) {
-    YAML::Emitter out;
-    out << YAML::BeginMap << YAML::Key << "robots" << YAML::Value << YAML::BeginMap;
-    for (const VehicleSpec& v : roster.vehicles) {
-        out << YAML::Key << v.name << YAML::Value << YAML::BeginMap;
-        out << YAML::Key << "enabled" << YAML::Value << v.enabled;
-        out << YAML::Key << "uri" << YAML::Value << v.uri;
-        out << YAML::Key << "mocap_id" << YAML::Value << v.mocap_id;
-        out << YAML::Key << "initial_position" << YAML::Value;
-        floats(out, {v.initial_position_m.x(), v.initial_position_m.y(), v.initial_position_m.z()});
-        if (v.has_marker_calibration) {
-            out << YAML::Key << "marker_calibration" << YAML::Value;
-            floats(out, {v.q_bm.w(), v.q_bm.x(), v.q_bm.y(), v.q_bm.z()});
-        }
-        if (v.has_mass) {
-            out << YAML::Key << "mass" << YAML::Value << floatText(v.mass_kg);
-        }
-        if (!v.type.empty()) {
-            out << YAML::Key << "type" << YAML::Value << v.type;
-        }
-        if (!v.rigid_body.empty()) {
-            out << YAML::Key << "rigid_body" << YAML::Value << v.rigid_body;
-        }
-        if (!v.vrpn.empty()) {
-            out << YAML::Key << "vrpn" << YAML::Value << v.vrpn;
-        }
-        if (v.vrpn_sensor != 0) {
-            out << YAML::Key << "vrpn_sensor" << YAML::Value << v.vrpn_sensor;
-        }
-        out << YAML::EndMap;
-    }
-    out << YAML::EndMap;
-    if (roster.mocap) {
-        const MocapSettings& m = *roster.mocap;
-        out << YAML::Key << "motion_capture" << YAML::Value << YAML::BeginMap;
-        out << YAML::Key << "type" << YAML::Value << m.type;
-        out << YAML::Key << "hostname" << YAML::Value << m.server_address;
-        out << YAML::Key << "interface_ip" << YAML::Value << m.local_address;
-        out << YAML::Key << "transmission" << YAML::Value
-            << (m.multicast ? "multicast" : "unicast");
-        out << YAML::Key << "multicast_group" << YAML::Value << m.multicast_group;
-        out << YAML::Key << "port_command" << YAML::Value << m.command_port;
-        out << YAML::Key << "port_data" << YAML::Value << m.data_port;
-        out << YAML::Key << "port_vrpn" << YAML::Value << m.vrpn_port;
-        out << YAML::Key << "up_axis" << YAML::Value << (m.y_up ? "y" : "z");
-        out << YAML::Key << "scale" << YAML::Value << m.scale;
-        out << YAML::EndMap;
-    }
-    out << YAML::EndMap;
-    return std::string(out.c_str()) + "\n";
-}
-
-void saveRoster(const Roster& roster, const std::filesystem::path& path) {
-    validateRoster(roster);
-    if (roster.vehicles.empty()) {
-        // parseRoster() refuses a file without vehicles; never write one.
-        throw RosterError("roster: no vehicles to save", 0, "");
-    }
-    const std::string text = rosterToYaml(roster);
-    std::filesystem::path tmp = path;
-    tmp += ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        f << text;
-        f.flush();
-        if (!f) {
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            throw RosterError(path.string() + ": cannot write the file", 0, "file");
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw RosterError(path.string() + ": cannot replace the file: " + ec.message(), 0, "file");
-    }
 }
 
 }  // namespace ns::station

@@ -21,10 +21,20 @@
 //   rigidBody / rigid_body             Motive's rigid-body name (NatNet model definitions)
 //   enabled                            false: listed, never connected
 //   name                               v1 only (default "cf<id>")
-// Keys Crazyswarm reads and the station does not (v1 firmwareParams; Crazyswarm2 fileversion,
-// robot_types, all, firmware_params, firmware_logging, reference_frame) are accepted and
-// ignored; any other key is an error naming its line and the closest known key
-// (docs/station.md, "The roster").
+// Crazyswarm2's robot_types and all sections are honoured as its server applies them
+// (crazyflie/src/crazyflie_server.cpp in IMRCLab/crazyswarm2; docs/station.md, "The roster"):
+//   firmware_params   {group: {name: value}} in all, robot_types.<type> and robots.<name>,
+//                     merged per parameter with all < robot_type < robot; written at connect
+//                     (v1 entries' firmwareParams likewise)
+//   battery           robot_types.<type>.battery.voltage_warning / voltage_critical (V): the
+//                     swarm table's battery warning and critical levels for that type
+//   reference_frame   all < robot_type < robot, kept for display (poses are always the mocap
+//                     frame here)
+//   type              must name an entry of robot_types when the file has that section
+// Other Crazyswarm keys (fileversion, firmware_logging, motion_capture tracking/marker/
+// dynamics of a type, big_quad, connection, all.broadcasts) are accepted and not used; they
+// stay in the file when the roster editor saves it (rosterToYaml). Any other key of a robot
+// is an error naming its line and the closest known key.
 // A bad file raises RosterError naming the line and the field.
 #include <cstddef>
 #include <filesystem>
@@ -75,6 +85,23 @@ std::string printableText(std::string_view text);
 // Nothing for a URI that does not parse.
 std::optional<std::string> endpointKey(std::string_view uri);
 
+// One firmware parameter the roster sets at connect, with the level that set it: "all",
+// "robot_types.<type>" or "robots.<name>" (v1: "crazyflies[<i>]").
+struct FirmwareParamSetting {
+    std::string name;  // "group.name"
+    double value = 0.0;
+    std::string origin;
+    friend bool operator==(const FirmwareParamSetting&, const FirmwareParamSetting&) = default;
+};
+
+// Crazyswarm2's robot_types.<type>.battery: below warning_V the vehicle should land soon, below
+// critical_V now (Crazyswarm2's chooser.py colours its battery readings with them).
+struct BatteryThresholds {
+    float warning_V = 3.8f;
+    float critical_V = 3.7f;
+    friend bool operator==(const BatteryThresholds&, const BatteryThresholds&) = default;
+};
+
 struct VehicleSpec {
     std::string name;
     std::string uri;
@@ -95,6 +122,17 @@ struct VehicleSpec {
     // Tracker one tracker per body, sensor 0). docs/mocap-vrpn.md.
     std::string vrpn;
     int32_t vrpn_sensor = 0;
+    // Resolved from all, robot_types.<type> and the robot's own entry (see above), sorted by
+    // name. The roster editor does not edit them; saving keeps them in the file as they were.
+    std::vector<FirmwareParamSetting> firmware_params;
+    std::optional<BatteryThresholds> battery;  // none: the table's defaults
+    std::string reference_frame;               // empty: not given ("world" in Crazyswarm2)
+    // Its entry's key in the loaded file (robots: the name; v1: "cf<id>" or its name), so a
+    // save writes the edits into that entry and keeps the keys the station does not use.
+    // Empty: not from a file (added in the editor, built in code).
+    std::string source_key;
+    // The firmware_params value set for `param` ("group.name"), if any.
+    const FirmwareParamSetting* firmwareParam(std::string_view param) const;
 };
 
 // The roster's `motion_capture:` section (also spelt `mocap:`): where the OptiTrack Motive PC
@@ -128,6 +166,9 @@ struct MocapSettings {
 struct Roster {
     std::vector<VehicleSpec> vehicles;
     std::optional<MocapSettings> mocap;  // nullopt: the file has no motion_capture section
+    // The text of the file it was loaded from (empty: built in code). rosterToYaml() writes the
+    // roster's changes into this document, so sections and keys it does not use survive a save.
+    std::string document_yaml;
 
     const VehicleSpec* find(std::string_view name) const;
     std::vector<const VehicleSpec*> enabled() const;
@@ -144,14 +185,20 @@ Roster loadRoster(const std::filesystem::path& path);
 // run without vehicles; a file or a save with none is refused (parseRoster, saveRoster).
 void validateRoster(const Roster& roster);
 
-// The roster as a Crazyswarm2-style crazyflies.yaml (`robots:` map, snake_case keys; every
-// field written out, q_bm as [w, x, y, z] and mass only when set) that parseRoster() reads back
-// equal. Comments and the v1 layout of a loaded file are not preserved.
+// The roster as a Crazyswarm2-style crazyflies.yaml that parseRoster() reads back equal. A
+// roster loaded from a file (document_yaml) is written as that document with only what changed
+// since the load rewritten: each vehicle's entry keeps every key it had (firmware_params,
+// firmware_logging, ...), unchanged fields keep their spelling, and the other top-level
+// sections (robot_types, all, fileversion, motion_capture) stay. A new vehicle gets a fresh
+// entry (`robots:` map, snake_case keys, q_bm as [w, x, y, z] and mass only when set).
+// Comments are not preserved, and a v1 (`crazyflies:` list) file is written in the robots
+// layout.
 std::string rosterToYaml(const Roster& roster);
 // validateRoster() and at least one vehicle first (throws RosterError), then writes a temporary
 // file beside `path` and renames it over, so a failed save leaves the old file whole. Throws
-// RosterError (line 0, field "file") when the file cannot be written.
-void saveRoster(const Roster& roster, const std::filesystem::path& path);
+// RosterError (line 0, field "file") when the file cannot be written. Returns the text written
+// (the document a later save of the same roster builds on).
+std::string saveRoster(const Roster& roster, const std::filesystem::path& path);
 
 // Crazyswarm's URI for v1 entries.
 std::string crazyswarmUri(int id, int channel);

@@ -191,50 +191,85 @@ void ConnectSequence::startParamToc(StationVehicle& v) {
     }
 }
 
-void ConnectSequence::configure(StationVehicle& v) {
-    v.progress.stage = ConnectStage::Configure;
-    std::vector<std::pair<std::string, double>> writes;
+std::vector<ConnectSequence::ConfigWrite> ConnectSequence::configWrites(StationVehicle& v) const {
+    std::vector<ConfigWrite> writes;
     const auto toc = v.params->toc();
-    const auto has = [&](const char* n) { return toc && toc->find(n) != nullptr; };
+    const auto has = [&](const std::string& n) { return toc && toc->find(n) != nullptr; };
     if (ctx_.config.apply_marker_calibration && v.spec.has_marker_calibration) {
         // The station applies q_bm to the poses: the vehicle must not apply it again.
         for (const char* n : {"calib.qbmRoll", "calib.qbmPitch", "calib.qbmYaw"}) {
             if (has(n)) {
-                writes.emplace_back(n, 0.0);
+                writes.push_back({n, 0.0, {}});
             }
         }
     }
     if (ctx_.config.write_mass && v.spec.has_mass && has("veh.mass")) {
-        writes.emplace_back("veh.mass", v.spec.mass_kg);
+        writes.push_back({"veh.mass", v.spec.mass_kg, {}});
     }
+    // The roster's firmware_params (all < robot_type < robot, resolved by the roster), as
+    // Crazyswarm2's server sets them once the parameter TOC is in.
+    for (const FirmwareParamSetting& p : v.spec.firmware_params) {
+        if (has(p.name)) {
+            writes.push_back({p.name, p.value, p.origin});
+        } else {
+            v.progress.config_problems.push_back(p.name + " (" + p.origin +
+                                                 "): not a parameter of this vehicle");
+        }
+    }
+    return writes;
+}
+
+void ConnectSequence::configure(StationVehicle& v) {
+    v.progress.stage = ConnectStage::Configure;
+    v.progress.config_problems.clear();
+    const std::vector<ConfigWrite> writes = configWrites(v);
     v.pending_writes = static_cast<int>(writes.size());
     if (writes.empty()) {
-        startLogToc(v);
+        finishConfigure(v);
         return;
     }
     StationVehicle* raw = &v;
-    for (const auto& [name, value] : writes) {
-        const std::string n = name;
+    for (const ConfigWrite& w : writes) {
         const ns::radio::ParamClientStatus s =
-            v.params->write(n, value, [this, raw, n](const ns::radio::ParamResult& r) {
-                ctx_.post([this, raw, n, r] {
-                    if (raw->progress.stage != ConnectStage::Configure) {
-                        return;
-                    }
-                    if (!r.ok()) {
-                        failConnect(*raw, "writing " + n + ": " + ns::radio::toString(r.status));
-                        return;
-                    }
-                    if (--raw->pending_writes == 0) {
-                        startLogToc(*raw);
+            v.params->write(w.name, w.value, [this, raw, w](const ns::radio::ParamResult& r) {
+                ctx_.post([this, raw, w, r] {
+                    if (raw->progress.stage == ConnectStage::Configure) {
+                        onConfigWritten(*raw, w,
+                                        r.ok() ? std::string() : ns::radio::toString(r.status));
                     }
                 });
             });
         if (s != ns::radio::ParamClientStatus::Ok) {
-            failConnect(v, "writing " + n + ": " + ns::radio::toString(s));
-            return;
+            onConfigWritten(v, w, ns::radio::toString(s));
+            if (v.progress.stage != ConnectStage::Configure) {
+                return;
+            }
         }
     }
+}
+
+void ConnectSequence::onConfigWritten(StationVehicle& v, const ConfigWrite& w,
+                                      const std::string& error) {
+    if (!error.empty() && w.origin.empty()) {
+        failConnect(v, "writing " + w.name + ": " + error);
+        return;
+    }
+    if (!error.empty()) {
+        v.progress.config_problems.push_back(w.name + " (" + w.origin + "): " + error);
+    }
+    if (--v.pending_writes == 0) {
+        finishConfigure(v);
+    }
+}
+
+void ConnectSequence::finishConfigure(StationVehicle& v) {
+    const std::size_t asked = v.spec.firmware_params.size();
+    if (!v.progress.config_problems.empty()) {
+        ctx_.event(&v, "firmware_params not set: " + joinNames(v.progress.config_problems));
+    } else if (asked > 0) {
+        ctx_.event(&v, "firmware_params: " + std::to_string(asked) + " set from the roster");
+    }
+    startLogToc(v);
 }
 
 void ConnectSequence::startLogToc(StationVehicle& v) {

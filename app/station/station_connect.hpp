@@ -36,6 +36,16 @@ private:
     void restart(StationVehicle& v, const std::string& why);
     void startParamToc(StationVehicle& v);
     void configure(StationVehicle& v);
+    // One parameter write of the connect's configuration; `origin` empty: the station's own
+    // (its failure fails the connect), else the roster level of a firmware_params entry.
+    struct ConfigWrite {
+        std::string name;
+        double value = 0.0;
+        std::string origin;
+    };
+    std::vector<ConfigWrite> configWrites(StationVehicle& v) const;
+    void onConfigWritten(StationVehicle& v, const ConfigWrite& w, const std::string& error);
+    void finishConfigure(StationVehicle& v);
     void startLogToc(StationVehicle& v);
     void startLogBlocks(StationVehicle& v);
     void startLogBlock(StationVehicle& v, ns::radio::LogConfigId id,

@@ -85,6 +85,9 @@ struct ConnectProgress {
     bool log_from_cache = false;
     std::size_t blocks_started = 0, blocks = 0;
     std::string error;  // Failed: why
+    // The roster's firmware_params that could not be set at connect, each "group.name: why"
+    // (the vehicle connects anyway: a missing tweak is the operator's call, not a fault).
+    std::vector<std::string> config_problems;
     bool ready() const { return stage == ConnectStage::Ready; }
     std::string describe() const;
 };
