@@ -94,6 +94,19 @@ ns::widgets::VehicleSnapshot toWidgetStatus(const ns::station::VehicleStatus& s)
         w.report_age_ms = static_cast<float>(*s.report_age_s * 1e3);
     }
     w.rebooting = s.rebooting;
+    for (const std::string& p : s.connect.config_problems) {
+        w.config_problems << QString::fromStdString(p);
+    }
+    return w;
+}
+
+ns::widgets::VehicleSnapshot toWidgetStatus(const ns::station::VehicleStatus& s,
+                                            const ns::station::Roster& roster) {
+    ns::widgets::VehicleSnapshot w = toWidgetStatus(s);
+    if (const ns::station::VehicleSpec* spec = roster.find(s.name); spec && spec->battery) {
+        w.battery_warning_V = spec->battery->warning_V;
+        w.battery_critical_V = spec->battery->critical_V;
+    }
     return w;
 }
 

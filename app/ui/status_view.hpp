@@ -13,5 +13,8 @@ inline int vehicleId(std::size_t index) {
 ns::widgets::LinkHealth linkHealth(ns::radio::LinkState s);
 ns::widgets::StationMode stationMode(ns::station::PilotMode m);
 ns::widgets::VehicleSnapshot toWidgetStatus(const ns::station::VehicleStatus& s);
+// With the roster's entry for the vehicle: its type's battery levels (roster.hpp).
+ns::widgets::VehicleSnapshot toWidgetStatus(const ns::station::VehicleStatus& s,
+                                            const ns::station::Roster& roster);
 
 }  // namespace ns::ui

@@ -162,8 +162,12 @@ TEST_F(SwarmTableTest, CellsShowStateAndMeasurementsWithUnits) {
     EXPECT_EQ(text(model, 0, SwarmTableModel::VehicleColumn), "cf3");
     EXPECT_TRUE(text(model, 0, SwarmTableModel::StateColumn).startsWith("Flying"))
         << text(model, 0, SwarmTableModel::StateColumn).toStdString();
-    EXPECT_TRUE(text(model, 0, SwarmTableModel::StateColumn).contains("armed"));
-    EXPECT_EQ(text(model, 0, SwarmTableModel::BatteryColumn), "3.20 V");
+    // The supervisor's words are in the tooltip; the cell stays short enough to be read whole.
+    EXPECT_FALSE(text(model, 0, SwarmTableModel::StateColumn).contains("armed"));
+    EXPECT_TRUE(model.data(model.index(0, SwarmTableModel::StateColumn), Qt::ToolTipRole)
+                    .toString()
+                    .contains("armed"));
+    EXPECT_EQ(text(model, 0, SwarmTableModel::BatteryColumn), "3.20 V · 2 %");
     EXPECT_EQ(text(model, 0, SwarmTableModel::LinkColumn), "98 %");
     EXPECT_EQ(text(model, 0, SwarmTableModel::LatencyColumn), "4 ms");
     EXPECT_EQ(text(model, 0, SwarmTableModel::MocapAgeColumn), "150 ms");

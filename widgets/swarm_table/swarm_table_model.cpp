@@ -1,5 +1,7 @@
 #include "widgets/swarm_table/swarm_table_model.hpp"
 
+#include <QStringList>
+
 #include <algorithm>
 #include <cmath>
 
@@ -93,11 +95,11 @@ QString SwarmTableModel::cellText(const VehicleSnapshot& s, int column) const {
         case VehicleColumn:
             return vehicleName(s);
         case StateColumn:
-            return stateText(s);
+            return shortStateText(s);
         case AdviceColumn:
             return adviseStatus(s, thresholds_).text;
         case BatteryColumn:
-            return number(s.battery_V, 2, "V");
+            return batteryText(s.battery_V);
         case LinkColumn:
             if (s.link != LinkHealth::Connected) {
                 return tr(linkHealthName(s.link));
@@ -122,6 +124,27 @@ QString SwarmTableModel::cellText(const VehicleSnapshot& s, int column) const {
     }
 }
 
+QString SwarmTableModel::rowToolTip(const VehicleSnapshot& s) const {
+    // Every column, hidden or not (the table hides the optional ones when narrow), the full
+    // state and the connect error: what a cell has no room for.
+    QStringList lines;
+    lines << QStringLiteral("%1: %2").arg(vehicleName(s), adviseStatus(s, thresholds_).text);
+    if (!s.connect_error.isEmpty()) {
+        lines << tr("Connect failed: %1").arg(s.connect_error);
+    }
+    lines << stateDetailText(s);
+    for (int c = BatteryColumn; c < ColumnCount; ++c) {
+        lines << QStringLiteral("%1: %2").arg(headerData(c, Qt::Horizontal).toString(),
+                                              cellText(s, c));
+    }
+    if (s.battery_warning_V && s.battery_critical_V) {
+        lines << tr("Battery warning at %1 V, critical at %2 V (roster)")
+                     .arg(static_cast<double>(*s.battery_warning_V), 0, 'f', 2)
+                     .arg(static_cast<double>(*s.battery_critical_V), 0, 'f', 2);
+    }
+    return lines.join(QLatin1Char('\n'));
+}
+
 QVariant SwarmTableModel::cellBackground(const VehicleSnapshot& s, int column) const {
     const StatusThresholds& t = thresholds_;
     switch (column) {
@@ -133,10 +156,10 @@ QVariant SwarmTableModel::cellBackground(const VehicleSnapshot& s, int column) c
             if (std::isnan(s.battery_V)) {
                 return {};
             }
-            if (s.battery_V <= t.battery_critical_V) {
+            if (s.battery_V <= batteryCritical_V(s, t)) {
                 return severityColor(StatusSeverity::Critical);
             }
-            if (s.battery_V <= t.battery_low_V) {
+            if (s.battery_V <= batteryWarning_V(s, t)) {
                 return severityColor(StatusSeverity::Warning);
             }
             return {};
@@ -177,11 +200,7 @@ QVariant SwarmTableModel::data(const QModelIndex& index, int role) const {
         case Qt::DisplayRole:
             return cellText(s, index.column());
         case Qt::ToolTipRole:
-            if (index.column() == AdviceColumn || index.column() == StateColumn) {
-                return QStringLiteral("%1: %2").arg(vehicleName(s),
-                                                    adviseStatus(s, thresholds_).text);
-            }
-            return cellText(s, index.column());
+            return rowToolTip(s);
         case Qt::BackgroundRole:
             return cellBackground(s, index.column());
         case Qt::ForegroundRole:

@@ -45,6 +45,7 @@ public:
 
 private:
     QString cellText(const VehicleSnapshot& s, int column) const;
+    QString rowToolTip(const VehicleSnapshot& s) const;
     QVariant cellBackground(const VehicleSnapshot& s, int column) const;
 
     QList<VehicleSnapshot> rows_;

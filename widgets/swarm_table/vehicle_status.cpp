@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/crtp/supervisor.hpp"
+#include "core/model/lipo_charge.hpp"
 
 namespace ns::widgets {
 namespace {
@@ -16,6 +17,9 @@ namespace sb = ns::crtp::supervisor_bits;
 // runtime context is the same name.
 QString tr(const char* text) {
     return QCoreApplication::translate("ns::widgets", text);
+}
+QString tr(const char* text, const char* disambiguation, int n) {
+    return QCoreApplication::translate("ns::widgets", text, disambiguation, n);
 }
 
 // core's flightStateName() texts (core has no Qt), listed for lupdate; stateText() translates.
@@ -140,6 +144,40 @@ QString stateText(const VehicleSnapshot& s) {
     return text;
 }
 
+QString shortStateText(const VehicleSnapshot& s) {
+    QString text = s.flight_state_known ? tr(flightStateName(s.flight_state)) : QStringLiteral("?");
+    if (s.station_mode != StationMode::Unknown) {
+        text += QStringLiteral(" · ") + tr(stationModeName(s.station_mode));
+    }
+    return text;
+}
+
+QString stateDetailText(const VehicleSnapshot& s) {
+    QStringList lines{stateText(s)};
+    if (!s.config_problems.isEmpty()) {
+        lines << tr("Roster settings not applied:") << s.config_problems;
+    }
+    return lines.join(QLatin1Char('\n'));
+}
+
+float batteryWarning_V(const VehicleSnapshot& s, const StatusThresholds& t) {
+    return s.battery_warning_V.value_or(t.battery_low_V);
+}
+
+float batteryCritical_V(const VehicleSnapshot& s, const StatusThresholds& t) {
+    return s.battery_critical_V.value_or(t.battery_critical_V);
+}
+
+QString batteryText(float battery_V) {
+    if (!known(battery_V)) {
+        return QStringLiteral("—");
+    }
+    const float pct = 100.0f * ns::crazyflie::lipoChargeFromVoltage(battery_V);
+    return QStringLiteral("%1 V · %2 %")
+        .arg(static_cast<double>(battery_V), 0, 'f', 2)
+        .arg(static_cast<double>(pct), 0, 'f', 0);
+}
+
 namespace {
 
 using S = StatusSeverity;
@@ -188,7 +226,7 @@ std::optional<StatusAdvice> faultAdvice(const VehicleSnapshot& s, const StatusTh
 // urgent first.
 std::optional<StatusAdvice> hazardAdvice(const VehicleSnapshot& s, const StatusThresholds& t,
                                          bool air) {
-    if (known(s.battery_V) && s.battery_V <= t.battery_critical_V) {
+    if (known(s.battery_V) && s.battery_V <= batteryCritical_V(s, t)) {
         return StatusAdvice{S::Critical,
                             air ? tr("battery empty — land now") : tr("battery empty — replace")};
     }
@@ -203,7 +241,7 @@ std::optional<StatusAdvice> hazardAdvice(const VehicleSnapshot& s, const StatusT
         return air ? StatusAdvice{S::Critical, tr("mocap lost — landing")}
                    : StatusAdvice{S::Warning, tr("no mocap — check markers and cameras")};
     }
-    if (known(s.battery_V) && s.battery_V <= t.battery_low_V) {
+    if (known(s.battery_V) && s.battery_V <= batteryWarning_V(s, t)) {
         return StatusAdvice{S::Warning,
                             air ? tr("battery low — land") : tr("battery low — charge")};
     }
@@ -217,6 +255,11 @@ std::optional<StatusAdvice> hazardAdvice(const VehicleSnapshot& s, const StatusT
     }
     if (known(s.mocap_age_ms) && s.mocap_age_ms >= t.mocap_age_warn_ms) {
         return StatusAdvice{S::Warning, tr("mocap stale — check cameras")};
+    }
+    if (!s.config_problems.isEmpty() && !air) {
+        // The roster asked for settings the vehicle did not take: it flies, but not as set up.
+        return StatusAdvice{S::Warning, tr("%n roster setting(s) not set — see tooltip", nullptr,
+                                           static_cast<int>(s.config_problems.size()))};
     }
     return std::nullopt;
 }

@@ -4,6 +4,7 @@
 // VehicleStatus (app/ui/status_view.cpp); nothing here talks to a radio.
 #include <QColor>
 #include <QString>
+#include <QStringList>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -60,6 +61,12 @@ struct VehicleSnapshot {
     // Since the vehicle last said anything (status telemetry, a watchdog line); none: never.
     std::optional<float> report_age_ms;
     bool rebooting = false;  // a reboot was sent, the station connects again after it
+    // The roster's battery levels for this vehicle's type (Crazyswarm2's robot_types.<type>.
+    // battery); none: StatusThresholds' battery_low_V / battery_critical_V.
+    std::optional<float> battery_warning_V;
+    std::optional<float> battery_critical_V;
+    // Roster settings (firmware_params) the connect could not apply, "group.name (level): why".
+    QStringList config_problems;
 };
 
 struct StatusThresholds {
@@ -85,6 +92,15 @@ struct StatusAdvice {
 // mocap, link quality, connection state, then the normal state. Where the vehicle's own report
 // is missing the station's view (its pilot mode) says whether it is in the air.
 StatusAdvice adviseStatus(const VehicleSnapshot& s, const StatusThresholds& t = {});
+// The battery levels that hold for `s`: its roster's, else those of `t`.
+float batteryWarning_V(const VehicleSnapshot& s, const StatusThresholds& t);
+float batteryCritical_V(const VehicleSnapshot& s, const StatusThresholds& t);
+// "3.92 V · 63 %" (the charge from core/model/lipo_charge.hpp), "—" when unknown.
+QString batteryText(float battery_V);
+// The parts of stateText() the State column shows: the vehicle's state and the station's mode
+// ("Flying · hovering"); the supervisor's words go to stateDetailText() (the tooltip).
+QString shortStateText(const VehicleSnapshot& s);
+QString stateDetailText(const VehicleSnapshot& s);
 bool isAirborne(const VehicleSnapshot& s);
 QString vehicleName(const VehicleSnapshot& s);
 // "Flying · armed, can fly · station: hovering"
