@@ -5,8 +5,11 @@
 #include <QMenu>
 #include <QTimer>
 
+#include <numbers>
+
 #include "app/station/calibration_store.hpp"
 #include "app/ui/main_window.hpp"
+#include "core/math/quaternion.hpp"
 
 namespace ns::ui {
 
@@ -37,9 +40,19 @@ CalibrationPhase phaseOf(CalibrationStage s) {
 ns::widgets::CalibrationResultData toView(const ns::station::CalibrationReport& r) {
     ns::widgets::CalibrationResultData out;
     for (const auto& v : r.vehicles) {
-        out.vehicles.push_back({QString::fromStdString(v.vehicle), v.valid, v.angle_deg,
-                                v.change_deg, v.residual_deg, v.confidence_deg,
-                                QString::fromStdString(v.problem)});
+        ns::widgets::CalibrationVehicleResult w{QString::fromStdString(v.vehicle),
+                                                v.valid,
+                                                v.angle_deg,
+                                                v.change_deg,
+                                                v.residual_deg,
+                                                v.confidence_deg,
+                                                QString::fromStdString(v.problem)};
+        w.q_bm_wxyz = {v.q_bm.w(), v.q_bm.x(), v.q_bm.y(), v.q_bm.z()};
+        const ns::Vec3 rpy = ns::quatToEuler(v.q_bm);
+        for (int k = 0; k < 3; ++k) {
+            w.q_bm_rpy_deg[static_cast<std::size_t>(k)] = rpy[k] * 180.0 / std::numbers::pi;
+        }
+        out.vehicles.push_back(w);
     }
     out.frame = {r.frame.estimated,
                  r.frame.valid,

@@ -114,6 +114,21 @@ std::vector<ns::widgets::TuningParam> TuningController::toTuningParams(
     return out;
 }
 
+void TuningController::markRosterSettings(std::vector<ns::widgets::TuningParam>& params,
+                                          const QString& vehicle) const {
+    const ns::station::VehicleSpec* spec =
+        station_.engine().config().roster.find(vehicle.toStdString());
+    if (spec == nullptr) {
+        return;
+    }
+    for (ns::widgets::TuningParam& p : params) {
+        if (const auto* s = spec->firmwareParam(p.fullName().toStdString())) {
+            p.roster_value = s->value;
+            p.roster_origin = q(s->origin);
+        }
+    }
+}
+
 ns::widgets::StepTestView TuningController::toView(const ns::station::StepTestResult& r) {
     ns::widgets::StepTestView v;
     v.vehicle = q(r.request.vehicle);
@@ -170,7 +185,8 @@ void TuningController::showCatalogue(const QString& vehicle,
         return;
     }
     catalogue_ = c;
-    const auto params = toTuningParams(*c);
+    auto params = toTuningParams(*c);
+    markRosterSettings(params, vehicle);
     browser_->setParams(params);
     panel_->setParams(params);
     browser_->setStatusText(

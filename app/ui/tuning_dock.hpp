@@ -45,6 +45,10 @@ public:
     // Converters (public for tests).
     static std::vector<ns::widgets::TuningParam> toTuningParams(const ns::station::ParamCatalog& c);
     static ns::widgets::StepTestView toView(const ns::station::StepTestResult& r);
+    // The roster's firmware_params for `vehicle` into the rows they set (the browser's Roster
+    // column).
+    void markRosterSettings(std::vector<ns::widgets::TuningParam>& params,
+                            const QString& vehicle) const;
 
 public Q_SLOTS:
     void onSelectionChanged();  // shows the first selected vehicle

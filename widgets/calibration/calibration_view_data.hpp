@@ -3,6 +3,7 @@
 // station's procedure; the widgets never see the station.
 #include <QString>
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -40,6 +41,10 @@ struct CalibrationVehicleResult {
     double residual_deg = 0.0;
     double confidence_deg = 0.0;  // 1σ, worst axis
     QString problem;              // why not valid (English from the engine)
+    // The new q_bm itself, [w, x, y, z] (docs: quaternions are written w first), and as roll,
+    // pitch, yaw: the angle alone does not say which way the markers sit.
+    std::array<double, 4> q_bm_wxyz{1.0, 0.0, 0.0, 0.0};
+    std::array<double, 3> q_bm_rpy_deg{0.0, 0.0, 0.0};
 };
 
 struct CalibrationFrameResult {

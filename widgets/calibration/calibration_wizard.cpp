@@ -90,8 +90,8 @@ QWidget* CalibrationWizard::buildResultPage() {
     auto* res = new QWidget(stack_);
     auto* rl = new QVBoxLayout(res);
     table_ = new QTableWidget(0, 6, res);
-    table_->setHorizontalHeaderLabels({tr("Vehicle"), tr("q_bm"), tr("Change"), tr("Residual"),
-                                       tr("Confidence (1σ)"), tr("Status")});
+    table_->setHorizontalHeaderLabels({tr("Vehicle"), tr("q_bm [w, x, y, z] · angle"), tr("Change"),
+                                       tr("Residual"), tr("Confidence (1σ)"), tr("Status")});
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->verticalHeader()->hide();
@@ -174,8 +174,15 @@ void CalibrationWizard::showResult(const CalibrationResultData& r) {
     table_->setRowCount(static_cast<int>(r.vehicles.size()));
     int row = 0;
     for (const CalibrationVehicleResult& v : r.vehicles) {
+        const auto& q = v.q_bm_wxyz;
+        const QString quat = QStringLiteral("[%1, %2, %3, %4] · %5")
+                                 .arg(q[0], 0, 'f', 4)
+                                 .arg(q[1], 0, 'f', 4)
+                                 .arg(q[2], 0, 'f', 4)
+                                 .arg(q[3], 0, 'f', 4)
+                                 .arg(degrees(v.angle_deg));
         const QStringList cells = {v.vehicle,
-                                   degrees(v.angle_deg),
+                                   quat,
                                    degrees(v.change_deg),
                                    degrees(v.residual_deg),
                                    degrees(v.confidence_deg, 3),
@@ -183,6 +190,10 @@ void CalibrationWizard::showResult(const CalibrationResultData& r) {
         for (int c = 0; c < cells.size(); ++c) {
             table_->setItem(row, c, new QTableWidgetItem(cells[c]));
         }
+        table_->item(row, 1)->setToolTip(tr("q_bm [w, x, y, z]; roll %1, pitch %2, yaw %3")
+                                             .arg(degrees(v.q_bm_rpy_deg[0]),
+                                                  degrees(v.q_bm_rpy_deg[1]),
+                                                  degrees(v.q_bm_rpy_deg[2])));
         ++row;
     }
     table_->setVisible(!r.vehicles.empty() && kind_ == CalibrationKind::Marker);

@@ -129,6 +129,18 @@ QString ParamTreeModel::format(const TuningParam& p, std::optional<double> v) {
                      : QString::number(*v, 'g', 7);
 }
 
+QString ParamTreeModel::toolTip(const TuningParam& p) {
+    QString tip = tr("%1 (%2%3), limits %4 … %5%6")
+                      .arg(p.fullName(), p.type, p.read_only ? tr(", read-only") : QString(),
+                           QString::number(p.min, 'g', 6), QString::number(p.max, 'g', 6),
+                           p.unit.isEmpty() ? QString() : QStringLiteral(" ") + p.unit);
+    if (p.roster_value) {
+        tip += QLatin1Char('\n') + tr("Set at connect by the roster's firmware_params (%1): %2")
+                                       .arg(p.roster_origin, format(p, p.roster_value));
+    }
+    return tip;
+}
+
 QVariant ParamTreeModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid()) {
         return {};
@@ -151,6 +163,10 @@ QVariant ParamTreeModel::data(const QModelIndex& index, int role) const {
                     return format(p, p.value);
                 case DefaultColumn:
                     return format(p, p.default_value);
+                case RosterColumn:
+                    return p.roster_value ? QStringLiteral("%1 (%2)").arg(format(p, p.roster_value),
+                                                                          p.roster_origin)
+                                          : QString();
                 case UnitColumn:
                     return p.unit;
                 case TypeColumn:
@@ -165,10 +181,7 @@ QVariant ParamTreeModel::data(const QModelIndex& index, int role) const {
             }
             return data(index, Qt::DisplayRole);
         case Qt::ToolTipRole:
-            return tr("%1 (%2%3), limits %4 … %5%6")
-                .arg(p.fullName(), p.type, p.read_only ? tr(", read-only") : QString(),
-                     QString::number(p.min, 'g', 6), QString::number(p.max, 'g', 6),
-                     p.unit.isEmpty() ? QString() : QStringLiteral(" ") + p.unit);
+            return toolTip(p);
         case Qt::FontRole:
             if (row->pending && index.column() == ValueColumn) {
                 QFont f;
@@ -258,6 +271,8 @@ QVariant ParamTreeModel::headerData(int section, Qt::Orientation o, int role) co
             return tr("Value");
         case DefaultColumn:
             return tr("Default");
+        case RosterColumn:
+            return tr("Roster");
         case UnitColumn:
             return tr("Unit");
         case TypeColumn:

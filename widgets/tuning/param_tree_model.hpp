@@ -21,6 +21,7 @@ public:
         NameColumn,
         ValueColumn,
         DefaultColumn,
+        RosterColumn,  // the roster's firmware_params value and level, empty if none
         UnitColumn,
         TypeColumn,
         AccessColumn,
@@ -71,6 +72,7 @@ private:
     // Internal ids: 0 = a group, row+1 = a parameter.
     const Row* rowAt(const QModelIndex& index) const;
     static QString format(const TuningParam& p, std::optional<double> v);
+    static QString toolTip(const TuningParam& p);
 
     std::vector<Row> rows_;
     std::vector<Group> groups_;

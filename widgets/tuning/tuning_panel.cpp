@@ -31,6 +31,30 @@ int decimalsFor(double max, bool integer) {
     return std::clamp(5 - static_cast<int>(std::floor(std::log10(m))), 2, 6);
 }
 
+// An editor without the vehicle's value shows a dash, not a made-up 0.00: QDoubleSpinBox
+// shows its special value text while the value is at the minimum.
+void showUnknown(QDoubleSpinBox* s) {
+    s->setSpecialValueText(QStringLiteral("—"));
+    s->setValue(s->minimum());
+}
+
+// "x  y  z" over the columns of a group that has per-axis gains.
+void addAxisHeader(const GainGroupSpec& g, QWidget* box, QFormLayout* form) {
+    const bool per_axis = std::any_of(g.rows.begin(), g.rows.end(),
+                                      [](const GainRowSpec& r) { return r.params.size() == 3; });
+    if (!per_axis) {
+        return;
+    }
+    auto* row = new QHBoxLayout;
+    for (const char* axis : {"x", "y", "z"}) {
+        auto* label = new QLabel(QString::fromLatin1(axis), box);
+        label->setAlignment(Qt::AlignCenter);
+        label->setStyleSheet(QStringLiteral("QLabel { font-weight: bold; }"));
+        row->addWidget(label, 1);
+    }
+    form->addRow(new QLabel(box), row);
+}
+
 }  // namespace
 
 std::vector<GainGroupSpec> paperGainLayout() {
@@ -101,6 +125,7 @@ TuningPanel::TuningPanel(QWidget* parent)
     for (const GainGroupSpec& g : paperGainLayout()) {
         auto* box = new QGroupBox(g.title, body);
         auto* form = new QFormLayout(box);
+        addAxisHeader(g, box, form);
         for (const GainRowSpec& r : g.rows) {
             auto* row = new QHBoxLayout;
             for (const QString& name : r.params) {
@@ -110,8 +135,9 @@ TuningPanel::TuningPanel(QWidget* parent)
                 s->setEnabled(false);  // until the vehicle's parameters arrive
                 s->setKeyboardTracking(false);
                 s->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
+                showUnknown(s);
                 editors_[name] = s;
-                row->addWidget(s);
+                row->addWidget(s, 1);
                 connect(s, &QDoubleSpinBox::valueChanged, this,
                         [this, name](double) { markDirty(name); });
             }
@@ -173,6 +199,7 @@ void TuningPanel::setParams(const std::vector<TuningParam>& params) {
     applied_.clear();
     for (auto& [name, s] : editors_) {
         s->setEnabled(false);
+        showUnknown(s);
     }
     for (const TuningParam& p : params) {
         const auto it = editors_.find(p.fullName());
@@ -184,8 +211,12 @@ void TuningPanel::setParams(const std::vector<TuningParam>& params) {
         s->setRange(p.min, p.max);
         s->setSuffix(p.unit.isEmpty() ? QString() : QStringLiteral(" ") + p.unit);
         integer_[p.fullName()] = p.integer;
-        const double v = p.value.value_or(p.default_value.value_or(p.min));
-        s->setValue(v);
+        if (p.value) {
+            s->setSpecialValueText(QString());
+            s->setValue(*p.value);
+        } else {
+            showUnknown(s);  // the default would look like the vehicle's value
+        }
         s->setEnabled(!p.read_only && p.value.has_value());
         if (p.value) {
             vehicle_[p.fullName()] = *p.value;
@@ -224,6 +255,7 @@ void TuningPanel::updateValue(const QString& fullName, double value) {
     vehicle_[fullName] = value;
     if (first) {
         snapshot_[fullName] = value;
+        s->setSpecialValueText(QString());
         s->setEnabled(true);
     }
     if (!wasEdited || first) {

@@ -20,6 +20,10 @@ struct TuningParam {
     double max = 0.0;
     std::optional<double> value;         // what the vehicle reported last
     std::optional<double> default_value;  // the firmware table's
+    // What the roster sets at connect (Crazyswarm2's firmware_params) and at which level
+    // ("all", "robot_types.cf21", "robots.cf1"); none: the roster leaves it alone.
+    std::optional<double> roster_value;
+    QString roster_origin;
     QString fullName() const { return group + QLatin1Char('.') + name; }
 };
 
