@@ -165,18 +165,18 @@ void TopView::emitSelection() {
 double TopView::scale() const {
     const double sx = (width() - 2.0 * kMarginPx) / area_.width();
     const double sy = (height() - 2.0 * kMarginPx) / area_.height();
-    return std::max(1e-6, std::min(sx, sy));
+    return std::max(1e-6, std::min(sx, sy)) * zoom_;
 }
 
 QPointF TopView::worldToWidget(const QPointF& world_m) const {
     const double s = scale();
-    const QPointF c = area_.center();
+    const QPointF c = viewCentre_m();
     return {width() / 2.0 + (world_m.x() - c.x()) * s, height() / 2.0 - (world_m.y() - c.y()) * s};
 }
 
 QPointF TopView::widgetToWorld(const QPointF& widget_px) const {
     const double s = scale();
-    const QPointF c = area_.center();
+    const QPointF c = viewCentre_m();
     return {c.x() + (widget_px.x() - width() / 2.0) / s,
             c.y() - (widget_px.y() - height() / 2.0) / s};
 }
@@ -215,26 +215,41 @@ TopView::Hit TopView::hitTest(const QPointF& px, int& id) const {
 }
 
 void TopView::mousePressEvent(QMouseEvent* event) {
+    setFocus(Qt::MouseFocusReason);
+    press_px_ = event->position();
+    pan_last_px_ = event->position();
+    panning_ = false;
+    if (event->button() == Qt::MiddleButton || event->button() == Qt::RightButton) {
+        pan_press_ = true;
+        event->accept();
+        return;
+    }
     if (event->button() != Qt::LeftButton) {
         QWidget::mousePressEvent(event);
         return;
     }
-    setFocus(Qt::MouseFocusReason);
     int id = 0;
     press_hit_ = hitTest(event->position(), id);
     press_id_ = id;
-    press_px_ = event->position();
     dragging_ = false;
-    if (press_hit_ == Hit::None && !(event->modifiers() & Qt::ControlModifier) &&
-        !selected_.isEmpty()) {
-        selected_.clear();
-        emitSelection();
-        update();
-    }
+    // Empty space: a click clears the selection on release, a drag pans.
+    pan_press_ = press_hit_ == Hit::None;
     event->accept();
 }
 
 void TopView::mouseMoveEvent(QMouseEvent* event) {
+    if (pan_press_ && (event->buttons() & (Qt::LeftButton | Qt::MiddleButton | Qt::RightButton))) {
+        const QPointF d = event->position() - press_px_;
+        if (!panning_ && std::hypot(d.x(), d.y()) >= QApplication::startDragDistance()) {
+            panning_ = true;
+        }
+        if (panning_) {
+            panBy(event->position() - pan_last_px_);
+            pan_last_px_ = event->position();
+        }
+        event->accept();
+        return;
+    }
     if (press_hit_ == Hit::None || !(event->buttons() & Qt::LeftButton)) {
         return;
     }
@@ -250,6 +265,18 @@ void TopView::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void TopView::mouseReleaseEvent(QMouseEvent* event) {
+    if (pan_press_) {
+        const bool clicked = !panning_ && event->button() == Qt::LeftButton;
+        pan_press_ = false;
+        panning_ = false;
+        if (clicked && !(event->modifiers() & Qt::ControlModifier) && !selected_.isEmpty()) {
+            selected_.clear();
+            emitSelection();
+            update();
+        }
+        event->accept();
+        return;
+    }
     if (event->button() != Qt::LeftButton || press_hit_ == Hit::None) {
         QWidget::mouseReleaseEvent(event);
         return;
@@ -288,6 +315,9 @@ void TopView::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 void TopView::keyPressEvent(QKeyEvent* event) {
+    if (navigationKey(event)) {
+        return;
+    }
     if (event->key() == Qt::Key_Escape && dragging_) {
         press_hit_ = Hit::None;
         dragging_ = false;
@@ -348,8 +378,9 @@ void TopView::paintGrid(QPainter& p, const QRectF& area_px) const {
 void TopView::paintGridLines(QPainter& p, const QRectF& area_px, double lo_m, double hi_m,
                              bool vertical) const {
     const QFontMetrics fm = p.fontMetrics();
-    const double first = std::ceil(lo_m / grid_m_ - 1e-9) * grid_m_;
-    for (double g = first; g <= hi_m + 1e-9; g += grid_m_) {
+    const double step_m = gridStep_m();
+    const double first = std::ceil(lo_m / step_m - 1e-9) * step_m;
+    for (double g = first; g <= hi_m + 1e-9; g += step_m) {
         const bool axis = std::abs(g) < 1e-9;
         p.setPen(QPen(axis ? QColor(150, 150, 150) : QColor(222, 222, 222), axis ? 1.5 : 1.0));
         const QString label = QString::number(g, 'g', 3);
@@ -357,15 +388,16 @@ void TopView::paintGridLines(QPainter& p, const QRectF& area_px, double lo_m, do
             const double x = worldToWidget(QPointF(g, 0.0)).x();
             p.drawLine(QPointF(x, area_px.top()), QPointF(x, area_px.bottom()));
             p.setPen(QColor(110, 110, 110));
-            p.drawText(
-                QPointF(x - fm.horizontalAdvance(label) / 2.0, area_px.bottom() + fm.ascent() + 2),
-                label);
+            // Zoomed in, the area's edge may be off the widget: the labels stay in sight.
+            const double base = std::min(area_px.bottom(), height() - kMarginPx);
+            p.drawText(QPointF(x - fm.horizontalAdvance(label) / 2.0, base + fm.ascent() + 2),
+                       label);
         } else {
             const double y = worldToWidget(QPointF(0.0, g)).y();
             p.drawLine(QPointF(area_px.left(), y), QPointF(area_px.right(), y));
             p.setPen(QColor(110, 110, 110));
-            p.drawText(QPointF(area_px.left() - fm.horizontalAdvance(label) - 3,
-                               y + fm.ascent() / 2.0 - 1),
+            const double edge = std::max(area_px.left(), kMarginPx);
+            p.drawText(QPointF(edge - fm.horizontalAdvance(label) - 3, y + fm.ascent() / 2.0 - 1),
                        label);
         }
     }

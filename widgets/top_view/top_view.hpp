@@ -3,6 +3,11 @@
 // with its setpoint, a short trail and its altitude. Click a vehicle to select it (Ctrl toggles);
 // drag a vehicle or its setpoint to ask for a go-to. The view only reports the request; the
 // station decides whether the plan is safe and moves the setpoint.
+//
+// The view pans and zooms over the area (top_view_navigation.cpp): the wheel or + / − zooms
+// about the pointer, dragging empty space (or with the middle or right button) pans, 0 or Home
+// shows the whole area again. The grid pitch follows the zoom. Go-to drags stay inside the
+// area.
 #include <QHash>
 #include <QList>
 #include <QPointF>
@@ -10,6 +15,7 @@
 #include <QSet>
 #include <QWidget>
 #include <deque>
+#include <optional>
 
 #include "widgets/swarm_table/vehicle_status.hpp"
 
@@ -62,6 +68,18 @@ public:
 
     QPointF worldToWidget(const QPointF& world_m) const;
     QPointF widgetToWorld(const QPointF& widget_px) const;
+
+    // 1: the whole area fits the widget; larger: closer. Kept within kMinZoom .. kMaxZoom.
+    double zoom() const { return zoom_; }
+    static constexpr double kMinZoom = 0.25;
+    static constexpr double kMaxZoom = 40.0;
+    // Zooms by `factor`, keeping the world point under `anchor_px` where it is (the widget's
+    // centre when none).
+    void zoomBy(double factor, std::optional<QPointF> anchor_px = std::nullopt);
+    void panBy(const QPointF& delta_px);  // the picture moves by delta_px
+    void resetView();                     // the whole area, centred
+    QPointF viewCentre_m() const { return area_.center() + pan_m_; }
+    double gridStep_m() const;  // the grid pitch drawn at this zoom
     bool isDragging() const { return dragging_; }
 
     QSize sizeHint() const override { return {480, 480}; }
@@ -78,6 +96,7 @@ protected:
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
 
 private:
     struct Entry {
@@ -87,6 +106,7 @@ private:
     enum class Hit : uint8_t { None, Vehicle, Setpoint };
 
     double scale() const;  // px per m
+    bool navigationKey(QKeyEvent* event);
     Hit hitTest(const QPointF& px, int& id) const;
     QPointF clampToArea(const QPointF& world_m) const;
     void appendTrail(Entry& e);
@@ -116,6 +136,13 @@ private:
     QPointF press_px_;
     bool dragging_ = false;
     QPointF drag_world_m_;
+
+    double zoom_ = 1.0;
+    QPointF pan_m_;  // view centre minus area centre
+    // A press on empty space (or with the middle / right button) pans once it moves.
+    bool pan_press_ = false;
+    bool panning_ = false;
+    QPointF pan_last_px_;
 };
 
 }  // namespace ns::widgets
