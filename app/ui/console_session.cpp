@@ -134,6 +134,7 @@ ConsoleSession::ConsoleSession(SessionOptions options) : options_(std::move(opti
         openSimulated(std::clamp(options_.sim_vehicles, 1, 32), {});
         return;
     }
+    roster_file_ = options_.roster;
     try {
         openReal(*roster);
         return;
@@ -153,13 +154,13 @@ ConsoleSession::ConsoleSession(SessionOptions options) : options_(std::move(opti
     // the simulator meanwhile, under their roster names, so the operator can still rehearse.
     station_.reset();
     mocap_.reset();
-    std::vector<std::string> names;
+    std::vector<ns::station::VehicleSpec> stand_ins;
     for (const auto* v : roster->enabled()) {
-        names.push_back(v->name);
+        stand_ins.push_back(*v);
     }
-    const int n = std::max<int>(1, static_cast<int>(names.size()));
+    const int n = std::max<int>(1, static_cast<int>(stand_ins.size()));
     problem_ += "\nSimulating the roster's " + std::to_string(n) + " vehicle(s) instead.";
-    openSimulated(std::min(n, 32), names);
+    openSimulated(std::min(n, 32), stand_ins);
 }
 
 ConsoleSession::~ConsoleSession() {
@@ -199,7 +200,8 @@ ns::station::StationConfig ConsoleSession::baseConfig() const {
     return c;
 }
 
-void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>& names) {
+void ConsoleSession::openSimulated(int vehicles,
+                                   const std::vector<ns::station::VehicleSpec>& stand_ins) {
     ns::sim::ServeConfig sc;
     sc.vehicles = vehicles;
     sc.udp_base_port = 0;       // in-process only: no sockets a second instance would fight for
@@ -222,7 +224,16 @@ void ConsoleSession::openSimulated(int vehicles, const std::vector<std::string>&
     ns::station::StationConfig c = baseConfig();
     for (std::size_t i = 0; i < sim_->vehicleCount(); ++i) {
         ns::station::VehicleSpec v;
-        v.name = i < names.size() ? names[i] : "cf" + std::to_string(i + 1);
+        v.name = "cf" + std::to_string(i + 1);
+        if (i < stand_ins.size()) {
+            // The roster's settings fly along; the address and start are the simulator's.
+            const ns::station::VehicleSpec& r = stand_ins[i];
+            v.name = r.name;
+            v.type = r.type;
+            v.firmware_params = r.firmware_params;
+            v.battery = r.battery;
+            v.reference_frame = r.reference_frame;
+        }
         v.uri = sim_->radioUri(i);
         v.mocap_id = static_cast<int32_t>(sim_->radioAddress(i) & 0xFFu);
         v.initial_position_m =

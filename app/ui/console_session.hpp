@@ -71,6 +71,9 @@ public:
     // Empty, or what went wrong while opening and what is running instead (operator-facing).
     const std::string& problem() const { return problem_; }
     const SessionOptions& options() const { return options_; }
+    // The roster file this session was started with, when it loaded (even if its swarm is out of
+    // reach and the simulator stands in): what File → Edit roster… edits. Empty otherwise.
+    const std::filesystem::path& rosterFile() const { return roster_file_; }
 
     // Simulated swarm only: when the first e-stop broadcast since arm() went on the air
     // (steady clock), to measure key press -> packet latency.
@@ -81,7 +84,9 @@ public:
 
 private:
     ns::station::StationConfig baseConfig() const;
-    void openSimulated(int vehicles, const std::vector<std::string>& names);
+    // `stand_ins`: the roster entries the simulated vehicles take the place of (their names,
+    // firmware_params, battery levels); empty: cf1, cf2, ...
+    void openSimulated(int vehicles, const std::vector<ns::station::VehicleSpec>& stand_ins);
     void openReal(const ns::station::Roster& roster);
 
     SessionOptions options_;
@@ -92,6 +97,7 @@ private:
     std::unique_ptr<ns::station::Station> station_;
     std::string description_;
     std::string problem_;
+    std::filesystem::path roster_file_;
     bool stopped_ = false;
 };
 

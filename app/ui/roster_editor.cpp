@@ -141,7 +141,10 @@ bool RosterEditor::saveTo(const QString& path) {
         return false;
     }
     try {
-        ns::station::saveRoster(model_->roster(), path.toStdString());
+        const std::string text = ns::station::saveRoster(model_->roster(), path.toStdString());
+        // Edit on from what is in the file now (its robot types resolved again, the next save
+        // building on this document).
+        model_->setRoster(ns::station::parseRoster(text, path.toStdString()));
     } catch (const ns::station::RosterError& e) {
         showError(tr("Not saved: %1").arg(describeRosterError(e)));
         return false;

@@ -26,8 +26,15 @@ void installRosterEditor(MainWindow& window) {
     if (first != nullptr) {
         file->insertSeparator(first);
     }
+    // The roster the session was started with: its file when there is one (also while the
+    // simulator stands in for an unreachable swarm; the station then runs stand-ins with other
+    // addresses, which must never be saved over the lab's file), else the built-in swarm's.
     const auto running = [&window, editor] {
-        if (editor->model()->rowCount() == 0 && editor->currentPath().isEmpty()) {
+        if (editor->model()->rowCount() != 0 || !editor->currentPath().isEmpty()) {
+            return;
+        }
+        const std::filesystem::path& file = window.session().rosterFile();
+        if (file.empty() || !editor->openFile(QString::fromStdString(file.string()))) {
             editor->setRoster(window.station().engine().config().roster);
         }
     };

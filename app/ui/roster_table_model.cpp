@@ -100,10 +100,43 @@ QVariant RosterTableModel::headerData(int section, Qt::Orientation o, int role) 
             return tr("Mass (g)");
         case TypeColumn:
             return tr("Type");
+        case SettingsColumn:
+            return tr("From the file");
         default:
             return {};
     }
 }
+
+namespace {
+
+// "battery 3.80 / 3.70 V · 4 firmware_params" (roster.hpp: robot_types, all).
+QString settingsText(const ns::station::VehicleSpec& v) {
+    QStringList parts;
+    if (v.battery) {
+        parts << RosterTableModel::tr("battery %1 / %2 V")
+                     .arg(static_cast<double>(v.battery->warning_V), 0, 'f', 2)
+                     .arg(static_cast<double>(v.battery->critical_V), 0, 'f', 2);
+    }
+    if (!v.firmware_params.empty()) {
+        parts << RosterTableModel::tr("%n firmware_params", nullptr,
+                                      static_cast<int>(v.firmware_params.size()));
+    }
+    return parts.join(QStringLiteral(" · "));
+}
+
+QString settingsToolTip(const ns::station::VehicleSpec& v) {
+    QStringList lines{RosterTableModel::tr(
+        "Set by the file (all < robot type < robot); written at connect, kept on save:")};
+    for (const auto& p : v.firmware_params) {
+        lines << QStringLiteral("%1 = %2 (%3)")
+                     .arg(qs(p.name))
+                     .arg(p.value, 0, 'g', 7)
+                     .arg(qs(p.origin));
+    }
+    return lines.join(QLatin1Char('\n'));
+}
+
+}  // namespace
 
 QVariant RosterTableModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.row() >= rowCount()) {
@@ -130,6 +163,8 @@ QVariant RosterTableModel::data(const QModelIndex& index, int role) const {
                                   : tr("Empty: the vehicle keeps its own mass parameter");
             case UriColumn:
                 return tr("radio://<dongle>/<channel>/<rate>/<address> or udp://host:port");
+            case SettingsColumn:
+                return settingsToolTip(v);
             default:
                 break;
         }
@@ -169,6 +204,8 @@ QVariant RosterTableModel::data(const QModelIndex& index, int role) const {
             return number(v.mass_kg * 1000.0f, 1);
         case TypeColumn:
             return qs(v.type);
+        case SettingsColumn:
+            return settingsText(v);
         default:
             return {};
     }
@@ -181,6 +218,9 @@ Qt::ItemFlags RosterTableModel::flags(const QModelIndex& index) const {
     Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
     if (index.column() == EnabledColumn) {
         return f | Qt::ItemIsUserCheckable;
+    }
+    if (index.column() == SettingsColumn) {
+        return f;  // the file's, edited there
     }
     return f | Qt::ItemIsEditable;
 }

@@ -26,6 +26,9 @@ public:
         MarkerColumn,  // "roll, pitch, yaw" in degrees; empty: no marker calibration
         MassColumn,    // grams; empty: the vehicle's own
         TypeColumn,
+        // Read-only: what the file's robot_types and all give the vehicle (battery levels,
+        // firmware_params; roster.hpp). Kept as it is in the file on save.
+        SettingsColumn,
         ColumnCount
     };
 
