@@ -2,26 +2,25 @@
 
 #include <QApplication>
 #include <QCloseEvent>
-#include <QDialog>
-#include <QDialogButtonBox>
 #include <QDoubleSpinBox>
-#include <QFormLayout>
 #include <QKeySequence>
 #include <QMenuBar>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QVBoxLayout>
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <unordered_map>
 
 #include "app/ui/estop_keys.hpp"
+#include "app/ui/formation_dialog.hpp"
+#include "app/ui/goto_dialog.hpp"
 #include "app/ui/install_panels.hpp"
 #include "app/ui/plot_variables.hpp"
 #include "app/ui/quit_guard.hpp"
 #include "app/ui/status_view.hpp"
 #include "app/ui/window_layout.hpp"
+#include "core/math/quaternion.hpp"
 #include "widgets/plot/plot_presets.hpp"
 
 // The console's icons are compiled into the static ns_ui library (resources/nanoswarm.qrc); the
@@ -45,6 +44,16 @@ QLabel* bannerLabel(QWidget* parent, const QString& objectName, const QString& s
     label->setStyleSheet(styleSheet);
     label->setWordWrap(true);
     return label;
+}
+// The top view's area: ±2 m, grown to 1.5 m around every start position of the roster (a
+// large lab's swarm is not cut off); the view pans and zooms within it.
+QRectF flightArea(const ns::station::Roster& roster) {
+    QRectF area(-2.0, -2.0, 4.0, 4.0);
+    for (const auto& v : roster.vehicles) {
+        const QPointF p(v.initial_position_m.x(), v.initial_position_m.y());
+        area = area.united(QRectF(p - QPointF(1.5, 1.5), QSizeF(3.0, 3.0)));
+    }
+    return area;
 }
 }  // namespace
 
@@ -112,7 +121,7 @@ void MainWindow::buildCentralWidget() {
     auto* split = new QSplitter(Qt::Horizontal, central);
     table_ = new ns::widgets::SwarmTable(split);
     top_ = new ns::widgets::TopView(split);
-    top_->setArea(QRectF(-2.0, -2.0, 4.0, 4.0));
+    top_->setArea(flightArea(station().engine().config().roster));
     split->addWidget(table_);
     split->addWidget(top_);
     split->setStretchFactor(0, 3);
@@ -123,9 +132,7 @@ void MainWindow::buildCentralWidget() {
 }
 
 void MainWindow::buildStatusBar() {
-    target_label_ = new QLabel(this);
     link_label_ = new QLabel(this);
-    statusBar()->addWidget(target_label_);
     statusBar()->addPermanentWidget(link_label_);
 }
 
@@ -210,6 +217,13 @@ void MainWindow::buildActions() {
     add(tr("◀ Prev"), QKeySequence(Qt::Key_P), &MainWindow::selectPrevious);
     add(tr("Next ▶"), QKeySequence(Qt::Key_N), &MainWindow::selectNext);
     add(tr("All"), QKeySequence(Qt::Key_A), &MainWindow::selectAll);
+    // Who the buttons above act on, always in sight (the selection narrows every command).
+    target_label_ = new QLabel(tool_bar_);
+    target_label_->setObjectName(QStringLiteral("targets"));
+    target_label_->setStyleSheet(QStringLiteral(
+        "QLabel { background: #dde7f5; color: black; font-weight: bold; padding: 3px 8px; "
+        "border-radius: 3px; }"));
+    tool_bar_->addWidget(target_label_);
 
     auto* spacer = new QWidget(tool_bar_);
     spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
@@ -330,17 +344,23 @@ std::vector<int> MainWindow::targetIds() const {
     return ids;
 }
 
+bool MainWindow::everyoneTargeted() const {
+    return selection_.isEmpty() || static_cast<std::size_t>(selection_.size()) == names_.size();
+}
+
 std::vector<std::string> MainWindow::targetNames() const {
-    // Empty for "everyone": the engine then uses its broadcasts (one packet for the swarm).
-    return selectedVehicleNames();
+    // Empty for "everyone" (nothing or every vehicle selected): the engine then uses its
+    // broadcasts (one packet for the swarm).
+    return everyoneTargeted() ? std::vector<std::string>{} : selectedVehicleNames();
 }
 
 void MainWindow::refresh() {
     last_ = station().status();
     QList<ns::widgets::VehicleSnapshot> rows;
     QList<ns::widgets::TopViewVehicle> tops;
+    const ns::station::Roster& roster = station().engine().config().roster;
     for (const auto& s : last_) {
-        const ns::widgets::VehicleSnapshot w = toWidgetStatus(s);
+        const ns::widgets::VehicleSnapshot w = toWidgetStatus(s, roster);
         rows << w;
         ns::widgets::TopViewVehicle t;
         t.id = w.id;
@@ -386,8 +406,9 @@ void MainWindow::updateWarnings() {
         warn << tr("mocap %1 Hz (expected ≥ 50)").arg(mocapRate_hz, 0, 'f', 0);
     }
     double worstAck = 100.0;
+    const ns::station::Roster& roster = station().engine().config().roster;
     for (const auto& s : last_) {
-        const auto st = toWidgetStatus(s);
+        const auto st = toWidgetStatus(s, roster);
         const QString n = ns::widgets::vehicleName(st);
         const ns::widgets::StatusAdvice advice = ns::widgets::adviseStatus(st, th);
         if (advice.severity == ns::widgets::StatusSeverity::Critical) {
@@ -499,8 +520,7 @@ void MainWindow::landTargets() {
     track(station().land(targetNames()), tr("Land"));
 }
 
-void MainWindow::formation(int shape, const QString& what) {
-    // Centred where the targets are now, at the take-off height.
+ns::Vec3 MainWindow::targetsCentre() const {
     ns::Vec3 centre = ns::Vec3::Zero();
     int n = 0;
     for (int id : targetIds()) {
@@ -511,14 +531,26 @@ void MainWindow::formation(int shape, const QString& what) {
             }
         }
     }
-    if (n > 0) {
-        centre /= static_cast<float>(n);
-    }
-    ns::station::FormationSpec spec;
-    spec.shape = static_cast<ns::station::FormationShape>(shape);
-    spec.center_m = ns::Vec3(centre.x(), centre.y(), takeoff_height_m_);
-    spec.spacing_m = 0.6f;
-    track(station().formation(targetNames(), spec), what);
+    return n > 0 ? ns::Vec3(centre / static_cast<float>(n)) : centre;
+}
+
+void MainWindow::formation(int shape, const QString& what) {
+    // The previous parameters, centred where the targets are now, at the take-off height the
+    // first time.
+    ns::station::FormationSpec start = formation_;
+    start.shape = static_cast<ns::station::FormationShape>(shape);
+    const ns::Vec3 centre = targetsCentre();
+    start.center_m.x() = centre.x();
+    start.center_m.y() = centre.y();
+    auto* dlg = new FormationDialog(start, static_cast<int>(targetIds().size()), this);
+    dlg->setAttribute(Qt::WA_DeleteOnClose);
+    const std::vector<std::string> names = targetNames();
+    connect(dlg, &FormationDialog::formationRequested, this,
+            [this, names, what](const ns::station::FormationSpec& spec) {
+                formation_ = spec;
+                track(station().formation(names, spec), what);
+            });
+    dlg->show();
 }
 
 void MainWindow::formationGrid() {
@@ -529,45 +561,30 @@ void MainWindow::formationCircle() {
 }
 
 void MainWindow::goToDialog() {
-    const auto ids = targetIds();
-    if (ids.size() != 1) {
-        report(ns::station::CommandResult::fail(
-                   tr("select one vehicle (N / P) for a go-to").toStdString()),
+    std::vector<GoToStart> from;
+    for (int id : targetIds()) {
+        for (const auto& s : last_) {
+            if (vehicleId(s.index) == id) {
+                // From its setpoint while the station streams one (where it is going), else
+                // from where the mocap sees it.
+                from.push_back({s.name, s.streaming ? s.setpoint.p : s.position_m,
+                                s.streaming ? s.setpoint.yaw_rad : ns::quatToEuler(s.q_bv).z()});
+            }
+        }
+    }
+    if (from.empty()) {
+        report(ns::station::CommandResult::fail(tr("no vehicle for a go-to").toStdString()),
                tr("Go-to"));
         return;
     }
-    const int id = ids.front();
-    ns::Vec3 start = ns::Vec3(0.0f, 0.0f, takeoff_height_m_);
-    for (const auto& s : last_) {
-        if (vehicleId(s.index) == id) {
-            start = s.streaming ? s.setpoint.p : s.position_m;
-        }
-    }
-    // Not modal: the E-STOP button in the tool bar stays clickable while the dialog is open.
-    auto* dlg = new QDialog(this);
-    dlg->setObjectName(QStringLiteral("goToDialog"));
+    auto* dlg = new GoToDialog(from, this);
     dlg->setAttribute(Qt::WA_DeleteOnClose);
-    dlg->setWindowTitle(tr("Go to — %1").arg(QString::fromStdString(nameOf(id))));
-    auto* form = new QFormLayout(dlg);
-    std::array<QDoubleSpinBox*, 3> box{};
-    const QString labels[3] = {tr("x (m)"), tr("y (m)"), tr("z (m)")};
-    for (int k = 0; k < 3; ++k) {
-        box[k] = new QDoubleSpinBox(dlg);
-        box[k]->setRange(k == 2 ? 0.2 : -5.0, 5.0);
-        box[k]->setSingleStep(0.1);
-        box[k]->setValue(start[k]);
-        form->addRow(labels[k], box[k]);
-    }
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, dlg);
-    form->addRow(buttons);
-    connect(buttons, &QDialogButtonBox::accepted, dlg, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, dlg, &QDialog::reject);
-    connect(dlg, &QDialog::accepted, this, [this, id, box] {
-        goTo(id, ns::Vec3(static_cast<float>(box[0]->value()), static_cast<float>(box[1]->value()),
-                          static_cast<float>(box[2]->value())));
-    });
+    connect(dlg, &GoToDialog::goToRequested, this,
+            [this](const std::vector<ns::station::GoToTarget>& targets) {
+                track(station().goTo(targets), tr("Go-to"));
+            });
     dlg->show();
-    box[0]->setFocus();
+    dlg->axis(0)->setFocus();
 }
 
 void MainWindow::goTo(int id, const ns::Vec3& position_m) {
@@ -584,15 +601,33 @@ void MainWindow::setSelection(const QList<int>& ids) {
     table_->selectVehicles(ids);
     top_->setSelectedIds(ids);
     syncing_selection_ = false;
-    QStringList names;
-    for (int id : ids) {
-        names << QString::fromStdString(nameOf(id));
-    }
-    target_label_->setText(ids.isEmpty() ? tr("Target: all vehicles")
-                                         : tr("Target: %1").arg(names.join(QStringLiteral(", "))));
+    showTargets();
     if (changed) {
         Q_EMIT selectionChanged();
     }
+}
+
+void MainWindow::showTargets() {
+    const int total = static_cast<int>(names_.size());
+    if (everyoneTargeted()) {
+        target_label_->setText(tr("Commands go to: all %1").arg(total));
+        target_label_->setToolTip(
+            tr("Nothing or every vehicle is selected: commands go to the "
+               "whole swarm. Select rows (N, P, click) to narrow them."));
+        return;
+    }
+    QStringList names;
+    for (int id : selection_) {
+        names << QString::fromStdString(nameOf(id));
+    }
+    // A long selection is cut in the label, never in the tooltip.
+    QString shown = names.mid(0, 4).join(QStringLiteral(", "));
+    if (names.size() > 4) {
+        shown += QStringLiteral(", …");
+    }
+    target_label_->setText(
+        tr("Commands go to: %1 (%2 of %3)").arg(shown).arg(names.size()).arg(total));
+    target_label_->setToolTip(names.join(QStringLiteral(", ")));
 }
 
 void MainWindow::stepSelection(int delta) {
@@ -616,7 +651,11 @@ void MainWindow::selectPrevious() {
     stepSelection(-1);
 }
 void MainWindow::selectAll() {
-    setSelection({});
+    QList<int> all;
+    for (std::size_t i = 0; i < names_.size(); ++i) {
+        all << vehicleId(i);
+    }
+    setSelection(all);  // every row highlighted; commands go to the swarm as with none
 }
 
 }  // namespace ns::ui

@@ -60,7 +60,11 @@ public:
     QString problemText() const { return problem_->isVisible() ? problem_->text() : QString(); }
     // Vehicles the actions apply to: the selection, or every vehicle when nothing is selected.
     std::vector<int> targetIds() const;
+    // The names for the station's commands: empty (the whole swarm, by broadcast) when nothing
+    // or everything is selected.
     std::vector<std::string> targetNames() const;
+    // "Commands go to: all 8" / "Commands go to: cf2, cf5 (2 of 8)" (in the tool bar).
+    QString targetText() const { return target_label_->text(); }
     const std::vector<ns::station::VehicleStatus>& lastStatus() const { return last_; }
     float takeoffHeight_m() const { return takeoff_height_m_; }
     // Asks before the window closes with vehicles in the air (quit_guard.hpp).
@@ -118,6 +122,9 @@ private:
     void stepSelection(int delta);
     void updateWarnings();
     void formation(int shape, const QString& what);
+    ns::Vec3 targetsCentre() const;  // mean position of the targets
+    bool everyoneTargeted() const;
+    void showTargets();
     void goTo(int id, const ns::Vec3& position_m);
     std::string nameOf(int id) const;
 
@@ -146,6 +153,9 @@ private:
     QList<int> selection_;
     bool syncing_selection_ = false;
     float takeoff_height_m_ = 1.0f;
+    // The last formation's parameters: the dialog starts from them.
+    ns::station::FormationSpec formation_{ns::station::FormationShape::Grid,
+                                          ns::Vec3(0.0f, 0.0f, 1.0f), 0.6f, 0.0f, 0.0f};
     std::vector<ns::station::VehicleStatus> last_;
 };
 

@@ -158,8 +158,11 @@ TEST(EStopEverywhere, TheGoToDialogStopsOnSpaceAndEscAndIsNeitherAcceptedNorClos
     int accepted = 0;
     QObject::connect(dlg, &QDialog::accepted, [&] { ++accepted; });
     const auto spins = dlg->findChildren<QDoubleSpinBox*>();
-    ASSERT_EQ(spins.size(), 3);
+    ASSERT_EQ(spins.size(), 4);  // x, y, z, yaw
     for (QDoubleSpinBox* spin : spins) {
+        if (!spin->isEnabled()) {
+            continue;  // the yaw box until "Turn to yaw" is ticked
+        }
         const double value = spin->value();
         probe.both(spin, "go-to spin box");
         EXPECT_EQ(spin->value(), value);

@@ -163,10 +163,11 @@ TEST(MainWindow, KeyboardSelectsOneVehicleAndTakesOnlyItOff) {
     QTest::keyClick(c.window.get(), Qt::Key_L);  // land it again
     EXPECT_TRUE(waitFor([&] { return sim(1).position_m.z() < 0.1 && !sim(1).motors_on; }, 15000))
         << c.describe();
-    // A for all: the selection is empty again and actions apply to everyone.
+    // A for all: every row is selected and actions apply to everyone (by broadcast).
     QTest::keyClick(c.window.get(), Qt::Key_A);
     EXPECT_EQ(c.window->targetIds().size(), 3u);
-    EXPECT_TRUE(c.window->selectedVehicleNames().empty());
+    EXPECT_EQ(c.window->selectedVehicleNames().size(), 3u);
+    EXPECT_TRUE(c.window->targetNames().empty());
 }
 
 TEST(MainWindow, AGoToThatWouldCollideIsRefusedWithTheNames) {
