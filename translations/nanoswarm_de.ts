@@ -2547,4 +2547,210 @@
         <translation>%1: %2</translation>
     </message>
 </context>
+<context>
+    <name>ns::ui::FormationDialog</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message numerus="yes">
+        <source>Formation — %n vehicle(s)</source>
+        <translation>
+            <numerusform>Formation — %n Drohne</numerusform>
+            <numerusform>Formation — %n Drohnen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>Raster</translation>
+    </message>
+    <message>
+        <source>Circle</source>
+        <translation>Kreis</translation>
+    </message>
+    <message>
+        <source>Line</source>
+        <translation>Linie</translation>
+    </message>
+    <message>
+        <source>Shape</source>
+        <translation>Form</translation>
+    </message>
+    <message>
+        <source>Centre x (m)</source>
+        <translation>Mitte x (m)</translation>
+    </message>
+    <message>
+        <source>Centre y (m)</source>
+        <translation>Mitte y (m)</translation>
+    </message>
+    <message>
+        <source>Height (m)</source>
+        <translation>Höhe (m)</translation>
+    </message>
+    <message>
+        <source>Spacing (m)</source>
+        <translation>Abstand (m)</translation>
+    </message>
+    <message>
+        <source>Radius (m)</source>
+        <translation>Radius (m)</translation>
+    </message>
+    <message>
+        <source>as small as the spacing allows</source>
+        <translation>so klein, wie der Abstand erlaubt</translation>
+    </message>
+    <message>
+        <source>Rotation (°)</source>
+        <translation>Drehung (°)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vehicle(s) on a circle, at least the spacing apart.</source>
+        <translation>
+            <numerusform>%n Drohne auf einem Kreis, mindestens den Abstand voneinander.</numerusform>
+            <numerusform>%n Drohnen auf einem Kreis, mindestens den Abstand voneinander.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vehicle(s), the spacing apart.</source>
+        <translation>
+            <numerusform>%n Drohne, den Abstand voneinander.</numerusform>
+            <numerusform>%n Drohnen, den Abstand voneinander.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::GoToDialog</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>Go to — %1</source>
+        <translation>Anfliegen — %1</translation>
+    </message>
+    <message>
+        <source>Relative: move by, from where each vehicle is</source>
+        <translation>Relativ: verschieben um, von wo jede Drohne ist</translation>
+    </message>
+    <message>
+        <source>x (m)</source>
+        <translation>x (m)</translation>
+    </message>
+    <message>
+        <source>y (m)</source>
+        <translation>y (m)</translation>
+    </message>
+    <message>
+        <source>z (m)</source>
+        <translation>z (m)</translation>
+    </message>
+    <message>
+        <source>Turn to yaw (°)</source>
+        <translation>Auf Gier drehen (°)</translation>
+    </message>
+    <message>
+        <source>Turn by yaw (°)</source>
+        <translation>Um Gier drehen (°)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Each of the %n vehicle(s) moves by the offset.</source>
+        <translation>
+            <numerusform>Die %n Drohne bewegt sich um den Versatz.</numerusform>
+            <numerusform>Jede der %n Drohnen bewegt sich um den Versatz.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Absolute position in the mocap frame.</source>
+        <translation>Absolute Position im Mocap-Koordinatensystem.</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::MainWindow</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>no vehicle for a go-to</source>
+        <translation>keine Drohne zum Anfliegen</translation>
+    </message>
+    <message>
+        <source>Commands go to: all %1</source>
+        <translation>Befehle gehen an: alle %1</translation>
+    </message>
+    <message>
+        <source>Nothing or every vehicle is selected: commands go to the whole swarm. Select rows (N, P, click) to narrow them.</source>
+        <translation>Keine oder alle Drohnen ausgewählt: Befehle gehen an den ganzen Schwarm. Zeilen auswählen (N, P, Klick), um sie einzugrenzen.</translation>
+    </message>
+    <message>
+        <source>Commands go to: %1 (%2 of %3)</source>
+        <translation>Befehle gehen an: %1 (%2 von %3)</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>Roster settings not applied:</source>
+        <translation>Nicht angewandte Einstellungen der Liste:</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n roster setting(s) not set — see tooltip</source>
+        <translation>
+            <numerusform>%n Einstellung der Liste nicht gesetzt — siehe Tooltip</numerusform>
+            <numerusform>%n Einstellungen der Liste nicht gesetzt — siehe Tooltip</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::CalibrationWizard</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>q_bm [w, x, y, z] · angle</source>
+        <translation>q_bm [w, x, y, z] · Winkel</translation>
+    </message>
+    <message>
+        <source>q_bm [w, x, y, z]; roll %1, pitch %2, yaw %3</source>
+        <translation>q_bm [w, x, y, z]; Rollen %1, Nicken %2, Gieren %3</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::ParamTreeModel</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>Set at connect by the roster's firmware_params (%1): %2</source>
+        <translation>Beim Verbinden von den firmware_params der Liste gesetzt (%1): %2</translation>
+    </message>
+    <message>
+        <source>Roster</source>
+        <translation>Liste</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::SwarmTableModel</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>Connect failed: %1</source>
+        <translation>Verbinden fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Battery warning at %1 V, critical at %2 V (roster)</source>
+        <translation>Akku: Warnung bei %1 V, kritisch bei %2 V (Liste)</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::RosterTableModel</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>From the file</source>
+        <translation>Aus der Datei</translation>
+    </message>
+    <message>
+        <source>battery %1 / %2 V</source>
+        <translation>Akku %1 / %2 V</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n firmware_params</source>
+        <translation>
+            <numerusform>%n firmware_params</numerusform>
+            <numerusform>%n firmware_params</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Set by the file (all &lt; robot type &lt; robot); written at connect, kept on save:</source>
+        <translation>Von der Datei gesetzt (all &lt; Robotertyp &lt; Roboter); beim Verbinden geschrieben, beim Speichern behalten:</translation>
+    </message>
+</context>
 </TS>

@@ -2553,4 +2553,216 @@
         <translation>%1: %2</translation>
     </message>
 </context>
+<context>
+    <name>ns::ui::FormationDialog</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message numerus="yes">
+        <source>Formation — %n vehicle(s)</source>
+        <translation>
+            <numerusform>Formácia — %n dron</numerusform>
+            <numerusform>Formácia — %n drony</numerusform>
+            <numerusform>Formácia — %n dronov</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>Mriežka</translation>
+    </message>
+    <message>
+        <source>Circle</source>
+        <translation>Kruh</translation>
+    </message>
+    <message>
+        <source>Line</source>
+        <translation>Čiara</translation>
+    </message>
+    <message>
+        <source>Shape</source>
+        <translation>Tvar</translation>
+    </message>
+    <message>
+        <source>Centre x (m)</source>
+        <translation>Stred x (m)</translation>
+    </message>
+    <message>
+        <source>Centre y (m)</source>
+        <translation>Stred y (m)</translation>
+    </message>
+    <message>
+        <source>Height (m)</source>
+        <translation>Výška (m)</translation>
+    </message>
+    <message>
+        <source>Spacing (m)</source>
+        <translation>Rozostup (m)</translation>
+    </message>
+    <message>
+        <source>Radius (m)</source>
+        <translation>Polomer (m)</translation>
+    </message>
+    <message>
+        <source>as small as the spacing allows</source>
+        <translation>najmenší, aký rozostup dovolí</translation>
+    </message>
+    <message>
+        <source>Rotation (°)</source>
+        <translation>Otočenie (°)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vehicle(s) on a circle, at least the spacing apart.</source>
+        <translation>
+            <numerusform>%n dron na kruhu, najmenej rozostup od seba.</numerusform>
+            <numerusform>%n drony na kruhu, najmenej rozostup od seba.</numerusform>
+            <numerusform>%n dronov na kruhu, najmenej rozostup od seba.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vehicle(s), the spacing apart.</source>
+        <translation>
+            <numerusform>%n dron, rozostup od seba.</numerusform>
+            <numerusform>%n drony, rozostup od seba.</numerusform>
+            <numerusform>%n dronov, rozostup od seba.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::GoToDialog</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>Go to — %1</source>
+        <translation>Presun — %1</translation>
+    </message>
+    <message>
+        <source>Relative: move by, from where each vehicle is</source>
+        <translation>Relatívne: posunúť o, odkiaľ je každý dron</translation>
+    </message>
+    <message>
+        <source>x (m)</source>
+        <translation>x (m)</translation>
+    </message>
+    <message>
+        <source>y (m)</source>
+        <translation>y (m)</translation>
+    </message>
+    <message>
+        <source>z (m)</source>
+        <translation>z (m)</translation>
+    </message>
+    <message>
+        <source>Turn to yaw (°)</source>
+        <translation>Otočiť na kurz (°)</translation>
+    </message>
+    <message>
+        <source>Turn by yaw (°)</source>
+        <translation>Otočiť o kurz (°)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Each of the %n vehicle(s) moves by the offset.</source>
+        <translation>
+            <numerusform>%n dron sa posunie o posun.</numerusform>
+            <numerusform>Každý z %n dronov sa posunie o posun.</numerusform>
+            <numerusform>Každý z %n dronov sa posunie o posun.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Absolute position in the mocap frame.</source>
+        <translation>Absolútna poloha v súradniciach mocapu.</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::MainWindow</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>no vehicle for a go-to</source>
+        <translation>žiadny dron na presun</translation>
+    </message>
+    <message>
+        <source>Commands go to: all %1</source>
+        <translation>Príkazy idú: všetkým %1</translation>
+    </message>
+    <message>
+        <source>Nothing or every vehicle is selected: commands go to the whole swarm. Select rows (N, P, click) to narrow them.</source>
+        <translation>Nie je vybraný žiadny alebo sú vybrané všetky drony: príkazy idú celému roju. Výberom riadkov (N, P, kliknutie) ich zúžite.</translation>
+    </message>
+    <message>
+        <source>Commands go to: %1 (%2 of %3)</source>
+        <translation>Príkazy idú: %1 (%2 z %3)</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>Roster settings not applied:</source>
+        <translation>Nastavenia zo zoznamu nepoužité:</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n roster setting(s) not set — see tooltip</source>
+        <translation>
+            <numerusform>%n nastavenie zo zoznamu nenastavené — pozri tip</numerusform>
+            <numerusform>%n nastavenia zo zoznamu nenastavené — pozri tip</numerusform>
+            <numerusform>%n nastavení zo zoznamu nenastavených — pozri tip</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::CalibrationWizard</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>q_bm [w, x, y, z] · angle</source>
+        <translation>q_bm [w, x, y, z] · uhol</translation>
+    </message>
+    <message>
+        <source>q_bm [w, x, y, z]; roll %1, pitch %2, yaw %3</source>
+        <translation>q_bm [w, x, y, z]; klopenie %1, sklon %2, kurz %3</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::ParamTreeModel</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>Set at connect by the roster's firmware_params (%1): %2</source>
+        <translation>Nastavené pri pripojení z firmware_params zoznamu (%1): %2</translation>
+    </message>
+    <message>
+        <source>Roster</source>
+        <translation>Zoznam</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets::SwarmTableModel</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>Connect failed: %1</source>
+        <translation>Pripojenie zlyhalo: %1</translation>
+    </message>
+    <message>
+        <source>Battery warning at %1 V, critical at %2 V (roster)</source>
+        <translation>Batéria: varovanie pri %1 V, kritická pri %2 V (zoznam)</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::RosterTableModel</name>
+    <!-- roster, layout and dialogs (br-wtC1) -->
+    <message>
+        <source>From the file</source>
+        <translation>Zo súboru</translation>
+    </message>
+    <message>
+        <source>battery %1 / %2 V</source>
+        <translation>batéria %1 / %2 V</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n firmware_params</source>
+        <translation>
+            <numerusform>%n firmware_params</numerusform>
+            <numerusform>%n firmware_params</numerusform>
+            <numerusform>%n firmware_params</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Set by the file (all &lt; robot type &lt; robot); written at connect, kept on save:</source>
+        <translation>Nastavené súborom (all &lt; typ robota &lt; robot); zapísané pri pripojení, zachované pri uložení:</translation>
+    </message>
+</context>
 </TS>
