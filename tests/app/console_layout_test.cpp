@@ -36,7 +36,9 @@ void expectNothingCut(ns::widgets::SwarmTable& table, const char* when) {
         }
     }
     EXPECT_LE(table.horizontalHeader()->length(), table.viewport()->width() + 1);
-    EXPECT_EQ(table.horizontalScrollBar()->maximum(), 0);
+    // (Qt's stretched last section may round to one pixel past the viewport: no column hides
+    // in one pixel.)
+    EXPECT_LE(table.horizontalScrollBar()->maximum(), 1);
     // A hidden column's value is in the row's tooltip.
     for (int c = Col::BatteryColumn; c < Col::ColumnCount; ++c) {
         if (table.isColumnHidden(c)) {

@@ -50,8 +50,12 @@ SwarmTable::SwarmTable(QWidget* parent) : QTableView(parent), model_(new SwarmTa
 }
 
 int SwarmTable::columnWidthNeeded(int column) const {
-    // The widest cell (the delegate's size hint includes the cell margins) or the header.
-    return std::max(sizeHintForColumn(column), horizontalHeader()->sectionSizeHint(column));
+    // The widest cell (the delegate's size hint includes the cell margins) or the header, and
+    // the pixel or two the header's own resize-to-contents may round up to (a column that
+    // "fits" by the sum of hints overflowed the viewport by 1–2 px).
+    constexpr int kSlack_px = 2;
+    return std::max(sizeHintForColumn(column), horizontalHeader()->sectionSizeHint(column)) +
+           kSlack_px;
 }
 
 int SwarmTable::essentialWidth() const {
