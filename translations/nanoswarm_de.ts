@@ -3671,4 +3671,22 @@ Stattdessen werden die %1 Drohne(n) der Liste simuliert.</translation>
         <translation>Von der Datei gesetzt (all &lt; Robotertyp &lt; Roboter); beim Verbinden geschrieben, beim Speichern behalten:</translation>
     </message>
 </context>
+<context>
+    <name>EngineMessage</name>
+    <message>
+        <source>firmware_params not set: %1</source>
+        <translation>firmware_params nicht gesetzt: %1</translation>
+    </message>
+    <message>
+        <source>firmware_params: %1 set from the roster</source>
+        <translation>firmware_params: %1 aus dem Roster gesetzt</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets</name>
+    <message>
+        <source>pose lost — descending blind; reboot (R) after</source>
+        <translation>Pose verloren — sinkt blind; danach Neustart (R)</translation>
+    </message>
+</context>
 </TS>

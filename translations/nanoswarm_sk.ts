@@ -3683,4 +3683,22 @@ Namiesto toho sa simuluje %1 dronov zo zoznamu.</translation>
         <translation>Nastavené súborom (all &lt; typ robota &lt; robot); zapísané pri pripojení, zachované pri uložení:</translation>
     </message>
 </context>
+<context>
+    <name>EngineMessage</name>
+    <message>
+        <source>firmware_params not set: %1</source>
+        <translation>firmware_params nenastavené: %1</translation>
+    </message>
+    <message>
+        <source>firmware_params: %1 set from the roster</source>
+        <translation>firmware_params: %1 nastavených zo zoznamu</translation>
+    </message>
+</context>
+<context>
+    <name>ns::widgets</name>
+    <message>
+        <source>pose lost — descending blind; reboot (R) after</source>
+        <translation>strata polohy — klesá naslepo; potom reštart (R)</translation>
+    </message>
+</context>
 </TS>

@@ -266,9 +266,10 @@ void ConnectSequence::onConfigWritten(StationVehicle& v, const ConfigWrite& w,
 void ConnectSequence::finishConfigure(StationVehicle& v) {
     const std::size_t asked = v.spec.firmware_params.size();
     if (!v.progress.config_problems.empty()) {
-        ctx_.event(&v, "firmware_params not set: " + joinNames(v.progress.config_problems));
+        ctx_.event(&v, stationMessage(MessageId::FirmwareParamsNotSet,
+                                      {joinNames(v.progress.config_problems)}));
     } else if (asked > 0) {
-        ctx_.event(&v, "firmware_params: " + std::to_string(asked) + " set from the roster");
+        ctx_.event(&v, stationMessage(MessageId::FirmwareParamsSet, {std::to_string(asked)}));
     }
     startLogToc(v);
 }

@@ -90,6 +90,8 @@ struct SeparationConflict;
     X(LandItFirst, "%1: %P — land it first (a reboot stops the motors)")                           \
     X(RebootRefused, "reboot refused: %P")                                                         \
     X(Rebooting, "rebooting")                                                                      \
+    X(FirmwareParamsNotSet, "firmware_params not set: %1")                                         \
+    X(FirmwareParamsSet, "firmware_params: %1 set from the roster")                                \
     X(ConsoleLine, "console: %1")                                                                  \
     X(ParamProblem, "%1: %2: %3")                                                                  \
     X(ReadingParamsFailed, "%1: reading the parameters: %2")                                       \

@@ -88,6 +88,7 @@ ns::widgets::VehicleSnapshot toWidgetStatus(const ns::station::VehicleStatus& s)
             w.connect_stage = engineText(s.connect.message());
             break;
     }
+    w.pose_failsafe = s.pose_failsafe;
     if (s.watchdog_state) {
         w.watchdog_state = *s.watchdog_state;
     }

@@ -14,6 +14,7 @@
 #include "app/sim/serve_engine.hpp"
 #include "app/ui/recorder_controls.hpp"
 #include "console_fixture.hpp"
+#include "widgets/swarm_table/swarm_table_model.hpp"
 
 namespace {
 
@@ -71,6 +72,15 @@ TEST(ConsoleOcclusion, HalfASecondUnseenEndsInThePoseFailsafeAndIsInTheLog) {
     // The failsafe, told by the vehicle.
     ASSERT_TRUE(waitFor([&] { return vehicle(c.status(), "cf2").pose_failsafe; }, 2000))
         << c.describe();
+    // The row says so, in red.
+    auto* table = c.window->swarmTable()->swarmModel();
+    EXPECT_TRUE(waitFor(
+        [&] {
+            return table->data(table->index(1, ns::widgets::SwarmTableModel::AdviceColumn))
+                .toString()
+                .startsWith(QStringLiteral("pose lost"));
+        },
+        1000));
     // Seen again after 0.5 s, but the failsafe goes on to the floor and stops the motors.
     ASSERT_TRUE(waitFor([&] { return !vehicle(c.status(), "cf2").mocap_lost; }, 2000));
     ASSERT_TRUE(waitFor(

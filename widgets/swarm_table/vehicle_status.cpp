@@ -230,6 +230,10 @@ std::optional<StatusAdvice> hazardAdvice(const VehicleSnapshot& s, const StatusT
         return StatusAdvice{S::Critical,
                             air ? tr("battery empty — land now") : tr("battery empty — replace")};
     }
+    if (s.pose_failsafe) {
+        // Its pose-loss failsafe: level, blind descent, motors off on the floor.
+        return StatusAdvice{S::Critical, tr("pose lost — descending blind; reboot (R) after")};
+    }
     if (air && s.watchdog_state == 2) {
         return StatusAdvice{S::Critical, tr("no setpoints — landing on its own")};
     }

@@ -58,6 +58,7 @@ struct VehicleSnapshot {
     QString connect_stage;    // while connecting: "parameter TOC 120/300"; empty otherwise
     QString connect_error;    // the connect failed: why
     int watchdog_state = -1;  // the vehicle's setpoint watchdog: 0 ok, 1 hold, 2 land; -1 unknown
+    bool pose_failsafe = false;  // it lost its pose in the air and descends blind
     // Since the vehicle last said anything (status telemetry, a watchdog line); none: never.
     std::optional<float> report_age_ms;
     bool rebooting = false;  // a reboot was sent, the station connects again after it
