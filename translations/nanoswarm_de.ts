@@ -3377,4 +3377,194 @@ Stattdessen werden die %1 Drohne(n) der Liste simuliert.</translation>
         <translation>Simulation: Funkverbindung von %1 Fahrzeug(en) wiederhergestellt</translation>
     </message>
 </context>
+<context>
+    <name>ns::ui::ConsoleSession</name>
+    <message>
+        <source>Only a real swarm&apos;s motion capture can be changed.</source>
+        <translation>Nur die Motion Capture eines echten Schwarms lässt sich ändern.</translation>
+    </message>
+    <message>
+        <source>Cannot replay %1: %2
+Running the built-in simulated swarm instead.</source>
+        <translation>%1 lässt sich nicht abspielen: %2
+Stattdessen läuft der eingebaute simulierte Schwarm.</translation>
+    </message>
+    <message>
+        <source>Replaying the motion capture of %1: the poses are from a recording. No radio is open, nothing is sent to the vehicles, and take-off is refused.</source>
+        <translation>Die Motion Capture von %1 wird abgespielt: Die Posen stammen aus einer Aufzeichnung. Kein Funk ist offen, an die Fahrzeuge wird nichts gesendet, und der Start wird verweigert.</translation>
+    </message>
+    <message>
+        <source>replay of %1, %2 vehicles (poses from a recording)</source>
+        <translation>Wiedergabe von %1, %2 Fahrzeuge (Posen aus einer Aufzeichnung)</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::ReplayOptions</name>
+    <message>
+        <source>Replay the motion capture of a flight log into the console, at its recorded pace: the log&apos;s vehicles (or --roster&apos;s), no radio, nothing flies.</source>
+        <translation>Spielt die Motion Capture eines Flugprotokolls im aufgezeichneten Tempo in die Konsole: die Fahrzeuge des Protokolls (oder von --roster), kein Funk, nichts fliegt.</translation>
+    </message>
+    <message>
+        <source>With --mocap-replay: times the recorded pace (0.01..100, default 1).</source>
+        <translation>Mit --mocap-replay: das Vielfache des aufgezeichneten Tempos (0.01..100, Standard 1).</translation>
+    </message>
+</context>
+<context>
+    <name>EngineMessage</name>
+    <message>
+        <source>replay: poses are from a recording; nothing is sent to the vehicles</source>
+        <translation>Wiedergabe: Die Posen stammen aus einer Aufzeichnung; an die Fahrzeuge wird nichts gesendet</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::MocapSettingsDialog</name>
+    <message>
+        <source>%1: &apos;%2&apos; is not an IPv4 address like 192.168.1.10 (no host names)</source>
+        <translation>%1: „%2“ ist keine IPv4-Adresse wie 192.168.1.10 (keine Hostnamen)</translation>
+    </message>
+    <message>
+        <source>Server address</source>
+        <translation>Serveradresse</translation>
+    </message>
+    <message>
+        <source>Local interface</source>
+        <translation>Lokale Schnittstelle</translation>
+    </message>
+    <message>
+        <source>Multicast group</source>
+        <translation>Multicast-Gruppe</translation>
+    </message>
+    <message>
+        <source>Multicast group: %1 is not a multicast address (224.0.0.0 to 239.255.255.255)</source>
+        <translation>Multicast-Gruppe: %1 ist keine Multicast-Adresse (224.0.0.0 bis 239.255.255.255)</translation>
+    </message>
+    <message>
+        <source>The command and data ports must differ (Motive: 1510 and 1511)</source>
+        <translation>Befehls- und Datenport müssen sich unterscheiden (Motive: 1510 und 1511)</translation>
+    </message>
+    <message>
+        <source>Length unit: the scale must be above 0 and at most 1000</source>
+        <translation>Längeneinheit: Der Maßstab muss über 0 und höchstens 1000 sein</translation>
+    </message>
+    <message>
+        <source>Motion capture</source>
+        <translation>Motion Capture</translation>
+    </message>
+    <message>
+        <source>NatNet (OptiTrack Motive)</source>
+        <translation>NatNet (OptiTrack Motive)</translation>
+    </message>
+    <message>
+        <source>VRPN (Vicon Tracker, Qualisys QTM, Motive)</source>
+        <translation>VRPN (Vicon Tracker, Qualisys QTM, Motive)</translation>
+    </message>
+    <message>
+        <source>Multicast</source>
+        <translation>Multicast</translation>
+    </message>
+    <message>
+        <source>Unicast</source>
+        <translation>Unicast</translation>
+    </message>
+    <message>
+        <source>Z up</source>
+        <translation>Z oben</translation>
+    </message>
+    <message>
+        <source>Y up (Motive&apos;s default)</source>
+        <translation>Y oben (Standard in Motive)</translation>
+    </message>
+    <message>
+        <source>metres</source>
+        <translation>Meter</translation>
+    </message>
+    <message>
+        <source>centimetres</source>
+        <translation>Zentimeter</translation>
+    </message>
+    <message>
+        <source>millimetres</source>
+        <translation>Millimeter</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Quelle</translation>
+    </message>
+    <message>
+        <source>Transmission</source>
+        <translation>Übertragung</translation>
+    </message>
+    <message>
+        <source>Command port</source>
+        <translation>Befehlsport</translation>
+    </message>
+    <message>
+        <source>Data port</source>
+        <translation>Datenport</translation>
+    </message>
+    <message>
+        <source>Up axis</source>
+        <translation>Hochachse</translation>
+    </message>
+    <message>
+        <source>Length unit</source>
+        <translation>Längeneinheit</translation>
+    </message>
+    <message>
+        <source>VRPN port</source>
+        <translation>VRPN-Port</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Anwenden</translation>
+    </message>
+    <message>
+        <source>Save to roster</source>
+        <translation>In die Schwarmdatei speichern</translation>
+    </message>
+    <message>
+        <source>× %1 (the roster&apos;s scale)</source>
+        <translation>× %1 (Maßstab der Schwarmdatei)</translation>
+    </message>
+    <message>
+        <source>From %1 and the command line.</source>
+        <translation>Aus %1 und der Befehlszeile.</translation>
+    </message>
+    <message>
+        <source>The poses are replayed from a recording: there is no motion capture to set.</source>
+        <translation>Die Posen werden aus einer Aufzeichnung abgespielt: Es gibt keine Motion Capture einzustellen.</translation>
+    </message>
+    <message>
+        <source>The built-in simulated swarm gets its poses from the simulator: nothing to set here. Start nanoswarm with --roster FILE to use a lab&apos;s motion capture.</source>
+        <translation>Der eingebaute simulierte Schwarm bekommt seine Posen vom Simulator: Hier ist nichts einzustellen. Für die Motion Capture eines Labors nanoswarm mit --roster DATEI starten.</translation>
+    </message>
+    <message>
+        <source>Motion capture restarted.</source>
+        <translation>Motion Capture neu gestartet.</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Saved to the motion_capture section of %1.</source>
+        <translation>Im Abschnitt motion_capture von %1 gespeichert.</translation>
+    </message>
+    <message>
+        <source>No motion capture source.</source>
+        <translation>Keine Motion-Capture-Quelle.</translation>
+    </message>
+    <message>
+        <source>%1: %2 Hz, %3 frames</source>
+        <translation>%1: %2 Hz, %3 Bilder</translation>
+    </message>
+    <message>
+        <source> (stopped)</source>
+        <translation> (angehalten)</translation>
+    </message>
+    <message>
+        <source>&amp;Motion capture…</source>
+        <translation>&amp;Motion Capture…</translation>
+    </message>
+</context>
 </TS>

@@ -3383,4 +3383,194 @@ Namiesto toho sa simuluje %1 dronov zo zoznamu.</translation>
         <translation>Simulácia: rádiové spojenie %1 dron(ov) obnovené</translation>
     </message>
 </context>
+<context>
+    <name>ns::ui::ConsoleSession</name>
+    <message>
+        <source>Only a real swarm&apos;s motion capture can be changed.</source>
+        <translation>Zmeniť sa dá len motion capture skutočného roja.</translation>
+    </message>
+    <message>
+        <source>Cannot replay %1: %2
+Running the built-in simulated swarm instead.</source>
+        <translation>%1 sa nedá prehrať: %2
+Namiesto toho beží vstavaný simulovaný roj.</translation>
+    </message>
+    <message>
+        <source>Replaying the motion capture of %1: the poses are from a recording. No radio is open, nothing is sent to the vehicles, and take-off is refused.</source>
+        <translation>Prehráva sa motion capture z %1: pózy sú zo záznamu. Žiadne rádio nie je otvorené, dronom sa nič neposiela a vzlet je odmietnutý.</translation>
+    </message>
+    <message>
+        <source>replay of %1, %2 vehicles (poses from a recording)</source>
+        <translation>prehrávanie %1, %2 dronov (pózy zo záznamu)</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::ReplayOptions</name>
+    <message>
+        <source>Replay the motion capture of a flight log into the console, at its recorded pace: the log&apos;s vehicles (or --roster&apos;s), no radio, nothing flies.</source>
+        <translation>Prehrá motion capture letového záznamu do konzoly v zaznamenanom tempe: drony zo záznamu (alebo z --roster), bez rádia, nič neletí.</translation>
+    </message>
+    <message>
+        <source>With --mocap-replay: times the recorded pace (0.01..100, default 1).</source>
+        <translation>S --mocap-replay: násobok zaznamenaného tempa (0.01..100, predvolene 1).</translation>
+    </message>
+</context>
+<context>
+    <name>EngineMessage</name>
+    <message>
+        <source>replay: poses are from a recording; nothing is sent to the vehicles</source>
+        <translation>prehrávanie: pózy sú zo záznamu; dronom sa nič neposiela</translation>
+    </message>
+</context>
+<context>
+    <name>ns::ui::MocapSettingsDialog</name>
+    <message>
+        <source>%1: &apos;%2&apos; is not an IPv4 address like 192.168.1.10 (no host names)</source>
+        <translation>%1: „%2“ nie je IPv4 adresa ako 192.168.1.10 (bez názvov hostiteľov)</translation>
+    </message>
+    <message>
+        <source>Server address</source>
+        <translation>Adresa servera</translation>
+    </message>
+    <message>
+        <source>Local interface</source>
+        <translation>Lokálne rozhranie</translation>
+    </message>
+    <message>
+        <source>Multicast group</source>
+        <translation>Multicastová skupina</translation>
+    </message>
+    <message>
+        <source>Multicast group: %1 is not a multicast address (224.0.0.0 to 239.255.255.255)</source>
+        <translation>Multicastová skupina: %1 nie je multicastová adresa (224.0.0.0 až 239.255.255.255)</translation>
+    </message>
+    <message>
+        <source>The command and data ports must differ (Motive: 1510 and 1511)</source>
+        <translation>Príkazový a dátový port sa musia líšiť (Motive: 1510 a 1511)</translation>
+    </message>
+    <message>
+        <source>Length unit: the scale must be above 0 and at most 1000</source>
+        <translation>Jednotka dĺžky: mierka musí byť nad 0 a najviac 1000</translation>
+    </message>
+    <message>
+        <source>Motion capture</source>
+        <translation>Motion capture</translation>
+    </message>
+    <message>
+        <source>NatNet (OptiTrack Motive)</source>
+        <translation>NatNet (OptiTrack Motive)</translation>
+    </message>
+    <message>
+        <source>VRPN (Vicon Tracker, Qualisys QTM, Motive)</source>
+        <translation>VRPN (Vicon Tracker, Qualisys QTM, Motive)</translation>
+    </message>
+    <message>
+        <source>Multicast</source>
+        <translation>Multicast</translation>
+    </message>
+    <message>
+        <source>Unicast</source>
+        <translation>Unicast</translation>
+    </message>
+    <message>
+        <source>Z up</source>
+        <translation>Z hore</translation>
+    </message>
+    <message>
+        <source>Y up (Motive&apos;s default)</source>
+        <translation>Y hore (predvolené v Motive)</translation>
+    </message>
+    <message>
+        <source>metres</source>
+        <translation>metre</translation>
+    </message>
+    <message>
+        <source>centimetres</source>
+        <translation>centimetre</translation>
+    </message>
+    <message>
+        <source>millimetres</source>
+        <translation>milimetre</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Zdroj</translation>
+    </message>
+    <message>
+        <source>Transmission</source>
+        <translation>Prenos</translation>
+    </message>
+    <message>
+        <source>Command port</source>
+        <translation>Príkazový port</translation>
+    </message>
+    <message>
+        <source>Data port</source>
+        <translation>Dátový port</translation>
+    </message>
+    <message>
+        <source>Up axis</source>
+        <translation>Os nahor</translation>
+    </message>
+    <message>
+        <source>Length unit</source>
+        <translation>Jednotka dĺžky</translation>
+    </message>
+    <message>
+        <source>VRPN port</source>
+        <translation>VRPN port</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Použiť</translation>
+    </message>
+    <message>
+        <source>Save to roster</source>
+        <translation>Uložiť do zoznamu</translation>
+    </message>
+    <message>
+        <source>× %1 (the roster&apos;s scale)</source>
+        <translation>× %1 (mierka zo zoznamu)</translation>
+    </message>
+    <message>
+        <source>From %1 and the command line.</source>
+        <translation>Z %1 a príkazového riadka.</translation>
+    </message>
+    <message>
+        <source>The poses are replayed from a recording: there is no motion capture to set.</source>
+        <translation>Pózy sa prehrávajú zo záznamu: nie je čo nastaviť.</translation>
+    </message>
+    <message>
+        <source>The built-in simulated swarm gets its poses from the simulator: nothing to set here. Start nanoswarm with --roster FILE to use a lab&apos;s motion capture.</source>
+        <translation>Vstavaný simulovaný roj dostáva pózy zo simulátora: tu nie je čo nastaviť. Pre motion capture laboratória spustite nanoswarm s --roster SÚBOR.</translation>
+    </message>
+    <message>
+        <source>Motion capture restarted.</source>
+        <translation>Motion capture reštartovaný.</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Neuložené: %1</translation>
+    </message>
+    <message>
+        <source>Saved to the motion_capture section of %1.</source>
+        <translation>Uložené do sekcie motion_capture v %1.</translation>
+    </message>
+    <message>
+        <source>No motion capture source.</source>
+        <translation>Žiadny zdroj motion capture.</translation>
+    </message>
+    <message>
+        <source>%1: %2 Hz, %3 frames</source>
+        <translation>%1: %2 Hz, %3 snímok</translation>
+    </message>
+    <message>
+        <source> (stopped)</source>
+        <translation> (zastavený)</translation>
+    </message>
+    <message>
+        <source>&amp;Motion capture…</source>
+        <translation>&amp;Motion capture…</translation>
+    </message>
+</context>
 </TS>

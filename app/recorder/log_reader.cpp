@@ -309,9 +309,17 @@ void LogReader::checkMeta() const {
     if (it == meta_.end()) {
         throw LogReadError(prefix + "meta has no format_version.");
     }
-    if (it->second != std::to_string(kLogFormatVersion)) {
+    int version = 0;
+    for (int v = kOldestLogFormatVersion; v <= kLogFormatVersion; ++v) {
+        if (it->second == std::to_string(v)) {
+            version = v;
+        }
+    }
+    if (version == 0) {
         throw LogReadError("'" + path_ + "' has log format version " + it->second +
-                           "; this build reads version " + std::to_string(kLogFormatVersion) + ".");
+                           "; this build reads versions " +
+                           std::to_string(kOldestLogFormatVersion) + " to " +
+                           std::to_string(kLogFormatVersion) + ".");
     }
 }
 
@@ -323,6 +331,8 @@ void LogReader::loadListings() {
         range_.t1_s = -std::numeric_limits<double>::infinity();
         loadChannelRanges();
         loadEvents();
+        Stmt t(db_, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'mocap_frames'");
+        frames_table_ = t.step(db_);
     } catch (const DamageError&) {
         throw;  // read it again row by row
     } catch (const LogReadError& e) {
@@ -421,7 +431,7 @@ void LogReader::loadEvents() {
 
 namespace {
 
-enum class RowKind : uint8_t { Other, Meta, Vehicle, Channel, Event, Param, Chunk };
+enum class RowKind : uint8_t { Other, Meta, Vehicle, Channel, Event, Param, Chunk, MocapFrame };
 
 // Which table of the flight-log schema (log_writer.cpp) a salvaged row has the shape of. An
 // INTEGER PRIMARY KEY column is stored as NULL (the rowid is the id); a REAL column may hold an
@@ -453,6 +463,11 @@ RowKind kindOf(const SalvagedRow& r) {
                 return RowKind::Param;
             }
             return RowKind::Other;
+        case 6:
+            return is(0, T::Null) && v[1].numeric() && is(2, T::Int) && v[3].numeric() &&
+                           (v[4].numeric() || is(4, T::Null)) && is(5, T::Blob)
+                       ? RowKind::MocapFrame
+                       : RowKind::Other;
         case 8:
             return is(0, T::Null) && is(1, T::Int) && v[2].numeric() && v[3].numeric() &&
                            is(4, T::Int) && v[5].numeric() && v[6].numeric() && is(7, T::Blob)
@@ -541,6 +556,9 @@ void LogReader::salvage(bool listings) const {
             const RowKind kind = kindOf(r);
             if (kind == RowKind::Chunk && chunk_ids.insert(r.rowid).second) {
                 chunk(r);
+            }
+            if (kind == RowKind::MocapFrame) {
+                frame_at_.emplace(r.rowid, std::make_pair(r.page, r.cell));
             }
             if (!listings) {
                 return;
@@ -920,6 +938,119 @@ std::optional<double> LogReader::nextDataTime(int channel_id, double t_s) const 
         }
     }
     return std::nullopt;
+}
+
+// --- raw mocap frames ----------------------------------------------------------------------------
+
+namespace {
+
+RecordedMocapFrame frameHead(double t_s, int64_t number, double source_t_s,
+                             std::optional<double> latency_s) {
+    RecordedMocapFrame f;
+    f.t_s = t_s;
+    f.frame_number = static_cast<uint64_t>(number);
+    f.source_t_s = source_t_s;
+    f.latency_s = latency_s;
+    return f;
+}
+
+}  // namespace
+
+int64_t LogReader::mocapFrameCount() const {
+    std::lock_guard lock(mutex_);
+    if (recovery_.recovered || !frames_table_) {
+        return static_cast<int64_t>(frame_at_.size());
+    }
+    try {
+        Stmt s(db_, "SELECT count(*) FROM mocap_frames");
+        return s.step(db_) ? sqlite3_column_int64(s.s, 0) : 0;
+    } catch (const LogReadError&) {
+        return 0;  // a damaged page: mocapFrames() reads the rows from the pages then
+    }
+}
+
+std::vector<RecordedMocapFrame> LogReader::mocapFrames(int64_t after_row, std::size_t max) const {
+    std::lock_guard lock(mutex_);
+    std::vector<RecordedMocapFrame> out;
+    if (!recovery_.recovered && frames_table_) {
+        try {
+            framesFromSql(after_row, max, out);
+            return out;
+        } catch (const DamageError&) {
+            salvage(false);  // every row from its page, frames included
+            out.clear();
+        } catch (const LogReadError&) {
+            return out;  // not damage (a busy file): what was read; asked again later
+        }
+    }
+    framesFromPages(after_row, max, out);
+    return out;
+}
+
+void LogReader::framesFromSql(int64_t after_row, std::size_t max,
+                              std::vector<RecordedMocapFrame>& out) const {
+    Stmt s(db_,
+           "SELECT id, t_s, frame_number, source_t_s, latency_s, bodies FROM mocap_frames "
+           "WHERE id > ?1 ORDER BY id LIMIT ?2");
+    sqlite3_bind_int64(s.s, 1, after_row);
+    sqlite3_bind_int64(s.s, 2, static_cast<sqlite3_int64>(std::min<std::size_t>(max, INT32_MAX)));
+    while (s.step(db_)) {
+        std::optional<double> latency;
+        if (sqlite3_column_type(s.s, 4) != SQLITE_NULL) {
+            latency = sqlite3_column_double(s.s, 4);
+        }
+        RecordedMocapFrame f =
+            frameHead(sqlite3_column_double(s.s, 1), sqlite3_column_int64(s.s, 2),
+                      sqlite3_column_double(s.s, 3), latency);
+        f.row = sqlite3_column_int64(s.s, 0);
+        const auto* blob = static_cast<const unsigned char*>(sqlite3_column_blob(s.s, 5));
+        const auto bytes = static_cast<std::size_t>(sqlite3_column_bytes(s.s, 5));
+        auto bodies = decodeRecordedBodies({blob, blob == nullptr ? 0 : bytes});
+        if (!bodies) {
+            ++damaged_frames_;
+            continue;
+        }
+        f.bodies = std::move(*bodies);
+        if (!plausibleRecordedFrame(f)) {
+            ++damaged_frames_;
+            continue;
+        }
+        out.push_back(std::move(f));
+    }
+}
+
+void LogReader::framesFromPages(int64_t after_row, std::size_t max,
+                                std::vector<RecordedMocapFrame>& out) const {
+    if (!salvager_) {
+        return;
+    }
+    for (auto it = frame_at_.upper_bound(after_row); it != frame_at_.end() && out.size() < max;
+         ++it) {
+        const auto row = salvager_->row(it->second.first, it->second.second);
+        if (!row || row->values.size() != 6 || row->values[5].type != SalvagedValue::Type::Blob) {
+            ++damaged_frames_;
+            continue;
+        }
+        const auto& v = row->values;
+        std::optional<double> latency;
+        if (v[4].numeric()) {
+            latency = v[4].number();
+        }
+        RecordedMocapFrame f = frameHead(v[1].number(), v[2].i, v[3].number(), latency);
+        f.row = it->first;
+        const auto* bytes = reinterpret_cast<const unsigned char*>(v[5].bytes.data());
+        auto bodies = decodeRecordedBodies({bytes, v[5].bytes.size()});
+        if (!bodies || (f.bodies = std::move(*bodies), !plausibleRecordedFrame(f))) {
+            ++damaged_frames_;
+            continue;
+        }
+        out.push_back(std::move(f));
+    }
+}
+
+int64_t LogReader::damagedFramesSeen() const {
+    std::lock_guard lock(mutex_);
+    return damaged_frames_;
 }
 
 int64_t LogReader::damagedChunksSeen() const {

@@ -30,6 +30,8 @@
 #include <utility>
 #include <vector>
 
+#include "app/recorder/mocap_frames.hpp"
+
 struct sqlite3;
 
 namespace ns::rec {
@@ -42,7 +44,9 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-inline constexpr int kLogFormatVersion = 1;
+// The version this build writes, and the oldest one it reads (docs/log-format.md, "Versions").
+inline constexpr int kLogFormatVersion = 2;
+inline constexpr int kOldestLogFormatVersion = 1;
 
 // True when `path` is an SQLite file whose meta table has a format_version: a flight log of any
 // version, which a new recording may replace (`nanoswarm-sim --record`); anything else — a text
@@ -134,7 +138,8 @@ struct LogTimeRange {
 class LogReader {
 public:
     // Throws LogReadError with a clear message: missing file, not SQLite, not a nanoswarm log
-    // (no meta.format_version), or a version this build does not read.
+    // (no meta.format_version), or a version this build does not read (newer than
+    // kLogFormatVersion, older than kOldestLogFormatVersion).
     explicit LogReader(const std::string& path);
     ~LogReader();
     LogReader(const LogReader&) = delete;
@@ -166,6 +171,17 @@ public:
     // spans it), from the chunk rows; empty when no data follows. A walk over a time range
     // jumps over empty stretches with it instead of stepping through them.
     std::optional<double> nextDataTime(int channel_id, double t_s) const;
+
+    // --- raw motion-capture frames (table mocap_frames, mocap_frames.hpp; format 2) -----------
+    // None in a version-1 log or a nanoswarm-sim recording.
+    int64_t mocapFrameCount() const;
+    // Up to `max` frames whose row comes after `after_row` (0: from the first), in the order
+    // they arrived; `row` of the last one is where the next call goes on. A frame whose bodies
+    // blob is damaged, or whose times are impossible, is skipped and counted
+    // (damagedFramesSeen()). A damaged page is worked around as for chunks (the rows read from
+    // the pages).
+    std::vector<RecordedMocapFrame> mocapFrames(int64_t after_row, std::size_t max) const;
+    int64_t damagedFramesSeen() const;
 
     // Damaged chunks met so far by overview()/samples() (each counted once).
     int64_t damagedChunksSeen() const;
@@ -229,6 +245,11 @@ private:
     void loadChannels();
     void loadChannelRanges();  // each channel's first and last time, and the log's
     void loadEvents();
+    // mocapFrames() through SQLite (may throw the damage error) or from the salvaged rows.
+    void framesFromSql(int64_t after_row, std::size_t max,
+                       std::vector<RecordedMocapFrame>& out) const;
+    void framesFromPages(int64_t after_row, std::size_t max,
+                         std::vector<RecordedMocapFrame>& out) const;
 
     std::string path_;
     sqlite3* db_ = nullptr;
@@ -250,6 +271,10 @@ private:
     mutable std::vector<LogVehicle> salvaged_vehicles_;
     mutable std::vector<LogChannel> salvaged_channels_;
     mutable std::vector<LogEvent> salvaged_events_;
+    bool frames_table_ = false;  // the file has a mocap_frames table (SQLite could read it)
+    // A recovered file: where each mocap frame row was found (page, cell), by rowid.
+    mutable std::map<int64_t, std::pair<uint32_t, uint16_t>> frame_at_;
+    mutable int64_t damaged_frames_ = 0;
 };
 
 }  // namespace ns::rec

@@ -56,6 +56,9 @@ CREATE TABLE events   (id INTEGER PRIMARY KEY, t_s REAL NOT NULL, vehicle_id INT
 CREATE INDEX events_by_time ON events (t_s);
 CREATE TABLE params   (id INTEGER PRIMARY KEY, t_s REAL NOT NULL, vehicle_id INTEGER NOT NULL,
                        name TEXT NOT NULL, value REAL NOT NULL);
+CREATE TABLE mocap_frames (id INTEGER PRIMARY KEY, t_s REAL NOT NULL,
+                       frame_number INTEGER NOT NULL, source_t_s REAL NOT NULL, latency_s REAL,
+                       bodies BLOB NOT NULL);
 )sql";
 
 // Early commit: a burst this large is written before the interval is up, so a batch (and the
@@ -86,9 +89,11 @@ struct LogWriter::Db {
     sqlite3_stmt* ins_chunk = nullptr;
     sqlite3_stmt* ins_event = nullptr;
     sqlite3_stmt* ins_param = nullptr;
+    sqlite3_stmt* ins_frame = nullptr;
 
     ~Db() {
-        for (auto* s : {ins_vehicle, ins_channel, ins_meta, ins_chunk, ins_event, ins_param}) {
+        for (auto* s :
+             {ins_vehicle, ins_channel, ins_meta, ins_chunk, ins_event, ins_param, ins_frame}) {
             sqlite3_finalize(s);
         }
         sqlite3_close(db);
@@ -117,7 +122,7 @@ struct LogWriter::OpenChunk {
 
 bool LogWriter::Batch::empty() const {
     return vehicles.empty() && channels.empty() && meta.empty() && samples.empty() &&
-           events.empty() && params.empty();
+           events.empty() && params.empty() && frames.empty();
 }
 
 LogWriter::LogWriter(std::string path, WriterOptions options)
@@ -205,7 +210,10 @@ std::string LogWriter::openDb(const std::string& path, bool fresh) {
         !d.prepare("INSERT INTO events (t_s, vehicle_id, kind, text) VALUES (?,?,?,?)",
                    &d.ins_event) ||
         !d.prepare("INSERT INTO params (t_s, vehicle_id, name, value) VALUES (?,?,?,?)",
-                   &d.ins_param)) {
+                   &d.ins_param) ||
+        !d.prepare("INSERT INTO mocap_frames (t_s, frame_number, source_t_s, latency_s, bodies) "
+                   "VALUES (?,?,?,?,?)",
+                   &d.ins_frame)) {
         return d.message();
     }
     if (!fresh) {
@@ -214,7 +222,7 @@ std::string LogWriter::openDb(const std::string& path, bool fresh) {
     const double start = options_.start_unix_s.value_or(
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
     const std::pair<std::string, std::string> meta[] = {
-        {"format_version", "1"},
+        {"format_version", "2"},
         {"application", options_.application},
         {"source", options_.source},
         {"start_unix_s", formatDouble(start)},
@@ -393,6 +401,26 @@ void LogWriter::param(double t_s, int vehicle, std::string_view name, double val
     noteTime(t_s, lock);
 }
 
+void LogWriter::mocapFrame(RecordedMocapFrame frame) {
+    std::unique_lock lock(mutex_);
+    if (closed_) {
+        ++stats_.frames_dropped;
+        return;
+    }
+    if (!plausibleRecordedFrame(frame)) {
+        ++stats_.frames_rejected;
+        return;
+    }
+    // A frame holds a few bodies: the queue's bound counts it as that many samples' worth.
+    if (queue_.frames.size() * 8 >= options_.max_queued_samples) {
+        ++stats_.frames_dropped;
+        return;
+    }
+    const double t_s = frame.t_s;
+    queue_.frames.push_back(std::move(frame));
+    noteTime(t_s, lock);
+}
+
 void LogWriter::setMeta(std::string_view key, std::string_view value) {
     std::lock_guard lock(mutex_);
     if (!closed_) {
@@ -526,6 +554,7 @@ void LogWriter::writeBatch(Batch& batch, bool closeChunks) {
         std::lock_guard lock(mutex_);
         ++stats_.failed_commits;
         stats_.samples_dropped += batch.samples.size();
+        stats_.frames_dropped += batch.frames.size();
         return;
     }
     BatchTally tally;
@@ -549,7 +578,7 @@ bool LogWriter::writeBatchRows(Batch& batch, bool closeChunks, BatchTally& tally
             }
         }
     }
-    return writeEventsAndParams(batch) && d.exec("COMMIT");
+    return writeEventsAndParams(batch) && writeMocapFrames(batch) && d.exec("COMMIT");
 }
 
 bool LogWriter::writeDefinitions(const Batch& batch) {
@@ -673,6 +702,29 @@ bool LogWriter::writeEventsAndParams(const Batch& batch) {
     return true;
 }
 
+bool LogWriter::writeMocapFrames(const Batch& batch) {
+    Db& d = *db_;
+    for (const RecordedMocapFrame& f : batch.frames) {
+        const std::vector<unsigned char> blob = encodeRecordedBodies(f.bodies);
+        sqlite3_bind_double(d.ins_frame, 1, f.t_s);
+        sqlite3_bind_int64(d.ins_frame, 2, static_cast<sqlite3_int64>(f.frame_number));
+        sqlite3_bind_double(d.ins_frame, 3, f.source_t_s);
+        if (f.latency_s) {
+            sqlite3_bind_double(d.ins_frame, 4, *f.latency_s);
+        }
+        // A zero-length blob would be stored as one; an empty frame (no body) stays a frame.
+        sqlite3_bind_blob(d.ins_frame, 5, blob.data(), static_cast<int>(blob.size()),
+                          SQLITE_STATIC);
+        if (blob.empty()) {
+            sqlite3_bind_zeroblob(d.ins_frame, 5, 0);
+        }
+        if (!d.step(d.ins_frame)) {
+            return false;
+        }
+    }
+    return true;
+}
+
 void LogWriter::rollBackBatch(Batch& batch) {
     Db& d = *db_;
     const std::string failure = d.message();
@@ -702,8 +754,10 @@ void LogWriter::countBatch(const Batch& batch, bool ok, const BatchTally& tally)
         stats_.chunks_committed += tally.chunks;
         stats_.events_committed += batch.events.size();
         stats_.params_committed += batch.params.size();
+        stats_.frames_committed += batch.frames.size();
     } else {
         ++stats_.failed_commits;
+        stats_.frames_dropped += batch.frames.size();
         stats_.samples_dropped += batch.samples.size() - tally.rejected;
     }
 }

@@ -22,6 +22,8 @@
 #include <thread>
 #include <vector>
 
+#include "app/recorder/mocap_frames.hpp"
+
 namespace ns::rec {
 
 // Truth: the simulator's ground truth (nanoswarm-sim --record only).
@@ -72,6 +74,11 @@ struct WriterStats {
     uint64_t chunks_committed = 0;
     uint64_t events_committed = 0;
     uint64_t params_committed = 0;
+    // Raw mocap frames (mocapFrame()): committed; dropped (queue full, failed batch, after
+    // close); rejected (not plausibleRecordedFrame()).
+    uint64_t frames_committed = 0;
+    uint64_t frames_dropped = 0;
+    uint64_t frames_rejected = 0;
     uint64_t commits = 0;
     uint64_t failed_commits = 0;
 };
@@ -106,6 +113,9 @@ public:
     // link_up | mode | note (docs/log-format.md).
     void event(double t_s, int vehicle, std::string_view kind, std::string_view text = {});
     void param(double t_s, int vehicle, std::string_view name, double value);
+    // One raw motion-capture frame as the source gave it (table mocap_frames, mocap_frames.hpp),
+    // at its arrival time frame.t_s; frames are kept in the order they are handed in.
+    void mocapFrame(RecordedMocapFrame frame);
     void setMeta(std::string_view key, std::string_view value);
 
     // Blocks until everything queued so far is committed (tests, clean hand-over).
@@ -161,6 +171,7 @@ private:
         std::vector<SampleRec> samples;
         std::vector<EventRec> events;
         std::vector<ParamRec> params;
+        std::vector<RecordedMocapFrame> frames;
         bool empty() const;
     };
     struct OpenChunk;
@@ -179,6 +190,7 @@ private:
     bool appendSamples(std::vector<SampleRec>& samples, BatchTally& tally);
     bool emitChunk(int channel, OpenChunk& c, BatchTally& tally);
     bool writeEventsAndParams(const Batch& batch);
+    bool writeMocapFrames(const Batch& batch);
     void rollBackBatch(Batch& batch);
     void countBatch(const Batch& batch, bool ok, const BatchTally& tally);
     void fail(const std::string& what);

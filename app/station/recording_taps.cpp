@@ -18,6 +18,12 @@ void RecordingTaps::mocap(const MocapFrame& frame) const {
     }
 }
 
+void RecordingTaps::rawMocap(const MocapFrame& frame) const {
+    if (const auto h = current(); h && h->raw_mocap) {
+        h->raw_mocap(frame);
+    }
+}
+
 void RecordingTaps::param(const std::string& vehicle, const std::string& param,
                           double value) const {
     if (const auto h = current(); h && h->param) {

@@ -400,10 +400,13 @@ void StationEngine::attachMocap(MocapSource& source) {
 }
 
 void StationEngine::onMocapFrame(const MocapFrame& raw) {
+    taps_.rawMocap(raw);  // as the source gave it: what a replay plays back
     const MocapFrame frame = calibration_->calibrateFrame(raw);  // frame alignment, observers
     tracker_.update(frame);
     taps_.mocap(frame);
-    poses_->forward(frame);
+    if (!config_.poses_replayed) {
+        poses_->forward(frame);  // a recording never reaches a vehicle (docs/station.md)
+    }
 }
 
 // --- the tick

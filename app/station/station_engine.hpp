@@ -243,6 +243,12 @@ struct StationConfig {
     // calibration then only estimates what is left over.
     bool apply_marker_calibration = true;
     bool write_mass = true;  // roster `mass` -> veh.mass at connect
+    // The mocap is a recording played back (mocap_replay.hpp, `nanoswarm --mocap-replay`): no
+    // pose is forwarded to any vehicle, and every command that would dial, configure or fly one
+    // (connect, take-off, go-to, formation, manual, trajectories, parameters, calibration, step
+    // tests, reboot) is refused with "replay: poses are from a recording". E-stop, land and
+    // hover stay (they refuse by themselves when nothing flies).
+    bool poses_replayed = false;
 };
 
 class StationEngine {
@@ -431,6 +437,7 @@ private:
     // on the one vehicle it named, if it named one.
     CommandResult noteRefusal(CommandResult r, const std::vector<std::string>& names = {});
     CommandResult noteRefusal(CommandResult r, const std::string& vehicle);
+    static CommandResult replayRefusal();  // config_.poses_replayed: why nothing is done
     void onLinkState(StationVehicle& v, ns::radio::LinkState s, const std::string& reason);
     // The radio's state, or Lost when no ack came for link_silence_s.
     ns::radio::LinkState linkState(const StationVehicle& v, Nanos n) const;

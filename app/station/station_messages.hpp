@@ -175,7 +175,8 @@ struct SeparationConflict;
     X(ModeLinkLost, "link lost")                                                                   \
     X(ShapeGrid, "grid")                                                                           \
     X(ShapeCircle, "circle")                                                                       \
-    X(ShapeLine, "line")
+    X(ShapeLine, "line")                                                                           \
+    X(PosesReplayed, "replay: poses are from a recording; nothing is sent to the vehicles")
 
 enum class MessageId : uint16_t {
 #define NS_STATION_MESSAGE_ID(id, text) id,

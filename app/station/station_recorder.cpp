@@ -1,5 +1,7 @@
 #include "app/station/station_recorder.hpp"
 
+#include "app/station/mocap_replay.hpp"
+
 #include <QStandardPaths>
 #include <QString>
 
@@ -82,6 +84,7 @@ StationRecorder::StationRecorder(StationEngine& engine, RecorderConfig config)
         engine_.telemetry().subscribe([this](const TelemetryHub::Batch& b) { onTelemetry(b); });
     auto tap = std::make_shared<StationEngine::RecordingTap>();
     tap->mocap = [this](const MocapFrame& f) { onMocap(f); };
+    tap->raw_mocap = [this](const MocapFrame& f) { onRawMocap(f); };
     tap->param = [this](const std::string& v, const std::string& p, double x) { onParam(v, p, x); };
     engine_.setRecordingTap(std::move(tap));
 }
@@ -336,6 +339,13 @@ void StationRecorder::onMocap(const MocapFrame& frame) {
                 s.writer->channel(it->second, names[i], i < 3 ? "m" : "", ChannelKind::Mocap);
             s.writer->sample(ch, t_s, v[i]);
         }
+    }
+}
+
+void StationRecorder::onRawMocap(const MocapFrame& frame) {
+    std::lock_guard lock(mutex_);
+    if (session_) {
+        session_->writer->mocapFrame(recordedMocapFrame(frame, t(frame.received)));
     }
 }
 

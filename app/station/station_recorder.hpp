@@ -3,7 +3,8 @@
 // one flight log per recording (docs/recorder.md, docs/log-format.md) through ns::rec::LogWriter.
 //
 //   telemetry  every sample of the TelemetryHub (station time from the per-link clock map)
-//   mocap      every frame going to the vehicles (mocap.x/y/z, mocap.qw/qx/qy/qz = q_mv)
+//   mocap      every frame going to the vehicles (mocap.x/y/z, mocap.qw/qx/qy/qz = q_mv), and
+//              every raw frame as the source gave it, all bodies (table mocap_frames)
 //   setpoint   every setpoint streamed (setpoint.x/y/z, vx/vy/vz, ax/ay/az, yaw)
 //   gamepad    the sticks (gamepad.x/y/z/yaw) on the vehicle the manual pilot flies
 //   params     every value a vehicle confirmed after a write
@@ -94,6 +95,8 @@ private:
     double t(Nanos station) const;  // seconds since the recording started
     void onTelemetry(const TelemetryHub::Batch& batch);
     void onMocap(const MocapFrame& frame);
+    // Every frame as the source gave it (table mocap_frames): what a replay plays back.
+    void onRawMocap(const MocapFrame& frame);
     void onParam(const std::string& vehicle, const std::string& param, double value);
     void trackStatus(const VehicleStatus& s, VehicleTrack& track, double now_s, bool first);
     // The status's mocap figures as channels (mocap.age, .rate, .latency, .tracked), and a note

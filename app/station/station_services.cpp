@@ -23,15 +23,22 @@ CommandResult StationEngine::noteRefusal(CommandResult r, const std::string& veh
     return r;
 }
 
+// A replayed mocap stream (mocap_replay.hpp) must never fly, configure or even dial a vehicle:
+// every command that would put something on the air is refused, an e-stop still goes out.
+CommandResult StationEngine::replayRefusal() {
+    return CommandResult::fail(stationMessage(MessageId::PosesReplayed));
+}
+
 // --- connect sequencing
 // ---------------------------------------------------------------------------
 
 CommandResult StationEngine::connect(const std::vector<std::string>& names) {
-    return noteRefusal(connect_->connect(names), names);
+    return noteRefusal(config_.poses_replayed ? replayRefusal() : connect_->connect(names), names);
 }
 
 CommandResult StationEngine::refreshTocs(const std::string& vehicle) {
-    return noteRefusal(connect_->refreshTocs(vehicle), vehicle);
+    return noteRefusal(config_.poses_replayed ? replayRefusal() : connect_->refreshTocs(vehicle),
+                       vehicle);
 }
 
 // --- flight
@@ -39,7 +46,9 @@ CommandResult StationEngine::refreshTocs(const std::string& vehicle) {
 
 CommandResult StationEngine::takeoff(const std::vector<std::string>& names, float height_m,
                                      std::optional<double> duration_s) {
-    return noteRefusal(flight_->takeoff(names, height_m, duration_s), names);
+    return noteRefusal(
+        config_.poses_replayed ? replayRefusal() : flight_->takeoff(names, height_m, duration_s),
+        names);
 }
 
 CommandResult StationEngine::land(const std::vector<std::string>& names) {
@@ -52,13 +61,16 @@ CommandResult StationEngine::goTo(const std::vector<GoToTarget>& targets,
     for (const GoToTarget& g : targets) {
         names.push_back(g.vehicle);
     }
-    return noteRefusal(flight_->goTo(targets, duration_s), names);
+    return noteRefusal(
+        config_.poses_replayed ? replayRefusal() : flight_->goTo(targets, duration_s), names);
 }
 
 CommandResult StationEngine::formation(const std::vector<std::string>& names,
                                        const FormationSpec& spec,
                                        std::optional<double> duration_s) {
-    return noteRefusal(flight_->formation(names, spec, duration_s), names);
+    return noteRefusal(
+        config_.poses_replayed ? replayRefusal() : flight_->formation(names, spec, duration_s),
+        names);
 }
 
 CommandResult StationEngine::hover(const std::vector<std::string>& names) {
@@ -66,7 +78,7 @@ CommandResult StationEngine::hover(const std::vector<std::string>& names) {
 }
 
 CommandResult StationEngine::reboot(const std::vector<std::string>& names) {
-    return noteRefusal(connect_->reboot(names), names);
+    return noteRefusal(config_.poses_replayed ? replayRefusal() : connect_->reboot(names), names);
 }
 
 CommandResult StationEngine::emergencyStop(const std::vector<std::string>& names) {
@@ -74,7 +86,7 @@ CommandResult StationEngine::emergencyStop(const std::vector<std::string>& names
 }
 
 CommandResult StationEngine::startManual(const std::string& name) {
-    return noteRefusal(flight_->startManual(name), name);
+    return noteRefusal(config_.poses_replayed ? replayRefusal() : flight_->startManual(name), name);
 }
 
 CommandResult StationEngine::stopManual() {
@@ -102,12 +114,17 @@ ns::ManualPilot::Config StationEngine::manualPilotConfig() const {
 
 CommandResult StationEngine::setParam(const std::string& vehicle, const std::string& param,
                                       double value, ParamDone done) {
-    return noteRefusal(params_->setParam(vehicle, param, value, std::move(done)), vehicle);
+    return noteRefusal(config_.poses_replayed
+                           ? replayRefusal()
+                           : params_->setParam(vehicle, param, value, std::move(done)),
+                       vehicle);
 }
 
 CommandResult StationEngine::readParam(const std::string& vehicle, const std::string& param,
                                        ParamDone done) {
-    return noteRefusal(params_->readParam(vehicle, param, std::move(done)), vehicle);
+    return noteRefusal(config_.poses_replayed ? replayRefusal()
+                                              : params_->readParam(vehicle, param, std::move(done)),
+                       vehicle);
 }
 
 std::optional<ParamCatalog> StationEngine::paramCatalog(const std::string& vehicle) {
@@ -117,13 +134,18 @@ std::optional<ParamCatalog> StationEngine::paramCatalog(const std::string& vehic
 CommandResult StationEngine::readAllParams(const std::string& vehicle,
                                            std::function<void(std::size_t, std::size_t)> progress,
                                            std::function<void(std::size_t failed)> done) {
-    return noteRefusal(params_->readAllParams(vehicle, std::move(progress), std::move(done)),
+    return noteRefusal(config_.poses_replayed
+                           ? replayRefusal()
+                           : params_->readAllParams(vehicle, std::move(progress), std::move(done)),
                        vehicle);
 }
 
 CommandResult StationEngine::writeParam(const std::string& vehicle, const std::string& param,
                                         double value, ParamDone done) {
-    return noteRefusal(params_->writeParam(vehicle, param, value, std::move(done)), vehicle);
+    return noteRefusal(config_.poses_replayed
+                           ? replayRefusal()
+                           : params_->writeParam(vehicle, param, value, std::move(done)),
+                       vehicle);
 }
 
 void StationEngine::setParamUpdateHandler(ParamUpdateHandler handler) {
@@ -134,7 +156,9 @@ void StationEngine::setParamUpdateHandler(ParamUpdateHandler handler) {
 // ------------------------------------------------------------------------------------
 
 CommandResult StationEngine::stepTest(const StepTestRequest& request, StepTestDone done) {
-    return noteRefusal(steps_->start(request, std::move(done)), request.vehicle);
+    return noteRefusal(
+        config_.poses_replayed ? replayRefusal() : steps_->start(request, std::move(done)),
+        request.vehicle);
 }
 
 CommandResult StationEngine::cancelStepTest() {
@@ -151,8 +175,10 @@ bool StationEngine::stepTestRunning() const {
 CommandResult StationEngine::startExtraTelemetry(const std::vector<std::string>& names,
                                                  const std::vector<std::string>& variables,
                                                  uint16_t period_ms, TelemetryStarted done) {
-    return noteRefusal(
-        calibration_->startExtraTelemetry(names, variables, period_ms, std::move(done)), names);
+    return noteRefusal(config_.poses_replayed ? replayRefusal()
+                                              : calibration_->startExtraTelemetry(
+                                                    names, variables, period_ms, std::move(done)),
+                       names);
 }
 
 void StationEngine::stopExtraTelemetry(const std::vector<std::string>& names) {
@@ -161,11 +187,15 @@ void StationEngine::stopExtraTelemetry(const std::vector<std::string>& names) {
 
 CommandResult StationEngine::setMarkerCalibration(const std::string& vehicle, const ns::Quat& q_bm,
                                                   std::function<void(CommandResult)> done) {
-    return noteRefusal(calibration_->setMarkerCalibration(vehicle, q_bm, std::move(done)), vehicle);
+    return noteRefusal(config_.poses_replayed
+                           ? replayRefusal()
+                           : calibration_->setMarkerCalibration(vehicle, q_bm, std::move(done)),
+                       vehicle);
 }
 
 CommandResult StationEngine::flyCalibrationMotion(const std::vector<PlannedPath>& paths) {
-    return noteRefusal(calibration_->flyCalibrationMotion(paths));
+    return noteRefusal(config_.poses_replayed ? replayRefusal()
+                                              : calibration_->flyCalibrationMotion(paths));
 }
 
 Roster StationEngine::currentRoster() const {
@@ -212,12 +242,16 @@ TrajectoryCheckReport StationEngine::checkTrajectory(
 CommandResult StationEngine::uploadTrajectory(const std::vector<std::string>& names,
                                               TrajectoryProgress progress,
                                               TrajectoryUploaded done) {
-    return noteRefusal(trajectory_->upload(names, std::move(progress), std::move(done)), names);
+    return noteRefusal(config_.poses_replayed
+                           ? replayRefusal()
+                           : trajectory_->upload(names, std::move(progress), std::move(done)),
+                       names);
 }
 
 CommandResult StationEngine::startTrajectory(const std::vector<std::string>& names,
                                              const TrajectoryFlightOptions& how) {
-    return noteRefusal(trajectory_->start(names, how), names);
+    return noteRefusal(config_.poses_replayed ? replayRefusal() : trajectory_->start(names, how),
+                       names);
 }
 
 std::vector<TrajectoryVehicleUpload> StationEngine::trajectoryUploads() const {

@@ -5,7 +5,9 @@
 #include <QCoreApplication>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
+#include "app/recorder/log_reader.hpp"
 #include "app/ui/translator.hpp"
 #include "app/ui/viewer_cli.hpp"
 
@@ -27,6 +29,11 @@ const QString kNatNetLocal = QStringLiteral("natnet-local");
 const QString kNatNetUnicast = QStringLiteral("natnet-unicast");
 const QString kNatNetUp = QStringLiteral("natnet-up");
 const QStringList kNatNetOptions = {kNatNetServer, kNatNetLocal, kNatNetUnicast, kNatNetUp};
+// A recording's mocap frames played into the console (app/station/mocap_replay.hpp).
+const QString kMocapReplay = QStringLiteral("mocap-replay");
+const QString kReplaySpeed = QStringLiteral("replay-speed");
+constexpr double kMinReplaySpeed = 0.01;
+constexpr double kMaxReplaySpeed = 100.0;
 // viewer_cli.hpp's options that only mean something to --render.
 const QStringList kFigureOptions = {QStringLiteral("preset"),  QStringLiteral("out"),
                                     QStringLiteral("size"),    QStringLiteral("vehicles"),
@@ -115,6 +122,23 @@ void addNatNetOptions(QCommandLineParser& parser) {
              QStringLiteral("y|z"))});
 }
 
+void addReplayOptions(QCommandLineParser& parser) {
+    parser.addOptions(
+        {QCommandLineOption(
+             kMocapReplay,
+             QCoreApplication::translate(
+                 "ns::ui::ReplayOptions",
+                 "Replay the motion capture of a flight log into the console, at its recorded "
+                 "pace: the log's vehicles (or --roster's), no radio, nothing flies."),
+             QStringLiteral("LOG")),
+         QCommandLineOption(
+             kReplaySpeed,
+             QCoreApplication::translate("ns::ui::ReplayOptions",
+                                         "With --mocap-replay: times the recorded pace (0.01..100, "
+                                         "default 1)."),
+             QStringLiteral("X"))});
+}
+
 }  // namespace
 
 ConsoleCommandLine::ConsoleCommandLine() {
@@ -138,6 +162,7 @@ ConsoleCommandLine::ConsoleCommandLine() {
     after.setFlags(QCommandLineOption::HiddenFromHelp);
     parser_.addOptions({roster, sim, shot, after, languageOption()});
     addNatNetOptions(parser_);
+    addReplayOptions(parser_);
     addViewerOptions(parser_);
 }
 
@@ -180,7 +205,9 @@ bool ConsoleCommandLine::checkViewer() {
         }
     }
     if (render || !logs.isEmpty()) {
-        for (const QString& o : QStringList{kRoster, kSim, kScreenshot, kAfter} + kNatNetOptions) {
+        for (const QString& o :
+             QStringList{kRoster, kSim, kScreenshot, kAfter, kMocapReplay, kReplaySpeed} +
+                 kNatNetOptions) {
             if (parser_.isSet(o)) {
                 return refuse(
                     QStringLiteral("--%1 is for the live console; %2 opens no swarm")
@@ -214,7 +241,7 @@ bool ConsoleCommandLine::checkConsole() {
         }
         session_.roster = file.toStdString();
     }
-    if (!checkNatNet()) {
+    if (!checkNatNet() || !checkReplay()) {
         return false;
     }
     if (parser_.isSet(kAfter) && !parser_.isSet(kScreenshot)) {
@@ -264,6 +291,60 @@ bool ConsoleCommandLine::checkNatNet() {
         }
         session_.natnet_y_up = up == QStringLiteral("y");
     }
+    return true;
+}
+
+bool ConsoleCommandLine::checkReplay() {
+    if (!parser_.isSet(kMocapReplay)) {
+        return !parser_.isSet(kReplaySpeed) ||
+               refuse(QStringLiteral("--replay-speed only goes with --mocap-replay LOG"));
+    }
+    if (parser_.isSet(kSim)) {
+        return refuse(QStringLiteral(
+            "--mocap-replay and --sim exclude each other (a replay shows the recorded poses of "
+            "the log's vehicles; the simulated swarm makes its own)"));
+    }
+    for (const QString& o : kNatNetOptions) {
+        if (parser_.isSet(o)) {
+            return refuse(QStringLiteral("--%1 has no meaning with --mocap-replay (the poses come "
+                                         "from the log, not from Motive)")
+                              .arg(o));
+        }
+    }
+    if (parser_.isSet(kReplaySpeed)) {
+        bool ok = false;
+        const double x = parser_.value(kReplaySpeed).toDouble(&ok);
+        if (!ok || !std::isfinite(x) || x < kMinReplaySpeed || x > kMaxReplaySpeed) {
+            return refuse(QStringLiteral("--replay-speed wants 0.01..100, got '%1'")
+                              .arg(parser_.value(kReplaySpeed)));
+        }
+        session_.replay_speed = x;
+    }
+    return checkReplayLog(parser_.value(kMocapReplay));
+}
+
+// The log must exist, be a flight log this build reads and hold raw frames: a replay that could
+// only say "nothing to play" is refused before a window opens.
+bool ConsoleCommandLine::checkReplayLog(const QString& file) {
+    const std::string path = file.toStdString();
+    std::error_code ec;
+    if (file.isEmpty() || !std::filesystem::exists(path, ec)) {
+        return refuse(QStringLiteral("--mocap-replay: '%1' does not exist").arg(file));
+    }
+    if (!ns::rec::isFlightLog(path)) {
+        return refuse(QStringLiteral("--mocap-replay: '%1' is not a flight log").arg(file));
+    }
+    try {
+        const ns::rec::LogReader log(path);
+        if (log.mocapFrameCount() == 0) {
+            return refuse(QStringLiteral("--mocap-replay: '%1' holds no raw mocap frames "
+                                         "(recorded before log format 2, or by nanoswarm-sim)")
+                              .arg(file));
+        }
+    } catch (const ns::rec::LogReadError& e) {
+        return refuse(QStringLiteral("--mocap-replay: %1").arg(QString::fromStdString(e.what())));
+    }
+    session_.mocap_replay = path;
     return true;
 }
 

@@ -4,6 +4,7 @@
 //   nanoswarm [--sim N | --roster FILE] [--lang CODE]   the console (default: 4 simulated)
 //             [--natnet-server ADDR] [--natnet-local ADDR] [--natnet-unicast] [--natnet-up y|z]
 //                                                        with --roster: the Motive PC
+//             [--mocap-replay LOG [--replay-speed X]]    a recording's mocap, nothing flies
 //   nanoswarm LOGFILE                                    the log viewer alone
 //   nanoswarm --render LOGFILE --out FIG.png [...]       a figure, headless (viewer_cli.hpp)
 //   nanoswarm --help | --version
@@ -13,9 +14,10 @@
 // on stderr and exit status 2 (kUsageExitCode): options the program does not know, a value
 // that is not a whole number in range (--sim 1..32), options that contradict each other
 // (--roster and --sim; a LOGFILE or --render with console options; figure options without
-// --render), an option given twice, and more than one LOGFILE. Before, the odd one out was
-// dropped silently: `nanoswarm a.nslog b.nslog` opened the live console, `--roster X --sim 2`
-// flew two simulated vehicles.
+// --render; --mocap-replay with --sim or a --natnet-* option), an option given twice, more than
+// one LOGFILE, and a --mocap-replay LOG that is missing, no flight log or holds no raw frames.
+// Before, the odd one out was dropped silently: `nanoswarm a.nslog b.nslog` opened the live
+// console, `--roster X --sim 2` flew two simulated vehicles.
 #include <QCommandLineParser>
 #include <QString>
 #include <QStringList>
@@ -56,6 +58,8 @@ private:
     bool checkViewer();
     bool checkConsole();
     bool checkNatNet();
+    bool checkReplay();
+    bool checkReplayLog(const QString& file);
 
     QCommandLineParser parser_;
     QString error_;

@@ -9,7 +9,9 @@
 #include <mutex>
 #include <set>
 
+#include "app/recorder/log_reader.hpp"
 #include "app/sim/serve_engine.hpp"
+#include "app/station/mocap_replay.hpp"
 #include "app/station/natnet_client.hpp"
 #include "app/station/roster.hpp"
 #include "app/station/vrpn_client.hpp"
@@ -130,6 +132,10 @@ ConsoleSession::ConsoleSession(SessionOptions options) : options_(std::move(opti
     if (options_.telemetry_variables.empty() && options_.plot_telemetry) {
         options_.telemetry_variables = presetTelemetryVariables();
     }
+    if (!options_.mocap_replay.empty()) {
+        openReplay();
+        return;
+    }
     if (options_.roster.empty()) {
         openSimulated(std::clamp(options_.sim_vehicles, 1, 32), {});
         return;
@@ -177,6 +183,8 @@ ConsoleSession::ConsoleSession(SessionOptions options) : options_(std::move(opti
     // the simulator meanwhile, under their roster names, so the operator can still rehearse.
     station_.reset();
     mocap_.reset();
+    roster_.reset();
+    mocap_settings_.reset();
     std::vector<std::string> names;
     for (const auto* v : roster->enabled()) {
         names.push_back(v->name);
@@ -298,13 +306,15 @@ ns::station::MocapSettings natNetSettings(const ns::station::Roster& roster,
 namespace {
 
 // The roster's motion capture: VRPN (docs/mocap-vrpn.md) when its section says `type: vrpn`,
-// else NatNet; either is a MocapSource, so the station does not care which.
+// else NatNet with `settings`; either is a MocapSource, so the station does not care which.
 std::unique_ptr<ns::station::MocapSource> mocapFor(const ns::station::Roster& roster,
-                                                   const SessionOptions& options) {
-    if (roster.mocap && roster.mocap->type == "vrpn") {
-        return std::make_unique<ns::station::VrpnClient>(ns::station::vrpnConfig(roster));
+                                                   const ns::station::MocapSettings& settings) {
+    if (settings.type == "vrpn") {
+        ns::station::Roster r = roster;
+        r.mocap = settings;
+        return std::make_unique<ns::station::VrpnClient>(ns::station::vrpnConfig(r));
     }
-    ns::station::NatNetClientConfig nc = ns::station::natNetConfig(natNetSettings(roster, options));
+    ns::station::NatNetClientConfig nc = ns::station::natNetConfig(settings);
     for (const auto* v : roster.enabled()) {
         if (!v->rigid_body.empty()) {
             nc.rigid_bodies.push_back({v->rigid_body, v->mocap_id});
@@ -337,7 +347,11 @@ void ConsoleSession::openReal(const ns::station::Roster& roster) {
         c.dongles.push_back(ns::radio::CrazyradioUsb::open(static_cast<unsigned>(k)));
     }
     station_ = std::make_unique<ns::station::Station>(c);
-    mocap_ = mocapFor(roster, options_);
+    roster_ = roster;
+    // The command line's --natnet-* options are NatNet's; a VRPN section is taken as it is.
+    const bool vrpn = roster.mocap && roster.mocap->type == "vrpn";
+    mocap_settings_ = vrpn ? *roster.mocap : natNetSettings(roster, options_);
+    mocap_ = mocapFor(roster, *mocap_settings_);
     station_->attachMocap(*mocap_);
     try {
         mocap_->start();
@@ -351,6 +365,87 @@ void ConsoleSession::openReal(const ns::station::Roster& roster) {
     description_ =
         sessionText(QT_TRANSLATE_NOOP("ns::ui::ConsoleSession", "%1, %2 vehicles"),
                     {options_.roster.filename().string(), std::to_string(roster.enabled().size())});
+}
+
+std::filesystem::path ConsoleSession::rosterFile() const {
+    return roster_ ? options_.roster : std::filesystem::path();
+}
+
+std::string ConsoleSession::restartMocap(const ns::station::MocapSettings& settings) {
+    if (!roster_ || !station_ || stopped_) {
+        return sessionText(QT_TRANSLATE_NOOP("ns::ui::ConsoleSession",
+                                             "Only a real swarm's motion capture can be changed."),
+                           {});
+    }
+    if (mocap_) {
+        mocap_->stop();  // its thread is gone before the next source talks to the station
+    }
+    mocap_settings_ = settings;
+    roster_->mocap = settings;
+    mocap_ = mocapFor(*roster_, settings);
+    station_->attachMocap(*mocap_);
+    try {
+        mocap_->start();
+    } catch (const std::exception& e) {
+        return sessionText(
+            QT_TRANSLATE_NOOP("ns::ui::ConsoleSession", "Motion capture (%1) is not running: %2"),
+            {mocap_->name(), e.what()});
+    }
+    return {};
+}
+
+ns::station::Roster ConsoleSession::replayRoster() const {
+    if (!options_.roster.empty()) {
+        return ns::station::loadRoster(options_.roster);
+    }
+    const ns::rec::LogReader log(options_.mocap_replay.string());
+    return ns::station::rosterOfLog(log);
+}
+
+// No radio is opened: the vehicles' links go to an emulated dongle on an air nobody listens
+// on, the engine forwards no pose (StationConfig::poses_replayed) and refuses every command
+// that would reach a vehicle, so a recording can never fly anything.
+void ConsoleSession::openReplay() {
+    ns::station::Roster roster;
+    try {
+        roster = replayRoster();
+    } catch (const std::exception& e) {
+        problem_ = sessionText(QT_TRANSLATE_NOOP("ns::ui::ConsoleSession",
+                                                 "Cannot replay %1: %2\nRunning the built-in "
+                                                 "simulated swarm instead."),
+                               {options_.mocap_replay.string(), e.what()});
+        openSimulated(std::clamp(options_.sim_vehicles, 1, 32), {});
+        return;
+    }
+    ns::station::StationConfig c = baseConfig();
+    c.roster = roster;
+    c.poses_replayed = true;
+    ns::radio::EmulatedDongleConfig dc;
+    dc.real_time = true;
+    c.dongles = {std::make_shared<ns::radio::EmulatedDongle>(
+        std::make_shared<ns::radio::EmulatedAir>(), dc)};
+    station_ = std::make_unique<ns::station::Station>(c);
+    ns::station::ReplayConfig rc;
+    rc.log = options_.mocap_replay;
+    rc.speed = options_.replay_speed;
+    mocap_ = std::make_unique<ns::station::ReplayMocapSource>(rc);
+    station_->attachMocap(*mocap_);
+    const std::string log_name = options_.mocap_replay.filename().string();
+    problem_ = sessionText(QT_TRANSLATE_NOOP("ns::ui::ConsoleSession",
+                                             "Replaying the motion capture of %1: the poses are "
+                                             "from a recording. No radio is open, nothing is "
+                                             "sent to the vehicles, and take-off is refused."),
+                           {log_name});
+    try {
+        mocap_->start();
+    } catch (const std::exception& e) {
+        problem_ += "\n" + std::string(e.what());
+    }
+    station_->start();
+    description_ =
+        sessionText(QT_TRANSLATE_NOOP("ns::ui::ConsoleSession",
+                                      "replay of %1, %2 vehicles (poses from a recording)"),
+                    {log_name, std::to_string(roster.enabled().size())});
 }
 
 void ConsoleSession::armEstopProbe() {

@@ -47,6 +47,11 @@ struct SessionOptions {
     std::optional<std::string> natnet_local;
     bool natnet_unicast = false;
     std::optional<bool> natnet_y_up;
+    // --mocap-replay LOG: the recording's raw mocap frames instead of a live source
+    // (app/station/mocap_replay.hpp), at replay_speed times the recorded pace; the vehicles are
+    // the roster's, else the log's. No radio is opened and no pose reaches a vehicle.
+    std::filesystem::path mocap_replay;
+    double replay_speed = 1.0;
 };
 
 // The Motive PC's settings for a real swarm: the roster's section (or its defaults), then the
@@ -66,6 +71,17 @@ public:
     ns::sim::ServeEngine* simulator() { return sim_.get(); }
     ns::radio::EmulatedDongle* emulatedDongle() { return emulated_.get(); }
     ns::station::MocapSource* mocap() { return mocap_.get(); }
+    // A recording plays the poses (--mocap-replay): nothing flies.
+    bool replaying() const { return !options_.mocap_replay.empty() && !sim_; }
+    // The live motion capture's settings (a real swarm; nothing for the simulated swarm or a
+    // replay): the roster's section with the command line's overrides, or the last restart's.
+    std::optional<ns::station::MocapSettings> mocapSettings() const { return mocap_settings_; }
+    // The roster file the real swarm was loaded from (empty otherwise).
+    std::filesystem::path rosterFile() const;
+    // Stops the running mocap source and starts one with `settings` (NatNet or VRPN by its
+    // type) for the same vehicles. Empty on success, else why it did not start (the new source
+    // stays attached, stopped, and says so in its stats). A real swarm only.
+    std::string restartMocap(const ns::station::MocapSettings& settings);
     // "built-in simulated swarm, 4 vehicles" / "crazyflies.yaml, 6 vehicles"
     const std::string& description() const { return description_; }
     // Empty, or what went wrong while opening and what is running instead (operator-facing).
@@ -83,12 +99,17 @@ private:
     ns::station::StationConfig baseConfig() const;
     void openSimulated(int vehicles, const std::vector<std::string>& names);
     void openReal(const ns::station::Roster& roster);
+    void openReplay();
+    // The roster a replay shows: the --roster file's, else the log's vehicles.
+    ns::station::Roster replayRoster() const;
 
     SessionOptions options_;
     std::unique_ptr<ns::sim::ServeEngine> sim_;
     std::shared_ptr<ns::radio::EmulatedDongle> emulated_;
     std::shared_ptr<EstopSniffer> sniffer_;
     std::unique_ptr<ns::station::MocapSource> mocap_;
+    std::optional<ns::station::Roster> roster_;  // a real swarm's, for restartMocap()
+    std::optional<ns::station::MocapSettings> mocap_settings_;
     std::unique_ptr<ns::station::Station> station_;
     std::string description_;
     std::string problem_;

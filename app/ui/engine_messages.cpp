@@ -165,6 +165,7 @@ constexpr EngineMessageRow kEngineMessages[] = {
     {MessageId::ShapeGrid, QT_TRANSLATE_NOOP("EngineMessage", "grid")},
     {MessageId::ShapeCircle, QT_TRANSLATE_NOOP("EngineMessage", "circle")},
     {MessageId::ShapeLine, QT_TRANSLATE_NOOP("EngineMessage", "line")},
+    {MessageId::PosesReplayed, QT_TRANSLATE_NOOP("EngineMessage", "replay: poses are from a recording; nothing is sent to the vehicles")},
 };
 // clang-format on
 

@@ -5,6 +5,7 @@
 #include "app/ui/language_menu.hpp"
 #include "app/ui/log_viewer_window.hpp"
 #include "app/ui/main_window.hpp"
+#include "app/ui/mocap_settings_dialog.hpp"
 #include "app/ui/recorder_controls.hpp"
 #include "app/ui/roster_editor.hpp"
 #include "app/ui/sim_faults_menu.hpp"
@@ -24,6 +25,7 @@ void installPanels([[maybe_unused]] MainWindow& window) {
     installTrajectoryDock(window);
     installLanguageMenu(window);
     installSimFaultsMenu(window);
+    installMocapSettings(window);
 }
 
 }  // namespace ns::ui

@@ -417,6 +417,9 @@ void MainWindow::updateWarnings() {
              ms.last_error.find("no frames") != std::string::npos)) {
             warn << QString::fromStdString(ms.last_error);  // natnet_client.hpp: names the PC
         }
+        if (ms.last_error.rfind("replay: ", 0) == 0) {
+            warn << QString::fromStdString(ms.last_error);  // mocap_replay.hpp: the end of it
+        }
     }
     if (!last_.empty() && mocapRate_hz < 50.0) {
         warn << tr("mocap %1 Hz (expected ≥ 50)").arg(mocapRate_hz, 0, 'f', 0);

@@ -1,13 +1,15 @@
 // Space and Esc are the E-STOP wherever the focus is (app/ui/estop_keys.hpp): in every dock of
 // the console, in the Go-to dialog's spin boxes, in the roster editor's table and cell editor,
 // in the modal file dialog it opens, in the parameter browser's filter and the tuning dock's spin
-// boxes. Each key press puts one e-stop broadcast on the emulated air, and no widget acts on the
-// key as well: no text gets a space, no dialog is accepted or closed, no default button fires.
+// boxes, in the motion-capture settings' fields and buttons. Each key press puts one e-stop
+// broadcast on the emulated air, and no widget acts on the key as well: no text gets a space, no
+// dialog is accepted or closed, no default button fires.
 #include <gtest/gtest.h>
 
 #include <QAbstractButton>
 #include <QAbstractItemView>
 #include <QAbstractSpinBox>
+#include <QAction>
 #include <QApplication>
 #include <QDialog>
 #include <QDockWidget>
@@ -22,6 +24,7 @@
 #include <vector>
 
 #include "app/ui/main_window.hpp"
+#include "app/ui/mocap_settings_dialog.hpp"
 #include "app/ui/roster_editor.hpp"
 #include "app/ui/roster_table_model.hpp"
 #include "console_fixture.hpp"
@@ -228,6 +231,39 @@ TEST(EStopEverywhere, TheRosterEditorAndItsModalFileDialogStopOnSpaceAndEsc) {
     });
     editor->openDialog();
     EXPECT_TRUE(seen_dialog) << "the file dialog did not open";
+}
+
+TEST(EStopEverywhere, TheMotionCaptureDialogStopsOnSpaceAndEscAndStaysOpen) {
+    Console c(2);
+    ASSERT_TRUE(c.waitReady()) << c.describe();
+    EStopProbe probe(c);
+    auto* dlg =
+        c.window->findChild<ns::ui::MocapSettingsDialog*>(QStringLiteral("mocapSettingsDialog"));
+    ASSERT_NE(dlg, nullptr);
+    auto* open = c.window->findChild<QAction*>(QStringLiteral("mocapSettingsAction"));
+    ASSERT_NE(open, nullptr) << "no Tools > Motion capture...";
+    open->trigger();
+    ASSERT_TRUE(waitFor([&] { return dlg->isVisible(); }, 1000));
+    int closed = 0;
+    QObject::connect(dlg, &QDialog::finished, [&] { ++closed; });
+    auto* edit = firstShown<QLineEdit>(dlg);
+    ASSERT_NE(edit, nullptr);
+    const QString text = edit->text();
+    probe.both(edit, "mocap settings line edit");
+    EXPECT_EQ(edit->text(), text);
+    auto* spin = firstShown<QAbstractSpinBox>(dlg);
+    ASSERT_NE(spin, nullptr);
+    const QString value = spin->text();
+    probe.both(spin, "mocap settings spin box");
+    EXPECT_EQ(spin->text(), value);
+    for (QAbstractButton* b : dlg->findChildren<QAbstractButton*>()) {
+        if (b->isVisible() && b->isEnabled()) {
+            probe.both(b, "mocap settings button " + b->text().toStdString());
+        }
+    }
+    EXPECT_TRUE(dlg->isVisible()) << "Space or Esc closed the motion-capture dialog";
+    EXPECT_EQ(closed, 0);
+    dlg->reject();
 }
 
 }  // namespace

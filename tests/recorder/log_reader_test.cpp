@@ -212,11 +212,12 @@ TEST(LogReader, RefusesFilesThatAreNotLogsWithAClearMessage) {
     EXPECT_NE(errorOf(noversion).find("no format_version"), std::string::npos)
         << errorOf(noversion);
 
-    const auto v2 = tempPath("v2");
-    { FixtureLog log(v2, false, "2"); }
-    EXPECT_NE(errorOf(v2).find("version 2"), std::string::npos) << errorOf(v2);
+    // A version newer than this build writes (docs/log-format.md, "Versions").
+    const auto v3 = tempPath("v3");
+    { FixtureLog log(v3, false, "3"); }
+    EXPECT_NE(errorOf(v3).find("version 3"), std::string::npos) << errorOf(v3);
 
-    for (const auto& p : {text, garbage, empty, noversion, v2}) {
+    for (const auto& p : {text, garbage, empty, noversion, v3}) {
         std::filesystem::remove(p);
     }
 }

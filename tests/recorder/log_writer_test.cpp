@@ -73,7 +73,7 @@ TEST(LogWriter, RoundTripOfSamplesEventsParamsAndMeta) {
     }
     LogDb db(path);
     EXPECT_EQ(db.scalar("PRAGMA journal_mode"), "wal");
-    EXPECT_EQ(db.scalar("SELECT value FROM meta WHERE key='format_version'"), "1");
+    EXPECT_EQ(db.scalar("SELECT value FROM meta WHERE key='format_version'"), "2");
     EXPECT_EQ(db.scalar("SELECT value FROM meta WHERE key='source'"), "sim");
     EXPECT_EQ(db.scalar("SELECT value FROM meta WHERE key='scenario'"), "hover");
     EXPECT_DOUBLE_EQ(std::stod(db.scalar("SELECT value FROM meta WHERE key='start_unix_s'")),
@@ -250,7 +250,7 @@ TEST(LogWriter, FullDiskIsReportedAndWhatWasCommittedStays) {
     w->close();
     LogDb db(path);
     EXPECT_GE(std::stoi(db.scalar("SELECT sum(n) FROM chunks")), 100);
-    EXPECT_EQ(db.scalar("SELECT value FROM meta WHERE key='format_version'"), "1");
+    EXPECT_EQ(db.scalar("SELECT value FROM meta WHERE key='format_version'"), "2");
 }
 
 TEST(LogWriter, FullQueueDropsInsteadOfGrowing) {

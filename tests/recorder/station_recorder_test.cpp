@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 
@@ -219,4 +220,44 @@ TEST(StationRecorder, UnwritableFolderIsReportedAndNothingBreaks) {
     ASSERT_TRUE(r.connectAndTakeOff(0.4f, &why)) << why;  // auto-record fails quietly
     EXPECT_FALSE(rec.info().recording);
     EXPECT_FALSE(rec.info().error.empty());
+}
+
+// The raw stream (table mocap_frames): every frame as the source gave it, with bodies no vehicle
+// has and bodies the cameras lost, which the per-vehicle mocap channels leave out.
+TEST(StationRecorder, RecordsEveryRawMocapFrameWithUnknownAndUntrackedBodies) {
+    rectest::TempDir dir;
+    rig::Options o;
+    o.vehicles = 1;
+    rig::ServeRig r(o);
+    ns::station::RecorderConfig rc;
+    rc.folder = dir.path() / "recordings";
+    rc.auto_record = false;
+    ns::station::StationRecorder rec(*r.station, rc);
+    ASSERT_TRUE(rec.start()) << rec.info().error;
+    ns::station::MocapFrame f;
+    f.frame_number = 424242;
+    f.timestamp_s = 77.25;
+    f.received = r.station->now();
+    ns::station::RigidBodyPose stranger;
+    stranger.id = 200;  // no vehicle's
+    stranger.position_m = ns::Vec3(3.0f, 2.0f, 1.0f);
+    ns::station::RigidBodyPose lost;
+    lost.id = r.station->config().roster.vehicles[0].mocap_id;
+    lost.tracked = false;
+    f.bodies = {stranger, lost};
+    r.station->onMocapFrame(f);
+    rec.stop();
+    rec.waitClosed();
+    const ns::rec::LogReader log(rec.info().file);
+    std::vector<ns::rec::RecordedMocapFrame> frames = log.mocapFrames(0, 1u << 20);
+    const auto it = std::find_if(frames.begin(), frames.end(),
+                                 [](const auto& x) { return x.frame_number == 424242u; });
+    ASSERT_NE(it, frames.end()) << frames.size() << " frames, not the one sent";
+    EXPECT_DOUBLE_EQ(it->source_t_s, 77.25);
+    EXPECT_FALSE(it->latency_s.has_value());
+    ASSERT_EQ(it->bodies.size(), 2u);
+    EXPECT_EQ(it->bodies[0].id, 200);
+    EXPECT_TRUE(it->bodies[0].tracked);
+    EXPECT_EQ(it->bodies[0].position_m[0], 3.0f);
+    EXPECT_FALSE(it->bodies[1].tracked);
 }
