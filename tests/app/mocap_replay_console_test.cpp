@@ -3,14 +3,22 @@
 // log holds every raw frame, the untracked ones too; replayed into the console
 // (--mocap-replay) the same frames arrive in order with the same poses and tracked flags at
 // the recorded pace, nothing may take off, and the end of the recording shows.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <QLabel>
+#include <array>
 #include <chrono>
+#include <fstream>
 #include <mutex>
 #include <vector>
 
 #include "app/recorder/log_reader.hpp"
+#include "app/recorder/log_writer.hpp"
 #include "app/sim/serve_engine.hpp"
 #include "app/station/station_recorder.hpp"
 #include "console_fixture.hpp"
@@ -150,4 +158,81 @@ TEST(MocapReplayConsole, ARecordedOcclusionReplaysFrameForFrameAtItsPaceAndFlies
     }
     std::printf("replayed %zu frames, worst pace error %.1f ms\n", seen.size(), worst_s * 1e3);
     EXPECT_LT(worst_s, 0.1);
+}
+
+namespace {
+
+// A vehicle that listens: a UDP socket on 127.0.0.1, port of the kernel's choosing.
+struct ListeningVehicle {
+    ListeningVehicle() {
+        fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+        sockaddr_in sa{};
+        sa.sin_family = AF_INET;
+        ::inet_pton(AF_INET, "127.0.0.1", &sa.sin_addr);
+        ::bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa);
+        socklen_t len = sizeof sa;
+        ::getsockname(fd, reinterpret_cast<sockaddr*>(&sa), &len);
+        port = ntohs(sa.sin_port);
+    }
+    ~ListeningVehicle() { ::close(fd); }
+    ListeningVehicle(const ListeningVehicle&) = delete;
+    ListeningVehicle& operator=(const ListeningVehicle&) = delete;
+    int datagrams() const {
+        int n = 0;
+        pollfd p{fd, POLLIN, 0};
+        std::array<char, 256> buf{};
+        while (::poll(&p, 1, 0) == 1 && ::recv(fd, buf.data(), buf.size(), 0) > 0) {
+            ++n;
+        }
+        return n;
+    }
+    int fd = -1;
+    uint16_t port = 0;
+};
+
+}  // namespace
+
+// With --roster, a replay shows the roster's vehicles, and still nothing reaches them: a udp://
+// vehicle (the simulator's, or a real one behind a bridge) gets not one datagram, whatever the
+// operator asks for.
+TEST(MocapReplayConsole, TheRostersVehiclesGetNothingWhileTheirPosesAreReplayed) {
+    const console::TempDir dir;
+    const ListeningVehicle vehicle;
+    const auto roster = dir.path / "lab.yaml";
+    std::ofstream(roster) << "robots:\n  cf7:\n    uri: udp://127.0.0.1:" << vehicle.port
+                          << "\n    mocap_id: 7\n    initial_position: [0, 0, 0]\n";
+    const auto log = dir.path / "flight.nslog";
+    {
+        auto w = ns::rec::LogWriter::create(log.string(), {});
+        w->addVehicle({"cf7", "", 7});
+        for (int n = 0; n < 100; ++n) {
+            ns::rec::RecordedMocapFrame f;
+            f.t_s = 0.01 * n;
+            f.frame_number = static_cast<uint64_t>(n + 1);
+            f.bodies.resize(1);
+            f.bodies[0].id = 7;
+            f.bodies[0].tracked = true;
+            f.bodies[0].position_m[2] = 0.5f;
+            w->mocapFrame(f);
+        }
+        w->close();
+    }
+    ns::ui::SessionOptions o = console::Console::options(1);
+    o.mocap_replay = log;
+    o.roster = roster;
+    console::Console c(o);
+    ASSERT_TRUE(c.session().replaying());
+    EXPECT_TRUE(waitFor(
+        [&] {
+            const auto s = c.window->station().engine().status("cf7");
+            return s && s->has_pose && std::abs(s->position_m.z() - 0.5f) < 1e-4f;
+        },
+        2000))
+        << "the replayed pose does not reach the station";
+    c.window->connectTargets();
+    c.window->takeoffTargets();
+    EXPECT_FALSE(
+        c.window->station().goTo({{"cf7", ns::Vec3(0.0f, 0.0f, 1.0f), std::nullopt}}).get().ok);
+    QTest::qWait(1500);
+    EXPECT_EQ(vehicle.datagrams(), 0) << "a replay sent something to a vehicle";
 }

@@ -149,7 +149,7 @@ TEST(MocapSettingsDialog, ApplyRestartsTheSourceAndFramesArrive) {
     EXPECT_TRUE(arrived) << source->stats().last_error;
     EXPECT_TRUE(waitFor(
         [&] {
-            const auto s = lab.c.window->station().status("cf1");
+            const auto s = lab.c.window->station().engine().status("cf1");
             return s && s->has_pose && std::abs(s->position_m.z() - 0.25f) < 1e-4f;
         },
         2000))

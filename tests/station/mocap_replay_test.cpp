@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 #include <thread>
@@ -153,4 +154,33 @@ TEST(MocapReplay, StoppingMidWayEndsAtOnce) {
     EXPECT_FALSE(src.running());
     EXPECT_FALSE(src.finished());
     EXPECT_LT(src.framesReplayed(), static_cast<uint64_t>(kFrames));
+}
+
+// StationConfig::poses_replayed: every command that would reach a vehicle is refused with the
+// replay's reason and noted as a refusal; an e-stop is not refused.
+TEST(MocapReplay, AReplayingEngineRefusesToDialConfigureOrFlyAnyVehicle) {
+    rig::Options o;
+    o.vehicles = 2;
+    o.station = [](ns::station::StationConfig& c) { c.poses_replayed = true; };
+    rig::ServeRig r(o);
+    const std::string why = "replay: poses are from a recording";
+    const auto refused = [&](const ns::station::CommandResult& res, const char* what) {
+        EXPECT_FALSE(res.ok) << what;
+        EXPECT_EQ(res.message.rfind(why, 0), 0u) << what << ": " << res.message;
+    };
+    refused(r.station->connect(), "connect");
+    refused(r.station->takeoff({}, 0.5f), "take-off");
+    refused(r.station->goTo({{"cf1", ns::Vec3(0.0f, 0.0f, 1.0f), std::nullopt}}), "go-to");
+    refused(r.station->formation({}, {}), "formation");
+    refused(r.station->startManual("cf1"), "manual");
+    refused(r.station->reboot(), "reboot");
+    refused(r.station->setParam("cf1", "posCtl.kp", 1.0), "parameter write");
+    refused(r.station->startTrajectory({}, {}), "trajectory");
+    EXPECT_TRUE(r.station->emergencyStop().ok);
+    const auto events = r.station->events();
+    EXPECT_TRUE(std::any_of(events.begin(), events.end(), [&](const auto& e) {
+        return e.kind == ns::station::StationEventKind::Refusal && e.text.rfind(why, 0) == 0;
+    }));
+    r.run(500ms);
+    EXPECT_TRUE(r.all([](const auto& s) { return !s.connect.ready(); }));
 }
