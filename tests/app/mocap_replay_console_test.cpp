@@ -35,6 +35,7 @@ struct Arrival {
 
 // Records ~3 s of a two-vehicle hover with cf1 occluded for 0.5 s; returns the log's path.
 std::filesystem::path recordOccludedFlight(const std::filesystem::path& folder) {
+    console::app();  // the station's thread and timers need the application object
     ns::ui::ConsoleSession session(console::Console::options(2));
     const auto ready = [&] {
         const auto st = session.station().status();
