@@ -342,6 +342,11 @@ void MocapSettingsDialog::showEvent(QShowEvent* event) {
     refreshStatus();
 }
 
+void MocapSettingsDialog::hideEvent(QHideEvent* event) {
+    poll_.stop();
+    QDialog::hideEvent(event);
+}
+
 void installMocapSettings(MainWindow& window) {
     auto* dialog = new MocapSettingsDialog(window.session(), &window);
     dialog->setObjectName(QStringLiteral("mocapSettingsDialog"));

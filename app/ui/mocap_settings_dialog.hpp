@@ -56,6 +56,7 @@ public Q_SLOTS:
 
 protected:
     void showEvent(QShowEvent* event) override;
+    void hideEvent(QHideEvent* event) override;  // no status polling while nobody looks
 
 private:
     void buildFields();
