@@ -3879,4 +3879,23 @@ Stattdessen läuft der eingebaute simulierte Schwarm.</translation>
         <translation>&amp;Motion Capture…</translation>
     </message>
 </context>
+<context>
+    <name>ns::ui::MainWindow</name>
+    <message>
+        <source>no vehicle for a go-to</source>
+        <translation>kein Fahrzeug für eine Zielbewegung</translation>
+    </message>
+    <message>
+        <source>Commands go to: all %1</source>
+        <translation>Befehle gehen an: alle %1</translation>
+    </message>
+    <message>
+        <source>Nothing or every vehicle is selected: commands go to the whole swarm. Select rows (N, P, click) to narrow them.</source>
+        <translation>Kein oder jedes Fahrzeug ausgewählt: Befehle gehen an den ganzen Schwarm. Zeilen auswählen (N, P, Klick), um sie einzugrenzen.</translation>
+    </message>
+    <message>
+        <source>Commands go to: %1 (%2 of %3)</source>
+        <translation>Befehle gehen an: %1 (%2 von %3)</translation>
+    </message>
+</context>
 </TS>

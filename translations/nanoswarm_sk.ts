@@ -3891,4 +3891,23 @@ Namiesto toho beží vstavaný simulovaný roj.</translation>
         <translation>&amp;Motion capture…</translation>
     </message>
 </context>
+<context>
+    <name>ns::ui::MainWindow</name>
+    <message>
+        <source>no vehicle for a go-to</source>
+        <translation>žiadny dron na presun</translation>
+    </message>
+    <message>
+        <source>Commands go to: all %1</source>
+        <translation>Príkazy idú: všetkým %1</translation>
+    </message>
+    <message>
+        <source>Nothing or every vehicle is selected: commands go to the whole swarm. Select rows (N, P, click) to narrow them.</source>
+        <translation>Nie je vybraný žiadny alebo sú vybrané všetky drony: príkazy idú celému roju. Vyberte riadky (N, P, kliknutie) na zúženie.</translation>
+    </message>
+    <message>
+        <source>Commands go to: %1 (%2 of %3)</source>
+        <translation>Príkazy idú: %1 (%2 z %3)</translation>
+    </message>
+</context>
 </TS>

@@ -378,7 +378,7 @@ void ConsoleSession::openReal(const ns::station::Roster& roster) {
                     {options_.roster.filename().string(), std::to_string(roster.enabled().size())});
 }
 
-std::filesystem::path ConsoleSession::rosterFile() const {
+std::filesystem::path ConsoleSession::liveRosterFile() const {
     return roster_ ? options_.roster : std::filesystem::path();
 }
 
@@ -450,7 +450,8 @@ void ConsoleSession::openReplay() {
     try {
         mocap_->start();
     } catch (const std::exception& e) {
-        problem_ += "\n" + std::string(e.what());
+        problem_ += '\n';
+        problem_ += e.what();
     }
     station_->start();
     description_ =

@@ -76,8 +76,9 @@ public:
     // The live motion capture's settings (a real swarm; nothing for the simulated swarm or a
     // replay): the roster's section with the command line's overrides, or the last restart's.
     std::optional<ns::station::MocapSettings> mocapSettings() const { return mocap_settings_; }
-    // The roster file the real swarm was loaded from (empty otherwise).
-    std::filesystem::path rosterFile() const;
+    // The roster file the real swarm runs from (empty for the simulator, also when it stands in
+    // for an unreachable swarm, and for a replay): where Tools → Motion capture… saves.
+    std::filesystem::path liveRosterFile() const;
     // Stops the running mocap source and starts one with `settings` (NatNet or VRPN by its
     // type) for the same vehicles. Empty on success, else why it did not start (the new source
     // stays attached, stopped, and says so in its stats). A real swarm only.

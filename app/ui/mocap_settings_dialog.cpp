@@ -216,10 +216,11 @@ void MocapSettingsDialog::reload() {
     notice_->clear();
     if (const auto s = session_.mocapSettings()) {
         setSettings(*s);
-        setReadOnly(false, session_.rosterFile().empty()
-                               ? QString()
-                               : tr("From %1 and the command line.")
-                                     .arg(QString::fromStdString(session_.rosterFile().string())));
+        setReadOnly(false,
+                    session_.liveRosterFile().empty()
+                        ? QString()
+                        : tr("From %1 and the command line.")
+                              .arg(QString::fromStdString(session_.liveRosterFile().string())));
     } else {
         setSettings(ns::station::MocapSettings{});
         setReadOnly(true, session_.replaying()
@@ -246,7 +247,7 @@ void MocapSettingsDialog::setReadOnly(bool on, const QString& note) {
         c->setEnabled(!on);
     }
     apply_->setEnabled(!on);
-    save_->setEnabled(!on && !session_.rosterFile().empty());
+    save_->setEnabled(!on && !session_.liveRosterFile().empty());
 }
 
 std::optional<ns::station::MocapSettings> MocapSettingsDialog::checkedSettings() {
@@ -280,7 +281,7 @@ bool MocapSettingsDialog::apply() {
 
 bool MocapSettingsDialog::saveToRoster() {
     notice_->clear();
-    const std::filesystem::path file = session_.rosterFile();
+    const std::filesystem::path file = session_.liveRosterFile();
     if (read_only_ || file.empty()) {
         return false;
     }

@@ -95,11 +95,19 @@ TEST(EventLog, StatusBarMessagesAndCommandResultsAreKept) {
     c.window->landAll();  // nobody flies: done, and said so
     EXPECT_TRUE(
         waitFor([&] { return hasRow(m, command, QString(), QStringLiteral("Land all")); }, 2000));
-    // The console's own refusal (not the station's) is kept as a refusal.
-    c.window->selectAll();  // nothing selected: a go-to needs one vehicle
-    c.window->goToDialog();
-    EXPECT_TRUE(hasRow(m, QString::fromLatin1(ns::ui::kEventKindRefusal), QString(),
-                       QStringLiteral("select one vehicle")));
+    // A station refusal is kept once, as a refusal (a take-off of vehicles already down is
+    // fine; a go-to of grounded ones is refused by the engine).
+    c.window->selectAll();
+    const auto r = c.window->station().goTo({{"cf1", ns::Vec3(0.0f, 0.0f, 1.0f), {}}}).get();
+    ASSERT_FALSE(r.ok);
+    EXPECT_TRUE(waitFor(
+        [&] {
+            return hasRow(m, QString::fromLatin1(ns::ui::kEventKindRefusal), QString(),
+                          QStringLiteral("cf1")) ||
+                   hasRow(m, QString::fromLatin1(ns::ui::kEventKindRefusal), QStringLiteral("cf1"),
+                          QString());
+        },
+        2000));
 }
 
 TEST(EventLog, DropsTheOldestRowsPastItsBoundAndSaysSo) {

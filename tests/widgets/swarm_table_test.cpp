@@ -153,6 +153,15 @@ TEST_F(SwarmTableTest, TheStationsSideChangesTheAdvice) {
     EXPECT_TRUE(adviseStatus(s).text.contains(QStringLiteral("gamepad")));
 }
 
+TEST_F(SwarmTableTest, ATinyNegativeAgeReadsZeroNotMinusZero) {
+    // A pose stamped a hair after the station's clock read: the cell said "-0 ms".
+    SwarmTableModel model;
+    VehicleSnapshot s = healthy(3, FlightState::Flying);
+    s.mocap_age_ms = -0.2f;
+    model.updateVehicle(s);
+    EXPECT_EQ(text(model, 0, SwarmTableModel::MocapAgeColumn), "0 ms");
+}
+
 TEST_F(SwarmTableTest, CellsShowStateAndMeasurementsWithUnits) {
     SwarmTableModel model;
     VehicleSnapshot s = healthy(3, FlightState::Flying);

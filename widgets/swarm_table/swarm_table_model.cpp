@@ -1,5 +1,7 @@
 #include "widgets/swarm_table/swarm_table_model.hpp"
 
+#include "widgets/plot_model/number_format.hpp"
+
 #include <QStringList>
 
 #include <algorithm>
@@ -12,7 +14,8 @@ QString number(float v, int decimals, const char* unit) {
     if (std::isnan(v)) {
         return QStringLiteral("—");
     }
-    return QStringLiteral("%1 %2").arg(static_cast<double>(v), 0, 'f', decimals).arg(unit);
+    // formatFixed: a value that rounds to zero is "0", never "-0" ("Mocap age -0 ms").
+    return QStringLiteral("%1 %2").arg(formatFixed(static_cast<double>(v), decimals), unit);
 }
 
 }  // namespace
