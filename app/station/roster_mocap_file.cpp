@@ -1,5 +1,7 @@
 #include "app/station/roster_mocap_file.hpp"
 
+#include "app/station/roster_file.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
@@ -76,24 +78,7 @@ void saveMocapSettings(const std::filesystem::path& path, const MocapSettings& s
         buf << in.rdbuf();
         text = withMocapSettings(buf.str(), settings, path.string());
     }
-    std::filesystem::path tmp = path;
-    tmp += ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        f << text;
-        f.flush();
-        if (!f) {
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            throw RosterError(path.string() + ": cannot write the file", 0, "file");
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw RosterError(path.string() + ": cannot replace the file: " + ec.message(), 0, "file");
-    }
+    replaceRosterFile(path, text);
 }
 
 }  // namespace ns::station

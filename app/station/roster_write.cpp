@@ -9,6 +9,7 @@
 #include <map>
 
 #include "app/station/roster.hpp"
+#include "app/station/roster_file.hpp"
 
 namespace ns::station {
 namespace {
@@ -245,16 +246,7 @@ std::string rosterToYaml(const Roster& roster) {
     return std::string(out.c_str()) + "\n";
 }
 
-std::string saveRoster(const Roster& roster, const std::filesystem::path& path) {
-    validateRoster(roster);
-    if (roster.vehicles.empty()) {
-        // parseRoster() refuses a file without vehicles; never write one.
-        throw RosterError("roster: no vehicles to save", 0, "");
-    }
-    const std::string text = rosterToYaml(roster);
-    // What is written must load: an edit can break a rule only the whole file knows (a type
-    // that robot_types does not define). The error names the line of the new text.
-    parseRoster(text, path.string());
+void replaceRosterFile(const std::filesystem::path& path, const std::string& text) {
     std::filesystem::path tmp = path;
     tmp += ".tmp";
     {
@@ -273,6 +265,19 @@ std::string saveRoster(const Roster& roster, const std::filesystem::path& path) 
         std::filesystem::remove(tmp, ec);
         throw RosterError(path.string() + ": cannot replace the file: " + ec.message(), 0, "file");
     }
+}
+
+std::string saveRoster(const Roster& roster, const std::filesystem::path& path) {
+    validateRoster(roster);
+    if (roster.vehicles.empty()) {
+        // parseRoster() refuses a file without vehicles; never write one.
+        throw RosterError("roster: no vehicles to save", 0, "");
+    }
+    const std::string text = rosterToYaml(roster);
+    // What is written must load: an edit can break a rule only the whole file knows (a type
+    // that robot_types does not define). The error names the line of the new text.
+    parseRoster(text, path.string());
+    replaceRosterFile(path, text);
     return text;
 }
 
